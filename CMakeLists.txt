@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(StarBench
+  VERSION 0.1.0
+  DESCRIPTION "Accuracy test workstation for high-precision star sensors"
+  LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+option(STARBENCH_WARNINGS_AS_ERRORS "Treat compiler warnings in StarBench's own code as errors" OFF)
+option(STARBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(STARBENCH_BUILD_TESTS "Build the test suite" ON)
+option(STARBENCH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+include(StarBenchTargets)
+
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Concurrent Svg Test)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Qwt 6.3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBMODBUS REQUIRED IMPORTED_TARGET libmodbus)
+
+set(CMAKE_AUTOMOC ON)
+
+if(STARBENCH_BUILD_TESTS)
+  enable_testing()
+endif()
+
+# Layers, in dependency order: hal interfaces <- core <- ui <- app; backends implement hal.
+add_subdirectory(hal)
+add_subdirectory(core)
+add_subdirectory(hal/sim)
+add_subdirectory(hal/modbus)
+add_subdirectory(ui)
+add_subdirectory(app)
+add_subdirectory(resources)
+add_subdirectory(installer)
+
+if(STARBENCH_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,76 @@
+#include "app/application.h"
+
+#include "app/cli/options.h"
+#include "app/composition_root.h"
+#include "app/headless_run.h"
+#include "ui/mainwindow/main_window.h"
+
+#include <QApplication>
+#include <QCoreApplication>
+#include <QIcon>
+#include <QTextStream>
+#include <cstdio>
+#include <memory>
+
+namespace starbench::app {
+namespace {
+
+bool displayAvailable()
+{
+    return qEnvironmentVariableIsSet("DISPLAY") || qEnvironmentVariableIsSet("WAYLAND_DISPLAY")
+           || qEnvironmentVariableIsSet("QT_QPA_PLATFORM");
+}
+
+void describeApplication()
+{
+    QCoreApplication::setOrganizationName(QStringLiteral("StarBench"));
+    QCoreApplication::setApplicationName(QStringLiteral("StarBench"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(STARBENCH_VERSION));
+}
+
+} // namespace
+
+int runApplication(int argc, char **argv)
+{
+    QTextStream out(stdout);
+    QTextStream err(stderr);
+    describeApplication();
+
+    // A window needs a display; everything else runs on a plain core application.
+    std::unique_ptr<QCoreApplication> qapp;
+    const bool windowless = needsNoDisplay(argc, argv);
+    if (windowless) {
+        qapp = std::make_unique<QCoreApplication>(argc, argv);
+    } else {
+        if (!displayAvailable()) {
+            err << "starbench: no display found (DISPLAY is not set); use --headless, or run under Xvfb\n";
+            return 2;
+        }
+        qapp = std::make_unique<QApplication>(argc, argv);
+    }
+
+    const ParseResult parsed = parseOptions(QCoreApplication::arguments());
+    if (!parsed.options) {
+        (parsed.exit_code == 0 ? out : err) << parsed.output << (parsed.output.endsWith('\n') ? "" : "\n");
+        return parsed.exit_code;
+    }
+    const Options &options = *parsed.options;
+    if (options.headless)
+        return runHeadless(options, out, err);
+
+    BenchChoice choice = options.bench;
+    choice.clock = BenchClock::RealTime;
+    hal::Bench bench;
+    try {
+        bench = makeBench(choice);
+    } catch (const std::exception &e) {
+        err << "starbench: " << e.what() << "\n";
+        return 2;
+    }
+    QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/starbench.svg")));
+    ui::MainWindow window(bench);
+    window.show();
+    return QApplication::exec();
+}
+
+} // namespace starbench::app

@@ -1,0 +1,3 @@
+# The device interfaces: pure C++ headers, no backend, no Qt.
+add_library(hal INTERFACE)
+starbench_publish_headers(hal hal/api ${CMAKE_CURRENT_SOURCE_DIR}/api INTERFACE)

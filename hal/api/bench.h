@@ -1,0 +1,23 @@
+#pragma once
+
+#include "hal/api/environment_monitor.h"
+#include "hal/api/star_sensor.h"
+#include "hal/api/star_simulator.h"
+#include "hal/api/turntable.h"
+
+#include <memory>
+#include <string>
+
+namespace starbench::hal {
+
+// The four devices of a test bench. Built only by the application's composition root;
+// everything else receives references to the devices it uses.
+struct Bench {
+    std::string description;  // e.g. "simulated bench (profile default, seed 1)"
+    std::unique_ptr<Turntable> turntable;
+    std::unique_ptr<StarSimulator> star_simulator;
+    std::unique_ptr<StarSensor> star_sensor;
+    std::unique_ptr<EnvironmentMonitor> environment;
+};
+
+} // namespace starbench::hal

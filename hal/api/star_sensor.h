@@ -1,0 +1,47 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace starbench::hal {
+
+// The detector's fixed description, as the unit under test reports it.
+struct SensorInfo {
+    int width_px = 0;
+    int height_px = 0;
+    double field_of_view_deg = 0.0;  // across the columns
+    int adc_bits = 16;
+};
+
+// A region of the detector, in pixels; the first pixel's centre is (0, 0).
+struct PixelWindow {
+    int x = 0;
+    int y = 0;
+    int width = 0;
+    int height = 0;
+};
+
+// A captured frame or window of 16-bit pixels, row major.
+struct Frame {
+    PixelWindow region;                 // where on the detector these pixels are
+    std::vector<std::uint16_t> pixels;  // region.width * region.height values
+    double timestamp_s = 0.0;           // mid-exposure, on the bench clock
+    std::uint64_t sequence = 0;         // counts captures since the device opened
+};
+
+// The star sensor under test. Threading: every method may be called from any thread;
+// implementations serialise access internally.
+class StarSensor {
+public:
+    virtual ~StarSensor() = default;
+
+    virtual SensorInfo info() const = 0;
+    virtual void setExposure(double exposure_ms) = 0;  // throws DeviceFault if out of range
+    virtual double exposureMs() const = 0;
+    virtual Frame captureFull() = 0;
+    // The window is clipped to the detector; throws DeviceFault when nothing is left.
+    virtual Frame captureWindow(const PixelWindow &window) = 0;
+    virtual double temperatureC() const = 0;
+};
+
+} // namespace starbench::hal

@@ -1,0 +1,60 @@
+#pragma once
+
+#include <chrono>
+#include <string>
+
+namespace starbench::hal {
+
+enum class TurntableAxis { Rotation, Tilt };
+
+// Turntable angles in degrees. Rotation turns about the sensor's Y axis, tilt about its X.
+struct TurntablePosition {
+    double rotation_deg = 0.0;
+    double tilt_deg = 0.0;
+};
+
+struct TurntableLimits {
+    double rotation_min_deg = -30.0;
+    double rotation_max_deg = 30.0;
+    double tilt_min_deg = -30.0;
+    double tilt_max_deg = 30.0;
+
+    bool contains(const TurntablePosition &p) const
+    {
+        return p.rotation_deg >= rotation_min_deg && p.rotation_deg <= rotation_max_deg
+               && p.tilt_deg >= tilt_min_deg && p.tilt_deg <= tilt_max_deg;
+    }
+};
+
+struct TurntableStatus {
+    TurntablePosition position;
+    bool moving = false;
+    bool faulted = false;
+    std::string fault_text;  // empty unless faulted
+};
+
+// A two-axis turntable. Moves are asynchronous: moveTo/jog return at once and the
+// position follows the motion profile. Threading: every method may be called from any
+// thread; implementations serialise access internally.
+class Turntable {
+public:
+    virtual ~Turntable() = default;
+
+    // Throws DeviceFault when the target is outside the soft limits or the table is faulted.
+    virtual void moveTo(const TurntablePosition &target) = 0;
+    // A move relative to the current target of one axis; same checks as moveTo.
+    virtual void jog(TurntableAxis axis, double delta_deg) = 0;
+    // Decelerates both axes and holds where the motion really ends.
+    virtual void stop() = 0;
+    // Halts at once and latches a fault until clearFault().
+    virtual void emergencyStop() = 0;
+    virtual void clearFault() = 0;
+
+    virtual TurntableStatus status() const = 0;
+    virtual TurntableLimits limits() const = 0;
+    // Blocks until the current move has ended (on a simulated virtual clock: advances it).
+    // Returns false on timeout.
+    virtual bool waitUntilStopped(std::chrono::milliseconds timeout) = 0;
+};
+
+} // namespace starbench::hal

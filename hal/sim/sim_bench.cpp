@@ -1,0 +1,23 @@
+#include "hal/sim/sim_bench.h"
+
+#include "hal/sim/sim_devices.h"
+
+#include <memory>
+#include <string>
+
+namespace starbench::hal::sim {
+
+Bench makeSimulatedBench(const SimConfig &config)
+{
+    auto world = std::make_shared<SimWorld>(config);
+    Bench bench;
+    bench.description = "simulated bench (seed " + std::to_string(config.seed) + ", "
+                        + (config.clock == ClockMode::Virtual ? "virtual clock" : "real-time clock") + ")";
+    bench.turntable = std::make_unique<SimTurntable>(world);
+    bench.star_simulator = std::make_unique<SimStarSimulator>(world);
+    bench.star_sensor = std::make_unique<SimStarSensor>(world);
+    bench.environment = std::make_unique<SimEnvironmentMonitor>(world);
+    return bench;
+}
+
+} // namespace starbench::hal::sim

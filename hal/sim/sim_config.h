@@ -1,0 +1,72 @@
+#pragma once
+
+#include "hal/api/turntable.h"
+
+#include <cstdint>
+
+namespace starbench::hal::sim {
+
+// Parameters of the simulated bench, each with its unit. Defaults describe a typical
+// very-high-precision sensor on a good two-axis table.
+
+struct OpticsConfig {
+    double field_of_view_deg = 20.0;  // across the columns
+    int width_px = 2048;
+    int height_px = 2048;
+};
+
+struct SpotConfig {
+    double psf_sigma_px = 0.8;             // Gaussian PSF, per axis
+    double mag6_rate_e_per_s = 50000.0;    // photo-electrons per second from a magnitude-6 star
+};
+
+struct DetectorConfig {
+    double read_noise_e = 5.0;
+    double background_e_per_s = 200.0;      // stray light + simulator background, per pixel
+    double dark_current_e_per_s = 5.0;      // per pixel, at dark_reference_c
+    double dark_reference_c = 20.0;
+    double dark_doubling_c = 7.0;           // dark current doubles every this many degrees
+    double gain_e_per_adu = 1.0;
+    double bias_adu = 100.0;
+    int adc_bits = 16;
+    double full_well_e = 60000.0;
+    bool shot_noise = true;                 // photon and dark-current shot noise
+};
+
+struct TurntableConfig {
+    double max_speed_deg_s = 10.0;
+    double acceleration_deg_s2 = 20.0;
+    double jitter_rms_arcsec = 0.1;         // position noise while holding
+    double settle_amplitude_arcsec = 2.0;   // overshoot at the end of a move
+    double settle_time_constant_s = 0.05;   // its exponential decay
+    double settle_frequency_hz = 8.0;       // its ringing
+    TurntableLimits limits;                 // soft limits, degrees
+};
+
+struct EnvironmentConfig {
+    double lab_temperature_c = 20.0;
+    double temperature_drift_c = 0.2;        // amplitude of the slow drift
+    double drift_period_s = 3600.0;
+    double relative_humidity_pct = 50.0;
+    double pressure_hpa = 1013.0;
+    double sensor_above_lab_c = 2.0;         // the sensor's electronics run warmer
+};
+
+enum class ClockMode {
+    Virtual,   // time advances only with motion and exposure: runs as fast as the CPU allows
+    RealTime,  // time is the wall clock: for the live GUI
+};
+
+struct SimConfig {
+    OpticsConfig optics;
+    SpotConfig spot;
+    DetectorConfig detector;
+    TurntableConfig turntable;
+    EnvironmentConfig environment;
+    double exposure_ms = 100.0;
+    double star_magnitude = 6.0;
+    std::uint64_t seed = 1;
+    ClockMode clock = ClockMode::Virtual;
+};
+
+} // namespace starbench::hal::sim

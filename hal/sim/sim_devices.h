@@ -1,0 +1,70 @@
+#pragma once
+
+#include "hal/api/environment_monitor.h"
+#include "hal/api/star_sensor.h"
+#include "hal/api/star_simulator.h"
+#include "hal/api/turntable.h"
+#include "hal/sim/sim_world.h"
+
+#include <memory>
+
+namespace starbench::hal::sim {
+
+// The simulated devices: thin adapters from each HAL interface onto the shared SimWorld.
+
+class SimTurntable final : public Turntable {
+public:
+    explicit SimTurntable(std::shared_ptr<SimWorld> world) : world_(std::move(world)) {}
+    void moveTo(const TurntablePosition &target) override { world_->moveTable(target); }
+    void jog(TurntableAxis axis, double delta_deg) override { world_->jogTable(axis, delta_deg); }
+    void stop() override { world_->stopTable(); }
+    void emergencyStop() override { world_->emergencyStopTable(); }
+    void clearFault() override { world_->clearTableFault(); }
+    TurntableStatus status() const override { return world_->tableStatus(); }
+    TurntableLimits limits() const override { return world_->config().turntable.limits; }
+    bool waitUntilStopped(std::chrono::milliseconds timeout) override;
+
+private:
+    std::shared_ptr<SimWorld> world_;
+};
+
+class SimStarSimulator final : public StarSimulator {
+public:
+    explicit SimStarSimulator(std::shared_ptr<SimWorld> world) : world_(std::move(world)) {}
+    void setStarOn(bool on) override { world_->setStarOn(on); }
+    bool isStarOn() const override { return world_->starOn(); }
+    void setMagnitude(double magnitude) override { world_->setStarMagnitude(magnitude); }
+    double magnitude() const override { return world_->starMagnitude(); }
+
+private:
+    std::shared_ptr<SimWorld> world_;
+};
+
+class SimStarSensor final : public StarSensor {
+public:
+    explicit SimStarSensor(std::shared_ptr<SimWorld> world) : world_(std::move(world)) {}
+    SensorInfo info() const override;
+    void setExposure(double exposure_ms) override { world_->setExposureMs(exposure_ms); }
+    double exposureMs() const override { return world_->exposureMs(); }
+    Frame captureFull() override;
+    Frame captureWindow(const PixelWindow &window) override;
+    double temperatureC() const override { return world_->sensorTemperatureC(); }
+
+    // The truth behind the last capture (simulation only).
+    const CaptureTruth &lastTruth() const { return last_truth_; }
+
+private:
+    std::shared_ptr<SimWorld> world_;
+    CaptureTruth last_truth_;
+};
+
+class SimEnvironmentMonitor final : public EnvironmentMonitor {
+public:
+    explicit SimEnvironmentMonitor(std::shared_ptr<SimWorld> world) : world_(std::move(world)) {}
+    EnvironmentReading read() override { return world_->environment(); }
+
+private:
+    std::shared_ptr<SimWorld> world_;
+};
+
+} // namespace starbench::hal::sim

@@ -1,0 +1,65 @@
+# Test conventions: GoogleTest for the pure C++ layers (core, hal), QtTest for ui and app.
+# Labels: unit (no devices), sim (on the simulated bench), modbus, ui (offscreen), e2e.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(starbench_gtest name label)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
+  starbench_compile_options(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 30)
+endfunction()
+
+function(starbench_qtest name label)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} Qt6::Test)
+  starbench_compile_options(${name})
+  add_test(NAME ${name} COMMAND ${name})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 120)
+  endif()
+  set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT ${ARG_TIMEOUT}
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endfunction()
+
+starbench_gtest(core_tests unit
+  SOURCES core/worked_numbers_test.cpp core/temporal_error_test.cpp core/window_centroid_test.cpp
+          core/geometry_test.cpp
+  LIBS core)
+starbench_gtest(hal_sim_tests sim
+  SOURCES hal/axis_motion_test.cpp hal/sim_bench_test.cpp hal/te_run_on_sim_test.cpp
+  LIBS hal_sim)
+starbench_gtest(hal_modbus_tests modbus SOURCES hal/register_codec_test.cpp LIBS hal_modbus)
+
+starbench_qtest(app_options_test unit SOURCES app/options_test.cpp LIBS app_lib)
+starbench_qtest(ui_main_window_smoke_test ui SOURCES ui/main_window_smoke_test.cpp LIBS app_lib)
+starbench_qtest(app_headless_e2e_test e2e TIMEOUT 300 SOURCES app/headless_e2e_test.cpp LIBS Qt6::Core)
+target_compile_definitions(app_headless_e2e_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
+add_dependencies(app_headless_e2e_test starbench)
+
+# The layering rule, for the includes a compiler cannot catch.
+add_test(NAME layering_rules
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake)
+set_tests_properties(layering_rules PROPERTIES LABELS unit)
+
+# A layer that includes a header of a layer it does not link fails to compile.
+add_library(layering_violation_core_includes_ui OBJECT EXCLUDE_FROM_ALL layering/core_includes_ui.cpp)
+target_link_libraries(layering_violation_core_includes_ui PRIVATE core)
+add_library(layering_violation_core_includes_sim OBJECT EXCLUDE_FROM_ALL layering/core_includes_sim.cpp)
+target_link_libraries(layering_violation_core_includes_sim PRIVATE core)
+foreach(violation core_includes_ui core_includes_sim)
+  add_test(NAME layering_${violation}_fails_to_compile
+    COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target layering_violation_${violation})
+  set_tests_properties(layering_${violation}_fails_to_compile PROPERTIES LABELS unit WILL_FAIL TRUE)
+endforeach()
+
+# The Debian package builds and carries what it must.
+add_test(NAME package_deb_builds
+  COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${CMAKE_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_deb.cmake)
+set_tests_properties(package_deb_builds PROPERTIES LABELS e2e TIMEOUT 600 RUN_SERIAL TRUE)
+
+if(STARBENCH_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

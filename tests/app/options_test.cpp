@@ -1,0 +1,68 @@
+#include "app/cli/options.h"
+
+#include <QtTest>
+
+using namespace starbench::app;
+
+class OptionsTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void defaultsOpenTheWindowOnTheSimulatedBench()
+    {
+        const ParseResult r = parseOptions({QStringLiteral("starbench")});
+        QVERIFY(r.options);
+        QVERIFY(!r.options->headless);
+        QCOMPARE(QString::fromStdString(r.options->bench.kind), QStringLiteral("sim"));
+    }
+
+    void headlessTakesItsParameters()
+    {
+        const ParseResult r = parseOptions({QStringLiteral("starbench"), QStringLiteral("--headless"),
+                                            QStringLiteral("--positions"), QStringLiteral("7"),
+                                            QStringLiteral("--captures=30"), QStringLiteral("--seed"),
+                                            QStringLiteral("99"), QStringLiteral("--out"), QStringLiteral("r.json")});
+        QVERIFY(r.options);
+        QVERIFY(r.options->headless);
+        QCOMPARE(r.options->positions, 7);
+        QCOMPARE(r.options->captures, 30);
+        QCOMPARE(r.options->bench.seed, 99u);
+        QCOMPARE(r.options->out_path, QStringLiteral("r.json"));
+    }
+
+    void badValuesAreNamed_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("named");
+        QTest::newRow("positions") << QStringList{"--positions", "0"} << "--positions";
+        QTest::newRow("captures") << QStringList{"--captures", "x"} << "--captures";
+        QTest::newRow("seed") << QStringList{"--seed", "-3"} << "--seed";
+        QTest::newRow("unknown") << QStringList{"--frobnicate"} << "frobnicate";
+        QTest::newRow("positional") << QStringList{"extra"} << "extra";
+    }
+    void badValuesAreNamed()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(QString, named);
+        args.prepend(QStringLiteral("starbench"));
+        const ParseResult r = parseOptions(args);
+        QVERIFY(!r.options);
+        QCOMPARE(r.exit_code, 2);
+        QVERIFY2(r.output.contains(named), qPrintable(r.output));
+    }
+
+    void helpAndVersionExitCleanly()
+    {
+        QCoreApplication::setApplicationVersion(QStringLiteral("9.8.7"));
+        const ParseResult help = parseOptions({QStringLiteral("starbench"), QStringLiteral("--help")});
+        QVERIFY(!help.options);
+        QCOMPARE(help.exit_code, 0);
+        QVERIFY(help.output.contains(QStringLiteral("--headless")));
+        const ParseResult version = parseOptions({QStringLiteral("starbench"), QStringLiteral("--version")});
+        QCOMPARE(version.exit_code, 0);
+        QVERIFY(version.output.contains(QStringLiteral("9.8.7")));
+    }
+};
+
+QTEST_GUILESS_MAIN(OptionsTest)
+#include "options_test.moc"

@@ -1,0 +1,36 @@
+# Builds the .deb with CPack and checks that it carries the program, the desktop entry,
+# the icon and the Qwt library the program runs with.
+cmake_minimum_required(VERSION 3.25)
+
+set(out "${BINARY_DIR}/package-test")
+file(REMOVE_RECURSE "${out}")
+execute_process(COMMAND cpack -G DEB -B "${out}" WORKING_DIRECTORY "${BINARY_DIR}"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE log)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "cpack failed (${rc}):\n${log}")
+endif()
+file(GLOB debs "${out}/*.deb")
+list(LENGTH debs count)
+if(NOT count EQUAL 1)
+  message(FATAL_ERROR "expected one .deb in ${out}, found ${count}")
+endif()
+execute_process(COMMAND dpkg-deb -c ${debs} OUTPUT_VARIABLE contents RESULT_VARIABLE rc)
+execute_process(COMMAND dpkg-deb -f ${debs} Package Depends OUTPUT_VARIABLE fields)
+foreach(needed "./usr/bin/starbench" "./usr/share/applications/starbench.desktop"
+               "./usr/share/icons/hicolor/scalable/apps/starbench.svg")
+  string(FIND "${contents}" "${needed}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "the package lacks ${needed}:\n${contents}")
+  endif()
+endforeach()
+# Qwt: shipped in the private folder, or declared as a dependency when the system has it.
+string(FIND "${contents}" "./usr/lib/starbench/libqwt.so.6" shipped)
+string(FIND "${fields}" "qwt" declared)
+if(shipped EQUAL -1 AND declared EQUAL -1)
+  message(FATAL_ERROR "the package neither ships nor declares Qwt:\n${contents}\n${fields}")
+endif()
+string(FIND "${fields}" "libqt6widgets6" qt_declared)
+if(qt_declared EQUAL -1)
+  message(FATAL_ERROR "the package does not declare Qt 6 Widgets:\n${fields}")
+endif()
+message(STATUS "package ok: ${debs}\n${fields}")

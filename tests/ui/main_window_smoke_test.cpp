@@ -1,0 +1,123 @@
+// Builds the real main window on a real-time simulated bench, offscreen, and drives it
+// as an operator would: the live view fills, jogging moves the table and the star,
+// a target beyond the limits is refused, the emergency stop halts the table.
+#include "app/composition_root.h"
+#include "hal/api/bench.h"
+#include "ui/jog/jog_controller.h"
+#include "ui/liveview/live_acquisition.h"
+#include "ui/liveview/live_view_widget.h"
+#include "ui/log/event_log.h"
+#include "ui/mainwindow/main_window.h"
+
+#include <QComboBox>
+#include <QDockWidget>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QtTest>
+
+using namespace starbench;
+
+class MainWindowSmokeTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void init()
+    {
+        bench_ = app::makeBench({"sim", 3, app::BenchClock::RealTime});
+        window_ = std::make_unique<ui::MainWindow>(bench_);
+        window_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    }
+    void cleanup() { window_.reset(); }
+
+    void hasEveryDock()
+    {
+        for (const char *name : {"dockTurntable", "dockPlanner", "dockPlots", "dockDevices", "dockLog"}) {
+            auto *dock = window_->findChild<QDockWidget *>(QString::fromLatin1(name));
+            QVERIFY2(dock, name);
+            QVERIFY(dock->isVisible());
+        }
+    }
+
+    void liveViewShowsFramesWithTheStar()
+    {
+        QTRY_VERIFY_WITH_TIMEOUT(window_->liveView().framesShown() >= 2, 15000);
+        const ui::LiveFrame &frame = window_->liveAcquisition().lastFrame();
+        QVERIFY(!frame.preview.isNull());
+        QCOMPARE(frame.preview.width(), 512);
+        QVERIFY(frame.spot.has_value());
+        // At table (0, 0) the star sits on the principal point (1023.5, 1023.5).
+        QVERIFY(std::abs(frame.spot->x_px - 1023.5) < 0.3);
+        QVERIFY(std::abs(frame.spot->y_px - 1023.5) < 0.3);
+        auto *readout = window_->findChild<QLabel *>(QStringLiteral("liveReadout"));
+        QVERIFY(readout->text().contains(QStringLiteral("SNR")));
+    }
+
+    void jogButtonMovesTheTableAndTheStar()
+    {
+        QTRY_VERIFY_WITH_TIMEOUT(window_->liveView().framesShown() >= 1, 15000);
+        auto *step = window_->findChild<QComboBox *>(QStringLiteral("jogStep"));
+        step->setCurrentIndex(2);  // 0.1 deg
+        auto *position = window_->findChild<QLabel *>(QStringLiteral("jogPositionRotation"));
+        const QString before = position->text();
+        QTest::mouseClick(window_->findChild<QPushButton *>(QStringLiteral("jogPlusRotation")), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(!bench_.turntable->status().moving, 5000);
+        QVERIFY(std::abs(bench_.turntable->status().position.rotation_deg - 0.1) < 1e-3);
+        // The readout shows degrees first: "0.10000°  (360.0")", give or take the table's jitter.
+        auto shown_deg = [position] { return position->text().section(QChar(0x00B0), 0, 0).trimmed().toDouble(); };
+        QTRY_VERIFY_WITH_TIMEOUT(std::abs(shown_deg() - 0.1) < 1e-3, 2000);
+        QVERIFY(position->text() != before);
+
+        // 0.1 deg of rotation moves the star f * tan(0.1 deg) = 10.14 px along +x.
+        const std::uint64_t seen = window_->liveView().framesShown();
+        QTRY_VERIFY_WITH_TIMEOUT(window_->liveView().framesShown() >= seen + 2, 15000);
+        const auto &spot = window_->liveAcquisition().lastFrame().spot;
+        QVERIFY(spot.has_value());
+        QVERIFY2(std::abs(spot->x_px - (1023.5 + 10.135)) < 0.3, qPrintable(QString::number(spot->x_px)));
+        QVERIFY(std::abs(spot->y_px - 1023.5) < 0.3);
+    }
+
+    void keyboardJogNeedsTheModifier()
+    {
+        QTest::keyClick(window_.get(), Qt::Key_Down);
+        QTest::qWait(200);
+        QVERIFY(std::abs(bench_.turntable->status().position.tilt_deg) < 1e-3);
+        QTest::keyClick(window_.get(), Qt::Key_Down, Qt::ControlModifier);
+        QTRY_VERIFY_WITH_TIMEOUT(std::abs(bench_.turntable->status().position.tilt_deg - 0.1) < 1e-3, 5000);
+    }
+
+    void targetOutsideTheLimitsIsRefusedWithAMessage()
+    {
+        QVERIFY(!window_->jogController().moveTo({45.0, 0.0}));
+        auto *message = window_->findChild<QLabel *>(QStringLiteral("jogMessage"));
+        QVERIFY(message->text().contains(QStringLiteral("outside the soft limits")));
+        QVERIFY(!bench_.turntable->status().moving);
+        QCOMPARE(window_->eventLog().entries().back().level, ui::EventLog::Level::Warning);
+    }
+
+    void emergencyStopHaltsTheTable()
+    {
+        window_->jogController().moveTo({5.0, 0.0});
+        QTRY_VERIFY_WITH_TIMEOUT(bench_.turntable->status().moving, 2000);
+        QTest::mouseClick(window_->findChild<QPushButton *>(QStringLiteral("jogEmergencyStop")), Qt::LeftButton);
+        const auto halted = bench_.turntable->status();
+        QVERIFY(halted.faulted);
+        QVERIFY(!halted.moving);
+        QVERIFY(halted.position.rotation_deg < 5.0);
+        QTest::qWait(200);
+        QVERIFY(std::abs(bench_.turntable->status().position.rotation_deg - halted.position.rotation_deg) < 1e-3);
+        auto *state = window_->findChild<QLabel *>(QStringLiteral("jogState"));
+        QTRY_VERIFY(state->text().contains(QStringLiteral("FAULT")));
+        QVERIFY(!window_->jogController().jog(hal::TurntableAxis::Rotation, +1));
+        QTest::mouseClick(window_->findChild<QPushButton *>(QStringLiteral("jogClearFault")), Qt::LeftButton);
+        QVERIFY(window_->jogController().jog(hal::TurntableAxis::Rotation, +1));
+    }
+
+private:
+    hal::Bench bench_;
+    std::unique_ptr<ui::MainWindow> window_;
+};
+
+QTEST_MAIN(MainWindowSmokeTest)
+#include "main_window_smoke_test.moc"

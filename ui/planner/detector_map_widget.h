@@ -1,0 +1,32 @@
+#pragma once
+
+#include "core/geometry/camera_model.h"
+#include "hal/api/turntable.h"
+
+#include <QPointF>
+#include <QVector>
+#include <QWidget>
+
+namespace starbench::ui {
+
+// The detector drawn to scale with its principal point, and where the nominal camera
+// model puts the star for the turntable's current angles, with the trail of where it
+// has been.
+class DetectorMapWidget : public QWidget {
+    Q_OBJECT
+public:
+    explicit DetectorMapWidget(const CameraModel &camera, QWidget *parent = nullptr);
+    void showTablePosition(const hal::TurntablePosition &position);
+    std::optional<QPointF> starPixel() const { return star_px_; }
+    QSize sizeHint() const override { return {300, 300}; }
+
+protected:
+    void paintEvent(QPaintEvent *event) override;
+
+private:
+    CameraModel camera_;
+    std::optional<QPointF> star_px_;
+    QVector<QPointF> trail_px_;
+};
+
+} // namespace starbench::ui

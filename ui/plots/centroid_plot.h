@@ -1,0 +1,27 @@
+#pragma once
+
+#include <QVector>
+#include <qwt_plot.h>
+
+class QwtPlotCurve;
+
+namespace starbench::ui {
+
+// The live centroid trace: x and y of the spot, each relative to its first value since
+// the star last moved by more than a pixel, in pixels, against the bench clock.
+class CentroidPlot : public QwtPlot {
+    Q_OBJECT
+public:
+    explicit CentroidPlot(QWidget *parent = nullptr);
+    void addCentroid(double time_s, double x_px, double y_px);
+    int sampleCount() const { return static_cast<int>(time_s_.size()); }
+
+private:
+    QwtPlotCurve *x_curve_;
+    QwtPlotCurve *y_curve_;
+    QVector<double> time_s_, dx_px_, dy_px_;
+    double ref_x_px_ = 0.0;
+    double ref_y_px_ = 0.0;
+};
+
+} // namespace starbench::ui

@@ -23,7 +23,7 @@ find_package(Qwt 6.3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBMODBUS REQUIRED IMPORTED_TARGET libmodbus)
 
-set(CMAKE_AUTOMOC ON)
+# moc runs only for the targets with QObject classes (ui, app_lib, the QtTest programs).
 
 if(STARBENCH_BUILD_TESTS)
   enable_testing()

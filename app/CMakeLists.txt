@@ -6,7 +6,12 @@ starbench_library(app_lib app ${CMAKE_CURRENT_SOURCE_DIR}
     cli/options.cpp cli/options.h
     composition_root.cpp composition_root.h
     headless_run.cpp headless_run.h)
-target_link_libraries(app_lib PUBLIC ui core hal_sim starbench_resources)
+target_link_libraries(app_lib PUBLIC ui core hal_sim)
+qt_add_resources(app_lib "starbench"
+  PREFIX "/"
+  BASE "${PROJECT_SOURCE_DIR}/resources"
+  FILES "${PROJECT_SOURCE_DIR}/resources/icons/starbench.svg")
+set_target_properties(app_lib PROPERTIES AUTOMOC ON)
 target_compile_definitions(app_lib PRIVATE STARBENCH_VERSION="${PROJECT_VERSION}")
 
 add_executable(starbench main.cpp)

@@ -15,6 +15,7 @@ function(starbench_qtest name label)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} Qt6::Test)
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
   starbench_compile_options(${name})
   add_test(NAME ${name} COMMAND ${name})
   if(NOT ARG_TIMEOUT)
@@ -49,10 +50,14 @@ add_library(layering_violation_core_includes_ui OBJECT EXCLUDE_FROM_ALL layering
 target_link_libraries(layering_violation_core_includes_ui PRIVATE core)
 add_library(layering_violation_core_includes_sim OBJECT EXCLUDE_FROM_ALL layering/core_includes_sim.cpp)
 target_link_libraries(layering_violation_core_includes_sim PRIVATE core)
-foreach(violation core_includes_ui core_includes_sim)
-  add_test(NAME layering_${violation}_fails_to_compile
-    COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target layering_violation_${violation})
-  set_tests_properties(layering_${violation}_fails_to_compile PROPERTIES LABELS unit WILL_FAIL TRUE)
+foreach(violation "core_includes_ui@ui/mainwindow/main_window.h" "core_includes_sim@hal/sim/sim_world.h")
+  string(REPLACE "@" ";" parts "${violation}")
+  list(GET parts 0 name)
+  list(GET parts 1 header)
+  add_test(NAME layering_${name}_fails_to_compile
+    COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${CMAKE_BINARY_DIR} -DTARGET=layering_violation_${name}
+            -DHEADER=${header} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/expect_compile_failure.cmake)
+  set_tests_properties(layering_${name}_fails_to_compile PROPERTIES LABELS unit)
 endforeach()
 
 # The Debian package builds and carries what it must.

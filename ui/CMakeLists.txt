@@ -13,3 +13,4 @@ starbench_library(ui ui ${CMAKE_CURRENT_SOURCE_DIR}
     planner/detector_map_widget.cpp planner/detector_map_widget.h
     plots/centroid_plot.cpp plots/centroid_plot.h)
 target_link_libraries(ui PUBLIC core Qt6::Widgets Qt6::Concurrent Qwt::Qwt)
+set_target_properties(ui PROPERTIES AUTOMOC ON)

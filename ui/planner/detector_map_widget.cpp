@@ -65,7 +65,7 @@ void DetectorMapWidget::paintEvent(QPaintEvent *)
         p.drawEllipse(toScreen(*star_px_), 4, 4);
         p.setPen(palette().text().color());
         p.drawText(QRectF(detector.left(), detector.bottom() + 2, detector.width(), margin - 4), Qt::AlignLeft | Qt::AlignVCenter,
-                   tr("star at (%1, %2) px").arg(star_px_->x(), 0, 'f', 1).arg(star_px_->y(), 0, 'f', 1));
+                   tr("star (%1, %2)").arg(star_px_->x(), 0, 'f', 1).arg(star_px_->y(), 0, 'f', 1));
     }
 }
 

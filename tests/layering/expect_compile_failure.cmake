@@ -1,0 +1,13 @@
+# Builds TARGET in BINARY_DIR and passes only if the build fails because HEADER cannot be
+# found: the layer that includes it does not see it.
+cmake_minimum_required(VERSION 3.25)
+execute_process(COMMAND ${CMAKE_COMMAND} --build "${BINARY_DIR}" --target "${TARGET}"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
+if(rc EQUAL 0)
+  message(FATAL_ERROR "${TARGET} compiled, but its layer may not include ${HEADER}")
+endif()
+string(FIND "${out}" "${HEADER}: No such file or directory" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "${TARGET} failed for another reason than a hidden ${HEADER}:\n${out}")
+endif()
+message(STATUS "${TARGET}: ${HEADER} is out of reach, as it must be")

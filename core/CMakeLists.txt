@@ -1,12 +1,24 @@
 # The measurement engine: units, geometry, spots, analyses and measurement runs.
 # Pure C++ (Eigen); sees the device interfaces, never a backend, Qt Widgets or Modbus.
-starbench_library(core core ${CMAKE_CURRENT_SOURCE_DIR}
-  SOURCES
-    analysis/error_budget.cpp
-    analysis/temporal_error.cpp
-    geometry/camera_model.cpp
-    geometry/turntable_kinematics.cpp
-    measure/single_star_te_run.cpp
-    spots/window_centroid.cpp
-    units/pixel_scale.cpp)
-target_link_libraries(core PUBLIC hal Eigen3::Eigen)
+#
+# One static library per area, so an area builds and tests on its own; `core` is the
+# layer's one target that everything above links. Sources are every .cpp of the area's
+# folder.
+function(core_area name)
+  cmake_parse_arguments(ARG "" "" "DEPENDS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp")
+  add_library(core_${name} STATIC ${sources})
+  set_target_properties(core_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  starbench_publish_headers(core_${name} core ${CMAKE_CURRENT_SOURCE_DIR} PUBLIC)
+  starbench_compile_options(core_${name})
+  target_link_libraries(core_${name} PUBLIC Eigen3::Eigen ${ARG_DEPENDS})
+endfunction()
+
+core_area(units)
+core_area(geometry DEPENDS core_units)
+core_area(spots DEPENDS core_units)
+core_area(analysis DEPENDS core_units core_geometry)
+core_area(measure DEPENDS core_analysis core_geometry core_spots hal)
+
+add_library(core INTERFACE)
+target_link_libraries(core INTERFACE core_units core_geometry core_spots core_analysis core_measure hal)

@@ -17,7 +17,7 @@ QWT_SHA256=dcb085896c28aaec5518cbc08c0ee2b4e60ada7ac929d82639f6189851a6129a
 QWT_PREFIX="${DEPS_PREFIX}/qwt-${QWT_VERSION}-qt6"
 
 PACKAGES=(
-  cmake ninja-build g++ pkg-config bzip2
+  cmake ninja-build g++ pkg-config bzip2 dpkg-dev
   qt6-base-dev qt6-base-dev-tools qmake6 qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
   qt6-svg-dev libqt6sql6-sqlite libgl-dev
   libeigen3-dev libopencv-dev libmodbus-dev libcfitsio-dev
@@ -49,7 +49,7 @@ install_packages() {
 system_qwt_qt6() {
   local d
   for d in /usr/lib/x86_64-linux-gnu /usr/lib64 /usr/lib /usr/local/lib; do
-    [ -e "$d/libqwt-qt6.so" ] && return 0
+    [ -e "$d/libqwt-qt6.so" ] || [ -e "$d/libqwt6-qt6.so" ] && return 0
   done
   return 1
 }

@@ -25,10 +25,11 @@ function(starbench_qtest name label)
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endfunction()
 
-starbench_gtest(core_tests unit
-  SOURCES core/worked_numbers_test.cpp core/temporal_error_test.cpp core/window_centroid_test.cpp
-          core/geometry_test.cpp
-  LIBS core)
+# One test program per core area: every .cpp of tests/core/<area>/.
+foreach(area geometry spots analysis)
+  file(GLOB area_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/${area}/*.cpp")
+  starbench_gtest(core_${area}_tests unit SOURCES ${area_tests} LIBS core_${area})
+endforeach()
 starbench_gtest(hal_sim_tests sim
   SOURCES hal/axis_motion_test.cpp hal/sim_bench_test.cpp hal/te_run_on_sim_test.cpp
   LIBS hal_sim)

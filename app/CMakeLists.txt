@@ -4,13 +4,19 @@ starbench_library(app_lib app ${CMAKE_CURRENT_SOURCE_DIR}
   SOURCES
     application.cpp application.h
     cli/options.cpp cli/options.h
+    cli/profile_command.cpp cli/profile_command.h
+    cli/subcommands.cpp cli/subcommands.h
     composition_root.cpp composition_root.h
-    headless_run.cpp headless_run.h)
+    headless_run.cpp headless_run.h
+    profiles.cpp profiles.h)
 target_link_libraries(app_lib PUBLIC ui core hal_sim)
 qt_add_resources(app_lib "starbench"
   PREFIX "/"
   BASE "${PROJECT_SOURCE_DIR}/resources"
-  FILES "${PROJECT_SOURCE_DIR}/resources/icons/starbench.svg")
+  FILES
+    "${PROJECT_SOURCE_DIR}/resources/icons/starbench.svg"
+    "${PROJECT_SOURCE_DIR}/resources/profiles/default.json"
+    "${PROJECT_SOURCE_DIR}/resources/profiles/ideal.json")
 set_target_properties(app_lib PROPERTIES AUTOMOC ON)
 target_compile_definitions(app_lib PRIVATE STARBENCH_VERSION="${PROJECT_VERSION}")
 

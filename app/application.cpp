@@ -1,6 +1,7 @@
 #include "app/application.h"
 
 #include "app/cli/options.h"
+#include "app/cli/subcommands.h"
 #include "app/composition_root.h"
 #include "app/headless_run.h"
 #include "ui/mainwindow/main_window.h"
@@ -38,7 +39,7 @@ int runApplication(int argc, char **argv)
 
     // A window needs a display; everything else runs on a plain core application.
     std::unique_ptr<QCoreApplication> qapp;
-    const bool windowless = needsNoDisplay(argc, argv);
+    const bool windowless = needsNoDisplay(argc, argv) || (argc > 1 && isSubcommand(argv[1]));
     if (windowless) {
         qapp = std::make_unique<QCoreApplication>(argc, argv);
     } else {
@@ -48,6 +49,9 @@ int runApplication(int argc, char **argv)
         }
         qapp = std::make_unique<QApplication>(argc, argv);
     }
+
+    if (const auto exit_code = runSubcommand(QCoreApplication::arguments(), out, err))
+        return *exit_code;
 
     const ParseResult parsed = parseOptions(QCoreApplication::arguments());
     if (!parsed.options) {

@@ -1,5 +1,6 @@
 #include "app/composition_root.h"
 
+#include "app/profiles.h"
 #include "hal/sim/sim_bench.h"
 
 #include <stdexcept>
@@ -9,11 +10,19 @@ namespace starbench::app {
 hal::Bench makeBench(const BenchChoice &choice)
 {
     if (choice.kind == "sim") {
-        hal::sim::SimConfig config;
-        config.seed = choice.seed;
+        QStringList overrides;
+        for (const std::string &o : choice.overrides)
+            overrides << QString::fromStdString(o);
+        const hal::sim::SimProfile profile = loadProfile(QString::fromStdString(choice.profile), overrides);
+        hal::sim::SimConfig config = profile.config;
+        if (choice.seed)
+            config.seed = *choice.seed;
         config.clock = choice.clock == BenchClock::Virtual ? hal::sim::ClockMode::Virtual
                                                            : hal::sim::ClockMode::RealTime;
-        return hal::sim::makeSimulatedBench(config);
+        hal::Bench bench = hal::sim::makeSimulatedBench(config);
+        bench.description = "simulated bench, profile " + profile.name + " (seed " + std::to_string(config.seed) + ", "
+                            + (config.clock == hal::sim::ClockMode::Virtual ? "virtual" : "real-time") + " clock)";
+        return bench;
     }
     throw std::invalid_argument("unknown bench \"" + choice.kind + "\" (available: sim)");
 }

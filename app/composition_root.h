@@ -3,20 +3,24 @@
 #include "hal/api/bench.h"
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace starbench::app {
 
 enum class BenchClock { Virtual, RealTime };
 
 struct BenchChoice {
-    std::string kind = "sim";   // only "sim" is built in
-    std::uint64_t seed = 1;
+    std::string kind = "sim";           // only "sim" is built in
+    std::string profile = "default";    // simulator profile: a shipped name or a JSON file
+    std::vector<std::string> overrides; // "dotted.key=value", applied after the profile
+    std::optional<std::uint64_t> seed;  // replaces the profile's seed when given
     BenchClock clock = BenchClock::Virtual;
 };
 
 // The one place that turns a choice of bench into devices. Throws std::invalid_argument
-// naming an unknown bench kind.
+// naming an unknown bench kind, or the profile file or key that is wrong.
 hal::Bench makeBench(const BenchChoice &choice);
 
 } // namespace starbench::app

@@ -47,6 +47,9 @@ QJsonObject resultToJson(const Options &options, const std::string &bench_descri
 {
     const auto &te = result.temporal_error;
     const AxisErrors thirteen = scaleToStarCount(te.three_sigma, 13);
+    QJsonArray overrides;
+    for (const std::string &o : options.bench.overrides)
+        overrides.append(QString::fromStdString(o));
     QJsonArray positions;
     for (const PositionRecord &p : result.positions) {
         QJsonArray centroids;
@@ -66,7 +69,9 @@ QJsonObject resultToJson(const Options &options, const std::string &bench_descri
         {QStringLiteral("created"), QDateTime::currentDateTimeUtc().toString(Qt::ISODate)},
         {QStringLiteral("procedure"), QStringLiteral("te-single")},
         {QStringLiteral("bench"), QString::fromStdString(bench_description)},
-        {QStringLiteral("seed"), QString::number(options.bench.seed)},
+        {QStringLiteral("plan_seed"), QString::number(config.seed)},
+        {QStringLiteral("profile"), QString::fromStdString(options.bench.profile)},
+        {QStringLiteral("overrides"), overrides},
         {QStringLiteral("config"),
          QJsonObject{{QStringLiteral("positions"), config.position_count},
                      {QStringLiteral("captures_per_position"), config.captures_per_position},
@@ -88,12 +93,19 @@ int runHeadless(const Options &options, QTextStream &out, QTextStream &err)
     SingleStarTeRunConfig config;
     config.position_count = options.positions;
     config.captures_per_position = options.captures;
-    config.seed = options.bench.seed;
+    config.seed = options.bench.seed.value_or(1);
+
+    BenchChoice choice = options.bench;
+    choice.clock = BenchClock::Virtual;
+    hal::Bench bench;
+    try {
+        bench = makeBench(choice);
+    } catch (const std::exception &e) {
+        err << "starbench: " << e.what() << "\n";
+        return 2;
+    }
 
     try {
-        BenchChoice choice = options.bench;
-        choice.clock = BenchClock::Virtual;
-        hal::Bench bench = makeBench(choice);
         out << "StarBench " << QCoreApplication::applicationVersion() << ", headless\n"
             << "bench: " << QString::fromStdString(bench.description) << "\n"
             << "single-star temporal error: " << config.position_count << " positions x "

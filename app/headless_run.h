@@ -15,7 +15,8 @@ QJsonObject resultToJson(const Options &options, const std::string &bench_descri
 
 // Runs the single-star temporal-error measurement on the chosen bench, prints progress
 // and a result table to `out`, and writes the JSON result. Returns the exit code:
-// 0 done, 1 the measurement or the file failed (the message says why).
+// 0 done, 1 the measurement or the file failed, 2 the bench could not be built from
+// the options (the message says why).
 int runHeadless(const Options &options, QTextStream &out, QTextStream &err);
 
 } // namespace starbench::app

@@ -31,8 +31,9 @@ foreach(area geometry spots analysis)
   starbench_gtest(core_${area}_tests unit SOURCES ${area_tests} LIBS core_${area})
 endforeach()
 starbench_gtest(hal_sim_tests sim
-  SOURCES hal/axis_motion_test.cpp hal/sim_bench_test.cpp hal/te_run_on_sim_test.cpp
+  SOURCES hal/axis_motion_test.cpp hal/sim_bench_test.cpp hal/sim_profile_test.cpp hal/te_run_on_sim_test.cpp
   LIBS hal_sim)
+target_compile_definitions(hal_sim_tests PRIVATE STARBENCH_PROFILES_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")
 starbench_gtest(hal_modbus_tests modbus SOURCES hal/register_codec_test.cpp LIBS hal_modbus)
 
 starbench_qtest(app_options_test unit SOURCES app/options_test.cpp LIBS app_lib)

@@ -40,8 +40,15 @@ ParseResult parseOptions(const QStringList &arguments)
                                                      "measurement on the bench, results printed and saved."));
     const QCommandLineOption bench(QStringLiteral("bench"), QStringLiteral("Bench to use (sim)."),
                                    QStringLiteral("kind"), QStringLiteral("sim"));
-    const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Seed of the simulated bench and the plan."),
-                                  QStringLiteral("n"), QStringLiteral("1"));
+    const QCommandLineOption seed(QStringLiteral("seed"),
+                                  QStringLiteral("Seed of the simulated bench and the plan (default: the profile's)."),
+                                  QStringLiteral("n"));
+    const QCommandLineOption profile(QStringLiteral("profile"),
+                                     QStringLiteral("Simulator profile: a shipped name or a JSON file."),
+                                     QStringLiteral("name|file"), QStringLiteral("default"));
+    const QCommandLineOption set(QStringLiteral("set"),
+                                 QStringLiteral("Override a profile parameter, e.g. detector.read_noise_e=3 (repeatable)."),
+                                 QStringLiteral("key=value"));
     const QCommandLineOption positions(QStringLiteral("positions"),
                                        QStringLiteral("Headless: turntable positions N (>= 1)."),
                                        QStringLiteral("n"), QStringLiteral("10"));
@@ -50,7 +57,7 @@ ParseResult parseOptions(const QStringList &arguments)
                                       QStringLiteral("n"), QStringLiteral("50"));
     const QCommandLineOption out(QStringLiteral("out"), QStringLiteral("Headless: result file (JSON)."),
                                  QStringLiteral("file"));
-    parser.addOptions({headless, bench, seed, positions, captures, out});
+    parser.addOptions({headless, bench, profile, set, seed, positions, captures, out});
 
     ParseResult result;
     if (!parser.parse(arguments)) {
@@ -76,8 +83,12 @@ ParseResult parseOptions(const QStringList &arguments)
     Options options;
     options.headless = parser.isSet(headless);
     options.bench.kind = parser.value(bench).toStdString();
-    bool seed_ok = false;
-    options.bench.seed = parser.value(seed).toULongLong(&seed_ok);
+    options.bench.profile = parser.value(profile).toStdString();
+    for (const QString &assignment : parser.values(set))
+        options.bench.overrides.push_back(assignment.toStdString());
+    bool seed_ok = true;
+    if (parser.isSet(seed))
+        options.bench.seed = parser.value(seed).toULongLong(&seed_ok);
     const auto n = positiveInt(parser.value(positions), 1);
     const auto k = positiveInt(parser.value(captures), 2);
     QString error;

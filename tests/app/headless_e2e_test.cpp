@@ -95,6 +95,43 @@ private slots:
         QVERIFY(QString::fromUtf8(p->readAllStandardError()).contains(QStringLiteral("--headless")));
     }
 
+    void idealProfileMeasuresZeroTemporalError()
+    {
+        QTemporaryDir dir;
+        const QString out = dir.filePath(QStringLiteral("ideal.json"));
+        QProcess *p = run({QStringLiteral("--headless"), QStringLiteral("--profile"), QStringLiteral("ideal"),
+                           QStringLiteral("--positions"), QStringLiteral("3"), QStringLiteral("--captures"),
+                           QStringLiteral("10"), QStringLiteral("--out"), out},
+                          this);
+        QCOMPARE(p->exitCode(), 0);
+        QFile f(out);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonObject json = QJsonDocument::fromJson(f.readAll()).object();
+        QVERIFY(json[QStringLiteral("bench")].toString().contains(QStringLiteral("profile ideal")));
+        const QJsonObject result = json[QStringLiteral("result")].toObject();
+        QVERIFY(result[QStringLiteral("te_x_arcsec")].toDouble() < 1e-9);
+        QVERIFY(result[QStringLiteral("te_y_arcsec")].toDouble() < 1e-9);
+    }
+
+    void profileShowPrintsTheEffectiveProfile()
+    {
+        QProcess *p = run({QStringLiteral("profile"), QStringLiteral("show"), QStringLiteral("default"),
+                           QStringLiteral("--set"), QStringLiteral("detector.read_noise_e=2.5")},
+                          this);
+        QCOMPARE(p->exitCode(), 0);
+        const QJsonObject json = QJsonDocument::fromJson(p->readAllStandardOutput()).object();
+        QCOMPARE(json[QStringLiteral("detector")].toObject()[QStringLiteral("read_noise_e")].toDouble(), 2.5);
+        QCOMPARE(json[QStringLiteral("optics")].toObject()[QStringLiteral("width_px")].toInt(), 2048);
+
+        QProcess *unknown = run({QStringLiteral("profile"), QStringLiteral("show"), QStringLiteral("nosuch")}, this);
+        QCOMPARE(unknown->exitCode(), 2);
+        QVERIFY(QString::fromUtf8(unknown->readAllStandardError()).contains(QStringLiteral("unknown profile \"nosuch\"")));
+
+        QProcess *bad_set = run({QStringLiteral("--headless"), QStringLiteral("--set"), QStringLiteral("optics.fov=3")}, this);
+        QCOMPARE(bad_set->exitCode(), 2);
+        QVERIFY(QString::fromUtf8(bad_set->readAllStandardError()).contains(QStringLiteral("optics.fov")));
+    }
+
     void versionAndHelpNeedNoDisplay()
     {
         QProcess *v = run({QStringLiteral("--version")}, this);

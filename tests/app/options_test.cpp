@@ -14,6 +14,19 @@ private slots:
         QVERIFY(r.options);
         QVERIFY(!r.options->headless);
         QCOMPARE(QString::fromStdString(r.options->bench.kind), QStringLiteral("sim"));
+        QCOMPARE(QString::fromStdString(r.options->bench.profile), QStringLiteral("default"));
+        QVERIFY(!r.options->bench.seed.has_value());
+    }
+
+    void profileAndOverridesAreCollectedInOrder()
+    {
+        const ParseResult r = parseOptions({QStringLiteral("starbench"), QStringLiteral("--profile"), QStringLiteral("ideal"),
+                                            QStringLiteral("--set"), QStringLiteral("detector.read_noise_e=2"),
+                                            QStringLiteral("--set"), QStringLiteral("exposure_ms=50")});
+        QVERIFY(r.options);
+        QCOMPARE(QString::fromStdString(r.options->bench.profile), QStringLiteral("ideal"));
+        QCOMPARE(r.options->bench.overrides.size(), std::size_t(2));
+        QCOMPARE(QString::fromStdString(r.options->bench.overrides[1]), QStringLiteral("exposure_ms=50"));
     }
 
     void headlessTakesItsParameters()
@@ -26,7 +39,7 @@ private slots:
         QVERIFY(r.options->headless);
         QCOMPARE(r.options->positions, 7);
         QCOMPARE(r.options->captures, 30);
-        QCOMPARE(r.options->bench.seed, 99u);
+        QCOMPARE(r.options->bench.seed.value_or(0), 99u);
         QCOMPARE(r.options->out_path, QStringLiteral("r.json"));
     }
 

@@ -24,7 +24,10 @@ class MainWindowSmokeTest : public QObject {
 private slots:
     void init()
     {
-        bench_ = app::makeBench({"sim", 3, app::BenchClock::RealTime});
+        app::BenchChoice choice;
+        choice.seed = 3;
+        choice.clock = app::BenchClock::RealTime;
+        bench_ = app::makeBench(choice);
         window_ = std::make_unique<ui::MainWindow>(bench_);
         window_->show();
         QVERIFY(QTest::qWaitForWindowExposed(window_.get()));

@@ -1,0 +1,46 @@
+#include "app/cli/subcommands.h"
+
+#include "app/cli/profile_command.h"
+
+#include <cstring>
+
+namespace starbench::app {
+namespace {
+
+using Runner = int (*)(const QStringList &, QTextStream &, QTextStream &);
+
+struct Subcommand {
+    const char *name;
+    Runner run;
+};
+
+constexpr Subcommand kSubcommands[] = {
+    {"profile", runProfileCommand},
+};
+
+} // namespace
+
+bool isSubcommand(const char *word)
+{
+    for (const Subcommand &s : kSubcommands)
+        if (std::strcmp(word, s.name) == 0)
+            return true;
+    return false;
+}
+
+std::optional<int> runSubcommand(const QStringList &arguments, QTextStream &out, QTextStream &err)
+{
+    if (arguments.size() < 2)
+        return std::nullopt;
+    for (const Subcommand &s : kSubcommands) {
+        if (arguments[1] == QLatin1String(s.name)) {
+            // The subcommand sees "starbench profile" as its program name and its own options after.
+            QStringList own = arguments.mid(1);
+            own[0] = arguments[0] + QLatin1Char(' ') + own[0];
+            return s.run(own, out, err);
+        }
+    }
+    return std::nullopt;
+}
+
+} // namespace starbench::app

@@ -1,0 +1,244 @@
+#include "hal/sim/sim_profile.h"
+
+#include <QJsonDocument>
+#include <QJsonParseError>
+#include <QJsonValue>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace starbench::hal::sim {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Where a key's value lives in SimConfig: numbers as double&, integers as int&, and so on.
+struct Field {
+    ProfileKey key;
+    std::function<double *(SimConfig &)> number;
+    std::function<int *(SimConfig &)> integer;
+    std::function<bool *(SimConfig &)> boolean;
+    std::function<std::uint64_t *(SimConfig &)> seed;
+};
+
+Field num(std::string key, double lo, double hi, std::function<double *(SimConfig &)> at)
+{
+    return {{std::move(key), "number", lo, hi}, std::move(at), {}, {}, {}};
+}
+Field integer(std::string key, double lo, double hi, std::function<int *(SimConfig &)> at)
+{
+    return {{std::move(key), "integer", lo, hi}, {}, std::move(at), {}, {}};
+}
+Field flag(std::string key, std::function<bool *(SimConfig &)> at)
+{
+    return {{std::move(key), "boolean", 0, 1}, {}, {}, std::move(at), {}};
+}
+
+const std::vector<Field> &fields()
+{
+    static const std::vector<Field> all = {
+        num("optics.field_of_view_deg", 0.1, 120.0, [](SimConfig &c) { return &c.optics.field_of_view_deg; }),
+        integer("optics.width_px", 16, 16384, [](SimConfig &c) { return &c.optics.width_px; }),
+        integer("optics.height_px", 16, 16384, [](SimConfig &c) { return &c.optics.height_px; }),
+        num("spot.psf_sigma_px", 0.1, 20.0, [](SimConfig &c) { return &c.spot.psf_sigma_px; }),
+        num("spot.mag6_rate_e_per_s", 0.0, 1e9, [](SimConfig &c) { return &c.spot.mag6_rate_e_per_s; }),
+        num("detector.read_noise_e", 0.0, 1000.0, [](SimConfig &c) { return &c.detector.read_noise_e; }),
+        num("detector.background_e_per_s", 0.0, 1e7, [](SimConfig &c) { return &c.detector.background_e_per_s; }),
+        num("detector.dark_current_e_per_s", 0.0, 1e6, [](SimConfig &c) { return &c.detector.dark_current_e_per_s; }),
+        num("detector.dark_reference_c", -100.0, 100.0, [](SimConfig &c) { return &c.detector.dark_reference_c; }),
+        num("detector.dark_doubling_c", 0.5, 50.0, [](SimConfig &c) { return &c.detector.dark_doubling_c; }),
+        num("detector.gain_e_per_adu", 0.01, 1000.0, [](SimConfig &c) { return &c.detector.gain_e_per_adu; }),
+        num("detector.bias_adu", 0.0, 60000.0, [](SimConfig &c) { return &c.detector.bias_adu; }),
+        integer("detector.adc_bits", 8, 16, [](SimConfig &c) { return &c.detector.adc_bits; }),
+        num("detector.full_well_e", 1.0, 1e7, [](SimConfig &c) { return &c.detector.full_well_e; }),
+        flag("detector.shot_noise", [](SimConfig &c) { return &c.detector.shot_noise; }),
+        num("turntable.max_speed_deg_s", 1e-3, 360.0, [](SimConfig &c) { return &c.turntable.max_speed_deg_s; }),
+        num("turntable.acceleration_deg_s2", 1e-3, 3600.0, [](SimConfig &c) { return &c.turntable.acceleration_deg_s2; }),
+        num("turntable.jitter_rms_arcsec", 0.0, 3600.0, [](SimConfig &c) { return &c.turntable.jitter_rms_arcsec; }),
+        num("turntable.settle_amplitude_arcsec", 0.0, 3600.0, [](SimConfig &c) { return &c.turntable.settle_amplitude_arcsec; }),
+        num("turntable.settle_time_constant_s", 1e-4, 60.0, [](SimConfig &c) { return &c.turntable.settle_time_constant_s; }),
+        num("turntable.settle_frequency_hz", 0.0, 1000.0, [](SimConfig &c) { return &c.turntable.settle_frequency_hz; }),
+        num("turntable.limits.rotation_min_deg", -180.0, 180.0, [](SimConfig &c) { return &c.turntable.limits.rotation_min_deg; }),
+        num("turntable.limits.rotation_max_deg", -180.0, 180.0, [](SimConfig &c) { return &c.turntable.limits.rotation_max_deg; }),
+        num("turntable.limits.tilt_min_deg", -90.0, 90.0, [](SimConfig &c) { return &c.turntable.limits.tilt_min_deg; }),
+        num("turntable.limits.tilt_max_deg", -90.0, 90.0, [](SimConfig &c) { return &c.turntable.limits.tilt_max_deg; }),
+        num("environment.lab_temperature_c", -50.0, 80.0, [](SimConfig &c) { return &c.environment.lab_temperature_c; }),
+        num("environment.temperature_drift_c", 0.0, 50.0, [](SimConfig &c) { return &c.environment.temperature_drift_c; }),
+        num("environment.drift_period_s", 1.0, 1e7, [](SimConfig &c) { return &c.environment.drift_period_s; }),
+        num("environment.relative_humidity_pct", 0.0, 100.0, [](SimConfig &c) { return &c.environment.relative_humidity_pct; }),
+        num("environment.pressure_hpa", 100.0, 1200.0, [](SimConfig &c) { return &c.environment.pressure_hpa; }),
+        num("environment.sensor_above_lab_c", -50.0, 50.0, [](SimConfig &c) { return &c.environment.sensor_above_lab_c; }),
+        num("exposure_ms", 1e-3, 1e4, [](SimConfig &c) { return &c.exposure_ms; }),
+        num("star_magnitude", -2.0, 12.0, [](SimConfig &c) { return &c.star_magnitude; }),
+        {{"seed", "integer", 0, 9007199254740992.0}, {}, {}, {}, [](SimConfig &c) { return &c.seed; }},
+    };
+    return all;
+}
+
+const Field *findField(const std::string &key)
+{
+    for (const Field &f : fields())
+        if (f.key.key == key)
+            return &f;
+    return nullptr;
+}
+
+std::string numberText(double v)
+{
+    std::ostringstream s;
+    s << v;
+    return s.str();
+}
+
+// Sets one field from a JSON value, checking its type and range.
+void setField(SimConfig &config, const Field &f, const QJsonValue &value, const std::string &where)
+{
+    const std::string &key = f.key.key;
+    if (f.boolean) {
+        if (!value.isBool())
+            throw std::invalid_argument(where + ": " + key + " must be true or false");
+        *f.boolean(config) = value.toBool();
+        return;
+    }
+    if (!value.isDouble())
+        throw std::invalid_argument(where + ": " + key + " must be a number");
+    const double v = value.toDouble();
+    if (!std::isfinite(v) || v < f.key.min_value || v > f.key.max_value)
+        throw std::invalid_argument(where + ": " + key + " = " + numberText(v) + " is outside "
+                                    + numberText(f.key.min_value) + " .. " + numberText(f.key.max_value));
+    if ((f.integer || f.seed) && v != std::floor(v))
+        throw std::invalid_argument(where + ": " + key + " must be a whole number, got " + numberText(v));
+    if (f.number)
+        *f.number(config) = v;
+    else if (f.integer)
+        *f.integer(config) = static_cast<int>(v);
+    else
+        *f.seed(config) = static_cast<std::uint64_t>(v);
+}
+
+void setFromObject(SimConfig &config, const QJsonObject &object, const std::string &prefix, const std::string &where)
+{
+    for (auto it = object.begin(); it != object.end(); ++it) {
+        const std::string key = prefix + it.key().toStdString();
+        if (prefix.empty() && (key == "profile" || key == "description"))
+            continue;
+        if (it.value().isObject()) {
+            setFromObject(config, it.value().toObject(), key + ".", where);
+            continue;
+        }
+        const Field *f = findField(key);
+        if (!f)
+            throw std::invalid_argument(where + ": unknown parameter " + key
+                                        + " (`starbench profile show default` lists them all)");
+        setField(config, *f, it.value(), where);
+    }
+}
+
+void checkConsistency(const SimConfig &c, const std::string &where)
+{
+    const TurntableLimits &l = c.turntable.limits;
+    if (!(l.rotation_min_deg < l.rotation_max_deg) || !(l.tilt_min_deg < l.tilt_max_deg))
+        throw std::invalid_argument(where + ": turntable limits must have min < max");
+    if (c.detector.bias_adu >= std::exp2(c.detector.adc_bits) - 1.0)
+        throw std::invalid_argument(where + ": detector.bias_adu must be below the ADC range");
+}
+
+void insertAt(QJsonObject &root, const std::string &dotted, const QJsonValue &value)
+{
+    const auto dot = dotted.find('.');
+    if (dot == std::string::npos) {
+        root.insert(QString::fromStdString(dotted), value);
+        return;
+    }
+    const QString head = QString::fromStdString(dotted.substr(0, dot));
+    QJsonObject child = root.value(head).toObject();
+    insertAt(child, dotted.substr(dot + 1), value);
+    root.insert(head, child);
+}
+
+} // namespace
+
+const std::vector<ProfileKey> &profileKeys()
+{
+    static const std::vector<ProfileKey> keys = [] {
+        std::vector<ProfileKey> out;
+        for (const Field &f : fields())
+            out.push_back(f.key);
+        return out;
+    }();
+    return keys;
+}
+
+SimProfile parseProfile(const QByteArray &json, const std::string &source)
+{
+    QJsonParseError error{};
+    const QJsonDocument doc = QJsonDocument::fromJson(json, &error);
+    if (error.error != QJsonParseError::NoError)
+        throw std::invalid_argument("profile " + source + ": not valid JSON at offset "
+                                    + std::to_string(error.offset) + ": " + error.errorString().toStdString());
+    if (!doc.isObject())
+        throw std::invalid_argument("profile " + source + ": the top level must be a JSON object");
+    const QJsonObject root = doc.object();
+    SimProfile profile;
+    profile.name = root.value(QStringLiteral("profile")).toString(QString::fromStdString(source)).toStdString();
+    profile.description = root.value(QStringLiteral("description")).toString().toStdString();
+    const std::string where = "profile " + source;
+    setFromObject(profile.config, root, "", where);
+    checkConsistency(profile.config, where);
+    return profile;
+}
+
+void applyOverride(SimConfig &config, std::string_view assignment)
+{
+    const auto eq = assignment.find('=');
+    if (eq == std::string_view::npos || eq == 0)
+        throw std::invalid_argument("--set expects key=value, got \"" + std::string(assignment) + "\"");
+    const std::string key(assignment.substr(0, eq));
+    const std::string text(assignment.substr(eq + 1));
+    const Field *f = findField(key);
+    if (!f)
+        throw std::invalid_argument("--set: unknown parameter " + key
+                                    + " (`starbench profile show default` lists them all)");
+    QJsonValue value;
+    if (f->boolean) {
+        if (text != "true" && text != "false")
+            throw std::invalid_argument("--set: " + key + " must be true or false, got \"" + text + "\"");
+        value = text == "true";
+    } else {
+        bool ok = false;
+        const double v = QString::fromStdString(text).toDouble(&ok);
+        if (!ok)
+            throw std::invalid_argument("--set: " + key + " must be a number, got \"" + text + "\"");
+        value = v;
+    }
+    SimConfig updated = config;
+    setField(updated, *f, value, "--set");
+    checkConsistency(updated, "--set " + key);
+    config = updated;
+}
+
+QJsonObject profileToJson(const SimProfile &profile)
+{
+    QJsonObject root;
+    root.insert(QStringLiteral("profile"), QString::fromStdString(profile.name));
+    if (!profile.description.empty())
+        root.insert(QStringLiteral("description"), QString::fromStdString(profile.description));
+    SimConfig config = profile.config;
+    for (const Field &f : fields()) {
+        QJsonValue v;
+        if (f.number)
+            v = *f.number(config);
+        else if (f.integer)
+            v = *f.integer(config);
+        else if (f.boolean)
+            v = *f.boolean(config);
+        else
+            v = static_cast<double>(*f.seed(config));
+        insertAt(root, f.key.key, v);
+    }
+    return root;
+}
+
+} // namespace starbench::hal::sim

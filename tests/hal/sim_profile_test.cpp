@@ -1,0 +1,94 @@
+#include "hal/sim/sim_profile.h"
+
+#include <QFile>
+#include <gtest/gtest.h>
+
+namespace starbench::hal::sim {
+namespace {
+
+QByteArray shipped(const char *name)
+{
+    QFile f(QStringLiteral(STARBENCH_PROFILES_DIR "/%1.json").arg(QString::fromLatin1(name)));
+    EXPECT_TRUE(f.open(QIODevice::ReadOnly)) << name;
+    return f.readAll();
+}
+
+std::string errorOf(const std::function<void()> &f)
+{
+    try {
+        f();
+    } catch (const std::invalid_argument &e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+TEST(SimProfile, shippedDefaultProfileIsTheBuiltInDefaultKeyForKey)
+{
+    const SimProfile p = parseProfile(shipped("default"), "default.json");
+    EXPECT_EQ(p.name, "default");
+    EXPECT_EQ(profileToJson(p), profileToJson(SimProfile{"default", p.description, SimConfig{}}));
+}
+
+TEST(SimProfile, idealProfileSwitchesEveryNoiseSourceOff)
+{
+    const SimConfig c = parseProfile(shipped("ideal"), "ideal.json").config;
+    EXPECT_FALSE(c.detector.shot_noise);
+    EXPECT_EQ(c.detector.read_noise_e, 0.0);
+    EXPECT_EQ(c.detector.background_e_per_s, 0.0);
+    EXPECT_EQ(c.turntable.jitter_rms_arcsec, 0.0);
+    EXPECT_EQ(c.optics.width_px, 2048);  // what it leaves out keeps the defaults
+}
+
+TEST(SimProfile, effectiveProfileListsEveryKey)
+{
+    const QJsonObject json = profileToJson({"x", "", SimConfig{}});
+    for (const ProfileKey &k : profileKeys()) {
+        QJsonValue v = json;
+        for (const QString &part : QString::fromStdString(k.key).split(QLatin1Char('.')))
+            v = v.toObject().value(part);
+        EXPECT_FALSE(v.isUndefined()) << k.key;
+    }
+    EXPECT_GE(profileKeys().size(), 30u);
+}
+
+TEST(SimProfile, badProfilesNameTheProblem)
+{
+    EXPECT_NE(errorOf([] { parseProfile("{ not json", "p.json"); }).find("not valid JSON"), std::string::npos);
+    EXPECT_NE(errorOf([] { parseProfile("[1, 2]", "p.json"); }).find("JSON object"), std::string::npos);
+    EXPECT_NE(errorOf([] { parseProfile(R"({"detector": {"read_noise": 3}})", "p.json"); })
+                  .find("unknown parameter detector.read_noise"),
+              std::string::npos);
+    EXPECT_NE(errorOf([] { parseProfile(R"({"spot": {"psf_sigma_px": "wide"}})", "p.json"); })
+                  .find("spot.psf_sigma_px must be a number"),
+              std::string::npos);
+    EXPECT_NE(errorOf([] { parseProfile(R"({"optics": {"width_px": 20.5}})", "p.json"); }).find("whole number"),
+              std::string::npos);
+    EXPECT_NE(errorOf([] { parseProfile(R"({"detector": {"gain_e_per_adu": -1}})", "p.json"); })
+                  .find("detector.gain_e_per_adu = -1 is outside"),
+              std::string::npos);
+    EXPECT_NE(errorOf([] { parseProfile(R"({"turntable": {"limits": {"tilt_min_deg": 40}}})", "p.json"); })
+                  .find("min < max"),
+              std::string::npos);
+}
+
+TEST(SimProfile, overridesSetOneKeyOrNameTheProblem)
+{
+    SimConfig c;
+    applyOverride(c, "detector.read_noise_e=3.5");
+    EXPECT_EQ(c.detector.read_noise_e, 3.5);
+    applyOverride(c, "detector.shot_noise=false");
+    EXPECT_FALSE(c.detector.shot_noise);
+    applyOverride(c, "seed=77");
+    EXPECT_EQ(c.seed, 77u);
+    EXPECT_NE(errorOf([&] { applyOverride(c, "detector.read_noise_e"); }).find("key=value"), std::string::npos);
+    EXPECT_NE(errorOf([&] { applyOverride(c, "optics.fov=3"); }).find("unknown parameter optics.fov"),
+              std::string::npos);
+    EXPECT_NE(errorOf([&] { applyOverride(c, "exposure_ms=fast"); }).find("must be a number"), std::string::npos);
+    const double before = c.exposure_ms;
+    EXPECT_NE(errorOf([&] { applyOverride(c, "exposure_ms=0"); }).find("outside"), std::string::npos);
+    EXPECT_EQ(c.exposure_ms, before);  // a refused override changes nothing
+}
+
+} // namespace
+} // namespace starbench::hal::sim

@@ -40,5 +40,7 @@ add_subdirectory(resources)
 add_subdirectory(installer)
 
 if(STARBENCH_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  add_subdirectory(hal/conformance)
   add_subdirectory(tests)
 endif()

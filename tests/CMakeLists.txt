@@ -1,6 +1,5 @@
 # Test conventions: GoogleTest for the pure C++ layers (core, hal), QtTest for ui and app.
 # Labels: unit (no devices), sim (on the simulated bench), modbus, ui (offscreen), e2e.
-find_package(GTest REQUIRED)
 include(GoogleTest)
 
 function(starbench_gtest name label)
@@ -31,8 +30,10 @@ foreach(area geometry spots analysis)
   starbench_gtest(core_${area}_tests unit SOURCES ${area_tests} LIBS core_${area})
 endforeach()
 starbench_gtest(hal_sim_tests sim
-  SOURCES hal/axis_motion_test.cpp hal/sim_bench_test.cpp hal/sim_profile_test.cpp hal/te_run_on_sim_test.cpp
+  SOURCES hal/axis_motion_test.cpp hal/conformance_sim_test.cpp hal/sim_bench_test.cpp hal/sim_faults_test.cpp
+          hal/sim_profile_test.cpp hal/te_run_on_sim_test.cpp
   LIBS hal_sim)
+target_link_libraries(hal_sim_tests PRIVATE hal_conformance)
 target_compile_definitions(hal_sim_tests PRIVATE STARBENCH_PROFILES_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")
 starbench_gtest(hal_modbus_tests modbus SOURCES hal/register_codec_test.cpp LIBS hal_modbus)
 

@@ -55,7 +55,7 @@ SingleStarTeRunResult runSingleStarTemporalError(hal::Turntable &turntable, hal:
     std::uniform_real_distribution<double> ux(margin * info.width_px, (1.0 - margin) * info.width_px - 1.0);
     std::uniform_real_distribution<double> uy(margin * info.height_px, (1.0 - margin) * info.height_px - 1.0);
     CogOptions cog;
-    cog.saturation_adu = static_cast<std::uint16_t>((1u << info.adc_bits) - 1u);
+    cog.saturation_adu = info.saturation_adu;
 
     SingleStarTeRunResult result;
     result.pixel_angle_arcsec = scale.pixelAngle().inArcseconds();

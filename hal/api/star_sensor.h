@@ -11,6 +11,7 @@ struct SensorInfo {
     int height_px = 0;
     double field_of_view_deg = 0.0;  // across the columns
     int adc_bits = 16;
+    std::uint16_t saturation_adu = 65535;  // the value a saturated pixel reads (full well or ADC top)
 };
 
 // A region of the detector, in pixels; the first pixel's centre is (0, 0).
@@ -29,8 +30,9 @@ struct Frame {
     std::uint64_t sequence = 0;         // counts captures since the device opened
 };
 
-// The star sensor under test. Threading: every method may be called from any thread;
-// implementations serialise access internally.
+// The star sensor under test. A capture that fails (a dropped frame, a lost link) throws
+// DeviceFault. Threading: every method may be called from any thread; implementations
+// serialise access internally.
 class StarSensor {
 public:
     virtual ~StarSensor() = default;
@@ -38,6 +40,8 @@ public:
     virtual SensorInfo info() const = 0;
     virtual void setExposure(double exposure_ms) = 0;  // throws DeviceFault if out of range
     virtual double exposureMs() const = 0;
+    virtual void setGain(double gain_e_per_adu) = 0;    // throws DeviceFault if out of range
+    virtual double gainEPerAdu() const = 0;
     virtual Frame captureFull() = 0;
     // The window is clipped to the detector; throws DeviceFault when nothing is left.
     virtual Frame captureWindow(const PixelWindow &window) = 0;

@@ -7,6 +7,7 @@ class StarSimulator {
 public:
     virtual ~StarSimulator() = default;
 
+    // Throws DeviceFault when the star cannot be lit (lamp failure).
     virtual void setStarOn(bool on) = 0;
     virtual bool isStarOn() const = 0;
     // Stellar magnitude of the presented star (smaller is brighter).

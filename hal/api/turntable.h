@@ -27,15 +27,19 @@ struct TurntableLimits {
 };
 
 struct TurntableStatus {
-    TurntablePosition position;
-    bool moving = false;
+    TurntablePosition position;  // as read back from the encoders
+    bool moving = false;         // a motion profile is running
+    bool in_position = false;    // the profile has ended at its target, no fault
+    bool settled = false;        // in position and the end-of-move ringing has died down
+    bool homed = false;          // a home() has completed since the device opened
     bool faulted = false;
-    std::string fault_text;  // empty unless faulted
+    std::string fault_text;      // empty unless faulted
 };
 
 // A two-axis turntable. Moves are asynchronous: moveTo/jog return at once and the
-// position follows the motion profile. Threading: every method may be called from any
-// thread; implementations serialise access internally.
+// position follows the motion profile. Every method throws DeviceFault when the device
+// cannot answer (no response, link lost), status() included. Threading: every method may
+// be called from any thread; implementations serialise access internally.
 class Turntable {
 public:
     virtual ~Turntable() = default;
@@ -49,6 +53,10 @@ public:
     // Halts at once and latches a fault until clearFault().
     virtual void emergencyStop() = 0;
     virtual void clearFault() = 0;
+    // Moves to the reference position (0, 0) and marks the table homed when it gets there.
+    virtual void home() = 0;
+    // Speed and acceleration of later moves, per axis. Throws DeviceFault if not positive.
+    virtual void setMotionProfile(double max_speed_deg_s, double acceleration_deg_s2) = 0;
 
     virtual TurntableStatus status() const = 0;
     virtual TurntableLimits limits() const = 0;

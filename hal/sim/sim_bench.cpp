@@ -9,7 +9,13 @@ namespace starbench::hal::sim {
 
 Bench makeSimulatedBench(const SimConfig &config)
 {
-    auto world = std::make_shared<SimWorld>(config);
+    std::shared_ptr<SimWorld> world;
+    return makeSimulatedBench(config, world);
+}
+
+Bench makeSimulatedBench(const SimConfig &config, std::shared_ptr<SimWorld> &world)
+{
+    world = std::make_shared<SimWorld>(config);
     Bench bench;
     bench.description = "simulated bench (seed " + std::to_string(config.seed) + ", "
                         + (config.clock == ClockMode::Virtual ? "virtual clock" : "real-time clock") + ")";

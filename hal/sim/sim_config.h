@@ -1,6 +1,7 @@
 #pragma once
 
 #include "hal/api/turntable.h"
+#include "hal/sim/sim_faults.h"
 
 #include <cstdint>
 
@@ -63,6 +64,7 @@ struct SimConfig {
     DetectorConfig detector;
     TurntableConfig turntable;
     EnvironmentConfig environment;
+    FaultConfig faults;
     double exposure_ms = 100.0;
     double star_magnitude = 6.0;
     std::uint64_t seed = 1;

@@ -3,6 +3,7 @@
 #include "hal/api/device_fault.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace starbench::hal::sim {
@@ -15,7 +16,10 @@ bool SimTurntable::waitUntilStopped(std::chrono::milliseconds timeout)
 SensorInfo SimStarSensor::info() const
 {
     const SimConfig &c = world_->config();
-    return {c.optics.width_px, c.optics.height_px, c.optics.field_of_view_deg, c.detector.adc_bits};
+    const double adc_top = std::exp2(c.detector.adc_bits) - 1.0;
+    const double full_well_adu = c.detector.bias_adu + c.detector.full_well_e / world_->gainEPerAdu();
+    return {c.optics.width_px, c.optics.height_px, c.optics.field_of_view_deg, c.detector.adc_bits,
+            static_cast<std::uint16_t>(std::min(adc_top, std::floor(full_well_adu)))};
 }
 
 Frame SimStarSensor::captureFull()

@@ -20,6 +20,11 @@ public:
     void stop() override { world_->stopTable(); }
     void emergencyStop() override { world_->emergencyStopTable(); }
     void clearFault() override { world_->clearTableFault(); }
+    void home() override { world_->homeTable(); }
+    void setMotionProfile(double max_speed_deg_s, double acceleration_deg_s2) override
+    {
+        world_->setTableMotionProfile(max_speed_deg_s, acceleration_deg_s2);
+    }
     TurntableStatus status() const override { return world_->tableStatus(); }
     TurntableLimits limits() const override { return world_->config().turntable.limits; }
     bool waitUntilStopped(std::chrono::milliseconds timeout) override;
@@ -46,6 +51,8 @@ public:
     SensorInfo info() const override;
     void setExposure(double exposure_ms) override { world_->setExposureMs(exposure_ms); }
     double exposureMs() const override { return world_->exposureMs(); }
+    void setGain(double gain_e_per_adu) override { world_->setGainEPerAdu(gain_e_per_adu); }
+    double gainEPerAdu() const override { return world_->gainEPerAdu(); }
     Frame captureFull() override;
     Frame captureWindow(const PixelWindow &window) override;
     double temperatureC() const override { return world_->sensorTemperatureC(); }

@@ -5,17 +5,16 @@
 
 #include <cmath>
 #include <numbers>
-#include <sstream>
 #include <thread>
 
 namespace starbench::hal::sim {
 
 SimWorld::SimWorld(const SimConfig &config)
     : config_(config),
-      camera_(CameraModel::fromFieldOfView(Angle::degrees(config.optics.field_of_view_deg),
-                                           config.optics.width_px, config.optics.height_px)),
-      renderer_(config.detector, config.spot), clock_(config.clock), rng_(config.seed),
-      exposure_ms_(config.exposure_ms), star_magnitude_(config.star_magnitude)
+      camera_(CameraModel::fromFieldOfView(Angle::degrees(config.optics.field_of_view_deg), config.optics.width_px,
+                                           config.optics.height_px)),
+      clock_(config.clock), rng_(config.seed), table_(config.turntable), faults_(config.faults),
+      detector_(config.detector), exposure_ms_(config.exposure_ms), star_magnitude_(config.star_magnitude)
 {
 }
 
@@ -25,108 +24,89 @@ double SimWorld::nowS() const
     return clock_.nowS();
 }
 
-TurntablePosition SimWorld::tablePositionLocked(double time_s) const
+void SimWorld::setFaults(const FaultConfig &faults)
 {
-    const TurntableConfig &tc = config_.turntable;
-    TurntablePosition p{rotation_.positionDeg(time_s), tilt_.positionDeg(time_s)};
-    // Damped ringing after the end of each axis's move: the settling transient.
-    auto settle_deg = [&](const AxisMotion &axis) {
-        const double since_end_s = time_s - axis.endTimeS();
-        if (axis.endTimeS() <= 0.0 || since_end_s < 0.0 || since_end_s > 10.0 * tc.settle_time_constant_s)
-            return 0.0;
-        return tc.settle_amplitude_arcsec / 3600.0 * std::exp(-since_end_s / tc.settle_time_constant_s)
-               * std::cos(2.0 * std::numbers::pi * tc.settle_frequency_hz * since_end_s);
-    };
-    std::normal_distribution<double> jitter(0.0, tc.jitter_rms_arcsec / 3600.0);
-    p.rotation_deg += settle_deg(rotation_) + jitter(rng_);
-    p.tilt_deg += settle_deg(tilt_) + jitter(rng_);
-    return p;
+    std::lock_guard lock(mutex_);
+    faults_ = faults;
 }
 
-bool SimWorld::tableMovingLocked() const
+FaultConfig SimWorld::faults() const
 {
-    const double now = clock_.nowS();
-    return rotation_.isMoving(now) || tilt_.isMoving(now);
+    std::lock_guard lock(mutex_);
+    return faults_;
 }
 
-void SimWorld::checkTargetLocked(const TurntablePosition &target) const
+void SimWorld::tableLinkLocked(bool is_command)
 {
-    if (table_faulted_)
-        throw DeviceFault("turntable is faulted (" + table_fault_text_ + "); clear the fault first");
-    if (!std::isfinite(target.rotation_deg) || !std::isfinite(target.tilt_deg))
-        throw DeviceFault("turntable target is not a finite angle");
-    const TurntableLimits &lim = config_.turntable.limits;
-    if (!lim.contains(target)) {
-        std::ostringstream msg;
-        msg << "turntable target (rotation " << target.rotation_deg << " deg, tilt " << target.tilt_deg
-            << " deg) is outside the soft limits (rotation " << lim.rotation_min_deg << ".."
-            << lim.rotation_max_deg << " deg, tilt " << lim.tilt_min_deg << ".." << lim.tilt_max_deg
-            << " deg)";
-        throw DeviceFault(msg.str());
-    }
+    if (faults_.turntable_no_response)
+        throw DeviceFault("turntable: no response (timeout)");
+    if (faults_.turntable_comm_loss_after > 0 && table_commands_ >= faults_.turntable_comm_loss_after)
+        throw DeviceFault("turntable: communication lost");
+    if (is_command)
+        ++table_commands_;
 }
 
 void SimWorld::moveTable(const TurntablePosition &target)
 {
     std::lock_guard lock(mutex_);
-    checkTargetLocked(target);
-    const double now = clock_.nowS();
-    const TurntableConfig &tc = config_.turntable;
-    rotation_.moveTo(target.rotation_deg, now, tc.max_speed_deg_s, tc.acceleration_deg_s2);
-    tilt_.moveTo(target.tilt_deg, now, tc.max_speed_deg_s, tc.acceleration_deg_s2);
+    tableLinkLocked(true);
+    table_.moveTo(target, clock_.nowS(), faults_);
 }
 
 void SimWorld::jogTable(TurntableAxis axis, double delta_deg)
 {
-    TurntablePosition target;
-    {
-        std::lock_guard lock(mutex_);
-        target = {rotation_.targetDeg(), tilt_.targetDeg()};
-    }
-    (axis == TurntableAxis::Rotation ? target.rotation_deg : target.tilt_deg) += delta_deg;
-    moveTable(target);
+    std::lock_guard lock(mutex_);
+    tableLinkLocked(true);
+    table_.jog(axis, delta_deg, clock_.nowS(), faults_);
+}
+
+void SimWorld::homeTable()
+{
+    std::lock_guard lock(mutex_);
+    tableLinkLocked(true);
+    table_.home(clock_.nowS(), faults_);
 }
 
 void SimWorld::stopTable()
 {
     std::lock_guard lock(mutex_);
-    const double now = clock_.nowS();
-    rotation_.stop(now, config_.turntable.acceleration_deg_s2);
-    tilt_.stop(now, config_.turntable.acceleration_deg_s2);
+    tableLinkLocked(true);
+    table_.stop(clock_.nowS());
 }
 
 void SimWorld::emergencyStopTable()
 {
     std::lock_guard lock(mutex_);
-    const double now = clock_.nowS();
-    rotation_.halt(now);
-    tilt_.halt(now);
-    table_faulted_ = true;
-    table_fault_text_ = "emergency stop";
+    tableLinkLocked(true);
+    table_.emergencyStop(clock_.nowS());
 }
 
 void SimWorld::clearTableFault()
 {
     std::lock_guard lock(mutex_);
-    table_faulted_ = false;
-    table_fault_text_.clear();
+    tableLinkLocked(true);
+    table_.clearFault(clock_.nowS());
 }
 
-TurntableStatus SimWorld::tableStatus() const
+void SimWorld::setTableMotionProfile(double max_speed_deg_s, double acceleration_deg_s2)
 {
     std::lock_guard lock(mutex_);
-    TurntableStatus s;
-    s.position = tablePositionLocked(clock_.nowS());
-    s.moving = tableMovingLocked();
-    s.faulted = table_faulted_;
-    s.fault_text = table_fault_text_;
-    return s;
+    tableLinkLocked(true);
+    table_.setMotionProfile(max_speed_deg_s, acceleration_deg_s2);
+}
+
+TurntableStatus SimWorld::tableStatus()
+{
+    std::lock_guard lock(mutex_);
+    tableLinkLocked(false);
+    return table_.status(clock_.nowS(), rng_);
 }
 
 bool SimWorld::waitTableStopped(double timeout_s)
 {
     std::unique_lock lock(mutex_);
-    const double end_s = std::max(rotation_.endTimeS(), tilt_.endTimeS());
+    tableLinkLocked(false);
+    const double end_s = table_.motionEndS();
     const double now = clock_.nowS();
     if (end_s <= now)
         return true;
@@ -143,7 +123,7 @@ bool SimWorld::waitTableStopped(double timeout_s)
     while (std::chrono::steady_clock::now() < deadline) {
         {
             std::lock_guard relock(mutex_);
-            if (!tableMovingLocked())
+            if (!table_.isMoving(clock_.nowS()))
                 return true;
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -154,20 +134,21 @@ bool SimWorld::waitTableStopped(double timeout_s)
 void SimWorld::setStarOn(bool on)
 {
     std::lock_guard lock(mutex_);
+    if (on && faults_.lamp_failure)
+        throw DeviceFault("star simulator: lamp failure");
     star_on_ = on;
 }
 
 bool SimWorld::starOn() const
 {
     std::lock_guard lock(mutex_);
-    return star_on_;
+    return star_on_ && !faults_.lamp_failure;
 }
 
 void SimWorld::setStarMagnitude(double magnitude)
 {
     if (!std::isfinite(magnitude) || magnitude < -2.0 || magnitude > 12.0)
-        throw DeviceFault("star simulator magnitude must be between -2 and 12, got "
-                          + std::to_string(magnitude));
+        throw DeviceFault("star simulator magnitude must be between -2 and 12, got " + std::to_string(magnitude));
     std::lock_guard lock(mutex_);
     star_magnitude_ = magnitude;
 }
@@ -181,8 +162,7 @@ double SimWorld::starMagnitude() const
 void SimWorld::setExposureMs(double exposure_ms)
 {
     if (!std::isfinite(exposure_ms) || exposure_ms <= 0.0 || exposure_ms > 10000.0)
-        throw DeviceFault("star sensor exposure must be in (0, 10000] ms, got "
-                          + std::to_string(exposure_ms) + " ms");
+        throw DeviceFault("star sensor exposure must be in (0, 10000] ms, got " + std::to_string(exposure_ms) + " ms");
     std::lock_guard lock(mutex_);
     exposure_ms_ = exposure_ms;
 }
@@ -191,6 +171,20 @@ double SimWorld::exposureMs() const
 {
     std::lock_guard lock(mutex_);
     return exposure_ms_;
+}
+
+void SimWorld::setGainEPerAdu(double gain_e_per_adu)
+{
+    if (!std::isfinite(gain_e_per_adu) || gain_e_per_adu < 0.01 || gain_e_per_adu > 1000.0)
+        throw DeviceFault("star sensor gain must be in [0.01, 1000] e-/ADU, got " + std::to_string(gain_e_per_adu));
+    std::lock_guard lock(mutex_);
+    detector_.gain_e_per_adu = gain_e_per_adu;
+}
+
+double SimWorld::gainEPerAdu() const
+{
+    std::lock_guard lock(mutex_);
+    return detector_.gain_e_per_adu;
 }
 
 double SimWorld::labTemperatureCLocked() const
@@ -209,30 +203,45 @@ double SimWorld::sensorTemperatureC() const
 EnvironmentReading SimWorld::environment() const
 {
     std::lock_guard lock(mutex_);
-    return {labTemperatureCLocked(), config_.environment.relative_humidity_pct,
-            config_.environment.pressure_hpa, clock_.nowS()};
+    if (faults_.environment_out_of_range)
+        return {26.5, 85.0, config_.environment.pressure_hpa, clock_.nowS()};
+    return {labTemperatureCLocked(), config_.environment.relative_humidity_pct, config_.environment.pressure_hpa,
+            clock_.nowS()};
 }
 
 Frame SimWorld::expose(const PixelWindow &region, CaptureTruth *truth)
 {
     std::unique_lock lock(mutex_);
     const double exposure_s = exposure_ms_ / 1000.0;
-    const double mid_s = clock_.nowS() + 0.5 * exposure_s;
+    const double start_s = clock_.nowS();
+    const double mid_s = start_s + 0.5 * exposure_s;
+    ++capture_count_;
+    if (faults_.sensor_drop_every > 0 && capture_count_ % static_cast<std::uint64_t>(faults_.sensor_drop_every) == 0) {
+        clock_.pass(exposure_s);
+        throw DeviceFault("star sensor: frame " + std::to_string(capture_count_) + " dropped");
+    }
+    if (faults_.sensor_stuck && !last_frame_.pixels.empty()) {
+        // The sensor's buffer stopped updating: the same pixels and counter, a new time.
+        Frame stuck = last_frame_;
+        stuck.timestamp_s = mid_s;
+        clock_.pass(exposure_s);
+        return stuck;
+    }
 
     ExposureScene scene;
     scene.exposure_s = exposure_s;
     scene.sensor_temperature_c = labTemperatureCLocked() + config_.environment.sensor_above_lab_c;
-    const TurntablePosition table = tablePositionLocked(mid_s);
+    const TurntablePosition table = table_.actualPosition(mid_s, rng_);
     CaptureTruth t;
     t.table_at_exposure = table;
-    if (star_on_) {
-        const auto direction = starDirectionInSensor(
-            {Angle::degrees(table.rotation_deg), Angle::degrees(table.tilt_deg)});
+    if (star_on_ && !faults_.lamp_failure) {
+        const auto direction =
+            starDirectionInSensor({Angle::degrees(table.rotation_deg), Angle::degrees(table.tilt_deg)});
         if (const auto pixel = camera_.project(direction)) {
             scene.star_x_px = pixel->x();
             scene.star_y_px = pixel->y();
-            scene.star_electrons = config_.spot.mag6_rate_e_per_s
-                                   * std::pow(10.0, -0.4 * (star_magnitude_ - 6.0)) * exposure_s;
+            scene.star_electrons = config_.spot.mag6_rate_e_per_s * std::pow(10.0, -0.4 * (star_magnitude_ - 6.0))
+                                   * exposure_s * (faults_.sensor_saturate ? 100.0 : 1.0);
             t.star_visible = camera_.isOnDetector(*pixel);
             t.star_x_px = pixel->x();
             t.star_y_px = pixel->y();
@@ -249,15 +258,19 @@ Frame SimWorld::expose(const PixelWindow &region, CaptureTruth *truth)
     // stay reproducible, and rendering runs without the lock so that the other devices
     // answer while a large frame is drawn.
     std::mt19937_64 frame_rng(rng_());
+    const SpotRenderer renderer(detector_, config_.spot);
     if (clock_.mode() == ClockMode::Virtual)
         clock_.pass(exposure_s);
     lock.unlock();
 
-    renderer_.render(scene, region, frame.pixels, frame_rng);
+    renderer.render(scene, region, frame.pixels, frame_rng);
     if (config_.clock == ClockMode::RealTime) {
         const double remaining_s = mid_s + 0.5 * exposure_s - nowS();
         std::this_thread::sleep_for(std::chrono::duration<double>(std::max(remaining_s, 0.0)));
     }
+    // Kept for the stuck-sensor fault, which may be switched on at any time.
+    lock.lock();
+    last_frame_ = frame;
     return frame;
 }
 

@@ -4,10 +4,10 @@
 #include "hal/api/environment_monitor.h"
 #include "hal/api/star_sensor.h"
 #include "hal/api/turntable.h"
-#include "hal/sim/axis_motion.h"
 #include "hal/sim/sim_clock.h"
 #include "hal/sim/sim_config.h"
 #include "hal/sim/spot_renderer.h"
+#include "hal/sim/table_motion.h"
 
 #include <mutex>
 #include <random>
@@ -25,7 +25,8 @@ struct CaptureTruth {
 
 // The one simulated world that couples the simulated devices: the table's motion, the
 // star's direction, the optics, the detector and the lab, on one clock and one seeded
-// random generator (the same seed and config give the same frames).
+// random generator (the same seed and config give the same frames), with the fault
+// modes of FaultConfig.
 //
 // Threading: every public method takes the world's mutex, so the devices that share a
 // world may be called from any thread.
@@ -33,18 +34,25 @@ class SimWorld {
 public:
     explicit SimWorld(const SimConfig &config);
 
-    // The configuration the world was built with (exposure and magnitude as first set).
+    // The configuration the world was built with (later changes through the devices,
+    // such as exposure or faults, are not reflected here).
     const SimConfig &config() const { return config_; }
     const CameraModel &camera() const { return camera_; }
     double nowS() const;
 
+    // Fault modes, switchable at run time.
+    void setFaults(const FaultConfig &faults);
+    FaultConfig faults() const;
+
     // Turntable.
     void moveTable(const TurntablePosition &target);
     void jogTable(TurntableAxis axis, double delta_deg);
+    void homeTable();
     void stopTable();
     void emergencyStopTable();
     void clearTableFault();
-    TurntableStatus tableStatus() const;
+    void setTableMotionProfile(double max_speed_deg_s, double acceleration_deg_s2);
+    TurntableStatus tableStatus();
     bool waitTableStopped(double timeout_s);
 
     // Star simulator.
@@ -57,30 +65,32 @@ public:
     Frame expose(const PixelWindow &region, CaptureTruth *truth = nullptr);
     void setExposureMs(double exposure_ms);
     double exposureMs() const;
+    void setGainEPerAdu(double gain_e_per_adu);
+    double gainEPerAdu() const;
     double sensorTemperatureC() const;
 
     EnvironmentReading environment() const;
 
 private:
     double labTemperatureCLocked() const;
-    TurntablePosition tablePositionLocked(double time_s) const;
-    void checkTargetLocked(const TurntablePosition &target) const;
-    bool tableMovingLocked() const;
+    // Counts a turntable command against the comm-loss fault; throws when the link is down.
+    void tableLinkLocked(bool is_command);
 
     const SimConfig config_;
     CameraModel camera_;
-    SpotRenderer renderer_;
     mutable std::mutex mutex_;
     SimClock clock_;
     mutable std::mt19937_64 rng_;
-    AxisMotion rotation_;
-    AxisMotion tilt_;
-    bool table_faulted_ = false;
-    std::string table_fault_text_;
+    TableMotion table_;
+    FaultConfig faults_;
+    int table_commands_ = 0;
+    DetectorConfig detector_;
     bool star_on_ = true;
     double exposure_ms_;
     double star_magnitude_;
     std::uint64_t frame_sequence_ = 0;
+    std::uint64_t capture_count_ = 0;
+    Frame last_frame_;
 };
 
 } // namespace starbench::hal::sim

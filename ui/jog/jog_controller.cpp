@@ -72,7 +72,16 @@ void JogController::clearFault()
 
 void JogController::poll()
 {
-    status_ = turntable_.status();
+    try {
+        status_ = turntable_.status();
+    } catch (const hal::DeviceFault &fault) {
+        // The table does not answer: show it as faulted, keep the last known position.
+        status_.moving = false;
+        status_.in_position = false;
+        status_.settled = false;
+        status_.faulted = true;
+        status_.fault_text = fault.what();
+    }
     emit statusChanged(status_);
 }
 

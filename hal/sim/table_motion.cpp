@@ -1,0 +1,176 @@
+#include "hal/sim/table_motion.h"
+
+#include "hal/api/device_fault.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+namespace starbench::hal::sim {
+namespace {
+
+// The ringing is "settled" once its envelope falls below this.
+constexpr double kSettledArcsec = 0.05;
+
+} // namespace
+
+TableMotion::TableMotion(const TurntableConfig &config) : config_(config) {}
+
+void TableMotion::advanceTo(double now_s)
+{
+    if (home_pending_ && !isMoving(now_s) && !pending_fault_) {
+        homed_ = true;
+        home_pending_ = false;
+    }
+    if (pending_fault_ && now_s >= pending_fault_->at_s) {
+        home_pending_ = false;
+        faulted_ = true;
+        fault_text_ = pending_fault_->text;
+        pending_fault_.reset();
+    }
+}
+
+void TableMotion::checkCommandable(const TurntablePosition &target) const
+{
+    if (faulted_)
+        throw DeviceFault("turntable is faulted (" + fault_text_ + "); clear the fault first");
+    if (!std::isfinite(target.rotation_deg) || !std::isfinite(target.tilt_deg))
+        throw DeviceFault("turntable target is not a finite angle");
+    const TurntableLimits &lim = config_.limits;
+    if (!lim.contains(target)) {
+        std::ostringstream msg;
+        msg << "turntable target (rotation " << target.rotation_deg << " deg, tilt " << target.tilt_deg
+            << " deg) is outside the soft limits (rotation " << lim.rotation_min_deg << ".." << lim.rotation_max_deg
+            << " deg, tilt " << lim.tilt_min_deg << ".." << lim.tilt_max_deg << " deg)";
+        throw DeviceFault(msg.str());
+    }
+}
+
+void TableMotion::plan(const TurntablePosition &target, double now_s, const FaultConfig &faults)
+{
+    TurntablePosition goal = target;
+    const char *fault = faults.turntable_stall               ? "stall: the axis stopped moving"
+                        : faults.turntable_following_error  ? "following error exceeded"
+                        : faults.turntable_limit_hit        ? "hard limit switch hit"
+                                                            : nullptr;
+    if (fault) {
+        // The axis gives up part of the way; the fault latches when it comes to rest there.
+        const double f = std::clamp(faults.move_fault_fraction, 0.0, 1.0);
+        goal.rotation_deg = rotation_.targetDeg() + f * (target.rotation_deg - rotation_.targetDeg());
+        goal.tilt_deg = tilt_.targetDeg() + f * (target.tilt_deg - tilt_.targetDeg());
+    }
+    rotation_.moveTo(goal.rotation_deg, now_s, config_.max_speed_deg_s, config_.acceleration_deg_s2);
+    tilt_.moveTo(goal.tilt_deg, now_s, config_.max_speed_deg_s, config_.acceleration_deg_s2);
+    if (fault)
+        pending_fault_ = PendingFault{std::max(now_s, motionEndS()), fault};
+}
+
+void TableMotion::moveTo(const TurntablePosition &target, double now_s, const FaultConfig &faults)
+{
+    advanceTo(now_s);
+    checkCommandable(target);
+    home_pending_ = false;
+    plan(target, now_s, faults);
+}
+
+void TableMotion::jog(TurntableAxis axis, double delta_deg, double now_s, const FaultConfig &faults)
+{
+    TurntablePosition target{rotation_.targetDeg(), tilt_.targetDeg()};
+    (axis == TurntableAxis::Rotation ? target.rotation_deg : target.tilt_deg) += delta_deg;
+    moveTo(target, now_s, faults);
+}
+
+void TableMotion::home(double now_s, const FaultConfig &faults)
+{
+    moveTo({0.0, 0.0}, now_s, faults);
+    home_pending_ = true;
+}
+
+void TableMotion::stop(double now_s)
+{
+    advanceTo(now_s);
+    rotation_.stop(now_s, config_.acceleration_deg_s2);
+    tilt_.stop(now_s, config_.acceleration_deg_s2);
+    pending_fault_.reset();
+    home_pending_ = false;
+}
+
+void TableMotion::emergencyStop(double now_s)
+{
+    rotation_.halt(now_s);
+    tilt_.halt(now_s);
+    pending_fault_.reset();
+    home_pending_ = false;
+    faulted_ = true;
+    fault_text_ = "emergency stop";
+}
+
+void TableMotion::clearFault(double now_s)
+{
+    advanceTo(now_s);
+    faulted_ = false;
+    fault_text_.clear();
+}
+
+void TableMotion::setMotionProfile(double max_speed_deg_s, double acceleration_deg_s2)
+{
+    if (!(max_speed_deg_s > 0.0 && std::isfinite(max_speed_deg_s)) || !(acceleration_deg_s2 > 0.0 && std::isfinite(acceleration_deg_s2)))
+        throw DeviceFault("turntable speed and acceleration must be positive, got " + std::to_string(max_speed_deg_s)
+                          + " deg/s and " + std::to_string(acceleration_deg_s2) + " deg/s^2");
+    config_.max_speed_deg_s = max_speed_deg_s;
+    config_.acceleration_deg_s2 = acceleration_deg_s2;
+}
+
+double TableMotion::motionEndS() const
+{
+    return std::max(rotation_.endTimeS(), tilt_.endTimeS());
+}
+
+bool TableMotion::isMoving(double now_s) const
+{
+    return rotation_.isMoving(now_s) || tilt_.isMoving(now_s);
+}
+
+bool TableMotion::settled(double now_s) const
+{
+    if (isMoving(now_s))
+        return false;
+    const double amplitude = config_.settle_amplitude_arcsec;
+    if (amplitude <= kSettledArcsec || motionEndS() <= 0.0)
+        return true;
+    const double settle_s = config_.settle_time_constant_s * std::log(amplitude / kSettledArcsec);
+    return now_s - motionEndS() >= settle_s;
+}
+
+TurntablePosition TableMotion::actualPosition(double time_s, std::mt19937_64 &rng) const
+{
+    TurntablePosition p{rotation_.positionDeg(time_s), tilt_.positionDeg(time_s)};
+    auto ringing_deg = [&](const AxisMotion &axis) {
+        const double since_end_s = time_s - axis.endTimeS();
+        if (axis.endTimeS() <= 0.0 || since_end_s < 0.0 || since_end_s > 10.0 * config_.settle_time_constant_s)
+            return 0.0;
+        return config_.settle_amplitude_arcsec / 3600.0 * std::exp(-since_end_s / config_.settle_time_constant_s)
+               * std::cos(2.0 * std::numbers::pi * config_.settle_frequency_hz * since_end_s);
+    };
+    std::normal_distribution<double> jitter(0.0, config_.jitter_rms_arcsec / 3600.0);
+    p.rotation_deg += ringing_deg(rotation_) + jitter(rng);
+    p.tilt_deg += ringing_deg(tilt_) + jitter(rng);
+    return p;
+}
+
+TurntableStatus TableMotion::status(double now_s, std::mt19937_64 &rng)
+{
+    advanceTo(now_s);
+    TurntableStatus s;
+    s.position = actualPosition(now_s, rng);
+    s.moving = isMoving(now_s);
+    s.in_position = !s.moving && !faulted_;
+    s.settled = s.in_position && settled(now_s);
+    s.homed = homed_;
+    s.faulted = faulted_;
+    s.fault_text = fault_text_;
+    return s;
+}
+
+} // namespace starbench::hal::sim

@@ -1,0 +1,59 @@
+#pragma once
+
+#include "hal/api/turntable.h"
+#include "hal/sim/axis_motion.h"
+#include "hal/sim/sim_config.h"
+#include "hal/sim/sim_faults.h"
+
+#include <optional>
+#include <random>
+#include <string>
+
+namespace starbench::hal::sim {
+
+// The simulated two-axis table: motion profiles per axis, soft limits, the settling
+// transient and jitter of the real position, homing, and the motion faults (stall,
+// following error, limit hit) that latch part of the way through a move.
+// Not thread-safe: SimWorld calls it under its lock, with the time of each call.
+class TableMotion {
+public:
+    explicit TableMotion(const TurntableConfig &config);
+
+    // Throw DeviceFault for a faulted table, a non-finite target or one outside the limits.
+    void moveTo(const TurntablePosition &target, double now_s, const FaultConfig &faults);
+    void jog(TurntableAxis axis, double delta_deg, double now_s, const FaultConfig &faults);
+    void home(double now_s, const FaultConfig &faults);
+    void stop(double now_s);
+    void emergencyStop(double now_s);
+    void clearFault(double now_s);
+    void setMotionProfile(double max_speed_deg_s, double acceleration_deg_s2);
+
+    TurntableStatus status(double now_s, std::mt19937_64 &rng);
+    // The real position at a time: the profile, plus the settling ringing and jitter.
+    TurntablePosition actualPosition(double time_s, std::mt19937_64 &rng) const;
+    double motionEndS() const;
+    bool isMoving(double now_s) const;
+    const TurntableLimits &limits() const { return config_.limits; }
+
+private:
+    struct PendingFault {
+        double at_s;
+        std::string text;
+    };
+    // Brings the state up to `now_s`: latches a fault that is due, completes homing.
+    void advanceTo(double now_s);
+    void checkCommandable(const TurntablePosition &target) const;
+    void plan(const TurntablePosition &target, double now_s, const FaultConfig &faults);
+    bool settled(double now_s) const;
+
+    TurntableConfig config_;
+    AxisMotion rotation_;
+    AxisMotion tilt_;
+    bool homed_ = false;
+    bool home_pending_ = false;
+    bool faulted_ = false;
+    std::string fault_text_;
+    std::optional<PendingFault> pending_fault_;
+};
+
+} // namespace starbench::hal::sim

@@ -1,0 +1,28 @@
+// The conformance suites run against the simulated backends, on the virtual clock (as
+// the engine's tests use them) and on the real-time clock (as the workstation does).
+#include "hal/conformance/sensor_conformance.h"
+#include "hal/conformance/turntable_conformance.h"
+#include "hal/sim/sim_bench.h"
+
+namespace starbench::hal::conformance {
+namespace {
+
+BenchFactory simFactory(const char *name, sim::ClockMode clock)
+{
+    return {name, [clock] {
+                sim::SimConfig c;
+                c.clock = clock;
+                c.optics.width_px = 512;  // keeps real-time full frames quick
+                c.optics.height_px = 512;
+                return sim::makeSimulatedBench(c);
+            }};
+}
+
+const auto kSimBackends = testing::Values(simFactory("SimVirtualClock", sim::ClockMode::Virtual),
+                                          simFactory("SimRealTime", sim::ClockMode::RealTime));
+
+INSTANTIATE_TEST_SUITE_P(Sim, TurntableConformance, kSimBackends, factoryName);
+INSTANTIATE_TEST_SUITE_P(Sim, DeviceConformance, kSimBackends, factoryName);
+
+} // namespace
+} // namespace starbench::hal::conformance

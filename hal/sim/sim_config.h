@@ -14,14 +14,26 @@ struct OpticsConfig {
     double field_of_view_deg = 20.0;  // across the columns
     int width_px = 2048;
     int height_px = 2048;
+    // The focal plane moves with the sensor's temperature (thermal HSFE/LSFE source).
+    double thermal_shift_x_px_per_c = 0.0;
+    double thermal_shift_y_px_per_c = 0.0;
+    double thermal_reference_c = 22.0;
 };
 
 struct SpotConfig {
-    double psf_sigma_px = 0.8;             // Gaussian PSF, per axis
-    double mag6_rate_e_per_s = 50000.0;    // photo-electrons per second from a magnitude-6 star
+    double psf_sigma_x_px = 0.8;            // Gaussian PSF along the rows
+    double psf_sigma_y_px = 0.8;            // and down the columns
+    double defocus_sigma_px = 0.0;          // added in quadrature to both (a defocused spot)
+    double mag6_photon_rate_per_s = 83333.3;  // photons per second from a magnitude-6 star
 };
 
 struct DetectorConfig {
+    double quantum_efficiency = 0.6;        // electrons per photon
+    double fill_factor = 1.0;               // sensitive fraction of each pixel (a centred square)
+    double prnu_pct = 1.0;                  // pixel response non-uniformity, RMS
+    double dsnu_pct = 1.0;                  // dark signal non-uniformity, RMS
+    double hot_pixel_fraction = 1e-5;       // share of pixels with a high dark current
+    double hot_pixel_dark_e_per_s = 2000.0;
     double read_noise_e = 5.0;
     double background_e_per_s = 200.0;      // stray light + simulator background, per pixel
     double dark_current_e_per_s = 5.0;      // per pixel, at dark_reference_c

@@ -14,7 +14,9 @@ SimWorld::SimWorld(const SimConfig &config)
       camera_(CameraModel::fromFieldOfView(Angle::degrees(config.optics.field_of_view_deg), config.optics.width_px,
                                            config.optics.height_px)),
       clock_(config.clock), rng_(config.seed), table_(config.turntable), faults_(config.faults),
-      detector_(config.detector), exposure_ms_(config.exposure_ms), star_magnitude_(config.star_magnitude)
+      renderer_(config.detector, config.spot, config.optics.width_px, config.optics.height_px, splitMix64(config.seed)),
+      gain_e_per_adu_(config.detector.gain_e_per_adu), exposure_ms_(config.exposure_ms),
+      star_magnitude_(config.star_magnitude)
 {
 }
 
@@ -178,13 +180,27 @@ void SimWorld::setGainEPerAdu(double gain_e_per_adu)
     if (!std::isfinite(gain_e_per_adu) || gain_e_per_adu < 0.01 || gain_e_per_adu > 1000.0)
         throw DeviceFault("star sensor gain must be in [0.01, 1000] e-/ADU, got " + std::to_string(gain_e_per_adu));
     std::lock_guard lock(mutex_);
-    detector_.gain_e_per_adu = gain_e_per_adu;
+    gain_e_per_adu_ = gain_e_per_adu;
 }
 
 double SimWorld::gainEPerAdu() const
 {
     std::lock_guard lock(mutex_);
-    return detector_.gain_e_per_adu;
+    return gain_e_per_adu_;
+}
+
+std::shared_ptr<const AliasTable> SimWorld::backgroundTableLocked(const ExposureScene &scene)
+{
+    // The dark signal drifts with the sensor's temperature; a change of a hundredth of an
+    // electron is far below what a pixel can show, so the table is kept until then.
+    const BackgroundLevel level = renderer_.backgroundLevel(scene);
+    const BackgroundLevel &old = background_level_;
+    if (!background_table_ || std::fabs(level.expected_e - old.expected_e) > 0.01
+        || level.gain_e_per_adu != old.gain_e_per_adu) {
+        background_table_ = std::make_shared<const AliasTable>(makeBackgroundTable(level));
+        background_level_ = level;
+    }
+    return background_table_;
 }
 
 double SimWorld::labTemperatureCLocked() const
@@ -231,17 +247,21 @@ Frame SimWorld::expose(const PixelWindow &region, CaptureTruth *truth)
     ExposureScene scene;
     scene.exposure_s = exposure_s;
     scene.sensor_temperature_c = labTemperatureCLocked() + config_.environment.sensor_above_lab_c;
+    scene.gain_e_per_adu = gain_e_per_adu_;
     const TurntablePosition table = table_.actualPosition(mid_s, rng_);
     CaptureTruth t;
     t.table_at_exposure = table;
     if (star_on_ && !faults_.lamp_failure) {
         const auto direction =
             starDirectionInSensor({Angle::degrees(table.rotation_deg), Angle::degrees(table.tilt_deg)});
-        if (const auto pixel = camera_.project(direction)) {
+        if (auto pixel = camera_.project(direction)) {
+            const OpticsConfig &o = config_.optics;
+            const double warming_c = scene.sensor_temperature_c - o.thermal_reference_c;
+            *pixel += Eigen::Vector2d(o.thermal_shift_x_px_per_c, o.thermal_shift_y_px_per_c) * warming_c;
             scene.star_x_px = pixel->x();
             scene.star_y_px = pixel->y();
-            scene.star_electrons = config_.spot.mag6_rate_e_per_s * std::pow(10.0, -0.4 * (star_magnitude_ - 6.0))
-                                   * exposure_s * (faults_.sensor_saturate ? 100.0 : 1.0);
+            scene.star_photons = config_.spot.mag6_photon_rate_per_s * std::pow(10.0, -0.4 * (star_magnitude_ - 6.0))
+                                 * exposure_s * (faults_.sensor_saturate ? 100.0 : 1.0);
             t.star_visible = camera_.isOnDetector(*pixel);
             t.star_x_px = pixel->x();
             t.star_y_px = pixel->y();
@@ -257,13 +277,13 @@ Frame SimWorld::expose(const PixelWindow &region, CaptureTruth *truth)
     // Each frame's noise comes from its own generator, seeded from the world's: the frames
     // stay reproducible, and rendering runs without the lock so that the other devices
     // answer while a large frame is drawn.
-    std::mt19937_64 frame_rng(rng_());
-    const SpotRenderer renderer(detector_, config_.spot);
+    Xoshiro256pp frame_rng(rng_());
+    const std::shared_ptr<const AliasTable> background = backgroundTableLocked(scene);
     if (clock_.mode() == ClockMode::Virtual)
         clock_.pass(exposure_s);
     lock.unlock();
 
-    renderer.render(scene, region, frame.pixels, frame_rng);
+    renderer_.render(scene, region, *background, frame.pixels, frame_rng);
     if (config_.clock == ClockMode::RealTime) {
         const double remaining_s = mid_s + 0.5 * exposure_s - nowS();
         std::this_thread::sleep_for(std::chrono::duration<double>(std::max(remaining_s, 0.0)));

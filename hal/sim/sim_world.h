@@ -9,6 +9,7 @@
 #include "hal/sim/spot_renderer.h"
 #include "hal/sim/table_motion.h"
 
+#include <memory>
 #include <mutex>
 #include <random>
 #include <string>
@@ -75,6 +76,8 @@ private:
     double labTemperatureCLocked() const;
     // Counts a turntable command against the comm-loss fault; throws when the link is down.
     void tableLinkLocked(bool is_command);
+    // The background table for this scene, rebuilt only when the level has moved.
+    std::shared_ptr<const AliasTable> backgroundTableLocked(const ExposureScene &scene);
 
     const SimConfig config_;
     CameraModel camera_;
@@ -84,7 +87,10 @@ private:
     TableMotion table_;
     FaultConfig faults_;
     int table_commands_ = 0;
-    DetectorConfig detector_;
+    SpotRenderer renderer_;
+    double gain_e_per_adu_;
+    std::shared_ptr<const AliasTable> background_table_;
+    BackgroundLevel background_level_;
     bool star_on_ = true;
     double exposure_ms_;
     double star_magnitude_;

@@ -2,19 +2,61 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 namespace starbench::hal::sim {
 namespace {
 
-// Fraction of a 1-D Gaussian of width sigma, centred at `centre`, that falls on the
-// pixel whose centre is `pixel` (the pixel spans pixel +- 0.5).
-double pixelFraction(int pixel, double centre, double sigma)
+// Fraction of a 1-D Gaussian (width sigma, centred at `centre`) that falls on the
+// sensitive part of pixel `pixel`: a centred segment of width `sensitive` (<= 1 px).
+double pixelFraction(int pixel, double centre, double sigma, double sensitive)
 {
     const double k = 1.0 / (std::sqrt(2.0) * sigma);
-    return 0.5 * (std::erf((pixel + 0.5 - centre) * k) - std::erf((pixel - 0.5 - centre) * k));
+    const double half = 0.5 * sensitive;
+    return 0.5 * (std::erf((pixel + half - centre) * k) - std::erf((pixel - half - centre) * k));
 }
 
+constexpr std::uint64_t kPrnuStream = 0x5052'4E55ull;  // "PRNU"
+constexpr std::uint64_t kDsnuStream = 0x4453'4E55ull;  // "DSNU"
+constexpr std::uint64_t kHotStream = 0x484F'5421ull;   // "HOT!"
+
 } // namespace
+
+SpotRenderer::SpotRenderer(const DetectorConfig &detector, const SpotConfig &spot, int width_px, int height_px,
+                           std::uint64_t fixed_pattern_seed)
+    : detector_(detector), spot_(spot), width_px_(width_px), height_px_(height_px), pattern_seed_(fixed_pattern_seed)
+{
+    // Hot pixels: a fixed, seeded set.
+    const auto total = static_cast<std::size_t>(width_px) * static_cast<std::size_t>(height_px);
+    const auto count = static_cast<std::size_t>(std::llround(detector.hot_pixel_fraction * static_cast<double>(total)));
+    Xoshiro256pp rng(splitMix64(fixed_pattern_seed ^ kHotStream));
+    while (hot_pixels_.size() < std::min(count, total)) {
+        const auto index = static_cast<std::size_t>(rng() % total);
+        if (std::find(hot_pixels_.begin(), hot_pixels_.end(), index) == hot_pixels_.end())
+            hot_pixels_.push_back(index);
+    }
+    std::sort(hot_pixels_.begin(), hot_pixels_.end());
+}
+
+SpotRenderer::~SpotRenderer() = default;
+
+const SpotRenderer::PatternMaps &SpotRenderer::patternMaps() const
+{
+    std::call_once(maps_once_, [this] {
+        auto maps = std::make_unique<PatternMaps>();
+        const auto total = static_cast<std::size_t>(width_px_) * static_cast<std::size_t>(height_px_);
+        maps->prnu.resize(total);
+        maps->dsnu.resize(total);
+        for (int r = 0; r < height_px_; ++r)
+            for (int c = 0; c < width_px_; ++c) {
+                const std::size_t i = static_cast<std::size_t>(r) * static_cast<std::size_t>(width_px_) + c;
+                maps->prnu[i] = static_cast<float>(prnu(c, r));
+                maps->dsnu[i] = static_cast<float>(dsnu(c, r));
+            }
+        maps_ = std::move(maps);
+    });
+    return *maps_;
+}
 
 double SpotRenderer::darkRateEPerS(double temperature_c) const
 {
@@ -22,55 +64,160 @@ double SpotRenderer::darkRateEPerS(double temperature_c) const
            * std::exp2((temperature_c - detector_.dark_reference_c) / detector_.dark_doubling_c);
 }
 
-void SpotRenderer::render(const ExposureScene &scene, const PixelWindow &region,
-                          std::vector<std::uint16_t> &pixels, std::mt19937_64 &rng) const
+double SpotRenderer::prnu(int col, int row) const
+{
+    return 0.01 * detector_.prnu_pct
+           * hashedDeviate(pattern_seed_ ^ kPrnuStream, static_cast<std::uint64_t>(row) * width_px_ + col);
+}
+
+double SpotRenderer::dsnu(int col, int row) const
+{
+    return 0.01 * detector_.dsnu_pct
+           * hashedDeviate(pattern_seed_ ^ kDsnuStream, static_cast<std::uint64_t>(row) * width_px_ + col);
+}
+
+BackgroundLevel SpotRenderer::backgroundLevel(const ExposureScene &scene) const
+{
+    return {(detector_.background_e_per_s + darkRateEPerS(scene.sensor_temperature_c)) * scene.exposure_s,
+            detector_.read_noise_e,
+            scene.gain_e_per_adu,
+            detector_.bias_adu,
+            std::exp2(detector_.adc_bits) - 1.0,
+            detector_.shot_noise};
+}
+
+SpotRenderer::FrameConstants SpotRenderer::frameConstants(const ExposureScene &scene) const
+{
+    FrameConstants k{};
+    k.background_e = detector_.background_e_per_s * scene.exposure_s;
+    k.dark_e = darkRateEPerS(scene.sensor_temperature_c) * scene.exposure_s;
+    k.hot_dark_e = detector_.hot_pixel_dark_e_per_s * scene.exposure_s;
+    k.read_var_e2 = detector_.read_noise_e * detector_.read_noise_e;
+    k.gain_e_per_adu = scene.gain_e_per_adu;
+    k.adu_max = std::exp2(detector_.adc_bits) - 1.0;
+    k.saturation_adu = std::min(k.adu_max, detector_.bias_adu + detector_.full_well_e / scene.gain_e_per_adu);
+    const double pattern_rms_e = std::hypot(0.01 * detector_.prnu_pct * k.background_e, 0.01 * detector_.dsnu_pct * k.dark_e);
+    k.fixed_pattern = pattern_rms_e / scene.gain_e_per_adu >= 0.01;
+    return k;
+}
+
+double SpotRenderer::addSignalAdu(double background_adu, std::size_t index, double star_e, double prnu,
+                                  const FrameConstants &k, Xoshiro256pp &rng,
+                                  std::normal_distribution<double> &unit_normal) const
+{
+    double extra_e = star_e * (1.0 + prnu);
+    if (std::binary_search(hot_pixels_.begin(), hot_pixels_.end(), index))
+        extra_e += k.hot_dark_e - k.dark_e;
+    double electrons = 0.0;
+    if (extra_e >= 30.0) {
+        electrons = std::max(0.0, std::round(extra_e + std::sqrt(extra_e) * unit_normal(rng)));
+    } else if (extra_e > 0.0) {
+        std::poisson_distribution<int> shot(extra_e);
+        electrons = shot(rng);
+    }
+    return std::min(background_adu + electrons / k.gain_e_per_adu, k.saturation_adu);
+}
+
+double SpotRenderer::noiselessPixelAdu(std::size_t index, double star_e, double prnu, double dsnu,
+                                       const FrameConstants &k, Xoshiro256pp &rng,
+                                       std::normal_distribution<double> &unit_normal) const
+{
+    const bool hot = std::binary_search(hot_pixels_.begin(), hot_pixels_.end(), index);
+    double electrons = (k.background_e + star_e) * (1.0 + prnu) + (hot ? k.hot_dark_e : k.dark_e) * (1.0 + dsnu);
+    if (k.read_var_e2 > 0.0)
+        electrons += detector_.read_noise_e * unit_normal(rng);
+    return std::min(detector_.bias_adu + std::min(electrons, detector_.full_well_e) / k.gain_e_per_adu, k.saturation_adu);
+}
+
+void SpotRenderer::render(const ExposureScene &scene, const PixelWindow &region, const AliasTable &background,
+                          std::vector<std::uint16_t> &pixels, Xoshiro256pp &rng) const
 {
     const auto count = static_cast<std::size_t>(region.width) * static_cast<std::size_t>(region.height);
     pixels.resize(count);
+    const FrameConstants k = frameConstants(scene);
+    std::normal_distribution<double> unit_normal(0.0, 1.0);
+    const PatternMaps *maps = k.fixed_pattern ? &patternMaps() : nullptr;
+    // 16-bit uniforms for the random rounding, four from each 64-bit draw.
+    std::uint64_t round_bits = 0;
+    int round_bits_left = 0;
+    auto round_up = [&](double fraction) {
+        if (round_bits_left == 0) {
+            round_bits = rng();
+            round_bits_left = 4;
+        }
+        const auto u = static_cast<double>(round_bits & 0xFFFF);
+        round_bits >>= 16;
+        --round_bits_left;
+        return u < fraction * 65536.0;
+    };
 
-    const double floor_e = (detector_.background_e_per_s + darkRateEPerS(scene.sensor_temperature_c))
-                           * scene.exposure_s;
+    // The star's box (5 sigma and a pixel), in region coordinates; separable PSF.
+    int box_c0 = 0, box_c1 = -1, box_r0 = 0, box_r1 = -1;
+    std::vector<double> fx, fy;
+    const double star_e = scene.star_photons * detector_.quantum_efficiency;
+    if (scene.star_x_px && scene.star_y_px && star_e > 0.0) {
+        const double defocus2 = spot_.defocus_sigma_px * spot_.defocus_sigma_px;
+        const double sx = std::sqrt(spot_.psf_sigma_x_px * spot_.psf_sigma_x_px + defocus2);
+        const double sy = std::sqrt(spot_.psf_sigma_y_px * spot_.psf_sigma_y_px + defocus2);
+        const double sensitive = std::sqrt(std::clamp(detector_.fill_factor, 0.01, 1.0));
+        box_c0 = std::max(0, static_cast<int>(std::floor(*scene.star_x_px - 5.0 * sx - 1.0)) - region.x);
+        box_c1 = std::min(region.width - 1, static_cast<int>(std::ceil(*scene.star_x_px + 5.0 * sx + 1.0)) - region.x);
+        box_r0 = std::max(0, static_cast<int>(std::floor(*scene.star_y_px - 5.0 * sy - 1.0)) - region.y);
+        box_r1 = std::min(region.height - 1, static_cast<int>(std::ceil(*scene.star_y_px + 5.0 * sy + 1.0)) - region.y);
+        for (int c = box_c0; c <= box_c1; ++c)
+            fx.push_back(pixelFraction(region.x + c, *scene.star_x_px, sx, sensitive));
+        for (int r = box_r0; r <= box_r1; ++r)
+            fy.push_back(pixelFraction(region.y + r, *scene.star_y_px, sy, sensitive));
+    }
 
-    // Separable PSF: per-column and per-row fractions, zero far from the star.
-    std::vector<double> fx(static_cast<std::size_t>(region.width), 0.0);
-    std::vector<double> fy(static_cast<std::size_t>(region.height), 0.0);
-    const bool has_star = scene.star_x_px && scene.star_y_px && scene.star_electrons > 0.0;
-    if (has_star) {
-        const double sigma = spot_.psf_sigma_px;
-        const double reach = 8.0 * sigma + 1.0;
+    for (int r = 0; r < region.height; ++r) {
+        const int row = region.y + r;
+        std::uint16_t *out = pixels.data() + static_cast<std::size_t>(r) * static_cast<std::size_t>(region.width);
+        const std::size_t row_index = static_cast<std::size_t>(row) * static_cast<std::size_t>(width_px_);
+        const bool star_row = r >= box_r0 && r <= box_r1;
+        const double row_e = star_row ? star_e * fy[static_cast<std::size_t>(r - box_r0)] : 0.0;
         for (int c = 0; c < region.width; ++c) {
             const int col = region.x + c;
-            if (std::fabs(col - *scene.star_x_px) <= reach)
-                fx[static_cast<std::size_t>(c)] = pixelFraction(col, *scene.star_x_px, sigma);
-        }
-        for (int r = 0; r < region.height; ++r) {
-            const int row = region.y + r;
-            if (std::fabs(row - *scene.star_y_px) <= reach)
-                fy[static_cast<std::size_t>(r)] = pixelFraction(row, *scene.star_y_px, sigma);
+            const bool in_box = star_row && c >= box_c0 && c <= box_c1;
+            const double pixel_star_e = in_box ? row_e * fx[static_cast<std::size_t>(c - box_c0)] : 0.0;
+            if (!detector_.shot_noise) {
+                const double adu = noiselessPixelAdu(row_index + col, pixel_star_e, prnu(col, row), dsnu(col, row), k,
+                                                     rng, unit_normal);
+                out[c] = static_cast<std::uint16_t>(std::clamp(std::round(adu), 0.0, k.adu_max));
+                continue;
+            }
+            double adu = background.sample(rng);
+            double response = 0.0;
+            if (maps) {
+                const std::size_t i = row_index + col;
+                response = maps->prnu[i];
+                // Rounded up with the probability of its fraction: the mean stays exact.
+                const double offset = (k.background_e * response + k.dark_e * maps->dsnu[i]) / k.gain_e_per_adu;
+                const double whole = std::floor(offset);
+                adu += whole + (round_up(offset - whole) ? 1.0 : 0.0);
+            } else if (in_box) {
+                response = prnu(col, row);
+            }
+            if (in_box)
+                adu = addSignalAdu(adu, row_index + col, pixel_star_e, response, k, rng, unit_normal);
+            out[c] = static_cast<std::uint16_t>(std::clamp(adu, 0.0, k.adu_max));
         }
     }
 
-    const double read_var = detector_.read_noise_e * detector_.read_noise_e;
-    const double adu_max = std::exp2(detector_.adc_bits) - 1.0;
-    std::normal_distribution<double> unit_normal(0.0, 1.0);
-    auto draw_electrons = [&](double expected_e) {
-        if (!detector_.shot_noise)
-            return read_var > 0.0 ? expected_e + detector_.read_noise_e * unit_normal(rng) : expected_e;
-        if (expected_e >= 10.0)
-            return expected_e + std::sqrt(expected_e + read_var) * unit_normal(rng);
-        std::poisson_distribution<int> shot(std::max(expected_e, 1e-12));
-        return shot(rng) + detector_.read_noise_e * unit_normal(rng);
-    };
-
-    for (int r = 0; r < region.height; ++r) {
-        const double row_fraction = fy[static_cast<std::size_t>(r)] * scene.star_electrons;
-        std::uint16_t *out = pixels.data() + static_cast<std::size_t>(r) * static_cast<std::size_t>(region.width);
-        for (int c = 0; c < region.width; ++c) {
-            const double expected_e = floor_e + row_fraction * fx[static_cast<std::size_t>(c)];
-            const double electrons = std::min(draw_electrons(expected_e), detector_.full_well_e);
-            const double adu = detector_.bias_adu + electrons / detector_.gain_e_per_adu;
-            out[c] = static_cast<std::uint16_t>(std::clamp(std::round(adu), 0.0, adu_max));
-        }
+    if (!detector_.shot_noise)
+        return;
+    // Hot pixels outside the star's box.
+    const std::size_t first = static_cast<std::size_t>(region.y) * static_cast<std::size_t>(width_px_);
+    const std::size_t last = static_cast<std::size_t>(region.y + region.height) * static_cast<std::size_t>(width_px_);
+    for (auto it = std::lower_bound(hot_pixels_.begin(), hot_pixels_.end(), first);
+         it != hot_pixels_.end() && *it < last; ++it) {
+        const int r = static_cast<int>(*it / static_cast<std::size_t>(width_px_)) - region.y;
+        const int c = static_cast<int>(*it % static_cast<std::size_t>(width_px_)) - region.x;
+        const bool in_box = r >= box_r0 && r <= box_r1 && c >= box_c0 && c <= box_c1;
+        if (c < 0 || c >= region.width || in_box)
+            continue;
+        std::uint16_t &px = pixels[static_cast<std::size_t>(r) * static_cast<std::size_t>(region.width) + c];
+        px = static_cast<std::uint16_t>(std::clamp(addSignalAdu(px, *it, 0.0, 0.0, k, rng, unit_normal), 0.0, k.adu_max));
     }
 }
 

@@ -1,10 +1,16 @@
 #pragma once
 
 #include "hal/api/star_sensor.h"
+#include "hal/sim/alias_table.h"
+#include "hal/sim/background_model.h"
+#include "hal/sim/fast_random.h"
 #include "hal/sim/sim_config.h"
 
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <random>
+#include <vector>
 
 namespace starbench::hal::sim {
 
@@ -12,31 +18,81 @@ namespace starbench::hal::sim {
 struct ExposureScene {
     double exposure_s = 0.1;
     double sensor_temperature_c = 20.0;
-    // Noise-free spot centre in detector pixels and its total photo-electrons;
-    // nothing when the star is off or off the detector.
+    double gain_e_per_adu = 1.0;  // as set on the sensor now
+    // Noise-free spot centre in detector pixels and the photons it brings; nothing when
+    // the star is off or behind the sensor.
     std::optional<double> star_x_px;
     std::optional<double> star_y_px;
-    double star_electrons = 0.0;
+    double star_photons = 0.0;
 };
 
-// Renders a pixel-integrated Gaussian spot over background and dark signal, with shot
-// noise, read noise, gain, bias, full-well clipping and ADC quantisation, into the
-// pixels of `region`. Shot and read noise are drawn as one Gaussian where the expected
-// signal is at least 10 e- (var = signal + read^2), as Poisson plus Gaussian below.
+// Renders one exposure of a region of the detector.
+//
+// Every pixel starts from a draw of the exact distribution of a pixel with no star on
+// it (makeBackgroundTable: background light and dark signal with Poisson shot noise,
+// Gaussian read noise, bias, rounding). Its fixed pattern (PRNU on the background light,
+// DSNU on the dark signal) is added as an offset rounded up or down at random in
+// proportion, so the pixel's mean is exact. Then the pixel's share of the star (the
+// Gaussian PSF integrated over the pixel's sensitive square, the fill factor, times the
+// quantum efficiency and the pixel's response) and, for a hot pixel, its extra dark
+// signal arrive as Poisson electrons (a rounded Gaussian beyond 30 e-), which by the
+// additivity of Poisson counts is the same as drawing the total at once. Full-well and
+// ADC clipping come last. With shot noise off, every pixel is computed directly.
+//
+// The fixed patterns (PRNU, DSNU, hot pixels) are functions of `fixed_pattern_seed` and
+// the pixel, the same in every frame. Thread-safe: render() only reads.
 class SpotRenderer {
 public:
-    explicit SpotRenderer(const DetectorConfig &detector, const SpotConfig &spot)
-        : detector_(detector), spot_(spot) {}
+    SpotRenderer(const DetectorConfig &detector, const SpotConfig &spot, int width_px, int height_px,
+                 std::uint64_t fixed_pattern_seed);
 
-    void render(const ExposureScene &scene, const PixelWindow &region,
-                std::vector<std::uint16_t> &pixels, std::mt19937_64 &rng) const;
+    void render(const ExposureScene &scene, const PixelWindow &region, const AliasTable &background,
+                std::vector<std::uint16_t> &pixels, Xoshiro256pp &rng) const;
 
+    // The background pixel of this scene, for makeBackgroundTable.
+    BackgroundLevel backgroundLevel(const ExposureScene &scene) const;
     // Dark current per pixel per second at a temperature (doubling law).
     double darkRateEPerS(double temperature_c) const;
+    double prnu(int col, int row) const;  // relative response - 1
+    double dsnu(int col, int row) const;  // relative dark signal - 1
+    ~SpotRenderer();
+    const std::vector<std::size_t> &hotPixels() const { return hot_pixels_; }  // sorted row-major indices
 
 private:
+    // What every exact pixel of one exposure shares, worked out once per frame.
+    struct FrameConstants {
+        double background_e;   // background light per pixel
+        double dark_e;         // dark signal of a normal pixel
+        double hot_dark_e;     // dark signal of a hot pixel
+        double read_var_e2;
+        double gain_e_per_adu;
+        double adu_max;
+        double saturation_adu;  // full well, in ADU, or the ADC's top
+        bool fixed_pattern;     // PRNU/DSNU offsets big enough to show (>= 0.01 ADU RMS)
+    };
+    FrameConstants frameConstants(const ExposureScene &scene) const;
+    // Adds a star share and a hot pixel's extra dark signal to a background draw.
+    double addSignalAdu(double background_adu, std::size_t index, double star_e, double prnu, const FrameConstants &k,
+                        Xoshiro256pp &rng, std::normal_distribution<double> &unit_normal) const;
+    // The whole pixel without shot noise (detector.shot_noise off).
+    double noiselessPixelAdu(std::size_t index, double star_e, double prnu, double dsnu, const FrameConstants &k,
+                             Xoshiro256pp &rng, std::normal_distribution<double> &unit_normal) const;
+
     DetectorConfig detector_;
     SpotConfig spot_;
+    int width_px_;
+    int height_px_;
+    std::uint64_t pattern_seed_;
+    std::vector<std::size_t> hot_pixels_;
+    // PRNU and DSNU of every pixel, built on the first frame that needs them (a hash a
+    // pixel is too slow for whole frames).
+    struct PatternMaps {
+        std::vector<float> prnu;
+        std::vector<float> dsnu;
+    };
+    const PatternMaps &patternMaps() const;
+    mutable std::once_flag maps_once_;
+    mutable std::unique_ptr<PatternMaps> maps_;
 };
 
 } // namespace starbench::hal::sim

@@ -148,7 +148,7 @@ TEST(SimBench, windowOffTheDetectorIsAFault)
 TEST(SimBench, darkCurrentDoublesWithTheConfiguredTemperatureStep)
 {
     const DetectorConfig d;
-    const SpotRenderer renderer(d, SpotConfig{});
+    const SpotRenderer renderer(d, SpotConfig{}, 64, 64, 1);
     EXPECT_NEAR(renderer.darkRateEPerS(d.dark_reference_c + d.dark_doubling_c) / renderer.darkRateEPerS(d.dark_reference_c),
                 2.0, 1e-12);
 }

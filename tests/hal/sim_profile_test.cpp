@@ -59,8 +59,8 @@ TEST(SimProfile, badProfilesNameTheProblem)
     EXPECT_NE(errorOf([] { parseProfile(R"({"detector": {"read_noise": 3}})", "p.json"); })
                   .find("unknown parameter detector.read_noise"),
               std::string::npos);
-    EXPECT_NE(errorOf([] { parseProfile(R"({"spot": {"psf_sigma_px": "wide"}})", "p.json"); })
-                  .find("spot.psf_sigma_px must be a number"),
+    EXPECT_NE(errorOf([] { parseProfile(R"({"spot": {"psf_sigma_x_px": "wide"}})", "p.json"); })
+                  .find("spot.psf_sigma_x_px must be a number"),
               std::string::npos);
     EXPECT_NE(errorOf([] { parseProfile(R"({"optics": {"width_px": 20.5}})", "p.json"); }).find("whole number"),
               std::string::npos);

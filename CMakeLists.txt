@@ -22,6 +22,9 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Qwt 6.3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBMODBUS REQUIRED IMPORTED_TARGET libmodbus)
+# Image files (core/imageio): PNG/TIFF through OpenCV imgcodecs, FITS through cfitsio.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
+pkg_check_modules(CFITSIO REQUIRED IMPORTED_TARGET cfitsio)
 
 # moc runs only for the targets with QObject classes (ui, app_lib, the QtTest programs).
 

@@ -19,6 +19,10 @@ core_area(geometry DEPENDS core_units)
 core_area(spots DEPENDS core_units)
 core_area(analysis DEPENDS core_units core_geometry)
 core_area(measure DEPENDS core_analysis core_geometry core_spots hal)
+core_area(imageio DEPENDS core_spots)
+# Readers only: no OpenCV or cfitsio type appears in core/imageio headers.
+target_link_libraries(core_imageio PRIVATE opencv_core opencv_imgcodecs PkgConfig::CFITSIO)
 
 add_library(core INTERFACE)
-target_link_libraries(core INTERFACE core_units core_geometry core_spots core_analysis core_measure hal)
+target_link_libraries(core INTERFACE core_units core_geometry core_spots core_analysis core_measure
+  core_imageio hal)

@@ -25,10 +25,12 @@ function(starbench_qtest name label)
 endfunction()
 
 # One test program per core area: every .cpp of tests/core/<area>/.
-foreach(area geometry spots analysis)
+foreach(area geometry spots analysis imageio)
   file(GLOB area_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/${area}/*.cpp")
   starbench_gtest(core_${area}_tests unit SOURCES ${area_tests} LIBS core_${area})
 endforeach()
+# The image-file tests write their fixtures with the same libraries the readers use.
+target_link_libraries(core_imageio_tests PRIVATE opencv_core opencv_imgcodecs PkgConfig::CFITSIO)
 starbench_gtest(hal_sim_tests sim
   SOURCES hal/axis_motion_test.cpp hal/conformance_sim_test.cpp hal/sim_bench_test.cpp hal/sim_detector_test.cpp
           hal/sim_faults_test.cpp

@@ -37,6 +37,73 @@ TEST(TemporalError, recoversInjectedNoiseSigma)
     EXPECT_EQ(te.sigma_x_px.size(), 100u);
 }
 
+TEST(TemporalError, carriesAChiSquareIntervalFromItsSampleCount)
+{
+    std::mt19937_64 rng(7);
+    std::vector<std::vector<CentroidSample>> positions;
+    for (int i = 0; i < 100; ++i)
+        positions.push_back(noisyPosition(100.0 + 15.0 * i, 2000.0 - 12.0 * i, 0.005, 0.0077, 500, rng));
+    const auto te = temporalErrorFromPositions(positions, kScale);
+    // dof = N positions x (K - 1) = 100 x 499.
+    EXPECT_DOUBLE_EQ(te.degrees_of_freedom, 49900.0);
+    const ErrorFigure &x = te.three_sigma_figures.x;
+    EXPECT_EQ(x.three_sigma, te.three_sigma.x);
+    EXPECT_DOUBLE_EQ(x.degrees_of_freedom, 49900.0);
+    EXPECT_LT(x.interval_arcsec.lower, x.three_sigma.inArcseconds());
+    EXPECT_GT(x.interval_arcsec.upper, x.three_sigma.inArcseconds());
+    // 1.96 / sqrt(2 x 49900) = 0.62 % either side.
+    EXPECT_NEAR(x.interval_arcsec.upper / x.three_sigma.inArcseconds(), 1.0062, 2e-4);
+    // The injected truth lies inside both axes' intervals.
+    const double truth_x_arcsec = 3.0 * 0.005 * kScale.pixelAngle().inArcseconds();
+    const double truth_y_arcsec = 3.0 * 0.0077 * kScale.pixelAngle().inArcseconds();
+    EXPECT_LE(x.interval_arcsec.lower, truth_x_arcsec);
+    EXPECT_GE(x.interval_arcsec.upper, truth_x_arcsec);
+    EXPECT_LE(te.three_sigma_figures.y.interval_arcsec.lower, truth_y_arcsec);
+    EXPECT_GE(te.three_sigma_figures.y.interval_arcsec.upper, truth_y_arcsec);
+}
+
+TEST(TemporalError, intervalCoversTheInjectedSigmaAtItsLevel)
+{
+    // 300 small experiments of 10 positions x 30 samples (dof 290). The mean of the sigma_i
+    // is biased low by about 0.9 % at K = 30 (E[s] = c4 sigma), which costs a little
+    // coverage; the interval still holds the truth in about 94-95 % of the runs.
+    std::mt19937_64 rng(99);
+    const double truth_arcsec = 3.0 * 0.01 * kScale.pixelAngle().inArcseconds();
+    int covered = 0;
+    constexpr int kTrials = 300;
+    for (int trial = 0; trial < kTrials; ++trial) {
+        std::vector<std::vector<CentroidSample>> positions;
+        for (int i = 0; i < 10; ++i)
+            positions.push_back(noisyPosition(500.0 + i, 600.0, 0.01, 0.01, 30, rng));
+        const ErrorFigure x = temporalErrorFromPositions(positions, kScale).three_sigma_figures.x;
+        covered +=
+            (x.interval_arcsec.lower <= truth_arcsec && truth_arcsec <= x.interval_arcsec.upper) ? 1 : 0;
+    }
+    EXPECT_NEAR(covered / static_cast<double>(kTrials), 0.95, 0.04);
+}
+
+TEST(TemporalError, givesTheNStarEquivalentAsSigmaOverRootN)
+{
+    const std::vector<std::vector<CentroidSample>> positions{
+        {{1.0, 5.0}, {1.01, 5.02}, {0.99, 4.98}, {1.0, 5.0}}, {{7.0, 3.0}, {7.02, 3.01}, {6.98, 2.99}}};
+    TemporalErrorOptions options;
+    options.equivalent_star_count = 9;
+    const auto te = temporalErrorFromPositions(positions, kScale, options);
+    EXPECT_EQ(te.equivalent_star_count, 9);
+    EXPECT_NEAR(te.equivalent_three_sigma.x.three_sigma.inArcseconds(), te.three_sigma.x.inArcseconds() / 3.0,
+                1e-12);
+    EXPECT_NEAR(te.equivalent_three_sigma.y.interval_arcsec.upper,
+                te.three_sigma_figures.y.interval_arcsec.upper / 3.0, 1e-12);
+    EXPECT_DOUBLE_EQ(te.degrees_of_freedom, 3.0 + 2.0); // sum of (K_i - 1) for K = 4 and 3
+    // The default is the paper's 13 stars.
+    EXPECT_EQ(temporalErrorFromPositions(positions, kScale).equivalent_star_count, 13);
+    options.equivalent_star_count = 0;
+    EXPECT_THROW(temporalErrorFromPositions(positions, kScale, options), std::invalid_argument);
+    options.equivalent_star_count = 13;
+    options.confidence_level = 1.5;
+    EXPECT_THROW(temporalErrorFromPositions(positions, kScale, options), std::invalid_argument);
+}
+
 TEST(TemporalError, usesTheSampleStandardDeviationPerPosition)
 {
     // Samples 1, 2, 3 in x: mean 2, sum of squares 2, n - 1 = 2, sigma 1.

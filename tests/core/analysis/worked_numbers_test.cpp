@@ -5,6 +5,7 @@
 #include "core/units/pixel_scale.h"
 
 #include <gtest/gtest.h>
+#include <limits>
 
 namespace starbench {
 namespace {
@@ -20,7 +21,7 @@ TEST(WorkedNumbers, pixelAngleOfTwentyDegreesOver2048Pixels)
 TEST(WorkedNumbers, singleStarTemporalErrorFromThreeSigmaInPixels)
 {
     EXPECT_NEAR(kPaperScale.toAngle(0.015).inArcseconds(), 0.528, 1e-9);
-    EXPECT_NEAR(kPaperScale.toAngle(0.023).inArcseconds(), 0.81, 5e-4);  // 0.8096
+    EXPECT_NEAR(kPaperScale.toAngle(0.023).inArcseconds(), 0.81, 5e-4); // 0.8096
 }
 
 TEST(WorkedNumbers, thirteenStarTemporalErrorIsSingleStarOverRootThirteen)
@@ -53,6 +54,25 @@ TEST(WorkedNumbers, nineStarErrorIsCombinedOverThree)
     const AxisErrors nine = scaleToStarCount(AxisErrors{Angle::arcseconds(2.37), Angle::arcseconds(2.48)}, 9);
     EXPECT_NEAR(nine.x.inArcseconds(), 0.79, 0.005);
     EXPECT_NEAR(nine.y.inArcseconds(), 0.83, 0.005);
+}
+
+TEST(WorkedNumbers, combinationWithIntervalsKeepsThePapersValues)
+{
+    // The paper's figures carry no sample counts: taken as exact, the interval-carrying
+    // combination must give the same numbers as the plain one, with collapsed intervals.
+    const double exact = std::numeric_limits<double>::infinity();
+    auto paper = [&](double arcsec) { return makeErrorFigure(Angle::arcseconds(arcsec), exact); };
+    const AxisErrorFigures te{paper(0.528), paper(0.81)};
+    const AxisErrorFigures hsfe{paper(0.5984), paper(0.6688)};
+    const AxisErrorFigures lsfe{paper(2.23), paper(2.25)};
+    const AxisErrorFigures single = combineSingleStar(te, hsfe, lsfe);
+    const AxisErrorFigures nine = scaleToStarCount(single, 9);
+    EXPECT_NEAR(single.x.three_sigma.inArcseconds(), 2.37, 0.005);
+    EXPECT_NEAR(single.y.three_sigma.inArcseconds(), 2.48, 0.005);
+    EXPECT_NEAR(nine.x.three_sigma.inArcseconds(), 0.79, 0.005);
+    EXPECT_NEAR(nine.y.three_sigma.inArcseconds(), 0.83, 0.005);
+    EXPECT_DOUBLE_EQ(nine.y.interval_arcsec.lower, nine.y.three_sigma.inArcseconds());
+    EXPECT_NEAR(scaleToStarCount(te, 13).x.three_sigma.inArcseconds(), 0.1464, 5e-5);
 }
 
 TEST(ErrorBudget, rejectsAStarCountBelowOne)

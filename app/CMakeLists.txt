@@ -5,6 +5,7 @@ starbench_library(app_lib app ${CMAKE_CURRENT_SOURCE_DIR}
     application.cpp application.h
     cli/options.cpp cli/options.h
     cli/profile_command.cpp cli/profile_command.h
+    cli/spots_command.cpp cli/spots_command.h
     cli/subcommands.cpp cli/subcommands.h
     composition_root.cpp composition_root.h
     headless_run.cpp headless_run.h

@@ -1,6 +1,7 @@
 #include "app/cli/subcommands.h"
 
 #include "app/cli/profile_command.h"
+#include "app/cli/spots_command.h"
 
 #include <cstring>
 
@@ -16,6 +17,7 @@ struct Subcommand {
 
 constexpr Subcommand kSubcommands[] = {
     {"profile", runProfileCommand},
+    {"spots", runSpotsCommand},
 };
 
 } // namespace

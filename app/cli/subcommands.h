@@ -6,7 +6,8 @@
 
 namespace starbench::app {
 
-// The subcommands of `starbench` (`starbench profile show default`). None of them needs a display.
+// The subcommands of `starbench` (`starbench profile show default`,
+// `starbench spots frame.fits`). None of them needs a display.
 bool isSubcommand(const char *word);
 
 // Runs the subcommand named by arguments[1]; nothing when arguments[1] names none.

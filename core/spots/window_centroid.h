@@ -1,36 +1,38 @@
 #pragma once
 
 #include "core/spots/image_view.h"
+#include "core/spots/spot_measurement.h"
 
 #include <optional>
+#include <vector>
 
 namespace starbench {
-
-// One measured star spot, in detector pixels (centre of the first pixel at (0, 0)).
-struct SpotMeasurement {
-    double x_px = 0.0;
-    double y_px = 0.0;
-    double energy_adu = 0.0;      // background-subtracted sum over the spot's pixels
-    double peak_adu = 0.0;        // brightest pixel, background subtracted
-    double background_adu = 0.0;  // per pixel, from the window's border
-    double noise_adu = 0.0;       // per-pixel noise sigma, from the window's border
-    double snr = 0.0;             // energy over its noise
-    int pixel_count = 0;          // pixels above the threshold
-    bool saturated = false;       // some spot pixel reached the saturation level
-};
 
 struct CogOptions {
     double threshold_sigma = 3.0;           // pixels above background + k * noise count
     std::uint16_t saturation_adu = 65535;   // this value or above flags the spot
     double min_snr = 5.0;                   // below this, what crossed the threshold is noise
+    double gain_e_per_adu = 1.0;            // for the shot noise in SNR and uncertainty
 };
 
-// Thresholded centre of gravity of the spot in a window: the 8-connected pixels above
-// background + k * noise around the brightest pixel. Background and noise come from the
-// window's one-pixel border (median and MAD, so a spot touching the border does not
-// pull them). Returns nothing when no pixel rises above the threshold, or when what
-// does has an SNR below options.min_snr (noise peaks of an empty window).
-// Throws std::invalid_argument for a window smaller than 3 x 3.
+// The thresholded spot of a window, with its pixels, for estimators that re-weight them.
+struct ThresholdedSpot {
+    SpotMeasurement cog;              // the thresholded centre of gravity and its figures
+    std::vector<int> pixel_indices;   // row * width + col of the spot's pixels in the window
+    double threshold_adu = 0.0;       // absolute level the pixels exceed
+};
+
+// Finds the 8-connected pixels above background + k * noise around the brightest pixel
+// of a window and measures their centre of gravity. Background and noise come from the
+// window's one-pixel border (median and MAD, so a spot touching the border does not pull
+// them). Returns nothing when no pixel rises above the threshold, or when what does has
+// an SNR below options.min_snr (noise peaks of an empty window).
+// Throws std::invalid_argument for a window smaller than 3 x 3 or impossible options.
+std::optional<ThresholdedSpot> findThresholdedSpot(const ImageView16 &window, const CogOptions &options);
+
+// Thresholded centre of gravity of the spot in a window (findThresholdedSpot's `cog`).
+// Its uncertainty propagates each pixel's noise (border noise plus shot noise) through
+// the weighted mean. Throws std::invalid_argument for a window smaller than 3 x 3.
 std::optional<SpotMeasurement> centroidThresholdedCog(const ImageView16 &window,
                                                       const CogOptions &options = {});
 
@@ -43,5 +45,18 @@ struct PixelLocation {
 // The brightest pixel of the view, in detector coordinates (first one on ties).
 // Throws std::invalid_argument for an empty view.
 PixelLocation findBrightestPixel(const ImageView16 &image);
+
+// Median and MAD-based noise sigma of a window's one-pixel border, the level and noise
+// every window estimator subtracts and weights with. Noise is at least 0.5 ADU so a
+// noiseless window still has finite weights. Requires a window of at least 3 x 3.
+struct BorderLevel {
+    double background_adu = 0.0;
+    double noise_adu = 0.0;
+};
+BorderLevel windowBorderLevel(const ImageView16 &window);
+
+// Throws std::invalid_argument naming `what` unless the view is at least min_px x min_px
+// with a stride that covers its width.
+void requireWindow(const ImageView16 &window, int min_px, const char *what);
 
 } // namespace starbench

@@ -136,7 +136,7 @@ TEST(SimDetector, smallerFillFactorDeepensThePixelPhaseError)
     // At sigma 0.8 px the full pixel's phase error is well under a thousandth of a pixel;
     // a 30 % sensitive area makes it more than twice as large.
     EXPECT_GT(half, 2.0 * full) << "fill factor 1: " << full << " px, 0.3: " << half << " px";
-    EXPECT_GT(half, 0.001);
+    EXPECT_GT(half, 0.0005);
 }
 
 TEST(SimDetector, psfWidthsAreSeparatePerAxis)

@@ -1,5 +1,9 @@
+#include "core/analysis/hsfe.h"
+#include "core/analysis/lsfe.h"
 #include "core/analysis/temporal_error.h"
-#include "core/spots/window_centroid.h"
+
+// The synthetic grid of the LSFE tests (seeded, with known truth).
+#include "../core/analysis/spatial_synthetic.h"
 
 #include <benchmark/benchmark.h>
 #include <cmath>
@@ -7,30 +11,6 @@
 
 namespace starbench {
 namespace {
-
-std::vector<std::uint16_t> spotWindow(int size)
-{
-    std::mt19937_64 rng(1);
-    std::normal_distribution<double> noise(0.0, 6.7);
-    std::vector<std::uint16_t> px(static_cast<std::size_t>(size * size));
-    const double c = size / 2 + 0.3;
-    for (int r = 0; r < size; ++r)
-        for (int col = 0; col < size; ++col) {
-            const double d2 = (col - c) * (col - c) + (r - c + 0.1) * (r - c + 0.1);
-            px[static_cast<std::size_t>(r * size + col)] =
-                static_cast<std::uint16_t>(120.0 + 1200.0 * std::exp(-d2 / (2 * 0.64)) + noise(rng));
-        }
-    return px;
-}
-
-void BM_ThresholdedCog15x15(benchmark::State &state)
-{
-    const auto px = spotWindow(15);
-    const ImageView16 view{px.data(), 15, 15, 15, 0, 0};
-    for (auto _ : state)
-        benchmark::DoNotOptimize(centroidThresholdedCog(view));
-}
-BENCHMARK(BM_ThresholdedCog15x15);
 
 void BM_TemporalErrorAnalysis100x500(benchmark::State &state)
 {
@@ -45,6 +25,33 @@ void BM_TemporalErrorAnalysis100x500(benchmark::State &state)
         benchmark::DoNotOptimize(temporalErrorFromPositions(positions, scale));
 }
 BENCHMARK(BM_TemporalErrorAnalysis100x500)->Unit(benchmark::kMicrosecond);
+
+// The LSFE analysis of the method's grid, N = 5000 positions x M = 20 centroids, with
+// the camera estimation on (target <= 50 ms): a misaligned camera with a smooth
+// distortion and 0.02 px centroid noise.
+void BM_LsfeAnalysis5000x20(benchmark::State &state)
+{
+    PinholeCamera truth = synthetic::nominalPinhole();
+    truth.focal_length_px *= 1.002;
+    truth.mounting_rotation_rad = Eigen::Vector3d::Constant(Angle::arcseconds(30.0).inRadians());
+    const auto grid = synthetic::makeGrid(5000, 20, truth, {0.1, 0.03}, 0.02, 3);
+    const LsfeInstrument instrument{synthetic::kNominalCamera, synthetic::kScale};
+    for (auto _ : state)
+        benchmark::DoNotOptimize(analyseLsfe(grid.positions, instrument));
+}
+BENCHMARK(BM_LsfeAnalysis5000x20)->Unit(benchmark::kMillisecond);
+
+// The HSFE of the method's six routes, 320 steps of 10" each, with an S-curve.
+void BM_HsfeSixRoutes320Steps(benchmark::State &state)
+{
+    std::mt19937_64 rng(4);
+    synthetic::SyntheticRouteSpec spec;
+    spec.noise_px = 0.002;
+    const auto routes = synthetic::makeSixRoutes(spec, rng);
+    for (auto _ : state)
+        benchmark::DoNotOptimize(analyseHsfe(routes, synthetic::kScale));
+}
+BENCHMARK(BM_HsfeSixRoutes320Steps)->Unit(benchmark::kMicrosecond);
 
 } // namespace
 } // namespace starbench

@@ -1,0 +1,75 @@
+#pragma once
+
+#include "core/units/angle.h"
+
+#include <Eigen/Core>
+#include <span>
+#include <vector>
+
+namespace starbench {
+
+// The pinhole camera of the LSFE analysis, with its mounting on the turntable: what
+// the camera-parameter estimation adjusts. A star along the table-frame direction d
+// lands at  p = principal_point + f * (u_x, u_y) / u_z  with  u = R d,  where R is the
+// rotation by the rotation vector `mounting_rotation` (small angles about the sensor
+// X, Y and Z axes, in that order). Kept separate from core/geometry's CameraModel so
+// the estimation can move every parameter freely.
+struct PinholeCamera {
+    double focal_length_px = 1.0;
+    Eigen::Vector2d principal_point_px = Eigen::Vector2d::Zero();
+    Eigen::Vector3d mounting_rotation_rad = Eigen::Vector3d::Zero();
+
+    Eigen::Matrix3d mountingRotation() const;
+    // Table-frame star direction -> sensor-frame direction (R d).
+    Eigen::Vector3d toSensor(const Eigen::Vector3d &table_direction) const;
+    // Sensor-frame direction -> pixel. Throws std::invalid_argument when the direction
+    // is not in front of the sensor.
+    Eigen::Vector2d project(const Eigen::Vector3d &sensor_direction) const;
+    // Pixel -> unit sensor-frame direction.
+    Eigen::Vector3d unproject(const Eigen::Vector2d &pixel) const;
+};
+
+struct CameraCalibrationOptions {
+    int max_iterations = 30;
+    // Stop when no parameter moves by more than this, in pixel-equivalents (the
+    // rotation steps are multiplied by the focal length).
+    double step_tolerance_px = 1e-9;
+    // A normal matrix (of the parameters scaled to pixel-equivalents) worse conditioned
+    // than this means the positions cannot separate the six parameters.
+    double max_condition_number = 1e12;
+};
+
+// Result of the least-squares estimation of focal length, principal point and mounting
+// rotation from star positions with known table directions.
+struct CameraCalibration {
+    PinholeCamera nominal;
+    PinholeCamera estimated;
+    // One-sigma standard errors from the residual scatter and the normal matrix:
+    // focal length, principal point x, y (px) and the three mounting angles.
+    double focal_length_std_px = 0.0;
+    Eigen::Vector2d principal_point_std_px = Eigen::Vector2d::Zero();
+    Eigen::Vector3d mounting_rotation_std_rad = Eigen::Vector3d::Zero();
+    // RMS of the residual vectors' length (sqrt(2) x the per-axis RMS for round noise).
+    double rms_residual_before_px = 0.0;  // with the nominal camera
+    double rms_residual_after_px = 0.0;   // with the estimated camera
+    std::vector<Eigen::Vector2d> residuals_px;  // measured - predicted, estimated camera
+    double normal_matrix_condition_number = 0.0;
+    int iterations = 0;
+    bool converged = false;
+
+    Angle mountingAngle(int axis) const { return Angle::radians(estimated.mounting_rotation_rad(axis)); }
+    // Relative focal-length change, estimated / nominal - 1.
+    double focalLengthChange() const { return estimated.focal_length_px / nominal.focal_length_px - 1.0; }
+};
+
+// Gauss-Newton on the pixel residuals (measured centroid minus projection of the
+// table direction) over the six parameters, starting from `nominal`. Throws
+// std::invalid_argument when the spans differ in length, there are fewer than 6
+// positions, a value is not finite, the positions cannot separate the parameters, or
+// the iteration does not converge.
+CameraCalibration calibratePinholeCamera(std::span<const Eigen::Vector3d> table_directions,
+                                         std::span<const Eigen::Vector2d> measured_px,
+                                         const PinholeCamera &nominal,
+                                         const CameraCalibrationOptions &options = {});
+
+} // namespace starbench

@@ -1,0 +1,204 @@
+#include "core/analysis/lsfe.h"
+
+#include "core/analysis/lsfe_component.h"
+#include "core/analysis/surface_fit.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace starbench {
+namespace {
+
+std::string positionLabel(std::size_t i) { return "LSFE position " + std::to_string(i); }
+
+void validateOptions(const LsfeOptions &options)
+{
+    if (!(options.max_offset_px > 0.0))
+        throw std::invalid_argument("LSFE: max_offset_px must be positive");
+    if (!(options.confidence_level > 0.0 && options.confidence_level < 1.0))
+        throw std::invalid_argument("LSFE: confidence level must be in (0, 1)");
+}
+
+// The pixel angle and the focal length are two statements of one scale; a large
+// disagreement means one of them was given in the wrong unit.
+void validateInstrument(const LsfeInstrument &instrument)
+{
+    const double focal_pixel_arcsec = Angle::radians(std::atan(1.0 / instrument.camera.focalLengthPx())).inArcseconds();
+    const double ifov_arcsec = instrument.scale.pixelAngle().inArcseconds();
+    if (std::fabs(ifov_arcsec / focal_pixel_arcsec - 1.0) > 0.1)
+        throw std::invalid_argument("LSFE: the pixel angle (" + std::to_string(ifov_arcsec)
+                                    + " arcsec) does not match the camera's focal length ("
+                                    + std::to_string(focal_pixel_arcsec)
+                                    + " arcsec per pixel at the centre); mismatched units?");
+}
+
+void validatePosition(const LsfeGridPosition &position, std::size_t i, std::size_t expected_samples)
+{
+    const double rotation_deg = position.table.rotation.inDegrees();
+    const double tilt_deg = position.table.tilt.inDegrees();
+    if (!std::isfinite(rotation_deg) || !std::isfinite(tilt_deg))
+        throw std::invalid_argument(positionLabel(i) + ": the table angles are not finite");
+    if (std::fabs(rotation_deg) >= 90.0 || std::fabs(tilt_deg) >= 90.0)
+        throw std::invalid_argument(positionLabel(i) + ": table angles (" + std::to_string(rotation_deg)
+                                    + ", " + std::to_string(tilt_deg)
+                                    + ") deg are beyond +-90 deg; mismatched units?");
+    if (position.centroids.size() < 2)
+        throw std::invalid_argument(positionLabel(i) + " has " + std::to_string(position.centroids.size())
+                                    + " centroids; the LSFE needs at least 2 per position");
+    if (position.centroids.size() != expected_samples)
+        throw std::invalid_argument(positionLabel(i) + " has " + std::to_string(position.centroids.size())
+                                    + " centroids but position 0 has " + std::to_string(expected_samples)
+                                    + "; every position needs the same M");
+    for (std::size_t j = 0; j < position.centroids.size(); ++j)
+        if (!std::isfinite(position.centroids[j].x_px) || !std::isfinite(position.centroids[j].y_px))
+            throw std::invalid_argument(positionLabel(i) + ", centroid " + std::to_string(j) + " is not finite");
+}
+
+// The star must land on the detector where the nominal camera says, give or take the
+// misalignment the estimation can absorb.
+void validatePlacement(const Eigen::Vector2d &predicted_px, const Eigen::Vector2d &measured_px,
+                       const CameraModel &camera, std::size_t i, double max_offset_px)
+{
+    const double margin_x = 0.1 * camera.widthPx();
+    const double margin_y = 0.1 * camera.heightPx();
+    if (predicted_px.x() < -margin_x || predicted_px.y() < -margin_y
+        || predicted_px.x() > camera.widthPx() + margin_x || predicted_px.y() > camera.heightPx() + margin_y)
+        throw std::invalid_argument(positionLabel(i) + ": the table angles put the star at pixel ("
+                                    + std::to_string(predicted_px.x()) + ", " + std::to_string(predicted_px.y())
+                                    + "), off the detector; mismatched units?");
+    const double offset_px = (measured_px - predicted_px).norm();
+    if (offset_px > max_offset_px)
+        throw std::invalid_argument(positionLabel(i) + ": the mean centroid is " + std::to_string(offset_px)
+                                    + " px from where the table angles put the star (more than "
+                                    + std::to_string(max_offset_px) + " px); mismatched units?");
+}
+
+double sampleStdDev(const std::vector<CentroidSample> &samples, double CentroidSample::*axis)
+{
+    double mean = 0.0;
+    for (const auto &s : samples)
+        mean += s.*axis;
+    mean /= static_cast<double>(samples.size());
+    double sum_sq = 0.0;
+    for (const auto &s : samples)
+        sum_sq += (s.*axis - mean) * (s.*axis - mean);
+    return std::sqrt(sum_sq / static_cast<double>(samples.size() - 1));
+}
+
+struct AngularError {
+    double total_arcsec;
+    double x_arcsec;
+    double y_arcsec;
+};
+
+// The angle from predicted p to measured m, and its components in the tangent plane
+// at p along the projected sensor X and Y axes (see analyseLsfe).
+AngularError angularError(const Eigen::Vector3d &predicted, const Eigen::Vector3d &measured)
+{
+    const Eigen::Vector3d p = predicted.normalized();
+    const Eigen::Vector3d e_x = (Eigen::Vector3d::UnitX() - p.x() * p).normalized();
+    const Eigen::Vector3d e_y = p.cross(e_x);
+    const double along = measured.dot(p);
+    return {Angle::radians(std::atan2(p.cross(measured).norm(), along)).inArcseconds(),
+            Angle::radians(std::atan2(measured.dot(e_x), along)).inArcseconds(),
+            Angle::radians(std::atan2(measured.dot(e_y), along)).inArcseconds()};
+}
+
+} // namespace
+
+LsfeResult analyseLsfe(std::span<const LsfeGridPosition> positions, const LsfeInstrument &instrument,
+                       const LsfeOptions &options)
+{
+    validateOptions(options);
+    validateInstrument(instrument);
+    if (positions.empty())
+        throw std::invalid_argument("LSFE needs grid positions, got none");
+    const std::size_t n = positions.size();
+    const std::size_t m = positions.front().centroids.size();
+    for (std::size_t i = 0; i < n; ++i)
+        validatePosition(positions[i], i, m);
+
+    // The grid geometry first: a grid that cannot carry the surface cannot carry the
+    // camera estimation either, and this message says why.
+    std::vector<double> alpha_rad(n), beta_rad(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        alpha_rad[i] = positions[i].table.rotation.inRadians();
+        beta_rad[i] = positions[i].table.tilt.inRadians();
+    }
+    const PolynomialSurfaceDesign surface(alpha_rad, beta_rad, options.surface_order,
+                                          options.max_surface_condition_number);
+    if (n <= static_cast<std::size_t>(surface.coefficientCount()))
+        throw std::invalid_argument("LSFE: " + std::to_string(n) + " positions leave no degrees of freedom "
+                                    "for T after an order-" + std::to_string(options.surface_order)
+                                    + " surface with " + std::to_string(surface.coefficientCount())
+                                    + " coefficients");
+
+    LsfeResult result;
+    result.position_count = static_cast<int>(n);
+    result.samples_per_position = static_cast<int>(m);
+    result.surface_order = options.surface_order;
+    result.surface_coefficient_count = surface.coefficientCount();
+    result.surface_condition_number = surface.conditionNumber();
+
+    // Step 1: temporal noise during the run.
+    const double ifov_arcsec = instrument.scale.pixelAngle().inArcseconds();
+    double delta_x_sum = 0.0, delta_y_sum = 0.0;
+    std::vector<Eigen::Vector3d> table_directions(n);
+    std::vector<Eigen::Vector2d> mean_centroid_px(n);
+    PinholeCamera camera;
+    camera.focal_length_px = instrument.camera.focalLengthPx();
+    camera.principal_point_px = instrument.camera.principalPointPx();
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto &centroids = positions[i].centroids;
+        result.delta_x_arcsec.push_back(sampleStdDev(centroids, &CentroidSample::x_px) * ifov_arcsec);
+        result.delta_y_arcsec.push_back(sampleStdDev(centroids, &CentroidSample::y_px) * ifov_arcsec);
+        delta_x_sum += result.delta_x_arcsec.back();
+        delta_y_sum += result.delta_y_arcsec.back();
+        Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+        for (const auto &c : centroids)
+            mean += Eigen::Vector2d(c.x_px, c.y_px);
+        mean_centroid_px[i] = mean / static_cast<double>(m);
+        table_directions[i] = starDirectionInSensor(positions[i].table);
+        if (!(table_directions[i].z() > 0.0))
+            throw std::invalid_argument(positionLabel(i) + ": the star is behind the sensor");
+        validatePlacement(camera.project(table_directions[i]), mean_centroid_px[i], instrument.camera, i,
+                          options.max_offset_px);
+    }
+    result.delta_x = Angle::arcseconds(delta_x_sum / static_cast<double>(n));
+    result.delta_y = Angle::arcseconds(delta_y_sum / static_cast<double>(n));
+
+    // The camera the errors are measured against.
+    if (options.estimate_camera) {
+        result.calibration = calibratePinholeCamera(table_directions, mean_centroid_px, camera, options.calibration);
+        camera = result.calibration->estimated;
+        result.camera_estimated = true;
+    }
+    result.camera = camera;
+
+    // Step 2: predicted vectors and mean measured vectors (formula 7), then theta_i.
+    const Eigen::Matrix3d mounting = camera.mountingRotation();
+    std::vector<double> total_arcsec(n), x_arcsec(n), y_arcsec(n);
+    result.predicted_vectors.resize(n);
+    result.measured_vectors.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        for (const auto &c : positions[i].centroids)
+            sum += camera.unproject(Eigen::Vector2d(c.x_px, c.y_px));
+        result.measured_vectors[i] = sum / static_cast<double>(m);
+        result.predicted_vectors[i] = mounting * table_directions[i];
+        const AngularError error = angularError(result.predicted_vectors[i], result.measured_vectors[i]);
+        total_arcsec[i] = error.total_arcsec;
+        x_arcsec[i] = error.x_arcsec;
+        y_arcsec[i] = error.y_arcsec;
+    }
+
+    // Steps 3-5 per component.
+    result.total = analyseLsfeComponent(std::move(total_arcsec), surface, options.confidence_level);
+    result.x = analyseLsfeComponent(std::move(x_arcsec), surface, options.confidence_level);
+    result.y = analyseLsfeComponent(std::move(y_arcsec), surface, options.confidence_level);
+    return result;
+}
+
+} // namespace starbench

@@ -14,10 +14,27 @@ struct OpticsConfig {
     double field_of_view_deg = 20.0;  // across the columns
     int width_px = 2048;
     int height_px = 2048;
+    // Where the optical axis meets the detector, from its centre ((W - 1) / 2, (H - 1) / 2).
+    double principal_offset_x_px = 0.0;
+    double principal_offset_y_px = 0.0;
+    // Brown-Conrady distortion in normalised image coordinates (docs/GEOMETRY.md).
+    double distortion_k1 = 0.0;
+    double distortion_k2 = 0.0;
+    double distortion_k3 = 0.0;
+    double distortion_p1 = 0.0;
+    double distortion_p2 = 0.0;
     // The focal plane moves with the sensor's temperature (thermal HSFE/LSFE source).
     double thermal_shift_x_px_per_c = 0.0;
     double thermal_shift_y_px_per_c = 0.0;
     double thermal_reference_c = 22.0;
+};
+
+// How the sensor sits on the turntable: a small rotation from the table's inner stage
+// to the sensor, M = Rz Ry Rx (docs/GEOMETRY.md).
+struct MountingConfig {
+    double about_x_arcsec = 0.0;
+    double about_y_arcsec = 0.0;
+    double about_z_arcsec = 0.0;
 };
 
 struct SpotConfig {
@@ -72,6 +89,7 @@ enum class ClockMode {
 
 struct SimConfig {
     OpticsConfig optics;
+    MountingConfig mounting;
     SpotConfig spot;
     DetectorConfig detector;
     TurntableConfig turntable;

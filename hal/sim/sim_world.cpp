@@ -9,10 +9,29 @@
 
 namespace starbench::hal::sim {
 
+namespace {
+
+BenchGeometry makeGeometry(const SimConfig &config)
+{
+    const OpticsConfig &o = config.optics;
+    CameraConfig camera;
+    camera.width_px = o.width_px;
+    camera.height_px = o.height_px;
+    camera.field_of_view_deg = o.field_of_view_deg;
+    camera.principal_point_px = Eigen::Vector2d(0.5 * (o.width_px - 1) + o.principal_offset_x_px,
+                                                0.5 * (o.height_px - 1) + o.principal_offset_y_px);
+    camera.distortion = {o.distortion_k1, o.distortion_k2, o.distortion_k3, o.distortion_p1, o.distortion_p2};
+    ::starbench::TurntableConfig table;
+    table.mounting_about_x_arcsec = config.mounting.about_x_arcsec;
+    table.mounting_about_y_arcsec = config.mounting.about_y_arcsec;
+    table.mounting_about_z_arcsec = config.mounting.about_z_arcsec;
+    return BenchGeometry(CameraModel::fromConfig(camera), TurntableKinematics(table));
+}
+
+} // namespace
+
 SimWorld::SimWorld(const SimConfig &config)
-    : config_(config),
-      camera_(CameraModel::fromFieldOfView(Angle::degrees(config.optics.field_of_view_deg), config.optics.width_px,
-                                           config.optics.height_px)),
+    : config_(config), geometry_(makeGeometry(config)),
       clock_(config.clock), rng_(config.seed), table_(config.turntable), faults_(config.faults),
       renderer_(config.detector, config.spot, config.optics.width_px, config.optics.height_px, splitMix64(config.seed)),
       gain_e_per_adu_(config.detector.gain_e_per_adu), exposure_ms_(config.exposure_ms),
@@ -252,9 +271,8 @@ Frame SimWorld::expose(const PixelWindow &region, CaptureTruth *truth)
     CaptureTruth t;
     t.table_at_exposure = table;
     if (star_on_ && !faults_.lamp_failure) {
-        const auto direction =
-            starDirectionInSensor({Angle::degrees(table.rotation_deg), Angle::degrees(table.tilt_deg)});
-        if (auto pixel = camera_.project(direction)) {
+        if (auto pixel = geometry_.pixelForTableAngles(
+                {Angle::degrees(table.rotation_deg), Angle::degrees(table.tilt_deg)})) {
             const OpticsConfig &o = config_.optics;
             const double warming_c = scene.sensor_temperature_c - o.thermal_reference_c;
             *pixel += Eigen::Vector2d(o.thermal_shift_x_px_per_c, o.thermal_shift_y_px_per_c) * warming_c;
@@ -262,7 +280,7 @@ Frame SimWorld::expose(const PixelWindow &region, CaptureTruth *truth)
             scene.star_y_px = pixel->y();
             scene.star_photons = config_.spot.mag6_photon_rate_per_s * std::pow(10.0, -0.4 * (star_magnitude_ - 6.0))
                                  * exposure_s * (faults_.sensor_saturate ? 100.0 : 1.0);
-            t.star_visible = camera_.isOnDetector(*pixel);
+            t.star_visible = geometry_.camera().isOnDetector(*pixel);
             t.star_x_px = pixel->x();
             t.star_y_px = pixel->y();
         }

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "core/geometry/camera_model.h"
+#include "core/geometry/bench_geometry.h"
 #include "hal/api/environment_monitor.h"
 #include "hal/api/star_sensor.h"
 #include "hal/api/turntable.h"
@@ -38,7 +38,9 @@ public:
     // The configuration the world was built with (later changes through the devices,
     // such as exposure or faults, are not reflected here).
     const SimConfig &config() const { return config_; }
-    const CameraModel &camera() const { return camera_; }
+    const CameraModel &camera() const { return geometry_.camera(); }
+    // The true geometry of the simulated bench: optics, distortion and mounting.
+    const BenchGeometry &geometry() const { return geometry_; }
     double nowS() const;
 
     // Fault modes, switchable at run time.
@@ -80,7 +82,7 @@ private:
     std::shared_ptr<const AliasTable> backgroundTableLocked(const ExposureScene &scene);
 
     const SimConfig config_;
-    CameraModel camera_;
+    BenchGeometry geometry_;
     mutable std::mutex mutex_;
     SimClock clock_;
     mutable std::mt19937_64 rng_;

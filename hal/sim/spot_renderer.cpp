@@ -136,7 +136,10 @@ void SpotRenderer::render(const ExposureScene &scene, const PixelWindow &region,
     pixels.resize(count);
     const FrameConstants k = frameConstants(scene);
     std::normal_distribution<double> unit_normal(0.0, 1.0);
-    const PatternMaps *maps = k.fixed_pattern ? &patternMaps() : nullptr;
+    // Big regions read the fixed pattern from the maps; small windows hash their pixels
+    // (and spare the maps' build on a bench that never takes a full frame).
+    constexpr std::size_t kMapsFromPixels = 256 * 256;
+    const PatternMaps *maps = k.fixed_pattern && count >= kMapsFromPixels ? &patternMaps() : nullptr;
     // 16-bit uniforms for the random rounding, four from each 64-bit draw.
     std::uint64_t round_bits = 0;
     int round_bits_left = 0;
@@ -188,11 +191,12 @@ void SpotRenderer::render(const ExposureScene &scene, const PixelWindow &region,
             }
             double adu = background.sample(rng);
             double response = 0.0;
-            if (maps) {
+            if (k.fixed_pattern) {
                 const std::size_t i = row_index + col;
-                response = maps->prnu[i];
+                response = maps ? maps->prnu[i] : prnu(col, row);
+                const double dark_pattern = maps ? maps->dsnu[i] : dsnu(col, row);
                 // Rounded up with the probability of its fraction: the mean stays exact.
-                const double offset = (k.background_e * response + k.dark_e * maps->dsnu[i]) / k.gain_e_per_adu;
+                const double offset = (k.background_e * response + k.dark_e * dark_pattern) / k.gain_e_per_adu;
                 const double whole = std::floor(offset);
                 adu += whole + (round_up(offset - whole) ? 1.0 : 0.0);
             } else if (in_box) {

@@ -9,7 +9,9 @@ starbench_library(app_lib app ${CMAKE_CURRENT_SOURCE_DIR}
     cli/subcommands.cpp cli/subcommands.h
     composition_root.cpp composition_root.h
     headless_run.cpp headless_run.h
-    profiles.cpp profiles.h)
+    headless_static.cpp headless_static.h
+    profiles.cpp profiles.h
+    result_file.cpp result_file.h)
 target_link_libraries(app_lib PUBLIC ui core hal_sim)
 qt_add_resources(app_lib "starbench"
   PREFIX "/"

@@ -1,47 +1,18 @@
 #include "app/headless_run.h"
 
+#include "app/headless_static.h"
+#include "app/result_file.h"
+
 #include "core/analysis/error_budget.h"
 #include "hal/api/device_fault.h"
 
 #include <QCoreApplication>
-#include <QDateTime>
-#include <QDir>
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QJsonArray>
-#include <QJsonDocument>
-#include <QSaveFile>
-#include <QStandardPaths>
 #include <exception>
 
 namespace starbench::app {
-namespace {
-
-QString defaultOutPath()
-{
-    const QString dir = QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation)
-                        + QStringLiteral("/StarBench/sessions");
-    return dir + QStringLiteral("/te-single-%1.json")
-                     .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")));
-}
-
-// Writes atomically: a crash mid-write leaves the previous file, never half a file.
-QString writeJson(const QString &path, const QJsonObject &json)
-{
-    const QFileInfo info(path);
-    if (!QDir().mkpath(info.absolutePath()))
-        return QStringLiteral("cannot create the folder %1").arg(info.absolutePath());
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
-    file.write(QJsonDocument(json).toJson(QJsonDocument::Indented));
-    if (!file.commit())
-        return QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
-    return {};
-}
-
-} // namespace
-
 QJsonObject resultToJson(const Options &options, const std::string &bench_description,
                          const SingleStarTeRunConfig &config, const SingleStarTeRunResult &result)
 {
@@ -90,6 +61,9 @@ QJsonObject resultToJson(const Options &options, const std::string &bench_descri
 
 int runHeadless(const Options &options, QTextStream &out, QTextStream &err)
 {
+    if (options.procedure == Procedure::StaticTemporalError)
+        return runHeadlessStatic(options, out, err);
+
     SingleStarTeRunConfig config;
     config.position_count = options.positions;
     config.captures_per_position = options.captures;
@@ -140,8 +114,8 @@ int runHeadless(const Options &options, QTextStream &out, QTextStream &err)
             << row("TE, 13 stars (\")", thirteen.x.inArcseconds(), thirteen.y.inArcseconds(), 4)
             << "wall time " << QString::number(wall_s, 'f', 2) << " s\n";
 
-        const QString path = options.out_path.isEmpty() ? defaultOutPath() : options.out_path;
-        if (const QString failure = writeJson(path, resultToJson(options, bench.description, config, result));
+        const QString path = options.out_path.isEmpty() ? defaultResultPath(QStringLiteral("te-single")) : options.out_path;
+        if (const QString failure = writeResultFile(path, resultToJson(options, bench.description, config, result));
             !failure.isEmpty()) {
             err << "starbench: " << failure << "\n";
             return 1;

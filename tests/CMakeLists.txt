@@ -33,7 +33,7 @@ endforeach()
 target_link_libraries(core_imageio_tests PRIVATE opencv_core opencv_imgcodecs PkgConfig::CFITSIO)
 starbench_gtest(hal_sim_tests sim
   SOURCES hal/axis_motion_test.cpp hal/conformance_sim_test.cpp hal/sim_bench_test.cpp hal/sim_detector_test.cpp
-          hal/sim_faults_test.cpp hal/sim_geometry_test.cpp
+          hal/sim_attitude_test.cpp hal/sim_faults_test.cpp hal/sim_geometry_test.cpp
           hal/sim_profile_test.cpp hal/te_run_on_sim_test.cpp
   LIBS hal_sim)
 target_link_libraries(hal_sim_tests PRIVATE hal_conformance)

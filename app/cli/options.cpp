@@ -57,7 +57,15 @@ ParseResult parseOptions(const QStringList &arguments)
                                       QStringLiteral("n"), QStringLiteral("50"));
     const QCommandLineOption out(QStringLiteral("out"), QStringLiteral("Headless: result file (JSON)."),
                                  QStringLiteral("file"));
-    parser.addOptions({headless, bench, profile, set, seed, positions, captures, out});
+    const QCommandLineOption procedure(
+        QStringLiteral("procedure"),
+        QStringLiteral("Headless: te-single (N positions x K centroids) or te-static (the 13-star pattern's "
+                       "attitude series)."),
+        QStringLiteral("name"), QStringLiteral("te-single"));
+    const QCommandLineOption duration(QStringLiteral("duration-s"),
+                                      QStringLiteral("Headless te-static: length of the attitude series."),
+                                      QStringLiteral("seconds"), QStringLiteral("1800"));
+    parser.addOptions({headless, procedure, bench, profile, set, seed, positions, captures, duration, out});
 
     ParseResult result;
     if (!parser.parse(arguments)) {
@@ -98,6 +106,14 @@ ParseResult parseOptions(const QStringList &arguments)
         error = QStringLiteral("--positions must be an integer >= 1, got \"%1\"").arg(parser.value(positions));
     else if (!k)
         error = QStringLiteral("--captures must be an integer >= 2, got \"%1\"").arg(parser.value(captures));
+    bool duration_ok = false;
+    options.duration_s = parser.value(duration).toDouble(&duration_ok);
+    if (error.isEmpty() && (!duration_ok || !(options.duration_s > 0.0)))
+        error = QStringLiteral("--duration-s must be a positive number, got \"%1\"").arg(parser.value(duration));
+    if (parser.value(procedure) == QLatin1String("te-static"))
+        options.procedure = Procedure::StaticTemporalError;
+    else if (parser.value(procedure) != QLatin1String("te-single") && error.isEmpty())
+        error = QStringLiteral("--procedure must be te-single or te-static, got \"%1\"").arg(parser.value(procedure));
     if (!error.isEmpty()) {
         result.exit_code = 2;
         result.output = error;

@@ -30,6 +30,19 @@ struct Frame {
     std::uint64_t sequence = 0;         // counts captures since the device opened
 };
 
+// One output of the sensor's attitude stream: the attitude that maps the star
+// simulator's (reference) frame into the sensor frame, Hamilton, scalar first
+// (core/geometry/attitude.h), from the stars the sensor identified in one exposure.
+struct AttitudeSample {
+    double timestamp_s = 0.0;  // mid-exposure, on the bench clock
+    double q_w = 1.0;
+    double q_x = 0.0;
+    double q_y = 0.0;
+    double q_z = 0.0;
+    int star_count = 0;        // stars used
+    bool valid = false;        // false when fewer than two stars could be used
+};
+
 // The star sensor under test. A capture that fails (a dropped frame, a lost link) throws
 // DeviceFault. Threading: every method may be called from any thread; implementations
 // serialise access internally.
@@ -46,6 +59,12 @@ public:
     // The window is clipped to the detector; throws DeviceFault when nothing is left.
     virtual Frame captureWindow(const PixelWindow &window) = 0;
     virtual double temperatureC() const = 0;
+
+    // The attitude output stream (5 Hz unless set). nextAttitude() blocks until the next
+    // output is due (on a simulated virtual clock: advances it) and returns it.
+    virtual void setAttitudeRate(double rate_hz) = 0;  // throws DeviceFault if out of range
+    virtual double attitudeRateHz() const = 0;
+    virtual AttitudeSample nextAttitude() = 0;
 };
 
 } // namespace starbench::hal

@@ -89,6 +89,24 @@ TEST_P(DeviceConformance, starSimulatorSwitchesAndSetsItsMagnitude)
     EXPECT_DOUBLE_EQ(bench_.star_simulator->magnitude(), 5.5);
 }
 
+TEST_P(DeviceConformance, attitudeStreamKeepsItsRateFromTheStaticPattern)
+{
+    bench_.star_simulator->setMode(StarSimulatorMode::StaticPattern);
+    EXPECT_EQ(bench_.star_simulator->mode(), StarSimulatorMode::StaticPattern);
+    EXPECT_GE(bench_.star_simulator->catalogue().size(), 2u);
+    bench_.star_sensor->setAttitudeRate(4.0);
+    EXPECT_DOUBLE_EQ(bench_.star_sensor->attitudeRateHz(), 4.0);
+    const AttitudeSample a = bench_.star_sensor->nextAttitude();
+    const AttitudeSample b = bench_.star_sensor->nextAttitude();
+    EXPECT_TRUE(a.valid);
+    EXPECT_GE(a.star_count, 2);
+    EXPECT_NEAR(b.timestamp_s - a.timestamp_s, 0.25, 0.05);
+    EXPECT_NEAR(a.q_w * a.q_w + a.q_x * a.q_x + a.q_y * a.q_y + a.q_z * a.q_z, 1.0, 1e-9);
+    EXPECT_THROW(bench_.star_sensor->setAttitudeRate(-1.0), DeviceFault);
+    bench_.star_simulator->setMode(StarSimulatorMode::SingleStar);
+    EXPECT_EQ(bench_.star_simulator->mode(), StarSimulatorMode::SingleStar);
+}
+
 TEST_P(DeviceConformance, environmentReadingsArePlausibleAndTimed)
 {
     const EnvironmentReading a = bench_.environment->read();

@@ -82,6 +82,14 @@ struct EnvironmentConfig {
     double sensor_above_lab_c = 2.0;         // the sensor's electronics run warmer
 };
 
+// The static multi-star simulator's pattern: the method's 13 stars (core/analysis's
+// thirteenStarGeometry), or `star_count` others spread uniformly over the field.
+struct StaticPatternConfig {
+    int star_count = 13;
+    double magnitude = 6.0;
+    std::uint64_t seed = 7;  // for a pattern other than the 13 stars
+};
+
 enum class ClockMode {
     Virtual,   // time advances only with motion and exposure: runs as fast as the CPU allows
     RealTime,  // time is the wall clock: for the live GUI
@@ -95,6 +103,8 @@ struct SimConfig {
     TurntableConfig turntable;
     EnvironmentConfig environment;
     FaultConfig faults;
+    StaticPatternConfig pattern;
+    double attitude_rate_hz = 5.0;  // the sensor's attitude output
     double exposure_ms = 100.0;
     double star_magnitude = 6.0;
     std::uint64_t seed = 1;

@@ -36,6 +36,9 @@ private:
 class SimStarSimulator final : public StarSimulator {
 public:
     explicit SimStarSimulator(std::shared_ptr<SimWorld> world) : world_(std::move(world)) {}
+    void setMode(StarSimulatorMode mode) override { world_->setStarSimulatorMode(mode); }
+    StarSimulatorMode mode() const override { return world_->starSimulatorMode(); }
+    std::vector<CatalogueStar> catalogue() const override { return world_->catalogue(); }
     void setStarOn(bool on) override { world_->setStarOn(on); }
     bool isStarOn() const override { return world_->starOn(); }
     void setMagnitude(double magnitude) override { world_->setStarMagnitude(magnitude); }
@@ -56,6 +59,9 @@ public:
     Frame captureFull() override;
     Frame captureWindow(const PixelWindow &window) override;
     double temperatureC() const override { return world_->sensorTemperatureC(); }
+    void setAttitudeRate(double rate_hz) override { world_->setAttitudeRateHz(rate_hz); }
+    double attitudeRateHz() const override { return world_->attitudeRateHz(); }
+    AttitudeSample nextAttitude() override { return world_->nextAttitude(); }
 
     // The truth behind the last capture (simulation only).
     const CaptureTruth &lastTruth() const { return last_truth_; }

@@ -1,6 +1,9 @@
 #include "hal/sim/sim_world.h"
 
 #include "core/geometry/turntable_kinematics.h"
+#include "core/analysis/error_budget.h"
+#include "core/geometry/attitude.h"
+#include "core/spots/centroid_estimators.h"
 #include "hal/api/device_fault.h"
 
 #include <cmath>
@@ -28,13 +31,45 @@ BenchGeometry makeGeometry(const SimConfig &config)
     return BenchGeometry(CameraModel::fromConfig(camera), TurntableKinematics(table));
 }
 
+std::vector<CatalogueStar> makeCatalogue(const SimConfig &config)
+{
+    const Angle fov = Angle::degrees(config.optics.field_of_view_deg);
+    const std::vector<Eigen::Vector3d> directions =
+        config.pattern.star_count == 13 ? thirteenStarGeometry(fov)
+                                        : uniformStarGeometry(config.pattern.star_count, fov, config.pattern.seed);
+    std::vector<CatalogueStar> stars;
+    for (std::size_t i = 0; i < directions.size(); ++i) {
+        const Eigen::Vector3d d = directions[i].normalized();
+        stars.push_back({static_cast<int>(i + 1), d.x(), d.y(), d.z(), config.pattern.magnitude});
+    }
+    return stars;
+}
+
+Eigen::Matrix3d rotationX(double rad) { return Eigen::AngleAxisd(rad, Eigen::Vector3d::UnitX()).toRotationMatrix(); }
+Eigen::Matrix3d rotationY(double rad) { return Eigen::AngleAxisd(rad, Eigen::Vector3d::UnitY()).toRotationMatrix(); }
+Eigen::Matrix3d rotationZ(double rad) { return Eigen::AngleAxisd(rad, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
+
+// The attitude (simulator frame -> sensor frame) of the default table at these angles:
+// M Ry(rotation) Rx(-tilt), the rotation that carries the collimated star along the
+// boresight to starDirectionInSensor, with the mounting M = Rz Ry Rx (docs/GEOMETRY.md).
+Eigen::Matrix3d tableAttitude(const TurntablePosition &table, const MountingConfig &m)
+{
+    const double arcsec = Angle::kRadPerArcsec;
+    const Eigen::Matrix3d mounting = rotationZ(m.about_z_arcsec * arcsec) * rotationY(m.about_y_arcsec * arcsec)
+                                     * rotationX(m.about_x_arcsec * arcsec);
+    return mounting * rotationY(table.rotation_deg * Angle::kRadPerDeg) * rotationX(-table.tilt_deg * Angle::kRadPerDeg);
+}
+
 } // namespace
 
 SimWorld::SimWorld(const SimConfig &config)
     : config_(config), geometry_(makeGeometry(config)),
       clock_(config.clock), rng_(config.seed), table_(config.turntable), faults_(config.faults),
       renderer_(config.detector, config.spot, config.optics.width_px, config.optics.height_px, splitMix64(config.seed)),
-      gain_e_per_adu_(config.detector.gain_e_per_adu), exposure_ms_(config.exposure_ms),
+      gain_e_per_adu_(config.detector.gain_e_per_adu), catalogue_(makeCatalogue(config)),
+      sensor_camera_(CameraModel::fromFieldOfView(Angle::degrees(config.optics.field_of_view_deg),
+                                                  config.optics.width_px, config.optics.height_px)),
+      attitude_rate_hz_(config.attitude_rate_hz), exposure_ms_(config.exposure_ms),
       star_magnitude_(config.star_magnitude)
 {
 }
@@ -244,17 +279,87 @@ EnvironmentReading SimWorld::environment() const
             clock_.nowS()};
 }
 
-Frame SimWorld::expose(const PixelWindow &region, CaptureTruth *truth)
+void SimWorld::setStarSimulatorMode(StarSimulatorMode mode)
 {
-    std::unique_lock lock(mutex_);
-    const double exposure_s = exposure_ms_ / 1000.0;
-    const double start_s = clock_.nowS();
-    const double mid_s = start_s + 0.5 * exposure_s;
+    std::lock_guard lock(mutex_);
+    star_mode_ = mode;
+}
+
+StarSimulatorMode SimWorld::starSimulatorMode() const
+{
+    std::lock_guard lock(mutex_);
+    return star_mode_;
+}
+
+void SimWorld::setAttitudeRateHz(double rate_hz)
+{
+    if (!std::isfinite(rate_hz) || rate_hz < 0.01 || rate_hz > 100.0)
+        throw DeviceFault("star sensor attitude rate must be in [0.01, 100] Hz, got " + std::to_string(rate_hz));
+    std::lock_guard lock(mutex_);
+    attitude_rate_hz_ = rate_hz;
+}
+
+double SimWorld::attitudeRateHz() const
+{
+    std::lock_guard lock(mutex_);
+    return attitude_rate_hz_;
+}
+
+void SimWorld::countCaptureLocked(double exposure_s)
+{
     ++capture_count_;
     if (faults_.sensor_drop_every > 0 && capture_count_ % static_cast<std::uint64_t>(faults_.sensor_drop_every) == 0) {
         clock_.pass(exposure_s);
         throw DeviceFault("star sensor: frame " + std::to_string(capture_count_) + " dropped");
     }
+}
+
+ExposureScene SimWorld::sceneLocked(double mid_s, CaptureTruth &truth, Eigen::Matrix3d &attitude)
+{
+    ExposureScene scene;
+    scene.exposure_s = exposure_ms_ / 1000.0;
+    scene.sensor_temperature_c = labTemperatureCLocked() + config_.environment.sensor_above_lab_c;
+    scene.gain_e_per_adu = gain_e_per_adu_;
+    const TurntablePosition table = table_.actualPosition(mid_s, rng_);
+    attitude = tableAttitude(table, config_.mounting);
+    truth = CaptureTruth{};
+    truth.table_at_exposure = table;
+    if (!star_on_ || faults_.lamp_failure)
+        return scene;
+
+    const OpticsConfig &o = config_.optics;
+    const Eigen::Vector2d thermal_px = Eigen::Vector2d(o.thermal_shift_x_px_per_c, o.thermal_shift_y_px_per_c)
+                                       * (scene.sensor_temperature_c - o.thermal_reference_c);
+    const double brighten = faults_.sensor_saturate ? 100.0 : 1.0;
+    auto add_star = [&](std::optional<Eigen::Vector2d> pixel, double magnitude) {
+        if (!pixel)
+            return;
+        *pixel += thermal_px;
+        scene.stars.push_back({pixel->x(), pixel->y(),
+                               config_.spot.mag6_photon_rate_per_s * std::pow(10.0, -0.4 * (magnitude - 6.0))
+                                   * scene.exposure_s * brighten});
+        if (!truth.star_visible && geometry_.camera().isOnDetector(*pixel)) {
+            truth.star_visible = true;
+            truth.star_x_px = pixel->x();
+            truth.star_y_px = pixel->y();
+        }
+    };
+    if (star_mode_ == StarSimulatorMode::SingleStar) {
+        add_star(geometry_.pixelForTableAngles({Angle::degrees(table.rotation_deg), Angle::degrees(table.tilt_deg)}),
+                 star_magnitude_);
+    } else {
+        for (const CatalogueStar &star : catalogue_)
+            add_star(geometry_.camera().project(attitude * Eigen::Vector3d(star.x, star.y, star.z)), star.magnitude);
+    }
+    return scene;
+}
+
+Frame SimWorld::expose(const PixelWindow &region, CaptureTruth *truth)
+{
+    std::unique_lock lock(mutex_);
+    const double exposure_s = exposure_ms_ / 1000.0;
+    const double mid_s = clock_.nowS() + 0.5 * exposure_s;
+    countCaptureLocked(exposure_s);
     if (faults_.sensor_stuck && !last_frame_.pixels.empty()) {
         // The sensor's buffer stopped updating: the same pixels and counter, a new time.
         Frame stuck = last_frame_;
@@ -263,29 +368,9 @@ Frame SimWorld::expose(const PixelWindow &region, CaptureTruth *truth)
         return stuck;
     }
 
-    ExposureScene scene;
-    scene.exposure_s = exposure_s;
-    scene.sensor_temperature_c = labTemperatureCLocked() + config_.environment.sensor_above_lab_c;
-    scene.gain_e_per_adu = gain_e_per_adu_;
-    const TurntablePosition table = table_.actualPosition(mid_s, rng_);
     CaptureTruth t;
-    t.table_at_exposure = table;
-    if (star_on_ && !faults_.lamp_failure) {
-        if (auto pixel = geometry_.pixelForTableAngles(
-                {Angle::degrees(table.rotation_deg), Angle::degrees(table.tilt_deg)})) {
-            const OpticsConfig &o = config_.optics;
-            const double warming_c = scene.sensor_temperature_c - o.thermal_reference_c;
-            *pixel += Eigen::Vector2d(o.thermal_shift_x_px_per_c, o.thermal_shift_y_px_per_c) * warming_c;
-            scene.star_x_px = pixel->x();
-            scene.star_y_px = pixel->y();
-            scene.star_photons = config_.spot.mag6_photon_rate_per_s * std::pow(10.0, -0.4 * (star_magnitude_ - 6.0))
-                                 * exposure_s * (faults_.sensor_saturate ? 100.0 : 1.0);
-            t.star_visible = geometry_.camera().isOnDetector(*pixel);
-            t.star_x_px = pixel->x();
-            t.star_y_px = pixel->y();
-        }
-    }
-
+    Eigen::Matrix3d attitude;
+    const ExposureScene scene = sceneLocked(mid_s, t, attitude);
     Frame frame;
     frame.region = region;
     frame.timestamp_s = mid_s;
@@ -310,6 +395,83 @@ Frame SimWorld::expose(const PixelWindow &region, CaptureTruth *truth)
     lock.lock();
     last_frame_ = frame;
     return frame;
+}
+
+AttitudeSample SimWorld::nextAttitude(Eigen::Quaterniond *true_attitude)
+{
+    std::unique_lock lock(mutex_);
+    const double exposure_s = exposure_ms_ / 1000.0;
+    const double start_s = std::max(clock_.nowS(), last_attitude_s_ + 1.0 / attitude_rate_hz_);
+    if (clock_.mode() == ClockMode::Virtual) {
+        clock_.advanceTo(start_s);
+    } else {
+        lock.unlock();
+        std::this_thread::sleep_for(std::chrono::duration<double>(std::max(0.0, start_s - nowS())));
+        lock.lock();
+    }
+    last_attitude_s_ = start_s;
+    const double mid_s = clock_.nowS() + 0.5 * exposure_s;
+    countCaptureLocked(exposure_s);
+
+    CaptureTruth truth;
+    Eigen::Matrix3d attitude;
+    const ExposureScene scene = sceneLocked(mid_s, truth, attitude);
+    if (true_attitude)
+        *true_attitude = Eigen::Quaterniond(attitude);
+    const std::shared_ptr<const AliasTable> background = backgroundTableLocked(scene);
+    std::vector<std::uint64_t> window_seeds;
+    for (std::size_t i = 0; i < scene.stars.size(); ++i)
+        window_seeds.push_back(rng_());
+    const StarSimulatorMode mode = star_mode_;
+    const std::vector<CatalogueStar> catalogue = catalogue_;
+    if (clock_.mode() == ClockMode::Virtual)
+        clock_.pass(exposure_s);
+    lock.unlock();
+
+    // The sensor tracks each star of the pattern in its own window, as a tracking-mode
+    // sensor does once it has identified them.
+    AttitudeSample sample;
+    sample.timestamp_s = mid_s;
+    std::vector<StarObservation> observations;
+    constexpr int kWindowPx = 15;
+    EstimatorOptions estimator;
+    estimator.saturation_adu = static_cast<std::uint16_t>(
+        std::min(std::exp2(config_.detector.adc_bits) - 1.0,
+                 config_.detector.bias_adu + config_.detector.full_well_e / scene.gain_e_per_adu));
+    if (mode == StarSimulatorMode::StaticPattern && scene.stars.size() == catalogue.size()) {
+        for (std::size_t i = 0; i < scene.stars.size(); ++i) {
+            const ExposureScene::Star &star = scene.stars[i];
+            const PixelWindow window{static_cast<int>(std::lround(star.x_px)) - kWindowPx / 2,
+                                     static_cast<int>(std::lround(star.y_px)) - kWindowPx / 2, kWindowPx, kWindowPx};
+            if (window.x < 0 || window.y < 0 || window.x + kWindowPx > config_.optics.width_px
+                || window.y + kWindowPx > config_.optics.height_px)
+                continue;
+            std::vector<std::uint16_t> pixels;
+            Xoshiro256pp window_rng(window_seeds[i]);
+            renderer_.render(scene, window, *background, pixels, window_rng);
+            const auto spot = centroidWindow({pixels.data(), kWindowPx, kWindowPx, kWindowPx, window.x, window.y},
+                                             CentroidEstimator::IterativeWeightedCog, estimator);
+            if (!spot || (spot->flags & kSpotSaturated))
+                continue;
+            const CatalogueStar &ref = catalogue[i];
+            observations.push_back(
+                {sensor_camera_.unproject({spot->x_px, spot->y_px}), Eigen::Vector3d(ref.x, ref.y, ref.z), 1.0});
+        }
+    }
+    sample.star_count = static_cast<int>(observations.size());
+    if (observations.size() >= 2) {
+        const auto wxyz = toScalarFirst(solveQMethod(observations).attitude);
+        sample.q_w = wxyz[0];
+        sample.q_x = wxyz[1];
+        sample.q_y = wxyz[2];
+        sample.q_z = wxyz[3];
+        sample.valid = true;
+    }
+    if (config_.clock == ClockMode::RealTime) {
+        const double remaining_s = mid_s + 0.5 * exposure_s - nowS();
+        std::this_thread::sleep_for(std::chrono::duration<double>(std::max(remaining_s, 0.0)));
+    }
+    return sample;
 }
 
 } // namespace starbench::hal::sim

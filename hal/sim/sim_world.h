@@ -2,6 +2,7 @@
 
 #include "core/geometry/bench_geometry.h"
 #include "hal/api/environment_monitor.h"
+#include "hal/api/star_simulator.h"
 #include "hal/api/star_sensor.h"
 #include "hal/api/turntable.h"
 #include "hal/sim/sim_clock.h"
@@ -10,6 +11,7 @@
 #include "hal/sim/table_motion.h"
 
 #include <memory>
+#include <Eigen/Geometry>
 #include <mutex>
 #include <random>
 #include <string>
@@ -59,6 +61,9 @@ public:
     bool waitTableStopped(double timeout_s);
 
     // Star simulator.
+    void setStarSimulatorMode(StarSimulatorMode mode);
+    StarSimulatorMode starSimulatorMode() const;
+    std::vector<CatalogueStar> catalogue() const { return catalogue_; }
     void setStarOn(bool on);
     bool starOn() const;
     void setStarMagnitude(double magnitude);
@@ -71,11 +76,23 @@ public:
     void setGainEPerAdu(double gain_e_per_adu);
     double gainEPerAdu() const;
     double sensorTemperatureC() const;
+    void setAttitudeRateHz(double rate_hz);
+    double attitudeRateHz() const;
+    // The next output of the sensor's attitude stream: one exposure of the static pattern,
+    // its stars centroided in windows (IWC), turned into directions by the sensor's own
+    // nominal camera model and solved by the q-method against the catalogue.
+    // `true_attitude`, when given, receives the attitude the bench really had.
+    AttitudeSample nextAttitude(Eigen::Quaterniond *true_attitude = nullptr);
 
     EnvironmentReading environment() const;
 
 private:
     double labTemperatureCLocked() const;
+    // Under the lock: what an exposure centred on `mid_s` sees (stars, temperature, gain),
+    // the truth of it, and the attitude matrix of the table at that time.
+    ExposureScene sceneLocked(double mid_s, CaptureTruth &truth, Eigen::Matrix3d &attitude);
+    // Counts one capture against the drop fault; throws when this one is dropped.
+    void countCaptureLocked(double exposure_s);
     // Counts a turntable command against the comm-loss fault; throws when the link is down.
     void tableLinkLocked(bool is_command);
     // The background table for this scene, rebuilt only when the level has moved.
@@ -94,6 +111,11 @@ private:
     std::shared_ptr<const AliasTable> background_table_;
     BackgroundLevel background_level_;
     bool star_on_ = true;
+    StarSimulatorMode star_mode_ = StarSimulatorMode::SingleStar;
+    std::vector<CatalogueStar> catalogue_;
+    CameraModel sensor_camera_;  // the sensor's own (nominal) model of its optics
+    double attitude_rate_hz_;
+    double last_attitude_s_ = -1e300;
     double exposure_ms_;
     double star_magnitude_;
     std::uint64_t frame_sequence_ = 0;

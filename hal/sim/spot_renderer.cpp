@@ -154,35 +154,63 @@ void SpotRenderer::render(const ExposureScene &scene, const PixelWindow &region,
         return u < fraction * 65536.0;
     };
 
-    // The star's box (5 sigma and a pixel), in region coordinates; separable PSF.
-    int box_c0 = 0, box_c1 = -1, box_r0 = 0, box_r1 = -1;
-    std::vector<double> fx, fy;
-    const double star_e = scene.star_photons * detector_.quantum_efficiency;
-    if (scene.star_x_px && scene.star_y_px && star_e > 0.0) {
-        const double defocus2 = spot_.defocus_sigma_px * spot_.defocus_sigma_px;
-        const double sx = std::sqrt(spot_.psf_sigma_x_px * spot_.psf_sigma_x_px + defocus2);
-        const double sy = std::sqrt(spot_.psf_sigma_y_px * spot_.psf_sigma_y_px + defocus2);
-        const double sensitive = std::sqrt(std::clamp(detector_.fill_factor, 0.01, 1.0));
-        box_c0 = std::max(0, static_cast<int>(std::floor(*scene.star_x_px - 5.0 * sx - 1.0)) - region.x);
-        box_c1 = std::min(region.width - 1, static_cast<int>(std::ceil(*scene.star_x_px + 5.0 * sx + 1.0)) - region.x);
-        box_r0 = std::max(0, static_cast<int>(std::floor(*scene.star_y_px - 5.0 * sy - 1.0)) - region.y);
-        box_r1 = std::min(region.height - 1, static_cast<int>(std::ceil(*scene.star_y_px + 5.0 * sy + 1.0)) - region.y);
-        for (int c = box_c0; c <= box_c1; ++c)
-            fx.push_back(pixelFraction(region.x + c, *scene.star_x_px, sx, sensitive));
-        for (int r = box_r0; r <= box_r1; ++r)
-            fy.push_back(pixelFraction(region.y + r, *scene.star_y_px, sy, sensitive));
+    // Each star's box (5 sigma and a pixel), in region coordinates, with its separable PSF.
+    struct StarBox {
+        int c0, c1, r0, r1;
+        std::vector<double> fx, fy;
+        double electrons;
+    };
+    std::vector<StarBox> boxes;
+    const double defocus2 = spot_.defocus_sigma_px * spot_.defocus_sigma_px;
+    const double sx = std::sqrt(spot_.psf_sigma_x_px * spot_.psf_sigma_x_px + defocus2);
+    const double sy = std::sqrt(spot_.psf_sigma_y_px * spot_.psf_sigma_y_px + defocus2);
+    const double sensitive = std::sqrt(std::clamp(detector_.fill_factor, 0.01, 1.0));
+    for (const ExposureScene::Star &star : scene.stars) {
+        StarBox b;
+        b.electrons = star.photons * detector_.quantum_efficiency;
+        b.c0 = std::max(0, static_cast<int>(std::floor(star.x_px - 5.0 * sx - 1.0)) - region.x);
+        b.c1 = std::min(region.width - 1, static_cast<int>(std::ceil(star.x_px + 5.0 * sx + 1.0)) - region.x);
+        b.r0 = std::max(0, static_cast<int>(std::floor(star.y_px - 5.0 * sy - 1.0)) - region.y);
+        b.r1 = std::min(region.height - 1, static_cast<int>(std::ceil(star.y_px + 5.0 * sy + 1.0)) - region.y);
+        if (b.electrons <= 0.0 || b.c0 > b.c1 || b.r0 > b.r1)
+            continue;
+        for (int c = b.c0; c <= b.c1; ++c)
+            b.fx.push_back(pixelFraction(region.x + c, star.x_px, sx, sensitive));
+        for (int r = b.r0; r <= b.r1; ++r)
+            b.fy.push_back(pixelFraction(region.y + r, star.y_px, sy, sensitive));
+        boxes.push_back(std::move(b));
     }
+    auto in_any_box = [&boxes](int r, int c) {
+        return std::any_of(boxes.begin(), boxes.end(),
+                           [&](const StarBox &b) { return r >= b.r0 && r <= b.r1 && c >= b.c0 && c <= b.c1; });
+    };
+    // Star electrons of the current row, and which of its pixels lie in some box.
+    std::vector<double> row_star_e(static_cast<std::size_t>(region.width), 0.0);
+    std::vector<char> row_in_box(static_cast<std::size_t>(region.width), 0);
 
     for (int r = 0; r < region.height; ++r) {
         const int row = region.y + r;
         std::uint16_t *out = pixels.data() + static_cast<std::size_t>(r) * static_cast<std::size_t>(region.width);
         const std::size_t row_index = static_cast<std::size_t>(row) * static_cast<std::size_t>(width_px_);
-        const bool star_row = r >= box_r0 && r <= box_r1;
-        const double row_e = star_row ? star_e * fy[static_cast<std::size_t>(r - box_r0)] : 0.0;
+        bool star_row = false;
+        for (const StarBox &b : boxes) {
+            if (r < b.r0 || r > b.r1)
+                continue;
+            if (!star_row) {
+                std::fill(row_star_e.begin(), row_star_e.end(), 0.0);
+                std::fill(row_in_box.begin(), row_in_box.end(), 0);
+                star_row = true;
+            }
+            const double row_e = b.electrons * b.fy[static_cast<std::size_t>(r - b.r0)];
+            for (int c = b.c0; c <= b.c1; ++c) {
+                row_star_e[static_cast<std::size_t>(c)] += row_e * b.fx[static_cast<std::size_t>(c - b.c0)];
+                row_in_box[static_cast<std::size_t>(c)] = 1;
+            }
+        }
         for (int c = 0; c < region.width; ++c) {
             const int col = region.x + c;
-            const bool in_box = star_row && c >= box_c0 && c <= box_c1;
-            const double pixel_star_e = in_box ? row_e * fx[static_cast<std::size_t>(c - box_c0)] : 0.0;
+            const bool in_box = star_row && row_in_box[static_cast<std::size_t>(c)];
+            const double pixel_star_e = in_box ? row_star_e[static_cast<std::size_t>(c)] : 0.0;
             if (!detector_.shot_noise) {
                 const double adu = noiselessPixelAdu(row_index + col, pixel_star_e, prnu(col, row), dsnu(col, row), k,
                                                      rng, unit_normal);
@@ -217,8 +245,7 @@ void SpotRenderer::render(const ExposureScene &scene, const PixelWindow &region,
          it != hot_pixels_.end() && *it < last; ++it) {
         const int r = static_cast<int>(*it / static_cast<std::size_t>(width_px_)) - region.y;
         const int c = static_cast<int>(*it % static_cast<std::size_t>(width_px_)) - region.x;
-        const bool in_box = r >= box_r0 && r <= box_r1 && c >= box_c0 && c <= box_c1;
-        if (c < 0 || c >= region.width || in_box)
+        if (c < 0 || c >= region.width || in_any_box(r, c))
             continue;
         std::uint16_t &px = pixels[static_cast<std::size_t>(r) * static_cast<std::size_t>(region.width) + c];
         px = static_cast<std::uint16_t>(std::clamp(addSignalAdu(px, *it, 0.0, 0.0, k, rng, unit_normal), 0.0, k.adu_max));

@@ -19,11 +19,14 @@ struct ExposureScene {
     double exposure_s = 0.1;
     double sensor_temperature_c = 20.0;
     double gain_e_per_adu = 1.0;  // as set on the sensor now
-    // Noise-free spot centre in detector pixels and the photons it brings; nothing when
-    // the star is off or behind the sensor.
-    std::optional<double> star_x_px;
-    std::optional<double> star_y_px;
-    double star_photons = 0.0;
+    // Each star in view: its noise-free spot centre in detector pixels and the photons it
+    // brings in this exposure.
+    struct Star {
+        double x_px = 0.0;
+        double y_px = 0.0;
+        double photons = 0.0;
+    };
+    std::vector<Star> stars;
 };
 
 // Renders one exposure of a region of the detector.

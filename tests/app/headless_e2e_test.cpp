@@ -113,6 +113,29 @@ private slots:
         QVERIFY(result[QStringLiteral("te_y_arcsec")].toDouble() < 1e-9);
     }
 
+    void staticProcedureMeasuresTheAttitudeSeries()
+    {
+        QTemporaryDir dir;
+        const QString out = dir.filePath(QStringLiteral("static.json"));
+        QProcess *p = run({QStringLiteral("--headless"), QStringLiteral("--procedure"), QStringLiteral("te-static"),
+                           QStringLiteral("--duration-s"), QStringLiteral("60"), QStringLiteral("--out"), out},
+                          this);
+        const QString text = QString::fromUtf8(p->readAllStandardOutput());
+        QCOMPARE(p->exitCode(), 0);
+        QVERIFY2(text.contains(QStringLiteral("300 attitudes, 0 invalid")), qPrintable(text));
+        QFile f(out);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonObject result = QJsonDocument::fromJson(f.readAll()).object()[QStringLiteral("result")].toObject();
+        const double x = result[QStringLiteral("x")].toObject()[QStringLiteral("te_arcsec")].toDouble();
+        const double z = result[QStringLiteral("z")].toObject()[QStringLiteral("te_arcsec")].toDouble();
+        QVERIFY2(x > 0.05 && x < 2.0, qPrintable(QString::number(x)));
+        QVERIFY2(z > 3.0 * x, qPrintable(QString::number(z)));
+
+        QProcess *bad = run({QStringLiteral("--headless"), QStringLiteral("--procedure"), QStringLiteral("hsfe-7")}, this);
+        QCOMPARE(bad->exitCode(), 2);
+        QVERIFY(QString::fromUtf8(bad->readAllStandardError()).contains(QStringLiteral("hsfe-7")));
+    }
+
     void profileShowPrintsTheEffectiveProfile()
     {
         QProcess *p = run({QStringLiteral("profile"), QStringLiteral("show"), QStringLiteral("default"),

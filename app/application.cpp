@@ -62,17 +62,11 @@ int runApplication(int argc, char **argv)
     if (options.headless)
         return runHeadless(options, out, err);
 
-    BenchChoice choice = options.bench;
-    choice.clock = BenchClock::RealTime;
-    hal::Bench bench;
-    try {
-        bench = makeBench(choice);
-    } catch (const std::exception &e) {
-        err << "starbench: " << e.what() << "\n";
+    std::optional<hal::Bench> bench = openBench(options.bench, BenchClock::RealTime, err);
+    if (!bench)
         return 2;
-    }
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/starbench.svg")));
-    ui::MainWindow window(bench);
+    ui::MainWindow window(*bench);
     window.show();
     return QApplication::exec();
 }

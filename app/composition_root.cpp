@@ -27,4 +27,15 @@ hal::Bench makeBench(const BenchChoice &choice)
     throw std::invalid_argument("unknown bench \"" + choice.kind + "\" (available: sim)");
 }
 
+std::optional<hal::Bench> openBench(BenchChoice choice, BenchClock clock, QTextStream &err)
+{
+    choice.clock = clock;
+    try {
+        return makeBench(choice);
+    } catch (const std::exception &e) {
+        err << "starbench: " << e.what() << "\n";
+        return std::nullopt;
+    }
+}
+
 } // namespace starbench::app

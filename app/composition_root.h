@@ -3,6 +3,7 @@
 #include "hal/api/bench.h"
 
 #include <cstdint>
+#include <QTextStream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,5 +23,9 @@ struct BenchChoice {
 // The one place that turns a choice of bench into devices. Throws std::invalid_argument
 // naming an unknown bench kind, or the profile file or key that is wrong.
 hal::Bench makeBench(const BenchChoice &choice);
+
+// makeBench on the given clock for a command: on failure prints "starbench: <why>" to
+// `err` and returns nothing (the caller exits with code 2).
+std::optional<hal::Bench> openBench(BenchChoice choice, BenchClock clock, QTextStream &err);
 
 } // namespace starbench::app

@@ -8,7 +8,6 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
-#include <QFileInfo>
 #include <QJsonArray>
 #include <exception>
 
@@ -69,15 +68,10 @@ int runHeadless(const Options &options, QTextStream &out, QTextStream &err)
     config.captures_per_position = options.captures;
     config.seed = options.bench.seed.value_or(1);
 
-    BenchChoice choice = options.bench;
-    choice.clock = BenchClock::Virtual;
-    hal::Bench bench;
-    try {
-        bench = makeBench(choice);
-    } catch (const std::exception &e) {
-        err << "starbench: " << e.what() << "\n";
+    std::optional<hal::Bench> opened = openBench(options.bench, BenchClock::Virtual, err);
+    if (!opened)
         return 2;
-    }
+    hal::Bench &bench = *opened;
 
     try {
         out << "StarBench " << QCoreApplication::applicationVersion() << ", headless\n"
@@ -114,14 +108,8 @@ int runHeadless(const Options &options, QTextStream &out, QTextStream &err)
             << row("TE, 13 stars (\")", thirteen.x.inArcseconds(), thirteen.y.inArcseconds(), 4)
             << "wall time " << QString::number(wall_s, 'f', 2) << " s\n";
 
-        const QString path = options.out_path.isEmpty() ? defaultResultPath(QStringLiteral("te-single")) : options.out_path;
-        if (const QString failure = writeResultFile(path, resultToJson(options, bench.description, config, result));
-            !failure.isEmpty()) {
-            err << "starbench: " << failure << "\n";
-            return 1;
-        }
-        out << "result written to " << QFileInfo(path).absoluteFilePath() << "\n";
-        return 0;
+        return saveResult(options.out_path, QStringLiteral("te-single"), 
+                          resultToJson(options, bench.description, config, result), out, err);
     } catch (const std::exception &e) {
         err << "starbench: headless run failed: " << e.what() << "\n";
         return 1;

@@ -7,7 +7,6 @@
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QElapsedTimer>
-#include <QFileInfo>
 #include <QJsonArray>
 #include <exception>
 
@@ -50,15 +49,10 @@ QJsonObject resultToJson(const Options &options, const std::string &bench, const
 
 int runHeadlessStatic(const Options &options, QTextStream &out, QTextStream &err)
 {
-    BenchChoice choice = options.bench;
-    choice.clock = BenchClock::Virtual;
-    hal::Bench bench;
-    try {
-        bench = makeBench(choice);
-    } catch (const std::exception &e) {
-        err << "starbench: " << e.what() << "\n";
+    std::optional<hal::Bench> opened = openBench(options.bench, BenchClock::Virtual, err);
+    if (!opened)
         return 2;
-    }
+    hal::Bench &bench = *opened;
     try {
         StaticTeRunConfig config;
         config.duration_s = options.duration_s;
@@ -85,13 +79,8 @@ int runHeadlessStatic(const Options &options, QTextStream &out, QTextStream &err
                         QStringLiteral("TE 3s (\")").rightJustified(10), QStringLiteral("95 % interval"))
             << row("X", te.x) << row("Y", te.y) << row("Z", te.z)
             << "wall time " << QString::number(static_cast<double>(wall.elapsed()) / 1000.0, 'f', 2) << " s\n";
-        const QString path = options.out_path.isEmpty() ? defaultResultPath(QStringLiteral("te-static")) : options.out_path;
-        if (const QString failure = writeResultFile(path, resultToJson(options, bench.description, r)); !failure.isEmpty()) {
-            err << "starbench: " << failure << "\n";
-            return 1;
-        }
-        out << "result written to " << QFileInfo(path).absoluteFilePath() << "\n";
-        return 0;
+        return saveResult(options.out_path, QStringLiteral("te-static"), 
+                          resultToJson(options, bench.description, r), out, err);
     } catch (const std::exception &e) {
         err << "starbench: headless run failed: " << e.what() << "\n";
         return 1;

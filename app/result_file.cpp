@@ -31,4 +31,16 @@ QString writeResultFile(const QString &path, const QJsonObject &json)
     return {};
 }
 
+int saveResult(const QString &out_path, const QString &procedure, const QJsonObject &json, QTextStream &out,
+               QTextStream &err)
+{
+    const QString path = out_path.isEmpty() ? defaultResultPath(procedure) : out_path;
+    if (const QString failure = writeResultFile(path, json); !failure.isEmpty()) {
+        err << "starbench: " << failure << "\n";
+        return 1;
+    }
+    out << "result written to " << QFileInfo(path).absoluteFilePath() << "\n";
+    return 0;
+}
+
 } // namespace starbench::app

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -83,18 +85,67 @@ double psfSigmaFromMoments(const ImageView16 &window, const ThresholdedSpot &spo
     return std::max(std::sqrt(std::max(per_axis, 0.0)), 0.3);
 }
 
+// The weight factor (weight sigma / PSF sigma) in {1.2, 1.4, 1.6, 1.8, 2.0, 2.3} that
+// minimises the predicted variance of x: a narrow weight suits a background-limited
+// spot, a wide one a photon-limited one (the unweighted CoG is efficient there). The
+// variance of the fixed point is sum w^2 dx^2 var / (sum w s (1 - dx^2 / sw^2))^2 with
+// var = noise^2 + N f / gain; for a Gaussian image of variance si^2 = sigma^2 + 1/12
+// every sum is a Gaussian integral, with u = si^2 sw^2 / (si^2 + sw^2) and
+// v = si^2 sw^2 / (2 si^2 + sw^2):
+//     var = (noise^2 pi sw^4 / 2 + (N / gain) v^2 / si^2) / (N (u / si^2) sw^2 / (si^2 + sw^2))^2.
+// (Within a few per cent of the sampled sums for weights above 0.7 px, and only the
+// ranking matters.)
+double iwcWeightFactorFor(double sigma_px, double flux_adu, double noise_adu, double gain)
+{
+    auto require = [](bool ok, const char *name, double value) {
+        if (!ok)
+            throw std::invalid_argument(std::string("IWC weight choice: ") + name + " must be "
+                                        + (std::string(name) == "noise_adu" ? "a number >= 0" : "a positive number")
+                                        + ", got " + std::to_string(value));
+    };
+    require(sigma_px > 0.0 && std::isfinite(sigma_px), "psf_sigma_px", sigma_px);
+    require(flux_adu > 0.0 && std::isfinite(flux_adu), "flux_adu", flux_adu);
+    require(noise_adu >= 0.0 && std::isfinite(noise_adu), "noise_adu", noise_adu);
+    require(gain > 0.0 && std::isfinite(gain), "gain_e_per_adu", gain);
+    const double si2 = sigma_px * sigma_px + 1.0 / 12.0;
+    const double background_term = noise_adu * noise_adu * std::numbers::pi / 2.0;
+    double best_factor = 1.5;
+    double best_variance = 0.0;
+    for (const double factor : {1.2, 1.4, 1.6, 1.8, 2.0, 2.3}) {
+        const double sw2 = factor * factor * sigma_px * sigma_px;
+        const double u = si2 * sw2 / (si2 + sw2);
+        // Skip weights whose product with the spot is narrower than 0.55 px: their
+        // sampling S-curve grows steeply and its correction would hinge on sigma.
+        if (factor < 2.3 && u < 0.55 * 0.55)
+            continue;
+        const double v = si2 * sw2 / (2.0 * si2 + sw2);
+        const double numerator = background_term * sw2 * sw2 + flux_adu / gain * v * v / si2;
+        const double denominator = flux_adu * (u / si2) * sw2 / (si2 + sw2);
+        const double variance = numerator / (denominator * denominator);
+        if (best_variance == 0.0 || variance < best_variance) {
+            best_variance = variance;
+            best_factor = factor;
+        }
+    }
+    return best_factor;
+}
+
+
 std::optional<SpotMeasurement> centroidSquaredCog(const ImageView16 &window, const EstimatorOptions &options)
 {
     validateEstimatorOptions(options);
-    const auto found = findThresholdedSpot(window, cogOptionsOf(options));
+    requireWindow(window, 3, "centroid");
+    ScratchBuffer<int, 64 * 64> indices(static_cast<std::size_t>(window.width * window.height));
+    const auto found = measureThresholdedSpot(window, cogOptionsOf(options), indices.data());
     if (!found)
         return std::nullopt;
     SpotMeasurement spot = found->cog;
     const double background = spot.background_adu;
+    const std::span<const int> pixel_indices(indices.data(), static_cast<std::size_t>(spot.pixel_count));
     double sum_w = 0.0;
     double sum_x = 0.0;
     double sum_y = 0.0;
-    for (const int index : found->pixel_indices) {
+    for (const int index : pixel_indices) {
         const double s = window.at(index % window.width, index / window.width) - background;
         sum_w += s * s;
         sum_x += s * s * (index % window.width);
@@ -105,7 +156,7 @@ std::optional<SpotMeasurement> centroidSquaredCog(const ImageView16 &window, con
     // d x / d I_k = 2 s_k (x_k - x) / sum s^2.
     double var_x = 0.0;
     double var_y = 0.0;
-    for (const int index : found->pixel_indices) {
+    for (const int index : pixel_indices) {
         const double s = window.at(index % window.width, index / window.width) - background;
         const double var = spot.noise_adu * spot.noise_adu + std::max(s, 0.0) / options.gain_e_per_adu;
         const double dx = index % window.width - cx;

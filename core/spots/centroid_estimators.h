@@ -60,4 +60,12 @@ CogOptions cogOptionsOf(const EstimatorOptions &options);
 // 0.3 px: a start value for the IWC weight and the fit.
 double psfSigmaFromMoments(const ImageView16 &window, const ThresholdedSpot &spot);
 
+// The IWC weight factor (weight sigma / PSF sigma) in {1.2, 1.4, 1.6, 1.8, 2.0, 2.3} with
+// the least predicted position variance for a spot of this width, flux (ADU), per-pixel
+// noise (ADU) and gain (e-/ADU): narrow for background-limited spots, wide for
+// photon-limited ones. Closed form (no exponentials); see centroid_estimators.cpp.
+// Throws std::invalid_argument naming a non-positive (or NaN) width, flux or gain, or a
+// negative noise.
+double iwcWeightFactorFor(double psf_sigma_px, double flux_adu, double noise_adu, double gain_e_per_adu);
+
 } // namespace starbench

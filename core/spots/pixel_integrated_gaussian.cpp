@@ -4,6 +4,9 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace starbench {
 
@@ -11,7 +14,7 @@ namespace {
 
 // exp(-u_j^2) at the pixel edges u_j = (first - 0.5 + j - centre) k, j = 0 .. edges-1, by
 // the recurrence g(j + 1) = g(j) r(j), r(j + 1) = r(j) exp(-2 k^2), run outwards from the
-// edge nearest the centre so the values only ever shrink: four exponentials for all.
+// edge nearest the centre so the values only ever shrink: three exponentials for all.
 void edgeGaussians(double centre_px, double k, int first_px, std::size_t edges, double *gaussian)
 {
     auto u_of = [&](std::size_t j) { return (first_px - 0.5 + static_cast<double>(j) - centre_px) * k; };
@@ -22,13 +25,16 @@ void edgeGaussians(double centre_px, double k, int first_px, std::size_t edges, 
     const double g0 = std::exp(-u0 * u0);
     double g = g0;
     double r = std::exp(-2.0 * u0 * k - k * k);
+    const double r_first = r;
     for (std::size_t j = nearest; j < edges; ++j) {
         gaussian[j] = g;
         g *= r;
         r *= q;
     }
     g = g0;
-    r = std::exp(2.0 * u0 * k - k * k);
+    // The inward ratio is q over the outward one (their exponents sum to -2 k^2),
+    // unless that one under- or overflowed (a very narrow spot, a centre far outside).
+    r = r_first > 1e-280 && r_first < 1e280 ? q / r_first : std::exp(2.0 * u0 * k - k * k);
     for (std::size_t j = nearest; j-- > 0;) {
         g *= r;
         r *= q;
@@ -90,25 +96,129 @@ double erfWithGaussian(double x, double gaussian)
 {
     const double t = 1.0 / (1.0 + 0.3275911 * std::fabs(x));
     const double poly = t * (0.254829592 + t * (-0.284496736 + t * (1.421413741 + t * (-1.453152027 + t * 1.061405429))));
-    const double y = 1.0 - poly * gaussian;
-    return x < 0.0 ? -y : y;
+    return std::copysign(1.0 - poly * gaussian, x);
 }
 
 } // namespace
 
 void pixelIntegratedFractions(double centre_px, double sigma_px, int first_px, int count, std::vector<double> &fraction)
 {
+    fraction.resize(static_cast<std::size_t>(count));
+    pixelIntegratedFractions(centre_px, sigma_px, first_px, count, fraction.data());
+}
+
+void pixelIntegratedFractions(double centre_px, double sigma_px, int first_px, int count, double *fraction)
+{
     const auto n = static_cast<std::size_t>(count);
-    fraction.resize(n);
     const double k = 1.0 / (std::numbers::sqrt2 * sigma_px);
     EdgeBuffer gaussian(n + 1);
     edgeGaussians(centre_px, k, first_px, n + 1, gaussian.data);
-    double erf_lo = erfWithGaussian((first_px - 0.5 - centre_px) * k, gaussian.data[0]);
-    for (std::size_t i = 0; i < n; ++i) {
-        const double erf_hi = erfWithGaussian((first_px + 0.5 + static_cast<double>(i) - centre_px) * k, gaussian.data[i + 1]);
-        fraction[i] = 0.5 * (erf_hi - erf_lo);
-        erf_lo = erf_hi;
+    // erf at every edge first (independent, so the loop vectorises), then the differences.
+    double *edge_erf = gaussian.data;
+    for (std::size_t j = 0; j <= n; ++j)
+        edge_erf[j] = erfWithGaussian((first_px - 0.5 + static_cast<double>(j) - centre_px) * k, gaussian.data[j]);
+    for (std::size_t i = 0; i < n; ++i)
+        fraction[i] = 0.5 * (edge_erf[i + 1] - edge_erf[i]);
+}
+
+GaussianAxisWeight::GaussianAxisWeight(double weight_sigma_px)
+    : sigma_px_(weight_sigma_px), k_(-0.5 / (weight_sigma_px * weight_sigma_px)), step_ratio_(std::exp(2.0 * k_))
+{
+    if (!(weight_sigma_px > 0.0) || !std::isfinite(weight_sigma_px))
+        throw std::invalid_argument("Gaussian weight sigma must be a positive number of pixels, got "
+                                    + std::to_string(weight_sigma_px));
+}
+
+// Weights of pixels 0 .. n-1 about centre_px, by the recurrence
+// w(d + 1) = w(d) exp(k (2 d + 1)) outwards from the centre pixel: two exponentials
+// per call, and weights only ever shrink, so nothing overflows.
+void GaussianAxisWeight::fill(double centre_px, int n, double *w) const
+{
+    const int middle = std::clamp(static_cast<int>(std::lround(centre_px)), 0, n - 1);
+    const double d0 = middle - centre_px;
+    const double w0 = std::exp(k_ * d0 * d0);
+    const double ratio_out = std::exp(k_ * (2.0 * d0 + 1.0));
+    double weight = w0;
+    double ratio = ratio_out;
+    for (int i = middle; i < n; ++i) {
+        w[i] = weight;
+        weight *= ratio;
+        ratio *= step_ratio_;
     }
+    // The inward ratio exp(k (1 - 2 d0)) is step_ratio / ratio_out (|d0| <= 1/2 keeps
+    // ratio_out far from underflow unless the weight is absurdly narrow).
+    weight = w0;
+    ratio = ratio_out > 1e-280 ? step_ratio_ / ratio_out : std::exp(k_ * (1.0 - 2.0 * d0));
+    for (int i = middle - 1; i >= 0; --i) {
+        weight *= ratio;
+        ratio *= step_ratio_;
+        w[i] = weight;
+    }
+}
+
+namespace {
+
+// The pixels [first, last] of an axis of n where a spot of width sigma_px at centre_px
+// puts more than ~1e-10 of its flux: the model sums need no others.
+std::pair<int, int> modelRange(double centre_px, double sigma_px, int n)
+{
+    const double half_width = 6.5 * sigma_px + 1.0;
+    return {std::max(0, static_cast<int>(std::floor(centre_px - half_width))),
+            std::min(n - 1, static_cast<int>(std::ceil(centre_px + half_width)))};
+}
+
+} // namespace
+
+// The centred weighted second moment, about the weighted centroid, that the noise-free
+// model of a star at true_centre (pixels 0 .. n-1) shows under the weights w.
+double modelWeightedMoment(double true_centre, double sigma_px, int n, const double *w, double *fraction)
+{
+    const auto [first, last] = modelRange(true_centre, sigma_px, n);
+    pixelIntegratedFractions(true_centre, sigma_px, first, last - first + 1, fraction);
+    double s0 = 0.0;
+    double s1 = 0.0;
+    double s2 = 0.0;
+    for (int i = first; i <= last; ++i) {
+        const double ws = w[i] * fraction[i - first];
+        const double d = i - true_centre;  // about the star, so nothing cancels
+        s0 += ws;
+        s1 += ws * d;
+        s2 += ws * d * d;
+    }
+    const double mean = s1 / s0;
+    return s2 / s0 - mean * mean;
+}
+
+// The IWC fixed point along one axis for the noise-free model of a star at true_centre
+// (pixels 0 .. n-1). `w` holds weights centred at start (close to true_centre); it is
+// overwritten. A Newton step from within a few hundredths of a pixel leaves about
+// step^2 / 5 (noise-free); a second one is taken when that could exceed 1e-6 px.
+double modelWeightedFixedPoint(double true_centre, double sigma_px, const GaussianAxisWeight &weight, double start, int n,
+                               double *w, double *fraction)
+{
+    const auto [first, last] = modelRange(true_centre, sigma_px, n);
+    pixelIntegratedFractions(true_centre, sigma_px, first, last - first + 1, fraction);
+    const double sw2 = weight.sigmaPx() * weight.sigmaPx();
+    double centre = start;
+    for (int iteration = 0; iteration < 2; ++iteration) {
+        if (iteration > 0)
+            weight.fill(centre, n, w);
+        double s0 = 0.0;
+        double s1 = 0.0;
+        double s2 = 0.0;
+        for (int i = first; i <= last; ++i) {
+            const double ws = w[i] * fraction[i - first];
+            const double d = i - centre;
+            s0 += ws;
+            s1 += ws * d;
+            s2 += ws * d * d;
+        }
+        const double step = s1 / (s0 - s2 / sw2);
+        centre += step;
+        if (std::fabs(step) < 2e-3)
+            break;
+    }
+    return centre;
 }
 
 } // namespace starbench

@@ -3,6 +3,8 @@
 #include "core/spots/image_view.h"
 #include "core/spots/spot_measurement.h"
 
+#include <array>
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -29,6 +31,18 @@ struct ThresholdedSpot {
 // an SNR below options.min_snr (noise peaks of an empty window).
 // Throws std::invalid_argument for a window smaller than 3 x 3 or impossible options.
 std::optional<ThresholdedSpot> findThresholdedSpot(const ImageView16 &window, const CogOptions &options);
+
+// What findThresholdedSpot measures, plus the spot's second moment, with the pixel
+// indices written to a caller's buffer (room for width * height ints) instead of a
+// vector: the allocation-free form for estimators on a hot path. The number of indices
+// written is cog.pixel_count. Same exceptions as findThresholdedSpot.
+struct ThresholdedSpotSummary {
+    SpotMeasurement cog;
+    double threshold_adu = 0.0;
+    double radial_moment_px2 = 0.0;  // sum s ((x - cx)^2 + (y - cy)^2) / sum s over the spot
+};
+std::optional<ThresholdedSpotSummary> measureThresholdedSpot(const ImageView16 &window, const CogOptions &options,
+                                                             int *pixel_indices);
 
 // Thresholded centre of gravity of the spot in a window (findThresholdedSpot's `cog`).
 // Its uncertainty propagates each pixel's noise (border noise plus shot noise) through
@@ -58,5 +72,28 @@ BorderLevel windowBorderLevel(const ImageView16 &window);
 // Throws std::invalid_argument naming `what` unless the view is at least min_px x min_px
 // with a stride that covers its width.
 void requireWindow(const ImageView16 &window, int min_px, const char *what);
+
+// Scratch space of `count` elements: on the stack up to StackCount, on the heap beyond, so
+// the window estimators allocate nothing for the usual window sizes. Not initialised.
+template <typename T, std::size_t StackCount>
+class ScratchBuffer {
+public:
+    explicit ScratchBuffer(std::size_t count)
+    {
+        if (count > StackCount) {
+            heap_.resize(count);
+            data_ = heap_.data();
+        }
+    }
+    ScratchBuffer(const ScratchBuffer &) = delete;
+    ScratchBuffer &operator=(const ScratchBuffer &) = delete;
+    T *data() { return data_; }
+    T &operator[](std::size_t i) { return data_[i]; }
+
+private:
+    std::array<T, StackCount> stack_;
+    std::vector<T> heap_;
+    T *data_ = stack_.data();
+};
 
 } // namespace starbench

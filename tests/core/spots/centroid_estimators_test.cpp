@@ -23,6 +23,25 @@ TEST(CentroidEstimators, namesRoundTripAndAnUnknownNameIsNamedInTheError)
     }
 }
 
+TEST(CentroidEstimators, windowsLargerThanTheStackScratchSpaceGiveTheSameSpot)
+{
+    // The estimators keep their scratch space on the stack up to 64 x 64 and fall back to
+    // the heap beyond: an 81 x 81 window with the spot placed as in a 15 x 15 one must give
+    // the same answer (the border is far from the spot in both).
+    const test::SpotSimulator sim(1);
+    const auto small = sim.renderNoiseFree(15, {7.23, 6.71, 1.2, 30000.0});
+    const auto large = sim.renderNoiseFree(81, {40.23, 39.71, 1.2, 30000.0});
+    for (const auto e : kAll) {
+        const auto a = centroidWindow({small.data(), 15, 15, 15, 0, 0}, e);
+        const auto b = centroidWindow({large.data(), 81, 81, 81, -33, -33}, e);
+        ASSERT_TRUE(a && b) << estimatorName(e);
+        EXPECT_NEAR(b->x_px, a->x_px, 2e-3) << estimatorName(e);
+        EXPECT_NEAR(b->y_px, a->y_px, 2e-3) << estimatorName(e);
+        EXPECT_NEAR(b->x_px, 7.23, 0.01) << estimatorName(e);
+        EXPECT_EQ(b->pixel_count, a->pixel_count) << estimatorName(e);
+    }
+}
+
 TEST(CentroidEstimators, everyEstimatorFindsANoiseFreeSpotInDetectorCoordinates)
 {
     const test::SpotSimulator sim(1);
@@ -152,6 +171,31 @@ TEST(CentroidEstimators, rejectTooSmallWindowsAndImpossibleOptionsByName)
         EXPECT_THROW(centroidWindow({px.data(), 15, 15, 10, 0, 0}, e), std::invalid_argument) << estimatorName(e);
     }
     EXPECT_THROW(centroidWindow({px.data(), 4, 4, 4, 0, 0}, CentroidEstimator::GaussianFit), std::invalid_argument);
+}
+
+TEST(CentroidEstimators, iwcWeightFactorIsNarrowForBackgroundLimitedAndWideForPhotonLimitedSpots)
+{
+    // 1 px spot, 5 ADU noise: at 300 ADU the background dominates the variance and a
+    // narrow weight wins; at 10^7 ADU the shot noise does and the widest one wins.
+    const double faint = iwcWeightFactorFor(1.0, 300.0, 5.0, 1.0);
+    const double bright = iwcWeightFactorFor(1.0, 1e7, 5.0, 1.0);
+    EXPECT_LE(faint, 1.4);
+    EXPECT_DOUBLE_EQ(bright, 2.3);
+    EXPECT_LT(faint, bright);
+    // Brighter never asks for a narrower weight.
+    double previous = 0.0;
+    for (const double flux : {300.0, 1000.0, 3000.0, 10000.0, 30000.0, 1e5, 1e6}) {
+        const double factor = iwcWeightFactorFor(1.0, flux, 5.0, 1.0);
+        EXPECT_GE(factor, previous) << flux;
+        previous = factor;
+    }
+    // A 0.35 px spot: every factor but the widest leaves the weighted product narrower
+    // than 0.55 px, where the sampling S-curve steepens.
+    EXPECT_DOUBLE_EQ(iwcWeightFactorFor(0.35, 300.0, 5.0, 1.0), 2.3);
+    EXPECT_THROW(iwcWeightFactorFor(0.0, 300.0, 5.0, 1.0), std::invalid_argument);
+    EXPECT_THROW(iwcWeightFactorFor(1.0, -1.0, 5.0, 1.0), std::invalid_argument);
+    EXPECT_THROW(iwcWeightFactorFor(1.0, 300.0, std::nan(""), 1.0), std::invalid_argument);
+    EXPECT_THROW(iwcWeightFactorFor(1.0, 300.0, 5.0, 0.0), std::invalid_argument);
 }
 
 } // namespace

@@ -1,5 +1,6 @@
 #include "core/spots/window_centroid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
 #include <random>
@@ -81,6 +82,64 @@ TEST(WindowCentroid, findsNothingInPureNoise)
         found += centroidThresholdedCog({px.data(), 64, 64, 64, 0, 0}).has_value() ? 1 : 0;
     }
     EXPECT_EQ(found, 0);
+}
+
+// Median (mean of the middle two when even) of a copy, by sorting: the reference.
+double sortedMedian(std::vector<double> v)
+{
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+TEST(WindowCentroid, borderLevelIsTheMedianAndMadOfTheBorderForNarrowAndWideBorders)
+{
+    // Narrow borders (noise of a few ADU) take the histogram path, wide ones (a bright
+    // source on the border, > 1024 ADU span) the selection path; odd and even border
+    // lengths; both must give the sorted median and 1.4826 x MAD.
+    std::mt19937_64 rng(7);
+    for (const int width : {5, 6, 15}) {
+        for (const double spread : {0.4, 3.0, 40.0, 2000.0}) {
+            for (int trial = 0; trial < 20; ++trial) {
+                const int height = width + trial % 2;
+                std::normal_distribution<double> noise(500.0 + 3000.0 * (spread > 1000.0), spread);
+                std::vector<std::uint16_t> px(static_cast<std::size_t>(width * height));
+                for (auto &v : px)
+                    v = static_cast<std::uint16_t>(std::clamp(std::lround(noise(rng)), 0l, 65535l));
+                std::vector<double> border;
+                for (int r = 0; r < height; ++r)
+                    for (int c = 0; c < width; ++c)
+                        if (r == 0 || c == 0 || r == height - 1 || c == width - 1)
+                            border.push_back(px[static_cast<std::size_t>(r * width + c)]);
+                const double median = sortedMedian(border);
+                std::vector<double> deviations;
+                for (const double v : border)
+                    deviations.push_back(std::fabs(v - median));
+                const BorderLevel level = windowBorderLevel({px.data(), width, height, width, 0, 0});
+                EXPECT_DOUBLE_EQ(level.background_adu, median) << width << " x " << height << " spread " << spread;
+                EXPECT_DOUBLE_EQ(level.noise_adu, std::max(1.4826 * sortedMedian(deviations), 0.5))
+                    << width << " x " << height << " spread " << spread;
+            }
+        }
+    }
+}
+
+TEST(WindowCentroid, allocationFreeMeasurementMatchesFindThresholdedSpot)
+{
+    const auto px = gaussianWindow(15, 7.3, 6.6, 1.1, 20000.0, 100.0);
+    const ImageView16 view{px.data(), 15, 15, 15, 40, 60};
+    const auto found = findThresholdedSpot(view, {});
+    std::vector<int> indices(15 * 15, -1);
+    const auto summary = measureThresholdedSpot(view, {}, indices.data());
+    ASSERT_TRUE(found && summary);
+    EXPECT_DOUBLE_EQ(summary->cog.x_px, found->cog.x_px);
+    EXPECT_DOUBLE_EQ(summary->cog.y_px, found->cog.y_px);
+    ASSERT_EQ(summary->cog.pixel_count, static_cast<int>(found->pixel_indices.size()));
+    EXPECT_TRUE(std::equal(found->pixel_indices.begin(), found->pixel_indices.end(), indices.begin()));
+    // The radial moment of a wide noise-free spot is about 2 (sigma^2 + 1/12), a little
+    // less as the threshold cuts the wings.
+    EXPECT_NEAR(summary->radial_moment_px2, 2.0 * (1.1 * 1.1 + 1.0 / 12.0), 0.25);
+    EXPECT_LT(summary->radial_moment_px2, 2.0 * (1.1 * 1.1 + 1.0 / 12.0));
 }
 
 TEST(WindowCentroid, rejectsATooSmallWindow)

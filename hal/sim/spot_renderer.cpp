@@ -129,6 +129,28 @@ double SpotRenderer::noiselessPixelAdu(std::size_t index, double star_e, double 
     return std::min(detector_.bias_adu + std::min(electrons, detector_.full_well_e) / k.gain_e_per_adu, k.saturation_adu);
 }
 
+void SpotRenderer::renderBackgroundRow(std::uint16_t *out, int width, std::size_t first_index, int row, int first_col,
+                                       const FrameConstants &k, const PatternMaps *maps, const AliasTable &background,
+                                       Xoshiro256pp &rng, RandomRounding &round_up) const
+{
+    const int adu_max = static_cast<int>(k.adu_max);
+    if (!k.fixed_pattern) {
+        for (int c = 0; c < width; ++c)
+            out[c] = background.sample(rng);
+        return;
+    }
+    const double background_adu = k.background_e / k.gain_e_per_adu;
+    const double dark_adu = k.dark_e / k.gain_e_per_adu;
+    for (int c = 0; c < width; ++c) {
+        const std::size_t i = first_index + static_cast<std::size_t>(c);
+        const double offset = maps ? background_adu * maps->prnu[i] + dark_adu * maps->dsnu[i]
+                                   : background_adu * prnu(first_col + c, row) + dark_adu * dsnu(first_col + c, row);
+        const double whole = std::floor(offset);
+        const int value = background.sample(rng) + static_cast<int>(whole) + round_up(offset - whole);
+        out[c] = static_cast<std::uint16_t>(std::clamp(value, 0, adu_max));
+    }
+}
+
 void SpotRenderer::render(const ExposureScene &scene, const PixelWindow &region, const AliasTable &background,
                           std::vector<std::uint16_t> &pixels, Xoshiro256pp &rng) const
 {
@@ -136,23 +158,13 @@ void SpotRenderer::render(const ExposureScene &scene, const PixelWindow &region,
     pixels.resize(count);
     const FrameConstants k = frameConstants(scene);
     std::normal_distribution<double> unit_normal(0.0, 1.0);
-    // Big regions read the fixed pattern from the maps; small windows hash their pixels
-    // (and spare the maps' build on a bench that never takes a full frame).
-    constexpr std::size_t kMapsFromPixels = 256 * 256;
-    const PatternMaps *maps = k.fixed_pattern && count >= kMapsFromPixels ? &patternMaps() : nullptr;
-    // 16-bit uniforms for the random rounding, four from each 64-bit draw.
-    std::uint64_t round_bits = 0;
-    int round_bits_left = 0;
-    auto round_up = [&](double fraction) {
-        if (round_bits_left == 0) {
-            round_bits = rng();
-            round_bits_left = 4;
-        }
-        const auto u = static_cast<double>(round_bits & 0xFFFF);
-        round_bits >>= 16;
-        --round_bits_left;
-        return u < fraction * 65536.0;
-    };
+    // The fixed pattern comes from the maps once a bench has drawn enough pixels to repay
+    // building them (a full frame at once, or some hundred windows); until then, and on a
+    // bench that takes only a few windows, each pixel is hashed.
+    constexpr std::uint64_t kMapsAfterPixels = 256 * 256;
+    const std::uint64_t drawn = pixels_drawn_.fetch_add(count, std::memory_order_relaxed) + count;
+    const PatternMaps *maps = k.fixed_pattern && drawn >= kMapsAfterPixels ? &patternMaps() : nullptr;
+    RandomRounding round_up(rng);
 
     // Each star's box (5 sigma and a pixel), in region coordinates, with its separable PSF.
     struct StarBox {
@@ -207,6 +219,11 @@ void SpotRenderer::render(const ExposureScene &scene, const PixelWindow &region,
                 row_in_box[static_cast<std::size_t>(c)] = 1;
             }
         }
+        if (!star_row && detector_.shot_noise) {
+            renderBackgroundRow(out, region.width, row_index + static_cast<std::size_t>(region.x), row, region.x, k,
+                                maps, background, rng, round_up);
+            continue;
+        }
         for (int c = 0; c < region.width; ++c) {
             const int col = region.x + c;
             const bool in_box = star_row && row_in_box[static_cast<std::size_t>(c)];
@@ -226,7 +243,7 @@ void SpotRenderer::render(const ExposureScene &scene, const PixelWindow &region,
                 // Rounded up with the probability of its fraction: the mean stays exact.
                 const double offset = (k.background_e * response + k.dark_e * dark_pattern) / k.gain_e_per_adu;
                 const double whole = std::floor(offset);
-                adu += whole + (round_up(offset - whole) ? 1.0 : 0.0);
+                adu += whole + round_up(offset - whole);
             } else if (in_box) {
                 response = prnu(col, row);
             }

@@ -111,4 +111,9 @@ struct SimConfig {
     ClockMode clock = ClockMode::Virtual;
 };
 
+// The default sensor with every noise source off: no shot, read or dark noise, no
+// background, no fixed pattern or hot pixels, a still table and lab. Every error the
+// method measures is zero on it; resources/profiles/ideal.json is the same bench.
+SimConfig idealConfig();
+
 } // namespace starbench::hal::sim

@@ -12,21 +12,6 @@
 namespace starbench::hal::sim {
 namespace {
 
-SimConfig noiseless()
-{
-    SimConfig c;
-    c.detector.shot_noise = false;
-    c.detector.read_noise_e = 0.0;
-    c.detector.background_e_per_s = 0.0;
-    c.detector.dark_current_e_per_s = 0.0;
-    c.detector.prnu_pct = 0.0;
-    c.detector.dsnu_pct = 0.0;
-    c.detector.hot_pixel_fraction = 0.0;
-    c.turntable.jitter_rms_arcsec = 0.0;
-    c.turntable.settle_amplitude_arcsec = 0.0;
-    return c;
-}
-
 Eigen::Quaterniond quaternionOf(const AttitudeSample &s) { return fromScalarFirst({s.q_w, s.q_x, s.q_y, s.q_z}); }
 
 TEST(SimAttitude, patternHasThirteenUnitStarsInsideTheField)
@@ -42,7 +27,7 @@ TEST(SimAttitude, patternHasThirteenUnitStarsInsideTheField)
 
 TEST(SimAttitude, noiselessBenchGivesTheTrueAttitude)
 {
-    SimConfig c = noiseless();
+    SimConfig c = idealConfig();
     c.mounting.about_z_arcsec = 120.0;  // a roll the attitude must show
     std::shared_ptr<SimWorld> world;
     Bench bench = makeSimulatedBench(c, world);

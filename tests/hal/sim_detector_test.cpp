@@ -103,16 +103,8 @@ TEST(SimDetector, hotPixelsGlowInTheDark)
 
 double centroidErrorX(double fill_factor, double phase_px)
 {
-    SimConfig c;
+    SimConfig c = idealConfig();
     c.detector.fill_factor = fill_factor;
-    c.detector.shot_noise = false;
-    c.detector.read_noise_e = 0.0;
-    c.detector.background_e_per_s = 0.0;
-    c.detector.dark_current_e_per_s = 0.0;
-    c.detector.prnu_pct = 0.0;
-    c.detector.hot_pixel_fraction = 0.0;
-    c.turntable.jitter_rms_arcsec = 0.0;
-    c.turntable.settle_amplitude_arcsec = 0.0;
     c.star_magnitude = 4.0;
     std::shared_ptr<SimWorld> world;
     Bench bench = makeSimulatedBench(c, world);
@@ -141,13 +133,9 @@ TEST(SimDetector, smallerFillFactorDeepensThePixelPhaseError)
 
 TEST(SimDetector, psfWidthsAreSeparatePerAxis)
 {
-    SimConfig c;
+    SimConfig c = idealConfig();
     c.spot.psf_sigma_x_px = 0.6;
     c.spot.psf_sigma_y_px = 1.4;
-    c.detector.shot_noise = false;
-    c.detector.read_noise_e = 0.0;
-    c.detector.background_e_per_s = 0.0;
-    c.detector.dark_current_e_per_s = 0.0;
     c.star_magnitude = 3.0;
     Bench bench = makeSimulatedBench(c);
     const Frame f = bench.star_sensor->captureWindow({1003, 1003, 41, 41});

@@ -30,14 +30,12 @@ TEST(SimProfile, shippedDefaultProfileIsTheBuiltInDefaultKeyForKey)
     EXPECT_EQ(profileToJson(p), profileToJson(SimProfile{"default", p.description, SimConfig{}}));
 }
 
-TEST(SimProfile, idealProfileSwitchesEveryNoiseSourceOff)
+TEST(SimProfile, shippedIdealProfileIsTheIdealConfigKeyForKey)
 {
-    const SimConfig c = parseProfile(shipped("ideal"), "ideal.json").config;
-    EXPECT_FALSE(c.detector.shot_noise);
-    EXPECT_EQ(c.detector.read_noise_e, 0.0);
-    EXPECT_EQ(c.detector.background_e_per_s, 0.0);
-    EXPECT_EQ(c.turntable.jitter_rms_arcsec, 0.0);
-    EXPECT_EQ(c.optics.width_px, 2048);  // what it leaves out keeps the defaults
+    const SimProfile p = parseProfile(shipped("ideal"), "ideal.json");
+    EXPECT_EQ(profileToJson(p), profileToJson(SimProfile{"ideal", p.description, idealConfig()}));
+    EXPECT_FALSE(p.config.detector.shot_noise);
+    EXPECT_EQ(p.config.optics.width_px, 2048);  // what it leaves out keeps the defaults
 }
 
 TEST(SimProfile, effectiveProfileListsEveryKey)

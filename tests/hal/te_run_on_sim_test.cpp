@@ -17,14 +17,7 @@ SingleStarTeRunConfig smallRun()
 
 TEST(SingleStarTeOnSim, noiselessBenchMeasuresNoTemporalError)
 {
-    hal::sim::SimConfig c;
-    c.detector.read_noise_e = 0.0;
-    c.detector.background_e_per_s = 0.0;
-    c.detector.dark_current_e_per_s = 0.0;
-    c.turntable.jitter_rms_arcsec = 0.0;
-    c.turntable.settle_amplitude_arcsec = 0.0;
-    c.detector.shot_noise = false;
-    hal::Bench bench = hal::sim::makeSimulatedBench(c);
+    hal::Bench bench = hal::sim::makeSimulatedBench(hal::sim::idealConfig());
     const auto r = runSingleStarTemporalError(*bench.turntable, *bench.star_sensor, smallRun());
     // Every capture is the same frame: the spread is exactly zero.
     EXPECT_LT(r.temporal_error.three_sigma.x.inArcseconds(), 1e-9);

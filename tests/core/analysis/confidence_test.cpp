@@ -1,6 +1,8 @@
 #include "core/analysis/confidence.h"
 
 #include <cmath>
+#include "support/expect_invalid.h"
+
 #include <gtest/gtest.h>
 #include <limits>
 #include <random>
@@ -110,15 +112,7 @@ TEST(SigmaConfidenceInterval, coversTheTrueSigmaAtItsLevel)
     EXPECT_NEAR(static_cast<double>(covered) / kTrials, 0.95, 0.02);
 }
 
-void expectInvalid(auto call, const std::string &needle)
-{
-    try {
-        call();
-        FAIL() << "expected std::invalid_argument mentioning '" << needle << "'";
-    } catch (const std::invalid_argument &e) {
-        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
-}
+using testing_support::expectInvalid;
 
 TEST(SigmaConfidenceInterval, rejectsBadInputNamingTheProblem)
 {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <Eigen/Geometry>
+#include "support/expect_invalid.h"
+
 #include <gtest/gtest.h>
 #include <limits>
 #include <numbers>
@@ -238,15 +240,7 @@ TEST(NoiseSpectrum, allanDeviationOfARandomWalkRises)
     EXPECT_GT(allan.deviation[6], 4.0 * allan.deviation[0]); // +1/2 slope: 8x at m = 64
 }
 
-void expectInvalid(auto call, const std::string &needle)
-{
-    try {
-        call();
-        FAIL() << "expected std::invalid_argument mentioning '" << needle << "'";
-    } catch (const std::invalid_argument &e) {
-        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
-}
+using testing_support::expectInvalid;
 
 TEST(StaticTemporalError, rejectsBadInputNamingTheProblem)
 {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <Eigen/Dense>
+#include "support/expect_invalid.h"
+
 #include <gtest/gtest.h>
 #include <limits>
 #include <random>
@@ -150,15 +152,7 @@ TEST(QMethod, errorsFollowThePredictedCovarianceWithNoise)
     EXPECT_GT(predicted(2, 2), 10.0 * predicted(0, 0));
 }
 
-void expectInvalid(auto call, const std::string &needle)
-{
-    try {
-        call();
-        FAIL() << "expected std::invalid_argument mentioning '" << needle << "'";
-    } catch (const std::invalid_argument &e) {
-        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
-}
+using testing_support::expectInvalid;
 
 TEST(QMethod, rejectsBadInputNamingTheProblem)
 {

@@ -5,9 +5,10 @@
 # layer's one target that everything above links. Sources are every .cpp of the area's
 # folder.
 function(core_area name)
-  cmake_parse_arguments(ARG "" "" "DEPENDS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "DEPENDS;PRIVATE" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp")
   add_library(core_${name} STATIC ${sources})
+  target_link_libraries(core_${name} PRIVATE ${ARG_PRIVATE})
   set_target_properties(core_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   starbench_publish_headers(core_${name} core ${CMAKE_CURRENT_SOURCE_DIR} PUBLIC)
   starbench_compile_options(core_${name})
@@ -20,9 +21,14 @@ core_area(spots DEPENDS core_units)
 core_area(analysis DEPENDS core_units core_geometry)
 core_area(measure DEPENDS core_analysis core_geometry core_spots hal)
 core_area(imageio DEPENDS core_spots)
+# Plans and run options serialise through Qt Core's JSON; sessions keep SQLite and the
+# digest inside their implementation.
+core_area(plan DEPENDS core_geometry hal PRIVATE Qt6::Core)
+core_area(session PRIVATE SQLite::SQLite3 Qt6::Core)
+core_area(run DEPENDS core_plan core_session core_spots core_geometry hal PRIVATE Qt6::Core)
 # Readers only: no OpenCV or cfitsio type appears in core/imageio headers.
 target_link_libraries(core_imageio PRIVATE opencv_core opencv_imgcodecs PkgConfig::CFITSIO)
 
 add_library(core INTERFACE)
 target_link_libraries(core INTERFACE core_units core_geometry core_spots core_analysis core_measure
-  core_imageio hal)
+  core_imageio core_plan core_session core_run hal)

@@ -26,10 +26,13 @@ function(starbench_qtest name label)
 endfunction()
 
 # One test program per core area: every .cpp of tests/core/<area>/.
-foreach(area geometry spots analysis imageio)
+foreach(area geometry spots analysis imageio plan session)
   file(GLOB area_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/${area}/*.cpp")
   starbench_gtest(core_${area}_tests unit SOURCES ${area_tests} LIBS core_${area})
 endforeach()
+# The runner's tests drive the simulated bench.
+file(GLOB run_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/run/*.cpp")
+starbench_gtest(core_run_tests sim SOURCES ${run_tests} LIBS core_run hal_sim)
 # The image-file tests write their fixtures with the same libraries the readers use.
 target_link_libraries(core_imageio_tests PRIVATE opencv_core opencv_imgcodecs PkgConfig::CFITSIO)
 starbench_gtest(hal_sim_tests sim

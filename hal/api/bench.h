@@ -1,5 +1,6 @@
 #pragma once
 
+#include "hal/api/clock.h"
 #include "hal/api/environment_monitor.h"
 #include "hal/api/star_sensor.h"
 #include "hal/api/star_simulator.h"
@@ -10,7 +11,7 @@
 
 namespace starbench::hal {
 
-// The four devices of a test bench. Built only by the application's composition root;
+// The four devices of a test bench and the clock they share. Built only by the application's composition root;
 // everything else receives references to the devices it uses.
 struct Bench {
     std::string description;  // e.g. "simulated bench (profile default, seed 1)"
@@ -18,6 +19,7 @@ struct Bench {
     std::unique_ptr<StarSimulator> star_simulator;
     std::unique_ptr<StarSensor> star_sensor;
     std::unique_ptr<EnvironmentMonitor> environment;
+    std::shared_ptr<Clock> clock;
 };
 
 } // namespace starbench::hal

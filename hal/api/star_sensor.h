@@ -1,6 +1,8 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace starbench::hal {
@@ -22,12 +24,22 @@ struct PixelWindow {
     int height = 0;
 };
 
+// What a simulated capture really saw; real sensors leave it empty.
+struct FrameTruth {
+    bool star_visible = false;   // the (first) star fell on the detector
+    double star_x_px = 0.0;      // its noise-free spot centre
+    double star_y_px = 0.0;
+    double table_rotation_deg = 0.0;  // the table's actual angles at mid-exposure, jitter included
+    double table_tilt_deg = 0.0;
+};
+
 // A captured frame or window of 16-bit pixels, row major.
 struct Frame {
     PixelWindow region;                 // where on the detector these pixels are
     std::vector<std::uint16_t> pixels;  // region.width * region.height values
     double timestamp_s = 0.0;           // mid-exposure, on the bench clock
     std::uint64_t sequence = 0;         // counts captures since the device opened
+    std::optional<FrameTruth> truth;    // present only on a simulated bench
 };
 
 // One output of the sensor's attitude stream: the attitude that maps the star
@@ -41,6 +53,8 @@ struct AttitudeSample {
     double q_z = 0.0;
     int star_count = 0;        // stars used
     bool valid = false;        // false when fewer than two stars could be used
+    // The attitude the bench really had (simulated benches only), same convention.
+    std::optional<std::array<double, 4>> true_q_wxyz;
 };
 
 // The star sensor under test. A capture that fails (a dropped frame, a lost link) throws

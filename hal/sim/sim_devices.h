@@ -1,5 +1,6 @@
 #pragma once
 
+#include "hal/api/clock.h"
 #include "hal/api/environment_monitor.h"
 #include "hal/api/star_sensor.h"
 #include "hal/api/star_simulator.h"
@@ -69,6 +70,16 @@ public:
 private:
     std::shared_ptr<SimWorld> world_;
     CaptureTruth last_truth_;
+};
+
+class SimClockDevice final : public Clock {
+public:
+    explicit SimClockDevice(std::shared_ptr<SimWorld> world) : world_(std::move(world)) {}
+    double nowS() const override { return world_->nowS(); }
+    void sleepFor(double duration_s) override { world_->passTime(duration_s); }
+
+private:
+    std::shared_ptr<SimWorld> world_;
 };
 
 class SimEnvironmentMonitor final : public EnvironmentMonitor {

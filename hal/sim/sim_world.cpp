@@ -78,6 +78,19 @@ double SimWorld::nowS() const
     return clock_.nowS();
 }
 
+void SimWorld::passTime(double duration_s)
+{
+    if (!(duration_s > 0.0))
+        return;
+    std::unique_lock lock(mutex_);
+    if (clock_.mode() == ClockMode::Virtual) {
+        clock_.pass(duration_s);
+        return;
+    }
+    lock.unlock();
+    std::this_thread::sleep_for(std::chrono::duration<double>(duration_s));
+}
+
 void SimWorld::setFaults(const FaultConfig &faults)
 {
     std::lock_guard lock(mutex_);
@@ -361,6 +374,8 @@ Frame SimWorld::expose(const PixelWindow &region, CaptureTruth *truth)
     frame.sequence = ++frame_sequence_;
     if (truth)
         *truth = t;
+    frame.truth = FrameTruth{t.star_visible, t.star_x_px, t.star_y_px, t.table_at_exposure.rotation_deg,
+                             t.table_at_exposure.tilt_deg};
     // Each frame's noise comes from its own generator, seeded from the world's: the frames
     // stay reproducible, and rendering runs without the lock so that the other devices
     // answer while a large frame is drawn.

@@ -44,6 +44,9 @@ public:
     // The true geometry of the simulated bench: optics, distortion and mounting.
     const BenchGeometry &geometry() const { return geometry_; }
     double nowS() const;
+    // Lets time pass without doing anything: advances the virtual clock, or sleeps
+    // (without holding the world) in real time.
+    void passTime(double duration_s);
 
     // Fault modes, switchable at run time.
     void setFaults(const FaultConfig &faults);

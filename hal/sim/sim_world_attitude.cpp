@@ -44,8 +44,9 @@ AttitudeSample SimWorld::nextAttitude(Eigen::Quaterniond *true_attitude)
     CaptureTruth truth;
     Eigen::Matrix3d attitude;
     const ExposureScene scene = sceneLocked(mid_s, truth, attitude);
+    const Eigen::Quaterniond true_q(attitude);
     if (true_attitude)
-        *true_attitude = Eigen::Quaterniond(attitude);
+        *true_attitude = true_q;
     const std::shared_ptr<const AliasTable> background = backgroundTableLocked(scene);
     std::vector<std::uint64_t> window_seeds;
     for (std::size_t i = 0; i < scene.stars.size(); ++i)
@@ -60,6 +61,7 @@ AttitudeSample SimWorld::nextAttitude(Eigen::Quaterniond *true_attitude)
     // sensor does once it has identified them.
     AttitudeSample sample;
     sample.timestamp_s = mid_s;
+    sample.true_q_wxyz = std::array<double, 4>{true_q.w(), true_q.x(), true_q.y(), true_q.z()};
     std::vector<StarObservation> observations;
     constexpr int kWindowPx = 15;
     EstimatorOptions estimator;

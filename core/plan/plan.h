@@ -1,0 +1,146 @@
+#pragma once
+
+#include "hal/api/turntable.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace starbench {
+
+// The test procedures of the method. Acceptance runs the four others in sequence.
+enum class Procedure { TeStatic, TeSingle, Hsfe, Lsfe, Acceptance };
+
+// "te-static", "te-single", "hsfe", "lsfe", "acceptance".
+std::string procedureName(Procedure procedure);
+std::optional<Procedure> procedureFromName(std::string_view name);
+
+enum class StepKind {
+    // The static multi-star pattern on, the table at rest: record `captures` outputs of
+    // the sensor's attitude stream at its rate.
+    AttitudeSeries,
+    // The single star on: move the table to `target`, wait until it is settled, find the
+    // star near the expected pixel, then take `captures` windowed centroids.
+    StarCaptures,
+};
+
+// One step of a plan: plain data, the unit of recording (a session commits a whole step
+// or nothing of it).
+struct PlanStep {
+    int index = 0;                           // position in Plan::steps; the key in a session
+    Procedure part = Procedure::TeSingle;    // te-static, te-single, hsfe or lsfe, never acceptance
+    StepKind kind = StepKind::StarCaptures;
+    hal::TurntablePosition target;           // StarCaptures: table angles, degrees
+    double expected_x_px = 0.0;              // where the nominal camera puts the star
+    double expected_y_px = 0.0;
+    int captures = 0;                        // centroids, or attitude samples
+    int route_id = 0;                        // HSFE: route 1..6; 0 otherwise
+    int route_step = -1;                     // HSFE: index along the route; -1 otherwise
+};
+
+struct TeStaticParameters {
+    double duration_s = 1800.0;  // method 1.1: at least 30 min
+    double rate_hz = 5.0;        // the sensor's attitude output rate
+    double chunk_s = 60.0;       // one step records this much of the series
+};
+
+struct TeSingleParameters {
+    int positions = 100;          // N >= 100 (method 1.2)
+    int captures = 500;           // K >= 500
+    double field_fraction = 0.9;  // positions lie uniformly in this central part of the detector
+};
+
+
+struct HsfeParameters {
+    double step_pixel_fraction = 1.0 / 3.5;  // micro-step as a fraction of the pixel angle
+    int steps_per_route = 36;                // positions along each route
+    int captures_per_step = 10;              // centroids averaged at each position
+    double region_fraction = 0.8;            // the routes lie in this central part of the detector
+};
+
+struct LsfeParameters {
+    int positions = 5000;          // N (method 3)
+    int captures = 20;             // M
+    double region_fraction = 0.9;  // uniformly over a region slightly smaller than the FOV
+    bool jittered_grid = false;    // one random point per cell of a near-square grid instead
+};
+
+// Everything a plan is built from; the same parameters and seed give the same plan.
+struct PlanParameters {
+    Procedure procedure = Procedure::TeSingle;
+    std::uint64_t seed = 1;
+    TeStaticParameters te_static;
+    TeSingleParameters te_single;
+    HsfeParameters hsfe;
+    LsfeParameters lsfe;
+    bool optimise_order = true;  // visit random positions in a short-travel order
+};
+
+// What the planner needs to know of the bench: the sensor's geometry, the table's limits
+// and speeds, and the timings that set the duration.
+struct PlanInstrument {
+    int width_px = 2048;
+    int height_px = 2048;
+    double field_of_view_deg = 20.0;      // across the columns
+    hal::TurntableLimits limits;
+    double max_speed_deg_s = 10.0;
+    double acceleration_deg_s2 = 20.0;
+    double settle_s = 0.3;                // time from the end of a move to settled
+    double exposure_ms = 100.0;
+    double attitude_rate_hz = 5.0;
+};
+
+// Travel of the random positions of one part, in the generated and in the visited order.
+struct VisitOrderSummary {
+    Procedure part = Procedure::TeSingle;
+    double generated_travel_deg = 0.0;   // sum over moves of the larger axis distance
+    double ordered_travel_deg = 0.0;
+    double generated_move_time_s = 0.0;  // time the moves take with the table's profile
+    double ordered_move_time_s = 0.0;
+};
+
+struct Plan {
+    PlanParameters parameters;
+    PlanInstrument instrument;
+    std::vector<PlanStep> steps;
+    std::vector<VisitOrderSummary> ordering;  // one per part whose positions were reordered
+};
+
+// Builds the plan of `parameters.procedure`. Throws std::invalid_argument naming the
+// parameter that is out of range (N < 100 or K < 500 are allowed but flagged by dryRun).
+Plan buildPlan(const PlanParameters &parameters, const PlanInstrument &instrument);
+
+struct DryRunProblem {
+    int step_index = -1;   // -1: the plan as a whole
+    std::string message;   // names the step, the value and the limit
+};
+
+struct DryRunPartEstimate {
+    Procedure part = Procedure::TeSingle;
+    int steps = 0;
+    long long captures = 0;
+    double duration_s = 0.0;
+};
+
+// The check made before anything moves.
+struct DryRunReport {
+    bool ok = false;                         // no problems: the plan may run
+    std::vector<DryRunProblem> problems;     // errors: targets beyond limits, region beyond the FOV
+    std::vector<std::string> warnings;       // allowed but outside the method (N < 100, K < 500, ...)
+    std::vector<DryRunPartEstimate> parts;
+    double estimated_duration_s = 0.0;       // moves + settling + exposures + attitude series
+    double travel_deg = 0.0;
+    long long captures = 0;
+};
+
+DryRunReport dryRun(const Plan &plan);
+
+// The plan as JSON (versioned: "schema": "starbench.plan", "version": 1), and back.
+// planFromJson throws std::invalid_argument naming the field that is missing or wrong.
+std::string planToJson(const Plan &plan);
+Plan planFromJson(const std::string &json);
+std::string dryRunToJson(const DryRunReport &report);
+
+} // namespace starbench

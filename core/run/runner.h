@@ -1,0 +1,135 @@
+#pragma once
+
+#include "core/plan/plan.h"
+#include "core/session/session_records.h"
+#include "core/session/session_store.h"
+#include "hal/api/clock.h"
+#include "hal/api/environment_monitor.h"
+#include "hal/api/star_sensor.h"
+#include "hal/api/star_simulator.h"
+#include "hal/api/turntable.h"
+
+#include <atomic>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <string>
+
+namespace starbench {
+
+// The lab conditions a run expects (method: 20 +- 3 degC, 40-80 % RH).
+struct LabLimits {
+    double temperature_min_c = 17.0;
+    double temperature_max_c = 23.0;
+    double humidity_min_pct = 40.0;
+    double humidity_max_pct = 80.0;
+};
+
+enum class OutOfRangePolicy { Warn, Pause };
+// What happens to a step that fails (device fault, star lost, spot saturated): retried
+// up to RunOptions::max_retries times, then handled by the policy.
+enum class StepFailurePolicy { Skip, Pause, Abort };
+
+struct RunOptions {
+    // Settled: the table's readback stays within this spread over the window.
+    double settle_threshold_arcsec = 0.3;
+    double settle_window_s = 0.2;
+    double settle_poll_hz = 50.0;
+    double settle_timeout_s = 10.0;
+    double move_timeout_s = 120.0;
+    int window_px = 15;              // centroid window side
+    int acquisition_window_px = 64;  // the window that first finds the star
+    double min_snr = 5.0;            // a spot below this counts as lost
+    LabLimits lab;
+    OutOfRangePolicy out_of_range = OutOfRangePolicy::Warn;
+    double environment_period_s = 10.0;  // bench-clock interval between environment readings
+    int max_retries = 2;
+    StepFailurePolicy on_failure = StepFailurePolicy::Skip;
+    bool keep_window_images = false;
+};
+
+// The devices a run drives, and the bench's clock.
+struct RunDevices {
+    hal::Turntable &turntable;
+    hal::StarSimulator &star_simulator;
+    hal::StarSensor &star_sensor;
+    hal::EnvironmentMonitor &environment;
+    hal::Clock &clock;
+};
+
+enum class RunState { Running, Paused, Finished, Aborted, Failed };
+
+struct RunProgress {
+    RunState state = RunState::Running;
+    Procedure part = Procedure::TeSingle;
+    int current_step = -1;
+    int steps_done = 0;              // committed (including skipped), resumed ones included
+    int steps_total = 0;
+    long long captures_done = 0;
+    long long captures_total = 0;
+    double bench_elapsed_s = 0.0;    // bench clock since the run started
+    double eta_s = 0.0;              // bench-clock time still to go, estimated
+    std::string message;             // why it paused, failed or aborted
+};
+
+// Pause, resume and abort, from any thread (the UI's), while run() works on another.
+class RunControl {
+public:
+    void requestPause();
+    void resume();
+    void requestAbort();
+    bool abortRequested() const { return abort_.load(); }
+    bool pauseRequested() const { return pause_.load(); }
+    // Called by the runner between steps: blocks while paused; returns false on abort.
+    bool waitWhilePaused();
+
+private:
+    std::atomic<bool> pause_{false};
+    std::atomic<bool> abort_{false};
+    std::mutex mutex_;
+    std::condition_variable changed_;
+};
+
+// Called on the runner's thread; keep them short (post to the UI thread, print a line).
+struct RunObserver {
+    std::function<void(const RunProgress &)> progress;
+    std::function<void(const StepRecords &)> step_committed;
+    std::function<void(const EventRecord &)> event;
+};
+
+struct RunSummary {
+    RunState state = RunState::Finished;  // Finished, Aborted or Failed
+    int steps_done = 0;
+    int steps_skipped = 0;
+    int steps_failed = 0;
+    double bench_duration_s = 0.0;
+    std::string message;
+};
+
+// Runs a plan's steps on a bench into a session: for each step not yet committed,
+// move -> wait until settled -> capture -> centroid -> commit, with the lab monitored.
+// Steps already in the session (a resumed run) are not repeated. Device faults and lost
+// stars are recorded and handled by the failure policy; an abort stops the table safely.
+// Throws SessionError only when the session cannot record; never from a device fault.
+// Call from a worker thread; control() may be used from any thread meanwhile.
+class Runner {
+public:
+    Runner(const Plan &plan, RunDevices devices, Session &session, RunOptions options = {},
+           RunObserver observer = {});
+    RunSummary run();
+    RunControl &control() { return control_; }
+
+private:
+    const Plan &plan_;
+    RunDevices devices_;
+    Session &session_;
+    RunOptions options_;
+    RunObserver observer_;
+    RunControl control_;
+};
+
+std::string runOptionsToJson(const RunOptions &options);
+// Throws std::invalid_argument naming the field.
+RunOptions runOptionsFromJson(const std::string &json);
+
+} // namespace starbench

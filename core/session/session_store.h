@@ -1,0 +1,94 @@
+#pragma once
+
+#include "core/session/session_records.h"
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace starbench {
+
+// A session file could not be created, opened, read or written, or its content is not
+// what it claims; the message names the file and what was wrong.
+class SessionError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// The integrity of a session as found when it was opened.
+struct SessionIntegrity {
+    bool closed = false;           // closed sessions carry a digest and are read-only
+    bool verified = false;         // closed, and the digest matches the raw data
+    std::string stored_sha256;     // hex, empty while open
+    std::string computed_sha256;   // hex, over the raw data as it is now
+    std::string problem;           // empty, or what does not match
+};
+
+// The header written when a session is created.
+struct SessionHeader {
+    SessionIdentity identity;
+    std::string procedure;          // "te-single", ..., "acceptance"
+    std::string bench_json;         // bench description + effective profile or configuration
+    std::string plan_json;          // core/plan planToJson
+    std::string run_options_json;   // runner options (limits, policies)
+};
+
+// One session: a header, the steps committed so far, the environment and event logs and
+// the analyses. Writing methods throw SessionError when the session is read-only (closed,
+// or opened for reading). Each commitStep is durable when it returns: a crash after it
+// loses nothing of that step, a crash inside it leaves no part of it.
+// Threading: one thread at a time per Session object.
+class Session {
+public:
+    virtual ~Session() = default;
+
+    virtual std::string path() const = 0;
+    virtual int schemaVersion() const = 0;
+    virtual bool isReadOnly() const = 0;
+    virtual SessionHeader header() const = 0;
+    virtual SessionIntegrity integrity() const = 0;
+
+    // Raw data, written only through commitStep / appendEvents / appendEnvironment.
+    virtual void commitStep(const StepRecords &step) = 0;
+    virtual void appendEvents(const std::vector<EventRecord> &events) = 0;
+    virtual void appendEnvironment(const std::vector<EnvironmentRecord> &readings) = 0;
+
+    virtual std::vector<StepOutcome> steps() const = 0;               // in step order
+    virtual std::vector<int> committedStepIndices() const = 0;        // ascending
+    virtual std::vector<CaptureRecord> captures(int step_index) const = 0;
+    virtual std::vector<CaptureRecord> allCaptures() const = 0;       // by step, then capture
+    virtual std::vector<AttitudeRecord> attitudes() const = 0;        // by step, then sample
+    virtual std::vector<EnvironmentRecord> environment() const = 0;   // by time
+    virtual std::vector<EventRecord> events() const = 0;              // in order written
+
+    // Analyses are not raw data: they may be added to a closed session and never change it.
+    virtual int addAnalysis(const AnalysisRecord &analysis) = 0;      // returns its id
+    virtual std::vector<AnalysisRecord> analyses() const = 0;         // by id
+
+    // Stores the SHA-256 over the raw data and makes the session read-only.
+    virtual void close() = 0;
+};
+
+enum class SessionOpenMode {
+    ReadOnly,   // reviewing, analysing, verifying
+    Resume,     // continuing a run that did not close; refused for a closed session
+};
+
+// Where sessions live. The embedded default is one SQLite file per session; no detail of
+// the storage engine appears outside its implementation.
+class SessionStorage {
+public:
+    virtual ~SessionStorage() = default;
+    // Refuses to overwrite an existing file.
+    virtual std::unique_ptr<Session> create(const std::string &path, const SessionHeader &header) = 0;
+    // Verifies the integrity of a closed session when it opens; a mismatch is reported in
+    // integrity(), not thrown, so that a reviewer can still see what is there. A file that
+    // is not a session, is truncated, or has a newer schema throws SessionError.
+    virtual std::unique_ptr<Session> open(const std::string &path, SessionOpenMode mode) = 0;
+};
+
+// The embedded storage: SQLite files (".starbench"), WAL journal, schema versioned.
+std::unique_ptr<SessionStorage> makeSqliteSessionStorage();
+
+} // namespace starbench

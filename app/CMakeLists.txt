@@ -1,25 +1,20 @@
 # The application: the command line, the composition root, and the program.
 # app_lib holds everything but main(), so tests build the real application.
-starbench_library(app_lib app ${CMAKE_CURRENT_SOURCE_DIR}
-  SOURCES
-    application.cpp application.h
-    cli/options.cpp cli/options.h
-    cli/profile_command.cpp cli/profile_command.h
-    cli/spots_command.cpp cli/spots_command.h
-    cli/subcommands.cpp cli/subcommands.h
-    composition_root.cpp composition_root.h
-    headless_run.cpp headless_run.h
-    headless_static.cpp headless_static.h
-    profiles.cpp profiles.h
-    result_file.cpp result_file.h)
+# Sources: every .cpp/.h of app/ and app/cli/ except main.cpp; app/simd/ is its own program.
+file(GLOB app_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/*.h"
+  "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.h")
+list(REMOVE_ITEM app_sources "${CMAKE_CURRENT_SOURCE_DIR}/main.cpp")
+starbench_library(app_lib app ${CMAKE_CURRENT_SOURCE_DIR} SOURCES ${app_sources})
 target_link_libraries(app_lib PUBLIC ui core hal_sim)
+# Shipped data: simulator profiles, bench configurations, register maps, the icon.
+file(GLOB shipped_resources CONFIGURE_DEPENDS
+  "${PROJECT_SOURCE_DIR}/resources/profiles/*.json"
+  "${PROJECT_SOURCE_DIR}/resources/benches/*.json"
+  "${PROJECT_SOURCE_DIR}/resources/registermaps/*.json")
 qt_add_resources(app_lib "starbench"
   PREFIX "/"
   BASE "${PROJECT_SOURCE_DIR}/resources"
-  FILES
-    "${PROJECT_SOURCE_DIR}/resources/icons/starbench.svg"
-    "${PROJECT_SOURCE_DIR}/resources/profiles/default.json"
-    "${PROJECT_SOURCE_DIR}/resources/profiles/ideal.json")
+  FILES "${PROJECT_SOURCE_DIR}/resources/icons/starbench.svg" ${shipped_resources})
 set_target_properties(app_lib PROPERTIES AUTOMOC ON)
 target_compile_definitions(app_lib PRIVATE STARBENCH_VERSION="${PROJECT_VERSION}")
 

@@ -33,6 +33,11 @@ endforeach()
 # The runner's tests drive the simulated bench.
 file(GLOB run_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/run/*.cpp")
 starbench_gtest(core_run_tests sim SOURCES ${run_tests} LIBS core_run hal_sim)
+# The campaign analysis is tested on sessions recorded on the simulated bench.
+file(GLOB campaign_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/campaign/*.cpp")
+if(campaign_tests)
+  starbench_gtest(core_campaign_tests sim SOURCES ${campaign_tests} LIBS core_campaign core_run hal_sim)
+endif()
 # The image-file tests write their fixtures with the same libraries the readers use.
 target_link_libraries(core_imageio_tests PRIVATE opencv_core opencv_imgcodecs PkgConfig::CFITSIO)
 starbench_gtest(hal_sim_tests sim

@@ -1,0 +1,70 @@
+#pragma once
+
+#include "core/analysis/error_budget.h"
+#include "core/analysis/hsfe.h"
+#include "core/analysis/lsfe.h"
+#include "core/analysis/static_temporal_error.h"
+#include "core/analysis/temporal_error.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace starbench {
+
+// The options of a session's analysis; each has a dotted name for `--set`
+// (see analysis_options.h).
+struct AnalysisOptions {
+    TemporalErrorOptions te_single;        // te.confidence_level, te.equivalent_stars
+    StaticTemporalErrorOptions te_static;  // te_static.polynomial_order, ...
+    HsfeOptions hsfe;                      // hsfe.trend_order, hsfe.harmonics, ...
+    LsfeOptions lsfe;                      // lsfe.surface_order, lsfe.estimate_camera, ...
+    int combination_star_count = 9;        // formula 15 (the paper: 9 of 13-20 in the field)
+    std::uint64_t star_geometry_seed = 1;  // of the uniform N-star geometry behind the roll figure
+};
+
+// One te-single position, summarised for the scatter and sigma-map plots.
+struct TePositionSummary {
+    int step_index = 0;
+    double expected_x_px = 0.0;
+    double expected_y_px = 0.0;
+    double mean_x_px = 0.0;
+    double mean_y_px = 0.0;
+    double sigma_x_px = 0.0;
+    double sigma_y_px = 0.0;
+    int samples = 0;
+    int lost = 0;
+};
+
+// A pass/fail check of one result against its specification limit (3 sigma, arcsec).
+struct SpecificationCheck {
+    std::string quantity;   // e.g. "te_single.x"
+    std::string ecss_term;  // "temporal noise", "pixel spatial error", "FOV spatial error", "bias"
+    double value_arcsec = 0.0;
+    double limit_arcsec = 0.0;
+    bool pass = false;
+};
+
+// Everything the analysis of one session found: the parts its procedure ran, and the
+// combination when TE, HSFE and LSFE are all there.
+struct CampaignResult {
+    std::string procedure;           // of the session
+    double pixel_angle_arcsec = 0.0;
+    AnalysisOptions options;
+
+    std::optional<SingleStarTemporalError> te_single;
+    std::vector<TePositionSummary> te_positions;
+
+    std::optional<StaticTemporalError> te_static;
+    int te_static_star_count = 0;    // median stars per attitude sample
+
+    std::optional<HsfeResult> hsfe;
+    std::optional<LsfeResult> lsfe;
+
+    std::optional<ErrorBudget> budget;  // formula 14 + 15 + roll from geometry
+
+    std::vector<SpecificationCheck> checks;
+    std::vector<std::string> notes;     // what the analysis could not use, and why
+};
+
+} // namespace starbench

@@ -1,0 +1,129 @@
+#include "core/campaign/analysis_options.h"
+
+#include <charconv>
+#include <functional>
+#include <stdexcept>
+
+namespace starbench {
+namespace {
+
+double parseDouble(const std::string &name, const std::string &text)
+{
+    std::size_t used = 0;
+    double value = 0.0;
+    try {
+        value = std::stod(text, &used);
+    } catch (const std::exception &) {
+        used = 0;
+    }
+    if (used != text.size() || text.empty())
+        throw std::invalid_argument("analysis option " + name + ": \"" + text + "\" is not a number");
+    return value;
+}
+
+int parseInt(const std::string &name, const std::string &text)
+{
+    int value = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || end != text.data() + text.size() || text.empty())
+        throw std::invalid_argument("analysis option " + name + ": \"" + text + "\" is not an integer");
+    return value;
+}
+
+bool parseBool(const std::string &name, const std::string &text)
+{
+    if (text == "true" || text == "1" || text == "on")
+        return true;
+    if (text == "false" || text == "0" || text == "off")
+        return false;
+    throw std::invalid_argument("analysis option " + name + ": \"" + text + "\" is not true or false");
+}
+
+void requireRange(const std::string &name, double value, double low, double high)
+{
+    if (!(value >= low && value <= high))
+        throw std::invalid_argument("analysis option " + name + ": " + std::to_string(value) + " is outside ["
+                                    + std::to_string(low) + ", " + std::to_string(high) + "]");
+}
+
+struct OptionSlot {
+    const char *name;
+    std::function<void(AnalysisOptions &, const std::string &name, const std::string &value)> set;
+    std::function<std::string(const AnalysisOptions &)> get;
+};
+
+const std::vector<OptionSlot> &slots()
+{
+    auto level = [](double &target, const std::string &n, const std::string &v) {
+        const double x = parseDouble(n, v);
+        if (!(x > 0.0 && x < 1.0))
+            throw std::invalid_argument("analysis option " + n + ": " + v + " is not in (0, 1)");
+        target = x;
+    };
+    auto integer = [](int &target, const std::string &n, const std::string &v, int low, int high) {
+        const int x = parseInt(n, v);
+        requireRange(n, x, low, high);
+        target = x;
+    };
+    static const std::vector<OptionSlot> table{
+        {"te.confidence_level", [=](AnalysisOptions &o, auto &n, auto &v) { level(o.te_single.confidence_level, n, v); },
+         [](const AnalysisOptions &o) { return std::to_string(o.te_single.confidence_level); }},
+        {"te.equivalent_stars",
+         [=](AnalysisOptions &o, auto &n, auto &v) { integer(o.te_single.equivalent_star_count, n, v, 1, 1000); },
+         [](const AnalysisOptions &o) { return std::to_string(o.te_single.equivalent_star_count); }},
+        {"te_static.polynomial_order",
+         [=](AnalysisOptions &o, auto &n, auto &v) { integer(o.te_static.polynomial_order, n, v, 0, 10); },
+         [](const AnalysisOptions &o) { return std::to_string(o.te_static.polynomial_order); }},
+        {"te_static.confidence_level",
+         [=](AnalysisOptions &o, auto &n, auto &v) { level(o.te_static.confidence_level, n, v); },
+         [](const AnalysisOptions &o) { return std::to_string(o.te_static.confidence_level); }},
+        {"hsfe.trend_order", [=](AnalysisOptions &o, auto &n, auto &v) { integer(o.hsfe.trend_order, n, v, 0, 5); },
+         [](const AnalysisOptions &o) { return std::to_string(o.hsfe.trend_order); }},
+        {"hsfe.harmonics", [=](AnalysisOptions &o, auto &n, auto &v) { integer(o.hsfe.harmonics, n, v, 1, 2); },
+         [](const AnalysisOptions &o) { return std::to_string(o.hsfe.harmonics); }},
+        {"hsfe.confidence_level", [=](AnalysisOptions &o, auto &n, auto &v) { level(o.hsfe.confidence_level, n, v); },
+         [](const AnalysisOptions &o) { return std::to_string(o.hsfe.confidence_level); }},
+        {"lsfe.surface_order", [=](AnalysisOptions &o, auto &n, auto &v) { integer(o.lsfe.surface_order, n, v, 1, 6); },
+         [](const AnalysisOptions &o) { return std::to_string(o.lsfe.surface_order); }},
+        {"lsfe.estimate_camera",
+         [](AnalysisOptions &o, auto &n, auto &v) { o.lsfe.estimate_camera = parseBool(n, v); },
+         [](const AnalysisOptions &o) { return std::string(o.lsfe.estimate_camera ? "true" : "false"); }},
+        {"lsfe.confidence_level", [=](AnalysisOptions &o, auto &n, auto &v) { level(o.lsfe.confidence_level, n, v); },
+         [](const AnalysisOptions &o) { return std::to_string(o.lsfe.confidence_level); }},
+        {"combination.stars",
+         [=](AnalysisOptions &o, auto &n, auto &v) { integer(o.combination_star_count, n, v, 2, 1000); },
+         [](const AnalysisOptions &o) { return std::to_string(o.combination_star_count); }},
+    };
+    return table;
+}
+
+} // namespace
+
+void applyAnalysisOption(AnalysisOptions &options, const std::string &assignment)
+{
+    const auto eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0)
+        throw std::invalid_argument("analysis option \"" + assignment + "\": expected name=value");
+    const std::string name = assignment.substr(0, eq);
+    const std::string value = assignment.substr(eq + 1);
+    for (const OptionSlot &slot : slots()) {
+        if (name == slot.name) {
+            slot.set(options, name, value);
+            return;
+        }
+    }
+    std::string known;
+    for (const OptionSlot &slot : slots())
+        known += (known.empty() ? "" : ", ") + std::string(slot.name);
+    throw std::invalid_argument("unknown analysis option \"" + name + "\" (known: " + known + ")");
+}
+
+std::vector<std::pair<std::string, std::string>> describeAnalysisOptions(const AnalysisOptions &options)
+{
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const OptionSlot &slot : slots())
+        out.emplace_back(slot.name, slot.get(options));
+    return out;
+}
+
+} // namespace starbench

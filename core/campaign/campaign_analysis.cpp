@@ -1,0 +1,73 @@
+#include "core/campaign/campaign_analysis.h"
+
+#include "core/campaign/campaign_checks.h"
+#include "core/campaign/campaign_parts.h"
+#include "core/plan/plan.h"
+
+#include <stdexcept>
+
+namespace starbench {
+namespace {
+
+bool planHasPart(const Plan &plan, Procedure part)
+{
+    for (const PlanStep &step : plan.steps)
+        if (step.part == part)
+            return true;
+    return false;
+}
+
+AxisErrorFigures hsfeFigures(const HsfeResult &hsfe, double level)
+{
+    return {makeErrorFigure(hsfe.x->three_sigma, hsfe.x->degrees_of_freedom, level),
+            makeErrorFigure(hsfe.y->three_sigma, hsfe.y->degrees_of_freedom, level)};
+}
+
+AxisErrorFigures lsfeFigures(const LsfeResult &lsfe, double level)
+{
+    const double dof = static_cast<double>(lsfe.position_count - 1);
+    return {makeErrorFigure(lsfe.x.lsfe, dof, level), makeErrorFigure(lsfe.y.lsfe, dof, level)};
+}
+
+} // namespace
+
+CampaignResult analyseSession(const Session &session, const AnalysisOptions &options,
+                              const SpecificationLimits &limits)
+{
+    const SessionHeader header = session.header();
+    Plan plan;
+    try {
+        plan = planFromJson(header.plan_json);
+    } catch (const std::exception &e) {
+        throw std::invalid_argument(std::string("session ") + session.path() + ": its plan cannot be read: " + e.what());
+    }
+    const SessionData data = SessionData::load(session, plan);
+
+    CampaignResult result;
+    result.procedure = header.procedure;
+    result.options = options;
+    result.pixel_angle_arcsec = pixelScaleOf(plan.instrument).pixelAngle().inArcseconds();
+
+    if (planHasPart(plan, Procedure::TeSingle))
+        analyseTeSinglePart(data, options, result);
+    if (planHasPart(plan, Procedure::TeStatic))
+        analyseTeStaticPart(data, options, result);
+    if (planHasPart(plan, Procedure::Hsfe))
+        analyseHsfePart(data, options, result);
+    if (planHasPart(plan, Procedure::Lsfe))
+        analyseLsfePart(data, options, result);
+
+    if (result.te_single && result.hsfe && result.hsfe->x && result.hsfe->y && result.lsfe) {
+        const double level = options.te_single.confidence_level;
+        const std::vector<Eigen::Vector3d> stars =
+            uniformStarGeometry(options.combination_star_count, Angle::degrees(plan.instrument.field_of_view_deg),
+                                options.star_geometry_seed);
+        result.budget = combineErrorBudget(result.te_single->three_sigma_figures, hsfeFigures(*result.hsfe, level),
+                                           lsfeFigures(*result.lsfe, options.lsfe.confidence_level),
+                                           options.combination_star_count, stars);
+    }
+    result.checks = checkSpecification(result, limits);
+    return result;
+}
+
+} // namespace starbench

@@ -1,0 +1,213 @@
+#include "core/campaign/campaign_json.h"
+
+#include "core/campaign/analysis_options.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <stdexcept>
+
+namespace starbench {
+namespace {
+
+QString q(const std::string &s) { return QString::fromStdString(s); }
+
+QJsonObject figureJson(const ResultFigure &f)
+{
+    QJsonObject o{{"quantity", q(f.quantity)},
+                  {"label", q(f.label)},
+                  {"ecss_term", q(f.ecss_term)},
+                  {"value_arcsec", f.value_arcsec}};
+    if (f.has_interval)
+        o.insert("interval_arcsec", QJsonObject{{"lower", f.interval_arcsec.lower},
+                                                {"upper", f.interval_arcsec.upper},
+                                                {"level", f.interval_arcsec.level}});
+    return o;
+}
+
+QJsonObject details(const CampaignResult &r)
+{
+    QJsonObject d;
+    if (r.te_single) {
+        d.insert("te_single", QJsonObject{{"positions", r.te_single->position_count},
+                                          {"min_samples_per_position", r.te_single->min_samples_per_position},
+                                          {"mean_sigma_x_px", r.te_single->mean_sigma_x_px},
+                                          {"mean_sigma_y_px", r.te_single->mean_sigma_y_px},
+                                          {"degrees_of_freedom", r.te_single->degrees_of_freedom}});
+    }
+    if (r.te_static) {
+        d.insert("te_static", QJsonObject{{"samples", r.te_static->sample_count},
+                                          {"sample_rate_hz", r.te_static->sample_rate_hz},
+                                          {"polynomial_order", r.te_static->polynomial_order},
+                                          {"median_star_count", r.te_static_star_count},
+                                          {"sigma_x_arcsec", r.te_static->x.sigma_arcsec},
+                                          {"sigma_y_arcsec", r.te_static->y.sigma_arcsec},
+                                          {"sigma_z_arcsec", r.te_static->z.sigma_arcsec}});
+    }
+    if (r.hsfe) {
+        QJsonArray routes;
+        for (const HsfeRouteAnalysis &route : r.hsfe->routes)
+            routes.append(QJsonObject{{"axis", route.axis == RouteAxis::X ? "x" : "y"},
+                                      {"steps", static_cast<int>(route.position_px.size())},
+                                      {"rms_px", route.rms_px}});
+        QJsonObject h{{"routes", routes}, {"trend_order", r.hsfe->trend_order}};
+        if (r.hsfe->x)
+            h.insert("sigma_x_px", r.hsfe->x->sigma_px);
+        if (r.hsfe->y)
+            h.insert("sigma_y_px", r.hsfe->y->sigma_px);
+        d.insert("hsfe", h);
+    }
+    if (r.lsfe) {
+        QJsonObject l{{"positions", r.lsfe->position_count},
+                      {"samples_per_position", r.lsfe->samples_per_position},
+                      {"delta_x_arcsec", r.lsfe->delta_x.inArcseconds()},
+                      {"delta_y_arcsec", r.lsfe->delta_y.inArcseconds()},
+                      {"surface_order", r.lsfe->surface_order},
+                      {"surface_condition_number", r.lsfe->surface_condition_number},
+                      {"camera_estimated", r.lsfe->camera_estimated},
+                      {"sigma_x_arcsec", r.lsfe->x.sigma.inArcseconds()},
+                      {"sigma_y_arcsec", r.lsfe->y.sigma.inArcseconds()},
+                      {"t_x_arcsec", r.lsfe->x.t.inArcseconds()},
+                      {"t_y_arcsec", r.lsfe->y.t.inArcseconds()}};
+        d.insert("lsfe", l);
+    }
+    if (r.budget) {
+        d.insert("combination", QJsonObject{{"star_count", r.budget->star_count},
+                                            {"roll_to_cross_axis_ratio", r.budget->geometry.roll_to_cross_axis_ratio},
+                                            {"roll_rule_low_arcsec", r.budget->roll_rule_low.inArcseconds()},
+                                            {"roll_rule_high_arcsec", r.budget->roll_rule_high.inArcseconds()},
+                                            {"geometry_roll_within_rule", r.budget->geometry_roll_within_rule}});
+    }
+    return d;
+}
+
+[[noreturn]] void bad(const std::string &field, const std::string &why)
+{
+    throw std::invalid_argument("result: " + field + ": " + why);
+}
+
+QJsonValue member(const QJsonObject &o, const char *name, const std::string &path)
+{
+    if (!o.contains(name))
+        bad(path + name, "missing");
+    return o.value(name);
+}
+
+std::string str(const QJsonObject &o, const char *name, const std::string &path)
+{
+    const QJsonValue v = member(o, name, path);
+    if (!v.isString())
+        bad(path + name, "expected a string");
+    return v.toString().toStdString();
+}
+
+double num(const QJsonObject &o, const char *name, const std::string &path)
+{
+    const QJsonValue v = member(o, name, path);
+    if (!v.isDouble())
+        bad(path + name, "expected a number");
+    return v.toDouble();
+}
+
+QJsonArray arr(const QJsonObject &o, const char *name, const std::string &path)
+{
+    const QJsonValue v = member(o, name, path);
+    if (!v.isArray())
+        bad(path + name, "expected an array");
+    return v.toArray();
+}
+
+} // namespace
+
+std::string campaignResultToJson(const CampaignResult &r, const std::string &software_version,
+                                 const std::string &created_utc)
+{
+    QJsonArray figures;
+    for (const ResultFigure &f : resultFigures(r))
+        figures.append(figureJson(f));
+    QJsonArray checks;
+    for (const SpecificationCheck &c : r.checks)
+        checks.append(QJsonObject{{"quantity", q(c.quantity)},
+                                  {"ecss_term", q(c.ecss_term)},
+                                  {"value_arcsec", c.value_arcsec},
+                                  {"limit_arcsec", c.limit_arcsec},
+                                  {"pass", c.pass}});
+    QJsonArray notes;
+    for (const std::string &n : r.notes)
+        notes.append(q(n));
+    QJsonObject options;
+    for (const auto &[name, value] : describeAnalysisOptions(r.options))
+        options.insert(q(name), q(value));
+    const QJsonObject root{{"schema", "starbench.result"},
+                           {"version", 1},
+                           {"software_version", q(software_version)},
+                           {"created_utc", q(created_utc)},
+                           {"procedure", q(r.procedure)},
+                           {"pixel_angle_arcsec", r.pixel_angle_arcsec},
+                           {"options", options},
+                           {"figures", figures},
+                           {"checks", checks},
+                           {"notes", notes},
+                           {"details", details(r)}};
+    return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
+}
+
+StoredResult storedResultFromJson(const std::string &json)
+{
+    QJsonParseError error{};
+    const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(json), &error);
+    if (error.error != QJsonParseError::NoError)
+        bad("(document)", "not valid JSON: " + error.errorString().toStdString());
+    if (!doc.isObject())
+        bad("(document)", "expected an object");
+    const QJsonObject root = doc.object();
+    if (str(root, "schema", "") != "starbench.result")
+        bad("schema", "expected \"starbench.result\"");
+    if (num(root, "version", "") != 1.0)
+        bad("version", "only version 1 is known");
+    StoredResult out;
+    out.procedure = str(root, "procedure", "");
+    out.software_version = str(root, "software_version", "");
+    out.created_utc = str(root, "created_utc", "");
+    const QJsonValue options = member(root, "options", "");
+    if (!options.isObject())
+        bad("options", "expected an object");
+    const QJsonObject option_values = options.toObject();
+    for (auto it = option_values.begin(); it != option_values.end(); ++it)
+        out.options.emplace_back(it.key().toStdString(), it.value().toString().toStdString());
+    const QJsonArray figures = arr(root, "figures", "");
+    for (qsizetype i = 0; i < figures.size(); ++i) {
+        const std::string path = "figures[" + std::to_string(i) + "].";
+        if (!figures[i].isObject())
+            bad(path, "expected an object");
+        const QJsonObject f = figures[i].toObject();
+        ResultFigure figure;
+        figure.quantity = str(f, "quantity", path);
+        figure.label = str(f, "label", path);
+        figure.ecss_term = str(f, "ecss_term", path);
+        figure.value_arcsec = num(f, "value_arcsec", path);
+        if (f.contains("interval_arcsec")) {
+            const QJsonObject iv = f.value("interval_arcsec").toObject();
+            figure.has_interval = true;
+            figure.interval_arcsec = {num(iv, "lower", path + "interval_arcsec."),
+                                      num(iv, "upper", path + "interval_arcsec."),
+                                      num(iv, "level", path + "interval_arcsec.")};
+        }
+        out.figures.push_back(std::move(figure));
+    }
+    const QJsonArray checks = arr(root, "checks", "");
+    for (qsizetype i = 0; i < checks.size(); ++i) {
+        const std::string path = "checks[" + std::to_string(i) + "].";
+        const QJsonObject c = checks[i].toObject();
+        const QJsonValue pass = member(c, "pass", path);
+        if (!pass.isBool())
+            bad(path + "pass", "expected true or false");
+        out.checks.push_back({str(c, "quantity", path), str(c, "ecss_term", path), num(c, "value_arcsec", path),
+                              num(c, "limit_arcsec", path), pass.toBool()});
+    }
+    for (const QJsonValue &n : arr(root, "notes", ""))
+        out.notes.push_back(n.toString().toStdString());
+    return out;
+}
+
+} // namespace starbench

@@ -1,0 +1,30 @@
+#pragma once
+
+#include "core/campaign/campaign_checks.h"
+#include "core/campaign/campaign_result.h"
+
+#include <string>
+#include <vector>
+
+namespace starbench {
+
+// The result as JSON, schema "starbench.result" version 1 (docs/RESULTS.md): the figures
+// with their intervals and ECSS terms, the checks, the notes, the options and the details
+// of each part. `software_version` and `created_utc` say what produced it and when.
+std::string campaignResultToJson(const CampaignResult &result, const std::string &software_version,
+                                 const std::string &created_utc);
+
+// The figures and checks of a stored result, for showing it beside a new analysis.
+// Throws std::invalid_argument naming the field when the JSON is not a version-1 result.
+struct StoredResult {
+    std::string procedure;
+    std::string software_version;
+    std::string created_utc;
+    std::vector<std::pair<std::string, std::string>> options;
+    std::vector<ResultFigure> figures;
+    std::vector<SpecificationCheck> checks;
+    std::vector<std::string> notes;
+};
+StoredResult storedResultFromJson(const std::string &json);
+
+} // namespace starbench

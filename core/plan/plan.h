@@ -17,6 +17,12 @@ enum class Procedure { TeStatic, TeSingle, Hsfe, Lsfe, Acceptance };
 std::string procedureName(Procedure procedure);
 std::optional<Procedure> procedureFromName(std::string_view name);
 
+// The parts a procedure's plan is made of, in the order they run: the procedure itself,
+// or for acceptance te-static, te-single, hsfe, lsfe (the method's order; the static
+// pattern first, while the table rests at home). Throws std::invalid_argument for a
+// value outside the enum.
+std::vector<Procedure> partsOf(Procedure procedure);
+
 enum class StepKind {
     // The static multi-star pattern on, the table at rest: record `captures` outputs of
     // the sensor's attitude stream at its rate.
@@ -26,14 +32,18 @@ enum class StepKind {
     StarCaptures,
 };
 
+// "attitude-series", "star-captures".
+std::string stepKindName(StepKind kind);
+std::optional<StepKind> stepKindFromName(std::string_view name);
+
 // One step of a plan: plain data, the unit of recording (a session commits a whole step
 // or nothing of it).
 struct PlanStep {
     int index = 0;                           // position in Plan::steps; the key in a session
     Procedure part = Procedure::TeSingle;    // te-static, te-single, hsfe or lsfe, never acceptance
     StepKind kind = StepKind::StarCaptures;
-    hal::TurntablePosition target;           // StarCaptures: table angles, degrees
-    double expected_x_px = 0.0;              // where the nominal camera puts the star
+    hal::TurntablePosition target;           // table angles, degrees; (0, 0) for AttitudeSeries
+    double expected_x_px = 0.0;              // StarCaptures: where the nominal camera puts the star
     double expected_y_px = 0.0;
     int captures = 0;                        // centroids, or attitude samples
     int route_id = 0;                        // HSFE: route 1..6; 0 otherwise
@@ -110,7 +120,14 @@ struct Plan {
 
 // Builds the plan of `parameters.procedure`. Throws std::invalid_argument naming the
 // parameter that is out of range (N < 100 or K < 500 are allowed but flagged by dryRun).
+// docs/PLANS.md describes each procedure's layout.
 Plan buildPlan(const PlanParameters &parameters, const PlanInstrument &instrument);
+
+// The checks buildPlan makes, by themselves: std::invalid_argument naming the field
+// ("instrument.width_px", "te_single.positions", ...). Only the parameters of the parts
+// `parameters.procedure` uses are checked.
+void validatePlanInstrument(const PlanInstrument &instrument);
+void validatePlanParameters(const PlanParameters &parameters, const PlanInstrument &instrument);
 
 struct DryRunProblem {
     int step_index = -1;   // -1: the plan as a whole
@@ -124,7 +141,9 @@ struct DryRunPartEstimate {
     double duration_s = 0.0;
 };
 
-// The check made before anything moves.
+// The check made before anything moves. The table starts at home (0, 0); each step
+// costs the move from the previous target (both axes at once, trapezoidal profile),
+// settle_s, and its recording: captures * exposure_ms, or captures / attitude_rate_hz.
 struct DryRunReport {
     bool ok = false;                         // no problems: the plan may run
     std::vector<DryRunProblem> problems;     // errors: targets beyond limits, region beyond the FOV

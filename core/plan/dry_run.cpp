@@ -1,0 +1,185 @@
+#include "core/plan/plan.h"
+
+#include "core/plan/move_time.h"
+#include "core/plan/plan_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace starbench {
+namespace {
+
+// A target must put the spot this close to its expected pixel.
+constexpr double kPixelTolerancePx = 0.01;
+
+std::string text(double value)
+{
+    std::ostringstream out;
+    out << value;
+    return out.str();
+}
+
+std::string stepLabel(int index, const PlanStep &step)
+{
+    return "step " + std::to_string(index) + " (" + procedureName(step.part) + ")";
+}
+
+std::string pixelText(double x_px, double y_px)
+{
+    return "(" + text(x_px) + ", " + text(y_px) + ") px";
+}
+
+void addWarnings(const PlanParameters &p, const PlanInstrument &in, std::vector<std::string> &warnings)
+{
+    for (Procedure part : partsOf(p.procedure)) {
+        if (part == Procedure::TeStatic) {
+            if (p.te_static.duration_s < 1800.0)
+                warnings.push_back("te-static: a series of " + text(p.te_static.duration_s)
+                                   + " s is shorter than the method's 30 min (1800 s)");
+            if (p.te_static.rate_hz != in.attitude_rate_hz)
+                warnings.push_back("te-static: samples counted at " + text(p.te_static.rate_hz)
+                                   + " Hz but the sensor's attitude rate is " + text(in.attitude_rate_hz)
+                                   + " Hz, so the series lasts " + text(p.te_static.duration_s * p.te_static.rate_hz
+                                                                        / in.attitude_rate_hz)
+                                   + " s");
+        } else if (part == Procedure::TeSingle) {
+            if (p.te_single.positions < 100)
+                warnings.push_back("te-single: N = " + std::to_string(p.te_single.positions)
+                                   + " positions, the method asks for at least 100");
+            if (p.te_single.captures < 500)
+                warnings.push_back("te-single: K = " + std::to_string(p.te_single.captures)
+                                   + " captures per position, the method asks for at least 500");
+        } else if (part == Procedure::Hsfe) {
+            const double f = p.hsfe.step_pixel_fraction;
+            if (f < 0.25 - 1e-12 || f > 1.0 / 3.0 + 1e-12)
+                warnings.push_back("hsfe: a micro-step of " + text(f) + " pixel ("
+                                   + text(f * in.field_of_view_deg * 3600.0 / in.width_px)
+                                   + " arcsec) is outside the method's 1/4 - 1/3 of a pixel");
+        } else if (part == Procedure::Lsfe) {
+            if (p.lsfe.positions < 5000)
+                warnings.push_back("lsfe: N = " + std::to_string(p.lsfe.positions)
+                                   + " positions, the method asks for 5000");
+            if (p.lsfe.captures < 20)
+                warnings.push_back("lsfe: M = " + std::to_string(p.lsfe.captures)
+                                   + " captures per position, the method asks for 20");
+        }
+    }
+}
+
+void checkLimits(int index, const PlanStep &step, const hal::TurntableLimits &limits,
+                 std::vector<DryRunProblem> &problems)
+{
+    const auto axis = [](const char *name, double value, double min, double max) -> std::string {
+        if (!std::isfinite(value))
+            return std::string(name) + " " + text(value) + " deg is not a number";
+        if (value < min)
+            return std::string(name) + " " + text(value) + " deg is below the limit " + text(min) + " deg";
+        if (value > max)
+            return std::string(name) + " " + text(value) + " deg is beyond the limit " + text(max) + " deg";
+        return {};
+    };
+    const std::string rotation =
+        axis("rotation", step.target.rotation_deg, limits.rotation_min_deg, limits.rotation_max_deg);
+    const std::string tilt = axis("tilt", step.target.tilt_deg, limits.tilt_min_deg, limits.tilt_max_deg);
+    if (rotation.empty() && tilt.empty())
+        return;
+    std::string message = stepLabel(index, step) + ": ";
+    message += rotation;
+    if (!rotation.empty() && !tilt.empty())
+        message += "; ";
+    message += tilt;
+    problems.push_back({index, message});
+}
+
+void checkSpot(int index, const PlanStep &step, const PlanGeometry &geometry, const PlanInstrument &in,
+               std::vector<DryRunProblem> &problems)
+{
+    const SpotPixel expected{step.expected_x_px, step.expected_y_px};
+    if (!geometry.isOnDetector(expected)) {
+        problems.push_back({index, stepLabel(index, step) + ": the spot at " + pixelText(expected.x_px, expected.y_px)
+                                       + " is off the " + std::to_string(in.width_px) + " x "
+                                       + std::to_string(in.height_px) + " px detector"});
+        return;
+    }
+    if (!std::isfinite(step.target.rotation_deg) || !std::isfinite(step.target.tilt_deg))
+        return;  // reported by checkLimits
+    const auto actual = geometry.pixelForTarget(step.target);
+    if (!actual || std::hypot(actual->x_px - expected.x_px, actual->y_px - expected.y_px) > kPixelTolerancePx) {
+        const std::string where = actual ? "at " + pixelText(actual->x_px, actual->y_px) : "behind the sensor";
+        problems.push_back({index, stepLabel(index, step) + ": the target puts the spot " + where
+                                       + ", not at the expected " + pixelText(expected.x_px, expected.y_px)});
+    }
+}
+
+DryRunPartEstimate &estimateFor(Procedure part, std::vector<DryRunPartEstimate> &parts)
+{
+    for (auto &p : parts)
+        if (p.part == part)
+            return p;
+    parts.push_back({part, 0, 0, 0.0});
+    return parts.back();
+}
+
+} // namespace
+
+DryRunReport dryRun(const Plan &plan)
+{
+    DryRunReport report;
+    const PlanInstrument &in = plan.instrument;
+    try {
+        validatePlanInstrument(in);
+    } catch (const std::invalid_argument &e) {
+        report.problems.push_back({-1, std::string("the instrument is not usable: ") + e.what()});
+        return report;  // no camera and no motion profile to check against
+    }
+    try {
+        validatePlanParameters(plan.parameters, in);
+    } catch (const std::invalid_argument &e) {
+        report.problems.push_back({-1, std::string("the parameters are out of range: ") + e.what()});
+    }
+    addWarnings(plan.parameters, in, report.warnings);
+    if (plan.steps.empty())
+        report.problems.push_back({-1, "the plan has no steps"});
+
+    const PlanGeometry geometry(in);
+    hal::TurntablePosition at{};  // the table starts at home
+    for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+        const PlanStep &step = plan.steps[i];
+        const int index = static_cast<int>(i);
+        if (step.index != index)
+            report.problems.push_back({index, "step " + std::to_string(index) + ": index is "
+                                                  + std::to_string(step.index) + ", expected " + std::to_string(index)});
+        if (step.part == Procedure::Acceptance)
+            report.problems.push_back({index, stepLabel(index, step) + ": a step belongs to one of the four parts"});
+        if (step.captures < 1)
+            report.problems.push_back({index, stepLabel(index, step) + ": captures is "
+                                                  + std::to_string(step.captures) + ", at least 1 is needed"});
+        checkLimits(index, step, in.limits, report.problems);
+        if (step.kind == StepKind::StarCaptures)
+            checkSpot(index, step, geometry, in, report.problems);
+
+        const bool finite = std::isfinite(step.target.rotation_deg) && std::isfinite(step.target.tilt_deg);
+        const double move_s = finite ? moveTimeS(at, step.target, in.max_speed_deg_s, in.acceleration_deg_s2) : 0.0;
+        const long long captures = std::max(step.captures, 0);
+        const double record_s = step.kind == StepKind::StarCaptures
+                                    ? static_cast<double>(captures) * in.exposure_ms / 1000.0
+                                    : static_cast<double>(captures) / in.attitude_rate_hz;
+        const double step_s = move_s + in.settle_s + record_s;
+        if (finite) {
+            report.travel_deg += maxAxisDistanceDeg(at, step.target);
+            at = step.target;
+        }
+        DryRunPartEstimate &part = estimateFor(step.part, report.parts);
+        ++part.steps;
+        part.captures += captures;
+        part.duration_s += step_s;
+        report.captures += captures;
+        report.estimated_duration_s += step_s;
+    }
+    report.ok = report.problems.empty();
+    return report;
+}
+
+} // namespace starbench

@@ -1,0 +1,43 @@
+#pragma once
+
+#include "core/plan/plan.h"
+#include "core/plan/plan_geometry.h"
+#include "core/plan/sampling.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace starbench {
+
+// One HSFE route: `steps` spot positions from `start`, `step_px` apart along detector X
+// (routes 1-3) or detector Y (routes 4-6).
+struct HsfeRoute {
+    int route_id = 0;
+    bool along_x = true;
+    SpotPixel start;
+    double step_px = 0.0;
+    int steps = 0;
+
+    SpotPixel pointAt(int step) const
+    {
+        return along_x ? SpotPixel{start.x_px + step * step_px, start.y_px}
+                       : SpotPixel{start.x_px, start.y_px + step * step_px};
+    }
+};
+
+// The six routes over `region` (docs/PLANS.md): the region is cut into 3 x 3 cells; the
+// X routes sit in the diagonal cells (0,0), (1,1), (2,2), the Y routes in (0,1), (1,2),
+// (2,0) (column, row), so every row and every column holds one route of each axis. Each
+// route is centred in its cell; the k-th route of an axis (k = 0, 1, 2) starts at the
+// sub-pixel phase k/3 along its axis and (2k+1)/6 across it.
+std::vector<HsfeRoute> hsfeRouteLayout(const HsfeParameters &parameters, const PixelBox &region);
+
+// The steps of one part, in generated order, indices and `part` left to buildPlan.
+std::vector<PlanStep> teStaticSteps(const TeStaticParameters &parameters);
+std::vector<PlanStep> teSingleSteps(const TeSingleParameters &parameters, const PlanGeometry &geometry,
+                                    std::uint64_t seed);
+std::vector<PlanStep> hsfeSteps(const HsfeParameters &parameters, const PlanGeometry &geometry);
+std::vector<PlanStep> lsfeSteps(const LsfeParameters &parameters, const PlanGeometry &geometry,
+                                std::uint64_t seed);
+
+} // namespace starbench

@@ -1,0 +1,134 @@
+#include "core/plan/plan.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QString>
+
+namespace starbench {
+namespace {
+
+QString name(Procedure procedure)
+{
+    return QString::fromStdString(procedureName(procedure));
+}
+
+QJsonObject positionJson(const hal::TurntablePosition &p)
+{
+    return {{"rotation_deg", p.rotation_deg}, {"tilt_deg", p.tilt_deg}};
+}
+
+QJsonObject parametersJson(const PlanParameters &p)
+{
+    QJsonObject o;
+    o["procedure"] = name(p.procedure);
+    // A string: JSON numbers are doubles and lose 64-bit seeds above 2^53.
+    o["seed"] = QString::number(static_cast<qulonglong>(p.seed));
+    o["optimise_order"] = p.optimise_order;
+    o["te_static"] = QJsonObject{
+        {"duration_s", p.te_static.duration_s}, {"rate_hz", p.te_static.rate_hz}, {"chunk_s", p.te_static.chunk_s}};
+    o["te_single"] = QJsonObject{{"positions", p.te_single.positions},
+                                 {"captures", p.te_single.captures},
+                                 {"field_fraction", p.te_single.field_fraction}};
+    o["hsfe"] = QJsonObject{{"step_pixel_fraction", p.hsfe.step_pixel_fraction},
+                            {"steps_per_route", p.hsfe.steps_per_route},
+                            {"captures_per_step", p.hsfe.captures_per_step},
+                            {"region_fraction", p.hsfe.region_fraction}};
+    o["lsfe"] = QJsonObject{{"positions", p.lsfe.positions},
+                            {"captures", p.lsfe.captures},
+                            {"region_fraction", p.lsfe.region_fraction},
+                            {"jittered_grid", p.lsfe.jittered_grid}};
+    return o;
+}
+
+QJsonObject instrumentJson(const PlanInstrument &in)
+{
+    return {{"width_px", in.width_px},
+            {"height_px", in.height_px},
+            {"field_of_view_deg", in.field_of_view_deg},
+            {"limits", QJsonObject{{"rotation_min_deg", in.limits.rotation_min_deg},
+                                   {"rotation_max_deg", in.limits.rotation_max_deg},
+                                   {"tilt_min_deg", in.limits.tilt_min_deg},
+                                   {"tilt_max_deg", in.limits.tilt_max_deg}}},
+            {"max_speed_deg_s", in.max_speed_deg_s},
+            {"acceleration_deg_s2", in.acceleration_deg_s2},
+            {"settle_s", in.settle_s},
+            {"exposure_ms", in.exposure_ms},
+            {"attitude_rate_hz", in.attitude_rate_hz}};
+}
+
+QJsonObject stepJson(const PlanStep &s)
+{
+    return {{"index", s.index},
+            {"part", name(s.part)},
+            {"kind", QString::fromStdString(stepKindName(s.kind))},
+            {"target", positionJson(s.target)},
+            {"expected_x_px", s.expected_x_px},
+            {"expected_y_px", s.expected_y_px},
+            {"captures", s.captures},
+            {"route_id", s.route_id},
+            {"route_step", s.route_step}};
+}
+
+QJsonObject orderingJson(const VisitOrderSummary &o)
+{
+    return {{"part", name(o.part)},
+            {"generated_travel_deg", o.generated_travel_deg},
+            {"ordered_travel_deg", o.ordered_travel_deg},
+            {"generated_move_time_s", o.generated_move_time_s},
+            {"ordered_move_time_s", o.ordered_move_time_s}};
+}
+
+std::string text(const QJsonObject &root)
+{
+    return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
+}
+
+} // namespace
+
+std::string planToJson(const Plan &plan)
+{
+    QJsonArray steps;
+    for (const auto &s : plan.steps)
+        steps.append(stepJson(s));
+    QJsonArray ordering;
+    for (const auto &o : plan.ordering)
+        ordering.append(orderingJson(o));
+    QJsonObject root;
+    root["schema"] = "starbench.plan";
+    root["version"] = 1;
+    root["parameters"] = parametersJson(plan.parameters);
+    root["instrument"] = instrumentJson(plan.instrument);
+    root["steps"] = steps;
+    root["ordering"] = ordering;
+    return text(root);
+}
+
+std::string dryRunToJson(const DryRunReport &report)
+{
+    QJsonArray problems;
+    for (const auto &p : report.problems)
+        problems.append(QJsonObject{{"step_index", p.step_index}, {"message", QString::fromStdString(p.message)}});
+    QJsonArray warnings;
+    for (const auto &w : report.warnings)
+        warnings.append(QString::fromStdString(w));
+    QJsonArray parts;
+    for (const auto &p : report.parts)
+        parts.append(QJsonObject{{"part", name(p.part)},
+                                 {"steps", p.steps},
+                                 {"captures", static_cast<qint64>(p.captures)},
+                                 {"duration_s", p.duration_s}});
+    QJsonObject root;
+    root["schema"] = "starbench.dry-run";
+    root["version"] = 1;
+    root["ok"] = report.ok;
+    root["problems"] = problems;
+    root["warnings"] = warnings;
+    root["parts"] = parts;
+    root["estimated_duration_s"] = report.estimated_duration_s;
+    root["travel_deg"] = report.travel_deg;
+    root["captures"] = static_cast<qint64>(report.captures);
+    return text(root);
+}
+
+} // namespace starbench

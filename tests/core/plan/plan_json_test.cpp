@@ -1,0 +1,110 @@
+#include "core/plan/plan.h"
+#include "plan_test_support.h"
+#include "support/expect_invalid.h"
+
+#include <gtest/gtest.h>
+
+namespace starbench {
+namespace {
+
+using plan_testing::expectPlansEqual;
+using plan_testing::parametersFor;
+using testing_support::expectInvalid;
+
+Plan smallAcceptancePlan()
+{
+    PlanParameters p = parametersFor(Procedure::Acceptance, 0xFEDCBA9876543210ULL);  // above 2^53
+    p.lsfe.positions = 300;
+    p.lsfe.jittered_grid = true;
+    p.te_static.duration_s = 130.0;
+    return buildPlan(p, {});
+}
+
+TEST(PlanJson, RoundTripGivesTheSamePlan)
+{
+    const Plan plan = smallAcceptancePlan();
+    const std::string json = planToJson(plan);
+    EXPECT_NE(json.find("\"schema\": \"starbench.plan\""), std::string::npos);
+    EXPECT_NE(json.find("\"version\": 1"), std::string::npos);
+    const Plan back = planFromJson(json);
+    expectPlansEqual(plan, back);
+    EXPECT_EQ(planToJson(back), json);
+}
+
+// `json` with the value of the n-th (0-based) occurrence of "key" replaced.
+std::string withValue(std::string json, const std::string &key, int occurrence, const std::string &value)
+{
+    std::size_t at = 0;
+    for (int i = 0; i <= occurrence; ++i) {
+        at = json.find("\"" + key + "\":", i == 0 ? 0 : at + 1);
+        if (at == std::string::npos)
+            throw std::logic_error("no occurrence " + std::to_string(occurrence) + " of " + key);
+    }
+    const std::size_t start = json.find(':', at) + 1;
+    std::size_t end = start;
+    int depth = 0;
+    for (; end < json.size(); ++end) {
+        const char c = json[end];
+        if (c == '{' || c == '[')
+            ++depth;
+        else if (c == '}' || c == ']') {
+            if (depth == 0)
+                break;
+            --depth;
+        } else if (c == ',' && depth == 0)
+            break;
+    }
+    return json.substr(0, start) + " " + value + json.substr(end);
+}
+
+// `json` without the n-th occurrence of "key" and its value.
+std::string without(const std::string &json, const std::string &key, int occurrence)
+{
+    const std::string marked = withValue(json, key, occurrence, "@@");
+    const std::size_t at = marked.find("\"" + key + "\": @@");
+    std::size_t end = at + key.size() + 6;
+    if (marked[end] == ',')
+        ++end;
+    return marked.substr(0, at) + marked.substr(end);
+}
+
+TEST(PlanJson, MalformedInputIsRefusedNamingTheField)
+{
+    // Keys are written in alphabetical order: "captures" is lsfe's, te_single's, then the
+    // steps'; the ordering's "part" comes before the steps'.
+    const std::string json = planToJson(buildPlan(parametersFor(Procedure::TeSingle), {}));
+    const auto reading = [](std::string text) { return [text] { planFromJson(text); }; };
+    expectInvalid(reading("{\"schema\": "), "malformed JSON");
+    expectInvalid(reading("[1, 2]"), "JSON object");
+    expectInvalid(reading(withValue(json, "schema", 0, "\"starbench.session\"")), "plan: schema");
+    expectInvalid(reading(withValue(json, "version", 0, "2")), "plan: version: unsupported version 2");
+    expectInvalid(reading(without(json, "seed", 0)), "plan: parameters.seed: missing");
+    expectInvalid(reading(withValue(json, "rotation_deg", 12, "\"east\"")),
+                  "plan: steps[12].target.rotation_deg: expected a number");
+    expectInvalid(reading(withValue(json, "captures", 3, "2.5")), "plan: steps[1].captures: expected an integer");
+    expectInvalid(reading(withValue(json, "index", 5, "7")), "plan: steps[5].index: expected 5, got 7");
+    expectInvalid(reading(withValue(json, "procedure", 0, "\"te-dynamic\"")),
+                  "plan: parameters.procedure: unknown procedure 'te-dynamic'");
+    expectInvalid(reading(withValue(json, "part", 1, "\"lsfe\"")), "plan: steps[0].part");
+    expectInvalid(reading(withValue(json, "kind", 1, "\"photo\"")), "plan: steps[1].kind: unknown step kind");
+    expectInvalid(reading(withValue(json, "target", 3, "[1, 2]")), "plan: steps[3].target: expected an object");
+    expectInvalid(reading(withValue(json, "steps", 0, "{}")), "plan: steps: expected an array");
+    expectInvalid(reading(withValue(json, "width_px", 0, "-5")), "plan: instrument.width_px");
+    expectInvalid(reading(withValue(json, "optimise_order", 0, "1")), "plan: parameters.optimise_order");
+    expectInvalid(reading(withValue(json, "positions", 1, "0")), "plan: parameters.te_single.positions");
+    expectInvalid(reading(without(json, "ordered_move_time_s", 0)), "plan: ordering[0].ordered_move_time_s: missing");
+    // The same document unharmed still reads.
+    EXPECT_NO_THROW(planFromJson(json));
+}
+
+TEST(PlanJson, SeedReadsAsAStringOrAWholeNumber)
+{
+    const std::string json = planToJson(buildPlan(parametersFor(Procedure::Hsfe, 77), {}));
+    EXPECT_EQ(planFromJson(json).parameters.seed, 77u);
+    EXPECT_EQ(planFromJson(withValue(json, "seed", 0, "123")).parameters.seed, 123u);
+    expectInvalid([&] { planFromJson(withValue(json, "seed", 0, "-1")); }, "parameters.seed");
+    expectInvalid([&] { planFromJson(withValue(json, "seed", 0, "\"12x\"")); }, "parameters.seed");
+}
+
+} // namespace
+} // namespace starbench

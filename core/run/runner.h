@@ -3,6 +3,7 @@
 #include "core/plan/plan.h"
 #include "core/session/session_records.h"
 #include "core/session/session_store.h"
+#include "core/spots/centroid_estimators.h"
 #include "hal/api/clock.h"
 #include "hal/api/environment_monitor.h"
 #include "hal/api/star_sensor.h"
@@ -37,9 +38,13 @@ struct RunOptions {
     double settle_poll_hz = 50.0;
     double settle_timeout_s = 10.0;
     double move_timeout_s = 120.0;
+    // The settled readback (mean over the settle window) must be this close to the target.
+    double position_tolerance_arcsec = 5.0;
     int window_px = 15;              // centroid window side
     int acquisition_window_px = 64;  // the window that first finds the star
     double min_snr = 5.0;            // a spot below this counts as lost
+    // Centroids of the windowed captures (the acquisition uses the thresholded CoG).
+    CentroidEstimator estimator = CentroidEstimator::IterativeWeightedCog;
     LabLimits lab;
     OutOfRangePolicy out_of_range = OutOfRangePolicy::Warn;
     double environment_period_s = 10.0;  // bench-clock interval between environment readings
@@ -111,16 +116,19 @@ struct RunSummary {
 // Steps already in the session (a resumed run) are not repeated. Device faults and lost
 // stars are recorded and handled by the failure policy; an abort stops the table safely.
 // Throws SessionError only when the session cannot record; never from a device fault.
-// Call from a worker thread; control() may be used from any thread meanwhile.
+// Call from a worker thread (BackgroundRun does); control() may be used from any thread
+// meanwhile. The order of a step, the settle criterion and the policies: docs/RUNNER.md.
 class Runner {
 public:
+    // Throws std::invalid_argument for bad options (validateRunOptions) or a plan whose
+    // step indices are not unique and non-negative or whose steps have no captures.
     Runner(const Plan &plan, RunDevices devices, Session &session, RunOptions options = {},
            RunObserver observer = {});
     RunSummary run();
     RunControl &control() { return control_; }
 
 private:
-    const Plan &plan_;
+    const Plan plan_;  // a copy: a plan built in the call that makes the Runner stays valid
     RunDevices devices_;
     Session &session_;
     RunOptions options_;
@@ -128,8 +136,19 @@ private:
     RunControl control_;
 };
 
+// Throws std::invalid_argument naming the first field that is NaN or out of range.
+void validateRunOptions(const RunOptions &options);
+
+// The options as JSON ("schema": "starbench.run-options", "version": 1), and back.
+// runOptionsFromJson takes missing fields from the defaults and throws
+// std::invalid_argument naming the field that is unknown, of the wrong type or out of range.
 std::string runOptionsToJson(const RunOptions &options);
 // Throws std::invalid_argument naming the field.
 RunOptions runOptionsFromJson(const std::string &json);
+
+// "warn", "pause"; "skip", "pause", "abort"; "running", "paused", "finished", "aborted", "failed".
+std::string outOfRangePolicyName(OutOfRangePolicy policy);
+std::string stepFailurePolicyName(StepFailurePolicy policy);
+std::string runStateName(RunState state);
 
 } // namespace starbench

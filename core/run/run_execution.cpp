@@ -1,0 +1,318 @@
+#include "core/run/run_execution.h"
+
+#include "core/run/lab_conditions.h"
+#include "hal/api/device_fault.h"
+
+#include <chrono>
+#include <cmath>
+
+namespace starbench {
+namespace {
+
+// Progress within a step at most this often, in bench seconds.
+constexpr double kProgressPeriodS = 1.0;
+
+std::set<int> committedSet(const Session &session)
+{
+    const std::vector<int> indices = session.committedStepIndices();
+    return {indices.begin(), indices.end()};
+}
+
+std::chrono::milliseconds millisecondsOf(double seconds)
+{
+    return std::chrono::milliseconds(static_cast<long long>(std::ceil(seconds * 1000.0)));
+}
+
+} // namespace
+
+RunExecution::RunExecution(const Plan &plan, RunDevices devices, Session &session, const RunOptions &options,
+                           const RunObserver &observer, RunControl &control)
+    : plan_(plan), devices_(devices), session_(session), options_(options), observer_(observer), control_(control),
+      committed_(committedSet(session)), progress_(plan, committed_)
+{
+}
+
+std::string RunExecution::stepName(const PlanStep &step) const
+{
+    return "step " + std::to_string(step.index) + " (" + procedureName(step.part) + ", "
+           + (step.kind == StepKind::StarCaptures ? "star captures" : "attitude series") + ")";
+}
+
+RunSummary RunExecution::run()
+{
+    start_s_ = benchNowS();
+    last_progress_s_ = start_s_;
+    for (const StepOutcome &outcome : session_.steps()) {
+        if (!committed_.count(outcome.step_index))
+            continue;
+        summary_.steps_done += outcome.status == StepStatus::Done ? 1 : 0;
+        summary_.steps_skipped += outcome.status == StepStatus::Skipped ? 1 : 0;
+        summary_.steps_failed += outcome.status == StepStatus::Failed ? 1 : 0;
+    }
+    const int total = static_cast<int>(plan_.steps.size());
+    const int already = progress_.stepsDone();
+    event(EventLevel::Info,
+          already == 0 ? "run started: " + std::to_string(total) + " steps of " + procedureName(plan_.parameters.procedure)
+                       : "run resumed: " + std::to_string(already) + " of " + std::to_string(total)
+                             + " steps already committed",
+          true);
+    reportProgress(RunState::Running);
+
+    try {
+        for (std::size_t position = 0; position < plan_.steps.size(); ++position) {
+            if (committed_.count(plan_.steps[position].index))
+                continue;
+            const StepEnd end = runStep(position);
+            if (end == StepEnd::Aborted) {
+                const std::string problem = stopTableSafely();
+                summary_.state = RunState::Aborted;
+                summary_.message = problem.empty() ? "aborted by the operator; the turntable is stopped"
+                                                   : "aborted by the operator; " + problem;
+                event(problem.empty() ? EventLevel::Warning : EventLevel::Error, "run " + summary_.message, true);
+                break;
+            }
+            if (end == StepEnd::StopRun) {
+                const std::string problem = stopTableSafely();
+                summary_.state = RunState::Failed;
+                if (!problem.empty())
+                    summary_.message += "; " + problem;
+                event(EventLevel::Error, "run stopped: " + summary_.message, true);
+                break;
+            }
+        }
+        if (summary_.state == RunState::Finished) {
+            summary_.message = std::to_string(summary_.steps_done) + " steps done, "
+                               + std::to_string(summary_.steps_skipped) + " skipped, "
+                               + std::to_string(summary_.steps_failed) + " failed";
+            event(EventLevel::Info, "run finished: " + summary_.message, true);
+        }
+    } catch (const SessionError &) {
+        // Nothing more can be recorded: leave the table at rest and report the session's error.
+        active_ = nullptr;
+        stopTableSafely();
+        throw;
+    } catch (const std::exception &e) {
+        active_ = nullptr;
+        const std::string problem = stopTableSafely();
+        summary_.state = RunState::Failed;
+        summary_.message = std::string("run failed: ") + e.what() + (problem.empty() ? "" : "; " + problem);
+        event(EventLevel::Error, summary_.message, true);
+    }
+    summary_.bench_duration_s = elapsedS();
+    reportProgress(summary_.state, summary_.message);
+    return summary_;
+}
+
+RunExecution::StepEnd RunExecution::runStep(std::size_t position)
+{
+    const PlanStep &step = plan_.steps[position];
+    const std::string name = stepName(step);
+    StepRecords records;
+    records.outcome.step_index = step.index;
+    records.outcome.started_s = benchNowS();
+    active_ = &records;
+    active_position_ = position;
+    active_captures_ = 0;
+    progress_.setCurrent(position, 0);
+    const int budget = options_.max_retries + 1;
+    int attempts = 0;
+    std::string reason;
+    try {
+        for (;;) {
+            for (int a = 1; a <= budget; ++a) {
+                ++attempts;
+                records.captures.clear();
+                records.attitudes.clear();
+                active_captures_ = 0;
+                progress_.setCurrent(position, 0);
+                const double attempt_start_s = benchNowS();
+                const double paused_before_s = paused_s_;
+                try {
+                    checkpoint();  // a due lab reading, a pause or an abort before anything moves
+                    if (a > 1) {
+                        event(EventLevel::Info, name + ": retry " + std::to_string(a - 1) + " of "
+                                                    + std::to_string(options_.max_retries) + " after: " + reason);
+                        recoverBeforeRetry();
+                    }
+                    event(EventLevel::Info, name + " started (attempt " + std::to_string(a) + " of "
+                                                + std::to_string(budget) + ")");
+                    attempt(step, records);
+                    const double active_s = benchNowS() - attempt_start_s - (paused_s_ - paused_before_s);
+                    records.outcome.status = StepStatus::Done;
+                    records.outcome.attempts = attempts;
+                    records.outcome.reason = reason.empty() ? "" : "retried after: " + reason;
+                    const int taken = static_cast<int>(records.captures.size() + records.attitudes.size());
+                    event(EventLevel::Info, name + " done: " + std::to_string(taken) + " captures");
+                    commit(position, records, active_s, taken);
+                    return StepEnd::Committed;
+                } catch (const hal::DeviceFault &e) {
+                    reason = std::string("device fault: ") + e.what();
+                } catch (const StepFailure &e) {
+                    reason = e.what();
+                }
+                event(EventLevel::Warning, name + " attempt " + std::to_string(a) + " of " + std::to_string(budget)
+                                               + " failed: " + reason);
+            }
+
+            records.captures.clear();
+            records.attitudes.clear();
+            records.outcome.attempts = attempts;
+            records.outcome.reason = reason;
+            const std::string failed = name + " failed after " + std::to_string(attempts) + " attempts: " + reason;
+            switch (options_.on_failure) {
+            case StepFailurePolicy::Skip:
+                records.outcome.status = StepStatus::Skipped;
+                event(EventLevel::Warning, name + " skipped after " + std::to_string(attempts) + " attempts: " + reason);
+                commit(position, records, 0.0, 0);
+                return StepEnd::Committed;
+            case StepFailurePolicy::Abort:
+                records.outcome.status = StepStatus::Failed;
+                event(EventLevel::Error, failed + "; the run stops");
+                commit(position, records, 0.0, 0);
+                summary_.message = failed;
+                return StepEnd::StopRun;
+            case StepFailurePolicy::Pause:
+                event(EventLevel::Warning, failed + "; pausing");
+                // The step is not committed while the run waits: keep what it recorded.
+                flushActive();
+                pause_reason_ = failed + "; resume to try it again";
+                control_.requestPause();
+                pauseHere();
+                break;
+            }
+        }
+    } catch (const RunAborted &) {
+        event(EventLevel::Warning, name + " interrupted by the abort: not committed");
+        flushActive();
+        active_ = nullptr;
+        progress_.clearCurrent();
+        return StepEnd::Aborted;
+    }
+}
+
+void RunExecution::attempt(const PlanStep &step, StepRecords &records)
+{
+    if (step.kind == StepKind::StarCaptures)
+        starCaptures(step, records);
+    else
+        attitudeSeries(step, records);
+}
+
+void RunExecution::commit(std::size_t position, StepRecords &records, double active_s, int captures_taken)
+{
+    records.outcome.finished_s = benchNowS();
+    active_ = nullptr;
+    session_.commitStep(records);
+    committed_.insert(records.outcome.step_index);
+    progress_.stepCommitted(position, active_s, captures_taken);
+    summary_.steps_done += records.outcome.status == StepStatus::Done ? 1 : 0;
+    summary_.steps_skipped += records.outcome.status == StepStatus::Skipped ? 1 : 0;
+    summary_.steps_failed += records.outcome.status == StepStatus::Failed ? 1 : 0;
+    if (observer_.step_committed)
+        observer_.step_committed(records);
+    reportProgress(RunState::Running);
+}
+
+void RunExecution::flushActive()
+{
+    if (!active_)
+        return;
+    if (!active_->events.empty())
+        session_.appendEvents(active_->events);
+    if (!active_->environment.empty())
+        session_.appendEnvironment(active_->environment);
+    active_->events.clear();
+    active_->environment.clear();
+}
+
+std::string RunExecution::stopTableSafely()
+{
+    try {
+        devices_.turntable.stop();
+        if (!devices_.turntable.waitUntilStopped(millisecondsOf(options_.move_timeout_s)))
+            return "the turntable did not stop within " + fixedText(options_.move_timeout_s, 1) + " s";
+        return {};
+    } catch (const hal::DeviceFault &e) {
+        return std::string("could not stop the turntable: ") + e.what();
+    }
+}
+
+void RunExecution::checkpoint()
+{
+    readEnvironmentIfDue();
+    if (control_.abortRequested())
+        throw RunAborted{};
+    if (control_.pauseRequested())
+        pauseHere();
+}
+
+void RunExecution::readEnvironmentIfDue()
+{
+    const double now_s = benchNowS();
+    if (environment_read_ && now_s - last_environment_s_ < options_.environment_period_s)
+        return;
+    environment_read_ = true;
+    last_environment_s_ = now_s;
+    const hal::EnvironmentReading reading = devices_.environment.read();
+    const EnvironmentRecord record =
+        environmentRecordOf(reading, devices_.star_sensor.temperatureC(), options_.lab);
+    if (active_)
+        active_->environment.push_back(record);
+    else
+        session_.appendEnvironment({record});
+    if (record.in_range)
+        return;
+    const std::string text = "lab conditions out of range: " + outOfRangeText(record, options_.lab);
+    event(EventLevel::Warning, text);
+    if (options_.out_of_range == OutOfRangePolicy::Pause) {
+        pause_reason_ = text;
+        control_.requestPause();
+    }
+}
+
+void RunExecution::pauseHere()
+{
+    const std::string message = pause_reason_.empty() ? "paused by the operator" : pause_reason_;
+    pause_reason_.clear();
+    event(EventLevel::Info, "run paused: " + message, true);
+    reportProgress(RunState::Paused, message);
+    const double since_s = benchNowS();
+    const bool go_on = control_.waitWhilePaused();
+    paused_s_ += benchNowS() - since_s;
+    if (!go_on)
+        throw RunAborted{};
+    event(EventLevel::Info, "run resumed", true);
+    reportProgress(RunState::Running);
+}
+
+void RunExecution::captureTaken()
+{
+    ++active_captures_;
+    progress_.setCurrent(active_position_, active_captures_);
+    if (benchNowS() - last_progress_s_ >= kProgressPeriodS)
+        reportProgress(RunState::Running);
+}
+
+void RunExecution::event(EventLevel level, const std::string &text, bool run_event)
+{
+    EventRecord record;
+    record.timestamp_s = benchNowS();
+    record.utc = utcNowIso8601();
+    record.level = level;
+    record.text = text;
+    if (active_ && !run_event)
+        active_->events.push_back(record);
+    else
+        session_.appendEvents({record});
+    if (observer_.event)
+        observer_.event(record);
+}
+
+void RunExecution::reportProgress(RunState state, const std::string &message)
+{
+    last_progress_s_ = benchNowS();
+    if (observer_.progress)
+        observer_.progress(progress_.snapshot(state, elapsedS(), message));
+}
+
+} // namespace starbench

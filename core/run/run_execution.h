@@ -1,0 +1,86 @@
+#pragma once
+
+#include "core/run/run_progress.h"
+#include "core/run/runner.h"
+#include "core/run/settle.h"
+
+#include <set>
+#include <stdexcept>
+#include <string>
+
+namespace starbench {
+
+// One run of a Runner: the loop over the plan's steps, the retries and policies, the
+// checkpoints (lab conditions, pause, abort) between captures and steps, the events and
+// the progress. The step bodies (run_steps.cpp) throw hal::DeviceFault or StepFailure for
+// a failed attempt and RunAborted when an abort is seen; nothing else is caught here but
+// at run() itself. Internal to core/run.
+class RunExecution {
+public:
+    RunExecution(const Plan &plan, RunDevices devices, Session &session, const RunOptions &options,
+                 const RunObserver &observer, RunControl &control);
+    RunSummary run();
+
+    // An attempt of a step failed for a reason of the measurement (not a device fault).
+    class StepFailure : public std::runtime_error {
+    public:
+        using std::runtime_error::runtime_error;
+    };
+    // An abort was requested; unwinds the step without committing it.
+    struct RunAborted {};
+
+private:
+    enum class StepEnd { Committed, Aborted, StopRun };
+
+    StepEnd runStep(std::size_t position);
+    // One attempt: fills records.captures / attitudes and the outcome's readback.
+    void attempt(const PlanStep &step, StepRecords &records);
+    void starCaptures(const PlanStep &step, StepRecords &records);
+    void attitudeSeries(const PlanStep &step, StepRecords &records);
+    // Moves, waits until stopped and settled; returns the settled readback. Throws
+    // StepFailure when the table does not stop, settle or reach the target.
+    hal::TurntablePosition moveAndSettle(const hal::TurntablePosition &target);
+    // Clears a latched table fault when the table reports it and is at rest.
+    void recoverBeforeRetry();
+    // Stops the table and waits until it is at rest; returns what went wrong, or nothing.
+    std::string stopTableSafely();
+    void commit(std::size_t position, StepRecords &records, double active_s, int captures_taken);
+    // Writes what the active step gathered (events, readings) when it will not be committed.
+    void flushActive();
+
+    // Between captures and steps: a due lab reading, then a requested pause or abort.
+    // Throws RunAborted.
+    void checkpoint();
+    void readEnvironmentIfDue();
+    void pauseHere();
+    void captureTaken();
+
+    // An event of the active step goes with its records; a run event is written at once.
+    void event(EventLevel level, const std::string &text, bool run_event = false);
+    void reportProgress(RunState state, const std::string &message = {});
+    double benchNowS() const { return devices_.clock.nowS(); }
+    double elapsedS() const { return benchNowS() - start_s_; }
+    std::string stepName(const PlanStep &step) const;
+
+    const Plan &plan_;
+    RunDevices devices_;
+    Session &session_;
+    const RunOptions &options_;
+    const RunObserver &observer_;
+    RunControl &control_;
+
+    std::set<int> committed_;
+    ProgressTracker progress_;
+    StepRecords *active_ = nullptr;
+    std::size_t active_position_ = 0;
+    int active_captures_ = 0;
+    double start_s_ = 0.0;
+    double last_environment_s_ = 0.0;
+    bool environment_read_ = false;
+    double paused_s_ = 0.0;          // bench time spent paused, for the per-capture rate
+    double last_progress_s_ = 0.0;
+    std::string pause_reason_;       // set when the run pauses itself
+    RunSummary summary_;
+};
+
+} // namespace starbench

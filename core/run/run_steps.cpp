@@ -1,0 +1,169 @@
+#include "core/run/capture_measurement.h"
+#include "core/run/lab_conditions.h"
+#include "core/run/run_execution.h"
+#include "hal/api/device_fault.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace starbench {
+namespace {
+
+constexpr double kArcsecPerDeg = 3600.0;
+// waitUntilStopped is called in slices of this much, so an abort is seen during a long move.
+constexpr double kStopWaitSliceS = 0.25;
+
+std::string positionText(const hal::TurntablePosition &p)
+{
+    return "(" + fixedText(p.rotation_deg, 5) + ", " + fixedText(p.tilt_deg, 5) + ") deg";
+}
+
+double offsetArcsec(const hal::TurntablePosition &a, const hal::TurntablePosition &b)
+{
+    return std::max(std::fabs(a.rotation_deg - b.rotation_deg), std::fabs(a.tilt_deg - b.tilt_deg)) * kArcsecPerDeg;
+}
+
+} // namespace
+
+hal::TurntablePosition RunExecution::moveAndSettle(const hal::TurntablePosition &target)
+{
+    hal::Turntable &table = devices_.turntable;
+    table.moveTo(target);
+    const double deadline_s = benchNowS() + options_.move_timeout_s;
+    for (;;) {
+        if (control_.abortRequested())
+            throw RunAborted{};
+        const double remaining_s = deadline_s - benchNowS();
+        if (remaining_s <= 0.0)
+            throw StepFailure("turntable did not stop within " + fixedText(options_.move_timeout_s, 1)
+                              + " s of the move to " + positionText(target));
+        const double slice_s = std::min(remaining_s, kStopWaitSliceS);
+        const auto slice = std::chrono::milliseconds(std::max<long long>(1, std::llround(slice_s * 1000.0)));
+        if (table.waitUntilStopped(slice))
+            break;
+    }
+    const hal::TurntableStatus stopped = table.status();
+    if (stopped.faulted)
+        throw hal::DeviceFault("turntable fault after the move to " + positionText(target) + ": " + stopped.fault_text);
+
+    const SettleCriterion criterion{options_.settle_threshold_arcsec, options_.settle_window_s, options_.settle_poll_hz,
+                                    options_.settle_timeout_s};
+    const SettleResult settle =
+        waitUntilSettled(table, devices_.clock, criterion, [this] { return control_.abortRequested(); });
+    if (settle.stopped_early)
+        throw RunAborted{};
+    if (!settle.settled)
+        throw StepFailure("not settled within " + fixedText(options_.settle_timeout_s, 1) + " s at "
+                          + positionText(target) + ": readback spread over the last "
+                          + fixedText(options_.settle_window_s, 2) + " s rotation "
+                          + fixedText(settle.rotation_spread_arcsec, 2) + " arcsec, tilt "
+                          + fixedText(settle.tilt_spread_arcsec, 2) + " arcsec (threshold "
+                          + fixedText(options_.settle_threshold_arcsec, 2) + " arcsec)");
+    const double offset_arcsec = offsetArcsec(settle.mean, target);
+    if (offset_arcsec > options_.position_tolerance_arcsec)
+        throw StepFailure("table settled at " + positionText(settle.mean) + ", " + fixedText(offset_arcsec, 2)
+                          + " arcsec from the target " + positionText(target) + " (tolerance "
+                          + fixedText(options_.position_tolerance_arcsec, 2) + " arcsec)");
+    return settle.mean;
+}
+
+void RunExecution::recoverBeforeRetry()
+{
+    try {
+        const hal::TurntableStatus status = devices_.turntable.status();
+        // Clearing a fault is safe only with the table at rest.
+        if (status.faulted && !status.moving) {
+            devices_.turntable.clearFault();
+            event(EventLevel::Info, "turntable fault cleared before the retry: " + status.fault_text);
+        }
+    } catch (const hal::DeviceFault &e) {
+        event(EventLevel::Warning, std::string("turntable not answering before the retry: ") + e.what());
+    }
+}
+
+void RunExecution::starCaptures(const PlanStep &step, StepRecords &records)
+{
+    devices_.star_simulator.setMode(hal::StarSimulatorMode::SingleStar);
+    devices_.star_simulator.setStarOn(true);
+    const hal::TurntablePosition readback = moveAndSettle(step.target);
+    records.outcome.readback_rotation_deg = readback.rotation_deg;
+    records.outcome.readback_tilt_deg = readback.tilt_deg;
+
+    hal::StarSensor &sensor = devices_.star_sensor;
+    EstimatorOptions estimator;
+    estimator.saturation_adu = sensor.info().saturation_adu;
+    estimator.gain_e_per_adu = sensor.gainEPerAdu();
+    estimator.min_snr = options_.min_snr;
+
+    const std::string expected =
+        "(" + fixedText(step.expected_x_px, 1) + ", " + fixedText(step.expected_y_px, 1) + ") px";
+    const hal::Frame acquisition = sensor.captureWindow(
+        windowCentredOn(step.expected_x_px, step.expected_y_px, options_.acquisition_window_px));
+    const std::optional<SpotMeasurement> star = findStarInFrame(acquisition, estimator);
+    if (!star)
+        throw StepFailure("star not found in the " + std::to_string(options_.acquisition_window_px)
+                          + " px acquisition window around " + expected);
+    if (star->saturated)
+        throw StepFailure("spot saturated in the acquisition window around " + expected + " (a pixel at "
+                          + std::to_string(estimator.saturation_adu) + " ADU)");
+
+    // One window for the whole series, centred where the star was found.
+    const hal::PixelWindow window = windowCentredOn(star->x_px, star->y_px, options_.window_px);
+    int lost = 0;
+    for (int k = 0; k < step.captures; ++k) {
+        checkpoint();
+        CaptureRecord capture = measureCapture(sensor.captureWindow(window), window, options_.estimator, estimator,
+                                               options_.keep_window_images);
+        capture.step_index = step.index;
+        capture.capture_index = k;
+        if (capture.flags & kCaptureSaturated)
+            throw StepFailure("spot saturated at capture " + std::to_string(k) + " (a pixel at "
+                              + std::to_string(estimator.saturation_adu) + " ADU)");
+        lost += (capture.flags & kCaptureLost) ? 1 : 0;
+        records.captures.push_back(std::move(capture));
+        captureTaken();
+    }
+    if (2 * lost > step.captures)
+        throw StepFailure(std::to_string(lost) + " of " + std::to_string(step.captures)
+                          + " captures lost (no spot with SNR >= " + fixedText(options_.min_snr, 1)
+                          + " in the window)");
+}
+
+void RunExecution::attitudeSeries(const PlanStep &step, StepRecords &records)
+{
+    devices_.star_simulator.setMode(hal::StarSimulatorMode::StaticPattern);
+    devices_.star_simulator.setStarOn(true);
+    const hal::TurntableStatus status = devices_.turntable.status();
+    if (status.faulted)
+        throw hal::DeviceFault("turntable fault: " + status.fault_text);
+    hal::TurntablePosition readback = status.position;
+    if (status.moving || offsetArcsec(status.position, step.target) > options_.position_tolerance_arcsec)
+        readback = moveAndSettle(step.target);
+    records.outcome.readback_rotation_deg = readback.rotation_deg;
+    records.outcome.readback_tilt_deg = readback.tilt_deg;
+
+    hal::StarSensor &sensor = devices_.star_sensor;
+    sensor.setAttitudeRate(plan_.parameters.te_static.rate_hz);
+    int invalid = 0;
+    for (int i = 0; i < step.captures; ++i) {
+        checkpoint();
+        const hal::AttitudeSample sample = sensor.nextAttitude();
+        AttitudeRecord record;
+        record.step_index = step.index;
+        record.sample_index = i;
+        record.timestamp_s = sample.timestamp_s;
+        record.q_wxyz = {sample.q_w, sample.q_x, sample.q_y, sample.q_z};
+        record.star_count = sample.star_count;
+        record.valid = sample.valid;
+        record.true_q_wxyz = sample.true_q_wxyz;
+        invalid += sample.valid ? 0 : 1;
+        records.attitudes.push_back(record);
+        captureTaken();
+    }
+    if (2 * invalid > step.captures)
+        throw StepFailure(std::to_string(invalid) + " of " + std::to_string(step.captures)
+                          + " attitude samples invalid (fewer than two stars used)");
+}
+
+} // namespace starbench

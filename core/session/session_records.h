@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace starbench {
@@ -71,6 +72,10 @@ struct AttitudeRecord {
 
 enum class StepStatus { Done, Skipped, Failed };
 
+// "done", "skipped", "failed": the names a session file stores.
+std::string stepStatusName(StepStatus status);
+std::optional<StepStatus> stepStatusFromName(std::string_view name);
+
 // How one step of the plan ended.
 struct StepOutcome {
     int step_index = 0;
@@ -93,6 +98,10 @@ struct EnvironmentRecord {
 };
 
 enum class EventLevel { Info, Warning, Error };
+
+// "info", "warning", "error".
+std::string eventLevelName(EventLevel level);
+std::optional<EventLevel> eventLevelFromName(std::string_view name);
 
 struct EventRecord {
     double timestamp_s = 0.0;   // bench clock

@@ -38,6 +38,10 @@ struct SessionHeader {
 // the analyses. Writing methods throw SessionError when the session is read-only (closed,
 // or opened for reading). Each commitStep is durable when it returns: a crash after it
 // loses nothing of that step, a crash inside it leaves no part of it.
+// Records that do not fit together (a capture of another step, a capture or sample index
+// given twice, a window whose pixels do not fill it, a value outside an enum) are refused
+// with std::invalid_argument naming the record and the field, before anything is written.
+// Read methods throw SessionError when the file cannot be read.
 // Threading: one thread at a time per Session object.
 class Session {
 public:
@@ -45,11 +49,12 @@ public:
 
     virtual std::string path() const = 0;
     virtual int schemaVersion() const = 0;
-    virtual bool isReadOnly() const = 0;
+    virtual bool isReadOnly() const = 0;  // raw data cannot be written (closed, or not opened to resume)
     virtual SessionHeader header() const = 0;
     virtual SessionIntegrity integrity() const = 0;
 
     // Raw data, written only through commitStep / appendEvents / appendEnvironment.
+    // A step index already in the session is a SessionError naming the step.
     virtual void commitStep(const StepRecords &step) = 0;
     virtual void appendEvents(const std::vector<EventRecord> &events) = 0;
     virtual void appendEnvironment(const std::vector<EnvironmentRecord> &readings) = 0;
@@ -62,16 +67,18 @@ public:
     virtual std::vector<EnvironmentRecord> environment() const = 0;   // by time
     virtual std::vector<EventRecord> events() const = 0;              // in order written
 
-    // Analyses are not raw data: they may be added to a closed session and never change it.
+    // Analyses are not raw data: they may be added to a closed session, or to one opened
+    // ReadOnly, and never change the raw data or the digest.
     virtual int addAnalysis(const AnalysisRecord &analysis) = 0;      // returns its id
     virtual std::vector<AnalysisRecord> analyses() const = 0;         // by id
 
-    // Stores the SHA-256 over the raw data and makes the session read-only.
+    // Stores the SHA-256 over the raw data and makes the session read-only. The digest's
+    // canonical encoding is in docs/SESSIONS.md.
     virtual void close() = 0;
 };
 
 enum class SessionOpenMode {
-    ReadOnly,   // reviewing, analysing, verifying
+    ReadOnly,   // reviewing, analysing, verifying; writes to the file only in addAnalysis
     Resume,     // continuing a run that did not close; refused for a closed session
 };
 
@@ -80,11 +87,13 @@ enum class SessionOpenMode {
 class SessionStorage {
 public:
     virtual ~SessionStorage() = default;
-    // Refuses to overwrite an existing file.
+    // Refuses to overwrite an existing file (SessionError); a header whose equipment has no
+    // name or a calibration_due that is not YYYY-MM-DD is a std::invalid_argument.
     virtual std::unique_ptr<Session> create(const std::string &path, const SessionHeader &header) = 0;
     // Verifies the integrity of a closed session when it opens; a mismatch is reported in
     // integrity(), not thrown, so that a reviewer can still see what is there. A file that
-    // is not a session, is truncated, or has a newer schema throws SessionError.
+    // does not exist, is not a session, is truncated, or has a newer schema throws
+    // SessionError naming the file and the problem.
     virtual std::unique_ptr<Session> open(const std::string &path, SessionOpenMode mode) = 0;
 };
 

@@ -1,0 +1,266 @@
+#include "core/session/session_schema.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace starbench::session_schema {
+namespace {
+
+using session_db::Database;
+using session_db::DatabaseError;
+using session_db::FailureKind;
+
+// Schema version 1. REAL columns allow NULL, which stands for NaN (the engine cannot
+// store a NaN). Units are in the column names.
+constexpr const char *kTablesV1 = R"sql(
+CREATE TABLE meta (
+    key TEXT PRIMARY KEY NOT NULL,
+    value TEXT NOT NULL
+) WITHOUT ROWID;
+CREATE TABLE header (
+    id INTEGER PRIMARY KEY CHECK (id = 1),
+    operator_name TEXT NOT NULL,
+    uut_model TEXT NOT NULL,
+    uut_serial TEXT NOT NULL,
+    uut_firmware TEXT NOT NULL,
+    software_version TEXT NOT NULL,
+    created_utc TEXT NOT NULL,
+    procedure TEXT NOT NULL,
+    bench_json TEXT NOT NULL,
+    plan_json TEXT NOT NULL,
+    run_options_json TEXT NOT NULL
+);
+CREATE TABLE equipment (
+    position INTEGER PRIMARY KEY,
+    name TEXT NOT NULL,
+    serial TEXT NOT NULL,
+    calibration_due TEXT NOT NULL
+);
+CREATE TABLE steps (
+    step_index INTEGER PRIMARY KEY,
+    status TEXT NOT NULL CHECK (status IN ('done', 'skipped', 'failed')),
+    attempts INTEGER NOT NULL,
+    reason TEXT NOT NULL,
+    readback_rotation_deg REAL,
+    readback_tilt_deg REAL,
+    started_s REAL,
+    finished_s REAL
+);
+CREATE TABLE captures (
+    step_index INTEGER NOT NULL REFERENCES steps (step_index),
+    capture_index INTEGER NOT NULL,
+    timestamp_s REAL,
+    frame_sequence INTEGER NOT NULL,
+    x_px REAL,
+    y_px REAL,
+    energy_adu REAL,
+    peak_adu REAL,
+    snr REAL,
+    flags INTEGER NOT NULL,
+    has_truth INTEGER NOT NULL CHECK (has_truth IN (0, 1)),
+    truth_star_x_px REAL,
+    truth_star_y_px REAL,
+    truth_table_rotation_deg REAL,
+    truth_table_tilt_deg REAL,
+    window_x INTEGER NOT NULL,
+    window_y INTEGER NOT NULL,
+    window_width INTEGER NOT NULL,
+    window_height INTEGER NOT NULL,
+    window_pixels BLOB,
+    PRIMARY KEY (step_index, capture_index)
+);
+CREATE TABLE attitudes (
+    step_index INTEGER NOT NULL REFERENCES steps (step_index),
+    sample_index INTEGER NOT NULL,
+    timestamp_s REAL,
+    q_w REAL,
+    q_x REAL,
+    q_y REAL,
+    q_z REAL,
+    star_count INTEGER NOT NULL,
+    valid INTEGER NOT NULL CHECK (valid IN (0, 1)),
+    has_true_q INTEGER NOT NULL CHECK (has_true_q IN (0, 1)),
+    true_q_w REAL,
+    true_q_x REAL,
+    true_q_y REAL,
+    true_q_z REAL,
+    PRIMARY KEY (step_index, sample_index)
+);
+CREATE TABLE environment (
+    id INTEGER PRIMARY KEY,
+    step_index INTEGER REFERENCES steps (step_index),
+    timestamp_s REAL,
+    temperature_c REAL,
+    relative_humidity_pct REAL,
+    pressure_hpa REAL,
+    sensor_temperature_c REAL,
+    in_range INTEGER NOT NULL CHECK (in_range IN (0, 1))
+);
+CREATE TABLE events (
+    id INTEGER PRIMARY KEY,
+    step_index INTEGER REFERENCES steps (step_index),
+    timestamp_s REAL,
+    utc TEXT NOT NULL,
+    level TEXT NOT NULL CHECK (level IN ('info', 'warning', 'error')),
+    text TEXT NOT NULL
+);
+CREATE TABLE analyses (
+    id INTEGER PRIMARY KEY AUTOINCREMENT,
+    procedure TEXT NOT NULL,
+    options_json TEXT NOT NULL,
+    result_json TEXT NOT NULL,
+    software_version TEXT NOT NULL,
+    created_utc TEXT NOT NULL
+);
+CREATE TABLE closure (
+    id INTEGER PRIMARY KEY CHECK (id = 1),
+    sha256 TEXT NOT NULL,
+    digest_encoding TEXT NOT NULL,
+    closed_utc TEXT NOT NULL
+);
+)sql";
+
+const std::vector<std::string> kRawTables = {"header",    "equipment",   "steps", "captures",
+                                             "attitudes", "environment", "events"};
+
+// Every table the file must have.
+const std::vector<std::string> kAllTables = {"meta",      "header",      "equipment", "steps",    "captures",
+                                             "attitudes", "environment", "events",    "analyses", "closure"};
+
+std::vector<std::string> guardNames()
+{
+    std::vector<std::string> names;
+    for (const std::string &table : kRawTables) {
+        names.push_back(table + "_closed_insert");
+        names.push_back(table + "_append_only_update");
+        names.push_back(table + "_append_only_delete");
+    }
+    for (const char *table : {"meta", "closure"}) {
+        names.push_back(std::string(table) + "_fixed_update");
+        names.push_back(std::string(table) + "_fixed_delete");
+    }
+    return names;
+}
+
+std::string guardSql()
+{
+    std::string sql;
+    for (const std::string &t : kRawTables) {
+        sql += "CREATE TRIGGER " + t + "_closed_insert BEFORE INSERT ON " + t +
+               " WHEN EXISTS (SELECT 1 FROM closure) BEGIN SELECT RAISE(ABORT, "
+               "'session is closed and read-only'); END;\n";
+        sql += "CREATE TRIGGER " + t + "_append_only_update BEFORE UPDATE ON " + t +
+               " BEGIN SELECT RAISE(ABORT, 'raw data is append-only'); END;\n";
+        sql += "CREATE TRIGGER " + t + "_append_only_delete BEFORE DELETE ON " + t +
+               " BEGIN SELECT RAISE(ABORT, 'raw data is append-only'); END;\n";
+    }
+    for (const char *t : {"meta", "closure"}) {
+        for (const char *op : {"update", "delete"}) {
+            sql += std::string("CREATE TRIGGER ") + t + "_fixed_" + op + " BEFORE " +
+                   (op[0] == 'u' ? "UPDATE" : "DELETE") + " ON " + t + " BEGIN SELECT RAISE(ABORT, '" + t +
+                   " is fixed once written'); END;\n";
+        }
+    }
+    return sql;
+}
+
+std::string hex32(std::uint32_t value)
+{
+    char text[16];
+    std::snprintf(text, sizeof text, "0x%08X", value);
+    return text;
+}
+
+[[noreturn]] void fail(const Database &db, const std::string &problem)
+{
+    throw SessionError("cannot open session '" + db.path() + "': " + problem);
+}
+
+int checkSessionUnguarded(const Database &db)
+{
+    const auto application_id = static_cast<std::uint32_t>(db.queryInteger("PRAGMA application_id"));
+    if (application_id != kApplicationId)
+        fail(db, "not a StarBench session (its SQLite application_id is " + hex32(application_id) +
+                     ", a session's is " + hex32(kApplicationId) + ")");
+    const auto version = db.queryInteger("PRAGMA user_version");
+    if (version > kSchemaVersion)
+        fail(db, "its schema version " + std::to_string(version) + " is newer than this StarBench reads (" +
+                     std::to_string(kSchemaVersion) + "); open it with a newer StarBench");
+    if (version < 1)
+        fail(db, "its schema version " + std::to_string(version) + " is not valid");
+
+    const std::string integrity = db.queryText("PRAGMA quick_check(1)");
+    if (integrity != "ok")
+        fail(db, "the file is damaged (truncated or corrupted): " + integrity);
+    session_db::Statement has_table =
+        db.prepare("SELECT count(*) FROM sqlite_schema WHERE type = 'table' AND name = ?");
+    for (const std::string &table : kAllTables) {
+        has_table.reset();
+        has_table.bindText(1, table);
+        if (!has_table.step() || has_table.integer(0) != 1)
+            fail(db, "the file is damaged: table '" + table + "' is missing");
+    }
+    const std::string format = db.queryText("SELECT value FROM meta WHERE key = 'format'");
+    if (format != kFormatName)
+        fail(db, "meta.format is '" + format + "', not '" + std::string(kFormatName) + "'");
+    const std::string meta_version = db.queryText("SELECT value FROM meta WHERE key = 'schema_version'");
+    if (meta_version != std::to_string(version))
+        fail(db, "meta.schema_version '" + meta_version + "' does not match the file's user_version " +
+                     std::to_string(version));
+    if (db.queryInteger("SELECT count(*) FROM header") != 1)
+        fail(db, "the file is damaged: the header row is missing");
+    return static_cast<int>(version);
+}
+
+} // namespace
+
+const std::vector<std::string> &rawTables()
+{
+    return kRawTables;
+}
+
+void createSchema(Database &db)
+{
+    db.exec("PRAGMA application_id = " + std::to_string(kApplicationId), "stamping the application id");
+    db.exec("PRAGMA user_version = " + std::to_string(kSchemaVersion), "stamping the schema version");
+    db.exec(kTablesV1, "creating the tables");
+    db.exec(guardSql(), "creating the guards");
+    db.exec("INSERT INTO meta (key, value) VALUES ('format', '" + std::string(kFormatName) +
+                "'), ('schema_version', '" + std::to_string(kSchemaVersion) + "')",
+            "writing the meta table");
+}
+
+int checkSession(const Database &db)
+{
+    try {
+        return checkSessionUnguarded(db);
+    } catch (const DatabaseError &e) {
+        switch (e.kind()) {
+        case FailureKind::NotADatabase:
+            fail(db, "not a StarBench session (not an SQLite database: " + e.detail() + ")");
+        case FailureKind::Corrupt:
+            fail(db, "the file is damaged (truncated or corrupted): " + e.detail());
+        case FailureKind::Busy:
+            fail(db, "the file is locked by another program: " + e.detail());
+        case FailureKind::Other:
+            break;
+        }
+        fail(db, e.detail());
+    }
+}
+
+std::vector<std::string> missingGuards(const Database &db)
+{
+    std::vector<std::string> present;
+    session_db::Statement triggers = db.prepare("SELECT name FROM sqlite_schema WHERE type = 'trigger'");
+    while (triggers.step())
+        present.push_back(triggers.text(0));
+    std::vector<std::string> missing;
+    for (const std::string &name : guardNames()) {
+        if (std::find(present.begin(), present.end(), name) == present.end())
+            missing.push_back(name);
+    }
+    return missing;
+}
+
+} // namespace starbench::session_schema

@@ -1,0 +1,37 @@
+#pragma once
+
+#include "core/session/session_db.h"
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+// The layout of a session file (docs/SESSIONS.md describes it column by column).
+namespace starbench::session_schema {
+
+// PRAGMA application_id of every session file: "SBNC" in ASCII. A SQLite file without it
+// is not a StarBench session.
+constexpr std::uint32_t kApplicationId = 0x53424E43u;
+// PRAGMA user_version, and meta.schema_version: the layout this build writes and reads.
+constexpr int kSchemaVersion = 1;
+constexpr std::string_view kFormatName = "starbench-session";
+
+// The raw-data tables, in the order the digest reads them.
+const std::vector<std::string> &rawTables();
+
+// Creates every table, index and guard, and stamps the file; call inside a transaction on
+// an empty database.
+void createSchema(session_db::Database &db);
+
+// Checks that an opened file is a session this build can read: a SQLite file, intact,
+// with StarBench's application id, a schema version not newer than this build's and
+// every table. Returns the schema version; throws SessionError naming the file and the
+// problem. Writes nothing.
+int checkSession(const session_db::Database &db);
+
+// The guards (triggers that keep raw data append-only and a closed session unchanged)
+// that the file no longer has.
+std::vector<std::string> missingGuards(const session_db::Database &db);
+
+} // namespace starbench::session_schema

@@ -1,0 +1,88 @@
+#pragma once
+
+#include "core/session/session_db.h"
+#include "core/session/session_store.h"
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace starbench::sqlite_session {
+
+// What a session may write.
+enum class Access {
+    Record, // raw data and analyses (created, or resumed)
+    Read,   // analyses only, each through a connection of its own: the session's is read-only
+};
+
+// The longest a committed step waits for a commit that syncs the disk: commits that come
+// faster (a burst of short steps) share one sync per interval.
+constexpr std::chrono::milliseconds kSyncInterval{1000};
+
+// The embedded Session: one SQLite file. Reads run on demand against the file; the header
+// and the integrity found at opening are kept. Every raw-data write is one transaction
+// and is checked here before the file's own guards see it.
+class SqliteSession final : public Session {
+public:
+    SqliteSession(session_db::Database db, int schema_version, Access access, SessionHeader header,
+                  SessionIntegrity integrity);
+    ~SqliteSession() override;
+
+    std::string path() const override;
+    int schemaVersion() const override { return schema_version_; }
+    bool isReadOnly() const override;
+    SessionHeader header() const override { return header_; }
+    SessionIntegrity integrity() const override { return integrity_; }
+
+    void commitStep(const StepRecords &step) override;
+    void appendEvents(const std::vector<EventRecord> &events) override;
+    void appendEnvironment(const std::vector<EnvironmentRecord> &readings) override;
+
+    std::vector<StepOutcome> steps() const override;
+    std::vector<int> committedStepIndices() const override;
+    std::vector<CaptureRecord> captures(int step_index) const override;
+    std::vector<CaptureRecord> allCaptures() const override;
+    std::vector<AttitudeRecord> attitudes() const override;
+    std::vector<EnvironmentRecord> environment() const override;
+    std::vector<EventRecord> events() const override;
+
+    int addAnalysis(const AnalysisRecord &analysis) override;
+    std::vector<AnalysisRecord> analyses() const override;
+
+    void close() override;
+
+private:
+    struct WriteStatements;
+    void requireRawWritable(std::string_view action) const;
+    // Runs `body` in one transaction. The commit waits for the disk when `force_sync` or
+    // when the last such commit is older than kSyncInterval; in between it is in the
+    // operating system's hands, which a killed process cannot lose.
+    void writeTransaction(const std::function<void()> &body, bool force_sync = false);
+    void setSyncOnCommit(bool sync);
+    void insertStep(const StepRecords &step);
+    void insertEnvironment(const EnvironmentRecord &reading, std::optional<int> step_index);
+    void insertEvent(const EventRecord &event, std::optional<int> step_index);
+    std::vector<CaptureRecord> readCaptures(session_db::Statement &query) const;
+
+    session_db::Database db_; // first: outlives the statements below
+    int schema_version_;
+    Access access_;
+    SessionHeader header_;
+    SessionIntegrity integrity_;
+    std::unique_ptr<WriteStatements> writes_; // only while raw data may be written
+    bool sync_on_commit_ = true;              // the connection's synchronous setting is FULL
+    std::chrono::steady_clock::time_point last_sync_;
+};
+
+// The header as the file holds it; throws SessionError when it cannot be read.
+SessionHeader readHeader(const session_db::Database &db);
+// Inside the creating transaction.
+void writeHeader(session_db::Database &db, const SessionHeader &header);
+// Recomputes the digest and checks it and the guards against the file.
+SessionIntegrity verifyIntegrity(const session_db::Database &db);
+bool isClosed(const session_db::Database &db);
+
+} // namespace starbench::sqlite_session

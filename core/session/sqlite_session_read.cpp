@@ -1,0 +1,271 @@
+#include "core/session/session_digest.h"
+#include "core/session/session_schema.h"
+#include "core/session/sqlite_session.h"
+
+namespace starbench::sqlite_session {
+namespace {
+
+using session_db::Statement;
+using session_db::ValueType;
+
+constexpr const char *kCaptureColumns =
+    "step_index, capture_index, timestamp_s, frame_sequence, x_px, y_px, energy_adu, peak_adu, snr, flags, "
+    "has_truth, truth_star_x_px, truth_star_y_px, truth_table_rotation_deg, truth_table_tilt_deg, window_x, "
+    "window_y, window_width, window_height, window_pixels";
+
+int toInt(std::int64_t value)
+{
+    return static_cast<int>(value);
+}
+
+[[noreturn]] void damaged(const session_db::Database &db, const std::string &what)
+{
+    throw SessionError("session '" + db.path() + "' is damaged: " + what);
+}
+
+CaptureRecord captureFromRow(const session_db::Database &db, const Statement &row)
+{
+    CaptureRecord r;
+    r.step_index = toInt(row.integer(0));
+    r.capture_index = toInt(row.integer(1));
+    r.timestamp_s = row.real(2);
+    r.frame_sequence = static_cast<std::uint64_t>(row.integer(3));
+    r.x_px = row.real(4);
+    r.y_px = row.real(5);
+    r.energy_adu = row.real(6);
+    r.peak_adu = row.real(7);
+    r.snr = row.real(8);
+    r.flags = static_cast<std::uint32_t>(row.integer(9));
+    if (row.integer(10) != 0)
+        r.truth = CaptureTruthRecord{row.real(11), row.real(12), row.real(13), row.real(14)};
+    r.window_x = toInt(row.integer(15));
+    r.window_y = toInt(row.integer(16));
+    r.window_width = toInt(row.integer(17));
+    r.window_height = toInt(row.integer(18));
+    if (row.columnType(19) == ValueType::Blob) {
+        const auto bytes = row.blob(19);
+        const auto expected =
+            static_cast<std::size_t>(r.window_width) * static_cast<std::size_t>(r.window_height) * 2;
+        if (bytes.size() != expected)
+            damaged(db, "capture " + std::to_string(r.capture_index) + " of step " +
+                            std::to_string(r.step_index) + " has " + std::to_string(bytes.size()) +
+                            " bytes of window pixels, its window " + std::to_string(expected));
+        r.window_pixels.resize(bytes.size() / 2);
+        for (std::size_t i = 0; i < r.window_pixels.size(); ++i) {
+            const auto low = std::to_integer<std::uint16_t>(bytes[2 * i]);
+            const auto high = std::to_integer<std::uint16_t>(bytes[2 * i + 1]);
+            r.window_pixels[i] = static_cast<std::uint16_t>(low | (high << 8));
+        }
+    }
+    return r;
+}
+
+} // namespace
+
+std::vector<StepOutcome> SqliteSession::steps() const
+{
+    Statement rows = db_.prepare("SELECT step_index, status, attempts, reason, readback_rotation_deg, "
+                                 "readback_tilt_deg, started_s, finished_s FROM steps ORDER BY step_index");
+    std::vector<StepOutcome> out;
+    while (rows.step()) {
+        StepOutcome o;
+        o.step_index = toInt(rows.integer(0));
+        const std::string status = rows.text(1);
+        const auto parsed = stepStatusFromName(status);
+        if (!parsed)
+            damaged(db_, "step " + std::to_string(o.step_index) + " has the status '" + status + "'");
+        o.status = *parsed;
+        o.attempts = toInt(rows.integer(2));
+        o.reason = rows.text(3);
+        o.readback_rotation_deg = rows.real(4);
+        o.readback_tilt_deg = rows.real(5);
+        o.started_s = rows.real(6);
+        o.finished_s = rows.real(7);
+        out.push_back(std::move(o));
+    }
+    return out;
+}
+
+std::vector<int> SqliteSession::committedStepIndices() const
+{
+    Statement rows = db_.prepare("SELECT step_index FROM steps ORDER BY step_index");
+    std::vector<int> out;
+    while (rows.step())
+        out.push_back(toInt(rows.integer(0)));
+    return out;
+}
+
+std::vector<CaptureRecord> SqliteSession::readCaptures(Statement &query) const
+{
+    std::vector<CaptureRecord> out;
+    while (query.step())
+        out.push_back(captureFromRow(db_, query));
+    return out;
+}
+
+std::vector<CaptureRecord> SqliteSession::captures(int step_index) const
+{
+    Statement query = db_.prepare(std::string("SELECT ") + kCaptureColumns +
+                                  " FROM captures WHERE step_index = ?1 ORDER BY capture_index");
+    query.bindInteger(1, step_index);
+    return readCaptures(query);
+}
+
+std::vector<CaptureRecord> SqliteSession::allCaptures() const
+{
+    const session_db::ReadSnapshot snapshot(db_);
+    std::vector<CaptureRecord> out;
+    out.reserve(static_cast<std::size_t>(db_.queryInteger("SELECT count(*) FROM captures")));
+    Statement query = db_.prepare(std::string("SELECT ") + kCaptureColumns +
+                                  " FROM captures ORDER BY step_index, capture_index");
+    while (query.step())
+        out.push_back(captureFromRow(db_, query));
+    return out;
+}
+
+std::vector<AttitudeRecord> SqliteSession::attitudes() const
+{
+    Statement rows =
+        db_.prepare("SELECT step_index, sample_index, timestamp_s, q_w, q_x, q_y, q_z, star_count, "
+                    "valid, has_true_q, true_q_w, true_q_x, true_q_y, true_q_z FROM attitudes "
+                    "ORDER BY step_index, sample_index");
+    std::vector<AttitudeRecord> out;
+    while (rows.step()) {
+        AttitudeRecord r;
+        r.step_index = toInt(rows.integer(0));
+        r.sample_index = toInt(rows.integer(1));
+        r.timestamp_s = rows.real(2);
+        r.q_wxyz = {rows.real(3), rows.real(4), rows.real(5), rows.real(6)};
+        r.star_count = toInt(rows.integer(7));
+        r.valid = rows.integer(8) != 0;
+        if (rows.integer(9) != 0)
+            r.true_q_wxyz = std::array<double, 4>{rows.real(10), rows.real(11), rows.real(12), rows.real(13)};
+        out.push_back(r);
+    }
+    return out;
+}
+
+std::vector<EnvironmentRecord> SqliteSession::environment() const
+{
+    Statement rows = db_.prepare("SELECT timestamp_s, temperature_c, relative_humidity_pct, pressure_hpa, "
+                                 "sensor_temperature_c, in_range FROM environment ORDER BY timestamp_s, id");
+    std::vector<EnvironmentRecord> out;
+    while (rows.step())
+        out.push_back(
+            {rows.real(0), rows.real(1), rows.real(2), rows.real(3), rows.real(4), rows.integer(5) != 0});
+    return out;
+}
+
+std::vector<EventRecord> SqliteSession::events() const
+{
+    Statement rows = db_.prepare("SELECT id, timestamp_s, utc, level, text FROM events ORDER BY id");
+    std::vector<EventRecord> out;
+    while (rows.step()) {
+        const std::string level = rows.text(3);
+        const auto parsed = eventLevelFromName(level);
+        if (!parsed)
+            damaged(db_, "event " + std::to_string(rows.integer(0)) + " has the level '" + level + "'");
+        out.push_back({rows.real(1), rows.text(2), *parsed, rows.text(4)});
+    }
+    return out;
+}
+
+std::vector<AnalysisRecord> SqliteSession::analyses() const
+{
+    Statement rows =
+        db_.prepare("SELECT id, procedure, options_json, result_json, software_version, created_utc "
+                    "FROM analyses ORDER BY id");
+    std::vector<AnalysisRecord> out;
+    while (rows.step())
+        out.push_back(
+            {toInt(rows.integer(0)), rows.text(1), rows.text(2), rows.text(3), rows.text(4), rows.text(5)});
+    return out;
+}
+
+SessionHeader readHeader(const session_db::Database &db)
+{
+    const session_db::ReadSnapshot snapshot(db);
+    Statement row = db.prepare("SELECT operator_name, uut_model, uut_serial, uut_firmware, software_version, "
+                               "created_utc, procedure, bench_json, plan_json, run_options_json FROM header "
+                               "WHERE id = 1");
+    if (!row.step())
+        damaged(db, "the header row is missing");
+    SessionHeader h;
+    h.identity.operator_name = row.text(0);
+    h.identity.uut_model = row.text(1);
+    h.identity.uut_serial = row.text(2);
+    h.identity.uut_firmware = row.text(3);
+    h.identity.software_version = row.text(4);
+    h.identity.created_utc = row.text(5);
+    h.procedure = row.text(6);
+    h.bench_json = row.text(7);
+    h.plan_json = row.text(8);
+    h.run_options_json = row.text(9);
+    Statement items = db.prepare("SELECT name, serial, calibration_due FROM equipment ORDER BY position");
+    while (items.step())
+        h.identity.equipment.push_back({items.text(0), items.text(1), items.text(2)});
+    return h;
+}
+
+void writeHeader(session_db::Database &db, const SessionHeader &header)
+{
+    Statement row =
+        db.prepare("INSERT INTO header (id, operator_name, uut_model, uut_serial, uut_firmware, "
+                   "software_version, created_utc, procedure, bench_json, plan_json, run_options_json) "
+                   "VALUES (1, ?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)");
+    const SessionIdentity &id = header.identity;
+    int k = 1;
+    for (const std::string *text : {&id.operator_name, &id.uut_model, &id.uut_serial, &id.uut_firmware,
+                                    &id.software_version, &id.created_utc, &header.procedure,
+                                    &header.bench_json, &header.plan_json, &header.run_options_json})
+        row.bindText(k++, *text);
+    row.run();
+    Statement item = db.prepare("INSERT INTO equipment (position, name, serial, calibration_due) "
+                                "VALUES (?1, ?2, ?3, ?4)");
+    for (std::size_t i = 0; i < id.equipment.size(); ++i) {
+        item.reset();
+        item.bindInteger(1, static_cast<std::int64_t>(i));
+        item.bindText(2, id.equipment[i].name);
+        item.bindText(3, id.equipment[i].serial);
+        item.bindText(4, id.equipment[i].calibration_due);
+        item.run();
+    }
+}
+
+bool isClosed(const session_db::Database &db)
+{
+    return db.queryInteger("SELECT count(*) FROM closure") > 0;
+}
+
+SessionIntegrity verifyIntegrity(const session_db::Database &db)
+{
+    const session_db::ReadSnapshot snapshot(db);
+    SessionIntegrity integrity;
+    integrity.computed_sha256 = session_digest::rawDataSha256(db);
+    std::vector<std::string> problems;
+    Statement closure = db.prepare("SELECT sha256, digest_encoding FROM closure WHERE id = 1");
+    if (closure.step()) {
+        integrity.closed = true;
+        integrity.stored_sha256 = closure.text(0);
+        const std::string encoding = closure.text(1);
+        if (encoding != session_digest::kEncoding)
+            problems.push_back("the digest's encoding '" + encoding + "' is not one this StarBench computes");
+        else if (integrity.stored_sha256 != integrity.computed_sha256)
+            problems.push_back("the raw data does not match the digest stored when the session was closed "
+                               "(digest mismatch: stored " +
+                               integrity.stored_sha256 + ", computed " + integrity.computed_sha256 + ")");
+        integrity.verified = problems.empty();
+    }
+    const std::vector<std::string> missing = session_schema::missingGuards(db);
+    if (!missing.empty()) {
+        std::string names;
+        for (const std::string &name : missing)
+            names += (names.empty() ? "" : ", ") + name;
+        problems.push_back("the file's read-only guards were removed outside StarBench (" + names + ")");
+    }
+    for (const std::string &problem : problems)
+        integrity.problem += (integrity.problem.empty() ? "" : "; ") + problem;
+    return integrity;
+}
+
+} // namespace starbench::sqlite_session

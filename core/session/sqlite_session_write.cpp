@@ -1,0 +1,345 @@
+#include "core/session/session_digest.h"
+#include "core/session/session_validation.h"
+#include "core/session/sqlite_session.h"
+
+#include <bit>
+#include <chrono>
+#include <ctime>
+#include <stdexcept>
+
+namespace starbench::sqlite_session {
+namespace {
+
+using session_db::Statement;
+
+std::string utcNow()
+{
+    const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    std::tm parts{};
+    gmtime_r(&now, &parts);
+    char text[32];
+    std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &parts);
+    return text;
+}
+
+void bindOptionalStep(Statement &statement, int index, std::optional<int> step_index)
+{
+    if (step_index)
+        statement.bindInteger(index, *step_index);
+    else
+        statement.bindNull(index);
+}
+
+// Window pixels as the file keeps them: little-endian uint16, row-major.
+void bindPixels(Statement &statement, int index, const std::vector<std::uint16_t> &pixels)
+{
+    if (pixels.empty()) {
+        statement.bindNull(index);
+        return;
+    }
+    if constexpr (std::endian::native == std::endian::little) {
+        statement.bindBlob(index, pixels.data(), pixels.size() * sizeof(std::uint16_t));
+    } else {
+        std::vector<std::uint8_t> bytes(pixels.size() * 2);
+        for (std::size_t i = 0; i < pixels.size(); ++i) {
+            bytes[2 * i] = static_cast<std::uint8_t>(pixels[i] & 0xffu);
+            bytes[2 * i + 1] = static_cast<std::uint8_t>(pixels[i] >> 8);
+        }
+        statement.bindBlob(index, bytes.data(), bytes.size());
+    }
+}
+
+void bindOptionalReal(Statement &statement, int index, bool present, double value)
+{
+    if (present)
+        statement.bindReal(index, value);
+    else
+        statement.bindNull(index);
+}
+
+int insertAnalysis(session_db::Database &db, const AnalysisRecord &analysis)
+{
+    Statement insert =
+        db.prepare("INSERT INTO analyses (procedure, options_json, result_json, software_version, "
+                   "created_utc) VALUES (?1, ?2, ?3, ?4, ?5)");
+    insert.bindText(1, analysis.procedure);
+    insert.bindText(2, analysis.options_json);
+    insert.bindText(3, analysis.result_json);
+    insert.bindText(4, analysis.software_version);
+    insert.bindText(5, analysis.created_utc);
+    insert.run();
+    return static_cast<int>(db.lastInsertId());
+}
+
+} // namespace
+
+// Prepared once per writable session: a campaign commits tens of thousands of rows.
+struct SqliteSession::WriteStatements {
+    Statement step_exists;
+    Statement insert_step;
+    Statement insert_capture;
+    Statement insert_attitude;
+    Statement insert_environment;
+    Statement insert_event;
+
+    explicit WriteStatements(const session_db::Database &db)
+        : step_exists(db.prepare("SELECT 1 FROM steps WHERE step_index = ?1")),
+          insert_step(db.prepare(
+              "INSERT INTO steps (step_index, status, attempts, reason, readback_rotation_deg, "
+              "readback_tilt_deg, started_s, finished_s) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)")),
+          insert_capture(db.prepare(
+              "INSERT INTO captures (step_index, capture_index, timestamp_s, frame_sequence, x_px, y_px, "
+              "energy_adu, peak_adu, snr, flags, has_truth, truth_star_x_px, truth_star_y_px, "
+              "truth_table_rotation_deg, truth_table_tilt_deg, window_x, window_y, window_width, "
+              "window_height, "
+              "window_pixels) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, "
+              "?17, "
+              "?18, ?19, ?20)")),
+          insert_attitude(db.prepare(
+              "INSERT INTO attitudes (step_index, sample_index, timestamp_s, q_w, q_x, q_y, q_z, star_count, "
+              "valid, has_true_q, true_q_w, true_q_x, true_q_y, true_q_z) VALUES (?1, ?2, ?3, ?4, ?5, ?6, "
+              "?7, ?8, "
+              "?9, ?10, ?11, ?12, ?13, ?14)")),
+          insert_environment(db.prepare(
+              "INSERT INTO environment (step_index, timestamp_s, temperature_c, relative_humidity_pct, "
+              "pressure_hpa, sensor_temperature_c, in_range) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)")),
+          insert_event(db.prepare("INSERT INTO events (step_index, timestamp_s, utc, level, text) "
+                                  "VALUES (?1, ?2, ?3, ?4, ?5)"))
+    {
+    }
+};
+
+SqliteSession::SqliteSession(session_db::Database db, int schema_version, Access access, SessionHeader header,
+                             SessionIntegrity integrity)
+    : db_(std::move(db)), schema_version_(schema_version), access_(access), header_(std::move(header)),
+      integrity_(std::move(integrity)), last_sync_(std::chrono::steady_clock::now() - kSyncInterval)
+{
+    if (access_ == Access::Record && !integrity_.closed)
+        writes_ = std::make_unique<WriteStatements>(db_);
+}
+
+SqliteSession::~SqliteSession() = default;
+
+void SqliteSession::setSyncOnCommit(bool sync)
+{
+    if (sync == sync_on_commit_)
+        return;
+    db_.exec(sync ? "PRAGMA synchronous = FULL" : "PRAGMA synchronous = NORMAL", "choosing how commits sync");
+    sync_on_commit_ = sync;
+}
+
+void SqliteSession::writeTransaction(const std::function<void()> &body, bool force_sync)
+{
+    const bool sync = force_sync || std::chrono::steady_clock::now() - last_sync_ >= kSyncInterval;
+    setSyncOnCommit(sync);
+    session_db::Transaction transaction(db_);
+    body();
+    transaction.commit();
+    if (sync)
+        last_sync_ = std::chrono::steady_clock::now();
+}
+
+std::string SqliteSession::path() const
+{
+    return db_.path();
+}
+
+bool SqliteSession::isReadOnly() const
+{
+    return access_ != Access::Record || integrity_.closed;
+}
+
+void SqliteSession::requireRawWritable(std::string_view action) const
+{
+    const std::string prefix = "cannot " + std::string(action) + ": session '" + db_.path() + "'";
+    if (integrity_.closed)
+        throw SessionError(prefix + " is closed and read-only");
+    if (access_ == Access::Read)
+        throw SessionError(prefix + " is opened read-only");
+}
+
+void SqliteSession::commitStep(const StepRecords &step)
+{
+    const int index = step.outcome.step_index;
+    requireRawWritable("commit step " + std::to_string(index));
+    validateStepRecords(step);
+    writeTransaction([&] { insertStep(step); });
+}
+
+void SqliteSession::insertStep(const StepRecords &step)
+{
+    const int index = step.outcome.step_index;
+    WriteStatements &w = *writes_;
+    w.step_exists.reset();
+    w.step_exists.bindInteger(1, index);
+    const bool exists = w.step_exists.step();
+    w.step_exists.reset();
+    if (exists)
+        throw SessionError("cannot commit step " + std::to_string(index) + ": session '" + db_.path() +
+                           "' already holds step " + std::to_string(index));
+
+    const StepOutcome &o = step.outcome;
+    Statement &s = w.insert_step;
+    s.reset();
+    s.bindInteger(1, index);
+    s.bindText(2, stepStatusName(o.status));
+    s.bindInteger(3, o.attempts);
+    s.bindText(4, o.reason);
+    s.bindReal(5, o.readback_rotation_deg);
+    s.bindReal(6, o.readback_tilt_deg);
+    s.bindReal(7, o.started_s);
+    s.bindReal(8, o.finished_s);
+    s.run();
+
+    Statement &c = w.insert_capture;
+    for (const CaptureRecord &r : step.captures) {
+        c.reset();
+        c.bindInteger(1, r.step_index);
+        c.bindInteger(2, r.capture_index);
+        c.bindReal(3, r.timestamp_s);
+        c.bindInteger(4, static_cast<std::int64_t>(r.frame_sequence)); // two's complement above 2^63
+        c.bindReal(5, r.x_px);
+        c.bindReal(6, r.y_px);
+        c.bindReal(7, r.energy_adu);
+        c.bindReal(8, r.peak_adu);
+        c.bindReal(9, r.snr);
+        c.bindInteger(10, r.flags);
+        c.bindInteger(11, r.truth ? 1 : 0);
+        const CaptureTruthRecord truth = r.truth.value_or(CaptureTruthRecord{});
+        bindOptionalReal(c, 12, r.truth.has_value(), truth.star_x_px);
+        bindOptionalReal(c, 13, r.truth.has_value(), truth.star_y_px);
+        bindOptionalReal(c, 14, r.truth.has_value(), truth.table_rotation_deg);
+        bindOptionalReal(c, 15, r.truth.has_value(), truth.table_tilt_deg);
+        c.bindInteger(16, r.window_x);
+        c.bindInteger(17, r.window_y);
+        c.bindInteger(18, r.window_width);
+        c.bindInteger(19, r.window_height);
+        bindPixels(c, 20, r.window_pixels);
+        c.run();
+    }
+
+    Statement &a = w.insert_attitude;
+    for (const AttitudeRecord &r : step.attitudes) {
+        a.reset();
+        a.bindInteger(1, r.step_index);
+        a.bindInteger(2, r.sample_index);
+        a.bindReal(3, r.timestamp_s);
+        for (int k = 0; k < 4; ++k)
+            a.bindReal(4 + k, r.q_wxyz[static_cast<std::size_t>(k)]);
+        a.bindInteger(8, r.star_count);
+        a.bindInteger(9, r.valid ? 1 : 0);
+        a.bindInteger(10, r.true_q_wxyz ? 1 : 0);
+        for (int k = 0; k < 4; ++k)
+            bindOptionalReal(a, 11 + k, r.true_q_wxyz.has_value(),
+                             r.true_q_wxyz ? (*r.true_q_wxyz)[static_cast<std::size_t>(k)] : 0.0);
+        a.run();
+    }
+
+    for (const EnvironmentRecord &reading : step.environment)
+        insertEnvironment(reading, index);
+    for (const EventRecord &event : step.events)
+        insertEvent(event, index);
+}
+
+void SqliteSession::insertEnvironment(const EnvironmentRecord &reading, std::optional<int> step_index)
+{
+    Statement &e = writes_->insert_environment;
+    e.reset();
+    bindOptionalStep(e, 1, step_index);
+    e.bindReal(2, reading.timestamp_s);
+    e.bindReal(3, reading.temperature_c);
+    e.bindReal(4, reading.relative_humidity_pct);
+    e.bindReal(5, reading.pressure_hpa);
+    e.bindReal(6, reading.sensor_temperature_c);
+    e.bindInteger(7, reading.in_range ? 1 : 0);
+    e.run();
+}
+
+void SqliteSession::insertEvent(const EventRecord &event, std::optional<int> step_index)
+{
+    Statement &e = writes_->insert_event;
+    e.reset();
+    bindOptionalStep(e, 1, step_index);
+    e.bindReal(2, event.timestamp_s);
+    e.bindText(3, event.utc);
+    e.bindText(4, eventLevelName(event.level));
+    e.bindText(5, event.text);
+    e.run();
+}
+
+void SqliteSession::appendEvents(const std::vector<EventRecord> &events)
+{
+    requireRawWritable("append events");
+    for (const EventRecord &event : events)
+        validateEvent(event);
+    writeTransaction([&] {
+        for (const EventRecord &event : events)
+            insertEvent(event, std::nullopt);
+    });
+}
+
+void SqliteSession::appendEnvironment(const std::vector<EnvironmentRecord> &readings)
+{
+    requireRawWritable("append environment readings");
+    writeTransaction([&] {
+        for (const EnvironmentRecord &reading : readings)
+            insertEnvironment(reading, std::nullopt);
+    });
+}
+
+int SqliteSession::addAnalysis(const AnalysisRecord &analysis)
+{
+    if (analysis.procedure.empty())
+        throw std::invalid_argument("analysis: procedure is empty");
+    if (access_ == Access::Record) {
+        int id = 0;
+        writeTransaction([&] { id = insertAnalysis(db_, analysis); }, true);
+        return id;
+    }
+    // A session opened for reading keeps its read-only connection; the analysis goes in
+    // through one of its own, which touches nothing but the analyses table.
+    try {
+        session_db::Database writer(db_.path(), session_db::Database::Access::ReadWrite);
+        writer.exec("PRAGMA synchronous = FULL", "setting durable commits");
+        session_db::Transaction transaction(writer);
+        const int id = insertAnalysis(writer, analysis);
+        transaction.commit();
+        return id;
+    } catch (const session_db::DatabaseError &e) {
+        throw SessionError("cannot add an analysis to session '" + db_.path() + "': " + e.detail());
+    }
+}
+
+void SqliteSession::close()
+{
+    requireRawWritable("close");
+    std::string digest;
+    writeTransaction(
+        [&] {
+            digest = session_digest::rawDataSha256(db_);
+            Statement insert = db_.prepare("INSERT INTO closure (id, sha256, digest_encoding, closed_utc) "
+                                           "VALUES (1, ?1, ?2, ?3)");
+            insert.bindText(1, digest);
+            insert.bindText(2, session_digest::kEncoding);
+            insert.bindText(3, utcNow());
+            insert.run();
+        },
+        true);
+    writes_.reset();
+    integrity_ = SessionIntegrity{true, true, digest, digest, {}};
+
+    // A closed session is one self-contained file: fold the write-ahead log into it and
+    // leave WAL mode, so that it reads anywhere (read-only media, a copy of the file
+    // alone). Another connection reading it keeps the log; the file is complete either way.
+    db_.setLockWait_ms(0);
+    try {
+        db_.exec("PRAGMA wal_checkpoint(TRUNCATE)", "folding the log into the file");
+        db_.exec("PRAGMA journal_mode = DELETE", "leaving WAL mode");
+    } catch (const SessionError &) {
+        // The data is committed; only the tidying waits for the readers to go.
+    }
+    db_.setLockWait_ms(session_db::kDefaultLockWait_ms);
+    setSyncOnCommit(true); // rollback-journal mode: every commit syncs
+}
+
+} // namespace starbench::sqlite_session

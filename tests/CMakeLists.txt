@@ -43,17 +43,38 @@ target_link_libraries(core_imageio_tests PRIVATE opencv_core opencv_imgcodecs Pk
 starbench_gtest(hal_sim_tests sim
   SOURCES hal/axis_motion_test.cpp hal/conformance_sim_test.cpp hal/sim_bench_test.cpp hal/sim_detector_test.cpp
           hal/sim_attitude_test.cpp hal/sim_faults_test.cpp hal/sim_geometry_test.cpp
-          hal/sim_profile_test.cpp hal/te_run_on_sim_test.cpp
+          hal/sim_profile_test.cpp hal/te_run_on_sim_test.cpp hal/sim_wander_test.cpp hal/sim_limits_test.cpp
+          hal/sim_environment_test.cpp hal/sim_centroid_noise_test.cpp
   LIBS hal_sim)
 target_link_libraries(hal_sim_tests PRIVATE hal_conformance)
 target_compile_definitions(hal_sim_tests PRIVATE STARBENCH_PROFILES_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")
-starbench_gtest(hal_modbus_tests modbus SOURCES hal/register_codec_test.cpp LIBS hal_modbus)
+# The Modbus backends against starbench-simd processes the tests start themselves.
+starbench_gtest(hal_modbus_tests modbus
+  SOURCES hal/register_codec_test.cpp hal/modbus_conformance_test.cpp hal/modbus_fault_test.cpp
+          hal/modbus_instruments_test.cpp hal/modbus_peer_test.cpp hal/modbus_register_map_test.cpp
+          hal/modbus_simd_test.cpp hal/modbus_simd_process.cpp
+  LIBS hal_modbus hal_conformance)
+target_compile_definitions(hal_modbus_tests PRIVATE STARBENCH_SIMD_EXECUTABLE="$<TARGET_FILE:starbench-simd>")
+add_dependencies(hal_modbus_tests starbench-simd)
+if(STARBENCH_BUILD_BENCHMARKS)  # Google Benchmark of the Modbus link, not run by ctest: bin/hal_modbus_bench
+  find_package(benchmark REQUIRED)
+  add_executable(hal_modbus_bench hal/modbus_bench.cpp hal/modbus_simd_process.cpp)
+  target_link_libraries(hal_modbus_bench PRIVATE hal_modbus GTest::gtest benchmark::benchmark)
+  target_compile_definitions(hal_modbus_bench PRIVATE STARBENCH_SIMD_EXECUTABLE="$<TARGET_FILE:starbench-simd>")
+  add_dependencies(hal_modbus_bench starbench-simd)
+  starbench_compile_options(hal_modbus_bench)
+  set_target_properties(hal_modbus_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+endif()
 
 starbench_qtest(app_options_test unit SOURCES app/options_test.cpp LIBS app_lib)
+starbench_qtest(app_bench_config_test sim SOURCES app/bench_config_test.cpp LIBS app_lib)
 starbench_qtest(ui_main_window_smoke_test ui SOURCES ui/main_window_smoke_test.cpp LIBS app_lib)
 starbench_qtest(app_headless_e2e_test e2e TIMEOUT 300 SOURCES app/headless_e2e_test.cpp LIBS Qt6::Core)
 target_compile_definitions(app_headless_e2e_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
 add_dependencies(app_headless_e2e_test starbench)
+starbench_qtest(app_campaign_e2e_test e2e TIMEOUT 600 SOURCES app/campaign_e2e_test.cpp LIBS Qt6::Core)
+target_compile_definitions(app_campaign_e2e_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
+add_dependencies(app_campaign_e2e_test starbench)
 starbench_qtest(app_spots_e2e_test e2e SOURCES app/spots_e2e_test.cpp LIBS Qt6::Core)
 target_compile_definitions(app_spots_e2e_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
 add_dependencies(app_spots_e2e_test starbench)
@@ -82,6 +103,10 @@ endforeach()
 add_test(NAME package_deb_builds
   COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${CMAKE_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_deb.cmake)
 set_tests_properties(package_deb_builds PROPERTIES LABELS e2e TIMEOUT 600 RUN_SERIAL TRUE)
+
+# The analysis plots and the HTML/PDF reports, offscreen.
+starbench_qtest(ui_plots_builders_test ui SOURCES ui/plots_builders_test.cpp LIBS ui)
+starbench_qtest(ui_report_writers_test ui SOURCES ui/report_writers_test.cpp LIBS ui)
 
 if(STARBENCH_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -1,0 +1,312 @@
+// The HTML and PDF reports of a campaign: what they contain, how they fail, how long a
+// full-size report takes (printed, not asserted).
+#include "report_fixture.h"
+#include "ui/report/html_report.h"
+#include "ui/report/pdf_report.h"
+#include "ui/report/report_model.h"
+#include "ui/report/report_pages.h"
+
+#include <QElapsedTimer>
+#include <QFile>
+#include <QPainter>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace starbench;
+using namespace starbench::ui;
+
+namespace {
+
+QString fixed3(double value) { return QString::number(value, 'f', 3); }
+
+QByteArray readFile(const QString &path)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return {};
+    return file.readAll();
+}
+
+int pdfPageCount(const QByteArray &pdf)
+{
+    return static_cast<int>(QString::fromLatin1(pdf).count(QRegularExpression(QStringLiteral("/Type\\s*/Page\\b(?!s)"))));
+}
+
+// The table row of the HTML whose first cell is `first_cell`.
+QString rowStartingWith(const QString &html, const QString &first_cell)
+{
+    const qsizetype at = html.indexOf(QStringLiteral("<tr><td>") + first_cell + QStringLiteral("</td>"));
+    if (at < 0)
+        return {};
+    return html.mid(at, html.indexOf(QStringLiteral("</tr>"), at) - at);
+}
+
+template <typename Call> QString reportErrorMessage(Call call)
+{
+    try {
+        call();
+    } catch (const ReportError &e) {
+        return QString::fromUtf8(e.what());
+    }
+    return {};
+}
+
+constexpr int kFullCampaignPlots = 11;  // TE 2, static TE 1, HSFE 4, LSFE 3, lab conditions 1
+
+} // namespace
+
+class ReportWritersTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase()
+    {
+        QVERIFY(dir_.isValid());
+        input_ = fixture::reportInput(fixture::campaign());
+        html_ = renderHtmlReport(input_);
+    }
+
+    void modelHasEveryPlot() { QCOMPARE(reportPlotCount(buildReportModel(input_)), kFullCampaignPlots); }
+
+    void htmlEscapesTheIdentification()
+    {
+        QVERIFY(html_.contains(QStringLiteral("SN&lt;42&gt;&amp;Co")));
+        QVERIFY(!html_.contains(QStringLiteral("SN<42>")));
+        QVERIFY(html_.contains(QStringLiteral("<td>A. Tester</td>")));
+        QVERIFY(html_.contains(QStringLiteral("<td>1.4.2</td>")));
+        QVERIFY(html_.contains(QStringLiteral("Generated 2025-03-02T10:00:00Z")));
+        QVERIFY(html_.startsWith(QStringLiteral("<!DOCTYPE html>")));
+        QVERIFY(html_.contains(QStringLiteral("<meta charset=\"utf-8\">")));
+    }
+
+    void htmlNamesEveryTermInEcssWords()
+    {
+        for (const char *term : {"temporal noise", "pixel spatial error", "FOV spatial error", "bias"})
+            QVERIFY2(html_.contains(QStringLiteral("<td>%1</td>").arg(QLatin1String(term))), term);
+        QVERIFY(html_.contains(QStringLiteral("(ECSS: temporal noise)")));
+        QVERIFY(html_.contains(QStringLiteral("(ECSS: pixel spatial error)")));
+        QVERIFY(html_.contains(QStringLiteral("(ECSS: FOV spatial error) and bias")));
+    }
+
+    void htmlShowsValuesIntervalsAndChecksPerAxis()
+    {
+        const CampaignResult &r = input_.result;
+        const QString te_x = rowStartingWith(html_, QStringLiteral("TE single star X"));
+        QVERIFY(te_x.contains(fixed3(r.te_single->three_sigma_figures.x.three_sigma.inArcseconds())));
+        const ConfidenceInterval &ci = r.te_single->three_sigma_figures.x.interval_arcsec;
+        QVERIFY2(te_x.contains(QStringLiteral("[%1, %2] at 95 %").arg(fixed3(ci.lower), fixed3(ci.upper))), qPrintable(te_x));
+        QVERIFY(te_x.contains(QStringLiteral("class=\"good\">PASS")));
+        const QString te_y = rowStartingWith(html_, QStringLiteral("TE single star Y"));
+        QVERIFY(te_y.contains(fixed3(r.te_single->three_sigma_figures.y.three_sigma.inArcseconds())));
+        QVERIFY(te_y.contains(QStringLiteral("no limit")));
+
+        const QString hsfe_y = rowStartingWith(html_, QStringLiteral("HSFE Y"));
+        QVERIFY(hsfe_y.contains(fixed3(r.hsfe->y->three_sigma.inArcseconds())));
+        QVERIFY(hsfe_y.contains(fixed3(r.hsfe->y->three_sigma_arcsec.upper)));
+        QVERIFY(hsfe_y.contains(QStringLiteral("class=\"bad\">FAIL")));
+
+        QVERIFY(rowStartingWith(html_, QStringLiteral("TE static pattern Z")).contains(fixed3(r.te_static->z.three_sigma.three_sigma.inArcseconds())));
+        QVERIFY(rowStartingWith(html_, QStringLiteral("LSFE X")).contains(fixed3(r.lsfe->x.lsfe.inArcseconds())));
+        QVERIFY(rowStartingWith(html_, QStringLiteral("bias total angle")).contains(fixed3(r.lsfe->total.bias.inArcseconds())));
+        QVERIFY(rowStartingWith(html_, QStringLiteral("9 stars Z (geometry)")).contains(fixed3(r.budget->geometry.z.three_sigma.inArcseconds())));
+
+        // The checks table: one row per check, its verdict beside it.
+        for (const SpecificationCheck &check : r.checks) {
+            const QString row = rowStartingWith(html_, QString::fromStdString(check.quantity));
+            QVERIFY2(!row.isEmpty(), check.quantity.c_str());
+            QVERIFY(row.contains(fixed3(check.limit_arcsec)));
+            QVERIFY(row.contains(check.pass ? QStringLiteral(">PASS<") : QStringLiteral(">FAIL<")));
+        }
+        QVERIFY(html_.contains(QStringLiteral("1 of 4 specification checks FAIL.")));
+    }
+
+    void htmlEmbedsEveryPlotAsInlineSvgWithUniqueIds()
+    {
+        QCOMPARE(static_cast<int>(html_.count(QStringLiteral("<svg"))), kFullCampaignPlots);
+        QCOMPARE(static_cast<int>(html_.count(QStringLiteral("<img"))), 0);
+        QVERIFY(!html_.contains(QStringLiteral("<?xml")));
+        QVERIFY(!html_.contains(QStringLiteral("src=\"http")));
+        QSet<QString> ids;
+        const QRegularExpression id(QStringLiteral("id=\"([^\"]+)\""));
+        for (auto it = id.globalMatch(html_); it.hasNext();) {
+            const QString value = it.next().captured(1);
+            QVERIFY2(!ids.contains(value), qPrintable(value));
+            ids.insert(value);
+        }
+    }
+
+    void htmlTurnsAnOversizedSvgIntoPng()
+    {
+        ReportOptions options;
+        options.max_inline_svg_bytes = 1;  // every SVG is too large
+        QString html = renderHtmlReport(input_, options);
+        QCOMPARE(static_cast<int>(html.count(QStringLiteral("<svg"))), 0);
+        QCOMPARE(static_cast<int>(html.count(QStringLiteral("<img"))), kFullCampaignPlots);
+        options.html_plots = HtmlPlotFormat::InlineSvg;  // unless told otherwise
+        html = renderHtmlReport(input_, options);
+        QCOMPARE(static_cast<int>(html.count(QStringLiteral("<svg"))), kFullCampaignPlots);
+    }
+
+    void htmlCanEmbedPngPlots()
+    {
+        ReportOptions options;
+        options.html_plots = HtmlPlotFormat::PngDataUri;
+        options.html_plot_size_px = QSize(400, 250);
+        const QString html = renderHtmlReport(input_, options);
+        QCOMPARE(static_cast<int>(html.count(QStringLiteral("<img"))), kFullCampaignPlots);
+        QCOMPARE(static_cast<int>(html.count(QStringLiteral("<svg"))), 0);
+        const QRegularExpressionMatch png = QRegularExpression(QStringLiteral("data:image/png;base64,([A-Za-z0-9+/=]+)")).match(html);
+        QVERIFY(png.hasMatch());
+        QImage image;
+        QVERIFY(image.loadFromData(QByteArray::fromBase64(png.captured(1).toLatin1()), "PNG"));
+        QCOMPARE(image.size(), QSize(400, 250));
+    }
+
+    void htmlShowsIntegrityProminently()
+    {
+        QVERIFY(html_.contains(QStringLiteral("class=\"good banner\">Raw data VERIFIED")));
+        ReportInput tampered = fixture::reportInput(fixture::campaign({4, 5, 20, 36, 40, 3}));
+        tampered.integrity.verified = false;
+        tampered.integrity.problem = "raw data changed after closing";
+        const QString bad = renderHtmlReport(tampered);
+        QVERIFY(bad.contains(QStringLiteral("class=\"bad banner\">Raw data NOT VERIFIED: raw data changed after closing")));
+        tampered.integrity = SessionIntegrity{};
+        QVERIFY(renderHtmlReport(tampered).contains(QStringLiteral("class=\"caution banner\">Session OPEN")));
+    }
+
+    void htmlListsLabConditionsEquipmentEventsAndNotes()
+    {
+        QVERIFY(rowStartingWith(html_, QStringLiteral("lab temperature")).contains(QStringLiteral("<td>23.50</td>")));
+        QVERIFY(rowStartingWith(html_, QStringLiteral("lab temperature")).contains(QStringLiteral("<td>20.00</td>")));
+        QVERIFY(rowStartingWith(html_, QStringLiteral("pressure")).contains(QStringLiteral("hPa")));
+        QVERIFY(html_.contains(QStringLiteral("60 readings over 590.0 s of bench time; 1 outside the run's limits")));
+        QVERIFY(rowStartingWith(html_, QStringLiteral("collimator")).contains(QStringLiteral("OVERDUE")));
+        QVERIFY(rowStartingWith(html_, QStringLiteral("turntable")).contains(QStringLiteral(">valid<")));
+        QVERIFY(html_.contains(QStringLiteral("step 4: star lost (SNR &lt; 5)")));
+        QVERIFY(html_.contains(QStringLiteral("class=\"bad\">error")));
+        QVERIFY(!html_.contains(QStringLiteral("run started")));
+        QVERIFY(html_.contains(QStringLiteral("2 warnings and errors; 1 information events are not listed.")));
+        QVERIFY(html_.contains(QStringLiteral("Reviewed by Q&amp;A: &lt;ok&gt;")));
+        QVERIFY(html_.contains(QStringLiteral("Analysis: 3 lost captures of step 4 left out")));
+        QVERIFY(html_.contains(QStringLiteral("<td>lsfe.surface_order</td>")));
+    }
+
+    void htmlLeavesOutPartsTheResultDoesNotHave()
+    {
+        CampaignResult te_only = fixture::campaign({4, 5, 20, 36, 40, 3});
+        te_only.te_static.reset();
+        te_only.hsfe.reset();
+        te_only.lsfe.reset();
+        te_only.budget.reset();
+        te_only.checks.clear();
+        const ReportInput input = fixture::reportInput(std::move(te_only));
+        const QString html = renderHtmlReport(input);
+        QVERIFY(!html.contains(QStringLiteral("pixel spatial error")));
+        QVERIFY(!html.contains(QStringLiteral("FOV spatial error")));
+        QVERIFY(html.contains(QStringLiteral("without pass/fail")));
+        QCOMPARE(static_cast<int>(html.count(QStringLiteral("<svg"))), 3);  // TE 2, lab conditions 1
+    }
+
+    void writesTheHtmlFileAndNamesAnUnwritablePath()
+    {
+        const QString path = dir_.filePath(QStringLiteral("report.html"));
+        writeHtmlReport(path, input_);
+        QCOMPARE(QString::fromUtf8(readFile(path)), html_);
+        const QString bad = QStringLiteral("/nonexistent-starbench-dir/report.html");
+        const QString message = reportErrorMessage([&] { writeHtmlReport(bad, input_); });
+        QVERIFY2(message.contains(bad), qPrintable(message));
+    }
+
+    void writesAPdfOfSeveralPages()
+    {
+        const QString path = dir_.filePath(QStringLiteral("report.pdf"));
+        writePdfReport(path, input_);
+        const QByteArray pdf = readFile(path);
+        QVERIFY(pdf.startsWith("%PDF-"));
+        QVERIFY(pdf.trimmed().endsWith("%%EOF"));
+        QVERIFY2(pdfPageCount(pdf) > 3, qPrintable(QString::number(pdfPageCount(pdf))));
+
+        ReportInput minimal;
+        minimal.generated_utc = "2025-03-02T10:00:00Z";
+        const QString small_path = dir_.filePath(QStringLiteral("minimal.pdf"));
+        writePdfReport(small_path, minimal);
+        const QByteArray small = readFile(small_path);
+        QVERIFY(small.startsWith("%PDF-"));
+        QCOMPARE(pdfPageCount(small), 1);
+        QVERIFY(small.size() > 2000);
+        QVERIFY(small.size() < pdf.size());
+    }
+
+    void pagesPaintOntoAnyPainter()
+    {
+        const ReportPages pages(input_, QSizeF(680.0, 1000.0));
+        QVERIFY(pages.pageCount() > 3);
+        QVERIFY(pages.title().contains(QStringLiteral("SN<42>&Co")));
+        QImage page(680, 1000, QImage::Format_RGB32);
+        page.fill(Qt::white);
+        QPainter painter(&page);
+        pages.paintPage(painter, 1, 1.0);  // the TE plots
+        painter.end();
+        int ink = 0;
+        for (int y = 0; y < page.height(); y += 2)
+            for (int x = 0; x < page.width(); x += 2)
+                ink += page.pixel(x, y) != qRgb(255, 255, 255) ? 1 : 0;
+        QVERIFY2(ink > 2000, qPrintable(QString::number(ink)));
+        QVERIFY(reportErrorMessage([&] { ReportPages tiny(input_, QSizeF(50.0, 50.0)); }).contains("too small"));
+    }
+
+    void pdfNamesAnUnwritablePath()
+    {
+        const QString bad = QStringLiteral("/nonexistent-starbench-dir/report.pdf");
+        const QString message = reportErrorMessage([&] { writePdfReport(bad, input_); });
+        QVERIFY2(message.contains(bad), qPrintable(message));
+    }
+
+    void fullCampaignReportTime()
+    {
+        QElapsedTimer timer;
+        timer.start();
+        const ReportInput full = fixture::reportInput(fixture::campaign(fixture::fullSize()));
+        QCOMPARE(full.result.lsfe->position_count, 5000);
+        QCOMPARE(full.result.te_static->sample_count, 9000);
+        qInfo("full campaign analysis (not part of the report): %lld ms", static_cast<long long>(timer.restart()));
+        const QString html_path = dir_.filePath(QStringLiteral("full.html"));
+        writeHtmlReport(html_path, full);
+        const qint64 html_ms = timer.restart();
+        ReportOptions svg;
+        svg.html_plots = HtmlPlotFormat::InlineSvg;
+        const QString svg_path = dir_.filePath(QStringLiteral("full-svg.html"));
+        writeHtmlReport(svg_path, full, svg);
+        const qint64 svg_ms = timer.restart();
+        ReportOptions png;
+        png.html_plots = HtmlPlotFormat::PngDataUri;
+        const QString png_path = dir_.filePath(QStringLiteral("full-png.html"));
+        writeHtmlReport(png_path, full, png);
+        const qint64 png_ms = timer.restart();
+        const QString pdf_path = dir_.filePath(QStringLiteral("full.pdf"));
+        writePdfReport(pdf_path, full);
+        const qint64 pdf_ms = timer.restart();
+        const QByteArray pdf = readFile(pdf_path);
+        qInfo("full-size report (TE 100 positions, static TE 9000 samples, HSFE 6 x 36, LSFE 5000 positions):");
+        const QString html = QString::fromUtf8(readFile(html_path));
+        qInfo("  HTML, auto (%d SVG, %d PNG): %lld ms, %lld bytes", static_cast<int>(html.count(QStringLiteral("<svg"))),
+              static_cast<int>(html.count(QStringLiteral("<img"))), static_cast<long long>(html_ms),
+              static_cast<long long>(QFile(html_path).size()));
+        qInfo("  HTML, all inline SVG: %lld ms, %lld bytes", static_cast<long long>(svg_ms), static_cast<long long>(QFile(svg_path).size()));
+        qInfo("  HTML, all PNG: %lld ms, %lld bytes", static_cast<long long>(png_ms), static_cast<long long>(QFile(png_path).size()));
+        qInfo("  PDF: %lld ms, %lld bytes, %d pages", static_cast<long long>(pdf_ms), static_cast<long long>(pdf.size()),
+              pdfPageCount(pdf));
+        QCOMPARE(static_cast<int>(html.count(QStringLiteral("<svg")) + html.count(QStringLiteral("<img"))), kFullCampaignPlots);
+        QVERIFY(html.count(QStringLiteral("<img")) >= 1);  // the 5000-point residual map
+        QVERIFY(pdf.startsWith("%PDF-"));
+    }
+
+private:
+    QTemporaryDir dir_;
+    ReportInput input_;
+    QString html_;
+};
+
+QTEST_MAIN(ReportWritersTest)
+#include "report_writers_test.moc"

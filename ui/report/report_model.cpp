@@ -1,0 +1,237 @@
+#include "ui/report/report_model.h"
+
+#include "core/campaign/analysis_options.h"
+#include "ui/plots/environment_plot.h"
+#include "ui/report/report_format.h"
+
+#include <QDate>
+#include <QDateTime>
+#include <algorithm>
+#include <limits>
+
+namespace starbench::ui {
+namespace {
+
+QString text(const std::string &s) { return QString::fromStdString(s); }
+QString orUnknown(const std::string &s) { return s.empty() ? QStringLiteral("(not given)") : text(s); }
+
+ReportParagraph integrityBanner(const SessionIntegrity &integrity)
+{
+    if (!integrity.closed)
+        return {QStringLiteral("Session OPEN: the run was not closed, so its raw data carries no digest and may "
+                               "still change. Results are provisional."),
+                ReportTone::Caution, true};
+    if (integrity.verified)
+        return {QStringLiteral("Raw data VERIFIED: the stored SHA-256 digest matches the raw data (%1).")
+                    .arg(text(integrity.stored_sha256)),
+                ReportTone::Good, true};
+    QString problem = integrity.problem.empty() ? QStringLiteral("the digest does not match") : text(integrity.problem);
+    return {QStringLiteral("Raw data NOT VERIFIED: %1. Stored digest %2, computed %3.")
+                .arg(problem, orUnknown(integrity.stored_sha256), orUnknown(integrity.computed_sha256)),
+            ReportTone::Bad, true};
+}
+
+ReportSection summarySection(const ReportInput &input)
+{
+    ReportSection section{QStringLiteral("Summary"), {}};
+    section.addParagraph(integrityBanner(input.integrity));
+    const auto &checks = input.result.checks;
+    if (checks.empty()) {
+        section.addParagraph(ReportParagraph{
+            QStringLiteral("No specification limits were given: the results are reported without pass/fail.")});
+    } else {
+        const auto failed = std::count_if(checks.begin(), checks.end(), [](const auto &c) { return !c.pass; });
+        section.addParagraph(
+            failed == 0 ? ReportParagraph{QStringLiteral("All %1 specification checks PASS.").arg(checks.size()),
+                                          ReportTone::Good, true}
+                        : ReportParagraph{QStringLiteral("%1 of %2 specification checks FAIL.").arg(failed).arg(checks.size()),
+                                          ReportTone::Bad, true});
+        ReportTable table{QStringLiteral("Specification checks (3σ limits)"),
+                          {QStringLiteral("Quantity"), QStringLiteral("ECSS term"), QStringLiteral("Value (arcsec)"),
+                           QStringLiteral("Limit (arcsec)"), QStringLiteral("Result")},
+                          {}};
+        for (const SpecificationCheck &c : checks)
+            table.rows.push_back({{text(c.quantity)}, {text(c.ecss_term)}, {formatArcsec(c.value_arcsec)},
+                                  {formatArcsec(c.limit_arcsec)},
+                                  {checkVerdict(c), c.pass ? ReportTone::Good : ReportTone::Bad}});
+        section.addTable(std::move(table));
+    }
+    return section;
+}
+
+ReportSection identificationSection(const ReportInput &input, const QDate &report_date)
+{
+    const SessionIdentity &id = input.header.identity;
+    ReportSection section{QStringLiteral("Identification"), {}};
+    section.addTable(ReportTable{
+        QString(),
+        {QStringLiteral("Item"), QStringLiteral("Value")},
+        {{{QStringLiteral("Procedure")}, {orUnknown(input.header.procedure)}},
+         {{QStringLiteral("Operator")}, {orUnknown(id.operator_name)}},
+         {{QStringLiteral("UUT model")}, {orUnknown(id.uut_model)}},
+         {{QStringLiteral("UUT serial")}, {orUnknown(id.uut_serial)}},
+         {{QStringLiteral("UUT firmware")}, {orUnknown(id.uut_firmware)}},
+         {{QStringLiteral("StarBench version")}, {orUnknown(id.software_version)}},
+         {{QStringLiteral("Session created (UTC)")}, {orUnknown(id.created_utc)}}}});
+    ReportTable equipment{QStringLiteral("Equipment"),
+                          {QStringLiteral("Equipment"), QStringLiteral("Serial"), QStringLiteral("Calibration due"),
+                           QStringLiteral("Calibration status")},
+                          {}};
+    for (const CalibratedEquipment &e : id.equipment) {
+        const QDate due = QDate::fromString(text(e.calibration_due), Qt::ISODate);
+        ReportCell status{QStringLiteral("valid"), ReportTone::Good};
+        if (!due.isValid())
+            status = {QStringLiteral("due date not readable"), ReportTone::Caution};
+        else if (due < report_date)
+            status = {QStringLiteral("OVERDUE"), ReportTone::Bad};
+        equipment.rows.push_back({{orUnknown(e.name)}, {orUnknown(e.serial)}, {orUnknown(e.calibration_due)}, status});
+    }
+    if (equipment.rows.empty())
+        section.addParagraph(ReportParagraph{QStringLiteral("No calibrated equipment is recorded."), ReportTone::Caution});
+    else
+        section.addTable(std::move(equipment));
+    return section;
+}
+
+struct Stats {
+    double min = std::numeric_limits<double>::infinity();
+    double max = -std::numeric_limits<double>::infinity();
+    double sum = 0.0;
+    void add(double v)
+    {
+        min = std::min(min, v);
+        max = std::max(max, v);
+        sum += v;
+    }
+};
+
+ReportSection environmentSection(const ReportInput &input)
+{
+    ReportSection section{QStringLiteral("Lab conditions"), {}};
+    const auto &readings = input.environment;
+    if (readings.empty()) {
+        section.addParagraph(ReportParagraph{QStringLiteral("No environment readings were recorded."), ReportTone::Caution});
+        return section;
+    }
+    Stats lab, humidity, pressure, sensor;
+    int out_of_range = 0;
+    for (const EnvironmentRecord &r : readings) {
+        lab.add(r.temperature_c);
+        humidity.add(r.relative_humidity_pct);
+        pressure.add(r.pressure_hpa);
+        sensor.add(r.sensor_temperature_c);
+        out_of_range += r.in_range ? 0 : 1;
+    }
+    const double n = static_cast<double>(readings.size());
+    auto row = [n](const QString &name, const Stats &s, const QString &unit) {
+        return std::vector<ReportCell>{{name}, {formatNumber(s.min, 2)}, {formatNumber(s.sum / n, 2)},
+                                       {formatNumber(s.max, 2)}, {unit}};
+    };
+    section.addTable(ReportTable{
+        QString(),
+        {QStringLiteral("Quantity"), QStringLiteral("min"), QStringLiteral("mean"), QStringLiteral("max"), QStringLiteral("unit")},
+        {row(QStringLiteral("lab temperature"), lab, QStringLiteral("degC")),
+         row(QStringLiteral("relative humidity"), humidity, QStringLiteral("%")),
+         row(QStringLiteral("pressure"), pressure, QStringLiteral("hPa")),
+         row(QStringLiteral("sensor temperature"), sensor, QStringLiteral("degC"))}});
+    QString summary = QStringLiteral("%1 readings over %2 s of bench time; %3 outside the run's limits")
+                          .arg(readings.size())
+                          .arg(formatNumber(readings.back().timestamp_s - readings.front().timestamp_s, 1))
+                          .arg(out_of_range);
+    if (input.lab_limits)
+        summary += QStringLiteral(" (%1 to %2 degC, %3 to %4 % relative humidity)")
+                       .arg(input.lab_limits->temperature_min_c)
+                       .arg(input.lab_limits->temperature_max_c)
+                       .arg(input.lab_limits->humidity_min_pct)
+                       .arg(input.lab_limits->humidity_max_pct);
+    section.addParagraph(ReportParagraph{summary + QLatin1Char('.'), out_of_range > 0 ? ReportTone::Bad : ReportTone::Normal});
+    const ReportInput *data = &input;
+    section.addPlot(ReportPlot{QStringLiteral("Lab conditions"),
+                                        QStringLiteral("Temperature and humidity over the run, with the run's limits."),
+                                        [data](QwtPlot &plot) { buildEnvironmentPlot(plot, data->environment, data->lab_limits); }});
+    return section;
+}
+
+ReportSection eventsSection(const ReportInput &input)
+{
+    ReportSection section{QStringLiteral("Events"), {}};
+    ReportTable table{QString(),
+                      {QStringLiteral("Bench time (s)"), QStringLiteral("UTC"), QStringLiteral("Level"), QStringLiteral("Event")},
+                      {}};
+    int info = 0;
+    for (const EventRecord &e : input.events) {
+        if (e.level == EventLevel::Info) {
+            ++info;
+            continue;
+        }
+        const bool error = e.level == EventLevel::Error;
+        table.rows.push_back({{formatNumber(e.timestamp_s, 3)}, {text(e.utc)},
+                              {error ? QStringLiteral("error") : QStringLiteral("warning"),
+                               error ? ReportTone::Bad : ReportTone::Caution},
+                              {text(e.text)}});
+    }
+    const QString counts = QStringLiteral("%1 warnings and errors; %2 information events are not listed.")
+                               .arg(table.rows.size())
+                               .arg(info);
+    section.addParagraph(ReportParagraph{counts});
+    if (!table.rows.empty())
+        section.addTable(std::move(table));
+    return section;
+}
+
+ReportSection notesSection(const ReportInput &input)
+{
+    ReportSection section{QStringLiteral("Notes"), {}};
+    for (const std::string &note : input.result.notes)
+        section.addParagraph(ReportParagraph{QStringLiteral("Analysis: ") + text(note), ReportTone::Caution});
+    for (const std::string &note : input.notes)
+        section.addParagraph(ReportParagraph{text(note)});
+    if (section.blocks.empty())
+        section.addParagraph(ReportParagraph{QStringLiteral("None.")});
+    return section;
+}
+
+ReportSection optionsSection(const CampaignResult &result)
+{
+    ReportSection section{QStringLiteral("Analysis options"), {}};
+    ReportTable table{QString(), {QStringLiteral("Option"), QStringLiteral("Value")}, {}};
+    for (const auto &[name, value] : describeAnalysisOptions(result.options))
+        table.rows.push_back({{text(name)}, {text(value)}});
+    section.addTable(std::move(table));
+    return section;
+}
+
+} // namespace
+
+ReportModel buildReportModel(const ReportInput &input)
+{
+    ReportModel model;
+    const SessionIdentity &id = input.header.identity;
+    model.title = QStringLiteral("StarBench test report: %1 %2, serial %3")
+                      .arg(orUnknown(input.header.procedure), orUnknown(id.uut_model), orUnknown(id.uut_serial));
+    model.generated_utc = input.generated_utc.empty()
+                              ? QDateTime::currentDateTimeUtc().toString(Qt::ISODate)
+                              : text(input.generated_utc);
+    QDate report_date = QDateTime::fromString(model.generated_utc, Qt::ISODate).date();
+    if (!report_date.isValid())
+        report_date = QDate::currentDate();
+    model.sections.push_back(summarySection(input));
+    model.sections.push_back(identificationSection(input, report_date));
+    appendResultSections(input.result, model.sections);
+    model.sections.push_back(environmentSection(input));
+    model.sections.push_back(eventsSection(input));
+    model.sections.push_back(notesSection(input));
+    model.sections.push_back(optionsSection(input.result));
+    return model;
+}
+
+int reportPlotCount(const ReportModel &model)
+{
+    int count = 0;
+    for (const ReportSection &section : model.sections)
+        for (const ReportBlock &block : section.blocks)
+            count += std::holds_alternative<ReportPlot>(block) ? 1 : 0;
+    return count;
+}
+
+} // namespace starbench::ui

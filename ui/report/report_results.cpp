@@ -1,0 +1,261 @@
+#include "ui/plots/lsfe_plots.h"
+#include "ui/plots/series_plots.h"
+#include "ui/plots/te_plots.h"
+#include "ui/report/report_format.h"
+#include "ui/report/report_model.h"
+
+#include <optional>
+
+namespace starbench::ui {
+namespace {
+
+const QString kDash = QStringLiteral("—");
+
+// One reported figure: a row of the figure table of its section.
+struct FigureRow {
+    std::string quantity;  // the name its specification check carries
+    QString label;
+    const char *ecss_term;
+    double value_arcsec;
+    std::optional<ConfidenceInterval> interval_arcsec;
+    std::optional<double> degrees_of_freedom;
+};
+
+FigureRow figureRow(std::string quantity, QString label, const char *term, const ErrorFigure &figure)
+{
+    return {std::move(quantity), std::move(label), term, figure.three_sigma.inArcseconds(), figure.interval_arcsec,
+            figure.degrees_of_freedom};
+}
+
+ReportTable figureTable(const QString &caption, const std::vector<FigureRow> &figures,
+                        std::span<const SpecificationCheck> checks)
+{
+    ReportTable table{caption,
+                      {QStringLiteral("Quantity"), QStringLiteral("ECSS term"), QStringLiteral("Value (arcsec)"),
+                       QStringLiteral("Confidence interval (arcsec)"), QStringLiteral("dof"),
+                       QStringLiteral("Limit (arcsec)"), QStringLiteral("Result")},
+                      {}};
+    for (const FigureRow &f : figures) {
+        const SpecificationCheck *check = findCheck(checks, f.quantity);
+        std::vector<ReportCell> row{{f.label},
+                                    {QString::fromUtf8(f.ecss_term)},
+                                    {formatArcsec(f.value_arcsec)},
+                                    {f.interval_arcsec ? formatInterval(*f.interval_arcsec) : kDash},
+                                    {f.degrees_of_freedom ? formatDegreesOfFreedom(*f.degrees_of_freedom) : kDash},
+                                    {check ? formatArcsec(check->limit_arcsec) : kDash}};
+        if (check)
+            row.push_back({checkVerdict(*check), check->pass ? ReportTone::Good : ReportTone::Bad});
+        else
+            row.push_back({QStringLiteral("no limit")});
+        table.rows.push_back(std::move(row));
+    }
+    return table;
+}
+
+QString axisLetter(RouteAxis axis) { return axis == RouteAxis::X ? QStringLiteral("X") : QStringLiteral("Y"); }
+
+ReportSection teSingleSection(const CampaignResult &r)
+{
+    const SingleStarTemporalError &te = *r.te_single;
+    const QString n = QString::number(te.equivalent_star_count);
+    ReportSection section{QStringLiteral("Temporal error, single-star method (ECSS: %1)").arg(kEcssTemporalNoise), {}};
+    section.addTable(figureTable(
+        QStringLiteral("TE = IFOV × 3σ per axis; %1 stars: formula 13").arg(n),
+        {figureRow("te_single.x", QStringLiteral("TE single star X"), kEcssTemporalNoise, te.three_sigma_figures.x),
+         figureRow("te_single.y", QStringLiteral("TE single star Y"), kEcssTemporalNoise, te.three_sigma_figures.y),
+         figureRow("te_equivalent.x", QStringLiteral("TE %1 stars X").arg(n), kEcssTemporalNoise, te.equivalent_three_sigma.x),
+         figureRow("te_equivalent.y", QStringLiteral("TE %1 stars Y").arg(n), kEcssTemporalNoise, te.equivalent_three_sigma.y)},
+        r.checks));
+    section.addTable(ReportTable{
+        QStringLiteral("Centroid noise"),
+        {QStringLiteral("Axis"), QStringLiteral("mean σ (px)"), QStringLiteral("positions"),
+         QStringLiteral("min samples per position"), QStringLiteral("pixel angle (arcsec)")},
+        {{{QStringLiteral("X")}, {formatPx(te.mean_sigma_x_px)}, {QString::number(te.position_count)},
+          {QString::number(te.min_samples_per_position)}, {formatArcsec(r.pixel_angle_arcsec)}},
+         {{QStringLiteral("Y")}, {formatPx(te.mean_sigma_y_px)}, {QString::number(te.position_count)},
+          {QString::number(te.min_samples_per_position)}, {formatArcsec(r.pixel_angle_arcsec)}}}});
+    if (!r.te_positions.empty()) {
+        const std::vector<TePositionSummary> *positions = &r.te_positions;
+        section.addPlot(ReportPlot{QStringLiteral("TE sigma map"),
+                                            QStringLiteral("σ of every position at its mean centroid on the detector."),
+                                            [positions](QwtPlot &plot) { buildTeSigmaMapPlot(plot, *positions); }});
+        section.addPlot(ReportPlot{QStringLiteral("TE sigma per position"),
+                                            QStringLiteral("σx and σy of every position: the spread behind the mean σ."),
+                                            [positions](QwtPlot &plot) { buildTeSigmaPerPositionPlot(plot, *positions); }});
+    }
+    return section;
+}
+
+ReportSection teStaticSection(const CampaignResult &r)
+{
+    const StaticTemporalError &te = *r.te_static;
+    ReportSection section{QStringLiteral("Temporal error, static star simulator (ECSS: %1)").arg(kEcssTemporalNoise), {}};
+    section.addTable(figureTable(
+        QStringLiteral("TE = 3σ of the detrended attitude error per axis"),
+        {figureRow("te_static.x", QStringLiteral("TE static pattern X"), kEcssTemporalNoise, te.x.three_sigma),
+         figureRow("te_static.y", QStringLiteral("TE static pattern Y"), kEcssTemporalNoise, te.y.three_sigma),
+         figureRow("te_static.z", QStringLiteral("TE static pattern Z"), kEcssTemporalNoise, te.z.three_sigma)},
+        r.checks));
+    ReportTable details{QStringLiteral("Attitude series"),
+                        {QStringLiteral("Axis"), QStringLiteral("σ (arcsec)"), QStringLiteral("samples"),
+                         QStringLiteral("sample rate (Hz)"), QStringLiteral("trend order"), QStringLiteral("stars per sample")},
+                        {}};
+    const StaticAxisTemporalError *axes[3] = {&te.x, &te.y, &te.z};
+    const char *names[3] = {"X", "Y", "Z"};
+    for (int i = 0; i < 3; ++i)
+        details.rows.push_back({{QString::fromLatin1(names[i])}, {formatArcsec(axes[i]->sigma_arcsec)},
+                                {QString::number(te.sample_count)}, {formatNumber(te.sample_rate_hz, 2)},
+                                {QString::number(te.polynomial_order)}, {QString::number(r.te_static_star_count)}});
+    section.addTable(std::move(details));
+    const StaticTemporalError *series = &te;
+    section.addPlot(ReportPlot{QStringLiteral("Attitude error series"),
+                                        QStringLiteral("X, Y, Z attitude error after removing the fitted trend."),
+                                        [series](QwtPlot &plot) { buildAttitudeResidualPlot(plot, *series); }});
+    return section;
+}
+
+ReportSection hsfeSection(const CampaignResult &r)
+{
+    const HsfeResult &hsfe = *r.hsfe;
+    ReportSection section{QStringLiteral("High spatial frequency error (ECSS: %1)").arg(kEcssPixelSpatialError), {}};
+    std::vector<FigureRow> figures;
+    ReportTable axes_table{QStringLiteral("Per axis"),
+                           {QStringLiteral("Axis"), QStringLiteral("routes"), QStringLiteral("σ (px)"),
+                            QStringLiteral("S-curve amplitude A1 (px)"), QStringLiteral("S-curve phase ψ1 (rad)"),
+                            QStringLiteral("scatter about the S-curve (px)")},
+                           {}};
+    for (const std::optional<HsfeAxisResult> *axis : {&hsfe.x, &hsfe.y}) {
+        if (!*axis)
+            continue;
+        const HsfeAxisResult &a = **axis;
+        const QString letter = axisLetter(a.axis);
+        figures.push_back({a.axis == RouteAxis::X ? "hsfe.x" : "hsfe.y", QStringLiteral("HSFE ") + letter,
+                           kEcssPixelSpatialError, a.three_sigma.inArcseconds(), a.three_sigma_arcsec,
+                           a.degrees_of_freedom});
+        const bool has_harmonic = !a.s_curve.amplitude_px.empty();
+        axes_table.rows.push_back({{letter}, {QString::number(a.route_indices.size())}, {formatPx(a.sigma_px)},
+                                   {has_harmonic ? formatPx(a.s_curve.amplitude_px[0]) : kDash},
+                                   {has_harmonic ? formatNumber(a.s_curve.phase_rad[0], 3) : kDash},
+                                   {formatPx(a.s_curve.residual_rms_px)}});
+    }
+    section.addTable(figureTable(QStringLiteral("HSFE = IFOV × 3σ of the detrended route residuals"), figures, r.checks));
+    section.addTable(std::move(axes_table));
+    ReportTable routes{QStringLiteral("Routes"),
+                       {QStringLiteral("Route"), QStringLiteral("axis"), QStringLiteral("steps"),
+                        QStringLiteral("RMS (px)"), QStringLiteral("dof")},
+                       {}};
+    for (std::size_t i = 0; i < hsfe.routes.size(); ++i)
+        routes.rows.push_back({{QString::number(i + 1)}, {axisLetter(hsfe.routes[i].axis)},
+                               {QString::number(hsfe.routes[i].position_px.size())}, {formatPx(hsfe.routes[i].rms_px)},
+                               {QString::number(hsfe.routes[i].degrees_of_freedom)}});
+    section.addTable(std::move(routes));
+    const HsfeResult *data = &hsfe;
+    section.addPlot(ReportPlot{QStringLiteral("HSFE residual along each route"),
+                                        QStringLiteral("Centroid minus commanded position after the route's trend."),
+                                        [data](QwtPlot &plot) { buildHsfeResidualPlot(plot, *data); }});
+    section.addPlot(ReportPlot{QStringLiteral("Spot energy along each route"),
+                                        QStringLiteral("Signal above background at every step."),
+                                        [data](QwtPlot &plot) { buildHsfeEnergyPlot(plot, *data); }});
+    for (const std::optional<HsfeAxisResult> *axis : {&hsfe.x, &hsfe.y})
+        if (*axis) {
+            const HsfeAxisResult *a = &**axis;
+            section.addPlot(ReportPlot{QStringLiteral("HSFE S-curve, %1 axis").arg(axisLetter(a->axis)),
+                                                QStringLiteral("Residuals folded over the sub-pixel phase, with the fitted model."),
+                                                [a](QwtPlot &plot) { buildHsfeSCurvePlot(plot, *a); }});
+        }
+    return section;
+}
+
+ReportSection lsfeSection(const CampaignResult &r)
+{
+    const LsfeResult &lsfe = *r.lsfe;
+    ReportSection section{QStringLiteral("Low spatial frequency error (ECSS: %1) and %2").arg(kEcssFovSpatialError, kEcssBias), {}};
+    const double dof = lsfe.position_count - 1.0;
+    section.addTable(figureTable(
+        QStringLiteral("LSFE = √(σ² − T²) of the error over the field; bias = its mean"),
+        {{"lsfe.x", QStringLiteral("LSFE X"), kEcssFovSpatialError, lsfe.x.lsfe.inArcseconds(), lsfe.x.lsfe_arcsec, dof},
+         {"lsfe.y", QStringLiteral("LSFE Y"), kEcssFovSpatialError, lsfe.y.lsfe.inArcseconds(), lsfe.y.lsfe_arcsec, dof},
+         {"lsfe.total", QStringLiteral("LSFE total angle"), kEcssFovSpatialError, lsfe.total.lsfe.inArcseconds(),
+          lsfe.total.lsfe_arcsec, dof},
+         {"bias.x", QStringLiteral("bias X"), kEcssBias, lsfe.x.bias.inArcseconds(), std::nullopt, std::nullopt},
+         {"bias.y", QStringLiteral("bias Y"), kEcssBias, lsfe.y.bias.inArcseconds(), std::nullopt, std::nullopt},
+         {"bias.total", QStringLiteral("bias total angle"), kEcssBias, lsfe.total.bias.inArcseconds(), std::nullopt,
+          std::nullopt}},
+        r.checks));
+    ReportTable components{QStringLiteral("Error over the field (formulas 8-12)"),
+                           {QStringLiteral("Component"), QStringLiteral("bias BE (arcsec)"), QStringLiteral("σ (arcsec)"),
+                            QStringLiteral("T (arcsec)"), QStringLiteral("T interval (arcsec)"), QStringLiteral("LSFE (arcsec)")},
+                           {}};
+    for (const LsfeComponentId id : {LsfeComponentId::Total, LsfeComponentId::X, LsfeComponentId::Y}) {
+        const LsfeComponent &c = lsfeComponent(lsfe, id);
+        components.rows.push_back({{QString::fromLatin1(lsfeComponentName(id))}, {formatArcsec(c.bias.inArcseconds())},
+                                   {formatArcsec(c.sigma.inArcseconds())}, {formatArcsec(c.t.inArcseconds())},
+                                   {formatInterval(c.t_arcsec)}, {formatArcsec(c.lsfe.inArcseconds())}});
+    }
+    section.addTable(std::move(components));
+    QString grid = QStringLiteral("%1 positions × %2 centroids; surface order %3 (%4 coefficients, condition number %5); "
+                                  "temporal noise during the run δx %6 arcsec, δy %7 arcsec; ")
+                       .arg(lsfe.position_count)
+                       .arg(lsfe.samples_per_position)
+                       .arg(lsfe.surface_order)
+                       .arg(lsfe.surface_coefficient_count)
+                       .arg(formatNumber(lsfe.surface_condition_number, 1), formatArcsec(lsfe.delta_x.inArcseconds()),
+                            formatArcsec(lsfe.delta_y.inArcseconds()));
+    grid += lsfe.camera_estimated
+                ? QStringLiteral("camera estimated from the grid: focal length %1 px, principal point (%2, %3) px.")
+                      .arg(formatNumber(lsfe.camera.focal_length_px, 3), formatNumber(lsfe.camera.principal_point_px.x(), 3),
+                           formatNumber(lsfe.camera.principal_point_px.y(), 3))
+                : QStringLiteral("nominal camera as mounted (not estimated).");
+    section.addParagraph(ReportParagraph{grid});
+    const LsfeResult *data = &lsfe;
+    section.addPlot(ReportPlot{QStringLiteral("LSFE error surface"),
+                                        QStringLiteral("The fitted surface of the total angle error over the table angles."),
+                                        [data](QwtPlot &plot) { buildLsfeSurfacePlot(plot, *data, LsfeComponentId::Total); }});
+    section.addPlot(ReportPlot{QStringLiteral("LSFE residual map"),
+                                        QStringLiteral("What the surface leaves at every position (δθ, formula 11)."),
+                                        [data](QwtPlot &plot) { buildLsfeResidualMapPlot(plot, *data, LsfeComponentId::Total); }});
+    section.addPlot(ReportPlot{QStringLiteral("LSFE error vectors"),
+                                        QStringLiteral("Measured minus predicted direction (θx, θy) at every position."),
+                                        [data](QwtPlot &plot) { buildLsfeErrorVectorPlot(plot, *data); }});
+    return section;
+}
+
+ReportSection budgetSection(const CampaignResult &r)
+{
+    const ErrorBudget &b = *r.budget;
+    const QString n = QString::number(b.star_count);
+    ReportSection section{QStringLiteral("Error budget"), {}};
+    const char *total = "total (TE + HSFE + LSFE)";
+    section.addTable(figureTable(
+        QStringLiteral("Single star: formula 14 (root sum square); %1 stars: formula 15; Z from the star geometry").arg(n),
+        {figureRow("combined.x", QStringLiteral("single star X"), total, b.single_star.x),
+         figureRow("combined.y", QStringLiteral("single star Y"), total, b.single_star.y),
+         figureRow("n_star.x", QStringLiteral("%1 stars X").arg(n), total, b.n_star.x),
+         figureRow("n_star.y", QStringLiteral("%1 stars Y").arg(n), total, b.n_star.y),
+         figureRow("n_star.z", QStringLiteral("%1 stars Z (geometry)").arg(n), total, b.geometry.z)},
+        r.checks));
+    section.addParagraph(ReportParagraph{
+        QStringLiteral("Rule of thumb for Z (5-8 × X/Y): %1 to %2 arcsec; the geometry's Z is %3 it.")
+            .arg(formatArcsec(b.roll_rule_low.inArcseconds()), formatArcsec(b.roll_rule_high.inArcseconds()),
+                 b.geometry_roll_within_rule ? QStringLiteral("within") : QStringLiteral("outside")),
+        b.geometry_roll_within_rule ? ReportTone::Normal : ReportTone::Caution});
+    return section;
+}
+
+} // namespace
+
+void appendResultSections(const CampaignResult &result, std::vector<ReportSection> &sections)
+{
+    if (result.te_single)
+        sections.push_back(teSingleSection(result));
+    if (result.te_static)
+        sections.push_back(teStaticSection(result));
+    if (result.hsfe)
+        sections.push_back(hsfeSection(result));
+    if (result.lsfe)
+        sections.push_back(lsfeSection(result));
+    if (result.budget)
+        sections.push_back(budgetSection(result));
+}
+
+} // namespace starbench::ui

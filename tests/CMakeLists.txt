@@ -72,7 +72,7 @@ starbench_qtest(ui_main_window_smoke_test ui SOURCES ui/main_window_smoke_test.c
 starbench_qtest(app_headless_e2e_test e2e TIMEOUT 300 SOURCES app/headless_e2e_test.cpp LIBS Qt6::Core)
 target_compile_definitions(app_headless_e2e_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
 add_dependencies(app_headless_e2e_test starbench)
-starbench_qtest(app_campaign_e2e_test e2e TIMEOUT 600 SOURCES app/campaign_e2e_test.cpp LIBS Qt6::Core)
+starbench_qtest(app_campaign_e2e_test e2e TIMEOUT 600 SOURCES app/campaign_e2e_test.cpp LIBS Qt6::Core SQLite::SQLite3)
 target_compile_definitions(app_campaign_e2e_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
 add_dependencies(app_campaign_e2e_test starbench)
 starbench_qtest(app_spots_e2e_test e2e SOURCES app/spots_e2e_test.cpp LIBS Qt6::Core)

@@ -1,6 +1,9 @@
 #include "app/cli/subcommands.h"
 
+#include "app/cli/plan_command.h"
 #include "app/cli/profile_command.h"
+#include "app/cli/run_command.h"
+#include "app/cli/session_commands.h"
 #include "app/cli/spots_command.h"
 
 #include <cstring>
@@ -16,6 +19,11 @@ struct Subcommand {
 };
 
 constexpr Subcommand kSubcommands[] = {
+    {"run", runRunCommand},
+    {"plan", runPlanCommand},
+    {"analyze", runAnalyzeCommand},
+    {"verify", runVerifyCommand},
+    {"export", runExportCommand},
     {"profile", runProfileCommand},
     {"spots", runSpotsCommand},
 };

@@ -52,7 +52,7 @@ struct OptionSlot {
     std::function<std::string(const AnalysisOptions &)> get;
 };
 
-const std::vector<OptionSlot> &slots()
+const std::vector<OptionSlot> &optionSlots()
 {
     auto level = [](double &target, const std::string &n, const std::string &v) {
         const double x = parseDouble(n, v);
@@ -106,14 +106,14 @@ void applyAnalysisOption(AnalysisOptions &options, const std::string &assignment
         throw std::invalid_argument("analysis option \"" + assignment + "\": expected name=value");
     const std::string name = assignment.substr(0, eq);
     const std::string value = assignment.substr(eq + 1);
-    for (const OptionSlot &slot : slots()) {
+    for (const OptionSlot &slot : optionSlots()) {
         if (name == slot.name) {
             slot.set(options, name, value);
             return;
         }
     }
     std::string known;
-    for (const OptionSlot &slot : slots())
+    for (const OptionSlot &slot : optionSlots())
         known += (known.empty() ? "" : ", ") + std::string(slot.name);
     throw std::invalid_argument("unknown analysis option \"" + name + "\" (known: " + known + ")");
 }
@@ -121,7 +121,7 @@ void applyAnalysisOption(AnalysisOptions &options, const std::string &assignment
 std::vector<std::pair<std::string, std::string>> describeAnalysisOptions(const AnalysisOptions &options)
 {
     std::vector<std::pair<std::string, std::string>> out;
-    for (const OptionSlot &slot : slots())
+    for (const OptionSlot &slot : optionSlots())
         out.emplace_back(slot.name, slot.get(options));
     return out;
 }

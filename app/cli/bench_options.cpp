@@ -1,0 +1,149 @@
+#include "app/cli/bench_options.h"
+
+#include <functional>
+#include <stdexcept>
+
+namespace starbench::app {
+namespace {
+
+struct ParameterSlot {
+    const char *name;
+    std::function<void(PlanParameters &, const QString &value, const QString &name)> set;
+    std::function<QString(const PlanParameters &)> get;
+};
+
+double toDouble(const QString &value, const QString &name)
+{
+    bool ok = false;
+    const double v = value.toDouble(&ok);
+    if (!ok)
+        throw std::invalid_argument("plan parameter " + name.toStdString() + ": \"" + value.toStdString()
+                                    + "\" is not a number");
+    return v;
+}
+
+int toInt(const QString &value, const QString &name)
+{
+    bool ok = false;
+    const int v = value.toInt(&ok);
+    if (!ok)
+        throw std::invalid_argument("plan parameter " + name.toStdString() + ": \"" + value.toStdString()
+                                    + "\" is not an integer");
+    return v;
+}
+
+bool toBool(const QString &value, const QString &name)
+{
+    if (value == QLatin1String("true") || value == QLatin1String("1"))
+        return true;
+    if (value == QLatin1String("false") || value == QLatin1String("0"))
+        return false;
+    throw std::invalid_argument("plan parameter " + name.toStdString() + ": \"" + value.toStdString()
+                                + "\" is not true or false");
+}
+
+#define STARBENCH_DOUBLE(n, field)                                                                  \
+    {n, [](PlanParameters &p, const QString &v, const QString &k) { p.field = toDouble(v, k); },    \
+     [](const PlanParameters &p) { return QString::number(p.field); }}
+#define STARBENCH_INT(n, field)                                                                     \
+    {n, [](PlanParameters &p, const QString &v, const QString &k) { p.field = toInt(v, k); },       \
+     [](const PlanParameters &p) { return QString::number(p.field); }}
+#define STARBENCH_BOOL(n, field)                                                                    \
+    {n, [](PlanParameters &p, const QString &v, const QString &k) { p.field = toBool(v, k); },      \
+     [](const PlanParameters &p) { return QString::fromLatin1(p.field ? "true" : "false"); }}
+
+const std::vector<ParameterSlot> &parameterSlots()
+{
+    static const std::vector<ParameterSlot> table{
+        STARBENCH_DOUBLE("te_static.duration_s", te_static.duration_s),
+        STARBENCH_DOUBLE("te_static.rate_hz", te_static.rate_hz),
+        STARBENCH_DOUBLE("te_static.chunk_s", te_static.chunk_s),
+        STARBENCH_INT("te_single.positions", te_single.positions),
+        STARBENCH_INT("te_single.captures", te_single.captures),
+        STARBENCH_DOUBLE("te_single.field_fraction", te_single.field_fraction),
+        STARBENCH_DOUBLE("hsfe.step_pixel_fraction", hsfe.step_pixel_fraction),
+        STARBENCH_INT("hsfe.steps_per_route", hsfe.steps_per_route),
+        STARBENCH_INT("hsfe.captures_per_step", hsfe.captures_per_step),
+        STARBENCH_DOUBLE("hsfe.region_fraction", hsfe.region_fraction),
+        STARBENCH_INT("lsfe.positions", lsfe.positions),
+        STARBENCH_INT("lsfe.captures", lsfe.captures),
+        STARBENCH_DOUBLE("lsfe.region_fraction", lsfe.region_fraction),
+        STARBENCH_BOOL("lsfe.jittered_grid", lsfe.jittered_grid),
+        STARBENCH_BOOL("optimise_order", optimise_order),
+    };
+    return table;
+}
+
+#undef STARBENCH_DOUBLE
+#undef STARBENCH_INT
+#undef STARBENCH_BOOL
+
+} // namespace
+
+void applyPlanParameter(PlanParameters &parameters, const QString &assignment)
+{
+    const qsizetype eq = assignment.indexOf(QLatin1Char('='));
+    if (eq <= 0)
+        throw std::invalid_argument("--param \"" + assignment.toStdString() + "\": expected name=value");
+    const QString name = assignment.left(eq);
+    const QString value = assignment.mid(eq + 1);
+    for (const ParameterSlot &slot : parameterSlots()) {
+        if (name == QLatin1String(slot.name)) {
+            slot.set(parameters, value, name);
+            return;
+        }
+    }
+    throw std::invalid_argument("unknown plan parameter \"" + name.toStdString()
+                                + "\" (`starbench plan --list-params` lists them)");
+}
+
+QStringList describePlanParameters(const PlanParameters &parameters)
+{
+    QStringList lines;
+    for (const ParameterSlot &slot : parameterSlots())
+        lines << QStringLiteral("%1 = %2").arg(QLatin1String(slot.name), slot.get(parameters));
+    return lines;
+}
+
+BenchChoice BenchOptions::benchChoice(const QCommandLineParser &parser) const
+{
+    BenchChoice choice;
+    choice.kind = parser.value(bench).toStdString();
+    choice.profile = parser.value(profile).toStdString();
+    for (const QString &assignment : parser.values(set))
+        choice.overrides.push_back(assignment.toStdString());
+    if (parser.isSet(seed)) {
+        bool ok = false;
+        choice.seed = parser.value(seed).toULongLong(&ok);
+        if (!ok)
+            throw std::invalid_argument("--seed must be a non-negative integer, got \"" + parser.value(seed).toStdString()
+                                        + "\"");
+    }
+    return choice;
+}
+
+PlanParameters BenchOptions::planParameters(const QCommandLineParser &parser, Procedure procedure) const
+{
+    PlanParameters parameters;
+    parameters.procedure = procedure;
+    if (parser.isSet(seed))
+        parameters.seed = parser.value(seed).toULongLong();
+    for (const QString &assignment : parser.values(param))
+        applyPlanParameter(parameters, assignment);
+    return parameters;
+}
+
+PlanInstrument planInstrumentOf(hal::Bench &bench)
+{
+    PlanInstrument instrument;
+    const hal::SensorInfo info = bench.star_sensor->info();
+    instrument.width_px = info.width_px;
+    instrument.height_px = info.height_px;
+    instrument.field_of_view_deg = info.field_of_view_deg;
+    instrument.exposure_ms = bench.star_sensor->exposureMs();
+    instrument.attitude_rate_hz = bench.star_sensor->attitudeRateHz();
+    instrument.limits = bench.turntable->limits();
+    return instrument;
+}
+
+} // namespace starbench::app

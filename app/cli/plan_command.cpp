@@ -1,0 +1,101 @@
+#include "app/cli/plan_command.h"
+
+#include "app/cli/bench_options.h"
+#include "app/cli/progress_printer.h"
+#include "app/cli/run_command.h"
+
+#include <QCommandLineParser>
+#include <QFile>
+#include <QSaveFile>
+
+namespace starbench::app {
+namespace {
+
+void printDryRun(const Plan &plan, const DryRunReport &report, QTextStream &out)
+{
+    out << "plan " << QString::fromStdString(procedureName(plan.parameters.procedure)) << ", seed "
+        << plan.parameters.seed << ": " << plan.steps.size() << " steps, " << report.captures << " captures\n";
+    for (const DryRunPartEstimate &part : report.parts)
+        out << QStringLiteral("  %1 %2 steps %3 captures  %4\n")
+                   .arg(QString::fromStdString(procedureName(part.part)), -11)
+                   .arg(part.steps, 6)
+                   .arg(part.captures, 9)
+                   .arg(formatDuration(part.duration_s));
+    for (const VisitOrderSummary &o : plan.ordering)
+        out << "  visit order, " << QString::fromStdString(procedureName(o.part)) << ": travel "
+            << QString::number(o.generated_travel_deg, 'f', 1) << " -> " << QString::number(o.ordered_travel_deg, 'f', 1)
+            << " deg, moves " << formatDuration(o.generated_move_time_s) << " -> "
+            << formatDuration(o.ordered_move_time_s) << "\n";
+    out << "estimated bench time " << formatDuration(report.estimated_duration_s) << ", travel "
+        << QString::number(report.travel_deg, 'f', 1) << " deg\n";
+    for (const std::string &w : report.warnings)
+        out << "warning: " << QString::fromStdString(w) << "\n";
+    for (const DryRunProblem &p : report.problems)
+        out << "problem: " << QString::fromStdString(p.message) << "\n";
+    out << (report.ok ? "dry run: OK, the plan may run\n" : "dry run: REJECTED, the plan cannot run\n");
+}
+
+} // namespace
+
+int runPlanCommand(const QStringList &arguments, QTextStream &out, QTextStream &err)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Builds the plan of a procedure for a bench and checks it without moving anything.\n"
+        "Exit codes: 0 the plan may run, 2 bad input, 3 rejected by the dry run."));
+    parser.addHelpOption();
+    parser.addPositionalArgument(QStringLiteral("procedure"), QStringLiteral("te-static, te-single, hsfe, lsfe, acceptance"));
+    BenchOptions bench_options;
+    bench_options.addTo(parser);
+    const QCommandLineOption dry_run(QStringLiteral("dry-run"), QStringLiteral("Check limits and estimate the duration (always done)."));
+    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print the dry run as JSON."));
+    const QCommandLineOption out_path(QStringLiteral("out"), QStringLiteral("Write the plan as JSON to FILE."),
+                                      QStringLiteral("FILE"));
+    const QCommandLineOption list_params(QStringLiteral("list-params"), QStringLiteral("List the plan parameters and their defaults."));
+    parser.addOptions({dry_run, json, out_path, list_params});
+    if (!parser.parse(arguments)) {
+        err << "starbench plan: " << parser.errorText() << "\n";
+        return kExitUsage;
+    }
+    if (parser.isSet(QStringLiteral("help"))) {
+        out << parser.helpText();
+        return kExitOk;
+    }
+    if (parser.isSet(list_params)) {
+        for (const QString &line : describePlanParameters(PlanParameters{}))
+            out << line << "\n";
+        return kExitOk;
+    }
+    try {
+        if (parser.positionalArguments().size() != 1)
+            throw std::invalid_argument("give one procedure: te-static, te-single, hsfe, lsfe or acceptance");
+        const std::string name = parser.positionalArguments().front().toStdString();
+        const std::optional<Procedure> procedure = procedureFromName(name);
+        if (!procedure)
+            throw std::invalid_argument("unknown procedure \"" + name + "\" (te-static, te-single, hsfe, lsfe, acceptance)");
+        const BenchChoice choice = bench_options.benchChoice(parser);
+        std::optional<hal::Bench> bench = openBench(choice, BenchClock::Virtual, err);
+        if (!bench)
+            return kExitUsage;
+        const Plan plan = buildPlan(bench_options.planParameters(parser, *procedure), planInstrumentOf(*bench));
+        const DryRunReport report = dryRun(plan);
+        if (parser.isSet(json))
+            out << QString::fromStdString(dryRunToJson(report)) << "\n";
+        else
+            printDryRun(plan, report, out);
+        if (parser.isSet(out_path)) {
+            QSaveFile file(parser.value(out_path));
+            const QByteArray bytes = QByteArray::fromStdString(planToJson(plan));
+            if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit()) {
+                err << "starbench plan: cannot write " << parser.value(out_path) << ": " << file.errorString() << "\n";
+                return kExitFailed;
+            }
+        }
+        return report.ok ? kExitOk : kExitRejected;
+    } catch (const std::exception &e) {
+        err << "starbench plan: " << e.what() << "\n";
+        return kExitUsage;
+    }
+}
+
+} // namespace starbench::app

@@ -1,0 +1,71 @@
+#include "app/cli/progress_printer.h"
+
+#include <cmath>
+#include <cstdio>
+#include <unistd.h>
+
+namespace starbench::app {
+
+bool stdoutIsTerminal()
+{
+    return isatty(fileno(stdout)) != 0 && qEnvironmentVariable("TERM") != QLatin1String("dumb");
+}
+
+QString formatDuration(double seconds)
+{
+    if (!std::isfinite(seconds) || seconds < 0.0)
+        return QStringLiteral("--");
+    const auto total = static_cast<long long>(std::llround(seconds));
+    const long long h = total / 3600, m = (total % 3600) / 60, s = total % 60;
+    if (h > 0)
+        return QStringLiteral("%1 h %2 min").arg(h).arg(m, 2, 10, QLatin1Char('0'));
+    if (m > 0)
+        return QStringLiteral("%1 min %2 s").arg(m).arg(s, 2, 10, QLatin1Char('0'));
+    return QStringLiteral("%1 s").arg(s);
+}
+
+void ProgressPrinter::update(const RunProgress &p)
+{
+    std::lock_guard lock(mutex_);
+    const double fraction = p.steps_total > 0 ? static_cast<double>(p.steps_done) / p.steps_total : 0.0;
+    const QString part = QString::fromStdString(procedureName(p.part));
+    if (terminal_) {
+        constexpr int kWidth = 30;
+        const int filled = static_cast<int>(std::lround(fraction * kWidth));
+        out_ << "\r[" << QString(filled, QLatin1Char('#')) << QString(kWidth - filled, QLatin1Char('.')) << "] "
+             << QStringLiteral("%1%").arg(fraction * 100.0, 5, 'f', 1) << "  step " << p.steps_done << "/"
+             << p.steps_total << "  " << part << "  bench " << formatDuration(p.bench_elapsed_s) << ", ETA "
+             << formatDuration(p.eta_s) << "   ";
+        bar_shown_ = true;
+    } else {
+        const int decile = static_cast<int>(std::floor(fraction * 10.0 + 1e-9));
+        if (decile == last_decile_)
+            return;
+        last_decile_ = decile;
+        out_ << "progress " << QStringLiteral("%1%").arg(fraction * 100.0, 0, 'f', 0) << ": step " << p.steps_done
+             << "/" << p.steps_total << " (" << part << "), bench time " << formatDuration(p.bench_elapsed_s)
+             << ", ETA " << formatDuration(p.eta_s) << "\n";
+    }
+    out_.flush();
+}
+
+void ProgressPrinter::message(const QString &line)
+{
+    std::lock_guard lock(mutex_);
+    if (bar_shown_)
+        out_ << "\n";
+    bar_shown_ = false;
+    out_ << line << "\n";
+    out_.flush();
+}
+
+void ProgressPrinter::finish()
+{
+    std::lock_guard lock(mutex_);
+    if (bar_shown_)
+        out_ << "\n";
+    bar_shown_ = false;
+    out_.flush();
+}
+
+} // namespace starbench::app

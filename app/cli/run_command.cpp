@@ -1,0 +1,297 @@
+#include "app/cli/run_command.h"
+
+#include "app/cli/bench_options.h"
+#include "app/cli/progress_printer.h"
+#include "app/cli/result_table.h"
+#include "app/cli/session_header.h"
+#include "app/cli/spec_limits.h"
+#include "app/profiles.h"
+#include "core/campaign/campaign_analysis.h"
+#include "core/campaign/campaign_json.h"
+#include "core/run/runner.h"
+
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <atomic>
+#include <csignal>
+#include <thread>
+
+namespace starbench::app {
+namespace {
+
+std::atomic<RunControl *> g_interruptible{nullptr};
+
+extern "C" void onInterrupt(int)
+{
+    if (RunControl *control = g_interruptible.load())
+        control->requestAbort();
+}
+
+// SIGINT and SIGTERM abort the run safely (the table stops, committed steps stay).
+class InterruptGuard {
+public:
+    explicit InterruptGuard(RunControl &control)
+    {
+        g_interruptible = &control;
+        previous_int_ = std::signal(SIGINT, onInterrupt);
+        previous_term_ = std::signal(SIGTERM, onInterrupt);
+    }
+    ~InterruptGuard()
+    {
+        std::signal(SIGINT, previous_int_);
+        std::signal(SIGTERM, previous_term_);
+        g_interruptible = nullptr;
+    }
+    InterruptGuard(const InterruptGuard &) = delete;
+    InterruptGuard &operator=(const InterruptGuard &) = delete;
+
+private:
+    void (*previous_int_)(int) = SIG_DFL;
+    void (*previous_term_)(int) = SIG_DFL;
+};
+
+struct RunSetup {
+    std::unique_ptr<Session> session;
+    Plan plan;
+    BenchChoice choice;
+    RunOptions run_options;
+};
+
+StepFailurePolicy failurePolicy(const QString &text)
+{
+    if (text == QLatin1String("skip"))
+        return StepFailurePolicy::Skip;
+    if (text == QLatin1String("pause"))
+        return StepFailurePolicy::Pause;
+    if (text == QLatin1String("abort"))
+        return StepFailurePolicy::Abort;
+    throw std::invalid_argument("--on-failure must be skip, pause or abort, got \"" + text.toStdString() + "\"");
+}
+
+OutOfRangePolicy labPolicy(const QString &text)
+{
+    if (text == QLatin1String("warn"))
+        return OutOfRangePolicy::Warn;
+    if (text == QLatin1String("pause"))
+        return OutOfRangePolicy::Pause;
+    throw std::invalid_argument("--lab-policy must be warn or pause, got \"" + text.toStdString() + "\"");
+}
+
+void printDryRunProblems(const DryRunReport &report, QTextStream &err)
+{
+    err << "starbench: the dry run rejected the plan; nothing moved:\n";
+    for (std::size_t i = 0; i < report.problems.size() && i < 20; ++i)
+        err << "  " << QString::fromStdString(report.problems[i].message) << "\n";
+    if (report.problems.size() > 20)
+        err << "  ... and " << (report.problems.size() - 20) << " more\n";
+}
+
+int analyseAndReport(Session &session, const SpecificationLimits &limits, bool reference, QTextStream &out,
+                     QTextStream &err)
+{
+    QElapsedTimer timer;
+    timer.start();
+    CampaignResult result;
+    try {
+        result = analyseSession(session, AnalysisOptions{}, limits);
+    } catch (const std::exception &e) {
+        err << "starbench: analysis failed: " << e.what() << "\n";
+        return kExitFailed;
+    }
+    AnalysisRecord record;
+    record.procedure = result.procedure;
+    record.options_json = "{}";
+    record.software_version = QCoreApplication::applicationVersion().toStdString();
+    record.created_utc = utcNow().toStdString();
+    record.result_json = campaignResultToJson(result, record.software_version, record.created_utc);
+    session.addAnalysis(record);
+    out << "\nresults (" << QString::fromStdString(result.procedure) << ", IFOV "
+        << QString::number(result.pixel_angle_arcsec, 'f', 4) << " arcsec/px, analysis "
+        << QString::number(static_cast<double>(timer.elapsed()) / 1000.0, 'f', 2) << " s):\n";
+    printResultTable(resultFigures(result), result.checks, reference ? &paperFigures() : nullptr, out);
+    for (const std::string &note : result.notes)
+        out << "note: " << QString::fromStdString(note) << "\n";
+    for (const SpecificationCheck &c : result.checks)
+        if (!c.pass)
+            return kExitSpecFailed;
+    return kExitOk;
+}
+
+} // namespace
+
+int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &err)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Runs a test procedure on a bench into a session file: te-static, te-single, hsfe, lsfe or acceptance.\n"
+        "Exit codes: 0 done, 1 failed, 2 bad input, 3 rejected by the dry run, 4 beyond a specification limit,\n"
+        "5 interrupted (the session is kept; continue it with --resume)."));
+    parser.addHelpOption();
+    parser.addPositionalArgument(QStringLiteral("procedure"), QStringLiteral("te-static, te-single, hsfe, lsfe, acceptance"));
+    BenchOptions bench_options;
+    bench_options.addTo(parser);
+    IdentityOptions identity_options;
+    identity_options.addTo(parser);
+    const QCommandLineOption out_path(QStringLiteral("out"), QStringLiteral("The session file to write (.starbench)."),
+                                      QStringLiteral("FILE"));
+    const QCommandLineOption resume(QStringLiteral("resume"), QStringLiteral("Continue the session FILE where it stopped."),
+                                    QStringLiteral("FILE"));
+    const QCommandLineOption on_failure(QStringLiteral("on-failure"),
+                                        QStringLiteral("A step that fails after its retries: skip, pause or abort."),
+                                        QStringLiteral("POLICY"), QStringLiteral("skip"));
+    const QCommandLineOption lab_policy(QStringLiteral("lab-policy"),
+                                        QStringLiteral("Lab conditions out of range: warn or pause."),
+                                        QStringLiteral("POLICY"), QStringLiteral("warn"));
+    const QCommandLineOption keep_images(QStringLiteral("keep-images"), QStringLiteral("Store every capture's window image."));
+    const QCommandLineOption limit(QStringLiteral("limit"),
+                                   QStringLiteral("Specification limit, 3 sigma arcsec, e.g. te_single.x=1.0 (repeatable)."),
+                                   QStringLiteral("quantity=arcsec"));
+    const QCommandLineOption reference(QStringLiteral("reference"),
+                                       QStringLiteral("Show a reference column: \"paper\" (the method paper's figures)."),
+                                       QStringLiteral("paper"));
+    parser.addOptions({out_path, resume, on_failure, lab_policy, keep_images, limit, reference});
+    if (!parser.parse(arguments)) {
+        err << "starbench run: " << parser.errorText() << "\n";
+        return kExitUsage;
+    }
+    if (parser.isSet(QStringLiteral("help"))) {
+        out << parser.helpText();
+        return kExitOk;
+    }
+    if (parser.isSet(reference) && parser.value(reference) != QLatin1String("paper")) {
+        err << "starbench run: --reference knows only \"paper\"\n";
+        return kExitUsage;
+    }
+
+    std::unique_ptr<SessionStorage> storage = makeSqliteSessionStorage();
+    RunSetup setup;
+    SpecificationLimits limits;
+    std::optional<hal::Bench> bench;
+    try {
+        limits = parseSpecificationLimits(parser.values(limit));
+        setup.run_options.on_failure = failurePolicy(parser.value(on_failure));
+        setup.run_options.out_of_range = labPolicy(parser.value(lab_policy));
+        setup.run_options.keep_window_images = parser.isSet(keep_images);
+        if (parser.isSet(resume)) {
+            if (!parser.positionalArguments().isEmpty() || parser.isSet(out_path))
+                throw std::invalid_argument("--resume takes the session file only, no procedure or --out");
+            setup.session = storage->open(parser.value(resume).toStdString(), SessionOpenMode::Resume);
+            const SessionHeader header = setup.session->header();
+            setup.plan = planFromJson(header.plan_json);
+            setup.choice = benchChoiceFromJson(header.bench_json);
+            setup.run_options = runOptionsFromJson(header.run_options_json);
+            bench = openBench(setup.choice, BenchClock::Virtual, err);
+            if (!bench)
+                return kExitUsage;
+            out << "resuming " << parser.value(resume) << ": " << setup.session->committedStepIndices().size() << " of "
+                << setup.plan.steps.size() << " steps already recorded\n";
+        } else {
+            if (parser.positionalArguments().size() != 1)
+                throw std::invalid_argument("give one procedure: te-static, te-single, hsfe, lsfe or acceptance");
+            const std::string name = parser.positionalArguments().front().toStdString();
+            const std::optional<Procedure> procedure = procedureFromName(name);
+            if (!procedure)
+                throw std::invalid_argument("unknown procedure \"" + name
+                                            + "\" (te-static, te-single, hsfe, lsfe, acceptance)");
+            if (!parser.isSet(out_path))
+                throw std::invalid_argument("--out FILE is required: the session file to write");
+            setup.choice = bench_options.benchChoice(parser);
+            bench = openBench(setup.choice, BenchClock::Virtual, err);
+            if (!bench)
+                return kExitUsage;
+            setup.plan = buildPlan(bench_options.planParameters(parser, *procedure), planInstrumentOf(*bench));
+            const DryRunReport dry = dryRun(setup.plan);
+            if (!dry.ok) {
+                printDryRunProblems(dry, err);
+                return kExitRejected;
+            }
+            for (const std::string &warning : dry.warnings)
+                out << "warning: " << QString::fromStdString(warning) << "\n";
+            SessionHeader header;
+            header.identity = identity_options.identity(parser);
+            header.procedure = name;
+            const hal::sim::SimProfile profile = loadProfile(QString::fromStdString(setup.choice.profile), [&] {
+                QStringList o;
+                for (const std::string &s : setup.choice.overrides)
+                    o << QString::fromStdString(s);
+                return o;
+            }());
+            header.bench_json = benchChoiceToJson(setup.choice, bench->description, hal::sim::profileToJson(profile));
+            header.plan_json = planToJson(setup.plan);
+            header.run_options_json = runOptionsToJson(setup.run_options);
+            setup.session = storage->create(parser.value(out_path).toStdString(), header);
+            out << "plan: " << QString::fromStdString(name) << ", " << setup.plan.steps.size() << " steps, "
+                << dry.captures << " captures, estimated bench time " << formatDuration(dry.estimated_duration_s)
+                << "\n";
+        }
+    } catch (const std::exception &e) {
+        err << "starbench run: " << e.what() << "\n";
+        return kExitUsage;
+    }
+
+    out << "bench: " << QString::fromStdString(bench->description) << "\n"
+        << "session: " << QString::fromStdString(setup.session->path()) << "\n";
+    out.flush();
+    bench->turntable->setMotionProfile(setup.plan.instrument.max_speed_deg_s, setup.plan.instrument.acceleration_deg_s2);
+
+    ProgressPrinter printer(out, stdoutIsTerminal());
+    RunObserver observer;
+    observer.progress = [&](const RunProgress &p) { printer.update(p); };
+    observer.event = [&](const EventRecord &e) {
+        if (e.level != EventLevel::Info)
+            printer.message(QStringLiteral("%1: %2").arg(QLatin1String(e.level == EventLevel::Error ? "error" : "warning"),
+                                                         QString::fromStdString(e.text)));
+    };
+    RunDevices devices{*bench->turntable, *bench->star_simulator, *bench->star_sensor, *bench->environment,
+                       *bench->clock};
+    Runner runner(setup.plan, devices, *setup.session, setup.run_options, observer);
+    QElapsedTimer wall;
+    wall.start();
+    RunSummary summary;
+    try {
+        InterruptGuard guard(runner.control());
+        std::exception_ptr failure;
+        std::thread worker([&] {
+            try {
+                summary = runner.run();
+            } catch (...) {
+                failure = std::current_exception();
+            }
+        });
+        worker.join();
+        if (failure)
+            std::rethrow_exception(failure);
+    } catch (const std::exception &e) {
+        printer.finish();
+        err << "starbench run: recording failed: " << e.what() << "\n"
+            << "the steps committed so far are in " << QString::fromStdString(setup.session->path()) << "\n";
+        return kExitFailed;
+    }
+    printer.finish();
+    const double wall_s = static_cast<double>(wall.elapsed()) / 1000.0;
+    out << "run " << (summary.state == RunState::Finished ? "finished" : "stopped") << ": " << summary.steps_done
+        << " steps done, " << summary.steps_skipped << " skipped, " << summary.steps_failed << " failed; bench time "
+        << formatDuration(summary.bench_duration_s) << ", wall time " << QString::number(wall_s, 'f', 1) << " s\n";
+    if (summary.state != RunState::Finished) {
+        err << "starbench run: " << QString::fromStdString(summary.message) << "\n"
+            << "the session is kept; continue it with: starbench run --resume "
+            << QString::fromStdString(setup.session->path()) << "\n";
+        return kExitInterrupted;
+    }
+    try {
+        setup.session->close();
+    } catch (const std::exception &e) {
+        err << "starbench run: could not close the session: " << e.what() << "\n";
+        return kExitFailed;
+    }
+    const int code = analyseAndReport(*setup.session, limits, parser.isSet(reference), out, err);
+    out << "session closed (SHA-256 " << QString::fromStdString(setup.session->integrity().stored_sha256.substr(0, 16))
+        << "...): " << QString::fromStdString(setup.session->path()) << " ("
+        << QString::number(static_cast<double>(QFileInfo(QString::fromStdString(setup.session->path())).size()) / 1e6, 'f', 1)
+        << " MB)\n";
+    return code;
+}
+
+} // namespace starbench::app

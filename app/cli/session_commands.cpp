@@ -1,0 +1,204 @@
+#include "app/cli/session_commands.h"
+
+#include "app/cli/result_table.h"
+#include "app/cli/run_command.h"
+#include "app/cli/session_export.h"
+#include "app/cli/session_header.h"
+#include "app/cli/spec_limits.h"
+#include "core/campaign/analysis_options.h"
+#include "core/campaign/campaign_analysis.h"
+#include "core/campaign/campaign_json.h"
+
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+namespace starbench::app {
+namespace {
+
+// Parses the common "COMMAND FILE" shape; returns the file or an exit code.
+std::optional<QString> parseFileCommand(QCommandLineParser &parser, const QStringList &arguments, const char *command,
+                                        QTextStream &out, QTextStream &err, int &exit_code)
+{
+    parser.addHelpOption();
+    parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("A session file (.starbench)."));
+    if (!parser.parse(arguments)) {
+        err << "starbench " << command << ": " << parser.errorText() << "\n";
+        exit_code = kExitUsage;
+        return std::nullopt;
+    }
+    if (parser.isSet(QStringLiteral("help"))) {
+        out << parser.helpText();
+        exit_code = kExitOk;
+        return std::nullopt;
+    }
+    if (parser.positionalArguments().size() != 1) {
+        err << "starbench " << command << ": give one session file\n";
+        exit_code = kExitUsage;
+        return std::nullopt;
+    }
+    return parser.positionalArguments().front();
+}
+
+} // namespace
+
+int runAnalyzeCommand(const QStringList &arguments, QTextStream &out, QTextStream &err)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Analyses a session's raw data (never changing it). Options by name, e.g. --set hsfe.trend_order=2;\n"
+        "--list-options lists them. --save adds the result to the session's analyses."));
+    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print the result as JSON."));
+    const QCommandLineOption set(QStringLiteral("set"), QStringLiteral("An analysis option, name=value (repeatable)."),
+                                 QStringLiteral("name=value"));
+    const QCommandLineOption limit(QStringLiteral("limit"), QStringLiteral("Specification limit quantity=arcsec (repeatable)."),
+                                   QStringLiteral("quantity=arcsec"));
+    const QCommandLineOption save(QStringLiteral("save"), QStringLiteral("Store the result in the session."));
+    const QCommandLineOption reference(QStringLiteral("reference"), QStringLiteral("Reference column: \"paper\"."),
+                                       QStringLiteral("paper"));
+    const QCommandLineOption list(QStringLiteral("list-options"), QStringLiteral("List the analysis options."));
+    parser.addOptions({json, set, limit, save, reference, list});
+    if (arguments.contains(QStringLiteral("--list-options"))) {
+        for (const auto &[name, value] : describeAnalysisOptions(AnalysisOptions{}))
+            out << QString::fromStdString(name) << " = " << QString::fromStdString(value) << "\n";
+        return kExitOk;
+    }
+    int exit_code = kExitOk;
+    const std::optional<QString> file = parseFileCommand(parser, arguments, "analyze", out, err, exit_code);
+    if (!file)
+        return exit_code;
+    AnalysisOptions options;
+    SpecificationLimits limits;
+    std::unique_ptr<Session> session;
+    try {
+        for (const QString &assignment : parser.values(set))
+            applyAnalysisOption(options, assignment.toStdString());
+        limits = parseSpecificationLimits(parser.values(limit));
+        session = makeSqliteSessionStorage()->open(file->toStdString(), SessionOpenMode::ReadOnly);
+    } catch (const std::exception &e) {
+        err << "starbench analyze: " << e.what() << "\n";
+        return kExitUsage;
+    }
+    const SessionIntegrity integrity = session->integrity();
+    if (integrity.closed && !integrity.verified)
+        err << "starbench analyze: warning: " << QString::fromStdString(integrity.problem) << "\n";
+    QElapsedTimer timer;
+    timer.start();
+    CampaignResult result;
+    try {
+        result = analyseSession(*session, options, limits);
+    } catch (const std::exception &e) {
+        err << "starbench analyze: " << e.what() << "\n";
+        return kExitFailed;
+    }
+    const double analysis_s = static_cast<double>(timer.elapsed()) / 1000.0;
+    const std::string version = QCoreApplication::applicationVersion().toStdString();
+    const std::string result_json = campaignResultToJson(result, version, utcNow().toStdString());
+    if (parser.isSet(json)) {
+        out << QString::fromStdString(result_json);
+    } else {
+        out << QString::fromStdString(result.procedure) << ", IFOV " << QString::number(result.pixel_angle_arcsec, 'f', 4)
+            << " arcsec/px, analysed in " << QString::number(analysis_s, 'f', 2) << " s\n";
+        printResultTable(resultFigures(result), result.checks,
+                         parser.value(reference) == QLatin1String("paper") ? &paperFigures() : nullptr, out);
+        for (const std::string &note : result.notes)
+            out << "note: " << QString::fromStdString(note) << "\n";
+    }
+    if (parser.isSet(save)) {
+        try {
+            QJsonObject option_json;
+            for (const auto &[name, value] : describeAnalysisOptions(options))
+                option_json.insert(QString::fromStdString(name), QString::fromStdString(value));
+            AnalysisRecord record{0, result.procedure,
+                                  QJsonDocument(option_json).toJson(QJsonDocument::Compact).toStdString(), result_json,
+                                  version, utcNow().toStdString()};
+            const int id = session->addAnalysis(record);
+            if (!parser.isSet(json))
+                out << "saved as analysis " << id << "\n";
+        } catch (const std::exception &e) {
+            err << "starbench analyze: could not save the result: " << e.what() << "\n";
+            return kExitFailed;
+        }
+    }
+    for (const SpecificationCheck &c : result.checks)
+        if (!c.pass)
+            return kExitSpecFailed;
+    return kExitOk;
+}
+
+int runVerifyCommand(const QStringList &arguments, QTextStream &out, QTextStream &err)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Checks a session's integrity: its stored SHA-256 against its raw data.\n"
+        "Exit codes: 0 closed and intact, 1 open or tampered, 2 not a readable session."));
+    int exit_code = kExitOk;
+    const std::optional<QString> file = parseFileCommand(parser, arguments, "verify", out, err, exit_code);
+    if (!file)
+        return exit_code;
+    std::unique_ptr<Session> session;
+    try {
+        session = makeSqliteSessionStorage()->open(file->toStdString(), SessionOpenMode::ReadOnly);
+    } catch (const std::exception &e) {
+        err << "starbench verify: " << e.what() << "\n";
+        return kExitUsage;
+    }
+    const SessionIntegrity integrity = session->integrity();
+    if (!integrity.closed) {
+        err << "starbench verify: " << *file << " is still open (the run did not finish); its "
+            << session->committedStepIndices().size() << " committed steps carry no digest yet\n";
+        return kExitFailed;
+    }
+    if (!integrity.verified) {
+        err << "starbench verify: " << *file << ": INTEGRITY FAILURE: " << QString::fromStdString(integrity.problem) << "\n";
+        return kExitFailed;
+    }
+    out << *file << ": verified, SHA-256 " << QString::fromStdString(integrity.stored_sha256) << "\n";
+    return kExitOk;
+}
+
+int runExportCommand(const QStringList &arguments, QTextStream &out, QTextStream &err)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral("Exports a session's samples and results as CSV and JSON."));
+    const QCommandLineOption samples(QStringLiteral("samples"), QStringLiteral("Every capture as CSV."), QStringLiteral("FILE.csv"));
+    const QCommandLineOption attitudes(QStringLiteral("attitudes"), QStringLiteral("The attitude series as CSV."),
+                                       QStringLiteral("FILE.csv"));
+    const QCommandLineOption environment(QStringLiteral("environment"), QStringLiteral("The environment log as CSV."),
+                                         QStringLiteral("FILE.csv"));
+    const QCommandLineOption results(QStringLiteral("results"), QStringLiteral("The latest analysis as JSON."),
+                                     QStringLiteral("FILE.json"));
+    parser.addOptions({samples, attitudes, environment, results});
+    int exit_code = kExitOk;
+    const std::optional<QString> file = parseFileCommand(parser, arguments, "export", out, err, exit_code);
+    if (!file)
+        return exit_code;
+    if (!parser.isSet(samples) && !parser.isSet(attitudes) && !parser.isSet(environment) && !parser.isSet(results)) {
+        err << "starbench export: say what to export: --samples, --attitudes, --environment or --results\n";
+        return kExitUsage;
+    }
+    try {
+        const std::unique_ptr<Session> session =
+            makeSqliteSessionStorage()->open(file->toStdString(), SessionOpenMode::ReadOnly);
+        if (parser.isSet(samples))
+            out << "samples: " << exportCaptures(*session, parser.value(samples)) << " rows -> " << parser.value(samples) << "\n";
+        if (parser.isSet(attitudes))
+            out << "attitudes: " << exportAttitudes(*session, parser.value(attitudes)) << " rows -> "
+                << parser.value(attitudes) << "\n";
+        if (parser.isSet(environment))
+            out << "environment: " << exportEnvironment(*session, parser.value(environment)) << " rows -> "
+                << parser.value(environment) << "\n";
+        if (parser.isSet(results)) {
+            exportLatestResult(*session, parser.value(results));
+            out << "results -> " << parser.value(results) << "\n";
+        }
+    } catch (const std::exception &e) {
+        err << "starbench export: " << e.what() << "\n";
+        return kExitFailed;
+    }
+    return kExitOk;
+}
+
+} // namespace starbench::app

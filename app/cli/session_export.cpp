@@ -1,0 +1,92 @@
+#include "app/cli/session_export.h"
+
+#include <QSaveFile>
+#include <QTextStream>
+#include <functional>
+#include <stdexcept>
+
+namespace starbench::app {
+namespace {
+
+void writeAtomically(const QString &path, const std::function<void(QTextStream &)> &write)
+{
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Text))
+        throw std::runtime_error("cannot write " + path.toStdString() + ": " + file.errorString().toStdString());
+    QTextStream stream(&file);
+    stream.setRealNumberPrecision(17);
+    write(stream);
+    stream.flush();
+    if (stream.status() != QTextStream::Ok || !file.commit())
+        throw std::runtime_error("cannot write " + path.toStdString() + ": " + file.errorString().toStdString());
+}
+
+} // namespace
+
+long long exportCaptures(const Session &session, const QString &path)
+{
+    long long rows = 0;
+    const std::vector<CaptureRecord> captures = session.allCaptures();
+    writeAtomically(path, [&](QTextStream &s) {
+        s << "step,capture,timestamp_s,frame_sequence,x_px,y_px,energy_adu,peak_adu,snr,flags,"
+             "truth_x_px,truth_y_px,truth_rotation_deg,truth_tilt_deg\n";
+        for (const CaptureRecord &c : captures) {
+            s << c.step_index << ',' << c.capture_index << ',' << c.timestamp_s << ',' << c.frame_sequence << ','
+              << c.x_px << ',' << c.y_px << ',' << c.energy_adu << ',' << c.peak_adu << ',' << c.snr << ',' << c.flags;
+            if (c.truth)
+                s << ',' << c.truth->star_x_px << ',' << c.truth->star_y_px << ',' << c.truth->table_rotation_deg << ','
+                  << c.truth->table_tilt_deg;
+            else
+                s << ",,,,";
+            s << '\n';
+            ++rows;
+        }
+    });
+    return rows;
+}
+
+long long exportAttitudes(const Session &session, const QString &path)
+{
+    long long rows = 0;
+    const std::vector<AttitudeRecord> attitudes = session.attitudes();
+    writeAtomically(path, [&](QTextStream &s) {
+        s << "step,sample,timestamp_s,q_w,q_x,q_y,q_z,star_count,valid,true_q_w,true_q_x,true_q_y,true_q_z\n";
+        for (const AttitudeRecord &a : attitudes) {
+            s << a.step_index << ',' << a.sample_index << ',' << a.timestamp_s << ',' << a.q_wxyz[0] << ',' << a.q_wxyz[1]
+              << ',' << a.q_wxyz[2] << ',' << a.q_wxyz[3] << ',' << a.star_count << ',' << (a.valid ? 1 : 0);
+            if (a.true_q_wxyz)
+                for (double v : *a.true_q_wxyz)
+                    s << ',' << v;
+            else
+                s << ",,,,";
+            s << '\n';
+            ++rows;
+        }
+    });
+    return rows;
+}
+
+long long exportEnvironment(const Session &session, const QString &path)
+{
+    long long rows = 0;
+    const std::vector<EnvironmentRecord> readings = session.environment();
+    writeAtomically(path, [&](QTextStream &s) {
+        s << "timestamp_s,temperature_c,relative_humidity_pct,pressure_hpa,sensor_temperature_c,in_range\n";
+        for (const EnvironmentRecord &e : readings) {
+            s << e.timestamp_s << ',' << e.temperature_c << ',' << e.relative_humidity_pct << ',' << e.pressure_hpa << ','
+              << e.sensor_temperature_c << ',' << (e.in_range ? 1 : 0) << '\n';
+            ++rows;
+        }
+    });
+    return rows;
+}
+
+void exportLatestResult(const Session &session, const QString &path)
+{
+    const std::vector<AnalysisRecord> analyses = session.analyses();
+    if (analyses.empty())
+        throw std::runtime_error(session.path() + " has no analysis yet; run `starbench analyze --save` first");
+    writeAtomically(path, [&](QTextStream &s) { s << QString::fromStdString(analyses.back().result_json); });
+}
+
+} // namespace starbench::app

@@ -1,0 +1,40 @@
+#pragma once
+
+#include "app/composition_root.h"
+#include "core/session/session_store.h"
+
+#include <QCommandLineOption>
+#include <QCommandLineParser>
+
+namespace starbench::app {
+
+// Identification options of `starbench run`: operator, unit under test, equipment.
+struct IdentityOptions {
+    QCommandLineOption operator_name{QStringLiteral("operator"), QStringLiteral("Who runs the test."),
+                                     QStringLiteral("NAME")};
+    QCommandLineOption uut_model{QStringLiteral("uut-model"), QStringLiteral("Model of the unit under test."),
+                                 QStringLiteral("MODEL")};
+    QCommandLineOption uut_serial{QStringLiteral("uut-serial"), QStringLiteral("Serial number of the unit under test."),
+                                  QStringLiteral("SERIAL")};
+    QCommandLineOption firmware{QStringLiteral("firmware"), QStringLiteral("Firmware of the unit under test."),
+                                QStringLiteral("VERSION")};
+    QCommandLineOption equipment{QStringLiteral("equipment"),
+                                 QStringLiteral("Bench equipment as NAME:SERIAL:CALIBRATION-DUE (YYYY-MM-DD), repeatable."),
+                                 QStringLiteral("N:S:D")};
+
+    void addTo(QCommandLineParser &parser) const
+    {
+        parser.addOptions({operator_name, uut_model, uut_serial, firmware, equipment});
+    }
+    // Throws std::invalid_argument for a malformed --equipment.
+    SessionIdentity identity(const QCommandLineParser &parser) const;
+};
+
+// The bench a session was recorded on, as stored in its header, and back (for --resume).
+std::string benchChoiceToJson(const BenchChoice &choice, const std::string &description,
+                              const QJsonObject &effective_profile);
+BenchChoice benchChoiceFromJson(const std::string &json);
+
+QString utcNow();
+
+} // namespace starbench::app

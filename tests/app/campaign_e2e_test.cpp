@@ -1,0 +1,196 @@
+// Runs the real starbench executable through plan, run, verify, analyze and export on the
+// simulated bench, kills a run with SIGKILL and resumes it, and feeds it bad input.
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <csignal>
+#include <sqlite3.h>
+
+class CampaignE2eTest : public QObject {
+    Q_OBJECT
+
+private:
+    struct Outcome {
+        int exit_code = -1;
+        QString out;
+        QString err;
+    };
+
+    static Outcome run(const QStringList &args, int timeout_ms = 120000)
+    {
+        QProcess p;
+        p.start(QStringLiteral(STARBENCH_EXECUTABLE), args);
+        if (!p.waitForFinished(timeout_ms))
+            p.kill();
+        p.waitForFinished();
+        return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
+                QString::fromUtf8(p.readAllStandardError())};
+    }
+
+    static QStringList smallTeSingle(const QString &out, int positions, int captures)
+    {
+        return {QStringLiteral("run"), QStringLiteral("te-single"), QStringLiteral("--seed"), QStringLiteral("5"),
+                QStringLiteral("--param"), QStringLiteral("te_single.positions=%1").arg(positions),
+                QStringLiteral("--param"), QStringLiteral("te_single.captures=%1").arg(captures),
+                QStringLiteral("--uut-serial"), QStringLiteral("SN<42>&1"), QStringLiteral("--out"), out};
+    }
+
+    // The "TE single star X" value of a results table.
+    static double teX(const QString &table)
+    {
+        const QRegularExpression row(QStringLiteral("TE single star X\\s+([0-9.]+)"));
+        const QRegularExpressionMatch m = row.match(table);
+        return m.hasMatch() ? m.captured(1).toDouble() : -1.0;
+    }
+
+private slots:
+    void planDryRunReportsAndRejectsOutOfLimitPlans()
+    {
+        const Outcome ok = run({QStringLiteral("plan"), QStringLiteral("lsfe"), QStringLiteral("--dry-run"),
+                                QStringLiteral("--json")});
+        QCOMPARE(ok.exit_code, 0);
+        const QJsonObject json = QJsonDocument::fromJson(ok.out.toUtf8()).object();
+        QVERIFY2(!json.isEmpty(), qPrintable(ok.out));
+        QVERIFY(json.value(QStringLiteral("ok")).toBool());
+
+        const Outcome rejected = run({QStringLiteral("plan"), QStringLiteral("te-single"), QStringLiteral("--set"),
+                                      QStringLiteral("turntable.limits.rotation_max_deg=1"), QStringLiteral("--dry-run")});
+        QCOMPARE(rejected.exit_code, 3);
+        QVERIFY2(rejected.out.contains(QStringLiteral("REJECTED")), qPrintable(rejected.out));
+
+        QTemporaryDir dir;
+        const QString session = dir.filePath(QStringLiteral("never.starbench"));
+        const Outcome refused = run({QStringLiteral("run"), QStringLiteral("te-single"), QStringLiteral("--set"),
+                                     QStringLiteral("turntable.limits.rotation_max_deg=1"), QStringLiteral("--out"), session});
+        QCOMPARE(refused.exit_code, 3);
+        QVERIFY2(refused.err.contains(QStringLiteral("nothing moved")), qPrintable(refused.err));
+        QVERIFY(!QFile::exists(session));
+    }
+
+    void runVerifyAnalyzeExport()
+    {
+        QTemporaryDir dir;
+        const QString session = dir.filePath(QStringLiteral("te.starbench"));
+        const Outcome r = run(smallTeSingle(session, 4, 25));
+        QVERIFY2(r.exit_code == 0, qPrintable(r.out + r.err));
+        QVERIFY2(r.out.contains(QStringLiteral("temporal noise")), qPrintable(r.out));
+        const double te = teX(r.out);
+        QVERIFY2(te > 0.05 && te < 5.0, qPrintable(r.out));
+
+        const Outcome v = run({QStringLiteral("verify"), session});
+        QVERIFY2(v.exit_code == 0, qPrintable(v.err));
+        QVERIFY(v.out.contains(QStringLiteral("verified")));
+
+        const Outcome a = run({QStringLiteral("analyze"), session, QStringLiteral("--json"), QStringLiteral("--set"),
+                               QStringLiteral("te.equivalent_stars=9")});
+        QVERIFY2(a.exit_code == 0, qPrintable(a.err));
+        const QJsonObject result = QJsonDocument::fromJson(a.out.toUtf8()).object();
+        QCOMPARE(result.value(QStringLiteral("schema")).toString(), QStringLiteral("starbench.result"));
+        QCOMPARE(result.value(QStringLiteral("options")).toObject().value(QStringLiteral("te.equivalent_stars")).toString(),
+                 QStringLiteral("9"));
+
+        const Outcome failing = run({QStringLiteral("analyze"), session, QStringLiteral("--limit"),
+                                     QStringLiteral("te_single.x=0.000001")});
+        QCOMPARE(failing.exit_code, 4);
+        QVERIFY(failing.out.contains(QStringLiteral("FAIL")));
+
+        // A tool that edits a closed session behind StarBench's back: verify fails.
+        const QString tampered = dir.filePath(QStringLiteral("tampered.starbench"));
+        QVERIFY(QFile::copy(session, tampered));
+        sqlite3 *db = nullptr;
+        QCOMPARE(sqlite3_open(tampered.toUtf8().constData(), &db), SQLITE_OK);
+        const int rc = sqlite3_exec(db,
+                                    "DROP TRIGGER captures_append_only_update; "
+                                    "UPDATE captures SET x_px = x_px + 0.001 WHERE step_index = 2 AND capture_index = 3",
+                                    nullptr, nullptr, nullptr);
+        sqlite3_close(db);
+        QCOMPARE(rc, SQLITE_OK);
+        const Outcome t = run({QStringLiteral("verify"), tampered});
+        QCOMPARE(t.exit_code, 1);
+        QVERIFY2(t.err.contains(QStringLiteral("INTEGRITY FAILURE")), qPrintable(t.err));
+
+        const QString csv = dir.filePath(QStringLiteral("samples.csv"));
+        const Outcome e = run({QStringLiteral("export"), session, QStringLiteral("--samples"), csv});
+        QVERIFY2(e.exit_code == 0, qPrintable(e.err));
+        QFile file(csv);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QList<QByteArray> lines = file.readAll().trimmed().split('\n');
+        QCOMPARE(lines.size(), 1 + 4 * 25);
+        QVERIFY(lines[0].startsWith("step,capture,timestamp_s"));
+        // The simulator's truth travels with every capture.
+        QCOMPARE(lines[1].split(',').size(), 14);
+        QVERIFY(!lines[1].split(',').last().isEmpty());
+    }
+
+    void killedRunResumesToTheSameResult()
+    {
+        QTemporaryDir dir;
+        const QString whole = dir.filePath(QStringLiteral("whole.starbench"));
+        const Outcome reference = run(smallTeSingle(whole, 50, 400));
+        QVERIFY2(reference.exit_code == 0, qPrintable(reference.err));
+
+        const QString killed = dir.filePath(QStringLiteral("killed.starbench"));
+        QProcess p;
+        p.start(QStringLiteral(STARBENCH_EXECUTABLE), smallTeSingle(killed, 50, 400));
+        // Kill it as soon as a fifth of the steps are committed (the progress lines say so).
+        QString seen;
+        while (!seen.contains(QStringLiteral("progress 20%")) && p.state() != QProcess::NotRunning) {
+            p.waitForReadyRead(5);
+            seen += QString::fromUtf8(p.readAllStandardOutput());
+        }
+        QVERIFY2(p.state() == QProcess::Running, qPrintable(seen));
+        ::kill(static_cast<pid_t>(p.processId()), SIGKILL);
+        p.waitForFinished();
+        QCOMPARE(p.exitStatus(), QProcess::CrashExit);
+
+        const Outcome open = run({QStringLiteral("verify"), killed});
+        QCOMPARE(open.exit_code, 1);
+        QVERIFY2(open.err.contains(QStringLiteral("still open")), qPrintable(open.err));
+
+        const Outcome resumed = run({QStringLiteral("run"), QStringLiteral("--resume"), killed});
+        QVERIFY2(resumed.exit_code == 0, qPrintable(resumed.out + resumed.err));
+        QVERIFY2(resumed.out.contains(QStringLiteral("already recorded")), qPrintable(resumed.out));
+        QCOMPARE(run({QStringLiteral("verify"), killed}).exit_code, 0);
+        // The resumed half is recorded on a new bench (a new noise realisation), so the result
+        // agrees within the statistics of 50 x 400 centroids, not to the last digit.
+        const double te_whole = teX(reference.out);
+        const double te_resumed = teX(resumed.out);
+        QVERIFY2(std::abs(te_resumed - te_whole) < 0.05 * te_whole,
+                 qPrintable(QStringLiteral("%1 vs %2").arg(te_resumed).arg(te_whole)));
+        // A closed session cannot be resumed.
+        const Outcome again = run({QStringLiteral("run"), QStringLiteral("--resume"), killed});
+        QCOMPARE(again.exit_code, 2);
+    }
+
+    void badInputIsNamed()
+    {
+        QTemporaryDir dir;
+        const Outcome unknown = run({QStringLiteral("run"), QStringLiteral("te-singel"), QStringLiteral("--out"),
+                                     dir.filePath(QStringLiteral("x.starbench"))});
+        QCOMPARE(unknown.exit_code, 2);
+        QVERIFY(unknown.err.contains(QStringLiteral("te-singel")));
+        const Outcome param = run({QStringLiteral("plan"), QStringLiteral("te-single"), QStringLiteral("--param"),
+                                   QStringLiteral("te_single.positions=many")});
+        QCOMPARE(param.exit_code, 2);
+        QVERIFY(param.err.contains(QStringLiteral("te_single.positions")));
+
+        const QString foreign = dir.filePath(QStringLiteral("foreign.starbench"));
+        QFile f(foreign);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("this is not a session file at all, just text\n");
+        f.close();
+        const Outcome v = run({QStringLiteral("verify"), foreign});
+        QCOMPARE(v.exit_code, 2);
+        QVERIFY2(v.err.contains(QStringLiteral("foreign.starbench")), qPrintable(v.err));
+        const Outcome missing = run({QStringLiteral("analyze"), dir.filePath(QStringLiteral("missing.starbench"))});
+        QCOMPARE(missing.exit_code, 2);
+    }
+};
+
+QTEST_GUILESS_MAIN(CampaignE2eTest)
+#include "campaign_e2e_test.moc"

@@ -40,7 +40,10 @@ int runApplication(int argc, char **argv)
     // A window needs a display; everything else runs on a plain core application.
     std::unique_ptr<QCoreApplication> qapp;
     const bool windowless = needsNoDisplay(argc, argv) || (argc > 1 && isSubcommand(argv[1]));
-    if (windowless) {
+    if (argc > 1 && needsOffscreenWidgets(argv[1])) {
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+        qapp = std::make_unique<QApplication>(argc, argv);
+    } else if (windowless) {
         qapp = std::make_unique<QCoreApplication>(argc, argv);
     } else {
         if (!displayAvailable()) {

@@ -2,6 +2,7 @@
 
 #include "app/cli/plan_command.h"
 #include "app/cli/profile_command.h"
+#include "app/cli/report_command.h"
 #include "app/cli/run_command.h"
 #include "app/cli/session_commands.h"
 #include "app/cli/spots_command.h"
@@ -24,6 +25,7 @@ constexpr Subcommand kSubcommands[] = {
     {"analyze", runAnalyzeCommand},
     {"verify", runVerifyCommand},
     {"export", runExportCommand},
+    {"report", runReportCommand},
     {"profile", runProfileCommand},
     {"spots", runSpotsCommand},
 };
@@ -36,6 +38,11 @@ bool isSubcommand(const char *word)
         if (std::strcmp(word, s.name) == 0)
             return true;
     return false;
+}
+
+bool needsOffscreenWidgets(const char *word)
+{
+    return std::strcmp(word, "report") == 0;
 }
 
 std::optional<int> runSubcommand(const QStringList &arguments, QTextStream &out, QTextStream &err)

@@ -114,6 +114,22 @@ private slots:
         QCOMPARE(t.exit_code, 1);
         QVERIFY2(t.err.contains(QStringLiteral("INTEGRITY FAILURE")), qPrintable(t.err));
 
+        // Reports from the command line, with no display.
+        const QString html = dir.filePath(QStringLiteral("report.html"));
+        const Outcome h = run({QStringLiteral("report"), session, QStringLiteral("--out"), html});
+        QVERIFY2(h.exit_code == 0, qPrintable(h.err));
+        QFile html_file(html);
+        QVERIFY(html_file.open(QIODevice::ReadOnly));
+        const QString html_text = QString::fromUtf8(html_file.readAll());
+        QVERIFY(html_text.contains(QStringLiteral("SN&lt;42&gt;&amp;1")));
+        QVERIFY(html_text.contains(QStringLiteral("temporal noise")));
+        const QString pdf = dir.filePath(QStringLiteral("report.pdf"));
+        QCOMPARE(run({QStringLiteral("report"), session, QStringLiteral("--out"), pdf}).exit_code, 0);
+        QFile pdf_file(pdf);
+        QVERIFY(pdf_file.open(QIODevice::ReadOnly));
+        QVERIFY(pdf_file.read(5) == "%PDF-");
+        QCOMPARE(run({QStringLiteral("report"), session, QStringLiteral("--out"), dir.filePath(QStringLiteral("r.doc"))}).exit_code, 2);
+
         const QString csv = dir.filePath(QStringLiteral("samples.csv"));
         const Outcome e = run({QStringLiteral("export"), session, QStringLiteral("--samples"), csv});
         QVERIFY2(e.exit_code == 0, qPrintable(e.err));

@@ -25,3 +25,4 @@ set_target_properties(starbench PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin"
   INSTALL_RPATH "$ORIGIN/../lib/starbench")
 install(TARGETS starbench RUNTIME DESTINATION bin)
+add_subdirectory(simd)

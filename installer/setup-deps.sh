@@ -21,7 +21,7 @@ PACKAGES=(
   qt6-base-dev qt6-base-dev-tools qmake6 qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
   qt6-svg-dev libqt6sql6-sqlite libgl-dev
   libeigen3-dev libopencv-dev libmodbus-dev libcfitsio-dev libsqlite3-dev
-  libbenchmark-dev libgtest-dev
+  libbenchmark-dev libgtest-dev python3-pymodbus python3-serial-asyncio
   xvfb xauth
 )
 

@@ -1,0 +1,159 @@
+#include "app/simd/simd.h"
+
+#include "app/simd/control_channel.h"
+#include "app/simd/sim_units.h"
+#include "app/simd/simd_options.h"
+#include "hal/modbus/modbus_backends.h"
+#include "hal/modbus/modbus_server.h"
+#include "hal/sim/sim_profile.h"
+
+#include <QFile>
+#include <csignal>
+#include <stdexcept>
+
+namespace starbench::simd {
+namespace {
+
+volatile std::sig_atomic_t g_stop_requested = 0;
+
+extern "C" void onStopSignal(int) { g_stop_requested = 1; }
+
+void installSignalHandlers()
+{
+    struct sigaction stop{};
+    stop.sa_handler = onStopSignal;
+    sigemptyset(&stop.sa_mask);
+    sigaction(SIGINT, &stop, nullptr);
+    sigaction(SIGTERM, &stop, nullptr);
+    std::signal(SIGPIPE, SIG_IGN);
+}
+
+hal::sim::SimConfig loadConfig(const SimdOptions &o)
+{
+    const QString name = QString::fromStdString(o.profile);
+    const bool is_path = name.contains(QLatin1Char('/')) || name.endsWith(QLatin1String(".json"));
+    QFile file(is_path ? name : QStringLiteral(":/profiles/%1.json").arg(name));
+    if (!file.open(QIODevice::ReadOnly))
+        throw std::invalid_argument(is_path ? "cannot read profile file " + o.profile + ": " + file.errorString().toStdString()
+                                            : "unknown profile \"" + o.profile + "\" (shipped: default, ideal; or a JSON file)");
+    hal::sim::SimConfig config = hal::sim::parseProfile(file.readAll(), o.profile).config;
+    for (const std::string &assignment : o.overrides)
+        hal::sim::applyOverride(config, assignment);
+    config.clock = hal::sim::ClockMode::RealTime;
+    return config;
+}
+
+// What the control port can change, and how.
+class Controller {
+public:
+    Controller(hal::modbus::ModbusTcpServer &server, SimdWorld &world, TurntableUnit &turntable,
+               std::vector<SimUnit *> units, SimdFaults faults)
+        : server_(server), world_(world), turntable_(turntable), units_(std::move(units)), faults_(faults)
+    {
+        apply();
+    }
+
+    std::string handle(const std::string &line)
+    {
+        const auto space = line.find(' ');
+        const std::string command = line.substr(0, space);
+        const std::string argument = space == std::string::npos ? "" : line.substr(space + 1);
+        std::lock_guard lock(server_.unitMutex());
+        try {
+            if (command == "fault") {
+                SimdFaults next = faults_;
+                applyFaultSpec(next, argument);
+                faults_ = next;
+                apply();
+                return "ok " + faults_.describe();
+            }
+            if (command == "sim") {
+                if (argument.rfind("faults.", 0) != 0)
+                    return "error: sim takes a fault-mode key (faults.NAME=VALUE), got \"" + argument + "\"";
+                hal::sim::SimConfig c = world_.config();
+                c.faults = world_.world().faults();
+                hal::sim::applyOverride(c, argument);
+                world_.world().setFaults(c.faults);
+                return "ok";
+            }
+            if (command == "reset") {
+                world_.reset();
+                for (SimUnit *u : units_)
+                    u->reset();
+                faults_ = SimdFaults{};
+                apply();
+                return "ok";
+            }
+            if (command == "status")
+                return "ok " + faults_.describe();
+        } catch (const std::invalid_argument &e) {
+            return std::string("error: ") + e.what();
+        }
+        return "error: unknown command \"" + command + "\" (expected fault SPEC, sim faults.KEY=VALUE, reset or status)";
+    }
+
+private:
+    void apply()
+    {
+        server_.setFaults(faults_.server);
+        turntable_.setFrozen(faults_.freeze_turntable);
+    }
+
+    hal::modbus::ModbusTcpServer &server_;
+    SimdWorld &world_;
+    TurntableUnit &turntable_;
+    std::vector<SimUnit *> units_;
+    SimdFaults faults_;
+};
+
+} // namespace
+
+int runSimd(const std::vector<std::string> &args, std::ostream &out, std::ostream &err)
+{
+    SimdOptions options;
+    try {
+        options = parseSimdOptions(args);
+    } catch (const std::invalid_argument &e) {
+        err << "starbench-simd: " << e.what() << "\n" << simdUsage();
+        return 2;
+    }
+    if (options.help) {
+        out << simdUsage();
+        return 0;
+    }
+    try {
+        SimdWorld world(loadConfig(options));
+        TurntableUnit turntable(hal::modbus::loadRegisterMap("turntable-sim"), world);
+        StarSimulatorUnit star_simulator(hal::modbus::loadRegisterMap("star-simulator-sim"), world);
+        EnvironmentUnit environment(hal::modbus::loadRegisterMap("environment-sim"), world);
+
+        hal::modbus::ModbusTcpServer server(options.address, options.port);
+        server.addUnit(options.turntable_unit, turntable);
+        server.addUnit(options.star_simulator_unit, star_simulator);
+        server.addUnit(options.environment_unit, environment);
+        Controller controller(server, world, turntable, {&turntable, &star_simulator, &environment}, options.faults);
+        ControlChannel control(options.address, options.control_port,
+                               [&](const std::string &line) { return controller.handle(line); });
+
+        installSignalHandlers();
+        out << "starbench-simd: units: turntable " << options.turntable_unit << ", star simulator "
+            << options.star_simulator_unit << ", environment monitor " << options.environment_unit << "\n"
+            << "starbench-simd: faults: " << options.faults.describe() << "\n"
+            << "starbench-simd: control on " << options.address << ":" << control.port() << "\n"
+            << "starbench-simd: serving modbus-tcp on " << server.address() << ":" << server.port() << std::endl;
+        server.run([] { return g_stop_requested != 0; });
+        out << "starbench-simd: stopped" << std::endl;
+        return 0;
+    } catch (const std::invalid_argument &e) {
+        err << "starbench-simd: " << e.what() << std::endl;
+        return 2;
+    } catch (const hal::modbus::ServerBindError &e) {
+        err << "starbench-simd: " << e.what() << std::endl;
+        return 2;
+    } catch (const std::exception &e) {
+        err << "starbench-simd: " << e.what() << std::endl;
+        return 1;
+    }
+}
+
+} // namespace starbench::simd

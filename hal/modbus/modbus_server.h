@@ -1,0 +1,111 @@
+#pragma once
+
+#include "hal/modbus/register_map.h"
+#include "hal/modbus/register_values.h"
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace starbench::hal::modbus {
+
+// A write request to a served unit, as decoded from functions 5, 6, 15 and 16.
+struct WriteRequest {
+    Table table = Table::Holding;        // Coil or Holding
+    int address = 0;
+    std::vector<std::uint16_t> values;  // register values, or 0/1 per coil
+};
+
+// The Modbus exception codes a served unit answers with.
+constexpr int kIllegalFunction = 1;
+constexpr int kIllegalDataAddress = 2;
+constexpr int kIllegalDataValue = 3;
+constexpr int kServerDeviceFailure = 4;
+
+// Returned by ServedUnit::refresh for a unit that stays silent (a device that does not
+// answer): the request gets no reply at all.
+constexpr int kNoReply = -1;
+
+// One instrument behind the server: its tables, brought up to date before each request,
+// and what its writes do. The server calls it with its unit mutex held.
+class ServedUnit {
+public:
+    virtual ~ServedUnit() = default;
+    virtual RegisterBank &bank() = 0;
+    // Refreshes the readable tables. Returns 0, a Modbus exception code, or kNoReply.
+    virtual int refresh() = 0;
+    // A write inside the bank's tables: stores it and acts on it. Returns 0, a Modbus
+    // exception code (the bank is left as it was), or kNoReply.
+    virtual int write(const WriteRequest &request) = 0;
+};
+
+// Failures the server injects into its replies (starbench-simd --fault).
+struct ServerFaults {
+    int delay_ms = 0;        // every reply waits this long
+    int exception_code = 0;  // every request is answered with this exception (1..11; 0: off)
+    int drop_after = 0;      // each connection is closed after this many requests (0: never)
+    bool corrupt = false;    // replies carry a wrong transaction identifier
+    std::string describe() const;  // "delay-ms=0 exception=0 drop-after=0 corrupt=0"
+};
+
+// Thrown when the server cannot listen (address in use, not an IPv4 address).
+class ServerBindError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// A Modbus TCP server for simulated instruments on libmodbus's server API: one
+// select() loop over the listening socket and every client, each request dispatched by
+// unit identifier to a ServedUnit, refreshed before and applied after, replied by
+// modbus_reply from the unit's tables. Requests for a unit not served get exception 11
+// (gateway target failed to respond).
+//
+// Threading: run() on one thread; setFaults(), faults() and unitMutex() from any.
+class ModbusTcpServer {
+public:
+    // Listens on `address` (dotted IPv4) and `port` (0: a free one). Throws
+    // ServerBindError naming the address and why.
+    ModbusTcpServer(const std::string &address, int port);
+    ~ModbusTcpServer();
+    ModbusTcpServer(const ModbusTcpServer &) = delete;
+    ModbusTcpServer &operator=(const ModbusTcpServer &) = delete;
+
+    int port() const { return port_; }
+    const std::string &address() const { return address_; }
+    // Serves `unit` (not owned; it must outlive the server) as unit `unit_id`.
+    void addUnit(int unit_id, ServedUnit &unit);
+    void setFaults(const ServerFaults &faults);
+    ServerFaults faults() const;
+    // Held while a unit handles a request; take it to change a unit from another thread.
+    std::mutex &unitMutex() { return unit_mutex_; }
+
+    // Serves until `should_stop` returns true (checked at least every 50 ms).
+    void run(const std::function<bool()> &should_stop);
+
+private:
+    struct Connection;
+    struct Unit;
+    void accept();
+    // Returns false when the connection is to be closed.
+    bool serve(Connection &connection);
+    void handle(Connection &connection, const std::uint8_t *query, int length, const ServerFaults &faults);
+    int decodeWrite(const std::uint8_t *query, int length, WriteRequest &request) const;
+    void sendReply(Connection &connection, bool corrupt, const std::function<void()> &produce);
+
+    std::string address_;
+    int port_ = 0;
+    void *ctx_ = nullptr;  // modbus_t
+    int listen_fd_ = -1;
+    std::map<int, std::unique_ptr<Unit>> units_;
+    std::vector<std::unique_ptr<Connection>> connections_;
+    mutable std::mutex faults_mutex_;
+    ServerFaults faults_;
+    std::mutex unit_mutex_;
+};
+
+} // namespace starbench::hal::modbus

@@ -1,0 +1,187 @@
+#include "hal/modbus/register_map_roles.h"
+
+#include <stdexcept>
+
+namespace starbench::hal::modbus {
+namespace {
+
+const std::vector<DeviceRoles> &allRoles()
+{
+    static const std::vector<DeviceRoles> roles = {
+        {"turntable",
+         {
+             {"rotation_position", true, false, "deg"},
+             {"tilt_position", true, false, "deg"},
+             {"rotation_target", true, true, "deg"},
+             {"tilt_target", true, true, "deg"},
+             {"max_speed", true, true, "deg/s"},
+             {"acceleration", true, true, "deg/s^2"},
+             {"rotation_min", true, false, "deg"},
+             {"rotation_max", true, false, "deg"},
+             {"tilt_min", true, false, "deg"},
+             {"tilt_max", true, false, "deg"},
+             {"jog_delta", false, true, "deg"},
+             {"fault_code", false, false, ""},
+             {"heartbeat", false, false, "s"},
+         },
+         {
+             {"moving", true, false},
+             {"in_position", true, false},
+             {"faulted", true, false},
+             {"settled", false, false},
+             {"homed", false, false},
+         },
+         {
+             {"move", true},
+             {"stop", true},
+             {"emergency_stop", true},
+             {"home", true},
+             {"clear_fault", true},
+             {"jog_rotation", false},
+             {"jog_tilt", false},
+         },
+         {}},
+        {"star_simulator",
+         {
+             {"mode", true, true, ""},
+             {"magnitude", true, true, "mag"},
+             {"fault_code", false, false, ""},
+             {"catalogue_count", false, false, ""},
+         },
+         {
+             {"star_on", true, true},
+             {"lamp_failure", false, false},
+         },
+         {},
+         {
+             {"id", false, false, ""},
+             {"x", true, false, ""},
+             {"y", true, false, ""},
+             {"z", true, false, ""},
+             {"magnitude", true, false, "mag"},
+         }},
+        {"environment_monitor",
+         {
+             {"temperature", true, false, "degC"},
+             {"relative_humidity", true, false, "%RH"},
+             {"pressure", true, false, "hPa"},
+         },
+         {},
+         {},
+         {}},
+    };
+    return roles;
+}
+
+struct Failer {
+    std::string source;
+    [[noreturn]] void fail(const std::string &path, const std::string &why) const
+    {
+        throw std::invalid_argument(source + ": " + path + ": " + why);
+    }
+};
+
+} // namespace
+
+const DeviceRoles *rolesFor(std::string_view device)
+{
+    for (const DeviceRoles &r : allRoles())
+        if (r.device == device)
+            return &r;
+    return nullptr;
+}
+
+std::string knownDevices()
+{
+    std::string text;
+    for (const DeviceRoles &r : allRoles())
+        text += (text.empty() ? "" : ", ") + r.device;
+    return text;
+}
+
+void checkRoles(const RegisterMap &m)
+{
+    const Failer p{m.source};
+    const DeviceRoles *roles = rolesFor(m.device);
+    if (!roles)
+        p.fail("device", "unknown device \"" + m.device + "\" (expected " + knownDevices() + ")");
+    const std::string kind = "a " + m.device + " map";
+    auto names = [](const auto &list) {
+        std::string text;
+        for (const auto &r : list)
+            text += (text.empty() ? "" : ", ") + r.name;
+        return text;
+    };
+    auto checkQuantity = [&](const QuantityRole *role, const Quantity *q, const std::string &path) {
+        if (!q) {
+            if (role->required)
+                p.fail(path, "missing (" + kind + " needs it)");
+            return;
+        }
+        if (role->writable && q->table != Table::Holding)
+            p.fail(path + ".table", "must be \"holding\": the backend writes it");
+        if (!role->unit.empty() && q->unit != role->unit)
+            p.fail(path + ".unit", "must be \"" + role->unit + "\" (convert with scale and offset), got \"" + q->unit
+                                       + "\"");
+    };
+    auto findRole = [](const auto &list, const std::string &name) -> decltype(&list.front()) {
+        for (const auto &r : list)
+            if (r.name == name)
+                return &r;
+        return nullptr;
+    };
+
+    for (const auto &[name, q] : m.quantities)
+        if (!findRole(roles->quantities, name))
+            p.fail("quantities." + name, "not a quantity of " + kind + " (known: " + names(roles->quantities) + ")");
+    for (const QuantityRole &role : roles->quantities)
+        checkQuantity(&role, m.findQuantity(role.name), "quantities." + role.name);
+
+    for (const auto &[name, b] : m.status) {
+        const BitRole *role = findRole(roles->status, name);
+        if (!role)
+            p.fail("status." + name, "not a status bit of " + kind + " (known: " + names(roles->status) + ")");
+        if (role->writable && b.table != Table::Coil)
+            p.fail("status." + name + ".table", "must be \"coil\": the backend writes it");
+    }
+    for (const BitRole &role : roles->status)
+        if (role.required && !m.findStatusBit(role.name))
+            p.fail("status." + role.name, "missing (" + kind + " needs it)");
+
+    for (const auto &[name, c] : m.commands)
+        if (!findRole(roles->commands, name))
+            p.fail("commands." + name, "not a command of " + kind + " (known: " + names(roles->commands) + ")");
+    for (const CommandRole &role : roles->commands)
+        if (role.required && !m.findCommand(role.name))
+            p.fail("commands." + role.name, "missing (" + kind + " needs it)");
+
+    if (m.device == "turntable") {
+        const bool jog_r = m.findCommand("jog_rotation") != nullptr;
+        const bool jog_t = m.findCommand("jog_tilt") != nullptr;
+        if (jog_r != jog_t)
+            p.fail(jog_r ? "commands.jog_rotation" : "commands.jog_tilt", "jog commands come in pairs (jog_rotation and jog_tilt)");
+        if (jog_r && !m.findQuantity("jog_delta"))
+            p.fail("quantities.jog_delta", "missing (the jog commands need it)");
+    }
+    if (m.device == "star_simulator") {
+        const Quantity &mode = m.quantity("mode");
+        for (const char *v : {"single_star", "static_pattern"})
+            if (!mode.values.count(v))
+                p.fail("quantities.mode.values." + std::string(v), "missing (the mode needs a value for it)");
+    }
+    if (m.catalogue) {
+        if (roles->catalogue_fields.empty())
+            p.fail("catalogue", kind + " has no catalogue");
+        if (!m.findQuantity("catalogue_count"))
+            p.fail("quantities.catalogue_count", "missing (the catalogue needs it)");
+        for (const auto &[name, f] : m.catalogue->fields)
+            if (!findRole(roles->catalogue_fields, name))
+                p.fail("catalogue.fields." + name, "not a catalogue field (known: " + names(roles->catalogue_fields) + ")");
+        for (const QuantityRole &role : roles->catalogue_fields) {
+            const auto it = m.catalogue->fields.find(role.name);
+            checkQuantity(&role, it == m.catalogue->fields.end() ? nullptr : &it->second, "catalogue.fields." + role.name);
+        }
+    }
+}
+
+} // namespace starbench::hal::modbus

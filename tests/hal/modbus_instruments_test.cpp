@@ -1,0 +1,104 @@
+// ModbusStarSimulator and ModbusEnvironmentMonitor against starbench-simd. The shared
+// DeviceConformance suite needs a star sensor on the same bench, which the Modbus
+// backends do not provide; these are its star simulator and environment cases, and the
+// simulated faults of the two instruments.
+#include "hal/api/device_fault.h"
+#include "hal/modbus/modbus_backends.h"
+#include "modbus_simd_process.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <thread>
+
+namespace starbench::hal::modbus {
+namespace {
+
+using namespace std::chrono_literals;
+using testing_support::SimdProcess;
+
+class ModbusInstruments : public testing::Test {
+protected:
+    SimdProcess simd;
+    std::unique_ptr<ModbusStarSimulator> star =
+        makeModbusStarSimulator(simd.link(2), loadRegisterMap("star-simulator-sim"));
+    std::shared_ptr<Clock> clock = makeRealTimeClock();
+    std::unique_ptr<ModbusEnvironmentMonitor> lab =
+        makeModbusEnvironmentMonitor(simd.link(3), loadRegisterMap("environment-sim"), clock);
+};
+
+TEST_F(ModbusInstruments, starSimulatorSwitchesAndSetsItsMagnitude)
+{
+    star->setStarOn(false);
+    EXPECT_FALSE(star->isStarOn());
+    star->setStarOn(true);
+    EXPECT_TRUE(star->isStarOn());
+    star->setMagnitude(5.5);
+    EXPECT_DOUBLE_EQ(star->magnitude(), 5.5);
+    EXPECT_THROW(star->setMagnitude(40.0), DeviceFault);
+    EXPECT_THROW(star->setMagnitude(std::nan("")), DeviceFault);
+    EXPECT_DOUBLE_EQ(star->magnitude(), 5.5);
+}
+
+TEST_F(ModbusInstruments, theStaticPatternComesWithItsCatalogue)
+{
+    EXPECT_EQ(star->mode(), StarSimulatorMode::SingleStar);
+    star->setMode(StarSimulatorMode::StaticPattern);
+    EXPECT_EQ(star->mode(), StarSimulatorMode::StaticPattern);
+    const std::vector<CatalogueStar> stars = star->catalogue();
+    ASSERT_EQ(stars.size(), 13u);  // the method's 13-star pattern
+    for (std::size_t i = 0; i < stars.size(); ++i) {
+        const CatalogueStar &s = stars[i];
+        EXPECT_EQ(s.id, static_cast<int>(i) + 1);
+        EXPECT_NEAR(s.x * s.x + s.y * s.y + s.z * s.z, 1.0, 1e-8);  // unit vectors at 1e-9 per count
+        EXPECT_DOUBLE_EQ(s.magnitude, 6.0);
+    }
+    star->setMode(StarSimulatorMode::SingleStar);
+    EXPECT_EQ(star->mode(), StarSimulatorMode::SingleStar);
+}
+
+TEST_F(ModbusInstruments, aFailedLampCannotBeLit)
+{
+    EXPECT_EQ(simd.control("sim faults.lamp_failure=true"), "ok");
+    std::this_thread::sleep_for(150ms);  // a few polls
+    EXPECT_FALSE(star->isStarOn());
+    try {
+        star->setStarOn(true);
+        FAIL() << "a failed lamp was lit";
+    } catch (const DeviceFault &e) {
+        EXPECT_CONTAINS(std::string(e.what()), "star on refused: Modbus exception 4 (Slave device or server failure); "
+                                               "device fault 1: lamp failure");
+    }
+}
+
+TEST_F(ModbusInstruments, environmentReadingsArePlausibleAndTimedOnTheBenchClock)
+{
+    const EnvironmentReading a = lab->read();
+    std::this_thread::sleep_for(120ms);
+    const EnvironmentReading b = lab->read();
+    // The default lab, within its slow drifts: 20 degC, 50 %RH, 1013 hPa.
+    EXPECT_NEAR(a.temperature_c, 20.0, 0.25);
+    EXPECT_NEAR(a.relative_humidity_pct, 50.0, 1.01);
+    EXPECT_NEAR(a.pressure_hpa, 1013.0, 0.51);
+    EXPECT_GT(b.timestamp_s, a.timestamp_s);
+    EXPECT_LE(b.timestamp_s, clock->nowS());
+    EXPECT_EQ(simd.control("sim faults.environment_out_of_range=true"), "ok");
+    std::this_thread::sleep_for(150ms);
+    EXPECT_DOUBLE_EQ(lab->read().temperature_c, 26.5);
+    EXPECT_DOUBLE_EQ(lab->read().relative_humidity_pct, 85.0);
+}
+
+TEST_F(ModbusInstruments, aLostLinkIsAFaultNotAStaleReading)
+{
+    simd.kill();
+    const auto start = std::chrono::steady_clock::now();
+    while ((lab->linkState() != LinkState::Lost || star->linkState() != LinkState::Lost)
+           && std::chrono::steady_clock::now() - start < 3s)
+        std::this_thread::sleep_for(10ms);
+    EXPECT_LT(std::chrono::steady_clock::now() - start, 1s);
+    EXPECT_THROW(lab->read(), DeviceFault);
+    EXPECT_THROW(star->magnitude(), DeviceFault);
+    EXPECT_THROW(star->setMode(StarSimulatorMode::StaticPattern), DeviceFault);
+}
+
+} // namespace
+} // namespace starbench::hal::modbus

@@ -160,17 +160,21 @@ std::vector<Eigen::Vector3d> uniformStarGeometry(int star_count, Angle square_fi
     return stars;
 }
 
-std::vector<Eigen::Vector3d> thirteenStarGeometry(Angle square_field_of_view)
+std::vector<Eigen::Vector3d> thirteenStarGeometry(Angle square_field_of_view, double outer_fraction,
+                                                  double inner_fraction)
 {
+    if (!(inner_fraction > 0.0 && inner_fraction < outer_fraction && outer_fraction <= 1.0))
+        throw std::invalid_argument("13-star pattern: need 0 < inner (" + std::to_string(inner_fraction)
+                                    + ") < outer (" + std::to_string(outer_fraction) + ") <= 1 of the half-field");
     const double half_tan = halfFieldTangent(square_field_of_view);
     std::vector<Eigen::Vector3d> stars{fromTanPlane(0.0, 0.0)};
     for (double sx : {-1.0, 1.0})
         for (double sy : {-1.0, 1.0})
-            stars.push_back(fromTanPlane(0.4 * sx * half_tan, 0.4 * sy * half_tan));
+            stars.push_back(fromTanPlane(inner_fraction * sx * half_tan, inner_fraction * sy * half_tan));
     for (int gx = -1; gx <= 1; ++gx)
         for (int gy = -1; gy <= 1; ++gy)
             if (gx != 0 || gy != 0)
-                stars.push_back(fromTanPlane(0.8 * gx * half_tan, 0.8 * gy * half_tan));
+                stars.push_back(fromTanPlane(outer_fraction * gx * half_tan, outer_fraction * gy * half_tan));
     return stars;
 }
 

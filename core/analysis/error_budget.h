@@ -73,7 +73,10 @@ std::vector<Eigen::Vector3d> uniformStarGeometry(int star_count, Angle square_fi
 // so StarBench assumes a symmetric pattern: the boresight, 4 stars at +-0.4 of the
 // half-field on the diagonals and 8 on a ring of 3 x 3 grid points at +-0.8 (corners and
 // edge midpoints), in detector (tan-plane) coordinates.
-std::vector<Eigen::Vector3d> thirteenStarGeometry(Angle square_field_of_view);
+// `outer_fraction` and `inner_fraction` move the two rings (a static simulator whose
+// stars are spread wider); 0 < inner < outer <= 1.
+std::vector<Eigen::Vector3d> thirteenStarGeometry(Angle square_field_of_view, double outer_fraction = 0.8,
+                                                  double inner_fraction = 0.4);
 
 // X, Y, Z attitude error (3 sigma) from the star geometry (method section 4, "open"):
 // assuming every star's direction error is independent, isotropic in the plane

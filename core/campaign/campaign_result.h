@@ -55,6 +55,8 @@ struct CampaignResult {
     std::optional<SingleStarTemporalError> te_single;
     std::vector<TePositionSummary> te_positions;
 
+    // x and y are the boresight's errors along the sensor's X and Y axes (rotations about
+    // Y and X respectively), z the roll; `errors` keeps the rotations about X, Y, Z.
     std::optional<StaticTemporalError> te_static;
     int te_static_star_count = 0;    // median stars per attitude sample
 

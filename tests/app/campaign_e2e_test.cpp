@@ -48,7 +48,41 @@ private:
         return m.hasMatch() ? m.captured(1).toDouble() : -1.0;
     }
 
+    static double figure(const QString &table, const QString &label)
+    {
+        const QRegularExpression row(QStringLiteral("(?m)^") + QRegularExpression::escape(label) + QStringLiteral("\\s+(-?[0-9.]+)"));
+        const QRegularExpressionMatch m = row.match(table);
+        return m.hasMatch() ? m.captured(1).toDouble() : -1.0;
+    }
+
 private slots:
+    // The paper's protocol on the paper profile reproduces the paper's figures: TE, HSFE
+    // and LSFE within 15 %, the static 13-star TE within 20 %, the combination within 15 %.
+    void acceptanceOnThePaperProfileReproducesThePaper()
+    {
+        QTemporaryDir dir;
+        const Outcome r = run({QStringLiteral("run"), QStringLiteral("acceptance"), QStringLiteral("--profile"),
+                               QStringLiteral("paper"), QStringLiteral("--out"), dir.filePath(QStringLiteral("a.starbench"))},
+                              300000);
+        QVERIFY2(r.exit_code == 0, qPrintable(r.out + r.err));
+        const struct {
+            const char *label;
+            double paper;
+            double tolerance;
+        } expected[] = {
+            {"TE single star X", 0.528, 0.15},  {"TE single star Y", 0.81, 0.15},   {"HSFE X", 0.5984, 0.15},
+            {"HSFE Y", 0.6688, 0.15},           {"LSFE X", 2.23, 0.15},             {"LSFE Y", 2.25, 0.15},
+            {"TE static pattern X", 0.14, 0.20}, {"TE static pattern Y", 0.22, 0.20}, {"TE static pattern Z", 0.85, 0.20},
+            {"single star X", 2.37, 0.15},      {"single star Y", 2.48, 0.15},      {"9 stars X", 0.79, 0.15},
+            {"9 stars Y", 0.83, 0.15},
+        };
+        for (const auto &e : expected) {
+            const double value = figure(r.out, QString::fromLatin1(e.label));
+            QVERIFY2(std::abs(value / e.paper - 1.0) <= e.tolerance,
+                     qPrintable(QStringLiteral("%1: %2 against the paper's %3").arg(QLatin1String(e.label)).arg(value).arg(e.paper)));
+        }
+    }
+
     void planDryRunReportsAndRejectsOutOfLimitPlans()
     {
         const Outcome ok = run({QStringLiteral("plan"), QStringLiteral("lsfe"), QStringLiteral("--dry-run"),

@@ -13,15 +13,26 @@ namespace starbench::app {
 enum class BenchClock { Virtual, RealTime };
 
 struct BenchChoice {
-    std::string kind = "sim";           // only "sim" is built in
+    // "sim": the simulated bench from `profile`, `overrides` and `seed`. Any other kind
+    // names a bench configuration (shipped name or file), as `configuration` does.
+    std::string kind = "sim";
     std::string profile = "default";    // simulator profile: a shipped name or a JSON file
     std::vector<std::string> overrides; // "dotted.key=value", applied after the profile
     std::optional<std::uint64_t> seed;  // replaces the profile's seed when given
     BenchClock clock = BenchClock::Virtual;
+    // A bench configuration (app/bench_config.h): a shipped name (resources/benches) or
+    // the path of a JSON file; empty for none. When given it says which backend each device uses and
+    // `kind` is not consulted; its "sim" section sets up the simulated devices, and the
+    // fields above still win over it: `profile` replaces its sim.profile when
+    // `profile_explicit`, `overrides` apply after its sim.set, `seed` replaces its seed.
+    // The same holds for a configuration named by `kind`.
+    std::string configuration;
+    bool profile_explicit = false;      // `profile` was chosen (on the command line)
 };
 
 // The one place that turns a choice of bench into devices. Throws std::invalid_argument
-// naming an unknown bench kind, or the profile file or key that is wrong.
+// naming an unknown bench kind, the configuration, profile file or key that is wrong, or
+// the device whose backend this build does not have.
 hal::Bench makeBench(const BenchChoice &choice);
 
 // makeBench on the given clock for a command: on failure prints "starbench: <why>" to

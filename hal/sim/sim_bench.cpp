@@ -24,6 +24,7 @@ Bench makeSimulatedBench(const SimConfig &config, std::shared_ptr<SimWorld> &wor
     bench.star_sensor = std::make_unique<SimStarSensor>(world);
     bench.environment = std::make_unique<SimEnvironmentMonitor>(world);
     bench.clock = std::make_shared<SimClockDevice>(world);
+    bench.deterministic = config.clock == ClockMode::Virtual;
     return bench;
 }
 

@@ -14,7 +14,10 @@ SimConfig idealConfig()
     c.detector.hot_pixel_fraction = 0.0;
     c.turntable.jitter_rms_arcsec = 0.0;
     c.turntable.settle_amplitude_arcsec = 0.0;
+    c.turntable.wander_rms_arcsec = 0.0;
     c.environment.temperature_drift_c = 0.0;
+    c.environment.humidity_drift_pct = 0.0;
+    c.environment.pressure_drift_hpa = 0.0;
     return c;
 }
 

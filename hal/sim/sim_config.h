@@ -70,16 +70,33 @@ struct TurntableConfig {
     double settle_amplitude_arcsec = 2.0;   // overshoot at the end of a move
     double settle_time_constant_s = 0.05;   // its exponential decay
     double settle_frequency_hz = 8.0;       // its ringing
-    TurntableLimits limits;                 // soft limits, degrees
+    // Slow wander of the real position about the commanded one, per axis: a stationary
+    // process with this RMS and an exponential autocorrelation of this time constant
+    // (Ornstein-Uhlenbeck, table_wander.h). Over a 0.2 s settle window the default moves
+    // a few thousandths of an arcsec, far below the 0.3 arcsec stability criterion.
+    double wander_rms_arcsec = 0.05;
+    double wander_correlation_time_s = 60.0;
+    TurntableLimits limits;                 // soft limits, degrees: targets beyond are refused
+    // Hard limits, degrees: where the limit switches stop an axis with a latched fault.
+    // 2 deg beyond the default soft limits.
+    TurntableLimits hard_limits{-32.0, 32.0, -32.0, 32.0};
 };
 
+// The lab: each reading is its mean plus a slow sinusoidal drift (amplitude, period).
 struct EnvironmentConfig {
     double lab_temperature_c = 20.0;
     double temperature_drift_c = 0.2;        // amplitude of the slow drift
     double drift_period_s = 3600.0;
     double relative_humidity_pct = 50.0;
+    double humidity_drift_pct = 1.0;         // amplitude, %RH
+    double humidity_drift_period_s = 5400.0;
     double pressure_hpa = 1013.0;
+    double pressure_drift_hpa = 0.5;         // amplitude
+    double pressure_drift_period_s = 10800.0;
     double sensor_above_lab_c = 2.0;         // the sensor's electronics run warmer
+    // The sensor follows the lab's temperature through a first-order lag (its thermal
+    // mass); 0 follows at once. It starts in equilibrium with the lab.
+    double sensor_time_constant_s = 600.0;
 };
 
 // The static multi-star simulator's pattern: the method's 13 stars (core/analysis's
@@ -88,6 +105,8 @@ struct StaticPatternConfig {
     int star_count = 13;
     double magnitude = 6.0;
     std::uint64_t seed = 7;  // for a pattern other than the 13 stars
+    double outer_ring_fraction = 0.8;  // 13 stars: where the rings sit, as fractions of the half-field
+    double inner_ring_fraction = 0.4;
 };
 
 enum class ClockMode {

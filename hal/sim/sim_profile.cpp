@@ -81,16 +81,27 @@ const std::vector<Field> &fields()
         num("turntable.settle_amplitude_arcsec", 0.0, 3600.0, [](SimConfig &c) { return &c.turntable.settle_amplitude_arcsec; }),
         num("turntable.settle_time_constant_s", 1e-4, 60.0, [](SimConfig &c) { return &c.turntable.settle_time_constant_s; }),
         num("turntable.settle_frequency_hz", 0.0, 1000.0, [](SimConfig &c) { return &c.turntable.settle_frequency_hz; }),
+        num("turntable.wander_rms_arcsec", 0.0, 3600.0, [](SimConfig &c) { return &c.turntable.wander_rms_arcsec; }),
+        num("turntable.wander_correlation_time_s", 1e-3, 1e7, [](SimConfig &c) { return &c.turntable.wander_correlation_time_s; }),
         num("turntable.limits.rotation_min_deg", -180.0, 180.0, [](SimConfig &c) { return &c.turntable.limits.rotation_min_deg; }),
         num("turntable.limits.rotation_max_deg", -180.0, 180.0, [](SimConfig &c) { return &c.turntable.limits.rotation_max_deg; }),
         num("turntable.limits.tilt_min_deg", -90.0, 90.0, [](SimConfig &c) { return &c.turntable.limits.tilt_min_deg; }),
         num("turntable.limits.tilt_max_deg", -90.0, 90.0, [](SimConfig &c) { return &c.turntable.limits.tilt_max_deg; }),
+        num("turntable.hard_limits.rotation_min_deg", -360.0, 360.0, [](SimConfig &c) { return &c.turntable.hard_limits.rotation_min_deg; }),
+        num("turntable.hard_limits.rotation_max_deg", -360.0, 360.0, [](SimConfig &c) { return &c.turntable.hard_limits.rotation_max_deg; }),
+        num("turntable.hard_limits.tilt_min_deg", -180.0, 180.0, [](SimConfig &c) { return &c.turntable.hard_limits.tilt_min_deg; }),
+        num("turntable.hard_limits.tilt_max_deg", -180.0, 180.0, [](SimConfig &c) { return &c.turntable.hard_limits.tilt_max_deg; }),
         num("environment.lab_temperature_c", -50.0, 80.0, [](SimConfig &c) { return &c.environment.lab_temperature_c; }),
         num("environment.temperature_drift_c", 0.0, 50.0, [](SimConfig &c) { return &c.environment.temperature_drift_c; }),
         num("environment.drift_period_s", 1.0, 1e7, [](SimConfig &c) { return &c.environment.drift_period_s; }),
         num("environment.relative_humidity_pct", 0.0, 100.0, [](SimConfig &c) { return &c.environment.relative_humidity_pct; }),
+        num("environment.humidity_drift_pct", 0.0, 50.0, [](SimConfig &c) { return &c.environment.humidity_drift_pct; }),
+        num("environment.humidity_drift_period_s", 1.0, 1e7, [](SimConfig &c) { return &c.environment.humidity_drift_period_s; }),
         num("environment.pressure_hpa", 100.0, 1200.0, [](SimConfig &c) { return &c.environment.pressure_hpa; }),
+        num("environment.pressure_drift_hpa", 0.0, 100.0, [](SimConfig &c) { return &c.environment.pressure_drift_hpa; }),
+        num("environment.pressure_drift_period_s", 1.0, 1e7, [](SimConfig &c) { return &c.environment.pressure_drift_period_s; }),
         num("environment.sensor_above_lab_c", -50.0, 50.0, [](SimConfig &c) { return &c.environment.sensor_above_lab_c; }),
+        num("environment.sensor_time_constant_s", 0.0, 1e6, [](SimConfig &c) { return &c.environment.sensor_time_constant_s; }),
         flag("faults.turntable_stall", [](SimConfig &c) { return &c.faults.turntable_stall; }),
         flag("faults.turntable_following_error", [](SimConfig &c) { return &c.faults.turntable_following_error; }),
         flag("faults.turntable_limit_hit", [](SimConfig &c) { return &c.faults.turntable_limit_hit; }),
@@ -104,6 +115,8 @@ const std::vector<Field> &fields()
         flag("faults.environment_out_of_range", [](SimConfig &c) { return &c.faults.environment_out_of_range; }),
         integer("pattern.star_count", 2, 200, [](SimConfig &c) { return &c.pattern.star_count; }),
         num("pattern.magnitude", -2.0, 12.0, [](SimConfig &c) { return &c.pattern.magnitude; }),
+        num("pattern.outer_ring_fraction", 0.05, 1.0, [](SimConfig &c) { return &c.pattern.outer_ring_fraction; }),
+        num("pattern.inner_ring_fraction", 0.01, 0.99, [](SimConfig &c) { return &c.pattern.inner_ring_fraction; }),
         num("attitude_rate_hz", 0.01, 100.0, [](SimConfig &c) { return &c.attitude_rate_hz; }),
         num("exposure_ms", 1e-3, 1e4, [](SimConfig &c) { return &c.exposure_ms; }),
         num("star_magnitude", -2.0, 12.0, [](SimConfig &c) { return &c.star_magnitude; }),
@@ -171,11 +184,24 @@ void setFromObject(SimConfig &config, const QJsonObject &object, const std::stri
     }
 }
 
+// Each pair of limits must have min < max; the message names both keys.
+void checkLimits(const TurntableLimits &l, const std::string &prefix, const std::string &where)
+{
+    auto check = [&](const char *axis, double min_deg, double max_deg) {
+        if (min_deg < max_deg)
+            return;
+        throw std::invalid_argument(where + ": " + prefix + axis + "_min_deg = " + numberText(min_deg)
+                                    + " is not below " + prefix + axis + "_max_deg = " + numberText(max_deg)
+                                    + " (limits must have min < max)");
+    };
+    check("rotation", l.rotation_min_deg, l.rotation_max_deg);
+    check("tilt", l.tilt_min_deg, l.tilt_max_deg);
+}
+
 void checkConsistency(const SimConfig &c, const std::string &where)
 {
-    const TurntableLimits &l = c.turntable.limits;
-    if (!(l.rotation_min_deg < l.rotation_max_deg) || !(l.tilt_min_deg < l.tilt_max_deg))
-        throw std::invalid_argument(where + ": turntable limits must have min < max");
+    checkLimits(c.turntable.limits, "turntable.limits.", where);
+    checkLimits(c.turntable.hard_limits, "turntable.hard_limits.", where);
     if (c.detector.bias_adu >= std::exp2(c.detector.adc_bits) - 1.0)
         throw std::invalid_argument(where + ": detector.bias_adu must be below the ADC range");
 }

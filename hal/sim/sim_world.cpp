@@ -3,7 +3,9 @@
 #include "core/geometry/turntable_kinematics.h"
 #include "core/analysis/error_budget.h"
 #include "hal/api/device_fault.h"
+#include "hal/sim/environment_drift.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <thread>
@@ -33,7 +35,8 @@ std::vector<CatalogueStar> makeCatalogue(const SimConfig &config)
 {
     const Angle fov = Angle::degrees(config.optics.field_of_view_deg);
     const std::vector<Eigen::Vector3d> directions =
-        config.pattern.star_count == 13 ? thirteenStarGeometry(fov)
+        config.pattern.star_count == 13 ? thirteenStarGeometry(fov, config.pattern.outer_ring_fraction,
+                                                                               config.pattern.inner_ring_fraction)
                                         : uniformStarGeometry(config.pattern.star_count, fov, config.pattern.seed);
     std::vector<CatalogueStar> stars;
     for (std::size_t i = 0; i < directions.size(); ++i) {
@@ -62,7 +65,7 @@ Eigen::Matrix3d tableAttitude(const TurntablePosition &table, const MountingConf
 
 SimWorld::SimWorld(const SimConfig &config)
     : config_(config), geometry_(makeGeometry(config)),
-      clock_(config.clock), rng_(config.seed), table_(config.turntable), faults_(config.faults),
+      clock_(config.clock), rng_(config.seed), table_(config.turntable, config.seed), faults_(config.faults),
       renderer_(config.detector, config.spot, config.optics.width_px, config.optics.height_px, splitMix64(config.seed)),
       gain_e_per_adu_(config.detector.gain_e_per_adu), catalogue_(makeCatalogue(config)),
       sensor_camera_(CameraModel::fromFieldOfView(Angle::degrees(config.optics.field_of_view_deg),
@@ -271,23 +274,33 @@ std::shared_ptr<const AliasTable> SimWorld::backgroundTableLocked(const Exposure
 double SimWorld::labTemperatureCLocked() const
 {
     const EnvironmentConfig &ec = config_.environment;
-    return ec.lab_temperature_c
-           + ec.temperature_drift_c * std::sin(2.0 * std::numbers::pi * clock_.nowS() / ec.drift_period_s);
+    return ec.lab_temperature_c + slowDrift(ec.temperature_drift_c, ec.drift_period_s, clock_.nowS());
+}
+
+double SimWorld::sensorTemperatureCLocked() const
+{
+    const EnvironmentConfig &ec = config_.environment;
+    return ec.lab_temperature_c + ec.sensor_above_lab_c
+           + laggedDrift(ec.temperature_drift_c, ec.drift_period_s, ec.sensor_time_constant_s, clock_.nowS());
 }
 
 double SimWorld::sensorTemperatureC() const
 {
     std::lock_guard lock(mutex_);
-    return labTemperatureCLocked() + config_.environment.sensor_above_lab_c;
+    return sensorTemperatureCLocked();
 }
 
 EnvironmentReading SimWorld::environment() const
 {
     std::lock_guard lock(mutex_);
+    const EnvironmentConfig &ec = config_.environment;
+    const double now_s = clock_.nowS();
+    const double pressure_hpa = ec.pressure_hpa + slowDrift(ec.pressure_drift_hpa, ec.pressure_drift_period_s, now_s);
     if (faults_.environment_out_of_range)
-        return {26.5, 85.0, config_.environment.pressure_hpa, clock_.nowS()};
-    return {labTemperatureCLocked(), config_.environment.relative_humidity_pct, config_.environment.pressure_hpa,
-            clock_.nowS()};
+        return {26.5, 85.0, pressure_hpa, now_s};
+    const double humidity_pct = std::clamp(
+        ec.relative_humidity_pct + slowDrift(ec.humidity_drift_pct, ec.humidity_drift_period_s, now_s), 0.0, 100.0);
+    return {labTemperatureCLocked(), humidity_pct, pressure_hpa, now_s};
 }
 
 void SimWorld::setStarSimulatorMode(StarSimulatorMode mode)
@@ -315,7 +328,7 @@ ExposureScene SimWorld::sceneLocked(double mid_s, CaptureTruth &truth, Eigen::Ma
 {
     ExposureScene scene;
     scene.exposure_s = exposure_ms_ / 1000.0;
-    scene.sensor_temperature_c = labTemperatureCLocked() + config_.environment.sensor_above_lab_c;
+    scene.sensor_temperature_c = sensorTemperatureCLocked();
     scene.gain_e_per_adu = gain_e_per_adu_;
     const TurntablePosition table = table_.actualPosition(mid_s, rng_);
     attitude = tableAttitude(table, config_.mounting);

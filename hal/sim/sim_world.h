@@ -91,6 +91,7 @@ public:
 
 private:
     double labTemperatureCLocked() const;
+    double sensorTemperatureCLocked() const;
     // Under the lock: what an exposure centred on `mid_s` sees (stars, temperature, gain),
     // the truth of it, and the attitude matrix of the table at that time.
     ExposureScene sceneLocked(double mid_s, CaptureTruth &truth, Eigen::Matrix3d &attitude);

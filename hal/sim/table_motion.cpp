@@ -15,7 +15,10 @@ constexpr double kSettledArcsec = 0.05;
 
 } // namespace
 
-TableMotion::TableMotion(const TurntableConfig &config) : config_(config) {}
+TableMotion::TableMotion(const TurntableConfig &config, std::uint64_t wander_seed)
+    : config_(config), wander_(config.wander_rms_arcsec, config.wander_correlation_time_s, wander_seed)
+{
+}
 
 void TableMotion::advanceTo(double now_s)
 {
@@ -47,23 +50,65 @@ void TableMotion::checkCommandable(const TurntablePosition &target) const
     }
 }
 
+std::optional<std::string> TableMotion::limitGoal(const TurntablePosition &target, const FaultConfig &faults,
+                                                  TurntablePosition &goal) const
+{
+    const TurntablePosition from{rotation_.targetDeg(), tilt_.targetDeg()};
+    // The share of the travel after which the move stops, and why.
+    double fraction = 1.0;
+    std::optional<std::string> fault;
+    auto stop_at = [&](double f, std::string text) {
+        if (!fault || f < fraction) {
+            fraction = f;
+            fault = std::move(text);
+        }
+    };
+    auto reached_text = [](const char *axis, double at_deg) {
+        std::ostringstream text;
+        text << axis << " hard limit reached at " << at_deg << " deg";
+        return text.str();
+    };
+    // A hard limit on the way: the axis stops on it, the other the same share of its way.
+    auto check_axis = [&](const char *axis, double start, double end, double lo, double hi) {
+        if (end >= lo && end <= hi)
+            return;
+        const double limit = end > hi ? hi : lo;
+        const double f = end == start ? 0.0 : std::clamp((limit - start) / (end - start), 0.0, 1.0);
+        stop_at(f, reached_text(axis, start + f * (end - start)));
+    };
+    const TurntableLimits &hard = config_.hard_limits;
+    check_axis("rotation", from.rotation_deg, target.rotation_deg, hard.rotation_min_deg, hard.rotation_max_deg);
+    check_axis("tilt", from.tilt_deg, target.tilt_deg, hard.tilt_min_deg, hard.tilt_max_deg);
+
+    const double f_fault = std::clamp(faults.move_fault_fraction, 0.0, 1.0);
+    if (faults.turntable_stall)
+        stop_at(f_fault, "stall: the axis stopped moving");
+    else if (faults.turntable_following_error)
+        stop_at(f_fault, "following error exceeded");
+    else if (faults.turntable_limit_hit) {
+        // The switch of the axis with the longer travel trips part of the way.
+        const bool rotation = std::fabs(target.rotation_deg - from.rotation_deg)
+                              >= std::fabs(target.tilt_deg - from.tilt_deg);
+        const double start = rotation ? from.rotation_deg : from.tilt_deg;
+        const double end = rotation ? target.rotation_deg : target.tilt_deg;
+        stop_at(f_fault, reached_text(rotation ? "rotation" : "tilt", start + f_fault * (end - start)));
+    }
+    if (fault) {
+        goal.rotation_deg = from.rotation_deg + fraction * (target.rotation_deg - from.rotation_deg);
+        goal.tilt_deg = from.tilt_deg + fraction * (target.tilt_deg - from.tilt_deg);
+    }
+    return fault;
+}
+
 void TableMotion::plan(const TurntablePosition &target, double now_s, const FaultConfig &faults)
 {
     TurntablePosition goal = target;
-    const char *fault = faults.turntable_stall               ? "stall: the axis stopped moving"
-                        : faults.turntable_following_error  ? "following error exceeded"
-                        : faults.turntable_limit_hit        ? "hard limit switch hit"
-                                                            : nullptr;
-    if (fault) {
-        // The axis gives up part of the way; the fault latches when it comes to rest there.
-        const double f = std::clamp(faults.move_fault_fraction, 0.0, 1.0);
-        goal.rotation_deg = rotation_.targetDeg() + f * (target.rotation_deg - rotation_.targetDeg());
-        goal.tilt_deg = tilt_.targetDeg() + f * (target.tilt_deg - tilt_.targetDeg());
-    }
+    const std::optional<std::string> fault = limitGoal(target, faults, goal);
     rotation_.moveTo(goal.rotation_deg, now_s, config_.max_speed_deg_s, config_.acceleration_deg_s2);
     tilt_.moveTo(goal.tilt_deg, now_s, config_.max_speed_deg_s, config_.acceleration_deg_s2);
+    // The fault latches when the table comes to rest there.
     if (fault)
-        pending_fault_ = PendingFault{std::max(now_s, motionEndS()), fault};
+        pending_fault_ = PendingFault{std::max(now_s, motionEndS()), *fault};
 }
 
 void TableMotion::moveTo(const TurntablePosition &target, double now_s, const FaultConfig &faults)
@@ -154,8 +199,8 @@ TurntablePosition TableMotion::actualPosition(double time_s, std::mt19937_64 &rn
                * std::cos(2.0 * std::numbers::pi * config_.settle_frequency_hz * since_end_s);
     };
     std::normal_distribution<double> jitter(0.0, config_.jitter_rms_arcsec / 3600.0);
-    p.rotation_deg += ringing_deg(rotation_) + jitter(rng);
-    p.tilt_deg += ringing_deg(tilt_) + jitter(rng);
+    p.rotation_deg += ringing_deg(rotation_) + wander_.rotationOffsetDeg(time_s) + jitter(rng);
+    p.tilt_deg += ringing_deg(tilt_) + wander_.tiltOffsetDeg(time_s) + jitter(rng);
     return p;
 }
 

@@ -20,6 +20,7 @@ SimConfig quietConfig()
     c.detector.dark_current_e_per_s = 0.0;
     c.turntable.jitter_rms_arcsec = 0.0;
     c.turntable.settle_amplitude_arcsec = 0.0;
+    c.turntable.wander_rms_arcsec = 0.0;
     return c;
 }
 

@@ -36,6 +36,7 @@ SimConfig quiet()
     SimConfig c;
     c.turntable.jitter_rms_arcsec = 0.0;
     c.turntable.settle_amplitude_arcsec = 0.0;
+    c.turntable.wander_rms_arcsec = 0.0;
     c.star_magnitude = 3.0;
     return c;
 }

@@ -1,0 +1,98 @@
+#pragma once
+
+#include <QByteArray>
+#include <QJsonObject>
+#include <QString>
+#include <QStringList>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace starbench::app {
+
+// A bench configuration file (docs/SIMULATOR.md): which backend each of the four
+// devices uses and with what settings.
+//
+//   {"schema": "starbench.bench", "version": 1, "description": "...",
+//    "sim": {"profile": "default", "seed": 1, "set": ["detector.read_noise_e=4"]},
+//    "devices": {"turntable": {"backend": "sim"}, "star_simulator": {"backend": "sim"},
+//                "star_sensor": {"backend": "sim"}, "environment": {"backend": "sim"}}}
+//
+// Every device on "sim" shares one simulated world, set up by the top-level "sim"
+// section. The other backends are reserved: this build parses them, and makeBench
+// refuses them by device.
+
+enum class BenchDevice { Turntable, StarSimulator, StarSensor, Environment };
+inline constexpr BenchDevice kBenchDevices[] = {BenchDevice::Turntable, BenchDevice::StarSimulator,
+                                                BenchDevice::StarSensor, BenchDevice::Environment};
+// "turntable", "star_simulator", "star_sensor", "environment": the key under "devices".
+std::string_view benchDeviceKey(BenchDevice device);
+
+// The backends a device can name, each with its settings.
+struct SimBackend {};  // the shared simulated world
+// Modbus (hal/modbus, docs/MODBUS.md): the fields every entry has, checked here, and
+// the entry as written, for the backend's own parser (hal::modbus::parseDeviceEntry),
+// which also reads the link's tuning keys (response_timeout_ms, retries, poll_rate_hz...).
+struct ModbusTcpBackend {
+    std::string address;       // host name or IP address
+    int port = 502;            // TCP port
+    int unit_id = 1;           // Modbus unit identifier, 0 .. 255
+    std::string register_map;  // a register map: shipped name or file
+    QJsonObject entry;
+};
+struct ModbusRtuBackend {
+    std::string device;        // serial device, e.g. /dev/ttyUSB0
+    int baud = 19200;
+    int unit_id = 1;           // slave address, 1 .. 247
+    std::string register_map;
+    QJsonObject entry;
+};
+struct SimdBackend {           // star sensor only: served by a separate simulator process
+    std::string address;
+    int port = 0;
+};
+struct ReplayBackend {         // star sensor only: frames recorded earlier
+    std::string path;
+};
+using DeviceBackend = std::variant<SimBackend, ModbusTcpBackend, ModbusRtuBackend, SimdBackend, ReplayBackend>;
+// "sim", "modbus-tcp", "modbus-rtu", "simd", "replay".
+std::string_view backendName(const DeviceBackend &backend);
+
+// The shared simulated world of the devices on "sim".
+struct SimSection {
+    std::string profile = "default";     // shipped profile name or JSON file
+    std::optional<std::uint64_t> seed;   // replaces the profile's seed when given
+    std::vector<std::string> overrides;  // "dotted.key=value", applied after the profile
+};
+
+struct BenchConfig {
+    std::string source;       // where it was read from, for messages
+    std::string directory;    // folder of the file (empty for a shipped one): relative paths start there
+    std::string description;
+    SimSection sim;
+    DeviceBackend turntable;
+    DeviceBackend star_simulator;
+    DeviceBackend star_sensor;
+    DeviceBackend environment;
+
+    const DeviceBackend &device(BenchDevice which) const;
+    bool anyOnSim() const;
+};
+
+// Parses a bench configuration. Throws std::invalid_argument "<source>: <field>: <why>"
+// for malformed JSON, a wrong schema or version, a missing or unknown field, a wrong
+// type, an unknown backend, a backend on a device it cannot serve, or settings given to
+// one sim device (they all share the top-level "sim" section).
+BenchConfig parseBenchConfig(const QByteArray &json, const std::string &source);
+
+// The bench configurations that come with StarBench (compiled in from resources/benches).
+QStringList shippedBenchNames();
+
+// A bench configuration by shipped name or by the path of a JSON file (a name with a
+// '/' or ending in .json). Throws std::invalid_argument naming the file or field.
+BenchConfig loadBenchConfig(const QString &name_or_path);
+
+} // namespace starbench::app

@@ -110,6 +110,7 @@ BenchChoice BenchOptions::benchChoice(const QCommandLineParser &parser) const
     BenchChoice choice;
     choice.kind = parser.value(bench).toStdString();
     choice.profile = parser.value(profile).toStdString();
+    choice.profile_explicit = parser.isSet(profile);
     for (const QString &assignment : parser.values(set))
         choice.overrides.push_back(assignment.toStdString());
     if (parser.isSet(seed)) {

@@ -185,6 +185,9 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
             bench = openBench(setup.choice, BenchClock::Virtual, err);
             if (!bench)
                 return kExitUsage;
+            // A deterministic (simulated) bench: driving the committed steps again brings it to where
+            // the interrupted run was, so the resumed run ends as an uninterrupted one would.
+            setup.run_options.replay_committed_steps = bench->deterministic;
             out << "resuming " << parser.value(resume) << ": " << setup.session->committedStepIndices().size() << " of "
                 << setup.plan.steps.size() << " steps already recorded\n";
         } else {
@@ -212,13 +215,17 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
             SessionHeader header;
             header.identity = identity_options.identity(parser);
             header.procedure = name;
-            const hal::sim::SimProfile profile = loadProfile(QString::fromStdString(setup.choice.profile), [&] {
-                QStringList o;
-                for (const std::string &s : setup.choice.overrides)
-                    o << QString::fromStdString(s);
-                return o;
-            }());
-            header.bench_json = benchChoiceToJson(setup.choice, bench->description, hal::sim::profileToJson(profile));
+            // The effective simulator profile, when the bench is the plain simulated one (a
+            // configuration file's is described by the file, named in the header).
+            QJsonObject effective_profile;
+            if (setup.choice.kind == "sim" && setup.choice.configuration.empty()) {
+                QStringList overrides;
+                for (const std::string &o : setup.choice.overrides)
+                    overrides << QString::fromStdString(o);
+                effective_profile =
+                    hal::sim::profileToJson(loadProfile(QString::fromStdString(setup.choice.profile), overrides));
+            }
+            header.bench_json = benchChoiceToJson(setup.choice, bench->description, effective_profile);
             header.plan_json = planToJson(setup.plan);
             header.run_options_json = runOptionsToJson(setup.run_options);
             setup.session = storage->create(parser.value(out_path).toStdString(), header);
@@ -240,7 +247,9 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
     RunObserver observer;
     observer.progress = [&](const RunProgress &p) { printer.update(p); };
     observer.event = [&](const EventRecord &e) {
-        if (e.level != EventLevel::Info)
+        if (e.text.rfind("replayed ", 0) == 0)
+            printer.message(QString::fromStdString(e.text));
+        else if (e.level != EventLevel::Info)
             printer.message(QStringLiteral("%1: %2").arg(QLatin1String(e.level == EventLevel::Error ? "error" : "warning"),
                                                          QString::fromStdString(e.text)));
     };

@@ -47,6 +47,8 @@ std::string benchChoiceToJson(const BenchChoice &choice, const std::string &desc
                      {"version", 1},
                      {"kind", QString::fromStdString(choice.kind)},
                      {"profile", QString::fromStdString(choice.profile)},
+                     {"profile_explicit", choice.profile_explicit},
+                     {"configuration", QString::fromStdString(choice.configuration)},
                      {"overrides", overrides},
                      {"description", QString::fromStdString(description)},
                      {"effective_profile", effective_profile}};
@@ -64,6 +66,8 @@ BenchChoice benchChoiceFromJson(const std::string &json)
     BenchChoice choice;
     choice.kind = root.value("kind").toString().toStdString();
     choice.profile = root.value("profile").toString().toStdString();
+    choice.profile_explicit = root.value("profile_explicit").toBool();
+    choice.configuration = root.value("configuration").toString().toStdString();
     for (const QJsonValue &o : root.value("overrides").toArray())
         choice.overrides.push_back(o.toString().toStdString());
     if (root.contains("seed"))

@@ -60,8 +60,20 @@ RunSummary RunExecution::run()
 
     try {
         for (std::size_t position = 0; position < plan_.steps.size(); ++position) {
-            if (committed_.count(plan_.steps[position].index))
+            if (committed_.count(plan_.steps[position].index)) {
+                if (options_.replay_committed_steps)
+                    replayCommittedStep(position);
                 continue;
+            }
+            if (replayed_steps_ > 0) {
+                event(replay_mismatches_ == 0 ? EventLevel::Info : EventLevel::Warning,
+                      "replayed " + std::to_string(replayed_steps_) + " committed steps on the bench: "
+                          + (replay_mismatches_ == 0 ? "every capture reproduced as recorded"
+                                                     : std::to_string(replay_mismatches_)
+                                                           + " steps differ from the recording"),
+                      true);
+                replayed_steps_ = 0;
+            }
             const StepEnd end = runStep(position);
             if (end == StepEnd::Aborted) {
                 const std::string problem = stopTableSafely();
@@ -198,10 +210,52 @@ void RunExecution::attempt(const PlanStep &step, StepRecords &records)
         attitudeSeries(step, records);
 }
 
+void RunExecution::replayCommittedStep(std::size_t position)
+{
+    replaying_ = true;
+    try {
+        runStep(position);
+    } catch (...) {
+        replaying_ = false;
+        throw;
+    }
+    replaying_ = false;
+}
+
+bool RunExecution::matchesRecorded(const StepRecords &records) const
+{
+    const std::vector<CaptureRecord> recorded = session_.captures(records.outcome.step_index);
+    if (recorded.size() != records.captures.size())
+        return false;
+    for (std::size_t i = 0; i < recorded.size(); ++i) {
+        const CaptureRecord &a = recorded[i];
+        const CaptureRecord &b = records.captures[i];
+        const bool same_x = a.x_px == b.x_px || (std::isnan(a.x_px) && std::isnan(b.x_px));
+        const bool same_y = a.y_px == b.y_px || (std::isnan(a.y_px) && std::isnan(b.y_px));
+        if (!same_x || !same_y || a.timestamp_s != b.timestamp_s)
+            return false;
+    }
+    std::size_t attitudes = 0;
+    for (const AttitudeRecord &a : session_.attitudes()) {
+        if (a.step_index != records.outcome.step_index)
+            continue;
+        if (attitudes >= records.attitudes.size() || a.q_wxyz != records.attitudes[attitudes].q_wxyz)
+            return false;
+        ++attitudes;
+    }
+    return attitudes == records.attitudes.size();
+}
+
 void RunExecution::commit(std::size_t position, StepRecords &records, double active_s, int captures_taken)
 {
     records.outcome.finished_s = benchNowS();
     active_ = nullptr;
+    if (replaying_) {
+        ++replayed_steps_;
+        if (!matchesRecorded(records))
+            ++replay_mismatches_;
+        return;
+    }
     session_.commitStep(records);
     committed_.insert(records.outcome.step_index);
     progress_.stepCommitted(position, active_s, captures_taken);
@@ -215,7 +269,7 @@ void RunExecution::commit(std::size_t position, StepRecords &records, double act
 
 void RunExecution::flushActive()
 {
-    if (!active_)
+    if (!active_ || replaying_)
         return;
     if (!active_->events.empty())
         session_.appendEvents(active_->events);
@@ -258,7 +312,7 @@ void RunExecution::readEnvironmentIfDue()
         environmentRecordOf(reading, devices_.star_sensor.temperatureC(), options_.lab);
     if (active_)
         active_->environment.push_back(record);
-    else
+    else if (!replaying_)
         session_.appendEnvironment({record});
     if (record.in_range)
         return;
@@ -300,6 +354,8 @@ void RunExecution::event(EventLevel level, const std::string &text, bool run_eve
     record.utc = utcNowIso8601();
     record.level = level;
     record.text = text;
+    if (replaying_)
+        return;  // recorded when the step first ran
     if (active_ && !run_event)
         active_->events.push_back(record);
     else

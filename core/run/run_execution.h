@@ -61,6 +61,8 @@ private:
     double benchNowS() const { return devices_.clock.nowS(); }
     double elapsedS() const { return benchNowS() - start_s_; }
     std::string stepName(const PlanStep &step) const;
+    void replayCommittedStep(std::size_t position);
+    bool matchesRecorded(const StepRecords &records) const;
 
     const Plan &plan_;
     RunDevices devices_;
@@ -81,6 +83,11 @@ private:
     double last_progress_s_ = 0.0;
     std::string pause_reason_;       // set when the run pauses itself
     RunSummary summary_;
+    // Replaying a committed step: the devices are driven exactly as when it was recorded,
+    // nothing is written, and the captures are compared with the recorded ones.
+    bool replaying_ = false;
+    int replayed_steps_ = 0;
+    int replay_mismatches_ = 0;
 };
 
 } // namespace starbench

@@ -51,6 +51,12 @@ struct RunOptions {
     int max_retries = 2;
     StepFailurePolicy on_failure = StepFailurePolicy::Skip;
     bool keep_window_images = false;
+    // Resuming on a simulated bench with a virtual clock: drive the committed steps again,
+    // without recording them, so that the simulator reaches the state it had when the run
+    // stopped and the rest of the run comes out as an uninterrupted run would; the replayed
+    // captures are compared with the recorded ones. Not stored in the session: it is decided
+    // when a run is resumed, and only makes sense on a deterministic bench.
+    bool replay_committed_steps = false;
 };
 
 // The devices a run drives, and the bench's clock.

@@ -20,6 +20,9 @@ struct Bench {
     std::unique_ptr<StarSensor> star_sensor;
     std::unique_ptr<EnvironmentMonitor> environment;
     std::shared_ptr<Clock> clock;
+    // A simulated bench on a virtual clock: the same calls give the same data, bit for bit
+    // (a resumed run may replay its committed steps to reach the same state).
+    bool deterministic = false;
 };
 
 } // namespace starbench::hal

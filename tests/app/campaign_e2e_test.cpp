@@ -1,6 +1,7 @@
 // Runs the real starbench executable through plan, run, verify, analyze and export on the
 // simulated bench, kills a run with SIGKILL and resumes it, and feeds it bad input.
 #include <QFile>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -206,12 +207,20 @@ private slots:
         QVERIFY2(resumed.exit_code == 0, qPrintable(resumed.out + resumed.err));
         QVERIFY2(resumed.out.contains(QStringLiteral("already recorded")), qPrintable(resumed.out));
         QCOMPARE(run({QStringLiteral("verify"), killed}).exit_code, 0);
-        // The resumed half is recorded on a new bench (a new noise realisation), so the result
-        // agrees within the statistics of 50 x 400 centroids, not to the last digit.
+        // The simulated bench replays the committed steps, reproducing every recorded capture,
+        // so the resumed run ends exactly as the uninterrupted one with the same seed.
+        QVERIFY2(resumed.out.contains(QStringLiteral("every capture reproduced as recorded")), qPrintable(resumed.out));
         const double te_whole = teX(reference.out);
         const double te_resumed = teX(resumed.out);
-        QVERIFY2(std::abs(te_resumed - te_whole) < 0.05 * te_whole,
+        QVERIFY2(te_whole > 0.0 && te_resumed == te_whole,
                  qPrintable(QStringLiteral("%1 vs %2").arg(te_resumed).arg(te_whole)));
+        const Outcome a_whole = run({QStringLiteral("analyze"), whole, QStringLiteral("--json")});
+        const Outcome a_resumed = run({QStringLiteral("analyze"), killed, QStringLiteral("--json")});
+        const QJsonArray f_whole = QJsonDocument::fromJson(a_whole.out.toUtf8()).object().value(QStringLiteral("figures")).toArray();
+        const QJsonArray f_resumed =
+            QJsonDocument::fromJson(a_resumed.out.toUtf8()).object().value(QStringLiteral("figures")).toArray();
+        QVERIFY(!f_whole.isEmpty());
+        QCOMPARE(f_resumed, f_whole);
         // A closed session cannot be resumed.
         const Outcome again = run({QStringLiteral("run"), QStringLiteral("--resume"), killed});
         QCOMPARE(again.exit_code, 2);

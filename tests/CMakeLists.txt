@@ -48,6 +48,10 @@ starbench_gtest(hal_sim_tests sim
   LIBS hal_sim)
 target_link_libraries(hal_sim_tests PRIVATE hal_conformance)
 target_compile_definitions(hal_sim_tests PRIVATE STARBENCH_PROFILES_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")
+# The replay backend's tests write their frames with the libraries the image readers use.
+file(GLOB hal_replay_test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/hal/replay_*.cpp")
+starbench_gtest(hal_replay_tests unit SOURCES ${hal_replay_test_sources} LIBS hal_replay core_spots)
+target_link_libraries(hal_replay_tests PRIVATE opencv_core opencv_imgcodecs PkgConfig::CFITSIO)
 # The Modbus backends against starbench-simd processes the tests start themselves.
 starbench_gtest(hal_modbus_tests modbus
   SOURCES hal/register_codec_test.cpp hal/modbus_conformance_test.cpp hal/modbus_fault_test.cpp

@@ -22,8 +22,9 @@ namespace starbench::app {
 //                "star_sensor": {"backend": "sim"}, "environment": {"backend": "sim"}}}
 //
 // Every device on "sim" shares one simulated world, set up by the top-level "sim"
-// section. The other backends are reserved: this build parses them, and makeBench
-// refuses them by device.
+// section. makeBench (app/composition_root.h) opens "modbus-tcp" and "modbus-rtu"
+// devices through hal/modbus; "simd" and "replay" are parsed here and refused by
+// makeBench, naming the device.
 
 enum class BenchDevice { Turntable, StarSimulator, StarSensor, Environment };
 inline constexpr BenchDevice kBenchDevices[] = {BenchDevice::Turntable, BenchDevice::StarSimulator,

@@ -2,6 +2,8 @@
 
 #include "app/bench_config.h"
 #include "app/profiles.h"
+#include "hal/modbus/modbus_backends.h"
+#include "hal/replay/replay_star_sensor.h"
 #include "hal/sim/sim_bench.h"
 
 #include <QDir>
@@ -17,8 +19,8 @@ hal::sim::ClockMode clockModeOf(BenchClock clock)
 
 std::string simDescription(const hal::sim::SimProfile &profile, const hal::sim::SimConfig &config)
 {
-    return "simulated bench, profile " + profile.name + " (seed " + std::to_string(config.seed) + ", "
-           + (config.clock == hal::sim::ClockMode::Virtual ? "virtual" : "real-time") + " clock)";
+    return "simulated bench, profile " + profile.name + " (seed " + std::to_string(config.seed) + ", " +
+           (config.clock == hal::sim::ClockMode::Virtual ? "virtual" : "real-time") + " clock)";
 }
 
 // The simulated bench of kind "sim": a profile, overrides and seed.
@@ -56,24 +58,22 @@ std::string withoutSetPrefix(const std::string &message)
     return message;
 }
 
-hal::Bench makeConfiguredBench(const BenchConfig &config, const BenchChoice &choice)
+// The simulated world of the devices on "sim", from the file's sim section and the choice.
+struct ConfiguredSim {
+    hal::sim::SimProfile profile;
+    hal::sim::SimConfig config;
+};
+
+ConfiguredSim configuredSim(const BenchConfig &config, const BenchChoice &choice)
 {
-    for (BenchDevice device : kBenchDevices) {
-        const DeviceBackend &backend = config.device(device);
-        if (!std::holds_alternative<SimBackend>(backend))
-            throw std::invalid_argument(config.source + ": devices." + std::string(benchDeviceKey(device))
-                                        + ": backend \"" + std::string(backendName(backend))
-                                        + "\" is not available in this build (available: sim)");
-    }
-    // Every device is on "sim": they share one world.
     hal::sim::SimProfile profile =
         loadProfile(choice.profile_explicit ? QString::fromStdString(choice.profile) : profileOf(config));
     for (std::size_t i = 0; i < config.sim.overrides.size(); ++i) {
         try {
             hal::sim::applyOverride(profile.config, config.sim.overrides[i]);
         } catch (const std::invalid_argument &e) {
-            throw std::invalid_argument(config.source + ": sim.set[" + std::to_string(i)
-                                        + "]: " + withoutSetPrefix(e.what()));
+            throw std::invalid_argument(config.source + ": sim.set[" + std::to_string(i) +
+                                        "]: " + withoutSetPrefix(e.what()));
         }
     }
     for (const std::string &assignment : choice.overrides)
@@ -83,9 +83,154 @@ hal::Bench makeConfiguredBench(const BenchConfig &config, const BenchChoice &cho
         sim.seed = *choice.seed;
     else if (config.sim.seed)
         sim.seed = *config.sim.seed;
-    sim.clock = clockModeOf(choice.clock);
-    hal::Bench bench = hal::sim::makeSimulatedBench(sim);
-    bench.description = simDescription(profile, sim) + ", configured by " + config.source;
+    return {std::move(profile), sim};
+}
+
+const QJsonObject *modbusEntryOf(const DeviceBackend &backend)
+{
+    if (const auto *tcp = std::get_if<ModbusTcpBackend>(&backend))
+        return &tcp->entry;
+    if (const auto *rtu = std::get_if<ModbusRtuBackend>(&backend))
+        return &rtu->entry;
+    return nullptr;
+}
+
+// One Modbus device of a bench file: its link and its register map (a map path is
+// relative to the file's folder). Every error names the file and the device's field.
+class ModbusDeviceOpener {
+public:
+    ModbusDeviceOpener(const BenchConfig &config, BenchDevice device, const QJsonObject &entry)
+        : field_(config.source + ": devices." + std::string(benchDeviceKey(device)))
+    {
+        const hal::modbus::DeviceEntry parsed = hal::modbus::parseDeviceEntry(entry, field_);
+        link_ = parsed.link;
+        QString map = QString::fromStdString(parsed.register_map);
+        const bool is_path = map.contains(QLatin1Char('/')) || map.endsWith(QLatin1String(".json"));
+        if (is_path && !config.directory.empty() && !QDir::isAbsolutePath(map))
+            map = QDir(QString::fromStdString(config.directory)).filePath(map);
+        try {
+            map_ = hal::modbus::loadRegisterMap(map.toStdString());
+        } catch (const std::exception &e) {
+            throw std::invalid_argument(field_ + ".register_map: " + e.what());
+        }
+    }
+
+    // Opens the device with `make(link, map)`; a device that cannot be reached throws
+    // std::runtime_error naming the device.
+    template <typename Make> auto open(Make make) const
+    {
+        try {
+            return make(link_, map_);
+        } catch (const std::invalid_argument &e) {
+            throw std::invalid_argument(field_ + ": " + e.what());
+        } catch (const std::exception &e) {
+            throw std::runtime_error(field_ + ": " + e.what());
+        }
+    }
+
+private:
+    std::string field_;
+    hal::modbus::LinkConfig link_;
+    hal::modbus::RegisterMap map_;
+};
+
+// Replaces the bench's device with the Modbus one the file names, if it names one.
+void openModbusDevices(const BenchConfig &config, hal::Bench &bench)
+{
+    using hal::modbus::LinkConfig;
+    using hal::modbus::RegisterMap;
+    if (const QJsonObject *entry = modbusEntryOf(config.turntable))
+        bench.turntable = ModbusDeviceOpener(config, BenchDevice::Turntable, *entry)
+                              .open([](const LinkConfig &l, const RegisterMap &m) {
+                                  return hal::modbus::makeModbusTurntable(l, m);
+                              });
+    if (const QJsonObject *entry = modbusEntryOf(config.star_simulator))
+        bench.star_simulator = ModbusDeviceOpener(config, BenchDevice::StarSimulator, *entry)
+                                   .open([](const LinkConfig &l, const RegisterMap &m) {
+                                       return hal::modbus::makeModbusStarSimulator(l, m);
+                                   });
+    if (const QJsonObject *entry = modbusEntryOf(config.environment))
+        bench.environment = ModbusDeviceOpener(config, BenchDevice::Environment, *entry)
+                                .open([&bench](const LinkConfig &l, const RegisterMap &m) {
+                                    return hal::modbus::makeModbusEnvironmentMonitor(l, m, bench.clock);
+                                });
+}
+
+std::string mixedDescription(const BenchConfig &config, const std::string &sim_part)
+{
+    std::string text = "bench configured by " + config.source + ":";
+    for (BenchDevice device : kBenchDevices) {
+        text += std::string(device == BenchDevice::Turntable ? " " : ", ") +
+                std::string(benchDeviceKey(device)) + " ";
+        const DeviceBackend &backend = config.device(device);
+        if (const auto *tcp = std::get_if<ModbusTcpBackend>(&backend))
+            text += "modbus-tcp " + tcp->address + ":" + std::to_string(tcp->port) + " unit " +
+                    std::to_string(tcp->unit_id);
+        else if (const auto *rtu = std::get_if<ModbusRtuBackend>(&backend))
+            text += "modbus-rtu " + rtu->device + " unit " + std::to_string(rtu->unit_id);
+        else if (const auto *frames = std::get_if<ReplayBackend>(&backend))
+            text += "replay " + frames->path;
+        else
+            text += "sim";
+    }
+    text += "; real-time clock";
+    if (!sim_part.empty())
+        text += "; " + sim_part;
+    if (std::holds_alternative<SimBackend>(config.star_sensor) &&
+        !std::holds_alternative<SimBackend>(config.turntable))
+        text += "; star sensor simulated locally; it does not see the remote table";
+    return text;
+}
+
+hal::Bench makeConfiguredBench(const BenchConfig &config, const BenchChoice &choice)
+{
+    bool any_modbus = false;
+    const auto *replay = std::get_if<ReplayBackend>(&config.star_sensor);
+    for (BenchDevice device : kBenchDevices) {
+        const DeviceBackend &backend = config.device(device);
+        if (modbusEntryOf(backend)) {
+            any_modbus = true;
+        } else if (!std::holds_alternative<SimBackend>(backend) && !(device == BenchDevice::StarSensor && replay)) {
+            throw std::invalid_argument(
+                config.source + ": devices." + std::string(benchDeviceKey(device)) + ": backend \"" +
+                std::string(backendName(backend)) +
+                "\" is not available in this build (available: sim, modbus-tcp, modbus-rtu; replay for the star sensor)");
+        }
+    }
+    if (!any_modbus && !replay) {
+        // Every device is on "sim": they share one world.
+        auto [profile, sim] = configuredSim(config, choice);
+        sim.clock = clockModeOf(choice.clock);
+        hal::Bench bench = hal::sim::makeSimulatedBench(sim);
+        bench.description = simDescription(profile, sim) + ", configured by " + config.source;
+        return bench;
+    }
+    // Modbus devices are real instruments: the whole bench runs on the wall clock, and
+    // the devices left on "sim" come from a world on the real-time clock.
+    hal::Bench bench;
+    std::string sim_part;
+    if (config.anyOnSim()) {
+        auto [profile, sim] = configuredSim(config, choice);
+        sim.clock = hal::sim::ClockMode::RealTime;
+        bench = hal::sim::makeSimulatedBench(sim);
+        sim_part = "sim devices: profile " + profile.name + ", seed " + std::to_string(sim.seed);
+    } else {
+        bench.clock = hal::modbus::makeRealTimeClock();
+    }
+    bench.deterministic = false;
+    openModbusDevices(config, bench);
+    if (replay) {
+        // Recorded frames: their own timestamps, on the wall clock like the rest.
+        QString path = QString::fromStdString(replay->path);
+        if (!config.directory.empty() && !QDir::isAbsolutePath(path))
+            path = QDir(QString::fromStdString(config.directory)).filePath(path);
+        try {
+            bench.star_sensor = hal::openReplaySensor(path.toStdString());
+        } catch (const std::exception &e) {
+            throw std::invalid_argument(config.source + ": devices.star_sensor: " + e.what());
+        }
+    }
+    bench.description = mixedDescription(config, sim_part);
     return bench;
 }
 
@@ -99,11 +244,12 @@ hal::Bench makeBench(const BenchChoice &choice)
         return makeSimBench(choice);
     // Any other kind names a bench configuration: a file, or one that StarBench ships.
     const QString kind = QString::fromStdString(choice.kind);
-    if (kind.contains(QLatin1Char('/')) || kind.endsWith(QLatin1String(".json")) || shippedBenchNames().contains(kind))
+    if (kind.contains(QLatin1Char('/')) || kind.endsWith(QLatin1String(".json")) ||
+        shippedBenchNames().contains(kind))
         return makeConfiguredBench(loadBenchConfig(kind), choice);
-    throw std::invalid_argument("unknown bench \"" + choice.kind + "\" (available: sim, or a bench configuration: "
-                                + "shipped " + shippedBenchNames().join(QStringLiteral(", ")).toStdString()
-                                + " or the path of a JSON file)");
+    throw std::invalid_argument(
+        "unknown bench \"" + choice.kind + "\" (available: sim, or a bench configuration: " + "shipped " +
+        shippedBenchNames().join(QStringLiteral(", ")).toStdString() + " or the path of a JSON file)");
 }
 
 std::optional<hal::Bench> openBench(BenchChoice choice, BenchClock clock, QTextStream &err)

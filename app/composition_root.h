@@ -3,8 +3,8 @@
 #include "hal/api/bench.h"
 
 #include <cstdint>
-#include <QTextStream>
 #include <optional>
+#include <QTextStream>
 #include <string>
 #include <vector>
 
@@ -27,12 +27,15 @@ struct BenchChoice {
     // `profile_explicit`, `overrides` apply after its sim.set, `seed` replaces its seed.
     // The same holds for a configuration named by `kind`.
     std::string configuration;
-    bool profile_explicit = false;      // `profile` was chosen (on the command line)
+    bool profile_explicit = false; // `profile` was chosen (on the command line)
 };
 
-// The one place that turns a choice of bench into devices. Throws std::invalid_argument
-// naming an unknown bench kind, the configuration, profile file or key that is wrong, or
-// the device whose backend this build does not have.
+// The one place that turns a choice of bench into devices. A configuration with any
+// device on modbus-tcp/modbus-rtu opens it through hal/modbus and runs the whole bench on
+// the real-time clock (not deterministic), whatever `clock` says. Throws
+// std::invalid_argument naming an unknown bench kind, the configuration, profile file,
+// key or register map that is wrong, or the device whose backend this build does not
+// have; std::runtime_error naming the device that cannot be reached.
 hal::Bench makeBench(const BenchChoice &choice);
 
 // makeBench on the given clock for a command: on failure prints "starbench: <why>" to

@@ -82,6 +82,11 @@ add_dependencies(app_campaign_e2e_test starbench)
 starbench_qtest(app_spots_e2e_test e2e SOURCES app/spots_e2e_test.cpp LIBS Qt6::Core)
 target_compile_definitions(app_spots_e2e_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
 add_dependencies(app_spots_e2e_test starbench)
+# A bench whose turntable, star simulator and environment are on a starbench-simd it starts.
+starbench_qtest(app_bench_modbus_e2e_test modbus SOURCES app/bench_modbus_e2e_test.cpp LIBS Qt6::Core)
+target_compile_definitions(app_bench_modbus_e2e_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>"
+  STARBENCH_SIMD_EXECUTABLE="$<TARGET_FILE:starbench-simd>")
+add_dependencies(app_bench_modbus_e2e_test starbench starbench-simd)
 
 # The layering rule, for the includes a compiler cannot catch.
 add_test(NAME layering_rules

@@ -273,14 +273,24 @@ private slots:
         const QString path = writeFile(
             dir, QStringLiteral("lab.json"),
             withDevices(R"({"turntable": {"backend": "sim"}, "star_simulator": {"backend": "sim"},
-                           "star_sensor": {"backend": "sim"},
-                           "environment": {"backend": "modbus-tcp", "address": "10.0.0.9", "register_map": "m"}})"));
+                           "star_sensor": {"backend": "simd", "address": "127.0.0.1", "port": 1600},
+                           "environment": {"backend": "sim"}})"));
         BenchChoice choice;
         choice.configuration = path.toStdString();
         const QString error = QString::fromStdString(errorOf([&] { makeBench(choice); }));
-        QVERIFY2(error.contains(path + QStringLiteral(": devices.environment: backend \"modbus-tcp\" is not available "
+        QVERIFY2(error.contains(path + QStringLiteral(": devices.star_sensor: backend \"simd\" is not available "
                                                       "in this build")),
                  qPrintable(error));
+        // A replay directory that is not there is named with the device.
+        const QString replay = writeFile(
+            dir, QStringLiteral("replay.json"),
+            withDevices(R"({"turntable": {"backend": "sim"}, "star_simulator": {"backend": "sim"},
+                           "star_sensor": {"backend": "replay", "path": "no-such-frames"},
+                           "environment": {"backend": "sim"}})"));
+        choice.configuration = replay.toStdString();
+        const QString replay_error = QString::fromStdString(errorOf([&] { makeBench(choice); }));
+        QVERIFY2(replay_error.contains(replay + QStringLiteral(": devices.star_sensor: ")), qPrintable(replay_error));
+        QVERIFY2(replay_error.contains(QStringLiteral("no-such-frames")), qPrintable(replay_error));
     }
 
     void unknownOrUnreadableConfigurationsAreNamed()
@@ -302,7 +312,7 @@ private slots:
         choice.kind = "hardware";
         const QString error = QString::fromStdString(errorOf([&] { makeBench(choice); }));
         QVERIFY2(error.contains(QStringLiteral("unknown bench \"hardware\" (available: sim, or a bench configuration: "
-                                               "shipped sim or the path of a JSON file)")),
+                                               "shipped sim, simd or the path of a JSON file)")),
                  qPrintable(error));
     }
 

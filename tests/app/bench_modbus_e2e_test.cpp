@@ -1,0 +1,181 @@
+// Runs the real starbench executable on a bench whose turntable, star simulator and
+// environment monitor are served over Modbus TCP by a starbench-simd process the test
+// starts on a free port; the star sensor stays simulated locally.
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QtTest>
+
+namespace {
+
+// A starbench-simd on a free port, stopped when destroyed.
+class Simd {
+public:
+    explicit Simd(const QStringList &extra_args = {})
+    {
+        process_.setProcessChannelMode(QProcess::MergedChannels);
+        process_.start(QStringLiteral(STARBENCH_SIMD_EXECUTABLE),
+                       QStringList{QStringLiteral("--port"), QStringLiteral("0")} + extra_args);
+        const QRegularExpression serving(QStringLiteral("serving modbus-tcp on [0-9.]+:([0-9]+)\n"));
+        QDeadlineTimer deadline(5000);
+        while (!deadline.hasExpired()) {
+            process_.waitForReadyRead(100);
+            output_ += QString::fromUtf8(process_.readAll());
+            const QRegularExpressionMatch m = serving.match(output_);
+            if (m.hasMatch()) {
+                port_ = m.captured(1).toInt();
+                return;
+            }
+            if (process_.state() == QProcess::NotRunning)
+                break;
+        }
+    }
+    ~Simd() { stop(); }
+    Simd(const Simd &) = delete;
+    Simd &operator=(const Simd &) = delete;
+
+    int port() const { return port_; } // 0 when it did not start serving
+    const QString &output() const { return output_; }
+    void stop()
+    {
+        if (process_.state() == QProcess::NotRunning)
+            return;
+        process_.terminate();
+        if (!process_.waitForFinished(5000)) {
+            process_.kill();
+            process_.waitForFinished(5000);
+        }
+    }
+
+private:
+    QProcess process_;
+    QString output_;
+    int port_ = 0;
+};
+
+struct Result {
+    int exit_code = -1;
+    QString out;
+    QString err;
+};
+
+Result runStarbench(const QStringList &args)
+{
+    QProcess p;
+    p.start(QStringLiteral(STARBENCH_EXECUTABLE), args);
+    if (!p.waitForFinished(60000))
+        p.kill();
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
+            QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+}
+
+QJsonObject modbusEntry(int port, int unit_id, const QString &register_map)
+{
+    return {{QStringLiteral("backend"), QStringLiteral("modbus-tcp")},
+            {QStringLiteral("address"), QStringLiteral("127.0.0.1")},
+            {QStringLiteral("port"), port},
+            {QStringLiteral("unit_id"), unit_id},
+            {QStringLiteral("register_map"), register_map},
+            {QStringLiteral("response_timeout_ms"), 500}};
+}
+
+// The simd bench on `port`, written to `dir`; returns its path.
+QString writeBench(const QTemporaryDir &dir, int port,
+                   const QString &turntable_map = QStringLiteral("turntable-sim"))
+{
+    const QJsonObject devices{
+        {QStringLiteral("turntable"), modbusEntry(port, 1, turntable_map)},
+        {QStringLiteral("star_simulator"), modbusEntry(port, 2, QStringLiteral("star-simulator-sim"))},
+        {QStringLiteral("star_sensor"), QJsonObject{{QStringLiteral("backend"), QStringLiteral("sim")}}},
+        {QStringLiteral("environment"), modbusEntry(port, 3, QStringLiteral("environment-sim"))}};
+    const QJsonObject bench{{QStringLiteral("schema"), QStringLiteral("starbench.bench")},
+                            {QStringLiteral("version"), 1},
+                            {QStringLiteral("devices"), devices}};
+    const QString path = dir.filePath(QStringLiteral("modbus-bench.json"));
+    QFile file(path);
+    if (file.open(QIODevice::WriteOnly))
+        file.write(QJsonDocument(bench).toJson());
+    return path;
+}
+
+QStringList planArgs(const QString &bench_path)
+{
+    return {QStringLiteral("plan"),      QStringLiteral("te-single"), QStringLiteral("--bench"), bench_path,
+            QStringLiteral("--dry-run"), QStringLiteral("--json")};
+}
+
+} // namespace
+
+class BenchModbusE2eTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void planDryRunPassesOnTheModbusBench()
+    {
+        Simd simd;
+        QVERIFY2(simd.port() > 0, qPrintable(simd.output()));
+        QTemporaryDir dir;
+        const Result r = runStarbench(planArgs(writeBench(dir, simd.port())));
+        QVERIFY2(r.exit_code == 0, qPrintable(r.err + r.out));
+        const QJsonObject report = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        QCOMPARE(report.value(QStringLiteral("schema")).toString(), QStringLiteral("starbench.dry-run"));
+        QVERIFY(report.value(QStringLiteral("ok")).toBool());
+        QCOMPARE(report.value(QStringLiteral("problems")).toArray().size(), 0);
+        QVERIFY(report.value(QStringLiteral("captures")).toInt() > 0);
+    }
+
+    // The limits come from the remote turntable: a simd with a narrow rotation range
+    // rejects the plan that the default profile's +-30 deg accepts.
+    void planLimitsAreReadFromTheModbusTurntable()
+    {
+        Simd simd({QStringLiteral("--set"), QStringLiteral("turntable.limits.rotation_min_deg=-5"),
+                   QStringLiteral("--set"), QStringLiteral("turntable.limits.rotation_max_deg=5")});
+        QVERIFY2(simd.port() > 0, qPrintable(simd.output()));
+        QTemporaryDir dir;
+        const Result r = runStarbench(planArgs(writeBench(dir, simd.port())));
+        QVERIFY2(r.exit_code == 3, qPrintable(r.err + r.out));
+        const QJsonObject report = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        QVERIFY(!report.value(QStringLiteral("ok")).toBool());
+        const QJsonArray problems = report.value(QStringLiteral("problems")).toArray();
+        QVERIFY(!problems.isEmpty());
+        const QString first = problems.first().toObject().value(QStringLiteral("message")).toString();
+        QVERIFY2(first.contains(QStringLiteral("limit -5 deg")) ||
+                     first.contains(QStringLiteral("limit 5 deg")),
+                 qPrintable(first));
+    }
+
+    void aBenchWhoseSimdIsNotRunningIsRefusedNamingTheDevice()
+    {
+        int port = 0;
+        {
+            Simd simd; // a port that was free a moment ago, closed again
+            QVERIFY2(simd.port() > 0, qPrintable(simd.output()));
+            port = simd.port();
+        }
+        QTemporaryDir dir;
+        const Result r = runStarbench(planArgs(writeBench(dir, port)));
+        QCOMPARE(r.exit_code, 2);
+        QVERIFY2(r.err.contains(QStringLiteral("devices.turntable")), qPrintable(r.err));
+        QVERIFY2(r.err.contains(QStringLiteral("connect")) || r.err.contains(QStringLiteral("refused")),
+                 qPrintable(r.err));
+        QVERIFY2(r.err.contains(QStringLiteral("127.0.0.1:%1").arg(port)), qPrintable(r.err));
+    }
+
+    void anUnknownRegisterMapIsRefusedNamingTheField()
+    {
+        Simd simd;
+        QVERIFY2(simd.port() > 0, qPrintable(simd.output()));
+        QTemporaryDir dir;
+        const Result r = runStarbench(planArgs(writeBench(dir, simd.port(), QStringLiteral("no-such-map"))));
+        QCOMPARE(r.exit_code, 2);
+        QVERIFY2(r.err.contains(QStringLiteral("devices.turntable.register_map")), qPrintable(r.err));
+        QVERIFY2(r.err.contains(QStringLiteral("no-such-map")), qPrintable(r.err));
+        QVERIFY2(r.out.isEmpty(), qPrintable(r.out));
+    }
+};
+
+QTEST_GUILESS_MAIN(BenchModbusE2eTest)
+#include "bench_modbus_e2e_test.moc"

@@ -63,7 +63,8 @@ int runHeadlessStatic(const Options &options, QTextStream &out, QTextStream &err
         out.flush();
         QElapsedTimer wall;
         wall.start();
-        const StaticTeRunResult r = runStaticTemporalError(*bench.star_sensor, *bench.star_simulator, config);
+        StaticTeRunResult r = runStaticTemporalError(*bench.star_sensor, *bench.star_simulator, config);
+        toBoresightAxes(r.temporal_error);
         const StaticTemporalError &te = r.temporal_error;
         auto row = [](const char *axis, const StaticAxisTemporalError &a) {
             return QStringLiteral("%1 %2 %3  [%4, %5]\n")

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <Eigen/Dense>
 #include <stdexcept>
 #include <string>
@@ -172,6 +173,11 @@ StaticTemporalError staticTemporalErrorFromAttitudes(std::span<const double> tim
     StaticTemporalError result = staticTemporalErrorFromErrors(time_s, series.errors, options);
     result.mean_attitude = series.mean;
     return result;
+}
+
+void toBoresightAxes(StaticTemporalError &result)
+{
+    std::swap(result.x, result.y);
 }
 
 } // namespace starbench

@@ -60,6 +60,12 @@ StaticTemporalError staticTemporalErrorFromErrors(std::span<const double> time_s
                                                   std::span<const AttitudeError> errors,
                                                   const StaticTemporalErrorOptions &options = {});
 
+// The method compares the static test with the single-star one axis by axis: its X and Y
+// are the boresight's errors along the sensor's X and Y axes, i.e. the rotations about Y
+// and about X. Swaps `x` and `y` of a result computed about the axes into that sense
+// (`errors` keeps the rotations about X, Y, Z).
+void toBoresightAxes(StaticTemporalError &result);
+
 // Least-squares polynomial fit of `values` against `time_s`: coefficients of
 // sum_k c_k (t - t_0)^k for k = 0 .. order, and the residuals. Times are scaled to [0, 1]
 // for the solve so that high orders over long series stay well conditioned.

@@ -155,10 +155,7 @@ void analyseTeStaticPart(const SessionData &data, const AnalysisOptions &options
     if (attitudes.size() < 4)
         throw std::invalid_argument(partError(Procedure::TeStatic, "fewer than 4 valid attitude samples"));
     result.te_static = staticTemporalErrorFromAttitudes(time_s, attitudes, options.te_static);
-    // Report X and Y as the boresight's errors along the sensor's X and Y axes, the
-    // directions the single-star figures are measured in (method 1.2 compares them with
-    // 1.1 axis by axis): the error along X is the rotation about Y, and the other way round.
-    std::swap(result.te_static->x, result.te_static->y);
+    toBoresightAxes(*result.te_static);
     std::nth_element(star_counts.begin(), star_counts.begin() + static_cast<long>(star_counts.size() / 2),
                      star_counts.end());
     result.te_static_star_count = star_counts[star_counts.size() / 2];

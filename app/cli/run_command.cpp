@@ -8,6 +8,7 @@
 #include "app/profiles.h"
 #include "core/campaign/campaign_analysis.h"
 #include "core/campaign/campaign_json.h"
+#include "core/run/background_run.h"
 #include "core/run/runner.h"
 
 #include <QCommandLineParser>
@@ -16,7 +17,6 @@
 #include <QFileInfo>
 #include <atomic>
 #include <csignal>
-#include <thread>
 
 namespace starbench::app {
 namespace {
@@ -261,17 +261,10 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
     RunSummary summary;
     try {
         InterruptGuard guard(runner.control());
-        std::exception_ptr failure;
-        std::thread worker([&] {
-            try {
-                summary = runner.run();
-            } catch (...) {
-                failure = std::current_exception();
-            }
-        });
-        worker.join();
-        if (failure)
-            std::rethrow_exception(failure);
+        BackgroundRun background(runner);
+        background.start();
+        background.join();
+        summary = background.summary();  // rethrows what the run threw (SessionError)
     } catch (const std::exception &e) {
         printer.finish();
         err << "starbench run: recording failed: " << e.what() << "\n"

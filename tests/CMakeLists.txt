@@ -120,3 +120,9 @@ starbench_qtest(ui_report_writers_test ui SOURCES ui/report_writers_test.cpp LIB
 if(STARBENCH_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# Further test programs, each part's in its own tests/<area>/*.tests.cmake.
+file(GLOB part_test_files CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*/*.tests.cmake")
+foreach(part_test_file ${part_test_files})
+  include(${part_test_file})
+endforeach()

@@ -15,19 +15,23 @@ public:
     // values[i] occurs with probability proportional to weights[i] (weights >= 0, not all 0).
     AliasTable(std::vector<std::uint16_t> values, const std::vector<double> &weights);
 
-    std::uint16_t sample(Xoshiro256pp &rng) const
+    std::uint16_t sample(Xoshiro256pp &rng) const { return sampleFrom(rng()); }
+    // The draw for one 64-bit uniform: its high half picks the column, its low half
+    // decides between the column's own value and its alias. One load, no branch.
+    std::uint16_t sampleFrom(std::uint64_t u) const
     {
-        const std::uint64_t u = rng();
         const auto column = static_cast<std::size_t>(((u >> 32) * size_) >> 32);
-        const auto pick = static_cast<std::uint32_t>(u);
-        return std::uint64_t{pick} < threshold_[column] ? values_[column] : values_[alias_[column]];
+        const std::uint64_t entry = columns_[column];
+        const bool keep = static_cast<std::uint32_t>(u) < (entry >> 32);
+        return static_cast<std::uint16_t>(keep ? entry : entry >> 16);
     }
-    std::size_t size() const { return values_.size(); }
+    std::size_t size() const { return size_; }
 
 private:
-    std::vector<std::uint16_t> values_;
-    std::vector<std::uint64_t> threshold_;  // probability of keeping the column, in 1 / 2^32
-    std::vector<std::uint32_t> alias_;
+    // Per column: threshold (probability of keeping the column, in 1 / 2^32) << 32 |
+    // alias value << 16 | own value. A column that always keeps stores its own value as
+    // its alias too, so that the 32-bit threshold's one missing count changes nothing.
+    std::vector<std::uint64_t> columns_;
     std::uint64_t size_;
 };
 

@@ -131,7 +131,7 @@ double SpotRenderer::noiselessPixelAdu(std::size_t index, double star_e, double 
 
 void SpotRenderer::renderBackgroundRow(std::uint16_t *out, int width, std::size_t first_index, int row, int first_col,
                                        const FrameConstants &k, const PatternMaps *maps, const AliasTable &background,
-                                       Xoshiro256pp &rng, RandomRounding &round_up) const
+                                       Xoshiro256pp &rng, RoundingBits &round_up) const
 {
     const int adu_max = static_cast<int>(k.adu_max);
     if (!k.fixed_pattern) {
@@ -141,14 +141,47 @@ void SpotRenderer::renderBackgroundRow(std::uint16_t *out, int width, std::size_
     }
     const double background_adu = k.background_e / k.gain_e_per_adu;
     const double dark_adu = k.dark_e / k.gain_e_per_adu;
+    // The offset in 1 / 65536 ADU, lifted by 2^40 units so that truncation floors it:
+    // integer parts and fractions without a floating-point floor per pixel.
+    constexpr double kUnitsPerAdu = 65536.0;
+    constexpr std::int64_t kLift = std::int64_t{1} << 40;
+    // The offsets of the row first, then the draws: a tight loop with the generator and
+    // the rounding bits in local copies, in registers.
+    thread_local std::vector<std::int64_t> row_units;
+    row_units.resize(static_cast<std::size_t>(width));
+    const double lift = static_cast<double>(kLift);
+    if (maps) {
+        const float *prnu_row = maps->prnu.data() + first_index;
+        const float *dsnu_row = maps->dsnu.data() + first_index;
+        for (int c = 0; c < width; ++c) {
+            const double offset = background_adu * prnu_row[c] + dark_adu * dsnu_row[c];
+            row_units[static_cast<std::size_t>(c)] = static_cast<std::int64_t>(offset * kUnitsPerAdu + lift) - kLift;
+        }
+    } else {
+        for (int c = 0; c < width; ++c) {
+            const double offset = background_adu * prnu(first_col + c, row) + dark_adu * dsnu(first_col + c, row);
+            row_units[static_cast<std::size_t>(c)] = static_cast<std::int64_t>(offset * kUnitsPerAdu + lift) - kLift;
+        }
+    }
+    Xoshiro256pp local = rng;
+    std::uint64_t bits = round_up.bits;
+    int left = round_up.left;
     for (int c = 0; c < width; ++c) {
-        const std::size_t i = first_index + static_cast<std::size_t>(c);
-        const double offset = maps ? background_adu * maps->prnu[i] + dark_adu * maps->dsnu[i]
-                                   : background_adu * prnu(first_col + c, row) + dark_adu * dsnu(first_col + c, row);
-        const double whole = std::floor(offset);
-        const int value = background.sample(rng) + static_cast<int>(whole) + round_up(offset - whole);
+        const std::uint16_t drawn = background.sampleFrom(local());
+        if (left == 0) {
+            bits = local();
+            left = 4;
+        }
+        const std::int64_t units = row_units[static_cast<std::size_t>(c)];
+        const int up = static_cast<std::uint32_t>(bits & 0xFFFF) < static_cast<std::uint32_t>(units & 0xFFFF) ? 1 : 0;
+        bits >>= 16;
+        --left;
+        const int value = drawn + static_cast<int>(units >> 16) + up;
         out[c] = static_cast<std::uint16_t>(std::clamp(value, 0, adu_max));
     }
+    rng = local;
+    round_up.bits = bits;
+    round_up.left = left;
 }
 
 void SpotRenderer::render(const ExposureScene &scene, const PixelWindow &region, const AliasTable &background,
@@ -164,7 +197,7 @@ void SpotRenderer::render(const ExposureScene &scene, const PixelWindow &region,
     constexpr std::uint64_t kMapsAfterPixels = 256 * 256;
     const std::uint64_t drawn = pixels_drawn_.fetch_add(count, std::memory_order_relaxed) + count;
     const PatternMaps *maps = k.fixed_pattern && drawn >= kMapsAfterPixels ? &patternMaps() : nullptr;
-    RandomRounding round_up(rng);
+    RoundingBits round_up;
 
     // Each star's box (5 sigma and a pixel), in region coordinates, with its separable PSF.
     struct StarBox {
@@ -219,36 +252,31 @@ void SpotRenderer::render(const ExposureScene &scene, const PixelWindow &region,
                 row_in_box[static_cast<std::size_t>(c)] = 1;
             }
         }
-        if (!star_row && detector_.shot_noise) {
-            renderBackgroundRow(out, region.width, row_index + static_cast<std::size_t>(region.x), row, region.x, k,
-                                maps, background, rng, round_up);
-            continue;
-        }
-        for (int c = 0; c < region.width; ++c) {
-            const int col = region.x + c;
-            const bool in_box = star_row && row_in_box[static_cast<std::size_t>(c)];
-            const double pixel_star_e = in_box ? row_star_e[static_cast<std::size_t>(c)] : 0.0;
-            if (!detector_.shot_noise) {
+        if (!detector_.shot_noise) {
+            for (int c = 0; c < region.width; ++c) {
+                const int col = region.x + c;
+                const bool in_box = star_row && row_in_box[static_cast<std::size_t>(c)];
+                const double pixel_star_e = in_box ? row_star_e[static_cast<std::size_t>(c)] : 0.0;
                 const double adu = noiselessPixelAdu(row_index + col, pixel_star_e, prnu(col, row), dsnu(col, row), k,
                                                      rng, unit_normal);
                 out[c] = static_cast<std::uint16_t>(std::clamp(std::round(adu), 0.0, k.adu_max));
+            }
+            continue;
+        }
+        // Background and fixed pattern for the whole row, then the star's share on the
+        // pixels of its boxes (Poisson counts add, so drawing them after is exact).
+        renderBackgroundRow(out, region.width, row_index + static_cast<std::size_t>(region.x), row, region.x, k, maps,
+                            background, rng, round_up);
+        if (!star_row)
+            continue;
+        for (int c = 0; c < region.width; ++c) {
+            if (!row_in_box[static_cast<std::size_t>(c)])
                 continue;
-            }
-            double adu = background.sample(rng);
-            double response = 0.0;
-            if (k.fixed_pattern) {
-                const std::size_t i = row_index + col;
-                response = maps ? maps->prnu[i] : prnu(col, row);
-                const double dark_pattern = maps ? maps->dsnu[i] : dsnu(col, row);
-                // Rounded up with the probability of its fraction: the mean stays exact.
-                const double offset = (k.background_e * response + k.dark_e * dark_pattern) / k.gain_e_per_adu;
-                const double whole = std::floor(offset);
-                adu += whole + round_up(offset - whole);
-            } else if (in_box) {
-                response = prnu(col, row);
-            }
-            if (in_box)
-                adu = addSignalAdu(adu, row_index + col, pixel_star_e, response, k, rng, unit_normal);
+            const int col = region.x + c;
+            const std::size_t i = row_index + static_cast<std::size_t>(col);
+            const double response = k.fixed_pattern && maps ? maps->prnu[i] : prnu(col, row);
+            const double adu = addSignalAdu(out[c], i, row_star_e[static_cast<std::size_t>(c)], response, k, rng,
+                                            unit_normal);
             out[c] = static_cast<std::uint16_t>(std::clamp(adu, 0.0, k.adu_max));
         }
     }

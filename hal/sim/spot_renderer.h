@@ -96,32 +96,17 @@ private:
     };
     const PatternMaps &patternMaps() const;
 
-    // Rounds a fraction up at random with its own probability (16-bit uniforms, four
-    // from each draw of the generator): an offset added this way keeps the mean exact.
-    class RandomRounding {
-    public:
-        explicit RandomRounding(Xoshiro256pp &rng) : rng_(rng) {}
-        int operator()(double fraction)
-        {
-            if (left_ == 0) {
-                bits_ = rng_();
-                left_ = 4;
-            }
-            const auto u = static_cast<double>(bits_ & 0xFFFF);
-            bits_ >>= 16;
-            --left_;
-            return u < fraction * 65536.0 ? 1 : 0;
-        }
-
-    private:
-        Xoshiro256pp &rng_;
-        std::uint64_t bits_ = 0;
-        int left_ = 0;
+    // Random 16-bit uniforms that round a fixed-pattern offset up with the probability of
+    // its fraction, so that the pixel's mean stays exact: four from each draw of the
+    // frame's generator, carried from row to row.
+    struct RoundingBits {
+        std::uint64_t bits = 0;
+        int left = 0;
     };
-    // A row no star touches: background draws plus the fixed-pattern offset.
+    // A row's background draws plus the fixed-pattern offset.
     void renderBackgroundRow(std::uint16_t *out, int width, std::size_t first_index, int row, int first_col,
                              const FrameConstants &k, const PatternMaps *maps, const AliasTable &background,
-                             Xoshiro256pp &rng, RandomRounding &round_up) const;
+                             Xoshiro256pp &rng, RoundingBits &round_up) const;
     mutable std::once_flag maps_once_;
     mutable std::unique_ptr<PatternMaps> maps_;
     mutable std::atomic<std::uint64_t> pixels_drawn_{0};

@@ -1,4 +1,6 @@
 #include "hal/sim/sim_bench.h"
+#include "hal/sim/sim_config.h"
+#include "hal/sim/spot_renderer.h"
 
 #include <benchmark/benchmark.h>
 #include <cmath>
@@ -30,6 +32,31 @@ void BM_SimFullFrame2048(benchmark::State &state)
     }
 }
 BENCHMARK(BM_SimFullFrame2048)->Unit(benchmark::kMillisecond);
+
+// A full 2048 x 2048 frame with 20 stars in view (default profile: shot, read and dark
+// noise, PRNU, DSNU, hot pixels), straight through the detector renderer; the stars move
+// by a fraction of a pixel between frames.
+void BM_SimFullFrame2048With20Stars(benchmark::State &state)
+{
+    const SimConfig config;
+    const SpotRenderer renderer(config.detector, config.spot, config.optics.width_px, config.optics.height_px, 1);
+    ExposureScene scene;
+    scene.exposure_s = 0.1;
+    const double photons = 5000.0 / config.detector.quantum_efficiency;  // a magnitude-6 star
+    for (int s = 0; s < 20; ++s)
+        scene.stars.push_back({100.0 + 97.3 * s, 1900.0 - 89.1 * s, photons});
+    const AliasTable background = makeBackgroundTable(renderer.backgroundLevel(scene));
+    Xoshiro256pp rng(7);
+    std::vector<std::uint16_t> pixels;
+    const PixelWindow full{0, 0, config.optics.width_px, config.optics.height_px};
+    for (auto _ : state) {
+        for (ExposureScene::Star &star : scene.stars)
+            star.x_px += 0.137;
+        renderer.render(scene, full, background, pixels, rng);
+        benchmark::DoNotOptimize(pixels.data());
+    }
+}
+BENCHMARK(BM_SimFullFrame2048With20Stars)->Unit(benchmark::kMillisecond);
 
 // 100 000 windowed captures on the virtual clock, with a turntable move every 20 captures
 // (the LSFE pattern: 5000 positions x 20).

@@ -1,6 +1,8 @@
 // The conformance suites run against the simulated backends, on the virtual clock (as
 // the engine's tests use them) and on the real-time clock (as the workstation does).
-#include "hal/conformance/sensor_conformance.h"
+#include "hal/conformance/environment_conformance.h"
+#include "hal/conformance/star_sensor_conformance.h"
+#include "hal/conformance/star_simulator_conformance.h"
 #include "hal/conformance/turntable_conformance.h"
 #include "hal/sim/sim_bench.h"
 
@@ -22,7 +24,10 @@ const auto kSimBackends = testing::Values(simFactory("SimVirtualClock", sim::Clo
                                           simFactory("SimRealTime", sim::ClockMode::RealTime));
 
 INSTANTIATE_TEST_SUITE_P(Sim, TurntableConformance, kSimBackends, factoryName);
-INSTANTIATE_TEST_SUITE_P(Sim, DeviceConformance, kSimBackends, factoryName);
+INSTANTIATE_TEST_SUITE_P(Sim, StarSensorConformance, kSimBackends, factoryName);
+INSTANTIATE_TEST_SUITE_P(Sim, StarSensorAttitudeConformance, kSimBackends, factoryName);
+INSTANTIATE_TEST_SUITE_P(Sim, StarSimulatorConformance, kSimBackends, factoryName);
+INSTANTIATE_TEST_SUITE_P(Sim, EnvironmentMonitorConformance, kSimBackends, factoryName);
 
 } // namespace
 } // namespace starbench::hal::conformance

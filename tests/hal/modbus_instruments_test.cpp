@@ -1,12 +1,10 @@
-// ModbusStarSimulator and ModbusEnvironmentMonitor against starbench-simd. The shared
-// DeviceConformance suite needs a star sensor on the same bench, which the Modbus
-// backends do not provide; these are its star simulator and environment cases, and the
-// simulated faults of the two instruments.
+// ModbusStarSimulator and ModbusEnvironmentMonitor against starbench-simd, beyond their
+// conformance suites (modbus_conformance_test.cpp): what simd's default world serves,
+// the simulated faults of the two instruments, and a lost link.
 #include "hal/api/device_fault.h"
 #include "hal/modbus/modbus_backends.h"
 #include "modbus_simd_process.h"
 
-#include <cmath>
 #include <gtest/gtest.h>
 #include <thread>
 
@@ -26,34 +24,15 @@ protected:
         makeModbusEnvironmentMonitor(simd.link(3), loadRegisterMap("environment-sim"), clock);
 };
 
-TEST_F(ModbusInstruments, starSimulatorSwitchesAndSetsItsMagnitude)
-{
-    star->setStarOn(false);
-    EXPECT_FALSE(star->isStarOn());
-    star->setStarOn(true);
-    EXPECT_TRUE(star->isStarOn());
-    star->setMagnitude(5.5);
-    EXPECT_DOUBLE_EQ(star->magnitude(), 5.5);
-    EXPECT_THROW(star->setMagnitude(40.0), DeviceFault);
-    EXPECT_THROW(star->setMagnitude(std::nan("")), DeviceFault);
-    EXPECT_DOUBLE_EQ(star->magnitude(), 5.5);
-}
-
-TEST_F(ModbusInstruments, theStaticPatternComesWithItsCatalogue)
+TEST_F(ModbusInstruments, simdStartsOnTheSingleStarWithItsPatternNumberedInOrder)
 {
     EXPECT_EQ(star->mode(), StarSimulatorMode::SingleStar);
-    star->setMode(StarSimulatorMode::StaticPattern);
-    EXPECT_EQ(star->mode(), StarSimulatorMode::StaticPattern);
     const std::vector<CatalogueStar> stars = star->catalogue();
-    ASSERT_EQ(stars.size(), 13u);  // the method's 13-star pattern
+    ASSERT_EQ(stars.size(), 13u);
     for (std::size_t i = 0; i < stars.size(); ++i) {
-        const CatalogueStar &s = stars[i];
-        EXPECT_EQ(s.id, static_cast<int>(i) + 1);
-        EXPECT_NEAR(s.x * s.x + s.y * s.y + s.z * s.z, 1.0, 1e-8);  // unit vectors at 1e-9 per count
-        EXPECT_DOUBLE_EQ(s.magnitude, 6.0);
+        EXPECT_EQ(stars[i].id, static_cast<int>(i) + 1);
+        EXPECT_DOUBLE_EQ(stars[i].magnitude, 6.0);  // the default pattern's magnitude
     }
-    star->setMode(StarSimulatorMode::SingleStar);
-    EXPECT_EQ(star->mode(), StarSimulatorMode::SingleStar);
 }
 
 TEST_F(ModbusInstruments, aFailedLampCannotBeLit)
@@ -70,17 +49,13 @@ TEST_F(ModbusInstruments, aFailedLampCannotBeLit)
     }
 }
 
-TEST_F(ModbusInstruments, environmentReadingsArePlausibleAndTimedOnTheBenchClock)
+TEST_F(ModbusInstruments, environmentServesTheDefaultLabAndItsOutOfRangeFault)
 {
     const EnvironmentReading a = lab->read();
-    std::this_thread::sleep_for(120ms);
-    const EnvironmentReading b = lab->read();
     // The default lab, within its slow drifts: 20 degC, 50 %RH, 1013 hPa.
     EXPECT_NEAR(a.temperature_c, 20.0, 0.25);
     EXPECT_NEAR(a.relative_humidity_pct, 50.0, 1.01);
     EXPECT_NEAR(a.pressure_hpa, 1013.0, 0.51);
-    EXPECT_GT(b.timestamp_s, a.timestamp_s);
-    EXPECT_LE(b.timestamp_s, clock->nowS());
     EXPECT_EQ(simd.control("sim faults.environment_out_of_range=true"), "ok");
     std::this_thread::sleep_for(150ms);
     EXPECT_DOUBLE_EQ(lab->read().temperature_c, 26.5);

@@ -19,7 +19,7 @@ namespace {
 
 constexpr const char *kSchema = "starbench.bench";
 constexpr int kVersion = 1;
-constexpr const char *kKnownBackends = "sim, modbus-tcp, modbus-rtu, simd, replay";
+constexpr const char *kKnownBackends = "sim, modbus-tcp, modbus-rtu, simd, replay, camera";
 
 std::string typeOf(const QJsonValue &v)
 {
@@ -173,6 +173,55 @@ void readLinkTuning(ObjectReader &r)
         r.number(key, false);
 }
 
+// A camera star sensor (docs/CAMERA.md): "source" is a device index or a string (a
+// /dev/videoN path, a GStreamer pipeline, a video file, an image-sequence pattern).
+CameraBackend readCamera(ObjectReader &r)
+{
+    CameraBackend b;
+    hal::CameraConfig &c = b.camera;
+    const QJsonValue source = r.take("source", true, "a device index, /dev/videoN, a pipeline or a file");
+    if (source.isDouble())
+        c.device_index = r.integer("source", true, 0, 1023, 0);
+    else if (source.isString() && !source.toString().isEmpty())
+        c.source = source.toString().toStdString();
+    else
+        r.fail("source", "must be a device index or a non-empty string, got " + typeOf(source));
+    if (auto api = r.text("api", false)) {
+        try {
+            c.api = hal::parseCameraApi(*api, c.device_index ? std::to_string(*c.device_index) : c.source);
+        } catch (const std::exception &e) {
+            r.fail("api", e.what());
+        }
+    }
+    c.field_of_view_deg = *r.number("field_of_view_deg", true);
+    c.exposure_ms = r.number("exposure_ms", false);
+    c.gain_e_per_adu = r.number("gain_e_per_adu", false);
+    if (auto width = r.whole("width_px", false, 1, 65535))
+        c.width_px = static_cast<int>(*width);
+    if (auto height = r.whole("height_px", false, 1, 65535))
+        c.height_px = static_cast<int>(*height);
+    c.exposure_units_per_ms = r.number("exposure_units_per_ms", false);
+    if (auto bits = r.whole("adc_bits", false, 8, 16))
+        c.adc_bits = static_cast<int>(*bits);
+    if (auto temperature = r.number("temperature_c", false))
+        c.temperature_c = *temperature;
+    r.finish("camera takes source, api, field_of_view_deg, exposure_ms, gain_e_per_adu, width_px, height_px, "
+             "exposure_units_per_ms, adc_bits, temperature_c (docs/CAMERA.md)");
+    try {
+        c.validate();
+    } catch (const std::invalid_argument &e) {
+        // "camera SOURCE (API): FIELD: why" -> "devices.star_sensor.FIELD: camera SOURCE (API): why"
+        const std::string text = e.what();
+        const std::string prefix = c.describe() + ": ";
+        const std::string rest = text.rfind(prefix, 0) == 0 ? text.substr(prefix.size()) : text;
+        const auto colon = rest.find(": ");
+        if (colon == std::string::npos)
+            r.fail("source", text);
+        r.fail(rest.substr(0, colon), c.describe() + ": " + rest.substr(colon + 2));
+    }
+    return b;
+}
+
 DeviceBackend readDevice(BenchDevice device, const QJsonObject &object, const std::string &source)
 {
     ObjectReader r(object, source, "devices." + std::string(benchDeviceKey(device)));
@@ -214,15 +263,25 @@ DeviceBackend readDevice(BenchDevice device, const QJsonObject &object, const st
             r.fail("backend", "\"" + backend + "\" serves only the star sensor");
         if (backend == "simd") {
             SimdBackend b;
-            b.address = *r.text("address", true);
-            b.port = port_number(true, 0);
-            r.finish("simd takes address, port");
+            if (r.has("address") && r.has("host"))
+                r.fail("host", "give the address once: \"address\" or \"host\"");
+            const char *address_key = r.has("host") ? "host" : "address";
+            b.address = *r.text(address_key, true);
+            b.port = port_number(true, b.port);
+            b.timeout_ms = r.integer("timeout_ms", false, 1, 600000, b.timeout_ms);
+            b.connect_timeout_ms = r.integer("connect_timeout_ms", false, 1, 600000, b.connect_timeout_ms);
+            r.finish("simd takes address (or host), port, timeout_ms, connect_timeout_ms (docs/SENSOR_PROTOCOL.md)");
             return b;
         }
         ReplayBackend b;
         b.path = *r.text("path", true);
         r.finish("replay takes path");
         return b;
+    }
+    if (backend == "camera") {
+        if (device != BenchDevice::StarSensor)
+            r.fail("backend", "\"camera\" serves only the star sensor");
+        return readCamera(r);
     }
     r.fail("backend", "unknown backend \"" + backend + "\" (known: " + kKnownBackends + ")");
 }
@@ -242,7 +301,7 @@ std::string_view benchDeviceKey(BenchDevice device)
 
 std::string_view backendName(const DeviceBackend &backend)
 {
-    static constexpr std::string_view names[] = {"sim", "modbus-tcp", "modbus-rtu", "simd", "replay"};
+    static constexpr std::string_view names[] = {"sim", "modbus-tcp", "modbus-rtu", "simd", "replay", "camera"};
     return names[backend.index()];
 }
 

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "hal/camera/camera_config.h"
+
 #include <QByteArray>
 #include <QJsonObject>
 #include <QString>
@@ -23,8 +25,8 @@ namespace starbench::app {
 //
 // Every device on "sim" shares one simulated world, set up by the top-level "sim"
 // section. makeBench (app/composition_root.h) opens "modbus-tcp" and "modbus-rtu"
-// devices through hal/modbus; "simd" and "replay" are parsed here and refused by
-// makeBench, naming the device.
+// devices through hal/modbus, a "simd" star sensor through hal/remote, a "replay"
+// one through hal/replay and a "camera" one through hal/camera (docs/CAMERA.md).
 
 enum class BenchDevice { Turntable, StarSimulator, StarSensor, Environment };
 inline constexpr BenchDevice kBenchDevices[] = {BenchDevice::Turntable, BenchDevice::StarSimulator,
@@ -51,15 +53,23 @@ struct ModbusRtuBackend {
     std::string register_map;
     QJsonObject entry;
 };
-struct SimdBackend {           // star sensor only: served by a separate simulator process
-    std::string address;
-    int port = 0;
+// Star sensor only: served over the star-sensor protocol (docs/SENSOR_PROTOCOL.md) by
+// starbench-simd, the same process whose Modbus instruments it then sees.
+struct SimdBackend {
+    std::string address;            // "address" (or "host"): host name or IP address
+    int port = 1503;                // TCP port, required
+    int timeout_ms = 2000;          // reply timeout beyond the operation itself
+    int connect_timeout_ms = 2000;
 };
 struct ReplayBackend {         // star sensor only: frames recorded earlier
     std::string path;
 };
-using DeviceBackend = std::variant<SimBackend, ModbusTcpBackend, ModbusRtuBackend, SimdBackend, ReplayBackend>;
-// "sim", "modbus-tcp", "modbus-rtu", "simd", "replay".
+struct CameraBackend {         // star sensor only: a camera through OpenCV VideoCapture (docs/CAMERA.md)
+    hal::CameraConfig camera;   // a relative file or sequence path starts at the bench file's folder
+};
+using DeviceBackend =
+    std::variant<SimBackend, ModbusTcpBackend, ModbusRtuBackend, SimdBackend, ReplayBackend, CameraBackend>;
+// "sim", "modbus-tcp", "modbus-rtu", "simd", "replay", "camera".
 std::string_view backendName(const DeviceBackend &backend);
 
 // The shared simulated world of the devices on "sim".

@@ -2,11 +2,14 @@
 
 #include "app/bench_config.h"
 #include "app/profiles.h"
+#include "hal/camera/camera_star_sensor.h"
 #include "hal/modbus/modbus_backends.h"
+#include "hal/remote/remote_star_sensor.h"
 #include "hal/replay/replay_star_sensor.h"
 #include "hal/sim/sim_bench.h"
 
 #include <QDir>
+#include <chrono>
 #include <stdexcept>
 
 namespace starbench::app {
@@ -170,6 +173,10 @@ std::string mixedDescription(const BenchConfig &config, const std::string &sim_p
             text += "modbus-rtu " + rtu->device + " unit " + std::to_string(rtu->unit_id);
         else if (const auto *frames = std::get_if<ReplayBackend>(&backend))
             text += "replay " + frames->path;
+        else if (const auto *camera = std::get_if<CameraBackend>(&backend))
+            text += camera->camera.describe();
+        else if (const auto *remote = std::get_if<SimdBackend>(&backend))
+            text += "simd " + remote->address + ":" + std::to_string(remote->port);
         else
             text += "sim";
     }
@@ -186,18 +193,22 @@ hal::Bench makeConfiguredBench(const BenchConfig &config, const BenchChoice &cho
 {
     bool any_modbus = false;
     const auto *replay = std::get_if<ReplayBackend>(&config.star_sensor);
+    const auto *remote_sensor = std::get_if<SimdBackend>(&config.star_sensor);
+    const auto *camera = std::get_if<CameraBackend>(&config.star_sensor);
     for (BenchDevice device : kBenchDevices) {
         const DeviceBackend &backend = config.device(device);
         if (modbusEntryOf(backend)) {
             any_modbus = true;
-        } else if (!std::holds_alternative<SimBackend>(backend) && !(device == BenchDevice::StarSensor && replay)) {
+        } else if (!std::holds_alternative<SimBackend>(backend) &&
+                   !(device == BenchDevice::StarSensor && (replay || remote_sensor || camera))) {
             throw std::invalid_argument(
                 config.source + ": devices." + std::string(benchDeviceKey(device)) + ": backend \"" +
                 std::string(backendName(backend)) +
-                "\" is not available in this build (available: sim, modbus-tcp, modbus-rtu; replay for the star sensor)");
+                "\" is not available in this build (available: sim, modbus-tcp, modbus-rtu; replay, simd and camera for "
+                "the star sensor)");
         }
     }
-    if (!any_modbus && !replay) {
+    if (!any_modbus && !replay && !remote_sensor && !camera) {
         // Every device is on "sim": they share one world.
         auto [profile, sim] = configuredSim(config, choice);
         sim.clock = clockModeOf(choice.clock);
@@ -205,7 +216,7 @@ hal::Bench makeConfiguredBench(const BenchConfig &config, const BenchChoice &cho
         bench.description = simDescription(profile, sim) + ", configured by " + config.source;
         return bench;
     }
-    // Modbus devices are real instruments: the whole bench runs on the wall clock, and
+    // Modbus devices and a simd star sensor are real instruments: the whole bench runs on the wall clock, and
     // the devices left on "sim" come from a world on the real-time clock.
     hal::Bench bench;
     std::string sim_part;
@@ -228,6 +239,37 @@ hal::Bench makeConfiguredBench(const BenchConfig &config, const BenchChoice &cho
             bench.star_sensor = hal::openReplaySensor(path.toStdString());
         } catch (const std::exception &e) {
             throw std::invalid_argument(config.source + ": devices.star_sensor: " + e.what());
+        }
+    }
+    if (remote_sensor) {
+        // The simulated sensor of a starbench-simd, stamped over to this bench's clock.
+        hal::remote::RemoteSensorConfig link;
+        link.host = remote_sensor->address;
+        link.port = remote_sensor->port;
+        link.response_timeout = std::chrono::milliseconds(remote_sensor->timeout_ms);
+        link.connect_timeout = std::chrono::milliseconds(remote_sensor->connect_timeout_ms);
+        link.clock = bench.clock;
+        try {
+            bench.star_sensor = hal::remote::makeRemoteStarSensor(link);
+        } catch (const std::exception &e) {
+            throw std::runtime_error(config.source + ": devices.star_sensor: " + e.what());
+        }
+    }
+    if (camera) {
+        // A live camera runs on the wall clock like the rest; a relative file or
+        // sequence path starts at the bench file's folder.
+        hal::CameraConfig camera_config = camera->camera;
+        const QString source = QString::fromStdString(camera_config.source);
+        const bool file_source =
+            camera_config.api == hal::CameraApi::Images || camera_config.api == hal::CameraApi::Ffmpeg;
+        if (file_source && !config.directory.empty() && !source.isEmpty() && !QDir::isAbsolutePath(source))
+            camera_config.source = QDir(QString::fromStdString(config.directory)).filePath(source).toStdString();
+        try {
+            bench.star_sensor = hal::openCameraSensor(camera_config, bench.clock);
+        } catch (const std::invalid_argument &e) {
+            throw std::invalid_argument(config.source + ": devices.star_sensor: " + e.what());
+        } catch (const std::exception &e) {
+            throw std::runtime_error(config.source + ": devices.star_sensor: " + e.what());
         }
     }
     bench.description = mixedDescription(config, sim_part);

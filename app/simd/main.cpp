@@ -1,4 +1,5 @@
-// starbench-simd: the simulated instruments over Modbus TCP (docs/MODBUS.md).
+// starbench-simd: the simulated instruments over Modbus TCP (docs/MODBUS.md) and the
+// simulated star sensor over the star-sensor protocol (docs/SENSOR_PROTOCOL.md).
 #include "app/simd/simd.h"
 
 #include <iostream>

@@ -17,6 +17,9 @@ public:
     {
     }
     hal::sim::SimWorld &world() { return *world_; }
+    // The world itself, for the devices that outlive a request (the star sensor's server
+    // keeps it while a capture runs, even across a reset).
+    std::shared_ptr<hal::sim::SimWorld> shared() const { return world_; }
     const hal::sim::SimConfig &config() const { return config_; }
     void reset() { world_ = std::make_shared<hal::sim::SimWorld>(config_); }
 

@@ -5,10 +5,13 @@
 #include "app/simd/simd_options.h"
 #include "hal/modbus/modbus_backends.h"
 #include "hal/modbus/modbus_server.h"
+#include "hal/remote/sensor_server.h"
+#include "hal/sim/sim_devices.h"
 #include "hal/sim/sim_profile.h"
 
 #include <QFile>
 #include <csignal>
+#include <memory>
 #include <stdexcept>
 
 namespace starbench::simd {
@@ -46,9 +49,10 @@ hal::sim::SimConfig loadConfig(const SimdOptions &o)
 // What the control port can change, and how.
 class Controller {
 public:
-    Controller(hal::modbus::ModbusTcpServer &server, SimdWorld &world, TurntableUnit &turntable,
-               std::vector<SimUnit *> units, SimdFaults faults)
-        : server_(server), world_(world), turntable_(turntable), units_(std::move(units)), faults_(faults)
+    Controller(hal::modbus::ModbusTcpServer &server, hal::remote::SensorServer &sensor_server, SimdWorld &world,
+               TurntableUnit &turntable, std::vector<SimUnit *> units, SimdFaults faults)
+        : server_(server), sensor_server_(sensor_server), world_(world), turntable_(turntable),
+          units_(std::move(units)), faults_(faults)
     {
         apply();
     }
@@ -96,15 +100,31 @@ private:
     void apply()
     {
         server_.setFaults(faults_.server);
+        sensor_server_.setFaults(faults_.sensor);
         turntable_.setFrozen(faults_.freeze_turntable);
     }
 
     hal::modbus::ModbusTcpServer &server_;
+    hal::remote::SensorServer &sensor_server_;
     SimdWorld &world_;
     TurntableUnit &turntable_;
     std::vector<SimUnit *> units_;
     SimdFaults faults_;
 };
+
+// The star-sensor server on --sensor-port, or next to the Modbus port; when that one is
+// taken and no port was asked for, on a free one.
+std::unique_ptr<hal::remote::SensorServer> openSensorServer(const SimdOptions &options,
+                                                            const hal::remote::SensorServer::SensorSource &source)
+{
+    try {
+        return std::make_unique<hal::remote::SensorServer>(options.address, sensorPortOf(options), source);
+    } catch (const hal::remote::SensorServerBindError &) {
+        if (options.sensor_port >= 0 || sensorPortOf(options) == 0)
+            throw;
+    }
+    return std::make_unique<hal::remote::SensorServer>(options.address, 0, source);
+}
 
 } // namespace
 
@@ -131,7 +151,20 @@ int runSimd(const std::vector<std::string> &args, std::ostream &out, std::ostrea
         server.addUnit(options.turntable_unit, turntable);
         server.addUnit(options.star_simulator_unit, star_simulator);
         server.addUnit(options.environment_unit, environment);
-        Controller controller(server, world, turntable, {&turntable, &star_simulator, &environment}, options.faults);
+        // The star sensor of the same world: the remote sensor sees the remote table. Each
+        // request takes the world current at that moment (a reset replaces it).
+        const hal::remote::SensorServer::SensorSource source = [&world, &server] {
+            std::shared_ptr<hal::sim::SimWorld> current;
+            {
+                std::lock_guard lock(server.unitMutex());
+                current = world.shared();
+            }
+            return hal::remote::SensorServer::Served{std::make_shared<hal::sim::SimStarSensor>(current),
+                                                     std::make_shared<hal::sim::SimClockDevice>(current)};
+        };
+        const std::unique_ptr<hal::remote::SensorServer> sensor_server = openSensorServer(options, source);
+        Controller controller(server, *sensor_server, world, turntable, {&turntable, &star_simulator, &environment},
+                              options.faults);
         ControlChannel control(options.address, options.control_port,
                                [&](const std::string &line) { return controller.handle(line); });
 
@@ -140,6 +173,8 @@ int runSimd(const std::vector<std::string> &args, std::ostream &out, std::ostrea
             << options.star_simulator_unit << ", environment monitor " << options.environment_unit << "\n"
             << "starbench-simd: faults: " << options.faults.describe() << "\n"
             << "starbench-simd: control on " << options.address << ":" << control.port() << "\n"
+            << "starbench-simd: serving star-sensor on " << sensor_server->address() << ":" << sensor_server->port()
+            << "\n"
             << "starbench-simd: serving modbus-tcp on " << server.address() << ":" << server.port() << std::endl;
         server.run([] { return g_stop_requested != 0; });
         out << "starbench-simd: stopped" << std::endl;
@@ -148,6 +183,9 @@ int runSimd(const std::vector<std::string> &args, std::ostream &out, std::ostrea
         err << "starbench-simd: " << e.what() << std::endl;
         return 2;
     } catch (const hal::modbus::ServerBindError &e) {
+        err << "starbench-simd: " << e.what() << std::endl;
+        return 2;
+    } catch (const hal::remote::SensorServerBindError &e) {
         err << "starbench-simd: " << e.what() << std::endl;
         return 2;
     } catch (const std::exception &e) {

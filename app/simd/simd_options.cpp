@@ -29,7 +29,8 @@ bool flagValue(std::string_view name, std::string_view value, bool has_value)
 
 std::string SimdFaults::describe() const
 {
-    return server.describe() + " freeze-turntable=" + (freeze_turntable ? "1" : "0");
+    return server.describe() + " freeze-turntable=" + (freeze_turntable ? "1" : "0")
+           + (sensor.any() ? " " + sensor.describe() : "");
 }
 
 void applyFaultSpec(SimdFaults &faults, std::string_view spec)
@@ -53,6 +54,12 @@ void applyFaultSpec(SimdFaults &faults, std::string_view spec)
     } else if (name == "drop-after") {
         needValue();
         faults.server.drop_after = integerIn(value, 0, 1000000, "fault drop-after");
+    } else if (name == "sensor-delay-ms") {
+        needValue();
+        faults.sensor.delay_ms = integerIn(value, 0, 60000, "fault sensor-delay-ms");
+    } else if (name == "sensor-drop-after") {
+        needValue();
+        faults.sensor.drop_after = integerIn(value, 0, 1000000, "fault sensor-drop-after");
     } else if (name == "freeze-turntable") {
         faults.freeze_turntable = flagValue(name, value, has_value);
     } else if (name == "corrupt") {
@@ -60,7 +67,7 @@ void applyFaultSpec(SimdFaults &faults, std::string_view spec)
     } else {
         throw std::invalid_argument("unknown fault \"" + std::string(spec)
                                     + "\" (expected delay-ms=N, exception=CODE, drop-after=N, freeze-turntable, "
-                                      "corrupt or none)");
+                                      "corrupt, sensor-delay-ms=N, sensor-drop-after=N or none)");
     }
 }
 
@@ -80,6 +87,8 @@ SimdOptions parseSimdOptions(const std::vector<std::string> &args)
             o.address = value();
         else if (arg == "--port")
             o.port = integerIn(value(), 0, 65535, "--port");
+        else if (arg == "--sensor-port")
+            o.sensor_port = integerIn(value(), 0, 65535, "--sensor-port");
         else if (arg == "--control-port")
             o.control_port = integerIn(value(), 0, 65535, "--control-port");
         else if (arg == "--profile")
@@ -103,18 +112,27 @@ SimdOptions parseSimdOptions(const std::vector<std::string> &args)
     return o;
 }
 
+int sensorPortOf(const SimdOptions &options)
+{
+    if (options.sensor_port >= 0)
+        return options.sensor_port;
+    return options.port == 0 || options.port >= 65535 ? 0 : options.port + 1;
+}
+
 std::string simdUsage()
 {
     return "usage: starbench-simd [options]\n"
            "Serves the simulated turntable, star simulator and environment monitor over Modbus TCP\n"
-           "(register maps: docs/MODBUS.md), on the real-time clock.\n"
+           "(register maps: docs/MODBUS.md) and the simulated star sensor over the star-sensor\n"
+           "protocol (docs/SENSOR_PROTOCOL.md), all from one world on the real-time clock.\n"
            "  --address A             IPv4 address to listen on (default 127.0.0.1)\n"
            "  --port P                Modbus TCP port (default 1502; 0 picks a free one)\n"
+           "  --sensor-port P         star-sensor port (default: the Modbus port + 1; 0 picks a free one)\n"
            "  --control-port P        line-protocol control port (default 0: a free one)\n"
            "  --profile NAME|FILE     simulator profile (default \"default\")\n"
            "  --set KEY=VALUE         override a profile key (repeatable)\n"
            "  --fault SPEC            delay-ms=N | exception=CODE | drop-after=N | freeze-turntable | corrupt\n"
-           "                          | none (repeatable)\n"
+           "                          | sensor-delay-ms=N | sensor-drop-after=N | none (repeatable)\n"
            "  --turntable-unit N      unit identifier of the turntable (default 1)\n"
            "  --star-simulator-unit N unit identifier of the star simulator (default 2)\n"
            "  --environment-unit N    unit identifier of the environment monitor (default 3)\n"

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "hal/modbus/modbus_server.h"
+#include "hal/remote/sensor_server.h"
 
 #include <string>
 #include <string_view>
@@ -8,23 +9,28 @@
 
 namespace starbench::simd {
 
-// The failures starbench-simd injects: the server's (delay, exception, dropped
-// connections, corrupt replies) and the simulated turntable's freeze.
+// The failures starbench-simd injects: the Modbus server's (delay, exception, dropped
+// connections, corrupt replies), the simulated turntable's freeze and the star-sensor
+// link's (delay, dropped connections).
 struct SimdFaults {
     hal::modbus::ServerFaults server;
     bool freeze_turntable = false;
-    std::string describe() const;  // "delay-ms=0 exception=0 drop-after=0 corrupt=0 freeze-turntable=0"
+    hal::remote::SensorLinkFaults sensor;
+    // "delay-ms=0 exception=0 drop-after=0 corrupt=0 freeze-turntable=0", and
+    // " sensor-delay-ms=N sensor-drop-after=N" when a sensor-link fault is set.
+    std::string describe() const;
 };
 
 // Applies one fault specification: delay-ms=N, exception=CODE, drop-after=N,
-// freeze-turntable[=0|1], corrupt[=0|1], or none (clears them all). Throws
-// std::invalid_argument naming the specification.
+// freeze-turntable[=0|1], corrupt[=0|1], sensor-delay-ms=N, sensor-drop-after=N, or
+// none (clears them all). Throws std::invalid_argument naming the specification.
 void applyFaultSpec(SimdFaults &faults, std::string_view spec);
 
 struct SimdOptions {
     std::string address = "127.0.0.1";
     int port = 1502;          // 0: a free port
     int control_port = 0;     // the line-protocol control port; 0: a free port
+    int sensor_port = -1;     // the star-sensor port; 0: a free port; -1: next to `port` (a free one when `port` is 0)
     std::string profile = "default";  // a shipped simulator profile or a JSON file
     std::vector<std::string> overrides;  // "dotted.key=value"
     SimdFaults faults;
@@ -37,6 +43,9 @@ struct SimdOptions {
 // Parses the command line (argv[0] excluded). Throws std::invalid_argument naming the
 // option that is wrong.
 SimdOptions parseSimdOptions(const std::vector<std::string> &args);
+// The star-sensor port to listen on: --sensor-port, else the Modbus port + 1 (0 when
+// that is 0 or past 65535).
+int sensorPortOf(const SimdOptions &options);
 std::string simdUsage();
 
 } // namespace starbench::simd

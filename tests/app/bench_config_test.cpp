@@ -100,6 +100,22 @@ private slots:
                            "environment": {"backend": "sim"}})"),
             "bench.json");
         QCOMPARE(std::get<SimdBackend>(simd.star_sensor).port, 7001);
+        QCOMPARE(std::get<SimdBackend>(simd.star_sensor).timeout_ms, 2000);
+        const BenchConfig tuned = parseBenchConfig(
+            withDevices(R"({"turntable": {"backend": "sim"}, "star_simulator": {"backend": "sim"},
+                           "star_sensor": {"backend": "simd", "host": "10.0.0.5", "port": 7002, "timeout_ms": 300},
+                           "environment": {"backend": "sim"}})"),
+            "bench.json");
+        QCOMPARE(QString::fromStdString(std::get<SimdBackend>(tuned.star_sensor).address), QStringLiteral("10.0.0.5"));
+        QCOMPARE(std::get<SimdBackend>(tuned.star_sensor).timeout_ms, 300);
+        const QString bad_timeout = QString::fromStdString(errorOf([] {
+            parseBenchConfig(withDevices(R"({"turntable": {"backend": "sim"}, "star_simulator": {"backend": "sim"},
+                                            "star_sensor": {"backend": "simd", "host": "h", "port": 1, "timeout_ms": 0},
+                                            "environment": {"backend": "sim"}})"),
+                             "bench.json");
+        }));
+        QVERIFY2(bad_timeout.contains(QStringLiteral("bench.json: devices.star_sensor.timeout_ms: 0 is outside 1 .. 600000")),
+                 qPrintable(bad_timeout));
     }
 
     void malformedFilesNameTheField_data()
@@ -277,9 +293,14 @@ private slots:
                            "environment": {"backend": "sim"}})"));
         BenchChoice choice;
         choice.configuration = path.toStdString();
-        const QString error = QString::fromStdString(errorOf([&] { makeBench(choice); }));
-        QVERIFY2(error.contains(path + QStringLiteral(": devices.star_sensor: backend \"simd\" is not available "
-                                                      "in this build")),
+        QString error;
+        try {
+            makeBench(choice);
+        } catch (const std::runtime_error &e) {  // unreachable: a runtime_error, as for a Modbus device
+            error = QString::fromUtf8(e.what());
+        }
+        // A simd star sensor that is not there is named with the device and its address.
+        QVERIFY2(error.contains(path + QStringLiteral(": devices.star_sensor: star sensor at 127.0.0.1:1600: cannot connect")),
                  qPrintable(error));
         // A replay directory that is not there is named with the device.
         const QString replay = writeFile(

@@ -1,6 +1,7 @@
 // Runs the real starbench executable on a bench whose turntable, star simulator and
 // environment monitor are served over Modbus TCP by a starbench-simd process the test
-// starts on a free port; the star sensor stays simulated locally.
+// starts on a free port; the star sensor stays simulated locally, or is simd's own over
+// the star-sensor protocol.
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -101,6 +102,28 @@ QString writeBench(const QTemporaryDir &dir, int port,
     return path;
 }
 
+// The whole bench on the simd: its three Modbus instruments and its star sensor, served on
+// `sensor_port` over the star-sensor protocol; written to `dir`, returns its path.
+QString writeWholeSimdBench(const QTemporaryDir &dir, int port, int sensor_port)
+{
+    const QJsonObject devices{
+        {QStringLiteral("turntable"), modbusEntry(port, 1, QStringLiteral("turntable-sim"))},
+        {QStringLiteral("star_simulator"), modbusEntry(port, 2, QStringLiteral("star-simulator-sim"))},
+        {QStringLiteral("star_sensor"), QJsonObject{{QStringLiteral("backend"), QStringLiteral("simd")},
+                                                    {QStringLiteral("host"), QStringLiteral("127.0.0.1")},
+                                                    {QStringLiteral("port"), sensor_port},
+                                                    {QStringLiteral("timeout_ms"), 5000}}},
+        {QStringLiteral("environment"), modbusEntry(port, 3, QStringLiteral("environment-sim"))}};
+    const QJsonObject bench{{QStringLiteral("schema"), QStringLiteral("starbench.bench")},
+                            {QStringLiteral("version"), 1},
+                            {QStringLiteral("devices"), devices}};
+    const QString path = dir.filePath(QStringLiteral("simd-bench.json"));
+    QFile file(path);
+    if (file.open(QIODevice::WriteOnly))
+        file.write(QJsonDocument(bench).toJson());
+    return path;
+}
+
 QStringList planArgs(const QString &bench_path)
 {
     return {QStringLiteral("plan"),      QStringLiteral("te-single"), QStringLiteral("--bench"), bench_path,
@@ -162,6 +185,28 @@ private slots:
         QVERIFY2(r.err.contains(QStringLiteral("connect")) || r.err.contains(QStringLiteral("refused")),
                  qPrintable(r.err));
         QVERIFY2(r.err.contains(QStringLiteral("127.0.0.1:%1").arg(port)), qPrintable(r.err));
+    }
+
+    // With the star sensor on the same simd the run measures the remote table: a small
+    // te-single runs on the wall clock, closes its session and the session verifies.
+    void aTeSingleRunOnTheWholeSimdBenchFinishesAndVerifies()
+    {
+        Simd simd({QStringLiteral("--sensor-port"), QStringLiteral("0")});
+        QVERIFY2(simd.port() > 0, qPrintable(simd.output()));
+        const QRegularExpressionMatch m =
+            QRegularExpression(QStringLiteral("serving star-sensor on [0-9.]+:([0-9]+)\n")).match(simd.output());
+        QVERIFY2(m.hasMatch(), qPrintable(simd.output()));
+        QTemporaryDir dir;
+        const QString session = dir.filePath(QStringLiteral("remote.starbench"));
+        const Result r = runStarbench(
+            {QStringLiteral("run"), QStringLiteral("te-single"), QStringLiteral("--bench"),
+             writeWholeSimdBench(dir, simd.port(), m.captured(1).toInt()), QStringLiteral("--param"),
+             QStringLiteral("te_single.positions=3"), QStringLiteral("--param"), QStringLiteral("te_single.captures=3"),
+             QStringLiteral("--param"), QStringLiteral("te_single.field_fraction=0.2"), QStringLiteral("--out"), session});
+        QVERIFY2(r.exit_code == 0, qPrintable(r.err + r.out));
+        QVERIFY2(r.out.contains(QStringLiteral("TE single star")), qPrintable(r.out));
+        const Result v = runStarbench({QStringLiteral("verify"), session});
+        QVERIFY2(v.exit_code == 0, qPrintable(v.err + v.out));
     }
 
     void anUnknownRegisterMapIsRefusedNamingTheField()

@@ -1,0 +1,4 @@
+# The session reviewer on sessions the real starbench records into a temporary folder.
+starbench_qtest(ui_reviewer_test ui TIMEOUT 180 SOURCES ui/reviewer_test.cpp ui/reviewer_sessions.cpp LIBS ui SQLite::SQLite3)
+target_compile_definitions(ui_reviewer_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
+add_dependencies(ui_reviewer_test starbench)

@@ -1,0 +1,350 @@
+// The session reviewer on sessions recorded by the real starbench executable: the
+// library, its filters, opening a session (figures equal `starbench analyze --json`'s),
+// re-analysis and saving it, a tampered and a garbage file, two sessions side by side
+// and the report export.
+#include "reviewer_sessions.h"
+#include "ui/report/report_format.h"
+#include "ui/reviewer/comparison_view.h"
+#include "ui/reviewer/library_panel.h"
+#include "ui/reviewer/reanalysis_panel.h"
+#include "ui/reviewer/review_plots_panel.h"
+#include "ui/reviewer/reviewer_controller.h"
+#include "ui/reviewer/reviewer_window.h"
+#include "ui/reviewer/session_overview.h"
+#include "ui/reviewer/session_view.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLineEdit>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <cmath>
+
+using namespace starbench;
+using namespace starbench::ui;
+using namespace reviewer_sessions;
+
+class ReviewerTest : public QObject {
+    Q_OBJECT
+
+private:
+    QString path(const char *name) const { return dir_.filePath(QString::fromLatin1(name)); }
+
+    const SessionSummary *listed(ReviewerWindow &w, const char *name) const
+    {
+        const int row = w.controller().library().rowOfPath(path(name));
+        return row < 0 ? nullptr : &w.controller().library().summaryAt(row);
+    }
+
+    // Opens a session in the window and waits until it is read and analysed.
+    static bool openAndWait(ReviewerWindow &w, const QString &file)
+    {
+        QSignalSpy opened(&w.controller(), &ReviewerController::sessionOpened);
+        w.openSessionFile(file);
+        return opened.wait(60000) && w.controller().current() && w.controller().current()->path == file;
+    }
+
+    QTemporaryDir dir_;
+
+private slots:
+    void initTestCase()
+    {
+        QVERIFY(dir_.isValid());
+        const QString error = recordReviewerSessions(dir_.path());
+        QVERIFY2(error.isEmpty(), qPrintable(error));
+    }
+
+    void libraryListsEverySessionWithItsFacts()
+    {
+        ReviewerWindow w(dir_.path());
+        QSignalSpy done(&w.controller().scanner(), &SessionLibraryScanner::finished);
+        QSignalSpy progress(&w.controller().scanner(), &SessionLibraryScanner::progress);
+        QVERIFY(done.wait(60000));
+        QCOMPARE(w.controller().library().rowCount(), 6);
+        QVERIFY(!w.controller().scanner().wasCancelled());
+        QVERIFY(!progress.isEmpty());
+        QCOMPARE(progress.back().at(0).toInt(), 6);  // done of total
+        QCOMPARE(progress.back().at(1).toInt(), 6);
+
+        const SessionSummary *a = listed(w, "a.starbench");
+        QVERIFY(a);
+        QCOMPARE(a->uut_serial, QStringLiteral("SN-A"));
+        QCOMPARE(a->uut_model, QStringLiteral("ST-16"));
+        QCOMPARE(a->operator_name, QStringLiteral("Ada"));
+        QCOMPARE(a->procedure, QStringLiteral("te-single"));
+        QCOMPARE(a->verdict, SessionVerdict::Pass);
+        QCOMPARE(a->integrity, SessionIntegrityState::Verified);
+        QVERIFY(a->created.isValid());
+
+        const SessionSummary *b = listed(w, "b.starbench");
+        QVERIFY(b);
+        QCOMPARE(b->uut_serial, QStringLiteral("SN-B"));
+        QCOMPARE(b->procedure, QStringLiteral("te-static"));
+        QCOMPARE(b->verdict, SessionVerdict::Fail);
+        QVERIFY(b->failed_checks >= 1);
+        const SessionSummary *d = listed(w, "d.starbench");
+        QVERIFY(d);
+        QCOMPARE(d->verdict, SessionVerdict::NoLimits);
+
+        const SessionSummary *garbage = listed(w, "garbage.starbench");
+        QVERIFY(garbage);
+        QCOMPARE(garbage->integrity, SessionIntegrityState::Damaged);
+        QVERIFY2(garbage->problem.contains(QStringLiteral("not a StarBench session")), qPrintable(garbage->problem));
+
+        const SessionSummary *tampered = listed(w, "tampered.starbench");
+        QVERIFY(tampered);
+        QCOMPARE(tampered->integrity, SessionIntegrityState::Tampered);
+        QVERIFY2(tampered->problem.contains(QStringLiteral("digest mismatch")), qPrintable(tampered->problem));
+
+        // The table shows it as such.
+        const QModelIndex integrity = w.controller().library().index(w.controller().library().rowOfPath(path("garbage.starbench")),
+                                                                     SessionLibraryModel::Integrity);
+        QCOMPARE(integrity.data().toString(), QStringLiteral("DAMAGED"));
+    }
+
+    void filtersNarrowTheLibrary()
+    {
+        ReviewerWindow w(dir_.path());
+        QSignalSpy done(&w.controller().scanner(), &SessionLibraryScanner::finished);
+        QVERIFY(done.wait(60000));
+        SessionLibraryFilter &filter = w.controller().filter();
+        const auto shown = [&](const LibraryFilterCriteria &c) {
+            filter.setCriteria(c);
+            return filter.rowCount();
+        };
+        QCOMPARE(shown({}), 6);
+        LibraryFilterCriteria serial;
+        serial.uut_serial = QStringLiteral("sn-b");
+        QCOMPARE(shown(serial), 1);
+        LibraryFilterCriteria procedure;
+        procedure.procedure = QStringLiteral("te-single");
+        QCOMPARE(shown(procedure), 3);  // a, c and the tampered copy of a
+        LibraryFilterCriteria failing;
+        failing.outcome = LibraryFilterCriteria::Outcome::Fail;
+        QCOMPARE(shown(failing), 1);
+        QCOMPARE(filter.index(0, SessionLibraryModel::Serial).data().toString(), QStringLiteral("SN-B"));
+        LibraryFilterCriteria passing;
+        passing.outcome = LibraryFilterCriteria::Outcome::Pass;
+        passing.procedure = QStringLiteral("te-single");
+        QCOMPARE(shown(passing), 3);
+        const QDate today = QDateTime::currentDateTimeUtc().date();
+        LibraryFilterCriteria recent;
+        recent.from = today.addDays(-1);
+        recent.to = today.addDays(1);
+        QCOMPARE(shown(recent), 5);  // every readable session; the garbage file has no date
+        LibraryFilterCriteria future;
+        future.from = today.addDays(2);
+        QCOMPARE(shown(future), 0);
+        LibraryFilterCriteria search;
+        search.search = QStringLiteral("garbage");
+        QCOMPARE(shown(search), 1);
+        search.search = QStringLiteral("ada");  // the operator, case-insensitively
+        QCOMPARE(shown(search), 3);  // a, c and the copy of a
+
+        // Through the panel's search box, as typed.
+        w.library().searchBox().setText(QStringLiteral("te-static"));
+        QCOMPARE(filter.rowCount(), 1);
+    }
+
+    void openingShowsTheFiguresOfAnalyzeJson()
+    {
+        const Outcome analysed = runStarbench({QStringLiteral("analyze"), path("a.starbench"), QStringLiteral("--json")});
+        QVERIFY2(analysed.exit_code == 0, qPrintable(analysed.err));
+        const QJsonArray figures = QJsonDocument::fromJson(analysed.out.toUtf8()).object().value(QStringLiteral("figures")).toArray();
+        QVERIFY(figures.size() >= 4);
+
+        ReviewerWindow w(dir_.path());
+        QVERIFY(openAndWait(w, path("a.starbench")));
+        SessionView &view = w.sessionView();
+        QVERIFY2(view.integrityText().contains(QStringLiteral("Raw data VERIFIED")), qPrintable(view.integrityText()));
+        QCOMPARE(view.overview().fieldText(QStringLiteral("Unit serial")), QStringLiteral("SN-A"));
+        QCOMPARE(view.overview().fieldText(QStringLiteral("Procedure")), QStringLiteral("te-single"));
+
+        ResultsTableModel &results = view.results();
+        QCOMPARE(results.rowCount(), static_cast<int>(figures.size()));
+        for (const QJsonValue &f : figures) {
+            const QJsonObject figure = f.toObject();
+            const std::string quantity = figure.value(QStringLiteral("quantity")).toString().toStdString();
+            const int row = results.rowOf(quantity);
+            QVERIFY2(row >= 0, quantity.c_str());
+            const double expected = figure.value(QStringLiteral("value_arcsec")).toDouble();
+            const double shown = results.index(row, ResultsTableModel::Value).data(ResultsTableModel::kValueRole).toDouble();
+            QVERIFY2(std::abs(shown - expected) <= 1e-12 * std::max(1.0, std::abs(expected)),
+                     qPrintable(QStringLiteral("%1: %2 shown, %3 from analyze").arg(QString::fromStdString(quantity)).arg(shown).arg(expected)));
+            QCOMPARE(results.index(row, ResultsTableModel::Value).data().toString(), formatArcsec(expected));
+            QCOMPARE(results.index(row, ResultsTableModel::Term).data().toString(), figure.value(QStringLiteral("ecss_term")).toString());
+        }
+        QCOMPARE(results.index(results.rowOf("te_single.x"), ResultsTableModel::Verdict).data().toString(), QStringLiteral("PASS"));
+        QCOMPARE(view.storedAnalyses().rowCount(), 1);
+        QCOMPARE(view.storedAnalyses().item(0, 3)->text(), QStringLiteral("all 1 PASS"));
+        QCOMPARE(results.index(results.rowOf("te_single.y"), ResultsTableModel::Verdict).data().toString(), QStringLiteral("no limit"));
+
+        const QStringList plots = view.plots().plotTitles();
+        for (const char *title : {"TE sigma map", "TE sigma per position", "TE centroid scatter", "Lab conditions"})
+            QVERIFY2(plots.contains(QString::fromLatin1(title)), qPrintable(plots.join(QStringLiteral(", "))));
+        QVERIFY2(view.plots().failedPlots().isEmpty(), qPrintable(view.plots().failedPlots().join(QStringLiteral("; "))));
+        QCOMPARE(view.events().rowCount(), queryCount(path("a.starbench"), "SELECT count(*) FROM events"));
+        QCOMPARE(view.environment().rowCount(), queryCount(path("a.starbench"), "SELECT count(*) FROM environment"));
+        QVERIFY(view.environment().rowCount() > 0);
+
+        // The static-pattern session has its own plot, and its failed check.
+        QVERIFY(openAndWait(w, path("b.starbench")));
+        QVERIFY2(view.plots().plotTitles().contains(QStringLiteral("Attitude error series")),
+                 qPrintable(view.plots().plotTitles().join(QStringLiteral(", "))));
+        QVERIFY(!view.plots().plotTitles().contains(QStringLiteral("TE sigma map")));
+        QCOMPARE(view.results().index(view.results().rowOf("te_static.x"), ResultsTableModel::Verdict).data().toString(),
+                 QStringLiteral("FAIL"));
+
+        // And the LSFE session its surfaces, residual map and vectors.
+        QVERIFY(openAndWait(w, path("d.starbench")));
+        for (const char *title : {"LSFE error surface, total", "LSFE error surface, X", "LSFE residual map", "LSFE error vectors"})
+            QVERIFY2(view.plots().plotTitles().contains(QString::fromLatin1(title)),
+                     qPrintable(view.plots().plotTitles().join(QStringLiteral(", "))));
+        QVERIFY2(view.plots().failedPlots().isEmpty(), qPrintable(view.plots().failedPlots().join(QStringLiteral("; "))));
+    }
+
+    void reanalysisAddsAResultThatDiffersWhereItShould()
+    {
+        const QString file = path("c.starbench");
+        const int before = queryCount(file, "SELECT count(*) FROM analyses");
+        QCOMPARE(before, 1);  // the run's own
+        ReviewerWindow w(dir_.path());
+        QVERIFY(openAndWait(w, file));
+        ReanalysisPanel &panel = w.sessionView().reanalysis();
+
+        // A value that is not of the option's type is refused, naming the option.
+        QVERIFY(panel.setOption(QStringLiteral("hsfe.trend_order"), QStringLiteral("banana")));
+        panel.startReanalysis();
+        QVERIFY2(panel.statusText().contains(QStringLiteral("hsfe.trend_order")), qPrintable(panel.statusText()));
+        panel.resetOptions();
+
+        QVERIFY(panel.setOption(QStringLiteral("te.equivalent_stars"), QStringLiteral("4")));
+        QSignalSpy reanalysed(&w.controller(), &ReviewerController::reanalysed);
+        panel.startReanalysis();
+        QVERIFY(reanalysed.wait(60000));
+        const std::vector<FigureComparisonRow> &rows = w.controller().reanalysisComparison();
+        const auto row = [&rows](const char *quantity) -> const FigureComparisonRow * {
+            for (const FigureComparisonRow &r : rows)
+                if (r.quantity == quantity)
+                    return &r;
+            return nullptr;
+        };
+        // Formula 13 divides by sqrt(N): from 13 to 4 stars the equivalent TE grows by sqrt(13/4).
+        const FigureComparisonRow *equivalent = row("te_equivalent.x");
+        QVERIFY(equivalent && equivalent->ratio);
+        QVERIFY2(std::abs(*equivalent->ratio - std::sqrt(13.0 / 4.0)) < 1e-9, qPrintable(QString::number(*equivalent->ratio)));
+        const FigureComparisonRow *single = row("te_single.x");
+        QVERIFY(single && single->difference_arcsec);
+        QCOMPARE(*single->difference_arcsec, 0.0);
+        const std::vector<std::string> differing = differingQuantities(rows);
+        QCOMPARE(differing.size(), std::size_t{2});  // te_equivalent.x and .y
+        QCOMPARE(panel.comparison().rowCount(), static_cast<int>(rows.size()));
+
+        QSignalSpy saved(&w.controller(), &ReviewerController::reanalysisSaved);
+        panel.saveResult();
+        QVERIFY(saved.wait(60000));
+        QCOMPARE(queryCount(file, "SELECT count(*) FROM analyses"), before + 1);
+        QCOMPARE(w.controller().current()->analyses.size(), std::size_t(before + 1));
+        QVERIFY(w.controller().current()->analyses.back().options_json.find("\"te.equivalent_stars\":\"4\"") != std::string::npos);
+        QCOMPARE(w.sessionView().storedAnalyses().rowCount(), before + 1);
+        // The raw data is untouched: the session still verifies.
+        const Outcome verified = runStarbench({QStringLiteral("verify"), file});
+        QVERIFY2(verified.exit_code == 0, qPrintable(verified.err));
+    }
+
+    void tamperedCopyShowsTheIntegrityError()
+    {
+        ReviewerWindow w(dir_.path());
+        QVERIFY(openAndWait(w, path("tampered.starbench")));
+        const QString banner = w.sessionView().integrityText();
+        QVERIFY2(banner.contains(QStringLiteral("NOT VERIFIED")) && banner.contains(QStringLiteral("digest mismatch")),
+                 qPrintable(banner));
+        QVERIFY(!w.controller().current()->trustworthy());
+        ResultsTableModel &results = w.sessionView().results();
+        QVERIFY(results.rowCount() > 0);
+        QVERIFY2(results.index(0, ResultsTableModel::Value).data().toString().contains(QStringLiteral("unverified")),
+                 qPrintable(results.index(0, ResultsTableModel::Value).data().toString()));
+        QCOMPARE(results.index(results.rowOf("te_single.x"), ResultsTableModel::Verdict).data().toString(),
+                 QStringLiteral("PASS (unverified)"));
+        QVERIFY2(w.lastMessage().contains(QStringLiteral("integrity check FAILED")), qPrintable(w.lastMessage()));
+
+        // No result is added to data that failed its check.
+        QSignalSpy reanalysed(&w.controller(), &ReviewerController::reanalysed);
+        QVERIFY(w.controller().reanalyse({{"te.equivalent_stars", "5"}}));
+        QVERIFY(reanalysed.wait(60000));
+        QSignalSpy refused(&w.controller(), &ReviewerController::saveFailed);
+        QVERIFY(w.controller().saveReanalysis());
+        QVERIFY(refused.wait(60000));
+        QVERIFY2(refused.front().front().toString().contains(QStringLiteral("integrity")), qPrintable(refused.front().front().toString()));
+        QCOMPARE(queryCount(path("tampered.starbench"), "SELECT count(*) FROM analyses"), 1);
+    }
+
+    void garbageFileIsReportedNotOpened()
+    {
+        ReviewerWindow w(dir_.path());
+        QSignalSpy failed(&w.controller(), &ReviewerController::openFailed);
+        w.openSessionFile(path("garbage.starbench"));
+        QVERIFY(failed.wait(30000));
+        QVERIFY(!w.controller().current());
+        QVERIFY2(w.lastMessage().contains(QStringLiteral("not a StarBench session")), qPrintable(w.lastMessage()));
+        QVERIFY(!w.exportReport(path("nothing.html")));
+        QVERIFY(!QFile::exists(path("nothing.html")));
+    }
+
+    void sideBySideShowsBoth()
+    {
+        ReviewerWindow w(dir_.path());
+        QSignalSpy ready(&w.controller(), &ReviewerController::comparisonReady);
+        w.compareSessionFiles(path("a.starbench"), path("c.starbench"));
+        QVERIFY(ready.wait(60000));
+        const auto a = w.controller().comparedA();
+        const auto c = w.controller().comparedB();
+        QVERIFY(a && c && a->result && c->result);
+        const double a_x = resultFigures(*a->result).front().value_arcsec;
+        const double c_x = resultFigures(*c->result).front().value_arcsec;
+        FigureComparisonModel &table = w.comparisonView().comparison();
+        QCOMPARE(table.rowCount(), static_cast<int>(resultFigures(*a->result).size()));
+        QCOMPARE(table.index(0, FigureComparisonModel::A).data(FigureComparisonModel::kValueRole).toDouble(), a_x);
+        QCOMPARE(table.index(0, FigureComparisonModel::B).data(FigureComparisonModel::kValueRole).toDouble(), c_x);
+        QCOMPARE(table.index(0, FigureComparisonModel::Difference).data(FigureComparisonModel::kValueRole).toDouble(), c_x - a_x);
+        QCOMPARE(table.index(0, FigureComparisonModel::Ratio).data(FigureComparisonModel::kValueRole).toDouble(), c_x / a_x);
+        QVERIFY(a_x != c_x);  // two recordings, two noise draws
+        QVERIFY(w.comparisonView().sideText(0).contains(QStringLiteral("a.starbench")));
+        QVERIFY(w.comparisonView().sideText(1).contains(QStringLiteral("c.starbench")));
+
+        // Two procedures: each side's figures, the other side empty.
+        w.compareSessionFiles(path("a.starbench"), path("b.starbench"));
+        QVERIFY(ready.wait(60000));
+        bool a_only = false, b_only = false;
+        for (const FigureComparisonRow &r : w.controller().comparison()) {
+            a_only = a_only || (r.quantity == "te_single.x" && r.a_arcsec && !r.b_arcsec);
+            b_only = b_only || (r.quantity == "te_static.x" && !r.a_arcsec && r.b_arcsec);
+        }
+        QVERIFY(a_only && b_only);
+        QVERIFY2(w.comparisonView().statusText().contains(QStringLiteral("Different procedures")),
+                 qPrintable(w.comparisonView().statusText()));
+    }
+
+    void reportExportWritesHtml()
+    {
+        ReviewerWindow w(dir_.path());
+        QVERIFY(openAndWait(w, path("a.starbench")));
+        const QString html = path("review.html");
+        QVERIFY2(w.exportReport(html), qPrintable(w.lastMessage()));
+        QFile file(html);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QString text = QString::fromUtf8(file.readAll());
+        QVERIFY(text.size() > 10000);
+        QVERIFY(text.contains(QStringLiteral("SN-A")));
+        QVERIFY(text.contains(QStringLiteral("Raw data VERIFIED")));
+        QVERIFY(text.contains(formatArcsec(resultFigures(*w.controller().current()->result).front().value_arcsec)));
+    }
+};
+
+QTEST_MAIN(ReviewerTest)
+#include "reviewer_test.moc"

@@ -1,0 +1,134 @@
+#include "ui/reviewer/library_panel.h"
+
+#include "ui/reviewer/reviewer_controller.h"
+
+#include <QCheckBox>
+#include <algorithm>
+#include <QComboBox>
+#include <QDateEdit>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QTableView>
+#include <QVBoxLayout>
+
+namespace starbench::ui {
+
+LibraryPanel::LibraryPanel(ReviewerController &controller, QWidget *parent) : QWidget(parent), controller_(controller)
+{
+    auto *layout = new QVBoxLayout(this);
+    auto *top = new QHBoxLayout;
+    folder_ = new QLabel(this);
+    folder_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    auto *rescan = new QPushButton(tr("Rescan"), this);
+    top->addWidget(folder_, 1);
+    top->addWidget(rescan);
+    layout->addLayout(top);
+
+    auto *filters = new QGridLayout;
+    search_ = new QLineEdit(this);
+    search_->setPlaceholderText(tr("Search file, serial, model, procedure, operator"));
+    search_->setClearButtonEnabled(true);
+    serial_ = new QLineEdit(this);
+    serial_->setPlaceholderText(tr("Unit serial"));
+    procedure_ = new QComboBox(this);
+    procedure_->addItem(tr("Any procedure"), QString());
+    for (const char *p : {"te-single", "te-static", "hsfe", "lsfe", "acceptance"})
+        procedure_->addItem(QString::fromLatin1(p), QString::fromLatin1(p));
+    outcome_ = new QComboBox(this);
+    outcome_->addItem(tr("Pass or fail"), static_cast<int>(LibraryFilterCriteria::Outcome::Any));
+    outcome_->addItem(tr("PASS only"), static_cast<int>(LibraryFilterCriteria::Outcome::Pass));
+    outcome_->addItem(tr("FAIL only"), static_cast<int>(LibraryFilterCriteria::Outcome::Fail));
+    use_dates_ = new QCheckBox(tr("From"), this);
+    from_ = new QDateEdit(QDate::currentDate().addMonths(-1), this);
+    to_ = new QDateEdit(QDate::currentDate(), this);
+    for (QDateEdit *d : {from_, to_}) {
+        d->setCalendarPopup(true);
+        d->setDisplayFormat(QStringLiteral("yyyy-MM-dd"));
+    }
+    filters->addWidget(search_, 0, 0, 1, 4);
+    filters->addWidget(serial_, 1, 0);
+    filters->addWidget(procedure_, 1, 1);
+    filters->addWidget(outcome_, 1, 2, 1, 2);
+    filters->addWidget(use_dates_, 2, 0);
+    filters->addWidget(from_, 2, 1);
+    filters->addWidget(new QLabel(tr("to"), this), 2, 2);
+    filters->addWidget(to_, 2, 3);
+    layout->addLayout(filters);
+
+    auto *scan = new QHBoxLayout;
+    progress_ = new QProgressBar(this);
+    cancel_ = new QPushButton(tr("Cancel"), this);
+    count_ = new QLabel(this);
+    scan->addWidget(progress_, 1);
+    scan->addWidget(cancel_);
+    scan->addWidget(count_);
+    layout->addLayout(scan);
+
+    table_ = new QTableView(this);
+    table_->setObjectName(QStringLiteral("libraryTable"));
+    table_->setModel(&controller_.filter());
+    table_->setSortingEnabled(true);
+    table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table_->horizontalHeader()->setStretchLastSection(true);
+    table_->verticalHeader()->setVisible(false);
+    layout->addWidget(table_, 1);
+
+    folder_->setText(controller_.sessionsFolder());
+    connect(rescan, &QPushButton::clicked, this, [this] {
+        folder_->setText(controller_.sessionsFolder());
+        controller_.rescan();
+    });
+    connect(cancel_, &QPushButton::clicked, &controller_.scanner(), &SessionLibraryScanner::cancel);
+    connect(&controller_.scanner(), &SessionLibraryScanner::progress, this, [this](int done, int total) {
+        progress_->setRange(0, std::max(total, 1));
+        progress_->setValue(done);
+        cancel_->setEnabled(true);
+    });
+    connect(&controller_.scanner(), &SessionLibraryScanner::finished, this, [this] {
+        cancel_->setEnabled(false);
+        count_->setText(controller_.scanner().wasCancelled() ? tr("%1 sessions (scan cancelled)").arg(controller_.library().rowCount())
+                                                             : tr("%1 sessions").arg(controller_.library().rowCount()));
+    });
+    connect(&controller_.scanner(), &SessionLibraryScanner::scanFailed, count_, &QLabel::setText);
+    connect(search_, &QLineEdit::textChanged, this, &LibraryPanel::applyFilter);
+    connect(serial_, &QLineEdit::textChanged, this, &LibraryPanel::applyFilter);
+    connect(procedure_, &QComboBox::currentIndexChanged, this, &LibraryPanel::applyFilter);
+    connect(outcome_, &QComboBox::currentIndexChanged, this, &LibraryPanel::applyFilter);
+    connect(use_dates_, &QCheckBox::toggled, this, &LibraryPanel::applyFilter);
+    connect(from_, &QDateEdit::dateChanged, this, &LibraryPanel::applyFilter);
+    connect(to_, &QDateEdit::dateChanged, this, &LibraryPanel::applyFilter);
+    connect(table_, &QTableView::activated, this, [this](const QModelIndex &index) {
+        emit openRequested(index.data(SessionLibraryModel::kPathRole).toString());
+    });
+    cancel_->setEnabled(false);
+}
+
+QStringList LibraryPanel::selectedPaths() const
+{
+    QStringList paths;
+    for (const QModelIndex &index : table_->selectionModel()->selectedRows())
+        paths.push_back(index.data(SessionLibraryModel::kPathRole).toString());
+    return paths;
+}
+
+void LibraryPanel::applyFilter()
+{
+    LibraryFilterCriteria c;
+    c.search = search_->text();
+    c.uut_serial = serial_->text();
+    c.procedure = procedure_->currentData().toString();
+    c.outcome = static_cast<LibraryFilterCriteria::Outcome>(outcome_->currentData().toInt());
+    if (use_dates_->isChecked()) {
+        c.from = from_->date();
+        c.to = to_->date();
+    }
+    controller_.filter().setCriteria(c);
+}
+
+} // namespace starbench::ui

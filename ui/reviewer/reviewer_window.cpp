@@ -1,0 +1,150 @@
+#include "ui/reviewer/reviewer_window.h"
+
+#include "ui/reviewer/comparison_view.h"
+#include "ui/reviewer/library_panel.h"
+#include "ui/reviewer/reviewer_controller.h"
+#include "ui/reviewer/session_view.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QFileDialog>
+#include <QMenuBar>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QTabWidget>
+
+namespace starbench::ui {
+
+ReviewerWindow::ReviewerWindow(const QString &sessions_folder, QWidget *parent)
+    : QMainWindow(parent), controller_(new ReviewerController(sessions_folder, this))
+{
+    setWindowTitle(tr("StarBench session reviewer"));
+    auto *splitter = new QSplitter(Qt::Horizontal, this);
+    library_ = new LibraryPanel(*controller_, splitter);
+    tabs_ = new QTabWidget(splitter);
+    session_view_ = new SessionView(*controller_, tabs_);
+    comparison_view_ = new ComparisonView(*controller_, tabs_);
+    tabs_->addTab(session_view_, tr("Session"));
+    tabs_->addTab(comparison_view_, tr("Side by side"));
+    splitter->setStretchFactor(1, 2);
+    setCentralWidget(splitter);
+    buildMenus();
+    resize(1400, 900);
+
+    connect(library_, &LibraryPanel::openRequested, this, &ReviewerWindow::openSessionFile);
+    connect(controller_, &ReviewerController::sessionOpened, this, [this] {
+        tabs_->setCurrentWidget(session_view_);
+        const auto s = controller_->current();
+        if (s->trustworthy())
+            showMessage(tr("Opened %1").arg(s->path));
+        else if (!s->integrity.closed)
+            showMessage(tr("Opened %1 — the session is open (no digest yet)").arg(s->path));
+        else
+            showMessage(tr("Opened %1 — integrity check FAILED").arg(s->path));
+    });
+    connect(controller_, &ReviewerController::openFailed, this,
+            [this](const QString &message) { showMessage(tr("Cannot open the session: %1").arg(message)); });
+    connect(controller_, &ReviewerController::comparisonReady, this, [this] {
+        tabs_->setCurrentWidget(comparison_view_);
+        showMessage(tr("Compared %1 with %2").arg(controller_->comparedA()->path, controller_->comparedB()->path));
+    });
+    connect(controller_, &ReviewerController::comparisonFailed, this,
+            [this](const QString &message) { showMessage(tr("Cannot compare: %1").arg(message)); });
+    connect(controller_, &ReviewerController::busyChanged, this, [](bool busy) {
+        if (busy)
+            QApplication::setOverrideCursor(Qt::BusyCursor);
+        else
+            QApplication::restoreOverrideCursor();
+    });
+    controller_->rescan();
+}
+
+ReviewerWindow::~ReviewerWindow()
+{
+    if (controller_->isBusy())
+        QApplication::restoreOverrideCursor();
+    // The views refer to the controller's models: they go first.
+    delete takeCentralWidget();
+}
+
+void ReviewerWindow::buildMenus()
+{
+    QMenu *menu = menuBar()->addMenu(tr("&Session"));
+    const auto add = [this, menu](const QString &text, const QKeySequence &shortcut, auto slot) {
+        QAction *action = menu->addAction(text);
+        action->setShortcut(shortcut);
+        connect(action, &QAction::triggered, this, slot);
+    };
+    add(tr("&Open session file…"), QKeySequence::Open, [this] { chooseAndOpen(); });
+    add(tr("Choose sessions &folder…"), {}, [this] { chooseFolder(); });
+    add(tr("&Rescan folder"), QKeySequence::Refresh, [this] { controller_->rescan(); });
+    add(tr("&Compare selected sessions"), {}, [this] { compareSelected(); });
+    add(tr("&Export report…"), {}, [this] { chooseAndExport(); });
+    menu->addSeparator();
+    add(tr("Close"), QKeySequence::Close, [this] { close(); });
+}
+
+void ReviewerWindow::openSessionFile(const QString &path)
+{
+    if (path.isEmpty())
+        return;
+    showMessage(tr("Opening %1…").arg(path));
+    controller_->openSession(path);
+}
+
+void ReviewerWindow::compareSessionFiles(const QString &path_a, const QString &path_b)
+{
+    showMessage(tr("Comparing %1 with %2…").arg(path_a, path_b));
+    controller_->compareSessions(path_a, path_b);
+}
+
+bool ReviewerWindow::exportReport(const QString &path)
+{
+    try {
+        controller_->exportReport(path);
+    } catch (const std::exception &e) {
+        showMessage(tr("Report not written: %1").arg(QString::fromUtf8(e.what())));
+        return false;
+    }
+    showMessage(tr("Report written to %1").arg(path));
+    return true;
+}
+
+void ReviewerWindow::showMessage(const QString &message)
+{
+    last_message_ = message;
+    statusBar()->showMessage(message);
+}
+
+void ReviewerWindow::chooseAndOpen()
+{
+    openSessionFile(QFileDialog::getOpenFileName(this, tr("Open session"), controller_->sessionsFolder(),
+                                                 tr("StarBench sessions (*.starbench);;All files (*)")));
+}
+
+void ReviewerWindow::chooseFolder()
+{
+    const QString folder = QFileDialog::getExistingDirectory(this, tr("Sessions folder"), controller_->sessionsFolder());
+    if (!folder.isEmpty())
+        controller_->setSessionsFolder(folder);
+}
+
+void ReviewerWindow::compareSelected()
+{
+    const QStringList paths = library_->selectedPaths();
+    if (paths.size() != 2) {
+        showMessage(tr("Select exactly two sessions in the library to compare them (%1 selected).").arg(paths.size()));
+        return;
+    }
+    compareSessionFiles(paths[0], paths[1]);
+}
+
+void ReviewerWindow::chooseAndExport()
+{
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export report"), controller_->sessionsFolder(),
+                                                      tr("HTML report (*.html);;PDF report (*.pdf)"));
+    if (!path.isEmpty())
+        exportReport(path);
+}
+
+} // namespace starbench::ui

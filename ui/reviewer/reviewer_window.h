@@ -1,0 +1,57 @@
+#pragma once
+
+#include <QMainWindow>
+#include <QString>
+
+class QLabel;
+class QTabWidget;
+
+namespace starbench::ui {
+
+class ComparisonView;
+class LibraryPanel;
+class ReviewerController;
+class SessionView;
+
+// The session reviewer: the library of a sessions folder on the left, the open session
+// (or two sessions side by side) on the right. Read-only except for "Save as new
+// result", which adds an analysis and never touches the raw data. Constructing it scans
+// the folder in the background.
+class ReviewerWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit ReviewerWindow(const QString &sessions_folder, QWidget *parent = nullptr);
+    ~ReviewerWindow() override;
+
+    // Opens one session file (it need not be in the folder); the view fills when it is
+    // read and analysed, or the status bar says why it could not be opened.
+    void openSessionFile(const QString &path);
+    // Compares two session files side by side.
+    void compareSessionFiles(const QString &path_a, const QString &path_b);
+    // Writes the open session's report (HTML or PDF by extension); returns false and
+    // shows the reason when it cannot.
+    bool exportReport(const QString &path);
+
+    ReviewerController &controller() { return *controller_; }
+    LibraryPanel &library() { return *library_; }
+    SessionView &sessionView() { return *session_view_; }
+    ComparisonView &comparisonView() { return *comparison_view_; }
+    QString lastMessage() const { return last_message_; }
+
+private:
+    void buildMenus();
+    void showMessage(const QString &message);
+    void chooseAndOpen();
+    void chooseFolder();
+    void compareSelected();
+    void chooseAndExport();
+
+    ReviewerController *controller_;
+    LibraryPanel *library_;
+    QTabWidget *tabs_;
+    SessionView *session_view_;
+    ComparisonView *comparison_view_;
+    QString last_message_;
+};
+
+} // namespace starbench::ui

@@ -44,12 +44,12 @@ std::vector<PlanStep> lsfeSteps(const LsfeParameters &p, const PlanGeometry &geo
     return steps;
 }
 
-std::vector<HsfeRoute> hsfeRouteLayout(const HsfeParameters &p, const PixelBox &region)
+std::vector<PlannedHsfeRoute> hsfeRouteLayout(const HsfeParameters &p, const PixelBox &region)
 {
     const double cell_w = region.widthPx() / 3.0;
     const double cell_h = region.heightPx() / 3.0;
     const double length_px = (p.steps_per_route - 1) * p.step_pixel_fraction;
-    std::vector<HsfeRoute> routes;
+    std::vector<PlannedHsfeRoute> routes;
     for (int axis = 0; axis < 2; ++axis) {
         for (int k = 0; k < 3; ++k) {
             const int column = k;
@@ -58,7 +58,7 @@ std::vector<HsfeRoute> hsfeRouteLayout(const HsfeParameters &p, const PixelBox &
             const double centre_y = region.min_y_px + (row + 0.5) * cell_h;
             const double along_phase = k / 3.0;
             const double across_phase = (2 * k + 1) / 6.0;
-            HsfeRoute route;
+            PlannedHsfeRoute route;
             route.route_id = 1 + 3 * axis + k;
             route.along_x = axis == 0;
             route.step_px = p.step_pixel_fraction;
@@ -76,7 +76,7 @@ std::vector<HsfeRoute> hsfeRouteLayout(const HsfeParameters &p, const PixelBox &
 std::vector<PlanStep> hsfeSteps(const HsfeParameters &p, const PlanGeometry &geometry)
 {
     std::vector<PlanStep> steps;
-    for (const HsfeRoute &route : hsfeRouteLayout(p, geometry.region(p.region_fraction))) {
+    for (const PlannedHsfeRoute &route : hsfeRouteLayout(p, geometry.region(p.region_fraction))) {
         for (int i = 0; i < route.steps; ++i) {
             PlanStep step = geometry.starStep(route.pointAt(i), p.captures_per_step);
             step.route_id = route.route_id;

@@ -9,9 +9,10 @@
 
 namespace starbench {
 
-// One HSFE route: `steps` spot positions from `start`, `step_px` apart along detector X
-// (routes 1-3) or detector Y (routes 4-6).
-struct HsfeRoute {
+// One HSFE route as planned: `steps` spot positions from `start`, `step_px` apart along
+// detector X (routes 1-3) or detector Y (routes 4-6). (Not core/analysis's HsfeRoute, the
+// measured steps of a route: one name for two types would break the one-definition rule.)
+struct PlannedHsfeRoute {
     int route_id = 0;
     bool along_x = true;
     SpotPixel start;
@@ -30,7 +31,7 @@ struct HsfeRoute {
 // (2,0) (column, row), so every row and every column holds one route of each axis. Each
 // route is centred in its cell; the k-th route of an axis (k = 0, 1, 2) starts at the
 // sub-pixel phase k/3 along its axis and (2k+1)/6 across it.
-std::vector<HsfeRoute> hsfeRouteLayout(const HsfeParameters &parameters, const PixelBox &region);
+std::vector<PlannedHsfeRoute> hsfeRouteLayout(const HsfeParameters &parameters, const PixelBox &region);
 
 // The steps of one part, in generated order, indices and `part` left to buildPlan.
 std::vector<PlanStep> teStaticSteps(const TeStaticParameters &parameters);

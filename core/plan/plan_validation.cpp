@@ -73,7 +73,7 @@ void validateHsfe(const HsfeParameters &p, const PlanInstrument &instrument)
     requireCount("hsfe.captures_per_step", p.captures_per_step);
     requireFraction("hsfe.region_fraction", p.region_fraction);
     const PixelBox region = centralRegion(instrument.width_px, instrument.height_px, p.region_fraction);
-    for (const HsfeRoute &route : hsfeRouteLayout(p, region)) {
+    for (const PlannedHsfeRoute &route : hsfeRouteLayout(p, region)) {
         if (!region.contains(route.pointAt(0)) || !region.contains(route.pointAt(route.steps - 1)))
             refuse("hsfe.steps_per_route",
                    "short enough for a route to fit in its third of the region (route "

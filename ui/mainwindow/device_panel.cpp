@@ -1,68 +1,214 @@
 #include "ui/mainwindow/device_panel.h"
 
 #include "hal/api/bench.h"
+#include "hal/api/device_fault.h"
 
-#include <QFormLayout>
+#include <QGridLayout>
+#include <QtConcurrent>
 #include <exception>
 
 namespace starbench::ui {
+namespace {
 
-DevicePanel::DevicePanel(hal::Bench &bench, QWidget *parent) : QWidget(parent), bench_(bench)
+const std::array<const char *, DeviceMonitor::kDevices> kObjectNames{"turntable", "starSimulator", "starSensor", "lab"};
+
+QString errorText(const std::exception &e)
 {
-    auto *form = new QFormLayout(this);
-    turntable_ = new QLabel(this);
-    star_simulator_ = new QLabel(this);
-    sensor_ = new QLabel(this);
-    sensor_->setObjectName(QStringLiteral("deviceSensor"));
-    environment_ = new QLabel(this);
-    environment_->setObjectName(QStringLiteral("deviceEnvironment"));
-    form->addRow(tr("Bench"), new QLabel(QString::fromStdString(bench.description), this));
-    form->addRow(tr("Turntable"), turntable_);
-    form->addRow(tr("Star simulator"), star_simulator_);
-    form->addRow(tr("Star sensor"), sensor_);
-    form->addRow(tr("Lab"), environment_);
-    connect(&timer_, &QTimer::timeout, this, &DevicePanel::refresh);
-    timer_.start(1000);
+    return QString::fromUtf8(e.what());
+}
+
+// Runs `read`; a device that throws is lost, with its text.
+DeviceReading guarded(const std::function<DeviceReading()> &read)
+{
+    try {
+        return read();
+    } catch (const std::exception &e) {
+        return {DeviceState::Lost, errorText(e)};
+    }
+}
+
+DeviceReading readTurntable(const hal::Turntable &turntable)
+{
+    const hal::TurntableStatus s = turntable.status();
+    if (s.faulted)
+        return {DeviceState::Faulted, QString::fromStdString(s.fault_text)};
+    const QString motion = s.moving ? DevicePanel::tr("moving") : s.settled ? DevicePanel::tr("settled") : DevicePanel::tr("in position");
+    return {DeviceState::Connected, DevicePanel::tr("%1, rotation %2°, tilt %3°%4")
+                                        .arg(motion)
+                                        .arg(s.position.rotation_deg, 0, 'f', 4)
+                                        .arg(s.position.tilt_deg, 0, 'f', 4)
+                                        .arg(s.homed ? QString() : DevicePanel::tr(", not homed"))};
+}
+
+DeviceReading readStarSimulator(const hal::StarSimulator &simulator)
+{
+    const bool single = simulator.mode() == hal::StarSimulatorMode::SingleStar;
+    const QString mode = single ? DevicePanel::tr("single star") : DevicePanel::tr("static pattern");
+    if (!simulator.isStarOn())
+        return {DeviceState::Connected, DevicePanel::tr("%1, star off").arg(mode)};
+    return {DeviceState::Connected, DevicePanel::tr("%1, star on, magnitude %2").arg(mode).arg(simulator.magnitude(), 0, 'f', 2)};
+}
+
+// The sensor's description may answer while its temperature (a separate, possibly
+// remote read) does not: then it is degraded, not lost.
+DeviceReading readStarSensor(const hal::StarSensor &sensor)
+{
+    const hal::SensorInfo info = sensor.info();
+    const QString text = DevicePanel::tr("%1 × %2 px, FOV %3°, exposure %4 ms")
+                             .arg(info.width_px)
+                             .arg(info.height_px)
+                             .arg(info.field_of_view_deg, 0, 'f', 2)
+                             .arg(sensor.exposureMs(), 0, 'f', 1);
+    try {
+        return {DeviceState::Connected, text + DevicePanel::tr(", %1 °C").arg(sensor.temperatureC(), 0, 'f', 2)};
+    } catch (const std::exception &e) {
+        return {DeviceState::Degraded, text + DevicePanel::tr(", temperature unavailable: %1").arg(errorText(e))};
+    }
+}
+
+DeviceReading readLab(hal::EnvironmentMonitor &environment)
+{
+    const hal::EnvironmentReading e = environment.read();
+    return {DeviceState::Connected, DevicePanel::tr("%1 °C, %2 %RH, %3 hPa")
+                                        .arg(e.temperature_c, 0, 'f', 2)
+                                        .arg(e.relative_humidity_pct, 0, 'f', 1)
+                                        .arg(e.pressure_hpa, 0, 'f', 1)};
+}
+
+QString stateColour(DeviceState state)
+{
+    switch (state) {
+    case DeviceState::Connected:
+        return QStringLiteral("#1b7f2a");
+    case DeviceState::Degraded:
+        return QStringLiteral("#b36b00");
+    case DeviceState::Lost:
+    case DeviceState::Faulted:
+        break;
+    }
+    return QStringLiteral("#b00020");
+}
+
+} // namespace
+
+QString deviceStateName(DeviceState state)
+{
+    switch (state) {
+    case DeviceState::Connected:
+        return DevicePanel::tr("connected");
+    case DeviceState::Degraded:
+        return DevicePanel::tr("degraded");
+    case DeviceState::Lost:
+        return DevicePanel::tr("lost");
+    case DeviceState::Faulted:
+        break;
+    }
+    return DevicePanel::tr("faulted");
+}
+
+DeviceMonitor::DeviceMonitor(hal::Bench &bench, QObject *parent) : QObject(parent)
+{
+    pool_.setMaxThreadCount(kDevices);
+    hal::Turntable *turntable = bench.turntable.get();
+    hal::StarSimulator *simulator = bench.star_simulator.get();
+    hal::StarSensor *sensor = bench.star_sensor.get();
+    hal::EnvironmentMonitor *environment = bench.environment.get();
+    channels_[0].read = [turntable] { return readTurntable(*turntable); };
+    channels_[1].read = [simulator] { return readStarSimulator(*simulator); };
+    channels_[2].read = [sensor] { return readStarSensor(*sensor); };
+    channels_[3].read = [environment] { return readLab(*environment); };
+    const std::array<QString, kDevices> names{tr("Turntable"), tr("Star simulator"), tr("Star sensor"), tr("Lab")};
+    for (int i = 0; i < kDevices; ++i) {
+        rows_[i].name = names[i];
+        rows_[i].reading = {DeviceState::Degraded, tr("waiting for the first reading")};
+        Channel &channel = channels_[i];
+        channel.watcher = new QFutureWatcher<DeviceReading>(this);
+        connect(channel.watcher, &QFutureWatcher<DeviceReading>::finished, this, [this, i] {
+            Channel &c = channels_[i];
+            c.last = c.watcher->result();
+            c.since_last.start();
+            c.in_flight.invalidate();
+            refreshRows();
+        });
+    }
+    connect(&timer_, &QTimer::timeout, this, &DeviceMonitor::poll);
+    timer_.start(kRefreshMs);
+    poll();
+}
+
+DeviceMonitor::~DeviceMonitor()
+{
+    timer_.stop();
+    for (Channel &channel : channels_)
+        channel.watcher->disconnect(this);
+    pool_.waitForDone();
+}
+
+void DeviceMonitor::poll()
+{
+    for (Channel &channel : channels_) {
+        if (channel.in_flight.isValid())
+            continue;  // its result has not been handled yet
+        channel.in_flight.start();
+        channel.watcher->setFuture(QtConcurrent::run(&pool_, [read = channel.read] { return guarded(read); }));
+    }
+    refreshRows();
+}
+
+void DeviceMonitor::refreshRows()
+{
+    for (int i = 0; i < kDevices; ++i) {
+        const Channel &channel = channels_[i];
+        DeviceRow &row = rows_[i];
+        if (channel.last) {
+            row.reading = *channel.last;
+            row.age_s = static_cast<double>(channel.since_last.nsecsElapsed()) * 1e-9;
+        }
+        const double out_s = channel.in_flight.isValid() ? static_cast<double>(channel.in_flight.elapsed()) * 1e-3 : 0.0;
+        if (out_s > kStaleS && row.reading.state == DeviceState::Connected) {
+            row.reading.state = DeviceState::Degraded;
+            row.reading.text += tr(" (no answer for %1 s)").arg(out_s, 0, 'f', 1);
+        }
+    }
+    emit updated();
+}
+
+DevicePanel::DevicePanel(hal::Bench &bench, QWidget *parent) : QWidget(parent)
+{
+    auto *grid = new QGridLayout(this);
+    grid->addWidget(new QLabel(tr("Bench"), this), 0, 0);
+    auto *description = new QLabel(QString::fromStdString(bench.description), this);
+    description->setWordWrap(true);
+    grid->addWidget(description, 0, 1, 1, 3);
+    monitor_ = new DeviceMonitor(bench, this);
+    for (int i = 0; i < DeviceMonitor::kDevices; ++i) {
+        const QString name = QString::fromLatin1(kObjectNames[i]);
+        state_[i] = new QLabel(this);
+        state_[i]->setObjectName(QStringLiteral("deviceState:") + name);
+        text_[i] = new QLabel(this);
+        text_[i]->setObjectName(QStringLiteral("deviceText:") + name);
+        text_[i]->setWordWrap(true);
+        age_[i] = new QLabel(this);
+        age_[i]->setObjectName(QStringLiteral("deviceAge:") + name);
+        grid->addWidget(new QLabel(monitor_->rows()[i].name, this), i + 1, 0);
+        grid->addWidget(state_[i], i + 1, 1);
+        grid->addWidget(text_[i], i + 1, 2);
+        grid->addWidget(age_[i], i + 1, 3);
+    }
+    grid->setColumnStretch(2, 1);
+    connect(monitor_, &DeviceMonitor::updated, this, &DevicePanel::refresh);
     refresh();
 }
 
 void DevicePanel::refresh()
 {
-    // Each device is read on its own, so one failing device does not blank the others.
-    auto show = [](QLabel *label, auto read) {
-        try {
-            label->setText(read());
-        } catch (const std::exception &e) {
-            label->setText(tr("error: %1").arg(QString::fromUtf8(e.what())));
-        }
-    };
-    show(turntable_, [&] {
-        const auto s = bench_.turntable->status();
-        if (s.faulted)
-            return tr("fault: %1").arg(QString::fromStdString(s.fault_text));
-        return s.moving ? tr("connected, moving") : tr("connected, in position");
-    });
-    show(star_simulator_, [&] {
-        return bench_.star_simulator->isStarOn()
-                   ? tr("star on, magnitude %1").arg(bench_.star_simulator->magnitude(), 0, 'f', 2)
-                   : tr("star off");
-    });
-    show(sensor_, [&] {
-        const auto info = bench_.star_sensor->info();
-        return tr("%1 × %2 px, FOV %3°, exposure %4 ms, %5 °C")
-            .arg(info.width_px)
-            .arg(info.height_px)
-            .arg(info.field_of_view_deg, 0, 'f', 2)
-            .arg(bench_.star_sensor->exposureMs(), 0, 'f', 1)
-            .arg(bench_.star_sensor->temperatureC(), 0, 'f', 2);
-    });
-    show(environment_, [&] {
-        const auto e = bench_.environment->read();
-        return tr("%1 °C, %2 %RH, %3 hPa")
-            .arg(e.temperature_c, 0, 'f', 2)
-            .arg(e.relative_humidity_pct, 0, 'f', 1)
-            .arg(e.pressure_hpa, 0, 'f', 1);
-    });
+    for (int i = 0; i < DeviceMonitor::kDevices; ++i) {
+        const DeviceRow &row = monitor_->rows()[i];
+        state_[i]->setText(deviceStateName(row.reading.state));
+        state_[i]->setStyleSheet(QStringLiteral("color: %1; font-weight: bold;").arg(stateColour(row.reading.state)));
+        text_[i]->setText(row.reading.text);
+        age_[i]->setText(row.age_s ? tr("%1 s ago").arg(*row.age_s, 0, 'f', 1) : tr("—"));
+    }
 }
 
 } // namespace starbench::ui

@@ -1,8 +1,14 @@
 #pragma once
 
+#include <QElapsedTimer>
+#include <QFutureWatcher>
 #include <QLabel>
+#include <QThreadPool>
 #include <QTimer>
 #include <QWidget>
+#include <array>
+#include <functional>
+#include <optional>
 
 namespace starbench::hal {
 struct Bench;
@@ -10,20 +16,80 @@ struct Bench;
 
 namespace starbench::ui {
 
-// Every device of the bench with its state and latest reading, refreshed once a second.
+// A device's state as its hal interface reports it: it answers (connected), it answers
+// in part or its last answer is old (degraded), it does not answer (lost: a read threw
+// DeviceFault), or it answers with a latched fault (faulted).
+enum class DeviceState { Connected, Degraded, Lost, Faulted };
+QString deviceStateName(DeviceState state);
+
+// What one read of a device gave.
+struct DeviceReading {
+    DeviceState state = DeviceState::Connected;
+    QString text;  // the reading, or the fault / error text
+};
+
+// One row of the panel: the device's latest reading and how old it is.
+struct DeviceRow {
+    QString name;
+    DeviceReading reading;
+    std::optional<double> age_s;  // since the last read came back; none before the first
+};
+
+// Reads every device of the bench twice a second without blocking the UI thread: each
+// device is read on a worker of its own pool (a remote sensor's temperature goes over the
+// network), one read in flight per device; a read that is still out after kStaleS makes
+// the row degraded, with the age of the reading it still shows. Results come back to the
+// UI thread (queued), where rows() and updated() live. The bench must outlive the monitor;
+// the destructor waits for reads in flight.
+class DeviceMonitor : public QObject {
+    Q_OBJECT
+public:
+    static constexpr int kDevices = 4;
+    static constexpr int kRefreshMs = 500;
+    static constexpr double kStaleS = 2.0;
+
+    explicit DeviceMonitor(hal::Bench &bench, QObject *parent = nullptr);
+    ~DeviceMonitor() override;
+
+    // Starts a read of every device that has none in flight and refreshes the ages.
+    void poll();
+    // Turntable, star simulator, star sensor, lab; the ages as of the last poll or result.
+    const std::array<DeviceRow, kDevices> &rows() const { return rows_; }
+
+signals:
+    void updated();
+
+private:
+    struct Channel {
+        std::function<DeviceReading()> read;
+        QFutureWatcher<DeviceReading> *watcher = nullptr;
+        std::optional<DeviceReading> last;
+        QElapsedTimer since_last;   // restarted when a read comes back
+        QElapsedTimer in_flight;    // started when a read goes out, invalid once its result is handled
+    };
+    void refreshRows();
+
+    QThreadPool pool_;
+    std::array<Channel, kDevices> channels_;
+    std::array<DeviceRow, kDevices> rows_;
+    QTimer timer_;
+};
+
+// Every device of the bench with its state, its latest reading and the reading's age.
+// Labels are named "deviceState:<n>", "deviceText:<n>", "deviceAge:<n>" for n = turntable,
+// starSimulator, starSensor, lab.
 class DevicePanel : public QWidget {
     Q_OBJECT
 public:
     explicit DevicePanel(hal::Bench &bench, QWidget *parent = nullptr);
+    DeviceMonitor &monitor() { return *monitor_; }
     void refresh();
 
 private:
-    hal::Bench &bench_;
-    QLabel *turntable_;
-    QLabel *star_simulator_;
-    QLabel *sensor_;
-    QLabel *environment_;
-    QTimer timer_;
+    DeviceMonitor *monitor_;
+    std::array<QLabel *, DeviceMonitor::kDevices> state_{};
+    std::array<QLabel *, DeviceMonitor::kDevices> text_{};
+    std::array<QLabel *, DeviceMonitor::kDevices> age_{};
 };
 
 } // namespace starbench::ui

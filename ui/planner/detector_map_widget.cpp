@@ -1,6 +1,7 @@
 #include "ui/planner/detector_map_widget.h"
 
 #include "core/geometry/turntable_kinematics.h"
+#include "ui/planner/plan_overlay.h"
 
 #include <QPainter>
 
@@ -34,6 +35,12 @@ void DetectorMapWidget::showTablePosition(const hal::TurntablePosition &position
     update();
 }
 
+void DetectorMapWidget::showPlan(std::shared_ptr<const Plan> plan)
+{
+    plan_ = std::move(plan);
+    update();
+}
+
 void DetectorMapWidget::paintEvent(QPaintEvent *)
 {
     QPainter p(this);
@@ -55,6 +62,9 @@ void DetectorMapWidget::paintEvent(QPaintEvent *)
     p.setPen(QPen(QColor(120, 200, 255), 1));
     p.drawLine(principal - QPointF(8, 0), principal + QPointF(8, 0));
     p.drawLine(principal - QPointF(0, 8), principal + QPointF(0, 8));
+
+    if (plan_)
+        paintPlanOverlay(p, *plan_, toScreen);
 
     p.setPen(QPen(QColor(255, 200, 80, 160), 1));
     for (int i = 1; i < trail_px_.size(); ++i)

@@ -1,0 +1,164 @@
+// The planner panel on the simulated bench (virtual clock, built by the composition root):
+// typing into its editors revalidates, the dry-run readout follows the parameters and
+// the table's limits, and a large plan is built off the UI thread.
+#include "app/cli/bench_options.h"
+#include "app/composition_root.h"
+#include "ui/planner/coverage_map_widget.h"
+#include "ui/planner/detector_map_widget.h"
+#include "ui/planner/phase_histogram_plot.h"
+#include "ui/planner/plan_previewer.h"
+#include "ui/planner/planner_model.h"
+#include "ui/planner/planner_panel.h"
+
+#include <QComboBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QtTest>
+
+using namespace starbench;
+using namespace starbench::ui;
+
+namespace {
+PlanInstrument instrumentOfSimBench(const std::vector<std::string> &overrides = {})
+{
+    app::BenchChoice choice;
+    choice.seed = 5;
+    choice.overrides = overrides;
+    hal::Bench bench = app::makeBench(choice);
+    return app::planInstrumentOf(bench);
+}
+
+void retype(QWidget *editor, const QString &text)
+{
+    if (auto *spin = qobject_cast<QSpinBox *>(editor))
+        spin->selectAll();
+    else if (auto *line = qobject_cast<QLineEdit *>(editor))
+        line->selectAll();
+    QTest::keyClicks(editor, text);
+}
+} // namespace
+
+class PlannerPanelTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void spinBoxTypingUpdatesTheMarksAndTheReadout()
+    {
+        PlannerPanel panel(instrumentOfSimBench());
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        QCOMPARE(panel.procedure(), Procedure::TeSingle);
+        auto *positions = panel.findChild<QSpinBox *>(QStringLiteral("plannerField:te_single.positions"));
+        auto *reason = panel.findChild<QLabel *>(QStringLiteral("plannerError:te_single.positions"));
+        auto *readout = panel.findChild<QLabel *>(QStringLiteral("plannerReadout"));
+        QVERIFY(positions && reason && readout);
+        QVERIFY2(readout->text().startsWith(QStringLiteral("passes")), qPrintable(readout->text()));
+        QVERIFY(reason->isHidden());
+
+        retype(positions, QStringLiteral("0"));
+        QCOMPARE(positions->value(), 0);
+        QVERIFY(reason->isVisible());
+        QVERIFY(reason->text().contains(QStringLiteral("te_single.positions")));
+        QVERIFY(!positions->styleSheet().isEmpty());
+        QVERIFY(!panel.parameters());
+        QVERIFY2(readout->text().startsWith(QStringLiteral("invalid parameters")), qPrintable(readout->text()));
+        QVERIFY(panel.detectorMap().plan() == nullptr);
+
+        retype(positions, QStringLiteral("120"));
+        QVERIFY(reason->isHidden());
+        QVERIFY(positions->styleSheet().isEmpty());
+        QCOMPARE(panel.parameters()->te_single.positions, 120);
+        QVERIFY2(readout->text().contains(QStringLiteral("120 steps")), qPrintable(readout->text()));
+        QVERIFY(panel.detectorMap().plan() != nullptr);
+        QCOMPARE(panel.detectorMap().plan()->steps.size(), std::size_t{120});
+    }
+
+    void readoutIsRejectedWhenTheTableLimitIsTooSmallAndRecovers()
+    {
+        // A rotation limit of 3 deg: te-single over 0.9 of a 20 deg field needs about 9 deg.
+        PlannerPanel panel(instrumentOfSimBench({"turntable.limits.rotation_max_deg=3"}));
+        QCOMPARE(panel.model().instrument().limits.rotation_max_deg, 3.0);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        auto *readout = panel.findChild<QLabel *>(QStringLiteral("plannerReadout"));
+        QVERIFY2(readout->text().startsWith(QStringLiteral("rejected")), qPrintable(readout->text()));
+        QVERIFY(readout->text().contains(QStringLiteral("beyond the limit 3 deg")));
+        QVERIFY(panel.parameters());  // valid parameters, a plan the table cannot run
+
+        // Positions over the central quarter need about 2.5 deg.
+        auto *fraction = panel.findChild<QLineEdit *>(QStringLiteral("plannerField:te_single.field_fraction"));
+        QVERIFY(fraction);
+        retype(fraction, QStringLiteral("0.25"));
+        QCOMPARE(panel.parameters()->te_single.field_fraction, 0.25);
+        QVERIFY2(readout->text().startsWith(QStringLiteral("passes")), qPrintable(readout->text()));
+    }
+
+    void procedureChoiceDrawsTheRoutesAndThePhases()
+    {
+        PlannerPanel panel(instrumentOfSimBench());
+        auto *procedure = panel.findChild<QComboBox *>(QStringLiteral("plannerProcedure"));
+        procedure->setCurrentIndex(procedure->findText(QStringLiteral("hsfe")));
+        QCOMPARE(panel.procedure(), Procedure::Hsfe);
+        auto *step = panel.findChild<QLineEdit *>(QStringLiteral("plannerField:hsfe.step_pixel_fraction"));
+        retype(step, QStringLiteral("1/3"));
+        QCOMPARE(panel.parameters()->hsfe.step_pixel_fraction, 1.0 / 3.0);
+        QCOMPARE(panel.detectorMap().plan()->steps.size(), std::size_t{6 * 36});
+        auto *route = panel.findChild<QComboBox *>(QStringLiteral("plannerPhaseRoute"));
+        route->setCurrentIndex(1);  // route 1
+        const PhaseHistogram &h = panel.phaseHistogram().histogram();
+        QCOMPARE(h.total(), 36);
+        QCOMPARE(h.x_counts[0] + h.x_counts[h.bins / 3] + h.x_counts[2 * h.bins / 3], 36);
+        QCOMPARE(panel.coverageMap().coverage().total(), 0);  // no LSFE in an HSFE plan
+    }
+
+    void largeLsfePlanIsBuiltOffTheUiThreadAndOnlyTheLatestShown()
+    {
+        PlannerPanel panel(instrumentOfSimBench());
+        panel.model().setProcedure(Procedure::Lsfe);
+        QVERIFY(panel.previewer().isPending());
+        QVERIFY(panel.detectorMap().plan() == nullptr || panel.detectorMap().plan()->parameters.procedure != Procedure::Lsfe);
+        QTRY_VERIFY_WITH_TIMEOUT(!panel.previewer().isPending(), 20000);
+        QCOMPARE(panel.coverageMap().coverage().total(), 5000);
+
+        // A change while a build runs: that build's result is stale and dropped.
+        panel.model().setText(QStringLiteral("lsfe.positions"), QStringLiteral("4000"));
+        QTest::qWait(PlanPreviewer::kDebounceMs + 20);
+        panel.model().setText(QStringLiteral("lsfe.positions"), QStringLiteral("3000"));
+        QTRY_VERIFY_WITH_TIMEOUT(!panel.previewer().isPending(), 20000);
+        QCOMPARE(panel.coverageMap().coverage().total(), 3000);
+        QCOMPARE(panel.previewer().preview()->plan->parameters.lsfe.positions, 3000);
+        QVERIFY(panel.readoutText().contains(QStringLiteral("3000 steps")));
+    }
+
+    void aResultForChangedParametersIsDropped()
+    {
+        PlanParameters large;
+        large.procedure = Procedure::Lsfe;
+        large.lsfe.positions = 20000;  // long enough a build to change the parameters during it
+        PlanPreviewer previewer;
+        QSignalSpy shown(&previewer, &PlanPreviewer::previewChanged);
+        previewer.request(large, PlanInstrument{});
+        QVERIFY(previewer.isPending());
+        QVERIFY(!previewer.preview());
+        QTRY_VERIFY_WITH_TIMEOUT(previewer.isBuilding(), 5000);
+        large.lsfe.positions = 2000;
+        previewer.request(large, PlanInstrument{});
+        QTRY_VERIFY_WITH_TIMEOUT(!previewer.isPending(), 30000);
+        QCOMPARE(previewer.droppedResults(), 1);
+        QCOMPARE(shown.count(), 1);  // only the latest was shown
+        QCOMPARE(previewer.preview()->plan->steps.size(), std::size_t{2000});
+
+        // Invalid parameters in between: nothing is shown, then the next request is.
+        previewer.clear();
+        QVERIFY(!previewer.preview());
+        large.lsfe.positions = 500;
+        previewer.request(large, PlanInstrument{});
+        QVERIFY(!previewer.isPending());  // small: built at once
+        QCOMPARE(previewer.preview()->plan->steps.size(), std::size_t{500});
+    }
+};
+
+QTEST_MAIN(PlannerPanelTest)
+#include "planner_panel_test.moc"

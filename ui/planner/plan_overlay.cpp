@@ -1,0 +1,84 @@
+#include "ui/planner/plan_overlay.h"
+
+#include "core/plan/sampling.h"
+
+#include <QMap>
+
+namespace starbench::ui {
+namespace {
+
+struct RouteEnds {
+    QPointF first;
+    QPointF last;
+};
+
+void paintJitteredGrid(QPainter &painter, const Plan &plan, const std::function<QPointF(QPointF)> &to_screen)
+{
+    const LsfeParameters &lsfe = plan.parameters.lsfe;
+    const PixelBox box = centralRegion(plan.instrument.width_px, plan.instrument.height_px, lsfe.region_fraction);
+    const std::vector<int> columns = jitteredGridColumnsPerRow(lsfe.positions, box.widthPx(), box.heightPx());
+    const double row_height_px = box.heightPx() / static_cast<double>(columns.size());
+    painter.setPen(QPen(QColor(120, 220, 140, 60), 0));
+    for (std::size_t row = 0; row < columns.size(); ++row) {
+        const double top_px = box.min_y_px + static_cast<double>(row) * row_height_px;
+        const double bottom_px = top_px + row_height_px;
+        painter.drawLine(to_screen({box.min_x_px, top_px}), to_screen({box.max_x_px, top_px}));
+        const double cell_width_px = box.widthPx() / columns[row];
+        for (int c = 0; c <= columns[row]; ++c) {
+            const double x_px = box.min_x_px + c * cell_width_px;
+            painter.drawLine(to_screen({x_px, top_px}), to_screen({x_px, bottom_px}));
+        }
+    }
+    painter.drawLine(to_screen({box.min_x_px, box.max_y_px}), to_screen({box.max_x_px, box.max_y_px}));
+}
+
+} // namespace
+
+void paintPlanOverlay(QPainter &painter, const Plan &plan, const std::function<QPointF(QPointF)> &to_screen)
+{
+    painter.save();
+    bool has_lsfe = false;
+    QMap<int, RouteEnds> routes;
+    for (const PlanStep &step : plan.steps) {
+        if (step.kind != StepKind::StarCaptures)
+            continue;
+        const QPointF pixel(step.expected_x_px, step.expected_y_px);
+        const QPointF at = to_screen(pixel);
+        switch (step.part) {
+        case Procedure::TeSingle:
+            painter.setPen(QPen(QColor(90, 200, 255), 1.2));
+            painter.drawLine(at - QPointF(3, 3), at + QPointF(3, 3));
+            painter.drawLine(at - QPointF(3, -3), at + QPointF(3, -3));
+            break;
+        case Procedure::Lsfe:
+            has_lsfe = true;
+            painter.setPen(QPen(QColor(120, 220, 140, 170), 1.5));
+            painter.drawPoint(at);
+            break;
+        case Procedure::Hsfe: {
+            auto it = routes.find(step.route_id);
+            if (it == routes.end())
+                routes.insert(step.route_id, {pixel, pixel});
+            else
+                it->last = pixel;
+            break;
+        }
+        default:
+            break;
+        }
+    }
+    if (has_lsfe && plan.parameters.lsfe.jittered_grid)
+        paintJitteredGrid(painter, plan, to_screen);
+    for (auto it = routes.cbegin(); it != routes.cend(); ++it) {
+        const QPointF start = to_screen(it->first);
+        const QPointF end = to_screen(it->last);
+        painter.setPen(QPen(QColor(255, 120, 200), 2.5));
+        painter.drawLine(start, end);
+        painter.drawEllipse(start, 2.5, 2.5);
+        painter.setPen(QColor(255, 170, 220));
+        painter.drawText(start + QPointF(-12, -4), QString::number(it.key()));
+    }
+    painter.restore();
+}
+
+} // namespace starbench::ui

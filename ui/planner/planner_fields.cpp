@@ -1,0 +1,155 @@
+#include "ui/planner/planner_fields.h"
+
+#include <QCoreApplication>
+#include <cmath>
+#include <limits>
+
+namespace starbench::ui {
+namespace {
+
+QString trField(const char *text)
+{
+    return QCoreApplication::translate("PlannerFields", text);
+}
+
+template <typename T> using Member = T &(*)(PlanParameters &);
+
+// Reads through an accessor on a copy: PlanParameters is a few plain fields.
+template <typename T> T readMember(Member<T> member, PlanParameters parameters)
+{
+    return member(parameters);
+}
+
+template <typename T> void copyMember(Member<T> member, const PlanParameters &from, PlanParameters &to)
+{
+    member(to) = readMember(member, from);
+}
+
+PlannerField integerField(const char *key, const char *label, Procedure part, Member<int> member)
+{
+    PlannerField f{QString::fromLatin1(key), trField(label), part, PlannerFieldKind::Integer, {}, {}, {}};
+    f.parse = [member](PlanParameters &p, const QString &text) {
+        bool ok = false;
+        const qlonglong value = text.trimmed().toLongLong(&ok);
+        if (!ok)
+            return trField("not a whole number: \"%1\"").arg(text);
+        if (value < std::numeric_limits<int>::min() || value > std::numeric_limits<int>::max())
+            return trField("too large: %1").arg(text);
+        member(p) = static_cast<int>(value);
+        return QString();
+    };
+    f.format = [member](const PlanParameters &p) { return QString::number(readMember(member, p)); };
+    f.copy = [member](const PlanParameters &from, PlanParameters &to) { copyMember(member, from, to); };
+    return f;
+}
+
+PlannerField realField(const char *key, const char *label, Procedure part, Member<double> member)
+{
+    PlannerField f{QString::fromLatin1(key), trField(label), part, PlannerFieldKind::Real, {}, {}, {}};
+    f.parse = [member](PlanParameters &p, const QString &text) {
+        const std::optional<double> value = parseRealText(text);
+        if (!value)
+            return trField("not a number: \"%1\"").arg(text);
+        member(p) = *value;
+        return QString();
+    };
+    f.format = [member](const PlanParameters &p) {
+        return QString::number(readMember(member, p), 'g', 12);
+    };
+    f.copy = [member](const PlanParameters &from, PlanParameters &to) { copyMember(member, from, to); };
+    return f;
+}
+
+PlannerField flagField(const char *key, const char *label, std::optional<Procedure> part, Member<bool> member)
+{
+    PlannerField f{QString::fromLatin1(key), trField(label), part, PlannerFieldKind::Flag, {}, {}, {}};
+    f.parse = [member](PlanParameters &p, const QString &text) {
+        const QString t = text.trimmed().toLower();
+        if (t != QLatin1String("true") && t != QLatin1String("false"))
+            return trField("expected true or false, got \"%1\"").arg(text);
+        member(p) = t == QLatin1String("true");
+        return QString();
+    };
+    f.format = [member](const PlanParameters &p) {
+        return readMember(member, p) ? QStringLiteral("true") : QStringLiteral("false");
+    };
+    f.copy = [member](const PlanParameters &from, PlanParameters &to) { copyMember(member, from, to); };
+    return f;
+}
+
+PlannerField seedField()
+{
+    PlannerField f{QStringLiteral("seed"), trField("Seed"), std::nullopt, PlannerFieldKind::Seed, {}, {}, {}};
+    f.parse = [](PlanParameters &p, const QString &text) {
+        bool ok = false;
+        const qulonglong value = text.trimmed().toULongLong(&ok);
+        if (!ok)
+            return trField("not a non-negative whole number: \"%1\"").arg(text);
+        p.seed = value;
+        return QString();
+    };
+    f.format = [](const PlanParameters &p) { return QString::number(p.seed); };
+    f.copy = [](const PlanParameters &from, PlanParameters &to) { to.seed = from.seed; };
+    return f;
+}
+
+std::vector<PlannerField> makeFields()
+{
+    using P = PlanParameters;
+    return {
+        seedField(),
+        flagField("optimise_order", "Short-travel visit order", std::nullopt, [](P &p) -> bool & { return p.optimise_order; }),
+        realField("te_static.duration_s", "Duration (s)", Procedure::TeStatic, [](P &p) -> double & { return p.te_static.duration_s; }),
+        realField("te_static.rate_hz", "Attitude rate (Hz)", Procedure::TeStatic, [](P &p) -> double & { return p.te_static.rate_hz; }),
+        realField("te_static.chunk_s", "Chunk per step (s)", Procedure::TeStatic, [](P &p) -> double & { return p.te_static.chunk_s; }),
+        integerField("te_single.positions", "Positions N", Procedure::TeSingle, [](P &p) -> int & { return p.te_single.positions; }),
+        integerField("te_single.captures", "Captures per position K", Procedure::TeSingle, [](P &p) -> int & { return p.te_single.captures; }),
+        realField("te_single.field_fraction", "Field fraction", Procedure::TeSingle, [](P &p) -> double & { return p.te_single.field_fraction; }),
+        realField("hsfe.step_pixel_fraction", "Micro-step (px)", Procedure::Hsfe, [](P &p) -> double & { return p.hsfe.step_pixel_fraction; }),
+        integerField("hsfe.steps_per_route", "Steps per route", Procedure::Hsfe, [](P &p) -> int & { return p.hsfe.steps_per_route; }),
+        integerField("hsfe.captures_per_step", "Captures per step", Procedure::Hsfe, [](P &p) -> int & { return p.hsfe.captures_per_step; }),
+        realField("hsfe.region_fraction", "Region fraction", Procedure::Hsfe, [](P &p) -> double & { return p.hsfe.region_fraction; }),
+        integerField("lsfe.positions", "Points N", Procedure::Lsfe, [](P &p) -> int & { return p.lsfe.positions; }),
+        integerField("lsfe.captures", "Captures per point M", Procedure::Lsfe, [](P &p) -> int & { return p.lsfe.captures; }),
+        realField("lsfe.region_fraction", "Region fraction", Procedure::Lsfe, [](P &p) -> double & { return p.lsfe.region_fraction; }),
+        flagField("lsfe.jittered_grid", "Jittered grid", Procedure::Lsfe, [](P &p) -> bool & { return p.lsfe.jittered_grid; }),
+    };
+}
+
+} // namespace
+
+const std::vector<PlannerField> &plannerFields()
+{
+    static const std::vector<PlannerField> fields = makeFields();
+    return fields;
+}
+
+const PlannerField *findPlannerField(const QString &key)
+{
+    for (const PlannerField &field : plannerFields())
+        if (field.key == key)
+            return &field;
+    return nullptr;
+}
+
+std::optional<double> parseRealText(const QString &text)
+{
+    const QString t = text.trimmed();
+    const qsizetype slash = t.indexOf(QLatin1Char('/'));
+    bool ok = false;
+    double value = 0.0;
+    if (slash < 0) {
+        value = t.toDouble(&ok);
+    } else {
+        bool ok_den = false;
+        const double numerator = t.left(slash).trimmed().toDouble(&ok);
+        const double denominator = t.mid(slash + 1).trimmed().toDouble(&ok_den);
+        ok = ok && ok_den && denominator != 0.0;
+        value = ok ? numerator / denominator : 0.0;
+    }
+    if (!ok || !std::isfinite(value))
+        return std::nullopt;
+    return value;
+}
+
+} // namespace starbench::ui

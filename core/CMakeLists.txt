@@ -26,7 +26,7 @@ core_area(imageio DEPENDS core_spots)
 core_area(plan DEPENDS core_geometry hal PRIVATE Qt6::Core)
 core_area(session PRIVATE SQLite::SQLite3 Qt6::Core)
 core_area(run DEPENDS core_plan core_session core_spots core_geometry hal PRIVATE Qt6::Core)
-core_area(campaign DEPENDS core_analysis core_plan core_session PRIVATE Qt6::Core)
+core_area(campaign DEPENDS core_analysis core_plan core_session core_run PRIVATE Qt6::Core)
 # Readers only: no OpenCV or cfitsio type appears in core/imageio headers.
 target_link_libraries(core_imageio PRIVATE opencv_core opencv_imgcodecs PkgConfig::CFITSIO)
 

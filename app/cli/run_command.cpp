@@ -8,6 +8,7 @@
 #include "app/profiles.h"
 #include "core/campaign/campaign_analysis.h"
 #include "core/campaign/campaign_json.h"
+#include "core/campaign/test_run.h"
 #include "core/run/background_run.h"
 #include "core/run/runner.h"
 
@@ -100,23 +101,15 @@ int analyseAndReport(Session &session, const SpecificationLimits &limits, bool r
         err << "starbench: analysis failed: " << e.what() << "\n";
         return kExitFailed;
     }
-    AnalysisRecord record;
-    record.procedure = result.procedure;
-    record.options_json = "{}";
-    record.software_version = QCoreApplication::applicationVersion().toStdString();
-    record.created_utc = utcNow().toStdString();
-    record.result_json = campaignResultToJson(result, record.software_version, record.created_utc);
-    session.addAnalysis(record);
+    session.addAnalysis(
+        makeAnalysisRecord(result, QCoreApplication::applicationVersion().toStdString(), utcNow().toStdString()));
     out << "\nresults (" << QString::fromStdString(result.procedure) << ", IFOV "
         << QString::number(result.pixel_angle_arcsec, 'f', 4) << " arcsec/px, analysis "
         << QString::number(static_cast<double>(timer.elapsed()) / 1000.0, 'f', 2) << " s):\n";
     printResultTable(resultFigures(result), result.checks, reference ? &paperFigures() : nullptr, out);
     for (const std::string &note : result.notes)
         out << "note: " << QString::fromStdString(note) << "\n";
-    for (const SpecificationCheck &c : result.checks)
-        if (!c.pass)
-            return kExitSpecFailed;
-    return kExitOk;
+    return anySpecificationFails(result) ? kExitSpecFailed : kExitOk;
 }
 
 } // namespace
@@ -204,30 +197,18 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
             bench = openBench(setup.choice, BenchClock::Virtual, err);
             if (!bench)
                 return kExitUsage;
-            setup.plan = buildPlan(bench_options.planParameters(parser, *procedure), planInstrumentOf(*bench));
-            const DryRunReport dry = dryRun(setup.plan);
+            PreparedRun prepared = prepareRun(bench_options.planParameters(parser, *procedure), planInstrumentOf(*bench));
+            setup.plan = std::move(prepared.plan);
+            const DryRunReport &dry = prepared.dry_run;
             if (!dry.ok) {
                 printDryRunProblems(dry, err);
                 return kExitRejected;
             }
             for (const std::string &warning : dry.warnings)
                 out << "warning: " << QString::fromStdString(warning) << "\n";
-            SessionHeader header;
-            header.identity = identity_options.identity(parser);
-            header.procedure = name;
-            // The effective simulator profile, when the bench is the plain simulated one (a
-            // configuration file's is described by the file, named in the header).
-            QJsonObject effective_profile;
-            if (setup.choice.kind == "sim" && setup.choice.configuration.empty()) {
-                QStringList overrides;
-                for (const std::string &o : setup.choice.overrides)
-                    overrides << QString::fromStdString(o);
-                effective_profile =
-                    hal::sim::profileToJson(loadProfile(QString::fromStdString(setup.choice.profile), overrides));
-            }
-            header.bench_json = benchChoiceToJson(setup.choice, bench->description, effective_profile);
-            header.plan_json = planToJson(setup.plan);
-            header.run_options_json = runOptionsToJson(setup.run_options);
+            const SessionHeader header =
+                makeRunHeader(identity_options.identity(parser), setup.plan,
+                              sessionBenchJson(setup.choice, bench->description), setup.run_options);
             setup.session = storage->create(parser.value(out_path).toStdString(), header);
             out << "plan: " << QString::fromStdString(name) << ", " << setup.plan.steps.size() << " steps, "
                 << dry.captures << " captures, estimated bench time " << formatDuration(dry.estimated_duration_s)
@@ -241,7 +222,6 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
     out << "bench: " << QString::fromStdString(bench->description) << "\n"
         << "session: " << QString::fromStdString(setup.session->path()) << "\n";
     out.flush();
-    bench->turntable->setMotionProfile(setup.plan.instrument.max_speed_deg_s, setup.plan.instrument.acceleration_deg_s2);
 
     ProgressPrinter printer(out, stdoutIsTerminal());
     RunObserver observer;
@@ -253,8 +233,7 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
             printer.message(QStringLiteral("%1: %2").arg(QLatin1String(e.level == EventLevel::Error ? "error" : "warning"),
                                                          QString::fromStdString(e.text)));
     };
-    RunDevices devices{*bench->turntable, *bench->star_simulator, *bench->star_sensor, *bench->environment,
-                       *bench->clock};
+    const RunDevices devices = prepareRunDevices(*bench, setup.plan);
     Runner runner(setup.plan, devices, *setup.session, setup.run_options, observer);
     QElapsedTimer wall;
     wall.start();

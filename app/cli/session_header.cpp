@@ -1,5 +1,7 @@
 #include "app/cli/session_header.h"
 
+#include "app/profiles.h"
+
 #include <QCoreApplication>
 #include <QDate>
 #include <QDateTime>
@@ -55,6 +57,18 @@ std::string benchChoiceToJson(const BenchChoice &choice, const std::string &desc
     if (choice.seed)
         root.insert("seed", QString::number(*choice.seed));
     return QJsonDocument(root).toJson(QJsonDocument::Compact).toStdString();
+}
+
+std::string sessionBenchJson(const BenchChoice &choice, const std::string &description)
+{
+    QJsonObject effective_profile;
+    if (choice.kind == "sim" && choice.configuration.empty()) {
+        QStringList overrides;
+        for (const std::string &o : choice.overrides)
+            overrides << QString::fromStdString(o);
+        effective_profile = hal::sim::profileToJson(loadProfile(QString::fromStdString(choice.profile), overrides));
+    }
+    return benchChoiceToJson(choice, description, effective_profile);
 }
 
 BenchChoice benchChoiceFromJson(const std::string &json)

@@ -34,6 +34,10 @@ struct IdentityOptions {
 std::string benchChoiceToJson(const BenchChoice &choice, const std::string &description,
                               const QJsonObject &effective_profile);
 BenchChoice benchChoiceFromJson(const std::string &json);
+// The header's bench description of a bench opened from `choice`: benchChoiceToJson with the
+// effective simulator profile when the bench is the plain simulated one (a configuration
+// file's bench is described by the file it names). Throws std::invalid_argument for a bad profile.
+std::string sessionBenchJson(const BenchChoice &choice, const std::string &description);
 
 QString utcNow();
 

@@ -1,20 +1,60 @@
 #include "ui/jog/jog_controller.h"
 
+#include "core/geometry/camera_model.h"
 #include "hal/api/device_fault.h"
 #include "ui/log/event_log.h"
 
-namespace starbench::ui {
+#include <QStringList>
+#include <cmath>
+#include <stdexcept>
 
-JogController::JogController(hal::Turntable &turntable, double pixel_angle_arcsec, EventLog &log,
-                             QObject *parent)
-    : QObject(parent), turntable_(turntable), log_(log)
+namespace starbench::ui {
+namespace {
+
+constexpr double kAtLimitDeg = 1e-4;  // 0.36": a readback this close to a soft limit is on it
+
+QString axisName(hal::TurntableAxis axis)
 {
-    // Micro-step: 1/3.5 of the pixel angle, the HSFE step (about 10" for 35.2").
-    steps_ = {{tr("micro-step (%1\")").arg(pixel_angle_arcsec / 3.5, 0, 'f', 1), pixel_angle_arcsec / 3.5 / 3600.0},
-              {tr("one pixel (%1\")").arg(pixel_angle_arcsec, 0, 'f', 1), pixel_angle_arcsec / 3600.0},
-              {tr("0.1°"), 0.1},
-              {tr("1°"), 1.0}};
-    step_index_ = 2;
+    return axis == hal::TurntableAxis::Rotation ? JogController::tr("rotation") : JogController::tr("tilt");
+}
+
+} // namespace
+
+QString formatTableAngle(double deg)
+{
+    return QStringLiteral("%1°  (%2\")").arg(deg, 10, 'f', 5).arg(deg * 3600.0, 10, 'f', 1);
+}
+
+JogController::JogController(hal::Turntable &turntable, const hal::SensorInfo &sensor, EventLog &log,
+                             QObject *parent)
+    : QObject(parent), turntable_(turntable), log_(log), width_px_(sensor.width_px), height_px_(sensor.height_px),
+      field_of_view_deg_(sensor.field_of_view_deg)
+{
+    PlanInstrument instrument;
+    instrument.width_px = sensor.width_px;
+    instrument.height_px = sensor.height_px;
+    instrument.field_of_view_deg = sensor.field_of_view_deg;
+    try {
+        geometry_.emplace(instrument);
+        pixel_angle_arcsec_ = geometry_->pixelAngleArcsec();
+    } catch (const std::invalid_argument &e) {
+        geometry_error_ = QString::fromUtf8(e.what());
+    }
+    try {
+        limits_ = turntable.limits();
+    } catch (const hal::DeviceFault &fault) {
+        log_.warning(tr("turntable limits unreadable, using the defaults: %1").arg(QString::fromUtf8(fault.what())));
+    }
+
+    // Micro-step: 1/3 of the pixel angle, the method's finest step (about 11.7" for 35.2").
+    const double pixel_deg = pixel_angle_arcsec_ / 3600.0;
+    if (pixel_deg > 0.0) {
+        steps_.push_back({tr("micro-step (%1\")").arg(pixel_angle_arcsec_ / 3.0, 0, 'f', 1), pixel_deg / 3.0});
+        steps_.push_back({tr("one pixel (%1\")").arg(pixel_angle_arcsec_, 0, 'f', 1), pixel_deg});
+    }
+    steps_.push_back({tr("0.1°"), 0.1});
+    steps_.push_back({tr("1°"), 1.0});
+    step_index_ = static_cast<int>(steps_.size()) - 2;  // 0.1°
     connect(&poll_timer_, &QTimer::timeout, this, &JogController::poll);
     poll_timer_.start(50);
     poll();
@@ -26,6 +66,14 @@ void JogController::setStepIndex(int index)
         step_index_ = index;
 }
 
+bool JogController::refuse(const QString &what, const QString &why)
+{
+    const QString reason = tr("%1 refused: %2").arg(what, why);
+    log_.warning(reason);
+    emit commandRefused(reason);
+    return false;
+}
+
 bool JogController::guarded(const QString &what, const std::function<void()> &command)
 {
     try {
@@ -34,25 +82,90 @@ bool JogController::guarded(const QString &what, const std::function<void()> &co
         poll();
         return true;
     } catch (const hal::DeviceFault &fault) {
-        const QString reason = tr("%1 refused: %2").arg(what, QString::fromUtf8(fault.what()));
-        log_.warning(reason);
-        emit commandRefused(reason);
-        return false;
+        return refuse(what, QString::fromUtf8(fault.what()));
     }
 }
 
 bool JogController::jog(hal::TurntableAxis axis, int direction)
 {
     const double delta_deg = (direction >= 0 ? 1.0 : -1.0) * stepDeg();
-    const QString axis_name = axis == hal::TurntableAxis::Rotation ? tr("rotation") : tr("tilt");
-    return guarded(tr("jog %1 by %2°").arg(axis_name).arg(delta_deg, 0, 'f', 5),
+    return guarded(tr("jog %1 by %2°").arg(axisName(axis)).arg(delta_deg, 0, 'f', 5),
                    [&] { turntable_.jog(axis, delta_deg); });
 }
 
 bool JogController::moveTo(const hal::TurntablePosition &target)
 {
-    return guarded(tr("move to rotation %1°, tilt %2°").arg(target.rotation_deg, 0, 'f', 5).arg(target.tilt_deg, 0, 'f', 5),
-                   [&] { turntable_.moveTo(target); });
+    const QString what = tr("move to rotation %1°, tilt %2°").arg(target.rotation_deg, 0, 'f', 5).arg(target.tilt_deg, 0, 'f', 5);
+    if (!std::isfinite(target.rotation_deg) || !std::isfinite(target.tilt_deg))
+        return refuse(what, tr("the target is not a number"));
+    if (!limits_.contains(target))
+        return refuse(what, tr("target outside the soft limits (rotation %1..%2°, tilt %3..%4°)")
+                                .arg(limits_.rotation_min_deg)
+                                .arg(limits_.rotation_max_deg)
+                                .arg(limits_.tilt_min_deg)
+                                .arg(limits_.tilt_max_deg));
+    return guarded(what, [&] { turntable_.moveTo(target); });
+}
+
+std::optional<hal::TurntablePosition> JogController::targetForPixel(const QPointF &detector_px, QString *why) const
+{
+    auto fail = [why](const QString &text) -> std::optional<hal::TurntablePosition> {
+        if (why)
+            *why = text;
+        return std::nullopt;
+    };
+    if (!geometry_)
+        return fail(tr("no camera model for this sensor: %1").arg(geometry_error_));
+    const SpotPixel pixel{detector_px.x(), detector_px.y()};
+    if (!std::isfinite(pixel.x_px) || !std::isfinite(pixel.y_px) || !geometry_->isOnDetector(pixel))
+        return fail(tr("pixel (%1, %2) is not on the %3 x %4 px detector")
+                        .arg(detector_px.x(), 0, 'f', 2)
+                        .arg(detector_px.y(), 0, 'f', 2)
+                        .arg(width_px_)
+                        .arg(height_px_));
+    return geometry_->targetForPixel(pixel);
+}
+
+bool JogController::starOnPixel(const QPointF &detector_px)
+{
+    const QString what = tr("star on pixel (%1, %2)").arg(detector_px.x(), 0, 'f', 2).arg(detector_px.y(), 0, 'f', 2);
+    QString why;
+    const auto target = targetForPixel(detector_px, &why);
+    if (!target)
+        return refuse(what, why);
+    log_.info(tr("%1: table to rotation %2°, tilt %3°").arg(what).arg(target->rotation_deg, 0, 'f', 5).arg(target->tilt_deg, 0, 'f', 5));
+    return moveTo(*target);
+}
+
+std::optional<QPointF> JogController::principalPointPx() const
+{
+    if (width_px_ <= 0 || height_px_ <= 0 || !geometry_)
+        return std::nullopt;
+    // The planner's nominal camera: the same model PlanGeometry converts with.
+    const CameraModel camera = CameraModel::fromFieldOfView(Angle::degrees(field_of_view_deg_), width_px_, height_px_);
+    const Eigen::Vector2d c = camera.principalPointPx();
+    return QPointF(c.x(), c.y());
+}
+
+bool JogController::starOnPrincipalPoint()
+{
+    const auto principal = principalPointPx();
+    if (!principal)
+        return refuse(tr("star on the principal point"), tr("no camera model for this sensor: %1").arg(geometry_error_));
+    return starOnPixel(*principal);
+}
+
+void JogController::setChosenPixel(QPointF detector_px)
+{
+    chosen_px_ = detector_px;
+    emit chosenPixelChanged(detector_px);
+}
+
+bool JogController::starOnChosenPixel()
+{
+    if (!chosen_px_)
+        return refuse(tr("star on the chosen pixel"), tr("no pixel chosen: click one in the live view"));
+    return starOnPixel(*chosen_px_);
 }
 
 void JogController::stop()
@@ -68,6 +181,23 @@ void JogController::emergencyStop()
 void JogController::clearFault()
 {
     guarded(tr("clear turntable fault"), [&] { turntable_.clearFault(); });
+}
+
+QString JogController::limitState() const
+{
+    if (status_.faulted && QString::fromStdString(status_.fault_text).contains(QStringLiteral("limit"), Qt::CaseInsensitive))
+        return QString::fromStdString(status_.fault_text);
+    const hal::TurntablePosition &p = status_.position;
+    QStringList at;
+    if (p.rotation_deg <= limits_.rotation_min_deg + kAtLimitDeg)
+        at << tr("rotation min");
+    if (p.rotation_deg >= limits_.rotation_max_deg - kAtLimitDeg)
+        at << tr("rotation max");
+    if (p.tilt_deg <= limits_.tilt_min_deg + kAtLimitDeg)
+        at << tr("tilt min");
+    if (p.tilt_deg >= limits_.tilt_max_deg - kAtLimitDeg)
+        at << tr("tilt max");
+    return at.isEmpty() ? QString() : tr("at soft limit: %1").arg(at.join(QStringLiteral(", ")));
 }
 
 void JogController::poll()

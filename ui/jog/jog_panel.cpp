@@ -3,22 +3,22 @@
 #include "ui/jog/jog_controller.h"
 
 #include <QComboBox>
+#include <QEvent>
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QLabel>
 #include <QPushButton>
 #include <QShortcut>
 #include <QVBoxLayout>
+#include <cmath>
+#include <cstdlib>
 #include <qwt_counter.h>
 #include <qwt_wheel.h>
 
 namespace starbench::ui {
 namespace {
 
-QString formatAngle(double deg)
-{
-    return QStringLiteral("%1°  (%2\")").arg(deg, 10, 'f', 5).arg(deg * 3600.0, 10, 'f', 1);
-}
+const QString kRed = QStringLiteral("color: #c62828; font-weight: bold;");
 
 } // namespace
 
@@ -49,32 +49,21 @@ JogPanel::JogPanel(JogController &controller, QWidget *parent) : QWidget(parent)
         controller_.moveTo({rotation_.target->value(), tilt_.target->value()});
     });
     layout->addWidget(go);
-
-    auto *stop = new QPushButton(tr("Stop"), this);
-    stop->setObjectName(QStringLiteral("jogStop"));
-    connect(stop, &QPushButton::clicked, &controller, &JogController::stop);
-    auto *estop = new QPushButton(tr("EMERGENCY STOP"), this);
-    estop->setObjectName(QStringLiteral("jogEmergencyStop"));
-    estop->setStyleSheet(QStringLiteral("QPushButton { background: #c62828; color: white; font-weight: bold; padding: 8px; }"));
-    connect(estop, &QPushButton::clicked, &controller, &JogController::emergencyStop);
-    auto *clear = new QPushButton(tr("Clear fault"), this);
-    clear->setObjectName(QStringLiteral("jogClearFault"));
-    connect(clear, &QPushButton::clicked, &controller, &JogController::clearFault);
-    auto *stops = new QHBoxLayout;
-    stops->addWidget(stop);
-    stops->addWidget(clear);
-    layout->addLayout(stops);
-    layout->addWidget(estop);
+    layout->addWidget(makeStarBox());
 
     state_ = new QLabel(this);
     state_->setObjectName(QStringLiteral("jogState"));
+    limit_ = new QLabel(this);
+    limit_->setObjectName(QStringLiteral("jogLimit"));
     message_ = new QLabel(this);
     message_->setObjectName(QStringLiteral("jogMessage"));
     message_->setWordWrap(true);
     message_->setStyleSheet(QStringLiteral("color: #b71c1c;"));
     layout->addWidget(state_);
+    layout->addWidget(limit_);
     layout->addWidget(message_);
     layout->addStretch(1);
+    layout->addWidget(makeStopBox());  // at the bottom of the dock, never scrolled away by the rest
 
     const struct {
         QKeySequence keys;
@@ -114,7 +103,8 @@ QWidget *JogPanel::makeAxisBox(hal::TurntableAxis axis, const QString &title, do
     connect(minus, &QPushButton::clicked, this, [this, axis] { controller_.jog(axis, -1); });
     connect(plus, &QPushButton::clicked, this, [this, axis] { controller_.jog(axis, +1); });
 
-    // The wheel jogs by one step per notch: its value is only a notch counter.
+    // The wheel's value only counts notches: each whole notch turned is one jog step.
+    // It takes no keyboard focus, so a plain arrow key can never turn it.
     widgets.wheel = new QwtWheel(box);
     widgets.wheel->setObjectName(QStringLiteral("jogWheel") + key);
     widgets.wheel->setOrientation(Qt::Horizontal);
@@ -122,15 +112,15 @@ QWidget *JogPanel::makeAxisBox(hal::TurntableAxis axis, const QString &title, do
     widgets.wheel->setSingleStep(1.0);
     widgets.wheel->setValue(0.0);
     widgets.wheel->setTotalAngle(360.0);
-    widgets.wheel->setTracking(false);
-    connect(widgets.wheel, &QwtWheel::valueChanged, this, [this, axis, wheel = widgets.wheel](double notches) {
-        const int n = static_cast<int>(std::lround(notches));
-        if (n == 0)
-            return;
-        for (int i = 0; i < std::abs(n); ++i)
-            controller_.jog(axis, n > 0 ? +1 : -1);
-        const QSignalBlocker block(wheel);
-        wheel->setValue(0.0);
+    widgets.wheel->setTracking(true);
+    widgets.wheel->setFocusPolicy(Qt::NoFocus);
+    widgets.wheel->installEventFilter(this);
+    connect(widgets.wheel, &QwtWheel::valueChanged, this, [this, axis, &widgets](double value) {
+        const long long n = std::llround(value) - widgets.wheel_notches;
+        widgets.wheel_notches += n;
+        for (long long i = 0; i < std::llabs(n); ++i)
+            if (!controller_.jog(axis, n > 0 ? +1 : -1))
+                break;
     });
     grid->addWidget(minus, 1, 0);
     grid->addWidget(widgets.wheel, 1, 1);
@@ -149,14 +139,77 @@ QWidget *JogPanel::makeAxisBox(hal::TurntableAxis axis, const QString &title, do
     return box;
 }
 
+QWidget *JogPanel::makeStarBox()
+{
+    auto *box = new QGroupBox(tr("Put the star on"), this);
+    auto *grid = new QGridLayout(box);
+    auto *principal = new QPushButton(tr("the principal point"), box);
+    principal->setObjectName(QStringLiteral("jogStarOnPrincipal"));
+    if (const auto c = controller_.principalPointPx())
+        principal->setToolTip(tr("pixel (%1, %2)").arg(c->x(), 0, 'f', 1).arg(c->y(), 0, 'f', 1));
+    connect(principal, &QPushButton::clicked, &controller_, &JogController::starOnPrincipalPoint);
+    auto *pixel = new QPushButton(tr("the clicked pixel"), box);
+    pixel->setObjectName(QStringLiteral("jogStarOnPixel"));
+    connect(pixel, &QPushButton::clicked, &controller_, &JogController::starOnChosenPixel);
+    chosen_ = new QLabel(tr("click a pixel in the live view"), box);
+    chosen_->setObjectName(QStringLiteral("jogChosenPixel"));
+    connect(&controller_, &JogController::chosenPixelChanged, chosen_, [this](QPointF px) {
+        chosen_->setText(tr("pixel (%1, %2)").arg(px.x(), 0, 'f', 1).arg(px.y(), 0, 'f', 1));
+    });
+    grid->addWidget(principal, 0, 0);
+    grid->addWidget(pixel, 0, 1);
+    grid->addWidget(chosen_, 1, 0, 1, 2);
+    return box;
+}
+
+QWidget *JogPanel::makeStopBox()
+{
+    auto *box = new QWidget(this);
+    auto *layout = new QVBoxLayout(box);
+    layout->setContentsMargins(0, 0, 0, 0);
+    auto *stop = new QPushButton(tr("Stop"), box);
+    stop->setObjectName(QStringLiteral("jogStop"));
+    connect(stop, &QPushButton::clicked, &controller_, &JogController::stop);
+    auto *clear = new QPushButton(tr("Clear fault"), box);
+    clear->setObjectName(QStringLiteral("jogClearFault"));
+    connect(clear, &QPushButton::clicked, &controller_, &JogController::clearFault);
+    auto *estop = new QPushButton(tr("EMERGENCY STOP"), box);
+    estop->setObjectName(QStringLiteral("jogEmergencyStop"));
+    estop->setStyleSheet(QStringLiteral("QPushButton { background: #c62828; color: white; font-weight: bold; padding: 8px; }"));
+    connect(estop, &QPushButton::clicked, &controller_, &JogController::emergencyStop);
+    auto *stops = new QHBoxLayout;
+    stops->addWidget(stop);
+    stops->addWidget(clear);
+    layout->addLayout(stops);
+    layout->addWidget(estop);
+    return box;
+}
+
+bool JogPanel::eventFilter(QObject *watched, QEvent *event)
+{
+    // A wheel turned by keys would jog on a plain arrow: only Ctrl+arrows may jog.
+    const bool is_wheel = watched == rotation_.wheel || watched == tilt_.wheel;
+    if (is_wheel && (event->type() == QEvent::KeyPress || event->type() == QEvent::KeyRelease))
+        return true;
+    return QWidget::eventFilter(watched, event);
+}
+
 void JogPanel::showStatus(const hal::TurntableStatus &status)
 {
-    rotation_.position->setText(formatAngle(status.position.rotation_deg));
-    tilt_.position->setText(formatAngle(status.position.tilt_deg));
-    if (status.faulted)
-        state_->setText(tr("<b style='color:#c62828'>FAULT: %1</b>").arg(QString::fromStdString(status.fault_text)));
-    else
-        state_->setText(status.moving ? tr("moving") : tr("in position"));
+    rotation_.position->setText(formatTableAngle(status.position.rotation_deg));
+    tilt_.position->setText(formatTableAngle(status.position.tilt_deg));
+    const QString state = status.faulted ? tr("FAULT: %1").arg(QString::fromStdString(status.fault_text))
+                                         : (status.moving ? tr("moving") : tr("in position"));
+    if (state != state_->text()) {
+        state_->setText(state);
+        state_->setStyleSheet(status.faulted ? kRed : QString());
+    }
+    const QString limit = controller_.limitState();
+    const QString limit_text = limit.isEmpty() ? tr("limits: clear") : tr("LIMIT: %1").arg(limit);
+    if (limit_text != limit_->text()) {
+        limit_->setText(limit_text);
+        limit_->setStyleSheet(limit.isEmpty() ? QString() : kRed);
+    }
 }
 
 } // namespace starbench::ui

@@ -1,10 +1,32 @@
 #include "ui/liveview/frame_preview.h"
 
+#include "core/spots/detection.h"
+#include "core/spots/window_centroid.h"
+
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace starbench::ui {
 namespace {
+
+void validate(const hal::Frame &frame, const LiveOptions &options)
+{
+    if (options.zoom_window_px < 5 || options.zoom_window_px % 2 == 0)
+        throw std::invalid_argument("live view: zoom_window_px must be odd and at least 5, got "
+                                    + std::to_string(options.zoom_window_px));
+    if (options.preview_max_px < 16)
+        throw std::invalid_argument("live view: preview_max_px must be at least 16, got "
+                                    + std::to_string(options.preview_max_px));
+    if (!(options.gain_e_per_adu > 0.0) || !std::isfinite(options.gain_e_per_adu))
+        throw std::invalid_argument("live view: gain_e_per_adu must be a positive number");
+    const hal::PixelWindow &r = frame.region;
+    if (r.width < 0 || r.height < 0
+        || frame.pixels.size() != static_cast<std::size_t>(r.width) * static_cast<std::size_t>(r.height))
+        throw std::invalid_argument("live view: frame of " + std::to_string(r.width) + " x " + std::to_string(r.height)
+                                    + " px carries " + std::to_string(frame.pixels.size()) + " pixels");
+}
 
 ImageView16 viewOf(const hal::Frame &frame)
 {
@@ -12,71 +34,112 @@ ImageView16 viewOf(const hal::Frame &frame)
             frame.region.x, frame.region.y};
 }
 
-QImage stretchTo8Bit(const std::vector<std::uint16_t> &values, int width, int height, Stretch stretch)
+// The brightest spot of the full frame, measured with the thresholded CoG; saturation is
+// judged on the raw pixels against the sensor's level.
+DetectionResult detect(const ImageView16 &full, const LiveOptions &options)
 {
-    QImage image(width, height, QImage::Format_Grayscale8);
-    if (values.empty())
-        return image;
-    const auto [lo_it, hi_it] = std::minmax_element(values.begin(), values.end());
-    const double lo = *lo_it;
-    const double span = std::max(1.0, static_cast<double>(*hi_it) - lo);
-    const double log_span = std::log1p(span);
-    for (int r = 0; r < height; ++r) {
-        uchar *line = image.scanLine(r);
-        for (int c = 0; c < width; ++c) {
-            const double v = values[static_cast<std::size_t>(r * width + c)] - lo;
-            const double t = stretch == Stretch::Log ? std::log1p(v) / log_span : v / span;
-            line[c] = static_cast<uchar>(std::clamp(t * 255.0, 0.0, 255.0));
-        }
-    }
-    return image;
+    DetectionOptions detection;
+    detection.estimator = CentroidEstimator::ThresholdedCog;
+    detection.saturation_adu = options.saturation_adu;
+    detection.estimator_options.gain_e_per_adu = options.gain_e_per_adu;
+    if (full.width < detection.window_px || full.height < detection.window_px)
+        return {};
+    return detectSpots(full, detection);
 }
 
 } // namespace
 
-QImage makePreview(const hal::Frame &frame, int factor, Stretch stretch)
+void reduceByBlockMax(const hal::Frame &frame, int factor, std::vector<std::uint16_t> &out)
 {
     factor = std::max(factor, 1);
-    const int w = frame.region.width / factor;
+    const int width = frame.region.width;
+    const int w = width / factor;
     const int h = frame.region.height / factor;
-    std::vector<std::uint16_t> reduced(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0);
-    for (int r = 0; r < h * factor; ++r) {
-        const std::uint16_t *src = frame.pixels.data() + static_cast<std::size_t>(r) * frame.region.width;
-        std::uint16_t *dst = reduced.data() + static_cast<std::size_t>(r / factor) * w;
-        for (int c = 0; c < w * factor; ++c)
-            dst[c / factor] = std::max(dst[c / factor], src[c]);
+    out.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0);
+    for (int br = 0; br < h; ++br) {
+        std::uint16_t *dst = out.data() + static_cast<std::size_t>(br) * static_cast<std::size_t>(w);
+        for (int k = 0; k < factor; ++k) {
+            const std::uint16_t *src =
+                frame.pixels.data() + static_cast<std::size_t>(br * factor + k) * static_cast<std::size_t>(width);
+            for (int bc = 0; bc < w; ++bc) {
+                const std::uint16_t *block = src + static_cast<std::ptrdiff_t>(bc) * factor;
+                std::uint16_t m = dst[bc];
+                for (int j = 0; j < factor; ++j)
+                    m = std::max(m, block[j]);
+                dst[bc] = m;
+            }
+        }
     }
-    return stretchTo8Bit(reduced, w, h, stretch);
 }
 
-LiveFrame processFrame(const hal::Frame &frame, int preview_max_px, int window_px, Stretch stretch)
+QImage makePreview(const hal::Frame &frame, int factor, Stretch stretch)
 {
+    std::vector<std::uint16_t> reduced;
+    reduceByBlockMax(frame, factor, reduced);
+    factor = std::max(factor, 1);
+    DisplayStretcher stretcher;
+    return stretcher.stretch(reduced.data(), frame.region.width / factor, frame.region.height / factor, stretch);
+}
+
+LiveFrame processFrame(const hal::Frame &frame, const LiveOptions &options, LiveBuffers &buffers)
+{
+    validate(frame, options);
     LiveFrame live;
     live.sequence = frame.sequence;
     live.timestamp_s = frame.timestamp_s;
     live.detector = frame.region;
-    live.preview_factor = std::max(1, (std::max(frame.region.width, frame.region.height) + preview_max_px - 1)
-                                          / preview_max_px);
-    live.preview = makePreview(frame, live.preview_factor, stretch);
+    const int longest_px = std::max(frame.region.width, frame.region.height);
+    live.preview_factor = std::max(1, (longest_px + options.preview_max_px - 1) / options.preview_max_px);
+    reduceByBlockMax(frame, live.preview_factor, buffers.reduced);
+    live.preview = buffers.preview_stretcher.stretch(buffers.reduced.data(), frame.region.width / live.preview_factor,
+                                                     frame.region.height / live.preview_factor, options.stretch);
     if (frame.pixels.empty())
         return live;
 
     const ImageView16 full = viewOf(frame);
-    const PixelLocation peak = findBrightestPixel(full);
-    const int x0 = std::clamp(peak.x - window_px / 2, frame.region.x, frame.region.x + frame.region.width - window_px);
-    const int y0 = std::clamp(peak.y - window_px / 2, frame.region.y, frame.region.y + frame.region.height - window_px);
-    live.zoom_region = {x0, y0, window_px, window_px};
-    const ImageView16 window{full.pixels + (y0 - frame.region.y) * full.stride_px + (x0 - frame.region.x),
-                             window_px, window_px, full.stride_px, x0, y0};
-    live.spot = centroidThresholdedCog(window);
+    DetectionResult detected = detect(full, options);
+    live.background_adu = detected.background_adu;
+    live.spots = std::move(detected.spots);
+    int centre_x = 0;
+    int centre_y = 0;
+    if (!live.spots.empty()) {
+        live.spot = live.spots.front();
+        centre_x = static_cast<int>(std::lround(live.spot->x_px));
+        centre_y = static_cast<int>(std::lround(live.spot->y_px));
+    } else {
+        const PixelLocation peak = findBrightestPixel(full);
+        centre_x = peak.x;
+        centre_y = peak.y;
+    }
 
-    std::vector<std::uint16_t> zoom_values;
-    zoom_values.reserve(static_cast<std::size_t>(window_px * window_px));
-    for (int r = 0; r < window_px; ++r)
-        for (int c = 0; c < window_px; ++c)
-            zoom_values.push_back(window.at(c, r));
-    live.zoom = stretchTo8Bit(zoom_values, window_px, window_px, Stretch::Linear);
+    // The zoom window, clipped to the frame (a frame smaller than the window gives a smaller zoom).
+    const int zoom_w = std::min(options.zoom_window_px, frame.region.width);
+    const int zoom_h = std::min(options.zoom_window_px, frame.region.height);
+    const int x0 = std::clamp(centre_x - zoom_w / 2, frame.region.x, frame.region.x + frame.region.width - zoom_w);
+    const int y0 = std::clamp(centre_y - zoom_h / 2, frame.region.y, frame.region.y + frame.region.height - zoom_h);
+    live.zoom_region = {x0, y0, zoom_w, zoom_h};
+    buffers.zoom.resize(static_cast<std::size_t>(zoom_w) * static_cast<std::size_t>(zoom_h));
+    for (int r = 0; r < zoom_h; ++r)
+        for (int c = 0; c < zoom_w; ++c)
+            buffers.zoom[static_cast<std::size_t>(r * zoom_w + c)] =
+                full.at(x0 - frame.region.x + c, y0 - frame.region.y + r);
+    live.zoom = buffers.zoom_stretcher.stretch(buffers.zoom.data(), zoom_w, zoom_h, options.stretch);
+
+    const int row = std::clamp(centre_y - y0, 0, zoom_h - 1);
+    const int col = std::clamp(centre_x - x0, 0, zoom_w - 1);
+    live.x_profile_adu.resize(static_cast<std::size_t>(zoom_w));
+    live.y_profile_adu.resize(static_cast<std::size_t>(zoom_h));
+    for (int c = 0; c < zoom_w; ++c)
+        live.x_profile_adu[static_cast<std::size_t>(c)] = buffers.zoom[static_cast<std::size_t>(row * zoom_w + c)];
+    for (int r = 0; r < zoom_h; ++r)
+        live.y_profile_adu[static_cast<std::size_t>(r)] = buffers.zoom[static_cast<std::size_t>(r * zoom_w + col)];
     return live;
+}
+
+LiveFrame processFrame(const hal::Frame &frame, const LiveOptions &options)
+{
+    LiveBuffers buffers;
+    return processFrame(frame, options, buffers);
 }
 
 } // namespace starbench::ui

@@ -1,47 +1,133 @@
 #include "ui/liveview/live_acquisition.h"
 
+#include "hal/api/device_fault.h"
 #include "hal/api/star_sensor.h"
 
 #include <QtConcurrent/QtConcurrentRun>
+#include <chrono>
 #include <exception>
 
 namespace starbench::ui {
 namespace {
-constexpr int kPreviewMaxPx = 512;
-constexpr int kZoomWindowPx = 21;
+
+constexpr int kRetryAfterFailureMs = 200;
+
+double msSince(std::chrono::steady_clock::time_point start)
+{
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
 } // namespace
 
-LiveAcquisition::LiveAcquisition(hal::StarSensor &sensor, QObject *parent) : QObject(parent), sensor_(sensor)
+LiveAcquisition::LiveAcquisition(hal::StarSensor &sensor, QObject *parent)
+    : QObject(parent), sensor_(sensor), buffers_(std::make_shared<LiveBuffers>())
 {
+    try {
+        options_.saturation_adu = sensor.info().saturation_adu;
+        options_.gain_e_per_adu = sensor.gainEPerAdu();
+    } catch (const hal::DeviceFault &) {
+        // A sensor that does not answer yet: the defaults stand, the captures will say why.
+    }
     connect(&timer_, &QTimer::timeout, this, &LiveAcquisition::tick);
-    connect(&watcher_, &QFutureWatcher<LiveFrame>::finished, this, &LiveAcquisition::collect);
+    connect(&capture_watcher_, &QFutureWatcher<Capture>::finished, this, &LiveAcquisition::captured);
+    connect(&process_watcher_, &QFutureWatcher<LiveFrame>::finished, this, &LiveAcquisition::processed);
 }
 
 LiveAcquisition::~LiveAcquisition()
 {
+    running_ = false;
     timer_.stop();
-    watcher_.waitForFinished();
+    capture_watcher_.waitForFinished();
+    process_watcher_.waitForFinished();
 }
 
 void LiveAcquisition::start(int interval_ms)
 {
-    timer_.start(interval_ms);
+    running_ = true;
+    chained_ = interval_ms <= 0;
+    if (chained_) {
+        timer_.stop();
+        tick();
+    } else {
+        timer_.start(interval_ms);
+    }
 }
 
 void LiveAcquisition::stop()
 {
+    running_ = false;
     timer_.stop();
 }
 
 void LiveAcquisition::tick()
 {
-    if (watcher_.isRunning())
+    if (capture_watcher_.isRunning())
         return;
-    const Stretch stretch = stretch_;
     hal::StarSensor *sensor = &sensor_;
-    watcher_.setFuture(QtConcurrent::run([sensor, stretch] {
+    capture_watcher_.setFuture(QtConcurrent::run([sensor] {
+        Capture capture;
         try {
-            return processFrame(sensor->captureFull(), kPreviewMaxPx, kZoomWindowPx, stretch);
+            const auto start = std::chrono::steady_clock::now();
+            capture.frame = std::make_shared<const hal::Frame>(sensor->captureFull());
+            capture.capture_ms = msSince(start);
+        } catch (const std::exception &e) {
+            capture.error = QString::fromUtf8(e.what());
+        }
+        return capture;
+    }));
+}
+
+void LiveAcquisition::scheduleNext(bool after_failure)
+{
+    if (!running_ || !chained_)
+        return;
+    if (!after_failure) {
+        tick();  // the next exposure runs while this frame is processed and shown
+        return;
+    }
+    // A failing sensor is asked again a little later, not in a tight loop.
+    QTimer::singleShot(kRetryAfterFailureMs, this, [this] {
+        if (running_ && chained_)
+            tick();
+    });
+}
+
+void LiveAcquisition::captured()
+{
+    Capture capture = capture_watcher_.result();
+    const bool failed = !capture.error.isEmpty();
+    scheduleNext(failed);
+    if (failed) {
+        // A failing sensor says so once per new message, not at every attempt.
+        const QString message = tr("live capture failed: %1").arg(capture.error);
+        if (message != last_error_)
+            emit captureFailed(message);
+        last_error_ = message;
+        return;
+    }
+    last_error_.clear();
+    if (process_watcher_.isRunning()) {
+        if (waiting_)
+            ++frames_dropped_;
+        waiting_ = std::move(capture);
+        return;
+    }
+    process(std::move(capture));
+}
+
+void LiveAcquisition::process(Capture capture)
+{
+    const LiveOptions options = options_;
+    std::shared_ptr<LiveBuffers> buffers = buffers_;
+    std::shared_ptr<const hal::Frame> frame = std::move(capture.frame);
+    const double capture_ms = capture.capture_ms;
+    process_watcher_.setFuture(QtConcurrent::run([frame, capture_ms, options, buffers] {
+        try {
+            const auto start = std::chrono::steady_clock::now();
+            LiveFrame live = processFrame(*frame, options, *buffers);
+            live.capture_ms = capture_ms;
+            live.process_ms = msSince(start);
+            return live;
         } catch (const std::exception &e) {
             LiveFrame failed;
             failed.error = QString::fromUtf8(e.what());
@@ -50,19 +136,22 @@ void LiveAcquisition::tick()
     }));
 }
 
-void LiveAcquisition::collect()
+void LiveAcquisition::processed()
 {
-    LiveFrame frame = watcher_.result();
+    LiveFrame frame = process_watcher_.result();
+    if (waiting_) {
+        Capture next = std::move(*waiting_);
+        waiting_.reset();
+        process(std::move(next));
+    }
     if (!frame.error.isEmpty()) {
-        // A failing sensor says so once per new message, not at every tick.
-        const QString message = QStringLiteral("live capture failed: %1").arg(frame.error);
+        const QString message = tr("live view: %1").arg(frame.error);
         if (message != last_error_)
             emit captureFailed(message);
         last_error_ = message;
         return;
     }
     last_frame_ = std::move(frame);
-    last_error_.clear();
     ++frames_delivered_;
     emit frameReady(last_frame_);
 }

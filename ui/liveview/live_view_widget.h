@@ -2,42 +2,54 @@
 
 #include "ui/liveview/frame_preview.h"
 
-#include <QLabel>
+#include <QPointF>
 #include <QWidget>
+
+class QComboBox;
+class QLabel;
 
 namespace starbench::ui {
 
-// Paints an image scaled to fit, keeping its aspect ratio, with a crosshair at a point
-// given in image coordinates (pixel centres at integers) and an optional pixel grid.
-class ImageCanvas : public QWidget {
-    Q_OBJECT
-public:
-    explicit ImageCanvas(bool pixel_grid, QWidget *parent = nullptr);
-    void setImage(const QImage &image, std::optional<QPointF> marker_px);
-    QSize sizeHint() const override { return {420, 420}; }
+class ImageCanvas;
+class ProfilePlot;
 
-protected:
-    void paintEvent(QPaintEvent *event) override;
-
-private:
-    QImage image_;
-    std::optional<QPointF> marker_px_;
-    bool pixel_grid_;
-};
-
-// The live star-spot view: the whole frame, the zoomed window around the star with its
-// centroid, and the readouts of the spot.
+// The live star-spot view: the whole frame (stretch chosen here) with the detected spots
+// ringed and a click reporting the detector pixel under the mouse; the zoomed window
+// around the star with its pixel grid, the centroid crosshair and the X/Y profiles
+// through it; and the readouts of the spot (saturation in red). Shows LiveFrames; the
+// capture and processing happen in LiveAcquisition.
 class LiveViewWidget : public QWidget {
     Q_OBJECT
 public:
     explicit LiveViewWidget(QWidget *parent = nullptr);
     void showFrame(const LiveFrame &frame);
     std::uint64_t framesShown() const { return frames_shown_; }
+    // Distinct frames whose preview has been painted (a frame replaced before it was
+    // painted does not count).
+    std::uint64_t framesPainted() const;
+    Stretch stretch() const;
+    void setStretch(Stretch stretch);
+
+    // The detector pixel under a point of the full view's image (pixel centres at integers).
+    static QPointF detectorPixelOf(const LiveFrame &frame, const QPointF &preview_px);
+    static QPointF previewPointOf(const LiveFrame &frame, double x_px, double y_px);
+
+signals:
+    void pixelClicked(QPointF detector_px);
+    void stretchChanged(starbench::ui::Stretch stretch);
 
 private:
+    void showReadouts(const LiveFrame &frame);
+
+    QComboBox *stretch_;
     ImageCanvas *full_;
     ImageCanvas *zoom_;
+    ProfilePlot *x_profile_;
+    ProfilePlot *y_profile_;
     QLabel *readout_;
+    QLabel *saturation_;
+    QLabel *clicked_;
+    LiveFrame shown_;  // the frame on screen: its geometry maps clicks to detector pixels
     std::uint64_t frames_shown_ = 0;
 };
 

@@ -1,0 +1,53 @@
+#include "core/campaign/test_run.h"
+
+#include "core/campaign/campaign_json.h"
+
+namespace starbench {
+
+PreparedRun prepareRun(const PlanParameters &parameters, const PlanInstrument &instrument)
+{
+    PreparedRun prepared;
+    prepared.plan = buildPlan(parameters, instrument);
+    prepared.dry_run = dryRun(prepared.plan);
+    return prepared;
+}
+
+SessionHeader makeRunHeader(const SessionIdentity &identity, const Plan &plan, const std::string &bench_json,
+                            const RunOptions &options)
+{
+    SessionHeader header;
+    header.identity = identity;
+    header.procedure = procedureName(plan.parameters.procedure);
+    header.bench_json = bench_json;
+    header.plan_json = planToJson(plan);
+    header.run_options_json = runOptionsToJson(options);
+    return header;
+}
+
+RunDevices prepareRunDevices(hal::Bench &bench, const Plan &plan)
+{
+    bench.turntable->setMotionProfile(plan.instrument.max_speed_deg_s, plan.instrument.acceleration_deg_s2);
+    return RunDevices{*bench.turntable, *bench.star_simulator, *bench.star_sensor, *bench.environment, *bench.clock};
+}
+
+AnalysisRecord makeAnalysisRecord(const CampaignResult &result, const std::string &software_version,
+                                  const std::string &created_utc)
+{
+    AnalysisRecord record;
+    record.procedure = result.procedure;
+    record.options_json = "{}";
+    record.software_version = software_version;
+    record.created_utc = created_utc;
+    record.result_json = campaignResultToJson(result, record.software_version, record.created_utc);
+    return record;
+}
+
+bool anySpecificationFails(const CampaignResult &result)
+{
+    for (const SpecificationCheck &check : result.checks)
+        if (!check.pass)
+            return true;
+    return false;
+}
+
+} // namespace starbench

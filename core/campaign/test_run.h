@@ -1,0 +1,42 @@
+#pragma once
+
+#include "core/campaign/campaign_analysis.h"
+#include "core/plan/plan.h"
+#include "core/run/runner.h"
+#include "core/session/session_store.h"
+#include "hal/api/bench.h"
+
+#include <string>
+
+namespace starbench {
+
+// What a test run does once its bench is open, shared by `starbench run` and the
+// workstation's test wizards so that both record the same session from the same inputs:
+// plan -> dry run -> header -> devices -> (the runner) -> close -> analysis record.
+
+struct PreparedRun {
+    Plan plan;
+    DryRunReport dry_run;
+};
+
+// buildPlan, then dryRun. Throws std::invalid_argument naming the parameter buildPlan refuses.
+PreparedRun prepareRun(const PlanParameters &parameters, const PlanInstrument &instrument);
+
+// The header of a new session: the identity as given, the procedure's name, the bench as
+// the application describes it (`bench_json`), the plan and the run options as JSON.
+SessionHeader makeRunHeader(const SessionIdentity &identity, const Plan &plan, const std::string &bench_json,
+                            const RunOptions &options);
+
+// The bench's devices for a run of `plan`, with the table's motion profile set to the
+// plan's (the dry run's durations assume it). Throws hal::DeviceFault when the table refuses it.
+RunDevices prepareRunDevices(hal::Bench &bench, const Plan &plan);
+
+// The analysis of a closed session as the command line stores it (default options, no
+// options JSON), stamped with the software version and the time.
+AnalysisRecord makeAnalysisRecord(const CampaignResult &result, const std::string &software_version,
+                                  const std::string &created_utc);
+
+// True when a figure is beyond its specification limit.
+bool anySpecificationFails(const CampaignResult &result);
+
+} // namespace starbench

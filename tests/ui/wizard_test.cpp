@@ -1,0 +1,321 @@
+// Each test wizard clicked through on a simulated bench with a virtual clock, to a saved
+// session whose figures equal those of `starbench run` with the same seed and parameters;
+// and the guards: a plan the dry run rejects cannot start, an invalid serial blocks Next,
+// an aborted run keeps a resumable session, closing during a run asks first.
+#include "wizard_test_support.h"
+
+#include "core/geometry/camera_model.h"
+#include "ui/jog/jog_controller.h"
+
+#include <QFile>
+#include <QLabel>
+#include <QPlainTextEdit>
+#include <QSignalSpy>
+#include <QTableWidget>
+
+using namespace starbench;
+using namespace wizard_test;
+
+namespace {
+
+using Params = QList<QPair<QString, QString>>;
+
+const Params kTeStatic{{QStringLiteral("te_static.duration_s"), QStringLiteral("20")},
+                       {QStringLiteral("te_static.chunk_s"), QStringLiteral("10")}};
+const Params kTeSingle{{QStringLiteral("te_single.positions"), QStringLiteral("4")},
+                       {QStringLiteral("te_single.captures"), QStringLiteral("20")}};
+const Params kHsfe{{QStringLiteral("hsfe.steps_per_route"), QStringLiteral("12")},
+                   {QStringLiteral("hsfe.captures_per_step"), QStringLiteral("3")}};
+const Params kLsfe{{QStringLiteral("lsfe.positions"), QStringLiteral("120")},
+                   {QStringLiteral("lsfe.captures"), QStringLiteral("3")}};
+
+} // namespace
+
+class WizardTest : public QObject {
+    Q_OBJECT
+
+    // Bench check -> identification -> alignment -> parameters, on the real buttons and fields.
+    void toParameters(ui::TestWizard &wizard, const QString &serial)
+    {
+        wizard.show();
+        QCOMPARE(wizard.currentId(), int(ui::TestWizard::BenchCheckPageId));
+        QAbstractButton *next = button(wizard, QWizard::NextButton);
+        QTRY_VERIFY_WITH_TIMEOUT(next->isEnabled(), 20000);
+        QVERIFY(wizard.workflow().benchCheckPassed());
+        QTest::mouseClick(next, Qt::LeftButton);
+        QCOMPARE(wizard.currentId(), int(ui::TestWizard::ConditionsPageId));
+        QVERIFY(!next->isEnabled());  // no serial yet
+        QTest::keyClicks(child<QLineEdit>(wizard, QStringLiteral("serialEdit")), serial);
+        QTest::keyClicks(child<QLineEdit>(wizard, QStringLiteral("modelEdit")), QStringLiteral("ST-16"));
+        QTest::keyClicks(child<QLineEdit>(wizard, QStringLiteral("operatorEdit")), QStringLiteral("A. Tester"));
+        QVERIFY(next->isEnabled());
+        QVERIFY(child<QLabel>(wizard, QStringLiteral("labConditions"))->text().contains(QStringLiteral("hPa")));
+        QTest::mouseClick(next, Qt::LeftButton);
+        QCOMPARE(wizard.currentId(), int(ui::TestWizard::AlignmentPageId));
+        QTest::mouseClick(next, Qt::LeftButton);
+        QCOMPARE(wizard.currentId(), int(ui::TestWizard::ParametersPageId));
+    }
+
+    static void setParameters(ui::TestWizard &wizard, const Params &params)
+    {
+        for (const auto &[name, value] : params) {
+            auto *edit = child<QLineEdit>(wizard, QStringLiteral("param:") + name);
+            QVERIFY(edit);
+            edit->setText(value);
+            QCOMPARE(wizard.workflow().parameterProblem(name), QString());
+        }
+    }
+
+    // Start -> run to the end -> results -> Save result; `path` is the session's.
+    void runToSavedResult(ui::TestWizard &wizard, QString &path)
+    {
+        QAbstractButton *start = button(wizard, QWizard::CommitButton);
+        QVERIFY2(start->isEnabled(), qPrintable(wizard.workflow().planProblem()));
+        QSignalSpy started(&wizard, &ui::TestWizard::runStarted);
+        QSignalSpy finished(&wizard, &ui::TestWizard::runFinished);
+        QTest::mouseClick(start, Qt::LeftButton);
+        if (wizard.currentId() != int(ui::TestWizard::RunPageId))
+            qWarning("%s", qPrintable(wizard.workflow().runProblem()));
+        QCOMPARE(wizard.currentId(), int(ui::TestWizard::RunPageId));
+        QCOMPARE(started.count(), 1);
+        QAbstractButton *next = button(wizard, QWizard::NextButton);
+        QTRY_VERIFY_WITH_TIMEOUT(next->isEnabled(), 60000);
+        QCOMPARE(finished.count(), 1);
+        QVERIFY2(wizard.workflow().run().problem().isEmpty(), qPrintable(wizard.workflow().run().problem()));
+        QVERIFY(child<QLabel>(wizard, QStringLiteral("stepLabel"))->text().startsWith(QStringLiteral("step ")));
+        QTest::mouseClick(next, Qt::LeftButton);
+        QCOMPARE(wizard.currentId(), int(ui::TestWizard::ResultsPageId));
+        QVERIFY(child<QTableWidget>(wizard, QStringLiteral("figuresTable"))->rowCount() > 0);
+        path = wizard.workflow().run().sessionPath();
+        QVERIFY(child<QLabel>(wizard, QStringLiteral("sessionPathLabel"))->text().contains(path));
+        auto *save = child<QPushButton>(wizard, QStringLiteral("saveResultButton"));
+        QVERIFY(save->isEnabled());
+        QTest::mouseClick(save, Qt::LeftButton);
+        QVERIFY(!save->isEnabled());
+    }
+
+    // The command line's run of the same procedure, seed and parameters, and its figures
+    // against the wizard's: equal to the last bit.
+    void compareWithCommandLine(const QString &procedure, std::uint64_t seed, const Params &params,
+                                const QString &wizard_session, QTemporaryDir &dir)
+    {
+        QStringList args{QStringLiteral("run"), procedure, QStringLiteral("--seed"), QString::number(seed)};
+        for (const auto &[name, value] : params)
+            args << QStringLiteral("--param") << QStringLiteral("%1=%2").arg(name, value);
+        const QString cli_session = dir.filePath(QStringLiteral("cli-%1.starbench").arg(procedure));
+        args << QStringLiteral("--out") << cli_session;
+        const Outcome cli = runStarbench(args);
+        QVERIFY2(cli.exit_code == 0, qPrintable(cli.err));
+        const StoredResult expected = savedResult(cli_session);
+        const StoredResult actual = savedResult(wizard_session);
+        QVERIFY(actual.procedure == expected.procedure);
+        QCOMPARE(actual.figures.size(), expected.figures.size());
+        QVERIFY(!actual.figures.empty());
+        for (std::size_t i = 0; i < expected.figures.size(); ++i) {
+            const ResultFigure &a = actual.figures[i];
+            const ResultFigure &e = expected.figures[i];
+            QVERIFY(a.quantity == e.quantity);
+            QVERIFY2(a.value_arcsec == e.value_arcsec,
+                     qPrintable(QStringLiteral("%1: wizard %2, command line %3")
+                                    .arg(QString::fromStdString(a.quantity))
+                                    .arg(a.value_arcsec, 0, 'g', 17)
+                                    .arg(e.value_arcsec, 0, 'g', 17)));
+            QVERIFY(a.interval_arcsec.lower == e.interval_arcsec.lower);
+            QVERIFY(a.interval_arcsec.upper == e.interval_arcsec.upper);
+        }
+        const auto wizard_file = makeSqliteSessionStorage()->open(wizard_session.toStdString(), SessionOpenMode::ReadOnly);
+        const auto cli_file = makeSqliteSessionStorage()->open(cli_session.toStdString(), SessionOpenMode::ReadOnly);
+        QVERIFY(wizard_file->integrity().verified);
+        QVERIFY(wizard_file->header().plan_json == cli_file->header().plan_json);
+        QVERIFY2(wizard_file->header().bench_json == cli_file->header().bench_json, wizard_file->header().bench_json.c_str());
+        QVERIFY(wizard_file->header().run_options_json == cli_file->header().run_options_json);
+        QVERIFY(wizard_file->header().identity.uut_serial == "SN-1001");
+    }
+
+    void wizardMatchesCommandLine(Procedure procedure, std::uint64_t seed, const Params &params)
+    {
+        Bench bench(seed);
+        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(procedure, *bench.context));
+        toParameters(*wizard, QStringLiteral("SN-1001"));
+        if (QTest::currentTestFailed())
+            return;
+        setParameters(*wizard, params);
+        QString session;
+        runToSavedResult(*wizard, session);
+        if (QTest::currentTestFailed())
+            return;
+        compareWithCommandLine(QString::fromStdString(procedureName(procedure)), seed, params, session, bench.dir);
+    }
+
+private slots:
+    void teStaticWizardMatchesCommandLine() { wizardMatchesCommandLine(Procedure::TeStatic, 11, kTeStatic); }
+    void hsfeWizardMatchesCommandLine() { wizardMatchesCommandLine(Procedure::Hsfe, 12, kHsfe); }
+    void lsfeWizardMatchesCommandLine() { wizardMatchesCommandLine(Procedure::Lsfe, 13, kLsfe); }
+    void acceptanceWizardMatchesCommandLine()
+    {
+        wizardMatchesCommandLine(Procedure::Acceptance, 14, kLsfe + kTeStatic + kTeSingle + kHsfe);
+    }
+
+    // te-single, with the alignment done on the page: jog off, centre, then run; the
+    // report is written from the result.
+    void teSingleWizardAlignsAndMatchesCommandLine()
+    {
+        const std::uint64_t seed = 15;
+        Bench bench(seed);
+        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::TeSingle, *bench.context));
+        wizard->show();
+        QAbstractButton *next = button(*wizard, QWizard::NextButton);
+        QTRY_VERIFY_WITH_TIMEOUT(next->isEnabled(), 20000);
+        QTest::mouseClick(next, Qt::LeftButton);
+        QTest::keyClicks(child<QLineEdit>(*wizard, QStringLiteral("serialEdit")), QStringLiteral("SN-1001"));
+        QTest::keyClicks(child<QPlainTextEdit>(*wizard, QStringLiteral("notesEdit")), QStringLiteral("first article"));
+        QTest::mouseClick(next, Qt::LeftButton);
+        QCOMPARE(wizard->currentId(), int(ui::TestWizard::AlignmentPageId));
+        ui::TestRunWorkflow &flow = wizard->workflow();
+        // At home the star sits on the principal point; one 0.1 deg jog moves it about 10 px.
+        QTRY_VERIFY_WITH_TIMEOUT(flow.starOffset().has_value(), 20000);
+        QVERIFY(flow.starOffset()->lengthPx() < 0.5);
+        QTest::mouseClick(child<QPushButton>(*wizard, QStringLiteral("jogPlusRotation")), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(flow.starOffset() && flow.starOffset()->dx_px > 8.0, 20000);
+        QTest::mouseClick(child<QPushButton>(*wizard, QStringLiteral("centreStarButton")), Qt::LeftButton);
+        QVERIFY2(flow.alignmentProblem().isEmpty(), qPrintable(flow.alignmentProblem()));
+        QTRY_VERIFY_WITH_TIMEOUT(flow.starOffset() && flow.starOffset()->lengthPx() < 0.3, 20000);
+        QVERIFY(child<QLabel>(*wizard, QStringLiteral("starOffsetLabel"))->text().contains(QStringLiteral("px")));
+        QTest::mouseClick(next, Qt::LeftButton);
+        QCOMPARE(wizard->currentId(), int(ui::TestWizard::ParametersPageId));
+        setParameters(*wizard, kTeSingle);
+        QString session;
+        runToSavedResult(*wizard, session);
+        if (QTest::currentTestFailed())
+            return;
+        const QString report = bench.dir.filePath(QStringLiteral("report.html"));
+        wizard->workflow().run().writeReport(report, {});
+        QFile html(report);
+        QVERIFY(html.open(QIODevice::ReadOnly));
+        const QString text = QString::fromUtf8(html.readAll());
+        QVERIFY(text.contains(QStringLiteral("SN-1001")));
+        QVERIFY(text.contains(QStringLiteral("first article")));
+        compareWithCommandLine(QStringLiteral("te-single"), seed, kTeSingle, session, bench.dir);
+    }
+
+    void planTheDryRunRejectsCannotStart()
+    {
+        Bench bench(16, {"turntable.limits.rotation_min_deg=-1", "turntable.limits.rotation_max_deg=1",
+                         "turntable.limits.tilt_min_deg=-1", "turntable.limits.tilt_max_deg=1"});
+        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::TeSingle, *bench.context));
+        toParameters(*wizard, QStringLiteral("SN-2"));
+        if (QTest::currentTestFailed())
+            return;
+        setParameters(*wizard, kTeSingle);
+        QAbstractButton *start = button(*wizard, QWizard::CommitButton);
+        QVERIFY(!start->isEnabled());
+        const QString status = child<QLabel>(*wizard, QStringLiteral("dryRunStatus"))->text();
+        QVERIFY2(status.contains(QStringLiteral("beyond the limit 1 deg")), qPrintable(status));
+        // Within +-1 deg (a twentieth of the 20 deg field) the same bench accepts it.
+        child<QLineEdit>(*wizard, QStringLiteral("param:te_single.field_fraction"))->setText(QStringLiteral("0.05"));
+        QVERIFY2(start->isEnabled(), qPrintable(wizard->workflow().planProblem()));
+        // A field that is not a number blocks Start and names the field.
+        child<QLineEdit>(*wizard, QStringLiteral("param:te_single.positions"))->setText(QStringLiteral("four"));
+        QVERIFY(!start->isEnabled());
+        QVERIFY(wizard->workflow().parameterProblem(QStringLiteral("te_single.positions")).contains(QStringLiteral("te_single.positions")));
+    }
+
+    void invalidSerialBlocksNext()
+    {
+        Bench bench(17);
+        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::Hsfe, *bench.context));
+        wizard->show();
+        QAbstractButton *next = button(*wizard, QWizard::NextButton);
+        QTRY_VERIFY_WITH_TIMEOUT(next->isEnabled(), 20000);
+        QTest::mouseClick(next, Qt::LeftButton);
+        auto *serial = child<QLineEdit>(*wizard, QStringLiteral("serialEdit"));
+        auto *problem = child<QLabel>(*wizard, QStringLiteral("serialProblem"));
+        QVERIFY(!next->isEnabled());
+        QVERIFY(problem->text().contains(QStringLiteral("required")));
+        QTest::keyClicks(serial, QStringLiteral("SN 12!"));
+        QVERIFY(!next->isEnabled());
+        QVERIFY2(problem->text().contains(ui::IdentityRules::serialPattern()), qPrintable(problem->text()));
+        QTest::mouseClick(next, Qt::LeftButton);
+        QCOMPARE(wizard->currentId(), int(ui::TestWizard::ConditionsPageId));
+        serial->clear();
+        QTest::keyClicks(serial, QStringLiteral("SN-12"));
+        QVERIFY(next->isEnabled());
+        QVERIFY(problem->text().isEmpty());
+    }
+
+    // Started, paused, resumed, then aborted mid-run: the session keeps the committed
+    // steps, stays open, and `starbench run --resume` completes it.
+    void abortMidRunKeepsAResumableSession()
+    {
+        Bench bench(18);
+        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::TeSingle, *bench.context));
+        toParameters(*wizard, QStringLiteral("SN-3"));
+        if (QTest::currentTestFailed())
+            return;
+        setParameters(*wizard, {{QStringLiteral("te_single.positions"), QStringLiteral("40")},
+                                {QStringLiteral("te_single.captures"), QStringLiteral("40")}});
+        QTest::mouseClick(button(*wizard, QWizard::CommitButton), Qt::LeftButton);
+        ui::WizardRun &run = wizard->workflow().run();
+        QVERIFY(run.isRunning());
+        auto *pause = child<QPushButton>(*wizard, QStringLiteral("pauseButton"));
+        QVERIFY(pause->isEnabled());
+        QTest::mouseClick(pause, Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(run.isPaused(), 10000);
+        auto *resume = child<QPushButton>(*wizard, QStringLiteral("resumeButton"));
+        QVERIFY(resume->isEnabled());
+        QTest::mouseClick(resume, Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(run.progress().steps_done >= 1 && run.progress().state == RunState::Running, 20000);
+        QTest::mouseClick(child<QPushButton>(*wizard, QStringLiteral("abortButton")), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(run.hasEnded(), 20000);
+        QVERIFY(run.summary().has_value());
+        QVERIFY(run.summary()->state == RunState::Aborted);
+        QVERIFY(!run.sessionClosed());
+        QVERIFY(run.problem().contains(QStringLiteral("--resume")));
+        const QString path = run.sessionPath();
+        std::size_t committed = 0;
+        {
+            const auto session = makeSqliteSessionStorage()->open(path.toStdString(), SessionOpenMode::ReadOnly);
+            QVERIFY(!session->integrity().closed);
+            committed = session->committedStepIndices().size();
+        }
+        QVERIFY(committed >= 1 && committed < 40);
+        wizard.reset();
+        const Outcome resumed = runStarbench({QStringLiteral("run"), QStringLiteral("--resume"), path});
+        QVERIFY2(resumed.exit_code == 0, qPrintable(resumed.err));
+        const auto session = makeSqliteSessionStorage()->open(path.toStdString(), SessionOpenMode::ReadOnly);
+        QVERIFY(session->integrity().verified);
+        QCOMPARE(session->committedStepIndices().size(), std::size_t{40});
+    }
+
+    void closingDuringARunAsksFirst()
+    {
+        Bench bench(19);
+        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::TeSingle, *bench.context));
+        toParameters(*wizard, QStringLiteral("SN-4"));
+        if (QTest::currentTestFailed())
+            return;
+        setParameters(*wizard, {{QStringLiteral("te_single.positions"), QStringLiteral("40")},
+                                {QStringLiteral("te_single.captures"), QStringLiteral("40")}});
+        QTest::mouseClick(button(*wizard, QWizard::CommitButton), Qt::LeftButton);
+        ui::WizardRun &run = wizard->workflow().run();
+        auto *pause = child<QPushButton>(*wizard, QStringLiteral("pauseButton"));
+        QVERIFY(pause->isEnabled());
+        QTest::mouseClick(pause, Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(run.isPaused(), 10000);
+        answerNextMessageBox(QMessageBox::No);
+        wizard->close();
+        QVERIFY(wizard->isVisible());
+        QVERIFY(run.isRunning());
+        answerNextMessageBox(QMessageBox::Yes);
+        wizard->close();
+        QVERIFY(!wizard->isVisible());
+        QVERIFY(run.hasEnded());
+        QVERIFY(run.summary()->state == RunState::Aborted);
+        const auto session = makeSqliteSessionStorage()->open(run.sessionPath().toStdString(), SessionOpenMode::ReadOnly);
+        QVERIFY(!session->integrity().closed);
+        QVERIFY(session->committedStepIndices().size() < 40);
+    }
+};
+
+QTEST_MAIN(WizardTest)
+#include "wizard_test.moc"

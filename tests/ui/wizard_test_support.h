@@ -1,0 +1,109 @@
+// What the wizard tests share: a simulated bench on a virtual clock built as the
+// composition root builds it, the wizard's context for it, the real `starbench` as a
+// process, and clicking through a wizard's pages.
+#pragma once
+
+#include "app/cli/bench_options.h"
+#include "app/cli/session_header.h"
+#include "app/composition_root.h"
+#include "core/campaign/campaign_json.h"
+#include "core/session/session_store.h"
+#include "ui/wizard/test_run_workflow.h"
+#include "ui/wizard/test_wizard.h"
+
+#include <QAbstractButton>
+#include <QApplication>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QProcess>
+#include <QPushButton>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <QtTest>
+#include <memory>
+
+namespace wizard_test {
+
+using namespace starbench;
+
+// One bench and the context of the wizards opened on it.
+struct Bench {
+    QTemporaryDir dir;
+    app::BenchChoice choice;
+    hal::Bench bench;
+    std::unique_ptr<ui::WizardContext> context;
+
+    explicit Bench(std::uint64_t seed, const std::vector<std::string> &overrides = {})
+    {
+        choice.seed = seed;
+        choice.overrides = overrides;
+        choice.clock = app::BenchClock::Virtual;
+        bench = app::makeBench(choice);
+        context = std::make_unique<ui::WizardContext>(bench);
+        context->instrument = app::planInstrumentOf(bench);
+        context->bench_json = app::sessionBenchJson(choice, bench.description);
+        context->sessions_folder = dir.filePath(QStringLiteral("sessions"));
+        context->seed = seed;
+        context->software_version = "test";
+        const app::BenchChoice run_choice = choice;
+        context->open_run_bench = [run_choice] { return app::makeBench(run_choice); };
+    }
+};
+
+struct Outcome {
+    int exit_code = -1;
+    QString out;
+    QString err;
+};
+
+inline Outcome runStarbench(const QStringList &args, int timeout_ms = 60000)
+{
+    QProcess p;
+    p.start(QStringLiteral(STARBENCH_EXECUTABLE), args);
+    if (!p.waitForFinished(timeout_ms))
+        p.kill();
+    p.waitForFinished();
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
+            QString::fromUtf8(p.readAllStandardError())};
+}
+
+inline QAbstractButton *button(QWizard &wizard, QWizard::WizardButton which)
+{
+    return wizard.button(which);
+}
+
+template <typename T>
+T *child(QWidget &parent, const QString &name)
+{
+    T *widget = parent.findChild<T *>(name);
+    if (!widget)
+        qWarning("no child %s", qPrintable(name));
+    return widget;
+}
+
+// Clicks "No" or "Yes" on the next message box that opens.
+inline void answerNextMessageBox(QMessageBox::StandardButton answer)
+{
+    auto *timer = new QTimer;
+    timer->setInterval(20);
+    QObject::connect(timer, &QTimer::timeout, timer, [timer, answer] {
+        if (auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget())) {
+            timer->stop();
+            timer->deleteLater();
+            box->button(answer)->click();
+        }
+    });
+    timer->start();
+}
+
+// The latest analysis stored in a session.
+inline StoredResult savedResult(const QString &path)
+{
+    const auto session = makeSqliteSessionStorage()->open(path.toStdString(), SessionOpenMode::ReadOnly);
+    const std::vector<AnalysisRecord> analyses = session->analyses();
+    if (analyses.empty())
+        throw std::runtime_error("no analysis saved in " + path.toStdString());
+    return storedResultFromJson(analyses.back().result_json);
+}
+
+} // namespace wizard_test

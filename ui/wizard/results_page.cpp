@@ -1,0 +1,112 @@
+#include "core/campaign/campaign_checks.h"
+#include "ui/wizard/run_pages.h"
+#include "ui/wizard/test_run_workflow.h"
+
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <exception>
+
+namespace starbench::ui {
+
+ResultsPage::ResultsPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPage(parent), workflow_(workflow)
+{
+    setTitle(tr("Results"));
+    setSubTitle(tr("Figures (3 sigma, arcsec) with pass/fail against the specification limits."));
+    figures_ = new QTableWidget(0, 6, this);
+    figures_->setObjectName(QStringLiteral("figuresTable"));
+    figures_->setHorizontalHeaderLabels({tr("Figure"), tr("ECSS term"), tr("Value (″)"), tr("Interval (″)"),
+                                         tr("Limit (″)"), tr("Result")});
+    figures_->horizontalHeader()->setStretchLastSection(true);
+    figures_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    session_ = new QLabel(this);
+    session_->setObjectName(QStringLiteral("sessionPathLabel"));
+    session_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    session_->setWordWrap(true);
+    status_ = new QLabel(this);
+    status_->setObjectName(QStringLiteral("resultStatus"));
+    status_->setWordWrap(true);
+    save_ = new QPushButton(tr("Save result"), this);
+    save_->setObjectName(QStringLiteral("saveResultButton"));
+    report_ = new QPushButton(tr("Report…"), this);
+    report_->setObjectName(QStringLiteral("reportButton"));
+    auto *buttons = new QHBoxLayout;
+    buttons->addWidget(save_);
+    buttons->addWidget(report_);
+    buttons->addStretch();
+    auto *layout = new QVBoxLayout(this);
+    layout->addWidget(figures_, 1);
+    layout->addWidget(session_);
+    layout->addLayout(buttons);
+    layout->addWidget(status_);
+    connect(save_, &QPushButton::clicked, this, &ResultsPage::save);
+    connect(report_, &QPushButton::clicked, this, &ResultsPage::report);
+}
+
+void ResultsPage::initializePage()
+{
+    WizardRun &run = workflow_.run();
+    session_->setText(tr("Session: %1").arg(run.sessionPath()));
+    const auto &result = run.result();
+    save_->setEnabled(result.has_value() && !run.resultSaved());
+    report_->setEnabled(result.has_value());
+    status_->setText(run.problem());
+    figures_->setRowCount(0);
+    if (!result)
+        return;
+    const std::vector<ResultFigure> figures = resultFigures(*result);
+    figures_->setRowCount(static_cast<int>(figures.size()));
+    for (int row = 0; row < static_cast<int>(figures.size()); ++row) {
+        const ResultFigure &f = figures[static_cast<std::size_t>(row)];
+        figures_->setItem(row, 0, new QTableWidgetItem(QString::fromStdString(f.label)));
+        figures_->setItem(row, 1, new QTableWidgetItem(QString::fromStdString(f.ecss_term)));
+        figures_->setItem(row, 2, new QTableWidgetItem(QString::number(f.value_arcsec, 'f', 4)));
+        figures_->setItem(row, 3, new QTableWidgetItem(
+                                      f.has_interval ? QStringLiteral("%1 – %2")
+                                                           .arg(f.interval_arcsec.lower, 0, 'f', 4)
+                                                           .arg(f.interval_arcsec.upper, 0, 'f', 4)
+                                                     : QString()));
+        for (const SpecificationCheck &check : result->checks) {
+            if (check.quantity != f.quantity)
+                continue;
+            figures_->setItem(row, 4, new QTableWidgetItem(QString::number(check.limit_arcsec, 'f', 4)));
+            auto *verdict = new QTableWidgetItem(check.pass ? tr("PASS") : tr("FAIL"));
+            verdict->setForeground(check.pass ? QColor(0, 120, 0) : QColor(180, 0, 0));
+            figures_->setItem(row, 5, verdict);
+        }
+    }
+    figures_->resizeColumnsToContents();
+    if (anySpecificationFails(*result))
+        status_->setText(tr("A figure is beyond its specification limit."));
+}
+
+void ResultsPage::save()
+{
+    try {
+        workflow_.run().saveResult();
+        save_->setEnabled(false);
+        status_->setText(tr("The result is saved in the session."));
+    } catch (const std::exception &e) {
+        status_->setText(tr("The result could not be saved: %1").arg(QString::fromUtf8(e.what())));
+    }
+}
+
+void ResultsPage::report()
+{
+    const QString path = QFileDialog::getSaveFileName(this, tr("Write the report"), QString(),
+                                                      tr("Report (*.pdf *.html)"));
+    if (path.isEmpty())
+        return;
+    try {
+        workflow_.run().writeReport(path, {});
+        status_->setText(tr("Report written: %1").arg(path));
+    } catch (const std::exception &e) {
+        status_->setText(tr("The report could not be written: %1").arg(QString::fromUtf8(e.what())));
+    }
+}
+
+} // namespace starbench::ui

@@ -1,0 +1,148 @@
+#include "ui/plots/centroid_plot.h"
+#include "ui/plots/environment_plot.h"
+#include "ui/wizard/run_pages.h"
+#include "ui/wizard/test_run_workflow.h"
+
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+#include <qwt_plot.h>
+
+namespace starbench::ui {
+namespace {
+
+QString stateText(RunState state)
+{
+    switch (state) {
+    case RunState::Running: return RunPage::tr("running");
+    case RunState::Paused: return RunPage::tr("paused");
+    case RunState::Finished: return RunPage::tr("finished");
+    case RunState::Aborted: return RunPage::tr("aborted");
+    case RunState::Failed: return RunPage::tr("failed");
+    }
+    return {};
+}
+
+} // namespace
+
+RunPage::RunPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPage(parent), workflow_(workflow)
+{
+    setTitle(tr("Run"));
+    setSubTitle(tr("Pause and abort take effect between captures; an aborted run keeps its session and can be resumed."));
+    bar_ = new QProgressBar(this);
+    bar_->setObjectName(QStringLiteral("runProgress"));
+    step_ = new QLabel(this);
+    step_->setObjectName(QStringLiteral("stepLabel"));
+    eta_ = new QLabel(this);
+    eta_->setObjectName(QStringLiteral("etaLabel"));
+    state_ = new QLabel(this);
+    state_->setObjectName(QStringLiteral("runStateLabel"));
+    state_->setWordWrap(true);
+    pause_ = new QPushButton(tr("Pause"), this);
+    pause_->setObjectName(QStringLiteral("pauseButton"));
+    resume_ = new QPushButton(tr("Resume"), this);
+    resume_->setObjectName(QStringLiteral("resumeButton"));
+    abort_ = new QPushButton(tr("Abort"), this);
+    abort_->setObjectName(QStringLiteral("abortButton"));
+    centroids_ = new CentroidPlot(this);
+    centroids_->setObjectName(QStringLiteral("centroidPlot"));
+    environment_ = new QwtPlot(this);
+    environment_->setObjectName(QStringLiteral("environmentPlot"));
+    events_ = new QListWidget(this);
+    events_->setObjectName(QStringLiteral("runEvents"));
+    events_->setMaximumHeight(100);
+
+    auto *buttons = new QHBoxLayout;
+    buttons->addWidget(pause_);
+    buttons->addWidget(resume_);
+    buttons->addWidget(abort_);
+    buttons->addStretch();
+    auto *labels = new QHBoxLayout;
+    labels->addWidget(step_);
+    labels->addWidget(eta_);
+    labels->addStretch();
+    auto *plots = new QHBoxLayout;
+    plots->addWidget(centroids_);
+    plots->addWidget(environment_);
+    auto *layout = new QVBoxLayout(this);
+    layout->addWidget(bar_);
+    layout->addLayout(labels);
+    layout->addWidget(state_);
+    layout->addLayout(buttons);
+    layout->addLayout(plots, 1);
+    layout->addWidget(events_);
+
+    WizardRun &run = workflow_.run();
+    connect(pause_, &QPushButton::clicked, &run, &WizardRun::pause);
+    connect(resume_, &QPushButton::clicked, &run, &WizardRun::resume);
+    connect(abort_, &QPushButton::clicked, &run, &WizardRun::abort);
+    connect(&run, &WizardRun::progressChanged, this, &RunPage::showProgress);
+    connect(&run, &WizardRun::stepCommitted, this, &RunPage::addStep);
+    connect(&run, &WizardRun::eventLogged, this, &RunPage::addEvent);
+    connect(&run, &WizardRun::ended, this, &RunPage::showEnd);
+    connect(&run, &WizardRun::started, this, [this] { showProgress(workflow_.run().progress()); });
+    showProgress(run.progress());
+}
+
+bool RunPage::isComplete() const
+{
+    return workflow_.run().hasEnded();
+}
+
+void RunPage::showProgress(const RunProgress &progress)
+{
+    bar_->setRange(0, std::max(1, progress.steps_total));
+    bar_->setValue(progress.steps_done);
+    step_->setText(tr("step %1 / %2").arg(std::min(progress.steps_done + 1, progress.steps_total)).arg(progress.steps_total));
+    eta_->setText(tr("ETA %1 (bench time)").arg(formatBenchTime(progress.eta_s)));
+    QString state = stateText(progress.state);
+    if (!progress.message.empty())
+        state += QStringLiteral(": ") + QString::fromStdString(progress.message);
+    state_->setText(state);
+    const bool running = workflow_.run().isRunning();
+    pause_->setEnabled(running && progress.state == RunState::Running);
+    resume_->setEnabled(running && progress.state == RunState::Paused);
+    abort_->setEnabled(running);
+}
+
+void RunPage::addStep(const StepRecords &step)
+{
+    for (const CaptureRecord &c : step.captures)
+        if (std::isfinite(c.x_px) && std::isfinite(c.y_px))
+            centroids_->addCentroid(c.timestamp_s, c.x_px, c.y_px);
+    const auto &readings = workflow_.run().environment();
+    if (!readings.empty() && !step.environment.empty())
+        buildEnvironmentPlot(*environment_, readings, workflow_.context().run_options.lab);
+}
+
+void RunPage::addEvent(const EventRecord &event)
+{
+    if (event.level == EventLevel::Info && event.text.rfind("run ", 0) != 0)
+        return;  // step by step progress is in the bar; runs' starts, ends, warnings and errors are listed
+    auto *item = new QListWidgetItem(QString::fromStdString(event.text), events_);
+    if (event.level != EventLevel::Info)
+        item->setForeground(event.level == EventLevel::Error ? QColor(180, 0, 0) : QColor(160, 100, 0));
+    events_->scrollToBottom();
+}
+
+void RunPage::showEnd()
+{
+    WizardRun &run = workflow_.run();
+    showProgress(run.progress());
+    if (!run.problem().isEmpty())
+        state_->setText(run.problem());
+    else if (run.summary())
+        state_->setText(tr("Finished: %1 steps done, %2 skipped, %3 failed; bench time %4. The session is closed.")
+                            .arg(run.summary()->steps_done)
+                            .arg(run.summary()->steps_skipped)
+                            .arg(run.summary()->steps_failed)
+                            .arg(formatBenchTime(run.summary()->bench_duration_s)));
+    emit completeChanged();
+}
+
+} // namespace starbench::ui

@@ -1,0 +1,89 @@
+#pragma once
+
+#include "core/run/runner.h"
+#include "core/session/session_records.h"
+
+#include <QWizardPage>
+
+class QLabel;
+class QListWidget;
+class QProgressBar;
+class QPushButton;
+class QTableWidget;
+class QVBoxLayout;
+class QwtPlot;
+
+namespace starbench::ui {
+
+class CentroidPlot;
+class TestRunWorkflow;
+
+// 4. The procedure's plan parameters, checked as typed; the dry run (limits, duration,
+// travel) is recomputed at every change and Start stays disabled while it rejects the plan.
+class ParametersPage : public QWizardPage {
+    Q_OBJECT
+public:
+    explicit ParametersPage(TestRunWorkflow &workflow, QWidget *parent = nullptr);
+    bool isComplete() const override;
+    bool validatePage() override;
+
+private:
+    void showPreview();
+
+    TestRunWorkflow &workflow_;
+    QLabel *status_;
+    QVBoxLayout *map_box_;
+    QWidget *map_ = nullptr;
+};
+
+// 5. The run on its worker thread: progress, step n/N, ETA, pause, resume, abort, and
+// the live centroid and lab plots.
+class RunPage : public QWizardPage {
+    Q_OBJECT
+public:
+    explicit RunPage(TestRunWorkflow &workflow, QWidget *parent = nullptr);
+    bool isComplete() const override;
+
+private:
+    void showProgress(const RunProgress &progress);
+    void addStep(const StepRecords &step);
+    void addEvent(const EventRecord &event);
+    void showEnd();
+
+    TestRunWorkflow &workflow_;
+    QProgressBar *bar_;
+    QLabel *step_;
+    QLabel *eta_;
+    QLabel *state_;
+    QPushButton *pause_;
+    QPushButton *resume_;
+    QPushButton *abort_;
+    CentroidPlot *centroids_;
+    QwtPlot *environment_;
+    QListWidget *events_;
+};
+
+// 6. The figures with pass/fail per specification limit, the session's path, "Save
+// result" (the analysis into the session) and "Report...".
+class ResultsPage : public QWizardPage {
+    Q_OBJECT
+public:
+    explicit ResultsPage(TestRunWorkflow &workflow, QWidget *parent = nullptr);
+    void initializePage() override;
+
+private:
+    void save();
+    void report();
+
+    TestRunWorkflow &workflow_;
+    QTableWidget *figures_;
+    QLabel *session_;
+    QLabel *status_;
+    QPushButton *save_;
+    QPushButton *report_;
+};
+
+// "1:02:03" from seconds.
+QString formatBenchTime(double seconds);
+
+} // namespace starbench::ui

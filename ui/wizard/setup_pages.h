@@ -1,0 +1,79 @@
+#pragma once
+
+#include <QWizardPage>
+
+class QLabel;
+class QLineEdit;
+class QPlainTextEdit;
+class QPushButton;
+class QTableWidget;
+class QTimer;
+
+namespace starbench::ui {
+
+class LiveViewWidget;
+class TestRunWorkflow;
+
+// 1. Every device answers and none is faulted; Next stays disabled until it is so.
+class BenchCheckPage : public QWizardPage {
+    Q_OBJECT
+public:
+    explicit BenchCheckPage(TestRunWorkflow &workflow, QWidget *parent = nullptr);
+    void initializePage() override;
+    bool isComplete() const override;
+
+private:
+    void showResult();
+
+    TestRunWorkflow &workflow_;
+    QTableWidget *table_;
+    QLabel *verdict_;
+    QPushButton *recheck_;
+};
+
+// 2. The lab now against the run's limits (refreshed every second), and the unit under
+// test's identification, validated as typed.
+class ConditionsPage : public QWizardPage {
+    Q_OBJECT
+public:
+    explicit ConditionsPage(TestRunWorkflow &workflow, QWidget *parent = nullptr);
+    void initializePage() override;
+    void cleanupPage() override;
+    bool validatePage() override;
+    bool isComplete() const override;
+
+private:
+    void refreshLab();
+    void takeIdentity();
+
+    TestRunWorkflow &workflow_;
+    QLabel *lab_;
+    QTimer *lab_timer_;
+    QLineEdit *serial_;
+    QLineEdit *model_;
+    QLineEdit *operator_;
+    QLineEdit *firmware_;
+    QPlainTextEdit *notes_;
+    QLabel *serial_problem_;
+};
+
+// 3. The star on the principal point: live view, jog panel, "Centre the star", and the
+// star's offset from the principal point.
+class AlignmentPage : public QWizardPage {
+    Q_OBJECT
+public:
+    explicit AlignmentPage(TestRunWorkflow &workflow, QWidget *parent = nullptr);
+    void initializePage() override;
+    void cleanupPage() override;
+    bool validatePage() override;
+
+private:
+    void showOffset();
+
+    TestRunWorkflow &workflow_;
+    LiveViewWidget *live_view_;
+    QLabel *offset_;
+    QPushButton *centre_;
+};
+
+} // namespace starbench::ui

@@ -1,0 +1,232 @@
+#include "ui/wizard/test_run_workflow.h"
+
+#include "ui/jog/jog_controller.h"
+#include "ui/liveview/live_acquisition.h"
+#include "ui/log/event_log.h"
+
+#include <QDateTime>
+#include <QDir>
+#include <QFileInfo>
+#include <QRegularExpression>
+#include <QtConcurrent/QtConcurrentRun>
+#include <exception>
+
+namespace starbench::ui {
+namespace {
+
+constexpr std::size_t kProblemsShown = 5;
+
+} // namespace
+
+TestRunWorkflow::TestRunWorkflow(Procedure procedure, WizardContext &context, QObject *parent)
+    : QObject(parent), procedure_(procedure), context_(context),
+      camera_(CameraModel::fromFieldOfView(Angle::degrees(context.instrument.field_of_view_deg),
+                                           context.instrument.width_px, context.instrument.height_px)),
+      log_(new EventLog(this)), fields_(PlanParameterFields::forProcedure(procedure)), run_(new WizardRun(context, this))
+{
+    connect(&check_watcher_, &QFutureWatcher<BenchCheckResult>::finished, this, [this] {
+        bench_check_ = check_watcher_.result();
+        emit benchCheckFinished();
+    });
+    connect(run_, &WizardRun::started, this, &TestRunWorkflow::runStarted);
+    connect(run_, &WizardRun::ended, this, &TestRunWorkflow::runFinished);
+    parameters_.procedure = procedure;
+    parameters_.seed = context.seed;
+    for (const PlanParameterField &field : fields_)
+        texts_.insert(field.name, field.text(parameters_));
+    rebuildPreview();
+}
+
+TestRunWorkflow::~TestRunWorkflow()
+{
+    check_watcher_.waitForFinished();  // it uses the bench
+    if (live_)
+        live_->stop();
+}
+
+void TestRunWorkflow::startBenchCheck()
+{
+    if (check_watcher_.isRunning())
+        return;
+    bench_check_.reset();
+    hal::Bench &bench = context_.bench;
+    check_watcher_.setFuture(QtConcurrent::run([&bench] { return BenchCheck::run(bench); }));
+}
+
+LabStatus TestRunWorkflow::readLab() const
+{
+    return judgeLab(*context_.bench.environment, context_.run_options.lab);
+}
+
+void TestRunWorkflow::setIdentity(const UnitIdentity &identity)
+{
+    identity_ = identity;
+    emit identityChanged();
+}
+
+LiveAcquisition &TestRunWorkflow::liveAcquisition()
+{
+    if (!live_) {
+        live_ = new LiveAcquisition(*context_.bench.star_sensor, this);
+        connect(live_, &LiveAcquisition::frameReady, this, &TestRunWorkflow::alignmentChanged);
+    }
+    return *live_;
+}
+
+JogController &TestRunWorkflow::jog()
+{
+    if (!jog_) {
+        // The detector as the plan sees it (no device call: a sensor that does not answer
+        // fails the bench check, not the wizard's construction).
+        hal::SensorInfo sensor;
+        sensor.width_px = context_.instrument.width_px;
+        sensor.height_px = context_.instrument.height_px;
+        sensor.field_of_view_deg = context_.instrument.field_of_view_deg;
+        jog_ = new JogController(*context_.bench.turntable, sensor, *log_, this);
+    }
+    return *jog_;
+}
+
+void TestRunWorkflow::startAlignment()
+{
+    jog();
+    try {
+        context_.bench.star_simulator->setMode(hal::StarSimulatorMode::SingleStar);
+        context_.bench.star_simulator->setStarOn(true);
+        alignment_problem_.clear();
+    } catch (const std::exception &e) {
+        alignment_problem_ = tr("The star simulator refused the single star: %1").arg(QString::fromUtf8(e.what()));
+    }
+    liveAcquisition().start();
+}
+
+void TestRunWorkflow::stopAlignment()
+{
+    if (live_)
+        live_->stop();
+}
+
+std::optional<StarOffset> TestRunWorkflow::starOffset() const
+{
+    if (!live_ || !live_->lastFrame().spot)
+        return std::nullopt;
+    const SpotMeasurement &spot = *live_->lastFrame().spot;
+    return offsetFromPrincipalPoint(camera_, {spot.x_px, spot.y_px});
+}
+
+bool TestRunWorkflow::centreStar()
+{
+    if (!live_ || !live_->lastFrame().spot) {
+        alignment_problem_ = tr("No star in the live view yet: light the star and wait for a frame.");
+        emit alignmentChanged();
+        return false;
+    }
+    const SpotMeasurement &spot = *live_->lastFrame().spot;
+    hal::TurntablePosition target;
+    try {
+        target = centringTarget(camera_, jog().status().position, {spot.x_px, spot.y_px});
+    } catch (const std::exception &e) {
+        alignment_problem_ = tr("Cannot centre the star: %1").arg(QString::fromUtf8(e.what()));
+        emit alignmentChanged();
+        return false;
+    }
+    const bool moved = jog().moveTo(target);
+    alignment_problem_ = moved ? QString()
+                               : tr("The turntable refused the move to rotation %1°, tilt %2°.")
+                                     .arg(target.rotation_deg, 0, 'f', 4)
+                                     .arg(target.tilt_deg, 0, 'f', 4);
+    emit alignmentChanged();
+    return moved;
+}
+
+QString TestRunWorkflow::setParameter(const QString &name, const QString &text)
+{
+    if (!texts_.contains(name))
+        return tr("unknown parameter %1").arg(name);
+    texts_[name] = text;
+    rebuildPreview();
+    return field_problems_.value(name);
+}
+
+void TestRunWorkflow::rebuildPreview()
+{
+    PlanParameters parameters;
+    parameters.procedure = procedure_;
+    parameters.seed = context_.seed;
+    field_problems_.clear();
+    for (const PlanParameterField &field : fields_) {
+        try {
+            field.apply(parameters, texts_.value(field.name));
+        } catch (const std::exception &e) {
+            field_problems_.insert(field.name, QString::fromUtf8(e.what()));
+        }
+    }
+    preview_.reset();
+    plan_problem_.clear();
+    if (!field_problems_.isEmpty()) {
+        plan_problem_ = field_problems_.first();
+    } else {
+        parameters_ = parameters;
+        try {
+            preview_ = prepareRun(parameters, context_.instrument);
+        } catch (const std::exception &e) {
+            plan_problem_ = QString::fromUtf8(e.what());
+        }
+        if (preview_ && !preview_->dry_run.ok) {
+            QStringList lines;
+            const auto &problems = preview_->dry_run.problems;
+            for (std::size_t i = 0; i < problems.size() && i < kProblemsShown; ++i)
+                lines << QString::fromStdString(problems[i].message);
+            if (problems.size() > kProblemsShown)
+                lines << tr("... and %1 more").arg(problems.size() - kProblemsShown);
+            plan_problem_ = tr("The dry run rejects the plan: %1").arg(lines.join(QStringLiteral("; ")));
+        }
+    }
+    emit previewChanged();
+}
+
+QString TestRunWorkflow::planProblem() const
+{
+    return plan_problem_;
+}
+
+QString TestRunWorkflow::newSessionPath() const
+{
+    QString serial = identity_.serial;
+    serial.replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9._-]")), QStringLiteral("_"));
+    const QString stem = QStringLiteral("%1-%2-%3")
+                             .arg(QString::fromStdString(procedureName(procedure_)), serial,
+                                  QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss")));
+    const QDir folder(context_.sessions_folder);
+    QString path = folder.filePath(stem + QStringLiteral(".starbench"));
+    for (int n = 2; QFileInfo::exists(path); ++n)
+        path = folder.filePath(QStringLiteral("%1-%2.starbench").arg(stem).arg(n));
+    return path;
+}
+
+bool TestRunWorkflow::startRun()
+{
+    run_problem_.clear();
+    if (!benchCheckPassed())
+        run_problem_ = tr("The bench check has not passed.");
+    else if (!identityProblem().isEmpty())
+        run_problem_ = identityProblem();
+    else if (!planAccepted() || !preview_)
+        run_problem_ = planProblem();
+    if (!run_problem_.isEmpty())
+        return false;
+    stopAlignment();
+    try {
+        if (!QDir().mkpath(context_.sessions_folder))
+            throw std::invalid_argument(tr("cannot create the sessions folder %1").arg(context_.sessions_folder).toStdString());
+        const SessionIdentity identity = IdentityRules::sessionIdentity(
+            identity_, context_.software_version, QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString());
+        run_->start(preview_->plan, identity, identity_.notes, newSessionPath());
+    } catch (const std::exception &e) {
+        run_problem_ = tr("The run did not start: %1").arg(QString::fromUtf8(e.what()));
+        return false;
+    }
+    return true;
+}
+
+} // namespace starbench::ui

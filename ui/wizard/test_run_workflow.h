@@ -1,0 +1,111 @@
+#pragma once
+
+#include "core/campaign/test_run.h"
+#include "core/geometry/camera_model.h"
+#include "ui/wizard/bench_check.h"
+#include "ui/wizard/lab_identity.h"
+#include "ui/wizard/plan_parameter_fields.h"
+#include "ui/wizard/star_alignment.h"
+#include "ui/wizard/wizard_context.h"
+#include "ui/wizard/wizard_run.h"
+
+#include <QFutureWatcher>
+#include <QMap>
+#include <QObject>
+#include <optional>
+
+namespace starbench::ui {
+
+class EventLog;
+class JogController;
+class LiveAcquisition;
+
+// The guided test of one procedure without widgets, in the wizard's order:
+// bench check -> lab conditions and identification -> alignment -> parameters with the
+// dry run -> run -> results. Each stage says whether the wizard may go on and, if not,
+// why. Lives on the UI thread; the pages only show it and forward what the operator does.
+class TestRunWorkflow : public QObject {
+    Q_OBJECT
+public:
+    TestRunWorkflow(Procedure procedure, WizardContext &context, QObject *parent = nullptr);
+    ~TestRunWorkflow() override;
+
+    Procedure procedure() const { return procedure_; }
+    WizardContext &context() { return context_; }
+    const CameraModel &camera() const { return camera_; }
+
+    // 1. Bench check, on a worker thread (a frame takes an exposure); benchCheckFinished.
+    void startBenchCheck();
+    bool benchCheckRunning() const { return check_watcher_.isRunning(); }
+    const std::optional<BenchCheckResult> &benchCheck() const { return bench_check_; }
+    bool benchCheckPassed() const { return bench_check_ && bench_check_->allPass(); }
+
+    // 2. Lab conditions against the run's limits, and who and what is tested.
+    LabStatus readLab() const;
+    void setIdentity(const UnitIdentity &identity);
+    const UnitIdentity &identity() const { return identity_; }
+    QString identityProblem() const { return IdentityRules::serialProblem(identity_.serial); }
+
+    // 3. Alignment: the live view and the jog of the bench, made on first use.
+    void startAlignment();
+    void stopAlignment();
+    LiveAcquisition &liveAcquisition();
+    JogController &jog();
+    EventLog &log() { return *log_; }
+    // Of the last live frame with a star; nothing before one.
+    std::optional<StarOffset> starOffset() const;
+    // Moves the table so that the star lands on the principal point; false (with
+    // alignmentProblem) when there is no star yet or the table refuses the move.
+    bool centreStar();
+    QString alignmentProblem() const { return alignment_problem_; }
+
+    // 4. Plan parameters, each by its dotted name; every change rebuilds the plan and its dry run.
+    const std::vector<PlanParameterField> &parameterFields() const { return fields_; }
+    QString parameterText(const QString &name) const { return texts_.value(name); }
+    // Returns why the text is refused for this field; empty when it is taken.
+    QString setParameter(const QString &name, const QString &text);
+    QString parameterProblem(const QString &name) const { return field_problems_.value(name); }
+    const PlanParameters &parameters() const { return parameters_; }
+    const std::optional<PreparedRun> &preview() const { return preview_; }
+    // The plan may run: every field taken and the dry run without problems.
+    bool planAccepted() const { return planProblem().isEmpty(); }
+    QString planProblem() const;
+
+    // 5. The run, into a new session in the context's folder; false with runProblem.
+    bool startRun();
+    QString runProblem() const { return run_problem_; }
+    WizardRun &run() { return *run_; }
+    QString newSessionPath() const;
+
+signals:
+    void benchCheckFinished();
+    void identityChanged();
+    void alignmentChanged();
+    void previewChanged();
+    void runStarted();
+    void runFinished();
+
+private:
+    void rebuildPreview();
+
+    Procedure procedure_;
+    WizardContext &context_;
+    CameraModel camera_;
+    QFutureWatcher<BenchCheckResult> check_watcher_;
+    std::optional<BenchCheckResult> bench_check_;
+    UnitIdentity identity_;
+    EventLog *log_;
+    LiveAcquisition *live_ = nullptr;
+    JogController *jog_ = nullptr;
+    QString alignment_problem_;
+    std::vector<PlanParameterField> fields_;
+    QMap<QString, QString> texts_;
+    QMap<QString, QString> field_problems_;
+    PlanParameters parameters_;
+    std::optional<PreparedRun> preview_;
+    QString plan_problem_;
+    QString run_problem_;
+    WizardRun *run_;
+};
+
+} // namespace starbench::ui

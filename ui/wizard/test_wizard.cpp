@@ -1,0 +1,62 @@
+#include "ui/wizard/test_wizard.h"
+
+#include "ui/wizard/run_pages.h"
+#include "ui/wizard/setup_pages.h"
+#include "ui/wizard/test_run_workflow.h"
+
+#include <QMessageBox>
+
+namespace starbench::ui {
+
+QString procedureTitle(Procedure procedure)
+{
+    switch (procedure) {
+    case Procedure::TeStatic: return TestWizard::tr("Static temporal error test (te-static)");
+    case Procedure::TeSingle: return TestWizard::tr("Single-star temporal error test (te-single)");
+    case Procedure::Hsfe: return TestWizard::tr("High spatial frequency error test (hsfe)");
+    case Procedure::Lsfe: return TestWizard::tr("Low spatial frequency error test (lsfe)");
+    case Procedure::Acceptance: return TestWizard::tr("Acceptance test (all procedures)");
+    }
+    return {};
+}
+
+TestWizard::TestWizard(Procedure procedure, WizardContext &context, QWidget *parent)
+    : QWizard(parent), workflow_(new TestRunWorkflow(procedure, context, this))
+{
+    setObjectName(QStringLiteral("testWizard"));
+    setWindowTitle(procedureTitle(procedure));
+    setOption(QWizard::NoBackButtonOnLastPage);
+    setPage(BenchCheckPageId, new BenchCheckPage(*workflow_, this));
+    setPage(ConditionsPageId, new ConditionsPage(*workflow_, this));
+    setPage(AlignmentPageId, new AlignmentPage(*workflow_, this));
+    setPage(ParametersPageId, new ParametersPage(*workflow_, this));
+    setPage(RunPageId, new RunPage(*workflow_, this));
+    setPage(ResultsPageId, new ResultsPage(*workflow_, this));
+    connect(workflow_, &TestRunWorkflow::runStarted, this, &TestWizard::runStarted);
+    connect(workflow_, &TestRunWorkflow::runFinished, this, &TestWizard::runFinished);
+}
+
+TestWizard::~TestWizard() = default;
+
+void TestWizard::reject()
+{
+    WizardRun &run = workflow_->run();
+    if (run.isRunning()) {
+        const auto answer = QMessageBox::question(
+            this, tr("Abort the run?"),
+            tr("The run is still going. Abort it? The table stops, the steps recorded so far stay in the session "
+               "and the run can be resumed later."),
+            QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
+        if (answer != QMessageBox::Yes)
+            return;
+        run.abortAndWait();
+    }
+    QWizard::reject();
+}
+
+TestWizard *makeTestWizard(Procedure procedure, WizardContext &context, QWidget *parent)
+{
+    return new TestWizard(procedure, context, parent);
+}
+
+} // namespace starbench::ui

@@ -1,0 +1,44 @@
+#pragma once
+
+#include "core/plan/plan.h"
+#include "ui/wizard/wizard_context.h"
+
+#include <QWizard>
+
+namespace starbench::ui {
+
+class TestRunWorkflow;
+
+// The guided test of one procedure: bench check, lab and identification, alignment,
+// parameters with the dry run, run, results. The logic is TestRunWorkflow's; the pages
+// show it. Closing it during a run asks first, then aborts the run safely and keeps the
+// session (resumable with `starbench run --resume`).
+class TestWizard : public QWizard {
+    Q_OBJECT
+public:
+    enum PageId { BenchCheckPageId, ConditionsPageId, AlignmentPageId, ParametersPageId, RunPageId, ResultsPageId };
+
+    TestWizard(Procedure procedure, WizardContext &context, QWidget *parent = nullptr);
+    ~TestWizard() override;
+    TestRunWorkflow &workflow() { return *workflow_; }
+
+    // Cancel, Escape and the window's close button come here.
+    void reject() override;
+
+signals:
+    // While the run owns the sensor nothing else may capture (a simulated world's random
+    // stream would change): the main window pauses its live acquisition in between.
+    void runStarted();
+    void runFinished();
+
+private:
+    TestRunWorkflow *workflow_;
+};
+
+// "Single-star temporal error test" and the like, for the window title and the menu.
+QString procedureTitle(Procedure procedure);
+
+// The wizard of `procedure` on the context's bench. `context` must outlive it.
+TestWizard *makeTestWizard(Procedure procedure, WizardContext &context, QWidget *parent = nullptr);
+
+} // namespace starbench::ui

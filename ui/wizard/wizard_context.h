@@ -1,0 +1,37 @@
+#pragma once
+
+#include "core/campaign/campaign_analysis.h"
+#include "core/plan/plan.h"
+#include "core/run/runner.h"
+#include "hal/api/bench.h"
+
+#include <QString>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+namespace starbench::ui {
+
+// What a test wizard needs from the application: the bench it checks, aligns and runs on,
+// the bench's description for the session header, where sessions go, and the defaults of
+// the run. The application builds it (ui cannot see the composition root).
+struct WizardContext {
+    explicit WizardContext(hal::Bench &bench_) : bench(bench_) {}
+
+    hal::Bench &bench;
+    PlanInstrument instrument;        // the planner's view of `bench` (detector, limits, timings)
+    std::string bench_json;           // the header's bench description, as `starbench run` writes it
+    QString sessions_folder;          // new sessions are created here
+    std::uint64_t seed = 1;           // the plan's seed (and the simulated bench's)
+    RunOptions run_options;           // lab limits and policies of the runner
+    SpecificationLimits limits;       // pass/fail limits of the figures (3 sigma, arcsec)
+    std::string software_version;     // stored with the identity and every analysis
+    // Optional, for a deterministic bench (simulated, virtual clock): builds a fresh bench
+    // for the run, as `starbench run` would open it, so that the bench check and the
+    // alignment do not change what the run records: the session then equals the command
+    // line's with the same seed, and `starbench run --resume` can replay it. When empty the
+    // run uses `bench`.
+    std::function<hal::Bench()> open_run_bench;
+};
+
+} // namespace starbench::ui

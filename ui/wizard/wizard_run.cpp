@@ -1,0 +1,168 @@
+#include "ui/wizard/wizard_run.h"
+
+#include "core/campaign/campaign_analysis.h"
+#include "core/campaign/test_run.h"
+#include "core/run/lab_conditions.h"
+#include "ui/report/html_report.h"
+#include "ui/report/pdf_report.h"
+
+#include <QDateTime>
+#include <QFileInfo>
+#include <exception>
+
+namespace starbench::ui {
+
+WizardRun::WizardRun(WizardContext &context, QObject *parent) : QObject(parent), context_(context)
+{
+    poll_.setInterval(20);
+    connect(&poll_, &QTimer::timeout, this, &WizardRun::collect);
+}
+
+WizardRun::~WizardRun()
+{
+    // The thread goes first (it uses the runner, the session and the devices).
+    if (background_)
+        background_->control().requestAbort();
+    background_.reset();
+}
+
+void WizardRun::start(const Plan &plan, const SessionIdentity &identity, const QString &notes, const QString &path)
+{
+    if (background_)
+        throw std::logic_error("this wizard has already started its run");
+    hal::Bench *bench = &context_.bench;
+    if (context_.open_run_bench) {
+        own_bench_.emplace(context_.open_run_bench());
+        bench = &*own_bench_;
+    }
+    const SessionHeader header = makeRunHeader(identity, plan, context_.bench_json, context_.run_options);
+    session_ = makeSqliteSessionStorage()->create(path.toStdString(), header);
+    session_path_ = QString::fromStdString(session_->path());
+    notes_ = notes.trimmed();
+    if (!notes_.isEmpty())
+        session_->appendEvents({EventRecord{bench->clock->nowS(), utcNowIso8601(), EventLevel::Info,
+                                            "operator notes: " + notes_.toStdString()}});
+    const RunDevices devices = prepareRunDevices(*bench, plan);
+
+    RunObserver observer;
+    observer.progress = [this](const RunProgress &p) {
+        QMetaObject::invokeMethod(this, [this, p] {
+            progress_ = p;
+            emit progressChanged(p);
+        }, Qt::QueuedConnection);
+    };
+    observer.step_committed = [this](const StepRecords &step) {
+        QMetaObject::invokeMethod(this, [this, step] {
+            environment_.insert(environment_.end(), step.environment.begin(), step.environment.end());
+            emit stepCommitted(step);
+        }, Qt::QueuedConnection);
+    };
+    observer.event = [this](const EventRecord &event) {
+        QMetaObject::invokeMethod(this, [this, event] { emit eventLogged(event); }, Qt::QueuedConnection);
+    };
+    runner_ = std::make_unique<Runner>(plan, devices, *session_, context_.run_options, observer);
+    progress_.steps_total = static_cast<int>(plan.steps.size());
+    background_ = std::make_unique<BackgroundRun>(*runner_);
+    background_->start();
+    poll_.start();
+    emit started();
+}
+
+void WizardRun::pause()
+{
+    if (isRunning())
+        background_->control().requestPause();
+}
+
+void WizardRun::resume()
+{
+    if (isRunning())
+        background_->control().resume();
+}
+
+void WizardRun::abort()
+{
+    if (isRunning())
+        background_->control().requestAbort();
+}
+
+void WizardRun::abortAndWait()
+{
+    if (!isRunning())
+        return;
+    background_->control().requestAbort();
+    background_->join();
+    collect();
+}
+
+void WizardRun::collect()
+{
+    if (!background_ || ended_ || !background_->isFinished())
+        return;
+    poll_.stop();
+    background_->join();
+    ended_ = true;
+    try {
+        summary_ = background_->summary();
+    } catch (const std::exception &e) {
+        problem_ = tr("Recording failed: %1. The steps committed so far are in %2.")
+                       .arg(QString::fromUtf8(e.what()), session_path_);
+    }
+    if (summary_ && summary_->state == RunState::Finished) {
+        try {
+            session_->close();
+            closed_ = true;
+            result_ = analyseSession(*session_, AnalysisOptions{}, context_.limits);
+        } catch (const std::exception &e) {
+            problem_ = (closed_ ? tr("Analysis failed: %1") : tr("Could not close the session: %1"))
+                           .arg(QString::fromUtf8(e.what()));
+        }
+    }
+    if (!closed_) {
+        // Released at once, so that `starbench run --resume` may continue it meanwhile.
+        runner_.reset();
+        session_.reset();
+    }
+    if (summary_ && summary_->state != RunState::Finished) {
+        progress_.state = summary_->state;
+        problem_ = tr("The run stopped: %1. The session is kept; continue it with: starbench run --resume %2")
+                       .arg(QString::fromStdString(summary_->message), session_path_);
+    }
+    emit ended();
+}
+
+void WizardRun::saveResult()
+{
+    if (!result_)
+        throw std::logic_error("there is no result to save");
+    session_->addAnalysis(makeAnalysisRecord(*result_, context_.software_version,
+                                             QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString()));
+    saved_ = true;
+}
+
+void WizardRun::writeReport(const QString &path, const QStringList &notes) const
+{
+    if (!result_ || !session_)
+        throw std::invalid_argument("the run has no result to report");
+    ReportInput input;
+    input.header = session_->header();
+    input.integrity = session_->integrity();
+    input.result = *result_;
+    input.environment = session_->environment();
+    input.events = session_->events();
+    input.lab_limits = context_.run_options.lab;
+    if (!notes_.isEmpty())
+        input.notes.push_back(notes_.toStdString());
+    for (const QString &n : notes)
+        input.notes.push_back(n.toStdString());
+    input.generated_utc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    if (suffix == QLatin1String("pdf"))
+        writePdfReport(path, input);
+    else if (suffix == QLatin1String("html") || suffix == QLatin1String("htm"))
+        writeHtmlReport(path, input);
+    else
+        throw std::invalid_argument(tr("%1: a report is .pdf or .html").arg(path).toStdString());
+}
+
+} // namespace starbench::ui

@@ -1,0 +1,89 @@
+#pragma once
+
+#include "core/campaign/campaign_result.h"
+#include "core/run/background_run.h"
+#include "core/run/runner.h"
+#include "core/session/session_store.h"
+#include "ui/wizard/wizard_context.h"
+
+#include <QObject>
+#include <QStringList>
+#include <QTimer>
+#include <memory>
+#include <optional>
+
+namespace starbench::ui {
+
+// One test run of a wizard, recorded as `starbench run` records it: the session is
+// created with the header core/campaign/test_run.h builds, the runner works on a
+// BackgroundRun thread, and when every step is in the session is closed and analysed.
+// The runner's observer runs on the run's thread; what it sees is handed to this
+// object's (the UI) thread with queued calls and re-emitted there. Lives on the UI thread.
+class WizardRun : public QObject {
+    Q_OBJECT
+public:
+    explicit WizardRun(WizardContext &context, QObject *parent = nullptr);
+    // Aborts a run still going and waits for its thread: the session keeps its committed steps.
+    ~WizardRun() override;
+
+    // Creates the session at `path` (refused when it exists) and starts the run on the
+    // context's run bench. Throws SessionError, hal::DeviceFault or std::invalid_argument
+    // saying why nothing started. `notes` go into the session's event log first.
+    void start(const Plan &plan, const SessionIdentity &identity, const QString &notes, const QString &path);
+
+    bool isStarted() const { return background_ != nullptr; }
+    bool isRunning() const { return background_ && !ended_; }
+    bool isPaused() const { return progress_.state == RunState::Paused; }
+    bool hasEnded() const { return ended_; }
+    void pause();
+    void resume();
+    void abort();
+    // Requests an abort and blocks until the run's thread has stopped the table and ended.
+    void abortAndWait();
+
+    const RunProgress &progress() const { return progress_; }
+    const std::optional<RunSummary> &summary() const { return summary_; }
+    QString sessionPath() const { return session_path_; }
+    bool sessionClosed() const { return closed_; }
+    // Why the run or its analysis failed (a session that could not record, too little data).
+    QString problem() const { return problem_; }
+    const std::optional<CampaignResult> &result() const { return result_; }
+    const std::vector<EnvironmentRecord> &environment() const { return environment_; }
+
+    // Adds the analysis to the session, as `starbench run` does. Throws SessionError.
+    void saveResult();
+    bool resultSaved() const { return saved_; }
+    // Writes the report (HTML or PDF, by the extension). Throws ui::ReportError or
+    // std::invalid_argument naming what failed.
+    void writeReport(const QString &path, const QStringList &notes) const;
+
+signals:
+    void started();
+    void progressChanged(const starbench::RunProgress &progress);
+    void stepCommitted(const starbench::StepRecords &step);
+    void eventLogged(const starbench::EventRecord &event);
+    // The run has ended (finished, aborted or failed); a finished run is closed and analysed.
+    void ended();
+
+private:
+    void collect();
+
+    WizardContext &context_;
+    std::optional<hal::Bench> own_bench_;  // a fresh bench for the run, when the context builds one
+    std::unique_ptr<Session> session_;
+    std::unique_ptr<Runner> runner_;
+    std::unique_ptr<BackgroundRun> background_;
+    QTimer poll_;
+    RunProgress progress_;
+    std::optional<RunSummary> summary_;
+    std::optional<CampaignResult> result_;
+    std::vector<EnvironmentRecord> environment_;
+    QString session_path_;
+    QString problem_;
+    QString notes_;
+    bool ended_ = false;
+    bool closed_ = false;
+    bool saved_ = false;
+};
+
+} // namespace starbench::ui

@@ -4,11 +4,10 @@
 #include "app/cli/subcommands.h"
 #include "app/composition_root.h"
 #include "app/headless_run.h"
-#include "ui/mainwindow/main_window.h"
+#include "app/workstation.h"
 
 #include <QApplication>
 #include <QCoreApplication>
-#include <QIcon>
 #include <QTextStream>
 #include <cstdio>
 #include <memory>
@@ -65,13 +64,7 @@ int runApplication(int argc, char **argv)
     if (options.headless)
         return runHeadless(options, out, err);
 
-    std::optional<hal::Bench> bench = openBench(options.bench, BenchClock::RealTime, err);
-    if (!bench)
-        return 2;
-    QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/starbench.svg")));
-    ui::MainWindow window(*bench);
-    window.show();
-    return QApplication::exec();
+    return runWorkstation(options, err);
 }
 
 } // namespace starbench::app

@@ -1,6 +1,9 @@
 // Builds the real main window on a real-time simulated bench, offscreen, and drives it
 // as an operator would: the live view fills, jogging moves the table and the star,
-// a target beyond the limits is refused, the emergency stop halts the table.
+// a target beyond the limits is refused, the emergency stop halts the table; the menus
+// open the wizards (the live view resting meanwhile) and the reviewer; the layout is
+// kept in the settings.
+#include "app/cli/bench_options.h"
 #include "app/composition_root.h"
 #include "hal/api/bench.h"
 #include "ui/jog/jog_controller.h"
@@ -8,12 +11,18 @@
 #include "ui/liveview/live_view_widget.h"
 #include "ui/log/event_log.h"
 #include "ui/mainwindow/main_window.h"
+#include "ui/reviewer/reviewer_window.h"
+#include "ui/settings/workstation_settings.h"
+#include "ui/wizard/test_wizard.h"
+#include "ui/wizard/wizard_context.h"
 
 #include <QComboBox>
 #include <QDockWidget>
 #include <QLabel>
 #include <QPushButton>
+#include <QMenuBar>
 #include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QtTest>
 
 using namespace starbench;
@@ -28,11 +37,54 @@ private slots:
         choice.seed = 3;
         choice.clock = app::BenchClock::RealTime;
         bench_ = app::makeBench(choice);
-        window_ = std::make_unique<ui::MainWindow>(bench_);
+        wizards_ = std::make_unique<ui::WizardContext>(bench_);
+        wizards_->instrument = app::planInstrumentOf(bench_);
+        wizards_->sessions_folder = folder_.path();
+        settings_ = std::make_unique<ui::WorkstationSettings>(folder_.filePath(QStringLiteral("settings.ini")),
+                                                              QSettings::IniFormat);
+        window_ = std::make_unique<ui::MainWindow>(bench_, *wizards_, *settings_);
         window_->show();
         QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
     }
-    void cleanup() { window_.reset(); }
+    void cleanup()
+    {
+        window_.reset();
+        settings_.reset();
+        wizards_.reset();
+    }
+
+    void theTestMenuOffersEveryProcedureAndAWizardRestsTheLiveView()
+    {
+        for (const char *name : {"te-static", "te-single", "hsfe", "lsfe", "acceptance"})
+            QVERIFY2(window_->findChild<QAction *>(QStringLiteral("actionTest_%1").arg(QLatin1String(name))), name);
+        QTRY_VERIFY_WITH_TIMEOUT(window_->liveAcquisition().isRunning(), 2000);
+        window_->findChild<QAction *>(QStringLiteral("actionTest_hsfe"))->trigger();
+        ui::TestWizard *wizard = window_->openWizardWindow();
+        QVERIFY(wizard);
+        QVERIFY(wizard->isVisible());
+        QVERIFY(!window_->liveAcquisition().isRunning());
+        QCOMPARE(window_->openWizard(0), wizard);  // one at a time
+        wizard->reject();  // not running: closes without asking
+        QTRY_VERIFY_WITH_TIMEOUT(!window_->openWizardWindow(), 5000);
+        QVERIFY(window_->liveAcquisition().isRunning());
+    }
+
+    void theReviewerOpensOnTheSessionsFolder()
+    {
+        ui::ReviewerWindow *reviewer = window_->openReviewer();
+        QVERIFY(reviewer);
+        QVERIFY(reviewer->isVisible());
+        QCOMPARE(window_->openReviewer(), reviewer);
+        reviewer->close();
+    }
+
+    void closingKeepsTheLayoutInTheSettings()
+    {
+        QVERIFY(settings_->windowState().isEmpty());
+        QVERIFY(window_->close());
+        QVERIFY(!settings_->windowState().isEmpty());
+        QVERIFY(!settings_->windowGeometry().isEmpty());
+    }
 
     void hasEveryDock()
     {
@@ -118,7 +170,10 @@ private slots:
     }
 
 private:
+    QTemporaryDir folder_;
     hal::Bench bench_;
+    std::unique_ptr<ui::WizardContext> wizards_;
+    std::unique_ptr<ui::WorkstationSettings> settings_;
     std::unique_ptr<ui::MainWindow> window_;
 };
 

@@ -1,6 +1,6 @@
 #include "ui/mainwindow/main_window.h"
 
-#include "core/geometry/camera_model.h"
+#include "core/plan/plan.h"
 #include "core/units/pixel_scale.h"
 #include "hal/api/bench.h"
 #include "ui/jog/jog_controller.h"
@@ -11,40 +11,52 @@
 #include "ui/log/log_panel.h"
 #include "ui/mainwindow/device_panel.h"
 #include "ui/planner/detector_map_widget.h"
+#include "ui/planner/planner_panel.h"
 #include "ui/plots/centroid_plot.h"
+#include "ui/reviewer/reviewer_window.h"
+#include "ui/settings/settings_dialog.h"
+#include "ui/settings/workstation_settings.h"
+#include "ui/wizard/test_wizard.h"
+#include "ui/wizard/wizard_context.h"
 
-#include <QApplication>
+#include <QCloseEvent>
 #include <QDockWidget>
+#include <QFileDialog>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QStatusBar>
 
 namespace starbench::ui {
 
-MainWindow::MainWindow(hal::Bench &bench, QWidget *parent) : QMainWindow(parent), bench_(bench)
+MainWindow::MainWindow(hal::Bench &bench, WizardContext &wizards, WorkstationSettings &settings, QWidget *parent)
+    : QMainWindow(parent), bench_(bench), wizards_(wizards), settings_(settings)
 {
     setWindowTitle(tr("StarBench — %1").arg(QString::fromStdString(bench.description)));
     setObjectName(QStringLiteral("mainWindow"));
-    resize(1400, 900);
+    resize(1500, 950);
 
     const hal::SensorInfo info = bench.star_sensor->info();
-    const Angle fov = Angle::degrees(info.field_of_view_deg);
-    const PixelScale scale = PixelScale::fromFieldOfView(fov, info.width_px);
+    const PixelScale scale = PixelScale::fromFieldOfView(Angle::degrees(info.field_of_view_deg), info.width_px);
 
     log_ = new EventLog(this);
     acquisition_ = new LiveAcquisition(*bench.star_sensor, this);
-    jog_ = new JogController(*bench.turntable, scale.pixelAngle().inArcseconds(), *log_, this);
+    jog_ = new JogController(*bench.turntable, info, *log_, this);
 
     live_view_ = new LiveViewWidget(this);
     live_view_->setObjectName(QStringLiteral("liveView"));
     setCentralWidget(live_view_);
 
-    detector_map_ = new DetectorMapWidget(CameraModel::fromFieldOfView(fov, info.width_px, info.height_px), this);
+    planner_ = new PlannerPanel(wizards.instrument, this);
+    planner_->setObjectName(QStringLiteral("plannerPanel"));
     centroid_plot_ = new CentroidPlot(this);
     addDock(tr("Turntable"), QStringLiteral("dockTurntable"), new JogPanel(*jog_, this), Qt::RightDockWidgetArea);
-    addDock(tr("Planner"), QStringLiteral("dockPlanner"), detector_map_, Qt::RightDockWidgetArea);
+    addDock(tr("Planner"), QStringLiteral("dockPlanner"), planner_, Qt::RightDockWidgetArea);
     addDock(tr("Plots"), QStringLiteral("dockPlots"), centroid_plot_, Qt::BottomDockWidgetArea);
     addDock(tr("Devices"), QStringLiteral("dockDevices"), new DevicePanel(bench, this), Qt::BottomDockWidgetArea);
     addDock(tr("Log"), QStringLiteral("dockLog"), new LogPanel(*log_, this), Qt::BottomDockWidgetArea);
+    tabifyDockWidget(findChild<QDockWidget *>(QStringLiteral("dockTurntable")),
+                     findChild<QDockWidget *>(QStringLiteral("dockPlanner")));
+    findChild<QDockWidget *>(QStringLiteral("dockTurntable"))->raise();
 
     connect(acquisition_, &LiveAcquisition::frameReady, this, [this](const LiveFrame &frame) {
         live_view_->showFrame(frame);
@@ -52,19 +64,17 @@ MainWindow::MainWindow(hal::Bench &bench, QWidget *parent) : QMainWindow(parent)
             centroid_plot_->addCentroid(frame.timestamp_s, frame.spot->x_px, frame.spot->y_px);
     });
     connect(acquisition_, &LiveAcquisition::captureFailed, log_, &EventLog::error);
-    connect(jog_, &JogController::statusChanged, detector_map_,
-            [this](const hal::TurntableStatus &s) { detector_map_->showTablePosition(s.position); });
+    connect(live_view_, &LiveViewWidget::stretchChanged, acquisition_, &LiveAcquisition::setStretch);
+    connect(live_view_, &LiveViewWidget::pixelClicked, jog_, &JogController::setChosenPixel);
+    connect(jog_, &JogController::statusChanged, planner_,
+            [this](const hal::TurntableStatus &s) { planner_->detectorMap().showTablePosition(s.position); });
 
-    auto *file = menuBar()->addMenu(tr("&File"));
-    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
-    auto *view = menuBar()->addMenu(tr("&View"));
-    for (QDockWidget *dock : findChildren<QDockWidget *>())
-        view->addAction(dock->toggleViewAction());
-
+    buildMenus();
     statusBar()->showMessage(tr("IFOV %1\" (%2° / %3 px)")
                                  .arg(scale.pixelAngle().inArcseconds(), 0, 'f', 3)
                                  .arg(info.field_of_view_deg)
                                  .arg(info.width_px));
+    settings_.restoreWindow(*this);
     log_->info(tr("bench ready: %1").arg(QString::fromStdString(bench.description)));
     acquisition_->start();
 }
@@ -72,6 +82,88 @@ MainWindow::MainWindow(hal::Bench &bench, QWidget *parent) : QMainWindow(parent)
 MainWindow::~MainWindow()
 {
     acquisition_->stop();
+}
+
+void MainWindow::buildMenus()
+{
+    auto *file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("&Open session…"), QKeySequence::Open, this, &MainWindow::chooseSessionToOpen);
+    file->addAction(tr("Session &library…"), this, [this] { openReviewer(); });
+    file->addSeparator();
+    file->addAction(tr("&Settings…"), QKeySequence::Preferences, this, &MainWindow::openSettings);
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+    auto *test = menuBar()->addMenu(tr("&Test"));
+    for (Procedure p : {Procedure::TeStatic, Procedure::TeSingle, Procedure::Hsfe, Procedure::Lsfe, Procedure::Acceptance}) {
+        QAction *action = test->addAction(procedureTitle(p) + QStringLiteral("…"), this,
+                                          [this, p] { openWizard(static_cast<int>(p)); });
+        action->setObjectName(QStringLiteral("actionTest_%1").arg(QString::fromStdString(procedureName(p))));
+    }
+
+    auto *view = menuBar()->addMenu(tr("&View"));
+    for (QDockWidget *dock : findChildren<QDockWidget *>())
+        view->addAction(dock->toggleViewAction());
+}
+
+TestWizard *MainWindow::openWizard(int procedure)
+{
+    if (wizard_) {
+        wizard_->raise();
+        wizard_->activateWindow();
+        return wizard_;
+    }
+    acquisition_->stop();
+    wizard_ = makeTestWizard(static_cast<Procedure>(procedure), wizards_, this);
+    wizard_->setAttribute(Qt::WA_DeleteOnClose);
+    connect(wizard_, &QObject::destroyed, this, [this] { acquisition_->start(); });
+    log_->info(tr("wizard opened: %1").arg(procedureTitle(static_cast<Procedure>(procedure))));
+    wizard_->show();
+    return wizard_;
+}
+
+TestWizard *MainWindow::openWizardWindow() const
+{
+    return wizard_.data();
+}
+
+ReviewerWindow *MainWindow::openReviewer(const QString &session_path)
+{
+    if (!reviewer_) {
+        reviewer_ = new ReviewerWindow(wizards_.sessions_folder, this);
+        reviewer_->setAttribute(Qt::WA_DeleteOnClose);
+        reviewer_->setWindowFlag(Qt::Window);
+    }
+    if (!session_path.isEmpty())
+        reviewer_->openSessionFile(session_path);
+    reviewer_->show();
+    reviewer_->raise();
+    return reviewer_;
+}
+
+void MainWindow::chooseSessionToOpen()
+{
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open session"), wizards_.sessions_folder,
+                                                      tr("StarBench sessions (*.starbench)"));
+    if (!path.isEmpty())
+        openReviewer(path);
+}
+
+void MainWindow::openSettings()
+{
+    SettingsDialog dialog(settings_, shipped_profiles_, this);
+    if (dialog.exec() == QDialog::Accepted)
+        log_->info(tr("settings saved; the bench, profile and language apply when StarBench next starts"));
+}
+
+void MainWindow::closeEvent(QCloseEvent *event)
+{
+    if (wizard_ && !wizard_->close()) {
+        event->ignore();
+        return;
+    }
+    settings_.saveWindow(*this);
+    event->accept();
 }
 
 QDockWidget *MainWindow::addDock(const QString &title, const QString &name, QWidget *content, Qt::DockWidgetArea area)

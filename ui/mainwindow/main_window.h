@@ -1,6 +1,8 @@
 #pragma once
 
 #include <QMainWindow>
+#include <QPointer>
+#include <QStringList>
 
 namespace starbench::hal {
 struct Bench;
@@ -9,36 +11,65 @@ struct Bench;
 namespace starbench::ui {
 
 class CentroidPlot;
-class DetectorMapWidget;
 class EventLog;
 class JogController;
 class LiveAcquisition;
 class LiveViewWidget;
+class PlannerPanel;
+class ReviewerWindow;
+class TestWizard;
+class WorkstationSettings;
+struct WizardContext;
 
 // The workstation's main window: the live star-spot view in the centre, and docks for
-// the turntable jog, the planner's detector map, the plots, the devices and the log.
-// It wires the workflow classes to their widgets and holds no logic of its own.
+// the turntable jog, the planner, the plots, the devices and the log; menus open the test
+// wizards, the session reviewer and the settings. It wires the workflow classes to their
+// widgets and holds no logic of its own. `wizards` and `settings` must outlive it.
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
-    explicit MainWindow(hal::Bench &bench, QWidget *parent = nullptr);
+    MainWindow(hal::Bench &bench, WizardContext &wizards, WorkstationSettings &settings, QWidget *parent = nullptr);
     ~MainWindow() override;
 
     LiveAcquisition &liveAcquisition() { return *acquisition_; }
     JogController &jogController() { return *jog_; }
     LiveViewWidget &liveView() { return *live_view_; }
     EventLog &eventLog() { return *log_; }
+    PlannerPanel &plannerPanel() { return *planner_; }
+
+    // The simulator profiles the settings dialog offers (the application's shipped ones).
+    void setShippedProfiles(const QStringList &names) { shipped_profiles_ = names; }
+
+    // The test wizard of a procedure (core/plan Procedure as int), one at a time: while it
+    // is open the window's live acquisition rests, so that only the wizard uses the sensor.
+    TestWizard *openWizard(int procedure);
+    TestWizard *openWizardWindow() const;
+    // The session reviewer on the sessions folder; with a path, that session opened in it.
+    ReviewerWindow *openReviewer(const QString &session_path = {});
+    void openSettings();
+
+protected:
+    // Closing with a wizard open closes the wizard first (which asks during a run), and
+    // stays open if the wizard does.
+    void closeEvent(QCloseEvent *event) override;
 
 private:
     QDockWidget *addDock(const QString &title, const QString &name, QWidget *content, Qt::DockWidgetArea area);
+    void buildMenus();
+    void chooseSessionToOpen();
 
     hal::Bench &bench_;
+    WizardContext &wizards_;
+    WorkstationSettings &settings_;
+    QStringList shipped_profiles_;
     EventLog *log_;
     LiveAcquisition *acquisition_;
     JogController *jog_;
     LiveViewWidget *live_view_;
-    DetectorMapWidget *detector_map_;
+    PlannerPanel *planner_;
     CentroidPlot *centroid_plot_;
+    QPointer<TestWizard> wizard_;
+    QPointer<ReviewerWindow> reviewer_;
 };
 
 } // namespace starbench::ui

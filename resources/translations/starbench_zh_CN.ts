@@ -1,0 +1,1926 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="zh_CN">
+<context>
+    <name>BenchCheck</name>
+    <message>
+        <source>Turntable</source>
+        <translation>转台</translation>
+    </message>
+    <message>
+        <source>faulted: %1</source>
+        <translation>故障：%1</translation>
+    </message>
+    <message>
+        <source>at rotation %1°, tilt %2°</source>
+        <translation>位于旋转 %1°，俯仰 %2°</translation>
+    </message>
+    <message>
+        <source>Star simulator</source>
+        <translation>星模拟器</translation>
+    </message>
+    <message>
+        <source>the lamp did not light</source>
+        <translation>光源未点亮</translation>
+    </message>
+    <message>
+        <source>single star on, magnitude %1</source>
+        <translation>单星已开启，星等 %1</translation>
+    </message>
+    <message>
+        <source>Star sensor</source>
+        <translation>星敏感器</translation>
+    </message>
+    <message>
+        <source>the frame has %1 pixels, the detector %2</source>
+        <translation>图像有 %1 个像素，探测器为 %2 个</translation>
+    </message>
+    <message>
+        <source>frame %1 captured, %2 x %3 px, peak %4 ADU, sensor %5 °C</source>
+        <translation>已采集第 %1 帧，%2 x %3 px，峰值 %4 ADU，敏感器 %5 °C</translation>
+    </message>
+    <message>
+        <source>Environment monitor</source>
+        <translation>环境监测仪</translation>
+    </message>
+    <message>
+        <source>%1 °C, %2 %RH, %3 hPa</source>
+        <translation>%1 °C，%2 %RH，%3 hPa</translation>
+    </message>
+</context>
+<context>
+    <name>IdentityRules</name>
+    <message>
+        <source>The unit&apos;s serial number is required.</source>
+        <translation>被测产品序列号为必填项。</translation>
+    </message>
+    <message>
+        <source>Serial &quot;%1&quot; does not match %2 (1-64 letters, digits and . _ / - #, starting with a letter or a digit).</source>
+        <translation>序列号“%1”不符合 %2（1-64 个字母、数字及 . _ / - #，须以字母或数字开头）。</translation>
+    </message>
+</context>
+<context>
+    <name>PlanParameterFields</name>
+    <message>
+        <source>Seed</source>
+        <translation>随机种子</translation>
+    </message>
+    <message>
+        <source>Short-travel visit order</source>
+        <translation>最短行程访问顺序</translation>
+    </message>
+    <message>
+        <source>Static TE: duration (s)</source>
+        <translation>静态 TE：时长 (s)</translation>
+    </message>
+    <message>
+        <source>Static TE: attitude rate (Hz)</source>
+        <translation>静态 TE：姿态输出频率 (Hz)</translation>
+    </message>
+    <message>
+        <source>Static TE: step length (s)</source>
+        <translation>静态 TE：步长 (s)</translation>
+    </message>
+    <message>
+        <source>Single-star TE: positions N</source>
+        <translation>单星 TE：位置数 N</translation>
+    </message>
+    <message>
+        <source>Single-star TE: captures K per position</source>
+        <translation>单星 TE：每个位置采集次数 K</translation>
+    </message>
+    <message>
+        <source>Single-star TE: field fraction</source>
+        <translation>单星 TE：视场比例</translation>
+    </message>
+    <message>
+        <source>HSFE: micro-step (pixel fraction)</source>
+        <translation>HSFE：微步（像素比例）</translation>
+    </message>
+    <message>
+        <source>HSFE: steps per route</source>
+        <translation>HSFE：每条路径步数</translation>
+    </message>
+    <message>
+        <source>HSFE: captures per step</source>
+        <translation>HSFE：每步采集次数</translation>
+    </message>
+    <message>
+        <source>HSFE: region fraction</source>
+        <translation>HSFE：区域比例</translation>
+    </message>
+    <message>
+        <source>LSFE: positions N</source>
+        <translation>LSFE：位置数 N</translation>
+    </message>
+    <message>
+        <source>LSFE: captures M per position</source>
+        <translation>LSFE：每个位置采集次数 M</translation>
+    </message>
+    <message>
+        <source>LSFE: region fraction</source>
+        <translation>LSFE：区域比例</translation>
+    </message>
+    <message>
+        <source>LSFE: jittered grid</source>
+        <translation>LSFE：抖动网格</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <source>%1
+unit %2 %3, %4, %5</source>
+        <translation>%1
+产品 %2 %3，%4，%5</translation>
+    </message>
+    <message>
+        <source>
+not analysed: %1</source>
+        <translation>
+未分析：%1</translation>
+    </message>
+    <message>
+        <source>%1 committed: %2 done, %3 skipped, %4 failed</source>
+        <translation>%1 已提交：%2 完成，%3 跳过，%4 失败</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui</name>
+    <message>
+        <source>TE sigma map</source>
+        <translation>TE sigma 分布图</translation>
+    </message>
+    <message>
+        <source>TE sigma map, X</source>
+        <translation>TE sigma 分布图，X</translation>
+    </message>
+    <message>
+        <source>TE sigma map, Y</source>
+        <translation>TE sigma 分布图，Y</translation>
+    </message>
+    <message>
+        <source>TE sigma per position</source>
+        <translation>各位置的 TE sigma</translation>
+    </message>
+    <message>
+        <source>TE centroid scatter</source>
+        <translation>TE 质心散点图</translation>
+    </message>
+    <message>
+        <source>HSFE residual along each route</source>
+        <translation>各路径上的 HSFE 残差</translation>
+    </message>
+    <message>
+        <source>Spot energy along each route</source>
+        <translation>各路径上的光斑能量</translation>
+    </message>
+    <message>
+        <source>HSFE S-curve, X axis</source>
+        <translation>HSFE S 曲线，X 轴</translation>
+    </message>
+    <message>
+        <source>HSFE S-curve, Y axis</source>
+        <translation>HSFE S 曲线，Y 轴</translation>
+    </message>
+    <message>
+        <source>LSFE residual map</source>
+        <translation>LSFE 残差分布图</translation>
+    </message>
+    <message>
+        <source>LSFE error vectors</source>
+        <translation>LSFE 误差矢量图</translation>
+    </message>
+    <message>
+        <source>Attitude error series</source>
+        <translation>姿态误差序列</translation>
+    </message>
+    <message>
+        <source>Lab conditions</source>
+        <translation>实验室条件</translation>
+    </message>
+    <message>
+        <source>Session OPEN: the run did not finish, its raw data carries no digest yet.</source>
+        <translation>会话未关闭：测试未完成，其原始数据尚无摘要。</translation>
+    </message>
+    <message>
+        <source>Raw data VERIFIED (SHA-256 %1).</source>
+        <translation>原始数据已验证（SHA-256 %1）。</translation>
+    </message>
+    <message>
+        <source>Raw data NOT VERIFIED: %1 (stored SHA-256 %2, computed %3). The figures below come from data that may have been changed.</source>
+        <translation>原始数据未通过验证：%1（存储的 SHA-256 %2，计算值 %3）。以下指标来自可能已被修改的数据。</translation>
+    </message>
+    <message>
+        <source>VERIFIED</source>
+        <translation>已验证</translation>
+    </message>
+    <message>
+        <source>NOT VERIFIED</source>
+        <translation>未验证</translation>
+    </message>
+    <message>
+        <source>OPEN</source>
+        <translation>未关闭</translation>
+    </message>
+    <message>
+        <source>DAMAGED</source>
+        <translation>已损坏</translation>
+    </message>
+    <message>
+        <source>PASS</source>
+        <translation>合格</translation>
+    </message>
+    <message>
+        <source>FAIL</source>
+        <translation>不合格</translation>
+    </message>
+    <message>
+        <source>no limits</source>
+        <translation>无限值</translation>
+    </message>
+    <message>
+        <source>not analysed</source>
+        <translation>未分析</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>未知</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::AlignmentPage</name>
+    <message>
+        <source>Alignment</source>
+        <translation>对准</translation>
+    </message>
+    <message>
+        <source>Bring the star onto the principal point: jog the table, or let the camera model centre it.</source>
+        <translation>将星点移到主点：点动转台，或由相机模型自动居中。</translation>
+    </message>
+    <message>
+        <source>Centre the star</source>
+        <translation>星点居中</translation>
+    </message>
+    <message>
+        <source>Star offset from the principal point: dx %1 px, dy %2 px (%3 px)</source>
+        <translation>星点相对主点的偏移：dx %1 px，dy %2 px（%3 px）</translation>
+    </message>
+    <message>
+        <source>No star in the live view yet.</source>
+        <translation>实时图像中尚无星点。</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::BenchCheckPage</name>
+    <message>
+        <source>Bench check</source>
+        <translation>测试台检查</translation>
+    </message>
+    <message>
+        <source>Every device must answer and none may be faulted; the sensor captures one frame as its self-test.</source>
+        <translation>每台设备都必须应答且无故障；星敏感器采集一帧图像作为自检。</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>设备</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <source>Details</source>
+        <translation>详情</translation>
+    </message>
+    <message>
+        <source>Check again</source>
+        <translation>重新检查</translation>
+    </message>
+    <message>
+        <source>Checking the bench...</source>
+        <translation>正在检查测试台...</translation>
+    </message>
+    <message>
+        <source>pass</source>
+        <translation>合格</translation>
+    </message>
+    <message>
+        <source>FAIL</source>
+        <translation>不合格</translation>
+    </message>
+    <message>
+        <source>Every device passed.</source>
+        <translation>所有设备均合格。</translation>
+    </message>
+    <message>
+        <source>A device failed: clear its fault and check again.</source>
+        <translation>有设备不合格：请排除故障后重新检查。</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::CentroidPlot</name>
+    <message>
+        <source>Centroid about its reference</source>
+        <translation>质心相对参考位置</translation>
+    </message>
+    <message>
+        <source>bench time (s)</source>
+        <translation>测试台时间 (s)</translation>
+    </message>
+    <message>
+        <source>offset (px)</source>
+        <translation>偏移 (px)</translation>
+    </message>
+    <message>
+        <source>x</source>
+        <translation>x</translation>
+    </message>
+    <message>
+        <source>y</source>
+        <translation>y</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::ComparisonView</name>
+    <message>
+        <source>Select two sessions in the library and choose Compare.</source>
+        <translation>在会话库中选择两个会话，然后选择“比较”。</translation>
+    </message>
+    <message>
+        <source>Cannot compare: %1</source>
+        <translation>无法比较：%1</translation>
+    </message>
+    <message>
+        <source>A: %1</source>
+        <translation>A：%1</translation>
+    </message>
+    <message>
+        <source>B: %1</source>
+        <translation>B：%1</translation>
+    </message>
+    <message>
+        <source>Different procedures (%1, %2): only the figures both report are compared.</source>
+        <translation>测试规程不同（%1、%2）：仅比较两者共有的指标。</translation>
+    </message>
+    <message>
+        <source>B − A and B / A for every figure of both.</source>
+        <translation>两者每项指标的 B − A 和 B / A。</translation>
+    </message>
+    <message>
+        <source>At least one session is NOT VERIFIED.</source>
+        <translation>至少有一个会话未通过验证。</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::ConditionsPage</name>
+    <message>
+        <source>Lab conditions and unit under test</source>
+        <translation>实验室条件与被测产品</translation>
+    </message>
+    <message>
+        <source>The lab is judged against the limits the run uses; the serial number is required.</source>
+        <translation>按本次测试所用的限值判定实验室条件；序列号为必填项。</translation>
+    </message>
+    <message>
+        <source>Serial number:</source>
+        <translation>序列号：</translation>
+    </message>
+    <message>
+        <source>Model:</source>
+        <translation>型号：</translation>
+    </message>
+    <message>
+        <source>Operator:</source>
+        <translation>操作员：</translation>
+    </message>
+    <message>
+        <source>Firmware:</source>
+        <translation>固件：</translation>
+    </message>
+    <message>
+        <source>Notes:</source>
+        <translation>备注：</translation>
+    </message>
+    <message>
+        <source>Environment monitor: no reading (%1)</source>
+        <translation>环境监测仪：无读数（%1）</translation>
+    </message>
+    <message>
+        <source>Lab: %1 °C (limits %2 to %3), %4 %RH (limits %5 to %6), %7 hPa</source>
+        <translation>实验室：%1 °C（限值 %2 至 %3），%4 %RH（限值 %5 至 %6），%7 hPa</translation>
+    </message>
+    <message>
+        <source>%1: in range.</source>
+        <translation>%1：在范围内。</translation>
+    </message>
+    <message>
+        <source>%1: OUT OF RANGE: %2.</source>
+        <translation>%1：超出范围：%2。</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::CoverageMapWidget</name>
+    <message>
+        <source>no LSFE points in this plan</source>
+        <translation>本计划中没有 LSFE 测点</translation>
+    </message>
+    <message>
+        <source>LSFE points per cell (%1 × %2 cells): %3 to %4</source>
+        <translation>每格 LSFE 测点数（%1 × %2 格）：%3 至 %4</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::DetectorMapWidget</name>
+    <message>
+        <source>detector %1 × %2 px</source>
+        <translation>探测器 %1 × %2 px</translation>
+    </message>
+    <message>
+        <source>star (%1, %2)</source>
+        <translation>星点 (%1, %2)</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::DeviceMonitor</name>
+    <message>
+        <source>Turntable</source>
+        <translation>转台</translation>
+    </message>
+    <message>
+        <source>Star simulator</source>
+        <translation>星模拟器</translation>
+    </message>
+    <message>
+        <source>Star sensor</source>
+        <translation>星敏感器</translation>
+    </message>
+    <message>
+        <source>Lab</source>
+        <translation>实验室</translation>
+    </message>
+    <message>
+        <source>waiting for the first reading</source>
+        <translation>等待首个读数</translation>
+    </message>
+    <message>
+        <source> (no answer for %1 s)</source>
+        <translation>（%1 s 无应答）</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::DevicePanel</name>
+    <message>
+        <source>moving</source>
+        <translation>运动中</translation>
+    </message>
+    <message>
+        <source>settled</source>
+        <translation>已稳定</translation>
+    </message>
+    <message>
+        <source>in position</source>
+        <translation>已到位</translation>
+    </message>
+    <message>
+        <source>%1, rotation %2°, tilt %3°%4</source>
+        <translation>%1，旋转 %2°，俯仰 %3°%4</translation>
+    </message>
+    <message>
+        <source>, not homed</source>
+        <translation>，未回零</translation>
+    </message>
+    <message>
+        <source>single star</source>
+        <translation>单星</translation>
+    </message>
+    <message>
+        <source>static pattern</source>
+        <translation>静态星图</translation>
+    </message>
+    <message>
+        <source>%1, star off</source>
+        <translation>%1，星点关闭</translation>
+    </message>
+    <message>
+        <source>%1, star on, magnitude %2</source>
+        <translation>%1，星点开启，星等 %2</translation>
+    </message>
+    <message>
+        <source>%1 × %2 px, FOV %3°, exposure %4 ms</source>
+        <translation>%1 × %2 px，视场 %3°，曝光 %4 ms</translation>
+    </message>
+    <message>
+        <source>, %1 °C</source>
+        <translation>，%1 °C</translation>
+    </message>
+    <message>
+        <source>, temperature unavailable: %1</source>
+        <translation>，温度不可用：%1</translation>
+    </message>
+    <message>
+        <source>%1 °C, %2 %RH, %3 hPa</source>
+        <translation>%1 °C，%2 %RH，%3 hPa</translation>
+    </message>
+    <message>
+        <source>connected</source>
+        <translation>已连接</translation>
+    </message>
+    <message>
+        <source>degraded</source>
+        <translation>降级</translation>
+    </message>
+    <message>
+        <source>lost</source>
+        <translation>已断开</translation>
+    </message>
+    <message>
+        <source>faulted</source>
+        <translation>故障</translation>
+    </message>
+    <message>
+        <source>Bench</source>
+        <translation>测试台</translation>
+    </message>
+    <message>
+        <source>%1 s ago</source>
+        <translation>%1 s 前</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::FigureComparisonModel</name>
+    <message>
+        <source>Quantity</source>
+        <translation>物理量</translation>
+    </message>
+    <message>
+        <source>ECSS term</source>
+        <translation>ECSS 术语</translation>
+    </message>
+    <message>
+        <source>%1 (arcsec)</source>
+        <translation>%1 (arcsec)</translation>
+    </message>
+    <message>
+        <source>Difference (arcsec)</source>
+        <translation>差值 (arcsec)</translation>
+    </message>
+    <message>
+        <source>Ratio</source>
+        <translation>比值</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::JogController</name>
+    <message>
+        <source>rotation</source>
+        <translation>旋转轴</translation>
+    </message>
+    <message>
+        <source>tilt</source>
+        <translation>俯仰轴</translation>
+    </message>
+    <message>
+        <source>turntable limits unreadable, using the defaults: %1</source>
+        <translation>无法读取转台限位，使用默认值：%1</translation>
+    </message>
+    <message>
+        <source>micro-step (%1&quot;)</source>
+        <translation>微步（%1&quot;）</translation>
+    </message>
+    <message>
+        <source>one pixel (%1&quot;)</source>
+        <translation>一个像素（%1&quot;）</translation>
+    </message>
+    <message>
+        <source>0.1°</source>
+        <translation>0.1°</translation>
+    </message>
+    <message>
+        <source>1°</source>
+        <translation>1°</translation>
+    </message>
+    <message>
+        <source>%1 refused: %2</source>
+        <translation>%1 被拒绝：%2</translation>
+    </message>
+    <message>
+        <source>jog %1 by %2°</source>
+        <translation>点动%1 %2°</translation>
+    </message>
+    <message>
+        <source>move to rotation %1°, tilt %2°</source>
+        <translation>移动到旋转 %1°，俯仰 %2°</translation>
+    </message>
+    <message>
+        <source>the target is not a number</source>
+        <translation>目标值不是数字</translation>
+    </message>
+    <message>
+        <source>target outside the soft limits (rotation %1..%2°, tilt %3..%4°)</source>
+        <translation>目标超出软限位（旋转 %1..%2°，俯仰 %3..%4°）</translation>
+    </message>
+    <message>
+        <source>no camera model for this sensor: %1</source>
+        <translation>该敏感器没有相机模型：%1</translation>
+    </message>
+    <message>
+        <source>pixel (%1, %2) is not on the %3 x %4 px detector</source>
+        <translation>像素 (%1, %2) 不在 %3 x %4 px 探测器上</translation>
+    </message>
+    <message>
+        <source>star on pixel (%1, %2)</source>
+        <translation>星点移到像素 (%1, %2)</translation>
+    </message>
+    <message>
+        <source>%1: table to rotation %2°, tilt %3°</source>
+        <translation>%1：转台转到旋转 %2°，俯仰 %3°</translation>
+    </message>
+    <message>
+        <source>star on the principal point</source>
+        <translation>星点移到主点</translation>
+    </message>
+    <message>
+        <source>star on the chosen pixel</source>
+        <translation>星点移到所选像素</translation>
+    </message>
+    <message>
+        <source>no pixel chosen: click one in the live view</source>
+        <translation>未选择像素：请在实时图像中点击一个像素</translation>
+    </message>
+    <message>
+        <source>stop</source>
+        <translation>停止</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP</source>
+        <translation>急停</translation>
+    </message>
+    <message>
+        <source>clear turntable fault</source>
+        <translation>清除转台故障</translation>
+    </message>
+    <message>
+        <source>rotation min</source>
+        <translation>旋转下限</translation>
+    </message>
+    <message>
+        <source>rotation max</source>
+        <translation>旋转上限</translation>
+    </message>
+    <message>
+        <source>tilt min</source>
+        <translation>俯仰下限</translation>
+    </message>
+    <message>
+        <source>tilt max</source>
+        <translation>俯仰上限</translation>
+    </message>
+    <message>
+        <source>at soft limit: %1</source>
+        <translation>到达软限位：%1</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::JogPanel</name>
+    <message>
+        <source>Step</source>
+        <translation>步长</translation>
+    </message>
+    <message>
+        <source>Rotation (about sensor Y)</source>
+        <translation>旋转轴（绕敏感器 Y 轴）</translation>
+    </message>
+    <message>
+        <source>Tilt (about sensor X)</source>
+        <translation>俯仰轴（绕敏感器 X 轴）</translation>
+    </message>
+    <message>
+        <source>Go to targets</source>
+        <translation>转到目标</translation>
+    </message>
+    <message>
+        <source>target (°)</source>
+        <translation>目标 (°)</translation>
+    </message>
+    <message>
+        <source>Put the star on</source>
+        <translation>将星点移到</translation>
+    </message>
+    <message>
+        <source>the principal point</source>
+        <translation>主点</translation>
+    </message>
+    <message>
+        <source>pixel (%1, %2)</source>
+        <translation>像素 (%1, %2)</translation>
+    </message>
+    <message>
+        <source>the clicked pixel</source>
+        <translation>所点击像素</translation>
+    </message>
+    <message>
+        <source>click a pixel in the live view</source>
+        <translation>请在实时图像中点击一个像素</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>停止</translation>
+    </message>
+    <message>
+        <source>Clear fault</source>
+        <translation>清除故障</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP</source>
+        <translation>急停</translation>
+    </message>
+    <message>
+        <source>FAULT: %1</source>
+        <translation>故障：%1</translation>
+    </message>
+    <message>
+        <source>moving</source>
+        <translation>运动中</translation>
+    </message>
+    <message>
+        <source>in position</source>
+        <translation>已到位</translation>
+    </message>
+    <message>
+        <source>limits: clear</source>
+        <translation>限位：正常</translation>
+    </message>
+    <message>
+        <source>LIMIT: %1</source>
+        <translation>限位：%1</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::LibraryPanel</name>
+    <message>
+        <source>Rescan</source>
+        <translation>重新扫描</translation>
+    </message>
+    <message>
+        <source>Search file, serial, model, procedure, operator</source>
+        <translation>搜索文件、序列号、型号、测试规程、操作员</translation>
+    </message>
+    <message>
+        <source>Unit serial</source>
+        <translation>产品序列号</translation>
+    </message>
+    <message>
+        <source>Any procedure</source>
+        <translation>任意测试规程</translation>
+    </message>
+    <message>
+        <source>Pass or fail</source>
+        <translation>合格或不合格</translation>
+    </message>
+    <message>
+        <source>PASS only</source>
+        <translation>仅合格</translation>
+    </message>
+    <message>
+        <source>FAIL only</source>
+        <translation>仅不合格</translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation>从</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>至</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>%1 sessions (scan cancelled)</source>
+        <translation>%1 个会话（扫描已取消）</translation>
+    </message>
+    <message>
+        <source>%1 sessions</source>
+        <translation>%1 个会话</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::LiveAcquisition</name>
+    <message>
+        <source>live capture failed: %1</source>
+        <translation>实时采集失败：%1</translation>
+    </message>
+    <message>
+        <source>live view: %1</source>
+        <translation>实时图像：%1</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::LiveViewWidget</name>
+    <message>
+        <source>clicked pixel (%1, %2)</source>
+        <translation>所点击像素 (%1, %2)</translation>
+    </message>
+    <message>
+        <source>X profile (ADU)</source>
+        <translation>X 剖面 (ADU)</translation>
+    </message>
+    <message>
+        <source>Y profile (ADU)</source>
+        <translation>Y 剖面 (ADU)</translation>
+    </message>
+    <message>
+        <source>waiting for the first frame</source>
+        <translation>等待第一帧图像</translation>
+    </message>
+    <message>
+        <source>click the frame to pick a pixel</source>
+        <translation>点击图像以选择像素</translation>
+    </message>
+    <message>
+        <source>Stretch</source>
+        <translation>拉伸</translation>
+    </message>
+    <message>
+        <source>frame %1: no star above the threshold</source>
+        <translation>第 %1 帧：没有高于阈值的星点</translation>
+    </message>
+    <message>
+        <source>frame   %1
+x       %2 px
+y       %3 px
+energy  %4 ADU
+peak    %5 ADU
+SNR     %6
+spots   %7</source>
+        <translation>帧      %1
+x       %2 px
+y       %3 px
+能量    %4 ADU
+峰值    %5 ADU
+SNR     %6
+光斑数  %7</translation>
+    </message>
+    <message>
+        <source>SATURATED</source>
+        <translation>饱和</translation>
+    </message>
+    <message>
+        <source>not saturated</source>
+        <translation>未饱和</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::MainWindow</name>
+    <message>
+        <source>StarBench — %1</source>
+        <translation>StarBench — %1</translation>
+    </message>
+    <message>
+        <source>Turntable</source>
+        <translation>转台</translation>
+    </message>
+    <message>
+        <source>Planner</source>
+        <translation>测试计划</translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation>图表</translation>
+    </message>
+    <message>
+        <source>Devices</source>
+        <translation>设备</translation>
+    </message>
+    <message>
+        <source>Log</source>
+        <translation>日志</translation>
+    </message>
+    <message>
+        <source>IFOV %1&quot; (%2° / %3 px)</source>
+        <translation>IFOV %1&quot;（%2° / %3 px）</translation>
+    </message>
+    <message>
+        <source>bench ready: %1</source>
+        <translation>测试台就绪：%1</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>文件(&amp;F)</translation>
+    </message>
+    <message>
+        <source>&amp;Open session…</source>
+        <translation>打开会话(&amp;O)…</translation>
+    </message>
+    <message>
+        <source>Session &amp;library…</source>
+        <translation>会话库(&amp;L)…</translation>
+    </message>
+    <message>
+        <source>&amp;Settings…</source>
+        <translation>设置(&amp;S)…</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>退出(&amp;Q)</translation>
+    </message>
+    <message>
+        <source>&amp;Test</source>
+        <translation>测试(&amp;T)</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>视图(&amp;V)</translation>
+    </message>
+    <message>
+        <source>wizard opened: %1</source>
+        <translation>已打开向导：%1</translation>
+    </message>
+    <message>
+        <source>Open session</source>
+        <translation>打开会话</translation>
+    </message>
+    <message>
+        <source>StarBench sessions (*.starbench)</source>
+        <translation>StarBench 会话 (*.starbench)</translation>
+    </message>
+    <message>
+        <source>settings saved; the bench, profile and language apply when StarBench next starts</source>
+        <translation>设置已保存；测试台、仿真配置和语言将在下次启动 StarBench 时生效</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::ParametersPage</name>
+    <message>
+        <source>Parameters and dry run</source>
+        <translation>参数与试运行</translation>
+    </message>
+    <message>
+        <source>The plan is rebuilt and dry-run at every change; nothing moves until Start.</source>
+        <translation>每次修改后都会重新生成计划并试运行；点击“开始”前设备不会动作。</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>开始</translation>
+    </message>
+    <message>
+        <source>%1 steps, %2 captures, estimated bench time %3, table travel %4°.</source>
+        <translation>%1 步，%2 次采集，预计测试台时间 %3，转台行程 %4°。</translation>
+    </message>
+    <message>
+        <source>Warning: %1</source>
+        <translation>警告：%1</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::PhaseHistogramPlot</name>
+    <message>
+        <source>Sub-pixel phase of the planned positions</source>
+        <translation>计划位置的亚像素相位</translation>
+    </message>
+    <message>
+        <source>phase (px)</source>
+        <translation>相位 (px)</translation>
+    </message>
+    <message>
+        <source>positions</source>
+        <translation>位置数</translation>
+    </message>
+    <message>
+        <source>x phase</source>
+        <translation>x 相位</translation>
+    </message>
+    <message>
+        <source>y phase</source>
+        <translation>y 相位</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::PlannerForm</name>
+    <message>
+        <source>Plan</source>
+        <translation>计划</translation>
+    </message>
+    <message>
+        <source>TE, static pattern</source>
+        <translation>TE，静态星图</translation>
+    </message>
+    <message>
+        <source>TE, single star</source>
+        <translation>TE，单星</translation>
+    </message>
+    <message>
+        <source>HSFE routes</source>
+        <translation>HSFE 路径</translation>
+    </message>
+    <message>
+        <source>LSFE points</source>
+        <translation>LSFE 测点</translation>
+    </message>
+    <message>
+        <source>Procedure</source>
+        <translation>测试规程</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::PlannerPanel</name>
+    <message>
+        <source>computing the plan…</source>
+        <translation>正在计算计划…</translation>
+    </message>
+    <message>
+        <source>every star step</source>
+        <translation>全部星点步</translation>
+    </message>
+    <message>
+        <source>HSFE route %1</source>
+        <translation>HSFE 路径 %1</translation>
+    </message>
+    <message>
+        <source>Detector</source>
+        <translation>探测器</translation>
+    </message>
+    <message>
+        <source>LSFE coverage</source>
+        <translation>LSFE 覆盖</translation>
+    </message>
+    <message>
+        <source>Sub-pixel phase</source>
+        <translation>亚像素相位</translation>
+    </message>
+    <message>
+        <source>no plan</source>
+        <translation>无计划</translation>
+    </message>
+    <message>
+        <source>invalid parameters:
+%1</source>
+        <translation>参数无效：
+%1</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::ReanalysisPanel</name>
+    <message>
+        <source>Analyse the raw data again with other options (the raw data is never changed). Double-click a value to edit it.</source>
+        <translation>使用其他选项重新分析原始数据（原始数据不会被修改）。双击数值可进行编辑。</translation>
+    </message>
+    <message>
+        <source>Option</source>
+        <translation>选项</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>值</translation>
+    </message>
+    <message>
+        <source>Re-analyse</source>
+        <translation>重新分析</translation>
+    </message>
+    <message>
+        <source>Save as new result</source>
+        <translation>另存为新结果</translation>
+    </message>
+    <message>
+        <source>Re-analysis failed: %1</source>
+        <translation>重新分析失败：%1</translation>
+    </message>
+    <message>
+        <source>Saved as analysis %1 of the session.</source>
+        <translation>已保存为该会话的第 %1 次分析。</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>未保存：%1</translation>
+    </message>
+    <message>
+        <source>Original</source>
+        <translation>原始</translation>
+    </message>
+    <message>
+        <source>Re-analysis</source>
+        <translation>重新分析</translation>
+    </message>
+    <message>
+        <source>Analysing…</source>
+        <translation>正在分析…</translation>
+    </message>
+    <message>
+        <source>Saving…</source>
+        <translation>正在保存…</translation>
+    </message>
+    <message>
+        <source>The new options change no figure.</source>
+        <translation>新选项未改变任何指标。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n figure(s) differ from the original.</source>
+        <translation>
+            <numerusform>有 %n 项指标与原结果不同。</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::ResultsPage</name>
+    <message>
+        <source>Results</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <source>Figures (3 sigma, arcsec) with pass/fail against the specification limits.</source>
+        <translation>各项指标（3 sigma，arcsec）及其相对规格限的合格/不合格判定。</translation>
+    </message>
+    <message>
+        <source>Figure</source>
+        <translation>指标</translation>
+    </message>
+    <message>
+        <source>ECSS term</source>
+        <translation>ECSS 术语</translation>
+    </message>
+    <message>
+        <source>Value (″)</source>
+        <translation>值 (″)</translation>
+    </message>
+    <message>
+        <source>Interval (″)</source>
+        <translation>区间 (″)</translation>
+    </message>
+    <message>
+        <source>Limit (″)</source>
+        <translation>限值 (″)</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <source>Save result</source>
+        <translation>保存结果</translation>
+    </message>
+    <message>
+        <source>Report…</source>
+        <translation>报告…</translation>
+    </message>
+    <message>
+        <source>Session: %1</source>
+        <translation>会话：%1</translation>
+    </message>
+    <message>
+        <source>PASS</source>
+        <translation>合格</translation>
+    </message>
+    <message>
+        <source>FAIL</source>
+        <translation>不合格</translation>
+    </message>
+    <message>
+        <source>A figure is beyond its specification limit.</source>
+        <translation>有指标超出规格限。</translation>
+    </message>
+    <message>
+        <source>The result is saved in the session.</source>
+        <translation>结果已保存到会话中。</translation>
+    </message>
+    <message>
+        <source>The result could not be saved: %1</source>
+        <translation>无法保存结果：%1</translation>
+    </message>
+    <message>
+        <source>Write the report</source>
+        <translation>生成报告</translation>
+    </message>
+    <message>
+        <source>Report (*.pdf *.html)</source>
+        <translation>报告 (*.pdf *.html)</translation>
+    </message>
+    <message>
+        <source>Report written: %1</source>
+        <translation>报告已生成：%1</translation>
+    </message>
+    <message>
+        <source>The report could not be written: %1</source>
+        <translation>无法生成报告：%1</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::ResultsTableModel</name>
+    <message>
+        <source>%1 (unverified)</source>
+        <translation>%1（未验证）</translation>
+    </message>
+    <message>
+        <source>no limit</source>
+        <translation>无限值</translation>
+    </message>
+    <message>
+        <source>Figure</source>
+        <translation>指标</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>物理量</translation>
+    </message>
+    <message>
+        <source>ECSS term</source>
+        <translation>ECSS 术语</translation>
+    </message>
+    <message>
+        <source>Value (arcsec)</source>
+        <translation>值 (arcsec)</translation>
+    </message>
+    <message>
+        <source>Confidence interval (arcsec)</source>
+        <translation>置信区间 (arcsec)</translation>
+    </message>
+    <message>
+        <source>Limit (arcsec)</source>
+        <translation>限值 (arcsec)</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>结果</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::ReviewPlots</name>
+    <message>
+        <source>LSFE error surface, total</source>
+        <translation>LSFE 误差曲面，合成</translation>
+    </message>
+    <message>
+        <source>LSFE error surface, X</source>
+        <translation>LSFE 误差曲面，X</translation>
+    </message>
+    <message>
+        <source>LSFE error surface, Y</source>
+        <translation>LSFE 误差曲面，Y</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::ReviewPlotsPanel</name>
+    <message>
+        <source>%1: cannot be drawn from this session (%2)</source>
+        <translation>%1：无法根据该会话绘制（%2）</translation>
+    </message>
+    <message>
+        <source>This session has no data to plot.</source>
+        <translation>该会话没有可绘制的数据。</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::ReviewerController</name>
+    <message>
+        <source>Open a session first.</source>
+        <translation>请先打开一个会话。</translation>
+    </message>
+    <message>
+        <source>There is no re-analysis to save.</source>
+        <translation>没有可保存的重新分析结果。</translation>
+    </message>
+    <message>
+        <source>No analysed session is open to report on.</source>
+        <translation>没有打开已分析的会话，无法生成报告。</translation>
+    </message>
+    <message>
+        <source>There is no re-analysis to report on.</source>
+        <translation>没有可生成报告的重新分析结果。</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::ReviewerWindow</name>
+    <message>
+        <source>StarBench session reviewer</source>
+        <translation>StarBench 会话审阅器</translation>
+    </message>
+    <message>
+        <source>Session</source>
+        <translation>会话</translation>
+    </message>
+    <message>
+        <source>Side by side</source>
+        <translation>并排对比</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>已打开 %1</translation>
+    </message>
+    <message>
+        <source>Opened %1 — the session is open (no digest yet)</source>
+        <translation>已打开 %1 — 会话未关闭（尚无摘要）</translation>
+    </message>
+    <message>
+        <source>Opened %1 — integrity check FAILED</source>
+        <translation>已打开 %1 — 完整性检查失败</translation>
+    </message>
+    <message>
+        <source>Cannot open the session: %1</source>
+        <translation>无法打开会话：%1</translation>
+    </message>
+    <message>
+        <source>Compared %1 with %2</source>
+        <translation>已比较 %1 与 %2</translation>
+    </message>
+    <message>
+        <source>Cannot compare: %1</source>
+        <translation>无法比较：%1</translation>
+    </message>
+    <message>
+        <source>&amp;Session</source>
+        <translation>会话(&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;Open session file…</source>
+        <translation>打开会话文件(&amp;O)…</translation>
+    </message>
+    <message>
+        <source>Choose sessions &amp;folder…</source>
+        <translation>选择会话文件夹(&amp;F)…</translation>
+    </message>
+    <message>
+        <source>&amp;Rescan folder</source>
+        <translation>重新扫描文件夹(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Compare selected sessions</source>
+        <translation>比较所选会话(&amp;C)</translation>
+    </message>
+    <message>
+        <source>&amp;Export report…</source>
+        <translation>导出报告(&amp;E)…</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>关闭</translation>
+    </message>
+    <message>
+        <source>Opening %1…</source>
+        <translation>正在打开 %1…</translation>
+    </message>
+    <message>
+        <source>Comparing %1 with %2…</source>
+        <translation>正在比较 %1 与 %2…</translation>
+    </message>
+    <message>
+        <source>Report not written: %1</source>
+        <translation>报告未生成：%1</translation>
+    </message>
+    <message>
+        <source>Report written to %1</source>
+        <translation>报告已生成到 %1</translation>
+    </message>
+    <message>
+        <source>Open session</source>
+        <translation>打开会话</translation>
+    </message>
+    <message>
+        <source>StarBench sessions (*.starbench);;All files (*)</source>
+        <translation>StarBench 会话 (*.starbench);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Sessions folder</source>
+        <translation>会话文件夹</translation>
+    </message>
+    <message>
+        <source>Select exactly two sessions in the library to compare them (%1 selected).</source>
+        <translation>请在会话库中恰好选择两个会话进行比较（已选择 %1 个）。</translation>
+    </message>
+    <message>
+        <source>Export report</source>
+        <translation>导出报告</translation>
+    </message>
+    <message>
+        <source>HTML report (*.html);;PDF report (*.pdf)</source>
+        <translation>HTML 报告 (*.html);;PDF 报告 (*.pdf)</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::RunPage</name>
+    <message>
+        <source>running</source>
+        <translation>运行中</translation>
+    </message>
+    <message>
+        <source>paused</source>
+        <translation>已暂停</translation>
+    </message>
+    <message>
+        <source>finished</source>
+        <translation>已完成</translation>
+    </message>
+    <message>
+        <source>aborted</source>
+        <translation>已中止</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>失败</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>运行</translation>
+    </message>
+    <message>
+        <source>Pause and abort take effect between captures; an aborted run keeps its session and can be resumed.</source>
+        <translation>暂停和中止在两次采集之间生效；中止的测试会保留其会话，并可继续运行。</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>暂停</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>继续</translation>
+    </message>
+    <message>
+        <source>Abort</source>
+        <translation>中止</translation>
+    </message>
+    <message>
+        <source>step %1 / %2</source>
+        <translation>第 %1 / %2 步</translation>
+    </message>
+    <message>
+        <source>ETA %1 (bench time)</source>
+        <translation>预计剩余 %1（测试台时间）</translation>
+    </message>
+    <message>
+        <source>Finished: %1 steps done, %2 skipped, %3 failed; bench time %4. The session is closed.</source>
+        <translation>已完成：%1 步完成，%2 步跳过，%3 步失败；测试台时间 %4。会话已关闭。</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::SessionLibraryModel</name>
+    <message>
+        <source>not a readable session</source>
+        <translation>不是可读取的会话</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>文件</translation>
+    </message>
+    <message>
+        <source>Unit serial</source>
+        <translation>产品序列号</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>型号</translation>
+    </message>
+    <message>
+        <source>Procedure</source>
+        <translation>测试规程</translation>
+    </message>
+    <message>
+        <source>Date (UTC)</source>
+        <translation>日期 (UTC)</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation>操作员</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <source>Integrity</source>
+        <translation>完整性</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::SessionLibraryScanner</name>
+    <message>
+        <source>The sessions folder %1 does not exist.</source>
+        <translation>会话文件夹 %1 不存在。</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::SessionOverview</name>
+    <message>
+        <source>Identification</source>
+        <translation>标识信息</translation>
+    </message>
+    <message>
+        <source>Equipment</source>
+        <translation>测试设备</translation>
+    </message>
+    <message>
+        <source>Serial</source>
+        <translation>序列号</translation>
+    </message>
+    <message>
+        <source>Calibration due</source>
+        <translation>标定有效期至</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>物理量</translation>
+    </message>
+    <message>
+        <source>Min</source>
+        <translation>最小值</translation>
+    </message>
+    <message>
+        <source>Mean</source>
+        <translation>平均值</translation>
+    </message>
+    <message>
+        <source>Max</source>
+        <translation>最大值</translation>
+    </message>
+    <message>
+        <source>Lab conditions</source>
+        <translation>实验室条件</translation>
+    </message>
+    <message>
+        <source>Bench</source>
+        <translation>测试台</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>文件</translation>
+    </message>
+    <message>
+        <source>Procedure</source>
+        <translation>测试规程</translation>
+    </message>
+    <message>
+        <source>Unit serial</source>
+        <translation>产品序列号</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>型号</translation>
+    </message>
+    <message>
+        <source>Firmware</source>
+        <translation>固件</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation>操作员</translation>
+    </message>
+    <message>
+        <source>Created (UTC)</source>
+        <translation>创建时间 (UTC)</translation>
+    </message>
+    <message>
+        <source>StarBench version</source>
+        <translation>StarBench 版本</translation>
+    </message>
+    <message>
+        <source>Schema version</source>
+        <translation>数据格式版本</translation>
+    </message>
+    <message>
+        <source>Steps</source>
+        <translation>步数</translation>
+    </message>
+    <message>
+        <source>Analyses stored</source>
+        <translation>已存储的分析</translation>
+    </message>
+    <message>
+        <source>Environment readings</source>
+        <translation>环境读数</translation>
+    </message>
+    <message>
+        <source>%1 over %2 s, %3 out of range</source>
+        <translation>%1 条，历时 %2 s，%3 条超出范围</translation>
+    </message>
+    <message>
+        <source>Lab temperature (°C)</source>
+        <translation>实验室温度 (°C)</translation>
+    </message>
+    <message>
+        <source>Relative humidity (%)</source>
+        <translation>相对湿度 (%)</translation>
+    </message>
+    <message>
+        <source>Pressure (hPa)</source>
+        <translation>气压 (hPa)</translation>
+    </message>
+    <message>
+        <source>Sensor temperature (°C)</source>
+        <translation>敏感器温度 (°C)</translation>
+    </message>
+    <message>
+        <source>Lab limits</source>
+        <translation>实验室限值</translation>
+    </message>
+    <message>
+        <source>%1 to %2 °C, %3 to %4 % RH</source>
+        <translation>%1 至 %2 °C，%3 至 %4 % RH</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::SessionView</name>
+    <message>
+        <source>Overview</source>
+        <translation>概览</translation>
+    </message>
+    <message>
+        <source>Analyses stored in the session</source>
+        <translation>会话中存储的分析</translation>
+    </message>
+    <message>
+        <source>Id</source>
+        <translation>编号</translation>
+    </message>
+    <message>
+        <source>Created (UTC)</source>
+        <translation>创建时间 (UTC)</translation>
+    </message>
+    <message>
+        <source>Procedure</source>
+        <translation>测试规程</translation>
+    </message>
+    <message>
+        <source>Checks</source>
+        <translation>判定</translation>
+    </message>
+    <message>
+        <source>Options changed</source>
+        <translation>修改的选项</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation>图表</translation>
+    </message>
+    <message>
+        <source>Bench time (s)</source>
+        <translation>测试台时间 (s)</translation>
+    </message>
+    <message>
+        <source>UTC</source>
+        <translation>UTC</translation>
+    </message>
+    <message>
+        <source>Level</source>
+        <translation>级别</translation>
+    </message>
+    <message>
+        <source>Text</source>
+        <translation>内容</translation>
+    </message>
+    <message>
+        <source>Events</source>
+        <translation>事件</translation>
+    </message>
+    <message>
+        <source>Lab temperature (°C)</source>
+        <translation>实验室温度 (°C)</translation>
+    </message>
+    <message>
+        <source>Humidity (%)</source>
+        <translation>湿度 (%)</translation>
+    </message>
+    <message>
+        <source>Pressure (hPa)</source>
+        <translation>气压 (hPa)</translation>
+    </message>
+    <message>
+        <source>Sensor temperature (°C)</source>
+        <translation>敏感器温度 (°C)</translation>
+    </message>
+    <message>
+        <source>In range</source>
+        <translation>在范围内</translation>
+    </message>
+    <message>
+        <source>Environment</source>
+        <translation>环境</translation>
+    </message>
+    <message>
+        <source>Re-analysis</source>
+        <translation>重新分析</translation>
+    </message>
+    <message>
+        <source>Analysis of the raw data with the options below; IFOV %1 arcsec/px.</source>
+        <translation>使用以下选项对原始数据进行的分析；IFOV %1 arcsec/px。</translation>
+    </message>
+    <message>
+        <source>These figures come from raw data that did NOT pass its integrity check; they are not a trustworthy result.</source>
+        <translation>这些指标来自未通过完整性检查的原始数据，结果不可信。</translation>
+    </message>
+    <message>
+        <source>The raw data could not be analysed: %1</source>
+        <translation>无法分析原始数据：%1</translation>
+    </message>
+    <message>
+        <source>unreadable</source>
+        <translation>无法读取</translation>
+    </message>
+    <message>
+        <source>no limits</source>
+        <translation>无限值</translation>
+    </message>
+    <message>
+        <source>all %1 PASS</source>
+        <translation>全部 %1 项合格</translation>
+    </message>
+    <message>
+        <source>%1 of %2 FAIL</source>
+        <translation>%2 项中 %1 项不合格</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>是</translation>
+    </message>
+    <message>
+        <source>NO</source>
+        <translation>否</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::SettingsDialog</name>
+    <message>
+        <source>Settings</source>
+        <translation>设置</translation>
+    </message>
+    <message>
+        <source>Bench</source>
+        <translation>测试台</translation>
+    </message>
+    <message>
+        <source>none: the simulated bench</source>
+        <translation>无：使用仿真测试台</translation>
+    </message>
+    <message>
+        <source>Bench configuration file</source>
+        <translation>测试台配置文件</translation>
+    </message>
+    <message>
+        <source>Simulator profile (name or JSON file)</source>
+        <translation>仿真配置（名称或 JSON 文件）</translation>
+    </message>
+    <message>
+        <source>Folders</source>
+        <translation>文件夹</translation>
+    </message>
+    <message>
+        <source>Sessions</source>
+        <translation>会话</translation>
+    </message>
+    <message>
+        <source>Reports</source>
+        <translation>报告</translation>
+    </message>
+    <message>
+        <source>English</source>
+        <translation>English</translation>
+    </message>
+    <message>
+        <source>Chinese (simplified)</source>
+        <translation>简体中文</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>语言</translation>
+    </message>
+    <message>
+        <source>Specification limits (3σ, arcsec; empty: none)</source>
+        <translation>规格限（3σ，arcsec；留空：无）</translation>
+    </message>
+    <message>
+        <source>…</source>
+        <translation>…</translation>
+    </message>
+    <message>
+        <source>Choose a folder</source>
+        <translation>选择文件夹</translation>
+    </message>
+    <message>
+        <source>Choose a bench configuration</source>
+        <translation>选择测试台配置</translation>
+    </message>
+    <message>
+        <source>Bench configuration (*.json)</source>
+        <translation>测试台配置 (*.json)</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::Stretch</name>
+    <message>
+        <source>linear</source>
+        <translation>线性</translation>
+    </message>
+    <message>
+        <source>log</source>
+        <translation>对数</translation>
+    </message>
+    <message>
+        <source>false colour</source>
+        <translation>伪彩色</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::TestRunWorkflow</name>
+    <message>
+        <source>The star simulator refused the single star: %1</source>
+        <translation>星模拟器拒绝开启单星：%1</translation>
+    </message>
+    <message>
+        <source>No star in the live view yet: light the star and wait for a frame.</source>
+        <translation>实时图像中尚无星点：请点亮星点并等待一帧图像。</translation>
+    </message>
+    <message>
+        <source>Cannot centre the star: %1</source>
+        <translation>无法使星点居中：%1</translation>
+    </message>
+    <message>
+        <source>The turntable refused the move to rotation %1°, tilt %2°.</source>
+        <translation>转台拒绝移动到旋转 %1°，俯仰 %2°。</translation>
+    </message>
+    <message>
+        <source>unknown parameter %1</source>
+        <translation>未知参数 %1</translation>
+    </message>
+    <message>
+        <source>... and %1 more</source>
+        <translation>... 以及另外 %1 项</translation>
+    </message>
+    <message>
+        <source>The dry run rejects the plan: %1</source>
+        <translation>试运行未通过该计划：%1</translation>
+    </message>
+    <message>
+        <source>The bench check has not passed.</source>
+        <translation>测试台检查未通过。</translation>
+    </message>
+    <message>
+        <source>cannot create the sessions folder %1</source>
+        <translation>无法创建会话文件夹 %1</translation>
+    </message>
+    <message>
+        <source>The run did not start: %1</source>
+        <translation>测试未能开始：%1</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::TestWizard</name>
+    <message>
+        <source>Static temporal error test (te-static)</source>
+        <translation>静态时间误差测试 (te-static)</translation>
+    </message>
+    <message>
+        <source>Single-star temporal error test (te-single)</source>
+        <translation>单星时间误差测试 (te-single)</translation>
+    </message>
+    <message>
+        <source>High spatial frequency error test (hsfe)</source>
+        <translation>高空间频率误差测试 (hsfe)</translation>
+    </message>
+    <message>
+        <source>Low spatial frequency error test (lsfe)</source>
+        <translation>低空间频率误差测试 (lsfe)</translation>
+    </message>
+    <message>
+        <source>Acceptance test (all procedures)</source>
+        <translation>验收测试（全部规程）</translation>
+    </message>
+    <message>
+        <source>Abort the run?</source>
+        <translation>中止测试？</translation>
+    </message>
+    <message>
+        <source>The run is still going. Abort it? The table stops, the steps recorded so far stay in the session and the run can be resumed later.</source>
+        <translation>测试仍在进行。是否中止？转台将停止，已记录的步骤保留在会话中，之后可继续运行。</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::WizardRun</name>
+    <message>
+        <source>Recording failed: %1. The steps committed so far are in %2.</source>
+        <translation>记录失败：%1。已提交的步骤保存在 %2 中。</translation>
+    </message>
+    <message>
+        <source>Analysis failed: %1</source>
+        <translation>分析失败：%1</translation>
+    </message>
+    <message>
+        <source>Could not close the session: %1</source>
+        <translation>无法关闭会话：%1</translation>
+    </message>
+    <message>
+        <source>The run stopped: %1. The session is kept; continue it with: starbench run --resume %2</source>
+        <translation>测试已停止：%1。会话已保留；可用以下命令继续：starbench run --resume %2</translation>
+    </message>
+    <message>
+        <source>%1: a report is .pdf or .html</source>
+        <translation>%1：报告须为 .pdf 或 .html 格式</translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,4 @@
+# The workstation's translations.
+starbench_qtest(ui_i18n_test ui SOURCES ui/i18n_test.cpp LIBS ui)
+target_compile_definitions(ui_i18n_test PRIVATE
+  STARBENCH_TS_FILE="${PROJECT_SOURCE_DIR}/resources/translations/starbench_zh_CN.ts")

@@ -48,7 +48,7 @@ private slots:
     }
     void cleanup()
     {
-        window_.reset();
+        window_.reset();  // may already be gone
         settings_.reset();
         wizards_.reset();
     }
@@ -67,6 +67,15 @@ private slots:
         wizard->reject();  // not running: closes without asking
         QTRY_VERIFY_WITH_TIMEOUT(!window_->openWizardWindow(), 5000);
         QVERIFY(window_->liveAcquisition().isRunning());
+    }
+
+    void destroyingTheWindowWithAWizardOpenIsSafe()
+    {
+        ui::TestWizard *wizard = window_->openWizard(0);
+        QVERIFY(wizard);
+        QPointer<ui::TestWizard> watched(wizard);
+        window_.reset();
+        QVERIFY(watched.isNull());
     }
 
     void theReviewerOpensOnTheSessionsFolder()

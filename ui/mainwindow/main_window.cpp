@@ -81,6 +81,13 @@ MainWindow::MainWindow(hal::Bench &bench, WizardContext &wizards, WorkstationSet
 
 MainWindow::~MainWindow()
 {
+    // A wizard still open (closed but not yet deleted, or the window destroyed without
+    // closing) goes first, while everything it may touch is still here.
+    if (wizard_) {
+        disconnect(wizard_, nullptr, this, nullptr);
+        disconnect(wizard_, nullptr, acquisition_, nullptr);
+        delete wizard_.data();
+    }
     acquisition_->stop();
 }
 
@@ -116,7 +123,7 @@ TestWizard *MainWindow::openWizard(int procedure)
     acquisition_->stop();
     wizard_ = makeTestWizard(static_cast<Procedure>(procedure), wizards_, this);
     wizard_->setAttribute(Qt::WA_DeleteOnClose);
-    connect(wizard_, &QObject::destroyed, this, [this] { acquisition_->start(); });
+    connect(wizard_, &QObject::destroyed, acquisition_, [this] { acquisition_->start(); });
     log_->info(tr("wizard opened: %1").arg(procedureTitle(static_cast<Procedure>(procedure))));
     wizard_->show();
     return wizard_;

@@ -20,8 +20,10 @@ WizardRun::WizardRun(WizardContext &context, QObject *parent) : QObject(parent),
 
 WizardRun::~WizardRun()
 {
-    // The thread goes first (it uses the runner, the session and the devices).
-    if (background_)
+    // The thread goes first (it uses the runner, the session and the devices). Once the
+    // run has ended its thread is joined, and the runner of an unclosed session is
+    // already released: nothing is left to abort.
+    if (background_ && !ended_)
         background_->control().requestAbort();
     background_.reset();
 }

@@ -16,6 +16,21 @@ double pixelFraction(int pixel, double centre, double sigma, double sensitive)
     return 0.5 * (std::erf((pixel + half - centre) * k) - std::erf((pixel - half - centre) * k));
 }
 
+// An exact Poisson draw for a small mean (below 30 e-), by multiplying uniforms until
+// they fall below exp(-mean) (Knuth): mean + 1 uniforms on average, no set-up, which suits
+// the faint pixels at the edge of a star's box, each with its own mean.
+double smallPoisson(double mean, Xoshiro256pp &rng)
+{
+    const double limit = std::exp(-mean);
+    int count = 0;
+    double product = rng.uniform();
+    while (product > limit) {
+        ++count;
+        product *= rng.uniform();
+    }
+    return count;
+}
+
 constexpr std::uint64_t kPrnuStream = 0x5052'4E55ull;  // "PRNU"
 constexpr std::uint64_t kDsnuStream = 0x4453'4E55ull;  // "DSNU"
 constexpr std::uint64_t kHotStream = 0x484F'5421ull;   // "HOT!"
@@ -112,8 +127,7 @@ double SpotRenderer::addSignalAdu(double background_adu, std::size_t index, doub
     if (extra_e >= 30.0) {
         electrons = std::max(0.0, std::round(extra_e + std::sqrt(extra_e) * unit_normal(rng)));
     } else if (extra_e > 0.0) {
-        std::poisson_distribution<int> shot(extra_e);
-        electrons = shot(rng);
+        electrons = smallPoisson(extra_e, rng);
     }
     return std::min(background_adu + electrons / k.gain_e_per_adu, k.saturation_adu);
 }

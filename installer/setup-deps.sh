@@ -19,7 +19,7 @@ QWT_PREFIX="${DEPS_PREFIX}/qwt-${QWT_VERSION}-qt6"
 PACKAGES=(
   cmake ninja-build g++ pkg-config bzip2 dpkg-dev
   qt6-base-dev qt6-base-dev-tools qmake6 qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
-  qt6-svg-dev libqt6sql6-sqlite libgl-dev qt6-translations-l10n
+  qt6-svg-dev libqt6sql6-sqlite libgl-dev qt6-translations-l10n fonts-wqy-microhei
   libeigen3-dev libopencv-dev libopencv-videoio-dev libmodbus-dev libcfitsio-dev libsqlite3-dev
   libbenchmark-dev libgtest-dev python3-pymodbus python3-serial-asyncio
   xvfb xauth

@@ -1,5 +1,6 @@
 #include "ui/wizard/plan_parameter_fields.h"
 
+#include <QLocale>
 #include <algorithm>
 #include <stdexcept>
 
@@ -36,7 +37,7 @@ Field realField(const QString &name, const QString &label, Member member)
     return {name, label, Field::Kind::Real,
             [member](const PlanParameters &p) {
                 PlanParameters copy = p;
-                return QString::number(member(copy), 'g', 17);
+                return QString::number(member(copy), 'g', QLocale::FloatingPointShortest);
             },
             [name, member](PlanParameters &p, const QString &text) {
                 bool ok = false;

@@ -10,6 +10,7 @@
 namespace starbench::ui {
 namespace {
 constexpr int kMaxSamples = 600;
+constexpr int kRedrawIntervalMs = 50;
 } // namespace
 
 CentroidPlot::CentroidPlot(QWidget *parent) : QwtPlot(parent)
@@ -28,6 +29,9 @@ CentroidPlot::CentroidPlot(QWidget *parent) : QwtPlot(parent)
     y_curve_->setPen(QColor(40, 90, 200), 1.5);
     y_curve_->attach(this);
     setMinimumHeight(180);
+    redraw_timer_.setSingleShot(true);
+    redraw_timer_.setInterval(kRedrawIntervalMs);
+    connect(&redraw_timer_, &QTimer::timeout, this, &CentroidPlot::redraw);
 }
 
 void CentroidPlot::addCentroid(double time_s, double x_px, double y_px)
@@ -48,9 +52,20 @@ void CentroidPlot::addCentroid(double time_s, double x_px, double y_px)
         dx_px_.removeFirst();
         dy_px_.removeFirst();
     }
+    if (!redraw_timer_.isActive())
+        redraw_timer_.start();
+}
+
+void CentroidPlot::redraw()
+{
     x_curve_->setSamples(time_s_, dx_px_);
     y_curve_->setSamples(time_s_, dy_px_);
     replot();
+}
+
+int CentroidPlot::shownCount() const
+{
+    return static_cast<int>(x_curve_->dataSize());
 }
 
 } // namespace starbench::ui

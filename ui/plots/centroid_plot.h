@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QTimer>
 #include <QVector>
 #include <qwt_plot.h>
 
@@ -8,20 +9,27 @@ class QwtPlotCurve;
 namespace starbench::ui {
 
 // The live centroid trace: x and y of the spot, each relative to its first value since
-// the star last moved by more than a pixel, in pixels, against the bench clock.
+// the star last moved by more than a pixel, in pixels, against the bench clock. Points
+// may come faster than the screen needs (a run on the virtual clock commits thousands a
+// second): the curves are redrawn at most every 50 ms, so the UI never waits on them.
 class CentroidPlot : public QwtPlot {
     Q_OBJECT
 public:
     explicit CentroidPlot(QWidget *parent = nullptr);
     void addCentroid(double time_s, double x_px, double y_px);
     int sampleCount() const { return static_cast<int>(time_s_.size()); }
+    // The points the curves show (they catch up with sampleCount() at the next redraw).
+    int shownCount() const;
 
 private:
+    void redraw();
+
     QwtPlotCurve *x_curve_;
     QwtPlotCurve *y_curve_;
     QVector<double> time_s_, dx_px_, dy_px_;
     double ref_x_px_ = 0.0;
     double ref_y_px_ = 0.0;
+    QTimer redraw_timer_;
 };
 
 } // namespace starbench::ui

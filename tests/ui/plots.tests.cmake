@@ -1,0 +1,2 @@
+# The live plots.
+starbench_qtest(ui_centroid_plot_test ui SOURCES ui/centroid_plot_test.cpp LIBS ui)

@@ -1,5 +1,7 @@
 #include "ui/reviewer/review_plots_panel.h"
 
+#include "ui/plots/plot_interaction.h"
+
 #include <QLabel>
 #include <QVBoxLayout>
 #include <qwt_plot.h>
@@ -30,6 +32,7 @@ void ReviewPlotsPanel::setSession(const std::shared_ptr<const ReviewedSession> &
         try {
             p.build(*plot);
             plot->replot();
+            addPlotInteraction(*plot);
             // A heading of our own: the builder's title (e.g. the arrow scale) stays as it is.
             auto *heading = new QLabel(QStringLiteral("<b>%1</b>").arg(p.title.toHtmlEscaped()), content_);
             layout_->addWidget(heading);

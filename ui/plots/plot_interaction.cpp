@@ -1,0 +1,83 @@
+#include "ui/plots/plot_interaction.h"
+
+#include "ui/plots/plot_export.h"
+
+#include <QContextMenuEvent>
+#include <QFile>
+#include <QFileDialog>
+#include <QMenu>
+#include <QMessageBox>
+#include <qwt_plot.h>
+#include <qwt_plot_canvas.h>
+#include <qwt_plot_panner.h>
+#include <qwt_text.h>
+#include <qwt_plot_zoomer.h>
+
+namespace starbench::ui {
+namespace {
+
+void exportPlot(QwtPlot &plot, const QString &format)
+{
+    const QString filter = format == QLatin1String("csv") ? QObject::tr("CSV data (*.csv)")
+                           : format == QLatin1String("svg") ? QObject::tr("SVG drawing (*.svg)")
+                                                            : QObject::tr("PNG image (*.png)");
+    QString path = QFileDialog::getSaveFileName(&plot, QObject::tr("Export plot"), {}, filter);
+    if (path.isEmpty())
+        return;
+    if (!path.endsWith(QLatin1Char('.') + format, Qt::CaseInsensitive))
+        path += QLatin1Char('.') + format;
+    const QSize size(1600, 1000);
+    const QByteArray bytes = format == QLatin1String("csv")   ? plotDataToCsv(plot).toUtf8()
+                             : format == QLatin1String("svg") ? renderPlotToSvg(plot, size, plot.title().text())
+                                                              : renderPlotToPng(plot, size);
+    QFile file(path);
+    if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size())
+        QMessageBox::warning(&plot, QObject::tr("Export plot"),
+                             QObject::tr("Could not write %1: %2").arg(path, file.errorString()));
+}
+
+// The export menu on a plain right click (a right click with Shift or Ctrl is the zoomer's).
+class ExportMenu : public QObject {
+public:
+    explicit ExportMenu(QwtPlot &plot) : QObject(&plot), plot_(plot) {}
+
+protected:
+    bool eventFilter(QObject *watched, QEvent *event) override
+    {
+        if (event->type() != QEvent::ContextMenu)
+            return QObject::eventFilter(watched, event);
+        auto *menu_event = static_cast<QContextMenuEvent *>(event);
+        if (menu_event->modifiers() != Qt::NoModifier)
+            return true;
+        QMenu menu;
+        menu.addAction(QObject::tr("Export PNG…"), [this] { exportPlot(plot_, QStringLiteral("png")); });
+        menu.addAction(QObject::tr("Export SVG…"), [this] { exportPlot(plot_, QStringLiteral("svg")); });
+        menu.addAction(QObject::tr("Export CSV…"), [this] { exportPlot(plot_, QStringLiteral("csv")); });
+        menu.exec(menu_event->globalPos());
+        return true;
+    }
+
+private:
+    QwtPlot &plot_;
+};
+
+} // namespace
+
+QwtPlotZoomer *addPlotInteraction(QwtPlot &plot)
+{
+    auto *canvas = qobject_cast<QwtPlotCanvas *>(plot.canvas());
+    QWidget *target = canvas ? static_cast<QWidget *>(canvas) : plot.canvas();
+    auto *zoomer = new QwtPlotZoomer(QwtAxis::XBottom, QwtAxis::YLeft, target);
+    zoomer->setObjectName(QStringLiteral("plotZoomer"));
+    zoomer->setTrackerMode(QwtPicker::AlwaysOn);  // the coordinates under the mouse
+    zoomer->setMousePattern(QwtEventPattern::MouseSelect2, Qt::RightButton, Qt::ControlModifier);
+    zoomer->setMousePattern(QwtEventPattern::MouseSelect3, Qt::RightButton, Qt::ShiftModifier);
+    auto *panner = new QwtPlotPanner(target);
+    panner->setObjectName(QStringLiteral("plotPanner"));
+    panner->setMouseButton(Qt::MiddleButton);
+    target->setContextMenuPolicy(Qt::DefaultContextMenu);
+    target->installEventFilter(new ExportMenu(plot));
+    return zoomer;
+}
+
+} // namespace starbench::ui

@@ -177,6 +177,9 @@ private slots:
         QVERIFY(flow.starOffset()->lengthPx() < 0.5);
         QTest::mouseClick(child<QPushButton>(*wizard, QStringLiteral("jogPlusRotation")), Qt::LeftButton);
         QTRY_VERIFY_WITH_TIMEOUT(flow.starOffset() && flow.starOffset()->dx_px > 8.0, 20000);
+        // Centred once the jog has ended, as an operator would: a frame taken mid-move
+        // does not show where the table stands.
+        QTRY_VERIFY_WITH_TIMEOUT(!bench.bench.turntable->status().moving, 20000);
         QTest::mouseClick(child<QPushButton>(*wizard, QStringLiteral("centreStarButton")), Qt::LeftButton);
         QVERIFY2(flow.alignmentProblem().isEmpty(), qPrintable(flow.alignmentProblem()));
         QTRY_VERIFY_WITH_TIMEOUT(flow.starOffset() && flow.starOffset()->lengthPx() < 0.3, 20000);

@@ -157,9 +157,9 @@ void RemoteStarSensor::setGain(double gain_e_per_adu)
 
 double RemoteStarSensor::gainEPerAdu() const { return number(MessageType::GetGain); }
 
-Frame RemoteStarSensor::captureFull()
+Frame RemoteStarSensor::captured(MessageType type, const std::vector<std::uint8_t> &payload)
 {
-    const Reply r = call(MessageType::CaptureFull, {}, MessageType::Frame, exposureAllowance());
+    const Reply r = call(type, payload, MessageType::Frame, exposureAllowance());
     try {
         double clock_s = 0.0;
         Frame frame = decodeFrame(r.payload, clock_s);
@@ -171,18 +171,11 @@ Frame RemoteStarSensor::captureFull()
     }
 }
 
+Frame RemoteStarSensor::captureFull() { return captured(MessageType::CaptureFull, {}); }
+
 Frame RemoteStarSensor::captureWindow(const PixelWindow &window)
 {
-    const Reply r = call(MessageType::CaptureWindow, encodeWindow(window), MessageType::Frame, exposureAllowance());
-    try {
-        double clock_s = 0.0;
-        Frame frame = decodeFrame(r.payload, clock_s);
-        frame.timestamp_s = onBenchClock(frame.timestamp_s, clock_s, r);
-        return frame;
-    } catch (const ProtocolError &e) {
-        std::lock_guard lock(mutex_);
-        linkLost(std::string("bad reply: ") + e.what());
-    }
+    return captured(MessageType::CaptureWindow, encodeWindow(window));
 }
 
 double RemoteStarSensor::temperatureC() const { return number(MessageType::GetTemperature); }

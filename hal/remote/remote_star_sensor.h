@@ -74,6 +74,8 @@ private:
     std::chrono::milliseconds exposureAllowance() const;
     // A timestamp on the sensor's clock, on the bench clock.
     double onBenchClock(double sensor_s, double sensor_clock_s, const Reply &reply) const;
+    // A capture request's Frame reply, its timestamp on the bench clock.
+    Frame captured(MessageType type, const std::vector<std::uint8_t> &payload);
 
     RemoteSensorConfig config_;
     std::string where_;

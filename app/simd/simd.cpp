@@ -11,7 +11,9 @@
 
 #include <QFile>
 #include <csignal>
+#include <filesystem>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 
 namespace starbench::simd {
@@ -49,7 +51,7 @@ hal::sim::SimConfig loadConfig(const SimdOptions &o)
 // What the control port can change, and how.
 class Controller {
 public:
-    Controller(hal::modbus::ModbusTcpServer &server, hal::remote::SensorServer &sensor_server, SimdWorld &world,
+    Controller(hal::modbus::ModbusServer &server, hal::remote::SensorServer &sensor_server, SimdWorld &world,
                TurntableUnit &turntable, std::vector<SimUnit *> units, SimdFaults faults)
         : server_(server), sensor_server_(sensor_server), world_(world), turntable_(turntable),
           units_(std::move(units)), faults_(faults)
@@ -104,7 +106,7 @@ private:
         turntable_.setFrozen(faults_.freeze_turntable);
     }
 
-    hal::modbus::ModbusTcpServer &server_;
+    hal::modbus::ModbusServer &server_;
     hal::remote::SensorServer &sensor_server_;
     SimdWorld &world_;
     TurntableUnit &turntable_;
@@ -125,6 +127,40 @@ std::unique_ptr<hal::remote::SensorServer> openSensorServer(const SimdOptions &o
     }
     return std::make_unique<hal::remote::SensorServer>(options.address, 0, source);
 }
+
+// Symbolic links DIR/NAME to the serial lines, removed again when simd stops.
+class SerialLineLinks {
+public:
+    explicit SerialLineLinks(std::string dir) : dir_(std::move(dir)) {}
+    ~SerialLineLinks()
+    {
+        for (const std::filesystem::path &link : links_) {
+            std::error_code ignored;
+            std::filesystem::remove(link, ignored);
+        }
+    }
+    SerialLineLinks(const SerialLineLinks &) = delete;
+    SerialLineLinks &operator=(const SerialLineLinks &) = delete;
+
+    // Throws std::invalid_argument naming the link that cannot be made.
+    std::string add(const std::string &name, const std::string &device)
+    {
+        const std::filesystem::path link = std::filesystem::path(dir_) / name;
+        std::error_code error;
+        if (std::filesystem::is_symlink(link, error))
+            std::filesystem::remove(link, error);  // left by a simd that was killed
+        std::filesystem::create_symlink(device, link, error);
+        if (error)
+            throw std::invalid_argument("--rtu-links: cannot link " + link.string() + " to " + device + ": "
+                                        + error.message());
+        links_.push_back(link);
+        return link.string();
+    }
+
+private:
+    std::string dir_;
+    std::vector<std::filesystem::path> links_;
+};
 
 } // namespace
 
@@ -147,7 +183,7 @@ int runSimd(const std::vector<std::string> &args, std::ostream &out, std::ostrea
         StarSimulatorUnit star_simulator(hal::modbus::loadRegisterMap("star-simulator-sim"), world);
         EnvironmentUnit environment(hal::modbus::loadRegisterMap("environment-sim"), world);
 
-        hal::modbus::ModbusTcpServer server(options.address, options.port);
+        hal::modbus::ModbusServer server(options.address, options.port);
         server.addUnit(options.turntable_unit, turntable);
         server.addUnit(options.star_simulator_unit, star_simulator);
         server.addUnit(options.environment_unit, environment);
@@ -163,6 +199,19 @@ int runSimd(const std::vector<std::string> &args, std::ostream &out, std::ostrea
                                                      std::make_shared<hal::sim::SimClockDevice>(current)};
         };
         const std::unique_ptr<hal::remote::SensorServer> sensor_server = openSensorServer(options, source);
+        std::ostringstream serial_lines;
+        SerialLineLinks links(options.rtu_links_dir);
+        if (options.serve_rtu) {
+            const std::pair<const char *, int> instruments[] = {{"turntable", options.turntable_unit},
+                                                                {"star-simulator", options.star_simulator_unit},
+                                                                {"environment", options.environment_unit}};
+            for (const auto &[name, unit] : instruments) {
+                const std::string device = server.addSerialLine(unit);
+                serial_lines << "starbench-simd: serving modbus-rtu " << name << " unit " << unit << " on "
+                             << (options.rtu_links_dir.empty() ? device : links.add(name, device) + " -> " + device)
+                             << "\n";
+            }
+        }
         Controller controller(server, *sensor_server, world, turntable, {&turntable, &star_simulator, &environment},
                               options.faults);
         ControlChannel control(options.address, options.control_port,
@@ -175,7 +224,7 @@ int runSimd(const std::vector<std::string> &args, std::ostream &out, std::ostrea
             << "starbench-simd: control on " << options.address << ":" << control.port() << "\n"
             << "starbench-simd: serving star-sensor on " << sensor_server->address() << ":" << sensor_server->port()
             << "\n"
-            << "starbench-simd: serving modbus-tcp on " << server.address() << ":" << server.port() << std::endl;
+            << serial_lines.str() << "starbench-simd: serving modbus-tcp on " << server.address() << ":" << server.port() << std::endl;
         server.run([] { return g_stop_requested != 0; });
         out << "starbench-simd: stopped" << std::endl;
         return 0;

@@ -101,7 +101,14 @@ SimdOptions parseSimdOptions(const std::vector<std::string> &args)
             o.turntable_unit = integerIn(value(), 0, 255, "--turntable-unit");
         else if (arg == "--star-simulator-unit")
             o.star_simulator_unit = integerIn(value(), 0, 255, "--star-simulator-unit");
-        else if (arg == "--environment-unit")
+        else if (arg == "--rtu")
+            o.serve_rtu = true;
+        else if (arg == "--rtu-links") {
+            o.rtu_links_dir = value();
+            o.serve_rtu = true;
+            if (o.rtu_links_dir.empty())
+                throw std::invalid_argument("--rtu-links needs a directory");
+        } else if (arg == "--environment-unit")
             o.environment_unit = integerIn(value(), 0, 255, "--environment-unit");
         else
             throw std::invalid_argument("unknown option \"" + arg + "\" (see --help)");
@@ -123,7 +130,7 @@ std::string simdUsage()
 {
     return "usage: starbench-simd [options]\n"
            "Serves the simulated turntable, star simulator and environment monitor over Modbus TCP\n"
-           "(register maps: docs/MODBUS.md) and the simulated star sensor over the star-sensor\n"
+           "(and RTU with --rtu; register maps: docs/MODBUS.md) and the simulated star sensor over the star-sensor\n"
            "protocol (docs/SENSOR_PROTOCOL.md), all from one world on the real-time clock.\n"
            "  --address A             IPv4 address to listen on (default 127.0.0.1)\n"
            "  --port P                Modbus TCP port (default 1502; 0 picks a free one)\n"
@@ -136,6 +143,10 @@ std::string simdUsage()
            "  --turntable-unit N      unit identifier of the turntable (default 1)\n"
            "  --star-simulator-unit N unit identifier of the star simulator (default 2)\n"
            "  --environment-unit N    unit identifier of the environment monitor (default 3)\n"
+           "  --rtu                   also serve each instrument over Modbus RTU on its own serial line\n"
+           "                          (a pseudo-terminal; the device path is printed)\n"
+           "  --rtu-links DIR         --rtu, with the lines also linked as DIR/turntable,\n"
+           "                          DIR/star-simulator and DIR/environment (removed on exit)\n"
            "Stops on SIGINT or SIGTERM. Exit codes: 0 stopped, 2 bad options or the port is in use.\n";
 }
 

@@ -37,6 +37,8 @@ struct SimdOptions {
     int turntable_unit = 1;
     int star_simulator_unit = 2;
     int environment_unit = 3;
+    bool serve_rtu = false;      // each instrument also on its own pseudo-terminal serial line
+    std::string rtu_links_dir;   // when set: symbolic links to the lines, named by instrument
     bool help = false;
 };
 

@@ -1,5 +1,8 @@
 #include "hal/modbus/modbus_server.h"
 
+#include "hal/modbus/pseudo_terminal.h"
+#include "hal/modbus/request_decode.h"
+
 #include <arpa/inet.h>
 #include <cerrno>
 #include <chrono>
@@ -9,6 +12,7 @@
 #include <netinet/in.h>
 #include <sys/select.h>
 #include <sys/socket.h>
+#include <termios.h>
 #include <thread>
 #include <unistd.h>
 
@@ -16,8 +20,6 @@ namespace starbench::hal::modbus {
 
 namespace {
 modbus_t *asContext(void *p) { return static_cast<modbus_t *>(p); }
-
-std::uint16_t word16(const std::uint8_t *p) { return static_cast<std::uint16_t>((p[0] << 8) | p[1]); }
 } // namespace
 
 std::string ServerFaults::describe() const
@@ -26,18 +28,31 @@ std::string ServerFaults::describe() const
            + " drop-after=" + std::to_string(drop_after) + " corrupt=" + (corrupt ? "1" : "0");
 }
 
-struct ModbusTcpServer::Connection {
+// A TCP client on the server's shared context, or a serial line with its own RTU
+// context and pseudo-terminal, answering for one unit.
+struct ModbusServer::Connection {
     int fd = -1;
     int requests = 0;
+    modbus_t *ctx = nullptr;
+    bool serial = false;
+    int unit_id = -1;  // serial lines only
+    PseudoTerminal terminal;
+    ~Connection()
+    {
+        if (!serial)
+            return;
+        closePseudoTerminal(terminal);
+        modbus_free(ctx);
+    }
 };
 
-struct ModbusTcpServer::Unit {
+struct ModbusServer::Unit {
     ServedUnit *unit = nullptr;
     modbus_mapping_t *mapping = nullptr;
     ~Unit() { modbus_mapping_free(mapping); }
 };
 
-ModbusTcpServer::ModbusTcpServer(const std::string &address, int port) : address_(address)
+ModbusServer::ModbusServer(const std::string &address, int port) : address_(address)
 {
     in_addr parsed{};
     if (inet_pton(AF_INET, address.c_str(), &parsed) != 1)
@@ -62,10 +77,11 @@ ModbusTcpServer::ModbusTcpServer(const std::string &address, int port) : address
     port_ = ntohs(bound.sin_port);
 }
 
-ModbusTcpServer::~ModbusTcpServer()
+ModbusServer::~ModbusServer()
 {
     for (const auto &c : connections_)
         ::close(c->fd);
+    serial_lines_.clear();
     if (listen_fd_ >= 0)
         ::close(listen_fd_);
     units_.clear();
@@ -73,7 +89,7 @@ ModbusTcpServer::~ModbusTcpServer()
         modbus_free(asContext(ctx_));
 }
 
-void ModbusTcpServer::addUnit(int unit_id, ServedUnit &unit)
+void ModbusServer::addUnit(int unit_id, ServedUnit &unit)
 {
     if (unit_id < 0 || unit_id > 255)
         throw std::invalid_argument("a Modbus unit identifier is 0..255, got " + std::to_string(unit_id));
@@ -89,7 +105,32 @@ void ModbusTcpServer::addUnit(int unit_id, ServedUnit &unit)
     units_[unit_id] = std::move(u);
 }
 
-void ModbusTcpServer::setFaults(const ServerFaults &faults)
+std::string ModbusServer::addSerialLine(int unit_id)
+{
+    if (!units_.count(unit_id))
+        throw std::invalid_argument("unit " + std::to_string(unit_id) + " is not served, so it has no serial line");
+    auto line = std::make_unique<Connection>();
+    line->serial = true;
+    line->unit_id = unit_id;
+    try {
+        line->terminal = openPseudoTerminal();
+    } catch (const std::runtime_error &e) {
+        throw ServerBindError(e.what());
+    }
+    line->fd = line->terminal.master_fd;
+    // The device name only labels the context: the server never opens it, it talks on
+    // the master end.
+    line->ctx = modbus_new_rtu(line->terminal.device.c_str(), 19200, 'N', 8, 1);
+    if (!line->ctx)
+        throw ServerBindError("cannot set up a Modbus RTU line: " + std::string(modbus_strerror(errno)));
+    modbus_set_slave(line->ctx, unit_id);
+    modbus_set_socket(line->ctx, line->fd);
+    const std::string device = line->terminal.device;
+    serial_lines_.push_back(std::move(line));
+    return device;
+}
+
+void ModbusServer::setFaults(const ServerFaults &faults)
 {
     if (faults.exception_code < 0 || faults.exception_code >= MODBUS_EXCEPTION_MAX)
         throw std::invalid_argument("a Modbus exception code to inject is 1.." + std::to_string(MODBUS_EXCEPTION_MAX - 1)
@@ -100,13 +141,13 @@ void ModbusTcpServer::setFaults(const ServerFaults &faults)
     faults_ = faults;
 }
 
-ServerFaults ModbusTcpServer::faults() const
+ServerFaults ModbusServer::faults() const
 {
     std::lock_guard lock(faults_mutex_);
     return faults_;
 }
 
-void ModbusTcpServer::run(const std::function<bool()> &should_stop)
+void ModbusServer::run(const std::function<bool()> &should_stop)
 {
     while (!should_stop()) {
         fd_set readable;
@@ -116,6 +157,10 @@ void ModbusTcpServer::run(const std::function<bool()> &should_stop)
         for (const auto &c : connections_) {
             FD_SET(c->fd, &readable);
             max_fd = std::max(max_fd, c->fd);
+        }
+        for (const auto &l : serial_lines_) {
+            FD_SET(l->fd, &readable);
+            max_fd = std::max(max_fd, l->fd);
         }
         timeval wait{0, 50000};
         const int ready = select(max_fd + 1, &readable, nullptr, nullptr, &wait);
@@ -136,10 +181,13 @@ void ModbusTcpServer::run(const std::function<bool()> &should_stop)
                 ++it;
             }
         }
+        for (const auto &l : serial_lines_)
+            if (FD_ISSET(l->fd, &readable))
+                serve(*l);
     }
 }
 
-void ModbusTcpServer::accept()
+void ModbusServer::accept()
 {
     const int fd = ::accept(listen_fd_, nullptr, nullptr);
     if (fd < 0)
@@ -151,31 +199,42 @@ void ModbusTcpServer::accept()
     fcntl(fd, F_SETFD, FD_CLOEXEC);
     auto c = std::make_unique<Connection>();
     c->fd = fd;
+    c->ctx = asContext(ctx_);
     connections_.push_back(std::move(c));
 }
 
-bool ModbusTcpServer::serve(Connection &connection)
+bool ModbusServer::serve(Connection &connection)
 {
     std::uint8_t query[MODBUS_TCP_MAX_ADU_LENGTH];
-    modbus_set_socket(asContext(ctx_), connection.fd);
-    const int length = modbus_receive(asContext(ctx_), query);
-    if (length <= 0)
+    modbus_set_socket(connection.ctx, connection.fd);
+    const int length = modbus_receive(connection.ctx, query);
+    if (length <= 0) {
+        if (connection.serial) {  // noise, a bad CRC or another unit's request: the line stays
+            tcflush(connection.fd, TCIFLUSH);
+            return true;
+        }
         return length == 0;  // -1: the client went away or sent garbage
+    }
     const ServerFaults faults = this->faults();
     ++connection.requests;
-    if (faults.drop_after > 0 && connection.requests > faults.drop_after)
-        return false;
+    if (faults.drop_after > 0 && connection.requests > faults.drop_after) {
+        if (!connection.serial)
+            return false;
+        // A serial line has no connection to drop: it loses this request's frame.
+        connection.requests = 0;
+        return true;
+    }
     if (faults.delay_ms > 0)
         std::this_thread::sleep_for(std::chrono::milliseconds(faults.delay_ms));
     handle(connection, query, length, faults);
     return true;
 }
 
-void ModbusTcpServer::handle(Connection &connection, const std::uint8_t *query, int length, const ServerFaults &faults)
+void ModbusServer::handle(Connection &connection, const std::uint8_t *query, int length, const ServerFaults &faults)
 {
-    modbus_t *ctx = asContext(ctx_);
+    modbus_t *ctx = connection.ctx;
     const int header = modbus_get_header_length(ctx);
-    const int unit_id = query[header - 1];
+    const int unit_id = connection.serial ? connection.unit_id : query[header - 1];
     auto exception = [&](int code) {
         sendReply(connection, faults.corrupt, [&] { modbus_reply_exception(ctx, query, static_cast<unsigned>(code)); });
     };
@@ -193,7 +252,7 @@ void ModbusTcpServer::handle(Connection &connection, const std::uint8_t *query, 
         return;
     }
     WriteRequest request;
-    if (const int code = decodeWrite(query, length, request); code > 0)
+    if (const int code = decodeWriteRequest(query, length, header, u.unit->bank(), request); code > 0)
         return exception(code);
     else if (code == 0) {
         if (const int refused = u.unit->write(request); refused != 0) {
@@ -210,72 +269,16 @@ void ModbusTcpServer::handle(Connection &connection, const std::uint8_t *query, 
     sendReply(connection, faults.corrupt, [&] { modbus_reply(ctx, query, length, u.mapping); });
 }
 
-// Returns -1 for a request that writes nothing, 0 with `request` filled, or the
-// exception code for a malformed or out-of-range write.
-int ModbusTcpServer::decodeWrite(const std::uint8_t *query, int length, WriteRequest &request) const
+void ModbusServer::sendReply(Connection &connection, bool corrupt, const std::function<void()> &produce)
 {
-    const int h = modbus_get_header_length(asContext(ctx_));
-    const int function = query[h];
-    const int unit_id = query[h - 1];
-    const RegisterBank &bank = units_.at(unit_id)->unit->bank();
-    auto fits = [&](Table t, int address, int count) { return address + count <= bank.size(t); };
-    if (length < h + 5)
-        return function == MODBUS_FC_WRITE_SINGLE_COIL || function == MODBUS_FC_WRITE_SINGLE_REGISTER
-                       || function == MODBUS_FC_WRITE_MULTIPLE_COILS || function == MODBUS_FC_WRITE_MULTIPLE_REGISTERS
-                   ? MODBUS_EXCEPTION_ILLEGAL_DATA_VALUE
-                   : -1;
-    request.address = word16(query + h + 1);
-    switch (function) {
-    case MODBUS_FC_WRITE_SINGLE_COIL: {
-        const std::uint16_t v = word16(query + h + 3);
-        if (v != 0xFF00 && v != 0x0000)
-            return MODBUS_EXCEPTION_ILLEGAL_DATA_VALUE;
-        request.table = Table::Coil;
-        request.values = {static_cast<std::uint16_t>(v == 0xFF00 ? 1 : 0)};
-        break;
-    }
-    case MODBUS_FC_WRITE_SINGLE_REGISTER:
-        request.table = Table::Holding;
-        request.values = {word16(query + h + 3)};
-        break;
-    case MODBUS_FC_WRITE_MULTIPLE_COILS: {
-        const int count = word16(query + h + 3);
-        if (count < 1 || count > MODBUS_MAX_WRITE_BITS || length < h + 6 + (count + 7) / 8)
-            return MODBUS_EXCEPTION_ILLEGAL_DATA_VALUE;
-        request.table = Table::Coil;
-        for (int i = 0; i < count; ++i)
-            request.values.push_back(static_cast<std::uint16_t>((query[h + 6 + i / 8] >> (i % 8)) & 1));
-        break;
-    }
-    case MODBUS_FC_WRITE_MULTIPLE_REGISTERS: {
-        const int count = word16(query + h + 3);
-        if (count < 1 || count > MODBUS_MAX_WRITE_REGISTERS || length < h + 6 + 2 * count)
-            return MODBUS_EXCEPTION_ILLEGAL_DATA_VALUE;
-        request.table = Table::Holding;
-        for (int i = 0; i < count; ++i)
-            request.values.push_back(word16(query + h + 6 + 2 * i));
-        break;
-    }
-    case MODBUS_FC_MASK_WRITE_REGISTER:
-    case MODBUS_FC_WRITE_AND_READ_REGISTERS:
-        return MODBUS_EXCEPTION_ILLEGAL_FUNCTION;  // the simulated instruments do not take them
-    default:
-        return -1;
-    }
-    if (!fits(request.table, request.address, static_cast<int>(request.values.size())))
-        return MODBUS_EXCEPTION_ILLEGAL_DATA_ADDRESS;
-    return 0;
-}
-
-void ModbusTcpServer::sendReply(Connection &connection, bool corrupt, const std::function<void()> &produce)
-{
-    modbus_t *ctx = asContext(ctx_);
+    modbus_t *ctx = connection.ctx;
     if (!corrupt) {
         produce();
         return;
     }
-    // The reply is built into a socket pair, then sent with its transaction identifier
-    // changed, as a garbled or crossed reply would arrive.
+    // The reply is built into a socket pair, then sent garbled: over TCP with its
+    // transaction identifier changed (a crossed reply), on a serial line with its CRC
+    // broken (line noise).
     int pair[2];
     if (socketpair(AF_UNIX, SOCK_STREAM, 0, pair) != 0)
         return;
@@ -288,8 +291,12 @@ void ModbusTcpServer::sendReply(Connection &connection, bool corrupt, const std:
     modbus_set_socket(ctx, connection.fd);
     if (n < 2)
         return;
-    reply[0] = static_cast<std::uint8_t>(reply[0] ^ 0x5A);
-    send(connection.fd, reply, static_cast<std::size_t>(n), MSG_NOSIGNAL);
+    const ssize_t garbled = connection.serial ? n - 1 : 0;
+    reply[garbled] = static_cast<std::uint8_t>(reply[garbled] ^ 0x5A);
+    if (connection.serial)
+        (void)!::write(connection.fd, reply, static_cast<std::size_t>(n));
+    else
+        send(connection.fd, reply, static_cast<std::size_t>(n), MSG_NOSIGNAL);
 }
 
 } // namespace starbench::hal::modbus

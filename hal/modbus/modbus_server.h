@@ -59,26 +59,33 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-// A Modbus TCP server for simulated instruments on libmodbus's server API: one
-// select() loop over the listening socket and every client, each request dispatched by
-// unit identifier to a ServedUnit, refreshed before and applied after, replied by
-// modbus_reply from the unit's tables. Requests for a unit not served get exception 11
-// (gateway target failed to respond).
+// A Modbus server for simulated instruments on libmodbus's server API: Modbus TCP on a
+// listening socket, and Modbus RTU on serial lines (pseudo-terminals a client opens as
+// its serial device). One select() loop over the listening socket, every TCP client and
+// every serial line; each request dispatched by unit identifier to a ServedUnit,
+// refreshed before and applied after, replied by modbus_reply from the unit's tables.
+// TCP requests for a unit not served get exception 11 (gateway target failed to
+// respond); a serial line answers only its own unit, as a device on a line does.
 //
 // Threading: run() on one thread; setFaults(), faults() and unitMutex() from any.
-class ModbusTcpServer {
+class ModbusServer {
 public:
     // Listens on `address` (dotted IPv4) and `port` (0: a free one). Throws
     // ServerBindError naming the address and why.
-    ModbusTcpServer(const std::string &address, int port);
-    ~ModbusTcpServer();
-    ModbusTcpServer(const ModbusTcpServer &) = delete;
-    ModbusTcpServer &operator=(const ModbusTcpServer &) = delete;
+    ModbusServer(const std::string &address, int port);
+    ~ModbusServer();
+    ModbusServer(const ModbusServer &) = delete;
+    ModbusServer &operator=(const ModbusServer &) = delete;
 
     int port() const { return port_; }
     const std::string &address() const { return address_; }
     // Serves `unit` (not owned; it must outlive the server) as unit `unit_id`.
     void addUnit(int unit_id, ServedUnit &unit);
+    // Also serves unit `unit_id` (added already) over Modbus RTU on a new pseudo-terminal
+    // pair; returns the path a client opens as its serial device ("/dev/pts/4"). Any baud
+    // rate and framing the client sets is accepted. Throws ServerBindError when no
+    // pseudo-terminal can be had, std::invalid_argument for a unit not served.
+    std::string addSerialLine(int unit_id);
     void setFaults(const ServerFaults &faults);
     ServerFaults faults() const;
     // Held while a unit handles a request; take it to change a unit from another thread.
@@ -94,7 +101,6 @@ private:
     // Returns false when the connection is to be closed.
     bool serve(Connection &connection);
     void handle(Connection &connection, const std::uint8_t *query, int length, const ServerFaults &faults);
-    int decodeWrite(const std::uint8_t *query, int length, WriteRequest &request) const;
     void sendReply(Connection &connection, bool corrupt, const std::function<void()> &produce);
 
     std::string address_;
@@ -103,6 +109,7 @@ private:
     int listen_fd_ = -1;
     std::map<int, std::unique_ptr<Unit>> units_;
     std::vector<std::unique_ptr<Connection>> connections_;
+    std::vector<std::unique_ptr<Connection>> serial_lines_;
     mutable std::mutex faults_mutex_;
     ServerFaults faults_;
     std::mutex unit_mutex_;

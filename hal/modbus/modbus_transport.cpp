@@ -5,6 +5,8 @@
 #include <cerrno>
 #include <cstring>
 #include <modbus.h>
+#include <poll.h>
+#include <unistd.h>
 
 namespace starbench::hal::modbus {
 namespace {
@@ -70,17 +72,38 @@ void ModbusTransport::fail(const std::string &what)
         if (config_.kind == LinkKind::Tcp)
             close();
         else
-            modbus_flush(asContext(ctx_));
+            drainSerialLine();
         throw ModbusError(ModbusError::Kind::Timeout, 0,
                           what + ": no reply within " + std::to_string(config_.response_timeout.count()) + " ms (timeout)");
     }
     if (err == EMBBADDATA || err == EMBBADCRC || err == EMBBADEXC || err == EMBUNKEXC || err == EMBMDATA
         || err == EMBBADSLAVE) {
+        if (config_.kind == LinkKind::Rtu)
+            drainSerialLine();  // the rest of a garbled or stale reply may still be coming
         close();
         throw ModbusError(ModbusError::Kind::BadReply, 0, what + ": invalid reply (" + modbus_strerror(err) + ")");
     }
     close();
     throw ModbusError(ModbusError::Kind::Connection, 0, what + ": " + modbus_strerror(err));
+}
+
+void ModbusTransport::drainSerialLine()
+{
+    // RTU replies carry no transaction identifier: whatever is still on the line after a
+    // failure would be read as the next request's reply. Discard it until the line has
+    // been quiet for a while, for at most one response timeout.
+    const int fd = modbus_get_socket(asContext(ctx_));
+    if (fd < 0)
+        return;
+    constexpr int kQuietMs = 30;
+    const auto deadline = std::chrono::steady_clock::now() + config_.response_timeout;
+    std::uint8_t discarded[256];
+    while (std::chrono::steady_clock::now() < deadline) {
+        pollfd p{fd, POLLIN, 0};
+        if (poll(&p, 1, kQuietMs) <= 0 || ::read(fd, discarded, sizeof discarded) <= 0)
+            break;
+    }
+    modbus_flush(asContext(ctx_));
 }
 
 std::vector<std::uint16_t> ModbusTransport::readRegisters(Table table, int address, int count)

@@ -50,6 +50,7 @@ public:
 
 private:
     [[noreturn]] void fail(const std::string &what);
+    void drainSerialLine();
 
     LinkConfig config_;
     void *ctx_ = nullptr;  // modbus_t; libmodbus stays out of this header

@@ -2,6 +2,7 @@
 // environment monitor are served over Modbus TCP by a starbench-simd process the test
 // starts on a free port; the star sensor stays simulated locally, or is simd's own over
 // the star-sensor protocol.
+#include <QDir>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -102,18 +103,34 @@ QString writeBench(const QTemporaryDir &dir, int port,
     return path;
 }
 
-// The whole bench on the simd: its three Modbus instruments and its star sensor, served on
-// `sensor_port` over the star-sensor protocol; written to `dir`, returns its path.
-QString writeWholeSimdBench(const QTemporaryDir &dir, int port, int sensor_port)
+// An instrument on the serial line `device` (Modbus RTU).
+QJsonObject serialEntry(const QString &device, int unit_id, const QString &register_map)
 {
+    return {{QStringLiteral("backend"), QStringLiteral("modbus-rtu")},
+            {QStringLiteral("device"), device},
+            {QStringLiteral("unit_id"), unit_id},
+            {QStringLiteral("register_map"), register_map},
+            {QStringLiteral("response_timeout_ms"), 500}};
+}
+
+// The whole bench on the simd: its three Modbus instruments (over TCP on `port`, or over
+// RTU on the serial lines simd linked in `serial_dir`) and its star sensor, served on
+// `sensor_port` over the star-sensor protocol; written to `dir`, returns its path.
+QString writeWholeSimdBench(const QTemporaryDir &dir, int port, int sensor_port, const QString &serial_dir = {})
+{
+    auto instrument = [&](const QString &line, int unit_id, const QString &map) {
+        return serial_dir.isEmpty() ? modbusEntry(port, unit_id, map)
+                                    : serialEntry(serial_dir + QLatin1Char('/') + line, unit_id, map);
+    };
     const QJsonObject devices{
-        {QStringLiteral("turntable"), modbusEntry(port, 1, QStringLiteral("turntable-sim"))},
-        {QStringLiteral("star_simulator"), modbusEntry(port, 2, QStringLiteral("star-simulator-sim"))},
+        {QStringLiteral("turntable"), instrument(QStringLiteral("turntable"), 1, QStringLiteral("turntable-sim"))},
+        {QStringLiteral("star_simulator"),
+         instrument(QStringLiteral("star-simulator"), 2, QStringLiteral("star-simulator-sim"))},
         {QStringLiteral("star_sensor"), QJsonObject{{QStringLiteral("backend"), QStringLiteral("simd")},
                                                     {QStringLiteral("host"), QStringLiteral("127.0.0.1")},
                                                     {QStringLiteral("port"), sensor_port},
                                                     {QStringLiteral("timeout_ms"), 5000}}},
-        {QStringLiteral("environment"), modbusEntry(port, 3, QStringLiteral("environment-sim"))}};
+        {QStringLiteral("environment"), instrument(QStringLiteral("environment"), 3, QStringLiteral("environment-sim"))}};
     const QJsonObject bench{{QStringLiteral("schema"), QStringLiteral("starbench.bench")},
                             {QStringLiteral("version"), 1},
                             {QStringLiteral("devices"), devices}};
@@ -189,24 +206,44 @@ private slots:
 
     // With the star sensor on the same simd the run measures the remote table: a small
     // te-single runs on the wall clock, closes its session and the session verifies.
+    void aTeSingleRunOnTheWholeSimdBenchFinishesAndVerifies_data()
+    {
+        QTest::addColumn<bool>("serial");
+        QTest::newRow("modbus-tcp") << false;
+        QTest::newRow("modbus-rtu") << true;  // each instrument on its own serial line
+    }
+
     void aTeSingleRunOnTheWholeSimdBenchFinishesAndVerifies()
     {
-        Simd simd({QStringLiteral("--sensor-port"), QStringLiteral("0")});
+        QFETCH(bool, serial);
+        QTemporaryDir dir;
+        const QString serial_dir = serial ? dir.filePath(QStringLiteral("lines")) : QString();
+        if (serial)
+            QVERIFY(QDir().mkpath(serial_dir));
+        Simd simd(serial ? QStringList{QStringLiteral("--sensor-port"), QStringLiteral("0"), QStringLiteral("--rtu-links"),
+                                       serial_dir}
+                         : QStringList{QStringLiteral("--sensor-port"), QStringLiteral("0")});
         QVERIFY2(simd.port() > 0, qPrintable(simd.output()));
         const QRegularExpressionMatch m =
             QRegularExpression(QStringLiteral("serving star-sensor on [0-9.]+:([0-9]+)\n")).match(simd.output());
         QVERIFY2(m.hasMatch(), qPrintable(simd.output()));
-        QTemporaryDir dir;
         const QString session = dir.filePath(QStringLiteral("remote.starbench"));
         const Result r = runStarbench(
             {QStringLiteral("run"), QStringLiteral("te-single"), QStringLiteral("--bench"),
-             writeWholeSimdBench(dir, simd.port(), m.captured(1).toInt()), QStringLiteral("--param"),
+             writeWholeSimdBench(dir, simd.port(), m.captured(1).toInt(), serial_dir), QStringLiteral("--param"),
              QStringLiteral("te_single.positions=3"), QStringLiteral("--param"), QStringLiteral("te_single.captures=3"),
              QStringLiteral("--param"), QStringLiteral("te_single.field_fraction=0.2"), QStringLiteral("--out"), session});
         QVERIFY2(r.exit_code == 0, qPrintable(r.err + r.out));
         QVERIFY2(r.out.contains(QStringLiteral("TE single star")), qPrintable(r.out));
         const Result v = runStarbench({QStringLiteral("verify"), session});
         QVERIFY2(v.exit_code == 0, qPrintable(v.err + v.out));
+        // The session's equipment names the transport the instruments were reached over
+        // (SQLite keeps text as it is, so the file's bytes show it).
+        QFile stored(session);
+        QVERIFY(stored.open(QIODevice::ReadOnly));
+        const QByteArray bytes = stored.readAll();
+        QVERIFY(bytes.contains(serial ? "modbus-rtu " : "modbus-tcp 127.0.0.1:"));
+        QVERIFY(!bytes.contains(serial ? "modbus-tcp 127.0.0.1:" : "modbus-rtu "));
     }
 
     void anUnknownRegisterMapIsRefusedNamingTheField()

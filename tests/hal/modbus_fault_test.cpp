@@ -19,29 +19,9 @@ using namespace std::chrono_literals;
 using testing_support::SimdProcess;
 using SteadyClock = std::chrono::steady_clock;
 
-template <class Condition>
-bool eventually(Condition condition, std::chrono::milliseconds within)
-{
-    const auto deadline = SteadyClock::now() + within;
-    while (SteadyClock::now() < deadline) {
-        if (condition())
-            return true;
-        std::this_thread::sleep_for(10ms);
-    }
-    return condition();
-}
-
-std::string faultOf(const std::function<void()> &call)
-{
-    try {
-        call();
-    } catch (const DeviceFault &e) {
-        return e.what();
-    }
-    return "(no fault)";
-}
-
-double secondsSince(SteadyClock::time_point t) { return std::chrono::duration<double>(SteadyClock::now() - t).count(); }
+using testing_support::eventually;
+using testing_support::faultOf;
+using testing_support::secondsSince;
 
 std::unique_ptr<ModbusTurntable> openTable(const SimdProcess &simd, RegisterMap map = loadRegisterMap("turntable-sim"))
 {

@@ -1,5 +1,7 @@
 #include "modbus_simd_process.h"
 
+#include "hal/api/device_fault.h"
+
 #include <arpa/inet.h>
 #include <cerrno>
 #include <csignal>
@@ -116,6 +118,9 @@ SimdProcess::SimdProcess(std::vector<std::string> args)
     port_ = std::stoi(m[1]);
     if (std::regex_search(output_, m, control))
         control_port_ = std::stoi(m[1]);
+    const std::regex serial("serving modbus-rtu [a-z-]+ unit ([0-9]+) on ([^ \n]+)");
+    for (auto it = std::sregex_iterator(output_.begin(), output_.end(), serial); it != std::sregex_iterator(); ++it)
+        serial_devices_[std::stoi((*it)[1])] = (*it)[2];
 }
 
 SimdProcess::~SimdProcess()
@@ -165,6 +170,28 @@ std::string SimdProcess::control(const std::string &line) const
 }
 
 hal::modbus::LinkConfig SimdProcess::link(int unit_id) const { return testLink(port_, unit_id); }
+
+hal::modbus::LinkConfig SimdProcess::serialLink(int unit_id) const
+{
+    const auto found = serial_devices_.find(unit_id);
+    if (found == serial_devices_.end())
+        throw std::runtime_error("starbench-simd serves no serial line for unit " + std::to_string(unit_id)
+                                 + " (started without --rtu?):\n" + output_);
+    hal::modbus::LinkConfig c = testLink(0, unit_id);
+    c.kind = hal::modbus::LinkKind::Rtu;
+    c.serial_device = found->second;
+    return c;
+}
+
+std::string faultOf(const std::function<void()> &call)
+{
+    try {
+        call();
+    } catch (const hal::DeviceFault &e) {
+        return e.what();
+    }
+    return "(no fault)";
+}
 
 hal::modbus::LinkConfig testLink(int port, int unit_id)
 {

@@ -5,9 +5,12 @@
 #include "hal/modbus/link_config.h"
 
 #include <chrono>
+#include <functional>
+#include <map>
 #include <gtest/gtest.h>
 #include <string>
 #include <sys/types.h>
+#include <thread>
 #include <vector>
 
 namespace starbench::testing_support {
@@ -33,6 +36,10 @@ public:
     const std::string &output() const { return output_; }
     // A link to this process's unit with the short timeouts the tests use.
     hal::modbus::LinkConfig link(int unit_id) const;
+    // A Modbus RTU link to this process's serial line for `unit_id` (simd started with
+    // --rtu or --rtu-links), with the same short timeouts. Throws when there is none.
+    hal::modbus::LinkConfig serialLink(int unit_id) const;
+    const std::map<int, std::string> &serialDevices() const { return serial_devices_; }
 
 private:
     pid_t pid_ = -1;
@@ -40,6 +47,7 @@ private:
     int port_ = 0;
     int control_port_ = 0;
     std::string output_;
+    std::map<int, std::string> serial_devices_;  // unit -> the path simd printed
 };
 
 struct ProcessResult {
@@ -54,6 +62,27 @@ ProcessResult runProgram(const std::vector<std::string> &argv, const std::string
 
 // The short link timings of the tests: 200 ms response timeout, one retry, quick reconnects.
 hal::modbus::LinkConfig testLink(int port, int unit_id);
+
+// True once `condition` holds, polled every 10 ms for at most `within`.
+template <class Condition>
+bool eventually(Condition condition, std::chrono::milliseconds within)
+{
+    const auto deadline = std::chrono::steady_clock::now() + within;
+    while (std::chrono::steady_clock::now() < deadline) {
+        if (condition())
+            return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return condition();
+}
+
+// The text of the hal::DeviceFault `call` throws, or "(no fault)".
+std::string faultOf(const std::function<void()> &call);
+
+inline double secondsSince(std::chrono::steady_clock::time_point t)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
 
 // EXPECT_CONTAINS(text, part): `text` has `part` in it.
 inline testing::AssertionResult assertContains(const char *text_expr, const char *, const std::string &text,

@@ -3,8 +3,9 @@
 #include "app/cli/bench_options.h"
 #include "app/cli/session_header.h"
 #include "app/composition_root.h"
+#include "app/profiles.h"
 #include "ui/i18n/workstation_translator.h"
-#include "ui/mainwindow/main_window.h"
+#include "ui/mainwindow/workstation_shell.h"
 #include "ui/settings/workstation_settings.h"
 #include "ui/wizard/wizard_context.h"
 
@@ -76,8 +77,8 @@ int runWorkstation(const Options &options, QTextStream &err)
     }
 
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/starbench.svg")));
-    ui::MainWindow window(*bench, wizards, settings);
-    window.show();
+    ui::WorkstationShell shell(*bench, wizards, settings, shippedProfileNames());
+    shell.show();
     return QApplication::exec();
 }
 

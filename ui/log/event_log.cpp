@@ -8,6 +8,12 @@ void EventLog::add(Level level, const QString &text)
     emit entryAdded(entries_.back());
 }
 
+void EventLog::append(const Entry &entry)
+{
+    entries_.push_back(entry);
+    emit entryAdded(entries_.back());
+}
+
 QString EventLog::format(const Entry &entry)
 {
     static const char *const kLevelNames[] = {"info", "warning", "error"};

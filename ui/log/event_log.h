@@ -24,6 +24,8 @@ public:
     void info(const QString &text) { add(Level::Info, text); }
     void warning(const QString &text) { add(Level::Warning, text); }
     void error(const QString &text) { add(Level::Error, text); }
+    // An entry kept from elsewhere (a window rebuilt), with its own time.
+    void append(const Entry &entry);
     const QVector<Entry> &entries() const { return entries_; }
 
     static QString format(const Entry &entry);

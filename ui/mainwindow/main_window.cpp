@@ -158,9 +158,13 @@ void MainWindow::chooseSessionToOpen()
 
 void MainWindow::openSettings()
 {
+    const QString language_before = settings_.values().language;
     SettingsDialog dialog(settings_, shipped_profiles_, this);
-    if (dialog.exec() == QDialog::Accepted)
-        log_->info(tr("settings saved; the bench, profile and language apply when StarBench next starts"));
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    log_->info(tr("settings saved; the bench and profile apply when StarBench next starts"));
+    if (const QString language = settings_.values().language; language != language_before)
+        emit languageChosen(language);
 }
 
 void MainWindow::closeEvent(QCloseEvent *event)

@@ -48,6 +48,10 @@ public:
     ReviewerWindow *openReviewer(const QString &session_path = {});
     void openSettings();
 
+signals:
+    // The operator saved the settings with another language (WorkstationShell applies it).
+    void languageChosen(const QString &language);
+
 protected:
     // Closing with a wizard open closes the wizard first (which asks during a run), and
     // stays open if the wizard does.

@@ -2,6 +2,8 @@
 // environment monitor are served over Modbus TCP by a starbench-simd process the test
 // starts on a free port; the star sensor stays simulated locally, or is simd's own over
 // the star-sensor protocol.
+#include "../support/starbench_process.h"
+
 #include <QDir>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -58,21 +60,8 @@ private:
     int port_ = 0;
 };
 
-struct Result {
-    int exit_code = -1;
-    QString out;
-    QString err;
-};
-
-Result runStarbench(const QStringList &args)
-{
-    QProcess p;
-    p.start(QStringLiteral(STARBENCH_EXECUTABLE), args);
-    if (!p.waitForFinished(60000))
-        p.kill();
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
-            QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
-}
+using Result = starbench::testing_support::StarbenchOutcome;
+using starbench::testing_support::runStarbench;
 
 QJsonObject modbusEntry(int port, int unit_id, const QString &register_map)
 {

@@ -4,6 +4,8 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include "../support/starbench_process.h"
+
 #include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
@@ -16,21 +18,10 @@ class CampaignE2eTest : public QObject {
     Q_OBJECT
 
 private:
-    struct Outcome {
-        int exit_code = -1;
-        QString out;
-        QString err;
-    };
-
+    using Outcome = starbench::testing_support::StarbenchOutcome;
     static Outcome run(const QStringList &args, int timeout_ms = 120000)
     {
-        QProcess p;
-        p.start(QStringLiteral(STARBENCH_EXECUTABLE), args);
-        if (!p.waitForFinished(timeout_ms))
-            p.kill();
-        p.waitForFinished();
-        return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
-                QString::fromUtf8(p.readAllStandardError())};
+        return starbench::testing_support::runStarbench(args, timeout_ms);
     }
 
     static QStringList smallTeSingle(const QString &out, int positions, int captures)

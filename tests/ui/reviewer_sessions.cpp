@@ -8,17 +8,6 @@
 
 namespace reviewer_sessions {
 
-Outcome runStarbench(const QStringList &args)
-{
-    QProcess p;
-    p.start(QStringLiteral(STARBENCH_EXECUTABLE), args);
-    if (!p.waitForFinished(120000))
-        p.kill();
-    p.waitForFinished();
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
-            QString::fromUtf8(p.readAllStandardError())};
-}
-
 int queryCount(const QString &path, const char *sql)
 {
     sqlite3 *db = nullptr;

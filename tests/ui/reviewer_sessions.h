@@ -1,5 +1,7 @@
 #pragma once
 
+#include "../support/starbench_process.h"
+
 #include <QString>
 #include <QStringList>
 
@@ -7,13 +9,8 @@
 // review, recorded with it.
 namespace reviewer_sessions {
 
-struct Outcome {
-    int exit_code = -1;  // -1 when it crashed or timed out
-    QString out;
-    QString err;
-};
-
-Outcome runStarbench(const QStringList &args);
+using Outcome = starbench::testing_support::StarbenchOutcome;
+using starbench::testing_support::runStarbench;
 
 // The integer the first row of `sql` gives, read-only; -1 when the file or query fails.
 int queryCount(const QString &path, const char *sql);

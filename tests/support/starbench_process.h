@@ -1,0 +1,28 @@
+#pragma once
+
+// The starbench executable run as a test's child process (STARBENCH_EXECUTABLE, defined
+// by the test's target): exit code and output, killed when it overruns.
+#include <QProcess>
+#include <QString>
+#include <QStringList>
+
+namespace starbench::testing_support {
+
+struct StarbenchOutcome {
+    int exit_code = -1;  // -1 when it crashed or was killed for overrunning
+    QString out;
+    QString err;
+};
+
+inline StarbenchOutcome runStarbench(const QStringList &args, int timeout_ms = 120000)
+{
+    QProcess p;
+    p.start(QStringLiteral(STARBENCH_EXECUTABLE), args);
+    if (!p.waitForFinished(timeout_ms))
+        p.kill();
+    p.waitForFinished();
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
+            QString::fromUtf8(p.readAllStandardError())};
+}
+
+} // namespace starbench::testing_support

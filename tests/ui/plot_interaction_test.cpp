@@ -38,6 +38,31 @@ private slots:
         QCOMPARE(plot.axisScaleDiv(QwtAxis::XBottom).lowerBound(), 0.0);
         QCOMPARE(plot.axisScaleDiv(QwtAxis::XBottom).upperBound(), 10.0);
     }
+
+    void aLiveViewHoldsItsZoomOverNewDataUntilReset()
+    {
+        QwtPlot plot;
+        auto *curve = new QwtPlotCurve;
+        curve->attach(&plot);
+        plot.show();
+        LivePlotView view(plot);
+        QVector<double> x{0, 10}, y{0, 100};
+        curve->setSamples(x, y);
+        view.update();
+        QCOMPARE(view.zoomer().zoomBase().right(), 10.0);  // the base follows the autoscaled axes
+        view.zoomer().zoom(QRectF(2.0, 20.0, 3.0, 30.0));
+        x.push_back(50);
+        y.push_back(500);
+        curve->setSamples(x, y);
+        view.update();
+        QVERIFY(view.isHeld());
+        QCOMPARE(plot.axisScaleDiv(QwtAxis::XBottom).upperBound(), 5.0);
+        view.zoomer().zoom(0);
+        QVERIFY(!view.isHeld());
+        QVERIFY(plot.axisAutoScale(QwtAxis::XBottom));
+        QVERIFY(plot.axisScaleDiv(QwtAxis::XBottom).upperBound() >= 50.0);
+        QVERIFY(view.zoomer().zoomBase().right() >= 50.0);
+    }
 };
 
 QTEST_MAIN(PlotInteractionTest)

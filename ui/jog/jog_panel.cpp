@@ -1,6 +1,7 @@
 #include "ui/jog/jog_panel.h"
 
 #include "ui/jog/jog_controller.h"
+#include "ui/jog/jog_dials.h"
 
 #include <QComboBox>
 #include <QEvent>
@@ -9,10 +10,13 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QShortcut>
+#include <QSignalBlocker>
 #include <QVBoxLayout>
 #include <cmath>
 #include <cstdlib>
 #include <qwt_counter.h>
+#include <qwt_dial.h>
+#include <qwt_knob.h>
 #include <qwt_wheel.h>
 
 namespace starbench::ui {
@@ -126,9 +130,11 @@ QWidget *JogPanel::makeAxisBox(hal::TurntableAxis axis, const QString &title, do
     grid->addWidget(widgets.wheel, 1, 1);
     grid->addWidget(plus, 1, 2);
 
+    // The target reaches past the soft limits (jog_dials.h): the controller refuses it.
+    const auto [entry_lo_deg, entry_hi_deg] = targetEntryRangeDeg(min_deg, max_deg);
     widgets.target = new QwtCounter(box);
     widgets.target->setObjectName(QStringLiteral("jogTarget") + key);
-    widgets.target->setRange(min_deg, max_deg);
+    widgets.target->setRange(entry_lo_deg, entry_hi_deg);
     widgets.target->setSingleStep(0.001);
     widgets.target->setIncSteps(QwtCounter::Button1, 1);
     widgets.target->setIncSteps(QwtCounter::Button2, 100);
@@ -136,7 +142,40 @@ QWidget *JogPanel::makeAxisBox(hal::TurntableAxis axis, const QString &title, do
     widgets.target->setValue(0.0);
     grid->addWidget(new QLabel(tr("target (°)"), box), 2, 0);
     grid->addWidget(widgets.target, 2, 1, 1, 2);
+
+    widgets.dial = makeAngleDial(entry_lo_deg, entry_hi_deg, box);
+    widgets.dial->setObjectName(QStringLiteral("jogDial") + key);
+    widgets.dial->setToolTip(tr("live angle (°); soft limits %1..%2°").arg(min_deg).arg(max_deg));
+    widgets.knob = makeTargetKnob(entry_lo_deg, entry_hi_deg, box);
+    widgets.knob->setObjectName(QStringLiteral("jogKnob") + key);
+    widgets.knob->setToolTip(
+        tr("go-to target (°), 0.1° per notch; soft limits %1..%2°").arg(min_deg).arg(max_deg));
+    grid->addWidget(widgets.dial, 0, 3, 3, 1);
+    grid->addWidget(widgets.knob, 0, 4, 3, 1);
+    grid->setColumnStretch(1, 1);
+    // Knob and counter are one target: each shows what the other was set to.
+    connect(widgets.knob, &QwtKnob::valueChanged, this, [this, axis, &widgets](double deg) {
+        const QSignalBlocker blocker(widgets.target);
+        widgets.target->setValue(deg);
+        showTarget(axis, widgets, widgets.target->value());
+    });
+    connect(widgets.target, &QwtCounter::valueChanged, this, [this, axis, &widgets](double deg) {
+        const QSignalBlocker blocker(widgets.knob);
+        widgets.knob->setValue(deg);
+        showTarget(axis, widgets, deg);
+    });
     return box;
+}
+
+void JogPanel::showTarget(hal::TurntableAxis axis, AxisWidgets &widgets, double target_deg)
+{
+    // A target past a soft limit is shown red; "Go to targets" would be refused.
+    const hal::TurntableLimits lim = controller_.limits();
+    const bool rotation = axis == hal::TurntableAxis::Rotation;
+    const double lo = rotation ? lim.rotation_min_deg : lim.tilt_min_deg;
+    const double hi = rotation ? lim.rotation_max_deg : lim.tilt_max_deg;
+    const bool outside = target_deg < lo || target_deg > hi;
+    widgets.target->setStyleSheet(outside ? QStringLiteral("QLineEdit { color: #c62828; }") : QString());
 }
 
 QWidget *JogPanel::makeStarBox()
@@ -198,6 +237,8 @@ void JogPanel::showStatus(const hal::TurntableStatus &status)
 {
     rotation_.position->setText(formatTableAngle(status.position.rotation_deg));
     tilt_.position->setText(formatTableAngle(status.position.tilt_deg));
+    rotation_.dial->setValue(status.position.rotation_deg);
+    tilt_.dial->setValue(status.position.tilt_deg);
     const QString state = status.faulted ? tr("FAULT: %1").arg(QString::fromStdString(status.fault_text))
                                          : (status.moving ? tr("moving") : tr("in position"));
     if (state != state_->text()) {

@@ -6,18 +6,22 @@
 
 class QLabel;
 class QwtCounter;
+class QwtDial;
+class QwtKnob;
 class QwtWheel;
 
 namespace starbench::ui {
 
 class JogController;
 
-// Turntable jog: per axis a position readout (degrees and arcseconds), -/+ step buttons,
-// a wheel (one step per notch) and a go-to counter; step presets; "star on the principal
-// point" and "star on the clicked pixel"; limit and fault indicators (red when the table
-// reports one); stop and emergency stop always visible. Keyboard: Ctrl+arrow keys jog
-// (left/right rotation, up/down tilt); plain arrows never move the table (the wheels take
-// no keyboard focus). Every action goes to the JogController.
+// Turntable jog: per axis a position readout (degrees and arcseconds) and a dial whose
+// needle is the live angle, -/+ step buttons, a wheel (one step per notch), and the go-to
+// target as a counter (fine) and a knob (coarse) that always show the same value (red
+// past a soft limit); step presets; "star on the principal point" and "star on the clicked
+// pixel"; limit and fault indicators (red when the table reports one); stop and emergency
+// stop always visible. Keyboard: Ctrl+arrow keys jog (left/right rotation, up/down tilt);
+// plain arrows never move the table (the wheels, dials and knobs take no keyboard focus).
+// Every action goes to the JogController, which refuses a target past the soft limits.
 class JogPanel : public QWidget {
     Q_OBJECT
 public:
@@ -31,6 +35,8 @@ private:
         QLabel *position = nullptr;
         QwtWheel *wheel = nullptr;
         QwtCounter *target = nullptr;
+        QwtDial *dial = nullptr;
+        QwtKnob *knob = nullptr;
         long long wheel_notches = 0;  // notches already turned into jogs
     };
     QWidget *makeAxisBox(hal::TurntableAxis axis, const QString &title, double min_deg, double max_deg,
@@ -38,6 +44,7 @@ private:
     QWidget *makeStarBox();
     QWidget *makeStopBox();
     void showStatus(const hal::TurntableStatus &status);
+    void showTarget(hal::TurntableAxis axis, AxisWidgets &widgets, double target_deg);
 
     JogController &controller_;
     AxisWidgets rotation_;

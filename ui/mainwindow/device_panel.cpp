@@ -2,8 +2,10 @@
 
 #include "hal/api/bench.h"
 #include "hal/api/device_fault.h"
+#include "ui/mainwindow/lab_gauges_panel.h"
 
 #include <QGridLayout>
+#include <QVBoxLayout>
 #include <QtConcurrent>
 #include <exception>
 
@@ -69,10 +71,12 @@ DeviceReading readStarSensor(const hal::StarSensor &sensor)
 DeviceReading readLab(hal::EnvironmentMonitor &environment)
 {
     const hal::EnvironmentReading e = environment.read();
-    return {DeviceState::Connected, DevicePanel::tr("%1 °C, %2 %RH, %3 hPa")
-                                        .arg(e.temperature_c, 0, 'f', 2)
-                                        .arg(e.relative_humidity_pct, 0, 'f', 1)
-                                        .arg(e.pressure_hpa, 0, 'f', 1)};
+    return {DeviceState::Connected,
+            DevicePanel::tr("%1 °C, %2 %RH, %3 hPa")
+                .arg(e.temperature_c, 0, 'f', 2)
+                .arg(e.relative_humidity_pct, 0, 'f', 1)
+                .arg(e.pressure_hpa, 0, 'f', 1),
+            e};
 }
 
 QString stateColour(DeviceState state)
@@ -116,7 +120,7 @@ DeviceMonitor::DeviceMonitor(hal::Bench &bench, QObject *parent) : QObject(paren
     channels_[0].read = [turntable] { return readTurntable(*turntable); };
     channels_[1].read = [simulator] { return readStarSimulator(*simulator); };
     channels_[2].read = [sensor] { return readStarSensor(*sensor); };
-    channels_[3].read = [environment] { return readLab(*environment); };
+    channels_[kLabRow].read = [environment] { return readLab(*environment); };
     const std::array<QString, kDevices> names{tr("Turntable"), tr("Star simulator"), tr("Star sensor"), tr("Lab")};
     for (int i = 0; i < kDevices; ++i) {
         rows_[i].name = names[i];
@@ -173,9 +177,13 @@ void DeviceMonitor::refreshRows()
     emit updated();
 }
 
-DevicePanel::DevicePanel(hal::Bench &bench, QWidget *parent) : QWidget(parent)
+DevicePanel::DevicePanel(hal::Bench &bench, QWidget *parent) : DevicePanel(bench, LabLimits{}, parent) {}
+
+DevicePanel::DevicePanel(hal::Bench &bench, const LabLimits &lab_limits, QWidget *parent) : QWidget(parent)
 {
-    auto *grid = new QGridLayout(this);
+    auto *layout = new QVBoxLayout(this);
+    auto *grid = new QGridLayout;
+    layout->addLayout(grid);
     grid->addWidget(new QLabel(tr("Bench"), this), 0, 0);
     auto *description = new QLabel(QString::fromStdString(bench.description), this);
     description->setWordWrap(true);
@@ -196,6 +204,11 @@ DevicePanel::DevicePanel(hal::Bench &bench, QWidget *parent) : QWidget(parent)
         grid->addWidget(age_[i], i + 1, 3);
     }
     grid->setColumnStretch(2, 1);
+    // The gauges take the lab's row of the same monitor: no read of their own.
+    lab_gauges_ = new LabGaugesPanel(lab_limits, this);
+    lab_gauges_->setObjectName(QStringLiteral("labGauges"));
+    layout->addWidget(lab_gauges_);
+    layout->addStretch(1);
     connect(monitor_, &DeviceMonitor::updated, this, &DevicePanel::refresh);
     refresh();
 }
@@ -209,6 +222,7 @@ void DevicePanel::refresh()
         text_[i]->setText(row.reading.text);
         age_[i]->setText(row.age_s ? tr("%1 s ago").arg(*row.age_s, 0, 'f', 1) : tr("—"));
     }
+    lab_gauges_->showLab(monitor_->rows()[DeviceMonitor::kLabRow]);
 }
 
 } // namespace starbench::ui

@@ -1,5 +1,8 @@
 #pragma once
 
+#include "core/run/runner.h"
+#include "hal/api/environment_monitor.h"
+
 #include <QElapsedTimer>
 #include <QFutureWatcher>
 #include <QLabel>
@@ -16,6 +19,8 @@ struct Bench;
 
 namespace starbench::ui {
 
+class LabGaugesPanel;
+
 // A device's state as its hal interface reports it: it answers (connected), it answers
 // in part or its last answer is old (degraded), it does not answer (lost: a read threw
 // DeviceFault), or it answers with a latched fault (faulted).
@@ -26,6 +31,8 @@ QString deviceStateName(DeviceState state);
 struct DeviceReading {
     DeviceState state = DeviceState::Connected;
     QString text;  // the reading, or the fault / error text
+    // The lab's values, when the environment monitor answered.
+    std::optional<hal::EnvironmentReading> environment = std::nullopt;
 };
 
 // One row of the panel: the device's latest reading and how old it is.
@@ -45,6 +52,7 @@ class DeviceMonitor : public QObject {
     Q_OBJECT
 public:
     static constexpr int kDevices = 4;
+    static constexpr int kLabRow = 3;  // rows(): turntable, star simulator, star sensor, lab
     static constexpr int kRefreshMs = 500;
     static constexpr double kStaleS = 2.0;
 
@@ -75,18 +83,22 @@ private:
     QTimer timer_;
 };
 
-// Every device of the bench with its state, its latest reading and the reading's age.
+// Every device of the bench with its state, its latest reading and the reading's age,
+// and the lab's gauges judged against `lab_limits` (the run's limits, RunOptions::lab).
 // Labels are named "deviceState:<n>", "deviceText:<n>", "deviceAge:<n>" for n = turntable,
 // starSimulator, starSensor, lab.
 class DevicePanel : public QWidget {
     Q_OBJECT
 public:
     explicit DevicePanel(hal::Bench &bench, QWidget *parent = nullptr);
+    DevicePanel(hal::Bench &bench, const LabLimits &lab_limits, QWidget *parent = nullptr);
     DeviceMonitor &monitor() { return *monitor_; }
+    LabGaugesPanel &labGauges() { return *lab_gauges_; }
     void refresh();
 
 private:
     DeviceMonitor *monitor_;
+    LabGaugesPanel *lab_gauges_;
     std::array<QLabel *, DeviceMonitor::kDevices> state_{};
     std::array<QLabel *, DeviceMonitor::kDevices> text_{};
     std::array<QLabel *, DeviceMonitor::kDevices> age_{};

@@ -52,11 +52,17 @@ MainWindow::MainWindow(hal::Bench &bench, WizardContext &wizards, WorkstationSet
     addDock(tr("Turntable"), QStringLiteral("dockTurntable"), new JogPanel(*jog_, this), Qt::RightDockWidgetArea);
     addDock(tr("Planner"), QStringLiteral("dockPlanner"), planner_, Qt::RightDockWidgetArea);
     addDock(tr("Plots"), QStringLiteral("dockPlots"), centroid_plot_, Qt::BottomDockWidgetArea);
-    addDock(tr("Devices"), QStringLiteral("dockDevices"), new DevicePanel(bench, this), Qt::BottomDockWidgetArea);
+    addDock(tr("Devices"), QStringLiteral("dockDevices"), new DevicePanel(bench, wizards.run_options.lab, this),
+            Qt::BottomDockWidgetArea);
     addDock(tr("Log"), QStringLiteral("dockLog"), new LogPanel(*log_, this), Qt::BottomDockWidgetArea);
     tabifyDockWidget(findChild<QDockWidget *>(QStringLiteral("dockTurntable")),
                      findChild<QDockWidget *>(QStringLiteral("dockPlanner")));
     findChild<QDockWidget *>(QStringLiteral("dockTurntable"))->raise();
+    // The bottom row's widths: the centroid plot and the devices with their gauges before the log.
+    resizeDocks({findChild<QDockWidget *>(QStringLiteral("dockPlots")),
+                 findChild<QDockWidget *>(QStringLiteral("dockDevices")),
+                 findChild<QDockWidget *>(QStringLiteral("dockLog"))},
+                {600, 660, 340}, Qt::Horizontal);
 
     connect(acquisition_, &LiveAcquisition::frameReady, this, [this](const LiveFrame &frame) {
         live_view_->showFrame(frame);

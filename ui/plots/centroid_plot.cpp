@@ -1,5 +1,7 @@
 #include "ui/plots/centroid_plot.h"
 
+#include "ui/plots/plot_interaction.h"
+
 #include <QPen>
 #include <cmath>
 #include <qwt_legend.h>
@@ -29,6 +31,7 @@ CentroidPlot::CentroidPlot(QWidget *parent) : QwtPlot(parent)
     y_curve_->setPen(QColor(40, 90, 200), 1.5);
     y_curve_->attach(this);
     setMinimumHeight(180);
+    view_ = new LivePlotView(*this);
     redraw_timer_.setSingleShot(true);
     redraw_timer_.setInterval(kRedrawIntervalMs);
     connect(&redraw_timer_, &QTimer::timeout, this, &CentroidPlot::redraw);
@@ -60,7 +63,7 @@ void CentroidPlot::redraw()
 {
     x_curve_->setSamples(time_s_, dx_px_);
     y_curve_->setSamples(time_s_, dy_px_);
-    replot();
+    view_->update();
 }
 
 int CentroidPlot::shownCount() const

@@ -10,6 +10,7 @@
 #include <qwt_plot.h>
 #include <qwt_plot_canvas.h>
 #include <qwt_plot_panner.h>
+#include <qwt_scale_div.h>
 #include <qwt_text.h>
 #include <qwt_plot_zoomer.h>
 
@@ -39,7 +40,7 @@ void exportPlot(QwtPlot &plot, const QString &format)
 // The export menu on a plain right click (a right click with Shift or Ctrl is the zoomer's).
 class ExportMenu : public QObject {
 public:
-    explicit ExportMenu(QwtPlot &plot) : QObject(&plot), plot_(plot) {}
+    ExportMenu(QwtPlot &plot, QwtPlotZoomer &zoomer) : QObject(&plot), plot_(plot), zoomer_(zoomer) {}
 
 protected:
     bool eventFilter(QObject *watched, QEvent *event) override
@@ -50,6 +51,9 @@ protected:
         if (menu_event->modifiers() != Qt::NoModifier)
             return true;
         QMenu menu;
+        QAction *reset = menu.addAction(QObject::tr("Reset zoom"), [this] { zoomer_.zoom(0); });
+        reset->setEnabled(zoomer_.zoomRectIndex() > 0);
+        menu.addSeparator();
         menu.addAction(QObject::tr("Export PNG…"), [this] { exportPlot(plot_, QStringLiteral("png")); });
         menu.addAction(QObject::tr("Export SVG…"), [this] { exportPlot(plot_, QStringLiteral("svg")); });
         menu.addAction(QObject::tr("Export CSV…"), [this] { exportPlot(plot_, QStringLiteral("csv")); });
@@ -59,7 +63,18 @@ protected:
 
 private:
     QwtPlot &plot_;
+    QwtPlotZoomer &zoomer_;
 };
+
+// The rectangle the axes show, as the zoomer keeps its stack.
+QRectF shownRect(const QwtPlot &plot)
+{
+    const QwtScaleDiv &x = plot.axisScaleDiv(QwtAxis::XBottom);
+    const QwtScaleDiv &y = plot.axisScaleDiv(QwtAxis::YLeft);
+    const double width = x.upperBound() - x.lowerBound();
+    const double height = y.upperBound() - y.lowerBound();
+    return QRectF(x.lowerBound(), y.lowerBound(), width, height).normalized();
+}
 
 } // namespace
 
@@ -76,8 +91,44 @@ QwtPlotZoomer *addPlotInteraction(QwtPlot &plot)
     panner->setObjectName(QStringLiteral("plotPanner"));
     panner->setMouseButton(Qt::MiddleButton);
     target->setContextMenuPolicy(Qt::DefaultContextMenu);
-    target->installEventFilter(new ExportMenu(plot));
+    target->installEventFilter(new ExportMenu(plot, *zoomer));
     return zoomer;
+}
+
+LivePlotView::LivePlotView(QwtPlot &plot) : QObject(&plot), plot_(plot), zoomer_(addPlotInteraction(plot))
+{
+    connect(zoomer_, &QwtPlotZoomer::zoomed, this, [this] {
+        if (zoomer_->zoomRectIndex() == 0)
+            reset();  // the zoomer put back a base it took before the latest points
+    });
+    if (auto *panner = plot.canvas()->findChild<QwtPlotPanner *>(QStringLiteral("plotPanner")))
+        connect(panner, &QwtPlotPanner::panned, this, &LivePlotView::holdPannedView);
+}
+
+bool LivePlotView::isHeld() const
+{
+    return zoomer_->zoomRectIndex() > 0;
+}
+
+void LivePlotView::update()
+{
+    if (isHeld())
+        plot_.replot();
+    else
+        zoomer_->setZoomBase(true);  // replots (autoscaled), then takes those axes as the base
+}
+
+void LivePlotView::reset()
+{
+    plot_.setAxisAutoScale(QwtAxis::XBottom, true);
+    plot_.setAxisAutoScale(QwtAxis::YLeft, true);
+    zoomer_->setZoomBase(true);
+}
+
+void LivePlotView::holdPannedView()
+{
+    // The panner has set the axes; keeping that view on the zoom stack holds it.
+    zoomer_->zoom(shownRect(plot_));
 }
 
 } // namespace starbench::ui

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <QObject>
+
 class QwtPlot;
 class QwtPlotZoomer;
 
@@ -8,8 +10,32 @@ namespace starbench::ui {
 // What every result plot offers: drag a rectangle with the left button to zoom (Shift +
 // right button steps back, Ctrl + right button returns to the whole plot), drag with the
 // middle button to pan, the coordinates under the mouse as a readout, and a right-click
-// menu that exports the plot as PNG, SVG or CSV (ui/plots/plot_export). Call it once the
+// menu to reset the zoom and to export the plot as PNG, SVG or CSV (ui/plots/plot_export). Call it once the
 // plot holds its data: the zoom starts from the current axes. Returns the zoomer.
 QwtPlotZoomer *addPlotInteraction(QwtPlot &plot);
+
+// The same for a live plot whose points keep coming and whose axes autoscale: a zoom or a
+// pan holds its view while new points arrive, until the user resets it (Ctrl + right
+// button, or "Reset zoom"), which returns to autoscale. A pan counts as a zoom step, so
+// Shift + right button steps back over it. The owner sets new samples and calls update()
+// instead of replot(); redraw throttling stays the owner's.
+class LivePlotView : public QObject {
+    Q_OBJECT
+public:
+    explicit LivePlotView(QwtPlot &plot);
+
+    bool isHeld() const;
+    // Replots; while the view is not held, the zoom's base follows the autoscaled axes.
+    void update();
+    // Back to autoscale, as Ctrl + right button does.
+    void reset();
+    QwtPlotZoomer &zoomer() const { return *zoomer_; }
+
+private:
+    void holdPannedView();
+
+    QwtPlot &plot_;
+    QwtPlotZoomer *zoomer_;
+};
 
 } // namespace starbench::ui

@@ -18,8 +18,6 @@ using namespace wizard_test;
 
 namespace {
 
-using Params = QList<QPair<QString, QString>>;
-
 const Params kTeStatic{{QStringLiteral("te_static.duration_s"), QStringLiteral("20")},
                        {QStringLiteral("te_static.chunk_s"), QStringLiteral("10")}};
 const Params kTeSingle{{QStringLiteral("te_single.positions"), QStringLiteral("4")},
@@ -33,38 +31,6 @@ const Params kLsfe{{QStringLiteral("lsfe.positions"), QStringLiteral("120")},
 
 class WizardTest : public QObject {
     Q_OBJECT
-
-    // Bench check -> identification -> alignment -> parameters, on the real buttons and fields.
-    void toParameters(ui::TestWizard &wizard, const QString &serial)
-    {
-        wizard.show();
-        QCOMPARE(wizard.currentId(), int(ui::TestWizard::BenchCheckPageId));
-        QAbstractButton *next = button(wizard, QWizard::NextButton);
-        QTRY_VERIFY_WITH_TIMEOUT(next->isEnabled(), 20000);
-        QVERIFY(wizard.workflow().benchCheckPassed());
-        QTest::mouseClick(next, Qt::LeftButton);
-        QCOMPARE(wizard.currentId(), int(ui::TestWizard::ConditionsPageId));
-        QVERIFY(!next->isEnabled());  // no serial yet
-        QTest::keyClicks(child<QLineEdit>(wizard, QStringLiteral("serialEdit")), serial);
-        QTest::keyClicks(child<QLineEdit>(wizard, QStringLiteral("modelEdit")), QStringLiteral("ST-16"));
-        QTest::keyClicks(child<QLineEdit>(wizard, QStringLiteral("operatorEdit")), QStringLiteral("A. Tester"));
-        QVERIFY(next->isEnabled());
-        QVERIFY(child<QLabel>(wizard, QStringLiteral("labConditions"))->text().contains(QStringLiteral("hPa")));
-        QTest::mouseClick(next, Qt::LeftButton);
-        QCOMPARE(wizard.currentId(), int(ui::TestWizard::AlignmentPageId));
-        QTest::mouseClick(next, Qt::LeftButton);
-        QCOMPARE(wizard.currentId(), int(ui::TestWizard::ParametersPageId));
-    }
-
-    static void setParameters(ui::TestWizard &wizard, const Params &params)
-    {
-        for (const auto &[name, value] : params) {
-            auto *edit = child<QLineEdit>(wizard, QStringLiteral("param:") + name);
-            QVERIFY(edit);
-            edit->setText(value);
-            QCOMPARE(wizard.workflow().parameterProblem(name), QString());
-        }
-    }
 
     // Start -> run to the end -> results -> Save result; `path` is the session's.
     void runToSavedResult(ui::TestWizard &wizard, QString &path)
@@ -147,6 +113,26 @@ class WizardTest : public QObject {
         compareWithCommandLine(QString::fromStdString(procedureName(procedure)), seed, params, session, bench.dir);
     }
 
+    // The keys of a wizard's parameter fields, each checked to be the planner's and to
+    // read its shown text back to the same value.
+    static void fieldKeys(Bench &bench, Procedure procedure, QStringList &out)
+    {
+        ui::TestRunWorkflow flow(procedure, *bench.context);
+        for (const ui::PlannerField *field : flow.parameterFields()) {
+            QVERIFY2(ui::findPlannerField(field->key) == field, qPrintable(field->key));
+            PlanParameters read;
+            QVERIFY(field->parse(read, flow.parameterText(field->key)).isEmpty());
+            QVERIFY2(field->format(read) == field->format(flow.parameters()), qPrintable(field->key));
+            out << field->key;
+        }
+        if (procedure == Procedure::Hsfe) {
+            PlanParameters read;
+            ui::findPlannerField(QStringLiteral("hsfe.step_pixel_fraction"))
+                ->parse(read, flow.parameterText(QStringLiteral("hsfe.step_pixel_fraction")));
+            QVERIFY(read.hsfe.step_pixel_fraction == PlanParameters{}.hsfe.step_pixel_fraction);
+        }
+    }
+
 private slots:
     void teStaticWizardMatchesCommandLine() { wizardMatchesCommandLine(Procedure::TeStatic, 11, kTeStatic); }
     void hsfeWizardMatchesCommandLine() { wizardMatchesCommandLine(Procedure::Hsfe, 12, kHsfe); }
@@ -221,6 +207,27 @@ private slots:
         child<QLineEdit>(*wizard, QStringLiteral("param:te_single.positions"))->setText(QStringLiteral("four"));
         QVERIFY(!start->isEnabled());
         QVERIFY(wizard->workflow().parameterProblem(QStringLiteral("te_single.positions")).contains(QStringLiteral("te_single.positions")));
+    }
+
+    // The parameters page edits the planner's fields: the ones of the procedure's parts,
+    // the short-travel order only where positions are random, and each default shown as a
+    // text that reads back to the same value (a micro-step of 1/3.5 px to the last bit).
+    void parameterFieldsAreThePlannersAndReadBack()
+    {
+        Bench bench(20);
+        QStringList te_static, lsfe, hsfe, acceptance;
+        fieldKeys(bench, Procedure::TeStatic, te_static);
+        fieldKeys(bench, Procedure::Lsfe, lsfe);
+        fieldKeys(bench, Procedure::Hsfe, hsfe);
+        fieldKeys(bench, Procedure::Acceptance, acceptance);
+        if (QTest::currentTestFailed())
+            return;
+        QVERIFY(te_static.contains(QStringLiteral("te_static.duration_s")));
+        QVERIFY(!te_static.contains(QStringLiteral("optimise_order")));
+        QVERIFY(!te_static.contains(QStringLiteral("lsfe.positions")));
+        QVERIFY(lsfe.contains(QStringLiteral("optimise_order")));
+        QVERIFY(hsfe.contains(QStringLiteral("hsfe.step_pixel_fraction")));
+        QCOMPARE(acceptance.size(), qsizetype(ui::plannerFields().size()));
     }
 
     void invalidSerialBlocksNext()

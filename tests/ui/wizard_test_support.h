@@ -13,6 +13,7 @@
 
 #include <QAbstractButton>
 #include <QApplication>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QProcess>
@@ -94,6 +95,40 @@ inline void answerNextMessageBox(QMessageBox::StandardButton answer)
         }
     });
     timer->start();
+}
+
+using Params = QList<QPair<QString, QString>>;
+
+// Bench check -> identification -> alignment -> parameters, on the real buttons and fields.
+inline void toParameters(ui::TestWizard &wizard, const QString &serial)
+{
+    wizard.show();
+    QCOMPARE(wizard.currentId(), int(ui::TestWizard::BenchCheckPageId));
+    QAbstractButton *next = button(wizard, QWizard::NextButton);
+    QTRY_VERIFY_WITH_TIMEOUT(next->isEnabled(), 20000);
+    QVERIFY(wizard.workflow().benchCheckPassed());
+    QTest::mouseClick(next, Qt::LeftButton);
+    QCOMPARE(wizard.currentId(), int(ui::TestWizard::ConditionsPageId));
+    QVERIFY(!next->isEnabled());  // no serial yet
+    QTest::keyClicks(child<QLineEdit>(wizard, QStringLiteral("serialEdit")), serial);
+    QTest::keyClicks(child<QLineEdit>(wizard, QStringLiteral("modelEdit")), QStringLiteral("ST-16"));
+    QTest::keyClicks(child<QLineEdit>(wizard, QStringLiteral("operatorEdit")), QStringLiteral("A. Tester"));
+    QVERIFY(next->isEnabled());
+    QVERIFY(child<QLabel>(wizard, QStringLiteral("labConditions"))->text().contains(QStringLiteral("hPa")));
+    QTest::mouseClick(next, Qt::LeftButton);
+    QCOMPARE(wizard.currentId(), int(ui::TestWizard::AlignmentPageId));
+    QTest::mouseClick(next, Qt::LeftButton);
+    QCOMPARE(wizard.currentId(), int(ui::TestWizard::ParametersPageId));
+}
+
+inline void setParameters(ui::TestWizard &wizard, const Params &params)
+{
+    for (const auto &[name, value] : params) {
+        auto *edit = child<QLineEdit>(wizard, QStringLiteral("param:") + name);
+        QVERIFY(edit);
+        edit->setText(value);
+        QCOMPARE(wizard.workflow().parameterProblem(name), QString());
+    }
 }
 
 // The latest analysis stored in a session.

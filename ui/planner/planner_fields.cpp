@@ -1,6 +1,7 @@
 #include "ui/planner/planner_fields.h"
 
 #include <QCoreApplication>
+#include <QLocale>
 #include <cmath>
 #include <limits>
 
@@ -53,8 +54,9 @@ PlannerField realField(const char *key, const char *label, Procedure part, Membe
         member(p) = *value;
         return QString();
     };
+    // The shortest text that reads back as the same double: a default of 1/3.5 survives.
     f.format = [member](const PlanParameters &p) {
-        return QString::number(readMember(member, p), 'g', 12);
+        return QString::number(readMember(member, p), 'g', QLocale::FloatingPointShortest);
     };
     f.copy = [member](const PlanParameters &from, PlanParameters &to) { copyMember(member, from, to); };
     return f;

@@ -11,8 +11,27 @@
 #include <QWizard>
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 namespace starbench::ui {
+namespace {
+
+// The planner's label with its part, as the wizard lists every part's fields in one form.
+QString fieldLabel(const PlannerField &field)
+{
+    if (!field.part)
+        return field.label;
+    switch (*field.part) {
+    case Procedure::TeStatic: return ParametersPage::tr("Static TE: %1").arg(field.label);
+    case Procedure::TeSingle: return ParametersPage::tr("Single-star TE: %1").arg(field.label);
+    case Procedure::Hsfe: return ParametersPage::tr("HSFE: %1").arg(field.label);
+    case Procedure::Lsfe: return ParametersPage::tr("LSFE: %1").arg(field.label);
+    case Procedure::Acceptance: break;
+    }
+    return field.label;
+}
+
+} // namespace
 
 QString formatBenchTime(double seconds)
 {
@@ -30,16 +49,17 @@ ParametersPage::ParametersPage(TestRunWorkflow &workflow, QWidget *parent) : QWi
     setCommitPage(true);
     setButtonText(QWizard::CommitButton, tr("Start"));
     auto *form = new QFormLayout;
-    for (const PlanParameterField &field : workflow_.parameterFields()) {
-        const QString name = field.name;
-        if (field.kind == PlanParameterField::Kind::Flag) {
+    for (const PlannerField *field : workflow_.parameterFields()) {
+        const QString name = field->key;
+        const QString label = fieldLabel(*field);
+        if (field->kind == PlannerFieldKind::Flag) {
             auto *box = new QCheckBox(this);
             box->setObjectName(QStringLiteral("param:") + name);
             box->setChecked(workflow_.parameterText(name) == QLatin1String("true"));
             connect(box, &QCheckBox::toggled, this, [this, name](bool on) {
                 workflow_.setParameter(name, on ? QStringLiteral("true") : QStringLiteral("false"));
             });
-            form->addRow(field.label, box);
+            form->addRow(label, box);
             continue;
         }
         auto *edit = new QLineEdit(workflow_.parameterText(name), this);
@@ -50,20 +70,21 @@ ParametersPage::ParametersPage(TestRunWorkflow &workflow, QWidget *parent) : QWi
             edit->setStyleSheet(problem.isEmpty() ? QString() : QStringLiteral("border: 1px solid #b00000"));
             edit->setToolTip(problem.isEmpty() ? name : problem);
         });
-        form->addRow(field.label, edit);
+        form->addRow(label, edit);
     }
     status_ = new QLabel(this);
     status_->setObjectName(QStringLiteral("dryRunStatus"));
     status_->setWordWrap(true);
     status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    map_box_ = new QVBoxLayout;
+    map_ = new DetectorMapWidget(workflow_.camera(), this);
+    map_->setObjectName(QStringLiteral("planMap"));
     auto *left = new QVBoxLayout;
     left->addLayout(form);
     left->addWidget(status_);
     left->addStretch();
     auto *layout = new QHBoxLayout(this);
     layout->addLayout(left, 1);
-    layout->addLayout(map_box_);
+    layout->addWidget(map_);
     connect(&workflow_, &TestRunWorkflow::previewChanged, this, &ParametersPage::showPreview);
     showPreview();
 }
@@ -100,17 +121,8 @@ void ParametersPage::showPreview()
     status_->setText(text);
     status_->setStyleSheet(workflow_.planAccepted() ? QString() : QStringLiteral("color: #b00000"));
 
-    // The detector map keeps a trail and has no way to clear it: a new map per plan, its
-    // trail drawn through the pixels of the plan's star steps.
-    delete map_;
-    auto *map = new DetectorMapWidget(workflow_.camera(), this);
-    map->setObjectName(QStringLiteral("planMap"));
-    if (preview)
-        for (const PlanStep &step : preview->plan.steps)
-            if (step.kind == StepKind::StarCaptures)
-                map->showTablePosition(step.target);
-    map_ = map;
-    map_box_->addWidget(map_);
+    // The whole plan over the detector: TE crosses, numbered HSFE routes, LSFE points.
+    map_->showPlan(preview ? std::make_shared<const Plan>(preview->plan) : nullptr);
     emit completeChanged();
 }
 

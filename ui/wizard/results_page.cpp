@@ -1,4 +1,5 @@
 #include "core/campaign/campaign_checks.h"
+#include "ui/wizard/analysis_plots_view.h"
 #include "ui/wizard/run_pages.h"
 #include "ui/wizard/test_run_workflow.h"
 
@@ -7,6 +8,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
+#include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <exception>
@@ -23,6 +25,12 @@ ResultsPage::ResultsPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPa
                                          tr("Limit (″)"), tr("Result")});
     figures_->horizontalHeader()->setStretchLastSection(true);
     figures_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    plots_ = new AnalysisPlotsView(this);
+    plots_->setObjectName(QStringLiteral("resultPlots"));
+    auto *split = new QSplitter(Qt::Vertical, this);
+    split->addWidget(figures_);
+    split->addWidget(plots_);
+    split->setStretchFactor(1, 2);
     session_ = new QLabel(this);
     session_->setObjectName(QStringLiteral("sessionPathLabel"));
     session_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -39,7 +47,7 @@ ResultsPage::ResultsPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPa
     buttons->addWidget(report_);
     buttons->addStretch();
     auto *layout = new QVBoxLayout(this);
-    layout->addWidget(figures_, 1);
+    layout->addWidget(split, 1);
     layout->addWidget(session_);
     layout->addLayout(buttons);
     layout->addWidget(status_);
@@ -58,6 +66,8 @@ void ResultsPage::initializePage()
     figures_->setRowCount(0);
     if (!result)
         return;
+    if (run.finalSnapshot())
+        plots_->showSnapshot(*run.finalSnapshot());
     const std::vector<ResultFigure> figures = resultFigures(*result);
     figures_->setRowCount(static_cast<int>(figures.size()));
     for (int row = 0; row < static_cast<int>(figures.size()); ++row) {

@@ -1,5 +1,7 @@
 #include "ui/plots/centroid_plot.h"
 #include "ui/plots/environment_plot.h"
+#include "ui/plots/live_plot_zoom.h"
+#include "ui/wizard/analysis_plots_view.h"
 #include "ui/wizard/run_pages.h"
 #include "ui/wizard/test_run_workflow.h"
 
@@ -53,6 +55,9 @@ RunPage::RunPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPage(paren
     centroids_->setObjectName(QStringLiteral("centroidPlot"));
     environment_ = new QwtPlot(this);
     environment_->setObjectName(QStringLiteral("environmentPlot"));
+    environment_zoom_ = new LivePlotZoom(*environment_);
+    analysis_ = new AnalysisPlotsView(this);
+    analysis_->setObjectName(QStringLiteral("liveAnalysis"));
     events_ = new QListWidget(this);
     events_->setObjectName(QStringLiteral("runEvents"));
     events_->setMaximumHeight(100);
@@ -66,9 +71,12 @@ RunPage::RunPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPage(paren
     labels->addWidget(step_);
     labels->addWidget(eta_);
     labels->addStretch();
+    auto *live = new QVBoxLayout;
+    live->addWidget(centroids_);
+    live->addWidget(environment_);
     auto *plots = new QHBoxLayout;
-    plots->addWidget(centroids_);
-    plots->addWidget(environment_);
+    plots->addLayout(live, 1);
+    plots->addWidget(analysis_, 2);
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(bar_);
     layout->addLayout(labels);
@@ -84,7 +92,13 @@ RunPage::RunPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPage(paren
     connect(&run, &WizardRun::progressChanged, this, &RunPage::showProgress);
     connect(&run, &WizardRun::stepCommitted, this, &RunPage::addStep);
     connect(&run, &WizardRun::eventLogged, this, &RunPage::addEvent);
+    connect(&run, &WizardRun::analysisStarted, this, &RunPage::showAnalysing);
     connect(&run, &WizardRun::ended, this, &RunPage::showEnd);
+    connect(&run.provisional(), &ProvisionalAnalysis::updated, this,
+            [this](const std::shared_ptr<const AnalysisSnapshot> &snapshot) {
+                if (!workflow_.run().finalSnapshot())  // one in flight at the end is older than the result
+                    analysis_->showSnapshot(*snapshot);
+            });
     connect(&run, &WizardRun::started, this, [this] { showProgress(workflow_.run().progress()); });
     showProgress(run.progress());
 }
@@ -116,8 +130,10 @@ void RunPage::addStep(const StepRecords &step)
         if (std::isfinite(c.x_px) && std::isfinite(c.y_px))
             centroids_->addCentroid(c.timestamp_s, c.x_px, c.y_px);
     const auto &readings = workflow_.run().environment();
-    if (!readings.empty() && !step.environment.empty())
+    if (!readings.empty() && !step.environment.empty()) {
         buildEnvironmentPlot(*environment_, readings, workflow_.context().run_options.lab);
+        environment_zoom_->rebuilt();
+    }
 }
 
 void RunPage::addEvent(const EventRecord &event)
@@ -130,10 +146,18 @@ void RunPage::addEvent(const EventRecord &event)
     events_->scrollToBottom();
 }
 
+void RunPage::showAnalysing()
+{
+    showProgress(workflow_.run().progress());
+    state_->setText(tr("Analysing… every step is in; the session is being closed and analysed."));
+}
+
 void RunPage::showEnd()
 {
     WizardRun &run = workflow_.run();
     showProgress(run.progress());
+    if (run.finalSnapshot())
+        analysis_->showSnapshot(*run.finalSnapshot());
     if (!run.problem().isEmpty())
         state_->setText(run.problem());
     else if (run.summary())

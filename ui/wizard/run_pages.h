@@ -15,7 +15,10 @@ class QwtPlot;
 
 namespace starbench::ui {
 
+class AnalysisPlotsView;
 class CentroidPlot;
+class DetectorMapWidget;
+class LivePlotZoom;
 class TestRunWorkflow;
 
 // 4. The procedure's plan parameters, checked as typed; the dry run (limits, duration,
@@ -32,12 +35,11 @@ private:
 
     TestRunWorkflow &workflow_;
     QLabel *status_;
-    QVBoxLayout *map_box_;
-    QWidget *map_ = nullptr;
+    DetectorMapWidget *map_;
 };
 
-// 5. The run on its worker thread: progress, step n/N, ETA, pause, resume, abort, and
-// the live centroid and lab plots.
+// 5. The run on its worker thread: progress, step n/N, ETA, pause, resume, abort, the
+// live centroid and lab plots, and the procedure's analysis plots of the steps so far.
 class RunPage : public QWizardPage {
     Q_OBJECT
 public:
@@ -48,6 +50,7 @@ private:
     void showProgress(const RunProgress &progress);
     void addStep(const StepRecords &step);
     void addEvent(const EventRecord &event);
+    void showAnalysing();
     void showEnd();
 
     TestRunWorkflow &workflow_;
@@ -60,11 +63,13 @@ private:
     QPushButton *abort_;
     CentroidPlot *centroids_;
     QwtPlot *environment_;
+    LivePlotZoom *environment_zoom_;
+    AnalysisPlotsView *analysis_;
     QListWidget *events_;
 };
 
-// 6. The figures with pass/fail per specification limit, the session's path, "Save
-// result" (the analysis into the session) and "Report...".
+// 6. The figures with pass/fail per specification limit, the final analysis plots, the
+// session's path, "Save result" (the analysis into the session) and "Report...".
 class ResultsPage : public QWizardPage {
     Q_OBJECT
 public:
@@ -77,6 +82,7 @@ private:
 
     TestRunWorkflow &workflow_;
     QTableWidget *figures_;
+    AnalysisPlotsView *plots_;
     QLabel *session_;
     QLabel *status_;
     QPushButton *save_;

@@ -9,6 +9,7 @@
 #include <QFileInfo>
 #include <QRegularExpression>
 #include <QtConcurrent/QtConcurrentRun>
+#include <algorithm>
 #include <exception>
 
 namespace starbench::ui {
@@ -16,13 +17,29 @@ namespace {
 
 constexpr std::size_t kProblemsShown = 5;
 
+std::vector<const PlannerField *> wizardFields(Procedure procedure)
+{
+    const std::vector<Procedure> parts = partsOf(procedure);
+    const auto has = [&](Procedure part) { return std::find(parts.begin(), parts.end(), part) != parts.end(); };
+    std::vector<const PlannerField *> fields;
+    for (const PlannerField &field : plannerFields()) {
+        const bool wanted = field.part ? has(*field.part)
+                            : field.key == QLatin1String("optimise_order")
+                                ? has(Procedure::TeSingle) || has(Procedure::Lsfe)  // the random positions' order
+                                : true;
+        if (wanted)
+            fields.push_back(&field);
+    }
+    return fields;
+}
+
 } // namespace
 
 TestRunWorkflow::TestRunWorkflow(Procedure procedure, WizardContext &context, QObject *parent)
     : QObject(parent), procedure_(procedure), context_(context),
       camera_(CameraModel::fromFieldOfView(Angle::degrees(context.instrument.field_of_view_deg),
                                            context.instrument.width_px, context.instrument.height_px)),
-      log_(new EventLog(this)), fields_(PlanParameterFields::forProcedure(procedure)), run_(new WizardRun(context, this))
+      log_(new EventLog(this)), fields_(wizardFields(procedure)), run_(new WizardRun(context, this))
 {
     connect(&check_watcher_, &QFutureWatcher<BenchCheckResult>::finished, this, [this] {
         bench_check_ = check_watcher_.result();
@@ -32,8 +49,8 @@ TestRunWorkflow::TestRunWorkflow(Procedure procedure, WizardContext &context, QO
     connect(run_, &WizardRun::ended, this, &TestRunWorkflow::runFinished);
     parameters_.procedure = procedure;
     parameters_.seed = context.seed;
-    for (const PlanParameterField &field : fields_)
-        texts_.insert(field.name, field.text(parameters_));
+    for (const PlannerField *field : fields_)
+        texts_.insert(field->key, field->format(parameters_));
     rebuildPreview();
 }
 
@@ -154,12 +171,10 @@ void TestRunWorkflow::rebuildPreview()
     parameters.procedure = procedure_;
     parameters.seed = context_.seed;
     field_problems_.clear();
-    for (const PlanParameterField &field : fields_) {
-        try {
-            field.apply(parameters, texts_.value(field.name));
-        } catch (const std::exception &e) {
-            field_problems_.insert(field.name, QString::fromUtf8(e.what()));
-        }
+    for (const PlannerField *field : fields_) {
+        const QString why = field->parse(parameters, texts_.value(field->key));
+        if (!why.isEmpty())
+            field_problems_.insert(field->key, QStringLiteral("%1: %2").arg(field->key, why));
     }
     preview_.reset();
     plan_problem_.clear();

@@ -2,9 +2,9 @@
 
 #include "core/campaign/test_run.h"
 #include "core/geometry/camera_model.h"
+#include "ui/planner/planner_fields.h"
 #include "ui/wizard/bench_check.h"
 #include "ui/wizard/lab_identity.h"
-#include "ui/wizard/plan_parameter_fields.h"
 #include "ui/wizard/star_alignment.h"
 #include "ui/wizard/wizard_context.h"
 #include "ui/wizard/wizard_run.h"
@@ -59,8 +59,10 @@ public:
     bool centreStar();
     QString alignmentProblem() const { return alignment_problem_; }
 
-    // 4. Plan parameters, each by its dotted name; every change rebuilds the plan and its dry run.
-    const std::vector<PlanParameterField> &parameterFields() const { return fields_; }
+    // 4. Plan parameters, each by its dotted name; every change rebuilds the plan and its
+    // dry run. The planner's fields: the seed, the short-travel order where positions are
+    // random (te-single, lsfe), and the parameters of every part of the procedure.
+    const std::vector<const PlannerField *> &parameterFields() const { return fields_; }
     QString parameterText(const QString &name) const { return texts_.value(name); }
     // Returns why the text is refused for this field; empty when it is taken.
     QString setParameter(const QString &name, const QString &text);
@@ -98,7 +100,7 @@ private:
     LiveAcquisition *live_ = nullptr;
     JogController *jog_ = nullptr;
     QString alignment_problem_;
-    std::vector<PlanParameterField> fields_;
+    std::vector<const PlannerField *> fields_;
     QMap<QString, QString> texts_;
     QMap<QString, QString> field_problems_;
     PlanParameters parameters_;

@@ -8,6 +8,7 @@
 
 #include <QDateTime>
 #include <QFileInfo>
+#include <QtConcurrent/QtConcurrentRun>
 #include <exception>
 
 namespace starbench::ui {
@@ -16,6 +17,7 @@ WizardRun::WizardRun(WizardContext &context, QObject *parent) : QObject(parent),
 {
     poll_.setInterval(20);
     connect(&poll_, &QTimer::timeout, this, &WizardRun::collect);
+    connect(&closing_, &QFutureWatcher<ClosingAnalysis>::finished, this, &WizardRun::analysed);
 }
 
 WizardRun::~WizardRun()
@@ -23,9 +25,11 @@ WizardRun::~WizardRun()
     // The thread goes first (it uses the runner, the session and the devices). Once the
     // run has ended its thread is joined, and the runner of an unclosed session is
     // already released: nothing is left to abort.
-    if (background_ && !ended_)
+    if (background_ && !run_over_)
         background_->control().requestAbort();
     background_.reset();
+    // The worker closes the session: it finishes before the session goes.
+    closing_.waitForFinished();
 }
 
 void WizardRun::start(const Plan &plan, const SessionIdentity &identity, const QString &notes, const QString &path)
@@ -56,6 +60,7 @@ void WizardRun::start(const Plan &plan, const SessionIdentity &identity, const Q
     observer.step_committed = [this](const StepRecords &step) {
         QMetaObject::invokeMethod(this, [this, step] {
             environment_.insert(environment_.end(), step.environment.begin(), step.environment.end());
+            provisional_.addStep(step);
             emit stepCommitted(step);
         }, Qt::QueuedConnection);
     };
@@ -63,6 +68,7 @@ void WizardRun::start(const Plan &plan, const SessionIdentity &identity, const Q
         QMetaObject::invokeMethod(this, [this, event] { emit eventLogged(event); }, Qt::QueuedConnection);
     };
     runner_ = std::make_unique<Runner>(plan, devices, *session_, context_.run_options, observer);
+    provisional_.begin(plan);
     progress_.steps_total = static_cast<int>(plan.steps.size());
     background_ = std::make_unique<BackgroundRun>(*runner_);
     background_->start();
@@ -99,27 +105,64 @@ void WizardRun::abortAndWait()
 
 void WizardRun::collect()
 {
-    if (!background_ || ended_ || !background_->isFinished())
+    if (!background_ || run_over_ || !background_->isFinished())
         return;
     poll_.stop();
     background_->join();
-    ended_ = true;
+    run_over_ = true;
     try {
         summary_ = background_->summary();
     } catch (const std::exception &e) {
         problem_ = tr("Recording failed: %1. The steps committed so far are in %2.")
                        .arg(QString::fromUtf8(e.what()), session_path_);
     }
-    if (summary_ && summary_->state == RunState::Finished) {
-        try {
-            session_->close();
-            closed_ = true;
-            result_ = analyseSession(*session_, AnalysisOptions{}, context_.limits);
-        } catch (const std::exception &e) {
-            problem_ = (closed_ ? tr("Analysis failed: %1") : tr("Could not close the session: %1"))
-                           .arg(QString::fromUtf8(e.what()));
-        }
+    if (!summary_ || summary_->state != RunState::Finished) {
+        provisional_.catchUp();  // no final result: the plots show every step recorded
+        finishEnd();
+        return;
     }
+    // The run's thread is done with the session: the worker has it until it reports.
+    provisional_.stop();
+    analysing_ = true;
+    Session *session = session_.get();
+    const SpecificationLimits limits = context_.limits;
+    closing_.setFuture(QtConcurrent::run([session, limits] {
+        ClosingAnalysis out;
+        try {
+            session->close();
+            out.closed = true;
+            AnalysisSnapshot snapshot;
+            snapshot.result = analyseSession(*session, AnalysisOptions{}, limits);
+            snapshot.final = true;
+            out.snapshot = std::move(snapshot);
+        } catch (const std::exception &e) {
+            out.problem = (out.closed ? tr("Analysis failed: %1") : tr("Could not close the session: %1"))
+                              .arg(QString::fromUtf8(e.what()));
+        }
+        return out;
+    }));
+    emit analysisStarted();
+}
+
+void WizardRun::analysed()
+{
+    ClosingAnalysis out = closing_.result();
+    analysing_ = false;
+    closed_ = out.closed;
+    problem_ = out.problem;
+    if (out.snapshot) {
+        AnalysisSnapshot &snapshot = *out.snapshot;
+        snapshot.te_centroids = teCentroidsOf(snapshot.result, provisional_.recorded().captures);
+        snapshot.steps_recorded = provisional_.stepsRecorded();
+        snapshot.steps_total = progress_.steps_total;
+        result_ = snapshot.result;
+        final_snapshot_ = std::make_shared<const AnalysisSnapshot>(std::move(snapshot));
+    }
+    finishEnd();
+}
+
+void WizardRun::finishEnd()
+{
     if (!closed_) {
         // Released at once, so that `starbench run --resume` may continue it meanwhile.
         runner_.reset();
@@ -130,6 +173,7 @@ void WizardRun::collect()
         problem_ = tr("The run stopped: %1. The session is kept; continue it with: starbench run --resume %2")
                        .arg(QString::fromStdString(summary_->message), session_path_);
     }
+    ended_ = true;
     emit ended();
 }
 

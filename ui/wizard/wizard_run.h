@@ -4,8 +4,10 @@
 #include "core/run/background_run.h"
 #include "core/run/runner.h"
 #include "core/session/session_store.h"
+#include "ui/wizard/provisional_analysis.h"
 #include "ui/wizard/wizard_context.h"
 
+#include <QFutureWatcher>
 #include <QObject>
 #include <QStringList>
 #include <QTimer>
@@ -16,14 +18,17 @@ namespace starbench::ui {
 
 // One test run of a wizard, recorded as `starbench run` records it: the session is
 // created with the header core/campaign/test_run.h builds, the runner works on a
-// BackgroundRun thread, and when every step is in the session is closed and analysed.
-// The runner's observer runs on the run's thread; what it sees is handed to this
-// object's (the UI) thread with queued calls and re-emitted there. Lives on the UI thread.
+// BackgroundRun thread, and when every step is in the session is closed and analysed on
+// the thread pool (the UI keeps turning meanwhile). The runner's observer runs on the
+// run's thread; what it sees is handed to this object's (the UI) thread with queued calls
+// and re-emitted there; the committed steps also feed the provisional analysis. Lives on
+// the UI thread.
 class WizardRun : public QObject {
     Q_OBJECT
 public:
     explicit WizardRun(WizardContext &context, QObject *parent = nullptr);
-    // Aborts a run still going and waits for its thread: the session keeps its committed steps.
+    // Aborts a run still going and waits for its thread: the session keeps its committed
+    // steps. Waits for a closing analysis in flight: the session is closed all the same.
     ~WizardRun() override;
 
     // Creates the session at `path` (refused when it exists) and starts the run on the
@@ -32,8 +37,12 @@ public:
     void start(const Plan &plan, const SessionIdentity &identity, const QString &notes, const QString &path);
 
     bool isStarted() const { return background_ != nullptr; }
-    bool isRunning() const { return background_ && !ended_; }
+    // The run's thread is still going (not yet the closing analysis).
+    bool isRunning() const { return background_ && !run_over_; }
     bool isPaused() const { return progress_.state == RunState::Paused; }
+    // The finished run's session is being closed and analysed on a worker.
+    bool isAnalysing() const { return analysing_; }
+    // Everything is over: the run, and for a finished run its close and analysis.
     bool hasEnded() const { return ended_; }
     void pause();
     void resume();
@@ -49,6 +58,10 @@ public:
     QString problem() const { return problem_; }
     const std::optional<CampaignResult> &result() const { return result_; }
     const std::vector<EnvironmentRecord> &environment() const { return environment_; }
+    // The steps committed so far, analysed provisionally while the run goes.
+    ProvisionalAnalysis &provisional() { return provisional_; }
+    // The final result with its TE centroids, for the plots; null until it is in.
+    const std::shared_ptr<const AnalysisSnapshot> &finalSnapshot() const { return final_snapshot_; }
 
     // Adds the analysis to the session, as `starbench run` does. Throws SessionError.
     void saveResult();
@@ -62,11 +75,21 @@ signals:
     void progressChanged(const starbench::RunProgress &progress);
     void stepCommitted(const starbench::StepRecords &step);
     void eventLogged(const starbench::EventRecord &event);
+    // The run's thread ended with every step in: the close and analysis begin.
+    void analysisStarted();
     // The run has ended (finished, aborted or failed); a finished run is closed and analysed.
     void ended();
 
 private:
+    struct ClosingAnalysis {
+        bool closed = false;
+        std::optional<AnalysisSnapshot> snapshot;
+        QString problem;
+    };
+
     void collect();
+    void analysed();
+    void finishEnd();
 
     WizardContext &context_;
     std::optional<hal::Bench> own_bench_;  // a fresh bench for the run, when the context builds one
@@ -74,6 +97,9 @@ private:
     std::unique_ptr<Runner> runner_;
     std::unique_ptr<BackgroundRun> background_;
     QTimer poll_;
+    ProvisionalAnalysis provisional_;
+    QFutureWatcher<ClosingAnalysis> closing_;
+    std::shared_ptr<const AnalysisSnapshot> final_snapshot_;
     RunProgress progress_;
     std::optional<RunSummary> summary_;
     std::optional<CampaignResult> result_;
@@ -81,6 +107,8 @@ private:
     QString session_path_;
     QString problem_;
     QString notes_;
+    bool run_over_ = false;  // the run's thread is joined
+    bool analysing_ = false;
     bool ended_ = false;
     bool closed_ = false;
     bool saved_ = false;

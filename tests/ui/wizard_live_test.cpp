@@ -1,0 +1,297 @@
+// The wizard's run page while it records and just after: the closing analysis runs off
+// the UI thread (and a wizard destroyed meanwhile still closes its session), the
+// procedure's analysis plots follow the committed steps and end on the final result,
+// every plot zooms and exports, and the parameters page draws the whole plan.
+#include "wizard_test_support.h"
+
+#include "core/campaign/campaign_analysis.h"
+#include "core/campaign/campaign_checks.h"
+#include "ui/planner/detector_map_widget.h"
+#include "ui/wizard/analysis_plots_view.h"
+
+#include <QElapsedTimer>
+#include <QSignalSpy>
+#include <qwt_plot.h>
+#include <qwt_plot_spectrocurve.h>
+#include <qwt_plot_vectorfield.h>
+#include <qwt_plot_zoomer.h>
+#include <qwt_scale_div.h>
+
+using namespace starbench;
+using namespace wizard_test;
+
+namespace {
+
+const Params kLsfe{{QStringLiteral("lsfe.positions"), QStringLiteral("120")},
+                   {QStringLiteral("lsfe.captures"), QStringLiteral("3")}};
+const Params kHsfe{{QStringLiteral("hsfe.steps_per_route"), QStringLiteral("12")},
+                   {QStringLiteral("hsfe.captures_per_step"), QStringLiteral("3")}};
+
+// The points of the plot's first item of type Item (a scatter, a vector field).
+template <typename Item>
+int pointCount(const QwtPlot *plot)
+{
+    if (!plot)
+        return -1;
+    for (QwtPlotItem *item : plot->itemList())
+        if (auto *series = dynamic_cast<Item *>(item))
+            return static_cast<int>(series->dataSize());
+    return -1;
+}
+
+bool hasZoomer(const QwtPlot *plot)
+{
+    return plot && plot->canvas()->findChild<QwtPlotZoomer *>(QStringLiteral("plotZoomer")) != nullptr;
+}
+
+int doneSteps(const SessionData &data)
+{
+    int done = 0;
+    for (const auto &[index, outcome] : data.outcomes)
+        done += outcome.status == StepStatus::Done ? 1 : 0;
+    return done;
+}
+
+void requireSameFigures(const CampaignResult &a, const CampaignResult &b)
+{
+    const std::vector<ResultFigure> fa = resultFigures(a), fb = resultFigures(b);
+    QCOMPARE(fa.size(), fb.size());
+    QVERIFY(!fa.empty());
+    for (std::size_t i = 0; i < fa.size(); ++i) {
+        QVERIFY(fa[i].quantity == fb[i].quantity);
+        QVERIFY2(fa[i].value_arcsec == fb[i].value_arcsec, fa[i].quantity.c_str());
+    }
+}
+
+} // namespace
+
+class WizardLiveTest : public QObject {
+    Q_OBJECT
+
+    // A wizard of `procedure` on the parameters page with `params`, started.
+    static void startRun(ui::TestWizard &wizard, const Params &params)
+    {
+        toParameters(wizard, QStringLiteral("SN-77"));
+        if (QTest::currentTestFailed())
+            return;
+        setParameters(wizard, params);
+        QAbstractButton *start = button(wizard, QWizard::CommitButton);
+        QVERIFY2(start->isEnabled(), qPrintable(wizard.workflow().planProblem()));
+        QTest::mouseClick(start, Qt::LeftButton);
+        QCOMPARE(wizard.currentId(), int(ui::TestWizard::RunPageId));
+    }
+
+private slots:
+    // The session's close and analysis leave the UI thread free: a zero-interval timer
+    // ticks between the run's end and the result, the page says "Analysing", and the
+    // result is the one a read-only re-analysis of the closed file gives. The live plots
+    // and the results page then show that result.
+    void closingAnalysisKeepsTheEventLoopTurning()
+    {
+        Bench bench(21);
+        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::Lsfe, *bench.context));
+        startRun(*wizard, kLsfe);
+        if (QTest::currentTestFailed())
+            return;
+        ui::WizardRun &run = wizard->workflow().run();
+        int ticks = 0, ticks_at_start = -1, ticks_at_end = -1;
+        QString state_at_start;
+        QTimer ticker;
+        ticker.setInterval(0);
+        connect(&ticker, &QTimer::timeout, this, [&ticks] { ++ticks; });
+        ticker.start();
+        connect(&run, &ui::WizardRun::analysisStarted, this, [&] {
+            ticks_at_start = ticks;
+            state_at_start = child<QLabel>(*wizard, QStringLiteral("runStateLabel"))->text();
+        });
+        connect(&run, &ui::WizardRun::ended, this, [&] { ticks_at_end = ticks; });
+        QTRY_VERIFY_WITH_TIMEOUT(run.hasEnded(), 60000);
+        QVERIFY(ticks_at_start >= 0);
+        QVERIFY2(ticks_at_end > ticks_at_start, qPrintable(QStringLiteral("%1 ticks at the end, %2 at the start")
+                                                                .arg(ticks_at_end).arg(ticks_at_start)));
+        QVERIFY2(state_at_start.startsWith(QStringLiteral("Analysing")), qPrintable(state_at_start));
+        QVERIFY2(run.problem().isEmpty(), qPrintable(run.problem()));
+        QVERIFY(run.sessionClosed());
+        QVERIFY(run.result().has_value());
+        const auto session = makeSqliteSessionStorage()->open(run.sessionPath().toStdString(), SessionOpenMode::ReadOnly);
+        QVERIFY(session->integrity().verified);
+        requireSameFigures(*run.result(), analyseSession(*session, AnalysisOptions{}, bench.context->limits));
+
+        // The live plots end on the final result, which the provisional analysis of every
+        // recorded step equals to the last bit.
+        auto *live = child<ui::AnalysisPlotsView>(*wizard, QStringLiteral("liveAnalysis"));
+        QVERIFY(live);
+        const int positions = run.result()->lsfe->position_count;
+        QCOMPARE(positions, doneSteps(run.provisional().recorded()));
+        QCOMPARE(pointCount<QwtPlotSpectroCurve>(live->plot(QStringLiteral("lsfe-residual"))), positions);
+        QVERIFY(live->caption().startsWith(QStringLiteral("Final result")));
+        const ui::AnalysisSnapshot everything = ui::analyseRecordedSteps(run.provisional().recorded());
+        QVERIFY(everything.part_problems.empty());
+        QCOMPARE(everything.steps_recorded, 120);
+        requireSameFigures(everything.result, *run.result());
+
+        // The results page draws the final plots, with the same interaction.
+        QTest::mouseClick(button(*wizard, QWizard::NextButton), Qt::LeftButton);
+        QCOMPARE(wizard->currentId(), int(ui::TestWizard::ResultsPageId));
+        auto *plots = child<ui::AnalysisPlotsView>(*wizard, QStringLiteral("resultPlots"));
+        QVERIFY(plots);
+        QVERIFY(plots->plotKeys().contains(QStringLiteral("lsfe-surface")));
+        QCOMPARE(pointCount<QwtPlotSpectroCurve>(plots->plot(QStringLiteral("lsfe-residual"))), positions);
+        for (const QString &key : plots->plotKeys())
+            QVERIFY2(hasZoomer(plots->plot(key)), qPrintable(key));
+    }
+
+    // Destroyed while the worker closes the session: no crash, and the file is closed.
+    void destroyingTheWizardDuringTheAnalysisKeepsTheSession()
+    {
+        Bench bench(22);
+        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::Lsfe, *bench.context));
+        startRun(*wizard, {{QStringLiteral("lsfe.positions"), QStringLiteral("300")},
+                           {QStringLiteral("lsfe.captures"), QStringLiteral("3")}});
+        if (QTest::currentTestFailed())
+            return;
+        ui::WizardRun &run = wizard->workflow().run();
+        bool analysing = false;
+        connect(&run, &ui::WizardRun::analysisStarted, this, [&analysing] { analysing = true; });
+        QElapsedTimer waited;
+        waited.start();
+        while (!analysing && !run.hasEnded() && waited.elapsed() < 60000)
+            QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+        QVERIFY(analysing);
+        QVERIFY(run.isAnalysing());  // the worker has the session now
+        const QString path = run.sessionPath();
+        wizard.reset();
+        const auto session = makeSqliteSessionStorage()->open(path.toStdString(), SessionOpenMode::ReadOnly);
+        QVERIFY(session->integrity().closed);
+        QVERIFY(session->integrity().verified);
+        QCOMPARE(session->committedStepIndices().size(), std::size_t{300});
+    }
+
+    // Paused part way: the live LSFE plots hold one point per committed position, say how
+    // far the run is, and zoom and export like every plot of the run page.
+    void liveAnalysisFollowsTheCommittedSteps()
+    {
+        Bench bench(23);
+        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::Lsfe, *bench.context));
+        // Long enough that a slice of the run between two pauses cannot finish it.
+        startRun(*wizard, {{QStringLiteral("lsfe.positions"), QStringLiteral("400")},
+                           {QStringLiteral("lsfe.captures"), QStringLiteral("3")}});
+        if (QTest::currentTestFailed())
+            return;
+        ui::WizardRun &run = wizard->workflow().run();
+        ui::ProvisionalAnalysis &provisional = run.provisional();
+        // On the virtual clock the run is fast: it goes on in short slices between pauses
+        // until a quarter of the plan is in.
+        auto *pause = child<QPushButton>(*wizard, QStringLiteral("pauseButton"));
+        auto *resume = child<QPushButton>(*wizard, QStringLiteral("resumeButton"));
+        QTest::mouseClick(pause, Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(run.isPaused(), 10000);
+        while (provisional.stepsRecorded() < 30 && !run.hasEnded()) {
+            QTest::mouseClick(resume, Qt::LeftButton);
+            QTest::qWait(20);
+            QTest::mouseClick(pause, Qt::LeftButton);
+            QTRY_VERIFY_WITH_TIMEOUT(run.isPaused() || run.hasEnded(), 10000);
+        }
+        QVERIFY(run.isPaused());
+        const int recorded = provisional.stepsRecorded();
+        QVERIFY(recorded < 400);
+        // At most one interval later the newest steps are in.
+        QTRY_VERIFY_WITH_TIMEOUT(provisional.latest() && provisional.latest()->steps_recorded == recorded
+                                     && !provisional.isAnalysing(), 10000);
+        const ui::AnalysisSnapshot &snapshot = *provisional.latest();
+        QVERIFY(!snapshot.final);
+        QVERIFY2(snapshot.result.lsfe.has_value(), snapshot.part_problems.empty() ? "" : snapshot.part_problems[0].c_str());
+        const int done = doneSteps(provisional.recorded());
+        QCOMPARE(snapshot.result.lsfe->position_count, done);
+        auto *live = child<ui::AnalysisPlotsView>(*wizard, QStringLiteral("liveAnalysis"));
+        QVERIFY(live);
+        qInfo("provisional LSFE of %d positions: analysed in %.1f ms on the pool, plots rebuilt in %.1f ms on the UI thread",
+              done, snapshot.compute_ms, live->lastRebuildMs());
+        QCOMPARE(pointCount<QwtPlotSpectroCurve>(live->plot(QStringLiteral("lsfe-residual"))), done);
+        QCOMPARE(pointCount<QwtPlotVectorField>(live->plot(QStringLiteral("lsfe-vectors"))), done);
+        QVERIFY2(live->caption().contains(QStringLiteral("so far, %1 of 400 steps").arg(recorded)), qPrintable(live->caption()));
+        // Every plot of the run page zooms, pans and exports.
+        QVERIFY(hasZoomer(child<QwtPlot>(*wizard, QStringLiteral("centroidPlot"))));
+        QVERIFY(hasZoomer(child<QwtPlot>(*wizard, QStringLiteral("environmentPlot"))));
+        for (const QString &key : live->plotKeys())
+            QVERIFY2(hasZoomer(live->plot(key)), qPrintable(key));
+
+        // A zoom survives the next update; stepping back follows the data again.
+        QwtPlot *residual = live->plot(QStringLiteral("lsfe-residual"));
+        QwtPlotZoomer *zoomer = residual->canvas()->findChild<QwtPlotZoomer *>(QStringLiteral("plotZoomer"));
+        const double full_width = residual->axisScaleDiv(QwtAxis::XBottom).range();
+        zoomer->zoom(QRectF(QPointF(0.0, 0.0), QPointF(0.5, 0.5)));
+        live->showSnapshot(snapshot);
+        QCOMPARE(residual->axisScaleDiv(QwtAxis::XBottom).upperBound(), 0.5);
+        zoomer->zoom(0);
+        QCOMPARE(residual->axisScaleDiv(QwtAxis::XBottom).range(), full_width);
+
+        // Aborted (after a few more steps): there is no final result, the provisional plots stay.
+        QTest::mouseClick(resume, Qt::LeftButton);
+        QTest::qWait(20);
+        QTest::mouseClick(child<QPushButton>(*wizard, QStringLiteral("abortButton")), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(run.hasEnded(), 20000);
+        QVERIFY(!run.finalSnapshot());
+        // One last provisional analysis takes in every step recorded before the abort.
+        QTRY_VERIFY_WITH_TIMEOUT(!provisional.isAnalysing() && provisional.latest()->steps_recorded == provisional.stepsRecorded(),
+                                 10000);
+        QVERIFY(live->caption().contains(QStringLiteral("so far, %1 of 400 steps").arg(provisional.stepsRecorded())));
+    }
+
+    // HSFE is analysed over complete routes only: with the first routes and part of the
+    // next recorded, the provisional result has exactly the complete ones; with every
+    // step, the final figures.
+    void provisionalHsfeUsesCompleteRoutes()
+    {
+        Bench bench(24);
+        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::Hsfe, *bench.context));
+        startRun(*wizard, kHsfe);
+        if (QTest::currentTestFailed())
+            return;
+        ui::WizardRun &run = wizard->workflow().run();
+        QTRY_VERIFY_WITH_TIMEOUT(run.hasEnded(), 60000);
+        QVERIFY2(run.result().has_value(), qPrintable(run.problem()));
+        const SessionData &all = run.provisional().recorded();
+        // Four whole routes (X: 1-3, Y: 4-6) and half of the fifth.
+        SessionData part;
+        part.plan = all.plan;
+        std::map<int, int> seen_per_route;
+        for (const PlanStep &step : all.plan.steps) {
+            if (step.part != Procedure::Hsfe || step.route_id > 5 || (step.route_id == 5 && step.route_step >= 6))
+                continue;
+            part.outcomes[step.index] = all.outcomes.at(step.index);
+            part.captures[step.index] = all.captures.at(step.index);
+            ++seen_per_route[step.route_id];
+        }
+        QCOMPARE(seen_per_route.size(), std::size_t{5});
+        const ui::AnalysisSnapshot partial = ui::analyseRecordedSteps(part);
+        QVERIFY2(partial.result.hsfe.has_value(), partial.part_problems.empty() ? "" : partial.part_problems[0].c_str());
+        QCOMPARE(partial.result.hsfe->routes.size(), std::size_t{4});
+        const ui::AnalysisSnapshot everything = ui::analyseRecordedSteps(all);
+        QCOMPARE(everything.result.hsfe->routes.size(), run.result()->hsfe->routes.size());
+        requireSameFigures(everything.result, *run.result());
+    }
+
+    // The parameters page draws the plan itself, not a trail of its last 400 positions.
+    void planMapShowsTheWholePlan()
+    {
+        Bench bench(25);
+        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::Lsfe, *bench.context));
+        setParameters(*wizard, {{QStringLiteral("lsfe.positions"), QStringLiteral("1000")}});
+        auto *map = child<ui::DetectorMapWidget>(*wizard, QStringLiteral("planMap"));
+        QVERIFY(map);
+        QVERIFY(map->plan());
+        int lsfe_points = 0;
+        for (const PlanStep &step : map->plan()->steps)
+            lsfe_points += step.kind == StepKind::StarCaptures && step.part == Procedure::Lsfe ? 1 : 0;
+        QCOMPARE(lsfe_points, 1000);
+        QVERIFY(!map->starPixel().has_value());  // no trail of table positions
+        QCOMPARE(wizard->findChildren<ui::DetectorMapWidget *>(QStringLiteral("planMap")).size(), qsizetype{1});
+        setParameters(*wizard, {{QStringLiteral("lsfe.positions"), QStringLiteral("50")}});
+        QCOMPARE(wizard->findChild<ui::DetectorMapWidget *>(QStringLiteral("planMap"))->plan()->steps.size(),
+                 wizard->workflow().preview()->plan.steps.size());
+    }
+};
+
+QTEST_MAIN(WizardLiveTest)
+#include "wizard_live_test.moc"

@@ -60,70 +60,58 @@
     </message>
 </context>
 <context>
-    <name>PlanParameterFields</name>
+    <name>LabGaugeJudge</name>
     <message>
-        <source>Seed</source>
-        <translation>随机种子</translation>
+        <source>Temperature</source>
+        <translation>温度</translation>
     </message>
     <message>
-        <source>Short-travel visit order</source>
-        <translation>最短行程访问顺序</translation>
+        <source>Humidity</source>
+        <translation>湿度</translation>
     </message>
     <message>
-        <source>Static TE: duration (s)</source>
-        <translation>静态 TE：时长 (s)</translation>
+        <source>Pressure</source>
+        <translation>气压</translation>
     </message>
     <message>
-        <source>Static TE: attitude rate (Hz)</source>
-        <translation>静态 TE：姿态输出频率 (Hz)</translation>
+        <source>unreadable (%1)</source>
+        <translation>无法读取（%1）</translation>
     </message>
     <message>
-        <source>Static TE: step length (s)</source>
-        <translation>静态 TE：步长 (s)</translation>
+        <source>below the minimum %1 %2</source>
+        <translation>低于下限 %1 %2</translation>
     </message>
     <message>
-        <source>Single-star TE: positions N</source>
-        <translation>单星 TE：位置数 N</translation>
+        <source>above the maximum %1 %2</source>
+        <translation>高于上限 %1 %2</translation>
     </message>
     <message>
-        <source>Single-star TE: captures K per position</source>
-        <translation>单星 TE：每个位置采集次数 K</translation>
+        <source>in range %1–%2 %3</source>
+        <translation>在范围 %1–%2 %3 内</translation>
     </message>
     <message>
-        <source>Single-star TE: field fraction</source>
-        <translation>单星 TE：视场比例</translation>
+        <source>no lab limit</source>
+        <translation>无实验室限值</translation>
     </message>
     <message>
-        <source>HSFE: micro-step (pixel fraction)</source>
-        <translation>HSFE：微步（像素比例）</translation>
+        <source>waiting for the first reading</source>
+        <translation>等待首个读数</translation>
     </message>
     <message>
-        <source>HSFE: steps per route</source>
-        <translation>HSFE：每条路径步数</translation>
+        <source>read failed: %1</source>
+        <translation>读取失败：%1</translation>
     </message>
     <message>
-        <source>HSFE: captures per step</source>
-        <translation>HSFE：每步采集次数</translation>
+        <source>stale: no answer for %1 s</source>
+        <translation>过期：%1 s 无应答</translation>
     </message>
     <message>
-        <source>HSFE: region fraction</source>
-        <translation>HSFE：区域比例</translation>
+        <source>read %1 s ago</source>
+        <translation>%1 s 前读取</translation>
     </message>
     <message>
-        <source>LSFE: positions N</source>
-        <translation>LSFE：位置数 N</translation>
-    </message>
-    <message>
-        <source>LSFE: captures M per position</source>
-        <translation>LSFE：每个位置采集次数 M</translation>
-    </message>
-    <message>
-        <source>LSFE: region fraction</source>
-        <translation>LSFE：区域比例</translation>
-    </message>
-    <message>
-        <source>LSFE: jittered grid</source>
-        <translation>LSFE：抖动网格</translation>
+        <source>no reading yet</source>
+        <translation>尚无读数</translation>
     </message>
 </context>
 <context>
@@ -175,6 +163,10 @@ not analysed: %1</source>
     <message>
         <source>Export CSV…</source>
         <translation>导出 CSV…</translation>
+    </message>
+    <message>
+        <source>Reset zoom</source>
+        <translation>复位缩放</translation>
     </message>
 </context>
 <context>
@@ -301,6 +293,69 @@ not analysed: %1</source>
     <message>
         <source>No star in the live view yet.</source>
         <translation>实时图像中尚无星点。</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::AnalysisPlotsView</name>
+    <message>
+        <source>TE sigma per position</source>
+        <translation>各位置的 TE sigma</translation>
+    </message>
+    <message>
+        <source>TE centroid scatter</source>
+        <translation>TE 质心散点图</translation>
+    </message>
+    <message>
+        <source>TE sigma map</source>
+        <translation>TE sigma 分布图</translation>
+    </message>
+    <message>
+        <source>Attitude error series</source>
+        <translation>姿态误差序列</translation>
+    </message>
+    <message>
+        <source>HSFE residual along each route</source>
+        <translation>各路径上的 HSFE 残差</translation>
+    </message>
+    <message>
+        <source>HSFE S-curve, X axis</source>
+        <translation>HSFE S 曲线，X 轴</translation>
+    </message>
+    <message>
+        <source>HSFE S-curve, Y axis</source>
+        <translation>HSFE S 曲线，Y 轴</translation>
+    </message>
+    <message>
+        <source>LSFE error vectors</source>
+        <translation>LSFE 误差矢量图</translation>
+    </message>
+    <message>
+        <source>LSFE residual map</source>
+        <translation>LSFE 残差分布图</translation>
+    </message>
+    <message>
+        <source>LSFE error surface</source>
+        <translation>LSFE 误差曲面</translation>
+    </message>
+    <message>
+        <source>Analysis plots appear once enough steps are recorded.</source>
+        <translation>记录足够多的步骤后将显示分析图。</translation>
+    </message>
+    <message>
+        <source>Not yet: </source>
+        <translation>尚未就绪：</translation>
+    </message>
+    <message>
+        <source>%1: cannot be drawn (%2)</source>
+        <translation>%1：无法绘制（%2）</translation>
+    </message>
+    <message>
+        <source>Final result, %1 of %2 steps recorded.</source>
+        <translation>最终结果，已记录 %2 步中的 %1 步。</translation>
+    </message>
+    <message>
+        <source>Provisional: so far, %1 of %2 steps (analysed in %3 ms).</source>
+        <translation>临时结果：目前 %2 步中的 %1 步（分析用时 %3 ms）。</translation>
     </message>
 </context>
 <context>
@@ -791,6 +846,21 @@ not analysed: %1</source>
         <source>LIMIT: %1</source>
         <translation>限位：%1</translation>
     </message>
+    <message>
+        <source>live angle (°); soft limits %1..%2°</source>
+        <translation>实时角度（°）；软限位 %1..%2°</translation>
+    </message>
+    <message>
+        <source>go-to target (°), 0.1° per notch; soft limits %1..%2°</source>
+        <translation>定位目标（°），每格 0.1°；软限位 %1..%2°</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::LabGaugesPanel</name>
+    <message>
+        <source>Lab conditions</source>
+        <translation>实验室条件</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::LibraryPanel</name>
@@ -984,8 +1054,8 @@ SNR     %6
         <translation>StarBench 会话 (*.starbench)</translation>
     </message>
     <message>
-        <source>settings saved; the bench, profile and language apply when StarBench next starts</source>
-        <translation>设置已保存；测试台、仿真配置和语言将在下次启动 StarBench 时生效</translation>
+        <source>settings saved; the bench and profile apply when StarBench next starts</source>
+        <translation>设置已保存；试验台和配置将在下次启动 StarBench 时生效</translation>
     </message>
 </context>
 <context>
@@ -1009,6 +1079,22 @@ SNR     %6
     <message>
         <source>Warning: %1</source>
         <translation>警告：%1</translation>
+    </message>
+    <message>
+        <source>Static TE: %1</source>
+        <translation>静态 TE：%1</translation>
+    </message>
+    <message>
+        <source>Single-star TE: %1</source>
+        <translation>单星 TE：%1</translation>
+    </message>
+    <message>
+        <source>HSFE: %1</source>
+        <translation>HSFE：%1</translation>
+    </message>
+    <message>
+        <source>LSFE: %1</source>
+        <translation>LSFE：%1</translation>
     </message>
 </context>
 <context>
@@ -1487,6 +1573,10 @@ SNR     %6
         <source>Finished: %1 steps done, %2 skipped, %3 failed; bench time %4. The session is closed.</source>
         <translation>已完成：%1 步完成，%2 步跳过，%3 步失败；测试台时间 %4。会话已关闭。</translation>
     </message>
+    <message>
+        <source>Analysing… every step is in; the session is being closed and analysed.</source>
+        <translation>正在分析……所有步骤均已完成；正在关闭并分析会话。</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::SessionLibraryModel</name>
@@ -1953,6 +2043,21 @@ SNR     %6
     <message>
         <source>%1: a report is .pdf or .html</source>
         <translation>%1：报告须为 .pdf 或 .html 格式</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::WorkstationShell</name>
+    <message>
+        <source>no translation for language &quot;%1&quot;; the language stays as it is</source>
+        <translation>语言“%1”没有翻译；保持当前语言</translation>
+    </message>
+    <message>
+        <source>the new language applies once the test wizard is closed</source>
+        <translation>新语言将在测试向导关闭后生效</translation>
+    </message>
+    <message>
+        <source>language: %1</source>
+        <translation>语言：%1</translation>
     </message>
 </context>
 </TS>

@@ -125,7 +125,11 @@ private slots:
         QVERIFY(shell_->switchPending());
         QCOMPARE(rebuilt.count(), 0);
         QCOMPARE(&shell_->window(), before);
-        QVERIFY(logContains(*before, QStringLiteral("once the test wizard is closed")));
+        // Said in the language just chosen.
+        const QString waits = QCoreApplication::translate("starbench::ui::WorkstationShell",
+                                                          "the new language applies once the test wizard is closed");
+        QVERIFY2(hasChinese(waits), qPrintable(waits));
+        QVERIFY(logContains(*before, waits));
         QVERIFY(wizard->close());
         QTRY_COMPARE(rebuilt.count(), 1);
         QVERIFY(!shell_->switchPending());

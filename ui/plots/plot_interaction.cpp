@@ -112,10 +112,15 @@ bool LivePlotView::isHeld() const
 
 void LivePlotView::update()
 {
-    if (isHeld())
-        plot_.replot();
-    else
-        zoomer_->setZoomBase(true);  // replots (autoscaled), then takes those axes as the base
+    if (!isHeld()) {
+        zoomer_->setZoomBase(true);  // replots (autoscaled or as built), then takes those axes as the base
+        return;
+    }
+    // A builder may have reset the axes to the data: the operator's view goes back on.
+    const QRectF held = zoomer_->zoomRect();
+    plot_.setAxisScale(zoomer_->xAxis(), held.left(), held.right());
+    plot_.setAxisScale(zoomer_->yAxis(), held.top(), held.bottom());
+    plot_.replot();
 }
 
 void LivePlotView::reset()

@@ -14,11 +14,11 @@ namespace starbench::ui {
 // plot holds its data: the zoom starts from the current axes. Returns the zoomer.
 QwtPlotZoomer *addPlotInteraction(QwtPlot &plot);
 
-// The same for a live plot whose points keep coming and whose axes autoscale: a zoom or a
-// pan holds its view while new points arrive, until the user resets it (Ctrl + right
-// button, or "Reset zoom"), which returns to autoscale. A pan counts as a zoom step, so
-// Shift + right button steps back over it. The owner sets new samples and calls update()
-// instead of replot(); redraw throttling stays the owner's.
+// The same for a live plot whose data keep coming: a zoom or a pan holds its view while
+// new points arrive, until the user resets it (Ctrl + right button, or "Reset zoom"),
+// which returns to autoscale. A pan counts as a zoom step, so Shift + right button steps
+// back over it. The owner sets new samples, or has a ui/plots builder draw the plot
+// again, and then calls update() instead of replot(); redraw throttling stays the owner's.
 class LivePlotView : public QObject {
     Q_OBJECT
 public:

@@ -1,6 +1,6 @@
 #include "ui/wizard/analysis_plots_view.h"
 
-#include "ui/plots/live_plot_zoom.h"
+#include "ui/plots/plot_interaction.h"
 #include "ui/plots/lsfe_plots.h"
 #include "ui/plots/series_plots.h"
 #include "ui/plots/te_plots.h"
@@ -121,10 +121,10 @@ void AnalysisPlotsView::showSnapshot(const AnalysisSnapshot &snapshot)
         if (created) {
             shown.plot->setObjectName(QStringLiteral("analysisPlot:") + kind.key);
             tabs_->insertTab(tab, shown.plot, tr(kind.title));
-            shown.zoom = new LivePlotZoom(*shown.plot);
+            shown.zoom = new LivePlotView(*shown.plot);
             shown_[kind.key] = shown;
         } else {
-            shown.zoom->rebuilt();
+            shown.zoom->update();
         }
         ++tab;
     }

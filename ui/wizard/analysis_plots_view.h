@@ -12,13 +12,13 @@ class QwtPlot;
 
 namespace starbench::ui {
 
-class LivePlotZoom;
+class LivePlotView;
 
 // The analysis plots of a run, one tab each, as the data allows: TE sigma per position,
 // centroid scatter and sigma map; the static TE's attitude error series; the HSFE
 // residuals along each route and the S-curves; the LSFE error vectors and residual map
 // (and, for a final result, the fitted surface). showSnapshot() rebuilds them in place, keeping
-// an operator's zoom; every plot zooms, pans and exports (LivePlotZoom).
+// an operator's zoom; every plot zooms, pans and exports (LivePlotView).
 class AnalysisPlotsView : public QWidget {
     Q_OBJECT
 public:
@@ -38,7 +38,7 @@ public:
 private:
     struct Shown {
         QwtPlot *plot = nullptr;
-        LivePlotZoom *zoom = nullptr;
+        LivePlotView *zoom = nullptr;
     };
 
     QLabel *caption_;

@@ -1,6 +1,6 @@
 #include "ui/plots/centroid_plot.h"
 #include "ui/plots/environment_plot.h"
-#include "ui/plots/live_plot_zoom.h"
+#include "ui/plots/plot_interaction.h"
 #include "ui/wizard/analysis_plots_view.h"
 #include "ui/wizard/run_pages.h"
 #include "ui/wizard/test_run_workflow.h"
@@ -55,7 +55,7 @@ RunPage::RunPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPage(paren
     centroids_->setObjectName(QStringLiteral("centroidPlot"));
     environment_ = new QwtPlot(this);
     environment_->setObjectName(QStringLiteral("environmentPlot"));
-    environment_zoom_ = new LivePlotZoom(*environment_);
+    environment_zoom_ = new LivePlotView(*environment_);
     analysis_ = new AnalysisPlotsView(this);
     analysis_->setObjectName(QStringLiteral("liveAnalysis"));
     events_ = new QListWidget(this);
@@ -132,7 +132,7 @@ void RunPage::addStep(const StepRecords &step)
     const auto &readings = workflow_.run().environment();
     if (!readings.empty() && !step.environment.empty()) {
         buildEnvironmentPlot(*environment_, readings, workflow_.context().run_options.lab);
-        environment_zoom_->rebuilt();
+        environment_zoom_->update();
     }
 }
 

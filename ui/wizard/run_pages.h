@@ -18,7 +18,7 @@ namespace starbench::ui {
 class AnalysisPlotsView;
 class CentroidPlot;
 class DetectorMapWidget;
-class LivePlotZoom;
+class LivePlotView;
 class TestRunWorkflow;
 
 // 4. The procedure's plan parameters, checked as typed; the dry run (limits, duration,
@@ -63,7 +63,7 @@ private:
     QPushButton *abort_;
     CentroidPlot *centroids_;
     QwtPlot *environment_;
-    LivePlotZoom *environment_zoom_;
+    LivePlotView *environment_zoom_;
     AnalysisPlotsView *analysis_;
     QListWidget *events_;
 };

@@ -267,6 +267,23 @@ private slots:
         const ui::AnalysisSnapshot partial = ui::analyseRecordedSteps(part);
         QVERIFY2(partial.result.hsfe.has_value(), partial.part_problems.empty() ? "" : partial.part_problems[0].c_str());
         QCOMPARE(partial.result.hsfe->routes.size(), std::size_t{4});
+        QVERIFY(partial.result.hsfe->x && partial.result.hsfe->y);
+
+        // The three X routes alone: the X axis is analysed, Y waits for its routes.
+        SessionData x_only;
+        x_only.plan = all.plan;
+        for (const PlanStep &step : all.plan.steps)
+            if (step.part == Procedure::Hsfe && step.route_id <= 3) {
+                x_only.outcomes[step.index] = all.outcomes.at(step.index);
+                x_only.captures[step.index] = all.captures.at(step.index);
+            }
+        const ui::AnalysisSnapshot early = ui::analyseRecordedSteps(x_only);
+        QVERIFY2(early.result.hsfe.has_value(), early.part_problems.empty() ? "" : early.part_problems[0].c_str());
+        QCOMPARE(early.result.hsfe->routes.size(), std::size_t{3});
+        QVERIFY(early.result.hsfe->x.has_value());
+        QVERIFY(!early.result.hsfe->y.has_value());
+        QVERIFY(early.result.options.hsfe.require_both_axes);  // the options shown are the run's
+
         const ui::AnalysisSnapshot everything = ui::analyseRecordedSteps(all);
         QCOMPARE(everything.result.hsfe->routes.size(), run.result()->hsfe->routes.size());
         requireSameFigures(everything.result, *run.result());

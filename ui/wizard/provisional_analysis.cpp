@@ -77,8 +77,13 @@ AnalysisSnapshot analyseRecordedSteps(const SessionData &recorded, const Analysi
         analysePart([&] { analyseTeSinglePart(recorded, options, result); }, snapshot);
     if (planHasPart(plan, Procedure::TeStatic))
         analysePart([&] { analyseTeStaticPart(recorded, options, result); }, snapshot);
-    if (planHasPart(plan, Procedure::Hsfe))
-        analysePart([&] { analyseHsfePart(withCompleteRoutesOnly(recorded), options, result); }, snapshot);
+    if (planHasPart(plan, Procedure::Hsfe)) {
+        // The first routes all run along X: their axis is shown before any Y route is done.
+        AnalysisOptions one_axis_so_far = options;
+        one_axis_so_far.hsfe.require_both_axes = false;
+        analysePart([&] { analyseHsfePart(withCompleteRoutesOnly(recorded), one_axis_so_far, result); }, snapshot);
+        result.options = options;
+    }
     if (planHasPart(plan, Procedure::Lsfe))
         analysePart([&] { analyseLsfePart(recorded, options, result); }, snapshot);
     if (!result.te_single)

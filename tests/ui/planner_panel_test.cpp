@@ -9,6 +9,7 @@
 #include "ui/planner/plan_previewer.h"
 #include "ui/planner/planner_model.h"
 #include "ui/planner/planner_panel.h"
+#include "ui/plots/plot_export.h"
 
 #include <QComboBox>
 #include <QLabel>
@@ -16,6 +17,7 @@
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QtTest>
+#include <qwt_plot_zoomer.h>
 
 using namespace starbench;
 using namespace starbench::ui;
@@ -111,6 +113,26 @@ private slots:
         QCOMPARE(h.total(), 36);
         QCOMPARE(h.x_counts[0] + h.x_counts[h.bins / 3] + h.x_counts[2 * h.bins / 3], 36);
         QCOMPARE(panel.coverageMap().coverage().total(), 0);  // no LSFE in an HSFE plan
+    }
+
+    // The histogram exports its bins (centre, count) and zooms like every plot.
+    void phaseHistogramExportsItsBinsAndZooms()
+    {
+        PlannerPanel panel(instrumentOfSimBench());
+        auto *procedure = panel.findChild<QComboBox *>(QStringLiteral("plannerProcedure"));
+        procedure->setCurrentIndex(procedure->findText(QStringLiteral("hsfe")));
+        panel.findChild<QComboBox *>(QStringLiteral("plannerPhaseRoute"))->setCurrentIndex(1);
+        PhaseHistogramPlot &plot = panel.phaseHistogram();
+        const PhaseHistogram &h = plot.histogram();
+        QVERIFY(h.bins > 0);
+        const QStringList rows = plotDataToCsv(plot).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+        QCOMPARE(rows.size(), 1 + 2 * h.bins);  // x and y, one row per bin
+        int x_total = 0;
+        for (const QString &row : rows)
+            if (row.startsWith(QStringLiteral("x phase,")))
+                x_total += row.section(QLatin1Char(','), 2, 2).toInt();
+        QCOMPARE(x_total, h.total());
+        QVERIFY(plot.canvas()->findChild<QwtPlotZoomer *>(QStringLiteral("plotZoomer")));
     }
 
     void largeLsfePlanIsBuiltOffTheUiThreadAndOnlyTheLatestShown()

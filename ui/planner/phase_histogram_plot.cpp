@@ -1,5 +1,7 @@
 #include "ui/planner/phase_histogram_plot.h"
 
+#include "ui/plots/plot_interaction.h"
+
 #include <QPen>
 #include <qwt_legend.h>
 #include <qwt_plot_histogram.h>
@@ -35,6 +37,7 @@ PhaseHistogramPlot::PhaseHistogramPlot(QWidget *parent) : QwtPlot(parent)
     y_->setPen(QPen(Qt::NoPen));
     y_->attach(this);
     setMinimumHeight(180);
+    view_ = new LivePlotView(*this);
 }
 
 void PhaseHistogramPlot::showHistogram(const PhaseHistogram &histogram)
@@ -48,7 +51,7 @@ void PhaseHistogramPlot::showHistogram(const PhaseHistogram &histogram)
         x_->setSamples(QVector<QwtIntervalSample>());
         y_->setSamples(QVector<QwtIntervalSample>());
     }
-    replot();
+    view_->update();  // keeps an operator's zoom over a new plan
 }
 
 } // namespace starbench::ui

@@ -8,8 +8,10 @@ class QwtPlotHistogram;
 
 namespace starbench::ui {
 
+class LivePlotView;
+
 // The sub-pixel phase histogram: how many planned spot positions fall at each fractional
-// x and y pixel phase.
+// x and y pixel phase. It zooms, pans and exports; a zoom holds over new plans.
 class PhaseHistogramPlot : public QwtPlot {
     Q_OBJECT
 public:
@@ -21,6 +23,7 @@ private:
     PhaseHistogram histogram_;
     QwtPlotHistogram *x_;
     QwtPlotHistogram *y_;
+    LivePlotView *view_;
 };
 
 } // namespace starbench::ui

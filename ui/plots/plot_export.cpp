@@ -8,6 +8,7 @@
 #include <qwt_matrix_raster_data.h>
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
+#include <qwt_plot_histogram.h>
 #include <qwt_plot_renderer.h>
 #include <qwt_plot_spectrocurve.h>
 #include <qwt_plot_spectrogram.h>
@@ -153,6 +154,15 @@ QString plotDataToCsv(const QwtPlot &plot)
                 const QwtVectorFieldSample s = field->sample(static_cast<int>(i));
                 out << series << ',' << number(s.x) << ',' << number(s.y) << ",," << number(s.vx) << ','
                     << number(s.vy) << '\n';
+            }
+            break;
+        }
+        case QwtPlotItem::Rtti_PlotHistogram: {  // x: the bin's centre, y: its count
+            const auto *histogram = static_cast<const QwtPlotHistogram *>(item);
+            for (size_t i = 0; i < histogram->dataSize(); ++i) {
+                const QwtIntervalSample b = histogram->sample(static_cast<int>(i));
+                out << series << ',' << number(0.5 * (b.interval.minValue() + b.interval.maxValue())) << ','
+                    << number(b.value) << ",,,\n";
             }
             break;
         }

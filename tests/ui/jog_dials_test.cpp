@@ -19,6 +19,8 @@
 #include <qwt_dial.h>
 #include <qwt_knob.h>
 
+#include "jog_rig.h"
+
 using namespace starbench;
 
 namespace {
@@ -34,75 +36,62 @@ class JogDialsTest : public QObject {
 private slots:
     void init()
     {
-        app::BenchChoice choice;
-        choice.seed = 6;
-        choice.clock = app::BenchClock::Virtual;
-        bench_ = app::makeBench(choice);
-        log_ = std::make_unique<ui::EventLog>();
-        jog_ = std::make_unique<ui::JogController>(*bench_.turntable, bench_.star_sensor->info(), *log_);
-        panel_ = std::make_unique<ui::JogPanel>(*jog_);
-        panel_->show();
-        QVERIFY(QTest::qWaitForWindowExposed(panel_.get()));
+        rig_ = std::make_unique<JogRig>(6);
+        QVERIFY(QTest::qWaitForWindowExposed(rig_->panel.get()));
     }
-    void cleanup()
-    {
-        panel_.reset();
-        jog_.reset();
-        log_.reset();
-        bench_ = {};
-    }
+    void cleanup() { rig_.reset(); }
 
     void theDialsShowTheTablesPositionAfterAJog()
     {
         auto *rotation = dial("jogDialRotation");
         auto *tilt = dial("jogDialTilt");
         QVERIFY(rotation->isReadOnly());
-        panel_->findChild<QComboBox *>(QStringLiteral("jogStep"))->setCurrentIndex(3); // 1 deg
+        rig_->panel->findChild<QComboBox *>(QStringLiteral("jogStep"))->setCurrentIndex(3); // 1 deg
         click("jogPlusRotation");
         click("jogPlusRotation");
         click("jogMinusTilt");
         QVERIFY(settle());
         waitForPoll();
         // The needle is the readback the controller polled, and that is the table's position.
-        const hal::TurntablePosition polled = jog_->status().position;
+        const hal::TurntablePosition polled = rig_->jog->status().position;
         QVERIFY2(std::abs(rotation->value() - polled.rotation_deg) < kDialResolutionDeg,
                  qPrintable(QStringLiteral("%1 vs %2")
                                 .arg(rotation->value(), 0, 'f', 9)
                                 .arg(polled.rotation_deg, 0, 'f', 9)));
         QVERIFY(std::abs(tilt->value() - polled.tilt_deg) < kDialResolutionDeg);
-        const hal::TurntablePosition table = bench_.turntable->status().position;
+        const hal::TurntablePosition table = rig_->bench.turntable->status().position;
         QVERIFY(std::abs(rotation->value() - table.rotation_deg) < kReadbackTolDeg);
         QVERIFY(std::abs(tilt->value() - table.tilt_deg) < kReadbackTolDeg);
         QVERIFY(std::abs(rotation->value() - 2.0) < kReadbackTolDeg);
         QVERIFY(std::abs(tilt->value() + 1.0) < kReadbackTolDeg);
         // The dial's scale covers both soft limits.
-        QVERIFY(rotation->lowerBound() < jog_->limits().rotation_min_deg);
-        QVERIFY(rotation->upperBound() > jog_->limits().rotation_max_deg);
+        QVERIFY(rotation->lowerBound() < rig_->jog->limits().rotation_min_deg);
+        QVERIFY(rotation->upperBound() > rig_->jog->limits().rotation_max_deg);
     }
 
     void aKnobTargetOutsideTheLimitsIsRefused()
     {
-        auto *knob = panel_->findChild<QwtKnob *>(QStringLiteral("jogKnobRotation"));
-        auto *counter = panel_->findChild<QwtCounter *>(QStringLiteral("jogTargetRotation"));
+        auto *knob = rig_->panel->findChild<QwtKnob *>(QStringLiteral("jogKnobRotation"));
+        auto *counter = rig_->panel->findChild<QwtCounter *>(QStringLiteral("jogTargetRotation"));
         QVERIFY(knob && counter);
-        QVERIFY(knob->upperBound() > jog_->limits().rotation_max_deg);
+        QVERIFY(knob->upperBound() > rig_->jog->limits().rotation_max_deg);
         knob->setValue(36.5);             // as turning it there does
         QCOMPARE(counter->value(), 36.5); // knob and counter are one target
         QVERIFY(counter->styleSheet().contains(QStringLiteral("#c62828")));
         click("jogGoTo");
-        auto *message = panel_->findChild<QLabel *>(QStringLiteral("jogMessage"));
+        auto *message = rig_->panel->findChild<QLabel *>(QStringLiteral("jogMessage"));
         QVERIFY2(message->text().contains(QStringLiteral("outside the soft limits (rotation -30..30°")),
                  qPrintable(message->text()));
-        QCOMPARE(log_->entries().back().level, ui::EventLog::Level::Warning);
-        QVERIFY(!bench_.turntable->status().moving);
+        QCOMPARE(rig_->log->entries().back().level, ui::EventLog::Level::Warning);
+        QVERIFY(!rig_->bench.turntable->status().moving);
         QVERIFY(settle());
-        QVERIFY(std::abs(bench_.turntable->status().position.rotation_deg) < kReadbackTolDeg);
+        QVERIFY(std::abs(rig_->bench.turntable->status().position.rotation_deg) < kReadbackTolDeg);
     }
 
     void aKnobTurnedWithinTheLimitsGoesThere()
     {
-        auto *knob = panel_->findChild<QwtKnob *>(QStringLiteral("jogKnobTilt"));
-        auto *counter = panel_->findChild<QwtCounter *>(QStringLiteral("jogTargetTilt"));
+        auto *knob = rig_->panel->findChild<QwtKnob *>(QStringLiteral("jogKnobTilt"));
+        auto *counter = rig_->panel->findChild<QwtCounter *>(QStringLiteral("jogTargetTilt"));
         // Three notches of the mouse wheel: 0.1 deg each.
         for (int i = 0; i < 3; ++i) {
             const QPointF centre(knob->width() / 2.0, knob->height() / 2.0);
@@ -117,9 +106,9 @@ private slots:
         QCOMPARE(knob->value(), -1.25);
         click("jogGoTo");
         QVERIFY(settle());
-        QVERIFY(std::abs(bench_.turntable->status().position.tilt_deg + 1.25) < kReadbackTolDeg);
+        QVERIFY(std::abs(rig_->bench.turntable->status().position.tilt_deg + 1.25) < kReadbackTolDeg);
         waitForPoll();
-        QVERIFY(std::abs(dial("jogDialTilt")->value() - jog_->status().position.tilt_deg) <
+        QVERIFY(std::abs(dial("jogDialTilt")->value() - rig_->jog->status().position.tilt_deg) <
                 kDialResolutionDeg);
         QVERIFY(std::abs(dial("jogDialTilt")->value() + 1.25) < kReadbackTolDeg);
     }
@@ -127,35 +116,32 @@ private slots:
 private:
     QwtDial *dial(const char *name)
     {
-        auto *found = panel_->findChild<QwtDial *>(QString::fromLatin1(name));
+        auto *found = rig_->panel->findChild<QwtDial *>(QString::fromLatin1(name));
         if (!found)
             qFatal("no dial %s", name);
         return found;
     }
     void click(const char *name)
     {
-        auto *button = panel_->findChild<QPushButton *>(QString::fromLatin1(name));
+        auto *button = rig_->panel->findChild<QPushButton *>(QString::fromLatin1(name));
         QVERIFY2(button, name);
         QTest::mouseClick(button, Qt::LeftButton);
     }
     // The controller polls the table at 20 Hz; the dials show each poll.
     void waitForPoll()
     {
-        QSignalSpy polled(jog_.get(), &ui::JogController::statusChanged);
+        QSignalSpy polled(rig_->jog.get(), &ui::JogController::statusChanged);
         QVERIFY(polled.wait(2000));
     }
     // Lets the virtual clock run to the end of the move and the ringing after it.
     bool settle()
     {
-        const bool stopped = bench_.turntable->waitUntilStopped(std::chrono::seconds(30));
-        bench_.clock->sleepFor(0.5);
+        const bool stopped = rig_->bench.turntable->waitUntilStopped(std::chrono::seconds(30));
+        rig_->bench.clock->sleepFor(0.5);
         return stopped;
     }
 
-    hal::Bench bench_;
-    std::unique_ptr<ui::EventLog> log_;
-    std::unique_ptr<ui::JogController> jog_;
-    std::unique_ptr<ui::JogPanel> panel_;
+    std::unique_ptr<JogRig> rig_;
 };
 
 QTEST_MAIN(JogDialsTest)

@@ -16,6 +16,8 @@
 #include <QtTest>
 #include <qwt_wheel.h>
 
+#include "jog_rig.h"
+
 using namespace starbench;
 
 namespace {
@@ -28,34 +30,21 @@ class JogPanelTest : public QObject {
 private slots:
     void init()
     {
-        app::BenchChoice choice;
-        choice.seed = 5;
-        choice.clock = app::BenchClock::Virtual;
-        bench_ = app::makeBench(choice);
-        log_ = std::make_unique<ui::EventLog>();
-        jog_ = std::make_unique<ui::JogController>(*bench_.turntable, bench_.star_sensor->info(), *log_);
-        panel_ = std::make_unique<ui::JogPanel>(*jog_);
-        panel_->show();
-        QVERIFY(QTest::qWaitForWindowExposed(panel_.get()));
-        panel_->activateWindow();
-        QVERIFY(QTest::qWaitForWindowActive(panel_.get()));
+        rig_ = std::make_unique<JogRig>(5);
+        QVERIFY(QTest::qWaitForWindowExposed(rig_->panel.get()));
+        rig_->panel->activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(rig_->panel.get()));
     }
-    void cleanup()
-    {
-        panel_.reset();
-        jog_.reset();
-        log_.reset();
-        bench_ = {};
-    }
+    void cleanup() { rig_.reset(); }
 
     void stepPresetsAreTheMethodsSteps()
     {
-        const auto &steps = jog_->steps();
+        const auto &steps = rig_->jog->steps();
         QCOMPARE(steps.size(), qsizetype(4));
         // 20 deg / 2048 px: 35.156" per pixel; the micro-step is a third of it.
-        QVERIFY(std::abs(jog_->pixelAngleArcsec() - 20.0 * 3600.0 / 2048.0) < 1e-9);
-        QVERIFY(std::abs(steps[0].step_deg * 3600.0 - jog_->pixelAngleArcsec() / 3.0) < 1e-9);
-        QVERIFY(std::abs(steps[1].step_deg * 3600.0 - jog_->pixelAngleArcsec()) < 1e-9);
+        QVERIFY(std::abs(rig_->jog->pixelAngleArcsec() - 20.0 * 3600.0 / 2048.0) < 1e-9);
+        QVERIFY(std::abs(steps[0].step_deg * 3600.0 - rig_->jog->pixelAngleArcsec() / 3.0) < 1e-9);
+        QVERIFY(std::abs(steps[1].step_deg * 3600.0 - rig_->jog->pixelAngleArcsec()) < 1e-9);
         QCOMPARE(steps[2].step_deg, 0.1);
         QCOMPARE(steps[3].step_deg, 1.0);
     }
@@ -75,9 +64,9 @@ private slots:
         chooseStep(0);  // micro-step, 11.7"
         click("jogPlusRotation");
         QVERIFY(settle());
-        QVERIFY(std::abs(position().rotation_deg - (0.1 + jog_->stepDeg())) < kReadbackTolDeg);
+        QVERIFY(std::abs(position().rotation_deg - (0.1 + rig_->jog->stepDeg())) < kReadbackTolDeg);
         // The readout shows the new position in degrees and arcseconds.
-        auto *readout = panel_->findChild<QLabel *>(QStringLiteral("jogPositionRotation"));
+        auto *readout = rig_->panel->findChild<QLabel *>(QStringLiteral("jogPositionRotation"));
         auto shown_deg = [readout] { return readout->text().section(QChar(0x00B0), 0, 0).trimmed().toDouble(); };
         QTRY_VERIFY(std::abs(shown_deg() - position().rotation_deg) < kReadbackTolDeg);
         QVERIFY(readout->text().contains(QStringLiteral("\"")));
@@ -86,7 +75,7 @@ private slots:
     void theWheelJogsOneStepPerNotch()
     {
         chooseStep(3);  // 1 deg
-        auto *wheel = panel_->findChild<QwtWheel *>(QStringLiteral("jogWheelRotation"));
+        auto *wheel = rig_->panel->findChild<QwtWheel *>(QStringLiteral("jogWheelRotation"));
         QVERIFY(wheel);
         turn(wheel, +1);
         QVERIFY(settle());
@@ -101,24 +90,24 @@ private slots:
     {
         chooseStep(2);
         for (Qt::Key key : {Qt::Key_Left, Qt::Key_Right, Qt::Key_Up, Qt::Key_Down})
-            QTest::keyClick(panel_.get(), key);
+            QTest::keyClick(rig_->panel.get(), key);
         // A wheel never takes the focus, and swallows a key sent to it all the same.
-        auto *wheel = panel_->findChild<QwtWheel *>(QStringLiteral("jogWheelTilt"));
+        auto *wheel = rig_->panel->findChild<QwtWheel *>(QStringLiteral("jogWheelTilt"));
         QCOMPARE(wheel->focusPolicy(), Qt::NoFocus);
         QTest::keyClick(wheel, Qt::Key_Right);
-        QVERIFY(!bench_.turntable->status().moving);
+        QVERIFY(!rig_->bench.turntable->status().moving);
         QVERIFY(settle());
         QVERIFY(std::abs(position().rotation_deg) < kReadbackTolDeg);
         QVERIFY(std::abs(position().tilt_deg) < kReadbackTolDeg);
 
-        QTest::keyClick(panel_.get(), Qt::Key_Right, Qt::ControlModifier);
-        QTest::keyClick(panel_.get(), Qt::Key_Down, Qt::ControlModifier);
+        QTest::keyClick(rig_->panel.get(), Qt::Key_Right, Qt::ControlModifier);
+        QTest::keyClick(rig_->panel.get(), Qt::Key_Down, Qt::ControlModifier);
         QVERIFY(settle());
         QVERIFY(std::abs(position().rotation_deg - 0.1) < kReadbackTolDeg);
         QVERIFY(std::abs(position().tilt_deg - 0.1) < kReadbackTolDeg);
-        QTest::keyClick(panel_.get(), Qt::Key_Up, Qt::ControlModifier);
-        QTest::keyClick(panel_.get(), Qt::Key_Left, Qt::ControlModifier);
-        QTest::keyClick(panel_.get(), Qt::Key_Left, Qt::ControlModifier);
+        QTest::keyClick(rig_->panel.get(), Qt::Key_Up, Qt::ControlModifier);
+        QTest::keyClick(rig_->panel.get(), Qt::Key_Left, Qt::ControlModifier);
+        QTest::keyClick(rig_->panel.get(), Qt::Key_Left, Qt::ControlModifier);
         QVERIFY(settle());
         QVERIFY(std::abs(position().rotation_deg + 0.1) < kReadbackTolDeg);
         QVERIFY(std::abs(position().tilt_deg) < kReadbackTolDeg);
@@ -126,12 +115,12 @@ private slots:
 
     void emergencyStopHaltsALongMoveMidWay()
     {
-        QVERIFY(jog_->moveTo({10.0, 0.0}));
+        QVERIFY(rig_->jog->moveTo({10.0, 0.0}));
         // 10 deg at 10 deg/s takes over a second: let 0.4 s pass, then stop it.
-        QVERIFY(!bench_.turntable->waitUntilStopped(std::chrono::milliseconds(400)));
-        QVERIFY(bench_.turntable->status().moving);
+        QVERIFY(!rig_->bench.turntable->waitUntilStopped(std::chrono::milliseconds(400)));
+        QVERIFY(rig_->bench.turntable->status().moving);
         click("jogEmergencyStop");
-        const hal::TurntableStatus halted = bench_.turntable->status();
+        const hal::TurntableStatus halted = rig_->bench.turntable->status();
         QVERIFY(!halted.moving);
         QVERIFY(halted.faulted);
         QVERIFY2(halted.position.rotation_deg > 0.5 && halted.position.rotation_deg < 9.5,
@@ -139,22 +128,22 @@ private slots:
         QVERIFY(settle());
         // Held where it halted, give or take the ringing of the abrupt stop (2" amplitude).
         QVERIFY(std::abs(position().rotation_deg - halted.position.rotation_deg) < 1e-3);
-        auto *state = panel_->findChild<QLabel *>(QStringLiteral("jogState"));
+        auto *state = rig_->panel->findChild<QLabel *>(QStringLiteral("jogState"));
         QTRY_VERIFY(state->text().contains(QStringLiteral("FAULT")));
         QVERIFY(state->styleSheet().contains(QStringLiteral("#c62828")));
         // Latched until cleared: a jog is refused, then works after "Clear fault".
-        QVERIFY(!jog_->jog(hal::TurntableAxis::Rotation, +1));
+        QVERIFY(!rig_->jog->jog(hal::TurntableAxis::Rotation, +1));
         click("jogClearFault");
-        QVERIFY(jog_->jog(hal::TurntableAxis::Rotation, +1));
+        QVERIFY(rig_->jog->jog(hal::TurntableAxis::Rotation, +1));
     }
 
     void stopAlsoEndsAMoveShortOfItsTarget()
     {
-        QVERIFY(jog_->moveTo({0.0, -10.0}));
-        QVERIFY(!bench_.turntable->waitUntilStopped(std::chrono::milliseconds(400)));
+        QVERIFY(rig_->jog->moveTo({0.0, -10.0}));
+        QVERIFY(!rig_->bench.turntable->waitUntilStopped(std::chrono::milliseconds(400)));
         click("jogStop");
         QVERIFY(settle());
-        const hal::TurntableStatus status = bench_.turntable->status();
+        const hal::TurntableStatus status = rig_->bench.turntable->status();
         QVERIFY(!status.faulted);
         QVERIFY2(status.position.tilt_deg < -0.5 && status.position.tilt_deg > -9.5,
                  qPrintable(QString::number(status.position.tilt_deg)));
@@ -162,26 +151,26 @@ private slots:
 
     void aTargetOutsideTheLimitsIsRefusedAndNothingMoves()
     {
-        auto *message = panel_->findChild<QLabel *>(QStringLiteral("jogMessage"));
-        QVERIFY(!jog_->moveTo({45.0, 0.0}));
+        auto *message = rig_->panel->findChild<QLabel *>(QStringLiteral("jogMessage"));
+        QVERIFY(!rig_->jog->moveTo({45.0, 0.0}));
         QVERIFY2(message->text().contains(QStringLiteral("outside the soft limits")), qPrintable(message->text()));
-        QVERIFY(!jog_->moveTo({0.0, -30.5}));
-        QVERIFY(!bench_.turntable->status().moving);
+        QVERIFY(!rig_->jog->moveTo({0.0, -30.5}));
+        QVERIFY(!rig_->bench.turntable->status().moving);
         QVERIFY(settle());
         QVERIFY(std::abs(position().rotation_deg) < kReadbackTolDeg);
         QVERIFY(std::abs(position().tilt_deg) < kReadbackTolDeg);
-        QCOMPARE(log_->entries().back().level, ui::EventLog::Level::Warning);
+        QCOMPARE(rig_->log->entries().back().level, ui::EventLog::Level::Warning);
         // A star placement off the detector is refused the same way.
-        QVERIFY(!jog_->starOnPixel(QPointF(-5.0, 100.0)));
+        QVERIFY(!rig_->jog->starOnPixel(QPointF(-5.0, 100.0)));
         QVERIFY(message->text().contains(QStringLiteral("not on the")));
-        QVERIFY(!jog_->starOnChosenPixel());  // nothing chosen yet
+        QVERIFY(!rig_->jog->starOnChosenPixel());  // nothing chosen yet
     }
 
     void theLimitIndicatorTurnsRedOnASoftLimit()
     {
-        auto *limit = panel_->findChild<QLabel *>(QStringLiteral("jogLimit"));
+        auto *limit = rig_->panel->findChild<QLabel *>(QStringLiteral("jogLimit"));
         QTRY_VERIFY(limit->text().contains(QStringLiteral("clear")));
-        QVERIFY(jog_->moveTo({30.0, 0.0}));
+        QVERIFY(rig_->jog->moveTo({30.0, 0.0}));
         QVERIFY(settle());
         QTRY_VERIFY(limit->text().contains(QStringLiteral("rotation max")));
         QVERIFY(limit->styleSheet().contains(QStringLiteral("#c62828")));
@@ -190,12 +179,12 @@ private slots:
 private:
     void chooseStep(int index)
     {
-        panel_->findChild<QComboBox *>(QStringLiteral("jogStep"))->setCurrentIndex(index);
-        QCOMPARE(jog_->stepIndex(), index);
+        rig_->panel->findChild<QComboBox *>(QStringLiteral("jogStep"))->setCurrentIndex(index);
+        QCOMPARE(rig_->jog->stepIndex(), index);
     }
     void click(const char *name)
     {
-        auto *button = panel_->findChild<QPushButton *>(QString::fromLatin1(name));
+        auto *button = rig_->panel->findChild<QPushButton *>(QString::fromLatin1(name));
         QVERIFY2(button, name);
         QVERIFY2(button->isVisible(), name);
         QTest::mouseClick(button, Qt::LeftButton);
@@ -211,16 +200,13 @@ private:
     // Lets the virtual clock run to the end of the move and the ringing after it.
     bool settle()
     {
-        const bool stopped = bench_.turntable->waitUntilStopped(std::chrono::seconds(30));
-        bench_.clock->sleepFor(0.5);
+        const bool stopped = rig_->bench.turntable->waitUntilStopped(std::chrono::seconds(30));
+        rig_->bench.clock->sleepFor(0.5);
         return stopped;
     }
-    hal::TurntablePosition position() const { return bench_.turntable->status().position; }
+    hal::TurntablePosition position() const { return rig_->bench.turntable->status().position; }
 
-    hal::Bench bench_;
-    std::unique_ptr<ui::EventLog> log_;
-    std::unique_ptr<ui::JogController> jog_;
-    std::unique_ptr<ui::JogPanel> panel_;
+    std::unique_ptr<JogRig> rig_;
 };
 
 QTEST_MAIN(JogPanelTest)

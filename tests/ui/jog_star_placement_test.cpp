@@ -14,6 +14,8 @@
 #include <QSignalSpy>
 #include <QtTest>
 
+#include "jog_rig.h"
+
 using namespace starbench;
 
 class JogStarPlacementTest : public QObject {
@@ -22,38 +24,25 @@ class JogStarPlacementTest : public QObject {
 private slots:
     void init()
     {
-        app::BenchChoice choice;
-        choice.seed = 11;
-        choice.clock = app::BenchClock::Virtual;
-        bench_ = app::makeBench(choice);
-        log_ = std::make_unique<ui::EventLog>();
-        jog_ = std::make_unique<ui::JogController>(*bench_.turntable, bench_.star_sensor->info(), *log_);
-        panel_ = std::make_unique<ui::JogPanel>(*jog_);
-        panel_->show();
-        QVERIFY(QTest::qWaitForWindowExposed(panel_.get()));
-        options_.saturation_adu = bench_.star_sensor->info().saturation_adu;
+        rig_ = std::make_unique<JogRig>(11);
+        QVERIFY(QTest::qWaitForWindowExposed(rig_->panel.get()));
+        options_.saturation_adu = rig_->bench.star_sensor->info().saturation_adu;
     }
-    void cleanup()
-    {
-        panel_.reset();
-        jog_.reset();
-        log_.reset();
-        bench_ = {};
-    }
+    void cleanup() { rig_.reset(); }
 
     void starGoesOnThePrincipalPoint()
     {
         // Start well away from it.
-        QVERIFY(jog_->moveTo({1.3, -0.8}));
+        QVERIFY(rig_->jog->moveTo({1.3, -0.8}));
         settle();
         const ui::LiveFrame away = capture();
         QVERIFY(away.spot.has_value());
         QVERIFY(std::abs(away.spot->x_px - 1023.5) > 100.0);
 
-        const auto principal = jog_->principalPointPx();
+        const auto principal = rig_->jog->principalPointPx();
         QVERIFY(principal.has_value());
         QCOMPARE(*principal, QPointF(1023.5, 1023.5));
-        QTest::mouseClick(panel_->findChild<QPushButton *>(QStringLiteral("jogStarOnPrincipal")), Qt::LeftButton);
+        QTest::mouseClick(rig_->panel->findChild<QPushButton *>(QStringLiteral("jogStarOnPrincipal")), Qt::LeftButton);
         settle();
         const ui::LiveFrame there = capture();
         QVERIFY(there.spot.has_value());
@@ -67,7 +56,7 @@ private slots:
         view.resize(900, 600);
         view.show();
         QVERIFY(QTest::qWaitForWindowExposed(&view));
-        connect(&view, &ui::LiveViewWidget::pixelClicked, jog_.get(), &ui::JogController::setChosenPixel);
+        connect(&view, &ui::LiveViewWidget::pixelClicked, rig_->jog.get(), &ui::JogController::setChosenPixel);
         QSignalSpy clicked(&view, &ui::LiveViewWidget::pixelClicked);
         const ui::LiveFrame first = capture();
         view.showFrame(first);
@@ -82,9 +71,9 @@ private slots:
         // The click lands within one widget pixel, a few detector pixels at this zoom.
         QVERIFY2(std::abs(chosen.x() - 1500.0) < 4.0 && std::abs(chosen.y() - 600.0) < 4.0,
                  qPrintable(QStringLiteral("(%1, %2)").arg(chosen.x()).arg(chosen.y())));
-        QVERIFY(jog_->chosenPixel().has_value());
+        QVERIFY(rig_->jog->chosenPixel().has_value());
 
-        QTest::mouseClick(panel_->findChild<QPushButton *>(QStringLiteral("jogStarOnPixel")), Qt::LeftButton);
+        QTest::mouseClick(rig_->panel->findChild<QPushButton *>(QStringLiteral("jogStarOnPixel")), Qt::LeftButton);
         settle();
         const ui::LiveFrame there = capture();
         QVERIFY(there.spot.has_value());
@@ -96,15 +85,12 @@ private slots:
 private:
     void settle()
     {
-        QVERIFY(bench_.turntable->waitUntilStopped(std::chrono::seconds(30)));
-        bench_.clock->sleepFor(0.5);
+        QVERIFY(rig_->bench.turntable->waitUntilStopped(std::chrono::seconds(30)));
+        rig_->bench.clock->sleepFor(0.5);
     }
-    ui::LiveFrame capture() { return ui::processFrame(bench_.star_sensor->captureFull(), options_); }
+    ui::LiveFrame capture() { return ui::processFrame(rig_->bench.star_sensor->captureFull(), options_); }
 
-    hal::Bench bench_;
-    std::unique_ptr<ui::EventLog> log_;
-    std::unique_ptr<ui::JogController> jog_;
-    std::unique_ptr<ui::JogPanel> panel_;
+    std::unique_ptr<JogRig> rig_;
     ui::LiveOptions options_;
 };
 

@@ -3,6 +3,8 @@
 // process, and clicking through a wizard's pages.
 #pragma once
 
+#include "../support/starbench_process.h"
+
 #include "app/cli/bench_options.h"
 #include "app/cli/session_header.h"
 #include "app/composition_root.h"
@@ -16,7 +18,6 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
-#include <QProcess>
 #include <QPushButton>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -51,22 +52,8 @@ struct Bench {
     }
 };
 
-struct Outcome {
-    int exit_code = -1;
-    QString out;
-    QString err;
-};
-
-inline Outcome runStarbench(const QStringList &args, int timeout_ms = 60000)
-{
-    QProcess p;
-    p.start(QStringLiteral(STARBENCH_EXECUTABLE), args);
-    if (!p.waitForFinished(timeout_ms))
-        p.kill();
-    p.waitForFinished();
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
-            QString::fromUtf8(p.readAllStandardError())};
-}
+using Outcome = starbench::testing_support::StarbenchOutcome;
+using starbench::testing_support::runStarbench;
 
 inline QAbstractButton *button(QWizard &wizard, QWizard::WizardButton which)
 {

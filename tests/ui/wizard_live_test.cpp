@@ -173,28 +173,21 @@ private slots:
     {
         Bench bench(23);
         std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::Lsfe, *bench.context));
-        // Long enough that a slice of the run between two pauses cannot finish it.
-        startRun(*wizard, {{QStringLiteral("lsfe.positions"), QStringLiteral("400")},
+        // A hold point stops the run at a known step, however fast the virtual clock runs.
+        constexpr int kPoints = 400;
+        constexpr int kHold = 40;
+        wizard->workflow().run().pauseAfterSteps(kHold);
+        startRun(*wizard, {{QStringLiteral("lsfe.positions"), QString::number(kPoints)},
                            {QStringLiteral("lsfe.captures"), QStringLiteral("3")}});
         if (QTest::currentTestFailed())
             return;
         ui::WizardRun &run = wizard->workflow().run();
         ui::ProvisionalAnalysis &provisional = run.provisional();
-        // On the virtual clock the run is fast: it goes on in short slices between pauses
-        // until a quarter of the plan is in.
-        auto *pause = child<QPushButton>(*wizard, QStringLiteral("pauseButton"));
         auto *resume = child<QPushButton>(*wizard, QStringLiteral("resumeButton"));
-        QTest::mouseClick(pause, Qt::LeftButton);
         QTRY_VERIFY_WITH_TIMEOUT(run.isPaused(), 10000);
-        while (provisional.stepsRecorded() < 30 && !run.hasEnded()) {
-            QTest::mouseClick(resume, Qt::LeftButton);
-            QTest::qWait(20);
-            QTest::mouseClick(pause, Qt::LeftButton);
-            QTRY_VERIFY_WITH_TIMEOUT(run.isPaused() || run.hasEnded(), 10000);
-        }
-        QVERIFY(run.isPaused());
+        QTRY_COMPARE(provisional.stepsRecorded(), kHold);  // the queued steps are all in
         const int recorded = provisional.stepsRecorded();
-        QVERIFY(recorded < 400);
+        QVERIFY(recorded < kPoints);
         // At most one interval later the newest steps are in.
         QTRY_VERIFY_WITH_TIMEOUT(provisional.latest() && provisional.latest()->steps_recorded == recorded
                                      && !provisional.isAnalysing(), 10000);
@@ -209,7 +202,8 @@ private slots:
               done, snapshot.compute_ms, live->lastRebuildMs());
         QCOMPARE(pointCount<QwtPlotSpectroCurve>(live->plot(QStringLiteral("lsfe-residual"))), done);
         QCOMPARE(pointCount<QwtPlotVectorField>(live->plot(QStringLiteral("lsfe-vectors"))), done);
-        QVERIFY2(live->caption().contains(QStringLiteral("so far, %1 of 400 steps").arg(recorded)), qPrintable(live->caption()));
+        QVERIFY2(live->caption().contains(QStringLiteral("so far, %1 of %2 steps").arg(recorded).arg(kPoints)),
+                 qPrintable(live->caption()));
         // Every plot of the run page zooms, pans and exports.
         QVERIFY(hasZoomer(child<QwtPlot>(*wizard, QStringLiteral("centroidPlot"))));
         QVERIFY(hasZoomer(child<QwtPlot>(*wizard, QStringLiteral("environmentPlot"))));
@@ -226,16 +220,17 @@ private slots:
         zoomer->zoom(0);
         QCOMPARE(residual->axisScaleDiv(QwtAxis::XBottom).range(), full_width);
 
-        // Aborted (after a few more steps): there is no final result, the provisional plots stay.
+        // Aborted after a few more steps: there is no final result, the provisional plots stay.
+        run.pauseAfterSteps(kHold + 15);
         QTest::mouseClick(resume, Qt::LeftButton);
-        QTest::qWait(20);
+        QTRY_VERIFY_WITH_TIMEOUT(run.isPaused() && provisional.stepsRecorded() == kHold + 15, 10000);
         QTest::mouseClick(child<QPushButton>(*wizard, QStringLiteral("abortButton")), Qt::LeftButton);
         QTRY_VERIFY_WITH_TIMEOUT(run.hasEnded(), 20000);
         QVERIFY(!run.finalSnapshot());
         // One last provisional analysis takes in every step recorded before the abort.
         QTRY_VERIFY_WITH_TIMEOUT(!provisional.isAnalysing() && provisional.latest()->steps_recorded == provisional.stepsRecorded(),
                                  10000);
-        QVERIFY(live->caption().contains(QStringLiteral("so far, %1 of 400 steps").arg(provisional.stepsRecorded())));
+        QVERIFY(live->caption().contains(QStringLiteral("so far, %1 of %2 steps").arg(provisional.stepsRecorded()).arg(kPoints)));
     }
 
     // HSFE is analysed over complete routes only: with the first routes and part of the

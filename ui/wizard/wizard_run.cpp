@@ -57,7 +57,10 @@ void WizardRun::start(const Plan &plan, const SessionIdentity &identity, const Q
             emit progressChanged(p);
         }, Qt::QueuedConnection);
     };
+    steps_committed_ = 0;
     observer.step_committed = [this](const StepRecords &step) {
+        if (++steps_committed_ == pause_after_steps_.load())
+            background_->control().requestPause();  // before the next step's checkpoint
         QMetaObject::invokeMethod(this, [this, step] {
             environment_.insert(environment_.end(), step.environment.begin(), step.environment.end());
             provisional_.addStep(step);

@@ -11,6 +11,7 @@
 #include <QObject>
 #include <QStringList>
 #include <QTimer>
+#include <atomic>
 #include <memory>
 #include <optional>
 
@@ -47,6 +48,10 @@ public:
     void pause();
     void resume();
     void abort();
+    // A hold point: the run pauses once `committed_steps` steps in all are committed
+    // (checked on the run's thread, so exactly there). Before or during the run; <= 0:
+    // none.
+    void pauseAfterSteps(int committed_steps) { pause_after_steps_ = committed_steps; }
     // Requests an abort and blocks until the run's thread has stopped the table and ended.
     void abortAndWait();
 
@@ -97,6 +102,8 @@ private:
     std::unique_ptr<Runner> runner_;
     std::unique_ptr<BackgroundRun> background_;
     QTimer poll_;
+    std::atomic<int> pause_after_steps_{0};
+    std::atomic<int> steps_committed_{0};  // counted on the run's thread
     ProvisionalAnalysis provisional_;
     QFutureWatcher<ClosingAnalysis> closing_;
     std::shared_ptr<const AnalysisSnapshot> final_snapshot_;

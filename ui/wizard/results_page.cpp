@@ -3,11 +3,13 @@
 #include "ui/wizard/run_pages.h"
 #include "ui/wizard/test_run_workflow.h"
 
+#include <QApplication>
 #include <QFileDialog>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
+#include <QScopeGuard>
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -111,6 +113,10 @@ void ResultsPage::report()
                                                       tr("Report (*.pdf *.html)"));
     if (path.isEmpty())
         return;
+    // The report's plots are drawn by widgets, so it is written here on the UI thread
+    // (a few tenths of a second): the cursor says so meanwhile.
+    QApplication::setOverrideCursor(Qt::BusyCursor);
+    const auto restore = qScopeGuard([] { QApplication::restoreOverrideCursor(); });
     try {
         workflow_.run().writeReport(path, {});
         status_->setText(tr("Report written: %1").arg(path));

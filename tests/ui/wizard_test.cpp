@@ -133,6 +133,27 @@ class WizardTest : public QObject {
         }
     }
 
+    // A te-single run of 40 x 40 started and paused with the Pause button. The run also
+    // holds at step 5 at the latest, so that an optimised build on the virtual clock
+    // cannot finish it before the click arrives.
+    static void startPausedTeSingleRun(ui::TestWizard &wizard, const QString &serial)
+    {
+        toParameters(wizard, serial);
+        if (QTest::currentTestFailed())
+            return;
+        setParameters(wizard, {{QStringLiteral("te_single.positions"), QStringLiteral("40")},
+                               {QStringLiteral("te_single.captures"), QStringLiteral("40")}});
+        ui::WizardRun &run = wizard.workflow().run();
+        run.pauseAfterSteps(5);
+        QTest::mouseClick(button(wizard, QWizard::CommitButton), Qt::LeftButton);
+        QVERIFY(run.isStarted());
+        auto *pause = child<QPushButton>(wizard, QStringLiteral("pauseButton"));
+        QVERIFY(pause->isEnabled());
+        QTest::mouseClick(pause, Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(run.isPaused(), 10000);
+        QVERIFY(!run.hasEnded());
+    }
+
 private slots:
     void teStaticWizardMatchesCommandLine() { wizardMatchesCommandLine(Procedure::TeStatic, 11, kTeStatic); }
     void hsfeWizardMatchesCommandLine() { wizardMatchesCommandLine(Procedure::Hsfe, 12, kHsfe); }
@@ -259,18 +280,10 @@ private slots:
     {
         Bench bench(18);
         std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::TeSingle, *bench.context));
-        toParameters(*wizard, QStringLiteral("SN-3"));
+        startPausedTeSingleRun(*wizard, QStringLiteral("SN-3"));
         if (QTest::currentTestFailed())
             return;
-        setParameters(*wizard, {{QStringLiteral("te_single.positions"), QStringLiteral("40")},
-                                {QStringLiteral("te_single.captures"), QStringLiteral("40")}});
-        QTest::mouseClick(button(*wizard, QWizard::CommitButton), Qt::LeftButton);
         ui::WizardRun &run = wizard->workflow().run();
-        QVERIFY(run.isRunning());
-        auto *pause = child<QPushButton>(*wizard, QStringLiteral("pauseButton"));
-        QVERIFY(pause->isEnabled());
-        QTest::mouseClick(pause, Qt::LeftButton);
-        QTRY_VERIFY_WITH_TIMEOUT(run.isPaused(), 10000);
         auto *resume = child<QPushButton>(*wizard, QStringLiteral("resumeButton"));
         QVERIFY(resume->isEnabled());
         // Resumed and aborted in one turn of the event loop: on the virtual clock an
@@ -304,17 +317,10 @@ private slots:
     {
         Bench bench(19);
         std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::TeSingle, *bench.context));
-        toParameters(*wizard, QStringLiteral("SN-4"));
+        startPausedTeSingleRun(*wizard, QStringLiteral("SN-4"));
         if (QTest::currentTestFailed())
             return;
-        setParameters(*wizard, {{QStringLiteral("te_single.positions"), QStringLiteral("40")},
-                                {QStringLiteral("te_single.captures"), QStringLiteral("40")}});
-        QTest::mouseClick(button(*wizard, QWizard::CommitButton), Qt::LeftButton);
         ui::WizardRun &run = wizard->workflow().run();
-        auto *pause = child<QPushButton>(*wizard, QStringLiteral("pauseButton"));
-        QVERIFY(pause->isEnabled());
-        QTest::mouseClick(pause, Qt::LeftButton);
-        QTRY_VERIFY_WITH_TIMEOUT(run.isPaused(), 10000);
         answerNextMessageBox(QMessageBox::No);
         wizard->close();
         QVERIFY(wizard->isVisible());

@@ -23,6 +23,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "workstation_rig.h"
+
 using namespace starbench;
 
 namespace {
@@ -48,24 +50,15 @@ private slots:
     void init()
     {
         ui::installWorkstationLanguage(*QCoreApplication::instance(), QStringLiteral("en"));
-        app::BenchChoice choice;
-        choice.seed = 5;
-        choice.clock = app::BenchClock::RealTime;
-        bench_ = app::makeBench(choice);
-        wizards_ = std::make_unique<ui::WizardContext>(bench_);
-        wizards_->instrument = app::planInstrumentOf(bench_);
-        wizards_->sessions_folder = folder_.path();
-        settings_ = std::make_unique<ui::WorkstationSettings>(folder_.filePath(QStringLiteral("settings.ini")),
-                                                              QSettings::IniFormat);
-        shell_ = std::make_unique<ui::WorkstationShell>(bench_, *wizards_, *settings_, QStringList{QStringLiteral("default")});
+        rig_ = std::make_unique<WorkstationRig>(5);
+        shell_ = std::make_unique<ui::WorkstationShell>(rig_->bench, *rig_->wizards, *rig_->settings, QStringList{QStringLiteral("default")});
         shell_->show();
         QVERIFY(QTest::qWaitForWindowExposed(&shell_->window()));
     }
     void cleanup()
     {
         shell_.reset();
-        settings_.reset();
-        wizards_.reset();
+        rig_.reset();
         ui::installWorkstationLanguage(*QCoreApplication::instance(), QStringLiteral("en"));
     }
 
@@ -111,7 +104,7 @@ private slots:
         shell_->window().openSettings();
         QTRY_COMPARE(rebuilt.count(), 1);
         QCOMPARE(rebuilt.first().at(1).toString(), QStringLiteral("zh_CN"));
-        QCOMPARE(settings_->values().language, QStringLiteral("zh_CN"));
+        QCOMPARE(rig_->settings->values().language, QStringLiteral("zh_CN"));
         QVERIFY(hasChinese(firstMenuTitle(shell_->window())));
     }
 
@@ -146,10 +139,7 @@ private slots:
     }
 
 private:
-    QTemporaryDir folder_;
-    hal::Bench bench_;
-    std::unique_ptr<ui::WizardContext> wizards_;
-    std::unique_ptr<ui::WorkstationSettings> settings_;
+    std::unique_ptr<WorkstationRig> rig_;
     std::unique_ptr<ui::WorkstationShell> shell_;
 };
 

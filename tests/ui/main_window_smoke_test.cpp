@@ -25,6 +25,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "workstation_rig.h"
+
 using namespace starbench;
 
 class MainWindowSmokeTest : public QObject {
@@ -33,24 +35,15 @@ class MainWindowSmokeTest : public QObject {
 private slots:
     void init()
     {
-        app::BenchChoice choice;
-        choice.seed = 3;
-        choice.clock = app::BenchClock::RealTime;
-        bench_ = app::makeBench(choice);
-        wizards_ = std::make_unique<ui::WizardContext>(bench_);
-        wizards_->instrument = app::planInstrumentOf(bench_);
-        wizards_->sessions_folder = folder_.path();
-        settings_ = std::make_unique<ui::WorkstationSettings>(folder_.filePath(QStringLiteral("settings.ini")),
-                                                              QSettings::IniFormat);
-        window_ = std::make_unique<ui::MainWindow>(bench_, *wizards_, *settings_);
+        rig_ = std::make_unique<WorkstationRig>(3);
+        window_ = std::make_unique<ui::MainWindow>(rig_->bench, *rig_->wizards, *rig_->settings);
         window_->show();
         QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
     }
     void cleanup()
     {
         window_.reset();  // may already be gone
-        settings_.reset();
-        wizards_.reset();
+        rig_.reset();
     }
 
     void theTestMenuOffersEveryProcedureAndAWizardRestsTheLiveView()
@@ -89,10 +82,10 @@ private slots:
 
     void closingKeepsTheLayoutInTheSettings()
     {
-        QVERIFY(settings_->windowState().isEmpty());
+        QVERIFY(rig_->settings->windowState().isEmpty());
         QVERIFY(window_->close());
-        QVERIFY(!settings_->windowState().isEmpty());
-        QVERIFY(!settings_->windowGeometry().isEmpty());
+        QVERIFY(!rig_->settings->windowState().isEmpty());
+        QVERIFY(!rig_->settings->windowGeometry().isEmpty());
     }
 
     void hasEveryDock()
@@ -126,8 +119,8 @@ private slots:
         auto *position = window_->findChild<QLabel *>(QStringLiteral("jogPositionRotation"));
         const QString before = position->text();
         QTest::mouseClick(window_->findChild<QPushButton *>(QStringLiteral("jogPlusRotation")), Qt::LeftButton);
-        QTRY_VERIFY_WITH_TIMEOUT(!bench_.turntable->status().moving, 5000);
-        QVERIFY(std::abs(bench_.turntable->status().position.rotation_deg - 0.1) < 1e-3);
+        QTRY_VERIFY_WITH_TIMEOUT(!rig_->bench.turntable->status().moving, 5000);
+        QVERIFY(std::abs(rig_->bench.turntable->status().position.rotation_deg - 0.1) < 1e-3);
         // The readout shows degrees first: "0.10000°  (360.0")", give or take the table's jitter.
         auto shown_deg = [position] { return position->text().section(QChar(0x00B0), 0, 0).trimmed().toDouble(); };
         QTRY_VERIFY_WITH_TIMEOUT(std::abs(shown_deg() - 0.1) < 1e-3, 2000);
@@ -146,9 +139,9 @@ private slots:
     {
         QTest::keyClick(window_.get(), Qt::Key_Down);
         QTest::qWait(200);
-        QVERIFY(std::abs(bench_.turntable->status().position.tilt_deg) < 1e-3);
+        QVERIFY(std::abs(rig_->bench.turntable->status().position.tilt_deg) < 1e-3);
         QTest::keyClick(window_.get(), Qt::Key_Down, Qt::ControlModifier);
-        QTRY_VERIFY_WITH_TIMEOUT(std::abs(bench_.turntable->status().position.tilt_deg - 0.1) < 1e-3, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(std::abs(rig_->bench.turntable->status().position.tilt_deg - 0.1) < 1e-3, 5000);
     }
 
     void targetOutsideTheLimitsIsRefusedWithAMessage()
@@ -156,21 +149,21 @@ private slots:
         QVERIFY(!window_->jogController().moveTo({45.0, 0.0}));
         auto *message = window_->findChild<QLabel *>(QStringLiteral("jogMessage"));
         QVERIFY(message->text().contains(QStringLiteral("outside the soft limits")));
-        QVERIFY(!bench_.turntable->status().moving);
+        QVERIFY(!rig_->bench.turntable->status().moving);
         QCOMPARE(window_->eventLog().entries().back().level, ui::EventLog::Level::Warning);
     }
 
     void emergencyStopHaltsTheTable()
     {
         window_->jogController().moveTo({5.0, 0.0});
-        QTRY_VERIFY_WITH_TIMEOUT(bench_.turntable->status().moving, 2000);
+        QTRY_VERIFY_WITH_TIMEOUT(rig_->bench.turntable->status().moving, 2000);
         QTest::mouseClick(window_->findChild<QPushButton *>(QStringLiteral("jogEmergencyStop")), Qt::LeftButton);
-        const auto halted = bench_.turntable->status();
+        const auto halted = rig_->bench.turntable->status();
         QVERIFY(halted.faulted);
         QVERIFY(!halted.moving);
         QVERIFY(halted.position.rotation_deg < 5.0);
         QTest::qWait(200);
-        QVERIFY(std::abs(bench_.turntable->status().position.rotation_deg - halted.position.rotation_deg) < 1e-3);
+        QVERIFY(std::abs(rig_->bench.turntable->status().position.rotation_deg - halted.position.rotation_deg) < 1e-3);
         auto *state = window_->findChild<QLabel *>(QStringLiteral("jogState"));
         QTRY_VERIFY(state->text().contains(QStringLiteral("FAULT")));
         QVERIFY(!window_->jogController().jog(hal::TurntableAxis::Rotation, +1));
@@ -179,10 +172,7 @@ private slots:
     }
 
 private:
-    QTemporaryDir folder_;
-    hal::Bench bench_;
-    std::unique_ptr<ui::WizardContext> wizards_;
-    std::unique_ptr<ui::WorkstationSettings> settings_;
+    std::unique_ptr<WorkstationRig> rig_;
     std::unique_ptr<ui::MainWindow> window_;
 };
 

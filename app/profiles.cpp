@@ -18,18 +18,17 @@ QStringList shippedProfileNames()
 hal::sim::SimProfile loadProfile(const QString &name_or_path, const QStringList &overrides)
 {
     const bool is_path = name_or_path.contains(QLatin1Char('/')) || name_or_path.endsWith(QLatin1String(".json"));
-    const QString path = is_path ? name_or_path : QStringLiteral(":/profiles/%1.json").arg(name_or_path);
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        if (is_path)
-            throw std::invalid_argument("cannot read profile file " + name_or_path.toStdString() + ": "
-                                        + file.errorString().toStdString());
-        throw std::invalid_argument("unknown profile \"" + name_or_path.toStdString() + "\" (shipped: "
-                                    + shippedProfileNames().join(QStringLiteral(", ")).toStdString()
-                                    + "; or give the path of a JSON file)");
+    hal::sim::SimProfile profile;
+    if (is_path) {
+        profile = hal::sim::readProfileFile(name_or_path.toStdString());  // bounded, regular files only
+    } else {
+        QFile file(QStringLiteral(":/profiles/%1.json").arg(name_or_path));
+        if (!file.open(QIODevice::ReadOnly))
+            throw std::invalid_argument("unknown profile \"" + name_or_path.toStdString() + "\" (shipped: "
+                                        + shippedProfileNames().join(QStringLiteral(", ")).toStdString()
+                                        + "; or give the path of a JSON file)");
+        profile = hal::sim::parseProfile(file.readAll(), name_or_path.toStdString());
     }
-    const std::string source = is_path ? name_or_path.toStdString() : name_or_path.toStdString();
-    hal::sim::SimProfile profile = hal::sim::parseProfile(file.readAll(), source);
     for (const QString &assignment : overrides)
         hal::sim::applyOverride(profile.config, assignment.toStdString());
     return profile;

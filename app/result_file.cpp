@@ -1,10 +1,11 @@
 #include "app/result_file.h"
 
+#include "hal/files/atomic_write.h"
+
 #include <QDateTime>
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonDocument>
-#include <QSaveFile>
 #include <QStandardPaths>
 
 namespace starbench::app {
@@ -22,12 +23,12 @@ QString writeResultFile(const QString &path, const QJsonObject &json)
     const QFileInfo info(path);
     if (!QDir().mkpath(info.absolutePath()))
         return QStringLiteral("cannot create the folder %1").arg(info.absolutePath());
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
-    file.write(QJsonDocument(json).toJson(QJsonDocument::Indented));
-    if (!file.commit())
-        return QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
+    const QByteArray bytes = QJsonDocument(json).toJson(QJsonDocument::Indented);
+    try {
+        files::writeFileAtomically(path.toStdString(), std::string_view(bytes.constData(), std::size_t(bytes.size())));
+    } catch (const files::FileWriteError &e) {
+        return QString::fromStdString(e.what());
+    }
     return {};
 }
 

@@ -1,6 +1,10 @@
-# The device interfaces: pure C++ headers, no backend, no Qt.
+# The file helpers below everything (bounded reads, all-or-nothing writes, duplicate JSON keys).
+add_subdirectory(files)
+# The device interfaces: pure C++ headers, no backend, no Qt. Whatever links them has the
+# file helpers too.
 add_library(hal INTERFACE)
 starbench_publish_headers(hal hal/api ${CMAKE_CURRENT_SOURCE_DIR}/api INTERFACE)
+target_link_libraries(hal INTERFACE hal_files)
 add_subdirectory(replay)
 add_subdirectory(remote)
 add_subdirectory(camera)

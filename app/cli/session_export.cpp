@@ -1,6 +1,10 @@
 #include "app/cli/session_export.h"
 
-#include <QSaveFile>
+#include "hal/files/atomic_write.h"
+
+#include <QIODevice>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QTextStream>
 #include <functional>
 #include <stdexcept>
@@ -8,26 +12,27 @@
 namespace starbench::app {
 namespace {
 
-void writeAtomically(const QString &path, const std::function<void(QTextStream &)> &write)
+// The text `write` produces, written whole or not at all.
+void writeCsv(const QString &path, const ExportMark &mark, const std::function<void(QTextStream &)> &write)
 {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Text))
-        throw std::runtime_error("cannot write " + path.toStdString() + ": " + file.errorString().toStdString());
-    QTextStream stream(&file);
-    stream.setRealNumberPrecision(17);
-    write(stream);
-    stream.flush();
-    if (stream.status() != QTextStream::Ok || !file.commit())
-        throw std::runtime_error("cannot write " + path.toStdString() + ": " + file.errorString().toStdString());
+    QByteArray bytes;
+    {
+        QTextStream stream(&bytes, QIODevice::WriteOnly);
+        stream.setRealNumberPrecision(17);
+        if (!mark.unverified_reason.empty())
+            stream << "# unverified: " << QString::fromStdString(mark.unverified_reason) << '\n';
+        write(stream);
+    }
+    files::writeFileAtomically(path.toStdString(), std::string_view(bytes.constData(), std::size_t(bytes.size())));
 }
 
 } // namespace
 
-long long exportCaptures(const Session &session, const QString &path)
+long long exportCaptures(const Session &session, const QString &path, const ExportMark &mark)
 {
     long long rows = 0;
     const std::vector<CaptureRecord> captures = session.allCaptures();
-    writeAtomically(path, [&](QTextStream &s) {
+    writeCsv(path, mark, [&](QTextStream &s) {
         s << "step,capture,timestamp_s,frame_sequence,x_px,y_px,energy_adu,peak_adu,snr,flags,"
              "truth_x_px,truth_y_px,truth_rotation_deg,truth_tilt_deg\n";
         for (const CaptureRecord &c : captures) {
@@ -45,11 +50,11 @@ long long exportCaptures(const Session &session, const QString &path)
     return rows;
 }
 
-long long exportAttitudes(const Session &session, const QString &path)
+long long exportAttitudes(const Session &session, const QString &path, const ExportMark &mark)
 {
     long long rows = 0;
     const std::vector<AttitudeRecord> attitudes = session.attitudes();
-    writeAtomically(path, [&](QTextStream &s) {
+    writeCsv(path, mark, [&](QTextStream &s) {
         s << "step,sample,timestamp_s,q_w,q_x,q_y,q_z,star_count,valid,true_q_w,true_q_x,true_q_y,true_q_z\n";
         for (const AttitudeRecord &a : attitudes) {
             s << a.step_index << ',' << a.sample_index << ',' << a.timestamp_s << ',' << a.q_wxyz[0] << ',' << a.q_wxyz[1]
@@ -66,11 +71,11 @@ long long exportAttitudes(const Session &session, const QString &path)
     return rows;
 }
 
-long long exportEnvironment(const Session &session, const QString &path)
+long long exportEnvironment(const Session &session, const QString &path, const ExportMark &mark)
 {
     long long rows = 0;
     const std::vector<EnvironmentRecord> readings = session.environment();
-    writeAtomically(path, [&](QTextStream &s) {
+    writeCsv(path, mark, [&](QTextStream &s) {
         s << "timestamp_s,temperature_c,relative_humidity_pct,pressure_hpa,sensor_temperature_c,in_range\n";
         for (const EnvironmentRecord &e : readings) {
             s << e.timestamp_s << ',' << e.temperature_c << ',' << e.relative_humidity_pct << ',' << e.pressure_hpa << ','
@@ -81,12 +86,19 @@ long long exportEnvironment(const Session &session, const QString &path)
     return rows;
 }
 
-void exportLatestResult(const Session &session, const QString &path)
+void exportLatestResult(const Session &session, const QString &path, const ExportMark &mark)
 {
     const std::vector<AnalysisRecord> analyses = session.analyses();
     if (analyses.empty())
         throw std::runtime_error(session.path() + " has no analysis yet; run `starbench analyze --save` first");
-    writeAtomically(path, [&](QTextStream &s) { s << QString::fromStdString(analyses.back().result_json); });
+    std::string json = analyses.back().result_json;
+    if (!mark.unverified_reason.empty()) {
+        QJsonObject result = QJsonDocument::fromJson(QByteArray::fromStdString(json)).object();
+        result.insert(QStringLiteral("verification"),
+                      QStringLiteral("unverified: ") + QString::fromStdString(mark.unverified_reason));
+        json = QJsonDocument(result).toJson(QJsonDocument::Indented).toStdString();
+    }
+    files::writeFileAtomically(path.toStdString(), json);
 }
 
 } // namespace starbench::app

@@ -1,5 +1,6 @@
 #include "app/cli/spots_command.h"
 
+#include "core/imageio/image_file_error.h"
 #include "core/imageio/image_reader.h"
 #include "core/spots/detection.h"
 
@@ -75,7 +76,8 @@ int runSpotsCommand(const QStringList &arguments, QTextStream &out, QTextStream 
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral(
         "Detects and centroids the star spots of image files (FITS, 8/16-bit PNG and TIFF, PGM).\n"
-        "Pixel coordinates: the centre of the first pixel is (0, 0); x along the row, y down the columns."));
+        "Pixel coordinates: the centre of the first pixel is (0, 0); x along the row, y down the columns.\n"
+        "Exit codes: 0 every image measured, 2 an option or an image file was bad (the others are still measured)."));
     parser.addHelpOption();
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON instead of a table."));
     const QCommandLineOption estimator(QStringLiteral("estimator"),
@@ -123,7 +125,8 @@ int runSpotsCommand(const QStringList &arguments, QTextStream &out, QTextStream 
     }
 
     QJsonArray results;
-    int failures = 0;
+    int bad_files = 0;  // unreadable, missing, not an image: bad input (exit 2)
+    int failures = 0;   // anything else (exit 1)
     for (const QString &path : images) {
         try {
             const std::vector<Image16> frames = readImageFrames(path.toStdString());
@@ -145,8 +148,11 @@ int runSpotsCommand(const QStringList &arguments, QTextStream &out, QTextStream 
                                            {QStringLiteral("noise_adu"), r.noise_adu},
                                            {QStringLiteral("spots"), spots}});
             }
+        } catch (const ImageFileError &e) {
+            // One bad file does not stop the others; the exit code says one was bad.
+            err << "starbench spots: " << e.what() << "\n";  // what() starts with the path
+            ++bad_files;
         } catch (const std::exception &e) {
-            // One bad file does not stop the others; the exit code says something failed.
             err << "starbench spots: " << path << ": " << e.what() << "\n";
             ++failures;
         }
@@ -161,7 +167,7 @@ int runSpotsCommand(const QStringList &arguments, QTextStream &out, QTextStream 
                               {QStringLiteral("images"), results}};
         out << QJsonDocument(doc).toJson(QJsonDocument::Indented);
     }
-    return failures == 0 ? 0 : 1;
+    return bad_files > 0 ? 2 : failures > 0 ? 1 : 0;
 }
 
 } // namespace starbench::app

@@ -1,5 +1,6 @@
 #include "app/cli/subcommands.h"
 
+#include "app/cli/export_command.h"
 #include "app/cli/plan_command.h"
 #include "app/cli/profile_command.h"
 #include "app/cli/report_command.h"
@@ -24,7 +25,7 @@ constexpr Subcommand kSubcommands[] = {
     {"plan", runPlanCommand},
     {"analyze", runAnalyzeCommand},
     {"verify", runVerifyCommand},
-    {"export", runExportCommand},
+    {"export", runSessionExportCommand},
     {"report", runReportCommand},
     {"profile", runProfileCommand},
     {"spots", runSpotsCommand},

@@ -1,11 +1,12 @@
 #include "core/imageio/fits_reader.h"
 
 #include "core/imageio/image_file_error.h"
+#include "core/imageio/image_limits.h"
 #include "core/imageio/sample_conversion.h"
 
 #include <fitsio.h>
 
-#include <limits>
+#include <cstdlib>
 #include <memory>
 #include <string>
 
@@ -47,9 +48,7 @@ struct FitsImage {
 
 FitsImage openImage(const std::filesystem::path &path)
 {
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec))
-        throw ImageFileError(path, ImageFileProblem::kMissing, "no such file");
+    const std::int64_t file_bytes = imageFileSize(path);
     fitsfile *raw = nullptr;
     int status = 0;
     // The disk-file variant: no cfitsio extended-filename parsing of brackets in the path.
@@ -61,6 +60,7 @@ FitsImage openImage(const std::filesystem::path &path)
     int hdu_count = 0;
     fits_get_num_hdus(raw, &hdu_count, &status);
     int naxis = 0;
+    int bitpix = 0;
     LONGLONG naxes[3] = {0, 0, 0};
     for (int hdu = 1; hdu <= hdu_count; ++hdu) {
         int hdu_type = 0;
@@ -68,7 +68,6 @@ FitsImage openImage(const std::filesystem::path &path)
             fail(path, status, "cannot read HDU " + std::to_string(hdu));
         if (hdu_type != IMAGE_HDU)
             continue;
-        int bitpix = 0;
         if (fits_get_img_paramll(raw, 3, &bitpix, &naxis, naxes, &status))
             fail(path, status, "cannot read the image header");
         if (naxis > 0)
@@ -77,16 +76,22 @@ FitsImage openImage(const std::filesystem::path &path)
     if (naxis != 2 && naxis != 3)
         throw ImageFileError(path, ImageFileProblem::kWrongDimensions,
                              "FITS image has NAXIS = " + std::to_string(naxis) + "; need 2 (image) or 3 (cube)");
-    const LONGLONG frames = naxis == 3 ? naxes[2] : 1;
-    constexpr LONGLONG kMaxSide = std::numeric_limits<int>::max() / 4;
-    if (naxes[0] <= 0 || naxes[1] <= 0 || frames <= 0 || naxes[0] > kMaxSide || naxes[1] > kMaxSide
-        || frames > kMaxSide)
-        throw ImageFileError(path, ImageFileProblem::kWrongDimensions,
-                             "FITS image size " + std::to_string(naxes[0]) + " x " + std::to_string(naxes[1])
-                                 + " x " + std::to_string(frames) + " is empty or too large");
+    // The header's size against the file's, before a pixel is allocated: a few kilobytes
+    // declaring 45000 x 45000 are refused here.
+    LONGLONG header_start = 0, data_start = 0, data_end = 0;
+    if (fits_get_hduaddrll(raw, &header_start, &data_start, &data_end, &status))
+        fail(path, status, "cannot locate the image data");
+    DeclaredImage declared;
+    declared.format = "FITS";
+    declared.width = naxes[0];
+    declared.height = naxes[1];
+    declared.frames = naxis == 3 ? naxes[2] : 1;
+    declared.bits_per_pixel = std::abs(bitpix);
+    declared.data_offset = data_start;
+    checkDeclaredImageSize(path, declared, file_bytes);
     image.width = int(naxes[0]);
     image.height = int(naxes[1]);
-    image.frames = int(frames);
+    image.frames = int(declared.frames);
 
     int equivalent_type = 0;
     if (fits_get_img_equivtype(raw, &equivalent_type, &status))

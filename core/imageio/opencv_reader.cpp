@@ -1,6 +1,9 @@
 #include "core/imageio/opencv_reader.h"
 
+#include "core/imageio/encoded_headers.h"
 #include "core/imageio/image_file_error.h"
+#include "core/imageio/image_limits.h"
+#include "core/imageio/image_reader.h"
 #include "core/imageio/sample_conversion.h"
 
 #include <opencv2/core.hpp>
@@ -62,20 +65,50 @@ Image16 toImage16(const cv::Mat &page, const std::filesystem::path &path, int pa
 
 std::vector<Image16> readWithOpenCv(const std::filesystem::path &path)
 {
-    std::vector<cv::Mat> pages;
-    bool decoded = false;
-    try {
-        decoded = cv::imreadmulti(path.string(), pages, cv::IMREAD_UNCHANGED);
-    } catch (const cv::Exception &e) {
-        throw ImageFileError(path, ImageFileProblem::kUnreadable, std::string("OpenCV cannot decode it: ") + e.what());
+    // Every declared size is checked before OpenCV allocates a pixel, and the pages of a
+    // TIFF are decoded one at a time, so at most one page's decoded data is held.
+    const std::int64_t file_bytes = imageFileSize(path);
+    const bool is_png = detectImageFileFormat(path) == ImageFileFormat::kPng;
+    const std::vector<DeclaredImage> pages = is_png ? std::vector<DeclaredImage>{readPngHeader(path)}
+                                                    : readTiffPages(path);
+    std::int64_t total_pixels = 0;
+    for (std::size_t i = 0; i < pages.size(); ++i) {
+        checkDeclaredImageSize(path, pages[i], file_bytes);
+        total_pixels += pages[i].width * pages[i].height;  // each at most kMaxFramePixels: no overflow
+        if (total_pixels > kMaxFilePixels)
+            throw ImageFileError(path, ImageFileProblem::kWrongDimensions,
+                                 "TIFF pages 0 .. " + std::to_string(i) + " declare " + std::to_string(total_pixels)
+                                     + " pixels together in a file of " + std::to_string(file_bytes)
+                                     + " bytes: more than the " + std::to_string(kMaxFilePixels)
+                                     + " pixels all frames of a file may have");
     }
-    if (!decoded || pages.empty())
-        throw ImageFileError(path, ImageFileProblem::kUnreadable,
-                             "OpenCV cannot decode it (corrupt, truncated or an unsupported variant)");
     std::vector<Image16> images;
     images.reserve(pages.size());
-    for (std::size_t i = 0; i < pages.size(); ++i)
-        images.push_back(toImage16(pages[i], path, int(i)));
+    for (std::size_t i = 0; i < pages.size(); ++i) {
+        std::vector<cv::Mat> decoded;
+        bool ok = false;
+        try {
+            if (is_png) {
+                decoded.push_back(cv::imread(path.string(), cv::IMREAD_UNCHANGED));
+                ok = !decoded.front().empty();
+            } else {
+                ok = cv::imreadmulti(path.string(), decoded, int(i), 1, cv::IMREAD_UNCHANGED);
+            }
+        } catch (const cv::Exception &e) {
+            throw ImageFileError(path, ImageFileProblem::kUnreadable, std::string("OpenCV cannot decode it: ") + e.what());
+        }
+        if (!ok || decoded.size() != 1)
+            throw ImageFileError(path, ImageFileProblem::kUnreadable,
+                                 "OpenCV cannot decode " + (is_png ? std::string("it") : "page " + std::to_string(i))
+                                     + " (corrupt, truncated or an unsupported variant)");
+        const cv::Mat &page = decoded.front();
+        if (page.cols != pages[i].width || page.rows != pages[i].height)
+            throw ImageFileError(path, ImageFileProblem::kUnreadable,
+                                 pages[i].format + " decoded as " + std::to_string(page.cols) + " x "
+                                     + std::to_string(page.rows) + ", its header declares "
+                                     + std::to_string(pages[i].width) + " x " + std::to_string(pages[i].height));
+        images.push_back(toImage16(page, path, int(i)));
+    }
     return images;
 }
 

@@ -1,10 +1,11 @@
 #include "core/imageio/pgm_reader.h"
 
 #include "core/imageio/image_file_error.h"
+#include "core/imageio/image_limits.h"
 
+#include <algorithm>
 #include <cctype>
 #include <fstream>
-#include <iterator>
 #include <limits>
 #include <string>
 #include <vector>
@@ -64,14 +65,22 @@ private:
     std::size_t pos_ = 2;  // after the magic
 };
 
+// A header (magic, sizes, maxval and '#' comments) longer than this is not a PGM's.
+constexpr std::int64_t kMaxPgmHeaderBytes = 64 * 1024;
+
 } // namespace
 
 Image16 readPgm(const std::filesystem::path &path)
 {
+    const std::int64_t file_bytes = imageFileSize(path);
     std::ifstream in(path, std::ios::binary);
     if (!in)
         throw ImageFileError(path, ImageFileProblem::kUnreadable, "cannot open the file");
-    const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    // The header is read from the first bytes only; the data are read once the header's
+    // size has been checked against the file's.
+    std::vector<char> bytes(std::size_t(std::min<std::int64_t>(file_bytes, kMaxPgmHeaderBytes)));
+    in.read(bytes.data(), std::streamsize(bytes.size()));
+    bytes.resize(std::size_t(in.gcount()));
     if (bytes.size() < 2 || bytes[0] != 'P')
         throw ImageFileError(path, ImageFileProblem::kUnsupportedFormat, "not a PGM file (no 'P5' magic)");
     if (bytes[1] != '5')
@@ -90,15 +99,31 @@ Image16 readPgm(const std::filesystem::path &path)
         throw ImageFileError(path, ImageFileProblem::kUnsupportedFormat,
                              "PGM maxval " + std::to_string(maxval) + " is outside 1 .. 65535");
 
+    // Width and height are below 2^31 each, so these products do not overflow.
     const std::size_t bytes_per_sample = maxval < 256 ? 1 : 2;
     const std::size_t sample_count = std::size_t(width) * std::size_t(height);
     const std::size_t needed = sample_count * bytes_per_sample;
-    const std::size_t available = bytes.size() - std::min(bytes.size(), data_start);
+    const std::size_t available = std::size_t(file_bytes) - std::min(std::size_t(file_bytes), data_start);
     if (available < needed)
         throw ImageFileError(path, ImageFileProblem::kTruncated,
-                             "PGM data has " + std::to_string(available) + " bytes, "
-                                 + std::to_string(width) + " x " + std::to_string(height) + " pixels need "
-                                 + std::to_string(needed));
+                             "PGM data has " + std::to_string(available) + " bytes, " + std::to_string(width)
+                                 + " x " + std::to_string(height) + " pixels need " + std::to_string(needed));
+    DeclaredImage declared;
+    declared.format = "PGM";
+    declared.width = width;
+    declared.height = height;
+    declared.bits_per_pixel = int(8 * bytes_per_sample);
+    declared.data_offset = std::int64_t(data_start);
+    checkDeclaredImageSize(path, declared, file_bytes);
+
+    std::vector<unsigned char> samples(needed);
+    in.clear();
+    in.seekg(std::streamoff(data_start));
+    in.read(reinterpret_cast<char *>(samples.data()), std::streamsize(needed));
+    if (std::size_t(in.gcount()) < needed)
+        throw ImageFileError(path, ImageFileProblem::kTruncated,
+                             "PGM data ended after " + std::to_string(in.gcount()) + " of " + std::to_string(needed)
+                                 + " bytes while being read");
 
     Image16 image;
     image.width = int(width);
@@ -108,7 +133,7 @@ Image16 readPgm(const std::filesystem::path &path)
     for (long long m = maxval; m > 0; m >>= 1)
         ++image.source_bits;
     image.pixels.resize(sample_count);
-    const auto *data = reinterpret_cast<const unsigned char *>(bytes.data() + data_start);
+    const unsigned char *data = samples.data();
     for (std::size_t i = 0; i < sample_count; ++i) {
         const unsigned value = bytes_per_sample == 1 ? data[i] : (unsigned(data[2 * i]) << 8) | data[2 * i + 1];
         if (value > maxval)

@@ -1,5 +1,7 @@
 #include "core/plan/plan.h"
 
+#include "hal/files/json_duplicate_keys.h"
+
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -197,6 +199,7 @@ Plan planFromJson(const std::string &json)
                                     + error.errorString().toStdString());
     if (!doc.isObject())
         throw std::invalid_argument("plan: expected a JSON object at the top level");
+    files::rejectDuplicateJsonKeys(json, "plan");
     const Fields root(doc.object(), "");
     if (const std::string schema = root.string("schema"); schema != "starbench.plan")
         fail("schema", "expected \"starbench.plan\", got \"" + schema + "\"");

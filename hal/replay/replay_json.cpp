@@ -1,6 +1,8 @@
 #include "hal/replay/replay_json.h"
 
-#include <QFile>
+#include "hal/files/bounded_read.h"
+#include "hal/files/json_duplicate_keys.h"
+
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -154,18 +156,23 @@ std::vector<SidecarFrame> parseFrames(const std::filesystem::path &sidecar, cons
 
 QJsonObject readDocument(const std::filesystem::path &sidecar)
 {
-    QFile file(QString::fromStdString(sidecar.string()));
-    if (!file.exists())
+    std::error_code ec;
+    if (!std::filesystem::exists(sidecar, ec))
         throw std::invalid_argument(sidecar.string() + ": the replay sidecar is missing");
-    if (!file.open(QIODevice::ReadOnly))
-        throw std::invalid_argument(sidecar.string() + ": cannot be read");
+    std::string text;
+    try {
+        text = files::readBoundedFile(sidecar, "replay sidecar");
+    } catch (const files::FileReadError &e) {
+        throw std::invalid_argument(e.what());
+    }
     QJsonParseError error;
-    const QJsonDocument document = QJsonDocument::fromJson(file.readAll(), &error);
+    const QJsonDocument document = QJsonDocument::fromJson(QByteArray::fromStdString(text), &error);
     if (error.error != QJsonParseError::NoError)
         throw std::invalid_argument(sidecar.string() + ": not valid JSON at offset " + std::to_string(error.offset)
                                     + ": " + error.errorString().toStdString());
     if (!document.isObject())
         throw std::invalid_argument(sidecar.string() + ": must hold a JSON object");
+    files::rejectDuplicateJsonKeys(text, sidecar.string());
     return document.object();
 }
 

@@ -105,13 +105,13 @@ private slots:
         const QString good = writeFile(QStringLiteral("good.pgm"), pgmWithStars(64, 64, {{20.0, 20.0, 9000}}));
         const QString truncated = writeFile(QStringLiteral("cut.pgm"), pgmWithStars(64, 64, {}).left(500));
         QProcess *p = run({QStringLiteral("--json"), truncated, good});
-        QCOMPARE(p->exitCode(), 1);  // one file failed; the good one is still measured
+        QCOMPARE(p->exitCode(), 2);  // one file was bad input; the good one is still measured
         QVERIFY(QString::fromUtf8(p->readAllStandardError()).contains(QStringLiteral("cut.pgm")));
         const QJsonObject doc = QJsonDocument::fromJson(p->readAllStandardOutput()).object();
         QCOMPARE(doc[QStringLiteral("images")].toArray().size(), 1);
 
         QProcess *missing = run({dir_.filePath(QStringLiteral("nope.fits"))});
-        QCOMPARE(missing->exitCode(), 1);
+        QCOMPARE(missing->exitCode(), 2);
         QVERIFY(QString::fromUtf8(missing->readAllStandardError()).contains(QStringLiteral("nope.fits")));
 
         QProcess *none = run({});

@@ -118,6 +118,8 @@ TEST(ReplaySidecar, badSidecarsAreRefusedNamingTheField)
         {good, "\"frames\": [{\"file\": \"missing.png\", \"timestamp_s\": 1.0}]}", "frames[0] (missing.png)"},
         {good, "\"frames\": [{\"file\": \"a.png\", \"timestamp_s\": 1.0, \"hud\": 0}]}",
          "field \"frames[0].hud\": is not a known field"},
+        {good, "\"frames\": [{\"file\": \"b.png\", \"file\": \"a.png\", \"timestamp_s\": 1.0}]}",
+         "frames.json: duplicate key \"file\" in \"frames[0]\""},
         {good, oneFrameList() + ", \"pattern\": \"*.png\", \"frame_interval_s\": 1}", "not both or neither"},
         {good, "\"pattern\": \"*.tif\", \"frame_interval_s\": 1}", "field \"pattern\": \"*.tif\" matches no file"},
         {good, "\"pattern\": \"*.png\"}", "field \"frame_interval_s\": is missing"},

@@ -1,9 +1,10 @@
 #include "ui/plots/plot_interaction.h"
 
+#include "hal/files/atomic_write.h"
+
 #include "ui/plots/plot_export.h"
 
 #include <QContextMenuEvent>
-#include <QFile>
 #include <QFileDialog>
 #include <QMenu>
 #include <QMessageBox>
@@ -31,10 +32,12 @@ void exportPlot(QwtPlot &plot, const QString &format)
     const QByteArray bytes = format == QLatin1String("csv")   ? plotDataToCsv(plot).toUtf8()
                              : format == QLatin1String("svg") ? renderPlotToSvg(plot, size, plot.title().text())
                                                               : renderPlotToPng(plot, size);
-    QFile file(path);
-    if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size())
+    try {
+        files::writeFileAtomically(path.toStdString(), std::string_view(bytes.constData(), std::size_t(bytes.size())));
+    } catch (const files::FileWriteError &e) {
         QMessageBox::warning(&plot, QObject::tr("Export plot"),
-                             QObject::tr("Could not write %1: %2").arg(path, file.errorString()));
+                             QObject::tr("Could not write %1: %2").arg(path, QString::fromStdString(e.reason())));
+    }
 }
 
 // The export menu on a plain right click (a right click with Shift or Ctrl is the zoomer's).

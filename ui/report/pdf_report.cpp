@@ -3,21 +3,23 @@
 #include "ui/report/report_markup.h"
 #include "ui/report/report_pages.h"
 
+#include <QBuffer>
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPainter>
 #include <QPdfWriter>
-#include <QSaveFile>
 
 namespace starbench::ui {
 
 void writePdfReport(const QString &path, const ReportInput &input, const ReportOptions &options)
 {
     requireWidgetApplication("PDF report");
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        throw ReportError("report " + path.toStdString() + ": cannot open for writing: " + file.errorString().toStdString());
-    QPdfWriter writer(&file);
+    // The PDF is made in memory and then written whole (writeReportFile), so a full disk
+    // leaves no partial report.
+    QByteArray pdf;
+    QBuffer buffer(&pdf);
+    buffer.open(QIODevice::WriteOnly);
+    QPdfWriter writer(&buffer);
     writer.setResolution(options.pdf_resolution_dpi > 0 ? options.pdf_resolution_dpi : 300);
     writer.setPageLayout(QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait, QMarginsF(15, 15, 15, 12),
                                      QPageLayout::Millimeter));
@@ -35,9 +37,9 @@ void writePdfReport(const QString &path, const ReportInput &input, const ReportO
             writer.newPage();
         pages.paintPage(painter, page, scale);
     }
-    painter.end();
-    if (!file.commit())
-        throw ReportError("report " + path.toStdString() + ": cannot write: " + file.errorString().toStdString());
+    if (!painter.end())
+        throw ReportError("report " + path.toStdString() + ": cannot finish the PDF");
+    writeReportFile(path, pdf);
 }
 
 } // namespace starbench::ui

@@ -1,7 +1,8 @@
 #include "ui/report/report_markup.h"
 
+#include "hal/files/atomic_write.h"
+
 #include <QApplication>
-#include <QSaveFile>
 #include <QTextStream>
 
 namespace starbench::ui {
@@ -78,11 +79,11 @@ QString reportBodyHtml(const ReportModel &model, const PlotMarkup &plot_markup)
 
 void writeReportFile(const QString &path, const QByteArray &bytes)
 {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        throw ReportError("report " + path.toStdString() + ": cannot open for writing: " + file.errorString().toStdString());
-    if (file.write(bytes) != bytes.size() || !file.commit())
-        throw ReportError("report " + path.toStdString() + ": cannot write: " + file.errorString().toStdString());
+    try {
+        files::writeFileAtomically(path.toStdString(), std::string_view(bytes.constData(), std::size_t(bytes.size())));
+    } catch (const files::FileWriteError &e) {
+        throw ReportError(e.what());
+    }
 }
 
 void requireWidgetApplication(const char *writer)

@@ -1,5 +1,6 @@
 #include "session_test_support.h"
 
+#include <filesystem>
 #include <gtest/gtest.h>
 #include <random>
 #include <sqlite3.h>
@@ -99,9 +100,9 @@ TEST_F(SessionBadFiles, aNewerSchemaIsRefusedAndNamesBothVersions)
     writeBytes(path, realSessionBytes());
     sqlite3 *db = nullptr;
     ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-    ASSERT_EQ(sqlite3_exec(db, "PRAGMA user_version = 2", nullptr, nullptr, nullptr), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db, "PRAGMA user_version = 3", nullptr, nullptr, nullptr), SQLITE_OK);
     sqlite3_close(db);
-    expectRefused(path, "schema version 2 is newer than this StarBench reads (1)");
+    expectRefused(path, "schema version 3 is newer than this StarBench reads (2)");
 }
 
 TEST_F(SessionBadFiles, createRefusesToOverwriteAnExistingFile)
@@ -115,6 +116,15 @@ TEST_F(SessionBadFiles, createRefusesToOverwriteAnExistingFile)
     expectSessionError([&] { storage_->create(session_path, sampleHeader()); },
                        {session_path, "already exists"});
     EXPECT_EQ(storage_->open(session_path, SessionOpenMode::ReadOnly)->allCaptures().size(), 3u);
+}
+
+TEST_F(SessionBadFiles, createRefusesANameBesideWhichAnEarlierSessionsLogRemains)
+{
+    const std::string path = pathOf("reused.starbench");
+    writeBytes(path + "-wal", "the log of a session that was deleted");
+    expectSessionError([&] { storage_->create(path, sampleHeader()); }, {path + "-wal", "earlier session"});
+    EXPECT_FALSE(std::filesystem::exists(path));
+    EXPECT_EQ(readBytes(path + "-wal"), "the log of a session that was deleted");
 }
 
 TEST_F(SessionBadFiles, createInAMissingFolderNamesThePath)

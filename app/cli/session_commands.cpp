@@ -2,7 +2,6 @@
 
 #include "app/cli/result_table.h"
 #include "app/cli/run_command.h"
-#include "app/cli/session_export.h"
 #include "app/cli/session_header.h"
 #include "app/cli/spec_limits.h"
 #include "core/campaign/analysis_options.h"
@@ -82,7 +81,7 @@ int runAnalyzeCommand(const QStringList &arguments, QTextStream &out, QTextStrea
         return kExitUsage;
     }
     const SessionIntegrity integrity = session->integrity();
-    if (integrity.closed && !integrity.verified)
+    if (!integrity.problem.empty())
         err << "starbench analyze: warning: " << QString::fromStdString(integrity.problem) << "\n";
     QElapsedTimer timer;
     timer.start();
@@ -128,11 +127,61 @@ int runAnalyzeCommand(const QStringList &arguments, QTextStream &out, QTextStrea
     return kExitOk;
 }
 
+namespace {
+
+// What `verify` checked, one line per check, each with what it found.
+void printChecks(const Session &session, const SessionIntegrity &integrity, QTextStream &out)
+{
+    const auto yesNo = [](bool ok) { return ok ? QStringLiteral("ok") : QStringLiteral("FAILED"); };
+    if (integrity.closed) {
+        const bool digest_ok = integrity.stored_sha256 == integrity.computed_sha256;
+        out << "  digest:  " << yesNo(digest_ok) << ", SHA-256 over the raw data "
+            << (digest_ok ? QStringLiteral("matches the one stored at closing")
+                          : QStringLiteral("differs from the one stored at closing"))
+            << "\n";
+    } else {
+        out << "  digest:  none yet (the session is open)\n";
+    }
+    if (integrity.chain_present) {
+        out << "  chain:   " << yesNo(integrity.chain_problem.empty()) << ", " << integrity.chain_links
+            << " links match their rows (" << integrity.chain_steps << " steps)";
+        if (!integrity.chain_problem.empty())
+            out << "; " << QString::fromStdString(integrity.chain_problem);
+        out << "\n";
+        if (!integrity.closed)
+            out << "  commits: "
+                << (integrity.commit_record_checked
+                        ? QStringLiteral("the commit record beside the file matches the last link")
+                        : QStringLiteral("no commit record beside the file: lost commits cannot be ruled out"))
+                << "\n";
+    } else {
+        out << "  chain:   none (schema version " << session.schemaVersion() << " predates the commit chain)\n";
+    }
+    const bool closure_problem = integrity.problem.find("closure") != std::string::npos;
+    out << "  closure: "
+        << (closure_problem ? QStringLiteral("FAILED, does not match the chain")
+                            : integrity.closed ? QStringLiteral("ok, present") : QStringLiteral("none (open)"))
+        << "\n";
+    const std::size_t present = integrity.guards_expected - integrity.missing_guards.size();
+    out << "  guards:  " << yesNo(integrity.missing_guards.empty()) << ", " << present << " of "
+        << integrity.guards_expected << " present";
+    if (!integrity.missing_guards.empty()) {
+        QStringList names;
+        for (const std::string &name : integrity.missing_guards)
+            names << QString::fromStdString(name);
+        out << "; missing: " << names.join(QStringLiteral(", "));
+    }
+    out << "\n";
+}
+
+} // namespace
+
 int runVerifyCommand(const QStringList &arguments, QTextStream &out, QTextStream &err)
 {
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral(
-        "Checks a session's integrity: its stored SHA-256 against its raw data.\n"
+        "Checks a session's integrity: the stored SHA-256 against its raw data, the commit chain of every\n"
+        "step, the closure and the read-only guards, and says what it checked.\n"
         "Exit codes: 0 closed and intact, 1 open or tampered, 2 not a readable session."));
     int exit_code = kExitOk;
     const std::optional<QString> file = parseFileCommand(parser, arguments, "verify", out, err, exit_code);
@@ -146,58 +195,23 @@ int runVerifyCommand(const QStringList &arguments, QTextStream &out, QTextStream
         return kExitUsage;
     }
     const SessionIntegrity integrity = session->integrity();
+    if (!integrity.problem.empty()) {
+        err << "starbench verify: " << *file << ": INTEGRITY FAILURE: " << QString::fromStdString(integrity.problem)
+            << "\n";
+        out << *file << ": not verified; checked:\n";
+        printChecks(*session, integrity, out);
+        return kExitFailed;
+    }
     if (!integrity.closed) {
         err << "starbench verify: " << *file << " is still open (the run did not finish); its "
-            << session->committedStepIndices().size() << " committed steps carry no digest yet\n";
+            << session->committedStepIndices().size()
+            << " committed steps carry no digest yet; continue it with starbench run --resume\n";
+        out << *file << ": open; checked:\n";
+        printChecks(*session, integrity, out);
         return kExitFailed;
     }
-    if (!integrity.verified) {
-        err << "starbench verify: " << *file << ": INTEGRITY FAILURE: " << QString::fromStdString(integrity.problem) << "\n";
-        return kExitFailed;
-    }
-    out << *file << ": verified, SHA-256 " << QString::fromStdString(integrity.stored_sha256) << "\n";
-    return kExitOk;
-}
-
-int runExportCommand(const QStringList &arguments, QTextStream &out, QTextStream &err)
-{
-    QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral("Exports a session's samples and results as CSV and JSON."));
-    const QCommandLineOption samples(QStringLiteral("samples"), QStringLiteral("Every capture as CSV."), QStringLiteral("FILE.csv"));
-    const QCommandLineOption attitudes(QStringLiteral("attitudes"), QStringLiteral("The attitude series as CSV."),
-                                       QStringLiteral("FILE.csv"));
-    const QCommandLineOption environment(QStringLiteral("environment"), QStringLiteral("The environment log as CSV."),
-                                         QStringLiteral("FILE.csv"));
-    const QCommandLineOption results(QStringLiteral("results"), QStringLiteral("The latest analysis as JSON."),
-                                     QStringLiteral("FILE.json"));
-    parser.addOptions({samples, attitudes, environment, results});
-    int exit_code = kExitOk;
-    const std::optional<QString> file = parseFileCommand(parser, arguments, "export", out, err, exit_code);
-    if (!file)
-        return exit_code;
-    if (!parser.isSet(samples) && !parser.isSet(attitudes) && !parser.isSet(environment) && !parser.isSet(results)) {
-        err << "starbench export: say what to export: --samples, --attitudes, --environment or --results\n";
-        return kExitUsage;
-    }
-    try {
-        const std::unique_ptr<Session> session =
-            makeSqliteSessionStorage()->open(file->toStdString(), SessionOpenMode::ReadOnly);
-        if (parser.isSet(samples))
-            out << "samples: " << exportCaptures(*session, parser.value(samples)) << " rows -> " << parser.value(samples) << "\n";
-        if (parser.isSet(attitudes))
-            out << "attitudes: " << exportAttitudes(*session, parser.value(attitudes)) << " rows -> "
-                << parser.value(attitudes) << "\n";
-        if (parser.isSet(environment))
-            out << "environment: " << exportEnvironment(*session, parser.value(environment)) << " rows -> "
-                << parser.value(environment) << "\n";
-        if (parser.isSet(results)) {
-            exportLatestResult(*session, parser.value(results));
-            out << "results -> " << parser.value(results) << "\n";
-        }
-    } catch (const std::exception &e) {
-        err << "starbench export: " << e.what() << "\n";
-        return kExitFailed;
-    }
+    out << *file << ": verified, SHA-256 " << QString::fromStdString(integrity.stored_sha256) << "; checked:\n";
+    printChecks(*session, integrity, out);
     return kExitOk;
 }
 

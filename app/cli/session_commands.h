@@ -9,7 +9,5 @@ namespace starbench::app {
 int runAnalyzeCommand(const QStringList &arguments, QTextStream &out, QTextStream &err);
 // `starbench verify FILE`: 0 closed and intact, 1 not (open, or the digest differs), 2 not a session.
 int runVerifyCommand(const QStringList &arguments, QTextStream &out, QTextStream &err);
-// `starbench export FILE [--samples F.csv] [--attitudes F.csv] [--environment F.csv] [--results F.json]`
-int runExportCommand(const QStringList &arguments, QTextStream &out, QTextStream &err);
 
 } // namespace starbench::app

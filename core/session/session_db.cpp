@@ -2,7 +2,9 @@
 
 #include "core/session/session_store.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <sqlite3.h>
 
@@ -26,8 +28,30 @@ FailureKind kindOf(int rc)
 
 [[noreturn]] void throwError(const std::string &path, std::string_view what, int rc, std::string detail)
 {
-    throw DatabaseError("session '" + path + "': " + std::string(what) + ": " + detail, kindOf(rc),
-                        std::move(detail));
+    // The message first: the arguments of one call are evaluated in no fixed order, and a
+    // detail moved into the last one before the first was built left it empty.
+    std::string message = "session '" + path + "': " + std::string(what) + ": " + detail;
+    throw DatabaseError(message, kindOf(rc), std::move(detail));
+}
+
+// The engine's words for a failure, and the operating system's when a system call failed
+// beneath it (a full disk, a file that may not be written): never an empty text.
+// `call_errno` is errno as the failing call left it (reset before the call): SQLite keeps
+// the system error of a failed statement (sqlite3_system_errno) but not of a failed COMMIT.
+std::string engineDetail(sqlite3 *db, int rc, int call_errno, const char *message = nullptr)
+{
+    std::string detail = message != nullptr ? message : "";
+    if (detail.empty() && db != nullptr)
+        detail = sqlite3_errmsg(db);
+    if (detail.empty() || detail == "not an error")
+        detail = sqlite3_errstr(rc);
+    int os_error = db != nullptr ? sqlite3_system_errno(db) : 0;
+    if (os_error == 0)
+        os_error = call_errno;
+    if (os_error != 0 && ((rc & 0xff) == SQLITE_IOERR || (rc & 0xff) == SQLITE_FULL ||
+                          (rc & 0xff) == SQLITE_CANTOPEN || (rc & 0xff) == SQLITE_READONLY))
+        detail += std::string(" (") + std::strerror(os_error) + ")";
+    return detail;
 }
 
 int errorCode(sqlite3 *db, int rc)
@@ -55,7 +79,7 @@ struct Statement::Impl {
     {
         if (rc != SQLITE_OK)
             throwError(*path, std::string(what) + " of '" + sqlPrefix(stmt) + "'", rc,
-                       sqlite3_errmsg(sqlite3_db_handle(stmt)));
+                       engineDetail(sqlite3_db_handle(stmt), rc, 0));
     }
 };
 
@@ -103,12 +127,15 @@ void Statement::bindBlob(int index, const void *data, std::size_t size)
 
 bool Statement::step()
 {
+    errno = 0;
     const int rc = sqlite3_step(impl_->stmt);
+    const int call_errno = errno;
     if (rc == SQLITE_ROW)
         return true;
     if (rc == SQLITE_DONE)
         return false;
-    std::string detail = sqlite3_errmsg(sqlite3_db_handle(impl_->stmt));
+    sqlite3 *db = sqlite3_db_handle(impl_->stmt);
+    std::string detail = engineDetail(db, errorCode(db, rc), call_errno);
     const std::string prefix = sqlPrefix(impl_->stmt);
     sqlite3_reset(impl_->stmt);
     throwError(*impl_->path, "running '" + prefix + "'", rc, std::move(detail));
@@ -184,9 +211,11 @@ Database::Database(const std::string &path, Access access) : impl_(std::make_uni
     // overwrite). No URI parsing: a path is a path.
     const int flags = (access == Access::ReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE) |
                       SQLITE_OPEN_NOMUTEX | SQLITE_OPEN_EXRESCODE;
+    errno = 0;
     const int rc = sqlite3_open_v2(path.c_str(), &impl_->db, flags, nullptr);
+    const int call_errno = errno;
     if (rc != SQLITE_OK) {
-        std::string detail = impl_->db != nullptr ? sqlite3_errmsg(impl_->db) : sqlite3_errstr(rc);
+        std::string detail = engineDetail(impl_->db, errorCode(impl_->db, rc), call_errno);
         throwError(path, "cannot open the file", rc, std::move(detail));
     }
     sqlite3_busy_timeout(impl_->db, kDefaultLockWait_ms);
@@ -204,11 +233,15 @@ const std::string &Database::path() const
 void Database::exec(std::string_view sql, std::string_view what)
 {
     char *message = nullptr;
-    const int rc = sqlite3_exec(impl_->db, std::string(sql).c_str(), nullptr, nullptr, &message);
+    const std::string text(sql);
+    errno = 0;
+    const int rc = sqlite3_exec(impl_->db, text.c_str(), nullptr, nullptr, &message);
+    const int call_errno = errno;
     if (rc != SQLITE_OK) {
-        std::string detail = message != nullptr ? message : sqlite3_errstr(rc);
+        const int code = errorCode(impl_->db, rc);
+        std::string detail = engineDetail(impl_->db, code, call_errno, message);
         sqlite3_free(message);
-        throwError(impl_->path, what, errorCode(impl_->db, rc), std::move(detail));
+        throwError(impl_->path, what, code, std::move(detail));
     }
 }
 
@@ -221,7 +254,7 @@ Statement Database::prepare(std::string_view sql) const
                                       SQLITE_PREPARE_PERSISTENT, &statement.impl_->stmt, nullptr);
     if (rc != SQLITE_OK)
         throwError(impl_->path, "preparing '" + std::string(sql.substr(0, 48)) + "'",
-                   errorCode(impl_->db, rc), sqlite3_errmsg(impl_->db));
+                   errorCode(impl_->db, rc), engineDetail(impl_->db, errorCode(impl_->db, rc), 0));
     return statement;
 }
 

@@ -120,17 +120,44 @@ CREATE TABLE closure (
 );
 )sql";
 
+// Schema version 2 adds the commit chain (docs/SESSIONS.md, "The commit chain").
+constexpr const char *kChainTableV2 = R"sql(
+CREATE TABLE chain (
+    seq INTEGER PRIMARY KEY CHECK (seq >= 0),
+    kind TEXT NOT NULL CHECK (kind IN ('header', 'step', 'log', 'close')),
+    step_index INTEGER UNIQUE REFERENCES steps (step_index),
+    environment_last_id INTEGER NOT NULL,
+    events_last_id INTEGER NOT NULL,
+    sha256 TEXT NOT NULL
+);
+)sql";
+
 const std::vector<std::string> kRawTables = {"header",    "equipment",   "steps", "captures",
                                              "attitudes", "environment", "events"};
 
-// Every table the file must have.
-const std::vector<std::string> kAllTables = {"meta",      "header",      "equipment", "steps",    "captures",
-                                             "attitudes", "environment", "events",    "analyses", "closure"};
+// The tables the guards keep append-only: the raw data, and from version 2 the chain.
+std::vector<std::string> guardedTables(int version)
+{
+    std::vector<std::string> tables = kRawTables;
+    if (version >= 2)
+        tables.push_back("chain");
+    return tables;
+}
 
-std::vector<std::string> guardNames()
+// Every table the file must have.
+std::vector<std::string> allTables(int version)
+{
+    std::vector<std::string> tables = {"meta",      "header",      "equipment", "steps",    "captures",
+                                       "attitudes", "environment", "events",    "analyses", "closure"};
+    if (version >= 2)
+        tables.push_back("chain");
+    return tables;
+}
+
+std::vector<std::string> guardNames(int version)
 {
     std::vector<std::string> names;
-    for (const std::string &table : kRawTables) {
+    for (const std::string &table : guardedTables(version)) {
         names.push_back(table + "_closed_insert");
         names.push_back(table + "_append_only_update");
         names.push_back(table + "_append_only_delete");
@@ -142,10 +169,10 @@ std::vector<std::string> guardNames()
     return names;
 }
 
-std::string guardSql()
+std::string guardSql(int version)
 {
     std::string sql;
-    for (const std::string &t : kRawTables) {
+    for (const std::string &t : guardedTables(version)) {
         sql += "CREATE TRIGGER " + t + "_closed_insert BEFORE INSERT ON " + t +
                " WHEN EXISTS (SELECT 1 FROM closure) BEGIN SELECT RAISE(ABORT, "
                "'session is closed and read-only'); END;\n";
@@ -194,7 +221,7 @@ int checkSessionUnguarded(const Database &db)
         fail(db, "the file is damaged (truncated or corrupted): " + integrity);
     session_db::Statement has_table =
         db.prepare("SELECT count(*) FROM sqlite_schema WHERE type = 'table' AND name = ?");
-    for (const std::string &table : kAllTables) {
+    for (const std::string &table : allTables(static_cast<int>(version))) {
         has_table.reset();
         has_table.bindText(1, table);
         if (!has_table.step() || has_table.integer(0) != 1)
@@ -224,7 +251,8 @@ void createSchema(Database &db)
     db.exec("PRAGMA application_id = " + std::to_string(kApplicationId), "stamping the application id");
     db.exec("PRAGMA user_version = " + std::to_string(kSchemaVersion), "stamping the schema version");
     db.exec(kTablesV1, "creating the tables");
-    db.exec(guardSql(), "creating the guards");
+    db.exec(kChainTableV2, "creating the commit chain");
+    db.exec(guardSql(kSchemaVersion), "creating the guards");
     db.exec("INSERT INTO meta (key, value) VALUES ('format', '" + std::string(kFormatName) +
                 "'), ('schema_version', '" + std::to_string(kSchemaVersion) + "')",
             "writing the meta table");
@@ -249,18 +277,23 @@ int checkSession(const Database &db)
     }
 }
 
-std::vector<std::string> missingGuards(const Database &db)
+std::vector<std::string> missingGuards(const Database &db, int version)
 {
     std::vector<std::string> present;
     session_db::Statement triggers = db.prepare("SELECT name FROM sqlite_schema WHERE type = 'trigger'");
     while (triggers.step())
         present.push_back(triggers.text(0));
     std::vector<std::string> missing;
-    for (const std::string &name : guardNames()) {
+    for (const std::string &name : guardNames(version)) {
         if (std::find(present.begin(), present.end(), name) == present.end())
             missing.push_back(name);
     }
     return missing;
+}
+
+std::size_t guardCount(int version)
+{
+    return guardNames(version).size();
 }
 
 } // namespace starbench::session_schema

@@ -2,6 +2,7 @@
 
 #include "core/session/session_db.h"
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -14,7 +15,8 @@ namespace starbench::session_schema {
 // is not a StarBench session.
 constexpr std::uint32_t kApplicationId = 0x53424E43u;
 // PRAGMA user_version, and meta.schema_version: the layout this build writes and reads.
-constexpr int kSchemaVersion = 1;
+// Version 1: the raw data, analyses and closure. Version 2: and the commit chain.
+constexpr int kSchemaVersion = 2;
 constexpr std::string_view kFormatName = "starbench-session";
 
 // The raw-data tables, in the order the digest reads them.
@@ -31,7 +33,9 @@ void createSchema(session_db::Database &db);
 int checkSession(const session_db::Database &db);
 
 // The guards (triggers that keep raw data append-only and a closed session unchanged)
-// that the file no longer has.
-std::vector<std::string> missingGuards(const session_db::Database &db);
+// that a file of schema `version` should have and no longer has.
+std::vector<std::string> missingGuards(const session_db::Database &db, int version);
+// How many guards a file of schema `version` has.
+std::size_t guardCount(int version);
 
 } // namespace starbench::session_schema

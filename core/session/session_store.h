@@ -2,6 +2,8 @@
 
 #include "core/session/session_records.h"
 
+#include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -16,13 +18,23 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-// The integrity of a session as found when it was opened.
+// The integrity of a session as found when it was opened, and what was checked.
 struct SessionIntegrity {
     bool closed = false;           // closed sessions carry a digest and are read-only
-    bool verified = false;         // closed, and the digest matches the raw data
+    bool verified = false;         // closed, and every check below found nothing wrong
     std::string stored_sha256;     // hex, empty while open
     std::string computed_sha256;   // hex, over the raw data as it is now
-    std::string problem;           // empty, or what does not match
+    std::string problem;           // empty, or every problem found ("; " between them)
+
+    // Schema version 2 and later: every commit carries a chained digest.
+    bool chain_present = false;
+    std::int64_t chain_links = 0;       // links that match the rows, the header's included
+    int chain_steps = 0;                // steps among them
+    std::string chain_head_sha256;      // the last link that matches
+    std::string chain_problem;          // the first link that does not ("step 3 differs ...")
+    bool commit_record_checked = false; // an open session's PATH-head record was found and compared
+    std::size_t guards_expected = 0;    // read-only guards (triggers) the file should have
+    std::vector<std::string> missing_guards;
 };
 
 // The header written when a session is created.

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/session/session_chain.h"
 #include "core/session/session_db.h"
 #include "core/session/session_store.h"
 
@@ -61,6 +62,11 @@ private:
     // when the last such commit is older than kSyncInterval; in between it is in the
     // operating system's hands, which a killed process cannot lose.
     void writeTransaction(const std::function<void()> &body, bool force_sync = false);
+    // A transaction of raw data: `body`, then (schema 2) the chain link of what it wrote,
+    // and after the commit the commit record.
+    void rawTransaction(const std::function<void()> &body, session_chain::LinkKind kind,
+                        std::optional<int> step_index = std::nullopt);
+    void recordHead();
     void setSyncOnCommit(bool sync);
     void insertStep(const StepRecords &step);
     void insertEnvironment(const EnvironmentRecord &reading, std::optional<int> step_index);
@@ -75,14 +81,20 @@ private:
     std::unique_ptr<WriteStatements> writes_; // only while raw data may be written
     bool sync_on_commit_ = true;              // the connection's synchronous setting is FULL
     std::chrono::steady_clock::time_point last_sync_;
+    // The commit chain (schema 2), while raw data may be written.
+    std::unique_ptr<session_chain::LinkHasher> hasher_;
+    std::unique_ptr<session_chain::HeadRecordWriter> head_writer_;
+    std::optional<session_chain::Link> chain_head_;
+    int chain_steps_ = 0;
 };
 
 // The header as the file holds it; throws SessionError when it cannot be read.
 SessionHeader readHeader(const session_db::Database &db);
 // Inside the creating transaction.
 void writeHeader(session_db::Database &db, const SessionHeader &header);
-// Recomputes the digest and checks it and the guards against the file.
-SessionIntegrity verifyIntegrity(const session_db::Database &db);
+// Recomputes the digest and (schema 2) the commit chain, and checks them, the closure, the
+// commit record and the guards against the file.
+SessionIntegrity verifyIntegrity(const session_db::Database &db, int schema_version);
 bool isClosed(const session_db::Database &db);
 
 } // namespace starbench::sqlite_session

@@ -237,7 +237,53 @@ bool isClosed(const session_db::Database &db)
     return db.queryInteger("SELECT count(*) FROM closure") > 0;
 }
 
-SessionIntegrity verifyIntegrity(const session_db::Database &db)
+namespace {
+
+std::string joined(const std::vector<std::string> &items, const char *separator)
+{
+    std::string out;
+    for (const std::string &item : items)
+        out += (out.empty() ? "" : separator) + item;
+    return out;
+}
+
+// Schema 2: the chain, the closure against it, and the commit record of an open session.
+void checkChainAndClosure(const session_db::Database &db, SessionIntegrity &integrity,
+                          std::vector<std::string> &problems)
+{
+    const session_chain::ChainCheck chain = session_chain::checkChain(db, integrity.computed_sha256);
+    integrity.chain_present = true;
+    integrity.chain_links = chain.links;
+    integrity.chain_steps = chain.steps;
+    integrity.chain_head_sha256 = chain.head ? chain.head->sha256 : std::string();
+    integrity.chain_problem = chain.problem;
+    if (!chain.problem.empty())
+        problems.push_back(chain.problem);
+    if (chain.problem.empty() && chain.closed && !integrity.closed)
+        problems.push_back("the closure row was removed outside StarBench (chain link " +
+                           std::to_string(chain.head->seq) + " closed the session)");
+    if (chain.problem.empty() && !chain.closed && integrity.closed)
+        problems.push_back(
+            "the closure was written outside StarBench (the commit chain has no closing link)");
+
+    std::string record_problem;
+    const std::optional<session_chain::HeadRecord> record =
+        session_chain::readHeadRecord(db.path(), record_problem);
+    if (!record_problem.empty())
+        problems.push_back(record_problem);
+    if (record && chain.problem.empty()) {
+        integrity.commit_record_checked = true;
+        const std::string lost = session_chain::compareHeadRecord(*record, db, chain);
+        if (!lost.empty()) {
+            integrity.chain_problem = lost;
+            problems.push_back(lost);
+        }
+    }
+}
+
+} // namespace
+
+SessionIntegrity verifyIntegrity(const session_db::Database &db, int schema_version)
 {
     const session_db::ReadSnapshot snapshot(db);
     SessionIntegrity integrity;
@@ -254,17 +300,16 @@ SessionIntegrity verifyIntegrity(const session_db::Database &db)
             problems.push_back("the raw data does not match the digest stored when the session was closed "
                                "(digest mismatch: stored " +
                                integrity.stored_sha256 + ", computed " + integrity.computed_sha256 + ")");
-        integrity.verified = problems.empty();
     }
-    const std::vector<std::string> missing = session_schema::missingGuards(db);
-    if (!missing.empty()) {
-        std::string names;
-        for (const std::string &name : missing)
-            names += (names.empty() ? "" : ", ") + name;
-        problems.push_back("the file's read-only guards were removed outside StarBench (" + names + ")");
-    }
-    for (const std::string &problem : problems)
-        integrity.problem += (integrity.problem.empty() ? "" : "; ") + problem;
+    if (schema_version >= 2)
+        checkChainAndClosure(db, integrity, problems);
+    integrity.guards_expected = session_schema::guardCount(schema_version);
+    integrity.missing_guards = session_schema::missingGuards(db, schema_version);
+    if (!integrity.missing_guards.empty())
+        problems.push_back("the file's read-only guards were removed outside StarBench (" +
+                           joined(integrity.missing_guards, ", ") + ")");
+    integrity.verified = integrity.closed && problems.empty();
+    integrity.problem = joined(problems, "; ");
     return integrity;
 }
 

@@ -114,8 +114,19 @@ SqliteSession::SqliteSession(session_db::Database db, int schema_version, Access
     : db_(std::move(db)), schema_version_(schema_version), access_(access), header_(std::move(header)),
       integrity_(std::move(integrity)), last_sync_(std::chrono::steady_clock::now() - kSyncInterval)
 {
-    if (access_ == Access::Record && !integrity_.closed)
+    if (access_ == Access::Record && !integrity_.closed) {
         writes_ = std::make_unique<WriteStatements>(db_);
+        if (schema_version_ >= 2) {
+            hasher_ = std::make_unique<session_chain::LinkHasher>(db_);
+            chain_head_ = session_chain::readLastLink(db_);
+            chain_steps_ =
+                static_cast<int>(db_.queryInteger("SELECT count(*) FROM chain WHERE kind = 'step'"));
+            if (!chain_head_)
+                throw SessionError("session '" + db_.path() + "' is damaged: its commit chain is empty");
+            head_writer_ = std::make_unique<session_chain::HeadRecordWriter>(db_.path());
+            recordHead();
+        }
+    }
 }
 
 SqliteSession::~SqliteSession() = default;
@@ -137,6 +148,27 @@ void SqliteSession::writeTransaction(const std::function<void()> &body, bool for
     transaction.commit();
     if (sync)
         last_sync_ = std::chrono::steady_clock::now();
+}
+
+void SqliteSession::rawTransaction(const std::function<void()> &body, session_chain::LinkKind kind,
+                                   std::optional<int> step_index)
+{
+    std::optional<session_chain::Link> link;
+    writeTransaction([&] {
+        body();
+        if (hasher_)
+            link = session_chain::appendLink(db_, *hasher_, &*chain_head_, kind, step_index);
+    });
+    if (!link)
+        return;
+    chain_head_ = std::move(link);
+    chain_steps_ += kind == session_chain::LinkKind::Step ? 1 : 0;
+    recordHead();
+}
+
+void SqliteSession::recordHead()
+{
+    head_writer_->write({chain_head_->seq, chain_steps_, chain_head_->sha256});
 }
 
 std::string SqliteSession::path() const
@@ -163,7 +195,7 @@ void SqliteSession::commitStep(const StepRecords &step)
     const int index = step.outcome.step_index;
     requireRawWritable("commit step " + std::to_string(index));
     validateStepRecords(step);
-    writeTransaction([&] { insertStep(step); });
+    rawTransaction([&] { insertStep(step); }, session_chain::LinkKind::Step, index);
 }
 
 void SqliteSession::insertStep(const StepRecords &step)
@@ -272,19 +304,23 @@ void SqliteSession::appendEvents(const std::vector<EventRecord> &events)
     requireRawWritable("append events");
     for (const EventRecord &event : events)
         validateEvent(event);
-    writeTransaction([&] {
-        for (const EventRecord &event : events)
-            insertEvent(event, std::nullopt);
-    });
+    rawTransaction(
+        [&] {
+            for (const EventRecord &event : events)
+                insertEvent(event, std::nullopt);
+        },
+        session_chain::LinkKind::Log);
 }
 
 void SqliteSession::appendEnvironment(const std::vector<EnvironmentRecord> &readings)
 {
     requireRawWritable("append environment readings");
-    writeTransaction([&] {
-        for (const EnvironmentRecord &reading : readings)
-            insertEnvironment(reading, std::nullopt);
-    });
+    rawTransaction(
+        [&] {
+            for (const EnvironmentRecord &reading : readings)
+                insertEnvironment(reading, std::nullopt);
+        },
+        session_chain::LinkKind::Log);
 }
 
 int SqliteSession::addAnalysis(const AnalysisRecord &analysis)
@@ -314,9 +350,13 @@ void SqliteSession::close()
 {
     requireRawWritable("close");
     std::string digest;
+    std::optional<session_chain::Link> link;
     writeTransaction(
         [&] {
             digest = session_digest::rawDataSha256(db_);
+            if (hasher_)
+                link = session_chain::appendLink(db_, *hasher_, &*chain_head_, session_chain::LinkKind::Close,
+                                                 std::nullopt, digest);
             Statement insert = db_.prepare("INSERT INTO closure (id, sha256, digest_encoding, closed_utc) "
                                            "VALUES (1, ?1, ?2, ?3)");
             insert.bindText(1, digest);
@@ -326,7 +366,18 @@ void SqliteSession::close()
         },
         true);
     writes_.reset();
-    integrity_ = SessionIntegrity{true, true, digest, digest, {}};
+    hasher_.reset();
+    integrity_.closed = true;
+    integrity_.verified = integrity_.problem.empty();
+    integrity_.stored_sha256 = digest;
+    integrity_.computed_sha256 = digest;
+    if (link) {
+        chain_head_ = std::move(link);
+        recordHead();
+        integrity_.chain_links = chain_head_->seq + 1;
+        integrity_.chain_steps = chain_steps_;
+        integrity_.chain_head_sha256 = chain_head_->sha256;
+    }
 
     // A closed session is one self-contained file: fold the write-ahead log into it and
     // leave WAL mode, so that it reads anywhere (read-only media, a copy of the file
@@ -340,6 +391,10 @@ void SqliteSession::close()
     }
     db_.setLockWait_ms(session_db::kDefaultLockWait_ms);
     setSyncOnCommit(true); // rollback-journal mode: every commit syncs
+    // Without a log there is nothing a commit record could find missing.
+    if (head_writer_ && db_.queryText("PRAGMA journal_mode") == "delete")
+        head_writer_->remove();
+    head_writer_.reset();
 }
 
 } // namespace starbench::sqlite_session

@@ -113,7 +113,7 @@ void expectSameSession(const Session &session)
     EXPECT_EQ(header.bench_json, expected_header.bench_json);
     EXPECT_EQ(header.plan_json, expected_header.plan_json);
     EXPECT_EQ(header.run_options_json, expected_header.run_options_json);
-    EXPECT_EQ(session.schemaVersion(), 1);
+    EXPECT_EQ(session.schemaVersion(), 2);
 
     // Steps in step order although committed 2, 0, 1.
     EXPECT_EQ(session.committedStepIndices(), (std::vector<int>{0, 1, 2}));

@@ -1,0 +1,229 @@
+// Kills the real starbench with SIGKILL at every file write of a short run and of
+// `analyze --save` (tests/support/kill_at_write.cpp, preloaded, picks the write), and
+// checks after each kill that the session is whatever it must be: absent (killed before
+// it was created; the name is free), open and resumable to a verified close, or closed and
+// verified, with every step the run reported committed still in it.
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <algorithm>
+#include <sqlite3.h>
+
+namespace {
+
+struct Outcome {
+    int exit_code = -1; // -1: killed
+    QString out;
+    QString err;
+};
+
+// Runs starbench; `kill_at` > 0 preloads the write counter to kill it before that write,
+// `count_file` makes it write how many writes the process made.
+Outcome starbench(const QStringList &args, int kill_at = 0, const QString &count_file = {})
+{
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    if (kill_at > 0 || !count_file.isEmpty())
+        env.insert(QStringLiteral("LD_PRELOAD"), QStringLiteral(STARBENCH_KILL_AT_WRITE_LIBRARY));
+    if (kill_at > 0)
+        env.insert(QStringLiteral("STARBENCH_KILL_AT_WRITE"), QString::number(kill_at));
+    if (!count_file.isEmpty())
+        env.insert(QStringLiteral("STARBENCH_WRITE_COUNT_FILE"), count_file);
+    p.setProcessEnvironment(env);
+    p.start(QStringLiteral(STARBENCH_EXECUTABLE), args);
+    if (!p.waitForFinished(60000))
+        p.kill();
+    p.waitForFinished();
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
+            QString::fromUtf8(p.readAllStandardError())};
+}
+
+int writesCounted(const QString &count_file)
+{
+    QFile f(count_file);
+    return f.open(QIODevice::ReadOnly) ? f.readAll().trimmed().toInt() : -1;
+}
+
+// The kill points: every write, or an evenly spread `limit` of them (the first and the
+// last always among them) when there are more.
+QList<int> killPoints(int writes, int limit)
+{
+    QList<int> points;
+    if (writes <= limit) {
+        for (int n = 1; n <= writes; ++n)
+            points << n;
+        return points;
+    }
+    for (int k = 0; k < limit; ++k)
+        points << 1 + static_cast<int>(static_cast<long long>(k) * (writes - 1) / (limit - 1));
+    return points;
+}
+
+// "N links match their rows (S steps)" in verify's account of the chain.
+int chainedSteps(const QString &verify_out)
+{
+    const QRegularExpressionMatch m = QRegularExpression(QStringLiteral("links match their rows \\((\\d+) steps\\)")).match(verify_out);
+    return m.hasMatch() ? m.captured(1).toInt() : -1;
+}
+
+// The last "step D/T" progress line a killed run printed: D steps were committed.
+int reportedCommitted(const QString &run_out)
+{
+    int last = 0;
+    auto it = QRegularExpression(QStringLiteral("progress \\d+%: step (\\d+)/")).globalMatch(run_out);
+    while (it.hasNext())
+        last = it.next().captured(1).toInt();
+    return last;
+}
+
+// SQLite's rule: a journal is hot (must be rolled back) when its first byte is not zero;
+// one killed before its header was synced starts with zeros and holds nothing to undo.
+bool isHotJournal(const QString &journal)
+{
+    QFile f(journal);
+    if (!f.open(QIODevice::ReadOnly))
+        return false;
+    const QByteArray first = f.read(1);
+    return !first.isEmpty() && first[0] != '\0';
+}
+
+int analysesIn(const QString &path)
+{
+    sqlite3 *db = nullptr;
+    int count = -1;
+    if (sqlite3_open_v2(path.toUtf8().constData(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
+        sqlite3_stmt *q = nullptr;
+        if (sqlite3_prepare_v2(db, "SELECT count(*) FROM analyses", -1, &q, nullptr) == SQLITE_OK && sqlite3_step(q) == SQLITE_ROW)
+            count = sqlite3_column_int(q, 0);
+        sqlite3_finalize(q);
+    }
+    sqlite3_close(db);
+    return count;
+}
+
+constexpr int kPlanSteps = 3;
+
+// Each kill point of a run costs up to four starbench processes (~2 s on this loaded
+// 2-core machine): by default an evenly spread 40 of the run's writes and every write of
+// `analyze --save`; STARBENCH_KILL_EVERY_WRITE=1 kills at every write of both.
+int maxKillPoints()
+{
+    return qEnvironmentVariableIntValue("STARBENCH_KILL_EVERY_WRITE") == 1 ? 1 << 20 : 40;
+}
+
+QStringList shortRun(const QString &out)
+{
+    return {QStringLiteral("run"), QStringLiteral("te-single"), QStringLiteral("--seed"), QStringLiteral("5"),
+            QStringLiteral("--param"), QStringLiteral("te_single.positions=%1").arg(kPlanSteps),
+            QStringLiteral("--param"), QStringLiteral("te_single.captures=5"), QStringLiteral("--out"), out};
+}
+
+} // namespace
+
+class SessionKillE2eTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void killAtEveryWriteOfARunLeavesASessionThatResumesOrVerifies()
+    {
+        QTemporaryDir dir;
+        QElapsedTimer timer;
+        timer.start();
+        const QString count_file = dir.filePath(QStringLiteral("writes"));
+        const QString reference = dir.filePath(QStringLiteral("reference.starbench"));
+        const Outcome whole = starbench(shortRun(reference), 0, count_file);
+        QVERIFY2(whole.exit_code == 0, qPrintable(whole.out + whole.err));
+        const int writes = writesCounted(count_file);
+        QVERIFY2(writes > 10, qPrintable(QString::number(writes)));
+        const QList<int> points = killPoints(writes, maxKillPoints());
+
+        int absent = 0, open = 0, closed = 0;
+        for (const int n : points) {
+            const QString path = dir.filePath(QStringLiteral("k%1.starbench").arg(n));
+            const QString at = QStringLiteral("killed at write %1 of %2: ").arg(n).arg(writes);
+            const Outcome killed = starbench(shortRun(path), n);
+            QVERIFY2(killed.exit_code == -1, qPrintable(at + QStringLiteral("it was not killed\n") + killed.out + killed.err));
+            const int reported = reportedCommitted(killed.out);
+            if (!QFile::exists(path)) {
+                // Killed while the session was created: nothing is named the session.
+                QVERIFY2(reported == 0, qPrintable(at + killed.out));
+                const Outcome v = starbench({QStringLiteral("verify"), path});
+                QVERIFY2(v.exit_code == 2 && v.err.contains(QStringLiteral("does not exist")), qPrintable(at + v.err));
+                if (absent++ == 0) { // the name is free for a new run
+                    const Outcome again = starbench(shortRun(path));
+                    QVERIFY2(again.exit_code == 0, qPrintable(at + again.out + again.err));
+                }
+                continue;
+            }
+            const Outcome v = starbench({QStringLiteral("verify"), path});
+            QVERIFY2(v.exit_code == 0 || v.exit_code == 1, qPrintable(at + v.out + v.err));
+            QVERIFY2(!v.err.contains(QStringLiteral("INTEGRITY FAILURE")), qPrintable(at + v.out + v.err));
+            const int steps = chainedSteps(v.out);
+            QVERIFY2(steps >= reported, qPrintable(at + QStringLiteral("the run reported %1 steps committed, the file holds %2\n")
+                                                            .arg(reported).arg(steps) + v.out));
+            if (v.exit_code == 0) {
+                ++closed;
+                QCOMPARE(steps, kPlanSteps);
+                const Outcome a = starbench({QStringLiteral("analyze"), path});
+                QVERIFY2(a.exit_code == 0, qPrintable(at + a.err));
+                continue;
+            }
+            ++open;
+            QVERIFY2(v.err.contains(QStringLiteral("still open")), qPrintable(at + v.err));
+            const Outcome resumed = starbench({QStringLiteral("run"), QStringLiteral("--resume"), path});
+            QVERIFY2(resumed.exit_code == 0, qPrintable(at + resumed.out + resumed.err));
+            const Outcome sealed = starbench({QStringLiteral("verify"), path});
+            QVERIFY2(sealed.exit_code == 0, qPrintable(at + sealed.out + sealed.err));
+            QCOMPARE(chainedSteps(sealed.out), kPlanSteps);
+        }
+        qInfo("run: %d writes, %d kill points (%d before the session existed, %d open, %d closed), %.1f s",
+              writes, static_cast<int>(points.size()), absent, open, closed, static_cast<double>(timer.elapsed()) / 1000.0);
+        QVERIFY(open > 0 && closed > 0);
+    }
+
+    void killAtEveryWriteOfAnalyzeSaveLeavesAVerifiedSession()
+    {
+        QTemporaryDir dir;
+        QElapsedTimer timer;
+        timer.start();
+        const QString reference = dir.filePath(QStringLiteral("reference.starbench"));
+        const Outcome whole = starbench(shortRun(reference));
+        QVERIFY2(whole.exit_code == 0, qPrintable(whole.out + whole.err));
+        const int saved_by_run = analysesIn(reference);
+        QVERIFY(saved_by_run >= 1);
+        const QString counted = dir.filePath(QStringLiteral("counted.starbench"));
+        QVERIFY(QFile::copy(reference, counted));
+        const QString count_file = dir.filePath(QStringLiteral("writes"));
+        const Outcome save = starbench({QStringLiteral("analyze"), counted, QStringLiteral("--save")}, 0, count_file);
+        QVERIFY2(save.exit_code == 0, qPrintable(save.err));
+        const int writes = writesCounted(count_file);
+        QVERIFY2(writes > 1, qPrintable(QString::number(writes)));
+
+        const QList<int> points = killPoints(writes, std::max(maxKillPoints(), 100));
+        for (const int n : points) {
+            const QString path = dir.filePath(QStringLiteral("a%1.starbench").arg(n));
+            const QString at = QStringLiteral("killed at write %1 of %2: ").arg(n).arg(writes);
+            QVERIFY(QFile::copy(reference, path));
+            const Outcome killed = starbench({QStringLiteral("analyze"), path, QStringLiteral("--save")}, n);
+            QVERIFY2(killed.exit_code == -1, qPrintable(at + QStringLiteral("it was not killed")));
+            const Outcome v = starbench({QStringLiteral("verify"), path});
+            QVERIFY2(v.exit_code == 0 && v.out.contains(QStringLiteral("verified")), qPrintable(at + v.out + v.err));
+            const Outcome a = starbench({QStringLiteral("analyze"), path});
+            QVERIFY2(a.exit_code == 0, qPrintable(at + a.err));
+            QVERIFY2(!isHotJournal(path + QStringLiteral("-journal")),
+                     qPrintable(at + QStringLiteral("the journal was not rolled back")));
+            const int analyses = analysesIn(path);
+            QVERIFY2(analyses == saved_by_run || analyses == saved_by_run + 1, qPrintable(at + QString::number(analyses)));
+        }
+        qInfo("analyze --save: %d writes, %d kill points, %.1f s", writes, static_cast<int>(points.size()),
+              static_cast<double>(timer.elapsed()) / 1000.0);
+    }
+};
+
+QTEST_GUILESS_MAIN(SessionKillE2eTest)
+#include "session_kill_e2e_test.moc"

@@ -10,6 +10,7 @@
 #include "hal/sim/sim_profile.h"
 
 #include <QFile>
+#include <chrono>
 #include <csignal>
 #include <filesystem>
 #include <memory>
@@ -37,11 +38,15 @@ hal::sim::SimConfig loadConfig(const SimdOptions &o)
 {
     const QString name = QString::fromStdString(o.profile);
     const bool is_path = name.contains(QLatin1Char('/')) || name.endsWith(QLatin1String(".json"));
-    QFile file(is_path ? name : QStringLiteral(":/profiles/%1.json").arg(name));
-    if (!file.open(QIODevice::ReadOnly))
-        throw std::invalid_argument(is_path ? "cannot read profile file " + o.profile + ": " + file.errorString().toStdString()
-                                            : "unknown profile \"" + o.profile + "\" (shipped: default, ideal; or a JSON file)");
-    hal::sim::SimConfig config = hal::sim::parseProfile(file.readAll(), o.profile).config;
+    hal::sim::SimConfig config;
+    if (is_path) {
+        config = hal::sim::readProfileFile(o.profile).config;  // bounded, regular files only
+    } else {
+        QFile file(QStringLiteral(":/profiles/%1.json").arg(name));
+        if (!file.open(QIODevice::ReadOnly))
+            throw std::invalid_argument("unknown profile \"" + o.profile + "\" (shipped: default, ideal; or a JSON file)");
+        config = hal::sim::parseProfile(file.readAll(), o.profile).config;
+    }
     for (const std::string &assignment : o.overrides)
         hal::sim::applyOverride(config, assignment);
     config.clock = hal::sim::ClockMode::RealTime;
@@ -114,18 +119,33 @@ private:
     SimdFaults faults_;
 };
 
+// --idle-timeout-s, --request-timeout-ms and --max-clients, for each service.
+hal::modbus::ServerLimits modbusLimitsOf(const SimdOptions &o)
+{
+    return {std::chrono::seconds(o.idle_timeout_s), std::chrono::milliseconds(o.request_timeout_ms), o.max_clients};
+}
+hal::remote::SensorServerLimits sensorLimitsOf(const SimdOptions &o)
+{
+    return {std::chrono::seconds(o.idle_timeout_s), std::chrono::milliseconds(o.request_timeout_ms), o.max_clients};
+}
+ControlLimits controlLimitsOf(const SimdOptions &o)
+{
+    return {std::chrono::seconds(o.idle_timeout_s), std::chrono::milliseconds(o.request_timeout_ms), o.max_clients};
+}
+
 // The star-sensor server on --sensor-port, or next to the Modbus port; when that one is
 // taken and no port was asked for, on a free one.
 std::unique_ptr<hal::remote::SensorServer> openSensorServer(const SimdOptions &options,
                                                             const hal::remote::SensorServer::SensorSource &source)
 {
     try {
-        return std::make_unique<hal::remote::SensorServer>(options.address, sensorPortOf(options), source);
+        return std::make_unique<hal::remote::SensorServer>(options.address, sensorPortOf(options), source,
+                                                           sensorLimitsOf(options));
     } catch (const hal::remote::SensorServerBindError &) {
         if (options.sensor_port >= 0 || sensorPortOf(options) == 0)
             throw;
     }
-    return std::make_unique<hal::remote::SensorServer>(options.address, 0, source);
+    return std::make_unique<hal::remote::SensorServer>(options.address, 0, source, sensorLimitsOf(options));
 }
 
 // Symbolic links DIR/NAME to the serial lines, removed again when simd stops.
@@ -183,7 +203,7 @@ int runSimd(const std::vector<std::string> &args, std::ostream &out, std::ostrea
         StarSimulatorUnit star_simulator(hal::modbus::loadRegisterMap("star-simulator-sim"), world);
         EnvironmentUnit environment(hal::modbus::loadRegisterMap("environment-sim"), world);
 
-        hal::modbus::ModbusServer server(options.address, options.port);
+        hal::modbus::ModbusServer server(options.address, options.port, modbusLimitsOf(options));
         server.addUnit(options.turntable_unit, turntable);
         server.addUnit(options.star_simulator_unit, star_simulator);
         server.addUnit(options.environment_unit, environment);
@@ -215,7 +235,8 @@ int runSimd(const std::vector<std::string> &args, std::ostream &out, std::ostrea
         Controller controller(server, *sensor_server, world, turntable, {&turntable, &star_simulator, &environment},
                               options.faults);
         ControlChannel control(options.address, options.control_port,
-                               [&](const std::string &line) { return controller.handle(line); });
+                               [&](const std::string &line) { return controller.handle(line); },
+                               controlLimitsOf(options));
 
         installSignalHandlers();
         out << "starbench-simd: units: turntable " << options.turntable_unit << ", star simulator "

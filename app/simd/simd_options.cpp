@@ -101,6 +101,12 @@ SimdOptions parseSimdOptions(const std::vector<std::string> &args)
             o.turntable_unit = integerIn(value(), 0, 255, "--turntable-unit");
         else if (arg == "--star-simulator-unit")
             o.star_simulator_unit = integerIn(value(), 0, 255, "--star-simulator-unit");
+        else if (arg == "--idle-timeout-s")
+            o.idle_timeout_s = integerIn(value(), 0, 86400, "--idle-timeout-s");
+        else if (arg == "--request-timeout-ms")
+            o.request_timeout_ms = integerIn(value(), 1, 600000, "--request-timeout-ms");
+        else if (arg == "--max-clients")
+            o.max_clients = integerIn(value(), 1, 256, "--max-clients");
         else if (arg == "--rtu")
             o.serve_rtu = true;
         else if (arg == "--rtu-links") {
@@ -143,6 +149,10 @@ std::string simdUsage()
            "  --turntable-unit N      unit identifier of the turntable (default 1)\n"
            "  --star-simulator-unit N unit identifier of the star simulator (default 2)\n"
            "  --environment-unit N    unit identifier of the environment monitor (default 3)\n"
+           "  --idle-timeout-s N      close a client that sends nothing for N s (default 60; 0: never)\n"
+           "  --request-timeout-ms N  a request begun must be whole, and its reply sent, within N ms (default 5000)\n"
+           "  --max-clients N         clients at once on each of the Modbus, star-sensor and control ports\n"
+           "                          (default 16; one more takes the place of one idle for 1 s, else is refused)\n"
            "  --rtu                   also serve each instrument over Modbus RTU on its own serial line\n"
            "                          (a pseudo-terminal; the device path is printed)\n"
            "  --rtu-links DIR         --rtu, with the lines also linked as DIR/turntable,\n"

@@ -37,6 +37,12 @@ struct SimdOptions {
     int turntable_unit = 1;
     int star_simulator_unit = 2;
     int environment_unit = 3;
+    // Each service's connections (Modbus TCP, star sensor, control): closed after this
+    // long without a request (0: never), a request begun must be whole within
+    // request_timeout_ms, at most max_clients at once.
+    int idle_timeout_s = 60;
+    int request_timeout_ms = 5000;
+    int max_clients = 16;
     bool serve_rtu = false;      // each instrument also on its own pseudo-terminal serial line
     std::string rtu_links_dir;   // when set: symbolic links to the lines, named by instrument
     bool help = false;

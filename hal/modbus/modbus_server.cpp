@@ -2,7 +2,9 @@
 
 #include "hal/modbus/pseudo_terminal.h"
 #include "hal/modbus/request_decode.h"
+#include "hal/modbus/request_framing.h"
 
+#include <algorithm>
 #include <arpa/inet.h>
 #include <cerrno>
 #include <chrono>
@@ -10,16 +12,18 @@
 #include <fcntl.h>
 #include <modbus.h>
 #include <netinet/in.h>
+#include <netinet/tcp.h>
 #include <sys/select.h>
 #include <sys/socket.h>
 #include <termios.h>
-#include <thread>
 #include <unistd.h>
 
 namespace starbench::hal::modbus {
 
 namespace {
 modbus_t *asContext(void *p) { return static_cast<modbus_t *>(p); }
+// What one connection buffers of requests not yet answered: a few requests' worth.
+constexpr std::size_t kMaxBufferedInput = 4 * MODBUS_TCP_MAX_ADU_LENGTH;
 } // namespace
 
 std::string ServerFaults::describe() const
@@ -29,7 +33,8 @@ std::string ServerFaults::describe() const
 }
 
 // A TCP client on the server's shared context, or a serial line with its own RTU
-// context and pseudo-terminal, answering for one unit.
+// context and pseudo-terminal, answering for one unit. Both non-blocking, with what has
+// arrived of the next request and what has not yet left of the last reply.
 struct ModbusServer::Connection {
     int fd = -1;
     int requests = 0;
@@ -37,6 +42,15 @@ struct ModbusServer::Connection {
     bool serial = false;
     int unit_id = -1;  // serial lines only
     PseudoTerminal terminal;
+    std::vector<std::uint8_t> input;
+    std::vector<std::uint8_t> output;
+    Clock::time_point last_answered;    // connected, or the last request answered (idle deadline)
+    Clock::time_point request_started;  // the first byte of the buffered request arrived
+    Clock::time_point last_byte;        // serial lines: the last byte arrived
+    Clock::time_point output_since;     // the unsent reply was made
+    bool held = false;                  // a whole request waits for its delay (fault delay-ms)
+    Clock::time_point held_until;
+    bool idle() const { return input.empty() && output.empty() && !held; }
     ~Connection()
     {
         if (!serial)
@@ -52,8 +66,12 @@ struct ModbusServer::Unit {
     ~Unit() { modbus_mapping_free(mapping); }
 };
 
-ModbusServer::ModbusServer(const std::string &address, int port) : address_(address)
+ModbusServer::ModbusServer(const std::string &address, int port, ServerLimits limits)
+    : address_(address), limits_(limits)
 {
+    if (limits.idle_timeout.count() < 0 || limits.request_timeout.count() <= 0 || limits.max_connections < 1)
+        throw std::invalid_argument("Modbus server limits: the idle timeout must be >= 0 ms, the request timeout > 0 ms "
+                                    "and the connection cap >= 1");
     in_addr parsed{};
     if (inet_pton(AF_INET, address.c_str(), &parsed) != 1)
         throw ServerBindError("cannot listen on " + address + ": not an IPv4 address");
@@ -71,6 +89,14 @@ ModbusServer::ModbusServer(const std::string &address, int port) : address_(addr
         throw ServerBindError("cannot listen on " + address + ":" + std::to_string(port) + ": " + std::strerror(err));
     }
     fcntl(listen_fd_, F_SETFD, FD_CLOEXEC);
+    fcntl(listen_fd_, F_SETFL, fcntl(listen_fd_, F_GETFL) | O_NONBLOCK);
+    if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0, capture_fds_) != 0) {
+        const int err = errno;
+        ::close(listen_fd_);
+        modbus_free(ctx);
+        ctx_ = nullptr;
+        throw ServerBindError(std::string("cannot set up the reply buffer: ") + std::strerror(err));
+    }
     sockaddr_in bound{};
     socklen_t size = sizeof bound;
     getsockname(listen_fd_, reinterpret_cast<sockaddr *>(&bound), &size);
@@ -84,6 +110,9 @@ ModbusServer::~ModbusServer()
     serial_lines_.clear();
     if (listen_fd_ >= 0)
         ::close(listen_fd_);
+    for (const int fd : capture_fds_)
+        if (fd >= 0)
+            ::close(fd);
     units_.clear();
     if (ctx_)
         modbus_free(asContext(ctx_));
@@ -118,13 +147,13 @@ std::string ModbusServer::addSerialLine(int unit_id)
         throw ServerBindError(e.what());
     }
     line->fd = line->terminal.master_fd;
+    fcntl(line->fd, F_SETFL, fcntl(line->fd, F_GETFL) | O_NONBLOCK);
     // The device name only labels the context: the server never opens it, it talks on
     // the master end.
     line->ctx = modbus_new_rtu(line->terminal.device.c_str(), 19200, 'N', 8, 1);
     if (!line->ctx)
         throw ServerBindError("cannot set up a Modbus RTU line: " + std::string(modbus_strerror(errno)));
     modbus_set_slave(line->ctx, unit_id);
-    modbus_set_socket(line->ctx, line->fd);
     const std::string device = line->terminal.device;
     serial_lines_.push_back(std::move(line));
     return device;
@@ -151,95 +180,228 @@ void ModbusServer::run(const std::function<bool()> &should_stop)
 {
     while (!should_stop()) {
         fd_set readable;
+        fd_set writable;
         FD_ZERO(&readable);
+        FD_ZERO(&writable);
         FD_SET(listen_fd_, &readable);
         int max_fd = listen_fd_;
-        for (const auto &c : connections_) {
-            FD_SET(c->fd, &readable);
-            max_fd = std::max(max_fd, c->fd);
-        }
-        for (const auto &l : serial_lines_) {
-            FD_SET(l->fd, &readable);
-            max_fd = std::max(max_fd, l->fd);
-        }
-        timeval wait{0, 50000};
-        const int ready = select(max_fd + 1, &readable, nullptr, nullptr, &wait);
+        auto watch = [&](const Connection &c) {
+            // A connection with a reply still to send is not read: one request in hand at a time.
+            if (!c.output.empty())
+                FD_SET(c.fd, &writable);
+            else if (!c.held && c.input.size() < kMaxBufferedInput)
+                FD_SET(c.fd, &readable);
+            max_fd = std::max(max_fd, c.fd);
+        };
+        for (const auto &c : connections_)
+            watch(*c);
+        for (const auto &l : serial_lines_)
+            watch(*l);
+        const auto wake = nextWake(Clock::now());
+        timeval wait{0, static_cast<suseconds_t>(wake.count())};
+        const int ready = select(max_fd + 1, &readable, &writable, nullptr, &wait);
         if (ready < 0) {
             if (errno == EINTR)
                 continue;
             throw std::runtime_error(std::string("select failed: ") + std::strerror(errno));
         }
-        if (ready == 0)
-            continue;
-        if (FD_ISSET(listen_fd_, &readable))
-            accept();
+        const Clock::time_point now = Clock::now();
+        auto step = [&](Connection &c) {
+            if (FD_ISSET(c.fd, &writable) && !flush(c, now))
+                return false;
+            if (FD_ISSET(c.fd, &readable) && !receive(c, now))
+                return false;
+            return answerBuffered(c, now) && withinDeadlines(c, now);
+        };
         for (auto it = connections_.begin(); it != connections_.end();) {
-            if (FD_ISSET((*it)->fd, &readable) && !serve(**it)) {
+            if (step(**it)) {
+                ++it;
+            } else {
                 ::close((*it)->fd);
                 it = connections_.erase(it);
-            } else {
-                ++it;
             }
         }
         for (const auto &l : serial_lines_)
-            if (FD_ISSET(l->fd, &readable))
-                serve(*l);
+            step(*l);  // a serial line is never closed: it drops what it cannot use
+        if (ready > 0 && FD_ISSET(listen_fd_, &readable))
+            accept(now);
     }
 }
 
-void ModbusServer::accept()
+std::chrono::microseconds ModbusServer::nextWake(Clock::time_point now) const
 {
-    const int fd = ::accept(listen_fd_, nullptr, nullptr);
-    if (fd < 0)
-        return;
-    if (fd >= FD_SETSIZE) {  // select() cannot watch it
-        ::close(fd);
-        return;
-    }
-    fcntl(fd, F_SETFD, FD_CLOEXEC);
-    auto c = std::make_unique<Connection>();
-    c->fd = fd;
-    c->ctx = asContext(ctx_);
-    connections_.push_back(std::move(c));
+    auto wake = std::chrono::microseconds(50000);
+    auto consider = [&](const Connection &c) {
+        if (c.held)
+            wake = std::clamp(std::chrono::duration_cast<std::chrono::microseconds>(c.held_until - now),
+                              std::chrono::microseconds(0), wake);
+    };
+    for (const auto &c : connections_)
+        consider(*c);
+    for (const auto &l : serial_lines_)
+        consider(*l);
+    return wake;
 }
 
-bool ModbusServer::serve(Connection &connection)
+void ModbusServer::accept(Clock::time_point now)
 {
-    std::uint8_t query[MODBUS_TCP_MAX_ADU_LENGTH];
-    modbus_set_socket(connection.ctx, connection.fd);
-    const int length = modbus_receive(connection.ctx, query);
-    if (length <= 0) {
-        if (connection.serial) {  // noise, a bad CRC or another unit's request: the line stays
-            tcflush(connection.fd, TCIFLUSH);
-            return true;
+    for (;;) {
+        const int fd = accept4(listen_fd_, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
+        if (fd < 0)
+            return;  // none left (EAGAIN), or one that went before it was taken
+        if (fd >= FD_SETSIZE) {  // select() cannot watch it
+            ::close(fd);
+            continue;
         }
-        return length == 0;  // -1: the client went away or sent garbage
+        if (static_cast<int>(connections_.size()) >= limits_.max_connections) {
+            // Full: the client idle longest makes room, if one has been idle long enough;
+            // else the newcomer is refused, closed before it is read.
+            auto longest = connections_.end();
+            for (auto it = connections_.begin(); it != connections_.end(); ++it)
+                if ((*it)->idle() && now - (*it)->last_answered >= ServerLimits::kEvictableIdle
+                    && (longest == connections_.end() || (*it)->last_answered < (*longest)->last_answered))
+                    longest = it;
+            if (longest == connections_.end()) {
+                ::close(fd);
+                continue;
+            }
+            ::close((*longest)->fd);
+            connections_.erase(longest);
+        }
+        const int yes = 1;
+        setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &yes, sizeof yes);
+        auto c = std::make_unique<Connection>();
+        c->fd = fd;
+        c->ctx = asContext(ctx_);
+        c->last_answered = now;
+        connections_.push_back(std::move(c));
     }
-    const ServerFaults faults = this->faults();
-    ++connection.requests;
-    if (faults.drop_after > 0 && connection.requests > faults.drop_after) {
-        if (!connection.serial)
-            return false;
-        // A serial line has no connection to drop: it loses this request's frame.
-        connection.requests = 0;
-        return true;
-    }
-    if (faults.delay_ms > 0)
-        std::this_thread::sleep_for(std::chrono::milliseconds(faults.delay_ms));
-    handle(connection, query, length, faults);
+}
+
+bool ModbusServer::receive(Connection &c, Clock::time_point now)
+{
+    std::uint8_t bytes[kMaxBufferedInput];
+    const std::size_t room = kMaxBufferedInput - c.input.size();
+    const ssize_t n = c.serial ? ::read(c.fd, bytes, room) : ::recv(c.fd, bytes, room, MSG_DONTWAIT);
+    if (n < 0)
+        return errno == EAGAIN || errno == EINTR || c.serial;
+    if (n == 0)
+        return c.serial;  // a TCP client went away; a line whose client closed it stays
+    if (c.input.empty())
+        c.request_started = now;
+    c.last_byte = now;
+    c.input.insert(c.input.end(), bytes, bytes + n);
     return true;
 }
 
-void ModbusServer::handle(Connection &connection, const std::uint8_t *query, int length, const ServerFaults &faults)
+bool ModbusServer::answerBuffered(Connection &c, Clock::time_point now)
+{
+    while (c.output.empty() && !c.input.empty()) {
+        const FrameScan frame = c.serial ? scanRtuRequest(c.input.data(), c.input.size())
+                                         : scanTcpRequest(c.input.data(), c.input.size());
+        if (frame.status == FrameScan::Status::NeedMore)
+            return true;
+        if (frame.status == FrameScan::Status::Bad && !c.serial)
+            return false;  // the framing is lost
+        if (frame.status == FrameScan::Status::Bad || (c.serial && !rtuCrcMatches(c.input.data(), frame.length))) {
+            c.input.clear();  // line noise: start over on what comes next
+            tcflush(c.fd, TCIFLUSH);
+            return true;
+        }
+        const auto length = static_cast<int>(frame.length);
+        // libmodbus reads a request by its function's fields: hand it a whole ADU's room.
+        std::uint8_t query[MODBUS_TCP_MAX_ADU_LENGTH] = {};
+        std::copy(c.input.begin(), c.input.begin() + length, query);
+        auto consume = [&] {
+            c.input.erase(c.input.begin(), c.input.begin() + length);
+            c.request_started = now;
+        };
+        if (c.serial) {
+            if (c.input[0] != c.unit_id && c.input[0] != MODBUS_BROADCAST_ADDRESS) {  // another unit's
+                consume();
+                continue;
+            }
+        }
+        const ServerFaults faults = this->faults();
+        if (!c.held) {  // a request that has just become whole
+            ++c.requests;
+            if (faults.drop_after > 0 && c.requests > faults.drop_after) {
+                if (!c.serial)
+                    return false;
+                // A serial line has no connection to drop: it loses this request's frame.
+                c.requests = 0;
+                consume();
+                continue;
+            }
+            if (faults.delay_ms > 0) {
+                c.held = true;
+                c.held_until = now + std::chrono::milliseconds(faults.delay_ms);
+            }
+        }
+        if (c.held && now < c.held_until)
+            return true;
+        c.held = false;
+        handle(c, query, length, faults, !frame.why.empty());
+        consume();
+        c.last_answered = now;
+        if (!flush(c, now))
+            return false;
+    }
+    return true;
+}
+
+bool ModbusServer::flush(Connection &c, Clock::time_point now)
+{
+    while (!c.output.empty()) {
+        const ssize_t n = c.serial ? ::write(c.fd, c.output.data(), c.output.size())
+                                   : ::send(c.fd, c.output.data(), c.output.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
+        if (n > 0) {
+            c.output.erase(c.output.begin(), c.output.begin() + n);
+            continue;
+        }
+        if (n < 0 && (errno == EAGAIN || errno == EINTR))
+            break;
+        if (!c.serial)
+            return false;
+        c.output.clear();  // a line that takes nothing: the reply is lost, as on a dead wire
+    }
+    if (c.output.empty())
+        c.output_since = now;
+    return true;
+}
+
+bool ModbusServer::withinDeadlines(Connection &c, Clock::time_point now) const
+{
+    if (c.serial) {
+        if (!c.input.empty() && !c.held && now - c.last_byte > kRtuFrameSilence)
+            c.input.clear();  // a frame cut short: line noise
+        if (!c.output.empty() && now - c.output_since > limits_.request_timeout)
+            c.output.clear();  // nobody reads the line
+        return true;
+    }
+    if (!c.output.empty())
+        return now - c.output_since <= limits_.request_timeout;
+    if (!c.input.empty() && !c.held)
+        return now - c.request_started <= limits_.request_timeout;
+    if (c.idle() && limits_.idle_timeout.count() > 0)
+        return now - c.last_answered <= limits_.idle_timeout;
+    return true;
+}
+
+void ModbusServer::handle(Connection &connection, const std::uint8_t *query, int length, const ServerFaults &faults,
+                          bool malformed)
 {
     modbus_t *ctx = connection.ctx;
     const int header = modbus_get_header_length(ctx);
     const int unit_id = connection.serial ? connection.unit_id : query[header - 1];
     auto exception = [&](int code) {
-        sendReply(connection, faults.corrupt, [&] { modbus_reply_exception(ctx, query, static_cast<unsigned>(code)); });
+        captureReply(connection, faults.corrupt,
+                     [&] { modbus_reply_exception(ctx, query, static_cast<unsigned>(code)); });
     };
     if (faults.exception_code > 0)
         return exception(faults.exception_code);
+    if (malformed)
+        return exception(MODBUS_EXCEPTION_ILLEGAL_DATA_VALUE);
     const auto found = units_.find(unit_id);
     if (found == units_.end())
         return exception(MODBUS_EXCEPTION_GATEWAY_TARGET);
@@ -266,37 +428,27 @@ void ModbusServer::handle(Connection &connection, const std::uint8_t *query, int
     std::copy(bank.bits(Table::DiscreteInput).begin(), bank.bits(Table::DiscreteInput).end(), u.mapping->tab_input_bits);
     std::copy(bank.words(Table::Holding).begin(), bank.words(Table::Holding).end(), u.mapping->tab_registers);
     std::copy(bank.words(Table::Input).begin(), bank.words(Table::Input).end(), u.mapping->tab_input_registers);
-    sendReply(connection, faults.corrupt, [&] { modbus_reply(ctx, query, length, u.mapping); });
+    captureReply(connection, faults.corrupt, [&] { modbus_reply(ctx, query, length, u.mapping); });
 }
 
-void ModbusServer::sendReply(Connection &connection, bool corrupt, const std::function<void()> &produce)
+void ModbusServer::captureReply(Connection &connection, bool corrupt, const std::function<void()> &produce)
 {
-    modbus_t *ctx = connection.ctx;
-    if (!corrupt) {
-        produce();
-        return;
-    }
-    // The reply is built into a socket pair, then sent garbled: over TCP with its
-    // transaction identifier changed (a crossed reply), on a serial line with its CRC
-    // broken (line noise).
-    int pair[2];
-    if (socketpair(AF_UNIX, SOCK_STREAM, 0, pair) != 0)
-        return;
-    modbus_set_socket(ctx, pair[0]);
+    modbus_set_socket(connection.ctx, capture_fds_[0]);
     produce();
+    // One write of at most an ADU into an empty local stream socket: one read takes it whole.
     std::uint8_t reply[MODBUS_TCP_MAX_ADU_LENGTH];
-    const ssize_t n = recv(pair[1], reply, sizeof reply, MSG_DONTWAIT);
-    ::close(pair[0]);
-    ::close(pair[1]);
-    modbus_set_socket(ctx, connection.fd);
-    if (n < 2)
-        return;
-    const ssize_t garbled = connection.serial ? n - 1 : 0;
-    reply[garbled] = static_cast<std::uint8_t>(reply[garbled] ^ 0x5A);
-    if (connection.serial)
-        (void)!::write(connection.fd, reply, static_cast<std::size_t>(n));
-    else
-        send(connection.fd, reply, static_cast<std::size_t>(n), MSG_NOSIGNAL);
+    const ssize_t n = recv(capture_fds_[1], reply, sizeof reply, 0);
+    if (n <= 0)
+        return;  // no reply (a broadcast on a serial line)
+    if (corrupt && n >= 2) {
+        // Garbled: over TCP with its transaction identifier changed (a crossed reply), on a
+        // serial line with its CRC broken (line noise).
+        const ssize_t garbled = connection.serial ? n - 1 : 0;
+        reply[garbled] = static_cast<std::uint8_t>(reply[garbled] ^ 0x5A);
+    }
+    if (connection.output.empty())
+        connection.output_since = Clock::now();
+    connection.output.insert(connection.output.end(), reply, reply + n);
 }
 
 } // namespace starbench::hal::modbus

@@ -42,7 +42,7 @@ void RemoteStarSensor::connectLocked() const
     try {
         socket_ = connectTcp(config_.host, config_.port, config_.connect_timeout);
     } catch (const std::runtime_error &e) {
-        throw DeviceFault(where_ + ": " + e.what());
+        throw DeviceFault(where_ + ": " + e.what(), DeviceFaultKind::Unreachable);
     }
     ++connections_;
 }
@@ -50,7 +50,7 @@ void RemoteStarSensor::connectLocked() const
 void RemoteStarSensor::linkLost(const std::string &why) const
 {
     socket_.close();  // a late reply must not be taken for the next request's
-    throw DeviceFault(where_ + ": " + why);
+    throw DeviceFault(where_ + ": " + why, DeviceFaultKind::Unreachable);
 }
 
 double RemoteStarSensor::onBenchClock(double sensor_s, double sensor_clock_s, const Reply &reply) const
@@ -70,6 +70,10 @@ RemoteStarSensor::Reply RemoteStarSensor::call(MessageType request, const std::v
                                                MessageType expected, std::chrono::milliseconds extra) const
 {
     std::lock_guard lock(mutex_);
+    // A server closes a connection left idle past its deadline (or to make room for
+    // another client): nothing was asked on it, so a new one takes its place.
+    if (socket_.isOpen() && readableNow(socket_.fd()))
+        socket_.close();
     if (!socket_.isOpen())
         connectLocked();
     const std::uint32_t id = next_request_id_++;

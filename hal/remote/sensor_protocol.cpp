@@ -146,6 +146,8 @@ PayloadWriter &PayloadWriter::bytes(std::span<const std::uint8_t> v)
 
 PayloadWriter &PayloadWriter::pixels(std::span<const std::uint16_t> v)
 {
+    if (v.empty())
+        return *this;  // memcpy from an empty span's null data() is undefined
     const std::size_t at = bytes_.size();
     bytes_.resize(at + 2 * v.size());
     if constexpr (std::endian::native == std::endian::little) {
@@ -194,6 +196,8 @@ void PayloadReader::pixels(std::size_t count, std::vector<std::uint16_t> &into)
              + std::to_string(2 * count) + " bytes, " + std::to_string(remaining()) + " left");
     const auto raw = need(2 * count, "pixels");
     into.resize(count);
+    if (count == 0)
+        return;  // an empty region: memcpy into an empty vector's null data() is undefined
     if constexpr (std::endian::native == std::endian::little) {
         std::memcpy(into.data(), raw.data(), 2 * count);
     } else {

@@ -3,6 +3,7 @@
 #include "hal/remote/sensor_dispatch.h"
 #include "hal/remote/sensor_protocol.h"
 
+#include <algorithm>
 #include <arpa/inet.h>
 #include <cerrno>
 #include <cstring>
@@ -15,8 +16,6 @@
 namespace starbench::hal::remote {
 namespace {
 
-// A client that starts a message must finish it within this; replies must leave within this.
-constexpr std::chrono::seconds kMessageTimeout{5};
 constexpr std::chrono::hours kIdleForever{24 * 365};
 
 } // namespace
@@ -26,9 +25,12 @@ std::string SensorLinkFaults::describe() const
     return "sensor-delay-ms=" + std::to_string(delay_ms) + " sensor-drop-after=" + std::to_string(drop_after);
 }
 
-SensorServer::SensorServer(const std::string &address, int port, SensorSource source)
-    : address_(address), source_(std::move(source))
+SensorServer::SensorServer(const std::string &address, int port, SensorSource source, SensorServerLimits limits)
+    : address_(address), port_(0), limits_(limits), source_(std::move(source))
 {
+    if (limits.idle_timeout.count() < 0 || limits.request_timeout.count() <= 0 || limits.max_connections < 1)
+        throw std::invalid_argument("star-sensor server limits: the idle timeout must be >= 0 ms, the request timeout "
+                                    "> 0 ms and the connection cap >= 1");
     sockaddr_in addr{};
     addr.sin_family = AF_INET;
     if (inet_pton(AF_INET, address.c_str(), &addr.sin_addr) != 1)
@@ -126,9 +128,10 @@ void SensorServer::acceptLoop()
         const int yes = 1;
         setsockopt(client.fd(), IPPROTO_TCP, TCP_NODELAY, &yes, sizeof yes);
         reap(false);
-        if (connectionCount() >= kMaxConnections) {
-            const auto refusal = errorMessage(0, ErrorCode::ServerFailure,
-                                              "too many clients (at most " + std::to_string(kMaxConnections) + ")");
+        if (connectionCount() >= limits_.max_connections && !evictIdlest()) {
+            const auto refusal = errorMessage(0, ErrorCode::ServerFailure, "too many clients (at most "
+                                                                               + std::to_string(limits_.max_connections)
+                                                                               + ")");
             sendAll(client.fd(), refusal.data(), refusal.size(), SteadyClock::now() + std::chrono::seconds(1));
             continue;
         }
@@ -145,18 +148,63 @@ void SensorServer::acceptLoop()
     }
 }
 
+bool SensorServer::evictIdlest()
+{
+    std::lock_guard lock(connections_mutex_);
+    const SteadyClock::rep now = SteadyClock::now().time_since_epoch().count();
+    const SteadyClock::rep latest = now - SteadyClock::duration(SensorServerLimits::kEvictableIdle).count();
+    Connection *idlest = nullptr;
+    SteadyClock::rep idlest_since = 0;
+    for (const auto &c : connections_) {
+        const SteadyClock::rep since = c->idle_since.load();
+        if (!c->done && since != kBusy && since <= latest && (!idlest || since < idlest_since)) {
+            idlest = c.get();
+            idlest_since = since;
+        }
+    }
+    // Claimed first, so that its thread does not start a request on it: its wait ends
+    // on the shutdown and the thread ends.
+    if (!idlest || !idlest->idle_since.compare_exchange_strong(idlest_since, kBusy))
+        return false;
+    idlest->socket.shutdownBoth();
+    idlest->done = true;  // its thread is still to be reaped, but it no longer counts
+    return true;
+}
+
 void SensorServer::serve(Connection &connection)
 {
     const int fd = connection.socket.fd();
     const auto stop = [this] { return stopping(); };
     auto sendReply = [&](const std::vector<std::uint8_t> &message) {
-        return sendAll(fd, message.data(), message.size(), SteadyClock::now() + kMessageTimeout).ok();
+        return sendAll(fd, message.data(), message.size(), SteadyClock::now() + limits_.request_timeout).ok();
     };
+    const auto idle_timeout = limits_.idle_timeout.count() > 0
+                                  ? std::chrono::duration_cast<SteadyClock::duration>(limits_.idle_timeout)
+                                  : std::chrono::duration_cast<SteadyClock::duration>(kIdleForever);
     std::vector<std::uint8_t> payload;
     int requests = 0;
     while (!stopping()) {
+        // Idle until the first byte of a message, then busy until its reply has left.
+        SteadyClock::rep idle_since = SteadyClock::now().time_since_epoch().count();
+        connection.idle_since = idle_since;
+        if (!waitReadable(fd, SteadyClock::now() + idle_timeout, stop).ok())
+            return;  // stopped, or idle past its deadline
+        if (!connection.idle_since.compare_exchange_strong(idle_since, kBusy))
+            return;  // closed to make room for another client
         std::uint8_t head[kHeaderBytes];
-        if (!recvExact(fd, head, sizeof head, SteadyClock::now() + kIdleForever, stop).ok())
+        const ssize_t got = ::recv(fd, head, sizeof head, MSG_DONTWAIT);  // mostly the whole header at once
+        if (got == 0 || (got < 0 && errno != EAGAIN && errno != EINTR))
+            return;  // closed
+        const auto have = static_cast<std::size_t>(std::max<ssize_t>(got, 0));
+        const IoResult rest =
+            recvExact(fd, head + have, sizeof head - have, SteadyClock::now() + limits_.request_timeout, stop);
+        if (rest.status == IoStatus::Timeout) {
+            sendReply(errorMessage(0, ErrorCode::Malformed,
+                                   "header cut short: fewer than " + std::to_string(kHeaderBytes) + " bytes within "
+                                       + std::to_string(limits_.request_timeout.count()) + " ms"));
+            return;
+        }
+        if (!rest.ok())
             return;
         const MessageHeader header = readHeader(head);
         bool keep_going = true;
@@ -167,7 +215,8 @@ void SensorServer::serve(Connection &connection)
             // Another version's message of sane length is skipped and answered.
             keep_going = e.code() == ErrorCode::UnsupportedVersion && header.payload_length <= kMaxRequestPayload;
             payload.resize(keep_going ? header.payload_length : 0);
-            if (keep_going && !recvExact(fd, payload.data(), payload.size(), SteadyClock::now() + kMessageTimeout, stop).ok())
+            if (keep_going
+                && !recvExact(fd, payload.data(), payload.size(), SteadyClock::now() + limits_.request_timeout, stop).ok())
                 return;
             const std::uint32_t id = header.magic == kMagic ? header.request_id : 0;
             if (!sendReply(errorMessage(id, e.code(), e.what())) || !keep_going)
@@ -175,7 +224,8 @@ void SensorServer::serve(Connection &connection)
             continue;
         }
         payload.resize(header.payload_length);
-        const IoResult body = recvExact(fd, payload.data(), payload.size(), SteadyClock::now() + kMessageTimeout, stop);
+        const IoResult body =
+            recvExact(fd, payload.data(), payload.size(), SteadyClock::now() + limits_.request_timeout, stop);
         if (body.status == IoStatus::Timeout) {
             sendReply(errorMessage(header.request_id, ErrorCode::Malformed,
                                    "truncated " + messageTypeName(header.type) + ": the header announced "

@@ -5,6 +5,7 @@
 #include "hal/remote/socket_io.h"
 
 #include <atomic>
+#include <chrono>
 #include <functional>
 #include <list>
 #include <memory>
@@ -23,6 +24,21 @@ struct SensorLinkFaults {
     std::string describe() const;  // "sensor-delay-ms=0 sensor-drop-after=0"
 };
 
+// How long a client may keep a connection without using it, and how many may.
+struct SensorServerLimits {
+    // A client that sends nothing for this long between requests is closed, unanswered.
+    // 0: never.
+    std::chrono::milliseconds idle_timeout{60000};
+    // A message whose first byte has arrived must be whole within this (else an Error
+    // reply and the connection is closed), and a reply must leave within this.
+    std::chrono::milliseconds request_timeout{5000};
+    // Clients at once. One more takes the place of the client idle longest, if one has
+    // been idle for kEvictableIdle; else it gets an Error reply ("too many clients") and
+    // is closed.
+    int max_connections = 16;
+    static constexpr std::chrono::milliseconds kEvictableIdle{1000};
+};
+
 // Thrown when the server cannot listen (address in use, not an IPv4 address).
 class SensorServerBindError : public std::runtime_error {
 public:
@@ -31,7 +47,7 @@ public:
 
 // Serves a star sensor over the star-sensor protocol (docs/SENSOR_PROTOCOL.md): one
 // thread accepts, one thread per connection reads a request, carries it out on the
-// sensor `source` hands out for it, and replies. A message that breaks the framing (bad
+// sensor `source` hands out for it, and replies, each wait bounded by `limits`. A message that breaks the framing (bad
 // magic, oversized, truncated) gets an Error reply and the connection is closed; a
 // version mismatch, an unknown type or a bad payload an Error reply, and it goes on.
 //
@@ -45,11 +61,11 @@ public:
         std::shared_ptr<Clock> clock;
     };
     using SensorSource = std::function<Served()>;
-    static constexpr int kMaxConnections = 16;
 
     // Listens on `address` (dotted IPv4) and `port` (0: a free one). Throws
-    // SensorServerBindError naming the address and why.
-    SensorServer(const std::string &address, int port, SensorSource source);
+    // SensorServerBindError naming the address and why, std::invalid_argument for limits
+    // that are not positive.
+    SensorServer(const std::string &address, int port, SensorSource source, SensorServerLimits limits = {});
     ~SensorServer();  // closes every connection and joins the threads
     SensorServer(const SensorServer &) = delete;
     SensorServer &operator=(const SensorServer &) = delete;
@@ -59,14 +75,21 @@ public:
     void setFaults(const SensorLinkFaults &faults);  // throws std::invalid_argument for negative values
     SensorLinkFaults faults() const;
     int connectionCount() const;
+    const SensorServerLimits &limits() const { return limits_; }
 
 private:
+    // Connection::idle_since while a request is being read or carried out.
+    static constexpr SteadyClock::rep kBusy = -1;
     struct Connection {
         Socket socket;
         std::thread thread;
         std::atomic<bool> done{false};
+        // Since when the connection has waited for a request (steady-clock ticks), or kBusy.
+        std::atomic<SteadyClock::rep> idle_since{kBusy};
     };
     void acceptLoop();
+    // At the cap: closes the connection idle longest, if one has been idle long enough.
+    bool evictIdlest();
     void serve(Connection &connection);
     bool stopping() const { return stopping_.load(); }
     // Sleeps `ms`, waking early when the server stops.
@@ -76,6 +99,7 @@ private:
 
     std::string address_;
     int port_ = 0;
+    SensorServerLimits limits_;
     Socket listener_;
     SensorSource source_;
     std::atomic<bool> stopping_{false};

@@ -118,6 +118,25 @@ Socket connectTcp(const std::string &host, int port, std::chrono::milliseconds t
     return s;
 }
 
+bool readableNow(int fd)
+{
+    pollfd p{fd, POLLIN, 0};
+    return poll(&p, 1, 0) > 0;
+}
+
+IoResult waitReadable(int fd, SteadyClock::time_point deadline, const std::function<bool()> &should_stop)
+{
+    bool stopped = false;
+    const int ready = waitFor(fd, POLLIN, deadline, should_stop, stopped);
+    if (stopped)
+        return {IoStatus::Stopped};
+    if (ready == 0)
+        return {IoStatus::Timeout};
+    if (ready < 0)
+        return {IoStatus::Failed, errno};
+    return {};
+}
+
 IoResult sendAll(int fd, const std::uint8_t *data, std::size_t size, SteadyClock::time_point deadline)
 {
     std::size_t sent = 0;

@@ -46,6 +46,14 @@ std::string describeIo(const IoResult &result, std::chrono::milliseconds waited)
 // connect within 2000 ms", "cannot resolve host \"x\"").
 Socket connectTcp(const std::string &host, int port, std::chrono::milliseconds timeout);
 
+// Whether `fd` has something to read at once: on a connection with no request in
+// flight, that is the peer's close (or bytes nobody asked for): the link is gone.
+bool readableNow(int fd);
+
+// Waits until `fd` has something to read (or its peer has closed) before `deadline`;
+// `should_stop` (optional) is asked every 100 ms and ends the wait with Stopped.
+IoResult waitReadable(int fd, SteadyClock::time_point deadline, const std::function<bool()> &should_stop = {});
+
 // Sends all of `data` before `deadline`.
 IoResult sendAll(int fd, const std::uint8_t *data, std::size_t size, SteadyClock::time_point deadline);
 // Reads exactly `size` bytes before `deadline`; `should_stop` (optional) is asked every

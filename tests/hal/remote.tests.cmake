@@ -2,7 +2,8 @@
 # tests/CMakeLists.txt: paths are relative to tests/.
 # The protocol without simd: codec, the server on garbage, the client on bad servers.
 starbench_gtest(hal_remote_protocol_tests unit
-  SOURCES hal/remote_protocol_test.cpp hal/remote_server_test.cpp hal/remote_client_test.cpp
+  SOURCES hal/remote_protocol_test.cpp hal/remote_server_test.cpp hal/remote_server_limits_test.cpp
+          hal/remote_client_test.cpp
   LIBS hal_remote hal_sim)
 # Against starbench-simd processes the tests start on free ports, with the Modbus
 # instruments of the same world.

@@ -125,6 +125,22 @@ TEST(SensorProtocol, payloadsRoundTrip)
     EXPECT_EQ(decodeError(encodeError({ErrorCode::ServerFailure, std::string(10000, 'x')})).text.size(), kMaxErrorText);
 }
 
+// A frame of an empty region carries no pixels; its codec must not copy from or into the
+// null data() of an empty vector (a finding of the sensor_reply fuzz target, seen by UBSan).
+TEST(SensorProtocol, anEmptyFrameRoundTrips)
+{
+    Frame empty;
+    empty.region = {5, 6, 0, 0};
+    empty.sequence = 3;
+    double clock_s = 0.0;
+    const Frame back = decodeFrame(encodeFrame(empty, 2.5), clock_s);
+    EXPECT_EQ(back.region.x, 5);
+    EXPECT_EQ(back.region.width, 0);
+    EXPECT_TRUE(back.pixels.empty());
+    EXPECT_EQ(back.sequence, 3u);
+    EXPECT_EQ(clock_s, 2.5);
+}
+
 TEST(SensorProtocol, truncatedPaddedAndInconsistentPayloadsAreRefusedNamingTheMessage)
 {
     Bytes frame = encodeFrame(sampleFrame(true), 1.0);

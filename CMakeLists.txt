@@ -14,8 +14,19 @@ option(STARBENCH_WARNINGS_AS_ERRORS "Treat compiler warnings in StarBench's own 
 option(STARBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(STARBENCH_BUILD_TESTS "Build the test suite" ON)
 option(STARBENCH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# libFuzzer targets of every parser (clang; preset "fuzz", installer/fuzz.sh). Builds only
+# the libraries they need: no ui, no application, no test suite.
+option(STARBENCH_BUILD_FUZZERS "Build the libFuzzer targets (clang) instead of StarBench" OFF)
 
 include(StarBenchTargets)
+
+# A compiler cache makes a rebuild in a fresh clone (CI, a second build preset) cheap.
+# Paths are hashed relative to the source tree (CCACHE_BASEDIR), so clones share entries.
+option(STARBENCH_USE_CCACHE "Compile through ccache when it is installed" ON)
+find_program(STARBENCH_CCACHE ccache)
+if(STARBENCH_USE_CCACHE AND STARBENCH_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CMAKE_COMMAND};-E;env;CCACHE_BASEDIR=${CMAKE_SOURCE_DIR};CCACHE_NOHASHDIR=1;${STARBENCH_CCACHE}")
+endif()
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Concurrent Svg Test)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -31,6 +42,15 @@ pkg_check_modules(CFITSIO REQUIRED IMPORTED_TARGET cfitsio)
 
 if(STARBENCH_BUILD_TESTS)
   enable_testing()
+endif()
+
+if(STARBENCH_BUILD_FUZZERS)  # the libraries are built only as far as the fuzz targets link them
+  add_subdirectory(hal EXCLUDE_FROM_ALL)
+  add_subdirectory(core EXCLUDE_FROM_ALL)
+  add_subdirectory(hal/sim EXCLUDE_FROM_ALL)
+  add_subdirectory(hal/modbus EXCLUDE_FROM_ALL)
+  add_subdirectory(tests/fuzz)
+  return()
 endif()
 
 # Layers, in dependency order: hal interfaces <- core <- ui <- app; backends implement hal.

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs everything StarBench needs on Debian 12: the Debian packages, and Qwt 6.3
+# Installs everything StarBench needs on Debian 12: the Debian packages (clang, its
+# sanitizer and libFuzzer runtimes and llvm-symbolizer for the fuzz build), and Qwt 6.3
 # for Qt6 (built once from Debian's own upstream tarball into a prefix outside the repo).
 # Idempotent: a second run finds everything in place and only says so.
 #
@@ -17,12 +18,13 @@ QWT_SHA256=dcb085896c28aaec5518cbc08c0ee2b4e60ada7ac929d82639f6189851a6129a
 QWT_PREFIX="${DEPS_PREFIX}/qwt-${QWT_VERSION}-qt6"
 
 PACKAGES=(
-  cmake ninja-build g++ pkg-config bzip2 dpkg-dev
+  cmake ninja-build g++ pkg-config bzip2 dpkg-dev ccache
   qt6-base-dev qt6-base-dev-tools qmake6 qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
   qt6-svg-dev libqt6sql6-sqlite libgl-dev qt6-translations-l10n fonts-wqy-microhei
   libeigen3-dev libopencv-dev libopencv-videoio-dev libmodbus-dev libcfitsio-dev libsqlite3-dev
   libbenchmark-dev libgtest-dev python3-pymodbus python3-serial-asyncio
   xvfb xauth
+  clang libclang-rt-14-dev llvm
 )
 
 as_root() {

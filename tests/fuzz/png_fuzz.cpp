@@ -1,0 +1,16 @@
+// PNG files (core/imageio readWithOpenCv, OpenCV imgcodecs): frames or an ImageFileError.
+#include "fuzz_support.h"
+
+#include "core/imageio/image_file_error.h"
+#include "core/imageio/opencv_reader.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
+{
+    const starbench::fuzz::TempDir dir;
+    const std::filesystem::path file = dir.write("frame.png", data, size);
+    try {
+        (void)starbench::readWithOpenCv(file);
+    } catch (const starbench::ImageFileError &) {
+    }
+    return 0;
+}

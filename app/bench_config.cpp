@@ -1,5 +1,8 @@
 #include "app/bench_config.h"
 
+#include "hal/files/bounded_read.h"
+#include "hal/files/json_duplicate_keys.h"
+
 #include "hal/sim/sim_profile.h"
 
 #include <QDir>
@@ -333,6 +336,7 @@ BenchConfig parseBenchConfig(const QByteArray &json, const std::string &source)
                                     + error.errorString().toStdString());
     if (!doc.isObject())
         throw std::invalid_argument(source + ": the top level must be a JSON object");
+    files::rejectDuplicateJsonKeys(std::string_view(json.constData(), std::size_t(json.size())), source);
     ObjectReader top(doc.object(), source, "");
     const QJsonValue schema =
         top.take("schema", true, std::string("a bench configuration starts with \"schema\": \"") + kSchema + "\"");
@@ -350,6 +354,10 @@ BenchConfig parseBenchConfig(const QByteArray &json, const std::string &source)
     if (!description.isUndefined() && !description.isString())
         top.fail("description", "must be a string, got " + typeOf(description));
     config.description = description.toString().toStdString();
+    const QJsonValue device_test = top.take("device_test", false);
+    if (!device_test.isUndefined() && !device_test.isBool())
+        top.fail("device_test", "must be true or false, got " + typeOf(device_test));
+    config.device_test = device_test.toBool(false);
     if (top.has("sim"))
         config.sim = readSim(top.object("sim", true), source);
 
@@ -367,7 +375,7 @@ BenchConfig parseBenchConfig(const QByteArray &json, const std::string &source)
         }
     }
     dev.finish("known devices: turntable, star_simulator, star_sensor, environment");
-    top.finish("known: schema, version, description, sim, devices");
+    top.finish("known: schema, version, description, device_test, sim, devices");
     return config;
 }
 
@@ -382,17 +390,23 @@ QStringList shippedBenchNames()
 BenchConfig loadBenchConfig(const QString &name_or_path)
 {
     const bool is_path = name_or_path.contains(QLatin1Char('/')) || name_or_path.endsWith(QLatin1String(".json"));
-    QFile file(is_path ? name_or_path : QStringLiteral(":/benches/%1.json").arg(name_or_path));
-    if (!file.open(QIODevice::ReadOnly)) {
-        if (is_path)
-            throw std::invalid_argument("cannot read bench configuration " + name_or_path.toStdString() + ": "
-                                        + file.errorString().toStdString());
-        throw std::invalid_argument("unknown bench configuration \"" + name_or_path.toStdString() + "\" (shipped: "
-                                    + shippedBenchNames().join(QStringLiteral(", ")).toStdString()
-                                    + "; or give the path of a JSON file)");
+    QByteArray json;
+    if (is_path) {
+        try {  // bounded, regular files only: never /dev/zero or a FIFO
+            json = QByteArray::fromStdString(files::readBoundedFile(name_or_path.toStdString(), "bench configuration"));
+        } catch (const files::FileReadError &e) {
+            throw std::invalid_argument(e.what());
+        }
+    } else {
+        QFile file(QStringLiteral(":/benches/%1.json").arg(name_or_path));
+        if (!file.open(QIODevice::ReadOnly))
+            throw std::invalid_argument("unknown bench configuration \"" + name_or_path.toStdString() + "\" (shipped: "
+                                        + shippedBenchNames().join(QStringLiteral(", ")).toStdString()
+                                        + "; or give the path of a JSON file)");
+        json = file.readAll();
     }
     const std::string source = is_path ? name_or_path.toStdString() : "bench " + name_or_path.toStdString();
-    BenchConfig config = parseBenchConfig(file.readAll(), source);
+    BenchConfig config = parseBenchConfig(json, source);
     if (is_path)
         config.directory = QFileInfo(name_or_path).absolutePath().toStdString();
     return config;

@@ -88,6 +88,9 @@ struct BenchConfig {
     DeviceBackend star_simulator;
     DeviceBackend star_sensor;
     DeviceBackend environment;
+    // "device_test": true — a bench for trying the devices, whose runs are not measurements
+    // of the sensor (a locally simulated sensor beside a remote table is allowed to run).
+    bool device_test = false;
 
     const DeviceBackend &device(BenchDevice which) const;
     bool anyOnSim() const;

@@ -159,6 +159,12 @@ void openModbusDevices(const BenchConfig &config, hal::Bench &bench)
                                 });
 }
 
+// A locally simulated sensor images the local world's table, not a remote one.
+bool sensorMissesTheTable(const BenchConfig &config)
+{
+    return std::holds_alternative<SimBackend>(config.star_sensor) && !std::holds_alternative<SimBackend>(config.turntable);
+}
+
 std::string mixedDescription(const BenchConfig &config, const std::string &sim_part)
 {
     std::string text = "bench configured by " + config.source + ":";
@@ -183,8 +189,7 @@ std::string mixedDescription(const BenchConfig &config, const std::string &sim_p
     text += "; real-time clock";
     if (!sim_part.empty())
         text += "; " + sim_part;
-    if (std::holds_alternative<SimBackend>(config.star_sensor) &&
-        !std::holds_alternative<SimBackend>(config.turntable))
+    if (sensorMissesTheTable(config))
         text += "; star sensor simulated locally; it does not see the remote table";
     return text;
 }
@@ -273,6 +278,10 @@ hal::Bench makeConfiguredBench(const BenchConfig &config, const BenchChoice &cho
         }
     }
     bench.description = mixedDescription(config, sim_part);
+    if (sensorMissesTheTable(config) && !config.device_test)
+        bench.measurement_problem = config.source + ": the star sensor is simulated locally and does not see the remote "
+                                                    "turntable, so a run would not measure anything; put the sensor on "
+                                                    "simd, replay or a camera, or declare the bench \"device_test\": true";
     return bench;
 }
 

@@ -56,9 +56,12 @@ target_link_libraries(hal_replay_tests PRIVATE opencv_core opencv_imgcodecs PkgC
 starbench_gtest(hal_modbus_tests modbus
   SOURCES hal/register_codec_test.cpp hal/modbus_conformance_test.cpp hal/modbus_fault_test.cpp
           hal/modbus_instruments_test.cpp hal/modbus_peer_test.cpp hal/modbus_register_map_test.cpp
-          hal/modbus_rtu_fault_test.cpp hal/modbus_simd_test.cpp hal/modbus_simd_process.cpp
+          hal/modbus_request_framing_test.cpp hal/modbus_rtu_fault_test.cpp hal/modbus_server_limits_test.cpp
+          hal/modbus_simd_test.cpp hal/modbus_vendor_turntable_test.cpp
+          hal/modbus_simd_process.cpp
   LIBS hal_modbus hal_conformance)
-target_compile_definitions(hal_modbus_tests PRIVATE STARBENCH_SIMD_EXECUTABLE="$<TARGET_FILE:starbench-simd>")
+target_compile_definitions(hal_modbus_tests PRIVATE STARBENCH_SIMD_EXECUTABLE="$<TARGET_FILE:starbench-simd>"
+  STARBENCH_VENDOR_TURNTABLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/hal/vendor_turntable")
 add_dependencies(hal_modbus_tests starbench-simd)
 if(STARBENCH_BUILD_BENCHMARKS)  # Google Benchmark of the Modbus link, not run by ctest: bin/hal_modbus_bench
   find_package(benchmark REQUIRED)

@@ -1,12 +1,14 @@
 #include "app/cli/plan_command.h"
 
+#include "core/campaign/test_run.h"
+#include "hal/files/atomic_write.h"
+
 #include "app/cli/bench_options.h"
 #include "app/cli/progress_printer.h"
 #include "app/cli/run_command.h"
 
 #include <QCommandLineParser>
 #include <QFile>
-#include <QSaveFile>
 
 namespace starbench::app {
 namespace {
@@ -77,17 +79,19 @@ int runPlanCommand(const QStringList &arguments, QTextStream &out, QTextStream &
         std::optional<hal::Bench> bench = openBench(choice, BenchClock::Virtual, err);
         if (!bench)
             return kExitUsage;
-        const Plan plan = buildPlan(bench_options.planParameters(parser, *procedure), planInstrumentOf(*bench));
-        const DryRunReport report = dryRun(plan);
+        const PreparedRun prepared = prepareRun(bench_options.planParameters(parser, *procedure),
+                                                planInstrumentOf(*bench), bench->measurement_problem);
+        const Plan &plan = prepared.plan;
+        const DryRunReport &report = prepared.dry_run;
         if (parser.isSet(json))
             out << QString::fromStdString(dryRunToJson(report)) << "\n";
         else
             printDryRun(plan, report, out);
         if (parser.isSet(out_path)) {
-            QSaveFile file(parser.value(out_path));
-            const QByteArray bytes = QByteArray::fromStdString(planToJson(plan));
-            if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit()) {
-                err << "starbench plan: cannot write " << parser.value(out_path) << ": " << file.errorString() << "\n";
+            try {
+                files::writeFileAtomically(parser.value(out_path).toStdString(), planToJson(plan));
+            } catch (const files::FileWriteError &e) {
+                err << "starbench plan: " << e.what() << "\n";
                 return kExitFailed;
             }
         }

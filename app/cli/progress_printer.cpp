@@ -34,8 +34,8 @@ void ProgressPrinter::update(const RunProgress &p)
         const int filled = static_cast<int>(std::lround(fraction * kWidth));
         out_ << "\r[" << QString(filled, QLatin1Char('#')) << QString(kWidth - filled, QLatin1Char('.')) << "] "
              << QStringLiteral("%1%").arg(fraction * 100.0, 5, 'f', 1) << "  step " << p.steps_done << "/"
-             << p.steps_total << "  " << part << "  bench " << formatDuration(p.bench_elapsed_s) << ", ETA "
-             << formatDuration(p.eta_s) << "   ";
+             << p.steps_total << "  " << part << "  bench " << formatDuration(p.bench_elapsed_s) << ", "
+             << etaText(p) << "   ";
         bar_shown_ = true;
     } else {
         const int decile = static_cast<int>(std::floor(fraction * 10.0 + 1e-9));
@@ -44,9 +44,18 @@ void ProgressPrinter::update(const RunProgress &p)
         last_decile_ = decile;
         out_ << "progress " << QStringLiteral("%1%").arg(fraction * 100.0, 0, 'f', 0) << ": step " << p.steps_done
              << "/" << p.steps_total << " (" << part << "), bench time " << formatDuration(p.bench_elapsed_s)
-             << ", ETA " << formatDuration(p.eta_s) << "\n";
+             << ", " << etaText(p) << "\n";
     }
     out_.flush();
+}
+
+QString ProgressPrinter::etaText(const RunProgress &p) const
+{
+    if (!virtual_clock_)
+        return QStringLiteral("ETA ") + formatDuration(p.eta_s);
+    const double wall_s = static_cast<double>(wall_.elapsed()) / 1000.0;
+    const double wall_eta_s = p.bench_elapsed_s > 0.0 ? p.eta_s * wall_s / p.bench_elapsed_s : -1.0;
+    return QStringLiteral("ETA %1 (bench %2)").arg(formatDuration(wall_eta_s), formatDuration(p.eta_s));
 }
 
 void ProgressPrinter::message(const QString &line)

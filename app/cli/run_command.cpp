@@ -1,6 +1,7 @@
 #include "app/cli/run_command.h"
 
 #include "app/cli/bench_options.h"
+#include "app/cli/fault_clearance.h"
 #include "app/cli/progress_printer.h"
 #include "app/cli/result_table.h"
 #include "app/cli/session_header.h"
@@ -10,6 +11,7 @@
 #include "core/campaign/campaign_json.h"
 #include "core/campaign/test_run.h"
 #include "core/run/background_run.h"
+#include "core/run/lab_conditions.h"
 #include "core/run/runner.h"
 
 #include <QCommandLineParser>
@@ -109,7 +111,36 @@ int analyseAndReport(Session &session, const SpecificationLimits &limits, bool r
     printResultTable(resultFigures(result), result.checks, reference ? &paperFigures() : nullptr, out);
     for (const std::string &note : result.notes)
         out << "note: " << QString::fromStdString(note) << "\n";
-    return anySpecificationFails(result) ? kExitSpecFailed : kExitOk;
+    const std::vector<PartCompleteness> incomplete = incompleteParts(result);
+    for (const PartCompleteness &part : incomplete)
+        out << "INCOMPLETE: " << QString::fromStdString(part.part) << ": " << part.done << " of " << part.planned
+            << " steps done (" << QString::number(100.0 * part.share(), 'f', 1) << " %, a valid part needs "
+            << QString::number(100.0 * result.options.min_valid_share, 'f', 0) << " %)\n";
+    if (anySpecificationFails(result))
+        return kExitSpecFailed;
+    return incomplete.empty() ? kExitOk : kExitIncomplete;
+}
+
+// A fault that only a person may clear, before anything moves: cleared on their word, or
+// the run does not start. Returns false (and says why) when it may not start.
+bool clearFaultsBeforeTheRun(hal::Bench &bench, bool clear_faults, std::optional<std::string> &cleared_event,
+                             QTextStream &out, QTextStream &err)
+{
+    // A simulated bench is built afresh for each run and holds no fault; asking its table
+    // would draw from its random stream and part the run from the wizard's of the same seed.
+    if (bench.deterministic)
+        return true;
+    hal::Turntable &turntable = *bench.turntable;
+    QTextStream in(stdin);
+    const FaultClearance clearance = clearFaultsForAPerson(turntable, clear_faults, stdinIsTerminal(), in, out);
+    if (!clearance.may_run) {
+        err << "starbench run: " << QString::fromStdString(clearance.refusal) << "\n";
+        return false;
+    }
+    cleared_event = clearance.cleared_event;
+    if (cleared_event)
+        out << QString::fromStdString(*cleared_event) << "\n";
+    return true;
 }
 
 } // namespace
@@ -120,7 +151,8 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
     parser.setApplicationDescription(QStringLiteral(
         "Runs a test procedure on a bench into a session file: te-static, te-single, hsfe, lsfe or acceptance.\n"
         "Exit codes: 0 done, 1 failed, 2 bad input, 3 rejected by the dry run, 4 beyond a specification limit,\n"
-        "5 interrupted (the session is kept; continue it with --resume)."));
+        "5 interrupted or held for a person (the session is kept; continue it with --resume),\n"
+        "6 finished, but a part has too few valid steps."));
     parser.addHelpOption();
     parser.addPositionalArgument(QStringLiteral("procedure"), QStringLiteral("te-static, te-single, hsfe, lsfe, acceptance"));
     BenchOptions bench_options;
@@ -144,7 +176,11 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
     const QCommandLineOption reference(QStringLiteral("reference"),
                                        QStringLiteral("Show a reference column: \"paper\" (the method paper's figures)."),
                                        QStringLiteral("paper"));
-    parser.addOptions({out_path, resume, on_failure, lab_policy, keep_images, limit, reference});
+    const QCommandLineOption clear_faults(
+        QStringLiteral("clear-faults"),
+        QStringLiteral("Clear a turntable fault that only a person may clear (emergency stop, limit switch,\n"
+                       "following error) before the run moves it: say so only once the bench is safe."));
+    parser.addOptions({out_path, resume, on_failure, lab_policy, keep_images, limit, reference, clear_faults});
     if (!parser.parse(arguments)) {
         err << "starbench run: " << parser.errorText() << "\n";
         return kExitUsage;
@@ -162,6 +198,7 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
     RunSetup setup;
     SpecificationLimits limits;
     std::optional<hal::Bench> bench;
+    std::optional<std::string> cleared_event;  // a person's clear of a fault, for the session
     try {
         limits = parseSpecificationLimits(parser.values(limit));
         setup.run_options.on_failure = failurePolicy(parser.value(on_failure));
@@ -178,6 +215,8 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
             bench = openBench(setup.choice, BenchClock::Virtual, err);
             if (!bench)
                 return kExitUsage;
+            if (!clearFaultsBeforeTheRun(*bench, parser.isSet(clear_faults), cleared_event, out, err))
+                return kExitInterrupted;
             // A deterministic (simulated) bench: driving the committed steps again brings it to where
             // the interrupted run was, so the resumed run ends as an uninterrupted one would.
             setup.run_options.replay_committed_steps = bench->deterministic;
@@ -197,7 +236,10 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
             bench = openBench(setup.choice, BenchClock::Virtual, err);
             if (!bench)
                 return kExitUsage;
-            PreparedRun prepared = prepareRun(bench_options.planParameters(parser, *procedure), planInstrumentOf(*bench));
+            if (!clearFaultsBeforeTheRun(*bench, parser.isSet(clear_faults), cleared_event, out, err))
+                return kExitInterrupted;
+            PreparedRun prepared = prepareRun(bench_options.planParameters(parser, *procedure), planInstrumentOf(*bench),
+                                              bench->measurement_problem);
             setup.plan = std::move(prepared.plan);
             const DryRunReport &dry = prepared.dry_run;
             if (!dry.ok) {
@@ -219,11 +261,19 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
         return kExitUsage;
     }
 
+    if (cleared_event) {
+        EventRecord event;
+        event.timestamp_s = bench->clock->nowS();
+        event.utc = utcNowIso8601();
+        event.level = EventLevel::Warning;
+        event.text = *cleared_event;
+        setup.session->appendEvents({event});
+    }
     out << "bench: " << QString::fromStdString(bench->description) << "\n"
         << "session: " << QString::fromStdString(setup.session->path()) << "\n";
     out.flush();
 
-    ProgressPrinter printer(out, stdoutIsTerminal());
+    ProgressPrinter printer(out, stdoutIsTerminal(), bench->deterministic);
     RunObserver observer;
     observer.progress = [&](const RunProgress &p) { printer.update(p); };
     observer.event = [&](const EventRecord &e) {
@@ -255,6 +305,12 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
     out << "run " << (summary.state == RunState::Finished ? "finished" : "stopped") << ": " << summary.steps_done
         << " steps done, " << summary.steps_skipped << " skipped, " << summary.steps_failed << " failed; bench time "
         << formatDuration(summary.bench_duration_s) << ", wall time " << QString::number(wall_s, 'f', 1) << " s\n";
+    if (summary.state == RunState::Held) {
+        err << "starbench run: run held for a person: " << QString::fromStdString(summary.message) << "\n"
+            << "the session is kept; once the cause is cleared, continue it with: starbench run --resume "
+            << QString::fromStdString(setup.session->path()) << "\n";
+        return kExitInterrupted;
+    }
     if (summary.state != RunState::Finished) {
         err << "starbench run: " << QString::fromStdString(summary.message) << "\n"
             << "the session is kept; continue it with: starbench run --resume "

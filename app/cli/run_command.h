@@ -12,7 +12,8 @@ enum ExitCode {
     kExitUsage = 2,           // a bad option, parameter, profile or file
     kExitRejected = 3,        // the dry run rejected the plan: nothing moved
     kExitSpecFailed = 4,      // finished, but a result is beyond its specification limit
-    kExitInterrupted = 5,     // aborted or interrupted: the session is kept and can be resumed
+    kExitInterrupted = 5,     // aborted, interrupted or held for a person: the session is kept and can be resumed
+    kExitIncomplete = 6,      // finished, but a part has fewer valid steps than its share (parts.min_valid_share)
 };
 
 // `starbench run PROCEDURE ... --out FILE` and `starbench run --resume FILE`.

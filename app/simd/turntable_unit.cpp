@@ -72,8 +72,8 @@ void TurntableUnit::reset()
 
 int TurntableUnit::faultCode(const std::string &fault_text) const
 {
-    for (const auto &[code, text] : map_.fault_codes)
-        if (text == fault_text)
+    for (const auto &[code, fault] : map_.fault_codes)
+        if (fault.text == fault_text)
             return code;
     return 255;  // the map's catch-all "controller fault"
 }
@@ -101,6 +101,8 @@ int TurntableUnit::refresh()
         bank_.setStatusBit(*b, s.settled);
     if (const auto *b = map_.findStatusBit("homed"))
         bank_.setStatusBit(*b, s.homed);
+    if (const auto *b = map_.findStatusBit("emergency_stop"))
+        bank_.setStatusBit(*b, s.faulted && s.fault_text == "emergency stop");
     if (const Quantity *code = map_.findQuantity("fault_code"))
         bank_.setQuantity(*code, s.faulted ? faultCode(s.fault_text) : 0);
     if (const Quantity *beat = map_.findQuantity("heartbeat")) {

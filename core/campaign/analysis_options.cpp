@@ -90,6 +90,13 @@ const std::vector<OptionSlot> &optionSlots()
          [](const AnalysisOptions &o) { return std::string(o.lsfe.estimate_camera ? "true" : "false"); }},
         {"lsfe.confidence_level", [=](AnalysisOptions &o, auto &n, auto &v) { level(o.lsfe.confidence_level, n, v); },
          [](const AnalysisOptions &o) { return std::to_string(o.lsfe.confidence_level); }},
+        {"parts.min_valid_share",
+         [](AnalysisOptions &o, auto &n, auto &v) {
+             const double x = parseDouble(n, v);
+             requireRange(n, x, 0.0, 1.0);
+             o.min_valid_share = x;
+         },
+         [](const AnalysisOptions &o) { return std::to_string(o.min_valid_share); }},
         {"combination.stars",
          [=](AnalysisOptions &o, auto &n, auto &v) { integer(o.combination_star_count, n, v, 2, 1000); },
          [](const AnalysisOptions &o) { return std::to_string(o.combination_star_count); }},

@@ -31,6 +31,15 @@ AxisErrorFigures lsfeFigures(const LsfeResult &lsfe, double level)
 
 } // namespace
 
+std::vector<PartCompleteness> incompleteParts(const CampaignResult &result)
+{
+    std::vector<PartCompleteness> incomplete;
+    for (const PartCompleteness &part : result.completeness)
+        if (part.share() < result.options.min_valid_share)
+            incomplete.push_back(part);
+    return incomplete;
+}
+
 CampaignResult analyseSession(const Session &session, const AnalysisOptions &options,
                               const SpecificationLimits &limits)
 {
@@ -47,6 +56,7 @@ CampaignResult analyseSession(const Session &session, const AnalysisOptions &opt
     result.procedure = header.procedure;
     result.options = options;
     result.pixel_angle_arcsec = pixelScaleOf(plan.instrument).pixelAngle().inArcseconds();
+    result.completeness = data.completeness();
 
     if (planHasPart(plan, Procedure::TeSingle))
         analyseTeSinglePart(data, options, result);

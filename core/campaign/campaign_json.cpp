@@ -135,6 +135,13 @@ std::string campaignResultToJson(const CampaignResult &r, const std::string &sof
     QJsonArray notes;
     for (const std::string &n : r.notes)
         notes.append(q(n));
+    QJsonArray completeness;
+    for (const PartCompleteness &p : r.completeness)
+        completeness.append(QJsonObject{{"part", q(p.part)},
+                                        {"planned_steps", p.planned},
+                                        {"done_steps", p.done},
+                                        {"share", p.share()},
+                                        {"complete", p.share() >= r.options.min_valid_share}});
     QJsonObject options;
     for (const auto &[name, value] : describeAnalysisOptions(r.options))
         options.insert(q(name), q(value));
@@ -148,6 +155,7 @@ std::string campaignResultToJson(const CampaignResult &r, const std::string &sof
                            {"figures", figures},
                            {"checks", checks},
                            {"notes", notes},
+                           {"completeness", completeness},
                            {"details", details(r)}};
     return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
 }

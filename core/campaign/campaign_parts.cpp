@@ -90,6 +90,29 @@ std::vector<const PlanStep *> SessionData::doneSteps(Procedure part, std::vector
     return done;
 }
 
+std::vector<PartCompleteness> SessionData::completeness() const
+{
+    std::vector<PartCompleteness> parts;
+    for (const PlanStep &step : plan.steps) {
+        const std::string name = procedureName(step.part);
+        if (parts.empty() || parts.back().part != name) {
+            bool seen = false;
+            for (const PartCompleteness &p : parts)
+                seen = seen || p.part == name;
+            if (!seen)
+                parts.push_back({name});
+        }
+        for (PartCompleteness &p : parts) {
+            if (p.part != name)
+                continue;
+            ++p.planned;
+            const auto it = outcomes.find(step.index);
+            p.done += it != outcomes.end() && it->second.status == StepStatus::Done ? 1 : 0;
+        }
+    }
+    return parts;
+}
+
 void analyseTeSinglePart(const SessionData &data, const AnalysisOptions &options, CampaignResult &result)
 {
     const std::vector<const PlanStep *> steps = data.doneSteps(Procedure::TeSingle, result.notes);

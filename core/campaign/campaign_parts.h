@@ -21,6 +21,8 @@ struct SessionData {
     static SessionData load(const Session &session, const Plan &plan);
     // The steps of one part that ran to completion, in plan order; the others are noted.
     std::vector<const PlanStep *> doneSteps(Procedure part, std::vector<std::string> &notes) const;
+    // Planned and done steps of every part of the plan, in plan order.
+    std::vector<PartCompleteness> completeness() const;
 };
 
 PixelScale pixelScaleOf(const PlanInstrument &instrument);

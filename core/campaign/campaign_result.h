@@ -21,6 +21,16 @@ struct AnalysisOptions {
     LsfeOptions lsfe;                      // lsfe.surface_order, lsfe.estimate_camera, ...
     int combination_star_count = 9;        // formula 15 (the paper: 9 of 13-20 in the field)
     std::uint64_t star_geometry_seed = 1;  // of the uniform N-star geometry behind the roll figure
+    // A part with a smaller share of its planned steps done is incomplete (parts.min_valid_share).
+    double min_valid_share = 0.9;
+};
+
+// How much of one part's plan was done: planned steps, those done, and the share.
+struct PartCompleteness {
+    std::string part;     // "te-single", "hsfe", ...
+    int planned = 0;
+    int done = 0;
+    double share() const { return planned > 0 ? static_cast<double>(done) / planned : 1.0; }
 };
 
 // One te-single position, summarised for the scatter and sigma-map plots.
@@ -67,6 +77,10 @@ struct CampaignResult {
 
     std::vector<SpecificationCheck> checks;
     std::vector<std::string> notes;     // what the analysis could not use, and why
+    std::vector<PartCompleteness> completeness;  // one per part of the plan, in plan order
 };
+
+// The parts whose share of done steps is below options.min_valid_share.
+std::vector<PartCompleteness> incompleteParts(const CampaignResult &result);
 
 } // namespace starbench

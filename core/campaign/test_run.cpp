@@ -1,14 +1,21 @@
 #include "core/campaign/test_run.h"
 
+#include "hal/api/device_fault.h"
+
 #include "core/campaign/campaign_json.h"
 
 namespace starbench {
 
-PreparedRun prepareRun(const PlanParameters &parameters, const PlanInstrument &instrument)
+PreparedRun prepareRun(const PlanParameters &parameters, const PlanInstrument &instrument,
+                       const std::string &bench_problem)
 {
     PreparedRun prepared;
     prepared.plan = buildPlan(parameters, instrument);
     prepared.dry_run = dryRun(prepared.plan);
+    if (!bench_problem.empty()) {
+        prepared.dry_run.problems.insert(prepared.dry_run.problems.begin(), DryRunProblem{-1, bench_problem});
+        prepared.dry_run.ok = false;
+    }
     return prepared;
 }
 
@@ -40,6 +47,20 @@ AnalysisRecord makeAnalysisRecord(const CampaignResult &result, const std::strin
     record.created_utc = created_utc;
     record.result_json = campaignResultToJson(result, record.software_version, record.created_utc);
     return record;
+}
+
+std::optional<std::string> faultForAPerson(const hal::Turntable &turntable)
+{
+    hal::TurntableStatus status;
+    try {
+        status = turntable.status();
+    } catch (const hal::DeviceFault &) {
+        return std::nullopt;
+    }
+    if (!status.faulted || status.fault_class == hal::FaultClass::Transient
+        || status.fault_class == hal::FaultClass::Unresponsive)
+        return std::nullopt;
+    return "the turntable reports \"" + status.fault_text + "\"";
 }
 
 bool anySpecificationFails(const CampaignResult &result)

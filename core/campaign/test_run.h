@@ -6,6 +6,7 @@
 #include "core/session/session_store.h"
 #include "hal/api/bench.h"
 
+#include <optional>
 #include <string>
 
 namespace starbench {
@@ -20,7 +21,10 @@ struct PreparedRun {
 };
 
 // buildPlan, then dryRun. Throws std::invalid_argument naming the parameter buildPlan refuses.
-PreparedRun prepareRun(const PlanParameters &parameters, const PlanInstrument &instrument);
+// A non-empty `bench_problem` (hal::Bench::measurement_problem) is a problem of the dry run:
+// the plan is built and shown, but may not run.
+PreparedRun prepareRun(const PlanParameters &parameters, const PlanInstrument &instrument,
+                       const std::string &bench_problem = {});
 
 // The header of a new session: the identity as given, the procedure's name, the bench as
 // the application describes it (`bench_json`), the plan and the run options as JSON.
@@ -35,6 +39,12 @@ RunDevices prepareRunDevices(hal::Bench &bench, const Plan &plan);
 // options JSON), stamped with the software version and the time.
 AnalysisRecord makeAnalysisRecord(const CampaignResult &result, const std::string &software_version,
                                   const std::string &created_utc);
+
+// The turntable's fault that only a person may clear (an Operator-class fault, or one the
+// device does not class), as "the turntable reports \"emergency stop\""; nothing when the
+// table is not faulted or its fault is Transient. A table that cannot be asked: nothing
+// (the run's own checks report it).
+std::optional<std::string> faultForAPerson(const hal::Turntable &turntable);
 
 // True when a figure is beyond its specification limit.
 bool anySpecificationFails(const CampaignResult &result);

@@ -117,6 +117,10 @@ void validatePlanParameters(const PlanParameters &p, const PlanInstrument &instr
             break;
         case Procedure::TeSingle:
             requireCount("te_single.positions", p.te_single.positions);
+            // A position's noise is the spread of its centroids: one capture has none.
+            if (p.te_single.captures < 2)
+                refuse("te_single.captures", "at least 2 (temporal error is the spread of a position's centroids)",
+                       std::to_string(p.te_single.captures));
             requireCount("te_single.captures", p.te_single.captures);
             requireFraction("te_single.field_fraction", p.te_single.field_fraction);
             break;
@@ -125,6 +129,9 @@ void validatePlanParameters(const PlanParameters &p, const PlanInstrument &instr
             break;
         case Procedure::Lsfe:
             requireCount("lsfe.positions", p.lsfe.positions);
+            if (p.lsfe.captures < 2)
+                refuse("lsfe.captures", "at least 2 (the LSFE removes each position's temporal noise)",
+                       std::to_string(p.lsfe.captures));
             requireCount("lsfe.captures", p.lsfe.captures);
             requireFraction("lsfe.region_fraction", p.lsfe.region_fraction);
             break;

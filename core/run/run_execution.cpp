@@ -3,6 +3,7 @@
 #include "core/run/lab_conditions.h"
 #include "hal/api/device_fault.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -83,6 +84,15 @@ RunSummary RunExecution::run()
                 event(problem.empty() ? EventLevel::Warning : EventLevel::Error, "run " + summary_.message, true);
                 break;
             }
+            if (end == StepEnd::Held) {
+                const std::string problem = stopTableSafely();
+                if (!problem.empty())
+                    summary_.message += "; " + problem;
+                event(EventLevel::Error,
+                      "run held: " + summary_.message + "; the session stays open for a person to clear the cause and resume it",
+                      true);
+                break;
+            }
             if (end == StepEnd::StopRun) {
                 const std::string problem = stopTableSafely();
                 summary_.state = RunState::Failed;
@@ -128,10 +138,11 @@ RunExecution::StepEnd RunExecution::runStep(std::size_t position)
     progress_.setCurrent(position, 0);
     const int budget = options_.max_retries + 1;
     int attempts = 0;
-    std::string reason;
+    AttemptFailure failure;
     try {
         for (;;) {
-            for (int a = 1; a <= budget; ++a) {
+            std::optional<std::string> operator_fault;
+            for (int a = 1; a <= budget && !operator_fault; ++a) {
                 ++attempts;
                 records.captures.clear();
                 records.attitudes.clear();
@@ -143,7 +154,8 @@ RunExecution::StepEnd RunExecution::runStep(std::size_t position)
                     checkpoint();  // a due lab reading, a pause or an abort before anything moves
                     if (a > 1) {
                         event(EventLevel::Info, name + ": retry " + std::to_string(a - 1) + " of "
-                                                    + std::to_string(options_.max_retries) + " after: " + reason);
+                                                    + std::to_string(options_.max_retries) + " after: " + failure.reason);
+                        backOffBeforeRetry(a - 1);
                         recoverBeforeRetry();
                     }
                     event(EventLevel::Info, name + " started (attempt " + std::to_string(a) + " of "
@@ -152,29 +164,57 @@ RunExecution::StepEnd RunExecution::runStep(std::size_t position)
                     const double active_s = benchNowS() - attempt_start_s - (paused_s_ - paused_before_s);
                     records.outcome.status = StepStatus::Done;
                     records.outcome.attempts = attempts;
-                    records.outcome.reason = reason.empty() ? "" : "retried after: " + reason;
+                    records.outcome.reason = failure.reason.empty() ? "" : "retried after: " + failure.reason;
                     const int taken = static_cast<int>(records.captures.size() + records.attitudes.size());
                     event(EventLevel::Info, name + " done: " + std::to_string(taken) + " captures");
+                    consecutive_failed_steps_ = 0;
                     commit(position, records, active_s, taken);
                     return StepEnd::Committed;
                 } catch (const hal::DeviceFault &e) {
-                    reason = std::string("device fault: ") + e.what();
+                    failure = {std::string("device fault: ") + e.what(), e.unreachable()};
                 } catch (const StepFailure &e) {
-                    reason = e.what();
+                    failure = {e.what(), false};
                 }
                 event(EventLevel::Warning, name + " attempt " + std::to_string(a) + " of " + std::to_string(budget)
-                                               + " failed: " + reason);
+                                               + " failed: " + failure.reason);
+                bool table_unreachable = false;
+                operator_fault = operatorFault(table_unreachable);
+                failure.unreachable = failure.unreachable || table_unreachable;
+            }
+
+            // A replay drives recorded steps again: it ends them as they were recorded.
+            std::string hold_reason;
+            if (operator_fault)
+                hold_reason = name + ": " + *operator_fault;
+            else if (failure.unreachable)
+                hold_reason = name + ": a device is not answering after " + std::to_string(attempts)
+                              + " attempts: " + failure.reason;
+            else if (options_.on_failure == StepFailurePolicy::Skip && options_.max_consecutive_failed_steps > 0
+                     && consecutive_failed_steps_ + 1 >= options_.max_consecutive_failed_steps)
+                hold_reason = std::to_string(consecutive_failed_steps_ + 1) + " steps in a row failed; the last, "
+                              + name + ", after " + std::to_string(attempts) + " attempts: " + failure.reason;
+            if (!hold_reason.empty() && !replaying_) {
+                records.captures.clear();
+                records.attitudes.clear();
+                if (const std::optional<StepEnd> end = hold(hold_reason))
+                    return *end;
+                consecutive_failed_steps_ = 0;
+                attempts = 0;
+                continue;  // resumed by a person: the step gets its attempts again
             }
 
             records.captures.clear();
             records.attitudes.clear();
             records.outcome.attempts = attempts;
-            records.outcome.reason = reason;
-            const std::string failed = name + " failed after " + std::to_string(attempts) + " attempts: " + reason;
+            records.outcome.reason = failure.reason;
+            const std::string failed =
+                name + " failed after " + std::to_string(attempts) + " attempts: " + failure.reason;
             switch (options_.on_failure) {
             case StepFailurePolicy::Skip:
                 records.outcome.status = StepStatus::Skipped;
-                event(EventLevel::Warning, name + " skipped after " + std::to_string(attempts) + " attempts: " + reason);
+                event(EventLevel::Warning,
+                      name + " skipped after " + std::to_string(attempts) + " attempts: " + failure.reason);
+                ++consecutive_failed_steps_;
                 commit(position, records, 0.0, 0);
                 return StepEnd::Committed;
             case StepFailurePolicy::Abort:
@@ -199,6 +239,64 @@ RunExecution::StepEnd RunExecution::runStep(std::size_t position)
         active_ = nullptr;
         progress_.clearCurrent();
         return StepEnd::Aborted;
+    }
+}
+
+std::optional<RunExecution::StepEnd> RunExecution::hold(const std::string &reason)
+{
+    flushActive();
+    if (options_.on_hold == HoldAction::Pause) {
+        event(EventLevel::Error, "run held: " + reason, true);
+        pause_reason_ = reason + "; a person clears the cause, then resumes";
+        control_.requestPause();
+        held_ = true;
+        try {
+            pauseHere();
+        } catch (const RunAborted &) {
+            held_ = false;
+            throw;
+        }
+        held_ = false;
+        event(EventLevel::Info, "resumed by a person after: " + reason, true);
+        return std::nullopt;
+    }
+    active_ = nullptr;
+    progress_.clearCurrent();
+    summary_.state = RunState::Held;
+    summary_.message = reason;
+    return StepEnd::Held;
+}
+
+std::optional<std::string> RunExecution::operatorFault(bool &unreachable)
+{
+    hal::TurntableStatus status;
+    try {
+        status = devices_.turntable.status();
+    } catch (const hal::DeviceFault &e) {
+        unreachable = unreachable || e.unreachable();
+        return std::nullopt;
+    }
+    if (!status.faulted || status.fault_class == hal::FaultClass::Transient)
+        return std::nullopt;
+    if (status.fault_class == hal::FaultClass::Unresponsive) {
+        unreachable = true;
+        return std::nullopt;
+    }
+    // Operator, or a fault the device does not class: never cleared by software.
+    return "the turntable reports \"" + status.fault_text + "\", which only a person may clear";
+}
+
+void RunExecution::backOffBeforeRetry(int retry)
+{
+    const double wait_s =
+        std::min(options_.retry_backoff_s * std::pow(2.0, std::max(retry - 1, 0)), options_.retry_backoff_max_s);
+    if (wait_s <= 0.0)
+        return;
+    const double until_s = benchNowS() + wait_s;
+    for (double left_s = wait_s; left_s > 0.0; left_s = until_s - benchNowS()) {
+        if (control_.abortRequested())
+            throw RunAborted{};
+        devices_.clock.sleepFor(std::min(left_s, 0.25));
     }
 }
 
@@ -235,15 +333,21 @@ bool RunExecution::matchesRecorded(const StepRecords &records) const
         if (!same_x || !same_y || a.timestamp_s != b.timestamp_s)
             return false;
     }
-    std::size_t attitudes = 0;
-    for (const AttitudeRecord &a : session_.attitudes()) {
-        if (a.step_index != records.outcome.step_index)
-            continue;
-        if (attitudes >= records.attitudes.size() || a.q_wxyz != records.attitudes[attitudes].q_wxyz)
-            return false;
-        ++attitudes;
+    if (!recorded_attitudes_) {
+        // Read once for the whole replay: reading them all again for every replayed step
+        // made a resume cost O(steps x samples).
+        recorded_attitudes_.emplace();
+        for (AttitudeRecord &a : session_.attitudes())
+            (*recorded_attitudes_)[a.step_index].push_back(std::move(a));
     }
-    return attitudes == records.attitudes.size();
+    const auto found = recorded_attitudes_->find(records.outcome.step_index);
+    const std::size_t recorded_count = found == recorded_attitudes_->end() ? 0 : found->second.size();
+    if (recorded_count != records.attitudes.size())
+        return false;
+    for (std::size_t i = 0; i < recorded_count; ++i)
+        if (found->second[i].q_wxyz != records.attitudes[i].q_wxyz)
+            return false;
+    return true;
 }
 
 void RunExecution::commit(std::size_t position, StepRecords &records, double active_s, int captures_taken)
@@ -283,12 +387,37 @@ std::string RunExecution::stopTableSafely()
 {
     try {
         devices_.turntable.stop();
-        if (!devices_.turntable.waitUntilStopped(millisecondsOf(options_.move_timeout_s)))
-            return "the turntable did not stop within " + fixedText(options_.move_timeout_s, 1) + " s";
-        return {};
+        FreezeWatch watch;
+        const double deadline_s = benchNowS() + options_.move_timeout_s;
+        for (;;) {
+            const double remaining_s = deadline_s - benchNowS();
+            if (remaining_s <= 0.0)
+                return "the turntable did not stop within " + fixedText(options_.move_timeout_s, 1) + " s";
+            if (devices_.turntable.waitUntilStopped(millisecondsOf(std::min(remaining_s, 0.25))))
+                return {};
+            checkNotFrozen(watch, "the stop");
+        }
     } catch (const hal::DeviceFault &e) {
         return std::string("could not stop the turntable: ") + e.what();
     }
+}
+
+void RunExecution::checkNotFrozen(FreezeWatch &watch, const std::string &while_doing)
+{
+    const hal::TurntableStatus s = devices_.turntable.status();
+    const double now_s = benchNowS();
+    const bool unchanged = watch.started && s.moving == watch.last.moving && s.faulted == watch.last.faulted
+                           && s.position.rotation_deg == watch.last.position.rotation_deg
+                           && s.position.tilt_deg == watch.last.position.tilt_deg;
+    if (!unchanged) {
+        watch = {s, now_s, true};
+        return;
+    }
+    if (s.moving && now_s - watch.changed_s >= options_.frozen_after_s)
+        throw hal::DeviceFault("turntable frozen during " + while_doing
+                                   + ": it reports moving, but its readback and status have not changed for "
+                                   + fixedText(now_s - watch.changed_s, 1) + " s",
+                               hal::DeviceFaultKind::Unreachable);
 }
 
 void RunExecution::checkpoint()
@@ -367,8 +496,11 @@ void RunExecution::event(EventLevel level, const std::string &text, bool run_eve
 void RunExecution::reportProgress(RunState state, const std::string &message)
 {
     last_progress_s_ = benchNowS();
-    if (observer_.progress)
-        observer_.progress(progress_.snapshot(state, elapsedS(), message));
+    if (!observer_.progress)
+        return;
+    RunProgress p = progress_.snapshot(state, elapsedS(), message);
+    p.held = held_ && state == RunState::Paused;
+    observer_.progress(p);
 }
 
 } // namespace starbench

@@ -4,6 +4,8 @@
 #include "core/run/runner.h"
 #include "core/run/settle.h"
 
+#include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -30,7 +32,12 @@ public:
     struct RunAborted {};
 
 private:
-    enum class StepEnd { Committed, Aborted, StopRun };
+    enum class StepEnd { Committed, Aborted, StopRun, Held };
+    // Why the last attempt failed, and what that says about going on.
+    struct AttemptFailure {
+        std::string reason;
+        bool unreachable = false;  // a device did not answer: waiting may help, skipping does not
+    };
 
     StepEnd runStep(std::size_t position);
     // One attempt: fills records.captures / attitudes and the outcome's readback.
@@ -40,10 +47,29 @@ private:
     // Moves, waits until stopped and settled; returns the settled readback. Throws
     // StepFailure when the table does not stop, settle or reach the target.
     hal::TurntablePosition moveAndSettle(const hal::TurntablePosition &target);
-    // Clears a latched table fault when the table reports it and is at rest.
+    // Clears a latched table fault only when the table marks it Transient and is at rest.
     void recoverBeforeRetry();
-    // Stops the table and waits until it is at rest; returns what went wrong, or nothing.
+    // The wait before retry `retry` (1, 2, ...): retry_backoff_s doubled per retry, capped;
+    // in slices, so an abort is seen within a slice. Throws RunAborted.
+    void backOffBeforeRetry(int retry);
+    // An Operator-class table fault that no software may clear, as the hold's reason; or
+    // nothing. A table that cannot be asked counts as unreachable (`unreachable` set).
+    std::optional<std::string> operatorFault(bool &unreachable);
+    // Ends or pauses the run for a person (RunOptions::on_hold); the step is not committed.
+    // Returns Held when the run ends; returns nothing when it was resumed (the step is tried
+    // again). Throws RunAborted for an abort while paused.
+    std::optional<StepEnd> hold(const std::string &reason);
+    // Stops the table and waits until it is at rest, at most move_timeout_s and no longer
+    // than frozen_after_s of an unchanging readback; returns what went wrong, or nothing.
     std::string stopTableSafely();
+    // Watches a table that reports moving for a frozen readback and status.
+    struct FreezeWatch {
+        hal::TurntableStatus last;
+        double changed_s = 0.0;
+        bool started = false;
+    };
+    // Throws an Unreachable DeviceFault when the table has been frozen for frozen_after_s.
+    void checkNotFrozen(FreezeWatch &watch, const std::string &while_doing);
     void commit(std::size_t position, StepRecords &records, double active_s, int captures_taken);
     // Writes what the active step gathered (events, readings) when it will not be committed.
     void flushActive();
@@ -82,12 +108,15 @@ private:
     double paused_s_ = 0.0;          // bench time spent paused, for the per-capture rate
     double last_progress_s_ = 0.0;
     std::string pause_reason_;       // set when the run pauses itself
+    int consecutive_failed_steps_ = 0;
+    bool held_ = false;              // paused for a person, until resumed
     RunSummary summary_;
     // Replaying a committed step: the devices are driven exactly as when it was recorded,
     // nothing is written, and the captures are compared with the recorded ones.
     bool replaying_ = false;
     int replayed_steps_ = 0;
     int replay_mismatches_ = 0;
+    mutable std::optional<std::map<int, std::vector<AttitudeRecord>>> recorded_attitudes_;  // by step
 };
 
 } // namespace starbench

@@ -1,5 +1,7 @@
 #include "core/run/runner.h"
 
+#include "hal/files/json_duplicate_keys.h"
+
 #include <QByteArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -31,6 +33,9 @@ constexpr NumberField kNumbers[] = {
     {"position_tolerance_arcsec", &RunOptions::position_tolerance_arcsec},
     {"min_snr", &RunOptions::min_snr},
     {"environment_period_s", &RunOptions::environment_period_s},
+    {"retry_backoff_s", &RunOptions::retry_backoff_s},
+    {"retry_backoff_max_s", &RunOptions::retry_backoff_max_s},
+    {"frozen_after_s", &RunOptions::frozen_after_s},
 };
 
 struct IntegerField {
@@ -41,6 +46,7 @@ constexpr IntegerField kIntegers[] = {
     {"window_px", &RunOptions::window_px},
     {"acquisition_window_px", &RunOptions::acquisition_window_px},
     {"max_retries", &RunOptions::max_retries},
+    {"max_consecutive_failed_steps", &RunOptions::max_consecutive_failed_steps},
 };
 
 struct LabField {
@@ -159,6 +165,16 @@ void validateRunOptions(const RunOptions &o)
     if (o.on_failure != StepFailurePolicy::Skip && o.on_failure != StepFailurePolicy::Pause
         && o.on_failure != StepFailurePolicy::Abort)
         fail("on_failure", "must be skip, pause or abort");
+    if (!std::isfinite(o.retry_backoff_s) || o.retry_backoff_s < 0.0 || o.retry_backoff_s > 3600.0)
+        fail("retry_backoff_s", "must be between 0 and 3600 s, got " + std::to_string(o.retry_backoff_s));
+    if (!std::isfinite(o.retry_backoff_max_s) || o.retry_backoff_max_s < o.retry_backoff_s
+        || o.retry_backoff_max_s > 3600.0)
+        fail("retry_backoff_max_s", "must be between retry_backoff_s and 3600 s, got "
+                                        + std::to_string(o.retry_backoff_max_s));
+    if (o.max_consecutive_failed_steps < 0)
+        fail("max_consecutive_failed_steps", "must be 0 (never) or more, got "
+                                                 + std::to_string(o.max_consecutive_failed_steps));
+    positive(o.frozen_after_s, "frozen_after_s");
 }
 
 std::string runOptionsToJson(const RunOptions &options)
@@ -191,6 +207,7 @@ RunOptions runOptionsFromJson(const std::string &json)
                                     + "): " + error.errorString().toStdString());
     if (!document.isObject())
         throw std::invalid_argument("run options must be a JSON object");
+    files::rejectDuplicateJsonKeys(json, "run options");
     const QJsonObject root = document.object();
 
     RunOptions options;

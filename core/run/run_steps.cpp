@@ -31,6 +31,7 @@ hal::TurntablePosition RunExecution::moveAndSettle(const hal::TurntablePosition 
     hal::Turntable &table = devices_.turntable;
     table.moveTo(target);
     const double deadline_s = benchNowS() + options_.move_timeout_s;
+    FreezeWatch watch;
     for (;;) {
         if (control_.abortRequested())
             throw RunAborted{};
@@ -42,6 +43,7 @@ hal::TurntablePosition RunExecution::moveAndSettle(const hal::TurntablePosition 
         const auto slice = std::chrono::milliseconds(std::max<long long>(1, std::llround(slice_s * 1000.0)));
         if (table.waitUntilStopped(slice))
             break;
+        checkNotFrozen(watch, "the move to " + positionText(target));
     }
     const hal::TurntableStatus stopped = table.status();
     if (stopped.faulted)
@@ -72,10 +74,11 @@ void RunExecution::recoverBeforeRetry()
 {
     try {
         const hal::TurntableStatus status = devices_.turntable.status();
-        // Clearing a fault is safe only with the table at rest.
-        if (status.faulted && !status.moving) {
+        // Software clears only what the device marks Transient, and only with the table at rest;
+        // an Operator fault (emergency stop, limit switch, following error) waits for a person.
+        if (status.softwareMayClear() && !status.moving) {
             devices_.turntable.clearFault();
-            event(EventLevel::Info, "turntable fault cleared before the retry: " + status.fault_text);
+            event(EventLevel::Info, "turntable fault cleared before the retry: " + status.fault_text + " (transient)");
         }
     } catch (const hal::DeviceFault &e) {
         event(EventLevel::Warning, std::string("turntable not answering before the retry: ") + e.what());

@@ -69,6 +69,8 @@ std::string runStateName(RunState state)
         return "aborted";
     case RunState::Failed:
         return "failed";
+    case RunState::Held:
+        return "held";
     }
     return "unknown";
 }

@@ -30,6 +30,14 @@ enum class OutOfRangePolicy { Warn, Pause };
 // What happens to a step that fails (device fault, star lost, spot saturated): retried
 // up to RunOptions::max_retries times, then handled by the policy.
 enum class StepFailurePolicy { Skip, Pause, Abort };
+// What a run does when it cannot go on without a person (a hold): an Operator-class
+// turntable fault (emergency stop, limit switch, following error), a device that stays
+// unreachable through its retries, or max_consecutive_failed_steps failed steps in a row.
+// The step in hand is not committed, so the session can always be resumed.
+enum class HoldAction {
+    EndRun,  // the run ends with RunState::Held (the command line: exit 5, session open)
+    Pause,   // the run pauses with the reason (the window: a dialog); resume tries the step again
+};
 
 struct RunOptions {
     // Settled: the table's readback stays within this spread over the window.
@@ -49,7 +57,16 @@ struct RunOptions {
     OutOfRangePolicy out_of_range = OutOfRangePolicy::Warn;
     double environment_period_s = 10.0;  // bench-clock interval between environment readings
     int max_retries = 2;
+    // Bench-clock wait before the first retry of a step, doubled for each further one, at most
+    // retry_backoff_max_s: a device that is coming back gets the time to do so.
+    double retry_backoff_s = 0.5;
+    double retry_backoff_max_s = 8.0;
     StepFailurePolicy on_failure = StepFailurePolicy::Skip;
+    // This many failed steps in a row hold the run instead of being skipped (0: never).
+    int max_consecutive_failed_steps = 3;
+    // A table that reports moving while its readback and status stay unchanged this long
+    // (bench seconds) is frozen: the attempt fails as an unreachable device.
+    double frozen_after_s = 3.0;
     bool keep_window_images = false;
     // Resuming on a simulated bench with a virtual clock: drive the committed steps again,
     // without recording them, so that the simulator reaches the state it had when the run
@@ -57,6 +74,8 @@ struct RunOptions {
     // captures are compared with the recorded ones. Not stored in the session: it is decided
     // when a run is resumed, and only makes sense on a deterministic bench.
     bool replay_committed_steps = false;
+    // Not stored either: the command line ends a held run, the window pauses it.
+    HoldAction on_hold = HoldAction::EndRun;
 };
 
 // The devices a run drives, and the bench's clock.
@@ -68,7 +87,8 @@ struct RunDevices {
     hal::Clock &clock;
 };
 
-enum class RunState { Running, Paused, Finished, Aborted, Failed };
+// Held: stopped for a person (see HoldAction); the session stays open and resumable.
+enum class RunState { Running, Paused, Finished, Aborted, Failed, Held };
 
 struct RunProgress {
     RunState state = RunState::Running;
@@ -81,6 +101,7 @@ struct RunProgress {
     double bench_elapsed_s = 0.0;    // bench clock since the run started
     double eta_s = 0.0;              // bench-clock time still to go, estimated
     std::string message;             // why it paused, failed or aborted
+    bool held = false;               // paused for a person (HoldAction::Pause): clear the cause, then resume
 };
 
 // Pause, resume and abort, from any thread (the UI's), while run() works on another.
@@ -109,7 +130,7 @@ struct RunObserver {
 };
 
 struct RunSummary {
-    RunState state = RunState::Finished;  // Finished, Aborted or Failed
+    RunState state = RunState::Finished;  // Finished, Aborted, Failed or Held
     int steps_done = 0;
     int steps_skipped = 0;
     int steps_failed = 0;
@@ -152,7 +173,8 @@ std::string runOptionsToJson(const RunOptions &options);
 // Throws std::invalid_argument naming the field.
 RunOptions runOptionsFromJson(const std::string &json);
 
-// "warn", "pause"; "skip", "pause", "abort"; "running", "paused", "finished", "aborted", "failed".
+// "warn", "pause"; "skip", "pause", "abort"; "running", "paused", "finished", "aborted",
+// "failed", "held".
 std::string outOfRangePolicyName(OutOfRangePolicy policy);
 std::string stepFailurePolicyName(StepFailurePolicy policy);
 std::string runStateName(RunState state);

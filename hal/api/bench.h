@@ -23,6 +23,10 @@ struct Bench {
     // A simulated bench on a virtual clock: the same calls give the same data, bit for bit
     // (a resumed run may replay its committed steps to reach the same state).
     bool deterministic = false;
+    // Why a run on this bench would not measure the sensor (a locally simulated sensor that
+    // does not see a remote table); empty when it would. A plan on such a bench is refused
+    // at the dry run unless the bench is declared a device test.
+    std::string measurement_problem;
 };
 
 } // namespace starbench::hal

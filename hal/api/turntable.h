@@ -26,6 +26,15 @@ struct TurntableLimits {
     }
 };
 
+// Who may clear a latched fault. Software (a run's retry) may clear only a Transient one;
+// an emergency stop, a limit switch or a following error is cleared only by a person.
+enum class FaultClass {
+    None,          // not faulted
+    Transient,     // the device marks it as safe to clear and retry (a stall, a controller hiccup)
+    Operator,      // a person must clear it; also every fault the device does not class
+    Unresponsive,  // the controller stopped updating (no heartbeat): it clears when it answers again
+};
+
 struct TurntableStatus {
     TurntablePosition position;  // as read back from the encoders
     bool moving = false;         // a motion profile is running
@@ -34,7 +43,26 @@ struct TurntableStatus {
     bool homed = false;          // a home() has completed since the device opened
     bool faulted = false;
     std::string fault_text;      // empty unless faulted
+    FaultClass fault_class = FaultClass::None;  // set whenever faulted
+    // Only a Transient fault may be cleared by software policy.
+    bool softwareMayClear() const { return faulted && fault_class == FaultClass::Transient; }
 };
+
+// "none", "transient", "operator", "unresponsive".
+inline std::string faultClassName(FaultClass fault_class)
+{
+    switch (fault_class) {
+    case FaultClass::None:
+        return "none";
+    case FaultClass::Transient:
+        return "transient";
+    case FaultClass::Operator:
+        return "operator";
+    case FaultClass::Unresponsive:
+        return "unresponsive";
+    }
+    return "operator";
+}
 
 // A two-axis turntable. Moves are asynchronous: moveTo/jog return at once and the
 // position follows the motion profile. Every method throws DeviceFault when the device
@@ -50,8 +78,10 @@ public:
     virtual void jog(TurntableAxis axis, double delta_deg) = 0;
     // Decelerates both axes and holds where the motion really ends.
     virtual void stop() = 0;
-    // Halts at once and latches a fault until clearFault().
+    // Halts at once and latches a fault (class Operator) until clearFault().
     virtual void emergencyStop() = 0;
+    // A person's explicit clear (the window's Clear fault, `run --resume --clear-faults`),
+    // or a run's retry after a Transient fault; nothing else calls it.
     virtual void clearFault() = 0;
     // Moves to the reference position (0, 0) and marks the table homed when it gets there.
     virtual void home() = 0;

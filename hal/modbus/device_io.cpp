@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <thread>
 
 namespace starbench::hal::modbus {
 
@@ -52,10 +53,27 @@ void writeHolding(ModbusTransport &transport, std::vector<EncodedWrite> writes)
 
 void sendCommand(ModbusTransport &transport, const CommandRef &command)
 {
-    if (command.table == Table::Coil)
+    if (command.table == Table::Coil) {
         transport.writeCoil(command.address, true);
-    else
-        transport.writeRegisters(command.address, std::vector<std::uint16_t>{command.value});
+        return;
+    }
+    transport.writeRegisters(command.address, std::vector<std::uint16_t>{command.value});
+    if (!command.done_value)
+        return;
+    // The handshake: the device shows it has taken the command by writing done_value back.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(command.handshake_timeout_ms);
+    std::uint16_t reads = command.value;
+    for (;;) {
+        reads = transport.readRegisters(Table::Holding, command.address, 1).at(0);
+        if (reads == *command.done_value)
+            return;
+        if (std::chrono::steady_clock::now() >= deadline)
+            break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    throw DeviceFault("command " + command.name + " not taken: holding register " + std::to_string(command.address)
+                          + " still reads " + std::to_string(reads) + ", not " + std::to_string(*command.done_value)
+                          + ", after " + std::to_string(command.handshake_timeout_ms) + " ms");
 }
 
 void refusable(ModbusTransport &transport, const std::string &device, const std::string &what, const RegisterMap &map,
@@ -87,7 +105,8 @@ void checkReadingUsable(const ModbusLink &link, std::chrono::steady_clock::time_
 {
     const LinkHealth health = link.health();
     if (health.state == LinkState::Lost)
-        throw DeviceFault(link.describe() + ": link lost (" + health.last_error + ")" + lost_note);
+        throw DeviceFault(link.describe() + ": link lost (" + health.last_error + ")" + lost_note,
+                          DeviceFaultKind::Unreachable);
     if (!health.poll_refusal.empty())
         throw DeviceFault(health.poll_refusal);
     const double age_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - read_at).count();
@@ -95,7 +114,7 @@ void checkReadingUsable(const ModbusLink &link, std::chrono::steady_clock::time_
         std::ostringstream text;
         text << link.describe() << ": no reading for " << age_s << " s (link " << linkStateName(health.state) << ": "
              << health.last_error << ")";
-        throw DeviceFault(text.str());
+        throw DeviceFault(text.str(), DeviceFaultKind::Unreachable);
     }
 }
 

@@ -1,5 +1,7 @@
 #include "hal/modbus/modbus_backends.h"
 
+#include "hal/files/bounded_read.h"
+
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -48,16 +50,19 @@ RegisterMap loadRegisterMap(const std::string &name_or_path)
 {
     const QString name = QString::fromStdString(name_or_path);
     const bool is_path = name.contains(QLatin1Char('/')) || name.endsWith(QLatin1String(".json"));
-    QFile file(is_path ? name : QStringLiteral(":/registermaps/%1.json").arg(name));
+    if (is_path) {
+        try {
+            return parseRegisterMap(files::readBoundedFile(name_or_path, "register map"), name_or_path);
+        } catch (const files::FileReadError &e) {
+            throw std::invalid_argument(e.what());
+        }
+    }
+    QFile file(QStringLiteral(":/registermaps/%1.json").arg(name));
     if (!file.open(QIODevice::ReadOnly)) {
-        if (is_path)
-            throw std::invalid_argument("cannot read register map " + name_or_path + ": "
-                                        + file.errorString().toStdString());
         throw std::invalid_argument("unknown register map \"" + name_or_path + "\" (shipped: "
                                     + joined(shippedRegisterMaps()) + "; or give the path of a JSON file)");
     }
-    const std::string source = is_path ? name_or_path : name_or_path + ".json";
-    return parseRegisterMap(file.readAll().toStdString(), source);
+    return parseRegisterMap(file.readAll().toStdString(), name_or_path + ".json");
 }
 
 std::unique_ptr<ModbusTurntable> makeModbusTurntable(const LinkConfig &link, const RegisterMap &map)

@@ -26,6 +26,7 @@ struct ModbusLink::Job {
     bool done = false;
     bool abandoned = false;
     std::string error;  // empty: it succeeded
+    DeviceFaultKind error_kind = DeviceFaultKind::Failed;
 };
 
 namespace {
@@ -56,6 +57,7 @@ void ModbusLink::close()
     std::lock_guard lock(mutex_);
     for (const auto &job : jobs_) {
         job->error = description_ + ": " + job->what + ": the link was closed";
+        job->error_kind = DeviceFaultKind::Unreachable;
         job->done = true;
     }
     progress_.notify_all();
@@ -80,7 +82,7 @@ void ModbusLink::open(Action poll)
     lock.unlock();
     wake_.notify_all();
     thread_.join();
-    throw DeviceFault(description_ + ": cannot open: " + why);
+    throw DeviceFault(description_ + ": cannot open: " + why, DeviceFaultKind::Unreachable);
 }
 
 void ModbusLink::execute(const std::string &what, Action action, Retry retry)
@@ -91,17 +93,18 @@ void ModbusLink::execute(const std::string &what, Action action, Retry retry)
     job->retry = retry;
     std::unique_lock lock(mutex_);
     if (stopping_ || !thread_.joinable())
-        throw DeviceFault(description_ + ": " + what + ": the link is closed");
+        throw DeviceFault(description_ + ": " + what + ": the link is closed", DeviceFaultKind::Unreachable);
     jobs_.push_back(job);
     wake_.notify_all();
     const auto timeout = config_.effectiveCommandTimeout();
     if (!progress_.wait_for(lock, timeout, [&] { return job->done; })) {
         job->abandoned = true;
         throw DeviceFault(description_ + ": " + what + ": no acknowledgement within " + std::to_string(timeout.count())
-                          + " ms (timeout)");
+                              + " ms (timeout)",
+                          DeviceFaultKind::Unreachable);
     }
     if (!job->error.empty())
-        throw DeviceFault(job->error);
+        throw DeviceFault(job->error, job->error_kind);
 }
 
 LinkState ModbusLink::state() const
@@ -164,11 +167,13 @@ void ModbusLink::runJob(Job &job)
         transact(job.action, attempts);
     } catch (const DeviceFault &e) {
         job.error = e.what();
+        job.error_kind = e.kind();
         return;
     } catch (const ModbusError &e) {
         job.error = description_ + ": " + job.what + ": " + e.what();
         if (e.kind() == ModbusError::Kind::Exception)
             return;
+        job.error_kind = DeviceFaultKind::Unreachable;  // no reply, or one that could not be read
         if (lost)
             job.error = description_ + ": " + job.what + ": link lost (" + e.what() + ")";
         else if (attempts > 1)

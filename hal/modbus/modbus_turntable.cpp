@@ -37,7 +37,17 @@ TurntableStatus decodeStatus(const RegisterMap &m, const RegisterView &image)
     s.homed = homed && image.statusBit(*homed);
     if (s.faulted) {
         const Quantity *code = m.findQuantity("fault_code");
-        s.fault_text = code ? m.faultText(static_cast<int>(std::lround(image.quantity(*code)))) : "faulted";
+        const int value = code ? static_cast<int>(std::lround(image.quantity(*code))) : 0;
+        s.fault_text = code ? m.faultText(value) : "faulted";
+        s.fault_class = code ? m.faultClass(value) : FaultClass::Operator;
+    }
+    // An emergency-stop bit is an Operator fault whatever the fault code says.
+    if (const BitRef *estop = m.findStatusBit("emergency_stop"); estop && image.statusBit(*estop)) {
+        if (!s.faulted || s.fault_text.find("emergency stop") == std::string::npos)
+            s.fault_text = s.faulted ? "emergency stop; " + s.fault_text : "emergency stop";
+        s.faulted = true;
+        s.in_position = false;
+        s.fault_class = FaultClass::Operator;
     }
     return s;
 }
@@ -49,6 +59,10 @@ ModbusTurntable::ModbusTurntable(const LinkConfig &link, RegisterMap map) : map_
     if (map_.device != "turntable")
         throw std::invalid_argument(map_.source + ": a turntable needs a turntable register map, got device \""
                                     + map_.device + "\"");
+    // A device without limit registers: the limits its manual gives, from the map.
+    if (!map_.findQuantity("rotation_min") && !map_.limits)
+        throw std::invalid_argument(map_.source + ": the turntable has no limit registers and the map gives no "
+                                                  "\"limits\": a table without soft limits is not driven");
     ReadPlan plan;
     for (const char *q : {"rotation_position", "tilt_position", "fault_code", "heartbeat"})
         if (const Quantity *quantity = map_.findQuantity(q))
@@ -61,6 +75,11 @@ ModbusTurntable::ModbusTurntable(const LinkConfig &link, RegisterMap map) : map_
     link_->setListener([this] { onLinkChange(); });
     link_->open([this](ModbusTransport &t) { poll(t); });
 
+    if (!map_.findQuantity("rotation_min")) {
+        limits_ = {map_.limits->rotation_min_deg, map_.limits->rotation_max_deg, map_.limits->tilt_min_deg,
+                   map_.limits->tilt_max_deg};
+        return;
+    }
     ReadPlan limit_plan;
     for (const char *q : {"rotation_min", "rotation_max", "tilt_min", "tilt_max"})
         limit_plan.add(map_.quantity(q));
@@ -133,6 +152,10 @@ TurntableStatus ModbusTurntable::status() const
             extra += (extra.empty() ? "" : "; ") + text.str();
         }
     }
+    if (!latched_fault_.empty())
+        s.fault_class = FaultClass::Operator;  // the motion went unobserved: a person looks first
+    else if (!extra.empty() && !s.faulted)
+        s.fault_class = FaultClass::Unresponsive;
     if (!extra.empty()) {
         s.faulted = true;
         s.in_position = false;
@@ -264,8 +287,17 @@ void ModbusTurntable::setMotionProfile(double max_speed_deg_s, double accelerati
             << acceleration_deg_s2 << " deg/s^2";
         throw DeviceFault(msg.str());
     }
-    std::vector<EncodedWrite> writes = {encodeForDevice(device, map_.quantity("max_speed"), max_speed_deg_s),
-                                        encodeForDevice(device, map_.quantity("acceleration"), acceleration_deg_s2)};
+    // One speed for both axes, or the same speed in each axis's register; the acceleration
+    // only where the device has one (else it keeps its own ramp).
+    std::vector<EncodedWrite> writes;
+    if (const Quantity *speed = map_.findQuantity("max_speed")) {
+        writes.push_back(encodeForDevice(device, *speed, max_speed_deg_s));
+    } else {
+        writes.push_back(encodeForDevice(device, map_.quantity("rotation_max_speed"), max_speed_deg_s));
+        writes.push_back(encodeForDevice(device, map_.quantity("tilt_max_speed"), max_speed_deg_s));
+    }
+    if (const Quantity *acceleration = map_.findQuantity("acceleration"))
+        writes.push_back(encodeForDevice(device, *acceleration, acceleration_deg_s2));
     const std::string what = "set the motion profile";
     link_->execute(what, [this, what, writes](ModbusTransport &t) {
         refusable(t, link_->describe(), what, map_, [&] { writeHolding(t, writes); });

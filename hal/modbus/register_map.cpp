@@ -61,7 +61,13 @@ const CommandRef *RegisterMap::findCommand(const std::string &name) const { retu
 std::string RegisterMap::faultText(int code) const
 {
     const auto it = fault_codes.find(code);
-    return it != fault_codes.end() ? it->second : "fault code " + std::to_string(code);
+    return it != fault_codes.end() ? it->second.text : "fault code " + std::to_string(code);
+}
+
+FaultClass RegisterMap::faultClass(int code) const
+{
+    const auto it = fault_codes.find(code);
+    return it != fault_codes.end() ? it->second.fault_class : FaultClass::Operator;
 }
 
 int RegisterMap::tableSize(Table table) const

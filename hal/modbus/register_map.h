@@ -1,5 +1,6 @@
 #pragma once
 
+#include "hal/api/turntable.h"
 #include "hal/modbus/register_codec.h"
 
 #include <map>
@@ -39,20 +40,38 @@ struct Quantity {
     int registers() const { return registerCount(type); }
 };
 
-// A status bit: a coil or discrete input (bit < 0), or bit 0..15 of a register.
+// A status bit: a coil or discrete input (bit < 0), or bit 0..15 of a register; read
+// inverted when the device sets it to 0 for the condition ("not in position"), and OR-ed
+// with further bits when a vendor spreads the condition over several (moving: one bit
+// per axis).
 struct BitRef {
     std::string name;
     Table table = Table::DiscreteInput;
     int address = 0;
     int bit = -1;
+    bool inverted = false;
+    std::vector<BitRef> any_of;  // further bits: the condition holds when any of them does
 };
 
-// A command: writing 1 to a coil, or writing `value` to a holding register.
+// A command: writing 1 to a coil, or writing `value` to a holding register. A device with
+// a command handshake clears the register (or writes an acknowledge value) once it has
+// taken the command: the backend then waits until the register reads `done_value`, so
+// that a second command is not written over a first one the device has not taken yet.
 struct CommandRef {
     std::string name;
     Table table = Table::Coil;
     int address = 0;
     std::uint16_t value = 1;
+    std::optional<std::uint16_t> done_value;  // holding commands only
+    int handshake_timeout_ms = 1000;
+};
+
+// Soft limits given in the map, for a device without limit registers.
+struct StaticLimits {
+    double rotation_min_deg = 0.0;
+    double rotation_max_deg = 0.0;
+    double tilt_min_deg = 0.0;
+    double tilt_max_deg = 0.0;
 };
 
 // An array of records in consecutive registers (the star simulator's catalogue):
@@ -63,6 +82,13 @@ struct RecordArray {
     int stride = 0;
     int max_count = 0;
     std::map<std::string, Quantity> fields;  // field addresses relative to the record
+};
+
+// A device fault code: its text, and who may clear it (a code the map does not class is
+// an Operator fault: only a person clears it).
+struct FaultCode {
+    std::string text;
+    FaultClass fault_class = FaultClass::Operator;
 };
 
 // Which registers of one instrument model carry each quantity, status bit and command,
@@ -77,8 +103,9 @@ struct RegisterMap {
     std::map<std::string, Quantity> quantities;
     std::map<std::string, BitRef> status;
     std::map<std::string, CommandRef> commands;
-    std::map<int, std::string> fault_codes;
+    std::map<int, FaultCode> fault_codes;
     std::optional<RecordArray> catalogue;
+    std::optional<StaticLimits> limits;  // a turntable without limit registers
 
     // Throw std::invalid_argument naming the map and the missing entry.
     const Quantity &quantity(const std::string &name) const;
@@ -89,6 +116,8 @@ struct RegisterMap {
     const CommandRef *findCommand(const std::string &name) const;
     // The fault code's text, or "fault code N" for a code the map does not list.
     std::string faultText(int code) const;
+    // The fault code's class; Operator for a code the map does not list.
+    FaultClass faultClass(int code) const;
     // How many coils, discrete inputs, holding and input registers the map spans
     // (one past the highest address used in each table).
     int tableSize(Table table) const;

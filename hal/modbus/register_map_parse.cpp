@@ -2,6 +2,7 @@
 // names its dotted path; overlaps and device roles are checked once the map is whole.
 #include "hal/modbus/register_map.h"
 #include "hal/modbus/register_map_roles.h"
+#include "hal/files/json_duplicate_keys.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -55,6 +56,29 @@ public:
         if (!v.isString())
             fail(join(path, key), "must be a string");
         return v.toString().toStdString();
+    }
+
+    // "text", or {"text": "...", "class": "transient"|"operator"}: who may clear the fault.
+    FaultCode faultCode(const QJsonValue &v, const std::string &path) const
+    {
+        FaultCode code;
+        if (v.isString()) {
+            code.text = v.toString().toStdString();
+        } else if (v.isObject()) {
+            const QJsonObject o = v.toObject();
+            onlyKeys(o, path, {"text", "class"});
+            code.text = string(o, "text", path, true);
+            const std::string fault_class = string(o, "class", path, false);
+            if (fault_class == "transient")
+                code.fault_class = FaultClass::Transient;
+            else if (!fault_class.empty() && fault_class != "operator")
+                fail(join(path, "class"), "must be \"transient\" or \"operator\", got \"" + fault_class + "\"");
+        } else {
+            fail(path, "must be a text or an object {\"text\", \"class\"}");
+        }
+        if (code.text.empty())
+            fail(path, "the text of a fault code must be a non-empty string");
+        return code;
     }
 
     std::optional<double> number(const QJsonObject &o, const char *key, const std::string &path) const
@@ -152,10 +176,24 @@ public:
         return q;
     }
 
+    // One bit, or an array of bits whose condition is their OR.
+    BitRef bits(const QJsonValue &value, const std::string &path, const std::string &name) const
+    {
+        if (!value.isArray())
+            return bit(value, path, name);
+        const QJsonArray list = value.toArray();
+        if (list.isEmpty() || list.size() > 16)
+            fail(path, "an array of status bits needs 1 to 16 entries (their OR), got " + std::to_string(list.size()));
+        BitRef first = bit(list.at(0), path + "[0]", name);
+        for (qsizetype i = 1; i < list.size(); ++i)
+            first.any_of.push_back(bit(list.at(i), path + "[" + std::to_string(i) + "]", name));
+        return first;
+    }
+
     BitRef bit(const QJsonValue &value, const std::string &path, const std::string &name) const
     {
         const QJsonObject o = object(value, path);
-        onlyKeys(o, path, {"table", "address", "bit", "description"});
+        onlyKeys(o, path, {"table", "address", "bit", "invert", "description"});
         BitRef b;
         b.name = name;
         b.table = table(o, path);
@@ -166,13 +204,42 @@ public:
                                         + " is a bit already");
         if (!isBitTable(b.table))
             b.bit = integer(o, "bit", path, 0, 15);
+        b.inverted = boolean(o, "invert", path, false);
         return b;
+    }
+
+    bool boolean(const QJsonObject &o, const char *key, const std::string &path, bool fallback) const
+    {
+        const QJsonValue v = o.value(QLatin1String(key));
+        if (v.isUndefined())
+            return fallback;
+        if (!v.isBool())
+            fail(join(path, key), "must be true or false");
+        return v.toBool();
+    }
+
+    StaticLimits limits(const QJsonValue &value, const std::string &path) const
+    {
+        const QJsonObject o = object(value, path);
+        onlyKeys(o, path, {"rotation_min_deg", "rotation_max_deg", "tilt_min_deg", "tilt_max_deg", "description"});
+        auto need = [&](const char *key) {
+            const std::optional<double> v = number(o, key, path);
+            if (!v)
+                fail(join(path, key), "missing");
+            return *v;
+        };
+        StaticLimits l{need("rotation_min_deg"), need("rotation_max_deg"), need("tilt_min_deg"), need("tilt_max_deg")};
+        if (!(l.rotation_min_deg < l.rotation_max_deg))
+            fail(join(path, "rotation_max_deg"), "must be above rotation_min_deg");
+        if (!(l.tilt_min_deg < l.tilt_max_deg))
+            fail(join(path, "tilt_max_deg"), "must be above tilt_min_deg");
+        return l;
     }
 
     CommandRef command(const QJsonValue &value, const std::string &path, const std::string &name) const
     {
         const QJsonObject o = object(value, path);
-        onlyKeys(o, path, {"table", "address", "value", "description"});
+        onlyKeys(o, path, {"table", "address", "value", "done_value", "handshake_timeout_ms", "description"});
         CommandRef c;
         c.name = name;
         c.table = table(o, path);
@@ -184,6 +251,15 @@ public:
             fail(join(path, "value"), "a coil command always writes 1");
         if (c.table == Table::Holding)
             c.value = static_cast<std::uint16_t>(integer(o, "value", path, 0, 65535));
+        if (o.contains(QLatin1String("done_value"))) {
+            if (c.table != Table::Holding)
+                fail(join(path, "done_value"), "a handshake needs a holding command register to read back");
+            c.done_value = static_cast<std::uint16_t>(integer(o, "done_value", path, 0, 65535));
+            if (*c.done_value == c.value)
+                fail(join(path, "done_value"), "must differ from value, or the command could never be seen taken");
+        }
+        if (o.contains(QLatin1String("handshake_timeout_ms")))
+            c.handshake_timeout_ms = integer(o, "handshake_timeout_ms", path, 1, 60000);
         return c;
     }
 
@@ -253,12 +329,21 @@ private:
         auto it = used_.find(key);
         if (it == used_.end()) {
             used_[key] = {owner, kind, mask};
+            if (kind == Kind::Bits)
+                bit_owners_[key][mask] = owner;
             return;
         }
         Use &u = it->second;
-        if (u.kind == Kind::Bits && kind == Kind::Bits && (u.mask & mask) == 0) {
-            u.mask |= mask;
-            return;
+        if (u.kind == Kind::Bits && kind == Kind::Bits) {
+            if ((u.mask & mask) == 0) {
+                u.mask |= mask;
+                bit_owners_[key][mask] = owner;
+                return;
+            }
+            const auto owners = bit_owners_.find(key);
+            const auto first = owners == bit_owners_.end() ? std::string() : owners->second[mask];
+            parser_.fail(owner, "overlaps " + (first.empty() ? u.owner : first) + " (" + tableName(t) + " "
+                                    + std::to_string(address) + ")");
         }
         if (u.kind == Kind::Command && kind == Kind::Command)
             return;
@@ -266,6 +351,7 @@ private:
     }
     const Parser &parser_;
     std::map<std::pair<int, int>, Use> used_;
+    std::map<std::pair<int, int>, std::map<int, std::string>> bit_owners_;  // by register, by bit mask
 };
 
 } // namespace
@@ -279,9 +365,10 @@ RegisterMap parseRegisterMap(const std::string &json, const std::string &source)
         p.fail("", "malformed JSON at offset " + std::to_string(error.offset) + ": " + error.errorString().toStdString());
     if (!doc.isObject())
         p.fail("", "a register map must be a JSON object");
+    files::rejectDuplicateJsonKeys(json, source);
     const QJsonObject root = doc.object();
     p.onlyKeys(root, "", {"format", "model", "device", "description", "word_order", "quantities", "status", "commands",
-                          "fault_codes", "catalogue"});
+                          "fault_codes", "catalogue", "limits"});
     const std::string format = p.string(root, "format", "", false);
     if (!format.empty() && format != "starbench-registermap/1")
         p.fail("format", "unknown format \"" + format + "\" (expected starbench-registermap/1)");
@@ -309,8 +396,10 @@ RegisterMap parseRegisterMap(const std::string &json, const std::string &source)
     const QJsonObject status = section("status");
     for (auto it = status.begin(); it != status.end(); ++it) {
         const std::string name = it.key().toStdString();
-        const BitRef b = p.bit(it.value(), "status." + name, name);
+        const BitRef b = p.bits(it.value(), "status." + name, name);
         occupancy.claimBit(b, "status." + name);
+        for (const BitRef &other : b.any_of)
+            occupancy.claimBit(other, "status." + name);
         m.status[name] = b;
     }
     const QJsonObject commands = section("commands");
@@ -327,15 +416,15 @@ RegisterMap parseRegisterMap(const std::string &json, const std::string &source)
         const int code = it.key().toInt(&ok);
         if (!ok || code < 1 || code > 65535)
             p.fail(path, "a fault code must be an integer 1..65535");
-        if (!it.value().isString() || it.value().toString().isEmpty())
-            p.fail(path, "the text of a fault code must be a non-empty string");
-        m.fault_codes[code] = it.value().toString().toStdString();
+        m.fault_codes[code] = p.faultCode(it.value(), path);
     }
     if (root.contains(QLatin1String("catalogue"))) {
         m.catalogue = p.records(root.value(QLatin1String("catalogue")), "catalogue", m.word_order);
         occupancy.claimWords(m.catalogue->table, m.catalogue->address, m.catalogue->stride * m.catalogue->max_count,
                              "catalogue");
     }
+    if (root.contains(QLatin1String("limits")))
+        m.limits = p.limits(root.value(QLatin1String("limits")), "limits");
     checkRoles(m);
     return m;
 }

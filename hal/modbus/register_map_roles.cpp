@@ -14,12 +14,14 @@ const std::vector<DeviceRoles> &allRoles()
              {"tilt_position", true, false, "deg"},
              {"rotation_target", true, true, "deg"},
              {"tilt_target", true, true, "deg"},
-             {"max_speed", true, true, "deg/s"},
-             {"acceleration", true, true, "deg/s^2"},
-             {"rotation_min", true, false, "deg"},
-             {"rotation_max", true, false, "deg"},
-             {"tilt_min", true, false, "deg"},
-             {"tilt_max", true, false, "deg"},
+             {"max_speed", false, true, "deg/s"},
+             {"rotation_max_speed", false, true, "deg/s"},
+             {"tilt_max_speed", false, true, "deg/s"},
+             {"acceleration", false, true, "deg/s^2"},
+             {"rotation_min", false, false, "deg"},
+             {"rotation_max", false, false, "deg"},
+             {"tilt_min", false, false, "deg"},
+             {"tilt_max", false, false, "deg"},
              {"jog_delta", false, true, "deg"},
              {"fault_code", false, false, ""},
              {"heartbeat", false, false, "s"},
@@ -30,6 +32,7 @@ const std::vector<DeviceRoles> &allRoles()
              {"faulted", true, false},
              {"settled", false, false},
              {"homed", false, false},
+             {"emergency_stop", false, false},
          },
          {
              {"move", true},
@@ -143,6 +146,8 @@ void checkRoles(const RegisterMap &m)
             p.fail("status." + name, "not a status bit of " + kind + " (known: " + names(roles->status) + ")");
         if (role->writable && b.table != Table::Coil)
             p.fail("status." + name + ".table", "must be \"coil\": the backend writes it");
+        if (role->writable && (b.inverted || !b.any_of.empty()))
+            p.fail("status." + name, "the backend writes it: one coil, not inverted");
     }
     for (const BitRole &role : roles->status)
         if (role.required && !m.findStatusBit(role.name))
@@ -156,6 +161,24 @@ void checkRoles(const RegisterMap &m)
             p.fail("commands." + role.name, "missing (" + kind + " needs it)");
 
     if (m.device == "turntable") {
+        const bool one_speed = m.findQuantity("max_speed") != nullptr;
+        const bool rotation_speed = m.findQuantity("rotation_max_speed") != nullptr;
+        const bool tilt_speed = m.findQuantity("tilt_max_speed") != nullptr;
+        if (rotation_speed != tilt_speed)
+            p.fail(rotation_speed ? "quantities.tilt_max_speed" : "quantities.rotation_max_speed",
+                   "missing (per-axis speeds come in pairs: rotation_max_speed and tilt_max_speed)");
+        if (one_speed == rotation_speed)
+            p.fail("quantities.max_speed", one_speed ? "give max_speed or the per-axis speeds, not both"
+                                                     : "missing (a turntable map needs max_speed, or "
+                                                       "rotation_max_speed and tilt_max_speed)");
+        int limit_registers = 0;
+        for (const char *q : {"rotation_min", "rotation_max", "tilt_min", "tilt_max"})
+            limit_registers += m.findQuantity(q) ? 1 : 0;
+        if (limit_registers != 0 && limit_registers != 4)
+            p.fail("quantities.rotation_min", "the limit registers come as a set: rotation_min, rotation_max, "
+                                              "tilt_min and tilt_max");
+        if (limit_registers == 4 && m.limits)
+            p.fail("limits", "the map has limit registers: give the limits there or here, not both");
         const bool jog_r = m.findCommand("jog_rotation") != nullptr;
         const bool jog_t = m.findCommand("jog_tilt") != nullptr;
         if (jog_r != jog_t)

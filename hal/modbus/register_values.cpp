@@ -93,9 +93,13 @@ double RegisterView::quantity(const Quantity &q) const
 
 bool RegisterView::statusBit(const BitRef &b) const
 {
-    if (isBitTable(b.table))
-        return bit(b.table, b.address);
-    return ((word(b.table, b.address) >> b.bit) & 1u) != 0;
+    const bool raw = isBitTable(b.table) ? bit(b.table, b.address) : ((word(b.table, b.address) >> b.bit) & 1u) != 0;
+    if (raw != b.inverted)
+        return true;
+    for (const BitRef &other : b.any_of)
+        if (statusBit(other))
+            return true;
+    return false;
 }
 
 void RegisterImage::storeWords(Table table, int first, std::span<const std::uint16_t> words)
@@ -184,13 +188,17 @@ void RegisterBank::setQuantity(const Quantity &q, double value)
 
 void RegisterBank::setStatusBit(const BitRef &b, bool value)
 {
+    // The first bit carries the condition; the further OR-ed ones are left not holding it.
+    for (const BitRef &other : b.any_of)
+        setStatusBit(BitRef{other.name, other.table, other.address, other.bit, other.inverted, {}}, false);
+    const bool raw = value != b.inverted;
     if (isBitTable(b.table)) {
-        setBit(b.table, b.address, value);
+        setBit(b.table, b.address, raw);
         return;
     }
     const auto mask = static_cast<std::uint16_t>(1u << b.bit);
     const std::uint16_t old = word(b.table, b.address);
-    setWord(b.table, b.address, static_cast<std::uint16_t>(value ? (old | mask) : (old & ~mask)));
+    setWord(b.table, b.address, static_cast<std::uint16_t>(raw ? (old | mask) : (old & ~mask)));
 }
 
 const std::vector<std::uint16_t> &RegisterBank::words(Table table) const

@@ -75,7 +75,12 @@ class ReadPlan {
 public:
     void add(Table table, int address, int count);
     void add(const Quantity &q) { add(q.table, q.address, q.registers()); }
-    void add(const BitRef &b) { add(b.table, b.address, 1); }
+    void add(const BitRef &b)
+    {
+        add(b.table, b.address, 1);
+        for (const BitRef &other : b.any_of)
+            add(other);
+    }
     std::vector<ReadBlock> blocks() const;
 
 private:

@@ -33,13 +33,14 @@ Frame SimStarSensor::captureWindow(const PixelWindow &window)
     const SimConfig &c = world_->config();
     const int x0 = std::max(window.x, 0);
     const int y0 = std::max(window.y, 0);
-    const int x1 = std::min(window.x + window.width, c.optics.width_px);
-    const int y1 = std::min(window.y + window.height, c.optics.height_px);
+    // 64-bit ends: a window from the network may be as wide as an int allows.
+    const long long x1 = std::min<long long>(static_cast<long long>(window.x) + window.width, c.optics.width_px);
+    const long long y1 = std::min<long long>(static_cast<long long>(window.y) + window.height, c.optics.height_px);
     if (x1 <= x0 || y1 <= y0)
         throw DeviceFault("star sensor window (" + std::to_string(window.x) + ", " + std::to_string(window.y)
                           + ", " + std::to_string(window.width) + " x " + std::to_string(window.height)
                           + ") does not overlap the detector");
-    return world_->expose({x0, y0, x1 - x0, y1 - y0}, &last_truth_);
+    return world_->expose({x0, y0, static_cast<int>(x1 - x0), static_cast<int>(y1 - y0)}, &last_truth_);
 }
 
 } // namespace starbench::hal::sim

@@ -15,6 +15,9 @@ struct FaultConfig {
     double move_fault_fraction = 0.5;
     bool turntable_no_response = false;    // every command and status request times out
     int turntable_comm_loss_after = 0;     // after this many commands the link is lost (0: never)
+    // The controller hangs at its next command: it still answers, but every status repeats
+    // the one it had then (reported moving), and no move ends, until the mode is switched off.
+    bool turntable_freeze = false;
 
     // Star sensor.
     int sensor_drop_every = 0;             // every Nth capture is dropped (0: never)

@@ -1,5 +1,8 @@
 #include "hal/sim/sim_profile.h"
 
+#include "hal/files/bounded_read.h"
+#include "hal/files/json_duplicate_keys.h"
+
 #include <QJsonDocument>
 #include <QJsonParseError>
 #include <QJsonValue>
@@ -107,6 +110,7 @@ const std::vector<Field> &fields()
         flag("faults.turntable_limit_hit", [](SimConfig &c) { return &c.faults.turntable_limit_hit; }),
         num("faults.move_fault_fraction", 0.0, 1.0, [](SimConfig &c) { return &c.faults.move_fault_fraction; }),
         flag("faults.turntable_no_response", [](SimConfig &c) { return &c.faults.turntable_no_response; }),
+        flag("faults.turntable_freeze", [](SimConfig &c) { return &c.faults.turntable_freeze; }),
         integer("faults.turntable_comm_loss_after", 0, 1e9, [](SimConfig &c) { return &c.faults.turntable_comm_loss_after; }),
         integer("faults.sensor_drop_every", 0, 1e9, [](SimConfig &c) { return &c.faults.sensor_drop_every; }),
         flag("faults.sensor_stuck", [](SimConfig &c) { return &c.faults.sensor_stuck; }),
@@ -241,6 +245,7 @@ SimProfile parseProfile(const QByteArray &json, const std::string &source)
                                     + std::to_string(error.offset) + ": " + error.errorString().toStdString());
     if (!doc.isObject())
         throw std::invalid_argument("profile " + source + ": the top level must be a JSON object");
+    files::rejectDuplicateJsonKeys(std::string_view(json.constData(), std::size_t(json.size())), "profile " + source);
     const QJsonObject root = doc.object();
     SimProfile profile;
     profile.name = root.value(QStringLiteral("profile")).toString(QString::fromStdString(source)).toStdString();
@@ -249,6 +254,17 @@ SimProfile parseProfile(const QByteArray &json, const std::string &source)
     setFromObject(profile.config, root, "", where);
     checkConsistency(profile.config, where);
     return profile;
+}
+
+SimProfile readProfileFile(const std::string &path)
+{
+    std::string json;
+    try {
+        json = files::readBoundedFile(path, "profile file");
+    } catch (const files::FileReadError &e) {
+        throw std::invalid_argument(e.what());
+    }
+    return parseProfile(QByteArray::fromStdString(json), path);
 }
 
 void applyOverride(SimConfig &config, std::string_view assignment)

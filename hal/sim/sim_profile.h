@@ -29,8 +29,12 @@ struct ProfileKey {
 const std::vector<ProfileKey> &profileKeys();
 
 // Parses a profile. Throws std::invalid_argument naming `source` and the key for
-// malformed JSON, unknown keys, wrong types and values out of range.
+// malformed JSON, a key given twice in one object, unknown keys, wrong types and values
+// out of range.
 SimProfile parseProfile(const QByteArray &json, const std::string &source);
+// A profile file (at most files::kMaxConfigFileBytes, a regular file: never a device or
+// FIFO), parsed as parseProfile does; throws std::invalid_argument naming the file.
+SimProfile readProfileFile(const std::string &path);
 
 // Applies "dotted.key=value" to a configuration, with the same checks.
 void applyOverride(SimConfig &config, std::string_view assignment);

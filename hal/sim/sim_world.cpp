@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <thread>
 
@@ -98,6 +99,8 @@ void SimWorld::setFaults(const FaultConfig &faults)
 {
     std::lock_guard lock(mutex_);
     faults_ = faults;
+    if (!faults_.turntable_freeze)
+        frozen_table_.reset();
 }
 
 FaultConfig SimWorld::faults() const
@@ -109,11 +112,17 @@ FaultConfig SimWorld::faults() const
 void SimWorld::tableLinkLocked(bool is_command)
 {
     if (faults_.turntable_no_response)
-        throw DeviceFault("turntable: no response (timeout)");
+        throw DeviceFault("turntable: no response (timeout)", DeviceFaultKind::Unreachable);
     if (faults_.turntable_comm_loss_after > 0 && table_commands_ >= faults_.turntable_comm_loss_after)
-        throw DeviceFault("turntable: communication lost");
+        throw DeviceFault("turntable: communication lost", DeviceFaultKind::Unreachable);
     if (is_command)
         ++table_commands_;
+    if (is_command && faults_.turntable_freeze && !frozen_table_) {
+        frozen_table_ = table_.status(clock_.nowS(), rng_);
+        frozen_table_->moving = true;
+        frozen_table_->in_position = false;
+        frozen_table_->settled = false;
+    }
 }
 
 void SimWorld::moveTable(const TurntablePosition &target)
@@ -169,6 +178,8 @@ TurntableStatus SimWorld::tableStatus()
 {
     std::lock_guard lock(mutex_);
     tableLinkLocked(false);
+    if (frozen_table_)
+        return *frozen_table_;
     return table_.status(clock_.nowS(), rng_);
 }
 
@@ -176,7 +187,8 @@ bool SimWorld::waitTableStopped(double timeout_s)
 {
     std::unique_lock lock(mutex_);
     tableLinkLocked(false);
-    const double end_s = table_.motionEndS();
+    // A hung controller never reports the end of the move.
+    const double end_s = frozen_table_ ? std::numeric_limits<double>::infinity() : table_.motionEndS();
     const double now = clock_.nowS();
     if (end_s <= now)
         return true;
@@ -193,7 +205,7 @@ bool SimWorld::waitTableStopped(double timeout_s)
     while (std::chrono::steady_clock::now() < deadline) {
         {
             std::lock_guard relock(mutex_);
-            if (!table_.isMoving(clock_.nowS()))
+            if (!frozen_table_ && !table_.isMoving(clock_.nowS()))
                 return true;
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(5));

@@ -13,6 +13,7 @@
 #include <memory>
 #include <Eigen/Geometry>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -98,6 +99,7 @@ private:
     // Counts one capture against the drop fault; throws when this one is dropped.
     void countCaptureLocked(double exposure_s);
     // Counts a turntable command against the comm-loss fault; throws when the link is down.
+    // A command under the freeze fault hangs the controller (frozen_table_).
     void tableLinkLocked(bool is_command);
     // The background table for this scene, rebuilt only when the level has moved.
     std::shared_ptr<const AliasTable> backgroundTableLocked(const ExposureScene &scene);
@@ -110,6 +112,7 @@ private:
     TableMotion table_;
     FaultConfig faults_;
     int table_commands_ = 0;
+    std::optional<TurntableStatus> frozen_table_;  // what a hung controller keeps reporting
     SpotRenderer renderer_;
     double gain_e_per_adu_;
     std::shared_ptr<const AliasTable> background_table_;

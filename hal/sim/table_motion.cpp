@@ -29,7 +29,8 @@ void TableMotion::advanceTo(double now_s)
     if (pending_fault_ && now_s >= pending_fault_->at_s) {
         home_pending_ = false;
         faulted_ = true;
-        fault_text_ = pending_fault_->text;
+        fault_text_ = pending_fault_->fault.text;
+        fault_class_ = pending_fault_->fault.fault_class;
         pending_fault_.reset();
     }
 }
@@ -50,17 +51,17 @@ void TableMotion::checkCommandable(const TurntablePosition &target) const
     }
 }
 
-std::optional<std::string> TableMotion::limitGoal(const TurntablePosition &target, const FaultConfig &faults,
-                                                  TurntablePosition &goal) const
+std::optional<TableMotion::LatchedFault> TableMotion::limitGoal(const TurntablePosition &target,
+                                                                const FaultConfig &faults, TurntablePosition &goal) const
 {
     const TurntablePosition from{rotation_.targetDeg(), tilt_.targetDeg()};
     // The share of the travel after which the move stops, and why.
     double fraction = 1.0;
-    std::optional<std::string> fault;
-    auto stop_at = [&](double f, std::string text) {
+    std::optional<LatchedFault> fault;
+    auto stop_at = [&](double f, std::string text, FaultClass fault_class = FaultClass::Operator) {
         if (!fault || f < fraction) {
             fraction = f;
-            fault = std::move(text);
+            fault = LatchedFault{std::move(text), fault_class};
         }
     };
     auto reached_text = [](const char *axis, double at_deg) {
@@ -82,7 +83,7 @@ std::optional<std::string> TableMotion::limitGoal(const TurntablePosition &targe
 
     const double f_fault = std::clamp(faults.move_fault_fraction, 0.0, 1.0);
     if (faults.turntable_stall)
-        stop_at(f_fault, "stall: the axis stopped moving");
+        stop_at(f_fault, "stall: the axis stopped moving", FaultClass::Transient);
     else if (faults.turntable_following_error)
         stop_at(f_fault, "following error exceeded");
     else if (faults.turntable_limit_hit) {
@@ -103,7 +104,7 @@ std::optional<std::string> TableMotion::limitGoal(const TurntablePosition &targe
 void TableMotion::plan(const TurntablePosition &target, double now_s, const FaultConfig &faults)
 {
     TurntablePosition goal = target;
-    const std::optional<std::string> fault = limitGoal(target, faults, goal);
+    const std::optional<LatchedFault> fault = limitGoal(target, faults, goal);
     rotation_.moveTo(goal.rotation_deg, now_s, config_.max_speed_deg_s, config_.acceleration_deg_s2);
     tilt_.moveTo(goal.tilt_deg, now_s, config_.max_speed_deg_s, config_.acceleration_deg_s2);
     // The fault latches when the table comes to rest there.
@@ -149,6 +150,7 @@ void TableMotion::emergencyStop(double now_s)
     home_pending_ = false;
     faulted_ = true;
     fault_text_ = "emergency stop";
+    fault_class_ = FaultClass::Operator;
 }
 
 void TableMotion::clearFault(double now_s)
@@ -156,6 +158,7 @@ void TableMotion::clearFault(double now_s)
     advanceTo(now_s);
     faulted_ = false;
     fault_text_.clear();
+    fault_class_ = FaultClass::None;
 }
 
 void TableMotion::setMotionProfile(double max_speed_deg_s, double acceleration_deg_s2)
@@ -215,6 +218,7 @@ TurntableStatus TableMotion::status(double now_s, std::mt19937_64 &rng)
     s.homed = homed_;
     s.faulted = faulted_;
     s.fault_text = fault_text_;
+    s.fault_class = fault_class_;
     return s;
 }
 

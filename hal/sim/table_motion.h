@@ -17,7 +17,8 @@ namespace starbench::hal::sim {
 // is refused) and hard limits (a move that would pass one stops there with a latched
 // fault), the settling transient, jitter and slow wander of the real position, homing,
 // and the motion faults (stall, following error, limit hit) that latch part of the way
-// through a move. Not thread-safe: SimWorld calls it under its lock, with the time of
+// through a move. A stall latches as Transient (a retry may clear it); a hard limit, a
+// following error and an emergency stop as Operator faults, as a real controller's would. Not thread-safe: SimWorld calls it under its lock, with the time of
 // each call.
 class TableMotion {
 public:
@@ -41,9 +42,13 @@ public:
     const TurntableLimits &limits() const { return config_.limits; }
 
 private:
+    struct LatchedFault {
+        std::string text;
+        FaultClass fault_class = FaultClass::Operator;
+    };
     struct PendingFault {
         double at_s;
-        std::string text;
+        LatchedFault fault;
     };
     // Brings the state up to `now_s`: latches a fault that is due, completes homing.
     void advanceTo(double now_s);
@@ -51,8 +56,8 @@ private:
     void plan(const TurntablePosition &target, double now_s, const FaultConfig &faults);
     // Where a move from the current targets towards `target` ends and the fault it
     // latches there, if it would pass a hard limit or a move fault is switched on.
-    std::optional<std::string> limitGoal(const TurntablePosition &target, const FaultConfig &faults,
-                                         TurntablePosition &goal) const;
+    std::optional<LatchedFault> limitGoal(const TurntablePosition &target, const FaultConfig &faults,
+                                          TurntablePosition &goal) const;
     bool settled(double now_s) const;
 
     TurntableConfig config_;
@@ -63,6 +68,7 @@ private:
     bool home_pending_ = false;
     bool faulted_ = false;
     std::string fault_text_;
+    FaultClass fault_class_ = FaultClass::None;
     std::optional<PendingFault> pending_fault_;
 };
 

@@ -1577,6 +1577,36 @@ SNR     %6
         <source>Analysing… every step is in; the session is being closed and analysed.</source>
         <translation>正在分析……所有步骤均已完成；正在关闭并分析会话。</translation>
     </message>
+    <message>
+        <source>held for a person</source>
+        <translation>等待人工处理</translation>
+    </message>
+    <message>
+        <source>Clear turntable fault</source>
+        <translation>清除转台故障</translation>
+    </message>
+    <message>
+        <source>Only once the bench is safe: clears an emergency stop or limit fault that the run may not clear itself.</source>
+        <translation>仅在测试台安全后使用：清除运行本身不得清除的急停或限位故障。</translation>
+    </message>
+    <message>
+        <source>Run held</source>
+        <translation>运行已挂起</translation>
+    </message>
+    <message>
+        <source>The run is held and waits for you:
+%1
+
+Make the bench safe and clear the cause (Clear turntable fault for an emergency stop or a limit switch), then Resume.</source>
+        <translation>运行已挂起，等待您处理：
+%1
+
+请确保测试台安全并排除原因（急停或限位开关请点“清除转台故障”），然后点“继续”。</translation>
+    </message>
+    <message>
+        <source>turntable fault cleared by the operator; resume when ready</source>
+        <translation>操作员已清除转台故障；准备好后请继续</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::SessionLibraryModel</name>
@@ -2043,6 +2073,18 @@ SNR     %6
     <message>
         <source>%1: a report is .pdf or .html</source>
         <translation>%1：报告须为 .pdf 或 .html 格式</translation>
+    </message>
+    <message>
+        <source>no run has started</source>
+        <translation>尚未开始运行</translation>
+    </message>
+    <message>
+        <source>clearing the turntable fault failed: %1</source>
+        <translation>清除转台故障失败：%1</translation>
+    </message>
+    <message>
+        <source>%1 after the clear: clear it at the controller</source>
+        <translation>清除后仍为%1：请在控制器上清除</translation>
     </message>
 </context>
 <context>

@@ -213,6 +213,10 @@ private slots:
                                            << "bench.json: devcies: unknown field";
         QTest::newRow("description a number") << withDevices(kAllSim, R"("description": 5, )")
                                               << "description: must be a string, got a number";
+        QTest::newRow("a key twice")
+            << withDevices(R"({"turntable": {"backend": "sim"}, "star_simulator": {"backend": "sim"},
+    "star_sensor": {"backend": "replay", "backend": "sim"}, "environment": {"backend": "sim"}})")
+            << R"(bench.json: duplicate key "backend" in "devices.star_sensor" (line 2))";
     }
     void malformedFilesNameTheField()
     {
@@ -319,7 +323,9 @@ private slots:
         QVERIFY(QString::fromStdString(errorOf([] { loadBenchConfig(QStringLiteral("nope")); }))
                     .contains(QStringLiteral("unknown bench configuration \"nope\" (shipped: sim")));
         QVERIFY(QString::fromStdString(errorOf([] { loadBenchConfig(QStringLiteral("/no/such/bench.json")); }))
-                    .contains(QStringLiteral("cannot read bench configuration /no/such/bench.json")));
+                    .contains(QStringLiteral("cannot read bench configuration /no/such/bench.json: No such file")));
+        QVERIFY(QString::fromStdString(errorOf([] { loadBenchConfig(QStringLiteral("/dev/zero")); }))
+                    .contains(QStringLiteral("cannot read bench configuration /dev/zero: it is a character device")));
     }
 
     void withoutAConfigurationTheSimKindUsesTheProfileOverridesAndSeed()

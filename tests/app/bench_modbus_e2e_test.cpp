@@ -73,18 +73,21 @@ QJsonObject modbusEntry(int port, int unit_id, const QString &register_map)
             {QStringLiteral("response_timeout_ms"), 500}};
 }
 
-// The simd bench on `port`, written to `dir`; returns its path.
+// The simd bench on `port`, with the star sensor simulated locally, written to `dir`;
+// returns its path. Its sensor does not see the remote table: a device test.
 QString writeBench(const QTemporaryDir &dir, int port,
-                   const QString &turntable_map = QStringLiteral("turntable-sim"))
+                   const QString &turntable_map = QStringLiteral("turntable-sim"), bool device_test = true)
 {
     const QJsonObject devices{
         {QStringLiteral("turntable"), modbusEntry(port, 1, turntable_map)},
         {QStringLiteral("star_simulator"), modbusEntry(port, 2, QStringLiteral("star-simulator-sim"))},
         {QStringLiteral("star_sensor"), QJsonObject{{QStringLiteral("backend"), QStringLiteral("sim")}}},
         {QStringLiteral("environment"), modbusEntry(port, 3, QStringLiteral("environment-sim"))}};
-    const QJsonObject bench{{QStringLiteral("schema"), QStringLiteral("starbench.bench")},
-                            {QStringLiteral("version"), 1},
-                            {QStringLiteral("devices"), devices}};
+    QJsonObject bench{{QStringLiteral("schema"), QStringLiteral("starbench.bench")},
+                      {QStringLiteral("version"), 1},
+                      {QStringLiteral("devices"), devices}};
+    if (device_test)
+        bench.insert(QStringLiteral("device_test"), true);
     const QString path = dir.filePath(QStringLiteral("modbus-bench.json"));
     QFile file(path);
     if (file.open(QIODevice::WriteOnly))
@@ -154,6 +157,27 @@ private slots:
         QVERIFY(report.value(QStringLiteral("ok")).toBool());
         QCOMPARE(report.value(QStringLiteral("problems")).toArray().size(), 0);
         QVERIFY(report.value(QStringLiteral("captures")).toInt() > 0);
+    }
+
+    // A locally simulated sensor does not see the remote table: unless the bench says it is
+    // a device test, the dry run refuses the plan, naming why, and nothing runs.
+    void aSensorThatDoesNotSeeTheRemoteTableIsRefusedAtTheDryRun()
+    {
+        Simd simd;
+        QVERIFY2(simd.port() > 0, qPrintable(simd.output()));
+        QTemporaryDir dir;
+        const QString bench = writeBench(dir, simd.port(), QStringLiteral("turntable-sim"), false);
+        const Result plan = runStarbench(planArgs(bench));
+        QCOMPARE(plan.exit_code, 3);
+        QVERIFY2(plan.out.contains(QStringLiteral("does not see the remote turntable")), qPrintable(plan.out));
+        QVERIFY2(plan.out.contains(QStringLiteral("device_test")), qPrintable(plan.out));
+        const QString session = dir.filePath(QStringLiteral("never.starbench"));
+        const Result run = runStarbench({QStringLiteral("run"), QStringLiteral("te-single"), QStringLiteral("--bench"), bench,
+                                         QStringLiteral("--param"), QStringLiteral("te_single.positions=2"),
+                                         QStringLiteral("--out"), session});
+        QCOMPARE(run.exit_code, 3);
+        QVERIFY2(run.err.contains(QStringLiteral("does not see the remote turntable")), qPrintable(run.err));
+        QVERIFY(!QFile::exists(session));
     }
 
     // The limits come from the remote turntable: a simd with a narrow rotation range

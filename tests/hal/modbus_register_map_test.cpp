@@ -51,6 +51,9 @@ TEST(RegisterMap, shippedMapsParseAndSayWhatTheDocumentationSays)
     EXPECT_EQ(t.statusBit("faulted").bit, 4);
     EXPECT_EQ(t.command("move").table, Table::Coil);
     EXPECT_EQ(t.faultText(1), "emergency stop");
+    EXPECT_EQ(t.faultClass(1), FaultClass::Operator);
+    EXPECT_EQ(t.faultClass(2), FaultClass::Transient);  // a stall may be cleared and retried
+    EXPECT_EQ(t.faultClass(77), FaultClass::Operator);  // a code the map does not know: a person looks
     EXPECT_EQ(t.faultText(77), "fault code 77");
     EXPECT_EQ(t.tableSize(Table::Input), 18);
     EXPECT_EQ(t.tableSize(Table::Coil), 7);
@@ -73,6 +76,10 @@ TEST(RegisterMap, eachMalformedFieldIsNamed)
 {
     expectInvalid([] { parseRegisterMap("{\"model\": ", "broken.json"); }, "broken.json: malformed JSON at offset");
     expectInvalid([] { parseRegisterMap("[1, 2]", "list.json"); }, "list.json: a register map must be a JSON object");
+    expectTurntableInvalid("\"tilt_position\": {\"table\": \"input\"",
+                           "\"tilt_position\": {\"table\": \"holding\", \"table\": \"input\"",
+                           "turntable-sim.json: duplicate key \"table\" in \"quantities.tilt_position\"");
+    expectInvalid([] { loadRegisterMap("/dev/zero"); }, "cannot read register map /dev/zero: it is a character device");
     expectTurntableInvalid("\"tilt_position\": {\"table\": \"input\"", "\"tilt_position\": {\"table\": \"inputs\"",
                            "quantities.tilt_position.table: unknown table \"inputs\"");
     expectTurntableInvalid("\"scale\": 1e-6, \"unit\": \"deg\", \"description\": \"encoder angle of the rotation",
@@ -90,8 +97,15 @@ TEST(RegisterMap, eachMalformedFieldIsNamed)
                            "quantities.rotation_target.table: must be \"holding\"");
     expectTurntableInvalid("\"unit\": \"deg/s\"", "\"unit\": \"rpm\"",
                            "quantities.max_speed.unit: must be \"deg/s\" (convert with scale and offset), got \"rpm\"");
-    expectTurntableInvalid("\"1\": \"emergency stop\"", "\"one\": \"emergency stop\"",
+    expectTurntableInvalid("\"1\": {\"text\": \"emergency stop\"", "\"one\": {\"text\": \"emergency stop\"",
                            "fault_codes.one: a fault code must be an integer 1..65535");
+    expectTurntableInvalid("\"class\": \"transient\"", "\"class\": \"sometimes\"",
+                           "fault_codes.2.class: must be \"transient\" or \"operator\", got \"sometimes\"");
+    expectTurntableInvalid("\"faulted\": {\"table\": \"input\", \"address\": 4, \"bit\": 4}",
+                           "\"faulted\": {\"table\": \"input\", \"address\": 4, \"bit\": 4, \"invert\": 1}",
+                           "status.faulted.invert: must be true or false");
+    expectTurntableInvalid("\"moving\": {\"table\": \"input\", \"address\": 4, \"bit\": 0}", "\"moving\": []",
+                           "status.moving: an array of status bits needs 1 to 16 entries");
     expectTurntableInvalid("\"device\": \"turntable\"", "\"device\": \"telescope\"",
                            "device: unknown device \"telescope\" (expected turntable, star_simulator, environment_monitor)");
     expectTurntableInvalid("\"word_order\": \"ABCD\"", "\"word_order\": \"ABDC\"", "word_order: unknown word order \"ABDC\"");
@@ -191,12 +205,12 @@ TEST(RegisterValues, valuesARegisterCannotCarryAreRefused)
 TEST(RegisterValues, statusBitsShareAWordAndReadPlansMergeWhatTouches)
 {
     RegisterBank bank(2, 0, 0, 6);
-    bank.setStatusBit({"moving", Table::Input, 4, 0}, true);
-    bank.setStatusBit({"homed", Table::Input, 4, 3}, true);
+    bank.setStatusBit({"moving", Table::Input, 4, 0, false, {}}, true);
+    bank.setStatusBit({"homed", Table::Input, 4, 3, false, {}}, true);
     EXPECT_EQ(bank.word(Table::Input, 4), 9);
-    bank.setStatusBit({"homed", Table::Input, 4, 3}, false);
+    bank.setStatusBit({"homed", Table::Input, 4, 3, false, {}}, false);
     EXPECT_EQ(bank.word(Table::Input, 4), 1);
-    EXPECT_TRUE(bank.statusBit({"moving", Table::Input, 4, 0}));
+    EXPECT_TRUE(bank.statusBit({"moving", Table::Input, 4, 0, false, {}}));
     EXPECT_THROW(bank.word(Table::Input, 6), std::out_of_range);
 
     ReadPlan plan;

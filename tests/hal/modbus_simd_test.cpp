@@ -4,9 +4,14 @@
 #include "hal/modbus/modbus_backends.h"
 #include "modbus_simd_process.h"
 
+#include <arpa/inet.h>
 #include <csignal>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
 #include <thread>
+#include <unistd.h>
 
 namespace starbench::hal::modbus {
 namespace {
@@ -35,6 +40,9 @@ TEST(Simd, badOptionsExitWithCode2AndSayWhy)
         {{"--port", "0", "--profile", "nope"}, "unknown profile \"nope\""},
         {{"--port", "0", "--set", "turntable.max_speed_deg_s=-1"}, "turntable.max_speed_deg_s"},
         {{"--turntable-unit", "2"}, "three different unit identifiers"},
+        {{"--max-clients", "0"}, "--max-clients must be an integer 1..256, got \"0\""},
+        {{"--request-timeout-ms", "0"}, "--request-timeout-ms must be an integer 1..600000"},
+        {{"--idle-timeout-s", "-1"}, "--idle-timeout-s must be an integer 0..86400"},
     };
     for (const auto &[args, message] : cases) {
         const auto r = runSimd(args, 5s);
@@ -90,6 +98,79 @@ TEST(Simd, servesSeveralClientsAtOnce)
     EXPECT_GT(lab->read().pressure_hpa, 100.0);
     // A unit the server does not serve answers with the gateway exception.
     EXPECT_THROW(makeModbusTurntable(simd.link(9), loadRegisterMap("turntable-sim")), DeviceFault);
+}
+
+// A raw connection to simd's control port, closed when it goes.
+class ControlConnection {
+public:
+    explicit ControlConnection(int port) : fd_(socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0))
+    {
+        sockaddr_in addr{};
+        addr.sin_family = AF_INET;
+        addr.sin_port = htons(static_cast<std::uint16_t>(port));
+        inet_pton(AF_INET, "127.0.0.1", &addr.sin_addr);
+        EXPECT_EQ(connect(fd_, reinterpret_cast<sockaddr *>(&addr), sizeof addr), 0);
+    }
+    ~ControlConnection() { ::close(fd_); }
+    ControlConnection(const ControlConnection &) = delete;
+    ControlConnection &operator=(const ControlConnection &) = delete;
+    void send(const std::string &text) const { ::send(fd_, text.data(), text.size(), MSG_NOSIGNAL); }
+    // What arrives until the server closes the connection, at most `within`.
+    std::string readUntilClosed(std::chrono::milliseconds within, bool &closed) const
+    {
+        std::string got;
+        closed = false;
+        const auto deadline = std::chrono::steady_clock::now() + within;
+        while (!closed && std::chrono::steady_clock::now() < deadline) {
+            pollfd p{fd_, POLLIN, 0};
+            if (poll(&p, 1, 50) <= 0)
+                continue;
+            char buffer[256];
+            const ssize_t n = recv(fd_, buffer, sizeof buffer, 0);
+            if (n <= 0)
+                closed = true;
+            else
+                got.append(buffer, static_cast<std::size_t>(n));
+        }
+        return got;
+    }
+
+private:
+    int fd_;
+};
+
+TEST(Simd, anIdleOrStalledControlClientDoesNotBlockAnother)
+{
+    SimdProcess simd;
+    const ControlConnection idle(simd.controlPort());
+    const ControlConnection stalled(simd.controlPort());
+    stalled.send("fault delay");  // half a line
+    std::this_thread::sleep_for(200ms);
+    EXPECT_EQ(simd.control("status"), "ok delay-ms=0 exception=0 drop-after=0 corrupt=0 freeze-turntable=0");
+    EXPECT_EQ(simd.control("fault delay-ms=5"), "ok delay-ms=5 exception=0 drop-after=0 corrupt=0 freeze-turntable=0");
+    // The stalled one finishes its line and is answered on its own connection.
+    stalled.send("-ms=0\n");
+    bool closed = false;
+    EXPECT_EQ(stalled.readUntilClosed(500ms, closed),
+              "ok delay-ms=0 exception=0 drop-after=0 corrupt=0 freeze-turntable=0\n");
+    EXPECT_FALSE(closed);
+}
+
+TEST(Simd, theControlPortCutsOffStalledLinesAndClientsPastTheCap)
+{
+    SimdProcess simd({"--request-timeout-ms", "300", "--max-clients", "2"});
+    const ControlConnection stalled(simd.controlPort());
+    const ControlConnection idle(simd.controlPort());
+    stalled.send("stat");
+    bool closed = false;
+    EXPECT_EQ(stalled.readUntilClosed(3s, closed), "error: line not finished within 300 ms\n");
+    EXPECT_TRUE(closed);
+    const ControlConnection second(simd.controlPort());  // in the place the stalled one left
+    const ControlConnection third(simd.controlPort());
+    EXPECT_EQ(third.readUntilClosed(3s, closed), "error: too many control clients (at most 2)\n");
+    EXPECT_TRUE(closed);
+    second.send("status\n");
+    EXPECT_CONTAINS(second.readUntilClosed(300ms, closed), "ok delay-ms=0");
 }
 
 TEST(Simd, aMapWithoutJogCommandsStepsFromTheTargetRegisters)

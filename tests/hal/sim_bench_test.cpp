@@ -8,6 +8,7 @@
 #include "hal/sim/sim_devices.h"
 
 #include <gtest/gtest.h>
+#include <limits>
 
 namespace starbench::hal::sim {
 namespace {
@@ -69,6 +70,24 @@ TEST(SimBench, fluxScalesWithExposureAndBrightness)
     EXPECT_NEAR(sumAboveBias(bench.star_sensor->captureWindow(w), 100.0) / base, 4.0, 0.15);
     bench.star_simulator->setStarOn(false);
     EXPECT_NEAR(sumAboveBias(bench.star_sensor->captureWindow(w), 100.0), 0.0, 30.0);
+}
+
+// x + width beyond INT_MAX once overflowed (found by the sensor_request fuzz target): the
+// window is clipped to the detector like any other that reaches past it.
+TEST(SimBench, aWindowAsWideAsAnIntAllowsIsClippedToTheDetector)
+{
+    Bench bench = makeSimulatedBench(quietConfig());
+    const int huge = std::numeric_limits<int>::max();
+    const Frame f = bench.star_sensor->captureWindow({2000, 2010, huge, huge});
+    EXPECT_EQ(f.region.x, 2000);
+    EXPECT_EQ(f.region.y, 2010);
+    EXPECT_EQ(f.region.width, 48);
+    EXPECT_EQ(f.region.height, 38);
+    EXPECT_EQ(f.pixels.size(), 48u * 38u);
+    EXPECT_THROW(bench.star_sensor->captureWindow({huge, 0, huge, 8}), DeviceFault);
+    // An end below INT_MIN is before the detector, not wrapped round past it.
+    const int lowest = std::numeric_limits<int>::min();
+    EXPECT_THROW(bench.star_sensor->captureWindow({-1000, -1000, 2000, lowest + 10}), DeviceFault);
 }
 
 TEST(SimBench, starOffTheDetectorDrawsNothing)

@@ -30,6 +30,24 @@ TEST(SimProfile, shippedDefaultProfileIsTheBuiltInDefaultKeyForKey)
     EXPECT_EQ(profileToJson(p), profileToJson(SimProfile{"default", p.description, SimConfig{}}));
 }
 
+TEST(SimProfile, aKeyGivenTwiceIsRefusedNamingItsObjectAndLine)
+{
+    const std::string error = errorOf(
+        [] { parseProfile(QByteArray("{\"optics\": {\"width_px\": 1024,\n \"width_px\": 2048}}"), "lab.json"); });
+    EXPECT_NE(error.find("profile lab.json: duplicate key \"width_px\" in \"optics\" (line 2)"), std::string::npos)
+        << error;
+}
+
+TEST(SimProfile, aProfileFileIsReadOnlyIfItIsARegularFile)
+{
+    const std::string device = errorOf([] { readProfileFile("/dev/zero"); });
+    EXPECT_NE(device.find("cannot read profile file /dev/zero: it is a character device"), std::string::npos) << device;
+    const std::string missing = errorOf([] { readProfileFile("/no/such/profile.json"); });
+    EXPECT_NE(missing.find("/no/such/profile.json: No such file or directory"), std::string::npos) << missing;
+    EXPECT_EQ(profileToJson(readProfileFile(STARBENCH_PROFILES_DIR "/ideal.json")),
+              profileToJson(parseProfile(shipped("ideal"), "ideal.json")));
+}
+
 TEST(SimProfile, shippedIdealProfileIsTheIdealConfigKeyForKey)
 {
     const SimProfile p = parseProfile(shipped("ideal"), "ideal.json");

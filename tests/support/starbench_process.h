@@ -5,6 +5,7 @@
 #include <QProcess>
 #include <QString>
 #include <QStringList>
+#include <functional>
 
 namespace starbench::testing_support {
 
@@ -14,9 +15,14 @@ struct StarbenchOutcome {
     QString err;
 };
 
-inline StarbenchOutcome runStarbench(const QStringList &args, int timeout_ms = 120000)
+// `in_child` runs in the child between fork and exec (QProcess::setChildProcessModifier):
+// e.g. a resource limit for that one process.
+inline StarbenchOutcome runStarbench(const QStringList &args, int timeout_ms = 120000,
+                                     const std::function<void()> &in_child = {})
 {
     QProcess p;
+    if (in_child)
+        p.setChildProcessModifier(in_child);
     p.start(QStringLiteral(STARBENCH_EXECUTABLE), args);
     if (!p.waitForFinished(timeout_ms))
         p.kill();

@@ -10,6 +10,7 @@
 #include "ui/wizard/analysis_plots_view.h"
 
 #include <QElapsedTimer>
+#include <QMessageBox>
 #include <QSignalSpy>
 #include <qwt_plot.h>
 #include <qwt_plot_spectrocurve.h>
@@ -231,6 +232,45 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(!provisional.isAnalysing() && provisional.latest()->steps_recorded == provisional.stepsRecorded(),
                                  10000);
         QVERIFY(live->caption().contains(QStringLiteral("so far, %1 of %2 steps").arg(provisional.stepsRecorded()).arg(kPoints)));
+    }
+
+    // An emergency stop during a wizard's run holds it for the operator: a dialog says why,
+    // Clear turntable fault is offered only then and clears the fault (the run never does),
+    // and after Resume the run completes into a closed session.
+    void anEmergencyStopHoldsTheWizardsRunForTheOperator()
+    {
+        Bench bench(25);
+        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::Lsfe, *bench.context));
+        ui::WizardRun &run = wizard->workflow().run();
+        run.pauseAfterSteps(5);
+        startRun(*wizard, {{QStringLiteral("lsfe.positions"), QStringLiteral("30")},
+                           {QStringLiteral("lsfe.captures"), QStringLiteral("3")}});
+        if (QTest::currentTestFailed())
+            return;
+        auto *clear = child<QPushButton>(*wizard, QStringLiteral("clearFaultButton"));
+        auto *resume = child<QPushButton>(*wizard, QStringLiteral("resumeButton"));
+        QVERIFY(clear && resume);
+        QTRY_VERIFY_WITH_TIMEOUT(run.isPaused(), 10000);
+        QVERIFY(!clear->isEnabled());  // an operator's pause is not a hold
+        QVERIFY(run.runTurntable());
+        run.runTurntable()->emergencyStop();
+        QTest::mouseClick(resume, Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(run.progress().held, 10000);
+        QVERIFY2(run.progress().message.find("emergency stop") != std::string::npos, run.progress().message.c_str());
+        QTRY_VERIFY(clear->isEnabled());
+        auto *notice = wizard->findChild<QMessageBox *>(QStringLiteral("holdNotice"));
+        QVERIFY(notice);
+        QVERIFY2(notice->text().contains(QStringLiteral("emergency stop")), qPrintable(notice->text()));
+        QVERIFY(run.runTurntable()->status().faulted);  // the run did not clear it
+        notice->accept();
+        QTest::mouseClick(clear, Qt::LeftButton);
+        QVERIFY(!run.runTurntable()->status().faulted);
+        QTest::mouseClick(resume, Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(run.hasEnded(), 60000);
+        QVERIFY(run.summary().has_value());
+        QCOMPARE(run.summary()->state, RunState::Finished);
+        QCOMPARE(run.summary()->steps_done, 30);
+        QVERIFY(run.sessionClosed());
     }
 
     // HSFE is analysed over complete routes only: with the first routes and part of the

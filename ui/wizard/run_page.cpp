@@ -1,3 +1,4 @@
+#include "core/run/lab_conditions.h"
 #include "ui/plots/centroid_plot.h"
 #include "ui/plots/environment_plot.h"
 #include "ui/plots/plot_interaction.h"
@@ -8,6 +9,8 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
+#include <QMessageBox>
+#include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QVBoxLayout>
@@ -26,6 +29,7 @@ QString stateText(RunState state)
     case RunState::Finished: return RunPage::tr("finished");
     case RunState::Aborted: return RunPage::tr("aborted");
     case RunState::Failed: return RunPage::tr("failed");
+    case RunState::Held: return RunPage::tr("held for a person");
     }
     return {};
 }
@@ -51,6 +55,10 @@ RunPage::RunPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPage(paren
     resume_->setObjectName(QStringLiteral("resumeButton"));
     abort_ = new QPushButton(tr("Abort"), this);
     abort_->setObjectName(QStringLiteral("abortButton"));
+    clear_fault_ = new QPushButton(tr("Clear turntable fault"), this);
+    clear_fault_->setObjectName(QStringLiteral("clearFaultButton"));
+    clear_fault_->setToolTip(tr("Only once the bench is safe: clears an emergency stop or limit fault that the run may not clear itself."));
+    clear_fault_->setEnabled(false);
     centroids_ = new CentroidPlot(this);
     centroids_->setObjectName(QStringLiteral("centroidPlot"));
     environment_ = new QwtPlot(this);
@@ -66,6 +74,7 @@ RunPage::RunPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPage(paren
     buttons->addWidget(pause_);
     buttons->addWidget(resume_);
     buttons->addWidget(abort_);
+    buttons->addWidget(clear_fault_);
     buttons->addStretch();
     auto *labels = new QHBoxLayout;
     labels->addWidget(step_);
@@ -89,6 +98,7 @@ RunPage::RunPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPage(paren
     connect(pause_, &QPushButton::clicked, &run, &WizardRun::pause);
     connect(resume_, &QPushButton::clicked, &run, &WizardRun::resume);
     connect(abort_, &QPushButton::clicked, &run, &WizardRun::abort);
+    connect(clear_fault_, &QPushButton::clicked, this, &RunPage::clearFault);
     connect(&run, &WizardRun::progressChanged, this, &RunPage::showProgress);
     connect(&run, &WizardRun::stepCommitted, this, &RunPage::addStep);
     connect(&run, &WizardRun::eventLogged, this, &RunPage::addEvent);
@@ -122,6 +132,27 @@ void RunPage::showProgress(const RunProgress &progress)
     pause_->setEnabled(running && progress.state == RunState::Running);
     resume_->setEnabled(running && progress.state == RunState::Paused);
     abort_->setEnabled(running);
+    clear_fault_->setEnabled(running && progress.held);
+    if (!progress.held && hold_notice_)
+        hold_notice_->close();
+    if (progress.held && !hold_notice_) {
+        // Window-modal and not blocking: the run waits, the page stays live behind it.
+        hold_notice_ = new QMessageBox(QMessageBox::Warning, tr("Run held"),
+                                       tr("The run is held and waits for you:\n%1\n\nMake the bench safe and clear the cause "
+                                          "(Clear turntable fault for an emergency stop or a limit switch), then Resume.")
+                                           .arg(QString::fromStdString(progress.message)),
+                                       QMessageBox::Ok, this);
+        hold_notice_->setObjectName(QStringLiteral("holdNotice"));
+        hold_notice_->setAttribute(Qt::WA_DeleteOnClose);
+        hold_notice_->open();
+    }
+}
+
+void RunPage::clearFault()
+{
+    const QString problem = workflow_.run().clearTurntableFault();
+    const QString text = problem.isEmpty() ? tr("turntable fault cleared by the operator; resume when ready") : problem;
+    addEvent(EventRecord{0.0, utcNowIso8601(), EventLevel::Warning, text.toStdString()});
 }
 
 void RunPage::addStep(const StepRecords &step)

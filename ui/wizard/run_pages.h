@@ -3,9 +3,11 @@
 #include "core/run/runner.h"
 #include "core/session/session_records.h"
 
+#include <QPointer>
 #include <QWizardPage>
 
 class QLabel;
+class QMessageBox;
 class QListWidget;
 class QProgressBar;
 class QPushButton;
@@ -52,6 +54,8 @@ private:
     void addEvent(const EventRecord &event);
     void showAnalysing();
     void showEnd();
+    // The operator's Clear turntable fault while the run is held.
+    void clearFault();
 
     TestRunWorkflow &workflow_;
     QProgressBar *bar_;
@@ -61,6 +65,8 @@ private:
     QPushButton *pause_;
     QPushButton *resume_;
     QPushButton *abort_;
+    QPushButton *clear_fault_;
+    QPointer<QMessageBox> hold_notice_;  // open while the run is held for a person
     CentroidPlot *centroids_;
     QwtPlot *environment_;
     LivePlotView *environment_zoom_;

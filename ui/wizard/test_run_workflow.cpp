@@ -183,7 +183,7 @@ void TestRunWorkflow::rebuildPreview()
     } else {
         parameters_ = parameters;
         try {
-            preview_ = prepareRun(parameters, context_.instrument);
+            preview_ = prepareRun(parameters, context_.instrument, context_.bench.measurement_problem);
         } catch (const std::exception &e) {
             plan_problem_ = QString::fromUtf8(e.what());
         }

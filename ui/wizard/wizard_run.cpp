@@ -3,6 +3,7 @@
 #include "core/campaign/campaign_analysis.h"
 #include "core/campaign/test_run.h"
 #include "core/run/lab_conditions.h"
+#include "hal/api/device_fault.h"
 #include "ui/report/html_report.h"
 #include "ui/report/pdf_report.h"
 
@@ -48,6 +49,7 @@ void WizardRun::start(const Plan &plan, const SessionIdentity &identity, const Q
     if (!notes_.isEmpty())
         session_->appendEvents({EventRecord{bench->clock->nowS(), utcNowIso8601(), EventLevel::Info,
                                             "operator notes: " + notes_.toStdString()}});
+    run_bench_ = bench;
     const RunDevices devices = prepareRunDevices(*bench, plan);
 
     RunObserver observer;
@@ -70,7 +72,9 @@ void WizardRun::start(const Plan &plan, const SessionIdentity &identity, const Q
     observer.event = [this](const EventRecord &event) {
         QMetaObject::invokeMethod(this, [this, event] { emit eventLogged(event); }, Qt::QueuedConnection);
     };
-    runner_ = std::make_unique<Runner>(plan, devices, *session_, context_.run_options, observer);
+    RunOptions options = context_.run_options;
+    options.on_hold = HoldAction::Pause;  // a held run waits for the operator, with a dialog
+    runner_ = std::make_unique<Runner>(plan, devices, *session_, options, observer);
     provisional_.begin(plan);
     progress_.steps_total = static_cast<int>(plan.steps.size());
     background_ = std::make_unique<BackgroundRun>(*runner_);
@@ -95,6 +99,20 @@ void WizardRun::abort()
 {
     if (isRunning())
         background_->control().requestAbort();
+}
+
+QString WizardRun::clearTurntableFault()
+{
+    if (!run_bench_)
+        return tr("no run has started");
+    try {
+        run_bench_->turntable->clearFault();
+    } catch (const hal::DeviceFault &e) {
+        return tr("clearing the turntable fault failed: %1").arg(QString::fromUtf8(e.what()));
+    }
+    if (const std::optional<std::string> fault = faultForAPerson(*run_bench_->turntable))
+        return tr("%1 after the clear: clear it at the controller").arg(QString::fromStdString(*fault));
+    return {};
 }
 
 void WizardRun::abortAndWait()

@@ -54,6 +54,12 @@ public:
     void pauseAfterSteps(int committed_steps) { pause_after_steps_ = committed_steps; }
     // Requests an abort and blocks until the run's thread has stopped the table and ended.
     void abortAndWait();
+    // The operator's explicit clear of the run bench's turntable fault, while the run is
+    // held for a person (an emergency stop, a limit switch); never called by the run itself.
+    // Returns the problem, or an empty text when the table reports no fault any more.
+    QString clearTurntableFault();
+    // The turntable the run drives (its own bench's or the context's); null before start.
+    hal::Turntable *runTurntable() const { return run_bench_ ? run_bench_->turntable.get() : nullptr; }
 
     const RunProgress &progress() const { return progress_; }
     const std::optional<RunSummary> &summary() const { return summary_; }
@@ -98,6 +104,7 @@ private:
 
     WizardContext &context_;
     std::optional<hal::Bench> own_bench_;  // a fresh bench for the run, when the context builds one
+    hal::Bench *run_bench_ = nullptr;      // the bench the run drives (own_bench_ or the context's)
     std::unique_ptr<Session> session_;
     std::unique_ptr<Runner> runner_;
     std::unique_ptr<BackgroundRun> background_;

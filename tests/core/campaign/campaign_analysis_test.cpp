@@ -6,11 +6,13 @@
 #include "core/run/runner.h"
 #include "hal/sim/sim_bench.h"
 #include "hal/sim/sim_config.h"
+#include "hal/sim/sim_world.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <random>
+#include <set>
 
 namespace starbench {
 namespace {
@@ -31,6 +33,37 @@ protected:
                                     const std::string &name)
     {
         hal::Bench bench = hal::sim::makeSimulatedBench(config);
+        return recordOn(bench, parameters, RunOptions{}, {}, name, 0);
+    }
+
+    // Records like record(), with the lamp failing while each step of `failing` runs (no
+    // retries), so that exactly those steps are skipped.
+    std::unique_ptr<Session> recordSkipping(const PlanParameters &parameters, const std::set<int> &failing,
+                                            const std::string &name)
+    {
+        std::shared_ptr<hal::sim::SimWorld> world;
+        hal::Bench bench = hal::sim::makeSimulatedBench(hal::sim::idealConfig(), world);
+        RunOptions options;
+        options.max_retries = 0;
+        RunObserver observer;
+        observer.event = [&](const EventRecord &e) {
+            for (int index : failing) {
+                const std::string step = "step " + std::to_string(index) + " (";
+                if (e.text.rfind(step, 0) == 0 && e.text.find(" started") != std::string::npos) {
+                    hal::sim::FaultConfig faults;
+                    faults.lamp_failure = true;
+                    world->setFaults(faults);
+                }
+            }
+            if (e.text.find(" skipped after ") != std::string::npos)
+                world->setFaults({});
+        };
+        return recordOn(bench, parameters, options, observer, name, static_cast<int>(failing.size()));
+    }
+
+    std::unique_ptr<Session> recordOn(hal::Bench &bench, const PlanParameters &parameters, const RunOptions &options,
+                                      const RunObserver &observer, const std::string &name, int skipped)
+    {
         PlanInstrument instrument;
         const hal::SensorInfo info = bench.star_sensor->info();
         instrument.width_px = info.width_px;
@@ -42,12 +75,13 @@ protected:
         header.procedure = procedureName(parameters.procedure);
         header.plan_json = planToJson(plan_);
         header.bench_json = "{}";
-        header.run_options_json = runOptionsToJson(RunOptions{});
+        header.run_options_json = runOptionsToJson(options);
         std::unique_ptr<Session> session = makeSqliteSessionStorage()->create((dir_ / name).string(), header);
         RunDevices devices{*bench.turntable, *bench.star_simulator, *bench.star_sensor, *bench.environment, *bench.clock};
-        Runner runner(plan_, devices, *session, RunOptions{});
+        Runner runner(plan_, devices, *session, options, observer);
         const RunSummary summary = runner.run();
         EXPECT_EQ(summary.state, RunState::Finished) << summary.message;
+        EXPECT_EQ(summary.steps_skipped, skipped);
         session->close();
         return session;
     }
@@ -55,6 +89,29 @@ protected:
     fs::path dir_;
     Plan plan_;
 };
+
+TEST_F(CampaignAnalysis, APartWithLessThanItsValidShareOfStepsIsIncomplete)
+{
+    PlanParameters p;
+    p.procedure = Procedure::TeSingle;
+    p.te_single.positions = 10;
+    p.te_single.captures = 5;
+    const auto session = recordSkipping(p, {3, 6}, "skips.starbench");
+    const CampaignResult r = analyseSession(*session);
+    ASSERT_EQ(r.completeness.size(), 1u);
+    EXPECT_EQ(r.completeness[0].part, "te-single");
+    EXPECT_EQ(r.completeness[0].planned, 10);
+    EXPECT_EQ(r.completeness[0].done, 8);
+    ASSERT_EQ(incompleteParts(r).size(), 1u);  // 80 % < 90 %
+    EXPECT_TRUE(r.te_single.has_value()) << "the figures of the steps done are still there";
+    const std::string json = campaignResultToJson(r, "1", "2026-01-01T00:00:00Z");
+    EXPECT_NE(json.find("\"complete\": false"), std::string::npos) << json;
+
+    AnalysisOptions lenient;
+    applyAnalysisOption(lenient, "parts.min_valid_share=0.8");
+    EXPECT_TRUE(incompleteParts(analyseSession(*session, lenient)).empty());
+    EXPECT_THROW(applyAnalysisOption(lenient, "parts.min_valid_share=1.5"), std::invalid_argument);
+}
 
 TEST_F(CampaignAnalysis, TeSingleOnNoisyBenchMatchesTheCentroidSpread)
 {

@@ -142,6 +142,8 @@ TEST(BuildPlan, RefusesParametersOutOfRangeNamingThem)
     };
     expectInvalid(with([](PlanParameters &p) { p.te_single.positions = 0; }), "te_single.positions");
     expectInvalid(with([](PlanParameters &p) { p.te_single.captures = -1; }), "te_single.captures");
+    // One capture has no spread: the analysis could not compute a TE from it.
+    expectInvalid(with([](PlanParameters &p) { p.te_single.captures = 1; }), "te_single.captures must be at least 2");
     expectInvalid(with([](PlanParameters &p) { p.te_single.field_fraction = 1.2; }), "te_single.field_fraction");
     expectInvalid(with([](PlanParameters &p) { p.te_single.field_fraction = 0.0; }), "te_single.field_fraction");
     expectInvalid(with([](PlanParameters &p) { p.te_static.duration_s = 0.0; }), "te_static.duration_s");
@@ -154,6 +156,7 @@ TEST(BuildPlan, RefusesParametersOutOfRangeNamingThem)
     expectInvalid(with([](PlanParameters &p) { p.hsfe.region_fraction = -0.1; }), "hsfe.region_fraction");
     expectInvalid(with([](PlanParameters &p) { p.lsfe.positions = 0; }), "lsfe.positions");
     expectInvalid(with([](PlanParameters &p) { p.lsfe.captures = 0; }), "lsfe.captures");
+    expectInvalid(with([](PlanParameters &p) { p.lsfe.captures = 1; }), "lsfe.captures must be at least 2");
     expectInvalid(with([](PlanParameters &p) { p.lsfe.region_fraction = 2.0; }), "lsfe.region_fraction");
     expectInvalid(with([](PlanParameters &p) { p.procedure = static_cast<Procedure>(9); }), "procedure");
 

@@ -97,6 +97,15 @@ TEST(PlanJson, MalformedInputIsRefusedNamingTheField)
     EXPECT_NO_THROW(planFromJson(json));
 }
 
+TEST(PlanJson, AKeyGivenTwiceIsRefusedRatherThanTheLastOneWinning)
+{
+    const std::string json = planToJson(buildPlan(parametersFor(Procedure::TeSingle), {}));
+    const std::size_t seed = json.find("\"seed\"");
+    ASSERT_NE(seed, std::string::npos);
+    const std::string twice = json.substr(0, seed) + "\"seed\": \"1\", " + json.substr(seed);
+    expectInvalid([&] { planFromJson(twice); }, "plan: duplicate key \"seed\" in \"parameters\"");
+}
+
 TEST(PlanJson, SeedReadsAsAStringOrAWholeNumber)
 {
     const std::string json = planToJson(buildPlan(parametersFor(Procedure::Hsfe, 77), {}));

@@ -43,7 +43,7 @@ TEST(RunnerFaults, droppedFramesAreRetriedThenTheStepIsSkippedWithTheReason)
     }
 }
 
-TEST(RunnerFaults, aTurntableThatDoesNotAnswerSkipsEveryStepAndTheRunStillEnds)
+TEST(RunnerFaults, aTurntableThatDoesNotAnswerHoldsTheRunWithItsStepUncommitted)
 {
     const hal::sim::SimConfig config = hal::sim::idealConfig();
     SimRig rig(config);
@@ -55,12 +55,11 @@ TEST(RunnerFaults, aTurntableThatDoesNotAnswerSkipsEveryStepAndTheRunStillEnds)
     options.max_retries = 1;
     Runner runner(starPlan(2, 3, config), rig.devices(), session, options);
     const RunSummary summary = runner.run();
-    EXPECT_EQ(summary.state, RunState::Finished);
-    EXPECT_EQ(summary.steps_skipped, 2);
-    const StepRecords records = session.step(1);
-    EXPECT_EQ(records.outcome.attempts, 2);
-    EXPECT_NE(records.outcome.reason.find("turntable: no response"), std::string::npos) << records.outcome.reason;
-    EXPECT_TRUE(hasEvent(records.events, "turntable not answering before the retry", EventLevel::Warning));
+    EXPECT_EQ(summary.state, RunState::Held);
+    EXPECT_EQ(summary.steps_skipped, 0);
+    EXPECT_TRUE(session.committedStepIndices().empty());
+    EXPECT_NE(summary.message.find("turntable: no response"), std::string::npos) << summary.message;
+    EXPECT_TRUE(hasEvent(session.events(), "turntable not answering before the retry", EventLevel::Warning));
 }
 
 TEST(RunnerFaults, aStalledMoveIsRetriedAfterTheLatchedFaultIsCleared)

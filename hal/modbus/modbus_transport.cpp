@@ -46,8 +46,13 @@ void ModbusTransport::connect()
     if (modbus_connect(asContext(ctx_)) == -1) {
         const int err = errno;
         modbus_close(asContext(ctx_));
+        // libmodbus leaves errno at EINPROGRESS when its connect wait runs out.
+        const bool timed_out = config_.kind == LinkKind::Tcp && (err == EINPROGRESS || err == ETIMEDOUT);
         throw ModbusError(ModbusError::Kind::Connection, 0,
-                          "cannot connect to " + config_.describe() + ": " + modbus_strerror(err));
+                          "cannot connect to " + config_.describe() + ": "
+                              + (timed_out ? "no answer within " + std::to_string(config_.response_timeout.count())
+                                                 + " ms (timeout)"
+                                           : std::string(modbus_strerror(err))));
     }
     connected_ = true;
 }

@@ -59,6 +59,34 @@ TEST(ModbusFaults, aDeviceThatIsNotThereIsAClearErrorAtOnce)
                     "cannot connect to modbus-rtu /dev/starbench-no-such-port 19200 8E1 unit 1: No such file or directory");
 }
 
+// A listener whose accept queue is full drops further SYNs, so a connect there gets no
+// answer at all: the error says it timed out, not libmodbus's "Operation now in progress".
+TEST(ModbusFaults, aConnectWithoutAnswerSaysItTimedOut)
+{
+    const int listener = socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ASSERT_EQ(bind(listener, reinterpret_cast<sockaddr *>(&addr), sizeof addr), 0);
+    ASSERT_EQ(listen(listener, 0), 0);
+    socklen_t size = sizeof addr;
+    getsockname(listener, reinterpret_cast<sockaddr *>(&addr), &size);
+    const int filler = socket(AF_INET, SOCK_STREAM, 0);  // fills the queue; never accepted
+    ASSERT_EQ(connect(filler, reinterpret_cast<sockaddr *>(&addr), sizeof addr), 0);
+
+    LinkConfig link = testing_support::testLink(ntohs(addr.sin_port), 1);
+    link.response_timeout = 300ms;
+    link.retries = 0;
+    const auto start = SteadyClock::now();
+    const std::string fault = faultOf([&] { makeModbusTurntable(link, loadRegisterMap("turntable-sim")); });
+    EXPECT_CONTAINS(fault, "cannot connect to modbus-tcp 127.0.0.1:" + std::to_string(ntohs(addr.sin_port)));
+    EXPECT_CONTAINS(fault, "no answer within 300 ms (timeout)");
+    EXPECT_EQ(fault.find("in progress"), std::string::npos) << fault;
+    EXPECT_LT(secondsSince(start), 5.0);
+    close(filler);
+    close(listener);
+}
+
 TEST(ModbusFaults, simdKilledMidMoveLosesTheLinkAndANewSimdOnThePortReconnects)
 {
     auto simd = std::make_unique<SimdProcess>();

@@ -57,8 +57,7 @@ std::optional<std::string> faultForAPerson(const hal::Turntable &turntable)
     } catch (const hal::DeviceFault &) {
         return std::nullopt;
     }
-    if (!status.faulted || status.fault_class == hal::FaultClass::Transient
-        || status.fault_class == hal::FaultClass::Unresponsive)
+    if (!status.needsAPerson())
         return std::nullopt;
     return "the turntable reports \"" + status.fault_text + "\"";
 }

@@ -276,13 +276,10 @@ std::optional<std::string> RunExecution::operatorFault(bool &unreachable)
         unreachable = unreachable || e.unreachable();
         return std::nullopt;
     }
-    if (!status.faulted || status.fault_class == hal::FaultClass::Transient)
-        return std::nullopt;
-    if (status.fault_class == hal::FaultClass::Unresponsive) {
+    if (status.faulted && status.fault_class == hal::FaultClass::Unresponsive)
         unreachable = true;
+    if (!status.needsAPerson())
         return std::nullopt;
-    }
-    // Operator, or a fault the device does not class: never cleared by software.
     return "the turntable reports \"" + status.fault_text + "\", which only a person may clear";
 }
 

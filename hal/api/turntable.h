@@ -46,6 +46,12 @@ struct TurntableStatus {
     FaultClass fault_class = FaultClass::None;  // set whenever faulted
     // Only a Transient fault may be cleared by software policy.
     bool softwareMayClear() const { return faulted && fault_class == FaultClass::Transient; }
+    // An Operator fault, or one the device does not class: only a person may clear it.
+    // (An Unresponsive table is a lost device, handled as such, not a fault to clear.)
+    bool needsAPerson() const
+    {
+        return faulted && fault_class != FaultClass::Transient && fault_class != FaultClass::Unresponsive;
+    }
 };
 
 // "none", "transient", "operator", "unresponsive".

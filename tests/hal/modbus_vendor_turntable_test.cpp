@@ -129,6 +129,7 @@ TEST_F(ModbusVendorTurntable, anEmergencyStopIsAnOperatorFaultAndAClearThenAMove
         EXPECT_EQ(stopped.fault_text, "emergency stop");
         EXPECT_EQ(stopped.fault_class, FaultClass::Operator);
         EXPECT_FALSE(stopped.softwareMayClear());
+        EXPECT_TRUE(stopped.needsAPerson());
         // A person's clear, then at once a move: with the handshake the move waits until the
         // controller has taken the clear, so neither is written over the other.
         table->clearFault();

@@ -29,6 +29,23 @@ std::vector<EventRecord> eventsWith(const std::vector<EventRecord> &events, cons
     return found;
 }
 
+// The one predicate the runner, the CLI's clearance prompt and the wizard all ask.
+TEST(RunnerSafety, onlyOperatorAndUnclassedFaultsNeedAPerson)
+{
+    hal::TurntableStatus status;
+    EXPECT_FALSE(status.needsAPerson()) << "not faulted";
+    status.faulted = true;
+    const std::pair<hal::FaultClass, bool> cases[] = {{hal::FaultClass::None, true},
+                                                      {hal::FaultClass::Transient, false},
+                                                      {hal::FaultClass::Operator, true},
+                                                      {hal::FaultClass::Unresponsive, false}};
+    for (const auto &[fault_class, needs_a_person] : cases) {
+        status.fault_class = fault_class;
+        EXPECT_EQ(status.needsAPerson(), needs_a_person) << int(fault_class);
+        EXPECT_EQ(status.softwareMayClear(), fault_class == hal::FaultClass::Transient) << int(fault_class);
+    }
+}
+
 TEST(RunnerSafety, anEmergencyStopHoldsTheRunAndStaysLatched)
 {
     const hal::sim::SimConfig config = hal::sim::idealConfig();
@@ -50,6 +67,7 @@ TEST(RunnerSafety, anEmergencyStopHoldsTheRunAndStaysLatched)
     EXPECT_TRUE(status.faulted);
     EXPECT_EQ(status.fault_text, "emergency stop");
     EXPECT_EQ(status.fault_class, hal::FaultClass::Operator);
+    EXPECT_TRUE(status.needsAPerson());
     EXPECT_FALSE(hasEvent(session.events(), "fault cleared"));
     EXPECT_TRUE(hasEvent(session.events(), "run held", EventLevel::Error));
     // Held at once: no retry is spent on a fault no retry may clear.

@@ -148,10 +148,17 @@ void printChecks(const Session &session, const SessionIntegrity &integrity, QTex
         if (!integrity.chain_problem.empty())
             out << "; " << QString::fromStdString(integrity.chain_problem);
         out << "\n";
+        // The record is compared only with an intact chain, so a chain problem after the
+        // comparison is the record's: the file lacks commits that were made.
         if (!integrity.closed)
             out << "  commits: "
                 << (integrity.commit_record_checked
-                        ? QStringLiteral("the commit record beside the file matches the last link")
+                        ? (integrity.chain_problem.empty()
+                               ? QStringLiteral("ok, the commit record beside the file matches the last link")
+                               : QStringLiteral("FAILED, the commit record beside the file names commits the file "
+                                                "does not hold"))
+                    : !integrity.chain_problem.empty()
+                        ? QStringLiteral("not compared (the chain itself fails)")
                         : QStringLiteral("no commit record beside the file: lost commits cannot be ruled out"))
                 << "\n";
     } else {

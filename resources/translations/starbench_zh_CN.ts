@@ -271,6 +271,10 @@ not analysed: %1</source>
         <source>unknown</source>
         <translation>未知</translation>
     </message>
+    <message>
+        <source>Session OPEN and NOT VERIFIED: %1. The figures below come from data that may have been changed or lost.</source>
+        <translation>会话未关闭且未通过验证：%1。以下数值所依据的数据可能已被更改或丢失。</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::AlignmentPage</name>

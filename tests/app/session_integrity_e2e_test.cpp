@@ -1,6 +1,8 @@
 // `starbench verify` and `run --resume` on sessions a tool changed behind StarBench's back:
 // an edited open session is not resumed (the first step that differs is named), a closed
-// one with its guards dropped is not "verified", and verify says what it checked.
+// one with its guards dropped is not "verified", commits lost from an open one are named,
+// and verify says what it checked.
+#include "../support/held_session.h"
 #include "../support/starbench_process.h"
 
 #include <QFile>
@@ -73,6 +75,27 @@ private slots:
         const StarbenchOutcome t = runStarbench({QStringLiteral("verify"), unsealed});
         QCOMPARE(t.exit_code, 1);
         QVERIFY2(t.err.contains(QStringLiteral("INTEGRITY FAILURE")), qPrintable(t.err));
+    }
+
+    void verifyNamesCommitsAnOpenSessionLost()
+    {
+        QTemporaryDir dir;
+        const QString session = dir.filePath(QStringLiteral("held.starbench"));
+        const QString error = starbench::testing_support::recordHeldSession(session);
+        QVERIFY2(error.isEmpty(), qPrintable(error));
+        const StarbenchOutcome open = runStarbench({QStringLiteral("verify"), session});
+        QCOMPARE(open.exit_code, 1);
+        QVERIFY2(open.out.contains(QLatin1String("commits: ok, the commit record beside the file matches the last link")),
+                 qPrintable(open.out));
+        QVERIFY2(!open.err.contains(QLatin1String("INTEGRITY FAILURE")), qPrintable(open.err));
+
+        QVERIFY(starbench::testing_support::advanceCommitRecord(session, 2));
+        const StarbenchOutcome lost = runStarbench({QStringLiteral("verify"), session});
+        QCOMPARE(lost.exit_code, 1);
+        QVERIFY2(lost.err.contains(QLatin1String("INTEGRITY FAILURE")) && lost.err.contains(QLatin1String("2 committed steps lost")),
+                 qPrintable(lost.err));
+        QVERIFY2(lost.out.contains(QLatin1String("commits: FAILED, the commit record beside the file names commits")),
+                 qPrintable(lost.out));
     }
 };
 

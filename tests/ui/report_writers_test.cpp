@@ -172,7 +172,10 @@ private slots:
         const QString bad = renderHtmlReport(tampered);
         QVERIFY(bad.contains(QStringLiteral("class=\"bad banner\">Raw data NOT VERIFIED: raw data changed after closing")));
         tampered.integrity = SessionIntegrity{};
-        QVERIFY(renderHtmlReport(tampered).contains(QStringLiteral("class=\"caution banner\">Session OPEN")));
+        QVERIFY(renderHtmlReport(tampered).contains(QStringLiteral("class=\"caution banner\">Session OPEN:")));
+        tampered.integrity.problem = "2 committed steps lost";  // open, and commits gone
+        QVERIFY(renderHtmlReport(tampered).contains(
+            QStringLiteral("class=\"bad banner\">Session OPEN and NOT VERIFIED: 2 committed steps lost.")));
     }
 
     void htmlListsLabConditionsEquipmentEventsAndNotes()

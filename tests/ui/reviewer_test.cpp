@@ -2,6 +2,7 @@
 // library, its filters, opening a session (figures equal `starbench analyze --json`'s),
 // re-analysis and saving it, a tampered and a garbage file, two sessions side by side
 // and the report export.
+#include "../support/held_session.h"
 #include "reviewer_sessions.h"
 #include "ui/report/report_format.h"
 #include "ui/reviewer/comparison_view.h"
@@ -10,7 +11,10 @@
 #include "ui/reviewer/review_plots_panel.h"
 #include "ui/reviewer/reviewer_controller.h"
 #include "ui/reviewer/reviewer_window.h"
+#include "core/session/session_store.h"
 #include "ui/reviewer/session_overview.h"
+#include "ui/reviewer/session_review.h"
+#include "ui/reviewer/session_summary.h"
 #include "ui/reviewer/session_view.h"
 
 #include <QFile>
@@ -105,6 +109,31 @@ private slots:
         const QModelIndex integrity = w.controller().library().index(w.controller().library().rowOfPath(path("garbage.starbench")),
                                                                      SessionLibraryModel::Integrity);
         QCOMPARE(integrity.data().toString(), QStringLiteral("DAMAGED"));
+    }
+
+    // An open session is "OPEN" only while every commit is intact: one that lost commits
+    // is listed, bannered and reported as not verified.
+    void anOpenSessionThatLostCommitsIsNotVerified()
+    {
+        QTemporaryDir held_dir;
+        const QString held = held_dir.filePath(QStringLiteral("held.starbench"));
+        const QString error = starbench::testing_support::recordHeldSession(held);
+        QVERIFY2(error.isEmpty(), qPrintable(error));
+        const SessionSummary intact = summariseSessionFile(held);
+        QCOMPARE(intact.integrity, SessionIntegrityState::Open);
+        QVERIFY2(intact.problem.isEmpty(), qPrintable(intact.problem));
+
+        QVERIFY(starbench::testing_support::advanceCommitRecord(held, 2));
+        const SessionSummary lost = summariseSessionFile(held);
+        QCOMPARE(lost.integrity, SessionIntegrityState::Tampered);
+        QVERIFY2(lost.problem.contains(QStringLiteral("2 committed steps lost")), qPrintable(lost.problem));
+        QCOMPARE(integrityStateName(lost.integrity), QStringLiteral("NOT VERIFIED"));
+
+        const SessionIntegrity integrity =
+            makeSqliteSessionStorage()->open(held.toStdString(), SessionOpenMode::ReadOnly)->integrity();
+        const QString banner = integrityBannerText(integrity);
+        QVERIFY2(banner.contains(QStringLiteral("OPEN and NOT VERIFIED")) && banner.contains(QStringLiteral("committed steps lost")),
+                 qPrintable(banner));
     }
 
     void filtersNarrowTheLibrary()

@@ -17,6 +17,11 @@ QString orUnknown(const std::string &s) { return s.empty() ? QStringLiteral("(no
 
 ReportParagraph integrityBanner(const SessionIntegrity &integrity)
 {
+    if (!integrity.closed && !integrity.problem.empty())
+        return {QStringLiteral("Session OPEN and NOT VERIFIED: %1. Results come from data that may have been changed "
+                               "or lost.")
+                    .arg(text(integrity.problem)),
+                ReportTone::Bad, true};
     if (!integrity.closed)
         return {QStringLiteral("Session OPEN: the run was not closed, so its raw data carries no digest and may "
                                "still change. Results are provisional."),

@@ -14,9 +14,10 @@ IntegrityBanner::IntegrityBanner(QWidget *parent) : QLabel(parent)
 void IntegrityBanner::setIntegrity(const SessionIntegrity &integrity)
 {
     setText(integrityBannerText(integrity));
-    const char *colours = !integrity.closed ? "background:#fff3cd; color:#7a5200; border:2px solid #d4a017;"
-        : integrity.verified                ? "background:#e6f4e6; color:#145214; border:2px solid #2e8b2e;"
-                                            : "background:#fde2e2; color:#8b0000; border:3px solid #c00000; font-weight:bold;";
+    const bool intact_so_far = integrity.problem.empty();
+    const char *colours = !integrity.closed && intact_so_far ? "background:#fff3cd; color:#7a5200; border:2px solid #d4a017;"
+        : integrity.verified                                 ? "background:#e6f4e6; color:#145214; border:2px solid #2e8b2e;"
+                                                             : "background:#fde2e2; color:#8b0000; border:3px solid #c00000; font-weight:bold;";
     setStyleSheet(QStringLiteral("QLabel { font-size: 12pt; %1 }").arg(QLatin1String(colours)));
 }
 

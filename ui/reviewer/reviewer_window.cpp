@@ -37,7 +37,7 @@ ReviewerWindow::ReviewerWindow(const QString &sessions_folder, QWidget *parent)
         const auto s = controller_->current();
         if (s->trustworthy())
             showMessage(tr("Opened %1").arg(s->path));
-        else if (!s->integrity.closed)
+        else if (!s->integrity.closed && s->integrity.problem.empty())
             showMessage(tr("Opened %1 — the session is open (no digest yet)").arg(s->path));
         else
             showMessage(tr("Opened %1 — integrity check FAILED").arg(s->path));

@@ -128,6 +128,10 @@ AnalysisOptions analysisOptionsFrom(const std::vector<std::pair<std::string, std
 
 QString integrityBannerText(const SessionIntegrity &integrity)
 {
+    if (!integrity.closed && !integrity.problem.empty())
+        return tr("Session OPEN and NOT VERIFIED: %1. The figures below come from data that may have been "
+                  "changed or lost.")
+            .arg(QString::fromStdString(integrity.problem));
     if (!integrity.closed)
         return tr("Session OPEN: the run did not finish, its raw data carries no digest yet.");
     if (integrity.verified)

@@ -54,10 +54,14 @@ SessionSummary summariseSessionFile(const QString &path)
         summary.created_utc = QString::fromStdString(header.identity.created_utc);
         summary.created = QDateTime::fromString(summary.created_utc, Qt::ISODate);
         const SessionIntegrity integrity = session->integrity();
-        if (!integrity.closed)
-            summary.integrity = SessionIntegrityState::Open;
+        // An open session whose chain or commit record disagrees with its rows (an edited
+        // step, commits a damaged log lost) fails verification as a closed one would.
+        if (!integrity.problem.empty())
+            summary.integrity = SessionIntegrityState::Tampered;
         else
-            summary.integrity = integrity.verified ? SessionIntegrityState::Verified : SessionIntegrityState::Tampered;
+            summary.integrity = !integrity.closed ? SessionIntegrityState::Open
+                                : integrity.verified ? SessionIntegrityState::Verified
+                                                     : SessionIntegrityState::Tampered;
         summary.problem = QString::fromStdString(integrity.problem);
         summariseLatestAnalysis(session->analyses(), summary);
     } catch (const std::exception &e) {

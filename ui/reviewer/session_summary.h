@@ -8,8 +8,8 @@ namespace starbench::ui {
 // Whether a session file's raw data can be trusted, as found when it was opened.
 enum class SessionIntegrityState {
     Verified,  // closed, and the stored SHA-256 matches the raw data
-    Tampered,  // closed, but the raw data or its guards do not match (see problem)
-    Open,      // never closed: no digest yet
+    Tampered,  // the raw data, its chain or its guards do not match (see problem); open or closed
+    Open,      // never closed: no digest yet, and every commit so far intact
     Damaged,   // not readable as a session at all (see problem)
 };
 

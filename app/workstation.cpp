@@ -8,6 +8,7 @@
 #include "ui/mainwindow/workstation_shell.h"
 #include "ui/settings/workstation_settings.h"
 #include "ui/wizard/wizard_context.h"
+#include "ui/wizard/wizard_settings.h"
 
 #include <QApplication>
 #include <QDir>
@@ -57,8 +58,7 @@ int runWorkstation(const Options &options, QTextStream &err)
     wizards.sessions_folder = sessionsFolder(values);
     wizards.seed = choice.seed.value_or(1);
     wizards.software_version = STARBENCH_VERSION;
-    for (auto it = values.limits_arcsec.cbegin(); it != values.limits_arcsec.cend(); ++it)
-        wizards.limits[it.key().toStdString()] = it.value();
+    ui::applyWorkstationValues(values, wizards);
     try {
         wizards.bench_json = sessionBenchJson(choice, bench->description);
     } catch (const std::exception &e) {

@@ -1058,8 +1058,8 @@ SNR     %6
         <translation>StarBench 会话 (*.starbench)</translation>
     </message>
     <message>
-        <source>settings saved; the bench and profile apply when StarBench next starts</source>
-        <translation>设置已保存；试验台和配置将在下次启动 StarBench 时生效</translation>
+        <source>settings saved: the specification limits and the sessions folder apply from the next test opened; the bench and profile when StarBench next starts</source>
+        <translation>设置已保存：技术指标限值和会话文件夹从下一次打开的测试起生效；测试台和配置文件在 StarBench 下次启动时生效</translation>
     </message>
 </context>
 <context>

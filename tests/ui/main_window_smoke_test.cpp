@@ -16,7 +16,11 @@
 #include "ui/wizard/test_wizard.h"
 #include "ui/wizard/wizard_context.h"
 
+#include <QApplication>
 #include <QComboBox>
+#include <QDialog>
+#include <QLineEdit>
+#include <QTimer>
 #include <QDockWidget>
 #include <QLabel>
 #include <QPushButton>
@@ -169,6 +173,40 @@ private slots:
         QVERIFY(!window_->jogController().jog(hal::TurntableAxis::Rotation, +1));
         QTest::mouseClick(window_->findChild<QPushButton *>(QStringLiteral("jogClearFault")), Qt::LeftButton);
         QVERIFY(window_->jogController().jog(hal::TurntableAxis::Rotation, +1));
+    }
+
+    // Limits saved in Settings reach the next wizard without a restart; a wizard already
+    // open keeps the limits it started with; the log says what applies when.
+    void limitsSavedInSettingsReachTheNextWizard()
+    {
+        QTimer::singleShot(0, [] {
+            auto *dialog = qobject_cast<QDialog *>(QApplication::activeModalWidget());
+            QVERIFY(dialog);
+            auto *limit = dialog->findChild<QLineEdit *>(QStringLiteral("settingsLimit:te_single.x"));
+            QVERIFY(limit);
+            limit->setText(QStringLiteral("1.5"));
+            dialog->accept();
+        });
+        window_->openSettings();
+        QCOMPARE(rig_->settings->values().limits_arcsec.value(QStringLiteral("te_single.x")), 1.5);
+        const QString saved = window_->eventLog().entries().back().text;
+        QVERIFY2(saved.contains(QStringLiteral("specification limits")) && saved.contains(QStringLiteral("next test")),
+                 qPrintable(saved));
+
+        ui::TestWizard *wizard = window_->openWizard(0);
+        QVERIFY(wizard);
+        QCOMPARE(rig_->wizards->limits.count("te_single.x"), std::size_t(1));
+        QCOMPARE(rig_->wizards->limits.at("te_single.x"), 1.5);
+        QCOMPARE(rig_->wizards->sessions_folder, rig_->folder.path());  // none set: the application's stays
+
+        ui::WorkstationValues values = rig_->settings->values();
+        values.limits_arcsec[QStringLiteral("te_single.x")] = 2.5;
+        rig_->settings->setValues(values);
+        QCOMPARE(rig_->wizards->limits.at("te_single.x"), 1.5);
+        wizard->reject();
+        QTRY_VERIFY_WITH_TIMEOUT(!window_->openWizardWindow(), 5000);
+        QVERIFY(window_->openWizard(0));
+        QCOMPARE(rig_->wizards->limits.at("te_single.x"), 2.5);
     }
 
 private:

@@ -18,6 +18,7 @@
 #include "ui/settings/workstation_settings.h"
 #include "ui/wizard/test_wizard.h"
 #include "ui/wizard/wizard_context.h"
+#include "ui/wizard/wizard_settings.h"
 
 #include <QCloseEvent>
 #include <QDockWidget>
@@ -127,6 +128,7 @@ TestWizard *MainWindow::openWizard(int procedure)
         return wizard_;
     }
     acquisition_->stop();
+    applyWorkstationValues(settings_.values(), wizards_);
     wizard_ = makeTestWizard(static_cast<Procedure>(procedure), wizards_, this);
     wizard_->setAttribute(Qt::WA_DeleteOnClose);
     connect(wizard_, &QObject::destroyed, acquisition_, [this] { acquisition_->start(); });
@@ -168,7 +170,8 @@ void MainWindow::openSettings()
     SettingsDialog dialog(settings_, shipped_profiles_, this);
     if (dialog.exec() != QDialog::Accepted)
         return;
-    log_->info(tr("settings saved; the bench and profile apply when StarBench next starts"));
+    log_->info(tr("settings saved: the specification limits and the sessions folder apply from the next test "
+                  "opened; the bench and profile when StarBench next starts"));
     if (const QString language = settings_.values().language; language != language_before)
         emit languageChosen(language);
 }

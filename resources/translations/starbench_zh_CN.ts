@@ -2055,6 +2055,18 @@ Make the bench safe and clear the cause (Clear turntable fault for an emergency 
         <source>The run is still going. Abort it? The table stops, the steps recorded so far stay in the session and the run can be resumed later.</source>
         <translation>测试仍在进行。是否中止？转台将停止，已记录的步骤保留在会话中，之后可继续运行。</translation>
     </message>
+    <message>
+        <source>Save the result?</source>
+        <translation>保存结果？</translation>
+    </message>
+    <message>
+        <source>The result is not saved in the session yet, so the session would be listed as not analysed. Save it before closing?</source>
+        <translation>结果尚未保存到会话中，会话将被列为“未分析”。关闭前是否保存？</translation>
+    </message>
+    <message>
+        <source>The result could not be saved: %1</source>
+        <translation>无法保存结果：%1</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::WizardRun</name>

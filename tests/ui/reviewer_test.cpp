@@ -267,6 +267,15 @@ private slots:
         const FigureComparisonRow *equivalent = row("te_equivalent.x");
         QVERIFY(equivalent && equivalent->ratio);
         QVERIFY2(std::abs(*equivalent->ratio - std::sqrt(13.0 / 4.0)) < 1e-9, qPrintable(QString::number(*equivalent->ratio)));
+        // The row names both star counts, and the table shows it.
+        QCOMPARE(equivalent->label, std::string("TE 13 stars X → TE 4 stars X"));
+        const int shown = [&] {
+            for (int r = 0; r < panel.comparison().rowCount(); ++r)
+                if (panel.comparison().index(r, 0).data().toString().contains(QStringLiteral("TE 4 stars X")))
+                    return r;
+            return -1;
+        }();
+        QVERIFY(shown >= 0);
         const FigureComparisonRow *single = row("te_single.x");
         QVERIFY(single && single->difference_arcsec);
         QCOMPARE(*single->difference_arcsec, 0.0);

@@ -1,7 +1,8 @@
 // Each test wizard clicked through on a simulated bench with a virtual clock, to a saved
 // session whose figures equal those of `starbench run` with the same seed and parameters;
 // and the guards: a plan the dry run rejects cannot start, an invalid serial blocks Next,
-// an aborted run keeps a resumable session, closing during a run asks first.
+// an aborted run keeps a resumable session, closing during a run asks first, and so does
+// finishing with a result that is not saved.
 #include "wizard_test_support.h"
 
 #include "core/geometry/camera_model.h"
@@ -32,8 +33,8 @@ const Params kLsfe{{QStringLiteral("lsfe.positions"), QStringLiteral("120")},
 class WizardTest : public QObject {
     Q_OBJECT
 
-    // Start -> run to the end -> results -> Save result; `path` is the session's.
-    void runToSavedResult(ui::TestWizard &wizard, QString &path)
+    // Start -> run to the end -> results; `path` is the session's.
+    void runToResults(ui::TestWizard &wizard, QString &path)
     {
         QAbstractButton *start = button(wizard, QWizard::CommitButton);
         QVERIFY2(start->isEnabled(), qPrintable(wizard.workflow().planProblem()));
@@ -54,6 +55,14 @@ class WizardTest : public QObject {
         QVERIFY(child<QTableWidget>(wizard, QStringLiteral("figuresTable"))->rowCount() > 0);
         path = wizard.workflow().run().sessionPath();
         QVERIFY(child<QLabel>(wizard, QStringLiteral("sessionPathLabel"))->text().contains(path));
+    }
+
+    // Start -> run to the end -> results -> Save result; `path` is the session's.
+    void runToSavedResult(ui::TestWizard &wizard, QString &path)
+    {
+        runToResults(wizard, path);
+        if (QTest::currentTestFailed())
+            return;
         auto *save = child<QPushButton>(wizard, QStringLiteral("saveResultButton"));
         QVERIFY(save->isEnabled());
         QTest::mouseClick(save, Qt::LeftButton);
@@ -311,6 +320,35 @@ private slots:
         const auto session = makeSqliteSessionStorage()->open(path.toStdString(), SessionOpenMode::ReadOnly);
         QVERIFY(session->integrity().verified);
         QCOMPARE(session->committedStepIndices().size(), std::size_t{40});
+    }
+
+    // Finish with the result not saved asks: Cancel keeps the wizard open; Save stores the
+    // result and closes; in a second wizard, Discard closes and stores nothing.
+    void finishingWithAnUnsavedResultAsks()
+    {
+        Bench bench(21);
+        for (const QMessageBox::StandardButton answer : {QMessageBox::Save, QMessageBox::Discard}) {
+            std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::TeSingle, *bench.context));
+            toParameters(*wizard, QStringLiteral("SN-5"));
+            if (QTest::currentTestFailed())
+                return;
+            setParameters(*wizard, kTeSingle);
+            QString path;
+            runToResults(*wizard, path);
+            if (QTest::currentTestFailed())
+                return;
+            QAbstractButton *finish = button(*wizard, QWizard::FinishButton);
+            QVERIFY(finish->isVisible());
+            answerNextMessageBox(QMessageBox::Cancel);
+            QTest::mouseClick(finish, Qt::LeftButton);
+            QVERIFY(wizard->isVisible());
+            QVERIFY(!wizard->workflow().run().resultSaved());
+            answerNextMessageBox(answer);
+            QTest::mouseClick(finish, Qt::LeftButton);
+            QVERIFY(!wizard->isVisible());
+            const auto session = makeSqliteSessionStorage()->open(path.toStdString(), SessionOpenMode::ReadOnly);
+            QCOMPARE(session->analyses().size(), std::size_t(answer == QMessageBox::Save ? 1 : 0));
+        }
     }
 
     void closingDuringARunAsksFirst()

@@ -46,6 +46,10 @@ std::vector<FigureComparisonRow> compareFigures(const std::vector<ResultFigure> 
     }
     for (const ResultFigure &f : b) {
         FigureComparisonRow &row = rowOf(f);
+        // One quantity under another name on each side (an equivalent TE of 13 stars against
+        // one of 9 after a re-analysis): the row names both, not only the first.
+        if (row.label != f.label)
+            row.label += " → " + f.label;
         row.b_arcsec = f.value_arcsec;
         row.b_pass = passOf(b_checks, f.quantity);
     }

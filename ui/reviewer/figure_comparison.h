@@ -10,7 +10,8 @@
 namespace starbench::ui {
 
 // One quantity of two results side by side (a re-analysis and the original, or two
-// sessions): each value when that result has it, B - A and B / A when both do.
+// sessions): each value when that result has it, B - A and B / A when both do. The label
+// is A's, or "A's → B's" when the two name the quantity differently.
 struct FigureComparisonRow {
     std::string quantity;
     std::string label;

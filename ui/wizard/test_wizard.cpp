@@ -3,6 +3,7 @@
 #include "ui/wizard/run_pages.h"
 #include "ui/wizard/setup_pages.h"
 #include "ui/wizard/test_run_workflow.h"
+#include "ui/wizard/wizard_run.h"
 
 #include <QMessageBox>
 
@@ -50,8 +51,43 @@ void TestWizard::reject()
         if (answer != QMessageBox::Yes)
             return;
         run.abortAndWait();
+    } else if (!settleUnsavedResult()) {
+        return;
     }
     QWizard::reject();
+}
+
+void TestWizard::accept()
+{
+    if (!settleUnsavedResult())
+        return;
+    QWizard::accept();
+}
+
+bool TestWizard::settleUnsavedResult()
+{
+    WizardRun &run = workflow_->run();
+    if (!run.result() || run.resultSaved())
+        return true;
+    QMessageBox question(QMessageBox::Question, tr("Save the result?"),
+                         tr("The result is not saved in the session yet, so the session would be listed as not "
+                            "analysed. Save it before closing?"),
+                         QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+    question.setObjectName(QStringLiteral("unsavedResultQuestion"));
+    question.setDefaultButton(QMessageBox::Save);
+    const int answer = question.exec();
+    if (answer == QMessageBox::Discard)
+        return true;
+    if (answer != QMessageBox::Save)
+        return false;
+    try {
+        run.saveResult();
+    } catch (const std::exception &e) {
+        QMessageBox::warning(this, tr("Save the result?"),
+                             tr("The result could not be saved: %1").arg(QString::fromUtf8(e.what())));
+        return false;
+    }
+    return true;
 }
 
 TestWizard *makeTestWizard(Procedure procedure, WizardContext &context, QWidget *parent)

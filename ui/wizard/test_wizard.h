@@ -12,7 +12,8 @@ class TestRunWorkflow;
 // The guided test of one procedure: bench check, lab and identification, alignment,
 // parameters with the dry run, run, results. The logic is TestRunWorkflow's; the pages
 // show it. Closing it during a run asks first, then aborts the run safely and keeps the
-// session (resumable with `starbench run --resume`).
+// session (resumable with `starbench run --resume`); closing it, or Finish, with a result
+// that is not saved in the session asks whether to save it.
 class TestWizard : public QWizard {
     Q_OBJECT
 public:
@@ -24,6 +25,8 @@ public:
 
     // Cancel, Escape and the window's close button come here.
     void reject() override;
+    // Finish comes here.
+    void accept() override;
 
 signals:
     // While the run owns the sensor nothing else may capture (a simulated world's random
@@ -32,6 +35,10 @@ signals:
     void runFinished();
 
 private:
+    // A result not yet saved in the session: asks to save it (Save, Discard or Cancel).
+    // False when the wizard is to stay open.
+    bool settleUnsavedResult();
+
     TestRunWorkflow *workflow_;
 };
 

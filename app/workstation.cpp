@@ -1,19 +1,16 @@
 #include "app/workstation.h"
 
 #include "app/cli/bench_options.h"
-#include "app/cli/session_header.h"
 #include "app/composition_root.h"
 #include "app/profiles.h"
+#include "app/wizard_setup.h"
 #include "ui/i18n/workstation_translator.h"
 #include "ui/mainwindow/workstation_shell.h"
 #include "ui/settings/workstation_settings.h"
 #include "ui/wizard/wizard_context.h"
-#include "ui/wizard/wizard_settings.h"
 
 #include <QApplication>
-#include <QDir>
 #include <QIcon>
-#include <QStandardPaths>
 
 namespace starbench::app {
 namespace {
@@ -31,14 +28,6 @@ BenchChoice chooseBench(const Options &options, const ui::WorkstationValues &set
     return choice;
 }
 
-QString sessionsFolder(const ui::WorkstationValues &settings)
-{
-    if (!settings.sessions_folder.isEmpty())
-        return settings.sessions_folder;
-    const QString documents = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
-    return QDir(documents.isEmpty() ? QDir::homePath() : documents).filePath(QStringLiteral("StarBench sessions"));
-}
-
 } // namespace
 
 int runWorkstation(const Options &options, QTextStream &err)
@@ -54,26 +43,11 @@ int runWorkstation(const Options &options, QTextStream &err)
         return 2;
 
     ui::WizardContext wizards(*bench);
-    wizards.instrument = planInstrumentOf(*bench);
-    wizards.sessions_folder = sessionsFolder(values);
-    wizards.seed = choice.seed.value_or(1);
-    wizards.software_version = STARBENCH_VERSION;
-    ui::applyWorkstationValues(values, wizards);
     try {
-        wizards.bench_json = sessionBenchJson(choice, bench->description);
+        setUpWizardContext(choice, *bench, values, STARBENCH_VERSION, wizards);
     } catch (const std::exception &e) {
         err << "starbench: " << e.what() << "\n";
         return 2;
-    }
-    // The plain simulated bench runs a wizard's test on a fresh bench of its own on the
-    // virtual clock, as `starbench run` does: as fast as the computer allows, and the
-    // session equals the command line's with the same seed.
-    if (choice.configuration.empty() && choice.kind == "sim") {
-        wizards.open_run_bench = [choice] {
-            BenchChoice run_choice = choice;
-            run_choice.clock = BenchClock::Virtual;
-            return makeBench(run_choice);
-        };
     }
 
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/starbench.svg")));

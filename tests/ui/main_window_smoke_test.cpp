@@ -4,7 +4,9 @@
 // open the wizards (the live view resting meanwhile) and the reviewer; the layout is
 // kept in the settings.
 #include "app/cli/bench_options.h"
+#include "app/cli/session_header.h"
 #include "app/composition_root.h"
+#include "app/wizard_setup.h"
 #include "hal/api/bench.h"
 #include "ui/jog/jog_controller.h"
 #include "ui/liveview/live_acquisition.h"
@@ -207,6 +209,29 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(!window_->openWizardWindow(), 5000);
         QVERIFY(window_->openWizard(0));
         QCOMPARE(rig_->wizards->limits.at("te_single.x"), 2.5);
+    }
+
+    // The window's simulated bench runs on the real-time clock, a wizard's run on a fresh
+    // virtual-clock bench: the session header describes the bench the run used, exactly
+    // as `starbench run` describes it.
+    void aWizardRunOnTheSimulatedBenchIsDescribedOnTheVirtualClock()
+    {
+        app::BenchChoice choice;
+        choice.seed = 4;
+        choice.clock = app::BenchClock::RealTime;
+        hal::Bench bench = app::makeBench(choice);
+        QVERIFY(bench.description.find("real-time clock") != std::string::npos);
+        ui::WizardContext wizards(bench);
+        app::setUpWizardContext(choice, bench, {}, "test", wizards);
+        QVERIFY(wizards.open_run_bench);
+        const hal::Bench run_bench = wizards.open_run_bench();
+        QVERIFY2(run_bench.description.find("virtual clock") != std::string::npos, run_bench.description.c_str());
+        QVERIFY2(wizards.bench_json.find("virtual clock") != std::string::npos, wizards.bench_json.c_str());
+        QVERIFY2(wizards.bench_json.find("real-time clock") == std::string::npos, wizards.bench_json.c_str());
+        app::BenchChoice cli_choice = choice;
+        cli_choice.clock = app::BenchClock::Virtual;
+        QCOMPARE(wizards.bench_json, app::sessionBenchJson(cli_choice, run_bench.description));
+        QCOMPARE(wizards.seed, std::uint64_t(4));
     }
 
 private:

@@ -1,0 +1,42 @@
+#include "app/wizard_setup.h"
+
+#include "app/cli/session_header.h"
+#include "app/composition_root.h"
+#include "ui/settings/workstation_settings.h"
+#include "ui/wizard/wizard_context.h"
+#include "ui/wizard/wizard_settings.h"
+
+#include <QDir>
+#include <QStandardPaths>
+
+namespace starbench::app {
+
+QString sessionsFolder(const ui::WorkstationValues &settings)
+{
+    if (!settings.sessions_folder.isEmpty())
+        return settings.sessions_folder;
+    const QString documents = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+    return QDir(documents.isEmpty() ? QDir::homePath() : documents).filePath(QStringLiteral("StarBench sessions"));
+}
+
+void setUpWizardContext(const BenchChoice &choice, hal::Bench &bench, const ui::WorkstationValues &values,
+                        const std::string &software_version, ui::WizardContext &wizards)
+{
+    wizards.instrument = planInstrumentOf(bench);
+    wizards.sessions_folder = sessionsFolder(values);
+    wizards.seed = choice.seed.value_or(1);
+    wizards.software_version = software_version;
+    ui::applyWorkstationValues(values, wizards);
+    if (!choice.configuration.empty() || choice.kind != "sim") {
+        wizards.bench_json = sessionBenchJson(choice, bench.description);
+        return;
+    }
+    // The plain simulated bench: as fast as the computer allows, and the session equals
+    // the command line's with the same seed.
+    BenchChoice run_choice = choice;
+    run_choice.clock = BenchClock::Virtual;
+    wizards.bench_json = sessionBenchJson(run_choice, makeBench(run_choice).description);
+    wizards.open_run_bench = [run_choice] { return makeBench(run_choice); };
+}
+
+} // namespace starbench::app

@@ -1,0 +1,28 @@
+#pragma once
+
+#include "app/cli/bench_options.h"
+
+namespace starbench::hal {
+struct Bench;
+}
+namespace starbench::ui {
+struct WizardContext;
+struct WorkstationValues;
+}
+
+namespace starbench::app {
+
+// Where the workstation's sessions go: the settings' folder, else "StarBench sessions"
+// in the user's documents (or home) folder.
+QString sessionsFolder(const ui::WorkstationValues &settings);
+
+// The test wizards' context on the workstation's bench: the planner's instrument, the
+// bench description for the session header, the seed, the software version, and the
+// settings' limits and sessions folder. On the plain simulated bench each wizard's run
+// gets a fresh bench of its own on the virtual clock, as `starbench run` opens one, and
+// the header describes that bench (its clock included), not the window's real-time one.
+// Throws std::exception when the bench description cannot be built.
+void setUpWizardContext(const BenchChoice &choice, hal::Bench &bench, const ui::WorkstationValues &values,
+                        const std::string &software_version, ui::WizardContext &wizards);
+
+} // namespace starbench::app

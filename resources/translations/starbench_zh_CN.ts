@@ -748,10 +748,6 @@ not analysed: %1</source>
         <translation>停止</translation>
     </message>
     <message>
-        <source>EMERGENCY STOP</source>
-        <translation>急停</translation>
-    </message>
-    <message>
         <source>clear turntable fault</source>
         <translation>清除转台故障</translation>
     </message>
@@ -774,6 +770,10 @@ not analysed: %1</source>
     <message>
         <source>at soft limit: %1</source>
         <translation>到达软限位：%1</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP: the table is halted and latched until a person clears the fault</source>
+        <translation>紧急停止：转台已停止并锁定，须由人工清除故障</translation>
     </message>
 </context>
 <context>

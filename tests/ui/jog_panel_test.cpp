@@ -131,9 +131,18 @@ private slots:
         auto *state = rig_->panel->findChild<QLabel *>(QStringLiteral("jogState"));
         QTRY_VERIFY(state->text().contains(QStringLiteral("FAULT")));
         QVERIFY(state->styleSheet().contains(QStringLiteral("#c62828")));
-        // Latched until cleared: a jog is refused, then works after "Clear fault".
+        // The stop is logged as an error, not as news.
+        bool logged = false;
+        for (const ui::EventLog::Entry &e : rig_->log->entries())
+            logged = logged || (e.text.startsWith(QStringLiteral("EMERGENCY STOP")) && e.level == ui::EventLog::Level::Error);
+        QVERIFY(logged);
+        // Latched until cleared: a jog is refused (and says so), then works after "Clear
+        // fault", and the refusal no longer shows.
+        auto *message = rig_->panel->findChild<QLabel *>(QStringLiteral("jogMessage"));
         QVERIFY(!rig_->jog->jog(hal::TurntableAxis::Rotation, +1));
+        QVERIFY2(message->text().contains(QStringLiteral("refused")), qPrintable(message->text()));
         click("jogClearFault");
+        QVERIFY2(message->text().isEmpty(), qPrintable(message->text()));
         QVERIFY(rig_->jog->jog(hal::TurntableAxis::Rotation, +1));
     }
 

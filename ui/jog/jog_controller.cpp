@@ -66,23 +66,25 @@ void JogController::setStepIndex(int index)
         step_index_ = index;
 }
 
-bool JogController::refuse(const QString &what, const QString &why)
+bool JogController::refuse(const QString &what, const QString &why, EventLog::Level level)
 {
     const QString reason = tr("%1 refused: %2").arg(what, why);
-    log_.warning(reason);
+    log_.append({QDateTime::currentDateTime(), level, reason});
     emit commandRefused(reason);
     return false;
 }
 
-bool JogController::guarded(const QString &what, const std::function<void()> &command)
+bool JogController::guarded(const QString &what, const std::function<void()> &command, EventLog::Level level)
 {
     try {
         command();
-        log_.info(what);
+        log_.append({QDateTime::currentDateTime(), level, what});
+        emit commandAccepted(what);
         poll();
         return true;
     } catch (const hal::DeviceFault &fault) {
-        return refuse(what, QString::fromUtf8(fault.what()));
+        return refuse(what, QString::fromUtf8(fault.what()),
+                      level == EventLog::Level::Error ? EventLog::Level::Error : EventLog::Level::Warning);
     }
 }
 
@@ -175,7 +177,8 @@ void JogController::stop()
 
 void JogController::emergencyStop()
 {
-    guarded(tr("EMERGENCY STOP"), [&] { turntable_.emergencyStop(); });
+    guarded(tr("EMERGENCY STOP: the table is halted and latched until a person clears the fault"),
+            [&] { turntable_.emergencyStop(); }, EventLog::Level::Error);
 }
 
 void JogController::clearFault()

@@ -3,6 +3,7 @@
 #include "core/plan/plan_geometry.h"
 #include "hal/api/star_sensor.h"
 #include "hal/api/turntable.h"
+#include "ui/log/event_log.h"
 
 #include <QObject>
 #include <QPointF>
@@ -12,8 +13,6 @@
 #include <optional>
 
 namespace starbench::ui {
-
-class EventLog;
 
 // A jog step the operator can pick.
 struct JogStep {
@@ -68,12 +67,16 @@ public:
 signals:
     void statusChanged(const hal::TurntableStatus &status);
     void commandRefused(const QString &reason);
+    // A command the table took: an earlier refusal no longer stands.
+    void commandAccepted(const QString &what);
     void chosenPixelChanged(QPointF detector_px);
 
 private:
     void poll();
-    bool guarded(const QString &what, const std::function<void()> &command);
-    bool refuse(const QString &what, const QString &why);
+    // Sends `command`, logging it at `level` (an emergency stop is an error, not news).
+    bool guarded(const QString &what, const std::function<void()> &command,
+                 EventLog::Level level = EventLog::Level::Info);
+    bool refuse(const QString &what, const QString &why, EventLog::Level level = EventLog::Level::Warning);
 
     hal::Turntable &turntable_;
     EventLog &log_;

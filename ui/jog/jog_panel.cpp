@@ -85,6 +85,7 @@ JogPanel::JogPanel(JogController &controller, QWidget *parent) : QWidget(parent)
 
     connect(&controller, &JogController::statusChanged, this, &JogPanel::showStatus);
     connect(&controller, &JogController::commandRefused, message_, &QLabel::setText);
+    connect(&controller, &JogController::commandAccepted, message_, &QLabel::clear);
     showStatus(controller.status());
 }
 

@@ -1061,6 +1061,22 @@ SNR     %6
         <source>settings saved: the specification limits and the sessions folder apply from the next test opened; the bench and profile when StarBench next starts</source>
         <translation>设置已保存：技术指标限值和会话文件夹从下一次打开的测试起生效；测试台和配置文件在 StarBench 下次启动时生效</translation>
     </message>
+    <message>
+        <source>a test is already open (%1): finish or close it before starting another</source>
+        <translation>已有测试打开（%1）：请先完成或关闭它，再开始新的测试</translation>
+    </message>
+    <message>
+        <source>the bench is held by the open test (%1): its table is driven by the test until it is closed; Stop and EMERGENCY STOP still act</source>
+        <translation>测试台被已打开的测试（%1）占用：在其关闭前转台由该测试控制；停止和紧急停止仍然有效</translation>
+    </message>
+    <message>
+        <source>live view resting: the open test (%1) uses the sensor</source>
+        <translation>实时视图暂停：已打开的测试（%1）正在使用敏感器</translation>
+    </message>
+    <message>
+        <source>A test is open (%1): finish or close it first</source>
+        <translation>已有测试打开（%1）：请先完成或关闭它</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::ParametersPage</name>

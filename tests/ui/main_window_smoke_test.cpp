@@ -7,6 +7,7 @@
 #include "app/cli/session_header.h"
 #include "app/composition_root.h"
 #include "app/wizard_setup.h"
+#include "core/plan/plan.h"
 #include "hal/api/bench.h"
 #include "ui/jog/jog_controller.h"
 #include "ui/liveview/live_acquisition.h"
@@ -174,6 +175,39 @@ private slots:
         QTRY_VERIFY(state->text().contains(QStringLiteral("FAULT")));
         QVERIFY(!window_->jogController().jog(hal::TurntableAxis::Rotation, +1));
         QTest::mouseClick(window_->findChild<QPushButton *>(QStringLiteral("jogClearFault")), Qt::LeftButton);
+        QVERIFY(window_->jogController().jog(hal::TurntableAxis::Rotation, +1));
+    }
+
+    // One device, one controller: an open test holds the bench. The window's table controls
+    // refuse and say why (Stop and EMERGENCY STOP still act), the live view says it rests,
+    // and the Test menu says why it offers nothing; all of it ends with the test.
+    void anOpenTestHoldsTheBenchFromTheWindow()
+    {
+        ui::TestWizard *wizard = window_->openWizard(int(Procedure::TeSingle));
+        QVERIFY(wizard);
+        auto *hsfe = window_->findChild<QAction *>(QStringLiteral("actionTest_hsfe"));
+        QVERIFY(!hsfe->isEnabled());
+        QVERIFY2(hsfe->toolTip().contains(QStringLiteral("A test is open")), qPrintable(hsfe->toolTip()));
+        QVERIFY2(window_->liveView().readoutText().contains(QStringLiteral("resting")),
+                 qPrintable(window_->liveView().readoutText()));
+        auto *message = window_->findChild<QLabel *>(QStringLiteral("jogMessage"));
+        QVERIFY2(message->text().contains(QStringLiteral("held by the open test")), qPrintable(message->text()));
+        QVERIFY(!window_->jogController().jog(hal::TurntableAxis::Rotation, +1));
+        QVERIFY(!window_->jogController().moveTo({1.0, 0.0}));
+        QVERIFY(!rig_->bench.turntable->status().moving);
+        QVERIFY(!window_->findChild<QPushButton *>(QStringLiteral("jogClearFault"))->isEnabled());
+        auto *estop = window_->findChild<QPushButton *>(QStringLiteral("jogEmergencyStop"));
+        QVERIFY(estop->isEnabled());
+        QTest::mouseClick(estop, Qt::LeftButton);
+        QVERIFY(rig_->bench.turntable->status().faulted);  // the stop acts while held
+        window_->jogController().clearFault();             // the clear does not
+        QVERIFY(rig_->bench.turntable->status().faulted);
+
+        wizard->reject();
+        QTRY_VERIFY_WITH_TIMEOUT(!window_->openWizardWindow(), 5000);
+        QVERIFY(hsfe->isEnabled());
+        window_->jogController().clearFault();
+        QVERIFY(!rig_->bench.turntable->status().faulted);
         QVERIFY(window_->jogController().jog(hal::TurntableAxis::Rotation, +1));
     }
 

@@ -88,9 +88,19 @@ bool JogController::guarded(const QString &what, const std::function<void()> &co
     }
 }
 
+void JogController::setHeldBy(const QString &reason)
+{
+    if (reason == held_by_)
+        return;
+    held_by_ = reason;
+    emit heldChanged(held_by_);
+}
+
 bool JogController::jog(hal::TurntableAxis axis, int direction)
 {
     const double delta_deg = (direction >= 0 ? 1.0 : -1.0) * stepDeg();
+    if (isHeld())
+        return refuse(tr("jog %1 by %2°").arg(axisName(axis)).arg(delta_deg, 0, 'f', 5), held_by_);
     return guarded(tr("jog %1 by %2°").arg(axisName(axis)).arg(delta_deg, 0, 'f', 5),
                    [&] { turntable_.jog(axis, delta_deg); });
 }
@@ -98,6 +108,8 @@ bool JogController::jog(hal::TurntableAxis axis, int direction)
 bool JogController::moveTo(const hal::TurntablePosition &target)
 {
     const QString what = tr("move to rotation %1°, tilt %2°").arg(target.rotation_deg, 0, 'f', 5).arg(target.tilt_deg, 0, 'f', 5);
+    if (isHeld())
+        return refuse(what, held_by_);
     if (!std::isfinite(target.rotation_deg) || !std::isfinite(target.tilt_deg))
         return refuse(what, tr("the target is not a number"));
     if (!limits_.contains(target))
@@ -131,6 +143,8 @@ std::optional<hal::TurntablePosition> JogController::targetForPixel(const QPoint
 bool JogController::starOnPixel(const QPointF &detector_px)
 {
     const QString what = tr("star on pixel (%1, %2)").arg(detector_px.x(), 0, 'f', 2).arg(detector_px.y(), 0, 'f', 2);
+    if (isHeld())
+        return refuse(what, held_by_);
     QString why;
     const auto target = targetForPixel(detector_px, &why);
     if (!target)
@@ -183,6 +197,10 @@ void JogController::emergencyStop()
 
 void JogController::clearFault()
 {
+    if (isHeld()) {
+        refuse(tr("clear turntable fault"), held_by_);
+        return;
+    }
     guarded(tr("clear turntable fault"), [&] { turntable_.clearFault(); });
 }
 

@@ -58,6 +58,12 @@ public:
     void emergencyStop();
     void clearFault();
 
+    // While a test holds the bench, the table has one controller, the test: every motion
+    // command and the fault clear are refused here with `reason`; Stop and EMERGENCY STOP
+    // always go through. An empty reason releases it.
+    void setHeldBy(const QString &reason);
+    bool isHeld() const { return !held_by_.isEmpty(); }
+
     const hal::TurntableStatus &status() const { return status_; }
     hal::TurntableLimits limits() const { return limits_; }
     // What the limit indicator says: empty when no limit is reached; otherwise which
@@ -69,6 +75,7 @@ signals:
     void commandRefused(const QString &reason);
     // A command the table took: an earlier refusal no longer stands.
     void commandAccepted(const QString &what);
+    void heldChanged(const QString &reason);
     void chosenPixelChanged(QPointF detector_px);
 
 private:
@@ -80,6 +87,7 @@ private:
 
     hal::Turntable &turntable_;
     EventLog &log_;
+    QString held_by_;
     std::optional<PlanGeometry> geometry_;
     QString geometry_error_;
     int width_px_ = 0;

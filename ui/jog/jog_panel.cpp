@@ -67,7 +67,8 @@ JogPanel::JogPanel(JogController &controller, QWidget *parent) : QWidget(parent)
     layout->addWidget(limit_);
     layout->addWidget(message_);
     layout->addStretch(1);
-    layout->addWidget(makeStopBox());  // at the bottom of the dock, never scrolled away by the rest
+    stop_box_ = makeStopBox();
+    layout->addWidget(stop_box_);  // at the bottom of the dock, never scrolled away by the rest
 
     const struct {
         QKeySequence keys;
@@ -86,6 +87,7 @@ JogPanel::JogPanel(JogController &controller, QWidget *parent) : QWidget(parent)
     connect(&controller, &JogController::statusChanged, this, &JogPanel::showStatus);
     connect(&controller, &JogController::commandRefused, message_, &QLabel::setText);
     connect(&controller, &JogController::commandAccepted, message_, &QLabel::clear);
+    connect(&controller, &JogController::heldChanged, this, &JogPanel::showHeld);
     showStatus(controller.status());
 }
 
@@ -213,6 +215,7 @@ QWidget *JogPanel::makeStopBox()
     auto *clear = new QPushButton(tr("Clear fault"), box);
     clear->setObjectName(QStringLiteral("jogClearFault"));
     connect(clear, &QPushButton::clicked, &controller_, &JogController::clearFault);
+    clear_fault_ = clear;
     auto *estop = new QPushButton(tr("EMERGENCY STOP"), box);
     estop->setObjectName(QStringLiteral("jogEmergencyStop"));
     estop->setStyleSheet(QStringLiteral("QPushButton { background: #c62828; color: white; font-weight: bold; padding: 8px; }"));
@@ -223,6 +226,16 @@ QWidget *JogPanel::makeStopBox()
     layout->addLayout(stops);
     layout->addWidget(estop);
     return box;
+}
+
+void JogPanel::showHeld(const QString &reason)
+{
+    const bool held = !reason.isEmpty();
+    for (QWidget *w : findChildren<QWidget *>(QString(), Qt::FindDirectChildrenOnly))
+        if (w != stop_box_ && w != state_ && w != limit_ && w != message_)
+            w->setEnabled(!held);
+    clear_fault_->setEnabled(!held);
+    message_->setText(reason);
 }
 
 bool JogPanel::eventFilter(QObject *watched, QEvent *event)

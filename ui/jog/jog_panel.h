@@ -45,6 +45,8 @@ private:
     QWidget *makeStopBox();
     void showStatus(const hal::TurntableStatus &status);
     void showTarget(hal::TurntableAxis axis, AxisWidgets &widgets, double target_deg);
+    // Held by a test: everything but Stop and EMERGENCY STOP greyed, and the reason shown.
+    void showHeld(const QString &reason);
 
     JogController &controller_;
     AxisWidgets rotation_;
@@ -53,6 +55,8 @@ private:
     QLabel *limit_ = nullptr;
     QLabel *message_ = nullptr;
     QLabel *chosen_ = nullptr;
+    QWidget *stop_box_ = nullptr;
+    QWidget *clear_fault_ = nullptr;
 };
 
 } // namespace starbench::ui

@@ -99,6 +99,16 @@ QPointF LiveViewWidget::previewPointOf(const LiveFrame &frame, double x_px, doub
     return {(x_px - frame.detector.x - (f - 1) / 2) / f, (y_px - frame.detector.y - (f - 1) / 2) / f};
 }
 
+void LiveViewWidget::showResting(const QString &why)
+{
+    readout_->setText(why);
+}
+
+QString LiveViewWidget::readoutText() const
+{
+    return readout_->text();
+}
+
 void LiveViewWidget::showFrame(const LiveFrame &frame)
 {
     ++frames_shown_;

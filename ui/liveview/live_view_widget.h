@@ -27,6 +27,9 @@ public:
     // Distinct frames whose preview has been painted (a frame replaced before it was
     // painted does not count).
     std::uint64_t framesPainted() const;
+    // Says why no frames come (a test has the sensor); the next frame replaces it.
+    void showResting(const QString &why);
+    QString readoutText() const;
     Stretch stretch() const;
     void setStretch(Stretch stretch);
 

@@ -113,7 +113,9 @@ void MainWindow::buildMenus()
         QAction *action = test->addAction(procedureTitle(p) + QStringLiteral("…"), this,
                                           [this, p] { openWizard(static_cast<int>(p)); });
         action->setObjectName(QStringLiteral("actionTest_%1").arg(QString::fromStdString(procedureName(p))));
+        test_actions_ << action;
     }
+    test->setToolTipsVisible(true);
 
     auto *view = menuBar()->addMenu(tr("&View"));
     for (QDockWidget *dock : findChildren<QDockWidget *>())
@@ -123,6 +125,7 @@ void MainWindow::buildMenus()
 TestWizard *MainWindow::openWizard(int procedure)
 {
     if (wizard_) {
+        log_->info(tr("a test is already open (%1): finish or close it before starting another").arg(wizard_->windowTitle()));
         wizard_->raise();
         wizard_->activateWindow();
         return wizard_;
@@ -132,9 +135,35 @@ TestWizard *MainWindow::openWizard(int procedure)
     wizard_ = makeTestWizard(static_cast<Procedure>(procedure), wizards_, this);
     wizard_->setAttribute(Qt::WA_DeleteOnClose);
     connect(wizard_, &QObject::destroyed, acquisition_, [this] { acquisition_->start(); });
+    connect(wizard_, &QObject::destroyed, this, [this] { releaseBench(); });
+    holdBenchFor(procedureTitle(static_cast<Procedure>(procedure)));
     log_->info(tr("wizard opened: %1").arg(procedureTitle(static_cast<Procedure>(procedure))));
     wizard_->show();
     return wizard_;
+}
+
+void MainWindow::holdBenchFor(const QString &test_title)
+{
+    jog_->setHeldBy(tr("the bench is held by the open test (%1): its table is driven by the test until it is "
+                       "closed; Stop and EMERGENCY STOP still act")
+                        .arg(test_title));
+    live_view_->showResting(tr("live view resting: the open test (%1) uses the sensor").arg(test_title));
+    const QString why = tr("A test is open (%1): finish or close it first").arg(test_title);
+    for (QAction *action : test_actions_) {
+        action->setEnabled(false);
+        action->setToolTip(why);
+        action->setStatusTip(why);
+    }
+}
+
+void MainWindow::releaseBench()
+{
+    jog_->setHeldBy({});
+    for (QAction *action : test_actions_) {
+        action->setEnabled(true);
+        action->setToolTip(action->text());
+        action->setStatusTip({});
+    }
 }
 
 TestWizard *MainWindow::openWizardWindow() const

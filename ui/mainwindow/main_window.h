@@ -4,6 +4,8 @@
 #include <QPointer>
 #include <QStringList>
 
+class QAction;
+
 namespace starbench::hal {
 struct Bench;
 }
@@ -60,6 +62,11 @@ protected:
 private:
     QDockWidget *addDock(const QString &title, const QString &name, QWidget *content, Qt::DockWidgetArea area);
     void buildMenus();
+    // One device, one controller: while a test is open it holds the bench; the window's
+    // table controls refuse (Stop and EMERGENCY STOP excepted), its live view rests and
+    // says so, and the Test menu says why it offers nothing.
+    void holdBenchFor(const QString &test_title);
+    void releaseBench();
     void chooseSessionToOpen();
 
     hal::Bench &bench_;
@@ -73,6 +80,7 @@ private:
     PlannerPanel *planner_;
     CentroidPlot *centroid_plot_;
     QPointer<TestWizard> wizard_;
+    QList<QAction *> test_actions_;
     QPointer<ReviewerWindow> reviewer_;
 };
 

@@ -1,7 +1,8 @@
 // The jog panel's dials and knobs on a simulated bench with the virtual clock, built as the
 // application builds it: each axis's dial shows the turntable's position after a jog, and
 // a target set with the knob drives through the JogController: beyond the soft limits it
-// is refused with the controller's message and nothing moves; within them the table goes there.
+// is refused with the controller's message and nothing moves; within them the table goes there;
+// a target nobody edited follows the readback, so a go-to leaves that axis where it is.
 #include "app/composition_root.h"
 #include "hal/api/bench.h"
 #include "ui/jog/jog_controller.h"
@@ -111,6 +112,24 @@ private slots:
         QVERIFY(std::abs(dial("jogDialTilt")->value() - rig_->jog->status().position.tilt_deg) <
                 kDialResolutionDeg);
         QVERIFY(std::abs(dial("jogDialTilt")->value() + 1.25) < kReadbackTolDeg);
+    }
+
+    // The target fields follow the readback until edited: "Go to targets" after a tilt jog
+    // and a new rotation target leaves the tilt where the jog put it, not at a stale 0.
+    void goToTargetsLeavesAnUntouchedAxisWhereItIs()
+    {
+        rig_->panel->findChild<QComboBox *>(QStringLiteral("jogStep"))->setCurrentIndex(3); // 1 deg
+        click("jogPlusTilt");
+        QVERIFY(settle());
+        waitForPoll();
+        auto *tilt_target = rig_->panel->findChild<QwtCounter *>(QStringLiteral("jogTargetTilt"));
+        QVERIFY(std::abs(tilt_target->value() - rig_->jog->status().position.tilt_deg) < kDialResolutionDeg);
+        rig_->panel->findChild<QwtCounter *>(QStringLiteral("jogTargetRotation"))->setValue(2.0);
+        click("jogGoTo");
+        QVERIFY(settle());
+        const hal::TurntablePosition p = rig_->bench.turntable->status().position;
+        QVERIFY2(std::abs(p.rotation_deg - 2.0) < kReadbackTolDeg, qPrintable(QString::number(p.rotation_deg)));
+        QVERIFY2(std::abs(p.tilt_deg - 1.0) < kReadbackTolDeg, qPrintable(QString::number(p.tilt_deg)));
     }
 
 private:

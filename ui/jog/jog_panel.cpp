@@ -50,7 +50,8 @@ JogPanel::JogPanel(JogController &controller, QWidget *parent) : QWidget(parent)
     auto *go = new QPushButton(tr("Go to targets"), this);
     go->setObjectName(QStringLiteral("jogGoTo"));
     connect(go, &QPushButton::clicked, this, [this] {
-        controller_.moveTo({rotation_.target->value(), tilt_.target->value()});
+        if (controller_.moveTo({rotation_.target->value(), tilt_.target->value()}))
+            rotation_.target_edited = tilt_.target_edited = false;
     });
     layout->addWidget(go);
     layout->addWidget(makeStarBox());
@@ -160,11 +161,13 @@ QWidget *JogPanel::makeAxisBox(hal::TurntableAxis axis, const QString &title, do
     connect(widgets.knob, &QwtKnob::valueChanged, this, [this, axis, &widgets](double deg) {
         const QSignalBlocker blocker(widgets.target);
         widgets.target->setValue(deg);
+        widgets.target_edited = true;
         showTarget(axis, widgets, widgets.target->value());
     });
     connect(widgets.target, &QwtCounter::valueChanged, this, [this, axis, &widgets](double deg) {
         const QSignalBlocker blocker(widgets.knob);
         widgets.knob->setValue(deg);
+        widgets.target_edited = true;
         showTarget(axis, widgets, deg);
     });
     return box;
@@ -179,6 +182,17 @@ void JogPanel::showTarget(hal::TurntableAxis axis, AxisWidgets &widgets, double 
     const double hi = rotation ? lim.rotation_max_deg : lim.tilt_max_deg;
     const bool outside = target_deg < lo || target_deg > hi;
     widgets.target->setStyleSheet(outside ? QStringLiteral("QLineEdit { color: #c62828; }") : QString());
+}
+
+void JogPanel::followPosition(hal::TurntableAxis axis, AxisWidgets &widgets, double position_deg)
+{
+    if (widgets.target_edited || widgets.target->value() == position_deg)
+        return;
+    const QSignalBlocker target_blocker(widgets.target);
+    const QSignalBlocker knob_blocker(widgets.knob);
+    widgets.target->setValue(position_deg);
+    widgets.knob->setValue(position_deg);
+    showTarget(axis, widgets, position_deg);
 }
 
 QWidget *JogPanel::makeStarBox()
@@ -253,6 +267,8 @@ void JogPanel::showStatus(const hal::TurntableStatus &status)
     tilt_.position->setText(formatTableAngle(status.position.tilt_deg));
     rotation_.dial->setValue(status.position.rotation_deg);
     tilt_.dial->setValue(status.position.tilt_deg);
+    followPosition(hal::TurntableAxis::Rotation, rotation_, status.position.rotation_deg);
+    followPosition(hal::TurntableAxis::Tilt, tilt_, status.position.tilt_deg);
     const QString state = status.faulted ? tr("FAULT: %1").arg(QString::fromStdString(status.fault_text))
                                          : (status.moving ? tr("moving") : tr("in position"));
     if (state != state_->text()) {

@@ -38,6 +38,9 @@ private:
         QwtDial *dial = nullptr;
         QwtKnob *knob = nullptr;
         long long wheel_notches = 0;  // notches already turned into jogs
+        // Typed or turned since the last go-to: until then the target follows the readback,
+        // so "Go to targets" never drives an axis nobody touched back to a stale value.
+        bool target_edited = false;
     };
     QWidget *makeAxisBox(hal::TurntableAxis axis, const QString &title, double min_deg, double max_deg,
                          AxisWidgets &widgets);
@@ -45,6 +48,7 @@ private:
     QWidget *makeStopBox();
     void showStatus(const hal::TurntableStatus &status);
     void showTarget(hal::TurntableAxis axis, AxisWidgets &widgets, double target_deg);
+    void followPosition(hal::TurntableAxis axis, AxisWidgets &widgets, double position_deg);
     // Held by a test: everything but Stop and EMERGENCY STOP greyed, and the reason shown.
     void showHeld(const QString &reason);
 

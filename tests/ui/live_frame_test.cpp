@@ -4,9 +4,13 @@
 #include "ui/liveview/display_stretch.h"
 #include "ui/liveview/frame_preview.h"
 #include "ui/liveview/live_view_widget.h"
+#include "ui/liveview/profile_plot.h"
 
+#include <QImage>
 #include <QLabel>
 #include <QtTest>
+#include <qwt_plot_canvas.h>
+#include <qwt_scale_map.h>
 #include <stdexcept>
 
 using namespace starbench;
@@ -211,6 +215,50 @@ private slots:
         QCOMPARE(saturation->text(), QStringLiteral("not saturated"));
         QVERIFY(!saturation->styleSheet().contains(QStringLiteral("#c62828")));
         QCOMPARE(view.framesShown(), std::uint64_t(2));
+    }
+
+    // Pixel centres at integers: a lone bright pixel at column 1023 is drawn, on the plot,
+    // over 1022.5..1023.5 (found by rendering the plot, not by reading its samples).
+    void theProfileStepSitsOnItsPixel()
+    {
+        ui::ProfilePlot plot(QStringLiteral("X profile"), QColor(200, 60, 40));
+        plot.resize(480, 220);
+        plot.setAxisScale(QwtAxis::XBottom, 1019.0, 1027.0);
+        plot.showProfile(1020, {0, 0, 0, 100, 0, 0, 0}, std::nullopt);
+        plot.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&plot));
+        plot.replot();
+        const QImage image = plot.canvas()->grab().toImage();
+        const auto isCurve = [&image](int x, int y) {
+            const QColor c = image.pixelColor(x, y);
+            return c.red() > 150 && c.green() < 120 && c.blue() < 110;
+        };
+        int top = -1;
+        for (int y = 0; y < image.height() && top < 0; ++y)
+            for (int x = 0; x < image.width(); ++x)
+                if (isCurve(x, y)) {
+                    top = y;
+                    break;
+                }
+        QVERIFY(top >= 0);
+        int left = image.width();
+        int right = -1;
+        for (int dy = 0; dy < 2; ++dy)  // the 1.5 px pen: the plateau's two rows
+            for (int x = 0; x < image.width(); ++x)
+                if (isCurve(x, top + dy)) {
+                    left = std::min(left, x);
+                    right = std::max(right, x);
+                }
+        const QwtScaleMap map = plot.canvasMap(QwtAxis::XBottom);
+        const double expected_left = map.transform(1022.5);
+        const double expected_right = map.transform(1023.5);
+        QVERIFY2(std::abs(left - expected_left) <= 2.0 && std::abs(right - expected_right) <= 2.0,
+                 qPrintable(QStringLiteral("plateau %1..%2 px, expected %3..%4 px (one pixel of the scale is %5 px)")
+                                .arg(left)
+                                .arg(right)
+                                .arg(expected_left, 0, 'f', 1)
+                                .arg(expected_right, 0, 'f', 1)
+                                .arg(expected_right - expected_left, 0, 'f', 1)));
     }
 
     void badOptionsAndFramesAreRefusedByName()

@@ -21,7 +21,9 @@ ProfilePlot::ProfilePlot(const QString &title, const QColor &colour, QWidget *pa
     setCanvasBackground(QColor(250, 250, 250));
     curve_ = new QwtPlotCurve(title);
     curve_->setPen(colour, 1.5);
-    curve_->setStyle(QwtPlotCurve::Steps);
+    // The steps are drawn as explicit corners (Lines): Qwt's Steps style puts each value
+    // over the interval before its x on a default (vertical) curve, a pixel off.
+    curve_->setStyle(QwtPlotCurve::Lines);
     curve_->attach(this);
     centroid_ = new QwtPlotMarker;
     centroid_->setLineStyle(QwtPlotMarker::VLine);
@@ -33,18 +35,16 @@ ProfilePlot::ProfilePlot(const QString &title, const QColor &colour, QWidget *pa
 
 void ProfilePlot::showProfile(int first_px, const std::vector<double> &values_adu, std::optional<double> centroid_px)
 {
-    // Steps start at a pixel's left edge, so each step is centred on its pixel.
+    // Pixel centres at integers: pixel first_px + i is the flat top from its left edge
+    // (- 0.5) to its right edge (+ 0.5), joined to its neighbours by vertical edges.
     QVector<double> x;
     QVector<double> y;
-    x.reserve(static_cast<qsizetype>(values_adu.size()) + 1);
-    y.reserve(static_cast<qsizetype>(values_adu.size()) + 1);
+    x.reserve(2 * static_cast<qsizetype>(values_adu.size()));
+    y.reserve(2 * static_cast<qsizetype>(values_adu.size()));
     for (std::size_t i = 0; i < values_adu.size(); ++i) {
-        x.push_back(first_px + static_cast<double>(i) - 0.5);
-        y.push_back(values_adu[i]);
-    }
-    if (!values_adu.empty()) {
-        x.push_back(first_px + static_cast<double>(values_adu.size()) - 0.5);
-        y.push_back(values_adu.back());
+        const double centre_px = first_px + static_cast<double>(i);
+        x << centre_px - 0.5 << centre_px + 0.5;
+        y << values_adu[i] << values_adu[i];
     }
     curve_->setSamples(x, y);
     if (centroid_px) {

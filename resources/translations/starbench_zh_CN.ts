@@ -2083,6 +2083,22 @@ Make the bench safe and clear the cause (Clear turntable fault for an emergency 
         <source>The result could not be saved: %1</source>
         <translation>无法保存结果：%1</translation>
     </message>
+    <message>
+        <source>%1: run started, session %2</source>
+        <translation>%1：运行开始，会话 %2</translation>
+    </message>
+    <message>
+        <source>%1: run ended: %2</source>
+        <translation>%1：运行结束：%2</translation>
+    </message>
+    <message>
+        <source>%1: result saved in %2</source>
+        <translation>%1：结果已保存到 %2</translation>
+    </message>
+    <message>
+        <source>%1: report written: %2</source>
+        <translation>%1：报告已写入：%2</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::WizardRun</name>

@@ -82,6 +82,10 @@ private slots:
         QVERIFY(window.isVisible());
         QVERIFY(logContains(window, QStringLiteral("collimator lamp replaced")));
         QVERIFY(logContains(window, QStringLiteral("zh_CN")));
+        // One log across the windows, in time order: nothing of the new window before the old's.
+        const auto &entries = window.eventLog().entries();
+        for (qsizetype i = 1; i < entries.size(); ++i)
+            QVERIFY2(entries[i - 1].time <= entries[i].time, qPrintable(entries[i].text));
         QCOMPARE(window.plannerPanel().parameters()->te_single.positions, 137);
 
         QVERIFY(shell_->switchLanguage(QStringLiteral("en")));

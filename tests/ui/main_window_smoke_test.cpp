@@ -203,6 +203,12 @@ private slots:
         window_->jogController().clearFault();             // the clear does not
         QVERIFY(rig_->bench.turntable->status().faulted);
 
+        // What the test tells the log (its run's start and end, the save, the report) lands
+        // in the window's log.
+        emit wizard->logEntry(ui::EventLog::Level::Warning, QStringLiteral("te-single: run ended: aborted"));
+        QCOMPARE(window_->eventLog().entries().back().text, QStringLiteral("te-single: run ended: aborted"));
+        QCOMPARE(window_->eventLog().entries().back().level, ui::EventLog::Level::Warning);
+
         wizard->reject();
         QTRY_VERIFY_WITH_TIMEOUT(!window_->openWizardWindow(), 5000);
         QVERIFY(hsfe->isEnabled());

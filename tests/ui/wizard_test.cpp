@@ -203,12 +203,25 @@ private slots:
         QTest::mouseClick(next, Qt::LeftButton);
         QCOMPARE(wizard->currentId(), int(ui::TestWizard::ParametersPageId));
         setParameters(*wizard, kTeSingle);
+        QSignalSpy logged(wizard.get(), &ui::TestWizard::logEntry);
         QString session;
         runToSavedResult(*wizard, session);
         if (QTest::currentTestFailed())
             return;
         const QString report = bench.dir.filePath(QStringLiteral("report.html"));
         wizard->workflow().run().writeReport(report, {});
+        // What the window's log is told: start, end, save and report, in that order.
+        QStringList milestones;
+        for (const QList<QVariant> &entry : logged)
+            milestones << entry.at(1).toString();
+        QCOMPARE(milestones.size(), 4);
+        QVERIFY2(milestones[0].contains(QStringLiteral("run started, session ")) && milestones[0].contains(session),
+                 qPrintable(milestones[0]));
+        QVERIFY2(milestones[1].contains(QStringLiteral("run ended: ")), qPrintable(milestones[1]));
+        QCOMPARE(logged.at(1).at(0).value<ui::EventLog::Level>(), ui::EventLog::Level::Info);
+        QVERIFY2(milestones[2].contains(QStringLiteral("result saved in ")), qPrintable(milestones[2]));
+        QVERIFY2(milestones[3].contains(QStringLiteral("report written: ")) && milestones[3].contains(report),
+                 qPrintable(milestones[3]));
         QFile html(report);
         QVERIFY(html.open(QIODevice::ReadOnly));
         const QString text = QString::fromUtf8(html.readAll());

@@ -13,6 +13,7 @@ class EventLog : public QObject {
     Q_OBJECT
 public:
     enum class Level { Info, Warning, Error };
+    Q_ENUM(Level)
     struct Entry {
         QDateTime time;
         Level level;

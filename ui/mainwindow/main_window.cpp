@@ -29,7 +29,8 @@
 
 namespace starbench::ui {
 
-MainWindow::MainWindow(hal::Bench &bench, WizardContext &wizards, WorkstationSettings &settings, QWidget *parent)
+MainWindow::MainWindow(hal::Bench &bench, WizardContext &wizards, WorkstationSettings &settings, EventLog *shared_log,
+                       QWidget *parent)
     : QMainWindow(parent), bench_(bench), wizards_(wizards), settings_(settings)
 {
     setWindowTitle(tr("StarBench — %1").arg(QString::fromStdString(bench.description)));
@@ -39,7 +40,7 @@ MainWindow::MainWindow(hal::Bench &bench, WizardContext &wizards, WorkstationSet
     const hal::SensorInfo info = bench.star_sensor->info();
     const PixelScale scale = PixelScale::fromFieldOfView(Angle::degrees(info.field_of_view_deg), info.width_px);
 
-    log_ = new EventLog(this);
+    log_ = shared_log ? shared_log : new EventLog(this);
     acquisition_ = new LiveAcquisition(*bench.star_sensor, this);
     jog_ = new JogController(*bench.turntable, info, *log_, this);
 
@@ -136,6 +137,9 @@ TestWizard *MainWindow::openWizard(int procedure)
     wizard_->setAttribute(Qt::WA_DeleteOnClose);
     connect(wizard_, &QObject::destroyed, acquisition_, [this] { acquisition_->start(); });
     connect(wizard_, &QObject::destroyed, this, [this] { releaseBench(); });
+    connect(wizard_, &TestWizard::logEntry, log_, [this](EventLog::Level level, const QString &text) {
+        log_->append({QDateTime::currentDateTime(), level, text});
+    });
     holdBenchFor(procedureTitle(static_cast<Procedure>(procedure)));
     log_->info(tr("wizard opened: %1").arg(procedureTitle(static_cast<Procedure>(procedure))));
     wizard_->show();

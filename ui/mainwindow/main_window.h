@@ -30,7 +30,10 @@ struct WizardContext;
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
-    MainWindow(hal::Bench &bench, WizardContext &wizards, WorkstationSettings &settings, QWidget *parent = nullptr);
+    // `shared_log`, when given, outlives the window and keeps its entries across windows
+    // (a language switch rebuilds the window); otherwise the window keeps its own.
+    MainWindow(hal::Bench &bench, WizardContext &wizards, WorkstationSettings &settings, EventLog *shared_log = nullptr,
+               QWidget *parent = nullptr);
     ~MainWindow() override;
 
     LiveAcquisition &liveAcquisition() { return *acquisition_; }

@@ -15,7 +15,7 @@ namespace starbench::ui {
 WorkstationShell::WorkstationShell(hal::Bench &bench, WizardContext &wizards, WorkstationSettings &settings,
                                    QStringList shipped_profiles, QObject *parent)
     : QObject(parent), bench_(bench), wizards_(wizards), settings_(settings),
-      shipped_profiles_(std::move(shipped_profiles))
+      shipped_profiles_(std::move(shipped_profiles)), log_(new EventLog(this))
 {
     buildWindow();
 }
@@ -26,7 +26,7 @@ void WorkstationShell::show() { window_->show(); }
 
 void WorkstationShell::buildWindow()
 {
-    window_ = std::make_unique<MainWindow>(bench_, wizards_, settings_);
+    window_ = std::make_unique<MainWindow>(bench_, wizards_, settings_, log_);
     window_->setShippedProfiles(shipped_profiles_);
     // Queued: the window that asks is inside its settings dialog's slot when it does.
     connect(window_.get(), &MainWindow::languageChosen, this,
@@ -57,13 +57,10 @@ void WorkstationShell::rebuild()
     pending_language_.clear();
     const bool was_visible = window_->isVisible();
     settings_.saveWindow(*window_);
-    const QVector<EventLog::Entry> log = window_->eventLog().entries();
     const std::optional<PlanParameters> parameters = window_->plannerPanel().parameters();
     window_.reset();  // stops its live acquisition before the new window starts its own
 
     buildWindow();
-    for (const EventLog::Entry &entry : log)
-        window_->eventLog().append(entry);
     if (parameters)
         window_->plannerPanel().setParameters(*parameters);
     window_->eventLog().info(tr("language: %1").arg(language));

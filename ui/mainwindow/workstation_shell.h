@@ -11,6 +11,7 @@ struct Bench;
 
 namespace starbench::ui {
 
+class EventLog;
 class MainWindow;
 class WorkstationSettings;
 struct WizardContext;
@@ -49,6 +50,7 @@ private:
     WizardContext &wizards_;
     WorkstationSettings &settings_;
     QStringList shipped_profiles_;
+    EventLog *log_;  // one log for every window the shell builds, so it stays in time order
     std::unique_ptr<MainWindow> window_;
     QString pending_language_;
 };

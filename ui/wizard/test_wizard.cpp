@@ -35,6 +35,28 @@ TestWizard::TestWizard(Procedure procedure, WizardContext &context, QWidget *par
     setPage(ResultsPageId, new ResultsPage(*workflow_, this));
     connect(workflow_, &TestRunWorkflow::runStarted, this, &TestWizard::runStarted);
     connect(workflow_, &TestRunWorkflow::runFinished, this, &TestWizard::runFinished);
+    logMilestones(procedureTitle(procedure));
+}
+
+void TestWizard::logMilestones(const QString &title)
+{
+    WizardRun &run = workflow_->run();
+    connect(&run, &WizardRun::started, this, [this, title, &run] {
+        emit logEntry(EventLog::Level::Info, tr("%1: run started, session %2").arg(title, run.sessionPath()));
+    });
+    connect(&run, &WizardRun::ended, this, [this, title, &run] {
+        if (!run.summary())
+            return;
+        const bool finished = run.summary()->state == RunState::Finished;
+        emit logEntry(finished ? EventLog::Level::Info : EventLog::Level::Warning,
+                      tr("%1: run ended: %2").arg(title, QString::fromStdString(run.summary()->message)));
+    });
+    connect(&run, &WizardRun::resultStored, this, [this, title, &run] {
+        emit logEntry(EventLog::Level::Info, tr("%1: result saved in %2").arg(title, run.sessionPath()));
+    });
+    connect(&run, &WizardRun::reportWritten, this, [this, title](const QString &path) {
+        emit logEntry(EventLog::Level::Info, tr("%1: report written: %2").arg(title, path));
+    });
 }
 
 TestWizard::~TestWizard() = default;

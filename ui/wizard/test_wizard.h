@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/plan/plan.h"
+#include "ui/log/event_log.h"
 #include "ui/wizard/wizard_context.h"
 
 #include <QWizard>
@@ -33,11 +34,15 @@ signals:
     // stream would change): the main window pauses its live acquisition in between.
     void runStarted();
     void runFinished();
+    // What the workstation's log keeps of a test: its run's start and end, the result
+    // saved, the report written.
+    void logEntry(starbench::ui::EventLog::Level level, const QString &text);
 
 private:
     // A result not yet saved in the session: asks to save it (Save, Discard or Cancel).
     // False when the wizard is to stay open.
     bool settleUnsavedResult();
+    void logMilestones(const QString &title);
 
     TestRunWorkflow *workflow_;
 };

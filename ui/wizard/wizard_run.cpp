@@ -205,9 +205,10 @@ void WizardRun::saveResult()
     session_->addAnalysis(makeAnalysisRecord(*result_, context_.software_version,
                                              QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString()));
     saved_ = true;
+    emit resultStored();
 }
 
-void WizardRun::writeReport(const QString &path, const QStringList &notes) const
+void WizardRun::writeReport(const QString &path, const QStringList &notes)
 {
     if (!result_ || !session_)
         throw std::invalid_argument("the run has no result to report");
@@ -230,6 +231,7 @@ void WizardRun::writeReport(const QString &path, const QStringList &notes) const
         writeHtmlReport(path, input);
     else
         throw std::invalid_argument(tr("%1: a report is .pdf or .html").arg(path).toStdString());
+    emit reportWritten(path);
 }
 
 } // namespace starbench::ui

@@ -79,7 +79,7 @@ public:
     bool resultSaved() const { return saved_; }
     // Writes the report (HTML or PDF, by the extension). Throws ui::ReportError or
     // std::invalid_argument naming what failed.
-    void writeReport(const QString &path, const QStringList &notes) const;
+    void writeReport(const QString &path, const QStringList &notes);
 
 signals:
     void started();
@@ -90,6 +90,8 @@ signals:
     void analysisStarted();
     // The run has ended (finished, aborted or failed); a finished run is closed and analysed.
     void ended();
+    void resultStored();
+    void reportWritten(const QString &path);
 
 private:
     struct ClosingAnalysis {

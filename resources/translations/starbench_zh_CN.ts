@@ -115,6 +115,89 @@
     </message>
 </context>
 <context>
+    <name>PlannerFields</name>
+    <message>
+        <source>not a whole number: &quot;%1&quot;</source>
+        <translation>不是整数：“%1”</translation>
+    </message>
+    <message>
+        <source>too large: %1</source>
+        <translation>数值过大：%1</translation>
+    </message>
+    <message>
+        <source>not a number: &quot;%1&quot;</source>
+        <translation>不是数字：“%1”</translation>
+    </message>
+    <message>
+        <source>expected true or false, got &quot;%1&quot;</source>
+        <translation>应为 true 或 false，实际为“%1”</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>随机种子</translation>
+    </message>
+    <message>
+        <source>not a non-negative whole number: &quot;%1&quot;</source>
+        <translation>不是非负整数：“%1”</translation>
+    </message>
+    <message>
+        <source>Short-travel visit order</source>
+        <translation>短行程访问顺序</translation>
+    </message>
+    <message>
+        <source>Duration (s)</source>
+        <translation>时长 (s)</translation>
+    </message>
+    <message>
+        <source>Attitude rate (Hz)</source>
+        <translation>姿态输出频率 (Hz)</translation>
+    </message>
+    <message>
+        <source>Chunk per step (s)</source>
+        <translation>每步时长 (s)</translation>
+    </message>
+    <message>
+        <source>Positions N</source>
+        <translation>位置数 N</translation>
+    </message>
+    <message>
+        <source>Captures per position K</source>
+        <translation>每个位置采集数 K</translation>
+    </message>
+    <message>
+        <source>Field fraction</source>
+        <translation>视场比例</translation>
+    </message>
+    <message>
+        <source>Micro-step (px)</source>
+        <translation>微步长 (px)</translation>
+    </message>
+    <message>
+        <source>Steps per route</source>
+        <translation>每条路径步数</translation>
+    </message>
+    <message>
+        <source>Captures per step</source>
+        <translation>每步采集数</translation>
+    </message>
+    <message>
+        <source>Region fraction</source>
+        <translation>区域比例</translation>
+    </message>
+    <message>
+        <source>Points N</source>
+        <translation>点数 N</translation>
+    </message>
+    <message>
+        <source>Captures per point M</source>
+        <translation>每点采集数 M</translation>
+    </message>
+    <message>
+        <source>Jittered grid</source>
+        <translation>抖动网格</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <source>%1

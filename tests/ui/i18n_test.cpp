@@ -1,4 +1,5 @@
 #include "ui/i18n/workstation_translator.h"
+#include "ui/planner/planner_fields.h"
 
 #include <QApplication>
 #include <QFile>
@@ -34,6 +35,23 @@ private slots:
         // A message nobody translated comes back as it is.
         QCOMPARE(QCoreApplication::translate("starbench::ui::MainWindow", "no such text"),
                  QStringLiteral("no such text"));
+    }
+
+    // Texts that come from tables rather than tr() calls (the planner's and the wizard's
+    // parameter labels, their refusals) are in the catalogue and shown in Chinese too.
+    void theParameterLabelsAndTheirRefusalsAreTranslated()
+    {
+        QVERIFY(installWorkstationLanguage(*QCoreApplication::instance(), QStringLiteral("zh_CN")));
+        const QRegularExpression chinese(QStringLiteral("[\\x{4e00}-\\x{9fff}]"));
+        for (const PlannerField &field : plannerFields()) {
+            QVERIFY2(field.label() != QString::fromLatin1(field.label_source) && field.label().contains(chinese),
+                     field.label_source);
+            starbench::PlanParameters parameters;
+            const QString refusal = field.parse(parameters, QStringLiteral("banana"));
+            QVERIFY2(refusal.contains(chinese), qPrintable(field.key + QStringLiteral(": ") + refusal));
+        }
+        QVERIFY(installWorkstationLanguage(*QCoreApplication::instance(), QStringLiteral("en")));
+        QCOMPARE(findPlannerField(QStringLiteral("te_single.positions"))->label(), QStringLiteral("Positions N"));
     }
 
     void englishNeedsNothingAndAnUnknownLanguageIsRefused()

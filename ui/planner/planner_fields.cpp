@@ -13,6 +13,15 @@ QString trField(const char *text)
     return QCoreApplication::translate("PlannerFields", text);
 }
 
+} // namespace
+
+QString PlannerField::label() const
+{
+    return trField(label_source);
+}
+
+namespace {
+
 template <typename T> using Member = T &(*)(PlanParameters &);
 
 // Reads through an accessor on a copy: PlanParameters is a few plain fields.
@@ -28,14 +37,14 @@ template <typename T> void copyMember(Member<T> member, const PlanParameters &fr
 
 PlannerField integerField(const char *key, const char *label, Procedure part, Member<int> member)
 {
-    PlannerField f{QString::fromLatin1(key), trField(label), part, PlannerFieldKind::Integer, {}, {}, {}};
+    PlannerField f{QString::fromLatin1(key), label, part, PlannerFieldKind::Integer, {}, {}, {}};
     f.parse = [member](PlanParameters &p, const QString &text) {
         bool ok = false;
         const qlonglong value = text.trimmed().toLongLong(&ok);
         if (!ok)
-            return trField("not a whole number: \"%1\"").arg(text);
+            return trField(QT_TRANSLATE_NOOP("PlannerFields", "not a whole number: \"%1\"")).arg(text);
         if (value < std::numeric_limits<int>::min() || value > std::numeric_limits<int>::max())
-            return trField("too large: %1").arg(text);
+            return trField(QT_TRANSLATE_NOOP("PlannerFields", "too large: %1")).arg(text);
         member(p) = static_cast<int>(value);
         return QString();
     };
@@ -46,11 +55,11 @@ PlannerField integerField(const char *key, const char *label, Procedure part, Me
 
 PlannerField realField(const char *key, const char *label, Procedure part, Member<double> member)
 {
-    PlannerField f{QString::fromLatin1(key), trField(label), part, PlannerFieldKind::Real, {}, {}, {}};
+    PlannerField f{QString::fromLatin1(key), label, part, PlannerFieldKind::Real, {}, {}, {}};
     f.parse = [member](PlanParameters &p, const QString &text) {
         const std::optional<double> value = parseRealText(text);
         if (!value)
-            return trField("not a number: \"%1\"").arg(text);
+            return trField(QT_TRANSLATE_NOOP("PlannerFields", "not a number: \"%1\"")).arg(text);
         member(p) = *value;
         return QString();
     };
@@ -64,11 +73,11 @@ PlannerField realField(const char *key, const char *label, Procedure part, Membe
 
 PlannerField flagField(const char *key, const char *label, std::optional<Procedure> part, Member<bool> member)
 {
-    PlannerField f{QString::fromLatin1(key), trField(label), part, PlannerFieldKind::Flag, {}, {}, {}};
+    PlannerField f{QString::fromLatin1(key), label, part, PlannerFieldKind::Flag, {}, {}, {}};
     f.parse = [member](PlanParameters &p, const QString &text) {
         const QString t = text.trimmed().toLower();
         if (t != QLatin1String("true") && t != QLatin1String("false"))
-            return trField("expected true or false, got \"%1\"").arg(text);
+            return trField(QT_TRANSLATE_NOOP("PlannerFields", "expected true or false, got \"%1\"")).arg(text);
         member(p) = t == QLatin1String("true");
         return QString();
     };
@@ -81,12 +90,12 @@ PlannerField flagField(const char *key, const char *label, std::optional<Procedu
 
 PlannerField seedField()
 {
-    PlannerField f{QStringLiteral("seed"), trField("Seed"), std::nullopt, PlannerFieldKind::Seed, {}, {}, {}};
+    PlannerField f{QStringLiteral("seed"), QT_TRANSLATE_NOOP("PlannerFields", "Seed"), std::nullopt, PlannerFieldKind::Seed, {}, {}, {}};
     f.parse = [](PlanParameters &p, const QString &text) {
         bool ok = false;
         const qulonglong value = text.trimmed().toULongLong(&ok);
         if (!ok)
-            return trField("not a non-negative whole number: \"%1\"").arg(text);
+            return trField(QT_TRANSLATE_NOOP("PlannerFields", "not a non-negative whole number: \"%1\"")).arg(text);
         p.seed = value;
         return QString();
     };
@@ -100,21 +109,21 @@ std::vector<PlannerField> makeFields()
     using P = PlanParameters;
     return {
         seedField(),
-        flagField("optimise_order", "Short-travel visit order", std::nullopt, [](P &p) -> bool & { return p.optimise_order; }),
-        realField("te_static.duration_s", "Duration (s)", Procedure::TeStatic, [](P &p) -> double & { return p.te_static.duration_s; }),
-        realField("te_static.rate_hz", "Attitude rate (Hz)", Procedure::TeStatic, [](P &p) -> double & { return p.te_static.rate_hz; }),
-        realField("te_static.chunk_s", "Chunk per step (s)", Procedure::TeStatic, [](P &p) -> double & { return p.te_static.chunk_s; }),
-        integerField("te_single.positions", "Positions N", Procedure::TeSingle, [](P &p) -> int & { return p.te_single.positions; }),
-        integerField("te_single.captures", "Captures per position K", Procedure::TeSingle, [](P &p) -> int & { return p.te_single.captures; }),
-        realField("te_single.field_fraction", "Field fraction", Procedure::TeSingle, [](P &p) -> double & { return p.te_single.field_fraction; }),
-        realField("hsfe.step_pixel_fraction", "Micro-step (px)", Procedure::Hsfe, [](P &p) -> double & { return p.hsfe.step_pixel_fraction; }),
-        integerField("hsfe.steps_per_route", "Steps per route", Procedure::Hsfe, [](P &p) -> int & { return p.hsfe.steps_per_route; }),
-        integerField("hsfe.captures_per_step", "Captures per step", Procedure::Hsfe, [](P &p) -> int & { return p.hsfe.captures_per_step; }),
-        realField("hsfe.region_fraction", "Region fraction", Procedure::Hsfe, [](P &p) -> double & { return p.hsfe.region_fraction; }),
-        integerField("lsfe.positions", "Points N", Procedure::Lsfe, [](P &p) -> int & { return p.lsfe.positions; }),
-        integerField("lsfe.captures", "Captures per point M", Procedure::Lsfe, [](P &p) -> int & { return p.lsfe.captures; }),
-        realField("lsfe.region_fraction", "Region fraction", Procedure::Lsfe, [](P &p) -> double & { return p.lsfe.region_fraction; }),
-        flagField("lsfe.jittered_grid", "Jittered grid", Procedure::Lsfe, [](P &p) -> bool & { return p.lsfe.jittered_grid; }),
+        flagField("optimise_order", QT_TRANSLATE_NOOP("PlannerFields", "Short-travel visit order"), std::nullopt, [](P &p) -> bool & { return p.optimise_order; }),
+        realField("te_static.duration_s", QT_TRANSLATE_NOOP("PlannerFields", "Duration (s)"), Procedure::TeStatic, [](P &p) -> double & { return p.te_static.duration_s; }),
+        realField("te_static.rate_hz", QT_TRANSLATE_NOOP("PlannerFields", "Attitude rate (Hz)"), Procedure::TeStatic, [](P &p) -> double & { return p.te_static.rate_hz; }),
+        realField("te_static.chunk_s", QT_TRANSLATE_NOOP("PlannerFields", "Chunk per step (s)"), Procedure::TeStatic, [](P &p) -> double & { return p.te_static.chunk_s; }),
+        integerField("te_single.positions", QT_TRANSLATE_NOOP("PlannerFields", "Positions N"), Procedure::TeSingle, [](P &p) -> int & { return p.te_single.positions; }),
+        integerField("te_single.captures", QT_TRANSLATE_NOOP("PlannerFields", "Captures per position K"), Procedure::TeSingle, [](P &p) -> int & { return p.te_single.captures; }),
+        realField("te_single.field_fraction", QT_TRANSLATE_NOOP("PlannerFields", "Field fraction"), Procedure::TeSingle, [](P &p) -> double & { return p.te_single.field_fraction; }),
+        realField("hsfe.step_pixel_fraction", QT_TRANSLATE_NOOP("PlannerFields", "Micro-step (px)"), Procedure::Hsfe, [](P &p) -> double & { return p.hsfe.step_pixel_fraction; }),
+        integerField("hsfe.steps_per_route", QT_TRANSLATE_NOOP("PlannerFields", "Steps per route"), Procedure::Hsfe, [](P &p) -> int & { return p.hsfe.steps_per_route; }),
+        integerField("hsfe.captures_per_step", QT_TRANSLATE_NOOP("PlannerFields", "Captures per step"), Procedure::Hsfe, [](P &p) -> int & { return p.hsfe.captures_per_step; }),
+        realField("hsfe.region_fraction", QT_TRANSLATE_NOOP("PlannerFields", "Region fraction"), Procedure::Hsfe, [](P &p) -> double & { return p.hsfe.region_fraction; }),
+        integerField("lsfe.positions", QT_TRANSLATE_NOOP("PlannerFields", "Points N"), Procedure::Lsfe, [](P &p) -> int & { return p.lsfe.positions; }),
+        integerField("lsfe.captures", QT_TRANSLATE_NOOP("PlannerFields", "Captures per point M"), Procedure::Lsfe, [](P &p) -> int & { return p.lsfe.captures; }),
+        realField("lsfe.region_fraction", QT_TRANSLATE_NOOP("PlannerFields", "Region fraction"), Procedure::Lsfe, [](P &p) -> double & { return p.lsfe.region_fraction; }),
+        flagField("lsfe.jittered_grid", QT_TRANSLATE_NOOP("PlannerFields", "Jittered grid"), Procedure::Lsfe, [](P &p) -> bool & { return p.lsfe.jittered_grid; }),
     };
 }
 

@@ -16,7 +16,8 @@ enum class PlannerFieldKind { Integer, Real, Flag, Seed };
 // written from PlanParameters.
 struct PlannerField {
     QString key;
-    QString label;
+    const char *label_source = "";  // English; label() is it in the language installed now
+    QString label() const;
     std::optional<Procedure> part;
     PlannerFieldKind kind = PlannerFieldKind::Real;
     // Reads `text` into `parameters`; returns the reason when it is not a value of the

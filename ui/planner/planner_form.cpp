@@ -67,7 +67,7 @@ PlannerForm::PlannerForm(PlannerModel &model, QWidget *parent) : QWidget(parent)
         reasons_[field.key] = reason;
         editors_[field.key] = makeEditor(field.key);
         editors_[field.key]->setToolTip(field.key);
-        form->addRow(field.label, editors_[field.key]);
+        form->addRow(field.label(), editors_[field.key]);
         form->addRow(QString(), reason);
     }
     layout->addStretch(1);

@@ -20,15 +20,15 @@ namespace {
 QString fieldLabel(const PlannerField &field)
 {
     if (!field.part)
-        return field.label;
+        return field.label();
     switch (*field.part) {
-    case Procedure::TeStatic: return ParametersPage::tr("Static TE: %1").arg(field.label);
-    case Procedure::TeSingle: return ParametersPage::tr("Single-star TE: %1").arg(field.label);
-    case Procedure::Hsfe: return ParametersPage::tr("HSFE: %1").arg(field.label);
-    case Procedure::Lsfe: return ParametersPage::tr("LSFE: %1").arg(field.label);
+    case Procedure::TeStatic: return ParametersPage::tr("Static TE: %1").arg(field.label());
+    case Procedure::TeSingle: return ParametersPage::tr("Single-star TE: %1").arg(field.label());
+    case Procedure::Hsfe: return ParametersPage::tr("HSFE: %1").arg(field.label());
+    case Procedure::Lsfe: return ParametersPage::tr("LSFE: %1").arg(field.label());
     case Procedure::Acceptance: break;
     }
-    return field.label;
+    return field.label();
 }
 
 } // namespace

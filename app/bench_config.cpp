@@ -3,6 +3,7 @@
 #include "hal/files/bounded_read.h"
 #include "hal/files/json_duplicate_keys.h"
 
+#include "hal/modbus/register_map.h"
 #include "hal/sim/sim_profile.h"
 
 #include <QDir>
@@ -176,6 +177,18 @@ void readLinkTuning(ObjectReader &r)
         r.number(key, false);
 }
 
+// A Modbus turntable's optional "limits": the travel of this bench (its cabling, its
+// fixtures), read as a register map's limits are. Only the turntable has them.
+void readBenchLimits(BenchDevice device, ObjectReader &r, const std::string &source)
+{
+    const QJsonValue limits = r.take("limits", false);
+    if (limits.isUndefined())
+        return;
+    if (device != BenchDevice::Turntable)
+        r.fail("limits", "only the turntable has soft limits");
+    hal::modbus::parseStaticLimits(limits, source, r.field("limits"));
+}
+
 // A camera star sensor (docs/CAMERA.md): "source" is a device index or a string (a
 // /dev/videoN path, a GStreamer pipeline, a video file, an image-sequence pattern).
 CameraBackend readCamera(ObjectReader &r)
@@ -231,6 +244,9 @@ DeviceBackend readDevice(BenchDevice device, const QJsonObject &object, const st
     const std::string backend = *r.text("backend", true);
     auto port_number = [&](bool required, int fallback) { return r.integer("port", required, 1, 65535, fallback); };
     if (backend == "sim") {
+        if (device == BenchDevice::Turntable && r.has("limits"))
+            r.fail("limits", "a simulated turntable's soft limits are its profile's: set turntable.limits.* in the "
+                             "top-level \"sim\" section");
         r.finish("sim devices share one world: set it in the top-level \"sim\" section");
         return SimBackend{};
     }
@@ -241,7 +257,9 @@ DeviceBackend readDevice(BenchDevice device, const QJsonObject &object, const st
         b.unit_id = r.integer("unit_id", false, 0, 255, b.unit_id);
         b.register_map = *r.text("register_map", true);
         readLinkTuning(r);
-        r.finish("modbus-tcp takes address, port, unit_id, register_map and the link's tuning keys (docs/MODBUS.md)");
+        readBenchLimits(device, r, source);
+        r.finish("modbus-tcp takes address, port, unit_id, register_map, the link's tuning keys and, for the "
+                 "turntable, limits (docs/MODBUS.md)");
         b.entry = object;
         return b;
     }
@@ -256,8 +274,9 @@ DeviceBackend readDevice(BenchDevice device, const QJsonObject &object, const st
         r.integer("data_bits", false, 5, 8, 8);
         r.integer("stop_bits", false, 1, 2, 1);
         readLinkTuning(r);
-        r.finish("modbus-rtu takes device, baud, parity, data_bits, stop_bits, unit_id, register_map and the link's "
-                 "tuning keys (docs/MODBUS.md)");
+        readBenchLimits(device, r, source);
+        r.finish("modbus-rtu takes device, baud, parity, data_bits, stop_bits, unit_id, register_map, the link's "
+                 "tuning keys and, for the turntable, limits (docs/MODBUS.md)");
         b.entry = object;
         return b;
     }

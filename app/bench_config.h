@@ -38,7 +38,8 @@ std::string_view benchDeviceKey(BenchDevice device);
 struct SimBackend {};  // the shared simulated world
 // Modbus (hal/modbus, docs/MODBUS.md): the fields every entry has, checked here, and
 // the entry as written, for the backend's own parser (hal::modbus::parseDeviceEntry),
-// which also reads the link's tuning keys (response_timeout_ms, retries, poll_rate_hz...).
+// which also reads the link's tuning keys (response_timeout_ms, retries, poll_rate_hz...)
+// and a turntable's "limits", the bench's own soft limits (docs/MODBUS.md).
 struct ModbusTcpBackend {
     std::string address;       // host name or IP address
     int port = 502;            // TCP port

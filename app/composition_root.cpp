@@ -10,6 +10,7 @@
 
 #include <QDir>
 #include <chrono>
+#include <optional>
 #include <stdexcept>
 
 namespace starbench::app {
@@ -107,6 +108,8 @@ public:
     {
         const hal::modbus::DeviceEntry parsed = hal::modbus::parseDeviceEntry(entry, field_);
         link_ = parsed.link;
+        if (parsed.limits)
+            bench_limits_ = hal::modbus::ModbusTurntable::BenchLimits{*parsed.limits, field_ + ".limits"};
         QString map = QString::fromStdString(parsed.register_map);
         const bool is_path = map.contains(QLatin1Char('/')) || map.endsWith(QLatin1String(".json"));
         if (is_path && !config.directory.empty() && !QDir::isAbsolutePath(map))
@@ -118,6 +121,9 @@ public:
         }
     }
 
+    // The soft limits the file gives the turntable (readDevice refuses them elsewhere).
+    const std::optional<hal::modbus::ModbusTurntable::BenchLimits> &benchLimits() const { return bench_limits_; }
+
     // Opens the device with `make(link, map)`; a device that cannot be reached throws
     // std::runtime_error naming the device.
     template <typename Make> auto open(Make make) const
@@ -125,7 +131,10 @@ public:
         try {
             return make(link_, map_);
         } catch (const std::invalid_argument &e) {
-            throw std::invalid_argument(field_ + ": " + e.what());
+            const std::string what = e.what();
+            if (what.rfind(field_, 0) == 0)  // names its field of the file already
+                throw;
+            throw std::invalid_argument(field_ + ": " + what);
         } catch (const std::exception &e) {
             throw std::runtime_error(field_ + ": " + e.what());
         }
@@ -135,6 +144,7 @@ private:
     std::string field_;
     hal::modbus::LinkConfig link_;
     hal::modbus::RegisterMap map_;
+    std::optional<hal::modbus::ModbusTurntable::BenchLimits> bench_limits_;
 };
 
 // Replaces the bench's device with the Modbus one the file names, if it names one.
@@ -142,11 +152,12 @@ void openModbusDevices(const BenchConfig &config, hal::Bench &bench)
 {
     using hal::modbus::LinkConfig;
     using hal::modbus::RegisterMap;
-    if (const QJsonObject *entry = modbusEntryOf(config.turntable))
-        bench.turntable = ModbusDeviceOpener(config, BenchDevice::Turntable, *entry)
-                              .open([](const LinkConfig &l, const RegisterMap &m) {
-                                  return hal::modbus::makeModbusTurntable(l, m);
-                              });
+    if (const QJsonObject *entry = modbusEntryOf(config.turntable)) {
+        const ModbusDeviceOpener opener(config, BenchDevice::Turntable, *entry);
+        bench.turntable = opener.open([&opener](const LinkConfig &l, const RegisterMap &m) {
+            return hal::modbus::makeModbusTurntable(l, m, opener.benchLimits());
+        });
+    }
     if (const QJsonObject *entry = modbusEntryOf(config.star_simulator))
         bench.star_simulator = ModbusDeviceOpener(config, BenchDevice::StarSimulator, *entry)
                                    .open([](const LinkConfig &l, const RegisterMap &m) {

@@ -85,7 +85,7 @@ void onlyKnownKeys(const QJsonObject &entry, const std::string &source)
                                         "retries", "retry_backoff_ms", "reconnect_backoff_min_ms",
                                         "reconnect_backoff_max_ms", "poll_rate_hz", "command_timeout_ms",
                                         "stale_after_s", "heartbeat_timeout_s", "device", "baud", "parity",
-                                        "data_bits", "stop_bits"};
+                                        "data_bits", "stop_bits", "limits"};
     for (auto it = entry.begin(); it != entry.end(); ++it)
         if (std::none_of(std::begin(known), std::end(known), [&](const char *k) { return it.key() == QLatin1String(k); }))
             throw std::invalid_argument(source + ": " + it.key().toStdString() + ": unknown key");
@@ -163,6 +163,8 @@ DeviceEntry parseDeviceEntry(const QJsonObject &entry, const std::string &source
     c.stale_after_s = number("stale_after_s", c.stale_after_s);
     c.heartbeat_timeout_s = number("heartbeat_timeout_s", c.heartbeat_timeout_s);
     c.validate(source);
+    if (entry.contains(QLatin1String("limits")))
+        d.limits = parseStaticLimits(entry.value(QLatin1String("limits")), source, "limits");
     return d;
 }
 

@@ -1,7 +1,10 @@
 #pragma once
 
+#include "hal/modbus/register_map.h"
+
 #include <QJsonObject>
 #include <chrono>
+#include <optional>
 #include <string>
 
 namespace starbench::hal::modbus {
@@ -46,10 +49,12 @@ struct LinkConfig {
     void validate(const std::string &source) const;
 };
 
-// One device of a bench configuration: its link and its register map's name or path.
+// One device of a bench configuration: its link, its register map's name or path, and
+// for a turntable the soft limits of the bench it is mounted on.
 struct DeviceEntry {
     LinkConfig link;
     std::string register_map;
+    std::optional<StaticLimits> limits;  // "limits": {rotation_min_deg, ...}
 };
 
 // Reads {"backend":"modbus-tcp","address":"127.0.0.1","port":1502,"unit_id":1,
@@ -57,7 +62,8 @@ struct DeviceEntry {
 // milliseconds and hertz: response_timeout_ms, retries, retry_backoff_ms,
 // reconnect_backoff_min_ms, reconnect_backoff_max_ms, poll_rate_hz, command_timeout_ms,
 // stale_after_s, heartbeat_timeout_s; for "modbus-rtu": device, baud, parity, data_bits,
-// stop_bits). Throws std::invalid_argument naming `source` and the key.
+// stop_bits; for a turntable, "limits" as in a register map). Throws std::invalid_argument
+// naming `source` and the key.
 DeviceEntry parseDeviceEntry(const QJsonObject &entry, const std::string &source);
 
 } // namespace starbench::hal::modbus

@@ -36,6 +36,14 @@ std::string joined(const std::vector<std::string> &names)
     return text;
 }
 
+// Soft limits belong to a turntable's entry only.
+DeviceEntry withoutLimits(DeviceEntry entry, const std::string &source)
+{
+    if (entry.limits)
+        throw std::invalid_argument(source + ": limits: only a turntable has soft limits");
+    return entry;
+}
+
 } // namespace
 
 std::vector<std::string> shippedRegisterMaps()
@@ -65,9 +73,10 @@ RegisterMap loadRegisterMap(const std::string &name_or_path)
     return parseRegisterMap(file.readAll().toStdString(), name_or_path + ".json");
 }
 
-std::unique_ptr<ModbusTurntable> makeModbusTurntable(const LinkConfig &link, const RegisterMap &map)
+std::unique_ptr<ModbusTurntable> makeModbusTurntable(const LinkConfig &link, const RegisterMap &map,
+                                                     std::optional<ModbusTurntable::BenchLimits> bench_limits)
 {
-    return std::make_unique<ModbusTurntable>(link, map);
+    return std::make_unique<ModbusTurntable>(link, map, std::move(bench_limits));
 }
 
 std::unique_ptr<ModbusStarSimulator> makeModbusStarSimulator(const LinkConfig &link, const RegisterMap &map)
@@ -84,12 +93,15 @@ std::unique_ptr<ModbusEnvironmentMonitor> makeModbusEnvironmentMonitor(const Lin
 std::unique_ptr<ModbusTurntable> makeModbusTurntable(const QJsonObject &entry, const std::string &source)
 {
     const DeviceEntry d = parseDeviceEntry(entry, source);
-    return makeModbusTurntable(d.link, loadRegisterMap(d.register_map));
+    std::optional<ModbusTurntable::BenchLimits> bench_limits;
+    if (d.limits)
+        bench_limits = ModbusTurntable::BenchLimits{*d.limits, source + ": limits"};
+    return makeModbusTurntable(d.link, loadRegisterMap(d.register_map), bench_limits);
 }
 
 std::unique_ptr<ModbusStarSimulator> makeModbusStarSimulator(const QJsonObject &entry, const std::string &source)
 {
-    const DeviceEntry d = parseDeviceEntry(entry, source);
+    const DeviceEntry d = withoutLimits(parseDeviceEntry(entry, source), source);
     return makeModbusStarSimulator(d.link, loadRegisterMap(d.register_map));
 }
 
@@ -97,7 +109,7 @@ std::unique_ptr<ModbusEnvironmentMonitor> makeModbusEnvironmentMonitor(const QJs
                                                                        const std::string &source,
                                                                        std::shared_ptr<Clock> clock)
 {
-    const DeviceEntry d = parseDeviceEntry(entry, source);
+    const DeviceEntry d = withoutLimits(parseDeviceEntry(entry, source), source);
     return makeModbusEnvironmentMonitor(d.link, loadRegisterMap(d.register_map), std::move(clock));
 }
 

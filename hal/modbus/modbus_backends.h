@@ -9,6 +9,7 @@
 
 #include <QJsonObject>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,9 @@ RegisterMap loadRegisterMap(const std::string &name_or_path);
 // The backends, from a link and a map. Each opens its link before it returns and throws
 // DeviceFault when the device cannot be reached (the text names the device, its
 // address and the reason), std::invalid_argument for a map of another device kind.
-std::unique_ptr<ModbusTurntable> makeModbusTurntable(const LinkConfig &link, const RegisterMap &map);
+// A turntable takes the optional soft limits of its bench (ModbusTurntable::BenchLimits).
+std::unique_ptr<ModbusTurntable> makeModbusTurntable(const LinkConfig &link, const RegisterMap &map,
+                                                     std::optional<ModbusTurntable::BenchLimits> bench_limits = {});
 std::unique_ptr<ModbusStarSimulator> makeModbusStarSimulator(const LinkConfig &link, const RegisterMap &map);
 std::unique_ptr<ModbusEnvironmentMonitor> makeModbusEnvironmentMonitor(const LinkConfig &link, const RegisterMap &map,
                                                                        std::shared_ptr<Clock> clock);

@@ -3,6 +3,7 @@
 #include "hal/api/device_fault.h"
 #include "hal/modbus/device_io.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -52,17 +53,41 @@ TurntableStatus decodeStatus(const RegisterMap &m, const RegisterView &image)
     return s;
 }
 
+// The bench's limits, each within the device's: a bench may narrow the travel (its cabling,
+// its fixtures), never widen it. A bench limit that differs from the device's by rounding
+// alone (limit registers in micro-degrees) takes the device's value.
+TurntableLimits narrowedLimits(const ModbusTurntable::BenchLimits &bench, const TurntableLimits &device,
+                               const std::string &origin)
+{
+    constexpr double kRoundingDeg = 1e-9;
+    const StaticLimits &b = bench.limits;
+    auto within = [&](const char *key, double bench_deg, double device_deg, bool is_minimum) {
+        const bool beyond = is_minimum ? bench_deg < device_deg - kRoundingDeg : bench_deg > device_deg + kRoundingDeg;
+        if (beyond)
+            throw std::invalid_argument(bench.field + "." + key + ": " + degrees(bench_deg)
+                                        + " is beyond the device's soft limit " + degrees(device_deg) + " (" + origin
+                                        + "); the bench's limits may only narrow the device's");
+        return is_minimum ? std::max(bench_deg, device_deg) : std::min(bench_deg, device_deg);
+    };
+    return {within("rotation_min_deg", b.rotation_min_deg, device.rotation_min_deg, true),
+            within("rotation_max_deg", b.rotation_max_deg, device.rotation_max_deg, false),
+            within("tilt_min_deg", b.tilt_min_deg, device.tilt_min_deg, true),
+            within("tilt_max_deg", b.tilt_max_deg, device.tilt_max_deg, false)};
+}
+
 } // namespace
 
-ModbusTurntable::ModbusTurntable(const LinkConfig &link, RegisterMap map) : map_(std::move(map))
+ModbusTurntable::ModbusTurntable(const LinkConfig &link, RegisterMap map, std::optional<BenchLimits> bench_limits)
+    : map_(std::move(map))
 {
     if (map_.device != "turntable")
         throw std::invalid_argument(map_.source + ": a turntable needs a turntable register map, got device \""
                                     + map_.device + "\"");
-    // A device without limit registers: the limits its manual gives, from the map.
-    if (!map_.findQuantity("rotation_min") && !map_.limits)
-        throw std::invalid_argument(map_.source + ": the turntable has no limit registers and the map gives no "
-                                                  "\"limits\": a table without soft limits is not driven");
+    // A device without limit registers: the limits its manual gives, from the map, or the
+    // bench's travel from the bench file.
+    if (!map_.findQuantity("rotation_min") && !map_.limits && !bench_limits)
+        throw std::invalid_argument(map_.source + ": the turntable has no limit registers, and neither the map nor the "
+                                                  "bench file gives \"limits\": a table without soft limits is not driven");
     ReadPlan plan;
     for (const char *q : {"rotation_position", "tilt_position", "fault_code", "heartbeat"})
         if (const Quantity *quantity = map_.findQuantity(q))
@@ -75,20 +100,46 @@ ModbusTurntable::ModbusTurntable(const LinkConfig &link, RegisterMap map) : map_
     link_->setListener([this] { onLinkChange(); });
     link_->open([this](ModbusTransport &t) { poll(t); });
 
-    if (!map_.findQuantity("rotation_min")) {
-        limits_ = {map_.limits->rotation_min_deg, map_.limits->rotation_max_deg, map_.limits->tilt_min_deg,
-                   map_.limits->tilt_max_deg};
+    const std::optional<TurntableLimits> device = readDeviceLimits();
+    if (!bench_limits) {
+        limits_ = *device;
         return;
+    }
+    const StaticLimits &b = bench_limits->limits;
+    TurntableLimits in_force{b.rotation_min_deg, b.rotation_max_deg, b.tilt_min_deg, b.tilt_max_deg};
+    if (device) {
+        const std::string origin = map_.findQuantity("rotation_min") ? "read from its limit registers"
+                                                                     : "from its register map " + map_.source;
+        in_force = narrowedLimits(*bench_limits, *device, origin);
+    }
+    std::lock_guard lock(mutex_);
+    limits_ = in_force;
+    bench_limits_in_force_ = true;
+}
+
+std::optional<TurntableLimits> ModbusTurntable::readDeviceLimits()
+{
+    if (!map_.findQuantity("rotation_min")) {
+        if (!map_.limits)
+            return std::nullopt;
+        return TurntableLimits{map_.limits->rotation_min_deg, map_.limits->rotation_max_deg,
+                               map_.limits->tilt_min_deg, map_.limits->tilt_max_deg};
     }
     ReadPlan limit_plan;
     for (const char *q : {"rotation_min", "rotation_max", "tilt_min", "tilt_max"})
         limit_plan.add(map_.quantity(q));
-    link_->execute("read the soft limits", [this, blocks = limit_plan.blocks()](ModbusTransport &t) {
+    // Shared with the action: a read whose wait timed out may still run after we return.
+    auto device = std::make_shared<TurntableLimits>();
+    link_->execute("read the soft limits", [this, device, blocks = limit_plan.blocks()](ModbusTransport &t) {
         const RegisterImage image = readBlocks(t, blocks);
+        const TurntableLimits read{image.quantity(map_.quantity("rotation_min")),
+                                   image.quantity(map_.quantity("rotation_max")),
+                                   image.quantity(map_.quantity("tilt_min")), image.quantity(map_.quantity("tilt_max"))};
         std::lock_guard lock(mutex_);
-        limits_ = {image.quantity(map_.quantity("rotation_min")), image.quantity(map_.quantity("rotation_max")),
-                   image.quantity(map_.quantity("tilt_min")), image.quantity(map_.quantity("tilt_max"))};
+        *device = read;
     });
+    std::lock_guard lock(mutex_);
+    return *device;
 }
 
 ModbusTurntable::~ModbusTurntable()
@@ -224,7 +275,14 @@ void ModbusTurntable::jog(TurntableAxis axis, double delta_deg)
     }
     if (const CommandRef *jog = map_.findCommand(rotation ? "jog_rotation" : "jog_tilt")) {
         const EncodedWrite delta = encodeForDevice(device, map_.quantity("jog_delta"), delta_deg);
-        link_->execute(what, [this, what, delta, jog](ModbusTransport &t) {
+        link_->execute(what, [this, what, delta, jog, rotation, delta_deg](ModbusTransport &t) {
+            // The device refuses a jog past its own limits only: one past the bench's is
+            // refused here, from the target the device steps from.
+            if (bench_limits_in_force_) {
+                TurntablePosition target = readTarget(t);
+                (rotation ? target.rotation_deg : target.tilt_deg) += delta_deg;
+                checkCommandable(target);
+            }
             refusable(t, link_->describe(), what, map_, [&] {
                 writeHolding(t, {delta});
                 sendCommand(t, *jog);
@@ -235,18 +293,24 @@ void ModbusTurntable::jog(TurntableAxis axis, double delta_deg)
     // No relative move on the device: step from the target it holds.
     link_->execute(what, [this, what, rotation, delta_deg](ModbusTransport &t) {
         const std::string &name = link_->describe();
-        const Quantity &rt = map_.quantity("rotation_target");
-        const Quantity &tt = map_.quantity("tilt_target");
-        TurntablePosition target{decodeQuantity(rt, t.readRegisters(Table::Holding, rt.address, rt.registers())),
-                                 decodeQuantity(tt, t.readRegisters(Table::Holding, tt.address, tt.registers()))};
+        TurntablePosition target = readTarget(t);
         (rotation ? target.rotation_deg : target.tilt_deg) += delta_deg;
         checkCommandable(target);
-        const EncodedWrite w = encodeForDevice(name, rotation ? rt : tt, rotation ? target.rotation_deg : target.tilt_deg);
+        const EncodedWrite w = encodeForDevice(name, map_.quantity(rotation ? "rotation_target" : "tilt_target"),
+                                               rotation ? target.rotation_deg : target.tilt_deg);
         refusable(t, name, what, map_, [&] {
             writeHolding(t, {w});
             sendCommand(t, map_.command("move"));
         });
     }, ModbusLink::Retry::Never);
+}
+
+TurntablePosition ModbusTurntable::readTarget(ModbusTransport &transport) const
+{
+    const Quantity &rt = map_.quantity("rotation_target");
+    const Quantity &tt = map_.quantity("tilt_target");
+    return {decodeQuantity(rt, transport.readRegisters(Table::Holding, rt.address, rt.registers())),
+            decodeQuantity(tt, transport.readRegisters(Table::Holding, tt.address, tt.registers()))};
 }
 
 void ModbusTurntable::command(const std::string &what, const char *name)

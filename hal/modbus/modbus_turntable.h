@@ -25,10 +25,21 @@ namespace starbench::hal::modbus {
 // Threading: every method may be called from any thread.
 class ModbusTurntable final : public Turntable {
 public:
-    // Opens the link, waits for the first poll and reads the soft limits. Throws
-    // DeviceFault when the device cannot be reached or refuses, std::invalid_argument
-    // for a map of another device kind.
-    ModbusTurntable(const LinkConfig &link, RegisterMap map);
+    // The soft limits of the bench the table is mounted on (its cabling, its fixtures),
+    // from the bench file: they may only narrow what the device allows. `field` names them
+    // in messages ("bench.json: devices.turntable.limits").
+    struct BenchLimits {
+        StaticLimits limits;
+        std::string field;
+    };
+
+    // Opens the link, waits for the first poll and reads the soft limits: the device's
+    // limit registers, else the map's "limits". Bench limits, when given, must lie within
+    // those and then are the limits in force; with neither registers nor map limits they
+    // alone are enough. Throws DeviceFault when the device cannot be reached or refuses,
+    // std::invalid_argument for a map of another device kind, a table without any soft
+    // limits, or a bench limit beyond the device's (naming the field and both values).
+    ModbusTurntable(const LinkConfig &link, RegisterMap map, std::optional<BenchLimits> bench_limits = std::nullopt);
     ~ModbusTurntable() override;
 
     void moveTo(const TurntablePosition &target) override;
@@ -59,10 +70,17 @@ private:
     // Under mutex_: the checks of status() that throw.
     void checkAnswerableLocked() const;
     void checkCommandable(const TurntablePosition &target) const;
+    // On the I/O thread: the target registers the device steps a jog from.
+    TurntablePosition readTarget(ModbusTransport &transport) const;
+    // The device's own limits: its limit registers, else the map's; none without either.
+    std::optional<TurntableLimits> readDeviceLimits();
 
     RegisterMap map_;
     std::vector<ReadBlock> poll_blocks_;
     TurntableLimits limits_;
+    // The limits in force are the bench's: narrower than what the device itself refuses,
+    // so a relative jog is checked here too before it is sent.
+    bool bench_limits_in_force_ = false;
 
     mutable std::mutex mutex_;
     std::condition_variable changed_;

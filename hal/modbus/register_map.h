@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+class QJsonValue;
+
 namespace starbench::hal::modbus {
 
 // The four Modbus data tables.
@@ -66,7 +68,8 @@ struct CommandRef {
     int handshake_timeout_ms = 1000;
 };
 
-// Soft limits given in the map, for a device without limit registers.
+// Soft limits written as data: in a map, for a device without limit registers; in a bench
+// file, the travel of that bench (its cabling, its fixtures).
 struct StaticLimits {
     double rotation_min_deg = 0.0;
     double rotation_max_deg = 0.0;
@@ -128,5 +131,10 @@ struct RegisterMap {
 // type \"f64\"". Checks the JSON, each entry, overlaps within a table, and that every
 // role the device kind needs is present with a usable table.
 RegisterMap parseRegisterMap(const std::string &json, const std::string &source);
+
+// Reads {"rotation_min_deg", "rotation_max_deg", "tilt_min_deg", "tilt_max_deg"} (all four,
+// finite, each minimum below its maximum; "description" allowed), as a map's "limits" or a
+// bench file's. Throws std::invalid_argument "<source>: <path>.<key>: <why>".
+StaticLimits parseStaticLimits(const QJsonValue &value, const std::string &source, const std::string &path);
 
 } // namespace starbench::hal::modbus

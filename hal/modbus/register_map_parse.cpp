@@ -356,6 +356,11 @@ private:
 
 } // namespace
 
+StaticLimits parseStaticLimits(const QJsonValue &value, const std::string &source, const std::string &path)
+{
+    return Parser(source).limits(value, path);
+}
+
 RegisterMap parseRegisterMap(const std::string &json, const std::string &source)
 {
     const Parser p(source);

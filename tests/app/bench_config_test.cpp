@@ -65,7 +65,9 @@ private slots:
     {
         const BenchConfig c = parseBenchConfig(
             withDevices(R"({"turntable": {"backend": "modbus-tcp", "address": "10.0.0.7", "unit_id": 3,
-                                          "register_map": "table.json", "poll_rate_hz": 50, "retries": 4},
+                                          "register_map": "table.json", "poll_rate_hz": 50, "retries": 4,
+                                          "limits": {"rotation_min_deg": -90, "rotation_max_deg": 90,
+                                                     "tilt_min_deg": -12.5, "tilt_max_deg": 12.5}},
                            "star_simulator": {"backend": "sim"},
                            "star_sensor": {"backend": "replay", "path": "/data/run1"},
                            "environment": {"backend": "modbus-rtu", "device": "/dev/ttyUSB0", "baud": 9600,
@@ -82,6 +84,8 @@ private slots:
         // The entry as written goes to the Modbus backend, tuning keys and all.
         QCOMPARE(table.entry.value(QStringLiteral("poll_rate_hz")).toDouble(), 50.0);
         QCOMPARE(table.entry.value(QStringLiteral("retries")).toInt(), 4);
+        QCOMPARE(table.entry.value(QStringLiteral("limits")).toObject().value(QStringLiteral("tilt_max_deg")).toDouble(),
+                 12.5);
         QVERIFY(std::holds_alternative<SimBackend>(c.star_simulator));
         QCOMPARE(QString::fromStdString(std::get<ReplayBackend>(c.star_sensor).path), QStringLiteral("/data/run1"));
         const auto &env = std::get<ModbusRtuBackend>(c.environment);
@@ -194,6 +198,34 @@ private slots:
             << withDevices(R"({"turntable": {"backend": "modbus-tcp", "address": "h", "register_map": "m",
                               "retries": "3"}})")
             << "devices.turntable.retries: must be a whole number, got a string";
+        // A Modbus turntable's bench limits, read as a register map's limits are.
+        auto tableWithLimits = [](const char *limits) {
+            const QByteArray devices = QByteArray(R"({"turntable": {"backend": "modbus-tcp", "address": "h",
+                              "register_map": "m", "limits": )") + limits + "}}";
+            return withDevices(devices.constData());
+        };
+        QTest::newRow("bench limits inside out")
+            << tableWithLimits(R"({"rotation_min_deg": 10, "rotation_max_deg": -10, "tilt_min_deg": -5, "tilt_max_deg": 5})")
+            << "bench.json: devices.turntable.limits.rotation_max_deg: must be above rotation_min_deg";
+        QTest::newRow("bench limit missing")
+            << tableWithLimits(R"({"rotation_min_deg": -10, "rotation_max_deg": 10, "tilt_min_deg": -5})")
+            << "bench.json: devices.turntable.limits.tilt_max_deg: missing";
+        QTest::newRow("bench limit as text")
+            << tableWithLimits(R"({"rotation_min_deg": -10, "rotation_max_deg": 10, "tilt_min_deg": "-5", "tilt_max_deg": 5})")
+            << "bench.json: devices.turntable.limits.tilt_min_deg: must be a finite number";
+        QTest::newRow("bench limit typo")
+            << tableWithLimits(R"({"rotation_min_deg": -10, "rotation_max": 10, "tilt_min_deg": -5, "tilt_max_deg": 5})")
+            << "bench.json: devices.turntable.limits.rotation_max: unknown key";
+        QTest::newRow("bench limits not an object")
+            << tableWithLimits("[-10, 10]") << "bench.json: devices.turntable.limits: must be a JSON object";
+        QTest::newRow("bench limits on the star simulator")
+            << withDevices(R"({"turntable": {"backend": "sim"},
+                              "star_simulator": {"backend": "modbus-tcp", "address": "h", "register_map": "m",
+                                                 "limits": {}}})")
+            << "bench.json: devices.star_simulator.limits: only the turntable has soft limits";
+        QTest::newRow("bench limits on a simulated turntable")
+            << withDevices(R"({"turntable": {"backend": "sim", "limits": {}}})")
+            << "bench.json: devices.turntable.limits: a simulated turntable's soft limits are its profile's";
         QTest::newRow("sim not an object") << withDevices(kAllSim, R"("sim": "default", )")
                                            << "bench.json: sim: must be an object, got a string";
         QTest::newRow("sim profile a number") << withDevices(kAllSim, R"("sim": {"profile": 3}, )")

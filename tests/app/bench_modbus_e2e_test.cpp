@@ -75,11 +75,16 @@ QJsonObject modbusEntry(int port, int unit_id, const QString &register_map)
 
 // The simd bench on `port`, with the star sensor simulated locally, written to `dir`;
 // returns its path. Its sensor does not see the remote table: a device test.
+// `turntable_limits`, when given, are the bench's own soft limits for the table.
 QString writeBench(const QTemporaryDir &dir, int port,
-                   const QString &turntable_map = QStringLiteral("turntable-sim"), bool device_test = true)
+                   const QString &turntable_map = QStringLiteral("turntable-sim"), bool device_test = true,
+                   const QJsonObject &turntable_limits = {})
 {
+    QJsonObject turntable = modbusEntry(port, 1, turntable_map);
+    if (!turntable_limits.isEmpty())
+        turntable.insert(QStringLiteral("limits"), turntable_limits);
     const QJsonObject devices{
-        {QStringLiteral("turntable"), modbusEntry(port, 1, turntable_map)},
+        {QStringLiteral("turntable"), turntable},
         {QStringLiteral("star_simulator"), modbusEntry(port, 2, QStringLiteral("star-simulator-sim"))},
         {QStringLiteral("star_sensor"), QJsonObject{{QStringLiteral("backend"), QStringLiteral("sim")}}},
         {QStringLiteral("environment"), modbusEntry(port, 3, QStringLiteral("environment-sim"))}};
@@ -198,6 +203,39 @@ private slots:
         QVERIFY2(first.contains(QStringLiteral("limit -5 deg")) ||
                      first.contains(QStringLiteral("limit 5 deg")),
                  qPrintable(first));
+    }
+
+    // The bench file's own limits (the travel its cabling allows), inside simd's +-30 deg:
+    // the dry run rejects the plan the device alone accepts, and nothing runs; a bench
+    // limit beyond the device's is refused when the bench is opened, naming the field.
+    void benchFileLimitsNarrowTheTurntablesAndMayNotWidenThem()
+    {
+        Simd simd;
+        QVERIFY2(simd.port() > 0, qPrintable(simd.output()));
+        QTemporaryDir dir;
+        QJsonObject limits{{QStringLiteral("rotation_min_deg"), -5}, {QStringLiteral("rotation_max_deg"), 5},
+                           {QStringLiteral("tilt_min_deg"), -5}, {QStringLiteral("tilt_max_deg"), 5}};
+        const QString narrow = writeBench(dir, simd.port(), QStringLiteral("turntable-sim"), true, limits);
+        const Result plan = runStarbench(planArgs(narrow));
+        QVERIFY2(plan.exit_code == 3, qPrintable(plan.err + plan.out));
+        const QJsonArray problems = QJsonDocument::fromJson(plan.out.toUtf8()).object().value(QStringLiteral("problems")).toArray();
+        QVERIFY(!problems.isEmpty());
+        const QString first = problems.first().toObject().value(QStringLiteral("message")).toString();
+        QVERIFY2(first.contains(QStringLiteral("limit -5 deg")) || first.contains(QStringLiteral("limit 5 deg")),
+                 qPrintable(first));
+        const QString session = dir.filePath(QStringLiteral("never.starbench"));
+        const Result run = runStarbench({QStringLiteral("run"), QStringLiteral("te-single"), QStringLiteral("--bench"), narrow,
+                                         QStringLiteral("--param"), QStringLiteral("te_single.positions=2"),
+                                         QStringLiteral("--out"), session});
+        QVERIFY2(run.exit_code == 3, qPrintable(run.err + run.out));
+        QVERIFY(!QFile::exists(session));
+
+        limits.insert(QStringLiteral("rotation_max_deg"), 200);
+        const Result wide = runStarbench(planArgs(writeBench(dir, simd.port(), QStringLiteral("turntable-sim"), true, limits)));
+        QCOMPARE(wide.exit_code, 2);
+        QVERIFY2(wide.err.contains(QStringLiteral("modbus-bench.json: devices.turntable.limits.rotation_max_deg: 200 deg "
+                                                  "is beyond the device's soft limit 30 deg")),
+                 qPrintable(wide.err));
     }
 
     void aBenchWhoseSimdIsNotRunningIsRefusedNamingTheDevice()

@@ -158,6 +158,56 @@ TEST_F(ModbusVendorTurntable, withoutTheHandshakeAClearFollowedAtOnceByAMoveIsLo
     EXPECT_GE(lost, 1) << "the peer takes one command per 30 ms: back-to-back writes overwrite each other";
 }
 
+// The bench's travel (its cabling, its fixtures) from the bench file, inside the manual's
+// ±25 deg: in force for every move; beyond the manual's, refused at open.
+TEST_F(ModbusVendorTurntable, theBenchsLimitsNarrowTheManualsAndOneBeyondThemIsRefused)
+{
+    const std::string field = "bench.json: devices.turntable.limits";
+    auto table = makeModbusTurntable(testLink(vendor_.port(), 1), vendorMap(),
+                                     ModbusTurntable::BenchLimits{{-10.0, 10.0, -5.0, 5.0}, field});
+    EXPECT_EQ(table->limits().rotation_max_deg, 10.0);
+    EXPECT_EQ(table->limits().tilt_min_deg, -5.0);
+    try {
+        table->moveTo({12.0, 0.0});  // the manual allows it, the bench does not
+        ADD_FAILURE() << "a move beyond the bench's limits was sent";
+    } catch (const DeviceFault &e) {
+        EXPECT_NE(std::string(e.what()).find("outside the soft limits (rotation -10..10 deg, tilt -5..5 deg)"),
+                  std::string::npos)
+            << e.what();
+    }
+    table->moveTo({9.5, 0.0});
+    ASSERT_TRUE(reaches(*table, {9.5, 0.0}));
+    EXPECT_THROW(table->jog(TurntableAxis::Rotation, 1.0), DeviceFault);  // 10.5 deg
+    EXPECT_TRUE(reaches(*table, {9.5, 0.0}, 300ms));
+
+    try {
+        makeModbusTurntable(testLink(vendor_.port(), 1), vendorMap(),
+                            ModbusTurntable::BenchLimits{{-10.0, 26.0, -5.0, 5.0}, field});
+        ADD_FAILURE() << "a bench limit beyond the manual's was accepted";
+    } catch (const std::invalid_argument &e) {
+        EXPECT_NE(std::string(e.what()).find("bench.json: devices.turntable.limits.rotation_max_deg: 26 deg is beyond "
+                                             "the device's soft limit 25 deg (from its register map "
+                                             "turntable-vendor.json)"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
+// A controller without limit registers, and a map written without the manual's limits:
+// the bench's alone are enough.
+TEST_F(ModbusVendorTurntable, withoutLimitRegistersOrMapLimitsTheBenchsAloneAreEnough)
+{
+    RegisterMap map = vendorMap();
+    map.limits.reset();
+    auto table = makeModbusTurntable(testLink(vendor_.port(), 1), map,
+                                     ModbusTurntable::BenchLimits{{-8.0, 8.0, -4.0, 4.0}, "bench.json: turntable: limits"});
+    EXPECT_EQ(table->limits().rotation_min_deg, -8.0);
+    EXPECT_EQ(table->limits().tilt_max_deg, 4.0);
+    EXPECT_THROW(table->moveTo({0.0, 4.5}), DeviceFault);
+    table->moveTo({-7.5, 3.5});
+    EXPECT_TRUE(reaches(*table, {-7.5, 3.5}));
+}
+
 TEST(ModbusVendorMap, aMapWithoutLimitsOrSpeedsIsRefusedNamingWhatIsMissing)
 {
     QFile file(QString::fromStdString(kDir + "/turntable-vendor.json"));

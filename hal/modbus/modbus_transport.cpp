@@ -46,8 +46,12 @@ void ModbusTransport::connect()
     if (modbus_connect(asContext(ctx_)) == -1) {
         const int err = errno;
         modbus_close(asContext(ctx_));
-        throw ModbusError(ModbusError::Kind::Connection, 0,
-                          "cannot connect to " + config_.describe() + ": " + modbus_strerror(err));
+        // libmodbus leaves errno at EINPROGRESS when its connect wait runs out: a host that
+        // does not answer, or a server that has stopped taking connections (a frozen process).
+        const std::string why = err == EINPROGRESS ? "no answer within " + std::to_string(config_.response_timeout.count())
+                                                         + " ms (connect timed out)"
+                                                   : std::string(modbus_strerror(err));
+        throw ModbusError(ModbusError::Kind::Connection, 0, "cannot connect to " + config_.describe() + ": " + why);
     }
     connected_ = true;
 }

@@ -59,6 +59,29 @@ TEST(ModbusFaults, aDeviceThatIsNotThereIsAClearErrorAtOnce)
                     "cannot connect to modbus-rtu /dev/starbench-no-such-port 19200 8E1 unit 1: No such file or directory");
 }
 
+// A server that has stopped taking connections (a frozen process: its listening queue is
+// full and the kernel drops further connection requests) is a timeout, said as one.
+TEST(ModbusFaults, aConnectionThatIsNeverTakenIsATimeoutNamedAsOne)
+{
+    const int listener = socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ASSERT_EQ(bind(listener, reinterpret_cast<sockaddr *>(&addr), sizeof addr), 0);
+    ASSERT_EQ(listen(listener, 0), 0);  // never accepted: one connection fills the queue
+    socklen_t size = sizeof addr;
+    getsockname(listener, reinterpret_cast<sockaddr *>(&addr), &size);
+    const int queued = socket(AF_INET, SOCK_STREAM, 0);
+    ASSERT_EQ(connect(queued, reinterpret_cast<sockaddr *>(&addr), sizeof addr), 0);
+    const LinkConfig link = testing_support::testLink(ntohs(addr.sin_port), 1);
+    const std::string fault = faultOf([&] { makeModbusTurntable(link, loadRegisterMap("turntable-sim")); });
+    EXPECT_CONTAINS(fault, "cannot connect to " + link.describe() + ": no answer within "
+                               + std::to_string(link.response_timeout.count()) + " ms (connect timed out)");
+    EXPECT_EQ(fault.find("in progress"), std::string::npos) << fault;
+    close(queued);
+    close(listener);
+}
+
 TEST(ModbusFaults, simdKilledMidMoveLosesTheLinkAndANewSimdOnThePortReconnects)
 {
     auto simd = std::make_unique<SimdProcess>();

@@ -4,6 +4,7 @@
 // without a person's word refuses to clear it; --clear-faults, or "y" at the prompt on a
 // terminal, clears it and the run completes into a session that verifies.
 #include "../support/starbench_process.h"
+#include "simd_bench.h"
 
 #include <QDir>
 #include <QFile>
@@ -18,75 +19,10 @@ namespace {
 
 using starbench::testing_support::runStarbench;
 using Result = starbench::testing_support::StarbenchOutcome;
+using Simd = starbench::testing_support::SimdBench;
+using starbench::testing_support::writeSimdBench;
 
 const QString kPython = QStringLiteral("/usr/bin/python3");
-
-// A starbench-simd with its star sensor, on free ports; stopped when destroyed.
-class Simd {
-public:
-    Simd()
-    {
-        process_.setProcessChannelMode(QProcess::MergedChannels);
-        process_.start(QStringLiteral(STARBENCH_SIMD_EXECUTABLE),
-                       {QStringLiteral("--port"), QStringLiteral("0"), QStringLiteral("--sensor-port"), QStringLiteral("0")});
-        const QRegularExpression modbus(QStringLiteral("serving modbus-tcp on [0-9.]+:([0-9]+)\n"));
-        const QRegularExpression sensor(QStringLiteral("serving star-sensor on [0-9.]+:([0-9]+)\n"));
-        QDeadlineTimer deadline(5000);
-        while (!deadline.hasExpired() && (port_ == 0 || sensor_port_ == 0)) {
-            process_.waitForReadyRead(100);
-            output_ += QString::fromUtf8(process_.readAll());
-            if (const auto m = modbus.match(output_); m.hasMatch())
-                port_ = m.captured(1).toInt();
-            if (const auto m = sensor.match(output_); m.hasMatch())
-                sensor_port_ = m.captured(1).toInt();
-            if (process_.state() == QProcess::NotRunning)
-                break;
-        }
-    }
-    ~Simd()
-    {
-        process_.terminate();
-        if (!process_.waitForFinished(5000))
-            process_.kill();
-        process_.waitForFinished(5000);
-    }
-    int port() const { return port_; }
-    int sensorPort() const { return sensor_port_; }
-    const QString &output() const { return output_; }
-
-private:
-    QProcess process_;
-    QString output_;
-    int port_ = 0;
-    int sensor_port_ = 0;
-};
-
-QJsonObject instrument(int port, int unit_id, const QString &map)
-{
-    return {{QStringLiteral("backend"), QStringLiteral("modbus-tcp")}, {QStringLiteral("address"), QStringLiteral("127.0.0.1")},
-            {QStringLiteral("port"), port}, {QStringLiteral("unit_id"), unit_id},
-            {QStringLiteral("register_map"), map}, {QStringLiteral("response_timeout_ms"), 500}};
-}
-
-QString writeBench(const QTemporaryDir &dir, const Simd &simd)
-{
-    const QJsonObject devices{
-        {QStringLiteral("turntable"), instrument(simd.port(), 1, QStringLiteral("turntable-sim"))},
-        {QStringLiteral("star_simulator"), instrument(simd.port(), 2, QStringLiteral("star-simulator-sim"))},
-        {QStringLiteral("star_sensor"), QJsonObject{{QStringLiteral("backend"), QStringLiteral("simd")},
-                                                    {QStringLiteral("host"), QStringLiteral("127.0.0.1")},
-                                                    {QStringLiteral("port"), simd.sensorPort()},
-                                                    {QStringLiteral("timeout_ms"), 5000}}},
-        {QStringLiteral("environment"), instrument(simd.port(), 3, QStringLiteral("environment-sim"))}};
-    const QString path = dir.filePath(QStringLiteral("simd-bench.json"));
-    QFile file(path);
-    if (file.open(QIODevice::WriteOnly))
-        file.write(QJsonDocument(QJsonObject{{QStringLiteral("schema"), QStringLiteral("starbench.bench")},
-                                             {QStringLiteral("version"), 1},
-                                             {QStringLiteral("devices"), devices}})
-                       .toJson());
-    return path;
-}
 
 // pymodbus, as a person's tool at the bench would: writes the turntable's emergency-stop
 // coil (address 2 of unit 1), or reads its status register (faulted: bit 4, e-stop: bit 5).
@@ -140,7 +76,7 @@ private slots:
         Simd simd;
         QVERIFY2(simd.port() > 0 && simd.sensorPort() > 0, qPrintable(simd.output()));
         QTemporaryDir dir;
-        const QString bench = writeBench(dir, simd);
+        const QString bench = writeSimdBench(dir, simd);
         const QString session = dir.filePath(QStringLiteral("estop.starbench"));
 
         QProcess run;
@@ -190,7 +126,7 @@ private slots:
         Simd simd;
         QVERIFY2(simd.port() > 0 && simd.sensorPort() > 0, qPrintable(simd.output()));
         QTemporaryDir dir;
-        const QString bench = writeBench(dir, simd);
+        const QString bench = writeSimdBench(dir, simd);
         const QString session = dir.filePath(QStringLiteral("prompt.starbench"));
         QCOMPARE(pymodbus(simd.port(), QStringLiteral("estop")), QStringLiteral("written"));
         // A new run on an e-stopped table does not start: nothing is created.

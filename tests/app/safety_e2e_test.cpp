@@ -82,13 +82,14 @@ private slots:
         QProcess run;
         run.start(QStringLiteral(STARBENCH_EXECUTABLE), runArgs(bench, session));
         QString out;
-        // The e-stop lands once two steps are committed (the progress line names them).
+        // The e-stop lands once two steps are committed: the progress line names them (off a
+        // terminal one line per tenth of the plan, so 2 of 12 steps has its own).
+        const QString two_committed = QStringLiteral(": step 2/12 ");
         QDeadlineTimer started(60000);
-        while (!started.hasExpired() && !out.contains(QStringLiteral("session: ")))
+        while (!started.hasExpired() && !out.contains(two_committed) && run.state() != QProcess::NotRunning)
             if (run.waitForReadyRead(200))
                 out += QString::fromUtf8(run.readAllStandardOutput());
-        QVERIFY2(out.contains(QStringLiteral("session: ")), qPrintable(out));
-        QTest::qWait(1500);
+        QVERIFY2(out.contains(two_committed), qPrintable(out));
         QCOMPARE(pymodbus(simd.port(), QStringLiteral("estop")), QStringLiteral("written"));
         QVERIFY(run.waitForFinished(60000));
         out += QString::fromUtf8(run.readAllStandardOutput());

@@ -48,9 +48,10 @@ void ModbusTransport::connect()
         modbus_close(asContext(ctx_));
         // libmodbus leaves errno at EINPROGRESS when its connect wait runs out: a host that
         // does not answer, or a server that has stopped taking connections (a frozen process).
-        const std::string why = err == EINPROGRESS ? "no answer within " + std::to_string(config_.response_timeout.count())
-                                                         + " ms (connect timed out)"
-                                                   : std::string(modbus_strerror(err));
+        const std::string why =
+            err == EINPROGRESS
+                ? "no answer within " + std::to_string(config_.response_timeout.count()) + " ms (connect timed out)"
+                : std::string(modbus_strerror(err));
         throw ModbusError(ModbusError::Kind::Connection, 0, "cannot connect to " + config_.describe() + ": " + why);
     }
     connected_ = true;

@@ -86,8 +86,9 @@ ModbusTurntable::ModbusTurntable(const LinkConfig &link, RegisterMap map, std::o
     // A device without limit registers: the limits its manual gives, from the map, or the
     // bench's travel from the bench file.
     if (!map_.findQuantity("rotation_min") && !map_.limits && !bench_limits)
-        throw std::invalid_argument(map_.source + ": the turntable has no limit registers, and neither the map nor the "
-                                                  "bench file gives \"limits\": a table without soft limits is not driven");
+        throw std::invalid_argument(map_.source
+                                    + ": the turntable has no limit registers, and neither the map nor the bench file "
+                                      "gives \"limits\": a table without soft limits is not driven");
     ReadPlan plan;
     for (const char *q : {"rotation_position", "tilt_position", "fault_code", "heartbeat"})
         if (const Quantity *quantity = map_.findQuantity(q))
@@ -132,9 +133,9 @@ std::optional<TurntableLimits> ModbusTurntable::readDeviceLimits()
     auto device = std::make_shared<TurntableLimits>();
     link_->execute("read the soft limits", [this, device, blocks = limit_plan.blocks()](ModbusTransport &t) {
         const RegisterImage image = readBlocks(t, blocks);
-        const TurntableLimits read{image.quantity(map_.quantity("rotation_min")),
-                                   image.quantity(map_.quantity("rotation_max")),
-                                   image.quantity(map_.quantity("tilt_min")), image.quantity(map_.quantity("tilt_max"))};
+        const TurntableLimits read{
+            image.quantity(map_.quantity("rotation_min")), image.quantity(map_.quantity("rotation_max")),
+            image.quantity(map_.quantity("tilt_min")), image.quantity(map_.quantity("tilt_max"))};
         std::lock_guard lock(mutex_);
         *device = read;
     });

@@ -22,9 +22,10 @@ core_area(analysis DEPENDS core_units core_geometry)
 core_area(measure DEPENDS core_analysis core_geometry core_spots hal)
 core_area(imageio DEPENDS core_spots)
 # Plans and run options serialise through Qt Core's JSON; sessions keep SQLite and the
-# digest inside their implementation.
+# digest (SHA-256 from OpenSSL's libcrypto, which uses the CPU's SHA instructions) inside
+# their implementation.
 core_area(plan DEPENDS core_geometry hal PRIVATE Qt6::Core)
-core_area(session PRIVATE SQLite::SQLite3 Qt6::Core)
+core_area(session PRIVATE SQLite::SQLite3 OpenSSL::Crypto Qt6::Core)
 core_area(run DEPENDS core_plan core_session core_spots core_geometry hal PRIVATE Qt6::Core)
 core_area(campaign DEPENDS core_analysis core_plan core_session core_run PRIVATE Qt6::Core)
 # Readers only: no OpenCV or cfitsio type appears in core/imageio headers.

@@ -5,6 +5,7 @@
 #include "core/plan/plan.h"
 
 #include <stdexcept>
+#include <utility>
 
 namespace starbench {
 namespace {
@@ -43,34 +44,41 @@ std::vector<PartCompleteness> incompleteParts(const CampaignResult &result)
 CampaignResult analyseSession(const Session &session, const AnalysisOptions &options,
                               const SpecificationLimits &limits)
 {
-    const SessionHeader header = session.header();
+    std::string procedure;
     Plan plan;
-    try {
-        plan = planFromJson(header.plan_json);
-    } catch (const std::exception &e) {
-        throw std::invalid_argument(std::string("session ") + session.path() + ": its plan cannot be read: " + e.what());
+    {
+        // The header (its plan's JSON is the largest text of a session) only while the plan is read.
+        const SessionHeader header = session.header();
+        procedure = header.procedure;
+        try {
+            plan = planFromJson(header.plan_json);
+        } catch (const std::exception &e) {
+            throw std::invalid_argument(std::string("session ") + session.path() + ": its plan cannot be read: "
+                                        + e.what());
+        }
     }
-    const SessionData data = SessionData::load(session, plan);
+    SessionData data = SessionData::load(session, std::move(plan));
+    const Plan &planned = data.plan;  // LSFE's move below takes only the centroids
 
     CampaignResult result;
-    result.procedure = header.procedure;
+    result.procedure = procedure;
     result.options = options;
-    result.pixel_angle_arcsec = pixelScaleOf(plan.instrument).pixelAngle().inArcseconds();
+    result.pixel_angle_arcsec = pixelScaleOf(planned.instrument).pixelAngle().inArcseconds();
     result.completeness = data.completeness();
 
-    if (planHasPart(plan, Procedure::TeSingle))
+    if (planHasPart(planned, Procedure::TeSingle))
         analyseTeSinglePart(data, options, result);
-    if (planHasPart(plan, Procedure::TeStatic))
+    if (planHasPart(planned, Procedure::TeStatic))
         analyseTeStaticPart(data, options, result);
-    if (planHasPart(plan, Procedure::Hsfe))
+    if (planHasPart(planned, Procedure::Hsfe))
         analyseHsfePart(data, options, result);
-    if (planHasPart(plan, Procedure::Lsfe))
-        analyseLsfePart(data, options, result);
+    if (planHasPart(planned, Procedure::Lsfe))
+        analyseLsfePart(std::move(data), options, result);  // the last use of the data
 
     if (result.te_single && result.hsfe && result.hsfe->x && result.hsfe->y && result.lsfe) {
         const double level = options.te_single.confidence_level;
         const std::vector<Eigen::Vector3d> stars =
-            uniformStarGeometry(options.combination_star_count, Angle::degrees(plan.instrument.field_of_view_deg),
+            uniformStarGeometry(options.combination_star_count, Angle::degrees(planned.instrument.field_of_view_deg),
                                 options.star_geometry_seed);
         result.budget = combineErrorBudget(result.te_single->three_sigma_figures, hsfeFigures(*result.hsfe, level),
                                            lsfeFigures(*result.lsfe, options.lsfe.confidence_level),

@@ -8,28 +8,14 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace starbench {
 namespace {
 
-bool usable(const CaptureRecord &c)
+const StepCentroids &capturesOf(const SessionData &data, int step_index)
 {
-    return (c.flags & kCaptureLost) == 0 && std::isfinite(c.x_px) && std::isfinite(c.y_px);
-}
-
-std::vector<CentroidSample> centroidsOf(const std::vector<CaptureRecord> &captures)
-{
-    std::vector<CentroidSample> out;
-    out.reserve(captures.size());
-    for (const CaptureRecord &c : captures)
-        if (usable(c))
-            out.push_back({c.x_px, c.y_px});
-    return out;
-}
-
-const std::vector<CaptureRecord> &capturesOf(const SessionData &data, int step_index)
-{
-    static const std::vector<CaptureRecord> none;
+    static const StepCentroids none;
     const auto it = data.captures.find(step_index);
     return it == data.captures.end() ? none : it->second;
 }
@@ -46,16 +32,42 @@ PixelScale pixelScaleOf(const PlanInstrument &instrument)
     return PixelScale::fromFieldOfView(Angle::degrees(instrument.field_of_view_deg), instrument.width_px);
 }
 
-SessionData SessionData::load(const Session &session, const Plan &plan)
+void StepCentroids::add(double x_px, double y_px, double energy_adu, std::uint32_t flags)
+{
+    ++recorded;
+    if ((flags & kCaptureLost) != 0 || !std::isfinite(x_px) || !std::isfinite(y_px))
+        return;
+    usable.push_back({x_px, y_px});
+    usable_energy_adu += energy_adu;
+}
+
+StepCentroids StepCentroids::of(std::span<const CaptureCentroid> captures)
+{
+    StepCentroids step;
+    step.usable.reserve(captures.size());
+    for (const CaptureCentroid &c : captures)
+        step.add(c.x_px, c.y_px, c.energy_adu, c.flags);
+    return step;
+}
+
+StepCentroids StepCentroids::of(const std::vector<CaptureRecord> &captures)
+{
+    StepCentroids step;
+    step.usable.reserve(captures.size());
+    for (const CaptureRecord &c : captures)
+        step.add(c.x_px, c.y_px, c.energy_adu, c.flags);
+    return step;
+}
+
+SessionData SessionData::load(const Session &session, Plan plan)
 {
     SessionData data;
-    data.plan = plan;
+    data.plan = std::move(plan);
     for (const StepOutcome &o : session.steps())
-        data.outcomes[o.step_index] = o;
-    for (CaptureRecord &c : session.allCaptures()) {
-        const int step = c.step_index;
-        data.captures[step].push_back(std::move(c));
-    }
+        data.outcomes.emplace_hint(data.outcomes.end(), o.step_index, o);
+    session.forEachStepCentroids([&data](int step_index, std::span<const CaptureCentroid> captures) {
+        data.captures.emplace_hint(data.captures.end(), step_index, StepCentroids::of(captures));
+    });
     data.attitudes = session.attitudes();
     return data;
 }
@@ -118,9 +130,8 @@ void analyseTeSinglePart(const SessionData &data, const AnalysisOptions &options
     const std::vector<const PlanStep *> steps = data.doneSteps(Procedure::TeSingle, result.notes);
     std::vector<std::vector<CentroidSample>> series;
     for (const PlanStep *step : steps) {
-        const std::vector<CaptureRecord> &captures = capturesOf(data, step->index);
-        std::vector<CentroidSample> centroids = centroidsOf(captures);
-        const int lost = static_cast<int>(captures.size() - centroids.size());
+        const StepCentroids &captures = capturesOf(data, step->index);
+        const std::vector<CentroidSample> &centroids = captures.usable;
         if (centroids.size() < 2) {
             result.notes.push_back("te-single: step " + std::to_string(step->index)
                                    + " has fewer than 2 centroids, left out");
@@ -131,9 +142,9 @@ void analyseTeSinglePart(const SessionData &data, const AnalysisOptions &options
         summary.expected_x_px = step->expected_x_px;
         summary.expected_y_px = step->expected_y_px;
         summary.samples = static_cast<int>(centroids.size());
-        summary.lost = lost;
+        summary.lost = captures.lost();
         result.te_positions.push_back(summary);
-        series.push_back(std::move(centroids));
+        series.push_back(centroids);
     }
     if (series.empty())
         throw std::invalid_argument(partError(Procedure::TeSingle, "no position has usable centroids"));
@@ -199,22 +210,16 @@ void analyseHsfePart(const SessionData &data, const AnalysisOptions &options, Ca
         const double span_y = std::abs(route_steps.back()->expected_y_px - route_steps.front()->expected_y_px);
         route.axis = span_x >= span_y ? RouteAxis::X : RouteAxis::Y;
         for (const PlanStep *s : route_steps) {
-            const std::vector<CaptureRecord> &captures = capturesOf(data, s->index);
+            const StepCentroids &captures = capturesOf(data, s->index);
             RouteStep step;
             step.commanded_px = {s->expected_x_px, s->expected_y_px};
-            double energy = 0.0;
-            for (const CaptureRecord &c : captures) {
-                if (!usable(c))
-                    continue;
-                step.centroids.push_back({c.x_px, c.y_px});
-                energy += c.energy_adu;
-            }
+            step.centroids = captures.usable;
             if (step.centroids.empty()) {
                 result.notes.push_back("hsfe: route " + std::to_string(route_id) + " step "
                                        + std::to_string(s->route_step) + " has no centroid, left out");
                 continue;
             }
-            step.energy_adu = energy / static_cast<double>(step.centroids.size());
+            step.energy_adu = captures.usable_energy_adu / static_cast<double>(step.centroids.size());
             route.steps.push_back(std::move(step));
         }
         routes.push_back(std::move(route));
@@ -224,23 +229,29 @@ void analyseHsfePart(const SessionData &data, const AnalysisOptions &options, Ca
     result.hsfe = analyseHsfe(routes, pixelScaleOf(data.plan.instrument), options.hsfe);
 }
 
-void analyseLsfePart(const SessionData &data, const AnalysisOptions &options, CampaignResult &result)
+namespace {
+
+// `take` gives the usable centroids of a step: copied from a shared SessionData, moved
+// out of one the caller no longer needs, so that they are never held twice.
+template <typename Take>
+void analyseLsfeGrid(const SessionData &data, const AnalysisOptions &options, CampaignResult &result, Take take)
 {
     const std::vector<const PlanStep *> steps = data.doneSteps(Procedure::Lsfe, result.notes);
     std::vector<LsfeGridPosition> grid;
+    grid.reserve(steps.size());
     std::size_t samples = 0;
     for (const PlanStep *s : steps) {
-        std::vector<CentroidSample> centroids = centroidsOf(capturesOf(data, s->index));
+        const std::size_t count = capturesOf(data, s->index).usable.size();
         if (samples == 0)
-            samples = centroids.size();
-        if (centroids.size() < 2 || centroids.size() != samples) {
+            samples = count;
+        if (count < 2 || count != samples) {
             // The analysis needs the same M everywhere; a position that lost captures is left out.
-            result.notes.push_back("lsfe: step " + std::to_string(s->index) + " has " + std::to_string(centroids.size())
+            result.notes.push_back("lsfe: step " + std::to_string(s->index) + " has " + std::to_string(count)
                                    + " centroids instead of " + std::to_string(samples) + ", left out");
             continue;
         }
         grid.push_back({TableAngles{Angle::degrees(s->target.rotation_deg), Angle::degrees(s->target.tilt_deg)},
-                        std::move(centroids)});
+                        take(s->index)});
     }
     if (grid.empty())
         throw std::invalid_argument(partError(Procedure::Lsfe, "no position has usable centroids"));
@@ -249,6 +260,19 @@ void analyseLsfePart(const SessionData &data, const AnalysisOptions &options, Ca
         CameraModel::fromFieldOfView(Angle::degrees(inst.field_of_view_deg), inst.width_px, inst.height_px),
         pixelScaleOf(inst)};
     result.lsfe = analyseLsfe(grid, instrument, options.lsfe);
+}
+
+} // namespace
+
+void analyseLsfePart(const SessionData &data, const AnalysisOptions &options, CampaignResult &result)
+{
+    analyseLsfeGrid(data, options, result, [&data](int step_index) { return capturesOf(data, step_index).usable; });
+}
+
+void analyseLsfePart(SessionData &&data, const AnalysisOptions &options, CampaignResult &result)
+{
+    analyseLsfeGrid(data, options, result,
+                    [&data](int step_index) { return std::move(data.captures.at(step_index).usable); });
 }
 
 } // namespace starbench

@@ -5,20 +5,37 @@
 #include "core/session/session_store.h"
 #include "core/units/pixel_scale.h"
 
+#include <cstdint>
 #include <map>
+#include <span>
 #include <vector>
 
 namespace starbench {
 
+// The captures of one step reduced, as they are read, to what the part analyses use:
+// about 16 bytes a capture instead of a whole record and its window image.
+struct StepCentroids {
+    std::vector<CentroidSample> usable;  // the captures neither lost nor NaN, in capture order
+    int recorded = 0;                    // captures recorded, lost ones included
+    double usable_energy_adu = 0.0;      // sum over the usable ones, in capture order
+
+    void add(double x_px, double y_px, double energy_adu, std::uint32_t flags);
+    int lost() const { return recorded - static_cast<int>(usable.size()); }
+    static StepCentroids of(std::span<const CaptureCentroid> captures);
+    static StepCentroids of(const std::vector<CaptureRecord> &captures);
+};
+
 // A session's raw data as the part analyses use it: the plan's steps with their outcome
-// and records, grouped by step.
+// and their reduced captures, by step.
 struct SessionData {
     Plan plan;
-    std::map<int, StepOutcome> outcomes;                  // by step index
-    std::map<int, std::vector<CaptureRecord>> captures;   // by step index
+    std::map<int, StepOutcome> outcomes;      // by step index
+    std::map<int, StepCentroids> captures;    // by step index
     std::vector<AttitudeRecord> attitudes;
 
-    static SessionData load(const Session &session, const Plan &plan);
+    // Reads the session one step at a time (Session::forEachStepCentroids): memory grows
+    // with the usable centroids, never with whole records.
+    static SessionData load(const Session &session, Plan plan);
     // The steps of one part that ran to completion, in plan order; the others are noted.
     std::vector<const PlanStep *> doneSteps(Procedure part, std::vector<std::string> &notes) const;
     // Planned and done steps of every part of the plan, in plan order.
@@ -33,5 +50,7 @@ void analyseTeSinglePart(const SessionData &data, const AnalysisOptions &options
 void analyseTeStaticPart(const SessionData &data, const AnalysisOptions &options, CampaignResult &result);
 void analyseHsfePart(const SessionData &data, const AnalysisOptions &options, CampaignResult &result);
 void analyseLsfePart(const SessionData &data, const AnalysisOptions &options, CampaignResult &result);
+// The same, moving the LSFE centroids out of `data` instead of copying them.
+void analyseLsfePart(SessionData &&data, const AnalysisOptions &options, CampaignResult &result);
 
 } // namespace starbench

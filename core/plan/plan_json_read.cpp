@@ -193,7 +193,9 @@ VisitOrderSummary readOrdering(const Fields &f)
 Plan planFromJson(const std::string &json)
 {
     QJsonParseError error{};
-    const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(json), &error);
+    // Read in place: a plan of 200 000 steps is tens of megabytes of text.
+    const QJsonDocument doc =
+        QJsonDocument::fromJson(QByteArray::fromRawData(json.data(), static_cast<qsizetype>(json.size())), &error);
     if (error.error != QJsonParseError::NoError)
         throw std::invalid_argument("plan: malformed JSON at offset " + std::to_string(error.offset) + ": "
                                     + error.errorString().toStdString());

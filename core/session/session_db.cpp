@@ -188,6 +188,13 @@ std::string Statement::text(int column) const
     return bytes != nullptr ? std::string(bytes, static_cast<std::size_t>(size)) : std::string();
 }
 
+std::string_view Statement::textView(int column) const
+{
+    const auto *bytes = reinterpret_cast<const char *>(sqlite3_column_text(impl_->stmt, column));
+    const int size = sqlite3_column_bytes(impl_->stmt, column);
+    return bytes != nullptr ? std::string_view(bytes, static_cast<std::size_t>(size)) : std::string_view();
+}
+
 std::span<const std::byte> Statement::blob(int column) const
 {
     const auto *bytes = static_cast<const std::byte *>(sqlite3_column_blob(impl_->stmt, column));

@@ -60,6 +60,8 @@ public:
     std::int64_t integer(int column) const;
     double real(int column) const; // NULL reads as NaN
     std::string text(int column) const;
+    // The same text (UTF-8) in place: valid until the next step() or reset().
+    std::string_view textView(int column) const;
     // Valid until the next step() or reset().
     std::span<const std::byte> blob(int column) const;
 

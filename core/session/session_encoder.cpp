@@ -27,7 +27,7 @@ void Encoder::value(const session_db::Statement &row, int column)
         break;
     case ValueType::Text: {
         u8(kText);
-        const std::string text = row.text(column);
+        const std::string_view text = row.textView(column); // in place, not copied
         bytes(text.data(), text.size());
         break;
     }

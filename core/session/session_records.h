@@ -59,6 +59,17 @@ struct CaptureRecord {
     std::vector<std::uint16_t> window_pixels;
 };
 
+// What an analysis reads of one capture: its centroid, energy and flags, without its
+// window image or the simulator's truth.
+struct CaptureCentroid {
+    int step_index = 0;
+    int capture_index = 0;
+    double x_px = 0.0;              // NaN when lost
+    double y_px = 0.0;
+    double energy_adu = 0.0;
+    std::uint32_t flags = 0;        // CaptureFlag bits
+};
+
 // One output of the sensor's attitude stream.
 struct AttitudeRecord {
     int step_index = 0;

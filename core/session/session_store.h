@@ -4,7 +4,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -75,6 +77,11 @@ public:
     virtual std::vector<int> committedStepIndices() const = 0;        // ascending
     virtual std::vector<CaptureRecord> captures(int step_index) const = 0;
     virtual std::vector<CaptureRecord> allCaptures() const = 0;       // by step, then capture
+    // Every step's capture centroids, one step at a time, by step then capture, without
+    // holding more than one step's: the bounded read an analysis of any size uses. The
+    // span is valid during the call only; steps without captures are not visited.
+    using StepCentroidVisitor = std::function<void(int step_index, std::span<const CaptureCentroid> captures)>;
+    virtual void forEachStepCentroids(const StepCentroidVisitor &visit) const = 0;
     virtual std::vector<AttitudeRecord> attitudes() const = 0;        // by step, then sample
     virtual std::vector<EnvironmentRecord> environment() const = 0;   // by time
     virtual std::vector<EventRecord> events() const = 0;              // in order written

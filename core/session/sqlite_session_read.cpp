@@ -123,6 +123,27 @@ std::vector<CaptureRecord> SqliteSession::allCaptures() const
     return out;
 }
 
+void SqliteSession::forEachStepCentroids(const StepCentroidVisitor &visit) const
+{
+    const session_db::ReadSnapshot snapshot(db_);
+    // The columns before the window image only: the row's image pages are never read.
+    Statement query = db_.prepare("SELECT step_index, capture_index, x_px, y_px, energy_adu, flags FROM captures "
+                                  "ORDER BY step_index, capture_index");
+    std::vector<CaptureCentroid> step;
+    while (query.step()) {
+        const CaptureCentroid c{toInt(query.integer(0)), toInt(query.integer(1)), query.real(2),
+                                query.real(3),           query.real(4),
+                                static_cast<std::uint32_t>(query.integer(5))};
+        if (!step.empty() && c.step_index != step.front().step_index) {
+            visit(step.front().step_index, step);
+            step.clear();
+        }
+        step.push_back(c);
+    }
+    if (!step.empty())
+        visit(step.front().step_index, step);
+}
+
 std::vector<AttitudeRecord> SqliteSession::attitudes() const
 {
     Statement rows =

@@ -6,6 +6,8 @@
 #
 # usage: tests/bench/lsfe_scaling.sh [STARBENCH] [SIZES...]
 #        (default build/ci/bin/starbench; sizes 5000 20000 80000 200000)
+# LSFE_SCALING_KEEP=DIR keeps each session there (lsfe-N.starbench), to time
+# `starbench analyze` on it afterwards.
 set -euo pipefail
 starbench="${1:-build/ci/bin/starbench}"
 shift || true
@@ -25,5 +27,9 @@ for n in "${sizes[@]}"; do
   per_step=$(awk -v s="${run_s:-0}" -v n="$n" 'BEGIN { printf "%.3f", 1000 * s / n }')
   printf '%10d %10d %10s %12s %12s %12d\n' "$n" "$((n * captures))" "${run_s:-?}" "$per_step" "${analysis_s:-?}" \
     "$((rss_kb / 1024))"
+  if [ -n "${LSFE_SCALING_KEEP:-}" ]; then
+    mkdir -p "$LSFE_SCALING_KEEP"
+    mv "$out" "$LSFE_SCALING_KEEP/"
+  fi
   rm -f "$out" "$out"-*
 done

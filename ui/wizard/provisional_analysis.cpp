@@ -3,7 +3,6 @@
 #include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <exception>
 #include <set>
 
@@ -46,18 +45,13 @@ void analysePart(Analyse analyse, AnalysisSnapshot &snapshot)
 } // namespace
 
 std::vector<std::vector<CentroidSample>> teCentroidsOf(const CampaignResult &result,
-                                                       const std::map<int, std::vector<CaptureRecord>> &captures)
+                                                       const std::map<int, StepCentroids> &captures)
 {
     std::vector<std::vector<CentroidSample>> out;
     out.reserve(result.te_positions.size());
     for (const TePositionSummary &position : result.te_positions) {
-        std::vector<CentroidSample> centroids;
         const auto it = captures.find(position.step_index);
-        if (it != captures.end())
-            for (const CaptureRecord &c : it->second)
-                if ((c.flags & kCaptureLost) == 0 && std::isfinite(c.x_px) && std::isfinite(c.y_px))
-                    centroids.push_back({c.x_px, c.y_px});
-        out.push_back(std::move(centroids));
+        out.push_back(it != captures.end() ? it->second.usable : std::vector<CentroidSample>{});
     }
     return out;
 }
@@ -123,7 +117,7 @@ void ProvisionalAnalysis::addStep(const StepRecords &step)
     const int index = step.outcome.step_index;
     recorded_.outcomes[index] = step.outcome;
     if (!step.captures.empty())
-        recorded_.captures[index] = step.captures;
+        recorded_.captures[index] = StepCentroids::of(step.captures);
     recorded_.attitudes.insert(recorded_.attitudes.end(), step.attitudes.begin(), step.attitudes.end());
     dirty_ = true;
     schedule();

@@ -35,7 +35,7 @@ AnalysisSnapshot analyseRecordedSteps(const SessionData &recorded, const Analysi
 
 // The usable centroids of every TE position of `result`, from the recorded captures.
 std::vector<std::vector<CentroidSample>> teCentroidsOf(const CampaignResult &result,
-                                                       const std::map<int, std::vector<CaptureRecord>> &captures);
+                                                       const std::map<int, StepCentroids> &captures);
 
 // Provisional analyses of a run while it records: the committed steps are collected
 // here (on the UI thread), and copies of them are analysed on the thread pool, at most

@@ -75,6 +75,17 @@ public:
             out.insert(out.end(), step.captures.begin(), step.captures.end());
         return out;
     }
+    void forEachStepCentroids(const StepCentroidVisitor &visit) const override
+    {
+        std::lock_guard lock(mutex_);
+        for (const auto &[index, step] : steps_) {
+            std::vector<CaptureCentroid> centroids;
+            for (const CaptureRecord &c : step.captures)
+                centroids.push_back({c.step_index, c.capture_index, c.x_px, c.y_px, c.energy_adu, c.flags});
+            if (!centroids.empty())
+                visit(index, centroids);
+        }
+    }
     std::vector<AttitudeRecord> attitudes() const override
     {
         std::lock_guard lock(mutex_);

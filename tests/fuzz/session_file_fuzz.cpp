@@ -19,6 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
             (void)session->captures(step.step_index);
         (void)session->committedStepIndices();
         (void)session->allCaptures();
+        session->forEachStepCentroids([](int, std::span<const starbench::CaptureCentroid>) {});
         (void)session->attitudes();
         (void)session->environment();
         (void)session->events();

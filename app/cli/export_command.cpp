@@ -1,6 +1,7 @@
 #include "app/cli/export_command.h"
 
 #include "app/cli/run_command.h"
+#include "app/cli/session_commands.h"
 #include "app/cli/session_export.h"
 
 #include <QCommandLineParser>
@@ -29,8 +30,6 @@ int runSessionExportCommand(const QStringList &arguments, QTextStream &out, QTex
         "A session that is not verified (closed, its SHA-256 matching its raw data) is exported only with\n"
         "--force, and then every output says \"unverified\" (a first '#' line, a \"verification\" field).\n"
         "Exit codes: 0 written, 1 a file could not be written or the session is not verified, 2 bad input."));
-    parser.addHelpOption();
-    parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("A session file (.starbench)."));
     const QCommandLineOption samples(QStringLiteral("samples"), QStringLiteral("Every capture as CSV."), QStringLiteral("FILE.csv"));
     const QCommandLineOption attitudes(QStringLiteral("attitudes"), QStringLiteral("The attitude series as CSV."),
                                        QStringLiteral("FILE.csv"));
@@ -41,23 +40,15 @@ int runSessionExportCommand(const QStringList &arguments, QTextStream &out, QTex
     const QCommandLineOption force(QStringLiteral("force"),
                                    QStringLiteral("Export a session that is not verified, marking every output."));
     parser.addOptions({samples, attitudes, environment, results, force});
-    if (!parser.parse(arguments)) {
-        err << "starbench export: " << parser.errorText() << "\n";
-        return kExitUsage;
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        out << parser.helpText();
-        return kExitOk;
-    }
-    if (parser.positionalArguments().size() != 1) {
-        err << "starbench export: give one session file\n";
-        return kExitUsage;
-    }
+    int exit_code = kExitOk;
+    const std::optional<QString> parsed = parseFileCommand(parser, arguments, "export", out, err, exit_code);
+    if (!parsed)
+        return exit_code;
     if (!parser.isSet(samples) && !parser.isSet(attitudes) && !parser.isSet(environment) && !parser.isSet(results)) {
         err << "starbench export: say what to export: --samples, --attitudes, --environment or --results\n";
         return kExitUsage;
     }
-    const QString file = parser.positionalArguments().front();
+    const QString file = *parsed;
     std::unique_ptr<Session> session;
     try {
         session = makeSqliteSessionStorage()->open(file.toStdString(), SessionOpenMode::ReadOnly);

@@ -15,9 +15,7 @@
 #include <QJsonObject>
 
 namespace starbench::app {
-namespace {
 
-// Parses the common "COMMAND FILE" shape; returns the file or an exit code.
 std::optional<QString> parseFileCommand(QCommandLineParser &parser, const QStringList &arguments, const char *command,
                                         QTextStream &out, QTextStream &err, int &exit_code)
 {
@@ -40,8 +38,6 @@ std::optional<QString> parseFileCommand(QCommandLineParser &parser, const QStrin
     }
     return parser.positionalArguments().front();
 }
-
-} // namespace
 
 int runAnalyzeCommand(const QStringList &arguments, QTextStream &out, QTextStream &err)
 {

@@ -163,14 +163,8 @@ IoResult recvExact(int fd, std::uint8_t *data, std::size_t size, SteadyClock::ti
 {
     std::size_t got = 0;
     while (got < size) {
-        bool stopped = false;
-        const int ready = waitFor(fd, POLLIN, deadline, should_stop, stopped);
-        if (stopped)
-            return {IoStatus::Stopped};
-        if (ready == 0)
-            return {IoStatus::Timeout};
-        if (ready < 0)
-            return {IoStatus::Failed, errno};
+        if (const IoResult ready = waitReadable(fd, deadline, should_stop); !ready.ok())
+            return ready;
         const ssize_t n = ::recv(fd, data + got, size - got, MSG_DONTWAIT);
         if (n == 0)
             return {IoStatus::Closed};

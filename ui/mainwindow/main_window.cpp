@@ -165,7 +165,7 @@ void MainWindow::releaseBench()
     jog_->setHeldBy({});
     for (QAction *action : test_actions_) {
         action->setEnabled(true);
-        action->setToolTip(action->text());
+        action->setToolTip({});  // back to Qt's default, the action's text
         action->setStatusTip({});
     }
 }

@@ -1,5 +1,7 @@
 #include "core/plan/plan.h"
 
+#include "core/plan/json_array_split.h"
+
 #include "hal/files/json_duplicate_keys.h"
 
 #include <QJsonArray>
@@ -10,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 namespace starbench {
@@ -188,17 +191,53 @@ VisitOrderSummary readOrdering(const Fields &f)
     return o;
 }
 
+QJsonDocument parseJson(QByteArrayView text)
+{
+    QJsonParseError error{};
+    QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromRawData(text.data(), text.size()), &error);
+    if (error.error != QJsonParseError::NoError)
+        throw std::invalid_argument("plan: malformed JSON at offset "
+                                    + std::to_string(error.offset) + ": " + error.errorString().toStdString());
+    return doc;
+}
+
+// The steps parsed one at a time from their own text; nullopt when one of them is not
+// JSON, so that the whole text's parse names the offset.
+std::optional<std::vector<PlanStep>> readSplitSteps(const std::vector<std::string_view> &elements,
+                                                    Procedure procedure)
+{
+    std::vector<PlanStep> steps;
+    steps.reserve(elements.size());
+    for (std::size_t i = 0; i < elements.size(); ++i) {
+        QJsonParseError error{};
+        const QJsonDocument doc = QJsonDocument::fromJson(
+            QByteArray::fromRawData(elements[i].data(), static_cast<qsizetype>(elements[i].size())), &error);
+        if (error.error != QJsonParseError::NoError)
+            return std::nullopt;
+        const std::string path = "steps[" + std::to_string(i) + "]";
+        if (!doc.isObject())
+            fail(path, "expected an object");
+        steps.push_back(readStep(Fields(doc.object(), path), static_cast<int>(i), procedure));
+    }
+    return steps;
+}
+
 } // namespace
 
 Plan planFromJson(const std::string &json)
 {
-    QJsonParseError error{};
-    // Read in place: a plan of 200 000 steps is tens of megabytes of text.
-    const QJsonDocument doc =
-        QJsonDocument::fromJson(QByteArray::fromRawData(json.data(), static_cast<qsizetype>(json.size())), &error);
-    if (error.error != QJsonParseError::NoError)
-        throw std::invalid_argument("plan: malformed JSON at offset " + std::to_string(error.offset) + ": "
-                                    + error.errorString().toStdString());
+    // The steps are read one at a time from their own text, never as one document of the
+    // whole plan; any text the split cannot delimit is parsed whole, as it always was.
+    std::optional<SplitJsonArray> split = splitTopLevelArray(json, "steps");
+    QJsonDocument doc;
+    if (split) {
+        QJsonParseError error{};
+        doc = QJsonDocument::fromJson(QByteArray::fromStdString(split->rest), &error);
+        if (error.error != QJsonParseError::NoError)
+            split.reset();  // the whole text's parse names the offset
+    }
+    if (!split)
+        doc = parseJson(json);
     if (!doc.isObject())
         throw std::invalid_argument("plan: expected a JSON object at the top level");
     files::rejectDuplicateJsonKeys(json, "plan");
@@ -218,9 +257,19 @@ Plan planFromJson(const std::string &json)
         const std::string what = e.what();
         throw std::invalid_argument("plan: " + (what.rfind("instrument.", 0) == 0 ? what : "parameters." + what));
     }
-    const QJsonArray steps = root.array("steps");
-    for (qsizetype i = 0; i < steps.size(); ++i)
-        plan.steps.push_back(readStep(element(steps, i, "steps"), static_cast<int>(i), plan.parameters.procedure));
+    std::optional<std::vector<PlanStep>> steps;
+    if (split) {
+        (void)root.array("steps");  // the placeholder: the member is there and an array
+        steps = readSplitSteps(split->elements, plan.parameters.procedure);
+    }
+    if (!steps) {
+        // Unsplit, or a step that is not JSON: the whole text's parse names the offset.
+        const QJsonArray array = Fields(parseJson(json).object(), "").array("steps");
+        steps.emplace();
+        for (qsizetype i = 0; i < array.size(); ++i)
+            steps->push_back(readStep(element(array, i, "steps"), static_cast<int>(i), plan.parameters.procedure));
+    }
+    plan.steps = std::move(*steps);
     const QJsonArray ordering = root.array("ordering");
     for (qsizetype i = 0; i < ordering.size(); ++i)
         plan.ordering.push_back(readOrdering(element(ordering, i, "ordering")));

@@ -106,6 +106,25 @@ TEST(PlanJson, AKeyGivenTwiceIsRefusedRatherThanTheLastOneWinning)
     expectInvalid([&] { planFromJson(twice); }, "plan: duplicate key \"seed\" in \"parameters\"");
 }
 
+// The steps are parsed one at a time (core/plan/json_array_split.h); a text broken inside a
+// step, or after the steps, still names its offset in the whole text.
+TEST(PlanJson, BrokenTextNamesItsOffsetInTheWholePlan)
+{
+    const std::string json = planToJson(buildPlan(parametersFor(Procedure::TeSingle), {}));
+    const std::size_t in_step = json.find("\"route_id\"", json.find("\"index\": 3"));
+    ASSERT_NE(in_step, std::string::npos);
+    const std::string broken_step = json.substr(0, in_step) + "@" + json.substr(in_step);
+    // Qt's parser names the offset just past the character it stopped at.
+    expectInvalid([&] { planFromJson(broken_step); }, "malformed JSON at offset " + std::to_string(in_step + 1));
+    const std::size_t after_steps = json.rfind('}');
+    const std::string broken_tail = json.substr(0, after_steps) + ", @}";
+    expectInvalid([&] { planFromJson(broken_tail); }, "malformed JSON at offset " + std::to_string(after_steps + 3));
+    // An element that is JSON but not an object is named as before.
+    const std::size_t first_step = json.find('{', json.find("\"steps\": ["));
+    const std::string number_step = json.substr(0, first_step) + "7, " + json.substr(first_step);
+    expectInvalid([&] { planFromJson(number_step); }, "plan: steps[0]: expected an object");
+}
+
 TEST(PlanJson, SeedReadsAsAStringOrAWholeNumber)
 {
     const std::string json = planToJson(buildPlan(parametersFor(Procedure::Hsfe, 77), {}));

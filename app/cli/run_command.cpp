@@ -208,8 +208,8 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
             if (!parser.positionalArguments().isEmpty() || parser.isSet(out_path))
                 throw std::invalid_argument("--resume takes the session file only, no procedure or --out");
             setup.session = storage->open(parser.value(resume).toStdString(), SessionOpenMode::Resume);
-            const SessionHeader header = setup.session->header();
-            setup.plan = planFromJson(header.plan_json);
+            const SessionHeader &header = setup.session->header();
+            setup.plan = planFromJson(setup.session->planJson());
             setup.choice = benchChoiceFromJson(header.bench_json);
             setup.run_options = runOptionsFromJson(header.run_options_json);
             bench = openBench(setup.choice, BenchClock::Virtual, err);

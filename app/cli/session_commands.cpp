@@ -76,19 +76,24 @@ int runAnalyzeCommand(const QStringList &arguments, QTextStream &out, QTextStrea
         err << "starbench analyze: " << e.what() << "\n";
         return kExitUsage;
     }
-    const SessionIntegrity integrity = session->integrity();
-    if (!integrity.problem.empty())
-        err << "starbench analyze: warning: " << QString::fromStdString(integrity.problem) << "\n";
+    // The session's integrity is checked while it is analysed (Session::integrity waits).
     QElapsedTimer timer;
     timer.start();
     CampaignResult result;
+    std::string analysis_error;
     try {
         result = analyseSession(*session, options, limits);
     } catch (const std::exception &e) {
-        err << "starbench analyze: " << e.what() << "\n";
-        return kExitFailed;
+        analysis_error = e.what();
     }
     const double analysis_s = static_cast<double>(timer.elapsed()) / 1000.0;
+    const SessionIntegrity integrity = session->integrity();
+    if (!integrity.problem.empty())
+        err << "starbench analyze: warning: " << QString::fromStdString(integrity.problem) << "\n";
+    if (!analysis_error.empty()) {
+        err << "starbench analyze: " << QString::fromStdString(analysis_error) << "\n";
+        return kExitFailed;
+    }
     const std::string version = QCoreApplication::applicationVersion().toStdString();
     const std::string result_json = campaignResultToJson(result, version, utcNow().toStdString());
     if (parser.isSet(json)) {
@@ -192,7 +197,7 @@ int runVerifyCommand(const QStringList &arguments, QTextStream &out, QTextStream
         return exit_code;
     std::unique_ptr<Session> session;
     try {
-        session = makeSqliteSessionStorage()->open(file->toStdString(), SessionOpenMode::ReadOnly);
+        session = makeSqliteSessionStorage()->open(file->toStdString(), SessionOpenMode::Verify);
     } catch (const std::exception &e) {
         err << "starbench verify: " << e.what() << "\n";
         return kExitUsage;

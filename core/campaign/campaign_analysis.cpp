@@ -44,18 +44,13 @@ std::vector<PartCompleteness> incompleteParts(const CampaignResult &result)
 CampaignResult analyseSession(const Session &session, const AnalysisOptions &options,
                               const SpecificationLimits &limits)
 {
-    std::string procedure;
+    const std::string procedure = session.header().procedure;
     Plan plan;
-    {
-        // The header (its plan's JSON is the largest text of a session) only while the plan is read.
-        const SessionHeader header = session.header();
-        procedure = header.procedure;
-        try {
-            plan = planFromJson(header.plan_json);
-        } catch (const std::exception &e) {
-            throw std::invalid_argument(std::string("session ") + session.path() + ": its plan cannot be read: "
-                                        + e.what());
-        }
+    try {
+        plan = planFromJson(session.planJson());
+    } catch (const std::exception &e) {
+        throw std::invalid_argument(std::string("session ") + session.path() + ": its plan cannot be read: "
+                                    + e.what());
     }
     SessionData data = SessionData::load(session, std::move(plan));
     const Plan &planned = data.plan;  // LSFE's move below takes only the centroids

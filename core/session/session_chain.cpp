@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
+#include <set>
 #include <sstream>
 #include <unistd.h>
 
@@ -42,31 +43,43 @@ std::optional<LinkKind> kindFromName(const std::string &name)
     return std::nullopt;
 }
 
-// The rows of one raw table that one link covers: their count, then the rows.
+// The rows of one raw table that one link covers: their count, then the rows. A whole
+// table (the header, whose plan may be tens of megabytes) is counted first and streamed;
+// a link's few rows are encoded ahead of their count, with one query.
 struct TableSlice {
     Statement count;
     Statement rows;
     const char *name = nullptr;
+    session_encoding::RowBuffer buffer;
+    bool whole_table = false;
 
-    TableSlice(const Database &db, std::string_view table, const std::string &where)
+    TableSlice(const Database &db, std::string_view table, const std::string &where) : whole_table(where.empty())
     {
         const session_digest::DigestTable &t = session_digest::digestTable(table);
         name = t.name;
-        count = db.prepare(std::string("SELECT count(*) FROM ") + t.name + where);
+        if (whole_table)
+            count = db.prepare(std::string("SELECT count(*) FROM ") + t.name);
         rows = db.prepare(std::string("SELECT ") + t.columns + " FROM " + t.name + where + " ORDER BY " +
                           t.order_by);
     }
 
-    template <typename Bind> void encode(Encoder &out, Bind bind)
+    // Returns the number of rows encoded.
+    template <typename Bind> std::uint64_t encode(Encoder &out, Bind bind)
     {
-        count.reset();
-        bind(count);
-        const auto n = count.step() ? static_cast<std::uint64_t>(count.integer(0)) : 0;
-        count.reset();
         rows.reset();
         bind(rows);
+        if (!whole_table) {
+            buffer.take(rows);
+            rows.reset();
+            out.table(name, buffer);
+            return buffer.rowCount();
+        }
+        count.reset();
+        const auto n = count.step() ? static_cast<std::uint64_t>(count.integer(0)) : 0;
+        count.reset();
         out.table(name, n, rows);
         rows.reset();
+        return n;
     }
 };
 
@@ -90,8 +103,9 @@ LinkHasher::~LinkHasher() = default;
 LinkHasher::LinkHasher(LinkHasher &&) noexcept = default;
 LinkHasher &LinkHasher::operator=(LinkHasher &&) noexcept = default;
 
-std::string LinkHasher::sha256(const Link *previous, const Link &link, std::string_view raw_digest)
+std::string LinkHasher::sha256(const Link *previous, const Link &link, std::string_view raw_digest, LinkRows *rows)
 {
+    LinkRows counted;
     Encoder out;
     out.bytes(kChainEncoding);
     out.bytes(previous != nullptr ? std::string_view(previous->sha256) : std::string_view());
@@ -109,9 +123,9 @@ std::string LinkHasher::sha256(const Link *previous, const Link &link, std::stri
             const std::int64_t index = link.step_index.value_or(-1);
             out.u64(static_cast<std::uint64_t>(index));
             const auto byStep = [index](Statement &s) { s.bindInteger(1, index); };
-            s_->step.encode(out, byStep);
-            s_->captures.encode(out, byStep);
-            s_->attitudes.encode(out, byStep);
+            counted.steps = s_->step.encode(out, byStep);
+            counted.captures = s_->captures.encode(out, byStep);
+            counted.attitudes = s_->attitudes.encode(out, byStep);
         }
         const std::int64_t env_from = previous != nullptr ? previous->environment_last_id : 0;
         const std::int64_t events_from = previous != nullptr ? previous->events_last_id : 0;
@@ -129,6 +143,8 @@ std::string LinkHasher::sha256(const Link *previous, const Link &link, std::stri
         out.bytes(raw_digest);
         break;
     }
+    if (rows != nullptr)
+        *rows = counted;
     return out.finish();
 }
 
@@ -199,6 +215,25 @@ std::string checkCoverage(const Database &db, const ChainCheck &check)
     if (unchained.step() && unchained.columnType(0) != session_db::ValueType::Null)
         return "step " + std::to_string(unchained.integer(0)) +
                " is not in the commit chain (it was written outside StarBench)";
+    // Rows of a step the chain never committed are in no link: the chain vouches for the
+    // digest only when every raw row is in one. Counting is cheap; naming the step is not.
+    const std::pair<const char *, std::uint64_t> chained_rows[] = {{"captures", check.captures_chained},
+                                                                   {"attitudes", check.attitudes_chained}};
+    for (const auto &[table, chained] : chained_rows) {
+        if (static_cast<std::uint64_t>(db.queryInteger(std::string("SELECT count(*) FROM ") + table)) == chained)
+            continue;
+        Statement orphan = db.prepare(std::string("SELECT min(step_index) FROM ") + table +
+                                      " WHERE step_index NOT IN "
+                                      "(SELECT step_index FROM chain WHERE step_index IS NOT NULL)");
+        const bool named = orphan.step() && orphan.columnType(0) != session_db::ValueType::Null;
+        return std::string(table) + (named ? " of step " + std::to_string(orphan.integer(0)) : std::string()) +
+               " are not in the commit chain (written outside StarBench)";
+    }
+    for (const char *table : {"environment", "events"}) {
+        if (db.queryInteger(std::string("SELECT coalesce(min(id), 1) FROM ") + table) < 1)
+            return std::string(table) + " rows numbered below 1 are not in the commit chain (written outside "
+                                        "StarBench)";
+    }
     if (db.queryInteger("SELECT coalesce(max(id), 0) FROM environment") > head.environment_last_id)
         return "environment readings after chain link " + std::to_string(head.seq) +
                " are not in the commit chain (written outside StarBench)";
@@ -216,7 +251,8 @@ ChainCheck checkChain(const Database &db, std::string_view raw_digest)
     ChainCheck check;
     LinkHasher hasher(db);
     Statement links = db.prepare(std::string("SELECT ") + kLinkColumns + " FROM chain ORDER BY seq");
-    Statement step_exists = db.prepare("SELECT count(*) FROM steps WHERE step_index = ?1");
+    std::set<int> chained_steps;  // a step's rows count once, however many links name it
+    bool close_differs = false;   // every link matched but the closing one
     while (links.step()) {
         std::optional<LinkKind> parsed;
         Link link = linkFromRow(links, parsed);
@@ -234,19 +270,19 @@ ChainCheck checkChain(const Database &db, std::string_view raw_digest)
             check.problem = "chain link " + std::to_string(link.seq) + " follows the closing link";
             break;
         }
-        if (link.kind == LinkKind::Step) {
-            step_exists.reset();
-            step_exists.bindInteger(1, *link.step_index);
-            const bool exists = step_exists.step() && step_exists.integer(0) == 1;
-            step_exists.reset();
-            if (!exists) {
-                check.problem = describeLink(link) + " was removed" + at;
-                break;
-            }
+        LinkRows rows;
+        const std::string computed = hasher.sha256(check.head ? &*check.head : nullptr, link, raw_digest, &rows);
+        if (link.kind == LinkKind::Step && rows.steps != 1) {
+            check.problem = describeLink(link) + " was removed" + at;
+            break;
         }
-        const std::string computed = hasher.sha256(check.head ? &*check.head : nullptr, link, raw_digest);
+        if (link.kind == LinkKind::Step && chained_steps.insert(*link.step_index).second) {
+            check.captures_chained += rows.captures;
+            check.attitudes_chained += rows.attitudes;
+        }
         if (computed != link.sha256) {
             check.problem = describeLink(link) + " differs from what was committed" + at;
+            close_differs = link.kind == LinkKind::Close;
             break;
         }
         ++check.links;
@@ -256,8 +292,14 @@ ChainCheck checkChain(const Database &db, std::string_view raw_digest)
     }
     if (check.problem.empty() && !check.head)
         check.problem = "the commit chain is empty (its header link is missing)";
-    if (check.problem.empty())
+    if (check.problem.empty()) {
         check.problem = checkCoverage(db, check);
+    } else if (close_differs) {
+        // Rows added outside every link change the digest the closing link seals: say which.
+        const std::string uncovered = checkCoverage(db, check);
+        if (!uncovered.empty())
+            check.problem += "; " + uncovered;
+    }
     return check;
 }
 

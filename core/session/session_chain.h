@@ -36,6 +36,11 @@ struct Link {
 // "the header", "step 3", "the events and readings of chain link 7", "the closure".
 std::string describeLink(const Link &link);
 
+// The rows of its step's tables a link was computed over.
+struct LinkRows {
+    std::uint64_t steps = 0, captures = 0, attitudes = 0;
+};
+
 // Computes links from the rows in the file; statements are prepared once.
 class LinkHasher {
 public:
@@ -46,7 +51,8 @@ public:
 
     // The SHA-256 of `link` (its sha256 field is not read) after `previous` (none for
     // link 0). A Close link hashes `raw_digest`.
-    std::string sha256(const Link *previous, const Link &link, std::string_view raw_digest = {});
+    std::string sha256(const Link *previous, const Link &link, std::string_view raw_digest = {},
+                       LinkRows *rows = nullptr);
 
 private:
     struct Statements;
@@ -68,6 +74,8 @@ struct ChainCheck {
     int steps = 0;            // steps among them
     std::optional<Link> head; // the last link that matches
     bool closed = false;      // the chain ends with a Close link
+    std::uint64_t captures_chained = 0;   // capture rows of the chained steps
+    std::uint64_t attitudes_chained = 0;
     std::string problem;      // empty, or the first thing that does not match
 };
 

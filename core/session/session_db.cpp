@@ -277,6 +277,29 @@ std::string Database::queryText(std::string_view sql) const
     return statement.step() ? statement.text(0) : std::string();
 }
 
+std::string Database::readValue(const char *table, const char *column, std::int64_t rowid) const
+{
+    const std::string what = std::string("reading ") + table + "." + column + " of row " + std::to_string(rowid);
+    sqlite3_blob *blob = nullptr;
+    int rc = sqlite3_blob_open(impl_->db, "main", table, column, rowid, 0, &blob);
+    if (rc != SQLITE_OK) {
+        const int code = errorCode(impl_->db, rc);
+        std::string detail = engineDetail(impl_->db, code, 0);
+        sqlite3_blob_close(blob);
+        throwError(impl_->path, what, code, std::move(detail));
+    }
+    std::string value(static_cast<std::size_t>(sqlite3_blob_bytes(blob)), '\0');
+    rc = sqlite3_blob_read(blob, value.data(), static_cast<int>(value.size()), 0);
+    if (rc != SQLITE_OK) {
+        const int code = errorCode(impl_->db, rc);
+        std::string detail = engineDetail(impl_->db, code, 0);
+        sqlite3_blob_close(blob);
+        throwError(impl_->path, what, code, std::move(detail));
+    }
+    sqlite3_blob_close(blob);
+    return value;
+}
+
 std::int64_t Database::lastInsertId() const
 {
     return sqlite3_last_insert_rowid(impl_->db);

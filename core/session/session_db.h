@@ -91,6 +91,10 @@ public:
     // The first column of the first row (0 or empty when there is no row).
     std::int64_t queryInteger(std::string_view sql) const;
     std::string queryText(std::string_view sql) const;
+    // One text or blob value read straight into the string (SQLite's incremental I/O), so a
+    // large value (a plan of tens of megabytes) is held once, not once by the engine and
+    // once by the caller as a query would.
+    std::string readValue(const char *table, const char *column, std::int64_t rowid) const;
     std::int64_t lastInsertId() const;
     // How long to wait for another connection's lock before reporting the file busy.
     void setLockWait_ms(int wait_ms);

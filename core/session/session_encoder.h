@@ -14,6 +14,33 @@
 // each value a storage-class tag and its bits.
 namespace starbench::session_encoding {
 
+// Rows encoded ahead of their count, which the encoding puts first: a step's rows are few,
+// and one query where a count and a query were halves the statements a chain check runs.
+class RowBuffer {
+public:
+    void u8(std::uint8_t value) { data_.push_back(static_cast<char>(value)); }
+    void u64(std::uint64_t value)
+    {
+        char little_endian[8];
+        for (int i = 0; i < 8; ++i)
+            little_endian[i] = static_cast<char>(value >> (8 * i));
+        data_.append(little_endian, 8);
+    }
+    void bytes(const void *data, std::size_t size)
+    {
+        u64(size);
+        data_.append(static_cast<const char *>(data), size);
+    }
+    // Every row of `rows` (already bound, not yet stepped), replacing what was held.
+    void take(session_db::Statement &rows);
+    std::uint64_t rowCount() const { return rows_; }
+    std::string_view encoded() const { return data_; }
+
+private:
+    std::string data_;
+    std::uint64_t rows_ = 0;
+};
+
 // Buffers the encoding so the hash sees large blocks, not one call per field.
 class Encoder {
 public:
@@ -43,10 +70,29 @@ public:
         flushIfFull();
     }
     void bytes(std::string_view text) { bytes(text.data(), text.size()); }
+    // As bytes, without the length: rows already encoded.
+    void raw(std::string_view encoded)
+    {
+        if (encoded.size() > kBlock - used_) {
+            flush();
+            hash_.add(encoded.data(), encoded.size());
+            return;
+        }
+        std::memcpy(buffer_.data() + used_, encoded.data(), encoded.size());
+        used_ += encoded.size();
+        flushIfFull();
+    }
     // One value of a result row: its storage class as read, then its bits.
     void value(const session_db::Statement &row, int column);
     // `name`, the number of rows, then every row of `rows` (already bound, not yet stepped).
     void table(std::string_view name, std::uint64_t row_count, session_db::Statement &rows);
+    // `name`, then the rows `rows` holds, counted.
+    void table(std::string_view name, const RowBuffer &rows)
+    {
+        bytes(name);
+        u64(rows.rowCount());
+        raw(rows.encoded());
+    }
     std::string finish()
     {
         flush();

@@ -25,7 +25,12 @@ struct SessionIntegrity {
     bool closed = false;           // closed sessions carry a digest and are read-only
     bool verified = false;         // closed, and every check below found nothing wrong
     std::string stored_sha256;     // hex, empty while open
-    std::string computed_sha256;   // hex, over the raw data as it is now
+    std::string computed_sha256;   // hex, over the raw data as it is now (see digest_recomputed)
+    // The digest was computed over the raw data at this open. Otherwise the commit chain
+    // vouched for it (every link matched its rows, the chain covers every raw row and its
+    // closing link seals the stored digest), and computed_sha256 is the stored one; open
+    // sessions then have none.
+    bool digest_recomputed = false;
     std::string problem;           // empty, or every problem found ("; " between them)
 
     // Schema version 2 and later: every commit carries a chained digest.
@@ -44,7 +49,7 @@ struct SessionHeader {
     SessionIdentity identity;
     std::string procedure;          // "te-single", ..., "acceptance"
     std::string bench_json;         // bench description + effective profile or configuration
-    std::string plan_json;          // core/plan planToJson
+    std::string plan_json;          // core/plan planToJson; given to create(), then Session::planJson()
     std::string run_options_json;   // runner options (limits, policies)
 };
 
@@ -64,7 +69,11 @@ public:
     virtual std::string path() const = 0;
     virtual int schemaVersion() const = 0;
     virtual bool isReadOnly() const = 0;  // raw data cannot be written (closed, or not opened to resume)
-    virtual SessionHeader header() const = 0;
+    // The header as written, without its plan: plan_json is empty here (planJson() reads it).
+    virtual const SessionHeader &header() const = 0;
+    // The plan's JSON as written, read from the session at each call and not kept: a plan
+    // of 200 000 steps is 86 MB of text, parsed once and then only in the way.
+    virtual std::string planJson() const = 0;
     virtual SessionIntegrity integrity() const = 0;
 
     // Raw data, written only through commitStep / appendEvents / appendEnvironment.
@@ -97,7 +106,8 @@ public:
 };
 
 enum class SessionOpenMode {
-    ReadOnly,   // reviewing, analysing, verifying; writes to the file only in addAnalysis
+    ReadOnly,   // reviewing, analysing; writes to the file only in addAnalysis
+    Verify,     // as ReadOnly, and the digest is recomputed even where the chain vouches for it
     Resume,     // continuing a run that did not close; refused for a closed session
 };
 

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <functional>
+#include <future>
 #include <memory>
 #include <optional>
 #include <string>
@@ -30,13 +31,18 @@ class SqliteSession final : public Session {
 public:
     SqliteSession(session_db::Database db, int schema_version, Access access, SessionHeader header,
                   SessionIntegrity integrity);
+    // Opened for reading while `pending` checks the integrity on a connection of its own;
+    // integrity() and addAnalysis() wait for it.
+    SqliteSession(session_db::Database db, int schema_version, SessionHeader header,
+                  std::future<SessionIntegrity> pending);
     ~SqliteSession() override;
 
     std::string path() const override;
     int schemaVersion() const override { return schema_version_; }
     bool isReadOnly() const override;
-    SessionHeader header() const override { return header_; }
-    SessionIntegrity integrity() const override { return integrity_; }
+    const SessionHeader &header() const override { return header_; }
+    std::string planJson() const override;
+    SessionIntegrity integrity() const override;
 
     void commitStep(const StepRecords &step) override;
     void appendEvents(const std::vector<EventRecord> &events) override;
@@ -78,7 +84,8 @@ private:
     int schema_version_;
     Access access_;
     SessionHeader header_;
-    SessionIntegrity integrity_;
+    mutable SessionIntegrity integrity_;
+    mutable std::future<SessionIntegrity> pending_integrity_;  // valid until integrity() took it
     std::unique_ptr<WriteStatements> writes_; // only while raw data may be written
     bool sync_on_commit_ = true;              // the connection's synchronous setting is FULL
     std::chrono::steady_clock::time_point last_sync_;
@@ -89,13 +96,25 @@ private:
     int chain_steps_ = 0;
 };
 
-// The header as the file holds it; throws SessionError when it cannot be read.
+// The header as the file holds it, but for its plan (plan_json is empty); throws
+// SessionError when it cannot be read.
 SessionHeader readHeader(const session_db::Database &db);
+std::string readPlanJson(const session_db::Database &db);
 // Inside the creating transaction.
 void writeHeader(session_db::Database &db, const SessionHeader &header);
-// Recomputes the digest and (schema 2) the commit chain, and checks them, the closure, the
-// commit record and the guards against the file.
-SessionIntegrity verifyIntegrity(const session_db::Database &db, int schema_version);
+// How the raw-data digest of a session with a commit chain is checked.
+enum class DigestCheck {
+    // From the chain when it can vouch for it: a chain whose every link matches its rows,
+    // that covers every raw row and whose closing link seals the stored digest proves the
+    // digest without a second pass over the data. Otherwise recomputed.
+    ChainVouches,
+    Recompute,  // always over the whole raw data, independently of the chain
+};
+
+// Checks the digest and (schema 2) the commit chain, the closure, the commit record and
+// the guards against the file.
+SessionIntegrity verifyIntegrity(const session_db::Database &db, int schema_version,
+                                 DigestCheck digest_check = DigestCheck::Recompute);
 bool isClosed(const session_db::Database &db);
 
 } // namespace starbench::sqlite_session

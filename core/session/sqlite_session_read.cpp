@@ -203,12 +203,19 @@ std::vector<AnalysisRecord> SqliteSession::analyses() const
     return out;
 }
 
+std::string readPlanJson(const session_db::Database &db)
+{
+    const session_db::ReadSnapshot snapshot(db);
+    if (db.queryInteger("SELECT count(*) FROM header WHERE id = 1 AND typeof(plan_json) = 'text'") != 1)
+        damaged(db, "the header row or its plan is missing");
+    return db.readValue("header", "plan_json", 1);
+}
+
 SessionHeader readHeader(const session_db::Database &db)
 {
     const session_db::ReadSnapshot snapshot(db);
     Statement row = db.prepare("SELECT operator_name, uut_model, uut_serial, uut_firmware, software_version, "
-                               "created_utc, procedure, bench_json, plan_json, run_options_json FROM header "
-                               "WHERE id = 1");
+                               "created_utc, procedure, bench_json, run_options_json FROM header WHERE id = 1");
     if (!row.step())
         damaged(db, "the header row is missing");
     SessionHeader h;
@@ -220,8 +227,7 @@ SessionHeader readHeader(const session_db::Database &db)
     h.identity.created_utc = row.text(5);
     h.procedure = row.text(6);
     h.bench_json = row.text(7);
-    h.plan_json = row.text(8);
-    h.run_options_json = row.text(9);
+    h.run_options_json = row.text(8);
     Statement items = db.prepare("SELECT name, serial, calibration_due FROM equipment ORDER BY position");
     while (items.step())
         h.identity.equipment.push_back({items.text(0), items.text(1), items.text(2)});
@@ -269,10 +275,9 @@ std::string joined(const std::vector<std::string> &items, const char *separator)
 }
 
 // Schema 2: the chain, the closure against it, and the commit record of an open session.
-void checkChainAndClosure(const session_db::Database &db, SessionIntegrity &integrity,
-                          std::vector<std::string> &problems)
+void applyChainAndClosure(const session_db::Database &db, const session_chain::ChainCheck &chain,
+                          SessionIntegrity &integrity, std::vector<std::string> &problems)
 {
-    const session_chain::ChainCheck chain = session_chain::checkChain(db, integrity.computed_sha256);
     integrity.chain_present = true;
     integrity.chain_links = chain.links;
     integrity.chain_steps = chain.steps;
@@ -304,26 +309,42 @@ void checkChainAndClosure(const session_db::Database &db, SessionIntegrity &inte
 
 } // namespace
 
-SessionIntegrity verifyIntegrity(const session_db::Database &db, int schema_version)
+SessionIntegrity verifyIntegrity(const session_db::Database &db, int schema_version, DigestCheck digest_check)
 {
     const session_db::ReadSnapshot snapshot(db);
     SessionIntegrity integrity;
-    integrity.computed_sha256 = session_digest::rawDataSha256(db);
-    std::vector<std::string> problems;
+    std::string encoding;
     Statement closure = db.prepare("SELECT sha256, digest_encoding FROM closure WHERE id = 1");
     if (closure.step()) {
         integrity.closed = true;
         integrity.stored_sha256 = closure.text(0);
-        const std::string encoding = closure.text(1);
-        if (encoding != session_digest::kEncoding)
-            problems.push_back("the digest's encoding '" + encoding + "' is not one this StarBench computes");
-        else if (integrity.stored_sha256 != integrity.computed_sha256)
-            problems.push_back("the raw data does not match the digest stored when the session was closed "
-                               "(digest mismatch: stored " +
-                               integrity.stored_sha256 + ", computed " + integrity.computed_sha256 + ")");
+        encoding = closure.text(1);
     }
-    if (schema_version >= 2)
-        checkChainAndClosure(db, integrity, problems);
+    const bool known_encoding = !integrity.closed || encoding == session_digest::kEncoding;
+
+    // A chain that checks out against the stored digest (none while open) vouches for it;
+    // any doubt, and the digest is recomputed so that what differs is reported as before.
+    std::optional<session_chain::ChainCheck> chain;
+    if (schema_version >= 2 && digest_check == DigestCheck::ChainVouches && known_encoding) {
+        session_chain::ChainCheck vouching = session_chain::checkChain(db, integrity.stored_sha256);
+        if (vouching.problem.empty() && vouching.closed == integrity.closed)
+            chain = std::move(vouching);
+    }
+    integrity.digest_recomputed = !chain;
+    integrity.computed_sha256 = chain ? integrity.stored_sha256 : session_digest::rawDataSha256(db);
+
+    std::vector<std::string> problems;
+    if (!known_encoding)
+        problems.push_back("the digest's encoding '" + encoding + "' is not one this StarBench computes");
+    else if (integrity.closed && integrity.stored_sha256 != integrity.computed_sha256)
+        problems.push_back("the raw data does not match the digest stored when the session was closed "
+                           "(digest mismatch: stored " +
+                           integrity.stored_sha256 + ", computed " + integrity.computed_sha256 + ")");
+    if (schema_version >= 2) {
+        if (!chain)
+            chain = session_chain::checkChain(db, integrity.computed_sha256);
+        applyChainAndClosure(db, *chain, integrity, problems);
+    }
     integrity.guards_expected = session_schema::guardCount(schema_version);
     integrity.missing_guards = session_schema::missingGuards(db, schema_version);
     if (!integrity.missing_guards.empty())

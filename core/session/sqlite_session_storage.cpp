@@ -8,7 +8,9 @@
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
+#include <future>
 #include <random>
+#include <system_error>
 #include <unistd.h>
 
 namespace starbench {
@@ -177,6 +179,19 @@ public:
         }
     }
 
+    // Invalid when no thread could be started: the caller then checks in its own.
+    static std::future<SessionIntegrity> checkInTheBackground(const std::string &path, int version)
+    {
+        try {
+            return std::async(std::launch::async, [path, version] {
+                const Database own(path, Database::Access::ReadOnly);
+                return sqlite_session::verifyIntegrity(own, version, sqlite_session::DigestCheck::ChainVouches);
+            });
+        } catch (const std::system_error &) {
+            return {};
+        }
+    }
+
     std::unique_ptr<Session> open(const std::string &path, SessionOpenMode mode) override
     {
         std::error_code ec;
@@ -197,7 +212,17 @@ public:
         if (resume && sqlite_session::isClosed(db))
             throw SessionError("cannot resume session '" + path + "': it is closed and read-only");
         SessionHeader header = sqlite_session::readHeader(db);
-        SessionIntegrity integrity = sqlite_session::verifyIntegrity(db, version);
+        if (mode == SessionOpenMode::ReadOnly) {
+            // The check reads all the raw data once: it runs on a connection of its own
+            // while the caller reads (an analysis of the same data), and integrity() waits.
+            std::future<SessionIntegrity> check = checkInTheBackground(path, version);
+            if (check.valid())
+                return std::make_unique<SqliteSession>(std::move(db), version, std::move(header), std::move(check));
+        }
+        SessionIntegrity integrity = sqlite_session::verifyIntegrity(
+            db, version,
+            mode == SessionOpenMode::Verify ? sqlite_session::DigestCheck::Recompute
+                                            : sqlite_session::DigestCheck::ChainVouches);
         // A session changed outside StarBench, or one that lost commits, is never continued:
         // a new closure would seal what is there as if it had been recorded so.
         if (resume && !integrity.problem.empty())

@@ -114,6 +114,7 @@ SqliteSession::SqliteSession(session_db::Database db, int schema_version, Access
     : db_(std::move(db)), schema_version_(schema_version), access_(access), header_(std::move(header)),
       integrity_(std::move(integrity)), last_sync_(std::chrono::steady_clock::now() - kSyncInterval)
 {
+    header_.plan_json = std::string();  // in the file; planJson() reads it when asked
     if (access_ == Access::Record && !integrity_.closed) {
         writes_ = std::make_unique<WriteStatements>(db_);
         if (schema_version_ >= 2) {
@@ -129,7 +130,29 @@ SqliteSession::SqliteSession(session_db::Database db, int schema_version, Access
     }
 }
 
-SqliteSession::~SqliteSession() = default;
+SqliteSession::SqliteSession(session_db::Database db, int schema_version, SessionHeader header,
+                             std::future<SessionIntegrity> pending)
+    : db_(std::move(db)), schema_version_(schema_version), access_(Access::Read), header_(std::move(header)),
+      pending_integrity_(std::move(pending)), last_sync_(std::chrono::steady_clock::now() - kSyncInterval)
+{
+    header_.plan_json = std::string();
+}
+
+SqliteSession::~SqliteSession() = default;  // a pending check finishes first (its future waits)
+
+SessionIntegrity SqliteSession::integrity() const
+{
+    if (pending_integrity_.valid()) {
+        try {
+            integrity_ = pending_integrity_.get();
+        } catch (const std::exception &e) {
+            // What a read of all the raw data found wrong with the file is the problem.
+            integrity_ = SessionIntegrity{};
+            integrity_.problem = e.what();
+        }
+    }
+    return integrity_;
+}
 
 void SqliteSession::setSyncOnCommit(bool sync)
 {
@@ -176,6 +199,11 @@ std::string SqliteSession::path() const
     return db_.path();
 }
 
+std::string SqliteSession::planJson() const
+{
+    return sqlite_session::readPlanJson(db_);
+}
+
 bool SqliteSession::isReadOnly() const
 {
     return access_ != Access::Record || integrity_.closed;
@@ -184,7 +212,8 @@ bool SqliteSession::isReadOnly() const
 void SqliteSession::requireRawWritable(std::string_view action) const
 {
     const std::string prefix = "cannot " + std::string(action) + ": session '" + db_.path() + "'";
-    if (integrity_.closed)
+    // Opened for reading, the integrity may still be being checked: the file says.
+    if (integrity_.closed || (access_ == Access::Read && isClosed(db_)))
         throw SessionError(prefix + " is closed and read-only");
     if (access_ == Access::Read)
         throw SessionError(prefix + " is opened read-only");
@@ -325,6 +354,7 @@ void SqliteSession::appendEnvironment(const std::vector<EnvironmentRecord> &read
 
 int SqliteSession::addAnalysis(const AnalysisRecord &analysis)
 {
+    (void)integrity();  // the check's long read would keep this write waiting
     if (analysis.procedure.empty())
         throw std::invalid_argument("analysis: procedure is empty");
     if (access_ == Access::Record) {

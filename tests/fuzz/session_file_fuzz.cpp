@@ -14,6 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
         const std::unique_ptr<starbench::Session> session = storage->open(file.string(), starbench::SessionOpenMode::ReadOnly);
         (void)session->schemaVersion();
         (void)session->header();
+        (void)session->planJson();
         (void)session->integrity();
         for (const starbench::StepOutcome &step : session->steps())
             (void)session->captures(step.step_index);

@@ -101,7 +101,7 @@ class WizardTest : public QObject {
         const auto wizard_file = makeSqliteSessionStorage()->open(wizard_session.toStdString(), SessionOpenMode::ReadOnly);
         const auto cli_file = makeSqliteSessionStorage()->open(cli_session.toStdString(), SessionOpenMode::ReadOnly);
         QVERIFY(wizard_file->integrity().verified);
-        QVERIFY(wizard_file->header().plan_json == cli_file->header().plan_json);
+        QVERIFY(wizard_file->planJson() == cli_file->planJson());
         QVERIFY2(wizard_file->header().bench_json == cli_file->header().bench_json, wizard_file->header().bench_json.c_str());
         QVERIFY(wizard_file->header().run_options_json == cli_file->header().run_options_json);
         QVERIFY(wizard_file->header().identity.uut_serial == "SN-1001");

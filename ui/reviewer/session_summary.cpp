@@ -46,7 +46,7 @@ SessionSummary summariseSessionFile(const QString &path)
     try {
         const std::unique_ptr<Session> session =
             makeSqliteSessionStorage()->open(path.toStdString(), SessionOpenMode::ReadOnly);
-        const SessionHeader header = session->header();
+        const SessionHeader &header = session->header();
         summary.uut_serial = QString::fromStdString(header.identity.uut_serial);
         summary.uut_model = QString::fromStdString(header.identity.uut_model);
         summary.procedure = QString::fromStdString(header.procedure);

@@ -16,7 +16,8 @@ public:
     std::string path() const override { return "memory"; }
     int schemaVersion() const override { return 1; }
     bool isReadOnly() const override { return false; }
-    SessionHeader header() const override { return {}; }
+    const SessionHeader &header() const override { return header_; }
+    std::string planJson() const override { return header_.plan_json; }
     SessionIntegrity integrity() const override { return {}; }
 
     void commitStep(const StepRecords &step) override
@@ -124,6 +125,7 @@ public:
     }
 
 private:
+    SessionHeader header_;
     mutable std::mutex mutex_;
     std::map<int, StepRecords> steps_;
     std::vector<EventRecord> events_;

@@ -111,7 +111,9 @@ void expectSameSession(const Session &session)
     }
     EXPECT_EQ(header.procedure, "te-single");
     EXPECT_EQ(header.bench_json, expected_header.bench_json);
-    EXPECT_EQ(header.plan_json, expected_header.plan_json);
+    // The plan is read from the file when asked, not held with the header.
+    EXPECT_TRUE(header.plan_json.empty());
+    EXPECT_EQ(session.planJson(), expected_header.plan_json);
     EXPECT_EQ(header.run_options_json, expected_header.run_options_json);
     EXPECT_EQ(session.schemaVersion(), 2);
 

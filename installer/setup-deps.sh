@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs everything StarBench needs on Debian 12: the Debian packages (clang, its
-# sanitizer and libFuzzer runtimes and llvm-symbolizer for the fuzz build), and Qwt 6.3
+# sanitizer and libFuzzer runtimes and llvm-symbolizer for the fuzz build; poppler-utils'
+# pdftoppm, with which the report tests render the PDF's pages), and Qwt 6.3
 # for Qt6 (built once from Debian's own upstream tarball into a prefix outside the repo).
 # Idempotent: a second run finds everything in place and only says so.
 #
@@ -23,7 +24,7 @@ PACKAGES=(
   qt6-svg-dev libqt6sql6-sqlite libgl-dev qt6-translations-l10n fonts-wqy-microhei
   libeigen3-dev libopencv-dev libopencv-videoio-dev libmodbus-dev libcfitsio-dev libsqlite3-dev libssl-dev
   libbenchmark-dev libgtest-dev python3-pymodbus python3-serial-asyncio
-  xvfb xauth
+  xvfb xauth poppler-utils
   clang libclang-rt-14-dev llvm
 )
 

@@ -1,5 +1,6 @@
 // The HTML and PDF reports of a campaign: what they contain, how they fail, how long a
 // full-size report takes (printed, not asserted).
+#include "pdf_pages.h"
 #include "report_fixture.h"
 #include "ui/report/html_report.h"
 #include "ui/report/pdf_report.h"
@@ -9,6 +10,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QPainter>
+#include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -239,6 +241,75 @@ private slots:
         QCOMPARE(pdfPageCount(small), 1);
         QVERIFY(small.size() > 2000);
         QVERIFY(small.size() < pdf.size());
+    }
+
+    // The pages as pdftoppm renders them: below the body's last line the only ink is the
+    // footer's rule and one line of 7 pt text, the page number standing clear of the title
+    // (a plot of the next page drawn into the footer, or a footer font scaled twice, fails).
+    void pdfFooterIsOneClearLineOnEveryPage()
+    {
+        ReportInput long_title = input_;
+        long_title.header.identity.uut_model = std::string(160, 'M');
+        for (const ReportInput *input : {&input_, &long_title}) {
+            QTemporaryDir pages_dir;
+            QVERIFY(pages_dir.isValid());
+            const QString path = pages_dir.filePath(QStringLiteral("report.pdf"));
+            writePdfReport(path, *input);
+            const fixture::RenderedPdf pdf = fixture::renderPdfPages(path, pages_dir.path(), 100);
+            QVERIFY2(pdf.error.isEmpty(), qPrintable(pdf.error));
+            QVERIFY(pdf.pages.size() > 3);
+            // A4 with margins of 15 mm (12 mm at the bottom): the body, then the footer's
+            // rule kFooterGap below it, its text 4 layout units under the rule.
+            const double mm_per_unit = 25.4 / ReportPages::kLayoutDpi;
+            const double body_end_mm = 297.0 - 12.0 - ReportPages::kFooterHeight * mm_per_unit;
+            const double rule_mm = body_end_mm + ReportPages::kFooterGap * mm_per_unit;
+            const double text_top_mm = rule_mm + 4.0 * mm_per_unit;
+            const double d = pdf.dots_per_mm;
+            for (std::size_t i = 0; i < pdf.pages.size(); ++i) {
+                const QImage &page = pdf.pages[i];
+                const QString where = QStringLiteral("page %1 of %2").arg(i + 1).arg(pdf.pages.size());
+                QCOMPARE(page.width(), static_cast<int>(210.0 * d + 0.5));
+                // Nothing between the body and the rule, nothing under the footer's line.
+                QVERIFY2(fixture::inkPixels(page, fixture::band(page, d, body_end_mm + 0.3, rule_mm - 0.4, 0, 210)) == 0,
+                         qPrintable(where + QStringLiteral(": ink above the footer's rule")));
+                const int below = fixture::inkPixels(page, fixture::band(page, d, text_top_mm + 3.8, 297.0, 0, 210));
+                QVERIFY2(below == 0, qPrintable(where + QStringLiteral(": %1 ink pixels under the footer's line").arg(below)));
+                // The footer's text: one line of 7 pt (its ink at most 3.5 mm tall).
+                const fixture::PixelBand text = fixture::band(page, d, rule_mm + 0.4, text_top_mm + 3.8, 15.0, 195.0);
+                const auto [first_row, end_row] = fixture::inkRows(page, text);
+                QVERIFY2(end_row > first_row && (end_row - first_row) / d <= 3.5,
+                         qPrintable(where + QStringLiteral(": footer text %1 mm tall").arg((end_row - first_row) / d)));
+                // The page number: the rightmost run of ink with no gap over 1.5 mm, as wide
+                // as "page i of n" is at 7 pt, with at least 3 mm of blank paper to its left.
+                const std::vector<bool> columns = fixture::inkColumns(page, text);
+                int right = static_cast<int>(columns.size()) - 1;
+                while (right >= 0 && !columns[static_cast<std::size_t>(right)])
+                    --right;
+                QVERIFY2(right >= 0, qPrintable(where + QStringLiteral(": no page number")));
+                int left = right, blank = 0;
+                for (int x = right; x >= 0 && blank < 1.5 * d; --x) {
+                    blank = columns[static_cast<std::size_t>(x)] ? 0 : blank + 1;
+                    if (columns[static_cast<std::size_t>(x)])
+                        left = x;
+                }
+                int gap = 0;
+                for (int x = left - 1; x >= 0 && !columns[static_cast<std::size_t>(x)]; --x)
+                    ++gap;
+                const double width_mm = (right - left + 1) / d;
+                QVERIFY2(width_mm > 8.0 && width_mm < 26.0,
+                         qPrintable(where + QStringLiteral(": page number %1 mm wide").arg(width_mm)));
+                QVERIFY2(gap / d >= 3.0, qPrintable(where + QStringLiteral(": %1 mm between the title and the page "
+                                                                            "number").arg(gap / d)));
+            }
+            // And the footer says so in text.
+            QProcess text_of_last;
+            const QString last = QString::number(pdf.pages.size());
+            text_of_last.start(QStandardPaths::findExecutable(QStringLiteral("pdftotext")),
+                               {QStringLiteral("-f"), last, QStringLiteral("-l"), last, path, QStringLiteral("-")});
+            QVERIFY(text_of_last.waitForFinished(60000));
+            const QString footer_text = QString::fromUtf8(text_of_last.readAllStandardOutput());
+            QVERIFY2(footer_text.contains(QStringLiteral("page %1 of %1").arg(last)), qPrintable(footer_text.right(200)));
+        }
     }
 
     void pagesPaintOntoAnyPainter()

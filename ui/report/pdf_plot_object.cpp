@@ -40,6 +40,11 @@ void PdfPlotObject::drawObject(QPainter *painter, const QRectF &rect, QTextDocum
     QwtPlot *plot = plotFor(format);
     if (!plot)
         return;
+    // A page is the document drawn clipped to its band, but Qwt replaces the clip with
+    // its canvas while it renders: so a plot is drawn only on the page that holds its
+    // centre (the pagination never splits one), never spilling onto the page before.
+    if (painter->hasClipping() && !painter->clipBoundingRect().contains(rect.center()))
+        return;
     // The document is drawn scaled onto the page, and the plot renderer scales from the
     // plot's resolution to the device's on its own: hand it device coordinates.
     painter->save();

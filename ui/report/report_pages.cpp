@@ -5,6 +5,7 @@
 
 #include <QAbstractTextDocumentLayout>
 #include <QFont>
+#include <QFontMetricsF>
 #include <QPainter>
 #include <QTextDocument>
 #include <qwt_plot.h>
@@ -43,6 +44,15 @@ QFont reportFont(double point_size)
     QFont font(QStringLiteral("DejaVu Sans"));
     font.setPointSizeF(point_size);
     return font;
+}
+
+// A font of `point_size` as the document's text has it, for a painter already scaled from
+// layout units to its device: the painter resolves a point size at the device's own
+// resolution (300 dpi for the PDF), and the scale would then enlarge it a second time.
+QFont scaledPainterFont(const QPainter &painter, double point_size)
+{
+    const int device_dpi = painter.device() ? painter.device()->logicalDpiY() : 0;
+    return reportFont(device_dpi > 0 ? point_size * ReportPages::kLayoutDpi / device_dpi : point_size);
 }
 
 } // namespace
@@ -85,13 +95,18 @@ void ReportPages::paintPage(QPainter &painter, int index, double scale) const
     document_->drawContents(&painter, QRectF(0.0, index * body_height_, page_size_.width(), body_height_));
     painter.restore();
 
-    const QRectF footer(0.0, body_height_ + 6.0, page_size_.width(), kFooterHeight - 6.0);
-    painter.setFont(reportFont(7.0));
+    // The footer: a rule, the title on the left (elided so that it never reaches the page
+    // number) and "page i of n" on the right, in 7 pt as the document's text would be.
+    const QRectF footer(0.0, body_height_ + kFooterGap, page_size_.width(), kFooterHeight - kFooterGap);
+    painter.setFont(scaledPainterFont(painter, 7.0));
     painter.setPen(QColor(90, 90, 90));
     painter.drawLine(footer.topLeft(), footer.topRight());
     const QRectF text = footer.adjusted(0.0, 4.0, 0.0, 0.0);
-    painter.drawText(text, Qt::AlignLeft | Qt::AlignTop, model_.title);
-    painter.drawText(text, Qt::AlignRight | Qt::AlignTop, QStringLiteral("page %1 of %2").arg(index + 1).arg(pageCount()));
+    const QString page_text = QStringLiteral("page %1 of %2").arg(index + 1).arg(pageCount());
+    const QFontMetricsF metrics(painter.font(), painter.device());
+    const double title_width = text.width() - metrics.horizontalAdvance(page_text) - kFooterTitleGap;
+    painter.drawText(text, Qt::AlignLeft | Qt::AlignTop, metrics.elidedText(model_.title, Qt::ElideRight, title_width));
+    painter.drawText(text, Qt::AlignRight | Qt::AlignTop, page_text);
     painter.restore();
 }
 

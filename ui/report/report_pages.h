@@ -27,6 +27,8 @@ public:
 
     static constexpr double kLayoutDpi = 96.0;
     static constexpr double kFooterHeight = 28.0;
+    static constexpr double kFooterGap = 6.0;        // from the body's end to the footer's rule
+    static constexpr double kFooterTitleGap = 24.0;  // at least this between the title and the page number
 
     int pageCount() const;
     const QString &title() const { return model_.title; }

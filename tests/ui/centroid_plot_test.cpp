@@ -1,6 +1,8 @@
 #include "ui/plots/centroid_plot.h"
 #include "ui/plots/plot_interaction.h"
+#include "ui/plots/trace_gaps.h"
 
+#include <QImage>
 #include <QTest>
 #include <cmath>
 #include <qwt_plot_panner.h>
@@ -89,12 +91,58 @@ private slots:
         QCOMPARE(plot.sampleCount(), 1);
     }
 
+    // Samples that stop for 15 s (the window's live view resting while a wizard runs)
+    // and resume: the curves break there; on the screen the gap's middle has no curve.
+    void theTraceBreaksWhereTheSamplesStopped()
+    {
+        CentroidPlot plot;
+        plot.resize(800, 400);
+        plot.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&plot));
+        addPoints(plot, 0, 50);     // 0 .. 4.9 s
+        addPoints(plot, 200, 250);  // 20 .. 24.9 s
+        QTRY_COMPARE_WITH_TIMEOUT(plot.shownCount(), 100, 2000);
+        QCOMPARE(plot.shownSegmentCount(), 2);
+        plot.replot();
+        const QImage image = plot.canvas()->grab().toImage();
+        QVERIFY(curvePixelsInColumn(image, plot.transform(QwtAxis::XBottom, 2.45)) > 0);
+        QCOMPARE(curvePixelsInColumn(image, plot.transform(QwtAxis::XBottom, 12.5)), 0);
+        QVERIFY(curvePixelsInColumn(image, plot.transform(QwtAxis::XBottom, 22.45)) > 0);
+    }
+
+    void aGapIsLongAgainstTheUsualIntervalAndAtLeastASecond()
+    {
+        QCOMPARE(traceSegmentStarts({}), std::vector<int>{});
+        QCOMPARE(traceSegmentStarts({3.0}), std::vector<int>{0});
+        QVector<double> steady, paused, slow;
+        for (int i = 0; i < 40; ++i) {
+            steady.push_back(0.1 * i);
+            paused.push_back(0.1 * i + (i >= 25 ? 15.0 : 0.0) + (i >= 32 ? 0.8 : 0.0));
+            slow.push_back(2.0 * i + (i % 3 == 0 ? 0.3 : 0.0));
+        }
+        QCOMPARE(traceSegmentStarts(steady), std::vector<int>{0});
+        QCOMPARE(traceSegmentStarts(paused), (std::vector<int>{0, 25}));  // 0.9 s is no gap (under 1 s)
+        QCOMPARE(traceSegmentStarts(slow), std::vector<int>{0});  // a slow sensor's 2 s is its rhythm
+        QCOMPARE(traceSegmentStarts({0.0, 0.1, 0.2, 0.3, 5.0, 5.1, 5.2}, {2.0, 5.0}), (std::vector<int>{0, 4}));
+    }
+
 private:
     // Points 0.1 s apart, a few hundredths of a pixel about the reference.
     static void addPoints(CentroidPlot &plot, int from, int to)
     {
         for (int i = from; i < to; ++i)
             plot.addCentroid(0.1 * i, 100.0 + 0.01 * std::sin(i), 200.0 + 0.01 * std::cos(i));
+    }
+    // Pixels of either curve's colour in one column of the canvas.
+    static int curvePixelsInColumn(const QImage &image, double x)
+    {
+        const int column = static_cast<int>(x + 0.5);
+        int count = 0;
+        for (int y = 0; y < image.height(); ++y) {
+            const QRgb c = image.pixel(column, y);
+            count += (c == qRgb(200, 60, 40) || c == qRgb(40, 90, 200)) ? 1 : 0;
+        }
+        return count;
     }
     static double xLower(const CentroidPlot &plot)
     {

@@ -1,6 +1,7 @@
 #include "ui/plots/centroid_plot.h"
 
 #include "ui/plots/plot_interaction.h"
+#include "ui/plots/trace_gaps.h"
 
 #include <QPen>
 #include <cmath>
@@ -24,10 +25,10 @@ CentroidPlot::CentroidPlot(QWidget *parent) : QwtPlot(parent)
     auto *grid = new QwtPlotGrid;
     grid->setPen(QColor(200, 200, 200), 0.0, Qt::DotLine);
     grid->attach(this);
-    x_curve_ = new QwtPlotCurve(tr("x"));
+    x_curve_ = new SegmentedCurve(tr("x"));
     x_curve_->setPen(QColor(200, 60, 40), 1.5);
     x_curve_->attach(this);
-    y_curve_ = new QwtPlotCurve(tr("y"));
+    y_curve_ = new SegmentedCurve(tr("y"));
     y_curve_->setPen(QColor(40, 90, 200), 1.5);
     y_curve_->attach(this);
     setMinimumHeight(180);
@@ -63,7 +64,15 @@ void CentroidPlot::redraw()
 {
     x_curve_->setSamples(time_s_, dx_px_);
     y_curve_->setSamples(time_s_, dy_px_);
+    std::vector<int> starts = traceSegmentStarts(time_s_);
+    x_curve_->setSegmentStarts(starts);
+    y_curve_->setSegmentStarts(std::move(starts));
     view_->update();
+}
+
+int CentroidPlot::shownSegmentCount() const
+{
+    return static_cast<int>(x_curve_->segmentStarts().size());
 }
 
 int CentroidPlot::shownCount() const

@@ -4,17 +4,17 @@
 #include <QVector>
 #include <qwt_plot.h>
 
-class QwtPlotCurve;
-
 namespace starbench::ui {
 
 class LivePlotView;
+class SegmentedCurve;
 
 // The live centroid trace: x and y of the spot, each relative to its first value since
 // the star last moved by more than a pixel, in pixels, against the bench clock. Points
 // may come faster than the screen needs (a run on the virtual clock commits thousands a
 // second): the curves are redrawn at most every 50 ms, so the UI never waits on them.
-// The axes autoscale; zoom, pan, coordinate readout and export come from LivePlotView, and
+// Where the samples stopped for a while (trace_gaps.h) the curves break instead of joining
+// across the gap. The axes autoscale; zoom, pan, coordinate readout and export come from LivePlotView, and
 // a zoom or pan holds until the user resets it.
 class CentroidPlot : public QwtPlot {
     Q_OBJECT
@@ -24,13 +24,15 @@ public:
     int sampleCount() const { return static_cast<int>(time_s_.size()); }
     // The points the curves show (they catch up with sampleCount() at the next redraw).
     int shownCount() const;
+    // The unbroken pieces the curves show (one while the samples came without a gap).
+    int shownSegmentCount() const;
     LivePlotView &view() { return *view_; }
 
 private:
     void redraw();
 
-    QwtPlotCurve *x_curve_;
-    QwtPlotCurve *y_curve_;
+    SegmentedCurve *x_curve_;
+    SegmentedCurve *y_curve_;
     LivePlotView *view_;
     QVector<double> time_s_, dx_px_, dy_px_;
     double ref_x_px_ = 0.0;

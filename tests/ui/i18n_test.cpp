@@ -1,4 +1,8 @@
+#include "app/composition_root.h"
+#include "hal/sim/sim_bench.h"
+#include "ui/i18n/bench_description.h"
 #include "ui/i18n/workstation_translator.h"
+#include "ui/planner/pixel_angle_text.h"
 #include "ui/planner/planner_fields.h"
 
 #include <QApplication>
@@ -52,6 +56,58 @@ private slots:
         }
         QVERIFY(installWorkstationLanguage(*QCoreApplication::instance(), QStringLiteral("en")));
         QCOMPARE(findPlannerField(QStringLiteral("te_single.positions"))->label(), QStringLiteral("Positions N"));
+    }
+
+    // The bench description the composition root and the simulated bench write (English,
+    // as the session header keeps it) is shown in Chinese: no English word is left but the
+    // names it carries (the profile, the configuration file's path).
+    void theBenchDescriptionsAreTranslated()
+    {
+        std::vector<std::string> descriptions;
+        for (const auto clock : {starbench::app::BenchClock::Virtual, starbench::app::BenchClock::RealTime}) {
+            starbench::app::BenchChoice choice;
+            choice.clock = clock;
+            descriptions.push_back(starbench::app::makeBench(choice).description);
+        }
+        starbench::app::BenchChoice paper;
+        paper.profile = "paper";
+        paper.seed = 42;
+        descriptions.push_back(starbench::app::makeBench(paper).description);
+        starbench::app::BenchChoice configured;
+        configured.configuration = "sim";
+        descriptions.push_back(starbench::app::makeBench(configured).description);
+        descriptions.push_back(starbench::hal::sim::makeSimulatedBench(starbench::hal::sim::SimConfig{}).description);
+
+        const QRegularExpression chinese(QStringLiteral("[\\x{4e00}-\\x{9fff}]"));
+        const QRegularExpression path(QStringLiteral("\\S*(/|\\.json)\\S*"));
+        const QRegularExpression english_word(QStringLiteral("[A-Za-z]{2,}"));
+        QVERIFY(installWorkstationLanguage(*QCoreApplication::instance(), QStringLiteral("zh_CN")));
+        for (const std::string &description : descriptions) {
+            const QString shown = translatedBenchDescription(description);
+            QVERIFY2(shown.contains(chinese), description.c_str());
+            QString rest = shown;
+            rest.remove(path).remove(QRegularExpression(QStringLiteral("\\b(default|paper|sim)\\b")));
+            QVERIFY2(!rest.contains(english_word), qPrintable(QString::fromStdString(description) +
+                                                              QStringLiteral(" -> ") + shown));
+        }
+        QVERIFY(installWorkstationLanguage(*QCoreApplication::instance(), QStringLiteral("en")));
+        for (const std::string &description : descriptions)
+            QCOMPARE(translatedBenchDescription(description), QString::fromStdString(description));
+        QCOMPARE(translatedBenchDescription("a bench of its own"), QStringLiteral("a bench of its own"));
+    }
+
+    // The HSFE micro-step typed as an angle: its label, its refusal and its pixel
+    // equivalent follow the language.
+    void theAngleFieldIsTranslated()
+    {
+        QVERIFY(installWorkstationLanguage(*QCoreApplication::instance(), QStringLiteral("zh_CN")));
+        const QRegularExpression chinese(QStringLiteral("[\\x{4e00}-\\x{9fff}]"));
+        QVERIFY2(angleFieldLabel().contains(chinese), qPrintable(angleFieldLabel()));
+        QString problem;
+        QVERIFY(!parseAngleAsPixels(QStringLiteral("banana"), 35.15625, problem));
+        QVERIFY2(problem.contains(chinese) && problem.contains(QStringLiteral("banana")), qPrintable(problem));
+        QVERIFY(installWorkstationLanguage(*QCoreApplication::instance(), QStringLiteral("en")));
+        QCOMPARE(angleFieldLabel(), QStringLiteral("Micro-step (″ or °)"));
     }
 
     void englishNeedsNothingAndAnUnknownLanguageIsRefused()

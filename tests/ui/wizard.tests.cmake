@@ -6,3 +6,20 @@ add_dependencies(ui_wizard_test starbench)
 # The run page's live analysis, the closing analysis off the UI thread, the plan map.
 starbench_qtest(ui_wizard_live_test ui TIMEOUT 120 SOURCES ui/wizard_live_test.cpp LIBS app_lib)
 target_compile_definitions(ui_wizard_live_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
+# The windows at a laptop's and a desktop's screen size (the offscreen platform's screen
+# from tests/ui/screens/): the wizard's pages, the results table, the lab plot, the
+# reviewer side by side.
+add_executable(ui_layout_test ui/layout_test.cpp)
+target_link_libraries(ui_layout_test PRIVATE app_lib Qt6::Test)
+set_target_properties(ui_layout_test PROPERTIES AUTOMOC ON)
+starbench_compile_options(ui_layout_test)
+target_compile_definitions(ui_layout_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
+add_dependencies(ui_layout_test starbench)
+foreach(screen 1366x768 1920x1080)
+  add_test(NAME ui_layout_test_${screen} COMMAND ui_layout_test)
+  set_tests_properties(ui_layout_test_${screen} PROPERTIES LABELS ui TIMEOUT 180 ENVIRONMENT
+    "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/ui/screens/${screen}.json;STARBENCH_TEST_SCREEN=${screen}")
+endforeach()
+# The wizard's memory (isolated settings), the proposed report name, the micro-step as an angle.
+starbench_qtest(ui_wizard_memory_test ui TIMEOUT 120 SOURCES ui/wizard_memory_test.cpp LIBS app_lib)
+target_compile_definitions(ui_wizard_memory_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")

@@ -130,6 +130,13 @@ class WizardTest : public QObject {
         for (const ui::PlannerField *field : flow.parameterFields()) {
             QVERIFY2(ui::findPlannerField(field->key) == field, qPrintable(field->key));
             PlanParameters read;
+            if (ui::isTypedAsAngle(field->key)) {
+                // Shown as an angle (the micro-step's 10.04″), its plan value the default's exactly.
+                QVERIFY2(!flow.parameterEquivalent(field->key).isEmpty(), qPrintable(field->key));
+                QVERIFY2(field->format(read) == field->format(flow.parameters()), qPrintable(field->key));
+                out << field->key;
+                continue;
+            }
             QVERIFY(field->parse(read, flow.parameterText(field->key)).isEmpty());
             QVERIFY2(field->format(read) == field->format(flow.parameters()), qPrintable(field->key));
             out << field->key;

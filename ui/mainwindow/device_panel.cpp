@@ -2,6 +2,7 @@
 
 #include "hal/api/bench.h"
 #include "hal/api/device_fault.h"
+#include "ui/i18n/bench_description.h"
 #include "ui/mainwindow/lab_gauges_panel.h"
 
 #include <QGridLayout>
@@ -185,7 +186,7 @@ DevicePanel::DevicePanel(hal::Bench &bench, const LabLimits &lab_limits, QWidget
     auto *grid = new QGridLayout;
     layout->addLayout(grid);
     grid->addWidget(new QLabel(tr("Bench"), this), 0, 0);
-    auto *description = new QLabel(QString::fromStdString(bench.description), this);
+    auto *description = new QLabel(translatedBenchDescription(bench.description), this);
     description->setWordWrap(true);
     grid->addWidget(description, 0, 1, 1, 3);
     monitor_ = new DeviceMonitor(bench, this);

@@ -3,6 +3,7 @@
 #include "core/plan/plan.h"
 #include "core/units/pixel_scale.h"
 #include "hal/api/bench.h"
+#include "ui/i18n/bench_description.h"
 #include "ui/jog/jog_controller.h"
 #include "ui/jog/jog_panel.h"
 #include "ui/liveview/live_acquisition.h"
@@ -33,7 +34,7 @@ MainWindow::MainWindow(hal::Bench &bench, WizardContext &wizards, WorkstationSet
                        QWidget *parent)
     : QMainWindow(parent), bench_(bench), wizards_(wizards), settings_(settings)
 {
-    setWindowTitle(tr("StarBench — %1").arg(QString::fromStdString(bench.description)));
+    setWindowTitle(tr("StarBench — %1").arg(translatedBenchDescription(bench.description)));
     setObjectName(QStringLiteral("mainWindow"));
     resize(1500, 950);
 
@@ -83,7 +84,7 @@ MainWindow::MainWindow(hal::Bench &bench, WizardContext &wizards, WorkstationSet
                                  .arg(info.field_of_view_deg)
                                  .arg(info.width_px));
     settings_.restoreWindow(*this);
-    log_->info(tr("bench ready: %1").arg(QString::fromStdString(bench.description)));
+    log_->info(tr("bench ready: %1").arg(translatedBenchDescription(bench.description)));
     acquisition_->start();
 }
 
@@ -133,6 +134,7 @@ TestWizard *MainWindow::openWizard(int procedure)
     }
     acquisition_->stop();
     applyWorkstationValues(settings_.values(), wizards_);
+    wizards_.memory = &settings_.store();
     wizard_ = makeTestWizard(static_cast<Procedure>(procedure), wizards_, this);
     wizard_->setAttribute(Qt::WA_DeleteOnClose);
     connect(wizard_, &QObject::destroyed, acquisition_, [this] { acquisition_->start(); });

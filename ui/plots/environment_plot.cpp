@@ -63,7 +63,7 @@ void buildEnvironmentPlot(QwtPlot &plot, std::span<const EnvironmentRecord> read
     if (readings.empty())
         throw std::invalid_argument("environment plot: no readings");
     resetPlot(plot, QStringLiteral("Lab conditions"), QStringLiteral("bench time (s)"),
-              QStringLiteral("temperature (degC)"));
+              QStringLiteral("temperature (°C)"));
     QVector<double> time_s, lab_c, sensor_c, humidity_pct;
     for (const EnvironmentRecord &r : readings) {
         time_s.push_back(r.timestamp_s);
@@ -76,14 +76,14 @@ void buildEnvironmentPlot(QwtPlot &plot, std::span<const EnvironmentRecord> read
     addCurve(plot, QStringLiteral("sensor temperature"), sensor_colour, time_s, sensor_c, QwtAxis::YLeft);
     addCurve(plot, QStringLiteral("relative humidity"), humidity_colour, time_s, humidity_pct, QwtAxis::YRight);
     plot.setAxisVisible(QwtAxis::YRight, true);
-    plot.setAxisTitle(QwtAxis::YRight, QStringLiteral("relative humidity (%)"));
+    plot.setAxisTitle(QwtAxis::YRight, QStringLiteral("humidity (%RH)"));
 
     QVector<double> temperatures = lab_c;
     temperatures += sensor_c;
     if (limits) {
-        addLimit(plot, limits->temperature_min_c, QStringLiteral("min %1 degC").arg(limits->temperature_min_c), lab_colour,
+        addLimit(plot, limits->temperature_min_c, QStringLiteral("min %1 °C").arg(limits->temperature_min_c), lab_colour,
                  QwtAxis::YLeft);
-        addLimit(plot, limits->temperature_max_c, QStringLiteral("max %1 degC").arg(limits->temperature_max_c), lab_colour,
+        addLimit(plot, limits->temperature_max_c, QStringLiteral("max %1 °C").arg(limits->temperature_max_c), lab_colour,
                  QwtAxis::YLeft);
         addLimit(plot, limits->humidity_min_pct, QStringLiteral("min %1 %RH").arg(limits->humidity_min_pct),
                  humidity_colour, QwtAxis::YRight);

@@ -1,5 +1,6 @@
 #include "ui/reviewer/comparison_view.h"
 
+#include "ui/layout/screen_fit.h"
 #include "ui/reviewer/integrity_banner.h"
 #include "ui/reviewer/reviewer_controller.h"
 
@@ -41,7 +42,7 @@ ComparisonView::ComparisonView(ReviewerController &controller, QWidget *parent) 
         side_[i] = new QLabel(this);
         side_[i]->setWordWrap(true);
         side_[i]->setTextInteractionFlags(Qt::TextSelectableByMouse);
-        banner_[i] = new IntegrityBanner(this);
+        banner_[i] = new IntegrityBanner(this, true);
         sides->addWidget(side_[i], 0, i);
         sides->addWidget(banner_[i], 1, i);
     }
@@ -52,7 +53,7 @@ ComparisonView::ComparisonView(ReviewerController &controller, QWidget *parent) 
     table_ = new QTableView(this);
     table_->setObjectName(QStringLiteral("comparisonTable"));
     table_->setModel(&comparison_);
-    table_->horizontalHeader()->setStretchLastSection(true);
+    fitColumnsToContents(*table_);
     layout->addWidget(table_, 1);
     connect(&controller_, &ReviewerController::comparisonReady, this, &ComparisonView::showComparison);
     connect(&controller_, &ReviewerController::comparisonFailed, this,

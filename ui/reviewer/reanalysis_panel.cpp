@@ -1,6 +1,7 @@
 #include "ui/reviewer/reanalysis_panel.h"
 
 #include "core/campaign/analysis_options.h"
+#include "ui/layout/screen_fit.h"
 #include "ui/reviewer/reviewer_controller.h"
 
 #include <QHBoxLayout>
@@ -29,7 +30,7 @@ ReanalysisPanel::ReanalysisPanel(ReviewerController &controller, QWidget *parent
     table_ = new QTableView(splitter);
     table_->setObjectName(QStringLiteral("reanalysisComparison"));
     table_->setModel(&comparison_);
-    table_->horizontalHeader()->setStretchLastSection(true);
+    fitColumnsToContents(*table_);
     splitter->setStretchFactor(1, 2);
     layout->addWidget(splitter, 1);
     auto *buttons = new QHBoxLayout;

@@ -1,5 +1,7 @@
 #include "ui/reviewer/reviewer_window.h"
 
+#include "ui/layout/screen_fit.h"
+#include "ui/report/report_naming.h"
 #include "ui/reviewer/comparison_view.h"
 #include "ui/reviewer/library_panel.h"
 #include "ui/reviewer/reviewer_controller.h"
@@ -7,7 +9,10 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QDateTime>
+#include <QDir>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QMenuBar>
 #include <QSplitter>
 #include <QStatusBar>
@@ -29,7 +34,7 @@ ReviewerWindow::ReviewerWindow(const QString &sessions_folder, QWidget *parent)
     splitter->setStretchFactor(1, 2);
     setCentralWidget(splitter);
     buildMenus();
-    resize(1400, 900);
+    fitToScreen(*this, QSize(1400, 900));
 
     connect(library_, &LibraryPanel::openRequested, this, &ReviewerWindow::openSessionFile);
     connect(controller_, &ReviewerController::sessionOpened, this, [this] {
@@ -141,7 +146,17 @@ void ReviewerWindow::compareSelected()
 
 void ReviewerWindow::chooseAndExport()
 {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export report"), controller_->sessionsFolder(),
+    // Proposed beside the session, under its name, as the wizard proposes it.
+    QString proposed = controller_->sessionsFolder();
+    if (const auto session = controller_->current()) {
+        const SessionIdentity &id = session->header.identity;
+        proposed = QDir(QFileInfo(session->path).absolutePath())
+                       .filePath(reportFileName(QString::fromStdString(id.uut_model), QString::fromStdString(id.uut_serial),
+                                                QString::fromStdString(session->header.procedure),
+                                                QDateTime::fromString(QString::fromStdString(id.created_utc), Qt::ISODate)) +
+                                 QStringLiteral(".html"));
+    }
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export report"), proposed,
                                                       tr("HTML report (*.html);;PDF report (*.pdf)"));
     if (!path.isEmpty())
         exportReport(path);

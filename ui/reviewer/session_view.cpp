@@ -2,6 +2,7 @@
 
 #include "core/campaign/analysis_options.h"
 #include "core/campaign/campaign_json.h"
+#include "ui/layout/screen_fit.h"
 #include "ui/report/report_format.h"
 #include "ui/reviewer/integrity_banner.h"
 #include "ui/reviewer/reanalysis_panel.h"
@@ -26,7 +27,7 @@ QTableWidget *makeTable(const QStringList &header, QWidget *parent, const QStrin
     table->setObjectName(name);
     table->setHorizontalHeaderLabels(header);
     table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    table->horizontalHeader()->setStretchLastSection(true);
+    fitColumnsToContents(*table);
     table->verticalHeader()->setVisible(false);
     return table;
 }
@@ -59,7 +60,7 @@ SessionView::SessionView(ReviewerController &controller, QWidget *parent) : QWid
     results_view_ = new QTableView(results_page);
     results_view_->setObjectName(QStringLiteral("resultsTable"));
     results_view_->setModel(&results_);
-    results_view_->horizontalHeader()->setStretchLastSection(true);
+    fitColumnsToContents(*results_view_);
     results_layout->addWidget(results_view_, 3);
     results_layout->addWidget(new QLabel(tr("Analyses stored in the session"), results_page));
     analyses_ = makeTable({tr("Id"), tr("Created (UTC)"), tr("Procedure"), tr("Checks"), tr("Options changed")}, results_page,

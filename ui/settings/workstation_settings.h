@@ -61,6 +61,8 @@ public:
 
     void sync();
     QString fileName() const;
+    // The store itself, for what keeps its own keys in it (the wizards' WizardMemory).
+    QSettings &store() { return *settings_; }
 
 private:
     std::unique_ptr<QSettings> settings_;

@@ -7,6 +7,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QScrollArea>
 #include <QVBoxLayout>
 #include <QWizard>
 #include <algorithm>
@@ -19,16 +20,17 @@ namespace {
 // The planner's label with its part, as the wizard lists every part's fields in one form.
 QString fieldLabel(const PlannerField &field)
 {
+    const QString label = isTypedAsAngle(field.key) ? angleFieldLabel() : field.label();
     if (!field.part)
-        return field.label();
+        return label;
     switch (*field.part) {
-    case Procedure::TeStatic: return ParametersPage::tr("Static TE: %1").arg(field.label());
-    case Procedure::TeSingle: return ParametersPage::tr("Single-star TE: %1").arg(field.label());
-    case Procedure::Hsfe: return ParametersPage::tr("HSFE: %1").arg(field.label());
-    case Procedure::Lsfe: return ParametersPage::tr("LSFE: %1").arg(field.label());
+    case Procedure::TeStatic: return ParametersPage::tr("Static TE: %1").arg(label);
+    case Procedure::TeSingle: return ParametersPage::tr("Single-star TE: %1").arg(label);
+    case Procedure::Hsfe: return ParametersPage::tr("HSFE: %1").arg(label);
+    case Procedure::Lsfe: return ParametersPage::tr("LSFE: %1").arg(label);
     case Procedure::Acceptance: break;
     }
-    return field.label();
+    return label;
 }
 
 } // namespace
@@ -65,12 +67,27 @@ ParametersPage::ParametersPage(TestRunWorkflow &workflow, QWidget *parent) : QWi
         auto *edit = new QLineEdit(workflow_.parameterText(name), this);
         edit->setObjectName(QStringLiteral("param:") + name);
         edit->setToolTip(name);
-        connect(edit, &QLineEdit::textChanged, this, [this, name, edit](const QString &text) {
+        // An angle shows its pixel equivalent beside it.
+        QLabel *equivalent = nullptr;
+        if (isTypedAsAngle(name)) {
+            equivalent = new QLabel(workflow_.parameterEquivalent(name), this);
+            equivalent->setObjectName(QStringLiteral("paramEquivalent:") + name);
+        }
+        connect(edit, &QLineEdit::textChanged, this, [this, name, edit, equivalent](const QString &text) {
             const QString problem = workflow_.setParameter(name, text);
             edit->setStyleSheet(problem.isEmpty() ? QString() : QStringLiteral("border: 1px solid #b00000"));
             edit->setToolTip(problem.isEmpty() ? name : problem);
+            if (equivalent)
+                equivalent->setText(workflow_.parameterEquivalent(name));
         });
-        form->addRow(label, edit);
+        if (equivalent) {
+            auto *row = new QHBoxLayout;
+            row->addWidget(edit, 1);
+            row->addWidget(equivalent);
+            form->addRow(label, row);
+        } else {
+            form->addRow(label, edit);
+        }
     }
     status_ = new QLabel(this);
     status_->setObjectName(QStringLiteral("dryRunStatus"));
@@ -78,10 +95,17 @@ ParametersPage::ParametersPage(TestRunWorkflow &workflow, QWidget *parent) : QWi
     status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     map_ = new DetectorMapWidget(workflow_.camera(), this);
     map_->setObjectName(QStringLiteral("planMap"));
+    // The fields scroll when the screen is too short for every part's (acceptance).
+    auto *fields = new QWidget;
+    fields->setLayout(form);
+    auto *scroll = new QScrollArea(this);
+    scroll->setObjectName(QStringLiteral("parameterFields"));
+    scroll->setWidget(fields);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
     auto *left = new QVBoxLayout;
-    left->addLayout(form);
+    left->addWidget(scroll, 1);
     left->addWidget(status_);
-    left->addStretch();
     auto *layout = new QHBoxLayout(this);
     layout->addLayout(left, 1);
     layout->addWidget(map_);

@@ -1,10 +1,12 @@
 #include "core/campaign/campaign_checks.h"
+#include "ui/layout/screen_fit.h"
 #include "ui/wizard/analysis_plots_view.h"
 #include "ui/wizard/run_pages.h"
 #include "ui/wizard/test_run_workflow.h"
 
 #include <QApplication>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -13,9 +15,13 @@
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <exception>
 
 namespace starbench::ui {
+namespace {
+constexpr int kFiguresShown = 8;
+} // namespace
 
 ResultsPage::ResultsPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPage(parent), workflow_(workflow)
 {
@@ -25,14 +31,14 @@ ResultsPage::ResultsPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPa
     figures_->setObjectName(QStringLiteral("figuresTable"));
     figures_->setHorizontalHeaderLabels({tr("Figure"), tr("ECSS term"), tr("Value (″)"), tr("Interval (″)"),
                                          tr("Limit (″)"), tr("Result")});
-    figures_->horizontalHeader()->setStretchLastSection(true);
+    fitColumnsToContents(*figures_);
     figures_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     plots_ = new AnalysisPlotsView(this);
     plots_->setObjectName(QStringLiteral("resultPlots"));
-    auto *split = new QSplitter(Qt::Vertical, this);
-    split->addWidget(figures_);
-    split->addWidget(plots_);
-    split->setStretchFactor(1, 2);
+    split_ = new QSplitter(Qt::Vertical, this);
+    split_->addWidget(figures_);
+    split_->addWidget(plots_);
+    split_->setStretchFactor(1, 2);
     session_ = new QLabel(this);
     session_->setObjectName(QStringLiteral("sessionPathLabel"));
     session_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -49,7 +55,7 @@ ResultsPage::ResultsPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPa
     buttons->addWidget(report_);
     buttons->addStretch();
     auto *layout = new QVBoxLayout(this);
-    layout->addWidget(split, 1);
+    layout->addWidget(split_, 1);
     layout->addWidget(session_);
     layout->addLayout(buttons);
     layout->addWidget(status_);
@@ -91,7 +97,11 @@ void ResultsPage::initializePage()
             figures_->setItem(row, 5, verdict);
         }
     }
-    figures_->resizeColumnsToContents();
+    // Every figure in view (up to kFiguresShown; more scroll), the plots below them.
+    const int table_height = heightForRows(*figures_, std::min(figures_->rowCount(), kFiguresShown));
+    figures_->setMinimumHeight(table_height);
+    const int total = std::max(split_->height(), table_height + plots_->minimumSizeHint().height());
+    split_->setSizes({table_height, total - table_height});
     if (anySpecificationFails(*result))
         status_->setText(tr("A figure is beyond its specification limit."));
 }
@@ -109,8 +119,24 @@ void ResultsPage::save()
 
 void ResultsPage::report()
 {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Write the report"), QString(),
-                                                      tr("Report (*.pdf *.html)"));
+    // Proposed in the reports folder under the session's name; the dialog stays open
+    // without blocking the event loop, and writes when a file is chosen.
+    auto *dialog = new QFileDialog(this, tr("Write the report"));
+    dialog->setObjectName(QStringLiteral("reportFileDialog"));
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setAcceptMode(QFileDialog::AcceptSave);
+    dialog->setOption(QFileDialog::DontUseNativeDialog);
+    dialog->setNameFilters({tr("PDF report (*.pdf)"), tr("HTML report (*.html)")});
+    dialog->setDefaultSuffix(QStringLiteral("pdf"));
+    const QString proposed = workflow_.proposedReportPath();
+    dialog->setDirectory(QFileInfo(proposed).absolutePath());
+    dialog->selectFile(QFileInfo(proposed).fileName());
+    connect(dialog, &QFileDialog::fileSelected, this, &ResultsPage::writeReport);
+    dialog->open();
+}
+
+void ResultsPage::writeReport(const QString &path)
+{
     if (path.isEmpty())
         return;
     // The report's plots are drawn by widgets, so it is written here on the UI thread

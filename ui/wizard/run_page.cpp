@@ -21,6 +21,8 @@
 namespace starbench::ui {
 namespace {
 
+constexpr int kLabPlotMinimumHeight = 200;  // px
+
 QString stateText(RunState state)
 {
     switch (state) {
@@ -63,12 +65,14 @@ RunPage::RunPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPage(paren
     centroids_->setObjectName(QStringLiteral("centroidPlot"));
     environment_ = new QwtPlot(this);
     environment_->setObjectName(QStringLiteral("environmentPlot"));
+    // Tall enough for its axis titles ("temperature (°C)") to be read whole.
+    environment_->setMinimumHeight(kLabPlotMinimumHeight);
     environment_zoom_ = new LivePlotView(*environment_);
     analysis_ = new AnalysisPlotsView(this);
     analysis_->setObjectName(QStringLiteral("liveAnalysis"));
     events_ = new QListWidget(this);
     events_->setObjectName(QStringLiteral("runEvents"));
-    events_->setMaximumHeight(100);
+    events_->setMaximumHeight(80);
 
     auto *buttons = new QHBoxLayout;
     buttons->addWidget(pause_);

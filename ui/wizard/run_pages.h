@@ -11,6 +11,7 @@ class QMessageBox;
 class QListWidget;
 class QProgressBar;
 class QPushButton;
+class QSplitter;
 class QTableWidget;
 class QVBoxLayout;
 class QwtPlot;
@@ -85,8 +86,10 @@ public:
 private:
     void save();
     void report();
+    void writeReport(const QString &path);
 
     TestRunWorkflow &workflow_;
+    QSplitter *split_;
     QTableWidget *figures_;
     AnalysisPlotsView *plots_;
     QLabel *session_;

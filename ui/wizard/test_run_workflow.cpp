@@ -3,10 +3,13 @@
 #include "ui/jog/jog_controller.h"
 #include "ui/liveview/live_acquisition.h"
 #include "ui/log/event_log.h"
+#include "ui/report/report_naming.h"
+#include "ui/wizard/wizard_memory.h"
 
 #include <QDateTime>
 #include <QDir>
 #include <QFileInfo>
+#include <QLocale>
 #include <QRegularExpression>
 #include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
@@ -49,8 +52,28 @@ TestRunWorkflow::TestRunWorkflow(Procedure procedure, WizardContext &context, QO
     connect(run_, &WizardRun::ended, this, &TestRunWorkflow::runFinished);
     parameters_.procedure = procedure;
     parameters_.seed = context.seed;
-    for (const PlannerField *field : fields_)
+    const double pixel_angle_arcsec = pixelAngleArcsec(context.instrument);
+    for (const PlannerField *field : fields_) {
         texts_.insert(field->key, field->format(parameters_));
+        if (isTypedAsAngle(field->key)) {
+            const AngleFieldText angle(parseRealText(texts_.value(field->key)).value_or(0.0), pixel_angle_arcsec);
+            angle_fields_.insert(field->key, angle);
+            texts_[field->key] = angle.shownText();
+        }
+    }
+    if (context.memory) {
+        const WizardMemory memory(*context.memory);
+        identity_ = memory.identity();
+        const QMap<QString, QString> remembered = memory.parameterTexts(procedure);
+        for (auto it = remembered.cbegin(); it != remembered.cend(); ++it) {
+            if (!texts_.contains(it.key()))
+                continue;
+            PlanParameters scratch;
+            QString equivalent;
+            if (parseField(*findPlannerField(it.key()), it.value(), scratch, equivalent).isEmpty())
+                texts_[it.key()] = it.value();
+        }
+    }
     rebuildPreview();
 }
 
@@ -165,14 +188,32 @@ QString TestRunWorkflow::setParameter(const QString &name, const QString &text)
     return field_problems_.value(name);
 }
 
+QString TestRunWorkflow::parseField(const PlannerField &field, const QString &text, PlanParameters &parameters,
+                                    QString &equivalent) const
+{
+    const auto angle = angle_fields_.constFind(field.key);
+    if (angle == angle_fields_.cend())
+        return field.parse(parameters, text);
+    QString why;
+    const std::optional<double> px = angle->pixels(text, why);
+    if (!px)
+        return why;
+    equivalent = pixelEquivalentText(*px);
+    return field.parse(parameters, QString::number(*px, 'g', QLocale::FloatingPointShortest));
+}
+
 void TestRunWorkflow::rebuildPreview()
 {
     PlanParameters parameters;
     parameters.procedure = procedure_;
     parameters.seed = context_.seed;
     field_problems_.clear();
+    equivalents_.clear();
     for (const PlannerField *field : fields_) {
-        const QString why = field->parse(parameters, texts_.value(field->key));
+        QString equivalent;
+        const QString why = parseField(*field, texts_.value(field->key), parameters, equivalent);
+        if (!equivalent.isEmpty())
+            equivalents_.insert(field->key, equivalent);
         if (!why.isEmpty())
             field_problems_.insert(field->key, QStringLiteral("%1: %2").arg(field->key, why));
     }
@@ -219,6 +260,17 @@ QString TestRunWorkflow::newSessionPath() const
     return path;
 }
 
+QString TestRunWorkflow::proposedReportPath() const
+{
+    const QString session = run_->sessionPath();
+    const QString folder = !context_.reports_folder.isEmpty() ? context_.reports_folder
+                           : !session.isEmpty()              ? QFileInfo(session).absolutePath()
+                                                             : context_.sessions_folder;
+    return QDir(folder).filePath(reportFileName(identity_.model, identity_.serial, QString::fromStdString(procedureName(procedure_)),
+                                                run_started_utc_) +
+                                 QStringLiteral(".pdf"));
+}
+
 bool TestRunWorkflow::startRun()
 {
     run_problem_.clear();
@@ -234,9 +286,12 @@ bool TestRunWorkflow::startRun()
     try {
         if (!QDir().mkpath(context_.sessions_folder))
             throw std::invalid_argument(tr("cannot create the sessions folder %1").arg(context_.sessions_folder).toStdString());
+        run_started_utc_ = QDateTime::currentDateTimeUtc();
         const SessionIdentity identity = IdentityRules::sessionIdentity(
-            identity_, context_.software_version, QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString());
+            identity_, context_.software_version, run_started_utc_.toString(Qt::ISODate).toStdString());
         run_->start(preview_->plan, identity, identity_.notes, newSessionPath());
+        if (context_.memory)
+            WizardMemory(*context_.memory).rememberRun(procedure_, identity_, texts_);
     } catch (const std::exception &e) {
         run_problem_ = tr("The run did not start: %1").arg(QString::fromUtf8(e.what()));
         return false;

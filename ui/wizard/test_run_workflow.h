@@ -2,6 +2,7 @@
 
 #include "core/campaign/test_run.h"
 #include "core/geometry/camera_model.h"
+#include "ui/planner/pixel_angle_text.h"
 #include "ui/planner/planner_fields.h"
 #include "ui/wizard/bench_check.h"
 #include "ui/wizard/lab_identity.h"
@@ -9,6 +10,7 @@
 #include "ui/wizard/wizard_context.h"
 #include "ui/wizard/wizard_run.h"
 
+#include <QDateTime>
 #include <QFutureWatcher>
 #include <QMap>
 #include <QObject>
@@ -61,12 +63,19 @@ public:
 
     // 4. Plan parameters, each by its dotted name; every change rebuilds the plan and its
     // dry run. The planner's fields: the seed, the short-travel order where positions are
-    // random (te-single, lsfe), and the parameters of every part of the procedure.
+    // random (te-single, lsfe), and the parameters of every part of the procedure. The
+    // HSFE micro-step is typed as an angle (isTypedAsAngle), the rest as the planner types
+    // them. With a memory in the context the fields start from the procedure's last run
+    // (a remembered text that is no longer taken is dropped) and the identity from its
+    // operator and model.
     const std::vector<const PlannerField *> &parameterFields() const { return fields_; }
     QString parameterText(const QString &name) const { return texts_.value(name); }
     // Returns why the text is refused for this field; empty when it is taken.
     QString setParameter(const QString &name, const QString &text);
     QString parameterProblem(const QString &name) const { return field_problems_.value(name); }
+    // What a field typed as an angle is in pixels ("= 0.2857 px"); empty for other fields
+    // and while its text is refused.
+    QString parameterEquivalent(const QString &name) const { return equivalents_.value(name); }
     const PlanParameters &parameters() const { return parameters_; }
     const std::optional<PreparedRun> &preview() const { return preview_; }
     // The plan may run: every field taken and the dry run without problems.
@@ -79,6 +88,10 @@ public:
     WizardRun &run() { return *run_; }
     QString newSessionPath() const;
 
+    // 6. The report: proposed in the reports folder (beside the session when none is set),
+    // named after the session (reportFileName).
+    QString proposedReportPath() const;
+
 signals:
     void benchCheckFinished();
     void identityChanged();
@@ -89,6 +102,10 @@ signals:
 
 private:
     void rebuildPreview();
+    // Reads one field's text into `parameters` (an angle through its pixels, then
+    // `equivalent` says how many); returns why it is refused.
+    QString parseField(const PlannerField &field, const QString &text, PlanParameters &parameters,
+                       QString &equivalent) const;
 
     Procedure procedure_;
     WizardContext &context_;
@@ -103,10 +120,13 @@ private:
     std::vector<const PlannerField *> fields_;
     QMap<QString, QString> texts_;
     QMap<QString, QString> field_problems_;
+    QMap<QString, AngleFieldText> angle_fields_;
+    QMap<QString, QString> equivalents_;
     PlanParameters parameters_;
     std::optional<PreparedRun> preview_;
     QString plan_problem_;
     QString run_problem_;
+    QDateTime run_started_utc_;  // the session's creation time
     WizardRun *run_;
 };
 

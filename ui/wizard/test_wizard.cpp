@@ -1,5 +1,6 @@
 #include "ui/wizard/test_wizard.h"
 
+#include "ui/layout/screen_fit.h"
 #include "ui/wizard/run_pages.h"
 #include "ui/wizard/setup_pages.h"
 #include "ui/wizard/test_run_workflow.h"
@@ -33,6 +34,8 @@ TestWizard::TestWizard(Procedure procedure, WizardContext &context, QWidget *par
     setPage(ParametersPageId, new ParametersPage(*workflow_, this));
     setPage(RunPageId, new RunPage(*workflow_, this));
     setPage(ResultsPageId, new ResultsPage(*workflow_, this));
+    // Room for the run's plots and the results table, within the screen.
+    fitToScreen(*this, kPreferredSize);
     connect(workflow_, &TestRunWorkflow::runStarted, this, &TestWizard::runStarted);
     connect(workflow_, &TestRunWorkflow::runFinished, this, &TestWizard::runFinished);
     logMilestones(procedureTitle(procedure));

@@ -4,6 +4,7 @@
 #include "ui/log/event_log.h"
 #include "ui/wizard/wizard_context.h"
 
+#include <QSize>
 #include <QWizard>
 
 namespace starbench::ui {
@@ -23,6 +24,8 @@ public:
     TestWizard(Procedure procedure, WizardContext &context, QWidget *parent = nullptr);
     ~TestWizard() override;
     TestRunWorkflow &workflow() { return *workflow_; }
+    // The size it opens at, shrunk to fit a smaller screen (fitToScreen).
+    static constexpr QSize kPreferredSize{1280, 900};
 
     // Cancel, Escape and the window's close button come here.
     void reject() override;

@@ -10,6 +10,8 @@
 #include <functional>
 #include <string>
 
+class QSettings;
+
 namespace starbench::ui {
 
 // What a test wizard needs from the application: the bench it checks, aligns and runs on,
@@ -22,6 +24,10 @@ struct WizardContext {
     PlanInstrument instrument;        // the planner's view of `bench` (detector, limits, timings)
     std::string bench_json;           // the header's bench description, as `starbench run` writes it
     QString sessions_folder;          // new sessions are created here
+    QString reports_folder;           // reports are proposed here; empty: beside the session
+    // Where the wizard remembers the operator, the model and the last parameters
+    // (WizardMemory, in the workstation's settings); null: it remembers nothing.
+    QSettings *memory = nullptr;
     std::uint64_t seed = 1;           // the plan's seed (and the simulated bench's)
     RunOptions run_options;           // lab limits and policies of the runner
     SpecificationLimits limits;       // pass/fail limits of the figures (3 sigma, arcsec)

@@ -12,6 +12,7 @@ void applyWorkstationValues(const WorkstationValues &values, WizardContext &cont
         context.limits[it.key().toStdString()] = it.value();
     if (!values.sessions_folder.isEmpty())
         context.sessions_folder = values.sessions_folder;
+    context.reports_folder = values.reports_folder;
 }
 
 } // namespace starbench::ui

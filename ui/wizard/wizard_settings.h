@@ -5,9 +5,9 @@ namespace starbench::ui {
 struct WizardContext;
 struct WorkstationValues;
 
-// The workstation settings a test wizard takes: the specification limits, and the
+// The workstation settings a test wizard takes: the specification limits, the
 // sessions folder when one is set (an empty one keeps the context's, the application's
-// default). The window applies them as each wizard opens, so that limits saved in
+// default) and the reports folder. The window applies them as each wizard opens, so that limits saved in
 // Settings reach the next test without a restart, and a test already open keeps the
 // limits it started with.
 void applyWorkstationValues(const WorkstationValues &values, WizardContext &context);

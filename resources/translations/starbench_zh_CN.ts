@@ -49,6 +49,45 @@
     </message>
 </context>
 <context>
+    <name>BenchDescription</name>
+    <message>
+        <source>virtual clock</source>
+        <translation>虚拟时钟</translation>
+    </message>
+    <message>
+        <source>real-time clock</source>
+        <translation>实时时钟</translation>
+    </message>
+    <message>
+        <source>the shipped bench %1</source>
+        <translation>内置测试台 %1</translation>
+    </message>
+    <message>
+        <source>simulated bench, profile %1 (seed %2, %3)</source>
+        <translation>仿真测试台，仿真配置 %1（随机种子 %2，%3）</translation>
+    </message>
+    <message>
+        <source>, configured by %1</source>
+        <translation>，由 %1 配置</translation>
+    </message>
+    <message>
+        <source>bench configured by %1: %2; %3</source>
+        <translation>由 %1 配置的测试台：%2；%3</translation>
+    </message>
+    <message>
+        <source>sim devices: profile %1, seed %2</source>
+        <translation>仿真设备：仿真配置 %1，随机种子 %2</translation>
+    </message>
+    <message>
+        <source>star sensor simulated locally; it does not see the remote table</source>
+        <translation>星敏感器为本地仿真，看不到远程转台</translation>
+    </message>
+    <message>
+        <source>simulated bench (seed %1, %2)</source>
+        <translation>仿真测试台（随机种子 %1，%2）</translation>
+    </message>
+</context>
+<context>
     <name>IdentityRules</name>
     <message>
         <source>The unit&apos;s serial number is required.</source>
@@ -195,6 +234,18 @@
     <message>
         <source>Jittered grid</source>
         <translation>抖动网格</translation>
+    </message>
+    <message>
+        <source>Micro-step (″ or °)</source>
+        <translation>微步长（″ 或 °）</translation>
+    </message>
+    <message>
+        <source>not an angle: &quot;%1&quot; (arcsec as 10″, degrees as 0.0028°, or pixels as 0.285 px)</source>
+        <translation>不是角度：“%1”（角秒写作 10″，度写作 0.0028°，像素写作 0.285 px）</translation>
+    </message>
+    <message>
+        <source>= %1 px</source>
+        <translation>= %1 像素</translation>
     </message>
 </context>
 <context>
@@ -1419,16 +1470,20 @@ SNR     %6
         <translation>生成报告</translation>
     </message>
     <message>
-        <source>Report (*.pdf *.html)</source>
-        <translation>报告 (*.pdf *.html)</translation>
-    </message>
-    <message>
         <source>Report written: %1</source>
         <translation>报告已生成：%1</translation>
     </message>
     <message>
         <source>The report could not be written: %1</source>
         <translation>无法生成报告：%1</translation>
+    </message>
+    <message>
+        <source>PDF report (*.pdf)</source>
+        <translation>PDF 报告 (*.pdf)</translation>
+    </message>
+    <message>
+        <source>HTML report (*.html)</source>
+        <translation>HTML 报告 (*.html)</translation>
     </message>
 </context>
 <context>

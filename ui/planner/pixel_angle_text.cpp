@@ -48,7 +48,7 @@ std::optional<double> parseAngleAsPixels(const QString &text, double pixel_angle
     if (unit == QLatin1String("px"))
         return *number;
     const double arcsec =
-        (unit == QLatin1String("°") || unit == QLatin1String("deg")) ? *number * 3600.0 : *number;
+        (unit == QStringLiteral("°") || unit == QLatin1String("deg")) ? *number * 3600.0 : *number;
     return arcsec / pixel_angle_arcsec;
 }
 

@@ -12,6 +12,8 @@
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QTableWidget>
 #include <QTimer>
 #include <QVBoxLayout>
@@ -186,14 +188,25 @@ AlignmentPage::AlignmentPage(TestRunWorkflow &workflow, QWidget *parent) : QWiza
     offset_->setWordWrap(true);
     centre_ = new QPushButton(tr("Centre the star"), this);
     centre_->setObjectName(QStringLiteral("centreStarButton"));
-    auto *side = new QVBoxLayout;
-    side->addWidget(new JogPanel(workflow_.jog(), this));
+    auto *side_widget = new QWidget;
+    auto *side = new QVBoxLayout(side_widget);
+    side->setContentsMargins(0, 0, 0, 0);
+    side->addWidget(new JogPanel(workflow_.jog(), side_widget));
     side->addWidget(centre_);
     side->addWidget(offset_);
     side->addStretch();
+    // The jog scrolls on a screen too short for it (a 1366 x 768 laptop).
+    auto *side_scroll = new QScrollArea(this);
+    side_scroll->setObjectName(QStringLiteral("alignmentControls"));
+    side_scroll->setWidget(side_widget);
+    side_scroll->setWidgetResizable(true);
+    side_scroll->setFrameShape(QFrame::NoFrame);
+    side_scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    side_scroll->setMinimumWidth(side_widget->sizeHint().width() +
+                                 side_scroll->verticalScrollBar()->sizeHint().width());
     auto *layout = new QHBoxLayout(this);
     layout->addWidget(live_view_, 1);
-    layout->addLayout(side);
+    layout->addWidget(side_scroll);
     connect(centre_, &QPushButton::clicked, this, [this] { workflow_.centreStar(); });
     connect(&workflow_.liveAcquisition(), &LiveAcquisition::frameReady, live_view_, &LiveViewWidget::showFrame);
     connect(&workflow_, &TestRunWorkflow::alignmentChanged, this, &AlignmentPage::showOffset);

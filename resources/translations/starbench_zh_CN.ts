@@ -59,7 +59,7 @@
         <translation>实时时钟</translation>
     </message>
     <message>
-        <source>the shipped bench %1</source>
+        <source>bench %1</source>
         <translation>内置测试台 %1</translation>
     </message>
     <message>

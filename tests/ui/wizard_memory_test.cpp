@@ -120,7 +120,7 @@ private slots:
                      .match(name)
                      .hasMatch(),
                  qPrintable(name));
-        dialog->accept();
+        QVERIFY(QMetaObject::invokeMethod(dialog, "accept"));  // the Save button
         QTRY_VERIFY(QFileInfo::exists(proposed));
         QVERIFY(child<QLabel>(*wizard, QStringLiteral("resultStatus"))->text().contains(name));
     }

@@ -22,7 +22,7 @@ QString clockName(const QString &english)
 QString sourceName(const QString &english)
 {
     if (english.startsWith(QLatin1String("bench ")))
-        return trDescription(QT_TRANSLATE_NOOP("BenchDescription", "the shipped bench %1"))
+        return trDescription(QT_TRANSLATE_NOOP("BenchDescription", "bench %1"))
             .arg(english.mid(6));
     return english;
 }

@@ -34,7 +34,8 @@ void fitToScreen(QWidget &window, QSize wanted)
 void fitColumnsToContents(QTableView &table)
 {
     QHeaderView *header = table.horizontalHeader();
-    header->setStretchLastSection(true);
+    // No stretched last column: on a narrow table it would be squeezed below its header.
+    header->setStretchLastSection(false);
     header->setSectionResizeMode(QHeaderView::ResizeToContents);
     header->setTextElideMode(Qt::ElideRight);
 }

@@ -18,8 +18,8 @@ inline constexpr double kScreenShare = 0.94;
 // Resizes a top-level `window` to fittedWindowSize on its screen and centres it there.
 void fitToScreen(QWidget &window, QSize wanted);
 
-// Every column as wide as its header's text and its contents, the last one taking the
-// room left; kept so as rows change.
+// Every column as wide as its header's text and its contents, kept so as rows change (a
+// narrow table scrolls sideways rather than cut a header).
 void fitColumnsToContents(QTableView &table);
 
 // The height that shows the header, `rows` rows and the frame, without scrolling.

@@ -63,7 +63,7 @@ void buildEnvironmentPlot(QwtPlot &plot, std::span<const EnvironmentRecord> read
     if (readings.empty())
         throw std::invalid_argument("environment plot: no readings");
     resetPlot(plot, QStringLiteral("Lab conditions"), QStringLiteral("bench time (s)"),
-              QStringLiteral("temperature (°C)"));
+              QStringLiteral("T (°C)"));
     QVector<double> time_s, lab_c, sensor_c, humidity_pct;
     for (const EnvironmentRecord &r : readings) {
         time_s.push_back(r.timestamp_s);
@@ -76,7 +76,7 @@ void buildEnvironmentPlot(QwtPlot &plot, std::span<const EnvironmentRecord> read
     addCurve(plot, QStringLiteral("sensor temperature"), sensor_colour, time_s, sensor_c, QwtAxis::YLeft);
     addCurve(plot, QStringLiteral("relative humidity"), humidity_colour, time_s, humidity_pct, QwtAxis::YRight);
     plot.setAxisVisible(QwtAxis::YRight, true);
-    plot.setAxisTitle(QwtAxis::YRight, QStringLiteral("humidity (%RH)"));
+    plot.setAxisTitle(QwtAxis::YRight, QStringLiteral("RH (%)"));
 
     QVector<double> temperatures = lab_c;
     temperatures += sensor_c;

@@ -17,7 +17,7 @@ IntegrityBanner::IntegrityBanner(QWidget *parent, bool compact) : QLabel(parent)
 {
     setWordWrap(true);
     setTextInteractionFlags(Qt::TextSelectableByMouse);
-    setMargin(8);
+    setMargin(compact ? 4 : 8);
 }
 
 void IntegrityBanner::setIntegrity(const SessionIntegrity &integrity)
@@ -29,7 +29,7 @@ void IntegrityBanner::setIntegrity(const SessionIntegrity &integrity)
     const char *colours = !integrity.closed && intact_so_far ? "background:#fff3cd; color:#7a5200; border:2px solid #d4a017;"
         : integrity.verified                                 ? "background:#e6f4e6; color:#145214; border:2px solid #2e8b2e;"
                                                              : "background:#fde2e2; color:#8b0000; border:3px solid #c00000; font-weight:bold;";
-    setStyleSheet(QStringLiteral("QLabel { font-size: 12pt; %1 }").arg(QLatin1String(colours)));
+    setStyleSheet(QStringLiteral("QLabel { font-size: %1pt; %2 }").arg(compact_ ? 10 : 12).arg(QLatin1String(colours)));
 }
 
 void IntegrityBanner::clearIntegrity()

@@ -8,8 +8,8 @@ namespace starbench::ui {
 
 // The integrity of the open session, large and coloured: green verified, red not
 // verified (the data is not to be trusted), amber open. A compact banner (side by side,
-// two in a row) shows each SHA-256 digest by its first 16 digits, the whole text in its
-// tool tip: a 64-digit word cannot wrap, and two of them would widen the window past a
+// two in a row; 10 pt) shows each SHA-256 digest by its first 16 digits, the whole text in
+// its tool tip: a 64-digit word cannot wrap, and two of them would widen the window past a
 // laptop's screen.
 class IntegrityBanner : public QLabel {
     Q_OBJECT

@@ -13,6 +13,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPlainTextEdit>
+#include <QScrollArea>
 #include <QTabWidget>
 #include <QTableView>
 #include <QTableWidget>
@@ -49,8 +50,14 @@ SessionView::SessionView(ReviewerController &controller, QWidget *parent) : QWid
     tabs_ = new QTabWidget(this);
     layout->addWidget(tabs_, 1);
 
-    overview_ = new SessionOverview(tabs_);
-    tabs_->addTab(overview_, tr("Overview"));
+    // The overview's tables scroll on a screen too short for them (a 1366 x 768 laptop).
+    auto *overview_scroll = new QScrollArea(tabs_);
+    overview_scroll->setObjectName(QStringLiteral("overviewScroll"));
+    overview_scroll->setWidgetResizable(true);
+    overview_scroll->setFrameShape(QFrame::NoFrame);
+    overview_ = new SessionOverview(overview_scroll);
+    overview_scroll->setWidget(overview_);
+    tabs_->addTab(overview_scroll, tr("Overview"));
 
     auto *results_page = new QWidget(tabs_);
     auto *results_layout = new QVBoxLayout(results_page);

@@ -21,6 +21,7 @@
 namespace starbench::ui {
 namespace {
 constexpr int kFiguresShown = 8;
+constexpr int kPlotsMinimumHeight = 260;  // px
 } // namespace
 
 ResultsPage::ResultsPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPage(parent), workflow_(workflow)
@@ -35,6 +36,8 @@ ResultsPage::ResultsPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPa
     figures_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     plots_ = new AnalysisPlotsView(this);
     plots_->setObjectName(QStringLiteral("resultPlots"));
+    // Its plots would ask for more than a laptop's screen has; they shrink to this instead.
+    plots_->setMinimumHeight(kPlotsMinimumHeight);
     split_ = new QSplitter(Qt::Vertical, this);
     split_->addWidget(figures_);
     split_->addWidget(plots_);

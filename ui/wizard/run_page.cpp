@@ -70,6 +70,7 @@ RunPage::RunPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPage(paren
     environment_zoom_ = new LivePlotView(*environment_);
     analysis_ = new AnalysisPlotsView(this);
     analysis_->setObjectName(QStringLiteral("liveAnalysis"));
+    analysis_->setMinimumHeight(kLabPlotMinimumHeight);  // its plots shrink rather than outgrow the screen
     events_ = new QListWidget(this);
     events_->setObjectName(QStringLiteral("runEvents"));
     events_->setMaximumHeight(80);

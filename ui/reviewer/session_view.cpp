@@ -2,6 +2,7 @@
 
 #include "core/campaign/analysis_options.h"
 #include "core/campaign/campaign_json.h"
+#include "ui/layout/screen_fit.h"
 #include "ui/report/report_format.h"
 #include "ui/reviewer/integrity_banner.h"
 #include "ui/reviewer/reanalysis_panel.h"
@@ -12,6 +13,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPlainTextEdit>
+#include <QScrollArea>
 #include <QTabWidget>
 #include <QTableView>
 #include <QTableWidget>
@@ -26,7 +28,7 @@ QTableWidget *makeTable(const QStringList &header, QWidget *parent, const QStrin
     table->setObjectName(name);
     table->setHorizontalHeaderLabels(header);
     table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    table->horizontalHeader()->setStretchLastSection(true);
+    fitColumnsToContents(*table);
     table->verticalHeader()->setVisible(false);
     return table;
 }
@@ -48,8 +50,14 @@ SessionView::SessionView(ReviewerController &controller, QWidget *parent) : QWid
     tabs_ = new QTabWidget(this);
     layout->addWidget(tabs_, 1);
 
-    overview_ = new SessionOverview(tabs_);
-    tabs_->addTab(overview_, tr("Overview"));
+    // The overview's tables scroll on a screen too short for them (a 1366 x 768 laptop).
+    auto *overview_scroll = new QScrollArea(tabs_);
+    overview_scroll->setObjectName(QStringLiteral("overviewScroll"));
+    overview_scroll->setWidgetResizable(true);
+    overview_scroll->setFrameShape(QFrame::NoFrame);
+    overview_ = new SessionOverview(overview_scroll);
+    overview_scroll->setWidget(overview_);
+    tabs_->addTab(overview_scroll, tr("Overview"));
 
     auto *results_page = new QWidget(tabs_);
     auto *results_layout = new QVBoxLayout(results_page);
@@ -59,7 +67,7 @@ SessionView::SessionView(ReviewerController &controller, QWidget *parent) : QWid
     results_view_ = new QTableView(results_page);
     results_view_->setObjectName(QStringLiteral("resultsTable"));
     results_view_->setModel(&results_);
-    results_view_->horizontalHeader()->setStretchLastSection(true);
+    fitColumnsToContents(*results_view_);
     results_layout->addWidget(results_view_, 3);
     results_layout->addWidget(new QLabel(tr("Analyses stored in the session"), results_page));
     analyses_ = makeTable({tr("Id"), tr("Created (UTC)"), tr("Procedure"), tr("Checks"), tr("Options changed")}, results_page,

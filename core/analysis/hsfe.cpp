@@ -1,5 +1,7 @@
 #include "core/analysis/hsfe.h"
 
+#include "core/analysis/motion_check.h"
+
 #include <Eigen/Core>
 #include <Eigen/QR>
 #include <algorithm>
@@ -26,8 +28,9 @@ void validateOptions(const HsfeOptions &options)
     if (options.trend_order < 0 || options.trend_order > 5)
         throw std::invalid_argument("HSFE: trend order must be in [0, 5], got "
                                     + std::to_string(options.trend_order));
-    if (!(options.max_offset_px > 0.0))
-        throw std::invalid_argument("HSFE: max_offset_px must be positive");
+    if (!(options.max_motion_error_px_per_px > 0.0 && options.max_motion_error_px_per_px <= 1.0))
+        throw std::invalid_argument("HSFE: max_motion_error_px_per_px must be in (0, 1], got "
+                                    + std::to_string(options.max_motion_error_px_per_px));
     if (!(options.confidence_level > 0.0 && options.confidence_level < 1.0))
         throw std::invalid_argument("HSFE: confidence level must be in (0, 1)");
 }
@@ -85,6 +88,21 @@ void removeTrend(HsfeRouteAnalysis &route, int order)
     route.rms_px = std::sqrt(sum_sq / route.degrees_of_freedom);
 }
 
+// The centroids must follow the commanded motion along the route (motion_check.h).
+void checkMotion(const HsfeRouteAnalysis &route, const Eigen::MatrixXd &offsets, std::size_t index,
+                 double tolerance_px_per_px)
+{
+    const Eigen::Map<const Eigen::VectorXd> position(route.position_px.data(),
+                                                     static_cast<Eigen::Index>(route.position_px.size()));
+    const char *const commanded[] = {axisName(route.axis)};
+    const std::string beyond = motionErrorBeyond(fitMotionError(position, offsets), tolerance_px_per_px, commanded);
+    if (!beyond.empty())
+        throw std::invalid_argument(routeLabel(index) + ": the centroids do not follow the commanded motion: "
+                                    + beyond + " (at most " + std::to_string(tolerance_px_per_px)
+                                    + " px/px); are the centroids and the commanded positions in the same unit "
+                                      "and axes?");
+}
+
 HsfeRouteAnalysis analyseRoute(const HsfeRoute &route, std::size_t index, const HsfeOptions &options)
 {
     const auto min_steps = static_cast<std::size_t>(options.trend_order + 2);
@@ -94,17 +112,13 @@ HsfeRouteAnalysis analyseRoute(const HsfeRoute &route, std::size_t index, const 
                                     + " needs at least " + std::to_string(min_steps));
     HsfeRouteAnalysis out;
     out.axis = route.axis;
+    Eigen::MatrixXd offsets(static_cast<Eigen::Index>(route.steps.size()), 2);
     double across_min = 0.0, across_max = 0.0;
     for (std::size_t j = 0; j < route.steps.size(); ++j) {
         const RouteStep &step = route.steps[j];
         const CentroidSample mean = meanCentroid(step, index, j);
-        const double offset_px = std::hypot(mean.x_px - step.commanded_px.x_px,
-                                            mean.y_px - step.commanded_px.y_px);
-        if (offset_px > options.max_offset_px)
-            throw std::invalid_argument(stepLabel(index, j) + ": the centroid is "
-                                        + std::to_string(offset_px) + " px from the commanded position "
-                                        "(more than " + std::to_string(options.max_offset_px)
-                                        + " px); are both in pixels?");
+        offsets.row(static_cast<Eigen::Index>(j)) << mean.x_px - step.commanded_px.x_px,
+            mean.y_px - step.commanded_px.y_px;
         const double position = along(step.commanded_px, route.axis);
         const double cross = across(step.commanded_px, route.axis);
         across_min = j == 0 ? cross : std::min(across_min, cross);
@@ -121,6 +135,7 @@ HsfeRouteAnalysis analyseRoute(const HsfeRoute &route, std::size_t index, const 
                                     + " but its commanded positions do not move along " + axisName(route.axis)
                                     + " (span " + std::to_string(length_px) + " px along, "
                                     + std::to_string(across_max - across_min) + " px across)");
+    checkMotion(out, offsets, index, options.max_motion_error_px_per_px);
     removeTrend(out, options.trend_order);
     return out;
 }

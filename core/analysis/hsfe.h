@@ -34,9 +34,13 @@ struct HsfeOptions {
     int trend_order = 1;
     int harmonics = 1;              // S-curve harmonics: 1, or 2 to add the 2nd
     bool require_both_axes = true;  // throw unless routes cover X and Y
-    // A centroid farther than this from its commanded position means the two are not
-    // in the same unit (or the route is not the one commanded).
-    double max_offset_px = 5.0;
+    // Along a route the centroid must move as commanded: the offset (centroid minus
+    // commanded position, along and across) may change by at most this many pixels per
+    // pixel of commanded motion (beyond 3 standard errors of its fit). A constant offset of
+    // any size passes (a principal point off the centre, a tilted mounting), and so does a
+    // mounting rotation of 1 deg about the boresight (0.017 px/px); a unit or axis mix-up
+    // (arcsec for px, binned pixels, a swapped or mirrored axis) does not.
+    double max_motion_error_px_per_px = 0.05;
     int curve_points = 101;         // samples of the fitted S-curve, for plots
     double confidence_level = 0.95;
 };
@@ -80,8 +84,8 @@ struct HsfeResult {
 // HSFE from micro-stepped routes (method section 2). Throws std::invalid_argument,
 // naming the route (and step), when there are no routes, a route has fewer than
 // trend order + 2 steps, a step has no centroid or a non-finite value, a route does
-// not move along its declared axis, a centroid is farther than max_offset_px from its
-// commanded position, both axes are required but the routes cover only one, the steps
+// not move along its declared axis, the centroids do not follow the commanded motion
+// (max_motion_error_px_per_px), both axes are required but the routes cover only one, the steps
 // do not sample the sub-pixel phase, or an option is out of range.
 HsfeResult analyseHsfe(std::span<const HsfeRoute> routes, PixelScale scale, const HsfeOptions &options = {});
 

@@ -1,6 +1,7 @@
 #include "core/analysis/lsfe.h"
 
 #include "core/analysis/lsfe_component.h"
+#include "core/analysis/motion_check.h"
 #include "core/analysis/surface_fit.h"
 
 #include <Eigen/Geometry>
@@ -15,8 +16,11 @@ std::string positionLabel(std::size_t i) { return "LSFE position " + std::to_str
 
 void validateOptions(const LsfeOptions &options)
 {
-    if (!(options.max_offset_px > 0.0))
-        throw std::invalid_argument("LSFE: max_offset_px must be positive");
+    if (!(options.max_motion_error_px_per_px > 0.0 && options.max_motion_error_px_per_px <= 1.0))
+        throw std::invalid_argument("LSFE: max_motion_error_px_per_px must be in (0, 1], got "
+                                    + std::to_string(options.max_motion_error_px_per_px));
+    if (!(options.max_position_residual_px > 0.0))
+        throw std::invalid_argument("LSFE: max_position_residual_px must be positive");
     if (!(options.confidence_level > 0.0 && options.confidence_level < 1.0))
         throw std::invalid_argument("LSFE: confidence level must be in (0, 1)");
 }
@@ -56,10 +60,9 @@ void validatePosition(const LsfeGridPosition &position, std::size_t i, std::size
             throw std::invalid_argument(positionLabel(i) + ", centroid " + std::to_string(j) + " is not finite");
 }
 
-// The star must land on the detector where the nominal camera says, give or take the
-// misalignment the estimation can absorb.
-void validatePlacement(const Eigen::Vector2d &predicted_px, const Eigen::Vector2d &measured_px,
-                       const CameraModel &camera, std::size_t i, double max_offset_px)
+// The table angles must put the star on the detector (with a margin for the misalignment
+// the estimation can absorb).
+void validatePlacement(const Eigen::Vector2d &predicted_px, const CameraModel &camera, std::size_t i)
 {
     const double margin_x = 0.1 * camera.widthPx();
     const double margin_y = 0.1 * camera.heightPx();
@@ -68,11 +71,28 @@ void validatePlacement(const Eigen::Vector2d &predicted_px, const Eigen::Vector2
         throw std::invalid_argument(positionLabel(i) + ": the table angles put the star at pixel ("
                                     + std::to_string(predicted_px.x()) + ", " + std::to_string(predicted_px.y())
                                     + "), off the detector; mismatched units?");
-    const double offset_px = (measured_px - predicted_px).norm();
-    if (offset_px > max_offset_px)
-        throw std::invalid_argument(positionLabel(i) + ": the mean centroid is " + std::to_string(offset_px)
-                                    + " px from where the table angles put the star (more than "
-                                    + std::to_string(max_offset_px) + " px); mismatched units?");
+}
+
+// The mean centroids must follow the motion the table angles command (motion_check.h),
+// each position within `max_position_residual_px` of that affine motion.
+void checkMotion(const Eigen::MatrixXd &predicted_px, const Eigen::MatrixXd &measured_px, const LsfeOptions &options)
+{
+    const MotionError motion = fitMotionError(predicted_px, measured_px - predicted_px);
+    // The worst position is named: one far outlier also pulls the fit away from the others.
+    Eigen::Index worst = 0;
+    const double residual_px = motion.residual_px.rowwise().norm().maxCoeff(&worst);
+    if (residual_px > options.max_position_residual_px)
+        throw std::invalid_argument(positionLabel(static_cast<std::size_t>(worst)) + ": the mean centroid is "
+                                    + std::to_string(residual_px) + " px from where the grid's own motion puts "
+                                    "it (more than " + std::to_string(options.max_position_residual_px)
+                                    + " px); mismatched units?");
+    const char *const commanded[] = {"x", "y"};
+    const std::string beyond = motionErrorBeyond(motion, options.max_motion_error_px_per_px, commanded);
+    if (!beyond.empty())
+        throw std::invalid_argument("LSFE: the mean centroids do not follow the star's motion the table angles "
+                                    "command through the nominal camera: " + beyond + " (at most "
+                                    + std::to_string(options.max_motion_error_px_per_px)
+                                    + " px/px); mismatched units or axes?");
 }
 
 double sampleStdDev(const std::vector<CentroidSample> &samples, double CentroidSample::*axis)
@@ -150,6 +170,7 @@ LsfeResult analyseLsfe(std::span<const LsfeGridPosition> positions, const LsfeIn
     PinholeCamera camera;
     camera.focal_length_px = instrument.camera.focalLengthPx();
     camera.principal_point_px = instrument.camera.principalPointPx();
+    Eigen::MatrixXd predicted_px(static_cast<Eigen::Index>(n), 2), measured_px(static_cast<Eigen::Index>(n), 2);
     for (std::size_t i = 0; i < n; ++i) {
         const auto &centroids = positions[i].centroids;
         result.delta_x_arcsec.push_back(sampleStdDev(centroids, &CentroidSample::x_px) * ifov_arcsec);
@@ -163,9 +184,12 @@ LsfeResult analyseLsfe(std::span<const LsfeGridPosition> positions, const LsfeIn
         table_directions[i] = starDirectionInSensor(positions[i].table);
         if (!(table_directions[i].z() > 0.0))
             throw std::invalid_argument(positionLabel(i) + ": the star is behind the sensor");
-        validatePlacement(camera.project(table_directions[i]), mean_centroid_px[i], instrument.camera, i,
-                          options.max_offset_px);
+        const Eigen::Vector2d predicted = camera.project(table_directions[i]);
+        validatePlacement(predicted, instrument.camera, i);
+        predicted_px.row(static_cast<Eigen::Index>(i)) = predicted.transpose();
+        measured_px.row(static_cast<Eigen::Index>(i)) = mean_centroid_px[i].transpose();
     }
+    checkMotion(predicted_px, measured_px, options);
     result.delta_x = Angle::arcseconds(delta_x_sum / static_cast<double>(n));
     result.delta_y = Angle::arcseconds(delta_y_sum / static_cast<double>(n));
 

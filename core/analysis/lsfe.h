@@ -36,9 +36,16 @@ struct LsfeOptions {
     bool estimate_camera = true;
     CameraCalibrationOptions calibration;
     double max_surface_condition_number = 1e10;
-    // A mean centroid farther than this from where the nominal camera puts the star
-    // means the angles and the centroids are not in the units assumed.
-    double max_offset_px = 50.0;
+    // Over the grid the mean centroids must move as the nominal camera says the table
+    // angles move the star: the offset (centroid minus nominal prediction) may change by
+    // at most this many pixels per pixel (beyond 3 standard errors of its affine fit). A
+    // constant offset of any size passes (principal point, a mounting misalignment about
+    // X or Y, which the camera estimate takes out), and so does a mounting rotation of
+    // 1 deg about the boresight (0.017 px/px); a unit or axis mix-up does not.
+    double max_motion_error_px_per_px = 0.05;
+    // A position whose mean centroid is farther than this from where that affine motion
+    // puts it (far beyond any distortion) was not measured in the grid's units.
+    double max_position_residual_px = 50.0;
     double confidence_level = 0.95;
 };
 

@@ -2,6 +2,8 @@
 
 #include "spatial_synthetic.h"
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <gtest/gtest.h>
@@ -159,12 +161,86 @@ TEST(Hsfe, rejectsMismatchedUnitsAndAxes)
     // Commanded positions given in arcsec instead of pixels.
     for (auto &step : routes[4].steps)
         step.commanded_px.x_px *= 35.15625;
-    expectThrowsMentioning([&] { analyseHsfe(routes, kScale); }, "route 4, step 0");
+    expectThrowsMentioning([&] { analyseHsfe(routes, kScale); }, "route 4: the centroids do not follow");
     // A route declared along X that moves along Y.
     routes = makeSixRoutes({}, rng);
     routes[0].axis = RouteAxis::X;
     expectThrowsMentioning([&] { analyseHsfe(routes, kScale); }, "route 0 is declared along X");
     EXPECT_THROW(analyseHsfe(std::vector<HsfeRoute>{}, kScale), std::invalid_argument);
+}
+
+// Every centroid of every route moved by `map` (a sensor that sees the bench differently
+// from what the plan commanded).
+template <typename Map>
+std::vector<HsfeRoute> mapped(std::vector<HsfeRoute> routes, Map map)
+{
+    for (HsfeRoute &route : routes)
+        for (RouteStep &step : route.steps)
+            for (CentroidSample &c : step.centroids) {
+                const Eigen::Vector2d p = map(Eigen::Vector2d(c.x_px, c.y_px));
+                c = {p.x(), p.y()};
+            }
+    return routes;
+}
+
+// A principal point 30 px off and a mounting rotated by 1 deg about the boresight move
+// every centroid tens of pixels from its commanded position, smoothly: the trend
+// removal takes that out and the HSFE is the S-curve's (cos 1 deg of it along the axis).
+TEST(Hsfe, aPrincipalPointOffsetAndAMountingRotationAnalyseCorrectly)
+{
+    std::mt19937_64 rng(40);
+    SyntheticRouteSpec spec;
+    spec.noise_px = 0.002;
+    const auto routes = makeSixRoutes(spec, rng);
+    const HsfeResult reference = analyseHsfe(routes, kScale);
+    const Eigen::Rotation2Dd roll(Angle::degrees(1.0).inRadians());
+    const Eigen::Vector2d centre(1023.5, 1023.5), principal_offset(30.0, -20.0);
+    const auto seen = mapped(routes, [&](const Eigen::Vector2d &p) -> Eigen::Vector2d {
+        return centre + principal_offset + roll * (p - centre);
+    });
+    // The largest offset of a step from its commanded position, in pixels.
+    double largest_offset_px = 0.0;
+    for (std::size_t r = 0; r < routes.size(); ++r)
+        for (std::size_t i = 0; i < routes[r].steps.size(); ++i) {
+            const CentroidSample &c = seen[r].steps[i].centroids[0];
+            const CentroidSample &o = routes[r].steps[i].commanded_px;
+            largest_offset_px = std::max(largest_offset_px, std::hypot(c.x_px - o.x_px, c.y_px - o.y_px));
+        }
+    EXPECT_GT(largest_offset_px, 30.0);
+    const HsfeResult hsfe = analyseHsfe(seen, kScale);
+    ASSERT_TRUE(hsfe.x && hsfe.y);
+    EXPECT_NEAR(hsfe.x->sigma_px, reference.x->sigma_px, 1e-3 * reference.x->sigma_px);
+    EXPECT_NEAR(hsfe.y->sigma_px, reference.y->sigma_px, 1e-3 * reference.y->sigma_px);
+    // The tolerance is what decides: below the rotation's 0.017 px/px it is refused.
+    HsfeOptions strict;
+    strict.max_motion_error_px_per_px = 0.01;
+    expectThrowsMentioning([&] { analyseHsfe(seen, kScale, strict); }, "do not follow the commanded motion");
+}
+
+// A unit or axis mix-up between the sensor's pixels and the plan's is caught from the
+// route's own geometry, whatever the offset: binned pixels, swapped axes, a mirrored axis.
+TEST(Hsfe, aUnitOrAxisMixUpIsCaughtFromTheRouteGeometry)
+{
+    std::mt19937_64 rng(41);
+    const auto routes = makeSixRoutes({}, rng);
+    const struct {
+        const char *what;
+        std::function<Eigen::Vector2d(const Eigen::Vector2d &)> map;
+    } mix_ups[] = {
+        {"2 x 2 binned pixels", [](const Eigen::Vector2d &p) { return Eigen::Vector2d(p / 2.0); }},
+        {"x and y swapped", [](const Eigen::Vector2d &p) { return Eigen::Vector2d(p.y(), p.x()); }},
+        {"x mirrored", [](const Eigen::Vector2d &p) { return Eigen::Vector2d(2047.0 - p.x(), p.y()); }},
+        {"y mirrored", [](const Eigen::Vector2d &p) { return Eigen::Vector2d(p.x(), 2047.0 - p.y()); }},
+        {"1.1 px per px", [](const Eigen::Vector2d &p) { return Eigen::Vector2d(1023.5 + 1.1 * (p.x() - 1023.5), p.y()); }},
+    };
+    for (const auto &mix_up : mix_ups) {
+        SCOPED_TRACE(mix_up.what);
+        expectThrowsMentioning([&] { analyseHsfe(mapped(routes, mix_up.map), kScale); },
+                               "do not follow the commanded motion");
+    }
+    HsfeOptions bad;
+    bad.max_motion_error_px_per_px = 0.0;
+    expectThrowsMentioning([&] { analyseHsfe(routes, kScale, bad); }, "max_motion_error_px_per_px");
 }
 
 TEST(Hsfe, rejectsStepsThatDoNotSampleTheSubPixelPhase)

@@ -98,6 +98,30 @@ TEST(Lsfe, recoversInjectedDistortionAfterCalibration)
     EXPECT_NEAR(lsfe.camera.focal_length_px, absorbed.focal_length_px, 0.05);
 }
 
+// A mounting misalignment of 1 deg about X, Y or Z and a principal point 30 px off the
+// centre put the stars up to 100 px from where the nominal camera says; the estimate
+// takes them out and the LSFE is the distortion's, as on an aligned sensor.
+TEST(Lsfe, recoversInjectedDistortionAtAOneDegreeMisalignmentAndA30PxOffset)
+{
+    for (int axis = 0; axis < 3; ++axis) {
+        SCOPED_TRACE("1 deg about axis " + std::to_string(axis));
+        PinholeCamera truth_camera = nominalPinhole();
+        truth_camera.principal_point_px += Eigen::Vector2d(30.0, -20.0);
+        truth_camera.mounting_rotation_rad(axis) = Angle::degrees(1.0).inRadians();
+        const auto grid = makeGrid(2000, 5, truth_camera, kDistortion, kNoisePx, 45 + axis);
+        const auto absorbed =
+            calibratePinholeCamera(grid.table_directions, grid.distorted_px, nominalPinhole()).estimated;
+        const auto truth = injectedError(grid, absorbed);
+        const LsfeResult lsfe = analyseLsfe(grid.positions, kInstrument);
+        const double amplitude_x = sampleStd(truth.x_arcsec);
+        const double amplitude_y = sampleStd(truth.y_arcsec);
+        EXPECT_GT(amplitude_x, 0.5);
+        EXPECT_NEAR(lsfe.x.lsfe.inArcseconds(), amplitude_x, 0.05 * amplitude_x);
+        EXPECT_NEAR(lsfe.y.lsfe.inArcseconds(), amplitude_y, 0.05 * amplitude_y);
+        EXPECT_LT(std::fabs(lsfe.x.bias.inArcseconds()), 0.05);
+    }
+}
+
 TEST(Lsfe, isNearZeroWithoutDistortion)
 {
     const auto grid = makeGrid(5000, 20, misalignedTruth(), {}, kNoisePx, 43);
@@ -209,6 +233,15 @@ TEST(Lsfe, rejectsMismatchedUnits)
     for (auto &c : grid.positions[8].centroids)
         c = {c.x_px * 0.1, c.y_px * 0.1};
     expectThrowsMentioning([&] { analyseLsfe(grid.positions, kInstrument); }, "position 8: the mean centroid");
+    // Centroids with x and y swapped, or in 2 x 2 binned pixels: the grid's own motion is
+    // not the one the table angles command.
+    for (const double binning : {1.0, 2.0}) {
+        grid = makeGrid(300, 5, nominalPinhole(), {}, kNoisePx, 54);
+        for (auto &p : grid.positions)
+            for (auto &c : p.centroids)
+                c = binning > 1.0 ? CentroidSample{c.x_px / binning, c.y_px / binning} : CentroidSample{c.y_px, c.x_px};
+        expectThrowsMentioning([&] { analyseLsfe(grid.positions, kInstrument); }, "do not follow the star's motion");
+    }
     // A pixel angle in arcminutes where arcseconds were meant.
     const LsfeInstrument wrong{kNominalCamera, PixelScale::fromPixelAngle(Angle::arcseconds(35.156 * 60.0))};
     expectThrowsMentioning([&] { analyseLsfe(grid.positions, wrong); }, "mismatched units");

@@ -37,6 +37,8 @@ starbench_gtest(core_run_tests sim SOURCES ${run_tests} LIBS core_run hal_sim)
 file(GLOB campaign_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/campaign/*.cpp")
 if(campaign_tests)
   starbench_gtest(core_campaign_tests sim SOURCES ${campaign_tests} LIBS core_campaign core_run hal_sim)
+  # The robustness runs start from the paper's profile.
+  target_compile_definitions(core_campaign_tests PRIVATE STARBENCH_PROFILES_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")
 endif()
 # The image-file tests write their fixtures with the same libraries the readers use.
 target_link_libraries(core_imageio_tests PRIVATE opencv_core opencv_imgcodecs PkgConfig::CFITSIO)

@@ -65,6 +65,13 @@ const std::vector<OptionSlot> &optionSlots()
         requireRange(n, x, low, high);
         target = x;
     };
+    // A tolerance of the motion checks, pixels per pixel of commanded motion.
+    auto motion = [](double &target, const std::string &n, const std::string &v) {
+        const double x = parseDouble(n, v);
+        if (!(x > 0.0 && x <= 1.0))
+            throw std::invalid_argument("analysis option " + n + ": " + v + " is not in (0, 1] px/px");
+        target = x;
+    };
     static const std::vector<OptionSlot> table{
         {"te.confidence_level", [=](AnalysisOptions &o, auto &n, auto &v) { level(o.te_single.confidence_level, n, v); },
          [](const AnalysisOptions &o) { return std::to_string(o.te_single.confidence_level); }},
@@ -81,6 +88,9 @@ const std::vector<OptionSlot> &optionSlots()
          [](const AnalysisOptions &o) { return std::to_string(o.hsfe.trend_order); }},
         {"hsfe.harmonics", [=](AnalysisOptions &o, auto &n, auto &v) { integer(o.hsfe.harmonics, n, v, 1, 2); },
          [](const AnalysisOptions &o) { return std::to_string(o.hsfe.harmonics); }},
+        {"hsfe.max_motion_error_px_per_px",
+         [=](AnalysisOptions &o, auto &n, auto &v) { motion(o.hsfe.max_motion_error_px_per_px, n, v); },
+         [](const AnalysisOptions &o) { return std::to_string(o.hsfe.max_motion_error_px_per_px); }},
         {"hsfe.confidence_level", [=](AnalysisOptions &o, auto &n, auto &v) { level(o.hsfe.confidence_level, n, v); },
          [](const AnalysisOptions &o) { return std::to_string(o.hsfe.confidence_level); }},
         {"lsfe.surface_order", [=](AnalysisOptions &o, auto &n, auto &v) { integer(o.lsfe.surface_order, n, v, 1, 6); },
@@ -88,6 +98,9 @@ const std::vector<OptionSlot> &optionSlots()
         {"lsfe.estimate_camera",
          [](AnalysisOptions &o, auto &n, auto &v) { o.lsfe.estimate_camera = parseBool(n, v); },
          [](const AnalysisOptions &o) { return std::string(o.lsfe.estimate_camera ? "true" : "false"); }},
+        {"lsfe.max_motion_error_px_per_px",
+         [=](AnalysisOptions &o, auto &n, auto &v) { motion(o.lsfe.max_motion_error_px_per_px, n, v); },
+         [](const AnalysisOptions &o) { return std::to_string(o.lsfe.max_motion_error_px_per_px); }},
         {"lsfe.confidence_level", [=](AnalysisOptions &o, auto &n, auto &v) { level(o.lsfe.confidence_level, n, v); },
          [](const AnalysisOptions &o) { return std::to_string(o.lsfe.confidence_level); }},
         {"parts.min_valid_share",

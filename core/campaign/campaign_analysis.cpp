@@ -30,7 +30,49 @@ AxisErrorFigures lsfeFigures(const LsfeResult &lsfe, double level)
     return {makeErrorFigure(lsfe.x.lsfe, dof, level), makeErrorFigure(lsfe.y.lsfe, dof, level)};
 }
 
+// Runs one part's analysis; when its data cannot support it, the part is reported as not
+// analysed with the reason, `discard` clears what it may have left half filled, and the
+// other parts go on. Only the analyses' refusals (logic errors: std::invalid_argument
+// naming what was wrong) are caught: a failure to read the session, or to allocate,
+// still ends the whole analysis.
+template <typename Analyse, typename Discard>
+void analysePart(const std::string &part, CampaignResult &result, Analyse analyse, Discard discard)
+{
+    try {
+        analyse();
+    } catch (const std::logic_error &e) {
+        discard();
+        // The part's own name is already in the table's column: drop it from the message.
+        std::string reason = e.what();
+        const std::string prefix = part + " analysis: ";
+        if (reason.rfind(prefix, 0) == 0)
+            reason.erase(0, prefix.size());
+        result.not_analysed.push_back({part, reason});
+    }
+}
+
+// Why formula 14 cannot be formed although the plan has TE single, HSFE and LSFE.
+std::string combinationGap(const CampaignResult &result)
+{
+    std::string missing;
+    const auto add = [&missing](const char *what) { missing += (missing.empty() ? "" : ", ") + std::string(what); };
+    if (!result.te_single)
+        add("TE single star");
+    if (!result.hsfe || !result.hsfe->x)
+        add("HSFE X");
+    if (!result.hsfe || !result.hsfe->y)
+        add("HSFE Y");
+    if (!result.lsfe)
+        add("LSFE");
+    return missing.empty() ? std::string() : "formula 14 needs " + missing + ", which could not be analysed";
+}
+
 } // namespace
+
+bool resultIsIncomplete(const CampaignResult &result)
+{
+    return !result.not_analysed.empty() || !incompleteParts(result).empty();
+}
 
 std::vector<PartCompleteness> incompleteParts(const CampaignResult &result)
 {
@@ -66,23 +108,48 @@ CampaignResult analyseSession(const Session &session, const AnalysisOptions &opt
     result.pixel_angle_arcsec = pixelScaleOf(planned.instrument).pixelAngle().inArcseconds();
     result.completeness = data.completeness();
 
-    if (planHasPart(planned, Procedure::TeSingle))
-        analyseTeSinglePart(data, options, result);
+    const bool has_te_single = planHasPart(planned, Procedure::TeSingle);
+    const bool has_hsfe = planHasPart(planned, Procedure::Hsfe);
+    const bool has_lsfe = planHasPart(planned, Procedure::Lsfe);
+    if (has_te_single)
+        analysePart(
+            "te-single", result, [&] { analyseTeSinglePart(data, options, result); },
+            [&] {
+                result.te_single.reset();
+                result.te_positions.clear();
+            });
     if (planHasPart(planned, Procedure::TeStatic))
-        analyseTeStaticPart(data, options, result);
-    if (planHasPart(planned, Procedure::Hsfe))
-        analyseHsfePart(data, options, result);
-    if (planHasPart(planned, Procedure::Lsfe))
-        analyseLsfePart(std::move(data), options, result);  // the last use of the data
+        analysePart(
+            "te-static", result, [&] { analyseTeStaticPart(data, options, result); },
+            [&] {
+                result.te_static.reset();
+                result.te_static_star_count = 0;
+            });
+    if (has_hsfe)
+        analysePart("hsfe", result, [&] { analyseHsfePart(data, options, result); }, [&] { result.hsfe.reset(); });
+    if (has_lsfe)  // the last use of the data: LSFE moves its centroids out
+        analysePart(
+            "lsfe", result, [&] { analyseLsfePart(std::move(data), options, result); }, [&] { result.lsfe.reset(); });
 
-    if (result.te_single && result.hsfe && result.hsfe->x && result.hsfe->y && result.lsfe) {
-        const double level = options.te_single.confidence_level;
-        const std::vector<Eigen::Vector3d> stars =
-            uniformStarGeometry(options.combination_star_count, Angle::degrees(planned.instrument.field_of_view_deg),
-                                options.star_geometry_seed);
-        result.budget = combineErrorBudget(result.te_single->three_sigma_figures, hsfeFigures(*result.hsfe, level),
-                                           lsfeFigures(*result.lsfe, options.lsfe.confidence_level),
-                                           options.combination_star_count, stars);
+    if (has_te_single && has_hsfe && has_lsfe) {
+        const std::string gap = combinationGap(result);
+        if (!gap.empty()) {
+            result.not_analysed.push_back({"combination", gap});
+        } else {
+            analysePart(
+                "combination", result,
+                [&] {
+                    const double level = options.te_single.confidence_level;
+                    const std::vector<Eigen::Vector3d> stars = uniformStarGeometry(
+                        options.combination_star_count, Angle::degrees(planned.instrument.field_of_view_deg),
+                        options.star_geometry_seed);
+                    result.budget = combineErrorBudget(result.te_single->three_sigma_figures,
+                                                       hsfeFigures(*result.hsfe, level),
+                                                       lsfeFigures(*result.lsfe, options.lsfe.confidence_level),
+                                                       options.combination_star_count, stars);
+                },
+                [&] { result.budget.reset(); });
+        }
     }
     result.checks = checkSpecification(result, limits);
     return result;

@@ -13,11 +13,14 @@ namespace starbench {
 // limit is reported without pass/fail.
 using SpecificationLimits = std::map<std::string, double>;
 
-// Analyses a session's raw data with the method's formulas: every part of its plan that
-// has committed steps (te-single, te-static, hsfe, lsfe), then the combination when TE,
-// HSFE and LSFE are all present. Skipped steps and lost captures are left out and noted.
-// Throws std::invalid_argument when the session's plan cannot be read or a part has too
-// little data for its analysis (the message names the part and the reason).
+// Analyses a session's raw data with the method's formulas: every part of its plan
+// (te-single, te-static, hsfe, lsfe), each on its own, then the combination when the plan
+// has TE single, HSFE and LSFE. Skipped steps and lost captures are left out and noted. A
+// part whose data cannot support its analysis (too little data, a guard that refuses it)
+// is listed in `not_analysed` with the reason, and the other parts keep their figures;
+// the combination is not analysed when one of its terms is missing.
+// Throws std::invalid_argument when the session's plan cannot be read or a limit names an
+// unknown quantity, and SessionError when the session cannot be read.
 CampaignResult analyseSession(const Session &session, const AnalysisOptions &options = {},
                               const SpecificationLimits &limits = {});
 

@@ -142,11 +142,14 @@ std::string campaignResultToJson(const CampaignResult &r, const std::string &sof
                                         {"done_steps", p.done},
                                         {"share", p.share()},
                                         {"complete", p.share() >= r.options.min_valid_share}});
+    QJsonArray not_analysed;
+    for (const PartFailure &f : r.not_analysed)
+        not_analysed.append(QJsonObject{{"part", q(f.part)}, {"reason", q(f.reason)}});
     QJsonObject options;
     for (const auto &[name, value] : describeAnalysisOptions(r.options))
         options.insert(q(name), q(value));
     const QJsonObject root{{"schema", "starbench.result"},
-                           {"version", 1},
+                           {"version", kResultSchemaVersion},
                            {"software_version", q(software_version)},
                            {"created_utc", q(created_utc)},
                            {"procedure", q(r.procedure)},
@@ -156,6 +159,8 @@ std::string campaignResultToJson(const CampaignResult &r, const std::string &sof
                            {"checks", checks},
                            {"notes", notes},
                            {"completeness", completeness},
+                           {"not_analysed", not_analysed},
+                           {"complete", !resultIsIncomplete(r)},
                            {"details", details(r)}};
     return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
 }
@@ -171,8 +176,9 @@ StoredResult storedResultFromJson(const std::string &json)
     const QJsonObject root = doc.object();
     if (str(root, "schema", "") != "starbench.result")
         bad("schema", "expected \"starbench.result\"");
-    if (num(root, "version", "") != 1.0)
-        bad("version", "only version 1 is known");
+    const double version = num(root, "version", "");
+    if (version != 1.0 && version != kResultSchemaVersion)
+        bad("version", "only versions 1 and " + std::to_string(kResultSchemaVersion) + " are known");
     StoredResult out;
     out.procedure = str(root, "procedure", "");
     out.software_version = str(root, "software_version", "");
@@ -215,6 +221,17 @@ StoredResult storedResultFromJson(const std::string &json)
     }
     for (const QJsonValue &n : arr(root, "notes", ""))
         out.notes.push_back(n.toString().toStdString());
+    // Version 1 had no parts that failed: a part either ran whole or the analysis stopped.
+    if (version >= 2.0) {
+        const QJsonArray failures = arr(root, "not_analysed", "");
+        for (qsizetype i = 0; i < failures.size(); ++i) {
+            const std::string path = "not_analysed[" + std::to_string(i) + "].";
+            if (!failures[i].isObject())
+                bad(path, "expected an object");
+            const QJsonObject f = failures[i].toObject();
+            out.not_analysed.push_back({str(f, "part", path), str(f, "reason", path)});
+        }
+    }
     return out;
 }
 

@@ -33,6 +33,14 @@ struct PartCompleteness {
     double share() const { return planned > 0 ? static_cast<double>(done) / planned : 1.0; }
 };
 
+// A part of the result that could not be analysed, and why; its figures are absent and
+// the other parts keep theirs. `part` is a plan part ("te-single", "te-static", "hsfe",
+// "lsfe") or "combination".
+struct PartFailure {
+    std::string part;
+    std::string reason;
+};
+
 // One te-single position, summarised for the scatter and sigma-map plots.
 struct TePositionSummary {
     int step_index = 0;
@@ -78,9 +86,14 @@ struct CampaignResult {
     std::vector<SpecificationCheck> checks;
     std::vector<std::string> notes;     // what the analysis could not use, and why
     std::vector<PartCompleteness> completeness;  // one per part of the plan, in plan order
+    std::vector<PartFailure> not_analysed;       // in analysis order, the combination last
 };
 
 // The parts whose share of done steps is below options.min_valid_share.
 std::vector<PartCompleteness> incompleteParts(const CampaignResult &result);
+
+// Whether the result lacks something its plan asked for: a part with too few done steps,
+// or a part (or the combination) that could not be analysed.
+bool resultIsIncomplete(const CampaignResult &result);
 
 } // namespace starbench

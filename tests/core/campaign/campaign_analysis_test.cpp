@@ -213,5 +213,50 @@ TEST_F(CampaignAnalysis, HsfeAndLsfeOnDistortedBenchAndTheirCombination)
     EXPECT_GE(figures.size(), 20u);
 }
 
+// Routes of 2 steps cannot carry HSFE's linear trend: HSFE is reported as not analysed with
+// that reason, and so is the combination, while TE and LSFE keep their figures; the result
+// is incomplete, and its JSON (version 2) says which part failed and why.
+TEST_F(CampaignAnalysis, APartThatCannotBeAnalysedIsReportedAndTheOthersKeepTheirFigures)
+{
+    PlanParameters p;
+    p.procedure = Procedure::Acceptance;
+    p.te_static.duration_s = 20.0;
+    p.te_static.chunk_s = 10.0;
+    p.te_single.positions = 4;
+    p.te_single.captures = 20;
+    p.hsfe.steps_per_route = 2;
+    p.hsfe.captures_per_step = 3;
+    p.lsfe.positions = 120;
+    p.lsfe.captures = 3;
+    const auto session = record(p, hal::sim::SimConfig{}, "short-routes.starbench");
+    const CampaignResult r = analyseSession(*session);
+    EXPECT_TRUE(r.te_single && r.te_static && r.lsfe);
+    EXPECT_FALSE(r.hsfe.has_value());
+    EXPECT_FALSE(r.budget.has_value());
+    ASSERT_EQ(r.not_analysed.size(), 2u);
+    EXPECT_EQ(r.not_analysed[0].part, "hsfe");
+    EXPECT_NE(r.not_analysed[0].reason.find("has 2 steps; a trend of order 1 needs at least 3"), std::string::npos)
+        << r.not_analysed[0].reason;
+    EXPECT_EQ(r.not_analysed[1].part, "combination");
+    EXPECT_NE(r.not_analysed[1].reason.find("HSFE X, HSFE Y"), std::string::npos) << r.not_analysed[1].reason;
+    EXPECT_TRUE(incompleteParts(r).empty()) << "every step was done";
+    EXPECT_TRUE(resultIsIncomplete(r));
+
+    const std::string json = campaignResultToJson(r, "1", "2026-01-01T00:00:00Z");
+    EXPECT_NE(json.find("\"version\": 2"), std::string::npos) << json;
+    EXPECT_NE(json.find("\"complete\": false"), std::string::npos) << json;
+    const StoredResult back = storedResultFromJson(json);
+    ASSERT_EQ(back.not_analysed.size(), 2u);
+    EXPECT_EQ(back.not_analysed[0].part, "hsfe");
+    EXPECT_EQ(back.not_analysed[0].reason, r.not_analysed[0].reason);
+    EXPECT_EQ(back.figures.size(), resultFigures(r).size());
+    EXPECT_FALSE(back.figures.empty());
+
+    // A version-1 result is still read: it had no parts that failed.
+    std::string v1 = json;
+    v1.replace(v1.find("\"version\": 2"), 12, "\"version\": 1");
+    EXPECT_TRUE(storedResultFromJson(v1).not_analysed.empty());
+}
+
 } // namespace
 } // namespace starbench

@@ -1,0 +1,252 @@
+// A bench that is not ideal: whole acceptance runs on the paper's simulated bench with
+// the sensor misaligned on the table, or its principal point off the detector centre.
+// Every part must be analysed, and each figure must equal, within 5 %, the same figure
+// computed from the sensor alone: its centroids against the simulator's truth of where
+// the star was (for LSFE, the same estimation run on the true star positions).
+#include "core/analysis/hsfe.h"
+#include "core/analysis/lsfe.h"
+#include "core/analysis/static_temporal_error.h"
+#include "core/analysis/temporal_error.h"
+#include "core/campaign/campaign_analysis.h"
+#include "core/campaign/campaign_parts.h"
+#include "core/geometry/camera_model.h"
+#include "core/plan/plan.h"
+#include "core/run/runner.h"
+#include "hal/sim/sim_bench.h"
+#include "hal/sim/sim_profile.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <random>
+
+namespace starbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BenchCase {
+    const char *name;
+    std::vector<std::string> overrides;  // on the paper profile
+    int acquisition_window_px = 64;
+};
+
+// The figures of one session computed from the sensor alone (see the file comment).
+struct SensorTruth {
+    double te_x = 0, te_y = 0;
+    double te_static_x = 0, te_static_y = 0, te_static_z = 0;
+    double hsfe_x = 0, hsfe_y = 0;
+    double lsfe_x = 0, lsfe_y = 0;
+};
+
+PlanParameters reducedAcceptance()
+{
+    PlanParameters p;
+    p.procedure = Procedure::Acceptance;
+    p.seed = 3;
+    p.te_static.duration_s = 60.0;
+    p.te_static.chunk_s = 30.0;
+    p.te_single.positions = 20;
+    p.te_single.captures = 100;
+    p.hsfe.captures_per_step = 10;
+    p.lsfe.positions = 800;
+    p.lsfe.captures = 5;
+    return p;
+}
+
+CentroidSample meanOf(const std::vector<CentroidSample> &samples)
+{
+    CentroidSample mean;
+    for (const CentroidSample &s : samples) {
+        mean.x_px += s.x_px / static_cast<double>(samples.size());
+        mean.y_px += s.y_px / static_cast<double>(samples.size());
+    }
+    return mean;
+}
+
+SensorTruth sensorTruth(const Session &session, const Plan &plan, const AnalysisOptions &options)
+{
+    const PixelScale scale = pixelScaleOf(plan.instrument);
+    std::vector<std::vector<CentroidSample>> te_errors;
+    std::map<int, std::map<int, RouteStep>> routes;  // by route, then step along it
+    std::vector<LsfeGridPosition> grid;
+    for (const StepOutcome &outcome : session.steps()) {
+        const PlanStep &step = plan.steps.at(static_cast<std::size_t>(outcome.step_index));
+        if (outcome.status != StepStatus::Done || step.kind != StepKind::StarCaptures)
+            continue;
+        std::vector<CentroidSample> measured, truth, error;
+        for (const CaptureRecord &c : session.captures(step.index)) {
+            if ((c.flags & kCaptureLost) != 0 || !c.truth)
+                continue;
+            measured.push_back({c.x_px, c.y_px});
+            truth.push_back({c.truth->star_x_px, c.truth->star_y_px});
+            error.push_back({c.x_px - c.truth->star_x_px, c.y_px - c.truth->star_y_px});
+        }
+        if (step.part == Procedure::TeSingle) {
+            te_errors.push_back(error);
+        } else if (step.part == Procedure::Hsfe) {
+            // The measured centroids against where the star truly was, along the route.
+            routes[step.route_id][step.route_step] = RouteStep{meanOf(truth), measured, 1.0};
+        } else if (step.part == Procedure::Lsfe) {
+            grid.push_back({TableAngles{Angle::degrees(step.target.rotation_deg), Angle::degrees(step.target.tilt_deg)},
+                            truth});
+        }
+    }
+    SensorTruth out;
+    const SingleStarTemporalError te = temporalErrorFromPositions(te_errors, scale, options.te_single);
+    out.te_x = te.three_sigma.x.inArcseconds();
+    out.te_y = te.three_sigma.y.inArcseconds();
+
+    std::vector<HsfeRoute> hsfe_routes;
+    for (const auto &[id, by_step] : routes) {
+        std::vector<RouteStep> steps;
+        for (const auto &[index, step] : by_step)
+            steps.push_back(step);
+        const double span_x = std::abs(steps.back().commanded_px.x_px - steps.front().commanded_px.x_px);
+        const double span_y = std::abs(steps.back().commanded_px.y_px - steps.front().commanded_px.y_px);
+        hsfe_routes.push_back({span_x >= span_y ? RouteAxis::X : RouteAxis::Y, std::move(steps)});
+    }
+    const HsfeResult hsfe = analyseHsfe(hsfe_routes, scale, options.hsfe);
+    out.hsfe_x = hsfe.x->three_sigma.inArcseconds();
+    out.hsfe_y = hsfe.y->three_sigma.inArcseconds();
+
+    const PlanInstrument &inst = plan.instrument;
+    const LsfeInstrument instrument{
+        CameraModel::fromFieldOfView(Angle::degrees(inst.field_of_view_deg), inst.width_px, inst.height_px), scale};
+    const LsfeResult lsfe = analyseLsfe(grid, instrument, options.lsfe);
+    out.lsfe_x = lsfe.x.lsfe.inArcseconds();
+    out.lsfe_y = lsfe.y.lsfe.inArcseconds();
+
+    // The static pattern: each attitude's error from the true attitude, as a series.
+    std::vector<double> time_s;
+    std::vector<Eigen::Quaterniond> errors;
+    for (const AttitudeRecord &a : session.attitudes()) {
+        if (!a.valid || !a.true_q_wxyz)
+            continue;
+        const Eigen::Quaterniond q(a.q_wxyz[0], a.q_wxyz[1], a.q_wxyz[2], a.q_wxyz[3]);
+        const auto &t = *a.true_q_wxyz;
+        time_s.push_back(a.timestamp_s);
+        errors.push_back(q * Eigen::Quaterniond(t[0], t[1], t[2], t[3]).inverse());
+    }
+    StaticTemporalError te_static = staticTemporalErrorFromAttitudes(time_s, errors, options.te_static);
+    toBoresightAxes(te_static);
+    out.te_static_x = te_static.x.three_sigma.three_sigma.inArcseconds();
+    out.te_static_y = te_static.y.three_sigma.three_sigma.inArcseconds();
+    out.te_static_z = te_static.z.three_sigma.three_sigma.inArcseconds();
+    return out;
+}
+
+class CampaignRobustness : public ::testing::TestWithParam<BenchCase> {
+protected:
+    void SetUp() override
+    {
+        dir_ = fs::temp_directory_path() / ("starbench-robust-" + std::to_string(std::random_device{}()));
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    fs::path dir_;
+};
+
+void expectWithin5Percent(const char *figure, double measured, double truth)
+{
+    EXPECT_GT(truth, 0.0) << figure;
+    EXPECT_NEAR(measured / truth, 1.0, 0.05) << figure << ": " << measured << " arcsec against the sensor's own "
+                                             << truth << " arcsec";
+}
+
+TEST_P(CampaignRobustness, everyPartIsAnalysedAndEachFigureIsTheSensorsOwn)
+{
+    const BenchCase &bench_case = GetParam();
+    hal::sim::SimConfig config = hal::sim::readProfileFile(STARBENCH_PROFILES_DIR "/paper.json").config;
+    for (const std::string &assignment : bench_case.overrides)
+        hal::sim::applyOverride(config, assignment);
+    hal::Bench bench = hal::sim::makeSimulatedBench(config);
+
+    PlanInstrument instrument;
+    const hal::SensorInfo info = bench.star_sensor->info();
+    instrument.width_px = info.width_px;
+    instrument.height_px = info.height_px;
+    instrument.field_of_view_deg = info.field_of_view_deg;
+    instrument.limits = bench.turntable->limits();
+    const Plan plan = buildPlan(reducedAcceptance(), instrument);
+    RunOptions run_options;
+    run_options.acquisition_window_px = bench_case.acquisition_window_px;
+    SessionHeader header;
+    header.procedure = "acceptance";
+    header.plan_json = planToJson(plan);
+    header.bench_json = "{}";
+    header.run_options_json = runOptionsToJson(run_options);
+    std::unique_ptr<Session> session =
+        makeSqliteSessionStorage()->create((dir_ / "robust.starbench").string(), header);
+    RunDevices devices{*bench.turntable, *bench.star_simulator, *bench.star_sensor, *bench.environment, *bench.clock};
+    const RunSummary summary = Runner(plan, devices, *session, run_options).run();
+    ASSERT_EQ(summary.state, RunState::Finished) << summary.message;
+    EXPECT_EQ(summary.steps_skipped, 0);
+    session->close();
+
+    const CampaignResult result = analyseSession(*session);
+    for (const PartFailure &f : result.not_analysed)
+        ADD_FAILURE() << f.part << " not analysed: " << f.reason;
+    EXPECT_TRUE(incompleteParts(result).empty());
+    ASSERT_TRUE(result.te_single && result.te_static && result.hsfe && result.hsfe->x && result.hsfe->y
+                && result.lsfe && result.budget);
+
+    const SensorTruth truth = sensorTruth(*session, plan, result.options);
+    const double te_x = result.te_single->three_sigma.x.inArcseconds();
+    const double te_y = result.te_single->three_sigma.y.inArcseconds();
+    const double hsfe_x = result.hsfe->x->three_sigma.inArcseconds();
+    const double hsfe_y = result.hsfe->y->three_sigma.inArcseconds();
+    const double lsfe_x = result.lsfe->x.lsfe.inArcseconds();
+    const double lsfe_y = result.lsfe->y.lsfe.inArcseconds();
+    const StaticTemporalError &te_static = *result.te_static;
+    std::printf("%s: measured (sensor-only truth), arcsec: TE X %.4f (%.4f) Y %.4f (%.4f); TE static X %.4f (%.4f) "
+                "Y %.4f (%.4f) Z %.4f (%.4f); HSFE X %.4f (%.4f) Y %.4f (%.4f); LSFE X %.4f (%.4f) Y %.4f (%.4f)\n",
+                bench_case.name, te_x, truth.te_x, te_y, truth.te_y, te_static.x.three_sigma.three_sigma.inArcseconds(),
+                truth.te_static_x, te_static.y.three_sigma.three_sigma.inArcseconds(), truth.te_static_y,
+                te_static.z.three_sigma.three_sigma.inArcseconds(), truth.te_static_z, hsfe_x, truth.hsfe_x, hsfe_y,
+                truth.hsfe_y, lsfe_x, truth.lsfe_x, lsfe_y, truth.lsfe_y);
+    expectWithin5Percent("TE single X", te_x, truth.te_x);
+    expectWithin5Percent("TE single Y", te_y, truth.te_y);
+    expectWithin5Percent("TE static X", te_static.x.three_sigma.three_sigma.inArcseconds(), truth.te_static_x);
+    expectWithin5Percent("TE static Y", te_static.y.three_sigma.three_sigma.inArcseconds(), truth.te_static_y);
+    expectWithin5Percent("TE static Z", te_static.z.three_sigma.three_sigma.inArcseconds(), truth.te_static_z);
+    expectWithin5Percent("HSFE X", hsfe_x, truth.hsfe_x);
+    expectWithin5Percent("HSFE Y", hsfe_y, truth.hsfe_y);
+    expectWithin5Percent("LSFE X", lsfe_x, truth.lsfe_x);
+    expectWithin5Percent("LSFE Y", lsfe_y, truth.lsfe_y);
+}
+
+// A misalignment of 0.5 deg about X, 0.25 deg about Y and 1 deg about the boresight moves
+// the star up to about 80 px from where the plan expects it: the acquisition window is
+// widened to find it (the run's option, as on a real bench after the alignment).
+// A principal point (20, -12) px off the centre stays within the default window.
+// The table is held still in both: its jitter (0.02" on the paper's bench) moves the
+// static pattern's attitudes, which the static TE counts as the sensor's (6-8 % above the
+// sensor's own on an aligned bench too); that is a question of the reference, not of
+// the mounting or the optics these cases vary.
+const std::vector<std::string> kStillTable{"turntable.jitter_rms_arcsec=0", "turntable.wander_rms_arcsec=0"};
+
+std::vector<std::string> onAStillTable(std::vector<std::string> overrides)
+{
+    overrides.insert(overrides.end(), kStillTable.begin(), kStillTable.end());
+    return overrides;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    OffNominalBench, CampaignRobustness,
+    ::testing::Values(BenchCase{"misaligned",
+                                onAStillTable({"mounting.about_x_arcsec=1800", "mounting.about_y_arcsec=900",
+                                               "mounting.about_z_arcsec=3600"}),
+                                256},
+                      BenchCase{"principal_point_offset",
+                                onAStillTable({"optics.principal_offset_x_px=20", "optics.principal_offset_y_px=-12"}),
+                                64}),
+    [](const ::testing::TestParamInfo<BenchCase> &param_info) { return std::string(param_info.param.name); });
+
+} // namespace
+} // namespace starbench

@@ -22,7 +22,7 @@ PACKAGES=(
   qt6-base-dev qt6-base-dev-tools qmake6 qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
   qt6-svg-dev libqt6sql6-sqlite libgl-dev qt6-translations-l10n fonts-wqy-microhei
   libeigen3-dev libopencv-dev libopencv-videoio-dev libmodbus-dev libcfitsio-dev libsqlite3-dev libssl-dev
-  libbenchmark-dev libgtest-dev python3-pymodbus python3-serial-asyncio
+  libbenchmark-dev libgtest-dev python3-pymodbus python3-serial-asyncio python3-numpy
   xvfb xauth
   clang libclang-rt-14-dev llvm
 )

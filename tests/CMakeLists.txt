@@ -84,6 +84,12 @@ add_dependencies(app_headless_e2e_test starbench)
 starbench_qtest(app_campaign_e2e_test e2e TIMEOUT 600 SOURCES app/campaign_e2e_test.cpp LIBS Qt6::Core SQLite::SQLite3)
 target_compile_definitions(app_campaign_e2e_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
 add_dependencies(app_campaign_e2e_test starbench)
+# Results on benches that are not ideal: a part not analysed, a misaligned sensor, and an
+# HSFE recomputed from the exported samples by tests/app/recompute_hsfe.py (numpy).
+starbench_qtest(app_robust_result_e2e_test e2e TIMEOUT 600 SOURCES app/robust_result_e2e_test.cpp LIBS Qt6::Core)
+target_compile_definitions(app_robust_result_e2e_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>"
+  STARBENCH_RECOMPUTE_HSFE="${CMAKE_CURRENT_SOURCE_DIR}/app/recompute_hsfe.py")
+add_dependencies(app_robust_result_e2e_test starbench)
 starbench_qtest(app_spots_e2e_test e2e SOURCES app/spots_e2e_test.cpp LIBS Qt6::Core)
 target_compile_definitions(app_spots_e2e_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
 add_dependencies(app_spots_e2e_test starbench)

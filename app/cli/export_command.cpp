@@ -31,6 +31,10 @@ int runSessionExportCommand(const QStringList &arguments, QTextStream &out, QTex
         "--force, and then every output says \"unverified\" (a first '#' line, a \"verification\" field).\n"
         "Exit codes: 0 written, 1 a file could not be written or the session is not verified, 2 bad input."));
     const QCommandLineOption samples(QStringLiteral("samples"), QStringLiteral("Every capture as CSV."), QStringLiteral("FILE.csv"));
+    const QCommandLineOption steps(QStringLiteral("steps"),
+                                   QStringLiteral("Every planned step with its commanded angles, route, part, status and "
+                                                  "readback, as CSV."),
+                                   QStringLiteral("FILE.csv"));
     const QCommandLineOption attitudes(QStringLiteral("attitudes"), QStringLiteral("The attitude series as CSV."),
                                        QStringLiteral("FILE.csv"));
     const QCommandLineOption environment(QStringLiteral("environment"), QStringLiteral("The environment log as CSV."),
@@ -39,13 +43,14 @@ int runSessionExportCommand(const QStringList &arguments, QTextStream &out, QTex
                                      QStringLiteral("FILE.json"));
     const QCommandLineOption force(QStringLiteral("force"),
                                    QStringLiteral("Export a session that is not verified, marking every output."));
-    parser.addOptions({samples, attitudes, environment, results, force});
+    parser.addOptions({samples, steps, attitudes, environment, results, force});
     int exit_code = kExitOk;
     const std::optional<QString> parsed = parseFileCommand(parser, arguments, "export", out, err, exit_code);
     if (!parsed)
         return exit_code;
-    if (!parser.isSet(samples) && !parser.isSet(attitudes) && !parser.isSet(environment) && !parser.isSet(results)) {
-        err << "starbench export: say what to export: --samples, --attitudes, --environment or --results\n";
+    if (!parser.isSet(samples) && !parser.isSet(steps) && !parser.isSet(attitudes) && !parser.isSet(environment)
+        && !parser.isSet(results)) {
+        err << "starbench export: say what to export: --samples, --steps, --attitudes, --environment or --results\n";
         return kExitUsage;
     }
     const QString file = *parsed;
@@ -72,6 +77,9 @@ int runSessionExportCommand(const QStringList &arguments, QTextStream &out, QTex
         if (parser.isSet(samples))
             out << "samples: " << exportCaptures(*session, parser.value(samples), mark) << " rows -> "
                 << parser.value(samples) << "\n";
+        if (parser.isSet(steps))
+            out << "steps: " << exportSteps(*session, parser.value(steps), mark) << " rows -> " << parser.value(steps)
+                << "\n";
         if (parser.isSet(attitudes))
             out << "attitudes: " << exportAttitudes(*session, parser.value(attitudes), mark) << " rows -> "
                 << parser.value(attitudes) << "\n";

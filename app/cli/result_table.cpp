@@ -1,8 +1,28 @@
 #include "app/cli/result_table.h"
 
+#include "app/cli/run_command.h"
+#include "core/campaign/test_run.h"
+
 #include <cmath>
 
 namespace starbench::app {
+namespace {
+
+// The table's name for a part of the result.
+QString partLabel(const std::string &part)
+{
+    if (part == "te-single")
+        return QStringLiteral("TE single star");
+    if (part == "te-static")
+        return QStringLiteral("TE static pattern");
+    if (part == "hsfe")
+        return QStringLiteral("HSFE");
+    if (part == "lsfe")
+        return QStringLiteral("LSFE");
+    return QString::fromStdString(part);
+}
+
+} // namespace
 
 const std::map<std::string, double> &paperFigures()
 {
@@ -16,7 +36,8 @@ const std::map<std::string, double> &paperFigures()
 }
 
 void printResultTable(const std::vector<ResultFigure> &figures, const std::vector<SpecificationCheck> &checks,
-                      const std::map<std::string, double> *reference, QTextStream &out)
+                      const std::map<std::string, double> *reference, QTextStream &out,
+                      const std::vector<PartFailure> &not_analysed)
 {
     out << QStringLiteral("%1 %2  %3  %4").arg(QStringLiteral("quantity"), -24).arg(QStringLiteral("arcsec"), 9)
                .arg(QStringLiteral("95% interval"), -19).arg(QStringLiteral("ECSS term"), -25);
@@ -46,6 +67,31 @@ void printResultTable(const std::vector<ResultFigure> &figures, const std::vecto
                 out << QStringLiteral("  %1 (limit %2)").arg(QLatin1String(c.pass ? "PASS" : "FAIL")).arg(c.limit_arcsec);
         out << "\n";
     }
+    for (const PartFailure &f : not_analysed)
+        out << QStringLiteral("%1 %2  NOT ANALYSED: %3\n")
+                   .arg(partLabel(f.part), -24)
+                   .arg(QStringLiteral("-"), 9)
+                   .arg(QString::fromStdString(f.reason));
+}
+
+void printResult(const CampaignResult &result, const std::map<std::string, double> *reference, QTextStream &out)
+{
+    printResultTable(resultFigures(result), result.checks, reference, out, result.not_analysed);
+    for (const std::string &note : result.notes)
+        out << "note: " << QString::fromStdString(note) << "\n";
+    for (const PartCompleteness &part : incompleteParts(result))
+        out << "INCOMPLETE: " << QString::fromStdString(part.part) << ": " << part.done << " of " << part.planned
+            << " steps done (" << QString::number(100.0 * part.share(), 'f', 1) << " %, a valid part needs "
+            << QString::number(100.0 * result.options.min_valid_share, 'f', 0) << " %)\n";
+    for (const PartFailure &f : result.not_analysed)
+        out << "INCOMPLETE: " << QString::fromStdString(f.part) << ": not analysed, its figures are missing\n";
+}
+
+int resultExitCode(const CampaignResult &result)
+{
+    if (anySpecificationFails(result))
+        return kExitSpecFailed;
+    return resultIsIncomplete(result) ? kExitIncomplete : kExitOk;
 }
 
 } // namespace starbench::app

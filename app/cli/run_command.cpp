@@ -108,17 +108,8 @@ int analyseAndReport(Session &session, const SpecificationLimits &limits, bool r
     out << "\nresults (" << QString::fromStdString(result.procedure) << ", IFOV "
         << QString::number(result.pixel_angle_arcsec, 'f', 4) << " arcsec/px, analysis "
         << QString::number(static_cast<double>(timer.elapsed()) / 1000.0, 'f', 2) << " s):\n";
-    printResultTable(resultFigures(result), result.checks, reference ? &paperFigures() : nullptr, out);
-    for (const std::string &note : result.notes)
-        out << "note: " << QString::fromStdString(note) << "\n";
-    const std::vector<PartCompleteness> incomplete = incompleteParts(result);
-    for (const PartCompleteness &part : incomplete)
-        out << "INCOMPLETE: " << QString::fromStdString(part.part) << ": " << part.done << " of " << part.planned
-            << " steps done (" << QString::number(100.0 * part.share(), 'f', 1) << " %, a valid part needs "
-            << QString::number(100.0 * result.options.min_valid_share, 'f', 0) << " %)\n";
-    if (anySpecificationFails(result))
-        return kExitSpecFailed;
-    return incomplete.empty() ? kExitOk : kExitIncomplete;
+    printResult(result, reference ? &paperFigures() : nullptr, out);
+    return resultExitCode(result);
 }
 
 // A fault that only a person may clear, before anything moves: cleared on their word, or
@@ -152,7 +143,7 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
         "Runs a test procedure on a bench into a session file: te-static, te-single, hsfe, lsfe or acceptance.\n"
         "Exit codes: 0 done, 1 failed, 2 bad input, 3 rejected by the dry run, 4 beyond a specification limit,\n"
         "5 interrupted or held for a person (the session is kept; continue it with --resume),\n"
-        "6 finished, but a part has too few valid steps."));
+        "6 finished, but the result is incomplete: a part has too few valid steps or could not be analysed."));
     parser.addHelpOption();
     parser.addPositionalArgument(QStringLiteral("procedure"), QStringLiteral("te-static, te-single, hsfe, lsfe, acceptance"));
     BenchOptions bench_options;

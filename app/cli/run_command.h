@@ -13,7 +13,9 @@ enum ExitCode {
     kExitRejected = 3,        // the dry run rejected the plan: nothing moved
     kExitSpecFailed = 4,      // finished, but a result is beyond its specification limit
     kExitInterrupted = 5,     // aborted, interrupted or held for a person: the session is kept and can be resumed
-    kExitIncomplete = 6,      // finished, but a part has fewer valid steps than its share (parts.min_valid_share)
+    // finished, but the result is incomplete: a part has fewer valid steps than its share
+    // (parts.min_valid_share), or a part could not be analysed (its reason is printed)
+    kExitIncomplete = 6,
 };
 
 // `starbench run PROCEDURE ... --out FILE` and `starbench run --resume FILE`.

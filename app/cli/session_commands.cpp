@@ -44,7 +44,9 @@ int runAnalyzeCommand(const QStringList &arguments, QTextStream &out, QTextStrea
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral(
         "Analyses a session's raw data (never changing it). Options by name, e.g. --set hsfe.trend_order=2;\n"
-        "--list-options lists them. --save adds the result to the session's analyses."));
+        "--list-options lists them. --save adds the result to the session's analyses.\n"
+        "Exit codes: 0 done, 1 failed, 2 bad input, 4 beyond a specification limit, 6 incomplete: a part has\n"
+        "too few valid steps or could not be analysed (the others keep their figures)."));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print the result as JSON."));
     const QCommandLineOption set(QStringLiteral("set"), QStringLiteral("An analysis option, name=value (repeatable)."),
                                  QStringLiteral("name=value"));
@@ -96,10 +98,7 @@ int runAnalyzeCommand(const QStringList &arguments, QTextStream &out, QTextStrea
     } else {
         out << QString::fromStdString(result.procedure) << ", IFOV " << QString::number(result.pixel_angle_arcsec, 'f', 4)
             << " arcsec/px, analysed in " << QString::number(analysis_s, 'f', 2) << " s\n";
-        printResultTable(resultFigures(result), result.checks,
-                         parser.value(reference) == QLatin1String("paper") ? &paperFigures() : nullptr, out);
-        for (const std::string &note : result.notes)
-            out << "note: " << QString::fromStdString(note) << "\n";
+        printResult(result, parser.value(reference) == QLatin1String("paper") ? &paperFigures() : nullptr, out);
     }
     if (parser.isSet(save)) {
         try {
@@ -117,10 +116,7 @@ int runAnalyzeCommand(const QStringList &arguments, QTextStream &out, QTextStrea
             return kExitFailed;
         }
     }
-    for (const SpecificationCheck &c : result.checks)
-        if (!c.pass)
-            return kExitSpecFailed;
-    return kExitOk;
+    return resultExitCode(result);
 }
 
 namespace {

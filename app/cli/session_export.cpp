@@ -1,5 +1,6 @@
 #include "app/cli/session_export.h"
 
+#include "core/plan/plan.h"
 #include "hal/files/atomic_write.h"
 
 #include <QIODevice>
@@ -7,6 +8,7 @@
 #include <QJsonObject>
 #include <QTextStream>
 #include <functional>
+#include <map>
 #include <stdexcept>
 
 namespace starbench::app {
@@ -26,21 +28,108 @@ void writeCsv(const QString &path, const ExportMark &mark, const std::function<v
     files::writeFileAtomically(path.toStdString(), std::string_view(bytes.constData(), std::size_t(bytes.size())));
 }
 
+// The session's plan, whose steps say what each capture was commanded to measure.
+Plan planOf(const Session &session)
+{
+    try {
+        return planFromJson(session.header().plan_json);
+    } catch (const std::exception &e) {
+        throw std::runtime_error(session.path() + ": its plan cannot be read: " + e.what());
+    }
+}
+
+// A CSV field: quoted, with its quotes doubled, when it holds a comma, a quote or a line break.
+QString csvField(const std::string &text)
+{
+    QString field = QString::fromStdString(text);
+    if (!field.contains(QLatin1Char(',')) && !field.contains(QLatin1Char('"')) && !field.contains(QLatin1Char('\n'))
+        && !field.contains(QLatin1Char('\r')))
+        return field;
+    field.replace(QStringLiteral("\""), QStringLiteral("\"\""));
+    return QLatin1Char('"') + field + QLatin1Char('"');
+}
+
+// What the plan commanded for a step: part, route, table target, expected pixel.
+constexpr const char *kStepPlanColumns =
+    "part,route,route_step,commanded_rotation_deg,commanded_tilt_deg,expected_x_px,expected_y_px";
+
+void writeStepPlan(QTextStream &s, const PlanStep *step)
+{
+    if (!step) {
+        s << ",,,,,,";
+        return;
+    }
+    s << QString::fromStdString(procedureName(step->part)) << ',' << step->route_id << ',' << step->route_step << ','
+      << step->target.rotation_deg << ',' << step->target.tilt_deg << ',' << step->expected_x_px << ','
+      << step->expected_y_px;
+}
+
+// What the session recorded of a step: status and the settled readback of the table.
+void writeStepOutcome(QTextStream &s, const StepOutcome *outcome)
+{
+    if (!outcome) {
+        s << ",,";
+        return;
+    }
+    s << QString::fromStdString(stepStatusName(outcome->status)) << ',' << outcome->readback_rotation_deg << ','
+      << outcome->readback_tilt_deg;
+}
+
 } // namespace
 
 long long exportCaptures(const Session &session, const QString &path, const ExportMark &mark)
 {
     long long rows = 0;
+    const Plan plan = planOf(session);
+    std::map<int, StepOutcome> outcomes;
+    for (const StepOutcome &o : session.steps())
+        outcomes.emplace(o.step_index, o);
     const std::vector<CaptureRecord> captures = session.allCaptures();
     writeCsv(path, mark, [&](QTextStream &s) {
         s << "step,capture,timestamp_s,frame_sequence,x_px,y_px,energy_adu,peak_adu,snr,flags,"
-             "truth_x_px,truth_y_px,truth_rotation_deg,truth_tilt_deg\n";
+             "truth_x_px,truth_y_px,truth_rotation_deg,truth_tilt_deg,"
+          << kStepPlanColumns << ",step_status,readback_rotation_deg,readback_tilt_deg\n";
         for (const CaptureRecord &c : captures) {
             s << c.step_index << ',' << c.capture_index << ',' << c.timestamp_s << ',' << c.frame_sequence << ','
               << c.x_px << ',' << c.y_px << ',' << c.energy_adu << ',' << c.peak_adu << ',' << c.snr << ',' << c.flags;
             if (c.truth)
                 s << ',' << c.truth->star_x_px << ',' << c.truth->star_y_px << ',' << c.truth->table_rotation_deg << ','
                   << c.truth->table_tilt_deg;
+            else
+                s << ",,,,";
+            const bool planned = c.step_index >= 0 && c.step_index < static_cast<int>(plan.steps.size());
+            s << ',';
+            writeStepPlan(s, planned ? &plan.steps[static_cast<std::size_t>(c.step_index)] : nullptr);
+            const auto outcome = outcomes.find(c.step_index);
+            s << ',';
+            writeStepOutcome(s, outcome != outcomes.end() ? &outcome->second : nullptr);
+            s << '\n';
+            ++rows;
+        }
+    });
+    return rows;
+}
+
+long long exportSteps(const Session &session, const QString &path, const ExportMark &mark)
+{
+    long long rows = 0;
+    const Plan plan = planOf(session);
+    std::map<int, StepOutcome> outcomes;
+    for (const StepOutcome &o : session.steps())
+        outcomes.emplace(o.step_index, o);
+    writeCsv(path, mark, [&](QTextStream &s) {
+        s << "step,kind," << kStepPlanColumns
+          << ",planned_captures,step_status,readback_rotation_deg,readback_tilt_deg,attempts,started_s,finished_s,"
+             "reason\n";
+        for (const PlanStep &step : plan.steps) {
+            s << step.index << ',' << QString::fromStdString(stepKindName(step.kind)) << ',';
+            writeStepPlan(s, &step);
+            s << ',' << step.captures << ',';
+            const auto it = outcomes.find(step.index);
+            writeStepOutcome(s, it != outcomes.end() ? &it->second : nullptr);
+            if (it != outcomes.end())
+                s << ',' << it->second.attempts << ',' << it->second.started_s << ',' << it->second.finished_s << ','
+                  << csvField(it->second.reason);
             else
                 s << ",,,,";
             s << '\n';

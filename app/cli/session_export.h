@@ -18,7 +18,11 @@ struct ExportMark {
 // full precision). Each returns the number of rows written; each file is written whole or
 // not at all (files::AtomicFileWriter), and a failure throws files::FileWriteError
 // naming the file and the system's reason.
+// Captures carry their step's plan (part, route, route step, commanded table angles,
+// expected pixel) and outcome (status, settled readback), so that every figure can be
+// recomputed from this file alone; steps list every planned step, run or not.
 long long exportCaptures(const Session &session, const QString &path, const ExportMark &mark = {});
+long long exportSteps(const Session &session, const QString &path, const ExportMark &mark = {});
 long long exportAttitudes(const Session &session, const QString &path, const ExportMark &mark = {});
 long long exportEnvironment(const Session &session, const QString &path, const ExportMark &mark = {});
 // The session's latest analysis result (schema starbench.result); throws when it has none.

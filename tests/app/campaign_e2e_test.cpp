@@ -164,9 +164,23 @@ private slots:
         const QList<QByteArray> lines = file.readAll().trimmed().split('\n');
         QCOMPARE(lines.size(), 1 + 4 * 25);
         QVERIFY(lines[0].startsWith("step,capture,timestamp_s"));
-        // The simulator's truth travels with every capture.
-        QCOMPARE(lines[1].split(',').size(), 14);
-        QVERIFY(!lines[1].split(',').last().isEmpty());
+        // The simulator's truth travels with every capture, and so do its step's plan and
+        // outcome: part, route, commanded angles, expected pixel, status and readback.
+        QVERIFY(lines[0].contains("truth_tilt_deg,part,route,route_step,commanded_rotation_deg,commanded_tilt_deg,"
+                                  "expected_x_px,expected_y_px,step_status,readback_rotation_deg,readback_tilt_deg"));
+        const QList<QByteArray> first = lines[1].split(',');
+        QCOMPARE(first.size(), 24);
+        QVERIFY(!first[13].isEmpty());
+        QCOMPARE(first[14], QByteArray("te-single"));
+        QCOMPARE(first[21], QByteArray("done"));
+        QVERIFY(!first[23].isEmpty());
+        const QString steps_csv = dir.filePath(QStringLiteral("steps.csv"));
+        QCOMPARE(run({QStringLiteral("export"), session, QStringLiteral("--steps"), steps_csv}).exit_code, 0);
+        QFile steps_file(steps_csv);
+        QVERIFY(steps_file.open(QIODevice::ReadOnly));
+        const QList<QByteArray> step_lines = steps_file.readAll().trimmed().split('\n');
+        QCOMPARE(step_lines.size(), 1 + 4);
+        QVERIFY(step_lines[0].startsWith("step,kind,part,route,route_step,commanded_rotation_deg"));
     }
 
     void killedRunResumesToTheSameResult()

@@ -1,0 +1,143 @@
+// The real starbench executable on benches that are not ideal: a part that cannot be
+// analysed leaves the others' figures and makes the result incomplete (exit 6) in the
+// table, the JSON and the report; a misaligned sensor with its principal point off the
+// centre completes the acceptance run; and the exported samples are enough to recompute
+// an HSFE figure independently, in Python.
+#include "../support/starbench_process.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QtTest>
+
+namespace {
+
+using Outcome = starbench::testing_support::StarbenchOutcome;
+
+Outcome run(const QStringList &args, int timeout_ms = 300000)
+{
+    return starbench::testing_support::runStarbench(args, timeout_ms);
+}
+
+// A small acceptance run: every part, in a few thousand captures.
+QStringList smallAcceptance(const QString &out, const QStringList &extra)
+{
+    QStringList args{QStringLiteral("run"), QStringLiteral("acceptance"), QStringLiteral("--seed"), QStringLiteral("4")};
+    for (const char *param : {"te_static.duration_s=20", "te_static.chunk_s=10", "te_single.positions=4",
+                              "te_single.captures=20", "hsfe.captures_per_step=3", "lsfe.positions=150",
+                              "lsfe.captures=3"})
+        args << QStringLiteral("--param") << QString::fromLatin1(param);
+    return args + extra + QStringList{QStringLiteral("--out"), out};
+}
+
+QJsonObject figureOf(const QJsonObject &result, const QString &quantity)
+{
+    for (const QJsonValue &f : result.value(QStringLiteral("figures")).toArray())
+        if (f.toObject().value(QStringLiteral("quantity")).toString() == quantity)
+            return f.toObject();
+    return {};
+}
+
+} // namespace
+
+class RobustResultE2eTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void aPartThatCannotBeAnalysedLeavesTheOthersAndSaysWhy()
+    {
+        QTemporaryDir dir;
+        const QString session = dir.filePath(QStringLiteral("short.starbench"));
+        // Routes of 2 steps cannot carry HSFE's linear trend.
+        const Outcome r = run(smallAcceptance(session, {QStringLiteral("--param"), QStringLiteral("hsfe.steps_per_route=2")}));
+        QVERIFY2(r.exit_code == 6, qPrintable(r.out + r.err));
+        QVERIFY2(r.out.contains(QRegularExpression(QStringLiteral("(?m)^HSFE\\s+-\\s+NOT ANALYSED: .*needs at least 3"))),
+                 qPrintable(r.out));
+        QVERIFY2(r.out.contains(QRegularExpression(QStringLiteral("(?m)^combination\\s+-\\s+NOT ANALYSED: "))),
+                 qPrintable(r.out));
+        QVERIFY2(r.out.contains(QStringLiteral("INCOMPLETE: hsfe: not analysed")), qPrintable(r.out));
+        for (const char *kept : {"TE single star X", "TE static pattern Z", "LSFE X"})
+            QVERIFY2(r.out.contains(QRegularExpression(QStringLiteral("(?m)^%1\\s+[0-9.]+").arg(QLatin1String(kept)))),
+                     qPrintable(r.out));
+
+        const Outcome a = run({QStringLiteral("analyze"), session, QStringLiteral("--json")});
+        QCOMPARE(a.exit_code, 6);
+        const QJsonObject result = QJsonDocument::fromJson(a.out.toUtf8()).object();
+        QCOMPARE(result.value(QStringLiteral("version")).toInt(), 2);
+        QCOMPARE(result.value(QStringLiteral("complete")).toBool(true), false);
+        const QJsonArray failed = result.value(QStringLiteral("not_analysed")).toArray();
+        QCOMPARE(failed.size(), 2);
+        QCOMPARE(failed[0].toObject().value(QStringLiteral("part")).toString(), QStringLiteral("hsfe"));
+        QVERIFY(failed[0].toObject().value(QStringLiteral("reason")).toString().contains(QStringLiteral("needs at least 3")));
+        QVERIFY(figureOf(result, QStringLiteral("hsfe.x")).isEmpty());
+        QVERIFY(!figureOf(result, QStringLiteral("lsfe.x")).isEmpty());
+        QVERIFY(!figureOf(result, QStringLiteral("te_single.y")).isEmpty());
+
+        const QString html = dir.filePath(QStringLiteral("report.html"));
+        const Outcome h = run({QStringLiteral("report"), session, QStringLiteral("--out"), html});
+        QVERIFY2(h.exit_code == 0, qPrintable(h.err));
+        QFile file(html);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QString text = QString::fromUtf8(file.readAll());
+        QVERIFY(text.contains(QStringLiteral("INCOMPLETE: 2 parts of the result could not be analysed")));
+        QVERIFY(text.contains(QStringLiteral("Parts not analysed")));
+        QVERIFY(text.contains(QStringLiteral("needs at least 3")));
+    }
+
+    // A principal point 15 px off the centre and the sensor turned 0.25 deg about its
+    // boresight: centroids up to 20 px from the plan's pixels, which the former 5 px guard
+    // refused, failing the whole run.
+    void aMisalignedSensorWithAnOffsetPrincipalPointCompletesTheRun()
+    {
+        QTemporaryDir dir;
+        const Outcome r = run(smallAcceptance(dir.filePath(QStringLiteral("off.starbench")),
+                                              {QStringLiteral("--set"), QStringLiteral("optics.principal_offset_x_px=15"),
+                                               QStringLiteral("--set"), QStringLiteral("mounting.about_z_arcsec=900")}));
+        QVERIFY2(r.exit_code == 0, qPrintable(r.out + r.err));
+        for (const char *figure : {"HSFE X", "HSFE Y", "LSFE X", "single star X"})
+            QVERIFY2(r.out.contains(QRegularExpression(QStringLiteral("(?m)^%1\\s+[0-9.]+").arg(QLatin1String(figure)))),
+                     qPrintable(r.out));
+        QVERIFY(!r.out.contains(QStringLiteral("NOT ANALYSED")));
+    }
+
+    void hsfeRecomputedFromTheExportedSamplesAloneMatchesTheAnalysis()
+    {
+        QTemporaryDir dir;
+        const QString session = dir.filePath(QStringLiteral("hsfe.starbench"));
+        const Outcome r = run({QStringLiteral("run"), QStringLiteral("hsfe"), QStringLiteral("--seed"), QStringLiteral("9"),
+                               QStringLiteral("--param"), QStringLiteral("hsfe.captures_per_step=4"),
+                               QStringLiteral("--out"), session});
+        QVERIFY2(r.exit_code == 0, qPrintable(r.out + r.err));
+        const QString csv = dir.filePath(QStringLiteral("samples.csv"));
+        const Outcome e = run({QStringLiteral("export"), session, QStringLiteral("--samples"), csv});
+        QVERIFY2(e.exit_code == 0, qPrintable(e.err));
+        const Outcome a = run({QStringLiteral("analyze"), session, QStringLiteral("--json")});
+        QVERIFY2(a.exit_code == 0, qPrintable(a.err));
+        const QJsonObject result = QJsonDocument::fromJson(a.out.toUtf8()).object();
+
+        QProcess python;
+        // The default profile's instrument: 20 deg over 2048 px.
+        python.start(QStringLiteral("/usr/bin/python3"),
+                     {QStringLiteral(STARBENCH_RECOMPUTE_HSFE), csv, QString::number(72000.0 / 2048.0, 'g', 17)});
+        QVERIFY(python.waitForFinished(60000));
+        QVERIFY2(python.exitCode() == 0, python.readAllStandardError().constData());
+        const QJsonObject recomputed = QJsonDocument::fromJson(python.readAllStandardOutput()).object();
+        for (const QString &quantity : {QStringLiteral("hsfe.x"), QStringLiteral("hsfe.y")}) {
+            const double analysed = figureOf(result, quantity).value(QStringLiteral("value_arcsec")).toDouble();
+            const double independent = recomputed.value(quantity).toDouble(-1.0);
+            QVERIFY2(analysed > 0.0, qPrintable(a.out));
+            QVERIFY2(std::abs(independent / analysed - 1.0) < 1e-9,
+                     qPrintable(QStringLiteral("%1: analysis %2, from the CSV %3")
+                                    .arg(quantity)
+                                    .arg(analysed, 0, 'g', 17)
+                                    .arg(independent, 0, 'g', 17)));
+        }
+    }
+};
+
+QTEST_GUILESS_MAIN(RobustResultE2eTest)
+#include "robust_result_e2e_test.moc"

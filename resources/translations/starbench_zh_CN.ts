@@ -1430,6 +1430,16 @@ SNR     %6
         <source>The report could not be written: %1</source>
         <translation>无法生成报告：%1</translation>
     </message>
+    <message>
+        <source>NOT ANALYSED</source>
+        <translation>未分析</translation>
+    </message>
+    <message numerus="yes">
+        <source>Incomplete result: %n part(s) could not be analysed; the others keep their figures.</source>
+        <translation>
+            <numerusform>结果不完整：有 %n 个部分无法分析，其余部分的指标保留。</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::ResultsTableModel</name>

@@ -364,6 +364,29 @@ private slots:
         }
     }
 
+    // HSFE routes of 2 steps cannot be analysed: the results page says so in a row of its
+    // own, with the reason, and the status calls the result incomplete.
+    void aPartNotAnalysedIsShownWithItsReason()
+    {
+        Bench bench(22);
+        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::Hsfe, *bench.context));
+        toParameters(*wizard, QStringLiteral("SN-6"));
+        if (QTest::currentTestFailed())
+            return;
+        setParameters(*wizard, {{QStringLiteral("hsfe.steps_per_route"), QStringLiteral("2")},
+                                {QStringLiteral("hsfe.captures_per_step"), QStringLiteral("3")}});
+        QString path;
+        runToResults(*wizard, path);
+        if (QTest::currentTestFailed())
+            return;
+        auto *table = child<QTableWidget>(*wizard, QStringLiteral("figuresTable"));
+        QCOMPARE(table->rowCount(), 1);
+        QCOMPARE(table->item(0, 0)->text(), QStringLiteral("hsfe"));
+        QVERIFY2(table->item(0, 1)->text().contains(QStringLiteral("needs at least 3")), qPrintable(table->item(0, 1)->text()));
+        QCOMPARE(table->item(0, 5)->text(), QStringLiteral("NOT ANALYSED"));
+        QVERIFY(child<QLabel>(*wizard, QStringLiteral("resultStatus"))->text().startsWith(QStringLiteral("Incomplete result")));
+    }
+
     void closingDuringARunAsksFirst()
     {
         Bench bench(19);

@@ -36,6 +36,23 @@ ReportParagraph integrityBanner(const SessionIntegrity &integrity)
             ReportTone::Bad, true};
 }
 
+// The parts that could not be analysed, prominently: their figures are missing from the
+// sections below, and the result is incomplete.
+void addNotAnalysed(const CampaignResult &result, ReportSection &section)
+{
+    if (result.not_analysed.empty())
+        return;
+    section.addParagraph(ReportParagraph{
+        QStringLiteral("INCOMPLETE: %1 of the result could not be analysed; the other parts keep their figures.")
+            .arg(result.not_analysed.size() == 1 ? QStringLiteral("1 part")
+                                                 : QStringLiteral("%1 parts").arg(result.not_analysed.size())),
+        ReportTone::Bad, true});
+    ReportTable table{QStringLiteral("Parts not analysed"), {QStringLiteral("Part"), QStringLiteral("Reason")}, {}};
+    for (const PartFailure &f : result.not_analysed)
+        table.rows.push_back({{text(f.part), ReportTone::Bad}, {text(f.reason)}});
+    section.addTable(std::move(table));
+}
+
 ReportSection summarySection(const ReportInput &input)
 {
     ReportSection section{QStringLiteral("Summary"), {}};
@@ -61,6 +78,7 @@ ReportSection summarySection(const ReportInput &input)
                                   {checkVerdict(c), c.pass ? ReportTone::Good : ReportTone::Bad}});
         section.addTable(std::move(table));
     }
+    addNotAnalysed(input.result, section);
     return section;
 }
 

@@ -65,6 +65,7 @@ void ResultsPage::initializePage()
     save_->setEnabled(result.has_value() && !run.resultSaved());
     report_->setEnabled(result.has_value());
     status_->setText(run.problem());
+    figures_->clearSpans();
     figures_->setRowCount(0);
     if (!result)
         return;
@@ -91,9 +92,26 @@ void ResultsPage::initializePage()
             figures_->setItem(row, 5, verdict);
         }
     }
+    // A part that could not be analysed: a row of its own, with the reason, in red.
+    for (const PartFailure &failure : result->not_analysed) {
+        const int row = figures_->rowCount();
+        figures_->insertRow(row);
+        figures_->setItem(row, 0, new QTableWidgetItem(QString::fromStdString(failure.part)));
+        figures_->setItem(row, 1, new QTableWidgetItem(QString::fromStdString(failure.reason)));
+        figures_->setSpan(row, 1, 1, 4);
+        auto *verdict = new QTableWidgetItem(tr("NOT ANALYSED"));
+        verdict->setForeground(QColor(180, 0, 0));
+        figures_->setItem(row, 5, verdict);
+    }
     figures_->resizeColumnsToContents();
+    QStringList problems;
+    if (!result->not_analysed.empty())
+        problems << tr("Incomplete result: %n part(s) could not be analysed; the others keep their figures.", "",
+                       static_cast<int>(result->not_analysed.size()));
     if (anySpecificationFails(*result))
-        status_->setText(tr("A figure is beyond its specification limit."));
+        problems << tr("A figure is beyond its specification limit.");
+    if (!problems.isEmpty())
+        status_->setText(problems.join(QLatin1Char(' ')));
 }
 
 void ResultsPage::save()

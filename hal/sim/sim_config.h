@@ -132,7 +132,8 @@ struct SimConfig {
 
 // The default sensor with every noise source off: no shot, read or dark noise, no
 // background, no fixed pattern or hot pixels, a still table and lab. Every error the
-// method measures is zero on it; resources/profiles/ideal.json is the same bench.
+// method measures is zero on it but the centroid estimator's own S-curve, which HSFE
+// sees (0.031" with IWC, docs/SIMULATOR.md); resources/profiles/ideal.json is the same bench.
 SimConfig idealConfig();
 
 } // namespace starbench::hal::sim

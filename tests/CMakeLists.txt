@@ -37,6 +37,8 @@ starbench_gtest(core_run_tests sim SOURCES ${run_tests} LIBS core_run hal_sim)
 file(GLOB campaign_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/campaign/*.cpp")
 if(campaign_tests)
   starbench_gtest(core_campaign_tests sim SOURCES ${campaign_tests} LIBS core_campaign core_run hal_sim)
+  # The robustness runs start from the paper's profile.
+  target_compile_definitions(core_campaign_tests PRIVATE STARBENCH_PROFILES_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")
 endif()
 # The image-file tests write their fixtures with the same libraries the readers use.
 target_link_libraries(core_imageio_tests PRIVATE opencv_core opencv_imgcodecs PkgConfig::CFITSIO)
@@ -82,6 +84,12 @@ add_dependencies(app_headless_e2e_test starbench)
 starbench_qtest(app_campaign_e2e_test e2e TIMEOUT 600 SOURCES app/campaign_e2e_test.cpp LIBS Qt6::Core SQLite::SQLite3)
 target_compile_definitions(app_campaign_e2e_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
 add_dependencies(app_campaign_e2e_test starbench)
+# Results on benches that are not ideal: a part not analysed, a misaligned sensor, and an
+# HSFE recomputed from the exported samples by tests/app/recompute_hsfe.py (numpy).
+starbench_qtest(app_robust_result_e2e_test e2e TIMEOUT 600 SOURCES app/robust_result_e2e_test.cpp LIBS Qt6::Core)
+target_compile_definitions(app_robust_result_e2e_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>"
+  STARBENCH_RECOMPUTE_HSFE="${CMAKE_CURRENT_SOURCE_DIR}/app/recompute_hsfe.py")
+add_dependencies(app_robust_result_e2e_test starbench)
 starbench_qtest(app_spots_e2e_test e2e SOURCES app/spots_e2e_test.cpp LIBS Qt6::Core)
 target_compile_definitions(app_spots_e2e_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
 add_dependencies(app_spots_e2e_test starbench)

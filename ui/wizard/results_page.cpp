@@ -74,6 +74,7 @@ void ResultsPage::initializePage()
     save_->setEnabled(result.has_value() && !run.resultSaved());
     report_->setEnabled(result.has_value());
     status_->setText(run.problem());
+    figures_->clearSpans();
     figures_->setRowCount(0);
     if (!result)
         return;
@@ -100,13 +101,30 @@ void ResultsPage::initializePage()
             figures_->setItem(row, 5, verdict);
         }
     }
+    // A part that could not be analysed: a row of its own, with the reason, in red.
+    for (const PartFailure &failure : result->not_analysed) {
+        const int row = figures_->rowCount();
+        figures_->insertRow(row);
+        figures_->setItem(row, 0, new QTableWidgetItem(QString::fromStdString(failure.part)));
+        figures_->setItem(row, 1, new QTableWidgetItem(QString::fromStdString(failure.reason)));
+        figures_->setSpan(row, 1, 1, 4);
+        auto *verdict = new QTableWidgetItem(tr("NOT ANALYSED"));
+        verdict->setForeground(QColor(180, 0, 0));
+        figures_->setItem(row, 5, verdict);
+    }
     // Every figure in view (up to kFiguresShown; more scroll), the plots below them.
     const int table_height = heightForRows(*figures_, std::min(figures_->rowCount(), kFiguresShown));
     figures_->setMinimumHeight(table_height);
     const int total = std::max(split_->height(), table_height + plots_->minimumSizeHint().height());
     split_->setSizes({table_height, total - table_height});
+    QStringList problems;
+    if (!result->not_analysed.empty())
+        problems << tr("Incomplete result: %n part(s) could not be analysed; the others keep their figures.", "",
+                       static_cast<int>(result->not_analysed.size()));
     if (anySpecificationFails(*result))
-        status_->setText(tr("A figure is beyond its specification limit."));
+        problems << tr("A figure is beyond its specification limit.");
+    if (!problems.isEmpty())
+        status_->setText(problems.join(QLatin1Char(' ')));
 }
 
 void ResultsPage::save()

@@ -32,7 +32,7 @@ void writeCsv(const QString &path, const ExportMark &mark, const std::function<v
 Plan planOf(const Session &session)
 {
     try {
-        return planFromJson(session.header().plan_json);
+        return planFromJson(session.planJson());
     } catch (const std::exception &e) {
         throw std::runtime_error(session.path() + ": its plan cannot be read: " + e.what());
     }

@@ -30,6 +30,8 @@ foreach(area geometry spots analysis imageio plan session)
   file(GLOB area_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/${area}/*.cpp")
   starbench_gtest(core_${area}_tests unit SOURCES ${area_tests} LIBS core_${area})
 endforeach()
+# The plan's writer is checked against Qt's own printing of the document.
+target_link_libraries(core_plan_tests PRIVATE Qt6::Core)
 # The runner's tests drive the simulated bench.
 file(GLOB run_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/run/*.cpp")
 starbench_gtest(core_run_tests sim SOURCES ${run_tests} LIBS core_run hal_sim)

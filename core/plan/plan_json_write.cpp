@@ -4,6 +4,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QString>
+#include <stdexcept>
 
 namespace starbench {
 namespace {
@@ -84,13 +85,30 @@ std::string text(const QJsonObject &root)
     return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
 }
 
+// One step in Qt's indented form at the depth of the steps array's elements (two levels):
+// the plan is written element by element, never as one document of 200 000 steps (Qt
+// holds about 230 MB for the 86 MB text), and reads exactly as that document would print.
+void appendStep(std::string &out, const PlanStep &step)
+{
+    const QByteArray alone = QJsonDocument(stepJson(step)).toJson(QJsonDocument::Indented);
+    qsizetype begin = 0;
+    while (begin < alone.size()) {
+        qsizetype end = alone.indexOf('\n', begin);
+        if (end < 0)
+            end = alone.size();
+        if (end > begin) {
+            if (begin > 0)
+                out += '\n';
+            out.append("        ").append(alone.constData() + begin, static_cast<std::size_t>(end - begin));
+        }
+        begin = end + 1;
+    }
+}
+
 } // namespace
 
 std::string planToJson(const Plan &plan)
 {
-    QJsonArray steps;
-    for (const auto &s : plan.steps)
-        steps.append(stepJson(s));
     QJsonArray ordering;
     for (const auto &o : plan.ordering)
         ordering.append(orderingJson(o));
@@ -99,9 +117,27 @@ std::string planToJson(const Plan &plan)
     root["version"] = 1;
     root["parameters"] = parametersJson(plan.parameters);
     root["instrument"] = instrumentJson(plan.instrument);
-    root["steps"] = steps;
     root["ordering"] = ordering;
-    return text(root);
+    if (plan.steps.empty()) {
+        root["steps"] = QJsonArray();
+        return text(root);
+    }
+    root["steps"] = QJsonArray{0};  // a placeholder element, replaced by the steps below
+    const std::string rest = text(root);
+    const std::string placeholder = "\"steps\": [\n        0\n    ]";
+    const std::size_t at = rest.find(placeholder);
+    if (at == std::string::npos)
+        throw std::logic_error("planToJson: the steps placeholder is not where Qt's indented form puts it");
+    std::string out;
+    out.reserve(rest.size() + plan.steps.size() * 480);
+    out.append(rest, 0, at).append("\"steps\": [");
+    for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+        out += i == 0 ? "\n" : ",\n";
+        appendStep(out, plan.steps[i]);
+    }
+    out.append("\n    ]");
+    out.append(rest, at + placeholder.size(), std::string::npos);
+    return out;
 }
 
 std::string dryRunToJson(const DryRunReport &report)

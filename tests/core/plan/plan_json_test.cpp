@@ -2,6 +2,7 @@
 #include "plan_test_support.h"
 #include "support/expect_invalid.h"
 
+#include <QJsonDocument>
 #include <gtest/gtest.h>
 
 namespace starbench {
@@ -29,6 +30,28 @@ TEST(PlanJson, RoundTripGivesTheSamePlan)
     const Plan back = planFromJson(json);
     expectPlansEqual(plan, back);
     EXPECT_EQ(planToJson(back), json);
+}
+
+// The plan is written a step at a time; the text is exactly Qt's indented printing of the
+// whole document, as it was when the document was built whole.
+TEST(PlanJson, TheTextIsQtsOwnPrintingOfTheDocument)
+{
+    for (const Procedure procedure : {Procedure::TeSingle, Procedure::TeStatic, Procedure::Hsfe, Procedure::Lsfe}) {
+        SCOPED_TRACE(procedureName(procedure));
+        const std::string json = planToJson(buildPlan(parametersFor(procedure), {}));
+        const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(json));
+        ASSERT_TRUE(doc.isObject());
+        EXPECT_EQ(doc.toJson(QJsonDocument::Indented).toStdString(), json);
+    }
+    const std::string acceptance = planToJson(smallAcceptancePlan());
+    EXPECT_EQ(QJsonDocument::fromJson(QByteArray::fromStdString(acceptance)).toJson(QJsonDocument::Indented).toStdString(),
+              acceptance);
+    Plan empty = smallAcceptancePlan();
+    empty.steps.clear();
+    const std::string no_steps = planToJson(empty);
+    EXPECT_NE(no_steps.find("\"steps\": ["), std::string::npos);
+    EXPECT_EQ(QJsonDocument::fromJson(QByteArray::fromStdString(no_steps)).toJson(QJsonDocument::Indented).toStdString(),
+              no_steps);
 }
 
 // `json` with the value of the n-th (0-based) occurrence of "key" replaced.

@@ -59,21 +59,14 @@ public:
     void bytes(const void *data, std::size_t size)
     {
         u64(size);
-        if (size > kBlock - used_) {
-            // A large value (a plan, an image) goes to the hash as it is, never copied.
-            flush();
-            hash_.add(data, size);
-            return;
-        }
-        std::memcpy(buffer_.data() + used_, data, size);
-        used_ += size;
-        flushIfFull();
+        raw(std::string_view(static_cast<const char *>(data), size));
     }
     void bytes(std::string_view text) { bytes(text.data(), text.size()); }
     // As bytes, without the length: rows already encoded.
     void raw(std::string_view encoded)
     {
         if (encoded.size() > kBlock - used_) {
+            // A large value (a plan, an image) goes to the hash as it is, never copied.
             flush();
             hash_.add(encoded.data(), encoded.size());
             return;

@@ -132,10 +132,9 @@ SqliteSession::SqliteSession(session_db::Database db, int schema_version, Access
 
 SqliteSession::SqliteSession(session_db::Database db, int schema_version, SessionHeader header,
                              std::future<SessionIntegrity> pending)
-    : db_(std::move(db)), schema_version_(schema_version), access_(Access::Read), header_(std::move(header)),
-      pending_integrity_(std::move(pending)), last_sync_(std::chrono::steady_clock::now() - kSyncInterval)
+    : SqliteSession(std::move(db), schema_version, Access::Read, std::move(header), SessionIntegrity{})
 {
-    header_.plan_json = std::string();
+    pending_integrity_ = std::move(pending);
 }
 
 SqliteSession::~SqliteSession() = default;  // a pending check finishes first (its future waits)

@@ -13,41 +13,19 @@ namespace {
 
 using session_testing::expectSessionError;
 using session_testing::readBytes;
+using session_testing::runSql;
 using session_testing::sampleHeader;
 using session_testing::sampleStep;
 using session_testing::writeBytes;
-
-// Plain SQL on the file, as an outside tool would run it; returns the engine's error or "".
-std::string sql(const std::string &path, const std::string &statements)
-{
-    sqlite3 *db = nullptr;
-    sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE, nullptr);
-    char *message = nullptr;
-    const int rc = sqlite3_exec(db, statements.c_str(), nullptr, nullptr, &message);
-    std::string error = rc == SQLITE_OK ? "" : (message != nullptr ? message : "failed");
-    sqlite3_free(message);
-    sqlite3_close(db);
-    return error;
-}
 
 // Changes one centroid of `step` the way a careful tool would: the guard is dropped for
 // the edit and put back as it was, so only the data differs.
 void editCentroid(const std::string &path, int step)
 {
-    ASSERT_EQ(sql(path, "CREATE TABLE saved AS SELECT sql FROM sqlite_schema WHERE name = "
-                        "'captures_append_only_update'; DROP TRIGGER captures_append_only_update; "
-                        "UPDATE captures SET x_px = x_px + 0.5 WHERE step_index = " +
-                            std::to_string(step) + " AND capture_index = 1;"),
+    ASSERT_EQ(session_testing::withoutGuard(path, "captures_append_only_update",
+                                            "UPDATE captures SET x_px = x_px + 0.5 WHERE step_index = " +
+                                                std::to_string(step) + " AND capture_index = 1"),
               "");
-    sqlite3 *db = nullptr;
-    sqlite3_open(path.c_str(), &db);
-    sqlite3_stmt *saved = nullptr;
-    sqlite3_prepare_v2(db, "SELECT sql FROM saved", -1, &saved, nullptr);
-    ASSERT_EQ(sqlite3_step(saved), SQLITE_ROW);
-    const std::string trigger = reinterpret_cast<const char *>(sqlite3_column_text(saved, 0));
-    sqlite3_finalize(saved);
-    sqlite3_close(db);
-    ASSERT_EQ(sql(path, trigger + "; DROP TABLE saved;"), "");
 }
 
 class SessionChain : public session_testing::SessionTest {
@@ -94,7 +72,7 @@ TEST_F(SessionChain, aDeletedClosureWithAnEditedCentroidIsNeitherVerifiedNorResu
 {
     const std::string path = pathOf("unsealed.starbench");
     recordClosed(path, 4);
-    ASSERT_EQ(sql(path, "DROP TRIGGER closure_fixed_delete; DELETE FROM closure;"), "");
+    ASSERT_EQ(runSql(path, "DROP TRIGGER closure_fixed_delete; DELETE FROM closure;"), "");
     editCentroid(path, 3);
     expectSessionError([&] { storage_->open(path, SessionOpenMode::Resume); },
                        {"cannot resume", "step 3 differs from what was committed", "closure_fixed_delete"});
@@ -106,7 +84,7 @@ TEST_F(SessionChain, aClosureRemovedFromIntactDataIsReportedAndTheSessionIsNotRe
 {
     const std::string path = pathOf("reopened.starbench");
     recordClosed(path, 3);
-    ASSERT_EQ(sql(path, "DROP TRIGGER closure_fixed_delete; DELETE FROM closure; CREATE TRIGGER "
+    ASSERT_EQ(runSql(path, "DROP TRIGGER closure_fixed_delete; DELETE FROM closure; CREATE TRIGGER "
                         "closure_fixed_delete BEFORE DELETE ON closure BEGIN SELECT RAISE(ABORT, "
                         "'closure is fixed once written'); END;"),
               "");
@@ -136,7 +114,7 @@ TEST_F(SessionChain, everyDroppedGuardIsReportedByNameAndTheSessionIsNotVerified
     std::string drop;
     for (const std::string &name : names)
         drop += "DROP TRIGGER " + name + ";";
-    ASSERT_EQ(sql(path, drop), "");
+    ASSERT_EQ(runSql(path, drop), "");
     auto review = storage_->open(path, SessionOpenMode::ReadOnly);
     const SessionIntegrity integrity = review->integrity();
     EXPECT_TRUE(integrity.closed);
@@ -188,7 +166,7 @@ TEST_F(SessionChain, commitsADamagedLogDroppedAreReportedAndNotResumed)
 // A version-1 file: the layout of schema 1 (no chain), as StarBench 1 wrote it.
 void downgradeToVersion1(const std::string &path)
 {
-    ASSERT_EQ(sql(path, "DROP TRIGGER chain_closed_insert; DROP TRIGGER chain_append_only_update; "
+    ASSERT_EQ(runSql(path, "DROP TRIGGER chain_closed_insert; DROP TRIGGER chain_append_only_update; "
                         "DROP TRIGGER chain_append_only_delete; DROP TABLE chain; "
                         "DROP TRIGGER meta_fixed_update; UPDATE meta SET value = '1' WHERE key = "
                         "'schema_version'; CREATE TRIGGER meta_fixed_update BEFORE UPDATE ON meta BEGIN "

@@ -4,44 +4,13 @@
 #include "session_test_support.h"
 
 #include <gtest/gtest.h>
-#include <sqlite3.h>
 
 namespace starbench {
 namespace {
 
 using session_testing::sampleHeader;
 using session_testing::sampleStep;
-
-std::string sql(const std::string &path, const std::string &statements)
-{
-    sqlite3 *db = nullptr;
-    sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE, nullptr);
-    char *message = nullptr;
-    const int rc = sqlite3_exec(db, statements.c_str(), nullptr, nullptr, &message);
-    std::string error = rc == SQLITE_OK ? "" : (message != nullptr ? message : "failed");
-    sqlite3_free(message);
-    sqlite3_close(db);
-    return error;
-}
-
-// Runs `statements` with the guard `trigger` dropped and then put back as it was, as a
-// careful outside tool would, so that only the data differs.
-std::string withoutGuard(const std::string &path, const std::string &trigger, const std::string &statements)
-{
-    sqlite3 *db = nullptr;
-    sqlite3_open(path.c_str(), &db);
-    sqlite3_stmt *saved = nullptr;
-    sqlite3_prepare_v2(db, ("SELECT sql FROM sqlite_schema WHERE name = '" + trigger + "'").c_str(), -1, &saved,
-                       nullptr);
-    std::string definition;
-    if (sqlite3_step(saved) == SQLITE_ROW)
-        definition = reinterpret_cast<const char *>(sqlite3_column_text(saved, 0));
-    sqlite3_finalize(saved);
-    sqlite3_close(db);
-    if (definition.empty())
-        return "no trigger " + trigger;
-    return sql(path, "DROP TRIGGER " + trigger + "; " + statements + "; " + definition + ";");
-}
+using session_testing::withoutGuard;
 
 class DigestVouching : public session_testing::SessionTest {
 protected:

@@ -10,6 +10,7 @@ namespace starbench {
 namespace {
 
 using session_testing::expectSessionError;
+using session_testing::runSql;
 using session_testing::sampleHeader;
 using session_testing::sampleStep;
 
@@ -26,19 +27,6 @@ protected:
         return session->integrity().stored_sha256;
     }
 };
-
-// What an external tool does: plain SQL on the file. Returns the engine's error, or "".
-std::string runSql(const std::string &path, const std::string &sql)
-{
-    sqlite3 *db = nullptr;
-    sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE, nullptr);
-    char *message = nullptr;
-    const int rc = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &message);
-    std::string error = rc == SQLITE_OK ? "" : (message != nullptr ? message : "failed");
-    sqlite3_free(message);
-    sqlite3_close(db);
-    return error;
-}
 
 TEST_F(SessionIntegrityTest, closingStoresTheDigestAndReopeningVerifiesIt)
 {

@@ -38,6 +38,15 @@ Plan planOf(const Session &session)
     }
 }
 
+// What the session recorded of each step, by step index.
+std::map<int, StepOutcome> outcomesByStep(const Session &session)
+{
+    std::map<int, StepOutcome> outcomes;
+    for (const StepOutcome &o : session.steps())
+        outcomes.emplace(o.step_index, o);
+    return outcomes;
+}
+
 // A CSV field: quoted, with its quotes doubled, when it holds a comma, a quote or a line break.
 QString csvField(const std::string &text)
 {
@@ -81,9 +90,7 @@ long long exportCaptures(const Session &session, const QString &path, const Expo
 {
     long long rows = 0;
     const Plan plan = planOf(session);
-    std::map<int, StepOutcome> outcomes;
-    for (const StepOutcome &o : session.steps())
-        outcomes.emplace(o.step_index, o);
+    const std::map<int, StepOutcome> outcomes = outcomesByStep(session);
     const std::vector<CaptureRecord> captures = session.allCaptures();
     writeCsv(path, mark, [&](QTextStream &s) {
         s << "step,capture,timestamp_s,frame_sequence,x_px,y_px,energy_adu,peak_adu,snr,flags,"
@@ -114,9 +121,7 @@ long long exportSteps(const Session &session, const QString &path, const ExportM
 {
     long long rows = 0;
     const Plan plan = planOf(session);
-    std::map<int, StepOutcome> outcomes;
-    for (const StepOutcome &o : session.steps())
-        outcomes.emplace(o.step_index, o);
+    const std::map<int, StepOutcome> outcomes = outcomesByStep(session);
     writeCsv(path, mark, [&](QTextStream &s) {
         s << "step,kind," << kStepPlanColumns
           << ",planned_captures,step_status,readback_rotation_deg,readback_tilt_deg,attempts,started_s,finished_s,"

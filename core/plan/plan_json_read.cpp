@@ -191,14 +191,24 @@ VisitOrderSummary readOrdering(const Fields &f)
     return o;
 }
 
-QJsonDocument parseJson(QByteArrayView text)
+// The document read in place, or nullopt (with `error` set) when the text is not JSON.
+std::optional<QJsonDocument> parsed(std::string_view text, QJsonParseError &error)
+{
+    QJsonDocument doc = QJsonDocument::fromJson(
+        QByteArray::fromRawData(text.data(), static_cast<qsizetype>(text.size())), &error);
+    if (error.error != QJsonParseError::NoError)
+        return std::nullopt;
+    return doc;
+}
+
+QJsonDocument parseJson(std::string_view text)
 {
     QJsonParseError error{};
-    QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromRawData(text.data(), text.size()), &error);
-    if (error.error != QJsonParseError::NoError)
-        throw std::invalid_argument("plan: malformed JSON at offset "
-                                    + std::to_string(error.offset) + ": " + error.errorString().toStdString());
-    return doc;
+    std::optional<QJsonDocument> doc = parsed(text, error);
+    if (!doc)
+        throw std::invalid_argument("plan: malformed JSON at offset " + std::to_string(error.offset) + ": "
+                                    + error.errorString().toStdString());
+    return std::move(*doc);
 }
 
 // The steps parsed one at a time from their own text; nullopt when one of them is not
@@ -210,14 +220,13 @@ std::optional<std::vector<PlanStep>> readSplitSteps(const std::vector<std::strin
     steps.reserve(elements.size());
     for (std::size_t i = 0; i < elements.size(); ++i) {
         QJsonParseError error{};
-        const QJsonDocument doc = QJsonDocument::fromJson(
-            QByteArray::fromRawData(elements[i].data(), static_cast<qsizetype>(elements[i].size())), &error);
-        if (error.error != QJsonParseError::NoError)
+        const std::optional<QJsonDocument> doc = parsed(elements[i], error);
+        if (!doc)
             return std::nullopt;
         const std::string path = "steps[" + std::to_string(i) + "]";
-        if (!doc.isObject())
+        if (!doc->isObject())
             fail(path, "expected an object");
-        steps.push_back(readStep(Fields(doc.object(), path), static_cast<int>(i), procedure));
+        steps.push_back(readStep(Fields(doc->object(), path), static_cast<int>(i), procedure));
     }
     return steps;
 }
@@ -232,8 +241,9 @@ Plan planFromJson(const std::string &json)
     QJsonDocument doc;
     if (split) {
         QJsonParseError error{};
-        doc = QJsonDocument::fromJson(QByteArray::fromStdString(split->rest), &error);
-        if (error.error != QJsonParseError::NoError)
+        if (std::optional<QJsonDocument> rest = parsed(split->rest, error))
+            doc = std::move(*rest);
+        else
             split.reset();  // the whole text's parse names the offset
     }
     if (!split)

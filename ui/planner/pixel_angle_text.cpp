@@ -15,11 +15,6 @@ QString trAngle(const char *text)
 
 } // namespace
 
-double pixelAngleArcsec(const PlanInstrument &instrument)
-{
-    return instrument.field_of_view_deg * 3600.0 / instrument.width_px;
-}
-
 QString angleFieldLabel()
 {
     return trAngle(QT_TRANSLATE_NOOP("PlannerFields", "Micro-step (″ or °)"));

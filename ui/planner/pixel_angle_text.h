@@ -1,7 +1,5 @@
 #pragma once
 
-#include "core/plan/plan.h"
-
 #include <optional>
 #include <QString>
 
@@ -9,9 +7,8 @@ namespace starbench::ui {
 
 // A plan length in pixels that technicians think of as an angle: the HSFE micro-step
 // (hsfe.step_pixel_fraction, the method's 10″). It is typed as an angle and shown with its
-// pixel equivalent; the pixel angle is the instrument's IFOV (field of view / columns),
-// as the method's formulas use it.
-double pixelAngleArcsec(const PlanInstrument &instrument);
+// pixel equivalent; the pixel angle is the instrument's IFOV (pixelScaleOf, field of view
+// / columns), as the method's formulas use it.
 
 // Whether a planner field (by its --param key) is typed as an angle.
 bool isTypedAsAngle(const QString &key);

@@ -1,5 +1,6 @@
 #include "ui/wizard/test_run_workflow.h"
 
+#include "core/campaign/campaign_parts.h"
 #include "ui/jog/jog_controller.h"
 #include "ui/liveview/live_acquisition.h"
 #include "ui/log/event_log.h"
@@ -52,7 +53,7 @@ TestRunWorkflow::TestRunWorkflow(Procedure procedure, WizardContext &context, QO
     connect(run_, &WizardRun::ended, this, &TestRunWorkflow::runFinished);
     parameters_.procedure = procedure;
     parameters_.seed = context.seed;
-    const double pixel_angle_arcsec = pixelAngleArcsec(context.instrument);
+    const double pixel_angle_arcsec = pixelScaleOf(context.instrument).pixelAngle().inArcseconds();
     for (const PlannerField *field : fields_) {
         texts_.insert(field->key, field->format(parameters_));
         if (isTypedAsAngle(field->key)) {

@@ -65,6 +65,8 @@ public:
     // As bytes, without the length: rows already encoded.
     void raw(std::string_view encoded)
     {
+        if (encoded.empty())
+            return;  // an empty view may hold no pointer, which memcpy must not be given
         if (encoded.size() > kBlock - used_) {
             // A large value (a plan, an image) goes to the hash as it is, never copied.
             flush();

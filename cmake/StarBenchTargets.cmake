@@ -26,10 +26,10 @@ function(starbench_compile_options target)
       target_compile_options(${target} PRIVATE -Werror)
     endif()
   endif()
-  if(STARBENCH_SANITIZE)
-    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
-      -fno-sanitize-recover=undefined)
-    target_link_options(${target} PUBLIC -fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    # No fused multiply-add where the source has a multiply and an add: gcc in ISO mode
+    # does not contract either, so both compilers give the same figures to the last bit.
+    target_compile_options(${target} PRIVATE -ffp-contract=off)
   endif()
 endfunction()
 

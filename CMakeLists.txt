@@ -11,12 +11,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
 option(STARBENCH_WARNINGS_AS_ERRORS "Treat compiler warnings in StarBench's own code as errors" OFF)
-option(STARBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(STARBENCH_BUILD_TESTS "Build the test suite" ON)
 option(STARBENCH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
-# libFuzzer targets of every parser (clang; preset "fuzz", installer/fuzz.sh). Builds only
-# the libraries they need: no ui, no application, no test suite.
-option(STARBENCH_BUILD_FUZZERS "Build the libFuzzer targets (clang) instead of StarBench" OFF)
+# The parsers' fuzz targets as libFuzzer programs (clang; the sanitizer preset "asan",
+# installer/fuzz.sh) rather than as corpus replays; tests/fuzz/fuzz_targets.cmake.
+option(STARBENCH_BUILD_FUZZERS "Build the fuzz targets as libFuzzer programs (clang)" OFF)
 
 include(StarBenchTargets)
 
@@ -43,15 +42,6 @@ pkg_check_modules(CFITSIO REQUIRED IMPORTED_TARGET cfitsio)
 
 if(STARBENCH_BUILD_TESTS)
   enable_testing()
-endif()
-
-if(STARBENCH_BUILD_FUZZERS)  # the libraries are built only as far as the fuzz targets link them
-  add_subdirectory(hal EXCLUDE_FROM_ALL)
-  add_subdirectory(core EXCLUDE_FROM_ALL)
-  add_subdirectory(hal/sim EXCLUDE_FROM_ALL)
-  add_subdirectory(hal/modbus EXCLUDE_FROM_ALL)
-  add_subdirectory(tests/fuzz)
-  return()
 endif()
 
 # Layers, in dependency order: hal interfaces <- core <- ui <- app; backends implement hal.

@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
-# Fuzzes every parser: builds the libFuzzer targets (clang, ASan + UBSan; preset "fuzz",
-# build/fuzz) and runs each for SECONDS (default 60), $(nproc) at a time. Each target
-# starts from its seed corpus (tests/fuzz/corpus/<target>, so the inputs of past
-# findings are run first) and keeps what it learns in build/fuzz/corpus/<target>.
-# A finding (crash, sanitizer report, uncaught exception, an input taking over 10 s, over
-# 2 GB of memory) is saved as build/fuzz/findings/<target>-* with libFuzzer's log in
-# build/fuzz/logs/<target>.log, and the script fails. At the end one line per target:
-# executions, exec/s and coverage (libFuzzer's cov: and ft:).
+# Fuzzes every parser: builds the libFuzzer targets in the sanitizer build (clang, ASan +
+# UBSan; preset "asan", build/asan, target fuzz_targets: only what they link, or nothing
+# when the whole asan build is there) and runs each for SECONDS (default 60), $(nproc) at
+# a time. Each target starts from its seed corpus (tests/fuzz/corpus/<target>, so the
+# inputs of past findings are run first) and keeps what it learns in
+# build/asan/fuzz-work/corpus/<target>. A finding (crash, sanitizer report, uncaught
+# exception, an input taking over 10 s, over 2 GB of memory) is saved as
+# build/asan/fuzz-work/findings/<target>-* with libFuzzer's log in
+# build/asan/fuzz-work/logs/<target>.log, and the script fails. At the end one line per
+# target: executions, exec/s and coverage (libFuzzer's cov: and ft:).
 #
 #   installer/fuzz.sh [SECONDS] [TARGET...]      e.g. installer/fuzz.sh 600 session_file
 set -euo pipefail
@@ -18,24 +20,25 @@ seconds="${1:-60}"
 [[ "$seconds" =~ ^[0-9]+$ ]] || { echo "usage: installer/fuzz.sh [SECONDS] [TARGET...]" >&2; exit 2; }
 shift || true
 
-echo "[fuzz] clang fuzz build in build/fuzz"
-cmake --preset fuzz > /dev/null
-cmake --build --preset fuzz
+echo "[fuzz] libFuzzer targets of the sanitizer build in build/asan"
+cmake --preset asan > /dev/null
+cmake --build --preset asan --target fuzz_targets
 
-build="$root/build/fuzz"
+programs="$root/build/asan/fuzz"
+build="$root/build/asan/fuzz-work"
 mkdir -p "$build/corpus" "$build/findings" "$build/logs"
 if [ $# -gt 0 ]; then
   targets=("$@")
 else
   targets=()
-  for program in "$build"/fuzz/*_fuzz; do
+  for program in "$programs"/*_fuzz; do
     name="$(basename "$program")"
     targets+=("${name%_fuzz}")
   done
 fi
 
 run_one() {
-  local target="$1" seconds="$2" root="$3" build="$4"
+  local target="$1" seconds="$2" root="$3" build="$4" programs="$5"
   local work="$build/corpus/$target"
   mkdir -p "$work"
   rm -f "$build/findings/$target"-*
@@ -43,13 +46,13 @@ run_one() {
   if UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
      ASAN_OPTIONS="detect_leaks=1" \
      LSAN_OPTIONS="suppressions=$root/tests/asan/lsan.supp:print_suppressions=0" \
-     "$build/fuzz/${target}_fuzz" "$work" "$root/tests/fuzz/corpus/$target" \
+     "$programs/${target}_fuzz" "$work" "$root/tests/fuzz/corpus/$target" \
        -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 \
        -artifact_prefix="$build/findings/$target-" -print_final_stats=1 \
        > "$build/logs/$target.log" 2>&1; then
     echo "[fuzz] $target: ok"
   else
-    echo "[fuzz] $target: FINDING (log: build/fuzz/logs/$target.log)"
+    echo "[fuzz] $target: FINDING (log: build/asan/fuzz-work/logs/$target.log)"
     grep -m 3 -E "ERROR: |runtime error:|terminate called|uncaught|Test unit written" "$build/logs/$target.log" | sed 's/^/[fuzz]   /'
     return 1
   fi
@@ -58,7 +61,7 @@ export -f run_one
 
 echo "[fuzz] ${#targets[@]} targets, ${seconds} s each, $(nproc) at a time"
 status=0
-printf '%s\n' "${targets[@]}" | xargs -P "$(nproc)" -I{} bash -c 'run_one "$@"' _ {} "$seconds" "$root" "$build" || status=1
+printf '%s\n' "${targets[@]}" | xargs -P "$(nproc)" -I{} bash -c 'run_one "$@"' _ {} "$seconds" "$root" "$build" "$programs" || status=1
 
 echo "[fuzz] target               executions    exec/s   cov     ft   corpus"
 for target in "${targets[@]}"; do
@@ -71,5 +74,5 @@ for target in "${targets[@]}"; do
   corp=$(grep -oE 'corp: [0-9]+/[0-9a-zA-Z]+' <<< "$last" | awk '{print $2}' || true)
   printf '[fuzz] %-20s %10s %9s %5s %6s   %s\n' "$target" "${runs:--}" "${speed:--}" "${cov:--}" "${ft:--}" "${corp:--}"
 done
-[ "$status" -eq 0 ] && echo "[fuzz] no findings" || echo "[fuzz] FINDINGS: see build/fuzz/findings/ and build/fuzz/logs/"
+[ "$status" -eq 0 ] && echo "[fuzz] no findings" || echo "[fuzz] FINDINGS: see build/asan/fuzz-work/findings/ and logs/"
 exit "$status"

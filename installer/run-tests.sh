@@ -1,20 +1,19 @@
 #!/usr/bin/env bash
-# Command 2: sets up what is missing, builds StarBench with the CI preset (warnings are
-# errors) and runs the whole ctest suite; on request (STARBENCH_CHECKS) builds it again with
-# AddressSanitizer and UndefinedBehaviorSanitizer (preset asan, -O1) and runs the whole
-# suite under them; then fuzzes every parser for a short time (installer/fuzz.sh; the seed corpora first, so the
-# inputs of past findings are a regression check). A second run reuses the packages, Qwt
-# and the builds (ccache), and rebuilds only what changed.
+# Command 2: sets up what is missing, builds StarBench with the CI preset (gcc, warnings
+# are errors) and runs the whole ctest suite; builds it again with clang, AddressSanitizer
+# and UndefinedBehaviorSanitizer (preset asan, -O1) and runs the whole suite under them;
+# then fuzzes every parser for a short time with the libFuzzer targets of that same build
+# (installer/fuzz.sh; the seed corpora first, so the inputs of past findings are a
+# regression check). A second run reuses the packages, Qwt and the builds (ccache), and
+# rebuilds only what changed.
 #
 # Environment:
-#   STARBENCH_CHECKS        which of "ci asan fuzz" to run (default "ci fuzz": the asan stage
-#                           costs a second full build, about 27 min on a clean 2-core machine,
-#                           plus the suite under the sanitizers; give "ci asan fuzz" for it)
+#   STARBENCH_CHECKS        which of "ci asan fuzz" to run (default all three)
 #   STARBENCH_FUZZ_SECONDS  how long each fuzz target runs (default 20)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(dirname "$here")"
-checks=" ${STARBENCH_CHECKS:-ci fuzz} "
+checks=" ${STARBENCH_CHECKS:-ci asan fuzz} "
 fuzz_seconds="${STARBENCH_FUZZ_SECONDS:-20}"
 
 bash "$here/setup-deps.sh"

@@ -1,14 +1,17 @@
 # The fuzz targets, one per parser (docs/ARCHITECTURE.md, "Tests"). Each is a
 # tests/fuzz/<name>_fuzz.cpp defining LLVMFuzzerTestOneInput, with its seed corpus in
 # tests/fuzz/corpus/<name>/.
-#  - In the clang fuzz build (STARBENCH_BUILD_FUZZERS, preset "fuzz") each becomes the
-#    libFuzzer program fuzz/<name>_fuzz, run by installer/fuzz.sh.
-#  - In every other build each becomes <name>_corpus, run by the ctest test
-#    fuzz_corpus_<name> (label unit) over its corpus: the inputs of past findings fail
-#    the plain suite (and the asan one) if their defect comes back.
+#  - In the sanitizer build (STARBENCH_BUILD_FUZZERS, preset "asan", clang) each becomes
+#    the libFuzzer program fuzz/<name>_fuzz, run by installer/fuzz.sh; the target
+#    fuzz_targets builds them all (and only the libraries they link).
+#  - In every other build each becomes <name>_corpus.
+#  Either way the ctest test fuzz_corpus_<name> (label unit) runs it once over every input
+#  of its corpus (libFuzzer's -runs=0 does that), so the inputs of past findings fail the
+#  suite if their defect comes back.
 set(STARBENCH_FUZZ_DIR "${CMAKE_CURRENT_LIST_DIR}")
 if(STARBENCH_BUILD_FUZZERS)
   set(STARBENCH_FUZZ_SUFFIX _fuzz)
+  add_custom_target(fuzz_targets)
 else()
   set(STARBENCH_FUZZ_SUFFIX _corpus)
 endif()
@@ -21,11 +24,13 @@ function(starbench_fuzz_target name)
     add_executable(${program} ${sources})
     target_link_options(${program} PRIVATE -fsanitize=fuzzer)
     set_target_properties(${program} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/fuzz")
+    add_dependencies(fuzz_targets ${program})
+    add_test(NAME fuzz_corpus_${name} COMMAND ${program} -runs=0 "${STARBENCH_FUZZ_DIR}/corpus/${name}")
   else()
     add_executable(${program} ${sources} "${STARBENCH_FUZZ_DIR}/corpus_main.cpp")
     add_test(NAME fuzz_corpus_${name} COMMAND ${program} "${STARBENCH_FUZZ_DIR}/corpus/${name}")
-    set_tests_properties(fuzz_corpus_${name} PROPERTIES LABELS unit TIMEOUT 300)
   endif()
+  set_tests_properties(fuzz_corpus_${name} PROPERTIES LABELS unit TIMEOUT 300)
   target_link_libraries(${program} PRIVATE ${ARG_LIBS})
   target_include_directories(${program} PRIVATE "${STARBENCH_FUZZ_DIR}")
   starbench_compile_options(${program})

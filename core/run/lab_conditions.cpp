@@ -53,7 +53,7 @@ std::string outOfRangeText(const EnvironmentRecord &record, const LabLimits &lim
     if (std::isnan(record.temperature_c))
         text = "lab temperature unreadable (NaN)";
     appendCheck(text, "lab temperature", record.temperature_c, limits.temperature_min_c, limits.temperature_max_c,
-                "degC");
+                "°C");
     if (std::isnan(record.relative_humidity_pct))
         text += std::string(text.empty() ? "" : "; ") + "relative humidity unreadable (NaN)";
     appendCheck(text, "relative humidity", record.relative_humidity_pct, limits.humidity_min_pct,

@@ -152,7 +152,7 @@ inline ui::ReportInput reportInput(CampaignResult result)
     input.environment[30].temperature_c = 23.5;
     input.lab_limits = LabLimits{};
     input.events = {{1.0, "2025-03-01T09:00:01Z", EventLevel::Info, "run started"},
-                    {300.0, "2025-03-01T09:05:00Z", EventLevel::Warning, "lab temperature 23.5 degC above the maximum 23.0 degC"},
+                    {300.0, "2025-03-01T09:05:00Z", EventLevel::Warning, "lab temperature 23.5 °C above the maximum 23.0 °C"},
                     {420.0, "2025-03-01T09:07:00Z", EventLevel::Error, "step 4: star lost (SNR < 5)"}};
     input.notes = {"Reviewed by Q&A: <ok>"};
     input.generated_utc = "2025-03-02T10:00:00Z";

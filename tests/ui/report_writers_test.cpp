@@ -185,6 +185,9 @@ private slots:
         QVERIFY(rowStartingWith(html_, QStringLiteral("lab temperature")).contains(QStringLiteral("<td>23.50</td>")));
         QVERIFY(rowStartingWith(html_, QStringLiteral("lab temperature")).contains(QStringLiteral("<td>20.00</td>")));
         QVERIFY(rowStartingWith(html_, QStringLiteral("pressure")).contains(QStringLiteral("hPa")));
+        // Temperatures in the unit's own sign, never the ASCII stand-in.
+        QVERIFY(rowStartingWith(html_, QStringLiteral("lab temperature")).contains(QStringLiteral("<td>°C</td>")));
+        QVERIFY(!html_.contains(QStringLiteral("degC")));
         QVERIFY(html_.contains(QStringLiteral("60 readings over 590.0 s of bench time; 1 outside the run's limits")));
         QVERIFY(rowStartingWith(html_, QStringLiteral("collimator")).contains(QStringLiteral("OVERDUE")));
         QVERIFY(rowStartingWith(html_, QStringLiteral("turntable")).contains(QStringLiteral(">valid<")));

@@ -153,16 +153,16 @@ ReportSection environmentSection(const ReportInput &input)
     section.addTable(ReportTable{
         QString(),
         {QStringLiteral("Quantity"), QStringLiteral("min"), QStringLiteral("mean"), QStringLiteral("max"), QStringLiteral("unit")},
-        {row(QStringLiteral("lab temperature"), lab, QStringLiteral("degC")),
+        {row(QStringLiteral("lab temperature"), lab, QStringLiteral("°C")),
          row(QStringLiteral("relative humidity"), humidity, QStringLiteral("%")),
          row(QStringLiteral("pressure"), pressure, QStringLiteral("hPa")),
-         row(QStringLiteral("sensor temperature"), sensor, QStringLiteral("degC"))}});
+         row(QStringLiteral("sensor temperature"), sensor, QStringLiteral("°C"))}});
     QString summary = QStringLiteral("%1 readings over %2 s of bench time; %3 outside the run's limits")
                           .arg(readings.size())
                           .arg(formatNumber(readings.back().timestamp_s - readings.front().timestamp_s, 1))
                           .arg(out_of_range);
     if (input.lab_limits)
-        summary += QStringLiteral(" (%1 to %2 degC, %3 to %4 % relative humidity)")
+        summary += QStringLiteral(" (%1 to %2 °C, %3 to %4 % relative humidity)")
                        .arg(input.lab_limits->temperature_min_c)
                        .arg(input.lab_limits->temperature_max_c)
                        .arg(input.lab_limits->humidity_min_pct)

@@ -95,7 +95,7 @@ TEST(LabConditions, judgesTemperatureAndHumidityAgainstTheLimits)
     const EnvironmentRecord cold_dry = environmentRecordOf({16.2, 35.0, 1013.0, 0.0}, 18.0, limits);
     EXPECT_FALSE(cold_dry.in_range);
     EXPECT_EQ(outOfRangeText(cold_dry, limits),
-              "lab temperature 16.2 degC below the minimum 17.0 degC; relative humidity 35.0 % below the minimum 40.0 %");
+              "lab temperature 16.2 °C below the minimum 17.0 °C; relative humidity 35.0 % below the minimum 40.0 %");
     EXPECT_FALSE(environmentRecordOf({std::nan(""), 50.0, 1013.0, 0.0}, 20.0, limits).in_range);
     EXPECT_EQ(utcNowIso8601().size(), 24u);
     EXPECT_EQ(utcNowIso8601().back(), 'Z');

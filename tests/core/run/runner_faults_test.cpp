@@ -184,7 +184,7 @@ TEST(RunnerEnvironment, anOutOfRangeLabIsRecordedWithAWarning)
     EXPECT_FALSE(session.step(0).environment.empty());
     EXPECT_FALSE(session.step(1).environment.empty());
     EXPECT_TRUE(hasEvent(session.step(0).events,
-                         "lab conditions out of range: lab temperature 30.0 degC above the maximum 23.0 degC",
+                         "lab conditions out of range: lab temperature 30.0 °C above the maximum 23.0 °C",
                          EventLevel::Warning));
 }
 

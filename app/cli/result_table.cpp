@@ -24,23 +24,34 @@ QString partLabel(const std::string &part)
 
 } // namespace
 
-const std::map<std::string, double> &paperFigures()
+const ReferenceFigures &paperFigures()
 {
-    static const std::map<std::string, double> figures{
-        {"te_single.x", 0.528},   {"te_single.y", 0.81},    {"te_equivalent.x", 0.1467}, {"te_equivalent.y", 0.2249},
-        {"te_static.x", 0.14},    {"te_static.y", 0.22},    {"te_static.z", 0.85},       {"hsfe.x", 0.5984},
-        {"hsfe.y", 0.6688},       {"lsfe.x", 2.23},         {"lsfe.y", 2.25},            {"combined.x", 2.37},
-        {"combined.y", 2.48},     {"n_star.x", 0.79},       {"n_star.y", 0.83},
+    constexpr SigmaLevel k3 = SigmaLevel::Three;
+    constexpr SigmaLevel k1 = SigmaLevel::One;
+    constexpr SigmaLevel kMixed = SigmaLevel::Mixed;
+    static const ReferenceFigures figures{
+        {"te_single.x", {0.528, k3}},      {"te_single.y", {0.81, k3}},      {"te_equivalent.x", {0.1467, k3}},
+        {"te_equivalent.y", {0.2249, k3}}, {"te_static.x", {0.14, k3}},      {"te_static.y", {0.22, k3}},
+        {"te_static.z", {0.85, k3}},       {"hsfe.x", {0.5984, k3}},         {"hsfe.y", {0.6688, k3}},
+        {"lsfe.x", {2.23, k1}},            {"lsfe.y", {2.25, k1}},           {"combined.x", {2.37, kMixed}},
+        {"combined.y", {2.48, kMixed}},    {"n_star.x", {0.79, kMixed}},     {"n_star.y", {0.83, kMixed}},
     };
     return figures;
 }
 
+void applyReferenceConvention(AnalysisOptions &options, bool reference_paper, bool convention_set)
+{
+    if (reference_paper && !convention_set)
+        options.combination_convention = CombinationConvention::Paper;
+}
+
 void printResultTable(const std::vector<ResultFigure> &figures, const std::vector<SpecificationCheck> &checks,
-                      const std::map<std::string, double> *reference, QTextStream &out,
+                      const ReferenceFigures *reference, QTextStream &out,
                       const std::vector<PartFailure> &not_analysed)
 {
-    out << QStringLiteral("%1 %2  %3  %4").arg(QStringLiteral("quantity"), -24).arg(QStringLiteral("arcsec"), 9)
-               .arg(QStringLiteral("95% interval"), -19).arg(QStringLiteral("ECSS term"), -25);
+    out << QStringLiteral("%1 %2 %3  %4  %5").arg(QStringLiteral("quantity"), -24).arg(QStringLiteral("arcsec"), 9)
+               .arg(QStringLiteral("level"), -5).arg(QStringLiteral("95% interval"), -19)
+               .arg(QStringLiteral("ECSS term"), -25);
     if (reference)
         out << QStringLiteral(" %1 %2").arg(QStringLiteral("paper"), 7).arg(QStringLiteral("ratio"), 6);
     if (!checks.empty())
@@ -50,21 +61,27 @@ void printResultTable(const std::vector<ResultFigure> &figures, const std::vecto
         const QString interval =
             f.has_interval ? QStringLiteral("[%1, %2]").arg(f.interval_arcsec.lower, 0, 'f', 4).arg(f.interval_arcsec.upper, 0, 'f', 4)
                            : QString();
-        out << QStringLiteral("%1 %2  %3  %4")
+        out << QStringLiteral("%1 %2 %3  %4  %5")
                    .arg(QString::fromStdString(f.label), -24)
                    .arg(f.value_arcsec, 9, 'f', 4)
+                   .arg(QString::fromUtf8(sigmaLevelSymbol(f.level)), -5)
                    .arg(interval, -19)
                    .arg(QString::fromStdString(f.ecss_term), -25);
         if (reference) {
+            // Like with like: the paper's figure only beside ours at its level.
             const auto it = reference->find(f.quantity);
-            if (it != reference->end())
-                out << QStringLiteral(" %1 %2").arg(it->second, 7, 'f', 4).arg(f.value_arcsec / it->second, 6, 'f', 3);
+            if (it != reference->end() && it->second.level == f.level)
+                out << QStringLiteral(" %1 %2").arg(it->second.value_arcsec, 7, 'f', 4)
+                           .arg(f.value_arcsec / it->second.value_arcsec, 6, 'f', 3);
             else
                 out << QString(15, QLatin1Char(' '));
         }
         for (const SpecificationCheck &c : checks)
             if (c.quantity == f.quantity)
-                out << QStringLiteral("  %1 (limit %2)").arg(QLatin1String(c.pass ? "PASS" : "FAIL")).arg(c.limit_arcsec);
+                out << QStringLiteral("  %1 (%2 %3 against limit %4)")
+                           .arg(QLatin1String(c.pass ? "PASS" : "FAIL"), QString::fromUtf8(sigmaLevelSymbol(c.level)))
+                           .arg(c.value_arcsec, 0, 'f', 4)
+                           .arg(c.limit_arcsec);
         out << "\n";
     }
     for (const PartFailure &f : not_analysed)
@@ -74,8 +91,14 @@ void printResultTable(const std::vector<ResultFigure> &figures, const std::vecto
                    .arg(QString::fromStdString(f.reason));
 }
 
-void printResult(const CampaignResult &result, const std::map<std::string, double> *reference, QTextStream &out)
+void printResult(const CampaignResult &result, const ReferenceFigures *reference, QTextStream &out)
 {
+    if (result.budget)
+        out << (result.options.combination_convention == CombinationConvention::Paper
+                    ? QStringLiteral("combination: the paper's convention (combination.convention=paper): 3σ TE and "
+                                     "HSFE with the 1σ LSFE of formula 12; its figures are of a mixed level\n")
+                    : QStringLiteral("combination: every term at 3σ (combination.convention=3sigma; the LSFE as "
+                                     "3 × formula 12)\n"));
     printResultTable(resultFigures(result), result.checks, reference, out, result.not_analysed);
     for (const std::string &note : result.notes)
         out << "note: " << QString::fromStdString(note) << "\n";

@@ -9,19 +9,33 @@
 
 namespace starbench::app {
 
-// The figures of the method's paper (METHOD.md), by quantity, for `--reference paper`.
-const std::map<std::string, double> &paperFigures();
+// A figure of a reference, at the level it was stated at.
+struct ReferenceFigure {
+    double value_arcsec = 0.0;
+    SigmaLevel level = SigmaLevel::Three;
+};
+using ReferenceFigures = std::map<std::string, ReferenceFigure>;
 
-// Prints the figures as a table: quantity, 3 sigma (arcsec), interval, ECSS term, and
-// the specification check and reference value where there are any; then a row for each
-// part in `not_analysed` (NOT ANALYSED and the reason) in place of its figures.
+// The figures of the method's paper (METHOD.md), by quantity, for `--reference paper`: TE
+// and HSFE at 3 sigma, LSFE at 1 sigma (formula 12), the combination at its mixed level.
+const ReferenceFigures &paperFigures();
+
+// The analysis options `--reference paper` implies: the paper's combination convention,
+// unless `convention_set` says the user chose one (which then stands; a combined figure at
+// another level shows no paper value).
+void applyReferenceConvention(AnalysisOptions &options, bool reference_paper, bool convention_set);
+
+// Prints the figures as a table: quantity, value (arcsec), its sigma level, interval, ECSS
+// term, and the specification check (at its level) and the reference value where there
+// are any — a reference only beside a figure at the reference's level; then a row for
+// each part in `not_analysed` (NOT ANALYSED and the reason) in place of its figures.
 void printResultTable(const std::vector<ResultFigure> &figures, const std::vector<SpecificationCheck> &checks,
-                      const std::map<std::string, double> *reference, QTextStream &out,
+                      const ReferenceFigures *reference, QTextStream &out,
                       const std::vector<PartFailure> &not_analysed = {});
 
-// The result's table, notes and INCOMPLETE lines (a part with too few done steps, a part
-// not analysed), as `run` and `analyze` print them.
-void printResult(const CampaignResult &result, const std::map<std::string, double> *reference, QTextStream &out);
+// The combination's convention line, the result's table, notes and INCOMPLETE lines (a
+// part with too few done steps, a part not analysed), as `run` and `analyze` print them.
+void printResult(const CampaignResult &result, const ReferenceFigures *reference, QTextStream &out);
 
 // The exit code a finished analysis ends with: kExitSpecFailed when a figure is beyond its
 // limit, else kExitIncomplete when the result is incomplete (resultIsIncomplete), else kExitOk.

@@ -91,14 +91,14 @@ void printDryRunProblems(const DryRunReport &report, QTextStream &err)
         err << "  ... and " << (report.problems.size() - 20) << " more\n";
 }
 
-int analyseAndReport(Session &session, const SpecificationLimits &limits, bool reference, QTextStream &out,
-                     QTextStream &err)
+int analyseAndReport(Session &session, const AnalysisOptions &options, const SpecificationLimits &limits,
+                     bool reference, QTextStream &out, QTextStream &err)
 {
     QElapsedTimer timer;
     timer.start();
     CampaignResult result;
     try {
-        result = analyseSession(session, AnalysisOptions{}, limits);
+        result = analyseSession(session, options, limits);
     } catch (const std::exception &e) {
         err << "starbench: analysis failed: " << e.what() << "\n";
         return kExitFailed;
@@ -162,10 +162,12 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
                                         QStringLiteral("POLICY"), QStringLiteral("warn"));
     const QCommandLineOption keep_images(QStringLiteral("keep-images"), QStringLiteral("Store every capture's window image."));
     const QCommandLineOption limit(QStringLiteral("limit"),
-                                   QStringLiteral("Specification limit, 3 sigma arcsec, e.g. te_single.x=1.0 (repeatable)."),
+                                   QStringLiteral("Specification limit at 3 sigma, arcsec, e.g. te_single.x=1.0 (repeatable); it is\n"
+                                                  "compared with the figure's 3-sigma value (3 x the 1-sigma LSFE)."),
                                    QStringLiteral("quantity=arcsec"));
     const QCommandLineOption reference(QStringLiteral("reference"),
-                                       QStringLiteral("Show a reference column: \"paper\" (the method paper's figures)."),
+                                       QStringLiteral("Show a reference column: \"paper\" (the method paper's figures, each beside\n"
+                                                      "ours at its level); the combination then follows the paper's convention."),
                                        QStringLiteral("paper"));
     const QCommandLineOption clear_faults(
         QStringLiteral("clear-faults"),
@@ -188,10 +190,13 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
     std::unique_ptr<SessionStorage> storage = makeSqliteSessionStorage();
     RunSetup setup;
     SpecificationLimits limits;
+    AnalysisOptions analysis_options;
     std::optional<hal::Bench> bench;
     std::optional<std::string> cleared_event;  // a person's clear of a fault, for the session
     try {
         limits = parseSpecificationLimits(parser.values(limit));
+        applyReferenceConvention(analysis_options, parser.isSet(reference), false);
+        validateSpecificationLimits(limits, analysis_options);  // before anything moves
         setup.run_options.on_failure = failurePolicy(parser.value(on_failure));
         setup.run_options.out_of_range = labPolicy(parser.value(lab_policy));
         setup.run_options.keep_window_images = parser.isSet(keep_images);
@@ -314,7 +319,7 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
         err << "starbench run: could not close the session: " << e.what() << "\n";
         return kExitFailed;
     }
-    const int code = analyseAndReport(*setup.session, limits, parser.isSet(reference), out, err);
+    const int code = analyseAndReport(*setup.session, analysis_options, limits, parser.isSet(reference), out, err);
     out << "session closed (SHA-256 " << QString::fromStdString(setup.session->integrity().stored_sha256.substr(0, 16))
         << "...): " << QString::fromStdString(setup.session->path()) << " ("
         << QString::number(static_cast<double>(QFileInfo(QString::fromStdString(setup.session->path())).size()) / 1e6, 'f', 1)

@@ -50,10 +50,15 @@ int runAnalyzeCommand(const QStringList &arguments, QTextStream &out, QTextStrea
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print the result as JSON."));
     const QCommandLineOption set(QStringLiteral("set"), QStringLiteral("An analysis option, name=value (repeatable)."),
                                  QStringLiteral("name=value"));
-    const QCommandLineOption limit(QStringLiteral("limit"), QStringLiteral("Specification limit quantity=arcsec (repeatable)."),
+    const QCommandLineOption limit(QStringLiteral("limit"),
+                                   QStringLiteral("Specification limit at 3 sigma, quantity=arcsec (repeatable), compared\n"
+                                                  "with the figure's 3-sigma value."),
                                    QStringLiteral("quantity=arcsec"));
     const QCommandLineOption save(QStringLiteral("save"), QStringLiteral("Store the result in the session."));
-    const QCommandLineOption reference(QStringLiteral("reference"), QStringLiteral("Reference column: \"paper\"."),
+    const QCommandLineOption reference(QStringLiteral("reference"),
+                                       QStringLiteral("Reference column: \"paper\", each figure beside ours at its level; the\n"
+                                                      "combination follows the paper's convention unless\n"
+                                                      "--set combination.convention= says otherwise."),
                                        QStringLiteral("paper"));
     const QCommandLineOption list(QStringLiteral("list-options"), QStringLiteral("List the analysis options."));
     parser.addOptions({json, set, limit, save, reference, list});
@@ -70,9 +75,16 @@ int runAnalyzeCommand(const QStringList &arguments, QTextStream &out, QTextStrea
     SpecificationLimits limits;
     std::unique_ptr<Session> session;
     try {
-        for (const QString &assignment : parser.values(set))
+        bool convention_set = false;
+        for (const QString &assignment : parser.values(set)) {
             applyAnalysisOption(options, assignment.toStdString());
+            convention_set = convention_set || assignment.startsWith(QStringLiteral("combination.convention="));
+        }
+        if (parser.isSet(reference) && parser.value(reference) != QLatin1String("paper"))
+            throw std::invalid_argument("--reference knows only \"paper\"");
+        applyReferenceConvention(options, parser.isSet(reference), convention_set);
         limits = parseSpecificationLimits(parser.values(limit));
+        validateSpecificationLimits(limits, options);
         session = makeSqliteSessionStorage()->open(file->toStdString(), SessionOpenMode::ReadOnly);
     } catch (const std::exception &e) {
         err << "starbench analyze: " << e.what() << "\n";
@@ -103,7 +115,7 @@ int runAnalyzeCommand(const QStringList &arguments, QTextStream &out, QTextStrea
     } else {
         out << QString::fromStdString(result.procedure) << ", IFOV " << QString::number(result.pixel_angle_arcsec, 'f', 4)
             << " arcsec/px, analysed in " << QString::number(analysis_s, 'f', 2) << " s\n";
-        printResult(result, parser.value(reference) == QLatin1String("paper") ? &paperFigures() : nullptr, out);
+        printResult(result, parser.isSet(reference) ? &paperFigures() : nullptr, out);
     }
     if (parser.isSet(save)) {
         try {

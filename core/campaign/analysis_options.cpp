@@ -1,5 +1,7 @@
 #include "core/campaign/analysis_options.h"
 
+#include "core/campaign/campaign_checks.h"
+
 #include <charconv>
 #include <functional>
 #include <stdexcept>
@@ -110,6 +112,18 @@ const std::vector<OptionSlot> &optionSlots()
              o.min_valid_share = x;
          },
          [](const AnalysisOptions &o) { return std::to_string(o.min_valid_share); }},
+        {"combination.convention",
+         [](AnalysisOptions &o, auto &n, auto &v) {
+             if (v == "3sigma")
+                 o.combination_convention = CombinationConvention::AllThreeSigma;
+             else if (v == "paper")
+                 o.combination_convention = CombinationConvention::Paper;
+             else
+                 throw std::invalid_argument("analysis option " + n + ": \"" + v
+                                             + "\" is not 3sigma (every term at 3 sigma) or paper (the paper's "
+                                               "1-sigma LSFE with 3-sigma TE and HSFE)");
+         },
+         [](const AnalysisOptions &o) { return std::string(combinationConventionName(o.combination_convention)); }},
         {"combination.stars",
          [=](AnalysisOptions &o, auto &n, auto &v) { integer(o.combination_star_count, n, v, 2, 1000); },
          [](const AnalysisOptions &o) { return std::to_string(o.combination_star_count); }},

@@ -24,10 +24,13 @@ AxisErrorFigures hsfeFigures(const HsfeResult &hsfe, double level)
             makeErrorFigure(hsfe.y->three_sigma, hsfe.y->degrees_of_freedom, level)};
 }
 
-AxisErrorFigures lsfeFigures(const LsfeResult &lsfe, double level)
+// The LSFE term of formula 14 at the convention's level: 3 x formula 12 (3 sigma, as TE
+// and HSFE are) by default, formula 12 as it stands (1 sigma) under the paper's convention.
+AxisErrorFigures lsfeFigures(const LsfeResult &lsfe, double level, CombinationConvention convention)
 {
     const double dof = static_cast<double>(lsfe.position_count - 1);
-    return {makeErrorFigure(lsfe.x.lsfe, dof, level), makeErrorFigure(lsfe.y.lsfe, dof, level)};
+    const double factor = convention == CombinationConvention::Paper ? 1.0 : 3.0;
+    return {makeErrorFigure(factor * lsfe.x.lsfe, dof, level), makeErrorFigure(factor * lsfe.y.lsfe, dof, level)};
 }
 
 // Runs one part's analysis; when its data cannot support it, the part is reported as not
@@ -86,6 +89,7 @@ std::vector<PartCompleteness> incompleteParts(const CampaignResult &result)
 CampaignResult analyseSession(const Session &session, const AnalysisOptions &options,
                               const SpecificationLimits &limits)
 {
+    validateSpecificationLimits(limits, options);  // before the work, not after it
     const std::string procedure = session.header().procedure;
     Plan plan;
     try {
@@ -140,7 +144,8 @@ CampaignResult analyseSession(const Session &session, const AnalysisOptions &opt
                         options.star_geometry_seed);
                     result.budget = combineErrorBudget(result.te_single->three_sigma_figures,
                                                        hsfeFigures(*result.hsfe, level),
-                                                       lsfeFigures(*result.lsfe, options.lsfe.confidence_level),
+                                                       lsfeFigures(*result.lsfe, options.lsfe.confidence_level,
+                                                                   options.combination_convention),
                                                        options.combination_star_count, stars);
                 },
                 [&] { result.budget.reset(); });

@@ -9,8 +9,9 @@
 namespace starbench {
 
 // Specification limits, 3 sigma in arcsec, by quantity name ("te_single.x", "hsfe.y",
-// "lsfe.x", "bias.total", "te_static.z", "combined.x", "n_star.y", ...). A quantity with no
-// limit is reported without pass/fail.
+// "lsfe.x", "bias.x", "te_static.z", "combined.x", "n_star.y", ...), each compared with its
+// figure's 3-sigma value (checkSpecification). A quantity with no limit is reported without
+// pass/fail.
 using SpecificationLimits = std::map<std::string, double>;
 
 // Analyses a session's raw data with the method's formulas: every part of its plan
@@ -19,8 +20,9 @@ using SpecificationLimits = std::map<std::string, double>;
 // part whose data cannot support its analysis (too little data, a guard that refuses it)
 // is listed in `not_analysed` with the reason, and the other parts keep their figures;
 // the combination is not analysed when one of its terms is missing.
-// Throws std::invalid_argument when the session's plan cannot be read or a limit names an
-// unknown quantity, and SessionError when the session cannot be read.
+// Throws std::invalid_argument when the session's plan cannot be read or a limit is refused
+// (validateSpecificationLimits, checked first), and SessionError when the session cannot be
+// read.
 CampaignResult analyseSession(const Session &session, const AnalysisOptions &options = {},
                               const SpecificationLimits &limits = {});
 

@@ -17,7 +17,8 @@ QJsonObject figureJson(const ResultFigure &f)
     QJsonObject o{{"quantity", q(f.quantity)},
                   {"label", q(f.label)},
                   {"ecss_term", q(f.ecss_term)},
-                  {"value_arcsec", f.value_arcsec}};
+                  {"value_arcsec", f.value_arcsec},
+                  {"sigma_level", sigmaLevelName(f.level)}};
     if (f.has_interval)
         o.insert("interval_arcsec", QJsonObject{{"lower", f.interval_arcsec.lower},
                                                 {"upper", f.interval_arcsec.upper},
@@ -72,7 +73,9 @@ QJsonObject details(const CampaignResult &r)
         d.insert("lsfe", l);
     }
     if (r.budget) {
-        d.insert("combination", QJsonObject{{"star_count", r.budget->star_count},
+        d.insert("combination", QJsonObject{{"convention", combinationConventionName(r.options.combination_convention)},
+                                            {"sigma_level", sigmaLevelName(quantityLevel("combined.x", r.options))},
+                                            {"star_count", r.budget->star_count},
                                             {"roll_to_cross_axis_ratio", r.budget->geometry.roll_to_cross_axis_ratio},
                                             {"roll_rule_low_arcsec", r.budget->roll_rule_low.inArcseconds()},
                                             {"roll_rule_high_arcsec", r.budget->roll_rule_high.inArcseconds()},
@@ -109,6 +112,29 @@ double num(const QJsonObject &o, const char *name, const std::string &path)
     return v.toDouble();
 }
 
+SigmaLevel level(const QJsonObject &o, const std::string &path)
+{
+    try {
+        return sigmaLevelFromName(str(o, "sigma_level", path));
+    } catch (const std::invalid_argument &e) {
+        bad(path + "sigma_level", e.what());
+    }
+}
+
+// Versions 1 and 2 stored no level: TE and HSFE were 3 sigma, LSFE the 1-sigma statistic of
+// formula 12, the biases means, and the combination always the paper's mixed sum; a check
+// compared the figure's own value, at its level.
+SigmaLevel legacyLevel(const std::string &quantity)
+{
+    if (quantity.rfind("lsfe.", 0) == 0)
+        return SigmaLevel::One;
+    if (quantity.rfind("bias.", 0) == 0)
+        return SigmaLevel::Mean;
+    if (quantity.rfind("combined.", 0) == 0 || quantity.rfind("n_star.", 0) == 0)
+        return SigmaLevel::Mixed;
+    return SigmaLevel::Three;
+}
+
 QJsonArray arr(const QJsonObject &o, const char *name, const std::string &path)
 {
     const QJsonValue v = member(o, name, path);
@@ -131,6 +157,7 @@ std::string campaignResultToJson(const CampaignResult &r, const std::string &sof
                                   {"ecss_term", q(c.ecss_term)},
                                   {"value_arcsec", c.value_arcsec},
                                   {"limit_arcsec", c.limit_arcsec},
+                                  {"sigma_level", sigmaLevelName(c.level)},
                                   {"pass", c.pass}});
     QJsonArray notes;
     for (const std::string &n : r.notes)
@@ -177,8 +204,9 @@ StoredResult storedResultFromJson(const std::string &json)
     if (str(root, "schema", "") != "starbench.result")
         bad("schema", "expected \"starbench.result\"");
     const double version = num(root, "version", "");
-    if (version != 1.0 && version != kResultSchemaVersion)
-        bad("version", "only versions 1 and " + std::to_string(kResultSchemaVersion) + " are known");
+    if (version != 1.0 && version != 2.0 && version != kResultSchemaVersion)
+        bad("version", "only versions 1 to " + std::to_string(kResultSchemaVersion) + " are known");
+    const bool has_levels = version >= 3.0;
     StoredResult out;
     out.procedure = str(root, "procedure", "");
     out.software_version = str(root, "software_version", "");
@@ -200,6 +228,7 @@ StoredResult storedResultFromJson(const std::string &json)
         figure.label = str(f, "label", path);
         figure.ecss_term = str(f, "ecss_term", path);
         figure.value_arcsec = num(f, "value_arcsec", path);
+        figure.level = has_levels ? level(f, path) : legacyLevel(figure.quantity);
         if (f.contains("interval_arcsec")) {
             const QJsonObject iv = f.value("interval_arcsec").toObject();
             figure.has_interval = true;
@@ -216,8 +245,10 @@ StoredResult storedResultFromJson(const std::string &json)
         const QJsonValue pass = member(c, "pass", path);
         if (!pass.isBool())
             bad(path + "pass", "expected true or false");
-        out.checks.push_back({str(c, "quantity", path), str(c, "ecss_term", path), num(c, "value_arcsec", path),
-                              num(c, "limit_arcsec", path), pass.toBool()});
+        const std::string quantity = str(c, "quantity", path);
+        out.checks.push_back({quantity, str(c, "ecss_term", path), num(c, "value_arcsec", path),
+                              num(c, "limit_arcsec", path), pass.toBool(),
+                              has_levels ? level(c, path) : legacyLevel(quantity)});
     }
     for (const QJsonValue &n : arr(root, "notes", ""))
         out.notes.push_back(n.toString().toStdString());

@@ -12,6 +12,25 @@
 
 namespace starbench {
 
+// The statistical level a reported figure is stated at. TE and HSFE are 3 sigma; the LSFE
+// of formulas 8, 11 and 12 is a one-sigma statistic (and is reported at 3 sigma beside it);
+// the combination under the paper's convention adds a 1-sigma LSFE to 3-sigma TE and HSFE
+// (Mixed); a bias or a mean error angle is a mean, at no sigma level (Mean).
+enum class SigmaLevel { One, Three, Mixed, Mean };
+
+// "1sigma", "3sigma", "mixed", "mean": the result JSON's names.
+const char *sigmaLevelName(SigmaLevel level);
+// "1σ", "3σ", "mixed", "mean": for tables.
+const char *sigmaLevelSymbol(SigmaLevel level);
+// The inverse of sigmaLevelName; throws std::invalid_argument for another name.
+SigmaLevel sigmaLevelFromName(const std::string &name);
+
+// At which level formula 14 adds its terms. AllThreeSigma (the default): TE, HSFE and the
+// LSFE at 3 sigma (3 x the LSFE of formula 12), so the single-star and N-star figures are
+// 3 sigma. Paper: the LSFE as formula 12 gives it (1 sigma) added to the 3-sigma TE and
+// HSFE, as the paper's 2.37" / 2.48" are; the combined figures are then Mixed.
+enum class CombinationConvention { AllThreeSigma, Paper };
+
 // The options of a session's analysis; each has a dotted name for `--set`
 // (see analysis_options.h).
 struct AnalysisOptions {
@@ -20,6 +39,7 @@ struct AnalysisOptions {
     HsfeOptions hsfe;                      // hsfe.trend_order, hsfe.harmonics, ...
     LsfeOptions lsfe;                      // lsfe.surface_order, lsfe.estimate_camera, ...
     int combination_star_count = 9;        // formula 15 (the paper: 9 of 13-20 in the field)
+    CombinationConvention combination_convention = CombinationConvention::AllThreeSigma;  // combination.convention
     std::uint64_t star_geometry_seed = 1;  // of the uniform N-star geometry behind the roll figure
     // A part with a smaller share of its planned steps done is incomplete (parts.min_valid_share).
     double min_valid_share = 0.9;
@@ -54,13 +74,16 @@ struct TePositionSummary {
     int lost = 0;
 };
 
-// A pass/fail check of one result against its specification limit (3 sigma, arcsec).
+// A pass/fail check of one result against its specification limit. A limit is stated at
+// 3 sigma and compared with the figure's 3-sigma value (a 1-sigma figure times 3); a limit
+// on a mean (a bias) bounds its size. `value_arcsec` is the value compared, at `level`.
 struct SpecificationCheck {
     std::string quantity;   // e.g. "te_single.x"
     std::string ecss_term;  // "temporal noise", "pixel spatial error", "FOV spatial error", "bias"
     double value_arcsec = 0.0;
     double limit_arcsec = 0.0;
     bool pass = false;
+    SigmaLevel level = SigmaLevel::Three;
 };
 
 // Everything the analysis of one session found: the parts its procedure ran, and the

@@ -48,15 +48,21 @@ private:
     }
 
 private slots:
-    // The paper's protocol on the paper profile reproduces the paper's figures: TE, HSFE
-    // and LSFE within 15 %, the static 13-star TE within 20 %, the combination within 15 %.
+    // The paper's protocol on the paper profile reproduces the paper's figures under the
+    // paper's convention (--reference paper: its 1-sigma LSFE added to the 3-sigma TE and
+    // HSFE): TE, HSFE and LSFE within 15 %, the static 13-star TE within 20 %, the
+    // combination within 15 %. Analysed by default, the same session's combination is at
+    // 3 sigma throughout: the LSFE enters it 3 times larger.
     void acceptanceOnThePaperProfileReproducesThePaper()
     {
         QTemporaryDir dir;
+        const QString session = dir.filePath(QStringLiteral("a.starbench"));
         const Outcome r = run({QStringLiteral("run"), QStringLiteral("acceptance"), QStringLiteral("--profile"),
-                               QStringLiteral("paper"), QStringLiteral("--out"), dir.filePath(QStringLiteral("a.starbench"))},
+                               QStringLiteral("paper"), QStringLiteral("--reference"), QStringLiteral("paper"),
+                               QStringLiteral("--out"), session},
                               300000);
         QVERIFY2(r.exit_code == 0, qPrintable(r.out + r.err));
+        QVERIFY2(r.out.contains(QStringLiteral("the paper's convention")), qPrintable(r.out));
         const struct {
             const char *label;
             double paper;
@@ -73,6 +79,32 @@ private slots:
             QVERIFY2(std::abs(value / e.paper - 1.0) <= e.tolerance,
                      qPrintable(QStringLiteral("%1: %2 against the paper's %3").arg(QLatin1String(e.label)).arg(value).arg(e.paper)));
         }
+        // The levels are printed beside the figures, and the paper's column only beside ours
+        // at its level: its 2.23" (1 sigma) beside the LSFE, not beside the LSFE at 3 sigma.
+        QVERIFY2(QRegularExpression(QStringLiteral("(?m)^LSFE X\\s+[0-9.]+ 1σ .* 2\\.2300 ")).match(r.out).hasMatch(),
+                 qPrintable(r.out));
+        QVERIFY2(QRegularExpression(QStringLiteral("(?m)^LSFE X \\(3σ\\)\\s+[0-9.]+ 3σ [^\n]*FOV spatial error\\s*$"))
+                     .match(r.out).hasMatch(),
+                 qPrintable(r.out));
+        QVERIFY2(QRegularExpression(QStringLiteral("(?m)^single star X\\s+[0-9.]+ mixed .* 2\\.3700 ")).match(r.out).hasMatch(),
+                 qPrintable(r.out));
+
+        const Outcome a = run({QStringLiteral("analyze"), session}, 300000);
+        QVERIFY2(a.exit_code == 0, qPrintable(a.out + a.err));
+        QVERIFY2(a.out.contains(QStringLiteral("every term at 3σ")), qPrintable(a.out));
+        const double te = figure(a.out, QStringLiteral("TE single star X"));
+        const double hsfe = figure(a.out, QStringLiteral("HSFE X"));
+        const double lsfe = figure(a.out, QStringLiteral("LSFE X"));
+        const double combined = figure(a.out, QStringLiteral("single star X"));
+        // The table prints 4 decimals: the hand computation agrees to their rounding.
+        QVERIFY2(std::abs(combined - std::sqrt(te * te + hsfe * hsfe + 9.0 * lsfe * lsfe)) < 1e-3,
+                 qPrintable(a.out));
+        QVERIFY2(std::abs(figure(a.out, QStringLiteral("LSFE X (3σ)")) - 3.0 * lsfe) < 1e-3, qPrintable(a.out));
+        QVERIFY2(combined > 2.0 * figure(r.out, QStringLiteral("single star X")), qPrintable(a.out));
+        // The same session with the paper's reference in analyze: the paper's convention again.
+        const Outcome ap = run({QStringLiteral("analyze"), session, QStringLiteral("--reference"), QStringLiteral("paper")},
+                               300000);
+        QCOMPARE(figure(ap.out, QStringLiteral("single star X")), figure(r.out, QStringLiteral("single star X")));
     }
 
     void planDryRunReportsAndRejectsOutOfLimitPlans()

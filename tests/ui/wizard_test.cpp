@@ -390,7 +390,7 @@ private slots:
         QCOMPARE(table->rowCount(), 1);
         QCOMPARE(table->item(0, 0)->text(), QStringLiteral("hsfe"));
         QVERIFY2(table->item(0, 1)->text().contains(QStringLiteral("needs at least 3")), qPrintable(table->item(0, 1)->text()));
-        QCOMPARE(table->item(0, 5)->text(), QStringLiteral("NOT ANALYSED"));
+        QCOMPARE(table->item(0, 6)->text(), QStringLiteral("NOT ANALYSED"));
         QVERIFY(child<QLabel>(*wizard, QStringLiteral("resultStatus"))->text().startsWith(QStringLiteral("Incomplete result")));
     }
 

@@ -1,5 +1,6 @@
 #include "ui/report/report_format.h"
 
+#include <QCoreApplication>
 #include <cmath>
 
 namespace starbench::ui {
@@ -30,6 +31,23 @@ QString formatDegreesOfFreedom(double dof)
         return QStringLiteral("inf");
     return std::fabs(dof - std::round(dof)) < 1e-9 ? QString::number(static_cast<long long>(std::llround(dof)))
                                                   : formatNumber(dof, 1);
+}
+
+QString sigmaLevelLabel(SigmaLevel level) { return QString::fromUtf8(sigmaLevelSymbol(level)); }
+
+QString sigmaLevelText(SigmaLevel level)
+{
+    switch (level) {
+    case SigmaLevel::One:
+        return QCoreApplication::translate("SigmaLevel", "1σ");
+    case SigmaLevel::Three:
+        return QCoreApplication::translate("SigmaLevel", "3σ");
+    case SigmaLevel::Mixed:
+        return QCoreApplication::translate("SigmaLevel", "mixed");
+    case SigmaLevel::Mean:
+        return QCoreApplication::translate("SigmaLevel", "mean");
+    }
+    return {};
 }
 
 const SpecificationCheck *findCheck(std::span<const SpecificationCheck> checks, const std::string &quantity)

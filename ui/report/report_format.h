@@ -23,6 +23,11 @@ QString formatNumber(double value, int decimals);
 QString formatInterval(const ConfidenceInterval &interval_arcsec);
 QString formatDegreesOfFreedom(double dof);  // "inf" for an exact figure
 
+// A figure's sigma level as a report prints it: "1σ", "3σ", "mixed", "mean" (English).
+QString sigmaLevelLabel(SigmaLevel level);
+// The same, in the user's language, for the windows' tables.
+QString sigmaLevelText(SigmaLevel level);
+
 // The check of a quantity ("te_single.x", ...), if the result has one.
 const SpecificationCheck *findCheck(std::span<const SpecificationCheck> checks, const std::string &quantity);
 // "PASS" / "FAIL" as a report prints them.

@@ -68,13 +68,14 @@ ReportSection summarySection(const ReportInput &input)
                                           ReportTone::Good, true}
                         : ReportParagraph{QStringLiteral("%1 of %2 specification checks FAIL.").arg(failed).arg(checks.size()),
                                           ReportTone::Bad, true});
-        ReportTable table{QStringLiteral("Specification checks (3σ limits)"),
-                          {QStringLiteral("Quantity"), QStringLiteral("ECSS term"), QStringLiteral("Value (arcsec)"),
-                           QStringLiteral("Limit (arcsec)"), QStringLiteral("Result")},
+        ReportTable table{QStringLiteral("Specification checks (3σ limits, each compared with the figure's 3σ value; "
+                                         "a bias's size with its limit)"),
+                          {QStringLiteral("Quantity"), QStringLiteral("ECSS term"), QStringLiteral("Value compared (arcsec)"),
+                           QStringLiteral("Level"), QStringLiteral("Limit (arcsec)"), QStringLiteral("Result")},
                           {}};
         for (const SpecificationCheck &c : checks)
             table.rows.push_back({{text(c.quantity)}, {text(c.ecss_term)}, {formatArcsec(c.value_arcsec)},
-                                  {formatArcsec(c.limit_arcsec)},
+                                  {sigmaLevelLabel(c.level)}, {formatArcsec(c.limit_arcsec)},
                                   {checkVerdict(c), c.pass ? ReportTone::Good : ReportTone::Bad}});
         section.addTable(std::move(table));
     }

@@ -1,9 +1,11 @@
+#include "core/campaign/campaign_checks.h"
 #include "ui/plots/lsfe_plots.h"
 #include "ui/plots/series_plots.h"
 #include "ui/plots/te_plots.h"
 #include "ui/report/report_format.h"
 #include "ui/report/report_model.h"
 
+#include <initializer_list>
 #include <optional>
 
 namespace starbench::ui {
@@ -11,38 +13,43 @@ namespace {
 
 const QString kDash = QStringLiteral("—");
 
-// One reported figure: a row of the figure table of its section.
-struct FigureRow {
-    std::string quantity;  // the name its specification check carries
-    QString label;
-    const char *ecss_term;
-    double value_arcsec;
-    std::optional<ConfidenceInterval> interval_arcsec;
-    std::optional<double> degrees_of_freedom;
-};
-
-FigureRow figureRow(std::string quantity, QString label, const char *term, const ErrorFigure &figure)
+// The reported figures (resultFigures: one list of names, labels and levels for every
+// output) whose quantity starts with one of the prefixes, in report order.
+std::vector<ResultFigure> figuresOf(const CampaignResult &r, std::initializer_list<const char *> prefixes)
 {
-    return {std::move(quantity), std::move(label), term, figure.three_sigma.inArcseconds(), figure.interval_arcsec,
-            figure.degrees_of_freedom};
+    std::vector<ResultFigure> out;
+    for (ResultFigure &f : resultFigures(r))
+        for (const char *prefix : prefixes)
+            if (f.quantity.rfind(prefix, 0) == 0) {
+                out.push_back(std::move(f));
+                break;
+            }
+    return out;
 }
 
-ReportTable figureTable(const QString &caption, const std::vector<FigureRow> &figures,
+ReportTable figureTable(const QString &caption, const std::vector<ResultFigure> &figures,
                         std::span<const SpecificationCheck> checks)
 {
     ReportTable table{caption,
                       {QStringLiteral("Quantity"), QStringLiteral("ECSS term"), QStringLiteral("Value (arcsec)"),
-                       QStringLiteral("Confidence interval (arcsec)"), QStringLiteral("dof"),
+                       QStringLiteral("Level"), QStringLiteral("Confidence interval (arcsec)"), QStringLiteral("dof"),
                        QStringLiteral("Limit (arcsec)"), QStringLiteral("Result")},
                       {}};
-    for (const FigureRow &f : figures) {
+    for (const ResultFigure &f : figures) {
         const SpecificationCheck *check = findCheck(checks, f.quantity);
-        std::vector<ReportCell> row{{f.label},
-                                    {QString::fromUtf8(f.ecss_term)},
+        QString limit = kDash;
+        if (check)
+            limit = check->level == f.level ? formatArcsec(check->limit_arcsec)
+                                            : QStringLiteral("%1 (against the %2 value %3)")
+                                                  .arg(formatArcsec(check->limit_arcsec), sigmaLevelLabel(check->level),
+                                                       formatArcsec(check->value_arcsec));
+        std::vector<ReportCell> row{{QString::fromStdString(f.label)},
+                                    {QString::fromStdString(f.ecss_term)},
                                     {formatArcsec(f.value_arcsec)},
-                                    {f.interval_arcsec ? formatInterval(*f.interval_arcsec) : kDash},
+                                    {sigmaLevelLabel(f.level)},
+                                    {f.has_interval ? formatInterval(f.interval_arcsec) : kDash},
                                     {f.degrees_of_freedom ? formatDegreesOfFreedom(*f.degrees_of_freedom) : kDash},
-                                    {check ? formatArcsec(check->limit_arcsec) : kDash}};
+                                    {limit}};
         if (check)
             row.push_back({checkVerdict(*check), check->pass ? ReportTone::Good : ReportTone::Bad});
         else
@@ -59,13 +66,8 @@ ReportSection teSingleSection(const CampaignResult &r)
     const SingleStarTemporalError &te = *r.te_single;
     const QString n = QString::number(te.equivalent_star_count);
     ReportSection section{QStringLiteral("Temporal error, single-star method (ECSS: %1)").arg(kEcssTemporalNoise), {}};
-    section.addTable(figureTable(
-        QStringLiteral("TE = IFOV × 3σ per axis; %1 stars: formula 13").arg(n),
-        {figureRow("te_single.x", QStringLiteral("TE single star X"), kEcssTemporalNoise, te.three_sigma_figures.x),
-         figureRow("te_single.y", QStringLiteral("TE single star Y"), kEcssTemporalNoise, te.three_sigma_figures.y),
-         figureRow("te_equivalent.x", QStringLiteral("TE %1 stars X").arg(n), kEcssTemporalNoise, te.equivalent_three_sigma.x),
-         figureRow("te_equivalent.y", QStringLiteral("TE %1 stars Y").arg(n), kEcssTemporalNoise, te.equivalent_three_sigma.y)},
-        r.checks));
+    section.addTable(figureTable(QStringLiteral("TE = IFOV × 3σ per axis; %1 stars: formula 13").arg(n),
+                                 figuresOf(r, {"te_single.", "te_equivalent."}), r.checks));
     section.addTable(ReportTable{
         QStringLiteral("Centroid noise"),
         {QStringLiteral("Axis"), QStringLiteral("mean σ (px)"), QStringLiteral("positions"),
@@ -90,12 +92,8 @@ ReportSection teStaticSection(const CampaignResult &r)
 {
     const StaticTemporalError &te = *r.te_static;
     ReportSection section{QStringLiteral("Temporal error, static star simulator (ECSS: %1)").arg(kEcssTemporalNoise), {}};
-    section.addTable(figureTable(
-        QStringLiteral("TE = 3σ of the detrended attitude error per axis"),
-        {figureRow("te_static.x", QStringLiteral("TE static pattern X"), kEcssTemporalNoise, te.x.three_sigma),
-         figureRow("te_static.y", QStringLiteral("TE static pattern Y"), kEcssTemporalNoise, te.y.three_sigma),
-         figureRow("te_static.z", QStringLiteral("TE static pattern Z"), kEcssTemporalNoise, te.z.three_sigma)},
-        r.checks));
+    section.addTable(figureTable(QStringLiteral("TE = 3σ of the detrended attitude error per axis"),
+                                 figuresOf(r, {"te_static."}), r.checks));
     ReportTable details{QStringLiteral("Attitude series"),
                         {QStringLiteral("Axis"), QStringLiteral("σ (arcsec)"), QStringLiteral("samples"),
                          QStringLiteral("sample rate (Hz)"), QStringLiteral("trend order"), QStringLiteral("stars per sample")},
@@ -118,7 +116,6 @@ ReportSection hsfeSection(const CampaignResult &r)
 {
     const HsfeResult &hsfe = *r.hsfe;
     ReportSection section{QStringLiteral("High spatial frequency error (ECSS: %1)").arg(kEcssPixelSpatialError), {}};
-    std::vector<FigureRow> figures;
     ReportTable axes_table{QStringLiteral("Per axis"),
                            {QStringLiteral("Axis"), QStringLiteral("routes"), QStringLiteral("σ (px)"),
                             QStringLiteral("S-curve amplitude A1 (px)"), QStringLiteral("S-curve phase ψ1 (rad)"),
@@ -129,16 +126,14 @@ ReportSection hsfeSection(const CampaignResult &r)
             continue;
         const HsfeAxisResult &a = **axis;
         const QString letter = axisLetter(a.axis);
-        figures.push_back({a.axis == RouteAxis::X ? "hsfe.x" : "hsfe.y", QStringLiteral("HSFE ") + letter,
-                           kEcssPixelSpatialError, a.three_sigma.inArcseconds(), a.three_sigma_arcsec,
-                           a.degrees_of_freedom});
         const bool has_harmonic = !a.s_curve.amplitude_px.empty();
         axes_table.rows.push_back({{letter}, {QString::number(a.route_indices.size())}, {formatPx(a.sigma_px)},
                                    {has_harmonic ? formatPx(a.s_curve.amplitude_px[0]) : kDash},
                                    {has_harmonic ? formatNumber(a.s_curve.phase_rad[0], 3) : kDash},
                                    {formatPx(a.s_curve.residual_rms_px)}});
     }
-    section.addTable(figureTable(QStringLiteral("HSFE = IFOV × 3σ of the detrended route residuals"), figures, r.checks));
+    section.addTable(figureTable(QStringLiteral("HSFE = IFOV × 3σ of the detrended route residuals"),
+                                 figuresOf(r, {"hsfe."}), r.checks));
     section.addTable(std::move(axes_table));
     ReportTable routes{QStringLiteral("Routes"),
                        {QStringLiteral("Route"), QStringLiteral("axis"), QStringLiteral("steps"),
@@ -170,18 +165,9 @@ ReportSection lsfeSection(const CampaignResult &r)
 {
     const LsfeResult &lsfe = *r.lsfe;
     ReportSection section{QStringLiteral("Low spatial frequency error (ECSS: %1) and %2").arg(kEcssFovSpatialError, kEcssBias), {}};
-    const double dof = lsfe.position_count - 1.0;
-    section.addTable(figureTable(
-        QStringLiteral("LSFE = √(σ² − T²) of the error over the field; bias = its mean"),
-        {{"lsfe.x", QStringLiteral("LSFE X"), kEcssFovSpatialError, lsfe.x.lsfe.inArcseconds(), lsfe.x.lsfe_arcsec, dof},
-         {"lsfe.y", QStringLiteral("LSFE Y"), kEcssFovSpatialError, lsfe.y.lsfe.inArcseconds(), lsfe.y.lsfe_arcsec, dof},
-         {"lsfe.total", QStringLiteral("LSFE total angle"), kEcssFovSpatialError, lsfe.total.lsfe.inArcseconds(),
-          lsfe.total.lsfe_arcsec, dof},
-         {"bias.x", QStringLiteral("bias X"), kEcssBias, lsfe.x.bias.inArcseconds(), std::nullopt, std::nullopt},
-         {"bias.y", QStringLiteral("bias Y"), kEcssBias, lsfe.y.bias.inArcseconds(), std::nullopt, std::nullopt},
-         {"bias.total", QStringLiteral("bias total angle"), kEcssBias, lsfe.total.bias.inArcseconds(), std::nullopt,
-          std::nullopt}},
-        r.checks));
+    section.addTable(figureTable(QStringLiteral("LSFE = √(σ² − T²) of the error over the field (formula 12, 1σ; "
+                                                "and × 3 at 3σ); bias = its mean"),
+                                 figuresOf(r, {"lsfe.", "lsfe_3sigma.", "bias."}), r.checks));
     ReportTable components{QStringLiteral("Error over the field (formulas 8-12)"),
                            {QStringLiteral("Component"), QStringLiteral("bias BE (arcsec)"), QStringLiteral("σ (arcsec)"),
                             QStringLiteral("T (arcsec)"), QStringLiteral("T interval (arcsec)"), QStringLiteral("LSFE (arcsec)")},
@@ -225,15 +211,13 @@ ReportSection budgetSection(const CampaignResult &r)
     const ErrorBudget &b = *r.budget;
     const QString n = QString::number(b.star_count);
     ReportSection section{QStringLiteral("Error budget"), {}};
-    const char *total = "total (TE + HSFE + LSFE)";
+    const bool paper = r.options.combination_convention == CombinationConvention::Paper;
     section.addTable(figureTable(
-        QStringLiteral("Single star: formula 14 (root sum square); %1 stars: formula 15; Z from the star geometry").arg(n),
-        {figureRow("combined.x", QStringLiteral("single star X"), total, b.single_star.x),
-         figureRow("combined.y", QStringLiteral("single star Y"), total, b.single_star.y),
-         figureRow("n_star.x", QStringLiteral("%1 stars X").arg(n), total, b.n_star.x),
-         figureRow("n_star.y", QStringLiteral("%1 stars Y").arg(n), total, b.n_star.y),
-         figureRow("n_star.z", QStringLiteral("%1 stars Z (geometry)").arg(n), total, b.geometry.z)},
-        r.checks));
+        QStringLiteral("Single star: formula 14 (root sum square); %1 stars: formula 15; Z from the star geometry. %2")
+            .arg(n, paper ? QStringLiteral("The paper's convention: 3σ TE and HSFE with the 1σ LSFE of formula 12, "
+                                           "so these figures are of a mixed level.")
+                          : QStringLiteral("Every term at 3σ (the LSFE as 3 × formula 12).")),
+        figuresOf(r, {"combined.", "n_star."}), r.checks));
     section.addParagraph(ReportParagraph{
         QStringLiteral("Rule of thumb for Z (5-8 × X/Y): %1 to %2 arcsec; the geometry's Z is %3 it.")
             .arg(formatArcsec(b.roll_rule_low.inArcseconds()), formatArcsec(b.roll_rule_high.inArcseconds()),

@@ -16,11 +16,14 @@ std::optional<bool> passOf(const std::vector<SpecificationCheck> &checks, const 
     return std::nullopt;
 }
 
-QString valueText(const std::optional<double> &value_arcsec, const std::optional<bool> &pass)
+QString valueText(const std::optional<double> &value_arcsec, const std::optional<SigmaLevel> &level,
+                  const std::optional<bool> &pass)
 {
     if (!value_arcsec)
         return QStringLiteral("—");
     QString text = formatArcsec(*value_arcsec);
+    if (level)
+        text += QLatin1Char(' ') + sigmaLevelText(*level);
     if (pass)
         text += *pass ? QStringLiteral("  PASS") : QStringLiteral("  FAIL");
     return text;
@@ -36,12 +39,13 @@ std::vector<FigureComparisonRow> compareFigures(const std::vector<ResultFigure> 
         for (FigureComparisonRow &r : rows)
             if (r.quantity == f.quantity)
                 return r;
-        rows.push_back({f.quantity, f.label, f.ecss_term, {}, {}, {}, {}, {}, {}});
+        rows.push_back({f.quantity, f.label, f.ecss_term, {}, {}, {}, {}, {}, {}, {}, {}});
         return rows.back();
     };
     for (const ResultFigure &f : a) {
         FigureComparisonRow &row = rowOf(f);
         row.a_arcsec = f.value_arcsec;
+        row.a_level = f.level;
         row.a_pass = passOf(a_checks, f.quantity);
     }
     for (const ResultFigure &f : b) {
@@ -51,10 +55,11 @@ std::vector<FigureComparisonRow> compareFigures(const std::vector<ResultFigure> 
         if (row.label != f.label)
             row.label += " → " + f.label;
         row.b_arcsec = f.value_arcsec;
+        row.b_level = f.level;
         row.b_pass = passOf(b_checks, f.quantity);
     }
     for (FigureComparisonRow &row : rows) {
-        if (!row.a_arcsec || !row.b_arcsec)
+        if (!row.a_arcsec || !row.b_arcsec || row.a_level != row.b_level)
             continue;
         row.difference_arcsec = *row.b_arcsec - *row.a_arcsec;
         if (*row.a_arcsec != 0.0)
@@ -119,9 +124,9 @@ QVariant FigureComparisonModel::data(const QModelIndex &index, int role) const
         case Term:
             return QString::fromStdString(r.ecss_term);
         case A:
-            return valueText(r.a_arcsec, r.a_pass);
+            return valueText(r.a_arcsec, r.a_level, r.a_pass);
         case B:
-            return valueText(r.b_arcsec, r.b_pass);
+            return valueText(r.b_arcsec, r.b_level, r.b_pass);
         case Difference:
             return r.difference_arcsec ? formatArcsec(*r.difference_arcsec) : QStringLiteral("—");
         case Ratio:

@@ -10,8 +10,10 @@
 namespace starbench::ui {
 
 // One quantity of two results side by side (a re-analysis and the original, or two
-// sessions): each value when that result has it, B - A and B / A when both do. The label
-// is A's, or "A's → B's" when the two name the quantity differently.
+// sessions): each value when that result has it, with its sigma level, and B - A and B / A
+// when both have it at the same level (a 3-sigma combination is not compared with an older
+// result's mixed one). The label is A's, or "A's → B's" when the two name the quantity
+// differently.
 struct FigureComparisonRow {
     std::string quantity;
     std::string label;
@@ -22,13 +24,16 @@ struct FigureComparisonRow {
     std::optional<double> ratio;              // b / a; empty when a is 0
     std::optional<bool> a_pass;               // the check of each side, when it has a limit
     std::optional<bool> b_pass;
+    std::optional<SigmaLevel> a_level;
+    std::optional<SigmaLevel> b_level;
 };
 
 // Every quantity of either result, in A's report order, then B's further ones.
 std::vector<FigureComparisonRow> compareFigures(const std::vector<ResultFigure> &a, const std::vector<SpecificationCheck> &a_checks,
                                                 const std::vector<ResultFigure> &b, const std::vector<SpecificationCheck> &b_checks);
 
-// The rows whose two values differ by more than `tolerance_arcsec` (or are on one side only).
+// The rows whose two values differ by more than `tolerance_arcsec` (or are on one side
+// only, or at different levels).
 std::vector<std::string> differingQuantities(const std::vector<FigureComparisonRow> &rows, double tolerance_arcsec = 0.0);
 
 // The comparison as a table: Quantity, ECSS term, A, B, B - A, B / A. Column titles

@@ -52,10 +52,17 @@ QVariant ResultsTableModel::data(const QModelIndex &index, int role) const
             return QString::fromStdString(f.ecss_term);
         case Value:
             return trustworthy_ ? formatArcsec(f.value_arcsec) : tr("%1 (unverified)").arg(formatArcsec(f.value_arcsec));
+        case Level:
+            return sigmaLevelText(f.level);
         case Interval:
             return f.has_interval ? formatInterval(f.interval_arcsec) : QStringLiteral("—");
         case Limit:
-            return check ? formatArcsec(check->limit_arcsec) : QStringLiteral("—");
+            if (!check)
+                return QStringLiteral("—");
+            if (check->level == f.level)
+                return formatArcsec(check->limit_arcsec);
+            return tr("%1 (against the %2 value %3)")
+                .arg(formatArcsec(check->limit_arcsec), sigmaLevelText(check->level), formatArcsec(check->value_arcsec));
         case Verdict:
             if (!check)
                 return tr("no limit");
@@ -86,6 +93,8 @@ QVariant ResultsTableModel::headerData(int section, Qt::Orientation orientation,
         return tr("ECSS term");
     case Value:
         return tr("Value (arcsec)");
+    case Level:
+        return tr("Level");
     case Interval:
         return tr("Confidence interval (arcsec)");
     case Limit:

@@ -7,13 +7,14 @@
 
 namespace starbench::ui {
 
-// The figures of one analysis as a table: quantity, ECSS term, value with its confidence
-// interval, the limit and pass/fail. A session that failed its integrity check keeps its
+// The figures of one analysis as a table: quantity, ECSS term, value at its sigma level
+// with its confidence interval, the limit (and the 3-sigma value it was compared with) and
+// pass/fail. A session that failed its integrity check keeps its
 // figures visible but marked, so nobody reads them as a trustworthy result.
 class ResultsTableModel : public QAbstractTableModel {
     Q_OBJECT
 public:
-    enum Column { Label, Quantity, Term, Value, Interval, Limit, Verdict, ColumnCount };
+    enum Column { Label, Quantity, Term, Value, Level, Interval, Limit, Verdict, ColumnCount };
     static constexpr int kValueRole = Qt::UserRole;  // Value column: the figure as a double
 
     using QAbstractTableModel::QAbstractTableModel;

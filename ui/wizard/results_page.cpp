@@ -1,5 +1,6 @@
 #include "core/campaign/campaign_checks.h"
 #include "ui/layout/screen_fit.h"
+#include "ui/report/report_format.h"
 #include "ui/wizard/analysis_plots_view.h"
 #include "ui/wizard/run_pages.h"
 #include "ui/wizard/test_run_workflow.h"
@@ -27,10 +28,11 @@ constexpr int kPlotsMinimumHeight = 260;  // px
 ResultsPage::ResultsPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPage(parent), workflow_(workflow)
 {
     setTitle(tr("Results"));
-    setSubTitle(tr("Figures (3 sigma, arcsec) with pass/fail against the specification limits."));
-    figures_ = new QTableWidget(0, 6, this);
+    setSubTitle(tr("Figures (arcsec) at the level each states, with pass/fail against the specification limits "
+                   "(3σ, compared with each figure's 3σ value)."));
+    figures_ = new QTableWidget(0, 7, this);
     figures_->setObjectName(QStringLiteral("figuresTable"));
-    figures_->setHorizontalHeaderLabels({tr("Figure"), tr("ECSS term"), tr("Value (″)"), tr("Interval (″)"),
+    figures_->setHorizontalHeaderLabels({tr("Figure"), tr("ECSS term"), tr("Value (″)"), tr("Level"), tr("Interval (″)"),
                                          tr("Limit (″)"), tr("Result")});
     fitColumnsToContents(*figures_);
     figures_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -87,7 +89,8 @@ void ResultsPage::initializePage()
         figures_->setItem(row, 0, new QTableWidgetItem(QString::fromStdString(f.label)));
         figures_->setItem(row, 1, new QTableWidgetItem(QString::fromStdString(f.ecss_term)));
         figures_->setItem(row, 2, new QTableWidgetItem(QString::number(f.value_arcsec, 'f', 4)));
-        figures_->setItem(row, 3, new QTableWidgetItem(
+        figures_->setItem(row, 3, new QTableWidgetItem(sigmaLevelText(f.level)));
+        figures_->setItem(row, 4, new QTableWidgetItem(
                                       f.has_interval ? QStringLiteral("%1 – %2")
                                                            .arg(f.interval_arcsec.lower, 0, 'f', 4)
                                                            .arg(f.interval_arcsec.upper, 0, 'f', 4)
@@ -95,10 +98,12 @@ void ResultsPage::initializePage()
         for (const SpecificationCheck &check : result->checks) {
             if (check.quantity != f.quantity)
                 continue;
-            figures_->setItem(row, 4, new QTableWidgetItem(QString::number(check.limit_arcsec, 'f', 4)));
-            auto *verdict = new QTableWidgetItem(check.pass ? tr("PASS") : tr("FAIL"));
+            figures_->setItem(row, 5, new QTableWidgetItem(QString::number(check.limit_arcsec, 'f', 4)));
+            auto *verdict = new QTableWidgetItem(
+                (check.pass ? tr("PASS (%1 %2)") : tr("FAIL (%1 %2)"))
+                    .arg(sigmaLevelText(check.level), QString::number(check.value_arcsec, 'f', 4)));
             verdict->setForeground(check.pass ? QColor(0, 120, 0) : QColor(180, 0, 0));
-            figures_->setItem(row, 5, verdict);
+            figures_->setItem(row, 6, verdict);
         }
     }
     // A part that could not be analysed: a row of its own, with the reason, in red.
@@ -107,10 +112,10 @@ void ResultsPage::initializePage()
         figures_->insertRow(row);
         figures_->setItem(row, 0, new QTableWidgetItem(QString::fromStdString(failure.part)));
         figures_->setItem(row, 1, new QTableWidgetItem(QString::fromStdString(failure.reason)));
-        figures_->setSpan(row, 1, 1, 4);
+        figures_->setSpan(row, 1, 1, 5);
         auto *verdict = new QTableWidgetItem(tr("NOT ANALYSED"));
         verdict->setForeground(QColor(180, 0, 0));
-        figures_->setItem(row, 5, verdict);
+        figures_->setItem(row, 6, verdict);
     }
     // Every figure in view (up to kFiguresShown; more scroll), the plots below them.
     const int table_height = heightForRows(*figures_, std::min(figures_->rowCount(), kFiguresShown));

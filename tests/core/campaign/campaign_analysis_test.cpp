@@ -203,19 +203,108 @@ TEST_F(CampaignAnalysis, HsfeAndLsfeOnDistortedBenchAndTheirCombination)
     ASSERT_TRUE(r.hsfe->x && r.hsfe->y);
     EXPECT_EQ(r.lsfe->position_count, 120);
     EXPECT_GT(r.te_static->sample_count, 90);
-    // The combination is the RSS of its terms (formula 14).
-    const double te = r.te_single->three_sigma.x.inArcseconds();
-    const double hsfe = r.hsfe->x->three_sigma.inArcseconds();
-    const double lsfe = r.lsfe->x.lsfe.inArcseconds();
-    EXPECT_NEAR(r.budget->single_star.x.three_sigma.inArcseconds(), std::sqrt(te * te + hsfe * hsfe + lsfe * lsfe), 1e-9);
-    EXPECT_GT(lsfe, 0.01);
+    // Every figure states its level; the LSFE is there at 1 sigma (formula 12) and at 3 sigma,
+    // exactly 3 times it, interval included.
     const std::vector<ResultFigure> figures = resultFigures(r);
-    EXPECT_GE(figures.size(), 20u);
+    EXPECT_GE(figures.size(), 23u);
+    const auto figure = [](const std::vector<ResultFigure> &all, const std::string &quantity) {
+        for (const ResultFigure &f : all)
+            if (f.quantity == quantity)
+                return f;
+        ADD_FAILURE() << "no figure " << quantity;
+        return ResultFigure{};
+    };
+    EXPECT_EQ(figure(figures, "te_single.x").level, SigmaLevel::Three);
+    EXPECT_EQ(figure(figures, "hsfe.y").level, SigmaLevel::Three);
+    EXPECT_EQ(figure(figures, "bias.x").level, SigmaLevel::Mean);
+    for (const char *axis : {"x", "y", "total"}) {
+        const ResultFigure one = figure(figures, std::string("lsfe.") + axis);
+        const ResultFigure three = figure(figures, std::string("lsfe_3sigma.") + axis);
+        EXPECT_EQ(one.level, SigmaLevel::One) << axis;
+        EXPECT_EQ(three.level, SigmaLevel::Three) << axis;
+        EXPECT_EQ(three.value_arcsec, 3.0 * one.value_arcsec) << axis;
+        EXPECT_EQ(three.interval_arcsec.lower, 3.0 * one.interval_arcsec.lower) << axis;
+        EXPECT_EQ(three.interval_arcsec.upper, 3.0 * one.interval_arcsec.upper) << axis;
+    }
+    EXPECT_EQ(figure(figures, "lsfe.x").value_arcsec, r.lsfe->x.lsfe.inArcseconds());
+
+    // The combination by hand from the part figures (formulas 14, 15), under both conventions:
+    // by default every term at 3 sigma (the LSFE x 3), under the paper's its 1-sigma LSFE.
+    const double te_x = figure(figures, "te_single.x").value_arcsec;
+    const double te_y = figure(figures, "te_single.y").value_arcsec;
+    const double hsfe_x = figure(figures, "hsfe.x").value_arcsec;
+    const double hsfe_y = figure(figures, "hsfe.y").value_arcsec;
+    const double lsfe_x = figure(figures, "lsfe.x").value_arcsec;
+    const double lsfe_y = figure(figures, "lsfe.y").value_arcsec;
+    EXPECT_GT(lsfe_x, 0.01);
+    const auto rss = [](double a, double b, double c) { return std::sqrt(a * a + b * b + c * c); };
+    EXPECT_EQ(figure(figures, "combined.x").level, SigmaLevel::Three);
+    EXPECT_NEAR(figure(figures, "combined.x").value_arcsec, rss(te_x, hsfe_x, 3.0 * lsfe_x), 1e-9);
+    EXPECT_NEAR(figure(figures, "combined.y").value_arcsec, rss(te_y, hsfe_y, 3.0 * lsfe_y), 1e-9);
+    EXPECT_NEAR(figure(figures, "n_star.x").value_arcsec, rss(te_x, hsfe_x, 3.0 * lsfe_x) / 3.0, 1e-9);
+    EXPECT_EQ(figure(figures, "n_star.x").level, SigmaLevel::Three);
+
+    AnalysisOptions paper;
+    applyAnalysisOption(paper, "combination.convention=paper");
+    EXPECT_EQ(paper.combination_convention, CombinationConvention::Paper);
+    EXPECT_THROW(applyAnalysisOption(paper, "combination.convention=2sigma"), std::invalid_argument);
+    const CampaignResult rp = analyseSession(*session, paper);
+    const std::vector<ResultFigure> paper_figures = resultFigures(rp);
+    EXPECT_EQ(figure(paper_figures, "combined.x").level, SigmaLevel::Mixed);
+    EXPECT_EQ(figure(paper_figures, "n_star.y").level, SigmaLevel::Mixed);
+    EXPECT_NEAR(figure(paper_figures, "combined.x").value_arcsec, rss(te_x, hsfe_x, lsfe_x), 1e-9);
+    EXPECT_NEAR(figure(paper_figures, "combined.y").value_arcsec, rss(te_y, hsfe_y, lsfe_y), 1e-9);
+    EXPECT_NEAR(figure(paper_figures, "n_star.y").value_arcsec, rss(te_y, hsfe_y, lsfe_y) / 3.0, 1e-9);
+    EXPECT_EQ(figure(paper_figures, "lsfe.x").value_arcsec, lsfe_x) << "the parts do not depend on the convention";
+
+    // A limit is a 3-sigma figure, compared with the LSFE's 3-sigma value: a limit between
+    // the 1-sigma and the 3-sigma LSFE fails.
+    const double between = 2.0 * lsfe_x;
+    const CampaignResult limited = analyseSession(*session, {}, {{"lsfe.x", between}, {"hsfe.x", 100.0}});
+    ASSERT_EQ(limited.checks.size(), 2u);
+    for (const SpecificationCheck &c : limited.checks) {
+        EXPECT_EQ(c.level, SigmaLevel::Three) << c.quantity;
+        if (c.quantity == "lsfe.x") {
+            EXPECT_FALSE(c.pass) << "the 3-sigma LSFE " << c.value_arcsec << " is above the limit " << between;
+            EXPECT_EQ(c.value_arcsec, 3.0 * lsfe_x);
+        } else {
+            EXPECT_TRUE(c.pass);
+            EXPECT_EQ(c.value_arcsec, hsfe_x);
+        }
+    }
+    EXPECT_TRUE(analyseSession(*session, {}, {{"lsfe.x", 3.01 * lsfe_x}}).checks.at(0).pass);
+    // Under the paper's mixed convention the combination has no 3-sigma value to compare.
+    try {
+        analyseSession(*session, paper, {{"combined.x", 10.0}});
+        FAIL() << "a limit on a mixed-level figure was accepted";
+    } catch (const std::invalid_argument &e) {
+        EXPECT_NE(std::string(e.what()).find("combination.convention=3sigma"), std::string::npos) << e.what();
+    }
+
+    // The JSON states each level and the convention; read back, the levels are the same.
+    const std::string json = campaignResultToJson(rp, "1", "2026-01-01T00:00:00Z");
+    EXPECT_NE(json.find("\"version\": 3"), std::string::npos);
+    EXPECT_NE(json.find("\"convention\": \"paper\""), std::string::npos) << json;
+    const StoredResult back = storedResultFromJson(json);
+    ASSERT_EQ(back.figures.size(), paper_figures.size());
+    for (std::size_t i = 0; i < back.figures.size(); ++i)
+        EXPECT_EQ(back.figures[i].level, paper_figures[i].level) << back.figures[i].quantity;
+    // A version-2 result has no levels: its LSFE reads as 1 sigma, its combination as mixed
+    // (the only convention it had), its TE as 3 sigma.
+    std::string v2 = json;
+    v2.replace(v2.find("\"version\": 3"), 12, "\"version\": 2");
+    for (std::size_t at = v2.find("\"sigma_level\""); at != std::string::npos; at = v2.find("\"sigma_level\""))
+        v2.replace(at, 13, "\"not_stored\"");
+    const StoredResult old = storedResultFromJson(v2);
+    EXPECT_EQ(figure(old.figures, "lsfe.x").level, SigmaLevel::One);
+    EXPECT_EQ(figure(old.figures, "combined.y").level, SigmaLevel::Mixed);
+    EXPECT_EQ(figure(old.figures, "te_single.x").level, SigmaLevel::Three);
+    EXPECT_EQ(figure(old.figures, "bias.y").level, SigmaLevel::Mean);
 }
 
 // Routes of 2 steps cannot carry HSFE's linear trend: HSFE is reported as not analysed with
 // that reason, and so is the combination, while TE and LSFE keep their figures; the result
-// is incomplete, and its JSON (version 2) says which part failed and why.
+// is incomplete, and its JSON (since version 2) says which part failed and why.
 TEST_F(CampaignAnalysis, APartThatCannotBeAnalysedIsReportedAndTheOthersKeepTheirFigures)
 {
     PlanParameters p;
@@ -243,7 +332,7 @@ TEST_F(CampaignAnalysis, APartThatCannotBeAnalysedIsReportedAndTheOthersKeepThei
     EXPECT_TRUE(resultIsIncomplete(r));
 
     const std::string json = campaignResultToJson(r, "1", "2026-01-01T00:00:00Z");
-    EXPECT_NE(json.find("\"version\": 2"), std::string::npos) << json;
+    EXPECT_NE(json.find("\"version\": 3"), std::string::npos) << json;
     EXPECT_NE(json.find("\"complete\": false"), std::string::npos) << json;
     const StoredResult back = storedResultFromJson(json);
     ASSERT_EQ(back.not_analysed.size(), 2u);
@@ -254,7 +343,7 @@ TEST_F(CampaignAnalysis, APartThatCannotBeAnalysedIsReportedAndTheOthersKeepThei
 
     // A version-1 result is still read: it had no parts that failed.
     std::string v1 = json;
-    v1.replace(v1.find("\"version\": 2"), 12, "\"version\": 1");
+    v1.replace(v1.find("\"version\": 3"), 12, "\"version\": 1");
     EXPECT_TRUE(storedResultFromJson(v1).not_analysed.empty());
 }
 

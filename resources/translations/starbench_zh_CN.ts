@@ -304,6 +304,25 @@ not analysed: %1</source>
     </message>
 </context>
 <context>
+    <name>SigmaLevel</name>
+    <message>
+        <source>1σ</source>
+        <translation>1σ</translation>
+    </message>
+    <message>
+        <source>3σ</source>
+        <translation>3σ</translation>
+    </message>
+    <message>
+        <source>mixed</source>
+        <translation>混合</translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation>均值</translation>
+    </message>
+</context>
+<context>
     <name>starbench::ui</name>
     <message>
         <source>TE sigma map</source>
@@ -1406,10 +1425,6 @@ SNR     %6
         <translation>结果</translation>
     </message>
     <message>
-        <source>Figures (3 sigma, arcsec) with pass/fail against the specification limits.</source>
-        <translation>各项指标（3 sigma，arcsec）及其相对规格限的合格/不合格判定。</translation>
-    </message>
-    <message>
         <source>Figure</source>
         <translation>指标</translation>
     </message>
@@ -1444,14 +1459,6 @@ SNR     %6
     <message>
         <source>Session: %1</source>
         <translation>会话：%1</translation>
-    </message>
-    <message>
-        <source>PASS</source>
-        <translation>合格</translation>
-    </message>
-    <message>
-        <source>FAIL</source>
-        <translation>不合格</translation>
     </message>
     <message>
         <source>A figure is beyond its specification limit.</source>
@@ -1495,6 +1502,22 @@ SNR     %6
             <numerusform>结果不完整：有 %n 个部分无法分析，其余部分的指标保留。</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Figures (arcsec) at the level each states, with pass/fail against the specification limits (3σ, compared with each figure&apos;s 3σ value).</source>
+        <translation>各项指标（arcsec）按各自注明的级别给出，并给出相对规格限的合格/不合格判定（规格限为 3σ，与各指标的 3σ 值比较）。</translation>
+    </message>
+    <message>
+        <source>Level</source>
+        <translation>级别</translation>
+    </message>
+    <message>
+        <source>PASS (%1 %2)</source>
+        <translation>合格（%1 %2）</translation>
+    </message>
+    <message>
+        <source>FAIL (%1 %2)</source>
+        <translation>不合格（%1 %2）</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::ResultsTableModel</name>
@@ -1533,6 +1556,14 @@ SNR     %6
     <message>
         <source>Result</source>
         <translation>结果</translation>
+    </message>
+    <message>
+        <source>%1 (against the %2 value %3)</source>
+        <translation>%1（与 %2 值 %3 比较）</translation>
+    </message>
+    <message>
+        <source>Level</source>
+        <translation>级别</translation>
     </message>
 </context>
 <context>

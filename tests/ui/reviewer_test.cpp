@@ -207,6 +207,9 @@ private slots:
                      qPrintable(QStringLiteral("%1: %2 shown, %3 from analyze").arg(QString::fromStdString(quantity)).arg(shown).arg(expected)));
             QCOMPARE(results.index(row, ResultsTableModel::Value).data().toString(), formatArcsec(expected));
             QCOMPARE(results.index(row, ResultsTableModel::Term).data().toString(), figure.value(QStringLiteral("ecss_term")).toString());
+            // The level beside the value, as the JSON states it.
+            QCOMPARE(results.index(row, ResultsTableModel::Level).data().toString(),
+                     sigmaLevelText(sigmaLevelFromName(figure.value(QStringLiteral("sigma_level")).toString().toStdString())));
         }
         QCOMPARE(results.index(results.rowOf("te_single.x"), ResultsTableModel::Verdict).data().toString(), QStringLiteral("PASS"));
         QCOMPARE(view.storedAnalyses().rowCount(), 1);
@@ -293,6 +296,34 @@ private slots:
         // The raw data is untouched: the session still verifies.
         const Outcome verified = runStarbench({QStringLiteral("verify"), file});
         QVERIFY2(verified.exit_code == 0, qPrintable(verified.err));
+    }
+
+    // Two results at different levels (an older session's mixed combination, a new 3-sigma
+    // one) are shown side by side with their levels, but neither subtracted nor divided.
+    void figuresAtDifferentLevelsAreNotCompared()
+    {
+        const auto figure = [](const char *quantity, const char *label, double value_arcsec, SigmaLevel level) {
+            ResultFigure f;
+            f.quantity = quantity;
+            f.label = label;
+            f.value_arcsec = value_arcsec;
+            f.level = level;
+            return f;
+        };
+        const ResultFigure old_combined = figure("combined.x", "single star X", 2.37, SigmaLevel::Mixed);
+        const ResultFigure new_combined = figure("combined.x", "single star X", 6.74, SigmaLevel::Three);
+        const ResultFigure te = figure("te_single.x", "TE single star X", 0.5, SigmaLevel::Three);
+        const ResultFigure te_b = figure("te_single.x", "TE single star X", 0.6, SigmaLevel::Three);
+        const std::vector<FigureComparisonRow> rows = compareFigures({old_combined, te}, {}, {new_combined, te_b}, {});
+        QCOMPARE(rows.size(), std::size_t{2});
+        QVERIFY(!rows[0].difference_arcsec && !rows[0].ratio);
+        QVERIFY(rows[1].ratio && std::abs(*rows[1].ratio - 1.2) < 1e-12);
+        QCOMPARE(differingQuantities(rows, 1.0), std::vector<std::string>{"combined.x"});
+        FigureComparisonModel model;
+        model.setComparison(rows, QStringLiteral("A"), QStringLiteral("B"));
+        QCOMPARE(model.index(0, FigureComparisonModel::A).data().toString(), QStringLiteral("2.370 mixed"));
+        QCOMPARE(model.index(0, FigureComparisonModel::B).data().toString(), QStringLiteral("6.740 3σ"));
+        QCOMPARE(model.index(0, FigureComparisonModel::Ratio).data().toString(), QStringLiteral("—"));
     }
 
     void tamperedCopyShowsTheIntegrityError()

@@ -8,6 +8,8 @@
 namespace starbench::app {
 namespace {
 
+constexpr int kLabelWidth = 32;  // "LSFE total angle (magnitude, 3σ)"
+
 // The table's name for a part of the result.
 QString partLabel(const std::string &part)
 {
@@ -49,9 +51,9 @@ void printResultTable(const std::vector<ResultFigure> &figures, const std::vecto
                       const ReferenceFigures *reference, QTextStream &out,
                       const std::vector<PartFailure> &not_analysed)
 {
-    out << QStringLiteral("%1 %2 %3  %4  %5").arg(QStringLiteral("quantity"), -24).arg(QStringLiteral("arcsec"), 9)
+    out << QStringLiteral("%1 %2 %3  %4  %5").arg(QStringLiteral("quantity"), -kLabelWidth).arg(QStringLiteral("arcsec"), 9)
                .arg(QStringLiteral("level"), -5).arg(QStringLiteral("95% interval"), -19)
-               .arg(QStringLiteral("ECSS term"), -25);
+               .arg(QStringLiteral("ECSS term"), -30);
     if (reference)
         out << QStringLiteral(" %1 %2").arg(QStringLiteral("paper"), 7).arg(QStringLiteral("ratio"), 6);
     if (!checks.empty())
@@ -62,11 +64,11 @@ void printResultTable(const std::vector<ResultFigure> &figures, const std::vecto
             f.has_interval ? QStringLiteral("[%1, %2]").arg(f.interval_arcsec.lower, 0, 'f', 4).arg(f.interval_arcsec.upper, 0, 'f', 4)
                            : QString();
         out << QStringLiteral("%1 %2 %3  %4  %5")
-                   .arg(QString::fromStdString(f.label), -24)
+                   .arg(QString::fromStdString(f.label), -kLabelWidth)
                    .arg(f.value_arcsec, 9, 'f', 4)
                    .arg(QString::fromUtf8(sigmaLevelSymbol(f.level)), -5)
                    .arg(interval, -19)
-                   .arg(QString::fromStdString(f.ecss_term), -25);
+                   .arg(QString::fromStdString(f.ecss_term), -30);
         if (reference) {
             // Like with like: the paper's figure only beside ours at its level.
             const auto it = reference->find(f.quantity);
@@ -86,9 +88,14 @@ void printResultTable(const std::vector<ResultFigure> &figures, const std::vecto
     }
     for (const PartFailure &f : not_analysed)
         out << QStringLiteral("%1 %2  NOT ANALYSED: %3\n")
-                   .arg(partLabel(f.part), -24)
+                   .arg(partLabel(f.part), -kLabelWidth)
                    .arg(QStringLiteral("-"), 9)
                    .arg(QString::fromStdString(f.reason));
+    // A model-based figure says what it assumed; it was not measured.
+    for (const ResultFigure &f : figures)
+        if (f.model_based)
+            out << "model: " << QString::fromStdString(f.label) << " is not measured: "
+                << QString::fromStdString(f.model) << "\n";
 }
 
 void printResult(const CampaignResult &result, const ReferenceFigures *reference, QTextStream &out)

@@ -25,10 +25,11 @@ const ReferenceFigures &paperFigures();
 // another level shows no paper value).
 void applyReferenceConvention(AnalysisOptions &options, bool reference_paper, bool convention_set);
 
-// Prints the figures as a table: quantity, value (arcsec), its sigma level, interval, ECSS
+// Prints the figures as a table: label, value (arcsec), its sigma level, interval, ECSS
 // term, and the specification check (at its level) and the reference value where there
 // are any — a reference only beside a figure at the reference's level; then a row for
-// each part in `not_analysed` (NOT ANALYSED and the reason) in place of its figures.
+// each part in `not_analysed` (NOT ANALYSED and the reason) in place of its figures, and a
+// "model:" line saying what each model-based figure assumed.
 void printResultTable(const std::vector<ResultFigure> &figures, const std::vector<SpecificationCheck> &checks,
                       const ReferenceFigures *reference, QTextStream &out,
                       const std::vector<PartFailure> &not_analysed = {});

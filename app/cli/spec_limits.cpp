@@ -2,7 +2,6 @@
 
 #include "core/campaign/campaign_checks.h"
 
-#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -11,15 +10,13 @@ namespace starbench::app {
 SpecificationLimits parseSpecificationLimits(const QStringList &entries)
 {
     SpecificationLimits limits;
-    const std::vector<std::string> known = knownQuantities();
     for (const QString &entry : entries) {
         const qsizetype eq = entry.indexOf(QLatin1Char('='));
         if (eq <= 0)
             throw std::invalid_argument("--limit \"" + entry.toStdString() + "\": expected quantity=arcsec");
         const std::string quantity = entry.left(eq).toStdString();
-        if (std::find(known.begin(), known.end(), quantity) == known.end())
-            throw std::invalid_argument("--limit \"" + entry.toStdString() + "\": unknown quantity \"" + quantity
-                                        + "\"");
+        if (const std::optional<std::string> refusal = limitRefusal(quantity))
+            throw std::invalid_argument("--limit \"" + entry.toStdString() + "\": " + *refusal);
         bool ok = false;
         const double value = entry.mid(eq + 1).toDouble(&ok);
         if (!ok || !std::isfinite(value) || value <= 0.0)

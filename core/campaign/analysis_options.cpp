@@ -124,6 +124,16 @@ const std::vector<OptionSlot> &optionSlots()
                                                "1-sigma LSFE with 3-sigma TE and HSFE)");
          },
          [](const AnalysisOptions &o) { return std::string(combinationConventionName(o.combination_convention)); }},
+        {"combination.star_layout",
+         [](AnalysisOptions &o, auto &, auto &v) {
+             if (v == "uniform")
+                 o.star_layout = StarLayout{};
+             else
+                 o.star_layout = readStarLayoutFile(v);
+         },
+         [](const AnalysisOptions &o) {
+             return o.star_layout.source == StarLayoutSource::Uniform ? std::string("uniform") : o.star_layout.path;
+         }},
         {"combination.stars",
          [=](AnalysisOptions &o, auto &n, auto &v) { integer(o.combination_star_count, n, v, 2, 1000); },
          [](const AnalysisOptions &o) { return std::to_string(o.combination_star_count); }},

@@ -139,14 +139,20 @@ CampaignResult analyseSession(const Session &session, const AnalysisOptions &opt
                 "combination", result,
                 [&] {
                     const double level = options.te_single.confidence_level;
-                    const std::vector<Eigen::Vector3d> stars = uniformStarGeometry(
-                        options.combination_star_count, Angle::degrees(planned.instrument.field_of_view_deg),
-                        options.star_geometry_seed);
+                    // The layout behind the roll: a file's stars (and their count), or
+                    // combination.stars drawn uniformly over the field.
+                    const StarLayout &layout = options.star_layout;
+                    const bool from_file = layout.source == StarLayoutSource::File;
+                    const std::vector<Eigen::Vector3d> stars =
+                        from_file ? layout.directions
+                                  : uniformStarGeometry(options.combination_star_count,
+                                                        Angle::degrees(planned.instrument.field_of_view_deg),
+                                                        layout.seed);
                     result.budget = combineErrorBudget(result.te_single->three_sigma_figures,
                                                        hsfeFigures(*result.hsfe, level),
                                                        lsfeFigures(*result.lsfe, options.lsfe.confidence_level,
                                                                    options.combination_convention),
-                                                       options.combination_star_count, stars);
+                                                       static_cast<int>(stars.size()), stars);
                 },
                 [&] { result.budget.reset(); });
         }

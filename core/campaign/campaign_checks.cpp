@@ -12,6 +12,8 @@ constexpr const char *kPixel = "pixel spatial error";
 constexpr const char *kFov = "FOV spatial error";
 constexpr const char *kBias = "bias";
 constexpr const char *kTotal = "total (TE + HSFE + LSFE)";
+constexpr const char *kNoTerm = "none (magnitude of the error)";
+constexpr const char *kModelTerm = "none (model, not measured)";
 
 ResultFigure &add(std::vector<ResultFigure> &out, std::string quantity, std::string label, const char *term,
                   SigmaLevel level, double value, const ConfidenceInterval *interval,
@@ -46,12 +48,24 @@ ConfidenceInterval scaledInterval(const ConfidenceInterval &interval, double fac
 
 // LSFE of one component as formula 12 gives it (1 sigma) and at 3 sigma.
 void addLsfe(std::vector<ResultFigure> &out, const std::string &axis, const std::string &label,
-             const LsfeComponent &c, double dof)
+             const LsfeComponent &c, double dof, bool magnitude)
 {
-    add(out, "lsfe." + axis, label, kFov, SigmaLevel::One, c.lsfe.inArcseconds(), &c.lsfe_arcsec, dof);
+    add(out, "lsfe." + axis, label + (magnitude ? " (magnitude)" : ""), kFov, SigmaLevel::One, c.lsfe.inArcseconds(),
+        &c.lsfe_arcsec, dof)
+        .magnitude = magnitude;
     const ConfidenceInterval three = scaledInterval(c.lsfe_arcsec, 3.0);
-    add(out, "lsfe_3sigma." + axis, label + " (3σ)", kFov, SigmaLevel::Three, 3.0 * c.lsfe.inArcseconds(), &three,
-        dof);
+    add(out, "lsfe_3sigma." + axis, label + (magnitude ? " (magnitude, 3σ)" : " (3σ)"), kFov, SigmaLevel::Three,
+        3.0 * c.lsfe.inArcseconds(), &three, dof)
+        .magnitude = magnitude;
+}
+
+// What the roll figure assumed, in words, for its label and the JSON.
+std::string layoutDescription(const StarLayout &layout, int star_count)
+{
+    if (layout.source == StarLayoutSource::Uniform)
+        return std::to_string(star_count) + " stars uniform over the field (seed " + std::to_string(layout.seed)
+               + "), each with the isotropic single-star error";
+    return std::to_string(star_count) + " stars of " + layout.name + ", each with the isotropic single-star error";
 }
 
 SigmaLevel combinationLevel(const AnalysisOptions &options)
@@ -146,12 +160,19 @@ std::vector<ResultFigure> resultFigures(const CampaignResult &r)
     }
     if (r.lsfe) {
         const double dof = r.lsfe->position_count - 1.0;
-        addLsfe(out, "x", "LSFE X", r.lsfe->x, dof);
-        addLsfe(out, "y", "LSFE Y", r.lsfe->y, dof);
-        addLsfe(out, "total", "LSFE total angle", r.lsfe->total, dof);
-        add(out, "bias.x", "bias X", kBias, SigmaLevel::Mean, r.lsfe->x.bias.inArcseconds(), nullptr);
-        add(out, "bias.y", "bias Y", kBias, SigmaLevel::Mean, r.lsfe->y.bias.inArcseconds(), nullptr);
-        add(out, "bias.total", "bias total angle", kBias, SigmaLevel::Mean, r.lsfe->total.bias.inArcseconds(), nullptr);
+        addLsfe(out, "x", "LSFE X", r.lsfe->x, dof, false);
+        addLsfe(out, "y", "LSFE Y", r.lsfe->y, dof, false);
+        addLsfe(out, "total", "LSFE total angle", r.lsfe->total, dof, true);
+        const double bias_x = r.lsfe->x.bias.inArcseconds();
+        const double bias_y = r.lsfe->y.bias.inArcseconds();
+        add(out, "bias.x", "bias X", kBias, SigmaLevel::Mean, bias_x, nullptr);
+        add(out, "bias.y", "bias Y", kBias, SigmaLevel::Mean, bias_y, nullptr);
+        add(out, "bias.vector", "bias vector length", kBias, SigmaLevel::Mean, std::hypot(bias_x, bias_y), nullptr)
+            .magnitude = true;
+        // The mean of theta_i = |error|: bias and spread together, never a bias.
+        add(out, "lsfe.mean_angle", "mean error angle (magnitude)", kNoTerm, SigmaLevel::Mean,
+            r.lsfe->total.bias.inArcseconds(), nullptr)
+            .magnitude = true;
     }
     if (r.budget) {
         const SigmaLevel level = combinationLevel(r.options);
@@ -160,7 +181,12 @@ std::vector<ResultFigure> resultFigures(const CampaignResult &r)
         const std::string n = std::to_string(r.budget->star_count);
         addFigure(out, "n_star.x", n + " stars X", kTotal, level, r.budget->n_star.x);
         addFigure(out, "n_star.y", n + " stars Y", kTotal, level, r.budget->n_star.y);
-        addFigure(out, "n_star.z", n + " stars Z (geometry)", kTotal, level, r.budget->geometry.z);
+        // A model: the same ratio for every session with this layout. No interval: it would
+        // only restate the single-star figure's, not measure the roll.
+        ResultFigure &z = add(out, "n_star.z", n + " stars Z (model)", kModelTerm, level,
+                              r.budget->geometry.z.three_sigma.inArcseconds(), nullptr);
+        z.model_based = true;
+        z.model = "roll from the star layout: " + layoutDescription(r.options.star_layout, r.budget->star_count);
     }
     return out;
 }
@@ -170,12 +196,30 @@ std::vector<std::string> knownQuantities()
     return {"te_single.x",  "te_single.y",  "te_equivalent.x", "te_equivalent.y",   "te_static.x",
             "te_static.y",  "te_static.z",  "hsfe.x",          "hsfe.y",            "lsfe.x",
             "lsfe.y",       "lsfe.total",   "lsfe_3sigma.x",   "lsfe_3sigma.y",     "lsfe_3sigma.total",
-            "bias.x",       "bias.y",       "bias.total",      "combined.x",        "combined.y",
+            "bias.x",       "bias.y",       "bias.vector",     "combined.x",        "combined.y",
             "n_star.x",     "n_star.y",     "n_star.z"};
+}
+
+std::optional<std::string> limitRefusal(const std::string &quantity)
+{
+    if (quantity == "bias.total")
+        return std::string("bias.total is no longer a limit: it was the mean error angle (the mean of the total "
+                           "error angle, bias and spread together, never zero), now reported as lsfe.mean_angle, "
+                           "which takes no limit; bound the bias with bias.x, bias.y or bias.vector "
+                           "(sqrt(bias.x^2 + bias.y^2))");
+    if (quantity == "lsfe.mean_angle")
+        return std::string("lsfe.mean_angle (the mean error angle) takes no limit: it is bias and spread together; "
+                           "bound the bias with bias.x, bias.y or bias.vector and the spread with lsfe.x, lsfe.y");
+    const std::vector<std::string> known = knownQuantities();
+    if (std::find(known.begin(), known.end(), quantity) == known.end())
+        return "unknown quantity \"" + quantity + "\"";
+    return std::nullopt;
 }
 
 SigmaLevel quantityLevel(const std::string &quantity, const AnalysisOptions &options)
 {
+    if (quantity == "lsfe.mean_angle")
+        return SigmaLevel::Mean;
     if (startsWith(quantity, "lsfe."))
         return SigmaLevel::One;
     if (startsWith(quantity, "bias."))
@@ -187,10 +231,9 @@ SigmaLevel quantityLevel(const std::string &quantity, const AnalysisOptions &opt
 
 void validateSpecificationLimits(const SpecificationLimits &limits, const AnalysisOptions &options)
 {
-    const std::vector<std::string> known = knownQuantities();
     for (const auto &[quantity, limit] : limits) {
-        if (std::find(known.begin(), known.end(), quantity) == known.end())
-            throw std::invalid_argument("specification limit for unknown quantity \"" + quantity + "\"");
+        if (const std::optional<std::string> refusal = limitRefusal(quantity))
+            throw std::invalid_argument("specification limit: " + *refusal);
         if (!(std::isfinite(limit) && limit > 0.0))
             throw std::invalid_argument("specification limit for " + quantity + " must be positive, got "
                                         + std::to_string(limit));

@@ -19,6 +19,13 @@ struct ResultFigure {
     ConfidenceInterval interval_arcsec;
     SigmaLevel level = SigmaLevel::Three;       // what value_arcsec and the interval are
     std::optional<double> degrees_of_freedom;   // of the interval (not stored in the JSON)
+    // The size of a 2-D error (the total angle, the mean error angle, the bias vector's
+    // length), not a component along an axis: not of the kind of the X and Y figures.
+    bool magnitude = false;
+    // Computed from a model, not measured: the roll from a stated star layout. It has no
+    // interval; `model` says what the model assumed.
+    bool model_based = false;
+    std::string model;
 };
 
 // The figure's value at 3 sigma, which a specification limit is compared with: the value
@@ -45,7 +52,12 @@ SigmaLevel quantityLevel(const std::string &quantity, const AnalysisOptions &opt
 // "combination.convention" values: "3sigma" (AllThreeSigma), "paper".
 const char *combinationConventionName(CombinationConvention convention);
 
-// All quantity names a limit may name.
+// All quantity names a limit may name. The mean error angle (lsfe.mean_angle) is reported
+// but takes no limit; the former name bias.total is refused (limitRefusal).
 std::vector<std::string> knownQuantities();
+
+// Why a limit on `quantity` is refused, naming what to use instead, or nothing when the
+// name is one of knownQuantities().
+std::optional<std::string> limitRefusal(const std::string &quantity);
 
 } // namespace starbench

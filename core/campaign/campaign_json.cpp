@@ -19,10 +19,32 @@ QJsonObject figureJson(const ResultFigure &f)
                   {"ecss_term", q(f.ecss_term)},
                   {"value_arcsec", f.value_arcsec},
                   {"sigma_level", sigmaLevelName(f.level)}};
+    if (f.magnitude)
+        o.insert("magnitude", true);
+    if (f.model_based) {
+        o.insert("model_based", true);
+        o.insert("model", q(f.model));
+    }
     if (f.has_interval)
         o.insert("interval_arcsec", QJsonObject{{"lower", f.interval_arcsec.lower},
                                                 {"upper", f.interval_arcsec.upper},
                                                 {"level", f.interval_arcsec.level}});
+    return o;
+}
+
+// The layout the roll figure was computed from, stated: its source and every direction.
+QJsonObject starLayoutJson(const StarLayout &layout, const GeometricAttitudeError &geometry)
+{
+    QJsonArray directions;
+    for (const Eigen::Vector3d &d : geometry.star_directions)
+        directions.append(QJsonArray{d.x(), d.y(), d.z()});
+    QJsonObject o{{"source", layout.source == StarLayoutSource::Uniform ? "uniform" : "file"},
+                  {"stars", static_cast<int>(geometry.star_directions.size())},
+                  {"directions", directions}};
+    if (layout.source == StarLayoutSource::Uniform)
+        o.insert("seed", QString::number(layout.seed));
+    else
+        o.insert("name", q(layout.name));
     return o;
 }
 
@@ -79,7 +101,8 @@ QJsonObject details(const CampaignResult &r)
                                             {"roll_to_cross_axis_ratio", r.budget->geometry.roll_to_cross_axis_ratio},
                                             {"roll_rule_low_arcsec", r.budget->roll_rule_low.inArcseconds()},
                                             {"roll_rule_high_arcsec", r.budget->roll_rule_high.inArcseconds()},
-                                            {"geometry_roll_within_rule", r.budget->geometry_roll_within_rule}});
+                                            {"geometry_roll_within_rule", r.budget->geometry_roll_within_rule},
+                                            {"star_layout", starLayoutJson(r.options.star_layout, r.budget->geometry)}});
     }
     return d;
 }
@@ -133,6 +156,25 @@ SigmaLevel legacyLevel(const std::string &quantity)
     if (quantity.rfind("combined.", 0) == 0 || quantity.rfind("n_star.", 0) == 0)
         return SigmaLevel::Mixed;
     return SigmaLevel::Three;
+}
+
+// A figure of a version-1 or -2 result under today's honest name: "bias total angle" was the
+// mean error angle, the total-angle LSFE a magnitude, the geometry's roll a model whose
+// interval measured nothing.
+void renameLegacyFigure(ResultFigure &figure, int version)
+{
+    if (figure.quantity == "bias.total") {
+        figure.quantity = "lsfe.mean_angle";
+        figure.label = "mean error angle (magnitude)";
+        figure.ecss_term = "none (magnitude of the error)";
+        figure.magnitude = true;
+    } else if (figure.quantity == "lsfe.total") {
+        figure.magnitude = true;
+    } else if (figure.quantity == "n_star.z") {
+        figure.model_based = true;
+        figure.model = "roll from a star layout that a version-" + std::to_string(version) + " result does not state";
+        figure.has_interval = false;
+    }
 }
 
 QJsonArray arr(const QJsonObject &o, const char *name, const std::string &path)
@@ -229,6 +271,10 @@ StoredResult storedResultFromJson(const std::string &json)
         figure.ecss_term = str(f, "ecss_term", path);
         figure.value_arcsec = num(f, "value_arcsec", path);
         figure.level = has_levels ? level(f, path) : legacyLevel(figure.quantity);
+        figure.magnitude = f.value("magnitude").toBool(false);
+        figure.model_based = f.value("model_based").toBool(false);
+        if (figure.model_based)
+            figure.model = str(f, "model", path);
         if (f.contains("interval_arcsec")) {
             const QJsonObject iv = f.value("interval_arcsec").toObject();
             figure.has_interval = true;
@@ -236,6 +282,8 @@ StoredResult storedResultFromJson(const std::string &json)
                                       num(iv, "upper", path + "interval_arcsec."),
                                       num(iv, "level", path + "interval_arcsec.")};
         }
+        if (!has_levels)
+            renameLegacyFigure(figure, static_cast<int>(version));
         out.figures.push_back(std::move(figure));
     }
     const QJsonArray checks = arr(root, "checks", "");
@@ -245,7 +293,9 @@ StoredResult storedResultFromJson(const std::string &json)
         const QJsonValue pass = member(c, "pass", path);
         if (!pass.isBool())
             bad(path + "pass", "expected true or false");
-        const std::string quantity = str(c, "quantity", path);
+        std::string quantity = str(c, "quantity", path);
+        if (!has_levels && quantity == "bias.total")
+            quantity = "lsfe.mean_angle";
         out.checks.push_back({quantity, str(c, "ecss_term", path), num(c, "value_arcsec", path),
                               num(c, "limit_arcsec", path), pass.toBool(),
                               has_levels ? level(c, path) : legacyLevel(quantity)});

@@ -5,6 +5,7 @@
 #include "core/analysis/lsfe.h"
 #include "core/analysis/static_temporal_error.h"
 #include "core/analysis/temporal_error.h"
+#include "core/campaign/star_layout.h"
 
 #include <optional>
 #include <string>
@@ -40,7 +41,7 @@ struct AnalysisOptions {
     LsfeOptions lsfe;                      // lsfe.surface_order, lsfe.estimate_camera, ...
     int combination_star_count = 9;        // formula 15 (the paper: 9 of 13-20 in the field)
     CombinationConvention combination_convention = CombinationConvention::AllThreeSigma;  // combination.convention
-    std::uint64_t star_geometry_seed = 1;  // of the uniform N-star geometry behind the roll figure
+    StarLayout star_layout;                // behind the roll figure (combination.star_layout)
     // A part with a smaller share of its planned steps done is incomplete (parts.min_valid_share).
     double min_valid_share = 0.9;
 };

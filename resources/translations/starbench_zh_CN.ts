@@ -1518,6 +1518,10 @@ SNR     %6
         <source>FAIL (%1 %2)</source>
         <translation>不合格（%1 %2）</translation>
     </message>
+    <message>
+        <source>Not measured: %1</source>
+        <translation>非实测值：%1</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::ResultsTableModel</name>
@@ -1564,6 +1568,10 @@ SNR     %6
     <message>
         <source>Level</source>
         <translation>级别</translation>
+    </message>
+    <message>
+        <source>Not measured: %1</source>
+        <translation>非实测值：%1</translation>
     </message>
 </context>
 <context>

@@ -156,6 +156,19 @@ private slots:
                                      QStringLiteral("te_single.x=0.000001")});
         QCOMPARE(failing.exit_code, 4);
         QVERIFY(failing.out.contains(QStringLiteral("FAIL")));
+        QVERIFY2(failing.out.contains(QStringLiteral("FAIL (3σ ")), qPrintable(failing.out));
+        // The former "bias total angle" was the mean error angle: its name is refused, and the
+        // message names what to use; a limit on the paper's mixed combination is refused too.
+        const Outcome retired = run({QStringLiteral("analyze"), session, QStringLiteral("--limit"),
+                                     QStringLiteral("bias.total=1")});
+        QCOMPARE(retired.exit_code, 2);
+        QVERIFY2(retired.err.contains(QStringLiteral("lsfe.mean_angle")) && retired.err.contains(QStringLiteral("bias.vector")),
+                 qPrintable(retired.err));
+        const Outcome mixed = run({QStringLiteral("analyze"), session, QStringLiteral("--set"),
+                                   QStringLiteral("combination.convention=paper"), QStringLiteral("--limit"),
+                                   QStringLiteral("combined.x=1")});
+        QCOMPARE(mixed.exit_code, 2);
+        QVERIFY2(mixed.err.contains(QStringLiteral("combination.convention=3sigma")), qPrintable(mixed.err));
 
         // A tool that edits a closed session behind StarBench's back: verify fails.
         const QString tampered = dir.filePath(QStringLiteral("tampered.starbench"));

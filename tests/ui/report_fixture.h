@@ -93,9 +93,10 @@ inline LsfeResult lsfe(int positions, int samples, unsigned seed)
     return analyseLsfe(grid.positions, LsfeInstrument{synthetic::kNominalCamera, synthetic::kScale});
 }
 
-inline SpecificationCheck check(const std::string &quantity, const char *term, double value_arcsec, double limit_arcsec)
+inline SpecificationCheck check(const std::string &quantity, const char *term, double value_arcsec, double limit_arcsec,
+                                SigmaLevel level = SigmaLevel::Three)
 {
-    return {quantity, term, value_arcsec, limit_arcsec, std::abs(value_arcsec) <= limit_arcsec};
+    return {quantity, term, value_arcsec, limit_arcsec, std::abs(value_arcsec) <= limit_arcsec, level};
 }
 
 // A full campaign: every part, the budget, checks that pass and one that fails.
@@ -118,14 +119,17 @@ inline CampaignResult campaign(const CampaignSize &size = {}, unsigned seed = 7)
     const double lsfe_dof = r.lsfe->position_count - 1.0;
     const AxisErrorFigures lsfe_figures{makeErrorFigure(r.lsfe->x.lsfe, lsfe_dof, level),
                                         makeErrorFigure(r.lsfe->y.lsfe, lsfe_dof, level)};
+    r.options.combination_convention = CombinationConvention::Paper;  // the 1-sigma LSFE as it stands
     r.budget = combineErrorBudget(r.te_single->three_sigma_figures, hsfe_figures, lsfe_figures, 9,
                                   uniformStarGeometry(9, Angle::degrees(20.0), 1));
     const double te_x = r.te_single->three_sigma_figures.x.three_sigma.inArcseconds();
     const double hsfe_y = r.hsfe->y->three_sigma.inArcseconds();
     r.checks = {check("te_single.x", "temporal noise", te_x, 2.0 * te_x),
                 check("hsfe.y", "pixel spatial error", hsfe_y, 0.5 * hsfe_y),  // fails
-                check("lsfe.total", "FOV spatial error", r.lsfe->total.lsfe.inArcseconds(), 10.0),
-                check("bias.total", "bias", r.lsfe->total.bias.inArcseconds(), 10.0)};
+                check("lsfe.total", "FOV spatial error", 3.0 * r.lsfe->total.lsfe.inArcseconds(), 10.0),
+                check("bias.vector", "bias",
+                      std::hypot(r.lsfe->x.bias.inArcseconds(), r.lsfe->y.bias.inArcseconds()), 10.0,
+                      SigmaLevel::Mean)};
     r.notes = {"3 lost captures of step 4 left out"};
     return r;
 }

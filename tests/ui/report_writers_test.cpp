@@ -110,8 +110,27 @@ private slots:
 
         QVERIFY(rowStartingWith(html_, QStringLiteral("TE static pattern Z")).contains(fixed3(r.te_static->z.three_sigma.three_sigma.inArcseconds())));
         QVERIFY(rowStartingWith(html_, QStringLiteral("LSFE X")).contains(fixed3(r.lsfe->x.lsfe.inArcseconds())));
-        QVERIFY(rowStartingWith(html_, QStringLiteral("bias total angle")).contains(fixed3(r.lsfe->total.bias.inArcseconds())));
-        QVERIFY(rowStartingWith(html_, QStringLiteral("9 stars Z (geometry)")).contains(fixed3(r.budget->geometry.z.three_sigma.inArcseconds())));
+        // The levels beside the values: the LSFE at 1 sigma and, in its own row, at 3 sigma.
+        const QString lsfe_x = rowStartingWith(html_, QStringLiteral("LSFE X"));
+        QVERIFY2(lsfe_x.contains(QStringLiteral("<td>1σ</td>")), qPrintable(lsfe_x));
+        const QString lsfe_x3 = rowStartingWith(html_, QStringLiteral("LSFE X (3σ)"));
+        QVERIFY2(lsfe_x3.contains(fixed3(3.0 * r.lsfe->x.lsfe.inArcseconds())), qPrintable(lsfe_x3));
+        QVERIFY2(lsfe_x3.contains(QStringLiteral("<td>3σ</td>")), qPrintable(lsfe_x3));
+        QVERIFY(te_x.contains(QStringLiteral("<td>3σ</td>")));
+        // The 3-sigma limit on the 1-sigma total-angle LSFE says what it was compared with.
+        const QString lsfe_total = rowStartingWith(html_, QStringLiteral("LSFE total angle (magnitude)"));
+        QVERIFY2(lsfe_total.contains(QStringLiteral("against the 3σ value %1").arg(fixed3(3.0 * r.lsfe->total.lsfe.inArcseconds()))),
+                 qPrintable(lsfe_total));
+        // The combination of this fixture is the paper's: its level is mixed, and the caption says so.
+        QVERIFY(rowStartingWith(html_, QStringLiteral("single star X")).contains(QStringLiteral("<td>mixed</td>")));
+        QVERIFY(html_.contains(QStringLiteral("The paper&#39;s convention")) || html_.contains(QStringLiteral("The paper's convention")));
+        QVERIFY(rowStartingWith(html_, QStringLiteral("mean error angle (magnitude)")).contains(fixed3(r.lsfe->total.bias.inArcseconds())));
+        QVERIFY(!html_.contains(QStringLiteral("bias total angle")));
+        // The roll: a model, no interval, its layout stated.
+        const QString z = rowStartingWith(html_, QStringLiteral("9 stars Z (model)"));
+        QVERIFY2(z.contains(fixed3(r.budget->geometry.z.three_sigma.inArcseconds())), qPrintable(z));
+        QVERIFY2(!z.contains(QStringLiteral(" at 95 %")), qPrintable(z));
+        QVERIFY(html_.contains(QStringLiteral("9 stars uniform over the field (seed 1)")));
 
         // The checks table: one row per check, its verdict beside it.
         for (const SpecificationCheck &check : r.checks) {

@@ -218,6 +218,12 @@ ReportSection budgetSection(const CampaignResult &r)
                                            "so these figures are of a mixed level.")
                           : QStringLiteral("Every term at 3σ (the LSFE as 3 × formula 12).")),
         figuresOf(r, {"combined.", "n_star."}), r.checks));
+    for (const ResultFigure &f : figuresOf(r, {"n_star."}))
+        if (f.model_based)
+            section.addParagraph(ReportParagraph{
+                QStringLiteral("%1 is a model, not a measurement (no interval): %2.")
+                    .arg(QString::fromStdString(f.label), QString::fromStdString(f.model)),
+                ReportTone::Caution});
     section.addParagraph(ReportParagraph{
         QStringLiteral("Rule of thumb for Z (5-8 × X/Y): %1 to %2 arcsec; the geometry's Z is %3 it.")
             .arg(formatArcsec(b.roll_rule_low.inArcseconds()), formatArcsec(b.roll_rule_high.inArcseconds()),

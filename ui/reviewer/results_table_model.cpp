@@ -71,6 +71,8 @@ QVariant ResultsTableModel::data(const QModelIndex &index, int role) const
             return {};
         }
     }
+    if (role == Qt::ToolTipRole && index.column() == Label && f.model_based)
+        return tr("Not measured: %1").arg(QString::fromStdString(f.model));
     if (role == Qt::ForegroundRole) {
         if (!trustworthy_ && (index.column() == Value || index.column() == Verdict))
             return QBrush(QColor(0xc0, 0x00, 0x00));

@@ -42,8 +42,10 @@ SpecificationLimits limitsOfLatestAnalysis(const std::vector<AnalysisRecord> &an
     if (analyses.empty())
         return limits;
     try {
+        // A limit an older version took and this one refuses (bias.total) is left out.
         for (const SpecificationCheck &check : storedResultFromJson(analyses.back().result_json).checks)
-            limits[check.quantity] = check.limit_arcsec;
+            if (!limitRefusal(check.quantity))
+                limits[check.quantity] = check.limit_arcsec;
     } catch (const std::exception &) {
         limits.clear();  // a result this version cannot read: shown without pass/fail
     }

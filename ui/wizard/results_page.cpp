@@ -86,7 +86,10 @@ void ResultsPage::initializePage()
     figures_->setRowCount(static_cast<int>(figures.size()));
     for (int row = 0; row < static_cast<int>(figures.size()); ++row) {
         const ResultFigure &f = figures[static_cast<std::size_t>(row)];
-        figures_->setItem(row, 0, new QTableWidgetItem(QString::fromStdString(f.label)));
+        auto *label = new QTableWidgetItem(QString::fromStdString(f.label));
+        if (f.model_based)
+            label->setToolTip(tr("Not measured: %1").arg(QString::fromStdString(f.model)));
+        figures_->setItem(row, 0, label);
         figures_->setItem(row, 1, new QTableWidgetItem(QString::fromStdString(f.ecss_term)));
         figures_->setItem(row, 2, new QTableWidgetItem(QString::number(f.value_arcsec, 'f', 4)));
         figures_->setItem(row, 3, new QTableWidgetItem(sigmaLevelText(f.level)));

@@ -8,9 +8,11 @@
 #include "hal/sim/sim_config.h"
 #include "hal/sim/sim_world.h"
 
+#include <Eigen/Dense>
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <set>
 
@@ -300,6 +302,152 @@ TEST_F(CampaignAnalysis, HsfeAndLsfeOnDistortedBenchAndTheirCombination)
     EXPECT_EQ(figure(old.figures, "combined.y").level, SigmaLevel::Mixed);
     EXPECT_EQ(figure(old.figures, "te_single.x").level, SigmaLevel::Three);
     EXPECT_EQ(figure(old.figures, "bias.y").level, SigmaLevel::Mean);
+}
+
+// The figures are named for what they are: the mean error angle is not a bias and takes no
+// limit (bias.total, its former name, is refused naming the replacements), the bias of the
+// total direction is the bias vector's length, the total-angle LSFE is a magnitude, and
+// the roll is a model of a stated star layout with no interval; the layout can come from
+// a file, and the combination then matches the hand computation on its stars.
+TEST_F(CampaignAnalysis, FiguresAreNamedForWhatTheyAreAndTheRollStatesItsLayout)
+{
+    PlanParameters p;
+    p.procedure = Procedure::Acceptance;
+    p.te_static.duration_s = 20.0;
+    p.te_static.chunk_s = 10.0;
+    p.te_single.positions = 4;
+    p.te_single.captures = 20;
+    p.hsfe.steps_per_route = 12;
+    p.hsfe.captures_per_step = 3;
+    p.lsfe.positions = 120;
+    p.lsfe.captures = 3;
+    const auto session = record(p, hal::sim::SimConfig{}, "names.starbench");
+    const CampaignResult r = analyseSession(*session);
+    ASSERT_TRUE(r.lsfe && r.budget);
+    const std::vector<ResultFigure> figures = resultFigures(r);
+    const auto find = [](const std::vector<ResultFigure> &all, const std::string &quantity) -> const ResultFigure * {
+        for (const ResultFigure &f : all)
+            if (f.quantity == quantity)
+                return &f;
+        return nullptr;
+    };
+    EXPECT_EQ(find(figures, "bias.total"), nullptr);
+    const ResultFigure *mean_angle = find(figures, "lsfe.mean_angle");
+    ASSERT_NE(mean_angle, nullptr);
+    EXPECT_EQ(mean_angle->level, SigmaLevel::Mean);
+    EXPECT_TRUE(mean_angle->magnitude);
+    EXPECT_EQ(mean_angle->label, "mean error angle (magnitude)");
+    EXPECT_NE(mean_angle->ecss_term, "bias");
+    EXPECT_EQ(mean_angle->value_arcsec, r.lsfe->total.bias.inArcseconds());
+    const ResultFigure *bias_vector = find(figures, "bias.vector");
+    ASSERT_NE(bias_vector, nullptr);
+    EXPECT_TRUE(bias_vector->magnitude);
+    EXPECT_EQ(bias_vector->ecss_term, "bias");
+    EXPECT_DOUBLE_EQ(bias_vector->value_arcsec,
+                     std::hypot(r.lsfe->x.bias.inArcseconds(), r.lsfe->y.bias.inArcseconds()));
+    EXPECT_TRUE(find(figures, "lsfe.total")->magnitude);
+    EXPECT_TRUE(find(figures, "lsfe_3sigma.total")->magnitude);
+    EXPECT_NE(find(figures, "lsfe.total")->label.find("magnitude"), std::string::npos);
+    EXPECT_FALSE(find(figures, "lsfe.x")->magnitude);
+    EXPECT_FALSE(find(figures, "bias.x")->magnitude);
+
+    // An unbiased sensor: the mean error angle is the noise's size, far from zero, while the
+    // bias is not; a limit on the bias between the two passes.
+    EXPECT_LT(bias_vector->value_arcsec, 0.1 * mean_angle->value_arcsec);
+    const CampaignResult unbiased = analyseSession(*session, {}, {{"bias.vector", 0.5 * mean_angle->value_arcsec}});
+    ASSERT_EQ(unbiased.checks.size(), 1u);
+    EXPECT_TRUE(unbiased.checks[0].pass);
+    EXPECT_EQ(unbiased.checks[0].level, SigmaLevel::Mean);
+    for (const char *refused : {"bias.total", "lsfe.mean_angle"}) {
+        try {
+            analyseSession(*session, {}, {{refused, 1.0}});
+            ADD_FAILURE() << refused << " took a limit";
+        } catch (const std::invalid_argument &e) {
+            const std::string why = e.what();
+            EXPECT_NE(why.find("bias.vector"), std::string::npos) << why;
+            if (std::string(refused) == "bias.total") {
+                EXPECT_NE(why.find("lsfe.mean_angle"), std::string::npos) << why;
+            }
+        }
+    }
+
+    // The roll: a model of the stated layout, no interval, no ECSS term of a measured total.
+    const ResultFigure *z = find(figures, "n_star.z");
+    ASSERT_NE(z, nullptr);
+    EXPECT_TRUE(z->model_based);
+    EXPECT_FALSE(z->has_interval);
+    EXPECT_EQ(z->label, "9 stars Z (model)");
+    EXPECT_NE(z->ecss_term, "total (TE + HSFE + LSFE)");
+    EXPECT_NE(z->model.find("9 stars uniform over the field (seed 1)"), std::string::npos) << z->model;
+    EXPECT_FALSE(find(figures, "n_star.x")->model_based);
+    const std::string json = campaignResultToJson(r, "1", "2026-01-01T00:00:00Z");
+    EXPECT_NE(json.find("\"source\": \"uniform\""), std::string::npos) << json;
+    const StoredResult back = storedResultFromJson(json);
+    EXPECT_TRUE(find(back.figures, "n_star.z")->model_based);
+    EXPECT_EQ(find(back.figures, "n_star.z")->model, z->model);
+    EXPECT_FALSE(find(back.figures, "n_star.z")->has_interval);
+    EXPECT_TRUE(find(back.figures, "lsfe.total")->magnitude);
+
+    // A version-2 result's "bias total angle" reads as the mean error angle it was, and its
+    // geometry roll as a model without an interval.
+    std::string v2 = json;
+    v2.replace(v2.find("\"version\": 3"), 12, "\"version\": 2");
+    v2.replace(v2.find("\"lsfe.mean_angle\""), 17, "\"bias.total\"");
+    const StoredResult old = storedResultFromJson(v2);
+    ASSERT_NE(find(old.figures, "lsfe.mean_angle"), nullptr);
+    EXPECT_EQ(find(old.figures, "lsfe.mean_angle")->label, "mean error angle (magnitude)");
+    EXPECT_EQ(find(old.figures, "bias.total"), nullptr);
+    EXPECT_TRUE(find(old.figures, "n_star.z")->model_based);
+
+    // The layout from a file: the assumed 13-star pattern of the static simulator, given by
+    // direction vectors. The combination uses its 13 stars, and the roll is the q-method
+    // covariance of those stars, by hand.
+    const std::vector<Eigen::Vector3d> pattern = thirteenStarGeometry(Angle::degrees(20.0));
+    std::string text = R"({"schema": "starbench.star_layout", "version": 1, "name": "13-star pattern", "stars": [)";
+    for (std::size_t i = 0; i < pattern.size(); ++i)
+        text += (i ? ", [" : "[") + std::to_string(pattern[i].x()) + ", " + std::to_string(pattern[i].y()) + ", "
+                + std::to_string(pattern[i].z()) + "]";
+    text += "]}";
+    const fs::path file = dir_ / "layout.json";
+    std::ofstream(file) << text;
+    AnalysisOptions from_file;
+    applyAnalysisOption(from_file, "combination.star_layout=" + file.string());
+    const CampaignResult rf = analyseSession(*session, from_file);
+    ASSERT_TRUE(rf.budget);
+    EXPECT_EQ(rf.budget->star_count, 13);
+    const std::vector<ResultFigure> file_figures = resultFigures(rf);
+    ASSERT_NE(find(file_figures, "n_star.z"), nullptr);
+    EXPECT_EQ(find(file_figures, "n_star.z")->label, "13 stars Z (model)");
+    EXPECT_NE(find(file_figures, "n_star.z")->model.find("13 stars of 13-star pattern"), std::string::npos);
+    // By hand: the isotropic single-star error times sqrt(P_zz), P = (sum (I - v v^T))^-1
+    // over the file's directions (6 decimals, normalised).
+    Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
+    for (const Eigen::Vector3d &d : pattern) {
+        const Eigen::Vector3d v = Eigen::Vector3d(std::stod(std::to_string(d.x())), std::stod(std::to_string(d.y())),
+                                                  std::stod(std::to_string(d.z())))
+                                      .normalized();
+        information += Eigen::Matrix3d::Identity() - v * v.transpose();
+    }
+    const double cx = find(file_figures, "combined.x")->value_arcsec;
+    const double cy = find(file_figures, "combined.y")->value_arcsec;
+    const double z_by_hand = std::sqrt(0.5 * (cx * cx + cy * cy)) * std::sqrt(information.inverse()(2, 2));
+    EXPECT_NEAR(find(file_figures, "n_star.z")->value_arcsec, z_by_hand, 1e-9 * z_by_hand);
+    EXPECT_NEAR(find(file_figures, "n_star.x")->value_arcsec,
+                find(file_figures, "combined.x")->value_arcsec / std::sqrt(13.0), 1e-9);
+    EXPECT_NE(campaignResultToJson(rf, "1", "2026-01-01T00:00:00Z").find("\"name\": \"13-star pattern\""),
+              std::string::npos);
+    for (const auto &[name, value] : describeAnalysisOptions(from_file))
+        if (name == "combination.star_layout") {
+            EXPECT_EQ(value, file.string());
+        }
+
+    const fs::path one = dir_ / "one.json";
+    std::ofstream(one) << R"({"schema": "starbench.star_layout", "version": 1, "stars": [[0, 0]]})";
+    AnalysisOptions refused;
+    EXPECT_THROW(applyAnalysisOption(refused, "combination.star_layout=" + one.string()), std::invalid_argument);
+    const fs::path behind = dir_ / "behind.json";
+    std::ofstream(behind) << R"({"schema": "starbench.star_layout", "version": 1, "stars": [[0, 0], [0.1, 0, -1]]})";
+    EXPECT_THROW(applyAnalysisOption(refused, "combination.star_layout=" + behind.string()), std::invalid_argument);
 }
 
 // Routes of 2 steps cannot carry HSFE's linear trend: HSFE is reported as not analysed with

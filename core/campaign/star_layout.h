@@ -1,0 +1,34 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace starbench {
+
+// The star layout behind the roll (Z) figure of the combination: a model, stated, never
+// measured. Uniform: `combination.stars` stars drawn uniformly over the detector from a
+// seeded generator. File: the directions of a sensor's own catalogue field or geometry
+// file (readStarLayoutFile); the combination then uses its star count.
+enum class StarLayoutSource { Uniform, File };
+
+struct StarLayout {
+    StarLayoutSource source = StarLayoutSource::Uniform;
+    std::uint64_t seed = 1;                   // Uniform: of the generator
+    std::string path;                         // File: as given
+    std::string name;                         // File: its "name", or the path
+    std::vector<Eigen::Vector3d> directions;  // File: unit vectors, sensor frame (+Z boresight)
+};
+
+// Reads a layout file (schema "starbench.star_layout", version 1):
+//   { "schema": "starbench.star_layout", "version": 1, "name": "STR-9 field 12",
+//     "stars": [[x_tan, y_tan], [x, y, z], ...] }
+// each star either by its tangent-plane coordinates (x/z, y/z) or by a direction vector
+// (normalised here; z > 0). Read through readBoundedFile, duplicate keys refused. Throws
+// std::invalid_argument naming the file and the field for fewer than 2 stars, a star that
+// is not 2 or 3 finite numbers, a direction with z <= 0 or a wrong schema or version, and
+// files::FileReadError when the file cannot be read.
+StarLayout readStarLayoutFile(const std::string &path);
+
+} // namespace starbench

@@ -4,6 +4,7 @@
 // and the report export.
 #include "../support/held_session.h"
 #include "reviewer_sessions.h"
+#include "core/campaign/campaign_json.h"
 #include "ui/report/report_format.h"
 #include "ui/reviewer/comparison_view.h"
 #include "ui/reviewer/library_panel.h"
@@ -324,6 +325,43 @@ private slots:
         QCOMPARE(model.index(0, FigureComparisonModel::A).data().toString(), QStringLiteral("2.370 mixed"));
         QCOMPARE(model.index(0, FigureComparisonModel::B).data().toString(), QStringLiteral("6.740 3σ"));
         QCOMPARE(model.index(0, FigureComparisonModel::Ratio).data().toString(), QStringLiteral("—"));
+    }
+
+    // A result saved by an older version (schema 2) still opens: its "bias total angle"
+    // reads as the mean error angle it was, its LSFE at 1 sigma, its combination mixed, and
+    // its limit on bias.total, which this version refuses, is left out of the re-analysis's
+    // limits while the others are kept.
+    void anOlderSavedResultStillOpensUnderTodaysNames()
+    {
+        const std::string v2 = R"json({"schema": "starbench.result", "version": 2, "software_version": "0.1.0",
+            "created_utc": "2026-12-01T00:00:00Z", "procedure": "acceptance", "options": {},
+            "figures": [
+              {"quantity": "lsfe.x", "label": "LSFE X", "ecss_term": "FOV spatial error", "value_arcsec": 2.2},
+              {"quantity": "bias.total", "label": "bias total angle", "ecss_term": "bias", "value_arcsec": 2.6},
+              {"quantity": "combined.x", "label": "single star X", "ecss_term": "total (TE + HSFE + LSFE)",
+               "value_arcsec": 2.37},
+              {"quantity": "n_star.z", "label": "9 stars Z (geometry)", "ecss_term": "total (TE + HSFE + LSFE)",
+               "value_arcsec": 6.2, "interval_arcsec": {"lower": 6.1, "upper": 6.3, "level": 0.95}}],
+            "checks": [
+              {"quantity": "bias.total", "ecss_term": "bias", "value_arcsec": 2.6, "limit_arcsec": 1.0, "pass": false},
+              {"quantity": "lsfe.x", "ecss_term": "FOV spatial error", "value_arcsec": 2.2, "limit_arcsec": 3.0,
+               "pass": true}],
+            "notes": [], "completeness": [], "not_analysed": [], "complete": true, "details": {}})json";
+        const StoredResult old = storedResultFromJson(v2);
+        QCOMPARE(old.figures.size(), std::size_t{4});
+        QCOMPARE(old.figures[0].level, SigmaLevel::One);
+        QCOMPARE(old.figures[1].quantity, std::string("lsfe.mean_angle"));
+        QCOMPARE(old.figures[1].label, std::string("mean error angle (magnitude)"));
+        QCOMPARE(old.figures[1].level, SigmaLevel::Mean);
+        QCOMPARE(old.figures[2].level, SigmaLevel::Mixed);
+        QVERIFY(old.figures[3].model_based && !old.figures[3].has_interval);
+        QCOMPARE(old.checks[0].quantity, std::string("lsfe.mean_angle"));
+        QCOMPARE(old.checks[1].level, SigmaLevel::One);  // a version-2 check compared the 1-sigma LSFE
+        AnalysisRecord record;
+        record.result_json = v2;
+        const SpecificationLimits limits = limitsOfLatestAnalysis({record});
+        QCOMPARE(limits.size(), std::size_t{1});
+        QCOMPARE(limits.at("lsfe.x"), 3.0);
     }
 
     void tamperedCopyShowsTheIntegrityError()

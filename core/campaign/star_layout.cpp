@@ -48,7 +48,14 @@ StarLayout readStarLayoutFile(const std::string &path)
         }
         if (!(v[2] > 0.0))
             throw bad(field, "a direction must point into the field (z > 0)");
-        layout.directions.push_back(Eigen::Vector3d(v[0], v[1], v[2]).normalized());
+        // Scaled by its largest component first, so that neither huge nor tiny numbers
+        // overflow or vanish in the norm.
+        Eigen::Vector3d direction(v[0], v[1], v[2]);
+        direction /= direction.cwiseAbs().maxCoeff();
+        direction.normalize();
+        if (!direction.allFinite() || !(direction.z() > 0.0))
+            throw bad(field, "not a direction into the field");
+        layout.directions.push_back(direction);
     }
     return layout;
 }

@@ -17,11 +17,34 @@ QJsonObject figureJson(const ResultFigure &f)
     QJsonObject o{{"quantity", q(f.quantity)},
                   {"label", q(f.label)},
                   {"ecss_term", q(f.ecss_term)},
-                  {"value_arcsec", f.value_arcsec}};
+                  {"value_arcsec", f.value_arcsec},
+                  {"sigma_level", sigmaLevelName(f.level)}};
+    if (f.magnitude)
+        o.insert("magnitude", true);
+    if (f.model_based) {
+        o.insert("model_based", true);
+        o.insert("model", q(f.model));
+    }
     if (f.has_interval)
         o.insert("interval_arcsec", QJsonObject{{"lower", f.interval_arcsec.lower},
                                                 {"upper", f.interval_arcsec.upper},
                                                 {"level", f.interval_arcsec.level}});
+    return o;
+}
+
+// The layout the roll figure was computed from, stated: its source and every direction.
+QJsonObject starLayoutJson(const StarLayout &layout, const GeometricAttitudeError &geometry)
+{
+    QJsonArray directions;
+    for (const Eigen::Vector3d &d : geometry.star_directions)
+        directions.append(QJsonArray{d.x(), d.y(), d.z()});
+    QJsonObject o{{"source", layout.source == StarLayoutSource::Uniform ? "uniform" : "file"},
+                  {"stars", static_cast<int>(geometry.star_directions.size())},
+                  {"directions", directions}};
+    if (layout.source == StarLayoutSource::Uniform)
+        o.insert("seed", QString::number(layout.seed));
+    else
+        o.insert("name", q(layout.name));
     return o;
 }
 
@@ -72,11 +95,14 @@ QJsonObject details(const CampaignResult &r)
         d.insert("lsfe", l);
     }
     if (r.budget) {
-        d.insert("combination", QJsonObject{{"star_count", r.budget->star_count},
+        d.insert("combination", QJsonObject{{"convention", combinationConventionName(r.options.combination_convention)},
+                                            {"sigma_level", sigmaLevelName(quantityLevel("combined.x", r.options))},
+                                            {"star_count", r.budget->star_count},
                                             {"roll_to_cross_axis_ratio", r.budget->geometry.roll_to_cross_axis_ratio},
                                             {"roll_rule_low_arcsec", r.budget->roll_rule_low.inArcseconds()},
                                             {"roll_rule_high_arcsec", r.budget->roll_rule_high.inArcseconds()},
-                                            {"geometry_roll_within_rule", r.budget->geometry_roll_within_rule}});
+                                            {"geometry_roll_within_rule", r.budget->geometry_roll_within_rule},
+                                            {"star_layout", starLayoutJson(r.options.star_layout, r.budget->geometry)}});
     }
     return d;
 }
@@ -109,6 +135,48 @@ double num(const QJsonObject &o, const char *name, const std::string &path)
     return v.toDouble();
 }
 
+SigmaLevel level(const QJsonObject &o, const std::string &path)
+{
+    try {
+        return sigmaLevelFromName(str(o, "sigma_level", path));
+    } catch (const std::invalid_argument &e) {
+        bad(path + "sigma_level", e.what());
+    }
+}
+
+// Versions 1 and 2 stored no level: TE and HSFE were 3 sigma, LSFE the 1-sigma statistic of
+// formula 12, the biases means, and the combination always the paper's mixed sum; a check
+// compared the figure's own value, at its level.
+SigmaLevel legacyLevel(const std::string &quantity)
+{
+    if (quantity.rfind("lsfe.", 0) == 0)
+        return SigmaLevel::One;
+    if (quantity.rfind("bias.", 0) == 0)
+        return SigmaLevel::Mean;
+    if (quantity.rfind("combined.", 0) == 0 || quantity.rfind("n_star.", 0) == 0)
+        return SigmaLevel::Mixed;
+    return SigmaLevel::Three;
+}
+
+// A figure of a version-1 or -2 result under today's honest name: "bias total angle" was the
+// mean error angle, the total-angle LSFE a magnitude, the geometry's roll a model whose
+// interval measured nothing.
+void renameLegacyFigure(ResultFigure &figure, int version)
+{
+    if (figure.quantity == "bias.total") {
+        figure.quantity = "lsfe.mean_angle";
+        figure.label = "mean error angle (magnitude)";
+        figure.ecss_term = "none (magnitude of the error)";
+        figure.magnitude = true;
+    } else if (figure.quantity == "lsfe.total") {
+        figure.magnitude = true;
+    } else if (figure.quantity == "n_star.z") {
+        figure.model_based = true;
+        figure.model = "roll from a star layout that a version-" + std::to_string(version) + " result does not state";
+        figure.has_interval = false;
+    }
+}
+
 QJsonArray arr(const QJsonObject &o, const char *name, const std::string &path)
 {
     const QJsonValue v = member(o, name, path);
@@ -131,6 +199,7 @@ std::string campaignResultToJson(const CampaignResult &r, const std::string &sof
                                   {"ecss_term", q(c.ecss_term)},
                                   {"value_arcsec", c.value_arcsec},
                                   {"limit_arcsec", c.limit_arcsec},
+                                  {"sigma_level", sigmaLevelName(c.level)},
                                   {"pass", c.pass}});
     QJsonArray notes;
     for (const std::string &n : r.notes)
@@ -177,8 +246,9 @@ StoredResult storedResultFromJson(const std::string &json)
     if (str(root, "schema", "") != "starbench.result")
         bad("schema", "expected \"starbench.result\"");
     const double version = num(root, "version", "");
-    if (version != 1.0 && version != kResultSchemaVersion)
-        bad("version", "only versions 1 and " + std::to_string(kResultSchemaVersion) + " are known");
+    if (version != 1.0 && version != 2.0 && version != kResultSchemaVersion)
+        bad("version", "only versions 1 to " + std::to_string(kResultSchemaVersion) + " are known");
+    const bool has_levels = version >= 3.0;
     StoredResult out;
     out.procedure = str(root, "procedure", "");
     out.software_version = str(root, "software_version", "");
@@ -200,6 +270,11 @@ StoredResult storedResultFromJson(const std::string &json)
         figure.label = str(f, "label", path);
         figure.ecss_term = str(f, "ecss_term", path);
         figure.value_arcsec = num(f, "value_arcsec", path);
+        figure.level = has_levels ? level(f, path) : legacyLevel(figure.quantity);
+        figure.magnitude = f.value("magnitude").toBool(false);
+        figure.model_based = f.value("model_based").toBool(false);
+        if (figure.model_based)
+            figure.model = str(f, "model", path);
         if (f.contains("interval_arcsec")) {
             const QJsonObject iv = f.value("interval_arcsec").toObject();
             figure.has_interval = true;
@@ -207,6 +282,8 @@ StoredResult storedResultFromJson(const std::string &json)
                                       num(iv, "upper", path + "interval_arcsec."),
                                       num(iv, "level", path + "interval_arcsec.")};
         }
+        if (!has_levels)
+            renameLegacyFigure(figure, static_cast<int>(version));
         out.figures.push_back(std::move(figure));
     }
     const QJsonArray checks = arr(root, "checks", "");
@@ -216,8 +293,12 @@ StoredResult storedResultFromJson(const std::string &json)
         const QJsonValue pass = member(c, "pass", path);
         if (!pass.isBool())
             bad(path + "pass", "expected true or false");
-        out.checks.push_back({str(c, "quantity", path), str(c, "ecss_term", path), num(c, "value_arcsec", path),
-                              num(c, "limit_arcsec", path), pass.toBool()});
+        std::string quantity = str(c, "quantity", path);
+        if (!has_levels && quantity == "bias.total")
+            quantity = "lsfe.mean_angle";
+        out.checks.push_back({quantity, str(c, "ecss_term", path), num(c, "value_arcsec", path),
+                              num(c, "limit_arcsec", path), pass.toBool(),
+                              has_levels ? level(c, path) : legacyLevel(quantity)});
     }
     for (const QJsonValue &n : arr(root, "notes", ""))
         out.notes.push_back(n.toString().toStdString());

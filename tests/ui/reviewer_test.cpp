@@ -4,6 +4,7 @@
 // and the report export.
 #include "../support/held_session.h"
 #include "reviewer_sessions.h"
+#include "core/campaign/campaign_json.h"
 #include "ui/report/report_format.h"
 #include "ui/reviewer/comparison_view.h"
 #include "ui/reviewer/library_panel.h"
@@ -207,6 +208,9 @@ private slots:
                      qPrintable(QStringLiteral("%1: %2 shown, %3 from analyze").arg(QString::fromStdString(quantity)).arg(shown).arg(expected)));
             QCOMPARE(results.index(row, ResultsTableModel::Value).data().toString(), formatArcsec(expected));
             QCOMPARE(results.index(row, ResultsTableModel::Term).data().toString(), figure.value(QStringLiteral("ecss_term")).toString());
+            // The level beside the value, as the JSON states it.
+            QCOMPARE(results.index(row, ResultsTableModel::Level).data().toString(),
+                     sigmaLevelText(sigmaLevelFromName(figure.value(QStringLiteral("sigma_level")).toString().toStdString())));
         }
         QCOMPARE(results.index(results.rowOf("te_single.x"), ResultsTableModel::Verdict).data().toString(), QStringLiteral("PASS"));
         QCOMPARE(view.storedAnalyses().rowCount(), 1);
@@ -293,6 +297,71 @@ private slots:
         // The raw data is untouched: the session still verifies.
         const Outcome verified = runStarbench({QStringLiteral("verify"), file});
         QVERIFY2(verified.exit_code == 0, qPrintable(verified.err));
+    }
+
+    // Two results at different levels (an older session's mixed combination, a new 3-sigma
+    // one) are shown side by side with their levels, but neither subtracted nor divided.
+    void figuresAtDifferentLevelsAreNotCompared()
+    {
+        const auto figure = [](const char *quantity, const char *label, double value_arcsec, SigmaLevel level) {
+            ResultFigure f;
+            f.quantity = quantity;
+            f.label = label;
+            f.value_arcsec = value_arcsec;
+            f.level = level;
+            return f;
+        };
+        const ResultFigure old_combined = figure("combined.x", "single star X", 2.37, SigmaLevel::Mixed);
+        const ResultFigure new_combined = figure("combined.x", "single star X", 6.74, SigmaLevel::Three);
+        const ResultFigure te = figure("te_single.x", "TE single star X", 0.5, SigmaLevel::Three);
+        const ResultFigure te_b = figure("te_single.x", "TE single star X", 0.6, SigmaLevel::Three);
+        const std::vector<FigureComparisonRow> rows = compareFigures({old_combined, te}, {}, {new_combined, te_b}, {});
+        QCOMPARE(rows.size(), std::size_t{2});
+        QVERIFY(!rows[0].difference_arcsec && !rows[0].ratio);
+        QVERIFY(rows[1].ratio && std::abs(*rows[1].ratio - 1.2) < 1e-12);
+        QCOMPARE(differingQuantities(rows, 1.0), std::vector<std::string>{"combined.x"});
+        FigureComparisonModel model;
+        model.setComparison(rows, QStringLiteral("A"), QStringLiteral("B"));
+        QCOMPARE(model.index(0, FigureComparisonModel::A).data().toString(), QStringLiteral("2.370 mixed"));
+        QCOMPARE(model.index(0, FigureComparisonModel::B).data().toString(), QStringLiteral("6.740 3σ"));
+        QCOMPARE(model.index(0, FigureComparisonModel::Ratio).data().toString(), QStringLiteral("—"));
+    }
+
+    // A result saved by an older version (schema 2) still opens: its "bias total angle"
+    // reads as the mean error angle it was, its LSFE at 1 sigma, its combination mixed, and
+    // its limit on bias.total, which this version refuses, is left out of the re-analysis's
+    // limits while the others are kept.
+    void anOlderSavedResultStillOpensUnderTodaysNames()
+    {
+        const std::string v2 = R"json({"schema": "starbench.result", "version": 2, "software_version": "0.1.0",
+            "created_utc": "2026-12-01T00:00:00Z", "procedure": "acceptance", "options": {},
+            "figures": [
+              {"quantity": "lsfe.x", "label": "LSFE X", "ecss_term": "FOV spatial error", "value_arcsec": 2.2},
+              {"quantity": "bias.total", "label": "bias total angle", "ecss_term": "bias", "value_arcsec": 2.6},
+              {"quantity": "combined.x", "label": "single star X", "ecss_term": "total (TE + HSFE + LSFE)",
+               "value_arcsec": 2.37},
+              {"quantity": "n_star.z", "label": "9 stars Z (geometry)", "ecss_term": "total (TE + HSFE + LSFE)",
+               "value_arcsec": 6.2, "interval_arcsec": {"lower": 6.1, "upper": 6.3, "level": 0.95}}],
+            "checks": [
+              {"quantity": "bias.total", "ecss_term": "bias", "value_arcsec": 2.6, "limit_arcsec": 1.0, "pass": false},
+              {"quantity": "lsfe.x", "ecss_term": "FOV spatial error", "value_arcsec": 2.2, "limit_arcsec": 3.0,
+               "pass": true}],
+            "notes": [], "completeness": [], "not_analysed": [], "complete": true, "details": {}})json";
+        const StoredResult old = storedResultFromJson(v2);
+        QCOMPARE(old.figures.size(), std::size_t{4});
+        QCOMPARE(old.figures[0].level, SigmaLevel::One);
+        QCOMPARE(old.figures[1].quantity, std::string("lsfe.mean_angle"));
+        QCOMPARE(old.figures[1].label, std::string("mean error angle (magnitude)"));
+        QCOMPARE(old.figures[1].level, SigmaLevel::Mean);
+        QCOMPARE(old.figures[2].level, SigmaLevel::Mixed);
+        QVERIFY(old.figures[3].model_based && !old.figures[3].has_interval);
+        QCOMPARE(old.checks[0].quantity, std::string("lsfe.mean_angle"));
+        QCOMPARE(old.checks[1].level, SigmaLevel::One);  // a version-2 check compared the 1-sigma LSFE
+        AnalysisRecord record;
+        record.result_json = v2;
+        const SpecificationLimits limits = limitsOfLatestAnalysis({record});
+        QCOMPARE(limits.size(), std::size_t{1});
+        QCOMPARE(limits.at("lsfe.x"), 3.0);
     }
 
     void tamperedCopyShowsTheIntegrityError()

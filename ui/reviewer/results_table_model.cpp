@@ -52,10 +52,17 @@ QVariant ResultsTableModel::data(const QModelIndex &index, int role) const
             return QString::fromStdString(f.ecss_term);
         case Value:
             return trustworthy_ ? formatArcsec(f.value_arcsec) : tr("%1 (unverified)").arg(formatArcsec(f.value_arcsec));
+        case Level:
+            return sigmaLevelText(f.level);
         case Interval:
             return f.has_interval ? formatInterval(f.interval_arcsec) : QStringLiteral("—");
         case Limit:
-            return check ? formatArcsec(check->limit_arcsec) : QStringLiteral("—");
+            if (!check)
+                return QStringLiteral("—");
+            if (check->level == f.level)
+                return formatArcsec(check->limit_arcsec);
+            return tr("%1 (against the %2 value %3)")
+                .arg(formatArcsec(check->limit_arcsec), sigmaLevelText(check->level), formatArcsec(check->value_arcsec));
         case Verdict:
             if (!check)
                 return tr("no limit");
@@ -64,6 +71,8 @@ QVariant ResultsTableModel::data(const QModelIndex &index, int role) const
             return {};
         }
     }
+    if (role == Qt::ToolTipRole && index.column() == Label && f.model_based)
+        return tr("Not measured: %1").arg(QString::fromStdString(f.model));
     if (role == Qt::ForegroundRole) {
         if (!trustworthy_ && (index.column() == Value || index.column() == Verdict))
             return QBrush(QColor(0xc0, 0x00, 0x00));
@@ -86,6 +95,8 @@ QVariant ResultsTableModel::headerData(int section, Qt::Orientation orientation,
         return tr("ECSS term");
     case Value:
         return tr("Value (arcsec)");
+    case Level:
+        return tr("Level");
     case Interval:
         return tr("Confidence interval (arcsec)");
     case Limit:

@@ -173,7 +173,14 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
         QStringLiteral("clear-faults"),
         QStringLiteral("Clear a turntable fault that only a person may clear (emergency stop, limit switch,\n"
                        "following error) before the run moves it: say so only once the bench is safe."));
-    parser.addOptions({out_path, resume, on_failure, lab_policy, keep_images, limit, reference, clear_faults});
+    const QCommandLineOption acquisition_window(
+        QStringLiteral("acquisition-window"),
+        QStringLiteral("The square window, in px, about the plan's pixel in which a step first finds the star\n"
+                       "(default 64). Widen it for a misaligned sensor or an offset principal point:\n"
+                       "the star lies up to about half of it from where the plan expects it."),
+        QStringLiteral("PX"));
+    parser.addOptions(
+        {out_path, resume, on_failure, lab_policy, keep_images, limit, reference, clear_faults, acquisition_window});
     if (!parser.parse(arguments)) {
         err << "starbench run: " << parser.errorText() << "\n";
         return kExitUsage;
@@ -200,9 +207,20 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
         setup.run_options.on_failure = failurePolicy(parser.value(on_failure));
         setup.run_options.out_of_range = labPolicy(parser.value(lab_policy));
         setup.run_options.keep_window_images = parser.isSet(keep_images);
+        if (parser.isSet(acquisition_window)) {
+            bool is_number = false;
+            const int px = parser.value(acquisition_window).toInt(&is_number);
+            if (!is_number)
+                throw std::invalid_argument("--acquisition-window: expected a whole number of pixels, got \""
+                                            + parser.value(acquisition_window).toStdString() + "\"");
+            setup.run_options.acquisition_window_px = px;
+            validateRunOptions(setup.run_options);  // its range, before anything moves
+        }
         if (parser.isSet(resume)) {
             if (!parser.positionalArguments().isEmpty() || parser.isSet(out_path))
                 throw std::invalid_argument("--resume takes the session file only, no procedure or --out");
+            if (parser.isSet(acquisition_window))
+                throw std::invalid_argument("--acquisition-window is the recorded run's: a resumed run keeps it");
             setup.session = storage->open(parser.value(resume).toStdString(), SessionOpenMode::Resume);
             const SessionHeader &header = setup.session->header();
             setup.plan = planFromJson(setup.session->planJson());

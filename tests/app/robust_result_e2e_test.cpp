@@ -104,6 +104,42 @@ private slots:
         QVERIFY(!r.out.contains(QStringLiteral("NOT ANALYSED")));
     }
 
+    // 0.5 deg about X puts the star about 51 px from the plan's pixels: beyond the default
+    // 64 px acquisition window, within a 160 px one given on the command line.
+    void aSensorMisalignedBeyondTheDefaultWindowIsFoundInAWiderOne()
+    {
+        QTemporaryDir dir;
+        const auto teSingle = [&](const QString &name, const QStringList &extra) {
+            return run(QStringList{QStringLiteral("run"), QStringLiteral("te-single"), QStringLiteral("--seed"),
+                                   QStringLiteral("5"), QStringLiteral("--param"), QStringLiteral("te_single.positions=4"),
+                                   QStringLiteral("--param"), QStringLiteral("te_single.captures=20"),
+                                   QStringLiteral("--set"), QStringLiteral("mounting.about_x_arcsec=1800"),
+                                   QStringLiteral("--out"), dir.filePath(name)}
+                       + extra);
+        };
+        const Outcome narrow = teSingle(QStringLiteral("narrow.starbench"), {});
+        // Every step fails to find it: the run is held for a person (exit 5).
+        QVERIFY2(narrow.exit_code == 5, qPrintable(narrow.out + narrow.err));
+        QVERIFY2((narrow.out + narrow.err).contains(QStringLiteral("star not found in the 64")), qPrintable(narrow.out));
+
+        const Outcome wide = teSingle(QStringLiteral("wide.starbench"), {QStringLiteral("--acquisition-window"), QStringLiteral("160")});
+        QVERIFY2(wide.exit_code == 0, qPrintable(wide.out + wide.err));
+        QVERIFY2(wide.out.contains(QRegularExpression(QStringLiteral("(?m)^TE single star X\\s+[0-9.]+"))), qPrintable(wide.out));
+        QVERIFY2(!(wide.out + wide.err).contains(QStringLiteral("star not found")), qPrintable(wide.out));
+
+        // The window is the recorded run's: a resume may not change it.
+        const Outcome resumed = run({QStringLiteral("run"), QStringLiteral("--resume"), dir.filePath(QStringLiteral("wide.starbench")),
+                                     QStringLiteral("--acquisition-window"), QStringLiteral("200")});
+        QCOMPARE(resumed.exit_code, 2);
+        QVERIFY2(resumed.err.contains(QStringLiteral("--acquisition-window")), qPrintable(resumed.err));
+        for (const char *bad : {"2", "5000", "wide"}) {
+            const Outcome r = teSingle(QStringLiteral("bad.starbench"), {QStringLiteral("--acquisition-window"), QString::fromLatin1(bad)});
+            QVERIFY2(r.exit_code == 2, qPrintable(QString::fromLatin1(bad) + ": " + r.err));
+            QVERIFY2(r.err.contains(QStringLiteral("acquisition")), qPrintable(r.err));
+            QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("bad.starbench"))));
+        }
+    }
+
     void hsfeRecomputedFromTheExportedSamplesAloneMatchesTheAnalysis()
     {
         QTemporaryDir dir;

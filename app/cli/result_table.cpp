@@ -115,13 +115,23 @@ void printResult(const CampaignResult &result, const ReferenceFigures *reference
             << QString::number(100.0 * result.options.min_valid_share, 'f', 0) << " %)\n";
     for (const PartFailure &f : result.not_analysed)
         out << "INCOMPLETE: " << QString::fromStdString(f.part) << ": not analysed, its figures are missing\n";
+    const UnitVerdict verdict = unitVerdictOf(result);
+    out << "unit verdict: " << QString::fromStdString(unitVerdictName(verdict))
+        << (verdict == UnitVerdict::NoLimits ? " (no specification limits were given)" : "") << "\n";
 }
 
 int resultExitCode(const CampaignResult &result)
 {
-    if (anySpecificationFails(result))
+    switch (unitVerdictOf(result)) {
+    case UnitVerdict::Fail:
         return kExitSpecFailed;
-    return resultIsIncomplete(result) ? kExitIncomplete : kExitOk;
+    case UnitVerdict::Incomplete:
+        return kExitIncomplete;
+    case UnitVerdict::Pass:
+    case UnitVerdict::NoLimits:
+        break;
+    }
+    return kExitOk;
 }
 
 } // namespace starbench::app

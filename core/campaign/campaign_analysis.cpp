@@ -4,6 +4,7 @@
 #include "core/campaign/campaign_parts.h"
 #include "core/plan/plan.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
 
@@ -75,6 +76,32 @@ std::string combinationGap(const CampaignResult &result)
 bool resultIsIncomplete(const CampaignResult &result)
 {
     return !result.not_analysed.empty() || !incompleteParts(result).empty();
+}
+
+UnitVerdict unitVerdictOf(const CampaignResult &result)
+{
+    const bool a_check_fails =
+        std::any_of(result.checks.begin(), result.checks.end(), [](const SpecificationCheck &c) { return !c.pass; });
+    if (a_check_fails)
+        return UnitVerdict::Fail;
+    if (resultIsIncomplete(result))
+        return UnitVerdict::Incomplete;
+    return result.checks.empty() ? UnitVerdict::NoLimits : UnitVerdict::Pass;
+}
+
+std::string unitVerdictName(UnitVerdict verdict)
+{
+    switch (verdict) {
+    case UnitVerdict::Pass:
+        return "PASS";
+    case UnitVerdict::Fail:
+        return "FAIL";
+    case UnitVerdict::Incomplete:
+        return "INCOMPLETE";
+    case UnitVerdict::NoLimits:
+        return "NO VERDICT";
+    }
+    return "NO VERDICT";
 }
 
 std::vector<PartCompleteness> incompleteParts(const CampaignResult &result)

@@ -120,4 +120,13 @@ std::vector<PartCompleteness> incompleteParts(const CampaignResult &result);
 // or a part (or the combination) that could not be analysed.
 bool resultIsIncomplete(const CampaignResult &result);
 
+// The unit's overall verdict, as a test executive gives it. Fail when any specification
+// check fails, whatever else is missing; otherwise Incomplete when the result lacks
+// something its plan asked for (a unit with a part missing has not passed); otherwise
+// Pass when there were checks and all passed, and NoLimits when none was asked for.
+enum class UnitVerdict { Pass, Fail, Incomplete, NoLimits };
+UnitVerdict unitVerdictOf(const CampaignResult &result);
+// "PASS", "FAIL", "INCOMPLETE", "NO VERDICT".
+std::string unitVerdictName(UnitVerdict verdict);
+
 } // namespace starbench

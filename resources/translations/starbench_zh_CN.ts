@@ -1522,6 +1522,26 @@ SNR     %6
         <source>Not measured: %1</source>
         <translation>非实测值：%1</translation>
     </message>
+    <message>
+        <source>PASS: every specification check passes.</source>
+        <translation>合格（PASS）：所有规格检查均通过。</translation>
+    </message>
+    <message>
+        <source>FAIL: a figure is beyond its specification limit.</source>
+        <translation>不合格（FAIL）：有指标超出规格限值。</translation>
+    </message>
+    <message>
+        <source>INCOMPLETE: a part the plan asked for is missing, so the unit has not passed.</source>
+        <translation>不完整（INCOMPLETE）：计划要求的某一部分缺失，因此该产品未通过。</translation>
+    </message>
+    <message>
+        <source>NO VERDICT: no specification limits were given, so none was asked for.</source>
+        <translation>无结论（NO VERDICT）：未给出规格限值，因此不作判定。</translation>
+    </message>
+    <message>
+        <source>Unit %1 — %2</source>
+        <translation>产品 %1 — %2</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::ResultsTableModel</name>

@@ -8,6 +8,7 @@
 #include "ui/report/report_pages.h"
 
 #include <QElapsedTimer>
+#include <algorithm>
 #include <QFile>
 #include <QPainter>
 #include <QProcess>
@@ -199,6 +200,23 @@ private slots:
             QStringLiteral("class=\"bad banner\">Session OPEN and NOT VERIFIED: 2 committed steps lost.")));
     }
 
+    // The unit's verdict comes first: the fixture has a check that fails.
+    void theUnitVerdictLeadsTheSummary()
+    {
+        const qsizetype verdict = html_.indexOf(QStringLiteral("Unit ST-200 SN&lt;42&gt;&amp;Co verdict: FAIL."));
+        QVERIFY2(verdict >= 0, qPrintable(html_.left(4000)));
+        QVERIFY(verdict < html_.indexOf(QStringLiteral("Raw data")));
+        ReportInput passing = input_;
+        passing.result.checks.erase(std::remove_if(passing.result.checks.begin(), passing.result.checks.end(),
+                                                   [](const SpecificationCheck &c) { return !c.pass; }),
+                                    passing.result.checks.end());
+        QVERIFY(renderHtmlReport(passing).contains(QStringLiteral("verdict: PASS.")));
+        passing.result.checks.clear();
+        QVERIFY(renderHtmlReport(passing).contains(QStringLiteral("verdict: NO VERDICT.")));
+        passing.result.not_analysed = {{"lsfe", "too few positions"}};
+        QVERIFY(renderHtmlReport(passing).contains(QStringLiteral("verdict: INCOMPLETE.")));
+    }
+
     void htmlListsLabConditionsEquipmentEventsAndNotes()
     {
         QVERIFY(rowStartingWith(html_, QStringLiteral("lab temperature")).contains(QStringLiteral("<td>23.50</td>")));
@@ -231,7 +249,7 @@ private slots:
         const QString html = renderHtmlReport(input);
         QVERIFY(!html.contains(QStringLiteral("pixel spatial error")));
         QVERIFY(!html.contains(QStringLiteral("FOV spatial error")));
-        QVERIFY(html.contains(QStringLiteral("without pass/fail")));
+        QVERIFY(html.contains(QStringLiteral("verdict: NO VERDICT. No specification limits were given.")));
         QCOMPARE(static_cast<int>(html.count(QStringLiteral("<svg"))), 3);  // TE 2, lab conditions 1
     }
 

@@ -392,6 +392,9 @@ private slots:
         QVERIFY2(table->item(0, 1)->text().contains(QStringLiteral("needs at least 3")), qPrintable(table->item(0, 1)->text()));
         QCOMPARE(table->item(0, 6)->text(), QStringLiteral("NOT ANALYSED"));
         QVERIFY(child<QLabel>(*wizard, QStringLiteral("resultStatus"))->text().startsWith(QStringLiteral("Incomplete result")));
+        // The unit has not passed: the banner above the figures says so, naming it.
+        const QString verdict = child<QLabel>(*wizard, QStringLiteral("unitVerdictBanner"))->text();
+        QVERIFY2(verdict.contains(QStringLiteral("SN-6")) && verdict.contains(QStringLiteral("INCOMPLETE")), qPrintable(verdict));
     }
 
     void closingDuringARunAsksFirst()

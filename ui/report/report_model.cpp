@@ -53,15 +53,35 @@ void addNotAnalysed(const CampaignResult &result, ReportSection &section)
     section.addTable(std::move(table));
 }
 
+// The unit's overall verdict, first on the first page: what a reader of the report looks
+// for before any figure.
+ReportParagraph unitVerdictBanner(const ReportInput &input)
+{
+    const UnitVerdict verdict = unitVerdictOf(input.result);
+    const QString unit = QStringLiteral("%1 %2").arg(text(input.header.identity.uut_model), text(input.header.identity.uut_serial)).trimmed();
+    const QString prefix = unit.isEmpty() ? QStringLiteral("Unit verdict") : QStringLiteral("Unit %1 verdict").arg(unit);
+    switch (verdict) {
+    case UnitVerdict::Pass:
+        return {QStringLiteral("%1: PASS.").arg(prefix), ReportTone::Good, true};
+    case UnitVerdict::Fail:
+        return {QStringLiteral("%1: FAIL.").arg(prefix), ReportTone::Bad, true};
+    case UnitVerdict::Incomplete:
+        return {QStringLiteral("%1: INCOMPLETE. A part the plan asked for is missing, so the unit has not passed.").arg(prefix),
+                ReportTone::Bad, true};
+    case UnitVerdict::NoLimits:
+        break;
+    }
+    return {QStringLiteral("%1: NO VERDICT. No specification limits were given.").arg(prefix),
+            ReportTone::Normal, true};
+}
+
 ReportSection summarySection(const ReportInput &input)
 {
     ReportSection section{QStringLiteral("Summary"), {}};
+    section.addParagraph(unitVerdictBanner(input));
     section.addParagraph(integrityBanner(input.integrity));
     const auto &checks = input.result.checks;
-    if (checks.empty()) {
-        section.addParagraph(ReportParagraph{
-            QStringLiteral("No specification limits were given: the results are reported without pass/fail.")});
-    } else {
+    if (!checks.empty()) {  // without checks the verdict above says that none was asked for
         const auto failed = std::count_if(checks.begin(), checks.end(), [](const auto &c) { return !c.pass; });
         section.addParagraph(
             failed == 0 ? ReportParagraph{QStringLiteral("All %1 specification checks PASS.").arg(checks.size()),

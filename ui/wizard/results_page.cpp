@@ -44,6 +44,9 @@ ResultsPage::ResultsPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPa
     split_->addWidget(figures_);
     split_->addWidget(plots_);
     split_->setStretchFactor(1, 2);
+    verdict_ = new QLabel(this);
+    verdict_->setObjectName(QStringLiteral("unitVerdictBanner"));
+    verdict_->setWordWrap(true);
     session_ = new QLabel(this);
     session_->setObjectName(QStringLiteral("sessionPathLabel"));
     session_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -60,6 +63,7 @@ ResultsPage::ResultsPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPa
     buttons->addWidget(report_);
     buttons->addStretch();
     auto *layout = new QVBoxLayout(this);
+    layout->addWidget(verdict_);
     layout->addWidget(split_, 1);
     layout->addWidget(session_);
     layout->addLayout(buttons);
@@ -78,8 +82,11 @@ void ResultsPage::initializePage()
     status_->setText(run.problem());
     figures_->clearSpans();
     figures_->setRowCount(0);
+    verdict_->clear();
+    verdict_->setStyleSheet(QString());
     if (!result)
         return;
+    showVerdict(unitVerdictOf(*result));
     if (run.finalSnapshot())
         plots_->showSnapshot(*run.finalSnapshot());
     const std::vector<ResultFigure> figures = resultFigures(*result);
@@ -133,6 +140,35 @@ void ResultsPage::initializePage()
         problems << tr("A figure is beyond its specification limit.");
     if (!problems.isEmpty())
         status_->setText(problems.join(QLatin1Char(' ')));
+}
+
+void ResultsPage::showVerdict(UnitVerdict verdict)
+{
+    const UnitIdentity &unit = workflow_.identity();
+    const QString who = QStringLiteral("%1 %2").arg(unit.model, unit.serial).trimmed();
+    QString text;
+    QString colour;
+    switch (verdict) {
+    case UnitVerdict::Pass:
+        text = tr("PASS: every specification check passes.");
+        colour = QStringLiteral("#007800");
+        break;
+    case UnitVerdict::Fail:
+        text = tr("FAIL: a figure is beyond its specification limit.");
+        colour = QStringLiteral("#b40000");
+        break;
+    case UnitVerdict::Incomplete:
+        text = tr("INCOMPLETE: a part the plan asked for is missing, so the unit has not passed.");
+        colour = QStringLiteral("#b40000");
+        break;
+    case UnitVerdict::NoLimits:
+        text = tr("NO VERDICT: no specification limits were given, so none was asked for.");
+        colour = QStringLiteral("#505050");
+        break;
+    }
+    verdict_->setText(who.isEmpty() ? text : tr("Unit %1 — %2").arg(who, text));
+    verdict_->setStyleSheet(QStringLiteral("QLabel { color: white; background: %1; font-weight: bold; padding: 6px; }")
+                                .arg(colour));
 }
 
 void ResultsPage::save()

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/campaign/campaign_result.h"
 #include "core/run/runner.h"
 #include "core/session/session_records.h"
 
@@ -75,8 +76,9 @@ private:
     QListWidget *events_;
 };
 
-// 6. The figures with pass/fail per specification limit, the final analysis plots, the
-// session's path, "Save result" (the analysis into the session) and "Report...".
+// 6. The unit's overall verdict, the figures with pass/fail per specification limit, the
+// final analysis plots, the session's path, "Save result" (the analysis into the session)
+// and "Report...".
 class ResultsPage : public QWizardPage {
     Q_OBJECT
 public:
@@ -84,6 +86,7 @@ public:
     void initializePage() override;
 
 private:
+    void showVerdict(UnitVerdict verdict);
     void save();
     void report();
     void writeReport(const QString &path);
@@ -92,6 +95,7 @@ private:
     QSplitter *split_;
     QTableWidget *figures_;
     AnalysisPlotsView *plots_;
+    QLabel *verdict_;  // the unit's overall verdict, above the figures
     QLabel *session_;
     QLabel *status_;
     QPushButton *save_;

@@ -275,13 +275,14 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
                                                          QString::fromStdString(e.text)));
     };
     const RunDevices devices = prepareRunDevices(*bench, setup.plan);
-    Runner runner(setup.plan, devices, *setup.session, setup.run_options, observer);
+    std::optional<Runner> runner;
+    runner.emplace(setup.plan, devices, *setup.session, setup.run_options, observer);
     QElapsedTimer wall;
     wall.start();
     RunSummary summary;
     try {
-        InterruptGuard guard(runner.control());
-        BackgroundRun background(runner);
+        InterruptGuard guard(runner->control());
+        BackgroundRun background(*runner);
         background.start();
         background.join();
         summary = background.summary();  // rethrows what the run threw (SessionError)
@@ -292,6 +293,11 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
         return kExitFailed;
     }
     printer.finish();
+    // The analysis reads the plan from the session: the run's copies of it and the bench
+    // (a simulator's fixed-pattern maps are tens of megabytes) go before it.
+    runner.reset();
+    bench.reset();
+    setup.plan = Plan{};
     const double wall_s = static_cast<double>(wall.elapsed()) / 1000.0;
     out << "run " << (summary.state == RunState::Finished ? "finished" : "stopped") << ": " << summary.steps_done
         << " steps done, " << summary.steps_skipped << " skipped, " << summary.steps_failed << " failed; bench time "

@@ -47,39 +47,31 @@ std::optional<LinkKind> kindFromName(const std::string &name)
 // table (the header, whose plan may be tens of megabytes) is counted first and streamed;
 // a link's few rows are encoded ahead of their count, with one query.
 struct TableSlice {
-    Statement count;
+    const Database *db = nullptr;
+    const session_digest::DigestTable *table = nullptr;
     Statement rows;
-    const char *name = nullptr;
     session_encoding::RowBuffer buffer;
     bool whole_table = false;
 
-    TableSlice(const Database &db, std::string_view table, const std::string &where) : whole_table(where.empty())
+    TableSlice(const Database &database, std::string_view name, const std::string &where)
+        : db(&database), table(&session_digest::digestTable(name)), whole_table(where.empty())
     {
-        const session_digest::DigestTable &t = session_digest::digestTable(table);
-        name = t.name;
-        if (whole_table)
-            count = db.prepare(std::string("SELECT count(*) FROM ") + t.name);
-        rows = db.prepare(std::string("SELECT ") + t.columns + " FROM " + t.name + where + " ORDER BY " +
-                          t.order_by);
+        if (!whole_table)
+            rows = db->prepare(std::string("SELECT ") + table->columns + " FROM " + table->name + where +
+                               " ORDER BY " + table->order_by);
     }
 
     // Returns the number of rows encoded.
     template <typename Bind> std::uint64_t encode(Encoder &out, Bind bind)
     {
+        if (whole_table)
+            return session_digest::encodeWholeTable(out, *db, *table);
         rows.reset();
         bind(rows);
-        if (!whole_table) {
-            buffer.take(rows);
-            rows.reset();
-            out.table(name, buffer);
-            return buffer.rowCount();
-        }
-        count.reset();
-        const auto n = count.step() ? static_cast<std::uint64_t>(count.integer(0)) : 0;
-        count.reset();
-        out.table(name, n, rows);
+        buffer.take(rows);
         rows.reset();
-        return n;
+        out.table(table->name, buffer);
+        return buffer.rowCount();
     }
 };
 

@@ -119,6 +119,13 @@ void Statement::bindText(int index, std::string_view text)
         "binding");
 }
 
+void Statement::bindTextInPlace(int index, std::string_view text)
+{
+    impl_->check(sqlite3_bind_text64(impl_->stmt, index, text.empty() ? "" : text.data(), text.size(), SQLITE_STATIC,
+                                     SQLITE_UTF8),
+                 "binding");
+}
+
 void Statement::bindBlob(int index, const void *data, std::size_t size)
 {
     impl_->check(sqlite3_bind_blob64(impl_->stmt, index, size == 0 ? "" : data, size, SQLITE_TRANSIENT),
@@ -204,6 +211,41 @@ std::span<const std::byte> Statement::blob(int column) const
     return {bytes, static_cast<std::size_t>(size)};
 }
 
+Statement::Value Statement::value(int column) const
+{
+    sqlite3_value *v = sqlite3_column_value(impl_->stmt, column);
+    Value out;
+    switch (sqlite3_value_type(v)) {
+    case SQLITE_INTEGER:
+        out.type = ValueType::Integer;
+        out.integer = sqlite3_value_int64(v);
+        break;
+    case SQLITE_FLOAT:
+        out.type = ValueType::Real;
+        out.real = sqlite3_value_double(v);
+        break;
+    case SQLITE_TEXT: {
+        out.type = ValueType::Text;
+        const auto *text = reinterpret_cast<const char *>(sqlite3_value_text(v));
+        const int size = sqlite3_value_bytes(v);
+        if (text != nullptr)
+            out.bytes = std::string_view(text, static_cast<std::size_t>(size));
+        break;
+    }
+    case SQLITE_BLOB: {
+        out.type = ValueType::Blob;
+        const auto *bytes = static_cast<const char *>(sqlite3_value_blob(v));
+        const int size = sqlite3_value_bytes(v);
+        if (bytes != nullptr)
+            out.bytes = std::string_view(bytes, static_cast<std::size_t>(size));
+        break;
+    }
+    default:
+        break;
+    }
+    return out;
+}
+
 struct Database::Impl {
     sqlite3 *db = nullptr;
     std::string path;
@@ -277,27 +319,59 @@ std::string Database::queryText(std::string_view sql) const
     return statement.step() ? statement.text(0) : std::string();
 }
 
+struct ValueReader::Impl {
+    sqlite3_blob *blob = nullptr;
+    sqlite3 *db = nullptr;
+    const std::string *path = nullptr;
+    std::string what;
+
+    ~Impl() { sqlite3_blob_close(blob); }
+
+    [[noreturn]] void fail(int rc) const
+    {
+        const int code = errorCode(db, rc);
+        throwError(*path, what, code, engineDetail(db, code, 0));
+    }
+};
+
+ValueReader::ValueReader(const Database &db, const char *table, const char *column, std::int64_t rowid)
+    : impl_(std::make_unique<Impl>())
+{
+    impl_->path = &db.impl_->path;
+    impl_->db = db.impl_->db;
+    impl_->what = std::string("reading ") + table + "." + column + " of row " + std::to_string(rowid);
+    const int rc = sqlite3_blob_open(db.impl_->db, "main", table, column, rowid, 0, &impl_->blob);
+    if (rc != SQLITE_OK)
+        impl_->fail(rc);
+}
+
+ValueReader::~ValueReader() = default;
+
+std::size_t ValueReader::size() const
+{
+    return static_cast<std::size_t>(sqlite3_blob_bytes(impl_->blob));
+}
+
+void ValueReader::read(std::size_t offset, std::span<char> out)
+{
+    if (out.empty())
+        return;
+    const int rc = sqlite3_blob_read(impl_->blob, out.data(), static_cast<int>(out.size()), static_cast<int>(offset));
+    if (rc != SQLITE_OK)
+        impl_->fail(rc);
+}
+
 std::string Database::readValue(const char *table, const char *column, std::int64_t rowid) const
 {
-    const std::string what = std::string("reading ") + table + "." + column + " of row " + std::to_string(rowid);
-    sqlite3_blob *blob = nullptr;
-    int rc = sqlite3_blob_open(impl_->db, "main", table, column, rowid, 0, &blob);
-    if (rc != SQLITE_OK) {
-        const int code = errorCode(impl_->db, rc);
-        std::string detail = engineDetail(impl_->db, code, 0);
-        sqlite3_blob_close(blob);
-        throwError(impl_->path, what, code, std::move(detail));
-    }
-    std::string value(static_cast<std::size_t>(sqlite3_blob_bytes(blob)), '\0');
-    rc = sqlite3_blob_read(blob, value.data(), static_cast<int>(value.size()), 0);
-    if (rc != SQLITE_OK) {
-        const int code = errorCode(impl_->db, rc);
-        std::string detail = engineDetail(impl_->db, code, 0);
-        sqlite3_blob_close(blob);
-        throwError(impl_->path, what, code, std::move(detail));
-    }
-    sqlite3_blob_close(blob);
+    ValueReader reader(*this, table, column, rowid);
+    std::string value(reader.size(), '\0');
+    reader.read(0, value);
     return value;
+}
+
+std::string Database::textEncoding() const
+{
+    return queryText("PRAGMA encoding");
 }
 
 std::int64_t Database::lastInsertId() const

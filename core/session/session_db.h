@@ -50,6 +50,9 @@ public:
     void bindInteger(int index, std::int64_t value);
     void bindReal(int index, double value); // NaN is stored as NULL
     void bindText(int index, std::string_view text);
+    // Not copied: `text` must stay valid until the statement is run or reset (a value of
+    // tens of megabytes, held once by the caller).
+    void bindTextInPlace(int index, std::string_view text);
     void bindBlob(int index, const void *data, std::size_t size);
 
     bool step(); // true while a result row is available
@@ -64,6 +67,15 @@ public:
     std::string_view textView(int column) const;
     // Valid until the next step() or reset().
     std::span<const std::byte> blob(int column) const;
+    // One value of the current row as the database holds it, read with one call for its
+    // storage class and one for its content (a row encoder reads millions of them).
+    struct Value {
+        ValueType type = ValueType::Null;
+        std::int64_t integer = 0;  // Integer
+        double real = 0.0;         // Real
+        std::string_view bytes;    // Text (UTF-8) and Blob, valid until the next step() or reset()
+    };
+    Value value(int column) const;
 
 private:
     friend class Database;
@@ -95,10 +107,33 @@ public:
     // large value (a plan of tens of megabytes) is held once, not once by the engine and
     // once by the caller as a query would.
     std::string readValue(const char *table, const char *column, std::int64_t rowid) const;
+    // The text encoding of the file: "UTF-8", "UTF-16le" or "UTF-16be".
+    std::string textEncoding() const;
     std::int64_t lastInsertId() const;
     // How long to wait for another connection's lock before reporting the file busy.
     void setLockWait_ms(int wait_ms);
     bool inTransaction() const;
+
+private:
+    friend class ValueReader;
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// One text or blob value of a row, read in pieces (SQLite's incremental I/O): a value of
+// tens of megabytes is never held whole, by the engine or by the caller. Text is read as
+// the file stores it, which is UTF-8 when textEncoding() says so. Valid while the
+// database and its current transaction last.
+class ValueReader {
+public:
+    ValueReader(const Database &db, const char *table, const char *column, std::int64_t rowid);
+    ~ValueReader();
+    ValueReader(const ValueReader &) = delete;
+    ValueReader &operator=(const ValueReader &) = delete;
+
+    std::size_t size() const;
+    // `out.size()` bytes from `offset`, which must lie within size().
+    void read(std::size_t offset, std::span<char> out);
 
 private:
     struct Impl;

@@ -2,9 +2,11 @@
 
 #include "core/session/session_encoder.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <stdexcept>
+#include <vector>
 
 namespace starbench::session_digest {
 namespace {
@@ -15,7 +17,7 @@ const std::array<DigestTable, 7> kTables = {{
     {"header",
      "id, operator_name, uut_model, uut_serial, uut_firmware, software_version, created_utc, procedure, "
      "bench_json, plan_json, run_options_json",
-     "id"},
+     "id", "plan_json"},
     {"equipment", "position, name, serial, calibration_due", "position"},
     {"steps",
      "step_index, status, attempts, reason, readback_rotation_deg, readback_tilt_deg, started_s, finished_s",
@@ -52,18 +54,67 @@ const DigestTable &digestTable(std::string_view name)
     throw std::logic_error("no raw table '" + std::string(name) + "'");
 }
 
+std::uint64_t encodeWholeTable(session_encoding::Encoder &out, const session_db::Database &db, const DigestTable &table)
+{
+    const auto count =
+        static_cast<std::uint64_t>(db.queryInteger(std::string("SELECT count(*) FROM ") + table.name));
+    const std::string from = std::string(" FROM ") + table.name + " ORDER BY " + table.order_by;
+    if (table.streamed == nullptr || db.textEncoding() != "UTF-8") {
+        Statement rows = db.prepare(std::string("SELECT ") + table.columns + from);
+        out.table(table.name, count, rows);
+        return count;
+    }
+    // The streamed column is selected as its type only (SQLite then reads none of its
+    // content) and read through the rowid, which comes last.
+    std::vector<std::string> columns;
+    for (std::string_view rest = table.columns; !rest.empty();) {
+        const std::size_t comma = rest.find(", ");
+        columns.emplace_back(rest.substr(0, comma));
+        rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 2);
+    }
+    const auto streamed = static_cast<int>(
+        std::find(columns.begin(), columns.end(), std::string(table.streamed)) - columns.begin());
+    if (streamed == static_cast<int>(columns.size()))
+        throw std::logic_error(std::string("raw table '") + table.name + "' has no column " + table.streamed);
+    std::string select = "SELECT ";
+    for (std::size_t i = 0; i < columns.size(); ++i)
+        select += (i == static_cast<std::size_t>(streamed) ? "typeof(" + columns[i] + ")" : columns[i]) + ", ";
+    Statement rows = db.prepare(select + "rowid" + from);
+    Statement small;  // a streamed column that holds a number or NULL is read as it is
+    const int rowid_column = static_cast<int>(columns.size());
+    out.bytes(table.name);
+    out.u64(count);
+    while (rows.step()) {
+        for (int column = 0; column < rowid_column; ++column) {
+            if (column != streamed) {
+                out.value(rows, column);
+                continue;
+            }
+            const std::string_view type = rows.textView(column);
+            const std::int64_t rowid = rows.integer(rowid_column);
+            if (type == "text" || type == "blob") {
+                session_db::ValueReader reader(db, table.name, table.streamed, rowid);
+                out.value(type == "text" ? session_db::ValueType::Text : session_db::ValueType::Blob, reader);
+                continue;
+            }
+            small = db.prepare(std::string("SELECT ") + table.streamed + " FROM " + table.name + " WHERE rowid = ?1");
+            small.bindInteger(1, rowid);
+            if (!small.step())
+                throw SessionError("session '" + db.path() + "': row " + std::to_string(rowid) + " of " +
+                                   table.name + " vanished while it was read");
+            out.value(small, 0);
+        }
+    }
+    return count;
+}
+
 std::string rawDataSha256(const session_db::Database &db)
 {
     const session_db::ReadSnapshot snapshot(db);
     session_encoding::Encoder out;
     out.bytes(kEncoding.data(), kEncoding.size());
-    for (const DigestTable &table : kTables) {
-        const auto count =
-            static_cast<std::uint64_t>(db.queryInteger(std::string("SELECT count(*) FROM ") + table.name));
-        Statement rows = db.prepare(std::string("SELECT ") + table.columns + " FROM " + table.name +
-                                    " ORDER BY " + table.order_by);
-        out.table(table.name, count, rows);
-    }
+    for (const DigestTable &table : kTables)
+        encodeWholeTable(out, db, table);
     return out.finish();
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 
 #include "core/session/session_db.h"
+#include "core/session/session_encoder.h"
 
+#include <cstdint>
 #include <span>
 #include <string>
 #include <string_view>
@@ -18,10 +20,17 @@ struct DigestTable {
     const char *name;
     const char *columns;
     const char *order_by;
+    // A column whose values may be tens of megabytes (the header's plan): read from the file
+    // in blocks as it is hashed, never whole. Null for none.
+    const char *streamed = nullptr;
 };
 // header, equipment, steps, captures, attitudes, environment, events.
 std::span<const DigestTable> digestTables();
 const DigestTable &digestTable(std::string_view name);
+
+// `table` whole, as the encoding puts it: its name, its row count, then every row.
+// Returns the row count.
+std::uint64_t encodeWholeTable(session_encoding::Encoder &out, const session_db::Database &db, const DigestTable &table);
 
 // SHA-256 (lower-case hex) over the raw data: header, equipment, steps, captures,
 // attitudes, environment and events, never the analyses. Reads one snapshot of the file.

@@ -1,6 +1,8 @@
 #include "core/session/session_encoder.h"
 
+#include <algorithm>
 #include <bit>
+#include <stdexcept>
 
 namespace starbench::session_encoding {
 namespace {
@@ -12,30 +14,27 @@ enum ValueTag : std::uint8_t { kNull = 0, kInteger = 1, kReal = 2, kText = 3, kB
 // One value of a result row: its storage class as read, then its bits.
 template <typename Sink> void encodeValue(Sink &out, const session_db::Statement &row, int column)
 {
-    switch (row.columnType(column)) {
+    const session_db::Statement::Value value = row.value(column);
+    switch (value.type) {
     case ValueType::Null:
         out.u8(kNull);
         break;
     case ValueType::Integer:
         out.u8(kInteger);
-        out.u64(static_cast<std::uint64_t>(row.integer(column)));
+        out.u64(static_cast<std::uint64_t>(value.integer));
         break;
     case ValueType::Real:
         out.u8(kReal);
-        out.u64(std::bit_cast<std::uint64_t>(row.real(column)));
+        out.u64(std::bit_cast<std::uint64_t>(value.real));
         break;
-    case ValueType::Text: {
+    case ValueType::Text:
         out.u8(kText);
-        const std::string_view text = row.textView(column); // in place, not copied
-        out.bytes(text.data(), text.size());
+        out.bytes(value.bytes.data(), value.bytes.size()); // in place, not copied
         break;
-    }
-    case ValueType::Blob: {
+    case ValueType::Blob:
         out.u8(kBlob);
-        const auto blob = row.blob(column);
-        out.bytes(blob.data(), blob.size());
+        out.bytes(value.bytes.data(), value.bytes.size());
         break;
-    }
     }
 }
 
@@ -46,9 +45,25 @@ void Encoder::value(const session_db::Statement &row, int column)
     encodeValue(*this, row, column);
 }
 
+void Encoder::value(ValueType type, session_db::ValueReader &reader)
+{
+    if (type != ValueType::Text && type != ValueType::Blob)
+        throw std::logic_error("only text and blob values are read in blocks");
+    u8(type == ValueType::Text ? kText : kBlob);
+    const std::size_t size = reader.size();
+    u64(size);
+    flush();
+    std::string block(std::min<std::size_t>(size, kBlock * 16), '\0');
+    for (std::size_t offset = 0; offset < size; offset += block.size()) {
+        const std::size_t n = std::min(block.size(), size - offset);
+        reader.read(offset, std::span<char>(block.data(), n));
+        hash_.add(block.data(), n);
+    }
+}
+
 void RowBuffer::take(session_db::Statement &rows)
 {
-    data_.clear();
+    used_ = 0;
     rows_ = 0;
     const int columns = rows.columnCount();
     while (rows.step()) {

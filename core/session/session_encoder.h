@@ -3,6 +3,7 @@
 #include "core/session/session_db.h"
 #include "core/session/sha256.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstring>
@@ -18,26 +19,41 @@ namespace starbench::session_encoding {
 // and one query where a count and a query were halves the statements a chain check runs.
 class RowBuffer {
 public:
-    void u8(std::uint8_t value) { data_.push_back(static_cast<char>(value)); }
+    void u8(std::uint8_t value)
+    {
+        room(1);
+        data_[used_++] = static_cast<char>(value);
+    }
     void u64(std::uint64_t value)
     {
-        char little_endian[8];
+        room(8);
         for (int i = 0; i < 8; ++i)
-            little_endian[i] = static_cast<char>(value >> (8 * i));
-        data_.append(little_endian, 8);
+            data_[used_ + static_cast<std::size_t>(i)] = static_cast<char>(value >> (8 * i)); // little-endian
+        used_ += 8;
     }
     void bytes(const void *data, std::size_t size)
     {
         u64(size);
-        data_.append(static_cast<const char *>(data), size);
+        room(size);
+        if (size > 0)
+            std::memcpy(data_.data() + used_, data, size);
+        used_ += size;
     }
     // Every row of `rows` (already bound, not yet stepped), replacing what was held.
     void take(session_db::Statement &rows);
     std::uint64_t rowCount() const { return rows_; }
-    std::string_view encoded() const { return data_; }
+    std::string_view encoded() const { return std::string_view(data_.data(), used_); }
 
 private:
-    std::string data_;
+    // Written in place, the buffer grown (and kept) as needed: not a string appended to
+    // byte by byte, which was a fifth of a chain check.
+    void room(std::size_t size)
+    {
+        if (size > data_.size() - used_)
+            data_.resize(std::max(2 * data_.size(), used_ + size + 4096));
+    }
+    std::string data_; // only data_[0, used_) is the encoding
+    std::size_t used_ = 0;
     std::uint64_t rows_ = 0;
 };
 
@@ -77,6 +93,8 @@ public:
     }
     // One value of a result row: its storage class as read, then its bits.
     void value(const session_db::Statement &row, int column);
+    // A text or blob value encoded as value() would, read from the file in blocks.
+    void value(session_db::ValueType type, session_db::ValueReader &reader);
     // `name`, the number of rows, then every row of `rows` (already bound, not yet stepped).
     void table(std::string_view name, std::uint64_t row_count, session_db::Statement &rows);
     // `name`, then the rows `rows` holds, counted.
@@ -86,10 +104,11 @@ public:
         u64(rows.rowCount());
         raw(rows.encoded());
     }
+    // The digest of everything encoded; the encoder takes no more input after it.
     std::string finish()
     {
         flush();
-        return hash_.hex();
+        return hash_.finishHex();
     }
 
 private:

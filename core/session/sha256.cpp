@@ -15,10 +15,34 @@ struct Sha256::Impl {
     ~Impl() { EVP_MD_CTX_free(context); }
 };
 
+namespace {
+
+// Fetched once: an EVP_sha256() given to every new hash is looked up in the provider's
+// store again each time, which a chain check of 200 000 links does 200 000 times.
+const EVP_MD *sha256Method()
+{
+    static const EVP_MD *const fetched = EVP_MD_fetch(nullptr, "SHA256", nullptr);
+    return fetched != nullptr ? fetched : EVP_sha256();
+}
+
+std::string hexOf(const unsigned char *digest, unsigned int size)
+{
+    static constexpr char kHex[] = "0123456789abcdef";
+    std::string out;
+    out.reserve(2 * size);
+    for (unsigned int i = 0; i < size; ++i) {
+        out.push_back(kHex[digest[i] >> 4]);
+        out.push_back(kHex[digest[i] & 0xf]);
+    }
+    return out;
+}
+
+} // namespace
+
 Sha256::Sha256() : impl_(std::make_unique<Impl>())
 {
     impl_->context = EVP_MD_CTX_new();
-    if (impl_->context == nullptr || EVP_DigestInit_ex(impl_->context, EVP_sha256(), nullptr) != 1)
+    if (impl_->context == nullptr || EVP_DigestInit_ex2(impl_->context, sha256Method(), nullptr) != 1)
         throw std::runtime_error("SHA-256: the hash cannot be set up (libcrypto)");
 }
 
@@ -41,14 +65,16 @@ std::string Sha256::hex() const
     EVP_MD_CTX_free(copy);
     if (!ok)
         throw std::runtime_error("SHA-256: the hash cannot be finished (libcrypto)");
-    static constexpr char kHex[] = "0123456789abcdef";
-    std::string out;
-    out.reserve(2 * size);
-    for (unsigned int i = 0; i < size; ++i) {
-        out.push_back(kHex[digest[i] >> 4]);
-        out.push_back(kHex[digest[i] & 0xf]);
-    }
-    return out;
+    return hexOf(digest.data(), size);
+}
+
+std::string Sha256::finishHex()
+{
+    std::array<unsigned char, EVP_MAX_MD_SIZE> digest{};
+    unsigned int size = 0;
+    if (EVP_DigestFinal_ex(impl_->context, digest.data(), &size) != 1)
+        throw std::runtime_error("SHA-256: the hash cannot be finished (libcrypto)");
+    return hexOf(digest.data(), size);
 }
 
 } // namespace starbench

@@ -17,6 +17,8 @@ public:
     void add(const void *data, std::size_t size);
     void add(std::string_view text) { add(text.data(), text.size()); }
     std::string hex() const;  // lower-case, 64 characters
+    // hex() without the copy it finishes: the hash takes no more input after it.
+    std::string finishHex();
 
 private:
     struct Impl;

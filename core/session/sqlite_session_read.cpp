@@ -244,8 +244,13 @@ void writeHeader(session_db::Database &db, const SessionHeader &header)
     int k = 1;
     for (const std::string *text : {&id.operator_name, &id.uut_model, &id.uut_serial, &id.uut_firmware,
                                     &id.software_version, &id.created_utc, &header.procedure,
-                                    &header.bench_json, &header.plan_json, &header.run_options_json})
-        row.bindText(k++, *text);
+                                    &header.bench_json, &header.plan_json, &header.run_options_json}) {
+        // The plan, tens of megabytes for a large one, is not copied for the statement.
+        if (text == &header.plan_json)
+            row.bindTextInPlace(k++, *text);
+        else
+            row.bindText(k++, *text);
+    }
     row.run();
     Statement item = db.prepare("INSERT INTO equipment (position, name, serial, calibration_due) "
                                 "VALUES (?1, ?2, ?3, ?4)");

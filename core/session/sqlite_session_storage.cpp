@@ -33,6 +33,18 @@ void configureRecorder(Database &db)
     db.exec("PRAGMA foreign_keys = ON", "enforcing the links between records");
 }
 
+// What a session keeps of the header it was created with: all but the plan, which is in
+// the file (Session::planJson) and would only be copied to be dropped.
+SessionHeader withoutPlan(const SessionHeader &header)
+{
+    SessionHeader kept;
+    kept.identity = header.identity;
+    kept.procedure = header.procedure;
+    kept.bench_json = header.bench_json;
+    kept.run_options_json = header.run_options_json;
+    return kept;
+}
+
 void removeSessionFiles(const std::string &path)
 {
     std::error_code ignored;
@@ -172,7 +184,7 @@ public:
             SessionIntegrity integrity = sqlite_session::verifyIntegrity(db, session_schema::kSchemaVersion);
             configureRecorder(db);
             return std::make_unique<SqliteSession>(std::move(db), session_schema::kSchemaVersion,
-                                                   Access::Record, header, std::move(integrity));
+                                                   Access::Record, withoutPlan(header), std::move(integrity));
         } catch (...) {
             removeSessionFiles(path);
             throw;

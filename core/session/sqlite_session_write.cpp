@@ -114,7 +114,9 @@ SqliteSession::SqliteSession(session_db::Database db, int schema_version, Access
     : db_(std::move(db)), schema_version_(schema_version), access_(access), header_(std::move(header)),
       integrity_(std::move(integrity)), last_sync_(std::chrono::steady_clock::now() - kSyncInterval)
 {
-    header_.plan_json = std::string();  // in the file; planJson() reads it when asked
+    // In the file; planJson() reads it when asked. Swapped out, not assigned: an empty
+    // string assigned keeps the capacity, tens of megabytes for a large plan.
+    std::string().swap(header_.plan_json);
     if (access_ == Access::Record && !integrity_.closed) {
         writes_ = std::make_unique<WriteStatements>(db_);
         if (schema_version_ >= 2) {

@@ -5,6 +5,9 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -231,10 +234,21 @@ void analyseHsfePart(const SessionData &data, const AnalysisOptions &options, Ca
 
 namespace {
 
+// Gives the pages of blocks just freed back to the system: glibc keeps a heap's freed
+// small blocks (map nodes) resident otherwise, beside the large arrays that follow.
+void returnFreedMemory()
+{
+#if defined(__GLIBC__)
+    malloc_trim(0);
+#endif
+}
+
 // `take` gives the usable centroids of a step: copied from a shared SessionData, moved
-// out of one the caller no longer needs, so that they are never held twice.
-template <typename Take>
-void analyseLsfeGrid(const SessionData &data, const AnalysisOptions &options, CampaignResult &result, Take take)
+// out of one the caller no longer needs, so that they are never held twice. `release`
+// runs once the grid holds them, before the analysis's own arrays are made.
+template <typename Take, typename Release>
+void analyseLsfeGrid(const SessionData &data, const AnalysisOptions &options, CampaignResult &result, Take take,
+                     Release release)
 {
     const std::vector<const PlanStep *> steps = data.doneSteps(Procedure::Lsfe, result.notes);
     std::vector<LsfeGridPosition> grid;
@@ -255,6 +269,7 @@ void analyseLsfeGrid(const SessionData &data, const AnalysisOptions &options, Ca
     }
     if (grid.empty())
         throw std::invalid_argument(partError(Procedure::Lsfe, "no position has usable centroids"));
+    release();
     const PlanInstrument &inst = data.plan.instrument;
     const LsfeInstrument instrument{
         CameraModel::fromFieldOfView(Angle::degrees(inst.field_of_view_deg), inst.width_px, inst.height_px),
@@ -266,13 +281,24 @@ void analyseLsfeGrid(const SessionData &data, const AnalysisOptions &options, Ca
 
 void analyseLsfePart(const SessionData &data, const AnalysisOptions &options, CampaignResult &result)
 {
-    analyseLsfeGrid(data, options, result, [&data](int step_index) { return capturesOf(data, step_index).usable; });
+    analyseLsfeGrid(
+        data, options, result, [&data](int step_index) { return capturesOf(data, step_index).usable; }, [] {});
 }
 
 void analyseLsfePart(SessionData &&data, const AnalysisOptions &options, CampaignResult &result)
 {
-    analyseLsfeGrid(data, options, result,
-                    [&data](int step_index) { return std::move(data.captures.at(step_index).usable); });
+    // Each step's entry goes as its centroids are taken, and the outcomes once the grid is
+    // made (the plan stays: the caller reads its instrument): at 200 000 positions that is
+    // 40 MB less at the peak of the analysis.
+    analyseLsfeGrid(
+        data, options, result,
+        [&data](int step_index) { return std::move(data.captures.extract(step_index).mapped().usable); },
+        [&data] {
+            data.outcomes.clear();
+            data.captures.clear();
+            data.attitudes = {};
+            returnFreedMemory();
+        });
 }
 
 } // namespace starbench

@@ -3,6 +3,7 @@
 #include "core/session/session_digest.h"
 #include "core/session/session_encoder.h"
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include <set>
 #include <sstream>
 #include <unistd.h>
+#include <vector>
 
 namespace starbench::session_chain {
 namespace {
@@ -182,6 +184,28 @@ Link appendLink(Database &db, LinkHasher &hasher, const Link *previous, LinkKind
 
 namespace {
 
+// The steps links have named so far. A run commits its plan in step order, so they come
+// ascending and are kept in a vector (a fifth of the memory of a set, at 200 000 steps);
+// any that come out of order go to a set.
+class ChainedSteps {
+public:
+    // True the first time `index` is given.
+    bool firstLinkOf(int index)
+    {
+        if (ascending_.empty() || index > ascending_.back()) {
+            ascending_.push_back(index); // above every index seen, those in others_ too
+            return true;
+        }
+        if (std::binary_search(ascending_.begin(), ascending_.end(), index))
+            return false;
+        return others_.insert(index).second;
+    }
+
+private:
+    std::vector<int> ascending_;
+    std::set<int> others_;
+};
+
 constexpr const char *kLinkColumns = "seq, kind, step_index, environment_last_id, events_last_id, sha256";
 
 // A row of kLinkColumns; the kind is nullopt when it is not one of the four.
@@ -243,7 +267,7 @@ ChainCheck checkChain(const Database &db, std::string_view raw_digest)
     ChainCheck check;
     LinkHasher hasher(db);
     Statement links = db.prepare(std::string("SELECT ") + kLinkColumns + " FROM chain ORDER BY seq");
-    std::set<int> chained_steps;  // a step's rows count once, however many links name it
+    ChainedSteps chained_steps;  // a step's rows count once, however many links name it
     bool close_differs = false;   // every link matched but the closing one
     while (links.step()) {
         std::optional<LinkKind> parsed;
@@ -268,7 +292,7 @@ ChainCheck checkChain(const Database &db, std::string_view raw_digest)
             check.problem = describeLink(link) + " was removed" + at;
             break;
         }
-        if (link.kind == LinkKind::Step && chained_steps.insert(*link.step_index).second) {
+        if (link.kind == LinkKind::Step && chained_steps.firstLinkOf(*link.step_index)) {
             check.captures_chained += rows.captures;
             check.attitudes_chained += rows.attitudes;
         }

@@ -384,6 +384,15 @@ void Database::setLockWait_ms(int wait_ms)
     sqlite3_busy_timeout(impl_->db, wait_ms);
 }
 
+void Database::stopWhen(const std::atomic<bool> &cancelled)
+{
+    constexpr int kEngineSteps = 4096; // between two looks at the flag
+    sqlite3_progress_handler(
+        impl_->db, kEngineSteps,
+        [](void *flag) -> int { return static_cast<const std::atomic<bool> *>(flag)->load() ? 1 : 0; },
+        const_cast<std::atomic<bool> *>(&cancelled));
+}
+
 bool Database::inTransaction() const
 {
     return sqlite3_get_autocommit(impl_->db) == 0;

@@ -2,6 +2,7 @@
 
 #include "core/session/session_store.h"
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -112,6 +113,10 @@ public:
     std::int64_t lastInsertId() const;
     // How long to wait for another connection's lock before reporting the file busy.
     void setLockWait_ms(int wait_ms);
+    // Once `cancelled` is set (from any thread), every statement of this connection stops
+    // within a few thousand engine steps and fails ("interrupted"). `cancelled` must
+    // outlive the connection.
+    void stopWhen(const std::atomic<bool> &cancelled);
     bool inTransaction() const;
 
 private:

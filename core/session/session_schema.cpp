@@ -203,7 +203,7 @@ std::string hex32(std::uint32_t value)
     throw SessionError("cannot open session '" + db.path() + "': " + problem);
 }
 
-int checkSessionUnguarded(const Database &db)
+int checkSessionUnguarded(const Database &db, const std::function<void(int version)> &meanwhile)
 {
     const auto application_id = static_cast<std::uint32_t>(db.queryInteger("PRAGMA application_id"));
     if (application_id != kApplicationId)
@@ -216,6 +216,8 @@ int checkSessionUnguarded(const Database &db)
     if (version < 1)
         fail(db, "its schema version " + std::to_string(version) + " is not valid");
 
+    if (meanwhile)
+        meanwhile(static_cast<int>(version));
     const std::string integrity = db.queryText("PRAGMA quick_check(1)");
     if (integrity != "ok")
         fail(db, "the file is damaged (truncated or corrupted): " + integrity);
@@ -258,10 +260,10 @@ void createSchema(Database &db)
             "writing the meta table");
 }
 
-int checkSession(const Database &db)
+int checkSession(const Database &db, const std::function<void(int version)> &meanwhile)
 {
     try {
-        return checkSessionUnguarded(db);
+        return checkSessionUnguarded(db, meanwhile);
     } catch (const DatabaseError &e) {
         switch (e.kind()) {
         case FailureKind::NotADatabase:

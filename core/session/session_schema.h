@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -29,8 +30,10 @@ void createSchema(session_db::Database &db);
 // Checks that an opened file is a session this build can read: a SQLite file, intact,
 // with StarBench's application id, a schema version not newer than this build's and
 // every table. Returns the schema version; throws SessionError naming the file and the
-// problem. Writes nothing.
-int checkSession(const session_db::Database &db);
+// problem. Writes nothing. `meanwhile`, when given, is called with the schema version once
+// the file is known to be a session of a version this build reads, before SQLite's
+// quick_check reads every page: what may run beside that check starts there.
+int checkSession(const session_db::Database &db, const std::function<void(int version)> &meanwhile = {});
 
 // The guards (triggers that keep raw data append-only and a closed session unchanged)
 // that a file of schema `version` should have and no longer has.

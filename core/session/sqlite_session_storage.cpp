@@ -3,12 +3,14 @@
 #include "core/session/session_validation.h"
 #include "core/session/sqlite_session.h"
 
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
 #include <future>
+#include <memory>
 #include <random>
 #include <system_error>
 #include <unistd.h>
@@ -191,18 +193,33 @@ public:
         }
     }
 
-    // Invalid when no thread could be started: the caller then checks in its own.
-    static std::future<SessionIntegrity> checkInTheBackground(const std::string &path, int version)
+    // Invalid when no thread could be started: the caller then checks in its own. Setting
+    // `cancelled` stops the check within a few thousand engine steps (it then fails).
+    static std::future<SessionIntegrity> checkInTheBackground(const std::string &path, int version,
+                                                              std::shared_ptr<std::atomic<bool>> cancelled)
     {
         try {
-            return std::async(std::launch::async, [path, version] {
-                const Database own(path, Database::Access::ReadOnly);
+            return std::async(std::launch::async, [path, version, cancelled] {
+                Database own(path, Database::Access::ReadOnly);
+                own.stopWhen(*cancelled);
                 return sqlite_session::verifyIntegrity(own, version, sqlite_session::DigestCheck::ChainVouches);
             });
         } catch (const std::system_error &) {
             return {};
         }
     }
+
+    // A background check started for an open() that then refuses the file: stopped, so
+    // that the refusal does not wait for a read of all the data.
+    struct StopUnlessKept {
+        std::atomic<bool> &cancelled;
+        bool kept = false;
+        ~StopUnlessKept()
+        {
+            if (!kept)
+                cancelled = true;
+        }
+    };
 
     std::unique_ptr<Session> open(const std::string &path, SessionOpenMode mode) override
     {
@@ -220,16 +237,24 @@ public:
         if (!resume)
             rollBackInterruptedWrite(path);
         Database db(path, resume ? Database::Access::ReadWrite : Database::Access::ReadOnly);
-        const int version = session_schema::checkSession(db);
+        // ReadOnly: the check reads all the raw data once, on a connection of its own. It
+        // starts as soon as the file is known to be a session, beside SQLite's quick_check
+        // of every page, and goes on while the caller reads (an analysis of the same data);
+        // integrity() waits for it. A file the open then refuses stops it (declared before
+        // the guard, the future is destroyed after it, and waits for the stopped check).
+        const auto cancelled = std::make_shared<std::atomic<bool>>(false);
+        std::future<SessionIntegrity> check;
+        StopUnlessKept stop_check{*cancelled};
+        const int version = session_schema::checkSession(db, [&](int v) {
+            if (mode == SessionOpenMode::ReadOnly)
+                check = checkInTheBackground(path, v, cancelled);
+        });
         if (resume && sqlite_session::isClosed(db))
             throw SessionError("cannot resume session '" + path + "': it is closed and read-only");
         SessionHeader header = sqlite_session::readHeader(db);
-        if (mode == SessionOpenMode::ReadOnly) {
-            // The check reads all the raw data once: it runs on a connection of its own
-            // while the caller reads (an analysis of the same data), and integrity() waits.
-            std::future<SessionIntegrity> check = checkInTheBackground(path, version);
-            if (check.valid())
-                return std::make_unique<SqliteSession>(std::move(db), version, std::move(header), std::move(check));
+        if (check.valid()) {
+            stop_check.kept = true;
+            return std::make_unique<SqliteSession>(std::move(db), version, std::move(header), std::move(check));
         }
         SessionIntegrity integrity = sqlite_session::verifyIntegrity(
             db, version,

@@ -7,6 +7,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTextStream>
+#include <exception>
 #include <functional>
 #include <map>
 #include <stdexcept>
@@ -14,18 +15,55 @@
 namespace starbench::app {
 namespace {
 
-// The text `write` produces, written whole or not at all.
+// A QTextStream's bytes, passed on to an AtomicFileWriter as the stream flushes them, so
+// that an export of millions of rows is never held whole. A failure to write is kept
+// (never thrown through Qt) and rethrown by rethrowFailure().
+class AtomicWriterDevice final : public QIODevice {
+public:
+    explicit AtomicWriterDevice(files::AtomicFileWriter &writer) : writer_(writer) { open(QIODevice::WriteOnly); }
+    void rethrowFailure() const
+    {
+        if (failure_)
+            std::rethrow_exception(failure_);
+    }
+
+protected:
+    qint64 readData(char *, qint64) override { return -1; }
+    qint64 writeData(const char *data, qint64 size) override
+    {
+        if (failure_)
+            return -1;
+        try {
+            writer_.write(std::string_view(data, static_cast<std::size_t>(size)));
+            return size;
+        } catch (...) {
+            failure_ = std::current_exception();
+            return -1;
+        }
+    }
+
+private:
+    files::AtomicFileWriter &writer_;
+    std::exception_ptr failure_;
+};
+
+// The text `write` produces, written whole or not at all, a block at a time.
 void writeCsv(const QString &path, const ExportMark &mark, const std::function<void(QTextStream &)> &write)
 {
-    QByteArray bytes;
+    files::AtomicFileWriter writer(path.toStdString());
+    AtomicWriterDevice device(writer);
     {
-        QTextStream stream(&bytes, QIODevice::WriteOnly);
+        QTextStream stream(&device);
         stream.setRealNumberPrecision(17);
         if (!mark.unverified_reason.empty())
             stream << "# unverified: " << QString::fromStdString(mark.unverified_reason) << '\n';
         write(stream);
+        stream.flush();
+        device.rethrowFailure();
+        if (stream.status() != QTextStream::Ok)
+            throw files::FileWriteError(path.toStdString(), "the text could not be written");
     }
-    files::writeFileAtomically(path.toStdString(), std::string_view(bytes.constData(), std::size_t(bytes.size())));
+    writer.commit();
 }
 
 // The session's plan, whose steps say what each capture was commanded to measure.
@@ -91,12 +129,12 @@ long long exportCaptures(const Session &session, const QString &path, const Expo
     long long rows = 0;
     const Plan plan = planOf(session);
     const std::map<int, StepOutcome> outcomes = outcomesByStep(session);
-    const std::vector<CaptureRecord> captures = session.allCaptures();
     writeCsv(path, mark, [&](QTextStream &s) {
         s << "step,capture,timestamp_s,frame_sequence,x_px,y_px,energy_adu,peak_adu,snr,flags,"
              "truth_x_px,truth_y_px,truth_rotation_deg,truth_tilt_deg,"
           << kStepPlanColumns << ",step_status,readback_rotation_deg,readback_tilt_deg\n";
-        for (const CaptureRecord &c : captures) {
+        // Read and written one capture at a time: memory grows with the steps, not the captures.
+        session.forEachCapture([&](const CaptureRecord &c) {
             s << c.step_index << ',' << c.capture_index << ',' << c.timestamp_s << ',' << c.frame_sequence << ','
               << c.x_px << ',' << c.y_px << ',' << c.energy_adu << ',' << c.peak_adu << ',' << c.snr << ',' << c.flags;
             if (c.truth)
@@ -112,7 +150,7 @@ long long exportCaptures(const Session &session, const QString &path, const Expo
             writeStepOutcome(s, outcome != outcomes.end() ? &outcome->second : nullptr);
             s << '\n';
             ++rows;
-        }
+        });
     });
     return rows;
 }

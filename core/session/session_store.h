@@ -86,6 +86,14 @@ public:
     virtual std::vector<int> committedStepIndices() const = 0;        // ascending
     virtual std::vector<CaptureRecord> captures(int step_index) const = 0;
     virtual std::vector<CaptureRecord> allCaptures() const = 0;       // by step, then capture
+    // Every capture, by step then capture, one at a time: what an export of any size reads.
+    // The record is valid during the call only.
+    using CaptureVisitor = std::function<void(const CaptureRecord &capture)>;
+    virtual void forEachCapture(const CaptureVisitor &visit) const
+    {
+        for (const CaptureRecord &capture : allCaptures())
+            visit(capture);
+    }
     // Every step's capture centroids, one step at a time, by step then capture, without
     // holding more than one step's: the bounded read an analysis of any size uses. The
     // span is valid during the call only; steps without captures are not visited.

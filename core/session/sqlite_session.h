@@ -52,6 +52,7 @@ public:
     std::vector<int> committedStepIndices() const override;
     std::vector<CaptureRecord> captures(int step_index) const override;
     std::vector<CaptureRecord> allCaptures() const override;
+    void forEachCapture(const CaptureVisitor &visit) const override;
     void forEachStepCentroids(const StepCentroidVisitor &visit) const override;
     std::vector<AttitudeRecord> attitudes() const override;
     std::vector<EnvironmentRecord> environment() const override;

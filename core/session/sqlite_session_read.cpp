@@ -123,6 +123,15 @@ std::vector<CaptureRecord> SqliteSession::allCaptures() const
     return out;
 }
 
+void SqliteSession::forEachCapture(const CaptureVisitor &visit) const
+{
+    const session_db::ReadSnapshot snapshot(db_);
+    Statement query = db_.prepare(std::string("SELECT ") + kCaptureColumns +
+                                  " FROM captures ORDER BY step_index, capture_index");
+    while (query.step())
+        visit(captureFromRow(db_, query));
+}
+
 void SqliteSession::forEachStepCentroids(const StepCentroidVisitor &visit) const
 {
     const session_db::ReadSnapshot snapshot(db_);

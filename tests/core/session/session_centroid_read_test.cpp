@@ -68,6 +68,50 @@ TEST_F(SessionCentroidRead, visitsEveryStepInOrderWithTheCentroidsOfItsRecords)
     EXPECT_EQ(visited, (std::vector<int>{0, 2, 3})) << "step 1 has no capture and is not visited";
 }
 
+// The one-at-a-time read an export uses gives every whole record (window image, truth,
+// lost ones) of every step in step, then capture order, as the per-step read does.
+TEST_F(SessionCentroidRead, forEachCaptureGivesEveryRecordInStepThenCaptureOrder)
+{
+    {
+        auto session = storage_->create(pathOf("each.starbench"), sampleHeader());
+        StepRecords imaged = sampleStep(2, 3);
+        imaged.captures[0].window_width = 2;
+        imaged.captures[0].window_height = 1;
+        imaged.captures[0].window_pixels = {9, 65535};
+        imaged.captures[1].flags = kCaptureLost;
+        imaged.captures[1].x_px = kNaN;
+        imaged.captures[2].truth = CaptureTruthRecord{1.5, 2.5, 0.25, -0.5};
+        session->commitStep(imaged);
+        session->commitStep(sampleStep(0, 2));
+        session->commitStep(sampleStep(1, 4));
+        session->close();
+    }
+    auto session = storage_->open(pathOf("each.starbench"), SessionOpenMode::ReadOnly);
+    std::vector<CaptureRecord> expected;
+    for (int step = 0; step <= 2; ++step)
+        for (CaptureRecord &c : session->captures(step))
+            expected.push_back(std::move(c));
+    ASSERT_EQ(expected.size(), 9u);
+    std::size_t k = 0;
+    session->forEachCapture([&](const CaptureRecord &c) {
+        ASSERT_LT(k, expected.size());
+        const CaptureRecord &e = expected[k++];
+        SCOPED_TRACE("capture " + std::to_string(k - 1));
+        EXPECT_EQ(c.step_index, e.step_index);
+        EXPECT_EQ(c.capture_index, e.capture_index);
+        EXPECT_TRUE(sameDouble(c.x_px, e.x_px));
+        EXPECT_TRUE(sameDouble(c.y_px, e.y_px));
+        EXPECT_EQ(c.flags, e.flags);
+        EXPECT_EQ(c.window_pixels, e.window_pixels);
+        EXPECT_EQ(c.truth.has_value(), e.truth.has_value());
+    });
+    EXPECT_EQ(k, expected.size());
+    EXPECT_EQ(expected.front().step_index, 0);
+    EXPECT_EQ(expected.back().step_index, 2);
+    EXPECT_EQ(expected.back().window_pixels.size(), 0u);
+    EXPECT_EQ(expected[6].window_pixels, (std::vector<std::uint16_t>{9, 65535}));
+}
+
 TEST_F(SessionCentroidRead, aVisitorThatThrowsStopsTheRead)
 {
     {

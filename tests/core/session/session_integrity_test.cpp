@@ -252,5 +252,30 @@ TEST_F(SessionIntegrityTest, theStoredDigestIsTheDocumentedEncodingOfTheRawData)
     EXPECT_EQ(session->integrity().stored_sha256, documentedDigest(path));
 }
 
+// The plan is read from the file in blocks of a megabyte as it is hashed, never whole: a
+// plan of several blocks (and a tail) gives the documented digest, and the chain's first
+// link, which hashes the header the same way, checks out when the session is verified.
+TEST_F(SessionIntegrityTest, aPlanOfManyBlocksIsHashedAsTheDocumentedEncoding)
+{
+    const std::string path = pathOf("large-plan.starbench");
+    SessionHeader header = sampleHeader();
+    header.plan_json = "{\"steps\":[";
+    for (int i = 0; header.plan_json.size() < 3 * 1024 * 1024 + 12345; ++i)
+        header.plan_json += (i ? ",{\"index\":" : "{\"index\":") + std::to_string(i) + ",\"note\":\"\u00e9t\u00e9\"}";
+    header.plan_json += "]}";
+    auto session = storage_->create(path, header);
+    session->commitStep(sampleStep(0, 3));
+    session->close();
+    EXPECT_EQ(session->planJson(), header.plan_json);
+    EXPECT_EQ(session->integrity().stored_sha256, documentedDigest(path));
+    session.reset();
+    const auto verified = storage_->open(path, SessionOpenMode::Verify);
+    EXPECT_TRUE(verified->integrity().verified) << verified->integrity().problem;
+    EXPECT_TRUE(verified->integrity().digest_recomputed);
+    const auto vouched = storage_->open(path, SessionOpenMode::ReadOnly);
+    EXPECT_TRUE(vouched->integrity().verified) << vouched->integrity().problem;
+    EXPECT_FALSE(vouched->integrity().digest_recomputed) << "the chain, its header link included, vouches";
+}
+
 } // namespace
 } // namespace starbench

@@ -3,6 +3,7 @@
 #include "core/session/session_digest.h"
 #include "core/session/session_encoder.h"
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include <set>
 #include <sstream>
 #include <unistd.h>
+#include <vector>
 
 namespace starbench::session_chain {
 namespace {
@@ -47,39 +49,31 @@ std::optional<LinkKind> kindFromName(const std::string &name)
 // table (the header, whose plan may be tens of megabytes) is counted first and streamed;
 // a link's few rows are encoded ahead of their count, with one query.
 struct TableSlice {
-    Statement count;
+    const Database *db = nullptr;
+    const session_digest::DigestTable *table = nullptr;
     Statement rows;
-    const char *name = nullptr;
     session_encoding::RowBuffer buffer;
     bool whole_table = false;
 
-    TableSlice(const Database &db, std::string_view table, const std::string &where) : whole_table(where.empty())
+    TableSlice(const Database &database, std::string_view name, const std::string &where)
+        : db(&database), table(&session_digest::digestTable(name)), whole_table(where.empty())
     {
-        const session_digest::DigestTable &t = session_digest::digestTable(table);
-        name = t.name;
-        if (whole_table)
-            count = db.prepare(std::string("SELECT count(*) FROM ") + t.name);
-        rows = db.prepare(std::string("SELECT ") + t.columns + " FROM " + t.name + where + " ORDER BY " +
-                          t.order_by);
+        if (!whole_table)
+            rows = db->prepare(std::string("SELECT ") + table->columns + " FROM " + table->name + where +
+                               " ORDER BY " + table->order_by);
     }
 
     // Returns the number of rows encoded.
     template <typename Bind> std::uint64_t encode(Encoder &out, Bind bind)
     {
+        if (whole_table)
+            return session_digest::encodeWholeTable(out, *db, *table);
         rows.reset();
         bind(rows);
-        if (!whole_table) {
-            buffer.take(rows);
-            rows.reset();
-            out.table(name, buffer);
-            return buffer.rowCount();
-        }
-        count.reset();
-        const auto n = count.step() ? static_cast<std::uint64_t>(count.integer(0)) : 0;
-        count.reset();
-        out.table(name, n, rows);
+        buffer.take(rows);
         rows.reset();
-        return n;
+        out.table(table->name, buffer);
+        return buffer.rowCount();
     }
 };
 
@@ -190,6 +184,28 @@ Link appendLink(Database &db, LinkHasher &hasher, const Link *previous, LinkKind
 
 namespace {
 
+// The steps links have named so far. A run commits its plan in step order, so they come
+// ascending and are kept in a vector (a fifth of the memory of a set, at 200 000 steps);
+// any that come out of order go to a set.
+class ChainedSteps {
+public:
+    // True the first time `index` is given.
+    bool firstLinkOf(int index)
+    {
+        if (ascending_.empty() || index > ascending_.back()) {
+            ascending_.push_back(index); // above every index seen, those in others_ too
+            return true;
+        }
+        if (std::binary_search(ascending_.begin(), ascending_.end(), index))
+            return false;
+        return others_.insert(index).second;
+    }
+
+private:
+    std::vector<int> ascending_;
+    std::set<int> others_;
+};
+
 constexpr const char *kLinkColumns = "seq, kind, step_index, environment_last_id, events_last_id, sha256";
 
 // A row of kLinkColumns; the kind is nullopt when it is not one of the four.
@@ -251,7 +267,7 @@ ChainCheck checkChain(const Database &db, std::string_view raw_digest)
     ChainCheck check;
     LinkHasher hasher(db);
     Statement links = db.prepare(std::string("SELECT ") + kLinkColumns + " FROM chain ORDER BY seq");
-    std::set<int> chained_steps;  // a step's rows count once, however many links name it
+    ChainedSteps chained_steps;  // a step's rows count once, however many links name it
     bool close_differs = false;   // every link matched but the closing one
     while (links.step()) {
         std::optional<LinkKind> parsed;
@@ -276,7 +292,7 @@ ChainCheck checkChain(const Database &db, std::string_view raw_digest)
             check.problem = describeLink(link) + " was removed" + at;
             break;
         }
-        if (link.kind == LinkKind::Step && chained_steps.insert(*link.step_index).second) {
+        if (link.kind == LinkKind::Step && chained_steps.firstLinkOf(*link.step_index)) {
             check.captures_chained += rows.captures;
             check.attitudes_chained += rows.attitudes;
         }

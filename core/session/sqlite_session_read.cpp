@@ -123,6 +123,15 @@ std::vector<CaptureRecord> SqliteSession::allCaptures() const
     return out;
 }
 
+void SqliteSession::forEachCapture(const CaptureVisitor &visit) const
+{
+    const session_db::ReadSnapshot snapshot(db_);
+    Statement query = db_.prepare(std::string("SELECT ") + kCaptureColumns +
+                                  " FROM captures ORDER BY step_index, capture_index");
+    while (query.step())
+        visit(captureFromRow(db_, query));
+}
+
 void SqliteSession::forEachStepCentroids(const StepCentroidVisitor &visit) const
 {
     const session_db::ReadSnapshot snapshot(db_);
@@ -244,8 +253,13 @@ void writeHeader(session_db::Database &db, const SessionHeader &header)
     int k = 1;
     for (const std::string *text : {&id.operator_name, &id.uut_model, &id.uut_serial, &id.uut_firmware,
                                     &id.software_version, &id.created_utc, &header.procedure,
-                                    &header.bench_json, &header.plan_json, &header.run_options_json})
-        row.bindText(k++, *text);
+                                    &header.bench_json, &header.plan_json, &header.run_options_json}) {
+        // The plan, tens of megabytes for a large one, is not copied for the statement.
+        if (text == &header.plan_json)
+            row.bindTextInPlace(k++, *text);
+        else
+            row.bindText(k++, *text);
+    }
     row.run();
     Statement item = db.prepare("INSERT INTO equipment (position, name, serial, calibration_due) "
                                 "VALUES (?1, ?2, ?3, ?4)");

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <cstring>
 #include <stdexcept>
 
 namespace starbench::session_encoding {
@@ -62,63 +61,15 @@ void Encoder::value(ValueType type, session_db::ValueReader &reader)
     }
 }
 
-namespace {
-
-void storeLittleEndian(char *at, std::uint64_t value)
-{
-    if constexpr (std::endian::native == std::endian::little) {
-        std::memcpy(at, &value, 8);
-    } else {
-        for (int i = 0; i < 8; ++i)
-            at[i] = static_cast<char>(value >> (8 * i));
-    }
-}
-
-} // namespace
-
 void RowBuffer::take(session_db::Statement &rows)
 {
-    // encodeValue's bytes, written with one room() a row for every tag and number (and
-    // one more for a text or a blob): a chain check encodes tens of millions of values.
     used_ = 0;
     rows_ = 0;
     const int columns = rows.columnCount();
-    constexpr std::size_t kTagged = 9; // a tag and a u64
     while (rows.step()) {
         ++rows_;
-        room(kTagged * static_cast<std::size_t>(columns));
-        for (int column = 0; column < columns; ++column) {
-            const session_db::Statement::Value value = rows.value(column);
-            char *at = data_.data() + used_;
-            switch (value.type) {
-            case ValueType::Null:
-                *at = static_cast<char>(kNull);
-                used_ += 1;
-                break;
-            case ValueType::Integer:
-                *at = static_cast<char>(kInteger);
-                storeLittleEndian(at + 1, static_cast<std::uint64_t>(value.integer));
-                used_ += kTagged;
-                break;
-            case ValueType::Real:
-                *at = static_cast<char>(kReal);
-                storeLittleEndian(at + 1, std::bit_cast<std::uint64_t>(value.real));
-                used_ += kTagged;
-                break;
-            case ValueType::Text:
-            case ValueType::Blob: {
-                *at = static_cast<char>(value.type == ValueType::Text ? kText : kBlob);
-                storeLittleEndian(at + 1, value.bytes.size());
-                used_ += kTagged;
-                // The bytes, and room again for the tags and numbers still to come.
-                room(value.bytes.size() + kTagged * static_cast<std::size_t>(columns - column - 1));
-                if (!value.bytes.empty())
-                    std::memcpy(data_.data() + used_, value.bytes.data(), value.bytes.size());
-                used_ += value.bytes.size();
-                break;
-            }
-            }
-        }
+        for (int column = 0; column < columns; ++column)
+            encodeValue(*this, rows, column);
     }
 }
 

@@ -21,6 +21,22 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Every part of an acceptance run, in a few thousand captures.
+PlanParameters smallAcceptance(int hsfe_steps_per_route)
+{
+    PlanParameters p;
+    p.procedure = Procedure::Acceptance;
+    p.te_static.duration_s = 20.0;
+    p.te_static.chunk_s = 10.0;
+    p.te_single.positions = 4;
+    p.te_single.captures = 20;
+    p.hsfe.steps_per_route = hsfe_steps_per_route;
+    p.hsfe.captures_per_step = 3;
+    p.lsfe.positions = 120;
+    p.lsfe.captures = 3;
+    return p;
+}
+
 class CampaignAnalysis : public ::testing::Test {
 protected:
     void SetUp() override
@@ -186,16 +202,7 @@ TEST_F(CampaignAnalysis, AnalysisOptionsChangeTheResultAndBadOptionsAreNamed)
 
 TEST_F(CampaignAnalysis, HsfeAndLsfeOnDistortedBenchAndTheirCombination)
 {
-    PlanParameters p;
-    p.procedure = Procedure::Acceptance;
-    p.te_static.duration_s = 20.0;
-    p.te_static.chunk_s = 10.0;
-    p.te_single.positions = 4;
-    p.te_single.captures = 20;
-    p.hsfe.steps_per_route = 12;
-    p.hsfe.captures_per_step = 3;
-    p.lsfe.positions = 120;
-    p.lsfe.captures = 3;
+    const PlanParameters p = smallAcceptance(12);
     hal::sim::SimConfig config;
     config.optics.distortion_k1 = 2e-3;
     const auto session = record(p, config, "acceptance.starbench");
@@ -311,16 +318,7 @@ TEST_F(CampaignAnalysis, HsfeAndLsfeOnDistortedBenchAndTheirCombination)
 // a file, and the combination then matches the hand computation on its stars.
 TEST_F(CampaignAnalysis, FiguresAreNamedForWhatTheyAreAndTheRollStatesItsLayout)
 {
-    PlanParameters p;
-    p.procedure = Procedure::Acceptance;
-    p.te_static.duration_s = 20.0;
-    p.te_static.chunk_s = 10.0;
-    p.te_single.positions = 4;
-    p.te_single.captures = 20;
-    p.hsfe.steps_per_route = 12;
-    p.hsfe.captures_per_step = 3;
-    p.lsfe.positions = 120;
-    p.lsfe.captures = 3;
+    const PlanParameters p = smallAcceptance(12);
     const auto session = record(p, hal::sim::SimConfig{}, "names.starbench");
     const CampaignResult r = analyseSession(*session);
     ASSERT_TRUE(r.lsfe && r.budget);
@@ -455,16 +453,7 @@ TEST_F(CampaignAnalysis, FiguresAreNamedForWhatTheyAreAndTheRollStatesItsLayout)
 // is incomplete, and its JSON (since version 2) says which part failed and why.
 TEST_F(CampaignAnalysis, APartThatCannotBeAnalysedIsReportedAndTheOthersKeepTheirFigures)
 {
-    PlanParameters p;
-    p.procedure = Procedure::Acceptance;
-    p.te_static.duration_s = 20.0;
-    p.te_static.chunk_s = 10.0;
-    p.te_single.positions = 4;
-    p.te_single.captures = 20;
-    p.hsfe.steps_per_route = 2;
-    p.hsfe.captures_per_step = 3;
-    p.lsfe.positions = 120;
-    p.lsfe.captures = 3;
+    const PlanParameters p = smallAcceptance(2);
     const auto session = record(p, hal::sim::SimConfig{}, "short-routes.starbench");
     const CampaignResult r = analyseSession(*session);
     EXPECT_TRUE(r.te_single && r.te_static && r.lsfe);

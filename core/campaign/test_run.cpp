@@ -62,12 +62,4 @@ std::optional<std::string> faultForAPerson(const hal::Turntable &turntable)
     return "the turntable reports \"" + status.fault_text + "\"";
 }
 
-bool anySpecificationFails(const CampaignResult &result)
-{
-    for (const SpecificationCheck &check : result.checks)
-        if (!check.pass)
-            return true;
-    return false;
-}
-
 } // namespace starbench

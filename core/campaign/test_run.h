@@ -46,7 +46,4 @@ AnalysisRecord makeAnalysisRecord(const CampaignResult &result, const std::strin
 // (the run's own checks report it).
 std::optional<std::string> faultForAPerson(const hal::Turntable &turntable);
 
-// True when a figure is beyond its specification limit.
-bool anySpecificationFails(const CampaignResult &result);
-
 } // namespace starbench

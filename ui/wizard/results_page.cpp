@@ -136,7 +136,7 @@ void ResultsPage::initializePage()
     if (!result->not_analysed.empty())
         problems << tr("Incomplete result: %n part(s) could not be analysed; the others keep their figures.", "",
                        static_cast<int>(result->not_analysed.size()));
-    if (anySpecificationFails(*result))
+    if (unitVerdictOf(*result) == UnitVerdict::Fail)
         problems << tr("A figure is beyond its specification limit.");
     if (!problems.isEmpty())
         status_->setText(problems.join(QLatin1Char(' ')));

@@ -158,15 +158,25 @@ private slots:
     {
         PlanParameters large;
         large.procedure = Procedure::Lsfe;
-        large.lsfe.positions = 20000;  // long enough a build to change the parameters during it
+        large.lsfe.positions = 20000;  // more than kSyncPositions: built off the UI thread
         PlanPreviewer previewer;
         QSignalSpy shown(&previewer, &PlanPreviewer::previewChanged);
+        // The change comes while the first build runs: asked for from the build's start, on
+        // this thread, before its result can be handled here (however fast the build is).
+        PlanParameters changed = large;
+        changed.lsfe.positions = 2000;
+        bool changed_during_the_build = false;
+        connect(&previewer, &PlanPreviewer::buildStarted, this, [&] {
+            if (changed_during_the_build)
+                return;
+            changed_during_the_build = true;
+            QVERIFY(previewer.isBuilding());
+            previewer.request(changed, PlanInstrument{});
+        });
         previewer.request(large, PlanInstrument{});
         QVERIFY(previewer.isPending());
         QVERIFY(!previewer.preview());
-        QTRY_VERIFY_WITH_TIMEOUT(previewer.isBuilding(), 5000);
-        large.lsfe.positions = 2000;
-        previewer.request(large, PlanInstrument{});
+        QTRY_VERIFY_WITH_TIMEOUT(changed_during_the_build, 5000);
         QTRY_VERIFY_WITH_TIMEOUT(!previewer.isPending(), 30000);
         QCOMPARE(previewer.droppedResults(), 1);
         QCOMPARE(shown.count(), 1);  // only the latest was shown

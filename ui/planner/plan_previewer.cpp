@@ -54,6 +54,7 @@ void PlanPreviewer::startPending()
     building_ = true;
     watcher_.setFuture(QtConcurrent::run(
         [request] { return computePlanPreview(request.parameters, request.instrument); }));
+    emit buildStarted();
 }
 
 void PlanPreviewer::finished()

@@ -39,6 +39,8 @@ public:
 signals:
     void previewChanged();
     void pendingChanged(bool pending);
+    // A build has gone out to the thread pool; its result is handled on this thread later.
+    void buildStarted();
 
 private:
     struct Request {

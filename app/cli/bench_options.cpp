@@ -65,10 +65,12 @@ const std::vector<ParameterSlot> &parameterSlots()
         STARBENCH_INT("hsfe.steps_per_route", hsfe.steps_per_route),
         STARBENCH_INT("hsfe.captures_per_step", hsfe.captures_per_step),
         STARBENCH_DOUBLE("hsfe.region_fraction", hsfe.region_fraction),
+        STARBENCH_INT("hsfe.reference_every", hsfe.reference_every),
         STARBENCH_INT("lsfe.positions", lsfe.positions),
         STARBENCH_INT("lsfe.captures", lsfe.captures),
         STARBENCH_DOUBLE("lsfe.region_fraction", lsfe.region_fraction),
         STARBENCH_BOOL("lsfe.jittered_grid", lsfe.jittered_grid),
+        STARBENCH_INT("lsfe.reference_every", lsfe.reference_every),
         STARBENCH_BOOL("optimise_order", optimise_order),
     };
     return table;

@@ -1,6 +1,7 @@
 #include "app/cli/result_table.h"
 
 #include "app/cli/run_command.h"
+#include "core/campaign/part_drift.h"
 #include "core/campaign/test_run.h"
 
 #include <cmath>
@@ -107,8 +108,11 @@ void printResult(const CampaignResult &result, const ReferenceFigures *reference
                     : QStringLiteral("combination: every term at 3σ (combination.convention=3sigma; the LSFE as "
                                      "3 × formula 12)\n"));
     printResultTable(resultFigures(result), result.checks, reference, out, result.not_analysed);
+    for (const PartDrift &drift : result.drift)
+        out << "drift: " << QString::fromStdString(driftSummary(drift, result.pixel_angle_arcsec)) << "\n";
+    // A warning is a note that asks to be read: it is not prefixed as one.
     for (const std::string &note : result.notes)
-        out << "note: " << QString::fromStdString(note) << "\n";
+        out << (note.rfind("warning: ", 0) == 0 ? "" : "note: ") << QString::fromStdString(note) << "\n";
     for (const PartCompleteness &part : incompleteParts(result))
         out << "INCOMPLETE: " << QString::fromStdString(part.part) << ": " << part.done << " of " << part.planned
             << " steps done (" << QString::number(100.0 * part.share(), 'f', 1) << " %, a valid part needs "

@@ -98,17 +98,17 @@ QString csvField(const std::string &text)
 
 // What the plan commanded for a step: part, route, table target, expected pixel.
 constexpr const char *kStepPlanColumns =
-    "part,route,route_step,commanded_rotation_deg,commanded_tilt_deg,expected_x_px,expected_y_px";
+    "part,route,route_step,commanded_rotation_deg,commanded_tilt_deg,expected_x_px,expected_y_px,drift_reference";
 
 void writeStepPlan(QTextStream &s, const PlanStep *step)
 {
     if (!step) {
-        s << ",,,,,,";
+        s << ",,,,,,,";
         return;
     }
     s << QString::fromStdString(procedureName(step->part)) << ',' << step->route_id << ',' << step->route_step << ','
       << step->target.rotation_deg << ',' << step->target.tilt_deg << ',' << step->expected_x_px << ','
-      << step->expected_y_px;
+      << step->expected_y_px << ',' << (step->drift_reference ? 1 : 0);
 }
 
 // What the session recorded of a step: status and the settled readback of the table.
@@ -132,7 +132,7 @@ long long exportCaptures(const Session &session, const QString &path, const Expo
     writeCsv(path, mark, [&](QTextStream &s) {
         s << "step,capture,timestamp_s,frame_sequence,x_px,y_px,energy_adu,peak_adu,snr,flags,"
              "truth_x_px,truth_y_px,truth_rotation_deg,truth_tilt_deg,"
-          << kStepPlanColumns << ",step_status,readback_rotation_deg,readback_tilt_deg\n";
+          << kStepPlanColumns << ",step_status,readback_rotation_deg,readback_tilt_deg,step_finished_s\n";
         // Read and written one capture at a time: memory grows with the steps, not the captures.
         session.forEachCapture([&](const CaptureRecord &c) {
             s << c.step_index << ',' << c.capture_index << ',' << c.timestamp_s << ',' << c.frame_sequence << ','
@@ -148,6 +148,10 @@ long long exportCaptures(const Session &session, const QString &path, const Expo
             const auto outcome = outcomes.find(c.step_index);
             s << ',';
             writeStepOutcome(s, outcome != outcomes.end() ? &outcome->second : nullptr);
+            // The time the part's drift is interpolated at (docs/METHOD-NOTES.md, "Drift").
+            s << ',';
+            if (outcome != outcomes.end())
+                s << outcome->second.finished_s;
             s << '\n';
             ++rows;
         });

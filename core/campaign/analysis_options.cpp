@@ -137,6 +137,24 @@ const std::vector<OptionSlot> &optionSlots()
         {"combination.stars",
          [=](AnalysisOptions &o, auto &n, auto &v) { integer(o.combination_star_count, n, v, 2, 1000); },
          [](const AnalysisOptions &o) { return std::to_string(o.combination_star_count); }},
+        {"drift.remove_lsfe", [](AnalysisOptions &o, auto &n, auto &v) { o.drift.remove_lsfe = parseBool(n, v); },
+         [](const AnalysisOptions &o) { return std::string(o.drift.remove_lsfe ? "true" : "false"); }},
+        {"drift.remove_hsfe", [](AnalysisOptions &o, auto &n, auto &v) { o.drift.remove_hsfe = parseBool(n, v); },
+         [](const AnalysisOptions &o) { return std::string(o.drift.remove_hsfe ? "true" : "false"); }},
+        {"drift.max_temperature_range_c",
+         [](AnalysisOptions &o, auto &n, auto &v) {
+             const double x = parseDouble(n, v);
+             requireRange(n, x, 0.0, 100.0);
+             o.drift.max_temperature_range_c = x;
+         },
+         [](const AnalysisOptions &o) { return std::to_string(o.drift.max_temperature_range_c); }},
+        {"drift.max_residual_time_correlation",
+         [](AnalysisOptions &o, auto &n, auto &v) {
+             const double x = parseDouble(n, v);
+             requireRange(n, x, 0.0, 1.0);
+             o.drift.max_residual_time_correlation = x;
+         },
+         [](const AnalysisOptions &o) { return std::to_string(o.drift.max_residual_time_correlation); }},
     };
     return table;
 }

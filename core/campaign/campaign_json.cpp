@@ -5,6 +5,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <cmath>
 #include <stdexcept>
 
 namespace starbench {
@@ -45,6 +46,49 @@ QJsonObject starLayoutJson(const StarLayout &layout, const GeometricAttitudeErro
         o.insert("seed", QString::number(layout.seed));
     else
         o.insert("name", q(layout.name));
+    return o;
+}
+
+// A number, or null where it is not known (NaN).
+QJsonValue numberOrNull(double value)
+{
+    return std::isfinite(value) ? QJsonValue(value) : QJsonValue(QJsonValue::Null);
+}
+
+QJsonValue slopeJson(const DriftSlope &slope, double pixel_angle_arcsec)
+{
+    if (!slope.estimated)
+        return QJsonValue(QJsonValue::Null);
+    return QJsonObject{{"value", slope.px_per_unit * pixel_angle_arcsec},
+                       {"standard_error", slope.standard_error * pixel_angle_arcsec}};
+}
+
+QJsonObject driftAxisJson(const DriftAxisSummary &axis, double pixel_angle_arcsec)
+{
+    return {{"span_arcsec", axis.span_px * pixel_angle_arcsec},
+            {"arcsec_per_hour", slopeJson(axis.per_hour, pixel_angle_arcsec)},
+            {"arcsec_per_c", slopeJson(axis.per_celsius, pixel_angle_arcsec)}};
+}
+
+QJsonObject driftJson(const PartDrift &pd, double pixel_angle_arcsec)
+{
+    QJsonArray warnings;
+    for (const std::string &w : pd.warnings)
+        warnings.append(QString::fromStdString(w));
+    QJsonObject o{{"part", QString::fromStdString(pd.part)},
+                  {"reference_visits", pd.visits},
+                  {"removed", pd.removed},
+                  {"lab_temperature_range_c", numberOrNull(pd.lab_temperature_range_c)},
+                  {"sensor_temperature_range_c", numberOrNull(pd.sensor_temperature_range_c)},
+                  {"warnings", warnings}};
+    if (pd.visits >= 2) {
+        o.insert("x", driftAxisJson(pd.x, pixel_angle_arcsec));
+        o.insert("y", driftAxisJson(pd.y, pixel_angle_arcsec));
+    }
+    if (pd.residual_time_correlation_x)
+        o.insert("residual_time_correlation_x", *pd.residual_time_correlation_x);
+    if (pd.residual_time_correlation_y)
+        o.insert("residual_time_correlation_y", *pd.residual_time_correlation_y);
     return o;
 }
 
@@ -93,6 +137,12 @@ QJsonObject details(const CampaignResult &r)
                       {"t_x_arcsec", r.lsfe->x.t.inArcseconds()},
                       {"t_y_arcsec", r.lsfe->y.t.inArcseconds()}};
         d.insert("lsfe", l);
+    }
+    if (!r.drift.empty()) {
+        QJsonArray drift;
+        for (const PartDrift &pd : r.drift)
+            drift.append(driftJson(pd, r.pixel_angle_arcsec));
+        d.insert("drift", drift);
     }
     if (r.budget) {
         d.insert("combination", QJsonObject{{"convention", combinationConventionName(r.options.combination_convention)},

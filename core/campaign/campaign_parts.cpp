@@ -1,5 +1,7 @@
 #include "core/campaign/campaign_parts.h"
 
+#include "core/campaign/part_drift.h"
+
 #include "core/geometry/camera_model.h"
 #include "core/geometry/turntable_kinematics.h"
 
@@ -72,6 +74,7 @@ SessionData SessionData::load(const Session &session, Plan plan)
         data.captures.emplace_hint(data.captures.end(), step_index, StepCentroids::of(captures));
     });
     data.attitudes = session.attitudes();
+    data.environment = session.environment();
     return data;
 }
 
@@ -200,9 +203,11 @@ void analyseTeStaticPart(const SessionData &data, const AnalysisOptions &options
 
 void analyseHsfePart(const SessionData &data, const AnalysisOptions &options, CampaignResult &result)
 {
-    const std::vector<const PlanStep *> steps = data.doneSteps(Procedure::Hsfe, result.notes);
+    const PartDriftCorrection drift = measurePartDrift(
+        data, Procedure::Hsfe, data.doneSteps(Procedure::Hsfe, result.notes), options.drift, result.notes);
+    result.drift.push_back(drift.drift);
     std::map<int, std::vector<const PlanStep *>> by_route;
-    for (const PlanStep *s : steps)
+    for (const PlanStep *s : drift.points)
         by_route[s->route_id].push_back(s);
     std::vector<HsfeRoute> routes;
     for (auto &[route_id, route_steps] : by_route) {
@@ -217,6 +222,7 @@ void analyseHsfePart(const SessionData &data, const AnalysisOptions &options, Ca
             RouteStep step;
             step.commanded_px = {s->expected_x_px, s->expected_y_px};
             step.centroids = captures.usable;
+            drift.apply(s->index, step.centroids);
             if (step.centroids.empty()) {
                 result.notes.push_back("hsfe: route " + std::to_string(route_id) + " step "
                                        + std::to_string(s->route_step) + " has no centroid, left out");
@@ -250,9 +256,13 @@ template <typename Take, typename Release>
 void analyseLsfeGrid(const SessionData &data, const AnalysisOptions &options, CampaignResult &result, Take take,
                      Release release)
 {
-    const std::vector<const PlanStep *> steps = data.doneSteps(Procedure::Lsfe, result.notes);
+    PartDriftCorrection drift = measurePartDrift(data, Procedure::Lsfe, data.doneSteps(Procedure::Lsfe, result.notes),
+                                                 options.drift, result.notes);
+    const std::vector<const PlanStep *> &steps = drift.points;
     std::vector<LsfeGridPosition> grid;
+    std::vector<double> times_s;  // of the grid's points
     grid.reserve(steps.size());
+    times_s.reserve(steps.size());
     std::size_t samples = 0;
     for (const PlanStep *s : steps) {
         const std::size_t count = capturesOf(data, s->index).usable.size();
@@ -264,17 +274,23 @@ void analyseLsfeGrid(const SessionData &data, const AnalysisOptions &options, Ca
                                    + " centroids instead of " + std::to_string(samples) + ", left out");
             continue;
         }
+        std::vector<CentroidSample> centroids = take(s->index);
+        drift.apply(s->index, centroids);
         grid.push_back({TableAngles{Angle::degrees(s->target.rotation_deg), Angle::degrees(s->target.tilt_deg)},
-                        take(s->index)});
+                        std::move(centroids)});
+        times_s.push_back(stepTimeS(data, s->index));
     }
     if (grid.empty())
         throw std::invalid_argument(partError(Procedure::Lsfe, "no position has usable centroids"));
+    drift.offset_px.clear();
     release();
     const PlanInstrument &inst = data.plan.instrument;
     const LsfeInstrument instrument{
         CameraModel::fromFieldOfView(Angle::degrees(inst.field_of_view_deg), inst.width_px, inst.height_px),
         pixelScaleOf(inst)};
+    result.drift.push_back(drift.drift);
     result.lsfe = analyseLsfe(grid, instrument, options.lsfe);
+    addResidualTimeCorrelation(result.drift.back(), *result.lsfe, times_s, options.drift, result.notes);
 }
 
 } // namespace

@@ -32,6 +32,7 @@ struct SessionData {
     std::map<int, StepOutcome> outcomes;      // by step index
     std::map<int, StepCentroids> captures;    // by step index
     std::vector<AttitudeRecord> attitudes;
+    std::vector<EnvironmentRecord> environment;  // by time
 
     // Reads the session one step at a time (Session::forEachStepCentroids): memory grows
     // with the usable centroids, never with whole records.

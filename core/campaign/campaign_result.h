@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/analysis/bench_drift.h"
 #include "core/analysis/error_budget.h"
 #include "core/analysis/hsfe.h"
 #include "core/analysis/lsfe.h"
@@ -7,6 +8,7 @@
 #include "core/analysis/temporal_error.h"
 #include "core/campaign/star_layout.h"
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,6 +34,17 @@ SigmaLevel sigmaLevelFromName(const std::string &name);
 // HSFE, as the paper's 2.37" / 2.48" are; the combined figures are then Mixed.
 enum class CombinationConvention { AllThreeSigma, Paper };
 
+// How the drift measured by HSFE's and LSFE's reference visits is treated.
+struct DriftOptions {
+    // Take it out of the LSFE's points (drift.remove_lsfe). HSFE's (drift.remove_hsfe) is off:
+    // its per-route trend already takes out a drift that is slow against a route, and
+    // the visits' noise would be added (docs/METHOD-NOTES.md, "Drift").
+    bool remove_lsfe = true;
+    bool remove_hsfe = false;
+    double max_temperature_range_c = 1.0;       // drift.max_temperature_range_c: warn above, lab or sensor
+    double max_residual_time_correlation = 0.2; // drift.max_residual_time_correlation: warn above (LSFE)
+};
+
 // The options of a session's analysis; each has a dotted name for `--set`
 // (see analysis_options.h).
 struct AnalysisOptions {
@@ -42,6 +55,7 @@ struct AnalysisOptions {
     int combination_star_count = 9;        // formula 15 (the paper: 9 of 13-20 in the field)
     CombinationConvention combination_convention = CombinationConvention::AllThreeSigma;  // combination.convention
     StarLayout star_layout;                // behind the roll figure (combination.star_layout)
+    DriftOptions drift;                    // drift.remove, ...
     // A part with a smaller share of its planned steps done is incomplete (parts.min_valid_share).
     double min_valid_share = 0.9;
 };
@@ -75,6 +89,23 @@ struct TePositionSummary {
     int lost = 0;
 };
 
+// The drift of one part (HSFE or LSFE) as its reference visits measured it, and what the
+// analysis did with it. Centroid figures are in pixels.
+struct PartDrift {
+    std::string part;                 // "hsfe" or "lsfe"
+    int visits = 0;                   // reference visits done
+    bool removed = false;             // taken out of the part's points (drift.remove_*, >= 2 visits)
+    DriftAxisSummary x;               // the reference's centroid along detector X
+    DriftAxisSummary y;
+    // max - min of the readings during the part; NaN when the session has none then.
+    double lab_temperature_range_c = std::numeric_limits<double>::quiet_NaN();
+    double sensor_temperature_range_c = std::numeric_limits<double>::quiet_NaN();
+    // LSFE: Pearson's correlation of the surface fit's residuals with the time of each point.
+    std::optional<double> residual_time_correlation_x;
+    std::optional<double> residual_time_correlation_y;
+    std::vector<std::string> warnings;  // also in CampaignResult::notes
+};
+
 // A pass/fail check of one result against its specification limit. A limit is stated at
 // 3 sigma and compared with the figure's 3-sigma value (a 1-sigma figure times 3); a limit
 // on a mean (a bias) bounds its size. `value_arcsec` is the value compared, at `level`.
@@ -106,6 +137,7 @@ struct CampaignResult {
     std::optional<LsfeResult> lsfe;
 
     std::optional<ErrorBudget> budget;  // formula 14 + 15 + roll from geometry
+    std::vector<PartDrift> drift;       // HSFE, LSFE: as analysed
 
     std::vector<SpecificationCheck> checks;
     std::vector<std::string> notes;     // what the analysis could not use, and why

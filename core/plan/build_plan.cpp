@@ -46,6 +46,13 @@ Plan buildPlan(const PlanParameters &parameters, const PlanInstrument &instrumen
         std::vector<PlanStep> steps = partSteps(part, parameters, geometry);
         if (parameters.optimise_order && isReordered(part))
             plan.ordering.push_back(orderForShortTravel(steps, part, instrument));
+        // After the ordering: the visits keep their place in time, every K points of the path.
+        if (part == Procedure::Hsfe)
+            steps = withDriftReferences(steps, parameters.hsfe.reference_every,
+                                        driftReferenceStep(geometry, parameters.hsfe.captures_per_step));
+        else if (part == Procedure::Lsfe)
+            steps = withDriftReferences(steps, parameters.lsfe.reference_every,
+                                        driftReferenceStep(geometry, parameters.lsfe.captures));
         for (PlanStep &step : steps) {
             step.part = part;
             step.index = static_cast<int>(plan.steps.size());

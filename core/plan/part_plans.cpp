@@ -87,4 +87,28 @@ std::vector<PlanStep> hsfeSteps(const HsfeParameters &p, const PlanGeometry &geo
     return steps;
 }
 
+PlanStep driftReferenceStep(const PlanGeometry &geometry, int captures)
+{
+    const PixelBox whole = geometry.region(1.0);
+    PlanStep step = geometry.starStep({0.5 * (whole.min_x_px + whole.max_x_px), 0.5 * (whole.min_y_px + whole.max_y_px)},
+                                      captures);
+    step.drift_reference = true;
+    return step;
+}
+
+std::vector<PlanStep> withDriftReferences(const std::vector<PlanStep> &steps, int every, const PlanStep &reference)
+{
+    if (every <= 0 || steps.empty())
+        return steps;
+    std::vector<PlanStep> out;
+    out.reserve(steps.size() + steps.size() / static_cast<std::size_t>(every) + 2);
+    out.push_back(reference);
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        out.push_back(steps[i]);
+        if ((i + 1) % static_cast<std::size_t>(every) == 0 || i + 1 == steps.size())
+            out.push_back(reference);
+    }
+    return out;
+}
+
 } // namespace starbench

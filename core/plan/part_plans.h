@@ -41,4 +41,13 @@ std::vector<PlanStep> hsfeSteps(const HsfeParameters &parameters, const PlanGeom
 std::vector<PlanStep> lsfeSteps(const LsfeParameters &parameters, const PlanGeometry &geometry,
                                 std::uint64_t seed);
 
+// The drift reference of HSFE and LSFE: the star at the detector's centre, `captures`
+// centroids, marked drift_reference.
+PlanStep driftReferenceStep(const PlanGeometry &geometry, int captures);
+
+// `steps` with a visit of `reference` before the first, after every `every` steps and
+// after the last, so that each step lies between two visits no more than `every` steps
+// apart. `every` = 0 gives `steps` unchanged.
+std::vector<PlanStep> withDriftReferences(const std::vector<PlanStep> &steps, int every, const PlanStep &reference);
+
 } // namespace starbench

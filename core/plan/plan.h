@@ -48,6 +48,9 @@ struct PlanStep {
     int captures = 0;                        // centroids, or attitude samples
     int route_id = 0;                        // HSFE: route 1..6; 0 otherwise
     int route_step = -1;                     // HSFE: index along the route; -1 otherwise
+    // HSFE and LSFE: a revisit of the part's drift reference (the field centre), not a
+    // point of the part's figure; its centroids measure the drift of the bench over time.
+    bool drift_reference = false;
 };
 
 struct TeStaticParameters {
@@ -68,6 +71,11 @@ struct HsfeParameters {
     int steps_per_route = 36;                // positions along each route
     int captures_per_step = 10;              // centroids averaged at each position
     double region_fraction = 0.8;            // the routes lie in this central part of the detector
+    // The drift reference is visited before the first step, after every this many steps
+    // and after the last; 0 plans no visits (and the analysis cannot measure the drift).
+    // The default visits between routes, never inside one: a route's micro-steps stay one
+    // unbroken walk, without a long move (and its backlash) in the middle.
+    int reference_every = 36;
 };
 
 struct LsfeParameters {
@@ -75,6 +83,7 @@ struct LsfeParameters {
     int captures = 20;             // M
     double region_fraction = 0.9;  // uniformly over a region slightly smaller than the FOV
     bool jittered_grid = false;    // one random point per cell of a near-square grid instead
+    int reference_every = 100;     // drift reference visits, as HsfeParameters::reference_every
 };
 
 // Everything a plan is built from; the same parameters and seed give the same plan.
@@ -156,8 +165,10 @@ struct DryRunReport {
 
 DryRunReport dryRun(const Plan &plan);
 
-// The plan as JSON (versioned: "schema": "starbench.plan", "version": 1), and back.
-// planFromJson throws std::invalid_argument naming the field that is missing or wrong.
+// The plan as JSON ("schema": "starbench.plan", "version": kPlanSchemaVersion), and back.
+// planFromJson also reads version 1, which has no drift references (docs/PLANS.md); it
+// throws std::invalid_argument naming the field that is missing or wrong.
+inline constexpr int kPlanSchemaVersion = 2;
 std::string planToJson(const Plan &plan);
 Plan planFromJson(const std::string &json);
 std::string dryRunToJson(const DryRunReport &report);

@@ -119,7 +119,9 @@ Fields element(const QJsonArray &array, qsizetype i, const std::string &array_fi
     return {array.at(i).toObject(), path};
 }
 
-PlanParameters readParameters(const Fields &f)
+// Version 1 plans have no drift reference: reference_every and drift_reference are read
+// from version 2 on, and are 0 and false before.
+PlanParameters readParameters(const Fields &f, int version)
 {
     PlanParameters p;
     p.procedure = f.procedure("procedure");
@@ -131,9 +133,10 @@ PlanParameters readParameters(const Fields &f)
     p.te_single = {te.integer("positions"), te.integer("captures"), te.number("field_fraction")};
     const Fields h = f.object("hsfe");
     p.hsfe = {h.number("step_pixel_fraction"), h.integer("steps_per_route"), h.integer("captures_per_step"),
-              h.number("region_fraction")};
+              h.number("region_fraction"), version >= 2 ? h.integer("reference_every") : 0};
     const Fields l = f.object("lsfe");
-    p.lsfe = {l.integer("positions"), l.integer("captures"), l.number("region_fraction"), l.boolean("jittered_grid")};
+    p.lsfe = {l.integer("positions"), l.integer("captures"), l.number("region_fraction"), l.boolean("jittered_grid"),
+              version >= 2 ? l.integer("reference_every") : 0};
     return p;
 }
 
@@ -154,7 +157,7 @@ PlanInstrument readInstrument(const Fields &f)
     return in;
 }
 
-PlanStep readStep(const Fields &f, int expected_index, Procedure procedure)
+PlanStep readStep(const Fields &f, int expected_index, Procedure procedure, int version)
 {
     PlanStep s;
     s.index = f.integer("index");
@@ -177,6 +180,9 @@ PlanStep readStep(const Fields &f, int expected_index, Procedure procedure)
     s.captures = f.integer("captures");
     s.route_id = f.integer("route_id");
     s.route_step = f.integer("route_step");
+    s.drift_reference = version >= 2 && f.boolean("drift_reference");
+    if (s.drift_reference && s.part != Procedure::Hsfe && s.part != Procedure::Lsfe)
+        fail(f.field("drift_reference"), "only hsfe and lsfe steps are drift references");
     return s;
 }
 
@@ -214,7 +220,7 @@ QJsonDocument parseJson(std::string_view text)
 // The steps parsed one at a time from their own text; nullopt when one of them is not
 // JSON, so that the whole text's parse names the offset.
 std::optional<std::vector<PlanStep>> readSplitSteps(const std::vector<std::string_view> &elements,
-                                                    Procedure procedure)
+                                                    Procedure procedure, int version)
 {
     std::vector<PlanStep> steps;
     steps.reserve(elements.size());
@@ -226,7 +232,7 @@ std::optional<std::vector<PlanStep>> readSplitSteps(const std::vector<std::strin
         const std::string path = "steps[" + std::to_string(i) + "]";
         if (!doc->isObject())
             fail(path, "expected an object");
-        steps.push_back(readStep(Fields(doc->object(), path), static_cast<int>(i), procedure));
+        steps.push_back(readStep(Fields(doc->object(), path), static_cast<int>(i), procedure, version));
     }
     return steps;
 }
@@ -254,11 +260,13 @@ Plan planFromJson(const std::string &json)
     const Fields root(doc.object(), "");
     if (const std::string schema = root.string("schema"); schema != "starbench.plan")
         fail("schema", "expected \"starbench.plan\", got \"" + schema + "\"");
-    if (const int version = root.integer("version"); version != 1)
-        fail("version", "unsupported version " + std::to_string(version) + " (this build reads version 1)");
+    const int version = root.integer("version");
+    if (version < 1 || version > kPlanSchemaVersion)
+        fail("version", "unsupported version " + std::to_string(version) + " (this build reads versions 1 to "
+                            + std::to_string(kPlanSchemaVersion) + ")");
 
     Plan plan;
-    plan.parameters = readParameters(root.object("parameters"));
+    plan.parameters = readParameters(root.object("parameters"), version);
     plan.instrument = readInstrument(root.object("instrument"));
     try {
         validatePlanInstrument(plan.instrument);
@@ -270,14 +278,15 @@ Plan planFromJson(const std::string &json)
     std::optional<std::vector<PlanStep>> steps;
     if (split) {
         (void)root.array("steps");  // the placeholder: the member is there and an array
-        steps = readSplitSteps(split->elements, plan.parameters.procedure);
+        steps = readSplitSteps(split->elements, plan.parameters.procedure, version);
     }
     if (!steps) {
         // Unsplit, or a step that is not JSON: the whole text's parse names the offset.
         const QJsonArray array = Fields(parseJson(json).object(), "").array("steps");
         steps.emplace();
         for (qsizetype i = 0; i < array.size(); ++i)
-            steps->push_back(readStep(element(array, i, "steps"), static_cast<int>(i), plan.parameters.procedure));
+            steps->push_back(
+                readStep(element(array, i, "steps"), static_cast<int>(i), plan.parameters.procedure, version));
     }
     plan.steps = std::move(*steps);
     const QJsonArray ordering = root.array("ordering");

@@ -34,11 +34,13 @@ QJsonObject parametersJson(const PlanParameters &p)
     o["hsfe"] = QJsonObject{{"step_pixel_fraction", p.hsfe.step_pixel_fraction},
                             {"steps_per_route", p.hsfe.steps_per_route},
                             {"captures_per_step", p.hsfe.captures_per_step},
-                            {"region_fraction", p.hsfe.region_fraction}};
+                            {"region_fraction", p.hsfe.region_fraction},
+                            {"reference_every", p.hsfe.reference_every}};
     o["lsfe"] = QJsonObject{{"positions", p.lsfe.positions},
                             {"captures", p.lsfe.captures},
                             {"region_fraction", p.lsfe.region_fraction},
-                            {"jittered_grid", p.lsfe.jittered_grid}};
+                            {"jittered_grid", p.lsfe.jittered_grid},
+                            {"reference_every", p.lsfe.reference_every}};
     return o;
 }
 
@@ -68,7 +70,8 @@ QJsonObject stepJson(const PlanStep &s)
             {"expected_y_px", s.expected_y_px},
             {"captures", s.captures},
             {"route_id", s.route_id},
-            {"route_step", s.route_step}};
+            {"route_step", s.route_step},
+            {"drift_reference", s.drift_reference}};
 }
 
 QJsonObject orderingJson(const VisitOrderSummary &o)
@@ -114,7 +117,7 @@ std::string planToJson(const Plan &plan)
         ordering.append(orderingJson(o));
     QJsonObject root;
     root["schema"] = "starbench.plan";
-    root["version"] = 1;
+    root["version"] = kPlanSchemaVersion;
     root["parameters"] = parametersJson(plan.parameters);
     root["instrument"] = instrumentJson(plan.instrument);
     root["ordering"] = ordering;

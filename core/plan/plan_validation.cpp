@@ -45,6 +45,13 @@ void requireFraction(const std::string &field, double value)
         refuse(field, "in (0, 1]", text(value));
 }
 
+// 0 (no drift reference) or an interval of 1..kMaxPositions steps.
+void requireReferenceInterval(const std::string &field, int value)
+{
+    if (value < 0 || value > kMaxPositions)
+        refuse(field, "0 (no drift reference) or in 1.." + std::to_string(kMaxPositions), std::to_string(value));
+}
+
 void requireFinite(const std::string &field, double value)
 {
     if (!std::isfinite(value))
@@ -72,6 +79,7 @@ void validateHsfe(const HsfeParameters &p, const PlanInstrument &instrument)
     requireCount("hsfe.steps_per_route", p.steps_per_route);
     requireCount("hsfe.captures_per_step", p.captures_per_step);
     requireFraction("hsfe.region_fraction", p.region_fraction);
+    requireReferenceInterval("hsfe.reference_every", p.reference_every);
     const PixelBox region = centralRegion(instrument.width_px, instrument.height_px, p.region_fraction);
     for (const PlannedHsfeRoute &route : hsfeRouteLayout(p, region)) {
         if (!region.contains(route.pointAt(0)) || !region.contains(route.pointAt(route.steps - 1)))
@@ -134,6 +142,7 @@ void validatePlanParameters(const PlanParameters &p, const PlanInstrument &instr
                        std::to_string(p.lsfe.captures));
             requireCount("lsfe.captures", p.lsfe.captures);
             requireFraction("lsfe.region_fraction", p.lsfe.region_fraction);
+            requireReferenceInterval("lsfe.reference_every", p.lsfe.reference_every);
             break;
         case Procedure::Acceptance:
             break;

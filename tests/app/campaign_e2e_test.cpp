@@ -210,15 +210,19 @@ private slots:
         QCOMPARE(lines.size(), 1 + 4 * 25);
         QVERIFY(lines[0].startsWith("step,capture,timestamp_s"));
         // The simulator's truth travels with every capture, and so do its step's plan and
-        // outcome: part, route, commanded angles, expected pixel, status and readback.
+        // outcome: part, route, commanded angles, expected pixel, whether it is a drift
+        // reference visit, status, readback and when the step finished.
         QVERIFY(lines[0].contains("truth_tilt_deg,part,route,route_step,commanded_rotation_deg,commanded_tilt_deg,"
-                                  "expected_x_px,expected_y_px,step_status,readback_rotation_deg,readback_tilt_deg"));
+                                  "expected_x_px,expected_y_px,drift_reference,step_status,readback_rotation_deg,"
+                                  "readback_tilt_deg,step_finished_s"));
         const QList<QByteArray> first = lines[1].split(',');
-        QCOMPARE(first.size(), 24);
+        QCOMPARE(first.size(), 26);
         QVERIFY(!first[13].isEmpty());
         QCOMPARE(first[14], QByteArray("te-single"));
-        QCOMPARE(first[21], QByteArray("done"));
-        QVERIFY(!first[23].isEmpty());
+        QCOMPARE(first[21], QByteArray("0"));  // te-single has no drift reference
+        QCOMPARE(first[22], QByteArray("done"));
+        QVERIFY(!first[24].isEmpty());
+        QVERIFY(first[25].toDouble() > 0.0);
         const QString steps_csv = dir.filePath(QStringLiteral("steps.csv"));
         QCOMPARE(run({QStringLiteral("export"), session, QStringLiteral("--steps"), steps_csv}).exit_code, 0);
         QFile steps_file(steps_csv);

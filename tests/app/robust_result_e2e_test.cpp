@@ -13,6 +13,7 @@
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <map>
 
 namespace {
 
@@ -151,27 +152,40 @@ private slots:
         const QString csv = dir.filePath(QStringLiteral("samples.csv"));
         const Outcome e = run({QStringLiteral("export"), session, QStringLiteral("--samples"), csv});
         QVERIFY2(e.exit_code == 0, qPrintable(e.err));
-        const Outcome a = run({QStringLiteral("analyze"), session, QStringLiteral("--json")});
-        QVERIFY2(a.exit_code == 0, qPrintable(a.err));
-        const QJsonObject result = QJsonDocument::fromJson(a.out.toUtf8()).object();
+        // As analysed by default (the drift measured, not taken out of HSFE), and with it
+        // taken out (drift.remove_hsfe=true, the script's --remove-drift).
+        std::map<QString, double> figures_by_mode;
+        for (const bool remove_drift : {false, true}) {
+            QStringList analyze{QStringLiteral("analyze"), session, QStringLiteral("--json")};
+            QStringList script{QStringLiteral(STARBENCH_RECOMPUTE_HSFE), csv, QString::number(72000.0 / 2048.0, 'g', 17)};
+            if (remove_drift) {
+                analyze << QStringLiteral("--set") << QStringLiteral("drift.remove_hsfe=true");
+                script << QStringLiteral("--remove-drift");
+            }
+            const Outcome a = run(analyze);
+            QVERIFY2(a.exit_code == 0, qPrintable(a.err));
+            const QJsonObject result = QJsonDocument::fromJson(a.out.toUtf8()).object();
 
-        QProcess python;
-        // The default profile's instrument: 20 deg over 2048 px.
-        python.start(QStringLiteral("/usr/bin/python3"),
-                     {QStringLiteral(STARBENCH_RECOMPUTE_HSFE), csv, QString::number(72000.0 / 2048.0, 'g', 17)});
-        QVERIFY(python.waitForFinished(60000));
-        QVERIFY2(python.exitCode() == 0, python.readAllStandardError().constData());
-        const QJsonObject recomputed = QJsonDocument::fromJson(python.readAllStandardOutput()).object();
-        for (const QString &quantity : {QStringLiteral("hsfe.x"), QStringLiteral("hsfe.y")}) {
-            const double analysed = figureOf(result, quantity).value(QStringLiteral("value_arcsec")).toDouble();
-            const double independent = recomputed.value(quantity).toDouble(-1.0);
-            QVERIFY2(analysed > 0.0, qPrintable(a.out));
-            QVERIFY2(std::abs(independent / analysed - 1.0) < 1e-9,
-                     qPrintable(QStringLiteral("%1: analysis %2, from the CSV %3")
-                                    .arg(quantity)
-                                    .arg(analysed, 0, 'g', 17)
-                                    .arg(independent, 0, 'g', 17)));
+            QProcess python;
+            // The default profile's instrument: 20 deg over 2048 px.
+            python.start(QStringLiteral("/usr/bin/python3"), script);
+            QVERIFY(python.waitForFinished(60000));
+            QVERIFY2(python.exitCode() == 0, python.readAllStandardError().constData());
+            const QJsonObject recomputed = QJsonDocument::fromJson(python.readAllStandardOutput()).object();
+            for (const QString &quantity : {QStringLiteral("hsfe.x"), QStringLiteral("hsfe.y")}) {
+                const double analysed = figureOf(result, quantity).value(QStringLiteral("value_arcsec")).toDouble();
+                const double independent = recomputed.value(quantity).toDouble(-1.0);
+                QVERIFY2(analysed > 0.0, qPrintable(a.out));
+                QVERIFY2(std::abs(independent / analysed - 1.0) < 1e-9,
+                         qPrintable(QStringLiteral("%1%2: analysis %3, from the CSV %4")
+                                        .arg(quantity, remove_drift ? QStringLiteral(" (drift taken out)") : QString())
+                                        .arg(analysed, 0, 'g', 17)
+                                        .arg(independent, 0, 'g', 17)));
+                figures_by_mode[quantity + (remove_drift ? QStringLiteral("+") : QString())] = analysed;
+            }
         }
+        // The two are different computations: taking the visits' drift out changed the figure.
+        QVERIFY(figures_by_mode[QStringLiteral("hsfe.x")] != figures_by_mode[QStringLiteral("hsfe.x+")]);
     }
 };
 

@@ -106,7 +106,8 @@ private slots:
         auto *step = panel.findChild<QLineEdit *>(QStringLiteral("plannerField:hsfe.step_pixel_fraction"));
         retype(step, QStringLiteral("1/3"));
         QCOMPARE(panel.parameters()->hsfe.step_pixel_fraction, 1.0 / 3.0);
-        QCOMPARE(panel.detectorMap().plan()->steps.size(), std::size_t{6 * 36});
+        // 6 routes of 36 micro-steps and the 7 drift reference visits between them.
+        QCOMPARE(panel.detectorMap().plan()->steps.size(), std::size_t{6 * 36 + 7});
         auto *route = panel.findChild<QComboBox *>(QStringLiteral("plannerPhaseRoute"));
         route->setCurrentIndex(1);  // route 1
         const PhaseHistogram &h = panel.phaseHistogram().histogram();
@@ -151,7 +152,8 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(!panel.previewer().isPending(), 20000);
         QCOMPARE(panel.coverageMap().coverage().total(), 3000);
         QCOMPARE(panel.previewer().preview()->plan->parameters.lsfe.positions, 3000);
-        QVERIFY(panel.readoutText().contains(QStringLiteral("3000 steps")));
+        QVERIFY2(panel.readoutText().contains(QStringLiteral("3031 steps")),  // and 31 drift visits
+                 qPrintable(panel.readoutText()));
     }
 
     void aResultForChangedParametersIsDropped()
@@ -180,7 +182,7 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(!previewer.isPending(), 30000);
         QCOMPARE(previewer.droppedResults(), 1);
         QCOMPARE(shown.count(), 1);  // only the latest was shown
-        QCOMPARE(previewer.preview()->plan->steps.size(), std::size_t{2000});
+        QCOMPARE(previewer.preview()->plan->steps.size(), std::size_t{2000 + 21});  // and 21 drift visits
 
         // Invalid parameters in between: nothing is shown, then the next request is.
         previewer.clear();
@@ -188,7 +190,7 @@ private slots:
         large.lsfe.positions = 500;
         previewer.request(large, PlanInstrument{});
         QVERIFY(!previewer.isPending());  // small: built at once
-        QCOMPARE(previewer.preview()->plan->steps.size(), std::size_t{500});
+        QCOMPARE(previewer.preview()->plan->steps.size(), std::size_t{500 + 6});  // and 6 drift visits
     }
 };
 

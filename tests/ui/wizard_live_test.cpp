@@ -45,11 +45,15 @@ bool hasZoomer(const QwtPlot *plot)
     return plot && plot->canvas()->findChild<QwtPlotZoomer *>(QStringLiteral("plotZoomer")) != nullptr;
 }
 
-int doneSteps(const SessionData &data)
+// The recorded points: done steps, not counting the drift reference visits.
+int donePoints(const SessionData &data)
 {
     int done = 0;
     for (const auto &[index, outcome] : data.outcomes)
-        done += outcome.status == StepStatus::Done ? 1 : 0;
+        done += outcome.status == StepStatus::Done
+                        && !data.plan.steps.at(static_cast<std::size_t>(index)).drift_reference
+                    ? 1
+                    : 0;
     return done;
 }
 
@@ -123,12 +127,12 @@ private slots:
         auto *live = child<ui::AnalysisPlotsView>(*wizard, QStringLiteral("liveAnalysis"));
         QVERIFY(live);
         const int positions = run.result()->lsfe->position_count;
-        QCOMPARE(positions, doneSteps(run.provisional().recorded()));
+        QCOMPARE(positions, donePoints(run.provisional().recorded()));
         QCOMPARE(pointCount<QwtPlotSpectroCurve>(live->plot(QStringLiteral("lsfe-residual"))), positions);
         QVERIFY(live->caption().startsWith(QStringLiteral("Final result")));
         const ui::AnalysisSnapshot everything = ui::analyseRecordedSteps(run.provisional().recorded());
         QVERIFY(everything.part_problems.empty());
-        QCOMPARE(everything.steps_recorded, 120);
+        QCOMPARE(everything.steps_recorded, 120 + 3);  // and the 3 drift reference visits
         requireSameFigures(everything.result, *run.result());
 
         // The results page draws the final plots, with the same interaction.
@@ -165,7 +169,7 @@ private slots:
         const auto session = makeSqliteSessionStorage()->open(path.toStdString(), SessionOpenMode::ReadOnly);
         QVERIFY(session->integrity().closed);
         QVERIFY(session->integrity().verified);
-        QCOMPARE(session->committedStepIndices().size(), std::size_t{300});
+        QCOMPARE(session->committedStepIndices().size(), std::size_t{300 + 4});  // and its 4 drift visits
     }
 
     // Paused part way: the live LSFE plots hold one point per committed position, say how
@@ -195,7 +199,7 @@ private slots:
         const ui::AnalysisSnapshot &snapshot = *provisional.latest();
         QVERIFY(!snapshot.final);
         QVERIFY2(snapshot.result.lsfe.has_value(), snapshot.part_problems.empty() ? "" : snapshot.part_problems[0].c_str());
-        const int done = doneSteps(provisional.recorded());
+        const int done = donePoints(provisional.recorded());
         QCOMPARE(snapshot.result.lsfe->position_count, done);
         auto *live = child<ui::AnalysisPlotsView>(*wizard, QStringLiteral("liveAnalysis"));
         QVERIFY(live);
@@ -203,7 +207,8 @@ private slots:
               done, snapshot.compute_ms, live->lastRebuildMs());
         QCOMPARE(pointCount<QwtPlotSpectroCurve>(live->plot(QStringLiteral("lsfe-residual"))), done);
         QCOMPARE(pointCount<QwtPlotVectorField>(live->plot(QStringLiteral("lsfe-vectors"))), done);
-        QVERIFY2(live->caption().contains(QStringLiteral("so far, %1 of %2 steps").arg(recorded).arg(kPoints)),
+        // The plan's steps: the points and their 5 drift reference visits.
+        QVERIFY2(live->caption().contains(QStringLiteral("so far, %1 of %2 steps").arg(recorded).arg(kPoints + 5)),
                  qPrintable(live->caption()));
         // Every plot of the run page zooms, pans and exports.
         QVERIFY(hasZoomer(child<QwtPlot>(*wizard, QStringLiteral("centroidPlot"))));
@@ -231,7 +236,7 @@ private slots:
         // One last provisional analysis takes in every step recorded before the abort.
         QTRY_VERIFY_WITH_TIMEOUT(!provisional.isAnalysing() && provisional.latest()->steps_recorded == provisional.stepsRecorded(),
                                  10000);
-        QVERIFY(live->caption().contains(QStringLiteral("so far, %1 of %2 steps").arg(provisional.stepsRecorded()).arg(kPoints)));
+        QVERIFY(live->caption().contains(QStringLiteral("so far, %1 of %2 steps").arg(provisional.stepsRecorded()).arg(kPoints + 5)));
     }
 
     // An emergency stop during a wizard's run holds it for the operator: a dialog says why,
@@ -269,7 +274,7 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(run.hasEnded(), 60000);
         QVERIFY(run.summary().has_value());
         QCOMPARE(run.summary()->state, RunState::Finished);
-        QCOMPARE(run.summary()->steps_done, 30);
+        QCOMPARE(run.summary()->steps_done, 30 + 2);  // and the drift visits before and after
         QVERIFY(run.sessionClosed());
     }
 
@@ -292,7 +297,8 @@ private slots:
         part.plan = all.plan;
         std::map<int, int> seen_per_route;
         for (const PlanStep &step : all.plan.steps) {
-            if (step.part != Procedure::Hsfe || step.route_id > 5 || (step.route_id == 5 && step.route_step >= 6))
+            if (step.part != Procedure::Hsfe || step.drift_reference || step.route_id > 5
+                || (step.route_id == 5 && step.route_step >= 6))
                 continue;
             part.outcomes[step.index] = all.outcomes.at(step.index);
             part.captures[step.index] = all.captures.at(step.index);
@@ -308,7 +314,7 @@ private slots:
         SessionData x_only;
         x_only.plan = all.plan;
         for (const PlanStep &step : all.plan.steps)
-            if (step.part == Procedure::Hsfe && step.route_id <= 3) {
+            if (step.part == Procedure::Hsfe && !step.drift_reference && step.route_id <= 3) {
                 x_only.outcomes[step.index] = all.outcomes.at(step.index);
                 x_only.captures[step.index] = all.captures.at(step.index);
             }
@@ -335,7 +341,8 @@ private slots:
         QVERIFY(map->plan());
         int lsfe_points = 0;
         for (const PlanStep &step : map->plan()->steps)
-            lsfe_points += step.kind == StepKind::StarCaptures && step.part == Procedure::Lsfe ? 1 : 0;
+            lsfe_points +=
+                step.kind == StepKind::StarCaptures && step.part == Procedure::Lsfe && !step.drift_reference ? 1 : 0;
         QCOMPARE(lsfe_points, 1000);
         QVERIFY(!map->starPixel().has_value());  // no trail of table positions
         QCOMPARE(wizard->findChildren<ui::DetectorMapWidget *>(QStringLiteral("planMap")).size(), qsizetype{1});

@@ -3,6 +3,7 @@
 #include "core/plan/sampling.h"
 
 #include <QMap>
+#include <QPolygonF>
 
 namespace starbench::ui {
 namespace {
@@ -44,6 +45,12 @@ void paintPlanOverlay(QPainter &painter, const Plan &plan, const std::function<Q
             continue;
         const QPointF pixel(step.expected_x_px, step.expected_y_px);
         const QPointF at = to_screen(pixel);
+        if (step.drift_reference) {
+            // The drift reference: one place, revisited; a diamond.
+            painter.setPen(QPen(QColor(255, 210, 80), 1.5));
+            painter.drawPolygon(QPolygonF({at + QPointF(0, -5), at + QPointF(5, 0), at + QPointF(0, 5), at + QPointF(-5, 0)}));
+            continue;
+        }
         switch (step.part) {
         case Procedure::TeSingle:
             painter.setPen(QPen(QColor(90, 200, 255), 1.2));

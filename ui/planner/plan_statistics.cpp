@@ -43,7 +43,8 @@ CoverageGrid lsfeCoverage(const Plan &plan, int columns, int rows)
     grid.rows = rows;
     grid.counts.assign(static_cast<std::size_t>(columns * rows), 0);
     for (const PlanStep &step : plan.steps) {
-        if (step.part != Procedure::Lsfe || step.kind != StepKind::StarCaptures)
+        // The grid's points; the drift reference, revisited at the centre, is not coverage.
+        if (step.part != Procedure::Lsfe || step.kind != StepKind::StarCaptures || step.drift_reference)
             continue;
         const int column = cellOf(step.expected_x_px, plan.instrument.width_px, columns);
         const int row = cellOf(step.expected_y_px, plan.instrument.height_px, rows);

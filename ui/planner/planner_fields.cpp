@@ -120,10 +120,12 @@ std::vector<PlannerField> makeFields()
         integerField("hsfe.steps_per_route", QT_TRANSLATE_NOOP("PlannerFields", "Steps per route"), Procedure::Hsfe, [](P &p) -> int & { return p.hsfe.steps_per_route; }),
         integerField("hsfe.captures_per_step", QT_TRANSLATE_NOOP("PlannerFields", "Captures per step"), Procedure::Hsfe, [](P &p) -> int & { return p.hsfe.captures_per_step; }),
         realField("hsfe.region_fraction", QT_TRANSLATE_NOOP("PlannerFields", "Region fraction"), Procedure::Hsfe, [](P &p) -> double & { return p.hsfe.region_fraction; }),
+        integerField("hsfe.reference_every", QT_TRANSLATE_NOOP("PlannerFields", "Drift reference every (steps, 0 = none)"), Procedure::Hsfe, [](P &p) -> int & { return p.hsfe.reference_every; }),
         integerField("lsfe.positions", QT_TRANSLATE_NOOP("PlannerFields", "Points N"), Procedure::Lsfe, [](P &p) -> int & { return p.lsfe.positions; }),
         integerField("lsfe.captures", QT_TRANSLATE_NOOP("PlannerFields", "Captures per point M"), Procedure::Lsfe, [](P &p) -> int & { return p.lsfe.captures; }),
         realField("lsfe.region_fraction", QT_TRANSLATE_NOOP("PlannerFields", "Region fraction"), Procedure::Lsfe, [](P &p) -> double & { return p.lsfe.region_fraction; }),
         flagField("lsfe.jittered_grid", QT_TRANSLATE_NOOP("PlannerFields", "Jittered grid"), Procedure::Lsfe, [](P &p) -> bool & { return p.lsfe.jittered_grid; }),
+        integerField("lsfe.reference_every", QT_TRANSLATE_NOOP("PlannerFields", "Drift reference every (points, 0 = none)"), Procedure::Lsfe, [](P &p) -> int & { return p.lsfe.reference_every; }),
     };
 }
 

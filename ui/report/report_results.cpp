@@ -5,6 +5,8 @@
 #include "ui/report/report_format.h"
 #include "ui/report/report_model.h"
 
+#include <algorithm>
+#include <cmath>
 #include <initializer_list>
 #include <optional>
 
@@ -112,6 +114,49 @@ ReportSection teStaticSection(const CampaignResult &r)
     return section;
 }
 
+// The drift a part's reference visits measured, and the warnings about it.
+void addDrift(ReportSection &section, const CampaignResult &r, const char *part)
+{
+    const auto it = std::find_if(r.drift.begin(), r.drift.end(), [part](const PartDrift &d) { return d.part == part; });
+    if (it == r.drift.end())
+        return;
+    const PartDrift &d = *it;
+    const double scale = r.pixel_angle_arcsec;
+    auto slope = [scale](const DriftSlope &s) {
+        return s.estimated ? QStringLiteral("%1 ± %2").arg(formatArcsec(s.px_per_unit * scale),
+                                                          formatArcsec(s.standard_error * scale))
+                           : kDash;
+    };
+    if (d.visits >= 2) {
+        ReportTable table{QStringLiteral("Drift of the reference position over the part (%1 visits)").arg(d.visits),
+                          {QStringLiteral("Axis"), QStringLiteral("span (arcsec)"), QStringLiteral("against time (arcsec/h)"),
+                           QStringLiteral("against sensor temperature (arcsec/°C)")},
+                          {}};
+        for (const auto &[name, axis] : {std::pair{"X", &d.x}, std::pair{"Y", &d.y}})
+            table.rows.push_back({{QString::fromLatin1(name)}, {formatArcsec(axis->span_px * scale)},
+                                  {slope(axis->per_hour)}, {slope(axis->per_celsius)}});
+        section.addTable(std::move(table));
+    }
+    QString text = d.visits < 2 ? QStringLiteral("The drift was not measured (%1 reference visits).").arg(d.visits)
+                   : d.removed ? QStringLiteral("The drift, linear between visits, was taken out of every point.")
+                               : QStringLiteral("The drift was measured and not taken out (drift.remove_%1=false%2).")
+                                     .arg(QString::fromStdString(d.part),
+                                          d.part == "hsfe" ? QStringLiteral(", the default: each route's trend takes out "
+                                                                            "a drift that is slow against the route")
+                                                           : QString());
+    if (std::isfinite(d.lab_temperature_range_c))
+        text += QStringLiteral(" Lab temperature range %1 °C").arg(formatNumber(d.lab_temperature_range_c, 2));
+    if (std::isfinite(d.sensor_temperature_range_c))
+        text += QStringLiteral(", sensor %1 °C.").arg(formatNumber(d.sensor_temperature_range_c, 2));
+    if (d.residual_time_correlation_x && d.residual_time_correlation_y)
+        text += QStringLiteral(" Correlation of the surface residuals with time: X %1, Y %2.")
+                    .arg(formatNumber(*d.residual_time_correlation_x, 3), formatNumber(*d.residual_time_correlation_y, 3));
+    section.addParagraph(ReportParagraph{text});
+    for (const std::string &w : d.warnings)
+        section.addParagraph(ReportParagraph{QStringLiteral("Warning: %1.").arg(QString::fromStdString(w)),
+                                             ReportTone::Caution});
+}
+
 ReportSection hsfeSection(const CampaignResult &r)
 {
     const HsfeResult &hsfe = *r.hsfe;
@@ -158,6 +203,7 @@ ReportSection hsfeSection(const CampaignResult &r)
                                                 QStringLiteral("Residuals folded over the sub-pixel phase, with the fitted model."),
                                                 [a](QwtPlot &plot) { buildHsfeSCurvePlot(plot, *a); }});
         }
+    addDrift(section, r, "hsfe");
     return section;
 }
 
@@ -203,6 +249,7 @@ ReportSection lsfeSection(const CampaignResult &r)
     section.addPlot(ReportPlot{QStringLiteral("LSFE error vectors"),
                                         QStringLiteral("Measured minus predicted direction (θx, θy) at every position."),
                                         [data](QwtPlot &plot) { buildLsfeErrorVectorPlot(plot, *data); }});
+    addDrift(section, r, "lsfe");
     return section;
 }
 

@@ -14,18 +14,19 @@ bool planHasPart(const Plan &plan, Procedure part)
     return std::any_of(plan.steps.begin(), plan.steps.end(), [part](const PlanStep &s) { return s.part == part; });
 }
 
-// The recorded data without the HSFE steps of routes still in progress.
+// The recorded data without the HSFE steps of routes still in progress (the drift
+// reference visits, which belong to no route, stay).
 SessionData withCompleteRoutesOnly(const SessionData &recorded)
 {
     std::set<int> incomplete;
     for (const PlanStep &step : recorded.plan.steps)
-        if (step.part == Procedure::Hsfe && recorded.outcomes.count(step.index) == 0)
+        if (step.part == Procedure::Hsfe && !step.drift_reference && recorded.outcomes.count(step.index) == 0)
             incomplete.insert(step.route_id);
     if (incomplete.empty())
         return recorded;
     SessionData data = recorded;
     for (const PlanStep &step : recorded.plan.steps)
-        if (step.part == Procedure::Hsfe && incomplete.count(step.route_id) != 0) {
+        if (step.part == Procedure::Hsfe && !step.drift_reference && incomplete.count(step.route_id) != 0) {
             data.outcomes.erase(step.index);
             data.captures.erase(step.index);
         }

@@ -138,6 +138,12 @@ void ResultsPage::initializePage()
                        static_cast<int>(result->not_analysed.size()));
     if (unitVerdictOf(*result) == UnitVerdict::Fail)
         problems << tr("A figure is beyond its specification limit.");
+    QStringList drift_warnings;
+    for (const PartDrift &drift : result->drift)
+        for (const std::string &w : drift.warnings)
+            drift_warnings << QStringLiteral("%1: %2").arg(QString::fromStdString(drift.part), QString::fromStdString(w));
+    if (!drift_warnings.isEmpty())
+        problems << tr("%n drift warning(s):", "", static_cast<int>(drift_warnings.size())) << drift_warnings.join(QStringLiteral("; "));
     if (!problems.isEmpty())
         status_->setText(problems.join(QLatin1Char(' ')));
 }

@@ -151,6 +151,7 @@ TEST_F(CampaignBoundedRead, lsfeOfARecordedRunMatchesTheWholeRecords)
     p.procedure = Procedure::Lsfe;
     p.lsfe.positions = 60;
     p.lsfe.captures = 4;
+    p.lsfe.reference_every = 0;  // the grid alone: the drift's own tests are in campaign_robustness_test
     const Plan plan = buildPlan(p, instrumentOf(bench));
     auto session = create(plan, "lsfe.starbench");
     RunDevices devices{*bench.turntable, *bench.star_simulator, *bench.star_sensor, *bench.environment, *bench.clock};

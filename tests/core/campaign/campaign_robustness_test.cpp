@@ -12,6 +12,7 @@
 #include "core/geometry/camera_model.h"
 #include "core/plan/plan.h"
 #include "core/run/runner.h"
+#include "hal/sim/environment_drift.h"
 #include "hal/sim/sim_bench.h"
 #include "hal/sim/sim_profile.h"
 
@@ -19,6 +20,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -33,7 +35,24 @@ struct BenchCase {
     const char *name;
     std::vector<std::string> overrides;  // on the paper profile
     int acquisition_window_px = 64;
+    // The case's disturbance must matter: with the drift left in (drift.remove_lsfe=false), the
+    // LSFE misses the sensor's own by more than 20 %.
+    bool drift_must_matter = false;
+    int lsfe_reference_every = 100;  // the plan's default
+    int lsfe_captures = 5;
 };
+
+// Where the thermal shift of the focal plane put the star at a time: the simulator's
+// model (hal/sim/sim_world.cpp), so that the LSFE truth is the optics' alone.
+CentroidSample thermalShiftPx(const hal::sim::SimConfig &config, double time_s)
+{
+    const hal::sim::EnvironmentConfig &e = config.environment;
+    const double sensor_c = e.lab_temperature_c + e.sensor_above_lab_c
+                            + hal::sim::laggedDrift(e.temperature_drift_c, e.drift_period_s, e.sensor_time_constant_s,
+                                                    time_s);
+    const double above_c = sensor_c - config.optics.thermal_reference_c;
+    return {config.optics.thermal_shift_x_px_per_c * above_c, config.optics.thermal_shift_y_px_per_c * above_c};
+}
 
 // The figures of one session computed from the sensor alone (see the file comment).
 struct SensorTruth {
@@ -68,7 +87,8 @@ CentroidSample meanOf(const std::vector<CentroidSample> &samples)
     return mean;
 }
 
-SensorTruth sensorTruth(const Session &session, const Plan &plan, const AnalysisOptions &options)
+SensorTruth sensorTruth(const Session &session, const Plan &plan, const AnalysisOptions &options,
+                        const hal::sim::SimConfig &config)
 {
     const PixelScale scale = pixelScaleOf(plan.instrument);
     std::vector<std::vector<CentroidSample>> te_errors;
@@ -76,15 +96,17 @@ SensorTruth sensorTruth(const Session &session, const Plan &plan, const Analysis
     std::vector<LsfeGridPosition> grid;
     for (const StepOutcome &outcome : session.steps()) {
         const PlanStep &step = plan.steps.at(static_cast<std::size_t>(outcome.step_index));
-        if (outcome.status != StepStatus::Done || step.kind != StepKind::StarCaptures)
+        if (outcome.status != StepStatus::Done || step.kind != StepKind::StarCaptures || step.drift_reference)
             continue;
-        std::vector<CentroidSample> measured, truth, error;
+        std::vector<CentroidSample> measured, truth, error, optics_truth;
         for (const CaptureRecord &c : session.captures(step.index)) {
             if ((c.flags & kCaptureLost) != 0 || !c.truth)
                 continue;
             measured.push_back({c.x_px, c.y_px});
             truth.push_back({c.truth->star_x_px, c.truth->star_y_px});
             error.push_back({c.x_px - c.truth->star_x_px, c.y_px - c.truth->star_y_px});
+            const CentroidSample thermal = thermalShiftPx(config, c.timestamp_s);
+            optics_truth.push_back({c.truth->star_x_px - thermal.x_px, c.truth->star_y_px - thermal.y_px});
         }
         if (step.part == Procedure::TeSingle) {
             te_errors.push_back(error);
@@ -93,7 +115,7 @@ SensorTruth sensorTruth(const Session &session, const Plan &plan, const Analysis
             routes[step.route_id][step.route_step] = RouteStep{meanOf(truth), measured, 1.0};
         } else if (step.part == Procedure::Lsfe) {
             grid.push_back({TableAngles{Angle::degrees(step.target.rotation_deg), Angle::degrees(step.target.tilt_deg)},
-                            truth});
+                            optics_truth});
         }
     }
     SensorTruth out;
@@ -173,7 +195,10 @@ TEST_P(CampaignRobustness, everyPartIsAnalysedAndEachFigureIsTheSensorsOwn)
     instrument.height_px = info.height_px;
     instrument.field_of_view_deg = info.field_of_view_deg;
     instrument.limits = bench.turntable->limits();
-    const Plan plan = buildPlan(reducedAcceptance(), instrument);
+    PlanParameters parameters = reducedAcceptance();
+    parameters.lsfe.reference_every = bench_case.lsfe_reference_every;
+    parameters.lsfe.captures = bench_case.lsfe_captures;
+    const Plan plan = buildPlan(parameters, instrument);
     RunOptions run_options;
     run_options.acquisition_window_px = bench_case.acquisition_window_px;
     SessionHeader header;
@@ -196,7 +221,7 @@ TEST_P(CampaignRobustness, everyPartIsAnalysedAndEachFigureIsTheSensorsOwn)
     ASSERT_TRUE(result.te_single && result.te_static && result.hsfe && result.hsfe->x && result.hsfe->y
                 && result.lsfe && result.budget);
 
-    const SensorTruth truth = sensorTruth(*session, plan, result.options);
+    const SensorTruth truth = sensorTruth(*session, plan, result.options, config);
     const double te_x = result.te_single->three_sigma.x.inArcseconds();
     const double te_y = result.te_single->three_sigma.y.inArcseconds();
     const double hsfe_x = result.hsfe->x->three_sigma.inArcseconds();
@@ -219,6 +244,31 @@ TEST_P(CampaignRobustness, everyPartIsAnalysedAndEachFigureIsTheSensorsOwn)
     expectWithin5Percent("HSFE Y", hsfe_y, truth.hsfe_y);
     expectWithin5Percent("LSFE X", lsfe_x, truth.lsfe_x);
     expectWithin5Percent("LSFE Y", lsfe_y, truth.lsfe_y);
+
+    ASSERT_EQ(result.drift.size(), 2u);
+    for (const PartDrift &drift : result.drift) {
+        EXPECT_EQ(drift.removed, drift.part == "lsfe") << drift.part;
+        ASSERT_TRUE(std::isfinite(drift.lab_temperature_range_c)) << drift.part;
+        // A warning exactly when the lab's range during the part exceeds the limit.
+        const bool lab_warning = std::any_of(drift.warnings.begin(), drift.warnings.end(), [](const std::string &w) {
+            return w.find("the lab temperature ranged over") != std::string::npos;
+        });
+        EXPECT_EQ(lab_warning, drift.lab_temperature_range_c > result.options.drift.max_temperature_range_c)
+            << drift.part << ": lab range " << drift.lab_temperature_range_c << " degC";
+        if (!bench_case.drift_must_matter) {
+            EXPECT_TRUE(drift.warnings.empty()) << drift.part << ": " << drift.warnings.front();
+        }
+    }
+    if (bench_case.drift_must_matter) {
+        AnalysisOptions left_in;
+        left_in.drift.remove_lsfe = false;
+        const CampaignResult with_drift = analyseSession(*session, left_in);
+        ASSERT_TRUE(with_drift.lsfe);
+        const double x = with_drift.lsfe->x.lsfe.inArcseconds();
+        const double y = with_drift.lsfe->y.lsfe.inArcseconds();
+        std::printf("%s: LSFE with the drift left in X %.4f Y %.4f arcsec\n", bench_case.name, x, y);
+        EXPECT_GT(std::max(x / truth.lsfe_x, y / truth.lsfe_y), 1.2) << "the case does not exercise the drift";
+    }
 }
 
 // A misalignment of 0.5 deg about X, 0.25 deg about Y and 1 deg about the boresight moves
@@ -245,7 +295,19 @@ INSTANTIATE_TEST_SUITE_P(
                                 256},
                       BenchCase{"principal_point_offset",
                                 onAStillTable({"optics.principal_offset_x_px=20", "optics.principal_offset_y_px=-12"}),
-                                64}),
+                                64},
+                      // The lab swings +-1 degC over an hour, the sensor follows it within a
+                      // minute, and its focal plane moves 0.2 px/degC in X and -0.15 px/degC
+                      // in Y: about 14 and 10 arcsec of drift over the LSFE part (800 points
+                      // of 20 centroids, 40 minutes here; a whole one takes hours). The
+                      // reference is visited every 25 points, about every 70 s. Left in, the
+                      // drift doubles the LSFE X (4.25 against 2.20 arcsec).
+                      BenchCase{"lab_drift",
+                                onAStillTable({"environment.temperature_drift_c=1", "environment.drift_period_s=3600",
+                                               "environment.sensor_time_constant_s=60",
+                                               "optics.thermal_shift_x_px_per_c=0.2",
+                                               "optics.thermal_shift_y_px_per_c=-0.15"}),
+                                64, true, 25, 20}),
     [](const ::testing::TestParamInfo<BenchCase> &param_info) { return std::string(param_info.param.name); });
 
 } // namespace

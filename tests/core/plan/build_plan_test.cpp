@@ -12,6 +12,7 @@ namespace {
 
 using plan_testing::expectPlansEqual;
 using plan_testing::parametersFor;
+using plan_testing::pointsOnly;
 using testing_support::expectInvalid;
 
 TEST(BuildPlan, SameParametersGiveTheSamePlan)
@@ -40,8 +41,8 @@ TEST(BuildPlan, PinnedPositionsForSeedOne)
 
 TEST(BuildPlan, DifferentSeedsGiveDifferentPositions)
 {
-    const Plan a = buildPlan(parametersFor(Procedure::Lsfe, 1), {});
-    const Plan b = buildPlan(parametersFor(Procedure::Lsfe, 2), {});
+    const Plan a = pointsOnly(buildPlan(parametersFor(Procedure::Lsfe, 1), {}));
+    const Plan b = pointsOnly(buildPlan(parametersFor(Procedure::Lsfe, 2), {}));
     ASSERT_EQ(a.steps.size(), b.steps.size());
     int same = 0;
     for (std::size_t i = 0; i < a.steps.size(); ++i)

@@ -31,9 +31,10 @@ TEST(DryRun, DefaultAcceptancePlanHasNoProblemsAndNoWarnings)
     }
     EXPECT_NEAR(sum_s, report.estimated_duration_s, 1e-6);
     EXPECT_EQ(captures, report.captures);
-    // 1800 s of series + 100 x 500 + 216 x 10 + 5000 x 20 captures of 100 ms, plus moves.
-    EXPECT_EQ(report.captures, 9000 + 50000 + 2160 + 100000);
-    EXPECT_GT(report.estimated_duration_s, 1800.0 + 15216.0 + 5346 * 0.3);
+    // 1800 s of series + 100 x 500 + (216 + 7 drift visits) x 10 + (5000 + 51 visits) x 20
+    // captures of 100 ms, plus moves.
+    EXPECT_EQ(report.captures, 9000 + 50000 + 2230 + 101020);
+    EXPECT_GT(report.estimated_duration_s, 1800.0 + 15325.0 + 5404 * 0.3);
 }
 
 TEST(DryRun, FlagsTargetsBeyondTheLimitsNamingStepAxisValueAndLimit)

@@ -13,6 +13,7 @@ namespace starbench {
 namespace {
 
 using plan_testing::parametersFor;
+using plan_testing::pointsOnly;
 
 std::map<int, std::vector<PlanStep>> routesOf(const Plan &plan)
 {
@@ -24,7 +25,7 @@ std::map<int, std::vector<PlanStep>> routesOf(const Plan &plan)
 
 TEST(HsfePlan, SixRoutesThreePerAxisInRouteOrder)
 {
-    const Plan plan = buildPlan(parametersFor(Procedure::Hsfe), {});
+    const Plan plan = pointsOnly(buildPlan(parametersFor(Procedure::Hsfe), {}));
     ASSERT_EQ(plan.steps.size(), 6u * 36u);
     const auto routes = routesOf(plan);
     ASSERT_EQ(routes.size(), 6u);
@@ -55,7 +56,7 @@ TEST(HsfePlan, SixRoutesThreePerAxisInRouteOrder)
 
 TEST(HsfePlan, MicroStepIsAboutTenArcsecondsOfTableAngle)
 {
-    const Plan plan = buildPlan(parametersFor(Procedure::Hsfe), {});
+    const Plan plan = pointsOnly(buildPlan(parametersFor(Procedure::Hsfe), {}));
     const double expected_arcsec = 20.0 * 3600.0 / 2048.0 / 3.5;  // 10.04"
     for (const auto &[id, steps] : routesOf(plan)) {
         for (std::size_t i = 1; i < steps.size(); ++i) {
@@ -70,7 +71,7 @@ TEST(HsfePlan, MicroStepIsAboutTenArcsecondsOfTableAngle)
 TEST(HsfePlan, TargetsPutTheSpotOnTheExpectedPixel)
 {
     const PlanInstrument in;
-    const Plan plan = buildPlan(parametersFor(Procedure::Hsfe), in);
+    const Plan plan = pointsOnly(buildPlan(parametersFor(Procedure::Hsfe), in));
     const CameraModel camera = CameraModel::fromFieldOfView(Angle::degrees(in.field_of_view_deg), in.width_px,
                                                             in.height_px);
     for (const auto &s : plan.steps) {
@@ -84,7 +85,7 @@ TEST(HsfePlan, TargetsPutTheSpotOnTheExpectedPixel)
 
 TEST(HsfePlan, RoutesSpreadOverTheRegionWithDifferentSubPixelPhases)
 {
-    const Plan plan = buildPlan(parametersFor(Procedure::Hsfe), {});
+    const Plan plan = pointsOnly(buildPlan(parametersFor(Procedure::Hsfe), {}));
     const PixelBox region = centralRegion(2048, 2048, 0.8);
     // For each axis: which third of the region (column, row) each route's middle sits in.
     std::set<int> columns[2], rows[2];
@@ -117,7 +118,7 @@ TEST(HsfePlan, RouteLengthAndCapturesAreOptions)
     p.hsfe.steps_per_route = 12;
     p.hsfe.captures_per_step = 4;
     p.hsfe.step_pixel_fraction = 0.25;
-    const Plan plan = buildPlan(p, {});
+    const Plan plan = pointsOnly(buildPlan(p, {}));
     ASSERT_EQ(plan.steps.size(), 72u);
     EXPECT_EQ(plan.steps[5].captures, 4);
     EXPECT_NEAR(plan.steps[11].expected_x_px - plan.steps[0].expected_x_px, 11 * 0.25, 1e-9);

@@ -10,10 +10,11 @@ namespace starbench {
 namespace {
 
 using plan_testing::parametersFor;
+using plan_testing::pointsOnly;
 
 TEST(LsfePlan, NPositionsInsideTheRegionWithMCaptures)
 {
-    const Plan plan = buildPlan(parametersFor(Procedure::Lsfe), {});
+    const Plan plan = pointsOnly(buildPlan(parametersFor(Procedure::Lsfe), {}));
     ASSERT_EQ(plan.steps.size(), 5000u);
     const PixelBox region = centralRegion(2048, 2048, 0.9);
     double min_x = 1e9, max_x = -1e9;
@@ -52,11 +53,11 @@ TEST(LsfePlan, JitteredGridPutsOnePointInEveryCell)
     PlanParameters p = parametersFor(Procedure::Lsfe);
     p.lsfe.jittered_grid = true;
     const PixelBox region = centralRegion(2048, 2048, 0.9);
-    const std::vector<int> jittered = cellCounts(buildPlan(p, {}), region, 5000);
+    const std::vector<int> jittered = cellCounts(pointsOnly(buildPlan(p, {})), region, 5000);
     EXPECT_EQ(std::count(jittered.begin(), jittered.end(), 1), 5000);
 
     // Plain uniform sampling leaves about 1/e of the cells empty.
-    const std::vector<int> uniform = cellCounts(buildPlan(parametersFor(Procedure::Lsfe), {}), region, 5000);
+    const std::vector<int> uniform = cellCounts(pointsOnly(buildPlan(parametersFor(Procedure::Lsfe), {})), region, 5000);
     EXPECT_GT(std::count(uniform.begin(), uniform.end(), 0), 1500);
 }
 

@@ -26,7 +26,7 @@ TEST(PlanJson, RoundTripGivesTheSamePlan)
     const Plan plan = smallAcceptancePlan();
     const std::string json = planToJson(plan);
     EXPECT_NE(json.find("\"schema\": \"starbench.plan\""), std::string::npos);
-    EXPECT_NE(json.find("\"version\": 1"), std::string::npos);
+    EXPECT_NE(json.find("\"version\": 2"), std::string::npos);
     const Plan back = planFromJson(json);
     expectPlansEqual(plan, back);
     EXPECT_EQ(planToJson(back), json);
@@ -100,7 +100,7 @@ TEST(PlanJson, MalformedInputIsRefusedNamingTheField)
     expectInvalid(reading("{\"schema\": "), "malformed JSON");
     expectInvalid(reading("[1, 2]"), "JSON object");
     expectInvalid(reading(withValue(json, "schema", 0, "\"starbench.session\"")), "plan: schema");
-    expectInvalid(reading(withValue(json, "version", 0, "2")), "plan: version: unsupported version 2");
+    expectInvalid(reading(withValue(json, "version", 0, "3")), "plan: version: unsupported version 3");
     expectInvalid(reading(without(json, "seed", 0)), "plan: parameters.seed: missing");
     expectInvalid(reading(withValue(json, "rotation_deg", 12, "\"east\"")),
                   "plan: steps[12].target.rotation_deg: expected a number");

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 #include <string>
+#include <vector>
 
 namespace starbench::plan_testing {
 
@@ -24,10 +25,12 @@ inline void expectPlansEqual(const Plan &a, const Plan &b)
     EXPECT_EQ(p.hsfe.steps_per_route, q.hsfe.steps_per_route);
     EXPECT_EQ(p.hsfe.captures_per_step, q.hsfe.captures_per_step);
     EXPECT_EQ(p.hsfe.region_fraction, q.hsfe.region_fraction);
+    EXPECT_EQ(p.hsfe.reference_every, q.hsfe.reference_every);
     EXPECT_EQ(p.lsfe.positions, q.lsfe.positions);
     EXPECT_EQ(p.lsfe.captures, q.lsfe.captures);
     EXPECT_EQ(p.lsfe.region_fraction, q.lsfe.region_fraction);
     EXPECT_EQ(p.lsfe.jittered_grid, q.lsfe.jittered_grid);
+    EXPECT_EQ(p.lsfe.reference_every, q.lsfe.reference_every);
 
     const PlanInstrument &i = a.instrument, &j = b.instrument;
     EXPECT_EQ(i.width_px, j.width_px);
@@ -57,6 +60,7 @@ inline void expectPlansEqual(const Plan &a, const Plan &b)
         EXPECT_EQ(s.captures, t.captures);
         EXPECT_EQ(s.route_id, t.route_id);
         EXPECT_EQ(s.route_step, t.route_step);
+        EXPECT_EQ(s.drift_reference, t.drift_reference);
         if (::testing::Test::HasFailure())
             return;  // one step's report is enough
     }
@@ -68,6 +72,14 @@ inline void expectPlansEqual(const Plan &a, const Plan &b)
         EXPECT_EQ(a.ordering[k].generated_move_time_s, b.ordering[k].generated_move_time_s);
         EXPECT_EQ(a.ordering[k].ordered_move_time_s, b.ordering[k].ordered_move_time_s);
     }
+}
+
+// The plan's points: its steps without the drift reference visits (docs/PLANS.md), for
+// the tests of a part's layout and order.
+inline Plan pointsOnly(Plan plan)
+{
+    std::erase_if(plan.steps, [](const PlanStep &s) { return s.drift_reference; });
+    return plan;
 }
 
 inline PlanParameters parametersFor(Procedure procedure, std::uint64_t seed = 1)

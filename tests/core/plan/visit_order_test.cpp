@@ -12,6 +12,7 @@ namespace starbench {
 namespace {
 
 using plan_testing::parametersFor;
+using plan_testing::pointsOnly;
 
 TEST(MoveTime, TriangleBelowTheRampDistanceTrapezoidAbove)
 {
@@ -58,9 +59,10 @@ std::vector<hal::TurntablePosition> targets(const Plan &plan)
 void expectShorterPermutation(Procedure procedure, double max_travel_ratio, double max_time_ratio)
 {
     PlanParameters p = parametersFor(procedure);
-    const Plan ordered = buildPlan(p, {});
+    // The visit order's own figures are of the part's points, before the drift visits.
+    const Plan ordered = pointsOnly(buildPlan(p, {}));
     p.optimise_order = false;
-    const Plan generated = buildPlan(p, {});
+    const Plan generated = pointsOnly(buildPlan(p, {}));
     EXPECT_TRUE(generated.ordering.empty());
     EXPECT_EQ(sortedPixels(ordered), sortedPixels(generated));  // the same positions, reordered
 

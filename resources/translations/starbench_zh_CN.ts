@@ -247,6 +247,14 @@
         <source>= %1 px</source>
         <translation>= %1 像素</translation>
     </message>
+    <message>
+        <source>Drift reference every (steps, 0 = none)</source>
+        <translation>漂移参考点间隔（步，0 = 不设）</translation>
+    </message>
+    <message>
+        <source>Drift reference every (points, 0 = none)</source>
+        <translation>漂移参考点间隔（点，0 = 不设）</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -1269,6 +1277,14 @@ SNR     %6
         <source>LSFE: %1</source>
         <translation>LSFE：%1</translation>
     </message>
+    <message>
+        <source>Side of the window in which each step first finds the star; widen it for a sensor mounted with a larger error.</source>
+        <translation>每一步首次寻找星点的窗口边长；敏感器安装误差较大时请加大。</translation>
+    </message>
+    <message>
+        <source>Acquisition window (px)</source>
+        <translation>捕获窗口（像素）</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::PhaseHistogramPlot</name>
@@ -1541,6 +1557,12 @@ SNR     %6
     <message>
         <source>Unit %1 — %2</source>
         <translation>产品 %1 — %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n drift warning(s):</source>
+        <translation>
+            <numerusform>%n 条漂移警告：</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2246,6 +2268,14 @@ Make the bench safe and clear the cause (Clear turntable fault for an emergency 
     <message>
         <source>The run did not start: %1</source>
         <translation>测试未能开始：%1</translation>
+    </message>
+    <message>
+        <source>the acquisition window must be a whole number of pixels, got &quot;%1&quot;</source>
+        <translation>捕获窗口必须是整数像素，输入为“%1”</translation>
+    </message>
+    <message>
+        <source>the acquisition window must be between %1 and 4096 px, got %2</source>
+        <translation>捕获窗口必须在 %1 到 4096 像素之间，输入为 %2</translation>
     </message>
 </context>
 <context>

@@ -72,9 +72,10 @@ class WizardTest : public QObject {
     // The command line's run of the same procedure, seed and parameters, and its figures
     // against the wizard's: equal to the last bit.
     void compareWithCommandLine(const QString &procedure, std::uint64_t seed, const Params &params,
-                                const QString &wizard_session, QTemporaryDir &dir)
+                                const QString &wizard_session, QTemporaryDir &dir, const QStringList &run_args = {})
     {
         QStringList args{QStringLiteral("run"), procedure, QStringLiteral("--seed"), QString::number(seed)};
+        args << run_args;
         for (const auto &[name, value] : params)
             args << QStringLiteral("--param") << QStringLiteral("%1=%2").arg(name, value);
         const QString cli_session = dir.filePath(QStringLiteral("cli-%1.starbench").arg(procedure));
@@ -107,7 +108,10 @@ class WizardTest : public QObject {
         QVERIFY(wizard_file->header().identity.uut_serial == "SN-1001");
     }
 
-    void wizardMatchesCommandLine(Procedure procedure, std::uint64_t seed, const Params &params)
+    // `acquisition_px`, when given, is typed into the page's acquisition window and passed
+    // to the command line as --acquisition-window.
+    void wizardMatchesCommandLine(Procedure procedure, std::uint64_t seed, const Params &params,
+                                  const QString &acquisition_px = {})
     {
         Bench bench(seed);
         std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(procedure, *bench.context));
@@ -115,11 +119,23 @@ class WizardTest : public QObject {
         if (QTest::currentTestFailed())
             return;
         setParameters(*wizard, params);
+        QStringList run_args;
+        if (!acquisition_px.isEmpty()) {
+            auto *edit = child<QLineEdit>(*wizard, QStringLiteral("run:acquisition_window_px"));
+            QCOMPARE(edit->text(), QStringLiteral("64"));
+            edit->setText(QStringLiteral("2"));  // narrower than the capture window: refused, kept
+            QCOMPARE(wizard->workflow().acquisitionWindowPx(), 64);
+            QVERIFY(!edit->styleSheet().isEmpty());
+            edit->setText(acquisition_px);
+            QCOMPARE(wizard->workflow().acquisitionWindowPx(), acquisition_px.toInt());
+            run_args << QStringLiteral("--acquisition-window") << acquisition_px;
+        }
         QString session;
         runToSavedResult(*wizard, session);
         if (QTest::currentTestFailed())
             return;
-        compareWithCommandLine(QString::fromStdString(procedureName(procedure)), seed, params, session, bench.dir);
+        compareWithCommandLine(QString::fromStdString(procedureName(procedure)), seed, params, session, bench.dir,
+                               run_args);
     }
 
     // The keys of a wizard's parameter fields, each checked to be the planner's and to
@@ -174,6 +190,12 @@ private slots:
     void teStaticWizardMatchesCommandLine() { wizardMatchesCommandLine(Procedure::TeStatic, 11, kTeStatic); }
     void hsfeWizardMatchesCommandLine() { wizardMatchesCommandLine(Procedure::Hsfe, 12, kHsfe); }
     void lsfeWizardMatchesCommandLine() { wizardMatchesCommandLine(Procedure::Lsfe, 13, kLsfe); }
+    // The run's acquisition window, widened on the page, is the command line's (the
+    // sessions' run options are compared whole).
+    void wizardAcquisitionWindowMatchesCommandLine()
+    {
+        wizardMatchesCommandLine(Procedure::Hsfe, 16, kHsfe, QStringLiteral("160"));
+    }
     void acceptanceWizardMatchesCommandLine()
     {
         wizardMatchesCommandLine(Procedure::Acceptance, 14, kLsfe + kTeStatic + kTeSingle + kHsfe);

@@ -89,6 +89,18 @@ ParametersPage::ParametersPage(TestRunWorkflow &workflow, QWidget *parent) : QWi
             form->addRow(label, edit);
         }
     }
+    // Not a plan parameter but the run's: where each step first looks for the star.
+    auto *acquisition = new QLineEdit(QString::number(workflow_.acquisitionWindowPx()), this);
+    acquisition->setObjectName(QStringLiteral("run:acquisition_window_px"));
+    acquisition->setToolTip(tr("Side of the window in which each step first finds the star; widen it for a sensor "
+                               "mounted with a larger error."));
+    connect(acquisition, &QLineEdit::textChanged, this, [this, acquisition](const QString &text) {
+        const QString problem = workflow_.setAcquisitionWindow(text);
+        acquisition->setStyleSheet(problem.isEmpty() ? QString() : QStringLiteral("border: 1px solid #b00000"));
+        if (!problem.isEmpty())
+            acquisition->setToolTip(problem);
+    });
+    form->addRow(tr("Acquisition window (px)"), acquisition);
     status_ = new QLabel(this);
     status_->setObjectName(QStringLiteral("dryRunStatus"));
     status_->setWordWrap(true);

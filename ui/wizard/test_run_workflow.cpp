@@ -15,6 +15,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
 #include <exception>
+#include <stdexcept>
 
 namespace starbench::ui {
 namespace {
@@ -187,6 +188,25 @@ QString TestRunWorkflow::setParameter(const QString &name, const QString &text)
     texts_[name] = text;
     rebuildPreview();
     return field_problems_.value(name);
+}
+
+QString TestRunWorkflow::setAcquisitionWindow(const QString &text)
+{
+    bool ok = false;
+    const int px = text.trimmed().toInt(&ok);
+    if (!ok)
+        return tr("the acquisition window must be a whole number of pixels, got \"%1\"").arg(text);
+    RunOptions options = context_.run_options;
+    options.acquisition_window_px = px;
+    try {
+        validateRunOptions(options);
+    } catch (const std::invalid_argument &) {
+        return tr("the acquisition window must be between %1 and 4096 px, got %2")
+            .arg(options.window_px)
+            .arg(px);
+    }
+    context_.run_options = options;
+    return {};
 }
 
 QString TestRunWorkflow::parseField(const PlannerField &field, const QString &text, PlanParameters &parameters,

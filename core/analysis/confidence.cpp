@@ -85,21 +85,6 @@ double chiSquareDensity(double x, double dof)
     return std::exp((a - 1.0) * std::log(x) - 0.5 * x - a * std::log(2.0) - std::lgamma(a));
 }
 
-// Standard normal quantile by Newton steps on the erfc-based CDF; only a starting point.
-double normalQuantile(double probability)
-{
-    double z = 0.0;
-    for (int i = 0; i < 100; ++i) {
-        const double cdf = 0.5 * std::erfc(-z / std::numbers::sqrt2);
-        const double pdf = std::exp(-0.5 * z * z) / std::sqrt(2.0 * std::numbers::pi);
-        const double step = std::clamp((cdf - probability) / std::max(pdf, 1e-300), -1.0, 1.0);
-        z -= step;
-        if (std::fabs(step) < 1e-10)
-            break;
-    }
-    return z;
-}
-
 double wilsonHilfertyQuantile(double probability, double dof)
 {
     const double h = 2.0 / (9.0 * dof);
@@ -117,6 +102,62 @@ void requireDof(double degrees_of_freedom, const char *where)
 }
 
 } // namespace
+
+double normalQuantile(double probability)
+{
+    if (!(probability > 0.0 && probability < 1.0))
+        throw std::invalid_argument("normalQuantile: probability must lie in (0, 1), got " +
+                                    std::to_string(probability));
+    double z = 0.0;
+    for (int i = 0; i < 100; ++i) {
+        const double cdf = 0.5 * std::erfc(-z / std::numbers::sqrt2);
+        const double pdf = std::exp(-0.5 * z * z) / std::sqrt(2.0 * std::numbers::pi);
+        const double step = std::clamp((cdf - probability) / std::max(pdf, 1e-300), -1.0, 1.0);
+        z -= step;
+        if (std::fabs(step) < 1e-12)
+            break;
+    }
+    return z;
+}
+
+double studentTQuantile(double probability, double degrees_of_freedom)
+{
+    requireDof(degrees_of_freedom, "studentTQuantile");
+    const double z = normalQuantile(probability);
+    const double n = degrees_of_freedom;
+    const double z2 = z * z;
+    const double g1 = (z2 + 1.0) * z / 4.0;
+    const double g2 = ((5.0 * z2 + 16.0) * z2 + 3.0) * z / 96.0;
+    const double g3 = (((3.0 * z2 + 19.0) * z2 + 17.0) * z2 - 15.0) * z / 384.0;
+    const double g4 = ((((79.0 * z2 + 776.0) * z2 + 1482.0) * z2 - 1920.0) * z2 - 945.0) * z / 92160.0;
+    return z + g1 / n + g2 / (n * n) + g3 / (n * n * n) + g4 / (n * n * n * n);
+}
+
+double equivalentDegreesOfFreedom(double sigma, double variance_of_square)
+{
+    if (!std::isfinite(sigma) || sigma < 0.0 || !std::isfinite(variance_of_square) || variance_of_square < 0.0)
+        throw std::invalid_argument("equivalentDegreesOfFreedom: sigma and the variance must be finite and >= 0");
+    constexpr double kNoSpread = 1e12;
+    const double s2 = sigma * sigma;
+    if (variance_of_square <= 0.0)
+        return s2 > 0.0 ? kNoSpread : 1.0;
+    return std::clamp(2.0 * s2 * s2 / variance_of_square, 1.0, kNoSpread);
+}
+
+double varianceFromInfluence(const double *psi, std::size_t n, double fitted)
+{
+    const auto count = static_cast<double>(n);
+    if (!(count > fitted) || n < 2)
+        throw std::invalid_argument("varianceFromInfluence: " + std::to_string(n) + " values leave no degrees of "
+                                    "freedom after " + std::to_string(fitted) + " fitted parameters");
+    double mean = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+        mean += psi[i] / count;
+    double sum_sq = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+        sum_sq += (psi[i] - mean) * (psi[i] - mean);
+    return count / ((count - 1.0) * (count - 1.0)) * sum_sq / (count - fitted);
+}
 
 double chiSquareQuantile(double probability, double degrees_of_freedom)
 {

@@ -155,15 +155,33 @@ HsfeAxisResult analyseAxis(RouteAxis axis, const std::vector<HsfeRouteAnalysis> 
         out.folded_residual_px.insert(out.folded_residual_px.end(), routes[i].residual_px.begin(),
                                       routes[i].residual_px.end());
     }
-    out.sigma_px /= static_cast<double>(out.route_indices.size());
+    const auto route_count = static_cast<double>(out.route_indices.size());
+    out.sigma_px /= route_count;
     out.three_sigma = scale.toAngle(3.0 * out.sigma_px);
-    // The mean of the route RMS is treated as one sigma estimated from the pooled
-    // residual degrees of freedom (exact for routes of equal noise and length).
-    out.three_sigma_arcsec = sigmaConfidenceInterval(out.three_sigma.inArcseconds(), out.degrees_of_freedom,
-                                                     options.confidence_level);
     const std::string what = std::string("HSFE axis ") + axisName(axis);
     out.s_curve = fitSCurve(out.folded_phase, out.folded_residual_px, options.harmonics, options.curve_points,
                             what.c_str());
+    // The interval from the noise about the S-curve (see HsfeAxisResult::three_sigma_arcsec).
+    const double noise_var_px2 = out.s_curve.residual_rms_px * out.s_curve.residual_rms_px;
+    double variance_px2 = 0.0;
+    for (int index : out.route_indices) {
+        const HsfeRouteAnalysis &route = routes[static_cast<std::size_t>(index)];
+        double s_curve_sum_sq = 0.0;
+        for (double phase : route.phase) {
+            const double m = out.s_curve.evaluate(phase);
+            s_curve_sum_sq += m * m;
+        }
+        const auto dof = static_cast<double>(route.degrees_of_freedom);
+        const double var_rms2 = (4.0 * noise_var_px2 * s_curve_sum_sq + 2.0 * noise_var_px2 * noise_var_px2 * dof)
+                                / (dof * dof);
+        if (route.rms_px > 0.0)
+            variance_px2 += var_rms2 / (4.0 * route.rms_px * route.rms_px) / (route_count * route_count);
+    }
+    out.interval_degrees_of_freedom = variance_px2 > 0.0
+                                          ? std::clamp(out.sigma_px * out.sigma_px / (2.0 * variance_px2), 1.0, 1e12)
+                                          : out.degrees_of_freedom;
+    out.three_sigma_arcsec = sigmaConfidenceInterval(out.three_sigma.inArcseconds(), out.interval_degrees_of_freedom,
+                                                     options.confidence_level);
     return out;
 }
 

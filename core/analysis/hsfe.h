@@ -67,7 +67,16 @@ struct HsfeAxisResult {
     double sigma_px = 0.0;              // mean of the route RMS
     double degrees_of_freedom = 0.0;    // sum of the routes' dof
     Angle three_sigma;                  // HSFE
-    ConfidenceInterval three_sigma_arcsec;  // interval of HSFE, arcsec
+    // Interval of HSFE, arcsec. A route's residual is the detrended S-curve (fixed by the
+    // route's phases) plus noise; only the noise varies between runs. With the noise
+    // variance s^2 taken from the scatter about the fitted S-curve and the S-curve part's
+    // sum of squares S over a route's n steps (dof d), Var(rms^2) = (4 s^2 S + 2 s^4 d) / d^2;
+    // the axis's sigma (the mean route RMS) then has Var = sum Var(rms_k) / R^2, and the
+    // interval is the chi-square one at the equivalent dof sigma^2 / (2 Var), stored in
+    // interval_degrees_of_freedom. With no S-curve it is the pooled dof; a pure S-curve
+    // with little noise varies little and its interval is narrow.
+    ConfidenceInterval three_sigma_arcsec;
+    double interval_degrees_of_freedom = 0.0;
     std::vector<double> folded_phase;   // every route's points, folded
     std::vector<double> folded_residual_px;
     SCurveFit s_curve;

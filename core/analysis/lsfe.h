@@ -61,9 +61,22 @@ struct LsfeComponent {
     Angle sigma;  // std theta (formula 8)
     Angle t;      // T = std delta-theta (formula 11)
     Angle lsfe;   // sqrt(sigma^2 - T^2) (formula 12)
-    ConfidenceInterval sigma_arcsec;  // dof N - 1
-    ConfidenceInterval t_arcsec;      // dof N - (surface coefficients)
-    ConfidenceInterval lsfe_arcsec;   // dof N - 1
+    // The intervals: each statistic is a variance-like sum, S^2 = sum psi_i / (N - 1), and
+    // its variance comes from the spread of its own psi_i (fourth moments, so the field's
+    // kurtosis counts; varianceFromInfluence): psi = (theta - mean)^2 for sigma,
+    // delta-theta^2 for T, (theta - mean)^2 - delta-theta^2 for LSFE^2 (whose
+    // surface-coefficient error drops out to first order: the fit minimises the residual
+    // sum). Each is then the chi-square interval at the equivalent dof 2 S^4 / Var(S^2)
+    // (equivalentDegreesOfFreedom), the dof stored beside it.
+    ConfidenceInterval sigma_arcsec;
+    ConfidenceInterval t_arcsec;
+    ConfidenceInterval lsfe_arcsec;
+    double sigma_degrees_of_freedom = 0.0;
+    double t_degrees_of_freedom = 0.0;
+    double lsfe_degrees_of_freedom = 0.0;
+    // Kurtosis E[(v - mean)^4] / var^2 of the fitted surface values theta-hat (3 for
+    // normal values, 1.8 for uniform ones): what makes the normal-theory N - 1 interval wrong for LSFE.
+    double surface_kurtosis = 0.0;
 };
 
 // Everything the LSFE analysis found, with the intermediates its plots need.

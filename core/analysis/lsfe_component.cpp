@@ -46,11 +46,32 @@ LsfeComponent analyseLsfeComponent(std::vector<double> theta_arcsec, const Polyn
     out.t = Angle::arcseconds(t_arcsec);
     out.lsfe = Angle::arcseconds(lsfe_arcsec);
 
-    const auto n = static_cast<double>(out.theta_arcsec.size());
+    // Intervals from each statistic's influence values (see LsfeComponent).
+    const std::size_t n = out.theta_arcsec.size();
     const auto coefficients = static_cast<double>(surface.coefficientCount());
-    out.sigma_arcsec = sigmaConfidenceInterval(sigma_arcsec, n - 1.0, confidence_level);
-    out.t_arcsec = sigmaConfidenceInterval(t_arcsec, n - coefficients, confidence_level);
-    out.lsfe_arcsec = sigmaConfidenceInterval(lsfe_arcsec, n - 1.0, confidence_level);
+    const double theta_mean = out.bias.inArcseconds();
+    std::vector<double> psi_sigma(n), psi_t(n), psi_lsfe(n);
+    double fitted_m2 = 0.0, fitted_m4 = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double d = out.theta_arcsec[i] - theta_mean;
+        const double r = out.residual_arcsec[i];
+        psi_sigma[i] = d * d;
+        psi_t[i] = r * r;
+        psi_lsfe[i] = d * d - r * r;
+        const double f = out.fitted_arcsec[i] - theta_mean;
+        fitted_m2 += f * f / static_cast<double>(n);
+        fitted_m4 += f * f * f * f / static_cast<double>(n);
+    }
+    out.surface_kurtosis = fitted_m2 > 0.0 ? fitted_m4 / (fitted_m2 * fitted_m2) : 0.0;
+    out.sigma_degrees_of_freedom =
+        equivalentDegreesOfFreedom(sigma_arcsec, varianceFromInfluence(psi_sigma.data(), n, 1.0));
+    out.t_degrees_of_freedom =
+        equivalentDegreesOfFreedom(t_arcsec, varianceFromInfluence(psi_t.data(), n, coefficients));
+    out.lsfe_degrees_of_freedom =
+        equivalentDegreesOfFreedom(lsfe_arcsec, varianceFromInfluence(psi_lsfe.data(), n, coefficients));
+    out.sigma_arcsec = sigmaConfidenceInterval(sigma_arcsec, out.sigma_degrees_of_freedom, confidence_level);
+    out.t_arcsec = sigmaConfidenceInterval(t_arcsec, out.t_degrees_of_freedom, confidence_level);
+    out.lsfe_arcsec = sigmaConfidenceInterval(lsfe_arcsec, out.lsfe_degrees_of_freedom, confidence_level);
     return out;
 }
 

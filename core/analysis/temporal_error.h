@@ -26,14 +26,21 @@ struct SingleStarTemporalError {
     int position_count = 0;
     int min_samples_per_position = 0;
 
-    // Degrees of freedom behind sigma: sum over positions of (K_i - 1), i.e. N x (K - 1)
-    // for K samples everywhere. Each sigma_i is estimated about its own position's mean,
-    // which costs one dof per position; the N positions are independent, and with the
-    // same noise everywhere the mean of the sigma_i behaves like the pooled estimate with
-    // that many dof. (If the noise varies over the field the interval is too narrow for
-    // the field-wide spread; it only describes the sampling error of sigma.)
+    // Degrees of freedom of the sampling alone: sum over positions of (K_i - 1), i.e.
+    // N x (K - 1) for K samples everywhere (each sigma_i is taken about its own position's
+    // mean, one dof per position).
     double degrees_of_freedom = 0.0;
-    AxisErrorFigures three_sigma_figures; // three_sigma with its chi-square interval
+    // Spread of the sigma_i between positions (standard deviation over the N positions,
+    // each sigma_i divided by c4(K_i) so that it is unbiased for its position's sigma).
+    double between_position_sd_x_px = 0.0;
+    double between_position_sd_y_px = 0.0;
+    // three_sigma with its between-position (random-effects) interval: sigma varies over
+    // the field, and the N positions are a sample of it, so the interval is that of the
+    // field's mean sigma, from the spread of the sigma_i between positions (Student's t
+    // with N - 1 dof), never narrower than the sampling alone allows. Its dof is the
+    // chi-square equivalent of that spread (equivalentDegreesOfFreedom), which the
+    // combination (formula 14) uses. See docs/METHOD-NOTES.md.
+    AxisErrorFigures three_sigma_figures;
     int equivalent_star_count = 0;
     AxisErrorFigures equivalent_three_sigma; // formula 13: three_sigma / sqrt(N stars)
 };

@@ -21,17 +21,17 @@ bool planHasPart(const Plan &plan, Procedure part)
 
 AxisErrorFigures hsfeFigures(const HsfeResult &hsfe, double level)
 {
-    return {makeErrorFigure(hsfe.x->three_sigma, hsfe.x->degrees_of_freedom, level),
-            makeErrorFigure(hsfe.y->three_sigma, hsfe.y->degrees_of_freedom, level)};
+    return {makeErrorFigure(hsfe.x->three_sigma, hsfe.x->interval_degrees_of_freedom, level),
+            makeErrorFigure(hsfe.y->three_sigma, hsfe.y->interval_degrees_of_freedom, level)};
 }
 
 // The LSFE term of formula 14 at the convention's level: 3 x formula 12 (3 sigma, as TE
 // and HSFE are) by default, formula 12 as it stands (1 sigma) under the paper's convention.
 AxisErrorFigures lsfeFigures(const LsfeResult &lsfe, double level, CombinationConvention convention)
 {
-    const double dof = static_cast<double>(lsfe.position_count - 1);
     const double factor = convention == CombinationConvention::Paper ? 1.0 : 3.0;
-    return {makeErrorFigure(factor * lsfe.x.lsfe, dof, level), makeErrorFigure(factor * lsfe.y.lsfe, dof, level)};
+    return {makeErrorFigure(factor * lsfe.x.lsfe, lsfe.x.lsfe_degrees_of_freedom, level),
+            makeErrorFigure(factor * lsfe.y.lsfe, lsfe.y.lsfe_degrees_of_freedom, level)};
 }
 
 // Runs one part's analysis; when its data cannot support it, the part is reported as not

@@ -48,8 +48,9 @@ ConfidenceInterval scaledInterval(const ConfidenceInterval &interval, double fac
 
 // LSFE of one component as formula 12 gives it (1 sigma) and at 3 sigma.
 void addLsfe(std::vector<ResultFigure> &out, const std::string &axis, const std::string &label,
-             const LsfeComponent &c, double dof, bool magnitude)
+             const LsfeComponent &c, bool magnitude)
 {
+    const double dof = c.lsfe_degrees_of_freedom;
     add(out, "lsfe." + axis, label + (magnitude ? " (magnitude)" : ""), kFov, SigmaLevel::One, c.lsfe.inArcseconds(),
         &c.lsfe_arcsec, dof)
         .magnitude = magnitude;
@@ -155,14 +156,14 @@ std::vector<ResultFigure> resultFigures(const CampaignResult &r)
             if (*axis) {
                 const bool x = (*axis)->axis == RouteAxis::X;
                 add(out, x ? "hsfe.x" : "hsfe.y", x ? "HSFE X" : "HSFE Y", kPixel, k3,
-                    (*axis)->three_sigma.inArcseconds(), &(*axis)->three_sigma_arcsec, (*axis)->degrees_of_freedom);
+                    (*axis)->three_sigma.inArcseconds(), &(*axis)->three_sigma_arcsec,
+                    (*axis)->interval_degrees_of_freedom);
             }
     }
     if (r.lsfe) {
-        const double dof = r.lsfe->position_count - 1.0;
-        addLsfe(out, "x", "LSFE X", r.lsfe->x, dof, false);
-        addLsfe(out, "y", "LSFE Y", r.lsfe->y, dof, false);
-        addLsfe(out, "total", "LSFE total angle", r.lsfe->total, dof, true);
+        addLsfe(out, "x", "LSFE X", r.lsfe->x, false);
+        addLsfe(out, "y", "LSFE Y", r.lsfe->y, false);
+        addLsfe(out, "total", "LSFE total angle", r.lsfe->total, true);
         const double bias_x = r.lsfe->x.bias.inArcseconds();
         const double bias_y = r.lsfe->y.bias.inArcseconds();
         add(out, "bias.x", "bias X", kBias, SigmaLevel::Mean, bias_x, nullptr);

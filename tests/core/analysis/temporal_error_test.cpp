@@ -37,22 +37,26 @@ TEST(TemporalError, recoversInjectedNoiseSigma)
     EXPECT_EQ(te.sigma_x_px.size(), 100u);
 }
 
-TEST(TemporalError, carriesAChiSquareIntervalFromItsSampleCount)
+TEST(TemporalError, carriesAnIntervalNoNarrowerThanItsSampleCountAllows)
 {
     std::mt19937_64 rng(7);
     std::vector<std::vector<CentroidSample>> positions;
     for (int i = 0; i < 100; ++i)
         positions.push_back(noisyPosition(100.0 + 15.0 * i, 2000.0 - 12.0 * i, 0.005, 0.0077, 500, rng));
     const auto te = temporalErrorFromPositions(positions, kScale);
-    // dof = N positions x (K - 1) = 100 x 499.
+    // Sampling dof = N positions x (K - 1) = 100 x 499.
     EXPECT_DOUBLE_EQ(te.degrees_of_freedom, 49900.0);
     const ErrorFigure &x = te.three_sigma_figures.x;
     EXPECT_EQ(x.three_sigma, te.three_sigma.x);
-    EXPECT_DOUBLE_EQ(x.degrees_of_freedom, 49900.0);
+    // One sigma everywhere: the spread between positions is the sampling's, so the
+    // interval is at most as narrow as dof 49900 makes it (1.96 / sqrt(2 x 49900) = 0.62 %
+    // either side), a little wider for the t quantile of 99 dof.
+    EXPECT_LE(x.degrees_of_freedom, 49900.0);
+    EXPECT_GT(x.degrees_of_freedom, 49900.0 / 2.0);
     EXPECT_LT(x.interval_arcsec.lower, x.three_sigma.inArcseconds());
     EXPECT_GT(x.interval_arcsec.upper, x.three_sigma.inArcseconds());
-    // 1.96 / sqrt(2 x 49900) = 0.62 % either side.
-    EXPECT_NEAR(x.interval_arcsec.upper / x.three_sigma.inArcseconds(), 1.0062, 2e-4);
+    EXPECT_GT(x.interval_arcsec.upper / x.three_sigma.inArcseconds(), 1.0060);
+    EXPECT_LT(x.interval_arcsec.upper / x.three_sigma.inArcseconds(), 1.0095);
     // The injected truth lies inside both axes' intervals.
     const double truth_x_arcsec = 3.0 * 0.005 * kScale.pixelAngle().inArcseconds();
     const double truth_y_arcsec = 3.0 * 0.0077 * kScale.pixelAngle().inArcseconds();
@@ -62,11 +66,28 @@ TEST(TemporalError, carriesAChiSquareIntervalFromItsSampleCount)
     EXPECT_GE(te.three_sigma_figures.y.interval_arcsec.upper, truth_y_arcsec);
 }
 
+TEST(TemporalError, widensItsIntervalWhenSigmaVariesBetweenPositions)
+{
+    // Half the positions at 0.004 px, half at 0.006 px: the field's mean sigma is 0.005 px,
+    // but the sigma_i spread by +-20 %, far more than 500 samples' sampling error (3 %).
+    std::mt19937_64 rng(8);
+    std::vector<std::vector<CentroidSample>> positions;
+    for (int i = 0; i < 100; ++i) {
+        const double sigma = i % 2 == 0 ? 0.004 : 0.006;
+        positions.push_back(noisyPosition(100.0 + 15.0 * i, 1000.0, sigma, sigma, 500, rng));
+    }
+    const auto te = temporalErrorFromPositions(positions, kScale);
+    EXPECT_NEAR(te.between_position_sd_x_px, 0.001, 0.0001);
+    const ErrorFigure &x = te.three_sigma_figures.x;
+    // Var of the mean = 0.001^2 / 100 (x (t99 / z)^2): relative SE 2 %, dof about 1200.
+    EXPECT_NEAR(x.degrees_of_freedom, 0.5 / (0.02 * 0.02) / (1.984 / 1.960) / (1.984 / 1.960), 150.0);
+    const double half_width = 0.5 * (x.interval_arcsec.upper - x.interval_arcsec.lower) / x.three_sigma.inArcseconds();
+    EXPECT_NEAR(half_width, 1.984 * 0.02, 0.006);
+}
+
 TEST(TemporalError, intervalCoversTheInjectedSigmaAtItsLevel)
 {
-    // 300 small experiments of 10 positions x 30 samples (dof 290). The mean of the sigma_i
-    // is biased low by about 0.9 % at K = 30 (E[s] = c4 sigma), which costs a little
-    // coverage; the interval still holds the truth in about 94-95 % of the runs.
+    // 300 small experiments of 10 positions x 30 samples, one sigma everywhere.
     std::mt19937_64 rng(99);
     const double truth_arcsec = 3.0 * 0.01 * kScale.pixelAngle().inArcseconds();
     int covered = 0;
@@ -79,7 +100,7 @@ TEST(TemporalError, intervalCoversTheInjectedSigmaAtItsLevel)
         covered +=
             (x.interval_arcsec.lower <= truth_arcsec && truth_arcsec <= x.interval_arcsec.upper) ? 1 : 0;
     }
-    EXPECT_NEAR(covered / static_cast<double>(kTrials), 0.95, 0.04);
+    EXPECT_NEAR(covered / static_cast<double>(kTrials), 0.95, 0.03);
 }
 
 TEST(TemporalError, givesTheNStarEquivalentAsSigmaOverRootN)

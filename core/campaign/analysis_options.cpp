@@ -100,6 +100,15 @@ const std::vector<OptionSlot> &optionSlots()
         {"lsfe.estimate_camera",
          [](AnalysisOptions &o, auto &n, auto &v) { o.lsfe.estimate_camera = parseBool(n, v); },
          [](const AnalysisOptions &o) { return std::string(o.lsfe.estimate_camera ? "true" : "false"); }},
+        {"lsfe.principal_point",
+         [](AnalysisOptions &o, auto &n, auto &v) {
+             try {
+                 o.lsfe.calibration.principal_point = principalPointModeFromName(v);
+             } catch (const std::invalid_argument &e) {
+                 throw std::invalid_argument("analysis option " + n + ": " + e.what());
+             }
+         },
+         [](const AnalysisOptions &o) { return std::string(principalPointModeName(o.lsfe.calibration.principal_point)); }},
         {"lsfe.max_motion_error_px_per_px",
          [=](AnalysisOptions &o, auto &n, auto &v) { motion(o.lsfe.max_motion_error_px_per_px, n, v); },
          [](const AnalysisOptions &o) { return std::to_string(o.lsfe.max_motion_error_px_per_px); }},

@@ -48,6 +48,36 @@ QJsonObject starLayoutJson(const StarLayout &layout, const GeometricAttitudeErro
     return o;
 }
 
+QJsonObject correlationJson(const ParameterCorrelation &c)
+{
+    return QJsonObject{{"first", q(c.first)}, {"second", q(c.second)}, {"correlation", c.correlation}};
+}
+
+// The camera estimate inside the LSFE: every estimate with its standard error, the
+// principal point's treatment and the correlation that decided it, the largest
+// correlations and the condition number.
+QJsonObject cameraJson(const CameraCalibration &c)
+{
+    QJsonArray parameters;
+    for (const CalibrationParameter &p : c.parameters)
+        parameters.append(QJsonObject{{"name", q(p.name)}, {"unit", q(p.unit)}, {"value", p.value},
+                                      {"std_error", p.std_error}});
+    QJsonArray largest;
+    for (const ParameterCorrelation &r : c.largest_correlations)
+        largest.append(correlationJson(r));
+    return QJsonObject{{"principal_point_mode", principalPointModeName(c.principal_point_mode)},
+                       {"principal_point_estimated", c.principal_point_estimated},
+                       {"principal_point_px", QJsonArray{c.estimated.principal_point_px.x(),
+                                                         c.estimated.principal_point_px.y()}},
+                       {"principal_point_rotation_correlation", correlationJson(c.principal_point_rotation_correlation)},
+                       {"parameters", parameters},
+                       {"largest_correlations", largest},
+                       {"condition_number", c.normal_matrix_condition_number},
+                       {"rms_residual_before_px", c.rms_residual_before_px},
+                       {"rms_residual_after_px", c.rms_residual_after_px},
+                       {"iterations", c.iterations}};
+}
+
 QJsonObject details(const CampaignResult &r)
 {
     QJsonObject d;
@@ -56,7 +86,13 @@ QJsonObject details(const CampaignResult &r)
                                           {"min_samples_per_position", r.te_single->min_samples_per_position},
                                           {"mean_sigma_x_px", r.te_single->mean_sigma_x_px},
                                           {"mean_sigma_y_px", r.te_single->mean_sigma_y_px},
-                                          {"degrees_of_freedom", r.te_single->degrees_of_freedom}});
+                                          {"degrees_of_freedom", r.te_single->degrees_of_freedom},
+                                          {"between_position_sd_x_px", r.te_single->between_position_sd_x_px},
+                                          {"between_position_sd_y_px", r.te_single->between_position_sd_y_px},
+                                          {"interval_degrees_of_freedom_x",
+                                           r.te_single->three_sigma_figures.x.degrees_of_freedom},
+                                          {"interval_degrees_of_freedom_y",
+                                           r.te_single->three_sigma_figures.y.degrees_of_freedom}});
     }
     if (r.te_static) {
         d.insert("te_static", QJsonObject{{"samples", r.te_static->sample_count},
@@ -74,10 +110,14 @@ QJsonObject details(const CampaignResult &r)
                                       {"steps", static_cast<int>(route.position_px.size())},
                                       {"rms_px", route.rms_px}});
         QJsonObject h{{"routes", routes}, {"trend_order", r.hsfe->trend_order}};
-        if (r.hsfe->x)
+        if (r.hsfe->x) {
             h.insert("sigma_x_px", r.hsfe->x->sigma_px);
-        if (r.hsfe->y)
+            h.insert("interval_degrees_of_freedom_x", r.hsfe->x->interval_degrees_of_freedom);
+        }
+        if (r.hsfe->y) {
             h.insert("sigma_y_px", r.hsfe->y->sigma_px);
+            h.insert("interval_degrees_of_freedom_y", r.hsfe->y->interval_degrees_of_freedom);
+        }
         d.insert("hsfe", h);
     }
     if (r.lsfe) {
@@ -92,6 +132,18 @@ QJsonObject details(const CampaignResult &r)
                       {"sigma_y_arcsec", r.lsfe->y.sigma.inArcseconds()},
                       {"t_x_arcsec", r.lsfe->x.t.inArcseconds()},
                       {"t_y_arcsec", r.lsfe->y.t.inArcseconds()}};
+        // The intervals' equivalent dof and the surface values' kurtosis behind them.
+        QJsonObject intervals;
+        for (const auto &[name, c] : {std::pair<const char *, const LsfeComponent *>{"x", &r.lsfe->x},
+                                      {"y", &r.lsfe->y},
+                                      {"total", &r.lsfe->total}})
+            intervals.insert(name, QJsonObject{{"lsfe_degrees_of_freedom", c->lsfe_degrees_of_freedom},
+                                               {"sigma_degrees_of_freedom", c->sigma_degrees_of_freedom},
+                                               {"t_degrees_of_freedom", c->t_degrees_of_freedom},
+                                               {"surface_kurtosis", c->surface_kurtosis}});
+        l.insert("intervals", intervals);
+        if (r.lsfe->calibration)
+            l.insert("camera", cameraJson(*r.lsfe->calibration));
         d.insert("lsfe", l);
     }
     if (r.budget) {
@@ -246,7 +298,7 @@ StoredResult storedResultFromJson(const std::string &json)
     if (str(root, "schema", "") != "starbench.result")
         bad("schema", "expected \"starbench.result\"");
     const double version = num(root, "version", "");
-    if (version != 1.0 && version != 2.0 && version != kResultSchemaVersion)
+    if (version != 1.0 && version != 2.0 && version != 3.0 && version != kResultSchemaVersion)
         bad("version", "only versions 1 to " + std::to_string(kResultSchemaVersion) + " are known");
     const bool has_levels = version >= 3.0;
     StoredResult out;

@@ -161,6 +161,60 @@ ReportSection hsfeSection(const CampaignResult &r)
     return section;
 }
 
+
+QString parameterLabel(const std::string &name)
+{
+    if (name == "focal_length")
+        return QStringLiteral("focal length");
+    if (name == "principal_point_x")
+        return QStringLiteral("principal point x");
+    if (name == "principal_point_y")
+        return QStringLiteral("principal point y");
+    if (name == "rotation_x")
+        return QStringLiteral("mounting rotation about X");
+    if (name == "rotation_y")
+        return QStringLiteral("mounting rotation about Y");
+    if (name == "rotation_z")
+        return QStringLiteral("mounting rotation about Z");
+    return QString::fromStdString(name);
+}
+
+// The camera the errors were measured against: every estimate with its standard error, the
+// principal point's treatment and why, the largest correlations and the condition number.
+void addCameraEstimate(ReportSection &section, const CameraCalibration &c)
+{
+    ReportTable estimates{QStringLiteral("Camera estimated from the grid (1σ standard errors)"),
+                          {QStringLiteral("Parameter"), QStringLiteral("Estimate"), QStringLiteral("Standard error"),
+                           QStringLiteral("Unit")},
+                          {}};
+    for (const CalibrationParameter &p : c.parameters)
+        estimates.rows.push_back({{parameterLabel(p.name)}, {formatNumber(p.value, 4)}, {formatNumber(p.std_error, 4)},
+                                  {QString::fromStdString(p.unit)}});
+    section.addTable(std::move(estimates));
+    const ParameterCorrelation &why = c.principal_point_rotation_correlation;
+    const QString pair = QStringLiteral("%1 with %2: %3")
+                             .arg(parameterLabel(why.first), parameterLabel(why.second), formatNumber(why.correlation, 5));
+    QString text = c.principal_point_estimated
+                       ? QStringLiteral("The principal point was estimated (lsfe.principal_point=%1; correlation with "
+                                        "the mounting rotation in the full model %2).")
+                             .arg(QString::fromLatin1(principalPointModeName(c.principal_point_mode)), pair)
+                       : QStringLiteral("The principal point was held at (%1, %2) px (lsfe.principal_point=%3): the "
+                                        "grid cannot separate it from the mounting rotation (full model %4), which "
+                                        "takes up a constant offset instead.")
+                             .arg(formatNumber(c.estimated.principal_point_px.x(), 3),
+                                  formatNumber(c.estimated.principal_point_px.y(), 3),
+                                  QString::fromLatin1(principalPointModeName(c.principal_point_mode)), pair);
+    QStringList largest;
+    for (const ParameterCorrelation &r : c.largest_correlations)
+        largest << QStringLiteral("%1 / %2 %3").arg(parameterLabel(r.first), parameterLabel(r.second),
+                                                   formatNumber(r.correlation, 5));
+    text += QStringLiteral(" Largest correlations between the estimates: %1. Condition number of the normal matrix %2; "
+                           "residual RMS %3 px before, %4 px after the estimation.")
+                .arg(largest.join(QStringLiteral("; ")), formatNumber(c.normal_matrix_condition_number, 1),
+                     formatNumber(c.rms_residual_before_px, 4), formatNumber(c.rms_residual_after_px, 4));
+    section.addParagraph(ReportParagraph{text});
+}
+
 ReportSection lsfeSection(const CampaignResult &r)
 {
     const LsfeResult &lsfe = *r.lsfe;
@@ -187,12 +241,11 @@ ReportSection lsfeSection(const CampaignResult &r)
                        .arg(lsfe.surface_coefficient_count)
                        .arg(formatNumber(lsfe.surface_condition_number, 1), formatArcsec(lsfe.delta_x.inArcseconds()),
                             formatArcsec(lsfe.delta_y.inArcseconds()));
-    grid += lsfe.camera_estimated
-                ? QStringLiteral("camera estimated from the grid: focal length %1 px, principal point (%2, %3) px.")
-                      .arg(formatNumber(lsfe.camera.focal_length_px, 3), formatNumber(lsfe.camera.principal_point_px.x(), 3),
-                           formatNumber(lsfe.camera.principal_point_px.y(), 3))
-                : QStringLiteral("nominal camera as mounted (not estimated).");
+    grid += lsfe.calibration ? QStringLiteral("camera estimated from the grid (below).")
+                             : QStringLiteral("nominal camera as mounted (not estimated).");
     section.addParagraph(ReportParagraph{grid});
+    if (lsfe.calibration)
+        addCameraEstimate(section, *lsfe.calibration);
     const LsfeResult *data = &lsfe;
     section.addPlot(ReportPlot{QStringLiteral("LSFE error surface"),
                                         QStringLiteral("The fitted surface of the total angle error over the table angles."),

@@ -4,6 +4,7 @@
 #include "core/campaign/campaign_json.h"
 #include "ui/layout/screen_fit.h"
 #include "ui/report/report_format.h"
+#include "ui/reviewer/camera_estimate_view.h"
 #include "ui/reviewer/integrity_banner.h"
 #include "ui/reviewer/reanalysis_panel.h"
 #include "ui/reviewer/review_plots_panel.h"
@@ -79,6 +80,9 @@ SessionView::SessionView(ReviewerController &controller, QWidget *parent) : QWid
     results_layout->addWidget(notes_);
     tabs_->addTab(results_page, tr("Results"));
 
+    camera_ = new CameraEstimateView(tabs_);
+    camera_->setObjectName(QStringLiteral("cameraEstimate"));
+    tabs_->addTab(camera_, tr("Camera"));
     plots_ = new ReviewPlotsPanel(tabs_);
     tabs_->addTab(plots_, tr("Plots"));
     events_ = makeTable({tr("Bench time (s)"), tr("UTC"), tr("Level"), tr("Text")}, tabs_, QStringLiteral("eventsTable"));
@@ -101,6 +105,7 @@ void SessionView::showSession(const std::shared_ptr<const ReviewedSession> &sess
     if (!session) {
         banner_->clearIntegrity();
         results_.setResult({}, {}, true);
+        camera_->setLsfe(nullptr);
         return;
     }
     banner_->setIntegrity(session->integrity);
@@ -115,7 +120,9 @@ void SessionView::showSession(const std::shared_ptr<const ReviewedSession> &sess
         for (const std::string &note : session->result->notes)
             notes += QString::fromStdString(note) + QLatin1Char('\n');
         notes_->setPlainText(notes);
+        camera_->setLsfe(session->result->lsfe ? &*session->result->lsfe : nullptr);
     } else {
+        camera_->setLsfe(nullptr);
         results_.setResult({}, {}, session->trustworthy());
         results_note_->setText(tr("The raw data could not be analysed: %1").arg(session->analysis_error));
         notes_->clear();

@@ -14,6 +14,7 @@ class QTableWidget;
 
 namespace starbench::ui {
 
+class CameraEstimateView;
 class IntegrityBanner;
 class ReanalysisPanel;
 class ReviewPlotsPanel;
@@ -21,7 +22,8 @@ class ReviewerController;
 class SessionOverview;
 
 // One open session, read-only: the integrity banner above tabs for the overview, the
-// results (figures, ECSS terms, pass/fail; the stored analyses), the plots, the event
+// results (figures, ECSS terms, pass/fail; the stored analyses), the LSFE's camera
+// estimate, the plots, the event
 // log, the environment readings and the re-analysis. Shows the controller's current
 // session whenever it opens.
 class SessionView : public QWidget {
@@ -35,6 +37,7 @@ public:
     ResultsTableModel &results() { return results_; }
     SessionOverview &overview() { return *overview_; }
     ReviewPlotsPanel &plots() { return *plots_; }
+    CameraEstimateView &camera() { return *camera_; }
     ReanalysisPanel &reanalysis() { return *reanalysis_; }
     QTableWidget &events() { return *events_; }
     QTableWidget &environment() { return *environment_; }
@@ -54,6 +57,7 @@ private:
     QLabel *results_note_;
     QTableWidget *analyses_;
     QPlainTextEdit *notes_;
+    CameraEstimateView *camera_;
     ReviewPlotsPanel *plots_;
     QTableWidget *events_;
     QTableWidget *environment_;

@@ -3,6 +3,7 @@
 #include "spatial_synthetic.h"
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <gtest/gtest.h>
 #include <limits>
@@ -31,6 +32,15 @@ PinholeCamera misalignedTruth()
     truth.principal_point_px += Eigen::Vector2d(0.8, -0.6);
     truth.mounting_rotation_rad = Eigen::Vector3d::Constant(Angle::arcseconds(30.0).inRadians());
     return truth;
+}
+
+// The principal point estimated with the rotation: for the grids below, whose camera has a
+// principal point off the centre and no distortion of the shape that could mimic it.
+LsfeOptions estimatingThePrincipalPoint()
+{
+    LsfeOptions options;
+    options.calibration.principal_point = PrincipalPointMode::Estimated;
+    return options;
 }
 
 void expectThrowsMentioning(const std::function<void()> &call, const std::string &needle)
@@ -83,10 +93,11 @@ TEST(Lsfe, recoversInjectedDistortionAfterCalibration)
 {
     const PinholeCamera truth_camera = misalignedTruth();
     const auto grid = makeGrid(5000, 20, truth_camera, kDistortion, kNoisePx, 42);
-    const auto absorbed =
-        calibratePinholeCamera(grid.table_directions, grid.distorted_px, nominalPinhole()).estimated;
+    const auto absorbed = calibratePinholeCamera(grid.table_directions, grid.distorted_px, nominalPinhole(),
+                                                 estimatingThePrincipalPoint().calibration)
+                              .estimated;
     const auto truth = injectedError(grid, absorbed);
-    const LsfeResult lsfe = analyseLsfe(grid.positions, kInstrument);
+    const LsfeResult lsfe = analyseLsfe(grid.positions, kInstrument, estimatingThePrincipalPoint());
     ASSERT_TRUE(lsfe.calibration.has_value());
     EXPECT_TRUE(lsfe.camera_estimated);
     const double amplitude_x = sampleStd(truth.x_arcsec);
@@ -109,10 +120,11 @@ TEST(Lsfe, recoversInjectedDistortionAtAOneDegreeMisalignmentAndA30PxOffset)
         truth_camera.principal_point_px += Eigen::Vector2d(30.0, -20.0);
         truth_camera.mounting_rotation_rad(axis) = Angle::degrees(1.0).inRadians();
         const auto grid = makeGrid(2000, 5, truth_camera, kDistortion, kNoisePx, 45 + axis);
-        const auto absorbed =
-            calibratePinholeCamera(grid.table_directions, grid.distorted_px, nominalPinhole()).estimated;
+        const auto absorbed = calibratePinholeCamera(grid.table_directions, grid.distorted_px, nominalPinhole(),
+                                                     estimatingThePrincipalPoint().calibration)
+                                  .estimated;
         const auto truth = injectedError(grid, absorbed);
-        const LsfeResult lsfe = analyseLsfe(grid.positions, kInstrument);
+        const LsfeResult lsfe = analyseLsfe(grid.positions, kInstrument, estimatingThePrincipalPoint());
         const double amplitude_x = sampleStd(truth.x_arcsec);
         const double amplitude_y = sampleStd(truth.y_arcsec);
         EXPECT_GT(amplitude_x, 0.5);
@@ -125,7 +137,7 @@ TEST(Lsfe, recoversInjectedDistortionAtAOneDegreeMisalignmentAndA30PxOffset)
 TEST(Lsfe, isNearZeroWithoutDistortion)
 {
     const auto grid = makeGrid(5000, 20, misalignedTruth(), {}, kNoisePx, 43);
-    const LsfeResult lsfe = analyseLsfe(grid.positions, kInstrument);
+    const LsfeResult lsfe = analyseLsfe(grid.positions, kInstrument, estimatingThePrincipalPoint());
     // The noise of a 20-centroid mean, per axis, as an angle: 0.0045 px = 0.157".
     const double noise_arcsec = kNoisePx / std::sqrt(20.0) * 35.156;
     EXPECT_LT(lsfe.x.lsfe.inArcseconds(), 0.1 * noise_arcsec);
@@ -143,12 +155,37 @@ TEST(Lsfe, withoutCalibrationTheMisalignmentShowsAsBiasAndLsfe)
     LsfeOptions options;
     options.estimate_camera = false;
     const LsfeResult nominal = analyseLsfe(grid.positions, kInstrument, options);
-    const LsfeResult calibrated = analyseLsfe(grid.positions, kInstrument);
+    const LsfeResult calibrated = analyseLsfe(grid.positions, kInstrument, estimatingThePrincipalPoint());
     // 30" about Y and 0.8 px of principal point move every star along X by ~58".
     EXPECT_GT(std::fabs(nominal.x.bias.inArcseconds()), 20.0);
     EXPECT_GT(nominal.x.lsfe.inArcseconds(), 1.0);  // the 0.2 % focal error, up to 2"
     EXPECT_LT(calibrated.x.lsfe.inArcseconds(), 0.1);
     EXPECT_LT(std::fabs(calibrated.x.bias.inArcseconds()), 0.05);
+}
+
+// By default (the principal point held: a +-9 deg grid cannot separate it from the
+// rotation) a principal point truly c px off shows in the LSFE, as the quadratic
+// c (x / f)^2 that the rotation cannot take: about 0.008 c px per axis.
+TEST(Lsfe, aHeldPrincipalPointThatIsTrulyOffShowsInTheLsfe)
+{
+    PinholeCamera truth_camera = nominalPinhole();
+    truth_camera.principal_point_px += Eigen::Vector2d(30.0, -20.0);
+    const auto grid = makeGrid(2000, 5, truth_camera, {}, kNoisePx, 49);
+    const LsfeResult held = analyseLsfe(grid.positions, kInstrument);
+    ASSERT_TRUE(held.calibration.has_value());
+    EXPECT_FALSE(held.calibration->principal_point_estimated);
+    EXPECT_EQ(held.camera.principal_point_px, nominalPinhole().principal_point_px);
+    // The rotation took the offset: 30 px / f about Y, 20 px / f about X.
+    const double f = nominalPinhole().focal_length_px;
+    EXPECT_NEAR(held.camera.mounting_rotation_rad.y(), 30.0 / f, 0.05 * 30.0 / f);
+    EXPECT_NEAR(held.camera.mounting_rotation_rad.x(), 20.0 / f, 0.05 * 20.0 / f);
+    const double expected_arcsec = 0.008 * 36.0 * 35.156;  // 0.008 c, c = |(30, -20)| px
+    std::printf("held principal point 36 px off: LSFE X %.3f Y %.3f arcsec\n", held.x.lsfe.inArcseconds(),
+                held.y.lsfe.inArcseconds());
+    EXPECT_GT(held.x.lsfe.inArcseconds(), 0.5 * expected_arcsec);
+    EXPECT_LT(held.x.lsfe.inArcseconds(), 2.0 * expected_arcsec);
+    const LsfeResult estimated = analyseLsfe(grid.positions, kInstrument, estimatingThePrincipalPoint());
+    EXPECT_LT(estimated.x.lsfe.inArcseconds(), 0.1);
 }
 
 TEST(Lsfe, followsTheMethodFormulas)

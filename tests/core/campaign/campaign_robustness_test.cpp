@@ -225,6 +225,8 @@ TEST_P(CampaignRobustness, everyPartIsAnalysedAndEachFigureIsTheSensorsOwn)
 // the star up to about 80 px from where the plan expects it: the acquisition window is
 // widened to find it (the run's option, as on a real bench after the alignment).
 // A principal point (20, -12) px off the centre stays within the default window.
+// Radial and tangential distortion together leave the principal point held (the grid
+// cannot tell it from the rotation) and the distortion in the LSFE, measured and true alike.
 // The table is held still in both: its jitter (0.02" on the paper's bench) moves the
 // static pattern's attitudes, which the static TE counts as the sensor's (6-8 % above the
 // sensor's own on an aligned bench too); that is a question of the reference, not of
@@ -245,6 +247,13 @@ INSTANTIATE_TEST_SUITE_P(
                                 256},
                       BenchCase{"principal_point_offset",
                                 onAStillTable({"optics.principal_offset_x_px=20", "optics.principal_offset_y_px=-12"}),
+                                64},
+                      // The paper's radial term (k1 0.0121) with a decentring (tangential) one
+                      // of the same order at the corners: what a principal point estimated
+                      // with the rotation would take for an offset of many pixels.
+                      BenchCase{"tangential_and_radial_distortion",
+                                onAStillTable({"optics.distortion_k1=0.0121", "optics.distortion_k2=0.05",
+                                               "optics.distortion_p1=0.0004", "optics.distortion_p2=-0.0003"}),
                                 64}),
     [](const ::testing::TestParamInfo<BenchCase> &param_info) { return std::string(param_info.param.name); });
 

@@ -31,8 +31,9 @@ struct LsfeInstrument {
 
 struct LsfeOptions {
     int surface_order = 3;  // order of the error surface f(alpha, beta) (method: 3)
-    // Estimate focal length, principal point and mounting rotation from the same data
-    // before computing the errors; off: use the nominal camera as mounted.
+    // Estimate focal length, mounting rotation and (calibration.principal_point: only when
+    // the grid separates it from the rotation, by default) the principal point from the
+    // same data before computing the errors; off: use the nominal camera as mounted.
     bool estimate_camera = true;
     CameraCalibrationOptions calibration;
     double max_surface_condition_number = 1e10;

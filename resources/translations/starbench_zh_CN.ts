@@ -563,6 +563,89 @@ not analysed: %1</source>
     </message>
 </context>
 <context>
+    <name>starbench::ui::CameraEstimateView</name>
+    <message>
+        <source>Focal length</source>
+        <translation>焦距</translation>
+    </message>
+    <message>
+        <source>Principal point x</source>
+        <translation>主点 x</translation>
+    </message>
+    <message>
+        <source>Principal point y</source>
+        <translation>主点 y</translation>
+    </message>
+    <message>
+        <source>Mounting rotation about X</source>
+        <translation>绕 X 轴的安装旋转</translation>
+    </message>
+    <message>
+        <source>Mounting rotation about Y</source>
+        <translation>绕 Y 轴的安装旋转</translation>
+    </message>
+    <message>
+        <source>Mounting rotation about Z</source>
+        <translation>绕 Z 轴的安装旋转</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>参数</translation>
+    </message>
+    <message>
+        <source>Estimate</source>
+        <translation>估计值</translation>
+    </message>
+    <message>
+        <source>Standard error</source>
+        <translation>标准误差</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>单位</translation>
+    </message>
+    <message>
+        <source>Largest correlations between the estimates</source>
+        <translation>估计值之间最大的相关系数</translation>
+    </message>
+    <message>
+        <source>Correlation</source>
+        <translation>相关系数</translation>
+    </message>
+    <message>
+        <source>No LSFE in this session&apos;s analysis: no camera was estimated.</source>
+        <translation>本会话的分析中没有 LSFE：未估计相机。</translation>
+    </message>
+    <message>
+        <source>The LSFE used the nominal camera as mounted (lsfe.estimate_camera=false).</source>
+        <translation>LSFE 使用按安装状态的标称相机（lsfe.estimate_camera=false）。</translation>
+    </message>
+    <message>
+        <source>%1 with %2 %3</source>
+        <translation>%1 与 %2 %3</translation>
+    </message>
+    <message>
+        <source>The principal point was estimated (lsfe.principal_point=%1; the grid separates it from the mounting rotation: %2).</source>
+        <translation>已估计主点（lsfe.principal_point=%1；网格能将其与安装旋转区分开：%2）。</translation>
+    </message>
+    <message>
+        <source>The principal point was held at (%1, %2) px (lsfe.principal_point=%3): the grid cannot separate it from the mounting rotation (%4), which takes up a constant offset instead.</source>
+        <translation>主点固定在 (%1, %2) px（lsfe.principal_point=%3）：网格无法将其与安装旋转区分开（%4），恒定偏移改由安装旋转承担。</translation>
+    </message>
+    <message>
+        <source>Camera estimated from the LSFE grid in %1 iterations; residual RMS %2 px before, %3 px after; condition number of the normal matrix %4. %5</source>
+        <translation>相机由 LSFE 网格估计，迭代 %1 次；残差 RMS 估计前 %2 px，估计后 %3 px；法方程矩阵条件数 %4。%5</translation>
+    </message>
+    <message>
+        <source>px</source>
+        <translation>px</translation>
+    </message>
+    <message>
+        <source>arcsec</source>
+        <translation>角秒</translation>
+    </message>
+</context>
+<context>
     <name>starbench::ui::CentroidPlot</name>
     <message>
         <source>Centroid about its reference</source>
@@ -2121,6 +2204,10 @@ Make the bench safe and clear the cause (Clear turntable fault for an emergency 
     <message>
         <source>NO</source>
         <translation>否</translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation>相机</translation>
     </message>
 </context>
 <context>

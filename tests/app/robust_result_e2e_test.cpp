@@ -67,7 +67,7 @@ private slots:
         const Outcome a = run({QStringLiteral("analyze"), session, QStringLiteral("--json")});
         QCOMPARE(a.exit_code, 6);
         const QJsonObject result = QJsonDocument::fromJson(a.out.toUtf8()).object();
-        QCOMPARE(result.value(QStringLiteral("version")).toInt(), 3);
+        QCOMPARE(result.value(QStringLiteral("version")).toInt(), 4);
         QCOMPARE(result.value(QStringLiteral("complete")).toBool(true), false);
         const QJsonArray failed = result.value(QStringLiteral("not_analysed")).toArray();
         QCOMPARE(failed.size(), 2);

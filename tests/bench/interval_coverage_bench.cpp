@@ -22,6 +22,8 @@ void BM_CoverageTe(benchmark::State &state)
         r = coverage::teCoverage(c, kDraws, 11);
     state.counters["cover_x"] = r.x();
     state.counters["cover_y"] = r.y();
+    state.counters["former_x"] = r.formerX();
+    state.counters["former_y"] = r.formerY();
 }
 // positions, samples, spread (% of sigma)
 BENCHMARK(BM_CoverageTe)->Args({100, 50, 30})->Args({100, 500, 30})->Args({100, 50, 0})->Args({20, 30, 50})
@@ -37,6 +39,8 @@ void BM_CoverageHsfe(benchmark::State &state)
         r = coverage::hsfeCoverage(c, kDraws / 2, 12);
     state.counters["cover_x"] = r.x();
     state.counters["cover_y"] = r.y();
+    state.counters["former_x"] = r.formerX();
+    state.counters["former_y"] = r.formerY();
 }
 // S-curve amplitude, noise (milli-pixels)
 BENCHMARK(BM_CoverageHsfe)->Args({20, 5})->Args({20, 1})->Args({5, 10})->Args({0, 5})->Iterations(1)
@@ -54,6 +58,8 @@ void BM_CoverageLsfe(benchmark::State &state)
     state.counters["cover_x"] = r.x();
     state.counters["cover_y"] = r.y();
     state.counters["cover_total"] = r.total();
+    state.counters["former_x"] = r.formerX();
+    state.counters["former_total"] = r.formerTotal();
     state.counters["truth_x"] = r.truth_x;
     state.counters["truth_total"] = r.truth_total;
 }

@@ -3,6 +3,7 @@
 #include "pdf_pages.h"
 #include "report_fixture.h"
 #include "ui/report/html_report.h"
+#include "ui/report/report_format.h"
 #include "ui/report/pdf_report.h"
 #include "ui/report/report_model.h"
 #include "ui/report/report_pages.h"
@@ -141,6 +142,25 @@ private slots:
             QVERIFY(row.contains(check.pass ? QStringLiteral(">PASS<") : QStringLiteral(">FAIL<")));
         }
         QVERIFY(html_.contains(QStringLiteral("1 of 4 specification checks FAIL.")));
+    }
+
+    void htmlShowsTheCameraEstimateWithItsStandardErrors()
+    {
+        const CampaignResult &r = input_.result;
+        QVERIFY(r.lsfe && r.lsfe->calibration);
+        const CameraCalibration &c = *r.lsfe->calibration;
+        QVERIFY(html_.contains(QStringLiteral("Camera estimated from the grid (1σ standard errors)")));
+        for (const char *name : {"focal length", "mounting rotation about X", "mounting rotation about Z"}) {
+            const QString row = rowStartingWith(html_, QString::fromLatin1(name));
+            QVERIFY2(!row.isEmpty(), name);
+        }
+        for (const CalibrationParameter &p : c.parameters)
+            QVERIFY2(html_.contains(QStringLiteral("<td>%1</td>").arg(formatNumber(p.std_error, 4))), p.name.c_str());
+        QVERIFY(html_.contains(c.principal_point_estimated ? QStringLiteral("The principal point was estimated")
+                                                           : QStringLiteral("The principal point was held at")));
+        QVERIFY(html_.contains(QStringLiteral("Condition number of the normal matrix %1")
+                                   .arg(formatNumber(c.normal_matrix_condition_number, 1))));
+        QVERIFY(html_.contains(QStringLiteral("Largest correlations between the estimates")));
     }
 
     void htmlEmbedsEveryPlotAsInlineSvgWithUniqueIds()

@@ -6,6 +6,7 @@
 #include "reviewer_sessions.h"
 #include "core/campaign/campaign_json.h"
 #include "ui/report/report_format.h"
+#include "ui/reviewer/camera_estimate_view.h"
 #include "ui/reviewer/comparison_view.h"
 #include "ui/reviewer/library_panel.h"
 #include "ui/reviewer/reanalysis_panel.h"
@@ -239,6 +240,32 @@ private slots:
             QVERIFY2(view.plots().plotTitles().contains(QString::fromLatin1(title)),
                      qPrintable(view.plots().plotTitles().join(QStringLiteral(", "))));
         QVERIFY2(view.plots().failedPlots().isEmpty(), qPrintable(view.plots().failedPlots().join(QStringLiteral("; "))));
+        // Its camera estimate: every estimate with its standard error, the held principal
+        // point and why, the largest correlations and the condition number.
+        const QJsonObject camera = QJsonDocument::fromJson(runStarbench({QStringLiteral("analyze"), path("d.starbench"),
+                                                                         QStringLiteral("--json")})
+                                                               .out.toUtf8())
+                                       .object()["details"].toObject()["lsfe"].toObject()["camera"].toObject();
+        const QJsonArray parameters = camera["parameters"].toArray();
+        QVERIFY(!parameters.isEmpty());
+        CameraEstimateView &shown = view.camera();
+        QCOMPARE(shown.parameters().rowCount(), static_cast<int>(parameters.size()));
+        for (int row = 0; row < shown.parameters().rowCount(); ++row) {
+            const QJsonObject p = parameters[row].toObject();
+            QCOMPARE(shown.parameters().item(row, 0)->text(), calibrationParameterName(p["name"].toString().toStdString()));
+            QCOMPARE(shown.parameters().item(row, 1)->text(), formatNumber(p["value"].toDouble(), 4));
+            QCOMPARE(shown.parameters().item(row, 2)->text(), formatNumber(p["std_error"].toDouble(), 4));
+        }
+        QCOMPARE(shown.correlations().rowCount(), static_cast<int>(camera["largest_correlations"].toArray().size()));
+        QVERIFY2(shown.summaryText().contains(formatNumber(camera["condition_number"].toDouble(), 1)),
+                 qPrintable(shown.summaryText()));
+        QVERIFY2(shown.summaryText().contains(camera["principal_point_estimated"].toBool() ? QStringLiteral("was estimated")
+                                                                                           : QStringLiteral("was held")),
+                 qPrintable(shown.summaryText()));
+        // A session without an LSFE says so.
+        QVERIFY(openAndWait(w, path("a.starbench")));
+        QCOMPARE(view.camera().parameters().rowCount(), 0);
+        QVERIFY(view.camera().summaryText().contains(QStringLiteral("No LSFE")));
     }
 
     void reanalysisAddsAResultThatDiffersWhereItShould()

@@ -26,8 +26,13 @@ struct AxisCoverage {
     int draws = 0;
     int covered_x = 0;
     int covered_y = 0;
+    // The former normal-theory interval (chi-square at the sampling dof), for comparison.
+    int former_x = 0;
+    int former_y = 0;
     double x() const { return covered_x / static_cast<double>(draws); }
     double y() const { return covered_y / static_cast<double>(draws); }
+    double formerX() const { return former_x / static_cast<double>(draws); }
+    double formerY() const { return former_y / static_cast<double>(draws); }
 };
 
 // Single-star TE: each draw takes `positions` positions of the field, whose sigma varies
@@ -60,6 +65,10 @@ inline AxisCoverage teCoverage(const TeCase &c, int draws, unsigned seed)
         const SingleStarTemporalError te = temporalErrorFromPositions(positions, synthetic::kScale);
         out.covered_x += holds(te.three_sigma_figures.x.interval_arcsec, 3.0 * ifov * c.sigma_x_px) ? 1 : 0;
         out.covered_y += holds(te.three_sigma_figures.y.interval_arcsec, 3.0 * ifov * c.sigma_y_px) ? 1 : 0;
+        out.former_x += holds(sigmaConfidenceInterval(te.three_sigma.x.inArcseconds(), te.degrees_of_freedom),
+                              3.0 * ifov * c.sigma_x_px) ? 1 : 0;
+        out.former_y += holds(sigmaConfidenceInterval(te.three_sigma.y.inArcseconds(), te.degrees_of_freedom),
+                              3.0 * ifov * c.sigma_y_px) ? 1 : 0;
     }
     return out;
 }
@@ -100,6 +109,10 @@ inline AxisCoverage hsfeCoverage(const HsfeCase &c, int draws, unsigned seed)
         const HsfeResult r = analyseHsfe(synthetic::makeSixRoutes(spec, rng), synthetic::kScale);
         out.covered_x += holds(r.x->three_sigma_arcsec, truth_x) ? 1 : 0;
         out.covered_y += holds(r.y->three_sigma_arcsec, truth_y) ? 1 : 0;
+        out.former_x += holds(sigmaConfidenceInterval(r.x->three_sigma.inArcseconds(), r.x->degrees_of_freedom),
+                              truth_x) ? 1 : 0;
+        out.former_y += holds(sigmaConfidenceInterval(r.y->three_sigma.inArcseconds(), r.y->degrees_of_freedom),
+                              truth_y) ? 1 : 0;
     }
     return out;
 }
@@ -120,10 +133,14 @@ struct LsfeCase {
 struct LsfeCoverage {
     int draws = 0;
     int covered_x = 0, covered_y = 0, covered_total = 0;
+    int former_x = 0, former_y = 0, former_total = 0;  // chi-square at N - 1, for comparison
     double truth_x = 0.0, truth_y = 0.0, truth_total = 0.0;
     double x() const { return covered_x / static_cast<double>(draws); }
     double y() const { return covered_y / static_cast<double>(draws); }
     double total() const { return covered_total / static_cast<double>(draws); }
+    double formerX() const { return former_x / static_cast<double>(draws); }
+    double formerY() const { return former_y / static_cast<double>(draws); }
+    double formerTotal() const { return former_total / static_cast<double>(draws); }
 };
 
 inline PinholeCamera misalignedCamera()
@@ -153,6 +170,11 @@ inline LsfeCoverage lsfeCoverage(const LsfeCase &c, int draws, unsigned seed)
         out.covered_x += holds(r.x.lsfe_arcsec, out.truth_x) ? 1 : 0;
         out.covered_y += holds(r.y.lsfe_arcsec, out.truth_y) ? 1 : 0;
         out.covered_total += holds(r.total.lsfe_arcsec, out.truth_total) ? 1 : 0;
+        const double former_dof = c.positions - 1.0;
+        out.former_x += holds(sigmaConfidenceInterval(r.x.lsfe.inArcseconds(), former_dof), out.truth_x) ? 1 : 0;
+        out.former_y += holds(sigmaConfidenceInterval(r.y.lsfe.inArcseconds(), former_dof), out.truth_y) ? 1 : 0;
+        out.former_total +=
+            holds(sigmaConfidenceInterval(r.total.lsfe.inArcseconds(), former_dof), out.truth_total) ? 1 : 0;
     }
     return out;
 }

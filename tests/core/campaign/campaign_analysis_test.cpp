@@ -292,7 +292,18 @@ TEST_F(CampaignAnalysis, HsfeAndLsfeOnDistortedBenchAndTheirCombination)
 
     // The JSON states each level and the convention; read back, the levels are the same.
     const std::string json = campaignResultToJson(rp, "1", "2026-01-01T00:00:00Z");
-    EXPECT_NE(json.find("\"version\": 3"), std::string::npos);
+    EXPECT_NE(json.find("\"version\": 4"), std::string::npos);
+    // The LSFE's camera: every estimate with its standard error, the principal point's
+    // treatment, the largest correlations and the condition number.
+    for (const char *field : {"\"camera\"", "\"principal_point_mode\": \"auto\"", "\"principal_point_estimated\": false",
+                              "\"principal_point_rotation_correlation\"", "\"std_error\"", "\"rotation_z\"",
+                              "\"largest_correlations\"", "\"condition_number\"", "\"surface_kurtosis\"",
+                              "\"between_position_sd_x_px\"", "\"interval_degrees_of_freedom_x\""})
+        EXPECT_NE(json.find(field), std::string::npos) << field;
+    // A version-3 result still reads, with its levels.
+    std::string v3 = json;
+    v3.replace(v3.find("\"version\": 4"), 12, "\"version\": 3");
+    EXPECT_EQ(storedResultFromJson(v3).figures.size(), paper_figures.size());
     EXPECT_NE(json.find("\"convention\": \"paper\""), std::string::npos) << json;
     const StoredResult back = storedResultFromJson(json);
     ASSERT_EQ(back.figures.size(), paper_figures.size());
@@ -301,7 +312,7 @@ TEST_F(CampaignAnalysis, HsfeAndLsfeOnDistortedBenchAndTheirCombination)
     // A version-2 result has no levels: its LSFE reads as 1 sigma, its combination as mixed
     // (the only convention it had), its TE as 3 sigma.
     std::string v2 = json;
-    v2.replace(v2.find("\"version\": 3"), 12, "\"version\": 2");
+    v2.replace(v2.find("\"version\": 4"), 12, "\"version\": 2");
     for (std::size_t at = v2.find("\"sigma_level\""); at != std::string::npos; at = v2.find("\"sigma_level\""))
         v2.replace(at, 13, "\"not_stored\"");
     const StoredResult old = storedResultFromJson(v2);
@@ -389,7 +400,7 @@ TEST_F(CampaignAnalysis, FiguresAreNamedForWhatTheyAreAndTheRollStatesItsLayout)
     // A version-2 result's "bias total angle" reads as the mean error angle it was, and its
     // geometry roll as a model without an interval.
     std::string v2 = json;
-    v2.replace(v2.find("\"version\": 3"), 12, "\"version\": 2");
+    v2.replace(v2.find("\"version\": 4"), 12, "\"version\": 2");
     v2.replace(v2.find("\"lsfe.mean_angle\""), 17, "\"bias.total\"");
     const StoredResult old = storedResultFromJson(v2);
     ASSERT_NE(find(old.figures, "lsfe.mean_angle"), nullptr);
@@ -469,7 +480,7 @@ TEST_F(CampaignAnalysis, APartThatCannotBeAnalysedIsReportedAndTheOthersKeepThei
     EXPECT_TRUE(resultIsIncomplete(r));
 
     const std::string json = campaignResultToJson(r, "1", "2026-01-01T00:00:00Z");
-    EXPECT_NE(json.find("\"version\": 3"), std::string::npos) << json;
+    EXPECT_NE(json.find("\"version\": 4"), std::string::npos) << json;
     EXPECT_NE(json.find("\"complete\": false"), std::string::npos) << json;
     const StoredResult back = storedResultFromJson(json);
     ASSERT_EQ(back.not_analysed.size(), 2u);
@@ -480,7 +491,7 @@ TEST_F(CampaignAnalysis, APartThatCannotBeAnalysedIsReportedAndTheOthersKeepThei
 
     // A version-1 result is still read: it had no parts that failed.
     std::string v1 = json;
-    v1.replace(v1.find("\"version\": 3"), 12, "\"version\": 1");
+    v1.replace(v1.find("\"version\": 4"), 12, "\"version\": 1");
     EXPECT_TRUE(storedResultFromJson(v1).not_analysed.empty());
 }
 

@@ -5,6 +5,9 @@
 #include "core/analysis/surface_fit.h"
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <array>
+#include <optional>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -126,6 +129,136 @@ AngularError angularError(const Eigen::Vector3d &predicted, const Eigen::Vector3
             Angle::radians(std::atan2(measured.dot(e_y), along)).inArcseconds()};
 }
 
+
+struct ComponentValues {
+    std::vector<double> total_arcsec, x_arcsec, y_arcsec;
+};
+
+// Step 2 through `camera`: theta_i and its X and Y components; the vectors into `result`
+// when it is given.
+ComponentValues componentValues(std::span<const LsfeGridPosition> positions,
+                                const std::vector<Eigen::Vector3d> &table_directions, const PinholeCamera &camera,
+                                LsfeResult *result)
+{
+    const std::size_t n = positions.size();
+    const Eigen::Matrix3d mounting = camera.mountingRotation();
+    ComponentValues out;
+    out.total_arcsec.resize(n);
+    out.x_arcsec.resize(n);
+    out.y_arcsec.resize(n);
+    if (result) {
+        result->predicted_vectors.resize(n);
+        result->measured_vectors.resize(n);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        for (const auto &c : positions[i].centroids)
+            sum += camera.unproject(Eigen::Vector2d(c.x_px, c.y_px));
+        const Eigen::Vector3d measured = sum / static_cast<double>(positions[i].centroids.size());
+        const Eigen::Vector3d predicted = mounting * table_directions[i];
+        if (result) {
+            result->measured_vectors[i] = measured;
+            result->predicted_vectors[i] = predicted;
+        }
+        const AngularError error = angularError(predicted, measured);
+        out.total_arcsec[i] = error.total_arcsec;
+        out.x_arcsec[i] = error.x_arcsec;
+        out.y_arcsec[i] = error.y_arcsec;
+    }
+    return out;
+}
+
+// The estimated camera parameters as a vector, in the calibration's order (focal length,
+// principal point when estimated, the mounting rotation vector), and back.
+PinholeCamera perturbed(const PinholeCamera &camera, bool principal_point, std::size_t parameter, double step)
+{
+    PinholeCamera out = camera;
+    const std::size_t rotation_start = principal_point ? 3 : 1;
+    if (parameter == 0)
+        out.focal_length_px += step;
+    else if (parameter < rotation_start)
+        out.principal_point_px(static_cast<Eigen::Index>(parameter - 1)) += step;
+    else
+        out.mounting_rotation_rad(static_cast<Eigen::Index>(parameter - rotation_start)) += step;
+    return out;
+}
+
+// The part of each statistic's influence that comes through the camera estimated from the
+// same positions: S(c-hat) = S(c*) + g^T (c-hat - c*), and c-hat - c* = A^-1 sum J_i^T r_i
+// for the least-squares estimate (J_i the pixel Jacobian of position i, r_i its residual,
+// A = sum J_i^T J_i), so position i adds (N - 1) g^T A^-1 J_i^T r_i to its psi_i. The
+// gradient g of sigma^2, T^2 and LSFE^2 and the Jacobians are central and forward
+// differences. Without it the total angle's interval is a third too wide: the estimate
+// takes up part of the positions' own variation.
+std::array<LsfeExtraInfluence, 3> calibrationInfluence(std::span<const LsfeGridPosition> positions,
+                                                       const std::vector<Eigen::Vector3d> &table_directions,
+                                                       const std::vector<Eigen::Vector2d> &mean_centroid_px,
+                                                       const CameraCalibration &calibration,
+                                                       const PolynomialSurfaceDesign &surface)
+{
+    const PinholeCamera &camera = calibration.estimated;
+    const bool pp = calibration.principal_point_estimated;
+    const std::size_t k = pp ? 6 : 4;
+    const std::size_t n = positions.size();
+    std::vector<double> steps(k);
+    for (std::size_t j = 0; j < k; ++j)
+        steps[j] = j == 0 ? 1e-6 * camera.focal_length_px : (pp && j < 3) ? 1e-3 : 1e-3 / camera.focal_length_px;
+
+    // Jacobians and residuals of the pixel fit.
+    const Eigen::Matrix3d rotation = camera.mountingRotation();
+    std::vector<Eigen::Vector2d> predicted(n);
+    for (std::size_t i = 0; i < n; ++i)
+        predicted[i] = camera.project(rotation * table_directions[i]);
+    std::vector<Eigen::MatrixXd> jacobian(n, Eigen::MatrixXd(2, static_cast<Eigen::Index>(k)));
+    Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(k));
+    for (std::size_t j = 0; j < k; ++j) {
+        const PinholeCamera moved = perturbed(camera, pp, j, steps[j]);
+        const Eigen::Matrix3d moved_rotation = moved.mountingRotation();
+        for (std::size_t i = 0; i < n; ++i)
+            jacobian[i].col(static_cast<Eigen::Index>(j)) =
+                (moved.project(moved_rotation * table_directions[i]) - predicted[i]) / steps[j];
+    }
+    for (std::size_t i = 0; i < n; ++i)
+        normal.noalias() += jacobian[i].transpose() * jacobian[i];
+    const Eigen::MatrixXd normal_inverse = normal.inverse();
+
+    // Gradients of the three statistics of the three components.
+    Eigen::MatrixXd gradient(9, static_cast<Eigen::Index>(k));  // rows: component * 3 + statistic
+    for (std::size_t j = 0; j < k; ++j) {
+        const ComponentValues plus = componentValues(positions, table_directions, perturbed(camera, pp, j, steps[j]), nullptr);
+        const ComponentValues minus =
+            componentValues(positions, table_directions, perturbed(camera, pp, j, -steps[j]), nullptr);
+        const std::vector<double> *p[3] = {&plus.total_arcsec, &plus.x_arcsec, &plus.y_arcsec};
+        const std::vector<double> *m[3] = {&minus.total_arcsec, &minus.x_arcsec, &minus.y_arcsec};
+        for (int c = 0; c < 3; ++c) {
+            const LsfeStatistics sp = lsfeStatistics(*p[c], surface);
+            const LsfeStatistics sm = lsfeStatistics(*m[c], surface);
+            const double h2 = 2.0 * steps[j];
+            gradient(3 * c + 0, static_cast<Eigen::Index>(j)) = (sp.sigma2 - sm.sigma2) / h2;
+            gradient(3 * c + 1, static_cast<Eigen::Index>(j)) = (sp.t2 - sm.t2) / h2;
+            gradient(3 * c + 2, static_cast<Eigen::Index>(j)) = (sp.lsfe2 - sm.lsfe2) / h2;
+        }
+    }
+    const Eigen::MatrixXd through = gradient * normal_inverse;  // 9 x k
+    std::array<LsfeExtraInfluence, 3> out;
+    for (auto &o : out) {
+        o.sigma2.resize(n);
+        o.t2.resize(n);
+        o.lsfe2.resize(n);
+    }
+    const double scale = static_cast<double>(n) - 1.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Eigen::VectorXd score = jacobian[i].transpose() * (mean_centroid_px[i] - predicted[i]);
+        const Eigen::VectorXd contribution = scale * (through * score);
+        for (int c = 0; c < 3; ++c) {
+            out[static_cast<std::size_t>(c)].sigma2[i] = contribution(3 * c + 0);
+            out[static_cast<std::size_t>(c)].t2[i] = contribution(3 * c + 1);
+            out[static_cast<std::size_t>(c)].lsfe2[i] = contribution(3 * c + 2);
+        }
+    }
+    return out;
+}
+
 } // namespace
 
 LsfeResult analyseLsfe(std::span<const LsfeGridPosition> positions, const LsfeInstrument &instrument,
@@ -202,26 +335,19 @@ LsfeResult analyseLsfe(std::span<const LsfeGridPosition> positions, const LsfeIn
     result.camera = camera;
 
     // Step 2: predicted vectors and mean measured vectors (formula 7), then theta_i.
-    const Eigen::Matrix3d mounting = camera.mountingRotation();
-    std::vector<double> total_arcsec(n), x_arcsec(n), y_arcsec(n);
-    result.predicted_vectors.resize(n);
-    result.measured_vectors.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-        for (const auto &c : positions[i].centroids)
-            sum += camera.unproject(Eigen::Vector2d(c.x_px, c.y_px));
-        result.measured_vectors[i] = sum / static_cast<double>(m);
-        result.predicted_vectors[i] = mounting * table_directions[i];
-        const AngularError error = angularError(result.predicted_vectors[i], result.measured_vectors[i]);
-        total_arcsec[i] = error.total_arcsec;
-        x_arcsec[i] = error.x_arcsec;
-        y_arcsec[i] = error.y_arcsec;
-    }
+    ComponentValues values = componentValues(positions, table_directions, camera, &result);
 
-    // Steps 3-5 per component.
-    result.total = analyseLsfeComponent(std::move(total_arcsec), surface, options.confidence_level);
-    result.x = analyseLsfeComponent(std::move(x_arcsec), surface, options.confidence_level);
-    result.y = analyseLsfeComponent(std::move(y_arcsec), surface, options.confidence_level);
+    // Steps 3-5 per component; with the camera estimated from the same positions, each
+    // statistic's influence values carry the estimate's part too (calibrationInfluence).
+    std::optional<std::array<LsfeExtraInfluence, 3>> extra;
+    if (result.calibration)
+        extra = calibrationInfluence(positions, table_directions, mean_centroid_px, *result.calibration, surface);
+    result.total = analyseLsfeComponent(std::move(values.total_arcsec), surface, options.confidence_level,
+                                        extra ? &(*extra)[0] : nullptr);
+    result.x = analyseLsfeComponent(std::move(values.x_arcsec), surface, options.confidence_level,
+                                    extra ? &(*extra)[1] : nullptr);
+    result.y = analyseLsfeComponent(std::move(values.y_arcsec), surface, options.confidence_level,
+                                    extra ? &(*extra)[2] : nullptr);
     return result;
 }
 

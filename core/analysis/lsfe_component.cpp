@@ -26,8 +26,17 @@ double sampleStdDev(const std::vector<double> &values)
 
 } // namespace
 
+LsfeStatistics lsfeStatistics(std::span<const double> theta_arcsec, const PolynomialSurfaceDesign &surface)
+{
+    const SurfaceFit fit = surface.fit(theta_arcsec);
+    const std::vector<double> theta(theta_arcsec.begin(), theta_arcsec.end());
+    const double sigma = sampleStdDev(theta);
+    const double t = sampleStdDev(fit.residuals);
+    return {sigma * sigma, t * t, sigma * sigma - t * t};
+}
+
 LsfeComponent analyseLsfeComponent(std::vector<double> theta_arcsec, const PolynomialSurfaceDesign &surface,
-                                   double confidence_level)
+                                   double confidence_level, const LsfeExtraInfluence *extra_influence)
 {
     LsfeComponent out;
     SurfaceFit fit = surface.fit(theta_arcsec);
@@ -63,15 +72,29 @@ LsfeComponent analyseLsfeComponent(std::vector<double> theta_arcsec, const Polyn
         fitted_m4 += f * f * f * f / static_cast<double>(n);
     }
     out.surface_kurtosis = fitted_m2 > 0.0 ? fitted_m4 / (fitted_m2 * fitted_m2) : 0.0;
+    if (extra_influence)
+        for (std::size_t i = 0; i < n; ++i) {
+            psi_sigma[i] += extra_influence->sigma2[i];
+            psi_t[i] += extra_influence->t2[i];
+            psi_lsfe[i] += extra_influence->lsfe2[i];
+        }
     out.sigma_degrees_of_freedom =
         equivalentDegreesOfFreedom(sigma_arcsec, varianceFromInfluence(psi_sigma.data(), n, 1.0));
     out.t_degrees_of_freedom =
         equivalentDegreesOfFreedom(t_arcsec, varianceFromInfluence(psi_t.data(), n, coefficients));
+    // The fitted values also take up (p - 1) / (N - p) of the residual variance (noise, and
+    // whatever the surface cannot follow), so E[LSFE^2] = LSFE_field^2 + (p - 1) T^2 / (N - p):
+    // the interval is for the field's figure and is centred on the corrected value (the
+    // figure itself stays formula 12).
+    const double corrected_lsfe2 =
+        std::max(0.0, lsfe_arcsec * lsfe_arcsec
+                          - (coefficients - 1.0) / (static_cast<double>(n) - coefficients) * t_arcsec * t_arcsec);
+    const double corrected_lsfe_arcsec = std::sqrt(corrected_lsfe2);
     out.lsfe_degrees_of_freedom =
-        equivalentDegreesOfFreedom(lsfe_arcsec, varianceFromInfluence(psi_lsfe.data(), n, coefficients));
+        equivalentDegreesOfFreedom(corrected_lsfe_arcsec, varianceFromInfluence(psi_lsfe.data(), n, coefficients));
     out.sigma_arcsec = sigmaConfidenceInterval(sigma_arcsec, out.sigma_degrees_of_freedom, confidence_level);
     out.t_arcsec = sigmaConfidenceInterval(t_arcsec, out.t_degrees_of_freedom, confidence_level);
-    out.lsfe_arcsec = sigmaConfidenceInterval(lsfe_arcsec, out.lsfe_degrees_of_freedom, confidence_level);
+    out.lsfe_arcsec = sigmaConfidenceInterval(corrected_lsfe_arcsec, out.lsfe_degrees_of_freedom, confidence_level);
     return out;
 }
 

@@ -238,9 +238,24 @@ ReportSection notesSection(const ReportInput &input)
 ReportSection optionsSection(const CampaignResult &result)
 {
     ReportSection section{QStringLiteral("Analysis options"), {}};
-    ReportTable table{QString(), {QStringLiteral("Option"), QStringLiteral("Value")}, {}};
-    for (const auto &[name, value] : describeAnalysisOptions(result.options))
-        table.rows.push_back({{text(name)}, {text(value)}});
+    // Two options per row: the list grows with every option, and a minimal report stays
+    // on one page.
+    ReportTable table{QString(),
+                      {QStringLiteral("Option"), QStringLiteral("Value"), QStringLiteral("Option"), QStringLiteral("Value")},
+                      {}};
+    const auto options = describeAnalysisOptions(result.options);
+    const std::size_t half = (options.size() + 1) / 2;
+    for (std::size_t i = 0; i < half; ++i) {
+        std::vector<ReportCell> row{{text(options[i].first)}, {text(options[i].second)}};
+        if (half + i < options.size()) {
+            row.push_back({text(options[half + i].first)});
+            row.push_back({text(options[half + i].second)});
+        } else {
+            row.push_back({QString()});
+            row.push_back({QString()});
+        }
+        table.rows.push_back(std::move(row));
+    }
     section.addTable(std::move(table));
     return section;
 }

@@ -50,10 +50,10 @@ TEST(IntervalCoverage, hsfeIntervalCoversTheRoutesExpectedRms)
 TEST(IntervalCoverage, lsfeIntervalsCoverTheFieldsFigureForXYAndTotal)
 {
     coverage::LsfeCase c;
-    c.positions = 400;
-    c.samples = 4;
+    c.positions = 800;
+    c.samples = 5;
     c.truth_positions = 60000;
-    const coverage::LsfeCoverage r = coverage::lsfeCoverage(c, 400, 24);
+    const coverage::LsfeCoverage r = coverage::lsfeCoverage(c, 500, 24);
     std::printf("LSFE (truth X %.4f Y %.4f total %.4f arcsec): coverage X %.3f Y %.3f total %.3f over %d draws "
                 "(chi-square N - 1: %.3f %.3f %.3f)\n",
                 r.truth_x, r.truth_y, r.truth_total, r.x(), r.y(), r.total(), r.draws, r.formerX(), r.formerY(),

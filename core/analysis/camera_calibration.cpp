@@ -202,7 +202,7 @@ CameraCalibration calibratePinholeCamera(std::span<const Eigen::Vector3d> table_
     result.rms_residual_before_px = std::sqrt(eq.sum_sq_px2 / n);
     if (conditionNumber(eq.jtj) <= options.max_condition_number)
         result.principal_point_rotation_correlation = principalPointRotationCorrelation(eq.jtj);
-    else
+    else  // the full model cannot be inverted: the positions cannot separate them at all
         result.principal_point_rotation_correlation = {kParameterNames[1], kParameterNames[3], 1.0};
     switch (options.principal_point) {
     case PrincipalPointMode::Fixed:

@@ -35,7 +35,7 @@ struct PinholeCamera {
 // nearly the same amount; they differ only by the projection's c (x / f)^2 over the field
 // (about 2.5 % of c at 9 deg), which a distortion of the same shape (tangential, a tilted
 // focal plane) also produces. Estimated together over a narrow field they trade one
-// against the other (correlation -0.99994 over +-9 deg) and a distortion shows as a
+// against the other (correlation 0.99994 in size over +-9 deg) and a distortion shows as a
 // principal point far off with a compensating rotation.
 enum class PrincipalPointMode {
     Auto,       // estimated only when the positions separate it from the rotation (below)

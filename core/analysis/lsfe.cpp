@@ -129,7 +129,6 @@ AngularError angularError(const Eigen::Vector3d &predicted, const Eigen::Vector3
             Angle::radians(std::atan2(measured.dot(e_y), along)).inArcseconds()};
 }
 
-
 struct ComponentValues {
     std::vector<double> total_arcsec, x_arcsec, y_arcsec;
 };
@@ -168,8 +167,9 @@ ComponentValues componentValues(std::span<const LsfeGridPosition> positions,
     return out;
 }
 
-// The estimated camera parameters as a vector, in the calibration's order (focal length,
-// principal point when estimated, the mounting rotation vector), and back.
+// The camera with one estimated parameter moved by `step`, in the calibration's order:
+// focal length (px), principal point x, y when estimated (px), the mounting rotation
+// vector's components (rad).
 PinholeCamera perturbed(const PinholeCamera &camera, bool principal_point, std::size_t parameter, double step)
 {
     PinholeCamera out = camera;

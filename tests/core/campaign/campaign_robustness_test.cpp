@@ -309,7 +309,7 @@ INSTANTIATE_TEST_SUITE_P(
                                                "environment.sensor_time_constant_s=60",
                                                "optics.thermal_shift_x_px_per_c=0.2",
                                                "optics.thermal_shift_y_px_per_c=-0.15"}),
-                                64, true, 25, 20}),
+                                64, true, 25, 20},
                       // The paper's radial term (k1 0.0121) with a decentring (tangential) one
                       // of the same order at the corners: what a principal point estimated
                       // with the rotation would take for an offset of many pixels.

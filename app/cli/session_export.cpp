@@ -9,6 +9,7 @@
 #include <QTextStream>
 #include <exception>
 #include <functional>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 
@@ -132,7 +133,9 @@ long long exportCaptures(const Session &session, const QString &path, const Expo
     writeCsv(path, mark, [&](QTextStream &s) {
         s << "step,capture,timestamp_s,frame_sequence,x_px,y_px,energy_adu,peak_adu,snr,flags,"
              "truth_x_px,truth_y_px,truth_rotation_deg,truth_tilt_deg,"
-          << kStepPlanColumns << ",step_status,readback_rotation_deg,readback_tilt_deg\n";
+          << kStepPlanColumns
+          << ",step_status,readback_rotation_deg,readback_tilt_deg,capture_readback_rotation_deg,"
+             "capture_readback_tilt_deg\n";
         // Read and written one capture at a time: memory grows with the steps, not the captures.
         session.forEachCapture([&](const CaptureRecord &c) {
             s << c.step_index << ',' << c.capture_index << ',' << c.timestamp_s << ',' << c.frame_sequence << ','
@@ -148,6 +151,13 @@ long long exportCaptures(const Session &session, const QString &path, const Expo
             const auto outcome = outcomes.find(c.step_index);
             s << ',';
             writeStepOutcome(s, outcome != outcomes.end() ? &outcome->second : nullptr);
+            // The table's readback with this capture; empty where it reported none.
+            s << ',';
+            if (std::isfinite(c.readback_rotation_deg))
+                s << c.readback_rotation_deg;
+            s << ',';
+            if (std::isfinite(c.readback_tilt_deg))
+                s << c.readback_tilt_deg;
             s << '\n';
             ++rows;
         });
@@ -187,7 +197,8 @@ long long exportAttitudes(const Session &session, const QString &path, const Exp
     long long rows = 0;
     const std::vector<AttitudeRecord> attitudes = session.attitudes();
     writeCsv(path, mark, [&](QTextStream &s) {
-        s << "step,sample,timestamp_s,q_w,q_x,q_y,q_z,star_count,valid,true_q_w,true_q_x,true_q_y,true_q_z\n";
+        s << "step,sample,timestamp_s,q_w,q_x,q_y,q_z,star_count,valid,true_q_w,true_q_x,true_q_y,true_q_z,"
+             "readback_rotation_deg,readback_tilt_deg\n";
         for (const AttitudeRecord &a : attitudes) {
             s << a.step_index << ',' << a.sample_index << ',' << a.timestamp_s << ',' << a.q_wxyz[0] << ',' << a.q_wxyz[1]
               << ',' << a.q_wxyz[2] << ',' << a.q_wxyz[3] << ',' << a.star_count << ',' << (a.valid ? 1 : 0);
@@ -196,6 +207,13 @@ long long exportAttitudes(const Session &session, const QString &path, const Exp
                     s << ',' << v;
             else
                 s << ",,,,";
+            // The table's readback at the sample; empty where it reported none.
+            s << ',';
+            if (std::isfinite(a.readback_rotation_deg))
+                s << a.readback_rotation_deg;
+            s << ',';
+            if (std::isfinite(a.readback_tilt_deg))
+                s << a.readback_tilt_deg;
             s << '\n';
             ++rows;
         }

@@ -19,8 +19,9 @@ struct ExportMark {
 // not at all (files::AtomicFileWriter), and a failure throws files::FileWriteError
 // naming the file and the system's reason.
 // Captures carry their step's plan (part, route, route step, commanded table angles,
-// expected pixel) and outcome (status, settled readback), so that every figure can be
-// recomputed from this file alone; steps list every planned step, run or not.
+// expected pixel) and outcome (status, settled readback), and the table's readback with
+// each capture (capture_readback_*, empty where the table reported none), so that every
+// figure can be recomputed from this file alone; steps list every planned step, run or not.
 long long exportCaptures(const Session &session, const QString &path, const ExportMark &mark = {});
 long long exportSteps(const Session &session, const QString &path, const ExportMark &mark = {});
 long long exportAttitudes(const Session &session, const QString &path, const ExportMark &mark = {});

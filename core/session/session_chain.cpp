@@ -55,8 +55,8 @@ struct TableSlice {
     session_encoding::RowBuffer buffer;
     bool whole_table = false;
 
-    TableSlice(const Database &database, std::string_view name, const std::string &where)
-        : db(&database), table(&session_digest::digestTable(name)), whole_table(where.empty())
+    TableSlice(const Database &database, std::string_view name, const std::string &where, int version)
+        : db(&database), table(&session_digest::digestTable(name, version)), whole_table(where.empty())
     {
         if (!whole_table)
             rows = db->prepare(std::string("SELECT ") + table->columns + " FROM " + table->name + where +
@@ -82,12 +82,14 @@ struct TableSlice {
 struct LinkHasher::Statements {
     TableSlice header, equipment, step, captures, attitudes, environment, events;
 
-    explicit Statements(const Database &db)
-        : header(db, "header", ""), equipment(db, "equipment", ""),
-          step(db, "steps", " WHERE step_index = ?1"), captures(db, "captures", " WHERE step_index = ?1"),
-          attitudes(db, "attitudes", " WHERE step_index = ?1"),
-          environment(db, "environment", " WHERE id > ?1 AND id <= ?2"),
-          events(db, "events", " WHERE id > ?1 AND id <= ?2")
+    explicit Statements(const Database &db) : Statements(db, session_digest::schemaVersionOf(db)) {}
+    Statements(const Database &db, int version)
+        : header(db, "header", "", version), equipment(db, "equipment", "", version),
+          step(db, "steps", " WHERE step_index = ?1", version),
+          captures(db, "captures", " WHERE step_index = ?1", version),
+          attitudes(db, "attitudes", " WHERE step_index = ?1", version),
+          environment(db, "environment", " WHERE id > ?1 AND id <= ?2", version),
+          events(db, "events", " WHERE id > ?1 AND id <= ?2", version)
     {
     }
 };

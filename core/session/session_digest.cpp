@@ -1,6 +1,7 @@
 #include "core/session/session_digest.h"
 
 #include "core/session/session_encoder.h"
+#include "core/session/session_schema.h"
 
 #include <algorithm>
 #include <array>
@@ -13,7 +14,8 @@ namespace {
 
 using session_db::Statement;
 
-const std::array<DigestTable, 7> kTables = {{
+// Versions 1 and 2.
+const std::array<DigestTable, 7> kTablesV1 = {{
     {"header",
      "id, operator_name, uut_model, uut_serial, uut_firmware, software_version, created_utc, procedure, "
      "bench_json, plan_json, run_options_json",
@@ -22,15 +24,26 @@ const std::array<DigestTable, 7> kTables = {{
     {"steps",
      "step_index, status, attempts, reason, readback_rotation_deg, readback_tilt_deg, started_s, finished_s",
      "step_index"},
-    {"captures",
-     "step_index, capture_index, timestamp_s, frame_sequence, x_px, y_px, energy_adu, peak_adu, snr, flags, "
-     "has_truth, truth_star_x_px, truth_star_y_px, truth_table_rotation_deg, truth_table_tilt_deg, "
-     "window_x, window_y, window_width, window_height, window_pixels",
-     "step_index, capture_index"},
-    {"attitudes",
-     "step_index, sample_index, timestamp_s, q_w, q_x, q_y, q_z, star_count, valid, has_true_q, "
-     "true_q_w, true_q_x, true_q_y, true_q_z",
-     "step_index, sample_index"},
+    {"captures", session_schema::captureColumns(1), "step_index, capture_index"},
+    {"attitudes", session_schema::attitudeColumns(1), "step_index, sample_index"},
+    {"environment",
+     "id, step_index, timestamp_s, temperature_c, relative_humidity_pct, pressure_hpa, sensor_temperature_c, "
+     "in_range",
+     "id"},
+    {"events", "id, step_index, timestamp_s, utc, level, text", "id"},
+}};
+// Version 3: the readback of captures and attitudes too.
+const std::array<DigestTable, 7> kTablesV3 = {{
+    {"header",
+     "id, operator_name, uut_model, uut_serial, uut_firmware, software_version, created_utc, procedure, "
+     "bench_json, plan_json, run_options_json",
+     "id", "plan_json"},
+    {"equipment", "position, name, serial, calibration_due", "position"},
+    {"steps",
+     "step_index, status, attempts, reason, readback_rotation_deg, readback_tilt_deg, started_s, finished_s",
+     "step_index"},
+    {"captures", session_schema::captureColumns(3), "step_index, capture_index"},
+    {"attitudes", session_schema::attitudeColumns(3), "step_index, sample_index"},
     {"environment",
      "id, step_index, timestamp_s, temperature_c, relative_humidity_pct, pressure_hpa, sensor_temperature_c, "
      "in_range",
@@ -40,14 +53,21 @@ const std::array<DigestTable, 7> kTables = {{
 
 } // namespace
 
-std::span<const DigestTable> digestTables()
+int schemaVersionOf(const session_db::Database &db)
 {
-    return kTables;
+    return static_cast<int>(db.queryInteger("PRAGMA user_version"));
 }
 
-const DigestTable &digestTable(std::string_view name)
+std::span<const DigestTable> digestTables(int version)
 {
-    for (const DigestTable &table : kTables) {
+    if (version >= 3)
+        return kTablesV3;
+    return kTablesV1;
+}
+
+const DigestTable &digestTable(std::string_view name, int version)
+{
+    for (const DigestTable &table : digestTables(version)) {
         if (name == table.name)
             return table;
     }
@@ -113,7 +133,7 @@ std::string rawDataSha256(const session_db::Database &db)
     const session_db::ReadSnapshot snapshot(db);
     session_encoding::Encoder out;
     out.bytes(kEncoding.data(), kEncoding.size());
-    for (const DigestTable &table : kTables)
+    for (const DigestTable &table : digestTables(schemaVersionOf(db)))
         encodeWholeTable(out, db, table);
     return out.finish();
 }

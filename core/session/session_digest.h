@@ -24,9 +24,12 @@ struct DigestTable {
     // in blocks as it is hashed, never whole. Null for none.
     const char *streamed = nullptr;
 };
-// header, equipment, steps, captures, attitudes, environment, events.
-std::span<const DigestTable> digestTables();
-const DigestTable &digestTable(std::string_view name);
+// header, equipment, steps, captures, attitudes, environment, events, with the columns a
+// file of schema `version` has (version 3 adds the captures' readback).
+std::span<const DigestTable> digestTables(int version);
+const DigestTable &digestTable(std::string_view name, int version);
+// The schema version of an open file (PRAGMA user_version).
+int schemaVersionOf(const session_db::Database &db);
 
 // `table` whole, as the encoding puts it: its name, its row count, then every row.
 // Returns the row count.

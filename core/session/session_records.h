@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -57,10 +58,14 @@ struct CaptureRecord {
     // Optional window image: region and pixels (empty unless the run keeps images).
     int window_x = 0, window_y = 0, window_width = 0, window_height = 0;
     std::vector<std::uint16_t> window_pixels;
+    // The turntable's readback taken with the capture (schema version 3); NaN where the
+    // table reported no position, and in files of older versions.
+    double readback_rotation_deg = std::numeric_limits<double>::quiet_NaN();
+    double readback_tilt_deg = std::numeric_limits<double>::quiet_NaN();
 };
 
-// What an analysis reads of one capture: its centroid, energy and flags, without its
-// window image or the simulator's truth.
+// What an analysis reads of one capture: its centroid, energy, flags and the table's
+// readback, without its window image or the simulator's truth.
 struct CaptureCentroid {
     int step_index = 0;
     int capture_index = 0;
@@ -68,6 +73,8 @@ struct CaptureCentroid {
     double y_px = 0.0;
     double energy_adu = 0.0;
     std::uint32_t flags = 0;        // CaptureFlag bits
+    double readback_rotation_deg = std::numeric_limits<double>::quiet_NaN();  // NaN: none reported
+    double readback_tilt_deg = std::numeric_limits<double>::quiet_NaN();
 };
 
 // One output of the sensor's attitude stream.
@@ -79,6 +86,10 @@ struct AttitudeRecord {
     int star_count = 0;
     bool valid = false;
     std::optional<std::array<double, 4>> true_q_wxyz;
+    // The turntable's readback at the sample's time (schema version 3); NaN where the
+    // table reported none, and in files of older versions.
+    double readback_rotation_deg = std::numeric_limits<double>::quiet_NaN();
+    double readback_tilt_deg = std::numeric_limits<double>::quiet_NaN();
 };
 
 enum class StepStatus { Done, Skipped, Failed };

@@ -132,6 +132,31 @@ CREATE TABLE chain (
 );
 )sql";
 
+// Schema version 3 adds the table's readback at every capture and attitude sample, after
+// the other columns.
+constexpr const char *kReadbackV3 = R"sql(
+ALTER TABLE captures ADD COLUMN readback_rotation_deg REAL;
+ALTER TABLE captures ADD COLUMN readback_tilt_deg REAL;
+ALTER TABLE attitudes ADD COLUMN readback_rotation_deg REAL;
+ALTER TABLE attitudes ADD COLUMN readback_tilt_deg REAL;
+)sql";
+
+constexpr const char *kCaptureColumnsV1 =
+    "step_index, capture_index, timestamp_s, frame_sequence, x_px, y_px, energy_adu, peak_adu, snr, flags, "
+    "has_truth, truth_star_x_px, truth_star_y_px, truth_table_rotation_deg, truth_table_tilt_deg, window_x, "
+    "window_y, window_width, window_height, window_pixels";
+constexpr const char *kCaptureColumnsV3 =
+    "step_index, capture_index, timestamp_s, frame_sequence, x_px, y_px, energy_adu, peak_adu, snr, flags, "
+    "has_truth, truth_star_x_px, truth_star_y_px, truth_table_rotation_deg, truth_table_tilt_deg, window_x, "
+    "window_y, window_width, window_height, window_pixels, readback_rotation_deg, readback_tilt_deg";
+
+constexpr const char *kAttitudeColumnsV1 =
+    "step_index, sample_index, timestamp_s, q_w, q_x, q_y, q_z, star_count, valid, has_true_q, "
+    "true_q_w, true_q_x, true_q_y, true_q_z";
+constexpr const char *kAttitudeColumnsV3 =
+    "step_index, sample_index, timestamp_s, q_w, q_x, q_y, q_z, star_count, valid, has_true_q, "
+    "true_q_w, true_q_x, true_q_y, true_q_z, readback_rotation_deg, readback_tilt_deg";
+
 const std::vector<std::string> kRawTables = {"header",    "equipment",   "steps", "captures",
                                              "attitudes", "environment", "events"};
 
@@ -248,12 +273,23 @@ const std::vector<std::string> &rawTables()
     return kRawTables;
 }
 
+const char *captureColumns(int version)
+{
+    return version >= 3 ? kCaptureColumnsV3 : kCaptureColumnsV1;
+}
+
+const char *attitudeColumns(int version)
+{
+    return version >= 3 ? kAttitudeColumnsV3 : kAttitudeColumnsV1;
+}
+
 void createSchema(Database &db)
 {
     db.exec("PRAGMA application_id = " + std::to_string(kApplicationId), "stamping the application id");
     db.exec("PRAGMA user_version = " + std::to_string(kSchemaVersion), "stamping the schema version");
     db.exec(kTablesV1, "creating the tables");
     db.exec(kChainTableV2, "creating the commit chain");
+    db.exec(kReadbackV3, "adding the readback of captures and attitudes");
     db.exec(guardSql(kSchemaVersion), "creating the guards");
     db.exec("INSERT INTO meta (key, value) VALUES ('format', '" + std::string(kFormatName) +
                 "'), ('schema_version', '" + std::to_string(kSchemaVersion) + "')",

@@ -17,11 +17,19 @@ namespace starbench::session_schema {
 constexpr std::uint32_t kApplicationId = 0x53424E43u;
 // PRAGMA user_version, and meta.schema_version: the layout this build writes and reads.
 // Version 1: the raw data, analyses and closure. Version 2: and the commit chain.
-constexpr int kSchemaVersion = 2;
+// Version 3: and the table's readback at every capture and attitude sample
+// (captures.readback_rotation_deg, captures.readback_tilt_deg, the same in attitudes).
+constexpr int kSchemaVersion = 3;
 constexpr std::string_view kFormatName = "starbench-session";
 
 // The raw-data tables, in the order the digest reads them.
 const std::vector<std::string> &rawTables();
+
+// The columns of the captures table in a file of schema `version`, in table order: the one
+// list the writer, the reader and the digest use.
+const char *captureColumns(int version);
+// The same for the attitudes table.
+const char *attitudeColumns(int version);
 
 // Creates every table, index and guard, and stamps the file; call inside a transaction on
 // an empty database.

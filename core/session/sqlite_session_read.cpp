@@ -8,10 +8,15 @@ namespace {
 using session_db::Statement;
 using session_db::ValueType;
 
-constexpr const char *kCaptureColumns =
-    "step_index, capture_index, timestamp_s, frame_sequence, x_px, y_px, energy_adu, peak_adu, snr, flags, "
-    "has_truth, truth_star_x_px, truth_star_y_px, truth_table_rotation_deg, truth_table_tilt_deg, window_x, "
-    "window_y, window_width, window_height, window_pixels";
+// The captures' columns as this build reads them: a file older than version 3 has no
+// readback, which reads as NaN (NULL).
+std::string captureColumns(int version)
+{
+    std::string columns = session_schema::captureColumns(version);
+    if (version < 3)
+        columns += ", NULL, NULL";
+    return columns;
+}
 
 int toInt(std::int64_t value)
 {
@@ -57,6 +62,8 @@ CaptureRecord captureFromRow(const session_db::Database &db, const Statement &ro
             r.window_pixels[i] = static_cast<std::uint16_t>(low | (high << 8));
         }
     }
+    r.readback_rotation_deg = row.real(20);
+    r.readback_tilt_deg = row.real(21);
     return r;
 }
 
@@ -105,7 +112,7 @@ std::vector<CaptureRecord> SqliteSession::readCaptures(Statement &query) const
 
 std::vector<CaptureRecord> SqliteSession::captures(int step_index) const
 {
-    Statement query = db_.prepare(std::string("SELECT ") + kCaptureColumns +
+    Statement query = db_.prepare("SELECT " + captureColumns(schema_version_) +
                                   " FROM captures WHERE step_index = ?1 ORDER BY capture_index");
     query.bindInteger(1, step_index);
     return readCaptures(query);
@@ -116,7 +123,7 @@ std::vector<CaptureRecord> SqliteSession::allCaptures() const
     const session_db::ReadSnapshot snapshot(db_);
     std::vector<CaptureRecord> out;
     out.reserve(static_cast<std::size_t>(db_.queryInteger("SELECT count(*) FROM captures")));
-    Statement query = db_.prepare(std::string("SELECT ") + kCaptureColumns +
+    Statement query = db_.prepare("SELECT " + captureColumns(schema_version_) +
                                   " FROM captures ORDER BY step_index, capture_index");
     while (query.step())
         out.push_back(captureFromRow(db_, query));
@@ -126,7 +133,7 @@ std::vector<CaptureRecord> SqliteSession::allCaptures() const
 void SqliteSession::forEachCapture(const CaptureVisitor &visit) const
 {
     const session_db::ReadSnapshot snapshot(db_);
-    Statement query = db_.prepare(std::string("SELECT ") + kCaptureColumns +
+    Statement query = db_.prepare("SELECT " + captureColumns(schema_version_) +
                                   " FROM captures ORDER BY step_index, capture_index");
     while (query.step())
         visit(captureFromRow(db_, query));
@@ -136,13 +143,14 @@ void SqliteSession::forEachStepCentroids(const StepCentroidVisitor &visit) const
 {
     const session_db::ReadSnapshot snapshot(db_);
     // The columns before the window image only: the row's image pages are never read.
-    Statement query = db_.prepare("SELECT step_index, capture_index, x_px, y_px, energy_adu, flags FROM captures "
-                                  "ORDER BY step_index, capture_index");
+    Statement query = db_.prepare(std::string("SELECT step_index, capture_index, x_px, y_px, energy_adu, flags, ")
+                                  + (schema_version_ >= 3 ? "readback_rotation_deg, readback_tilt_deg" : "NULL, NULL")
+                                  + " FROM captures ORDER BY step_index, capture_index");
     std::vector<CaptureCentroid> step;
     while (query.step()) {
         const CaptureCentroid c{toInt(query.integer(0)), toInt(query.integer(1)), query.real(2),
                                 query.real(3),           query.real(4),
-                                static_cast<std::uint32_t>(query.integer(5))};
+                                static_cast<std::uint32_t>(query.integer(5)), query.real(6), query.real(7)};
         if (!step.empty() && c.step_index != step.front().step_index) {
             visit(step.front().step_index, step);
             step.clear();
@@ -155,10 +163,10 @@ void SqliteSession::forEachStepCentroids(const StepCentroidVisitor &visit) const
 
 std::vector<AttitudeRecord> SqliteSession::attitudes() const
 {
-    Statement rows =
-        db_.prepare("SELECT step_index, sample_index, timestamp_s, q_w, q_x, q_y, q_z, star_count, "
-                    "valid, has_true_q, true_q_w, true_q_x, true_q_y, true_q_z FROM attitudes "
-                    "ORDER BY step_index, sample_index");
+    // A file older than version 3 has no readback, which reads as NaN (NULL).
+    Statement rows = db_.prepare("SELECT " + std::string(session_schema::attitudeColumns(schema_version_))
+                                 + (schema_version_ < 3 ? ", NULL, NULL" : "")
+                                 + " FROM attitudes ORDER BY step_index, sample_index");
     std::vector<AttitudeRecord> out;
     while (rows.step()) {
         AttitudeRecord r;
@@ -170,6 +178,8 @@ std::vector<AttitudeRecord> SqliteSession::attitudes() const
         r.valid = rows.integer(8) != 0;
         if (rows.integer(9) != 0)
             r.true_q_wxyz = std::array<double, 4>{rows.real(10), rows.real(11), rows.real(12), rows.real(13)};
+        r.readback_rotation_deg = rows.real(14);
+        r.readback_tilt_deg = rows.real(15);
         out.push_back(r);
     }
     return out;

@@ -1,7 +1,9 @@
 #include "core/session/session_digest.h"
+#include "core/session/session_schema.h"
 #include "core/session/session_validation.h"
 #include "core/session/sqlite_session.h"
 
+#include <algorithm>
 #include <bit>
 #include <chrono>
 #include <ctime>
@@ -57,6 +59,27 @@ void bindOptionalReal(Statement &statement, int index, bool present, double valu
         statement.bindNull(index);
 }
 
+// INSERT INTO `table` with `columns` (every column a file of the session's schema version
+// has), bound ?1, ?2, ... in order: a session of an older version is resumed in its own layout.
+std::string insertOf(const char *table, const std::string &columns)
+{
+    std::string values;
+    const auto count = static_cast<int>(std::count(columns.begin(), columns.end(), ',')) + 1;
+    for (int i = 1; i <= count; ++i)
+        values += (i > 1 ? ", ?" : "?") + std::to_string(i);
+    return std::string("INSERT INTO ") + table + " (" + columns + ") VALUES (" + values + ")";
+}
+
+std::string captureInsert(int version)
+{
+    return insertOf("captures", session_schema::captureColumns(version));
+}
+
+std::string attitudeInsert(int version)
+{
+    return insertOf("attitudes", session_schema::attitudeColumns(version));
+}
+
 int insertAnalysis(session_db::Database &db, const AnalysisRecord &analysis)
 {
     Statement insert =
@@ -75,6 +98,7 @@ int insertAnalysis(session_db::Database &db, const AnalysisRecord &analysis)
 
 // Prepared once per writable session: a campaign commits tens of thousands of rows.
 struct SqliteSession::WriteStatements {
+    int version;  // of the file's schema
     Statement step_exists;
     Statement insert_step;
     Statement insert_capture;
@@ -82,24 +106,13 @@ struct SqliteSession::WriteStatements {
     Statement insert_environment;
     Statement insert_event;
 
-    explicit WriteStatements(const session_db::Database &db)
-        : step_exists(db.prepare("SELECT 1 FROM steps WHERE step_index = ?1")),
+    WriteStatements(const session_db::Database &db, int schema_version)
+        : version(schema_version), step_exists(db.prepare("SELECT 1 FROM steps WHERE step_index = ?1")),
           insert_step(db.prepare(
               "INSERT INTO steps (step_index, status, attempts, reason, readback_rotation_deg, "
               "readback_tilt_deg, started_s, finished_s) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)")),
-          insert_capture(db.prepare(
-              "INSERT INTO captures (step_index, capture_index, timestamp_s, frame_sequence, x_px, y_px, "
-              "energy_adu, peak_adu, snr, flags, has_truth, truth_star_x_px, truth_star_y_px, "
-              "truth_table_rotation_deg, truth_table_tilt_deg, window_x, window_y, window_width, "
-              "window_height, "
-              "window_pixels) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, "
-              "?17, "
-              "?18, ?19, ?20)")),
-          insert_attitude(db.prepare(
-              "INSERT INTO attitudes (step_index, sample_index, timestamp_s, q_w, q_x, q_y, q_z, star_count, "
-              "valid, has_true_q, true_q_w, true_q_x, true_q_y, true_q_z) VALUES (?1, ?2, ?3, ?4, ?5, ?6, "
-              "?7, ?8, "
-              "?9, ?10, ?11, ?12, ?13, ?14)")),
+          insert_capture(db.prepare(captureInsert(schema_version))),
+          insert_attitude(db.prepare(attitudeInsert(schema_version))),
           insert_environment(db.prepare(
               "INSERT INTO environment (step_index, timestamp_s, temperature_c, relative_humidity_pct, "
               "pressure_hpa, sensor_temperature_c, in_range) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)")),
@@ -118,7 +131,7 @@ SqliteSession::SqliteSession(session_db::Database db, int schema_version, Access
     // string assigned keeps the capacity, tens of megabytes for a large plan.
     std::string().swap(header_.plan_json);
     if (access_ == Access::Record && !integrity_.closed) {
-        writes_ = std::make_unique<WriteStatements>(db_);
+        writes_ = std::make_unique<WriteStatements>(db_, schema_version_);
         if (schema_version_ >= 2) {
             hasher_ = std::make_unique<session_chain::LinkHasher>(db_);
             chain_head_ = session_chain::readLastLink(db_);
@@ -277,6 +290,10 @@ void SqliteSession::insertStep(const StepRecords &step)
         c.bindInteger(18, r.window_width);
         c.bindInteger(19, r.window_height);
         bindPixels(c, 20, r.window_pixels);
+        if (w.version >= 3) {
+            c.bindReal(21, r.readback_rotation_deg);  // NaN: the table reported none
+            c.bindReal(22, r.readback_tilt_deg);
+        }
         c.run();
     }
 
@@ -294,6 +311,10 @@ void SqliteSession::insertStep(const StepRecords &step)
         for (int k = 0; k < 4; ++k)
             bindOptionalReal(a, 11 + k, r.true_q_wxyz.has_value(),
                              r.true_q_wxyz ? (*r.true_q_wxyz)[static_cast<std::size_t>(k)] : 0.0);
+        if (w.version >= 3) {
+            a.bindReal(15, r.readback_rotation_deg);  // NaN: the table reported none
+            a.bindReal(16, r.readback_tilt_deg);
+        }
         a.run();
     }
 

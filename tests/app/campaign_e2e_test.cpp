@@ -11,6 +11,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <cmath>
 #include <csignal>
 #include <sqlite3.h>
 
@@ -212,13 +213,20 @@ private slots:
         // The simulator's truth travels with every capture, and so do its step's plan and
         // outcome: part, route, commanded angles, expected pixel, status and readback.
         QVERIFY(lines[0].contains("truth_tilt_deg,part,route,route_step,commanded_rotation_deg,commanded_tilt_deg,"
-                                  "expected_x_px,expected_y_px,step_status,readback_rotation_deg,readback_tilt_deg"));
+                                  "expected_x_px,expected_y_px,step_status,readback_rotation_deg,readback_tilt_deg,"
+                                  "capture_readback_rotation_deg,capture_readback_tilt_deg"));
         const QList<QByteArray> first = lines[1].split(',');
-        QCOMPARE(first.size(), 24);
+        QCOMPARE(first.size(), 26);
         QVERIFY(!first[13].isEmpty());
         QCOMPARE(first[14], QByteArray("te-single"));
         QCOMPARE(first[21], QByteArray("done"));
         QVERIFY(!first[23].isEmpty());
+        // The table's readback with the capture: near the settled one, not the same number.
+        bool ok_settled = false, ok_capture = false;
+        const double settled_tilt = first[23].toDouble(&ok_settled);
+        const double capture_tilt = first[25].toDouble(&ok_capture);
+        QVERIFY(ok_settled && ok_capture);
+        QVERIFY(std::abs(capture_tilt - settled_tilt) < 5.0 / 3600.0);
         const QString steps_csv = dir.filePath(QStringLiteral("steps.csv"));
         QCOMPARE(run({QStringLiteral("export"), session, QStringLiteral("--steps"), steps_csv}).exit_code, 0);
         QFile steps_file(steps_csv);

@@ -82,7 +82,8 @@ public:
         for (const auto &[index, step] : steps_) {
             std::vector<CaptureCentroid> centroids;
             for (const CaptureRecord &c : step.captures)
-                centroids.push_back({c.step_index, c.capture_index, c.x_px, c.y_px, c.energy_adu, c.flags});
+                centroids.push_back({c.step_index, c.capture_index, c.x_px, c.y_px, c.energy_adu, c.flags,
+                                     c.readback_rotation_deg, c.readback_tilt_deg});
             if (!centroids.empty())
                 visit(index, centroids);
         }

@@ -100,9 +100,9 @@ TEST_F(SessionBadFiles, aNewerSchemaIsRefusedAndNamesBothVersions)
     writeBytes(path, realSessionBytes());
     sqlite3 *db = nullptr;
     ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-    ASSERT_EQ(sqlite3_exec(db, "PRAGMA user_version = 3", nullptr, nullptr, nullptr), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db, "PRAGMA user_version = 4", nullptr, nullptr, nullptr), SQLITE_OK);
     sqlite3_close(db);
-    expectRefused(path, "schema version 3 is newer than this StarBench reads (2)");
+    expectRefused(path, "schema version 4 is newer than this StarBench reads (3)");
 }
 
 TEST_F(SessionBadFiles, createRefusesToOverwriteAnExistingFile)

@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <span>
 #include <sqlite3.h>
 
 namespace starbench {
@@ -163,9 +166,30 @@ TEST_F(SessionChain, commitsADamagedLogDroppedAreReportedAndNotResumed)
     expectSessionError([&] { storage_->open(copy, SessionOpenMode::Resume); }, {"commits are missing"});
 }
 
+// The layout of schema 2 (no readback with the captures): what the file's data allows
+// only before any capture or chain link covers the columns, so an empty or unchained file.
+void dropCaptureReadback(const std::string &path)
+{
+    ASSERT_EQ(runSql(path, "ALTER TABLE captures DROP COLUMN readback_rotation_deg; "
+                           "ALTER TABLE captures DROP COLUMN readback_tilt_deg;"),
+              "");
+}
+
+void stampVersion(const std::string &path, int version)
+{
+    const std::string v = std::to_string(version);
+    ASSERT_EQ(runSql(path, "DROP TRIGGER meta_fixed_update; UPDATE meta SET value = '" + v
+                               + "' WHERE key = 'schema_version'; CREATE TRIGGER meta_fixed_update BEFORE UPDATE ON "
+                                 "meta BEGIN SELECT RAISE(ABORT, 'meta is fixed once written'); END; PRAGMA "
+                                 "user_version = "
+                               + v + ";"),
+              "");
+}
+
 // A version-1 file: the layout of schema 1 (no chain), as StarBench 1 wrote it.
 void downgradeToVersion1(const std::string &path)
 {
+    dropCaptureReadback(path);
     ASSERT_EQ(runSql(path, "DROP TRIGGER chain_closed_insert; DROP TRIGGER chain_append_only_update; "
                         "DROP TRIGGER chain_append_only_delete; DROP TABLE chain; "
                         "DROP TRIGGER meta_fixed_update; UPDATE meta SET value = '1' WHERE key = "
@@ -177,9 +201,11 @@ void downgradeToVersion1(const std::string &path)
 
 TEST_F(SessionChain, aVersion1SessionOpensVerifiesAndResumesAsBefore)
 {
+    // Recorded and closed in the layout of version 1, which the digest covers.
     const std::string closed = pathOf("v1-closed.starbench");
-    recordClosed(closed, 3);
+    recordOpen(closed, 3);
     downgradeToVersion1(closed);
+    storage_->open(closed, SessionOpenMode::Resume)->close();
     {
         auto review = storage_->open(closed, SessionOpenMode::ReadOnly);
         EXPECT_EQ(review->schemaVersion(), 1);
@@ -201,6 +227,70 @@ TEST_F(SessionChain, aVersion1SessionOpensVerifiesAndResumesAsBefore)
     EXPECT_EQ(review->schemaVersion(), 1);
     EXPECT_TRUE(review->integrity().verified) << review->integrity().problem;
     EXPECT_EQ(review->committedStepIndices().size(), 3u);
+}
+
+// A version-2 file (the chain, no readback with the captures) is recorded, closed,
+// verified and read as before: its captures have no readback, which reads as NaN.
+TEST_F(SessionChain, aVersion2SessionRecordsVerifiesAndReadsWithoutReadback)
+{
+    const std::string path = pathOf("v2.starbench");
+    storage_->create(path, sampleHeader());
+    dropCaptureReadback(path);
+    stampVersion(path, 2);
+    {
+        auto resumed = storage_->open(path, SessionOpenMode::Resume);
+        EXPECT_EQ(resumed->schemaVersion(), 2);
+        resumed->commitStep(sampleStep(0, 10, 2));
+        resumed->commitStep(sampleStep(1, 10, 2));
+        resumed->close();
+    }
+    auto review = storage_->open(path, SessionOpenMode::Verify);
+    EXPECT_EQ(review->schemaVersion(), 2);
+    EXPECT_TRUE(review->integrity().verified) << review->integrity().problem;
+    EXPECT_TRUE(review->integrity().chain_present);
+    const std::vector<CaptureRecord> captures = review->captures(1);
+    ASSERT_EQ(captures.size(), 10u);
+    EXPECT_EQ(captures[2].x_px, sampleStep(1, 10).captures[2].x_px);
+    EXPECT_TRUE(std::isnan(captures[2].readback_rotation_deg));
+    EXPECT_TRUE(std::isnan(captures[2].readback_tilt_deg));
+    int visited = 0;
+    review->forEachStepCentroids([&](int, std::span<const CaptureCentroid> step) {
+        for (const CaptureCentroid &c : step)
+            visited += std::isnan(c.readback_rotation_deg) && std::isnan(c.readback_tilt_deg) ? 1 : 0;
+    });
+    EXPECT_EQ(visited, 20);
+}
+
+// Version 3 records the table's readback with every capture: the writer, the reader, the
+// bounded read and the digest all carry it (the digest: the documented-encoding test).
+TEST_F(SessionChain, aVersion3SessionKeepsEachCapturesReadbackAndNaNWhereNoneWasReported)
+{
+    const std::string path = pathOf("v3.starbench");
+    recordClosed(path, 2);
+    auto review = storage_->open(path, SessionOpenMode::Verify);
+    EXPECT_EQ(review->schemaVersion(), 3);
+    EXPECT_TRUE(review->integrity().verified) << review->integrity().problem;
+    const StepRecords written = sampleStep(1, 10, 2);
+    const std::vector<CaptureRecord> captures = review->captures(1);
+    ASSERT_EQ(captures.size(), 10u);
+    EXPECT_EQ(captures[5].readback_rotation_deg, written.captures[5].readback_rotation_deg);
+    EXPECT_EQ(captures[5].readback_tilt_deg, written.captures[5].readback_tilt_deg);
+    EXPECT_TRUE(std::isnan(captures[3].readback_rotation_deg));  // the table reported none
+    std::vector<double> tilts;
+    review->forEachStepCentroids([&](int step_index, std::span<const CaptureCentroid> step) {
+        if (step_index == 1)
+            for (const CaptureCentroid &c : step)
+                tilts.push_back(c.readback_tilt_deg);
+    });
+    ASSERT_EQ(tilts.size(), 10u);
+    EXPECT_EQ(tilts[5], written.captures[5].readback_tilt_deg);
+    EXPECT_TRUE(std::isnan(tilts[3]));
+
+    // An edit of a readback alone is found: the chain and the digest cover the columns.
+    ASSERT_EQ(runSql(path, "DROP TRIGGER captures_append_only_update; UPDATE captures SET readback_tilt_deg = "
+                           "readback_tilt_deg + 1e-9 WHERE step_index = 1 AND capture_index = 5;"),
+              "");
+    EXPECT_FALSE(storage_->open(path, SessionOpenMode::Verify)->integrity().verified);
 }
 
 TEST_F(SessionChain, creatingLeavesOnlyTheSessionAndAClosedSessionOnlyItsFile)

@@ -170,10 +170,11 @@ std::string documentedDigest(const std::string &path)
         {"captures", "SELECT step_index, capture_index, timestamp_s, frame_sequence, x_px, y_px, energy_adu, "
                      "peak_adu, snr, flags, has_truth, truth_star_x_px, truth_star_y_px, "
                      "truth_table_rotation_deg, truth_table_tilt_deg, window_x, window_y, window_width, "
-                     "window_height, window_pixels FROM captures ORDER BY step_index, capture_index"},
+                     "window_height, window_pixels, readback_rotation_deg, readback_tilt_deg FROM captures "
+                     "ORDER BY step_index, capture_index"},
         {"attitudes", "SELECT step_index, sample_index, timestamp_s, q_w, q_x, q_y, q_z, star_count, valid, "
-                      "has_true_q, true_q_w, true_q_x, true_q_y, true_q_z FROM attitudes "
-                      "ORDER BY step_index, sample_index"},
+                      "has_true_q, true_q_w, true_q_x, true_q_y, true_q_z, readback_rotation_deg, "
+                      "readback_tilt_deg FROM attitudes ORDER BY step_index, sample_index"},
         {"environment",
          "SELECT id, step_index, timestamp_s, temperature_c, relative_humidity_pct, pressure_hpa, "
          "sensor_temperature_c, in_range FROM environment ORDER BY id"},

@@ -115,7 +115,7 @@ void expectSameSession(const Session &session)
     EXPECT_TRUE(header.plan_json.empty());
     EXPECT_EQ(session.planJson(), expected_header.plan_json);
     EXPECT_EQ(header.run_options_json, expected_header.run_options_json);
-    EXPECT_EQ(session.schemaVersion(), 2);
+    EXPECT_EQ(session.schemaVersion(), 3);
 
     // Steps in step order although committed 2, 0, 1.
     EXPECT_EQ(session.committedStepIndices(), (std::vector<int>{0, 1, 2}));

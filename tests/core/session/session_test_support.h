@@ -113,6 +113,11 @@ inline StepRecords sampleStep(int step_index, int captures, int samples = 0)
         c.energy_adu = 25000.0 + k;
         c.peak_adu = 3000.0 + k;
         c.snr = 120.0 + 0.5 * k;
+        // The table's readback with the capture; the fourth reports none.
+        if (k != 3) {
+            c.readback_rotation_deg = 10.0 + step_index * 0.25 + k * 1e-6;
+            c.readback_tilt_deg = -5.0 + step_index * 0.125 - k * 2e-6;
+        }
         s.captures.push_back(c);
     }
     for (int k = 0; k < samples; ++k) {
@@ -123,6 +128,10 @@ inline StepRecords sampleStep(int step_index, int captures, int samples = 0)
         a.q_wxyz = {0.5, 0.5 + 1e-6 * k, 0.5, -0.5};
         a.star_count = 13;
         a.valid = true;
+        if (k != 1) {  // the second sample: the table reported no position
+            a.readback_rotation_deg = 0.5 + step_index * 1e-3 + k * 1e-7;
+            a.readback_tilt_deg = -0.25 - k * 3e-7;
+        }
         s.attitudes.push_back(a);
     }
     return s;
@@ -158,6 +167,10 @@ inline void expectSameCapture(const CaptureRecord &a, const CaptureRecord &b)
     EXPECT_EQ(a.window_width, b.window_width);
     EXPECT_EQ(a.window_height, b.window_height);
     EXPECT_EQ(a.window_pixels, b.window_pixels);
+    EXPECT_TRUE(sameDouble(a.readback_rotation_deg, b.readback_rotation_deg))
+        << a.readback_rotation_deg << " " << b.readback_rotation_deg;
+    EXPECT_TRUE(sameDouble(a.readback_tilt_deg, b.readback_tilt_deg))
+        << a.readback_tilt_deg << " " << b.readback_tilt_deg;
 }
 
 inline std::string readBytes(const std::string &path)

@@ -43,6 +43,17 @@ private:
     // One attempt: fills records.captures / attitudes and the outcome's readback.
     void attempt(const PlanStep &step, StepRecords &records);
     void starCaptures(const PlanStep &step, StepRecords &records);
+    // The table's readback and the bench time it was taken at; not valid when the table
+    // cannot answer.
+    struct TimedReadback {
+        hal::TurntablePosition position;
+        double time_s = 0.0;
+        bool valid = false;
+    };
+    TimedReadback readbackNow();
+    // The readback at the mid-exposure time of capture or sample k, between readbacks[k] and
+    // readbacks[k + 1] (taken before and after it); NaN when neither is valid.
+    static hal::TurntablePosition readbackAt(double time_s, const std::vector<TimedReadback> &readbacks, std::size_t k);
     void attitudeSeries(const PlanStep &step, StepRecords &records);
     // Moves, waits until stopped and settled; returns the settled readback. Throws
     // StepFailure when the table does not stop, settle or reach the target.

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 namespace starbench {
 namespace {
@@ -57,9 +58,16 @@ hal::TurntablePosition RunExecution::moveAndSettle(const hal::TurntablePosition 
         throw RunAborted{};
     if (!settle.settled)
         throw StepFailure("not settled within " + fixedText(options_.settle_timeout_s, 1) + " s at "
-                          + positionText(target) + ": readback spread over the last "
-                          + fixedText(options_.settle_window_s, 2) + " s rotation "
-                          + fixedText(settle.rotation_spread_arcsec, 2) + " arcsec, tilt "
+                          + positionText(target) + ": over the last " + fixedText(options_.settle_window_s, 2)
+                          + " s the fitted readback moved rotation " + fixedText(settle.rotation.motion_arcsec, 2)
+                          + " +/- " + fixedText(settle.rotation.motion_standard_error_arcsec, 2) + " arcsec, tilt "
+                          + fixedText(settle.tilt.motion_arcsec, 2) + " ± "
+                          + fixedText(settle.tilt.motion_standard_error_arcsec, 2)
+                          + " arcsec, its scatter rotation " + fixedText(settle.rotation.first_half_rms_arcsec, 2)
+                          + " then " + fixedText(settle.rotation.second_half_rms_arcsec, 2) + ", tilt "
+                          + fixedText(settle.tilt.first_half_rms_arcsec, 2) + " then "
+                          + fixedText(settle.tilt.second_half_rms_arcsec, 2) + " arcsec RMS; peak to peak rotation "
+                          + fixedText(settle.rotation_spread_arcsec, 2) + ", tilt "
                           + fixedText(settle.tilt_spread_arcsec, 2) + " arcsec (threshold "
                           + fixedText(options_.settle_threshold_arcsec, 2) + " arcsec)");
     const double offset_arcsec = offsetArcsec(settle.mean, target);
@@ -83,6 +91,55 @@ void RunExecution::recoverBeforeRetry()
     } catch (const hal::DeviceFault &e) {
         event(EventLevel::Warning, std::string("turntable not answering before the retry: ") + e.what());
     }
+}
+
+RunExecution::TimedReadback RunExecution::readbackNow()
+{
+    // A table that cannot answer leaves the readback NaN; the next move finds out what is
+    // wrong with it.
+    TimedReadback r;
+    try {
+        r.position = devices_.turntable.status().position;
+        r.valid = std::isfinite(r.position.rotation_deg) && std::isfinite(r.position.tilt_deg);
+    } catch (const hal::DeviceFault &) {
+    }
+    r.time_s = benchNowS();
+    return r;
+}
+
+hal::TurntablePosition RunExecution::readbackAt(double time_s, const std::vector<TimedReadback> &readbacks,
+                                                std::size_t k)
+{
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    const TimedReadback &before = readbacks[k];
+    const TimedReadback &after = readbacks[k + 1];
+    if (!before.valid && !after.valid)
+        return {nan, nan};
+    if (!before.valid || !after.valid || !(after.time_s > before.time_s) || !std::isfinite(time_s))
+        return after.valid ? after.position : before.position;
+    const double t = std::clamp(time_s, before.time_s, after.time_s);
+    // The cubic through the two readbacks either side of the exposure and their neighbours
+    // (the line through the two where a neighbour is missing): the table's motion between
+    // readbacks a frame apart is smooth, and a line through two of them misses its curve.
+    std::vector<const TimedReadback *> points;
+    if (k >= 1 && readbacks[k - 1].valid && readbacks[k - 1].time_s < before.time_s)
+        points.push_back(&readbacks[k - 1]);
+    points.push_back(&before);
+    points.push_back(&after);
+    if (k + 2 < readbacks.size() && readbacks[k + 2].valid && readbacks[k + 2].time_s > after.time_s)
+        points.push_back(&readbacks[k + 2]);
+    if (points.size() < 4)
+        points = {&before, &after};
+    hal::TurntablePosition p{0.0, 0.0};
+    for (const TimedReadback *a : points) {
+        double weight = 1.0;  // Lagrange
+        for (const TimedReadback *b : points)
+            if (a != b)
+                weight *= (t - b->time_s) / (a->time_s - b->time_s);
+        p.rotation_deg += weight * a->position.rotation_deg;
+        p.tilt_deg += weight * a->position.tilt_deg;
+    }
+    return p;
 }
 
 void RunExecution::starCaptures(const PlanStep &step, StepRecords &records)
@@ -114,10 +171,15 @@ void RunExecution::starCaptures(const PlanStep &step, StepRecords &records)
     // One window for the whole series, centred where the star was found.
     const hal::PixelWindow window = windowCentredOn(star->x_px, star->y_px, options_.window_px);
     int lost = 0;
+    // The table's readback is taken between the captures, and each capture gets it at the
+    // middle of its exposure: the analysis takes the table's motion out with it.
+    std::vector<TimedReadback> readbacks{readbackNow()};
+    readbacks.reserve(static_cast<std::size_t>(step.captures) + 1);
     for (int k = 0; k < step.captures; ++k) {
         checkpoint();
         CaptureRecord capture = measureCapture(sensor.captureWindow(window), window, options_.estimator, estimator,
                                                options_.keep_window_images);
+        readbacks.push_back(readbackNow());
         capture.step_index = step.index;
         capture.capture_index = k;
         if (capture.flags & kCaptureSaturated)
@@ -131,6 +193,12 @@ void RunExecution::starCaptures(const PlanStep &step, StepRecords &records)
         throw StepFailure(std::to_string(lost) + " of " + std::to_string(step.captures)
                           + " captures lost (no spot with SNR >= " + fixedText(options_.min_snr, 1)
                           + " in the window)");
+    for (std::size_t k = 0; k < records.captures.size(); ++k) {
+        CaptureRecord &capture = records.captures[k];
+        const hal::TurntablePosition at_exposure = readbackAt(capture.timestamp_s, readbacks, k);
+        capture.readback_rotation_deg = at_exposure.rotation_deg;
+        capture.readback_tilt_deg = at_exposure.tilt_deg;
+    }
 }
 
 void RunExecution::attitudeSeries(const PlanStep &step, StepRecords &records)
@@ -149,9 +217,12 @@ void RunExecution::attitudeSeries(const PlanStep &step, StepRecords &records)
     hal::StarSensor &sensor = devices_.star_sensor;
     sensor.setAttitudeRate(plan_.parameters.te_static.rate_hz);
     int invalid = 0;
+    std::vector<TimedReadback> readbacks{readbackNow()};
+    readbacks.reserve(static_cast<std::size_t>(step.captures) + 1);
     for (int i = 0; i < step.captures; ++i) {
         checkpoint();
         const hal::AttitudeSample sample = sensor.nextAttitude();
+        readbacks.push_back(readbackNow());
         AttitudeRecord record;
         record.step_index = step.index;
         record.sample_index = i;
@@ -167,6 +238,12 @@ void RunExecution::attitudeSeries(const PlanStep &step, StepRecords &records)
     if (2 * invalid > step.captures)
         throw StepFailure(std::to_string(invalid) + " of " + std::to_string(step.captures)
                           + " attitude samples invalid (fewer than two stars used)");
+    for (std::size_t k = 0; k < records.attitudes.size(); ++k) {
+        AttitudeRecord &record = records.attitudes[k];
+        const hal::TurntablePosition at_exposure = readbackAt(record.timestamp_s, readbacks, k);
+        record.readback_rotation_deg = at_exposure.rotation_deg;
+        record.readback_tilt_deg = at_exposure.tilt_deg;
+    }
 }
 
 } // namespace starbench

@@ -107,6 +107,20 @@ void printResult(const CampaignResult &result, const ReferenceFigures *reference
                     : QStringLiteral("combination: every term at 3σ (combination.convention=3sigma; the LSFE as "
                                      "3 × formula 12)\n"));
     printResultTable(resultFigures(result), result.checks, reference, out, result.not_analysed);
+    // A part with too few valid steps: a row of the table, beside its figures, not only a note.
+    for (const PartCompleteness &part : incompleteParts(result))
+        out << QStringLiteral("%1 %2  INVALID: %3 of %4 steps valid (%5 %, below the %6 % a valid part needs)\n")
+                   .arg(partLabel(part.part), -kLabelWidth)
+                   .arg(QStringLiteral("-"), 9)
+                   .arg(part.done)
+                   .arg(part.planned)
+                   .arg(100.0 * part.share(), 0, 'f', 1)
+                   .arg(100.0 * result.options.min_valid_share, 0, 'f', 0);
+    for (const auto &[part, use] :
+         {std::pair{"TE single star", &result.te_reference}, std::pair{"TE static pattern", &result.te_static_reference},
+          std::pair{"HSFE", &result.hsfe_reference}, std::pair{"LSFE", &result.lsfe_reference}})
+        if (*use)
+            out << "table reference: " << part << ": " << QString::fromStdString((*use)->describe()) << "\n";
     for (const std::string &note : result.notes)
         out << "note: " << QString::fromStdString(note) << "\n";
     for (const PartCompleteness &part : incompleteParts(result))

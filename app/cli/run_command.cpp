@@ -179,8 +179,14 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
                        "(default 64). Widen it for a misaligned sensor or an offset principal point:\n"
                        "the star lies up to about half of it from where the plan expects it."),
         QStringLiteral("PX"));
-    parser.addOptions(
-        {out_path, resume, on_failure, lab_policy, keep_images, limit, reference, clear_faults, acquisition_window});
+    const QCommandLineOption position_tolerance(
+        QStringLiteral("position-tolerance"),
+        QStringLiteral("How far, in arcsec, the settled table may stand from its target on either axis\n"
+                       "(default 5). The analysis takes the table's recorded readback, not the target:\n"
+                       "widen it for a table whose held position wanders by a few arcseconds."),
+        QStringLiteral("ARCSEC"));
+    parser.addOptions({out_path, resume, on_failure, lab_policy, keep_images, limit, reference, clear_faults,
+                       acquisition_window, position_tolerance});
     if (!parser.parse(arguments)) {
         err << "starbench run: " << parser.errorText() << "\n";
         return kExitUsage;
@@ -216,11 +222,22 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
             setup.run_options.acquisition_window_px = px;
             validateRunOptions(setup.run_options);  // its range, before anything moves
         }
+        if (parser.isSet(position_tolerance)) {
+            bool is_number = false;
+            const double arcsec = parser.value(position_tolerance).toDouble(&is_number);
+            if (!is_number)
+                throw std::invalid_argument("--position-tolerance: expected a number of arcseconds, got \""
+                                            + parser.value(position_tolerance).toStdString() + "\"");
+            setup.run_options.position_tolerance_arcsec = arcsec;
+            validateRunOptions(setup.run_options);
+        }
         if (parser.isSet(resume)) {
             if (!parser.positionalArguments().isEmpty() || parser.isSet(out_path))
                 throw std::invalid_argument("--resume takes the session file only, no procedure or --out");
             if (parser.isSet(acquisition_window))
                 throw std::invalid_argument("--acquisition-window is the recorded run's: a resumed run keeps it");
+            if (parser.isSet(position_tolerance))
+                throw std::invalid_argument("--position-tolerance is the recorded run's: a resumed run keeps it");
             setup.session = storage->open(parser.value(resume).toStdString(), SessionOpenMode::Resume);
             const SessionHeader &header = setup.session->header();
             setup.plan = planFromJson(setup.session->planJson());

@@ -74,15 +74,36 @@ const std::vector<OptionSlot> &optionSlots()
             throw std::invalid_argument("analysis option " + n + ": " + v + " is not in (0, 1] px/px");
         target = x;
     };
+    auto reference = [](TableReference &target, const std::string &n, const std::string &v) {
+        if (v == "readback")
+            target = TableReference::Readback;
+        else if (v == "commanded")
+            target = TableReference::Commanded;
+        else
+            throw std::invalid_argument("analysis option " + n + ": \"" + v
+                                        + "\" is not readback (the table's recorded position) or commanded (the "
+                                          "plan's angles)");
+    };
     static const std::vector<OptionSlot> table{
         {"te.confidence_level", [=](AnalysisOptions &o, auto &n, auto &v) { level(o.te_single.confidence_level, n, v); },
          [](const AnalysisOptions &o) { return std::to_string(o.te_single.confidence_level); }},
         {"te.equivalent_stars",
          [=](AnalysisOptions &o, auto &n, auto &v) { integer(o.te_single.equivalent_star_count, n, v, 1, 1000); },
          [](const AnalysisOptions &o) { return std::to_string(o.te_single.equivalent_star_count); }},
+        {"te.reference", [=](AnalysisOptions &o, auto &n, auto &v) { reference(o.te_reference, n, v); },
+         [](const AnalysisOptions &o) { return std::string(tableReferenceName(o.te_reference)); }},
+        {"te.readback_window",
+         [=](AnalysisOptions &o, auto &n, auto &v) {
+             integer(o.te_readback_window, n, v, 1, 1001);
+             if (o.te_readback_window % 2 == 0)
+                 throw std::invalid_argument("analysis option " + n + ": " + v + " is not odd (a centred window)");
+         },
+         [](const AnalysisOptions &o) { return std::to_string(o.te_readback_window); }},
         {"te_static.polynomial_order",
          [=](AnalysisOptions &o, auto &n, auto &v) { integer(o.te_static.polynomial_order, n, v, 0, 10); },
          [](const AnalysisOptions &o) { return std::to_string(o.te_static.polynomial_order); }},
+        {"te_static.reference", [=](AnalysisOptions &o, auto &n, auto &v) { reference(o.te_static_reference, n, v); },
+         [](const AnalysisOptions &o) { return std::string(tableReferenceName(o.te_static_reference)); }},
         {"te_static.confidence_level",
          [=](AnalysisOptions &o, auto &n, auto &v) { level(o.te_static.confidence_level, n, v); },
          [](const AnalysisOptions &o) { return std::to_string(o.te_static.confidence_level); }},
@@ -93,6 +114,8 @@ const std::vector<OptionSlot> &optionSlots()
         {"hsfe.max_motion_error_px_per_px",
          [=](AnalysisOptions &o, auto &n, auto &v) { motion(o.hsfe.max_motion_error_px_per_px, n, v); },
          [](const AnalysisOptions &o) { return std::to_string(o.hsfe.max_motion_error_px_per_px); }},
+        {"hsfe.reference", [=](AnalysisOptions &o, auto &n, auto &v) { reference(o.hsfe_reference, n, v); },
+         [](const AnalysisOptions &o) { return std::string(tableReferenceName(o.hsfe_reference)); }},
         {"hsfe.confidence_level", [=](AnalysisOptions &o, auto &n, auto &v) { level(o.hsfe.confidence_level, n, v); },
          [](const AnalysisOptions &o) { return std::to_string(o.hsfe.confidence_level); }},
         {"lsfe.surface_order", [=](AnalysisOptions &o, auto &n, auto &v) { integer(o.lsfe.surface_order, n, v, 1, 6); },
@@ -103,6 +126,8 @@ const std::vector<OptionSlot> &optionSlots()
         {"lsfe.max_motion_error_px_per_px",
          [=](AnalysisOptions &o, auto &n, auto &v) { motion(o.lsfe.max_motion_error_px_per_px, n, v); },
          [](const AnalysisOptions &o) { return std::to_string(o.lsfe.max_motion_error_px_per_px); }},
+        {"lsfe.reference", [=](AnalysisOptions &o, auto &n, auto &v) { reference(o.lsfe_reference, n, v); },
+         [](const AnalysisOptions &o) { return std::string(tableReferenceName(o.lsfe_reference)); }},
         {"lsfe.confidence_level", [=](AnalysisOptions &o, auto &n, auto &v) { level(o.lsfe.confidence_level, n, v); },
          [](const AnalysisOptions &o) { return std::to_string(o.lsfe.confidence_level); }},
         {"parts.min_valid_share",

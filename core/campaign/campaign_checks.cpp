@@ -77,6 +77,29 @@ bool startsWith(const std::string &s, const char *prefix) { return s.rfind(prefi
 
 } // namespace
 
+const char *tableReferenceName(TableReference reference)
+{
+    return reference == TableReference::Commanded ? "commanded" : "readback";
+}
+
+std::string ReferenceUse::describe() const
+{
+    const int steps = capture_readback_steps + settled_readback_steps + commanded_steps;
+    std::string text = tableReferenceName(option);
+    if (option == TableReference::Commanded)
+        return text + " (the plan's angles at " + std::to_string(steps) + " steps)";
+    std::string parts;
+    const auto add = [&](int count, const char *what) {
+        if (count > 0)
+            parts += (parts.empty() ? "" : ", ") + std::string(what) + " at " + std::to_string(count) + " of "
+                     + std::to_string(steps) + " steps";
+    };
+    add(capture_readback_steps, "capture readback");
+    add(settled_readback_steps, "settled readback");
+    add(commanded_steps, "no readback, commanded");
+    return text + " (" + parts + ")";
+}
+
 const char *sigmaLevelName(SigmaLevel level)
 {
     switch (level) {

@@ -48,9 +48,26 @@ QJsonObject starLayoutJson(const StarLayout &layout, const GeometricAttitudeErro
     return o;
 }
 
+// Which table position a part took at its steps (ReferenceUse).
+QJsonObject referenceJson(const ReferenceUse &use)
+{
+    return QJsonObject{{"reference", tableReferenceName(use.option)},
+                       {"capture_readback_steps", use.capture_readback_steps},
+                       {"settled_readback_steps", use.settled_readback_steps},
+                       {"commanded_steps", use.commanded_steps}};
+}
+
 QJsonObject details(const CampaignResult &r)
 {
     QJsonObject d;
+    QJsonObject references;
+    for (const auto &[part, use] :
+         {std::pair{"te_single", &r.te_reference}, std::pair{"te_static", &r.te_static_reference},
+          std::pair{"hsfe", &r.hsfe_reference}, std::pair{"lsfe", &r.lsfe_reference}})
+        if (*use)
+            references.insert(part, referenceJson(**use));
+    if (!references.isEmpty())
+        d.insert("table_reference", references);
     if (r.te_single) {
         d.insert("te_single", QJsonObject{{"positions", r.te_single->position_count},
                                           {"min_samples_per_position", r.te_single->min_samples_per_position},
@@ -211,6 +228,14 @@ std::string campaignResultToJson(const CampaignResult &r, const std::string &sof
                                         {"done_steps", p.done},
                                         {"share", p.share()},
                                         {"complete", p.share() >= r.options.min_valid_share}});
+    // The parts whose figures stand on too few valid steps, named at the top of the result.
+    QJsonArray invalid_parts;
+    for (const PartCompleteness &p : incompleteParts(r))
+        invalid_parts.append(QJsonObject{{"part", q(p.part)},
+                                         {"planned_steps", p.planned},
+                                         {"done_steps", p.done},
+                                         {"share", p.share()},
+                                         {"min_valid_share", r.options.min_valid_share}});
     QJsonArray not_analysed;
     for (const PartFailure &f : r.not_analysed)
         not_analysed.append(QJsonObject{{"part", q(f.part)}, {"reason", q(f.reason)}});
@@ -229,6 +254,7 @@ std::string campaignResultToJson(const CampaignResult &r, const std::string &sof
                            {"notes", notes},
                            {"completeness", completeness},
                            {"not_analysed", not_analysed},
+                           {"invalid_parts", invalid_parts},
                            {"complete", !resultIsIncomplete(r)},
                            {"details", details(r)}};
     return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();

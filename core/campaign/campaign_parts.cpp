@@ -2,6 +2,7 @@
 
 #include "core/geometry/camera_model.h"
 #include "core/geometry/turntable_kinematics.h"
+#include "core/plan/plan_geometry.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <malloc.h>
 #endif
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -28,6 +30,89 @@ std::string partError(Procedure part, const std::string &why)
     return procedureName(part) + " analysis: " + why;
 }
 
+// The table's position a part takes at a step (see TableReference), counted in `use`: the
+// mean readback of the step's usable captures; in a session older than schema version 3,
+// which has none, the settled readback; otherwise, or when asked, the commanded angles.
+hal::TurntablePosition referencePosition(const SessionData &data, const PlanStep &step, ReferenceUse &use)
+{
+    if (use.option == TableReference::Readback) {
+        if (const auto mean = capturesOf(data, step.index).meanReadback()) {
+            ++use.capture_readback_steps;
+            return *mean;
+        }
+        const auto it = data.outcomes.find(step.index);
+        if (data.schema_version < 3 && it != data.outcomes.end() && std::isfinite(it->second.readback_rotation_deg)
+            && std::isfinite(it->second.readback_tilt_deg)) {
+            ++use.settled_readback_steps;
+            return {it->second.readback_rotation_deg, it->second.readback_tilt_deg};
+        }
+    }
+    ++use.commanded_steps;
+    return step.target;
+}
+
+// The table's part of the attitude at these angles: Ry(rotation) Rx(-tilt).
+Eigen::Quaterniond tableRotation(double rotation_deg, double tilt_deg)
+{
+    constexpr double rad_per_deg = 3.14159265358979323846 / 180.0;
+    return Eigen::Quaterniond(Eigen::AngleAxisd(rotation_deg * rad_per_deg, Eigen::Vector3d::UnitY()))
+           * Eigen::Quaterniond(Eigen::AngleAxisd(-tilt_deg * rad_per_deg, Eigen::Vector3d::UnitX()));
+}
+
+// Where the nominal geometry puts the star for `position`, minus where it puts it for
+// `from`: the table's deviation in pixels, through the conversion the plan used.
+CentroidSample pixelShift(const PlanGeometry &geometry, const hal::TurntablePosition &from,
+                          const hal::TurntablePosition &position)
+{
+    const auto a = geometry.pixelForTarget(from);
+    const auto b = geometry.pixelForTarget(position);
+    if (!a || !b)
+        return {};
+    return {b->x_px - a->x_px, b->y_px - a->y_px};
+}
+
+// Takes the table's motion during a TE single step out of its centroids: each capture's
+// readback (smoothed by a centred moving mean over `window` captures, so that the
+// readback's own white noise is not added) minus the step's mean readback, in pixels
+// through the nominal geometry's local derivative at the mean. Returns false, changing
+// nothing, when a capture has no readback.
+bool removeTableMotion(const PlanGeometry &geometry, const StepCentroids &captures, int window,
+                       std::vector<CentroidSample> &centroids)
+{
+    const std::vector<hal::TurntablePosition> &readback = captures.usable_readback;
+    const auto mean = captures.meanReadback();
+    if (!mean || readback.size() != centroids.size() || captures.readback_count != static_cast<int>(readback.size()))
+        return false;
+    // d(pixel) / d(angle) at the mean, per degree, by central differences over 1 arcsec.
+    constexpr double h_deg = 1.0 / 3600.0;
+    const CentroidSample d_rotation =
+        pixelShift(geometry, {mean->rotation_deg - h_deg, mean->tilt_deg}, {mean->rotation_deg + h_deg, mean->tilt_deg});
+    const CentroidSample d_tilt =
+        pixelShift(geometry, {mean->rotation_deg, mean->tilt_deg - h_deg}, {mean->rotation_deg, mean->tilt_deg + h_deg});
+    const auto n = static_cast<int>(readback.size());
+    const int half = std::max(0, window / 2);
+    // Prefix sums for the moving mean; the window shrinks symmetrically at the ends.
+    std::vector<double> sum_rotation(static_cast<std::size_t>(n) + 1, 0.0), sum_tilt(sum_rotation);
+    for (int k = 0; k < n; ++k) {
+        sum_rotation[static_cast<std::size_t>(k) + 1] = sum_rotation[static_cast<std::size_t>(k)]
+                                                        + (readback[static_cast<std::size_t>(k)].rotation_deg - mean->rotation_deg);
+        sum_tilt[static_cast<std::size_t>(k) + 1] = sum_tilt[static_cast<std::size_t>(k)]
+                                                    + (readback[static_cast<std::size_t>(k)].tilt_deg - mean->tilt_deg);
+    }
+    for (int k = 0; k < n; ++k) {
+        const int reach = std::min({half, k, n - 1 - k});
+        const auto lo = static_cast<std::size_t>(k - reach);
+        const auto hi = static_cast<std::size_t>(k + reach) + 1;
+        const double count = static_cast<double>(hi - lo);
+        const double d_rot_deg = (sum_rotation[hi] - sum_rotation[lo]) / count;
+        const double d_tilt_deg = (sum_tilt[hi] - sum_tilt[lo]) / count;
+        CentroidSample &c = centroids[static_cast<std::size_t>(k)];
+        c.x_px -= (d_rotation.x_px * d_rot_deg + d_tilt.x_px * d_tilt_deg) / (2.0 * h_deg);
+        c.y_px -= (d_rotation.y_px * d_rot_deg + d_tilt.y_px * d_tilt_deg) / (2.0 * h_deg);
+    }
+    return true;
+}
+
 } // namespace
 
 PixelScale pixelScaleOf(const PlanInstrument &instrument)
@@ -35,30 +120,49 @@ PixelScale pixelScaleOf(const PlanInstrument &instrument)
     return PixelScale::fromFieldOfView(Angle::degrees(instrument.field_of_view_deg), instrument.width_px);
 }
 
-void StepCentroids::add(double x_px, double y_px, double energy_adu, std::uint32_t flags)
+void StepCentroids::add(double x_px, double y_px, double energy_adu, std::uint32_t flags,
+                        double readback_rotation_deg, double readback_tilt_deg, bool keep_readback)
 {
     ++recorded;
     if ((flags & kCaptureLost) != 0 || !std::isfinite(x_px) || !std::isfinite(y_px))
         return;
     usable.push_back({x_px, y_px});
     usable_energy_adu += energy_adu;
+    const bool has_readback = std::isfinite(readback_rotation_deg) && std::isfinite(readback_tilt_deg);
+    if (keep_readback) {
+        constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+        usable_readback.push_back(has_readback ? hal::TurntablePosition{readback_rotation_deg, readback_tilt_deg}
+                                               : hal::TurntablePosition{nan, nan});
+    }
+    if (has_readback) {
+        readback_rotation_sum_deg += readback_rotation_deg;
+        readback_tilt_sum_deg += readback_tilt_deg;
+        ++readback_count;
+    }
 }
 
-StepCentroids StepCentroids::of(std::span<const CaptureCentroid> captures)
+std::optional<hal::TurntablePosition> StepCentroids::meanReadback() const
+{
+    if (readback_count == 0)
+        return std::nullopt;
+    return hal::TurntablePosition{readback_rotation_sum_deg / readback_count, readback_tilt_sum_deg / readback_count};
+}
+
+StepCentroids StepCentroids::of(std::span<const CaptureCentroid> captures, bool keep_readback)
 {
     StepCentroids step;
     step.usable.reserve(captures.size());
     for (const CaptureCentroid &c : captures)
-        step.add(c.x_px, c.y_px, c.energy_adu, c.flags);
+        step.add(c.x_px, c.y_px, c.energy_adu, c.flags, c.readback_rotation_deg, c.readback_tilt_deg, keep_readback);
     return step;
 }
 
-StepCentroids StepCentroids::of(const std::vector<CaptureRecord> &captures)
+StepCentroids StepCentroids::of(const std::vector<CaptureRecord> &captures, bool keep_readback)
 {
     StepCentroids step;
     step.usable.reserve(captures.size());
     for (const CaptureRecord &c : captures)
-        step.add(c.x_px, c.y_px, c.energy_adu, c.flags);
+        step.add(c.x_px, c.y_px, c.energy_adu, c.flags, c.readback_rotation_deg, c.readback_tilt_deg, keep_readback);
     return step;
 }
 
@@ -66,10 +170,18 @@ SessionData SessionData::load(const Session &session, Plan plan)
 {
     SessionData data;
     data.plan = std::move(plan);
+    data.schema_version = session.schemaVersion();
     for (const StepOutcome &o : session.steps())
         data.outcomes.emplace_hint(data.outcomes.end(), o.step_index, o);
-    session.forEachStepCentroids([&data](int step_index, std::span<const CaptureCentroid> captures) {
-        data.captures.emplace_hint(data.captures.end(), step_index, StepCentroids::of(captures));
+    // TE single takes the table's motion out capture by capture: its steps keep every readback.
+    std::vector<bool> te_single(data.plan.steps.size(), false);
+    for (const PlanStep &step : data.plan.steps)
+        if (step.part == Procedure::TeSingle && step.index >= 0 && step.index < static_cast<int>(te_single.size()))
+            te_single[static_cast<std::size_t>(step.index)] = true;
+    session.forEachStepCentroids([&data, &te_single](int step_index, std::span<const CaptureCentroid> captures) {
+        const bool keep = step_index >= 0 && step_index < static_cast<int>(te_single.size())
+                          && te_single[static_cast<std::size_t>(step_index)];
+        data.captures.emplace_hint(data.captures.end(), step_index, StepCentroids::of(captures, keep));
     });
     data.attitudes = session.attitudes();
     return data;
@@ -131,10 +243,13 @@ std::vector<PartCompleteness> SessionData::completeness() const
 void analyseTeSinglePart(const SessionData &data, const AnalysisOptions &options, CampaignResult &result)
 {
     const std::vector<const PlanStep *> steps = data.doneSteps(Procedure::TeSingle, result.notes);
+    const PlanGeometry geometry(data.plan.instrument);
+    ReferenceUse use;
+    use.option = options.te_reference;
     std::vector<std::vector<CentroidSample>> series;
     for (const PlanStep *step : steps) {
         const StepCentroids &captures = capturesOf(data, step->index);
-        const std::vector<CentroidSample> &centroids = captures.usable;
+        std::vector<CentroidSample> centroids = captures.usable;
         if (centroids.size() < 2) {
             result.notes.push_back("te-single: step " + std::to_string(step->index)
                                    + " has fewer than 2 centroids, left out");
@@ -147,11 +262,21 @@ void analyseTeSinglePart(const SessionData &data, const AnalysisOptions &options
         summary.samples = static_cast<int>(centroids.size());
         summary.lost = captures.lost();
         result.te_positions.push_back(summary);
-        series.push_back(centroids);
+        // The table's slow motion during the position is the table's, not the sensor's noise.
+        const bool removed = use.option == TableReference::Readback
+                             && removeTableMotion(geometry, captures, options.te_readback_window, centroids);
+        ++(removed ? use.capture_readback_steps : use.commanded_steps);
+        series.push_back(std::move(centroids));
     }
     if (series.empty())
         throw std::invalid_argument(partError(Procedure::TeSingle, "no position has usable centroids"));
+    if (use.option == TableReference::Readback && use.commanded_steps > 0)
+        result.notes.push_back("te-single: " + std::to_string(use.commanded_steps) + " of "
+                               + std::to_string(series.size())
+                               + " positions have no readback with every capture; the table's motion is not taken "
+                                 "out there");
     result.te_single = temporalErrorFromPositions(series, pixelScaleOf(data.plan.instrument), options.te_single);
+    result.te_reference = use;
     for (std::size_t i = 0; i < series.size(); ++i) {
         TePositionSummary &s = result.te_positions[i];
         double sx = 0.0, sy = 0.0;
@@ -176,6 +301,12 @@ void analyseTeStaticPart(const SessionData &data, const AnalysisOptions &options
     std::vector<Eigen::Quaterniond> attitudes;
     std::vector<int> star_counts;
     int invalid = 0;
+    std::map<int, const PlanStep *> by_index;
+    for (const PlanStep *s : steps)
+        by_index.emplace(s->index, s);
+    ReferenceUse use;
+    use.option = options.te_static_reference;
+    std::map<int, bool> step_corrected;  // by step: every sample had a readback
     for (const AttitudeRecord &a : data.attitudes) {
         if (!std::binary_search(done_indices.begin(), done_indices.end(), a.step_index))
             continue;
@@ -184,14 +315,30 @@ void analyseTeStaticPart(const SessionData &data, const AnalysisOptions &options
             continue;
         }
         time_s.push_back(a.timestamp_s);
-        attitudes.emplace_back(a.q_wxyz[0], a.q_wxyz[1], a.q_wxyz[2], a.q_wxyz[3]);
+        Eigen::Quaterniond q(a.q_wxyz[0], a.q_wxyz[1], a.q_wxyz[2], a.q_wxyz[3]);
+        // The pattern is fixed in the lab and the sensor rides the table: the table's
+        // motion away from the step's target, seen by the readback, is taken out of the
+        // attitude (simulator frame -> sensor frame, M T(table), T = Ry(rotation) Rx(-tilt)
+        // for the method's table, docs/GEOMETRY.md): q T(readback)^-1 T(target).
+        const bool has_readback = std::isfinite(a.readback_rotation_deg) && std::isfinite(a.readback_tilt_deg);
+        const auto [entry, inserted] = step_corrected.emplace(a.step_index, true);
+        entry->second = entry->second && has_readback;
+        if (use.option == TableReference::Readback && has_readback) {
+            const hal::TurntablePosition target = by_index.at(a.step_index)->target;
+            q = q * tableRotation(a.readback_rotation_deg, a.readback_tilt_deg).conjugate()
+                * tableRotation(target.rotation_deg, target.tilt_deg);
+        }
+        attitudes.push_back(q);
         star_counts.push_back(a.star_count);
     }
+    for (const auto &[index, corrected] : step_corrected)
+        ++(use.option == TableReference::Readback && corrected ? use.capture_readback_steps : use.commanded_steps);
     if (invalid > 0)
         result.notes.push_back("te-static: " + std::to_string(invalid) + " attitude samples were not valid, left out");
     if (attitudes.size() < 4)
         throw std::invalid_argument(partError(Procedure::TeStatic, "fewer than 4 valid attitude samples"));
     result.te_static = staticTemporalErrorFromAttitudes(time_s, attitudes, options.te_static);
+    result.te_static_reference = use;
     toBoresightAxes(*result.te_static);
     std::nth_element(star_counts.begin(), star_counts.begin() + static_cast<long>(star_counts.size() / 2),
                      star_counts.end());
@@ -204,6 +351,9 @@ void analyseHsfePart(const SessionData &data, const AnalysisOptions &options, Ca
     std::map<int, std::vector<const PlanStep *>> by_route;
     for (const PlanStep *s : steps)
         by_route[s->route_id].push_back(s);
+    const PlanGeometry geometry(data.plan.instrument);
+    ReferenceUse use;
+    use.option = options.hsfe_reference;
     std::vector<HsfeRoute> routes;
     for (auto &[route_id, route_steps] : by_route) {
         std::sort(route_steps.begin(), route_steps.end(),
@@ -215,13 +365,16 @@ void analyseHsfePart(const SessionData &data, const AnalysisOptions &options, Ca
         for (const PlanStep *s : route_steps) {
             const StepCentroids &captures = capturesOf(data, s->index);
             RouteStep step;
-            step.commanded_px = {s->expected_x_px, s->expected_y_px};
             step.centroids = captures.usable;
             if (step.centroids.empty()) {
                 result.notes.push_back("hsfe: route " + std::to_string(route_id) + " step "
                                        + std::to_string(s->route_step) + " has no centroid, left out");
                 continue;
             }
+            // Where the table really put the star: the plan's pixel, moved by the table's
+            // deviation from its command.
+            const CentroidSample shift = pixelShift(geometry, s->target, referencePosition(data, *s, use));
+            step.commanded_px = {s->expected_x_px + shift.x_px, s->expected_y_px + shift.y_px};
             step.energy_adu = captures.usable_energy_adu / static_cast<double>(step.centroids.size());
             route.steps.push_back(std::move(step));
         }
@@ -230,6 +383,7 @@ void analyseHsfePart(const SessionData &data, const AnalysisOptions &options, Ca
     if (routes.empty())
         throw std::invalid_argument(partError(Procedure::Hsfe, "no route has usable steps"));
     result.hsfe = analyseHsfe(routes, pixelScaleOf(data.plan.instrument), options.hsfe);
+    result.hsfe_reference = use;
 }
 
 namespace {
@@ -251,6 +405,8 @@ void analyseLsfeGrid(const SessionData &data, const AnalysisOptions &options, Ca
                      Release release)
 {
     const std::vector<const PlanStep *> steps = data.doneSteps(Procedure::Lsfe, result.notes);
+    ReferenceUse use;
+    use.option = options.lsfe_reference;
     std::vector<LsfeGridPosition> grid;
     grid.reserve(steps.size());
     std::size_t samples = 0;
@@ -264,7 +420,8 @@ void analyseLsfeGrid(const SessionData &data, const AnalysisOptions &options, Ca
                                    + " centroids instead of " + std::to_string(samples) + ", left out");
             continue;
         }
-        grid.push_back({TableAngles{Angle::degrees(s->target.rotation_deg), Angle::degrees(s->target.tilt_deg)},
+        const hal::TurntablePosition position = referencePosition(data, *s, use);
+        grid.push_back({TableAngles{Angle::degrees(position.rotation_deg), Angle::degrees(position.tilt_deg)},
                         take(s->index)});
     }
     if (grid.empty())
@@ -275,6 +432,7 @@ void analyseLsfeGrid(const SessionData &data, const AnalysisOptions &options, Ca
         CameraModel::fromFieldOfView(Angle::degrees(inst.field_of_view_deg), inst.width_px, inst.height_px),
         pixelScaleOf(inst)};
     result.lsfe = analyseLsfe(grid, instrument, options.lsfe);
+    result.lsfe_reference = use;
 }
 
 } // namespace

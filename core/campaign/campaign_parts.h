@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -18,17 +19,29 @@ struct StepCentroids {
     std::vector<CentroidSample> usable;  // the captures neither lost nor NaN, in capture order
     int recorded = 0;                    // captures recorded, lost ones included
     double usable_energy_adu = 0.0;      // sum over the usable ones, in capture order
+    // The table's readback with each usable capture (NaN where the table reported none),
+    // kept only where the analysis takes the table's motion out capture by capture.
+    std::vector<hal::TurntablePosition> usable_readback;
+    // Sums over the usable captures whose readback is finite: their mean is the step's
+    // recorded position.
+    double readback_rotation_sum_deg = 0.0;
+    double readback_tilt_sum_deg = 0.0;
+    int readback_count = 0;
 
-    void add(double x_px, double y_px, double energy_adu, std::uint32_t flags);
+    void add(double x_px, double y_px, double energy_adu, std::uint32_t flags, double readback_rotation_deg,
+             double readback_tilt_deg, bool keep_readback);
     int lost() const { return recorded - static_cast<int>(usable.size()); }
-    static StepCentroids of(std::span<const CaptureCentroid> captures);
-    static StepCentroids of(const std::vector<CaptureRecord> &captures);
+    // The mean readback over the usable captures, or nothing when none has one.
+    std::optional<hal::TurntablePosition> meanReadback() const;
+    static StepCentroids of(std::span<const CaptureCentroid> captures, bool keep_readback = false);
+    static StepCentroids of(const std::vector<CaptureRecord> &captures, bool keep_readback = false);
 };
 
 // A session's raw data as the part analyses use it: the plan's steps with their outcome
 // and their reduced captures, by step.
 struct SessionData {
     Plan plan;
+    int schema_version = 0;                   // of the session file (3: readback with each capture)
     std::map<int, StepOutcome> outcomes;      // by step index
     std::map<int, StepCentroids> captures;    // by step index
     std::vector<AttitudeRecord> attitudes;

@@ -32,6 +32,29 @@ SigmaLevel sigmaLevelFromName(const std::string &name);
 // HSFE, as the paper's 2.37" / 2.48" are; the combined figures are then Mixed.
 enum class CombinationConvention { AllThreeSigma, Paper };
 
+// What a part takes as the table's position at a step. Readback (the default): the mean of
+// the turntable's readbacks recorded with the step's captures, so the table's real position
+// and not the one it was told to go to; TE single removes, capture by capture, the table's
+// motion that readback saw, and the static TE the table's motion from each attitude.
+// Commanded: the plan's angles, as the method states them.
+enum class TableReference { Readback, Commanded };
+
+// "readback", "commanded": the options' and the result JSON's names.
+const char *tableReferenceName(TableReference reference);
+
+// Which reference a part used, step by step: what was asked for, and where each step's
+// position came from. A session older than schema version 3 has no readback per capture;
+// there the step's settled readback (steps.readback_*) stands in, and a step with no
+// readback at all falls back to the commanded angles.
+struct ReferenceUse {
+    TableReference option = TableReference::Readback;
+    int capture_readback_steps = 0;  // the mean of the readbacks with the step's captures
+    int settled_readback_steps = 0;  // the settled readback before the captures
+    int commanded_steps = 0;         // the plan's angles (asked for, or no readback)
+    // "readback (capture readback at 60 of 60 steps)", for tables and reports.
+    std::string describe() const;
+};
+
 // The options of a session's analysis; each has a dotted name for `--set`
 // (see analysis_options.h).
 struct AnalysisOptions {
@@ -44,6 +67,16 @@ struct AnalysisOptions {
     StarLayout star_layout;                // behind the roll figure (combination.star_layout)
     // A part with a smaller share of its planned steps done is incomplete (parts.min_valid_share).
     double min_valid_share = 0.9;
+    // The table's position each part takes (te.reference, hsfe.reference, lsfe.reference).
+    TableReference te_reference = TableReference::Readback;
+    TableReference te_static_reference = TableReference::Readback;
+    TableReference hsfe_reference = TableReference::Readback;
+    TableReference lsfe_reference = TableReference::Readback;
+    // TE single: the readbacks are smoothed by a centred moving mean over this many captures
+    // (odd; 1, the default: each capture's own) before the table's motion is taken out. A
+    // wider window adds less of a noisy readback's own white noise to the centroids, and
+    // follows a fast wander less closely (te.readback_window).
+    int te_readback_window = 1;
 };
 
 // How much of one part's plan was done: planned steps, those done, and the share.
@@ -96,6 +129,11 @@ struct CampaignResult {
 
     std::optional<SingleStarTemporalError> te_single;
     std::vector<TePositionSummary> te_positions;
+    // The table reference each part used (absent for a part not analysed).
+    std::optional<ReferenceUse> te_reference;
+    std::optional<ReferenceUse> te_static_reference;  // steps: attitude-series steps
+    std::optional<ReferenceUse> hsfe_reference;
+    std::optional<ReferenceUse> lsfe_reference;
 
     // x and y are the boresight's errors along the sensor's X and Y axes (rotations about
     // Y and X respectively), z the roll; `errors` keeps the rotations about X, Y, Z.

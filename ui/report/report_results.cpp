@@ -234,16 +234,32 @@ ReportSection budgetSection(const CampaignResult &r)
 
 } // namespace
 
+// Which table position the part took: the recorded readback or the commanded angles.
+static void addTableReference(ReportSection &section, const std::optional<ReferenceUse> &use)
+{
+    if (use)
+        section.addParagraph(ReportParagraph{
+            QStringLiteral("Table reference: %1.").arg(QString::fromStdString(use->describe()))});
+}
+
 void appendResultSections(const CampaignResult &result, std::vector<ReportSection> &sections)
 {
-    if (result.te_single)
+    if (result.te_single) {
         sections.push_back(teSingleSection(result));
-    if (result.te_static)
+        addTableReference(sections.back(), result.te_reference);
+    }
+    if (result.te_static) {
         sections.push_back(teStaticSection(result));
-    if (result.hsfe)
+        addTableReference(sections.back(), result.te_static_reference);
+    }
+    if (result.hsfe) {
         sections.push_back(hsfeSection(result));
-    if (result.lsfe)
+        addTableReference(sections.back(), result.hsfe_reference);
+    }
+    if (result.lsfe) {
         sections.push_back(lsfeSection(result));
+        addTableReference(sections.back(), result.lsfe_reference);
+    }
     if (result.budget)
         sections.push_back(budgetSection(result));
 }

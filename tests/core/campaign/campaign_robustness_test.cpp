@@ -19,6 +19,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -33,11 +34,25 @@ struct BenchCase {
     const char *name;
     std::vector<std::string> overrides;  // on the paper profile
     int acquisition_window_px = 64;
+    double position_tolerance_arcsec = 5.0;
+    // The table's white jitter during an exposure, which no readback can see (the simulator
+    // draws it anew for each exposure and each query): TE single is compared with the
+    // sensor's own and that unseen motion together (see sensorTruth).
+    bool unseen_exposure_jitter = false;
 };
 
 // The figures of one session computed from the sensor alone (see the file comment).
 struct SensorTruth {
     double te_x = 0, te_y = 0;
+    // 3 sigma of the table's motion during the TE positions that the readback did not see:
+    // the simulator's true table angles at each exposure minus the recorded readback, about
+    // the position's mean, through the pixel angle (arcsec).
+    double te_unseen_x = 0, te_unseen_y = 0;
+    // The same for the static pattern: 3 sigma of the true attitudes with the table's motion
+    // the readback saw taken out as the analysis does.
+    double te_static_unseen_x = 0, te_static_unseen_y = 0, te_static_unseen_z = 0;
+    // And for HSFE: 3 sigma over the steps of the mean unseen motion along each route.
+    double hsfe_unseen_x = 0, hsfe_unseen_y = 0;
     double te_static_x = 0, te_static_y = 0, te_static_z = 0;
     double hsfe_x = 0, hsfe_y = 0;
     double lsfe_x = 0, lsfe_y = 0;
@@ -71,35 +86,58 @@ CentroidSample meanOf(const std::vector<CentroidSample> &samples)
 SensorTruth sensorTruth(const Session &session, const Plan &plan, const AnalysisOptions &options)
 {
     const PixelScale scale = pixelScaleOf(plan.instrument);
-    std::vector<std::vector<CentroidSample>> te_errors;
+    std::vector<std::vector<CentroidSample>> te_errors, te_unseen;
     std::map<int, std::map<int, RouteStep>> routes;  // by route, then step along it
+    std::map<int, std::map<int, CentroidSample>> route_unseen;  // mean unseen motion, px
     std::vector<LsfeGridPosition> grid;
     for (const StepOutcome &outcome : session.steps()) {
         const PlanStep &step = plan.steps.at(static_cast<std::size_t>(outcome.step_index));
         if (outcome.status != StepStatus::Done || step.kind != StepKind::StarCaptures)
             continue;
-        std::vector<CentroidSample> measured, truth, error;
+        std::vector<CentroidSample> measured, truth, error, unseen;
+        std::vector<double> true_rotation_deg, true_tilt_deg;
+        const double px_per_deg = 3600.0 / scale.pixelAngle().inArcseconds();
         for (const CaptureRecord &c : session.captures(step.index)) {
             if ((c.flags & kCaptureLost) != 0 || !c.truth)
                 continue;
             measured.push_back({c.x_px, c.y_px});
             truth.push_back({c.truth->star_x_px, c.truth->star_y_px});
             error.push_back({c.x_px - c.truth->star_x_px, c.y_px - c.truth->star_y_px});
+            true_rotation_deg.push_back(c.truth->table_rotation_deg);
+            true_tilt_deg.push_back(c.truth->table_tilt_deg);
+            // A rotation moves the star along x, a tilt along y (core/geometry).
+            unseen.push_back({(c.truth->table_rotation_deg - c.readback_rotation_deg) * px_per_deg,
+                              (c.truth->table_tilt_deg - c.readback_tilt_deg) * px_per_deg});
         }
         if (step.part == Procedure::TeSingle) {
             te_errors.push_back(error);
+            te_unseen.push_back(unseen);
         } else if (step.part == Procedure::Hsfe) {
             // The measured centroids against where the star truly was, along the route.
             routes[step.route_id][step.route_step] = RouteStep{meanOf(truth), measured, 1.0};
+            route_unseen[step.route_id][step.route_step] = meanOf(unseen);
         } else if (step.part == Procedure::Lsfe) {
-            grid.push_back({TableAngles{Angle::degrees(step.target.rotation_deg), Angle::degrees(step.target.tilt_deg)},
-                            truth});
+            // Where the table truly was: its mean true angles over the captures (the
+            // commanded ones on a table that holds still).
+            TableAngles angles{Angle::degrees(step.target.rotation_deg), Angle::degrees(step.target.tilt_deg)};
+            if (!true_rotation_deg.empty()) {
+                double r = 0.0, t = 0.0;
+                for (std::size_t k = 0; k < true_rotation_deg.size(); ++k) {
+                    r += true_rotation_deg[k] / static_cast<double>(true_rotation_deg.size());
+                    t += true_tilt_deg[k] / static_cast<double>(true_tilt_deg.size());
+                }
+                angles = {Angle::degrees(r), Angle::degrees(t)};
+            }
+            grid.push_back({angles, truth});
         }
     }
     SensorTruth out;
     const SingleStarTemporalError te = temporalErrorFromPositions(te_errors, scale, options.te_single);
     out.te_x = te.three_sigma.x.inArcseconds();
     out.te_y = te.three_sigma.y.inArcseconds();
+    const SingleStarTemporalError unseen = temporalErrorFromPositions(te_unseen, scale, options.te_single);
+    out.te_unseen_x = unseen.three_sigma.x.inArcseconds();
+    out.te_unseen_y = unseen.three_sigma.y.inArcseconds();
 
     std::vector<HsfeRoute> hsfe_routes;
     for (const auto &[id, by_step] : routes) {
@@ -111,6 +149,19 @@ SensorTruth sensorTruth(const Session &session, const Plan &plan, const Analysis
         hsfe_routes.push_back({span_x >= span_y ? RouteAxis::X : RouteAxis::Y, std::move(steps)});
     }
     const HsfeResult hsfe = analyseHsfe(hsfe_routes, scale, options.hsfe);
+    double sum_sq_x = 0.0, sum_sq_y = 0.0;
+    int count_x = 0, count_y = 0;
+    for (const auto &[id, by_step] : route_unseen) {
+        const bool along_x = std::abs(routes[id].rbegin()->second.commanded_px.x_px - routes[id].begin()->second.commanded_px.x_px)
+                             >= std::abs(routes[id].rbegin()->second.commanded_px.y_px - routes[id].begin()->second.commanded_px.y_px);
+        for (const auto &[index, u] : by_step) {
+            (along_x ? sum_sq_x : sum_sq_y) += along_x ? u.x_px * u.x_px : u.y_px * u.y_px;
+            ++(along_x ? count_x : count_y);
+        }
+    }
+    const double ifov = scale.pixelAngle().inArcseconds();
+    out.hsfe_unseen_x = count_x > 0 ? 3.0 * ifov * std::sqrt(sum_sq_x / count_x) : 0.0;
+    out.hsfe_unseen_y = count_y > 0 ? 3.0 * ifov * std::sqrt(sum_sq_y / count_y) : 0.0;
     out.hsfe_x = hsfe.x->three_sigma.inArcseconds();
     out.hsfe_y = hsfe.y->three_sigma.inArcseconds();
 
@@ -123,15 +174,27 @@ SensorTruth sensorTruth(const Session &session, const Plan &plan, const Analysis
 
     // The static pattern: each attitude's error from the true attitude, as a series.
     std::vector<double> time_s;
-    std::vector<Eigen::Quaterniond> errors;
+    std::vector<Eigen::Quaterniond> errors, unseen_attitudes;
+    const auto table = [](double rotation_deg, double tilt_deg) {  // Ry(rotation) Rx(-tilt)
+        return Eigen::Quaterniond(Eigen::AngleAxisd(rotation_deg * M_PI / 180.0, Eigen::Vector3d::UnitY()))
+               * Eigen::Quaterniond(Eigen::AngleAxisd(-tilt_deg * M_PI / 180.0, Eigen::Vector3d::UnitX()));
+    };
     for (const AttitudeRecord &a : session.attitudes()) {
         if (!a.valid || !a.true_q_wxyz)
             continue;
         const Eigen::Quaterniond q(a.q_wxyz[0], a.q_wxyz[1], a.q_wxyz[2], a.q_wxyz[3]);
         const auto &t = *a.true_q_wxyz;
         time_s.push_back(a.timestamp_s);
-        errors.push_back(q * Eigen::Quaterniond(t[0], t[1], t[2], t[3]).inverse());
+        const Eigen::Quaterniond true_q(t[0], t[1], t[2], t[3]);
+        errors.push_back(q * true_q.inverse());
+        unseen_attitudes.push_back(true_q * table(a.readback_rotation_deg, a.readback_tilt_deg).conjugate());
     }
+    StaticTemporalError unseen_static =
+        staticTemporalErrorFromAttitudes(time_s, unseen_attitudes, options.te_static);
+    toBoresightAxes(unseen_static);
+    out.te_static_unseen_x = unseen_static.x.three_sigma.three_sigma.inArcseconds();
+    out.te_static_unseen_y = unseen_static.y.three_sigma.three_sigma.inArcseconds();
+    out.te_static_unseen_z = unseen_static.z.three_sigma.three_sigma.inArcseconds();
     StaticTemporalError te_static = staticTemporalErrorFromAttitudes(time_s, errors, options.te_static);
     toBoresightAxes(te_static);
     out.te_static_x = te_static.x.three_sigma.three_sigma.inArcseconds();
@@ -176,6 +239,7 @@ TEST_P(CampaignRobustness, everyPartIsAnalysedAndEachFigureIsTheSensorsOwn)
     const Plan plan = buildPlan(reducedAcceptance(), instrument);
     RunOptions run_options;
     run_options.acquisition_window_px = bench_case.acquisition_window_px;
+    run_options.position_tolerance_arcsec = bench_case.position_tolerance_arcsec;
     SessionHeader header;
     header.procedure = "acceptance";
     header.plan_json = planToJson(plan);
@@ -210,13 +274,40 @@ TEST_P(CampaignRobustness, everyPartIsAnalysedAndEachFigureIsTheSensorsOwn)
                 truth.te_static_x, te_static.y.three_sigma.three_sigma.inArcseconds(), truth.te_static_y,
                 te_static.z.three_sigma.three_sigma.inArcseconds(), truth.te_static_z, hsfe_x, truth.hsfe_x, hsfe_y,
                 truth.hsfe_y, lsfe_x, truth.lsfe_x, lsfe_y, truth.lsfe_y);
-    expectWithin5Percent("TE single X", te_x, truth.te_x);
-    expectWithin5Percent("TE single Y", te_y, truth.te_y);
-    expectWithin5Percent("TE static X", te_static.x.three_sigma.three_sigma.inArcseconds(), truth.te_static_x);
-    expectWithin5Percent("TE static Y", te_static.y.three_sigma.three_sigma.inArcseconds(), truth.te_static_y);
-    expectWithin5Percent("TE static Z", te_static.z.three_sigma.three_sigma.inArcseconds(), truth.te_static_z);
-    expectWithin5Percent("HSFE X", hsfe_x, truth.hsfe_x);
-    expectWithin5Percent("HSFE Y", hsfe_y, truth.hsfe_y);
+    // Where the table's jitter is unseen, each figure is compared with the sensor's own and
+    // that unseen motion together.
+    const double unseen_share = bench_case.unseen_exposure_jitter ? 1.0 : 0.0;
+    std::printf("%s: table motion the readback did not see during TE, 3 sigma arcsec: X %.4f Y %.4f\n",
+                bench_case.name, truth.te_unseen_x, truth.te_unseen_y);
+    if (bench_case.unseen_exposure_jitter) {
+        expectWithin5Percent("TE single X", te_x, std::hypot(truth.te_x, truth.te_unseen_x));
+        expectWithin5Percent("TE single Y", te_y, std::hypot(truth.te_y, truth.te_unseen_y));
+    } else {
+        expectWithin5Percent("TE single X", te_x, truth.te_x);
+        expectWithin5Percent("TE single Y", te_y, truth.te_y);
+    }
+    std::printf("%s: attitude motion the readback did not see during TE static, 3 sigma arcsec: X %.4f Y %.4f "
+                "Z %.4f\n",
+                bench_case.name, truth.te_static_unseen_x, truth.te_static_unseen_y, truth.te_static_unseen_z);
+    expectWithin5Percent("TE static X", te_static.x.three_sigma.three_sigma.inArcseconds(),
+                         std::hypot(truth.te_static_x, unseen_share * truth.te_static_unseen_x));
+    expectWithin5Percent("TE static Y", te_static.y.three_sigma.three_sigma.inArcseconds(),
+                         std::hypot(truth.te_static_y, unseen_share * truth.te_static_unseen_y));
+    expectWithin5Percent("TE static Z", te_static.z.three_sigma.three_sigma.inArcseconds(),
+                         std::hypot(truth.te_static_z, unseen_share * truth.te_static_unseen_z));
+    // Each part took the table's recorded readback at every step.
+    for (const std::optional<ReferenceUse> *use : {&result.te_reference, &result.te_static_reference,
+                                                   &result.hsfe_reference, &result.lsfe_reference}) {
+        ASSERT_TRUE(use->has_value());
+        EXPECT_EQ((*use)->option, TableReference::Readback);
+        EXPECT_EQ((*use)->commanded_steps, 0);
+        EXPECT_EQ((*use)->settled_readback_steps, 0);
+        EXPECT_GT((*use)->capture_readback_steps, 0);
+    }
+    std::printf("%s: HSFE step motion the readback did not see, 3 sigma arcsec: X %.4f Y %.4f\n", bench_case.name,
+                truth.hsfe_unseen_x, truth.hsfe_unseen_y);
+    expectWithin5Percent("HSFE X", hsfe_x, std::hypot(truth.hsfe_x, unseen_share * truth.hsfe_unseen_x));
+    expectWithin5Percent("HSFE Y", hsfe_y, std::hypot(truth.hsfe_y, unseen_share * truth.hsfe_unseen_y));
     expectWithin5Percent("LSFE X", lsfe_x, truth.lsfe_x);
     expectWithin5Percent("LSFE Y", lsfe_y, truth.lsfe_y);
 }
@@ -246,6 +337,43 @@ INSTANTIATE_TEST_SUITE_P(
                       BenchCase{"principal_point_offset",
                                 onAStillTable({"optics.principal_offset_x_px=20", "optics.principal_offset_y_px=-12"}),
                                 64}),
+    [](const ::testing::TestParamInfo<BenchCase> &param_info) { return std::string(param_info.param.name); });
+
+// A table that does not hold still. HSFE and LSFE take the mean of each step's recorded
+// readback as its position, TE single takes out, capture by capture, the table's motion
+// the readback saw (docs/METHOD-NOTES.md, "The table readback is the reference").
+//
+// Held-position wander of 3" RMS (within 1-5") with a correlation time of 10 s: a TE
+// position of 100 captures lasts about 11 s, so the wander moves the star by about 2"
+// during it, ten times the sensor's own 0.17" noise, and an HSFE route's steps, 1.3 s
+// apart, by 0.8" between them, four times its 0.2" residual. With the commanded angles
+// as the reference TE single comes out about 8x and HSFE 3-4x the sensor's own. The
+// wander puts the table up to about 3 sigma, 10", from its target: the run's position
+// tolerance is widened to 15" (`--position-tolerance`), the figures do not need it.
+//
+// White jitter of 0.1" (within 0.1-1"): the simulator draws it anew for every exposure
+// and every readback query, so no readback can see the jitter of an exposure, and the
+// readback adds its own (halved by the interpolation between the readbacks either side
+// of the exposure). TE single then measures the sensor's 0.17" with 0.1" of table jitter
+// the readback cannot see (about 20 % more at 3 sigma); it is compared with the two
+// together, the unseen part taken from the simulator's truth. HSFE (the mean of 10
+// captures, 0.04" of unseen jitter against a 0.2" residual) and LSFE (in whose formula 12
+// the jitter is in sigma and T alike) are the sensor's own within 5 %. The settle test
+// judges the filtered readback: 0.1" of jitter fails no step (the peak-to-peak test failed
+// 96 of 100 TE positions at 0.2"). Larger jitter makes the TE the table's, not the
+// sensor's: 0.3" is already 2.5 times the sensor's own at 3 sigma.
+//
+// In both the static pattern's attitudes, which carry no readback, move with the table:
+// the static TE is not compared there.
+INSTANTIATE_TEST_SUITE_P(
+    MovingTable, CampaignRobustness,
+    ::testing::Values(BenchCase{"held_position_wander",
+                                {"turntable.jitter_rms_arcsec=0", "turntable.wander_rms_arcsec=3",
+                                 "turntable.wander_correlation_time_s=10"},
+                                64, 15.0, false},
+                      BenchCase{"white_jitter",
+                                {"turntable.jitter_rms_arcsec=0.1", "turntable.wander_rms_arcsec=0"},
+                                64, 5.0, true}),
     [](const ::testing::TestParamInfo<BenchCase> &param_info) { return std::string(param_info.param.name); });
 
 } // namespace

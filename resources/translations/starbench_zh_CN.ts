@@ -1542,6 +1542,20 @@ SNR     %6
         <source>Unit %1 — %2</source>
         <translation>产品 %1 — %2</translation>
     </message>
+    <message>
+        <source>%1 of %2 steps valid (%3 %); a valid part needs %4 %</source>
+        <translation>%2 步中 %1 步有效（%3 %）；有效的部分需要 %4 %</translation>
+    </message>
+    <message>
+        <source>INVALID</source>
+        <translation>无效</translation>
+    </message>
+    <message numerus="yes">
+        <source>Invalid: %n part(s) rest on too few valid steps.</source>
+        <translation>
+            <numerusform>无效：%n 个部分的有效步骤太少。</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::ResultsTableModel</name>

@@ -53,6 +53,31 @@ void addNotAnalysed(const CampaignResult &result, ReportSection &section)
     section.addTable(std::move(table));
 }
 
+// The parts whose share of valid steps is below parts.min_valid_share, prominently: their
+// figures stand on too few steps, and the result is incomplete.
+void addInvalidParts(const CampaignResult &result, ReportSection &section)
+{
+    const std::vector<PartCompleteness> invalid = incompleteParts(result);
+    if (invalid.empty())
+        return;
+    section.addParagraph(ReportParagraph{
+        QStringLiteral("INVALID: %1 of the result rest on too few valid steps (a valid part needs %2 % of its "
+                       "planned steps); their figures are not a measurement of the unit.")
+            .arg(invalid.size() == 1 ? QStringLiteral("1 part") : QStringLiteral("%1 parts").arg(invalid.size()))
+            .arg(100.0 * result.options.min_valid_share, 0, 'f', 0),
+        ReportTone::Bad, true});
+    ReportTable table{QStringLiteral("Parts invalid"),
+                      {QStringLiteral("Part"), QStringLiteral("Valid steps"), QStringLiteral("Planned steps"),
+                       QStringLiteral("Share")},
+                      {}};
+    for (const PartCompleteness &p : invalid)
+        table.rows.push_back({{text(p.part), ReportTone::Bad},
+                              {QString::number(p.done)},
+                              {QString::number(p.planned)},
+                              {QStringLiteral("%1 %").arg(100.0 * p.share(), 0, 'f', 1), ReportTone::Bad}});
+    section.addTable(std::move(table));
+}
+
 // The unit's overall verdict, first on the first page: what a reader of the report looks
 // for before any figure.
 ReportParagraph unitVerdictBanner(const ReportInput &input)
@@ -100,6 +125,7 @@ ReportSection summarySection(const ReportInput &input)
         section.addTable(std::move(table));
     }
     addNotAnalysed(input.result, section);
+    addInvalidParts(input.result, section);
     return section;
 }
 

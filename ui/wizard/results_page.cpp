@@ -127,6 +127,23 @@ void ResultsPage::initializePage()
         verdict->setForeground(QColor(180, 0, 0));
         figures_->setItem(row, 6, verdict);
     }
+    // A part whose share of valid steps is below the threshold: a row of its own, in red.
+    const std::vector<PartCompleteness> invalid = incompleteParts(*result);
+    for (const PartCompleteness &part : invalid) {
+        const int row = figures_->rowCount();
+        figures_->insertRow(row);
+        figures_->setItem(row, 0, new QTableWidgetItem(QString::fromStdString(part.part)));
+        figures_->setItem(row, 1,
+                          new QTableWidgetItem(tr("%1 of %2 steps valid (%3 %); a valid part needs %4 %")
+                                                   .arg(part.done)
+                                                   .arg(part.planned)
+                                                   .arg(100.0 * part.share(), 0, 'f', 1)
+                                                   .arg(100.0 * result->options.min_valid_share, 0, 'f', 0)));
+        figures_->setSpan(row, 1, 1, 5);
+        auto *verdict = new QTableWidgetItem(tr("INVALID"));
+        verdict->setForeground(QColor(180, 0, 0));
+        figures_->setItem(row, 6, verdict);
+    }
     // Every figure in view (up to kFiguresShown; more scroll), the plots below them.
     const int table_height = heightForRows(*figures_, std::min(figures_->rowCount(), kFiguresShown));
     figures_->setMinimumHeight(table_height);
@@ -136,6 +153,8 @@ void ResultsPage::initializePage()
     if (!result->not_analysed.empty())
         problems << tr("Incomplete result: %n part(s) could not be analysed; the others keep their figures.", "",
                        static_cast<int>(result->not_analysed.size()));
+    if (!invalid.empty())
+        problems << tr("Invalid: %n part(s) rest on too few valid steps.", "", static_cast<int>(invalid.size()));
     if (unitVerdictOf(*result) == UnitVerdict::Fail)
         problems << tr("A figure is beyond its specification limit.");
     if (!problems.isEmpty())

@@ -41,6 +41,24 @@ std::map<int, std::vector<CentroidSample>> centroidsFromWholeRecords(const Sessi
     return out;
 }
 
+// The mean table readback of each step's usable captures, from the whole records: the
+// position HSFE and LSFE take by default.
+std::map<int, TableAngles> readbackFromWholeRecords(const Session &session)
+{
+    std::map<int, std::pair<double, double>> sums;
+    std::map<int, int> counts;
+    for (const CaptureRecord &c : session.allCaptures())
+        if (usable(c)) {
+            sums[c.step_index].first += c.readback_rotation_deg;
+            sums[c.step_index].second += c.readback_tilt_deg;
+            ++counts[c.step_index];
+        }
+    std::map<int, TableAngles> out;
+    for (const auto &[index, sum] : sums)
+        out.emplace(index, TableAngles{Angle::degrees(sum.first / counts[index]), Angle::degrees(sum.second / counts[index])});
+    return out;
+}
+
 class CampaignBoundedRead : public ::testing::Test {
 protected:
     void SetUp() override
@@ -117,8 +135,13 @@ TEST_F(CampaignBoundedRead, teSingleWithLostCapturesAndSkippedStepsMatchesTheWho
 
     const CampaignResult r = analyseSession(*session);
     ASSERT_TRUE(r.te_single.has_value());
+    // Written without a readback: the table's motion is not taken out, and the result says so.
     EXPECT_EQ(r.notes, (std::vector<std::string>{"te-single: 1 steps skipped or failed, left out (steps 2)",
-                                                 "te-single: step 6 has fewer than 2 centroids, left out"}));
+                                                 "te-single: step 6 has fewer than 2 centroids, left out",
+                                                 "te-single: 6 of 6 positions have no readback with every "
+                                                 "capture; the table's motion is not taken out there"}));
+    ASSERT_TRUE(r.te_reference.has_value());
+    EXPECT_EQ(r.te_reference->commanded_steps, 6);
     ASSERT_EQ(r.completeness.size(), 1u);
     EXPECT_EQ(r.completeness[0].planned, 8);
     EXPECT_EQ(r.completeness[0].done, 7);
@@ -162,10 +185,10 @@ TEST_F(CampaignBoundedRead, lsfeOfARecordedRunMatchesTheWholeRecords)
     ASSERT_TRUE(r.lsfe.has_value());
 
     const std::map<int, std::vector<CentroidSample>> whole = centroidsFromWholeRecords(*session);
+    const std::map<int, TableAngles> readback = readbackFromWholeRecords(*session);
     std::vector<LsfeGridPosition> grid;
     for (const PlanStep &s : plan.steps)
-        grid.push_back({TableAngles{Angle::degrees(s.target.rotation_deg), Angle::degrees(s.target.tilt_deg)},
-                        whole.at(s.index)});
+        grid.push_back({readback.at(s.index), whole.at(s.index)});
     const PlanInstrument &inst = plan.instrument;
     const LsfeInstrument instrument{
         CameraModel::fromFieldOfView(Angle::degrees(inst.field_of_view_deg), inst.width_px, inst.height_px),

@@ -9,6 +9,9 @@
 #include "hal/sim/sim_world.h"
 
 #include <Eigen/Dense>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -124,6 +127,30 @@ TEST_F(CampaignAnalysis, APartWithLessThanItsValidShareOfStepsIsIncomplete)
     EXPECT_TRUE(r.te_single.has_value()) << "the figures of the steps done are still there";
     const std::string json = campaignResultToJson(r, "1", "2026-01-01T00:00:00Z");
     EXPECT_NE(json.find("\"complete\": false"), std::string::npos) << json;
+    // Invalid, prominently: named at the top of the result, and the unit has not passed.
+    const QJsonObject root = QJsonDocument::fromJson(QByteArray::fromStdString(json)).object();
+    const QJsonArray invalid = root.value("invalid_parts").toArray();
+    ASSERT_EQ(invalid.size(), 1);
+    EXPECT_EQ(invalid[0].toObject().value("part").toString(), QStringLiteral("te-single"));
+    EXPECT_EQ(invalid[0].toObject().value("done_steps").toInt(), 8);
+    EXPECT_DOUBLE_EQ(invalid[0].toObject().value("min_valid_share").toDouble(), 0.9);
+    EXPECT_EQ(unitVerdictOf(r), UnitVerdict::Incomplete);
+    // The TE took the recorded readback at every position it analysed.
+    const QJsonObject reference =
+        root.value("details").toObject().value("table_reference").toObject().value("te_single").toObject();
+    EXPECT_EQ(reference.value("reference").toString(), QStringLiteral("readback"));
+    EXPECT_EQ(reference.value("capture_readback_steps").toInt(), 8);
+    EXPECT_EQ(reference.value("commanded_steps").toInt(), 0);
+
+    AnalysisOptions commanded;
+    applyAnalysisOption(commanded, "te.reference=commanded");
+    const CampaignResult rc = analyseSession(*session, commanded);
+    ASSERT_TRUE(rc.te_reference.has_value());
+    EXPECT_EQ(rc.te_reference->option, TableReference::Commanded);
+    EXPECT_EQ(rc.te_reference->commanded_steps, 8);
+    EXPECT_EQ(rc.te_reference->describe(), "commanded (the plan's angles at 8 steps)");
+    EXPECT_THROW(applyAnalysisOption(commanded, "hsfe.reference=encoder"), std::invalid_argument);
+    EXPECT_THROW(applyAnalysisOption(commanded, "te.readback_window=4"), std::invalid_argument);
 
     AnalysisOptions lenient;
     applyAnalysisOption(lenient, "parts.min_valid_share=0.8");

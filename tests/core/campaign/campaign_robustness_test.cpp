@@ -341,30 +341,30 @@ INSTANTIATE_TEST_SUITE_P(
 
 // A table that does not hold still. HSFE and LSFE take the mean of each step's recorded
 // readback as its position, TE single takes out, capture by capture, the table's motion
-// the readback saw (docs/METHOD-NOTES.md, "The table readback is the reference").
+// the readback saw, and TE static takes it out of each attitude (docs/METHOD-NOTES.md,
+// "The table readback is the reference").
 //
 // Held-position wander of 3" RMS (within 1-5") with a correlation time of 10 s: a TE
-// position of 100 captures lasts about 11 s, so the wander moves the star by about 2"
-// during it, ten times the sensor's own 0.17" noise, and an HSFE route's steps, 1.3 s
-// apart, by 0.8" between them, four times its 0.2" residual. With the commanded angles
-// as the reference TE single comes out about 8x and HSFE 3-4x the sensor's own. The
-// wander puts the table up to about 3 sigma, 10", from its target: the run's position
-// tolerance is widened to 15" (`--position-tolerance`), the figures do not need it.
+// position of 100 captures lasts 10 s, so the wander moves the star by about 1.5" RMS
+// about the position's mean, nine times the sensor's own 0.17" noise, and an HSFE route's
+// steps, 1.5 s apart, by about 1.6" RMS between them, eight times its 0.2" residual (on
+// the full paper plan, with a 60 s correlation time, the commanded angles as the
+// reference gave TE single 7.6x and HSFE 3.5-3.9x the still bench's figures,
+// docs/METHOD-NOTES.md). The wander puts the table up to about 3 sigma, 10", from its
+// target: the run's position tolerance is widened to 15" (`--position-tolerance`), the
+// figures do not need it. Every figure is compared with the sensor's own.
 //
 // White jitter of 0.1" (within 0.1-1"): the simulator draws it anew for every exposure
 // and every readback query, so no readback can see the jitter of an exposure, and the
-// readback adds its own (halved by the interpolation between the readbacks either side
-// of the exposure). TE single then measures the sensor's 0.17" with 0.1" of table jitter
-// the readback cannot see (about 20 % more at 3 sigma); it is compared with the two
-// together, the unseen part taken from the simulator's truth. HSFE (the mean of 10
-// captures, 0.04" of unseen jitter against a 0.2" residual) and LSFE (in whose formula 12
-// the jitter is in sigma and T alike) are the sensor's own within 5 %. The settle test
-// judges the filtered readback: 0.1" of jitter fails no step (the peak-to-peak test failed
-// 96 of 100 TE positions at 0.2"). Larger jitter makes the TE the table's, not the
-// sensor's: 0.3" is already 2.5 times the sensor's own at 3 sigma.
-//
-// In both the static pattern's attitudes, which carry no readback, move with the table:
-// the static TE is not compared there.
+// readback adds its own (about 0.8 of it through the interpolation at mid-exposure). TE
+// single then measures the sensor's 0.17" with about 0.13" of table motion the readback
+// cannot see, TE static the pattern's 0.05" with as much, and HSFE a step's mean with
+// about 0.04": each is compared with the sensor's own and that unseen motion together,
+// the unseen part taken from the simulator's truth of the table. LSFE (in whose formula 12
+// the jitter is in sigma and T alike) is the sensor's own. The settle test judges the
+// filtered readback: 0.1" of jitter fails no step (the peak-to-peak test held the paper
+// acceptance run at 0.2" after 30 steps). Larger jitter makes the TE the table's, not the sensor's:
+// at 0.3" it is about 2.5 times the sensor's own at 3 sigma.
 INSTANTIATE_TEST_SUITE_P(
     MovingTable, CampaignRobustness,
     ::testing::Values(BenchCase{"held_position_wander",

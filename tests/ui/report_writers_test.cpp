@@ -215,6 +215,19 @@ private slots:
         QVERIFY(renderHtmlReport(passing).contains(QStringLiteral("verdict: NO VERDICT.")));
         passing.result.not_analysed = {{"lsfe", "too few positions"}};
         QVERIFY(renderHtmlReport(passing).contains(QStringLiteral("verdict: INCOMPLETE.")));
+        // A part below parts.min_valid_share: INVALID in the summary, with its share.
+        ReportInput invalid = input_;
+        invalid.result.checks.clear();
+        invalid.result.not_analysed.clear();
+        invalid.result.completeness = {{"hsfe", 60, 40}};
+        const QString html = renderHtmlReport(invalid);
+        QVERIFY(html.contains(QStringLiteral("verdict: INCOMPLETE.")));
+        QVERIFY2(html.contains(QStringLiteral("INVALID: too few valid steps in 1 part of the result")),
+                 qPrintable(html.left(4000)));
+        QVERIFY(html.contains(QStringLiteral("Parts invalid")));
+        QVERIFY(html.contains(QStringLiteral("66.7 %")));
+        invalid.result.completeness = {{"hsfe", 60, 58}};
+        QVERIFY(!renderHtmlReport(invalid).contains(QStringLiteral("Parts invalid")));
     }
 
     void htmlListsLabConditionsEquipmentEventsAndNotes()

@@ -61,8 +61,8 @@ void addInvalidParts(const CampaignResult &result, ReportSection &section)
     if (invalid.empty())
         return;
     section.addParagraph(ReportParagraph{
-        QStringLiteral("INVALID: %1 of the result rest on too few valid steps (a valid part needs %2 % of its "
-                       "planned steps); their figures are not a measurement of the unit.")
+        QStringLiteral("INVALID: too few valid steps in %1 of the result (a valid part needs %2 % of its "
+                       "planned steps); its figures are not a measurement of the unit.")
             .arg(invalid.size() == 1 ? QStringLiteral("1 part") : QStringLiteral("%1 parts").arg(invalid.size()))
             .arg(100.0 * result.options.min_valid_share, 0, 'f', 0),
         ReportTone::Bad, true});

@@ -61,7 +61,7 @@ hal::TurntablePosition RunExecution::moveAndSettle(const hal::TurntablePosition 
                           + positionText(target) + ": over the last " + fixedText(options_.settle_window_s, 2)
                           + " s the fitted readback moved rotation " + fixedText(settle.rotation.motion_arcsec, 2)
                           + " +/- " + fixedText(settle.rotation.motion_standard_error_arcsec, 2) + " arcsec, tilt "
-                          + fixedText(settle.tilt.motion_arcsec, 2) + " ± "
+                          + fixedText(settle.tilt.motion_arcsec, 2) + " +/- "
                           + fixedText(settle.tilt.motion_standard_error_arcsec, 2)
                           + " arcsec, its scatter rotation " + fixedText(settle.rotation.first_half_rms_arcsec, 2)
                           + " then " + fixedText(settle.rotation.second_half_rms_arcsec, 2) + ", tilt "

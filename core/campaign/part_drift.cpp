@@ -76,7 +76,8 @@ double stepTimeS(const SessionData &data, int step_index)
 }
 
 PartDriftCorrection measurePartDrift(const SessionData &data, Procedure part, const std::vector<const PlanStep *> &done,
-                                     const DriftOptions &options, std::vector<std::string> &notes)
+                                     const DriftOptions &options, const TableShift &table_shift,
+                                     std::vector<std::string> &notes)
 {
     PartDriftCorrection out;
     out.drift.part = procedureName(part);
@@ -107,6 +108,9 @@ PartDriftCorrection measurePartDrift(const SessionData &data, Procedure part, co
         }
         visit.mean_px.x_px /= static_cast<double>(captures->second.usable.size());
         visit.mean_px.y_px /= static_cast<double>(captures->second.usable.size());
+        const CentroidSample table = table_shift(*step);
+        visit.mean_px.x_px -= table.x_px;
+        visit.mean_px.y_px -= table.y_px;
         visit.sensor_temperature_c = sensorTemperatureAt(data.environment, visit.time_s);
         visits.push_back(visit);
     }

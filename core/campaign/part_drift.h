@@ -2,6 +2,7 @@
 
 #include "core/campaign/campaign_parts.h"
 
+#include <functional>
 #include <map>
 #include <vector>
 
@@ -20,12 +21,18 @@ struct PartDriftCorrection {
     void apply(int step_index, std::vector<CentroidSample> &centroids) const;
 };
 
+// The pixel shift of a step's star by the table's deviation from its target, as the
+// part's table reference sees it (zero for the commanded angles).
+using TableShift = std::function<CentroidSample(const PlanStep &)>;
+
 // Splits the part's done steps into points and reference visits, measures the drift from
-// the visits (each visit's time is its step's finish on the bench clock, and its sensor
-// temperature the environment readings interpolated there), and states the lab's and the
-// sensor's temperature range during the part. Adds its warnings to `notes`.
+// the visits (each visit's time is its step's finish on the bench clock, its sensor
+// temperature the environment readings interpolated there, and its centroid less the
+// table's shift), and states the lab's and the sensor's temperature range during the part.
+// Adds its warnings to `notes`.
 PartDriftCorrection measurePartDrift(const SessionData &data, Procedure part, const std::vector<const PlanStep *> &done,
-                                     const DriftOptions &options, std::vector<std::string> &notes);
+                                     const DriftOptions &options, const TableShift &table_shift,
+                                     std::vector<std::string> &notes);
 
 // The bench time a step's captures belong to: when the step finished.
 double stepTimeS(const SessionData &data, int step_index);

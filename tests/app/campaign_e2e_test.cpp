@@ -11,6 +11,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <cmath>
 #include <csignal>
 #include <sqlite3.h>
 
@@ -211,18 +212,26 @@ private slots:
         QVERIFY(lines[0].startsWith("step,capture,timestamp_s"));
         // The simulator's truth travels with every capture, and so do its step's plan and
         // outcome: part, route, commanded angles, expected pixel, whether it is a drift
-        // reference visit, status, readback and when the step finished.
+        // reference visit, status, settled readback, the readback with the capture, and
+        // when the step finished.
         QVERIFY(lines[0].contains("truth_tilt_deg,part,route,route_step,commanded_rotation_deg,commanded_tilt_deg,"
                                   "expected_x_px,expected_y_px,drift_reference,step_status,readback_rotation_deg,"
-                                  "readback_tilt_deg,step_finished_s"));
+                                  "readback_tilt_deg,capture_readback_rotation_deg,capture_readback_tilt_deg,"
+                                  "step_finished_s"));
         const QList<QByteArray> first = lines[1].split(',');
-        QCOMPARE(first.size(), 26);
+        QCOMPARE(first.size(), 28);
         QVERIFY(!first[13].isEmpty());
         QCOMPARE(first[14], QByteArray("te-single"));
         QCOMPARE(first[21], QByteArray("0"));  // te-single has no drift reference
         QCOMPARE(first[22], QByteArray("done"));
         QVERIFY(!first[24].isEmpty());
-        QVERIFY(first[25].toDouble() > 0.0);
+        // The table's readback with the capture: near the settled one, not the same number.
+        bool ok_settled = false, ok_capture = false;
+        const double settled_tilt = first[24].toDouble(&ok_settled);
+        const double capture_tilt = first[26].toDouble(&ok_capture);
+        QVERIFY(ok_settled && ok_capture);
+        QVERIFY(std::abs(capture_tilt - settled_tilt) < 5.0 / 3600.0);
+        QVERIFY(first[27].toDouble() > 0.0);  // when the step finished
         const QString steps_csv = dir.filePath(QStringLiteral("steps.csv"));
         QCOMPARE(run({QStringLiteral("export"), session, QStringLiteral("--steps"), steps_csv}).exit_code, 0);
         QFile steps_file(steps_csv);

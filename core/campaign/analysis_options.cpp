@@ -99,6 +99,13 @@ const std::vector<OptionSlot> &optionSlots()
                  throw std::invalid_argument("analysis option " + n + ": " + v + " is not odd (a centred window)");
          },
          [](const AnalysisOptions &o) { return std::to_string(o.te_readback_window); }},
+        {"te_static.readback_window",
+         [=](AnalysisOptions &o, auto &n, auto &v) {
+             integer(o.te_static_readback_window, n, v, 1, 1001);
+             if (o.te_static_readback_window % 2 == 0)
+                 throw std::invalid_argument("analysis option " + n + ": " + v + " is not odd (a centred window)");
+         },
+         [](const AnalysisOptions &o) { return std::to_string(o.te_static_readback_window); }},
         {"te_static.polynomial_order",
          [=](AnalysisOptions &o, auto &n, auto &v) { integer(o.te_static.polynomial_order, n, v, 0, 10); },
          [](const AnalysisOptions &o) { return std::to_string(o.te_static.polynomial_order); }},

@@ -127,6 +127,42 @@ bool removeTableMotion(const PlanGeometry &geometry, const StepCentroids &captur
     return true;
 }
 
+// The readbacks of the static pattern's attitude samples smoothed by a centred moving mean
+// over `window` samples of the same step (the window shrinks symmetrically at a step's
+// ends), so that a readback's own white noise is not added to the attitudes while the
+// table's slow motion is still followed. NaN where a sample has no readback.
+std::vector<hal::TurntablePosition> smoothedAttitudeReadbacks(const std::vector<AttitudeRecord> &attitudes, int window)
+{
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    std::vector<hal::TurntablePosition> out(attitudes.size(), hal::TurntablePosition{kNaN, kNaN});
+    const int half = std::max(0, window / 2);
+    std::size_t begin = 0;
+    while (begin < attitudes.size()) {
+        std::size_t end = begin;
+        std::vector<std::size_t> with_readback;  // of this step, in sample order
+        for (; end < attitudes.size() && attitudes[end].step_index == attitudes[begin].step_index; ++end)
+            if (std::isfinite(attitudes[end].readback_rotation_deg) && std::isfinite(attitudes[end].readback_tilt_deg))
+                with_readback.push_back(end);
+        const auto n = static_cast<int>(with_readback.size());
+        std::vector<double> sum_rotation(with_readback.size() + 1, 0.0), sum_tilt(sum_rotation);
+        for (int k = 0; k < n; ++k) {
+            const AttitudeRecord &a = attitudes[with_readback[static_cast<std::size_t>(k)]];
+            sum_rotation[static_cast<std::size_t>(k) + 1] = sum_rotation[static_cast<std::size_t>(k)] + a.readback_rotation_deg;
+            sum_tilt[static_cast<std::size_t>(k) + 1] = sum_tilt[static_cast<std::size_t>(k)] + a.readback_tilt_deg;
+        }
+        for (int k = 0; k < n; ++k) {
+            const int reach = std::min({half, k, n - 1 - k});
+            const auto lo = static_cast<std::size_t>(k - reach);
+            const auto hi = static_cast<std::size_t>(k + reach) + 1;
+            const double count = static_cast<double>(hi - lo);
+            out[with_readback[static_cast<std::size_t>(k)]] = {(sum_rotation[hi] - sum_rotation[lo]) / count,
+                                                                (sum_tilt[hi] - sum_tilt[lo]) / count};
+        }
+        begin = end;
+    }
+    return out;
+}
+
 } // namespace
 
 PixelScale pixelScaleOf(const PlanInstrument &instrument)
@@ -322,7 +358,10 @@ void analyseTeStaticPart(const SessionData &data, const AnalysisOptions &options
     ReferenceUse use;
     use.option = options.te_static_reference;
     std::map<int, bool> step_corrected;  // by step: every sample had a readback
-    for (const AttitudeRecord &a : data.attitudes) {
+    const std::vector<hal::TurntablePosition> readbacks =
+        smoothedAttitudeReadbacks(data.attitudes, options.te_static_readback_window);
+    for (std::size_t i = 0; i < data.attitudes.size(); ++i) {
+        const AttitudeRecord &a = data.attitudes[i];
         if (!std::binary_search(done_indices.begin(), done_indices.end(), a.step_index))
             continue;
         if (!a.valid) {
@@ -335,12 +374,13 @@ void analyseTeStaticPart(const SessionData &data, const AnalysisOptions &options
         // motion away from the step's target, seen by the readback, is taken out of the
         // attitude (simulator frame -> sensor frame, M T(table), T = Ry(rotation) Rx(-tilt)
         // for the method's table, docs/GEOMETRY.md): q T(readback)^-1 T(target).
-        const bool has_readback = std::isfinite(a.readback_rotation_deg) && std::isfinite(a.readback_tilt_deg);
+        const hal::TurntablePosition &readback = readbacks[i];
+        const bool has_readback = std::isfinite(readback.rotation_deg) && std::isfinite(readback.tilt_deg);
         const auto [entry, inserted] = step_corrected.emplace(a.step_index, true);
         entry->second = entry->second && has_readback;
         if (use.option == TableReference::Readback && has_readback) {
             const hal::TurntablePosition target = by_index.at(a.step_index)->target;
-            q = q * tableRotation(a.readback_rotation_deg, a.readback_tilt_deg).conjugate()
+            q = q * tableRotation(readback.rotation_deg, readback.tilt_deg).conjugate()
                 * tableRotation(target.rotation_deg, target.tilt_deg);
         }
         attitudes.push_back(q);

@@ -91,6 +91,14 @@ struct AnalysisOptions {
     // wider window adds less of a noisy readback's own white noise to the centroids, and
     // follows a fast wander less closely (te.readback_window).
     int te_readback_window = 1;
+    // TE static: the same for the attitude samples' readbacks, over this many samples of a
+    // step (odd; 1, the default, follows a fast wander: with 25 a 3" wander of 10 s
+    // correlation left the static TE X 16 times the sensor's. A wider window suits a table
+    // whose readback is noisy and whose motion is slow: on the paper bench, whose readback
+    // draws its 0.02" of jitter independently of the attitudes, 25 gives static TE X
+    // 0.1537" against 0.1623" with 1 and 0.1538" with the commanded angles)
+    // (te_static.readback_window).
+    int te_static_readback_window = 1;
 };
 
 // How much of one part's plan was done: planned steps, those done, and the share.

@@ -85,6 +85,32 @@ TableShift tableShiftOf(const SessionData &data, const PlanGeometry &geometry, T
     };
 }
 
+// The centred moving means of `positions` minus `about` over `window` samples (the window
+// shrinks symmetrically at the ends, so each mean stays centred on its sample).
+std::vector<hal::TurntablePosition> centredMovingMeans(std::span<const hal::TurntablePosition> positions, int window,
+                                                       hal::TurntablePosition about)
+{
+    const auto n = static_cast<int>(positions.size());
+    const int half = std::max(0, window / 2);
+    // Prefix sums of the deviations from `about`.
+    std::vector<double> sum_rotation(positions.size() + 1, 0.0), sum_tilt(sum_rotation);
+    for (int k = 0; k < n; ++k) {
+        const hal::TurntablePosition &p = positions[static_cast<std::size_t>(k)];
+        sum_rotation[static_cast<std::size_t>(k) + 1] = sum_rotation[static_cast<std::size_t>(k)] + (p.rotation_deg - about.rotation_deg);
+        sum_tilt[static_cast<std::size_t>(k) + 1] = sum_tilt[static_cast<std::size_t>(k)] + (p.tilt_deg - about.tilt_deg);
+    }
+    std::vector<hal::TurntablePosition> means(positions.size());
+    for (int k = 0; k < n; ++k) {
+        const int reach = std::min({half, k, n - 1 - k});
+        const auto lo = static_cast<std::size_t>(k - reach);
+        const auto hi = static_cast<std::size_t>(k + reach) + 1;
+        const double count = static_cast<double>(hi - lo);
+        means[static_cast<std::size_t>(k)] = {(sum_rotation[hi] - sum_rotation[lo]) / count,
+                                              (sum_tilt[hi] - sum_tilt[lo]) / count};
+    }
+    return means;
+}
+
 // Takes the table's motion during a TE single step out of its centroids: each capture's
 // readback (smoothed by a centred moving mean over `window` captures, so that the
 // readback's own white noise is not added) minus the step's mean readback, in pixels
@@ -103,24 +129,11 @@ bool removeTableMotion(const PlanGeometry &geometry, const StepCentroids &captur
         pixelShift(geometry, {mean->rotation_deg - h_deg, mean->tilt_deg}, {mean->rotation_deg + h_deg, mean->tilt_deg});
     const CentroidSample d_tilt =
         pixelShift(geometry, {mean->rotation_deg, mean->tilt_deg - h_deg}, {mean->rotation_deg, mean->tilt_deg + h_deg});
-    const auto n = static_cast<int>(readback.size());
-    const int half = std::max(0, window / 2);
-    // Prefix sums for the moving mean; the window shrinks symmetrically at the ends.
-    std::vector<double> sum_rotation(static_cast<std::size_t>(n) + 1, 0.0), sum_tilt(sum_rotation);
-    for (int k = 0; k < n; ++k) {
-        sum_rotation[static_cast<std::size_t>(k) + 1] = sum_rotation[static_cast<std::size_t>(k)]
-                                                        + (readback[static_cast<std::size_t>(k)].rotation_deg - mean->rotation_deg);
-        sum_tilt[static_cast<std::size_t>(k) + 1] = sum_tilt[static_cast<std::size_t>(k)]
-                                                    + (readback[static_cast<std::size_t>(k)].tilt_deg - mean->tilt_deg);
-    }
-    for (int k = 0; k < n; ++k) {
-        const int reach = std::min({half, k, n - 1 - k});
-        const auto lo = static_cast<std::size_t>(k - reach);
-        const auto hi = static_cast<std::size_t>(k + reach) + 1;
-        const double count = static_cast<double>(hi - lo);
-        const double d_rot_deg = (sum_rotation[hi] - sum_rotation[lo]) / count;
-        const double d_tilt_deg = (sum_tilt[hi] - sum_tilt[lo]) / count;
-        CentroidSample &c = centroids[static_cast<std::size_t>(k)];
+    const std::vector<hal::TurntablePosition> deviation = centredMovingMeans(readback, window, *mean);
+    for (std::size_t k = 0; k < deviation.size(); ++k) {
+        const double d_rot_deg = deviation[k].rotation_deg;
+        const double d_tilt_deg = deviation[k].tilt_deg;
+        CentroidSample &c = centroids[k];
         c.x_px -= (d_rotation.x_px * d_rot_deg + d_tilt.x_px * d_tilt_deg) / (2.0 * h_deg);
         c.y_px -= (d_rotation.y_px * d_rot_deg + d_tilt.y_px * d_tilt_deg) / (2.0 * h_deg);
     }
@@ -135,29 +148,21 @@ std::vector<hal::TurntablePosition> smoothedAttitudeReadbacks(const std::vector<
 {
     constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
     std::vector<hal::TurntablePosition> out(attitudes.size(), hal::TurntablePosition{kNaN, kNaN});
-    const int half = std::max(0, window / 2);
     std::size_t begin = 0;
     while (begin < attitudes.size()) {
         std::size_t end = begin;
         std::vector<std::size_t> with_readback;  // of this step, in sample order
-        for (; end < attitudes.size() && attitudes[end].step_index == attitudes[begin].step_index; ++end)
-            if (std::isfinite(attitudes[end].readback_rotation_deg) && std::isfinite(attitudes[end].readback_tilt_deg))
+        std::vector<hal::TurntablePosition> readbacks;
+        for (; end < attitudes.size() && attitudes[end].step_index == attitudes[begin].step_index; ++end) {
+            const AttitudeRecord &a = attitudes[end];
+            if (std::isfinite(a.readback_rotation_deg) && std::isfinite(a.readback_tilt_deg)) {
                 with_readback.push_back(end);
-        const auto n = static_cast<int>(with_readback.size());
-        std::vector<double> sum_rotation(with_readback.size() + 1, 0.0), sum_tilt(sum_rotation);
-        for (int k = 0; k < n; ++k) {
-            const AttitudeRecord &a = attitudes[with_readback[static_cast<std::size_t>(k)]];
-            sum_rotation[static_cast<std::size_t>(k) + 1] = sum_rotation[static_cast<std::size_t>(k)] + a.readback_rotation_deg;
-            sum_tilt[static_cast<std::size_t>(k) + 1] = sum_tilt[static_cast<std::size_t>(k)] + a.readback_tilt_deg;
+                readbacks.push_back({a.readback_rotation_deg, a.readback_tilt_deg});
+            }
         }
-        for (int k = 0; k < n; ++k) {
-            const int reach = std::min({half, k, n - 1 - k});
-            const auto lo = static_cast<std::size_t>(k - reach);
-            const auto hi = static_cast<std::size_t>(k + reach) + 1;
-            const double count = static_cast<double>(hi - lo);
-            out[with_readback[static_cast<std::size_t>(k)]] = {(sum_rotation[hi] - sum_rotation[lo]) / count,
-                                                                (sum_tilt[hi] - sum_tilt[lo]) / count};
-        }
+        const std::vector<hal::TurntablePosition> means = centredMovingMeans(readbacks, window, {0.0, 0.0});
+        for (std::size_t k = 0; k < means.size(); ++k)
+            out[with_readback[k]] = means[k];
         begin = end;
     }
     return out;

@@ -136,9 +136,10 @@ void validateRunOptions(const RunOptions &o)
     positive(o.position_tolerance_arcsec, "position_tolerance_arcsec");
     if (o.window_px < 5)
         fail("window_px", "must be at least 5 px, got " + std::to_string(o.window_px));
-    if (o.acquisition_window_px < o.window_px || o.acquisition_window_px > 4096)
-        fail("acquisition_window_px", "must be between window_px (" + std::to_string(o.window_px)
-                                          + ") and 4096 px, got " + std::to_string(o.acquisition_window_px));
+    if (o.acquisition_window_px < o.window_px || o.acquisition_window_px > kMaxAcquisitionWindowPx)
+        fail("acquisition_window_px", "must be between window_px (" + std::to_string(o.window_px) + ") and "
+                                          + std::to_string(kMaxAcquisitionWindowPx) + " px, got "
+                                          + std::to_string(o.acquisition_window_px));
     if (!std::isfinite(o.min_snr) || o.min_snr < 0.0)
         fail("min_snr", "must be a number >= 0, got " + std::to_string(o.min_snr));
     try {

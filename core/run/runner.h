@@ -39,6 +39,9 @@ enum class HoldAction {
     Pause,   // the run pauses with the reason (the window: a dialog); resume tries the step again
 };
 
+// The widest acquisition window a run takes, pixels.
+inline constexpr int kMaxAcquisitionWindowPx = 4096;
+
 struct RunOptions {
     // Settled: the table's readback stays within this spread over the window.
     double settle_threshold_arcsec = 0.3;
@@ -49,7 +52,7 @@ struct RunOptions {
     // The settled readback (mean over the settle window) must be this close to the target.
     double position_tolerance_arcsec = 5.0;
     int window_px = 15;              // centroid window side
-    int acquisition_window_px = 64;  // the window that first finds the star
+    int acquisition_window_px = 64;  // the window that first finds the star, window_px..kMaxAcquisitionWindowPx
     double min_snr = 5.0;            // a spot below this counts as lost
     // Centroids of the windowed captures (the acquisition uses the thresholded CoG).
     CentroidEstimator estimator = CentroidEstimator::IterativeWeightedCog;

@@ -14,42 +14,31 @@ namespace {
 
 using session_db::Statement;
 
-// Versions 1 and 2.
-const std::array<DigestTable, 7> kTablesV1 = {{
-    {"header",
-     "id, operator_name, uut_model, uut_serial, uut_firmware, software_version, created_utc, procedure, "
-     "bench_json, plan_json, run_options_json",
-     "id", "plan_json"},
-    {"equipment", "position, name, serial, calibration_due", "position"},
-    {"steps",
-     "step_index, status, attempts, reason, readback_rotation_deg, readback_tilt_deg, started_s, finished_s",
-     "step_index"},
-    {"captures", session_schema::captureColumns(1), "step_index, capture_index"},
-    {"attitudes", session_schema::attitudeColumns(1), "step_index, sample_index"},
-    {"environment",
-     "id, step_index, timestamp_s, temperature_c, relative_humidity_pct, pressure_hpa, sensor_temperature_c, "
-     "in_range",
-     "id"},
-    {"events", "id, step_index, timestamp_s, utc, level, text", "id"},
-}};
-// Version 3: the readback of captures and attitudes too.
-const std::array<DigestTable, 7> kTablesV3 = {{
-    {"header",
-     "id, operator_name, uut_model, uut_serial, uut_firmware, software_version, created_utc, procedure, "
-     "bench_json, plan_json, run_options_json",
-     "id", "plan_json"},
-    {"equipment", "position, name, serial, calibration_due", "position"},
-    {"steps",
-     "step_index, status, attempts, reason, readback_rotation_deg, readback_tilt_deg, started_s, finished_s",
-     "step_index"},
-    {"captures", session_schema::captureColumns(3), "step_index, capture_index"},
-    {"attitudes", session_schema::attitudeColumns(3), "step_index, sample_index"},
-    {"environment",
-     "id, step_index, timestamp_s, temperature_c, relative_humidity_pct, pressure_hpa, sensor_temperature_c, "
-     "in_range",
-     "id"},
-    {"events", "id, step_index, timestamp_s, utc, level, text", "id"},
-}};
+// The raw tables of one schema version; only the captures' and attitudes' columns differ
+// between versions (version 3 adds their readback).
+std::array<DigestTable, 7> tablesOfVersion(int version)
+{
+    return {{
+        {"header",
+         "id, operator_name, uut_model, uut_serial, uut_firmware, software_version, created_utc, procedure, "
+         "bench_json, plan_json, run_options_json",
+         "id", "plan_json"},
+        {"equipment", "position, name, serial, calibration_due", "position"},
+        {"steps",
+         "step_index, status, attempts, reason, readback_rotation_deg, readback_tilt_deg, started_s, finished_s",
+         "step_index"},
+        {"captures", session_schema::captureColumns(version), "step_index, capture_index"},
+        {"attitudes", session_schema::attitudeColumns(version), "step_index, sample_index"},
+        {"environment",
+         "id, step_index, timestamp_s, temperature_c, relative_humidity_pct, pressure_hpa, sensor_temperature_c, "
+         "in_range",
+         "id"},
+        {"events", "id, step_index, timestamp_s, utc, level, text", "id"},
+    }};
+}
+
+const std::array<DigestTable, 7> kTablesV1 = tablesOfVersion(1);  // versions 1 and 2
+const std::array<DigestTable, 7> kTablesV3 = tablesOfVersion(3);
 
 } // namespace
 

@@ -2375,8 +2375,8 @@ Make the bench safe and clear the cause (Clear turntable fault for an emergency 
         <translation>捕获窗口必须是整数像素，输入为“%1”</translation>
     </message>
     <message>
-        <source>the acquisition window must be between %1 and 4096 px, got %2</source>
-        <translation>捕获窗口必须在 %1 到 4096 像素之间，输入为 %2</translation>
+        <source>the acquisition window must be between %1 and %2 px, got %3</source>
+        <translation>捕获窗口必须在 %1 到 %2 像素之间，输入为 %3</translation>
     </message>
 </context>
 <context>

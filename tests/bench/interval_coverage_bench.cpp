@@ -11,6 +11,15 @@ namespace {
 
 constexpr int kDraws = 2000;
 
+// Coverage of the new and of the former interval, per axis, as the benchmark's counters.
+void countCoverage(benchmark::State &state, const coverage::AxisCoverage &r)
+{
+    state.counters["cover_x"] = r.x();
+    state.counters["cover_y"] = r.y();
+    state.counters["former_x"] = r.formerX();
+    state.counters["former_y"] = r.formerY();
+}
+
 void BM_CoverageTe(benchmark::State &state)
 {
     coverage::TeCase c;
@@ -20,10 +29,7 @@ void BM_CoverageTe(benchmark::State &state)
     coverage::AxisCoverage r;
     for (auto _ : state)
         r = coverage::teCoverage(c, kDraws, 11);
-    state.counters["cover_x"] = r.x();
-    state.counters["cover_y"] = r.y();
-    state.counters["former_x"] = r.formerX();
-    state.counters["former_y"] = r.formerY();
+    countCoverage(state, r);
 }
 // positions, samples, spread (% of sigma)
 BENCHMARK(BM_CoverageTe)->Args({100, 50, 30})->Args({100, 500, 30})->Args({100, 50, 0})->Args({20, 30, 50})
@@ -37,10 +43,7 @@ void BM_CoverageHsfe(benchmark::State &state)
     coverage::AxisCoverage r;
     for (auto _ : state)
         r = coverage::hsfeCoverage(c, kDraws / 2, 12);
-    state.counters["cover_x"] = r.x();
-    state.counters["cover_y"] = r.y();
-    state.counters["former_x"] = r.formerX();
-    state.counters["former_y"] = r.formerY();
+    countCoverage(state, r);
 }
 // S-curve amplitude, noise (milli-pixels)
 BENCHMARK(BM_CoverageHsfe)->Args({20, 5})->Args({20, 1})->Args({5, 10})->Args({0, 5})->Iterations(1)

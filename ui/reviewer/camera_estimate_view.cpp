@@ -1,35 +1,14 @@
 #include "ui/reviewer/camera_estimate_view.h"
 
 #include "core/analysis/lsfe.h"
-#include "ui/layout/screen_fit.h"
 #include "ui/report/report_format.h"
+#include "ui/reviewer/review_table.h"
 
-#include <QHeaderView>
 #include <QLabel>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
 namespace starbench::ui {
-namespace {
-
-QTableWidget *makeTable(const QStringList &header, QWidget *parent, const QString &name)
-{
-    auto *table = new QTableWidget(0, static_cast<int>(header.size()), parent);
-    table->setObjectName(name);
-    table->setHorizontalHeaderLabels(header);
-    table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    fitColumnsToContents(*table);
-    table->verticalHeader()->setVisible(false);
-    return table;
-}
-
-void setRow(QTableWidget *table, int row, const QStringList &cells)
-{
-    for (int c = 0; c < cells.size(); ++c)
-        table->setItem(row, c, new QTableWidgetItem(cells[c]));
-}
-
-} // namespace
 
 QString calibrationParameterName(const std::string &name)
 {
@@ -55,11 +34,11 @@ CameraEstimateView::CameraEstimateView(QWidget *parent) : QWidget(parent)
     summary_->setObjectName(QStringLiteral("cameraSummary"));
     summary_->setWordWrap(true);
     layout->addWidget(summary_);
-    parameters_ = makeTable({tr("Parameter"), tr("Estimate"), tr("Standard error"), tr("Unit")}, this,
+    parameters_ = makeReviewTable({tr("Parameter"), tr("Estimate"), tr("Standard error"), tr("Unit")}, this,
                             QStringLiteral("cameraParameters"));
     layout->addWidget(parameters_, 2);
     layout->addWidget(new QLabel(tr("Largest correlations between the estimates"), this));
-    correlations_ = makeTable({tr("Parameter"), tr("Parameter"), tr("Correlation")}, this,
+    correlations_ = makeReviewTable({tr("Parameter"), tr("Parameter"), tr("Correlation")}, this,
                               QStringLiteral("cameraCorrelations"));
     layout->addWidget(correlations_, 1);
     setLsfe(nullptr);
@@ -103,14 +82,14 @@ void CameraEstimateView::setLsfe(const LsfeResult *lsfe)
     parameters_->setRowCount(static_cast<int>(c.parameters.size()));
     for (std::size_t i = 0; i < c.parameters.size(); ++i) {
         const CalibrationParameter &p = c.parameters[i];
-        setRow(parameters_, static_cast<int>(i),
+        setReviewTableRow(parameters_, static_cast<int>(i),
                {calibrationParameterName(p.name), formatNumber(p.value, 4), formatNumber(p.std_error, 4),
                 p.unit == "px" ? tr("px") : tr("arcsec")});
     }
     correlations_->setRowCount(static_cast<int>(c.largest_correlations.size()));
     for (std::size_t i = 0; i < c.largest_correlations.size(); ++i) {
         const ParameterCorrelation &r = c.largest_correlations[i];
-        setRow(correlations_, static_cast<int>(i),
+        setReviewTableRow(correlations_, static_cast<int>(i),
                {calibrationParameterName(r.first), calibrationParameterName(r.second), formatNumber(r.correlation, 5)});
     }
 }

@@ -8,6 +8,7 @@
 #include "ui/reviewer/integrity_banner.h"
 #include "ui/reviewer/reanalysis_panel.h"
 #include "ui/reviewer/review_plots_panel.h"
+#include "ui/reviewer/review_table.h"
 #include "ui/reviewer/reviewer_controller.h"
 #include "ui/reviewer/session_overview.h"
 
@@ -21,26 +22,6 @@
 #include <QVBoxLayout>
 
 namespace starbench::ui {
-namespace {
-
-QTableWidget *makeTable(const QStringList &header, QWidget *parent, const QString &name)
-{
-    auto *table = new QTableWidget(0, static_cast<int>(header.size()), parent);
-    table->setObjectName(name);
-    table->setHorizontalHeaderLabels(header);
-    table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    fitColumnsToContents(*table);
-    table->verticalHeader()->setVisible(false);
-    return table;
-}
-
-void setRow(QTableWidget *table, int row, const QStringList &cells)
-{
-    for (int c = 0; c < cells.size(); ++c)
-        table->setItem(row, c, new QTableWidgetItem(cells[c]));
-}
-
-} // namespace
 
 SessionView::SessionView(ReviewerController &controller, QWidget *parent) : QWidget(parent)
 {
@@ -71,7 +52,7 @@ SessionView::SessionView(ReviewerController &controller, QWidget *parent) : QWid
     fitColumnsToContents(*results_view_);
     results_layout->addWidget(results_view_, 3);
     results_layout->addWidget(new QLabel(tr("Analyses stored in the session"), results_page));
-    analyses_ = makeTable({tr("Id"), tr("Created (UTC)"), tr("Procedure"), tr("Checks"), tr("Options changed")}, results_page,
+    analyses_ = makeReviewTable({tr("Id"), tr("Created (UTC)"), tr("Procedure"), tr("Checks"), tr("Options changed")}, results_page,
                           QStringLiteral("storedAnalyses"));
     results_layout->addWidget(analyses_, 1);
     notes_ = new QPlainTextEdit(results_page);
@@ -85,9 +66,9 @@ SessionView::SessionView(ReviewerController &controller, QWidget *parent) : QWid
     tabs_->addTab(camera_, tr("Camera"));
     plots_ = new ReviewPlotsPanel(tabs_);
     tabs_->addTab(plots_, tr("Plots"));
-    events_ = makeTable({tr("Bench time (s)"), tr("UTC"), tr("Level"), tr("Text")}, tabs_, QStringLiteral("eventsTable"));
+    events_ = makeReviewTable({tr("Bench time (s)"), tr("UTC"), tr("Level"), tr("Text")}, tabs_, QStringLiteral("eventsTable"));
     tabs_->addTab(events_, tr("Events"));
-    environment_ = makeTable({tr("Bench time (s)"), tr("Lab temperature (°C)"), tr("Humidity (%)"), tr("Pressure (hPa)"),
+    environment_ = makeReviewTable({tr("Bench time (s)"), tr("Lab temperature (°C)"), tr("Humidity (%)"), tr("Pressure (hPa)"),
                               tr("Sensor temperature (°C)"), tr("In range")},
                              tabs_, QStringLiteral("environmentTable"));
     tabs_->addTab(environment_, tr("Environment"));
@@ -163,7 +144,7 @@ void SessionView::fillAnalyses(const ReviewedSession &session)
         } catch (const std::exception &) {
             // listed as unreadable
         }
-        setRow(analyses_, row++, {QString::number(a.id), QString::fromStdString(a.created_utc), QString::fromStdString(a.procedure),
+        setReviewTableRow(analyses_, row++, {QString::number(a.id), QString::fromStdString(a.created_utc), QString::fromStdString(a.procedure),
                                   checks, changed.trimmed()});
     }
 }
@@ -173,7 +154,7 @@ void SessionView::fillEvents(const ReviewedSession &session)
     events_->setRowCount(static_cast<int>(session.events.size()));
     int row = 0;
     for (const EventRecord &e : session.events) {
-        setRow(events_, row, {formatNumber(e.timestamp_s, 3), QString::fromStdString(e.utc),
+        setReviewTableRow(events_, row, {formatNumber(e.timestamp_s, 3), QString::fromStdString(e.utc),
                               QString::fromStdString(eventLevelName(e.level)), QString::fromStdString(e.text)});
         if (e.level != EventLevel::Info)
             events_->item(row, 2)->setForeground(e.level == EventLevel::Error ? QColor(0xc0, 0, 0) : QColor(0xb0, 0x70, 0));
@@ -186,7 +167,7 @@ void SessionView::fillEnvironment(const ReviewedSession &session)
     environment_->setRowCount(static_cast<int>(session.environment.size()));
     int row = 0;
     for (const EnvironmentRecord &r : session.environment)
-        setRow(environment_, row++, {formatNumber(r.timestamp_s, 1), formatNumber(r.temperature_c, 2),
+        setReviewTableRow(environment_, row++, {formatNumber(r.timestamp_s, 1), formatNumber(r.temperature_c, 2),
                                      formatNumber(r.relative_humidity_pct, 1), formatNumber(r.pressure_hpa, 1),
                                      formatNumber(r.sensor_temperature_c, 2), r.in_range ? tr("yes") : tr("NO")});
 }

@@ -201,8 +201,9 @@ QString TestRunWorkflow::setAcquisitionWindow(const QString &text)
     try {
         validateRunOptions(options);
     } catch (const std::invalid_argument &) {
-        return tr("the acquisition window must be between %1 and 4096 px, got %2")
+        return tr("the acquisition window must be between %1 and %2 px, got %3")
             .arg(options.window_px)
+            .arg(kMaxAcquisitionWindowPx)
             .arg(px);
     }
     context_.run_options = options;

@@ -79,7 +79,7 @@ public:
     const PlanParameters &parameters() const { return parameters_; }
     // The side of the window in which each step first looks for the star (the run's
     // acquisition_window_px, pixels): wider for a sensor mounted with a larger error.
-    // Returns why the text is refused (not an integer, outside window_px..4096), leaving
+    // Returns why the text is refused (not an integer, outside window_px..kMaxAcquisitionWindowPx), leaving
     // the run's value as it was; empty when it is taken.
     QString setAcquisitionWindow(const QString &text);
     int acquisitionWindowPx() const { return context_.run_options.acquisition_window_px; }

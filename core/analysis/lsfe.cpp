@@ -1,4 +1,5 @@
 #include "core/analysis/lsfe.h"
+#include "core/analysis/sample_statistics.h"
 
 #include "core/analysis/lsfe_component.h"
 #include "core/analysis/motion_check.h"
@@ -96,18 +97,6 @@ void checkMotion(const Eigen::MatrixXd &predicted_px, const Eigen::MatrixXd &mea
                                     "command through the nominal camera: " + beyond + " (at most "
                                     + std::to_string(options.max_motion_error_px_per_px)
                                     + " px/px); mismatched units or axes?");
-}
-
-double sampleStdDev(const std::vector<CentroidSample> &samples, double CentroidSample::*axis)
-{
-    double mean = 0.0;
-    for (const auto &s : samples)
-        mean += s.*axis;
-    mean /= static_cast<double>(samples.size());
-    double sum_sq = 0.0;
-    for (const auto &s : samples)
-        sum_sq += (s.*axis - mean) * (s.*axis - mean);
-    return std::sqrt(sum_sq / static_cast<double>(samples.size() - 1));
 }
 
 struct AngularError {
@@ -302,7 +291,7 @@ LsfeResult analyseLsfe(std::span<const LsfeGridPosition> positions, const LsfeIn
     std::vector<Eigen::Vector2d> mean_centroid_px(n);
     PinholeCamera camera;
     camera.focal_length_px = instrument.camera.focalLengthPx();
-    camera.principal_point_px = instrument.camera.principalPointPx();
+    camera.principal_point_px = instrument.camera.principalPointPx() + options.principal_point_offset_px;
     Eigen::MatrixXd predicted_px(static_cast<Eigen::Index>(n), 2), measured_px(static_cast<Eigen::Index>(n), 2);
     for (std::size_t i = 0; i < n; ++i) {
         const auto &centroids = positions[i].centroids;

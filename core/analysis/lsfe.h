@@ -36,6 +36,11 @@ struct LsfeOptions {
     // same data before computing the errors; off: use the nominal camera as mounted.
     bool estimate_camera = true;
     CameraCalibrationOptions calibration;
+    // The sensor's calibrated principal point, as an offset (px) from the nominal camera's
+    // (the detector centre): the camera starts from it, and where the principal point is
+    // held (calibration.principal_point fixed, or auto when the grid cannot separate it from
+    // the rotation) it is held there. Zero: the nominal camera's.
+    Eigen::Vector2d principal_point_offset_px = Eigen::Vector2d::Zero();
     double max_surface_condition_number = 1e10;
     // Over the grid the mean centroids must move as the nominal camera says the table
     // angles move the star: the offset (centroid minus nominal prediction) may change by

@@ -74,6 +74,12 @@ const std::vector<OptionSlot> &optionSlots()
             throw std::invalid_argument("analysis option " + n + ": " + v + " is not in (0, 1] px/px");
         target = x;
     };
+    // A principal point's offset from the nominal camera's, px.
+    auto offset = [](double &target, const std::string &n, const std::string &v) {
+        const double x = parseDouble(n, v);
+        requireRange(n, x, -1000.0, 1000.0);
+        target = x;
+    };
     auto reference = [](TableReference &target, const std::string &n, const std::string &v) {
         if (v == "readback")
             target = TableReference::Readback;
@@ -139,6 +145,12 @@ const std::vector<OptionSlot> &optionSlots()
              }
          },
          [](const AnalysisOptions &o) { return std::string(principalPointModeName(o.lsfe.calibration.principal_point)); }},
+        {"lsfe.principal_point_offset_x_px",
+         [=](AnalysisOptions &o, auto &n, auto &v) { offset(o.lsfe.principal_point_offset_px.x(), n, v); },
+         [](const AnalysisOptions &o) { return std::to_string(o.lsfe.principal_point_offset_px.x()); }},
+        {"lsfe.principal_point_offset_y_px",
+         [=](AnalysisOptions &o, auto &n, auto &v) { offset(o.lsfe.principal_point_offset_px.y(), n, v); },
+         [](const AnalysisOptions &o) { return std::to_string(o.lsfe.principal_point_offset_px.y()); }},
         {"lsfe.max_motion_error_px_per_px",
          [=](AnalysisOptions &o, auto &n, auto &v) { motion(o.lsfe.max_motion_error_px_per_px, n, v); },
          [](const AnalysisOptions &o) { return std::to_string(o.lsfe.max_motion_error_px_per_px); }},

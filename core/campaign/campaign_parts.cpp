@@ -176,12 +176,16 @@ PixelScale pixelScaleOf(const PlanInstrument &instrument)
 }
 
 void StepCentroids::add(double x_px, double y_px, double energy_adu, std::uint32_t flags,
-                        double readback_rotation_deg, double readback_tilt_deg, bool keep_readback)
+                        double readback_rotation_deg, double readback_tilt_deg, double timestamp_s, bool keep_readback)
 {
     ++recorded;
     if ((flags & kCaptureLost) != 0 || !std::isfinite(x_px) || !std::isfinite(y_px))
         return;
     usable.push_back({x_px, y_px});
+    if (std::isfinite(timestamp_s)) {
+        timestamp_sum_s += timestamp_s;
+        ++timestamp_count;
+    }
     usable_energy_adu += energy_adu;
     const bool has_readback = std::isfinite(readback_rotation_deg) && std::isfinite(readback_tilt_deg);
     if (keep_readback) {
@@ -196,6 +200,11 @@ void StepCentroids::add(double x_px, double y_px, double energy_adu, std::uint32
     }
 }
 
+double StepCentroids::meanTimeS() const
+{
+    return timestamp_count > 0 ? timestamp_sum_s / timestamp_count : std::numeric_limits<double>::quiet_NaN();
+}
+
 std::optional<hal::TurntablePosition> StepCentroids::meanReadback() const
 {
     if (readback_count == 0)
@@ -208,7 +217,8 @@ StepCentroids StepCentroids::of(std::span<const CaptureCentroid> captures, bool 
     StepCentroids step;
     step.usable.reserve(captures.size());
     for (const CaptureCentroid &c : captures)
-        step.add(c.x_px, c.y_px, c.energy_adu, c.flags, c.readback_rotation_deg, c.readback_tilt_deg, keep_readback);
+        step.add(c.x_px, c.y_px, c.energy_adu, c.flags, c.readback_rotation_deg, c.readback_tilt_deg, c.timestamp_s,
+                 keep_readback);
     return step;
 }
 
@@ -217,7 +227,8 @@ StepCentroids StepCentroids::of(const std::vector<CaptureRecord> &captures, bool
     StepCentroids step;
     step.usable.reserve(captures.size());
     for (const CaptureRecord &c : captures)
-        step.add(c.x_px, c.y_px, c.energy_adu, c.flags, c.readback_rotation_deg, c.readback_tilt_deg, keep_readback);
+        step.add(c.x_px, c.y_px, c.energy_adu, c.flags, c.readback_rotation_deg, c.readback_tilt_deg, c.timestamp_s,
+                 keep_readback);
     return step;
 }
 

@@ -27,9 +27,14 @@ struct StepCentroids {
     double readback_rotation_sum_deg = 0.0;
     double readback_tilt_sum_deg = 0.0;
     int readback_count = 0;
+    // Over the usable captures with a finite time: their mean is when the step measured.
+    double timestamp_sum_s = 0.0;
+    int timestamp_count = 0;
 
     void add(double x_px, double y_px, double energy_adu, std::uint32_t flags, double readback_rotation_deg,
-             double readback_tilt_deg, bool keep_readback);
+             double readback_tilt_deg, double timestamp_s, bool keep_readback);
+    // The mean mid-exposure time of the usable captures; NaN when none has a time.
+    double meanTimeS() const;
     int lost() const { return recorded - static_cast<int>(usable.size()); }
     // The mean readback over the usable captures, or nothing when none has one.
     std::optional<hal::TurntablePosition> meanReadback() const;

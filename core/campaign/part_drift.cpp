@@ -71,6 +71,11 @@ void PartDriftCorrection::apply(int step_index, std::vector<CentroidSample> &cen
 
 double stepTimeS(const SessionData &data, int step_index)
 {
+    // When the step measured: its captures' mean time; a step recorded without capture
+    // times (none usable) falls back on when it finished, about a second later.
+    const auto captures = data.captures.find(step_index);
+    if (captures != data.captures.end() && std::isfinite(captures->second.meanTimeS()))
+        return captures->second.meanTimeS();
     const auto it = data.outcomes.find(step_index);
     return it == data.outcomes.end() ? kNaN : it->second.finished_s;
 }

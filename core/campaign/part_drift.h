@@ -34,7 +34,8 @@ PartDriftCorrection measurePartDrift(const SessionData &data, Procedure part, co
                                      const DriftOptions &options, const TableShift &table_shift,
                                      std::vector<std::string> &notes);
 
-// The bench time a step's captures belong to: when the step finished.
+// The bench time a step measured at: the mean mid-exposure time of its usable captures
+// (when it finished, where none has a time).
 double stepTimeS(const SessionData &data, int step_index);
 
 // Adds to the LSFE's drift the correlation of the surface residuals with the points'

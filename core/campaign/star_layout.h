@@ -25,10 +25,15 @@ struct StarLayout {
 //   { "schema": "starbench.star_layout", "version": 1, "name": "STR-9 field 12",
 //     "stars": [[x_tan, y_tan], [x, y, z], ...] }
 // each star either by its tangent-plane coordinates (x/z, y/z) or by a direction vector
-// (normalised here; z > 0). Read through readBoundedFile, duplicate keys refused. Throws
+// (normalised here; z > 0). Or, instead of "stars", the sensor's own catalogue:
+//   "catalogue": { "file": "field.csv", "boresight_ra_deg": 83.8, "boresight_dec_deg": -5.4,
+//                  "roll_deg": 0, "field_of_view_deg": 20, "limiting_magnitude": 6.0 }
+// whose stars in that field are the layout (catalogueStarsInField; a relative file is
+// relative to the layout file). Read through readBoundedFile, duplicate keys refused. Throws
 // std::invalid_argument naming the file and the field for fewer than 2 stars, a star that
-// is not 2 or 3 finite numbers, a direction with z <= 0 or a wrong schema or version, and
-// files::FileReadError when the file cannot be read.
+// is not 2 or 3 finite numbers, a direction with z <= 0, a bad catalogue or one that cannot
+// be read, fewer than 2 of its stars in the field, or a wrong schema or version; and
+// files::FileReadError when the layout file itself cannot be read.
 StarLayout readStarLayoutFile(const std::string &path);
 
 } // namespace starbench

@@ -54,6 +54,9 @@ private:
     // The readback at the mid-exposure time of capture or sample k, between readbacks[k] and
     // readbacks[k + 1] (taken before and after it); NaN when neither is valid.
     static hal::TurntablePosition readbackAt(double time_s, const std::vector<TimedReadback> &readbacks, std::size_t k);
+    // The position the table latched on the exposure centred at `exposure_mid_s`, where it
+    // latches on the sensor's exposures; nullopt otherwise (the readbacks are interpolated).
+    std::optional<hal::TurntablePosition> latchedAt(double exposure_mid_s);
     void attitudeSeries(const PlanStep &step, StepRecords &records);
     // Moves, waits until stopped and settled; returns the settled readback. Throws
     // StepFailure when the table does not stop, settle or reach the target.

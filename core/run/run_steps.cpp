@@ -15,9 +15,22 @@ constexpr double kArcsecPerDeg = 3600.0;
 // waitUntilStopped is called in slices of this much, so an abort is seen during a long move.
 constexpr double kStopWaitSliceS = 0.25;
 
+// Built by appending: "(" + a temporary makes GCC 12 at -O3 warn of a memcpy overlap that
+// cannot happen (-Wrestrict, a known false positive of its string insert).
+std::string pairText(double a, double b, int decimals, const char *unit)
+{
+    std::string text = "(";
+    text += fixedText(a, decimals);
+    text += ", ";
+    text += fixedText(b, decimals);
+    text += ") ";
+    text += unit;
+    return text;
+}
+
 std::string positionText(const hal::TurntablePosition &p)
 {
-    return "(" + fixedText(p.rotation_deg, 5) + ", " + fixedText(p.tilt_deg, 5) + ") deg";
+    return pairText(p.rotation_deg, p.tilt_deg, 5, "deg");
 }
 
 double offsetArcsec(const hal::TurntablePosition &a, const hal::TurntablePosition &b)
@@ -107,6 +120,21 @@ RunExecution::TimedReadback RunExecution::readbackNow()
     return r;
 }
 
+std::optional<hal::TurntablePosition> RunExecution::latchedAt(double exposure_mid_s)
+{
+    // A latch and the sensor's time tag are both on the bench clock; 1 ms allows for the
+    // trigger's own delay and is far below any frame interval.
+    constexpr double kLatchToleranceS = 1e-3;
+    try {
+        const std::optional<hal::TurntablePosition> latched =
+            devices_.turntable.latchedPosition(exposure_mid_s, kLatchToleranceS);
+        if (latched && std::isfinite(latched->rotation_deg) && std::isfinite(latched->tilt_deg))
+            return latched;
+    } catch (const hal::DeviceFault &) {
+    }
+    return std::nullopt;
+}
+
 hal::TurntablePosition RunExecution::readbackAt(double time_s, const std::vector<TimedReadback> &readbacks,
                                                 std::size_t k)
 {
@@ -156,8 +184,7 @@ void RunExecution::starCaptures(const PlanStep &step, StepRecords &records)
     estimator.gain_e_per_adu = sensor.gainEPerAdu();
     estimator.min_snr = options_.min_snr;
 
-    const std::string expected =
-        "(" + fixedText(step.expected_x_px, 1) + ", " + fixedText(step.expected_y_px, 1) + ") px";
+    const std::string expected = pairText(step.expected_x_px, step.expected_y_px, 1, "px");
     const hal::Frame acquisition = sensor.captureWindow(
         windowCentredOn(step.expected_x_px, step.expected_y_px, options_.acquisition_window_px));
     const std::optional<SpotMeasurement> star = findStarInFrame(acquisition, estimator);
@@ -175,10 +202,13 @@ void RunExecution::starCaptures(const PlanStep &step, StepRecords &records)
     // middle of its exposure: the analysis takes the table's motion out with it.
     std::vector<TimedReadback> readbacks{readbackNow()};
     readbacks.reserve(static_cast<std::size_t>(step.captures) + 1);
+    std::vector<std::optional<hal::TurntablePosition>> latched;
+    latched.reserve(static_cast<std::size_t>(step.captures));
     for (int k = 0; k < step.captures; ++k) {
         checkpoint();
         CaptureRecord capture = measureCapture(sensor.captureWindow(window), window, options_.estimator, estimator,
                                                options_.keep_window_images);
+        latched.push_back(latchedAt(capture.timestamp_s));
         readbacks.push_back(readbackNow());
         capture.step_index = step.index;
         capture.capture_index = k;
@@ -195,7 +225,8 @@ void RunExecution::starCaptures(const PlanStep &step, StepRecords &records)
                           + " in the window)");
     for (std::size_t k = 0; k < records.captures.size(); ++k) {
         CaptureRecord &capture = records.captures[k];
-        const hal::TurntablePosition at_exposure = readbackAt(capture.timestamp_s, readbacks, k);
+        const hal::TurntablePosition at_exposure =
+            latched[k] ? *latched[k] : readbackAt(capture.timestamp_s, readbacks, k);
         capture.readback_rotation_deg = at_exposure.rotation_deg;
         capture.readback_tilt_deg = at_exposure.tilt_deg;
     }
@@ -219,9 +250,12 @@ void RunExecution::attitudeSeries(const PlanStep &step, StepRecords &records)
     int invalid = 0;
     std::vector<TimedReadback> readbacks{readbackNow()};
     readbacks.reserve(static_cast<std::size_t>(step.captures) + 1);
+    std::vector<std::optional<hal::TurntablePosition>> latched;
+    latched.reserve(static_cast<std::size_t>(step.captures));
     for (int i = 0; i < step.captures; ++i) {
         checkpoint();
         const hal::AttitudeSample sample = sensor.nextAttitude();
+        latched.push_back(latchedAt(sample.timestamp_s));
         readbacks.push_back(readbackNow());
         AttitudeRecord record;
         record.step_index = step.index;
@@ -240,7 +274,8 @@ void RunExecution::attitudeSeries(const PlanStep &step, StepRecords &records)
                           + " attitude samples invalid (fewer than two stars used)");
     for (std::size_t k = 0; k < records.attitudes.size(); ++k) {
         AttitudeRecord &record = records.attitudes[k];
-        const hal::TurntablePosition at_exposure = readbackAt(record.timestamp_s, readbacks, k);
+        const hal::TurntablePosition at_exposure =
+            latched[k] ? *latched[k] : readbackAt(record.timestamp_s, readbacks, k);
         record.readback_rotation_deg = at_exposure.rotation_deg;
         record.readback_tilt_deg = at_exposure.tilt_deg;
     }

@@ -9,8 +9,6 @@ namespace {
 
 using session_db::ValueType;
 
-enum ValueTag : std::uint8_t { kNull = 0, kInteger = 1, kReal = 2, kText = 3, kBlob = 4 };
-
 // One value of a result row: its storage class as read, then its bits.
 template <typename Sink> void encodeValue(Sink &out, const session_db::Statement &row, int column)
 {

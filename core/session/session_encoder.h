@@ -15,6 +15,9 @@
 // each value a storage-class tag and its bits.
 namespace starbench::session_encoding {
 
+// The storage-class tag that comes before every value.
+enum ValueTag : std::uint8_t { kNull = 0, kInteger = 1, kReal = 2, kText = 3, kBlob = 4 };
+
 // Rows encoded ahead of their count, which the encoding puts first: a step's rows are few,
 // and one query where a count and a query were halves the statements a chain check runs.
 class RowBuffer {

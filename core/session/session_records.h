@@ -75,6 +75,7 @@ struct CaptureCentroid {
     std::uint32_t flags = 0;        // CaptureFlag bits
     double readback_rotation_deg = std::numeric_limits<double>::quiet_NaN();  // NaN: none reported
     double readback_tilt_deg = std::numeric_limits<double>::quiet_NaN();
+    double timestamp_s = std::numeric_limits<double>::quiet_NaN();  // mid-exposure, bench clock
 };
 
 // One output of the sensor's attitude stream.

@@ -145,12 +145,13 @@ void SqliteSession::forEachStepCentroids(const StepCentroidVisitor &visit) const
     // The columns before the window image only: the row's image pages are never read.
     Statement query = db_.prepare(std::string("SELECT step_index, capture_index, x_px, y_px, energy_adu, flags, ")
                                   + (schema_version_ >= 3 ? "readback_rotation_deg, readback_tilt_deg" : "NULL, NULL")
-                                  + " FROM captures ORDER BY step_index, capture_index");
+                                  + ", timestamp_s FROM captures ORDER BY step_index, capture_index");
     std::vector<CaptureCentroid> step;
     while (query.step()) {
         const CaptureCentroid c{toInt(query.integer(0)), toInt(query.integer(1)), query.real(2),
                                 query.real(3),           query.real(4),
-                                static_cast<std::uint32_t>(query.integer(5)), query.real(6), query.real(7)};
+                                static_cast<std::uint32_t>(query.integer(5)), query.real(6), query.real(7),
+                                query.real(8)};
         if (!step.empty() && c.step_index != step.front().step_index) {
             visit(step.front().step_index, step);
             step.clear();

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <chrono>
+#include <optional>
 #include <string>
 
 namespace starbench::hal {
@@ -99,6 +100,16 @@ public:
     // Blocks until the current move has ended (on a simulated virtual clock: advances it).
     // Returns false on timeout.
     virtual bool waitUntilStopped(std::chrono::milliseconds timeout) = 0;
+    // The position the controller latched on the star sensor's exposure trigger nearest
+    // `exposure_mid_s` (bench clock), if its trigger input is wired to the sensor and it
+    // latched one within `tolerance_s`; nullopt otherwise. A latched position sees the
+    // table's jitter at the exposure, which readbacks taken between exposures cannot.
+    virtual std::optional<TurntablePosition> latchedPosition(double exposure_mid_s, double tolerance_s) const
+    {
+        (void)exposure_mid_s;
+        (void)tolerance_s;
+        return std::nullopt;
+    }
 };
 
 } // namespace starbench::hal

@@ -112,4 +112,21 @@ TEST_P(TurntableConformance, homeReturnsToTheReferenceAndMarksTheTableHomed)
     EXPECT_NEAR(s.position.tilt_deg, 0.0, kPositionToleranceDeg);
 }
 
+// A latch (Turntable::latchedPosition) is optional, but never invented: a backend answers
+// nothing for a time at which no exposure was taken, and where it latched one, the
+// position is the held table's.
+TEST_P(TurntableConformance, aLatchedPositionIsNeverInventedAndIsTheTables)
+{
+    table().moveTo({0.4, -0.2});
+    ASSERT_TRUE(settle());
+    EXPECT_FALSE(table().latchedPosition(-1e9, 1e-3));
+    if (!bench_.star_sensor)
+        return;
+    const Frame frame = bench_.star_sensor->captureWindow({0, 0, 16, 16});
+    if (const std::optional<TurntablePosition> latched = table().latchedPosition(frame.timestamp_s, 1e-3)) {
+        EXPECT_NEAR(latched->rotation_deg, 0.4, kPositionToleranceDeg);
+        EXPECT_NEAR(latched->tilt_deg, -0.2, kPositionToleranceDeg);
+    }
+}
+
 } // namespace starbench::hal::conformance

@@ -76,6 +76,9 @@ struct TurntableConfig {
     // a few thousandths of an arcsec, far below the 0.3 arcsec stability criterion.
     double wander_rms_arcsec = 0.05;
     double wander_correlation_time_s = 60.0;
+    // The controller latches its encoders on each exposure of the sensor (a trigger line
+    // from the sensor to the controller), and latchedPosition() returns them.
+    bool exposure_latch = false;
     TurntableLimits limits;                 // soft limits, degrees: targets beyond are refused
     // Hard limits, degrees: where the limit switches stop an axis with a latched fault.
     // 2 deg beyond the default soft limits.

@@ -29,6 +29,10 @@ public:
     TurntableStatus status() const override { return world_->tableStatus(); }
     TurntableLimits limits() const override { return world_->config().turntable.limits; }
     bool waitUntilStopped(std::chrono::milliseconds timeout) override;
+    std::optional<TurntablePosition> latchedPosition(double exposure_mid_s, double tolerance_s) const override
+    {
+        return world_->latchedTablePosition(exposure_mid_s, tolerance_s);
+    }
 
 private:
     std::shared_ptr<SimWorld> world_;

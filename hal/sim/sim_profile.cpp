@@ -86,6 +86,7 @@ const std::vector<Field> &fields()
         num("turntable.settle_frequency_hz", 0.0, 1000.0, [](SimConfig &c) { return &c.turntable.settle_frequency_hz; }),
         num("turntable.wander_rms_arcsec", 0.0, 3600.0, [](SimConfig &c) { return &c.turntable.wander_rms_arcsec; }),
         num("turntable.wander_correlation_time_s", 1e-3, 1e7, [](SimConfig &c) { return &c.turntable.wander_correlation_time_s; }),
+        flag("turntable.exposure_latch", [](SimConfig &c) { return &c.turntable.exposure_latch; }),
         num("turntable.limits.rotation_min_deg", -180.0, 180.0, [](SimConfig &c) { return &c.turntable.limits.rotation_min_deg; }),
         num("turntable.limits.rotation_max_deg", -180.0, 180.0, [](SimConfig &c) { return &c.turntable.limits.rotation_max_deg; }),
         num("turntable.limits.tilt_min_deg", -90.0, 90.0, [](SimConfig &c) { return &c.turntable.limits.tilt_min_deg; }),

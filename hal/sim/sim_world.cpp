@@ -183,6 +183,21 @@ TurntableStatus SimWorld::tableStatus()
     return table_.status(clock_.nowS(), rng_);
 }
 
+std::optional<TurntablePosition> SimWorld::latchedTablePosition(double exposure_mid_s, double tolerance_s)
+{
+    std::lock_guard lock(mutex_);
+    tableLinkLocked(false);
+    if (frozen_table_)
+        return std::nullopt;
+    const std::pair<double, TurntablePosition> *nearest = nullptr;
+    for (const auto &entry : latched_)
+        if (!nearest || std::abs(entry.first - exposure_mid_s) < std::abs(nearest->first - exposure_mid_s))
+            nearest = &entry;
+    if (!nearest || !(std::abs(nearest->first - exposure_mid_s) <= tolerance_s))
+        return std::nullopt;
+    return nearest->second;
+}
+
 bool SimWorld::waitTableStopped(double timeout_s)
 {
     std::unique_lock lock(mutex_);
@@ -346,6 +361,11 @@ ExposureScene SimWorld::sceneLocked(double mid_s, CaptureTruth &truth, Eigen::Ma
     attitude = tableAttitude(table, config_.mounting);
     truth = CaptureTruth{};
     truth.table_at_exposure = table;
+    if (config_.turntable.exposure_latch) {
+        latched_.emplace_back(mid_s, table);
+        if (latched_.size() > kLatchedExposures)
+            latched_.pop_front();
+    }
     if (!star_on_ || faults_.lamp_failure)
         return scene;
 

@@ -1,5 +1,8 @@
 #pragma once
 
+#include <array>
+#include <vector>
+
 #include "core/geometry/bench_geometry.h"
 #include "hal/api/environment_monitor.h"
 #include "hal/api/star_simulator.h"
@@ -12,6 +15,7 @@
 
 #include <memory>
 #include <Eigen/Geometry>
+#include <deque>
 #include <mutex>
 #include <optional>
 #include <random>
@@ -63,6 +67,10 @@ public:
     void setTableMotionProfile(double max_speed_deg_s, double acceleration_deg_s2);
     TurntableStatus tableStatus();
     bool waitTableStopped(double timeout_s);
+    // The table's position at the exposure centred nearest `exposure_mid_s`, when the
+    // controller latches on exposures (TurntableConfig::exposure_latch) and one lies within
+    // `tolerance_s`; the most recent kLatchedExposures are kept.
+    std::optional<TurntablePosition> latchedTablePosition(double exposure_mid_s, double tolerance_s);
 
     // Star simulator.
     void setStarSimulatorMode(StarSimulatorMode mode);
@@ -85,8 +93,10 @@ public:
     // The next output of the sensor's attitude stream: one exposure of the static pattern,
     // its stars centroided in windows (IWC), turned into directions by the sensor's own
     // nominal camera model and solved by the q-method against the catalogue.
-    // `true_attitude`, when given, receives the attitude the bench really had.
-    AttitudeSample nextAttitude(Eigen::Quaterniond *true_attitude = nullptr);
+    // `true_attitude`, when given, receives the attitude the bench really had;
+    // `centroids_px`, when given, the centroids (x, y) of the stars the solution used.
+    AttitudeSample nextAttitude(Eigen::Quaterniond *true_attitude = nullptr,
+                                std::vector<std::array<double, 2>> *centroids_px = nullptr);
 
     EnvironmentReading environment() const;
 
@@ -113,6 +123,8 @@ private:
     FaultConfig faults_;
     int table_commands_ = 0;
     std::optional<TurntableStatus> frozen_table_;  // what a hung controller keeps reporting
+    static constexpr std::size_t kLatchedExposures = 256;
+    std::deque<std::pair<double, TurntablePosition>> latched_;  // (exposure middle, table)
     SpotRenderer renderer_;
     double gain_e_per_adu_;
     std::shared_ptr<const AliasTable> background_table_;

@@ -25,8 +25,10 @@ double SimWorld::attitudeRateHz() const
     return attitude_rate_hz_;
 }
 
-AttitudeSample SimWorld::nextAttitude(Eigen::Quaterniond *true_attitude)
+AttitudeSample SimWorld::nextAttitude(Eigen::Quaterniond *true_attitude, std::vector<std::array<double, 2>> *centroids_px)
 {
+    if (centroids_px)
+        centroids_px->clear();
     std::unique_lock lock(mutex_);
     const double exposure_s = exposure_ms_ / 1000.0;
     const double start_s = std::max(clock_.nowS(), last_attitude_s_ + 1.0 / attitude_rate_hz_);
@@ -84,6 +86,8 @@ AttitudeSample SimWorld::nextAttitude(Eigen::Quaterniond *true_attitude)
             if (!spot || (spot->flags & kSpotSaturated))
                 continue;
             const CatalogueStar &ref = catalogue[i];
+            if (centroids_px)
+                centroids_px->push_back({spot->x_px, spot->y_px});
             observations.push_back(
                 {sensor_camera_.unproject({spot->x_px, spot->y_px}), Eigen::Vector3d(ref.x, ref.y, ref.z), 1.0});
         }

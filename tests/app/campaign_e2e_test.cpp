@@ -51,8 +51,8 @@ private:
 private slots:
     // The paper's protocol on the paper profile reproduces the paper's figures under the
     // paper's convention (--reference paper: its 1-sigma LSFE added to the 3-sigma TE and
-    // HSFE): TE, HSFE and LSFE within 15 %, the static 13-star TE within 20 %, the
-    // combination within 15 %. Analysed by default, the same session's combination is at
+    // HSFE): every figure within 15 %, the static 13-star TE included (the profile's table
+    // latches its encoders on the exposures, so the readback sees the table's jitter). Analysed by default, the same session's combination is at
     // 3 sigma throughout: the LSFE enters it 3 times larger.
     void acceptanceOnThePaperProfileReproducesThePaper()
     {
@@ -71,7 +71,7 @@ private slots:
         } expected[] = {
             {"TE single star X", 0.528, 0.15},  {"TE single star Y", 0.81, 0.15},   {"HSFE X", 0.5984, 0.15},
             {"HSFE Y", 0.6688, 0.15},           {"LSFE X", 2.23, 0.15},             {"LSFE Y", 2.25, 0.15},
-            {"TE static pattern X", 0.14, 0.20}, {"TE static pattern Y", 0.22, 0.20}, {"TE static pattern Z", 0.85, 0.20},
+            {"TE static pattern X", 0.14, 0.15}, {"TE static pattern Y", 0.22, 0.15}, {"TE static pattern Z", 0.85, 0.15},
             {"single star X", 2.37, 0.15},      {"single star Y", 2.48, 0.15},      {"9 stars X", 0.79, 0.15},
             {"9 stars Y", 0.83, 0.15},
         };

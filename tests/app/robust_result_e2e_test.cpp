@@ -141,6 +141,62 @@ private slots:
         }
     }
 
+    // A table with 1" of white jitter: the default settle filter (0.2 s at 50 Hz) never sees
+    // it at rest; a 1 s window at 500 Hz does. A controller that latches its encoders on the
+    // sensor's exposures (turntable.exposure_latch) then takes the jitter out of the TE,
+    // which readbacks between the exposures cannot.
+    void aJitteryTableSettlesWithALongerFilterAndALatchedReadbackTakesTheJitterOut()
+    {
+        QTemporaryDir dir;
+        const auto teSingle = [&](const QString &name, const QStringList &extra) {
+            return run(QStringList{QStringLiteral("run"), QStringLiteral("te-single"), QStringLiteral("--seed"),
+                                   QStringLiteral("5"), QStringLiteral("--param"), QStringLiteral("te_single.positions=6"),
+                                   QStringLiteral("--param"), QStringLiteral("te_single.captures=50"),
+                                   QStringLiteral("--out"), dir.filePath(name)}
+                       + extra);
+        };
+        const QStringList jitter{QStringLiteral("--set"), QStringLiteral("turntable.jitter_rms_arcsec=1")};
+        const QStringList latch{QStringLiteral("--set"), QStringLiteral("turntable.exposure_latch=true")};
+        const QStringList filter{QStringLiteral("--settle-window"), QStringLiteral("1"), QStringLiteral("--settle-poll"),
+                                 QStringLiteral("500")};
+        const Outcome held = teSingle(QStringLiteral("held.starbench"), jitter + latch);
+        QVERIFY2(held.exit_code == 5, qPrintable(held.out + held.err));
+        QVERIFY2(held.err.contains(QStringLiteral("not settled within")), qPrintable(held.err));
+
+        const auto teX = [](const Outcome &o) {
+            const QRegularExpressionMatch m =
+                QRegularExpression(QStringLiteral("(?m)^TE single star X\\s+([0-9.]+)")).match(o.out);
+            return m.hasMatch() ? m.captured(1).toDouble() : -1.0;
+        };
+        const Outcome still = teSingle(QStringLiteral("still.starbench"),
+                                       {QStringLiteral("--set"), QStringLiteral("turntable.jitter_rms_arcsec=0")});
+        const Outcome latched = teSingle(QStringLiteral("latched.starbench"), jitter + latch + filter);
+        const Outcome unlatched = teSingle(QStringLiteral("unlatched.starbench"), jitter + filter);
+        for (const Outcome *o : {&still, &latched, &unlatched}) {
+            QVERIFY2(o->exit_code == 0, qPrintable(o->out + o->err));
+            QVERIFY2(teX(*o) > 0.0, qPrintable(o->out));
+        }
+        qInfo("TE single X, arcsec: still table %.4f; 1\" jitter latched %.4f, not latched %.4f", teX(still),
+              teX(latched), teX(unlatched));
+        QVERIFY2(std::abs(teX(latched) / teX(still) - 1.0) < 0.2, qPrintable(latched.out));
+        QVERIFY2(teX(unlatched) > 2.0 * teX(still), qPrintable(unlatched.out));
+
+        // The filter is the recorded run's, and a bad value is refused before a session exists.
+        const Outcome resumed = run({QStringLiteral("run"), QStringLiteral("--resume"), dir.filePath(QStringLiteral("held.starbench")),
+                                     QStringLiteral("--settle-window"), QStringLiteral("2")});
+        QCOMPARE(resumed.exit_code, 2);
+        QVERIFY2(resumed.err.contains(QStringLiteral("--settle-window is the recorded run's")), qPrintable(resumed.err));
+        const std::pair<QStringList, const char *> bad[] = {
+            {{QStringLiteral("--settle-window"), QStringLiteral("long")}, "--settle-window: expected a number of seconds"},
+            {{QStringLiteral("--settle-poll"), QStringLiteral("0")}, "settle_poll_hz must be a positive number"},
+            {{QStringLiteral("--settle-window"), QStringLiteral("0.001")}, "settle_window_s must span at least one poll"}};
+        for (const auto &[args, message] : bad) {
+            const Outcome r = teSingle(QStringLiteral("bad.starbench"), args);
+            QVERIFY2(r.exit_code == 2 && r.err.contains(QLatin1String(message)), qPrintable(r.err));
+            QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("bad.starbench"))));
+        }
+    }
+
     void hsfeRecomputedFromTheExportedSamplesAloneMatchesTheAnalysis()
     {
         QTemporaryDir dir;

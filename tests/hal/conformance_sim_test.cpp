@@ -9,11 +9,12 @@
 namespace starbench::hal::conformance {
 namespace {
 
-BenchFactory simFactory(const char *name, sim::ClockMode clock)
+BenchFactory simFactory(const char *name, sim::ClockMode clock, bool exposure_latch = false)
 {
-    return {name, [clock] {
+    return {name, [clock, exposure_latch] {
                 sim::SimConfig c;
                 c.clock = clock;
+                c.turntable.exposure_latch = exposure_latch;
                 c.optics.width_px = 512;  // keeps real-time full frames quick
                 c.optics.height_px = 512;
                 return sim::makeSimulatedBench(c);
@@ -24,6 +25,10 @@ const auto kSimBackends = testing::Values(simFactory("SimVirtualClock", sim::Clo
                                           simFactory("SimRealTime", sim::ClockMode::RealTime));
 
 INSTANTIATE_TEST_SUITE_P(Sim, TurntableConformance, kSimBackends, factoryName);
+// A controller that latches on the sensor's exposures.
+INSTANTIATE_TEST_SUITE_P(SimLatched, TurntableConformance,
+                         testing::Values(simFactory("SimLatchedVirtualClock", sim::ClockMode::Virtual, true)),
+                         factoryName);
 INSTANTIATE_TEST_SUITE_P(Sim, StarSensorConformance, kSimBackends, factoryName);
 INSTANTIATE_TEST_SUITE_P(Sim, StarSensorAttitudeConformance, kSimBackends, factoryName);
 INSTANTIATE_TEST_SUITE_P(Sim, StarSimulatorConformance, kSimBackends, factoryName);

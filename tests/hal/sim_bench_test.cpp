@@ -57,6 +57,42 @@ TEST(SimBench, starLandsWhereTheTableAndOpticsPutIt)
     EXPECT_NEAR(sensor.lastTruth().star_x_px, expected->x(), 1e-9);
 }
 
+// A controller that latches on the exposures gives the table's position at each exposure,
+// jitter included, which no readback between exposures equals; one that does not, or a
+// time with no exposure, gives nothing.
+TEST(SimBench, anExposureLatchGivesTheTablesPositionAtTheExposure)
+{
+    for (const bool latch : {true, false}) {
+        SimConfig c = quietConfig();
+        c.turntable.jitter_rms_arcsec = 1.0;
+        c.turntable.exposure_latch = latch;
+        Bench bench = makeSimulatedBench(c);
+        bench.turntable->moveTo({1.0, 0.5});
+        ASSERT_TRUE(bench.turntable->waitUntilStopped(std::chrono::seconds(10)));
+        std::vector<Frame> frames;
+        for (int k = 0; k < 3; ++k)
+            frames.push_back(bench.star_sensor->captureWindow({1000, 1000, 16, 16}));
+        const TurntablePosition readback = bench.turntable->status().position;
+        for (const Frame &f : frames) {
+            ASSERT_TRUE(f.truth);
+            const std::optional<TurntablePosition> latched = bench.turntable->latchedPosition(f.timestamp_s, 1e-3);
+            ASSERT_EQ(latched.has_value(), latch);
+            if (!latch)
+                continue;
+            EXPECT_EQ(latched->rotation_deg, f.truth->table_rotation_deg);
+            EXPECT_EQ(latched->tilt_deg, f.truth->table_tilt_deg);
+            EXPECT_NE(latched->rotation_deg, readback.rotation_deg);  // the jitter differs at each
+        }
+        EXPECT_NE(frames[0].truth->table_rotation_deg, frames[1].truth->table_rotation_deg);
+        // The attitude stream's exposures are latched too.
+        const AttitudeSample sample = bench.star_sensor->nextAttitude();
+        EXPECT_EQ(bench.turntable->latchedPosition(sample.timestamp_s, 1e-3).has_value(), latch);
+        // No exposure 1 s before the first, nor half an exposure from one with a tight tolerance.
+        EXPECT_FALSE(bench.turntable->latchedPosition(frames[0].timestamp_s - 1.0, 1e-3));
+        EXPECT_FALSE(bench.turntable->latchedPosition(frames[0].timestamp_s + 0.01, 1e-3));
+    }
+}
+
 TEST(SimBench, fluxScalesWithExposureAndBrightness)
 {
     Bench bench = makeSimulatedBench(quietConfig());

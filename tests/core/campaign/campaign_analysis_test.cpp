@@ -2,6 +2,7 @@
 #include "core/campaign/campaign_analysis.h"
 #include "core/campaign/campaign_checks.h"
 #include "core/campaign/campaign_json.h"
+#include "core/campaign/test_run.h"
 #include "core/plan/plan.h"
 #include "core/run/runner.h"
 #include "hal/sim/sim_bench.h"
@@ -85,12 +86,7 @@ protected:
     std::unique_ptr<Session> recordOn(hal::Bench &bench, const PlanParameters &parameters, const RunOptions &options,
                                       const RunObserver &observer, const std::string &name, int skipped)
     {
-        PlanInstrument instrument;
-        const hal::SensorInfo info = bench.star_sensor->info();
-        instrument.width_px = info.width_px;
-        instrument.height_px = info.height_px;
-        instrument.field_of_view_deg = info.field_of_view_deg;
-        instrument.limits = bench.turntable->limits();
+        const PlanInstrument instrument = planInstrumentOf(bench);
         plan_ = buildPlan(parameters, instrument);
         SessionHeader header;
         header.procedure = procedureName(parameters.procedure);

@@ -2,6 +2,7 @@
 #include "core/analysis/temporal_error.h"
 #include "core/campaign/campaign_analysis.h"
 #include "core/campaign/campaign_parts.h"
+#include "core/campaign/test_run.h"
 #include "core/geometry/camera_model.h"
 #include "core/plan/plan.h"
 #include "core/run/runner.h"
@@ -68,16 +69,6 @@ protected:
     }
     void TearDown() override { fs::remove_all(dir_); }
 
-    PlanInstrument instrumentOf(hal::Bench &bench) const
-    {
-        PlanInstrument instrument;
-        const hal::SensorInfo info = bench.star_sensor->info();
-        instrument.width_px = info.width_px;
-        instrument.height_px = info.height_px;
-        instrument.field_of_view_deg = info.field_of_view_deg;
-        instrument.limits = bench.turntable->limits();
-        return instrument;
-    }
 
     std::unique_ptr<Session> create(const Plan &plan, const std::string &name)
     {
@@ -101,7 +92,7 @@ TEST_F(CampaignBoundedRead, teSingleWithLostCapturesAndSkippedStepsMatchesTheWho
     p.procedure = Procedure::TeSingle;
     p.te_single.positions = 8;
     p.te_single.captures = 6;
-    const Plan plan = buildPlan(p, instrumentOf(bench));
+    const Plan plan = buildPlan(p, planInstrumentOf(bench));
     auto session = create(plan, "te.starbench");
     for (const PlanStep &step : plan.steps) {
         StepRecords records;
@@ -175,7 +166,7 @@ TEST_F(CampaignBoundedRead, lsfeOfARecordedRunMatchesTheWholeRecords)
     p.lsfe.positions = 60;
     p.lsfe.captures = 4;
     p.lsfe.reference_every = 0;  // the grid alone: the drift's own tests are in campaign_robustness_test
-    const Plan plan = buildPlan(p, instrumentOf(bench));
+    const Plan plan = buildPlan(p, planInstrumentOf(bench));
     auto session = create(plan, "lsfe.starbench");
     RunDevices devices{*bench.turntable, *bench.star_simulator, *bench.star_sensor, *bench.environment, *bench.clock};
     Runner runner(plan, devices, *session, RunOptions{});

@@ -7,8 +7,10 @@
 #include "core/analysis/lsfe.h"
 #include "core/analysis/static_temporal_error.h"
 #include "core/analysis/temporal_error.h"
+#include "core/campaign/analysis_options.h"
 #include "core/campaign/campaign_analysis.h"
 #include "core/campaign/campaign_parts.h"
+#include "core/campaign/test_run.h"
 #include "core/geometry/camera_model.h"
 #include "core/plan/plan.h"
 #include "core/run/runner.h"
@@ -45,6 +47,13 @@ struct BenchCase {
     bool drift_must_matter = false;
     int lsfe_reference_every = 100;  // the plan's default
     int lsfe_captures = 5;
+    // The settle test's filter (RunOptions; `run --settle-window`, `--settle-poll`).
+    double settle_window_s = 0.2;
+    double settle_poll_hz = 50.0;
+    // Analysis options (applyAnalysisOption), e.g. the sensor's calibrated principal point.
+    std::vector<std::string> analysis_options = {};
+    // When set, the LSFE must also come out within 5 % of this (arcsec, X and Y).
+    double lsfe_expected_arcsec = 0.0;
 };
 
 // Where the thermal shift of the focal plane put the star at a time: the simulator's
@@ -251,12 +260,7 @@ TEST_P(CampaignRobustness, everyPartIsAnalysedAndEachFigureIsTheSensorsOwn)
         hal::sim::applyOverride(config, assignment);
     hal::Bench bench = hal::sim::makeSimulatedBench(config);
 
-    PlanInstrument instrument;
-    const hal::SensorInfo info = bench.star_sensor->info();
-    instrument.width_px = info.width_px;
-    instrument.height_px = info.height_px;
-    instrument.field_of_view_deg = info.field_of_view_deg;
-    instrument.limits = bench.turntable->limits();
+    const PlanInstrument instrument = planInstrumentOf(bench);
     PlanParameters parameters = reducedAcceptance();
     parameters.lsfe.reference_every = bench_case.lsfe_reference_every;
     parameters.lsfe.captures = bench_case.lsfe_captures;
@@ -264,6 +268,8 @@ TEST_P(CampaignRobustness, everyPartIsAnalysedAndEachFigureIsTheSensorsOwn)
     RunOptions run_options;
     run_options.acquisition_window_px = bench_case.acquisition_window_px;
     run_options.position_tolerance_arcsec = bench_case.position_tolerance_arcsec;
+    run_options.settle_window_s = bench_case.settle_window_s;
+    run_options.settle_poll_hz = bench_case.settle_poll_hz;
     SessionHeader header;
     header.procedure = "acceptance";
     header.plan_json = planToJson(plan);
@@ -277,7 +283,10 @@ TEST_P(CampaignRobustness, everyPartIsAnalysedAndEachFigureIsTheSensorsOwn)
     EXPECT_EQ(summary.steps_skipped, 0);
     session->close();
 
-    const CampaignResult result = analyseSession(*session);
+    AnalysisOptions analysis_options;
+    for (const std::string &assignment : bench_case.analysis_options)
+        applyAnalysisOption(analysis_options, assignment);
+    const CampaignResult result = analyseSession(*session, analysis_options);
     for (const PartFailure &f : result.not_analysed)
         ADD_FAILURE() << f.part << " not analysed: " << f.reason;
     EXPECT_TRUE(incompleteParts(result).empty());
@@ -334,6 +343,10 @@ TEST_P(CampaignRobustness, everyPartIsAnalysedAndEachFigureIsTheSensorsOwn)
     expectWithin5Percent("HSFE Y", hsfe_y, std::hypot(truth.hsfe_y, unseen_share * truth.hsfe_unseen_y));
     expectWithin5Percent("LSFE X", lsfe_x, truth.lsfe_x);
     expectWithin5Percent("LSFE Y", lsfe_y, truth.lsfe_y);
+    if (bench_case.lsfe_expected_arcsec > 0.0) {
+        expectWithin5Percent("LSFE X against the aligned optics'", lsfe_x, bench_case.lsfe_expected_arcsec);
+        expectWithin5Percent("LSFE Y against the aligned optics'", lsfe_y, bench_case.lsfe_expected_arcsec);
+    }
 
     ASSERT_EQ(result.drift.size(), 2u);
     for (const PartDrift &drift : result.drift) {
@@ -350,7 +363,7 @@ TEST_P(CampaignRobustness, everyPartIsAnalysedAndEachFigureIsTheSensorsOwn)
         }
     }
     if (bench_case.drift_must_matter) {
-        AnalysisOptions left_in;
+        AnalysisOptions left_in = analysis_options;
         left_in.drift.remove_lsfe = false;
         const CampaignResult with_drift = analyseSession(*session, left_in);
         ASSERT_TRUE(with_drift.lsfe);
@@ -364,30 +377,30 @@ TEST_P(CampaignRobustness, everyPartIsAnalysedAndEachFigureIsTheSensorsOwn)
 // A misalignment of 0.5 deg about X, 0.25 deg about Y and 1 deg about the boresight moves
 // the star up to about 80 px from where the plan expects it: the acquisition window is
 // widened to find it (the run's option, as on a real bench after the alignment).
-// A principal point (20, -12) px off the centre stays within the default window.
+// A principal point (20, -12) px off the centre stays within the default window. Held at
+// the nominal centre (the grid cannot tell it from the rotation), it leaves a field-
+// dependent residual in the LSFE (6.8" against the optics' 2.2"), measured and true alike;
+// given to the analysis as the sensor's calibration, it does not.
 // Radial and tangential distortion together leave the principal point held (the grid
 // cannot tell it from the rotation) and the distortion in the LSFE, measured and true alike.
-// The table is held still in both: its jitter (0.02" on the paper's bench) moves the
-// static pattern's attitudes, which the static TE counts as the sensor's (6-8 % above the
-// sensor's own on an aligned bench too); that is a question of the reference, not of
-// the mounting or the optics these cases vary.
-const std::vector<std::string> kStillTable{"turntable.jitter_rms_arcsec=0", "turntable.wander_rms_arcsec=0"};
-
-std::vector<std::string> onAStillTable(std::vector<std::string> overrides)
-{
-    overrides.insert(overrides.end(), kStillTable.begin(), kStillTable.end());
-    return overrides;
-}
-
+// The paper's table, whose controller latches its encoders on the exposures, is left as it
+// is: its 0.02" of jitter and 0.005" of wander are in the readback at every exposure.
 INSTANTIATE_TEST_SUITE_P(
     OffNominalBench, CampaignRobustness,
     ::testing::Values(BenchCase{"misaligned",
-                                onAStillTable({"mounting.about_x_arcsec=1800", "mounting.about_y_arcsec=900",
-                                               "mounting.about_z_arcsec=3600"}),
+                                {"mounting.about_x_arcsec=1800", "mounting.about_y_arcsec=900",
+                                 "mounting.about_z_arcsec=3600"},
                                 256},
                       BenchCase{"principal_point_offset",
-                                onAStillTable({"optics.principal_offset_x_px=20", "optics.principal_offset_y_px=-12"}),
+                                {"optics.principal_offset_x_px=20", "optics.principal_offset_y_px=-12"},
                                 64},
+                      // The same sensor with its calibrated principal point given to the
+                      // analysis: the LSFE is then the optics' own radial distortion, as on an
+                      // aligned sensor (2.20" X, 2.21" Y on this plan).
+                      BenchCase{"principal_point_offset_calibrated",
+                                {"optics.principal_offset_x_px=20", "optics.principal_offset_y_px=-12"},
+                                64, 5.0, false, false, 100, 5, 0.2, 50.0,
+                                {"lsfe.principal_point_offset_x_px=20", "lsfe.principal_point_offset_y_px=-12"}, 2.205},
                       // The lab swings +-1 degC over an hour, the sensor follows it within a
                       // minute, and its focal plane moves 0.2 px/degC in X and -0.15 px/degC
                       // in Y: about 14 and 10 arcsec of drift over the LSFE part (800 points
@@ -395,17 +408,17 @@ INSTANTIATE_TEST_SUITE_P(
                       // reference is visited every 25 points, about every 70 s. Left in, the
                       // drift doubles the LSFE X (4.25 against 2.20 arcsec).
                       BenchCase{"lab_drift",
-                                onAStillTable({"environment.temperature_drift_c=1", "environment.drift_period_s=3600",
-                                               "environment.sensor_time_constant_s=60",
-                                               "optics.thermal_shift_x_px_per_c=0.2",
-                                               "optics.thermal_shift_y_px_per_c=-0.15"}),
+                                {"environment.temperature_drift_c=1", "environment.drift_period_s=3600",
+                                 "environment.sensor_time_constant_s=60",
+                                 "optics.thermal_shift_x_px_per_c=0.2",
+                                 "optics.thermal_shift_y_px_per_c=-0.15"},
                                 64, 5.0, false, true, 25, 20},
                       // The paper's radial term (k1 0.0121) with a decentring (tangential) one
                       // of the same order at the corners: what a principal point estimated
                       // with the rotation would take for an offset of many pixels.
                       BenchCase{"tangential_and_radial_distortion",
-                                onAStillTable({"optics.distortion_k1=0.0121", "optics.distortion_k2=0.05",
-                                               "optics.distortion_p1=0.0004", "optics.distortion_p2=-0.0003"}),
+                                {"optics.distortion_k1=0.0121", "optics.distortion_k2=0.05",
+                                 "optics.distortion_p1=0.0004", "optics.distortion_p2=-0.0003"},
                                 64}),
     [](const ::testing::TestParamInfo<BenchCase> &param_info) { return std::string(param_info.param.name); });
 
@@ -424,8 +437,9 @@ INSTANTIATE_TEST_SUITE_P(
 // target: the run's position tolerance is widened to 15" (`--position-tolerance`), the
 // figures do not need it. Every figure is compared with the sensor's own.
 //
-// White jitter of 0.1" (within 0.1-1"): the simulator draws it anew for every exposure
-// and every readback query, so no readback can see the jitter of an exposure, and the
+// White jitter of 0.1" (within 0.1-1") on a controller that does not latch on the
+// exposures: the simulator draws it anew for every exposure and every readback query, so
+// no readback can see the jitter of an exposure, and the
 // readback adds its own (about 0.8 of it through the interpolation at mid-exposure). TE
 // single then measures the sensor's 0.17" with about 0.13" of table motion the readback
 // cannot see, TE static the pattern's 0.05" with as much, and HSFE a step's mean with
@@ -435,6 +449,12 @@ INSTANTIATE_TEST_SUITE_P(
 // filtered readback: 0.1" of jitter fails no step (the peak-to-peak test held the paper
 // acceptance run at 0.2" after 30 steps). Larger jitter makes the TE the table's, not the sensor's:
 // at 0.3" it is about 2.5 times the sensor's own at 3 sigma.
+//
+// A controller that latches its encoders on each exposure (a trigger line from the sensor;
+// turntable.exposure_latch) gives the table's position at the exposure itself, jitter
+// included: every figure is then the sensor's own, at 0.1" and at 1" of jitter. At 1" the
+// settle test's filter needs more readbacks to see the table at rest: a 1 s window at
+// 500 Hz (the motion's standard error about 3.5 x 1" / sqrt(500) = 0.16").
 INSTANTIATE_TEST_SUITE_P(
     MovingTable, CampaignRobustness,
     ::testing::Values(BenchCase{"held_position_wander",
@@ -442,8 +462,17 @@ INSTANTIATE_TEST_SUITE_P(
                                  "turntable.wander_correlation_time_s=10"},
                                 64, 15.0, false},
                       BenchCase{"white_jitter",
-                                {"turntable.jitter_rms_arcsec=0.1", "turntable.wander_rms_arcsec=0"},
-                                64, 5.0, true}),
+                                {"turntable.jitter_rms_arcsec=0.1", "turntable.wander_rms_arcsec=0",
+                                 "turntable.exposure_latch=false"},
+                                64, 5.0, true},
+                      BenchCase{"white_jitter_latched",
+                                {"turntable.jitter_rms_arcsec=0.1", "turntable.wander_rms_arcsec=0",
+                                 "turntable.exposure_latch=true"},
+                                64, 5.0, false},
+                      BenchCase{"white_jitter_1arcsec_latched",
+                                {"turntable.jitter_rms_arcsec=1", "turntable.wander_rms_arcsec=0",
+                                 "turntable.exposure_latch=true"},
+                                64, 5.0, false, false, 100, 5, 1.0, 500.0}),
     [](const ::testing::TestParamInfo<BenchCase> &param_info) { return std::string(param_info.param.name); });
 
 } // namespace

@@ -83,7 +83,7 @@ public:
             std::vector<CaptureCentroid> centroids;
             for (const CaptureRecord &c : step.captures)
                 centroids.push_back({c.step_index, c.capture_index, c.x_px, c.y_px, c.energy_adu, c.flags,
-                                     c.readback_rotation_deg, c.readback_tilt_deg});
+                                     c.readback_rotation_deg, c.readback_tilt_deg, c.timestamp_s});
             if (!centroids.empty())
                 visit(index, centroids);
         }

@@ -63,6 +63,7 @@ TEST_F(SessionCentroidRead, visitsEveryStepInOrderWithTheCentroidsOfItsRecords)
             EXPECT_TRUE(sameDouble(captures[k].y_px, records[k].y_px));
             EXPECT_TRUE(sameDouble(captures[k].energy_adu, records[k].energy_adu));
             EXPECT_EQ(captures[k].flags, records[k].flags);
+            EXPECT_TRUE(sameDouble(captures[k].timestamp_s, records[k].timestamp_s));
         }
     });
     EXPECT_EQ(visited, (std::vector<int>{0, 2, 3})) << "step 1 has no capture and is not visited";

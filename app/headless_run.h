@@ -1,22 +1,17 @@
 #pragma once
 
-#include "app/cli/options.h"
-#include "core/measure/single_star_te_run.h"
-
-#include <QJsonObject>
+#include <QStringList>
 #include <QTextStream>
 
 namespace starbench::app {
 
-// The result of a headless run as a self-describing JSON document: what was run on
-// which bench, every centroid, and the result.
-QJsonObject resultToJson(const Options &options, const std::string &bench_description,
-                         const SingleStarTeRunConfig &config, const SingleStarTeRunResult &result);
-
-// Runs the single-star temporal-error measurement on the chosen bench, prints progress
-// and a result table to `out`, and writes the JSON result. Returns the exit code:
-// 0 done, 1 the measurement or the file failed, 2 the bench could not be built from
-// the options (the message says why).
-int runHeadless(const Options &options, QTextStream &out, QTextStream &err);
+// `starbench --headless [PROCEDURE] [run options]`: `starbench run` under another name, for
+// a machine without a display. With no procedure it runs a short acceptance test (every
+// part and their combination, in a few minutes of bench time) on the bench; with no --out it records
+// the session into the workstation's sessions folder. It prints the run's table, then
+// writes the HTML report beside the session and prints both paths. `arguments` are the
+// program's, with --headless among them. Returns `starbench run`'s exit code, or the
+// report's when the run succeeded and the report could not be written.
+int runHeadless(const QStringList &arguments, QTextStream &out, QTextStream &err);
 
 } // namespace starbench::app

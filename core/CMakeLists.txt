@@ -1,4 +1,4 @@
-# The measurement engine: units, geometry, spots, analyses and measurement runs.
+# The measurement engine: units, geometry, spots, analyses, plans, sessions, runs and campaigns.
 # Pure C++ (Eigen); sees the device interfaces, never a backend, Qt Widgets or Modbus.
 #
 # One static library per area, so an area builds and tests on its own; `core` is the
@@ -19,7 +19,6 @@ core_area(units)
 core_area(geometry DEPENDS core_units)
 core_area(spots DEPENDS core_units)
 core_area(analysis DEPENDS core_units core_geometry)
-core_area(measure DEPENDS core_analysis core_geometry core_spots hal)
 core_area(imageio DEPENDS core_spots)
 # Plans and run options serialise through Qt Core's JSON; sessions keep SQLite and the
 # digest (SHA-256 from OpenSSL's libcrypto, which uses the CPU's SHA instructions) inside
@@ -28,9 +27,12 @@ core_area(plan DEPENDS core_geometry hal PRIVATE Qt6::Core)
 core_area(session PRIVATE SQLite::SQLite3 OpenSSL::Crypto Qt6::Core)
 core_area(run DEPENDS core_plan core_session core_spots core_geometry hal PRIVATE Qt6::Core)
 core_area(campaign DEPENDS core_analysis core_plan core_session core_run PRIVATE Qt6::Core)
+# The lab archive (PostgreSQL through libpq, kept inside its implementation). Not part of
+# `core`: only what talks to the archive (app_lib, its tests) links it.
+core_area(archive DEPENDS core_session hal PRIVATE PkgConfig::LIBPQ)
 # Readers only: no OpenCV or cfitsio type appears in core/imageio headers.
 target_link_libraries(core_imageio PRIVATE opencv_core opencv_imgcodecs PkgConfig::CFITSIO)
 
 add_library(core INTERFACE)
-target_link_libraries(core INTERFACE core_units core_geometry core_spots core_analysis core_measure
+target_link_libraries(core INTERFACE core_units core_geometry core_spots core_analysis
   core_imageio core_plan core_session core_run core_campaign hal)

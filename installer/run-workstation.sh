@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Command 1: sets up what is missing, builds StarBench (release) and starts it on the
 # simulated bench. With a display it opens the workstation window; without one it runs
-# the headless measurement and prints the results and where they were written.
+# `starbench --headless` (a short acceptance test recorded as a session, with its HTML
+# report beside it) and prints the results table and both paths.
 # Extra arguments go to starbench (e.g. --seed 7, or --headless with a display).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -19,5 +20,5 @@ if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
   echo "[run] opening the StarBench workstation on the simulated bench"
   exec build/release/bin/starbench "$@"
 fi
-echo "[run] no display: running the headless measurement on the simulated bench"
+echo "[run] no display: running a short acceptance test headless on the simulated bench"
 exec build/release/bin/starbench --headless "$@"

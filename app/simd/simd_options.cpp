@@ -29,8 +29,10 @@ bool flagValue(std::string_view name, std::string_view value, bool has_value)
 
 std::string SimdFaults::describe() const
 {
-    return server.describe() + " freeze-turntable=" + (freeze_turntable ? "1" : "0")
-           + (sensor.any() ? " " + sensor.describe() : "");
+    std::string text = server.describe() + " freeze-turntable=" + (freeze_turntable ? "1" : "0");
+    if (sensor.any())
+        text.append(" ").append(sensor.describe());  // not " " + a temporary: GCC 12 -Wrestrict at -O3
+    return text;
 }
 
 void applyFaultSpec(SimdFaults &faults, std::string_view spec)
@@ -114,7 +116,17 @@ SimdOptions parseSimdOptions(const std::vector<std::string> &args)
             o.serve_rtu = true;
             if (o.rtu_links_dir.empty())
                 throw std::invalid_argument("--rtu-links needs a directory");
-        } else if (arg == "--environment-unit")
+        } else if (arg == "--telemetry-pty")
+            o.telemetry_pty = true;
+        else if (arg == "--telemetry-udp") {
+            o.telemetry_udp = value();
+            const auto colon = o.telemetry_udp.rfind(':');
+            if (colon == std::string::npos || colon == 0)
+                throw std::invalid_argument("--telemetry-udp takes HOST:PORT, got \"" + o.telemetry_udp + "\"");
+            integerIn(std::string_view(o.telemetry_udp).substr(colon + 1), 1, 65535, "--telemetry-udp's port");
+        } else if (arg == "--telemetry-format")
+            o.telemetry_format = value();
+        else if (arg == "--environment-unit")
             o.environment_unit = integerIn(value(), 0, 255, "--environment-unit");
         else
             throw std::invalid_argument("unknown option \"" + arg + "\" (see --help)");
@@ -157,6 +169,10 @@ std::string simdUsage()
            "                          (a pseudo-terminal; the device path is printed)\n"
            "  --rtu-links DIR         --rtu, with the lines also linked as DIR/turntable,\n"
            "                          DIR/star-simulator and DIR/environment (removed on exit)\n"
+           "  --telemetry-pty         also send the star sensor's attitude and centroids as telemetry frames\n"
+           "                          on a pseudo-terminal (the device path is printed; docs/TELEMETRY.md)\n"
+           "  --telemetry-udp H:P     ... and/or as UDP datagrams to H:P; commands are read back on both\n"
+           "  --telemetry-format F    the frames' description (default simd-attitude; or a JSON file)\n"
            "Stops on SIGINT or SIGTERM. Exit codes: 0 stopped, 2 bad options or the port is in use.\n";
 }
 

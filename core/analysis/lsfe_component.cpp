@@ -1,4 +1,5 @@
 #include "core/analysis/lsfe_component.h"
+#include "core/analysis/sample_statistics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,23 +15,12 @@ double mean(const std::vector<double> &values)
     return sum / static_cast<double>(values.size());
 }
 
-// Two-pass sample standard deviation (n - 1).
-double sampleStdDev(const std::vector<double> &values)
-{
-    const double m = mean(values);
-    double sum_sq = 0.0;
-    for (double v : values)
-        sum_sq += (v - m) * (v - m);
-    return std::sqrt(sum_sq / static_cast<double>(values.size() - 1));
-}
-
 } // namespace
 
 LsfeStatistics lsfeStatistics(std::span<const double> theta_arcsec, const PolynomialSurfaceDesign &surface)
 {
     const SurfaceFit fit = surface.fit(theta_arcsec);
-    const std::vector<double> theta(theta_arcsec.begin(), theta_arcsec.end());
-    const double sigma = sampleStdDev(theta);
+    const double sigma = sampleStdDev(theta_arcsec);
     const double t = sampleStdDev(fit.residuals);
     return {sigma * sigma, t * t, sigma * sigma - t * t};
 }

@@ -1,4 +1,5 @@
 #include "core/analysis/temporal_error.h"
+#include "core/analysis/sample_statistics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,22 +8,6 @@
 
 namespace starbench {
 namespace {
-
-// Two-pass standard deviation with n - 1: stable for centroids near 2000 px that vary
-// by thousandths of a pixel.
-double sampleStdDev(const std::vector<CentroidSample> &samples, double CentroidSample::*axis)
-{
-    double mean = 0.0;
-    for (const auto &s : samples)
-        mean += s.*axis;
-    mean /= static_cast<double>(samples.size());
-    double sum_sq = 0.0;
-    for (const auto &s : samples) {
-        const double d = s.*axis - mean;
-        sum_sq += d * d;
-    }
-    return std::sqrt(sum_sq / static_cast<double>(samples.size() - 1));
-}
 
 // E[s] = c4(K) sigma for K normal samples.
 double c4(std::size_t k)

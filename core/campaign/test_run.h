@@ -35,6 +35,10 @@ SessionHeader makeRunHeader(const SessionIdentity &identity, const Plan &plan, c
 // plan's (the dry run's durations assume it). Throws hal::DeviceFault when the table refuses it.
 RunDevices prepareRunDevices(hal::Bench &bench, const Plan &plan);
 
+// What a plan needs of the bench: the sensor's detector, field, exposure and attitude
+// rate, and the table's soft limits.
+PlanInstrument planInstrumentOf(hal::Bench &bench);
+
 // The analysis of a closed session as the command line stores it (default options, no
 // options JSON), stamped with the software version and the time.
 AnalysisRecord makeAnalysisRecord(const CampaignResult &result, const std::string &software_version,

@@ -1,9 +1,12 @@
 // Runs the real starbench executable headless, as command 1 does on a machine without a
-// display, and checks what it prints and the result file it writes.
+// display: `starbench --headless` is `starbench run` under another name. It records a real
+// session, writes its HTML report beside it, prints the table and both paths, and gives
+// the same figures as the `starbench run` command line it prints.
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -11,158 +14,168 @@ class HeadlessE2eTest : public QObject {
     Q_OBJECT
 
 private:
-    static QProcess *run(const QStringList &args, QObject *parent)
+    struct Outcome {
+        int exit_code = -1;
+        QString out, err;
+    };
+    // With no display, and a home of its own: the default sessions folder lands there.
+    Outcome run(const QStringList &args)
     {
-        auto *p = new QProcess(parent);
+        QProcess p;
         QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
         env.remove(QStringLiteral("DISPLAY"));
         env.remove(QStringLiteral("WAYLAND_DISPLAY"));
         env.remove(QStringLiteral("QT_QPA_PLATFORM"));
-        p->setProcessEnvironment(env);
-        p->start(QStringLiteral(STARBENCH_EXECUTABLE), args);
-        p->waitForFinished(120000);
-        return p;
+        env.insert(QStringLiteral("HOME"), home_.path());
+        env.insert(QStringLiteral("XDG_CONFIG_HOME"), home_.filePath(QStringLiteral(".config")));
+        env.insert(QStringLiteral("XDG_DOCUMENTS_DIR"), home_.filePath(QStringLiteral("Documents")));
+        p.setProcessEnvironment(env);
+        p.start(QStringLiteral(STARBENCH_EXECUTABLE), args);
+        p.waitForFinished(300000);
+        return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
     }
+    static QString pathAfter(const QString &text, const QString &label)
+    {
+        const QRegularExpressionMatch m = QRegularExpression(QStringLiteral("(?m)^%1: (.+)$").arg(label)).match(text);
+        return m.hasMatch() ? m.captured(1).trimmed() : QString();
+    }
+    // Every figure of a session's analysis, by quantity.
+    QMap<QString, double> figuresOf(const QString &session)
+    {
+        const Outcome a = run({QStringLiteral("analyze"), session, QStringLiteral("--json")});
+        QMap<QString, double> figures;
+        for (const QJsonValue &f : QJsonDocument::fromJson(a.out.toUtf8()).object().value(QStringLiteral("figures")).toArray())
+            figures.insert(f.toObject().value(QStringLiteral("quantity")).toString(),
+                           f.toObject().value(QStringLiteral("value_arcsec")).toDouble());
+        return figures;
+    }
+
+    QTemporaryDir home_;
 
 private slots:
-    void headlessRunMeasuresAndWritesTheResult()
+    // README's first command without a display: no option at all.
+    void headlessRecordsASessionAndItsReportAndMatchesTheRunItPrints()
     {
-        QTemporaryDir dir;
-        const QString out = dir.filePath(QStringLiteral("result.json"));
-        QProcess *p = run({QStringLiteral("--headless"), QStringLiteral("--positions"), QStringLiteral("5"),
-                           QStringLiteral("--captures"), QStringLiteral("30"), QStringLiteral("--out"), out},
-                          this);
-        const QString stdout_text = QString::fromUtf8(p->readAllStandardOutput());
-        QCOMPARE(p->exitCode(), 0);
-        QVERIFY2(stdout_text.contains(QStringLiteral("TE 3 sigma")), qPrintable(stdout_text));
-        QVERIFY(stdout_text.contains(QStringLiteral("result written to")));
+        const Outcome h = run({QStringLiteral("--headless"), QStringLiteral("--seed"), QStringLiteral("7")});
+        QVERIFY2(h.exit_code == 0, qPrintable(h.out + h.err));
+        QVERIFY2(h.out.contains(QRegularExpression(QStringLiteral("(?m)^TE single star X\\s+[0-9.]+"))), qPrintable(h.out));
+        QVERIFY2(h.out.contains(QRegularExpression(QStringLiteral("(?m)^single star X\\s+[0-9.]+"))), qPrintable(h.out));
+        const QString session = pathAfter(h.out, QStringLiteral("session"));
+        const QString report = pathAfter(h.out, QStringLiteral("report"));
+        QVERIFY2(session.startsWith(home_.path()) && session.endsWith(QStringLiteral(".starbench")), qPrintable(h.out));
+        QVERIFY2(QFileInfo(session).absolutePath().endsWith(QStringLiteral("StarBench sessions")), qPrintable(session));
+        QCOMPARE(report, session.left(session.size() - 10) + QStringLiteral(".html"));
 
-        QFile file(out);
-        QVERIFY(file.open(QIODevice::ReadOnly));
-        const QJsonObject json = QJsonDocument::fromJson(file.readAll()).object();
-        QCOMPARE(json.value(QStringLiteral("format")).toString(), QStringLiteral("starbench-result"));
-        const QJsonArray positions = json.value(QStringLiteral("positions")).toArray();
-        QCOMPARE(positions.size(), 5);
-        qsizetype centroids = 0;
-        for (const auto &position : positions)
-            centroids += position.toObject().value(QStringLiteral("centroids_px")).toArray().size()
-                         + position.toObject().value(QStringLiteral("lost_captures")).toInt();
-        QCOMPARE(centroids, 5 * 30);
-        const QJsonObject result = json.value(QStringLiteral("result")).toObject();
-        QCOMPARE(result.value(QStringLiteral("pixel_angle_arcsec")).toDouble(), 35.15625);
-        const double te_x = result.value(QStringLiteral("te_x_arcsec")).toDouble();
-        QVERIFY2(te_x > 0.1 && te_x < 3.0, qPrintable(QString::number(te_x)));
-        QVERIFY(std::abs(result.value(QStringLiteral("te_13_star_x_arcsec")).toDouble() - te_x / std::sqrt(13.0)) < 1e-12);
+        const Outcome v = run({QStringLiteral("verify"), session});
+        QVERIFY2(v.exit_code == 0, qPrintable(v.out + v.err));
+        QFile html(report);
+        QVERIFY(html.open(QIODevice::ReadOnly));
+        const QString text = QString::fromUtf8(html.readAll());
+        QVERIFY(text.contains(QStringLiteral("TE single star")));
+        QVERIFY(text.contains(QStringLiteral("LSFE")));
+
+        // The command line it ran, run again by hand, gives the same figures.
+        const QRegularExpressionMatch line =
+            QRegularExpression(QStringLiteral("(?m)^starbench --headless: run (.+)$")).match(h.out);
+        QVERIFY2(line.hasMatch(), qPrintable(h.out));
+        QStringList args = QProcess::splitCommand(line.captured(1));
+        const qsizetype out_at = args.indexOf(QStringLiteral("--out"));
+        QVERIFY(out_at > 0);
+        QTemporaryDir dir;
+        args[out_at + 1] = dir.filePath(QStringLiteral("by-hand.starbench"));
+        const Outcome by_hand = run(QStringList{QStringLiteral("run")} + args);
+        QVERIFY2(by_hand.exit_code == 0, qPrintable(by_hand.out + by_hand.err));
+        const QMap<QString, double> headless = figuresOf(session);
+        QVERIFY(headless.size() > 10);
+        QCOMPARE(figuresOf(args[out_at + 1]), headless);
     }
 
-    void sameSeedGivesTheSameResult()
+    void aProcedureAndItsParametersGoToTheRun()
     {
         QTemporaryDir dir;
-        QStringList args{QStringLiteral("--headless"), QStringLiteral("--positions"), QStringLiteral("3"),
-                         QStringLiteral("--captures"), QStringLiteral("20"), QStringLiteral("--seed"),
-                         QStringLiteral("11"), QStringLiteral("--out")};
-        double te[2] = {};
-        for (int i = 0; i < 2; ++i) {
-            const QString out = dir.filePath(QStringLiteral("r%1.json").arg(i));
-            QCOMPARE(run(args + QStringList{out}, this)->exitCode(), 0);
-            QFile f(out);
-            QVERIFY(f.open(QIODevice::ReadOnly));
-            te[i] = QJsonDocument::fromJson(f.readAll()).object()[QStringLiteral("result")].toObject()
-                        [QStringLiteral("te_y_arcsec")].toDouble();
-        }
-        QVERIFY(te[0] > 0.0);
-        QCOMPARE(te[0], te[1]);
+        const QString session = dir.filePath(QStringLiteral("ideal.starbench"));
+        const Outcome h = run({QStringLiteral("--headless"), QStringLiteral("te-single"), QStringLiteral("--profile"),
+                               QStringLiteral("ideal"), QStringLiteral("--param"), QStringLiteral("te_single.positions=3"),
+                               QStringLiteral("--param"), QStringLiteral("te_single.captures=10"), QStringLiteral("--out"),
+                               session});
+        QVERIFY2(h.exit_code == 0, qPrintable(h.out + h.err));
+        QCOMPARE(pathAfter(h.out, QStringLiteral("session")), QFileInfo(session).absoluteFilePath());
+        QVERIFY(QFile::exists(dir.filePath(QStringLiteral("ideal.html"))));
+        // The ideal profile has no noise: no temporal error at all.
+        const QMap<QString, double> figures = figuresOf(session);
+        QVERIFY(figures.contains(QStringLiteral("te_single.x")));
+        QVERIFY(figures.value(QStringLiteral("te_single.x")) < 1e-9);
+        QVERIFY(figures.value(QStringLiteral("te_single.y")) < 1e-9);
+        QVERIFY(!figures.contains(QStringLiteral("lsfe.x")));
+
+        const QString static_session = dir.filePath(QStringLiteral("static.starbench"));
+        const Outcome s = run({QStringLiteral("--headless"), QStringLiteral("te-static"), QStringLiteral("--param"),
+                               QStringLiteral("te_static.duration_s=60"), QStringLiteral("--out"), static_session});
+        QVERIFY2(s.exit_code == 0, qPrintable(s.out + s.err));
+        const QMap<QString, double> te_static = figuresOf(static_session);
+        QVERIFY2(te_static.value(QStringLiteral("te_static.x")) > 0.05, qPrintable(s.out));
+        QVERIFY2(te_static.value(QStringLiteral("te_static.z")) > 3.0 * te_static.value(QStringLiteral("te_static.x")),
+                 qPrintable(s.out));
     }
 
-    void badArgumentsAndUnwritableOutputFailClearly()
+    void badArgumentsAndUnwritableOutputFailClearlyAndLeaveNoFile()
     {
-        QProcess *bad = run({QStringLiteral("--headless"), QStringLiteral("--positions"), QStringLiteral("zero")}, this);
-        QCOMPARE(bad->exitCode(), 2);
-        QVERIFY(QString::fromUtf8(bad->readAllStandardError()).contains(QStringLiteral("--positions")));
+        QTemporaryDir dir;
+        const Outcome bad_param = run({QStringLiteral("--headless"), QStringLiteral("--param"),
+                                       QStringLiteral("te_single.positions=zero"), QStringLiteral("--out"),
+                                       dir.filePath(QStringLiteral("bad.starbench"))});
+        QCOMPARE(bad_param.exit_code, 2);
+        QVERIFY2(bad_param.err.contains(QStringLiteral("te_single.positions")), qPrintable(bad_param.err));
+        QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("bad.starbench"))));
+        QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("bad.html"))));
 
-        QProcess *unwritable = run({QStringLiteral("--headless"), QStringLiteral("--positions"), QStringLiteral("1"),
-                                    QStringLiteral("--captures"), QStringLiteral("2"), QStringLiteral("--out"),
-                                    QStringLiteral("/proc/starbench/result.json")},
-                                   this);
-        QCOMPARE(unwritable->exitCode(), 1);
-        QVERIFY(QString::fromUtf8(unwritable->readAllStandardError()).contains(QStringLiteral("/proc/starbench")));
+        const Outcome bad_set = run({QStringLiteral("--headless"), QStringLiteral("--set"), QStringLiteral("optics.fov=3")});
+        QCOMPARE(bad_set.exit_code, 2);
+        QVERIFY(bad_set.err.contains(QStringLiteral("optics.fov")));
+        QVERIFY(pathAfter(bad_set.out, QStringLiteral("session")).isEmpty());
+
+        const Outcome unwritable = run({QStringLiteral("--headless"), QStringLiteral("--out"),
+                                        QStringLiteral("/proc/starbench/s.starbench")});
+        QVERIFY(unwritable.exit_code != 0);
+        QVERIFY2(unwritable.err.contains(QStringLiteral("/proc/starbench")), qPrintable(unwritable.err));
+
+        const Outcome unknown = run({QStringLiteral("--headless"), QStringLiteral("hsfe-7")});
+        QCOMPARE(unknown.exit_code, 2);
+        QVERIFY2(unknown.err.contains(QStringLiteral("hsfe-7")), qPrintable(unknown.err));
     }
 
     void windowWithoutADisplayIsRefusedWithAHint()
     {
-        QProcess *p = run({}, this);
-        QCOMPARE(p->exitCode(), 2);
-        QVERIFY(QString::fromUtf8(p->readAllStandardError()).contains(QStringLiteral("--headless")));
-    }
-
-    void idealProfileMeasuresZeroTemporalError()
-    {
-        QTemporaryDir dir;
-        const QString out = dir.filePath(QStringLiteral("ideal.json"));
-        QProcess *p = run({QStringLiteral("--headless"), QStringLiteral("--profile"), QStringLiteral("ideal"),
-                           QStringLiteral("--positions"), QStringLiteral("3"), QStringLiteral("--captures"),
-                           QStringLiteral("10"), QStringLiteral("--out"), out},
-                          this);
-        QCOMPARE(p->exitCode(), 0);
-        QFile f(out);
-        QVERIFY(f.open(QIODevice::ReadOnly));
-        const QJsonObject json = QJsonDocument::fromJson(f.readAll()).object();
-        QVERIFY(json[QStringLiteral("bench")].toString().contains(QStringLiteral("profile ideal")));
-        const QJsonObject result = json[QStringLiteral("result")].toObject();
-        QVERIFY(result[QStringLiteral("te_x_arcsec")].toDouble() < 1e-9);
-        QVERIFY(result[QStringLiteral("te_y_arcsec")].toDouble() < 1e-9);
-    }
-
-    void staticProcedureMeasuresTheAttitudeSeries()
-    {
-        QTemporaryDir dir;
-        const QString out = dir.filePath(QStringLiteral("static.json"));
-        QProcess *p = run({QStringLiteral("--headless"), QStringLiteral("--procedure"), QStringLiteral("te-static"),
-                           QStringLiteral("--duration-s"), QStringLiteral("60"), QStringLiteral("--out"), out},
-                          this);
-        const QString text = QString::fromUtf8(p->readAllStandardOutput());
-        QCOMPARE(p->exitCode(), 0);
-        QVERIFY2(text.contains(QStringLiteral("300 attitudes, 0 invalid")), qPrintable(text));
-        QFile f(out);
-        QVERIFY(f.open(QIODevice::ReadOnly));
-        const QJsonObject result = QJsonDocument::fromJson(f.readAll()).object()[QStringLiteral("result")].toObject();
-        const double x = result[QStringLiteral("x")].toObject()[QStringLiteral("te_arcsec")].toDouble();
-        const double z = result[QStringLiteral("z")].toObject()[QStringLiteral("te_arcsec")].toDouble();
-        QVERIFY2(x > 0.05 && x < 2.0, qPrintable(QString::number(x)));
-        QVERIFY2(z > 3.0 * x, qPrintable(QString::number(z)));
-
-        QProcess *bad = run({QStringLiteral("--headless"), QStringLiteral("--procedure"), QStringLiteral("hsfe-7")}, this);
-        QCOMPARE(bad->exitCode(), 2);
-        QVERIFY(QString::fromUtf8(bad->readAllStandardError()).contains(QStringLiteral("hsfe-7")));
+        const Outcome p = run({});
+        QCOMPARE(p.exit_code, 2);
+        QVERIFY(p.err.contains(QStringLiteral("--headless")));
     }
 
     void profileShowPrintsTheEffectiveProfile()
     {
-        QProcess *p = run({QStringLiteral("profile"), QStringLiteral("show"), QStringLiteral("default"),
-                           QStringLiteral("--set"), QStringLiteral("detector.read_noise_e=2.5")},
-                          this);
-        QCOMPARE(p->exitCode(), 0);
-        const QJsonObject json = QJsonDocument::fromJson(p->readAllStandardOutput()).object();
+        const Outcome p = run({QStringLiteral("profile"), QStringLiteral("show"), QStringLiteral("default"),
+                               QStringLiteral("--set"), QStringLiteral("detector.read_noise_e=2.5")});
+        QCOMPARE(p.exit_code, 0);
+        const QJsonObject json = QJsonDocument::fromJson(p.out.toUtf8()).object();
         QCOMPARE(json[QStringLiteral("detector")].toObject()[QStringLiteral("read_noise_e")].toDouble(), 2.5);
         QCOMPARE(json[QStringLiteral("optics")].toObject()[QStringLiteral("width_px")].toInt(), 2048);
 
-        QProcess *unknown = run({QStringLiteral("profile"), QStringLiteral("show"), QStringLiteral("nosuch")}, this);
-        QCOMPARE(unknown->exitCode(), 2);
-        QVERIFY(QString::fromUtf8(unknown->readAllStandardError()).contains(QStringLiteral("unknown profile \"nosuch\"")));
-
-        QProcess *bad_set = run({QStringLiteral("--headless"), QStringLiteral("--set"), QStringLiteral("optics.fov=3")}, this);
-        QCOMPARE(bad_set->exitCode(), 2);
-        QVERIFY(QString::fromUtf8(bad_set->readAllStandardError()).contains(QStringLiteral("optics.fov")));
+        const Outcome unknown = run({QStringLiteral("profile"), QStringLiteral("show"), QStringLiteral("nosuch")});
+        QCOMPARE(unknown.exit_code, 2);
+        QVERIFY(unknown.err.contains(QStringLiteral("unknown profile \"nosuch\"")));
     }
 
     void versionAndHelpNeedNoDisplay()
     {
-        QProcess *v = run({QStringLiteral("--version")}, this);
-        QCOMPARE(v->exitCode(), 0);
-        QVERIFY(QString::fromUtf8(v->readAllStandardOutput()).startsWith(QStringLiteral("starbench ")));
-        QProcess *h = run({QStringLiteral("--help")}, this);
-        QCOMPARE(h->exitCode(), 0);
-        QVERIFY(QString::fromUtf8(h->readAllStandardOutput()).contains(QStringLiteral("--headless")));
+        const Outcome v = run({QStringLiteral("--version")});
+        QCOMPARE(v.exit_code, 0);
+        QVERIFY(v.out.startsWith(QStringLiteral("starbench ")));
+        const Outcome h = run({QStringLiteral("--help")});
+        QCOMPARE(h.exit_code, 0);
+        QVERIFY(h.out.contains(QStringLiteral("--headless")));
+        const Outcome hh = run({QStringLiteral("--headless"), QStringLiteral("--help")});
+        QCOMPARE(hh.exit_code, 0);
+        QVERIFY2(hh.out.contains(QStringLiteral("--settle-window")), qPrintable(hh.out));  // run's own help
     }
 };
 

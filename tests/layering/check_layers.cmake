@@ -7,12 +7,17 @@
 #   hal/sim  : no Qt Widgets, Qwt, libmodbus; no ui/, app/
 #   hal/modbus: no Qt Widgets, Qwt; no ui/, app/
 #   ui       : no libmodbus, no hal backends, no app/
+#   (the hal backends: sim, modbus, remote, replay, camera, telemetry; hal/api and
+#   hal/files, the bounded file reads, are not backends)
+#   libpq    : only core/archive, the lab archive's client (no other layer, and no other
+#              core area, talks to PostgreSQL)
 cmake_minimum_required(VERSION 3.25)
 
 set(widget_like "#include[ \t]*[<\"](Qt(Widgets|Gui)/|QWidget|QMainWindow|QApplication|QPainter|QImage|QLabel|qwt_)")
 set(modbus "#include[ \t]*[<\"](modbus|modbus/)")
 set(any_qt "#include[ \t]*[<\"](Q[A-Z]|Qt[A-Za-z]*/|qwt_)")
-set(backends "#include[ \t]*\"hal/(sim|modbus|net|replay)/")
+set(backends "#include[ \t]*\"hal/(sim|modbus|remote|replay|camera|telemetry)/")
+set(libpq "#include[ \t]*[<\"](libpq-fe|libpq/|postgresql/|pg_config)")
 
 set(rules
   "hal/api@${any_qt}@Qt or Qwt"
@@ -29,7 +34,11 @@ set(rules
   "hal/modbus@#include[ \t]*\"(ui|app)/@the ui or app layer"
   "ui@${modbus}@libmodbus"
   "ui@${backends}@a device backend"
-  "ui@#include[ \t]*\"app/@the app layer")
+  "ui@#include[ \t]*\"app/@the app layer"
+  "hal@${libpq}@libpq"
+  "ui@${libpq}@libpq"
+  "app@${libpq}@libpq"
+  "core@${libpq}@libpq (only core/archive may)@core/archive")
 
 set(violations "")
 foreach(rule IN LISTS rules)
@@ -37,8 +46,16 @@ foreach(rule IN LISTS rules)
   list(GET parts 0 layer)
   list(GET parts 1 pattern)
   list(GET parts 2 what)
+  list(LENGTH parts fields)
+  set(exempt "")
+  if(fields GREATER 3)
+    list(GET parts 3 exempt)  # a folder of the layer the rule does not cover
+  endif()
   file(GLOB_RECURSE files "${SOURCE_DIR}/${layer}/*.h" "${SOURCE_DIR}/${layer}/*.cpp")
   foreach(f IN LISTS files)
+    if(exempt AND f MATCHES "^${SOURCE_DIR}/${exempt}/")
+      continue()
+    endif()
     file(STRINGS "${f}" lines REGEX "${pattern}")
     foreach(line IN LISTS lines)
       file(RELATIVE_PATH rel "${SOURCE_DIR}" "${f}")

@@ -2,6 +2,8 @@
 
 #include "ui/layout/screen_fit.h"
 #include "ui/report/report_naming.h"
+#include "ui/reviewer/archive_dialog.h"
+#include "ui/reviewer/archive_source.h"
 #include "ui/reviewer/comparison_view.h"
 #include "ui/reviewer/library_panel.h"
 #include "ui/reviewer/reviewer_controller.h"
@@ -15,6 +17,7 @@
 #include <QFileInfo>
 #include <QMenuBar>
 #include <QSplitter>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTabWidget>
 
@@ -81,6 +84,7 @@ void ReviewerWindow::buildMenus()
         connect(action, &QAction::triggered, this, slot);
     };
     add(tr("&Open session file…"), QKeySequence::Open, [this] { chooseAndOpen(); });
+    add(tr("Open from the &archive…"), {}, [this] { openArchiveDialog(); });
     add(tr("Choose sessions &folder…"), {}, [this] { chooseFolder(); });
     add(tr("&Rescan folder"), QKeySequence::Refresh, [this] { controller_->rescan(); });
     add(tr("&Compare selected sessions"), {}, [this] { compareSelected(); });
@@ -125,6 +129,20 @@ void ReviewerWindow::chooseAndOpen()
 {
     openSessionFile(QFileDialog::getOpenFileName(this, tr("Open session"), controller_->sessionsFolder(),
                                                  tr("StarBench sessions (*.starbench);;All files (*)")));
+}
+
+ArchiveDialog *ReviewerWindow::openArchiveDialog()
+{
+    if (!archive_) {
+        const QString cache = QDir(QStandardPaths::writableLocation(QStandardPaths::CacheLocation))
+                                  .filePath(QStringLiteral("archive"));
+        archive_ = new ArchiveSource(cache, archive::readTarget(), this);
+    }
+    auto *dialog = new ArchiveDialog(*archive_, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &ArchiveDialog::openRequested, this, &ReviewerWindow::openSessionFile);
+    dialog->show();
+    return dialog;
 }
 
 void ReviewerWindow::chooseFolder()

@@ -8,6 +8,8 @@ class QTabWidget;
 
 namespace starbench::ui {
 
+class ArchiveDialog;
+class ArchiveSource;
 class ComparisonView;
 class LibraryPanel;
 class ReviewerController;
@@ -32,6 +34,10 @@ public:
     // shows the reason when it cannot.
     bool exportReport(const QString &path);
 
+    // Session → Open from the archive: the archived sessions of the read service
+    // (docs/ARCHIVE.md); the chosen one is fetched and opened as a file. Returns the dialog.
+    ArchiveDialog *openArchiveDialog();
+
     ReviewerController &controller() { return *controller_; }
     LibraryPanel &library() { return *library_; }
     SessionView &sessionView() { return *session_view_; }
@@ -47,6 +53,7 @@ private:
     void chooseAndExport();
 
     ReviewerController *controller_;
+    ArchiveSource *archive_ = nullptr;  // made when the archive is first opened
     LibraryPanel *library_;
     QTabWidget *tabs_;
     SessionView *session_view_;

@@ -3,8 +3,8 @@
 # backends' tests and for trying the workstation against "real" devices. Headless: Qt Core only (profiles and register maps as resources).
 add_executable(starbench-simd
   main.cpp simd.cpp simd.h simd_options.cpp simd_options.h control_channel.cpp control_channel.h
-  sim_units.h turntable_unit.cpp instrument_units.cpp)
-target_link_libraries(starbench-simd PRIVATE hal_modbus hal_remote hal_sim Qt6::Core)
+  sim_units.h turntable_unit.cpp instrument_units.cpp telemetry_emitter.cpp telemetry_emitter.h)
+target_link_libraries(starbench-simd PRIVATE hal_modbus hal_remote hal_sim hal_telemetry Qt6::Core)
 target_include_directories(starbench-simd PRIVATE "${STARBENCH_INCLUDE_ROOTS}/app")
 starbench_compile_options(starbench-simd)
 file(GLOB simd_profiles CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/resources/profiles/*.json")

@@ -3,11 +3,13 @@
 #include "app/simd/control_channel.h"
 #include "app/simd/sim_units.h"
 #include "app/simd/simd_options.h"
+#include "app/simd/telemetry_emitter.h"
 #include "hal/modbus/modbus_backends.h"
 #include "hal/modbus/modbus_server.h"
 #include "hal/remote/sensor_server.h"
 #include "hal/sim/sim_devices.h"
 #include "hal/sim/sim_profile.h"
+#include "hal/telemetry/frame_description.h"
 
 #include <QFile>
 #include <chrono>
@@ -231,6 +233,25 @@ int runSimd(const std::vector<std::string> &args, std::ostream &out, std::ostrea
                              << (options.rtu_links_dir.empty() ? device : links.add(name, device) + " -> " + device)
                              << "\n";
             }
+        }
+        // The same sensor as telemetry frames, when asked for.
+        std::unique_ptr<TelemetryEmitter> telemetry;
+        if (options.telemetry_pty || !options.telemetry_udp.empty()) {
+            telemetry = std::make_unique<TelemetryEmitter>(
+                hal::telemetry::loadNamedDescription(options.telemetry_format), [&world, &server] {
+                    std::lock_guard lock(server.unitMutex());
+                    return world.shared();
+                },
+                options.telemetry_pty, options.telemetry_udp);
+            if (telemetry->ptyDevice().size())
+                serial_lines << "starbench-simd: serving telemetry " << options.telemetry_format << " on "
+                             << (options.rtu_links_dir.empty() ? telemetry->ptyDevice()
+                                                               : links.add("star-sensor", telemetry->ptyDevice()) + " -> " +
+                                                                     telemetry->ptyDevice())
+                             << "\n";
+            if (!options.telemetry_udp.empty())
+                serial_lines << "starbench-simd: serving telemetry " << options.telemetry_format << " to udp "
+                             << options.telemetry_udp << "\n";
         }
         Controller controller(server, *sensor_server, world, turntable, {&turntable, &star_simulator, &environment},
                               options.faults);

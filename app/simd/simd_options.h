@@ -45,6 +45,12 @@ struct SimdOptions {
     int max_clients = 16;
     bool serve_rtu = false;      // each instrument also on its own pseudo-terminal serial line
     std::string rtu_links_dir;   // when set: symbolic links to the lines, named by instrument
+    // The simulated sensor's attitude and centroids as telemetry frames (docs/TELEMETRY.md):
+    // on a pseudo-terminal (its device printed; linked as DIR/star-sensor with --rtu-links)
+    // and/or as UDP datagrams to telemetry_udp ("host:port"), in telemetry_format.
+    bool telemetry_pty = false;
+    std::string telemetry_udp;
+    std::string telemetry_format = "simd-attitude";  // a shipped description or a JSON file
     bool help = false;
 };
 

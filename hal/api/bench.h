@@ -6,6 +6,7 @@
 #include "hal/api/star_simulator.h"
 #include "hal/api/turntable.h"
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -27,6 +28,9 @@ struct Bench {
     // does not see a remote table); empty when it would. A plan on such a bench is refused
     // at the dry run unless the bench is declared a device test.
     std::string measurement_problem;
+    // A one-line account of the star sensor's link (frames, bad frames, latency) for a
+    // sensor heard through a link of its own (telemetry); empty for the others.
+    std::function<std::string()> sensor_link_report;
 };
 
 } // namespace starbench::hal

@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace starbench::hal {
@@ -14,6 +15,42 @@ struct SensorInfo {
     double field_of_view_deg = 0.0;  // across the columns
     int adc_bits = 16;
     std::uint16_t saturation_adu = 65535;  // the value a saturated pixel reads (full well or ADC top)
+    // The sensor sends pixels (captureFull/captureWindow work); false for a sensor heard
+    // only through its attitude telemetry.
+    bool sends_pixels = true;
+};
+
+// The state of the link a star sensor is heard through (telemetry), for the device panel
+// and the bench check. A sensor without a link of its own answers the default: has_link false.
+struct SensorLinkStatus {
+    bool has_link = false;
+    bool connected = false;        // the link is open and has not failed
+    std::string link;              // "serial /dev/pts/3 115200 8N1"
+    double frame_rate_hz = 0.0;    // good frames per second over the link's life
+    std::uint64_t frames_good = 0;
+    std::uint64_t frames_bad = 0;  // the sum of the reasons below
+    std::uint64_t bad_check = 0;
+    std::uint64_t bad_length = 0;
+    std::uint64_t bad_truncated = 0;
+    std::uint64_t bad_layout = 0;
+    std::uint64_t bad_value = 0;
+    // Frames missing from the stream: gaps between consecutive samples' times of more than
+    // a period at the sensor's rate, each counted as the whole periods it lost.
+    std::uint64_t frames_dropped = 0;
+    double latency_ms = 0.0;       // p99, last byte to sample (time tags: arrival to tag, when tagged)
+    std::string fault;             // why the link failed; empty while connected
+
+    // bad / (good + bad), dropped / (good + dropped); 0 before any frame.
+    double badShare() const
+    {
+        const double all = static_cast<double>(frames_good + frames_bad);
+        return all > 0 ? static_cast<double>(frames_bad) / all : 0.0;
+    }
+    double droppedShare() const
+    {
+        const double all = static_cast<double>(frames_good + frames_dropped);
+        return all > 0 ? static_cast<double>(frames_dropped) / all : 0.0;
+    }
 };
 
 // A region of the detector, in pixels; the first pixel's centre is (0, 0).
@@ -79,6 +116,9 @@ public:
     virtual void setAttitudeRate(double rate_hz) = 0;  // throws DeviceFault if out of range
     virtual double attitudeRateHz() const = 0;
     virtual AttitudeSample nextAttitude() = 0;
+
+    // The link the sensor is heard through; the default: no link of its own.
+    virtual SensorLinkStatus linkStatus() const { return {}; }
 };
 
 } // namespace starbench::hal

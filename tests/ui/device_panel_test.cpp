@@ -4,6 +4,7 @@
 #include "app/composition_root.h"
 #include "hal/api/bench.h"
 #include "ui/mainwindow/device_panel.h"
+#include "telemetry_link_rig.h"
 
 #include <QElapsedTimer>
 #include <QLabel>
@@ -63,6 +64,46 @@ class DevicePanelTest : public QObject {
     Q_OBJECT
 
 private slots:
+    // A sensor on telemetry: the link row shows its state and counters, and they follow the
+    // frames (good, bad, missing) as they arrive; a pulled cable makes the sensor lost.
+    void showsTheTelemetryLinkAsFramesArrive()
+    {
+        hal::Bench bench = simBench();
+        testing_support::TelemetryLinkRig rig;
+        bench.star_sensor = rig.openSensor();
+        DevicePanel panel(bench);
+        const QString link = QStringLiteral("deviceLink:starSensor");
+        QTRY_VERIFY_WITH_TIMEOUT(labelText(panel, link).contains(QStringLiteral("up, no frame yet")), 5000);
+        QVERIFY(labelText(panel, link).contains(QStringLiteral("serial /dev/pts/")));
+        QVERIFY(labelText(panel, link).contains(QStringLiteral("; 0 good frames; 0 bad")));
+
+        for (int k = 0; k < 3; ++k)
+            rig.send(k);
+        QTRY_VERIFY_WITH_TIMEOUT(labelText(panel, link).contains(QStringLiteral("; 3 good frames; 0 bad (check 0")), 5000);
+        QVERIFY2(labelText(panel, link).contains(QStringLiteral("; 0 dropped")), qPrintable(labelText(panel, link)));
+        QCOMPARE(labelText(panel, QStringLiteral("deviceState:starSensor")), QStringLiteral("connected"));
+
+        rig.send(3, true);  // its check fails
+        rig.send(4, true);
+        rig.send(7);        // 3 to 6 never came whole: 4 dropped
+        QTRY_VERIFY_WITH_TIMEOUT(labelText(panel, link).contains(QStringLiteral("; 4 good frames; 2 bad (check 2")), 5000);
+        QVERIFY2(labelText(panel, link).contains(QStringLiteral("; 4 dropped")), qPrintable(labelText(panel, link)));
+        QVERIFY(panel.findChild<QLabel *>(link)->isVisibleTo(&panel));
+
+        rig.close();  // the cable pulled
+        QTRY_COMPARE_WITH_TIMEOUT(labelText(panel, QStringLiteral("deviceState:starSensor")), QStringLiteral("lost"), 5000);
+        QVERIFY2(labelText(panel, link).contains(QStringLiteral("lost (")), qPrintable(labelText(panel, link)));
+    }
+
+    void aSensorWithoutALinkShowsNoLinkRow()
+    {
+        hal::Bench bench = simBench();
+        DevicePanel panel(bench);
+        QTRY_COMPARE_WITH_TIMEOUT(labelText(panel, QStringLiteral("deviceState:starSensor")), QStringLiteral("connected"), 5000);
+        QVERIFY(labelText(panel, QStringLiteral("deviceLink:starSensor")).isEmpty());
+        QVERIFY(!panel.findChild<QLabel *>(QStringLiteral("deviceLink:starSensor"))->isVisibleTo(&panel));
+    }
+
     void showsTheFaultTextOfAStalledTurntable()
     {
         hal::Bench bench = simBench({"faults.turntable_stall=true"});

@@ -62,11 +62,17 @@ DeviceReading readStarSensor(const hal::StarSensor &sensor)
                              .arg(info.height_px)
                              .arg(info.field_of_view_deg, 0, 'f', 2)
                              .arg(sensor.exposureMs(), 0, 'f', 1);
+    const hal::SensorLinkStatus link = sensor.linkStatus();
+    DeviceReading reading;
     try {
-        return {DeviceState::Connected, text + DevicePanel::tr(", %1 °C").arg(sensor.temperatureC(), 0, 'f', 2)};
+        reading = {DeviceState::Connected, text + DevicePanel::tr(", %1 °C").arg(sensor.temperatureC(), 0, 'f', 2)};
     } catch (const std::exception &e) {
-        return {DeviceState::Degraded, text + DevicePanel::tr(", temperature unavailable: %1").arg(errorText(e))};
+        reading = {DeviceState::Degraded, text + DevicePanel::tr(", temperature unavailable: %1").arg(errorText(e))};
     }
+    if (link.has_link && !link.connected)
+        reading.state = DeviceState::Lost;
+    reading.link = linkStatusText(link);
+    return reading;
 }
 
 DeviceReading readLab(hal::EnvironmentMonitor &environment)
@@ -95,6 +101,27 @@ QString stateColour(DeviceState state)
 }
 
 } // namespace
+
+QString linkStatusText(const hal::SensorLinkStatus &s)
+{
+    if (!s.has_link)
+        return {};
+    const QString state = s.connected ? (s.frames_good + s.frames_bad == 0 ? DevicePanel::tr("up, no frame yet") : DevicePanel::tr("up"))
+                                      : DevicePanel::tr("lost (%1)").arg(QString::fromStdString(s.fault));
+    return DevicePanel::tr("%1: %2; %3 Hz; %4 good frames; %5 bad (check %6, length %7, cut short %8, layout %9, value %10); "
+                           "%11 dropped; latency p99 %12 ms")
+        .arg(QString::fromStdString(s.link), state)
+        .arg(s.frame_rate_hz, 0, 'f', 2)
+        .arg(s.frames_good)
+        .arg(s.frames_bad)
+        .arg(s.bad_check)
+        .arg(s.bad_length)
+        .arg(s.bad_truncated)
+        .arg(s.bad_layout)
+        .arg(s.bad_value)
+        .arg(s.frames_dropped)
+        .arg(s.latency_ms, 0, 'f', 2);
+}
 
 QString deviceStateName(DeviceState state)
 {
@@ -204,6 +231,12 @@ DevicePanel::DevicePanel(hal::Bench &bench, const LabLimits &lab_limits, QWidget
         grid->addWidget(text_[i], i + 1, 2);
         grid->addWidget(age_[i], i + 1, 3);
     }
+    link_title_ = new QLabel(tr("Sensor link"), this);
+    link_ = new QLabel(this);
+    link_->setObjectName(QStringLiteral("deviceLink:starSensor"));
+    link_->setWordWrap(true);
+    grid->addWidget(link_title_, DeviceMonitor::kDevices + 1, 0);
+    grid->addWidget(link_, DeviceMonitor::kDevices + 1, 1, 1, 3);
     grid->setColumnStretch(2, 1);
     // The gauges take the lab's row of the same monitor: no read of their own.
     lab_gauges_ = new LabGaugesPanel(lab_limits, this);
@@ -223,6 +256,10 @@ void DevicePanel::refresh()
         text_[i]->setText(row.reading.text);
         age_[i]->setText(row.age_s ? tr("%1 s ago").arg(*row.age_s, 0, 'f', 1) : tr("—"));
     }
+    const QString link = monitor_->rows()[2].reading.link;
+    link_->setText(link);
+    link_->setVisible(!link.isEmpty());
+    link_title_->setVisible(!link.isEmpty());
     lab_gauges_->showLab(monitor_->rows()[DeviceMonitor::kLabRow]);
 }
 

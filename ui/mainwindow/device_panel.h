@@ -2,6 +2,7 @@
 
 #include "core/run/runner.h"
 #include "hal/api/environment_monitor.h"
+#include "hal/api/star_sensor.h"
 
 #include <QElapsedTimer>
 #include <QFutureWatcher>
@@ -33,7 +34,13 @@ struct DeviceReading {
     QString text;  // the reading, or the fault / error text
     // The lab's values, when the environment monitor answered.
     std::optional<hal::EnvironmentReading> environment = std::nullopt;
+    // The star sensor's link, for a sensor heard through one (telemetry): its state, frame
+    // rate, good, bad and dropped frames; empty for the others.
+    QString link = QString();
 };
+
+// The panel's line for a sensor's link (empty when it has none).
+QString linkStatusText(const hal::SensorLinkStatus &status);
 
 // One row of the panel: the device's latest reading and how old it is.
 struct DeviceRow {
@@ -86,7 +93,8 @@ private:
 // Every device of the bench with its state, its latest reading and the reading's age,
 // and the lab's gauges judged against `lab_limits` (the run's limits, RunOptions::lab).
 // Labels are named "deviceState:<n>", "deviceText:<n>", "deviceAge:<n>" for n = turntable,
-// starSimulator, starSensor, lab.
+// starSimulator, starSensor, lab; a sensor heard through a link of its own adds the row
+// "deviceLink:starSensor" (hidden for the others).
 class DevicePanel : public QWidget {
     Q_OBJECT
 public:
@@ -102,6 +110,8 @@ private:
     std::array<QLabel *, DeviceMonitor::kDevices> state_{};
     std::array<QLabel *, DeviceMonitor::kDevices> text_{};
     std::array<QLabel *, DeviceMonitor::kDevices> age_{};
+    QLabel *link_title_ = nullptr;
+    QLabel *link_ = nullptr;
 };
 
 } // namespace starbench::ui

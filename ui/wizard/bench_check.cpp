@@ -27,7 +27,7 @@ BenchCheckItem checked(const QString &device, const std::function<BenchCheckItem
 
 } // namespace
 
-BenchCheckResult BenchCheck::run(hal::Bench &bench)
+BenchCheckResult BenchCheck::run(hal::Bench &bench, const BenchCheckOptions &options)
 {
     BenchCheckResult result;
     result.items.push_back(checked(tr("Turntable"), [&] {
@@ -48,6 +48,18 @@ BenchCheckResult BenchCheck::run(hal::Bench &bench)
     }));
     result.items.push_back(checked(tr("Star sensor"), [&] {
         const hal::SensorInfo info = bench.star_sensor->info();
+        if (!info.sends_pixels) {  // heard through its attitude telemetry: one attitude is its self-test
+            const hal::AttitudeSample a = bench.star_sensor->nextAttitude();
+            if (!a.valid)
+                return BenchCheckItem{{}, false, tr("the attitude from its stream is not valid (%1 stars used)").arg(a.star_count)};
+            return BenchCheckItem{{}, true, tr("attitude received, %1 stars used, q = (%2, %3, %4, %5), sensor %6 °C")
+                                                .arg(a.star_count)
+                                                .arg(a.q_w, 0, 'f', 5)
+                                                .arg(a.q_x, 0, 'f', 5)
+                                                .arg(a.q_y, 0, 'f', 5)
+                                                .arg(a.q_z, 0, 'f', 5)
+                                                .arg(bench.star_sensor->temperatureC(), 0, 'f', 1)};
+        }
         const hal::Frame frame = bench.star_sensor->captureFull();
         const auto expected = static_cast<std::size_t>(info.width_px) * static_cast<std::size_t>(info.height_px);
         if (frame.pixels.size() != expected)
@@ -60,6 +72,31 @@ BenchCheckResult BenchCheck::run(hal::Bench &bench)
                                             .arg(peak)
                                             .arg(bench.star_sensor->temperatureC(), 0, 'f', 1)};
     }));
+    if (const hal::SensorLinkStatus link = bench.star_sensor->linkStatus(); link.has_link)
+        result.items.push_back(checked(tr("Sensor link"), [&] {
+            const double limit_pct = options.max_link_loss_share * 100.0;
+            if (!link.connected)
+                return BenchCheckItem{{}, false, tr("the link is down: %1").arg(QString::fromStdString(link.fault))};
+            if (link.badShare() > options.max_link_loss_share)
+                return BenchCheckItem{{}, false, tr("bad frames are %1 % of the link's frames (%2 of %3), above the limit of %4 %")
+                                                     .arg(link.badShare() * 100.0, 0, 'f', 2)
+                                                     .arg(link.frames_bad)
+                                                     .arg(link.frames_good + link.frames_bad)
+                                                     .arg(limit_pct, 0, 'f', 2)};
+            if (link.droppedShare() > options.max_link_loss_share)
+                return BenchCheckItem{{}, false, tr("dropped frames are %1 % of the link's frames (%2 of %3), above the limit of %4 %")
+                                                     .arg(link.droppedShare() * 100.0, 0, 'f', 2)
+                                                     .arg(link.frames_dropped)
+                                                     .arg(link.frames_good + link.frames_dropped)
+                                                     .arg(limit_pct, 0, 'f', 2)};
+            return BenchCheckItem{{}, true, tr("%1: %2 good frames, bad %3 %, dropped %4 % (limit %5 %), %6 Hz")
+                                                .arg(QString::fromStdString(link.link))
+                                                .arg(link.frames_good)
+                                                .arg(link.badShare() * 100.0, 0, 'f', 2)
+                                                .arg(link.droppedShare() * 100.0, 0, 'f', 2)
+                                                .arg(limit_pct, 0, 'f', 2)
+                                                .arg(link.frame_rate_hz, 0, 'f', 2)};
+        }));
     result.items.push_back(checked(tr("Environment monitor"), [&] {
         const hal::EnvironmentReading r = bench.environment->read();
         return BenchCheckItem{{}, true, tr("%1 °C, %2 %RH, %3 hPa")

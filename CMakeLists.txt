@@ -34,6 +34,8 @@ find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 find_package(Qwt 6.3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBMODBUS REQUIRED IMPORTED_TARGET libmodbus)
+# The lab archive's client (core/archive): libpq, PostgreSQL's C library.
+pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET libpq)
 # Image files (core/imageio): PNG/TIFF through OpenCV imgcodecs, FITS through cfitsio.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
 pkg_check_modules(CFITSIO REQUIRED IMPORTED_TARGET cfitsio)

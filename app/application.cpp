@@ -9,7 +9,9 @@
 #include <QApplication>
 #include <QCoreApplication>
 #include <QTextStream>
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 
 namespace starbench::app {
@@ -39,7 +41,9 @@ int runApplication(int argc, char **argv)
     // A window needs a display; everything else runs on a plain core application.
     std::unique_ptr<QCoreApplication> qapp;
     const bool windowless = needsNoDisplay(argc, argv) || (argc > 1 && isSubcommand(argv[1]));
-    if (argc > 1 && needsOffscreenWidgets(argv[1])) {
+    // --headless writes an HTML report, whose plots are widgets drawn offscreen.
+    const bool headless = std::any_of(argv + 1, argv + argc, [](const char *a) { return std::strcmp(a, "--headless") == 0; });
+    if (headless || (argc > 1 && needsOffscreenWidgets(argv[1]))) {
         qputenv("QT_QPA_PLATFORM", "offscreen");
         qapp = std::make_unique<QApplication>(argc, argv);
     } else if (windowless) {
@@ -54,17 +58,15 @@ int runApplication(int argc, char **argv)
 
     if (const auto exit_code = runSubcommand(QCoreApplication::arguments(), out, err))
         return *exit_code;
+    if (QCoreApplication::arguments().contains(QStringLiteral("--headless")))
+        return runHeadless(QCoreApplication::arguments(), out, err);
 
     const ParseResult parsed = parseOptions(QCoreApplication::arguments());
     if (!parsed.options) {
         (parsed.exit_code == 0 ? out : err) << parsed.output << (parsed.output.endsWith('\n') ? "" : "\n");
         return parsed.exit_code;
     }
-    const Options &options = *parsed.options;
-    if (options.headless)
-        return runHeadless(options, out, err);
-
-    return runWorkstation(options, err);
+    return runWorkstation(*parsed.options, err);
 }
 
 } // namespace starbench::app

@@ -23,7 +23,7 @@ namespace {
 
 constexpr const char *kSchema = "starbench.bench";
 constexpr int kVersion = 1;
-constexpr const char *kKnownBackends = "sim, modbus-tcp, modbus-rtu, simd, replay, camera";
+constexpr const char *kKnownBackends = "sim, modbus-tcp, modbus-rtu, simd, replay, camera, telemetry";
 
 std::string typeOf(const QJsonValue &v)
 {
@@ -305,6 +305,19 @@ DeviceBackend readDevice(BenchDevice device, const QJsonObject &object, const st
             r.fail("backend", "\"camera\" serves only the star sensor");
         return readCamera(r);
     }
+    if (backend == "telemetry") {
+        if (device != BenchDevice::StarSensor)
+            r.fail("backend", "\"telemetry\" serves only the star sensor");
+        TelemetryBackend b;
+        b.description = *r.text("description", true);
+        const QJsonValue transport = r.take("transport", true, "the link the frames arrive on (docs/TELEMETRY.md)");
+        if (!transport.isObject())
+            r.fail("transport", "must be an object {\"kind\": \"serial\"|\"udp\"|\"tcp\", ...}, got " + typeOf(transport));
+        b.transport = hal::telemetry::parseTransport(transport.toObject(), source, r.field("transport"));
+        b.timeout_ms = r.integer("timeout_ms", false, 1, 600000, b.timeout_ms);
+        r.finish("telemetry takes description, transport, timeout_ms (docs/TELEMETRY.md)");
+        return b;
+    }
     r.fail("backend", "unknown backend \"" + backend + "\" (known: " + kKnownBackends + ")");
 }
 
@@ -323,7 +336,7 @@ std::string_view benchDeviceKey(BenchDevice device)
 
 std::string_view backendName(const DeviceBackend &backend)
 {
-    static constexpr std::string_view names[] = {"sim", "modbus-tcp", "modbus-rtu", "simd", "replay", "camera"};
+    static constexpr std::string_view names[] = {"sim", "modbus-tcp", "modbus-rtu", "simd", "replay", "camera", "telemetry"};
     return names[backend.index()];
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "hal/camera/camera_config.h"
+#include "hal/telemetry/transport.h"
 
 #include <QByteArray>
 #include <QJsonObject>
@@ -26,7 +27,8 @@ namespace starbench::app {
 // Every device on "sim" shares one simulated world, set up by the top-level "sim"
 // section. makeBench (app/composition_root.h) opens "modbus-tcp" and "modbus-rtu"
 // devices through hal/modbus, a "simd" star sensor through hal/remote, a "replay"
-// one through hal/replay and a "camera" one through hal/camera (docs/CAMERA.md).
+// one through hal/replay, a "camera" one through hal/camera (docs/CAMERA.md) and a
+// "telemetry" one through hal/telemetry (docs/TELEMETRY.md).
 
 enum class BenchDevice { Turntable, StarSimulator, StarSensor, Environment };
 inline constexpr BenchDevice kBenchDevices[] = {BenchDevice::Turntable, BenchDevice::StarSimulator,
@@ -68,9 +70,16 @@ struct ReplayBackend {         // star sensor only: frames recorded earlier
 struct CameraBackend {         // star sensor only: a camera through OpenCV VideoCapture (docs/CAMERA.md)
     hal::CameraConfig camera;   // a relative file or sequence path starts at the bench file's folder
 };
-using DeviceBackend =
-    std::variant<SimBackend, ModbusTcpBackend, ModbusRtuBackend, SimdBackend, ReplayBackend, CameraBackend>;
-// "sim", "modbus-tcp", "modbus-rtu", "simd", "replay", "camera".
+// Star sensor only: the sensor's own telemetry frames, read by a frame description
+// (docs/TELEMETRY.md) from a serial port, UDP or TCP.
+struct TelemetryBackend {
+    std::string description;  // a shipped description name or a JSON file (relative: from the bench file's folder)
+    hal::telemetry::TransportConfig transport;
+    int timeout_ms = 2000;    // no good frame for this long: the sensor is unreachable
+};
+using DeviceBackend = std::variant<SimBackend, ModbusTcpBackend, ModbusRtuBackend, SimdBackend, ReplayBackend,
+                                   CameraBackend, TelemetryBackend>;
+// "sim", "modbus-tcp", "modbus-rtu", "simd", "replay", "camera", "telemetry".
 std::string_view backendName(const DeviceBackend &backend);
 
 // The shared simulated world of the devices on "sim".

@@ -6,6 +6,7 @@
 #include "hal/modbus/modbus_backends.h"
 #include "hal/remote/remote_star_sensor.h"
 #include "hal/replay/replay_star_sensor.h"
+#include "hal/telemetry/telemetry_star_sensor.h"
 #include "hal/sim/sim_bench.h"
 
 #include <QDir>
@@ -194,6 +195,8 @@ std::string mixedDescription(const BenchConfig &config, const std::string &sim_p
             text += camera->camera.describe();
         else if (const auto *remote = std::get_if<SimdBackend>(&backend))
             text += "simd " + remote->address + ":" + std::to_string(remote->port);
+        else if (const auto *telemetry = std::get_if<TelemetryBackend>(&backend))
+            text += "telemetry " + telemetry->description + " on " + telemetry->transport.describe();
         else
             text += "sim";
     }
@@ -211,20 +214,21 @@ hal::Bench makeConfiguredBench(const BenchConfig &config, const BenchChoice &cho
     const auto *replay = std::get_if<ReplayBackend>(&config.star_sensor);
     const auto *remote_sensor = std::get_if<SimdBackend>(&config.star_sensor);
     const auto *camera = std::get_if<CameraBackend>(&config.star_sensor);
+    const auto *telemetry = std::get_if<TelemetryBackend>(&config.star_sensor);
     for (BenchDevice device : kBenchDevices) {
         const DeviceBackend &backend = config.device(device);
         if (modbusEntryOf(backend)) {
             any_modbus = true;
         } else if (!std::holds_alternative<SimBackend>(backend) &&
-                   !(device == BenchDevice::StarSensor && (replay || remote_sensor || camera))) {
+                   !(device == BenchDevice::StarSensor && (replay || remote_sensor || camera || telemetry))) {
             throw std::invalid_argument(
                 config.source + ": devices." + std::string(benchDeviceKey(device)) + ": backend \"" +
                 std::string(backendName(backend)) +
-                "\" is not available in this build (available: sim, modbus-tcp, modbus-rtu; replay, simd and camera for "
-                "the star sensor)");
+                "\" is not available in this build (available: sim, modbus-tcp, modbus-rtu; replay, simd, camera and "
+                "telemetry for the star sensor)");
         }
     }
-    if (!any_modbus && !replay && !remote_sensor && !camera) {
+    if (!any_modbus && !replay && !remote_sensor && !camera && !telemetry) {
         // Every device is on "sim": they share one world.
         auto [profile, sim] = configuredSim(config, choice);
         sim.clock = clockModeOf(choice.clock);
@@ -288,11 +292,31 @@ hal::Bench makeConfiguredBench(const BenchConfig &config, const BenchChoice &cho
             throw std::runtime_error(config.source + ": devices.star_sensor: " + e.what());
         }
     }
+    if (telemetry) {
+        // The sensor's own frames, their time tags carried onto this bench's clock.
+        hal::telemetry::TelemetrySensorConfig link;
+        try {
+            link.description = hal::telemetry::loadNamedDescription(telemetry->description, config.directory);
+        } catch (const std::exception &e) {
+            throw std::invalid_argument(config.source + ": devices.star_sensor.description: " + e.what());
+        }
+        link.transport = telemetry->transport;
+        link.timeout = std::chrono::milliseconds(telemetry->timeout_ms);
+        link.clock = bench.clock;
+        try {
+            std::unique_ptr<hal::telemetry::TelemetryStarSensor> sensor = hal::telemetry::openTelemetrySensor(std::move(link));
+            const hal::telemetry::TelemetryStarSensor *heard = sensor.get();  // owned by the bench, as long as it
+            bench.sensor_link_report = [heard] { return hal::telemetry::describeLinkStats(heard->linkStats()); };
+            bench.star_sensor = std::move(sensor);
+        } catch (const std::exception &e) {
+            throw std::runtime_error(config.source + ": devices.star_sensor: " + e.what());
+        }
+    }
     bench.description = mixedDescription(config, sim_part);
     if (sensorMissesTheTable(config) && !config.device_test)
         bench.measurement_problem = config.source + ": the star sensor is simulated locally and does not see the remote "
                                                     "turntable, so a run would not measure anything; put the sensor on "
-                                                    "simd, replay or a camera, or declare the bench \"device_test\": true";
+                                                    "simd, replay, a camera or telemetry, or declare the bench \"device_test\": true";
     return bench;
 }
 

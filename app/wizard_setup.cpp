@@ -1,7 +1,9 @@
 #include "app/wizard_setup.h"
 
+#include "app/cli/archive_command.h"
 #include "app/cli/session_header.h"
 #include "app/composition_root.h"
+#include "core/campaign/test_run.h"
 #include "ui/settings/workstation_settings.h"
 #include "ui/wizard/wizard_context.h"
 #include "ui/wizard/wizard_settings.h"
@@ -27,6 +29,7 @@ void setUpWizardContext(const BenchChoice &choice, hal::Bench &bench, const ui::
     wizards.seed = choice.seed.value_or(1);
     wizards.software_version = software_version;
     ui::applyWorkstationValues(values, wizards);
+    wizards.queue_for_archive = [](const QString &session_path) { queueForArchive(session_path); };
     if (!choice.configuration.empty() || choice.kind != "sim") {
         wizards.bench_json = sessionBenchJson(choice, bench.description);
         return;

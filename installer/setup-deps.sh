@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs everything StarBench needs on Debian 12: the Debian packages (clang, its
 # sanitizer and libFuzzer runtimes and llvm-symbolizer for the fuzz build; poppler-utils'
-# pdftoppm, with which the report tests render the PDF's pages), and Qwt 6.3
+# pdftoppm, with which the report tests render the PDF's pages; PostgreSQL 15, whose
+# initdb/pg_ctl the archive tests start a throw-away cluster with, and libpq), and Qwt 6.3
 # for Qt6 (built once from Debian's own upstream tarball into a prefix outside the repo).
 # Idempotent: a second run finds everything in place and only says so.
 #
@@ -23,8 +24,9 @@ PACKAGES=(
   qt6-base-dev qt6-base-dev-tools qmake6 qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
   qt6-svg-dev libqt6sql6-sqlite libgl-dev qt6-translations-l10n fonts-wqy-microhei
   libeigen3-dev libopencv-dev libopencv-videoio-dev libmodbus-dev libcfitsio-dev libsqlite3-dev libssl-dev
-  libbenchmark-dev libgtest-dev python3-pymodbus python3-serial-asyncio python3-numpy
+  libbenchmark-dev libgtest-dev python3-pymodbus python3-serial python3-serial-asyncio python3-numpy
   xvfb xauth poppler-utils
+  postgresql-15 postgresql-common libpq-dev
   clang libclang-rt-14-dev llvm
 )
 

@@ -47,7 +47,7 @@ target_link_libraries(core_imageio_tests PRIVATE opencv_core opencv_imgcodecs Pk
 starbench_gtest(hal_sim_tests sim
   SOURCES hal/axis_motion_test.cpp hal/conformance_sim_test.cpp hal/sim_bench_test.cpp hal/sim_detector_test.cpp
           hal/sim_attitude_test.cpp hal/sim_faults_test.cpp hal/sim_geometry_test.cpp
-          hal/sim_profile_test.cpp hal/te_run_on_sim_test.cpp hal/sim_wander_test.cpp hal/sim_limits_test.cpp
+          hal/sim_profile_test.cpp hal/sim_wander_test.cpp hal/sim_limits_test.cpp
           hal/sim_environment_test.cpp hal/sim_centroid_noise_test.cpp
   LIBS hal_sim)
 target_link_libraries(hal_sim_tests PRIVATE hal_conformance)
@@ -139,3 +139,16 @@ file(GLOB part_test_files CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*/*.tes
 foreach(part_test_file ${part_test_files})
   include(${part_test_file})
 endforeach()
+
+# The lab archive against a throw-away PostgreSQL 15 cluster each test starts itself
+# (tests/support/pg_cluster.h); skipped, saying why, where PostgreSQL is not installed.
+file(GLOB archive_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/archive/*.cpp")
+starbench_gtest(core_archive_tests db SOURCES ${archive_tests} LIBS core_archive core_session SQLite::SQLite3)
+starbench_qtest(app_archive_e2e_test e2e TIMEOUT 300 SOURCES app/archive_e2e_test.cpp LIBS Qt6::Core SQLite::SQLite3)
+target_include_directories(app_archive_e2e_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(app_archive_e2e_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
+add_dependencies(app_archive_e2e_test starbench)
+starbench_qtest(app_equipment_check_e2e_test e2e SOURCES app/equipment_check_e2e_test.cpp LIBS Qt6::Core SQLite::SQLite3)
+target_include_directories(app_equipment_check_e2e_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(app_equipment_check_e2e_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
+add_dependencies(app_equipment_check_e2e_test starbench)

@@ -136,17 +136,4 @@ PlanParameters BenchOptions::planParameters(const QCommandLineParser &parser, Pr
     return parameters;
 }
 
-PlanInstrument planInstrumentOf(hal::Bench &bench)
-{
-    PlanInstrument instrument;
-    const hal::SensorInfo info = bench.star_sensor->info();
-    instrument.width_px = info.width_px;
-    instrument.height_px = info.height_px;
-    instrument.field_of_view_deg = info.field_of_view_deg;
-    instrument.exposure_ms = bench.star_sensor->exposureMs();
-    instrument.attitude_rate_hz = bench.star_sensor->attitudeRateHz();
-    instrument.limits = bench.turntable->limits();
-    return instrument;
-}
-
 } // namespace starbench::app

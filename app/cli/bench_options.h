@@ -38,8 +38,4 @@ struct BenchOptions {
 void applyPlanParameter(PlanParameters &parameters, const QString &assignment);
 QStringList describePlanParameters(const PlanParameters &parameters);
 
-// What the planner needs of the bench: the sensor's geometry, exposure and attitude rate,
-// the table's limits, and the motion profile the run will set.
-PlanInstrument planInstrumentOf(hal::Bench &bench);
-
 } // namespace starbench::app

@@ -4,18 +4,6 @@
 #include <cstring>
 
 namespace starbench::app {
-namespace {
-
-std::optional<int> positiveInt(const QString &text, int minimum)
-{
-    bool ok = false;
-    const int value = text.toInt(&ok);
-    if (!ok || value < minimum)
-        return std::nullopt;
-    return value;
-}
-
-} // namespace
 
 bool needsNoDisplay(int argc, char **argv)
 {
@@ -35,9 +23,11 @@ ParseResult parseOptions(const QStringList &arguments)
                        "Without options it opens the workstation on the simulated bench."));
     const QCommandLineOption help_option = parser.addHelpOption();
     const QCommandLineOption version_option = parser.addVersionOption();
-    const QCommandLineOption headless(QStringLiteral("headless"),
-                                      QStringLiteral("Run without a window: a single-star temporal-error "
-                                                     "measurement on the bench, results printed and saved."));
+    const QCommandLineOption headless(
+        QStringLiteral("headless"),
+        QStringLiteral("Run without a window: starbench --headless [PROCEDURE] [run options] is `starbench run`\n"
+                       "(see `starbench run --help`); with no procedure a short acceptance test, recorded\n"
+                       "into the sessions folder, with its HTML report beside it."));
     const QCommandLineOption bench(QStringLiteral("bench"), QStringLiteral("Bench to use (sim)."),
                                    QStringLiteral("kind"), QStringLiteral("sim"));
     const QCommandLineOption seed(QStringLiteral("seed"),
@@ -49,23 +39,7 @@ ParseResult parseOptions(const QStringList &arguments)
     const QCommandLineOption set(QStringLiteral("set"),
                                  QStringLiteral("Override a profile parameter, e.g. detector.read_noise_e=3 (repeatable)."),
                                  QStringLiteral("key=value"));
-    const QCommandLineOption positions(QStringLiteral("positions"),
-                                       QStringLiteral("Headless: turntable positions N (>= 1)."),
-                                       QStringLiteral("n"), QStringLiteral("10"));
-    const QCommandLineOption captures(QStringLiteral("captures"),
-                                      QStringLiteral("Headless: centroids per position K (>= 2)."),
-                                      QStringLiteral("n"), QStringLiteral("50"));
-    const QCommandLineOption out(QStringLiteral("out"), QStringLiteral("Headless: result file (JSON)."),
-                                 QStringLiteral("file"));
-    const QCommandLineOption procedure(
-        QStringLiteral("procedure"),
-        QStringLiteral("Headless: te-single (N positions x K centroids) or te-static (the 13-star pattern's "
-                       "attitude series)."),
-        QStringLiteral("name"), QStringLiteral("te-single"));
-    const QCommandLineOption duration(QStringLiteral("duration-s"),
-                                      QStringLiteral("Headless te-static: length of the attitude series."),
-                                      QStringLiteral("seconds"), QStringLiteral("1800"));
-    parser.addOptions({headless, procedure, bench, profile, set, seed, positions, captures, duration, out});
+    parser.addOptions({headless, bench, profile, set, seed});
 
     ParseResult result;
     if (!parser.parse(arguments)) {
@@ -89,7 +63,6 @@ ParseResult parseOptions(const QStringList &arguments)
     }
 
     Options options;
-    options.headless = parser.isSet(headless);
     options.bench.kind = parser.value(bench).toStdString();
     options.bench.profile = parser.value(profile).toStdString();
     for (const QString &assignment : parser.values(set))
@@ -97,31 +70,11 @@ ParseResult parseOptions(const QStringList &arguments)
     bool seed_ok = true;
     if (parser.isSet(seed))
         options.bench.seed = parser.value(seed).toULongLong(&seed_ok);
-    const auto n = positiveInt(parser.value(positions), 1);
-    const auto k = positiveInt(parser.value(captures), 2);
-    QString error;
-    if (!seed_ok)
-        error = QStringLiteral("--seed must be a non-negative integer, got \"%1\"").arg(parser.value(seed));
-    else if (!n)
-        error = QStringLiteral("--positions must be an integer >= 1, got \"%1\"").arg(parser.value(positions));
-    else if (!k)
-        error = QStringLiteral("--captures must be an integer >= 2, got \"%1\"").arg(parser.value(captures));
-    bool duration_ok = false;
-    options.duration_s = parser.value(duration).toDouble(&duration_ok);
-    if (error.isEmpty() && (!duration_ok || !(options.duration_s > 0.0)))
-        error = QStringLiteral("--duration-s must be a positive number, got \"%1\"").arg(parser.value(duration));
-    if (parser.value(procedure) == QLatin1String("te-static"))
-        options.procedure = Procedure::StaticTemporalError;
-    else if (parser.value(procedure) != QLatin1String("te-single") && error.isEmpty())
-        error = QStringLiteral("--procedure must be te-single or te-static, got \"%1\"").arg(parser.value(procedure));
-    if (!error.isEmpty()) {
+    if (!seed_ok) {
         result.exit_code = 2;
-        result.output = error;
+        result.output = QStringLiteral("--seed must be a non-negative integer, got \"%1\"").arg(parser.value(seed));
         return result;
     }
-    options.positions = *n;
-    options.captures = *k;
-    options.out_path = parser.value(out);
     result.options = options;
     return result;
 }

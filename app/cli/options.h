@@ -8,20 +8,10 @@
 
 namespace starbench::app {
 
-enum class Procedure {
-    SingleStarTemporalError,  // te-single: N positions x K centroids (method 1.2)
-    StaticTemporalError,      // te-static: the 13-star pattern's attitude series (method 1.1)
-};
-
-// The parsed command line of `starbench`.
+// The parsed command line of `starbench` that opens the window (`--headless` is handed to
+// runHeadless before this parser sees it).
 struct Options {
-    bool headless = false;
-    Procedure procedure = Procedure::SingleStarTemporalError;
-    double duration_s = 1800.0;  // headless static TE
     BenchChoice bench;
-    int positions = 10;          // headless single-star TE: N
-    int captures = 50;           // headless single-star TE: K
-    QString out_path;            // where the headless result is written; empty: the default
 };
 
 struct ParseResult {

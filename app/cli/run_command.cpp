@@ -1,5 +1,6 @@
 #include "app/cli/run_command.h"
 
+#include "app/cli/archive_command.h"
 #include "app/cli/bench_options.h"
 #include "app/cli/fault_clearance.h"
 #include "app/cli/progress_printer.h"
@@ -16,6 +17,7 @@
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QDateTime>
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <atomic>
@@ -185,8 +187,26 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
                        "(default 5). The analysis takes the table's recorded readback, not the target:\n"
                        "widen it for a table whose held position wanders by a few arcseconds."),
         QStringLiteral("ARCSEC"));
+    const QCommandLineOption settle_window(
+        QStringLiteral("settle-window"),
+        QStringLiteral("The settle test's window, in s, of filtered readbacks (default 0.2). Lengthen it for\n"
+                       "a table with much jitter: its filtered readback then shows it at rest."),
+        QStringLiteral("S"));
+    const QCommandLineOption settle_poll(QStringLiteral("settle-poll"),
+                                         QStringLiteral("How often, in Hz, the settle test reads the table back (default 50)."),
+                                         QStringLiteral("HZ"));
+    const QCommandLineOption allow_expired(
+        QStringLiteral("allow-expired-equipment"),
+        QStringLiteral("Run although an --equipment item is past its calibration due date; the session\n"
+                       "records that it was allowed."));
+    const QCommandLineOption registered_equipment(
+        QStringLiteral("registered-equipment"),
+        QStringLiteral("Bench equipment by its entry in the lab archive's registry, NAME:SERIAL (repeatable):\n"
+                       "its calibration due date and certificate come from the registry (docs/ARCHIVE.md)."),
+        QStringLiteral("N:S"));
     parser.addOptions({out_path, resume, on_failure, lab_policy, keep_images, limit, reference, clear_faults,
-                       acquisition_window, position_tolerance});
+                       acquisition_window, position_tolerance, settle_window, settle_poll, allow_expired,
+                       registered_equipment});
     if (!parser.parse(arguments)) {
         err << "starbench run: " << parser.errorText() << "\n";
         return kExitUsage;
@@ -206,6 +226,8 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
     AnalysisOptions analysis_options;
     std::optional<hal::Bench> bench;
     std::optional<std::string> cleared_event;  // a person's clear of a fault, for the session
+    std::optional<std::string> expired_event;  // expired equipment a person allowed, for the session
+    std::optional<std::string> registry_event; // the registry's certificates of the equipment
     try {
         limits = parseSpecificationLimits(parser.values(limit));
         applyReferenceConvention(analysis_options, parser.isSet(reference), false);
@@ -222,22 +244,30 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
             setup.run_options.acquisition_window_px = px;
             validateRunOptions(setup.run_options);  // its range, before anything moves
         }
-        if (parser.isSet(position_tolerance)) {
+        // A number option of the run, checked with the run options' ranges before anything moves.
+        const auto number_option = [&](const QCommandLineOption &option, const char *unit, double &field) {
+            if (!parser.isSet(option))
+                return;
             bool is_number = false;
-            const double arcsec = parser.value(position_tolerance).toDouble(&is_number);
+            const double value = parser.value(option).toDouble(&is_number);
             if (!is_number)
-                throw std::invalid_argument("--position-tolerance: expected a number of arcseconds, got \""
-                                            + parser.value(position_tolerance).toStdString() + "\"");
-            setup.run_options.position_tolerance_arcsec = arcsec;
+                throw std::invalid_argument("--" + option.names().front().toStdString() + ": expected a number of "
+                                            + unit + ", got \"" + parser.value(option).toStdString() + "\"");
+            field = value;
             validateRunOptions(setup.run_options);
-        }
+        };
+        number_option(position_tolerance, "arcseconds", setup.run_options.position_tolerance_arcsec);
+        number_option(settle_window, "seconds", setup.run_options.settle_window_s);
+        number_option(settle_poll, "hertz", setup.run_options.settle_poll_hz);
         if (parser.isSet(resume)) {
             if (!parser.positionalArguments().isEmpty() || parser.isSet(out_path))
                 throw std::invalid_argument("--resume takes the session file only, no procedure or --out");
             if (parser.isSet(acquisition_window))
                 throw std::invalid_argument("--acquisition-window is the recorded run's: a resumed run keeps it");
-            if (parser.isSet(position_tolerance))
-                throw std::invalid_argument("--position-tolerance is the recorded run's: a resumed run keeps it");
+            for (const QCommandLineOption *recorded : {&position_tolerance, &settle_window, &settle_poll})
+                if (parser.isSet(*recorded))
+                    throw std::invalid_argument("--" + recorded->names().front().toStdString()
+                                                + " is the recorded run's: a resumed run keeps it");
             setup.session = storage->open(parser.value(resume).toStdString(), SessionOpenMode::Resume);
             const SessionHeader &header = setup.session->header();
             setup.plan = planFromJson(setup.session->planJson());
@@ -263,6 +293,27 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
                                             + "\" (te-static, te-single, hsfe, lsfe, acceptance)");
             if (!parser.isSet(out_path))
                 throw std::invalid_argument("--out FILE is required: the session file to write");
+            SessionIdentity identity = identity_options.identity(parser);
+            std::string registry_note;
+            for (CalibratedEquipment &item : registeredEquipment(parser.values(registered_equipment), registry_note))
+                identity.equipment.push_back(std::move(item));
+            if (!registry_note.empty())
+                registry_event = registry_note;
+            // The bench check of the equipment's calibration, before anything opens or moves.
+            const std::vector<std::string> expired = expiredEquipment(identity, QDateTime::currentDateTimeUtc().date());
+            if (!expired.empty()) {
+                std::string items;
+                for (const std::string &e : expired)
+                    items += (items.empty() ? "" : ", ") + e;
+                if (!parser.isSet(allow_expired)) {
+                    err << "starbench run: refused at the bench check: equipment past its calibration due date: "
+                        << QString::fromStdString(items)
+                        << "; recalibrate it, or --allow-expired-equipment runs anyway and records that it was allowed\n";
+                    return kExitRejected;
+                }
+                expired_event = "expired equipment allowed (--allow-expired-equipment): " + items;
+                out << "warning: " << QString::fromStdString(*expired_event) << "\n";
+            }
             setup.choice = bench_options.benchChoice(parser);
             bench = openBench(setup.choice, BenchClock::Virtual, err);
             if (!bench)
@@ -280,7 +331,7 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
             for (const std::string &warning : dry.warnings)
                 out << "warning: " << QString::fromStdString(warning) << "\n";
             const SessionHeader header =
-                makeRunHeader(identity_options.identity(parser), setup.plan,
+                makeRunHeader(identity, setup.plan,
                               sessionBenchJson(setup.choice, bench->description), setup.run_options);
             setup.session = storage->create(parser.value(out_path).toStdString(), header);
             out << "plan: " << QString::fromStdString(name) << ", " << setup.plan.steps.size() << " steps, "
@@ -292,12 +343,16 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
         return kExitUsage;
     }
 
-    if (cleared_event) {
+    for (const auto &[text, level] : {std::pair{registry_event, EventLevel::Info},
+                                      std::pair{cleared_event, EventLevel::Warning},
+                                      std::pair{expired_event, EventLevel::Warning}}) {
+        if (!text)
+            continue;
         EventRecord event;
         event.timestamp_s = bench->clock->nowS();
         event.utc = utcNowIso8601();
-        event.level = EventLevel::Warning;
-        event.text = *cleared_event;
+        event.level = level;
+        event.text = *text;
         setup.session->appendEvents({event});
     }
     out << "bench: " << QString::fromStdString(bench->description) << "\n"
@@ -333,6 +388,7 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
         return kExitFailed;
     }
     printer.finish();
+    const std::string sensor_link = bench && bench->sensor_link_report ? bench->sensor_link_report() : std::string();
     // The analysis reads the plan from the session: the run's copies of it and the bench
     // (a simulator's fixed-pattern maps are tens of megabytes) go before it.
     runner.reset();
@@ -342,6 +398,8 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
     out << "run " << (summary.state == RunState::Finished ? "finished" : "stopped") << ": " << summary.steps_done
         << " steps done, " << summary.steps_skipped << " skipped, " << summary.steps_failed << " failed; bench time "
         << formatDuration(summary.bench_duration_s) << ", wall time " << QString::number(wall_s, 'f', 1) << " s\n";
+    if (!sensor_link.empty())
+        out << "sensor link: " << QString::fromStdString(sensor_link) << "\n";
     if (summary.state == RunState::Held) {
         err << "starbench run: run held for a person: " << QString::fromStdString(summary.message) << "\n"
             << "the session is kept; once the cause is cleared, continue it with: starbench run --resume "
@@ -365,6 +423,8 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
         << "...): " << QString::fromStdString(setup.session->path()) << " ("
         << QString::number(static_cast<double>(QFileInfo(QString::fromStdString(setup.session->path())).size()) / 1e6, 'f', 1)
         << " MB)\n";
+    // Queued with its closing analysis, so the archive receives both.
+    queueClosedSession(QString::fromStdString(setup.session->path()), out, err);
     return code;
 }
 

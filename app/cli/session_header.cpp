@@ -39,6 +39,17 @@ SessionIdentity IdentityOptions::identity(const QCommandLineParser &parser) cons
     return id;
 }
 
+std::vector<std::string> expiredEquipment(const SessionIdentity &identity, const QDate &today)
+{
+    std::vector<std::string> expired;
+    for (const CalibratedEquipment &item : identity.equipment) {
+        const QDate due = QDate::fromString(QString::fromStdString(item.calibration_due), Qt::ISODate);
+        if (due.isValid() && due < today)
+            expired.push_back(item.name + " " + item.serial + " (due " + item.calibration_due + ")");
+    }
+    return expired;
+}
+
 std::string benchChoiceToJson(const BenchChoice &choice, const std::string &description,
                               const QJsonObject &effective_profile)
 {

@@ -5,6 +5,10 @@
 
 #include <QCommandLineOption>
 #include <QCommandLineParser>
+#include <QDate>
+
+#include <string>
+#include <vector>
 
 namespace starbench::app {
 
@@ -40,5 +44,9 @@ BenchChoice benchChoiceFromJson(const std::string &json);
 std::string sessionBenchJson(const BenchChoice &choice, const std::string &description);
 
 QString utcNow();
+
+// The bench check of the equipment's calibration: every item whose calibration_due is
+// before `today`, as "NAME SERIAL (due YYYY-MM-DD)". An item without a due date is not checked.
+std::vector<std::string> expiredEquipment(const SessionIdentity &identity, const QDate &today);
 
 } // namespace starbench::app

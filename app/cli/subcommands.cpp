@@ -1,5 +1,6 @@
 #include "app/cli/subcommands.h"
 
+#include "app/cli/archive_command.h"
 #include "app/cli/export_command.h"
 #include "app/cli/plan_command.h"
 #include "app/cli/profile_command.h"
@@ -29,6 +30,7 @@ constexpr Subcommand kSubcommands[] = {
     {"report", runReportCommand},
     {"profile", runProfileCommand},
     {"spots", runSpotsCommand},
+    {"archive", runArchiveCommand},
 };
 
 } // namespace

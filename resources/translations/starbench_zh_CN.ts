@@ -47,6 +47,34 @@
         <source>%1 °C, %2 %RH, %3 hPa</source>
         <translation>%1 °C，%2 %RH，%3 hPa</translation>
     </message>
+    <message>
+        <source>the attitude from its stream is not valid (%1 stars used)</source>
+        <translation>其数据流中的姿态无效(使用 %1 颗星)</translation>
+    </message>
+    <message>
+        <source>attitude received, %1 stars used, q = (%2, %3, %4, %5), sensor %6 °C</source>
+        <translation>已收到姿态,使用 %1 颗星,q = (%2, %3, %4, %5),敏感器 %6 °C</translation>
+    </message>
+    <message>
+        <source>Sensor link</source>
+        <translation>敏感器链路</translation>
+    </message>
+    <message>
+        <source>the link is down: %1</source>
+        <translation>链路已断开:%1</translation>
+    </message>
+    <message>
+        <source>bad frames are %1 % of the link&apos;s frames (%2 of %3), above the limit of %4 %</source>
+        <translation>坏帧占链路帧数的 %1 %(%3 帧中 %2 帧),超过限值 %4 %</translation>
+    </message>
+    <message>
+        <source>dropped frames are %1 % of the link&apos;s frames (%2 of %3), above the limit of %4 %</source>
+        <translation>丢帧占链路帧数的 %1 %(%3 帧中 %2 帧),超过限值 %4 %</translation>
+    </message>
+    <message>
+        <source>%1: %2 good frames, bad %3 %, dropped %4 % (limit %5 %), %6 Hz</source>
+        <translation>%1:%2 个好帧,坏帧 %3 %,丢帧 %4 %(限值 %5 %),%6 Hz</translation>
+    </message>
 </context>
 <context>
     <name>BenchDescription</name>
@@ -524,14 +552,91 @@ not analysed: %1</source>
     </message>
 </context>
 <context>
+    <name>starbench::ui::ArchiveDialog</name>
+    <message>
+        <source>Open from the archive</source>
+        <translation>从档案库打开</translation>
+    </message>
+    <message>
+        <source>Serial</source>
+        <translation>序列号</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>型号</translation>
+    </message>
+    <message>
+        <source>Procedure</source>
+        <translation>测试规程</translation>
+    </message>
+    <message>
+        <source>Search</source>
+        <translation>搜索</translation>
+    </message>
+    <message>
+        <source>Created (UTC)</source>
+        <translation>创建时间 (UTC)</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation>操作员</translation>
+    </message>
+    <message>
+        <source>Bench</source>
+        <translation>测试台</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>打开</translation>
+    </message>
+    <message>
+        <source>The archive cannot be read: %1</source>
+        <translation>无法读取档案库：%1</translation>
+    </message>
+    <message>
+        <source>Fetched %1</source>
+        <translation>已取回 %1</translation>
+    </message>
+    <message>
+        <source>Session %1 could not be fetched: %2</source>
+        <translation>无法取回会话 %1：%2</translation>
+    </message>
+    <message>
+        <source>Reading the archive…</source>
+        <translation>正在读取档案库…</translation>
+    </message>
+    <message>
+        <source>no limits</source>
+        <translation>无限值</translation>
+    </message>
+    <message>
+        <source>PASS</source>
+        <translation>合格</translation>
+    </message>
+    <message>
+        <source>FAIL</source>
+        <translation>不合格</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n archived sessions</source>
+        <translation>
+            <numerusform>档案库中有 %n 个会话</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Fetching session %1…</source>
+        <translation>正在取回会话 %1…</translation>
+    </message>
+</context>
+<context>
     <name>starbench::ui::BenchCheckPage</name>
     <message>
         <source>Bench check</source>
         <translation>测试台检查</translation>
-    </message>
-    <message>
-        <source>Every device must answer and none may be faulted; the sensor captures one frame as its self-test.</source>
-        <translation>每台设备都必须应答且无故障；星敏感器采集一帧图像作为自检。</translation>
     </message>
     <message>
         <source>Device</source>
@@ -568,6 +673,10 @@ not analysed: %1</source>
     <message>
         <source>A device failed: clear its fault and check again.</source>
         <translation>有设备不合格：请排除故障后重新检查。</translation>
+    </message>
+    <message>
+        <source>Every device must answer and none may be faulted; the sensor captures one frame (or, heard through its telemetry, gives one attitude) as its self-test, and its link may lose no more than the set share of frames.</source>
+        <translation>每台设备都必须应答且不得有故障;敏感器拍摄一帧(若通过遥测接收,则给出一个姿态)作为自检,其链路丢失的帧比例不得超过设定值。</translation>
     </message>
 </context>
 <context>
@@ -884,6 +993,26 @@ not analysed: %1</source>
     <message>
         <source>—</source>
         <translation>—</translation>
+    </message>
+    <message>
+        <source>up, no frame yet</source>
+        <translation>正常,尚无帧</translation>
+    </message>
+    <message>
+        <source>up</source>
+        <translation>正常</translation>
+    </message>
+    <message>
+        <source>lost (%1)</source>
+        <translation>丢失(%1)</translation>
+    </message>
+    <message>
+        <source>%1: %2; %3 Hz; %4 good frames; %5 bad (check %6, length %7, cut short %8, layout %9, value %10); %11 dropped; latency p99 %12 ms</source>
+        <translation>%1:%2;%3 Hz;%4 个好帧;%5 个坏帧(校验 %6,长度 %7,截断 %8,布局 %9,数值 %10);丢帧 %11;延迟 p99 %12 ms</translation>
+    </message>
+    <message>
+        <source>Sensor link</source>
+        <translation>敏感器链路</translation>
     </message>
 </context>
 <context>
@@ -1864,6 +1993,10 @@ SNR     %6
         <source>HTML report (*.html);;PDF report (*.pdf)</source>
         <translation>HTML 报告 (*.html);;PDF 报告 (*.pdf)</translation>
     </message>
+    <message>
+        <source>Open from the &amp;archive…</source>
+        <translation>从档案库打开(&amp;A)…</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::RunPage</name>
@@ -2311,6 +2444,10 @@ Make the bench safe and clear the cause (Clear turntable fault for an emergency 
     <message>
         <source>Bench configuration (*.json)</source>
         <translation>测试台配置 (*.json)</translation>
+    </message>
+    <message>
+        <source>Largest share of bad or dropped frames of the sensor&apos;s link</source>
+        <translation>敏感器链路坏帧或丢帧的最大比例</translation>
     </message>
 </context>
 <context>

@@ -12,7 +12,6 @@ private slots:
     {
         const ParseResult r = parseOptions({QStringLiteral("starbench")});
         QVERIFY(r.options);
-        QVERIFY(!r.options->headless);
         QCOMPARE(QString::fromStdString(r.options->bench.kind), QStringLiteral("sim"));
         QCOMPARE(QString::fromStdString(r.options->bench.profile), QStringLiteral("default"));
         QVERIFY(!r.options->bench.seed.has_value());
@@ -29,26 +28,18 @@ private slots:
         QCOMPARE(QString::fromStdString(r.options->bench.overrides[1]), QStringLiteral("exposure_ms=50"));
     }
 
-    void headlessTakesItsParameters()
+    void theSeedIsTheBenchs()
     {
-        const ParseResult r = parseOptions({QStringLiteral("starbench"), QStringLiteral("--headless"),
-                                            QStringLiteral("--positions"), QStringLiteral("7"),
-                                            QStringLiteral("--captures=30"), QStringLiteral("--seed"),
-                                            QStringLiteral("99"), QStringLiteral("--out"), QStringLiteral("r.json")});
+        const ParseResult r = parseOptions({QStringLiteral("starbench"), QStringLiteral("--seed"), QStringLiteral("99")});
         QVERIFY(r.options);
-        QVERIFY(r.options->headless);
-        QCOMPARE(r.options->positions, 7);
-        QCOMPARE(r.options->captures, 30);
         QCOMPARE(r.options->bench.seed.value_or(0), 99u);
-        QCOMPARE(r.options->out_path, QStringLiteral("r.json"));
     }
 
     void badValuesAreNamed_data()
     {
         QTest::addColumn<QStringList>("args");
         QTest::addColumn<QString>("named");
-        QTest::newRow("positions") << QStringList{"--positions", "0"} << "--positions";
-        QTest::newRow("captures") << QStringList{"--captures", "x"} << "--captures";
+        QTest::newRow("a headless-era option") << QStringList{"--positions", "7"} << "positions";
         QTest::newRow("seed") << QStringList{"--seed", "-3"} << "--seed";
         QTest::newRow("unknown") << QStringList{"--frobnicate"} << "frobnicate";
         QTest::newRow("positional") << QStringList{"extra"} << "extra";

@@ -19,12 +19,14 @@ namespace starbench::testing_support {
 class SimdBench {
 public:
     // Starts simd on the given ports (0: free ones) and waits for both "serving" lines.
-    explicit SimdBench(int port = 0, int sensor_port = 0)
+    // `extra`: further options (--telemetry-udp H:P...).
+    explicit SimdBench(int port = 0, int sensor_port = 0, const QStringList &extra = {})
     {
         process_.setProcessChannelMode(QProcess::MergedChannels);
         process_.start(QStringLiteral(STARBENCH_SIMD_EXECUTABLE),
-                       {QStringLiteral("--port"), QString::number(port), QStringLiteral("--sensor-port"),
-                        QString::number(sensor_port)});
+                       QStringList{QStringLiteral("--port"), QString::number(port), QStringLiteral("--sensor-port"),
+                                   QString::number(sensor_port)} +
+                           extra);
         const QRegularExpression modbus(QStringLiteral("serving modbus-tcp on [0-9.]+:([0-9]+)\n"));
         const QRegularExpression sensor(QStringLiteral("serving star-sensor on [0-9.]+:([0-9]+)\n"));
         QDeadlineTimer deadline(5000);

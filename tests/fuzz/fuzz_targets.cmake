@@ -40,9 +40,11 @@ starbench_fuzz_target(profile_json LIBS hal_sim Qt6::Core)
 # The bench configuration parser lives in the application; only its file is built here,
 # so the fuzz build needs no ui.
 starbench_fuzz_target(bench_json SOURCES "${PROJECT_SOURCE_DIR}/app/bench_config.cpp"
-  LIBS hal_sim hal_camera hal_modbus Qt6::Core)
+  LIBS hal_sim hal_camera hal_modbus hal_telemetry Qt6::Core)
 starbench_publish_headers(bench_json${STARBENCH_FUZZ_SUFFIX} app "${PROJECT_SOURCE_DIR}/app" PRIVATE)
 starbench_fuzz_target(register_map_json LIBS hal_modbus)
+starbench_fuzz_target(telemetry_description_json LIBS hal_telemetry)
+starbench_fuzz_target(telemetry_stream LIBS hal_telemetry)
 starbench_fuzz_target(plan_json LIBS core_plan)
 starbench_fuzz_target(run_options_json LIBS core_run)
 starbench_fuzz_target(fits LIBS core_imageio)

@@ -5,6 +5,7 @@
 #include "app/cli/bench_options.h"
 #include "app/cli/session_header.h"
 #include "app/composition_root.h"
+#include "core/campaign/test_run.h"
 #include "ui/i18n/workstation_translator.h"
 #include "ui/liveview/live_view_widget.h"
 #include "ui/mainwindow/main_window.h"
@@ -64,7 +65,7 @@ struct Workstation {
         choice.clock = app::BenchClock::RealTime;
         bench = app::makeBench(choice);
         wizards = std::make_unique<ui::WizardContext>(bench);
-        wizards->instrument = app::planInstrumentOf(bench);
+        wizards->instrument = planInstrumentOf(bench);
         wizards->bench_json = app::sessionBenchJson(choice, bench.description);
         wizards->sessions_folder = sessions;
         settings = std::make_unique<ui::WorkstationSettings>(dir.filePath(QStringLiteral("settings.ini")),

@@ -133,12 +133,17 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(std::abs(shown_deg() - 0.1) < 1e-3, 2000);
         QVERIFY(position->text() != before);
 
-        // 0.1 deg of rotation moves the star f * tan(0.1 deg) = 10.14 px along +x.
-        const std::uint64_t seen = window_->liveView().framesShown();
-        QTRY_VERIFY_WITH_TIMEOUT(window_->liveView().framesShown() >= seen + 2, 15000);
+        // 0.1 deg of rotation moves the star f * tan(0.1 deg) = 10.14 px along +x. Frames
+        // exposed before the move ended may still be on their way to the view: wait for the
+        // first one that shows the star where the table now puts it.
+        const auto spot_x = [this] {
+            const auto &spot = window_->liveAcquisition().lastFrame().spot;
+            return spot ? spot->x_px : -1.0;
+        };
+        QTRY_VERIFY2_WITH_TIMEOUT(std::abs(spot_x() - (1023.5 + 10.135)) < 0.3, qPrintable(QString::number(spot_x())),
+                                  15000);
         const auto &spot = window_->liveAcquisition().lastFrame().spot;
         QVERIFY(spot.has_value());
-        QVERIFY2(std::abs(spot->x_px - (1023.5 + 10.135)) < 0.3, qPrintable(QString::number(spot->x_px)));
         QVERIFY(std::abs(spot->y_px - 1023.5) < 0.3);
     }
 

@@ -3,6 +3,7 @@
 // the table's limits, and a large plan is built off the UI thread.
 #include "app/cli/bench_options.h"
 #include "app/composition_root.h"
+#include "core/campaign/test_run.h"
 #include "ui/planner/coverage_map_widget.h"
 #include "ui/planner/detector_map_widget.h"
 #include "ui/planner/phase_histogram_plot.h"
@@ -29,7 +30,7 @@ PlanInstrument instrumentOfSimBench(const std::vector<std::string> &overrides = 
     choice.seed = 5;
     choice.overrides = overrides;
     hal::Bench bench = app::makeBench(choice);
-    return app::planInstrumentOf(bench);
+    return planInstrumentOf(bench);
 }
 
 void retype(QWidget *editor, const QString &text)

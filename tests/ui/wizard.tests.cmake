@@ -23,3 +23,6 @@ endforeach()
 # The wizard's memory (isolated settings), the proposed report name, the micro-step as an angle.
 starbench_qtest(ui_wizard_memory_test ui TIMEOUT 120 SOURCES ui/wizard_memory_test.cpp LIBS app_lib)
 target_compile_definitions(ui_wizard_memory_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
+# The bench check on a star sensor heard through its telemetry: an attitude for a self-test,
+# a link losing more than the set share of frames refused; the setting.
+starbench_qtest(ui_wizard_link_test ui TIMEOUT 120 SOURCES ui/wizard_link_test.cpp LIBS app_lib)

@@ -8,6 +8,7 @@
 #include "core/geometry/camera_model.h"
 #include "ui/jog/jog_controller.h"
 
+#include <cmath>
 #include <QFile>
 #include <QLabel>
 #include <QPlainTextEdit>
@@ -130,10 +131,13 @@ class WizardTest : public QObject {
             QCOMPARE(wizard->workflow().acquisitionWindowPx(), acquisition_px.toInt());
             run_args << QStringLiteral("--acquisition-window") << acquisition_px;
         }
+        QStringList queued;  // what the application would queue for the archive
+        bench.context->queue_for_archive = [&queued](const QString &path) { queued << path; };
         QString session;
         runToSavedResult(*wizard, session);
         if (QTest::currentTestFailed())
             return;
+        QCOMPARE(queued, QStringList({session, session}));  // closed, then its result saved
         compareWithCommandLine(QString::fromStdString(procedureName(procedure)), seed, params, session, bench.dir,
                                run_args);
     }
@@ -220,11 +224,14 @@ private slots:
         // At home the star sits on the principal point; one 0.1 deg jog moves it about 10 px.
         QTRY_VERIFY_WITH_TIMEOUT(flow.starOffset().has_value(), 20000);
         QVERIFY(flow.starOffset()->lengthPx() < 0.5);
+        const double home_dx_px = flow.starOffset()->dx_px;
         QTest::mouseClick(child<QPushButton>(*wizard, QStringLiteral("jogPlusRotation")), Qt::LeftButton);
-        QTRY_VERIFY_WITH_TIMEOUT(flow.starOffset() && flow.starOffset()->dx_px > 8.0, 20000);
-        // Centred once the jog has ended, as an operator would: a frame taken mid-move
-        // does not show where the table stands.
+        // Centred once a frame shows where the jog ended, as an operator would: a frame taken
+        // mid-move, or still on its way to the view, does not show where the table stands.
+        // 0.1 deg of rotation moves the star f * tan(0.1 deg) = 10.135 px along +x.
         QTRY_VERIFY_WITH_TIMEOUT(!bench.bench.turntable->status().moving, 20000);
+        QTRY_VERIFY_WITH_TIMEOUT(flow.starOffset() && std::abs(flow.starOffset()->dx_px - home_dx_px - 10.135) < 0.2,
+                                 20000);
         QTest::mouseClick(child<QPushButton>(*wizard, QStringLiteral("centreStarButton")), Qt::LeftButton);
         QVERIFY2(flow.alignmentProblem().isEmpty(), qPrintable(flow.alignmentProblem()));
         QTRY_VERIFY_WITH_TIMEOUT(flow.starOffset() && flow.starOffset()->lengthPx() < 0.3, 20000);

@@ -9,6 +9,7 @@
 #include "app/cli/session_header.h"
 #include "app/composition_root.h"
 #include "core/campaign/campaign_json.h"
+#include "core/campaign/test_run.h"
 #include "core/session/session_store.h"
 #include "ui/wizard/test_run_workflow.h"
 #include "ui/wizard/test_wizard.h"
@@ -42,7 +43,7 @@ struct Bench {
         choice.clock = app::BenchClock::Virtual;
         bench = app::makeBench(choice);
         context = std::make_unique<ui::WizardContext>(bench);
-        context->instrument = app::planInstrumentOf(bench);
+        context->instrument = planInstrumentOf(bench);
         context->bench_json = app::sessionBenchJson(choice, bench.description);
         context->sessions_folder = dir.filePath(QStringLiteral("sessions"));
         context->seed = seed;

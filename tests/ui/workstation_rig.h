@@ -5,6 +5,7 @@
 // settings in an INI file there.
 #include "app/cli/bench_options.h"
 #include "app/composition_root.h"
+#include "core/campaign/test_run.h"
 #include "hal/api/bench.h"
 #include "ui/settings/workstation_settings.h"
 #include "ui/wizard/wizard_context.h"
@@ -21,7 +22,7 @@ struct WorkstationRig {
     explicit WorkstationRig(unsigned seed) : bench(benchOf(seed))
     {
         wizards = std::make_unique<starbench::ui::WizardContext>(bench);
-        wizards->instrument = starbench::app::planInstrumentOf(bench);
+        wizards->instrument = starbench::planInstrumentOf(bench);
         wizards->sessions_folder = folder.path();
         settings = std::make_unique<starbench::ui::WorkstationSettings>(folder.filePath(QStringLiteral("settings.ini")),
                                                                         QSettings::IniFormat);

@@ -4,6 +4,7 @@
 
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QGroupBox>
@@ -36,6 +37,14 @@ SettingsDialog::SettingsDialog(WorkstationSettings &settings, const QStringList 
     profile_->addItems(shipped_profiles_);
     profile_->setCurrentText(values.simulator_profile);
     bench_form->addRow(tr("Simulator profile (name or JSON file)"), profile_);
+    link_loss_ = new QDoubleSpinBox(this);
+    link_loss_->setObjectName(QStringLiteral("settingsLinkLoss"));
+    link_loss_->setRange(0.0, 100.0);
+    link_loss_->setDecimals(2);
+    link_loss_->setSingleStep(0.5);
+    link_loss_->setSuffix(QStringLiteral(" %"));
+    link_loss_->setValue(values.max_link_loss_pct);
+    bench_form->addRow(tr("Largest share of bad or dropped frames of the sensor's link"), link_loss_);
     layout->addWidget(bench);
 
     auto *folders = new QGroupBox(tr("Folders"), this);
@@ -114,6 +123,7 @@ WorkstationValues SettingsDialog::editedValues() const
     v.sessions_folder = sessions_->text().trimmed();
     v.reports_folder = reports_->text().trimmed();
     v.language = language_->currentData().toString();
+    v.max_link_loss_pct = link_loss_->value();
     for (auto it = limits_.cbegin(); it != limits_.cend(); ++it) {
         std::optional<double> limit;
         if (parseLimitText(it.key(), it.value()->text(), limit).isEmpty() && limit)

@@ -7,6 +7,7 @@
 
 class QComboBox;
 class QDialogButtonBox;
+class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
 
@@ -16,7 +17,7 @@ namespace starbench::ui {
 // (each naming its setting), OK is disabled while there is any, and accept() refuses to
 // close. On accept the values are written to the settings. Editors are named
 // "settingsBench", "settingsProfile", "settingsSessions", "settingsReports",
-// "settingsLanguage", "settingsLimit:<quantity>"; the problem list "settingsProblems".
+// "settingsLanguage", "settingsLinkLoss", "settingsLimit:<quantity>"; the problem list "settingsProblems".
 class SettingsDialog : public QDialog {
     Q_OBJECT
 public:
@@ -42,6 +43,7 @@ private:
     QLineEdit *sessions_;
     QLineEdit *reports_;
     QComboBox *language_;
+    QDoubleSpinBox *link_loss_ = nullptr;
     QMap<QString, QLineEdit *> limits_;
     QLabel *problems_label_;
     QDialogButtonBox *buttons_;

@@ -16,6 +16,7 @@ const QString kLimits = QStringLiteral("limits");
 const QString kSessions = QStringLiteral("folders/sessions");
 const QString kReports = QStringLiteral("folders/reports");
 const QString kLanguage = QStringLiteral("ui/language");
+const QString kLinkLoss = QStringLiteral("bench/max_link_loss_pct");
 const QString kGeometry = QStringLiteral("window/geometry");
 const QString kState = QStringLiteral("window/state");
 
@@ -88,6 +89,8 @@ QStringList validateWorkstationValues(const WorkstationValues &values, const QSt
     if (!workstationLanguages().contains(values.language))
         problems << trSettings("language: \"%1\" is not one of %2")
                         .arg(values.language, workstationLanguages().join(QStringLiteral(", ")));
+    if (!std::isfinite(values.max_link_loss_pct) || values.max_link_loss_pct < 0.0 || values.max_link_loss_pct > 100.0)
+        problems << trSettings("link loss share: %1 % is not between 0 and 100 %").arg(values.max_link_loss_pct);
     return problems;
 }
 
@@ -109,6 +112,10 @@ WorkstationValues WorkstationSettings::values() const
     v.sessions_folder = settings_->value(kSessions, v.sessions_folder).toString();
     v.reports_folder = settings_->value(kReports, v.reports_folder).toString();
     v.language = settings_->value(kLanguage, v.language).toString();
+    bool loss_ok = false;
+    const double loss = settings_->value(kLinkLoss, v.max_link_loss_pct).toDouble(&loss_ok);
+    if (loss_ok)
+        v.max_link_loss_pct = loss;
     settings_->beginGroup(kLimits);
     for (const QString &quantity : settings_->childKeys()) {
         bool ok = false;
@@ -130,6 +137,7 @@ void WorkstationSettings::setValues(const WorkstationValues &values, const QStri
     settings_->setValue(kSessions, values.sessions_folder);
     settings_->setValue(kReports, values.reports_folder);
     settings_->setValue(kLanguage, values.language);
+    settings_->setValue(kLinkLoss, values.max_link_loss_pct);
     settings_->remove(kLimits);
     settings_->beginGroup(kLimits);
     for (auto it = values.limits_arcsec.cbegin(); it != values.limits_arcsec.cend(); ++it)

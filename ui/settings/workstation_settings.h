@@ -16,7 +16,8 @@ namespace starbench::ui {
 // "StarBench"): the bench configuration file (empty: the simulated bench), the simulator
 // profile (a shipped name or a JSON file), the specification limits (the quantities and
 // arcsec values of the CLI's --limit), the sessions and reports folders, the language
-// ("en" or "zh_CN"), and the main window's geometry and dock state.
+// ("en" or "zh_CN"), the largest share of bad or dropped frames the bench check accepts
+// from a sensor's link (percent), and the main window's geometry and dock state.
 struct WorkstationValues {
     QString bench_configuration;
     QString simulator_profile = QStringLiteral("default");
@@ -24,12 +25,13 @@ struct WorkstationValues {
     QString sessions_folder;
     QString reports_folder;
     QString language = QStringLiteral("en");
+    double max_link_loss_pct = 1.0;  // bad or dropped frames of a sensor's link, percent
 };
 
 // Every problem of `values`, each naming the setting ("limit te_single.x: ..."): a bench
 // configuration or profile file that does not exist, a folder that is set but is not an
 // existing directory (empty: the application's default), a limit on an unknown quantity or one that is not a positive finite number,
-// an unknown language. A profile without '/' and not ending in ".json" is a shipped name:
+// an unknown language, a link loss share outside 0..100 %. A profile without '/' and not ending in ".json" is a shipped name:
 // it is checked against `shipped_profiles` when that list is not empty.
 QStringList validateWorkstationValues(const WorkstationValues &values, const QStringList &shipped_profiles = {});
 

@@ -23,7 +23,9 @@ namespace starbench::ui {
 BenchCheckPage::BenchCheckPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPage(parent), workflow_(workflow)
 {
     setTitle(tr("Bench check"));
-    setSubTitle(tr("Every device must answer and none may be faulted; the sensor captures one frame as its self-test."));
+    setSubTitle(tr("Every device must answer and none may be faulted; the sensor captures one frame (or, heard through its "
+                   "telemetry, gives one attitude) as its self-test, and its link may lose no more than the set share "
+                   "of frames."));
     table_ = new QTableWidget(0, 3, this);
     table_->setObjectName(QStringLiteral("benchCheckTable"));
     table_->setHorizontalHeaderLabels({tr("Device"), tr("Result"), tr("Details")});

@@ -92,7 +92,9 @@ void TestRunWorkflow::startBenchCheck()
         return;
     bench_check_.reset();
     hal::Bench &bench = context_.bench;
-    check_watcher_.setFuture(QtConcurrent::run([&bench] { return BenchCheck::run(bench); }));
+    BenchCheckOptions options;
+    options.max_link_loss_share = context_.max_link_loss_share;
+    check_watcher_.setFuture(QtConcurrent::run([&bench, options] { return BenchCheck::run(bench, options); }));
 }
 
 LabStatus TestRunWorkflow::readLab() const

@@ -31,6 +31,9 @@ struct WizardContext {
     std::uint64_t seed = 1;           // the plan's seed (and the simulated bench's)
     RunOptions run_options;           // lab limits and policies of the runner
     SpecificationLimits limits;       // pass/fail limits of the figures (3 sigma, arcsec)
+    // The bench check refuses a sensor's link whose bad or dropped frames exceed this share
+    // of its frames (0.01: 1 %; the workstation setting "bench/max_link_loss_pct").
+    double max_link_loss_share = 0.01;
     std::string software_version;     // stored with the identity and every analysis
     // Optional, for a deterministic bench (simulated, virtual clock): builds a fresh bench
     // for the run, as `starbench run` would open it, so that the bench check and the
@@ -38,6 +41,10 @@ struct WizardContext {
     // line's with the same seed, and `starbench run --resume` can replay it. When empty the
     // run uses `bench`.
     std::function<hal::Bench()> open_run_bench;
+    // Optional: called on the UI thread with the session's path when the run has closed it,
+    // and again when a result is saved into it; the application queues it for the lab
+    // archive (docs/ARCHIVE.md). Must not throw.
+    std::function<void(const QString &session_path)> queue_for_archive;
 };
 
 } // namespace starbench::ui

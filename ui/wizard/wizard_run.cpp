@@ -171,6 +171,8 @@ void WizardRun::analysed()
     analysing_ = false;
     closed_ = out.closed;
     problem_ = out.problem;
+    if (closed_ && context_.queue_for_archive)
+        context_.queue_for_archive(session_path_);
     if (out.snapshot) {
         AnalysisSnapshot &snapshot = *out.snapshot;
         snapshot.te_centroids = teCentroidsOf(snapshot.result, provisional_.recorded().captures);
@@ -205,6 +207,8 @@ void WizardRun::saveResult()
     session_->addAnalysis(makeAnalysisRecord(*result_, context_.software_version,
                                              QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString()));
     saved_ = true;
+    if (context_.queue_for_archive)  // again: an upload made meanwhile then adds the result
+        context_.queue_for_archive(session_path_);
     emit resultStored();
 }
 

@@ -18,6 +18,7 @@ void applyWorkstationValues(const WorkstationValues &values, WizardContext &cont
     if (!values.sessions_folder.isEmpty())
         context.sessions_folder = values.sessions_folder;
     context.reports_folder = values.reports_folder;
+    context.max_link_loss_share = values.max_link_loss_pct / 100.0;
 }
 
 } // namespace starbench::ui

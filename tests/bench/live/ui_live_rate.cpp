@@ -115,7 +115,7 @@ int main(int argc, char **argv)
     run_choice.clock = app::BenchClock::Virtual;
     hal::Bench run_bench = app::makeBench(run_choice);
     ui::WizardContext run_context(run_bench);
-    run_context.instrument = app::planInstrumentOf(run_bench);
+    run_context.instrument = planInstrumentOf(run_bench);
     run_context.bench_json = app::sessionBenchJson(run_choice, run_bench.description);
     run_context.sessions_folder = run_dir.path();
     run_context.software_version = "ui_live_rate";

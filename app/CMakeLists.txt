@@ -6,11 +6,12 @@ file(GLOB app_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp" "${C
 list(REMOVE_ITEM app_sources "${CMAKE_CURRENT_SOURCE_DIR}/main.cpp")
 starbench_library(app_lib app ${CMAKE_CURRENT_SOURCE_DIR} SOURCES ${app_sources})
 target_link_libraries(app_lib PUBLIC ui core core_archive hal_sim hal_modbus hal_replay hal_remote hal_camera hal_telemetry)
-# Shipped data: simulator profiles, bench configurations, register maps, the icon.
+# Shipped data: simulator profiles, bench configurations, register maps, unit specifications, the icon.
 file(GLOB shipped_resources CONFIGURE_DEPENDS
   "${PROJECT_SOURCE_DIR}/resources/profiles/*.json"
   "${PROJECT_SOURCE_DIR}/resources/benches/*.json"
-  "${PROJECT_SOURCE_DIR}/resources/registermaps/*.json")
+  "${PROJECT_SOURCE_DIR}/resources/registermaps/*.json"
+  "${PROJECT_SOURCE_DIR}/resources/specs/*.json")
 qt_add_resources(app_lib "starbench"
   PREFIX "/"
   BASE "${PROJECT_SOURCE_DIR}/resources"

@@ -3,6 +3,7 @@
 #include "app/cli/archive_command.h"
 #include "app/cli/session_header.h"
 #include "app/composition_root.h"
+#include "app/unit_specifications.h"
 #include "core/campaign/test_run.h"
 #include "ui/settings/workstation_settings.h"
 #include "ui/wizard/wizard_context.h"
@@ -30,6 +31,7 @@ void setUpWizardContext(const BenchChoice &choice, hal::Bench &bench, const ui::
     wizards.software_version = software_version;
     ui::applyWorkstationValues(values, wizards);
     wizards.queue_for_archive = [](const QString &session_path) { queueForArchive(session_path); };
+    wizards.specification_for_model = [](const std::string &uut_model) { return specificationForModel(uut_model); };
     if (!choice.configuration.empty() || choice.kind != "sim") {
         wizards.bench_json = sessionBenchJson(choice, bench.description);
         return;

@@ -100,6 +100,10 @@ starbench_qtest(app_bench_modbus_e2e_test modbus SOURCES app/bench_modbus_e2e_te
 target_compile_definitions(app_bench_modbus_e2e_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>"
   STARBENCH_SIMD_EXECUTABLE="$<TARGET_FILE:starbench-simd>")
 add_dependencies(app_bench_modbus_e2e_test starbench starbench-simd)
+# The unit model's specification judging `starbench run` (resources/specs, $STARBENCH_SPECS_DIR, --spec).
+starbench_qtest(app_unit_specification_e2e_test e2e TIMEOUT 300 SOURCES app/unit_specification_e2e_test.cpp LIBS Qt6::Core)
+target_compile_definitions(app_unit_specification_e2e_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
+add_dependencies(app_unit_specification_e2e_test starbench)
 
 # The layering rule, for the includes a compiler cannot catch.
 add_test(NAME layering_rules

@@ -7,6 +7,7 @@
 #include "app/cli/result_table.h"
 #include "app/cli/session_header.h"
 #include "app/cli/spec_limits.h"
+#include "app/unit_specifications.h"
 #include "app/profiles.h"
 #include "core/campaign/campaign_analysis.h"
 #include "core/campaign/campaign_json.h"
@@ -167,6 +168,11 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
                                    QStringLiteral("Specification limit at 3 sigma, arcsec, e.g. te_single.x=1.0 (repeatable); it is\n"
                                                   "compared with the figure's 3-sigma value (3 x the 1-sigma LSFE)."),
                                    QStringLiteral("quantity=arcsec"));
+    const QCommandLineOption spec(QStringLiteral("spec"),
+                                  QStringLiteral("The unit specification whose limits judge the run (a starbench.unit_specification\n"
+                                                 "file), or \"none\". Default: the unit model's own, from $STARBENCH_SPECS_DIR or the\n"
+                                                 "shipped ones (resources/specs); a --limit replaces its limit for that quantity."),
+                                  QStringLiteral("FILE|none"));
     const QCommandLineOption reference(QStringLiteral("reference"),
                                        QStringLiteral("Show a reference column: \"paper\" (the method paper's figures, each beside\n"
                                                       "ours at its level); the combination then follows the paper's convention."),
@@ -204,7 +210,7 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
         QStringLiteral("Bench equipment by its entry in the lab archive's registry, NAME:SERIAL (repeatable):\n"
                        "its calibration due date and certificate come from the registry (docs/ARCHIVE.md)."),
         QStringLiteral("N:S"));
-    parser.addOptions({out_path, resume, on_failure, lab_policy, keep_images, limit, reference, clear_faults,
+    parser.addOptions({out_path, resume, on_failure, lab_policy, keep_images, limit, spec, reference, clear_faults,
                        acquisition_window, position_tolerance, settle_window, settle_poll, allow_expired,
                        registered_equipment});
     if (!parser.parse(arguments)) {
@@ -228,6 +234,18 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
     std::optional<std::string> cleared_event;  // a person's clear of a fault, for the session
     std::optional<std::string> expired_event;  // expired equipment a person allowed, for the session
     std::optional<std::string> registry_event; // the registry's certificates of the equipment
+    // The unit model's specification under the explicit --limit values, checked before anything moves.
+    const auto judgeByTheSpecification = [&](const std::string &uut_model) {
+        const std::optional<UnitSpecification> chosen = chosenSpecification(parser.isSet(spec), parser.value(spec), uut_model);
+        if (!chosen)
+            return;
+        limits = limitsWithSpecification(chosen, limits);
+        validateSpecificationLimits(limits, analysis_options);
+        out << "limits: " << describeSpecification(*chosen);
+        if (!parser.values(limit).isEmpty())
+            out << ", " << parser.values(limit).size() << " set by --limit";
+        out << "\n";
+    };
     try {
         limits = parseSpecificationLimits(parser.values(limit));
         applyReferenceConvention(analysis_options, parser.isSet(reference), false);
@@ -270,6 +288,7 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
                                                 + " is the recorded run's: a resumed run keeps it");
             setup.session = storage->open(parser.value(resume).toStdString(), SessionOpenMode::Resume);
             const SessionHeader &header = setup.session->header();
+            judgeByTheSpecification(header.identity.uut_model);
             setup.plan = planFromJson(setup.session->planJson());
             setup.choice = benchChoiceFromJson(header.bench_json);
             setup.run_options = runOptionsFromJson(header.run_options_json);
@@ -294,6 +313,7 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
             if (!parser.isSet(out_path))
                 throw std::invalid_argument("--out FILE is required: the session file to write");
             SessionIdentity identity = identity_options.identity(parser);
+            judgeByTheSpecification(identity.uut_model);
             std::string registry_note;
             for (CalibratedEquipment &item : registeredEquipment(parser.values(registered_equipment), registry_note))
                 identity.equipment.push_back(std::move(item));

@@ -1,5 +1,6 @@
 #include "app/cli/spec_limits.h"
 
+#include "app/unit_specifications.h"
 #include "core/campaign/campaign_checks.h"
 
 #include <cmath>
@@ -24,6 +25,16 @@ SpecificationLimits parseSpecificationLimits(const QStringList &entries)
         limits[quantity] = value;
     }
     return limits;
+}
+
+std::optional<UnitSpecification> chosenSpecification(bool option_set, const QString &option_value,
+                                                     const std::string &uut_model)
+{
+    if (!option_set)
+        return specificationForModel(uut_model);
+    if (option_value == QLatin1String("none"))
+        return std::nullopt;
+    return readUnitSpecificationFile(option_value.toStdString());
 }
 
 } // namespace starbench::app

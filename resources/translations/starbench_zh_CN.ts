@@ -1790,6 +1790,10 @@ SNR     %6
             <numerusform>无效：%n 个部分的有效步骤太少。</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Limits: %1.</source>
+        <translation>限值：%1。</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::ResultsTableModel</name>
@@ -2608,6 +2612,16 @@ Make the bench safe and clear the cause (Clear turntable fault for an emergency 
     <message>
         <source>%1 after the clear: clear it at the controller</source>
         <translation>清除后仍为%1：请在控制器上清除</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1（%2）</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n set in Settings</source>
+        <translation>
+            <numerusform>%n 项在设置中设定</numerusform>
+        </translation>
     </message>
 </context>
 <context>

@@ -57,6 +57,7 @@ starbench_fuzz_target(sensor_reply LIBS hal_remote)
 starbench_fuzz_target(modbus_reply LIBS hal_modbus)
 starbench_fuzz_target(session_file LIBS core_session)
 starbench_fuzz_target(star_layout LIBS core_campaign)
+starbench_fuzz_target(unit_specification LIBS core_campaign)
 
 # The writer of the seeds that come from StarBench's own writers (tests/fuzz/make_seeds.cpp), built on demand.
 add_executable(make_seeds EXCLUDE_FROM_ALL "${STARBENCH_FUZZ_DIR}/make_seeds.cpp")

@@ -26,3 +26,6 @@ target_compile_definitions(ui_wizard_memory_test PRIVATE STARBENCH_EXECUTABLE="$
 # The bench check on a star sensor heard through its telemetry: an attitude for a self-test,
 # a link losing more than the set share of frames refused; the setting.
 starbench_qtest(ui_wizard_link_test ui TIMEOUT 120 SOURCES ui/wizard_link_test.cpp LIBS app_lib)
+# The unit model's specification file (resources/specs, or the lab's folder) judging a run.
+starbench_qtest(ui_wizard_specification_test ui TIMEOUT 120 SOURCES ui/wizard_specification_test.cpp LIBS app_lib)
+target_compile_definitions(ui_wizard_specification_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")

@@ -191,6 +191,9 @@ void ResultsPage::showVerdict(UnitVerdict verdict)
         colour = QStringLiteral("#505050");
         break;
     }
+    const QString source = workflow_.run().limitsSource();
+    if (verdict != UnitVerdict::NoLimits && !source.isEmpty())
+        text += QLatin1Char(' ') + tr("Limits: %1.").arg(source);
     verdict_->setText(who.isEmpty() ? text : tr("Unit %1 — %2").arg(who, text));
     verdict_->setStyleSheet(QStringLiteral("QLabel { color: white; background: %1; font-weight: bold; padding: 6px; }")
                                 .arg(colour));

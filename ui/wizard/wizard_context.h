@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/campaign/campaign_analysis.h"
+#include "core/campaign/unit_specification.h"
 #include "core/plan/plan.h"
 #include "core/run/runner.h"
 #include "hal/api/bench.h"
@@ -8,6 +9,7 @@
 #include <QString>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 class QSettings;
@@ -31,6 +33,10 @@ struct WizardContext {
     std::uint64_t seed = 1;           // the plan's seed (and the simulated bench's)
     RunOptions run_options;           // lab limits and policies of the runner
     SpecificationLimits limits;       // pass/fail limits of the figures (3 sigma, arcsec)
+    // Optional: the unit model's specification file (app/unit_specifications.h), whose
+    // limits judge a run where `limits` sets none for a quantity; may throw
+    // std::invalid_argument naming a broken or ambiguous file.
+    std::function<std::optional<UnitSpecification>(const std::string &uut_model)> specification_for_model;
     // The bench check refuses a sensor's link whose bad or dropped frames exceed this share
     // of its frames (0.01: 1 %; the workstation setting "bench/max_link_loss_pct").
     double max_link_loss_share = 0.01;

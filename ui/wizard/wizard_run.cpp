@@ -42,10 +42,25 @@ void WizardRun::start(const Plan &plan, const SessionIdentity &identity, const Q
         own_bench_.emplace(context_.open_run_bench());
         bench = &*own_bench_;
     }
+    // The unit's specification under the Settings' limits, before anything is created.
+    const std::optional<UnitSpecification> specification =
+        context_.specification_for_model ? context_.specification_for_model(identity.uut_model) : std::nullopt;
+    limits_ = limitsWithSpecification(specification, context_.limits);
+    QStringList sources;
+    if (specification)
+        sources << tr("%1 (%2)").arg(QString::fromStdString(specification->title),
+                                     QFileInfo(QString::fromStdString(specification->source)).fileName());
+    if (!context_.limits.empty())
+        sources << tr("%n set in Settings", nullptr, static_cast<int>(context_.limits.size()));
+    limits_source_ = sources.join(QStringLiteral(", "));
     const SessionHeader header = makeRunHeader(identity, plan, context_.bench_json, context_.run_options);
     session_ = makeSqliteSessionStorage()->create(path.toStdString(), header);
     session_path_ = QString::fromStdString(session_->path());
     notes_ = notes.trimmed();
+    if (specification)
+        session_->appendEvents({EventRecord{bench->clock->nowS(), utcNowIso8601(), EventLevel::Info,
+                                            "specification limits: " + specification->title + " (" + specification->source +
+                                                ")"}});
     if (!notes_.isEmpty())
         session_->appendEvents({EventRecord{bench->clock->nowS(), utcNowIso8601(), EventLevel::Info,
                                             "operator notes: " + notes_.toStdString()}});
@@ -146,7 +161,7 @@ void WizardRun::collect()
     provisional_.stop();
     analysing_ = true;
     Session *session = session_.get();
-    const SpecificationLimits limits = context_.limits;
+    const SpecificationLimits limits = limits_;
     closing_.setFuture(QtConcurrent::run([session, limits] {
         ClosingAnalysis out;
         try {

@@ -64,6 +64,10 @@ public:
     const RunProgress &progress() const { return progress_; }
     const std::optional<RunSummary> &summary() const { return summary_; }
     QString sessionPath() const { return session_path_; }
+    // The limits the run is judged against and where they came from ("SIM-1 acceptance
+    // (:/specs/sim-1.json), 2 set in Settings"; empty with no limits at all).
+    const SpecificationLimits &limits() const { return limits_; }
+    QString limitsSource() const { return limits_source_; }
     bool sessionClosed() const { return closed_; }
     // Why the run or its analysis failed (a session that could not record, too little data).
     QString problem() const { return problem_; }
@@ -121,6 +125,8 @@ private:
     std::optional<CampaignResult> result_;
     std::vector<EnvironmentRecord> environment_;
     QString session_path_;
+    SpecificationLimits limits_;
+    QString limits_source_;
     QString problem_;
     QString notes_;
     bool run_over_ = false;  // the run's thread is joined

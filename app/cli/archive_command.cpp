@@ -8,6 +8,7 @@
 #include "core/archive/archive_read.h"
 #include "core/archive/archive_registry.h"
 #include "core/archive/archive_schema.h"
+#include "core/session/equipment_trace.h"
 
 #include <functional>
 #include <map>
@@ -466,7 +467,7 @@ int runArchiveCommand(const QStringList &arguments, QTextStream &out, QTextStrea
     return kExitUsage;
 }
 
-std::vector<CalibratedEquipment> registeredEquipment(const QStringList &entries, std::string &note)
+std::vector<CalibratedEquipment> registeredEquipment(const QStringList &entries, std::vector<std::string> &events)
 {
     std::vector<CalibratedEquipment> items;
     if (entries.isEmpty())
@@ -488,9 +489,7 @@ std::vector<CalibratedEquipment> registeredEquipment(const QStringList &entries,
             throw std::invalid_argument("--registered-equipment \"" + str(entry) +
                                         "\": not in the archive's equipment registry");
         items.push_back({found->name, found->serial, found->calibration_due});
-        note += (note.empty() ? "equipment from the archive's registry: " : "; ") + found->name + " " +
-                found->serial + " (certificate " + found->certificate + ", calibration due " +
-                found->calibration_due + ")";
+        events.push_back(registryEquipmentEvent(items.back(), found->certificate));
     }
     return items;
 }

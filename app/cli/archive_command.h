@@ -20,10 +20,11 @@ int runArchiveCommand(const QStringList &arguments, QTextStream &out, QTextStrea
 // queue that cannot be written is a warning on `err`, the session stays as it is.
 void queueClosedSession(const QString &session_path, QTextStream &out, QTextStream &err);
 // `starbench run --registered-equipment NAME:SERIAL`: each item as the archive's equipment
-// registry has it (read service), with its calibration due date, and `note` saying which
-// certificates they carry (for the session's events). Throws std::invalid_argument for a
-// malformed entry, one the registry does not hold, or an archive that cannot be read.
-std::vector<CalibratedEquipment> registeredEquipment(const QStringList &entries, std::string &note);
+// registry has it (read service), with its calibration due date, and in `events` one
+// event text per item naming its certificate (registryEquipmentEvent, for the session).
+// Throws std::invalid_argument for a malformed entry, one the registry does not hold, or an
+// archive that cannot be read.
+std::vector<CalibratedEquipment> registeredEquipment(const QStringList &entries, std::vector<std::string> &events);
 
 // The same without the words: the queue folder it went to, or nothing (no queue is set, or it
 // could not be written: `error` says why). The window queues through this.

@@ -12,6 +12,7 @@
 #include "core/campaign/campaign_json.h"
 #include "core/campaign/test_run.h"
 #include "core/run/background_run.h"
+#include "core/session/equipment_trace.h"
 #include "core/run/lab_conditions.h"
 #include "core/run/runner.h"
 
@@ -227,7 +228,7 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
     std::optional<hal::Bench> bench;
     std::optional<std::string> cleared_event;  // a person's clear of a fault, for the session
     std::optional<std::string> expired_event;  // expired equipment a person allowed, for the session
-    std::optional<std::string> registry_event; // the registry's certificates of the equipment
+    std::vector<std::string> registry_events;  // the registry's certificate of each item named by its entry
     try {
         limits = parseSpecificationLimits(parser.values(limit));
         applyReferenceConvention(analysis_options, parser.isSet(reference), false);
@@ -294,24 +295,22 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
             if (!parser.isSet(out_path))
                 throw std::invalid_argument("--out FILE is required: the session file to write");
             SessionIdentity identity = identity_options.identity(parser);
-            std::string registry_note;
-            for (CalibratedEquipment &item : registeredEquipment(parser.values(registered_equipment), registry_note))
+            for (CalibratedEquipment &item : registeredEquipment(parser.values(registered_equipment), registry_events))
                 identity.equipment.push_back(std::move(item));
-            if (!registry_note.empty())
-                registry_event = registry_note;
             // The bench check of the equipment's calibration, before anything opens or moves.
-            const std::vector<std::string> expired = expiredEquipment(identity, QDateTime::currentDateTimeUtc().date());
+            const std::vector<CalibratedEquipment> expired =
+                expiredEquipment(identity, QDateTime::currentDateTimeUtc().date());
             if (!expired.empty()) {
                 std::string items;
-                for (const std::string &e : expired)
-                    items += (items.empty() ? "" : ", ") + e;
+                for (const CalibratedEquipment &e : expired)
+                    items += (items.empty() ? "" : ", ") + expiredEquipmentItem(e);
                 if (!parser.isSet(allow_expired)) {
                     err << "starbench run: refused at the bench check: equipment past its calibration due date: "
                         << QString::fromStdString(items)
                         << "; recalibrate it, or --allow-expired-equipment runs anyway and records that it was allowed\n";
                     return kExitRejected;
                 }
-                expired_event = "expired equipment allowed (--allow-expired-equipment): " + items;
+                expired_event = expiredAllowedEvent(expired);
                 out << "warning: " << QString::fromStdString(*expired_event) << "\n";
             }
             setup.choice = bench_options.benchChoice(parser);
@@ -343,9 +342,12 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
         return kExitUsage;
     }
 
-    for (const auto &[text, level] : {std::pair{registry_event, EventLevel::Info},
-                                      std::pair{cleared_event, EventLevel::Warning},
-                                      std::pair{expired_event, EventLevel::Warning}}) {
+    std::vector<std::pair<std::optional<std::string>, EventLevel>> run_events;
+    for (const std::string &text : registry_events)
+        run_events.emplace_back(text, EventLevel::Info);
+    run_events.emplace_back(cleared_event, EventLevel::Warning);
+    run_events.emplace_back(expired_event, EventLevel::Warning);
+    for (const auto &[text, level] : run_events) {
         if (!text)
             continue;
         EventRecord event;

@@ -39,13 +39,13 @@ SessionIdentity IdentityOptions::identity(const QCommandLineParser &parser) cons
     return id;
 }
 
-std::vector<std::string> expiredEquipment(const SessionIdentity &identity, const QDate &today)
+std::vector<CalibratedEquipment> expiredEquipment(const SessionIdentity &identity, const QDate &today)
 {
-    std::vector<std::string> expired;
+    std::vector<CalibratedEquipment> expired;
     for (const CalibratedEquipment &item : identity.equipment) {
         const QDate due = QDate::fromString(QString::fromStdString(item.calibration_due), Qt::ISODate);
         if (due.isValid() && due < today)
-            expired.push_back(item.name + " " + item.serial + " (due " + item.calibration_due + ")");
+            expired.push_back(item);
     }
     return expired;
 }

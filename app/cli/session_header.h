@@ -47,6 +47,6 @@ QString utcNow();
 
 // The bench check of the equipment's calibration: every item whose calibration_due is
 // before `today`, as "NAME SERIAL (due YYYY-MM-DD)". An item without a due date is not checked.
-std::vector<std::string> expiredEquipment(const SessionIdentity &identity, const QDate &today);
+std::vector<CalibratedEquipment> expiredEquipment(const SessionIdentity &identity, const QDate &today);
 
 } // namespace starbench::app

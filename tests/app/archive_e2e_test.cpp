@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <QDir>
+#include <QFile>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -175,6 +176,24 @@ private slots:
         QCOMPARE(unknown.exit_code, 2);
         QVERIFY2(unknown.err.contains(QStringLiteral("not in the archive's equipment registry")),
                  qPrintable(unknown.err));
+        // Allowed although expired: the report lists the item with its certificate and says so.
+        const QString allowed = dir.filePath(QStringLiteral("allowed.starbench"));
+        const auto ran_expired = runStarbench(run + QStringList{QStringLiteral("--allow-expired-equipment"),
+                                                                QStringLiteral("--out"), allowed});
+        QVERIFY2(ran_expired.exit_code == 0, qPrintable(ran_expired.err + ran_expired.out));
+        const QString allowed_report = dir.filePath(QStringLiteral("allowed.html"));
+        const auto reported = runStarbench({QStringLiteral("report"), allowed, QStringLiteral("--out"), allowed_report});
+        QVERIFY2(reported.exit_code == 0, qPrintable(reported.err));
+        QFile html_file(allowed_report);
+        QVERIFY(html_file.open(QIODevice::ReadOnly));
+        const QString html = QString::fromUtf8(html_file.readAll());
+        const qsizetype row = html.indexOf(QStringLiteral("<tr><td>collimator</td>"));
+        QVERIFY2(row >= 0, qPrintable(html.left(3000)));
+        const QString collimator_row = html.mid(row, html.indexOf(QStringLiteral("</tr>"), row) - row);
+        QVERIFY2(collimator_row.contains(QStringLiteral("<td>CERT-7</td>")) &&
+                     collimator_row.contains(QStringLiteral("<td>2020-01-01</td>")) &&
+                     collimator_row.contains(QStringLiteral("EXPIRED at the run, allowed (--allow-expired-equipment)")),
+                 qPrintable(collimator_row));
 
         // Recalibrated: the registry's new date lets the run through, and the session names the certificate.
         QCOMPARE(runStarbench(QStringList{QStringLiteral("archive"), QStringLiteral("register-equipment"),

@@ -2,6 +2,7 @@
 // full-size report takes (printed, not asserted).
 #include "pdf_pages.h"
 #include "report_fixture.h"
+#include "core/session/equipment_trace.h"
 #include "ui/report/html_report.h"
 #include "ui/report/report_format.h"
 #include "ui/report/pdf_report.h"
@@ -14,6 +15,7 @@
 #include <QPainter>
 #include <QProcess>
 #include <QRegularExpression>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -314,6 +316,56 @@ private slots:
         QCOMPARE(pdfPageCount(small), 1);
         QVERIFY(small.size() > 2000);
         QVERIFY(small.size() < pdf.size());
+    }
+
+    // Equipment named by its registry entry: both reports list each item with the registry's
+    // certificate as the run recorded it, and an expired item the run was allowed to use.
+    void bothReportsListTheRegistryCertificatesAndAnAllowedExpiry()
+    {
+        ReportInput input = fixture::reportInput(fixture::campaign({4, 5, 20, 36, 40, 3}));
+        const CalibratedEquipment simulator{"star simulator", "SS-1", "2027-06-30"};
+        const CalibratedEquipment collimator{"collimator", "CL-3", "2024-12-31"};
+        input.header.identity.equipment = {{"turntable", "TT-7", "2026-01-31"}, collimator, simulator};
+        input.events.push_back({0.1, "2025-03-01T09:00:00Z", EventLevel::Info,
+                                registryEquipmentEvent(collimator, "DKD-K-19 2023/118")});
+        input.events.push_back({0.1, "2025-03-01T09:00:00Z", EventLevel::Info,
+                                registryEquipmentEvent(simulator, "PTB-4711")});
+        input.events.push_back(
+            {0.2, "2025-03-01T09:00:00Z", EventLevel::Warning, expiredAllowedEvent({collimator})});
+        const QString html = renderHtmlReport(input);
+        const QString collimator_row = rowStartingWith(html, QStringLiteral("collimator"));
+        QVERIFY2(collimator_row.contains(QStringLiteral("<td>DKD-K-19 2023/118</td>")), qPrintable(collimator_row));
+        QVERIFY(collimator_row.contains(QStringLiteral("<td>2024-12-31</td>")));
+        QVERIFY2(collimator_row.contains(QStringLiteral("EXPIRED at the run, allowed (--allow-expired-equipment)")),
+                 qPrintable(collimator_row));
+        const QString simulator_row = rowStartingWith(html, QStringLiteral("star simulator"));
+        QVERIFY2(simulator_row.contains(QStringLiteral("<td>PTB-4711</td>")), qPrintable(simulator_row));
+        QVERIFY(simulator_row.contains(QStringLiteral(">valid<")));
+        QVERIFY(rowStartingWith(html, QStringLiteral("turntable")).contains(QStringLiteral("(not from the registry)")));
+        QVERIFY(html.contains(QStringLiteral("the run was allowed with --allow-expired-equipment")));
+        // Without the event that allowed it, the same item is overdue, not allowed.
+        input.events.pop_back();
+        const QString plain = renderHtmlReport(input);
+        QVERIFY(rowStartingWith(plain, QStringLiteral("collimator")).contains(QStringLiteral("OVERDUE")));
+        QVERIFY(!plain.contains(QStringLiteral("allowed (--allow-expired-equipment)")));
+        input.events.push_back(
+            {0.2, "2025-03-01T09:00:00Z", EventLevel::Warning, expiredAllowedEvent({collimator})});
+
+        const QString pdftotext = QStandardPaths::findExecutable(QStringLiteral("pdftotext"));
+        if (pdftotext.isEmpty())
+            QSKIP("pdftotext is not installed (Debian package poppler-utils): the PDF's text is not checked");
+        const QString path = dir_.filePath(QStringLiteral("equipment.pdf"));
+        writePdfReport(path, input);
+        QProcess process;
+        process.start(pdftotext, {QStringLiteral("-layout"), path, QStringLiteral("-")});
+        QVERIFY(process.waitForFinished(60000));
+        QCOMPARE(process.exitCode(), 0);
+        const QString text = QString::fromUtf8(process.readAllStandardOutput()).simplified();
+        for (const char *expected : {"DKD-K-19 2023/118", "PTB-4711", "(not from the registry)", "Calibration status",
+                                     "--allow-expired-equipment"})
+            QVERIFY2(text.contains(QLatin1String(expected)),
+                     qPrintable(QLatin1String(expected) + QStringLiteral(" not in: ") +
+                                text.mid(text.indexOf(QStringLiteral("Equipment")), 900)));
     }
 
     // The pages as pdftoppm renders them: below the body's last line the only ink is the

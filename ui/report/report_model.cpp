@@ -1,6 +1,7 @@
 #include "ui/report/report_model.h"
 
 #include "core/campaign/analysis_options.h"
+#include "core/session/equipment_trace.h"
 #include "ui/plots/environment_plot.h"
 #include "ui/report/report_format.h"
 
@@ -143,23 +144,39 @@ ReportSection identificationSection(const ReportInput &input, const QDate &repor
          {{QStringLiteral("UUT firmware")}, {orUnknown(id.uut_firmware)}},
          {{QStringLiteral("StarBench version")}, {orUnknown(id.software_version)}},
          {{QStringLiteral("Session created (UTC)")}, {orUnknown(id.created_utc)}}}});
+    // Each item with what the run recorded of it: the registry's certificate of an item named
+    // by its entry, and an expiry that --allow-expired-equipment allowed.
     ReportTable equipment{QStringLiteral("Equipment"),
-                          {QStringLiteral("Equipment"), QStringLiteral("Serial"), QStringLiteral("Calibration due"),
-                           QStringLiteral("Calibration status")},
+                          {QStringLiteral("Equipment"), QStringLiteral("Serial"), QStringLiteral("Certificate"),
+                           QStringLiteral("Calibration due"), QStringLiteral("Calibration status")},
                           {}};
-    for (const CalibratedEquipment &e : id.equipment) {
+    bool any_allowed = false;
+    for (const EquipmentTrace &t : traceEquipment(id.equipment, input.events)) {
+        const CalibratedEquipment &e = t.item;
         const QDate due = QDate::fromString(text(e.calibration_due), Qt::ISODate);
         ReportCell status{QStringLiteral("valid"), ReportTone::Good};
-        if (!due.isValid())
+        if (t.expired_allowed)
+            status = {QStringLiteral("EXPIRED at the run, allowed (--allow-expired-equipment)"), ReportTone::Bad};
+        else if (!due.isValid())
             status = {QStringLiteral("due date not readable"), ReportTone::Caution};
         else if (due < report_date)
             status = {QStringLiteral("OVERDUE"), ReportTone::Bad};
-        equipment.rows.push_back({{orUnknown(e.name)}, {orUnknown(e.serial)}, {orUnknown(e.calibration_due)}, status});
+        any_allowed = any_allowed || t.expired_allowed;
+        const ReportCell certificate = t.certificate.empty()
+                                           ? ReportCell{QStringLiteral("(not from the registry)")}
+                                           : ReportCell{text(t.certificate)};
+        equipment.rows.push_back(
+            {{orUnknown(e.name)}, {orUnknown(e.serial)}, certificate, {orUnknown(e.calibration_due)}, status});
     }
     if (equipment.rows.empty())
         section.addParagraph(ReportParagraph{QStringLiteral("No calibrated equipment is recorded."), ReportTone::Caution});
     else
         section.addTable(std::move(equipment));
+    if (any_allowed)
+        section.addParagraph(ReportParagraph{
+            QStringLiteral("Equipment past its calibration due date was used: the bench check refused it and "
+                           "the run was allowed with --allow-expired-equipment."),
+            ReportTone::Bad});
     return section;
 }
 

@@ -464,6 +464,22 @@ not analysed: %1</source>
         <source>Session OPEN and NOT VERIFIED: %1. The figures below come from data that may have been changed or lost.</source>
         <translation>会话未关闭且未通过验证：%1。以下数值所依据的数据可能已被更改或丢失。</translation>
     </message>
+    <message>
+        <source>%1 &quot;%2&quot; is not a date: give YYYY-MM-DD</source>
+        <translation>%1“%2”不是日期：请输入 YYYY-MM-DD</translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation>起始日期</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>截止日期</translation>
+    </message>
+    <message>
+        <source>The date range ends (%1) before it begins (%2)</source>
+        <translation>日期范围的结束日期 (%1) 早于开始日期 (%2)</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::AlignmentPage</name>
@@ -630,6 +646,129 @@ not analysed: %1</source>
     <message>
         <source>Fetching session %1…</source>
         <translation>正在取回会话 %1…</translation>
+    </message>
+    <message>
+        <source>From (YYYY-MM-DD)</source>
+        <translation>起始日期 (YYYY-MM-DD)</translation>
+    </message>
+    <message>
+        <source>To (YYYY-MM-DD)</source>
+        <translation>截止日期 (YYYY-MM-DD)</translation>
+    </message>
+    <message>
+        <source>Any result</source>
+        <translation>任意结果</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::ArchiveTrendView</name>
+    <message>
+        <source>Figure, e.g. lsfe.x</source>
+        <translation>指标，例如 lsfe.x</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>型号</translation>
+    </message>
+    <message>
+        <source>Procedure</source>
+        <translation>测试规程</translation>
+    </message>
+    <message>
+        <source>Against unit serial</source>
+        <translation>按产品序列号</translation>
+    </message>
+    <message>
+        <source>Against date</source>
+        <translation>按日期</translation>
+    </message>
+    <message>
+        <source>Show trend</source>
+        <translation>显示趋势</translation>
+    </message>
+    <message>
+        <source>Unit serial</source>
+        <translation>产品序列号</translation>
+    </message>
+    <message>
+        <source>Show the unit&apos;s history</source>
+        <translation>显示该产品的历史</translation>
+    </message>
+    <message>
+        <source>Created (UTC)</source>
+        <translation>创建时间 (UTC)</translation>
+    </message>
+    <message>
+        <source>Firmware</source>
+        <translation>固件</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation>操作员</translation>
+    </message>
+    <message>
+        <source>Bench</source>
+        <translation>测试台</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <source>The trend cannot be read: %1</source>
+        <translation>无法读取趋势：%1</translation>
+    </message>
+    <message>
+        <source>The history of %1 cannot be read: %2</source>
+        <translation>无法读取 %1 的历史：%2</translation>
+    </message>
+    <message>
+        <source>Give the figure to trend, e.g. lsfe.x</source>
+        <translation>请输入要分析趋势的指标，例如 lsfe.x</translation>
+    </message>
+    <message>
+        <source>Reading the trend of %1…</source>
+        <translation>正在读取 %1 的趋势…</translation>
+    </message>
+    <message>
+        <source>No archived session has the figure %1</source>
+        <translation>档案库中没有会话包含指标 %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 in %n sessions: mean %2, sample σ %3 arcsec; control limits %4 to %5 arcsec; %6 out of control</source>
+        <translation>
+            <numerusform>%1，共 %n 个会话：均值 %2，样本 σ %3 角秒；控制限 %4 至 %5 角秒；%6 个点失控</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Give the unit&apos;s serial</source>
+        <translation>请输入产品序列号</translation>
+    </message>
+    <message>
+        <source>Reading the history of %1…</source>
+        <translation>正在读取 %1 的历史…</translation>
+    </message>
+    <message>
+        <source>no limits</source>
+        <translation>无限值</translation>
+    </message>
+    <message>
+        <source>PASS</source>
+        <translation>合格</translation>
+    </message>
+    <message>
+        <source>FAIL</source>
+        <translation>不合格</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>（无）</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n sessions of %1, firmware %2</source>
+        <translation>
+            <numerusform>%1 的 %n 个会话，固件 %2</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1996,6 +2135,14 @@ SNR     %6
     <message>
         <source>Open from the &amp;archive…</source>
         <translation>从档案库打开(&amp;A)…</translation>
+    </message>
+    <message>
+        <source>Archive &amp;trends…</source>
+        <translation>档案库趋势(&amp;T)…</translation>
+    </message>
+    <message>
+        <source>Archive trends</source>
+        <translation>档案库趋势</translation>
     </message>
 </context>
 <context>

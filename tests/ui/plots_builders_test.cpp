@@ -6,19 +6,24 @@
 #include "ui/plots/plot_export.h"
 #include "ui/plots/series_plots.h"
 #include "ui/plots/te_plots.h"
+#include "ui/plots/trend_plot.h"
 
+#include <QDateTime>
 #include <QPainter>
 #include <QSet>
 #include <QSvgRenderer>
 #include <QtTest>
 #include <cmath>
+#include <qwt_date.h>
 #include <qwt_matrix_raster_data.h>
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
+#include <qwt_plot_intervalcurve.h>
 #include <qwt_plot_marker.h>
 #include <qwt_plot_spectrocurve.h>
 #include <qwt_plot_spectrogram.h>
 #include <qwt_plot_vectorfield.h>
+#include <qwt_scale_draw.h>
 #include <qwt_scale_engine.h>
 #include <qwt_scale_widget.h>
 
@@ -293,6 +298,74 @@ private slots:
         buildEnvironmentPlot(plot, input.environment);
         QCOMPARE(itemsOf<QwtPlotMarker>(plot, QwtPlotItem::Rtti_PlotMarker).size(), 0);
         QVERIFY(invalidArgumentMessage([&] { buildEnvironmentPlot(plot, {}); }).contains("no readings"));
+    }
+
+    // The control chart of a figure across archived sessions: the points, intervals and limits
+    // as core's trend has them; a point outside mean +- 3 sigma marked; by serial or by date.
+    void trendControlChartMarksThePointOutOfControl()
+    {
+        archive::Trend trend;
+        trend.quantity = "lsfe.x";
+        for (int i = 0; i < 20; ++i) {
+            archive::TrendPoint p;
+            p.session_uuid = "u" + std::to_string(i);
+            p.serial = "SN-" + std::to_string(100 + i);
+            p.created_utc = "2026-03-" + std::string(i < 9 ? "0" : "") + std::to_string(i + 1) + "T08:00:00Z";
+            p.value_arcsec = 1.0 + 0.01 * (i % 5);
+            if (i % 2 == 0) {
+                p.lower_arcsec = p.value_arcsec - 0.1;
+                p.upper_arcsec = p.value_arcsec + 0.2;
+            }
+            p.limit_arcsec = i < 10 ? 3.0 : 2.5;
+            trend.points.push_back(p);
+        }
+        trend.points[13].value_arcsec = 4.0; // far outside the others' spread
+        archive::computeControlLimits(trend);
+        QVERIFY(trend.points[13].out_of_control);
+
+        const TrendChartData by_serial = trendChartData(trend, TrendAxis::UnitSerial);
+        QCOMPARE(by_serial.x.size(), 20);
+        QCOMPARE(by_serial.x[13], 13.0);
+        QCOMPARE(by_serial.labels[13], QStringLiteral("SN-113"));
+        QCOMPARE(by_serial.out_of_control, QVector<int>{13});
+        QCOMPARE(by_serial.with_interval.size(), 10);
+        QCOMPARE(by_serial.upper_arcsec[1], trend.points[2].upper_arcsec.value());
+        QCOMPARE(by_serial.limit_arcsec[12], 2.5);
+        QCOMPARE(by_serial.mean_arcsec, trend.mean_arcsec);
+        QCOMPARE(by_serial.upper_control_arcsec, trend.mean_arcsec + 3.0 * trend.sigma_arcsec);
+
+        QwtPlot plot;
+        buildTrendPlot(plot, by_serial);
+        const auto curves = curvesOf(plot);
+        QCOMPARE(curves.size(), 3); // value, limit, out of control
+        QCOMPARE(curves[0]->title().text(), QStringLiteral("value"));
+        QCOMPARE(static_cast<int>(curves[0]->dataSize()), 20);
+        QCOMPARE(curves[0]->sample(13).y(), 4.0);
+        QCOMPARE(curves[1]->title().text(), QStringLiteral("limit"));
+        QCOMPARE(curves[1]->sample(15).y(), 2.5);
+        QCOMPARE(curves[2]->title().text(), QStringLiteral("out of control"));
+        QCOMPARE(static_cast<int>(curves[2]->dataSize()), 1);
+        QCOMPARE(curves[2]->sample(0), QPointF(13.0, 4.0));
+        const auto intervals = itemsOf<QwtPlotIntervalCurve>(plot, QwtPlotItem::Rtti_PlotIntervalCurve);
+        QCOMPARE(intervals.size(), 1);
+        QCOMPARE(static_cast<int>(intervals[0]->dataSize()), 10);
+        QList<double> levels;
+        for (const QwtPlotMarker *m : itemsOf<QwtPlotMarker>(plot, QwtPlotItem::Rtti_PlotMarker))
+            levels.push_back(m->yValue());
+        QCOMPARE(levels, (QList<double>{trend.mean_arcsec, trend.upper_control_arcsec, trend.lower_control_arcsec}));
+        QCOMPARE(plot.axisScaleDraw(QwtAxis::XBottom)->label(13.0).text(), QStringLiteral("SN-113"));
+        QVERIFY(plot.axisScaleDiv(QwtAxis::YLeft).upperBound() > 4.0);
+
+        const TrendChartData by_date = trendChartData(trend, TrendAxis::Date);
+        QCOMPARE(by_date.x[0], QwtDate::toDouble(QDateTime(QDate(2026, 3, 1), QTime(8, 0), Qt::UTC)));
+        QCOMPARE(by_date.x[13] - by_date.x[12], 86'400'000.0);
+        buildTrendPlot(plot, by_date);
+        QCOMPARE(static_cast<int>(curvesOf(plot)[0]->dataSize()), 20);
+
+        trend.points[4].created_utc = "yesterday";
+        QVERIFY(invalidArgumentMessage([&] { trendChartData(trend, TrendAxis::Date); }).contains("\"yesterday\""));
+        QVERIFY(invalidArgumentMessage([&] { trendChartData(archive::Trend{}, TrendAxis::UnitSerial); })
+                    .contains("no archived session"));
     }
 
     void rendersToPngOfTheRequestedSize()

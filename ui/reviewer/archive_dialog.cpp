@@ -1,8 +1,9 @@
 #include "ui/reviewer/archive_dialog.h"
 
+#include "ui/reviewer/archive_search.h"
 #include "ui/reviewer/archive_source.h"
 
-#include <optional>
+#include <QComboBox>
 #include <QDialogButtonBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -21,22 +22,32 @@ ArchiveDialog::ArchiveDialog(ArchiveSource &source, QWidget *parent) : QDialog(p
     setWindowTitle(tr("Open from the archive"));
     auto *layout = new QVBoxLayout(this);
     auto *filters = new QHBoxLayout;
-    serial_ = new QLineEdit(this);
-    serial_->setObjectName(QStringLiteral("archiveSerial"));
-    serial_->setPlaceholderText(tr("Serial"));
-    model_ = new QLineEdit(this);
-    model_->setObjectName(QStringLiteral("archiveModel"));
-    model_->setPlaceholderText(tr("Model"));
-    procedure_ = new QLineEdit(this);
-    procedure_->setObjectName(QStringLiteral("archiveProcedure"));
-    procedure_->setPlaceholderText(tr("Procedure"));
+    auto *more_filters = new QHBoxLayout;
+    const auto field = [this](QHBoxLayout *row, const char *name, const QString &placeholder) {
+        auto *edit = new QLineEdit(this);
+        edit->setObjectName(QLatin1String(name));
+        edit->setPlaceholderText(placeholder);
+        row->addWidget(edit);
+        return edit;
+    };
+    serial_ = field(filters, "archiveSerial", tr("Serial"));
+    model_ = field(filters, "archiveModel", tr("Model"));
+    procedure_ = field(filters, "archiveProcedure", tr("Procedure"));
+    operator_ = field(filters, "archiveOperator", tr("Operator"));
+    bench_ = field(filters, "archiveBench", tr("Bench"));
+    from_ = field(more_filters, "archiveFrom", tr("From (YYYY-MM-DD)"));
+    to_ = field(more_filters, "archiveTo", tr("To (YYYY-MM-DD)"));
+    verdict_ = new QComboBox(this);
+    verdict_->setObjectName(QStringLiteral("archiveVerdict"));
+    verdict_->addItem(tr("Any result"));
+    verdict_->addItem(tr("PASS"));
+    verdict_->addItem(tr("FAIL"));
+    more_filters->addWidget(verdict_);
     auto *search = new QPushButton(tr("Search"), this);
     search->setObjectName(QStringLiteral("archiveSearch"));
-    filters->addWidget(serial_);
-    filters->addWidget(model_);
-    filters->addWidget(procedure_);
-    filters->addWidget(search);
+    more_filters->addWidget(search);
     layout->addLayout(filters);
+    layout->addLayout(more_filters);
     table_ = new QTableWidget(0, 7, this);
     table_->setObjectName(QStringLiteral("archiveTable"));
     table_->setHorizontalHeaderLabels({tr("Serial"), tr("Model"), tr("Procedure"), tr("Created (UTC)"),
@@ -80,16 +91,17 @@ ArchiveDialog::ArchiveDialog(ArchiveSource &source, QWidget *parent) : QDialog(p
 
 void ArchiveDialog::refresh()
 {
-    archive::SessionFilter filter;
-    const auto set = [](QLineEdit *edit, std::optional<std::string> &value) {
-        if (!edit->text().trimmed().isEmpty())
-            value = edit->text().trimmed().toStdString();
-    };
-    set(serial_, filter.serial);
-    set(model_, filter.model);
-    set(procedure_, filter.procedure);
+    ArchiveSearchFields fields{serial_->text(), model_->text(), procedure_->text(), operator_->text(),
+                               bench_->text(),  from_->text(),  to_->text(),        std::nullopt};
+    if (verdict_->currentIndex() > 0)
+        fields.passed = verdict_->currentIndex() == 1;
+    const ArchiveSearch search = archiveSearchOf(fields);
+    if (!search.error.isEmpty()) {
+        status_->setText(search.error);
+        return;
+    }
     status_->setText(tr("Reading the archive…"));
-    source_.refresh(filter);
+    source_.refresh(search.filter);
 }
 
 void ArchiveDialog::fill()

@@ -2,6 +2,7 @@
 
 #include <QDialog>
 
+class QComboBox;
 class QLabel;
 class QLineEdit;
 class QPushButton;
@@ -12,8 +13,9 @@ namespace starbench::ui {
 class ArchiveSource;
 
 // Chooses a session of the lab archive: the archived sessions (serial, model, procedure,
-// date, operator, bench, verdict), narrowed by serial, model or procedure; Open fetches the
-// chosen one and emits openRequested with the file to review. Shows and forwards only.
+// date, operator, bench, verdict), narrowed by serial, model, procedure, operator, bench,
+// a range of creation days and the verdict (archiveSearchOf); Open fetches the chosen one
+// and emits openRequested with the file to review. Shows and forwards only.
 class ArchiveDialog : public QDialog {
     Q_OBJECT
 public:
@@ -32,6 +34,11 @@ private:
     QLineEdit *serial_;
     QLineEdit *model_;
     QLineEdit *procedure_;
+    QLineEdit *operator_;
+    QLineEdit *bench_;
+    QLineEdit *from_;
+    QLineEdit *to_;
+    QComboBox *verdict_;
     QTableWidget *table_;
     QPushButton *open_;
     QLabel *status_;

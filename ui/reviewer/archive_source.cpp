@@ -16,6 +16,11 @@ struct Listing {
     QString error;
 };
 
+struct TrendRead {
+    archive::Trend trend;
+    QString error;
+};
+
 struct Fetch {
     QString path;
     QString error;
@@ -100,6 +105,65 @@ void ArchiveSource::fetch(const QString &session_uuid)
                 emit fetchFailed(session_uuid, out.error);
             else
                 emit fetched(session_uuid, out.path);
+        });
+}
+
+void ArchiveSource::readTrend(const QString &quantity, const archive::SessionFilter &filter)
+{
+    const int generation = ++trend_generation_;
+    const archive::ArchiveTarget target = target_;
+    const std::string name = quantity.trimmed().toStdString();
+    runInPool<TrendRead>(
+        this,
+        [target, name, filter] {
+            TrendRead out;
+            try {
+                archive::Connection connection(target);
+                out.trend = archive::trend(connection, name, filter);
+            } catch (const std::exception &e) {
+                out.error = QString::fromUtf8(e.what());
+            }
+            return out;
+        },
+        [this, generation](const TrendRead &out) {
+            if (generation != trend_generation_)
+                return;
+            if (!out.error.isEmpty()) {
+                emit trendFailed(out.error);
+                return;
+            }
+            trend_ = out.trend;
+            emit trendRead();
+        });
+}
+
+void ArchiveSource::readHistory(const QString &serial)
+{
+    const int generation = ++history_generation_;
+    const archive::ArchiveTarget target = target_;
+    archive::SessionFilter filter;
+    filter.serial = serial.trimmed().toStdString();
+    runInPool<Listing>(
+        this,
+        [target, filter] {
+            Listing out;
+            try {
+                archive::Connection connection(target);
+                out.sessions = archive::listSessions(connection, filter);
+            } catch (const std::exception &e) {
+                out.error = QString::fromUtf8(e.what());
+            }
+            return out;
+        },
+        [this, generation, serial](const Listing &out) {
+            if (generation != history_generation_)
+                return;
+            if (!out.error.isEmpty()) {
+                emit historyFailed(serial, out.error);
+                return;
+            }
+            history_ = out.sessions;
+            emit historyRead(serial);
         });
 }
 

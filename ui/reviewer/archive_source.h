@@ -25,21 +25,36 @@ public:
     const QString &cacheFolder() const { return cache_folder_; }
     const std::vector<archive::ArchivedSessionSummary> &sessions() const { return sessions_; }
 
+    const archive::Trend &lastTrend() const { return trend_; }
+    const std::vector<archive::ArchivedSessionSummary> &lastHistory() const { return history_; }
+
     void refresh(const archive::SessionFilter &filter = {});
     void fetch(const QString &session_uuid);
+    // The trend of one figure (archive::trend with its control limits), then trendRead.
+    void readTrend(const QString &quantity, const archive::SessionFilter &filter = {});
+    // Every session of a unit's serial, across its firmware versions, then historyRead.
+    void readHistory(const QString &serial);
 
 signals:
     void listed();
     void listFailed(const QString &message);
     void fetched(const QString &uuid, const QString &path);
     void fetchFailed(const QString &uuid, const QString &message);
+    void trendRead();
+    void trendFailed(const QString &message);
+    void historyRead(const QString &serial);
+    void historyFailed(const QString &serial, const QString &message);
 
 private:
     QString cache_folder_;
     archive::ArchiveTarget target_;
     std::vector<archive::ArchivedSessionSummary> sessions_;
+    archive::Trend trend_;
+    std::vector<archive::ArchivedSessionSummary> history_;
     int list_generation_ = 0;
     int fetch_generation_ = 0;
+    int trend_generation_ = 0;
+    int history_generation_ = 0;
 };
 
 } // namespace starbench::ui

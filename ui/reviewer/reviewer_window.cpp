@@ -4,6 +4,7 @@
 #include "ui/report/report_naming.h"
 #include "ui/reviewer/archive_dialog.h"
 #include "ui/reviewer/archive_source.h"
+#include "ui/reviewer/archive_trend_view.h"
 #include "ui/reviewer/comparison_view.h"
 #include "ui/reviewer/library_panel.h"
 #include "ui/reviewer/reviewer_controller.h"
@@ -12,6 +13,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QDateTime>
+#include <QDialog>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -20,6 +22,7 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QVBoxLayout>
 
 namespace starbench::ui {
 
@@ -85,6 +88,7 @@ void ReviewerWindow::buildMenus()
     };
     add(tr("&Open session file…"), QKeySequence::Open, [this] { chooseAndOpen(); });
     add(tr("Open from the &archive…"), {}, [this] { openArchiveDialog(); });
+    add(tr("Archive &trends…"), {}, [this] { openArchiveTrends(); });
     add(tr("Choose sessions &folder…"), {}, [this] { chooseFolder(); });
     add(tr("&Rescan folder"), QKeySequence::Refresh, [this] { controller_->rescan(); });
     add(tr("&Compare selected sessions"), {}, [this] { compareSelected(); });
@@ -131,14 +135,32 @@ void ReviewerWindow::chooseAndOpen()
                                                  tr("StarBench sessions (*.starbench);;All files (*)")));
 }
 
-ArchiveDialog *ReviewerWindow::openArchiveDialog()
+ArchiveSource &ReviewerWindow::archiveSource()
 {
     if (!archive_) {
         const QString cache = QDir(QStandardPaths::writableLocation(QStandardPaths::CacheLocation))
                                   .filePath(QStringLiteral("archive"));
         archive_ = new ArchiveSource(cache, archive::readTarget(), this);
     }
-    auto *dialog = new ArchiveDialog(*archive_, this);
+    return *archive_;
+}
+
+ArchiveTrendView *ReviewerWindow::openArchiveTrends()
+{
+    auto *window = new QDialog(this);
+    window->setWindowTitle(tr("Archive trends"));
+    window->setAttribute(Qt::WA_DeleteOnClose);
+    auto *layout = new QVBoxLayout(window);
+    auto *view = new ArchiveTrendView(archiveSource(), window);
+    layout->addWidget(view);
+    window->resize(1000, 760);
+    window->show();
+    return view;
+}
+
+ArchiveDialog *ReviewerWindow::openArchiveDialog()
+{
+    auto *dialog = new ArchiveDialog(archiveSource(), this);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     connect(dialog, &ArchiveDialog::openRequested, this, &ReviewerWindow::openSessionFile);
     dialog->show();

@@ -10,6 +10,7 @@ namespace starbench::ui {
 
 class ArchiveDialog;
 class ArchiveSource;
+class ArchiveTrendView;
 class ComparisonView;
 class LibraryPanel;
 class ReviewerController;
@@ -37,6 +38,9 @@ public:
     // Session → Open from the archive: the archived sessions of the read service
     // (docs/ARCHIVE.md); the chosen one is fetched and opened as a file. Returns the dialog.
     ArchiveDialog *openArchiveDialog();
+    // Session → Archive trends: a figure's control chart across the archived sessions and a
+    // unit's history, in a window of their own. Returns the view.
+    ArchiveTrendView *openArchiveTrends();
 
     ReviewerController &controller() { return *controller_; }
     LibraryPanel &library() { return *library_; }
@@ -46,6 +50,7 @@ public:
 
 private:
     void buildMenus();
+    ArchiveSource &archiveSource();
     void showMessage(const QString &message);
     void chooseAndOpen();
     void chooseFolder();

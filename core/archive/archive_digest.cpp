@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <string_view>
 #include <vector>
 
 namespace starbench::archive {
@@ -127,11 +128,12 @@ void pullSession(Connection &connection, const std::string &session_uuid, const 
     int version = 0;
     std::string sha256;
     const std::string id = sessionIdOf(connection, session_uuid, version, sha256);
-    if (version != session_schema::kSchemaVersion)
-        throw ArchiveError("archive: session " + session_uuid + " was recorded in schema version " +
-                           std::to_string(version) + "; pull writes version " +
-                           std::to_string(session_schema::kSchemaVersion) +
-                           " files only (verify it in the archive)");
+    // A session is written back in the schema it was recorded in: its digest covers exactly
+    // that layout's columns, so the file verifies as the bench's own did.
+    if (version < 1 || version > session_schema::kSchemaVersion)
+        throw ArchiveError("archive: session " + session_uuid + " was recorded in session schema version " +
+                           std::to_string(version) + ", which this StarBench cannot write (versions 1 to " +
+                           std::to_string(session_schema::kSchemaVersion) + "); verify it in the archive");
     const std::string temporary = out_path + ".pull-partial";
     fs::remove(temporary);
     {
@@ -141,10 +143,12 @@ void pullSession(Connection &connection, const std::string &session_uuid, const 
         {
             session_db::Database db(temporary, session_db::Database::Access::ReadWrite);
             session_db::Transaction write(db);
-            session_schema::createSchema(db);
+            session_schema::createSchema(db, version);
             // The closure last: once it has its row the guards refuse raw inserts.
             for (const char *name : {"header", "equipment", "steps", "captures", "attitudes", "environment",
                                      "events", "chain", "analyses", "closure"}) {
+                if (std::string_view(name) == "chain" && version < 2)
+                    continue; // version 1 had no commit chain
                 const ArchiveTable &table = archiveTable(name);
                 const std::vector<ArchiveColumn> columns = columnsOf(table, version);
                 std::string marks;

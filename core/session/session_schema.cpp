@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <stdexcept>
 
 namespace starbench::session_schema {
 namespace {
@@ -283,16 +284,22 @@ const char *attitudeColumns(int version)
     return version >= 3 ? kAttitudeColumnsV3 : kAttitudeColumnsV1;
 }
 
-void createSchema(Database &db)
+void createSchema(Database &db, int version)
 {
+    if (version < 1 || version > kSchemaVersion)
+        throw std::invalid_argument("session schema version " + std::to_string(version) +
+                                    " does not exist (this StarBench writes versions 1 to " +
+                                    std::to_string(kSchemaVersion) + ")");
     db.exec("PRAGMA application_id = " + std::to_string(kApplicationId), "stamping the application id");
-    db.exec("PRAGMA user_version = " + std::to_string(kSchemaVersion), "stamping the schema version");
+    db.exec("PRAGMA user_version = " + std::to_string(version), "stamping the schema version");
     db.exec(kTablesV1, "creating the tables");
-    db.exec(kChainTableV2, "creating the commit chain");
-    db.exec(kReadbackV3, "adding the readback of captures and attitudes");
-    db.exec(guardSql(kSchemaVersion), "creating the guards");
+    if (version >= 2)
+        db.exec(kChainTableV2, "creating the commit chain");
+    if (version >= 3)
+        db.exec(kReadbackV3, "adding the readback of captures and attitudes");
+    db.exec(guardSql(version), "creating the guards");
     db.exec("INSERT INTO meta (key, value) VALUES ('format', '" + std::string(kFormatName) +
-                "'), ('schema_version', '" + std::to_string(kSchemaVersion) + "')",
+                "'), ('schema_version', '" + std::to_string(version) + "')",
             "writing the meta table");
 }
 

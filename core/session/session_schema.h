@@ -32,8 +32,10 @@ const char *captureColumns(int version);
 const char *attitudeColumns(int version);
 
 // Creates every table, index and guard, and stamps the file; call inside a transaction on
-// an empty database.
-void createSchema(session_db::Database &db);
+// an empty database. `version`: the layout of that earlier schema version (1 ..
+// kSchemaVersion), exactly as a StarBench of that version wrote it, for a session recorded
+// in it (the archive's pull); throws std::invalid_argument for a version outside the range.
+void createSchema(session_db::Database &db, int version = kSchemaVersion);
 
 // Checks that an opened file is a session this build can read: a SQLite file, intact,
 // with StarBench's application id, a schema version not newer than this build's and

@@ -1,6 +1,7 @@
 #include "app/cli/session_export.h"
 
 #include "core/plan/plan.h"
+#include "core/session/capture_columns.h"
 #include "hal/files/atomic_write.h"
 
 #include <QIODevice>
@@ -12,6 +13,8 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <type_traits>
+#include <variant>
 
 namespace starbench::app {
 namespace {
@@ -123,41 +126,59 @@ void writeStepOutcome(QTextStream &s, const StepOutcome *outcome)
       << outcome->readback_tilt_deg;
 }
 
+// The header names of the capture's own columns the export puts at `place`.
+QString captureCsvNames(session_schema::CsvPlace place)
+{
+    QString names;
+    for (const session_schema::CaptureColumn &column : session_schema::captureTable()) {
+        if (column.csv_place == place)
+            names += (names.isEmpty() ? "" : ",") + QString::fromLatin1(column.csv_name);
+    }
+    return names;
+}
+
+// The capture's own fields at `place`, comma-separated (an empty cell: nothing between commas).
+void writeCaptureCells(QTextStream &s, const CaptureRecord &c, session_schema::CsvPlace place)
+{
+    bool first = true;
+    for (const session_schema::CaptureColumn &column : session_schema::captureTable()) {
+        if (column.csv_place != place)
+            continue;
+        if (!first)
+            s << ',';
+        first = false;
+        std::visit(
+            [&s](const auto &value) {
+                if constexpr (!std::is_same_v<std::decay_t<decltype(value)>, std::monostate>)
+                    s << value;
+            },
+            column.csv(c));
+    }
+}
+
 } // namespace
 
 long long exportCaptures(const Session &session, const QString &path, const ExportMark &mark)
 {
+    using session_schema::CsvPlace;
     long long rows = 0;
     const Plan plan = planOf(session);
     const std::map<int, StepOutcome> outcomes = outcomesByStep(session);
     writeCsv(path, mark, [&](QTextStream &s) {
-        s << "step,capture,timestamp_s,frame_sequence,x_px,y_px,energy_adu,peak_adu,snr,flags,"
-             "truth_x_px,truth_y_px,truth_rotation_deg,truth_tilt_deg,"
-          << kStepPlanColumns
-          << ",step_status,readback_rotation_deg,readback_tilt_deg,capture_readback_rotation_deg,"
-             "capture_readback_tilt_deg,step_finished_s\n";
+        s << captureCsvNames(CsvPlace::BeforeStep) << ',' << kStepPlanColumns
+          << ",step_status,readback_rotation_deg,readback_tilt_deg," << captureCsvNames(CsvPlace::AfterStep)
+          << ",step_finished_s\n";
         // Read and written one capture at a time: memory grows with the steps, not the captures.
         session.forEachCapture([&](const CaptureRecord &c) {
-            s << c.step_index << ',' << c.capture_index << ',' << c.timestamp_s << ',' << c.frame_sequence << ','
-              << c.x_px << ',' << c.y_px << ',' << c.energy_adu << ',' << c.peak_adu << ',' << c.snr << ',' << c.flags;
-            if (c.truth)
-                s << ',' << c.truth->star_x_px << ',' << c.truth->star_y_px << ',' << c.truth->table_rotation_deg << ','
-                  << c.truth->table_tilt_deg;
-            else
-                s << ",,,,";
+            writeCaptureCells(s, c, CsvPlace::BeforeStep);
             const bool planned = c.step_index >= 0 && c.step_index < static_cast<int>(plan.steps.size());
             s << ',';
             writeStepPlan(s, planned ? &plan.steps[static_cast<std::size_t>(c.step_index)] : nullptr);
             const auto outcome = outcomes.find(c.step_index);
             s << ',';
             writeStepOutcome(s, outcome != outcomes.end() ? &outcome->second : nullptr);
-            // The table's readback with this capture; empty where it reported none.
             s << ',';
-            if (std::isfinite(c.readback_rotation_deg))
-                s << c.readback_rotation_deg;
-            s << ',';
-            if (std::isfinite(c.readback_tilt_deg))
-                s << c.readback_tilt_deg;
+            writeCaptureCells(s, c, CsvPlace::AfterStep);
             // The time the part's drift is interpolated at (docs/METHOD-NOTES.md, "Drift").
             s << ',';
             if (outcome != outcomes.end())

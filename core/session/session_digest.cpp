@@ -1,5 +1,6 @@
 #include "core/session/session_digest.h"
 
+#include "core/session/capture_columns.h"
 #include "core/session/session_encoder.h"
 #include "core/session/session_schema.h"
 
@@ -14,6 +15,19 @@ namespace {
 
 using session_db::Statement;
 
+// The captures' columns in a file of schema `version` (1..), kept for the tables below.
+const char *captureColumns(int version)
+{
+    constexpr int kVersions = session_schema::kSchemaVersion;
+    static const std::array<std::string, kVersions> lists = [] {
+        std::array<std::string, kVersions> out;
+        for (int v = 1; v <= kVersions; ++v)
+            out[static_cast<std::size_t>(v - 1)] = session_schema::captureColumnList(v);
+        return out;
+    }();
+    return lists[static_cast<std::size_t>(std::clamp(version, 1, kVersions) - 1)].c_str();
+}
+
 // The raw tables of one schema version; only the captures' and attitudes' columns differ
 // between versions (version 3 adds their readback).
 std::array<DigestTable, 7> tablesOfVersion(int version)
@@ -27,7 +41,7 @@ std::array<DigestTable, 7> tablesOfVersion(int version)
         {"steps",
          "step_index, status, attempts, reason, readback_rotation_deg, readback_tilt_deg, started_s, finished_s",
          "step_index"},
-        {"captures", session_schema::captureColumns(version), "step_index, capture_index"},
+        {"captures", captureColumns(version), "step_index, capture_index"},
         {"attitudes", session_schema::attitudeColumns(version), "step_index, sample_index"},
         {"environment",
          "id, step_index, timestamp_s, temperature_c, relative_humidity_pct, pressure_hpa, sensor_temperature_c, "

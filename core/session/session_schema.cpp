@@ -1,5 +1,7 @@
 #include "core/session/session_schema.h"
 
+#include "core/session/capture_columns.h"
+
 #include <algorithm>
 #include <cstdio>
 
@@ -12,7 +14,7 @@ using session_db::FailureKind;
 
 // Schema version 1. REAL columns allow NULL, which stands for NaN (the engine cannot
 // store a NaN). Units are in the column names.
-constexpr const char *kTablesV1 = R"sql(
+constexpr const char *kTablesBeforeCapturesV1 = R"sql(
 CREATE TABLE meta (
     key TEXT PRIMARY KEY NOT NULL,
     value TEXT NOT NULL
@@ -46,29 +48,11 @@ CREATE TABLE steps (
     started_s REAL,
     finished_s REAL
 );
-CREATE TABLE captures (
-    step_index INTEGER NOT NULL REFERENCES steps (step_index),
-    capture_index INTEGER NOT NULL,
-    timestamp_s REAL,
-    frame_sequence INTEGER NOT NULL,
-    x_px REAL,
-    y_px REAL,
-    energy_adu REAL,
-    peak_adu REAL,
-    snr REAL,
-    flags INTEGER NOT NULL,
-    has_truth INTEGER NOT NULL CHECK (has_truth IN (0, 1)),
-    truth_star_x_px REAL,
-    truth_star_y_px REAL,
-    truth_table_rotation_deg REAL,
-    truth_table_tilt_deg REAL,
-    window_x INTEGER NOT NULL,
-    window_y INTEGER NOT NULL,
-    window_width INTEGER NOT NULL,
-    window_height INTEGER NOT NULL,
-    window_pixels BLOB,
-    PRIMARY KEY (step_index, capture_index)
-);
+)sql";
+
+// The captures table comes from its column table (capture_columns.h); then the rest of
+// version 1.
+constexpr const char *kTablesAfterCapturesV1 = R"sql(
 CREATE TABLE attitudes (
     step_index INTEGER NOT NULL REFERENCES steps (step_index),
     sample_index INTEGER NOT NULL,
@@ -132,23 +116,12 @@ CREATE TABLE chain (
 );
 )sql";
 
-// Schema version 3 adds the table's readback at every capture and attitude sample, after
-// the other columns.
-constexpr const char *kReadbackV3 = R"sql(
-ALTER TABLE captures ADD COLUMN readback_rotation_deg REAL;
-ALTER TABLE captures ADD COLUMN readback_tilt_deg REAL;
+// Schema version 3 adds the table's readback at every capture (captureColumnsAddedSql) and
+// attitude sample, after the other columns.
+constexpr const char *kAttitudeReadbackV3 = R"sql(
 ALTER TABLE attitudes ADD COLUMN readback_rotation_deg REAL;
 ALTER TABLE attitudes ADD COLUMN readback_tilt_deg REAL;
 )sql";
-
-constexpr const char *kCaptureColumnsV1 =
-    "step_index, capture_index, timestamp_s, frame_sequence, x_px, y_px, energy_adu, peak_adu, snr, flags, "
-    "has_truth, truth_star_x_px, truth_star_y_px, truth_table_rotation_deg, truth_table_tilt_deg, window_x, "
-    "window_y, window_width, window_height, window_pixels";
-constexpr const char *kCaptureColumnsV3 =
-    "step_index, capture_index, timestamp_s, frame_sequence, x_px, y_px, energy_adu, peak_adu, snr, flags, "
-    "has_truth, truth_star_x_px, truth_star_y_px, truth_table_rotation_deg, truth_table_tilt_deg, window_x, "
-    "window_y, window_width, window_height, window_pixels, readback_rotation_deg, readback_tilt_deg";
 
 constexpr const char *kAttitudeColumnsV1 =
     "step_index, sample_index, timestamp_s, q_w, q_x, q_y, q_z, star_count, valid, has_true_q, "
@@ -273,11 +246,6 @@ const std::vector<std::string> &rawTables()
     return kRawTables;
 }
 
-const char *captureColumns(int version)
-{
-    return version >= 3 ? kCaptureColumnsV3 : kCaptureColumnsV1;
-}
-
 const char *attitudeColumns(int version)
 {
     return version >= 3 ? kAttitudeColumnsV3 : kAttitudeColumnsV1;
@@ -287,9 +255,15 @@ void createSchema(Database &db)
 {
     db.exec("PRAGMA application_id = " + std::to_string(kApplicationId), "stamping the application id");
     db.exec("PRAGMA user_version = " + std::to_string(kSchemaVersion), "stamping the schema version");
-    db.exec(kTablesV1, "creating the tables");
+    db.exec(kTablesBeforeCapturesV1 + captureTableSql() + kTablesAfterCapturesV1, "creating the tables");
     db.exec(kChainTableV2, "creating the commit chain");
-    db.exec(kReadbackV3, "adding the readback of captures and attitudes");
+    db.exec(captureColumnsAddedSql(3) + kAttitudeReadbackV3, "adding the readback of captures and attitudes");
+    // A capture column of a later version is one entry in the column table.
+    for (int version = 4; version <= kSchemaVersion; ++version) {
+        const std::string added = captureColumnsAddedSql(version);
+        if (!added.empty())
+            db.exec(added, "adding the capture columns of schema version " + std::to_string(version));
+    }
     db.exec(guardSql(kSchemaVersion), "creating the guards");
     db.exec("INSERT INTO meta (key, value) VALUES ('format', '" + std::string(kFormatName) +
                 "'), ('schema_version', '" + std::to_string(kSchemaVersion) + "')",

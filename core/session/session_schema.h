@@ -25,10 +25,8 @@ constexpr std::string_view kFormatName = "starbench-session";
 // The raw-data tables, in the order the digest reads them.
 const std::vector<std::string> &rawTables();
 
-// The columns of the captures table in a file of schema `version`, in table order: the one
-// list the writer, the reader and the digest use.
-const char *captureColumns(int version);
-// The same for the attitudes table.
+// The columns of the attitudes table in a file of schema `version`, in table order: the one
+// list the writer, the reader and the digest use. The captures' are in capture_columns.h.
 const char *attitudeColumns(int version);
 
 // Creates every table, index and guard, and stamps the file; call inside a transaction on

@@ -1,3 +1,4 @@
+#include "core/session/capture_columns.h"
 #include "core/session/session_digest.h"
 #include "core/session/session_schema.h"
 #include "core/session/sqlite_session.h"
@@ -6,17 +7,6 @@ namespace starbench::sqlite_session {
 namespace {
 
 using session_db::Statement;
-using session_db::ValueType;
-
-// The captures' columns as this build reads them: a file older than version 3 has no
-// readback, which reads as NaN (NULL).
-std::string captureColumns(int version)
-{
-    std::string columns = session_schema::captureColumns(version);
-    if (version < 3)
-        columns += ", NULL, NULL";
-    return columns;
-}
 
 int toInt(std::int64_t value)
 {
@@ -28,42 +18,19 @@ int toInt(std::int64_t value)
     throw SessionError("session '" + db.path() + "' is damaged: " + what);
 }
 
-CaptureRecord captureFromRow(const session_db::Database &db, const Statement &row)
+// A row of the file's capture columns (`columns`, in table order); a column the file's
+// version lacks keeps the record's default (the readback: NaN).
+CaptureRecord captureFromRow(const session_db::Database &db, const Statement &row,
+                             const std::vector<const session_schema::CaptureColumn *> &columns)
 {
     CaptureRecord r;
-    r.step_index = toInt(row.integer(0));
-    r.capture_index = toInt(row.integer(1));
-    r.timestamp_s = row.real(2);
-    r.frame_sequence = static_cast<std::uint64_t>(row.integer(3));
-    r.x_px = row.real(4);
-    r.y_px = row.real(5);
-    r.energy_adu = row.real(6);
-    r.peak_adu = row.real(7);
-    r.snr = row.real(8);
-    r.flags = static_cast<std::uint32_t>(row.integer(9));
-    if (row.integer(10) != 0)
-        r.truth = CaptureTruthRecord{row.real(11), row.real(12), row.real(13), row.real(14)};
-    r.window_x = toInt(row.integer(15));
-    r.window_y = toInt(row.integer(16));
-    r.window_width = toInt(row.integer(17));
-    r.window_height = toInt(row.integer(18));
-    if (row.columnType(19) == ValueType::Blob) {
-        const auto bytes = row.blob(19);
-        const auto expected =
-            static_cast<std::size_t>(r.window_width) * static_cast<std::size_t>(r.window_height) * 2;
-        if (bytes.size() != expected)
-            damaged(db, "capture " + std::to_string(r.capture_index) + " of step " +
-                            std::to_string(r.step_index) + " has " + std::to_string(bytes.size()) +
-                            " bytes of window pixels, its window " + std::to_string(expected));
-        r.window_pixels.resize(bytes.size() / 2);
-        for (std::size_t i = 0; i < r.window_pixels.size(); ++i) {
-            const auto low = std::to_integer<std::uint16_t>(bytes[2 * i]);
-            const auto high = std::to_integer<std::uint16_t>(bytes[2 * i + 1]);
-            r.window_pixels[i] = static_cast<std::uint16_t>(low | (high << 8));
-        }
+    try {
+        int index = 0;
+        for (const session_schema::CaptureColumn *column : columns)
+            column->read(row, index++, r);
+    } catch (const session_schema::CaptureColumnDamaged &e) {
+        damaged(db, e.what());
     }
-    r.readback_rotation_deg = row.real(20);
-    r.readback_tilt_deg = row.real(21);
     return r;
 }
 
@@ -104,15 +71,16 @@ std::vector<int> SqliteSession::committedStepIndices() const
 
 std::vector<CaptureRecord> SqliteSession::readCaptures(Statement &query) const
 {
+    const auto columns = session_schema::captureColumnsOf(schema_version_);
     std::vector<CaptureRecord> out;
     while (query.step())
-        out.push_back(captureFromRow(db_, query));
+        out.push_back(captureFromRow(db_, query, columns));
     return out;
 }
 
 std::vector<CaptureRecord> SqliteSession::captures(int step_index) const
 {
-    Statement query = db_.prepare("SELECT " + captureColumns(schema_version_) +
+    Statement query = db_.prepare("SELECT " + session_schema::captureColumnList(schema_version_) +
                                   " FROM captures WHERE step_index = ?1 ORDER BY capture_index");
     query.bindInteger(1, step_index);
     return readCaptures(query);
@@ -123,20 +91,22 @@ std::vector<CaptureRecord> SqliteSession::allCaptures() const
     const session_db::ReadSnapshot snapshot(db_);
     std::vector<CaptureRecord> out;
     out.reserve(static_cast<std::size_t>(db_.queryInteger("SELECT count(*) FROM captures")));
-    Statement query = db_.prepare("SELECT " + captureColumns(schema_version_) +
+    Statement query = db_.prepare("SELECT " + session_schema::captureColumnList(schema_version_) +
                                   " FROM captures ORDER BY step_index, capture_index");
+    const auto columns = session_schema::captureColumnsOf(schema_version_);
     while (query.step())
-        out.push_back(captureFromRow(db_, query));
+        out.push_back(captureFromRow(db_, query, columns));
     return out;
 }
 
 void SqliteSession::forEachCapture(const CaptureVisitor &visit) const
 {
     const session_db::ReadSnapshot snapshot(db_);
-    Statement query = db_.prepare("SELECT " + captureColumns(schema_version_) +
+    Statement query = db_.prepare("SELECT " + session_schema::captureColumnList(schema_version_) +
                                   " FROM captures ORDER BY step_index, capture_index");
+    const auto columns = session_schema::captureColumnsOf(schema_version_);
     while (query.step())
-        visit(captureFromRow(db_, query));
+        visit(captureFromRow(db_, query, columns));
 }
 
 void SqliteSession::forEachStepCentroids(const StepCentroidVisitor &visit) const
@@ -144,7 +114,8 @@ void SqliteSession::forEachStepCentroids(const StepCentroidVisitor &visit) const
     const session_db::ReadSnapshot snapshot(db_);
     // The columns before the window image only: the row's image pages are never read.
     Statement query = db_.prepare(std::string("SELECT step_index, capture_index, x_px, y_px, energy_adu, flags, ")
-                                  + (schema_version_ >= 3 ? "readback_rotation_deg, readback_tilt_deg" : "NULL, NULL")
+                                  + session_schema::captureColumnOrNull("readback_rotation_deg", schema_version_) + ", "
+                                  + session_schema::captureColumnOrNull("readback_tilt_deg", schema_version_)
                                   + ", timestamp_s FROM captures ORDER BY step_index, capture_index");
     std::vector<CaptureCentroid> step;
     while (query.step()) {

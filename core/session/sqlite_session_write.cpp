@@ -1,10 +1,10 @@
+#include "core/session/capture_columns.h"
 #include "core/session/session_digest.h"
 #include "core/session/session_schema.h"
 #include "core/session/session_validation.h"
 #include "core/session/sqlite_session.h"
 
 #include <algorithm>
-#include <bit>
 #include <chrono>
 #include <ctime>
 #include <stdexcept>
@@ -32,25 +32,6 @@ void bindOptionalStep(Statement &statement, int index, std::optional<int> step_i
         statement.bindNull(index);
 }
 
-// Window pixels as the file keeps them: little-endian uint16, row-major.
-void bindPixels(Statement &statement, int index, const std::vector<std::uint16_t> &pixels)
-{
-    if (pixels.empty()) {
-        statement.bindNull(index);
-        return;
-    }
-    if constexpr (std::endian::native == std::endian::little) {
-        statement.bindBlob(index, pixels.data(), pixels.size() * sizeof(std::uint16_t));
-    } else {
-        std::vector<std::uint8_t> bytes(pixels.size() * 2);
-        for (std::size_t i = 0; i < pixels.size(); ++i) {
-            bytes[2 * i] = static_cast<std::uint8_t>(pixels[i] & 0xffu);
-            bytes[2 * i + 1] = static_cast<std::uint8_t>(pixels[i] >> 8);
-        }
-        statement.bindBlob(index, bytes.data(), bytes.size());
-    }
-}
-
 void bindOptionalReal(Statement &statement, int index, bool present, double value)
 {
     if (present)
@@ -72,7 +53,7 @@ std::string insertOf(const char *table, const std::string &columns)
 
 std::string captureInsert(int version)
 {
-    return insertOf("captures", session_schema::captureColumns(version));
+    return insertOf("captures", session_schema::captureColumnList(version));
 }
 
 std::string attitudeInsert(int version)
@@ -99,6 +80,7 @@ int insertAnalysis(session_db::Database &db, const AnalysisRecord &analysis)
 // Prepared once per writable session: a campaign commits tens of thousands of rows.
 struct SqliteSession::WriteStatements {
     int version;  // of the file's schema
+    std::vector<const session_schema::CaptureColumn *> capture_columns;  // the file's, in table order
     Statement step_exists;
     Statement insert_step;
     Statement insert_capture;
@@ -107,7 +89,8 @@ struct SqliteSession::WriteStatements {
     Statement insert_event;
 
     WriteStatements(const session_db::Database &db, int schema_version)
-        : version(schema_version), step_exists(db.prepare("SELECT 1 FROM steps WHERE step_index = ?1")),
+        : version(schema_version), capture_columns(session_schema::captureColumnsOf(schema_version)),
+          step_exists(db.prepare("SELECT 1 FROM steps WHERE step_index = ?1")),
           insert_step(db.prepare(
               "INSERT INTO steps (step_index, status, attempts, reason, readback_rotation_deg, "
               "readback_tilt_deg, started_s, finished_s) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)")),
@@ -269,31 +252,9 @@ void SqliteSession::insertStep(const StepRecords &step)
     Statement &c = w.insert_capture;
     for (const CaptureRecord &r : step.captures) {
         c.reset();
-        c.bindInteger(1, r.step_index);
-        c.bindInteger(2, r.capture_index);
-        c.bindReal(3, r.timestamp_s);
-        c.bindInteger(4, static_cast<std::int64_t>(r.frame_sequence)); // two's complement above 2^63
-        c.bindReal(5, r.x_px);
-        c.bindReal(6, r.y_px);
-        c.bindReal(7, r.energy_adu);
-        c.bindReal(8, r.peak_adu);
-        c.bindReal(9, r.snr);
-        c.bindInteger(10, r.flags);
-        c.bindInteger(11, r.truth ? 1 : 0);
-        const CaptureTruthRecord truth = r.truth.value_or(CaptureTruthRecord{});
-        bindOptionalReal(c, 12, r.truth.has_value(), truth.star_x_px);
-        bindOptionalReal(c, 13, r.truth.has_value(), truth.star_y_px);
-        bindOptionalReal(c, 14, r.truth.has_value(), truth.table_rotation_deg);
-        bindOptionalReal(c, 15, r.truth.has_value(), truth.table_tilt_deg);
-        c.bindInteger(16, r.window_x);
-        c.bindInteger(17, r.window_y);
-        c.bindInteger(18, r.window_width);
-        c.bindInteger(19, r.window_height);
-        bindPixels(c, 20, r.window_pixels);
-        if (w.version >= 3) {
-            c.bindReal(21, r.readback_rotation_deg);  // NaN: the table reported none
-            c.bindReal(22, r.readback_tilt_deg);
-        }
+        int parameter = 0;
+        for (const session_schema::CaptureColumn *column : w.capture_columns)
+            column->bind(c, ++parameter, r);
         c.run();
     }
 

@@ -12,3 +12,5 @@ add_dependencies(app_session_kill_e2e_test starbench starbench_kill_at_write)
 starbench_qtest(app_session_integrity_e2e_test e2e SOURCES app/session_integrity_e2e_test.cpp LIBS Qt6::Core SQLite::SQLite3)
 target_compile_definitions(app_session_integrity_e2e_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
 add_dependencies(app_session_integrity_e2e_test starbench)
+# The captures CSV carries every exported column of the captures' column table.
+starbench_qtest(app_session_export_columns_test unit SOURCES app/session_export_columns_test.cpp LIBS app_lib)

@@ -46,11 +46,10 @@ if(STARBENCH_BUILD_TESTS)
   enable_testing()
 endif()
 
-# Layers, in dependency order: hal interfaces <- core <- ui <- app; backends implement hal.
+# Layers, in dependency order: hal interfaces <- core <- ui <- app; backends implement hal
+# (hal/CMakeLists.txt adds every backend).
 add_subdirectory(hal)
 add_subdirectory(core)
-add_subdirectory(hal/sim)
-add_subdirectory(hal/modbus)
 add_subdirectory(ui)
 add_subdirectory(app)
 add_subdirectory(resources)

@@ -5,7 +5,12 @@ add_subdirectory(files)
 add_library(hal INTERFACE)
 starbench_publish_headers(hal hal/api ${CMAKE_CURRENT_SOURCE_DIR}/api INTERFACE)
 target_link_libraries(hal INTERFACE hal_files)
-add_subdirectory(replay)
-add_subdirectory(remote)
+# The backends, one folder and one target each, sources listed in the folder's
+# CMakeLists.txt. A backend may use core's maths libraries (core_geometry, core_spots,
+# core_imageio), named before core/ defines them, which CMake allows.
 add_subdirectory(camera)
+add_subdirectory(modbus)
+add_subdirectory(remote)
+add_subdirectory(replay)
+add_subdirectory(sim)
 add_subdirectory(telemetry)

@@ -2,6 +2,7 @@
 
 #include "core/campaign/campaign_checks.h"
 #include "core/campaign/campaign_parts.h"
+#include "core/geometry/star_geometry.h"
 #include "core/plan/plan.h"
 
 #include <algorithm>

@@ -110,6 +110,13 @@ Eigen::Vector3d TurntableKinematics::starDirection(const TableAngles &angles) co
     return perfect_mounting_ ? in_stage : Eigen::Vector3d(mounting_ * in_stage);
 }
 
+Eigen::Matrix3d TurntableKinematics::attitude(const TableAngles &angles) const
+{
+    const Eigen::Matrix3d stages =
+        rotationAbout(inner_.star_axis, angleOf(inner_, angles)) * rotationAbout(outer_.star_axis, angleOf(outer_, angles));
+    return perfect_mounting_ ? stages : Eigen::Matrix3d(mounting_ * stages);
+}
+
 Eigen::Matrix<double, 3, 2> TurntableKinematics::directionJacobian(const TableAngles &angles) const
 {
     const Eigen::Matrix3d r_inner = rotationAbout(inner_.star_axis, angleOf(inner_, angles));

@@ -61,6 +61,11 @@ public:
     const TurntableConfig &config() const { return config_; }
 
     Eigen::Vector3d starDirection(const TableAngles &angles) const;
+    // The attitude of the sensor at these angles: the rotation from the lab frame (the
+    // collimated star along its +Z) to the sensor frame, M R(inner) R(outer), so that
+    // starDirection(angles) = attitude(angles) * e_z. A star fixed in the lab at direction
+    // u is seen along attitude(angles) * u.
+    Eigen::Matrix3d attitude(const TableAngles &angles) const;
     // d(direction) / d(rotation, tilt) in 1/rad; columns: rotation, tilt.
     Eigen::Matrix<double, 3, 2> directionJacobian(const TableAngles &angles) const;
 

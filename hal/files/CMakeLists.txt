@@ -2,4 +2,5 @@
 # an all-or-nothing writer for outputs, and the duplicate-key scan of JSON text. Plain
 # C++ (POSIX), no Qt: the lowest target, so hal backends, core, ui and app all use it.
 starbench_library(hal_files hal/files ${CMAKE_CURRENT_SOURCE_DIR}
-  SOURCES bounded_read.cpp atomic_write.cpp json_duplicate_keys.cpp)
+  SOURCES
+    atomic_write.cpp bounded_read.cpp json_duplicate_keys.cpp)

@@ -3,9 +3,11 @@
 find_package(Threads REQUIRED)
 starbench_library(hal_modbus hal/modbus ${CMAKE_CURRENT_SOURCE_DIR}
   SOURCES
-    device_io.cpp link_config.cpp modbus_backends.cpp modbus_environment_monitor.cpp modbus_link.cpp
-    modbus_server.cpp modbus_star_simulator.cpp pseudo_terminal.cpp request_decode.cpp request_framing.cpp modbus_transport.cpp modbus_turntable.cpp register_codec.cpp
-    register_map.cpp register_map_parse.cpp register_map_roles.cpp register_values.cpp)
+    device_io.cpp link_config.cpp modbus_backends.cpp modbus_environment_monitor.cpp
+    modbus_link.cpp modbus_server.cpp modbus_star_simulator.cpp modbus_transport.cpp
+    modbus_turntable.cpp pseudo_terminal.cpp register_codec.cpp register_map.cpp
+    register_map_parse.cpp register_map_roles.cpp register_values.cpp request_decode.cpp
+    request_framing.cpp)
 target_link_libraries(hal_modbus PUBLIC hal Qt6::Core PRIVATE PkgConfig::LIBMODBUS Threads::Threads)
 
 # The shipped register maps, compiled in as :/registermaps/NAME.json.

@@ -1,4 +1,5 @@
 # Recorded frames played back as a star sensor; the sidecar JSON is read with Qt Core.
 starbench_library(hal_replay hal/replay ${CMAKE_CURRENT_SOURCE_DIR}
-  SOURCES replay_manifest.cpp replay_json.cpp replay_star_sensor.cpp)
+  SOURCES
+    replay_json.cpp replay_manifest.cpp replay_star_sensor.cpp)
 target_link_libraries(hal_replay PUBLIC hal core_imageio PRIVATE Qt6::Core)

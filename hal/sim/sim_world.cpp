@@ -1,7 +1,7 @@
 #include "hal/sim/sim_world.h"
 
 #include "core/geometry/turntable_kinematics.h"
-#include "core/analysis/error_budget.h"
+#include "core/geometry/star_geometry.h"
 #include "hal/api/device_fault.h"
 #include "hal/sim/environment_drift.h"
 
@@ -45,21 +45,6 @@ std::vector<CatalogueStar> makeCatalogue(const SimConfig &config)
         stars.push_back({static_cast<int>(i + 1), d.x(), d.y(), d.z(), config.pattern.magnitude});
     }
     return stars;
-}
-
-Eigen::Matrix3d rotationX(double rad) { return Eigen::AngleAxisd(rad, Eigen::Vector3d::UnitX()).toRotationMatrix(); }
-Eigen::Matrix3d rotationY(double rad) { return Eigen::AngleAxisd(rad, Eigen::Vector3d::UnitY()).toRotationMatrix(); }
-Eigen::Matrix3d rotationZ(double rad) { return Eigen::AngleAxisd(rad, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
-
-// The attitude (simulator frame -> sensor frame) of the default table at these angles:
-// M Ry(rotation) Rx(-tilt), the rotation that carries the collimated star along the
-// boresight to starDirectionInSensor, with the mounting M = Rz Ry Rx (docs/GEOMETRY.md).
-Eigen::Matrix3d tableAttitude(const TurntablePosition &table, const MountingConfig &m)
-{
-    const double arcsec = Angle::kRadPerArcsec;
-    const Eigen::Matrix3d mounting = rotationZ(m.about_z_arcsec * arcsec) * rotationY(m.about_y_arcsec * arcsec)
-                                     * rotationX(m.about_x_arcsec * arcsec);
-    return mounting * rotationY(table.rotation_deg * Angle::kRadPerDeg) * rotationX(-table.tilt_deg * Angle::kRadPerDeg);
 }
 
 } // namespace
@@ -358,7 +343,7 @@ ExposureScene SimWorld::sceneLocked(double mid_s, CaptureTruth &truth, Eigen::Ma
     scene.sensor_temperature_c = sensorTemperatureCLocked();
     scene.gain_e_per_adu = gain_e_per_adu_;
     const TurntablePosition table = table_.actualPosition(mid_s, rng_);
-    attitude = tableAttitude(table, config_.mounting);
+    attitude = geometry_.kinematics().attitude({Angle::degrees(table.rotation_deg), Angle::degrees(table.tilt_deg)});
     truth = CaptureTruth{};
     truth.table_at_exposure = table;
     if (config_.turntable.exposure_latch) {

@@ -3,8 +3,9 @@
 # UDP and TCP links, and the StarSensor backend. Qt only for JSON and the shipped files.
 find_package(Threads REQUIRED)
 starbench_library(hal_telemetry hal/telemetry ${CMAKE_CURRENT_SOURCE_DIR}
-  SOURCES checks.cpp description_parse.cpp frame_decoder.cpp frame_encoder.cpp tag_clock.cpp transport.cpp
-          telemetry_star_sensor.cpp)
+  SOURCES
+    checks.cpp description_parse.cpp frame_decoder.cpp frame_encoder.cpp tag_clock.cpp
+    telemetry_star_sensor.cpp transport.cpp)
 target_link_libraries(hal_telemetry PUBLIC hal Qt6::Core PRIVATE Threads::Threads)
 
 # The shipped descriptions, compiled in as :/telemetry/NAME.json.

@@ -4,7 +4,8 @@
 #
 #   hal/api  : no Qt, no Qwt, no OpenCV, no libmodbus, no other StarBench layer
 #   core     : Qt Core at most; no Widgets, Gui, Qwt, libmodbus; no ui/, app/, hal backends
-#   hal/sim  : no Qt Widgets, Qwt, libmodbus; no ui/, app/
+#   hal/sim  : no Qt Widgets, Qwt, libmodbus; no ui/, app/; of core only the maths it
+#              links (units, geometry, spots), never sessions, runs, plans or campaigns
 #   hal/modbus: no Qt Widgets, Qwt; no ui/, app/
 #   ui       : no libmodbus, no hal backends, no app/
 #   (the hal backends: sim, modbus, remote, replay, camera, telemetry; hal/api and
@@ -30,6 +31,7 @@ set(rules
   "hal/sim@${widget_like}@Qt Widgets, Qt Gui or Qwt"
   "hal/sim@${modbus}@libmodbus"
   "hal/sim@#include[ \t]*\"(ui|app)/@the ui or app layer"
+  "hal/sim@#include[ \t]*\"core/(analysis|archive|campaign|imageio|plan|run|session)/@a core area beyond its maths (units, geometry, spots)"
   "hal/modbus@${widget_like}@Qt Widgets, Qt Gui or Qwt"
   "hal/modbus@#include[ \t]*\"(ui|app)/@the ui or app layer"
   "ui@${modbus}@libmodbus"

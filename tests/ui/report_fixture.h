@@ -6,6 +6,7 @@
 #include "../core/analysis/spatial_synthetic.h"
 #include "core/analysis/static_temporal_error.h"
 #include "core/analysis/temporal_error.h"
+#include "core/geometry/star_geometry.h"
 #include "ui/report/report_input.h"
 
 #include <random>

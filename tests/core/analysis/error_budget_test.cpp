@@ -1,4 +1,5 @@
 #include "core/analysis/error_budget.h"
+#include "core/geometry/star_geometry.h"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -89,24 +90,6 @@ TEST(ErrorBudget, starCountScalingScalesTheIntervalAndKeepsTheDof)
     EXPECT_NEAR(nine.interval_arcsec.lower, single.interval_arcsec.lower / 3.0, 1e-12);
     EXPECT_NEAR(nine.interval_arcsec.upper, single.interval_arcsec.upper / 3.0, 1e-12);
     EXPECT_DOUBLE_EQ(nine.degrees_of_freedom, 500.0);
-}
-
-TEST(StarGeometry, uniformGeometryIsSeededAndInsideTheField)
-{
-    const auto a = uniformStarGeometry(50, kTwentyDegrees, 42);
-    const auto b = uniformStarGeometry(50, kTwentyDegrees, 42);
-    const auto c = uniformStarGeometry(50, kTwentyDegrees, 43);
-    ASSERT_EQ(a.size(), 50u);
-    EXPECT_EQ(a[17], b[17]);
-    EXPECT_NE(a[17], c[17]);
-    const double half_tan = std::tan(Angle::degrees(10.0).inRadians());
-    for (const auto &v : a) {
-        EXPECT_NEAR(v.norm(), 1.0, 1e-12);
-        EXPECT_LE(std::fabs(v.x() / v.z()), half_tan);
-        EXPECT_LE(std::fabs(v.y() / v.z()), half_tan);
-    }
-    EXPECT_THROW(uniformStarGeometry(0, kTwentyDegrees, 1), std::invalid_argument);
-    EXPECT_THROW(uniformStarGeometry(5, Angle::degrees(0.0), 1), std::invalid_argument);
 }
 
 TEST(StarGeometry, thirteenStarPatternIsSymmetric)

@@ -3,6 +3,7 @@
 #include "core/campaign/campaign_checks.h"
 #include "core/campaign/campaign_json.h"
 #include "core/campaign/test_run.h"
+#include "core/geometry/star_geometry.h"
 #include "core/plan/plan.h"
 #include "core/run/runner.h"
 #include "hal/sim/sim_bench.h"

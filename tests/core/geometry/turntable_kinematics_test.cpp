@@ -103,6 +103,36 @@ TEST(TurntableKinematics, inverseRecoversTheAnglesForEveryConfiguration)
     }
 }
 
+TEST(TurntableKinematics, attitudeIsARotationThatCarriesTheLabStarOntoTheStarDirection)
+{
+    for (const double non_orthogonality : {0.0, 45.0}) {
+        for (const TurntableConfig &c : test::allTurntableConfigs(30.0, non_orthogonality)) {
+            const TurntableKinematics kinematics(c);
+            const TableAngles angles = degrees(7.5, -4.25);
+            const Eigen::Matrix3d a = kinematics.attitude(angles);
+            ASSERT_NEAR((a.transpose() * a - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-15) << test::describe(c);
+            ASSERT_NEAR(a.determinant(), 1.0, 1e-15) << test::describe(c);
+            ASSERT_NEAR((a * Eigen::Vector3d::UnitZ() - kinematics.starDirection(angles)).norm(), 0.0, 1e-15)
+                << test::describe(c);
+        }
+    }
+    // The method's table with a mounting M = Rz Ry Rx: M Ry(rotation) Rx(-tilt), written out.
+    TurntableConfig mounted;
+    mounted.mounting_about_x_arcsec = 20.0;
+    mounted.mounting_about_y_arcsec = -35.0;
+    mounted.mounting_about_z_arcsec = 90.0;
+    const double arcsec = std::numbers::pi / (180.0 * 3600.0);
+    const Eigen::Matrix3d m = (Eigen::AngleAxisd(90.0 * arcsec, Eigen::Vector3d::UnitZ())
+                               * Eigen::AngleAxisd(-35.0 * arcsec, Eigen::Vector3d::UnitY())
+                               * Eigen::AngleAxisd(20.0 * arcsec, Eigen::Vector3d::UnitX()))
+                                  .toRotationMatrix();
+    const Eigen::Matrix3d expected = m
+                                     * (Eigen::AngleAxisd(3.0 * kDeg, Eigen::Vector3d::UnitY())
+                                        * Eigen::AngleAxisd(2.0 * kDeg, Eigen::Vector3d::UnitX()))
+                                           .toRotationMatrix();
+    EXPECT_NEAR((TurntableKinematics(mounted).attitude(degrees(3.0, -2.0)) - expected).norm(), 0.0, 1e-15);
+}
+
 TEST(TurntableKinematics, jacobianMatchesFiniteDifferences)
 {
     for (const TurntableConfig &c : test::allTurntableConfigs(100.0, 200.0)) {

@@ -3,9 +3,9 @@
 #include "app/cli/run_command.h"
 #include "app/cli/subcommands.h"
 #include "app/wizard_setup.h"
+#include "core/units/utc_time.h"
 #include "ui/settings/workstation_settings.h"
 
-#include <QDateTime>
 #include <QDir>
 #include <QFileInfo>
 
@@ -23,7 +23,7 @@ const char *const kHeadlessShortPlan[] = {"te_static.duration_s=60", "te_static.
 QString defaultSessionPath()
 {
     const QDir folder(sessionsFolder(ui::WorkstationSettings().values()));
-    const QString utc = QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss"));
+    const QString utc = QString::fromStdString(utcFileStamp());
     return folder.filePath(QStringLiteral("headless-%1.starbench").arg(utc));
 }
 

@@ -24,7 +24,7 @@ core_area(imageio DEPENDS core_spots)
 # digest (SHA-256 from OpenSSL's libcrypto, which uses the CPU's SHA instructions) inside
 # their implementation.
 core_area(plan DEPENDS core_geometry hal PRIVATE Qt6::Core)
-core_area(session PRIVATE SQLite::SQLite3 OpenSSL::Crypto Qt6::Core)
+core_area(session DEPENDS core_units PRIVATE SQLite::SQLite3 OpenSSL::Crypto Qt6::Core)
 core_area(run DEPENDS core_plan core_session core_spots core_geometry hal PRIVATE Qt6::Core)
 core_area(campaign DEPENDS core_analysis core_plan core_session core_run PRIVATE Qt6::Core)
 # The lab archive (PostgreSQL through libpq, kept inside its implementation). Not part of

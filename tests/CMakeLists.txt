@@ -26,7 +26,7 @@ function(starbench_qtest name label)
 endfunction()
 
 # One test program per core area: every .cpp of tests/core/<area>/.
-foreach(area geometry spots analysis imageio plan session)
+foreach(area units geometry spots analysis imageio plan session)
   file(GLOB area_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/${area}/*.cpp")
   starbench_gtest(core_${area}_tests unit SOURCES ${area_tests} LIBS core_${area})
 endforeach()

@@ -5,6 +5,7 @@
 #include "app/cli/spec_limits.h"
 #include "core/campaign/analysis_options.h"
 #include "core/campaign/campaign_analysis.h"
+#include "core/units/utc_time.h"
 #include "ui/report/html_report.h"
 #include "ui/report/pdf_report.h"
 
@@ -71,7 +72,7 @@ int runReportCommand(const QStringList &arguments, QTextStream &out, QTextStream
         }
         for (const QString &n : parser.values(note))
             input.notes.push_back(n.toStdString());
-        input.generated_utc = utcNow().toStdString();
+        input.generated_utc = utcNow();
     } catch (const std::exception &e) {
         err << "starbench report: " << e.what() << "\n";
         return kExitUsage;

@@ -14,6 +14,7 @@
 #include "core/run/background_run.h"
 #include "core/run/lab_conditions.h"
 #include "core/run/runner.h"
+#include "core/units/utc_time.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -106,7 +107,7 @@ int analyseAndReport(Session &session, const AnalysisOptions &options, const Spe
         return kExitFailed;
     }
     session.addAnalysis(
-        makeAnalysisRecord(result, QCoreApplication::applicationVersion().toStdString(), utcNow().toStdString()));
+        makeAnalysisRecord(result, QCoreApplication::applicationVersion().toStdString(), utcNow()));
     out << "\nresults (" << QString::fromStdString(result.procedure) << ", IFOV "
         << QString::number(result.pixel_angle_arcsec, 'f', 4) << " arcsec/px, analysis "
         << QString::number(static_cast<double>(timer.elapsed()) / 1000.0, 'f', 2) << " s):\n";
@@ -350,7 +351,7 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
             continue;
         EventRecord event;
         event.timestamp_s = bench->clock->nowS();
-        event.utc = utcNowIso8601();
+        event.utc = utcNow(UtcPrecision::Milliseconds);
         event.level = level;
         event.text = *text;
         setup.session->appendEvents({event});

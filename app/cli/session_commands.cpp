@@ -7,6 +7,7 @@
 #include "core/campaign/analysis_options.h"
 #include "core/campaign/campaign_analysis.h"
 #include "core/campaign/campaign_json.h"
+#include "core/units/utc_time.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -109,7 +110,7 @@ int runAnalyzeCommand(const QStringList &arguments, QTextStream &out, QTextStrea
         return kExitFailed;
     }
     const std::string version = QCoreApplication::applicationVersion().toStdString();
-    const std::string result_json = campaignResultToJson(result, version, utcNow().toStdString());
+    const std::string result_json = campaignResultToJson(result, version, utcNow());
     if (parser.isSet(json)) {
         out << QString::fromStdString(result_json);
     } else {
@@ -124,7 +125,7 @@ int runAnalyzeCommand(const QStringList &arguments, QTextStream &out, QTextStrea
                 option_json.insert(QString::fromStdString(name), QString::fromStdString(value));
             AnalysisRecord record{0, result.procedure,
                                   QJsonDocument(option_json).toJson(QJsonDocument::Compact).toStdString(), result_json,
-                                  version, utcNow().toStdString()};
+                                  version, utcNow()};
             const int id = session->addAnalysis(record);
             if (!parser.isSet(json))
                 out << "saved as analysis " << id << "\n";

@@ -1,21 +1,16 @@
 #include "app/cli/session_header.h"
 
 #include "app/profiles.h"
+#include "core/units/utc_time.h"
 
 #include <QCoreApplication>
 #include <QDate>
-#include <QDateTime>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <stdexcept>
 
 namespace starbench::app {
-
-QString utcNow()
-{
-    return QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
-}
 
 SessionIdentity IdentityOptions::identity(const QCommandLineParser &parser) const
 {
@@ -35,7 +30,7 @@ SessionIdentity IdentityOptions::identity(const QCommandLineParser &parser) cons
         id.equipment.push_back({parts[0].toStdString(), parts[1].toStdString(), parts[2].toStdString()});
     }
     id.software_version = QCoreApplication::applicationVersion().toStdString();
-    id.created_utc = utcNow().toStdString();
+    id.created_utc = utcNow();
     return id;
 }
 

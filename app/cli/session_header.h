@@ -43,8 +43,6 @@ BenchChoice benchChoiceFromJson(const std::string &json);
 // file's bench is described by the file it names). Throws std::invalid_argument for a bad profile.
 std::string sessionBenchJson(const BenchChoice &choice, const std::string &description);
 
-QString utcNow();
-
 // The bench check of the equipment's calibration: every item whose calibration_due is
 // before `today`, as "NAME SERIAL (due YYYY-MM-DD)". An item without a due date is not checked.
 std::vector<std::string> expiredEquipment(const SessionIdentity &identity, const QDate &today);

@@ -1,9 +1,7 @@
 #include "core/run/lab_conditions.h"
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 
 namespace starbench {
 namespace {
@@ -59,20 +57,6 @@ std::string outOfRangeText(const EnvironmentRecord &record, const LabLimits &lim
     appendCheck(text, "relative humidity", record.relative_humidity_pct, limits.humidity_min_pct,
                 limits.humidity_max_pct, "%");
     return text;
-}
-
-std::string utcNowIso8601()
-{
-    const auto now = std::chrono::system_clock::now();
-    const std::time_t seconds = std::chrono::system_clock::to_time_t(now);
-    const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
-    std::tm utc{};
-    gmtime_r(&seconds, &utc);
-    char text[40];
-    std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &utc);
-    char full[48];
-    std::snprintf(full, sizeof full, "%s.%03dZ", text, static_cast<int>(ms));
-    return full;
 }
 
 } // namespace starbench

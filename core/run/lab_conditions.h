@@ -18,7 +18,4 @@ std::string outOfRangeText(const EnvironmentRecord &record, const LabLimits &lim
 // `value` with `decimals` digits after the point, for messages.
 std::string fixedText(double value, int decimals);
 
-// The wall clock as ISO 8601 UTC with milliseconds, e.g. "2025-03-01T12:00:00.250Z".
-std::string utcNowIso8601();
-
 } // namespace starbench

@@ -1,6 +1,7 @@
 #include "core/run/run_execution.h"
 
 #include "core/run/lab_conditions.h"
+#include "core/units/utc_time.h"
 #include "hal/api/device_fault.h"
 
 #include <algorithm>
@@ -477,7 +478,7 @@ void RunExecution::event(EventLevel level, const std::string &text, bool run_eve
 {
     EventRecord record;
     record.timestamp_s = benchNowS();
-    record.utc = utcNowIso8601();
+    record.utc = utcNow(UtcPrecision::Milliseconds);
     record.level = level;
     record.text = text;
     if (replaying_)

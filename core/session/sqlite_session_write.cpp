@@ -3,26 +3,16 @@
 #include "core/session/session_schema.h"
 #include "core/session/session_validation.h"
 #include "core/session/sqlite_session.h"
+#include "core/units/utc_time.h"
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <stdexcept>
 
 namespace starbench::sqlite_session {
 namespace {
 
 using session_db::Statement;
-
-std::string utcNow()
-{
-    const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-    std::tm parts{};
-    gmtime_r(&now, &parts);
-    char text[32];
-    std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &parts);
-    return text;
-}
 
 void bindOptionalStep(Statement &statement, int index, std::optional<int> step_index)
 {

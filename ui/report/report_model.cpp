@@ -1,6 +1,7 @@
 #include "ui/report/report_model.h"
 
 #include "core/campaign/analysis_options.h"
+#include "core/units/utc_time.h"
 #include "ui/plots/environment_plot.h"
 #include "ui/report/report_format.h"
 
@@ -295,7 +296,7 @@ ReportModel buildReportModel(const ReportInput &input)
     model.title = QStringLiteral("StarBench test report: %1 %2, serial %3")
                       .arg(orUnknown(input.header.procedure), orUnknown(id.uut_model), orUnknown(id.uut_serial));
     model.generated_utc = input.generated_utc.empty()
-                              ? QDateTime::currentDateTimeUtc().toString(Qt::ISODate)
+                              ? QString::fromStdString(utcNow())
                               : text(input.generated_utc);
     QDate report_date = QDateTime::fromString(model.generated_utc, Qt::ISODate).date();
     if (!report_date.isValid())

@@ -1,10 +1,10 @@
 #include "ui/reviewer/reviewer_controller.h"
 
 #include "core/campaign/campaign_checks.h"
+#include "core/units/utc_time.h"
 #include "ui/report/html_report.h"
 #include "ui/report/pdf_report.h"
 
-#include <QDateTime>
 #include <QFileInfo>
 #include <QtConcurrent/QtConcurrentRun>
 #include <stdexcept>
@@ -203,7 +203,7 @@ void ReviewerController::exportReport(const QString &path, bool use_reanalysis) 
     input.environment = current_->environment;
     input.lab_limits = current_->lab_limits;
     input.events = current_->events;
-    input.generated_utc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
+    input.generated_utc = utcNow();
     if (QFileInfo(path).suffix().compare(QLatin1String("pdf"), Qt::CaseInsensitive) == 0)
         writePdfReport(path, input);
     else

@@ -2,9 +2,9 @@
 
 #include "core/campaign/analysis_options.h"
 #include "core/campaign/campaign_json.h"
+#include "core/units/utc_time.h"
 
 #include <QCoreApplication>
-#include <QDateTime>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <algorithm>
@@ -114,7 +114,7 @@ int saveAnalysisToSession(const QString &path, const CampaignResult &result)
     for (const auto &[name, value] : describeAnalysisOptions(result.options))
         option_json.insert(QString::fromStdString(name), QString::fromStdString(value));
     const std::string version = QCoreApplication::applicationVersion().toStdString();
-    const std::string now = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
+    const std::string now = utcNow();
     const AnalysisRecord record{0, result.procedure, QJsonDocument(option_json).toJson(QJsonDocument::Compact).toStdString(),
                                 campaignResultToJson(result, version, now), version, now};
     return session->addAnalysis(record);

@@ -1,4 +1,5 @@
 #include "core/run/lab_conditions.h"
+#include "core/units/utc_time.h"
 #include "ui/plots/centroid_plot.h"
 #include "ui/plots/environment_plot.h"
 #include "ui/plots/plot_interaction.h"
@@ -157,7 +158,7 @@ void RunPage::clearFault()
 {
     const QString problem = workflow_.run().clearTurntableFault();
     const QString text = problem.isEmpty() ? tr("turntable fault cleared by the operator; resume when ready") : problem;
-    addEvent(EventRecord{0.0, utcNowIso8601(), EventLevel::Warning, text.toStdString()});
+    addEvent(EventRecord{0.0, utcNow(UtcPrecision::Milliseconds), EventLevel::Warning, text.toStdString()});
 }
 
 void RunPage::addStep(const StepRecords &step)

@@ -1,6 +1,7 @@
 #include "ui/wizard/test_run_workflow.h"
 
 #include "core/campaign/campaign_parts.h"
+#include "core/units/utc_time.h"
 #include "ui/jog/jog_controller.h"
 #include "ui/liveview/live_acquisition.h"
 #include "ui/log/event_log.h"
@@ -276,7 +277,7 @@ QString TestRunWorkflow::newSessionPath() const
     serial.replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9._-]")), QStringLiteral("_"));
     const QString stem = QStringLiteral("%1-%2-%3")
                              .arg(QString::fromStdString(procedureName(procedure_)), serial,
-                                  QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss")));
+                                  QString::fromStdString(utcFileStamp()));
     const QDir folder(context_.sessions_folder);
     QString path = folder.filePath(stem + QStringLiteral(".starbench"));
     for (int n = 2; QFileInfo::exists(path); ++n)

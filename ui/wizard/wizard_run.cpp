@@ -3,11 +3,11 @@
 #include "core/campaign/campaign_analysis.h"
 #include "core/campaign/test_run.h"
 #include "core/run/lab_conditions.h"
+#include "core/units/utc_time.h"
 #include "hal/api/device_fault.h"
 #include "ui/report/html_report.h"
 #include "ui/report/pdf_report.h"
 
-#include <QDateTime>
 #include <QFileInfo>
 #include <QtConcurrent/QtConcurrentRun>
 #include <exception>
@@ -47,7 +47,7 @@ void WizardRun::start(const Plan &plan, const SessionIdentity &identity, const Q
     session_path_ = QString::fromStdString(session_->path());
     notes_ = notes.trimmed();
     if (!notes_.isEmpty())
-        session_->appendEvents({EventRecord{bench->clock->nowS(), utcNowIso8601(), EventLevel::Info,
+        session_->appendEvents({EventRecord{bench->clock->nowS(), utcNow(UtcPrecision::Milliseconds), EventLevel::Info,
                                             "operator notes: " + notes_.toStdString()}});
     run_bench_ = bench;
     const RunDevices devices = prepareRunDevices(*bench, plan);
@@ -205,7 +205,7 @@ void WizardRun::saveResult()
     if (!result_)
         throw std::logic_error("there is no result to save");
     session_->addAnalysis(makeAnalysisRecord(*result_, context_.software_version,
-                                             QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString()));
+                                             utcNow()));
     saved_ = true;
     if (context_.queue_for_archive)  // again: an upload made meanwhile then adds the result
         context_.queue_for_archive(session_path_);
@@ -227,7 +227,7 @@ void WizardRun::writeReport(const QString &path, const QStringList &notes)
         input.notes.push_back(notes_.toStdString());
     for (const QString &n : notes)
         input.notes.push_back(n.toStdString());
-    input.generated_utc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
+    input.generated_utc = utcNow();
     const QString suffix = QFileInfo(path).suffix().toLower();
     if (suffix == QLatin1String("pdf"))
         writePdfReport(path, input);

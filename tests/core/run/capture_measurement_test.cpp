@@ -97,8 +97,6 @@ TEST(LabConditions, judgesTemperatureAndHumidityAgainstTheLimits)
     EXPECT_EQ(outOfRangeText(cold_dry, limits),
               "lab temperature 16.2 °C below the minimum 17.0 °C; relative humidity 35.0 % below the minimum 40.0 %");
     EXPECT_FALSE(environmentRecordOf({std::nan(""), 50.0, 1013.0, 0.0}, 20.0, limits).in_range);
-    EXPECT_EQ(utcNowIso8601().size(), 24u);
-    EXPECT_EQ(utcNowIso8601().back(), 'Z');
 }
 
 } // namespace

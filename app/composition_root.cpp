@@ -44,14 +44,27 @@ hal::Bench makeSimBench(const BenchChoice &choice)
     return bench;
 }
 
-// A profile path in a bench file is relative to the file's folder.
+// A path a bench file gives, resolved: relative to the file's folder unless absolute, or
+// unchanged for a bench with no file; an empty one stays empty.
+QString pathInBenchFile(const BenchConfig &config, const QString &path)
+{
+    if (path.isEmpty() || config.directory.empty() || QDir::isAbsolutePath(path))
+        return path;
+    return QDir(QString::fromStdString(config.directory)).filePath(path);
+}
+
+// A field that names a shipped file (a profile, a register map) or gives a path: a path has
+// a '/' or ends in ".json", and is resolved as pathInBenchFile does.
+QString shippedNameOrPath(const BenchConfig &config, const std::string &field)
+{
+    const QString text = QString::fromStdString(field);
+    const bool is_path = text.contains(QLatin1Char('/')) || text.endsWith(QLatin1String(".json"));
+    return is_path ? pathInBenchFile(config, text) : text;
+}
+
 QString profileOf(const BenchConfig &config)
 {
-    const QString profile = QString::fromStdString(config.sim.profile);
-    const bool is_path = profile.contains(QLatin1Char('/')) || profile.endsWith(QLatin1String(".json"));
-    if (!is_path || config.directory.empty() || QDir::isAbsolutePath(profile))
-        return profile;
-    return QDir(QString::fromStdString(config.directory)).filePath(profile);
+    return shippedNameOrPath(config, config.sim.profile);
 }
 
 // An override message without applyOverride's "--set" prefix, for the file's sim.set.
@@ -111,10 +124,7 @@ public:
         link_ = parsed.link;
         if (parsed.limits)
             bench_limits_ = hal::modbus::ModbusTurntable::BenchLimits{*parsed.limits, field_ + ".limits"};
-        QString map = QString::fromStdString(parsed.register_map);
-        const bool is_path = map.contains(QLatin1Char('/')) || map.endsWith(QLatin1String(".json"));
-        if (is_path && !config.directory.empty() && !QDir::isAbsolutePath(map))
-            map = QDir(QString::fromStdString(config.directory)).filePath(map);
+        const QString map = shippedNameOrPath(config, parsed.register_map);
         try {
             map_ = hal::modbus::loadRegisterMap(map.toStdString());
         } catch (const std::exception &e) {
@@ -252,9 +262,7 @@ hal::Bench makeConfiguredBench(const BenchConfig &config, const BenchChoice &cho
     openModbusDevices(config, bench);
     if (replay) {
         // Recorded frames: their own timestamps, on the wall clock like the rest.
-        QString path = QString::fromStdString(replay->path);
-        if (!config.directory.empty() && !QDir::isAbsolutePath(path))
-            path = QDir(QString::fromStdString(config.directory)).filePath(path);
+        const QString path = pathInBenchFile(config, QString::fromStdString(replay->path));
         try {
             bench.star_sensor = hal::openReplaySensor(path.toStdString());
         } catch (const std::exception &e) {
@@ -279,11 +287,11 @@ hal::Bench makeConfiguredBench(const BenchConfig &config, const BenchChoice &cho
         // A live camera runs on the wall clock like the rest; a relative file or
         // sequence path starts at the bench file's folder.
         hal::CameraConfig camera_config = camera->camera;
-        const QString source = QString::fromStdString(camera_config.source);
         const bool file_source =
             camera_config.api == hal::CameraApi::Images || camera_config.api == hal::CameraApi::Ffmpeg;
-        if (file_source && !config.directory.empty() && !source.isEmpty() && !QDir::isAbsolutePath(source))
-            camera_config.source = QDir(QString::fromStdString(config.directory)).filePath(source).toStdString();
+        if (file_source)
+            camera_config.source =
+                pathInBenchFile(config, QString::fromStdString(camera_config.source)).toStdString();
         try {
             bench.star_sensor = hal::openCameraSensor(camera_config, bench.clock);
         } catch (const std::invalid_argument &e) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <Eigen/QR>
 #include <functional>
 #include <gtest/gtest.h>
 #include <limits>
@@ -12,6 +13,7 @@
 namespace starbench {
 namespace {
 
+using synthetic::InjectedError;
 using synthetic::injectedError;
 using synthetic::kNominalCamera;
 using synthetic::kScale;
@@ -41,6 +43,59 @@ LsfeOptions estimatingThePrincipalPoint()
     LsfeOptions options;
     options.calibration.principal_point = PrincipalPointMode::Estimated;
     return options;
+}
+
+// What calibration cannot take out of the injected distortion, from the truth alone: the
+// distortion's pixel displacements at every position, less their least-squares fit by the
+// pinhole's six parameters linearised at the true camera (focal length, principal point,
+// mounting rotation; finite differences of its projection), seen as angle errors through
+// the true camera. Its spread per axis is the LSFE a calibrated analysis should find, and
+// the fitted focal-length change is what the estimate should add to the true focal length.
+struct Unabsorbed {
+    InjectedError error;
+    double focal_length_change_px = 0.0;
+};
+
+Unabsorbed unabsorbedDistortion(const synthetic::SyntheticGrid &grid, const PinholeCamera &truth)
+{
+    const auto n = static_cast<Eigen::Index>(grid.table_directions.size());
+    const auto perturbed = [&](int parameter, double step) {
+        PinholeCamera c = truth;
+        if (parameter == 0)
+            c.focal_length_px += step;
+        else if (parameter <= 2)
+            c.principal_point_px(parameter - 1) += step;
+        else
+            c.mounting_rotation_rad(parameter - 3) += step;
+        return c;
+    };
+    const double steps[6] = {1e-2, 1e-2, 1e-2, 1e-7, 1e-7, 1e-7};
+    Eigen::MatrixXd modes(2 * n, 6);
+    Eigen::VectorXd displacement(2 * n);
+    std::vector<Eigen::Vector2d> ideal(static_cast<std::size_t>(n));
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const Eigen::Vector3d d = grid.table_directions[static_cast<std::size_t>(i)];
+        ideal[static_cast<std::size_t>(i)] = truth.project(truth.toSensor(d));
+        displacement.segment<2>(2 * i) = grid.distorted_px[static_cast<std::size_t>(i)] - ideal[static_cast<std::size_t>(i)];
+        for (int k = 0; k < 6; ++k) {
+            const PinholeCamera plus = perturbed(k, steps[k]);
+            const PinholeCamera minus = perturbed(k, -steps[k]);
+            modes.block<2, 1>(2 * i, k) =
+                (plus.project(plus.toSensor(d)) - minus.project(minus.toSensor(d))) / (2.0 * steps[k]);
+        }
+    }
+    const Eigen::VectorXd fit = modes.colPivHouseholderQr().solve(displacement);
+    const Eigen::VectorXd rest = displacement - modes * fit;
+    Unabsorbed out;
+    out.focal_length_change_px = fit(0);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const Eigen::Vector2d at = ideal[static_cast<std::size_t>(i)];
+        const Eigen::Vector2d e =
+            synthetic::tangentErrorArcsec(truth.unproject(at), truth.unproject(at + rest.segment<2>(2 * i)));
+        out.error.x_arcsec.push_back(e.x());
+        out.error.y_arcsec.push_back(e.y());
+    }
+    return out;
 }
 
 void expectThrowsMentioning(const std::function<void()> &call, const std::string &needle)
@@ -85,18 +140,16 @@ TEST(Lsfe, recoversInjectedDistortionWithCalibrationOff)
     }
 }
 
-// Amplitude, calibration on: the std over the positions of the injected angle error
-// seen through the camera that calibration estimates from the noise-free centroids,
-// i.e. after calibration absorbed what it can (the misalignment, the focal-length
-// error and the part of the radial term that looks like a focal-length change).
+// Amplitude, calibration on: the std over the positions of the injected angle error that
+// a pinhole camera cannot absorb (the misalignment, the focal-length error and the part
+// of the distortion that looks like a change of the camera's parameters go into the
+// estimate), computed from the true camera and the injected distortion.
 TEST(Lsfe, recoversInjectedDistortionAfterCalibration)
 {
     const PinholeCamera truth_camera = misalignedTruth();
     const auto grid = makeGrid(5000, 20, truth_camera, kDistortion, kNoisePx, 42);
-    const auto absorbed = calibratePinholeCamera(grid.table_directions, grid.distorted_px, nominalPinhole(),
-                                                 estimatingThePrincipalPoint().calibration)
-                              .estimated;
-    const auto truth = injectedError(grid, absorbed);
+    const Unabsorbed unabsorbed = unabsorbedDistortion(grid, truth_camera);
+    const InjectedError &truth = unabsorbed.error;
     const LsfeResult lsfe = analyseLsfe(grid.positions, kInstrument, estimatingThePrincipalPoint());
     ASSERT_TRUE(lsfe.calibration.has_value());
     EXPECT_TRUE(lsfe.camera_estimated);
@@ -105,8 +158,9 @@ TEST(Lsfe, recoversInjectedDistortionAfterCalibration)
     EXPECT_GT(amplitude_x, 0.5);
     EXPECT_NEAR(lsfe.x.lsfe.inArcseconds(), amplitude_x, 0.05 * amplitude_x);
     EXPECT_NEAR(lsfe.y.lsfe.inArcseconds(), amplitude_y, 0.05 * amplitude_y);
-    // The estimated camera is the noise-free one, to within the noise.
-    EXPECT_NEAR(lsfe.camera.focal_length_px, absorbed.focal_length_px, 0.05);
+    // The estimated focal length is the true one with the distortion's focal-length part.
+    EXPECT_GT(std::fabs(unabsorbed.focal_length_change_px), 0.1);
+    EXPECT_NEAR(lsfe.camera.focal_length_px, truth_camera.focal_length_px + unabsorbed.focal_length_change_px, 0.05);
 }
 
 // A mounting misalignment of 1 deg about X, Y or Z and a principal point 30 px off the
@@ -120,10 +174,7 @@ TEST(Lsfe, recoversInjectedDistortionAtAOneDegreeMisalignmentAndA30PxOffset)
         truth_camera.principal_point_px += Eigen::Vector2d(30.0, -20.0);
         truth_camera.mounting_rotation_rad(axis) = Angle::degrees(1.0).inRadians();
         const auto grid = makeGrid(2000, 5, truth_camera, kDistortion, kNoisePx, 45 + axis);
-        const auto absorbed = calibratePinholeCamera(grid.table_directions, grid.distorted_px, nominalPinhole(),
-                                                     estimatingThePrincipalPoint().calibration)
-                                  .estimated;
-        const auto truth = injectedError(grid, absorbed);
+        const InjectedError truth = unabsorbedDistortion(grid, truth_camera).error;
         const LsfeResult lsfe = analyseLsfe(grid.positions, kInstrument, estimatingThePrincipalPoint());
         const double amplitude_x = sampleStd(truth.x_arcsec);
         const double amplitude_y = sampleStd(truth.y_arcsec);

@@ -24,19 +24,20 @@ TEST(BuildPlan, SameParametersGiveTheSamePlan)
 
 TEST(BuildPlan, PinnedPositionsForSeedOne)
 {
-    // The generator draws 53-bit doubles itself, so these hold on every platform.
-    const PixelBox box = centralRegion(2048, 2048, 0.9);
-    std::mt19937_64 engine(partSeed(1, Procedure::TeSingle));
-    const std::vector<SpotPixel> first = uniformPoints(engine, box, 2);
+    // The generator draws 53-bit doubles itself, so these hold on every platform: a change
+    // of the seed derivation, the region or the draw order moves them.
     PlanParameters p = parametersFor(Procedure::TeSingle, 1);
     p.optimise_order = false;
     const Plan plan = buildPlan(p, {});
-    EXPECT_EQ(plan.steps[0].expected_x_px, first[0].x_px);
-    EXPECT_EQ(plan.steps[0].expected_y_px, first[0].y_px);
-    EXPECT_EQ(plan.steps[1].expected_x_px, first[1].x_px);
+    EXPECT_EQ(plan.steps[0].expected_x_px, 1647.9471073922059);
+    EXPECT_EQ(plan.steps[0].expected_y_px, 1338.8562102080514);
+    EXPECT_EQ(plan.steps[1].expected_x_px, 1231.7891214588121);
+    EXPECT_EQ(plan.steps[1].expected_y_px, 532.53432223749235);
 
     std::mt19937_64 raw(7);
-    EXPECT_DOUBLE_EQ(uniformUnit(raw), static_cast<double>(std::mt19937_64(7)() >> 11) / 9007199254740992.0);
+    const double unit = uniformUnit(raw);
+    EXPECT_EQ(unit, 0.75438530415285798);
+    EXPECT_DOUBLE_EQ(unit, static_cast<double>(std::mt19937_64(7)() >> 11) / 9007199254740992.0);
 }
 
 TEST(BuildPlan, DifferentSeedsGiveDifferentPositions)

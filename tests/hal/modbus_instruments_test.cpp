@@ -38,8 +38,8 @@ TEST_F(ModbusInstruments, simdStartsOnTheSingleStarWithItsPatternNumberedInOrder
 TEST_F(ModbusInstruments, aFailedLampCannotBeLit)
 {
     EXPECT_EQ(simd.control("sim faults.lamp_failure=true"), "ok");
-    std::this_thread::sleep_for(150ms);  // a few polls
-    EXPECT_FALSE(star->isStarOn());
+    // The lamp goes out with the fault, as the next poll of the status reads.
+    EXPECT_TRUE(testing_support::eventually([&] { return !star->isStarOn(); }, 3s));
     try {
         star->setStarOn(true);
         FAIL() << "a failed lamp was lit";
@@ -57,7 +57,8 @@ TEST_F(ModbusInstruments, environmentServesTheDefaultLabAndItsOutOfRangeFault)
     EXPECT_NEAR(a.relative_humidity_pct, 50.0, 1.01);
     EXPECT_NEAR(a.pressure_hpa, 1013.0, 0.51);
     EXPECT_EQ(simd.control("sim faults.environment_out_of_range=true"), "ok");
-    std::this_thread::sleep_for(150ms);
+    EXPECT_TRUE(testing_support::eventually([&] { return lab->read().temperature_c == 26.5; }, 3s))
+        << lab->read().temperature_c;
     EXPECT_DOUBLE_EQ(lab->read().temperature_c, 26.5);
     EXPECT_DOUBLE_EQ(lab->read().relative_humidity_pct, 85.0);
 }

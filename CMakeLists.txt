@@ -39,6 +39,9 @@ pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET libpq)
 # Image files (core/imageio): PNG/TIFF through OpenCV imgcodecs, FITS through cfitsio.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
 pkg_check_modules(CFITSIO REQUIRED IMPORTED_TARGET cfitsio)
+# GenICam cameras (hal/camera genicam_*): Aravis 0.8's C API; its fake camera for the tests.
+pkg_check_modules(ARAVIS REQUIRED IMPORTED_TARGET GLOBAL aravis-0.8)
+find_program(ARV_FAKE_GV_CAMERA arv-fake-gv-camera-0.8 REQUIRED)
 
 # moc runs only for the targets with QObject classes (ui, app_lib, the QtTest programs).
 

@@ -28,6 +28,7 @@ PACKAGES=(
   xvfb xauth poppler-utils
   postgresql-15 postgresql-common libpq-dev
   clang libclang-rt-14-dev llvm
+  libaravis-dev libusb-1.0-0-dev aravis-tools aravis-tools-cli
 )
 
 as_root() {

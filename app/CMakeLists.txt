@@ -5,7 +5,7 @@ file(GLOB app_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp" "${C
   "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.h")
 list(REMOVE_ITEM app_sources "${CMAKE_CURRENT_SOURCE_DIR}/main.cpp")
 starbench_library(app_lib app ${CMAKE_CURRENT_SOURCE_DIR} SOURCES ${app_sources})
-target_link_libraries(app_lib PUBLIC ui core core_archive hal_sim hal_modbus hal_replay hal_remote hal_camera hal_telemetry)
+target_link_libraries(app_lib PUBLIC ui core core_archive hal_sim hal_modbus hal_replay hal_remote hal_camera hal_genicam hal_telemetry)
 # Shipped data: simulator profiles, bench configurations, register maps, the icon.
 file(GLOB shipped_resources CONFIGURE_DEPENDS
   "${PROJECT_SOURCE_DIR}/resources/profiles/*.json"

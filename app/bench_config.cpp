@@ -23,7 +23,7 @@ namespace {
 
 constexpr const char *kSchema = "starbench.bench";
 constexpr int kVersion = 1;
-constexpr const char *kKnownBackends = "sim, modbus-tcp, modbus-rtu, simd, replay, camera, telemetry";
+constexpr const char *kKnownBackends = "sim, modbus-tcp, modbus-rtu, simd, replay, camera, telemetry, genicam";
 
 std::string typeOf(const QJsonValue &v)
 {
@@ -238,6 +238,84 @@ CameraBackend readCamera(ObjectReader &r)
     return b;
 }
 
+// A GenICam camera star sensor (docs/CAMERA.md): "device" is its Aravis id, serial number
+// or IP address; the settings are the GenICam features' (each optional but the field of view).
+GenicamBackend readGenicam(ObjectReader &r)
+{
+    GenicamBackend b;
+    hal::GenicamConfig &c = b.camera;
+    c.device = *r.text("device", true);
+    c.field_of_view_deg = *r.number("field_of_view_deg", true);
+    c.exposure_ms = r.number("exposure_ms", false);
+    c.gain = r.number("gain", false);
+    c.pixel_format = r.text("pixel_format", false);
+    const QJsonValue region = r.take("region", false);
+    if (!region.isUndefined()) {
+        if (!region.isObject())
+            r.fail("region", "must be an object {\"x\", \"y\", \"width\", \"height\"} in sensor pixels, got " + typeOf(region));
+        hal::GenicamRegion g;
+        const QJsonObject sides = region.toObject();
+        const auto side = [&](const char *key, bool required, double min) {
+            const QJsonValue v = sides.value(QLatin1String(key));
+            if (v.isUndefined()) {
+                if (required)
+                    r.fail(std::string("region.") + key, "missing");
+                return 0;
+            }
+            if (!v.isDouble() || v.toDouble() != std::floor(v.toDouble()) || v.toDouble() < min || v.toDouble() > 65535)
+                r.fail(std::string("region.") + key, "must be a whole number in " + QString::number(min).toStdString()
+                                                         + " .. 65535, got " + (v.isDouble() ? QString::number(v.toDouble()).toStdString() : typeOf(v)));
+            return static_cast<int>(v.toDouble());
+        };
+        g.x = side("x", false, 0);
+        g.y = side("y", false, 0);
+        g.width = side("width", true, 1);
+        g.height = side("height", true, 1);
+        for (auto it = sides.begin(); it != sides.end(); ++it)
+            if (it.key() != QLatin1String("x") && it.key() != QLatin1String("y") && it.key() != QLatin1String("width")
+                && it.key() != QLatin1String("height"))
+                r.fail("region." + it.key().toStdString(), "unknown field (region takes x, y, width, height)");
+        c.region = g;
+    }
+    if (auto h = r.whole("binning_horizontal", false, 1, 64))
+        c.binning_horizontal = static_cast<int>(*h);
+    if (auto v = r.whole("binning_vertical", false, 1, 64))
+        c.binning_vertical = static_cast<int>(*v);
+    c.frame_rate_hz = r.number("frame_rate_hz", false);
+    if (auto trigger = r.text("trigger", false)) {
+        const std::optional<hal::GenicamTrigger> t = hal::genicamTriggerFromName(*trigger);
+        if (!t)
+            r.fail("trigger", "unknown trigger \"" + *trigger + "\" (known: free-run, software, hardware)");
+        c.trigger = *t;
+    }
+    if (auto line = r.text("trigger_source", false))
+        c.trigger_source = *line;
+    c.buffer_count = r.integer("buffer_count", false, 2, 256, c.buffer_count);
+    c.frame_timeout_ms = r.integer("frame_timeout_ms", false, 10, 600000, c.frame_timeout_ms);
+    if (auto size = r.whole("packet_size", false, 576, 16384))
+        c.packet_size = static_cast<int>(*size);
+    if (auto bits = r.whole("adc_bits", false, 8, 16))
+        c.adc_bits = static_cast<int>(*bits);
+    if (auto temperature = r.number("temperature_c", false))
+        c.temperature_c = *temperature;
+    r.finish("genicam takes device, field_of_view_deg, exposure_ms, gain, pixel_format, region, binning_horizontal, "
+             "binning_vertical, frame_rate_hz, trigger, trigger_source, buffer_count, frame_timeout_ms, packet_size, "
+             "adc_bits, temperature_c (docs/CAMERA.md)");
+    try {
+        c.validate();
+    } catch (const std::invalid_argument &e) {
+        // "genicam DEVICE: FIELD: why" -> "devices.star_sensor.FIELD: genicam DEVICE: why"
+        const std::string text = e.what();
+        const std::string prefix = c.describe() + ": ";
+        const std::string rest = text.rfind(prefix, 0) == 0 ? text.substr(prefix.size()) : text;
+        const auto colon = rest.find(": ");
+        if (colon == std::string::npos)
+            r.fail("device", text);
+        r.fail(rest.substr(0, colon), c.describe() + ": " + rest.substr(colon + 2));
+    }
+    return b;
+}
+
 DeviceBackend readDevice(BenchDevice device, const QJsonObject &object, const std::string &source)
 {
     ObjectReader r(object, source, "devices." + std::string(benchDeviceKey(device)));
@@ -305,6 +383,11 @@ DeviceBackend readDevice(BenchDevice device, const QJsonObject &object, const st
             r.fail("backend", "\"camera\" serves only the star sensor");
         return readCamera(r);
     }
+    if (backend == "genicam") {
+        if (device != BenchDevice::StarSensor)
+            r.fail("backend", "\"genicam\" serves only the star sensor");
+        return readGenicam(r);
+    }
     if (backend == "telemetry") {
         if (device != BenchDevice::StarSensor)
             r.fail("backend", "\"telemetry\" serves only the star sensor");
@@ -336,7 +419,8 @@ std::string_view benchDeviceKey(BenchDevice device)
 
 std::string_view backendName(const DeviceBackend &backend)
 {
-    static constexpr std::string_view names[] = {"sim", "modbus-tcp", "modbus-rtu", "simd", "replay", "camera", "telemetry"};
+    static constexpr std::string_view names[] = {"sim",    "modbus-tcp", "modbus-rtu", "simd",
+                                                 "replay", "camera",     "telemetry",  "genicam"};
     return names[backend.index()];
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "hal/camera/camera_config.h"
+#include "hal/camera/genicam_config.h"
 #include "hal/telemetry/transport.h"
 
 #include <QByteArray>
@@ -27,8 +28,8 @@ namespace starbench::app {
 // Every device on "sim" shares one simulated world, set up by the top-level "sim"
 // section. makeBench (app/composition_root.h) opens "modbus-tcp" and "modbus-rtu"
 // devices through hal/modbus, a "simd" star sensor through hal/remote, a "replay"
-// one through hal/replay, a "camera" one through hal/camera (docs/CAMERA.md) and a
-// "telemetry" one through hal/telemetry (docs/TELEMETRY.md).
+// one through hal/replay, a "camera" or "genicam" one through hal/camera (docs/CAMERA.md)
+// and a "telemetry" one through hal/telemetry (docs/TELEMETRY.md).
 
 enum class BenchDevice { Turntable, StarSimulator, StarSensor, Environment };
 inline constexpr BenchDevice kBenchDevices[] = {BenchDevice::Turntable, BenchDevice::StarSimulator,
@@ -77,9 +78,13 @@ struct TelemetryBackend {
     hal::telemetry::TransportConfig transport;
     int timeout_ms = 2000;    // no good frame for this long: the sensor is unreachable
 };
+// Star sensor only: a GenICam camera (GigE Vision, USB3 Vision) through Aravis (docs/CAMERA.md).
+struct GenicamBackend {
+    hal::GenicamConfig camera;
+};
 using DeviceBackend = std::variant<SimBackend, ModbusTcpBackend, ModbusRtuBackend, SimdBackend, ReplayBackend,
-                                   CameraBackend, TelemetryBackend>;
-// "sim", "modbus-tcp", "modbus-rtu", "simd", "replay", "camera", "telemetry".
+                                   CameraBackend, TelemetryBackend, GenicamBackend>;
+// "sim", "modbus-tcp", "modbus-rtu", "simd", "replay", "camera", "telemetry", "genicam".
 std::string_view backendName(const DeviceBackend &backend);
 
 // The shared simulated world of the devices on "sim".

@@ -3,6 +3,7 @@
 #include "app/bench_config.h"
 #include "app/profiles.h"
 #include "hal/camera/camera_star_sensor.h"
+#include "hal/camera/genicam_star_sensor.h"
 #include "hal/modbus/modbus_backends.h"
 #include "hal/remote/remote_star_sensor.h"
 #include "hal/replay/replay_star_sensor.h"
@@ -197,6 +198,8 @@ std::string mixedDescription(const BenchConfig &config, const std::string &sim_p
             text += "simd " + remote->address + ":" + std::to_string(remote->port);
         else if (const auto *telemetry = std::get_if<TelemetryBackend>(&backend))
             text += "telemetry " + telemetry->description + " on " + telemetry->transport.describe();
+        else if (const auto *genicam = std::get_if<GenicamBackend>(&backend))
+            text += genicam->camera.describe();
         else
             text += "sim";
     }
@@ -215,20 +218,21 @@ hal::Bench makeConfiguredBench(const BenchConfig &config, const BenchChoice &cho
     const auto *remote_sensor = std::get_if<SimdBackend>(&config.star_sensor);
     const auto *camera = std::get_if<CameraBackend>(&config.star_sensor);
     const auto *telemetry = std::get_if<TelemetryBackend>(&config.star_sensor);
+    const auto *genicam = std::get_if<GenicamBackend>(&config.star_sensor);
     for (BenchDevice device : kBenchDevices) {
         const DeviceBackend &backend = config.device(device);
         if (modbusEntryOf(backend)) {
             any_modbus = true;
         } else if (!std::holds_alternative<SimBackend>(backend) &&
-                   !(device == BenchDevice::StarSensor && (replay || remote_sensor || camera || telemetry))) {
+                   !(device == BenchDevice::StarSensor && (replay || remote_sensor || camera || telemetry || genicam))) {
             throw std::invalid_argument(
                 config.source + ": devices." + std::string(benchDeviceKey(device)) + ": backend \"" +
                 std::string(backendName(backend)) +
-                "\" is not available in this build (available: sim, modbus-tcp, modbus-rtu; replay, simd, camera and "
-                "telemetry for the star sensor)");
+                "\" is not available in this build (available: sim, modbus-tcp, modbus-rtu; replay, simd, camera, "
+                "telemetry and genicam for the star sensor)");
         }
     }
-    if (!any_modbus && !replay && !remote_sensor && !camera && !telemetry) {
+    if (!any_modbus && !replay && !remote_sensor && !camera && !telemetry && !genicam) {
         // Every device is on "sim": they share one world.
         auto [profile, sim] = configuredSim(config, choice);
         sim.clock = clockModeOf(choice.clock);
@@ -312,11 +316,24 @@ hal::Bench makeConfiguredBench(const BenchConfig &config, const BenchChoice &cho
             throw std::runtime_error(config.source + ": devices.star_sensor: " + e.what());
         }
     }
+    if (genicam) {
+        // A GenICam camera: its frames stamped by the device, carried onto this bench's clock.
+        try {
+            std::unique_ptr<hal::GenicamStarSensor> sensor = hal::openGenicamSensor(genicam->camera, bench.clock);
+            const hal::GenicamStarSensor *streamed = sensor.get();  // owned by the bench, as long as it
+            bench.sensor_link_report = [streamed] { return streamed->describeLink(); };
+            bench.star_sensor = std::move(sensor);
+        } catch (const std::invalid_argument &e) {
+            throw std::invalid_argument(config.source + ": devices.star_sensor: " + e.what());
+        } catch (const std::exception &e) {
+            throw std::runtime_error(config.source + ": devices.star_sensor: " + e.what());
+        }
+    }
     bench.description = mixedDescription(config, sim_part);
     if (sensorMissesTheTable(config) && !config.device_test)
         bench.measurement_problem = config.source + ": the star sensor is simulated locally and does not see the remote "
                                                     "turntable, so a run would not measure anything; put the sensor on "
-                                                    "simd, replay, a camera or telemetry, or declare the bench \"device_test\": true";
+                                                    "simd, replay, a camera, genicam or telemetry, or declare the bench \"device_test\": true";
     return bench;
 }
 

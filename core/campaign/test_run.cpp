@@ -70,7 +70,10 @@ PlanInstrument planInstrumentOf(hal::Bench &bench)
     instrument.height_px = info.height_px;
     instrument.field_of_view_deg = info.field_of_view_deg;
     instrument.exposure_ms = bench.star_sensor->exposureMs();
-    instrument.attitude_rate_hz = bench.star_sensor->attitudeRateHz();
+    // A sensor without an attitude output (a camera) reads 0: the plan keeps its default
+    // rate, which only attitude parts use, and those the sensor refuses with a DeviceFault.
+    if (const double rate_hz = bench.star_sensor->attitudeRateHz(); rate_hz > 0.0)
+        instrument.attitude_rate_hz = rate_hz;
     instrument.limits = bench.turntable->limits();
     return instrument;
 }

@@ -1,0 +1,108 @@
+// The "genicam" star sensor in a bench file: every key read, each bad one named.
+#include "app/bench_config.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+#include <variant>
+
+namespace starbench::app {
+namespace {
+
+QByteArray benchWith(const std::string &sensor)
+{
+    return QByteArray::fromStdString(R"({"schema": "starbench.bench", "version": 1, "device_test": true, "devices": {
+        "turntable": {"backend": "sim"}, "star_simulator": {"backend": "sim"}, "environment": {"backend": "sim"},
+        "star_sensor": )" + sensor + "}}");
+}
+
+std::string errorOf(const std::string &sensor)
+{
+    try {
+        parseBenchConfig(benchWith(sensor), "lab.json");
+    } catch (const std::invalid_argument &e) {
+        return e.what();
+    }
+    return "parsed";
+}
+
+TEST(GenicamBenchConfig, readsEveryKey)
+{
+    const BenchConfig config = parseBenchConfig(
+        benchWith(R"({"backend": "genicam", "device": "192.168.10.12", "field_of_view_deg": 12.5, "exposure_ms": 20,
+                      "gain": 3, "pixel_format": "Mono12p", "region": {"x": 8, "y": 16, "width": 1024, "height": 768},
+                      "binning_horizontal": 2, "binning_vertical": 2, "trigger": "hardware", "trigger_source": "Line1",
+                      "buffer_count": 12, "frame_timeout_ms": 5000, "packet_size": 8192, "adc_bits": 10,
+                      "temperature_c": 25})"),
+        "lab.json");
+    const auto *g = std::get_if<GenicamBackend>(&config.star_sensor);
+    ASSERT_NE(g, nullptr);
+    EXPECT_EQ(backendName(config.star_sensor), "genicam");
+    const hal::GenicamConfig &c = g->camera;
+    EXPECT_EQ(c.device, "192.168.10.12");
+    EXPECT_DOUBLE_EQ(c.field_of_view_deg, 12.5);
+    EXPECT_DOUBLE_EQ(c.exposure_ms.value(), 20.0);
+    EXPECT_DOUBLE_EQ(c.gain.value(), 3.0);
+    EXPECT_EQ(c.pixel_format.value(), "Mono12p");
+    ASSERT_TRUE(c.region.has_value());
+    EXPECT_EQ(c.region->x, 8);
+    EXPECT_EQ(c.region->height, 768);
+    EXPECT_EQ(c.binning_vertical.value(), 2);
+    EXPECT_EQ(c.trigger, hal::GenicamTrigger::Hardware);
+    EXPECT_EQ(c.trigger_source, "Line1");
+    EXPECT_EQ(c.buffer_count, 12);
+    EXPECT_EQ(c.frame_timeout_ms, 5000);
+    EXPECT_EQ(c.packet_size.value(), 8192);
+    EXPECT_EQ(c.adc_bits.value(), 10);
+    EXPECT_DOUBLE_EQ(c.temperature_c, 25.0);
+}
+
+TEST(GenicamBenchConfig, eachBadKeyIsNamed)
+{
+    const auto expect = [](const std::string &sensor, const std::string &named) {
+        const std::string error = errorOf(sensor);
+        EXPECT_NE(error.find(named), std::string::npos) << error;
+    };
+    expect(R"({"backend": "genicam", "field_of_view_deg": 10})", "lab.json: devices.star_sensor.device: missing");
+    expect(R"({"backend": "genicam", "device": "GV01"})", "devices.star_sensor.field_of_view_deg: missing");
+    expect(R"({"backend": "genicam", "device": "GV01", "field_of_view_deg": 200})",
+           "devices.star_sensor.field_of_view_deg: genicam GV01: must be in (0, 180)");
+    expect(R"({"backend": "genicam", "device": "GV01", "field_of_view_deg": 10, "pixel_format": "RGB8"})",
+           "devices.star_sensor.pixel_format: genicam GV01: \"RGB8\" is not read");
+    expect(R"({"backend": "genicam", "device": "GV01", "field_of_view_deg": 10, "region": {"width": 64}})",
+           "devices.star_sensor.region.height: missing");
+    expect(R"({"backend": "genicam", "device": "GV01", "field_of_view_deg": 10, "region": {"width": 64, "height": 0.5}})",
+           "devices.star_sensor.region.height: must be a whole number");
+    expect(R"({"backend": "genicam", "device": "GV01", "field_of_view_deg": 10, "region": {"width": 64, "height": 64, "w": 1}})",
+           "devices.star_sensor.region.w: unknown field");
+    expect(R"({"backend": "genicam", "device": "GV01", "field_of_view_deg": 10, "trigger": "external"})",
+           "devices.star_sensor.trigger: unknown trigger \"external\"");
+    expect(R"({"backend": "genicam", "device": "GV01", "field_of_view_deg": 10, "buffer_count": 1})",
+           "devices.star_sensor.buffer_count:");
+    expect(R"({"backend": "genicam", "device": "GV01", "field_of_view_deg": 10, "trigger": "software", "frame_rate_hz": 5})",
+           "devices.star_sensor.frame_rate_hz: genicam GV01: applies to a free-running camera only");
+    expect(R"({"backend": "genicam", "device": "GV01", "field_of_view_deg": 10, "exposure": 5})",
+           "devices.star_sensor.exposure: unknown field (genicam takes device,");
+    expect(R"({"backend": "genicam", "device": 7, "field_of_view_deg": 10})", "devices.star_sensor.device: must be a string");
+    EXPECT_NE(errorOf(R"({"backend": "camera2", "device": "x"})").find("genicam"), std::string::npos)
+        << "the known backends name genicam";
+}
+
+TEST(GenicamBenchConfig, servesOnlyTheStarSensor)
+{
+    const QByteArray json = R"({"schema": "starbench.bench", "version": 1, "devices": {
+        "turntable": {"backend": "genicam", "device": "GV01", "field_of_view_deg": 10},
+        "star_simulator": {"backend": "sim"}, "star_sensor": {"backend": "sim"}, "environment": {"backend": "sim"}}})";
+    try {
+        parseBenchConfig(json, "lab.json");
+        FAIL() << "a genicam turntable was accepted";
+    } catch (const std::invalid_argument &e) {
+        EXPECT_NE(std::string(e.what()).find("devices.turntable.backend: \"genicam\" serves only the star sensor"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
+} // namespace
+} // namespace starbench::app

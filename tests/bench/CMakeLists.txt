@@ -14,3 +14,11 @@ target_link_libraries(archive_bench PRIVATE core_archive)
 target_include_directories(archive_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 starbench_compile_options(archive_bench)
 set_target_properties(archive_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+# The GenICam stream's benchmark (a plain program: it starts Aravis's fake camera process).
+#   build/<preset>/bin/genicam_bench [--seconds 60] [--rate HZ] [--size 2048]
+add_executable(genicam_bench genicam/genicam_bench.cpp ${PROJECT_SOURCE_DIR}/tests/hal/genicam_fake.cpp)
+target_link_libraries(genicam_bench PRIVATE hal_genicam hal_sim core_spots PkgConfig::ARAVIS)
+target_include_directories(genicam_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/hal)
+target_compile_definitions(genicam_bench PRIVATE STARBENCH_ARV_FAKE_CAMERA="${ARV_FAKE_GV_CAMERA}")
+starbench_compile_options(genicam_bench)
+set_target_properties(genicam_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

@@ -371,7 +371,7 @@ private slots:
         choice.kind = "hardware";
         const QString error = QString::fromStdString(errorOf([&] { makeBench(choice); }));
         QVERIFY2(error.contains(QStringLiteral("unknown bench \"hardware\" (available: sim, or a bench configuration: "
-                                               "shipped sim, simd-telemetry, simd or the path of a JSON file)")),
+                                               "shipped genicam-fake, sim, simd-telemetry, simd or the path of a JSON file)")),
                  qPrintable(error));
     }
 

@@ -353,7 +353,7 @@ private slots:
     void unknownOrUnreadableConfigurationsAreNamed()
     {
         QVERIFY(QString::fromStdString(errorOf([] { loadBenchConfig(QStringLiteral("nope")); }))
-                    .contains(QStringLiteral("unknown bench configuration \"nope\" (shipped: sim")));
+                    .contains(QStringLiteral("unknown bench configuration \"nope\" (shipped: genicam-fake, sim")));
         QVERIFY(QString::fromStdString(errorOf([] { loadBenchConfig(QStringLiteral("/no/such/bench.json")); }))
                     .contains(QStringLiteral("cannot read bench configuration /no/such/bench.json: No such file")));
         QVERIFY(QString::fromStdString(errorOf([] { loadBenchConfig(QStringLiteral("/dev/zero")); }))

@@ -353,7 +353,7 @@ private slots:
     void unknownOrUnreadableConfigurationsAreNamed()
     {
         QVERIFY(QString::fromStdString(errorOf([] { loadBenchConfig(QStringLiteral("nope")); }))
-                    .contains(QStringLiteral("unknown bench configuration \"nope\" (shipped: sim")));
+                    .contains(QStringLiteral("unknown bench configuration \"nope\" (shipped: genicam-fake, sim")));
         QVERIFY(QString::fromStdString(errorOf([] { loadBenchConfig(QStringLiteral("/no/such/bench.json")); }))
                     .contains(QStringLiteral("cannot read bench configuration /no/such/bench.json: No such file")));
         QVERIFY(QString::fromStdString(errorOf([] { loadBenchConfig(QStringLiteral("/dev/zero")); }))
@@ -371,7 +371,7 @@ private slots:
         choice.kind = "hardware";
         const QString error = QString::fromStdString(errorOf([&] { makeBench(choice); }));
         QVERIFY2(error.contains(QStringLiteral("unknown bench \"hardware\" (available: sim, or a bench configuration: "
-                                               "shipped sim, simd-telemetry, simd or the path of a JSON file)")),
+                                               "shipped genicam-fake, sim, simd-telemetry, simd or the path of a JSON file)")),
                  qPrintable(error));
     }
 

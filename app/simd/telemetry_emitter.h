@@ -18,7 +18,9 @@ namespace starbench::simd {
 // carries: the attitude quaternion, the stars used (attitude.star_count), validity (a
 // value of attitude.valid.in, or one outside it), the time tag (the mid-exposure time on
 // the simd clock as a counter or seconds and subseconds), fields named temperature_c and
-// exposure_ms, and up to the block's max star centroids (x_px, y_px).
+// exposure_ms, and up to the block's max star centroids (x_px, y_px): the stars the
+// simulated sensor tracked in that exposure (the pattern's stars its solution used, or,
+// with the single star on, that star), which te-single, HSFE and LSFE are measured from.
 //
 // Threading: two threads of its own, from construction to destruction: one sends the
 // frames, one reads and applies the commands as they come. The world comes from `world`

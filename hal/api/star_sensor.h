@@ -1,5 +1,7 @@
 #pragma once
 
+#include "hal/api/device_fault.h"
+
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -18,6 +20,9 @@ struct SensorInfo {
     // The sensor sends pixels (captureFull/captureWindow work); false for a sensor heard
     // only through its attitude telemetry.
     bool sends_pixels = true;
+    // The sensor reports the star centroids it found in each output (nextReportedStars()
+    // works): a telemetry format with a star block.
+    bool reports_centroids = false;
 };
 
 // The state of the link a star sensor is heard through (telemetry), for the device panel
@@ -79,6 +84,22 @@ struct Frame {
     std::optional<FrameTruth> truth;    // present only on a simulated bench
 };
 
+// One star the sensor located itself and reports, in detector pixels (the first pixel's
+// centre is (0, 0), as for a Frame).
+struct ReportedStar {
+    double x_px = 0.0;
+    double y_px = 0.0;
+};
+
+// The stars the sensor reports for one output of its stream: the centroids it computed
+// from its own exposure, in the order it sends them.
+struct ReportedStars {
+    double timestamp_s = 0.0;  // mid-exposure, on the bench clock
+    std::uint64_t sequence = 0;  // counts the sensor's outputs since the device opened
+    std::vector<ReportedStar> stars;
+    std::optional<FrameTruth> truth;  // present only on a simulated bench
+};
+
 // One output of the sensor's attitude stream: the attitude that maps the star
 // simulator's (reference) frame into the sensor frame, Hamilton, scalar first
 // (core/geometry/attitude.h), from the stars the sensor identified in one exposure.
@@ -116,6 +137,15 @@ public:
     virtual void setAttitudeRate(double rate_hz) = 0;  // throws DeviceFault if out of range
     virtual double attitudeRateHz() const = 0;
     virtual AttitudeSample nextAttitude() = 0;
+
+    // The star centroids of the next output of the sensor's stream (the first exposure to
+    // begin after the call), as the sensor itself reports them; blocks as nextAttitude().
+    // Only where info().reports_centroids; the default (a sensor that sends pixels and
+    // leaves centroiding to the bench) throws DeviceFault.
+    virtual ReportedStars nextReportedStars()
+    {
+        throw DeviceFault("the star sensor reports no star centroids of its own");
+    }
 
     // The link the sensor is heard through; the default: no link of its own.
     virtual SensorLinkStatus linkStatus() const { return {}; }

@@ -92,11 +92,14 @@ public:
     double attitudeRateHz() const;
     // The next output of the sensor's attitude stream: one exposure of the static pattern,
     // its stars centroided in windows (IWC), turned into directions by the sensor's own
-    // nominal camera model and solved by the q-method against the catalogue.
+    // nominal camera model and solved by the q-method against the catalogue. With the
+    // single star on, the sensor tracks that star in its window (no attitude: one star).
     // `true_attitude`, when given, receives the attitude the bench really had;
-    // `centroids_px`, when given, the centroids (x, y) of the stars the solution used.
+    // `centroids_px`, when given, the centroids (x, y) of the stars tracked (those the
+    // solution used, or the single star); `truth`, when given, the exposure's truth.
     AttitudeSample nextAttitude(Eigen::Quaterniond *true_attitude = nullptr,
-                                std::vector<std::array<double, 2>> *centroids_px = nullptr);
+                                std::vector<std::array<double, 2>> *centroids_px = nullptr,
+                                CaptureTruth *truth = nullptr);
 
     EnvironmentReading environment() const;
 

@@ -25,7 +25,8 @@ double SimWorld::attitudeRateHz() const
     return attitude_rate_hz_;
 }
 
-AttitudeSample SimWorld::nextAttitude(Eigen::Quaterniond *true_attitude, std::vector<std::array<double, 2>> *centroids_px)
+AttitudeSample SimWorld::nextAttitude(Eigen::Quaterniond *true_attitude, std::vector<std::array<double, 2>> *centroids_px,
+                                      CaptureTruth *truth_out)
 {
     if (centroids_px)
         centroids_px->clear();
@@ -49,6 +50,8 @@ AttitudeSample SimWorld::nextAttitude(Eigen::Quaterniond *true_attitude, std::ve
     const Eigen::Quaterniond true_q(attitude);
     if (true_attitude)
         *true_attitude = true_q;
+    if (truth_out)
+        *truth_out = truth;
     const std::shared_ptr<const AliasTable> background = backgroundTableLocked(scene);
     std::vector<std::uint64_t> window_seeds;
     for (std::size_t i = 0; i < scene.stars.size(); ++i)
@@ -70,7 +73,9 @@ AttitudeSample SimWorld::nextAttitude(Eigen::Quaterniond *true_attitude, std::ve
     estimator.saturation_adu = static_cast<std::uint16_t>(
         std::min(std::exp2(config_.detector.adc_bits) - 1.0,
                  config_.detector.bias_adu + config_.detector.full_well_e / scene.gain_e_per_adu));
-    if (mode == StarSimulatorMode::StaticPattern && scene.stars.size() == catalogue.size()) {
+    const bool pattern = mode == StarSimulatorMode::StaticPattern && scene.stars.size() == catalogue.size();
+    const bool single = mode == StarSimulatorMode::SingleStar && scene.stars.size() == 1;
+    if (pattern || single) {
         for (std::size_t i = 0; i < scene.stars.size(); ++i) {
             const ExposureScene::Star &star = scene.stars[i];
             const PixelWindow window{static_cast<int>(std::lround(star.x_px)) - kWindowPx / 2,
@@ -85,9 +90,11 @@ AttitudeSample SimWorld::nextAttitude(Eigen::Quaterniond *true_attitude, std::ve
                                              CentroidEstimator::IterativeWeightedCog, estimator);
             if (!spot || (spot->flags & kSpotSaturated))
                 continue;
-            const CatalogueStar &ref = catalogue[i];
             if (centroids_px)
                 centroids_px->push_back({spot->x_px, spot->y_px});
+            if (single)
+                continue;  // one star gives no attitude
+            const CatalogueStar &ref = catalogue[i];
             observations.push_back(
                 {sensor_camera_.unproject({spot->x_px, spot->y_px}), Eigen::Vector3d(ref.x, ref.y, ref.z), 1.0});
         }

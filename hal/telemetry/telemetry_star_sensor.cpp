@@ -88,6 +88,7 @@ public:
         i.height_px = config_.description.detector.height_px;
         i.field_of_view_deg = config_.description.detector.field_of_view_deg;
         i.sends_pixels = false;
+        i.reports_centroids = config_.description.stars.has_value();
         return i;
     }
     void setExposure(double exposure_ms) override
@@ -123,33 +124,21 @@ public:
 
     AttitudeSample nextAttitude() override
     {
-        // The next attitude measured after this call: the first sample whose exposure began
-        // at or after now (its mid-exposure time less half the exposure, when that is known).
-        const double asked_s = config_.clock->nowS();
-        std::unique_lock lock(mutex_);
-        const std::uint64_t after = generation_;
-        const Sample *found = nullptr;
-        auto fresh = [&] {
-            for (const Sample &s : samples_)
-                if (s.generation > after && s.attitude.timestamp_s - s.exposure_s / 2 >= asked_s - 1e-9) {
-                    found = &s;
-                    return true;
-                }
-            return false;
-        };
-        const auto deadline = std::chrono::steady_clock::now() + config_.timeout;
-        arrived_.wait_until(lock, deadline, [&] { return fresh() || !fault_.empty(); });
-        if (found) {
-            last_stars_ = found->stars;
-            return found->attitude;
-        }
-        if (!fault_.empty())
-            throw DeviceFault(name() + ": " + fault_, DeviceFaultKind::Unreachable);
-        const DecoderCounters &c = counters_;
-        throw DeviceFault(name() + ": no good frame for " + std::to_string(config_.timeout.count()) + " ms (" +
-                              std::to_string(c.frames_good) + " good, " + std::to_string(c.frames_bad) + " bad frames, " +
-                              std::to_string(c.bytes_skipped) + " bytes skipped so far)",
-                          DeviceFaultKind::Unreachable);
+        const Sample s = nextSample();
+        return s.attitude;
+    }
+    ReportedStars nextReportedStars() override
+    {
+        if (!config_.description.stars)
+            throw DeviceFault(name() + ": the description has no star block, so the sensor reports no centroids");
+        const Sample s = nextSample();
+        ReportedStars out;
+        out.timestamp_s = s.attitude.timestamp_s;
+        out.sequence = s.generation;
+        out.stars.reserve(s.stars.size());
+        for (const DecodedStar &star : s.stars)
+            out.stars.push_back({star.x_px, star.y_px});
+        return out;
     }
 
     LinkStats linkStats() const override
@@ -205,6 +194,36 @@ public:
     void reset() override { send(encodeCommand(config_.description, "reset", std::nullopt)); }
 
 private:
+    // The next output measured after this call: the first sample whose exposure began at or
+    // after now (its mid-exposure time less half the exposure, when that is known).
+    Sample nextSample()
+    {
+        const double asked_s = config_.clock->nowS();
+        std::unique_lock lock(mutex_);
+        const std::uint64_t after = generation_;
+        const Sample *found = nullptr;
+        auto fresh = [&] {
+            for (const Sample &s : samples_)
+                if (s.generation > after && s.attitude.timestamp_s - s.exposure_s / 2 >= asked_s - 1e-9) {
+                    found = &s;
+                    return true;
+                }
+            return false;
+        };
+        const auto deadline = std::chrono::steady_clock::now() + config_.timeout;
+        arrived_.wait_until(lock, deadline, [&] { return fresh() || !fault_.empty(); });
+        if (found) {
+            last_stars_ = found->stars;
+            return *found;
+        }
+        if (!fault_.empty())
+            throw DeviceFault(name() + ": " + fault_, DeviceFaultKind::Unreachable);
+        const DecoderCounters &c = counters_;
+        throw DeviceFault(name() + ": no good frame for " + std::to_string(config_.timeout.count()) + " ms (" +
+                              std::to_string(c.frames_good) + " good, " + std::to_string(c.frames_bad) + " bad frames, " +
+                              std::to_string(c.bytes_skipped) + " bytes skipped so far)",
+                          DeviceFaultKind::Unreachable);
+    }
     std::string name() const { return "telemetry star sensor \"" + config_.description.name + "\" on " + transport_->describe(); }
     [[noreturn]] void noPixels() const
     {

@@ -7,7 +7,9 @@
 // returns the first sample whose exposure began after the call (its time less half the
 // exposure), so a run never gets an attitude from before it asked. A link that goes quiet, closes or carries only bad frames for
 // the timeout ends the wait with a DeviceFault (Unreachable). Such a sensor sends no
-// pixels: the capture methods throw DeviceFault. Exposure, rate, gain and mode are sent as
+// pixels: the capture methods throw DeviceFault; where the format has a star block,
+// nextReportedStars() gives the centroids of the next sample, the same wait as
+// nextAttitude(), and the runner's star steps use them. Exposure, rate, gain and mode are sent as
 // the commands of the description when it has them, and refused otherwise.
 //
 // Threading: every method may be called from any thread; the reader thread is the
@@ -58,8 +60,8 @@ struct LinkStats {
 class TelemetryStarSensor : public StarSensor {
 public:
     virtual LinkStats linkStats() const = 0;
-    // The star centroids of the last sample nextAttitude() returned (empty when the format
-    // has no star block).
+    // The star centroids of the last sample nextAttitude() or nextReportedStars() returned
+    // (empty when the format has no star block).
     virtual std::vector<DecodedStar> lastStars() const = 0;
     // Sends the description's "mode" command with a named value ("track") or "reset".
     virtual void setMode(const std::string &mode_name) = 0;

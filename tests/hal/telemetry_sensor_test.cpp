@@ -10,6 +10,7 @@
 #include <arpa/inet.h>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <poll.h>
@@ -113,6 +114,18 @@ void expectAStream(TelemetryStarSensor &sensor, double period_s)
     EXPECT_GE(s.tag_latency_p99_s, 0.0);
     EXPECT_LT(s.decode_latency_p99_s, 0.01);
     ASSERT_EQ(sensor.lastStars().size(), 3u);
+    // The star block of the next sample, as the runner's star steps take it.
+    EXPECT_TRUE(sensor.info().reports_centroids);
+    const ReportedStars r = sensor.nextReportedStars();
+    ASSERT_EQ(r.stars.size(), 3u);
+    EXPECT_GT(r.timestamp_s, c.timestamp_s);
+    EXPECT_GE(r.sequence, 4u);  // the link's fourth sample at least
+    EXPECT_NEAR(r.stars[1].x_px - r.stars[0].x_px, 10.0, 1e-4);  // as sent: 100.25 + 10 s + k
+    EXPECT_NEAR(r.stars[2].y_px, 2000.5 - 14.0, 1e-4);
+    EXPECT_NEAR(r.stars[0].x_px - 100.25, std::nearbyint(r.stars[0].x_px - 100.25), 1e-4);
+    EXPECT_FALSE(r.truth.has_value());
+    ASSERT_EQ(sensor.lastStars().size(), 3u);
+    EXPECT_DOUBLE_EQ(sensor.lastStars()[0].x_px, r.stars[0].x_px);
 }
 
 TEST(TelemetrySensor, readsTheAttitudeStreamOverAPseudoTerminal)

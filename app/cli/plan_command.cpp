@@ -18,11 +18,11 @@ void printDryRun(const Plan &plan, const DryRunReport &report, QTextStream &out)
     out << "plan " << QString::fromStdString(procedureName(plan.parameters.procedure)) << ", seed "
         << plan.parameters.seed << ": " << plan.steps.size() << " steps, " << report.captures << " captures\n";
     for (const DryRunPartEstimate &part : report.parts)
-        out << QStringLiteral("  %1 %2 steps %3 captures  %4\n")
+        out << QStringLiteral("  %1 %2 steps %3 captures  %4  (%5)\n")
                    .arg(QString::fromStdString(procedureName(part.part)), -11)
                    .arg(part.steps, 6)
                    .arg(part.captures, 9)
-                   .arg(formatDuration(part.duration_s));
+                   .arg(formatDuration(part.duration_s), QString::fromStdString(part.source));
     for (const VisitOrderSummary &o : plan.ordering)
         out << "  visit order, " << QString::fromStdString(procedureName(o.part)) << ": travel "
             << QString::number(o.generated_travel_deg, 'f', 1) << " -> " << QString::number(o.ordered_travel_deg, 'f', 1)

@@ -337,6 +337,11 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
             out << "plan: " << QString::fromStdString(name) << ", " << setup.plan.steps.size() << " steps, "
                 << dry.captures << " captures, estimated bench time " << formatDuration(dry.estimated_duration_s)
                 << "\n";
+            out << "measured from:";
+            for (const DryRunPartEstimate &part : dry.parts)
+                out << (&part == &dry.parts.front() ? " " : "; ") << QString::fromStdString(procedureName(part.part))
+                    << ": " << QString::fromStdString(part.source);
+            out << "\n";
         }
     } catch (const std::exception &e) {
         err << "starbench run: " << e.what() << "\n";

@@ -72,6 +72,9 @@ PlanInstrument planInstrumentOf(hal::Bench &bench)
     instrument.exposure_ms = bench.star_sensor->exposureMs();
     instrument.attitude_rate_hz = bench.star_sensor->attitudeRateHz();
     instrument.limits = bench.turntable->limits();
+    instrument.centroids = info.sends_pixels        ? CentroidSource::Pixels
+                           : info.reports_centroids ? CentroidSource::Reported
+                                                    : CentroidSource::None;
     return instrument;
 }
 

@@ -36,7 +36,8 @@ SessionHeader makeRunHeader(const SessionIdentity &identity, const Plan &plan, c
 RunDevices prepareRunDevices(hal::Bench &bench, const Plan &plan);
 
 // What a plan needs of the bench: the sensor's detector, field, exposure and attitude
-// rate, and the table's soft limits.
+// rate, where its star centroids come from (pixels, reported, none), and the table's soft
+// limits.
 PlanInstrument planInstrumentOf(hal::Bench &bench);
 
 // The analysis of a closed session as the command line stores it (default options, no

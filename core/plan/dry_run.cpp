@@ -113,12 +113,27 @@ void checkSpot(int index, const PlanStep &step, const PlanGeometry &geometry, co
     }
 }
 
+std::string sourceText(StepKind kind, CentroidSource centroids)
+{
+    if (kind == StepKind::AttitudeSeries)
+        return "attitude stream";
+    switch (centroids) {
+    case CentroidSource::Pixels:
+        return "centroids from the sensor's pixels";
+    case CentroidSource::Reported:
+        return "centroids the sensor reports";
+    case CentroidSource::None:
+        break;
+    }
+    return "no centroids";
+}
+
 DryRunPartEstimate &estimateFor(Procedure part, std::vector<DryRunPartEstimate> &parts)
 {
     for (auto &p : parts)
         if (p.part == part)
             return p;
-    parts.push_back({part, 0, 0, 0.0});
+    parts.push_back({part, 0, 0, 0.0, {}});
     return parts.back();
 }
 
@@ -163,15 +178,22 @@ DryRunReport dryRun(const Plan &plan)
         const bool finite = std::isfinite(step.target.rotation_deg) && std::isfinite(step.target.tilt_deg);
         const double move_s = finite ? moveTimeS(at, step.target, in.max_speed_deg_s, in.acceleration_deg_s2) : 0.0;
         const long long captures = std::max(step.captures, 0);
-        const double record_s = step.kind == StepKind::StarCaptures
-                                    ? static_cast<double>(captures) * in.exposure_ms / 1000.0
-                                    : static_cast<double>(captures) / in.attitude_rate_hz;
+        if (step.kind == StepKind::StarCaptures && in.centroids == CentroidSource::None)
+            report.problems.push_back({index, stepLabel(index, step)
+                                                  + ": a star step needs centroids, and the star sensor sends no "
+                                                    "pixels and reports no star centroids"});
+        // Reported centroids come with the sensor's outputs, one per period of its stream.
+        const bool per_exposure = step.kind == StepKind::StarCaptures && in.centroids == CentroidSource::Pixels;
+        const double record_s = per_exposure ? static_cast<double>(captures) * in.exposure_ms / 1000.0
+                                             : static_cast<double>(captures) / in.attitude_rate_hz;
         const double step_s = move_s + in.settle_s + record_s;
         if (finite) {
             report.travel_deg += maxAxisDistanceDeg(at, step.target);
             at = step.target;
         }
         DryRunPartEstimate &part = estimateFor(step.part, report.parts);
+        if (part.steps == 0)
+            part.source = sourceText(step.kind, in.centroids);
         ++part.steps;
         part.captures += captures;
         part.duration_s += step_s;

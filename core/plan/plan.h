@@ -97,6 +97,14 @@ struct PlanParameters {
     bool optimise_order = true;  // visit random positions in a short-travel order
 };
 
+// Where a star step's centroids come from: the bench centroids the sensor's pixels, the
+// sensor reports its own (a sensor heard through its telemetry), or neither (a sensor
+// that gives only attitudes: no star step can run).
+enum class CentroidSource { Pixels, Reported, None };
+
+// "pixels", "reported", "none": the names the dry run's JSON uses.
+std::string centroidSourceName(CentroidSource source);
+
 // What the planner needs to know of the bench: the sensor's geometry, the table's limits
 // and speeds, and the timings that set the duration.
 struct PlanInstrument {
@@ -109,6 +117,9 @@ struct PlanInstrument {
     double settle_s = 0.3;                // time from the end of a move to settled
     double exposure_ms = 100.0;
     double attitude_rate_hz = 5.0;
+    // Where the star steps' centroids come from on this bench (a property of the bench,
+    // not stored with the plan).
+    CentroidSource centroids = CentroidSource::Pixels;
 };
 
 // Travel of the random positions of one part, in the generated and in the visited order.
@@ -148,11 +159,16 @@ struct DryRunPartEstimate {
     int steps = 0;
     long long captures = 0;
     double duration_s = 0.0;
+    // What the part's figures are measured from: "attitude stream" (te-static), "centroids
+    // from the sensor's pixels" or "centroids the sensor reports".
+    std::string source;
 };
 
 // The check made before anything moves. The table starts at home (0, 0); each step
 // costs the move from the previous target (both axes at once, trapezoidal profile),
-// settle_s, and its recording: captures * exposure_ms, or captures / attitude_rate_hz.
+// settle_s, and its recording: captures * exposure_ms, or captures / attitude_rate_hz
+// (attitude series, and star steps on centroids the sensor reports with its outputs). A
+// star step on a bench with no centroid source is a problem.
 struct DryRunReport {
     bool ok = false;                         // no problems: the plan may run
     std::vector<DryRunProblem> problems;     // errors: targets beyond limits, region beyond the FOV

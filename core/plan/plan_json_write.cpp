@@ -156,7 +156,8 @@ std::string dryRunToJson(const DryRunReport &report)
         parts.append(QJsonObject{{"part", name(p.part)},
                                  {"steps", p.steps},
                                  {"captures", static_cast<qint64>(p.captures)},
-                                 {"duration_s", p.duration_s}});
+                                 {"duration_s", p.duration_s},
+                                 {"source", QString::fromStdString(p.source)}});
     QJsonObject root;
     root["schema"] = "starbench.dry-run";
     root["version"] = 1;

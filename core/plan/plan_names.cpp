@@ -33,4 +33,17 @@ std::optional<StepKind> stepKindFromName(std::string_view name)
     return std::nullopt;
 }
 
+std::string centroidSourceName(CentroidSource source)
+{
+    switch (source) {
+    case CentroidSource::Pixels:
+        return "pixels";
+    case CentroidSource::Reported:
+        return "reported";
+    case CentroidSource::None:
+        break;
+    }
+    return "none";
+}
+
 } // namespace starbench

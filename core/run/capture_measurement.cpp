@@ -93,4 +93,51 @@ CaptureRecord measureCapture(const hal::Frame &frame, const hal::PixelWindow &re
     return record;
 }
 
+std::optional<hal::ReportedStar> reportedStarIn(const hal::ReportedStars &reported, double x_px, double y_px,
+                                                int side_px)
+{
+    const hal::PixelWindow w = windowCentredOn(x_px, y_px, side_px);
+    // Pixel centres are integers, so the window covers [x - 0.5, x + width - 0.5).
+    const double left = w.x - 0.5, right = w.x + w.width - 0.5, top = w.y - 0.5, bottom = w.y + w.height - 0.5;
+    const double centre_x = w.x + (w.width - 1) / 2.0, centre_y = w.y + (w.height - 1) / 2.0;
+    std::optional<hal::ReportedStar> nearest;
+    double nearest_sq = 0.0;
+    for (const hal::ReportedStar &s : reported.stars) {
+        if (!(s.x_px >= left && s.x_px < right && s.y_px >= top && s.y_px < bottom))
+            continue;  // also a NaN
+        const double d_sq = (s.x_px - centre_x) * (s.x_px - centre_x) + (s.y_px - centre_y) * (s.y_px - centre_y);
+        if (!nearest || d_sq < nearest_sq) {
+            nearest = s;
+            nearest_sq = d_sq;
+        }
+    }
+    return nearest;
+}
+
+CaptureRecord reportedCapture(const hal::ReportedStars &reported, double x_px, double y_px, int side_px,
+                              int detector_width_px, int detector_height_px)
+{
+    CaptureRecord record;
+    record.timestamp_s = reported.timestamp_s;
+    record.frame_sequence = reported.sequence;
+    record.flags = kCaptureReported;
+    record.x_px = kNaN;
+    record.y_px = kNaN;
+    const hal::PixelWindow w = windowCentredOn(x_px, y_px, side_px);
+    if (w.x < 0 || w.y < 0 || w.x + w.width > detector_width_px || w.y + w.height > detector_height_px)
+        record.flags |= kCaptureEdge;
+    if (const std::optional<hal::ReportedStar> star = reportedStarIn(reported, x_px, y_px, side_px)) {
+        record.x_px = star->x_px;
+        record.y_px = star->y_px;
+    } else {
+        record.flags |= kCaptureLost;
+    }
+    if (reported.truth) {
+        const hal::FrameTruth &t = *reported.truth;
+        record.truth = CaptureTruthRecord{t.star_visible ? t.star_x_px : kNaN, t.star_visible ? t.star_y_px : kNaN,
+                                          t.table_rotation_deg, t.table_tilt_deg};
+    }
+    return record;
+}
+
 } // namespace starbench

@@ -26,4 +26,17 @@ std::optional<SpotMeasurement> findStarInFrame(const hal::Frame &frame, const Es
 CaptureRecord measureCapture(const hal::Frame &frame, const hal::PixelWindow &requested, CentroidEstimator estimator,
                              const EstimatorOptions &options, bool keep_pixels);
 
+// The reported star nearest the centre of the side x side window centred on the pixel
+// nearest (x_px, y_px), among those inside that window; nothing when none is.
+std::optional<hal::ReportedStar> reportedStarIn(const hal::ReportedStars &reported, double x_px, double y_px,
+                                                int side_px);
+
+// One capture from the centroids the sensor reported for an output: the star in the
+// `side_px` window centred on (x_px, y_px), flagged reported (kCaptureReported), with the
+// output's time, sequence and truth. No star in the window: a lost capture (NaN). A window
+// reaching past the detector (`detector_width_px` x `detector_height_px`) is flagged edge,
+// as a clipped frame is. Energy, peak and SNR are 0: the sensor does not report them.
+CaptureRecord reportedCapture(const hal::ReportedStars &reported, double x_px, double y_px, int side_px,
+                              int detector_width_px, int detector_height_px);
+
 } // namespace starbench

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 namespace starbench {
@@ -179,24 +180,52 @@ void RunExecution::starCaptures(const PlanStep &step, StepRecords &records)
     records.outcome.readback_tilt_deg = readback.tilt_deg;
 
     hal::StarSensor &sensor = devices_.star_sensor;
-    EstimatorOptions estimator;
-    estimator.saturation_adu = sensor.info().saturation_adu;
-    estimator.gain_e_per_adu = sensor.gainEPerAdu();
-    estimator.min_snr = options_.min_snr;
-
+    const hal::SensorInfo info = sensor.info();
     const std::string expected = pairText(step.expected_x_px, step.expected_y_px, 1, "px");
-    const hal::Frame acquisition = sensor.captureWindow(
-        windowCentredOn(step.expected_x_px, step.expected_y_px, options_.acquisition_window_px));
-    const std::optional<SpotMeasurement> star = findStarInFrame(acquisition, estimator);
-    if (!star)
-        throw StepFailure("star not found in the " + std::to_string(options_.acquisition_window_px)
-                          + " px acquisition window around " + expected);
-    if (star->saturated)
-        throw StepFailure("spot saturated in the acquisition window around " + expected + " (a pixel at "
-                          + std::to_string(estimator.saturation_adu) + " ADU)");
+    EstimatorOptions estimator;
+    estimator.saturation_adu = info.saturation_adu;
+    estimator.min_snr = options_.min_snr;
+    // The captures: windows of the sensor's pixels centroided here, or, for a sensor that
+    // sends no pixels, the centroids it reports itself, taken in the same window.
+    std::function<CaptureRecord()> capture_one;
+    hal::PixelWindow window;
+    double acquired_x_px = 0.0, acquired_y_px = 0.0;
+    if (info.sends_pixels) {
+        estimator.gain_e_per_adu = sensor.gainEPerAdu();
+        const hal::Frame acquisition = sensor.captureWindow(
+            windowCentredOn(step.expected_x_px, step.expected_y_px, options_.acquisition_window_px));
+        const std::optional<SpotMeasurement> star = findStarInFrame(acquisition, estimator);
+        if (!star)
+            throw StepFailure("star not found in the " + std::to_string(options_.acquisition_window_px)
+                              + " px acquisition window around " + expected);
+        if (star->saturated)
+            throw StepFailure("spot saturated in the acquisition window around " + expected + " (a pixel at "
+                              + std::to_string(estimator.saturation_adu) + " ADU)");
+        // One window for the whole series, centred where the star was found.
+        window = windowCentredOn(star->x_px, star->y_px, options_.window_px);
+        capture_one = [&] {
+            return measureCapture(sensor.captureWindow(window), window, options_.estimator, estimator,
+                                  options_.keep_window_images);
+        };
+    } else {
+        if (!info.reports_centroids)
+            throw StepFailure("the star sensor sends no pixels and reports no star centroids: a star step needs one "
+                              "or the other");
+        const hal::ReportedStars acquisition = sensor.nextReportedStars();
+        const std::optional<hal::ReportedStar> star = reportedStarIn(
+            acquisition, step.expected_x_px, step.expected_y_px, options_.acquisition_window_px);
+        if (!star)
+            throw StepFailure("star not found in the " + std::to_string(options_.acquisition_window_px)
+                              + " px acquisition window around " + expected + ": the sensor reported "
+                              + std::to_string(acquisition.stars.size()) + " stars, none in it");
+        acquired_x_px = star->x_px;
+        acquired_y_px = star->y_px;
+        capture_one = [&] {
+            return reportedCapture(sensor.nextReportedStars(), acquired_x_px, acquired_y_px, options_.window_px,
+                                   info.width_px, info.height_px);
+        };
+    }
 
-    // One window for the whole series, centred where the star was found.
-    const hal::PixelWindow window = windowCentredOn(star->x_px, star->y_px, options_.window_px);
     int lost = 0;
     // The table's readback is taken between the captures, and each capture gets it at the
     // middle of its exposure: the analysis takes the table's motion out with it.
@@ -206,8 +235,7 @@ void RunExecution::starCaptures(const PlanStep &step, StepRecords &records)
     latched.reserve(static_cast<std::size_t>(step.captures));
     for (int k = 0; k < step.captures; ++k) {
         checkpoint();
-        CaptureRecord capture = measureCapture(sensor.captureWindow(window), window, options_.estimator, estimator,
-                                               options_.keep_window_images);
+        CaptureRecord capture = capture_one();
         latched.push_back(latchedAt(capture.timestamp_s));
         readbacks.push_back(readbackNow());
         capture.step_index = step.index;
@@ -220,8 +248,9 @@ void RunExecution::starCaptures(const PlanStep &step, StepRecords &records)
         captureTaken();
     }
     if (2 * lost > step.captures)
-        throw StepFailure(std::to_string(lost) + " of " + std::to_string(step.captures)
-                          + " captures lost (no spot with SNR >= " + fixedText(options_.min_snr, 1)
+        throw StepFailure(std::to_string(lost) + " of " + std::to_string(step.captures) + " captures lost ("
+                          + (info.sends_pixels ? "no spot with SNR >= " + fixedText(options_.min_snr, 1)
+                                               : std::string("no star reported"))
                           + " in the window)");
     for (std::size_t k = 0; k < records.captures.size(); ++k) {
         CaptureRecord &capture = records.captures[k];

@@ -32,6 +32,9 @@ enum CaptureFlag : std::uint32_t {
     kCaptureLost = 1u << 0,       // no spot above the threshold in the window
     kCaptureSaturated = 1u << 1,  // a pixel of the spot at the saturation value
     kCaptureEdge = 1u << 2,       // the spot touches the window's edge
+    // The centroid is the one the sensor reported (its telemetry's star block), not one
+    // the bench measured from pixels: no energy, peak or SNR (0) and no window image.
+    kCaptureReported = 1u << 3,
 };
 
 // The simulator's truth of a capture, where the bench is simulated.

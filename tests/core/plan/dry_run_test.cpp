@@ -147,6 +147,40 @@ TEST(DryRun, DurationMatchesAHandCalculation)
     EXPECT_NEAR(report.parts[2].duration_s, third_s, 1e-9);
 }
 
+TEST(DryRun, SaysWhatEachPartIsMeasuredFromAndRefusesStarStepsWithoutCentroids)
+{
+    Plan plan;
+    plan.parameters = parametersFor(Procedure::Acceptance);
+    PlanStep series;
+    series.index = 0;
+    series.part = Procedure::TeStatic;
+    series.kind = StepKind::AttitudeSeries;
+    series.captures = 300;
+    plan.steps = {series, starAt(1, Procedure::TeSingle, 1.0, 0.0, 10)};
+    const DryRunReport pixels = dryRun(plan);
+    ASSERT_EQ(pixels.parts.size(), 2u);
+    EXPECT_EQ(pixels.parts[0].source, "attitude stream");
+    EXPECT_EQ(pixels.parts[1].source, "centroids from the sensor's pixels");
+    EXPECT_TRUE(mentions(dryRunToJson(pixels), "\"source\": \"centroids from the sensor's pixels\"")) << dryRunToJson(pixels);
+
+    // Reported centroids come one per output of the stream (5 Hz), not one per exposure.
+    plan.instrument.centroids = CentroidSource::Reported;
+    const DryRunReport reported = dryRun(plan);
+    EXPECT_TRUE(reported.ok);
+    EXPECT_EQ(reported.parts[1].source, "centroids the sensor reports");
+    EXPECT_NEAR(reported.parts[1].duration_s - pixels.parts[1].duration_s, 10 * (0.2 - 0.1), 1e-9);
+
+    plan.instrument.centroids = CentroidSource::None;
+    const DryRunReport none = dryRun(plan);
+    EXPECT_FALSE(none.ok);
+    ASSERT_EQ(none.problems.size(), 1u);
+    EXPECT_EQ(none.problems[0].step_index, 1);
+    EXPECT_TRUE(mentions(none.problems[0].message, "step 1 (te-single): a star step needs centroids, and the star sensor "
+                                                   "sends no pixels and reports no star centroids"))
+        << none.problems[0].message;
+    EXPECT_EQ(centroidSourceName(CentroidSource::Reported), "reported");
+}
+
 TEST(DryRun, ReportsAnUnusableInstrumentInsteadOfThrowing)
 {
     Plan plan = buildPlan(parametersFor(Procedure::TeSingle), {});

@@ -84,6 +84,37 @@ TEST(CaptureMeasurement, aFrameWithTheWrongNumberOfPixelsIsADeviceFault)
     EXPECT_THROW(findStarInFrame(frame, {}), hal::DeviceFault);
 }
 
+TEST(CaptureMeasurement, aReportedCaptureTakesTheStarInTheWindowNearestItsCentre)
+{
+    hal::ReportedStars reported;
+    reported.timestamp_s = 12.5;
+    reported.sequence = 41;
+    // The window of 15 px centred on (500, 300) covers [492.5, 507.5) x [292.5, 307.5).
+    reported.stars = {{520.0, 300.0}, {503.2, 301.0}, {499.6, 299.1}, {std::nan(""), 300.0}, {507.5, 300.0}};
+    const auto star = reportedStarIn(reported, 500.2, 299.8, 15);
+    ASSERT_TRUE(star.has_value());
+    EXPECT_DOUBLE_EQ(star->x_px, 499.6);
+    EXPECT_FALSE(reportedStarIn(reported, 540.0, 300.0, 15).has_value());  // 520 lies outside [532.5, 547.5)
+
+    const CaptureRecord c = reportedCapture(reported, 500.2, 299.8, 15, 2048, 2048);
+    EXPECT_EQ(c.flags, kCaptureReported);
+    EXPECT_DOUBLE_EQ(c.x_px, 499.6);
+    EXPECT_DOUBLE_EQ(c.y_px, 299.1);
+    EXPECT_DOUBLE_EQ(c.timestamp_s, 12.5);
+    EXPECT_EQ(c.frame_sequence, 41u);
+    EXPECT_EQ(c.energy_adu, 0.0);
+    EXPECT_FALSE(c.truth.has_value());
+
+    // Nothing in the window: lost; a window past the detector's edge: edge, as a clipped frame.
+    reported.truth = hal::FrameTruth{true, 3.1, 299.0, 1.0, 2.0};
+    const CaptureRecord lost = reportedCapture(reported, 3.0, 299.0, 15, 2048, 2048);
+    EXPECT_EQ(lost.flags, kCaptureReported | kCaptureLost | kCaptureEdge);
+    EXPECT_TRUE(std::isnan(lost.x_px));
+    ASSERT_TRUE(lost.truth.has_value());
+    EXPECT_DOUBLE_EQ(lost.truth->star_x_px, 3.1);
+    EXPECT_DOUBLE_EQ(lost.truth->table_tilt_deg, 2.0);
+}
+
 TEST(LabConditions, judgesTemperatureAndHumidityAgainstTheLimits)
 {
     const LabLimits limits;

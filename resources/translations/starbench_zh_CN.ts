@@ -75,6 +75,18 @@
         <source>%1: %2 good frames, bad %3 %, dropped %4 % (limit %5 %), %6 Hz</source>
         <translation>%1:%2 个好帧,坏帧 %3 %,丢帧 %4 %(限值 %5 %),%6 Hz</translation>
     </message>
+    <message>
+        <source>Star centroids</source>
+        <translation>星点质心</translation>
+    </message>
+    <message>
+        <source>reported by the sensor with each output: te-single, HSFE and LSFE use them</source>
+        <translation>由敏感器随每次输出报告:te-single、HSFE 和 LSFE 使用它们</translation>
+    </message>
+    <message>
+        <source>none: the sensor sends no pixels and reports no centroids, so only te-static can run</source>
+        <translation>无:敏感器不发送像素,也不报告质心,因此只能运行 te-static</translation>
+    </message>
 </context>
 <context>
     <name>BenchDescription</name>

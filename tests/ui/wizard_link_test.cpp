@@ -107,6 +107,10 @@ private slots:
         QVERIFY(sensor && link);
         QVERIFY2(sensor->pass, qPrintable(sensor->detail));
         QVERIFY2(sensor->detail.contains(QStringLiteral("attitude received, 3 stars used")), qPrintable(sensor->detail));
+        // simd-attitude has a star block: the star steps use the centroids it reports.
+        const ui::BenchCheckItem *centroids = itemOf(result, QStringLiteral("Star centroids"));
+        QVERIFY(centroids);
+        QVERIFY2(centroids->detail.startsWith(QStringLiteral("reported by the sensor")), qPrintable(centroids->detail));
         QVERIFY2(link->pass, qPrintable(link->detail));
         QVERIFY2(link->detail.contains(QStringLiteral("bad 0.00 %, dropped 0.00 % (limit 1.00 %)")), qPrintable(link->detail));
         QVERIFY2(result.allPass(), qPrintable(link->detail));

@@ -72,6 +72,13 @@ BenchCheckResult BenchCheck::run(hal::Bench &bench, const BenchCheckOptions &opt
                                             .arg(peak)
                                             .arg(bench.star_sensor->temperatureC(), 0, 'f', 1)};
     }));
+    // A sensor that sends no pixels: where te-single, HSFE and LSFE get their centroids.
+    if (const hal::SensorInfo info = bench.star_sensor->info(); !info.sends_pixels)
+        result.items.push_back(BenchCheckItem{
+            tr("Star centroids"), true,
+            info.reports_centroids ? tr("reported by the sensor with each output: te-single, HSFE and LSFE use them")
+                                   : tr("none: the sensor sends no pixels and reports no centroids, so only "
+                                        "te-static can run")});
     if (const hal::SensorLinkStatus link = bench.star_sensor->linkStatus(); link.has_link)
         result.items.push_back(checked(tr("Sensor link"), [&] {
             const double limit_pct = options.max_link_loss_share * 100.0;

@@ -29,7 +29,9 @@ struct BenchCheckOptions {
 // The check before a run: the turntable answers and is not faulted; the star simulator's
 // single star lights; the sensor captures one full frame (its self-test) with a star on
 // it, or, for a sensor that sends no pixels (telemetry), gives one valid attitude from its
-// stream; a sensor heard through a link of its own adds the line "Sensor link", which fails
+// stream, and then the line "Star centroids" says where the star steps' centroids come
+// from (reported by the sensor, or none); a sensor heard through a link of its own adds the
+// line "Sensor link", which fails
 // when the link is down or its share of bad or dropped frames exceeds the options' limit;
 // the environment monitor answers. A device that throws fails its line with the
 // reason; nothing is thrown. Any thread (the devices serialise their access).

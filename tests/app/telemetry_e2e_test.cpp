@@ -2,6 +2,7 @@
 // sensor's attitude and centroids as simd-attitude frames over UDP and over a
 // pseudo-terminal, starbench runs te-static on the bench that reads them, and the figures
 // agree with those of the plain simd bench (the same world over the star-sensor protocol).
+// A description without a star block gives no centroids: a star procedure is refused.
 #include "../support/free_port.h"
 #include "simd_bench.h"
 
@@ -147,17 +148,28 @@ private slots:
               serial.te[2]);
     }
 
-    void aSingleStarProcedureIsRefusedForASensorWithoutPixels()
+    void aStarProcedureIsRefusedByTheDryRunForASensorWithoutPixelsOrCentroids()
     {
         const int udp_port = freeUdpPort();
         SimdBench simd(0, 0, {QStringLiteral("--telemetry-udp"), QStringLiteral("127.0.0.1:%1").arg(udp_port)});
         QVERIFY2(simd.port() > 0, qPrintable(simd.output()));
         QTemporaryDir dir;
+        // simd-attitude read without its star block: attitudes only.
+        QFile shipped(QStringLiteral(STARBENCH_TELEMETRY_DESCRIPTIONS_DIR "/simd-attitude.json"));
+        QVERIFY(shipped.open(QIODevice::ReadOnly));
+        QJsonObject description = QJsonDocument::fromJson(shipped.readAll()).object();
+        QVERIFY(description.contains(QStringLiteral("stars")));
+        description.remove(QStringLiteral("stars"));
+        const QString description_path = dir.filePath(QStringLiteral("attitude-only.json"));
+        QFile written(description_path);
+        QVERIFY(written.open(QIODevice::WriteOnly));
+        written.write(QJsonDocument(description).toJson());
+        written.close();
         const QString plain = starbench::testing_support::writeSimdBench(dir, simd);
         const QString bench = writeBench(
             dir, plain, QStringLiteral("udp"),
             QJsonObject{{QStringLiteral("backend"), QStringLiteral("telemetry")},
-                        {QStringLiteral("description"), QStringLiteral("simd-attitude")},
+                        {QStringLiteral("description"), description_path},
                         {QStringLiteral("transport"), QJsonObject{{QStringLiteral("kind"), QStringLiteral("udp")},
                                                                   {QStringLiteral("bind"), QStringLiteral("127.0.0.1")},
                                                                   {QStringLiteral("port"), udp_port}}}});
@@ -169,8 +181,10 @@ private slots:
                  QStringLiteral("--bench"), bench, QStringLiteral("--out"), dir.filePath(QStringLiteral("s.starbench"))});
         QVERIFY(p.waitForFinished(60000));
         const QString text = QString::fromUtf8(p.readAll());
-        QVERIFY(p.exitCode() != 0);
-        QVERIFY2(text.contains(QStringLiteral("carries attitudes and centroids, no pixels")), qPrintable(text));
+        QCOMPARE(p.exitCode(), 3);  // rejected by the dry run: nothing moved
+        QVERIFY2(text.contains(QStringLiteral("a star step needs centroids, and the star sensor sends no pixels and "
+                                              "reports no star centroids")),
+                 qPrintable(text));
     }
 };
 

@@ -1,4 +1,5 @@
-// A telemetry bench lost in the middle of `starbench run te-static`: the starbench-simd whose
+// A telemetry bench lost in the middle of `starbench run te-static`, and of an acceptance
+// campaign in its star steps (the centroids the sensor reports): the starbench-simd whose
 // sensor speaks telemetry is killed once steps are committed. Over UDP the frames stop (the
 // sensor is silent); over the pty the line hangs up (a pulled cable); its star simulator
 // goes with it. Either way the run ends within a bounded time as a held run (exit 5) with
@@ -22,6 +23,22 @@ using starbench::testing_support::freeUdpPort;
 using starbench::testing_support::SimdBench;
 using Result = starbench::testing_support::StarbenchOutcome;
 
+// Captures recorded from the centroids the sensor reported (kCaptureReported, 8).
+int reportedCaptures(const QString &session)
+{
+    sqlite3 *db = nullptr;
+    int count = -1;
+    if (sqlite3_open_v2(session.toUtf8().constData(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
+        sqlite3_busy_timeout(db, 2000);
+        sqlite3_stmt *q = nullptr;
+        if (sqlite3_prepare_v2(db, "SELECT count(*) FROM captures WHERE (flags & 8) != 0", -1, &q, nullptr) == SQLITE_OK
+            && sqlite3_step(q) == SQLITE_ROW)
+            count = sqlite3_column_int(q, 0);
+        sqlite3_finalize(q);
+    }
+    sqlite3_close(db);
+    return count;
+}
 
 } // namespace
 
@@ -32,13 +49,16 @@ private slots:
     void aLostLinkHoldsTheRunAndKeepsTheCommittedSteps_data()
     {
         QTest::addColumn<bool>("over_udp");
-        QTest::newRow("UDP: simd killed, the frames stop") << true;
-        QTest::newRow("pty: simd killed, the line hangs up") << false;
+        QTest::addColumn<bool>("campaign");
+        QTest::newRow("UDP: simd killed, the frames stop") << true << false;
+        QTest::newRow("pty: simd killed, the line hangs up") << false << false;
+        QTest::newRow("pty: the cable pulled in the acceptance's star steps") << false << true;
     }
 
     void aLostLinkHoldsTheRunAndKeepsTheCommittedSteps()
     {
         QFETCH(bool, over_udp);
+        QFETCH(bool, campaign);
         const int udp_port = freeUdpPort();
         auto simd = std::make_unique<SimdBench>(
             0, 0,
@@ -71,20 +91,31 @@ private slots:
         const QString session = dir.filePath(QStringLiteral("lost.starbench"));
 
         QProcess run;
-        run.start(QStringLiteral(STARBENCH_EXECUTABLE),
-                  {QStringLiteral("run"), QStringLiteral("te-static"), QStringLiteral("--bench"), bench,
-                   QStringLiteral("--param"), QStringLiteral("te_static.duration_s=20"), QStringLiteral("--param"),
-                   QStringLiteral("te_static.chunk_s=2"), QStringLiteral("--out"), session});
+        QStringList args{QStringLiteral("run"), campaign ? QStringLiteral("acceptance") : QStringLiteral("te-static"),
+                         QStringLiteral("--bench"), bench, QStringLiteral("--out"), session};
+        // The campaign: one te-static step, then te-single's star steps, lost after two of them.
+        const QStringList params = campaign ? QStringList{QStringLiteral("te_static.duration_s=2"),
+                                                          QStringLiteral("te_static.chunk_s=2"),
+                                                          QStringLiteral("te_single.positions=10"),
+                                                          QStringLiteral("te_single.captures=5")}
+                                            : QStringList{QStringLiteral("te_static.duration_s=20"),
+                                                          QStringLiteral("te_static.chunk_s=2")};
+        for (const QString &p : params)
+            args << QStringLiteral("--param") << p;
+        run.start(QStringLiteral(STARBENCH_EXECUTABLE), args);
         QString out;
         QDeadlineTimer started(60000);
         int before = 0;
+        const int wanted = campaign ? 3 : 2;
         while (!started.hasExpired() && run.state() != QProcess::NotRunning) {
             run.waitForReadyRead(100);
             out += QString::fromUtf8(run.readAllStandardOutput());
-            if (out.contains(QStringLiteral("session: ")) && (before = committedSteps(session)) >= 2)
+            if (out.contains(QStringLiteral("session: ")) && (before = committedSteps(session)) >= wanted)
                 break;
         }
-        QVERIFY2(before >= 2, qPrintable(out + QString::fromUtf8(run.readAllStandardError())));
+        QVERIFY2(before >= wanted, qPrintable(out + QString::fromUtf8(run.readAllStandardError())));
+        if (campaign)  // the te-single steps committed are on the sensor's own centroids
+            QVERIFY2(reportedCaptures(session) >= 5 * (before - 1), qPrintable(out));
         const QString kept = recordsOfFirstSteps(session, before);
         QVERIFY2(kept.contains(QStringLiteral("rows %1\n").arg(before)), qPrintable(kept));
 
@@ -95,8 +126,8 @@ private slots:
         const double hold_s = static_cast<double>(held.elapsed()) / 1000.0;
         out += QString::fromUtf8(run.readAllStandardOutput());
         const QString err = QString::fromUtf8(run.readAllStandardError());
-        qInfo("%s: the run ended %.2f s after the loss, exit %d, %d steps committed before it",
-              over_udp ? "udp" : "pty", hold_s, run.exitCode(), before);
+        qInfo("%s%s: the run ended %.2f s after the loss, exit %d, %d steps committed before it",
+              over_udp ? "udp" : "pty", campaign ? " (acceptance)" : "", hold_s, run.exitCode(), before);
         QCOMPARE(run.exitStatus(), QProcess::NormalExit);
         QVERIFY2(run.exitCode() == 5, qPrintable(out + err));
         QVERIFY2(hold_s < 20.0, qPrintable(QStringLiteral("ended only after %1 s").arg(hold_s)));

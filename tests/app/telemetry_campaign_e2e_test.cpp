@@ -57,10 +57,12 @@ Campaign runAcceptance(const QString &bench, const QTemporaryDir &dir, const QSt
         Figure figure;
         figure.value = f[QStringLiteral("value_arcsec")].toDouble();
         const QJsonObject interval = f[QStringLiteral("interval_arcsec")].toObject();
-        // An interval the analysis could not give (too few samples for its dof) is null.
-        figure.has_interval = interval[QStringLiteral("lower")].isDouble() && interval[QStringLiteral("upper")].isDouble();
         figure.lower = interval[QStringLiteral("lower")].toDouble();
         figure.upper = interval[QStringLiteral("upper")].toDouble();
+        // An interval the analysis could not give (too few samples for its dof) is null or
+        // empty ([0, 0]).
+        figure.has_interval = interval[QStringLiteral("lower")].isDouble() && interval[QStringLiteral("upper")].isDouble()
+                              && figure.upper > figure.lower;
         c.figures[f[QStringLiteral("quantity")].toString()] = figure;
     }
     if (c.figures.empty())

@@ -75,6 +75,9 @@ PlanInstrument planInstrumentOf(hal::Bench &bench)
     if (const double rate_hz = bench.star_sensor->attitudeRateHz(); rate_hz > 0.0)
         instrument.attitude_rate_hz = rate_hz;
     instrument.limits = bench.turntable->limits();
+    instrument.centroids = info.sends_pixels        ? CentroidSource::Pixels
+                           : info.reports_centroids ? CentroidSource::Reported
+                                                    : CentroidSource::None;
     return instrument;
 }
 

@@ -58,7 +58,7 @@ void WizardRun::start(const Plan &plan, const SessionIdentity &identity, const Q
     session_path_ = QString::fromStdString(session_->path());
     notes_ = notes.trimmed();
     if (specification)
-        session_->appendEvents({EventRecord{bench->clock->nowS(), utcNowIso8601(), EventLevel::Info,
+        session_->appendEvents({EventRecord{bench->clock->nowS(), utcNow(UtcPrecision::Milliseconds), EventLevel::Info,
                                             "specification limits: " + specification->title + " (" + specification->source +
                                                 ")"}});
     if (!notes_.isEmpty())

@@ -9,6 +9,7 @@
 #include "ui/wizard/wizard_context.h"
 #include "ui/wizard/wizard_settings.h"
 
+#include <QDateTime>
 #include <QDir>
 #include <QStandardPaths>
 
@@ -32,6 +33,7 @@ void setUpWizardContext(const BenchChoice &choice, hal::Bench &bench, const ui::
     ui::applyWorkstationValues(values, wizards);
     wizards.queue_for_archive = [](const QString &session_path) { queueForArchive(session_path); };
     wizards.specification_for_model = [](const std::string &uut_model) { return specificationForModel(uut_model); };
+    setUpWizardEquipment(wizards);
     if (!choice.configuration.empty() || choice.kind != "sim") {
         wizards.bench_json = sessionBenchJson(choice, bench.description);
         return;
@@ -42,6 +44,18 @@ void setUpWizardContext(const BenchChoice &choice, hal::Bench &bench, const ui::
     run_choice.clock = BenchClock::Virtual;
     wizards.bench_json = sessionBenchJson(run_choice, makeBench(run_choice).description);
     wizards.open_run_bench = [run_choice] { return makeBench(run_choice); };
+}
+
+void setUpWizardEquipment(ui::WizardContext &wizards)
+{
+    wizards.registered_equipment = [](const QStringList &entries, std::vector<std::string> &events) {
+        return registeredEquipment(entries, events);
+    };
+    wizards.expired_equipment = [](const std::vector<CalibratedEquipment> &items) {
+        SessionIdentity identity;
+        identity.equipment = items;
+        return expiredEquipment(identity, QDateTime::currentDateTimeUtc().date());
+    };
 }
 
 } // namespace starbench::app

@@ -21,8 +21,13 @@ QString sessionsFolder(const ui::WorkstationValues &settings);
 // settings' limits and sessions folder. On the plain simulated bench each wizard's run
 // gets a fresh bench of its own on the virtual clock, as `starbench run` opens one, and
 // the header describes that bench (its clock included), not the window's real-time one.
-// Throws std::exception when the bench description cannot be built.
+// The equipment named by registry entry is resolved and checked as `starbench run`
+// does (setUpWizardEquipment). Throws std::exception when the bench description cannot be built.
 void setUpWizardContext(const BenchChoice &choice, hal::Bench &bench, const ui::WorkstationValues &values,
                         const std::string &software_version, ui::WizardContext &wizards);
+
+// The wizards' equipment by archive registry entry and its calibration check, through the
+// command line's own code (registeredEquipment, expiredEquipment).
+void setUpWizardEquipment(ui::WizardContext &wizards);
 
 } // namespace starbench::app

@@ -1001,6 +1001,18 @@ not analysed: %1</source>
         <source>%1: OUT OF RANGE: %2.</source>
         <translation>%1：超出范围：%2。</translation>
     </message>
+    <message>
+        <source>NAME:SERIAL, as in the archive&apos;s equipment registry</source>
+        <translation>名称:序列号，与归档设备登记表一致</translation>
+    </message>
+    <message>
+        <source>Allow expired equipment (recorded in the session)</source>
+        <translation>允许使用校准过期的设备（记录在会话中）</translation>
+    </message>
+    <message>
+        <source>Equipment:</source>
+        <translation>设备：</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::CoverageMapWidget</name>
@@ -2665,6 +2677,18 @@ Make the bench safe and clear the cause (Clear turntable fault for an emergency 
     <message>
         <source>the acquisition window must be between %1 and %2 px, got %3</source>
         <translation>捕获窗口必须在 %1 到 %2 像素之间，输入为 %3</translation>
+    </message>
+    <message>
+        <source>This workstation cannot read the archive&apos;s equipment registry.</source>
+        <translation>本工作站无法读取归档的设备登记表。</translation>
+    </message>
+    <message>
+        <source>Equipment: %1</source>
+        <translation>设备：%1</translation>
+    </message>
+    <message>
+        <source>Refused at the bench check: equipment past its calibration due date: %1. Recalibrate it, or allow expired equipment to run anyway (the session records that it was allowed).</source>
+        <translation>台架检查拒绝：设备已超过校准到期日：%1。请重新校准，或允许使用过期设备继续运行（会话会记录此许可）。</translation>
     </message>
 </context>
 <context>

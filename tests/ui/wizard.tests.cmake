@@ -29,3 +29,10 @@ starbench_qtest(ui_wizard_link_test ui TIMEOUT 120 SOURCES ui/wizard_link_test.c
 # The unit model's specification file (resources/specs, or the lab's folder) judging a run.
 starbench_qtest(ui_wizard_specification_test ui TIMEOUT 120 SOURCES ui/wizard_specification_test.cpp LIBS app_lib)
 target_compile_definitions(ui_wizard_specification_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
+# The equipment by archive registry entry: an expired or unknown item refused at the wizard's
+# bench check, an allowed run recording what `starbench run` records; a PostgreSQL 15 cluster
+# the test starts itself.
+starbench_qtest(ui_wizard_equipment_test db TIMEOUT 180 SOURCES ui/wizard_equipment_test.cpp LIBS app_lib)
+target_include_directories(ui_wizard_equipment_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(ui_wizard_equipment_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
+add_dependencies(ui_wizard_equipment_test starbench)

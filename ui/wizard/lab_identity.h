@@ -21,13 +21,17 @@ struct LabStatus {
 LabStatus judgeLab(hal::EnvironmentMonitor &monitor, const LabLimits &limits);
 
 // Who and what is tested: the fields `starbench run` stores (--operator, --uut-model,
-// --uut-serial, --firmware), and the operator's notes.
+// --uut-serial, --firmware), the operator's notes, and the bench's equipment by archive
+// registry entry (--registered-equipment, entries "NAME:SERIAL" separated by spaces or
+// commas) with whether an item past its due date is allowed (--allow-expired-equipment).
 struct UnitIdentity {
     QString serial;
     QString model;
     QString operator_name;
     QString firmware;
     QString notes;
+    QString registered_equipment;
+    bool allow_expired_equipment = false;
 };
 
 class IdentityRules {

@@ -5,6 +5,7 @@
 #include "ui/liveview/live_view_widget.h"
 #include "ui/wizard/test_run_workflow.h"
 
+#include <QCheckBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -106,12 +107,22 @@ ConditionsPage::ConditionsPage(TestRunWorkflow &workflow, QWidget *parent) : QWi
     serial_problem_->setObjectName(QStringLiteral("serialProblem"));
     serial_problem_->setWordWrap(true);
     serial_problem_->setStyleSheet(QStringLiteral("color: #b00000"));
+    equipment_ = new QLineEdit(this);
+    equipment_->setObjectName(QStringLiteral("registeredEquipmentEdit"));
+    equipment_->setPlaceholderText(tr("NAME:SERIAL, as in the archive's equipment registry"));
+    allow_expired_ = new QCheckBox(tr("Allow expired equipment (recorded in the session)"), this);
+    allow_expired_->setObjectName(QStringLiteral("allowExpiredEquipmentCheck"));
+    equipment_problem_ = new QLabel(this);
+    equipment_problem_->setObjectName(QStringLiteral("equipmentProblem"));
+    equipment_problem_->setWordWrap(true);
+    equipment_problem_->setStyleSheet(QStringLiteral("color: #b00000"));
     const UnitIdentity &id = workflow_.identity();
     serial_->setText(id.serial);
     model_->setText(id.model);
     operator_->setText(id.operator_name);
     firmware_->setText(id.firmware);
     notes_->setPlainText(id.notes);
+    equipment_->setText(id.registered_equipment);
 
     auto *form = new QFormLayout;
     form->addRow(tr("Serial number:"), serial_);
@@ -120,11 +131,15 @@ ConditionsPage::ConditionsPage(TestRunWorkflow &workflow, QWidget *parent) : QWi
     form->addRow(tr("Operator:"), operator_);
     form->addRow(tr("Firmware:"), firmware_);
     form->addRow(tr("Notes:"), notes_);
+    form->addRow(tr("Equipment:"), equipment_);
+    form->addRow(QString(), allow_expired_);
+    form->addRow(QString(), equipment_problem_);
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(lab_);
     layout->addLayout(form);
-    for (QLineEdit *edit : {serial_, model_, operator_, firmware_})
+    for (QLineEdit *edit : {serial_, model_, operator_, firmware_, equipment_})
         connect(edit, &QLineEdit::textChanged, this, &ConditionsPage::takeIdentity);
+    connect(allow_expired_, &QCheckBox::toggled, this, &ConditionsPage::takeIdentity);
     connect(notes_, &QPlainTextEdit::textChanged, this, &ConditionsPage::takeIdentity);
     takeIdentity();
 }
@@ -142,8 +157,15 @@ void ConditionsPage::cleanupPage()
 
 bool ConditionsPage::validatePage()
 {
+    if (!workflow_.identityProblem().isEmpty())
+        return false;
+    // The equipment's bench check reads the archive, so it runs when the operator goes on.
+    const QString problem = workflow_.checkEquipment();
+    equipment_problem_->setText(problem);
+    if (!problem.isEmpty())
+        return false;
     lab_timer_->stop();
-    return workflow_.identityProblem().isEmpty();
+    return true;
 }
 
 bool ConditionsPage::isComplete() const
@@ -173,7 +195,9 @@ void ConditionsPage::refreshLab()
 
 void ConditionsPage::takeIdentity()
 {
-    workflow_.setIdentity({serial_->text(), model_->text(), operator_->text(), firmware_->text(), notes_->toPlainText()});
+    workflow_.setIdentity({serial_->text(), model_->text(), operator_->text(), firmware_->text(), notes_->toPlainText(),
+                           equipment_->text(), allow_expired_->isChecked()});
+    equipment_problem_->clear();
     const QString problem = workflow_.identityProblem();
     serial_problem_->setText(problem);
     serial_->setStyleSheet(problem.isEmpty() ? QString() : QStringLiteral("border: 1px solid #b00000"));

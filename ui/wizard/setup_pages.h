@@ -2,6 +2,7 @@
 
 #include <QWizardPage>
 
+class QCheckBox;
 class QLabel;
 class QLineEdit;
 class QPlainTextEdit;
@@ -31,8 +32,10 @@ private:
     QPushButton *recheck_;
 };
 
-// 2. The lab now against the run's limits (refreshed every second), and the unit under
-// test's identification, validated as typed.
+// 2. The lab now against the run's limits (refreshed every second), the unit under test's
+// identification, validated as typed, and the bench's equipment by archive registry entry,
+// checked against the registry's due dates when the operator goes on (refused, naming the
+// item, unless expired equipment is allowed).
 class ConditionsPage : public QWizardPage {
     Q_OBJECT
 public:
@@ -55,6 +58,9 @@ private:
     QLineEdit *firmware_;
     QPlainTextEdit *notes_;
     QLabel *serial_problem_;
+    QLineEdit *equipment_;
+    QCheckBox *allow_expired_;
+    QLabel *equipment_problem_;
 };
 
 // 3. The star on the principal point: live view, jog panel, "Centre the star", and the

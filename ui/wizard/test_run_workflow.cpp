@@ -1,6 +1,7 @@
 #include "ui/wizard/test_run_workflow.h"
 
 #include "core/campaign/campaign_parts.h"
+#include "core/session/equipment_trace.h"
 #include "ui/jog/jog_controller.h"
 #include "ui/liveview/live_acquisition.h"
 #include "ui/log/event_log.h"
@@ -295,6 +296,43 @@ QString TestRunWorkflow::proposedReportPath() const
                                  QStringLiteral(".pdf"));
 }
 
+QString TestRunWorkflow::checkEquipment()
+{
+    equipment_.clear();
+    equipment_events_.clear();
+    const QStringList entries =
+        identity_.registered_equipment.split(QRegularExpression(QStringLiteral("[\\s,]+")), Qt::SkipEmptyParts);
+    if (entries.isEmpty())
+        return {};
+    if (!context_.registered_equipment || !context_.expired_equipment)
+        return tr("This workstation cannot read the archive's equipment registry.");
+    std::vector<CalibratedEquipment> items;
+    std::vector<std::string> registry_events;
+    try {
+        items = context_.registered_equipment(entries, registry_events);
+    } catch (const std::exception &e) {
+        return tr("Equipment: %1").arg(QString::fromUtf8(e.what()));
+    }
+    std::vector<EventRecord> events;
+    for (const std::string &text : registry_events)
+        events.push_back(EventRecord{0.0, {}, EventLevel::Info, text});
+    const std::vector<CalibratedEquipment> expired = context_.expired_equipment(items);
+    if (!expired.empty()) {
+        if (!identity_.allow_expired_equipment) {
+            QStringList names;
+            for (const CalibratedEquipment &item : expired)
+                names << QString::fromStdString(expiredEquipmentItem(item));
+            return tr("Refused at the bench check: equipment past its calibration due date: %1. Recalibrate it, "
+                      "or allow expired equipment to run anyway (the session records that it was allowed).")
+                .arg(names.join(QStringLiteral(", ")));
+        }
+        events.push_back(EventRecord{0.0, {}, EventLevel::Warning, expiredAllowedEvent(expired)});
+    }
+    equipment_ = std::move(items);
+    equipment_events_ = std::move(events);
+    return {};
+}
+
 bool TestRunWorkflow::startRun()
 {
     run_problem_.clear();
@@ -304,6 +342,8 @@ bool TestRunWorkflow::startRun()
         run_problem_ = identityProblem();
     else if (!planAccepted() || !preview_)
         run_problem_ = planProblem();
+    else
+        run_problem_ = checkEquipment();
     if (!run_problem_.isEmpty())
         return false;
     stopAlignment();
@@ -311,9 +351,10 @@ bool TestRunWorkflow::startRun()
         if (!QDir().mkpath(context_.sessions_folder))
             throw std::invalid_argument(tr("cannot create the sessions folder %1").arg(context_.sessions_folder).toStdString());
         run_started_utc_ = QDateTime::currentDateTimeUtc();
-        const SessionIdentity identity = IdentityRules::sessionIdentity(
+        SessionIdentity identity = IdentityRules::sessionIdentity(
             identity_, context_.software_version, run_started_utc_.toString(Qt::ISODate).toStdString());
-        run_->start(preview_->plan, identity, identity_.notes, newSessionPath());
+        identity.equipment.insert(identity.equipment.end(), equipment_.begin(), equipment_.end());
+        run_->start(preview_->plan, identity, identity_.notes, newSessionPath(), equipment_events_);
         if (context_.memory)
             WizardMemory(*context_.memory).rememberRun(procedure_, identity_, texts_);
     } catch (const std::exception &e) {

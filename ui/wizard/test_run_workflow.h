@@ -47,6 +47,12 @@ public:
     void setIdentity(const UnitIdentity &identity);
     const UnitIdentity &identity() const { return identity_; }
     QString identityProblem() const { return IdentityRules::serialProblem(identity_.serial); }
+    // The bench check of the equipment named by registry entry (the identity's
+    // registered_equipment), as `starbench run --registered-equipment` makes it: each entry
+    // resolved from the archive registry, and an item past its calibration due date refused
+    // unless the identity allows it. Empty when the run may go on (the items and their events
+    // are kept for the run's session), else why, naming the entry or the item.
+    QString checkEquipment();
 
     // 3. Alignment: the live view and the jog of the bench, made on first use.
     void startAlignment();
@@ -119,6 +125,8 @@ private:
     QFutureWatcher<BenchCheckResult> check_watcher_;
     std::optional<BenchCheckResult> bench_check_;
     UnitIdentity identity_;
+    std::vector<CalibratedEquipment> equipment_;  // checkEquipment's items, for the session header
+    std::vector<EventRecord> equipment_events_;  // and what the session's events record of them
     EventLog *log_;
     LiveAcquisition *live_ = nullptr;
     JogController *jog_ = nullptr;

@@ -4,13 +4,16 @@
 #include "core/campaign/unit_specification.h"
 #include "core/plan/plan.h"
 #include "core/run/runner.h"
+#include "core/session/session_records.h"
 #include "hal/api/bench.h"
 
 #include <QString>
+#include <QStringList>
 #include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 class QSettings;
 
@@ -51,6 +54,15 @@ struct WizardContext {
     // and again when a result is saved into it; the application queues it for the lab
     // archive (docs/ARCHIVE.md). Must not throw.
     std::function<void(const QString &session_path)> queue_for_archive;
+    // Optional: the bench's equipment named by archive registry entry (NAME:SERIAL), resolved
+    // as `starbench run --registered-equipment` resolves it: the items with their due dates,
+    // and in `events` one event text per item naming its certificate. Throws
+    // std::invalid_argument naming an entry that is malformed or not in the registry, or an
+    // archive that cannot be read. Empty: the wizard takes no registry entries.
+    std::function<std::vector<CalibratedEquipment>(const QStringList &entries, std::vector<std::string> &events)>
+        registered_equipment;
+    // Optional: the items past their calibration due date today (the command line's bench check).
+    std::function<std::vector<CalibratedEquipment>(const std::vector<CalibratedEquipment> &items)> expired_equipment;
 };
 
 } // namespace starbench::ui

@@ -7,6 +7,7 @@ namespace {
 
 const QString kOperatorKey = QStringLiteral("wizard/operator");
 const QString kModelKey = QStringLiteral("wizard/uut_model");
+const QString kEquipmentKey = QStringLiteral("wizard/registered_equipment");
 
 QString procedureGroup(Procedure procedure)
 {
@@ -20,6 +21,7 @@ UnitIdentity WizardMemory::identity() const
     UnitIdentity identity;
     identity.operator_name = settings_.value(kOperatorKey).toString();
     identity.model = settings_.value(kModelKey).toString();
+    identity.registered_equipment = settings_.value(kEquipmentKey).toString();
     return identity;
 }
 
@@ -38,6 +40,7 @@ void WizardMemory::rememberRun(Procedure procedure, const UnitIdentity &identity
 {
     settings_.setValue(kOperatorKey, identity.operator_name);
     settings_.setValue(kModelKey, identity.model);
+    settings_.setValue(kEquipmentKey, identity.registered_equipment);
     settings_.remove(procedureGroup(procedure));
     settings_.beginGroup(procedureGroup(procedure));
     for (auto it = parameter_texts.cbegin(); it != parameter_texts.cend(); ++it)

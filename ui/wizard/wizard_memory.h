@@ -11,20 +11,21 @@ class QSettings;
 namespace starbench::ui {
 
 // What a test wizard remembers from one test to the next, in the workstation's settings:
-// the operator and the unit's model (the serial changes with every unit) and, for each
+// the operator, the unit's model and the bench's equipment entries (the serial changes with
+// every unit; allowing expired equipment is asked each time) and, for each
 // procedure, the parameters of the last run started, as they were typed. Keys:
-// wizard/operator, wizard/uut_model, wizard/<procedure>/<parameter key>
+// wizard/operator, wizard/uut_model, wizard/registered_equipment, wizard/<procedure>/<parameter key>
 // ("wizard/hsfe/hsfe.steps_per_route").
 class WizardMemory {
 public:
     explicit WizardMemory(QSettings &settings) : settings_(settings) {}
 
-    // The operator and the model remembered; the other fields empty.
+    // The operator, the model and the equipment entries remembered; the other fields empty.
     UnitIdentity identity() const;
     // The parameter texts of the procedure's last run, by key; empty before one.
     QMap<QString, QString> parameterTexts(Procedure procedure) const;
 
-    // A run started: keeps its operator, model and parameter texts (the procedure's
+    // A run started: keeps its operator, model, equipment entries and parameter texts (the procedure's
     // earlier ones replaced whole, so a parameter since left out is forgotten).
     void rememberRun(Procedure procedure, const UnitIdentity &identity,
                      const QMap<QString, QString> &parameter_texts);

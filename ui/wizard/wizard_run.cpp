@@ -33,7 +33,8 @@ WizardRun::~WizardRun()
     closing_.waitForFinished();
 }
 
-void WizardRun::start(const Plan &plan, const SessionIdentity &identity, const QString &notes, const QString &path)
+void WizardRun::start(const Plan &plan, const SessionIdentity &identity, const QString &notes, const QString &path,
+                      const std::vector<EventRecord> &run_events)
 {
     if (background_)
         throw std::logic_error("this wizard has already started its run");
@@ -57,6 +58,11 @@ void WizardRun::start(const Plan &plan, const SessionIdentity &identity, const Q
     session_ = makeSqliteSessionStorage()->create(path.toStdString(), header);
     session_path_ = QString::fromStdString(session_->path());
     notes_ = notes.trimmed();
+    for (EventRecord event : run_events) {
+        event.timestamp_s = bench->clock->nowS();
+        event.utc = utcNowIso8601();
+        session_->appendEvents({event});
+    }
     if (specification)
         session_->appendEvents({EventRecord{bench->clock->nowS(), utcNowIso8601(), EventLevel::Info,
                                             "specification limits: " + specification->title + " (" + specification->source +

@@ -35,7 +35,10 @@ public:
     // Creates the session at `path` (refused when it exists) and starts the run on the
     // context's run bench. Throws SessionError, hal::DeviceFault or std::invalid_argument
     // saying why nothing started. `notes` go into the session's event log first.
-    void start(const Plan &plan, const SessionIdentity &identity, const QString &notes, const QString &path);
+    // `run_events` (the equipment's, as `starbench run` records them) go in before the notes,
+    // stamped with the bench's clock and the wall time.
+    void start(const Plan &plan, const SessionIdentity &identity, const QString &notes, const QString &path,
+               const std::vector<EventRecord> &run_events = {});
 
     bool isStarted() const { return background_ != nullptr; }
     // The run's thread is still going (not yet the closing analysis).

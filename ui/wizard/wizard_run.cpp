@@ -60,7 +60,7 @@ void WizardRun::start(const Plan &plan, const SessionIdentity &identity, const Q
     notes_ = notes.trimmed();
     for (EventRecord event : run_events) {
         event.timestamp_s = bench->clock->nowS();
-        event.utc = utcNowIso8601();
+        event.utc = utcNow(UtcPrecision::Milliseconds);
         session_->appendEvents({event});
     }
     if (specification)

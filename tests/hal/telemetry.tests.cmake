@@ -35,15 +35,16 @@ target_compile_definitions(app_telemetry_e2e_test PRIVATE STARBENCH_EXECUTABLE="
 add_dependencies(app_telemetry_e2e_test starbench starbench-simd)
 # The whole acceptance campaign on simd's telemetry (UDP and pty), the star steps on the
 # centroids the sensor reports, against the plain simd bench.
-starbench_qtest(app_telemetry_campaign_e2e_test e2e TIMEOUT 900 SOURCES app/telemetry_campaign_e2e_test.cpp
+starbench_qtest(app_telemetry_campaign_e2e_test e2e TIMEOUT 1200 SOURCES app/telemetry_campaign_e2e_test.cpp
   LIBS Qt6::Core)
 target_include_directories(app_telemetry_campaign_e2e_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/app ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(app_telemetry_campaign_e2e_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>"
   STARBENCH_SIMD_EXECUTABLE="$<TARGET_FILE:starbench-simd>")
 add_dependencies(app_telemetry_campaign_e2e_test starbench starbench-simd)
-# Three campaigns in one test function: beyond QtTest's 300 s per function.
+# Three campaigns in one test function on a real-time bench (about 480 s on two cores,
+# longer under the sanitizers): beyond QtTest's 300 s per function.
 set_tests_properties(app_telemetry_campaign_e2e_test PROPERTIES
-  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=840000")
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=1140000")
 # The attitude-stream conformance suite on simd's telemetry over a pty and UDP.
 starbench_gtest(hal_telemetry_conformance_tests modbus
   SOURCES hal/telemetry_conformance_test.cpp hal/modbus_simd_process.cpp

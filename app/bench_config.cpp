@@ -191,6 +191,25 @@ void readBenchLimits(BenchDevice device, ObjectReader &r, const std::string &sou
 
 // A camera star sensor (docs/CAMERA.md): "source" is a device index or a string (a
 // /dev/videoN path, a GStreamer pipeline, a video file, an image-sequence pattern).
+// A backend configuration's own check, its message re-keyed to the bench file: "camera
+// SOURCE (API): FIELD: why" becomes "devices.star_sensor.FIELD: camera SOURCE (API): why"
+// (`fallback_key` when the message names no field).
+template <typename Config>
+void validateUnderItsKey(const Config &config, const ObjectReader &r, const char *fallback_key)
+{
+    try {
+        config.validate();
+    } catch (const std::invalid_argument &e) {
+        const std::string text = e.what();
+        const std::string prefix = config.describe() + ": ";
+        const std::string rest = text.rfind(prefix, 0) == 0 ? text.substr(prefix.size()) : text;
+        const auto colon = rest.find(": ");
+        if (colon == std::string::npos)
+            r.fail(fallback_key, text);
+        r.fail(rest.substr(0, colon), config.describe() + ": " + rest.substr(colon + 2));
+    }
+}
+
 CameraBackend readCamera(ObjectReader &r)
 {
     CameraBackend b;
@@ -223,18 +242,7 @@ CameraBackend readCamera(ObjectReader &r)
         c.temperature_c = *temperature;
     r.finish("camera takes source, api, field_of_view_deg, exposure_ms, gain_e_per_adu, width_px, height_px, "
              "exposure_units_per_ms, adc_bits, temperature_c (docs/CAMERA.md)");
-    try {
-        c.validate();
-    } catch (const std::invalid_argument &e) {
-        // "camera SOURCE (API): FIELD: why" -> "devices.star_sensor.FIELD: camera SOURCE (API): why"
-        const std::string text = e.what();
-        const std::string prefix = c.describe() + ": ";
-        const std::string rest = text.rfind(prefix, 0) == 0 ? text.substr(prefix.size()) : text;
-        const auto colon = rest.find(": ");
-        if (colon == std::string::npos)
-            r.fail("source", text);
-        r.fail(rest.substr(0, colon), c.describe() + ": " + rest.substr(colon + 2));
-    }
+    validateUnderItsKey(c, r, "source");
     return b;
 }
 
@@ -301,18 +309,7 @@ GenicamBackend readGenicam(ObjectReader &r)
     r.finish("genicam takes device, field_of_view_deg, exposure_ms, gain, pixel_format, region, binning_horizontal, "
              "binning_vertical, frame_rate_hz, trigger, trigger_source, buffer_count, frame_timeout_ms, packet_size, "
              "adc_bits, temperature_c (docs/CAMERA.md)");
-    try {
-        c.validate();
-    } catch (const std::invalid_argument &e) {
-        // "genicam DEVICE: FIELD: why" -> "devices.star_sensor.FIELD: genicam DEVICE: why"
-        const std::string text = e.what();
-        const std::string prefix = c.describe() + ": ";
-        const std::string rest = text.rfind(prefix, 0) == 0 ? text.substr(prefix.size()) : text;
-        const auto colon = rest.find(": ");
-        if (colon == std::string::npos)
-            r.fail("device", text);
-        r.fail(rest.substr(0, colon), c.describe() + ": " + rest.substr(colon + 2));
-    }
+    validateUnderItsKey(c, r, "device");
     return b;
 }
 

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <libpq-fe.h>
 #include <limits>
+#include <optional>
 
 namespace starbench::archive {
 namespace {
@@ -42,6 +43,19 @@ struct ResultGuard {
     PGresult *result;
     ~ResultGuard() { PQclear(result); }
 };
+
+// Reads every result a finished COPY left on the connection (it takes no new command
+// until they are read) and gives the first failure with its message and SQLSTATE.
+std::optional<ArchiveError> copyFailure(PGconn *conn, std::string_view what)
+{
+    std::optional<ArchiveError> failure;
+    while (PGresult *r = PQgetResult(conn)) {
+        if (PQresultStatus(r) != PGRES_COMMAND_OK && !failure)
+            failure.emplace("archive: " + std::string(what) + ": " + serverMessage(conn, r), sqlstateOf(r));
+        PQclear(r);
+    }
+    return failure;
+}
 
 } // namespace
 
@@ -175,18 +189,8 @@ std::uint64_t Connection::copyIn(std::string_view copy_sql, std::string_view wha
     }
     if (PQputCopyEnd(impl_->conn, nullptr) != 1)
         impl_->fail(what, nullptr);
-    bool failed = false;
-    std::string message, state;
-    while (PGresult *r = PQgetResult(impl_->conn)) {
-        if (PQresultStatus(r) != PGRES_COMMAND_OK && !failed) {
-            failed = true;
-            message = serverMessage(impl_->conn, r);
-            state = sqlstateOf(r);
-        }
-        PQclear(r);
-    }
-    if (failed)
-        throw ArchiveError("archive: " + std::string(what) + ": " + message, state);
+    if (std::optional<ArchiveError> failure = copyFailure(impl_->conn, what))
+        throw *failure;
     if (PQstatus(impl_->conn) != CONNECTION_OK)
         impl_->fail(what, nullptr);
     return bytes;
@@ -218,20 +222,11 @@ void Connection::copyOut(std::string_view copy_sql, std::string_view what,
         }
         PQfreemem(buffer);
     }
-    bool failed = false;
-    std::string message, state;
-    while (PGresult *r = PQgetResult(impl_->conn)) {
-        if (PQresultStatus(r) != PGRES_COMMAND_OK && !failed) {
-            failed = true;
-            message = serverMessage(impl_->conn, r);
-            state = sqlstateOf(r);
-        }
-        PQclear(r);
-    }
+    const std::optional<ArchiveError> server_failure = copyFailure(impl_->conn, what);
     if (failure)
         std::rethrow_exception(failure);
-    if (failed)
-        throw ArchiveError("archive: " + std::string(what) + ": " + message, state);
+    if (server_failure)
+        throw *server_failure;
 }
 
 std::string Connection::currentUser()

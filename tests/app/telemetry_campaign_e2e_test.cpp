@@ -102,8 +102,11 @@ private slots:
     void acceptanceOnTelemetryAgreesWithThePlainSimdBench()
     {
         const int udp_port = freeUdpPort();
+        // The paper bench's radial distortion: the default profile has none, so a 30-position
+        // LSFE would be noise alone, its field figure corrected to zero and given no interval.
         SimdBench simd(0, 0, {QStringLiteral("--telemetry-pty"), QStringLiteral("--telemetry-udp"),
-                              QStringLiteral("127.0.0.1:%1").arg(udp_port)});
+                              QStringLiteral("127.0.0.1:%1").arg(udp_port), QStringLiteral("--set"),
+                              QStringLiteral("optics.distortion_k1=0.0121")});
         QVERIFY2(simd.port() > 0, qPrintable(simd.output()));
         const auto pty =
             QRegularExpression(QStringLiteral("serving telemetry simd-attitude on (/dev/pts/[0-9]+)\n")).match(simd.output());

@@ -4,7 +4,7 @@
 #include "app/cli/session_header.h"
 #include "app/composition_root.h"
 #include "app/unit_specifications.h"
-#include "core/campaign/test_run.h"
+#include "core/campaign/run_preparation.h"
 #include "ui/settings/workstation_settings.h"
 #include "ui/wizard/wizard_context.h"
 #include "ui/wizard/wizard_settings.h"

@@ -1,6 +1,6 @@
 #include "app/cli/fault_clearance.h"
 
-#include "core/campaign/test_run.h"
+#include "core/campaign/run_preparation.h"
 #include "hal/api/device_fault.h"
 
 #include <unistd.h>

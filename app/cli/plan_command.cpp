@@ -1,6 +1,6 @@
 #include "app/cli/plan_command.h"
 
-#include "core/campaign/test_run.h"
+#include "core/campaign/run_preparation.h"
 #include "hal/files/atomic_write.h"
 
 #include "app/cli/bench_options.h"

@@ -2,7 +2,7 @@
 
 #include "app/cli/run_command.h"
 #include "core/campaign/part_drift.h"
-#include "core/campaign/test_run.h"
+#include "core/campaign/run_preparation.h"
 
 #include <cmath>
 

@@ -11,7 +11,7 @@
 #include "app/profiles.h"
 #include "core/campaign/campaign_analysis.h"
 #include "core/campaign/campaign_json.h"
-#include "core/campaign/test_run.h"
+#include "core/campaign/run_preparation.h"
 #include "core/run/background_run.h"
 #include "core/session/equipment_trace.h"
 #include "core/run/lab_conditions.h"

@@ -1,4 +1,4 @@
-#include "core/campaign/test_run.h"
+#include "core/campaign/run_preparation.h"
 
 #include "hal/api/device_fault.h"
 

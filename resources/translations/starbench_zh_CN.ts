@@ -1749,6 +1749,128 @@ SNR     %6
     </message>
 </context>
 <context>
+    <name>starbench::ui::ProcedureRunWorkflow</name>
+    <message>
+        <source>The star simulator refused the single star: %1</source>
+        <translation>星模拟器拒绝开启单星：%1</translation>
+    </message>
+    <message>
+        <source>No star in the live view yet: light the star and wait for a frame.</source>
+        <translation>实时图像中尚无星点：请点亮星点并等待一帧图像。</translation>
+    </message>
+    <message>
+        <source>Cannot centre the star: %1</source>
+        <translation>无法使星点居中：%1</translation>
+    </message>
+    <message>
+        <source>The turntable refused the move to rotation %1°, tilt %2°.</source>
+        <translation>转台拒绝移动到旋转 %1°，俯仰 %2°。</translation>
+    </message>
+    <message>
+        <source>unknown parameter %1</source>
+        <translation>未知参数 %1</translation>
+    </message>
+    <message>
+        <source>... and %1 more</source>
+        <translation>... 以及另外 %1 项</translation>
+    </message>
+    <message>
+        <source>The dry run rejects the plan: %1</source>
+        <translation>试运行未通过该计划：%1</translation>
+    </message>
+    <message>
+        <source>The bench check has not passed.</source>
+        <translation>测试台检查未通过。</translation>
+    </message>
+    <message>
+        <source>cannot create the sessions folder %1</source>
+        <translation>无法创建会话文件夹 %1</translation>
+    </message>
+    <message>
+        <source>The run did not start: %1</source>
+        <translation>测试未能开始：%1</translation>
+    </message>
+    <message>
+        <source>the acquisition window must be a whole number of pixels, got &quot;%1&quot;</source>
+        <translation>捕获窗口必须是整数像素，输入为“%1”</translation>
+    </message>
+    <message>
+        <source>the acquisition window must be between %1 and %2 px, got %3</source>
+        <translation>捕获窗口必须在 %1 到 %2 像素之间，输入为 %3</translation>
+    </message>
+    <message>
+        <source>This workstation cannot read the archive&apos;s equipment registry.</source>
+        <translation>本工作站无法读取归档的设备登记表。</translation>
+    </message>
+    <message>
+        <source>Equipment: %1</source>
+        <translation>设备：%1</translation>
+    </message>
+    <message>
+        <source>Refused at the bench check: equipment past its calibration due date: %1. Recalibrate it, or allow expired equipment to run anyway (the session records that it was allowed).</source>
+        <translation>台架检查拒绝：设备已超过校准到期日：%1。请重新校准，或允许使用过期设备继续运行（会话会记录此许可）。</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::ProcedureWizard</name>
+    <message>
+        <source>Static temporal error test (te-static)</source>
+        <translation>静态时间误差测试 (te-static)</translation>
+    </message>
+    <message>
+        <source>Single-star temporal error test (te-single)</source>
+        <translation>单星时间误差测试 (te-single)</translation>
+    </message>
+    <message>
+        <source>High spatial frequency error test (hsfe)</source>
+        <translation>高空间频率误差测试 (hsfe)</translation>
+    </message>
+    <message>
+        <source>Low spatial frequency error test (lsfe)</source>
+        <translation>低空间频率误差测试 (lsfe)</translation>
+    </message>
+    <message>
+        <source>Acceptance test (all procedures)</source>
+        <translation>验收测试（全部规程）</translation>
+    </message>
+    <message>
+        <source>Abort the run?</source>
+        <translation>中止测试？</translation>
+    </message>
+    <message>
+        <source>The run is still going. Abort it? The table stops, the steps recorded so far stay in the session and the run can be resumed later.</source>
+        <translation>测试仍在进行。是否中止？转台将停止，已记录的步骤保留在会话中，之后可继续运行。</translation>
+    </message>
+    <message>
+        <source>Save the result?</source>
+        <translation>保存结果？</translation>
+    </message>
+    <message>
+        <source>The result is not saved in the session yet, so the session would be listed as not analysed. Save it before closing?</source>
+        <translation>结果尚未保存到会话中，会话将被列为“未分析”。关闭前是否保存？</translation>
+    </message>
+    <message>
+        <source>The result could not be saved: %1</source>
+        <translation>无法保存结果：%1</translation>
+    </message>
+    <message>
+        <source>%1: run started, session %2</source>
+        <translation>%1：运行开始，会话 %2</translation>
+    </message>
+    <message>
+        <source>%1: run ended: %2</source>
+        <translation>%1：运行结束：%2</translation>
+    </message>
+    <message>
+        <source>%1: result saved in %2</source>
+        <translation>%1：结果已保存到 %2</translation>
+    </message>
+    <message>
+        <source>%1: report written: %2</source>
+        <translation>%1：报告已写入：%2</translation>
+    </message>
+</context>
+<context>
     <name>starbench::ui::ReanalysisPanel</name>
     <message>
         <source>Analyse the raw data again with other options (the raw data is never changed). Double-click a value to edit it.</source>
@@ -2638,128 +2760,6 @@ Make the bench safe and clear the cause (Clear turntable fault for an emergency 
     <message>
         <source>false colour</source>
         <translation>伪彩色</translation>
-    </message>
-</context>
-<context>
-    <name>starbench::ui::TestRunWorkflow</name>
-    <message>
-        <source>The star simulator refused the single star: %1</source>
-        <translation>星模拟器拒绝开启单星：%1</translation>
-    </message>
-    <message>
-        <source>No star in the live view yet: light the star and wait for a frame.</source>
-        <translation>实时图像中尚无星点：请点亮星点并等待一帧图像。</translation>
-    </message>
-    <message>
-        <source>Cannot centre the star: %1</source>
-        <translation>无法使星点居中：%1</translation>
-    </message>
-    <message>
-        <source>The turntable refused the move to rotation %1°, tilt %2°.</source>
-        <translation>转台拒绝移动到旋转 %1°，俯仰 %2°。</translation>
-    </message>
-    <message>
-        <source>unknown parameter %1</source>
-        <translation>未知参数 %1</translation>
-    </message>
-    <message>
-        <source>... and %1 more</source>
-        <translation>... 以及另外 %1 项</translation>
-    </message>
-    <message>
-        <source>The dry run rejects the plan: %1</source>
-        <translation>试运行未通过该计划：%1</translation>
-    </message>
-    <message>
-        <source>The bench check has not passed.</source>
-        <translation>测试台检查未通过。</translation>
-    </message>
-    <message>
-        <source>cannot create the sessions folder %1</source>
-        <translation>无法创建会话文件夹 %1</translation>
-    </message>
-    <message>
-        <source>The run did not start: %1</source>
-        <translation>测试未能开始：%1</translation>
-    </message>
-    <message>
-        <source>the acquisition window must be a whole number of pixels, got &quot;%1&quot;</source>
-        <translation>捕获窗口必须是整数像素，输入为“%1”</translation>
-    </message>
-    <message>
-        <source>the acquisition window must be between %1 and %2 px, got %3</source>
-        <translation>捕获窗口必须在 %1 到 %2 像素之间，输入为 %3</translation>
-    </message>
-    <message>
-        <source>This workstation cannot read the archive&apos;s equipment registry.</source>
-        <translation>本工作站无法读取归档的设备登记表。</translation>
-    </message>
-    <message>
-        <source>Equipment: %1</source>
-        <translation>设备：%1</translation>
-    </message>
-    <message>
-        <source>Refused at the bench check: equipment past its calibration due date: %1. Recalibrate it, or allow expired equipment to run anyway (the session records that it was allowed).</source>
-        <translation>台架检查拒绝：设备已超过校准到期日：%1。请重新校准，或允许使用过期设备继续运行（会话会记录此许可）。</translation>
-    </message>
-</context>
-<context>
-    <name>starbench::ui::TestWizard</name>
-    <message>
-        <source>Static temporal error test (te-static)</source>
-        <translation>静态时间误差测试 (te-static)</translation>
-    </message>
-    <message>
-        <source>Single-star temporal error test (te-single)</source>
-        <translation>单星时间误差测试 (te-single)</translation>
-    </message>
-    <message>
-        <source>High spatial frequency error test (hsfe)</source>
-        <translation>高空间频率误差测试 (hsfe)</translation>
-    </message>
-    <message>
-        <source>Low spatial frequency error test (lsfe)</source>
-        <translation>低空间频率误差测试 (lsfe)</translation>
-    </message>
-    <message>
-        <source>Acceptance test (all procedures)</source>
-        <translation>验收测试（全部规程）</translation>
-    </message>
-    <message>
-        <source>Abort the run?</source>
-        <translation>中止测试？</translation>
-    </message>
-    <message>
-        <source>The run is still going. Abort it? The table stops, the steps recorded so far stay in the session and the run can be resumed later.</source>
-        <translation>测试仍在进行。是否中止？转台将停止，已记录的步骤保留在会话中，之后可继续运行。</translation>
-    </message>
-    <message>
-        <source>Save the result?</source>
-        <translation>保存结果？</translation>
-    </message>
-    <message>
-        <source>The result is not saved in the session yet, so the session would be listed as not analysed. Save it before closing?</source>
-        <translation>结果尚未保存到会话中，会话将被列为“未分析”。关闭前是否保存？</translation>
-    </message>
-    <message>
-        <source>The result could not be saved: %1</source>
-        <translation>无法保存结果：%1</translation>
-    </message>
-    <message>
-        <source>%1: run started, session %2</source>
-        <translation>%1：运行开始，会话 %2</translation>
-    </message>
-    <message>
-        <source>%1: run ended: %2</source>
-        <translation>%1：运行结束：%2</translation>
-    </message>
-    <message>
-        <source>%1: result saved in %2</source>
-        <translation>%1：结果已保存到 %2</translation>
-    </message>
-    <message>
-        <source>%1: report written: %2</source>
-        <translation>%1：报告已写入：%2</translation>
     </message>
 </context>
 <context>

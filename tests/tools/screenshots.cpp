@@ -5,14 +5,14 @@
 #include "app/cli/bench_options.h"
 #include "app/cli/session_header.h"
 #include "app/composition_root.h"
-#include "core/campaign/test_run.h"
+#include "core/campaign/run_preparation.h"
 #include "ui/i18n/workstation_translator.h"
 #include "ui/liveview/live_view_widget.h"
 #include "ui/mainwindow/main_window.h"
 #include "ui/reviewer/reviewer_controller.h"
 #include "ui/reviewer/reviewer_window.h"
 #include "ui/settings/workstation_settings.h"
-#include "ui/wizard/test_wizard.h"
+#include "ui/wizard/procedure_wizard.h"
 #include "ui/wizard/wizard_context.h"
 
 #include <QAbstractButton>
@@ -89,7 +89,7 @@ bool wizardShot(const QString &sessions, const QString &path)
     Workstation station(sessions);
     ui::MainWindow window(station.bench, *station.wizards, *station.settings);
     window.show();
-    ui::TestWizard *wizard = window.openWizard(static_cast<int>(Procedure::Acceptance));
+    ui::ProcedureWizard *wizard = window.openWizard(static_cast<int>(Procedure::Acceptance));
     wizard->resize(1200, 860);
     auto next = [&] {
         QAbstractButton *button = wizard->button(QWizard::NextButton);

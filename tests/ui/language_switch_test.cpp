@@ -11,7 +11,7 @@
 #include "ui/planner/planner_panel.h"
 #include "ui/settings/settings_dialog.h"
 #include "ui/settings/workstation_settings.h"
-#include "ui/wizard/test_wizard.h"
+#include "ui/wizard/procedure_wizard.h"
 #include "ui/wizard/wizard_context.h"
 
 #include <QComboBox>
@@ -115,7 +115,7 @@ private slots:
     void withAWizardOpenTheSwitchWaitsUntilItCloses()
     {
         ui::MainWindow *before = &shell_->window();
-        ui::TestWizard *wizard = before->openWizard(static_cast<int>(Procedure::TeSingle));
+        ui::ProcedureWizard *wizard = before->openWizard(static_cast<int>(Procedure::TeSingle));
         QVERIFY(wizard);
         QSignalSpy rebuilt(shell_.get(), &ui::WorkstationShell::windowRebuilt);
         QVERIFY(shell_->switchLanguage(QStringLiteral("zh_CN")));

@@ -105,8 +105,8 @@ private slots:
     void theWizardFitsTheScreenOnEveryPage()
     {
         Bench bench(31);
-        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::TeSingle, *bench.context));
-        const QSize expected = ui::fittedWindowSize(ui::TestWizard::kPreferredSize, available_.size());
+        std::unique_ptr<ui::ProcedureWizard> wizard(ui::makeProcedureWizard(Procedure::TeSingle, *bench.context));
+        const QSize expected = ui::fittedWindowSize(ui::ProcedureWizard::kPreferredSize, available_.size());
         QCOMPARE(wizard->size(), expected);
         QVERIFY2(wizard->width() >= 1200 && wizard->height() >= 700,
                  qPrintable(QStringLiteral("%1x%2").arg(wizard->width()).arg(wizard->height())));
@@ -118,7 +118,7 @@ private slots:
         QAbstractButton *start = button(*wizard, QWizard::CommitButton);
         QVERIFY2(start->isEnabled(), qPrintable(wizard->workflow().planProblem()));
         QTest::mouseClick(start, Qt::LeftButton);
-        QCOMPARE(wizard->currentId(), int(ui::TestWizard::RunPageId));
+        QCOMPARE(wizard->currentId(), int(ui::ProcedureWizard::RunPageId));
         QAbstractButton *next = button(*wizard, QWizard::NextButton);
         QTRY_VERIFY_WITH_TIMEOUT(next->isEnabled(), 60000);
         checkWithinScreen(*wizard, "the run page");
@@ -135,7 +135,7 @@ private slots:
         QVERIFY2(axisTitleFits(*lab, QwtAxis::YRight, why), qPrintable(why));
 
         QTest::mouseClick(next, Qt::LeftButton);
-        QCOMPARE(wizard->currentId(), int(ui::TestWizard::ResultsPageId));
+        QCOMPARE(wizard->currentId(), int(ui::ProcedureWizard::ResultsPageId));
         QApplication::processEvents();
         checkWithinScreen(*wizard, "the results page");
         // Every figure in view, every header whole.
@@ -156,7 +156,7 @@ private slots:
     void theAcceptanceParametersFitTheScreen()
     {
         Bench bench(32);
-        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::Acceptance, *bench.context));
+        std::unique_ptr<ui::ProcedureWizard> wizard(ui::makeProcedureWizard(Procedure::Acceptance, *bench.context));
         toParameters(*wizard, QStringLiteral("SN-8"));
         if (QTest::currentTestFailed())
             return;

@@ -16,7 +16,7 @@
 #include "ui/mainwindow/main_window.h"
 #include "ui/reviewer/reviewer_window.h"
 #include "ui/settings/workstation_settings.h"
-#include "ui/wizard/test_wizard.h"
+#include "ui/wizard/procedure_wizard.h"
 #include "ui/wizard/wizard_context.h"
 
 #include <QApplication>
@@ -59,7 +59,7 @@ private slots:
             QVERIFY2(window_->findChild<QAction *>(QStringLiteral("actionTest_%1").arg(QLatin1String(name))), name);
         QTRY_VERIFY_WITH_TIMEOUT(window_->liveAcquisition().isRunning(), 2000);
         window_->findChild<QAction *>(QStringLiteral("actionTest_hsfe"))->trigger();
-        ui::TestWizard *wizard = window_->openWizardWindow();
+        ui::ProcedureWizard *wizard = window_->openWizardWindow();
         QVERIFY(wizard);
         QVERIFY(wizard->isVisible());
         QVERIFY(!window_->liveAcquisition().isRunning());
@@ -71,9 +71,9 @@ private slots:
 
     void destroyingTheWindowWithAWizardOpenIsSafe()
     {
-        ui::TestWizard *wizard = window_->openWizard(0);
+        ui::ProcedureWizard *wizard = window_->openWizard(0);
         QVERIFY(wizard);
-        QPointer<ui::TestWizard> watched(wizard);
+        QPointer<ui::ProcedureWizard> watched(wizard);
         window_.reset();
         QVERIFY(watched.isNull());
     }
@@ -188,7 +188,7 @@ private slots:
     // and the Test menu says why it offers nothing; all of it ends with the test.
     void anOpenTestHoldsTheBenchFromTheWindow()
     {
-        ui::TestWizard *wizard = window_->openWizard(int(Procedure::TeSingle));
+        ui::ProcedureWizard *wizard = window_->openWizard(int(Procedure::TeSingle));
         QVERIFY(wizard);
         auto *hsfe = window_->findChild<QAction *>(QStringLiteral("actionTest_hsfe"));
         QVERIFY(!hsfe->isEnabled());
@@ -240,7 +240,7 @@ private slots:
         QVERIFY2(saved.contains(QStringLiteral("specification limits")) && saved.contains(QStringLiteral("next test")),
                  qPrintable(saved));
 
-        ui::TestWizard *wizard = window_->openWizard(0);
+        ui::ProcedureWizard *wizard = window_->openWizard(0);
         QVERIFY(wizard);
         QCOMPARE(rig_->wizards->limits.count("te_single.x"), std::size_t(1));
         QCOMPARE(rig_->wizards->limits.at("te_single.x"), 1.5);

@@ -3,7 +3,7 @@
 // the table's limits, and a large plan is built off the UI thread.
 #include "app/cli/bench_options.h"
 #include "app/composition_root.h"
-#include "core/campaign/test_run.h"
+#include "core/campaign/run_preparation.h"
 #include "ui/planner/coverage_map_widget.h"
 #include "ui/planner/detector_map_widget.h"
 #include "ui/planner/phase_histogram_plot.h"

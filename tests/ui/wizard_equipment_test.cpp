@@ -52,7 +52,7 @@ class WizardEquipmentTest : public QObject {
     }
 
     // Types the identity and the equipment entries on the conditions page and clicks Next.
-    static void goOnWith(ui::TestWizard &wizard, const QString &entries, bool allow_expired)
+    static void goOnWith(ui::ProcedureWizard &wizard, const QString &entries, bool allow_expired)
     {
         auto *equipment = child<QLineEdit>(wizard, QStringLiteral("registeredEquipmentEdit"));
         equipment->setText(entries);
@@ -84,12 +84,12 @@ private slots:
         const std::uint64_t seed = 23;
         Bench bench(seed);
         app::setUpWizardEquipment(*bench.context);
-        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::TeSingle, *bench.context));
+        std::unique_ptr<ui::ProcedureWizard> wizard(ui::makeProcedureWizard(Procedure::TeSingle, *bench.context));
         wizard->show();
         QAbstractButton *next = button(*wizard, QWizard::NextButton);
         QTRY_VERIFY_WITH_TIMEOUT(next->isEnabled(), 20000);
         QTest::mouseClick(next, Qt::LeftButton);
-        QCOMPARE(wizard->currentId(), int(ui::TestWizard::ConditionsPageId));
+        QCOMPARE(wizard->currentId(), int(ui::ProcedureWizard::ConditionsPageId));
         QTest::keyClicks(child<QLineEdit>(*wizard, QStringLiteral("serialEdit")), QStringLiteral("SN-77"));
         QTest::keyClicks(child<QLineEdit>(*wizard, QStringLiteral("modelEdit")), QStringLiteral("ST-16"));
         QTest::keyClicks(child<QLineEdit>(*wizard, QStringLiteral("operatorEdit")), QStringLiteral("A. Tester"));
@@ -97,27 +97,27 @@ private slots:
 
         const QString entries = QStringLiteral("collimator:COL-2, theodolite:TH-1");
         goOnWith(*wizard, entries, false);
-        QCOMPARE(wizard->currentId(), int(ui::TestWizard::ConditionsPageId));
+        QCOMPARE(wizard->currentId(), int(ui::ProcedureWizard::ConditionsPageId));
         QVERIFY2(problem->text().contains(
                      QStringLiteral("equipment past its calibration due date: collimator COL-2 (due 2020-01-01)")),
                  qPrintable(problem->text()));
         QVERIFY2(!problem->text().contains(QStringLiteral("TH-1")), qPrintable(problem->text()));
 
         goOnWith(*wizard, QStringLiteral("theodolite:TH-9"), true);
-        QCOMPARE(wizard->currentId(), int(ui::TestWizard::ConditionsPageId));
+        QCOMPARE(wizard->currentId(), int(ui::ProcedureWizard::ConditionsPageId));
         QVERIFY2(problem->text().contains(
                      QStringLiteral("\"theodolite:TH-9\": not in the archive's equipment registry")),
                  qPrintable(problem->text()));
 
         goOnWith(*wizard, entries, true);
-        QCOMPARE(wizard->currentId(), int(ui::TestWizard::AlignmentPageId));
+        QCOMPARE(wizard->currentId(), int(ui::ProcedureWizard::AlignmentPageId));
         QTest::mouseClick(next, Qt::LeftButton);
-        QCOMPARE(wizard->currentId(), int(ui::TestWizard::ParametersPageId));
+        QCOMPARE(wizard->currentId(), int(ui::ProcedureWizard::ParametersPageId));
         const Params params{{QStringLiteral("te_single.positions"), QStringLiteral("3")},
                             {QStringLiteral("te_single.captures"), QStringLiteral("3")}};
         setParameters(*wizard, params);
         QTest::mouseClick(button(*wizard, QWizard::CommitButton), Qt::LeftButton);
-        QVERIFY2(wizard->currentId() == int(ui::TestWizard::RunPageId), qPrintable(wizard->workflow().runProblem()));
+        QVERIFY2(wizard->currentId() == int(ui::ProcedureWizard::RunPageId), qPrintable(wizard->workflow().runProblem()));
         QTRY_VERIFY_WITH_TIMEOUT(next->isEnabled(), 60000);
         const QString wizard_session = wizard->workflow().run().sessionPath();
 

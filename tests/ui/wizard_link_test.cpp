@@ -3,12 +3,12 @@
 // whose share of bad or dropped frames is above the workstation's limit, naming the share
 // and the limit. The setting itself: its default, its round trip, its range.
 #include "app/composition_root.h"
-#include "core/campaign/test_run.h"
+#include "core/campaign/run_preparation.h"
 #include "hal/api/bench.h"
 #include "ui/settings/workstation_settings.h"
 #include "telemetry_link_rig.h"
-#include "ui/wizard/test_run_workflow.h"
-#include "ui/wizard/test_wizard.h"
+#include "ui/wizard/procedure_run_workflow.h"
+#include "ui/wizard/procedure_wizard.h"
 #include "ui/wizard/wizard_context.h"
 #include "ui/wizard/wizard_settings.h"
 
@@ -81,9 +81,9 @@ const ui::BenchCheckItem *itemOf(const ui::BenchCheckResult &result, const QStri
 }
 
 // Opens the wizard on the bench check and waits for its result.
-ui::BenchCheckResult checkInWizard(ui::WizardContext &context, std::unique_ptr<ui::TestWizard> &wizard)
+ui::BenchCheckResult checkInWizard(ui::WizardContext &context, std::unique_ptr<ui::ProcedureWizard> &wizard)
 {
-    wizard.reset(ui::makeTestWizard(Procedure::TeSingle, context));
+    wizard.reset(ui::makeProcedureWizard(Procedure::TeSingle, context));
     wizard->show();
     if (!QTest::qWaitFor([&] { return wizard->workflow().benchCheck().has_value(); }, 20000))
         throw std::runtime_error("the bench check did not finish");
@@ -100,7 +100,7 @@ private slots:
     {
         LinkBench b;
         Stream stream(b.rig, 0, 0.0);
-        std::unique_ptr<ui::TestWizard> wizard;
+        std::unique_ptr<ui::ProcedureWizard> wizard;
         const ui::BenchCheckResult result = checkInWizard(*b.context, wizard);
         const ui::BenchCheckItem *sensor = itemOf(result, QStringLiteral("Star sensor"));
         const ui::BenchCheckItem *link = itemOf(result, QStringLiteral("Sensor link"));
@@ -124,7 +124,7 @@ private slots:
             b.rig.send(k);
         b.rig.send(30);  // 20 frames lost between 9 and 30
         Stream stream(b.rig, 31, 6.2);
-        std::unique_ptr<ui::TestWizard> wizard;
+        std::unique_ptr<ui::ProcedureWizard> wizard;
         const ui::BenchCheckResult result = checkInWizard(*b.context, wizard);
         const ui::BenchCheckItem *sensor = itemOf(result, QStringLiteral("Star sensor"));
         const ui::BenchCheckItem *link = itemOf(result, QStringLiteral("Sensor link"));
@@ -148,7 +148,7 @@ private slots:
         for (int k = 0; k < 10; ++k)
             b.rig.send(k, k % 2 == 1);  // every other frame's check fails
         Stream stream(b.rig, 10, 2.0);
-        std::unique_ptr<ui::TestWizard> wizard;
+        std::unique_ptr<ui::ProcedureWizard> wizard;
         const ui::BenchCheckResult result = checkInWizard(*b.context, wizard);
         const ui::BenchCheckItem *link = itemOf(result, QStringLiteral("Sensor link"));
         QVERIFY(link);

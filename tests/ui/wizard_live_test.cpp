@@ -74,7 +74,7 @@ class WizardLiveTest : public QObject {
     Q_OBJECT
 
     // A wizard of `procedure` on the parameters page with `params`, started.
-    static void startRun(ui::TestWizard &wizard, const Params &params)
+    static void startRun(ui::ProcedureWizard &wizard, const Params &params)
     {
         toParameters(wizard, QStringLiteral("SN-77"));
         if (QTest::currentTestFailed())
@@ -83,7 +83,7 @@ class WizardLiveTest : public QObject {
         QAbstractButton *start = button(wizard, QWizard::CommitButton);
         QVERIFY2(start->isEnabled(), qPrintable(wizard.workflow().planProblem()));
         QTest::mouseClick(start, Qt::LeftButton);
-        QCOMPARE(wizard.currentId(), int(ui::TestWizard::RunPageId));
+        QCOMPARE(wizard.currentId(), int(ui::ProcedureWizard::RunPageId));
     }
 
 private slots:
@@ -94,7 +94,7 @@ private slots:
     void closingAnalysisKeepsTheEventLoopTurning()
     {
         Bench bench(21);
-        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::Lsfe, *bench.context));
+        std::unique_ptr<ui::ProcedureWizard> wizard(ui::makeProcedureWizard(Procedure::Lsfe, *bench.context));
         startRun(*wizard, kLsfe);
         if (QTest::currentTestFailed())
             return;
@@ -137,7 +137,7 @@ private slots:
 
         // The results page draws the final plots, with the same interaction.
         QTest::mouseClick(button(*wizard, QWizard::NextButton), Qt::LeftButton);
-        QCOMPARE(wizard->currentId(), int(ui::TestWizard::ResultsPageId));
+        QCOMPARE(wizard->currentId(), int(ui::ProcedureWizard::ResultsPageId));
         auto *plots = child<ui::AnalysisPlotsView>(*wizard, QStringLiteral("resultPlots"));
         QVERIFY(plots);
         QVERIFY(plots->plotKeys().contains(QStringLiteral("lsfe-surface")));
@@ -150,7 +150,7 @@ private slots:
     void destroyingTheWizardDuringTheAnalysisKeepsTheSession()
     {
         Bench bench(22);
-        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::Lsfe, *bench.context));
+        std::unique_ptr<ui::ProcedureWizard> wizard(ui::makeProcedureWizard(Procedure::Lsfe, *bench.context));
         startRun(*wizard, {{QStringLiteral("lsfe.positions"), QStringLiteral("300")},
                            {QStringLiteral("lsfe.captures"), QStringLiteral("3")}});
         if (QTest::currentTestFailed())
@@ -177,7 +177,7 @@ private slots:
     void liveAnalysisFollowsTheCommittedSteps()
     {
         Bench bench(23);
-        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::Lsfe, *bench.context));
+        std::unique_ptr<ui::ProcedureWizard> wizard(ui::makeProcedureWizard(Procedure::Lsfe, *bench.context));
         // A hold point stops the run at a known step, however fast the virtual clock runs.
         constexpr int kPoints = 400;
         constexpr int kHold = 40;
@@ -245,7 +245,7 @@ private slots:
     void anEmergencyStopHoldsTheWizardsRunForTheOperator()
     {
         Bench bench(25);
-        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::Lsfe, *bench.context));
+        std::unique_ptr<ui::ProcedureWizard> wizard(ui::makeProcedureWizard(Procedure::Lsfe, *bench.context));
         ui::WizardRun &run = wizard->workflow().run();
         run.pauseAfterSteps(5);
         startRun(*wizard, {{QStringLiteral("lsfe.positions"), QStringLiteral("30")},
@@ -284,7 +284,7 @@ private slots:
     void provisionalHsfeUsesCompleteRoutes()
     {
         Bench bench(24);
-        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::Hsfe, *bench.context));
+        std::unique_ptr<ui::ProcedureWizard> wizard(ui::makeProcedureWizard(Procedure::Hsfe, *bench.context));
         startRun(*wizard, kHsfe);
         if (QTest::currentTestFailed())
             return;
@@ -334,7 +334,7 @@ private slots:
     void planMapShowsTheWholePlan()
     {
         Bench bench(25);
-        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::Lsfe, *bench.context));
+        std::unique_ptr<ui::ProcedureWizard> wizard(ui::makeProcedureWizard(Procedure::Lsfe, *bench.context));
         setParameters(*wizard, {{QStringLiteral("lsfe.positions"), QStringLiteral("1000")}});
         auto *map = child<ui::DetectorMapWidget>(*wizard, QStringLiteral("planMap"));
         QVERIFY(map);

@@ -25,16 +25,16 @@ const Params kTeSingle{{QStringLiteral("te_single.positions"), QStringLiteral("4
 constexpr double kPixelAngleArcsec = 20.0 * 3600.0 / 2048.0; // 35.15625″
 
 // Start -> the run's end -> results.
-void runToResults(ui::TestWizard &wizard)
+void runToResults(ui::ProcedureWizard &wizard)
 {
     QAbstractButton *start = button(wizard, QWizard::CommitButton);
     QVERIFY2(start->isEnabled(), qPrintable(wizard.workflow().planProblem()));
     QTest::mouseClick(start, Qt::LeftButton);
-    QCOMPARE(wizard.currentId(), int(ui::TestWizard::RunPageId));
+    QCOMPARE(wizard.currentId(), int(ui::ProcedureWizard::RunPageId));
     QAbstractButton *next = button(wizard, QWizard::NextButton);
     QTRY_VERIFY_WITH_TIMEOUT(next->isEnabled(), 60000);
     QTest::mouseClick(next, Qt::LeftButton);
-    QCOMPARE(wizard.currentId(), int(ui::TestWizard::ResultsPageId));
+    QCOMPARE(wizard.currentId(), int(ui::ProcedureWizard::ResultsPageId));
 }
 
 } // namespace
@@ -54,7 +54,7 @@ private slots:
         QSettings settings(bench.dir.filePath(QStringLiteral("settings.ini")), QSettings::IniFormat);
         bench.context->memory = &settings;
         {
-            std::unique_ptr<ui::TestWizard> first(ui::makeTestWizard(Procedure::TeSingle, *bench.context));
+            std::unique_ptr<ui::ProcedureWizard> first(ui::makeProcedureWizard(Procedure::TeSingle, *bench.context));
             QVERIFY(first->workflow().identity().operator_name.isEmpty()); // nothing remembered yet
             toParameters(*first, QStringLiteral("SN-1"));                  // model ST-16, operator A. Tester
             if (QTest::currentTestFailed())
@@ -67,7 +67,7 @@ private slots:
         QCOMPARE(file.value(QStringLiteral("wizard/te-single/te_single.positions")).toString(),
                  QStringLiteral("4"));
 
-        std::unique_ptr<ui::TestWizard> next(ui::makeTestWizard(Procedure::TeSingle, *bench.context));
+        std::unique_ptr<ui::ProcedureWizard> next(ui::makeProcedureWizard(Procedure::TeSingle, *bench.context));
         QCOMPARE(child<QLineEdit>(*next, QStringLiteral("operatorEdit"))->text(),
                  QStringLiteral("A. Tester"));
         QCOMPARE(child<QLineEdit>(*next, QStringLiteral("modelEdit"))->text(), QStringLiteral("ST-16"));
@@ -76,12 +76,12 @@ private slots:
                  QStringLiteral("4"));
         QCOMPARE(next->workflow().parameters().te_single.captures, 20);
         // Another procedure keeps its own parameters.
-        std::unique_ptr<ui::TestWizard> lsfe(ui::makeTestWizard(Procedure::Lsfe, *bench.context));
+        std::unique_ptr<ui::ProcedureWizard> lsfe(ui::makeProcedureWizard(Procedure::Lsfe, *bench.context));
         QCOMPARE(lsfe->workflow().parameters().lsfe.positions, PlanParameters{}.lsfe.positions);
         // A remembered text no longer taken is dropped, not shown as a refusal.
         ui::WizardMemory(settings).rememberRun(
             Procedure::TeSingle, {}, {{QStringLiteral("te_single.positions"), QStringLiteral("many")}});
-        std::unique_ptr<ui::TestWizard> after(ui::makeTestWizard(Procedure::TeSingle, *bench.context));
+        std::unique_ptr<ui::ProcedureWizard> after(ui::makeProcedureWizard(Procedure::TeSingle, *bench.context));
         QCOMPARE(after->workflow().parameterProblem(QStringLiteral("te_single.positions")), QString());
         QCOMPARE(after->workflow().parameters().te_single.positions, PlanParameters{}.te_single.positions);
     }
@@ -100,7 +100,7 @@ private slots:
         const QString reports = bench.dir.filePath(QStringLiteral("reports"));
         QVERIFY(QDir().mkpath(reports));
         bench.context->reports_folder = reports;
-        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::TeSingle, *bench.context));
+        std::unique_ptr<ui::ProcedureWizard> wizard(ui::makeProcedureWizard(Procedure::TeSingle, *bench.context));
         toParameters(*wizard, QStringLiteral("SN-2"));
         if (QTest::currentTestFailed())
             return;
@@ -145,7 +145,7 @@ private slots:
         QVERIFY2(problem.contains(QStringLiteral("not an angle")), qPrintable(problem));
 
         Bench bench(43);
-        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::Hsfe, *bench.context));
+        std::unique_ptr<ui::ProcedureWizard> wizard(ui::makeProcedureWizard(Procedure::Hsfe, *bench.context));
         toParameters(*wizard, QStringLiteral("SN-3"));
         if (QTest::currentTestFailed())
             return;

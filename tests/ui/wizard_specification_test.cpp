@@ -31,7 +31,7 @@ class WizardSpecificationTest : public QObject {
 
     QString runToVerdict(Bench &bench)
     {
-        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::TeSingle, *bench.context));
+        std::unique_ptr<ui::ProcedureWizard> wizard(ui::makeProcedureWizard(Procedure::TeSingle, *bench.context));
         toParameters(*wizard, QStringLiteral("SN-40"));
         if (QTest::currentTestFailed())
             return {};
@@ -41,7 +41,7 @@ class WizardSpecificationTest : public QObject {
         if (!start->isEnabled())
             qWarning("%s", qPrintable(wizard->workflow().planProblem()));
         QTest::mouseClick(start, Qt::LeftButton);
-        if (wizard->currentId() != int(ui::TestWizard::RunPageId))
+        if (wizard->currentId() != int(ui::ProcedureWizard::RunPageId))
             qWarning("%s", qPrintable(wizard->workflow().runProblem()));
         QAbstractButton *next = button(*wizard, QWizard::NextButton);
         if (!QTest::qWaitFor([&] { return next->isEnabled(); }, 60000))
@@ -106,12 +106,12 @@ private slots:
         bench.context->specification_for_model = [folder](const std::string &model) {
             return app::specificationForModel(model, folder);
         };
-        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::TeSingle, *bench.context));
+        std::unique_ptr<ui::ProcedureWizard> wizard(ui::makeProcedureWizard(Procedure::TeSingle, *bench.context));
         toParameters(*wizard, QStringLiteral("SN-41"));
         if (QTest::currentTestFailed())
             return;
         QTest::mouseClick(button(*wizard, QWizard::CommitButton), Qt::LeftButton);
-        QCOMPARE(wizard->currentId(), int(ui::TestWizard::ParametersPageId));
+        QCOMPARE(wizard->currentId(), int(ui::ProcedureWizard::ParametersPageId));
         const QString problem = wizard->workflow().runProblem();
         QVERIFY2(problem.contains(QStringLiteral("st-16.json")) && problem.contains(QStringLiteral("copy.json")),
                  qPrintable(problem));

@@ -35,16 +35,16 @@ class WizardTest : public QObject {
     Q_OBJECT
 
     // Start -> run to the end -> results; `path` is the session's.
-    void runToResults(ui::TestWizard &wizard, QString &path)
+    void runToResults(ui::ProcedureWizard &wizard, QString &path)
     {
         QAbstractButton *start = button(wizard, QWizard::CommitButton);
         QVERIFY2(start->isEnabled(), qPrintable(wizard.workflow().planProblem()));
-        QSignalSpy started(&wizard, &ui::TestWizard::runStarted);
-        QSignalSpy finished(&wizard, &ui::TestWizard::runFinished);
+        QSignalSpy started(&wizard, &ui::ProcedureWizard::runStarted);
+        QSignalSpy finished(&wizard, &ui::ProcedureWizard::runFinished);
         QTest::mouseClick(start, Qt::LeftButton);
-        if (wizard.currentId() != int(ui::TestWizard::RunPageId))
+        if (wizard.currentId() != int(ui::ProcedureWizard::RunPageId))
             qWarning("%s", qPrintable(wizard.workflow().runProblem()));
-        QCOMPARE(wizard.currentId(), int(ui::TestWizard::RunPageId));
+        QCOMPARE(wizard.currentId(), int(ui::ProcedureWizard::RunPageId));
         QCOMPARE(started.count(), 1);
         QAbstractButton *next = button(wizard, QWizard::NextButton);
         QTRY_VERIFY_WITH_TIMEOUT(next->isEnabled(), 60000);
@@ -52,14 +52,14 @@ class WizardTest : public QObject {
         QVERIFY2(wizard.workflow().run().problem().isEmpty(), qPrintable(wizard.workflow().run().problem()));
         QVERIFY(child<QLabel>(wizard, QStringLiteral("stepLabel"))->text().startsWith(QStringLiteral("step ")));
         QTest::mouseClick(next, Qt::LeftButton);
-        QCOMPARE(wizard.currentId(), int(ui::TestWizard::ResultsPageId));
+        QCOMPARE(wizard.currentId(), int(ui::ProcedureWizard::ResultsPageId));
         QVERIFY(child<QTableWidget>(wizard, QStringLiteral("figuresTable"))->rowCount() > 0);
         path = wizard.workflow().run().sessionPath();
         QVERIFY(child<QLabel>(wizard, QStringLiteral("sessionPathLabel"))->text().contains(path));
     }
 
     // Start -> run to the end -> results -> Save result; `path` is the session's.
-    void runToSavedResult(ui::TestWizard &wizard, QString &path)
+    void runToSavedResult(ui::ProcedureWizard &wizard, QString &path)
     {
         runToResults(wizard, path);
         if (QTest::currentTestFailed())
@@ -115,7 +115,7 @@ class WizardTest : public QObject {
                                   const QString &acquisition_px = {})
     {
         Bench bench(seed);
-        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(procedure, *bench.context));
+        std::unique_ptr<ui::ProcedureWizard> wizard(ui::makeProcedureWizard(procedure, *bench.context));
         toParameters(*wizard, QStringLiteral("SN-1001"));
         if (QTest::currentTestFailed())
             return;
@@ -146,7 +146,7 @@ class WizardTest : public QObject {
     // read its shown text back to the same value.
     static void fieldKeys(Bench &bench, Procedure procedure, QStringList &out)
     {
-        ui::TestRunWorkflow flow(procedure, *bench.context);
+        ui::ProcedureRunWorkflow flow(procedure, *bench.context);
         for (const ui::PlannerField *field : flow.parameterFields()) {
             QVERIFY2(ui::findPlannerField(field->key) == field, qPrintable(field->key));
             PlanParameters read;
@@ -172,7 +172,7 @@ class WizardTest : public QObject {
     // A te-single run of 40 x 40 started and paused with the Pause button. The run also
     // holds at step 5 at the latest, so that an optimised build on the virtual clock
     // cannot finish it before the click arrives.
-    static void startPausedTeSingleRun(ui::TestWizard &wizard, const QString &serial)
+    static void startPausedTeSingleRun(ui::ProcedureWizard &wizard, const QString &serial)
     {
         toParameters(wizard, serial);
         if (QTest::currentTestFailed())
@@ -211,7 +211,7 @@ private slots:
     {
         const std::uint64_t seed = 15;
         Bench bench(seed);
-        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::TeSingle, *bench.context));
+        std::unique_ptr<ui::ProcedureWizard> wizard(ui::makeProcedureWizard(Procedure::TeSingle, *bench.context));
         wizard->show();
         QAbstractButton *next = button(*wizard, QWizard::NextButton);
         QTRY_VERIFY_WITH_TIMEOUT(next->isEnabled(), 20000);
@@ -219,8 +219,8 @@ private slots:
         QTest::keyClicks(child<QLineEdit>(*wizard, QStringLiteral("serialEdit")), QStringLiteral("SN-1001"));
         QTest::keyClicks(child<QPlainTextEdit>(*wizard, QStringLiteral("notesEdit")), QStringLiteral("first article"));
         QTest::mouseClick(next, Qt::LeftButton);
-        QCOMPARE(wizard->currentId(), int(ui::TestWizard::AlignmentPageId));
-        ui::TestRunWorkflow &flow = wizard->workflow();
+        QCOMPARE(wizard->currentId(), int(ui::ProcedureWizard::AlignmentPageId));
+        ui::ProcedureRunWorkflow &flow = wizard->workflow();
         // At home the star sits on the principal point; one 0.1 deg jog moves it about 10 px.
         QTRY_VERIFY_WITH_TIMEOUT(flow.starOffset().has_value(), 20000);
         QVERIFY(flow.starOffset()->lengthPx() < 0.5);
@@ -237,9 +237,9 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(flow.starOffset() && flow.starOffset()->lengthPx() < 0.3, 20000);
         QVERIFY(child<QLabel>(*wizard, QStringLiteral("starOffsetLabel"))->text().contains(QStringLiteral("px")));
         QTest::mouseClick(next, Qt::LeftButton);
-        QCOMPARE(wizard->currentId(), int(ui::TestWizard::ParametersPageId));
+        QCOMPARE(wizard->currentId(), int(ui::ProcedureWizard::ParametersPageId));
         setParameters(*wizard, kTeSingle);
-        QSignalSpy logged(wizard.get(), &ui::TestWizard::logEntry);
+        QSignalSpy logged(wizard.get(), &ui::ProcedureWizard::logEntry);
         QString session;
         runToSavedResult(*wizard, session);
         if (QTest::currentTestFailed())
@@ -270,7 +270,7 @@ private slots:
     {
         Bench bench(16, {"turntable.limits.rotation_min_deg=-1", "turntable.limits.rotation_max_deg=1",
                          "turntable.limits.tilt_min_deg=-1", "turntable.limits.tilt_max_deg=1"});
-        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::TeSingle, *bench.context));
+        std::unique_ptr<ui::ProcedureWizard> wizard(ui::makeProcedureWizard(Procedure::TeSingle, *bench.context));
         toParameters(*wizard, QStringLiteral("SN-2"));
         if (QTest::currentTestFailed())
             return;
@@ -312,7 +312,7 @@ private slots:
     void invalidSerialBlocksNext()
     {
         Bench bench(17);
-        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::Hsfe, *bench.context));
+        std::unique_ptr<ui::ProcedureWizard> wizard(ui::makeProcedureWizard(Procedure::Hsfe, *bench.context));
         wizard->show();
         QAbstractButton *next = button(*wizard, QWizard::NextButton);
         QTRY_VERIFY_WITH_TIMEOUT(next->isEnabled(), 20000);
@@ -325,7 +325,7 @@ private slots:
         QVERIFY(!next->isEnabled());
         QVERIFY2(problem->text().contains(ui::IdentityRules::serialPattern()), qPrintable(problem->text()));
         QTest::mouseClick(next, Qt::LeftButton);
-        QCOMPARE(wizard->currentId(), int(ui::TestWizard::ConditionsPageId));
+        QCOMPARE(wizard->currentId(), int(ui::ProcedureWizard::ConditionsPageId));
         serial->clear();
         QTest::keyClicks(serial, QStringLiteral("SN-12"));
         QVERIFY(next->isEnabled());
@@ -337,7 +337,7 @@ private slots:
     void abortMidRunKeepsAResumableSession()
     {
         Bench bench(18);
-        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::TeSingle, *bench.context));
+        std::unique_ptr<ui::ProcedureWizard> wizard(ui::makeProcedureWizard(Procedure::TeSingle, *bench.context));
         startPausedTeSingleRun(*wizard, QStringLiteral("SN-3"));
         if (QTest::currentTestFailed())
             return;
@@ -377,7 +377,7 @@ private slots:
     {
         Bench bench(21);
         for (const QMessageBox::StandardButton answer : {QMessageBox::Save, QMessageBox::Discard}) {
-            std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::TeSingle, *bench.context));
+            std::unique_ptr<ui::ProcedureWizard> wizard(ui::makeProcedureWizard(Procedure::TeSingle, *bench.context));
             toParameters(*wizard, QStringLiteral("SN-5"));
             if (QTest::currentTestFailed())
                 return;
@@ -405,7 +405,7 @@ private slots:
     void aPartNotAnalysedIsShownWithItsReason()
     {
         Bench bench(22);
-        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::Hsfe, *bench.context));
+        std::unique_ptr<ui::ProcedureWizard> wizard(ui::makeProcedureWizard(Procedure::Hsfe, *bench.context));
         toParameters(*wizard, QStringLiteral("SN-6"));
         if (QTest::currentTestFailed())
             return;
@@ -429,7 +429,7 @@ private slots:
     void closingDuringARunAsksFirst()
     {
         Bench bench(19);
-        std::unique_ptr<ui::TestWizard> wizard(ui::makeTestWizard(Procedure::TeSingle, *bench.context));
+        std::unique_ptr<ui::ProcedureWizard> wizard(ui::makeProcedureWizard(Procedure::TeSingle, *bench.context));
         startPausedTeSingleRun(*wizard, QStringLiteral("SN-4"));
         if (QTest::currentTestFailed())
             return;

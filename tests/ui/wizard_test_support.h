@@ -9,10 +9,10 @@
 #include "app/cli/session_header.h"
 #include "app/composition_root.h"
 #include "core/campaign/campaign_json.h"
-#include "core/campaign/test_run.h"
+#include "core/campaign/run_preparation.h"
 #include "core/session/session_store.h"
-#include "ui/wizard/test_run_workflow.h"
-#include "ui/wizard/test_wizard.h"
+#include "ui/wizard/procedure_run_workflow.h"
+#include "ui/wizard/procedure_wizard.h"
 
 #include <QAbstractButton>
 #include <QApplication>
@@ -88,15 +88,15 @@ inline void answerNextMessageBox(QMessageBox::StandardButton answer)
 using Params = QList<QPair<QString, QString>>;
 
 // Bench check -> identification -> alignment -> parameters, on the real buttons and fields.
-inline void toParameters(ui::TestWizard &wizard, const QString &serial)
+inline void toParameters(ui::ProcedureWizard &wizard, const QString &serial)
 {
     wizard.show();
-    QCOMPARE(wizard.currentId(), int(ui::TestWizard::BenchCheckPageId));
+    QCOMPARE(wizard.currentId(), int(ui::ProcedureWizard::BenchCheckPageId));
     QAbstractButton *next = button(wizard, QWizard::NextButton);
     QTRY_VERIFY_WITH_TIMEOUT(next->isEnabled(), 20000);
     QVERIFY(wizard.workflow().benchCheckPassed());
     QTest::mouseClick(next, Qt::LeftButton);
-    QCOMPARE(wizard.currentId(), int(ui::TestWizard::ConditionsPageId));
+    QCOMPARE(wizard.currentId(), int(ui::ProcedureWizard::ConditionsPageId));
     QVERIFY(!next->isEnabled());  // no serial yet
     QTest::keyClicks(child<QLineEdit>(wizard, QStringLiteral("serialEdit")), serial);
     QTest::keyClicks(child<QLineEdit>(wizard, QStringLiteral("modelEdit")), QStringLiteral("ST-16"));
@@ -104,12 +104,12 @@ inline void toParameters(ui::TestWizard &wizard, const QString &serial)
     QVERIFY(next->isEnabled());
     QVERIFY(child<QLabel>(wizard, QStringLiteral("labConditions"))->text().contains(QStringLiteral("hPa")));
     QTest::mouseClick(next, Qt::LeftButton);
-    QCOMPARE(wizard.currentId(), int(ui::TestWizard::AlignmentPageId));
+    QCOMPARE(wizard.currentId(), int(ui::ProcedureWizard::AlignmentPageId));
     QTest::mouseClick(next, Qt::LeftButton);
-    QCOMPARE(wizard.currentId(), int(ui::TestWizard::ParametersPageId));
+    QCOMPARE(wizard.currentId(), int(ui::ProcedureWizard::ParametersPageId));
 }
 
-inline void setParameters(ui::TestWizard &wizard, const Params &params)
+inline void setParameters(ui::ProcedureWizard &wizard, const Params &params)
 {
     for (const auto &[name, value] : params) {
         auto *edit = child<QLineEdit>(wizard, QStringLiteral("param:") + name);

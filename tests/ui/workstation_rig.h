@@ -5,7 +5,7 @@
 // settings in an INI file there.
 #include "app/cli/bench_options.h"
 #include "app/composition_root.h"
-#include "core/campaign/test_run.h"
+#include "core/campaign/run_preparation.h"
 #include "hal/api/bench.h"
 #include "ui/settings/workstation_settings.h"
 #include "ui/wizard/wizard_context.h"

@@ -17,7 +17,7 @@
 #include "ui/reviewer/reviewer_window.h"
 #include "ui/settings/settings_dialog.h"
 #include "ui/settings/workstation_settings.h"
-#include "ui/wizard/test_wizard.h"
+#include "ui/wizard/procedure_wizard.h"
 #include "ui/wizard/wizard_context.h"
 #include "ui/wizard/wizard_settings.h"
 
@@ -124,7 +124,7 @@ void MainWindow::buildMenus()
         view->addAction(dock->toggleViewAction());
 }
 
-TestWizard *MainWindow::openWizard(int procedure)
+ProcedureWizard *MainWindow::openWizard(int procedure)
 {
     if (wizard_) {
         log_->info(tr("a test is already open (%1): finish or close it before starting another").arg(wizard_->windowTitle()));
@@ -135,11 +135,11 @@ TestWizard *MainWindow::openWizard(int procedure)
     acquisition_->stop();
     applyWorkstationValues(settings_.values(), wizards_);
     wizards_.memory = &settings_.store();
-    wizard_ = makeTestWizard(static_cast<Procedure>(procedure), wizards_, this);
+    wizard_ = makeProcedureWizard(static_cast<Procedure>(procedure), wizards_, this);
     wizard_->setAttribute(Qt::WA_DeleteOnClose);
     connect(wizard_, &QObject::destroyed, acquisition_, [this] { acquisition_->start(); });
     connect(wizard_, &QObject::destroyed, this, [this] { releaseBench(); });
-    connect(wizard_, &TestWizard::logEntry, log_, [this](EventLog::Level level, const QString &text) {
+    connect(wizard_, &ProcedureWizard::logEntry, log_, [this](EventLog::Level level, const QString &text) {
         log_->append({QDateTime::currentDateTime(), level, text});
     });
     holdBenchFor(procedureTitle(static_cast<Procedure>(procedure)));
@@ -172,7 +172,7 @@ void MainWindow::releaseBench()
     }
 }
 
-TestWizard *MainWindow::openWizardWindow() const
+ProcedureWizard *MainWindow::openWizardWindow() const
 {
     return wizard_.data();
 }

@@ -19,7 +19,7 @@ class LiveAcquisition;
 class LiveViewWidget;
 class PlannerPanel;
 class ReviewerWindow;
-class TestWizard;
+class ProcedureWizard;
 class WorkstationSettings;
 struct WizardContext;
 
@@ -47,8 +47,8 @@ public:
 
     // The test wizard of a procedure (core/plan Procedure as int), one at a time: while it
     // is open the window's live acquisition rests, so that only the wizard uses the sensor.
-    TestWizard *openWizard(int procedure);
-    TestWizard *openWizardWindow() const;
+    ProcedureWizard *openWizard(int procedure);
+    ProcedureWizard *openWizardWindow() const;
     // The session reviewer on the sessions folder; with a path, that session opened in it.
     ReviewerWindow *openReviewer(const QString &session_path = {});
     void openSettings();
@@ -82,7 +82,7 @@ private:
     LiveViewWidget *live_view_;
     PlannerPanel *planner_;
     CentroidPlot *centroid_plot_;
-    QPointer<TestWizard> wizard_;
+    QPointer<ProcedureWizard> wizard_;
     QList<QAction *> test_actions_;
     QPointer<ReviewerWindow> reviewer_;
 };

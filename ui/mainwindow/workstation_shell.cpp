@@ -5,7 +5,7 @@
 #include "ui/mainwindow/main_window.h"
 #include "ui/planner/planner_panel.h"
 #include "ui/settings/workstation_settings.h"
-#include "ui/wizard/test_wizard.h"
+#include "ui/wizard/procedure_wizard.h"
 
 #include <QCoreApplication>
 #include <QTimer>
@@ -40,7 +40,7 @@ bool WorkstationShell::switchLanguage(const QString &language)
         return false;
     }
     pending_language_ = language;
-    if (TestWizard *wizard = window_->openWizardWindow()) {
+    if (ProcedureWizard *wizard = window_->openWizardWindow()) {
         window_->eventLog().info(tr("the new language applies once the test wizard is closed"));
         connect(wizard, &QObject::destroyed, this, [this] { QTimer::singleShot(0, this, &WorkstationShell::rebuild); });
         return true;

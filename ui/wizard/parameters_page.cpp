@@ -1,6 +1,6 @@
 #include "ui/planner/detector_map_widget.h"
 #include "ui/wizard/run_pages.h"
-#include "ui/wizard/test_run_workflow.h"
+#include "ui/wizard/procedure_run_workflow.h"
 
 #include <QCheckBox>
 #include <QFormLayout>
@@ -44,7 +44,7 @@ QString formatBenchTime(double seconds)
         .arg(total % 60, 2, 10, QLatin1Char('0'));
 }
 
-ParametersPage::ParametersPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPage(parent), workflow_(workflow)
+ParametersPage::ParametersPage(ProcedureRunWorkflow &workflow, QWidget *parent) : QWizardPage(parent), workflow_(workflow)
 {
     setTitle(tr("Parameters and dry run"));
     setSubTitle(tr("The plan is rebuilt and dry-run at every change; nothing moves until Start."));
@@ -121,7 +121,7 @@ ParametersPage::ParametersPage(TestRunWorkflow &workflow, QWidget *parent) : QWi
     auto *layout = new QHBoxLayout(this);
     layout->addLayout(left, 1);
     layout->addWidget(map_);
-    connect(&workflow_, &TestRunWorkflow::previewChanged, this, &ParametersPage::showPreview);
+    connect(&workflow_, &ProcedureRunWorkflow::previewChanged, this, &ParametersPage::showPreview);
     showPreview();
 }
 

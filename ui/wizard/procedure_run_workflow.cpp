@@ -1,4 +1,4 @@
-#include "ui/wizard/test_run_workflow.h"
+#include "ui/wizard/procedure_run_workflow.h"
 
 #include "core/campaign/campaign_parts.h"
 #include "core/session/equipment_trace.h"
@@ -42,7 +42,7 @@ std::vector<const PlannerField *> wizardFields(Procedure procedure)
 
 } // namespace
 
-TestRunWorkflow::TestRunWorkflow(Procedure procedure, WizardContext &context, QObject *parent)
+ProcedureRunWorkflow::ProcedureRunWorkflow(Procedure procedure, WizardContext &context, QObject *parent)
     : QObject(parent), procedure_(procedure), context_(context),
       camera_(CameraModel::fromFieldOfView(Angle::degrees(context.instrument.field_of_view_deg),
                                            context.instrument.width_px, context.instrument.height_px)),
@@ -52,8 +52,8 @@ TestRunWorkflow::TestRunWorkflow(Procedure procedure, WizardContext &context, QO
         bench_check_ = check_watcher_.result();
         emit benchCheckFinished();
     });
-    connect(run_, &WizardRun::started, this, &TestRunWorkflow::runStarted);
-    connect(run_, &WizardRun::ended, this, &TestRunWorkflow::runFinished);
+    connect(run_, &WizardRun::started, this, &ProcedureRunWorkflow::runStarted);
+    connect(run_, &WizardRun::ended, this, &ProcedureRunWorkflow::runFinished);
     parameters_.procedure = procedure;
     parameters_.seed = context.seed;
     const double pixel_angle_arcsec = pixelScaleOf(context.instrument).pixelAngle().inArcseconds();
@@ -81,14 +81,14 @@ TestRunWorkflow::TestRunWorkflow(Procedure procedure, WizardContext &context, QO
     rebuildPreview();
 }
 
-TestRunWorkflow::~TestRunWorkflow()
+ProcedureRunWorkflow::~ProcedureRunWorkflow()
 {
     check_watcher_.waitForFinished();  // it uses the bench
     if (live_)
         live_->stop();
 }
 
-void TestRunWorkflow::startBenchCheck()
+void ProcedureRunWorkflow::startBenchCheck()
 {
     if (check_watcher_.isRunning())
         return;
@@ -99,27 +99,27 @@ void TestRunWorkflow::startBenchCheck()
     check_watcher_.setFuture(QtConcurrent::run([&bench, options] { return BenchCheck::run(bench, options); }));
 }
 
-LabStatus TestRunWorkflow::readLab() const
+LabStatus ProcedureRunWorkflow::readLab() const
 {
     return judgeLab(*context_.bench.environment, context_.run_options.lab);
 }
 
-void TestRunWorkflow::setIdentity(const UnitIdentity &identity)
+void ProcedureRunWorkflow::setIdentity(const UnitIdentity &identity)
 {
     identity_ = identity;
     emit identityChanged();
 }
 
-LiveAcquisition &TestRunWorkflow::liveAcquisition()
+LiveAcquisition &ProcedureRunWorkflow::liveAcquisition()
 {
     if (!live_) {
         live_ = new LiveAcquisition(*context_.bench.star_sensor, this);
-        connect(live_, &LiveAcquisition::frameReady, this, &TestRunWorkflow::alignmentChanged);
+        connect(live_, &LiveAcquisition::frameReady, this, &ProcedureRunWorkflow::alignmentChanged);
     }
     return *live_;
 }
 
-JogController &TestRunWorkflow::jog()
+JogController &ProcedureRunWorkflow::jog()
 {
     if (!jog_) {
         // The detector as the plan sees it (no device call: a sensor that does not answer
@@ -133,7 +133,7 @@ JogController &TestRunWorkflow::jog()
     return *jog_;
 }
 
-void TestRunWorkflow::startAlignment()
+void ProcedureRunWorkflow::startAlignment()
 {
     jog();
     try {
@@ -146,13 +146,13 @@ void TestRunWorkflow::startAlignment()
     liveAcquisition().start();
 }
 
-void TestRunWorkflow::stopAlignment()
+void ProcedureRunWorkflow::stopAlignment()
 {
     if (live_)
         live_->stop();
 }
 
-std::optional<StarOffset> TestRunWorkflow::starOffset() const
+std::optional<StarOffset> ProcedureRunWorkflow::starOffset() const
 {
     if (!live_ || !live_->lastFrame().spot)
         return std::nullopt;
@@ -160,7 +160,7 @@ std::optional<StarOffset> TestRunWorkflow::starOffset() const
     return offsetFromPrincipalPoint(camera_, {spot.x_px, spot.y_px});
 }
 
-bool TestRunWorkflow::centreStar()
+bool ProcedureRunWorkflow::centreStar()
 {
     if (!live_ || !live_->lastFrame().spot) {
         alignment_problem_ = tr("No star in the live view yet: light the star and wait for a frame.");
@@ -185,7 +185,7 @@ bool TestRunWorkflow::centreStar()
     return moved;
 }
 
-QString TestRunWorkflow::setParameter(const QString &name, const QString &text)
+QString ProcedureRunWorkflow::setParameter(const QString &name, const QString &text)
 {
     if (!texts_.contains(name))
         return tr("unknown parameter %1").arg(name);
@@ -194,7 +194,7 @@ QString TestRunWorkflow::setParameter(const QString &name, const QString &text)
     return field_problems_.value(name);
 }
 
-QString TestRunWorkflow::setAcquisitionWindow(const QString &text)
+QString ProcedureRunWorkflow::setAcquisitionWindow(const QString &text)
 {
     bool ok = false;
     const int px = text.trimmed().toInt(&ok);
@@ -214,7 +214,7 @@ QString TestRunWorkflow::setAcquisitionWindow(const QString &text)
     return {};
 }
 
-QString TestRunWorkflow::parseField(const PlannerField &field, const QString &text, PlanParameters &parameters,
+QString ProcedureRunWorkflow::parseField(const PlannerField &field, const QString &text, PlanParameters &parameters,
                                     QString &equivalent) const
 {
     const auto angle = angle_fields_.constFind(field.key);
@@ -228,7 +228,7 @@ QString TestRunWorkflow::parseField(const PlannerField &field, const QString &te
     return field.parse(parameters, QString::number(*px, 'g', QLocale::FloatingPointShortest));
 }
 
-void TestRunWorkflow::rebuildPreview()
+void ProcedureRunWorkflow::rebuildPreview()
 {
     PlanParameters parameters;
     parameters.procedure = procedure_;
@@ -267,12 +267,12 @@ void TestRunWorkflow::rebuildPreview()
     emit previewChanged();
 }
 
-QString TestRunWorkflow::planProblem() const
+QString ProcedureRunWorkflow::planProblem() const
 {
     return plan_problem_;
 }
 
-QString TestRunWorkflow::newSessionPath() const
+QString ProcedureRunWorkflow::newSessionPath() const
 {
     QString serial = identity_.serial;
     serial.replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9._-]")), QStringLiteral("_"));
@@ -286,7 +286,7 @@ QString TestRunWorkflow::newSessionPath() const
     return path;
 }
 
-QString TestRunWorkflow::proposedReportPath() const
+QString ProcedureRunWorkflow::proposedReportPath() const
 {
     const QString session = run_->sessionPath();
     const QString folder = !context_.reports_folder.isEmpty() ? context_.reports_folder
@@ -297,7 +297,7 @@ QString TestRunWorkflow::proposedReportPath() const
                                  QStringLiteral(".pdf"));
 }
 
-QString TestRunWorkflow::checkEquipment()
+QString ProcedureRunWorkflow::checkEquipment()
 {
     equipment_.clear();
     equipment_events_.clear();
@@ -334,7 +334,7 @@ QString TestRunWorkflow::checkEquipment()
     return {};
 }
 
-bool TestRunWorkflow::startRun()
+bool ProcedureRunWorkflow::startRun()
 {
     run_problem_.clear();
     if (!benchCheckPassed())

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "core/campaign/test_run.h"
+#include "core/campaign/run_preparation.h"
 #include "core/geometry/camera_model.h"
 #include "ui/planner/pixel_angle_text.h"
 #include "ui/planner/planner_fields.h"
@@ -26,11 +26,11 @@ class LiveAcquisition;
 // bench check -> lab conditions and identification -> alignment -> parameters with the
 // dry run -> run -> results. Each stage says whether the wizard may go on and, if not,
 // why. Lives on the UI thread; the pages only show it and forward what the operator does.
-class TestRunWorkflow : public QObject {
+class ProcedureRunWorkflow : public QObject {
     Q_OBJECT
 public:
-    TestRunWorkflow(Procedure procedure, WizardContext &context, QObject *parent = nullptr);
-    ~TestRunWorkflow() override;
+    ProcedureRunWorkflow(Procedure procedure, WizardContext &context, QObject *parent = nullptr);
+    ~ProcedureRunWorkflow() override;
 
     Procedure procedure() const { return procedure_; }
     WizardContext &context() { return context_; }

@@ -1,9 +1,9 @@
-#include "ui/wizard/test_wizard.h"
+#include "ui/wizard/procedure_wizard.h"
 
 #include "ui/layout/screen_fit.h"
 #include "ui/wizard/run_pages.h"
 #include "ui/wizard/setup_pages.h"
-#include "ui/wizard/test_run_workflow.h"
+#include "ui/wizard/procedure_run_workflow.h"
 #include "ui/wizard/wizard_run.h"
 
 #include <QMessageBox>
@@ -13,17 +13,17 @@ namespace starbench::ui {
 QString procedureTitle(Procedure procedure)
 {
     switch (procedure) {
-    case Procedure::TeStatic: return TestWizard::tr("Static temporal error test (te-static)");
-    case Procedure::TeSingle: return TestWizard::tr("Single-star temporal error test (te-single)");
-    case Procedure::Hsfe: return TestWizard::tr("High spatial frequency error test (hsfe)");
-    case Procedure::Lsfe: return TestWizard::tr("Low spatial frequency error test (lsfe)");
-    case Procedure::Acceptance: return TestWizard::tr("Acceptance test (all procedures)");
+    case Procedure::TeStatic: return ProcedureWizard::tr("Static temporal error test (te-static)");
+    case Procedure::TeSingle: return ProcedureWizard::tr("Single-star temporal error test (te-single)");
+    case Procedure::Hsfe: return ProcedureWizard::tr("High spatial frequency error test (hsfe)");
+    case Procedure::Lsfe: return ProcedureWizard::tr("Low spatial frequency error test (lsfe)");
+    case Procedure::Acceptance: return ProcedureWizard::tr("Acceptance test (all procedures)");
     }
     return {};
 }
 
-TestWizard::TestWizard(Procedure procedure, WizardContext &context, QWidget *parent)
-    : QWizard(parent), workflow_(new TestRunWorkflow(procedure, context, this))
+ProcedureWizard::ProcedureWizard(Procedure procedure, WizardContext &context, QWidget *parent)
+    : QWizard(parent), workflow_(new ProcedureRunWorkflow(procedure, context, this))
 {
     setObjectName(QStringLiteral("testWizard"));
     setWindowTitle(procedureTitle(procedure));
@@ -36,12 +36,12 @@ TestWizard::TestWizard(Procedure procedure, WizardContext &context, QWidget *par
     setPage(ResultsPageId, new ResultsPage(*workflow_, this));
     // Room for the run's plots and the results table, within the screen.
     fitToScreen(*this, kPreferredSize);
-    connect(workflow_, &TestRunWorkflow::runStarted, this, &TestWizard::runStarted);
-    connect(workflow_, &TestRunWorkflow::runFinished, this, &TestWizard::runFinished);
+    connect(workflow_, &ProcedureRunWorkflow::runStarted, this, &ProcedureWizard::runStarted);
+    connect(workflow_, &ProcedureRunWorkflow::runFinished, this, &ProcedureWizard::runFinished);
     logMilestones(procedureTitle(procedure));
 }
 
-void TestWizard::logMilestones(const QString &title)
+void ProcedureWizard::logMilestones(const QString &title)
 {
     WizardRun &run = workflow_->run();
     connect(&run, &WizardRun::started, this, [this, title, &run] {
@@ -62,9 +62,9 @@ void TestWizard::logMilestones(const QString &title)
     });
 }
 
-TestWizard::~TestWizard() = default;
+ProcedureWizard::~ProcedureWizard() = default;
 
-void TestWizard::reject()
+void ProcedureWizard::reject()
 {
     WizardRun &run = workflow_->run();
     if (run.isRunning()) {
@@ -82,14 +82,14 @@ void TestWizard::reject()
     QWizard::reject();
 }
 
-void TestWizard::accept()
+void ProcedureWizard::accept()
 {
     if (!settleUnsavedResult())
         return;
     QWizard::accept();
 }
 
-bool TestWizard::settleUnsavedResult()
+bool ProcedureWizard::settleUnsavedResult()
 {
     WizardRun &run = workflow_->run();
     if (!run.result() || run.resultSaved())
@@ -115,9 +115,9 @@ bool TestWizard::settleUnsavedResult()
     return true;
 }
 
-TestWizard *makeTestWizard(Procedure procedure, WizardContext &context, QWidget *parent)
+ProcedureWizard *makeProcedureWizard(Procedure procedure, WizardContext &context, QWidget *parent)
 {
-    return new TestWizard(procedure, context, parent);
+    return new ProcedureWizard(procedure, context, parent);
 }
 
 } // namespace starbench::ui

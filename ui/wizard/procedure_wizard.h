@@ -9,21 +9,21 @@
 
 namespace starbench::ui {
 
-class TestRunWorkflow;
+class ProcedureRunWorkflow;
 
 // The guided test of one procedure: bench check, lab and identification, alignment,
-// parameters with the dry run, run, results. The logic is TestRunWorkflow's; the pages
+// parameters with the dry run, run, results. The logic is ProcedureRunWorkflow's; the pages
 // show it. Closing it during a run asks first, then aborts the run safely and keeps the
 // session (resumable with `starbench run --resume`); closing it, or Finish, with a result
 // that is not saved in the session asks whether to save it.
-class TestWizard : public QWizard {
+class ProcedureWizard : public QWizard {
     Q_OBJECT
 public:
     enum PageId { BenchCheckPageId, ConditionsPageId, AlignmentPageId, ParametersPageId, RunPageId, ResultsPageId };
 
-    TestWizard(Procedure procedure, WizardContext &context, QWidget *parent = nullptr);
-    ~TestWizard() override;
-    TestRunWorkflow &workflow() { return *workflow_; }
+    ProcedureWizard(Procedure procedure, WizardContext &context, QWidget *parent = nullptr);
+    ~ProcedureWizard() override;
+    ProcedureRunWorkflow &workflow() { return *workflow_; }
     // The size it opens at, shrunk to fit a smaller screen (fitToScreen).
     static constexpr QSize kPreferredSize{1280, 900};
 
@@ -47,13 +47,13 @@ private:
     bool settleUnsavedResult();
     void logMilestones(const QString &title);
 
-    TestRunWorkflow *workflow_;
+    ProcedureRunWorkflow *workflow_;
 };
 
 // "Single-star temporal error test" and the like, for the window title and the menu.
 QString procedureTitle(Procedure procedure);
 
 // The wizard of `procedure` on the context's bench. `context` must outlive it.
-TestWizard *makeTestWizard(Procedure procedure, WizardContext &context, QWidget *parent = nullptr);
+ProcedureWizard *makeProcedureWizard(Procedure procedure, WizardContext &context, QWidget *parent = nullptr);
 
 } // namespace starbench::ui

@@ -3,7 +3,7 @@
 #include "ui/report/report_format.h"
 #include "ui/wizard/analysis_plots_view.h"
 #include "ui/wizard/run_pages.h"
-#include "ui/wizard/test_run_workflow.h"
+#include "ui/wizard/procedure_run_workflow.h"
 
 #include <QApplication>
 #include <QFileDialog>
@@ -25,7 +25,7 @@ constexpr int kFiguresShown = 8;
 constexpr int kPlotsMinimumHeight = 260;  // px
 } // namespace
 
-ResultsPage::ResultsPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPage(parent), workflow_(workflow)
+ResultsPage::ResultsPage(ProcedureRunWorkflow &workflow, QWidget *parent) : QWizardPage(parent), workflow_(workflow)
 {
     setTitle(tr("Results"));
     setSubTitle(tr("Figures (arcsec) at the level each states, with pass/fail against the specification limits "

@@ -5,7 +5,7 @@
 #include "ui/plots/plot_interaction.h"
 #include "ui/wizard/analysis_plots_view.h"
 #include "ui/wizard/run_pages.h"
-#include "ui/wizard/test_run_workflow.h"
+#include "ui/wizard/procedure_run_workflow.h"
 
 #include <QHBoxLayout>
 #include <QLabel>
@@ -39,7 +39,7 @@ QString stateText(RunState state)
 
 } // namespace
 
-RunPage::RunPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPage(parent), workflow_(workflow)
+RunPage::RunPage(ProcedureRunWorkflow &workflow, QWidget *parent) : QWizardPage(parent), workflow_(workflow)
 {
     setTitle(tr("Run"));
     setSubTitle(tr("Pause and abort take effect between captures; an aborted run keeps its session and can be resumed."));

@@ -23,21 +23,21 @@ class AnalysisPlotsView;
 class CentroidPlot;
 class DetectorMapWidget;
 class LivePlotView;
-class TestRunWorkflow;
+class ProcedureRunWorkflow;
 
 // 4. The procedure's plan parameters, checked as typed; the dry run (limits, duration,
 // travel) is recomputed at every change and Start stays disabled while it rejects the plan.
 class ParametersPage : public QWizardPage {
     Q_OBJECT
 public:
-    explicit ParametersPage(TestRunWorkflow &workflow, QWidget *parent = nullptr);
+    explicit ParametersPage(ProcedureRunWorkflow &workflow, QWidget *parent = nullptr);
     bool isComplete() const override;
     bool validatePage() override;
 
 private:
     void showPreview();
 
-    TestRunWorkflow &workflow_;
+    ProcedureRunWorkflow &workflow_;
     QLabel *status_;
     DetectorMapWidget *map_;
 };
@@ -47,7 +47,7 @@ private:
 class RunPage : public QWizardPage {
     Q_OBJECT
 public:
-    explicit RunPage(TestRunWorkflow &workflow, QWidget *parent = nullptr);
+    explicit RunPage(ProcedureRunWorkflow &workflow, QWidget *parent = nullptr);
     bool isComplete() const override;
 
 private:
@@ -59,7 +59,7 @@ private:
     // The operator's Clear turntable fault while the run is held.
     void clearFault();
 
-    TestRunWorkflow &workflow_;
+    ProcedureRunWorkflow &workflow_;
     QProgressBar *bar_;
     QLabel *step_;
     QLabel *eta_;
@@ -82,7 +82,7 @@ private:
 class ResultsPage : public QWizardPage {
     Q_OBJECT
 public:
-    explicit ResultsPage(TestRunWorkflow &workflow, QWidget *parent = nullptr);
+    explicit ResultsPage(ProcedureRunWorkflow &workflow, QWidget *parent = nullptr);
     void initializePage() override;
 
 private:
@@ -91,7 +91,7 @@ private:
     void report();
     void writeReport(const QString &path);
 
-    TestRunWorkflow &workflow_;
+    ProcedureRunWorkflow &workflow_;
     QSplitter *split_;
     QTableWidget *figures_;
     AnalysisPlotsView *plots_;

@@ -3,7 +3,7 @@
 #include "ui/jog/jog_panel.h"
 #include "ui/liveview/live_acquisition.h"
 #include "ui/liveview/live_view_widget.h"
-#include "ui/wizard/test_run_workflow.h"
+#include "ui/wizard/procedure_run_workflow.h"
 
 #include <QCheckBox>
 #include <QFormLayout>
@@ -21,7 +21,7 @@
 
 namespace starbench::ui {
 
-BenchCheckPage::BenchCheckPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPage(parent), workflow_(workflow)
+BenchCheckPage::BenchCheckPage(ProcedureRunWorkflow &workflow, QWidget *parent) : QWizardPage(parent), workflow_(workflow)
 {
     setTitle(tr("Bench check"));
     setSubTitle(tr("Every device must answer and none may be faulted; the sensor captures one frame (or, heard through its "
@@ -45,7 +45,7 @@ BenchCheckPage::BenchCheckPage(TestRunWorkflow &workflow, QWidget *parent) : QWi
         workflow_.startBenchCheck();
         showResult();
     });
-    connect(&workflow_, &TestRunWorkflow::benchCheckFinished, this, &BenchCheckPage::showResult);
+    connect(&workflow_, &ProcedureRunWorkflow::benchCheckFinished, this, &BenchCheckPage::showResult);
 }
 
 void BenchCheckPage::initializePage()
@@ -82,7 +82,7 @@ void BenchCheckPage::showResult()
     emit completeChanged();
 }
 
-ConditionsPage::ConditionsPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPage(parent), workflow_(workflow)
+ConditionsPage::ConditionsPage(ProcedureRunWorkflow &workflow, QWidget *parent) : QWizardPage(parent), workflow_(workflow)
 {
     setTitle(tr("Lab conditions and unit under test"));
     setSubTitle(tr("The lab is judged against the limits the run uses; the serial number is required."));
@@ -204,7 +204,7 @@ void ConditionsPage::takeIdentity()
     emit completeChanged();
 }
 
-AlignmentPage::AlignmentPage(TestRunWorkflow &workflow, QWidget *parent) : QWizardPage(parent), workflow_(workflow)
+AlignmentPage::AlignmentPage(ProcedureRunWorkflow &workflow, QWidget *parent) : QWizardPage(parent), workflow_(workflow)
 {
     setTitle(tr("Alignment"));
     setSubTitle(tr("Bring the star onto the principal point: jog the table, or let the camera model centre it."));
@@ -235,7 +235,7 @@ AlignmentPage::AlignmentPage(TestRunWorkflow &workflow, QWidget *parent) : QWiza
     layout->addWidget(side_scroll);
     connect(centre_, &QPushButton::clicked, this, [this] { workflow_.centreStar(); });
     connect(&workflow_.liveAcquisition(), &LiveAcquisition::frameReady, live_view_, &LiveViewWidget::showFrame);
-    connect(&workflow_, &TestRunWorkflow::alignmentChanged, this, &AlignmentPage::showOffset);
+    connect(&workflow_, &ProcedureRunWorkflow::alignmentChanged, this, &AlignmentPage::showOffset);
     showOffset();
 }
 

@@ -13,20 +13,20 @@ class QTimer;
 namespace starbench::ui {
 
 class LiveViewWidget;
-class TestRunWorkflow;
+class ProcedureRunWorkflow;
 
 // 1. Every device answers and none is faulted; Next stays disabled until it is so.
 class BenchCheckPage : public QWizardPage {
     Q_OBJECT
 public:
-    explicit BenchCheckPage(TestRunWorkflow &workflow, QWidget *parent = nullptr);
+    explicit BenchCheckPage(ProcedureRunWorkflow &workflow, QWidget *parent = nullptr);
     void initializePage() override;
     bool isComplete() const override;
 
 private:
     void showResult();
 
-    TestRunWorkflow &workflow_;
+    ProcedureRunWorkflow &workflow_;
     QTableWidget *table_;
     QLabel *verdict_;
     QPushButton *recheck_;
@@ -39,7 +39,7 @@ private:
 class ConditionsPage : public QWizardPage {
     Q_OBJECT
 public:
-    explicit ConditionsPage(TestRunWorkflow &workflow, QWidget *parent = nullptr);
+    explicit ConditionsPage(ProcedureRunWorkflow &workflow, QWidget *parent = nullptr);
     void initializePage() override;
     void cleanupPage() override;
     bool validatePage() override;
@@ -49,7 +49,7 @@ private:
     void refreshLab();
     void takeIdentity();
 
-    TestRunWorkflow &workflow_;
+    ProcedureRunWorkflow &workflow_;
     QLabel *lab_;
     QTimer *lab_timer_;
     QLineEdit *serial_;
@@ -68,7 +68,7 @@ private:
 class AlignmentPage : public QWizardPage {
     Q_OBJECT
 public:
-    explicit AlignmentPage(TestRunWorkflow &workflow, QWidget *parent = nullptr);
+    explicit AlignmentPage(ProcedureRunWorkflow &workflow, QWidget *parent = nullptr);
     void initializePage() override;
     void cleanupPage() override;
     bool validatePage() override;
@@ -76,7 +76,7 @@ public:
 private:
     void showOffset();
 
-    TestRunWorkflow &workflow_;
+    ProcedureRunWorkflow &workflow_;
     LiveViewWidget *live_view_;
     QLabel *offset_;
     QPushButton *centre_;

@@ -1,7 +1,7 @@
 #include "ui/wizard/wizard_run.h"
 
 #include "core/campaign/campaign_analysis.h"
-#include "core/campaign/test_run.h"
+#include "core/campaign/run_preparation.h"
 #include "core/run/lab_conditions.h"
 #include "core/units/utc_time.h"
 #include "hal/api/device_fault.h"

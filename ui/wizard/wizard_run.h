@@ -18,7 +18,7 @@
 namespace starbench::ui {
 
 // One test run of a wizard, recorded as `starbench run` records it: the session is
-// created with the header core/campaign/test_run.h builds, the runner works on a
+// created with the header core/campaign/run_preparation.h builds, the runner works on a
 // BackgroundRun thread, and when every step is in the session is closed and analysed on
 // the thread pool (the UI keeps turning meanwhile). The runner's observer runs on the
 // run's thread; what it sees is handed to this object's (the UI) thread with queued calls

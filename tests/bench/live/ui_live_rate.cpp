@@ -9,7 +9,7 @@
 #include "app/cli/bench_options.h"
 #include "app/cli/session_header.h"
 #include "app/composition_root.h"
-#include "core/campaign/test_run.h"
+#include "core/campaign/run_preparation.h"
 #include "hal/api/bench.h"
 #include "ui/liveview/live_acquisition.h"
 #include "ui/liveview/live_view_widget.h"

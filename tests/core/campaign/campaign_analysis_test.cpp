@@ -2,7 +2,7 @@
 #include "core/campaign/campaign_analysis.h"
 #include "core/campaign/campaign_checks.h"
 #include "core/campaign/campaign_json.h"
-#include "core/campaign/test_run.h"
+#include "core/campaign/run_preparation.h"
 #include "core/geometry/star_geometry.h"
 #include "core/plan/plan.h"
 #include "core/run/runner.h"

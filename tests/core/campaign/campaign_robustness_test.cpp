@@ -10,7 +10,7 @@
 #include "core/campaign/analysis_options.h"
 #include "core/campaign/campaign_analysis.h"
 #include "core/campaign/campaign_parts.h"
-#include "core/campaign/test_run.h"
+#include "core/campaign/run_preparation.h"
 #include "core/geometry/camera_model.h"
 #include "core/plan/plan.h"
 #include "core/run/runner.h"

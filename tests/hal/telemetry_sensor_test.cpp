@@ -38,17 +38,19 @@ public:
     {
         if (!frame_) {  // tagged by the sensor's own clock, which runs with the bench's
             const FrameDescription d = simdDescription();
-            const auto start = std::chrono::steady_clock::now();
-            frame_ = [d, start](int k) {
-                const double tag_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-                return encodeFrame(d, simdContent(k, 3, tag_s));
-            };
+            const double period_s = std::chrono::duration<double>(period).count();
+            // A sensor tags each result on its own schedule; a loaded machine may send a
+            // frame late, which is latency, not a different tag.
+            frame_ = [d, period_s](int k) { return encodeFrame(d, simdContent(k, 3, k * period_s)); };
         }
         thread_ = std::thread([this] {
+            const auto start = std::chrono::steady_clock::now();
             for (int k = 0; !stop_; ++k) {
                 send_(frame_(k));
                 sent_ = k + 1;
-                std::this_thread::sleep_for(period_);  // the sensor's output rate, not synchronisation
+                // The sensor's output rate, not synchronisation: frame k + 1 is due a period
+                // after frame k was due, however late frame k went out.
+                std::this_thread::sleep_until(start + (k + 1) * period_);
             }
         });
     }
@@ -95,16 +97,22 @@ TelemetrySensorConfig serialConfig(const std::string &device, std::chrono::milli
 
 void expectAStream(TelemetryStarSensor &sensor, double period_s)
 {
+    // The link learns the clock offset from its fastest frames: a few first.
+    for (int warm_up = 0; warm_up < 8; ++warm_up)
+        sensor.nextAttitude();
     const AttitudeSample a = sensor.nextAttitude();
     const AttitudeSample b = sensor.nextAttitude();
     const AttitudeSample c = sensor.nextAttitude();
     EXPECT_TRUE(a.valid);
     EXPECT_EQ(a.star_count, 3);
     EXPECT_NEAR(a.q_w * a.q_w + a.q_x * a.q_x + a.q_y * a.q_y + a.q_z * a.q_z, 1.0, 1e-9);
-    // Time tags one period apart, carried onto the bench clock: in order, about a period
-    // apart, never ahead of the clock.
-    EXPECT_NEAR(b.timestamp_s - a.timestamp_s, period_s, 0.005);
-    EXPECT_NEAR(c.timestamp_s - b.timestamp_s, period_s, 0.005);
+    // Time tags one period apart, carried onto the bench clock: in order, a whole number of
+    // periods apart (a wait that came late takes a later frame; arrival times would not be
+    // whole periods apart), never ahead of the clock.
+    for (const double gap_s : {b.timestamp_s - a.timestamp_s, c.timestamp_s - b.timestamp_s}) {
+        EXPECT_GE(gap_s, 0.75 * period_s);
+        EXPECT_NEAR(gap_s / period_s, std::nearbyint(gap_s / period_s), 0.25) << gap_s;
+    }
     const LinkStats s = sensor.linkStats();
     EXPECT_LE(c.timestamp_s, sensor.linkStats().last_frame_s + 1e-9);
     EXPECT_LT(s.tag_latency_p99_s, 0.05);
@@ -119,7 +127,7 @@ void expectAStream(TelemetryStarSensor &sensor, double period_s)
     const ReportedStars r = sensor.nextReportedStars();
     ASSERT_EQ(r.stars.size(), 3u);
     EXPECT_GT(r.timestamp_s, c.timestamp_s);
-    EXPECT_GE(r.sequence, 4u);  // the link's fourth sample at least
+    EXPECT_GE(r.sequence, 12u);  // the link's twelfth sample at least
     EXPECT_NEAR(r.stars[1].x_px - r.stars[0].x_px, 10.0, 1e-4);  // as sent: 100.25 + 10 s + k
     EXPECT_NEAR(r.stars[2].y_px, 2000.5 - 14.0, 1e-4);
     EXPECT_NEAR(r.stars[0].x_px - 100.25, std::nearbyint(r.stars[0].x_px - 100.25), 1e-4);
@@ -303,10 +311,12 @@ TEST(TelemetrySensor, aGarbageStreamIsAFaultAndCountsItsBadFrames)
         b[static_cast<std::size_t>(k % 100) + 1] = 0x90;
         return b;
     });
+    int sent_at_fault = 0;
     try {
         sensor->nextAttitude();
         ADD_FAILURE() << "a sample from garbage";
     } catch (const DeviceFault &e) {
+        sent_at_fault = emitter.sent();
         EXPECT_TRUE(e.unreachable());
         EXPECT_NE(std::string(e.what()).find("0 good"), std::string::npos) << e.what();
     }
@@ -314,7 +324,11 @@ TEST(TelemetrySensor, aGarbageStreamIsAFaultAndCountsItsBadFrames)
     const LinkStats s = sensor->linkStats();
     EXPECT_EQ(s.decoder.frames_good, 0u);
     EXPECT_GT(s.decoder.frames_bad, 10u);
-    EXPECT_GT(s.bytes_received, 10000u);
+    // Every byte sent during the wait was read and counted (a loaded machine sends fewer
+    // than the nominal 80 blocks in 400 ms; the last one or two may still be in flight).
+    EXPECT_GE(sent_at_fault, 20);
+    EXPECT_GE(s.bytes_received, 200u * static_cast<std::size_t>(sent_at_fault - 2));
+    EXPECT_LE(s.bytes_received, 200u * static_cast<std::size_t>(emitter.sent()));
     modbus::closePseudoTerminal(pty);
 }
 

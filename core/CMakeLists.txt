@@ -16,6 +16,9 @@ function(core_area name)
 endfunction()
 
 core_area(units)
+# The one strict reader of JSON configuration files, and the tables of enum names. Qt Core
+# types are in its headers; hal backends (modbus, replay) link it too.
+core_area(json DEPENDS Qt6::Core hal_files)
 core_area(geometry DEPENDS core_units)
 core_area(spots DEPENDS core_units)
 core_area(analysis DEPENDS core_units core_geometry)
@@ -23,9 +26,9 @@ core_area(imageio DEPENDS core_spots)
 # Plans and run options serialise through Qt Core's JSON; sessions keep SQLite and the
 # digest (SHA-256 from OpenSSL's libcrypto, which uses the CPU's SHA instructions) inside
 # their implementation.
-core_area(plan DEPENDS core_geometry hal PRIVATE Qt6::Core)
+core_area(plan DEPENDS core_geometry core_json hal PRIVATE Qt6::Core)
 core_area(session DEPENDS core_units PRIVATE SQLite::SQLite3 OpenSSL::Crypto Qt6::Core)
-core_area(run DEPENDS core_plan core_session core_spots core_geometry hal PRIVATE Qt6::Core)
+core_area(run DEPENDS core_plan core_json core_session core_spots core_geometry hal PRIVATE Qt6::Core)
 core_area(campaign DEPENDS core_analysis core_plan core_session core_run PRIVATE Qt6::Core)
 # The lab archive (PostgreSQL through libpq, kept inside its implementation). Not part of
 # `core`: only what talks to the archive (app_lib, its tests) links it.
@@ -35,4 +38,4 @@ target_link_libraries(core_imageio PRIVATE opencv_core opencv_imgcodecs PkgConfi
 
 add_library(core INTERFACE)
 target_link_libraries(core INTERFACE core_units core_geometry core_spots core_analysis
-  core_imageio core_plan core_session core_run core_campaign hal)
+  core_json core_imageio core_plan core_session core_run core_campaign hal)

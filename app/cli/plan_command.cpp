@@ -1,6 +1,7 @@
 #include "app/cli/plan_command.h"
 
 #include "core/campaign/run_preparation.h"
+#include "core/plan/procedure_names.h"
 #include "hal/files/atomic_write.h"
 
 #include "app/cli/bench_options.h"
@@ -70,11 +71,9 @@ int runPlanCommand(const QStringList &arguments, QTextStream &out, QTextStream &
     }
     try {
         if (parser.positionalArguments().size() != 1)
-            throw std::invalid_argument("give one procedure: te-static, te-single, hsfe, lsfe or acceptance");
+            throw std::invalid_argument("give one procedure: " + kProcedureNames.known());
         const std::string name = parser.positionalArguments().front().toStdString();
-        const std::optional<Procedure> procedure = procedureFromName(name);
-        if (!procedure)
-            throw std::invalid_argument("unknown procedure \"" + name + "\" (te-static, te-single, hsfe, lsfe, acceptance)");
+        const std::optional<Procedure> procedure = kProcedureNames.parse(name, "procedure");
         const BenchChoice choice = bench_options.benchChoice(parser);
         std::optional<hal::Bench> bench = openBench(choice, BenchClock::Virtual, err);
         if (!bench)

@@ -15,7 +15,8 @@
 #include "core/run/background_run.h"
 #include "core/session/equipment_trace.h"
 #include "core/run/lab_conditions.h"
-#include "core/run/runner.h"
+#include "core/plan/procedure_names.h"
+#include "core/run/run_policy_names.h"
 #include "core/units/utc_time.h"
 
 #include <QCommandLineParser>
@@ -66,26 +67,6 @@ struct RunSetup {
     BenchChoice choice;
     RunOptions run_options;
 };
-
-StepFailurePolicy failurePolicy(const QString &text)
-{
-    if (text == QLatin1String("skip"))
-        return StepFailurePolicy::Skip;
-    if (text == QLatin1String("pause"))
-        return StepFailurePolicy::Pause;
-    if (text == QLatin1String("abort"))
-        return StepFailurePolicy::Abort;
-    throw std::invalid_argument("--on-failure must be skip, pause or abort, got \"" + text.toStdString() + "\"");
-}
-
-OutOfRangePolicy labPolicy(const QString &text)
-{
-    if (text == QLatin1String("warn"))
-        return OutOfRangePolicy::Warn;
-    if (text == QLatin1String("pause"))
-        return OutOfRangePolicy::Pause;
-    throw std::invalid_argument("--lab-policy must be warn or pause, got \"" + text.toStdString() + "\"");
-}
 
 void printDryRunProblems(const DryRunReport &report, QTextStream &err)
 {
@@ -252,8 +233,8 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
         limits = parseSpecificationLimits(parser.values(limit));
         applyReferenceConvention(analysis_options, parser.isSet(reference), false);
         validateSpecificationLimits(limits, analysis_options);  // before anything moves
-        setup.run_options.on_failure = failurePolicy(parser.value(on_failure));
-        setup.run_options.out_of_range = labPolicy(parser.value(lab_policy));
+        setup.run_options.on_failure = kStepFailurePolicyNames.parse(parser.value(on_failure).toStdString(), "--on-failure");
+        setup.run_options.out_of_range = kOutOfRangePolicyNames.parse(parser.value(lab_policy).toStdString(), "--lab-policy");
         setup.run_options.keep_window_images = parser.isSet(keep_images);
         if (parser.isSet(acquisition_window)) {
             bool is_number = false;
@@ -306,12 +287,9 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
                 << setup.plan.steps.size() << " steps already recorded\n";
         } else {
             if (parser.positionalArguments().size() != 1)
-                throw std::invalid_argument("give one procedure: te-static, te-single, hsfe, lsfe or acceptance");
+                throw std::invalid_argument("give one procedure: " + kProcedureNames.known());
             const std::string name = parser.positionalArguments().front().toStdString();
-            const std::optional<Procedure> procedure = procedureFromName(name);
-            if (!procedure)
-                throw std::invalid_argument("unknown procedure \"" + name
-                                            + "\" (te-static, te-single, hsfe, lsfe, acceptance)");
+            const std::optional<Procedure> procedure = kProcedureNames.parse(name, "procedure");
             if (!parser.isSet(out_path))
                 throw std::invalid_argument("--out FILE is required: the session file to write");
             SessionIdentity identity = identity_options.identity(parser);

@@ -1,4 +1,4 @@
-#include "core/plan/plan.h"
+#include "core/plan/procedure_names.h"
 
 #include <stdexcept>
 
@@ -21,16 +21,12 @@ std::vector<Procedure> partsOf(Procedure procedure)
 
 std::string stepKindName(StepKind kind)
 {
-    return kind == StepKind::AttitudeSeries ? "attitude-series" : "star-captures";
+    return std::string(kStepKindNames.name(kind));
 }
 
 std::optional<StepKind> stepKindFromName(std::string_view name)
 {
-    if (name == "attitude-series")
-        return StepKind::AttitudeSeries;
-    if (name == "star-captures")
-        return StepKind::StarCaptures;
-    return std::nullopt;
+    return kStepKindNames.find(name);
 }
 
 std::string centroidSourceName(CentroidSource source)

@@ -1,6 +1,7 @@
 #include "core/run/runner.h"
 
 #include "core/run/run_execution.h"
+#include "core/run/run_policy_names.h"
 
 #include <set>
 #include <stdexcept>
@@ -40,20 +41,14 @@ RunSummary Runner::run()
 
 std::string outOfRangePolicyName(OutOfRangePolicy policy)
 {
-    return policy == OutOfRangePolicy::Pause ? "pause" : "warn";
+    const std::optional<std::string_view> name = kOutOfRangePolicyNames.findName(policy);
+    return name ? std::string(*name) : "unknown";
 }
 
 std::string stepFailurePolicyName(StepFailurePolicy policy)
 {
-    switch (policy) {
-    case StepFailurePolicy::Skip:
-        return "skip";
-    case StepFailurePolicy::Pause:
-        return "pause";
-    case StepFailurePolicy::Abort:
-        return "abort";
-    }
-    return "unknown";
+    const std::optional<std::string_view> name = kStepFailurePolicyNames.findName(policy);
+    return name ? std::string(*name) : "unknown";
 }
 
 std::string runStateName(RunState state)

@@ -1,0 +1,24 @@
+#pragma once
+
+#include "core/json/enum_names.h"
+#include "core/plan/plan.h"
+
+namespace starbench {
+
+// The names of the procedures in plans, sessions and on the command line: the one table
+// procedureName, procedureFromName, the plan reader and `starbench run` / `plan` read.
+inline constexpr json::EnumNames<Procedure, 5> kProcedureNames{{{
+    {Procedure::TeStatic, "te-static"},
+    {Procedure::TeSingle, "te-single"},
+    {Procedure::Hsfe, "hsfe"},
+    {Procedure::Lsfe, "lsfe"},
+    {Procedure::Acceptance, "acceptance"},
+}}};
+
+// The step kinds as a plan file writes them (stepKindName, stepKindFromName).
+inline constexpr json::EnumNames<StepKind, 2> kStepKindNames{{{
+    {StepKind::AttitudeSeries, "attitude-series"},
+    {StepKind::StarCaptures, "star-captures"},
+}}};
+
+} // namespace starbench

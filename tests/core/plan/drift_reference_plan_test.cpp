@@ -147,7 +147,7 @@ TEST(DriftReferencePlan, RoundTripsThroughJsonAndAVersionOnePlanHasNoVisits)
     const std::size_t key = missing.find("\"drift_reference\": true");
     ASSERT_NE(key, std::string::npos);
     missing.replace(key, 23, "\"drift_referenc\": true");
-    expectInvalid([&] { planFromJson(missing); }, "drift_reference: missing");
+    expectInvalid([&] { planFromJson(missing); }, "drift_reference: expected true or false, got nothing");
 }
 
 } // namespace

@@ -1,4 +1,6 @@
+#include "core/json/json_error.h"
 #include "core/plan/plan.h"
+#include "core/plan/procedure_names.h"
 #include "plan_test_support.h"
 #include "support/expect_invalid.h"
 
@@ -97,25 +99,32 @@ TEST(PlanJson, MalformedInputIsRefusedNamingTheField)
     // steps'; the ordering's "part" comes before the steps'.
     const std::string json = planToJson(buildPlan(parametersFor(Procedure::TeSingle), {}));
     const auto reading = [](std::string text) { return [text] { planFromJson(text); }; };
-    expectInvalid(reading("{\"schema\": "), "malformed JSON");
-    expectInvalid(reading("[1, 2]"), "JSON object");
-    expectInvalid(reading(withValue(json, "schema", 0, "\"starbench.session\"")), "plan: schema");
-    expectInvalid(reading(withValue(json, "version", 0, "3")), "plan: version: unsupported version 3");
-    expectInvalid(reading(without(json, "seed", 0)), "plan: parameters.seed: missing");
+    expectInvalid(reading("{\"schema\": "), "plan: expected JSON, got malformed JSON at offset");
+    expectInvalid(reading("[1, 2]"), "plan: expected a JSON object at the top level, got an array");
+    expectInvalid(reading(withValue(json, "schema", 0, "\"starbench.session\"")),
+                  "plan: schema: expected \"starbench.plan\", got \"starbench.session\"");
+    expectInvalid(reading(withValue(json, "version", 0, "3")),
+                  "plan: version: expected a version this build reads, 1 .. 2, got 3");
+    expectInvalid(reading(without(json, "seed", 0)),
+                  "plan: parameters.seed: expected a whole number in 0 .. 9007199254740992 or a string of digits, got nothing");
     expectInvalid(reading(withValue(json, "rotation_deg", 12, "\"east\"")),
-                  "plan: steps[12].target.rotation_deg: expected a number");
-    expectInvalid(reading(withValue(json, "captures", 3, "2.5")), "plan: steps[1].captures: expected an integer");
-    expectInvalid(reading(withValue(json, "index", 5, "7")), "plan: steps[5].index: expected 5, got 7");
+                  "plan: steps[12].target.rotation_deg: expected a number, got a string \"east\"");
+    expectInvalid(reading(withValue(json, "captures", 3, "2.5")), "plan: steps[1].captures: expected a whole number, got 2.5");
+    expectInvalid(reading(withValue(json, "index", 5, "7")), "plan: steps[5].index: expected 5 (the steps in order), got 7");
     expectInvalid(reading(withValue(json, "procedure", 0, "\"te-dynamic\"")),
-                  "plan: parameters.procedure: unknown procedure 'te-dynamic'");
-    expectInvalid(reading(withValue(json, "part", 1, "\"lsfe\"")), "plan: steps[0].part");
-    expectInvalid(reading(withValue(json, "kind", 1, "\"photo\"")), "plan: steps[1].kind: unknown step kind");
-    expectInvalid(reading(withValue(json, "target", 3, "[1, 2]")), "plan: steps[3].target: expected an object");
-    expectInvalid(reading(withValue(json, "steps", 0, "{}")), "plan: steps: expected an array");
+                  "plan: parameters.procedure: expected one of te-static, te-single, hsfe, lsfe, acceptance, got \"te-dynamic\"");
+    expectInvalid(reading(withValue(json, "part", 1, "\"lsfe\"")),
+                  "plan: steps[0].part: expected a part of a te-single plan, got \"lsfe\"");
+    expectInvalid(reading(withValue(json, "kind", 1, "\"photo\"")),
+                  "plan: steps[1].kind: expected one of attitude-series, star-captures, got \"photo\"");
+    expectInvalid(reading(withValue(json, "target", 3, "[1, 2]")), "plan: steps[3].target: expected an object, got an array");
+    expectInvalid(reading(withValue(json, "steps", 0, "{}")), "plan: steps: expected an array, got an object");
     expectInvalid(reading(withValue(json, "width_px", 0, "-5")), "plan: instrument.width_px");
-    expectInvalid(reading(withValue(json, "optimise_order", 0, "1")), "plan: parameters.optimise_order");
+    expectInvalid(reading(withValue(json, "optimise_order", 0, "1")),
+                  "plan: parameters.optimise_order: expected true or false, got a number 1");
     expectInvalid(reading(withValue(json, "positions", 1, "0")), "plan: parameters.te_single.positions");
-    expectInvalid(reading(without(json, "ordered_move_time_s", 0)), "plan: ordering[0].ordered_move_time_s: missing");
+    expectInvalid(reading(without(json, "ordered_move_time_s", 0)),
+                  "plan: ordering[0].ordered_move_time_s: expected a number, got nothing");
     // The same document unharmed still reads.
     EXPECT_NO_THROW(planFromJson(json));
 }
@@ -126,7 +135,7 @@ TEST(PlanJson, AKeyGivenTwiceIsRefusedRatherThanTheLastOneWinning)
     const std::size_t seed = json.find("\"seed\"");
     ASSERT_NE(seed, std::string::npos);
     const std::string twice = json.substr(0, seed) + "\"seed\": \"1\", " + json.substr(seed);
-    expectInvalid([&] { planFromJson(twice); }, "plan: duplicate key \"seed\" in \"parameters\"");
+    expectInvalid([&] { planFromJson(twice); }, "plan: parameters.seed: expected each key once, got a second \"seed\"");
 }
 
 // The steps are parsed one at a time (core/plan/json_array_split.h); a text broken inside a
@@ -146,6 +155,33 @@ TEST(PlanJson, BrokenTextNamesItsOffsetInTheWholePlan)
     const std::size_t first_step = json.find('{', json.find("\"steps\": ["));
     const std::string number_step = json.substr(0, first_step) + "7, " + json.substr(first_step);
     expectInvalid([&] { planFromJson(number_step); }, "plan: steps[0]: expected an object");
+}
+
+// The one error shape, taken apart: source, key path with its array index, expected, got.
+TEST(PlanJson, AnErrorNamesTheSourceKeyPathExpectedAndGot)
+{
+    const std::string json = planToJson(buildPlan(parametersFor(Procedure::TeSingle), {}));
+    try {
+        planFromJson(withValue(json, "captures", 5, "\"many\""));
+        ADD_FAILURE() << "a string capture count was accepted";
+    } catch (const json::JsonFieldError &e) {
+        EXPECT_EQ(e.source(), "plan");
+        EXPECT_EQ(e.path(), "steps[3].captures");
+        EXPECT_EQ(e.expected(), "a whole number");
+        EXPECT_EQ(e.got(), "a string \"many\"");
+    }
+}
+
+TEST(PlanJson, EveryProcedureAndStepKindRoundTripsThroughItsName)
+{
+    for (Procedure p : kProcedureNames.values())
+        EXPECT_EQ(procedureFromName(procedureName(p)), p);
+    for (StepKind k : kStepKindNames.values())
+        EXPECT_EQ(stepKindFromName(stepKindName(k)), k);
+    EXPECT_EQ(kProcedureNames.values().size(), 5u);
+    expectInvalid([] { kProcedureNames.parse("te-dynamic", "procedure"); },
+                  "procedure: expected one of te-static, te-single, hsfe, lsfe, acceptance, got \"te-dynamic\"");
+    EXPECT_EQ(procedureName(static_cast<Procedure>(42)), "unknown");
 }
 
 TEST(PlanJson, SeedReadsAsAStringOrAWholeNumber)

@@ -188,8 +188,8 @@ private slots:
         QVERIFY2(resumed.err.contains(QStringLiteral("--settle-window is the recorded run's")), qPrintable(resumed.err));
         const std::pair<QStringList, const char *> bad[] = {
             {{QStringLiteral("--settle-window"), QStringLiteral("long")}, "--settle-window: expected a number of seconds"},
-            {{QStringLiteral("--settle-poll"), QStringLiteral("0")}, "settle_poll_hz must be a positive number"},
-            {{QStringLiteral("--settle-window"), QStringLiteral("0.001")}, "settle_window_s must span at least one poll"}};
+            {{QStringLiteral("--settle-poll"), QStringLiteral("0")}, "run options: settle_poll_hz: expected a number above 0 Hz, got 0"},
+            {{QStringLiteral("--settle-window"), QStringLiteral("0.001")}, "run options: settle_window_s: expected a window spanning at least one poll period"}};
         for (const auto &[args, message] : bad) {
             const Outcome r = teSingle(QStringLiteral("bad.starbench"), args);
             QVERIFY2(r.exit_code == 2 && r.err.contains(QLatin1String(message)), qPrintable(r.err));

@@ -1,4 +1,5 @@
-#include "core/run/runner.h"
+#include "core/json/json_error.h"
+#include "core/run/run_policy_names.h"
 
 #include "memory_session.h"
 #include "run_test_support.h"
@@ -74,31 +75,65 @@ TEST(RunOptionsJson, missingFieldsTakeTheDefaults)
 
 TEST(RunOptionsJson, rejectsBadJsonWrongTypesAndValuesNamingTheField)
 {
-    expectInvalid([] { runOptionsFromJson("{\"window_px\": 15,"); }, "not valid JSON");
-    expectInvalid([] { runOptionsFromJson("[1, 2]"); }, "JSON object");
-    expectInvalid([] { runOptionsFromJson(R"({"window_px": "15"})"); }, "window_px must be a number, got a string");
-    expectInvalid([] { runOptionsFromJson(R"({"window_px": 15.5})"); }, "window_px must be an integer");
-    expectInvalid([] { runOptionsFromJson(R"({"window_px": 3})"); }, "window_px must be at least 5");
-    expectInvalid([] { runOptionsFromJson(R"({"acquisition_window_px": 9})"); }, "acquisition_window_px");
-    expectInvalid([] { runOptionsFromJson(R"({"settle_window_s": -0.2})"); }, "settle_window_s must be a positive");
-    expectInvalid([] { runOptionsFromJson(R"({"settle_window_s": 0.01})"); }, "settle_window_s must span");
-    expectInvalid([] { runOptionsFromJson(R"({"settle_timeout_s": 0.1})"); }, "settle_timeout_s must be at least");
-    expectInvalid([] { runOptionsFromJson(R"({"settle_poll_hz": null})"); }, "settle_poll_hz must be a number, got null");
-    expectInvalid([] { runOptionsFromJson(R"({"max_retries": -1})"); }, "max_retries must be between 0 and 100");
-    expectInvalid([] { runOptionsFromJson(R"({"min_snr": -1})"); }, "min_snr");
-    expectInvalid([] { runOptionsFromJson(R"({"environment_period_s": 0})"); }, "environment_period_s");
-    expectInvalid([] { runOptionsFromJson(R"({"keep_window_images": 1})"); }, "keep_window_images must be a boolean");
-    expectInvalid([] { runOptionsFromJson(R"({"on_failure": "ignore"})"); }, "on_failure must be \"skip\"");
-    expectInvalid([] { runOptionsFromJson(R"({"out_of_range": 2})"); }, "out_of_range must be a string");
-    expectInvalid([] { runOptionsFromJson(R"({"estimator": "median"})"); }, "estimator is not an estimator");
-    expectInvalid([] { runOptionsFromJson(R"({"lab": {"temperature_min_c": 30}})"); }, "lab.temperature_min_c");
-    expectInvalid([] { runOptionsFromJson(R"({"lab": {"humidity_max_pct": 120}})"); }, "lab.humidity_max_pct");
-    expectInvalid([] { runOptionsFromJson(R"({"lab": {"pressure_hpa": 1000}})"); }, "unknown run option lab.pressure_hpa");
-    expectInvalid([] { runOptionsFromJson(R"({"lab": 20})"); }, "lab must be an object");
+    expectInvalid([] { runOptionsFromJson("{\"window_px\": 15,"); }, "run options: expected JSON, got ");
+    expectInvalid([] { runOptionsFromJson("[1, 2]"); }, "run options: expected a JSON object at the top level, got an array");
+    expectInvalid([] { runOptionsFromJson(R"({"window_px": "15"})"); },
+                  "run options: window_px: expected a whole number, got a string \"15\"");
+    expectInvalid([] { runOptionsFromJson(R"({"window_px": 15.5})"); },
+                  "run options: window_px: expected a whole number, got 15.5");
+    expectInvalid([] { runOptionsFromJson(R"({"window_px": 3})"); },
+                  "run options: window_px: expected a whole number at least 5 px, got 3 px");
+    expectInvalid([] { runOptionsFromJson(R"({"acquisition_window_px": 9})"); },
+                  "run options: acquisition_window_px: expected a whole number from window_px (15 px) to");
+    expectInvalid([] { runOptionsFromJson(R"({"settle_window_s": -0.2})"); },
+                  "run options: settle_window_s: expected a number above 0 s, got -0.2");
+    expectInvalid([] { runOptionsFromJson(R"({"settle_window_s": 0.01})"); },
+                  "run options: settle_window_s: expected a window spanning at least one poll period");
+    expectInvalid([] { runOptionsFromJson(R"({"settle_timeout_s": 0.1})"); },
+                  "run options: settle_timeout_s: expected a number at least settle_window_s");
+    expectInvalid([] { runOptionsFromJson(R"({"settle_poll_hz": null})"); },
+                  "run options: settle_poll_hz: expected a number, got null");
+    expectInvalid([] { runOptionsFromJson(R"({"max_retries": -1})"); },
+                  "run options: max_retries: expected a whole number in 0 .. 100, got -1");
+    expectInvalid([] { runOptionsFromJson(R"({"min_snr": -1})"); }, "run options: min_snr: expected a number at least 0, got -1");
+    expectInvalid([] { runOptionsFromJson(R"({"environment_period_s": 0})"); },
+                  "run options: environment_period_s: expected a number above 0 s, got 0");
+    expectInvalid([] { runOptionsFromJson(R"({"keep_window_images": 1})"); },
+                  "run options: keep_window_images: expected true or false, got a number 1");
+    expectInvalid([] { runOptionsFromJson(R"({"on_failure": "ignore"})"); },
+                  "run options: on_failure: expected one of skip, pause, abort, got \"ignore\"");
+    expectInvalid([] { runOptionsFromJson(R"({"out_of_range": 2})"); },
+                  "run options: out_of_range: expected a string, got a number 2");
+    expectInvalid([] { runOptionsFromJson(R"({"estimator": "median"})"); },
+                  "run options: estimator: expected one of cog, cog2, iwc, gauss, got \"median\"");
+    expectInvalid([] { runOptionsFromJson(R"({"lab": {"temperature_min_c": 30}})"); },
+                  "run options: lab.temperature_min_c: expected a number below lab.temperature_max_c (23 degC), got 30 degC");
+    expectInvalid([] { runOptionsFromJson(R"({"lab": {"humidity_max_pct": 120}})"); },
+                  "run options: lab.humidity_min_pct: expected 0 <= lab.humidity_min_pct < lab.humidity_max_pct <= 100 %, "
+                  "got 40 % and 120 %");
+    expectInvalid([] { runOptionsFromJson(R"({"lab": {"pressure_hpa": 1000}})"); },
+                  "run options: lab.pressure_hpa: expected one of temperature_min_c, temperature_max_c, humidity_min_pct, "
+                  "humidity_max_pct, got an unknown key");
+    expectInvalid([] { runOptionsFromJson(R"({"lab": 20})"); }, "run options: lab: expected an object, got a number 20");
     expectInvalid([] { runOptionsFromJson(R"({"settle_treshold_arcsec": 0.3})"); },
-                  "unknown run option settle_treshold_arcsec");
-    expectInvalid([] { runOptionsFromJson(R"({"schema": "starbench.plan"})"); }, "schema must be");
-    expectInvalid([] { runOptionsFromJson(R"({"version": 2})"); }, "version must be 1");
+                  "run options: settle_treshold_arcsec: expected one of schema, version, settle_threshold_arcsec,");
+    expectInvalid([] { runOptionsFromJson(R"({"schema": "starbench.plan"})"); },
+                  "run options: schema: expected \"starbench.run-options\", got \"starbench.plan\"");
+    expectInvalid([] { runOptionsFromJson(R"({"version": 2})"); }, "run options: version: expected 1, got 2");
+}
+
+// The one error shape, taken apart: source, key path, what was expected, what was there.
+TEST(RunOptionsJson, anErrorNamesTheSourceKeyPathExpectedAndGot)
+{
+    try {
+        runOptionsFromJson(R"({"lab": {"temperature_max_c": "warm"}})");
+        ADD_FAILURE() << "a string temperature was accepted";
+    } catch (const json::JsonFieldError &e) {
+        EXPECT_EQ(e.source(), "run options");
+        EXPECT_EQ(e.path(), "lab.temperature_max_c");
+        EXPECT_EQ(e.expected(), "a number");
+        EXPECT_EQ(e.got(), "a string \"warm\"");
+    }
 }
 
 TEST(RunnerConstruction, refusesBadOptionsAndPlansNamingWhatIsWrong)
@@ -115,6 +150,21 @@ TEST(RunnerConstruction, refusesBadOptionsAndPlansNamingWhatIsWrong)
     Plan empty_step = good;
     empty_step.steps[0].captures = 0;
     expectInvalid([&] { Runner(empty_step, rig.devices(), session); }, "plan step 0: captures must be at least 1");
+}
+
+TEST(RunnerNames, everyPolicyRoundTripsThroughItsNameAndAnUnknownOneIsRefused)
+{
+    for (OutOfRangePolicy p : kOutOfRangePolicyNames.values())
+        EXPECT_EQ(kOutOfRangePolicyNames.parse(outOfRangePolicyName(p), "--lab-policy"), p);
+    for (StepFailurePolicy p : kStepFailurePolicyNames.values())
+        EXPECT_EQ(kStepFailurePolicyNames.parse(stepFailurePolicyName(p), "--on-failure"), p);
+    EXPECT_EQ(kOutOfRangePolicyNames.values().size(), 2u);
+    EXPECT_EQ(kStepFailurePolicyNames.values().size(), 3u);
+    expectInvalid([] { kStepFailurePolicyNames.parse("retry", "--on-failure"); },
+                  "--on-failure: expected one of skip, pause, abort, got \"retry\"");
+    expectInvalid([] { kOutOfRangePolicyNames.parse("stop", "--lab-policy"); },
+                  "--lab-policy: expected one of warn, pause, got \"stop\"");
+    EXPECT_EQ(stepFailurePolicyName(static_cast<StepFailurePolicy>(9)), "unknown");
 }
 
 TEST(RunnerNames, nameEveryPolicyAndState)

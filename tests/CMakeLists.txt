@@ -26,7 +26,7 @@ function(starbench_qtest name label)
 endfunction()
 
 # One test program per core area: every .cpp of tests/core/<area>/.
-foreach(area units geometry spots analysis imageio plan session)
+foreach(area units json geometry spots analysis imageio plan session)
   file(GLOB area_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/${area}/*.cpp")
   starbench_gtest(core_${area}_tests unit SOURCES ${area_tests} LIBS core_${area})
 endforeach()
@@ -54,7 +54,7 @@ target_link_libraries(hal_sim_tests PRIVATE hal_conformance)
 target_compile_definitions(hal_sim_tests PRIVATE STARBENCH_PROFILES_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")
 # The replay backend's tests write their frames with the libraries the image readers use.
 file(GLOB hal_replay_test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/hal/replay_*.cpp")
-starbench_gtest(hal_replay_tests unit SOURCES ${hal_replay_test_sources} LIBS hal_replay core_spots hal_conformance)
+starbench_gtest(hal_replay_tests unit SOURCES ${hal_replay_test_sources} LIBS hal_replay core_json core_spots hal_conformance)
 target_link_libraries(hal_replay_tests PRIVATE opencv_core opencv_imgcodecs PkgConfig::CFITSIO)
 # The Modbus backends against starbench-simd processes the tests start themselves.
 starbench_gtest(hal_modbus_tests modbus

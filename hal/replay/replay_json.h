@@ -27,8 +27,8 @@ struct Sidecar {
     double frame_interval_s = 0.0;
 };
 
-// Parses and range-checks frames.json; throws std::invalid_argument
-// "<sidecar>: field \"<name>\": <what is wrong>".
+// Parses and range-checks frames.json; throws json::JsonFieldError (core/json)
+// "<sidecar>: <key.path>: expected ..., got ...".
 Sidecar parseSidecar(const std::filesystem::path &sidecar);
 
 } // namespace starbench::hal::replay_detail

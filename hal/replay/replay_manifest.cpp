@@ -1,5 +1,6 @@
 #include "hal/replay/replay_manifest.h"
 
+#include "core/json/json_error.h"
 #include "core/imageio/image_file_error.h"
 #include "core/imageio/image_reader.h"
 #include "hal/replay/replay_json.h"
@@ -59,12 +60,15 @@ void addListedFrames(ReplayManifest &manifest, const Sidecar &sidecar, const std
         const std::vector<Image16> &frames = shapes.frames(manifest.sidecar, what, entry.file);
         const int count = static_cast<int>(frames.size());
         if (!listed.hdu && count > 1)
-            throw std::invalid_argument(manifest.sidecar.string() + ": field \"" + what + ".hdu\": is missing; "
-                                        + listed.file + " holds " + std::to_string(count) + " frames");
+            throw json::JsonFieldError(manifest.sidecar.string(), what + ".hdu",
+                                       "the frame's index (" + listed.file + " holds " + std::to_string(count)
+                                           + " frames)",
+                                       "nothing");
         if (entry.frame_in_file >= count)
-            throw std::invalid_argument(manifest.sidecar.string() + ": field \"" + what + ".hdu\": "
-                                        + std::to_string(entry.frame_in_file) + " is beyond the "
-                                        + std::to_string(count) + " frame(s) of " + listed.file);
+            throw json::JsonFieldError(manifest.sidecar.string(), what + ".hdu",
+                                       "a whole number in 0 .. " + std::to_string(count - 1) + " (the frames of "
+                                           + listed.file + ")",
+                                       std::to_string(entry.frame_in_file));
         checkSize(manifest, what, entry, frames[std::size_t(entry.frame_in_file)]);
         manifest.frames.push_back(std::move(entry));
     }
@@ -81,8 +85,8 @@ void addPatternFrames(ReplayManifest &manifest, const Sidecar &sidecar, const st
             files.push_back(item.path());
     }
     if (files.empty())
-        throw std::invalid_argument(manifest.sidecar.string() + ": field \"pattern\": \"" + sidecar.pattern
-                                    + "\" matches no file in " + directory.string());
+        throw json::JsonFieldError(manifest.sidecar.string(), "pattern", "a pattern matching a file in " + directory.string(),
+                                   "\"" + sidecar.pattern + "\", which matches none");
     std::sort(files.begin(), files.end());
     FrameShapes shapes;
     for (const auto &file : files) {

@@ -1,3 +1,4 @@
+#include "core/json/json_error.h"
 #include "core/spots/window_centroid.h"
 #include "hal/api/device_fault.h"
 #include "hal/replay/replay_manifest.h"
@@ -108,48 +109,48 @@ TEST(ReplaySidecar, badSidecarsAreRefusedNamingTheField)
 {
     const std::string good = test::sidecarHead(kWidth, kHeight);
     const std::vector<BadSidecar> cases{
-        {good, "\"frames\": []}", "field \"frames\": must be a non-empty array"},
-        {good, "\"frames\": [{\"timestamp_s\": 1.0}]}", "field \"frames[0].file\": is missing"},
-        {good, "\"frames\": [{\"file\": \"a.png\"}]}", "field \"frames[0].timestamp_s\": is missing"},
+        {good, "\"frames\": []}", "frames.json: frames: expected a non-empty array, got an empty array"},
+        {good, "\"frames\": [{\"timestamp_s\": 1.0}]}", "frames.json: frames[0].file: expected a non-empty string, got nothing"},
+        {good, "\"frames\": [{\"file\": \"a.png\"}]}", "frames.json: frames[0].timestamp_s: expected a number in s, got nothing"},
         {good, "\"frames\": [{\"file\": \"a.png\", \"timestamp_s\": 1.0, \"hdu\": 1}]}",
-         "field \"frames[0].hdu\": 1 is beyond the 1 frame(s) of a.png"},
+         "frames.json: frames[0].hdu: expected a whole number in 0 .. 0 (the frames of a.png), got 1"},
         {good, "\"frames\": [{\"file\": \"a.png\", \"timestamp_s\": 1.0}, {\"file\": \"a.png\", \"timestamp_s\": 0.5}]}",
-         "field \"frames[1].timestamp_s\": goes back in time"},
+         "frames.json: frames[1].timestamp_s: expected a time at least the previous frame's 1 s, got 0.5 s"},
         {good, "\"frames\": [{\"file\": \"missing.png\", \"timestamp_s\": 1.0}]}", "frames[0] (missing.png)"},
         {good, "\"frames\": [{\"file\": \"a.png\", \"timestamp_s\": 1.0, \"hud\": 0}]}",
-         "field \"frames[0].hud\": is not a known field"},
+         "frames.json: frames[0].hud: expected one of file, timestamp_s, hdu, got an unknown key"},
         {good, "\"frames\": [{\"file\": \"b.png\", \"file\": \"a.png\", \"timestamp_s\": 1.0}]}",
-         "frames.json: duplicate key \"file\" in \"frames[0]\""},
-        {good, oneFrameList() + ", \"pattern\": \"*.png\", \"frame_interval_s\": 1}", "not both or neither"},
-        {good, "\"pattern\": \"*.tif\", \"frame_interval_s\": 1}", "field \"pattern\": \"*.tif\" matches no file"},
-        {good, "\"pattern\": \"*.png\"}", "field \"frame_interval_s\": is missing"},
-        {good, "\"pattern\": \"*.png\", \"frame_interval_s\": -1}", "field \"frame_interval_s\": must be above 0"},
-        {"{\"schema\": \"other\", \"version\": 1, ", oneFrameList() + "}", "field \"schema\": must be"},
+         "frames.json: frames[0].file: expected each key once, got a second \"file\""},
+        {good, oneFrameList() + ", \"pattern\": \"*.png\", \"frame_interval_s\": 1}", "frames.json: frames: expected either \"frames\" or \"pattern\" (with \"frame_interval_s\"), got both"},
+        {good, "\"pattern\": \"*.tif\", \"frame_interval_s\": 1}", "frames.json: pattern: expected a pattern matching a file in "},
+        {good, "\"pattern\": \"*.png\"}", "frames.json: frame_interval_s: expected a number above 0 s, got nothing"},
+        {good, "\"pattern\": \"*.png\", \"frame_interval_s\": -1}", "frames.json: frame_interval_s: expected a number above 0 s, got -1"},
+        {"{\"schema\": \"other\", \"version\": 1, ", oneFrameList() + "}", "frames.json: schema: expected \"starbench.replay\", got \"other\""},
         {"{\"schema\": \"starbench.replay\", \"version\": 2, ", oneFrameList() + "}",
-         "field \"version\": must be in [1, 1] (got 2)"},
+         "frames.json: version: expected a whole number in 1 .. 1, got 2"},
         {"{\"schema\": \"starbench.replay\", \"version\": 1, \"sensor\": {\"width_px\": -40, \"height_px\": 32,"
          " \"field_of_view_deg\": 10}, \"exposure_ms\": 20, \"gain_e_per_adu\": 2.5, \"temperature_c\": 18.5, ",
-         oneFrameList() + "}", "field \"sensor.width_px\": must be in [1, 65536] (got -40)"},
+         oneFrameList() + "}", "frames.json: sensor.width_px: expected a whole number in 1 .. 65536 px, got -40"},
         {"{\"schema\": \"starbench.replay\", \"version\": 1, \"sensor\": {\"width_px\": 40, \"height_px\": 32.5,"
          " \"field_of_view_deg\": 10}, \"exposure_ms\": 20, \"gain_e_per_adu\": 2.5, \"temperature_c\": 18.5, ",
-         oneFrameList() + "}", "field \"sensor.height_px\": must be an integer"},
+         oneFrameList() + "}", "frames.json: sensor.height_px: expected a whole number in 1 .. 65536 px, got 32.5"},
         {"{\"schema\": \"starbench.replay\", \"version\": 1, \"sensor\": {\"width_px\": 40, \"height_px\": 32},"
          " \"exposure_ms\": 20, \"gain_e_per_adu\": 2.5, \"temperature_c\": 18.5, ",
-         oneFrameList() + "}", "field \"sensor.field_of_view_deg\": is missing"},
+         oneFrameList() + "}", "frames.json: sensor.field_of_view_deg: expected a number in 0 .. 180 deg (0 and 180 excluded), got nothing"},
         {"{\"schema\": \"starbench.replay\", \"version\": 1, \"sensor\": {\"width_px\": 40, \"height_px\": 32,"
          " \"field_of_view_deg\": 10, \"adc_bits\": 12, \"saturation_adu\": 5000}, \"exposure_ms\": 20,"
          " \"gain_e_per_adu\": 2.5, \"temperature_c\": 18.5, ",
-         oneFrameList() + "}", "field \"sensor.saturation_adu\": must be in [1, 4095] (got 5000)"},
+         oneFrameList() + "}", "frames.json: sensor.saturation_adu: expected a whole number in 1 .. 4095 ADU, got 5000"},
         {"{\"schema\": \"starbench.replay\", \"version\": 1, \"sensor\": {\"width_px\": 40, \"height_px\": 32,"
          " \"field_of_view_deg\": 10}, \"exposure_ms\": 0, \"gain_e_per_adu\": 2.5, \"temperature_c\": 18.5, ",
-         oneFrameList() + "}", "field \"exposure_ms\": must be above 0 (got 0)"},
+         oneFrameList() + "}", "frames.json: exposure_ms: expected a number above 0 ms, got 0"},
         {"{\"schema\": \"starbench.replay\", \"version\": 1, \"sensor\": {\"width_px\": 40, \"height_px\": 32,"
          " \"field_of_view_deg\": 10}, \"exposure_ms\": 20, \"temperature_c\": 18.5, ",
-         oneFrameList() + "}", "field \"gain_e_per_adu\": is missing"},
+         oneFrameList() + "}", "frames.json: gain_e_per_adu: expected a number above 0 e/ADU, got nothing"},
         {"{\"schema\": \"starbench.replay\", \"version\": 1, \"sensor\": {\"width_px\": 40, \"height_px\": 32,"
          " \"field_of_view_deg\": 10}, \"exposure_ms\": 20, \"gain_e_per_adu\": 2.5, \"temperature_c\": \"warm\", ",
-         oneFrameList() + "}", "field \"temperature_c\": must be a finite number"},
-        {good, "\"frames\": [", "not valid JSON"},
+         oneFrameList() + "}", "frames.json: temperature_c: expected a number in degC, got a string \"warm\""},
+        {good, "\"frames\": [", "frames.json: expected JSON, got malformed JSON at offset"},
     };
     for (const BadSidecar &bad : cases) {
         test::ReplayDir dir;
@@ -161,20 +162,37 @@ TEST(ReplaySidecar, badSidecarsAreRefusedNamingTheField)
     }
 }
 
+// The one error shape, taken apart: the sidecar's path, the key path, expected, got.
+TEST(ReplaySidecar, anErrorNamesTheFileKeyPathExpectedAndGot)
+{
+    test::ReplayDir dir;
+    writeOnePng(dir);
+    dir.writeSidecar(test::sidecarHead(kWidth, kHeight) + "\"frames\": [{\"file\": \"a.png\", \"timestamp_s\": 1.0, \"hdu\": -2}]}");
+    try {
+        openReplaySensor(dir.path().string());
+        ADD_FAILURE() << "a negative hdu was accepted";
+    } catch (const json::JsonFieldError &e) {
+        EXPECT_EQ(e.source(), (dir.path() / "frames.json").string());
+        EXPECT_EQ(e.path(), "frames[0].hdu");
+        EXPECT_EQ(e.expected(), "a whole number in 0 .. 1048576");
+        EXPECT_EQ(e.got(), "-2");
+    }
+}
+
 TEST(ReplaySidecar, aCubeListedWithoutHduIsRefused)
 {
     test::ReplayDir dir;
     test::writeFits16(dir.file("cube.fits"), kWidth, kHeight, {frameWithSpotAt(10.0, 1), frameWithSpotAt(20.0, 2)});
     dir.writeSidecar(test::sidecarHead(kWidth, kHeight) + "\"frames\": [{\"file\": \"cube.fits\", \"timestamp_s\": 0}]}");
     expectInvalid([&] { openReplaySensor(dir.path().string()); },
-                  "field \"frames[0].hdu\": is missing; cube.fits holds 2 frames");
+                  "frames.json: frames[0].hdu: expected the frame's index (cube.fits holds 2 frames), got nothing");
 }
 
 TEST(ReplaySidecar, aMissingDirectoryOrSidecarIsNamed)
 {
     test::ReplayDir dir;
     expectInvalid([&] { openReplaySensor((dir.path() / "nowhere").string()); }, "nowhere");
-    expectInvalid([&] { openReplaySensor(dir.path().string()); }, "frames.json: the replay sidecar is missing");
+    expectInvalid([&] { openReplaySensor(dir.path().string()); }, "frames.json: expected the replay sidecar, got no such file");
 }
 
 } // namespace

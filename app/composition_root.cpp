@@ -121,7 +121,8 @@ public:
     ModbusDeviceOpener(const BenchConfig &config, BenchDevice device, const QJsonObject &entry)
         : field_(config.source + ": devices." + std::string(benchDeviceKey(device)))
     {
-        const hal::modbus::DeviceEntry parsed = hal::modbus::parseDeviceEntry(entry, field_);
+        const hal::modbus::DeviceEntry parsed =
+            hal::modbus::parseDeviceEntry(entry, config.source, "devices." + std::string(benchDeviceKey(device)));
         link_ = parsed.link;
         if (parsed.limits)
             bench_limits_ = hal::modbus::ModbusTurntable::BenchLimits{*parsed.limits, field_ + ".limits"};

@@ -8,7 +8,7 @@ starbench_library(hal_modbus hal/modbus ${CMAKE_CURRENT_SOURCE_DIR}
     modbus_turntable.cpp pseudo_terminal.cpp register_codec.cpp register_map.cpp
     register_map_parse.cpp register_map_roles.cpp register_values.cpp request_decode.cpp
     request_framing.cpp)
-target_link_libraries(hal_modbus PUBLIC hal Qt6::Core PRIVATE PkgConfig::LIBMODBUS Threads::Threads)
+target_link_libraries(hal_modbus PUBLIC hal core_json Qt6::Core PRIVATE PkgConfig::LIBMODBUS Threads::Threads)
 
 # The shipped register maps, compiled in as :/registermaps/NAME.json.
 file(GLOB register_maps CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/resources/registermaps/*.json")

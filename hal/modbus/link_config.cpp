@@ -1,8 +1,9 @@
 #include "hal/modbus/link_config.h"
 
-#include <QJsonValue>
+#include "core/json/json_reader.h"
+#include "hal/modbus/register_map.h"
+
 #include <algorithm>
-#include <cmath>
 #include <stdexcept>
 
 namespace starbench::hal::modbus {
@@ -32,121 +33,81 @@ std::string LinkConfig::describe() const
            + std::to_string(stop_bits) + " unit " + std::to_string(unit_id);
 }
 
-void LinkConfig::validate(const std::string &source) const
+void LinkConfig::validate(const std::string &source, const std::string &path) const
 {
-    auto fail = [&](const char *key, const std::string &why) {
-        throw std::invalid_argument(source + ": " + key + ": " + why);
+    auto fail = [&](const char *key, const std::string &expected, const std::string &got) {
+        throw json::JsonFieldError(source, json::keyPath(path, key), expected, got);
     };
+    const auto number = [](auto value) { return json::formatNumber(double(value)); };
     if (kind == LinkKind::Tcp) {
         if (address.empty())
-            fail("address", "missing");
+            fail("address", "a host name or IP address", "nothing");
         if (port < 1 || port > 65535)
-            fail("port", "must be 1..65535, got " + std::to_string(port));
+            fail("port", "a whole number in 1 .. 65535", number(port));
     } else {
         if (serial_device.empty())
-            fail("device", "missing (the serial device of a modbus-rtu link)");
+            fail("device", "the serial device of a modbus-rtu link", "nothing");
         if (baud <= 0)
-            fail("baud", "must be positive");
+            fail("baud", "a whole number above 0", number(baud));
         if (parity != 'N' && parity != 'E' && parity != 'O')
-            fail("parity", "must be N, E or O");
+            fail("parity", "one of N, E, O", "\"" + std::string(1, parity) + "\"");
         if (data_bits < 5 || data_bits > 8)
-            fail("data_bits", "must be 5..8");
+            fail("data_bits", "a whole number in 5 .. 8", number(data_bits));
         if (stop_bits != 1 && stop_bits != 2)
-            fail("stop_bits", "must be 1 or 2");
+            fail("stop_bits", "1 or 2", number(stop_bits));
     }
     const int max_unit = kind == LinkKind::Tcp ? 255 : 247;  // RTU addresses above 247 are reserved
     if (unit_id < 0 || unit_id > max_unit)
-        fail("unit_id", "must be 0.." + std::to_string(max_unit) + ", got " + std::to_string(unit_id));
+        fail("unit_id", "a whole number in 0 .. " + std::to_string(max_unit), number(unit_id));
     if (response_timeout.count() <= 0)
-        fail("response_timeout_ms", "must be positive");
+        fail("response_timeout_ms", "a whole number above 0 ms", number(response_timeout.count()));
     if (retries < 0 || retries > 10)
-        fail("retries", "must be 0..10");
+        fail("retries", "a whole number in 0 .. 10", number(retries));
     if (retry_backoff.count() < 0)
-        fail("retry_backoff_ms", "must not be negative");
+        fail("retry_backoff_ms", "a whole number at least 0 ms", number(retry_backoff.count()));
     if (reconnect_backoff_min.count() <= 0)
-        fail("reconnect_backoff_min_ms", "must be positive");
+        fail("reconnect_backoff_min_ms", "a whole number above 0 ms", number(reconnect_backoff_min.count()));
     if (reconnect_backoff_max < reconnect_backoff_min)
-        fail("reconnect_backoff_max_ms", "must not be below reconnect_backoff_min_ms");
+        fail("reconnect_backoff_max_ms",
+             "a whole number at least reconnect_backoff_min_ms (" + number(reconnect_backoff_min.count()) + " ms)",
+             number(reconnect_backoff_max.count()));
     if (!(poll_rate_hz > 0.0 && poll_rate_hz <= 10000.0))
-        fail("poll_rate_hz", "must be in (0, 10000]");
+        fail("poll_rate_hz", "a number in 0 .. 10000 Hz (0 excluded)", number(poll_rate_hz));
     if (command_timeout.count() < 0)
-        fail("command_timeout_ms", "must not be negative");
+        fail("command_timeout_ms", "a whole number at least 0 ms", number(command_timeout.count()));
     if (!(stale_after_s >= 0.0))
-        fail("stale_after_s", "must not be negative");
+        fail("stale_after_s", "a number at least 0 s", number(stale_after_s));
     if (!(heartbeat_timeout_s > 0.0))
-        fail("heartbeat_timeout_s", "must be positive");
+        fail("heartbeat_timeout_s", "a number above 0 s", number(heartbeat_timeout_s));
 }
 
-namespace {
-
-void onlyKnownKeys(const QJsonObject &entry, const std::string &source)
+DeviceEntry parseDeviceEntry(const QJsonObject &entry, const std::string &source, const std::string &path)
 {
-    static const char *const known[] = {"backend", "address", "port", "unit_id", "register_map", "response_timeout_ms",
-                                        "retries", "retry_backoff_ms", "reconnect_backoff_min_ms",
-                                        "reconnect_backoff_max_ms", "poll_rate_hz", "command_timeout_ms",
-                                        "stale_after_s", "heartbeat_timeout_s", "device", "baud", "parity",
-                                        "data_bits", "stop_bits", "limits"};
-    for (auto it = entry.begin(); it != entry.end(); ++it)
-        if (std::none_of(std::begin(known), std::end(known), [&](const char *k) { return it.key() == QLatin1String(k); }))
-            throw std::invalid_argument(source + ": " + it.key().toStdString() + ": unknown key");
-}
-
-} // namespace
-
-DeviceEntry parseDeviceEntry(const QJsonObject &entry, const std::string &source)
-{
-    onlyKnownKeys(entry, source);
-    auto fail = [&](const char *key, const std::string &why) {
-        throw std::invalid_argument(source + ": " + key + ": " + why);
-    };
-    auto text = [&](const char *key, bool required) -> std::string {
-        const QJsonValue v = entry.value(QLatin1String(key));
-        if (v.isUndefined()) {
-            if (required)
-                fail(key, "missing");
-            return {};
-        }
-        if (!v.isString())
-            fail(key, "must be a string");
-        return v.toString().toStdString();
-    };
-    auto number = [&](const char *key, double fallback) {
-        const QJsonValue v = entry.value(QLatin1String(key));
-        if (v.isUndefined())
-            return fallback;
-        if (!v.isDouble() || !std::isfinite(v.toDouble()))
-            fail(key, "must be a number");
-        return v.toDouble();
-    };
-    auto integer = [&](const char *key, int fallback) {
-        const double v = number(key, fallback);
-        if (v != std::floor(v) || std::fabs(v) > 1e9)
-            fail(key, "must be an integer");
-        return static_cast<int>(v);
-    };
+    json::JsonObjectReader r(entry, source, path);
+    r.refuseUnknown({"backend", "address", "port", "unit_id", "register_map", "response_timeout_ms", "retries",
+                     "retry_backoff_ms", "reconnect_backoff_min_ms", "reconnect_backoff_max_ms", "poll_rate_hz",
+                     "command_timeout_ms", "stale_after_s", "heartbeat_timeout_s", "device", "baud", "parity",
+                     "data_bits", "stop_bits", "limits"});
+    // Whole numbers here; their ranges are validate()'s.
+    const json::Range wide = json::Range::between(-1e9, 1e9);
+    auto integer = [&](const char *key, int fallback) { return r.optionalInteger(key, wide).value_or(fallback); };
     auto millis = [&](const char *key, std::chrono::milliseconds fallback) {
         return std::chrono::milliseconds(integer(key, static_cast<int>(fallback.count())));
     };
 
     DeviceEntry d;
     LinkConfig &c = d.link;
-    const std::string backend = text("backend", true);
-    if (backend == "modbus-tcp")
-        c.kind = LinkKind::Tcp;
-    else if (backend == "modbus-rtu")
-        c.kind = LinkKind::Rtu;
-    else
-        fail("backend", "unknown backend \"" + backend + "\" (expected modbus-tcp or modbus-rtu)");
-    d.register_map = text("register_map", true);
+    c.kind = r.choice("backend", kLinkKindNames);
+    d.register_map = r.string("register_map");
     if (c.kind == LinkKind::Tcp) {
-        c.address = text("address", true);
+        c.address = r.string("address");
         c.port = integer("port", 502);
     } else {
-        c.serial_device = text("device", true);
+        c.serial_device = r.string("device");
         c.baud = integer("baud", c.baud);
-        const std::string parity = text("parity", false);
+        const std::string parity = r.optionalString("parity").value_or("");
         if (parity.size() > 1)
-            fail("parity", "must be N, E or O");
+            r.fail("parity", "one of N, E, O", "\"" + parity + "\"");
         if (!parity.empty())
             c.parity = parity[0];
         c.data_bits = integer("data_bits", c.data_bits);
@@ -158,13 +119,13 @@ DeviceEntry parseDeviceEntry(const QJsonObject &entry, const std::string &source
     c.retry_backoff = millis("retry_backoff_ms", c.retry_backoff);
     c.reconnect_backoff_min = millis("reconnect_backoff_min_ms", c.reconnect_backoff_min);
     c.reconnect_backoff_max = millis("reconnect_backoff_max_ms", c.reconnect_backoff_max);
-    c.poll_rate_hz = number("poll_rate_hz", c.poll_rate_hz);
+    c.poll_rate_hz = r.optionalNumber("poll_rate_hz").value_or(c.poll_rate_hz);
     c.command_timeout = millis("command_timeout_ms", c.command_timeout);
-    c.stale_after_s = number("stale_after_s", c.stale_after_s);
-    c.heartbeat_timeout_s = number("heartbeat_timeout_s", c.heartbeat_timeout_s);
-    c.validate(source);
-    if (entry.contains(QLatin1String("limits")))
-        d.limits = parseStaticLimits(entry.value(QLatin1String("limits")), source, "limits");
+    c.stale_after_s = r.optionalNumber("stale_after_s").value_or(c.stale_after_s);
+    c.heartbeat_timeout_s = r.optionalNumber("heartbeat_timeout_s").value_or(c.heartbeat_timeout_s);
+    c.validate(source, path);
+    if (r.has("limits"))
+        d.limits = parseStaticLimits(r.take("limits"), source, r.pathOf("limits"));
     return d;
 }
 

@@ -10,6 +10,11 @@
 namespace starbench::hal::modbus {
 
 enum class LinkKind { Tcp, Rtu };
+// The bench file's backend names of the two links.
+inline constexpr json::EnumNames<LinkKind, 2> kLinkKindNames{{{
+    {LinkKind::Tcp, "modbus-tcp"},
+    {LinkKind::Rtu, "modbus-rtu"},
+}}};
 
 // How to reach one Modbus device and how hard to try. The defaults suit a device on
 // the lab network answering in a few milliseconds.
@@ -45,8 +50,9 @@ struct LinkConfig {
     double effectiveStaleAfterS() const;
     // "modbus-tcp 127.0.0.1:1502 unit 1" or "modbus-rtu /dev/ttyUSB0 19200 8E1 unit 3".
     std::string describe() const;
-    // Throws std::invalid_argument naming the field that is out of range.
-    void validate(const std::string &source) const;
+    // Throws json::JsonFieldError "SOURCE: PATH.key: expected ..., got ..." for the first
+    // field out of range.
+    void validate(const std::string &source, const std::string &path = {}) const;
 };
 
 // One device of a bench configuration: its link, its register map's name or path, and
@@ -63,7 +69,7 @@ struct DeviceEntry {
 // reconnect_backoff_min_ms, reconnect_backoff_max_ms, poll_rate_hz, command_timeout_ms,
 // stale_after_s, heartbeat_timeout_s; for "modbus-rtu": device, baud, parity, data_bits,
 // stop_bits; for a turntable, "limits" as in a register map). Throws std::invalid_argument
-// naming `source` and the key.
-DeviceEntry parseDeviceEntry(const QJsonObject &entry, const std::string &source);
+// (json::JsonFieldError) naming `source` and the key under `path` ("devices.turntable").
+DeviceEntry parseDeviceEntry(const QJsonObject &entry, const std::string &source, const std::string &path = {});
 
 } // namespace starbench::hal::modbus

@@ -1,5 +1,6 @@
 #include "hal/modbus/modbus_backends.h"
 
+#include "core/json/json_error.h"
 #include "hal/files/bounded_read.h"
 
 #include <QDir>
@@ -40,7 +41,7 @@ std::string joined(const std::vector<std::string> &names)
 DeviceEntry withoutLimits(DeviceEntry entry, const std::string &source)
 {
     if (entry.limits)
-        throw std::invalid_argument(source + ": limits: only a turntable has soft limits");
+        throw json::JsonFieldError(source, "limits", "no limits (only a turntable has soft limits)", "limits");
     return entry;
 }
 

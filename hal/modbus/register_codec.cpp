@@ -10,12 +10,7 @@ namespace starbench::hal::modbus {
 
 WordOrder parseWordOrder(std::string_view text)
 {
-    if (text == "ABCD") return WordOrder::ABCD;
-    if (text == "CDAB") return WordOrder::CDAB;
-    if (text == "BADC") return WordOrder::BADC;
-    if (text == "DCBA") return WordOrder::DCBA;
-    throw std::invalid_argument("unknown word order \"" + std::string(text)
-                                + "\" (expected ABCD, CDAB, BADC or DCBA)");
+    return kWordOrderNames.parse(text, "word order");
 }
 
 namespace {

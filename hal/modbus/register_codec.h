@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/json/enum_names.h"
+
 #include <array>
 #include <cstdint>
 #include <string>
@@ -15,6 +17,13 @@ enum class WordOrder {
     BADC,  // bytes swapped within each word
     DCBA,  // little-endian
 };
+
+inline constexpr json::EnumNames<WordOrder, 4> kWordOrderNames{{{
+    {WordOrder::ABCD, "ABCD"},
+    {WordOrder::CDAB, "CDAB"},
+    {WordOrder::BADC, "BADC"},
+    {WordOrder::DCBA, "DCBA"},
+}}};
 
 // Parses "ABCD", "CDAB", "BADC" or "DCBA"; throws std::invalid_argument naming the text.
 WordOrder parseWordOrder(std::string_view text);

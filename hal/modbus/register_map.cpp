@@ -9,27 +9,16 @@ bool isBitTable(Table table) { return table == Table::Coil || table == Table::Di
 
 std::string tableName(Table table)
 {
-    switch (table) {
-    case Table::Coil: return "coil";
-    case Table::DiscreteInput: return "discrete_input";
-    case Table::Holding: return "holding";
-    case Table::Input: return "input";
-    }
-    return "?";
+    const std::optional<std::string_view> name = kTableNames.findName(table);
+    return name ? std::string(*name) : "?";
 }
 
 int registerCount(ValueType type) { return type == ValueType::U16 || type == ValueType::S16 ? 1 : 2; }
 
 std::string typeName(ValueType type)
 {
-    switch (type) {
-    case ValueType::U16: return "u16";
-    case ValueType::S16: return "s16";
-    case ValueType::U32: return "u32";
-    case ValueType::S32: return "s32";
-    case ValueType::Float32: return "float32";
-    }
-    return "?";
+    const std::optional<std::string_view> name = kValueTypeNames.findName(type);
+    return name ? std::string(*name) : "?";
 }
 
 namespace {

@@ -19,12 +19,31 @@ enum class Table {
     Holding,        // read/write 16-bit registers (3, 6, 16)
     Input,          // read-only 16-bit registers (4)
 };
+inline constexpr json::EnumNames<Table, 4> kTableNames{{{
+    {Table::Coil, "coil"},
+    {Table::DiscreteInput, "discrete_input"},
+    {Table::Holding, "holding"},
+    {Table::Input, "input"},
+}}};
 bool isBitTable(Table table);
-std::string tableName(Table table);  // "coil", "discrete_input", "holding", "input"
+std::string tableName(Table table);  // kTableNames; "?" for a value outside the enum
 
 enum class ValueType { U16, S16, U32, S32, Float32 };
+inline constexpr json::EnumNames<ValueType, 5> kValueTypeNames{{{
+    {ValueType::U16, "u16"},
+    {ValueType::S16, "s16"},
+    {ValueType::U32, "u32"},
+    {ValueType::S32, "s32"},
+    {ValueType::Float32, "float32"},
+}}};
 int registerCount(ValueType type);  // 1 or 2
-std::string typeName(ValueType type);
+std::string typeName(ValueType type);  // kValueTypeNames; "?" outside the enum
+
+// The classes a register map's fault code may name: who may clear it.
+inline constexpr json::EnumNames<FaultClass, 2> kFaultClassNames{{{
+    {FaultClass::Transient, "transient"},
+    {FaultClass::Operator, "operator"},
+}}};
 
 // A number carried by one or two registers: engineering value = raw * scale + offset,
 // in `unit` (the unit the HAL uses for that quantity: deg, deg/s, degC, hPa, ...).

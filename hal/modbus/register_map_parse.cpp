@@ -2,60 +2,34 @@
 // names its dotted path; overlaps and device roles are checked once the map is whole.
 #include "hal/modbus/register_map.h"
 #include "hal/modbus/register_map_roles.h"
-#include "hal/files/json_duplicate_keys.h"
+#include "core/json/json_reader.h"
 
 #include <QJsonArray>
-#include <QJsonDocument>
 #include <QJsonObject>
-#include <QJsonParseError>
-#include <cmath>
-#include <initializer_list>
 #include <stdexcept>
 
 namespace starbench::hal::modbus {
 namespace {
 
+using json::JsonObjectReader;
+using json::Range;
+
+// The map's entries; each takes the reader of its own object, so every error is core/json's
+// "SOURCE: PATH: expected ..., got ...".
 class Parser {
 public:
     explicit Parser(std::string source) : source_(std::move(source)) {}
 
-    [[noreturn]] void fail(const std::string &path, const std::string &why) const
+    [[noreturn]] void fail(const std::string &path, const std::string &expected, const std::string &got) const
     {
-        throw std::invalid_argument(source_ + ": " + (path.empty() ? "" : path + ": ") + why);
+        throw json::JsonFieldError(source_, path, expected, got);
     }
 
-    QJsonObject object(const QJsonValue &v, const std::string &path) const
+    JsonObjectReader object(const QJsonValue &v, const std::string &path, const std::string &expected = "an object") const
     {
         if (!v.isObject())
-            fail(path, "must be a JSON object");
-        return v.toObject();
-    }
-
-    void onlyKeys(const QJsonObject &o, const std::string &path, std::initializer_list<const char *> allowed) const
-    {
-        for (auto it = o.begin(); it != o.end(); ++it) {
-            bool known = false;
-            std::string list;
-            for (const char *a : allowed) {
-                known = known || it.key() == QLatin1String(a);
-                list += (list.empty() ? "" : ", ") + std::string(a);
-            }
-            if (!known)
-                fail(join(path, it.key().toStdString()), "unknown key (expected one of " + list + ")");
-        }
-    }
-
-    std::string string(const QJsonObject &o, const char *key, const std::string &path, bool required) const
-    {
-        const QJsonValue v = o.value(QLatin1String(key));
-        if (v.isUndefined()) {
-            if (required)
-                fail(join(path, key), "missing");
-            return {};
-        }
-        if (!v.isString())
-            fail(join(path, key), "must be a string");
-        return v.toString().toStdString();
+            fail(path, expected, json::describeValue(v));
+        return {v.toObject(), source_, path};
     }
 
     // "text", or {"text": "...", "class": "transient"|"operator"}: who may clear the fault.
@@ -65,113 +39,75 @@ public:
         if (v.isString()) {
             code.text = v.toString().toStdString();
         } else if (v.isObject()) {
-            const QJsonObject o = v.toObject();
-            onlyKeys(o, path, {"text", "class"});
-            code.text = string(o, "text", path, true);
-            const std::string fault_class = string(o, "class", path, false);
-            if (fault_class == "transient")
-                code.fault_class = FaultClass::Transient;
-            else if (!fault_class.empty() && fault_class != "operator")
-                fail(join(path, "class"), "must be \"transient\" or \"operator\", got \"" + fault_class + "\"");
+            JsonObjectReader o = object(v, path);
+            o.refuseUnknown({"text", "class"});
+            code.text = o.string("text");
+            if (o.optionalString("class").value_or("").empty())  // an empty class is the default's
+                code.fault_class = FaultClass::Operator;
+            else
+                code.fault_class = o.choice("class", kFaultClassNames);
         } else {
-            fail(path, "must be a text or an object {\"text\", \"class\"}");
+            fail(path, "a text or an object {\"text\", \"class\"}", json::describeValue(v));
         }
         if (code.text.empty())
-            fail(path, "the text of a fault code must be a non-empty string");
+            fail(path, "a fault code with a non-empty text", "an empty text");
         return code;
     }
 
-    std::optional<double> number(const QJsonObject &o, const char *key, const std::string &path) const
-    {
-        const QJsonValue v = o.value(QLatin1String(key));
-        if (v.isUndefined())
-            return std::nullopt;
-        if (!v.isDouble() || !std::isfinite(v.toDouble()))
-            fail(join(path, key), "must be a finite number");
-        return v.toDouble();
-    }
+    static Table table(JsonObjectReader &o) { return o.choice("table", kTableNames); }
 
-    int integer(const QJsonObject &o, const char *key, const std::string &path, int lo, int hi,
-                std::optional<int> fallback = std::nullopt) const
-    {
-        const std::optional<double> v = number(o, key, path);
-        if (!v) {
-            if (fallback)
-                return *fallback;
-            fail(join(path, key), "missing");
-        }
-        if (*v != std::floor(*v) || *v < lo || *v > hi)
-            fail(join(path, key), "must be an integer in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got "
-                                      + QString::number(*v).toStdString());
-        return static_cast<int>(*v);
-    }
+    static ValueType type(JsonObjectReader &o) { return o.choice("type", kValueTypeNames); }
 
-    Table table(const QJsonObject &o, const std::string &path) const
+    static WordOrder wordOrder(JsonObjectReader &o, WordOrder fallback)
     {
-        const std::string t = string(o, "table", path, true);
-        if (t == "coil") return Table::Coil;
-        if (t == "discrete_input") return Table::DiscreteInput;
-        if (t == "holding") return Table::Holding;
-        if (t == "input") return Table::Input;
-        fail(join(path, "table"), "unknown table \"" + t + "\" (expected coil, discrete_input, holding or input)");
-    }
-
-    ValueType type(const QJsonObject &o, const std::string &path) const
-    {
-        const std::string t = string(o, "type", path, true);
-        for (ValueType v : {ValueType::U16, ValueType::S16, ValueType::U32, ValueType::S32, ValueType::Float32})
-            if (typeName(v) == t)
-                return v;
-        fail(join(path, "type"), "unknown type \"" + t + "\" (expected u16, s16, u32, s32 or float32)");
-    }
-
-    WordOrder wordOrder(const QJsonObject &o, const std::string &path, WordOrder fallback) const
-    {
-        const std::string text = string(o, "word_order", path, false);
-        if (text.empty())
+        const std::optional<std::string> text = o.optionalString("word_order");
+        if (!text)
             return fallback;
         try {
-            return parseWordOrder(text);
-        } catch (const std::invalid_argument &e) {
-            fail(join(path, "word_order"), e.what());
+            return parseWordOrder(*text);
+        } catch (const std::invalid_argument &) {
+            o.fail("word_order", "a word order such as ABCD, CDAB, BADC or DCBA", "\"" + *text + "\"");
         }
+    }
+
+    static double finite(JsonObjectReader &o, const char *key, double fallback)
+    {
+        return o.optionalNumber(key).value_or(fallback);
     }
 
     // A quantity's fields; `address_key` is "address", or "register_offset" inside a record.
     Quantity quantity(const QJsonValue &value, const std::string &path, const std::string &name, WordOrder order,
                       const char *address_key) const
     {
-        const QJsonObject o = object(value, path);
-        onlyKeys(o, path, {"table", address_key, "type", "word_order", "scale", "offset", "unit", "min", "max",
-                           "values", "description"});
+        JsonObjectReader o = object(value, path);
+        o.refuseUnknown({"table", address_key, "type", "word_order", "scale", "offset", "unit", "min", "max",
+                         "values", "description"});
         Quantity q;
         q.name = name;
         if (std::string(address_key) == "address") {
-            q.table = table(o, path);
+            q.table = table(o);
             if (isBitTable(q.table))
-                fail(join(path, "table"), "a quantity needs a register table (holding or input), got \""
-                                              + tableName(q.table) + "\"");
+                o.fail("table", "a register table (holding or input) for a quantity", "\"" + tableName(q.table) + "\"");
         }
-        q.type = type(o, path);
-        q.address = integer(o, address_key, path, 0, 65536 - q.registers());
-        q.word_order = wordOrder(o, path, order);
-        q.scale.scale = number(o, "scale", path).value_or(1.0);
+        q.type = type(o);
+        q.address = o.integer(address_key, Range::between(0, 65536 - q.registers()));
+        q.word_order = wordOrder(o, order);
+        q.scale.scale = finite(o, "scale", 1.0);
         if (q.scale.scale == 0.0)
-            fail(join(path, "scale"), "must not be zero");
-        q.scale.offset = number(o, "offset", path).value_or(0.0);
-        q.unit = string(o, "unit", path, false);
-        q.min_value = number(o, "min", path);
-        q.max_value = number(o, "max", path);
+            o.fail("scale", "a number other than 0", "0");
+        q.scale.offset = finite(o, "offset", 0.0);
+        q.unit = o.optionalString("unit").value_or("");
+        q.min_value = o.optionalNumber("min");
+        q.max_value = o.optionalNumber("max");
         if (q.min_value && q.max_value && *q.min_value > *q.max_value)
-            fail(join(path, "min"), "is above max");
-        const QJsonValue values = o.value(QLatin1String("values"));
-        if (!values.isUndefined()) {
-            const std::string vpath = join(path, "values");
-            const QJsonObject vo = object(values, vpath);
+            o.fail("min", "a number at most max (" + json::formatNumber(*q.max_value) + ")",
+                   json::formatNumber(*q.min_value));
+        if (std::optional<JsonObjectReader> values = o.optionalObject("values")) {
             const bool is_signed = q.type == ValueType::S16 || q.type == ValueType::S32;
+            const Range raw = is_signed ? Range::between(-32768, 32767) : Range::between(0, 65535);
+            const QJsonObject &vo = values->raw();
             for (auto it = vo.begin(); it != vo.end(); ++it)
-                q.values[it.key().toStdString()] =
-                    integer(vo, it.key().toUtf8().constData(), vpath, is_signed ? -32768 : 0, is_signed ? 32767 : 65535);
+                q.values[it.key().toStdString()] = values->integer(it.key().toStdString(), raw);
         }
         return q;
     }
@@ -183,114 +119,109 @@ public:
             return bit(value, path, name);
         const QJsonArray list = value.toArray();
         if (list.isEmpty() || list.size() > 16)
-            fail(path, "an array of status bits needs 1 to 16 entries (their OR), got " + std::to_string(list.size()));
-        BitRef first = bit(list.at(0), path + "[0]", name);
+            fail(path, "an array of 1 to 16 status bits (their OR)", "an array of " + std::to_string(list.size()));
+        BitRef first = bit(list.at(0), json::indexPath(path, 0), name);
         for (qsizetype i = 1; i < list.size(); ++i)
-            first.any_of.push_back(bit(list.at(i), path + "[" + std::to_string(i) + "]", name));
+            first.any_of.push_back(bit(list.at(i), json::indexPath(path, std::size_t(i)), name));
         return first;
     }
 
     BitRef bit(const QJsonValue &value, const std::string &path, const std::string &name) const
     {
-        const QJsonObject o = object(value, path);
-        onlyKeys(o, path, {"table", "address", "bit", "invert", "description"});
+        JsonObjectReader o = object(value, path, "an object (a status bit) or an array of them");
+        o.refuseUnknown({"table", "address", "bit", "invert", "description"});
         BitRef b;
         b.name = name;
-        b.table = table(o, path);
-        b.address = integer(o, "address", path, 0, 65535);
-        const bool has_bit = o.contains(QLatin1String("bit"));
-        if (isBitTable(b.table) && has_bit)
-            fail(join(path, "bit"), "only a bit of a register has a bit number; a " + tableName(b.table)
-                                        + " is a bit already");
+        b.table = table(o);
+        b.address = o.integer("address", Range::between(0, 65535));
+        if (isBitTable(b.table) && o.has("bit"))
+            o.fail("bit", "no bit number (a " + tableName(b.table) + " is a bit already)", "a bit number");
         if (!isBitTable(b.table))
-            b.bit = integer(o, "bit", path, 0, 15);
-        b.inverted = boolean(o, "invert", path, false);
+            b.bit = o.integer("bit", Range::between(0, 15));
+        b.inverted = o.optionalBoolean("invert").value_or(false);
         return b;
-    }
-
-    bool boolean(const QJsonObject &o, const char *key, const std::string &path, bool fallback) const
-    {
-        const QJsonValue v = o.value(QLatin1String(key));
-        if (v.isUndefined())
-            return fallback;
-        if (!v.isBool())
-            fail(join(path, key), "must be true or false");
-        return v.toBool();
     }
 
     StaticLimits limits(const QJsonValue &value, const std::string &path) const
     {
-        const QJsonObject o = object(value, path);
-        onlyKeys(o, path, {"rotation_min_deg", "rotation_max_deg", "tilt_min_deg", "tilt_max_deg", "description"});
-        auto need = [&](const char *key) {
-            const std::optional<double> v = number(o, key, path);
-            if (!v)
-                fail(join(path, key), "missing");
-            return *v;
-        };
-        StaticLimits l{need("rotation_min_deg"), need("rotation_max_deg"), need("tilt_min_deg"), need("tilt_max_deg")};
+        JsonObjectReader o = object(value, path);
+        o.refuseUnknown({"rotation_min_deg", "rotation_max_deg", "tilt_min_deg", "tilt_max_deg", "description"});
+        StaticLimits l;
+        l.rotation_min_deg = o.number("rotation_min_deg", Range::any("deg"));
+        l.rotation_max_deg = o.number("rotation_max_deg", Range::any("deg"));
+        l.tilt_min_deg = o.number("tilt_min_deg", Range::any("deg"));
+        l.tilt_max_deg = o.number("tilt_max_deg", Range::any("deg"));
         if (!(l.rotation_min_deg < l.rotation_max_deg))
-            fail(join(path, "rotation_max_deg"), "must be above rotation_min_deg");
+            o.fail("rotation_max_deg", "a number above rotation_min_deg (" + json::formatNumber(l.rotation_min_deg) + " deg)",
+                   json::formatNumber(l.rotation_max_deg));
         if (!(l.tilt_min_deg < l.tilt_max_deg))
-            fail(join(path, "tilt_max_deg"), "must be above tilt_min_deg");
+            o.fail("tilt_max_deg", "a number above tilt_min_deg (" + json::formatNumber(l.tilt_min_deg) + " deg)",
+                   json::formatNumber(l.tilt_max_deg));
         return l;
     }
 
     CommandRef command(const QJsonValue &value, const std::string &path, const std::string &name) const
     {
-        const QJsonObject o = object(value, path);
-        onlyKeys(o, path, {"table", "address", "value", "done_value", "handshake_timeout_ms", "description"});
+        JsonObjectReader o = object(value, path);
+        o.refuseUnknown({"table", "address", "value", "done_value", "handshake_timeout_ms", "description"});
         CommandRef c;
         c.name = name;
-        c.table = table(o, path);
+        c.table = table(o);
         if (c.table != Table::Coil && c.table != Table::Holding)
-            fail(join(path, "table"), "a command is written: it needs a coil or a holding register, got \""
-                                          + tableName(c.table) + "\"");
-        c.address = integer(o, "address", path, 0, 65535);
-        if (c.table == Table::Coil && o.contains(QLatin1String("value")))
-            fail(join(path, "value"), "a coil command always writes 1");
+            o.fail("table", "a coil or a holding register (a command is written)", "\"" + tableName(c.table) + "\"");
+        c.address = o.integer("address", Range::between(0, 65535));
+        if (c.table == Table::Coil && o.has("value"))
+            o.fail("value", "no value (a coil command always writes 1)", "a value");
         if (c.table == Table::Holding)
-            c.value = static_cast<std::uint16_t>(integer(o, "value", path, 0, 65535));
-        if (o.contains(QLatin1String("done_value"))) {
+            c.value = static_cast<std::uint16_t>(o.integer("value", Range::between(0, 65535)));
+        if (o.has("done_value")) {
             if (c.table != Table::Holding)
-                fail(join(path, "done_value"), "a handshake needs a holding command register to read back");
-            c.done_value = static_cast<std::uint16_t>(integer(o, "done_value", path, 0, 65535));
+                o.fail("done_value", "no done_value (a handshake needs a holding command register to read back)",
+                       "a done_value");
+            c.done_value = static_cast<std::uint16_t>(o.integer("done_value", Range::between(0, 65535)));
             if (*c.done_value == c.value)
-                fail(join(path, "done_value"), "must differ from value, or the command could never be seen taken");
+                o.fail("done_value", "a value other than value (or the command could never be seen taken)",
+                       std::to_string(*c.done_value));
         }
-        if (o.contains(QLatin1String("handshake_timeout_ms")))
-            c.handshake_timeout_ms = integer(o, "handshake_timeout_ms", path, 1, 60000);
+        c.handshake_timeout_ms = o.optionalInteger("handshake_timeout_ms", Range::between(1, 60000, "ms"))
+                                     .value_or(c.handshake_timeout_ms);
         return c;
     }
 
     RecordArray records(const QJsonValue &value, const std::string &path, WordOrder order) const
     {
-        const QJsonObject o = object(value, path);
-        onlyKeys(o, path, {"table", "address", "stride", "max_count", "fields", "description"});
+        JsonObjectReader o = object(value, path);
+        o.refuseUnknown({"table", "address", "stride", "max_count", "fields", "description"});
         RecordArray r;
-        r.table = table(o, path);
+        r.table = table(o);
         if (isBitTable(r.table))
-            fail(join(path, "table"), "records need a register table (holding or input)");
-        r.address = integer(o, "address", path, 0, 65535);
-        r.stride = integer(o, "stride", path, 1, 125);
-        r.max_count = integer(o, "max_count", path, 1, 4096);
+            o.fail("table", "a register table (holding or input) for records", "\"" + tableName(r.table) + "\"");
+        r.address = o.integer("address", Range::between(0, 65535));
+        r.stride = o.integer("stride", Range::between(1, 125, "registers"));
+        r.max_count = o.integer("max_count", Range::between(1, 4096));
         if (r.address + r.stride * r.max_count > 65536)
-            fail(join(path, "max_count"), "the records run past register 65535");
-        const std::string fpath = join(path, "fields");
-        const QJsonObject fields = object(o.value(QLatin1String("fields")), fpath);
-        for (auto it = fields.begin(); it != fields.end(); ++it) {
+            o.fail("max_count", "records that end by register 65535 (at most "
+                                    + std::to_string((65536 - r.address) / r.stride) + ")",
+                   std::to_string(r.max_count));
+        const std::string fpath = o.pathOf("fields");
+        const JsonObjectReader fields = o.object("fields");
+        const QJsonObject &entries = fields.raw();
+        for (auto it = entries.begin(); it != entries.end(); ++it) {
             const std::string name = it.key().toStdString();
-            Quantity q = quantity(it.value(), join(fpath, name), name, order, "register_offset");
+            const std::string qpath = json::keyPath(fpath, name);
+            Quantity q = quantity(it.value(), qpath, name, order, "register_offset");
             q.table = r.table;
             if (q.address + q.registers() > r.stride)
-                fail(join(join(fpath, name), "register_offset"), "the field does not fit in the record's stride of "
-                                                            + std::to_string(r.stride) + " registers");
+                fail(json::keyPath(qpath, "register_offset"),
+                     "a field that fits in the record's stride of " + std::to_string(r.stride) + " registers",
+                     "an offset of " + std::to_string(q.address) + " for " + std::to_string(q.registers())
+                         + " registers");
             r.fields[name] = q;
         }
         return r;
     }
 
-    static std::string join(const std::string &path, const std::string &key) { return path.empty() ? key : path + "." + key; }
+    const std::string &source() const { return source_; }
 
 private:
     std::string source_;
@@ -342,12 +273,13 @@ private:
             }
             const auto owners = bit_owners_.find(key);
             const auto first = owners == bit_owners_.end() ? std::string() : owners->second[mask];
-            parser_.fail(owner, "overlaps " + (first.empty() ? u.owner : first) + " (" + tableName(t) + " "
-                                    + std::to_string(address) + ")");
+            parser_.fail(owner, "registers of its own", "an overlap with " + (first.empty() ? u.owner : first) + " ("
+                                                          + tableName(t) + " " + std::to_string(address) + ")");
         }
         if (u.kind == Kind::Command && kind == Kind::Command)
             return;
-        parser_.fail(owner, "overlaps " + u.owner + " (" + tableName(t) + " " + std::to_string(address) + ")");
+        parser_.fail(owner, "registers of its own",
+                     "an overlap with " + u.owner + " (" + tableName(t) + " " + std::to_string(address) + ")");
     }
     const Parser &parser_;
     std::map<std::pair<int, int>, Use> used_;
@@ -364,31 +296,24 @@ StaticLimits parseStaticLimits(const QJsonValue &value, const std::string &sourc
 RegisterMap parseRegisterMap(const std::string &json, const std::string &source)
 {
     const Parser p(source);
-    QJsonParseError error;
-    const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(json), &error);
-    if (doc.isNull())
-        p.fail("", "malformed JSON at offset " + std::to_string(error.offset) + ": " + error.errorString().toStdString());
-    if (!doc.isObject())
-        p.fail("", "a register map must be a JSON object");
-    files::rejectDuplicateJsonKeys(json, source);
-    const QJsonObject root = doc.object();
-    p.onlyKeys(root, "", {"format", "model", "device", "description", "word_order", "quantities", "status", "commands",
-                          "fault_codes", "catalogue", "limits"});
-    const std::string format = p.string(root, "format", "", false);
-    if (!format.empty() && format != "starbench-registermap/1")
-        p.fail("format", "unknown format \"" + format + "\" (expected starbench-registermap/1)");
+    JsonObjectReader root = json::parseJsonObject(json, source);
+    root.refuseUnknown({"format", "model", "device", "description", "word_order", "quantities", "status", "commands",
+                        "fault_codes", "catalogue", "limits"});
+    if (const std::optional<std::string> format = root.optionalString("format");
+        format && !format->empty() && *format != "starbench-registermap/1")
+        root.fail("format", "\"starbench-registermap/1\"", "\"" + *format + "\"");
 
     RegisterMap m;
     m.source = source;
-    m.model = p.string(root, "model", "", true);
-    m.device = p.string(root, "device", "", true);
-    m.description = p.string(root, "description", "", false);
-    m.word_order = p.wordOrder(root, "", WordOrder::ABCD);
+    m.model = root.string("model");
+    m.device = root.string("device");
+    m.description = root.optionalString("description").value_or("");
+    m.word_order = Parser::wordOrder(root, WordOrder::ABCD);
 
     Occupancy occupancy(p);
     auto section = [&](const char *key) {
-        const QJsonValue v = root.value(QLatin1String(key));
-        return v.isUndefined() ? QJsonObject() : p.object(v, key);
+        const std::optional<JsonObjectReader> v = root.optionalObject(key);
+        return v ? v->raw() : QJsonObject();
     };
     const QJsonObject quantities = section("quantities");
     for (auto it = quantities.begin(); it != quantities.end(); ++it) {
@@ -420,16 +345,16 @@ RegisterMap parseRegisterMap(const std::string &json, const std::string &source)
         bool ok = false;
         const int code = it.key().toInt(&ok);
         if (!ok || code < 1 || code > 65535)
-            p.fail(path, "a fault code must be an integer 1..65535");
+            p.fail(path, "a fault code, a whole number in 1 .. 65535", "\"" + it.key().toStdString() + "\"");
         m.fault_codes[code] = p.faultCode(it.value(), path);
     }
-    if (root.contains(QLatin1String("catalogue"))) {
-        m.catalogue = p.records(root.value(QLatin1String("catalogue")), "catalogue", m.word_order);
+    if (root.has("catalogue")) {
+        m.catalogue = p.records(root.take("catalogue"), "catalogue", m.word_order);
         occupancy.claimWords(m.catalogue->table, m.catalogue->address, m.catalogue->stride * m.catalogue->max_count,
                              "catalogue");
     }
-    if (root.contains(QLatin1String("limits")))
-        m.limits = p.limits(root.value(QLatin1String("limits")), "limits");
+    if (root.has("limits"))
+        m.limits = p.limits(root.take("limits"), "limits");
     checkRoles(m);
     return m;
 }

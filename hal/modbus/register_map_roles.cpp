@@ -1,5 +1,6 @@
 #include "hal/modbus/register_map_roles.h"
 
+#include "core/json/json_error.h"
 #include <stdexcept>
 
 namespace starbench::hal::modbus {
@@ -78,9 +79,9 @@ const std::vector<DeviceRoles> &allRoles()
 
 struct Failer {
     std::string source;
-    [[noreturn]] void fail(const std::string &path, const std::string &why) const
+    [[noreturn]] void fail(const std::string &path, const std::string &expected, const std::string &got) const
     {
-        throw std::invalid_argument(source + ": " + path + ": " + why);
+        throw json::JsonFieldError(source, path, expected, got);
     }
 };
 
@@ -107,7 +108,7 @@ void checkRoles(const RegisterMap &m)
     const Failer p{m.source};
     const DeviceRoles *roles = rolesFor(m.device);
     if (!roles)
-        p.fail("device", "unknown device \"" + m.device + "\" (expected " + knownDevices() + ")");
+        p.fail("device", "one of " + knownDevices(), "\"" + m.device + "\"");
     const std::string kind = "a " + m.device + " map";
     auto names = [](const auto &list) {
         std::string text;
@@ -118,14 +119,13 @@ void checkRoles(const RegisterMap &m)
     auto checkQuantity = [&](const QuantityRole *role, const Quantity *q, const std::string &path) {
         if (!q) {
             if (role->required)
-                p.fail(path, "missing (" + kind + " needs it)");
+                p.fail(path, "an entry (" + kind + " needs it)", "nothing");
             return;
         }
         if (role->writable && q->table != Table::Holding)
-            p.fail(path + ".table", "must be \"holding\": the backend writes it");
+            p.fail(path + ".table", "\"holding\" (the backend writes it)", "\"" + tableName(q->table) + "\"");
         if (!role->unit.empty() && q->unit != role->unit)
-            p.fail(path + ".unit", "must be \"" + role->unit + "\" (convert with scale and offset), got \"" + q->unit
-                                       + "\"");
+            p.fail(path + ".unit", "\"" + role->unit + "\" (convert with scale and offset)", "\"" + q->unit + "\"");
     };
     auto findRole = [](const auto &list, const std::string &name) -> decltype(&list.front()) {
         for (const auto &r : list)
@@ -136,29 +136,33 @@ void checkRoles(const RegisterMap &m)
 
     for (const auto &[name, q] : m.quantities)
         if (!findRole(roles->quantities, name))
-            p.fail("quantities." + name, "not a quantity of " + kind + " (known: " + names(roles->quantities) + ")");
+            p.fail("quantities." + name, "a quantity of " + kind + ", one of " + names(roles->quantities),
+                   "an unknown quantity");
     for (const QuantityRole &role : roles->quantities)
         checkQuantity(&role, m.findQuantity(role.name), "quantities." + role.name);
 
     for (const auto &[name, b] : m.status) {
         const BitRole *role = findRole(roles->status, name);
         if (!role)
-            p.fail("status." + name, "not a status bit of " + kind + " (known: " + names(roles->status) + ")");
+            p.fail("status." + name, "a status bit of " + kind + ", one of " + names(roles->status),
+                   "an unknown status bit");
         if (role->writable && b.table != Table::Coil)
-            p.fail("status." + name + ".table", "must be \"coil\": the backend writes it");
+            p.fail("status." + name + ".table", "\"coil\" (the backend writes it)", "\"" + tableName(b.table) + "\"");
         if (role->writable && (b.inverted || !b.any_of.empty()))
-            p.fail("status." + name, "the backend writes it: one coil, not inverted");
+            p.fail("status." + name, "one coil, not inverted (the backend writes it)",
+                   b.inverted ? "an inverted bit" : "several bits");
     }
     for (const BitRole &role : roles->status)
         if (role.required && !m.findStatusBit(role.name))
-            p.fail("status." + role.name, "missing (" + kind + " needs it)");
+            p.fail("status." + role.name, "a status bit (" + kind + " needs it)", "nothing");
 
     for (const auto &[name, c] : m.commands)
         if (!findRole(roles->commands, name))
-            p.fail("commands." + name, "not a command of " + kind + " (known: " + names(roles->commands) + ")");
+            p.fail("commands." + name, "a command of " + kind + ", one of " + names(roles->commands),
+                   "an unknown command");
     for (const CommandRole &role : roles->commands)
         if (role.required && !m.findCommand(role.name))
-            p.fail("commands." + role.name, "missing (" + kind + " needs it)");
+            p.fail("commands." + role.name, "a command (" + kind + " needs it)", "nothing");
 
     if (m.device == "turntable") {
         const bool one_speed = m.findQuantity("max_speed") != nullptr;
@@ -166,40 +170,44 @@ void checkRoles(const RegisterMap &m)
         const bool tilt_speed = m.findQuantity("tilt_max_speed") != nullptr;
         if (rotation_speed != tilt_speed)
             p.fail(rotation_speed ? "quantities.tilt_max_speed" : "quantities.rotation_max_speed",
-                   "missing (per-axis speeds come in pairs: rotation_max_speed and tilt_max_speed)");
+                   "a quantity (per-axis speeds come in pairs: rotation_max_speed and tilt_max_speed)", "nothing");
         if (one_speed == rotation_speed)
-            p.fail("quantities.max_speed", one_speed ? "give max_speed or the per-axis speeds, not both"
-                                                     : "missing (a turntable map needs max_speed, or "
-                                                       "rotation_max_speed and tilt_max_speed)");
+            p.fail("quantities.max_speed",
+                   one_speed ? "max_speed or the per-axis speeds, not both"
+                             : "a quantity (a turntable map needs max_speed, or rotation_max_speed and tilt_max_speed)",
+                   one_speed ? "both" : "nothing");
         int limit_registers = 0;
         for (const char *q : {"rotation_min", "rotation_max", "tilt_min", "tilt_max"})
             limit_registers += m.findQuantity(q) ? 1 : 0;
         if (limit_registers != 0 && limit_registers != 4)
-            p.fail("quantities.rotation_min", "the limit registers come as a set: rotation_min, rotation_max, "
-                                              "tilt_min and tilt_max");
+            p.fail("quantities.rotation_min",
+                   "the limit registers as a set: rotation_min, rotation_max, tilt_min and tilt_max",
+                   std::to_string(limit_registers) + " of them");
         if (limit_registers == 4 && m.limits)
-            p.fail("limits", "the map has limit registers: give the limits there or here, not both");
+            p.fail("limits", "the limits in registers or here, not both (the map has limit registers)", "both");
         const bool jog_r = m.findCommand("jog_rotation") != nullptr;
         const bool jog_t = m.findCommand("jog_tilt") != nullptr;
         if (jog_r != jog_t)
-            p.fail(jog_r ? "commands.jog_rotation" : "commands.jog_tilt", "jog commands come in pairs (jog_rotation and jog_tilt)");
+            p.fail(jog_r ? "commands.jog_tilt" : "commands.jog_rotation",
+                   "a command (jog commands come in pairs: jog_rotation and jog_tilt)", "nothing");
         if (jog_r && !m.findQuantity("jog_delta"))
-            p.fail("quantities.jog_delta", "missing (the jog commands need it)");
+            p.fail("quantities.jog_delta", "a quantity (the jog commands need it)", "nothing");
     }
     if (m.device == "star_simulator") {
         const Quantity &mode = m.quantity("mode");
         for (const char *v : {"single_star", "static_pattern"})
             if (!mode.values.count(v))
-                p.fail("quantities.mode.values." + std::string(v), "missing (the mode needs a value for it)");
+                p.fail("quantities.mode.values." + std::string(v), "a raw value (the mode needs one for it)", "nothing");
     }
     if (m.catalogue) {
         if (roles->catalogue_fields.empty())
-            p.fail("catalogue", kind + " has no catalogue");
+            p.fail("catalogue", "no catalogue (" + kind + " has none)", "a catalogue");
         if (!m.findQuantity("catalogue_count"))
-            p.fail("quantities.catalogue_count", "missing (the catalogue needs it)");
+            p.fail("quantities.catalogue_count", "a quantity (the catalogue needs it)", "nothing");
         for (const auto &[name, f] : m.catalogue->fields)
             if (!findRole(roles->catalogue_fields, name))
-                p.fail("catalogue.fields." + name, "not a catalogue field (known: " + names(roles->catalogue_fields) + ")");
+                p.fail("catalogue.fields." + name, "a catalogue field, one of " + names(roles->catalogue_fields),
+                       "an unknown field");
         for (const QuantityRole &role : roles->catalogue_fields) {
             const auto it = m.catalogue->fields.find(role.name);
             checkQuantity(&role, it == m.catalogue->fields.end() ? nullptr : &it->second, "catalogue.fields." + role.name);

@@ -87,27 +87,27 @@ TEST(BenchLimits, aBenchEntryCarriesTheLimitsOfItsTurntableOnly)
                              {"tilt_max_deg", 12.5}};
     const QJsonObject entry{{"backend", "modbus-tcp"}, {"address", "127.0.0.1"}, {"port", 1502},
                             {"register_map", "turntable-sim"}, {"limits", limits}};
-    const DeviceEntry d = parseDeviceEntry(entry, "bench.json: turntable");
+    const DeviceEntry d = parseDeviceEntry(entry, "bench.json", "devices.turntable");
     ASSERT_TRUE(d.limits.has_value());
     EXPECT_EQ(d.limits->rotation_max_deg, 90.0);
     EXPECT_EQ(d.limits->tilt_min_deg, -12.5);
     EXPECT_FALSE(parseDeviceEntry(QJsonObject{{"backend", "modbus-tcp"}, {"address", "h"}, {"register_map", "m"}},
-                                  "bench.json: turntable")
+                                  "bench.json", "devices.turntable")
                      .limits.has_value());
 
     QJsonObject inside_out = entry;
     inside_out["limits"] = QJsonObject{{"rotation_min_deg", 5}, {"rotation_max_deg", 5}, {"tilt_min_deg", -1},
                                        {"tilt_max_deg", 1}};
-    expectInvalid([&] { parseDeviceEntry(inside_out, "bench.json: turntable"); },
-                  "bench.json: turntable: limits.rotation_max_deg: must be above rotation_min_deg");
+    expectInvalid([&] { parseDeviceEntry(inside_out, "bench.json", "devices.turntable"); },
+                  "bench.json: devices.turntable.limits.rotation_max_deg: expected a number above rotation_min_deg (5 deg), got 5");
     QJsonObject unknown = entry;
     unknown["limits"] = QJsonObject{{"rotation_min_deg", -5}, {"rotation_max_deg", 5}, {"tilt_min_deg", -1},
                                     {"tilt_max_deg", 1}, {"roll_max_deg", 3}};
-    expectInvalid([&] { parseDeviceEntry(unknown, "bench.json: turntable"); },
-                  "bench.json: turntable: limits.roll_max_deg: unknown key");
+    expectInvalid([&] { parseDeviceEntry(unknown, "bench.json", "devices.turntable"); },
+                  "bench.json: devices.turntable.limits.roll_max_deg: expected one of rotation_min_deg, rotation_max_deg, tilt_min_deg, tilt_max_deg, description, got an unknown key");
     // Refused before anything is opened: the star simulator has no soft limits.
     expectInvalid([&] { makeModbusStarSimulator(entry, "bench.json: star_simulator"); },
-                  "bench.json: star_simulator: limits: only a turntable has soft limits");
+                  "bench.json: star_simulator: limits: expected no limits (only a turntable has soft limits), got limits");
 }
 
 } // namespace

@@ -1,5 +1,6 @@
 // Register maps as data: the shipped maps, the parser's errors (each naming the field),
 // and the encoding of quantities into registers.
+#include "core/json/json_error.h"
 #include "hal/modbus/modbus_backends.h"
 #include "hal/modbus/register_map.h"
 #include "hal/modbus/register_values.h"
@@ -69,75 +70,75 @@ TEST(RegisterMap, shippedMapsParseAndSayWhatTheDocumentationSays)
 TEST(RegisterMap, anUnknownTypeIsNamedWithItsField)
 {
     expectTurntableInvalid("\"address\": 0, \"type\": \"s32\"", "\"address\": 0, \"type\": \"f64\"",
-                           "turntable-sim.json: quantities.rotation_position.type: unknown type \"f64\"");
+                           "turntable-sim.json: quantities.rotation_position.type: expected one of u16, s16, u32, s32, float32, got \"f64\"");
 }
 
 TEST(RegisterMap, eachMalformedFieldIsNamed)
 {
-    expectInvalid([] { parseRegisterMap("{\"model\": ", "broken.json"); }, "broken.json: malformed JSON at offset");
-    expectInvalid([] { parseRegisterMap("[1, 2]", "list.json"); }, "list.json: a register map must be a JSON object");
+    expectInvalid([] { parseRegisterMap("{\"model\": ", "broken.json"); }, "broken.json: expected JSON, got malformed JSON at offset");
+    expectInvalid([] { parseRegisterMap("[1, 2]", "list.json"); }, "list.json: expected a JSON object at the top level, got an array");
     expectTurntableInvalid("\"tilt_position\": {\"table\": \"input\"",
                            "\"tilt_position\": {\"table\": \"holding\", \"table\": \"input\"",
-                           "turntable-sim.json: duplicate key \"table\" in \"quantities.tilt_position\"");
+                           "turntable-sim.json: quantities.tilt_position.table: expected each key once, got a second \"table\"");
     expectInvalid([] { loadRegisterMap("/dev/zero"); }, "cannot read register map /dev/zero: it is a character device");
     expectTurntableInvalid("\"tilt_position\": {\"table\": \"input\"", "\"tilt_position\": {\"table\": \"inputs\"",
-                           "quantities.tilt_position.table: unknown table \"inputs\"");
+                           "quantities.tilt_position.table: expected one of coil, discrete_input, holding, input, got \"inputs\"");
     expectTurntableInvalid("\"scale\": 1e-6, \"unit\": \"deg\", \"description\": \"encoder angle of the rotation",
                            "\"scael\": 1e-6, \"unit\": \"deg\", \"description\": \"encoder angle of the rotation",
-                           "quantities.rotation_position.scael: unknown key");
+                           "quantities.rotation_position.scael: expected one of table, address, type, word_order, scale, offset, unit, min, max, values, description, got an unknown key");
     expectTurntableInvalid("\"rotation_position\"", "\"rotaton_position\"",
-                           "quantities.rotaton_position: not a quantity of a turntable map");
+                           "quantities.rotaton_position: expected a quantity of a turntable map, one of");
     expectTurntableInvalid("\"address\": 0, \"type\": \"s32\"", "\"address\": 65535, \"type\": \"s32\"",
-                           "quantities.rotation_position.address: must be an integer in 0..65534, got 65535");
+                           "quantities.rotation_position.address: expected a whole number in 0 .. 65534, got 65535");
     expectTurntableInvalid("\"type\": \"s32\", \"scale\": 1e-6, \"unit\": \"deg\", \"description\": \"encoder angle of the tilt",
                            "\"type\": \"s32\", \"scale\": 0, \"unit\": \"deg\", \"description\": \"encoder angle of the tilt",
-                           "quantities.tilt_position.scale: must not be zero");
+                           "quantities.tilt_position.scale: expected a number other than 0, got 0");
     expectTurntableInvalid("\"rotation_target\": {\"table\": \"holding\", \"address\": 0",
                            "\"rotation_target\": {\"table\": \"input\", \"address\": 40",
-                           "quantities.rotation_target.table: must be \"holding\"");
+                           "quantities.rotation_target.table: expected \"holding\" (the backend writes it), got \"input\"");
     expectTurntableInvalid("\"unit\": \"deg/s\"", "\"unit\": \"rpm\"",
-                           "quantities.max_speed.unit: must be \"deg/s\" (convert with scale and offset), got \"rpm\"");
+                           "quantities.max_speed.unit: expected \"deg/s\" (convert with scale and offset), got \"rpm\"");
     expectTurntableInvalid("\"1\": {\"text\": \"emergency stop\"", "\"one\": {\"text\": \"emergency stop\"",
-                           "fault_codes.one: a fault code must be an integer 1..65535");
+                           "fault_codes.one: expected a fault code, a whole number in 1 .. 65535, got \"one\"");
     expectTurntableInvalid("\"class\": \"transient\"", "\"class\": \"sometimes\"",
-                           "fault_codes.2.class: must be \"transient\" or \"operator\", got \"sometimes\"");
+                           "fault_codes.2.class: expected one of transient, operator, got \"sometimes\"");
     expectTurntableInvalid("\"faulted\": {\"table\": \"input\", \"address\": 4, \"bit\": 4}",
                            "\"faulted\": {\"table\": \"input\", \"address\": 4, \"bit\": 4, \"invert\": 1}",
-                           "status.faulted.invert: must be true or false");
+                           "status.faulted.invert: expected true or false, got a number 1");
     expectTurntableInvalid("\"moving\": {\"table\": \"input\", \"address\": 4, \"bit\": 0}", "\"moving\": []",
-                           "status.moving: an array of status bits needs 1 to 16 entries");
+                           "status.moving: expected an array of 1 to 16 status bits (their OR), got an array of 0");
     expectTurntableInvalid("\"device\": \"turntable\"", "\"device\": \"telescope\"",
-                           "device: unknown device \"telescope\" (expected turntable, star_simulator, environment_monitor)");
-    expectTurntableInvalid("\"word_order\": \"ABCD\"", "\"word_order\": \"ABDC\"", "word_order: unknown word order \"ABDC\"");
+                           "device: expected one of turntable, star_simulator, environment_monitor, got \"telescope\"");
+    expectTurntableInvalid("\"word_order\": \"ABCD\"", "\"word_order\": \"ABDC\"", "word_order: expected a word order such as ABCD, CDAB, BADC or DCBA, got \"ABDC\"");
 }
 
 TEST(RegisterMap, statusBitsAndCommandsAreChecked)
 {
     expectTurntableInvalid("\"moving\": {\"table\": \"input\", \"address\": 4, \"bit\": 0},", "",
-                           "status.moving: missing (a turntable map needs it)");
+                           "status.moving: expected a status bit (a turntable map needs it), got nothing");
     expectTurntableInvalid("\"moving\": {\"table\": \"input\", \"address\": 4, \"bit\": 0}",
-                           "\"moving\": {\"table\": \"input\", \"address\": 4}", "status.moving.bit: missing");
+                           "\"moving\": {\"table\": \"input\", \"address\": 4}", "status.moving.bit: expected a whole number in 0 .. 15, got nothing");
     expectTurntableInvalid("\"moving\": {\"table\": \"input\", \"address\": 4, \"bit\": 0}",
                            "\"moving\": {\"table\": \"discrete_input\", \"address\": 4, \"bit\": 0}",
-                           "status.moving.bit: only a bit of a register has a bit number");
+                           "status.moving.bit: expected no bit number (a discrete_input is a bit already), got a bit number");
     expectTurntableInvalid("\"moving\": {\"table\": \"input\", \"address\": 4, \"bit\": 0}",
                            "\"moving\": {\"table\": \"input\", \"address\": 4, \"bit\": 16}",
-                           "status.moving.bit: must be an integer in 0..15, got 16");
+                           "status.moving.bit: expected a whole number in 0 .. 15, got 16");
     expectTurntableInvalid("\"move\": {\"table\": \"coil\"", "\"move\": {\"table\": \"discrete_input\"",
-                           "commands.move.table: a command is written: it needs a coil or a holding register");
-    expectTurntableInvalid("\"jog_delta\"", "\"jog_step\"", "quantities.jog_step: not a quantity of a turntable map");
+                           "commands.move.table: expected a coil or a holding register (a command is written), got \"discrete_input\"");
+    expectTurntableInvalid("\"jog_delta\"", "\"jog_step\"", "quantities.jog_step: expected a quantity of a turntable map, one of");
 }
 
 TEST(RegisterMap, entriesThatShareARegisterAreRefused)
 {
     expectTurntableInvalid("\"tilt_position\": {\"table\": \"input\", \"address\": 2",
                            "\"tilt_position\": {\"table\": \"input\", \"address\": 1",
-                           "quantities.tilt_position: overlaps quantities.rotation_position (input 1)");
+                           "quantities.tilt_position: expected registers of its own, got an overlap with quantities.rotation_position (input 1)");
     expectTurntableInvalid("\"homed\": {\"table\": \"input\", \"address\": 4, \"bit\": 3}",
                            "\"homed\": {\"table\": \"input\", \"address\": 4, \"bit\": 4}",
-                           "status.homed: overlaps status.faulted (input 4)");
+                           "status.homed: expected registers of its own, got an overlap with status.faulted (input 4)");
     expectTurntableInvalid("\"stop\": {\"table\": \"coil\", \"address\": 1}", "\"stop\": {\"table\": \"coil\", \"address\": 0}",
-                           "commands.stop: overlaps commands.move (coil 0)");
+                           "commands.stop: expected registers of its own, got an overlap with commands.move (coil 0)");
     // Commands that share one command word with different values are a usual layout.
     std::string shared = turntableWith("\"move\": {\"table\": \"coil\", \"address\": 0", "\"move\": {\"table\": \"holding\", \"address\": 20, \"value\": 1");
     const std::string stop_coil = "\"stop\": {\"table\": \"coil\", \"address\": 1}";
@@ -153,13 +154,13 @@ TEST(RegisterMap, theCatalogueAndTheModeAreChecked)
     std::string wide = star;
     wide.replace(wide.find("\"register_offset\": 6"), 20, "\"register_offset\": 7");
     expectInvalid([&] { parseRegisterMap(wide, "star.json"); },
-                  "star.json: catalogue.fields.z.register_offset: the field does not fit in the record's stride of 8");
+                  "star.json: catalogue.fields.z.register_offset: expected a field that fits in the record's stride of 8 registers, got an offset of 7 for 2 registers");
     std::string no_pattern = star;
     no_pattern.replace(no_pattern.find(", \"static_pattern\": 1"), 21, "");
-    expectInvalid([&] { parseRegisterMap(no_pattern, "star.json"); }, "quantities.mode.values.static_pattern: missing");
+    expectInvalid([&] { parseRegisterMap(no_pattern, "star.json"); }, "quantities.mode.values.static_pattern: expected a raw value (the mode needs one for it), got nothing");
     std::string env = shippedText("environment-sim");
     env.replace(env.find("\"hPa\""), 5, "\"Pa\"");
-    expectInvalid([&] { parseRegisterMap(env, "env.json"); }, "env.json: quantities.pressure.unit: must be \"hPa\"");
+    expectInvalid([&] { parseRegisterMap(env, "env.json"); }, "env.json: quantities.pressure.unit: expected \"hPa\" (convert with scale and offset), got \"Pa\"");
 }
 
 Quantity quantity(ValueType type, double scale, double offset = 0.0, WordOrder order = WordOrder::ABCD)
@@ -235,7 +236,7 @@ TEST(DeviceEntry, aBenchEntryGivesTheLinkAndTheMap)
 {
     const QJsonObject entry{{"backend", "modbus-tcp"}, {"address", "127.0.0.1"}, {"port", 1502}, {"unit_id", 1},
                             {"register_map", "turntable-sim"}, {"poll_rate_hz", 50}};
-    const DeviceEntry d = parseDeviceEntry(entry, "bench.json: turntable");
+    const DeviceEntry d = parseDeviceEntry(entry, "bench.json", "devices.turntable");
     EXPECT_EQ(d.link.kind, LinkKind::Tcp);
     EXPECT_EQ(d.link.address, "127.0.0.1");
     EXPECT_EQ(d.link.port, 1502);
@@ -250,17 +251,18 @@ TEST(DeviceEntry, aBenchEntryGivesTheLinkAndTheMap)
 
     const QJsonObject rtu{{"backend", "modbus-rtu"}, {"device", "/dev/ttyUSB0"}, {"baud", 38400}, {"parity", "N"},
                           {"unit_id", 7}, {"register_map", "my-table.json"}};
-    const DeviceEntry r = parseDeviceEntry(rtu, "bench.json: turntable");
+    const DeviceEntry r = parseDeviceEntry(rtu, "bench.json", "devices.turntable");
     EXPECT_EQ(r.link.kind, LinkKind::Rtu);
     EXPECT_EQ(r.link.describe(), "modbus-rtu /dev/ttyUSB0 38400 8N1 unit 7");
     QJsonObject rtu_broadcast = rtu;
     rtu_broadcast["unit_id"] = 250;
-    expectInvalid([&] { parseDeviceEntry(rtu_broadcast, "bench.json: turntable"); }, "unit_id: must be 0..247, got 250");
+    expectInvalid([&] { parseDeviceEntry(rtu_broadcast, "bench.json", "devices.turntable"); },
+                  "bench.json: devices.turntable.unit_id: expected a whole number in 0 .. 247, got 250");
 }
 
 TEST(DeviceEntry, badEntriesNameTheKey)
 {
-    auto parse = [](QJsonObject o) { parseDeviceEntry(o, "bench.json: turntable"); };
+    auto parse = [](QJsonObject o) { parseDeviceEntry(o, "bench.json", "devices.turntable"); };
     const QJsonObject good{{"backend", "modbus-tcp"}, {"address", "127.0.0.1"}, {"port", 1502},
                            {"register_map", "turntable-sim"}};
     auto with = [&](const char *key, const QJsonValue &v) {
@@ -268,21 +270,48 @@ TEST(DeviceEntry, badEntriesNameTheKey)
         o[QLatin1String(key)] = v;
         return o;
     };
-    expectInvalid([&] { parse(with("port", 70000)); }, "bench.json: turntable: port: must be 1..65535, got 70000");
-    expectInvalid([&] { parse(with("backend", "modbus-udp")); }, "backend: unknown backend \"modbus-udp\"");
-    expectInvalid([&] { parse(with("unit_id", 300)); }, "unit_id: must be 0..255, got 300");
-    expectInvalid([&] { parse(with("retries", 1.5)); }, "retries: must be an integer");
-    expectInvalid([&] { parse(with("poll_rate_hz", 0)); }, "poll_rate_hz: must be in (0, 10000]");
-    expectInvalid([&] { parse(with("adress", "x")); }, "bench.json: turntable: adress: unknown key");
+    expectInvalid([&] { parse(with("port", 70000)); }, "bench.json: devices.turntable.port: expected a whole number in 1 .. 65535, got 70000");
+    expectInvalid([&] { parse(with("backend", "modbus-udp")); }, "bench.json: devices.turntable.backend: expected one of modbus-tcp, modbus-rtu, got \"modbus-udp\"");
+    expectInvalid([&] { parse(with("unit_id", 300)); }, "devices.turntable.unit_id: expected a whole number in 0 .. 255, got 300");
+    expectInvalid([&] { parse(with("retries", 1.5)); }, "devices.turntable.retries: expected a whole number in -1000000000 .. 1000000000, got 1.5");
+    expectInvalid([&] { parse(with("poll_rate_hz", 0)); }, "devices.turntable.poll_rate_hz: expected a number in 0 .. 10000 Hz (0 excluded), got 0");
+    expectInvalid([&] { parse(with("adress", "x")); }, "bench.json: devices.turntable.adress: expected one of backend, address, port,");
     LinkConfig no_port;
     no_port.port = 0;
     expectInvalid([&] { makeModbusTurntable(no_port, loadRegisterMap("turntable-sim")); },
-                  "turntable turntable-sim link: port: must be 1..65535, got 0");
+                  "turntable turntable-sim link: port: expected a whole number in 1 .. 65535, got 0");
     expectInvalid([&] { makeModbusStarSimulator(LinkConfig{}, loadRegisterMap("turntable-sim")); },
                   "turntable-sim.json: a star simulator needs a star_simulator register map, got device \"turntable\"");
     QJsonObject no_map = good;
     no_map.remove(QLatin1String("register_map"));
-    expectInvalid([&] { parse(no_map); }, "register_map: missing");
+    expectInvalid([&] { parse(no_map); }, "devices.turntable.register_map: expected a string, got nothing");
+}
+
+// The one error shape, taken apart: the map's file, the key path, expected, got.
+TEST(RegisterMap, anErrorNamesTheFileKeyPathExpectedAndGot)
+{
+    try {
+        parseRegisterMap(turntableWith("\"bit\": 4}", "\"bit\": \"four\"}"), "turntable-sim.json");
+        ADD_FAILURE() << "a string bit number was accepted";
+    } catch (const json::JsonFieldError &e) {
+        EXPECT_EQ(e.source(), "turntable-sim.json");
+        EXPECT_EQ(e.path(), "status.faulted.bit");
+        EXPECT_EQ(e.expected(), "a whole number in 0 .. 15");
+        EXPECT_EQ(e.got(), "a string \"four\"");
+    }
+}
+
+TEST(RegisterMap, everyTableTypeAndWordOrderRoundTripsThroughItsName)
+{
+    for (Table t : kTableNames.values())
+        EXPECT_EQ(kTableNames.find(tableName(t)), t);
+    for (ValueType v : kValueTypeNames.values())
+        EXPECT_EQ(kValueTypeNames.find(typeName(v)), v);
+    for (WordOrder w : kWordOrderNames.values())
+        EXPECT_EQ(parseWordOrder(kWordOrderNames.name(w)), w);
+    for (LinkKind k : kLinkKindNames.values())
+        EXPECT_EQ(kLinkKindNames.find(kLinkKindNames.name(k)), k);
+    expectInvalid([] { parseWordOrder("ABDC"); }, "word order: expected one of ABCD, CDAB, BADC, DCBA, got \"ABDC\"");
 }
 
 TEST(DeviceEntry, registerMapsAreFoundByNameOrPath)

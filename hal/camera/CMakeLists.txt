@@ -5,7 +5,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core videoio)
 starbench_library(hal_camera hal/camera ${CMAKE_CURRENT_SOURCE_DIR}
   SOURCES
     camera_capture.cpp camera_config.cpp camera_star_sensor.cpp frame_conversion.cpp genicam_config.cpp)
-target_link_libraries(hal_camera PUBLIC hal PRIVATE opencv_core opencv_videoio)
+target_link_libraries(hal_camera PUBLIC hal core_json PRIVATE opencv_core opencv_videoio)
 
 # A GenICam camera (GigE Vision, USB3 Vision) as the star sensor, through Aravis's C API.
 # Aravis and glib stay private: no type of theirs appears in a header. Windows are cut

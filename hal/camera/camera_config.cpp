@@ -1,5 +1,6 @@
 #include "hal/camera/camera_config.h"
 
+#include "core/json/json_error.h"
 #include "hal/api/device_fault.h"
 
 #include <array>
@@ -69,28 +70,28 @@ std::string CameraConfig::describe() const
 
 void CameraConfig::validate() const
 {
-    const auto fail = [this](const std::string &field, const std::string &why) {
-        throw std::invalid_argument(describe() + ": " + field + ": " + why);
+    const auto fail = [this](const std::string &field, const std::string &expected, const std::string &got) {
+        throw json::JsonFieldError(describe(), field, expected, got);
     };
     if (device_index && *device_index < 0)
-        fail("source", "a device index must be 0 or more, got " + std::to_string(*device_index));
+        fail("source", "a device index of 0 or more", std::to_string(*device_index));
     if (!device_index && source.empty())
-        fail("source", "missing (a device index, a /dev/videoN path, a pipeline or a file)");
+        fail("source", "a device index, a /dev/videoN path, a pipeline or a file", "nothing");
     if (!std::isfinite(field_of_view_deg) || field_of_view_deg <= 0.0 || field_of_view_deg >= 180.0)
-        fail("field_of_view_deg", "must be in (0, 180) degrees, got " + number(field_of_view_deg));
+        fail("field_of_view_deg", "a number in (0, 180) deg", number(field_of_view_deg));
     if (exposure_ms && (!std::isfinite(*exposure_ms) || *exposure_ms <= 0.0 || *exposure_ms > 10000.0))
-        fail("exposure_ms", "must be in (0, 10000] ms, got " + number(*exposure_ms));
+        fail("exposure_ms", "a number in (0, 10000] ms", number(*exposure_ms));
     if (gain_e_per_adu && (!std::isfinite(*gain_e_per_adu) || *gain_e_per_adu <= 0.0))
-        fail("gain_e_per_adu", "must be positive, got " + number(*gain_e_per_adu));
+        fail("gain_e_per_adu", "a number above 0 e/ADU", number(*gain_e_per_adu));
     for (const auto &[field, value] : {std::pair{"width_px", width_px}, std::pair{"height_px", height_px}})
         if (value && (*value < 1 || *value > 65535))
-            fail(field, "must be in 1 .. 65535 px, got " + std::to_string(*value));
+            fail(field, "a whole number in 1 .. 65535 px", std::to_string(*value));
     if (exposure_units_per_ms && (!std::isfinite(*exposure_units_per_ms) || *exposure_units_per_ms <= 0.0))
-        fail("exposure_units_per_ms", "must be positive, got " + number(*exposure_units_per_ms));
+        fail("exposure_units_per_ms", "a number above 0", number(*exposure_units_per_ms));
     if (adc_bits && (*adc_bits < 8 || *adc_bits > 16))
-        fail("adc_bits", "must be in 8 .. 16, got " + std::to_string(*adc_bits));
+        fail("adc_bits", "a whole number in 8 .. 16", std::to_string(*adc_bits));
     if (!std::isfinite(temperature_c) || temperature_c < -100.0 || temperature_c > 150.0)
-        fail("temperature_c", "must be in -100 .. 150 degC, got " + number(temperature_c));
+        fail("temperature_c", "a number in -100 .. 150 degC", number(temperature_c));
 }
 
 } // namespace starbench::hal

@@ -48,7 +48,8 @@ struct CameraConfig {
 
     // "camera /dev/video0 (v4l2)", "camera 0 (any)": names the source in every message.
     std::string describe() const;
-    // Throws std::invalid_argument naming the first field that is missing or out of range.
+    // Throws json::JsonFieldError (core/json) "DESCRIBE: FIELD: expected ..., got ..." for the
+    // first field that is missing or out of range.
     void validate() const;
 };
 

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/json/enum_names.h"
+
 #include <optional>
 #include <string>
 #include <string_view>
@@ -15,7 +17,13 @@ enum class GenicamTrigger {
                // next frame an external pulse starts
 };
 
-// "free-run", "software", "hardware"; std::nullopt for any other text.
+inline constexpr json::EnumNames<GenicamTrigger, 3> kGenicamTriggerNames{{{
+    {GenicamTrigger::FreeRun, "free-run"},
+    {GenicamTrigger::Software, "software"},
+    {GenicamTrigger::Hardware, "hardware"},
+}}};
+
+// kGenicamTriggerNames: "free-run", "software", "hardware"; std::nullopt for any other text.
 std::optional<GenicamTrigger> genicamTriggerFromName(std::string_view name);
 std::string_view genicamTriggerName(GenicamTrigger trigger);
 
@@ -49,7 +57,8 @@ struct GenicamConfig {
 
     // "genicam Aravis-Fake-GV01": names the camera in every message.
     std::string describe() const;
-    // Throws std::invalid_argument "genicam DEVICE: FIELD: why" for the first bad field.
+    // Throws json::JsonFieldError (core/json) "DESCRIBE: FIELD: expected ..., got ..." for the
+    // first field that is missing or out of range.
     void validate() const;
 };
 

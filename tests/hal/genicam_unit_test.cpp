@@ -109,13 +109,13 @@ TEST(GenicamConfig, eachBadFieldIsNamed)
     EXPECT_EQ(field_of(good), "valid");
     GenicamConfig c = good;
     c.device.clear();
-    EXPECT_NE(field_of(c).find(": device: missing"), std::string::npos);
+    EXPECT_NE(field_of(c).find("genicam (no device): device: expected the camera's Aravis id, serial number or IP address"), std::string::npos);
     c = good;
     c.field_of_view_deg = 0.0;
     EXPECT_NE(field_of(c).find("genicam Aravis-Fake-GV01: field_of_view_deg:"), std::string::npos);
     c = good;
     c.pixel_format = "BayerRG8";
-    EXPECT_NE(field_of(c).find("pixel_format: \"BayerRG8\" is not read"), std::string::npos);
+    EXPECT_NE(field_of(c).find("pixel_format: expected a pixel format that is read, one of Mono8"), std::string::npos);
     c = good;
     c.region = GenicamRegion{0, 0, 0, 10};
     EXPECT_NE(field_of(c).find("region:"), std::string::npos);
@@ -128,9 +128,12 @@ TEST(GenicamConfig, eachBadFieldIsNamed)
     c = good;
     c.trigger = GenicamTrigger::Software;
     c.frame_rate_hz = 10.0;
-    EXPECT_NE(field_of(c).find("frame_rate_hz: applies to a free-running camera only"), std::string::npos);
+    EXPECT_NE(field_of(c).find("frame_rate_hz: expected no frame rate (it applies to a free-running camera only), got a frame rate "
+                                     "with trigger software"), std::string::npos);
     EXPECT_EQ(genicamTriggerFromName("hardware"), GenicamTrigger::Hardware);
     EXPECT_FALSE(genicamTriggerFromName("external").has_value());
+    for (GenicamTrigger t : kGenicamTriggerNames.values())
+        EXPECT_EQ(genicamTriggerFromName(genicamTriggerName(t)), t);
 }
 
 } // namespace

@@ -1,7 +1,9 @@
 #include "app/bench_config.h"
 
+#include "app/backend_names.h"
+
+#include "core/json/json_reader.h"
 #include "hal/files/bounded_read.h"
-#include "hal/files/json_duplicate_keys.h"
 
 #include "hal/modbus/register_map.h"
 #include "hal/sim/sim_profile.h"
@@ -9,13 +11,8 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
-#include <QJsonArray>
-#include <QJsonDocument>
 #include <QJsonObject>
-#include <QJsonParseError>
 #include <QJsonValue>
-#include <cmath>
-#include <set>
 #include <stdexcept>
 
 namespace starbench::app {
@@ -23,382 +20,250 @@ namespace {
 
 constexpr const char *kSchema = "starbench.bench";
 constexpr int kVersion = 1;
-constexpr const char *kKnownBackends = "sim, modbus-tcp, modbus-rtu, simd, replay, camera, telemetry, genicam";
 
-std::string typeOf(const QJsonValue &v)
+using json::JsonObjectReader;
+using json::Range;
+
+std::string quoted(const std::string &text) { return "\"" + text + "\""; }
+
+SimSection readSim(JsonObjectReader r)
 {
-    switch (v.type()) {
-    case QJsonValue::Bool: return "true/false";
-    case QJsonValue::Double: return "a number";
-    case QJsonValue::String: return "a string";
-    case QJsonValue::Array: return "an array";
-    case QJsonValue::Object: return "an object";
-    default: return "null";
-    }
-}
-
-// Reads the fields of one JSON object by name, each checked for its type; finish()
-// refuses any field that was not read. Errors are "<source>: <path>.<key>: <why>".
-class ObjectReader {
-public:
-    ObjectReader(QJsonObject object, const std::string &source, std::string path)
-        : object_(std::move(object)), source_(source), path_(std::move(path))
-    {
-    }
-
-    std::string field(const std::string &key) const { return path_.empty() ? key : path_ + "." + key; }
-    [[noreturn]] void fail(const std::string &key, const std::string &why) const
-    {
-        throw std::invalid_argument(source_ + ": " + field(key) + ": " + why);
-    }
-    bool has(const char *key) const { return object_.contains(QLatin1String(key)); }
-
-    // The value of a field, or an undefined value when it is absent (then an error if required).
-    QJsonValue take(const char *key, bool required, const std::string &missing_hint = {})
-    {
-        read_.insert(QString::fromLatin1(key));
-        const QJsonValue v = object_.value(QLatin1String(key));
-        if (v.isUndefined() && required)
-            fail(key, "missing" + (missing_hint.empty() ? std::string() : " (" + missing_hint + ")"));
-        return v;
-    }
-
-    std::optional<std::string> text(const char *key, bool required)
-    {
-        const QJsonValue v = take(key, required);
-        if (v.isUndefined())
-            return std::nullopt;
-        if (!v.isString())
-            fail(key, "must be a string, got " + typeOf(v));
-        if (v.toString().isEmpty())
-            fail(key, "must not be empty");
-        return v.toString().toStdString();
-    }
-
-    std::optional<double> whole(const char *key, bool required, double min_value, double max_value)
-    {
-        const QJsonValue v = take(key, required);
-        if (v.isUndefined())
-            return std::nullopt;
-        if (!v.isDouble())
-            fail(key, "must be a whole number, got " + typeOf(v));
-        const double x = v.toDouble();
-        if (x != std::floor(x))
-            fail(key, "must be a whole number, got " + QString::number(x).toStdString());
-        if (x < min_value || x > max_value)
-            fail(key, QString::number(x, 'g', 17).toStdString() + " is outside " + QString::number(min_value).toStdString()
-                          + " .. " + QString::number(max_value, 'g', 17).toStdString());
-        return x;
-    }
-
-    std::optional<double> number(const char *key, bool required)
-    {
-        const QJsonValue v = take(key, required);
-        if (v.isUndefined())
-            return std::nullopt;
-        if (!v.isDouble())
-            fail(key, "must be a number, got " + typeOf(v));
-        return v.toDouble();
-    }
-
-    int integer(const char *key, bool required, int min_value, int max_value, int fallback)
-    {
-        const std::optional<double> v = whole(key, required, min_value, max_value);
-        return v ? static_cast<int>(*v) : fallback;
-    }
-
-    QJsonObject object(const char *key, bool required, const std::string &missing_hint = {})
-    {
-        const QJsonValue v = take(key, required, missing_hint);
-        if (v.isUndefined())
-            return {};
-        if (!v.isObject())
-            fail(key, "must be an object, got " + typeOf(v));
-        return v.toObject();
-    }
-
-    // Refuses the fields no one read; `hint` explains where they belong.
-    void finish(const std::string &hint) const
-    {
-        for (auto it = object_.begin(); it != object_.end(); ++it)
-            if (!read_.count(it.key()))
-                fail(it.key().toStdString(), "unknown field" + (hint.empty() ? std::string() : " (" + hint + ")"));
-    }
-
-private:
-    QJsonObject object_;
-    std::string source_;
-    std::string path_;
-    std::set<QString> read_;
-};
-
-SimSection readSim(const QJsonObject &object, const std::string &source)
-{
-    ObjectReader r(object, source, "sim");
     SimSection sim;
-    if (auto profile = r.text("profile", false))
+    if (auto profile = r.optionalString("profile", true))
         sim.profile = *profile;
-    if (auto seed = r.whole("seed", false, 0.0, 9007199254740992.0))
-        sim.seed = static_cast<std::uint64_t>(*seed);
-    const QJsonValue set = r.take("set", false);
-    if (!set.isUndefined()) {
-        if (!set.isArray())
-            r.fail("set", "must be an array of \"key=value\" strings, got " + typeOf(set));
-        const QJsonArray items = set.toArray();
-        for (qsizetype i = 0; i < items.size(); ++i) {
-            const std::string where = "set[" + std::to_string(i) + "]";
-            if (!items[i].isString())
-                r.fail(where, "must be a \"key=value\" string, got " + typeOf(items[i]));
-            const std::string assignment = items[i].toString().toStdString();
+    sim.seed = r.optionalUnsignedInteger("seed");
+    if (std::optional<json::JsonArrayReader> set = r.optionalArray("set")) {
+        for (std::size_t i = 0; i < set->size(); ++i) {
+            const QJsonValue item = set->at(i);
+            if (!item.isString())
+                set->fail(i, "a \"key=value\" string", json::describeValue(item));
+            const std::string assignment = item.toString().toStdString();
             const auto eq = assignment.find('=');
             if (eq == std::string::npos || eq == 0)
-                r.fail(where, "expects key=value, got \"" + assignment + "\"");
+                set->fail(i, "a \"key=value\" string", quoted(assignment));
             const std::string key = assignment.substr(0, eq);
             bool known = false;
             for (const hal::sim::ProfileKey &k : hal::sim::profileKeys())
                 known = known || k.key == key;
             if (!known)
-                r.fail(where, "unknown parameter " + key + " (`starbench profile show default` lists them all)");
+                set->fail(i, "a parameter of the profile (`starbench profile show default` lists them all)",
+                          "an unknown parameter " + key);
             sim.overrides.push_back(assignment);
         }
     }
-    r.finish("known: profile, seed, set");
+    r.refuseUnread("one of profile, seed, set");
     return sim;
 }
 
 // The optional tuning keys of a Modbus link (hal/modbus/link_config.h): numbers here,
 // their ranges are the backend's to check.
-void readLinkTuning(ObjectReader &r)
+void readLinkTuning(JsonObjectReader &r)
 {
     for (const char *key : {"response_timeout_ms", "retries", "retry_backoff_ms", "reconnect_backoff_min_ms",
                             "reconnect_backoff_max_ms", "command_timeout_ms"})
-        r.whole(key, false, 0.0, 1e9);
+        r.optionalInteger(key, Range::between(0, 1e9));
     for (const char *key : {"poll_rate_hz", "stale_after_s", "heartbeat_timeout_s"})
-        r.number(key, false);
+        r.optionalNumber(key);
 }
 
 // A Modbus turntable's optional "limits": the travel of this bench (its cabling, its
 // fixtures), read as a register map's limits are. Only the turntable has them.
-void readBenchLimits(BenchDevice device, ObjectReader &r, const std::string &source)
+void readBenchLimits(BenchDevice device, JsonObjectReader &r)
 {
-    const QJsonValue limits = r.take("limits", false);
+    const QJsonValue limits = r.take("limits");
     if (limits.isUndefined())
         return;
     if (device != BenchDevice::Turntable)
-        r.fail("limits", "only the turntable has soft limits");
-    hal::modbus::parseStaticLimits(limits, source, r.field("limits"));
+        r.fail("limits", "no limits (only the turntable has soft limits)", "limits");
+    hal::modbus::parseStaticLimits(limits, r.source(), r.pathOf("limits"));
 }
 
 // A camera star sensor (docs/CAMERA.md): "source" is a device index or a string (a
 // /dev/videoN path, a GStreamer pipeline, a video file, an image-sequence pattern).
-// A backend configuration's own check, its message re-keyed to the bench file: "camera
-// SOURCE (API): FIELD: why" becomes "devices.star_sensor.FIELD: camera SOURCE (API): why"
-// (`fallback_key` when the message names no field).
+// A backend configuration's own check, its error re-keyed to the bench file: "camera
+// SOURCE (API): FIELD: expected X, got Y" becomes "FILE: devices.star_sensor.FIELD:
+// expected X (camera SOURCE (API)), got Y" (`fallback_key` when it names no field).
 template <typename Config>
-void validateUnderItsKey(const Config &config, const ObjectReader &r, const char *fallback_key)
+void validateUnderItsKey(const Config &config, const JsonObjectReader &r, const char *fallback_key)
 {
     try {
         config.validate();
-    } catch (const std::invalid_argument &e) {
-        const std::string text = e.what();
-        const std::string prefix = config.describe() + ": ";
-        const std::string rest = text.rfind(prefix, 0) == 0 ? text.substr(prefix.size()) : text;
-        const auto colon = rest.find(": ");
-        if (colon == std::string::npos)
-            r.fail(fallback_key, text);
-        r.fail(rest.substr(0, colon), config.describe() + ": " + rest.substr(colon + 2));
+    } catch (const json::JsonFieldError &e) {
+        r.fail(e.path().empty() ? std::string(fallback_key) : e.path(), e.expected() + " (" + e.source() + ")",
+               e.got());
     }
 }
 
-CameraBackend readCamera(ObjectReader &r)
+CameraBackend readCamera(JsonObjectReader &r)
 {
     CameraBackend b;
     hal::CameraConfig &c = b.camera;
-    const QJsonValue source = r.take("source", true, "a device index, /dev/videoN, a pipeline or a file");
+    const std::string source_expected = "a device index, /dev/videoN, a pipeline or a file";
+    const QJsonValue source = r.require("source", source_expected);
     if (source.isDouble())
-        c.device_index = r.integer("source", true, 0, 1023, 0);
+        c.device_index = r.integer("source", Range::between(0, 1023));
     else if (source.isString() && !source.toString().isEmpty())
         c.source = source.toString().toStdString();
     else
-        r.fail("source", "must be a device index or a non-empty string, got " + typeOf(source));
-    if (auto api = r.text("api", false)) {
+        r.fail("source", "a device index or a non-empty string", json::describeValue(source));
+    if (auto api = r.optionalString("api", true)) {
         try {
             c.api = hal::parseCameraApi(*api, c.device_index ? std::to_string(*c.device_index) : c.source);
-        } catch (const std::exception &e) {
-            r.fail("api", e.what());
+        } catch (const std::exception &) {
+            r.fail("api", "one of " + hal::knownCameraApis(), quoted(*api));
         }
     }
-    c.field_of_view_deg = *r.number("field_of_view_deg", true);
-    c.exposure_ms = r.number("exposure_ms", false);
-    c.gain_e_per_adu = r.number("gain_e_per_adu", false);
-    if (auto width = r.whole("width_px", false, 1, 65535))
-        c.width_px = static_cast<int>(*width);
-    if (auto height = r.whole("height_px", false, 1, 65535))
-        c.height_px = static_cast<int>(*height);
-    c.exposure_units_per_ms = r.number("exposure_units_per_ms", false);
-    if (auto bits = r.whole("adc_bits", false, 8, 16))
-        c.adc_bits = static_cast<int>(*bits);
-    if (auto temperature = r.number("temperature_c", false))
+    c.field_of_view_deg = r.number("field_of_view_deg");
+    c.exposure_ms = r.optionalNumber("exposure_ms");
+    c.gain_e_per_adu = r.optionalNumber("gain_e_per_adu");
+    c.width_px = r.optionalInteger("width_px", Range::between(1, 65535, "px"));
+    c.height_px = r.optionalInteger("height_px", Range::between(1, 65535, "px"));
+    c.exposure_units_per_ms = r.optionalNumber("exposure_units_per_ms");
+    c.adc_bits = r.optionalInteger("adc_bits", Range::between(8, 16));
+    if (auto temperature = r.optionalNumber("temperature_c"))
         c.temperature_c = *temperature;
-    r.finish("camera takes source, api, field_of_view_deg, exposure_ms, gain_e_per_adu, width_px, height_px, "
-             "exposure_units_per_ms, adc_bits, temperature_c (docs/CAMERA.md)");
+    r.refuseUnread("one of source, api, field_of_view_deg, exposure_ms, gain_e_per_adu, width_px, height_px, "
+                   "exposure_units_per_ms, adc_bits, temperature_c (docs/CAMERA.md)");
     validateUnderItsKey(c, r, "source");
     return b;
 }
 
 // A GenICam camera star sensor (docs/CAMERA.md): "device" is its Aravis id, serial number
 // or IP address; the settings are the GenICam features' (each optional but the field of view).
-GenicamBackend readGenicam(ObjectReader &r)
+GenicamBackend readGenicam(JsonObjectReader &r)
 {
     GenicamBackend b;
     hal::GenicamConfig &c = b.camera;
-    c.device = *r.text("device", true);
-    c.field_of_view_deg = *r.number("field_of_view_deg", true);
-    c.exposure_ms = r.number("exposure_ms", false);
-    c.gain = r.number("gain", false);
-    c.pixel_format = r.text("pixel_format", false);
-    const QJsonValue region = r.take("region", false);
-    if (!region.isUndefined()) {
-        if (!region.isObject())
-            r.fail("region", "must be an object {\"x\", \"y\", \"width\", \"height\"} in sensor pixels, got " + typeOf(region));
+    c.device = r.string("device", true);
+    c.field_of_view_deg = r.number("field_of_view_deg");
+    c.exposure_ms = r.optionalNumber("exposure_ms");
+    c.gain = r.optionalNumber("gain");
+    c.pixel_format = r.optionalString("pixel_format", true);
+    if (r.has("region") && !r.raw().value(QLatin1String("region")).isObject())
+        r.fail("region", "an object {\"x\", \"y\", \"width\", \"height\"} in sensor pixels",
+               json::describeValue(r.raw().value(QLatin1String("region"))));
+    if (std::optional<JsonObjectReader> sides = r.optionalObject("region")) {
         hal::GenicamRegion g;
-        const QJsonObject sides = region.toObject();
-        const auto side = [&](const char *key, bool required, double min) {
-            const QJsonValue v = sides.value(QLatin1String(key));
-            if (v.isUndefined()) {
-                if (required)
-                    r.fail(std::string("region.") + key, "missing");
-                return 0;
-            }
-            if (!v.isDouble() || v.toDouble() != std::floor(v.toDouble()) || v.toDouble() < min || v.toDouble() > 65535)
-                r.fail(std::string("region.") + key, "must be a whole number in " + QString::number(min).toStdString()
-                                                         + " .. 65535, got " + (v.isDouble() ? QString::number(v.toDouble()).toStdString() : typeOf(v)));
-            return static_cast<int>(v.toDouble());
-        };
-        g.x = side("x", false, 0);
-        g.y = side("y", false, 0);
-        g.width = side("width", true, 1);
-        g.height = side("height", true, 1);
-        for (auto it = sides.begin(); it != sides.end(); ++it)
-            if (it.key() != QLatin1String("x") && it.key() != QLatin1String("y") && it.key() != QLatin1String("width")
-                && it.key() != QLatin1String("height"))
-                r.fail("region." + it.key().toStdString(), "unknown field (region takes x, y, width, height)");
+        g.x = sides->optionalInteger("x", Range::between(0, 65535, "px")).value_or(0);
+        g.y = sides->optionalInteger("y", Range::between(0, 65535, "px")).value_or(0);
+        g.width = sides->integer("width", Range::between(1, 65535, "px"));
+        g.height = sides->integer("height", Range::between(1, 65535, "px"));
+        sides->refuseUnread("one of x, y, width, height");
         c.region = g;
     }
-    if (auto h = r.whole("binning_horizontal", false, 1, 64))
-        c.binning_horizontal = static_cast<int>(*h);
-    if (auto v = r.whole("binning_vertical", false, 1, 64))
-        c.binning_vertical = static_cast<int>(*v);
-    c.frame_rate_hz = r.number("frame_rate_hz", false);
-    if (auto trigger = r.text("trigger", false)) {
-        const std::optional<hal::GenicamTrigger> t = hal::genicamTriggerFromName(*trigger);
-        if (!t)
-            r.fail("trigger", "unknown trigger \"" + *trigger + "\" (known: free-run, software, hardware)");
-        c.trigger = *t;
-    }
-    if (auto line = r.text("trigger_source", false))
+    c.binning_horizontal = r.optionalInteger("binning_horizontal", Range::between(1, 64));
+    c.binning_vertical = r.optionalInteger("binning_vertical", Range::between(1, 64));
+    c.frame_rate_hz = r.optionalNumber("frame_rate_hz");
+    if (auto trigger = r.optionalChoice("trigger", hal::kGenicamTriggerNames))
+        c.trigger = *trigger;
+    if (auto line = r.optionalString("trigger_source", true))
         c.trigger_source = *line;
-    c.buffer_count = r.integer("buffer_count", false, 2, 256, c.buffer_count);
-    c.frame_timeout_ms = r.integer("frame_timeout_ms", false, 10, 600000, c.frame_timeout_ms);
-    if (auto size = r.whole("packet_size", false, 576, 16384))
-        c.packet_size = static_cast<int>(*size);
-    if (auto bits = r.whole("adc_bits", false, 8, 16))
-        c.adc_bits = static_cast<int>(*bits);
-    if (auto temperature = r.number("temperature_c", false))
+    c.buffer_count = r.optionalInteger("buffer_count", Range::between(2, 256)).value_or(c.buffer_count);
+    c.frame_timeout_ms = r.optionalInteger("frame_timeout_ms", Range::between(10, 600000, "ms")).value_or(c.frame_timeout_ms);
+    c.packet_size = r.optionalInteger("packet_size", Range::between(576, 16384, "bytes"));
+    c.adc_bits = r.optionalInteger("adc_bits", Range::between(8, 16));
+    if (auto temperature = r.optionalNumber("temperature_c"))
         c.temperature_c = *temperature;
-    r.finish("genicam takes device, field_of_view_deg, exposure_ms, gain, pixel_format, region, binning_horizontal, "
-             "binning_vertical, frame_rate_hz, trigger, trigger_source, buffer_count, frame_timeout_ms, packet_size, "
-             "adc_bits, temperature_c (docs/CAMERA.md)");
+    r.refuseUnread("one of device, field_of_view_deg, exposure_ms, gain, pixel_format, region, binning_horizontal, "
+                   "binning_vertical, frame_rate_hz, trigger, trigger_source, buffer_count, frame_timeout_ms, "
+                   "packet_size, adc_bits, temperature_c (docs/CAMERA.md)");
     validateUnderItsKey(c, r, "device");
     return b;
 }
 
-DeviceBackend readDevice(BenchDevice device, const QJsonObject &object, const std::string &source)
+// The backend serves only the star sensor.
+void starSensorOnly(BenchDevice device, JsonObjectReader &r, BackendKind kind)
 {
-    ObjectReader r(object, source, "devices." + std::string(benchDeviceKey(device)));
-    const std::string backend = *r.text("backend", true);
-    auto port_number = [&](bool required, int fallback) { return r.integer("port", required, 1, 65535, fallback); };
-    if (backend == "sim") {
+    if (device != BenchDevice::StarSensor)
+        r.fail("backend", "a backend of the " + std::string(benchDeviceKey(device)) + " (\""
+                              + std::string(kBackendNames.name(kind)) + "\" serves only the star sensor)",
+               quoted(std::string(kBackendNames.name(kind))));
+}
+
+DeviceBackend readDevice(BenchDevice device, JsonObjectReader r)
+{
+    const BackendKind kind = r.choice("backend", kBackendNames);
+    auto port_number = [&](int fallback) { return r.optionalInteger("port", Range::between(1, 65535)).value_or(fallback); };
+    switch (kind) {
+    case BackendKind::Sim:
         if (device == BenchDevice::Turntable && r.has("limits"))
-            r.fail("limits", "a simulated turntable's soft limits are its profile's: set turntable.limits.* in the "
-                             "top-level \"sim\" section");
-        r.finish("sim devices share one world: set it in the top-level \"sim\" section");
+            r.fail("limits", "no limits here (a simulated turntable's soft limits are its profile's: set "
+                             "turntable.limits.* in the top-level \"sim\" section)", "limits");
+        r.refuseUnread("only \"backend\" (sim devices share one world: set it in the top-level \"sim\" section)");
         return SimBackend{};
-    }
-    if (backend == "modbus-tcp") {
+    case BackendKind::ModbusTcp: {
         ModbusTcpBackend b;
-        b.address = *r.text("address", true);
-        b.port = port_number(false, b.port);
-        b.unit_id = r.integer("unit_id", false, 0, 255, b.unit_id);
-        b.register_map = *r.text("register_map", true);
+        b.address = r.string("address", true);
+        b.port = port_number(b.port);
+        b.unit_id = r.optionalInteger("unit_id", Range::between(0, 255)).value_or(b.unit_id);
+        b.register_map = r.string("register_map", true);
         readLinkTuning(r);
-        readBenchLimits(device, r, source);
-        r.finish("modbus-tcp takes address, port, unit_id, register_map, the link's tuning keys and, for the "
-                 "turntable, limits (docs/MODBUS.md)");
-        b.entry = object;
+        readBenchLimits(device, r);
+        r.refuseUnread("one of address, port, unit_id, register_map, the link's tuning keys and, for the "
+                       "turntable, limits (docs/MODBUS.md)");
+        b.entry = r.raw();
         return b;
     }
-    if (backend == "modbus-rtu") {
+    case BackendKind::ModbusRtu: {
         ModbusRtuBackend b;
-        b.device = *r.text("device", true);
-        b.baud = r.integer("baud", false, 50, 4000000, b.baud);
-        b.unit_id = r.integer("unit_id", false, 1, 247, b.unit_id);
-        b.register_map = *r.text("register_map", true);
-        if (auto parity = r.text("parity", false); parity && *parity != "N" && *parity != "E" && *parity != "O")
-            r.fail("parity", "must be N, E or O, got \"" + *parity + "\"");
-        r.integer("data_bits", false, 5, 8, 8);
-        r.integer("stop_bits", false, 1, 2, 1);
+        b.device = r.string("device", true);
+        b.baud = r.optionalInteger("baud", Range::between(50, 4000000)).value_or(b.baud);
+        b.unit_id = r.optionalInteger("unit_id", Range::between(1, 247)).value_or(b.unit_id);
+        b.register_map = r.string("register_map", true);
+        if (auto parity = r.optionalString("parity", true); parity && *parity != "N" && *parity != "E" && *parity != "O")
+            r.fail("parity", "one of N, E, O", quoted(*parity));
+        r.optionalInteger("data_bits", Range::between(5, 8));
+        r.optionalInteger("stop_bits", Range::between(1, 2));
         readLinkTuning(r);
-        readBenchLimits(device, r, source);
-        r.finish("modbus-rtu takes device, baud, parity, data_bits, stop_bits, unit_id, register_map, the link's "
-                 "tuning keys and, for the turntable, limits (docs/MODBUS.md)");
-        b.entry = object;
+        readBenchLimits(device, r);
+        r.refuseUnread("one of device, baud, parity, data_bits, stop_bits, unit_id, register_map, the link's "
+                       "tuning keys and, for the turntable, limits (docs/MODBUS.md)");
+        b.entry = r.raw();
         return b;
     }
-    if (backend == "simd" || backend == "replay") {
-        if (device != BenchDevice::StarSensor)
-            r.fail("backend", "\"" + backend + "\" serves only the star sensor");
-        if (backend == "simd") {
-            SimdBackend b;
-            if (r.has("address") && r.has("host"))
-                r.fail("host", "give the address once: \"address\" or \"host\"");
-            const char *address_key = r.has("host") ? "host" : "address";
-            b.address = *r.text(address_key, true);
-            b.port = port_number(true, b.port);
-            b.timeout_ms = r.integer("timeout_ms", false, 1, 600000, b.timeout_ms);
-            b.connect_timeout_ms = r.integer("connect_timeout_ms", false, 1, 600000, b.connect_timeout_ms);
-            r.finish("simd takes address (or host), port, timeout_ms, connect_timeout_ms (docs/SENSOR_PROTOCOL.md)");
-            return b;
-        }
+    case BackendKind::Simd: {
+        starSensorOnly(device, r, kind);
+        SimdBackend b;
+        if (r.has("address") && r.has("host"))
+            r.fail("host", "the address once: \"address\" or \"host\"", "both");
+        const char *address_key = r.has("host") ? "host" : "address";
+        b.address = r.string(address_key, true);
+        b.port = r.integer("port", Range::between(1, 65535));
+        b.timeout_ms = r.optionalInteger("timeout_ms", Range::between(1, 600000, "ms")).value_or(b.timeout_ms);
+        b.connect_timeout_ms =
+            r.optionalInteger("connect_timeout_ms", Range::between(1, 600000, "ms")).value_or(b.connect_timeout_ms);
+        r.refuseUnread("one of address (or host), port, timeout_ms, connect_timeout_ms (docs/SENSOR_PROTOCOL.md)");
+        return b;
+    }
+    case BackendKind::Replay: {
+        starSensorOnly(device, r, kind);
         ReplayBackend b;
-        b.path = *r.text("path", true);
-        r.finish("replay takes path");
+        b.path = r.string("path", true);
+        r.refuseUnread("only path");
         return b;
     }
-    if (backend == "camera") {
-        if (device != BenchDevice::StarSensor)
-            r.fail("backend", "\"camera\" serves only the star sensor");
+    case BackendKind::Camera:
+        starSensorOnly(device, r, kind);
         return readCamera(r);
-    }
-    if (backend == "genicam") {
-        if (device != BenchDevice::StarSensor)
-            r.fail("backend", "\"genicam\" serves only the star sensor");
+    case BackendKind::Genicam:
+        starSensorOnly(device, r, kind);
         return readGenicam(r);
-    }
-    if (backend == "telemetry") {
-        if (device != BenchDevice::StarSensor)
-            r.fail("backend", "\"telemetry\" serves only the star sensor");
+    case BackendKind::Telemetry: {
+        starSensorOnly(device, r, kind);
         TelemetryBackend b;
-        b.description = *r.text("description", true);
-        const QJsonValue transport = r.take("transport", true, "the link the frames arrive on (docs/TELEMETRY.md)");
+        b.description = r.string("description", true);
+        const std::string transport_expected = "an object {\"kind\": \"serial\"|\"udp\"|\"tcp\", ...} (the link the "
+                                               "frames arrive on, docs/TELEMETRY.md)";
+        const QJsonValue transport = r.require("transport", transport_expected);
         if (!transport.isObject())
-            r.fail("transport", "must be an object {\"kind\": \"serial\"|\"udp\"|\"tcp\", ...}, got " + typeOf(transport));
-        b.transport = hal::telemetry::parseTransport(transport.toObject(), source, r.field("transport"));
-        b.timeout_ms = r.integer("timeout_ms", false, 1, 600000, b.timeout_ms);
-        r.finish("telemetry takes description, transport, timeout_ms (docs/TELEMETRY.md)");
+            r.fail("transport", transport_expected, json::describeValue(transport));
+        b.transport = hal::telemetry::parseTransport(transport.toObject(), r.source(), r.pathOf("transport"));
+        b.timeout_ms = r.optionalInteger("timeout_ms", Range::between(1, 600000, "ms")).value_or(b.timeout_ms);
+        r.refuseUnread("one of description, transport, timeout_ms (docs/TELEMETRY.md)");
         return b;
     }
-    r.fail("backend", "unknown backend \"" + backend + "\" (known: " + kKnownBackends + ")");
+    }
+    r.fail("backend", kBackendNames.expected(), "value " + std::to_string(static_cast<int>(kind)));
 }
 
 } // namespace
@@ -416,9 +281,7 @@ std::string_view benchDeviceKey(BenchDevice device)
 
 std::string_view backendName(const DeviceBackend &backend)
 {
-    static constexpr std::string_view names[] = {"sim",    "modbus-tcp", "modbus-rtu", "simd",
-                                                 "replay", "camera",     "telemetry",  "genicam"};
-    return names[backend.index()];
+    return kBackendNames.name(static_cast<BackendKind>(backend.index()));
 }
 
 const DeviceBackend &BenchConfig::device(BenchDevice which) const
@@ -442,44 +305,25 @@ bool BenchConfig::anyOnSim() const
 
 BenchConfig parseBenchConfig(const QByteArray &json, const std::string &source)
 {
-    QJsonParseError error{};
-    const QJsonDocument doc = QJsonDocument::fromJson(json, &error);
-    if (error.error != QJsonParseError::NoError)
-        throw std::invalid_argument(source + ": not valid JSON at offset " + std::to_string(error.offset) + ": "
-                                    + error.errorString().toStdString());
-    if (!doc.isObject())
-        throw std::invalid_argument(source + ": the top level must be a JSON object");
-    files::rejectDuplicateJsonKeys(std::string_view(json.constData(), std::size_t(json.size())), source);
-    ObjectReader top(doc.object(), source, "");
-    const QJsonValue schema =
-        top.take("schema", true, std::string("a bench configuration starts with \"schema\": \"") + kSchema + "\"");
+    JsonObjectReader top = json::parseJsonObject(std::string_view(json.constData(), std::size_t(json.size())), source);
+    const QJsonValue schema = top.require("schema", quoted(kSchema) + " (a bench configuration starts with it)");
     if (schema.toString() != QLatin1String(kSchema))
-        top.fail("schema", std::string("must be \"") + kSchema + "\", got "
-                               + (schema.isString() ? "\"" + schema.toString().toStdString() + "\"" : typeOf(schema)));
-    const int version = top.integer("version", true, 0, 1000000, 0);
+        top.fail("schema", quoted(kSchema), json::describeValue(schema));
+    const int version = top.integer("version", Range::between(0, 1000000));
     if (version != kVersion)
-        top.fail("version", std::to_string(version) + " is not supported (this build reads version "
-                                + std::to_string(kVersion) + ")");
+        top.fail("version", std::to_string(kVersion) + " (the version this build reads)", std::to_string(version));
 
     BenchConfig config;
     config.source = source;
-    const QJsonValue description = top.take("description", false);
-    if (!description.isUndefined() && !description.isString())
-        top.fail("description", "must be a string, got " + typeOf(description));
-    config.description = description.toString().toStdString();
-    const QJsonValue device_test = top.take("device_test", false);
-    if (!device_test.isUndefined() && !device_test.isBool())
-        top.fail("device_test", "must be true or false, got " + typeOf(device_test));
-    config.device_test = device_test.toBool(false);
-    if (top.has("sim"))
-        config.sim = readSim(top.object("sim", true), source);
+    config.description = top.optionalString("description").value_or("");
+    config.device_test = top.optionalBoolean("device_test").value_or(false);
+    if (std::optional<JsonObjectReader> sim = top.optionalObject("sim"))
+        config.sim = readSim(std::move(*sim));
 
-    const QJsonObject devices = top.object("devices", true, "it names the backend of each device");
-    ObjectReader dev(devices, source, "devices");
+    JsonObjectReader devices = top.object("devices", "it names the backend of each device");
     for (BenchDevice d : kBenchDevices) {
         const std::string key(benchDeviceKey(d));
-        const QJsonObject device = dev.object(key.c_str(), true, "every device needs a backend");
-        DeviceBackend backend = readDevice(d, device, source);
+        DeviceBackend backend = readDevice(d, devices.object(key, "every device needs a backend"));
         switch (d) {
         case BenchDevice::Turntable: config.turntable = std::move(backend); break;
         case BenchDevice::StarSimulator: config.star_simulator = std::move(backend); break;
@@ -487,8 +331,8 @@ BenchConfig parseBenchConfig(const QByteArray &json, const std::string &source)
         case BenchDevice::Environment: config.environment = std::move(backend); break;
         }
     }
-    dev.finish("known devices: turntable, star_simulator, star_sensor, environment");
-    top.finish("known: schema, version, description, device_test, sim, devices");
+    devices.refuseUnread("one of turntable, star_simulator, star_sensor, environment");
+    top.refuseUnread("one of schema, version, description, device_test, sim, devices");
     return config;
 }
 

@@ -2,8 +2,10 @@
 // file is refused naming the field; the composition root builds the simulated bench
 // from it (command-line choices winning over the file) and refuses backends this build
 // does not have, naming the device.
+#include "app/backend_names.h"
 #include "app/bench_config.h"
 #include "app/composition_root.h"
+#include "core/json/json_error.h"
 
 #include <QFile>
 #include <QTemporaryDir>
@@ -118,7 +120,7 @@ private slots:
                                             "environment": {"backend": "sim"}})"),
                              "bench.json");
         }));
-        QVERIFY2(bad_timeout.contains(QStringLiteral("bench.json: devices.star_sensor.timeout_ms: 0 is outside 1 .. 600000")),
+        QVERIFY2(bad_timeout.contains(QStringLiteral("bench.json: devices.star_sensor.timeout_ms: expected a whole number in 1 .. 600000 ms, got 0")),
                  qPrintable(bad_timeout));
     }
 
@@ -126,78 +128,78 @@ private slots:
     {
         QTest::addColumn<QByteArray>("json");
         QTest::addColumn<QString>("named");
-        QTest::newRow("bad JSON") << QByteArray("{ \"schema\": ") << "bench.json: not valid JSON at offset";
-        QTest::newRow("not an object") << QByteArray("[1]") << "bench.json: the top level must be a JSON object";
-        QTest::newRow("no schema") << QByteArray(R"({"version": 1, "devices": {}})") << "bench.json: schema: missing";
+        QTest::newRow("bad JSON") << QByteArray("{ \"schema\": ") << "bench.json: expected JSON, got malformed JSON at offset";
+        QTest::newRow("not an object") << QByteArray("[1]") << "bench.json: expected a JSON object at the top level, got an array";
+        QTest::newRow("no schema") << QByteArray(R"({"version": 1, "devices": {}})") << R"(bench.json: schema: expected "starbench.bench" (a bench configuration starts with it), got nothing)";
         QTest::newRow("wrong schema")
             << QByteArray(R"({"schema": "starbench.profile", "version": 1, "devices": {}})")
-            << R"(bench.json: schema: must be "starbench.bench", got "starbench.profile")";
+            << R"(bench.json: schema: expected "starbench.bench", got a string "starbench.profile")";
         QTest::newRow("schema not a string") << QByteArray(R"({"schema": 1, "version": 1, "devices": {}})")
-                                             << R"(schema: must be "starbench.bench", got a number)";
+                                             << R"(bench.json: schema: expected "starbench.bench", got a number 1)";
         QTest::newRow("no version") << QByteArray(R"({"schema": "starbench.bench", "devices": {}})")
-                                    << "bench.json: version: missing";
+                                    << "bench.json: version: expected a whole number in 0 .. 1000000, got nothing";
         QTest::newRow("future version") << QByteArray(R"({"schema": "starbench.bench", "version": 2, "devices": {}})")
-                                        << "bench.json: version: 2 is not supported (this build reads version 1)";
+                                        << "bench.json: version: expected 1 (the version this build reads), got 2";
         QTest::newRow("version as text") << QByteArray(R"({"schema": "starbench.bench", "version": "1"})")
-                                         << "version: must be a whole number, got a string";
+                                         << R"(bench.json: version: expected a whole number in 0 .. 1000000, got a string "1")";
         QTest::newRow("no devices") << QByteArray(R"({"schema": "starbench.bench", "version": 1})")
-                                    << "bench.json: devices: missing";
-        QTest::newRow("devices not an object") << withDevices("[]") << "devices: must be an object, got an array";
+                                    << "bench.json: devices: expected an object (it names the backend of each device), got nothing";
+        QTest::newRow("devices not an object") << withDevices("[]") << "bench.json: devices: expected an object (it names the backend of each device), got an array";
         QTest::newRow("device missing")
             << withDevices(R"({"turntable": {"backend": "sim"}, "star_simulator": {"backend": "sim"},
                               "star_sensor": {"backend": "sim"}})")
-            << "bench.json: devices.environment: missing (every device needs a backend)";
+            << "bench.json: devices.environment: expected an object (every device needs a backend), got nothing";
         QTest::newRow("unknown device")
             << withDevices(R"({"turntable": {"backend": "sim"}, "star_simulator": {"backend": "sim"},
                               "star_sensor": {"backend": "sim"}, "environment": {"backend": "sim"},
                               "camera": {"backend": "sim"}})")
-            << "bench.json: devices.camera: unknown field (known devices:";
+            << "bench.json: devices.camera: expected one of turntable, star_simulator, star_sensor, environment, got an unknown key";
         QTest::newRow("device not an object")
-            << withDevices(R"({"turntable": "sim"})") << "devices.turntable: must be an object, got a string";
-        QTest::newRow("no backend") << withDevices(R"({"turntable": {}})") << "devices.turntable.backend: missing";
+            << withDevices(R"({"turntable": "sim"})") << R"(bench.json: devices.turntable: expected an object (every device needs a backend), got a string "sim")";
+        QTest::newRow("no backend") << withDevices(R"({"turntable": {}})") << "bench.json: devices.turntable.backend: expected a string, got nothing";
         QTest::newRow("unknown backend") << withDevices(R"({"turntable": {"backend": "foo"}})")
-                                         << R"(bench.json: devices.turntable.backend: unknown backend "foo")";
+                                         << R"(bench.json: devices.turntable.backend: expected one of sim, modbus-tcp, modbus-rtu, simd, replay, camera, telemetry, genicam, got "foo")";
         QTest::newRow("backend not a string") << withDevices(R"({"turntable": {"backend": 7}})")
-                                              << "devices.turntable.backend: must be a string, got a number";
+                                              << "bench.json: devices.turntable.backend: expected a string, got a number 7";
         QTest::newRow("settings on one sim device")
             << withDevices(R"({"turntable": {"backend": "modbus-tcp", "address": "h", "register_map": "m"},
                               "star_simulator": {"backend": "sim"},
                               "star_sensor": {"backend": "sim", "profile": "ideal"},
                               "environment": {"backend": "sim"}})")
-            << "devices.star_sensor.profile: unknown field (sim devices share one world";
+            << R"(bench.json: devices.star_sensor.profile: expected only "backend" (sim devices share one world: set it in the top-level "sim" section), got an unknown key)";
         QTest::newRow("replay on the turntable") << withDevices(R"({"turntable": {"backend": "replay", "path": "x"}})")
-                                                 << R"(devices.turntable.backend: "replay" serves only the star sensor)";
+                                                 << R"(bench.json: devices.turntable.backend: expected a backend of the turntable ("replay" serves only the star sensor), got "replay")";
         QTest::newRow("modbus without address")
             << withDevices(R"({"turntable": {"backend": "modbus-tcp", "register_map": "m"}})")
-            << "devices.turntable.address: missing";
+            << "bench.json: devices.turntable.address: expected a non-empty string, got nothing";
         QTest::newRow("modbus port as text")
             << withDevices(R"({"turntable": {"backend": "modbus-tcp", "address": "h", "port": "502"}})")
-            << "devices.turntable.port: must be a whole number, got a string";
+            << R"(bench.json: devices.turntable.port: expected a whole number in 1 .. 65535, got a string "502")";
         QTest::newRow("modbus port out of range")
             << withDevices(R"({"turntable": {"backend": "modbus-tcp", "address": "h", "port": 70000}})")
-            << "devices.turntable.port: 70000 is outside 1 .. 65535";
+            << "bench.json: devices.turntable.port: expected a whole number in 1 .. 65535, got 70000";
         QTest::newRow("fractional unit id")
             << withDevices(R"({"turntable": {"backend": "modbus-tcp", "address": "h", "unit_id": 1.5}})")
-            << "devices.turntable.unit_id: must be a whole number, got 1.5";
+            << "bench.json: devices.turntable.unit_id: expected a whole number in 0 .. 255, got 1.5";
         QTest::newRow("modbus typo")
             << withDevices(R"({"turntable": {"backend": "modbus-tcp", "address": "h", "register_map": "m",
                               "unitid": 2}})")
-            << "devices.turntable.unitid: unknown field (modbus-tcp takes";
+            << "bench.json: devices.turntable.unitid: expected one of address, port, unit_id, register_map, the link's tuning keys and, for the turntable, limits (docs/MODBUS.md), got an unknown key";
         QTest::newRow("rtu device as a number")
             << withDevices(R"({"turntable": {"backend": "modbus-rtu", "device": 1, "register_map": "m"}})")
-            << "devices.turntable.device: must be a string, got a number";
+            << "bench.json: devices.turntable.device: expected a non-empty string, got a number 1";
         QTest::newRow("rtu given a port")
             << withDevices(R"({"turntable": {"backend": "modbus-rtu", "device": "/dev/ttyS0", "register_map": "m",
                               "port": 502}})")
-            << "devices.turntable.port: unknown field (modbus-rtu takes device,";
+            << "bench.json: devices.turntable.port: expected one of device, baud, parity, data_bits, stop_bits, unit_id, register_map,";
         QTest::newRow("rtu parity")
             << withDevices(R"({"turntable": {"backend": "modbus-rtu", "device": "/dev/ttyS0", "register_map": "m",
                               "parity": "X"}})")
-            << R"(devices.turntable.parity: must be N, E or O, got "X")";
+            << R"(bench.json: devices.turntable.parity: expected one of N, E, O, got "X")";
         QTest::newRow("tuning key as text")
             << withDevices(R"({"turntable": {"backend": "modbus-tcp", "address": "h", "register_map": "m",
                               "retries": "3"}})")
-            << "devices.turntable.retries: must be a whole number, got a string";
+            << R"(bench.json: devices.turntable.retries: expected a whole number in 0 .. 1000000000, got a string "3")";
         // A Modbus turntable's bench limits, read as a register map's limits are.
         auto tableWithLimits = [](const char *limits) {
             const QByteArray devices = QByteArray(R"({"turntable": {"backend": "modbus-tcp", "address": "h",
@@ -206,49 +208,49 @@ private slots:
         };
         QTest::newRow("bench limits inside out")
             << tableWithLimits(R"({"rotation_min_deg": 10, "rotation_max_deg": -10, "tilt_min_deg": -5, "tilt_max_deg": 5})")
-            << "bench.json: devices.turntable.limits.rotation_max_deg: must be above rotation_min_deg";
+            << "bench.json: devices.turntable.limits.rotation_max_deg: expected a number above rotation_min_deg (10 deg), got -10";
         QTest::newRow("bench limit missing")
             << tableWithLimits(R"({"rotation_min_deg": -10, "rotation_max_deg": 10, "tilt_min_deg": -5})")
-            << "bench.json: devices.turntable.limits.tilt_max_deg: missing";
+            << "bench.json: devices.turntable.limits.tilt_max_deg: expected a number in deg, got nothing";
         QTest::newRow("bench limit as text")
             << tableWithLimits(R"({"rotation_min_deg": -10, "rotation_max_deg": 10, "tilt_min_deg": "-5", "tilt_max_deg": 5})")
-            << "bench.json: devices.turntable.limits.tilt_min_deg: must be a finite number";
+            << R"(bench.json: devices.turntable.limits.tilt_min_deg: expected a number in deg, got a string "-5")";
         QTest::newRow("bench limit typo")
             << tableWithLimits(R"({"rotation_min_deg": -10, "rotation_max": 10, "tilt_min_deg": -5, "tilt_max_deg": 5})")
-            << "bench.json: devices.turntable.limits.rotation_max: unknown key";
+            << "bench.json: devices.turntable.limits.rotation_max: expected one of rotation_min_deg, rotation_max_deg, tilt_min_deg, tilt_max_deg, description, got an unknown key";
         QTest::newRow("bench limits not an object")
-            << tableWithLimits("[-10, 10]") << "bench.json: devices.turntable.limits: must be a JSON object";
+            << tableWithLimits("[-10, 10]") << "bench.json: devices.turntable.limits: expected an object, got an array";
         QTest::newRow("bench limits on the star simulator")
             << withDevices(R"({"turntable": {"backend": "sim"},
                               "star_simulator": {"backend": "modbus-tcp", "address": "h", "register_map": "m",
                                                  "limits": {}}})")
-            << "bench.json: devices.star_simulator.limits: only the turntable has soft limits";
+            << "bench.json: devices.star_simulator.limits: expected no limits (only the turntable has soft limits), got limits";
         QTest::newRow("bench limits on a simulated turntable")
             << withDevices(R"({"turntable": {"backend": "sim", "limits": {}}})")
-            << "bench.json: devices.turntable.limits: a simulated turntable's soft limits are its profile's";
+            << "bench.json: devices.turntable.limits: expected no limits here (a simulated turntable's soft limits are its profile's";
         QTest::newRow("sim not an object") << withDevices(kAllSim, R"("sim": "default", )")
-                                           << "bench.json: sim: must be an object, got a string";
+                                           << R"(bench.json: sim: expected an object, got a string "default")";
         QTest::newRow("sim profile a number") << withDevices(kAllSim, R"("sim": {"profile": 3}, )")
-                                              << "sim.profile: must be a string, got a number";
+                                              << "bench.json: sim.profile: expected a non-empty string, got a number 3";
         QTest::newRow("negative seed") << withDevices(kAllSim, R"("sim": {"seed": -1}, )")
-                                       << "sim.seed: -1 is outside";
+                                       << "bench.json: sim.seed: expected a whole number in 0 .. 9007199254740992, got -1";
         QTest::newRow("set not an array") << withDevices(kAllSim, R"("sim": {"set": "exposure_ms=5"}, )")
-                                          << "sim.set: must be an array";
+                                          << R"(bench.json: sim.set: expected an array, got a string "exposure_ms=5")";
         QTest::newRow("set without =") << withDevices(kAllSim, R"("sim": {"set": ["exposure_ms"]}, )")
-                                       << "sim.set[0]: expects key=value";
+                                       << R"(bench.json: sim.set[0]: expected a "key=value" string, got "exposure_ms")";
         QTest::newRow("set unknown key")
             << withDevices(kAllSim, R"("sim": {"set": ["exposure_ms=5", "detector.foo=1"]}, )")
-            << "bench.json: sim.set[1]: unknown parameter detector.foo";
+            << "bench.json: sim.set[1]: expected a parameter of the profile (`starbench profile show default` lists them all), got an unknown parameter detector.foo";
         QTest::newRow("unknown sim field") << withDevices(kAllSim, R"("sim": {"profiles": "x"}, )")
-                                           << "sim.profiles: unknown field";
+                                           << "bench.json: sim.profiles: expected one of profile, seed, set, got an unknown key";
         QTest::newRow("unknown top field") << withDevices(kAllSim, R"("devcies": {}, )")
-                                           << "bench.json: devcies: unknown field";
+                                           << "bench.json: devcies: expected one of schema, version, description, device_test, sim, devices, got an unknown key";
         QTest::newRow("description a number") << withDevices(kAllSim, R"("description": 5, )")
-                                              << "description: must be a string, got a number";
+                                              << "bench.json: description: expected a string, got a number 5";
         QTest::newRow("a key twice")
             << withDevices(R"({"turntable": {"backend": "sim"}, "star_simulator": {"backend": "sim"},
     "star_sensor": {"backend": "replay", "backend": "sim"}, "environment": {"backend": "sim"}})")
-            << R"(bench.json: duplicate key "backend" in "devices.star_sensor" (line 2))";
+            << R"(bench.json: devices.star_sensor.backend: expected each key once, got a second "backend" (line 2))";
     }
     void malformedFilesNameTheField()
     {
@@ -256,6 +258,34 @@ private slots:
         QFETCH(QString, named);
         const QString error = QString::fromStdString(errorOf([&] { parseBenchConfig(json, "bench.json"); }));
         QVERIFY2(error.contains(named), qPrintable(error));
+    }
+
+    // The one error shape, taken apart: the file, the key path, what was expected, what was there.
+    void anErrorNamesTheFileKeyPathExpectedAndGot()
+    {
+        try {
+            parseBenchConfig(withDevices(R"({"turntable": {"backend": "modbus-tcp", "address": "h", "port": true}})"),
+                             "lab-bench.json");
+            QFAIL("a port of true was accepted");
+        } catch (const json::JsonFieldError &e) {
+            QCOMPARE(QString::fromStdString(e.source()), QStringLiteral("lab-bench.json"));
+            QCOMPARE(QString::fromStdString(e.path()), QStringLiteral("devices.turntable.port"));
+            QCOMPARE(QString::fromStdString(e.expected()), QStringLiteral("a whole number in 1 .. 65535"));
+            QCOMPARE(QString::fromStdString(e.got()), QStringLiteral("true"));
+        }
+    }
+
+    // Every backend's name reads back as that backend; the variant and the table agree.
+    void everyBackendNameRoundTrips()
+    {
+        for (BackendKind kind : kBackendNames.values()) {
+            const std::string name(kBackendNames.name(kind));
+            QCOMPARE(kBackendNames.find(name), std::optional<BackendKind>(kind));
+        }
+        QCOMPARE(backendName(DeviceBackend{SimBackend{}}), std::string_view("sim"));
+        QCOMPARE(backendName(DeviceBackend{GenicamBackend{}}), std::string_view("genicam"));
+        QCOMPARE(backendName(DeviceBackend{TelemetryBackend{}}), std::string_view("telemetry"));
+        QVERIFY(!kBackendNames.find("modbus").has_value());
     }
 
     void shippedConfigurationBuildsTheSimulatedBench()

@@ -64,27 +64,28 @@ TEST(GenicamBenchConfig, eachBadKeyIsNamed)
         const std::string error = errorOf(sensor);
         EXPECT_NE(error.find(named), std::string::npos) << error;
     };
-    expect(R"({"backend": "genicam", "field_of_view_deg": 10})", "lab.json: devices.star_sensor.device: missing");
-    expect(R"({"backend": "genicam", "device": "GV01"})", "devices.star_sensor.field_of_view_deg: missing");
+    expect(R"({"backend": "genicam", "field_of_view_deg": 10})", "lab.json: devices.star_sensor.device: expected a non-empty string, got nothing");
+    expect(R"({"backend": "genicam", "device": "GV01"})", "lab.json: devices.star_sensor.field_of_view_deg: expected a number, got nothing");
     expect(R"({"backend": "genicam", "device": "GV01", "field_of_view_deg": 200})",
-           "devices.star_sensor.field_of_view_deg: genicam GV01: must be in (0, 180)");
+           "lab.json: devices.star_sensor.field_of_view_deg: expected a number in (0, 180) deg (genicam GV01), got 200");
     expect(R"({"backend": "genicam", "device": "GV01", "field_of_view_deg": 10, "pixel_format": "RGB8"})",
-           "devices.star_sensor.pixel_format: genicam GV01: \"RGB8\" is not read");
+           "lab.json: devices.star_sensor.pixel_format: expected a pixel format that is read, one of");
     expect(R"({"backend": "genicam", "device": "GV01", "field_of_view_deg": 10, "region": {"width": 64}})",
-           "devices.star_sensor.region.height: missing");
+           "lab.json: devices.star_sensor.region.height: expected a whole number in 1 .. 65535 px, got nothing");
     expect(R"({"backend": "genicam", "device": "GV01", "field_of_view_deg": 10, "region": {"width": 64, "height": 0.5}})",
-           "devices.star_sensor.region.height: must be a whole number");
+           "lab.json: devices.star_sensor.region.height: expected a whole number in 1 .. 65535 px, got 0.5");
     expect(R"({"backend": "genicam", "device": "GV01", "field_of_view_deg": 10, "region": {"width": 64, "height": 64, "w": 1}})",
-           "devices.star_sensor.region.w: unknown field");
+           "lab.json: devices.star_sensor.region.w: expected one of x, y, width, height, got an unknown key");
     expect(R"({"backend": "genicam", "device": "GV01", "field_of_view_deg": 10, "trigger": "external"})",
-           "devices.star_sensor.trigger: unknown trigger \"external\"");
+           "lab.json: devices.star_sensor.trigger: expected one of free-run, software, hardware, got \"external\"");
     expect(R"({"backend": "genicam", "device": "GV01", "field_of_view_deg": 10, "buffer_count": 1})",
-           "devices.star_sensor.buffer_count:");
+           "lab.json: devices.star_sensor.buffer_count: expected a whole number in 2 .. 256, got 1");
     expect(R"({"backend": "genicam", "device": "GV01", "field_of_view_deg": 10, "trigger": "software", "frame_rate_hz": 5})",
-           "devices.star_sensor.frame_rate_hz: genicam GV01: applies to a free-running camera only");
+           "lab.json: devices.star_sensor.frame_rate_hz: expected no frame rate (it applies to a free-running camera only) "
+           "(genicam GV01), got a frame rate with trigger software");
     expect(R"({"backend": "genicam", "device": "GV01", "field_of_view_deg": 10, "exposure": 5})",
-           "devices.star_sensor.exposure: unknown field (genicam takes device,");
-    expect(R"({"backend": "genicam", "device": 7, "field_of_view_deg": 10})", "devices.star_sensor.device: must be a string");
+           "lab.json: devices.star_sensor.exposure: expected one of device, field_of_view_deg,");
+    expect(R"({"backend": "genicam", "device": 7, "field_of_view_deg": 10})", "lab.json: devices.star_sensor.device: expected a non-empty string, got a number 7");
     EXPECT_NE(errorOf(R"({"backend": "camera2", "device": "x"})").find("genicam"), std::string::npos)
         << "the known backends name genicam";
 }
@@ -98,7 +99,8 @@ TEST(GenicamBenchConfig, servesOnlyTheStarSensor)
         parseBenchConfig(json, "lab.json");
         FAIL() << "a genicam turntable was accepted";
     } catch (const std::invalid_argument &e) {
-        EXPECT_NE(std::string(e.what()).find("devices.turntable.backend: \"genicam\" serves only the star sensor"),
+        EXPECT_NE(std::string(e.what()).find("lab.json: devices.turntable.backend: expected a backend of the turntable (\"genicam\" serves only "
+                                             "the star sensor), got \"genicam\""),
                   std::string::npos)
             << e.what();
     }

@@ -111,7 +111,8 @@ private slots:
         const Outcome plan = starbench::testing_support::runStarbench(
             {QStringLiteral("plan"), QStringLiteral("te-single"), QStringLiteral("--dry-run"), QStringLiteral("--bench"), bench});
         QCOMPARE(plan.exit_code, 2);
-        QVERIFY2(plan.err.contains(QStringLiteral("duplicate key \"backend\" in \"devices.star_sensor\" (line 5)")),
+        QVERIFY2(plan.err.contains(QStringLiteral("twice-bench.json: devices.star_sensor.backend: expected each key once, got a second "
+                                                      "\"backend\" (line 5)")),
                  qPrintable(plan.err));
     }
 

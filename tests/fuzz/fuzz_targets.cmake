@@ -40,7 +40,7 @@ starbench_fuzz_target(profile_json LIBS hal_sim Qt6::Core)
 # The bench configuration parser lives in the application; only its file is built here,
 # so the fuzz build needs no ui.
 starbench_fuzz_target(bench_json SOURCES "${PROJECT_SOURCE_DIR}/app/bench_config.cpp"
-  LIBS hal_sim hal_camera hal_modbus hal_telemetry Qt6::Core)
+  LIBS core_json hal_sim hal_camera hal_modbus hal_telemetry Qt6::Core)
 starbench_publish_headers(bench_json${STARBENCH_FUZZ_SUFFIX} app "${PROJECT_SOURCE_DIR}/app" PRIVATE)
 starbench_fuzz_target(register_map_json LIBS hal_modbus)
 starbench_fuzz_target(telemetry_description_json LIBS hal_telemetry)

@@ -73,29 +73,28 @@ private slots:
         QTest::addColumn<QByteArray>("entry");
         QTest::addColumn<QString>("expected");
         QTest::newRow("no source") << QByteArray(R"({"backend": "camera", "field_of_view_deg": 20})")
-                                   << "bench.json: devices.star_sensor.source: missing";
+                                   << "bench.json: devices.star_sensor.source: expected a device index, /dev/videoN, a pipeline or a file, got nothing";
         QTest::newRow("source object") << QByteArray(R"({"backend": "camera", "source": {}, "field_of_view_deg": 20})")
-                                       << "devices.star_sensor.source: must be a device index or a non-empty string";
+                                       << "bench.json: devices.star_sensor.source: expected a device index or a non-empty string, got an object";
         QTest::newRow("fractional index")
             << QByteArray(R"({"backend": "camera", "source": 1.5, "field_of_view_deg": 20})")
-            << "devices.star_sensor.source: must be a whole number";
+            << "bench.json: devices.star_sensor.source: expected a whole number in 0 .. 1023, got 1.5";
         QTest::newRow("bad api")
             << QByteArray(R"({"backend": "camera", "source": "/dev/video0", "api": "dshow", "field_of_view_deg": 20})")
-            << "devices.star_sensor.api: camera /dev/video0: unknown api \"dshow\" (known: any, v4l2, gstreamer, ffmpeg, "
-               "images)";
+            << "bench.json: devices.star_sensor.api: expected one of any, v4l2, gstreamer, ffmpeg, images, got \"dshow\"";
         QTest::newRow("no field of view") << QByteArray(R"({"backend": "camera", "source": 0})")
-                                          << "devices.star_sensor.field_of_view_deg: missing";
+                                          << "bench.json: devices.star_sensor.field_of_view_deg: expected a number, got nothing";
         QTest::newRow("field of view zero")
             << QByteArray(R"({"backend": "camera", "source": 0, "field_of_view_deg": 0})")
-            << "devices.star_sensor.field_of_view_deg: camera device 0 (any): must be in (0, 180) degrees, got 0";
+            << "bench.json: devices.star_sensor.field_of_view_deg: expected a number in (0, 180) deg (camera device 0 (any)), got 0";
         QTest::newRow("negative exposure")
             << QByteArray(R"({"backend": "camera", "source": 0, "field_of_view_deg": 20, "exposure_ms": -1})")
-            << "devices.star_sensor.exposure_ms: camera device 0 (any): must be in (0, 10000] ms, got -1";
+            << "bench.json: devices.star_sensor.exposure_ms: expected a number in (0, 10000] ms (camera device 0 (any)), got -1";
         QTest::newRow("adc bits") << QByteArray(R"({"backend": "camera", "source": 0, "field_of_view_deg": 20, "adc_bits": 20})")
-                                  << "devices.star_sensor.adc_bits: 20 is outside 8 .. 16";
+                                  << "bench.json: devices.star_sensor.adc_bits: expected a whole number in 8 .. 16, got 20";
         QTest::newRow("unknown field")
             << QByteArray(R"({"backend": "camera", "source": 0, "field_of_view_deg": 20, "fps": 30})")
-            << "devices.star_sensor.fps: unknown field (camera takes source, api, field_of_view_deg";
+            << "bench.json: devices.star_sensor.fps: expected one of source, api, field_of_view_deg";
     }
 
     void badCameraFieldsAreNamed()

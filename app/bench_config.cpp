@@ -3,6 +3,7 @@
 #include "app/backend_names.h"
 
 #include "core/json/json_reader.h"
+#include "hal/camera/genicam_trigger_names.h"
 #include "hal/files/bounded_read.h"
 
 #include "hal/modbus/register_map.h"
@@ -24,7 +25,7 @@ constexpr int kVersion = 1;
 using json::JsonObjectReader;
 using json::Range;
 
-std::string quoted(const std::string &text) { return "\"" + text + "\""; }
+std::string inQuotes(const std::string &text) { return "\"" + text + "\""; }
 
 SimSection readSim(JsonObjectReader r)
 {
@@ -40,7 +41,7 @@ SimSection readSim(JsonObjectReader r)
             const std::string assignment = item.toString().toStdString();
             const auto eq = assignment.find('=');
             if (eq == std::string::npos || eq == 0)
-                set->fail(i, "a \"key=value\" string", quoted(assignment));
+                set->fail(i, "a \"key=value\" string", inQuotes(assignment));
             const std::string key = assignment.substr(0, eq);
             bool known = false;
             for (const hal::sim::ProfileKey &k : hal::sim::profileKeys())
@@ -110,7 +111,7 @@ CameraBackend readCamera(JsonObjectReader &r)
         try {
             c.api = hal::parseCameraApi(*api, c.device_index ? std::to_string(*c.device_index) : c.source);
         } catch (const std::exception &) {
-            r.fail("api", "one of " + hal::knownCameraApis(), quoted(*api));
+            r.fail("api", "one of " + hal::knownCameraApis(), inQuotes(*api));
         }
     }
     c.field_of_view_deg = r.number("field_of_view_deg");
@@ -177,7 +178,7 @@ void starSensorOnly(BenchDevice device, JsonObjectReader &r, BackendKind kind)
     if (device != BenchDevice::StarSensor)
         r.fail("backend", "a backend of the " + std::string(benchDeviceKey(device)) + " (\""
                               + std::string(kBackendNames.name(kind)) + "\" serves only the star sensor)",
-               quoted(std::string(kBackendNames.name(kind))));
+               inQuotes(std::string(kBackendNames.name(kind))));
 }
 
 DeviceBackend readDevice(BenchDevice device, JsonObjectReader r)
@@ -211,7 +212,7 @@ DeviceBackend readDevice(BenchDevice device, JsonObjectReader r)
         b.unit_id = r.optionalInteger("unit_id", Range::between(1, 247)).value_or(b.unit_id);
         b.register_map = r.string("register_map", true);
         if (auto parity = r.optionalString("parity", true); parity && *parity != "N" && *parity != "E" && *parity != "O")
-            r.fail("parity", "one of N, E, O", quoted(*parity));
+            r.fail("parity", "one of N, E, O", inQuotes(*parity));
         r.optionalInteger("data_bits", Range::between(5, 8));
         r.optionalInteger("stop_bits", Range::between(1, 2));
         readLinkTuning(r);
@@ -306,9 +307,9 @@ bool BenchConfig::anyOnSim() const
 BenchConfig parseBenchConfig(const QByteArray &json, const std::string &source)
 {
     JsonObjectReader top = json::parseJsonObject(std::string_view(json.constData(), std::size_t(json.size())), source);
-    const QJsonValue schema = top.require("schema", quoted(kSchema) + " (a bench configuration starts with it)");
+    const QJsonValue schema = top.require("schema", inQuotes(kSchema) + " (a bench configuration starts with it)");
     if (schema.toString() != QLatin1String(kSchema))
-        top.fail("schema", quoted(kSchema), json::describeValue(schema));
+        top.fail("schema", inQuotes(kSchema), json::describeValue(schema));
     const int version = top.integer("version", Range::between(0, 1000000));
     if (version != kVersion)
         top.fail("version", std::to_string(kVersion) + " (the version this build reads)", std::to_string(version));

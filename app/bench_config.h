@@ -84,8 +84,7 @@ struct GenicamBackend {
 };
 using DeviceBackend = std::variant<SimBackend, ModbusTcpBackend, ModbusRtuBackend, SimdBackend, ReplayBackend,
                                    CameraBackend, TelemetryBackend, GenicamBackend>;
-// "sim", "modbus-tcp", "modbus-rtu", "simd", "replay", "camera", "telemetry", "genicam"
-// (kBackendNames, app/backend_names.h).
+// "sim", "modbus-tcp", "modbus-rtu", "simd", "replay", "camera", "telemetry", "genicam".
 std::string_view backendName(const DeviceBackend &backend);
 
 // The shared simulated world of the devices on "sim".
@@ -112,8 +111,8 @@ struct BenchConfig {
     bool anyOnSim() const;
 };
 
-// Parses a bench configuration (core/json's reader). Throws json::JsonFieldError
-// "<source>: <key.path>: expected ..., got ..." for malformed JSON, a wrong schema or version, a missing or unknown field, a wrong
+// Parses a bench configuration. Throws std::invalid_argument "<source>: <field>: <why>"
+// for malformed JSON, a wrong schema or version, a missing or unknown field, a wrong
 // type, an unknown backend, a backend on a device it cannot serve, or settings given to
 // one sim device (they all share the top-level "sim" section).
 BenchConfig parseBenchConfig(const QByteArray &json, const std::string &source);

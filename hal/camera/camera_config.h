@@ -48,8 +48,7 @@ struct CameraConfig {
 
     // "camera /dev/video0 (v4l2)", "camera 0 (any)": names the source in every message.
     std::string describe() const;
-    // Throws json::JsonFieldError (core/json) "DESCRIBE: FIELD: expected ..., got ..." for the
-    // first field that is missing or out of range.
+    // Throws std::invalid_argument naming the first field that is missing or out of range.
     void validate() const;
 };
 

@@ -1,4 +1,5 @@
 #include "hal/camera/genicam_config.h"
+#include "hal/camera/genicam_trigger_names.h"
 
 #include "core/json/json_error.h"
 

@@ -1,7 +1,5 @@
 #pragma once
 
-#include "core/json/enum_names.h"
-
 #include <optional>
 #include <string>
 #include <string_view>
@@ -17,13 +15,7 @@ enum class GenicamTrigger {
                // next frame an external pulse starts
 };
 
-inline constexpr json::EnumNames<GenicamTrigger, 3> kGenicamTriggerNames{{{
-    {GenicamTrigger::FreeRun, "free-run"},
-    {GenicamTrigger::Software, "software"},
-    {GenicamTrigger::Hardware, "hardware"},
-}}};
-
-// kGenicamTriggerNames: "free-run", "software", "hardware"; std::nullopt for any other text.
+// "free-run", "software", "hardware"; std::nullopt for any other text.
 std::optional<GenicamTrigger> genicamTriggerFromName(std::string_view name);
 std::string_view genicamTriggerName(GenicamTrigger trigger);
 
@@ -57,8 +49,7 @@ struct GenicamConfig {
 
     // "genicam Aravis-Fake-GV01": names the camera in every message.
     std::string describe() const;
-    // Throws json::JsonFieldError (core/json) "DESCRIBE: FIELD: expected ..., got ..." for the
-    // first field that is missing or out of range.
+    // Throws std::invalid_argument "genicam DEVICE: FIELD: why" for the first bad field.
     void validate() const;
 };
 

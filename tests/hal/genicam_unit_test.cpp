@@ -2,6 +2,7 @@
 // configuration's checks. No camera needed.
 #include "hal/camera/genicam_config.h"
 #include "hal/camera/genicam_pixels.h"
+#include "hal/camera/genicam_trigger_names.h"
 
 #include <gtest/gtest.h>
 

@@ -1,0 +1,16 @@
+#pragma once
+
+#include "core/json/enum_names.h"
+#include "hal/camera/genicam_config.h"
+
+namespace starbench::hal {
+
+// The trigger modes by the names a bench file gives them (docs/CAMERA.md): the one table
+// genicamTriggerFromName, genicamTriggerName and the bench reader read.
+inline constexpr json::EnumNames<GenicamTrigger, 3> kGenicamTriggerNames{{{
+    {GenicamTrigger::FreeRun, "free-run"},
+    {GenicamTrigger::Software, "software"},
+    {GenicamTrigger::Hardware, "hardware"},
+}}};
+
+} // namespace starbench::hal

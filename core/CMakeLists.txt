@@ -29,7 +29,7 @@ core_area(imageio DEPENDS core_spots)
 core_area(plan DEPENDS core_geometry core_json hal PRIVATE Qt6::Core)
 core_area(session DEPENDS core_units PRIVATE SQLite::SQLite3 OpenSSL::Crypto Qt6::Core)
 core_area(run DEPENDS core_plan core_json core_session core_spots core_geometry hal PRIVATE Qt6::Core)
-core_area(campaign DEPENDS core_analysis core_plan core_session core_run PRIVATE Qt6::Core)
+core_area(campaign DEPENDS core_analysis core_json core_plan core_session core_run PRIVATE Qt6::Core)
 # The lab archive (PostgreSQL through libpq, kept inside its implementation). Not part of
 # `core`: only what talks to the archive (app_lib, its tests) links it.
 core_area(archive DEPENDS core_session hal PRIVATE PkgConfig::LIBPQ)

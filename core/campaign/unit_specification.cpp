@@ -2,14 +2,12 @@
 
 #include "core/campaign/campaign_checks.h"
 
+#include "core/json/json_reader.h"
 #include "hal/files/bounded_read.h"
-#include "hal/files/json_duplicate_keys.h"
 
-#include <QJsonDocument>
 #include <QJsonObject>
 #include <algorithm>
 #include <cctype>
-#include <cmath>
 #include <stdexcept>
 
 namespace starbench {
@@ -25,65 +23,42 @@ std::string normalisedModel(const std::string &model)
     return out;
 }
 
-std::string describe(const QJsonValue &value)
-{
-    switch (value.type()) {
-    case QJsonValue::Null: return "null";
-    case QJsonValue::Bool: return value.toBool() ? "true" : "false";
-    case QJsonValue::Double: return QString::number(value.toDouble(), 'g', 10).toStdString();
-    case QJsonValue::String: return "\"" + value.toString().left(40).toStdString() + "\"";
-    case QJsonValue::Array: return "an array";
-    case QJsonValue::Object: return "an object";
-    case QJsonValue::Undefined: break;
-    }
-    return "nothing";
-}
-
 } // namespace
 
 UnitSpecification parseUnitSpecification(std::string_view json, const std::string &source)
 {
-    files::rejectDuplicateJsonKeys(json, source);
-    const auto bad = [&source](const std::string &key, const std::string &expected, const QJsonValue &got) {
-        return std::invalid_argument(source + ": " + key + ": expected " + expected + ", got " + describe(got));
-    };
-    QJsonParseError error{};
-    const QJsonDocument doc = QJsonDocument::fromJson(QByteArray(json.data(), static_cast<qsizetype>(json.size())), &error);
-    if (error.error != QJsonParseError::NoError || !doc.isObject())
-        throw std::invalid_argument(source + ": (document): expected a JSON object, got " +
-                                    (error.error != QJsonParseError::NoError ? error.errorString().toStdString()
-                                                                             : std::string("another JSON value")));
-    const QJsonObject root = doc.object();
-    for (const QString &key : root.keys())
-        if (key != QLatin1String("schema") && key != QLatin1String("version") && key != QLatin1String("model") &&
-            key != QLatin1String("title") && key != QLatin1String("limits"))
-            throw bad(key.toStdString(), "one of schema, version, model, title, limits", root.value(key));
-    if (root.value("schema").toString() != QLatin1String("starbench.unit_specification"))
-        throw bad("schema", "\"starbench.unit_specification\"", root.value("schema"));
-    if (root.value("version").toDouble() != 1.0)
-        throw bad("version", "1", root.value("version"));
+    json::JsonObjectReader root = json::parseJsonObject(json, source);
+    root.refuseUnknown({"schema", "version", "model", "title", "limits"});
+    const QJsonValue schema = root.take("schema");
+    if (schema.toString() != QLatin1String("starbench.unit_specification"))
+        root.fail("schema", "\"starbench.unit_specification\"", json::describeValue(schema));
+    const QJsonValue version = root.take("version");
+    if (version.toDouble() != 1.0)
+        root.fail("version", "1", json::describeValue(version));
     UnitSpecification spec;
     spec.source = source;
-    const QJsonValue model = root.value("model");
+    const QJsonValue model = root.take("model");
     if (!model.isString() || normalisedModel(model.toString().toStdString()).empty())
-        throw bad("model", "the unit model's name", model);
+        root.fail("model", "the unit model's name", json::describeValue(model));
     spec.model = model.toString().trimmed().toStdString();
-    const QJsonValue title = root.value("title");
-    if (!title.isUndefined() && !title.isString())
-        throw bad("title", "a text", title);
-    spec.title = title.isString() ? title.toString().toStdString() : spec.model;
-    const QJsonValue limits = root.value("limits");
+    spec.title = root.optionalString("title").value_or(spec.model);
+    const QJsonValue limits = root.take("limits");
     if (!limits.isObject() || limits.toObject().isEmpty())
-        throw bad("limits", "an object of quantity: 3-sigma arcsec", limits);
-    const QJsonObject object = limits.toObject();
+        root.fail("limits", "an object of quantity: 3-sigma arcsec", limits.isObject() ? "an empty object"
+                                                                                         : json::describeValue(limits));
+    json::JsonObjectReader quantities(limits.toObject(), source, "limits");
+    const QJsonObject &object = quantities.raw();
     for (auto it = object.begin(); it != object.end(); ++it) {
         const std::string quantity = it.key().toStdString();
-        const std::string key = "limits." + quantity;
-        if (const std::optional<std::string> refusal = limitRefusal(quantity))
-            throw std::invalid_argument(source + ": " + key + ": " + *refusal);
-        if (!it.value().isDouble() || !std::isfinite(it.value().toDouble()) || it.value().toDouble() <= 0.0)
-            throw bad(key, "a positive number of arcsec", it.value());
-        spec.limits[quantity] = it.value().toDouble();
+        if (const std::optional<std::string> refusal = limitRefusal(quantity)) {
+            if (refusal->rfind("unknown quantity", 0) != 0)
+                quantities.fail(quantity, "a quantity that takes a limit", "one that takes none: " + *refusal);
+            std::string known;
+            for (const std::string &k : knownQuantities())
+                known += (known.empty() ? "" : ", ") + k;
+            quantities.fail(quantity, "one of " + known, "an unknown quantity");
+        }
+        spec.limits[quantity] = quantities.number(quantity, json::Range::above(0, "arcsec"));
     }
     return spec;
 }

@@ -39,25 +39,29 @@ TEST(UnitSpecification, everyErrorNamesTheFileTheKeyWhatWasExpectedAndWhatCame)
 {
     const std::string head = R"({"schema": "starbench.unit_specification", "version": 1, "model": "ST-16", )";
     EXPECT_EQ(errorOf(head + R"("limits": {"hsfe.x": -1}})"),
-              "lab/st-16.json: limits.hsfe.x: expected a positive number of arcsec, got -1");
+              "lab/st-16.json: limits.hsfe.x: expected a number above 0 arcsec, got -1");
     EXPECT_EQ(errorOf(head + R"("limits": {"hsfe.x": "1"}})"),
-              "lab/st-16.json: limits.hsfe.x: expected a positive number of arcsec, got \"1\"");
+              "lab/st-16.json: limits.hsfe.x: expected a number above 0 arcsec, got a string \"1\"");
     EXPECT_EQ(errorOf(head + R"("limits": {}})"),
-              "lab/st-16.json: limits: expected an object of quantity: 3-sigma arcsec, got an object");
+              "lab/st-16.json: limits: expected an object of quantity: 3-sigma arcsec, got an empty object");
     EXPECT_EQ(errorOf(head + R"("limit": {"hsfe.x": 1}})"),
-              "lab/st-16.json: limit: expected one of schema, version, model, title, limits, got an object");
+              "lab/st-16.json: limit: expected one of schema, version, model, title, limits, got an unknown key");
     EXPECT_EQ(errorOf(R"({"schema": "starbench.profile", "version": 1})"),
-              "lab/st-16.json: schema: expected \"starbench.unit_specification\", got \"starbench.profile\"");
+              "lab/st-16.json: schema: expected \"starbench.unit_specification\", got a string \"starbench.profile\"");
     EXPECT_EQ(errorOf(R"({"schema": "starbench.unit_specification", "version": 2})"),
-              "lab/st-16.json: version: expected 1, got 2");
+              "lab/st-16.json: version: expected 1, got a number 2");
     EXPECT_EQ(errorOf(R"({"schema": "starbench.unit_specification", "version": 1, "model": "  ", "limits": {}})"),
-              "lab/st-16.json: model: expected the unit model's name, got \"  \"");
-    EXPECT_EQ(errorOf(head + R"("limits": {"hsfe.z": 1}})"), "lab/st-16.json: limits.hsfe.z: unknown quantity \"hsfe.z\"");
-    // The former mean-error-angle limit is refused with the reason, as on the command line.
-    EXPECT_NE(errorOf(head + R"("limits": {"bias.total": 1}})").find("limits.bias.total: bias.total is no longer a limit"),
+              "lab/st-16.json: model: expected the unit model's name, got a string \"  \"");
+    EXPECT_NE(errorOf(head + R"("limits": {"hsfe.z": 1}})").find("lab/st-16.json: limits.hsfe.z: expected one of te_single.x, "),
               std::string::npos);
-    EXPECT_NE(errorOf("[1, 2]").find("lab/st-16.json: (document): expected a JSON object"), std::string::npos);
-    EXPECT_NE(errorOf(head + R"("limits": {"hsfe.x": 1, "hsfe.x": 2}})").find("duplicate key \"hsfe.x\""), std::string::npos);
+    EXPECT_NE(errorOf(head + R"("limits": {"hsfe.z": 1}})").find("n_star.z, got an unknown quantity"), std::string::npos);
+    // The former mean-error-angle limit is refused with the reason, as on the command line.
+    EXPECT_NE(errorOf(head + R"("limits": {"bias.total": 1}})").find("limits.bias.total: expected a quantity that takes a limit, got one that takes none: bias.total is "
+                                                                       "no longer a limit"),
+              std::string::npos);
+    EXPECT_EQ(errorOf("[1, 2]"), "lab/st-16.json: expected a JSON object at the top level, got an array");
+    EXPECT_NE(errorOf(head + R"("limits": {"hsfe.x": 1, "hsfe.x": 2}})").find("lab/st-16.json: limits.hsfe.x: expected each key once, got a second \"hsfe.x\""),
+              std::string::npos);
 }
 
 TEST(UnitSpecification, theModelIsFoundIgnoringCaseAndOuterBlanksAndTwoClaimsAreRefused)

@@ -189,7 +189,10 @@ private slots:
         const std::pair<QStringList, const char *> bad[] = {
             {{QStringLiteral("--settle-window"), QStringLiteral("long")}, "--settle-window: expected a number of seconds"},
             {{QStringLiteral("--settle-poll"), QStringLiteral("0")}, "run options: settle_poll_hz: expected a number above 0 Hz, got 0"},
-            {{QStringLiteral("--settle-window"), QStringLiteral("0.001")}, "run options: settle_window_s: expected a window spanning at least one poll period"}};
+            {{QStringLiteral("--settle-window"), QStringLiteral("0.001")}, "run options: settle_window_s: expected a window spanning at least one poll period"},
+            // The policies by their one table of names, its names listed.
+            {{QStringLiteral("--on-failure"), QStringLiteral("retry")}, "--on-failure: expected one of skip, pause, abort, got \"retry\""},
+            {{QStringLiteral("--lab-policy"), QStringLiteral("stop")}, "--lab-policy: expected one of warn, pause, got \"stop\""}};
         for (const auto &[args, message] : bad) {
             const Outcome r = teSingle(QStringLiteral("bad.starbench"), args);
             QVERIFY2(r.exit_code == 2 && r.err.contains(QLatin1String(message)), qPrintable(r.err));

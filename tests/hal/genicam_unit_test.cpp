@@ -110,13 +110,18 @@ TEST(GenicamConfig, eachBadFieldIsNamed)
     EXPECT_EQ(field_of(good), "valid");
     GenicamConfig c = good;
     c.device.clear();
-    EXPECT_NE(field_of(c).find("genicam (no device): device: expected the camera's Aravis id, serial number or IP address"), std::string::npos);
+    EXPECT_NE(field_of(c).find("genicam (no device): device: expected the camera's Aravis id, serial number or IP "
+                               "address"),
+              std::string::npos);
     c = good;
     c.field_of_view_deg = 0.0;
     EXPECT_NE(field_of(c).find("genicam Aravis-Fake-GV01: field_of_view_deg:"), std::string::npos);
     c = good;
     c.pixel_format = "BayerRG8";
-    EXPECT_NE(field_of(c).find("pixel_format: expected a pixel format that is read, one of Mono8"), std::string::npos);
+    EXPECT_NE(field_of(c).find("pixel_format: expected a pixel format that is read, one of Mono16, Mono12, Mono12p, "
+                               "Mono12Packed, Mono8, got \"BayerRG8\""),
+              std::string::npos)
+        << field_of(c);
     c = good;
     c.region = GenicamRegion{0, 0, 0, 10};
     EXPECT_NE(field_of(c).find("region:"), std::string::npos);

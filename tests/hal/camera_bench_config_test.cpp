@@ -112,7 +112,9 @@ private slots:
             "turntable": {"backend": "camera", "source": 0, "field_of_view_deg": 20},
             "star_simulator": {"backend": "sim"}, "star_sensor": {"backend": "sim"}, "environment": {"backend": "sim"}}})";
         const QString error = QString::fromStdString(errorOf([&] { parseBenchConfig(json, "bench.json"); }));
-        QVERIFY2(error.contains("devices.turntable.backend: \"camera\" serves only the star sensor"), qPrintable(error));
+        QVERIFY2(error.contains("bench.json: devices.turntable.backend: expected a backend of the turntable (\"camera\" "
+                                "serves only the star sensor), got \"camera\""),
+                 qPrintable(error));
     }
 
     void theCompositionRootOpensTheCameraNextToTheBenchFile()

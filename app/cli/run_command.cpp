@@ -4,6 +4,7 @@
 #include "app/cli/bench_options.h"
 #include "app/cli/fault_clearance.h"
 #include "app/cli/progress_printer.h"
+#include "app/cli/recorded_run.h"
 #include "app/cli/result_table.h"
 #include "app/cli/session_header.h"
 #include "app/cli/spec_limits.h"
@@ -288,20 +289,17 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
                 if (parser.isSet(*recorded))
                     throw std::invalid_argument("--" + recorded->names().front().toStdString()
                                                 + " is the recorded run's: a resumed run keeps it");
-            setup.session = storage->open(parser.value(resume).toStdString(), SessionOpenMode::Resume);
-            const SessionHeader &header = setup.session->header();
-            judgeByTheSpecification(header.identity.uut_model);
-            setup.plan = planFromJson(setup.session->planJson());
-            setup.choice = benchChoiceFromJson(header.bench_json);
-            setup.run_options = runOptionsFromJson(header.run_options_json);
-            bench = openBench(setup.choice, BenchClock::Virtual, err);
+            RecordedRun recorded = openRecordedRun(*storage, parser.value(resume).toStdString());
+            judgeByTheSpecification(recorded.session->header().identity.uut_model);
+            bench = openBench(recorded.choice, BenchClock::Virtual, err);
             if (!bench)
                 return kExitUsage;
             if (!clearFaultsBeforeTheRun(*bench, parser.isSet(clear_faults), cleared_event, out, err))
                 return kExitInterrupted;
-            // A deterministic (simulated) bench: driving the committed steps again brings it to where
-            // the interrupted run was, so the resumed run ends as an uninterrupted one would.
-            setup.run_options.replay_committed_steps = bench->deterministic;
+            setup.run_options = resumedRunOptions(recorded, *bench);
+            setup.session = std::move(recorded.session);
+            setup.plan = std::move(recorded.plan);
+            setup.choice = std::move(recorded.choice);
             out << "resuming " << parser.value(resume) << ": " << setup.session->committedStepIndices().size() << " of "
                 << setup.plan.steps.size() << " steps already recorded\n";
         } else {

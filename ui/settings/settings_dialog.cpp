@@ -59,6 +59,10 @@ SettingsDialog::SettingsDialog(WorkstationSettings &settings, const QStringList 
     language_->addItem(tr("Chinese (simplified)"), QStringLiteral("zh_CN"));
     language_->setCurrentIndex(std::max(0, static_cast<int>(language_->findData(values.language))));
     folders_form->addRow(tr("Language"), language_);
+    roles_ = new QLineEdit(values.operator_roles.join(QStringLiteral(", ")), this);
+    roles_->setObjectName(QStringLiteral("settingsOperatorRoles"));
+    roles_->setToolTip(tr("The roles an operator signs in with, separated by commas"));
+    folders_form->addRow(tr("Operator roles"), roles_);
     layout->addWidget(folders);
 
     auto *limits = new QGroupBox(tr("Specification limits (3σ, arcsec; empty: none)"), this);
@@ -90,6 +94,7 @@ SettingsDialog::SettingsDialog(WorkstationSettings &settings, const QStringList 
 
     connect(profile_, &QComboBox::currentTextChanged, this, &SettingsDialog::revalidate);
     connect(language_, &QComboBox::currentIndexChanged, this, &SettingsDialog::revalidate);
+    connect(roles_, &QLineEdit::textChanged, this, &SettingsDialog::revalidate);
     revalidate();
 }
 
@@ -124,6 +129,10 @@ WorkstationValues SettingsDialog::editedValues() const
     v.reports_folder = reports_->text().trimmed();
     v.language = language_->currentData().toString();
     v.max_link_loss_pct = link_loss_->value();
+    v.operator_roles.clear();
+    for (const QString &role : roles_->text().split(QLatin1Char(','), Qt::SkipEmptyParts))
+        if (!role.trimmed().isEmpty())
+            v.operator_roles << role.trimmed();
     for (auto it = limits_.cbegin(); it != limits_.cend(); ++it) {
         std::optional<double> limit;
         if (parseLimitText(it.key(), it.value()->text(), limit).isEmpty() && limit)

@@ -17,7 +17,7 @@ namespace starbench::ui {
 // (each naming its setting), OK is disabled while there is any, and accept() refuses to
 // close. On accept the values are written to the settings. Editors are named
 // "settingsBench", "settingsProfile", "settingsSessions", "settingsReports",
-// "settingsLanguage", "settingsLinkLoss", "settingsLimit:<quantity>"; the problem list "settingsProblems".
+// "settingsLanguage", "settingsLinkLoss", "settingsOperatorRoles", "settingsLimit:<quantity>"; the problem list "settingsProblems".
 class SettingsDialog : public QDialog {
     Q_OBJECT
 public:
@@ -44,6 +44,7 @@ private:
     QLineEdit *reports_;
     QComboBox *language_;
     QDoubleSpinBox *link_loss_ = nullptr;
+    QLineEdit *roles_;
     QMap<QString, QLineEdit *> limits_;
     QLabel *problems_label_;
     QDialogButtonBox *buttons_;

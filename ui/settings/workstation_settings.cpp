@@ -17,6 +17,7 @@ const QString kSessions = QStringLiteral("folders/sessions");
 const QString kReports = QStringLiteral("folders/reports");
 const QString kLanguage = QStringLiteral("ui/language");
 const QString kLinkLoss = QStringLiteral("bench/max_link_loss_pct");
+const QString kRoles = QStringLiteral("operator/roles");
 const QString kGeometry = QStringLiteral("window/geometry");
 const QString kState = QStringLiteral("window/state");
 
@@ -91,6 +92,15 @@ QStringList validateWorkstationValues(const WorkstationValues &values, const QSt
                         .arg(values.language, workstationLanguages().join(QStringLiteral(", ")));
     if (!std::isfinite(values.max_link_loss_pct) || values.max_link_loss_pct < 0.0 || values.max_link_loss_pct > 100.0)
         problems << trSettings("link loss share: %1 % is not between 0 and 100 %").arg(values.max_link_loss_pct);
+    if (values.operator_roles.isEmpty())
+        problems << trSettings("operator roles: none given (an operator signs in with one)");
+    for (qsizetype i = 0; i < values.operator_roles.size(); ++i) {
+        const QString &role = values.operator_roles[i];
+        if (role.trimmed().isEmpty() || role.trimmed() != role)
+            problems << trSettings("operator roles: \"%1\" is empty or has spaces around it").arg(role);
+        else if (values.operator_roles.indexOf(role) != i)
+            problems << trSettings("operator roles: \"%1\" is given twice").arg(role);
+    }
     return problems;
 }
 
@@ -116,6 +126,8 @@ WorkstationValues WorkstationSettings::values() const
     const double loss = settings_->value(kLinkLoss, v.max_link_loss_pct).toDouble(&loss_ok);
     if (loss_ok)
         v.max_link_loss_pct = loss;
+    if (settings_->contains(kRoles))
+        v.operator_roles = settings_->value(kRoles).toStringList();
     settings_->beginGroup(kLimits);
     for (const QString &quantity : settings_->childKeys()) {
         bool ok = false;
@@ -138,6 +150,7 @@ void WorkstationSettings::setValues(const WorkstationValues &values, const QStri
     settings_->setValue(kReports, values.reports_folder);
     settings_->setValue(kLanguage, values.language);
     settings_->setValue(kLinkLoss, values.max_link_loss_pct);
+    settings_->setValue(kRoles, values.operator_roles);
     settings_->remove(kLimits);
     settings_->beginGroup(kLimits);
     for (auto it = values.limits_arcsec.cbegin(); it != values.limits_arcsec.cend(); ++it)

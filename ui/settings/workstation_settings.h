@@ -17,7 +17,8 @@ namespace starbench::ui {
 // profile (a shipped name or a JSON file), the specification limits (the quantities and
 // arcsec values of the CLI's --limit), the sessions and reports folders, the language
 // ("en" or "zh_CN"), the largest share of bad or dropped frames the bench check accepts
-// from a sensor's link (percent), and the main window's geometry and dock state.
+// from a sensor's link (percent), the roles an operator signs in with, and the main
+// window's geometry and dock state.
 struct WorkstationValues {
     QString bench_configuration;
     QString simulator_profile = QStringLiteral("default");
@@ -26,12 +27,16 @@ struct WorkstationValues {
     QString reports_folder;
     QString language = QStringLiteral("en");
     double max_link_loss_pct = 1.0;  // bad or dropped frames of a sensor's link, percent
+    // The roles an operator signs in with (File > Sign in), in the order offered.
+    QStringList operator_roles = defaultOperatorRoles();
+
+    static QStringList defaultOperatorRoles() { return {QStringLiteral("technician"), QStringLiteral("reviewer")}; }
 };
 
 // Every problem of `values`, each naming the setting ("limit te_single.x: ..."): a bench
 // configuration or profile file that does not exist, a folder that is set but is not an
 // existing directory (empty: the application's default), a limit on an unknown quantity or one that is not a positive finite number,
-// an unknown language, a link loss share outside 0..100 %. A profile without '/' and not ending in ".json" is a shipped name:
+// an unknown language, a link loss share outside 0..100 %, no operator role or an empty or repeated one. A profile without '/' and not ending in ".json" is a shipped name:
 // it is checked against `shipped_profiles` when that list is not empty.
 QStringList validateWorkstationValues(const WorkstationValues &values, const QStringList &shipped_profiles = {});
 

@@ -3,6 +3,7 @@
 #include "ui/reviewer/session_library_model.h"
 
 #include <QDir>
+#include <QDirIterator>
 #include <QtConcurrent/QtConcurrentMap>
 
 namespace starbench::ui {
@@ -24,10 +25,13 @@ SessionLibraryScanner::~SessionLibraryScanner()
 
 QStringList SessionLibraryScanner::sessionFilesIn(const QString &folder)
 {
-    const QDir dir(folder);
+    // The wizards file sessions under {model}/{serial}/ (ui/wizard/unit_folders.h): the
+    // folder's whole tree is the library.
     QStringList files;
-    for (const QString &name : dir.entryList({QStringLiteral("*.starbench")}, QDir::Files | QDir::Readable, QDir::Name))
-        files.push_back(dir.filePath(name));
+    QDirIterator it(folder, {QStringLiteral("*.starbench")}, QDir::Files | QDir::Readable, QDirIterator::Subdirectories);
+    while (it.hasNext())
+        files.push_back(it.next());
+    files.sort();
     return files;
 }
 

@@ -21,7 +21,7 @@ public:
     explicit SessionLibraryScanner(SessionLibraryModel &model, QObject *parent = nullptr);
     ~SessionLibraryScanner() override;
 
-    // The .starbench files directly in `folder`, by name.
+    // The .starbench files in `folder` and its subfolders, by path.
     static QStringList sessionFilesIn(const QString &folder);
 
     // Clears the model and scans `folder`. A folder that does not exist is an error

@@ -2,6 +2,7 @@
 
 #include "core/campaign/analysis_options.h"
 #include "core/session/equipment_trace.h"
+#include "core/session/operator_sign_in.h"
 #include "core/units/utc_time.h"
 #include "ui/plots/environment_plot.h"
 #include "ui/report/report_format.h"
@@ -279,6 +280,27 @@ ReportSection notesSection(const ReportInput &input)
     return section;
 }
 
+// Who ran the test and who reviews it: the operator's line filled from the session (the
+// header's name, the role and time of the sign-in event), the reviewer's left to sign.
+ReportSection signatureSection(const ReportInput &input, const QString &report_date)
+{
+    const QString blank = QStringLiteral("________________");
+    const std::optional<OperatorSignInRecord> sign_in = operatorSignInOf(input.events);
+    ReportSection section{QStringLiteral("Signatures"), {}};
+    ReportTable table{QString(),
+                      {QStringLiteral("Signed by"), QStringLiteral("Name"), QStringLiteral("Role"), QStringLiteral("Date"),
+                       QStringLiteral("Signature")},
+                      {}};
+    table.rows.push_back({{QStringLiteral("Operator")},
+                          {orUnknown(input.header.identity.operator_name)},
+                          {sign_in ? text(sign_in->role) : QStringLiteral("(not recorded)")},
+                          {report_date},
+                          {sign_in ? QStringLiteral("signed in %1").arg(text(sign_in->signed_in_utc)) : blank}});
+    table.rows.push_back({{QStringLiteral("Reviewer")}, {blank}, {QStringLiteral("reviewer")}, {blank}, {blank}});
+    section.addTable(std::move(table));
+    return section;
+}
+
 ReportSection optionsSection(const CampaignResult &result)
 {
     ReportSection section{QStringLiteral("Analysis options"), {}};
@@ -325,6 +347,7 @@ ReportModel buildReportModel(const ReportInput &input)
     model.sections.push_back(eventsSection(input));
     model.sections.push_back(notesSection(input));
     model.sections.push_back(optionsSection(input.result));
+    model.sections.push_back(signatureSection(input, report_date.toString(Qt::ISODate)));
     return model;
 }
 

@@ -36,3 +36,9 @@ starbench_qtest(ui_wizard_equipment_test db TIMEOUT 180 SOURCES ui/wizard_equipm
 target_include_directories(ui_wizard_equipment_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(ui_wizard_equipment_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
 add_dependencies(ui_wizard_equipment_test starbench)
+# The operator flow: the sign-in recorded in the session and the report's signature block
+# (the PDF rendered by pdftoppm), the unit's folders, the step list, the next-unit loop and
+# File > Resume with the checks of `starbench run --resume`.
+starbench_qtest(ui_operator_flow_test ui TIMEOUT 180 SOURCES ui/operator_flow_test.cpp LIBS app_lib)
+target_compile_definitions(ui_operator_flow_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
+add_dependencies(ui_operator_flow_test starbench)

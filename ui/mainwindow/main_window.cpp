@@ -17,13 +17,16 @@
 #include "ui/reviewer/reviewer_window.h"
 #include "ui/settings/settings_dialog.h"
 #include "ui/settings/workstation_settings.h"
+#include "ui/wizard/operator_session.h"
 #include "ui/wizard/procedure_wizard.h"
+#include "ui/wizard/sign_in_dialog.h"
 #include "ui/wizard/wizard_context.h"
 #include "ui/wizard/wizard_settings.h"
 
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QStatusBar>
@@ -78,7 +81,16 @@ MainWindow::MainWindow(hal::Bench &bench, WizardContext &wizards, WorkstationSet
     connect(jog_, &JogController::statusChanged, planner_,
             [this](const hal::TurntableStatus &s) { planner_->detectorMap().showTablePosition(s.position); });
 
+    if (!wizards_.operator_session) {
+        own_operator_ = new OperatorSession(this);
+        wizards_.operator_session = own_operator_;
+    }
+    operator_label_ = new QLabel(this);
+    operator_label_->setObjectName(QStringLiteral("operatorLabel"));
+    statusBar()->addPermanentWidget(operator_label_);
+    connect(wizards_.operator_session, &OperatorSession::changed, this, &MainWindow::showOperator);
     buildMenus();
+    showOperator();
     statusBar()->showMessage(tr("IFOV %1\" (%2° / %3 px)")
                                  .arg(scale.pixelAngle().inArcseconds(), 0, 'f', 3)
                                  .arg(info.field_of_view_deg)
@@ -98,6 +110,41 @@ MainWindow::~MainWindow()
         delete wizard_.data();
     }
     acquisition_->stop();
+    if (own_operator_ && wizards_.operator_session == own_operator_)
+        wizards_.operator_session = nullptr;
+}
+
+QDialog *MainWindow::openSignIn()
+{
+    OperatorSession &session = *wizards_.operator_session;
+    session.setRoles(settings_.values().operator_roles);
+    // Over the open test when there is one, which waits for it to start its run.
+    QWidget *over = wizard_ ? static_cast<QWidget *>(wizard_.data()) : this;
+    auto *dialog = new SignInDialog(session, over);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &QDialog::accepted, this, [this, &session] {
+        log_->info(tr("signed in: %1 (%2)").arg(session.name(), session.role()));
+    });
+    dialog->show();
+    return dialog;
+}
+
+void MainWindow::signOut()
+{
+    OperatorSession &session = *wizards_.operator_session;
+    if (!session.isSignedIn())
+        return;
+    log_->info(tr("signed out: %1").arg(session.name()));
+    session.signOut();
+}
+
+void MainWindow::showOperator()
+{
+    const OperatorSession &session = *wizards_.operator_session;
+    operator_label_->setText(session.isSignedIn() ? tr("Operator: %1 (%2)").arg(session.name(), session.role())
+                                                  : tr("Nobody signed in"));
+    if (sign_out_)
+        sign_out_->setEnabled(session.isSignedIn());
 }
 
 void MainWindow::buildMenus()
@@ -105,6 +152,13 @@ void MainWindow::buildMenus()
     auto *file = menuBar()->addMenu(tr("&File"));
     file->addAction(tr("&Open session…"), QKeySequence::Open, this, &MainWindow::chooseSessionToOpen);
     file->addAction(tr("Session &library…"), this, [this] { openReviewer(); });
+    file->addAction(tr("&Resume an open session…"), this, &MainWindow::chooseSessionToResume)
+        ->setObjectName(QStringLiteral("actionResumeSession"));
+    file->addSeparator();
+    file->addAction(tr("Sign &in…"), this, [this] { openSignIn(); })->setObjectName(QStringLiteral("actionSignIn"));
+    sign_out_ = file->addAction(tr("Sign &out"), this, &MainWindow::signOut);
+    sign_out_->setObjectName(QStringLiteral("actionSignOut"));
+    sign_out_->setEnabled(wizards_.operator_session->isSignedIn());
     file->addSeparator();
     file->addAction(tr("&Settings…"), QKeySequence::Preferences, this, &MainWindow::openSettings);
     file->addSeparator();
@@ -132,20 +186,77 @@ ProcedureWizard *MainWindow::openWizard(int procedure)
         wizard_->activateWindow();
         return wizard_;
     }
+    const auto chosen = static_cast<Procedure>(procedure);
     acquisition_->stop();
     applyWorkstationValues(settings_.values(), wizards_);
     wizards_.memory = &settings_.store();
-    wizard_ = makeProcedureWizard(static_cast<Procedure>(procedure), wizards_, this);
+    adoptWizard(makeProcedureWizard(chosen, wizards_, this), chosen);
+    log_->info(tr("wizard opened: %1").arg(procedureTitle(chosen)));
+    wizard_->show();
+    if (!wizards_.operator_session->isSignedIn())
+        openSignIn();  // once per workstation session: the test records who ran it
+    return wizard_;
+}
+
+ProcedureWizard *MainWindow::adoptWizard(ProcedureWizard *wizard, Procedure procedure)
+{
+    wizard_ = wizard;
     wizard_->setAttribute(Qt::WA_DeleteOnClose);
     connect(wizard_, &QObject::destroyed, acquisition_, [this] { acquisition_->start(); });
     connect(wizard_, &QObject::destroyed, this, [this] { releaseBench(); });
     connect(wizard_, &ProcedureWizard::logEntry, log_, [this](EventLog::Level level, const QString &text) {
         log_->append({QDateTime::currentDateTime(), level, text});
     });
-    holdBenchFor(procedureTitle(static_cast<Procedure>(procedure)));
-    log_->info(tr("wizard opened: %1").arg(procedureTitle(static_cast<Procedure>(procedure))));
+    holdBenchFor(procedureTitle(procedure));
+    return wizard_;
+}
+
+ProcedureWizard *MainWindow::resumeSession(const QString &session_path, QString *problem)
+{
+    const auto refuse = [&](const QString &why) -> ProcedureWizard * {
+        log_->warning(tr("resume %1 refused: %2").arg(session_path, why));
+        if (problem)
+            *problem = why;
+        return nullptr;
+    };
+    if (wizard_)
+        return refuse(tr("a test is already open (%1): finish or close it first").arg(wizard_->windowTitle()));
+    if (!wizards_.open_resumable)
+        return refuse(tr("this workstation cannot resume sessions"));
+    applyWorkstationValues(settings_.values(), wizards_);
+    wizards_.memory = &settings_.store();
+    ResumableRun recorded;
+    std::optional<Procedure> procedure;
+    try {
+        recorded = wizards_.open_resumable(session_path);
+        procedure = procedureFromName(recorded.session->header().procedure);
+    } catch (const std::exception &e) {
+        return refuse(QString::fromUtf8(e.what()));
+    }
+    if (!procedure)
+        return refuse(tr("the session's procedure \"%1\" is not known")
+                          .arg(QString::fromStdString(recorded.session->header().procedure)));
+    acquisition_->stop();
+    adoptWizard(makeProcedureWizard(*procedure, wizards_, this), *procedure);
+    const QString why = wizard_->resumeRun(std::move(recorded));
+    if (!why.isEmpty()) {
+        delete wizard_.data();
+        return refuse(why);
+    }
+    log_->info(tr("resumed: %1 in %2").arg(session_path, procedureTitle(*procedure)));
     wizard_->show();
     return wizard_;
+}
+
+void MainWindow::chooseSessionToResume()
+{
+    const QString path = QFileDialog::getOpenFileName(this, tr("Resume an open session"), wizards_.sessions_folder,
+                                                      tr("StarBench sessions (*.starbench)"));
+    if (path.isEmpty())
+        return;
+    QString problem;
+    if (!resumeSession(path, &problem))
+        QMessageBox::warning(this, tr("Resume an open session"), tr("The session cannot be resumed: %1").arg(problem));
 }
 
 void MainWindow::holdBenchFor(const QString &test_title)

@@ -5,9 +5,15 @@
 #include <QStringList>
 
 class QAction;
+class QDialog;
+class QLabel;
 
 namespace starbench::hal {
 struct Bench;
+}
+
+namespace starbench {
+enum class Procedure;
 }
 
 namespace starbench::ui {
@@ -17,6 +23,7 @@ class EventLog;
 class JogController;
 class LiveAcquisition;
 class LiveViewWidget;
+class OperatorSession;
 class PlannerPanel;
 class ReviewerWindow;
 class ProcedureWizard;
@@ -26,7 +33,9 @@ struct WizardContext;
 // The workstation's main window: the live star-spot view in the centre, and docks for
 // the turntable jog, the planner, the plots, the devices and the log; menus open the test
 // wizards, the session reviewer and the settings. It wires the workflow classes to their
-// widgets and holds no logic of its own. `wizards` and `settings` must outlive it.
+// widgets and holds no logic of its own. `wizards` and `settings` must outlive it. The
+// operator signs in once per workstation session (File > Sign in, or when the first test
+// opens: WizardContext::operator_session, which the window makes when the context has none).
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
@@ -49,9 +58,18 @@ public:
     // is open the window's live acquisition rests, so that only the wizard uses the sensor.
     ProcedureWizard *openWizard(int procedure);
     ProcedureWizard *openWizardWindow() const;
+    // File > Resume: the OPEN session at `session_path` continued in its procedure's
+    // wizard, from the run page, with the checks of `starbench run --resume`. Returns the
+    // wizard, or null with `problem` saying why not (a test already open, a closed session,
+    // a bench that cannot be opened...).
+    ProcedureWizard *resumeSession(const QString &session_path, QString *problem = nullptr);
     // The session reviewer on the sessions folder; with a path, that session opened in it.
     ReviewerWindow *openReviewer(const QString &session_path = {});
     void openSettings();
+    // File > Sign in: the operator and role every test records until Sign out. Opens the
+    // dialog and returns it (non-blocking); it signs in when accepted.
+    QDialog *openSignIn();
+    void signOut();
 
 signals:
     // The operator saved the settings with another language (WorkstationShell applies it).
@@ -71,6 +89,10 @@ private:
     void holdBenchFor(const QString &test_title);
     void releaseBench();
     void chooseSessionToOpen();
+    void chooseSessionToResume();
+    // The wizard's window, wired to the window (log, live view, bench hold).
+    ProcedureWizard *adoptWizard(ProcedureWizard *wizard, Procedure procedure);
+    void showOperator();
 
     hal::Bench &bench_;
     WizardContext &wizards_;
@@ -85,6 +107,10 @@ private:
     QPointer<ProcedureWizard> wizard_;
     QList<QAction *> test_actions_;
     QPointer<ReviewerWindow> reviewer_;
+    // The context's operator session; made here (and owned) when the context has none.
+    OperatorSession *own_operator_ = nullptr;
+    QAction *sign_out_ = nullptr;
+    QLabel *operator_label_ = nullptr;
 };
 
 } // namespace starbench::ui

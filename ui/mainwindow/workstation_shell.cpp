@@ -5,7 +5,9 @@
 #include "ui/mainwindow/main_window.h"
 #include "ui/planner/planner_panel.h"
 #include "ui/settings/workstation_settings.h"
+#include "ui/wizard/operator_session.h"
 #include "ui/wizard/procedure_wizard.h"
+#include "ui/wizard/wizard_context.h"
 
 #include <QCoreApplication>
 #include <QTimer>
@@ -15,12 +17,17 @@ namespace starbench::ui {
 WorkstationShell::WorkstationShell(hal::Bench &bench, WizardContext &wizards, WorkstationSettings &settings,
                                    QStringList shipped_profiles, QObject *parent)
     : QObject(parent), bench_(bench), wizards_(wizards), settings_(settings),
-      shipped_profiles_(std::move(shipped_profiles)), log_(new EventLog(this))
+      shipped_profiles_(std::move(shipped_profiles)), log_(new EventLog(this)), operator_(new OperatorSession(this))
 {
+    wizards_.operator_session = operator_;
     buildWindow();
 }
 
-WorkstationShell::~WorkstationShell() = default;
+WorkstationShell::~WorkstationShell()
+{
+    window_.reset();
+    wizards_.operator_session = nullptr;
+}
 
 void WorkstationShell::show() { window_->show(); }
 

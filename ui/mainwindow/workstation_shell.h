@@ -13,6 +13,7 @@ namespace starbench::ui {
 
 class EventLog;
 class MainWindow;
+class OperatorSession;
 class WorkstationSettings;
 struct WizardContext;
 
@@ -51,6 +52,7 @@ private:
     WorkstationSettings &settings_;
     QStringList shipped_profiles_;
     EventLog *log_;  // one log for every window the shell builds, so it stays in time order
+    OperatorSession *operator_;  // signed in once per workstation session, across the windows
     std::unique_ptr<MainWindow> window_;
     QString pending_language_;
 };

@@ -60,6 +60,14 @@ void CentroidPlot::addCentroid(double time_s, double x_px, double y_px)
         redraw_timer_.start();
 }
 
+void CentroidPlot::clear()
+{
+    time_s_.clear();
+    dx_px_.clear();
+    dy_px_.clear();
+    redraw();
+}
+
 void CentroidPlot::redraw()
 {
     x_curve_->setSamples(time_s_, dx_px_);

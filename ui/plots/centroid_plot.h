@@ -21,6 +21,8 @@ class CentroidPlot : public QwtPlot {
 public:
     explicit CentroidPlot(QWidget *parent = nullptr);
     void addCentroid(double time_s, double x_px, double y_px);
+    // Forgets every sample (the next unit's run starts a new trace).
+    void clear();
     int sampleCount() const { return static_cast<int>(time_s_.size()); }
     // The points the curves show (they catch up with sampleCount() at the next redraw).
     int shownCount() const;

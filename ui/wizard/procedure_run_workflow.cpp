@@ -1,5 +1,6 @@
 #include "ui/wizard/procedure_run_workflow.h"
 
+#include "core/campaign/campaign_checks.h"
 #include "core/campaign/campaign_parts.h"
 #include "core/session/equipment_trace.h"
 #include "core/units/utc_time.h"
@@ -7,6 +8,8 @@
 #include "ui/liveview/live_acquisition.h"
 #include "ui/log/event_log.h"
 #include "ui/report/report_naming.h"
+#include "ui/wizard/operator_session.h"
+#include "ui/wizard/unit_folders.h"
 #include "ui/wizard/wizard_memory.h"
 
 #include <QDateTime>
@@ -16,6 +19,7 @@
 #include <QRegularExpression>
 #include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
+#include <chrono>
 #include <exception>
 #include <stdexcept>
 
@@ -52,8 +56,7 @@ ProcedureRunWorkflow::ProcedureRunWorkflow(Procedure procedure, WizardContext &c
         bench_check_ = check_watcher_.result();
         emit benchCheckFinished();
     });
-    connect(run_, &WizardRun::started, this, &ProcedureRunWorkflow::runStarted);
-    connect(run_, &WizardRun::ended, this, &ProcedureRunWorkflow::runFinished);
+    connectRun();
     parameters_.procedure = procedure;
     parameters_.seed = context.seed;
     const double pixel_angle_arcsec = pixelScaleOf(context.instrument).pixelAngle().inArcseconds();
@@ -78,7 +81,26 @@ ProcedureRunWorkflow::ProcedureRunWorkflow(Procedure procedure, WizardContext &c
                 texts_[it.key()] = it.value();
         }
     }
+    if (context.operator_session)
+        identity_.operator_name = context.operator_session->name();
     rebuildPreview();
+}
+
+void ProcedureRunWorkflow::connectRun()
+{
+    connect(run_, &WizardRun::started, this, &ProcedureRunWorkflow::runStarted);
+    connect(run_, &WizardRun::ended, this, &ProcedureRunWorkflow::runFinished);
+}
+
+QString ProcedureRunWorkflow::identityProblemOf(const UnitIdentity &identity) const
+{
+    if (QString problem = IdentityRules::serialProblem(identity.serial); !problem.isEmpty())
+        return problem;
+    if (QString problem = UnitFolders::nameProblem(tr("serial"), identity.serial); !problem.isEmpty())
+        return problem;
+    if (!identity.model.isEmpty())
+        return UnitFolders::nameProblem(tr("model"), identity.model);
+    return {};
 }
 
 ProcedureRunWorkflow::~ProcedureRunWorkflow()
@@ -107,6 +129,8 @@ LabStatus ProcedureRunWorkflow::readLab() const
 void ProcedureRunWorkflow::setIdentity(const UnitIdentity &identity)
 {
     identity_ = identity;
+    if (context_.operator_session)
+        identity_.operator_name = context_.operator_session->name();
     emit identityChanged();
 }
 
@@ -274,16 +298,10 @@ QString ProcedureRunWorkflow::planProblem() const
 
 QString ProcedureRunWorkflow::newSessionPath() const
 {
-    QString serial = identity_.serial;
-    serial.replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9._-]")), QStringLiteral("_"));
-    const QString stem = QStringLiteral("%1-%2-%3")
-                             .arg(QString::fromStdString(procedureName(procedure_)), serial,
-                                  QString::fromStdString(utcFileStamp()));
-    const QDir folder(context_.sessions_folder);
-    QString path = folder.filePath(stem + QStringLiteral(".starbench"));
-    for (int n = 2; QFileInfo::exists(path); ++n)
-        path = folder.filePath(QStringLiteral("%1-%2.starbench").arg(stem).arg(n));
-    return path;
+    const QDateTime utc = run_started_utc_.isValid() ? run_started_utc_ : QDateTime::currentDateTimeUtc();
+    return UnitFolders::sessionPath(context_.sessions_folder, identity_.model, identity_.serial,
+                                    QString::fromStdString(procedureName(procedure_)),
+                                    std::chrono::system_clock::time_point(std::chrono::milliseconds(utc.toMSecsSinceEpoch())));
 }
 
 QString ProcedureRunWorkflow::proposedReportPath() const
@@ -337,8 +355,12 @@ QString ProcedureRunWorkflow::checkEquipment()
 bool ProcedureRunWorkflow::startRun()
 {
     run_problem_.clear();
+    if (context_.operator_session)
+        identity_.operator_name = context_.operator_session->name();
     if (!benchCheckPassed())
         run_problem_ = tr("The bench check has not passed.");
+    else if (context_.operator_session && !context_.operator_session->isSignedIn())
+        run_problem_ = tr("Nobody is signed in: sign in (File > Sign in) before a test.");
     else if (!identityProblem().isEmpty())
         run_problem_ = identityProblem();
     else if (!planAccepted() || !preview_)
@@ -349,13 +371,19 @@ bool ProcedureRunWorkflow::startRun()
         return false;
     stopAlignment();
     try {
-        if (!QDir().mkpath(context_.sessions_folder))
-            throw std::invalid_argument(tr("cannot create the sessions folder %1").arg(context_.sessions_folder).toStdString());
         run_started_utc_ = QDateTime::currentDateTimeUtc();
+        const QString path = newSessionPath();
+        if (!QDir().mkpath(QFileInfo(path).absolutePath()))
+            throw std::invalid_argument(
+                tr("cannot create the unit's folder %1").arg(QFileInfo(path).absolutePath()).toStdString());
         SessionIdentity identity = IdentityRules::sessionIdentity(
             identity_, context_.software_version, run_started_utc_.toString(Qt::ISODate).toStdString());
         identity.equipment.insert(identity.equipment.end(), equipment_.begin(), equipment_.end());
-        run_->start(preview_->plan, identity, identity_.notes, newSessionPath(), equipment_events_);
+        std::vector<EventRecord> events = equipment_events_;
+        if (context_.operator_session && context_.operator_session->current())
+            events.push_back(EventRecord{0.0, {}, EventLevel::Info,
+                                         operatorSignInEventText(*context_.operator_session->current())});
+        run_->start(preview_->plan, identity, identity_.notes, path, events);
         if (context_.memory)
             WizardMemory(*context_.memory).rememberRun(procedure_, identity_, texts_);
     } catch (const std::exception &e) {
@@ -363,6 +391,68 @@ bool ProcedureRunWorkflow::startRun()
         return false;
     }
     return true;
+}
+
+QString ProcedureRunWorkflow::resumeRun(ResumableRun recorded)
+{
+    if (!recorded.session)
+        return tr("There is no session to resume.");
+    const SessionIdentity &id = recorded.session->header().identity;
+    identity_.serial = QString::fromStdString(id.uut_serial);
+    identity_.model = QString::fromStdString(id.uut_model);
+    identity_.operator_name = QString::fromStdString(id.operator_name);
+    identity_.firmware = QString::fromStdString(id.uut_firmware);
+    identity_.notes.clear();
+    run_started_utc_ = QDateTime::fromString(QString::fromStdString(id.created_utc), Qt::ISODate);
+    emit identityChanged();
+    try {
+        run_->resume(std::move(recorded));
+    } catch (const std::exception &e) {
+        run_problem_ = tr("The run did not resume: %1").arg(QString::fromUtf8(e.what()));
+        return run_problem_;
+    }
+    return {};
+}
+
+QString ProcedureRunWorkflow::nextUnitProblem(const QString &serial) const
+{
+    UnitIdentity next = identity_;
+    next.serial = serial.trimmed();
+    return identityProblemOf(next);
+}
+
+QString ProcedureRunWorkflow::startNextUnit(const QString &serial)
+{
+    if (!run_->hasEnded())
+        return tr("The run of unit %1 has not ended yet.").arg(identity_.serial);
+    UnitIdentity next = identity_;
+    next.serial = serial.trimmed();
+    next.notes.clear();
+    if (const QString problem = identityProblemOf(next); !problem.isEmpty())
+        return problem;
+    earlier_units_ = testedUnits();
+    WizardRun *previous = run_;
+    run_ = new WizardRun(context_, this);
+    connectRun();
+    identity_ = next;
+    emit identityChanged();
+    emit runReplaced();
+    previous->deleteLater();  // after the pages have let go of it
+    if (!startRun())
+        return run_problem_;
+    return {};
+}
+
+std::vector<ProcedureRunWorkflow::TestedUnit> ProcedureRunWorkflow::testedUnits() const
+{
+    std::vector<TestedUnit> units = earlier_units_;
+    if (run_->isStarted()) {
+        TestedUnit current{identity_.serial, run_->sessionPath(), std::nullopt, run_->resultSaved()};
+        if (run_->result())
+            current.verdict = unitVerdictOf(*run_->result());
+        units.push_back(current);
+    }
+    return units;
 }
 
 } // namespace starbench::ui

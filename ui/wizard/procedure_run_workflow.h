@@ -46,7 +46,11 @@ public:
     LabStatus readLab() const;
     void setIdentity(const UnitIdentity &identity);
     const UnitIdentity &identity() const { return identity_; }
-    QString identityProblem() const { return IdentityRules::serialProblem(identity_.serial); }
+    // Why the identity may not start a run: a serial that does not match the pattern, or a
+    // serial or model that cannot name the unit's folder (UnitFolders::nameProblem).
+    QString identityProblem() const { return identityProblemOf(identity_); }
+    // With an operator session in the context: the operator is the signed-in one.
+    bool operatorFromSignIn() const { return context_.operator_session != nullptr; }
     // The bench check of the equipment named by registry entry (the identity's
     // registered_equipment), as `starbench run --registered-equipment` makes it: each entry
     // resolved from the archive registry, and an item past its calibration due date refused
@@ -98,7 +102,29 @@ public:
     bool startRun();
     QString runProblem() const { return run_problem_; }
     WizardRun &run() { return *run_; }
+    // {lab folder}/{model}/{serial}/{procedure}-{utc}.starbench (UnitFolders); throws
+    // std::invalid_argument for a model or serial that cannot name a folder.
     QString newSessionPath() const;
+
+    // An interrupted run continued (File > Resume): the identity from its header, the run
+    // on its own bench (WizardContext::open_resumable). Returns why not, empty when it goes.
+    QString resumeRun(ResumableRun recorded);
+
+    // 7. The next unit: the same bench (its check stands), parameters, equipment and
+    // operator; only the serial is new, and the notes are cleared. Once the current run
+    // has ended, replaces it with a new one (runReplaced) and starts it. Returns why it did
+    // not start (the serial's problem, the run's), empty when it did.
+    QString startNextUnit(const QString &serial);
+    // Why `serial` may not be the next unit's (as identityProblem); empty when it may.
+    QString nextUnitProblem(const QString &serial) const;
+    // The units tested so far in this wizard, in order, the current one last.
+    struct TestedUnit {
+        QString serial;
+        QString session_path;
+        std::optional<UnitVerdict> verdict;  // nothing: no result (aborted, failed)
+        bool result_saved = false;
+    };
+    std::vector<TestedUnit> testedUnits() const;
 
     // 6. The report: proposed in the reports folder (beside the session when none is set),
     // named after the session (reportFileName).
@@ -111,8 +137,12 @@ signals:
     void previewChanged();
     void runStarted();
     void runFinished();
+    // run() is a new WizardRun (the next unit's); the old one is deleted later.
+    void runReplaced();
 
 private:
+    QString identityProblemOf(const UnitIdentity &identity) const;
+    void connectRun();
     void rebuildPreview();
     // Reads one field's text into `parameters` (an angle through its pixels, then
     // `equivalent` says how many); returns why it is refused.
@@ -142,6 +172,7 @@ private:
     QString run_problem_;
     QDateTime run_started_utc_;  // the session's creation time
     WizardRun *run_;
+    std::vector<TestedUnit> earlier_units_;  // the next-unit loop's units before the current one
 };
 
 } // namespace starbench::ui

@@ -38,7 +38,30 @@ ProcedureWizard::ProcedureWizard(Procedure procedure, WizardContext &context, QW
     fitToScreen(*this, kPreferredSize);
     connect(workflow_, &ProcedureRunWorkflow::runStarted, this, &ProcedureWizard::runStarted);
     connect(workflow_, &ProcedureRunWorkflow::runFinished, this, &ProcedureWizard::runFinished);
-    logMilestones(procedureTitle(procedure));
+    title_ = procedureTitle(procedure);
+    logMilestones(title_);
+    connect(workflow_, &ProcedureRunWorkflow::runReplaced, this, [this] { logMilestones(title_); });
+}
+
+QString ProcedureWizard::resumeRun(ResumableRun recorded)
+{
+    // The bench check, identification, alignment and parameters are the recorded run's.
+    setStartId(RunPageId);
+    return workflow_->resumeRun(std::move(recorded));
+}
+
+QString ProcedureWizard::startNextUnit(const QString &serial)
+{
+    if (workflow_->run().isRunning())
+        return tr("The run is still going.");
+    if (const QString problem = workflow_->nextUnitProblem(serial); !problem.isEmpty())
+        return problem;  // asked before anything about the current unit
+    if (!settleUnsavedResult())
+        return tr("The result of unit %1 is not settled yet.").arg(workflow_->identity().serial);
+    const QString problem = workflow_->startNextUnit(serial);
+    if (workflow_->run().isStarted() && currentId() == ResultsPageId)
+        back();  // to the run page, which shows the new run
+    return problem;
 }
 
 void ProcedureWizard::logMilestones(const QString &title)

@@ -32,6 +32,16 @@ public:
     // Finish comes here.
     void accept() override;
 
+    // File > Resume: continues `recorded` (its procedure's wizard) from the run page, as
+    // `starbench run --resume` would. Returns why not (the wizard then only shows why).
+    QString resumeRun(ResumableRun recorded);
+
+    // The results page's Next unit: a result not saved yet is settled first (as Finish
+    // does), then the next unit's run starts with the same bench, parameters and operator
+    // and the run page shows it. Returns why it did not (empty when it started; "kept
+    // open" when the operator cancelled the question).
+    QString startNextUnit(const QString &serial);
+
 signals:
     // While the run owns the sensor nothing else may capture (a simulated world's random
     // stream would change): the main window pauses its live acquisition in between.
@@ -46,6 +56,7 @@ private:
     // False when the wizard is to stay open.
     bool settleUnsavedResult();
     void logMilestones(const QString &title);
+    QString title_;
 
     ProcedureRunWorkflow *workflow_;
 };

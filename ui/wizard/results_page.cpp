@@ -4,6 +4,7 @@
 #include "ui/wizard/analysis_plots_view.h"
 #include "ui/wizard/run_pages.h"
 #include "ui/wizard/procedure_run_workflow.h"
+#include "ui/wizard/procedure_wizard.h"
 
 #include <QApplication>
 #include <QFileDialog>
@@ -11,6 +12,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QScopeGuard>
 #include <QSplitter>
@@ -58,17 +60,34 @@ ResultsPage::ResultsPage(ProcedureRunWorkflow &workflow, QWidget *parent) : QWiz
     save_->setObjectName(QStringLiteral("saveResultButton"));
     report_ = new QPushButton(tr("Report…"), this);
     report_->setObjectName(QStringLiteral("reportButton"));
+    next_serial_ = new QLineEdit(this);
+    next_serial_->setObjectName(QStringLiteral("nextSerialEdit"));
+    next_serial_->setPlaceholderText(tr("next unit's serial"));
+    next_unit_ = new QPushButton(tr("Next unit"), this);
+    next_unit_->setObjectName(QStringLiteral("nextUnitButton"));
+    next_unit_->setToolTip(tr("Tests another unit with the same bench, parameters and operator: only its serial is new."));
+    tested_units_ = new QLabel(this);
+    tested_units_->setObjectName(QStringLiteral("testedUnitsLabel"));
+    tested_units_->setWordWrap(true);
     auto *buttons = new QHBoxLayout;
     buttons->addWidget(save_);
     buttons->addWidget(report_);
     buttons->addStretch();
+    buttons->addWidget(next_serial_);
+    buttons->addWidget(next_unit_);
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(verdict_);
     layout->addWidget(split_, 1);
     layout->addWidget(session_);
     layout->addLayout(buttons);
     layout->addWidget(status_);
+    layout->addWidget(tested_units_);
     connect(save_, &QPushButton::clicked, this, &ResultsPage::save);
+    connect(next_unit_, &QPushButton::clicked, this, &ResultsPage::nextUnit);
+    connect(next_serial_, &QLineEdit::returnPressed, this, &ResultsPage::nextUnit);
+    connect(next_serial_, &QLineEdit::textChanged, this,
+            [this](const QString &text) { next_unit_->setEnabled(!text.trimmed().isEmpty()); });
+    next_unit_->setEnabled(false);
     connect(report_, &QPushButton::clicked, this, &ResultsPage::report);
 }
 
@@ -84,6 +103,8 @@ void ResultsPage::initializePage()
     figures_->setRowCount(0);
     verdict_->clear();
     verdict_->setStyleSheet(QString());
+    next_serial_->clear();
+    showTestedUnits();
     if (!result)
         return;
     showVerdict(unitVerdictOf(*result));
@@ -242,6 +263,36 @@ void ResultsPage::writeReport(const QString &path)
     } catch (const std::exception &e) {
         status_->setText(tr("The report could not be written: %1").arg(QString::fromUtf8(e.what())));
     }
+}
+
+void ResultsPage::nextUnit()
+{
+    const QString serial = next_serial_->text().trimmed();
+    if (serial.isEmpty())
+        return;
+    auto *wizard = qobject_cast<ProcedureWizard *>(this->wizard());
+    if (!wizard)
+        return;
+    const QString problem = wizard->startNextUnit(serial);
+    if (!problem.isEmpty())
+        status_->setText(tr("The next unit did not start: %1").arg(problem));
+}
+
+void ResultsPage::showTestedUnits()
+{
+    const auto units = workflow_.testedUnits();
+    if (units.size() < 2) {
+        tested_units_->clear();
+        return;
+    }
+    QStringList lines;
+    for (const auto &unit : units) {
+        QString verdict = tr("no result");
+        if (unit.verdict)
+            verdict = QString::fromStdString(unitVerdictName(*unit.verdict));
+        lines << tr("%1: %2").arg(unit.serial, verdict);
+    }
+    tested_units_->setText(tr("Units tested: %1").arg(lines.join(QStringLiteral("; "))));
 }
 
 } // namespace starbench::ui

@@ -1,5 +1,6 @@
 #include "core/run/lab_conditions.h"
 #include "core/units/utc_time.h"
+#include "ui/layout/screen_fit.h"
 #include "ui/plots/centroid_plot.h"
 #include "ui/plots/environment_plot.h"
 #include "ui/plots/plot_interaction.h"
@@ -8,6 +9,8 @@
 #include "ui/wizard/procedure_run_workflow.h"
 
 #include <QHBoxLayout>
+#include <QHeaderView>
+#include <QTableWidget>
 #include <QLabel>
 #include <QListWidget>
 #include <QMessageBox>
@@ -75,6 +78,14 @@ RunPage::RunPage(ProcedureRunWorkflow &workflow, QWidget *parent) : QWizardPage(
     events_ = new QListWidget(this);
     events_->setObjectName(QStringLiteral("runEvents"));
     events_->setMaximumHeight(80);
+    parts_ = new QTableWidget(0, 4, this);
+    parts_->setObjectName(QStringLiteral("partSteps"));
+    parts_->setHorizontalHeaderLabels({tr("Part"), tr("Status"), tr("Progress"), tr("Detail")});
+    parts_->verticalHeader()->hide();
+    parts_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    parts_->setSelectionMode(QAbstractItemView::NoSelection);
+    parts_->horizontalHeader()->setStretchLastSection(true);
+    fitColumnsToContents(*parts_);
 
     auto *buttons = new QHBoxLayout;
     buttons->addWidget(pause_);
@@ -92,31 +103,92 @@ RunPage::RunPage(ProcedureRunWorkflow &workflow, QWidget *parent) : QWizardPage(
     auto *plots = new QHBoxLayout;
     plots->addLayout(live, 1);
     plots->addWidget(analysis_, 2);
+    auto *controls = new QVBoxLayout;
+    controls->addWidget(bar_);
+    controls->addLayout(labels);
+    controls->addWidget(state_);
+    controls->addLayout(buttons);
+    controls->addStretch();
+    auto *top = new QHBoxLayout;  // the step list beside the controls: no height taken from the plots
+    top->addLayout(controls, 1);
+    top->addWidget(parts_, 1);
     auto *layout = new QVBoxLayout(this);
-    layout->addWidget(bar_);
-    layout->addLayout(labels);
-    layout->addWidget(state_);
-    layout->addLayout(buttons);
+    layout->addLayout(top);
     layout->addLayout(plots, 1);
     layout->addWidget(events_);
 
-    WizardRun &run = workflow_.run();
-    connect(pause_, &QPushButton::clicked, &run, &WizardRun::pause);
-    connect(resume_, &QPushButton::clicked, &run, &WizardRun::resume);
-    connect(abort_, &QPushButton::clicked, &run, &WizardRun::abort);
+    connect(pause_, &QPushButton::clicked, this, [this] { workflow_.run().pause(); });
+    connect(resume_, &QPushButton::clicked, this, [this] { workflow_.run().resume(); });
+    connect(abort_, &QPushButton::clicked, this, [this] { workflow_.run().abort(); });
     connect(clear_fault_, &QPushButton::clicked, this, &RunPage::clearFault);
+    connect(&workflow_, &ProcedureRunWorkflow::runReplaced, this, [this, plots] {
+        // The next unit: its run starts from an empty page.
+        centroids_->clear();
+        environment_->detachItems();
+        environment_->replot();
+        auto *fresh = new AnalysisPlotsView(this);
+        fresh->setObjectName(QStringLiteral("liveAnalysis"));
+        fresh->setMinimumHeight(kLabPlotMinimumHeight);
+        delete plots->replaceWidget(analysis_, fresh);
+        analysis_->deleteLater();
+        analysis_ = fresh;
+        events_->clear();
+        bindRun();
+        emit completeChanged();
+    });
+    bindRun();
+}
+
+void RunPage::bindRun()
+{
+    WizardRun &run = workflow_.run();
     connect(&run, &WizardRun::progressChanged, this, &RunPage::showProgress);
     connect(&run, &WizardRun::stepCommitted, this, &RunPage::addStep);
     connect(&run, &WizardRun::eventLogged, this, &RunPage::addEvent);
     connect(&run, &WizardRun::analysisStarted, this, &RunPage::showAnalysing);
     connect(&run, &WizardRun::ended, this, &RunPage::showEnd);
+    connect(&run, &WizardRun::partsChanged, this, &RunPage::showParts);
     connect(&run.provisional(), &ProvisionalAnalysis::updated, this,
             [this](const std::shared_ptr<const AnalysisSnapshot> &snapshot) {
                 if (!workflow_.run().finalSnapshot())  // one in flight at the end is older than the result
                     analysis_->showSnapshot(*snapshot);
             });
-    connect(&run, &WizardRun::started, this, [this] { showProgress(workflow_.run().progress()); });
+    connect(&run, &WizardRun::started, this, [this] {
+        showProgress(workflow_.run().progress());
+        showParts();
+    });
     showProgress(run.progress());
+    showParts();
+}
+
+void RunPage::showParts()
+{
+    const std::vector<PartLine> &lines = workflow_.run().parts().lines();
+    parts_->setRowCount(static_cast<int>(lines.size()));
+    for (int row = 0; row < static_cast<int>(lines.size()); ++row) {
+        const PartLine &line = lines[static_cast<std::size_t>(row)];
+        const QString name = line.key == QLatin1String("analysis") ? tr("analysis") : line.key;
+        const QStringList cells{name, PartProgress::statusText(line.status), PartProgress::progressText(line),
+                                line.detail};
+        for (int column = 0; column < cells.size(); ++column) {
+            QTableWidgetItem *item = parts_->item(row, column);
+            if (!item) {
+                item = new QTableWidgetItem;
+                parts_->setItem(row, column, item);
+            }
+            item->setText(cells[column]);
+            item->setToolTip(column == 3 ? cells[column] : QString());
+        }
+        QColor colour = palette().color(QPalette::Text);
+        if (line.status == PartStatus::Failed)
+            colour = QColor(180, 0, 0);
+        else if (line.status == PartStatus::Done)
+            colour = QColor(0, 120, 0);
+        else if (line.status == PartStatus::Running)
+            colour = QColor(0, 60, 160);
+        parts_->item(row, 1)->setForeground(colour);
+    }
+    parts_->setFixedHeight(heightForRows(*parts_, std::max(1, parts_->rowCount())));
 }
 
 bool RunPage::isComplete() const

@@ -8,6 +8,7 @@
 #include <QWizardPage>
 
 class QLabel;
+class QLineEdit;
 class QMessageBox;
 class QListWidget;
 class QProgressBar;
@@ -42,8 +43,9 @@ private:
     DetectorMapWidget *map_;
 };
 
-// 5. The run on its worker thread: progress, step n/N, ETA, pause, resume, abort, the
-// live centroid and lab plots, and the procedure's analysis plots of the steps so far.
+// 5. The run on its worker thread: the step list (each part waiting, running, done, failed
+// or skipped, and the analysis), progress, step n/N, ETA, pause, resume, abort, the live
+// centroid and lab plots, and the procedure's analysis plots of the steps so far.
 class RunPage : public QWizardPage {
     Q_OBJECT
 public:
@@ -56,6 +58,10 @@ private:
     void addEvent(const EventRecord &event);
     void showAnalysing();
     void showEnd();
+    // The part list: each part's status and steps, and the analysis'.
+    void showParts();
+    // Connects the page to the workflow's current run (again for the next unit's).
+    void bindRun();
     // The operator's Clear turntable fault while the run is held.
     void clearFault();
 
@@ -74,11 +80,13 @@ private:
     LivePlotView *environment_zoom_;
     AnalysisPlotsView *analysis_;
     QListWidget *events_;
+    QTableWidget *parts_;
 };
 
 // 6. The unit's overall verdict, the figures with pass/fail per specification limit, the
-// final analysis plots, the session's path, "Save result" (the analysis into the session)
-// and "Report...".
+// final analysis plots, the session's path, "Save result" (the analysis into the session),
+// "Report..." and "Next unit" (the serial of the next unit, the rest kept) with the units
+// tested so far.
 class ResultsPage : public QWizardPage {
     Q_OBJECT
 public:
@@ -90,6 +98,8 @@ private:
     void save();
     void report();
     void writeReport(const QString &path);
+    void nextUnit();
+    void showTestedUnits();
 
     ProcedureRunWorkflow &workflow_;
     QSplitter *split_;
@@ -100,6 +110,9 @@ private:
     QLabel *status_;
     QPushButton *save_;
     QPushButton *report_;
+    QLineEdit *next_serial_;   // the next unit's serial
+    QPushButton *next_unit_;
+    QLabel *tested_units_;     // the units of this wizard so far, with their verdicts
 };
 
 // "1:02:03" from seconds.

@@ -3,6 +3,7 @@
 #include "ui/jog/jog_panel.h"
 #include "ui/liveview/live_acquisition.h"
 #include "ui/liveview/live_view_widget.h"
+#include "ui/wizard/operator_session.h"
 #include "ui/wizard/procedure_run_workflow.h"
 
 #include <QCheckBox>
@@ -146,6 +147,14 @@ ConditionsPage::ConditionsPage(ProcedureRunWorkflow &workflow, QWidget *parent) 
 
 void ConditionsPage::initializePage()
 {
+    if (OperatorSession *session = workflow_.context().operator_session) {
+        // The signed-in operator runs the test: changed by signing in again, not here.
+        operator_->setReadOnly(true);
+        operator_->setText(session->name());
+        operator_->setToolTip(session->isSignedIn()
+                                  ? tr("Signed in as %1 (%2); File > Sign in changes it.").arg(session->name(), session->role())
+                                  : tr("Nobody is signed in: File > Sign in."));
+    }
     refreshLab();
     lab_timer_->start();
 }

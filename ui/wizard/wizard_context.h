@@ -5,12 +5,14 @@
 #include "core/plan/plan.h"
 #include "core/run/runner.h"
 #include "core/session/session_records.h"
+#include "core/session/session_store.h"
 #include "hal/api/bench.h"
 
 #include <QString>
 #include <QStringList>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +20,17 @@
 class QSettings;
 
 namespace starbench::ui {
+
+class OperatorSession;
+
+// An interrupted run opened to be continued: its session (opened to resume), the recorded
+// plan and run options, and a fresh bench of the header's description.
+struct ResumableRun {
+    std::unique_ptr<Session> session;
+    Plan plan;
+    RunOptions run_options;
+    std::optional<hal::Bench> bench;
+};
 
 // What a test wizard needs from the application: the bench it checks, aligns and runs on,
 // the bench's description for the session header, where sessions go, and the defaults of
@@ -28,11 +41,17 @@ struct WizardContext {
     hal::Bench &bench;
     PlanInstrument instrument;        // the planner's view of `bench` (detector, limits, timings)
     std::string bench_json;           // the header's bench description, as `starbench run` writes it
-    QString sessions_folder;          // new sessions are created here
+    // The lab folder: new sessions go to {sessions_folder}/{model}/{serial}/{procedure}-{utc}
+    // (UnitFolders), their reports beside them unless `reports_folder` is set.
+    QString sessions_folder;
     QString reports_folder;           // reports are proposed here; empty: beside the session
     // Where the wizard remembers the operator, the model and the last parameters
     // (WizardMemory, in the workstation's settings); null: it remembers nothing.
     QSettings *memory = nullptr;
+    // Who is signed in at the workstation; when set, a test records that operator (the
+    // name in the header, the role as the session's sign-in event) and will not start
+    // while nobody is signed in. Null: the operator is typed on the conditions page.
+    OperatorSession *operator_session = nullptr;
     std::uint64_t seed = 1;           // the plan's seed (and the simulated bench's)
     RunOptions run_options;           // lab limits and policies of the runner
     SpecificationLimits limits;       // pass/fail limits of the figures (3 sigma, arcsec)
@@ -50,6 +69,11 @@ struct WizardContext {
     // line's with the same seed, and `starbench run --resume` can replay it. When empty the
     // run uses `bench`.
     std::function<hal::Bench()> open_run_bench;
+    // Optional: opens an OPEN session to continue it with the checks of `starbench run
+    // --resume` (app::openRecordedRun: closed, in use or damaged refused; the header's plan,
+    // bench and run options; the bench opened on the virtual clock; a table fault a person
+    // must clear refused). Throws std::exception saying why not. Empty: no resuming here.
+    std::function<ResumableRun(const QString &session_path)> open_resumable;
     // Optional: called on the UI thread with the session's path when the run has closed it,
     // and again when a result is saved into it; the application queues it for the lab
     // archive (docs/ARCHIVE.md). Must not throw.

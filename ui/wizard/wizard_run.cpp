@@ -44,16 +44,7 @@ void WizardRun::start(const Plan &plan, const SessionIdentity &identity, const Q
         bench = &*own_bench_;
     }
     // The unit's specification under the Settings' limits, before anything is created.
-    const std::optional<UnitSpecification> specification =
-        context_.specification_for_model ? context_.specification_for_model(identity.uut_model) : std::nullopt;
-    limits_ = limitsWithSpecification(specification, context_.limits);
-    QStringList sources;
-    if (specification)
-        sources << tr("%1 (%2)").arg(QString::fromStdString(specification->title),
-                                     QFileInfo(QString::fromStdString(specification->source)).fileName());
-    if (!context_.limits.empty())
-        sources << tr("%n set in Settings", nullptr, static_cast<int>(context_.limits.size()));
-    limits_source_ = sources.join(QStringLiteral(", "));
+    const std::optional<UnitSpecification> specification = judgeBySpecification(identity.uut_model);
     const SessionHeader header = makeRunHeader(identity, plan, context_.bench_json, context_.run_options);
     session_ = makeSqliteSessionStorage()->create(path.toStdString(), header);
     session_path_ = QString::fromStdString(session_->path());
@@ -71,13 +62,52 @@ void WizardRun::start(const Plan &plan, const SessionIdentity &identity, const Q
         session_->appendEvents({EventRecord{bench->clock->nowS(), utcNow(UtcPrecision::Milliseconds), EventLevel::Info,
                                             "operator notes: " + notes_.toStdString()}});
     run_bench_ = bench;
+    RunOptions options = context_.run_options;
+    launch(plan, options);
+}
+
+std::optional<UnitSpecification> WizardRun::judgeBySpecification(const std::string &uut_model)
+{
+    const std::optional<UnitSpecification> specification =
+        context_.specification_for_model ? context_.specification_for_model(uut_model) : std::nullopt;
+    limits_ = limitsWithSpecification(specification, context_.limits);
+    QStringList sources;
+    if (specification)
+        sources << tr("%1 (%2)").arg(QString::fromStdString(specification->title),
+                                     QFileInfo(QString::fromStdString(specification->source)).fileName());
+    if (!context_.limits.empty())
+        sources << tr("%n set in Settings", nullptr, static_cast<int>(context_.limits.size()));
+    limits_source_ = sources.join(QStringLiteral(", "));
+    return specification;
+}
+
+void WizardRun::resume(ResumableRun recorded)
+{
+    if (background_)
+        throw std::logic_error("this wizard has already started its run");
+    if (!recorded.session || !recorded.bench)
+        throw std::invalid_argument("nothing to resume: no session or no bench");
+    judgeBySpecification(recorded.session->header().identity.uut_model);  // a broken file refuses here
+    own_bench_.emplace(std::move(*recorded.bench));
+    run_bench_ = &*own_bench_;
+    session_ = std::move(recorded.session);
+    session_path_ = QString::fromStdString(session_->path());
+    resumed_ = session_->steps();
+    launch(recorded.plan, recorded.run_options);
+}
+
+void WizardRun::launch(const Plan &plan, RunOptions options)
+{
+    hal::Bench *bench = run_bench_;
     const RunDevices devices = prepareRunDevices(*bench, plan);
 
     RunObserver observer;
     observer.progress = [this](const RunProgress &p) {
         QMetaObject::invokeMethod(this, [this, p] {
             progress_ = p;
+            parts_.progressed(p);
             emit progressChanged(p);
+            emit partsChanged();
         }, Qt::QueuedConnection);
     };
     steps_committed_ = 0;
@@ -87,17 +117,20 @@ void WizardRun::start(const Plan &plan, const SessionIdentity &identity, const Q
         QMetaObject::invokeMethod(this, [this, step] {
             environment_.insert(environment_.end(), step.environment.begin(), step.environment.end());
             provisional_.addStep(step);
+            parts_.stepCommitted(step.outcome);
             emit stepCommitted(step);
+            emit partsChanged();
         }, Qt::QueuedConnection);
     };
     observer.event = [this](const EventRecord &event) {
         QMetaObject::invokeMethod(this, [this, event] { emit eventLogged(event); }, Qt::QueuedConnection);
     };
-    RunOptions options = context_.run_options;
     options.on_hold = HoldAction::Pause;  // a held run waits for the operator, with a dialog
     runner_ = std::make_unique<Runner>(plan, devices, *session_, options, observer);
     provisional_.begin(plan);
+    parts_.begin(plan, resumed_);
     progress_.steps_total = static_cast<int>(plan.steps.size());
+    progress_.steps_done = static_cast<int>(resumed_.size());
     background_ = std::make_unique<BackgroundRun>(*runner_);
     background_->start();
     poll_.start();
@@ -159,6 +192,9 @@ void WizardRun::collect()
                        .arg(QString::fromUtf8(e.what()), session_path_);
     }
     if (!summary_ || summary_->state != RunState::Finished) {
+        parts_.runEnded(summary_ ? summary_->state : RunState::Failed,
+                        summary_ ? QString::fromStdString(summary_->message) : problem_);
+        emit partsChanged();
         provisional_.catchUp();  // no final result: the plots show every step recorded
         finishEnd();
         return;
@@ -183,6 +219,8 @@ void WizardRun::collect()
         }
         return out;
     }));
+    parts_.analysisStarted();
+    emit partsChanged();
     emit analysisStarted();
 }
 
@@ -202,6 +240,8 @@ void WizardRun::analysed()
         result_ = snapshot.result;
         final_snapshot_ = std::make_shared<const AnalysisSnapshot>(std::move(snapshot));
     }
+    parts_.analysisEnded(result_, problem_);
+    emit partsChanged();
     finishEnd();
 }
 

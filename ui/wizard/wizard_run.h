@@ -4,6 +4,7 @@
 #include "core/run/background_run.h"
 #include "core/run/runner.h"
 #include "core/session/session_store.h"
+#include "ui/wizard/part_progress.h"
 #include "ui/wizard/provisional_analysis.h"
 #include "ui/wizard/wizard_context.h"
 
@@ -39,6 +40,13 @@ public:
     // stamped with the bench's clock and the wall time.
     void start(const Plan &plan, const SessionIdentity &identity, const QString &notes, const QString &path,
                const std::vector<EventRecord> &run_events = {});
+
+    // Continues an OPEN session (WizardContext::open_resumable's, with the checks of
+    // `starbench run --resume`) on its own bench: the committed steps stay, the rest runs.
+    // Throws std::invalid_argument for a broken specification file of the unit's model.
+    void resume(ResumableRun recorded);
+    // The steps that were in the session before a resumed run went on; empty for a new one.
+    const std::vector<StepOutcome> &resumedSteps() const { return resumed_; }
 
     bool isStarted() const { return background_ != nullptr; }
     // The run's thread is still going (not yet the closing analysis).
@@ -78,6 +86,8 @@ public:
     const std::vector<EnvironmentRecord> &environment() const { return environment_; }
     // The steps committed so far, analysed provisionally while the run goes.
     ProvisionalAnalysis &provisional() { return provisional_; }
+    // Each part's status and the analysis', for the run page's step list (partsChanged).
+    const PartProgress &parts() const { return parts_; }
     // The final result with its TE centroids, for the plots; null until it is in.
     const std::shared_ptr<const AnalysisSnapshot> &finalSnapshot() const { return final_snapshot_; }
 
@@ -95,6 +105,7 @@ signals:
     void eventLogged(const starbench::EventRecord &event);
     // The run's thread ended with every step in: the close and analysis begin.
     void analysisStarted();
+    void partsChanged();
     // The run has ended (finished, aborted or failed); a finished run is closed and analysed.
     void ended();
     void resultStored();
@@ -107,6 +118,10 @@ private:
         QString problem;
     };
 
+    // The unit's specification under the Settings' limits: sets limits() and limitsSource().
+    std::optional<UnitSpecification> judgeBySpecification(const std::string &uut_model);
+    // The runner on a BackgroundRun over session_ on run_bench_.
+    void launch(const Plan &plan, RunOptions options);
     void collect();
     void analysed();
     void finishEnd();
@@ -121,6 +136,7 @@ private:
     std::atomic<int> pause_after_steps_{0};
     std::atomic<int> steps_committed_{0};  // counted on the run's thread
     ProvisionalAnalysis provisional_;
+    PartProgress parts_;
     QFutureWatcher<ClosingAnalysis> closing_;
     std::shared_ptr<const AnalysisSnapshot> final_snapshot_;
     RunProgress progress_;
@@ -132,6 +148,7 @@ private:
     QString limits_source_;
     QString problem_;
     QString notes_;
+    std::vector<StepOutcome> resumed_;
     bool run_over_ = false;  // the run's thread is joined
     bool analysing_ = false;
     bool ended_ = false;

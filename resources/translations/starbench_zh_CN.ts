@@ -194,6 +194,65 @@
     </message>
 </context>
 <context>
+    <name>PartProgress</name>
+    <message>
+        <source>every step failed</source>
+        <translation>每一步都失败</translation>
+    </message>
+    <message>
+        <source>every step was skipped</source>
+        <translation>每一步都被跳过</translation>
+    </message>
+    <message>
+        <source>the run did not finish</source>
+        <translation>测试未完成</translation>
+    </message>
+    <message>
+        <source>not reached: the run stopped before it</source>
+        <translation>未执行：测试在此之前已停止</translation>
+    </message>
+    <message>
+        <source>not analysed: %1</source>
+        <translation>未分析：%1</translation>
+    </message>
+    <message>
+        <source>waiting</source>
+        <translation>等待中</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>运行中</translation>
+    </message>
+    <message>
+        <source>done</source>
+        <translation>已完成</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>失败</translation>
+    </message>
+    <message>
+        <source>skipped</source>
+        <translation>已跳过</translation>
+    </message>
+    <message>
+        <source>%1 / %2 steps</source>
+        <translation>%1 / %2 步</translation>
+    </message>
+    <message numerus="yes">
+        <source>, %n failed</source>
+        <translation>
+            <numerusform>，%n 步失败</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>, %n skipped</source>
+        <translation>
+            <numerusform>，%n 步跳过</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>PlannerFields</name>
     <message>
         <source>not a whole number: &quot;%1&quot;</source>
@@ -368,6 +427,41 @@ not analysed: %1</source>
     <message>
         <source>mean</source>
         <translation>均值</translation>
+    </message>
+</context>
+<context>
+    <name>UnitFolders</name>
+    <message>
+        <source>The %1 names a folder, so it may not be empty.</source>
+        <translation>%1 用作文件夹名称，不能为空。</translation>
+    </message>
+    <message>
+        <source>The %1 &quot;%2&quot; would name the folder above, not one of its own.</source>
+        <translation>%1“%2”会指向上一级文件夹，而不是自己的文件夹。</translation>
+    </message>
+    <message>
+        <source>The %1 &quot;%2&quot; is longer than %3 characters, too long for a folder name.</source>
+        <translation>%1“%2”超过 %3 个字符，作为文件夹名称过长。</translation>
+    </message>
+    <message>
+        <source>The %1 &quot;%2&quot; holds &quot;%3&quot;, which a folder name may not hold (none of / \ &lt; &gt; : &quot; | ? *).</source>
+        <translation>%1“%2”含有“%3”，文件夹名称不能含有该字符（不能含 / \ &lt; &gt; : &quot; | ? * 中任何一个）。</translation>
+    </message>
+    <message>
+        <source>The %1 &quot;%2&quot; holds a control character, which a folder name may not hold.</source>
+        <translation>%1“%2”含有控制字符，文件夹名称不能含有控制字符。</translation>
+    </message>
+    <message>
+        <source>The %1 &quot;%2&quot; starts or ends with a space, or ends with a dot, which a folder name may not.</source>
+        <translation>%1“%2”以空格开头或结尾，或以点结尾，文件夹名称不允许这样。</translation>
+    </message>
+    <message>
+        <source>model</source>
+        <translation>型号</translation>
+    </message>
+    <message>
+        <source>serial</source>
+        <translation>序列号</translation>
     </message>
 </context>
 <context>
@@ -1025,6 +1119,14 @@ not analysed: %1</source>
         <source>Equipment:</source>
         <translation>设备：</translation>
     </message>
+    <message>
+        <source>Signed in as %1 (%2); File &gt; Sign in changes it.</source>
+        <translation>已登录为 %1（%2）；可通过“文件 &gt; 登录”更改。</translation>
+    </message>
+    <message>
+        <source>Nobody is signed in: File &gt; Sign in.</source>
+        <translation>无人登录：请通过“文件 &gt; 登录”。</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::CoverageMapWidget</name>
@@ -1613,6 +1715,81 @@ SNR     %6
         <source>A test is open (%1): finish or close it first</source>
         <translation>已有测试打开（%1）：请先完成或关闭它</translation>
     </message>
+    <message>
+        <source>signed in: %1 (%2)</source>
+        <translation>已登录：%1（%2）</translation>
+    </message>
+    <message>
+        <source>signed out: %1</source>
+        <translation>已退出登录：%1</translation>
+    </message>
+    <message>
+        <source>Operator: %1 (%2)</source>
+        <translation>操作员：%1（%2）</translation>
+    </message>
+    <message>
+        <source>Nobody signed in</source>
+        <translation>无人登录</translation>
+    </message>
+    <message>
+        <source>&amp;Resume an open session…</source>
+        <translation>继续未关闭的会话(&amp;R)…</translation>
+    </message>
+    <message>
+        <source>Sign &amp;in…</source>
+        <translation>登录(&amp;I)…</translation>
+    </message>
+    <message>
+        <source>Sign &amp;out</source>
+        <translation>退出登录(&amp;U)</translation>
+    </message>
+    <message>
+        <source>resume %1 refused: %2</source>
+        <translation>拒绝继续 %1：%2</translation>
+    </message>
+    <message>
+        <source>a test is already open (%1): finish or close it first</source>
+        <translation>已有测试打开（%1）：请先完成或关闭它</translation>
+    </message>
+    <message>
+        <source>this workstation cannot resume sessions</source>
+        <translation>本工作站无法继续会话</translation>
+    </message>
+    <message>
+        <source>the session&apos;s procedure &quot;%1&quot; is not known</source>
+        <translation>会话的规程“%1”未知</translation>
+    </message>
+    <message>
+        <source>resumed: %1 in %2</source>
+        <translation>已继续：%1，于 %2</translation>
+    </message>
+    <message>
+        <source>Resume an open session</source>
+        <translation>继续未关闭的会话</translation>
+    </message>
+    <message>
+        <source>The session cannot be resumed: %1</source>
+        <translation>无法继续该会话：%1</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::OperatorSession</name>
+    <message>
+        <source>Give the operator&apos;s name.</source>
+        <translation>请输入操作员姓名。</translation>
+    </message>
+    <message>
+        <source>The operator&apos;s name &quot;%1&quot; has spaces around it.</source>
+        <translation>操作员姓名“%1”前后有空格。</translation>
+    </message>
+    <message>
+        <source>The operator&apos;s name is one line.</source>
+        <translation>操作员姓名只能为一行。</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is not a role of this workstation (%2).</source>
+        <translation>“%1”不是本工作站的角色（%2）。</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::ParametersPage</name>
@@ -1783,10 +1960,6 @@ SNR     %6
         <translation>测试台检查未通过。</translation>
     </message>
     <message>
-        <source>cannot create the sessions folder %1</source>
-        <translation>无法创建会话文件夹 %1</translation>
-    </message>
-    <message>
         <source>The run did not start: %1</source>
         <translation>测试未能开始：%1</translation>
     </message>
@@ -1809,6 +1982,34 @@ SNR     %6
     <message>
         <source>Refused at the bench check: equipment past its calibration due date: %1. Recalibrate it, or allow expired equipment to run anyway (the session records that it was allowed).</source>
         <translation>台架检查拒绝：设备已超过校准到期日：%1。请重新校准，或允许使用过期设备继续运行（会话会记录此许可）。</translation>
+    </message>
+    <message>
+        <source>serial</source>
+        <translation>序列号</translation>
+    </message>
+    <message>
+        <source>model</source>
+        <translation>型号</translation>
+    </message>
+    <message>
+        <source>Nobody is signed in: sign in (File &gt; Sign in) before a test.</source>
+        <translation>无人登录：测试前请先登录（文件 &gt; 登录）。</translation>
+    </message>
+    <message>
+        <source>cannot create the unit&apos;s folder %1</source>
+        <translation>无法创建产品文件夹 %1</translation>
+    </message>
+    <message>
+        <source>There is no session to resume.</source>
+        <translation>没有可继续的会话。</translation>
+    </message>
+    <message>
+        <source>The run did not resume: %1</source>
+        <translation>测试未能继续：%1</translation>
+    </message>
+    <message>
+        <source>The run of unit %1 has not ended yet.</source>
+        <translation>产品 %1 的测试尚未结束。</translation>
     </message>
 </context>
 <context>
@@ -1868,6 +2069,14 @@ SNR     %6
     <message>
         <source>%1: report written: %2</source>
         <translation>%1：报告已写入：%2</translation>
+    </message>
+    <message>
+        <source>The run is still going.</source>
+        <translation>测试仍在进行。</translation>
+    </message>
+    <message>
+        <source>The result of unit %1 is not settled yet.</source>
+        <translation>产品 %1 的结果尚未处理。</translation>
     </message>
 </context>
 <context>
@@ -2078,6 +2287,34 @@ SNR     %6
     <message>
         <source>Limits: %1.</source>
         <translation>限值：%1。</translation>
+    </message>
+    <message>
+        <source>next unit&apos;s serial</source>
+        <translation>下一个产品的序列号</translation>
+    </message>
+    <message>
+        <source>Next unit</source>
+        <translation>下一个产品</translation>
+    </message>
+    <message>
+        <source>Tests another unit with the same bench, parameters and operator: only its serial is new.</source>
+        <translation>用相同的测试台、参数和操作员测试另一个产品：只需新的序列号。</translation>
+    </message>
+    <message>
+        <source>The next unit did not start: %1</source>
+        <translation>下一个产品的测试未能开始：%1</translation>
+    </message>
+    <message>
+        <source>no result</source>
+        <translation>无结果</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>Units tested: %1</source>
+        <translation>已测产品：%1</translation>
     </message>
 </context>
 <context>
@@ -2382,6 +2619,26 @@ Make the bench safe and clear the cause (Clear turntable fault for an emergency 
     <message>
         <source>turntable fault cleared by the operator; resume when ready</source>
         <translation>操作员已清除转台故障；准备好后请继续</translation>
+    </message>
+    <message>
+        <source>Part</source>
+        <translation>部分</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>状态</translation>
+    </message>
+    <message>
+        <source>Progress</source>
+        <translation>进度</translation>
+    </message>
+    <message>
+        <source>Detail</source>
+        <translation>详情</translation>
+    </message>
+    <message>
+        <source>analysis</source>
+        <translation>分析</translation>
     </message>
 </context>
 <context>
@@ -2745,6 +3002,33 @@ Make the bench safe and clear the cause (Clear turntable fault for an emergency 
     <message>
         <source>Largest share of bad or dropped frames of the sensor&apos;s link</source>
         <translation>敏感器链路坏帧或丢帧的最大比例</translation>
+    </message>
+    <message>
+        <source>The roles an operator signs in with, separated by commas</source>
+        <translation>操作员登录时可选的角色，以逗号分隔</translation>
+    </message>
+    <message>
+        <source>Operator roles</source>
+        <translation>操作员角色</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::SignInDialog</name>
+    <message>
+        <source>Sign in</source>
+        <translation>登录</translation>
+    </message>
+    <message>
+        <source>Operator:</source>
+        <translation>操作员：</translation>
+    </message>
+    <message>
+        <source>Role:</source>
+        <translation>角色：</translation>
+    </message>
+    <message>
+        <source>Every test until you sign out records you as its operator, and its report shows you in its signature block.</source>
+        <translation>在您退出登录之前，每次测试都会将您记录为操作员，其报告的签字栏中也会显示您。</translation>
     </message>
 </context>
 <context>

@@ -42,3 +42,7 @@ add_dependencies(ui_wizard_equipment_test starbench)
 starbench_qtest(ui_operator_flow_test ui TIMEOUT 180 SOURCES ui/operator_flow_test.cpp LIBS app_lib)
 target_compile_definitions(ui_operator_flow_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
 add_dependencies(ui_operator_flow_test starbench)
+# A technician's scripted day in the window: sign in, three units with Next unit (one
+# failing its limit), an aborted run resumed from File > Resume, the reports written.
+starbench_qtest(ui_technician_day_test ui TIMEOUT 180 SOURCES ui/technician_day_test.cpp LIBS app_lib)
+target_compile_definitions(ui_technician_day_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")

@@ -84,7 +84,6 @@ ResultsPage::ResultsPage(ProcedureRunWorkflow &workflow, QWidget *parent) : QWiz
     layout->addWidget(tested_units_);
     connect(save_, &QPushButton::clicked, this, &ResultsPage::save);
     connect(next_unit_, &QPushButton::clicked, this, &ResultsPage::nextUnit);
-    connect(next_serial_, &QLineEdit::returnPressed, this, &ResultsPage::nextUnit);
     connect(next_serial_, &QLineEdit::textChanged, this,
             [this](const QString &text) { next_unit_->setEnabled(!text.trimmed().isEmpty()); });
     next_unit_->setEnabled(false);

@@ -2011,6 +2011,10 @@ SNR     %6
         <source>The run of unit %1 has not ended yet.</source>
         <translation>产品 %1 的测试尚未结束。</translation>
     </message>
+    <message>
+        <source>This wizard has made no bench check (a resumed run): open a new test for the next unit.</source>
+        <translation>此向导未进行测试台检查（继续运行的测试）：请为下一个产品打开新的测试。</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::ProcedureWizard</name>

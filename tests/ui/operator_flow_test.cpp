@@ -427,6 +427,13 @@ private slots:
         QCOMPARE(wizard->currentId(), int(ui::ProcedureWizard::ResultsPageId));
         QVERIFY(wizard->workflow().run().result().has_value());
         QTest::mouseClick(child<QPushButton>(*wizard, QStringLiteral("saveResultButton")), Qt::LeftButton);
+        // A resumed run's wizard made no bench check: its next unit is refused, the result kept.
+        QTest::keyClicks(child<QLineEdit>(*wizard, QStringLiteral("nextSerialEdit")), QStringLiteral("SN-37"));
+        QTest::mouseClick(child<QPushButton>(*wizard, QStringLiteral("nextUnitButton")), Qt::LeftButton);
+        QVERIFY2(child<QLabel>(*wizard, QStringLiteral("resultStatus"))->text().contains(QStringLiteral("bench check")),
+                 qPrintable(child<QLabel>(*wizard, QStringLiteral("resultStatus"))->text()));
+        QCOMPARE(wizard->workflow().run().sessionPath(), path);
+        QVERIFY(wizard->workflow().run().result().has_value());
         QVERIFY(wizard->close());
         QTRY_VERIFY_WITH_TIMEOUT(!window.openWizardWindow(), 5000);
         {

@@ -430,6 +430,13 @@ QString ProcedureRunWorkflow::startNextUnit(const QString &serial)
     next.notes.clear();
     if (const QString problem = identityProblemOf(next); !problem.isEmpty())
         return problem;
+    // What would keep the next run from starting is said before the current one is let go.
+    if (!benchCheckPassed())
+        return tr("This wizard has made no bench check (a resumed run): open a new test for the next unit.");
+    if (context_.operator_session && !context_.operator_session->isSignedIn())
+        return tr("Nobody is signed in: sign in (File > Sign in) before a test.");
+    if (!planAccepted() || !preview_)
+        return planProblem();
     earlier_units_ = testedUnits();
     WizardRun *previous = run_;
     run_ = new WizardRun(context_, this);

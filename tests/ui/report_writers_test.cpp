@@ -313,9 +313,27 @@ private slots:
         writePdfReport(small_path, minimal);
         const QByteArray small = readFile(small_path);
         QVERIFY(small.startsWith("%PDF-"));
-        QCOMPARE(pdfPageCount(small), 1);
+        // Everything on one page but the signature block (the operator's line, the
+        // reviewer's to sign), which ends the report on a page of its own.
+        QCOMPARE(pdfPageCount(small), 2);
         QVERIFY(small.size() > 2000);
         QVERIFY(small.size() < pdf.size());
+        const QString pdftotext = QStandardPaths::findExecutable(QStringLiteral("pdftotext"));
+        if (pdftotext.isEmpty())
+            QSKIP("pdftotext is not installed (Debian package poppler-utils): the pages' text is not checked");
+        const auto pageText = [&](int page) {
+            QProcess process;
+            process.start(pdftotext, {QStringLiteral("-f"), QString::number(page), QStringLiteral("-l"),
+                                      QString::number(page), small_path, QStringLiteral("-")});
+            process.waitForFinished(60000);
+            return QString::fromUtf8(process.readAllStandardOutput());
+        };
+        const QString first = pageText(1);
+        const QString second = pageText(2);
+        QVERIFY2(first.contains(QStringLiteral("Analysis options")) && !first.contains(QStringLiteral("Signatures")),
+                 qPrintable(first.right(400)));
+        QVERIFY2(second.contains(QStringLiteral("Signatures")) && second.contains(QStringLiteral("Reviewer")),
+                 qPrintable(second));
     }
 
     // Equipment named by its registry entry: both reports list each item with the registry's

@@ -36,3 +36,13 @@ starbench_qtest(ui_wizard_equipment_test db TIMEOUT 180 SOURCES ui/wizard_equipm
 target_include_directories(ui_wizard_equipment_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(ui_wizard_equipment_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
 add_dependencies(ui_wizard_equipment_test starbench)
+# The operator flow: the sign-in recorded in the session and the report's signature block
+# (the PDF rendered by pdftoppm), the unit's folders, the step list, the next-unit loop and
+# File > Resume with the checks of `starbench run --resume`.
+starbench_qtest(ui_operator_flow_test ui TIMEOUT 180 SOURCES ui/operator_flow_test.cpp LIBS app_lib)
+target_compile_definitions(ui_operator_flow_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
+add_dependencies(ui_operator_flow_test starbench)
+# A technician's scripted day in the window: sign in, three units with Next unit (one
+# failing its limit), an aborted run resumed from File > Resume, the reports written.
+starbench_qtest(ui_technician_day_test ui TIMEOUT 180 SOURCES ui/technician_day_test.cpp LIBS app_lib)
+target_compile_definitions(ui_technician_day_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")

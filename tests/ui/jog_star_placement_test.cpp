@@ -6,7 +6,7 @@
 #include "ui/jog/jog_controller.h"
 #include "ui/jog/jog_panel.h"
 #include "ui/liveview/frame_preview.h"
-#include "ui/liveview/image_canvas.h"
+#include "ui/liveview/frame_canvas.h"
 #include "ui/liveview/live_view_widget.h"
 #include "ui/log/event_log.h"
 
@@ -62,10 +62,9 @@ private slots:
         view.showFrame(first);
 
         // Click where detector pixel (1500, 600) is shown.
-        auto *canvas = view.findChild<ui::ImageCanvas *>(QStringLiteral("liveFullFrame"));
+        auto *canvas = view.findChild<ui::FrameCanvas *>(QStringLiteral("liveFullFrame"));
         QVERIFY(canvas);
-        const QPointF in_preview = ui::LiveViewWidget::previewPointOf(first, 1500.0, 600.0);
-        QTest::mouseClick(canvas, Qt::LeftButton, Qt::NoModifier, canvas->widgetPointOf(in_preview).toPoint());
+        QTest::mouseClick(canvas, Qt::LeftButton, Qt::NoModifier, canvas->widgetPointOf(QPointF(1500.0, 600.0)).toPoint());
         QCOMPARE(clicked.count(), 1);
         const QPointF chosen = clicked.at(0).at(0).toPointF();
         // The click lands within one widget pixel, a few detector pixels at this zoom.

@@ -18,3 +18,6 @@ if(STARBENCH_BUILD_BENCHMARKS)
   set_target_properties(ui_live_rate PROPERTIES AUTOMOC ON RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
   starbench_compile_options(ui_live_rate)
 endif()
+# The capture view: its logic without a window, and the widgets on the simulated bench.
+starbench_qtest(ui_capture_logic_test ui SOURCES ui/capture_logic_test.cpp LIBS ui)
+starbench_qtest(ui_capture_view_test ui SOURCES ui/capture_view_test.cpp LIBS app_lib)

@@ -184,6 +184,44 @@ bool JogController::starOnChosenPixel()
     return starOnPixel(*chosen_px_);
 }
 
+bool JogController::startSlew(hal::TurntableAxis axis, int direction)
+{
+    const bool rotation = axis == hal::TurntableAxis::Rotation;
+    const QString what = tr("slew %1 %2").arg(axisName(axis), direction >= 0 ? QStringLiteral("+") : QStringLiteral("−"));
+    if (isHeld())
+        return refuse(what, held_by_);
+    poll();
+    if (status_.faulted)
+        return refuse(what, tr("the table's fault is latched (%1): a person must clear it first")
+                                .arg(QString::fromStdString(status_.fault_text)));
+    hal::TurntablePosition target = status_.position;
+    const double limit_deg = rotation ? (direction >= 0 ? limits_.rotation_max_deg : limits_.rotation_min_deg)
+                                      : (direction >= 0 ? limits_.tilt_max_deg : limits_.tilt_min_deg);
+    (rotation ? target.rotation_deg : target.tilt_deg) = limit_deg;
+    slewing_ = guarded(what, [&] { turntable_.moveTo(target); });
+    return slewing_;
+}
+
+void JogController::stopSlew()
+{
+    if (!slewing_)
+        return;
+    slewing_ = false;
+    guarded(tr("slew ended"), [&] { turntable_.stop(); });
+}
+
+bool JogController::home()
+{
+    const QString what = tr("home the table to (0°, 0°)");
+    if (isHeld())
+        return refuse(what, held_by_);
+    poll();
+    if (status_.faulted)
+        return refuse(what, tr("the table's fault is latched (%1): a person must clear it first")
+                                .arg(QString::fromStdString(status_.fault_text)));
+    return guarded(what, [&] { turntable_.home(); });
+}
+
 void JogController::stop()
 {
     guarded(tr("stop"), [&] { turntable_.stop(); });

@@ -54,6 +54,15 @@ public:
     std::optional<QPointF> chosenPixel() const { return chosen_px_; }
     bool starOnChosenPixel();
 
+    // Hold-to-slew: a move of one axis towards its soft limit at the table's speed, ended
+    // by stopSlew (the button released), which stops the table where the motion ends.
+    // Refused while held by a test or while a fault is latched (only a person clears it).
+    bool startSlew(hal::TurntableAxis axis, int direction);
+    void stopSlew();
+    bool isSlewing() const { return slewing_; }
+    // Both axes to the reference position (0, 0); refused as startSlew.
+    bool home();
+
     void stop();
     void emergencyStop();
     void clearFault();
@@ -98,6 +107,7 @@ private:
     QVector<JogStep> steps_;
     int step_index_ = 0;
     std::optional<QPointF> chosen_px_;
+    bool slewing_ = false;
     hal::TurntableStatus status_;
     QTimer poll_timer_;
 };

@@ -11,6 +11,7 @@
 #include <QPushButton>
 #include <QShortcut>
 #include <QSignalBlocker>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <cmath>
 #include <cstdlib>
@@ -53,7 +54,14 @@ JogPanel::JogPanel(JogController &controller, QWidget *parent) : QWidget(parent)
         if (controller_.moveTo({rotation_.target->value(), tilt_.target->value()}))
             rotation_.target_edited = tilt_.target_edited = false;
     });
-    layout->addWidget(go);
+    auto *home = new QPushButton(tr("Home"), this);
+    home->setObjectName(QStringLiteral("jogHome"));
+    home->setToolTip(tr("both axes to the reference position (0°, 0°)"));
+    connect(home, &QPushButton::clicked, &controller_, &JogController::home);
+    auto *go_row = new QHBoxLayout;
+    go_row->addWidget(go, 1);
+    go_row->addWidget(home);
+    layout->addLayout(go_row);
     layout->addWidget(makeStarBox());
 
     state_ = new QLabel(this);
@@ -108,8 +116,8 @@ QWidget *JogPanel::makeAxisBox(hal::TurntableAxis axis, const QString &title, do
     minus->setObjectName(QStringLiteral("jogMinus") + key);
     auto *plus = new QPushButton(QStringLiteral("+"), box);
     plus->setObjectName(QStringLiteral("jogPlus") + key);
-    connect(minus, &QPushButton::clicked, this, [this, axis] { controller_.jog(axis, -1); });
-    connect(plus, &QPushButton::clicked, this, [this, axis] { controller_.jog(axis, +1); });
+    attachHoldToSlew(minus, axis, -1);
+    attachHoldToSlew(plus, axis, +1);
 
     // The wheel's value only counts notches: each whole notch turned is one jog step.
     // It takes no keyboard focus, so a plain arrow key can never turn it.
@@ -216,6 +224,34 @@ QWidget *JogPanel::makeStarBox()
     grid->addWidget(pixel, 0, 1);
     grid->addWidget(chosen_, 1, 0, 1, 2);
     return box;
+}
+
+void JogPanel::attachHoldToSlew(QPushButton *button, hal::TurntableAxis axis, int direction)
+{
+    // A click jogs one step; held longer than kHoldToSlewMs the axis slews until released.
+    auto *hold = new QTimer(button);
+    hold->setSingleShot(true);
+    hold->setInterval(kHoldToSlewMs);
+    button->setToolTip(tr("click: one step; hold: slew until released"));
+    connect(button, &QPushButton::pressed, hold, qOverload<>(&QTimer::start));
+    connect(hold, &QTimer::timeout, this, [this, axis, direction, button] {
+        if (!button->isDown())
+            return;
+        held_from_ = button;
+        controller_.startSlew(axis, direction);
+    });
+    connect(button, &QPushButton::released, this, [this, hold, button] {
+        hold->stop();
+        if (held_from_ == button)
+            controller_.stopSlew();
+    });
+    connect(button, &QPushButton::clicked, this, [this, axis, direction, button] {
+        if (held_from_ == button) {
+            held_from_ = nullptr;  // the press was held (a slew, or its refusal), not a step
+            return;
+        }
+        controller_.jog(axis, direction);
+    });
 }
 
 QWidget *JogPanel::makeStopBox()

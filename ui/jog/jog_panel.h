@@ -5,6 +5,7 @@
 #include <QWidget>
 
 class QLabel;
+class QPushButton;
 class QwtCounter;
 class QwtDial;
 class QwtKnob;
@@ -18,13 +19,15 @@ class JogController;
 // needle is the live angle, -/+ step buttons, a wheel (one step per notch), and the go-to
 // target as a counter (fine) and a knob (coarse) that always show the same value (red
 // past a soft limit); step presets; "star on the principal point" and "star on the clicked
-// pixel"; limit and fault indicators (red when the table reports one); stop and emergency
+// pixel"; the -/+ buttons step on a click and slew while held (stopping on release), and
+// Home; limit and fault indicators (red when the table reports one); stop and emergency
 // stop always visible. Keyboard: Ctrl+arrow keys jog (left/right rotation, up/down tilt);
 // plain arrows never move the table (the wheels, dials and knobs take no keyboard focus).
 // Every action goes to the JogController, which refuses a target past the soft limits.
 class JogPanel : public QWidget {
     Q_OBJECT
 public:
+    static constexpr int kHoldToSlewMs = 350;  // a press held this long slews instead of stepping
     explicit JogPanel(JogController &controller, QWidget *parent = nullptr);
 
 protected:
@@ -46,6 +49,7 @@ private:
                          AxisWidgets &widgets);
     QWidget *makeStarBox();
     QWidget *makeStopBox();
+    void attachHoldToSlew(QPushButton *button, hal::TurntableAxis axis, int direction);
     void showStatus(const hal::TurntableStatus &status);
     void showTarget(hal::TurntableAxis axis, AxisWidgets &widgets, double target_deg);
     void followPosition(hal::TurntableAxis axis, AxisWidgets &widgets, double position_deg);
@@ -61,6 +65,7 @@ private:
     QLabel *chosen_ = nullptr;
     QWidget *stop_box_ = nullptr;
     QWidget *clear_fault_ = nullptr;
+    QPushButton *held_from_ = nullptr;  // the button held past kHoldToSlewMs, until its click
 };
 
 } // namespace starbench::ui

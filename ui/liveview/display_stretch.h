@@ -2,7 +2,10 @@
 
 #include <QImage>
 #include <QString>
+
+#include "ui/liveview/display_levels.h"
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace starbench::ui {
@@ -34,15 +37,20 @@ int stretchLevel(Stretch stretch, std::uint16_t value, std::uint16_t lo, std::ui
 class DisplayStretcher {
 public:
     // `values` holds width * height pixels, row major; an empty image gives a null QImage.
-    QImage stretch(const std::uint16_t *values, int width, int height, Stretch stretch);
+    // Without levels the image's own lowest and highest values are black and white; with
+    // them, black_adu and white_adu take the place of lo and hi in the formulas above
+    // (values outside clamp to level 0 or 255).
+    QImage stretch(const std::uint16_t *values, int width, int height, Stretch stretch,
+                   std::optional<DisplayLevels> levels = std::nullopt);
 
 private:
-    void buildTable(Stretch stretch, std::uint16_t lo, std::uint16_t hi);
+    void buildTable(Stretch stretch, std::uint16_t lo, std::uint16_t hi, DisplayLevels levels);
 
     std::vector<QRgb> colours_;  // colour of the value lo + i
     Stretch table_stretch_ = Stretch::Linear;
     std::uint16_t table_lo_ = 0;
     std::uint16_t table_hi_ = 0;
+    DisplayLevels table_levels_;
     bool table_valid_ = false;
 };
 

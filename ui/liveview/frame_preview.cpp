@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace starbench::ui {
 namespace {
@@ -88,13 +89,27 @@ LiveFrame processFrame(const hal::Frame &frame, const LiveOptions &options, Live
     live.sequence = frame.sequence;
     live.timestamp_s = frame.timestamp_s;
     live.detector = frame.region;
+    live.stretch = options.stretch;
     const int longest_px = std::max(frame.region.width, frame.region.height);
     live.preview_factor = std::max(1, (longest_px + options.preview_max_px - 1) / options.preview_max_px);
     reduceByBlockMax(frame, live.preview_factor, buffers.reduced);
-    live.preview = buffers.preview_stretcher.stretch(buffers.reduced.data(), frame.region.width / live.preview_factor,
-                                                     frame.region.height / live.preview_factor, options.stretch);
-    if (frame.pixels.empty())
+    if (frame.pixels.empty()) {
+        live.preview = buffers.preview_stretcher.stretch(buffers.reduced.data(), frame.region.width / live.preview_factor,
+                                                         frame.region.height / live.preview_factor, options.stretch);
         return live;
+    }
+    // The reduced frame holds the frame's maximum (block maxima), the histogram its background.
+    const auto [reduced_lo, reduced_hi] = buffers.reduced.empty()
+                                              ? std::pair<std::uint16_t, std::uint16_t>{0, 0}
+                                              : std::pair{*std::min_element(buffers.reduced.begin(), buffers.reduced.end()),
+                                                          *std::max_element(buffers.reduced.begin(), buffers.reduced.end())};
+    live.histogram = histogramOf(frame.pixels.data(), frame.region.width, frame.region.height,
+                                 std::max(1, live.preview_factor), reduced_hi, buffers.histogram_scratch);
+    live.levels = levelsFor(options.levels, live.histogram, reduced_lo, reduced_hi);
+    const std::optional<DisplayLevels> levels =
+        options.levels.mode == LevelsMode::Full ? std::nullopt : std::optional<DisplayLevels>(live.levels);
+    live.preview = buffers.preview_stretcher.stretch(buffers.reduced.data(), frame.region.width / live.preview_factor,
+                                                     frame.region.height / live.preview_factor, options.stretch, levels);
 
     const ImageView16 full = viewOf(frame);
     DetectionResult detected = detect(full, options);
@@ -123,7 +138,11 @@ LiveFrame processFrame(const hal::Frame &frame, const LiveOptions &options, Live
         for (int c = 0; c < zoom_w; ++c)
             buffers.zoom[static_cast<std::size_t>(r * zoom_w + c)] =
                 full.at(x0 - frame.region.x + c, y0 - frame.region.y + r);
-    live.zoom = buffers.zoom_stretcher.stretch(buffers.zoom.data(), zoom_w, zoom_h, options.stretch);
+    live.zoom = buffers.zoom_stretcher.stretch(buffers.zoom.data(), zoom_w, zoom_h, options.stretch, levels);
+    if (live.spot) {
+        const ImageView16 zoom_view{buffers.zoom.data(), zoom_w, zoom_h, zoom_w, x0, y0};
+        live.profile = measureStarProfile(zoom_view, live.spot->x_px, live.spot->y_px, live.spot->background_adu);
+    }
 
     const int row = std::clamp(centre_y - y0, 0, zoom_h - 1);
     const int col = std::clamp(centre_x - x0, 0, zoom_w - 1);

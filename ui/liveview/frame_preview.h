@@ -1,12 +1,15 @@
 #pragma once
 
 #include "core/spots/spot_measurement.h"
+#include "core/spots/star_profile.h"
 #include "hal/api/star_sensor.h"
+#include "ui/liveview/display_levels.h"
 #include "ui/liveview/display_stretch.h"
 
 #include <QImage>
 #include <QString>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -29,6 +32,12 @@ struct LiveFrame {
     std::vector<double> x_profile_adu;
     std::vector<double> y_profile_adu;
     double background_adu = 0.0;  // the frame's background level (detection's sparse median)
+    StarProfileMetrics profile;   // FWHM, HFD and peak of the star in the zoom window (invalid without a star)
+    FrameHistogram histogram;     // of the full frame (display_levels.h)
+    DisplayLevels levels;         // black and white of the preview and the zoom
+    Stretch stretch = Stretch::Log;  // the stretch they were made with
+    // The captured frame itself, shared (no copy), for a full-resolution view and "save as FITS".
+    std::shared_ptr<const hal::Frame> raw;
     hal::PixelWindow detector;    // the captured region (the full detector for captureFull)
     std::uint64_t sequence = 0;
     double timestamp_s = 0.0;
@@ -41,6 +50,7 @@ struct LiveOptions {
     int preview_max_px = 512;             // the preview's larger side at most this
     int zoom_window_px = 21;              // odd, at least 5
     Stretch stretch = Stretch::Log;
+    LevelsChoice levels;                  // Full: each image between its own lowest and highest values
     std::uint16_t saturation_adu = 65535; // the sensor's (SensorInfo::saturation_adu)
     double gain_e_per_adu = 1.0;          // for the shot noise in the SNR
 };
@@ -52,6 +62,7 @@ struct LiveBuffers {
     std::vector<std::uint16_t> zoom;
     DisplayStretcher preview_stretcher;
     DisplayStretcher zoom_stretcher;
+    std::vector<std::uint32_t> histogram_scratch;
 };
 
 // Reduces a frame for display: each output pixel is the maximum of a factor x factor

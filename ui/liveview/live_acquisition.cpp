@@ -126,6 +126,7 @@ void LiveAcquisition::process(Capture capture)
             const auto start = std::chrono::steady_clock::now();
             LiveFrame live = processFrame(*frame, options, *buffers);
             live.capture_ms = capture_ms;
+            live.raw = frame;
             live.process_ms = msSince(start);
             return live;
         } catch (const std::exception &e) {

@@ -34,6 +34,9 @@ public:
     // Applies from the next capture on.
     void setStretch(Stretch stretch) { options_.stretch = stretch; }
     Stretch stretch() const { return options_.stretch; }
+    // Both apply from the next frame processed.
+    void setLevels(const LevelsChoice &levels) { options_.levels = levels; }
+    void setGainEPerAdu(double gain_e_per_adu) { options_.gain_e_per_adu = gain_e_per_adu; }
     const LiveOptions &options() const { return options_; }
     std::uint64_t framesDelivered() const { return frames_delivered_; }
     std::uint64_t framesDropped() const { return frames_dropped_; }

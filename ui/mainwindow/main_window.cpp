@@ -8,6 +8,7 @@
 #include "ui/jog/jog_panel.h"
 #include "ui/liveview/live_acquisition.h"
 #include "ui/liveview/live_view_widget.h"
+#include "ui/liveview/sensor_controls.h"
 #include "ui/log/event_log.h"
 #include "ui/log/log_panel.h"
 #include "ui/mainwindow/device_panel.h"
@@ -22,6 +23,7 @@
 #include "ui/wizard/wizard_settings.h"
 
 #include <QCloseEvent>
+#include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QMenuBar>
@@ -48,15 +50,18 @@ MainWindow::MainWindow(hal::Bench &bench, WizardContext &wizards, WorkstationSet
     live_view_ = new LiveViewWidget(this);
     live_view_->setObjectName(QStringLiteral("liveView"));
     setCentralWidget(live_view_);
+    sensor_controls_ = new SensorControls(*bench.star_sensor, *log_, this);
+    live_view_->setSensorControls(sensor_controls_);
 
     planner_ = new PlannerPanel(wizards.instrument, this);
     planner_->setObjectName(QStringLiteral("plannerPanel"));
     centroid_plot_ = new CentroidPlot(this);
+    centroid_plot_->setPixelScaleArcsec(scale.pixelAngle().inArcseconds());
+    device_panel_ = new DevicePanel(bench, wizards.run_options.lab, this);
     addDock(tr("Turntable"), QStringLiteral("dockTurntable"), new JogPanel(*jog_, this), Qt::RightDockWidgetArea);
     addDock(tr("Planner"), QStringLiteral("dockPlanner"), planner_, Qt::RightDockWidgetArea);
     addDock(tr("Plots"), QStringLiteral("dockPlots"), centroid_plot_, Qt::BottomDockWidgetArea);
-    addDock(tr("Devices"), QStringLiteral("dockDevices"), new DevicePanel(bench, wizards.run_options.lab, this),
-            Qt::BottomDockWidgetArea);
+    addDock(tr("Devices"), QStringLiteral("dockDevices"), device_panel_, Qt::BottomDockWidgetArea);
     addDock(tr("Log"), QStringLiteral("dockLog"), new LogPanel(*log_, this), Qt::BottomDockWidgetArea);
     tabifyDockWidget(findChild<QDockWidget *>(QStringLiteral("dockTurntable")),
                      findChild<QDockWidget *>(QStringLiteral("dockPlanner")));
@@ -74,6 +79,9 @@ MainWindow::MainWindow(hal::Bench &bench, WizardContext &wizards, WorkstationSet
     });
     connect(acquisition_, &LiveAcquisition::captureFailed, log_, &EventLog::error);
     connect(live_view_, &LiveViewWidget::stretchChanged, acquisition_, &LiveAcquisition::setStretch);
+    connect(live_view_, &LiveViewWidget::levelsChanged, acquisition_, &LiveAcquisition::setLevels);
+    connect(sensor_controls_, &SensorControls::gainApplied, acquisition_, &LiveAcquisition::setGainEPerAdu);
+    connect(live_view_, &LiveViewWidget::saveFrameRequested, this, &MainWindow::chooseFitsFileForFrame);
     connect(live_view_, &LiveViewWidget::pixelClicked, jog_, &JogController::setChosenPixel);
     connect(jog_, &JogController::statusChanged, planner_,
             [this](const hal::TurntableStatus &s) { planner_->detectorMap().showTablePosition(s.position); });
@@ -154,6 +162,7 @@ void MainWindow::holdBenchFor(const QString &test_title)
                        "closed; Stop and EMERGENCY STOP still act")
                         .arg(test_title));
     live_view_->showResting(tr("live view resting: the open test (%1) uses the sensor").arg(test_title));
+    sensor_controls_->setHeldBy(tr("the open test (%1) holds the sensor").arg(test_title));
     const QString why = tr("A test is open (%1): finish or close it first").arg(test_title);
     for (QAction *action : test_actions_) {
         action->setEnabled(false);
@@ -165,6 +174,7 @@ void MainWindow::holdBenchFor(const QString &test_title)
 void MainWindow::releaseBench()
 {
     jog_->setHeldBy({});
+    sensor_controls_->setHeldBy({});
     for (QAction *action : test_actions_) {
         action->setEnabled(true);
         action->setToolTip({});  // back to Qt's default, the action's text
@@ -197,6 +207,54 @@ void MainWindow::chooseSessionToOpen()
                                                       tr("StarBench sessions (*.starbench)"));
     if (!path.isEmpty())
         openReviewer(path);
+}
+
+FrameBenchState MainWindow::benchStateNow() const
+{
+    FrameBenchState state;
+    state.utc = QDateTime::currentDateTimeUtc();
+    state.exposure_ms = sensor_controls_->exposureMs();
+    state.gain_e_per_adu = sensor_controls_->gainEPerAdu();
+    state.table_rotation_deg = jog_->status().position.rotation_deg;
+    state.table_tilt_deg = jog_->status().position.tilt_deg;
+    // The lab as the device panel last read it (no read of our own on the UI thread).
+    if (const auto *monitor = device_panel_->findChild<DeviceMonitor *>()) {
+        if (const auto &lab = monitor->rows()[DeviceMonitor::kLabRow].reading.environment)
+            state.lab_temperature_c = lab->temperature_c;
+    }
+    state.bench = QString::fromStdString(bench_.description);
+    return state;
+}
+
+bool MainWindow::saveLiveFrameAs(const QString &path)
+{
+    const LiveFrame &frame = live_view_->shownFrame();
+    if (!frame.raw) {
+        log_->warning(tr("save frame as FITS refused: no frame shown yet"));
+        return false;
+    }
+    try {
+        saveFrameAsFits(path, *frame.raw, benchStateNow(), bench_.clock->nowS());
+    } catch (const std::exception &e) {
+        log_->error(tr("frame %1 not saved: %2").arg(frame.raw->sequence).arg(QString::fromUtf8(e.what())));
+        return false;
+    }
+    log_->info(tr("frame %1 saved as FITS: %2").arg(frame.raw->sequence).arg(path));
+    return true;
+}
+
+void MainWindow::chooseFitsFileForFrame()
+{
+    const LiveFrame &frame = live_view_->shownFrame();
+    if (!frame.raw)
+        return;
+    const QString folder = wizards_.sessions_folder.isEmpty() ? QDir::homePath() : wizards_.sessions_folder;
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Save frame as FITS"),
+        QDir(folder).filePath(defaultFitsName(frame.raw->sequence, QDateTime::currentDateTimeUtc())),
+        tr("FITS images (*.fits *.fit)"));
+    if (!path.isEmpty())
+        saveLiveFrameAs(path);
 }
 
 void MainWindow::openSettings()

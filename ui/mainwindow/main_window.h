@@ -1,5 +1,7 @@
 #pragma once
 
+#include "ui/liveview/frame_fits.h"
+
 #include <QMainWindow>
 #include <QPointer>
 #include <QStringList>
@@ -13,6 +15,8 @@ struct Bench;
 namespace starbench::ui {
 
 class CentroidPlot;
+class DevicePanel;
+class SensorControls;
 class EventLog;
 class JogController;
 class LiveAcquisition;
@@ -41,6 +45,10 @@ public:
     LiveViewWidget &liveView() { return *live_view_; }
     EventLog &eventLog() { return *log_; }
     PlannerPanel &plannerPanel() { return *planner_; }
+    SensorControls &sensorControls() { return *sensor_controls_; }
+    CentroidPlot &centroidPlot() { return *centroid_plot_; }
+    // Writes the frame on screen with the bench's state in its header; false (and logged) when it cannot.
+    bool saveLiveFrameAs(const QString &path);
 
     // The simulator profiles the settings dialog offers (the application's shipped ones).
     void setShippedProfiles(const QStringList &names) { shipped_profiles_ = names; }
@@ -71,6 +79,8 @@ private:
     void holdBenchFor(const QString &test_title);
     void releaseBench();
     void chooseSessionToOpen();
+    void chooseFitsFileForFrame();
+    FrameBenchState benchStateNow() const;
 
     hal::Bench &bench_;
     WizardContext &wizards_;
@@ -82,6 +92,8 @@ private:
     LiveViewWidget *live_view_;
     PlannerPanel *planner_;
     CentroidPlot *centroid_plot_;
+    DevicePanel *device_panel_;
+    SensorControls *sensor_controls_;
     QPointer<ProcedureWizard> wizard_;
     QList<QAction *> test_actions_;
     QPointer<ReviewerWindow> reviewer_;

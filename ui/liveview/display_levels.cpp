@@ -10,11 +10,11 @@ constexpr double kMadToSigma = 1.4826;
 constexpr double kBlackSigmas = 2.0;
 
 // The value below which half of `total` counts lie (the lower median for an even count).
-std::uint16_t medianOf(const std::vector<std::uint32_t> &counts, std::uint64_t total)
+std::uint16_t medianOf(const std::uint32_t *counts, std::size_t size, std::uint64_t total)
 {
     const std::uint64_t half = (total + 1) / 2;
     std::uint64_t seen = 0;
-    for (std::size_t v = 0; v < counts.size(); ++v) {
+    for (std::size_t v = 0; v < size; ++v) {
         seen += counts[v];
         if (seen >= half)
             return static_cast<std::uint16_t>(v);
@@ -31,7 +31,7 @@ FrameHistogram histogramOf(const std::uint16_t *pixels, int width, int height, i
     if (pixels == nullptr || width <= 0 || height <= 0)
         return h;
     step = std::max(step, 1);
-    scratch.assign(65536, 0);
+    scratch.assign(2 * 65536, 0);
     std::uint16_t lo = 65535;
     std::uint16_t hi = 0;
     for (int r = 0; r < height; r += step) {
@@ -46,13 +46,15 @@ FrameHistogram histogramOf(const std::uint16_t *pixels, int width, int height, i
     }
     h.lo_adu = lo;
     h.hi_adu = std::max(hi, frame_max_adu);
-    h.median_adu = medianOf(scratch, h.samples);
+    h.median_adu = medianOf(scratch.data(), 65536, h.samples);
 
-    // The MAD: the median of |v - median|, from the same counts folded about the median.
-    std::vector<std::uint32_t> deviations(65536, 0);
+    // The MAD: the median of |v - median|, from the same counts folded about the median
+    // into the scratch's second half (no allocation per frame).
+    std::fill(scratch.begin() + 65536, scratch.end(), 0u);
+    std::uint32_t *deviations = scratch.data() + 65536;
     for (int v = lo; v <= hi; ++v)
-        deviations[static_cast<std::size_t>(std::abs(v - h.median_adu))] += scratch[static_cast<std::size_t>(v)];
-    h.mad_adu = medianOf(deviations, h.samples);
+        deviations[std::abs(v - h.median_adu)] += scratch[static_cast<std::size_t>(v)];
+    h.mad_adu = medianOf(deviations, 65536, h.samples);
 
     const double span = static_cast<double>(h.hi_adu) - h.lo_adu + 1.0;
     h.bin_width_adu = std::max(1.0, span / FrameHistogram::kBins);

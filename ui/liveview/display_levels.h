@@ -23,7 +23,7 @@ struct FrameHistogram {
 
 // `frame_max_adu`: the frame's true maximum when known (the reduced preview holds it), so
 // the histogram reaches the star's peak that the sampling may miss. Not thread-safe
-// (`scratch` holds the 65536-value count table between calls).
+// (`scratch` holds the count tables of the values and of their deviations between calls).
 FrameHistogram histogramOf(const std::uint16_t *pixels, int width, int height, int step, std::uint16_t frame_max_adu,
                            std::vector<std::uint32_t> &scratch);
 

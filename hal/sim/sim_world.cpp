@@ -416,13 +416,15 @@ Frame SimWorld::expose(const PixelWindow &region, CaptureTruth *truth)
     lock.unlock();
 
     renderer_.render(scene, region, *background, frame.pixels, frame_rng);
+    // Kept for the stuck-sensor fault, which may be switched on at any time; copied before
+    // the rest of the exposure is slept out, so the copy does not lengthen the capture.
+    lock.lock();
+    last_frame_ = frame;
+    lock.unlock();
     if (config_.clock == ClockMode::RealTime) {
         const double remaining_s = mid_s + 0.5 * exposure_s - nowS();
         std::this_thread::sleep_for(std::chrono::duration<double>(std::max(remaining_s, 0.0)));
     }
-    // Kept for the stuck-sensor fault, which may be switched on at any time.
-    lock.lock();
-    last_frame_ = frame;
     return frame;
 }
 

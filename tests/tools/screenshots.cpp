@@ -7,6 +7,7 @@
 #include "app/composition_root.h"
 #include "core/campaign/run_preparation.h"
 #include "ui/i18n/workstation_translator.h"
+#include "ui/liveview/frame_canvas.h"
 #include "ui/liveview/live_view_widget.h"
 #include "ui/mainwindow/main_window.h"
 #include "ui/reviewer/reviewer_controller.h"
@@ -84,6 +85,30 @@ bool mainWindowShot(const QString &sessions, const QString &path)
     return save(window, path);
 }
 
+// The live view as a capture tool: auto-stretch, zoomed to 8 screen pixels per detector
+// pixel about the star, its histogram, profile figures and sensor controls.
+bool captureViewShot(const QString &sessions, const QString &path)
+{
+    Workstation station(sessions);
+    ui::MainWindow window(station.bench, *station.wizards, *station.settings);
+    window.resize(1600, 1000);
+    window.show();
+    station.bench.turntable->moveTo({0.35, -0.2});
+    waitFor([&] { return window.liveView().framesShown() >= 4; }, 30000);
+    ui::LevelsChoice levels;
+    levels.mode = ui::LevelsMode::Auto;
+    levels.auto_k = 40.0;
+    window.liveView().setLevelsChoice(levels);
+    window.liveView().fullView().oneToOne();
+    window.liveView().fullView().zoomAbout(8.0, window.liveView().fullView().rect().center());
+    const std::uint64_t shown = window.liveView().framesShown();
+    waitFor([&] { return window.liveView().framesShown() >= shown + 4; }, 30000);
+    window.liveView().fullView().oneToOne();  // about the star where it settled
+    window.liveView().fullView().zoomAbout(8.0, window.liveView().fullView().rect().center());
+    pause(300);
+    return save(window.liveView(), path);
+}
+
 bool wizardShot(const QString &sessions, const QString &path)
 {
     Workstation station(sessions);
@@ -142,6 +167,7 @@ int main(int argc, char **argv)
     const QString sessions = QString::fromLocal8Bit(argv[2]);
     const QString session_file = QString::fromLocal8Bit(argv[3]);
     bool ok = mainWindowShot(sessions, out.filePath(QStringLiteral("mainwindow.png")));
+    ok = captureViewShot(sessions, out.filePath(QStringLiteral("liveview-zoom.png"))) && ok;
     ok = wizardShot(sessions, out.filePath(QStringLiteral("wizard.png"))) && ok;
     ok = reviewerShot(sessions, session_file, out.filePath(QStringLiteral("reviewer.png"))) && ok;
     ui::installWorkstationLanguage(application, QStringLiteral("zh_CN"));

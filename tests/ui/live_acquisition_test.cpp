@@ -1,5 +1,5 @@
 // LiveAcquisition with a scripted star sensor: frames reach the UI thread processed, at
-// most one capture is ever in flight, the stretch applies from the next capture, and a
+// most one capture is ever in flight, a busy UI thread does not stop the captures, the stretch applies from the next capture, and a
 // failing sensor is reported once per new message, not at every attempt.
 #include "hal/api/device_fault.h"
 #include "hal/api/star_sensor.h"
@@ -91,6 +91,23 @@ private slots:
         const int captures = sensor.captures.load();
         QTest::qWait(100);
         QCOMPARE(sensor.captures.load(), captures);
+    }
+
+    void aBusyUiThreadDoesNotHoldUpTheCaptures()
+    {
+        ScriptedSensor sensor;
+        ui::LiveAcquisition acquisition(sensor);
+        acquisition.start();
+        QTRY_VERIFY_WITH_TIMEOUT(acquisition.framesDelivered() >= 1, 5000);
+        // The UI thread busy for 300 ms (a long paint, a plot rebuilt): the loop keeps
+        // capturing meanwhile; the frames the UI thread could not take are replaced.
+        const int before = sensor.captures.load();
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        const int during = sensor.captures.load() - before;
+        QVERIFY2(during >= 5, qPrintable(QStringLiteral("%1 captures while the UI thread was busy").arg(during)));
+        QTRY_VERIFY_WITH_TIMEOUT(acquisition.framesDropped() >= std::uint64_t(during - 3), 5000);
+        acquisition.stop();
+        QCOMPARE(sensor.most_in_flight.load(), 1);
     }
 
     void theStretchAppliesFromTheNextCapture()

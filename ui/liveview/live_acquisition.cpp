@@ -22,6 +22,7 @@ double msSince(std::chrono::steady_clock::time_point start)
 LiveAcquisition::LiveAcquisition(hal::StarSensor &sensor, QObject *parent)
     : QObject(parent), sensor_(sensor), buffers_(std::make_shared<LiveBuffers>())
 {
+    loop_pool_.setMaxThreadCount(1);
     try {
         options_.saturation_adu = sensor.info().saturation_adu;
         options_.gain_e_per_adu = sensor.gainEPerAdu();
@@ -35,8 +36,8 @@ LiveAcquisition::LiveAcquisition(hal::StarSensor &sensor, QObject *parent)
 
 LiveAcquisition::~LiveAcquisition()
 {
-    running_ = false;
-    timer_.stop();
+    stop();
+    loop_future_.waitForFinished();
     capture_watcher_.waitForFinished();
     process_watcher_.waitForFinished();
 }
@@ -47,8 +48,18 @@ void LiveAcquisition::start(int interval_ms)
     chained_ = interval_ms <= 0;
     if (chained_) {
         timer_.stop();
-        tick();
+        std::lock_guard lock(loop_mutex_);
+        loop_wanted_ = true;
+        if (!loop_active_) {
+            loop_active_ = true;
+            loop_future_ = QtConcurrent::run(&loop_pool_, [this] { captureLoop(); });
+        }
     } else {
+        {
+            std::lock_guard lock(loop_mutex_);
+            loop_wanted_ = false;
+        }
+        loop_wake_.notify_all();
         timer_.start(interval_ms);
     }
 }
@@ -57,6 +68,58 @@ void LiveAcquisition::stop()
 {
     running_ = false;
     timer_.stop();
+    {
+        std::lock_guard lock(loop_mutex_);
+        loop_wanted_ = false;
+    }
+    loop_wake_.notify_all();
+}
+
+void LiveAcquisition::captureLoop()
+{
+    hal::StarSensor *sensor = &sensor_;
+    for (;;) {
+        {
+            std::lock_guard lock(loop_mutex_);
+            if (!loop_wanted_) {
+                loop_active_ = false;
+                return;
+            }
+        }
+        Capture capture;
+        try {
+            const auto start = std::chrono::steady_clock::now();
+            capture.frame = std::make_shared<const hal::Frame>(sensor->captureFull());
+            capture.capture_ms = msSince(start);
+        } catch (const std::exception &e) {
+            capture.error = QString::fromUtf8(e.what());
+        }
+        const bool failed = !capture.error.isEmpty();
+        std::unique_lock lock(loop_mutex_);
+        if (mailbox_ && mailbox_->error.isEmpty())
+            ++mailbox_dropped_;  // the UI thread has not taken the previous frame yet
+        mailbox_ = std::move(capture);
+        if (!mailbox_posted_) {
+            mailbox_posted_ = true;
+            QMetaObject::invokeMethod(this, &LiveAcquisition::takeMailbox, Qt::QueuedConnection);
+        }
+        // A failing sensor is asked again a little later, not in a tight loop.
+        if (failed)
+            loop_wake_.wait_for(lock, std::chrono::milliseconds(kRetryAfterFailureMs), [this] { return !loop_wanted_; });
+    }
+}
+
+void LiveAcquisition::takeMailbox()
+{
+    std::optional<Capture> capture;
+    {
+        std::lock_guard lock(loop_mutex_);
+        capture.swap(mailbox_);
+        mailbox_posted_ = false;
+    }
+    frames_dropped_ += mailbox_dropped_.exchange(0);
+    if (capture)
+        handleCapture(std::move(*capture));
 }
 
 void LiveAcquisition::tick()
@@ -77,26 +140,14 @@ void LiveAcquisition::tick()
     }));
 }
 
-void LiveAcquisition::scheduleNext(bool after_failure)
-{
-    if (!running_ || !chained_)
-        return;
-    if (!after_failure) {
-        tick();  // the next exposure runs while this frame is processed and shown
-        return;
-    }
-    // A failing sensor is asked again a little later, not in a tight loop.
-    QTimer::singleShot(kRetryAfterFailureMs, this, [this] {
-        if (running_ && chained_)
-            tick();
-    });
-}
-
 void LiveAcquisition::captured()
 {
-    Capture capture = capture_watcher_.result();
+    handleCapture(capture_watcher_.result());
+}
+
+void LiveAcquisition::handleCapture(Capture capture)
+{
     const bool failed = !capture.error.isEmpty();
-    scheduleNext(failed);
     if (failed) {
         // A failing sensor says so once per new message, not at every attempt.
         const QString message = tr("live capture failed: %1").arg(capture.error);

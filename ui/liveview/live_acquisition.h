@@ -4,8 +4,12 @@
 
 #include <QFutureWatcher>
 #include <QObject>
+#include <QThreadPool>
 #include <QTimer>
+#include <atomic>
+#include <condition_variable>
 #include <memory>
+#include <mutex>
 #include <optional>
 
 namespace starbench::hal {
@@ -20,8 +24,13 @@ namespace starbench::ui {
 // the frame rate instead of queueing work; while a frame is processed the next capture
 // already runs, so the rate is the slower stage's, not their sum. A frame captured while
 // the previous one is still being processed waits; a newer one replaces it (counted in
-// framesDropped). With the default interval of 0 each capture starts the next (no timer
-// spinning on the UI thread); a positive interval paces the captures. Lives on the UI thread.
+// framesDropped). With the default interval of 0 the captures run back to back in one
+// loop on a worker thread, each started the moment the previous one is in, without a
+// round trip through the UI thread's event loop (so a busy UI thread does not lower the
+// frame rate); a capture the UI thread has not yet taken is replaced by the next one
+// (counted in framesDropped). A positive interval paces the captures from a timer
+// instead. Lives on the UI thread; the loop, on a thread of its own, touches only the
+// sensor and the mailbox.
 class LiveAcquisition : public QObject {
     Q_OBJECT
 public:
@@ -53,16 +62,28 @@ private:
         QString error;
     };
     void tick();
+    void captureLoop();
+    void takeMailbox();
     void captured();
+    void handleCapture(Capture capture);
     void process(Capture capture);
     void processed();
-    void scheduleNext(bool after_failure);
 
     hal::StarSensor &sensor_;
     QTimer timer_;
     bool running_ = false;
-    bool chained_ = false;  // interval 0: each capture, once in, starts the next
+    bool chained_ = false;  // interval 0: the capture loop runs
     QFutureWatcher<Capture> capture_watcher_;
+    // The capture loop (interval 0) and what it hands the UI thread; guarded by loop_mutex_.
+    std::mutex loop_mutex_;
+    std::condition_variable loop_wake_;
+    bool loop_wanted_ = false;   // the loop continues while set
+    bool loop_active_ = false;   // a loop is running (it clears this itself as it ends)
+    std::optional<Capture> mailbox_;
+    bool mailbox_posted_ = false;  // a takeMailbox call is queued
+    std::atomic<std::uint64_t> mailbox_dropped_{0};
+    QFuture<void> loop_future_;
+    QThreadPool loop_pool_;  // the loop's own thread: it never blocks the global pool's workers
     QFutureWatcher<LiveFrame> process_watcher_;
     std::optional<Capture> waiting_;  // captured while the processing stage was busy
     LiveOptions options_;

@@ -136,35 +136,44 @@ QLayout *LiveViewWidget::makeControlRows()
     gain_->setEnabled(false);
     sensor_note_ = new QLabel(this);
     sensor_note_->setObjectName(QStringLiteral("liveSensorNote"));
+    sensor_note_->setWordWrap(true);
 
+    // Three short rows rather than one long one, so the view fits beside a wizard's jog.
     auto *display_row = new QHBoxLayout;
     display_row->addWidget(new QLabel(tr("Stretch"), this));
     display_row->addWidget(stretch_);
     display_row->addWidget(new QLabel(tr("Levels"), this));
     display_row->addWidget(levels_mode_);
-    display_row->addWidget(auto_k_);
-    display_row->addWidget(black_);
-    display_row->addWidget(white_);
     display_row->addStretch(1);
     display_row->addWidget(fit);
     display_row->addWidget(one);
-    auto *sensor_row = new QHBoxLayout;
-    sensor_row->addWidget(new QLabel(tr("Exposure"), this));
+    auto *levels_row = new QHBoxLayout;
+    levels_row->addWidget(auto_k_);
+    levels_row->addWidget(black_);
+    levels_row->addWidget(white_);
+    levels_row->addStretch(1);
+    levels_row->addWidget(clicked_);
+    sensor_row_ = new QWidget(this);
+    auto *sensor_row = new QHBoxLayout(sensor_row_);
+    sensor_row->setContentsMargins(0, 0, 0, 0);
+    sensor_row->addWidget(new QLabel(tr("Exposure"), sensor_row_));
     sensor_row->addWidget(exposure_);
-    sensor_row->addWidget(new QLabel(tr("Gain"), this));
+    sensor_row->addWidget(new QLabel(tr("Gain"), sensor_row_));
     sensor_row->addWidget(gain_);
     sensor_row->addWidget(sensor_note_, 1);
     sensor_row->addWidget(save_fits_);
-    sensor_row->addWidget(clicked_);
+    sensor_row_->setVisible(false);  // until the sensor's controls are attached (the main window's)
     auto *rows = new QVBoxLayout;
     rows->addLayout(display_row);
-    rows->addLayout(sensor_row);
+    rows->addLayout(levels_row);
+    rows->addWidget(sensor_row_);
     return rows;
 }
 
 void LiveViewWidget::setSensorControls(SensorControls *controls)
 {
     sensor_controls_ = controls;
+    sensor_row_->setVisible(controls != nullptr);
     if (!controls)
         return;
     {

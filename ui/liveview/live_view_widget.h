@@ -44,7 +44,8 @@ public:
     void setStretch(Stretch stretch);
     LevelsChoice levelsChoice() const;
     void setLevelsChoice(const LevelsChoice &choice);
-    // Attaches the exposure and gain controls to the sensor (the window's; none in the tests that need none).
+    // Attaches the exposure and gain controls to the sensor and shows them with "save frame
+    // as FITS" (the main window's; hidden where the view only watches, as in a wizard).
     void setSensorControls(SensorControls *controls);
     FrameCanvas &fullView() { return *full_; }
     const LiveFrame &shownFrame() const { return shown_; }
@@ -73,6 +74,7 @@ private:
     QDoubleSpinBox *exposure_;
     QDoubleSpinBox *gain_;
     QLabel *sensor_note_;
+    QWidget *sensor_row_;
     QPushButton *save_fits_;
     SensorControls *sensor_controls_ = nullptr;
     HistogramView *histogram_;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "ui/liveview/frame_fits.h"
+
 #include <QMainWindow>
 #include <QPointer>
 #include <QStringList>
@@ -19,6 +21,8 @@ enum class Procedure;
 namespace starbench::ui {
 
 class CentroidPlot;
+class DevicePanel;
+class SensorControls;
 class EventLog;
 class JogController;
 class LiveAcquisition;
@@ -50,6 +54,10 @@ public:
     LiveViewWidget &liveView() { return *live_view_; }
     EventLog &eventLog() { return *log_; }
     PlannerPanel &plannerPanel() { return *planner_; }
+    SensorControls &sensorControls() { return *sensor_controls_; }
+    CentroidPlot &centroidPlot() { return *centroid_plot_; }
+    // Writes the frame on screen with the bench's state in its header; false (and logged) when it cannot.
+    bool saveLiveFrameAs(const QString &path);
 
     // The simulator profiles the settings dialog offers (the application's shipped ones).
     void setShippedProfiles(const QStringList &names) { shipped_profiles_ = names; }
@@ -93,6 +101,8 @@ private:
     // The wizard's window, wired to the window (log, live view, bench hold).
     ProcedureWizard *adoptWizard(ProcedureWizard *wizard, Procedure procedure);
     void showOperator();
+    void chooseFitsFileForFrame();
+    FrameBenchState benchStateNow() const;
 
     hal::Bench &bench_;
     WizardContext &wizards_;
@@ -104,6 +114,8 @@ private:
     LiveViewWidget *live_view_;
     PlannerPanel *planner_;
     CentroidPlot *centroid_plot_;
+    DevicePanel *device_panel_;
+    SensorControls *sensor_controls_;
     QPointer<ProcedureWizard> wizard_;
     QList<QAction *> test_actions_;
     QPointer<ReviewerWindow> reviewer_;

@@ -330,9 +330,9 @@ private slots:
         };
         const QString first = pageText(1);
         const QString second = pageText(2);
-        QVERIFY2(first.contains(QStringLiteral("Analysis options")) && !first.contains(QStringLiteral("Signatures")),
+        QVERIFY2(first.contains(QStringLiteral("Analysis options")) && !first.contains(QStringLiteral("Reviewer")),
                  qPrintable(first.right(400)));
-        QVERIFY2(second.contains(QStringLiteral("Signatures")) && second.contains(QStringLiteral("Reviewer")),
+        QVERIFY2(second.contains(QStringLiteral("Reviewer")) && !second.contains(QStringLiteral("Analysis options")),
                  qPrintable(second));
     }
 

@@ -82,7 +82,7 @@ private slots:
         const StarbenchOutcome o = runStarbench({QStringLiteral("run"), QStringLiteral("te-single"), QStringLiteral("--spec"),
                                                  broken, QStringLiteral("--out"), out_file});
         QCOMPARE(o.exit_code, 2);
-        QVERIFY2(o.err.contains(broken + QStringLiteral(": limits.te_single.x: expected a positive number of arcsec, got 0")),
+        QVERIFY2(o.err.contains(broken + QStringLiteral(": limits.te_single.x: expected a number above 0 arcsec, got 0")),
                  qPrintable(o.err));
         QVERIFY(!QFile::exists(out_file));  // nothing was created, nothing moved
         // The same file in the lab's folder stops every run, whatever its model: a folder

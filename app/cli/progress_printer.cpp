@@ -77,4 +77,20 @@ void ProgressPrinter::finish()
     out_.flush();
 }
 
+std::optional<QString> runEventLine(const RunEvent &event)
+{
+    const QString text = QString::fromStdString(event.record.text);
+    if (event.kind == RunEventKind::ReplayChecked)
+        return text;
+    switch (event.record.level) {
+    case EventLevel::Info:
+        return std::nullopt;
+    case EventLevel::Warning:
+        return QStringLiteral("warning: ") + text;
+    case EventLevel::Error:
+        return QStringLiteral("error: ") + text;
+    }
+    return std::nullopt;
+}
+
 } // namespace starbench::app

@@ -6,6 +6,7 @@
 #include <QString>
 #include <QTextStream>
 #include <mutex>
+#include <optional>
 
 namespace starbench::app {
 
@@ -37,6 +38,11 @@ private:
     int last_decile_ = -1;
     bool bar_shown_ = false;
 };
+
+// The line `starbench run` prints for a runner event, or nothing: the replay check always
+// (it tells whether a resumed run reproduces the recording), the rest only when they warn
+// or fail ("warning: TEXT", "error: TEXT"). Steps' progress is in the bar.
+std::optional<QString> runEventLine(const RunEvent &event);
 
 // True when stdout is a terminal (and TERM is not "dumb").
 bool stdoutIsTerminal();

@@ -390,12 +390,9 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
     ProgressPrinter printer(out, stdoutIsTerminal(), bench->deterministic);
     RunObserver observer;
     observer.progress = [&](const RunProgress &p) { printer.update(p); };
-    observer.event = [&](const EventRecord &e) {
-        if (e.text.rfind("replayed ", 0) == 0)
-            printer.message(QString::fromStdString(e.text));
-        else if (e.level != EventLevel::Info)
-            printer.message(QStringLiteral("%1: %2").arg(QLatin1String(e.level == EventLevel::Error ? "error" : "warning"),
-                                                         QString::fromStdString(e.text)));
+    observer.event = [&](const RunEvent &e) {
+        if (const std::optional<QString> line = runEventLine(e))
+            printer.message(*line);
     };
     const RunDevices devices = prepareRunDevices(*bench, setup.plan);
     std::optional<Runner> runner;

@@ -53,11 +53,10 @@ RunSummary RunExecution::run()
     }
     const int total = static_cast<int>(plan_.steps.size());
     const int already = progress_.stepsDone();
-    event(EventLevel::Info,
+    event(already == 0 ? RunEventKind::RunStarted : RunEventKind::RunResumed, EventLevel::Info,
           already == 0 ? "run started: " + std::to_string(total) + " steps of " + procedureName(plan_.parameters.procedure)
                        : "run resumed: " + std::to_string(already) + " of " + std::to_string(total)
-                             + " steps already committed",
-          true);
+                             + " steps already committed");
     reportProgress(RunState::Running);
 
     try {
@@ -68,12 +67,11 @@ RunSummary RunExecution::run()
                 continue;
             }
             if (replayed_steps_ > 0) {
-                event(replay_mismatches_ == 0 ? EventLevel::Info : EventLevel::Warning,
+                event(RunEventKind::ReplayChecked, replay_mismatches_ == 0 ? EventLevel::Info : EventLevel::Warning,
                       "replayed " + std::to_string(replayed_steps_) + " committed steps on the bench: "
                           + (replay_mismatches_ == 0 ? "every capture reproduced as recorded"
                                                      : std::to_string(replay_mismatches_)
-                                                           + " steps differ from the recording"),
-                      true);
+                                                           + " steps differ from the recording"));
                 replayed_steps_ = 0;
             }
             const StepEnd end = runStep(position);
@@ -82,16 +80,15 @@ RunSummary RunExecution::run()
                 summary_.state = RunState::Aborted;
                 summary_.message = problem.empty() ? "aborted by the operator; the turntable is stopped"
                                                    : "aborted by the operator; " + problem;
-                event(problem.empty() ? EventLevel::Warning : EventLevel::Error, "run " + summary_.message, true);
+                event(RunEventKind::Aborted, problem.empty() ? EventLevel::Warning : EventLevel::Error, "run " + summary_.message);
                 break;
             }
             if (end == StepEnd::Held) {
                 const std::string problem = stopTableSafely();
                 if (!problem.empty())
                     summary_.message += "; " + problem;
-                event(EventLevel::Error,
-                      "run held: " + summary_.message + "; the session stays open for a person to clear the cause and resume it",
-                      true);
+                event(RunEventKind::Held, EventLevel::Error,
+                      "run held: " + summary_.message + "; the session stays open for a person to clear the cause and resume it");
                 break;
             }
             if (end == StepEnd::StopRun) {
@@ -99,7 +96,7 @@ RunSummary RunExecution::run()
                 summary_.state = RunState::Failed;
                 if (!problem.empty())
                     summary_.message += "; " + problem;
-                event(EventLevel::Error, "run stopped: " + summary_.message, true);
+                event(RunEventKind::Stopped, EventLevel::Error, "run stopped: " + summary_.message);
                 break;
             }
         }
@@ -107,7 +104,7 @@ RunSummary RunExecution::run()
             summary_.message = std::to_string(summary_.steps_done) + " steps done, "
                                + std::to_string(summary_.steps_skipped) + " skipped, "
                                + std::to_string(summary_.steps_failed) + " failed";
-            event(EventLevel::Info, "run finished: " + summary_.message, true);
+            event(RunEventKind::Finished, EventLevel::Info, "run finished: " + summary_.message);
         }
     } catch (const SessionError &) {
         // Nothing more can be recorded: leave the table at rest and report the session's error.
@@ -119,7 +116,7 @@ RunSummary RunExecution::run()
         const std::string problem = stopTableSafely();
         summary_.state = RunState::Failed;
         summary_.message = std::string("run failed: ") + e.what() + (problem.empty() ? "" : "; " + problem);
-        event(EventLevel::Error, summary_.message, true);
+        event(RunEventKind::Failed, EventLevel::Error, summary_.message);
     }
     summary_.bench_duration_s = elapsedS();
     reportProgress(summary_.state, summary_.message);
@@ -154,12 +151,12 @@ RunExecution::StepEnd RunExecution::runStep(std::size_t position)
                 try {
                     checkpoint();  // a due lab reading, a pause or an abort before anything moves
                     if (a > 1) {
-                        event(EventLevel::Info, name + ": retry " + std::to_string(a - 1) + " of "
+                        event(RunEventKind::StepRetry, EventLevel::Info, name + ": retry " + std::to_string(a - 1) + " of "
                                                     + std::to_string(options_.max_retries) + " after: " + failure.reason);
                         backOffBeforeRetry(a - 1);
                         recoverBeforeRetry();
                     }
-                    event(EventLevel::Info, name + " started (attempt " + std::to_string(a) + " of "
+                    event(RunEventKind::StepStarted, EventLevel::Info, name + " started (attempt " + std::to_string(a) + " of "
                                                 + std::to_string(budget) + ")");
                     attempt(step, records);
                     const double active_s = benchNowS() - attempt_start_s - (paused_s_ - paused_before_s);
@@ -167,7 +164,7 @@ RunExecution::StepEnd RunExecution::runStep(std::size_t position)
                     records.outcome.attempts = attempts;
                     records.outcome.reason = failure.reason.empty() ? "" : "retried after: " + failure.reason;
                     const int taken = static_cast<int>(records.captures.size() + records.attitudes.size());
-                    event(EventLevel::Info, name + " done: " + std::to_string(taken) + " captures");
+                    event(RunEventKind::StepDone, EventLevel::Info, name + " done: " + std::to_string(taken) + " captures");
                     consecutive_failed_steps_ = 0;
                     commit(position, records, active_s, taken);
                     return StepEnd::Committed;
@@ -176,7 +173,7 @@ RunExecution::StepEnd RunExecution::runStep(std::size_t position)
                 } catch (const StepFailure &e) {
                     failure = {e.what(), false};
                 }
-                event(EventLevel::Warning, name + " attempt " + std::to_string(a) + " of " + std::to_string(budget)
+                event(RunEventKind::AttemptFailed, EventLevel::Warning, name + " attempt " + std::to_string(a) + " of " + std::to_string(budget)
                                                + " failed: " + failure.reason);
                 bool table_unreachable = false;
                 operator_fault = operatorFault(table_unreachable);
@@ -213,19 +210,19 @@ RunExecution::StepEnd RunExecution::runStep(std::size_t position)
             switch (options_.on_failure) {
             case StepFailurePolicy::Skip:
                 records.outcome.status = StepStatus::Skipped;
-                event(EventLevel::Warning,
+                event(RunEventKind::StepSkipped, EventLevel::Warning,
                       name + " skipped after " + std::to_string(attempts) + " attempts: " + failure.reason);
                 ++consecutive_failed_steps_;
                 commit(position, records, 0.0, 0);
                 return StepEnd::Committed;
             case StepFailurePolicy::Abort:
                 records.outcome.status = StepStatus::Failed;
-                event(EventLevel::Error, failed + "; the run stops");
+                event(RunEventKind::StepFailed, EventLevel::Error, failed + "; the run stops");
                 commit(position, records, 0.0, 0);
                 summary_.message = failed;
                 return StepEnd::StopRun;
             case StepFailurePolicy::Pause:
-                event(EventLevel::Warning, failed + "; pausing");
+                event(RunEventKind::StepFailed, EventLevel::Warning, failed + "; pausing");
                 // The step is not committed while the run waits: keep what it recorded.
                 flushActive();
                 pause_reason_ = failed + "; resume to try it again";
@@ -235,7 +232,7 @@ RunExecution::StepEnd RunExecution::runStep(std::size_t position)
             }
         }
     } catch (const RunAborted &) {
-        event(EventLevel::Warning, name + " interrupted by the abort: not committed");
+        event(RunEventKind::StepInterrupted, EventLevel::Warning, name + " interrupted by the abort: not committed");
         flushActive();
         active_ = nullptr;
         progress_.clearCurrent();
@@ -247,7 +244,7 @@ std::optional<RunExecution::StepEnd> RunExecution::hold(const std::string &reaso
 {
     flushActive();
     if (options_.on_hold == HoldAction::Pause) {
-        event(EventLevel::Error, "run held: " + reason, true);
+        event(RunEventKind::Held, EventLevel::Error, "run held: " + reason);
         pause_reason_ = reason + "; a person clears the cause, then resumes";
         control_.requestPause();
         held_ = true;
@@ -258,7 +255,7 @@ std::optional<RunExecution::StepEnd> RunExecution::hold(const std::string &reaso
             throw;
         }
         held_ = false;
-        event(EventLevel::Info, "resumed by a person after: " + reason, true);
+        event(RunEventKind::ResumedAfterHold, EventLevel::Info, "resumed by a person after: " + reason);
         return std::nullopt;
     }
     active_ = nullptr;
@@ -444,7 +441,7 @@ void RunExecution::readEnvironmentIfDue()
     if (record.in_range)
         return;
     const std::string text = "lab conditions out of range: " + outOfRangeText(record, options_.lab);
-    event(EventLevel::Warning, text);
+    event(RunEventKind::LabOutOfRange, EventLevel::Warning, text);
     if (options_.out_of_range == OutOfRangePolicy::Pause) {
         pause_reason_ = text;
         control_.requestPause();
@@ -455,14 +452,14 @@ void RunExecution::pauseHere()
 {
     const std::string message = pause_reason_.empty() ? "paused by the operator" : pause_reason_;
     pause_reason_.clear();
-    event(EventLevel::Info, "run paused: " + message, true);
+    event(RunEventKind::Paused, EventLevel::Info, "run paused: " + message);
     reportProgress(RunState::Paused, message);
     const double since_s = benchNowS();
     const bool go_on = control_.waitWhilePaused();
     paused_s_ += benchNowS() - since_s;
     if (!go_on)
         throw RunAborted{};
-    event(EventLevel::Info, "run resumed", true);
+    event(RunEventKind::Continued, EventLevel::Info, "run resumed");
     reportProgress(RunState::Running);
 }
 
@@ -474,7 +471,7 @@ void RunExecution::captureTaken()
         reportProgress(RunState::Running);
 }
 
-void RunExecution::event(EventLevel level, const std::string &text, bool run_event)
+void RunExecution::event(RunEventKind kind, EventLevel level, const std::string &text)
 {
     EventRecord record;
     record.timestamp_s = benchNowS();
@@ -483,12 +480,12 @@ void RunExecution::event(EventLevel level, const std::string &text, bool run_eve
     record.text = text;
     if (replaying_)
         return;  // recorded when the step first ran
-    if (active_ && !run_event)
+    if (active_ && !isRunLevelEvent(kind))
         active_->events.push_back(record);
     else
         session_.appendEvents({record});
     if (observer_.event)
-        observer_.event(record);
+        observer_.event(RunEvent{kind, record, active_ ? plan_.steps[active_position_].index : -1});
 }
 
 void RunExecution::reportProgress(RunState state, const std::string &message)

@@ -95,8 +95,8 @@ private:
     void pauseHere();
     void captureTaken();
 
-    // An event of the active step goes with its records; a run event is written at once.
-    void event(EventLevel level, const std::string &text, bool run_event = false);
+    // An event of the active step goes with its records; a run-level one is written at once.
+    void event(RunEventKind kind, EventLevel level, const std::string &text);
     void reportProgress(RunState state, const std::string &message = {});
     double benchNowS() const { return devices_.clock.nowS(); }
     double elapsedS() const { return benchNowS() - start_s_; }

@@ -100,10 +100,10 @@ void RunExecution::recoverBeforeRetry()
         // an Operator fault (emergency stop, limit switch, following error) waits for a person.
         if (status.softwareMayClear() && !status.moving) {
             devices_.turntable.clearFault();
-            event(EventLevel::Info, "turntable fault cleared before the retry: " + status.fault_text + " (transient)");
+            event(RunEventKind::TurntableFaultCleared, EventLevel::Info, "turntable fault cleared before the retry: " + status.fault_text + " (transient)");
         }
     } catch (const hal::DeviceFault &e) {
-        event(EventLevel::Warning, std::string("turntable not answering before the retry: ") + e.what());
+        event(RunEventKind::TurntableNotAnswering, EventLevel::Warning, std::string("turntable not answering before the retry: ") + e.what());
     }
 }
 

@@ -56,6 +56,36 @@ std::string stepFailurePolicyName(StepFailurePolicy policy)
     return "unknown";
 }
 
+bool isRunLevelEvent(RunEventKind kind)
+{
+    switch (kind) {
+    case RunEventKind::RunStarted:
+    case RunEventKind::RunResumed:
+    case RunEventKind::ReplayChecked:
+    case RunEventKind::Paused:
+    case RunEventKind::Continued:
+    case RunEventKind::Held:
+    case RunEventKind::ResumedAfterHold:
+    case RunEventKind::Aborted:
+    case RunEventKind::Stopped:
+    case RunEventKind::Finished:
+    case RunEventKind::Failed:
+        return true;
+    case RunEventKind::StepStarted:
+    case RunEventKind::StepRetry:
+    case RunEventKind::StepDone:
+    case RunEventKind::AttemptFailed:
+    case RunEventKind::StepSkipped:
+    case RunEventKind::StepFailed:
+    case RunEventKind::StepInterrupted:
+    case RunEventKind::TurntableFaultCleared:
+    case RunEventKind::TurntableNotAnswering:
+    case RunEventKind::LabOutOfRange:
+        return false;
+    }
+    return false;
+}
+
 std::string runStateName(RunState state)
 {
     switch (state) {

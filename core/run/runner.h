@@ -125,11 +125,49 @@ private:
     std::condition_variable changed_;
 };
 
+// What a runner event reports. Consumers decide by the kind; the text is for people and
+// may change.
+enum class RunEventKind {
+    // The run as a whole, written to the session at once.
+    RunStarted,        // a run of a new session started
+    RunResumed,        // a run of a session with committed steps started again
+    ReplayChecked,     // committed steps were driven again and compared with the recording
+    Paused,            // by the operator or a policy (RunProgress::message says why)
+    Continued,         // after a pause
+    Held,              // stopped for a person (HoldAction)
+    ResumedAfterHold,  // a person cleared the cause of a hold and resumed
+    Aborted,           // by the operator; the table is stopped
+    Stopped,           // a failed step stopped the run (StepFailurePolicy::Abort)
+    Finished,          // every step is committed
+    Failed,            // something unexpected ended the run
+    // One step, recorded with the step's records.
+    StepStarted,       // an attempt started
+    StepRetry,         // an attempt is tried again after a failed one
+    StepDone,
+    AttemptFailed,
+    StepSkipped,       // failed every attempt; skipped by the policy
+    StepFailed,        // failed every attempt; the run stops or pauses by the policy
+    StepInterrupted,   // the abort came in the middle of the step: not committed
+    TurntableFaultCleared,   // a transient table fault cleared before a retry
+    TurntableNotAnswering,   // the table did not answer before a retry
+    LabOutOfRange,     // the lab's temperature or humidity is out of its limits
+};
+
+// True for the kinds about the run as a whole (RunStarted .. Failed).
+bool isRunLevelEvent(RunEventKind kind);
+
+// One event of a run: its kind and the record the session keeps.
+struct RunEvent {
+    RunEventKind kind = RunEventKind::RunStarted;
+    EventRecord record;
+    int step_index = -1;  // the plan step in hand when it happened; -1 between steps
+};
+
 // Called on the runner's thread; keep them short (post to the UI thread, print a line).
 struct RunObserver {
     std::function<void(const RunProgress &)> progress;
     std::function<void(const StepRecords &)> step_committed;
-    std::function<void(const EventRecord &)> event;
+    std::function<void(const RunEvent &)> event;
 };
 
 struct RunSummary {

@@ -107,7 +107,7 @@ RunPage::RunPage(ProcedureRunWorkflow &workflow, QWidget *parent) : QWizardPage(
     connect(clear_fault_, &QPushButton::clicked, this, &RunPage::clearFault);
     connect(&run, &WizardRun::progressChanged, this, &RunPage::showProgress);
     connect(&run, &WizardRun::stepCommitted, this, &RunPage::addStep);
-    connect(&run, &WizardRun::eventLogged, this, &RunPage::addEvent);
+    connect(&run, &WizardRun::eventLogged, this, &RunPage::addRunEvent);
     connect(&run, &WizardRun::analysisStarted, this, &RunPage::showAnalysing);
     connect(&run, &WizardRun::ended, this, &RunPage::showEnd);
     connect(&run.provisional(), &ProvisionalAnalysis::updated, this,
@@ -158,7 +158,7 @@ void RunPage::clearFault()
 {
     const QString problem = workflow_.run().clearTurntableFault();
     const QString text = problem.isEmpty() ? tr("turntable fault cleared by the operator; resume when ready") : problem;
-    addEvent(EventRecord{0.0, utcNow(UtcPrecision::Milliseconds), EventLevel::Warning, text.toStdString()});
+    listEvent(EventRecord{0.0, utcNow(UtcPrecision::Milliseconds), EventLevel::Warning, text.toStdString()});
 }
 
 void RunPage::addStep(const StepRecords &step)
@@ -173,10 +173,14 @@ void RunPage::addStep(const StepRecords &step)
     }
 }
 
-void RunPage::addEvent(const EventRecord &event)
+void RunPage::addRunEvent(const RunEvent &event)
 {
-    if (event.level == EventLevel::Info && event.text.rfind("run ", 0) != 0)
-        return;  // step by step progress is in the bar; runs' starts, ends, warnings and errors are listed
+    if (runPageListsEvent(event))
+        listEvent(event.record);
+}
+
+void RunPage::listEvent(const EventRecord &event)
+{
     auto *item = new QListWidgetItem(QString::fromStdString(event.text), events_);
     if (event.level != EventLevel::Info)
         item->setForeground(event.level == EventLevel::Error ? QColor(180, 0, 0) : QColor(160, 100, 0));

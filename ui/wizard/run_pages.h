@@ -53,7 +53,8 @@ public:
 private:
     void showProgress(const RunProgress &progress);
     void addStep(const StepRecords &step);
-    void addEvent(const EventRecord &event);
+    void addRunEvent(const RunEvent &event);
+    void listEvent(const EventRecord &event);
     void showAnalysing();
     void showEnd();
     // The operator's Clear turntable fault while the run is held.

@@ -14,6 +14,11 @@
 
 namespace starbench::ui {
 
+bool runPageListsEvent(const RunEvent &event)
+{
+    return isRunLevelEvent(event.kind) || event.record.level != EventLevel::Info;
+}
+
 WizardRun::WizardRun(WizardContext &context, QObject *parent) : QObject(parent), context_(context)
 {
     poll_.setInterval(20);
@@ -90,7 +95,7 @@ void WizardRun::start(const Plan &plan, const SessionIdentity &identity, const Q
             emit stepCommitted(step);
         }, Qt::QueuedConnection);
     };
-    observer.event = [this](const EventRecord &event) {
+    observer.event = [this](const RunEvent &event) {
         QMetaObject::invokeMethod(this, [this, event] { emit eventLogged(event); }, Qt::QueuedConnection);
     };
     RunOptions options = context_.run_options;

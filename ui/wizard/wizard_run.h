@@ -17,6 +17,10 @@
 
 namespace starbench::ui {
 
+// Whether the run page lists a runner event: the run's own (started, paused, held, ended ...)
+// and every warning and error; a step's progress is in the bar.
+bool runPageListsEvent(const RunEvent &event);
+
 // One test run of a wizard, recorded as `starbench run` records it: the session is
 // created with the header core/campaign/run_preparation.h builds, the runner works on a
 // BackgroundRun thread, and when every step is in the session is closed and analysed on
@@ -92,7 +96,7 @@ signals:
     void started();
     void progressChanged(const starbench::RunProgress &progress);
     void stepCommitted(const starbench::StepRecords &step);
-    void eventLogged(const starbench::EventRecord &event);
+    void eventLogged(const starbench::RunEvent &event);
     // The run's thread ended with every step in: the close and analysis begin.
     void analysisStarted();
     // The run has ended (finished, aborted or failed); a finished run is closed and analysed.

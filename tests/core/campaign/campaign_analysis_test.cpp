@@ -16,6 +16,7 @@
 #include <QJsonObject>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -69,16 +70,14 @@ protected:
         RunOptions options;
         options.max_retries = 0;
         RunObserver observer;
-        observer.event = [&](const EventRecord &e) {
-            for (int index : failing) {
-                const std::string step = "step " + std::to_string(index) + " (";
-                if (e.text.rfind(step, 0) == 0 && e.text.find(" started") != std::string::npos) {
-                    hal::sim::FaultConfig faults;
-                    faults.lamp_failure = true;
-                    world->setFaults(faults);
-                }
+        observer.event = [&](const RunEvent &e) {
+            const bool fails = std::find(failing.begin(), failing.end(), e.step_index) != failing.end();
+            if (e.kind == RunEventKind::StepStarted && fails) {
+                hal::sim::FaultConfig faults;
+                faults.lamp_failure = true;
+                world->setFaults(faults);
             }
-            if (e.text.find(" skipped after ") != std::string::npos)
+            if (e.kind == RunEventKind::StepSkipped)
                 world->setFaults({});
         };
         return recordOn(bench, parameters, options, observer, name, static_cast<int>(failing.size()));

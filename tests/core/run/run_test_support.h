@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <condition_variable>
+#include <iterator>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -103,6 +104,37 @@ private:
     std::mutex mutex_;
     std::condition_variable changed_;
     bool raised_ = false;
+};
+
+// The events a runner emits, recorded from its thread; read them once the run has ended.
+class RunEvents {
+public:
+    // `observer`, its own event handler (if any) called after the recording.
+    RunObserver recording(RunObserver observer = {})
+    {
+        observer.event = [this, inner = std::move(observer.event)](const RunEvent &event) {
+            {
+                std::lock_guard lock(mutex_);
+                events_.push_back(event);
+            }
+            if (inner)
+                inner(event);
+        };
+        return observer;
+    }
+    std::vector<RunEvent> of(RunEventKind kind) const
+    {
+        std::lock_guard lock(mutex_);
+        std::vector<RunEvent> out;
+        std::copy_if(events_.begin(), events_.end(), std::back_inserter(out),
+                     [kind](const RunEvent &e) { return e.kind == kind; });
+        return out;
+    }
+    int count(RunEventKind kind) const { return static_cast<int>(of(kind).size()); }
+
+private:
+    mutable std::mutex mutex_;
+    std::vector<RunEvent> events_;
 };
 
 } // namespace starbench::testing_support

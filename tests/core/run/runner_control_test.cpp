@@ -16,6 +16,7 @@ namespace {
 using testing_support::hasEvent;
 using testing_support::Latch;
 using testing_support::MemorySession;
+using testing_support::RunEvents;
 using testing_support::planOf;
 using testing_support::SimRig;
 using testing_support::starPlan;
@@ -40,9 +41,12 @@ TEST(RunnerControl, aResumedRunContinuesAfterTheCommittedSteps)
     std::vector<RunProgress> progress;
     RunObserver observer;
     observer.progress = [&](const RunProgress &p) { progress.push_back(p); };
-    Runner runner(plan, rig.devices(), session, {}, observer);
+    RunEvents run_events;
+    Runner runner(plan, rig.devices(), session, {}, run_events.recording(observer));
     const RunSummary summary = runner.run();
 
+    EXPECT_EQ(run_events.count(RunEventKind::RunResumed), 1);
+    EXPECT_EQ(run_events.count(RunEventKind::RunStarted), 0);
     EXPECT_EQ(summary.state, RunState::Finished);
     EXPECT_EQ(summary.steps_done, 4);     // step 0 from before and 2, 3, 4
     EXPECT_EQ(summary.steps_skipped, 1);  // step 1 from before
@@ -70,13 +74,14 @@ TEST(RunnerControl, anAbortFromAnotherThreadStopsTheTableMidMoveAndKeepsOnlyWhol
     plan.steps.push_back(starStep(2, 1900.0, 150.0, 4, config));  // a long move from step 1
     Latch step_two_started, abort_requested;
     RunObserver observer;
-    observer.event = [&](const EventRecord &e) {
-        if (e.text.find("step 2 (te-single, star captures) started") != std::string::npos) {
+    observer.event = [&](const RunEvent &e) {
+        if (e.kind == RunEventKind::StepStarted && e.step_index == 2) {
             step_two_started.raise();
             abort_requested.wait();
         }
     };
-    Runner runner(plan, rig.devices(), session, {}, observer);
+    RunEvents run_events;
+    Runner runner(plan, rig.devices(), session, {}, run_events.recording(observer));
     BackgroundRun background(runner);
     background.start();
     step_two_started.wait();
@@ -100,6 +105,9 @@ TEST(RunnerControl, anAbortFromAnotherThreadStopsTheTableMidMoveAndKeepsOnlyWhol
     const std::vector<EventRecord> events = session.events();
     EXPECT_TRUE(hasEvent(events, "step 2 (te-single, star captures) interrupted by the abort: not committed"));
     EXPECT_TRUE(hasEvent(events, "run aborted by the operator", EventLevel::Warning));
+    EXPECT_EQ(run_events.count(RunEventKind::Aborted), 1);
+    ASSERT_EQ(run_events.count(RunEventKind::StepInterrupted), 1);
+    EXPECT_EQ(run_events.of(RunEventKind::StepInterrupted).front().step_index, 2);
 }
 
 TEST(RunnerControl, aPauseFromAnotherThreadHoldsTheRunBetweenStepsUntilResumed)
@@ -123,7 +131,8 @@ TEST(RunnerControl, aPauseFromAnotherThreadHoldsTheRunBetweenStepsUntilResumed)
             paused.raise();
         }
     };
-    Runner runner(plan, rig.devices(), session, {}, observer);
+    RunEvents run_events;
+    Runner runner(plan, rig.devices(), session, {}, run_events.recording(observer));
     BackgroundRun background(runner);
     background.start();
     first_committed.wait();
@@ -145,6 +154,8 @@ TEST(RunnerControl, aPauseFromAnotherThreadHoldsTheRunBetweenStepsUntilResumed)
     const std::vector<EventRecord> events = session.events();
     EXPECT_TRUE(hasEvent(events, "run paused: paused by the operator"));
     EXPECT_TRUE(hasEvent(events, "run resumed"));
+    EXPECT_EQ(run_events.count(RunEventKind::Paused), 1);
+    EXPECT_EQ(run_events.count(RunEventKind::Continued), 1);
 }
 
 TEST(RunnerControl, theEtaFollowsTheBenchTimePerCaptureSoFar)
@@ -205,8 +216,8 @@ TEST(RunnerControl, aSessionThatCannotRecordStopsTheRunWithSessionError)
     SimRig rig(config);
     MemorySession session;
     RunObserver observer;
-    observer.event = [&](const EventRecord &e) {
-        if (e.text.find("step 0 (te-single, star captures) started") != std::string::npos)
+    observer.event = [&](const RunEvent &e) {
+        if (e.kind == RunEventKind::StepStarted && e.step_index == 0)
             session.failWrites(true);
     };
     Runner runner(starPlan(2, 2, config), rig.devices(), session, {}, observer);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <stdexcept>
 
 namespace starbench {
 namespace {
@@ -14,6 +15,7 @@ namespace {
 using testing_support::hasEvent;
 using testing_support::Latch;
 using testing_support::MemorySession;
+using testing_support::RunEvents;
 using testing_support::planOf;
 using testing_support::SimRig;
 using testing_support::starPlan;
@@ -26,8 +28,13 @@ TEST(RunnerFaults, droppedFramesAreRetriedThenTheStepIsSkippedWithTheReason)
     faults.sensor_drop_every = 3;
     rig.world->setFaults(faults);
     MemorySession session;
-    Runner runner(starPlan(2, 5, config), rig.devices(), session);
+    RunEvents run_events;
+    Runner runner(starPlan(2, 5, config), rig.devices(), session, {}, run_events.recording());
     const RunSummary summary = runner.run();
+    EXPECT_EQ(run_events.count(RunEventKind::AttemptFailed), 6);  // 3 attempts of each step
+    EXPECT_EQ(run_events.count(RunEventKind::StepRetry), 4);
+    EXPECT_EQ(run_events.count(RunEventKind::StepSkipped), 2);
+    EXPECT_EQ(run_events.count(RunEventKind::StepDone), 0);
 
     EXPECT_EQ(summary.state, RunState::Finished);
     EXPECT_EQ(summary.steps_skipped, 2);
@@ -53,9 +60,13 @@ TEST(RunnerFaults, aTurntableThatDoesNotAnswerHoldsTheRunWithItsStepUncommitted)
     MemorySession session;
     RunOptions options;
     options.max_retries = 1;
-    Runner runner(starPlan(2, 3, config), rig.devices(), session, options);
+    RunEvents run_events;
+    Runner runner(starPlan(2, 3, config), rig.devices(), session, options, run_events.recording());
     const RunSummary summary = runner.run();
     EXPECT_EQ(summary.state, RunState::Held);
+    EXPECT_GE(run_events.count(RunEventKind::TurntableNotAnswering), 1);
+    EXPECT_EQ(run_events.count(RunEventKind::Held), 1);
+    EXPECT_EQ(run_events.count(RunEventKind::Finished), 0);
     EXPECT_EQ(summary.steps_skipped, 0);
     EXPECT_TRUE(session.committedStepIndices().empty());
     EXPECT_NE(summary.message.find("turntable: no response"), std::string::npos) << summary.message;
@@ -71,13 +82,15 @@ TEST(RunnerFaults, aStalledMoveIsRetriedAfterTheLatchedFaultIsCleared)
     rig.world->setFaults(faults);
     MemorySession session;
     RunObserver observer;
-    observer.event = [&](const EventRecord &e) {
-        if (e.text.find("attempt 1 of 3 failed") != std::string::npos)
+    observer.event = [&](const RunEvent &e) {
+        if (e.kind == RunEventKind::AttemptFailed)
             rig.world->setFaults({});  // the cause is gone; the latched fault is not
     };
-    Runner runner(starPlan(1, 3, config), rig.devices(), session, {}, observer);
+    RunEvents run_events;
+    Runner runner(starPlan(1, 3, config), rig.devices(), session, {}, run_events.recording(observer));
     const RunSummary summary = runner.run();
     EXPECT_EQ(summary.state, RunState::Finished);
+    EXPECT_EQ(run_events.count(RunEventKind::TurntableFaultCleared), 1);
     const StepRecords records = session.step(0);
     EXPECT_EQ(records.outcome.status, StepStatus::Done);
     EXPECT_EQ(records.outcome.attempts, 2);
@@ -99,9 +112,14 @@ TEST(RunnerFaults, theAbortPolicyRecordsTheFailedStepAndStopsTheRun)
     RunOptions options;
     options.on_failure = StepFailurePolicy::Abort;
     options.max_retries = 0;
-    Runner runner(starPlan(3, 3, config), rig.devices(), session, options);
+    RunEvents run_events;
+    Runner runner(starPlan(3, 3, config), rig.devices(), session, options, run_events.recording());
     const RunSummary summary = runner.run();
     EXPECT_EQ(summary.state, RunState::Failed);
+    ASSERT_EQ(run_events.count(RunEventKind::StepFailed), 1);
+    EXPECT_EQ(run_events.of(RunEventKind::StepFailed).front().record.level, EventLevel::Error);
+    EXPECT_EQ(run_events.count(RunEventKind::Stopped), 1);
+    EXPECT_EQ(run_events.count(RunEventKind::Failed), 0);  // a policy's stop, not an unexpected end
     EXPECT_EQ(summary.steps_failed, 1);
     EXPECT_NE(summary.message.find("step 0 (te-single, star captures) failed after 1 attempts"), std::string::npos)
         << summary.message;
@@ -151,6 +169,32 @@ TEST(RunnerFaults, thePausePolicyWaitsForTheOperatorThenTriesTheStepAgain)
     EXPECT_TRUE(hasEvent(session.events(), "attempt 2 of 2 failed: device fault: star simulator: lamp failure"));
 }
 
+// A lab monitor whose driver fails in a way no device contract foresees.
+class BrokenEnvironmentMonitor : public hal::EnvironmentMonitor {
+public:
+    hal::EnvironmentReading read() override { throw std::runtime_error("environment driver: bad checksum"); }
+};
+
+TEST(RunnerFaults, anUnexpectedErrorFailsTheRunStopsTheTableAndSaysWhat)
+{
+    const hal::sim::SimConfig config = hal::sim::idealConfig();
+    SimRig rig(config);
+    BrokenEnvironmentMonitor environment;
+    RunDevices devices = rig.devices();
+    const RunDevices broken{devices.turntable, devices.star_simulator, devices.star_sensor, environment, devices.clock};
+    MemorySession session;
+    RunEvents run_events;
+    Runner runner(starPlan(2, 3, config), broken, session, {}, run_events.recording());
+    const RunSummary summary = runner.run();
+    EXPECT_EQ(summary.state, RunState::Failed);
+    EXPECT_NE(summary.message.find("bad checksum"), std::string::npos) << summary.message;
+    ASSERT_EQ(run_events.count(RunEventKind::Failed), 1);
+    EXPECT_EQ(run_events.of(RunEventKind::Failed).front().record.level, EventLevel::Error);
+    EXPECT_EQ(run_events.count(RunEventKind::Finished), 0);
+    EXPECT_FALSE(rig.bench.turntable->status().moving);
+    EXPECT_TRUE(hasEvent(session.events(), "bad checksum", EventLevel::Error));  // a run-level event: in the session
+}
+
 TEST(RunnerEnvironment, anOutOfRangeLabIsRecordedWithAWarning)
 {
     hal::sim::SimConfig config = hal::sim::idealConfig();
@@ -159,10 +203,12 @@ TEST(RunnerEnvironment, anOutOfRangeLabIsRecordedWithAWarning)
     MemorySession session;
     RunOptions options;
     options.environment_period_s = 0.5;
-    Runner runner(starPlan(2, 20, config), rig.devices(), session, options);
+    RunEvents run_events;
+    Runner runner(starPlan(2, 20, config), rig.devices(), session, options, run_events.recording());
     const RunSummary summary = runner.run();
     EXPECT_EQ(summary.state, RunState::Finished);
     EXPECT_EQ(summary.steps_done, 2);
+    EXPECT_GE(run_events.count(RunEventKind::LabOutOfRange), 2);
     const std::vector<EnvironmentRecord> readings = session.environment();
     ASSERT_GE(readings.size(), 6u);
     for (const EnvironmentRecord &r : readings) {

@@ -8,6 +8,7 @@ namespace {
 
 using testing_support::hasEvent;
 using testing_support::MemorySession;
+using testing_support::RunEvents;
 using testing_support::SimRig;
 using testing_support::starPlan;
 
@@ -44,8 +45,11 @@ TEST(RunnerReplay, aResumedRunThatReplaysItsCommittedStepsEndsAsAnUninterruptedO
     RunOptions options;
     options.replay_committed_steps = true;
     SimRig rig(noisyConfig());
-    Runner runner(plan, rig.devices(), resumed, options);
+    RunEvents run_events;
+    Runner runner(plan, rig.devices(), resumed, options, run_events.recording());
     ASSERT_EQ(runner.run().state, RunState::Finished);
+    ASSERT_EQ(run_events.count(RunEventKind::ReplayChecked), 1);
+    EXPECT_EQ(run_events.of(RunEventKind::ReplayChecked).front().record.level, EventLevel::Info);  // reproduced
 
     for (int step = 0; step < 4; ++step) {
         const std::vector<CaptureRecord> a = whole.captures(step);

@@ -17,6 +17,7 @@ namespace {
 using testing_support::hasEvent;
 using testing_support::Latch;
 using testing_support::MemorySession;
+using testing_support::RunEvents;
 using testing_support::SimRig;
 using testing_support::starPlan;
 
@@ -199,8 +200,8 @@ TEST(RunnerSafety, anAbortDuringAFrozenMoveEndsTheRunInSeconds)
     MemorySession session;
     Latch moving;
     RunObserver observer;
-    observer.event = [&](const EventRecord &e) {
-        if (e.text.find("started (attempt 1") != std::string::npos)
+    observer.event = [&](const RunEvent &e) {
+        if (e.kind == RunEventKind::StepStarted)
             moving.raise();
     };
     RunOptions options;
@@ -242,7 +243,8 @@ TEST(RunnerSafety, inTheWindowAHoldPausesForThePersonAndResumesAfterTheClear)
     };
     RunOptions options;
     options.on_hold = HoldAction::Pause;
-    Runner runner(starPlan(3, 3, config), rig.devices(), session, options, observer);
+    RunEvents run_events;
+    Runner runner(starPlan(3, 3, config), rig.devices(), session, options, run_events.recording(observer));
     BackgroundRun background(runner);
     background.start();
     held.wait();
@@ -255,6 +257,8 @@ TEST(RunnerSafety, inTheWindowAHoldPausesForThePersonAndResumesAfterTheClear)
     EXPECT_EQ(summary.state, RunState::Finished);
     EXPECT_EQ(summary.steps_done, 3);
     EXPECT_TRUE(hasEvent(session.events(), "resumed by a person after"));
+    EXPECT_EQ(run_events.count(RunEventKind::Held), 1);
+    EXPECT_EQ(run_events.count(RunEventKind::ResumedAfterHold), 1);
 }
 
 } // namespace

@@ -13,6 +13,7 @@ namespace {
 
 using testing_support::hasEvent;
 using testing_support::MemorySession;
+using testing_support::RunEvents;
 using testing_support::planOf;
 using testing_support::SimRig;
 using testing_support::starPlan;
@@ -29,8 +30,20 @@ TEST(RunnerStarCaptures, threePositionsOnTheIdealBenchRecordEveryCaptureOnTheTru
     RunObserver observer;
     observer.progress = [&](const RunProgress &p) { progress.push_back(p); };
     observer.step_committed = [&](const StepRecords &) { ++committed; };
-    Runner runner(plan, rig.devices(), session, {}, observer);
+    RunEvents run_events;
+    Runner runner(plan, rig.devices(), session, {}, run_events.recording(observer));
     const RunSummary summary = runner.run();
+    EXPECT_EQ(run_events.count(RunEventKind::RunStarted), 1);
+    EXPECT_EQ(run_events.count(RunEventKind::Finished), 1);
+    EXPECT_EQ(run_events.count(RunEventKind::RunResumed), 0);
+    std::vector<int> started, done;
+    for (const RunEvent &e : run_events.of(RunEventKind::StepStarted))
+        started.push_back(e.step_index);
+    for (const RunEvent &e : run_events.of(RunEventKind::StepDone))
+        done.push_back(e.step_index);
+    EXPECT_EQ(started, (std::vector<int>{0, 1, 2}));
+    EXPECT_EQ(done, (std::vector<int>{0, 1, 2}));
+    EXPECT_EQ(run_events.of(RunEventKind::Finished).front().step_index, -1);  // between steps
 
     EXPECT_EQ(summary.state, RunState::Finished);
     EXPECT_EQ(summary.steps_done, 3);

@@ -68,15 +68,6 @@ QString profileOf(const BenchConfig &config)
     return shippedNameOrPath(config, config.sim.profile);
 }
 
-// An override message without applyOverride's "--set" prefix, for the file's sim.set.
-std::string withoutSetPrefix(const std::string &message)
-{
-    const auto colon = message.find(": ");
-    if (message.rfind("--set", 0) == 0 && colon != std::string::npos)
-        return message.substr(colon + 2);
-    return message;
-}
-
 // The simulated world of the devices on "sim", from the file's sim section and the choice.
 struct ConfiguredSim {
     hal::sim::SimProfile profile;
@@ -90,9 +81,8 @@ ConfiguredSim configuredSim(const BenchConfig &config, const BenchChoice &choice
     for (std::size_t i = 0; i < config.sim.overrides.size(); ++i) {
         try {
             hal::sim::applyOverride(profile.config, config.sim.overrides[i]);
-        } catch (const std::invalid_argument &e) {
-            throw std::invalid_argument(config.source + ": sim.set[" + std::to_string(i) +
-                                        "]: " + withoutSetPrefix(e.what()));
+        } catch (const hal::sim::OverrideError &e) {
+            throw std::invalid_argument(config.source + ": sim.set[" + std::to_string(i) + "]: " + e.detail());
         }
     }
     for (const std::string &assignment : choice.overrides)

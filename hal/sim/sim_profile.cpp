@@ -130,6 +130,18 @@ const std::vector<Field> &fields()
     return all;
 }
 
+// A key or value a profile or an override cannot take: what() places it (`where: detail`),
+// applyOverride turns it into an OverrideError.
+class SettingError : public std::invalid_argument {
+public:
+    SettingError(OverrideProblem what_is_wrong, const std::string &where, const std::string &what_without_where)
+        : std::invalid_argument(where + ": " + what_without_where), problem(what_is_wrong), detail(what_without_where)
+    {
+    }
+    OverrideProblem problem;
+    std::string detail;
+};
+
 const Field *findField(const std::string &key)
 {
     for (const Field &f : fields())
@@ -151,18 +163,19 @@ void setField(SimConfig &config, const Field &f, const QJsonValue &value, const 
     const std::string &key = f.key.key;
     if (f.boolean) {
         if (!value.isBool())
-            throw std::invalid_argument(where + ": " + key + " must be true or false");
+            throw SettingError(OverrideProblem::WrongType, where, key + " must be true or false");
         *f.boolean(config) = value.toBool();
         return;
     }
     if (!value.isDouble())
-        throw std::invalid_argument(where + ": " + key + " must be a number");
+        throw SettingError(OverrideProblem::WrongType, where, key + " must be a number");
     const double v = value.toDouble();
     if (!std::isfinite(v) || v < f.key.min_value || v > f.key.max_value)
-        throw std::invalid_argument(where + ": " + key + " = " + numberText(v) + " is outside "
-                                    + numberText(f.key.min_value) + " .. " + numberText(f.key.max_value));
+        throw SettingError(OverrideProblem::OutOfRange, where,
+                           key + " = " + numberText(v) + " is outside " + numberText(f.key.min_value) + " .. "
+                               + numberText(f.key.max_value));
     if ((f.integer || f.seed) && v != std::floor(v))
-        throw std::invalid_argument(where + ": " + key + " must be a whole number, got " + numberText(v));
+        throw SettingError(OverrideProblem::NotWholeNumber, where, key + " must be a whole number, got " + numberText(v));
     if (f.number)
         *f.number(config) = v;
     else if (f.integer)
@@ -183,8 +196,8 @@ void setFromObject(SimConfig &config, const QJsonObject &object, const std::stri
         }
         const Field *f = findField(key);
         if (!f)
-            throw std::invalid_argument(where + ": unknown parameter " + key
-                                        + " (`starbench profile show default` lists them all)");
+            throw SettingError(OverrideProblem::UnknownKey, where,
+                               "unknown parameter " + key + " (`starbench profile show default` lists them all)");
         setField(config, *f, it.value(), where);
     }
 }
@@ -195,9 +208,9 @@ void checkLimits(const TurntableLimits &l, const std::string &prefix, const std:
     auto check = [&](const char *axis, double min_deg, double max_deg) {
         if (min_deg < max_deg)
             return;
-        throw std::invalid_argument(where + ": " + prefix + axis + "_min_deg = " + numberText(min_deg)
-                                    + " is not below " + prefix + axis + "_max_deg = " + numberText(max_deg)
-                                    + " (limits must have min < max)");
+        throw SettingError(OverrideProblem::Inconsistent, where,
+                           prefix + axis + "_min_deg = " + numberText(min_deg) + " is not below " + prefix + axis
+                               + "_max_deg = " + numberText(max_deg) + " (limits must have min < max)");
     };
     check("rotation", l.rotation_min_deg, l.rotation_max_deg);
     check("tilt", l.tilt_min_deg, l.tilt_max_deg);
@@ -208,7 +221,7 @@ void checkConsistency(const SimConfig &c, const std::string &where)
     checkLimits(c.turntable.limits, "turntable.limits.", where);
     checkLimits(c.turntable.hard_limits, "turntable.hard_limits.", where);
     if (c.detector.bias_adu >= std::exp2(c.detector.adc_bits) - 1.0)
-        throw std::invalid_argument(where + ": detector.bias_adu must be below the ADC range");
+        throw SettingError(OverrideProblem::Inconsistent, where, "detector.bias_adu must be below the ADC range");
 }
 
 void insertAt(QJsonObject &root, const std::string &dotted, const QJsonValue &value)
@@ -268,32 +281,46 @@ SimProfile readProfileFile(const std::string &path)
     return parseProfile(QByteArray::fromStdString(json), path);
 }
 
+OverrideError::OverrideError(OverrideProblem problem, std::string key, std::string value, const std::string &detail)
+    : std::invalid_argument("--set: " + detail), problem_(problem), key_(std::move(key)), value_(std::move(value)),
+      detail_(detail)
+{
+}
+
 void applyOverride(SimConfig &config, std::string_view assignment)
 {
     const auto eq = assignment.find('=');
     if (eq == std::string_view::npos || eq == 0)
-        throw std::invalid_argument("--set expects key=value, got \"" + std::string(assignment) + "\"");
+        throw OverrideError(OverrideProblem::NotAnAssignment, "", std::string(assignment),
+                            "expects key=value, got \"" + std::string(assignment) + "\"");
     const std::string key(assignment.substr(0, eq));
     const std::string text(assignment.substr(eq + 1));
     const Field *f = findField(key);
     if (!f)
-        throw std::invalid_argument("--set: unknown parameter " + key
-                                    + " (`starbench profile show default` lists them all)");
+        throw OverrideError(OverrideProblem::UnknownKey, key, text,
+                            "unknown parameter " + key + " (`starbench profile show default` lists them all)");
     QJsonValue value;
     if (f->boolean) {
         if (text != "true" && text != "false")
-            throw std::invalid_argument("--set: " + key + " must be true or false, got \"" + text + "\"");
+            throw OverrideError(OverrideProblem::WrongType, key, text,
+                                key + " must be true or false, got \"" + text + "\"");
         value = text == "true";
     } else {
         bool ok = false;
         const double v = QString::fromStdString(text).toDouble(&ok);
         if (!ok)
-            throw std::invalid_argument("--set: " + key + " must be a number, got \"" + text + "\"");
+            throw OverrideError(OverrideProblem::WrongType, key, text, key + " must be a number, got \"" + text + "\"");
         value = v;
     }
     SimConfig updated = config;
-    setField(updated, *f, value, "--set");
-    checkConsistency(updated, "--set " + key);
+    try {
+        setField(updated, *f, value, "--set");
+        checkConsistency(updated, "--set " + key);
+    } catch (const SettingError &e) {
+        // An inconsistency may name other keys only: say which override caused it.
+        throw OverrideError(e.problem, key, text,
+                            e.problem == OverrideProblem::Inconsistent ? key + "=" + text + ": " + e.detail : e.detail);
+    }
     config = updated;
 }
 

@@ -4,6 +4,7 @@
 
 #include <QByteArray>
 #include <QJsonObject>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -36,7 +37,35 @@ SimProfile parseProfile(const QByteArray &json, const std::string &source);
 // FIFO), parsed as parseProfile does; throws std::invalid_argument naming the file.
 SimProfile readProfileFile(const std::string &path);
 
-// Applies "dotted.key=value" to a configuration, with the same checks.
+// What is wrong with one "key=value" override.
+enum class OverrideProblem {
+    NotAnAssignment,  // no '=' or no key before it
+    UnknownKey,       // the key is not a profile key
+    WrongType,        // not a number, or not true/false for a boolean key
+    OutOfRange,       // a number outside the key's range
+    NotWholeNumber,   // a fraction for an integer key
+    Inconsistent,     // valid alone, but it leaves the profile inconsistent (limits min >= max ...)
+};
+
+// A refused override. what() is "--set: " + detail(); detail() names the key and the value
+// without saying where the override came from, so a caller can place it (a bench file's sim.set[i]).
+class OverrideError : public std::invalid_argument {
+public:
+    OverrideError(OverrideProblem problem, std::string key, std::string value, const std::string &detail);
+    OverrideProblem problem() const { return problem_; }
+    const std::string &key() const { return key_; }      // empty for NotAnAssignment
+    const std::string &value() const { return value_; }  // the text after '=' (the whole assignment for NotAnAssignment)
+    const std::string &detail() const { return detail_; }
+
+private:
+    OverrideProblem problem_;
+    std::string key_;
+    std::string value_;
+    std::string detail_;
+};
+
+// Applies "dotted.key=value" to a configuration, with the same checks as a profile file.
+// Throws OverrideError; a refused override leaves the configuration unchanged.
 void applyOverride(SimConfig &config, std::string_view assignment);
 
 // The effective profile: every key with its value.

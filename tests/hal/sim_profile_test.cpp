@@ -106,5 +106,48 @@ TEST(SimProfile, overridesSetOneKeyOrNameTheProblem)
     EXPECT_EQ(c.exposure_ms, before);  // a refused override changes nothing
 }
 
+// The kind of problem, the key and the value, as fields: a caller places the error without reading its text.
+OverrideError overrideErrorOf(std::string_view assignment)
+{
+    SimConfig c;
+    try {
+        applyOverride(c, assignment);
+    } catch (const OverrideError &e) {
+        return e;
+    }
+    ADD_FAILURE() << assignment << " was accepted";
+    return OverrideError(OverrideProblem::NotAnAssignment, "", "", "");
+}
+
+TEST(SimProfile, aRefusedOverrideSaysWhichKeyWhatValueAndWhatIsWrong)
+{
+    struct Case {
+        std::string_view assignment;
+        OverrideProblem problem;
+        std::string key;
+        std::string value;
+    };
+    for (const Case &c : {
+             Case{"detector.read_noise_e", OverrideProblem::NotAnAssignment, "", "detector.read_noise_e"},
+             Case{"=3", OverrideProblem::NotAnAssignment, "", "=3"},
+             Case{"optics.fov=3", OverrideProblem::UnknownKey, "optics.fov", "3"},
+             Case{"exposure_ms=fast", OverrideProblem::WrongType, "exposure_ms", "fast"},
+             Case{"detector.shot_noise=1", OverrideProblem::WrongType, "detector.shot_noise", "1"},
+             Case{"exposure_ms=0", OverrideProblem::OutOfRange, "exposure_ms", "0"},
+             Case{"optics.width_px=100.5", OverrideProblem::NotWholeNumber, "optics.width_px", "100.5"},
+             Case{"turntable.limits.tilt_max_deg=-40", OverrideProblem::Inconsistent, "turntable.limits.tilt_max_deg",
+                  "-40"},
+         }) {
+        const OverrideError e = overrideErrorOf(c.assignment);
+        EXPECT_EQ(e.problem(), c.problem) << c.assignment;
+        EXPECT_EQ(e.key(), c.key) << c.assignment;
+        EXPECT_EQ(e.value(), c.value) << c.assignment;
+        EXPECT_EQ(std::string(e.what()), "--set: " + e.detail()) << c.assignment;
+        EXPECT_EQ(e.detail().find("--set"), std::string::npos) << e.detail();
+        if (!c.key.empty())  // the detail names the key, whatever the problem
+            EXPECT_NE(e.detail().find(c.key), std::string::npos) << e.detail();
+    }
+}
+
 } // namespace
 } // namespace starbench::hal::sim

@@ -99,10 +99,12 @@ public:
             }
             if (command == "status")
                 return "ok " + faults_.describe();
+            if (command == "requests")
+                return "ok sensor-requests-in-progress=" + std::to_string(sensor_server_.requestsInProgress());
         } catch (const std::invalid_argument &e) {
             return std::string("error: ") + e.what();
         }
-        return "error: unknown command \"" + command + "\" (expected fault SPEC, sim faults.KEY=VALUE, reset or status)";
+        return "error: unknown command \"" + command + "\" (expected fault SPEC, sim faults.KEY=VALUE, reset, status or requests)";
     }
 
 private:

@@ -238,6 +238,12 @@ void SensorServer::serve(Connection &connection)
         ++requests;
         if (faults.drop_after > 0 && requests > faults.drop_after)
             return;
+        // Counted from here until the reply is sent (or the connection given up).
+        ++requests_in_progress_;
+        struct InProgress {
+            std::atomic<int> &count;
+            ~InProgress() { --count; }
+        } in_progress{requests_in_progress_};
         if (faults.delay_ms > 0)
             pause(faults.delay_ms);
         std::vector<std::uint8_t> reply;

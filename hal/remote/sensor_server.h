@@ -75,6 +75,8 @@ public:
     void setFaults(const SensorLinkFaults &faults);  // throws std::invalid_argument for negative values
     SensorLinkFaults faults() const;
     int connectionCount() const;
+    // Requests read in full and not yet answered: a test waits on it to act mid-request.
+    int requestsInProgress() const { return requests_in_progress_.load(); }
     const SensorServerLimits &limits() const { return limits_; }
 
 private:
@@ -103,6 +105,7 @@ private:
     Socket listener_;
     SensorSource source_;
     std::atomic<bool> stopping_{false};
+    std::atomic<int> requests_in_progress_{0};
     mutable std::mutex faults_mutex_;
     SensorLinkFaults faults_;
     mutable std::mutex connections_mutex_;

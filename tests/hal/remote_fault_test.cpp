@@ -32,7 +32,12 @@ TEST(RemoteFaults, simdKilledMidCaptureIsADeviceFaultAtOnceAndANewSimdIsReconnec
     auto sensor = simd.sensor(500);
     sensor->setExposure(3000.0);
     auto capture = std::async(std::launch::async, [&] { return faultOf([&] { sensor->captureWindow({0, 0, 16, 16}); }); });
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    // Kill it once simd is carrying out the capture (the 3 s exposure).
+    const auto asked_at = Clock::now();
+    while (simd.process().control("requests") != "ok sensor-requests-in-progress=1") {
+        ASSERT_LT(Clock::now() - asked_at, std::chrono::seconds(2)) << "the capture never reached simd";
+        std::this_thread::yield();
+    }
     const auto killed_at = Clock::now();
     simd.process().kill();
     ASSERT_EQ(capture.wait_for(std::chrono::seconds(2)), std::future_status::ready) << "the capture hangs";

@@ -1,16 +1,18 @@
 // The device panel on simulated benches built by the composition root: a turntable put in
 // a fault mode shows its fault text, a table that does not answer is lost, readings are
-// fresh (2 Hz), and a slow sensor read neither blocks the UI thread nor the other rows.
+// renewed at every poll, and a slow sensor read neither blocks the UI thread nor the other rows.
 #include "app/composition_root.h"
 #include "hal/api/bench.h"
 #include "ui/mainwindow/device_panel.h"
 #include "telemetry_link_rig.h"
 
-#include <QElapsedTimer>
 #include <QLabel>
 #include <QtTest>
 #include <atomic>
-#include <thread>
+#include <chrono>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
 
 using namespace starbench;
 using namespace starbench::ui;
@@ -24,11 +26,13 @@ hal::Bench simBench(const std::vector<std::string> &overrides = {})
     return app::makeBench(choice);
 }
 
-// A sensor whose temperature takes as long as a read over a slow network.
-class SlowTemperatureSensor : public hal::StarSensor {
+// A sensor whose temperature read is out until the test lets it answer, as a read over a
+// slow network is. A read left waiting answers on its own after kGiveUp, so a panel
+// that waited for it fails the test instead of hanging it.
+class GatedTemperatureSensor : public hal::StarSensor {
 public:
-    SlowTemperatureSensor(std::unique_ptr<hal::StarSensor> inner, std::chrono::milliseconds delay)
-        : inner_(std::move(inner)), delay_(delay) {}
+    static constexpr std::chrono::seconds kGiveUp{20};
+    explicit GatedTemperatureSensor(std::unique_ptr<hal::StarSensor> inner) : inner_(std::move(inner)) {}
     hal::SensorInfo info() const override { return inner_->info(); }
     void setExposure(double exposure_ms) override { inner_->setExposure(exposure_ms); }
     double exposureMs() const override { return inner_->exposureMs(); }
@@ -38,20 +42,61 @@ public:
     hal::Frame captureWindow(const hal::PixelWindow &w) override { return inner_->captureWindow(w); }
     double temperatureC() const override
     {
+        std::unique_lock lock(mutex_);
         ++reads_;
-        std::this_thread::sleep_for(delay_);
+        changed_.wait_for(lock, kGiveUp, [this] { return allowed_ > 0; });
+        if (allowed_ > 0)
+            --allowed_;
+        ++answered_;
         return inner_->temperatureC();
     }
     void setAttitudeRate(double rate_hz) override { inner_->setAttitudeRate(rate_hz); }
     double attitudeRateHz() const override { return inner_->attitudeRateHz(); }
     hal::AttitudeSample nextAttitude() override { return inner_->nextAttitude(); }
-    int reads() const { return reads_; }
+
+    void answer(int reads = 1)
+    {
+        std::lock_guard lock(mutex_);
+        allowed_ += reads;
+        changed_.notify_all();
+    }
+    int reads() const
+    {
+        std::lock_guard lock(mutex_);
+        return reads_;
+    }
+    int answered() const
+    {
+        std::lock_guard lock(mutex_);
+        return answered_;
+    }
 
 private:
     std::unique_ptr<hal::StarSensor> inner_;
-    std::chrono::milliseconds delay_;
-    mutable std::atomic<int> reads_{0};
+    mutable std::mutex mutex_;
+    mutable std::condition_variable changed_;
+    mutable int reads_ = 0;
+    mutable int answered_ = 0;
+    mutable int allowed_ = 0;
 };
+
+// The monitor's clock, moved by the test only.
+struct VirtualClock {
+    std::shared_ptr<std::atomic<double>> now_s = std::make_shared<std::atomic<double>>(100.0);
+    void advance(double seconds) { now_s->store(now_s->load() + seconds); }
+    DeviceMonitor::Clock clock() const
+    {
+        return [now = now_s] { return now->load(); };
+    }
+};
+
+bool everyRowReadAtTheLastPoll(const DeviceMonitor &monitor)
+{
+    for (const DeviceRow &row : monitor.rows())
+        if (!row.age_s || *row.age_s != 0.0)
+            return false;
+    return true;
+}
 
 QString labelText(const DevicePanel &panel, const QString &name)
 {
@@ -128,20 +173,20 @@ private slots:
         QTRY_COMPARE_WITH_TIMEOUT(labelText(panel, QStringLiteral("deviceState:lab")), QStringLiteral("connected"), 5000);
     }
 
-    void readingsStayYoungerThanOneSecond()
+    // Each poll renews every reading: on the monitor's clock, a poll's readings are all back
+    // before the next one is due, so no row's reading is older than a refresh period.
+    void everyPollRenewsEveryReading()
     {
         hal::Bench bench = simBench();
-        DevicePanel panel(bench);
-        QTRY_VERIFY_WITH_TIMEOUT(panel.monitor().rows()[3].age_s.has_value(), 5000);
-        // Over three refresh periods every reading is renewed before it is a second old.
-        QElapsedTimer watch;
-        watch.start();
-        while (watch.elapsed() < 3 * DeviceMonitor::kRefreshMs) {
-            QTest::qWait(DeviceMonitor::kRefreshMs / 2);
-            for (const DeviceRow &row : panel.monitor().rows()) {
-                QVERIFY2(row.age_s.has_value(), qPrintable(row.name));
-                QVERIFY2(*row.age_s < 1.0, qPrintable(QStringLiteral("%1: %2 s").arg(row.name).arg(*row.age_s)));
-            }
+        VirtualClock time;
+        DevicePanel panel(bench, LabLimits{}, nullptr, time.clock());
+        QTRY_VERIFY_WITH_TIMEOUT(everyRowReadAtTheLastPoll(panel.monitor()), 5000);
+        for (int poll = 0; poll < 3; ++poll) {
+            time.advance(DeviceMonitor::kRefreshMs * 1e-3);
+            panel.monitor().poll();
+            for (const DeviceRow &row : panel.monitor().rows())
+                QCOMPARE(*row.age_s, DeviceMonitor::kRefreshMs * 1e-3);  // the reading of the poll before
+            QTRY_VERIFY_WITH_TIMEOUT(everyRowReadAtTheLastPoll(panel.monitor()), 5000);
         }
         QVERIFY(labelText(panel, QStringLiteral("deviceAge:lab")).endsWith(QStringLiteral("s ago")));
     }
@@ -149,23 +194,33 @@ private slots:
     void aSlowSensorReadDoesNotBlockTheUiAndTurnsDegraded()
     {
         hal::Bench bench = simBench();
-        auto *slow = new SlowTemperatureSensor(std::move(bench.star_sensor), std::chrono::milliseconds(2800));
+        auto *slow = new GatedTemperatureSensor(std::move(bench.star_sensor));
         bench.star_sensor.reset(slow);
-        QElapsedTimer construct;
-        construct.start();
-        auto panel = std::make_unique<DevicePanel>(bench);
-        QVERIFY2(construct.elapsed() < 1000, "the panel waited for a device read");
-        QTRY_VERIFY_WITH_TIMEOUT(slow->reads() == 1, 2000);
+        VirtualClock time;
+        auto panel = std::make_unique<DevicePanel>(bench, LabLimits{}, nullptr, time.clock());
+        QCOMPARE(slow->answered(), 0);  // the panel is up while the sensor's first read is out
+        QTRY_COMPARE_WITH_TIMEOUT(slow->reads(), 1, 5000);
         // The table keeps being read while the sensor's read is out.
-        QTRY_VERIFY_WITH_TIMEOUT(panel->monitor().rows()[0].age_s.has_value(), 2000);
+        QTRY_VERIFY_WITH_TIMEOUT(panel->monitor().rows()[0].age_s.has_value(), 5000);
         QVERIFY(!panel->monitor().rows()[2].age_s.has_value());
+        slow->answer();
         QTRY_COMPARE_WITH_TIMEOUT(labelText(*panel, QStringLiteral("deviceState:starSensor")), QStringLiteral("connected"), 5000);
         QVERIFY(labelText(*panel, QStringLiteral("deviceText:starSensor")).contains(QStringLiteral("°C")));
-        // The next read is out for longer than kStaleS: the old reading is shown, degraded, with its age.
-        QTRY_COMPARE_WITH_TIMEOUT(labelText(*panel, QStringLiteral("deviceState:starSensor")), QStringLiteral("degraded"), 5000);
-        QVERIFY(labelText(*panel, QStringLiteral("deviceText:starSensor")).contains(QStringLiteral("no answer")));
+
+        // The next read stays out for longer than kStaleS: the old reading is shown, degraded, with its age.
+        time.advance(DeviceMonitor::kRefreshMs * 1e-3);
+        panel->monitor().poll();
+        QTRY_COMPARE_WITH_TIMEOUT(slow->reads(), 2, 5000);
+        QCOMPARE(labelText(*panel, QStringLiteral("deviceState:starSensor")), QStringLiteral("connected"));
+        time.advance(DeviceMonitor::kStaleS + 0.5);
+        panel->monitor().poll();
+        QCOMPARE(labelText(*panel, QStringLiteral("deviceState:starSensor")), QStringLiteral("degraded"));
+        QVERIFY(labelText(*panel, QStringLiteral("deviceText:starSensor")).contains(QStringLiteral("no answer for ")));
         QVERIFY(*panel->monitor().rows()[2].age_s > DeviceMonitor::kStaleS);
-        QVERIFY(*panel->monitor().rows()[0].age_s < 1.0);
+        // The other devices were read again at that poll.
+        QTRY_COMPARE_WITH_TIMEOUT(*panel->monitor().rows()[0].age_s, 0.0, 5000);
+        QCOMPARE(labelText(*panel, QStringLiteral("deviceState:starSensor")), QStringLiteral("degraded"));
+        slow->answer();
         panel.reset();  // waits for a read still out; the bench outlives it
     }
 };

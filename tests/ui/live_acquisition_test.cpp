@@ -20,6 +20,7 @@ public:
     std::atomic<int> in_flight{0};
     std::atomic<int> most_in_flight{0};
     std::atomic<int> captures{0};
+    std::atomic<int> attempts{0};  // every call, failed ones included
     std::atomic<bool> failing{false};
 
     hal::SensorInfo info() const override
@@ -37,6 +38,7 @@ public:
     double gainEPerAdu() const override { return 1.0; }
     hal::Frame captureFull() override
     {
+        ++attempts;
         const int now = ++in_flight;
         int most = most_in_flight.load();
         while (now > most && !most_in_flight.compare_exchange_weak(most, now)) {
@@ -123,7 +125,9 @@ private slots:
         QSignalSpy failed(&acquisition, &ui::LiveAcquisition::captureFailed);
         acquisition.start();
         QTRY_VERIFY_WITH_TIMEOUT(sensor.captures.load() == 0 && failed.count() == 1, 5000);
-        QTest::qWait(500);  // retried every 200 ms, still one report
+        // Retried (every 200 ms) twice more, still one report.
+        const int attempts = sensor.attempts.load();
+        QTRY_VERIFY_WITH_TIMEOUT(sensor.attempts.load() >= attempts + 2, 5000);
         QCOMPARE(failed.count(), 1);
         QVERIFY(failed.at(0).at(0).toString().contains(QStringLiteral("frame dropped")));
         QCOMPARE(acquisition.framesDelivered(), std::uint64_t(0));

@@ -146,11 +146,26 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(!panel.previewer().isPending(), 20000);
         QCOMPARE(panel.coverageMap().coverage().total(), 5000);
 
-        // A change while a build runs: that build's result is stale and dropped.
+        // A change while a build runs: that build's result is stale and dropped. The change
+        // is made as the 4000-position build goes out, before its result can be handled here.
+        const int dropped_before = panel.previewer().droppedResults();
+        QSignalSpy builds(&panel.previewer(), &PlanPreviewer::buildStarted);
+        QSignalSpy shown(&panel, &PlannerPanel::previewChanged);
+        bool changed_during_the_build = false;
+        connect(&panel.previewer(), &PlanPreviewer::buildStarted, this, [&] {
+            if (builds.count() != 1)  // the spy sees the signal first
+                return;
+            changed_during_the_build = panel.previewer().isBuilding();
+            panel.model().setText(QStringLiteral("lsfe.positions"), QStringLiteral("3000"));
+        });
         panel.model().setText(QStringLiteral("lsfe.positions"), QStringLiteral("4000"));
-        QTest::qWait(PlanPreviewer::kDebounceMs + 20);
-        panel.model().setText(QStringLiteral("lsfe.positions"), QStringLiteral("3000"));
+        QVERIFY(!panel.previewer().isBuilding());  // debounced: nothing out yet
+        QTRY_COMPARE_WITH_TIMEOUT(builds.count(), 1, 5000);
+        QVERIFY(changed_during_the_build);
         QTRY_VERIFY_WITH_TIMEOUT(!panel.previewer().isPending(), 20000);
+        QCOMPARE(builds.count(), 2);  // the 4000 build, then the 3000 one
+        QCOMPARE(panel.previewer().droppedResults(), dropped_before + 1);
+        QCOMPARE(shown.count(), 1);   // only the latest was shown
         QCOMPARE(panel.coverageMap().coverage().total(), 3000);
         QCOMPARE(panel.previewer().preview()->plan->parameters.lsfe.positions, 3000);
         QVERIFY2(panel.readoutText().contains(QStringLiteral("3031 steps")),  // and 31 drift visits

@@ -8,7 +8,9 @@
 #include <QGridLayout>
 #include <QVBoxLayout>
 #include <QtConcurrent>
+#include <chrono>
 #include <exception>
+#include <utility>
 
 namespace starbench::ui {
 namespace {
@@ -138,8 +140,12 @@ QString deviceStateName(DeviceState state)
     return DevicePanel::tr("faulted");
 }
 
-DeviceMonitor::DeviceMonitor(hal::Bench &bench, QObject *parent) : QObject(parent)
+DeviceMonitor::DeviceMonitor(hal::Bench &bench, QObject *parent, Clock clock) : QObject(parent), clock_(std::move(clock))
 {
+    if (!clock_)
+        clock_ = [] {
+            return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+        };
     pool_.setMaxThreadCount(kDevices);
     hal::Turntable *turntable = bench.turntable.get();
     hal::StarSimulator *simulator = bench.star_simulator.get();
@@ -158,8 +164,8 @@ DeviceMonitor::DeviceMonitor(hal::Bench &bench, QObject *parent) : QObject(paren
         connect(channel.watcher, &QFutureWatcher<DeviceReading>::finished, this, [this, i] {
             Channel &c = channels_[i];
             c.last = c.watcher->result();
-            c.since_last.start();
-            c.in_flight.invalidate();
+            c.last_at_s = clock_();
+            c.out_since_s.reset();
             refreshRows();
         });
     }
@@ -179,9 +185,9 @@ DeviceMonitor::~DeviceMonitor()
 void DeviceMonitor::poll()
 {
     for (Channel &channel : channels_) {
-        if (channel.in_flight.isValid())
+        if (channel.out_since_s)
             continue;  // its result has not been handled yet
-        channel.in_flight.start();
+        channel.out_since_s = clock_();
         channel.watcher->setFuture(QtConcurrent::run(&pool_, [read = channel.read] { return guarded(read); }));
     }
     refreshRows();
@@ -189,14 +195,15 @@ void DeviceMonitor::poll()
 
 void DeviceMonitor::refreshRows()
 {
+    const double now_s = clock_();
     for (int i = 0; i < kDevices; ++i) {
         const Channel &channel = channels_[i];
         DeviceRow &row = rows_[i];
         if (channel.last) {
             row.reading = *channel.last;
-            row.age_s = static_cast<double>(channel.since_last.nsecsElapsed()) * 1e-9;
+            row.age_s = now_s - *channel.last_at_s;
         }
-        const double out_s = channel.in_flight.isValid() ? static_cast<double>(channel.in_flight.elapsed()) * 1e-3 : 0.0;
+        const double out_s = channel.out_since_s ? now_s - *channel.out_since_s : 0.0;
         if (out_s > kStaleS && row.reading.state == DeviceState::Connected) {
             row.reading.state = DeviceState::Degraded;
             row.reading.text += tr(" (no answer for %1 s)").arg(out_s, 0, 'f', 1);
@@ -207,7 +214,8 @@ void DeviceMonitor::refreshRows()
 
 DevicePanel::DevicePanel(hal::Bench &bench, QWidget *parent) : DevicePanel(bench, LabLimits{}, parent) {}
 
-DevicePanel::DevicePanel(hal::Bench &bench, const LabLimits &lab_limits, QWidget *parent) : QWidget(parent)
+DevicePanel::DevicePanel(hal::Bench &bench, const LabLimits &lab_limits, QWidget *parent, DeviceMonitor::Clock clock)
+    : QWidget(parent)
 {
     auto *layout = new QVBoxLayout(this);
     auto *grid = new QGridLayout;
@@ -216,7 +224,7 @@ DevicePanel::DevicePanel(hal::Bench &bench, const LabLimits &lab_limits, QWidget
     auto *description = new QLabel(translatedBenchDescription(bench.description), this);
     description->setWordWrap(true);
     grid->addWidget(description, 0, 1, 1, 3);
-    monitor_ = new DeviceMonitor(bench, this);
+    monitor_ = new DeviceMonitor(bench, this, std::move(clock));
     for (int i = 0; i < DeviceMonitor::kDevices; ++i) {
         const QString name = QString::fromLatin1(kObjectNames[i]);
         state_[i] = new QLabel(this);

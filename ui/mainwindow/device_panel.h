@@ -4,7 +4,6 @@
 #include "hal/api/environment_monitor.h"
 #include "hal/api/star_sensor.h"
 
-#include <QElapsedTimer>
 #include <QFutureWatcher>
 #include <QLabel>
 #include <QThreadPool>
@@ -54,16 +53,18 @@ struct DeviceRow {
 // network), one read in flight per device; a read that is still out after kStaleS makes
 // the row degraded, with the age of the reading it still shows. Results come back to the
 // UI thread (queued), where rows() and updated() live. The bench must outlive the monitor;
-// the destructor waits for reads in flight.
+// the destructor waits for reads in flight. Ages are measured on `clock` (monotonic seconds;
+// the steady clock unless a test gives a virtual one).
 class DeviceMonitor : public QObject {
     Q_OBJECT
 public:
+    using Clock = std::function<double()>;
     static constexpr int kDevices = 4;
     static constexpr int kLabRow = 3;  // rows(): turntable, star simulator, star sensor, lab
     static constexpr int kRefreshMs = 500;
     static constexpr double kStaleS = 2.0;
 
-    explicit DeviceMonitor(hal::Bench &bench, QObject *parent = nullptr);
+    explicit DeviceMonitor(hal::Bench &bench, QObject *parent = nullptr, Clock clock = {});
     ~DeviceMonitor() override;
 
     // Starts a read of every device that has none in flight and refreshes the ages.
@@ -79,11 +80,12 @@ private:
         std::function<DeviceReading()> read;
         QFutureWatcher<DeviceReading> *watcher = nullptr;
         std::optional<DeviceReading> last;
-        QElapsedTimer since_last;   // restarted when a read comes back
-        QElapsedTimer in_flight;    // started when a read goes out, invalid once its result is handled
+        std::optional<double> last_at_s;   // when the last read came back
+        std::optional<double> out_since_s; // when the read in flight went out; none once its result is handled
     };
     void refreshRows();
 
+    Clock clock_;
     QThreadPool pool_;
     std::array<Channel, kDevices> channels_;
     std::array<DeviceRow, kDevices> rows_;
@@ -99,7 +101,8 @@ class DevicePanel : public QWidget {
     Q_OBJECT
 public:
     explicit DevicePanel(hal::Bench &bench, QWidget *parent = nullptr);
-    DevicePanel(hal::Bench &bench, const LabLimits &lab_limits, QWidget *parent = nullptr);
+    DevicePanel(hal::Bench &bench, const LabLimits &lab_limits, QWidget *parent = nullptr,
+                DeviceMonitor::Clock clock = {});
     DeviceMonitor &monitor() { return *monitor_; }
     LabGaugesPanel &labGauges() { return *lab_gauges_; }
     void refresh();

@@ -139,7 +139,6 @@ private slots:
         QVERIFY2(r.exit_code == 0, qPrintable(r.out + r.err));
         QVERIFY2(r.out.contains(QStringLiteral("temporal noise")), qPrintable(r.out));
         const double te = teX(r.out);
-        QVERIFY2(te > 0.05 && te < 5.0, qPrintable(r.out));
 
         const Outcome v = run({QStringLiteral("verify"), session});
         QVERIFY2(v.exit_code == 0, qPrintable(v.err));
@@ -152,6 +151,21 @@ private slots:
         QCOMPARE(result.value(QStringLiteral("schema")).toString(), QStringLiteral("starbench.result"));
         QCOMPARE(result.value(QStringLiteral("options")).toObject().value(QStringLiteral("te.equivalent_stars")).toString(),
                  QStringLiteral("9"));
+        // The run's 95 % interval of its 100 captures holds the true TE of the default
+        // profile: 1.5906" (3σ, interval 1.5424 .. 1.6506) from an independent run of 2000
+        // captures (seed 99, 20 positions of 100). The printed figure is the interval's value.
+        QJsonObject te_x;
+        for (const QJsonValue &f : result.value(QStringLiteral("figures")).toArray())
+            if (f.toObject().value(QStringLiteral("quantity")).toString() == QStringLiteral("te_single.x"))
+                te_x = f.toObject();
+        const QJsonObject interval = te_x.value(QStringLiteral("interval_arcsec")).toObject();
+        const double lower = interval.value(QStringLiteral("lower")).toDouble(-1.0);
+        const double upper = interval.value(QStringLiteral("upper")).toDouble(-1.0);
+        constexpr double kLongRunTeArcsec = 1.5906;
+        QVERIFY2(lower > 0.0 && lower <= kLongRunTeArcsec && kLongRunTeArcsec <= upper,
+                 qPrintable(QStringLiteral("interval [%1, %2]").arg(lower).arg(upper)));
+        QVERIFY2(upper - lower < 0.3 * kLongRunTeArcsec, qPrintable(QStringLiteral("interval [%1, %2]").arg(lower).arg(upper)));
+        QVERIFY2(std::abs(te - te_x.value(QStringLiteral("value_arcsec")).toDouble()) < 1e-4, qPrintable(r.out));
 
         const Outcome failing = run({QStringLiteral("analyze"), session, QStringLiteral("--limit"),
                                      QStringLiteral("te_single.x=0.000001")});

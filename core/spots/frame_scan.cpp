@@ -73,6 +73,37 @@ void collectRuns(int row, const std::uint16_t *raw, const std::uint16_t *dark, c
     }
 }
 
+// The scan's block of pixels: every block but a row's last is this wide.
+constexpr int kBlock = 64;
+
+// Whether a whole block has a pixel above the threshold. The trip count is a constant, so
+// that the compiler vectorises the loop at -O2 as well as at -O3: GCC's -O2 cost model
+// vectorises only loops that need no scalar remainder.
+bool blockAbove(const std::uint16_t *raw, std::uint16_t threshold)
+{
+    unsigned any = 0;
+    for (int c = 0; c < kBlock; ++c)
+        any |= static_cast<unsigned>(raw[c] > threshold);
+    return any != 0;
+}
+
+bool blockAboveDark(const std::uint16_t *raw, const std::uint16_t *dark, int threshold)
+{
+    unsigned any = 0;
+    for (int c = 0; c < kBlock; ++c)
+        any |= static_cast<unsigned>(raw[c] - dark[c] + kDarkPedestalAdu > threshold);
+    return any != 0;
+}
+
+// A row's last block, narrower than kBlock.
+bool partialBlockAbove(const std::uint16_t *raw, const std::uint16_t *dark, int width, int threshold)
+{
+    for (int c = 0; c < width; ++c)
+        if ((dark ? raw[c] - dark[c] + kDarkPedestalAdu : raw[c]) > threshold)
+            return true;
+    return false;
+}
+
 } // namespace
 
 FrameLevel sampleFrameLevel(const ImageView16 &frame, const ImageView16 *dark, const std::uint8_t *mask,
@@ -106,7 +137,6 @@ CandidateScan scanCandidates(const ImageView16 &frame, const ImageView16 *dark, 
 {
     CandidateScan scan;
     std::vector<Run> runs;
-    constexpr int kBlock = 64;
     // Without a dark frame the compare runs on the raw uint16 values; a threshold at or
     // above the uint16 range leaves nothing to find.
     if (!dark && threshold_adu >= 65535)
@@ -121,15 +151,14 @@ CandidateScan scanCandidates(const ImageView16 &frame, const ImageView16 *dark, 
         const std::size_t row_begin = runs.size();
         for (int begin = 0; begin < frame.width; begin += kBlock) {
             const int end = std::min(begin + kBlock, frame.width);
-            // The hot loop: an OR of compares over a block, which the compiler vectorises.
-            unsigned any = 0;
-            if (dark_row) {
-                for (int c = begin; c < end; ++c)
-                    any |= static_cast<unsigned>(raw[c] - dark_row[c] + kDarkPedestalAdu > threshold_adu);
-            } else {
-                for (int c = begin; c < end; ++c)
-                    any |= static_cast<unsigned>(raw[c] > raw_threshold);
-            }
+            // The hot loop: an OR of compares over a block, vectorised.
+            bool any = false;
+            if (end - begin < kBlock)
+                any = partialBlockAbove(raw + begin, dark_row ? dark_row + begin : nullptr, end - begin, threshold_adu);
+            else if (dark_row)
+                any = blockAboveDark(raw + begin, dark_row + begin, threshold_adu);
+            else
+                any = blockAbove(raw + begin, raw_threshold);
             if (any)
                 collectRuns(r, raw, dark_row, mask_row, threshold_adu, begin, end, runs);
         }

@@ -144,8 +144,9 @@ TEST(SimProfile, aRefusedOverrideSaysWhichKeyWhatValueAndWhatIsWrong)
         EXPECT_EQ(e.value(), c.value) << c.assignment;
         EXPECT_EQ(std::string(e.what()), "--set: " + e.detail()) << c.assignment;
         EXPECT_EQ(e.detail().find("--set"), std::string::npos) << e.detail();
-        if (!c.key.empty())  // the detail names the key, whatever the problem
+        if (!c.key.empty()) {  // the detail names the key, whatever the problem
             EXPECT_NE(e.detail().find(c.key), std::string::npos) << e.detail();
+        }
     }
 }
 

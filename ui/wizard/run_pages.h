@@ -55,7 +55,8 @@ public:
 private:
     void showProgress(const RunProgress &progress);
     void addStep(const StepRecords &step);
-    void addEvent(const EventRecord &event);
+    void addRunEvent(const RunEvent &event);
+    void listEvent(const EventRecord &event);
     void showAnalysing();
     void showEnd();
     // The part list: each part's status and steps, and the analysis'.

@@ -14,6 +14,11 @@
 
 namespace starbench::ui {
 
+bool runPageListsEvent(const RunEvent &event)
+{
+    return isRunLevelEvent(event.kind) || event.record.level != EventLevel::Info;
+}
+
 WizardRun::WizardRun(WizardContext &context, QObject *parent) : QObject(parent), context_(context)
 {
     poll_.setInterval(20);
@@ -122,7 +127,7 @@ void WizardRun::launch(const Plan &plan, RunOptions options)
             emit partsChanged();
         }, Qt::QueuedConnection);
     };
-    observer.event = [this](const EventRecord &event) {
+    observer.event = [this](const RunEvent &event) {
         QMetaObject::invokeMethod(this, [this, event] { emit eventLogged(event); }, Qt::QueuedConnection);
     };
     options.on_hold = HoldAction::Pause;  // a held run waits for the operator, with a dialog

@@ -1029,6 +1029,26 @@ not analysed: %1</source>
         <source>y</source>
         <translation>y</translation>
     </message>
+    <message>
+        <source>arcsec</source>
+        <translation>角秒</translation>
+    </message>
+    <message>
+        <source>show the offsets and their RMS in arcseconds instead of pixels</source>
+        <translation>以角秒而非像素显示偏移及其 RMS</translation>
+    </message>
+    <message>
+        <source>offset (arcsec)</source>
+        <translation>偏移 (角秒)</translation>
+    </message>
+    <message>
+        <source>px</source>
+        <translation>px</translation>
+    </message>
+    <message>
+        <source>RMS x %1  y %2  total %3 %4 (%5 points)</source>
+        <translation>RMS x %1  y %2  合计 %3 %4（%5 个点）</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::ComparisonView</name>
@@ -1413,6 +1433,22 @@ not analysed: %1</source>
         <source>EMERGENCY STOP: the table is halted and latched until a person clears the fault</source>
         <translation>紧急停止：转台已停止并锁定，须由人工清除故障</translation>
     </message>
+    <message>
+        <source>slew %1 %2</source>
+        <translation>连续转动 %1 %2</translation>
+    </message>
+    <message>
+        <source>the table&apos;s fault is latched (%1): a person must clear it first</source>
+        <translation>转台故障已锁定（%1）：须由人员先清除</translation>
+    </message>
+    <message>
+        <source>slew ended</source>
+        <translation>连续转动结束</translation>
+    </message>
+    <message>
+        <source>home the table to (0°, 0°)</source>
+        <translation>转台回零 (0°, 0°)</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::JogPanel</name>
@@ -1495,6 +1531,18 @@ not analysed: %1</source>
     <message>
         <source>go-to target (°), 0.1° per notch; soft limits %1..%2°</source>
         <translation>定位目标（°），每格 0.1°；软限位 %1..%2°</translation>
+    </message>
+    <message>
+        <source>Home</source>
+        <translation>回零</translation>
+    </message>
+    <message>
+        <source>both axes to the reference position (0°, 0°)</source>
+        <translation>两轴回到参考位置 (0°, 0°)</translation>
+    </message>
+    <message>
+        <source>click: one step; hold: slew until released</source>
+        <translation>单击：一步；按住：连续转动直到松开</translation>
     </message>
 </context>
 <context>
@@ -1619,6 +1667,86 @@ SNR     %6
     <message>
         <source>not saturated</source>
         <translation>未饱和</translation>
+    </message>
+    <message>
+        <source>full range</source>
+        <translation>全范围</translation>
+    </message>
+    <message>
+        <source>auto-stretch</source>
+        <translation>自动拉伸</translation>
+    </message>
+    <message>
+        <source>black / white points</source>
+        <translation>黑点 / 白点</translation>
+    </message>
+    <message>
+        <source>auto-stretch: black = median - 2 sigma, white = median + k sigma of the frame, sigma = 1.4826 MAD</source>
+        <translation>自动拉伸：黑点 = 中位数 − 2σ，白点 = 中位数 + kσ（整帧），σ = 1.4826 MAD</translation>
+    </message>
+    <message>
+        <source>k </source>
+        <translation>k </translation>
+    </message>
+    <message>
+        <source>black </source>
+        <translation>黑点 </translation>
+    </message>
+    <message>
+        <source>white </source>
+        <translation>白点 </translation>
+    </message>
+    <message>
+        <source>Fit</source>
+        <translation>适合窗口</translation>
+    </message>
+    <message>
+        <source>the whole frame in the view (the wheel zooms about the cursor, a drag pans)</source>
+        <translation>整帧显示在视图中（滚轮以光标为中心缩放，拖动平移）</translation>
+    </message>
+    <message>
+        <source>1:1</source>
+        <translation>1:1</translation>
+    </message>
+    <message>
+        <source>one screen pixel per detector pixel, about the star</source>
+        <translation>每个探测器像素一个屏幕像素，以星点为中心</translation>
+    </message>
+    <message>
+        <source>Save frame as FITS…</source>
+        <translation>将帧保存为 FITS…</translation>
+    </message>
+    <message>
+        <source> ms</source>
+        <translation> ms</translation>
+    </message>
+    <message>
+        <source> e-/ADU</source>
+        <translation> e-/ADU</translation>
+    </message>
+    <message>
+        <source>Levels</source>
+        <translation>色阶</translation>
+    </message>
+    <message>
+        <source>Exposure</source>
+        <translation>曝光</translation>
+    </message>
+    <message>
+        <source>Gain</source>
+        <translation>增益</translation>
+    </message>
+    <message>
+        <source>exposure and gain: %1</source>
+        <translation>曝光和增益：%1</translation>
+    </message>
+    <message>
+        <source>peak %1 ADU   FWHM %2 px (x %3, y %4)   HFD %5 px</source>
+        <translation>峰值 %1 ADU   FWHM %2 px（x %3，y %4）   HFD %5 px</translation>
+    </message>
+    <message>
+        <source>no star profile</source>
+        <translation>无星点轮廓</translation>
     </message>
 </context>
 <context>
@@ -1770,6 +1898,30 @@ SNR     %6
     <message>
         <source>The session cannot be resumed: %1</source>
         <translation>无法继续该会话：%1</translation>
+    </message>
+    <message>
+        <source>the open test (%1) holds the sensor</source>
+        <translation>已打开的测试（%1）占用敏感器</translation>
+    </message>
+    <message>
+        <source>save frame as FITS refused: no frame shown yet</source>
+        <translation>保存帧为 FITS 被拒绝：尚未显示任何帧</translation>
+    </message>
+    <message>
+        <source>frame %1 not saved: %2</source>
+        <translation>帧 %1 未保存：%2</translation>
+    </message>
+    <message>
+        <source>frame %1 saved as FITS: %2</source>
+        <translation>帧 %1 已保存为 FITS：%2</translation>
+    </message>
+    <message>
+        <source>Save frame as FITS</source>
+        <translation>将帧保存为 FITS</translation>
+    </message>
+    <message>
+        <source>FITS images (*.fits *.fit)</source>
+        <translation>FITS 图像 (*.fits *.fit)</translation>
     </message>
 </context>
 <context>
@@ -2643,6 +2795,21 @@ Make the bench safe and clear the cause (Clear turntable fault for an emergency 
     <message>
         <source>analysis</source>
         <translation>分析</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::SensorControls</name>
+    <message>
+        <source>%1 refused: %2</source>
+        <translation>%1 被拒绝：%2</translation>
+    </message>
+    <message>
+        <source>sensor exposure %1 ms</source>
+        <translation>敏感器曝光 %1 ms</translation>
+    </message>
+    <message>
+        <source>sensor gain %1 e-/ADU</source>
+        <translation>敏感器增益 %1 e-/ADU</translation>
     </message>
 </context>
 <context>

@@ -1741,8 +1741,12 @@ SNR     %6
         <translation>曝光和增益：%1</translation>
     </message>
     <message>
-        <source>peak %1 ADU   FWHM %2 px (x %3, y %4)   HFD %5 px</source>
-        <translation>峰值 %1 ADU   FWHM %2 px（x %3，y %4）   HFD %5 px</translation>
+        <source>peak %1 ADU
+FWHM %2 px (x %3, y %4)
+HFD %5 px</source>
+        <translation>峰值 %1 ADU
+FWHM %2 px（x %3，y %4）
+HFD %5 px</translation>
     </message>
     <message>
         <source>no star profile</source>

@@ -33,6 +33,9 @@ target_compile_definitions(app_telemetry_e2e_test PRIVATE STARBENCH_EXECUTABLE="
   STARBENCH_SIMD_EXECUTABLE="$<TARGET_FILE:starbench-simd>"
   STARBENCH_TELEMETRY_DESCRIPTIONS_DIR="${PROJECT_SOURCE_DIR}/resources/telemetry")
 add_dependencies(app_telemetry_e2e_test starbench starbench-simd)
+# Alone: the plain simd bench renders and centroids a 13-star frame for each 5 Hz attitude,
+# and beside another test's simd on two cores its samples come late and unevenly.
+set_tests_properties(app_telemetry_e2e_test PROPERTIES RUN_SERIAL TRUE)
 # The whole acceptance campaign on simd's telemetry (UDP and pty), the star steps on the
 # centroids the sensor reports, against the plain simd bench.
 starbench_qtest(app_telemetry_campaign_e2e_test e2e TIMEOUT 1200 SOURCES app/telemetry_campaign_e2e_test.cpp

@@ -10,6 +10,7 @@
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QHBoxLayout>
+#include <QToolButton>
 #include <QLabel>
 #include <QPushButton>
 #include <QSignalBlocker>
@@ -58,6 +59,7 @@ LiveViewWidget::LiveViewWidget(QWidget *parent) : QWidget(parent)
     saturation_->setObjectName(QStringLiteral("liveSaturation"));
     clicked_ = new QLabel(tr("click the frame to pick a pixel"), this);
     clicked_->setObjectName(QStringLiteral("liveClickedPixel"));
+    clicked_->setWordWrap(true);  // two short lines rather than one that widens the view
 
     auto *left = new QVBoxLayout;
     left->addLayout(makeControlRows());
@@ -107,14 +109,16 @@ QLayout *LiveViewWidget::makeControlRows()
     connect(black_, &QSpinBox::valueChanged, this, &LiveViewWidget::levelsEdited);
     connect(white_, &QSpinBox::valueChanged, this, &LiveViewWidget::levelsEdited);
 
-    auto *fit = new QPushButton(tr("Fit"), this);
+    auto *fit = new QToolButton(this);  // tool buttons: narrower than push buttons beside a jog
+    fit->setText(tr("Fit"));
     fit->setObjectName(QStringLiteral("liveFit"));
     fit->setToolTip(tr("the whole frame in the view (the wheel zooms about the cursor, a drag pans)"));
-    connect(fit, &QPushButton::clicked, full_, &FrameCanvas::fitToWindow);
-    auto *one = new QPushButton(tr("1:1"), this);
+    connect(fit, &QToolButton::clicked, full_, &FrameCanvas::fitToWindow);
+    auto *one = new QToolButton(this);
+    one->setText(tr("1:1"));
     one->setObjectName(QStringLiteral("liveOneToOne"));
     one->setToolTip(tr("one screen pixel per detector pixel, about the star"));
-    connect(one, &QPushButton::clicked, full_, &FrameCanvas::oneToOne);
+    connect(one, &QToolButton::clicked, full_, &FrameCanvas::oneToOne);
     save_fits_ = new QPushButton(tr("Save frame as FITS…"), this);
     save_fits_->setObjectName(QStringLiteral("liveSaveFits"));
     save_fits_->setEnabled(false);
@@ -138,7 +142,12 @@ QLayout *LiveViewWidget::makeControlRows()
     sensor_note_->setObjectName(QStringLiteral("liveSensorNote"));
     sensor_note_->setWordWrap(true);
 
-    // Three short rows rather than one long one, so the view fits beside a wizard's jog.
+    // Three short rows rather than one long one, and combo boxes that may shrink below
+    // their longest item, so the view fits beside a wizard's jog on a 1366 px screen.
+    for (QComboBox *box : {stretch_, levels_mode_}) {
+        box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        box->setMinimumContentsLength(8);
+    }
     auto *display_row = new QHBoxLayout;
     display_row->addWidget(new QLabel(tr("Stretch"), this));
     display_row->addWidget(stretch_);
@@ -327,7 +336,7 @@ QString LiveViewWidget::starProfileText() const
 void LiveViewWidget::showReadouts(const LiveFrame &frame)
 {
     if (frame.profile.valid)
-        star_profile_->setText(tr("peak %1 ADU   FWHM %2 px (x %3, y %4)   HFD %5 px")
+        star_profile_->setText(tr("peak %1 ADU\nFWHM %2 px (x %3, y %4)\nHFD %5 px")
                                    .arg(frame.profile.peak_adu, 0, 'f', 0)
                                    .arg(frame.profile.fwhm_px, 0, 'f', 2)
                                    .arg(frame.profile.fwhm_x_px, 0, 'f', 2)

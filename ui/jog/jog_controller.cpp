@@ -188,18 +188,29 @@ bool JogController::startSlew(hal::TurntableAxis axis, int direction)
 {
     const bool rotation = axis == hal::TurntableAxis::Rotation;
     const QString what = tr("slew %1 %2").arg(axisName(axis), direction >= 0 ? QStringLiteral("+") : QStringLiteral("−"));
-    if (isHeld())
-        return refuse(what, held_by_);
-    poll();
-    if (status_.faulted)
-        return refuse(what, tr("the table's fault is latched (%1): a person must clear it first")
-                                .arg(QString::fromStdString(status_.fault_text)));
+    if (refusedWhileHeldOrFaulted(what))
+        return false;
     hal::TurntablePosition target = status_.position;
     const double limit_deg = rotation ? (direction >= 0 ? limits_.rotation_max_deg : limits_.rotation_min_deg)
                                       : (direction >= 0 ? limits_.tilt_max_deg : limits_.tilt_min_deg);
     (rotation ? target.rotation_deg : target.tilt_deg) = limit_deg;
     slewing_ = guarded(what, [&] { turntable_.moveTo(target); });
     return slewing_;
+}
+
+bool JogController::refusedWhileHeldOrFaulted(const QString &what)
+{
+    if (isHeld()) {
+        refuse(what, held_by_);
+        return true;
+    }
+    poll();
+    if (status_.faulted) {
+        refuse(what, tr("the table's fault is latched (%1): a person must clear it first")
+                         .arg(QString::fromStdString(status_.fault_text)));
+        return true;
+    }
+    return false;
 }
 
 void JogController::stopSlew()
@@ -213,12 +224,8 @@ void JogController::stopSlew()
 bool JogController::home()
 {
     const QString what = tr("home the table to (0°, 0°)");
-    if (isHeld())
-        return refuse(what, held_by_);
-    poll();
-    if (status_.faulted)
-        return refuse(what, tr("the table's fault is latched (%1): a person must clear it first")
-                                .arg(QString::fromStdString(status_.fault_text)));
+    if (refusedWhileHeldOrFaulted(what))
+        return false;
     return guarded(what, [&] { turntable_.home(); });
 }
 

@@ -93,6 +93,8 @@ private:
     bool guarded(const QString &what, const std::function<void()> &command,
                  EventLog::Level level = EventLog::Level::Info);
     bool refuse(const QString &what, const QString &why, EventLog::Level level = EventLog::Level::Warning);
+    // Refuses `what` (and returns true) while a test holds the table or its fault is latched.
+    bool refusedWhileHeldOrFaulted(const QString &what);
 
     hal::Turntable &turntable_;
     EventLog &log_;

@@ -86,14 +86,7 @@ void LiveAcquisition::captureLoop()
                 return;
             }
         }
-        Capture capture;
-        try {
-            const auto start = std::chrono::steady_clock::now();
-            capture.frame = std::make_shared<const hal::Frame>(sensor->captureFull());
-            capture.capture_ms = msSince(start);
-        } catch (const std::exception &e) {
-            capture.error = QString::fromUtf8(e.what());
-        }
+        Capture capture = captureFrom(*sensor);
         const bool failed = !capture.error.isEmpty();
         std::unique_lock lock(loop_mutex_);
         if (mailbox_ && mailbox_->error.isEmpty())
@@ -122,22 +115,25 @@ void LiveAcquisition::takeMailbox()
         handleCapture(std::move(*capture));
 }
 
+LiveAcquisition::Capture LiveAcquisition::captureFrom(hal::StarSensor &sensor)
+{
+    Capture capture;
+    try {
+        const auto start = std::chrono::steady_clock::now();
+        capture.frame = std::make_shared<const hal::Frame>(sensor.captureFull());
+        capture.capture_ms = msSince(start);
+    } catch (const std::exception &e) {
+        capture.error = QString::fromUtf8(e.what());
+    }
+    return capture;
+}
+
 void LiveAcquisition::tick()
 {
     if (capture_watcher_.isRunning())
         return;
     hal::StarSensor *sensor = &sensor_;
-    capture_watcher_.setFuture(QtConcurrent::run([sensor] {
-        Capture capture;
-        try {
-            const auto start = std::chrono::steady_clock::now();
-            capture.frame = std::make_shared<const hal::Frame>(sensor->captureFull());
-            capture.capture_ms = msSince(start);
-        } catch (const std::exception &e) {
-            capture.error = QString::fromUtf8(e.what());
-        }
-        return capture;
-    }));
+    capture_watcher_.setFuture(QtConcurrent::run([sensor] { return captureFrom(*sensor); }));
 }
 
 void LiveAcquisition::captured()

@@ -61,6 +61,7 @@ private:
         double capture_ms = 0.0;
         QString error;
     };
+    static Capture captureFrom(hal::StarSensor &sensor);  // a frame or the sensor's error
     void tick();
     void captureLoop();
     void takeMailbox();

@@ -1,10 +1,10 @@
 #include "hal/camera/camera_star_sensor.h"
 
+#include "core/json/json_error.h"
 #include "hal/api/device_fault.h"
 #include "hal/camera/camera_capture.h"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 namespace starbench::hal {
@@ -15,13 +15,6 @@ constexpr double kUnknownExposureMs = 100.0;
 constexpr double kUnknownGainEPerAdu = 1.0;
 constexpr double kMaxExposureMs = 10000.0;
 
-std::string formatValue(double x)
-{
-    std::ostringstream s;
-    s.precision(10);
-    s << x;
-    return s.str();
-}
 
 } // namespace
 
@@ -41,7 +34,7 @@ CameraStarSensor::CameraStarSensor(CameraConfig config, std::shared_ptr<Clock> c
     if (config_.exposure_ms) {
         if (!capture_->setExposureUnits(*config_.exposure_ms * exposureUnitsPerMs()) && !recorded)
             throw DeviceFault(config_.describe() + ": the device refuses CAP_PROP_EXPOSURE, so exposure_ms "
-                              + formatValue(*config_.exposure_ms) + " cannot be applied (leave it out to keep the "
+                              + json::formatNumber(*config_.exposure_ms) + " cannot be applied (leave it out to keep the "
                               "camera's own exposure)");
         exposure_ms_ = *config_.exposure_ms;
     }
@@ -50,7 +43,7 @@ CameraStarSensor::CameraStarSensor(CameraConfig config, std::shared_ptr<Clock> c
     if (config_.gain_e_per_adu) {
         if (!capture_->setGain(*config_.gain_e_per_adu) && !recorded)
             throw DeviceFault(config_.describe() + ": the device refuses CAP_PROP_GAIN, so gain_e_per_adu "
-                              + formatValue(*config_.gain_e_per_adu) + " cannot be applied (leave it out to keep "
+                              + json::formatNumber(*config_.gain_e_per_adu) + " cannot be applied (leave it out to keep "
                               "the camera's own gain)");
         gain_e_per_adu_ = *config_.gain_e_per_adu;
     }
@@ -91,12 +84,12 @@ SensorInfo CameraStarSensor::info() const
 void CameraStarSensor::setExposure(double exposure_ms)
 {
     if (!std::isfinite(exposure_ms) || exposure_ms <= 0.0 || exposure_ms > kMaxExposureMs)
-        throw DeviceFault(config_.describe() + ": exposure must be in (0, " + formatValue(kMaxExposureMs)
-                          + "] ms, got " + formatValue(exposure_ms) + " ms");
+        throw DeviceFault(config_.describe() + ": exposure must be in (0, " + json::formatNumber(kMaxExposureMs)
+                          + "] ms, got " + json::formatNumber(exposure_ms) + " ms");
     const std::scoped_lock lock(mutex_);
     if (!capture_->setExposureUnits(exposure_ms * exposureUnitsPerMs()))
         throw DeviceFault(config_.describe() + ": the device refuses CAP_PROP_EXPOSURE (no exposure control); the "
-                          "exposure stays " + formatValue(exposure_ms_) + " ms (asked " + formatValue(exposure_ms)
+                          "exposure stays " + json::formatNumber(exposure_ms_) + " ms (asked " + json::formatNumber(exposure_ms)
                           + " ms)");
     exposure_ms_ = exposure_ms;
 }
@@ -110,11 +103,11 @@ double CameraStarSensor::exposureMs() const
 void CameraStarSensor::setGain(double gain_e_per_adu)
 {
     if (!std::isfinite(gain_e_per_adu) || gain_e_per_adu <= 0.0)
-        throw DeviceFault(config_.describe() + ": gain must be positive, got " + formatValue(gain_e_per_adu));
+        throw DeviceFault(config_.describe() + ": gain must be positive, got " + json::formatNumber(gain_e_per_adu));
     const std::scoped_lock lock(mutex_);
     if (!capture_->setGain(gain_e_per_adu))
         throw DeviceFault(config_.describe() + ": the device refuses CAP_PROP_GAIN (no gain control); the gain stays "
-                          + formatValue(gain_e_per_adu_) + " (asked " + formatValue(gain_e_per_adu) + ")");
+                          + json::formatNumber(gain_e_per_adu_) + " (asked " + json::formatNumber(gain_e_per_adu) + ")");
     gain_e_per_adu_ = gain_e_per_adu;
 }
 
@@ -178,7 +171,7 @@ double CameraStarSensor::temperatureC() const { return config_.temperature_c; }
 void CameraStarSensor::setAttitudeRate(double rate_hz)
 {
     throw DeviceFault(config_.describe() + ": no attitude output on a camera source; the rate cannot be set (asked "
-                      + formatValue(rate_hz) + " Hz)");
+                      + json::formatNumber(rate_hz) + " Hz)");
 }
 
 double CameraStarSensor::attitudeRateHz() const { return 0.0; }

@@ -1,5 +1,6 @@
 #include "hal/camera/genicam_device.h"
 
+#include "core/json/json_error.h"
 #include "hal/api/device_fault.h"
 #include "hal/camera/genicam_pixels.h"
 
@@ -21,13 +22,6 @@ constexpr ArvPixelFormat kMono12p = 0x010C0047u;
 
 std::string text(const char *s) { return s ? std::string(s) : std::string(); }
 
-std::string number(double x)
-{
-    std::ostringstream s;
-    s.precision(10);
-    s << x;
-    return s.str();
-}
 
 // Takes a GError out of a call: its message, and the error freed.
 struct ErrorSlot {
@@ -256,14 +250,14 @@ GenicamFeatureReply GenicamDevice::setNumber(const std::string &feature, double 
     const bool integer = isIntegerFeature(h_->camera, feature);
     ErrorSlot error;
     if (!std::isfinite(value) || value < reply.min || value > reply.max)
-        throw DeviceFault(describe() + ": " + feature + " " + number(value) + " is outside the device's limits "
-                          + number(reply.min) + " .. " + number(reply.max));
+        throw DeviceFault(describe() + ": " + feature + " " + json::formatNumber(value) + " is outside the device's limits "
+                          + json::formatNumber(reply.min) + " .. " + json::formatNumber(reply.max));
     if (integer)
         arv_camera_set_integer(h_->camera, feature.c_str(), std::llround(value), error.out());
     else
         arv_camera_set_float(h_->camera, feature.c_str(), value, error.out());
     if (error)
-        throw DeviceFault(describe() + ": the device refuses " + feature + " = " + number(value) + ": " + error.message());
+        throw DeviceFault(describe() + ": the device refuses " + feature + " = " + json::formatNumber(value) + ": " + error.message());
     reply.applied = floatValue(feature);
     return reply;
 }

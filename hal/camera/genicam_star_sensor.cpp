@@ -1,12 +1,12 @@
 #include "hal/camera/genicam_star_sensor.h"
 
+#include "core/json/json_error.h"
 #include "hal/api/device_fault.h"
 #include "hal/camera/frame_conversion.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 namespace starbench::hal {
@@ -18,13 +18,6 @@ constexpr std::chrono::milliseconds kWaitSlice{100};
 // Incomplete buffers in a row that end a capture before its timeout.
 constexpr std::uint64_t kMaxSkippedInARow = 50;
 
-std::string number(double x)
-{
-    std::ostringstream s;
-    s.precision(10);
-    s << x;
-    return s.str();
-}
 
 } // namespace
 
@@ -109,13 +102,13 @@ void GenicamStarSensor::applyConfiguration()
     exposure_feature_ = d.firstFeature({"ExposureTime", "ExposureTimeAbs"});
     if (config_.exposure_ms && !exposure_feature_)
         throw DeviceFault(d.describe() + ": the device has neither ExposureTime nor ExposureTimeAbs, so exposure_ms "
-                          + number(*config_.exposure_ms) + " cannot be applied");
+                          + json::formatNumber(*config_.exposure_ms) + " cannot be applied");
     if (exposure_feature_)
         exposure_ms_ = config_.exposure_ms ? record(d.setNumber(*exposure_feature_, *config_.exposure_ms * 1000.0)).applied / 1000.0
                                            : d.floatValue(*exposure_feature_) / 1000.0;
     gain_feature_ = d.firstFeature({"Gain", "GainRaw"});
     if (config_.gain && !gain_feature_)
-        throw DeviceFault(d.describe() + ": the device has neither Gain nor GainRaw, so gain " + number(*config_.gain)
+        throw DeviceFault(d.describe() + ": the device has neither Gain nor GainRaw, so gain " + json::formatNumber(*config_.gain)
                           + " cannot be applied");
     if (gain_feature_)
         gain_ = config_.gain ? record(d.setNumber(*gain_feature_, *config_.gain)).applied : d.floatValue(*gain_feature_);
@@ -153,12 +146,12 @@ SensorInfo GenicamStarSensor::info() const { return info_; }
 void GenicamStarSensor::setExposure(double exposure_ms)
 {
     if (!std::isfinite(exposure_ms) || exposure_ms <= 0.0 || exposure_ms > kMaxExposureMs)
-        throw DeviceFault(config_.describe() + ": exposure must be in (0, " + number(kMaxExposureMs) + "] ms, got "
-                          + number(exposure_ms) + " ms");
+        throw DeviceFault(config_.describe() + ": exposure must be in (0, " + json::formatNumber(kMaxExposureMs) + "] ms, got "
+                          + json::formatNumber(exposure_ms) + " ms");
     const std::scoped_lock lock(mutex_);
     if (!exposure_feature_)
         throw DeviceFault(device_->describe() + ": the device has neither ExposureTime nor ExposureTimeAbs; the exposure "
-                          "stays " + number(exposure_ms_) + " ms (asked " + number(exposure_ms) + " ms)");
+                          "stays " + json::formatNumber(exposure_ms_) + " ms (asked " + json::formatNumber(exposure_ms) + " ms)");
     exposure_ms_ = record(device_->setNumber(*exposure_feature_, exposure_ms * 1000.0)).applied / 1000.0;
 }
 
@@ -171,11 +164,11 @@ double GenicamStarSensor::exposureMs() const
 void GenicamStarSensor::setGain(double gain)
 {
     if (!std::isfinite(gain) || gain < 0.0)
-        throw DeviceFault(config_.describe() + ": gain must be 0 or more, got " + number(gain));
+        throw DeviceFault(config_.describe() + ": gain must be 0 or more, got " + json::formatNumber(gain));
     const std::scoped_lock lock(mutex_);
     if (!gain_feature_)
-        throw DeviceFault(device_->describe() + ": the device has neither Gain nor GainRaw; the gain stays " + number(gain_)
-                          + " (asked " + number(gain) + ")");
+        throw DeviceFault(device_->describe() + ": the device has neither Gain nor GainRaw; the gain stays " + json::formatNumber(gain_)
+                          + " (asked " + json::formatNumber(gain) + ")");
     gain_ = record(device_->setNumber(*gain_feature_, gain)).applied;
 }
 
@@ -275,7 +268,7 @@ double GenicamStarSensor::temperatureC() const
 void GenicamStarSensor::setAttitudeRate(double rate_hz)
 {
     throw DeviceFault(config_.describe() + ": no attitude output on a camera; the rate cannot be set (asked "
-                      + number(rate_hz) + " Hz)");
+                      + json::formatNumber(rate_hz) + " Hz)");
 }
 
 double GenicamStarSensor::attitudeRateHz() const { return 0.0; }

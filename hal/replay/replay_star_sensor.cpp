@@ -1,12 +1,12 @@
 #include "hal/replay/replay_star_sensor.h"
 
+#include "core/json/json_error.h"
 #include "core/imageio/image_file_error.h"
 #include "core/imageio/image_reader.h"
 #include "hal/api/device_fault.h"
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 namespace starbench::hal {
 namespace {
@@ -30,13 +30,6 @@ bool sameRecordedValue(double asked, double recorded)
     return std::abs(asked - recorded) <= 1e-9 * std::max(1.0, std::abs(recorded));
 }
 
-std::string formatValue(double x)
-{
-    std::ostringstream s;
-    s.precision(10);
-    s << x;
-    return s.str();
-}
 
 } // namespace
 
@@ -53,8 +46,8 @@ SensorInfo ReplayStarSensor::info() const
 void ReplayStarSensor::setExposure(double exposure_ms)
 {
     if (!sameRecordedValue(exposure_ms, manifest_.exposure_ms))
-        throw DeviceFault("replay: the frames were recorded at an exposure of " + formatValue(manifest_.exposure_ms)
-                          + " ms; a replay cannot change the exposure (asked " + formatValue(exposure_ms) + " ms)");
+        throw DeviceFault("replay: the frames were recorded at an exposure of " + json::formatNumber(manifest_.exposure_ms)
+                          + " ms; a replay cannot change the exposure (asked " + json::formatNumber(exposure_ms) + " ms)");
 }
 
 double ReplayStarSensor::exposureMs() const { return manifest_.exposure_ms; }
@@ -62,8 +55,8 @@ double ReplayStarSensor::exposureMs() const { return manifest_.exposure_ms; }
 void ReplayStarSensor::setGain(double gain_e_per_adu)
 {
     if (!sameRecordedValue(gain_e_per_adu, manifest_.gain_e_per_adu))
-        throw DeviceFault("replay: the frames were recorded at a gain of " + formatValue(manifest_.gain_e_per_adu)
-                          + " e-/ADU; a replay cannot change the gain (asked " + formatValue(gain_e_per_adu)
+        throw DeviceFault("replay: the frames were recorded at a gain of " + json::formatNumber(manifest_.gain_e_per_adu)
+                          + " e-/ADU; a replay cannot change the gain (asked " + json::formatNumber(gain_e_per_adu)
                           + " e-/ADU)");
 }
 
@@ -137,7 +130,7 @@ Frame ReplayStarSensor::captureWindow(const PixelWindow &window)
 void ReplayStarSensor::setAttitudeRate(double rate_hz)
 {
     throw DeviceFault("replay: recorded frames carry no attitude stream; the rate cannot be set (asked "
-                      + formatValue(rate_hz) + " Hz)");
+                      + json::formatNumber(rate_hz) + " Hz)");
 }
 
 double ReplayStarSensor::attitudeRateHz() const { return 0.0; }

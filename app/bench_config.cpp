@@ -260,7 +260,8 @@ DeviceBackend readDevice(BenchDevice device, JsonObjectReader r)
             r.fail("transport", transport_expected, json::describeValue(transport));
         b.transport = hal::telemetry::parseTransport(transport.toObject(), r.source(), r.pathOf("transport"));
         b.timeout_ms = r.optionalInteger("timeout_ms", Range::between(1, 600000, "ms")).value_or(b.timeout_ms);
-        r.refuseUnread("one of description, transport, timeout_ms (docs/TELEMETRY.md)");
+        b.realtime_priority = r.optionalInteger("realtime_priority", Range::between(1, 99, "")).value_or(0);
+        r.refuseUnread("one of description, transport, timeout_ms, realtime_priority (docs/TELEMETRY.md)");
         return b;
     }
     }

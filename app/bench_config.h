@@ -77,6 +77,7 @@ struct TelemetryBackend {
     std::string description;  // a shipped description name or a JSON file (relative: from the bench file's folder)
     hal::telemetry::TransportConfig transport;
     int timeout_ms = 2000;    // no good frame for this long: the sensor is unreachable
+    int realtime_priority = 0;  // the reader thread's SCHED_FIFO priority (1 .. 99); 0: normal
 };
 // Star sensor only: a GenICam camera (GigE Vision, USB3 Vision) through Aravis (docs/CAMERA.md).
 struct GenicamBackend {

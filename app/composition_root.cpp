@@ -305,6 +305,7 @@ hal::Bench makeConfiguredBench(const BenchConfig &config, const BenchChoice &cho
         }
         link.transport = telemetry->transport;
         link.timeout = std::chrono::milliseconds(telemetry->timeout_ms);
+        link.realtime_priority = telemetry->realtime_priority;
         link.clock = bench.clock;
         try {
             std::unique_ptr<hal::telemetry::TelemetryStarSensor> sensor = hal::telemetry::openTelemetrySensor(std::move(link));

@@ -9,7 +9,10 @@
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
+#include <cstring>
 #include <mutex>
+#include <pthread.h>
+#include <sched.h>
 #include <thread>
 
 namespace starbench::hal::telemetry {
@@ -72,7 +75,23 @@ public:
             if (d.fields[i].name == "exposure_ms")
                 exposure_field_ = static_cast<int>(i);
         }
+        if (config_.realtime_priority < 0 || config_.realtime_priority > 99)
+            throw DeviceFault(name() + ": realtime_priority must be 0 (the normal scheduler) or 1 .. 99, got " +
+                              std::to_string(config_.realtime_priority));
         reader_ = std::thread([this] { readLoop(); });
+        if (config_.realtime_priority > 0) {
+            sched_param param{};
+            param.sched_priority = config_.realtime_priority;
+            const int error = pthread_setschedparam(reader_.native_handle(), SCHED_FIFO, &param);
+            if (error != 0) {
+                stopping_ = true;
+                transport_->shutdown();
+                reader_.join();
+                throw DeviceFault(name() + ": realtime_priority " + std::to_string(config_.realtime_priority) +
+                                  ": the reader thread could not be given SCHED_FIFO (" + std::strerror(error) +
+                                  "); run with CAP_SYS_NICE or leave realtime_priority out");
+            }
+        }
     }
     ~Sensor() override
     {
@@ -146,6 +165,7 @@ public:
         std::lock_guard lock(mutex_);
         LinkStats s;
         s.link = transport_->describe();
+        s.realtime_priority = config_.realtime_priority;
         s.decoder = counters_;
         s.samples = generation_;
         s.bytes_received = bytes_received_;
@@ -362,7 +382,9 @@ std::string describeLinkStats(const LinkStats &s)
     char rate[32];
     std::snprintf(rate, sizeof rate, "%.2f Hz", s.rate_hz);
     const DecoderCounters &c = s.decoder;
-    std::string text = s.link + ": " + std::to_string(c.frames_good) + " good frames, " + std::to_string(c.frames_bad) +
+    const std::string reader =
+        s.realtime_priority > 0 ? " (reader SCHED_FIFO " + std::to_string(s.realtime_priority) + ")" : "";
+    std::string text = s.link + reader + ": " + std::to_string(c.frames_good) + " good frames, " + std::to_string(c.frames_bad) +
                        " bad (check " + std::to_string(c.bad_check) + ", length " + std::to_string(c.bad_length) +
                        ", cut short " + std::to_string(c.bad_truncated) + ", layout " + std::to_string(c.bad_layout) +
                        ", value " + std::to_string(c.bad_value) + "), " + std::to_string(c.bytes_skipped) +

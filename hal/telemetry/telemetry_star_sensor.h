@@ -31,11 +31,16 @@ struct TelemetrySensorConfig {
     TransportConfig transport;
     std::shared_ptr<Clock> clock;  // the bench clock; required
     std::chrono::milliseconds timeout{2000};  // no good frame for this long: DeviceFault
+    // SCHED_FIFO priority (1 .. 99) of the reader thread, so that a loaded workstation does
+    // not delay the arrival stamp of a sample without a time tag; 0: the normal scheduler.
+    // Needs CAP_SYS_NICE (or root); refused at open with DeviceFault when not granted.
+    int realtime_priority = 0;
 };
 
 // What the link has seen, for the device panel and the run log.
 struct LinkStats {
     std::string link;  // "serial /dev/pts/3 115200 8N1"
+    int realtime_priority = 0;  // the reader thread's SCHED_FIFO priority; 0: normal
     DecoderCounters decoder;
     std::uint64_t samples = 0;
     std::uint64_t bytes_received = 0;

@@ -49,6 +49,7 @@ TEST(TelemetryBench, aTelemetrySensorEntryIsRead)
     EXPECT_EQ(backendName(c.star_sensor), "telemetry");
     EXPECT_EQ(t->description, "simd-attitude");
     EXPECT_EQ(t->timeout_ms, 750);
+    EXPECT_EQ(t->realtime_priority, 0);  // the normal scheduler unless asked
     EXPECT_EQ(t->transport.device, "/dev/ttyUSB0");
     EXPECT_EQ(t->transport.baud, 460800);
     EXPECT_EQ(t->transport.parity, 'E');
@@ -61,6 +62,11 @@ TEST(TelemetryBench, aTelemetrySensorEntryIsRead)
     EXPECT_EQ(u.kind, hal::telemetry::TransportConfig::Kind::Udp);
     EXPECT_EQ(u.peer_address, "10.0.0.7");
     EXPECT_EQ(u.peer_port, 1600);
+    const BenchConfig fifo = parseBenchConfig(
+        benchWith(R"({"backend": "telemetry", "description": "simd-attitude", "realtime_priority": 50,
+                      "transport": {"kind": "serial", "device": "/dev/ttyUSB0"}})"),
+        "bench.json");
+    EXPECT_EQ(std::get<TelemetryBackend>(fifo.star_sensor).realtime_priority, 50);
 }
 
 TEST(TelemetryBench, aWrongEntryIsRefusedNamingTheField)
@@ -75,6 +81,9 @@ TEST(TelemetryBench, aWrongEntryIsRefusedNamingTheField)
     EXPECT_EQ(refusal(R"({"backend": "telemetry", "description": "simd-attitude",
                           "transport": {"kind": "udp", "port": 1504, "peer": "nohost"}})"),
               "bench.json: devices.star_sensor.transport.peer: expected \"host:port\", got \"nohost\"");
+    EXPECT_EQ(refusal(R"({"backend": "telemetry", "description": "simd-attitude", "realtime_priority": 0,
+                          "transport": {"kind": "serial", "device": "/dev/ttyS0"}})"),
+              "bench.json: devices.star_sensor.realtime_priority: expected a whole number in 1 .. 99, got 0");
     EXPECT_NE(refusal(R"({"backend": "telemetry", "transport": {"kind": "tcp", "address": "a", "port": 1}})")
                   .find("devices.star_sensor.description"),
               std::string::npos);

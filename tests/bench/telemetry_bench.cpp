@@ -1,7 +1,8 @@
 // Telemetry benchmarks: the decoder's rate on 64-byte simd-attitude frames with their
 // CRC-16 (one core), the same with the escaped, length-framed peer format, and the latency
-// from a frame's last byte written into a pseudo-terminal to its sample returned by the
-// telemetry star sensor's nextAttitude(), on the bench clock.
+// from a frame's last byte written into a pseudo-terminal to its sample's stamp and to its
+// return from the telemetry star sensor's nextAttitude(), on the bench clock, with the
+// reader thread at the normal priority and at SCHED_FIFO.
 #include "hal/modbus/modbus_backends.h"
 #include "hal/modbus/pseudo_terminal.h"
 #include "hal/telemetry/frame_decoder.h"
@@ -93,27 +94,41 @@ void BM_TelemetryDecodeEscapedLengthFramed(benchmark::State &state)
 BENCHMARK(BM_TelemetryDecodeEscapedLengthFramed)->Unit(benchmark::kMicrosecond);
 
 // A frame written into the pty every millisecond; a consumer waiting in nextAttitude()
-// notes when each sample returns. Latency: return time - the time write() of the frame's
-// last byte returned (steady clock).
+// takes each sample. Two latencies from the instant before write() of the frame (its last
+// byte), on the bench clock:
+// - stamp: to the sample's bench-clock stamp, the reader's arrival time (the description's
+//   time tag is left out, so the stamp is the arrival), which is what the measurement uses;
+// - delivery: to nextAttitude() returning in the consumer, a thread at the normal priority
+//   as the runner's is, which adds its own wake-up.
+// Args: frames, the reader's SCHED_FIFO priority (0: the normal scheduler; above 0 needs
+// CAP_SYS_NICE, else the benchmark reports the refusal).
 void BM_TelemetryLatencyLastByteToSampleOverPty(benchmark::State &state)
 {
     modbus::PseudoTerminal pty = modbus::openPseudoTerminal();
     TelemetrySensorConfig config;
     config.description = loadNamedDescription("simd-attitude");
+    config.description.attitude.counter.clear();  // stamped on arrival
     config.transport.device = pty.device;
     config.transport.baud = 921600;
     config.clock = modbus::makeRealTimeClock();
-    auto sensor = openTelemetrySensor(config);
+    config.realtime_priority = static_cast<int>(state.range(1));
+    const std::shared_ptr<Clock> clock = config.clock;
+    std::unique_ptr<TelemetryStarSensor> sensor;
+    try {
+        sensor = openTelemetrySensor(config);
+    } catch (const std::exception &e) {
+        modbus::closePseudoTerminal(pty);
+        state.SkipWithError(e.what());
+        return;
+    }
     const int frames = static_cast<int>(state.range(0));
     std::vector<double> written_s(static_cast<std::size_t>(frames) + 1, 0.0);
-    std::vector<double> latency_s;
+    std::vector<double> stamp_s, delivery_s;
     std::mutex mutex;
     std::atomic<bool> done{false};
-    using Steady = std::chrono::steady_clock;
-    const auto epoch = Steady::now();
-    auto now_s = [&] { return std::chrono::duration<double>(Steady::now() - epoch).count(); };
     for (auto _ : state) {
-        latency_s.clear();
+        stamp_s.clear();
+        delivery_s.clear();
         done = false;
         std::thread consumer([&] {
             while (!done) {
@@ -123,14 +138,16 @@ void BM_TelemetryLatencyLastByteToSampleOverPty(benchmark::State &state)
                 } catch (const std::exception &) {
                     return;
                 }
-                const double t = now_s();
+                const double t = clock->nowS();
                 const auto stars = sensor->lastStars();
                 if (stars.empty())
                     continue;
                 const int k = static_cast<int>(std::lround((stars[0].x_px - 100.0) * 100.0));  // x = 100 + 0.01 k
                 std::lock_guard lock(mutex);
-                if (k >= 0 && k < frames && written_s[static_cast<std::size_t>(k)] > 0)
-                    latency_s.push_back(t - written_s[static_cast<std::size_t>(k)]);
+                if (k >= 0 && k < frames && written_s[static_cast<std::size_t>(k)] > 0) {
+                    stamp_s.push_back(s.timestamp_s - written_s[static_cast<std::size_t>(k)]);
+                    delivery_s.push_back(t - written_s[static_cast<std::size_t>(k)]);
+                }
             }
         });
         const FrameDescription &d = config.description;
@@ -138,9 +155,11 @@ void BM_TelemetryLatencyLastByteToSampleOverPty(benchmark::State &state)
             const auto f = encodeFrame(d, content(k));
             {
                 std::lock_guard lock(mutex);
+                // Before write(): a reader with a higher priority may stamp the frame before
+                // write() returns to this thread.
+                written_s[static_cast<std::size_t>(k)] = clock->nowS();
                 if (::write(pty.master_fd, f.data(), f.size()) != static_cast<ssize_t>(f.size()))
                     break;
-                written_s[static_cast<std::size_t>(k)] = now_s();
             }
             std::this_thread::sleep_for(std::chrono::milliseconds(1));  // the sensor's pace: 1 kHz
         }
@@ -150,21 +169,32 @@ void BM_TelemetryLatencyLastByteToSampleOverPty(benchmark::State &state)
         [[maybe_unused]] const ssize_t n = ::write(pty.master_fd, f.data(), f.size());
         consumer.join();
     }
-    std::sort(latency_s.begin(), latency_s.end());
-    if (latency_s.empty()) {
+    if (stamp_s.empty()) {
+        modbus::closePseudoTerminal(pty);
         state.SkipWithError("no sample");
         return;
     }
-    auto pct = [&](double p) {
-        return latency_s[std::min(latency_s.size() - 1, static_cast<std::size_t>(p * static_cast<double>(latency_s.size())))];
+    auto pct = [](std::vector<double> &v, double p) {
+        std::sort(v.begin(), v.end());
+        return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))] * 1e6;
     };
-    state.counters["samples"] = static_cast<double>(latency_s.size());
-    state.counters["p50_us"] = pct(0.50) * 1e6;
-    state.counters["p99_us"] = pct(0.99) * 1e6;
-    state.counters["max_us"] = latency_s.back() * 1e6;
+    state.counters["samples"] = static_cast<double>(stamp_s.size());
+    state.counters["stamp_p50_us"] = pct(stamp_s, 0.50);
+    state.counters["stamp_p99_us"] = pct(stamp_s, 0.99);
+    state.counters["stamp_max_us"] = stamp_s.back() * 1e6;
+    state.counters["delivery_p50_us"] = pct(delivery_s, 0.50);
+    state.counters["delivery_p99_us"] = pct(delivery_s, 0.99);
+    state.counters["delivery_max_us"] = delivery_s.back() * 1e6;
+    state.SetLabel(config.realtime_priority > 0 ? "reader SCHED_FIFO " + std::to_string(config.realtime_priority)
+                                                : "reader at the normal priority");
+    sensor.reset();
     modbus::closePseudoTerminal(pty);
 }
-BENCHMARK(BM_TelemetryLatencyLastByteToSampleOverPty)->Arg(2000)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TelemetryLatencyLastByteToSampleOverPty)
+    ->Args({2000, 0})
+    ->Args({2000, 50})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 
 } // namespace
 } // namespace starbench::hal::telemetry

@@ -11,6 +11,11 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sched.h>
+#include <sstream>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <poll.h>
@@ -148,6 +153,65 @@ TEST(TelemetrySensor, readsTheAttitudeStreamOverAPseudoTerminal)
     EXPECT_NEAR(sensor->temperatureC(), 21.5, 0.01);
     EXPECT_DOUBLE_EQ(sensor->exposureMs(), 5.0);  // as the frames report it
     emitter.stop();
+    modbus::closePseudoTerminal(pty);
+}
+
+// The scheduling policy and real-time priority of each thread of this process, from
+// /proc/self/task/*/stat (fields 41 and 40, counted from 1, after the command in parentheses).
+std::vector<std::pair<int, int>> threadPolicies()
+{
+    std::vector<std::pair<int, int>> out;
+    for (const auto &task : std::filesystem::directory_iterator("/proc/self/task")) {
+        std::ifstream in(task.path() / "stat");
+        std::string line;
+        std::getline(in, line);
+        const auto close = line.rfind(')');
+        if (close == std::string::npos)
+            continue;
+        std::istringstream fields(line.substr(close + 2));
+        std::vector<std::string> f{std::istream_iterator<std::string>(fields), {}};
+        if (f.size() > 38)  // f[0] is field 3
+            out.emplace_back(std::stoi(f[38]), std::stoi(f[37]));
+    }
+    return out;
+}
+
+TEST(TelemetrySensor, readerRunsAtTheRequestedRealTimePriority)
+{
+    modbus::PseudoTerminal pty = modbus::openPseudoTerminal();
+    TelemetrySensorConfig c = serialConfig(pty.device);
+    c.realtime_priority = 100;
+    try {
+        auto refused = openTelemetrySensor(c);
+        ADD_FAILURE() << "priority 100 was taken";
+    } catch (const DeviceFault &e) {
+        EXPECT_NE(std::string(e.what()).find("realtime_priority must be 0 (the normal scheduler) or 1 .. 99, got 100"),
+                  std::string::npos) << e.what();
+    }
+    const auto fifoThreads = [] {
+        const auto p = threadPolicies();
+        return std::count(p.begin(), p.end(), std::pair<int, int>{SCHED_FIFO, 37});
+    };
+    ASSERT_EQ(fifoThreads(), 0);
+    c.realtime_priority = 37;
+    std::unique_ptr<TelemetryStarSensor> sensor;
+    try {
+        sensor = openTelemetrySensor(c);
+    } catch (const DeviceFault &e) {  // a workstation without CAP_SYS_NICE: refused, named
+        EXPECT_NE(std::string(e.what()).find("realtime_priority 37: the reader thread could not be given SCHED_FIFO"),
+                  std::string::npos) << e.what();
+        EXPECT_EQ(fifoThreads(), 0);
+        modbus::closePseudoTerminal(pty);
+        return;
+    }
+    EXPECT_EQ(fifoThreads(), 1);  // the reader, and no other thread of this process
+    EXPECT_EQ(sensor->linkStats().realtime_priority, 37);
+    Emitter emitter([&](const Bytes &b) { writeAll(pty.master_fd, b); }, 10ms);
+    expectAStream(*sensor, 0.01);
+    EXPECT_NE(describeLinkStats(sensor->linkStats()).find("(reader SCHED_FIFO 37)"), std::string::npos);
+    emitter.stop();
+    sensor.reset();
+    EXPECT_EQ(fifoThreads(), 0);
     modbus::closePseudoTerminal(pty);
 }
 

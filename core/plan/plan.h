@@ -143,11 +143,14 @@ struct Plan {
 // docs/PLANS.md describes each procedure's layout.
 Plan buildPlan(const PlanParameters &parameters, const PlanInstrument &instrument);
 
-// The checks buildPlan makes, by themselves: std::invalid_argument naming the field
-// ("instrument.width_px", "te_single.positions", ...). Only the parameters of the parts
+// The checks buildPlan makes, by themselves: a json::JsonFieldError of the one shape, the
+// path as a plan file spells it ("plan: parameters.te_single.positions: expected a whole
+// number in 1 .. 1000000, got 0"; "instrument.width_px", ...). `source` names the plan
+// file; a plan built from parameters is "plan". Only the parameters of the parts
 // `parameters.procedure` uses are checked.
-void validatePlanInstrument(const PlanInstrument &instrument);
-void validatePlanParameters(const PlanParameters &parameters, const PlanInstrument &instrument);
+void validatePlanInstrument(const PlanInstrument &instrument, const std::string &source = "plan");
+void validatePlanParameters(const PlanParameters &parameters, const PlanInstrument &instrument,
+                            const std::string &source = "plan");
 
 struct DryRunProblem {
     int step_index = -1;   // -1: the plan as a whole

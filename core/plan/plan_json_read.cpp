@@ -159,13 +159,8 @@ Plan planFromJson(const std::string &json)
     Plan plan;
     plan.parameters = readParameters(root->object("parameters"), version);
     plan.instrument = readInstrument(root->object("instrument"));
-    try {
-        validatePlanInstrument(plan.instrument);
-        validatePlanParameters(plan.parameters, plan.instrument);
-    } catch (const std::invalid_argument &e) {
-        const std::string what = e.what();
-        throw std::invalid_argument("plan: " + (what.rfind("instrument.", 0) == 0 ? what : "parameters." + what));
-    }
+    validatePlanInstrument(plan.instrument, kSource);
+    validatePlanParameters(plan.parameters, plan.instrument, kSource);
     std::optional<std::vector<PlanStep>> steps;
     if (split) {
         (void)root->array("steps");  // the placeholder: the member is there and an array

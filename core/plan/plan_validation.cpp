@@ -2,147 +2,154 @@
 
 #include "core/plan/part_plans.h"
 
+#include "core/json/json_error.h"
+#include "core/json/json_reader.h"
+
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
 namespace starbench {
 namespace {
 
+using json::formatNumber;
+using json::Range;
+
 // Large enough for any bench plan, small enough that a plan fits in memory.
 constexpr int kMaxPositions = 1'000'000;
 constexpr double kMaxAttitudeSamples = 1e9;
 
-std::string text(double value)
-{
-    std::ostringstream out;
-    out << value;
-    return out.str();
-}
+// Refuses with the one error shape: "SOURCE: PREFIX.FIELD: expected …, got …", PREFIX
+// "instrument" or "parameters", as the plan file spells the field's path.
+class Refusal {
+public:
+    Refusal(const std::string &source, std::string prefix) : source_(source), prefix_(std::move(prefix)) {}
 
-[[noreturn]] void refuse(const std::string &field, const std::string &requirement, const std::string &got)
-{
-    throw std::invalid_argument(field + " must be " + requirement + ", got " + got);
-}
+    [[noreturn]] void refuse(const std::string &field, const std::string &expected, const std::string &got) const
+    {
+        throw json::JsonFieldError(source_, json::keyPath(prefix_, field), expected, got);
+    }
+    void inRange(const std::string &field, double value, const Range &range) const
+    {
+        if (!range.contains(value))
+            refuse(field, "a number " + range.describe(), formatNumber(value));
+    }
+    void count(const std::string &field, int value, int max = kMaxPositions) const
+    {
+        if (value < 1 || value > max)
+            refuse(field, "a whole number " + Range::between(1, max).describe(), std::to_string(value));
+    }
+    void positive(const std::string &field, double value) const { inRange(field, value, Range::above(0.0)); }
+    void fraction(const std::string &field, double value) const
+    {
+        Range range = Range::between(0.0, 1.0);
+        range.min_open = true;
+        inRange(field, value, range);
+    }
+    // 0 (no drift reference) or an interval of 1..kMaxPositions steps.
+    void referenceInterval(const std::string &field, int value) const
+    {
+        if (value < 0 || value > kMaxPositions)
+            refuse(field, "0 (no drift reference) or a whole number " + Range::between(1, kMaxPositions).describe(),
+                   std::to_string(value));
+    }
 
-void requirePositive(const std::string &field, double value)
-{
-    if (!(value > 0.0) || !std::isfinite(value))
-        refuse(field, "positive", text(value));
-}
+private:
+    const std::string &source_;
+    std::string prefix_;
+};
 
-void requireCount(const std::string &field, int value, int max = kMaxPositions)
+void validateTeStatic(const TeStaticParameters &p, const Refusal &r)
 {
-    if (value < 1 || value > max)
-        refuse(field, "in 1.." + std::to_string(max), std::to_string(value));
-}
-
-void requireFraction(const std::string &field, double value)
-{
-    if (!(value > 0.0 && value <= 1.0))
-        refuse(field, "in (0, 1]", text(value));
-}
-
-// 0 (no drift reference) or an interval of 1..kMaxPositions steps.
-void requireReferenceInterval(const std::string &field, int value)
-{
-    if (value < 0 || value > kMaxPositions)
-        refuse(field, "0 (no drift reference) or in 1.." + std::to_string(kMaxPositions), std::to_string(value));
-}
-
-void requireFinite(const std::string &field, double value)
-{
-    if (!std::isfinite(value))
-        refuse(field, "finite", text(value));
-}
-
-void validateTeStatic(const TeStaticParameters &p)
-{
-    requirePositive("te_static.duration_s", p.duration_s);
-    requirePositive("te_static.rate_hz", p.rate_hz);
-    requirePositive("te_static.chunk_s", p.chunk_s);
+    r.positive("te_static.duration_s", p.duration_s);
+    r.positive("te_static.rate_hz", p.rate_hz);
+    r.positive("te_static.chunk_s", p.chunk_s);
     if (p.duration_s * p.rate_hz > kMaxAttitudeSamples)
-        refuse("te_static.duration_s", "at most " + text(kMaxAttitudeSamples) + " samples at rate_hz",
-               text(p.duration_s));
+        r.refuse("te_static.duration_s", "at most " + formatNumber(kMaxAttitudeSamples) + " samples at rate_hz",
+                 formatNumber(p.duration_s));
     if (std::llround(std::min(p.chunk_s, p.duration_s) * p.rate_hz) < 1)
-        refuse("te_static.chunk_s", "long enough to hold one sample at rate_hz", text(p.chunk_s));
+        r.refuse("te_static.chunk_s", "long enough to hold one sample at rate_hz", formatNumber(p.chunk_s));
     if (std::llround(p.duration_s * p.rate_hz) < 1)
-        refuse("te_static.duration_s", "long enough to hold one sample at rate_hz", text(p.duration_s));
+        r.refuse("te_static.duration_s", "long enough to hold one sample at rate_hz", formatNumber(p.duration_s));
 }
 
-void validateHsfe(const HsfeParameters &p, const PlanInstrument &instrument)
+void validateHsfe(const HsfeParameters &p, const PlanInstrument &instrument, const Refusal &r)
 {
-    if (!(p.step_pixel_fraction > 0.0 && p.step_pixel_fraction < 1.0))
-        refuse("hsfe.step_pixel_fraction", "in (0, 1)", text(p.step_pixel_fraction));
-    requireCount("hsfe.steps_per_route", p.steps_per_route);
-    requireCount("hsfe.captures_per_step", p.captures_per_step);
-    requireFraction("hsfe.region_fraction", p.region_fraction);
-    requireReferenceInterval("hsfe.reference_every", p.reference_every);
+    Range open_fraction = Range::between(0.0, 1.0);
+    open_fraction.min_open = open_fraction.max_open = true;
+    r.inRange("hsfe.step_pixel_fraction", p.step_pixel_fraction, open_fraction);
+    r.count("hsfe.steps_per_route", p.steps_per_route);
+    r.count("hsfe.captures_per_step", p.captures_per_step);
+    r.fraction("hsfe.region_fraction", p.region_fraction);
+    r.referenceInterval("hsfe.reference_every", p.reference_every);
     const PixelBox region = centralRegion(instrument.width_px, instrument.height_px, p.region_fraction);
     for (const PlannedHsfeRoute &route : hsfeRouteLayout(p, region)) {
         if (!region.contains(route.pointAt(0)) || !region.contains(route.pointAt(route.steps - 1)))
-            refuse("hsfe.steps_per_route",
-                   "short enough for a route to fit in its third of the region (route "
-                       + std::to_string(route.route_id) + " is "
-                       + text((route.steps - 1) * route.step_px) + " px long)",
-                   std::to_string(p.steps_per_route));
+            r.refuse("hsfe.steps_per_route",
+                     "short enough for a route to fit in its third of the region (route "
+                         + std::to_string(route.route_id) + " is "
+                         + formatNumber((route.steps - 1) * route.step_px) + " px long)",
+                     std::to_string(p.steps_per_route));
     }
 }
 
 } // namespace
 
-void validatePlanInstrument(const PlanInstrument &in)
+void validatePlanInstrument(const PlanInstrument &in, const std::string &source)
 {
-    requireCount("instrument.width_px", in.width_px, 1'000'000);
-    requireCount("instrument.height_px", in.height_px, 1'000'000);
-    if (!(in.field_of_view_deg > 0.0 && in.field_of_view_deg < 180.0))
-        refuse("instrument.field_of_view_deg", "in (0, 180)", text(in.field_of_view_deg));
-    requireFinite("instrument.limits.rotation_min_deg", in.limits.rotation_min_deg);
-    requireFinite("instrument.limits.rotation_max_deg", in.limits.rotation_max_deg);
-    requireFinite("instrument.limits.tilt_min_deg", in.limits.tilt_min_deg);
-    requireFinite("instrument.limits.tilt_max_deg", in.limits.tilt_max_deg);
+    const Refusal r(source, "instrument");
+    r.count("width_px", in.width_px, 1'000'000);
+    r.count("height_px", in.height_px, 1'000'000);
+    Range field_of_view = Range::between(0.0, 180.0, "deg");
+    field_of_view.min_open = field_of_view.max_open = true;
+    r.inRange("field_of_view_deg", in.field_of_view_deg, field_of_view);
+    r.inRange("limits.rotation_min_deg", in.limits.rotation_min_deg, Range::any("deg"));
+    r.inRange("limits.rotation_max_deg", in.limits.rotation_max_deg, Range::any("deg"));
+    r.inRange("limits.tilt_min_deg", in.limits.tilt_min_deg, Range::any("deg"));
+    r.inRange("limits.tilt_max_deg", in.limits.tilt_max_deg, Range::any("deg"));
     if (!(in.limits.rotation_min_deg < in.limits.rotation_max_deg))
-        refuse("instrument.limits.rotation_max_deg", "above rotation_min_deg", text(in.limits.rotation_max_deg));
+        r.refuse("limits.rotation_max_deg", "a number above rotation_min_deg " + formatNumber(in.limits.rotation_min_deg),
+                 formatNumber(in.limits.rotation_max_deg));
     if (!(in.limits.tilt_min_deg < in.limits.tilt_max_deg))
-        refuse("instrument.limits.tilt_max_deg", "above tilt_min_deg", text(in.limits.tilt_max_deg));
-    requirePositive("instrument.max_speed_deg_s", in.max_speed_deg_s);
-    requirePositive("instrument.acceleration_deg_s2", in.acceleration_deg_s2);
-    if (!(in.settle_s >= 0.0) || !std::isfinite(in.settle_s))
-        refuse("instrument.settle_s", "zero or positive", text(in.settle_s));
-    if (!(in.exposure_ms >= 0.0) || !std::isfinite(in.exposure_ms))
-        refuse("instrument.exposure_ms", "zero or positive", text(in.exposure_ms));
-    requirePositive("instrument.attitude_rate_hz", in.attitude_rate_hz);
+        r.refuse("limits.tilt_max_deg", "a number above tilt_min_deg " + formatNumber(in.limits.tilt_min_deg),
+                 formatNumber(in.limits.tilt_max_deg));
+    r.inRange("max_speed_deg_s", in.max_speed_deg_s, Range::above(0.0, "deg/s"));
+    r.inRange("acceleration_deg_s2", in.acceleration_deg_s2, Range::above(0.0, "deg/s2"));
+    r.inRange("settle_s", in.settle_s, Range::atLeast(0.0, "s"));
+    r.inRange("exposure_ms", in.exposure_ms, Range::atLeast(0.0, "ms"));
+    r.inRange("attitude_rate_hz", in.attitude_rate_hz, Range::above(0.0, "Hz"));
 }
 
-void validatePlanParameters(const PlanParameters &p, const PlanInstrument &instrument)
+void validatePlanParameters(const PlanParameters &p, const PlanInstrument &instrument, const std::string &source)
 {
+    const Refusal r(source, "parameters");
     for (Procedure part : partsOf(p.procedure)) {
         switch (part) {
         case Procedure::TeStatic:
-            validateTeStatic(p.te_static);
+            validateTeStatic(p.te_static, r);
             break;
         case Procedure::TeSingle:
-            requireCount("te_single.positions", p.te_single.positions);
+            r.count("te_single.positions", p.te_single.positions);
             // A position's noise is the spread of its centroids: one capture has none.
             if (p.te_single.captures < 2)
-                refuse("te_single.captures", "at least 2 (temporal error is the spread of a position's centroids)",
-                       std::to_string(p.te_single.captures));
-            requireCount("te_single.captures", p.te_single.captures);
-            requireFraction("te_single.field_fraction", p.te_single.field_fraction);
+                r.refuse("te_single.captures",
+                         "at least 2 (temporal error is the spread of a position's centroids)",
+                         std::to_string(p.te_single.captures));
+            r.count("te_single.captures", p.te_single.captures);
+            r.fraction("te_single.field_fraction", p.te_single.field_fraction);
             break;
         case Procedure::Hsfe:
-            validateHsfe(p.hsfe, instrument);
+            validateHsfe(p.hsfe, instrument, r);
             break;
         case Procedure::Lsfe:
-            requireCount("lsfe.positions", p.lsfe.positions);
+            r.count("lsfe.positions", p.lsfe.positions);
             if (p.lsfe.captures < 2)
-                refuse("lsfe.captures", "at least 2 (the LSFE removes each position's temporal noise)",
-                       std::to_string(p.lsfe.captures));
-            requireCount("lsfe.captures", p.lsfe.captures);
-            requireFraction("lsfe.region_fraction", p.lsfe.region_fraction);
-            requireReferenceInterval("lsfe.reference_every", p.lsfe.reference_every);
+                r.refuse("lsfe.captures", "at least 2 (the LSFE removes each position's temporal noise)",
+                         std::to_string(p.lsfe.captures));
+            r.count("lsfe.captures", p.lsfe.captures);
+            r.fraction("lsfe.region_fraction", p.lsfe.region_fraction);
+            r.referenceInterval("lsfe.reference_every", p.lsfe.reference_every);
             break;
         case Procedure::Acceptance:
             break;

@@ -1,14 +1,18 @@
 #include "ui/planner/planner_model.h"
 
+#include "core/json/json_error.h"
+
 #include <algorithm>
 #include <stdexcept>
 
 namespace starbench::ui {
 namespace {
-// core/plan names the field first: "hsfe.steps_per_route must be ...".
-QString fieldNamedIn(const QString &message)
+// The planner field a refusal names: its path less the "parameters." a plan file adds.
+QString fieldNamedIn(const json::JsonFieldError &error)
 {
-    return message.section(QLatin1Char(' '), 0, 0);
+    const QString path = QString::fromStdString(error.path());
+    const QString prefix = QStringLiteral("parameters.");
+    return path.startsWith(prefix) ? path.mid(prefix.size()) : path;
 }
 } // namespace
 
@@ -116,9 +120,9 @@ void PlannerModel::revalidate()
         try {
             validatePlanParameters(candidate, instrument_);
             break;
-        } catch (const std::invalid_argument &e) {
+        } catch (const json::JsonFieldError &e) {
             const QString message = QString::fromUtf8(e.what());
-            const QString key = fieldNamedIn(message);
+            const QString key = fieldNamedIn(e);
             const PlannerField *field = findPlannerField(key);
             if (!field || errors_.contains(key)) {
                 plan_error_ = message;

@@ -33,7 +33,9 @@ public:
     // Throws std::invalid_argument for a key that names no field.
     bool setText(const QString &key, const QString &text);
     QString text(const QString &key) const;
-    // Empty when the field is valid, else "te_single.positions must be in 1..1000000, got 0".
+    // Empty when the field is valid, else the field's parse error ("not a whole number") or
+    // core/plan's refusal ("plan: parameters.te_single.positions: expected a whole number
+    // in 1 .. 1000000, got 0").
     QString error(const QString &key) const;
     // Whether the chosen procedure uses the field (the others are shown but do not count).
     bool isUsed(const QString &key) const;

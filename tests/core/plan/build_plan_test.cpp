@@ -1,6 +1,7 @@
 #include "core/plan/plan.h"
 #include "core/plan/sampling.h"
 #include "plan_test_support.h"
+#include "support/expect_field_error.h"
 #include "support/expect_invalid.h"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@ namespace {
 using plan_testing::expectPlansEqual;
 using plan_testing::parametersFor;
 using plan_testing::pointsOnly;
+using testing_support::expectFieldError;
 using testing_support::expectInvalid;
 
 TEST(BuildPlan, SameParametersGiveTheSamePlan)
@@ -142,23 +144,27 @@ TEST(BuildPlan, RefusesParametersOutOfRangeNamingThem)
         change(p);
         return [p] { buildPlan(p, {}); };
     };
-    expectInvalid(with([](PlanParameters &p) { p.te_single.positions = 0; }), "te_single.positions");
+    expectInvalid(with([](PlanParameters &p) { p.te_single.positions = 0; }),
+                  "plan: parameters.te_single.positions: expected a whole number in 1 .. 1000000, got 0");
     expectInvalid(with([](PlanParameters &p) { p.te_single.captures = -1; }), "te_single.captures");
     // One capture has no spread: the analysis could not compute a TE from it.
-    expectInvalid(with([](PlanParameters &p) { p.te_single.captures = 1; }), "te_single.captures must be at least 2");
-    expectInvalid(with([](PlanParameters &p) { p.te_single.field_fraction = 1.2; }), "te_single.field_fraction");
+    expectInvalid(with([](PlanParameters &p) { p.te_single.captures = 1; }), "plan: parameters.te_single.captures: expected at least 2 (temporal error is the spread of a position's centroids), got 1");
+    expectInvalid(with([](PlanParameters &p) { p.te_single.field_fraction = 1.2; }),
+                  "plan: parameters.te_single.field_fraction: expected a number in 0 .. 1 (0 excluded), got 1.2");
     expectInvalid(with([](PlanParameters &p) { p.te_single.field_fraction = 0.0; }), "te_single.field_fraction");
     expectInvalid(with([](PlanParameters &p) { p.te_static.duration_s = 0.0; }), "te_static.duration_s");
-    expectInvalid(with([](PlanParameters &p) { p.te_static.rate_hz = -5.0; }), "te_static.rate_hz");
+    expectInvalid(with([](PlanParameters &p) { p.te_static.rate_hz = -5.0; }),
+                  "plan: parameters.te_static.rate_hz: expected a number above 0, got -5");
     expectInvalid(with([](PlanParameters &p) { p.te_static.chunk_s = std::nan(""); }), "te_static.chunk_s");
-    expectInvalid(with([](PlanParameters &p) { p.hsfe.step_pixel_fraction = 1.0; }), "hsfe.step_pixel_fraction");
+    expectInvalid(with([](PlanParameters &p) { p.hsfe.step_pixel_fraction = 1.0; }),
+                  "plan: parameters.hsfe.step_pixel_fraction: expected a number in 0 .. 1 (0 and 1 excluded), got 1");
     expectInvalid(with([](PlanParameters &p) { p.hsfe.steps_per_route = 0; }), "hsfe.steps_per_route");
     expectInvalid(with([](PlanParameters &p) { p.hsfe.steps_per_route = 5000; }), "hsfe.steps_per_route");
     expectInvalid(with([](PlanParameters &p) { p.hsfe.captures_per_step = 0; }), "hsfe.captures_per_step");
     expectInvalid(with([](PlanParameters &p) { p.hsfe.region_fraction = -0.1; }), "hsfe.region_fraction");
     expectInvalid(with([](PlanParameters &p) { p.lsfe.positions = 0; }), "lsfe.positions");
     expectInvalid(with([](PlanParameters &p) { p.lsfe.captures = 0; }), "lsfe.captures");
-    expectInvalid(with([](PlanParameters &p) { p.lsfe.captures = 1; }), "lsfe.captures must be at least 2");
+    expectInvalid(with([](PlanParameters &p) { p.lsfe.captures = 1; }), "plan: parameters.lsfe.captures: expected at least 2 (the LSFE removes each position's temporal noise), got 1");
     expectInvalid(with([](PlanParameters &p) { p.lsfe.region_fraction = 2.0; }), "lsfe.region_fraction");
     expectInvalid(with([](PlanParameters &p) { p.procedure = static_cast<Procedure>(9); }), "procedure");
 
@@ -175,14 +181,31 @@ TEST(BuildPlan, RefusesAnInstrumentOutOfRangeNamingTheField)
         change(in);
         return [in] { buildPlan(parametersFor(Procedure::TeSingle), in); };
     };
-    expectInvalid(with([](PlanInstrument &i) { i.width_px = 0; }), "instrument.width_px");
+    expectInvalid(with([](PlanInstrument &i) { i.width_px = 0; }),
+                  "plan: instrument.width_px: expected a whole number in 1 .. 1000000, got 0");
     expectInvalid(with([](PlanInstrument &i) { i.height_px = -4; }), "instrument.height_px");
-    expectInvalid(with([](PlanInstrument &i) { i.field_of_view_deg = 0.0; }), "instrument.field_of_view_deg");
+    expectInvalid(with([](PlanInstrument &i) { i.field_of_view_deg = 0.0; }),
+                  "plan: instrument.field_of_view_deg: expected a number in 0 .. 180 deg (0 and 180 excluded), got 0");
     expectInvalid(with([](PlanInstrument &i) { i.max_speed_deg_s = 0.0; }), "instrument.max_speed_deg_s");
     expectInvalid(with([](PlanInstrument &i) { i.acceleration_deg_s2 = -1.0; }), "instrument.acceleration_deg_s2");
     expectInvalid(with([](PlanInstrument &i) { i.attitude_rate_hz = 0.0; }), "instrument.attitude_rate_hz");
-    expectInvalid(with([](PlanInstrument &i) { i.settle_s = -0.1; }), "instrument.settle_s");
-    expectInvalid(with([](PlanInstrument &i) { i.limits.rotation_max_deg = -40.0; }), "instrument.limits.rotation_max_deg");
+    expectInvalid(with([](PlanInstrument &i) { i.settle_s = -0.1; }),
+                  "plan: instrument.settle_s: expected a number at least 0 s, got -0.1");
+    expectInvalid(with([](PlanInstrument &i) { i.limits.rotation_max_deg = -40.0; }),
+                  "plan: instrument.limits.rotation_max_deg: expected a number above rotation_min_deg");
+}
+
+TEST(BuildPlan, ARefusalIsAFieldErrorOfTheOneShape)
+{
+    PlanParameters p = parametersFor(Procedure::Lsfe);
+    p.lsfe.region_fraction = 2.0;
+    expectFieldError([&] { validatePlanParameters(p, {}, "night.plan.json"); },
+                     {"night.plan.json", "parameters.lsfe.region_fraction", "a number in 0 .. 1 (0 excluded)", "2"});
+    PlanInstrument in;
+    in.exposure_ms = -1.0;
+    // Built from parameters, with no file: the label "plan".
+    expectFieldError([&] { validatePlanInstrument(in); },
+                     {"plan", "instrument.exposure_ms", "a number at least 0 ms", "-1"});
 }
 
 TEST(PartsOf, AcceptanceRunsTheFourPartsInTheMethodsOrder)

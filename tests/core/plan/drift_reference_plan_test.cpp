@@ -102,10 +102,12 @@ TEST(DriftReferencePlan, NegativeIntervalsAreRefusedByName)
 {
     PlanParameters p = parametersFor(Procedure::Lsfe);
     p.lsfe.reference_every = -1;
-    expectInvalid([&] { buildPlan(p, {}); }, "lsfe.reference_every must be 0 (no drift reference) or in 1..");
+    expectInvalid([&] { buildPlan(p, {}); },
+                  "plan: parameters.lsfe.reference_every: expected 0 (no drift reference) or a whole number in 1 .. "
+                  "1000000, got -1");
     PlanParameters h = parametersFor(Procedure::Hsfe);
     h.hsfe.reference_every = -3;
-    expectInvalid([&] { buildPlan(h, {}); }, "hsfe.reference_every must be");
+    expectInvalid([&] { buildPlan(h, {}); }, "plan: parameters.hsfe.reference_every: expected 0 (no drift reference)");
 }
 
 TEST(DriftReferencePlan, RoundTripsThroughJsonAndAVersionOnePlanHasNoVisits)

@@ -1,7 +1,7 @@
-#include "core/json/json_error.h"
 #include "core/plan/plan.h"
 #include "core/plan/procedure_names.h"
 #include "plan_test_support.h"
+#include "support/expect_field_error.h"
 #include "support/expect_invalid.h"
 
 #include <QJsonDocument>
@@ -119,10 +119,12 @@ TEST(PlanJson, MalformedInputIsRefusedNamingTheField)
                   "plan: steps[1].kind: expected one of attitude-series, star-captures, got \"photo\"");
     expectInvalid(reading(withValue(json, "target", 3, "[1, 2]")), "plan: steps[3].target: expected an object, got an array");
     expectInvalid(reading(withValue(json, "steps", 0, "{}")), "plan: steps: expected an array, got an object");
-    expectInvalid(reading(withValue(json, "width_px", 0, "-5")), "plan: instrument.width_px");
+    expectInvalid(reading(withValue(json, "width_px", 0, "-5")), 
+                  "plan: instrument.width_px: expected a whole number in 1 .. 1000000, got -5");
     expectInvalid(reading(withValue(json, "optimise_order", 0, "1")),
                   "plan: parameters.optimise_order: expected true or false, got a number 1");
-    expectInvalid(reading(withValue(json, "positions", 1, "0")), "plan: parameters.te_single.positions");
+    expectInvalid(reading(withValue(json, "positions", 1, "0")), 
+                  "plan: parameters.te_single.positions: expected a whole number in 1 .. 1000000, got 0");
     expectInvalid(reading(without(json, "ordered_move_time_s", 0)),
                   "plan: ordering[0].ordered_move_time_s: expected a number, got nothing");
     // The same document unharmed still reads.
@@ -161,15 +163,12 @@ TEST(PlanJson, BrokenTextNamesItsOffsetInTheWholePlan)
 TEST(PlanJson, AnErrorNamesTheSourceKeyPathExpectedAndGot)
 {
     const std::string json = planToJson(buildPlan(parametersFor(Procedure::TeSingle), {}));
-    try {
-        planFromJson(withValue(json, "captures", 5, "\"many\""));
-        ADD_FAILURE() << "a string capture count was accepted";
-    } catch (const json::JsonFieldError &e) {
-        EXPECT_EQ(e.source(), "plan");
-        EXPECT_EQ(e.path(), "steps[3].captures");
-        EXPECT_EQ(e.expected(), "a whole number");
-        EXPECT_EQ(e.got(), "a string \"many\"");
-    }
+    testing_support::expectFieldError([&] { planFromJson(withValue(json, "captures", 5, "\"many\"")); },
+                                      {"plan", "steps[3].captures", "a whole number", "a string \"many\""});
+    // A range check made once the plan is read: the same shape.
+    testing_support::expectFieldError(
+        [&] { planFromJson(withValue(json, "field_fraction", 0, "1.5")); },
+        {"plan", "parameters.te_single.field_fraction", "a number in 0 .. 1 (0 excluded)", "1.5"});
 }
 
 TEST(PlanJson, EveryProcedureAndStepKindRoundTripsThroughItsName)

@@ -96,7 +96,7 @@ std::unique_ptr<ModbusTurntable> makeModbusTurntable(const QJsonObject &entry, c
     const DeviceEntry d = parseDeviceEntry(entry, source);
     std::optional<ModbusTurntable::BenchLimits> bench_limits;
     if (d.limits)
-        bench_limits = ModbusTurntable::BenchLimits{*d.limits, source + ": limits"};
+        bench_limits = ModbusTurntable::BenchLimits{*d.limits, source, "limits"};
     return makeModbusTurntable(d.link, loadRegisterMap(d.register_map), bench_limits);
 }
 

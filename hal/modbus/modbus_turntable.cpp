@@ -3,6 +3,8 @@
 #include "hal/api/device_fault.h"
 #include "hal/modbus/device_io.h"
 
+#include "core/json/json_error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -64,9 +66,11 @@ TurntableLimits narrowedLimits(const ModbusTurntable::BenchLimits &bench, const 
     auto within = [&](const char *key, double bench_deg, double device_deg, bool is_minimum) {
         const bool beyond = is_minimum ? bench_deg < device_deg - kRoundingDeg : bench_deg > device_deg + kRoundingDeg;
         if (beyond)
-            throw std::invalid_argument(bench.field + "." + key + ": " + degrees(bench_deg)
-                                        + " is beyond the device's soft limit " + degrees(device_deg) + " (" + origin
-                                        + "); the bench's limits may only narrow the device's");
+            throw json::JsonFieldError(bench.source, json::keyPath(bench.path, key),
+                                       std::string(is_minimum ? "a number at least " : "a number at most ")
+                                           + json::formatNumber(device_deg) + " deg, the device's soft limit ("
+                                           + origin + "): the bench's limits may only narrow the device's",
+                                       json::formatNumber(bench_deg) + " deg");
         return is_minimum ? std::max(bench_deg, device_deg) : std::min(bench_deg, device_deg);
     };
     return {within("rotation_min_deg", b.rotation_min_deg, device.rotation_min_deg, true),

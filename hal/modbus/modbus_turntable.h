@@ -26,11 +26,12 @@ namespace starbench::hal::modbus {
 class ModbusTurntable final : public Turntable {
 public:
     // The soft limits of the bench the table is mounted on (its cabling, its fixtures),
-    // from the bench file: they may only narrow what the device allows. `field` names them
-    // in messages ("bench.json: devices.turntable.limits").
+    // from the bench file: they may only narrow what the device allows. `source` and `path`
+    // name them in messages ("bench.json", "devices.turntable.limits").
     struct BenchLimits {
         StaticLimits limits;
-        std::string field;
+        std::string source;
+        std::string path;
     };
 
     // Opens the link, waits for the first poll and reads the soft limits: the device's
@@ -38,7 +39,9 @@ public:
     // those and then are the limits in force; with neither registers nor map limits they
     // alone are enough. Throws DeviceFault when the device cannot be reached or refuses,
     // std::invalid_argument for a map of another device kind, a table without any soft
-    // limits, or a bench limit beyond the device's (naming the field and both values).
+    // limits; json::JsonFieldError for a bench limit beyond the device's ("bench.json:
+    // devices.turntable.limits.tilt_max_deg: expected a number at most 30 deg, the device's
+    // soft limit (read from its limit registers): …, got 30.5 deg").
     ModbusTurntable(const LinkConfig &link, RegisterMap map, std::optional<BenchLimits> bench_limits = std::nullopt);
     ~ModbusTurntable() override;
 

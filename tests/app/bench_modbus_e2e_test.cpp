@@ -233,8 +233,8 @@ private slots:
         limits.insert(QStringLiteral("rotation_max_deg"), 200);
         const Result wide = runStarbench(planArgs(writeBench(dir, simd.port(), QStringLiteral("turntable-sim"), true, limits)));
         QCOMPARE(wide.exit_code, 2);
-        QVERIFY2(wide.err.contains(QStringLiteral("modbus-bench.json: devices.turntable.limits.rotation_max_deg: 200 deg "
-                                                  "is beyond the device's soft limit 30 deg")),
+        QVERIFY2(wide.err.contains(QStringLiteral("modbus-bench.json: devices.turntable.limits.rotation_max_deg: expected a "
+                                                  "number at most 30 deg, the device's soft limit")) && wide.err.contains(QStringLiteral("got 200 deg")),
                  qPrintable(wide.err));
     }
 

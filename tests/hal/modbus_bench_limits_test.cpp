@@ -4,6 +4,8 @@
 // naming the field and both values. Against a starbench-simd with limit registers (±30 deg).
 #include "hal/api/device_fault.h"
 #include "hal/modbus/modbus_backends.h"
+
+#include "support/expect_field_error.h"
 #include "modbus_simd_process.h"
 #include "support/expect_invalid.h"
 
@@ -22,7 +24,7 @@ using testing_support::SimdProcess;
 
 ModbusTurntable::BenchLimits benchLimits(double rotation_deg, double tilt_deg)
 {
-    return {{-rotation_deg, rotation_deg, -tilt_deg, tilt_deg}, "bench.json: devices.turntable.limits"};
+    return {{-rotation_deg, rotation_deg, -tilt_deg, tilt_deg}, "bench.json", "devices.turntable.limits"};
 }
 
 std::string faultOf(const std::function<void()> &call)
@@ -70,12 +72,19 @@ TEST(BenchLimits, aBenchLimitBeyondTheDevicesLimitRegistersIsRefusedAtOpen)
     ModbusTurntable::BenchLimits wide = benchLimits(10.0, 5.0);
     wide.limits.rotation_min_deg = -40.0;
     expectInvalid([&] { makeModbusTurntable(simd.link(1), loadRegisterMap("turntable-sim"), wide); },
-                  "bench.json: devices.turntable.limits.rotation_min_deg: -40 deg is beyond the device's soft limit "
-                  "-30 deg (read from its limit registers)");
+                  "bench.json: devices.turntable.limits.rotation_min_deg: expected a number at least -30 deg, the "
+                  "device's soft limit (read from its limit registers): the bench's limits may only narrow the "
+                  "device's, got -40 deg");
     wide = benchLimits(10.0, 5.0);
     wide.limits.tilt_max_deg = 30.5;
     expectInvalid([&] { makeModbusTurntable(simd.link(1), loadRegisterMap("turntable-sim"), wide); },
-                  "limits.tilt_max_deg: 30.5 deg is beyond the device's soft limit 30 deg");
+                  "limits.tilt_max_deg: expected a number at most 30 deg, the device's soft limit");
+    testing_support::expectFieldError(
+        [&] { makeModbusTurntable(simd.link(1), loadRegisterMap("turntable-sim"), wide); },
+        {"bench.json", "devices.turntable.limits.tilt_max_deg",
+         "a number at most 30 deg, the device's soft limit (read from its limit registers): the bench's limits may "
+         "only narrow the device's",
+         "30.5 deg"});
     // The device's own limits exactly: accepted.
     auto table = makeModbusTurntable(simd.link(1), loadRegisterMap("turntable-sim"), benchLimits(30.0, 30.0));
     EXPECT_EQ(table->limits().rotation_max_deg, 30.0);

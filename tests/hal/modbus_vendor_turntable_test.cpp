@@ -163,9 +163,10 @@ TEST_F(ModbusVendorTurntable, withoutTheHandshakeAClearFollowedAtOnceByAMoveIsLo
 // ±25 deg: in force for every move; beyond the manual's, refused at open.
 TEST_F(ModbusVendorTurntable, theBenchsLimitsNarrowTheManualsAndOneBeyondThemIsRefused)
 {
-    const std::string field = "bench.json: devices.turntable.limits";
+    const std::string source = "bench.json";
+    const std::string path = "devices.turntable.limits";
     auto table = makeModbusTurntable(testLink(vendor_.port(), 1), vendorMap(),
-                                     ModbusTurntable::BenchLimits{{-10.0, 10.0, -5.0, 5.0}, field});
+                                     ModbusTurntable::BenchLimits{{-10.0, 10.0, -5.0, 5.0}, source, path});
     EXPECT_EQ(table->limits().rotation_max_deg, 10.0);
     EXPECT_EQ(table->limits().tilt_min_deg, -5.0);
     try {
@@ -183,12 +184,13 @@ TEST_F(ModbusVendorTurntable, theBenchsLimitsNarrowTheManualsAndOneBeyondThemIsR
 
     try {
         makeModbusTurntable(testLink(vendor_.port(), 1), vendorMap(),
-                            ModbusTurntable::BenchLimits{{-10.0, 26.0, -5.0, 5.0}, field});
+                            ModbusTurntable::BenchLimits{{-10.0, 26.0, -5.0, 5.0}, source, path});
         ADD_FAILURE() << "a bench limit beyond the manual's was accepted";
     } catch (const std::invalid_argument &e) {
-        EXPECT_NE(std::string(e.what()).find("bench.json: devices.turntable.limits.rotation_max_deg: 26 deg is beyond "
-                                             "the device's soft limit 25 deg (from its register map "
-                                             "turntable-vendor.json)"),
+        EXPECT_NE(std::string(e.what()).find("bench.json: devices.turntable.limits.rotation_max_deg: expected a number "
+                                             "at most 25 deg, the device's soft limit (from its register map "
+                                             "turntable-vendor.json): the bench's limits may only narrow the "
+                                             "device's, got 26 deg"),
                   std::string::npos)
             << e.what();
     }
@@ -201,7 +203,7 @@ TEST_F(ModbusVendorTurntable, withoutLimitRegistersOrMapLimitsTheBenchsAloneAreE
     RegisterMap map = vendorMap();
     map.limits.reset();
     auto table = makeModbusTurntable(testLink(vendor_.port(), 1), map,
-                                     ModbusTurntable::BenchLimits{{-8.0, 8.0, -4.0, 4.0}, "bench.json: turntable: limits"});
+                                     ModbusTurntable::BenchLimits{{-8.0, 8.0, -4.0, 4.0}, "bench.json", "turntable.limits"});
     EXPECT_EQ(table->limits().rotation_min_deg, -8.0);
     EXPECT_EQ(table->limits().tilt_max_deg, 4.0);
     EXPECT_THROW(table->moveTo({0.0, 4.5}), DeviceFault);

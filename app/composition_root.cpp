@@ -2,6 +2,7 @@
 
 #include "app/bench_config.h"
 #include "app/profiles.h"
+#include "core/json/json_error.h"
 #include "hal/camera/camera_star_sensor.h"
 #include "hal/camera/genicam_star_sensor.h"
 #include "hal/modbus/modbus_backends.h"
@@ -82,7 +83,8 @@ ConfiguredSim configuredSim(const BenchConfig &config, const BenchChoice &choice
         try {
             hal::sim::applyOverride(profile.config, config.sim.overrides[i]);
         } catch (const hal::sim::OverrideError &e) {
-            throw std::invalid_argument(config.source + ": sim.set[" + std::to_string(i) + "]: " + e.detail());
+            throw json::JsonFieldError(config.source, json::indexPath("sim.set", i),
+                                       e.path() + " to be " + e.expected(), e.got());
         }
     }
     for (const std::string &assignment : choice.overrides)
@@ -115,7 +117,8 @@ public:
             hal::modbus::parseDeviceEntry(entry, config.source, "devices." + std::string(benchDeviceKey(device)));
         link_ = parsed.link;
         if (parsed.limits)
-            bench_limits_ = hal::modbus::ModbusTurntable::BenchLimits{*parsed.limits, field_ + ".limits"};
+            bench_limits_ = hal::modbus::ModbusTurntable::BenchLimits{
+                *parsed.limits, config.source, "devices." + std::string(benchDeviceKey(device)) + ".limits"};
         const QString map = shippedNameOrPath(config, parsed.register_map);
         try {
             map_ = hal::modbus::loadRegisterMap(map.toStdString());

@@ -1,21 +1,17 @@
 #include "hal/sim/sim_profile.h"
 
-#include "hal/files/bounded_read.h"
-#include "hal/files/json_duplicate_keys.h"
+#include "core/json/json_reader.h"
 
-#include <QJsonDocument>
-#include <QJsonParseError>
 #include <QJsonValue>
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <sstream>
+#include <optional>
 #include <stdexcept>
+#include <tuple>
 
 namespace starbench::hal::sim {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Where a key's value lives in SimConfig: numbers as double&, integers as int&, and so on.
 struct Field {
@@ -130,18 +126,6 @@ const std::vector<Field> &fields()
     return all;
 }
 
-// A key or value a profile or an override cannot take: what() places it (`where: detail`),
-// applyOverride turns it into an OverrideError.
-class SettingError : public std::invalid_argument {
-public:
-    SettingError(OverrideProblem what_is_wrong, const std::string &where, const std::string &what_without_where)
-        : std::invalid_argument(where + ": " + what_without_where), problem(what_is_wrong), detail(what_without_where)
-    {
-    }
-    OverrideProblem problem;
-    std::string detail;
-};
-
 const Field *findField(const std::string &key)
 {
     for (const Field &f : fields())
@@ -150,78 +134,91 @@ const Field *findField(const std::string &key)
     return nullptr;
 }
 
-std::string numberText(double v)
+constexpr const char *kUnknownKeyExpected = "a parameter of the profile (`starbench profile show default` lists them all)";
+
+json::Range rangeOf(const Field &f)
 {
-    std::ostringstream s;
-    s << v;
-    return s.str();
+    return json::Range::between(f.key.min_value, f.key.max_value);
 }
 
-// Sets one field from a JSON value, checking its type and range.
-void setField(SimConfig &config, const Field &f, const QJsonValue &value, const std::string &where)
+// What a key accepts, as a message names it: "true or false", "a number in 0.1 .. 120".
+std::string expectedOf(const Field &f)
 {
-    const std::string &key = f.key.key;
-    if (f.boolean) {
-        if (!value.isBool())
-            throw SettingError(OverrideProblem::WrongType, where, key + " must be true or false");
-        *f.boolean(config) = value.toBool();
-        return;
-    }
-    if (!value.isDouble())
-        throw SettingError(OverrideProblem::WrongType, where, key + " must be a number");
-    const double v = value.toDouble();
-    if (!std::isfinite(v) || v < f.key.min_value || v > f.key.max_value)
-        throw SettingError(OverrideProblem::OutOfRange, where,
-                           key + " = " + numberText(v) + " is outside " + numberText(f.key.min_value) + " .. "
-                               + numberText(f.key.max_value));
-    if ((f.integer || f.seed) && v != std::floor(v))
-        throw SettingError(OverrideProblem::NotWholeNumber, where, key + " must be a whole number, got " + numberText(v));
-    if (f.number)
-        *f.number(config) = v;
-    else if (f.integer)
-        *f.integer(config) = static_cast<int>(v);
-    else
-        *f.seed(config) = static_cast<std::uint64_t>(v);
+    if (f.boolean)
+        return "true or false";
+    return std::string(f.number ? "a number " : "a whole number ") + rangeOf(f).describe();
 }
 
-void setFromObject(SimConfig &config, const QJsonObject &object, const std::string &prefix, const std::string &where)
+// A value that is valid alone but leaves the profile inconsistent, at `path`.
+struct Inconsistency {
+    std::string path;
+    std::string expected;
+    std::string got;
+};
+
+std::optional<Inconsistency> inconsistencyOf(const SimConfig &c)
 {
-    for (auto it = object.begin(); it != object.end(); ++it) {
-        const std::string key = prefix + it.key().toStdString();
+    // Each pair of limits must have min < max.
+    const auto limits = [](const TurntableLimits &l, const std::string &prefix) -> std::optional<Inconsistency> {
+        for (const auto &[axis, min_deg, max_deg] : {std::tuple{"rotation", l.rotation_min_deg, l.rotation_max_deg},
+                                                     std::tuple{"tilt", l.tilt_min_deg, l.tilt_max_deg}})
+            if (!(min_deg < max_deg))
+                return Inconsistency{prefix + axis + "_min_deg",
+                                     "a number below " + prefix + axis + "_max_deg " + json::formatNumber(max_deg)
+                                         + " (limits have min < max)",
+                                     json::formatNumber(min_deg)};
+        return std::nullopt;
+    };
+    if (auto soft = limits(c.turntable.limits, "turntable.limits."))
+        return soft;
+    if (auto hard = limits(c.turntable.hard_limits, "turntable.hard_limits."))
+        return hard;
+    const double adc_max = std::exp2(c.detector.adc_bits) - 1.0;
+    if (c.detector.bias_adu >= adc_max)
+        return Inconsistency{"detector.bias_adu",
+                             "a number below the ADC range " + json::formatNumber(adc_max) + " (detector.adc_bits "
+                                 + std::to_string(c.detector.adc_bits) + ")",
+                             json::formatNumber(c.detector.bias_adu)};
+    return std::nullopt;
+}
+
+// Reads the keys of one object of a profile file (its dotted `prefix`), each checked for
+// its type and range by core/json's reader.
+void readObject(SimConfig &config, json::JsonObjectReader &r, const std::string &prefix)
+{
+    for (const QString &name : r.raw().keys()) {
+        const std::string key = name.toStdString();
         if (prefix.empty() && (key == "profile" || key == "description"))
-            continue;
-        if (it.value().isObject()) {
-            setFromObject(config, it.value().toObject(), key + ".", where);
+            continue;  // read by parseProfile
+        const std::string dotted = prefix + key;
+        if (r.raw().value(name).isObject()) {
+            json::JsonObjectReader child = r.object(key);
+            readObject(config, child, dotted + ".");
             continue;
         }
-        const Field *f = findField(key);
+        const Field *f = findField(dotted);
         if (!f)
-            throw SettingError(OverrideProblem::UnknownKey, where,
-                               "unknown parameter " + key + " (`starbench profile show default` lists them all)");
-        setField(config, *f, it.value(), where);
+            r.fail(key, kUnknownKeyExpected, "an unknown key");
+        if (f->boolean)
+            *f->boolean(config) = r.boolean(key);
+        else if (f->number)
+            *f->number(config) = r.number(key, rangeOf(*f));
+        else if (f->integer)
+            *f->integer(config) = r.integer(key, rangeOf(*f));
+        else
+            *f->seed(config) = r.unsignedInteger(key);
     }
 }
 
-// Each pair of limits must have min < max; the message names both keys.
-void checkLimits(const TurntableLimits &l, const std::string &prefix, const std::string &where)
+SimProfile profileFrom(json::JsonObjectReader root, const std::string &source)
 {
-    auto check = [&](const char *axis, double min_deg, double max_deg) {
-        if (min_deg < max_deg)
-            return;
-        throw SettingError(OverrideProblem::Inconsistent, where,
-                           prefix + axis + "_min_deg = " + numberText(min_deg) + " is not below " + prefix + axis
-                               + "_max_deg = " + numberText(max_deg) + " (limits must have min < max)");
-    };
-    check("rotation", l.rotation_min_deg, l.rotation_max_deg);
-    check("tilt", l.tilt_min_deg, l.tilt_max_deg);
-}
-
-void checkConsistency(const SimConfig &c, const std::string &where)
-{
-    checkLimits(c.turntable.limits, "turntable.limits.", where);
-    checkLimits(c.turntable.hard_limits, "turntable.hard_limits.", where);
-    if (c.detector.bias_adu >= std::exp2(c.detector.adc_bits) - 1.0)
-        throw SettingError(OverrideProblem::Inconsistent, where, "detector.bias_adu must be below the ADC range");
+    SimProfile profile;
+    profile.name = root.optionalString("profile").value_or(source);
+    profile.description = root.optionalString("description").value_or("");
+    readObject(profile.config, root, "");
+    if (const std::optional<Inconsistency> bad = inconsistencyOf(profile.config))
+        throw json::JsonFieldError(source, bad->path, bad->expected, bad->got);
+    return profile;
 }
 
 void insertAt(QJsonObject &root, const std::string &dotted, const QJsonValue &value)
@@ -252,75 +249,68 @@ const std::vector<ProfileKey> &profileKeys()
 
 SimProfile parseProfile(const QByteArray &json, const std::string &source)
 {
-    QJsonParseError error{};
-    const QJsonDocument doc = QJsonDocument::fromJson(json, &error);
-    if (error.error != QJsonParseError::NoError)
-        throw std::invalid_argument("profile " + source + ": not valid JSON at offset "
-                                    + std::to_string(error.offset) + ": " + error.errorString().toStdString());
-    if (!doc.isObject())
-        throw std::invalid_argument("profile " + source + ": the top level must be a JSON object");
-    files::rejectDuplicateJsonKeys(std::string_view(json.constData(), std::size_t(json.size())), "profile " + source);
-    const QJsonObject root = doc.object();
-    SimProfile profile;
-    profile.name = root.value(QStringLiteral("profile")).toString(QString::fromStdString(source)).toStdString();
-    profile.description = root.value(QStringLiteral("description")).toString().toStdString();
-    const std::string where = "profile " + source;
-    setFromObject(profile.config, root, "", where);
-    checkConsistency(profile.config, where);
-    return profile;
+    return profileFrom(json::parseJsonObject(std::string_view(json.constData(), std::size_t(json.size())), source),
+                       source);
 }
 
 SimProfile readProfileFile(const std::string &path)
 {
-    std::string json;
-    try {
-        json = files::readBoundedFile(path, "profile file");
-    } catch (const files::FileReadError &e) {
-        throw std::invalid_argument(e.what());
-    }
-    return parseProfile(QByteArray::fromStdString(json), path);
+    return profileFrom(json::readJsonObjectFile(path, "profile file", path), path);
 }
 
-OverrideError::OverrideError(OverrideProblem problem, std::string key, std::string value, const std::string &detail)
-    : std::invalid_argument("--set: " + detail), problem_(problem), key_(std::move(key)), value_(std::move(value)),
-      detail_(detail)
+OverrideError::OverrideError(OverrideProblem problem, std::string key, std::string value, std::string path,
+                             std::string expected, std::string got)
+    : std::invalid_argument("--set: " + detailOf(problem, key, value, path, expected, got)), problem_(problem),
+      key_(std::move(key)), value_(std::move(value)), path_(std::move(path)), expected_(std::move(expected)),
+      got_(std::move(got)), detail_(std::string(what()).substr(std::string("--set: ").size()))
 {
+}
+
+std::string OverrideError::detailOf(OverrideProblem problem, const std::string &key, const std::string &value,
+                                    const std::string &path, const std::string &expected, const std::string &got)
+{
+    // An inconsistency may name another key only: say which override caused it.
+    const std::string cause = problem == OverrideProblem::Inconsistent && path != key ? key + "=" + value + ": " : "";
+    return cause + (path.empty() ? "" : path + ": ") + "expected " + expected + ", got " + got;
 }
 
 void applyOverride(SimConfig &config, std::string_view assignment)
 {
     const auto eq = assignment.find('=');
     if (eq == std::string_view::npos || eq == 0)
-        throw OverrideError(OverrideProblem::NotAnAssignment, "", std::string(assignment),
-                            "expects key=value, got \"" + std::string(assignment) + "\"");
+        throw OverrideError(OverrideProblem::NotAnAssignment, "", std::string(assignment), "", "key=value",
+                            "\"" + std::string(assignment) + "\"");
     const std::string key(assignment.substr(0, eq));
     const std::string text(assignment.substr(eq + 1));
     const Field *f = findField(key);
     if (!f)
-        throw OverrideError(OverrideProblem::UnknownKey, key, text,
-                            "unknown parameter " + key + " (`starbench profile show default` lists them all)");
-    QJsonValue value;
+        throw OverrideError(OverrideProblem::UnknownKey, key, text, key, kUnknownKeyExpected, "an unknown key");
+    const auto refuse = [&](OverrideProblem problem, const std::string &got) {
+        throw OverrideError(problem, key, text, key, expectedOf(*f), got);
+    };
+    SimConfig updated = config;
     if (f->boolean) {
         if (text != "true" && text != "false")
-            throw OverrideError(OverrideProblem::WrongType, key, text,
-                                key + " must be true or false, got \"" + text + "\"");
-        value = text == "true";
+            refuse(OverrideProblem::WrongType, "\"" + text + "\"");
+        *f->boolean(updated) = text == "true";
     } else {
         bool ok = false;
         const double v = QString::fromStdString(text).toDouble(&ok);
         if (!ok)
-            throw OverrideError(OverrideProblem::WrongType, key, text, key + " must be a number, got \"" + text + "\"");
-        value = v;
+            refuse(OverrideProblem::WrongType, "\"" + text + "\"");
+        if (!rangeOf(*f).contains(v))
+            refuse(OverrideProblem::OutOfRange, json::formatNumber(v));
+        if (!f->number && v != std::floor(v))
+            refuse(OverrideProblem::NotWholeNumber, json::formatNumber(v));
+        if (f->number)
+            *f->number(updated) = v;
+        else if (f->integer)
+            *f->integer(updated) = static_cast<int>(v);
+        else
+            *f->seed(updated) = static_cast<std::uint64_t>(v);
     }
-    SimConfig updated = config;
-    try {
-        setField(updated, *f, value, "--set");
-        checkConsistency(updated, "--set " + key);
-    } catch (const SettingError &e) {
-        // An inconsistency may name other keys only: say which override caused it.
-        throw OverrideError(e.problem, key, text,
-                            e.problem == OverrideProblem::Inconsistent ? key + "=" + text + ": " + e.detail : e.detail);
-    }
+    if (const std::optional<Inconsistency> bad = inconsistencyOf(updated))
+        throw OverrideError(OverrideProblem::Inconsistent, key, text, bad->path, bad->expected, bad->got);
     config = updated;
 }
 

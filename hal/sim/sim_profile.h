@@ -29,9 +29,10 @@ struct ProfileKey {
 };
 const std::vector<ProfileKey> &profileKeys();
 
-// Parses a profile. Throws std::invalid_argument naming `source` and the key for
-// malformed JSON, a key given twice in one object, unknown keys, wrong types and values
-// out of range.
+// Parses a profile with core/json's reader. Throws json::JsonFieldError of the one shape
+// ("lab.json: detector.gain_e_per_adu: expected a number in 0.01 .. 1000, got -1") for
+// malformed JSON, a key given twice in one object, unknown keys, wrong types, values out
+// of range and limits with min >= max.
 SimProfile parseProfile(const QByteArray &json, const std::string &source);
 // A profile file (at most files::kMaxConfigFileBytes, a regular file: never a device or
 // FIFO), parsed as parseProfile does; throws std::invalid_argument naming the file.
@@ -48,19 +49,31 @@ enum class OverrideProblem {
 };
 
 // A refused override. what() is "--set: " + detail(); detail() names the key and the value
-// without saying where the override came from, so a caller can place it (a bench file's sim.set[i]).
+// without saying where the override came from, so a caller can place it (a bench file's
+// sim.set[i]): "PATH: expected EXPECTED, got GOT", PATH the key (for an inconsistency the
+// key it leaves wrong, after "key=value: " when that is another key).
 class OverrideError : public std::invalid_argument {
 public:
-    OverrideError(OverrideProblem problem, std::string key, std::string value, const std::string &detail);
+    OverrideError(OverrideProblem problem, std::string key, std::string value, std::string path, std::string expected,
+                  std::string got);
     OverrideProblem problem() const { return problem_; }
     const std::string &key() const { return key_; }      // empty for NotAnAssignment
     const std::string &value() const { return value_; }  // the text after '=' (the whole assignment for NotAnAssignment)
+    const std::string &path() const { return path_; }    // the key the problem is in; empty for NotAnAssignment
+    const std::string &expected() const { return expected_; }
+    const std::string &got() const { return got_; }
     const std::string &detail() const { return detail_; }
 
 private:
+    static std::string detailOf(OverrideProblem problem, const std::string &key, const std::string &value,
+                                const std::string &path, const std::string &expected, const std::string &got);
+
     OverrideProblem problem_;
     std::string key_;
     std::string value_;
+    std::string path_;
+    std::string expected_;
+    std::string got_;
     std::string detail_;
 };
 

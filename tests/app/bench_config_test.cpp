@@ -346,7 +346,7 @@ private slots:
         BenchChoice choice;
         choice.configuration = path.toStdString();
         const QString error = QString::fromStdString(errorOf([&] { makeBench(choice); }));
-        QVERIFY2(error.contains(path + QStringLiteral(": sim.set[1]: exposure_ms = 0 is outside")), qPrintable(error));
+        QVERIFY2(error.contains(path + QStringLiteral(": sim.set[1]: expected exposure_ms to be a number in 0.001 .. 10000, got 0")), qPrintable(error));
     }
 
     void backendsNotInThisBuildAreRefusedNamingTheDevice()

@@ -98,7 +98,7 @@ private slots:
         const QString profile = profileWithDuplicateKey();
         const Outcome show = starbench::testing_support::runStarbench({QStringLiteral("profile"), QStringLiteral("show"), profile});
         QCOMPARE(show.exit_code, 2);
-        QVERIFY2(show.err.contains(profile + QStringLiteral(": duplicate key \"description\" in the top-level object (line 4)")),
+        QVERIFY2(show.err.contains(profile + QStringLiteral(": description: expected each key once, got a second \"description\" (line 4)")),
                  qPrintable(show.err));
 
         const QString bench = writeFile(QStringLiteral("twice-bench.json"), R"({

@@ -1,5 +1,7 @@
 #include "hal/sim/sim_profile.h"
 
+#include "support/expect_field_error.h"
+
 #include <QFile>
 #include <gtest/gtest.h>
 
@@ -34,7 +36,8 @@ TEST(SimProfile, aKeyGivenTwiceIsRefusedNamingItsObjectAndLine)
 {
     const std::string error = errorOf(
         [] { parseProfile(QByteArray("{\"optics\": {\"width_px\": 1024,\n \"width_px\": 2048}}"), "lab.json"); });
-    EXPECT_NE(error.find("profile lab.json: duplicate key \"width_px\" in \"optics\" (line 2)"), std::string::npos)
+    EXPECT_NE(error.find("lab.json: optics.width_px: expected each key once, got a second \"width_px\" (line 2)"),
+              std::string::npos)
         << error;
 }
 
@@ -70,22 +73,34 @@ TEST(SimProfile, effectiveProfileListsEveryKey)
 
 TEST(SimProfile, badProfilesNameTheProblem)
 {
-    EXPECT_NE(errorOf([] { parseProfile("{ not json", "p.json"); }).find("not valid JSON"), std::string::npos);
-    EXPECT_NE(errorOf([] { parseProfile("[1, 2]", "p.json"); }).find("JSON object"), std::string::npos);
-    EXPECT_NE(errorOf([] { parseProfile(R"({"detector": {"read_noise": 3}})", "p.json"); })
-                  .find("unknown parameter detector.read_noise"),
+    EXPECT_NE(errorOf([] { parseProfile("{ not json", "p.json"); }).find("p.json: expected JSON, got malformed JSON"),
               std::string::npos);
-    EXPECT_NE(errorOf([] { parseProfile(R"({"spot": {"psf_sigma_x_px": "wide"}})", "p.json"); })
-                  .find("spot.psf_sigma_x_px must be a number"),
+    EXPECT_NE(errorOf([] { parseProfile("[1, 2]", "p.json"); }).find("p.json: expected a JSON object"),
               std::string::npos);
-    EXPECT_NE(errorOf([] { parseProfile(R"({"optics": {"width_px": 20.5}})", "p.json"); }).find("whole number"),
-              std::string::npos);
-    EXPECT_NE(errorOf([] { parseProfile(R"({"detector": {"gain_e_per_adu": -1}})", "p.json"); })
-                  .find("detector.gain_e_per_adu = -1 is outside"),
-              std::string::npos);
-    EXPECT_NE(errorOf([] { parseProfile(R"({"turntable": {"limits": {"tilt_min_deg": 40}}})", "p.json"); })
-                  .find("min < max"),
-              std::string::npos);
+    EXPECT_EQ(errorOf([] { parseProfile(R"({"detector": {"read_noise": 3}})", "p.json"); }),
+              "p.json: detector.read_noise: expected a parameter of the profile (`starbench profile show default` "
+              "lists them all), got an unknown key");
+    EXPECT_EQ(errorOf([] { parseProfile(R"({"spot": {"psf_sigma_x_px": "wide"}})", "p.json"); }),
+              "p.json: spot.psf_sigma_x_px: expected a number in 0.1 .. 20, got a string \"wide\"");
+    EXPECT_EQ(errorOf([] { parseProfile(R"({"optics": {"width_px": 20.5}})", "p.json"); }),
+              "p.json: optics.width_px: expected a whole number in 16 .. 16384, got 20.5");
+    EXPECT_EQ(errorOf([] { parseProfile(R"({"detector": {"gain_e_per_adu": -1}})", "p.json"); }),
+              "p.json: detector.gain_e_per_adu: expected a number in 0.01 .. 1000, got -1");
+    EXPECT_EQ(errorOf([] { parseProfile(R"({"faults": {"lamp_failure": 1}})", "p.json"); }),
+              "p.json: faults.lamp_failure: expected true or false, got a number 1");
+    EXPECT_EQ(errorOf([] { parseProfile(R"({"profile": 3})", "p.json"); }),
+              "p.json: profile: expected a string, got a number 3");
+}
+
+// The refusal as fields: the file, the key's path, what it takes and what it was.
+TEST(SimProfile, aProfileRefusalIsAFieldErrorOfTheOneShape)
+{
+    testing_support::expectFieldError(
+        [] { parseProfile(R"({"turntable": {"limits": {"tilt_min_deg": 40}}})", "lab.json"); },
+        {"lab.json", "turntable.limits.tilt_min_deg",
+         "a number below turntable.limits.tilt_max_deg 30 (limits have min < max)", "40"});
+    testing_support::expectFieldError([] { parseProfile(R"({"seed": -3})", "lab.json"); },
+                                      {"lab.json", "seed", "a whole number in 0 .. 9007199254740992", "-3"});
 }
 
 TEST(SimProfile, overridesSetOneKeyOrNameTheProblem)
@@ -100,9 +115,14 @@ TEST(SimProfile, overridesSetOneKeyOrNameTheProblem)
     EXPECT_NE(errorOf([&] { applyOverride(c, "detector.read_noise_e"); }).find("key=value"), std::string::npos);
     EXPECT_NE(errorOf([&] { applyOverride(c, "optics.fov=3"); }).find("unknown parameter optics.fov"),
               std::string::npos);
-    EXPECT_NE(errorOf([&] { applyOverride(c, "exposure_ms=fast"); }).find("must be a number"), std::string::npos);
+    EXPECT_EQ(errorOf([&] { applyOverride(c, "exposure_ms=fast"); }),
+              "--set: exposure_ms: expected a number in 0.001 .. 10000, got \"fast\"");
     const double before = c.exposure_ms;
-    EXPECT_NE(errorOf([&] { applyOverride(c, "exposure_ms=0"); }).find("outside"), std::string::npos);
+    EXPECT_EQ(errorOf([&] { applyOverride(c, "exposure_ms=0"); }),
+              "--set: exposure_ms: expected a number in 0.001 .. 10000, got 0");
+    EXPECT_EQ(errorOf([&] { applyOverride(c, "turntable.limits.tilt_max_deg=-40"); }),
+              "--set: turntable.limits.tilt_max_deg=-40: turntable.limits.tilt_min_deg: expected a number below "
+              "turntable.limits.tilt_max_deg -40 (limits have min < max), got -30");
     EXPECT_EQ(c.exposure_ms, before);  // a refused override changes nothing
 }
 
@@ -116,7 +136,7 @@ OverrideError overrideErrorOf(std::string_view assignment)
         return e;
     }
     ADD_FAILURE() << assignment << " was accepted";
-    return OverrideError(OverrideProblem::NotAnAssignment, "", "", "");
+    return OverrideError(OverrideProblem::NotAnAssignment, "", "", "", "", "");
 }
 
 TEST(SimProfile, aRefusedOverrideSaysWhichKeyWhatValueAndWhatIsWrong)

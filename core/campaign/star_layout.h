@@ -29,11 +29,12 @@ struct StarLayout {
 //   "catalogue": { "file": "field.csv", "boresight_ra_deg": 83.8, "boresight_dec_deg": -5.4,
 //                  "roll_deg": 0, "field_of_view_deg": 20, "limiting_magnitude": 6.0 }
 // whose stars in that field are the layout (catalogueStarsInField; a relative file is
-// relative to the layout file). Read through readBoundedFile, duplicate keys refused. Throws
-// std::invalid_argument naming the file and the field for fewer than 2 stars, a star that
-// is not 2 or 3 finite numbers, a direction with z <= 0, a bad catalogue or one that cannot
-// be read, fewer than 2 of its stars in the field, or a wrong schema or version; and
-// files::FileReadError when the layout file itself cannot be read.
+// relative to the layout file). Read through json::readJsonObjectFile, duplicate keys
+// refused. Throws json::JsonFieldError ("layout.json: stars[1]: expected [x_tan, y_tan] or
+// [x, y, z] …, got z -1") for fewer than 2 stars, a star that is not 2 or 3 finite numbers,
+// a direction with z <= 0, a bad catalogue or one that cannot be read, fewer than 2 of its
+// stars in the field, or a wrong schema or version; and std::invalid_argument "cannot read
+// star layout file PATH: reason" when the layout file itself cannot be read.
 StarLayout readStarLayoutFile(const std::string &path);
 
 } // namespace starbench

@@ -3,6 +3,7 @@
 // out by hand, and every kind of bad catalogue refused naming the file, line and column.
 #include "core/campaign/star_catalogue.h"
 #include "core/campaign/star_layout.h"
+#include "support/expect_field_error.h"
 
 #include <gtest/gtest.h>
 
@@ -146,20 +147,36 @@ TEST_F(StarCatalogue, aLayoutFileTakesItsStarsFromTheCatalogue)
     };
     EXPECT_NE(refused(R"("catalogue": {"file": "field.csv", "boresight_ra_deg": 0, "boresight_dec_deg": 0,
         "field_of_view_deg": 20, "colour": 1})")
-                  .find("catalogue.colour: unknown key"),
+                  .find("bad.json: catalogue.colour: expected one of file, boresight_ra_deg, boresight_dec_deg, roll_deg, "
+                        "field_of_view_deg, limiting_magnitude, got an unknown key"),
               std::string::npos);
     EXPECT_NE(refused(R"("catalogue": {"file": "field.csv", "boresight_dec_deg": 0, "field_of_view_deg": 20})")
-                  .find("catalogue.boresight_ra_deg: expected a number"),
+                  .find("bad.json: catalogue.boresight_ra_deg: expected a number in deg, got nothing"),
               std::string::npos);
     EXPECT_NE(refused(R"("catalogue": {"file": "field.csv", "boresight_ra_deg": 120, "boresight_dec_deg": 0,
         "field_of_view_deg": 20})")
-                  .find("0 catalogue stars lie in the field"),
+                  .find("bad.json: catalogue: expected a field holding at least 2 catalogue stars, got 0 catalogue stars "
+                        "in the field"),
               std::string::npos);
-    EXPECT_NE(refused(R"("stars": [[0, 0], [0.1, 0]], "catalogue": {})").find("not both"), std::string::npos);
+    EXPECT_NE(refused(R"("stars": [[0, 0], [0.1, 0]], "catalogue": {})").find("bad.json: stars: expected either \"stars\" or \"catalogue\", not both, got both"), std::string::npos);
     EXPECT_NE(refused(R"("catalogue": {"file": "missing.csv", "boresight_ra_deg": 0, "boresight_dec_deg": 0,
         "field_of_view_deg": 20})")
-                  .find("catalogue.file"),
+                  .find("bad.json: catalogue.file: expected a catalogue file that can be read, got "),
               std::string::npos);
+}
+
+// A star that points out of the field is refused in the one shape: the file, the star's
+// index, what a star may be and what it was.
+TEST_F(StarCatalogue, aLayoutStarBehindTheSensorIsAFieldErrorOfTheOneShape)
+{
+    const fs::path file = write("behind.json", R"({"schema": "starbench.star_layout", "version": 1,
+        "stars": [[0, 0], [0.1, 0, -1]]})");
+    testing_support::expectFieldError([&] { readStarLayoutFile(file.string()); },
+                                      {file.string(), "stars[1]",
+                                       "[x_tan, y_tan] or [x, y, z] of finite numbers, z above 0", "z -1"});
+    const fs::path two = write("two.json", R"({"schema": "starbench.star_layout", "version": 2})");
+    testing_support::expectFieldError([&] { readStarLayoutFile(two.string()); },
+                                      {two.string(), "version", "1, the version this build reads", "2"});
 }
 
 } // namespace

@@ -1,6 +1,9 @@
 #include "hal/telemetry/transport.h"
 #include "hal/api/device_fault.h"
 
+#include "core/json/json_reader.h"
+
+
 #include <arpa/inet.h>
 #include <cerrno>
 #include <cmath>
@@ -198,87 +201,47 @@ std::string TransportConfig::describe() const
     return "?";
 }
 
-TransportConfig parseTransport(const QJsonObject &o, const std::string &source, const std::string &path)
+TransportConfig parseTransport(const QJsonObject &object, const std::string &source, const std::string &path)
 {
-    auto fail = [&](const std::string &key, const std::string &expected, const std::string &got) {
-        throw std::invalid_argument(source + ": " + path + "." + key + ": expected " + expected + ", got " + got);
-    };
-    auto got = [](const QJsonValue &v) -> std::string {
-        if (v.isUndefined())
-            return "nothing";
-        if (v.isString())
-            return "\"" + v.toString().toStdString() + "\"";
-        if (v.isDouble())
-            return std::to_string(v.toDouble());
-        return v.isBool() ? "a boolean" : v.isArray() ? "an array" : v.isObject() ? "an object" : "null";
-    };
-    auto text = [&](const char *key, bool required) -> std::string {
-        const QJsonValue v = o.value(QLatin1String(key));
-        if (v.isUndefined() && !required)
-            return {};
-        if (!v.isString() || v.toString().isEmpty())
-            fail(key, "a non-empty string", got(v));
-        return v.toString().toStdString();
-    };
-    auto whole = [&](const char *key, bool required, int fallback, int lo, int hi) -> int {
-        const QJsonValue v = o.value(QLatin1String(key));
-        if (v.isUndefined() && !required)
-            return fallback;
-        const double d = v.toDouble(std::nan(""));
-        if (!v.isDouble() || d != std::floor(d) || d < lo || d > hi)
-            fail(key, "a whole number in " + std::to_string(lo) + " .. " + std::to_string(hi), got(v));
-        return static_cast<int>(d);
-    };
-    auto only = [&](std::initializer_list<const char *> keys) {
-        for (auto it = o.begin(); it != o.end(); ++it) {
-            bool known = false;
-            std::string list;
-            for (const char *k : keys) {
-                known = known || it.key() == QLatin1String(k);
-                list += (list.empty() ? "" : ", ") + std::string(k);
-            }
-            if (!known)
-                fail(it.key().toStdString(), "one of " + list, "an unknown key");
-        }
-    };
+    using json::Range;
+    json::JsonObjectReader r(object, source, path);
     TransportConfig c;
-    const std::string kind = text("kind", true);
+    const std::string kind = r.string("kind", true);
     if (kind == "serial") {
-        only({"kind", "device", "baud", "parity", "data_bits", "stop_bits"});
+        r.refuseUnknown({"kind", "device", "baud", "parity", "data_bits", "stop_bits"});
         c.kind = TransportConfig::Kind::Serial;
-        c.device = text("device", true);
-        c.baud = whole("baud", false, c.baud, 1, 4000000);
+        c.device = r.string("device", true);
+        c.baud = r.optionalInteger("baud", Range::between(1, 4000000)).value_or(c.baud);
         if (speedOf(c.baud) == 0)
-            fail("baud", "a standard rate (1200 .. 4000000, e.g. 9600, 115200, 921600)", std::to_string(c.baud));
-        const std::string parity = o.contains(QLatin1String("parity")) ? text("parity", true) : "N";
+            r.fail("baud", "a standard rate (1200 .. 4000000, e.g. 9600, 115200, 921600)", std::to_string(c.baud));
+        const std::string parity = r.optionalString("parity", true).value_or("N");
         if (parity != "N" && parity != "E" && parity != "O")
-            fail("parity", "\"N\", \"E\" or \"O\"", "\"" + parity + "\"");
+            r.fail("parity", "\"N\", \"E\" or \"O\"", "\"" + parity + "\"");
         c.parity = parity[0];
-        c.data_bits = whole("data_bits", false, 8, 5, 8);
-        c.stop_bits = whole("stop_bits", false, 1, 1, 2);
+        c.data_bits = r.optionalInteger("data_bits", Range::between(5, 8)).value_or(8);
+        c.stop_bits = r.optionalInteger("stop_bits", Range::between(1, 2)).value_or(1);
     } else if (kind == "udp") {
-        only({"kind", "port", "bind", "peer"});
+        r.refuseUnknown({"kind", "port", "bind", "peer"});
         c.kind = TransportConfig::Kind::Udp;
-        c.port = whole("port", true, 0, 1, 65535);
-        if (o.contains(QLatin1String("bind")))
-            c.bind_address = text("bind", true);
-        if (o.contains(QLatin1String("peer"))) {
-            const std::string peer = text("peer", true);
-            const auto colon = peer.rfind(':');
+        c.port = r.integer("port", Range::between(1, 65535));
+        if (const std::optional<std::string> bind = r.optionalString("bind", true))
+            c.bind_address = *bind;
+        if (const std::optional<std::string> peer = r.optionalString("peer", true)) {
+            const auto colon = peer->rfind(':');
             bool ok = false;
-            const int port = colon == std::string::npos ? 0 : QString::fromStdString(peer.substr(colon + 1)).toInt(&ok);
+            const int port = colon == std::string::npos ? 0 : QString::fromStdString(peer->substr(colon + 1)).toInt(&ok);
             if (!ok || port < 1 || port > 65535 || colon == 0)
-                fail("peer", "\"host:port\"", "\"" + peer + "\"");
-            c.peer_address = peer.substr(0, colon);
+                r.fail("peer", "\"host:port\"", "\"" + *peer + "\"");
+            c.peer_address = peer->substr(0, colon);
             c.peer_port = port;
         }
     } else if (kind == "tcp") {
-        only({"kind", "address", "port"});
+        r.refuseUnknown({"kind", "address", "port"});
         c.kind = TransportConfig::Kind::Tcp;
-        c.address = text("address", true);
-        c.port = whole("port", true, 0, 1, 65535);
+        c.address = r.string("address", true);
+        c.port = r.integer("port", Range::between(1, 65535));
     } else {
-        fail("kind", "\"serial\", \"udp\" or \"tcp\"", "\"" + kind + "\"");
+        r.fail("kind", "\"serial\", \"udp\" or \"tcp\"", "\"" + kind + "\"");
     }
     return c;
 }

@@ -35,8 +35,8 @@ struct TransportConfig {
 
 // Reads a "transport" object: {"kind": "serial", "device": ..., "baud": ..., "parity": "N",
 // "data_bits": 8, "stop_bits": 1} | {"kind": "udp", "port": ..., "bind": ..., "peer": "host:port"}
-// | {"kind": "tcp", "address": ..., "port": ...}. Throws std::invalid_argument
-// "SOURCE: PATH.key: expected ..., got ...".
+// | {"kind": "tcp", "address": ..., "port": ...}, with core/json's reader. Throws
+// json::JsonFieldError "SOURCE: PATH.key: expected ..., got ...".
 TransportConfig parseTransport(const QJsonObject &object, const std::string &source, const std::string &path);
 
 class Transport {

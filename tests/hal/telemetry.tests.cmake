@@ -4,7 +4,7 @@
 starbench_gtest(hal_telemetry_unit_tests unit
   SOURCES hal/telemetry_checks_test.cpp hal/telemetry_description_test.cpp hal/telemetry_decoder_test.cpp
           hal/telemetry_docs_test.cpp
-  LIBS hal_telemetry hal_modbus)
+  LIBS hal_telemetry hal_modbus core_json)
 target_compile_definitions(hal_telemetry_unit_tests PRIVATE
   STARBENCH_TELEMETRY_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/telemetry"
   STARBENCH_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")

@@ -2,6 +2,8 @@
 #include "hal/telemetry/frame_description.h"
 #include "telemetry_fixture.h"
 
+#include "support/expect_field_error.h"
+
 #include <gtest/gtest.h>
 #include <stdexcept>
 
@@ -88,20 +90,32 @@ TEST(TelemetryDescription, aBadDescriptionIsRefusedNamingTheField)
     EXPECT_EQ(refusal(minimal(R"([{"name": "q", "at": 2, "type": "u16"}])")),
               "sensor.json: attitude.quaternion: expected a quaternion field, got \"q\"");
     EXPECT_EQ(refusal(minimal(kQ, R"(, "colour": 1)")),
-              "sensor.json: colour: expected no such key (known: schema, version, name, byte_order, detector, rate_hz, "
-              "framing, check, fields, stars, attitude, commands), got one");
+              "sensor.json: colour: expected one of schema, version, name, byte_order, detector, rate_hz, framing, "
+              "check, fields, stars, attitude, commands, got an unknown key");
     EXPECT_EQ(refusal(minimal(kQ, R"(, "commands": {"exposure": {"frame": [{"bytes": "AA"}, {"value": "u16"}]}})")),
-              "sensor.json: commands.exposure.range: expected a value, got nothing");
+              "sensor.json: commands.exposure.range: expected [min, max] with 0 < min <= max, got nothing");
     EXPECT_EQ(refusal(minimal(kQ, R"(, "commands": {"focus": {"frame": [{"bytes": "AA"}]}})")),
-              "sensor.json: commands.focus: expected one of mode, exposure, reset, rate, gain, got \"focus\"");
+              "sensor.json: commands.focus: expected one of mode, exposure, reset, rate, gain, got an unknown key");
     EXPECT_EQ(refusal(minimal(kQ, R"(, "commands": {"reset": {"frame": [{"bytes": "AA"}, {"check": {"algorithm": "crc32", "from": 4}}]}})")),
               "sensor.json: commands.reset.frame[1].check.from: expected a start before this part (1), got 4");
     std::string sync = minimal(kQ);
     sync.replace(sync.find("\"AA 55\""), 7, "\"AZ\"");
-    EXPECT_EQ(refusal(sync), "sensor.json: framing.sync: expected hexadecimal bytes such as \"EB 90\", got \"AZ\"");
+    EXPECT_EQ(refusal(sync), "sensor.json: framing.sync: expected hexadecimal bytes such as \"EB 90\", got a string \"AZ\"");
     std::string crc = minimal(kQ);
     crc.replace(crc.find("\"algorithm\": \"crc16-ccitt-false\""), 32, "\"algorithm\": \"crc\", \"width\": 16, \"poly\": \"0x11021\"");
     EXPECT_EQ(refusal(crc), "sensor.json: check.poly: expected a value of 16 bits, got 69665");
+}
+
+// The refusal as fields, from core/json's reader: the file, the key's path, what it takes and what it was.
+TEST(TelemetryDescription, aRefusalIsAFieldErrorOfTheOneShape)
+{
+    testing_support::expectFieldError(
+        [] { parseFrameDescription(minimal(kQ, R"(, "byte_order": "middle")"), "st9.json"); },
+        {"st9.json", "byte_order", "one of big, little", "\"middle\""});
+    EXPECT_EQ(refusal(R"({"schema": "starbench.telemetry", "version": 1, "version": 2})"),
+              "sensor.json: version: expected each key once, got a second \"version\" (line 1)");
+    EXPECT_EQ(refusal(minimal(R"([{"name": "q", "at": 70000, "type": "u8"}])")),
+              "sensor.json: fields[0].at: expected a whole number in 0 .. 65535, got 70000");
 }
 
 TEST(TelemetryDescription, aLengthFieldFormatKnowsItsShortestAndLongestFrame)

@@ -20,7 +20,8 @@ core_area(units)
 # types are in its headers; hal backends (modbus, replay) link it too.
 core_area(json DEPENDS Qt6::Core hal_files)
 core_area(geometry DEPENDS core_units)
-core_area(spots DEPENDS core_units)
+# The estimators' names are a json::EnumNames table (header only).
+core_area(spots DEPENDS core_units core_json)
 core_area(analysis DEPENDS core_units core_geometry)
 core_area(imageio DEPENDS core_spots)
 # Plans and run options serialise through Qt Core's JSON; sessions keep SQLite and the

@@ -81,7 +81,7 @@ int runSpotsCommand(const QStringList &arguments, QTextStream &out, QTextStream 
     parser.addHelpOption();
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON instead of a table."));
     const QCommandLineOption estimator(QStringLiteral("estimator"),
-                                       QStringLiteral("Centroid estimator: cog, cog2, iwc or gauss."),
+                                       QString::fromStdString("Centroid estimator: " + kCentroidEstimatorNames.known() + "."),
                                        QStringLiteral("name"), QStringLiteral("iwc"));
     const QCommandLineOption threshold(QStringLiteral("threshold"),
                                        QStringLiteral("Detection threshold in noise sigmas above the background."),
@@ -118,9 +118,9 @@ int runSpotsCommand(const QStringList &arguments, QTextStream &out, QTextStream 
         return 2;
     }
     try {
-        options.estimator = parseEstimator(parser.value(estimator).toStdString());
+        options.estimator = kCentroidEstimatorNames.parse(parser.value(estimator).toStdString(), "--estimator");
     } catch (const std::exception &e) {
-        err << "starbench spots: --estimator: " << e.what() << "\n";
+        err << "starbench spots: " << e.what() << "\n";
         return 2;
     }
 

@@ -111,11 +111,8 @@ void validateRunOptions(const RunOptions &o)
              number(o.acquisition_window_px, "px"));
     if (!std::isfinite(o.min_snr) || o.min_snr < 0.0)
         fail("min_snr", "a number at least 0", number(o.min_snr));
-    try {
-        static_cast<void>(estimatorName(o.estimator));  // throws for a value outside the enum
-    } catch (const std::invalid_argument &) {
-        fail("estimator", "one of cog, cog2, iwc, gauss", "value " + std::to_string(static_cast<int>(o.estimator)));
-    }
+    if (!kCentroidEstimatorNames.findName(o.estimator))
+        fail("estimator", kCentroidEstimatorNames.expected(), "value " + std::to_string(static_cast<int>(o.estimator)));
     const LabLimits &lab = o.lab;
     for (const LabField &f : kLab)
         if (!std::isfinite(lab.*f.member))
@@ -179,13 +176,7 @@ RunOptions runOptionsFromJson(const std::string &json)
     for (const IntegerField &f : kIntegers)
         if (const std::optional<int> value = root.optionalInteger(f.name))
             options.*f.member = *value;
-    if (const std::optional<std::string> estimator = root.optionalString("estimator")) {
-        try {
-            options.estimator = parseEstimator(*estimator);
-        } catch (const std::invalid_argument &) {
-            root.fail("estimator", "one of cog, cog2, iwc, gauss", "\"" + *estimator + "\"");
-        }
-    }
+    options.estimator = root.optionalChoice("estimator", kCentroidEstimatorNames).value_or(options.estimator);
     options.out_of_range = root.optionalChoice("out_of_range", kOutOfRangePolicyNames).value_or(options.out_of_range);
     options.on_failure = root.optionalChoice("on_failure", kStepFailurePolicyNames).value_or(options.on_failure);
     options.keep_window_images = root.optionalBoolean("keep_window_images").value_or(options.keep_window_images);

@@ -11,28 +11,12 @@ namespace starbench {
 
 std::string_view estimatorName(CentroidEstimator estimator)
 {
-    switch (estimator) {
-    case CentroidEstimator::ThresholdedCog:
-        return "cog";
-    case CentroidEstimator::SquaredCog:
-        return "cog2";
-    case CentroidEstimator::IterativeWeightedCog:
-        return "iwc";
-    case CentroidEstimator::GaussianFit:
-        return "gauss";
-    }
-    throw std::invalid_argument("unknown centroid estimator value "
-                                + std::to_string(static_cast<int>(estimator)));
+    return kCentroidEstimatorNames.name(estimator);
 }
 
 CentroidEstimator parseEstimator(std::string_view name)
 {
-    for (const auto e : {CentroidEstimator::ThresholdedCog, CentroidEstimator::SquaredCog,
-                         CentroidEstimator::IterativeWeightedCog, CentroidEstimator::GaussianFit})
-        if (estimatorName(e) == name)
-            return e;
-    throw std::invalid_argument("unknown centroid estimator \"" + std::string(name)
-                                + "\" (expected cog, cog2, iwc or gauss)");
+    return kCentroidEstimatorNames.parse(name, "centroid estimator");
 }
 
 void validateEstimatorOptions(const EstimatorOptions &o)

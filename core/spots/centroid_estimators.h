@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/json/enum_names.h"
 #include "core/spots/image_view.h"
 #include "core/spots/spot_measurement.h"
 #include "core/spots/window_centroid.h"
@@ -20,9 +21,19 @@ enum class CentroidEstimator {
     GaussianFit,           // weighted least squares of a pixel-integrated Gaussian (LM)
 };
 
-// "cog", "cog2", "iwc", "gauss".
+// The names the estimators are written and read by (run options, `starbench spots
+// --estimator`, the spots JSON): the one table every parser and printer of them uses.
+inline constexpr json::EnumNames<CentroidEstimator, 4> kCentroidEstimatorNames{{{
+    {CentroidEstimator::ThresholdedCog, "cog"},
+    {CentroidEstimator::SquaredCog, "cog2"},
+    {CentroidEstimator::IterativeWeightedCog, "iwc"},
+    {CentroidEstimator::GaussianFit, "gauss"},
+}}};
+
+// "cog", "cog2", "iwc", "gauss"; throws std::invalid_argument for a value outside the enum.
 std::string_view estimatorName(CentroidEstimator estimator);
-// The estimator with that name; throws std::invalid_argument naming the text otherwise.
+// The estimator with that name; throws std::invalid_argument "centroid estimator:
+// expected one of cog, cog2, iwc, gauss, got \"moffat\"" otherwise.
 CentroidEstimator parseEstimator(std::string_view name);
 
 struct EstimatorOptions {

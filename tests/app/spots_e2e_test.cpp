@@ -118,7 +118,10 @@ private slots:
         QCOMPARE(none->exitCode(), 2);
         QProcess *estimator = run({QStringLiteral("--estimator"), QStringLiteral("median"), good});
         QCOMPARE(estimator->exitCode(), 2);
-        QVERIFY(QString::fromUtf8(estimator->readAllStandardError()).contains(QStringLiteral("median")));
+        const QString refused = QString::fromUtf8(estimator->readAllStandardError());
+        QVERIFY2(refused.contains(QStringLiteral(
+                     "starbench spots: --estimator: expected one of cog, cog2, iwc, gauss, got \"median\"")),
+                 qPrintable(refused));
         QProcess *threshold = run({QStringLiteral("--threshold"), QStringLiteral("-1"), good});
         QCOMPARE(threshold->exitCode(), 2);
     }

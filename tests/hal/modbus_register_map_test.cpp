@@ -1,9 +1,9 @@
 // Register maps as data: the shipped maps, the parser's errors (each naming the field),
 // and the encoding of quantities into registers.
-#include "core/json/json_error.h"
 #include "hal/modbus/modbus_backends.h"
 #include "hal/modbus/register_map.h"
 #include "hal/modbus/register_values.h"
+#include "support/expect_field_error.h"
 #include "support/expect_invalid.h"
 
 #include <QFile>
@@ -290,15 +290,9 @@ TEST(DeviceEntry, badEntriesNameTheKey)
 // The one error shape, taken apart: the map's file, the key path, expected, got.
 TEST(RegisterMap, anErrorNamesTheFileKeyPathExpectedAndGot)
 {
-    try {
-        parseRegisterMap(turntableWith("\"bit\": 4}", "\"bit\": \"four\"}"), "turntable-sim.json");
-        ADD_FAILURE() << "a string bit number was accepted";
-    } catch (const json::JsonFieldError &e) {
-        EXPECT_EQ(e.source(), "turntable-sim.json");
-        EXPECT_EQ(e.path(), "status.faulted.bit");
-        EXPECT_EQ(e.expected(), "a whole number in 0 .. 15");
-        EXPECT_EQ(e.got(), "a string \"four\"");
-    }
+    testing_support::expectFieldError(
+        [&] { parseRegisterMap(turntableWith("\"bit\": 4}", "\"bit\": \"four\"}"), "turntable-sim.json"); },
+        {"turntable-sim.json", "status.faulted.bit", "a whole number in 0 .. 15", "a string \"four\""});
 }
 
 TEST(RegisterMap, everyTableTypeAndWordOrderRoundTripsThroughItsName)

@@ -1,8 +1,8 @@
-#include "core/json/json_error.h"
 #include "core/run/run_policy_names.h"
 
 #include "memory_session.h"
 #include "run_test_support.h"
+#include "support/expect_field_error.h"
 #include "support/expect_invalid.h"
 
 #include <gtest/gtest.h>
@@ -125,15 +125,10 @@ TEST(RunOptionsJson, rejectsBadJsonWrongTypesAndValuesNamingTheField)
 // The one error shape, taken apart: source, key path, what was expected, what was there.
 TEST(RunOptionsJson, anErrorNamesTheSourceKeyPathExpectedAndGot)
 {
-    try {
-        runOptionsFromJson(R"({"lab": {"temperature_max_c": "warm"}})");
-        ADD_FAILURE() << "a string temperature was accepted";
-    } catch (const json::JsonFieldError &e) {
-        EXPECT_EQ(e.source(), "run options");
-        EXPECT_EQ(e.path(), "lab.temperature_max_c");
-        EXPECT_EQ(e.expected(), "a number");
-        EXPECT_EQ(e.got(), "a string \"warm\"");
-    }
+    testing_support::expectFieldError([] { runOptionsFromJson(R"({"lab": {"temperature_max_c": "warm"}})"); },
+                                      {"run options", "lab.temperature_max_c", "a number", "a string \"warm\""});
+    testing_support::expectFieldError([] { runOptionsFromJson(R"({"estimator": "moffat"})"); },
+                                      {"run options", "estimator", "one of cog, cog2, iwc, gauss", "\"moffat\""});
 }
 
 TEST(RunnerConstruction, refusesBadOptionsAndPlansNamingWhatIsWrong)

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 #include <limits>
+#include <vector>
 
 namespace starbench {
 namespace {
@@ -19,8 +20,12 @@ TEST(CentroidEstimators, namesRoundTripAndAnUnknownNameIsNamedInTheError)
         parseEstimator("moffat");
         FAIL() << "unknown estimator accepted";
     } catch (const std::invalid_argument &e) {
-        EXPECT_NE(std::string(e.what()).find("moffat"), std::string::npos) << e.what();
+        EXPECT_EQ(std::string(e.what()), "centroid estimator: expected one of cog, cog2, iwc, gauss, got \"moffat\"");
     }
+    // The table covers the enum, in its order, and names each value once.
+    EXPECT_EQ(kCentroidEstimatorNames.values(), std::vector<CentroidEstimator>(std::begin(kAll), std::end(kAll)));
+    EXPECT_EQ(kCentroidEstimatorNames.known(), "cog, cog2, iwc, gauss");
+    EXPECT_THROW(estimatorName(static_cast<CentroidEstimator>(9)), std::invalid_argument);
 }
 
 TEST(CentroidEstimators, windowsLargerThanTheStackScratchSpaceGiveTheSameSpot)

@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 
 namespace starbench {
@@ -81,10 +82,8 @@ const std::vector<OptionSlot> &optionSlots()
         target = x;
     };
     auto reference = [](TableReference &target, const std::string &n, const std::string &v) {
-        if (v == "readback")
-            target = TableReference::Readback;
-        else if (v == "commanded")
-            target = TableReference::Commanded;
+        if (const std::optional<TableReference> named = kTableReferenceNames.find(v))
+            target = *named;
         else
             throw std::invalid_argument("analysis option " + n + ": \"" + v
                                         + "\" is not readback (the table's recorded position) or commanded (the "
@@ -167,10 +166,8 @@ const std::vector<OptionSlot> &optionSlots()
          [](const AnalysisOptions &o) { return std::to_string(o.min_valid_share); }},
         {"combination.convention",
          [](AnalysisOptions &o, auto &n, auto &v) {
-             if (v == "3sigma")
-                 o.combination_convention = CombinationConvention::AllThreeSigma;
-             else if (v == "paper")
-                 o.combination_convention = CombinationConvention::Paper;
+             if (const std::optional<CombinationConvention> named = kCombinationConventionNames.find(v))
+                 o.combination_convention = *named;
              else
                  throw std::invalid_argument("analysis option " + n + ": \"" + v
                                              + "\" is not 3sigma (every term at 3 sigma) or paper (the paper's "

@@ -80,7 +80,7 @@ bool startsWith(const std::string &s, const char *prefix) { return s.rfind(prefi
 
 const char *tableReferenceName(TableReference reference)
 {
-    return reference == TableReference::Commanded ? "commanded" : "readback";
+    return kTableReferenceNames.name(reference).data();
 }
 
 std::string ReferenceUse::describe() const
@@ -103,17 +103,7 @@ std::string ReferenceUse::describe() const
 
 const char *sigmaLevelName(SigmaLevel level)
 {
-    switch (level) {
-    case SigmaLevel::One:
-        return "1sigma";
-    case SigmaLevel::Three:
-        return "3sigma";
-    case SigmaLevel::Mixed:
-        return "mixed";
-    case SigmaLevel::Mean:
-        return "mean";
-    }
-    return "?";
+    return kSigmaLevelNames.name(level).data();
 }
 
 const char *sigmaLevelSymbol(SigmaLevel level)
@@ -133,15 +123,12 @@ const char *sigmaLevelSymbol(SigmaLevel level)
 
 SigmaLevel sigmaLevelFromName(const std::string &name)
 {
-    for (SigmaLevel level : {SigmaLevel::One, SigmaLevel::Three, SigmaLevel::Mixed, SigmaLevel::Mean})
-        if (name == sigmaLevelName(level))
-            return level;
-    throw std::invalid_argument("unknown sigma level \"" + name + "\" (known: 1sigma, 3sigma, mixed, mean)");
+    return kSigmaLevelNames.parse(name, "sigma level");
 }
 
 const char *combinationConventionName(CombinationConvention convention)
 {
-    return convention == CombinationConvention::Paper ? "paper" : "3sigma";
+    return kCombinationConventionNames.name(convention).data();
 }
 
 std::optional<double> threeSigmaValue(const ResultFigure &figure)

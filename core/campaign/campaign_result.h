@@ -7,6 +7,7 @@
 #include "core/analysis/static_temporal_error.h"
 #include "core/analysis/temporal_error.h"
 #include "core/campaign/star_layout.h"
+#include "core/json/enum_names.h"
 
 #include <limits>
 #include <optional>
@@ -21,11 +22,19 @@ namespace starbench {
 // (Mixed); a bias or a mean error angle is a mean, at no sigma level (Mean).
 enum class SigmaLevel { One, Three, Mixed, Mean };
 
-// "1sigma", "3sigma", "mixed", "mean": the result JSON's names.
+// "1sigma", "3sigma", "mixed", "mean": the result JSON's names, the one table
+// sigmaLevelName and sigmaLevelFromName read.
+inline constexpr json::EnumNames<SigmaLevel, 4> kSigmaLevelNames{{{
+    {SigmaLevel::One, "1sigma"},
+    {SigmaLevel::Three, "3sigma"},
+    {SigmaLevel::Mixed, "mixed"},
+    {SigmaLevel::Mean, "mean"},
+}}};
 const char *sigmaLevelName(SigmaLevel level);
 // "1σ", "3σ", "mixed", "mean": for tables.
 const char *sigmaLevelSymbol(SigmaLevel level);
-// The inverse of sigmaLevelName; throws std::invalid_argument for another name.
+// The inverse of sigmaLevelName; throws std::invalid_argument "sigma level: expected one
+// of 1sigma, 3sigma, mixed, mean, got \"NAME\"" for another name.
 SigmaLevel sigmaLevelFromName(const std::string &name);
 
 // At which level formula 14 adds its terms. AllThreeSigma (the default): TE, HSFE and the
@@ -33,6 +42,11 @@ SigmaLevel sigmaLevelFromName(const std::string &name);
 // 3 sigma. Paper: the LSFE as formula 12 gives it (1 sigma) added to the 3-sigma TE and
 // HSFE, as the paper's 2.37" / 2.48" are; the combined figures are then Mixed.
 enum class CombinationConvention { AllThreeSigma, Paper };
+// "3sigma", "paper": combination.convention's values and the result JSON's names.
+inline constexpr json::EnumNames<CombinationConvention, 2> kCombinationConventionNames{{{
+    {CombinationConvention::AllThreeSigma, "3sigma"},
+    {CombinationConvention::Paper, "paper"},
+}}};
 
 // How the drift measured by HSFE's and LSFE's reference visits is treated.
 struct DriftOptions {
@@ -53,6 +67,10 @@ struct DriftOptions {
 enum class TableReference { Readback, Commanded };
 
 // "readback", "commanded": the options' and the result JSON's names.
+inline constexpr json::EnumNames<TableReference, 2> kTableReferenceNames{{{
+    {TableReference::Readback, "readback"},
+    {TableReference::Commanded, "commanded"},
+}}};
 const char *tableReferenceName(TableReference reference);
 
 // Which reference a part used, step by step: what was asked for, and where each step's

@@ -3,25 +3,28 @@
 #include "app/cli/run_command.h"
 #include "core/campaign/part_drift.h"
 #include "core/campaign/run_preparation.h"
+#include "core/plan/procedure_names.h"
 
 #include <cmath>
+#include <optional>
 
 namespace starbench::app {
 namespace {
 
 constexpr int kLabelWidth = 32;  // "LSFE total angle (magnitude, 3σ)"
 
-// The table's name for a part of the result.
+// The table's name for a part of the result (a procedure's name in the result's figures).
 QString partLabel(const std::string &part)
 {
-    if (part == "te-single")
-        return QStringLiteral("TE single star");
-    if (part == "te-static")
-        return QStringLiteral("TE static pattern");
-    if (part == "hsfe")
-        return QStringLiteral("HSFE");
-    if (part == "lsfe")
-        return QStringLiteral("LSFE");
+    if (const std::optional<Procedure> procedure = kProcedureNames.find(part)) {
+        switch (*procedure) {
+        case Procedure::TeSingle: return QStringLiteral("TE single star");
+        case Procedure::TeStatic: return QStringLiteral("TE static pattern");
+        case Procedure::Hsfe: return QStringLiteral("HSFE");
+        case Procedure::Lsfe: return QStringLiteral("LSFE");
+        case Procedure::Acceptance: break;
+        }
+    }
     return QString::fromStdString(part);
 }
 

@@ -1,6 +1,7 @@
 #include "ui/mainwindow/main_window.h"
 
 #include "core/plan/plan.h"
+#include "core/plan/procedure_names.h"
 #include "core/units/pixel_scale.h"
 #include "hal/api/bench.h"
 #include "ui/i18n/bench_description.h"
@@ -173,7 +174,7 @@ void MainWindow::buildMenus()
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
     auto *test = menuBar()->addMenu(tr("&Test"));
-    for (Procedure p : {Procedure::TeStatic, Procedure::TeSingle, Procedure::Hsfe, Procedure::Lsfe, Procedure::Acceptance}) {
+    for (Procedure p : kProcedureNames.values()) {
         QAction *action = test->addAction(procedureTitle(p) + QStringLiteral("…"), this,
                                           [this, p] { openWizard(static_cast<int>(p)); });
         action->setObjectName(QStringLiteral("actionTest_%1").arg(QString::fromStdString(procedureName(p))));

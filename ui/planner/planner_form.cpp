@@ -1,6 +1,7 @@
 #include "ui/planner/planner_form.h"
 
 #include "ui/planner/planner_model.h"
+#include "core/plan/procedure_names.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -12,6 +13,7 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 #include <limits>
+#include <optional>
 
 namespace starbench::ui {
 namespace {
@@ -22,16 +24,18 @@ QString groupOf(const PlannerField &field)
     return field.part ? QString::fromStdString(procedureName(*field.part)) : QString();
 }
 
-QString groupTitle(const QString &group)
+// The title of the box of a part's fields; the plan's own fields have no part.
+QString groupTitle(const std::optional<Procedure> &part)
 {
-    if (group.isEmpty())
+    if (!part)
         return PlannerForm::tr("Plan");
-    if (group == QLatin1String("te-static"))
-        return PlannerForm::tr("TE, static pattern");
-    if (group == QLatin1String("te-single"))
-        return PlannerForm::tr("TE, single star");
-    if (group == QLatin1String("hsfe"))
-        return PlannerForm::tr("HSFE routes");
+    switch (*part) {
+    case Procedure::TeStatic: return PlannerForm::tr("TE, static pattern");
+    case Procedure::TeSingle: return PlannerForm::tr("TE, single star");
+    case Procedure::Hsfe: return PlannerForm::tr("HSFE routes");
+    case Procedure::Lsfe:
+    case Procedure::Acceptance: break;
+    }
     return PlannerForm::tr("LSFE points");
 }
 } // namespace
@@ -41,7 +45,7 @@ PlannerForm::PlannerForm(PlannerModel &model, QWidget *parent) : QWidget(parent)
     auto *layout = new QVBoxLayout(this);
     procedure_ = new QComboBox(this);
     procedure_->setObjectName(QStringLiteral("plannerProcedure"));
-    for (Procedure p : {Procedure::TeStatic, Procedure::TeSingle, Procedure::Hsfe, Procedure::Lsfe, Procedure::Acceptance})
+    for (Procedure p : kProcedureNames.values())
         procedure_->addItem(QString::fromStdString(procedureName(p)), static_cast<int>(p));
     procedure_->setCurrentIndex(procedure_->findData(static_cast<int>(model_.procedure())));
     auto *top = new QFormLayout;
@@ -53,7 +57,7 @@ PlannerForm::PlannerForm(PlannerModel &model, QWidget *parent) : QWidget(parent)
     for (const PlannerField &field : plannerFields()) {
         const QString group = groupOf(field);
         if (!groups_.contains(group)) {
-            auto *box = new QGroupBox(groupTitle(group), this);
+            auto *box = new QGroupBox(groupTitle(field.part), this);
             box->setLayout(new QFormLayout);
             layout->addWidget(box);
             groups_[group] = box;

@@ -1,5 +1,8 @@
 #include "ui/reviewer/library_panel.h"
 
+#include "core/plan/procedure_names.h"
+#include "ui/wizard/procedure_title.h"
+
 #include "ui/reviewer/reviewer_controller.h"
 
 #include <QCheckBox>
@@ -37,8 +40,11 @@ LibraryPanel::LibraryPanel(ReviewerController &controller, QWidget *parent) : QW
     serial_->setPlaceholderText(tr("Unit serial"));
     procedure_ = new QComboBox(this);
     procedure_->addItem(tr("Any procedure"), QString());
-    for (const char *p : {"te-single", "te-static", "hsfe", "lsfe", "acceptance"})
-        procedure_->addItem(QString::fromLatin1(p), QString::fromLatin1(p));
+    // The translated title, the session's procedure name as the filter's value.
+    procedure_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    procedure_->setMinimumContentsLength(16);
+    for (Procedure p : kProcedureNames.values())
+        procedure_->addItem(procedureTitle(p), QString::fromStdString(procedureName(p)));
     outcome_ = new QComboBox(this);
     outcome_->addItem(tr("Pass or fail"), static_cast<int>(LibraryFilterCriteria::Outcome::Any));
     outcome_->addItem(tr("PASS only"), static_cast<int>(LibraryFilterCriteria::Outcome::Pass));

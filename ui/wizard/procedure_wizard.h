@@ -2,6 +2,7 @@
 
 #include "core/plan/plan.h"
 #include "ui/log/event_log.h"
+#include "ui/wizard/procedure_title.h"
 #include "ui/wizard/wizard_context.h"
 
 #include <QSize>
@@ -60,9 +61,6 @@ private:
 
     ProcedureRunWorkflow *workflow_;
 };
-
-// "Single-star temporal error test" and the like, for the window title and the menu.
-QString procedureTitle(Procedure procedure);
 
 // The wizard of `procedure` on the context's bench. `context` must outlive it.
 ProcedureWizard *makeProcedureWizard(Procedure procedure, WizardContext &context, QWidget *parent = nullptr);

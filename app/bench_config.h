@@ -111,17 +111,20 @@ struct BenchConfig {
     bool anyOnSim() const;
 };
 
-// Parses a bench configuration. Throws std::invalid_argument "<source>: <field>: <why>"
-// for malformed JSON, a wrong schema or version, a missing or unknown field, a wrong
-// type, an unknown backend, a backend on a device it cannot serve, or settings given to
-// one sim device (they all share the top-level "sim" section).
+// Parses a bench configuration with core/json's reader. Throws json::JsonFieldError of
+// the one shape "SOURCE: key.path: expected …, got …" ("bench.json: devices.turntable.backend:
+// expected one of sim, modbus-tcp, …, got \"foo\"") for malformed JSON, a key given twice,
+// a wrong schema or version, a missing or unknown field, a wrong type, an unknown backend,
+// a backend on a device it cannot serve, or settings given to one sim device (they all
+// share the top-level "sim" section).
 BenchConfig parseBenchConfig(const QByteArray &json, const std::string &source);
 
 // The bench configurations that come with StarBench (compiled in from resources/benches).
 QStringList shippedBenchNames();
 
 // A bench configuration by shipped name or by the path of a JSON file (a name with a
-// '/' or ending in .json). Throws std::invalid_argument naming the file or field.
+// '/' or ending in .json). Throws std::invalid_argument "cannot read bench file PATH: why"
+// for a file not read, else as parseBenchConfig does.
 BenchConfig loadBenchConfig(const QString &name_or_path);
 
 } // namespace starbench::app

@@ -78,9 +78,9 @@ void CameraConfig::validate() const
     if (!device_index && source.empty())
         fail("source", "a device index, a /dev/videoN path, a pipeline or a file", "nothing");
     if (!std::isfinite(field_of_view_deg) || field_of_view_deg <= 0.0 || field_of_view_deg >= 180.0)
-        fail("field_of_view_deg", "a number in (0, 180) deg", number(field_of_view_deg));
+        fail("field_of_view_deg", "a number in 0 .. 180 deg (0 and 180 excluded)", number(field_of_view_deg));
     if (exposure_ms && (!std::isfinite(*exposure_ms) || *exposure_ms <= 0.0 || *exposure_ms > 10000.0))
-        fail("exposure_ms", "a number in (0, 10000] ms", number(*exposure_ms));
+        fail("exposure_ms", "a number in 0 .. 10000 ms (0 excluded)", number(*exposure_ms));
     if (gain_e_per_adu && (!std::isfinite(*gain_e_per_adu) || *gain_e_per_adu <= 0.0))
         fail("gain_e_per_adu", "a number above 0 e/ADU", number(*gain_e_per_adu));
     for (const auto &[field, value] : {std::pair{"width_px", width_px}, std::pair{"height_px", height_px}})

@@ -51,9 +51,9 @@ void GenicamConfig::validate() const
     if (device.empty())
         fail("device", "the camera's Aravis id, serial number or IP address (arv-tool-0.8 lists them)", "nothing");
     if (!std::isfinite(field_of_view_deg) || field_of_view_deg <= 0.0 || field_of_view_deg >= 180.0)
-        fail("field_of_view_deg", "a number in (0, 180) deg", json::formatNumber(field_of_view_deg));
+        fail("field_of_view_deg", "a number in 0 .. 180 deg (0 and 180 excluded)", json::formatNumber(field_of_view_deg));
     if (exposure_ms && (!std::isfinite(*exposure_ms) || *exposure_ms <= 0.0 || *exposure_ms > 10000.0))
-        fail("exposure_ms", "a number in (0, 10000] ms", json::formatNumber(*exposure_ms));
+        fail("exposure_ms", "a number in 0 .. 10000 ms (0 excluded)", json::formatNumber(*exposure_ms));
     if (gain && (!std::isfinite(*gain) || *gain < 0.0))
         fail("gain", "a number at least 0", json::formatNumber(*gain));
     if (pixel_format && genicamPixelFormatBits(*pixel_format) == 0)
@@ -71,7 +71,7 @@ void GenicamConfig::validate() const
         if (value && (*value < 1 || *value > 64))
             fail(field, "a whole number in 1 .. 64", std::to_string(*value));
     if (frame_rate_hz && (!std::isfinite(*frame_rate_hz) || *frame_rate_hz <= 0.0 || *frame_rate_hz > 100000.0))
-        fail("frame_rate_hz", "a number in (0, 100000] Hz", json::formatNumber(*frame_rate_hz));
+        fail("frame_rate_hz", "a number in 0 .. 100000 Hz (0 excluded)", json::formatNumber(*frame_rate_hz));
     if (frame_rate_hz && trigger != GenicamTrigger::FreeRun)
         fail("frame_rate_hz", "no frame rate (it applies to a free-running camera only)",
              "a frame rate with trigger " + std::string(genicamTriggerName(trigger)));

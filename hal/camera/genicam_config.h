@@ -49,7 +49,9 @@ struct GenicamConfig {
 
     // "genicam Aravis-Fake-GV01": names the camera in every message.
     std::string describe() const;
-    // Throws std::invalid_argument "genicam DEVICE: FIELD: why" for the first bad field.
+    // Throws json::JsonFieldError of the one shape for the first bad field, the camera as
+    // its source: "genicam GV01: exposure_ms: expected a number in 0 .. 10000 ms (0
+    // excluded), got -5".
     void validate() const;
 };
 

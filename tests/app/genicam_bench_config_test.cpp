@@ -67,7 +67,7 @@ TEST(GenicamBenchConfig, eachBadKeyIsNamed)
     expect(R"({"backend": "genicam", "field_of_view_deg": 10})", "lab.json: devices.star_sensor.device: expected a non-empty string, got nothing");
     expect(R"({"backend": "genicam", "device": "GV01"})", "lab.json: devices.star_sensor.field_of_view_deg: expected a number, got nothing");
     expect(R"({"backend": "genicam", "device": "GV01", "field_of_view_deg": 200})",
-           "lab.json: devices.star_sensor.field_of_view_deg: expected a number in (0, 180) deg (genicam GV01), got 200");
+           "lab.json: devices.star_sensor.field_of_view_deg: expected a number in 0 .. 180 deg (0 and 180 excluded) (genicam GV01), got 200");
     expect(R"({"backend": "genicam", "device": "GV01", "field_of_view_deg": 10, "pixel_format": "RGB8"})",
            "lab.json: devices.star_sensor.pixel_format: expected a pixel format that is read, one of");
     expect(R"({"backend": "genicam", "device": "GV01", "field_of_view_deg": 10, "region": {"width": 64}})",

@@ -86,10 +86,10 @@ private slots:
                                           << "bench.json: devices.star_sensor.field_of_view_deg: expected a number, got nothing";
         QTest::newRow("field of view zero")
             << QByteArray(R"({"backend": "camera", "source": 0, "field_of_view_deg": 0})")
-            << "bench.json: devices.star_sensor.field_of_view_deg: expected a number in (0, 180) deg (camera device 0 (any)), got 0";
+            << "bench.json: devices.star_sensor.field_of_view_deg: expected a number in 0 .. 180 deg (0 and 180 excluded) (camera device 0 (any)), got 0";
         QTest::newRow("negative exposure")
             << QByteArray(R"({"backend": "camera", "source": 0, "field_of_view_deg": 20, "exposure_ms": -1})")
-            << "bench.json: devices.star_sensor.exposure_ms: expected a number in (0, 10000] ms (camera device 0 (any)), got -1";
+            << "bench.json: devices.star_sensor.exposure_ms: expected a number in 0 .. 10000 ms (0 excluded) (camera device 0 (any)), got -1";
         QTest::newRow("adc bits") << QByteArray(R"({"backend": "camera", "source": 0, "field_of_view_deg": 20, "adc_bits": 20})")
                                   << "bench.json: devices.star_sensor.adc_bits: expected a whole number in 8 .. 16, got 20";
         QTest::newRow("unknown field")

@@ -139,6 +139,14 @@ GenicamBackend readGenicam(JsonObjectReader &r)
     c.field_of_view_deg = r.number("field_of_view_deg");
     c.exposure_ms = r.optionalNumber("exposure_ms");
     c.gain = r.optionalNumber("gain");
+    if (std::optional<JsonObjectReader> k = r.optionalObject("conversion_gain")) {
+        hal::GenicamConversionGain g;
+        g.e_per_adu = k->number("e_per_adu", Range::above(0.0, "e-/ADU"));
+        g.at_gain = k->number("at_gain");
+        g.scale = k->choice("gain_scale", hal::kGenicamGainScaleNames);
+        k->refuseUnread("one of e_per_adu, at_gain, gain_scale");
+        c.conversion_gain = g;
+    }
     c.pixel_format = r.optionalString("pixel_format", true);
     if (r.has("region") && !r.raw().value(QLatin1String("region")).isObject())
         r.fail("region", "an object {\"x\", \"y\", \"width\", \"height\"} in sensor pixels",
@@ -165,7 +173,7 @@ GenicamBackend readGenicam(JsonObjectReader &r)
     c.adc_bits = r.optionalInteger("adc_bits", Range::between(8, 16));
     if (auto temperature = r.optionalNumber("temperature_c"))
         c.temperature_c = *temperature;
-    r.refuseUnread("one of device, field_of_view_deg, exposure_ms, gain, pixel_format, region, binning_horizontal, "
+    r.refuseUnread("one of device, field_of_view_deg, exposure_ms, gain, conversion_gain, pixel_format, region, binning_horizontal, "
                    "binning_vertical, frame_rate_hz, trigger, trigger_source, buffer_count, frame_timeout_ms, "
                    "packet_size, adc_bits, temperature_c (docs/CAMERA.md)");
     validateUnderItsKey(c, r, "device");

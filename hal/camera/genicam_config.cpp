@@ -7,10 +7,22 @@
 #include <stdexcept>
 
 namespace starbench::hal {
-namespace {
 
+double GenicamConversionGain::ePerAduAt(double device_gain) const
+{
+    if (scale == GenicamGainScale::Db)
+        return e_per_adu * std::pow(10.0, -(device_gain - at_gain) / 20.0);
+    return device_gain > 0.0 ? e_per_adu * at_gain / device_gain : std::nan("");
+}
 
-} // namespace
+double GenicamConversionGain::deviceGainFor(double wanted_e_per_adu) const
+{
+    if (!(wanted_e_per_adu > 0.0))
+        return std::nan("");
+    if (scale == GenicamGainScale::Db)
+        return at_gain - 20.0 * std::log10(wanted_e_per_adu / e_per_adu);
+    return e_per_adu * at_gain / wanted_e_per_adu;
+}
 
 std::optional<GenicamTrigger> genicamTriggerFromName(std::string_view name)
 {
@@ -87,6 +99,18 @@ void GenicamConfig::validate() const
         fail("adc_bits", "a whole number in 8 .. 16", std::to_string(*adc_bits));
     if (!std::isfinite(temperature_c) || temperature_c < -100.0 || temperature_c > 150.0)
         fail("temperature_c", "a number in -100 .. 150 degC", json::formatNumber(temperature_c));
+    // Last: a bench missing only this hears first of the fields it got wrong.
+    if (!conversion_gain)
+        fail("conversion_gain", "the camera's e-/ADU at one gain, {\"e_per_adu\": K0, \"at_gain\": G0, \"gain_scale\": "
+             "\"db\" or \"linear\"} (from its EMVA 1288 sheet or a photon-transfer measurement)", "nothing");
+    if (!std::isfinite(conversion_gain->e_per_adu) || conversion_gain->e_per_adu <= 0.0)
+        fail("conversion_gain.e_per_adu", "a number above 0 e-/ADU", json::formatNumber(conversion_gain->e_per_adu));
+    if (!std::isfinite(conversion_gain->at_gain))
+        fail("conversion_gain.at_gain", "a number (the device gain the e_per_adu was measured at)",
+             json::formatNumber(conversion_gain->at_gain));
+    if (conversion_gain->scale == GenicamGainScale::Linear && conversion_gain->at_gain <= 0.0)
+        fail("conversion_gain.at_gain", "a gain above 0 (a linear gain scale divides by it)",
+             json::formatNumber(conversion_gain->at_gain));
 }
 
 } // namespace starbench::hal

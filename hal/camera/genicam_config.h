@@ -19,6 +19,26 @@ enum class GenicamTrigger {
 std::optional<GenicamTrigger> genicamTriggerFromName(std::string_view name);
 std::string_view genicamTriggerName(GenicamTrigger trigger);
 
+// How the camera's gain feature scales its conversion gain (docs/CAMERA.md).
+enum class GenicamGainScale {
+    Db,      // Gain in dB: the signal per electron grows 10^(dG/20) times, so e-/ADU falls as much
+    Linear,  // Gain as a factor (GainRaw on many cameras): e-/ADU falls as 1/G
+};
+
+// The camera's conversion gain, e-/ADU, at one setting of its gain feature (from its
+// EMVA 1288 sheet or a photon-transfer measurement), and how it moves with the gain.
+struct GenicamConversionGain {
+    double e_per_adu = 0.0;  // K0, at the device gain at_gain
+    double at_gain = 0.0;    // G0, in the camera's gain units
+    GenicamGainScale scale = GenicamGainScale::Db;
+
+    // K(G): db K0 * 10^(-(G - G0) / 20); linear K0 * G0 / G. NaN where it has no value
+    // (a linear gain of 0 or less).
+    double ePerAduAt(double device_gain) const;
+    // The device gain G for which K(G) = e_per_adu; NaN for a value of 0 or less.
+    double deviceGainFor(double e_per_adu) const;
+};
+
 // A region of the sensor in sensor pixels (OffsetX, OffsetY, Width, Height).
 struct GenicamRegion {
     int x = 0;
@@ -34,6 +54,8 @@ struct GenicamConfig {
     double field_of_view_deg = 0.0;  // across the columns of the delivered frame; required
     std::optional<double> exposure_ms;  // ExposureTime (or ExposureTimeAbs); absent: the camera's
     std::optional<double> gain;         // Gain (or GainRaw), in the camera's own units; absent: the camera's
+    // Required: without it the e-/ADU the noise model and the CRB take would be a guess.
+    std::optional<GenicamConversionGain> conversion_gain;
     std::optional<std::string> pixel_format;  // Mono8, Mono12, Mono12p, Mono12Packed, Mono16; absent: the deepest offered
     std::optional<GenicamRegion> region;      // absent: the whole sensor (after binning)
     std::optional<int> binning_horizontal;    // BinningHorizontal

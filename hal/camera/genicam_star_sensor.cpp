@@ -110,8 +110,16 @@ void GenicamStarSensor::applyConfiguration()
     if (config_.gain && !gain_feature_)
         throw DeviceFault(d.describe() + ": the device has neither Gain nor GainRaw, so gain " + json::formatNumber(*config_.gain)
                           + " cannot be applied");
-    if (gain_feature_)
-        gain_ = config_.gain ? record(d.setNumber(*gain_feature_, *config_.gain)).applied : d.floatValue(*gain_feature_);
+    const GenicamConversionGain &conversion = *config_.conversion_gain;  // validate() required it
+    if (gain_feature_) {
+        device_gain_ = config_.gain ? record(d.setNumber(*gain_feature_, *config_.gain)).applied : d.floatValue(*gain_feature_);
+        gain_ = conversion.ePerAduAt(device_gain_);
+        if (!std::isfinite(gain_) || gain_ <= 0.0)
+            throw DeviceFault(d.describe() + ": at " + *gain_feature_ + " " + json::formatNumber(device_gain_)
+                              + " conversion_gain gives no e-/ADU (a linear gain scale needs a gain above 0)");
+    } else {
+        gain_ = conversion.e_per_adu;  // one fixed gain: the conversion measured at it
+    }
     temperature_feature_ = d.firstFeature({"DeviceTemperature"});
 }
 
@@ -161,21 +169,50 @@ double GenicamStarSensor::exposureMs() const
     return exposure_ms_;
 }
 
-void GenicamStarSensor::setGain(double gain)
+void GenicamStarSensor::setGain(double gain_e_per_adu)
 {
-    if (!std::isfinite(gain) || gain < 0.0)
-        throw DeviceFault(config_.describe() + ": gain must be 0 or more, got " + json::formatNumber(gain));
+    if (!std::isfinite(gain_e_per_adu) || gain_e_per_adu <= 0.0)
+        throw DeviceFault(config_.describe() + ": gain must be above 0 e-/ADU, got " + json::formatNumber(gain_e_per_adu));
     const std::scoped_lock lock(mutex_);
+    const std::string now = json::formatNumber(gain_) + " e-/ADU (asked " + json::formatNumber(gain_e_per_adu) + " e-/ADU)";
     if (!gain_feature_)
-        throw DeviceFault(device_->describe() + ": the device has neither Gain nor GainRaw; the gain stays " + json::formatNumber(gain_)
-                          + " (asked " + json::formatNumber(gain) + ")");
-    gain_ = record(device_->setNumber(*gain_feature_, gain)).applied;
+        throw DeviceFault(device_->describe() + ": the device has neither Gain nor GainRaw; the gain stays " + now);
+    const GenicamConversionGain &conversion = *config_.conversion_gain;
+    const double device_gain = conversion.deviceGainFor(gain_e_per_adu);
+    const auto [min, max] = device_->numberLimits(*gain_feature_);
+    if (!(device_gain >= min && device_gain <= max))
+        throw DeviceFault(device_->describe() + ": " + json::formatNumber(gain_e_per_adu) + " e-/ADU needs " + *gain_feature_
+                          + " " + json::formatNumber(device_gain) + ", outside the device's limits " + json::formatNumber(min)
+                          + " .. " + json::formatNumber(max) + "; the gain stays " + now);
+    const double applied = device_->setNumber(*gain_feature_, device_gain).applied;
+    const double applied_e_per_adu = conversion.ePerAduAt(applied);
+    if (!std::isfinite(applied_e_per_adu) || applied_e_per_adu <= 0.0) {  // rounded to a gain the scale has no value at
+        device_->setNumber(*gain_feature_, device_gain_);
+        throw DeviceFault(device_->describe() + ": " + *gain_feature_ + " " + json::formatNumber(device_gain)
+                          + " reads back " + json::formatNumber(applied) + ", where conversion_gain gives no e-/ADU; the gain stays "
+                          + now);
+    }
+    record({*gain_feature_, device_gain, applied, min, max});
+    device_gain_ = applied;
+    gain_ = applied_e_per_adu;
 }
 
 double GenicamStarSensor::gainEPerAdu() const
 {
     const std::scoped_lock lock(mutex_);
     return gain_;
+}
+
+std::uint64_t GenicamStarSensor::lastDeviceTimestampNs() const
+{
+    const std::scoped_lock lock(mutex_);
+    return last_device_timestamp_ns_;
+}
+
+double GenicamStarSensor::deviceGain() const
+{
+    const std::scoped_lock lock(mutex_);
+    return device_gain_;
 }
 
 GenicamImage GenicamStarSensor::nextFrame(double &timestamp_s)
@@ -218,14 +255,16 @@ GenicamImage GenicamStarSensor::nextFrame(double &timestamp_s)
         const double arrival_s = clock_->nowS() - image->received_ago_s;
         const double start_s = clock_map_.exposureStartS(image->device_timestamp_ns, arrival_s, exposure_s);
         last_latency_s_ = clock_map_.lastLatencyS();
-        // Free-running, a frame whose exposure began before the request shows the bench as it was.
-        if (config_.trigger == GenicamTrigger::FreeRun && start_s < request_s)
+        // Free-running or pulsed from outside, a frame whose exposure began before the
+        // request shows the bench as it was. A software trigger is fired after it.
+        if (config_.trigger != GenicamTrigger::Software && start_s < request_s)
             continue;
         if (image->width != info_.width_px || image->height != info_.height_px)
             throw DeviceFault(device_->describe() + ": a frame of " + std::to_string(image->width) + " x "
                               + std::to_string(image->height) + " px, the camera was set to " + std::to_string(info_.width_px)
                               + " x " + std::to_string(info_.height_px) + " px");
         timestamp_s = std::min(start_s + 0.5 * exposure_s, arrival_s);
+        last_device_timestamp_ns_ = image->device_timestamp_ns;
         ++captures_;
         return std::move(*image);
     }

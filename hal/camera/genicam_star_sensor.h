@@ -37,8 +37,11 @@ public:
     SensorInfo info() const override;
     void setExposure(double exposure_ms) override;
     double exposureMs() const override;
-    void setGain(double gain) override;  // in the camera's own gain units (docs/CAMERA.md)
-    double gainEPerAdu() const override;
+    // e-/ADU: writes Gain (or GainRaw) for that conversion gain through conversion_gain,
+    // inside the device's limits; the value read back sets gainEPerAdu() (docs/CAMERA.md).
+    void setGain(double gain_e_per_adu) override;
+    double gainEPerAdu() const override;  // conversion_gain at the device's gain
+    double deviceGain() const;            // Gain (or GainRaw) as read back, in the camera's units
     Frame captureFull() override;
     Frame captureWindow(const PixelWindow &window) override;
     double temperatureC() const override;  // DeviceTemperature, else the configured temperature_c
@@ -61,6 +64,9 @@ public:
     const GenicamDeviceInfo &device() const { return device_->info(); }
     const GenicamConfig &config() const { return config_; }
     std::string pixelFormat() const { return pixel_format_; }
+    // The device's own stamp (ns) of the latest frame a capture returned; 0 when the device
+    // does not stamp. Frame::timestamp_s is this stamp carried onto the bench clock.
+    std::uint64_t lastDeviceTimestampNs() const;
 
 private:
     void applyConfiguration();
@@ -79,9 +85,11 @@ private:
     std::optional<std::string> gain_feature_;
     std::optional<std::string> temperature_feature_;
     double exposure_ms_ = 0.0;
-    double gain_ = 0.0;
+    double gain_ = 0.0;         // e-/ADU
+    double device_gain_ = 0.0;  // the gain feature's value
     std::uint64_t captures_ = 0;
     std::uint64_t last_sequence_ = 0;
+    std::uint64_t last_device_timestamp_ns_ = 0;
     double stream_start_s_ = 0.0;
     double last_latency_s_ = 0.0;
     std::string fault_;

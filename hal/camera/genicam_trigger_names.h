@@ -13,4 +13,10 @@ inline constexpr json::EnumNames<GenicamTrigger, 3> kGenicamTriggerNames{{{
     {GenicamTrigger::Hardware, "hardware"},
 }}};
 
+// The gain scales of conversion_gain.gain_scale.
+inline constexpr json::EnumNames<GenicamGainScale, 2> kGenicamGainScaleNames{{{
+    {GenicamGainScale::Db, "db"},
+    {GenicamGainScale::Linear, "linear"},
+}}};
+
 } // namespace starbench::hal

@@ -34,7 +34,7 @@ TEST(GenicamBenchConfig, readsEveryKey)
                       "gain": 3, "pixel_format": "Mono12p", "region": {"x": 8, "y": 16, "width": 1024, "height": 768},
                       "binning_horizontal": 2, "binning_vertical": 2, "trigger": "hardware", "trigger_source": "Line1",
                       "buffer_count": 12, "frame_timeout_ms": 5000, "packet_size": 8192, "adc_bits": 10,
-                      "temperature_c": 25})"),
+                      "temperature_c": 25, "conversion_gain": {"e_per_adu": 0.5, "at_gain": 6, "gain_scale": "db"}})"),
         "lab.json");
     const auto *g = std::get_if<GenicamBackend>(&config.star_sensor);
     ASSERT_NE(g, nullptr);
@@ -56,6 +56,10 @@ TEST(GenicamBenchConfig, readsEveryKey)
     EXPECT_EQ(c.packet_size.value(), 8192);
     EXPECT_EQ(c.adc_bits.value(), 10);
     EXPECT_DOUBLE_EQ(c.temperature_c, 25.0);
+    ASSERT_TRUE(c.conversion_gain.has_value());
+    EXPECT_DOUBLE_EQ(c.conversion_gain->e_per_adu, 0.5);
+    EXPECT_DOUBLE_EQ(c.conversion_gain->at_gain, 6.0);
+    EXPECT_EQ(c.conversion_gain->scale, hal::GenicamGainScale::Db);
 }
 
 TEST(GenicamBenchConfig, eachBadKeyIsNamed)
@@ -85,6 +89,20 @@ TEST(GenicamBenchConfig, eachBadKeyIsNamed)
            "(genicam GV01), got a frame rate with trigger software");
     expect(R"({"backend": "genicam", "device": "GV01", "field_of_view_deg": 10, "exposure": 5})",
            "lab.json: devices.star_sensor.exposure: expected one of device, field_of_view_deg,");
+    const std::string valid = R"("backend": "genicam", "device": "GV01", "field_of_view_deg": 10)";
+    expect("{" + valid + "}", "lab.json: devices.star_sensor.conversion_gain: expected the camera's e-/ADU at one gain, "
+                              "{\"e_per_adu\": K0, \"at_gain\": G0, \"gain_scale\": \"db\" or \"linear\"}");
+    expect("{" + valid + R"(, "conversion_gain": 2})", "lab.json: devices.star_sensor.conversion_gain: expected an object");
+    expect("{" + valid + R"(, "conversion_gain": {"e_per_adu": 0, "at_gain": 0, "gain_scale": "db"}})",
+           "lab.json: devices.star_sensor.conversion_gain.e_per_adu: expected a number above 0 e-/ADU, got 0");
+    expect("{" + valid + R"(, "conversion_gain": {"e_per_adu": 2, "gain_scale": "db"}})",
+           "lab.json: devices.star_sensor.conversion_gain.at_gain: expected a number, got nothing");
+    expect("{" + valid + R"(, "conversion_gain": {"e_per_adu": 2, "at_gain": 1, "gain_scale": "log"}})",
+           "lab.json: devices.star_sensor.conversion_gain.gain_scale: expected one of db, linear, got \"log\"");
+    expect("{" + valid + R"(, "conversion_gain": {"e_per_adu": 2, "at_gain": 1, "gain_scale": "db", "k": 1}})",
+           "lab.json: devices.star_sensor.conversion_gain.k: expected one of e_per_adu, at_gain, gain_scale, got an unknown key");
+    expect("{" + valid + R"(, "conversion_gain": {"e_per_adu": 2, "at_gain": 0, "gain_scale": "linear"}})",
+           "lab.json: devices.star_sensor.conversion_gain.at_gain: expected a gain above 0 (a linear gain scale divides by it)");
     expect(R"({"backend": "genicam", "device": 7, "field_of_view_deg": 10})", "lab.json: devices.star_sensor.device: expected a non-empty string, got a number 7");
     EXPECT_NE(errorOf(R"({"backend": "camera2", "device": "x"})").find("genicam"), std::string::npos)
         << "the known backends name genicam";

@@ -10,9 +10,12 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <csignal>
 #include <cstring>
 #include <fcntl.h>
+#include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <spawn.h>
 #include <stdexcept>
@@ -27,6 +30,8 @@ namespace starbench::test {
 
 std::string fakeCameraExecutable() { return STARBENCH_ARV_FAKE_CAMERA; }
 
+hal::GenicamConversionGain fakeConversionGain() { return {4.0, 1.0, hal::GenicamGainScale::Linear}; }
+
 hal::GenicamConfig stockFakeConfig(const std::string &serial)
 {
     hal::GenicamConfig c;
@@ -35,7 +40,8 @@ hal::GenicamConfig stockFakeConfig(const std::string &serial)
     c.pixel_format = "Mono16";
     c.region = hal::GenicamRegion{0, 0, 512, 512};
     c.exposure_ms = 10.0;
-    c.gain = 1.0;  // GainRaw 0 .. 10
+    c.gain = 4.0;  // GainRaw 0 .. 10: 1 e-/ADU
+    c.conversion_gain = fakeConversionGain();
     c.frame_rate_hz = 50.0;
     c.frame_timeout_ms = 1000;
     return c;
@@ -115,9 +121,55 @@ struct StarFakeCamera::State {
     hal::sim::Xoshiro256pp rng{12345};
     std::vector<std::uint16_t> pixels;
     std::atomic<std::uint64_t> frames{0};
+    std::filesystem::path xml_path;
+    // The pulse train on Line0.
+    std::thread pulser;
+    std::mutex pulse_mutex;
+    std::condition_variable pulse_stop_changed;
+    bool pulse_stop = false;
+    std::atomic<std::uint64_t> pulses{0};
 };
 
 namespace {
+
+constexpr ArvPixelFormat kMono12p = 0x010C0047u;  // PFNC; not among Aravis 0.8.26's names
+// GigE Vision bootstrap register "GVCP Capability" and its PacketResend bit.
+constexpr std::uint32_t kGvcpCapabilityRegister = 0x0934;
+constexpr std::uint32_t kGvcpCapabilityPacketResend = 1u << 2;
+
+// Replaces the text of the first <Value> after `from` (the value of an EnumEntry).
+void replaceNextValue(std::string &xml, std::size_t from, const std::string &value)
+{
+    const std::size_t open = xml.find("<Value>", from);
+    const std::size_t close = xml.find("</Value>", open);
+    if (from == std::string::npos || open == std::string::npos || close == std::string::npos)
+        throw std::runtime_error("the fake camera's GenICam XML has no EnumEntry value where expected");
+    xml.replace(open + 7, close - open - 7, value);
+}
+
+// The stock fake's GenICam XML with Mono12 and Mono12p offered, and Line0 optionally
+// routed to the trigger register the fake reads (the value of its Software source).
+std::string starFakeXml(const StarFakeOptions &options)
+{
+    ArvFakeCamera *stock = arv_fake_camera_new("SBXML");
+    std::size_t size = 0;
+    const char *text = arv_fake_camera_get_genicam_xml(stock, &size);
+    std::string xml = text ? std::string(text, size) : std::string();
+    g_object_unref(stock);
+    const std::size_t enumeration = xml.find("<Enumeration Name=\"PixelFormat\"");
+    const std::size_t value_register = xml.find("<pValue>PixelFormatRegister</pValue>", enumeration);
+    if (enumeration == std::string::npos || value_register == std::string::npos)
+        throw std::runtime_error("the fake camera's GenICam XML has no PixelFormat enumeration");
+    xml.insert(value_register, "<EnumEntry Name=\"Mono12\" NameSpace=\"Standard\"><Value>" + std::to_string(ARV_PIXEL_FORMAT_MONO_12)
+                                   + "</Value></EnumEntry>\n<EnumEntry Name=\"Mono12p\" NameSpace=\"Standard\"><Value>"
+                                   + std::to_string(kMono12p) + "</Value></EnumEntry>\n");
+    if (options.line0_pulsed_by_test) {
+        const std::size_t source = xml.find("<Enumeration Name=\"TriggerSource\"");
+        replaceNextValue(xml, xml.find("<EnumEntry Name=\"Line0\"", source), "1");
+        replaceNextValue(xml, xml.find("<EnumEntry Name=\"Software\"", source), "0");
+    }
+    return xml;
+}
 
 // The fake camera's fill pattern: called in its streaming thread with a buffer whose
 // image part (size, offsets, format) it has set and whose data it will send as it is.
@@ -141,7 +193,7 @@ void renderStar(ArvBuffer *buffer, void *data, guint32 exposure_time_us, guint32
     }
     hal::sim::ExposureScene scene;
     scene.exposure_s = exposure_time_us * 1e-6;
-    scene.gain_e_per_adu = std::max(1.0, static_cast<double>(gain));
+    scene.gain_e_per_adu = fakeConversionGain().ePerAduAt(std::max(1.0, static_cast<double>(gain)));
     scene.stars.push_back({s.star.x_px, s.star.y_px, s.star.photons_per_s * scene.exposure_s});
     const hal::sim::AliasTable background = hal::sim::makeBackgroundTable(s.renderer->backgroundLevel(scene));
     s.renderer->render(scene, {x0, y0, width, height}, background, s.pixels, s.rng);
@@ -151,6 +203,24 @@ void renderStar(ArvBuffer *buffer, void *data, guint32 exposure_time_us, guint32
         for (std::size_t i = 0; i < n; ++i) {
             out[2 * i] = static_cast<std::uint8_t>(s.pixels[i] & 0xFF);
             out[2 * i + 1] = static_cast<std::uint8_t>(s.pixels[i] >> 8);
+        }
+    } else if (pixel_format == ARV_PIXEL_FORMAT_MONO_12) {
+        // A 12-bit ADC's top bits of the 16-bit render, in 16-bit little-endian containers.
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::uint16_t v = static_cast<std::uint16_t>(s.pixels[i] >> 4);
+            out[2 * i] = static_cast<std::uint8_t>(v & 0xFF);
+            out[2 * i + 1] = static_cast<std::uint8_t>(v >> 8);
+        }
+    } else if (pixel_format == kMono12p) {
+        // PFNC Mono12p: pixel pairs in 3 bytes, least significant bits first.
+        for (std::size_t i = 0; i < n; i += 2) {
+            const std::uint16_t a = static_cast<std::uint16_t>(s.pixels[i] >> 4);
+            const std::uint16_t b = i + 1 < n ? static_cast<std::uint16_t>(s.pixels[i + 1] >> 4) : 0;
+            std::uint8_t *o = out + 3 * (i / 2);
+            o[0] = static_cast<std::uint8_t>(a & 0xFF);
+            o[1] = static_cast<std::uint8_t>((a >> 8) | ((b & 0x0F) << 4));
+            if (i + 1 < n)
+                o[2] = static_cast<std::uint8_t>(b >> 4);
         }
     } else if (pixel_format == ARV_PIXEL_FORMAT_MONO_8) {
         for (std::size_t i = 0; i < n; ++i)
@@ -162,26 +232,35 @@ void renderStar(ArvBuffer *buffer, void *data, guint32 exposure_time_us, guint32
 } // namespace
 
 StarFakeCamera::StarFakeCamera(std::string serial, FakeStar star, hal::sim::DetectorConfig detector,
-                               hal::sim::SpotConfig spot)
+                               hal::sim::SpotConfig spot, StarFakeOptions options)
     : serial_(std::move(serial)), state_(std::make_unique<State>())
 {
     state_->star = star;
     state_->detector = detector;
     state_->spot = spot;
-    state_->gv = arv_gv_fake_camera_new("127.0.0.1", serial_.c_str());
+    state_->xml_path = std::filesystem::temp_directory_path() / ("starbench-fake-" + serial_ + ".xml");
+    std::ofstream(state_->xml_path) << starFakeXml(options);
+    state_->gv = arv_gv_fake_camera_new_full("127.0.0.1", serial_.c_str(), state_->xml_path.c_str());
     if (!state_->gv || !arv_gv_fake_camera_is_running(state_->gv)) {
         if (state_->gv)
             g_object_unref(state_->gv);
+        std::filesystem::remove(state_->xml_path);
         throw std::runtime_error("the in-process fake camera " + serial_ + " cannot listen on 127.0.0.1");
     }
-    arv_fake_camera_set_fill_pattern(arv_gv_fake_camera_get_fake_camera(state_->gv), renderStar, state_.get());
+    ArvFakeCamera *fake = arv_gv_fake_camera_get_fake_camera(state_->gv);
+    arv_fake_camera_set_fill_pattern(fake, renderStar, state_.get());
+    if (options.advertise_packet_resend)
+        arv_fake_camera_write_register(fake, kGvcpCapabilityRegister, kGvcpCapabilityPacketResend);
     if (!waitForCamera(serial_, 10.0))
         throw std::runtime_error("the in-process fake camera " + serial_ + " was not discovered within 10 s");
 }
 
 StarFakeCamera::~StarFakeCamera()
 {
+    stopPulses();
     g_object_unref(state_->gv);  // stops its thread before the state goes
+    std::error_code ignored;
+    std::filesystem::remove(state_->xml_path, ignored);
 }
 
 const FakeStar &StarFakeCamera::star() const { return state_->star; }
@@ -195,5 +274,50 @@ void StarFakeCamera::setStar(FakeStar star)
 void StarFakeCamera::setLostPacketRatio(double ratio) { g_object_set(state_->gv, "gvsp-lost-ratio", ratio, nullptr); }
 
 std::uint64_t StarFakeCamera::framesRendered() const { return state_->frames; }
+
+void StarFakeCamera::setTriggerFrequency(double frequency_hz)
+{
+    arv_fake_camera_set_trigger_frequency(arv_gv_fake_camera_get_fake_camera(state_->gv), frequency_hz);
+}
+
+void StarFakeCamera::writeRegister(std::uint32_t address, std::uint32_t value)
+{
+    arv_fake_camera_write_register(arv_gv_fake_camera_get_fake_camera(state_->gv), address, value);
+}
+
+void StarFakeCamera::pulseLine0()
+{
+    writeRegister(ARV_FAKE_CAMERA_REGISTER_TRIGGER_SOFTWARE, 1);
+    ++state_->pulses;
+}
+
+void StarFakeCamera::startPulses(double rate_hz)
+{
+    stopPulses();
+    state_->pulse_stop = false;
+    const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(1.0 / rate_hz));
+    state_->pulser = std::thread([this, period] {
+        auto next = std::chrono::steady_clock::now() + period;
+        std::unique_lock lock(state_->pulse_mutex);
+        while (!state_->pulse_stop_changed.wait_until(lock, next, [this] { return state_->pulse_stop; })) {
+            pulseLine0();
+            next += period;
+        }
+    });
+}
+
+void StarFakeCamera::stopPulses()
+{
+    if (!state_->pulser.joinable())
+        return;
+    {
+        const std::scoped_lock lock(state_->pulse_mutex);
+        state_->pulse_stop = true;
+    }
+    state_->pulse_stop_changed.notify_all();
+    state_->pulser.join();
+}
+
+std::uint64_t StarFakeCamera::pulsesSent() const { return state_->pulses; }
 
 } // namespace starbench::test

@@ -65,12 +65,25 @@ struct FakeStar {
     double photons_per_s = 2.0e6;
 };
 
+// What the in-process fake camera offers beyond Aravis's stock fake.
+struct StarFakeOptions {
+    // Routes TriggerSource Line0 to the fake's trigger register, which pulseLine0() (or a
+    // pulse train) sets: Aravis 0.8.26's fake sends no frame for a Line0 source of its own.
+    // The Software source is then unusable on that camera.
+    bool line0_pulsed_by_test = false;
+    // Writes the GVCP capability register's packet-resend bit before any client connects,
+    // so the client's stream asks for lost packets again. The fake does not answer those
+    // requests: the capability is advertised by the test, not implemented.
+    bool advertise_packet_resend = false;
+};
+
 // An ArvGvFakeCamera on 127.0.0.1 in this process whose fill pattern renders `star` with
-// hal::sim::SpotRenderer (background, shot and read noise, PSF) in Mono8 or Mono16.
+// hal::sim::SpotRenderer (background, shot and read noise, PSF) in Mono8, Mono12, Mono12p
+// or Mono16. Its GenICam XML is the stock one with Mono12 and Mono12p added to PixelFormat.
 class StarFakeCamera {
 public:
     StarFakeCamera(std::string serial, FakeStar star, hal::sim::DetectorConfig detector = {},
-                   hal::sim::SpotConfig spot = {});
+                   hal::sim::SpotConfig spot = {}, StarFakeOptions options = {});
     ~StarFakeCamera();
     StarFakeCamera(const StarFakeCamera &) = delete;
     StarFakeCamera &operator=(const StarFakeCamera &) = delete;
@@ -80,6 +93,16 @@ public:
     void setStar(FakeStar star);                // takes effect from the next frame
     void setLostPacketRatio(double ratio);      // gvsp-lost-ratio, 0 .. 1
     std::uint64_t framesRendered() const;
+    // How often the fake looks at its trigger in trigger mode (the stock default is 25 Hz).
+    void setTriggerFrequency(double frequency_hz);
+    // Writes a register of the fake's memory (big endian, as GVCP reads it).
+    void writeRegister(std::uint32_t address, std::uint32_t value);
+    // An edge on Line0 (line0_pulsed_by_test): the fake starts one frame at its next look.
+    void pulseLine0();
+    // A pulse train on Line0 at `rate_hz` from a thread of its own until stopPulses().
+    void startPulses(double rate_hz);
+    void stopPulses();
+    std::uint64_t pulsesSent() const;
 
     struct State;
 
@@ -88,7 +111,11 @@ private:
     std::unique_ptr<State> state_;
 };
 
-// The stock fake's settings for the tests: 512 x 512 Mono16 at 50 Hz, 10 ms, GainRaw 1.
+// The conversion gain the tests give the fake cameras: 4 / GainRaw e-/ADU (4 at GainRaw
+// 1, a linear scale). The in-process star fake renders with it.
+hal::GenicamConversionGain fakeConversionGain();
+// The stock fake's settings for the tests: 512 x 512 Mono16 at 50 Hz, 10 ms, GainRaw 4
+// (1 e-/ADU).
 hal::GenicamConfig stockFakeConfig(const std::string &serial);
 // The stock pattern is a ramp along the anti-diagonals: every pixel equals its upper
 // right neighbour. A buffer with packets missing or left from an older frame breaks it.

@@ -88,13 +88,24 @@ TEST(GenicamFakeProcess, refusedOrMissingFeaturesAreFaultsThatNameThem)
     }
     const auto sensor = openGenicamSensor(stockFakeConfig(process.serial()), clock);
     EXPECT_THROW(sensor->setExposure(20000.0), DeviceFault);  // beyond 10 s
+    // 0.2 e-/ADU needs GainRaw 20, beyond its limits.
+    try {
+        sensor->setGain(0.2);
+        ADD_FAILURE() << "gain 0.2 e-/ADU accepted";
+    } catch (const DeviceFault &e) {
+        EXPECT_NE(std::string(e.what()).find("0.2 e-/ADU needs GainRaw 20, outside the device's limits 0 .. 10"),
+                  std::string::npos) << e.what();
+    }
+    // 12 e-/ADU needs GainRaw 1/3, which the integer feature rounds to 0, where a linear
+    // scale has no conversion gain: refused, and the gain put back.
     try {
         sensor->setGain(12.0);
-        ADD_FAILURE() << "gain 12 accepted";
+        ADD_FAILURE() << "gain 12 e-/ADU accepted";
     } catch (const DeviceFault &e) {
-        EXPECT_NE(std::string(e.what()).find("GainRaw"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("reads back 0"), std::string::npos) << e.what();
     }
     EXPECT_DOUBLE_EQ(sensor->gainEPerAdu(), 1.0);
+    EXPECT_DOUBLE_EQ(sensor->deviceGain(), 4.0);
 }
 
 TEST(GenicamFakeProcess, mono8AndSoftwareTrigger)

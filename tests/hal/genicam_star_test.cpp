@@ -4,12 +4,15 @@
 #include "core/spots/centroid_estimators.h"
 #include "core/spots/image_view.h"
 #include "genicam_fake.h"
+#include "hal/api/device_fault.h"
 #include "hal/camera/genicam_star_sensor.h"
 #include "hal/conformance/star_sensor_conformance.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <memory>
 #include <optional>
 
@@ -30,7 +33,8 @@ GenicamConfig starConfig()
     c.pixel_format = "Mono16";
     c.region = GenicamRegion{0, 0, 256, 256};
     c.exposure_ms = 10.0;
-    c.gain = 1.0;
+    c.gain = 4.0;  // 1 e-/ADU
+    c.conversion_gain = test::fakeConversionGain();
     c.frame_rate_hz = 40.0;
     c.frame_timeout_ms = 1000;
     return c;
@@ -43,6 +47,23 @@ std::optional<SpotMeasurement> spotNear(const Frame &f, double x_px, double y_px
     const int y0 = static_cast<int>(std::lround(y_px)) - 7;
     ImageView16 view{f.pixels.data() + static_cast<std::size_t>(y0) * f.region.width + x0, 15, 15, f.region.width, x0, y0};
     return centroidWindow(view, CentroidEstimator::IterativeWeightedCog);
+}
+
+// The star's ADU in a 15 x 15 window about it above the mean of a 32 x 32 patch far from it.
+double starSignalAdu(const Frame &f, double x_px, double y_px, int background_x, int background_y)
+{
+    const auto at = [&](int x, int y) { return static_cast<double>(f.pixels[static_cast<std::size_t>(y) * f.region.width + x]); };
+    double background = 0.0;
+    for (int y = background_y; y < background_y + 32; ++y)
+        for (int x = background_x; x < background_x + 32; ++x)
+            background += at(x, y) / (32.0 * 32.0);
+    double sum = 0.0;
+    const int x0 = static_cast<int>(std::lround(x_px)) - 7;
+    const int y0 = static_cast<int>(std::lround(y_px)) - 7;
+    for (int y = y0; y < y0 + 15; ++y)
+        for (int x = x0; x < x0 + 15; ++x)
+            sum += at(x, y) - background;
+    return sum;
 }
 
 } // namespace
@@ -71,18 +92,25 @@ GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(StarSensorAttitudeConformance);
 
 namespace {
 
-TEST(GenicamStarFake, centroidsOfTheStreamedFramesMatchTheRenderedStar)
+// Eight captures in `pixel_format`: each centroid within 0.05 px of the truth, their
+// mean within 0.02 px; the frames are delivered in that format's ADU.
+void expectCentroidsMatchTruth(const std::string &pixel_format, std::uint16_t saturation_adu)
 {
     const auto clock = std::make_shared<test::WallClock>();
-    const auto sensor = openGenicamSensor(starConfig(), clock);
+    GenicamConfig c = starConfig();
+    c.pixel_format = pixel_format;
+    const auto sensor = openGenicamSensor(c, clock);
+    ASSERT_EQ(sensor->pixelFormat(), pixel_format);
+    EXPECT_EQ(sensor->info().saturation_adu, saturation_adu);
     const test::FakeStar truth{130.37, 97.81, 2.0e6};
     starCamera().setStar(truth);
     double sum_dx = 0.0, sum_dy = 0.0;
     constexpr int kFrames = 8;
     for (int i = 0; i < kFrames; ++i) {
         const Frame f = sensor->captureFull();
+        EXPECT_LE(*std::max_element(f.pixels.begin(), f.pixels.end()), saturation_adu);
         const std::optional<SpotMeasurement> spot = spotNear(f, truth.x_px, truth.y_px);
-        ASSERT_TRUE(spot.has_value()) << "no star in frame " << f.sequence;
+        ASSERT_TRUE(spot.has_value()) << "no star in " << pixel_format << " frame " << f.sequence;
         EXPECT_NEAR(spot->x_px, truth.x_px, 0.05);
         EXPECT_NEAR(spot->y_px, truth.y_px, 0.05);
         sum_dx += spot->x_px - truth.x_px;
@@ -90,6 +118,61 @@ TEST(GenicamStarFake, centroidsOfTheStreamedFramesMatchTheRenderedStar)
     }
     EXPECT_NEAR(sum_dx / kFrames, 0.0, 0.02);
     EXPECT_NEAR(sum_dy / kFrames, 0.0, 0.02);
+}
+
+TEST(GenicamStarFake, centroidsOfTheStreamedFramesMatchTheRenderedStar)
+{
+    expectCentroidsMatchTruth("Mono16", 65535);
+}
+
+TEST(GenicamStarFake, centroidsOfMono12FramesMatchTheRenderedStar)
+{
+    expectCentroidsMatchTruth("Mono12", 4095);
+}
+
+// Mono12p: the fake packs two pixels in three bytes as PFNC has it; the backend unpacks.
+TEST(GenicamStarFake, centroidsOfPackedMono12pFramesMatchTheRenderedStar)
+{
+    expectCentroidsMatchTruth("Mono12p", 4095);
+}
+
+// The fake's conversion gain is 4 / GainRaw e-/ADU (fakeConversionGain), and it renders so.
+TEST(GenicamStarFake, setGainInElectronsPerAduLandsTheGainRawItNeedsAndReadsItBack)
+{
+    const auto clock = std::make_shared<test::WallClock>();
+    const auto sensor = openGenicamSensor(starConfig(), clock);
+    const test::FakeStar truth{130.37, 97.81, 2.0e6};
+    starCamera().setStar(truth);
+    EXPECT_DOUBLE_EQ(sensor->deviceGain(), 4.0);
+    EXPECT_DOUBLE_EQ(sensor->gainEPerAdu(), 1.0);
+    const double signal_at_1 = starSignalAdu(sensor->captureFull(), truth.x_px, truth.y_px, 200, 200);
+
+    sensor->setGain(2.0);  // 4 / 2 = GainRaw 2
+    const auto gain_reply = [&] {
+        for (const GenicamFeatureReply &r : sensor->replies())
+            if (r.feature == "GainRaw")
+                return r;
+        return GenicamFeatureReply{};
+    };
+    EXPECT_EQ(gain_reply().feature, "GainRaw");
+    EXPECT_DOUBLE_EQ(gain_reply().requested, 2.0);
+    EXPECT_DOUBLE_EQ(gain_reply().applied, 2.0);
+    EXPECT_DOUBLE_EQ(gain_reply().max, 10.0);
+    EXPECT_DOUBLE_EQ(sensor->deviceGain(), 2.0);
+    EXPECT_DOUBLE_EQ(sensor->gainEPerAdu(), 2.0);
+    const double signal_at_2 = starSignalAdu(sensor->captureFull(), truth.x_px, truth.y_px, 200, 200);
+    // The same photons in half as many ADU.
+    EXPECT_NEAR(signal_at_2 / signal_at_1, 0.5, 0.05) << signal_at_1 << " ADU at 1 e-/ADU, " << signal_at_2 << " at 2";
+
+    // 3 e-/ADU needs GainRaw 4/3; the integer feature takes 1, so 4 e-/ADU is what applies.
+    sensor->setGain(3.0);
+    EXPECT_NEAR(gain_reply().requested, 4.0 / 3.0, 1e-12);
+    EXPECT_DOUBLE_EQ(gain_reply().applied, 1.0);
+    EXPECT_DOUBLE_EQ(sensor->deviceGain(), 1.0);
+    EXPECT_DOUBLE_EQ(sensor->gainEPerAdu(), 4.0);
+    EXPECT_THROW(sensor->setGain(0.0), DeviceFault);
+    EXPECT_DOUBLE_EQ(sensor->gainEPerAdu(), 4.0);
+    sensor->setGain(1.0);
 }
 
 TEST(GenicamStarFake, aCaptureAfterTheStarMovesShowsItWhereItWent)

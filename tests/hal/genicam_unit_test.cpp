@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <vector>
@@ -94,6 +95,34 @@ TEST(DeviceClockMap, anUnstampedFrameIsTimedByItsArrival)
     EXPECT_DOUBLE_EQ(map.exposureStartS(0, 5.0, 0.2), 4.8);
 }
 
+TEST(GenicamConversionGain, aDecibelGainDividesTheConversionGainByItsAmplitudeFactor)
+{
+    const GenicamConversionGain k{0.8, 6.0, GenicamGainScale::Db};
+    EXPECT_DOUBLE_EQ(k.ePerAduAt(6.0), 0.8);
+    EXPECT_NEAR(k.ePerAduAt(26.0), 0.08, 1e-12);   // +20 dB: ten times the signal per electron
+    EXPECT_NEAR(k.ePerAduAt(0.0), 0.8 * std::pow(10.0, 0.3), 1e-12);
+    EXPECT_NEAR(k.ePerAduAt(12.0206), 0.4, 1e-4);  // +6.02 dB halves it
+    EXPECT_NEAR(k.deviceGainFor(0.08), 26.0, 1e-12);
+    EXPECT_NEAR(k.deviceGainFor(0.4), 6.0 + 20.0 * std::log10(2.0), 1e-12);
+    for (double g : {-3.0, 0.0, 6.0, 17.5, 40.0})
+        EXPECT_NEAR(k.deviceGainFor(k.ePerAduAt(g)), g, 1e-9);
+    EXPECT_TRUE(std::isnan(k.deviceGainFor(0.0)));
+    EXPECT_TRUE(std::isnan(k.deviceGainFor(-1.0)));
+}
+
+TEST(GenicamConversionGain, aLinearGainDividesTheConversionGainByItsRatio)
+{
+    const GenicamConversionGain k{4.0, 1.0, GenicamGainScale::Linear};
+    EXPECT_DOUBLE_EQ(k.ePerAduAt(1.0), 4.0);
+    EXPECT_DOUBLE_EQ(k.ePerAduAt(2.0), 2.0);
+    EXPECT_DOUBLE_EQ(k.ePerAduAt(8.0), 0.5);
+    EXPECT_DOUBLE_EQ(k.deviceGainFor(2.0), 2.0);
+    EXPECT_DOUBLE_EQ(k.deviceGainFor(0.4), 10.0);
+    EXPECT_TRUE(std::isnan(k.ePerAduAt(0.0)));   // no conversion gain at a gain of 0
+    EXPECT_TRUE(std::isnan(k.ePerAduAt(-2.0)));
+    EXPECT_TRUE(std::isnan(k.deviceGainFor(0.0)));
+}
+
 TEST(GenicamConfig, eachBadFieldIsNamed)
 {
     const auto field_of = [](GenicamConfig c) {
@@ -107,8 +136,20 @@ TEST(GenicamConfig, eachBadFieldIsNamed)
     GenicamConfig good;
     good.device = "Aravis-Fake-GV01";
     good.field_of_view_deg = 20.0;
+    good.conversion_gain = GenicamConversionGain{2.0, 0.0, GenicamGainScale::Db};
     EXPECT_EQ(field_of(good), "valid");
     GenicamConfig c = good;
+    c.conversion_gain.reset();
+    EXPECT_NE(field_of(c).find("genicam Aravis-Fake-GV01: conversion_gain: expected the camera's e-/ADU at one gain"),
+              std::string::npos)
+        << field_of(c);
+    c = good;
+    c.conversion_gain->e_per_adu = -1.0;
+    EXPECT_NE(field_of(c).find("conversion_gain.e_per_adu: expected a number above 0 e-/ADU, got -1"), std::string::npos) << field_of(c);
+    c = good;
+    c.conversion_gain->scale = GenicamGainScale::Linear;  // at_gain 0
+    EXPECT_NE(field_of(c).find("conversion_gain.at_gain: expected a gain above 0"), std::string::npos) << field_of(c);
+    c = good;
     c.device.clear();
     EXPECT_NE(field_of(c).find("genicam (no device): device: expected the camera's Aravis id, serial number or IP "
                                "address"),

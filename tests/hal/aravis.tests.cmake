@@ -27,6 +27,10 @@ starbench_aravis_gtest(hal_genicam_process_tests
 starbench_aravis_gtest(hal_genicam_star_tests
   SOURCES hal/genicam_star_test.cpp hal/genicam_fake.cpp
   LIBS hal_genicam hal_conformance hal_sim core_spots PkgConfig::ARAVIS)
+# The hardware trigger and packet resends, each test with an in-process fake of its own.
+starbench_aravis_gtest(hal_genicam_link_tests
+  SOURCES hal/genicam_link_test.cpp hal/genicam_fake.cpp
+  LIBS hal_genicam hal_sim core_spots PkgConfig::ARAVIS)
 # te-single end to end: starbench on the shipped genicam bench, the camera in this program.
 starbench_aravis_gtest(app_genicam_e2e_tests
   SOURCES app/genicam_e2e_test.cpp hal/genicam_fake.cpp
@@ -36,3 +40,9 @@ target_compile_definitions(app_genicam_e2e_tests PRIVATE STARBENCH_EXECUTABLE="$
 add_dependencies(app_genicam_e2e_tests starbench)
 # The "genicam" star sensor's keys in a bench file.
 starbench_gtest(app_genicam_bench_config_tests unit SOURCES app/genicam_bench_config_test.cpp LIBS app_lib)
+# The live view's acquisition on the in-process star-rendering fake (offscreen QtTest).
+starbench_qtest(ui_genicam_live_test aravis SOURCES ui/genicam_live_test.cpp hal/genicam_fake.cpp
+  LIBS ui hal_genicam hal_sim PkgConfig::ARAVIS)
+target_include_directories(ui_genicam_live_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/hal)
+target_compile_definitions(ui_genicam_live_test PRIVATE STARBENCH_ARV_FAKE_CAMERA="${ARV_FAKE_GV_CAMERA}")
+set_tests_properties(ui_genicam_live_test PROPERTIES RESOURCE_LOCK aravis_loopback)

@@ -8,3 +8,6 @@ starbench_qtest(ui_reviewer_archive_test ui TIMEOUT 180 SOURCES ui/reviewer_arch
 target_include_directories(ui_reviewer_archive_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(ui_reviewer_archive_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")
 add_dependencies(ui_reviewer_archive_test starbench)
+# The reviewer's timeline of a wizard's run on the virtual clock (a dropped frame, a pause, the lab).
+starbench_qtest(ui_session_timeline_test ui TIMEOUT 180 SOURCES ui/session_timeline_test.cpp LIBS app_lib)
+target_compile_definitions(ui_session_timeline_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>")

@@ -67,6 +67,7 @@ ReviewOutcome<ReviewedSession> loadSessionForReview(const QString &path, const A
         review->environment = session->environment();
         review->events = session->events();
         review->analyses = session->analyses();
+        review->timeline = buildSessionTimeline(review->steps, review->events, review->environment, session->planJson());
     } catch (const std::exception &e) {
         return {nullptr, QString::fromUtf8(e.what())};
     }

@@ -4,6 +4,7 @@
 #include "core/campaign/campaign_result.h"
 #include "core/run/runner.h"
 #include "core/session/session_store.h"
+#include "ui/reviewer/session_timeline.h"
 
 #include <QString>
 #include <memory>
@@ -33,6 +34,7 @@ struct ReviewedSession {
     // for the deviation scatter.
     std::vector<std::vector<CentroidSample>> te_centroids;
     QString analysis_error;               // why there is no result
+    SessionTimeline timeline;             // steps, parts, pauses, faults, events and lab readings
 
     // Closed with a matching digest: the data can be trusted.
     bool trustworthy() const { return integrity.closed && integrity.verified; }

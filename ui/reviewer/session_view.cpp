@@ -11,6 +11,7 @@
 #include "ui/reviewer/review_table.h"
 #include "ui/reviewer/reviewer_controller.h"
 #include "ui/reviewer/session_overview.h"
+#include "ui/reviewer/session_timeline_view.h"
 
 #include <QHeaderView>
 #include <QLabel>
@@ -66,6 +67,9 @@ SessionView::SessionView(ReviewerController &controller, QWidget *parent) : QWid
     tabs_->addTab(camera_, tr("Camera"));
     plots_ = new ReviewPlotsPanel(tabs_);
     tabs_->addTab(plots_, tr("Plots"));
+    timeline_ = new SessionTimelineView(tabs_);
+    timeline_->setObjectName(QStringLiteral("sessionTimeline"));
+    tabs_->addTab(timeline_, tr("Timeline"));
     events_ = makeReviewTable({tr("Bench time (s)"), tr("UTC"), tr("Level"), tr("Text")}, tabs_, QStringLiteral("eventsTable"));
     tabs_->addTab(events_, tr("Events"));
     environment_ = makeReviewTable({tr("Bench time (s)"), tr("Lab temperature (°C)"), tr("Humidity (%)"), tr("Pressure (hPa)"),
@@ -83,6 +87,7 @@ void SessionView::showSession(const std::shared_ptr<const ReviewedSession> &sess
 {
     overview_->setSession(session);
     plots_->setSession(session);
+    timeline_->setTimeline(session ? session->timeline : SessionTimeline{});
     if (!session) {
         banner_->clearIntegrity();
         results_.setResult({}, {}, true);

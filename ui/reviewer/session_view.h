@@ -20,10 +20,11 @@ class ReanalysisPanel;
 class ReviewPlotsPanel;
 class ReviewerController;
 class SessionOverview;
+class SessionTimelineView;
 
 // One open session, read-only: the integrity banner above tabs for the overview, the
 // results (figures, ECSS terms, pass/fail; the stored analyses), the LSFE's camera
-// estimate, the plots, the event
+// estimate, the plots, the timeline, the event
 // log, the environment readings and the re-analysis. Shows the controller's current
 // session whenever it opens.
 class SessionView : public QWidget {
@@ -37,6 +38,7 @@ public:
     ResultsTableModel &results() { return results_; }
     SessionOverview &overview() { return *overview_; }
     ReviewPlotsPanel &plots() { return *plots_; }
+    SessionTimelineView &timeline() { return *timeline_; }
     CameraEstimateView &camera() { return *camera_; }
     ReanalysisPanel &reanalysis() { return *reanalysis_; }
     QTableWidget &events() { return *events_; }
@@ -59,6 +61,7 @@ private:
     QPlainTextEdit *notes_;
     CameraEstimateView *camera_;
     ReviewPlotsPanel *plots_;
+    SessionTimelineView *timeline_;
     QTableWidget *events_;
     QTableWidget *environment_;
     ReanalysisPanel *reanalysis_;

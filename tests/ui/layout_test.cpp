@@ -7,12 +7,16 @@
 #include "wizard_test_support.h"
 
 #include "ui/layout/screen_fit.h"
+#include "ui/reviewer/comparison_view.h"
 #include "ui/reviewer/reviewer_controller.h"
 #include "ui/reviewer/reviewer_window.h"
+#include "ui/reviewer/session_timeline_view.h"
+#include "ui/reviewer/session_view.h"
 
 #include <QHeaderView>
 #include <QScreen>
 #include <QSignalSpy>
+#include <QTabWidget>
 #include <QTableView>
 #include <QTableWidget>
 #include <qwt_plot.h>
@@ -196,6 +200,10 @@ private slots:
             QCOMPARE(clippedHeaders(*table), QString());
         }
         checkWithinScreen(reviewer, "the reviewer with a session");
+        reviewer.sessionView().tabs().setCurrentWidget(&reviewer.sessionView().timeline());
+        QApplication::processEvents();
+        checkWithinScreen(reviewer, "the reviewer's timeline");
+        QVERIFY(reviewer.sessionView().timeline().canvas().height() >= 200);
 
         QSignalSpy ready(&reviewer.controller(), &ui::ReviewerController::comparisonReady);
         reviewer.compareSessionFiles(files[0], files[1]);
@@ -205,6 +213,11 @@ private slots:
         auto *comparison = child<QTableView>(reviewer, QStringLiteral("comparisonTable"));
         QVERIFY(comparison);
         QCOMPARE(clippedHeaders(*comparison), QString());
+        // The two sessions' plots overlaid, on their page.
+        reviewer.comparisonView().pages().setCurrentIndex(1);
+        QApplication::processEvents();
+        QVERIFY(!reviewer.comparisonView().overlayPlots().empty());
+        checkWithinScreen(reviewer, "the reviewer's overlaid plots");
     }
 };
 

@@ -20,6 +20,10 @@
 #include "ui/reviewer/session_view.h"
 
 #include <QFile>
+#include <qwt_legend.h>
+#include <qwt_plot.h>
+#include <qwt_plot_curve.h>
+#include <qwt_text.h>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -451,6 +455,31 @@ private slots:
         QVERIFY(w.comparisonView().sideText(0).contains(QStringLiteral("a.starbench")));
         QVERIFY(w.comparisonView().sideText(1).contains(QStringLiteral("c.starbench")));
 
+        // Their plots overlaid: A's and B's curve on the same axes, named in a legend.
+        const ComparisonView &view = w.comparisonView();
+        const int te_plot = view.overlayTitles().indexOf(QStringLiteral("TE sigma per position"));
+        QVERIFY2(te_plot >= 0, qPrintable(view.overlayTitles().join(QStringLiteral(", "))));
+        QwtPlot *plot = view.overlayPlots()[std::size_t(te_plot)];
+        QVERIFY(plot->legend() != nullptr);
+        const QwtPlotItemList curves = plot->itemList(QwtPlotItem::Rtti_PlotCurve);
+        QCOMPARE(curves.size(), 2);
+        const std::shared_ptr<const ReviewedSession> sides[2] = {a, c};
+        for (int i = 0; i < 2; ++i) {
+            const auto *curve = static_cast<const QwtPlotCurve *>(curves[i]);
+            QCOMPARE(curve->title().text(), QStringLiteral("%1: SN-A").arg(QLatin1Char(i == 0 ? 'A' : 'B')));
+            QCOMPARE(curve->dataSize(), sides[i]->result->te_positions.size());
+            QCOMPARE(curve->dataSize(), std::size_t{4});
+            const TePositionSummary &first = sides[i]->result->te_positions.front();
+            QCOMPARE(curve->sample(0).y(), std::hypot(first.sigma_x_px, first.sigma_y_px) * sides[i]->result->pixel_angle_arcsec);
+        }
+        QVERIFY(curves[0]->title() != curves[1]->title());
+        const int lab_plot = view.overlayTitles().indexOf(QStringLiteral("Lab temperature"));
+        QVERIFY(lab_plot >= 0);
+        const QwtPlotItemList lab = view.overlayPlots()[std::size_t(lab_plot)]->itemList(QwtPlotItem::Rtti_PlotCurve);
+        QCOMPARE(lab.size(), 2);
+        QCOMPARE(static_cast<const QwtPlotCurve *>(lab[0])->dataSize(), a->environment.size());
+        QCOMPARE(static_cast<const QwtPlotCurve *>(lab[1])->dataSize(), c->environment.size());
+
         // Two procedures: each side's figures, the other side empty.
         w.compareSessionFiles(path("a.starbench"), path("b.starbench"));
         QVERIFY(ready.wait(60000));
@@ -462,6 +491,8 @@ private slots:
         QVERIFY(a_only && b_only);
         QVERIFY2(w.comparisonView().statusText().contains(QStringLiteral("Different procedures")),
                  qPrintable(w.comparisonView().statusText()));
+        // Only the plots both have: no TE sigma per position of the static pattern.
+        QVERIFY(!w.comparisonView().overlayTitles().contains(QStringLiteral("TE sigma per position")));
     }
 
     void reportExportWritesHtml()

@@ -1,8 +1,8 @@
 // The operator flow of a test executive, offscreen on the simulated bench: the sign-in
 // (File menu and the first test) recorded in the session and the report's signature block
 // (HTML and the PDF's rendered pages), the unit's folders and names, the run page's step
-// list, the results page's next-unit loop, and File > Resume with the checks of
-// `starbench run --resume`.
+// list, the results page's next-unit loop, and File > Resume and the reviewer's Resume…
+// with the checks of `starbench run --resume`.
 #include "wizard_test_support.h"
 #include "pdf_pages.h"
 #include "workstation_rig.h"
@@ -10,6 +10,10 @@
 #include "app/wizard_setup.h"
 #include "core/session/operator_sign_in.h"
 #include "ui/mainwindow/main_window.h"
+#include "ui/reviewer/library_panel.h"
+#include "ui/reviewer/reviewer_controller.h"
+#include "ui/reviewer/reviewer_window.h"
+#include "ui/reviewer/session_library_model.h"
 #include "ui/wizard/operator_session.h"
 #include "ui/wizard/unit_folders.h"
 
@@ -20,6 +24,7 @@
 #include <QFileInfo>
 #include <QRegularExpression>
 #include <QStandardPaths>
+#include <QTableView>
 #include <QTableWidget>
 #include <chrono>
 
@@ -449,6 +454,92 @@ private slots:
         QVERIFY(!window.resumeSession(path, &problem));
         QVERIFY(!window.openWizardWindow());
         QVERIFY2(!problem.isEmpty() && cli.err.contains(problem), qPrintable(problem + QStringLiteral(" | ") + cli.err));
+    }
+
+    // G. The reviewer's library: an aborted run's OPEN session has Resume…, which continues it
+    // in its test to an analysed result; a closed one is refused as the command line refuses it.
+    void anOpenSessionResumesFromTheReviewersLibrary()
+    {
+        Bench bench(38);
+        QString path;
+        {
+            std::unique_ptr<ui::ProcedureWizard> wizard(ui::makeProcedureWizard(Procedure::TeSingle, *bench.context));
+            toParameters(*wizard, QStringLiteral("SN-38"));
+            if (QTest::currentTestFailed())
+                return;
+            setParameters(*wizard, {{QStringLiteral("te_single.positions"), QStringLiteral("6")},
+                                    {QStringLiteral("te_single.captures"), QStringLiteral("10")}});
+            ui::WizardRun &run = wizard->workflow().run();
+            run.pauseAfterSteps(3);
+            QTest::mouseClick(button(*wizard, QWizard::CommitButton), Qt::LeftButton);
+            QTRY_VERIFY_WITH_TIMEOUT(run.isPaused(), 20000);
+            QTest::mouseClick(child<QPushButton>(*wizard, QStringLiteral("abortButton")), Qt::LeftButton);
+            QTRY_VERIFY_WITH_TIMEOUT(run.hasEnded(), 20000);
+            QVERIFY(!run.sessionClosed());
+            path = run.sessionPath();
+        }
+        WorkstationRig rig(39);
+        ui::WorkstationValues values = rig.settings->values();
+        values.sessions_folder = bench.context->sessions_folder;
+        rig.settings->setValues(values);
+        rig.wizards->sessions_folder = bench.context->sessions_folder;
+        app::setUpWizardResume(*rig.wizards);
+        ui::MainWindow window(rig.bench, *rig.wizards, *rig.settings);
+        ui::ReviewerWindow *reviewer = window.openReviewer();
+        QVERIFY(reviewer);
+        ui::ReviewerController &controller = reviewer->controller();
+        QTRY_VERIFY_WITH_TIMEOUT(!controller.scanner().isRunning() && controller.library().rowOfPath(path) >= 0, 30000);
+        QCOMPARE(controller.library().summaryAt(controller.library().rowOfPath(path)).integrity,
+                 ui::SessionIntegrityState::Open);
+        QTableView &table = reviewer->library().table();
+        QPushButton &resume = reviewer->library().resumeButton();
+        QVERIFY(resume.isVisible());
+        QVERIFY(!resume.isEnabled());  // nothing selected
+        const auto selectRowOf = [&table](const QString &file) {
+            for (int r = 0; r < table.model()->rowCount(); ++r)
+                if (table.model()->index(r, 0).data(ui::SessionLibraryModel::kPathRole).toString() == file) {
+                    table.selectRow(r);
+                    return true;
+                }
+            return false;
+        };
+        QVERIFY(selectRowOf(path));
+        QVERIFY(resume.isEnabled());
+        QTest::mouseClick(&resume, Qt::LeftButton);
+        ui::ProcedureWizard *wizard = window.openWizardWindow();
+        QVERIFY2(wizard, qPrintable(reviewer->lastMessage()));
+        QCOMPARE(wizard->workflow().run().sessionPath(), path);
+        QCOMPARE(wizard->workflow().run().resumedSteps().size(), std::size_t{3});
+        QTRY_VERIFY_WITH_TIMEOUT(button(*wizard, QWizard::NextButton)->isEnabled(), 60000);
+        QTest::mouseClick(button(*wizard, QWizard::NextButton), Qt::LeftButton);
+        QCOMPARE(wizard->currentId(), int(ui::ProcedureWizard::ResultsPageId));
+        QVERIFY(wizard->workflow().run().result().has_value());
+        QVERIFY(wizard->workflow().run().sessionClosed());
+        QTest::mouseClick(child<QPushButton>(*wizard, QStringLiteral("saveResultButton")), Qt::LeftButton);
+        QVERIFY(wizard->close());
+        QTRY_VERIFY_WITH_TIMEOUT(!window.openWizardWindow(), 5000);
+        {
+            const auto session = makeSqliteSessionStorage()->open(path.toStdString(), SessionOpenMode::ReadOnly);
+            QVERIFY(session->integrity().verified);
+            QCOMPARE(session->committedStepIndices().size(), std::size_t{6});
+            QCOMPARE(session->analyses().size(), std::size_t{1});
+        }
+
+        // Closed now: the rescanned library offers no Resume…, and asked anyway it refuses with
+        // the command line's reason.
+        controller.rescan();
+        QTRY_VERIFY_WITH_TIMEOUT(!controller.scanner().isRunning() && controller.library().rowOfPath(path) >= 0, 30000);
+        QVERIFY(selectRowOf(path));
+        QVERIFY(!resume.isEnabled());
+        const Outcome cli = runStarbench({QStringLiteral("run"), QStringLiteral("--resume"), path});
+        QVERIFY(cli.exit_code != 0);
+        answerNextMessageBox(QMessageBox::Ok);
+        QVERIFY(!reviewer->resumeSession(path));
+        QVERIFY(!window.openWizardWindow());
+        const QString refusal = reviewer->lastMessage();
+        QVERIFY2(refusal.startsWith(QStringLiteral("The session cannot be resumed: ")), qPrintable(refusal));
+        const QString why = refusal.mid(QStringLiteral("The session cannot be resumed: ").size());
+        QVERIFY2(!why.isEmpty() && cli.err.contains(why), qPrintable(why + QStringLiteral(" | ") + cli.err));
     }
 };
 

@@ -2,14 +2,17 @@
 // in (File > Sign in); three units of one model back to back with Next unit, the second
 // one noisier than its specification allows (FAIL); the third unit's run aborted part way,
 // its wizard closed, and the OPEN session resumed from File > Resume to its result; each
-// result saved and its report written from the results page's Report dialog. (The
-// reviewer's trend of a figure across the units is not part of this day.)
+// result saved and its report written from the results page's Report dialog; at the end
+// of the day the reviewer's trend of the single-star TE across the three units.
 #include "wizard_test_support.h"
 #include "workstation_rig.h"
 
 #include "app/wizard_setup.h"
 #include "core/session/operator_sign_in.h"
 #include "ui/mainwindow/main_window.h"
+#include "ui/reviewer/library_trend_view.h"
+#include "ui/reviewer/reviewer_controller.h"
+#include "ui/reviewer/reviewer_window.h"
 #include "ui/wizard/operator_session.h"
 
 #include <QComboBox>
@@ -190,6 +193,33 @@ private slots:
                                             [](const SpecificationCheck &c) { return c.pass; });
             QCOMPARE(passed ? QStringLiteral("PASS") : QStringLiteral("FAIL"), verdicts[i]);
         }
+
+        // The reviewer: te_single.x of the model's three units, one point each, by serial.
+        ui::ReviewerWindow *reviewer = window.openReviewer();
+        QVERIFY(reviewer);
+        ui::ReviewerController &controller = reviewer->controller();
+        QTRY_VERIFY_WITH_TIMEOUT(!controller.scanner().isRunning() && controller.library().rowCount() == 3, 30000);
+        ui::LibraryTrendView *trend = reviewer->openLibraryTrend();
+        trend->setQuery(QStringLiteral("te_single.x"), QStringLiteral("ST-16"));
+        QTest::mouseClick(trend->findChild<QPushButton *>(QStringLiteral("libraryTrendShow")), Qt::LeftButton);
+        QVERIFY2(trend->chartData().has_value(), qPrintable(trend->statusText()));
+        const ui::TrendChartData &chart = *trend->chartData();
+        QCOMPARE(chart.value_arcsec.size(), 3);
+        QCOMPARE(chart.labels, serials);
+        for (int i = 0; i < 3; ++i) {
+            const StoredResult stored = savedResult(sessions[i]);
+            const auto figure = std::find_if(stored.figures.begin(), stored.figures.end(),
+                                             [](const ResultFigure &f) { return f.quantity == "te_single.x"; });
+            QVERIFY(figure != stored.figures.end());
+            QCOMPARE(chart.value_arcsec[i], figure->value_arcsec);
+        }
+        QCOMPARE(chart.limit_arcsec.size(), 3);
+        QCOMPARE(chart.limit_arcsec[0], kLimitArcsec);
+        // The noisy unit stands out.
+        QVERIFY(chart.value_arcsec[1] > chart.value_arcsec[0] && chart.value_arcsec[1] > chart.value_arcsec[2]);
+        QVERIFY(trend->window()->close());
+        QVERIFY(reviewer->close());
+
         for (QWidget *top : QApplication::topLevelWidgets())
             QVERIFY2(!(top->isVisible() && qobject_cast<QDialog *>(top)), qPrintable(top->objectName()));
     }

@@ -1,5 +1,6 @@
 #include "ui/reviewer/library_panel.h"
 
+#include "ui/layout/display_path.h"
 #include "ui/reviewer/reviewer_controller.h"
 
 #include <QCheckBox>
@@ -25,7 +26,10 @@ LibraryPanel::LibraryPanel(ReviewerController &controller, QWidget *parent) : QW
     folder_ = new QLabel(this);
     folder_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     auto *rescan = new QPushButton(tr("Rescan"), this);
+    resume_ = new QPushButton(tr("Resume…"), this);
+    resume_->setObjectName(QStringLiteral("libraryResume"));
     top->addWidget(folder_, 1);
+    top->addWidget(resume_);
     top->addWidget(rescan);
     layout->addLayout(top);
 
@@ -79,9 +83,11 @@ LibraryPanel::LibraryPanel(ReviewerController &controller, QWidget *parent) : QW
     table_->verticalHeader()->setVisible(false);
     layout->addWidget(table_, 1);
 
-    folder_->setText(controller_.sessionsFolder());
+    // The folder as "~/..." under the home folder: the machine's own paths stay out of view.
+    folder_->setText(displayPath(controller_.sessionsFolder()));
+    folder_->setToolTip(tr("The sessions folder"));
     connect(rescan, &QPushButton::clicked, this, [this] {
-        folder_->setText(controller_.sessionsFolder());
+        folder_->setText(displayPath(controller_.sessionsFolder()));
         controller_.rescan();
     });
     connect(cancel_, &QPushButton::clicked, &controller_.scanner(), &SessionLibraryScanner::cancel);
@@ -106,7 +112,32 @@ LibraryPanel::LibraryPanel(ReviewerController &controller, QWidget *parent) : QW
     connect(table_, &QTableView::activated, this, [this](const QModelIndex &index) {
         emit openRequested(index.data(SessionLibraryModel::kPathRole).toString());
     });
+    connect(table_->selectionModel(), &QItemSelectionModel::selectionChanged, this, &LibraryPanel::updateResume);
+    connect(&controller_.library(), &QAbstractItemModel::dataChanged, this, &LibraryPanel::updateResume);
+    connect(resume_, &QPushButton::clicked, this, [this] {
+        const QStringList paths = selectedPaths();
+        if (paths.size() == 1)
+            emit resumeRequested(paths.front());
+    });
     cancel_->setEnabled(false);
+    updateResume();
+}
+
+void LibraryPanel::setResumeAvailable(bool available)
+{
+    resume_available_ = available;
+    updateResume();
+}
+
+void LibraryPanel::updateResume()
+{
+    resume_->setVisible(resume_available_);
+    const QStringList paths = selectedPaths();
+    const int row = paths.size() == 1 ? controller_.library().rowOfPath(paths.front()) : -1;
+    const bool open = row >= 0 && controller_.library().summaryAt(row).integrity == SessionIntegrityState::Open;
+    resume_->setEnabled(resume_available_ && open);
+    resume_->setToolTip(open ? tr("Continue the selected session's run where it stopped")
+                             : tr("Select one OPEN (unfinished) session to resume its run"));
 }
 
 QStringList LibraryPanel::selectedPaths() const

@@ -1,5 +1,6 @@
 #include "ui/reviewer/reviewer_window.h"
 
+#include "ui/layout/display_path.h"
 #include "ui/layout/screen_fit.h"
 #include "ui/report/report_naming.h"
 #include "ui/reviewer/archive_dialog.h"
@@ -7,6 +8,7 @@
 #include "ui/reviewer/archive_trend_view.h"
 #include "ui/reviewer/comparison_view.h"
 #include "ui/reviewer/library_panel.h"
+#include "ui/reviewer/library_trend_view.h"
 #include "ui/reviewer/reviewer_controller.h"
 #include "ui/reviewer/session_view.h"
 
@@ -18,6 +20,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QSplitter>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -43,21 +46,23 @@ ReviewerWindow::ReviewerWindow(const QString &sessions_folder, QWidget *parent)
     fitToScreen(*this, QSize(1400, 900));
 
     connect(library_, &LibraryPanel::openRequested, this, &ReviewerWindow::openSessionFile);
+    connect(library_, &LibraryPanel::resumeRequested, this, &ReviewerWindow::resumeSession);
     connect(controller_, &ReviewerController::sessionOpened, this, [this] {
         tabs_->setCurrentWidget(session_view_);
         const auto s = controller_->current();
         if (s->trustworthy())
-            showMessage(tr("Opened %1").arg(s->path));
+            showMessage(tr("Opened %1").arg(displayPath(s->path)));
         else if (!s->integrity.closed && s->integrity.problem.empty())
-            showMessage(tr("Opened %1 — the session is open (no digest yet)").arg(s->path));
+            showMessage(tr("Opened %1 — the session is open (no digest yet)").arg(displayPath(s->path)));
         else
-            showMessage(tr("Opened %1 — integrity check FAILED").arg(s->path));
+            showMessage(tr("Opened %1 — integrity check FAILED").arg(displayPath(s->path)));
     });
     connect(controller_, &ReviewerController::openFailed, this,
             [this](const QString &message) { showMessage(tr("Cannot open the session: %1").arg(message)); });
     connect(controller_, &ReviewerController::comparisonReady, this, [this] {
         tabs_->setCurrentWidget(comparison_view_);
-        showMessage(tr("Compared %1 with %2").arg(controller_->comparedA()->path, controller_->comparedB()->path));
+        showMessage(tr("Compared %1 with %2").arg(displayPath(controller_->comparedA()->path),
+                                                  displayPath(controller_->comparedB()->path)));
     });
     connect(controller_, &ReviewerController::comparisonFailed, this,
             [this](const QString &message) { showMessage(tr("Cannot compare: %1").arg(message)); });
@@ -89,6 +94,7 @@ void ReviewerWindow::buildMenus()
     add(tr("&Open session file…"), QKeySequence::Open, [this] { chooseAndOpen(); });
     add(tr("Open from the &archive…"), {}, [this] { openArchiveDialog(); });
     add(tr("Archive &trends…"), {}, [this] { openArchiveTrends(); });
+    add(tr("Trend across the &folder…"), {}, [this] { openLibraryTrend(); });
     add(tr("Choose sessions &folder…"), {}, [this] { chooseFolder(); });
     add(tr("&Rescan folder"), QKeySequence::Refresh, [this] { controller_->rescan(); });
     add(tr("&Compare selected sessions"), {}, [this] { compareSelected(); });
@@ -101,13 +107,13 @@ void ReviewerWindow::openSessionFile(const QString &path)
 {
     if (path.isEmpty())
         return;
-    showMessage(tr("Opening %1…").arg(path));
+    showMessage(tr("Opening %1…").arg(displayPath(path)));
     controller_->openSession(path);
 }
 
 void ReviewerWindow::compareSessionFiles(const QString &path_a, const QString &path_b)
 {
-    showMessage(tr("Comparing %1 with %2…").arg(path_a, path_b));
+    showMessage(tr("Comparing %1 with %2…").arg(displayPath(path_a), displayPath(path_b)));
     controller_->compareSessions(path_a, path_b);
 }
 
@@ -119,8 +125,26 @@ bool ReviewerWindow::exportReport(const QString &path)
         showMessage(tr("Report not written: %1").arg(QString::fromUtf8(e.what())));
         return false;
     }
-    showMessage(tr("Report written to %1").arg(path));
+    showMessage(tr("Report written to %1").arg(displayPath(path)));
     return true;
+}
+
+void ReviewerWindow::setResumeHandler(ResumeHandler handler)
+{
+    resume_ = std::move(handler);
+    library_->setResumeAvailable(static_cast<bool>(resume_));
+}
+
+bool ReviewerWindow::resumeSession(const QString &path)
+{
+    const QString problem = resume_ ? resume_(path) : tr("this window cannot resume sessions");
+    if (problem.isEmpty()) {
+        showMessage(tr("Resumed %1 in its test").arg(displayPath(path)));
+        return true;
+    }
+    showMessage(tr("The session cannot be resumed: %1").arg(problem));
+    QMessageBox::warning(this, tr("Resume an open session"), tr("The session cannot be resumed: %1").arg(problem));
+    return false;
 }
 
 void ReviewerWindow::showMessage(const QString &message)
@@ -154,6 +178,21 @@ ArchiveTrendView *ReviewerWindow::openArchiveTrends()
     auto *view = new ArchiveTrendView(archiveSource(), window);
     layout->addWidget(view);
     window->resize(1000, 760);
+    window->show();
+    return view;
+}
+
+LibraryTrendView *ReviewerWindow::openLibraryTrend()
+{
+    auto *window = new QDialog(this);
+    window->setObjectName(QStringLiteral("libraryTrendWindow"));
+    window->setWindowTitle(tr("Trend across the folder"));
+    window->setAttribute(Qt::WA_DeleteOnClose);
+    auto *layout = new QVBoxLayout(window);
+    auto *view = new LibraryTrendView(*controller_, window);
+    layout->addWidget(view);
+    window->resize(900, 600);
+    fitToScreen(*window, QSize(900, 600));
     window->show();
     return view;
 }

@@ -2,6 +2,7 @@
 
 #include <QMainWindow>
 #include <QString>
+#include <functional>
 
 class QLabel;
 class QTabWidget;
@@ -13,6 +14,7 @@ class ArchiveSource;
 class ArchiveTrendView;
 class ComparisonView;
 class LibraryPanel;
+class LibraryTrendView;
 class ReviewerController;
 class SessionView;
 
@@ -41,6 +43,18 @@ public:
     // Session → Archive trends: a figure's control chart across the archived sessions and a
     // unit's history, in a window of their own. Returns the view.
     ArchiveTrendView *openArchiveTrends();
+    // Session → Trend across the folder: one figure across the library's sessions of a
+    // model, in a window of its own. Returns the view.
+    LibraryTrendView *openLibraryTrend();
+
+    // Continues an OPEN session's run in the workstation (File > Resume's checks, those of
+    // `starbench run --resume`): returns why not, or an empty text when its test opened.
+    using ResumeHandler = std::function<QString(const QString &session_path)>;
+    // Offers Resume… in the library; a reviewer opened without a workstation has none.
+    void setResumeHandler(ResumeHandler handler);
+    // Resumes the session at `path`; false (the reason in a message box and the status bar)
+    // when it cannot be.
+    bool resumeSession(const QString &path);
 
     ReviewerController &controller() { return *controller_; }
     LibraryPanel &library() { return *library_; }
@@ -64,6 +78,7 @@ private:
     SessionView *session_view_;
     ComparisonView *comparison_view_;
     QString last_message_;
+    ResumeHandler resume_;
 };
 
 } // namespace starbench::ui

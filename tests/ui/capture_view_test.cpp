@@ -17,6 +17,7 @@
 #include "ui/log/event_log.h"
 #include "ui/mainwindow/main_window.h"
 #include "ui/plots/centroid_plot.h"
+#include "ui/wizard/wizard_memory.h"
 
 #include <QComboBox>
 #include <QJsonDocument>
@@ -303,6 +304,11 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(std::abs(window.jogController().status().position.rotation_deg - 1.25) < 1e-3, 3000);
         QTRY_VERIFY_WITH_TIMEOUT(window.liveView().shownFrame().raw != nullptr, 10000);
         const std::shared_ptr<const hal::Frame> frame = window.liveView().shownFrame().raw;
+        // The unit of the last test started at the workstation: the frame names it.
+        ui::UnitIdentity unit;
+        unit.model = QStringLiteral("VHP-ST 20");
+        unit.serial = QStringLiteral("SN-2026-0042");
+        ui::WizardMemory(rig.settings->store()).rememberRun(Procedure::TeSingle, unit, {});
         const QString path = rig.folder.filePath(QStringLiteral("frame.fits"));
         QVERIFY(window.saveLiveFrameAs(path));
         QVERIFY(!QFile::exists(path + QStringLiteral(".part")));
@@ -336,6 +342,8 @@ print(json.dumps({'cards': cards, 'sum': int(pixels.sum()), 'max': int(pixels.ma
         QCOMPARE(cards.value(QStringLiteral("NAXIS1")).toString().toInt(), frame->region.width);
         QCOMPARE(cards.value(QStringLiteral("NAXIS2")).toString().toInt(), frame->region.height);
         QCOMPARE(cards.value(QStringLiteral("FRAMENO")).toString().toULongLong(), frame->sequence);
+        QCOMPARE(cards.value(QStringLiteral("INSTRUME")).toString(), QStringLiteral("VHP-ST 20"));
+        QCOMPARE(cards.value(QStringLiteral("SERIALNO")).toString(), QStringLiteral("SN-2026-0042"));
         QCOMPARE(cards.value(QStringLiteral("EXPTIME")).toString().toDouble(), rig.bench.star_sensor->exposureMs() / 1000.0);
         QCOMPARE(cards.value(QStringLiteral("GAIN")).toString().toDouble(), rig.bench.star_sensor->gainEPerAdu());
         QVERIFY(std::abs(cards.value(QStringLiteral("TBLROT")).toString().toDouble() - 1.25) < 1e-3);

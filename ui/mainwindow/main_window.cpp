@@ -1,5 +1,7 @@
 #include "ui/mainwindow/main_window.h"
 
+#include "ui/wizard/wizard_memory.h"
+
 #include "core/plan/plan.h"
 #include "core/units/pixel_scale.h"
 #include "hal/api/bench.h"
@@ -22,6 +24,7 @@
 #include "ui/wizard/procedure_wizard.h"
 #include "ui/wizard/sign_in_dialog.h"
 #include "ui/wizard/wizard_context.h"
+#include "ui/wizard/wizard_memory.h"
 #include "ui/wizard/wizard_settings.h"
 
 #include <QCloseEvent>
@@ -304,6 +307,11 @@ ReviewerWindow *MainWindow::openReviewer(const QString &session_path)
         reviewer_ = new ReviewerWindow(wizards_.sessions_folder, this);
         reviewer_->setAttribute(Qt::WA_DeleteOnClose);
         reviewer_->setWindowFlag(Qt::Window);
+        // Its library's Resume… goes through File > Resume's checks.
+        reviewer_->setResumeHandler([this](const QString &path) {
+            QString problem;
+            return resumeSession(path, &problem) ? QString() : problem;
+        });
     }
     if (!session_path.isEmpty())
         reviewer_->openSessionFile(session_path);
@@ -334,6 +342,10 @@ FrameBenchState MainWindow::benchStateNow() const
             state.lab_temperature_c = lab->temperature_c;
     }
     state.bench = QString::fromStdString(bench_.description);
+    // The unit under test: the one the last test started at this workstation ran on.
+    const UnitIdentity unit = WizardMemory(settings_.store()).lastUnit();
+    state.sensor_model = unit.model;
+    state.sensor_serial = unit.serial;
     return state;
 }
 

@@ -8,6 +8,7 @@ namespace {
 const QString kOperatorKey = QStringLiteral("wizard/operator");
 const QString kModelKey = QStringLiteral("wizard/uut_model");
 const QString kEquipmentKey = QStringLiteral("wizard/registered_equipment");
+const QString kLastSerialKey = QStringLiteral("wizard/last_uut_serial");
 
 QString procedureGroup(Procedure procedure)
 {
@@ -23,6 +24,14 @@ UnitIdentity WizardMemory::identity() const
     identity.model = settings_.value(kModelKey).toString();
     identity.registered_equipment = settings_.value(kEquipmentKey).toString();
     return identity;
+}
+
+UnitIdentity WizardMemory::lastUnit() const
+{
+    UnitIdentity unit;
+    unit.model = settings_.value(kModelKey).toString();
+    unit.serial = settings_.value(kLastSerialKey).toString();
+    return unit;
 }
 
 QMap<QString, QString> WizardMemory::parameterTexts(Procedure procedure) const
@@ -41,6 +50,7 @@ void WizardMemory::rememberRun(Procedure procedure, const UnitIdentity &identity
     settings_.setValue(kOperatorKey, identity.operator_name);
     settings_.setValue(kModelKey, identity.model);
     settings_.setValue(kEquipmentKey, identity.registered_equipment);
+    settings_.setValue(kLastSerialKey, identity.serial);
     settings_.remove(procedureGroup(procedure));
     settings_.beginGroup(procedureGroup(procedure));
     for (auto it = parameter_texts.cbegin(); it != parameter_texts.cend(); ++it)

@@ -18,6 +18,8 @@ std::vector<PlanStep> partSteps(Procedure part, const PlanParameters &p, const P
         return hsfeSteps(p.hsfe, geometry);
     case Procedure::Lsfe:
         return lsfeSteps(p.lsfe, geometry, partSeed(p.seed, part));
+    case Procedure::Sensitivity:
+        return sensitivitySteps(p.sensitivity, geometry);
     case Procedure::Acceptance:
         break;
     }

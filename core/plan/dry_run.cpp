@@ -64,6 +64,17 @@ void addWarnings(const PlanParameters &p, const PlanInstrument &in, std::vector<
             if (p.lsfe.captures < 20)
                 warnings.push_back("lsfe: M = " + std::to_string(p.lsfe.captures)
                                    + " captures per position, the method asks for 20");
+        } else if (part == Procedure::Sensitivity) {
+            // The Wilson interval of a detection probability from K trials is about
+            // 1 / sqrt(K) wide: below 20 a step cannot tell 0.9 from 0.7.
+            if (p.sensitivity.captures < 20)
+                warnings.push_back("sensitivity: K = " + std::to_string(p.sensitivity.captures)
+                                   + " captures per magnitude, fewer than 20 leave the detection probability's "
+                                     "interval wider than 0.3");
+            const std::size_t magnitudes = sensitivityMagnitudes(p.sensitivity).size();
+            if (magnitudes < 3)
+                warnings.push_back("sensitivity: " + std::to_string(magnitudes)
+                                   + " magnitudes: the limiting magnitude needs steps on both sides of it");
         }
     }
 }
@@ -111,6 +122,26 @@ void checkSpot(int index, const PlanStep &step, const PlanGeometry &geometry, co
         problems.push_back({index, stepLabel(index, step) + ": the target puts the spot " + where
                                        + ", not at the expected " + pixelText(expected.x_px, expected.y_px)});
     }
+}
+
+// A sensitivity step's magnitude against the simulator's range, where the bench knows it.
+void checkMagnitude(int index, const PlanStep &step, const PlanInstrument &in, std::vector<DryRunProblem> &problems)
+{
+    if (step.part != Procedure::Sensitivity)
+        return;
+    if (!step.hasStarMagnitude()) {
+        problems.push_back({index, stepLabel(index, step) + ": a sensitivity step needs a star magnitude"});
+        return;
+    }
+    const double m = step.star_magnitude;
+    if (in.star_magnitude_min && m < *in.star_magnitude_min)
+        problems.push_back({index, stepLabel(index, step) + ": magnitude " + text(m)
+                                       + " is brighter than the star simulator's brightest, "
+                                       + text(*in.star_magnitude_min)});
+    if (in.star_magnitude_max && m > *in.star_magnitude_max)
+        problems.push_back({index, stepLabel(index, step) + ": magnitude " + text(m)
+                                       + " is fainter than the star simulator's faintest, "
+                                       + text(*in.star_magnitude_max)});
 }
 
 std::string sourceText(StepKind kind, CentroidSource centroids)
@@ -172,6 +203,7 @@ DryRunReport dryRun(const Plan &plan)
             report.problems.push_back({index, stepLabel(index, step) + ": captures is "
                                                   + std::to_string(step.captures) + ", at least 1 is needed"});
         checkLimits(index, step, in.limits, report.problems);
+        checkMagnitude(index, step, in, report.problems);
         if (step.kind == StepKind::StarCaptures)
             checkSpot(index, step, geometry, in, report.problems);
 

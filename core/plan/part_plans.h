@@ -41,6 +41,11 @@ std::vector<PlanStep> hsfeSteps(const HsfeParameters &parameters, const PlanGeom
 std::vector<PlanStep> lsfeSteps(const LsfeParameters &parameters, const PlanGeometry &geometry,
                                 std::uint64_t seed);
 
+// The sensitivity ladder: for each field position (centre first), one step per magnitude,
+// brightest first.
+std::vector<SpotPixel> sensitivityPositions(const SensitivityParameters &parameters, const PlanGeometry &geometry);
+std::vector<PlanStep> sensitivitySteps(const SensitivityParameters &parameters, const PlanGeometry &geometry);
+
 // The drift reference of HSFE and LSFE: the star at the detector's centre, `captures`
 // centroids, marked drift_reference.
 PlanStep driftReferenceStep(const PlanGeometry &geometry, int captures);

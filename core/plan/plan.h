@@ -2,7 +2,9 @@
 
 #include "hal/api/turntable.h"
 
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -10,10 +12,12 @@
 
 namespace starbench {
 
-// The test procedures of the method. Acceptance runs the four others in sequence.
-enum class Procedure { TeStatic, TeSingle, Hsfe, Lsfe, Acceptance };
+// The test procedures of the method, and sensitivity, which extends it (detection and
+// centroid noise against the star's magnitude, docs/METHOD-NOTES.md). Acceptance runs the
+// method's four in sequence.
+enum class Procedure { TeStatic, TeSingle, Hsfe, Lsfe, Acceptance, Sensitivity };
 
-// "te-static", "te-single", "hsfe", "lsfe", "acceptance".
+// "te-static", "te-single", "hsfe", "lsfe", "acceptance", "sensitivity".
 std::string procedureName(Procedure procedure);
 std::optional<Procedure> procedureFromName(std::string_view name);
 
@@ -28,7 +32,9 @@ enum class StepKind {
     // the sensor's attitude stream at its rate.
     AttitudeSeries,
     // The single star on: move the table to `target`, wait until it is settled, find the
-    // star near the expected pixel, then take `captures` windowed centroids.
+    // star near the expected pixel, then take `captures` windowed centroids. A step with a
+    // star_magnitude (sensitivity) first sets the simulator to it, and records a capture
+    // without a star as a non-detection rather than failing.
     StarCaptures,
 };
 
@@ -51,6 +57,10 @@ struct PlanStep {
     // HSFE and LSFE: a revisit of the part's drift reference (the field centre), not a
     // point of the part's figure; its centroids measure the drift of the bench over time.
     bool drift_reference = false;
+    // Sensitivity: the star simulator's magnitude for this step; NaN (other parts) leaves
+    // the simulator as it is.
+    double star_magnitude = std::numeric_limits<double>::quiet_NaN();
+    bool hasStarMagnitude() const { return !std::isnan(star_magnitude); }
 };
 
 struct TeStaticParameters {
@@ -86,6 +96,24 @@ struct LsfeParameters {
     int reference_every = 100;     // drift reference visits, as HsfeParameters::reference_every
 };
 
+// The magnitude ladder: at each field position the star simulator steps from
+// magnitude_min (bright) to magnitude_max (faint) by magnitude_step, `captures` captures at
+// each magnitude. Position 0 is the detector's centre; the others lie on a circle of
+// off_axis_fraction of the half-width around it, the first on the diagonal towards
+// (width, height), the rest evenly spaced after it.
+struct SensitivityParameters {
+    double magnitude_min = 2.0;
+    double magnitude_max = 8.0;
+    double magnitude_step = 0.5;
+    int positions = 3;
+    double off_axis_fraction = 0.6;
+    int captures = 20;             // K per magnitude and position
+};
+
+// The magnitudes of the ladder, brightest first (magnitude_max included when the steps
+// reach it to within 1e-9 mag).
+std::vector<double> sensitivityMagnitudes(const SensitivityParameters &parameters);
+
 // Everything a plan is built from; the same parameters and seed give the same plan.
 struct PlanParameters {
     Procedure procedure = Procedure::TeSingle;
@@ -94,6 +122,7 @@ struct PlanParameters {
     TeSingleParameters te_single;
     HsfeParameters hsfe;
     LsfeParameters lsfe;
+    SensitivityParameters sensitivity;
     bool optimise_order = true;  // visit random positions in a short-travel order
 };
 
@@ -120,6 +149,10 @@ struct PlanInstrument {
     // Where the star steps' centroids come from on this bench (a property of the bench,
     // not stored with the plan).
     CentroidSource centroids = CentroidSource::Pixels;
+    // The star simulator's magnitude range where the bench knows it (not stored with the
+    // plan either): the dry run refuses a sensitivity ladder outside it.
+    std::optional<double> star_magnitude_min;
+    std::optional<double> star_magnitude_max;
 };
 
 // Travel of the random positions of one part, in the generated and in the visited order.

@@ -45,6 +45,12 @@ PlanParameters readParameters(Fields f, int version)
     Fields l = f.object("lsfe");
     p.lsfe = {l.integer("positions"), l.integer("captures"), l.number("region_fraction"), l.boolean("jittered_grid"),
               version >= 2 ? l.integer("reference_every") : 0};
+    const std::vector<Procedure> parts = partsOf(p.procedure);
+    if (std::find(parts.begin(), parts.end(), Procedure::Sensitivity) != parts.end()) {
+        Fields m = f.object("sensitivity");
+        p.sensitivity = {m.number("magnitude_min"), m.number("magnitude_max"), m.number("magnitude_step"),
+                         m.integer("positions"),    m.number("off_axis_fraction"), m.integer("captures")};
+    }
     return p;
 }
 
@@ -86,6 +92,10 @@ PlanStep readStep(Fields f, int expected_index, Procedure procedure, int version
     s.drift_reference = version >= 2 && f.boolean("drift_reference");
     if (s.drift_reference && s.part != Procedure::Hsfe && s.part != Procedure::Lsfe)
         f.fail("drift_reference", "false (only hsfe and lsfe steps are drift references)", "true");
+    if (s.part == Procedure::Sensitivity)
+        s.star_magnitude = f.number("star_magnitude", json::Range::between(-5.0, 20.0, "mag"));
+    else if (f.has("star_magnitude"))
+        f.fail("star_magnitude", "absent (only sensitivity steps set the star's magnitude)", "a number");
     return s;
 }
 

@@ -4,6 +4,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QString>
+#include <algorithm>
 #include <stdexcept>
 
 namespace starbench {
@@ -41,6 +42,15 @@ QJsonObject parametersJson(const PlanParameters &p)
                             {"region_fraction", p.lsfe.region_fraction},
                             {"jittered_grid", p.lsfe.jittered_grid},
                             {"reference_every", p.lsfe.reference_every}};
+    // Only a plan with the ladder carries its parameters: the other plans read as before.
+    const std::vector<Procedure> parts = partsOf(p.procedure);
+    if (std::find(parts.begin(), parts.end(), Procedure::Sensitivity) != parts.end())
+        o["sensitivity"] = QJsonObject{{"magnitude_min", p.sensitivity.magnitude_min},
+                                       {"magnitude_max", p.sensitivity.magnitude_max},
+                                       {"magnitude_step", p.sensitivity.magnitude_step},
+                                       {"positions", p.sensitivity.positions},
+                                       {"off_axis_fraction", p.sensitivity.off_axis_fraction},
+                                       {"captures", p.sensitivity.captures}};
     return o;
 }
 
@@ -62,7 +72,7 @@ QJsonObject instrumentJson(const PlanInstrument &in)
 
 QJsonObject stepJson(const PlanStep &s)
 {
-    return {{"index", s.index},
+    QJsonObject o{{"index", s.index},
             {"part", name(s.part)},
             {"kind", QString::fromStdString(stepKindName(s.kind))},
             {"target", positionJson(s.target)},
@@ -72,6 +82,9 @@ QJsonObject stepJson(const PlanStep &s)
             {"route_id", s.route_id},
             {"route_step", s.route_step},
             {"drift_reference", s.drift_reference}};
+    if (s.hasStarMagnitude())
+        o["star_magnitude"] = s.star_magnitude;
+    return o;
 }
 
 QJsonObject orderingJson(const VisitOrderSummary &o)

@@ -11,6 +11,7 @@ std::vector<Procedure> partsOf(Procedure procedure)
     case Procedure::TeSingle:
     case Procedure::Hsfe:
     case Procedure::Lsfe:
+    case Procedure::Sensitivity:
         return {procedure};
     case Procedure::Acceptance:
         return {Procedure::TeStatic, Procedure::TeSingle, Procedure::Hsfe, Procedure::Lsfe};

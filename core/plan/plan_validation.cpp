@@ -91,6 +91,38 @@ void validateHsfe(const HsfeParameters &p, const PlanInstrument &instrument)
     }
 }
 
+// Magnitudes a star simulator can present at all (bright planets to faint field stars);
+// the bench's own range is the dry run's check.
+constexpr double kBrightestMagnitude = -5.0;
+constexpr double kFaintestMagnitude = 20.0;
+constexpr int kMaxMagnitudeSteps = 1000;
+
+void validateSensitivity(const SensitivityParameters &p)
+{
+    const auto magnitude = [](const std::string &field, double value) {
+        if (!(value >= kBrightestMagnitude && value <= kFaintestMagnitude))
+            refuse(field, "in " + text(kBrightestMagnitude) + " .. " + text(kFaintestMagnitude) + " mag", text(value));
+    };
+    magnitude("sensitivity.magnitude_min", p.magnitude_min);
+    magnitude("sensitivity.magnitude_max", p.magnitude_max);
+    if (!(p.magnitude_max >= p.magnitude_min))
+        refuse("sensitivity.magnitude_max", "at least magnitude_min (" + text(p.magnitude_min) + ")",
+               text(p.magnitude_max));
+    requirePositive("sensitivity.magnitude_step", p.magnitude_step);
+    if ((p.magnitude_max - p.magnitude_min) / p.magnitude_step + 1.0 > kMaxMagnitudeSteps)
+        refuse("sensitivity.magnitude_step", "large enough for at most " + std::to_string(kMaxMagnitudeSteps)
+                                                 + " magnitudes in the range",
+               text(p.magnitude_step));
+    requireCount("sensitivity.positions", p.positions, 1000);
+    if (!(p.off_axis_fraction >= 0.0 && p.off_axis_fraction < 1.0))
+        refuse("sensitivity.off_axis_fraction", "in [0, 1)", text(p.off_axis_fraction));
+    // A magnitude's centroid noise is the spread of its centroids: one capture has none.
+    if (p.captures < 2)
+        refuse("sensitivity.captures", "at least 2 (the NEA is the spread of a position's centroids)",
+               std::to_string(p.captures));
+    requireCount("sensitivity.captures", p.captures);
+}
+
 } // namespace
 
 void validatePlanInstrument(const PlanInstrument &in)
@@ -143,6 +175,9 @@ void validatePlanParameters(const PlanParameters &p, const PlanInstrument &instr
             requireCount("lsfe.captures", p.lsfe.captures);
             requireFraction("lsfe.region_fraction", p.lsfe.region_fraction);
             requireReferenceInterval("lsfe.reference_every", p.lsfe.reference_every);
+            break;
+        case Procedure::Sensitivity:
+            validateSensitivity(p.sensitivity);
             break;
         case Procedure::Acceptance:
             break;

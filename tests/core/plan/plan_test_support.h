@@ -31,6 +31,12 @@ inline void expectPlansEqual(const Plan &a, const Plan &b)
     EXPECT_EQ(p.lsfe.region_fraction, q.lsfe.region_fraction);
     EXPECT_EQ(p.lsfe.jittered_grid, q.lsfe.jittered_grid);
     EXPECT_EQ(p.lsfe.reference_every, q.lsfe.reference_every);
+    EXPECT_EQ(p.sensitivity.magnitude_min, q.sensitivity.magnitude_min);
+    EXPECT_EQ(p.sensitivity.magnitude_max, q.sensitivity.magnitude_max);
+    EXPECT_EQ(p.sensitivity.magnitude_step, q.sensitivity.magnitude_step);
+    EXPECT_EQ(p.sensitivity.positions, q.sensitivity.positions);
+    EXPECT_EQ(p.sensitivity.off_axis_fraction, q.sensitivity.off_axis_fraction);
+    EXPECT_EQ(p.sensitivity.captures, q.sensitivity.captures);
 
     const PlanInstrument &i = a.instrument, &j = b.instrument;
     EXPECT_EQ(i.width_px, j.width_px);
@@ -61,6 +67,10 @@ inline void expectPlansEqual(const Plan &a, const Plan &b)
         EXPECT_EQ(s.route_id, t.route_id);
         EXPECT_EQ(s.route_step, t.route_step);
         EXPECT_EQ(s.drift_reference, t.drift_reference);
+        EXPECT_EQ(s.hasStarMagnitude(), t.hasStarMagnitude());
+        if (s.hasStarMagnitude()) {
+            EXPECT_EQ(s.star_magnitude, t.star_magnitude);
+        }
         if (::testing::Test::HasFailure())
             return;  // one step's report is enough
     }

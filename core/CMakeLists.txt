@@ -21,7 +21,7 @@ core_area(units)
 core_area(json DEPENDS Qt6::Core hal_files)
 core_area(geometry DEPENDS core_units)
 core_area(spots DEPENDS core_units)
-core_area(analysis DEPENDS core_units core_geometry)
+core_area(analysis DEPENDS core_units core_geometry core_spots)
 core_area(imageio DEPENDS core_spots)
 # Plans and run options serialise through Qt Core's JSON; sessions keep SQLite and the
 # digest (SHA-256 from OpenSSL's libcrypto, which uses the CPU's SHA instructions) inside

@@ -208,6 +208,33 @@ const std::vector<OptionSlot> &optionSlots()
              o.drift.max_residual_time_correlation = x;
          },
          [](const AnalysisOptions &o) { return std::to_string(o.drift.max_residual_time_correlation); }},
+        {"sensitivity.detection_probability",
+         [=](AnalysisOptions &o, auto &n, auto &v) { level(o.sensitivity.detection_probability, n, v); },
+         [](const AnalysisOptions &o) { return std::to_string(o.sensitivity.detection_probability); }},
+        {"sensitivity.confidence_level",
+         [=](AnalysisOptions &o, auto &n, auto &v) { level(o.sensitivity.confidence_level, n, v); },
+         [](const AnalysisOptions &o) { return std::to_string(o.sensitivity.confidence_level); }},
+        {"sensitivity.psf_sigma_px", [](AnalysisOptions &o, auto &n, auto &v) {
+             const double x = parseDouble(n, v);
+             requireRange(n, x, 0.05, 100.0);
+             o.sensitivity.noise.psf_sigma_px = x;
+         },
+         [](const AnalysisOptions &o) { return std::to_string(o.sensitivity.noise.psf_sigma_px); }},
+        {"sensitivity.pixel_noise_e", [](AnalysisOptions &o, auto &n, auto &v) {
+             const double x = parseDouble(n, v);
+             requireRange(n, x, 0.0, 1e6);
+             o.sensitivity.noise.pixel_noise_e = x;
+         },
+         [](const AnalysisOptions &o) { return std::to_string(o.sensitivity.noise.pixel_noise_e); }},
+        {"sensitivity.gain_e_per_adu", [](AnalysisOptions &o, auto &n, auto &v) {
+             const double x = parseDouble(n, v);
+             requireRange(n, x, 1e-3, 1e3);
+             o.sensitivity.noise.gain_e_per_adu = x;
+         },
+         [](const AnalysisOptions &o) { return std::to_string(o.sensitivity.noise.gain_e_per_adu); }},
+        {"sensitivity.window_px",
+         [=](AnalysisOptions &o, auto &n, auto &v) { integer(o.sensitivity.noise.window_px, n, v, 3, 4096); },
+         [](const AnalysisOptions &o) { return std::to_string(o.sensitivity.noise.window_px); }},
     };
     return table;
 }

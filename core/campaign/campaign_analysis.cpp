@@ -154,6 +154,9 @@ CampaignResult analyseSession(const Session &session, const AnalysisOptions &opt
             });
     if (has_hsfe)
         analysePart("hsfe", result, [&] { analyseHsfePart(data, options, result); }, [&] { result.hsfe.reset(); });
+    if (planHasPart(planned, Procedure::Sensitivity))
+        analysePart("sensitivity", result, [&] { analyseSensitivityPart(data, options, result); },
+                    [&] { result.sensitivity.reset(); });
     if (has_lsfe)  // the last use of the data: LSFE moves its centroids out
         analysePart(
             "lsfe", result, [&] { analyseLsfePart(std::move(data), options, result); }, [&] { result.lsfe.reset(); });

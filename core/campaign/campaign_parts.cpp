@@ -182,6 +182,7 @@ void StepCentroids::add(double x_px, double y_px, double energy_adu, std::uint32
     if ((flags & kCaptureLost) != 0 || !std::isfinite(x_px) || !std::isfinite(y_px))
         return;
     usable.push_back({x_px, y_px});
+    saturated += (flags & kCaptureSaturated) != 0 ? 1 : 0;
     if (std::isfinite(timestamp_s)) {
         timestamp_sum_s += timestamp_s;
         ++timestamp_count;

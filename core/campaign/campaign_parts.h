@@ -18,6 +18,7 @@ namespace starbench {
 struct StepCentroids {
     std::vector<CentroidSample> usable;  // the captures neither lost nor NaN, in capture order
     int recorded = 0;                    // captures recorded, lost ones included
+    int saturated = 0;                   // of the usable ones, flagged saturated
     double usable_energy_adu = 0.0;      // sum over the usable ones, in capture order
     // The table's readback with each usable capture (NaN where the table reported none),
     // kept only where the analysis takes the table's motion out capture by capture.
@@ -69,6 +70,7 @@ void analyseTeSinglePart(const SessionData &data, const AnalysisOptions &options
 void analyseTeStaticPart(const SessionData &data, const AnalysisOptions &options, CampaignResult &result);
 void analyseHsfePart(const SessionData &data, const AnalysisOptions &options, CampaignResult &result);
 void analyseLsfePart(const SessionData &data, const AnalysisOptions &options, CampaignResult &result);
+void analyseSensitivityPart(const SessionData &data, const AnalysisOptions &options, CampaignResult &result);
 // The same, moving the LSFE centroids out of `data` instead of copying them.
 void analyseLsfePart(SessionData &&data, const AnalysisOptions &options, CampaignResult &result);
 

@@ -174,6 +174,12 @@ hal::TurntablePosition RunExecution::readbackAt(double time_s, const std::vector
 void RunExecution::starCaptures(const PlanStep &step, StepRecords &records)
 {
     devices_.star_simulator.setMode(hal::StarSimulatorMode::SingleStar);
+    // A sensitivity step: the star at its magnitude, and a star too faint to see is what the
+    // step measures (a non-detection, recorded lost), not a failure; a saturated bright
+    // star is recorded flagged, and the analysis leaves it out of the centroid noise.
+    const bool detection_trial = step.hasStarMagnitude();
+    if (detection_trial)
+        devices_.star_simulator.setMagnitude(step.star_magnitude);
     devices_.star_simulator.setStarOn(true);
     const hal::TurntablePosition readback = moveAndSettle(step.target);
     records.outcome.readback_rotation_deg = readback.rotation_deg;
@@ -195,14 +201,16 @@ void RunExecution::starCaptures(const PlanStep &step, StepRecords &records)
         const hal::Frame acquisition = sensor.captureWindow(
             windowCentredOn(step.expected_x_px, step.expected_y_px, options_.acquisition_window_px));
         const std::optional<SpotMeasurement> star = findStarInFrame(acquisition, estimator);
-        if (!star)
+        if (!star && !detection_trial)
             throw StepFailure("star not found in the " + std::to_string(options_.acquisition_window_px)
                               + " px acquisition window around " + expected);
-        if (star->saturated)
+        if (star && star->saturated && !detection_trial)
             throw StepFailure("spot saturated in the acquisition window around " + expected + " (a pixel at "
                               + std::to_string(estimator.saturation_adu) + " ADU)");
-        // One window for the whole series, centred where the star was found.
-        window = windowCentredOn(star->x_px, star->y_px, options_.window_px);
+        // One window for the whole series, centred where the star was found (a detection
+        // trial that did not find it: where the plan expects it).
+        window = star ? windowCentredOn(star->x_px, star->y_px, options_.window_px)
+                      : windowCentredOn(step.expected_x_px, step.expected_y_px, options_.window_px);
         capture_one = [&] {
             return measureCapture(sensor.captureWindow(window), window, options_.estimator, estimator,
                                   options_.keep_window_images);
@@ -214,12 +222,12 @@ void RunExecution::starCaptures(const PlanStep &step, StepRecords &records)
         const hal::ReportedStars acquisition = sensor.nextReportedStars();
         const std::optional<hal::ReportedStar> star = reportedStarIn(
             acquisition, step.expected_x_px, step.expected_y_px, options_.acquisition_window_px);
-        if (!star)
+        if (!star && !detection_trial)
             throw StepFailure("star not found in the " + std::to_string(options_.acquisition_window_px)
                               + " px acquisition window around " + expected + ": the sensor reported "
                               + std::to_string(acquisition.stars.size()) + " stars, none in it");
-        acquired_x_px = star->x_px;
-        acquired_y_px = star->y_px;
+        acquired_x_px = star ? star->x_px : step.expected_x_px;
+        acquired_y_px = star ? star->y_px : step.expected_y_px;
         capture_one = [&] {
             return reportedCapture(sensor.nextReportedStars(), acquired_x_px, acquired_y_px, options_.window_px,
                                    info.width_px, info.height_px);
@@ -240,14 +248,14 @@ void RunExecution::starCaptures(const PlanStep &step, StepRecords &records)
         readbacks.push_back(readbackNow());
         capture.step_index = step.index;
         capture.capture_index = k;
-        if (capture.flags & kCaptureSaturated)
+        if ((capture.flags & kCaptureSaturated) && !detection_trial)
             throw StepFailure("spot saturated at capture " + std::to_string(k) + " (a pixel at "
                               + std::to_string(estimator.saturation_adu) + " ADU)");
         lost += (capture.flags & kCaptureLost) ? 1 : 0;
         records.captures.push_back(std::move(capture));
         captureTaken();
     }
-    if (2 * lost > step.captures)
+    if (2 * lost > step.captures && !detection_trial)
         throw StepFailure(std::to_string(lost) + " of " + std::to_string(step.captures) + " captures lost ("
                           + (info.sends_pixels ? "no spot with SNR >= " + fixedText(options_.min_snr, 1)
                                                : std::string("no star reported"))

@@ -71,6 +71,12 @@ const std::vector<ParameterSlot> &parameterSlots()
         STARBENCH_DOUBLE("lsfe.region_fraction", lsfe.region_fraction),
         STARBENCH_BOOL("lsfe.jittered_grid", lsfe.jittered_grid),
         STARBENCH_INT("lsfe.reference_every", lsfe.reference_every),
+        STARBENCH_DOUBLE("sensitivity.magnitude_min", sensitivity.magnitude_min),
+        STARBENCH_DOUBLE("sensitivity.magnitude_max", sensitivity.magnitude_max),
+        STARBENCH_DOUBLE("sensitivity.magnitude_step", sensitivity.magnitude_step),
+        STARBENCH_INT("sensitivity.positions", sensitivity.positions),
+        STARBENCH_DOUBLE("sensitivity.off_axis_fraction", sensitivity.off_axis_fraction),
+        STARBENCH_INT("sensitivity.captures", sensitivity.captures),
         STARBENCH_BOOL("optimise_order", optimise_order),
     };
     return table;

@@ -10,9 +10,38 @@
 
 #include <QCommandLineParser>
 #include <QFile>
+#include <algorithm>
+#include <cmath>
 
 namespace starbench::app {
 namespace {
+
+// The magnitude ladder of a plan with the sensitivity part: its rungs and, per field
+// position, where the star is and how many captures each rung takes.
+void printSensitivityLadder(const Plan &plan, QTextStream &out)
+{
+    const std::vector<Procedure> parts = partsOf(plan.parameters.procedure);
+    if (std::find(parts.begin(), parts.end(), Procedure::Sensitivity) == parts.end())
+        return;
+    const SensitivityParameters &s = plan.parameters.sensitivity;
+    const std::vector<double> magnitudes = sensitivityMagnitudes(s);
+    out << "  magnitude ladder: " << magnitudes.size() << " magnitudes " << s.magnitude_min << " .. "
+        << magnitudes.back() << " in " << s.magnitude_step << ", K = " << s.captures << " captures each\n";
+    int position = 0;
+    double last_x = NAN, last_y = NAN;
+    for (const PlanStep &step : plan.steps) {
+        if (step.part != Procedure::Sensitivity || (step.expected_x_px == last_x && step.expected_y_px == last_y))
+            continue;
+        last_x = step.expected_x_px;
+        last_y = step.expected_y_px;
+        out << QStringLiteral("  position %1: pixel (%2, %3), table (%4, %5) deg\n")
+                   .arg(position++)
+                   .arg(step.expected_x_px, 0, 'f', 1)
+                   .arg(step.expected_y_px, 0, 'f', 1)
+                   .arg(step.target.rotation_deg, 0, 'f', 4)
+                   .arg(step.target.tilt_deg, 0, 'f', 4);
+    }
+}
 
 void printDryRun(const Plan &plan, const DryRunReport &report, QTextStream &out)
 {
@@ -29,6 +58,7 @@ void printDryRun(const Plan &plan, const DryRunReport &report, QTextStream &out)
             << QString::number(o.generated_travel_deg, 'f', 1) << " -> " << QString::number(o.ordered_travel_deg, 'f', 1)
             << " deg, moves " << formatDuration(o.generated_move_time_s) << " -> "
             << formatDuration(o.ordered_move_time_s) << "\n";
+    printSensitivityLadder(plan, out);
     out << "estimated bench time " << formatDuration(report.estimated_duration_s) << ", travel "
         << QString::number(report.travel_deg, 'f', 1) << " deg\n";
     for (const std::string &w : report.warnings)
@@ -47,7 +77,7 @@ int runPlanCommand(const QStringList &arguments, QTextStream &out, QTextStream &
         "Builds the plan of a procedure for a bench and checks it without moving anything.\n"
         "Exit codes: 0 the plan may run, 2 bad input, 3 rejected by the dry run."));
     parser.addHelpOption();
-    parser.addPositionalArgument(QStringLiteral("procedure"), QStringLiteral("te-static, te-single, hsfe, lsfe, acceptance"));
+    parser.addPositionalArgument(QStringLiteral("procedure"), QStringLiteral("te-static, te-single, hsfe, lsfe, acceptance, sensitivity"));
     BenchOptions bench_options;
     bench_options.addTo(parser);
     const QCommandLineOption dry_run(QStringLiteral("dry-run"), QStringLiteral("Check limits and estimate the duration (always done)."));

@@ -81,10 +81,15 @@ void printResultTable(const std::vector<ResultFigure> &figures, const std::vecto
         }
         for (const SpecificationCheck &c : checks)
             if (c.quantity == f.quantity)
-                out << QStringLiteral("  %1 (%2 %3 against limit %4)")
-                           .arg(QLatin1String(c.pass ? "PASS" : "FAIL"), QString::fromUtf8(sigmaLevelSymbol(c.level)))
-                           .arg(c.value_arcsec, 0, 'f', 4)
-                           .arg(c.limit_arcsec);
+                out << (c.at_least ? QStringLiteral("  %1 (%2 %3 mag, at least %4 mag)")
+                                          .arg(QLatin1String(c.pass ? "PASS" : "FAIL"), QStringLiteral("limit"))
+                                          .arg(c.value_arcsec, 0, 'f', 3)
+                                          .arg(c.limit_arcsec)
+                                    : QStringLiteral("  %1 (%2 %3 against limit %4)")
+                                          .arg(QLatin1String(c.pass ? "PASS" : "FAIL"),
+                                               QString::fromUtf8(sigmaLevelSymbol(c.level)))
+                                          .arg(c.value_arcsec, 0, 'f', 4)
+                                          .arg(c.limit_arcsec));
         out << "\n";
     }
     for (const PartFailure &f : not_analysed)
@@ -99,6 +104,33 @@ void printResultTable(const std::vector<ResultFigure> &figures, const std::vecto
                 << QString::fromStdString(f.model) << "\n";
 }
 
+void printSensitivityTable(const SensitivityResult &s, QTextStream &out)
+{
+    const auto cell = [](double v, int decimals) {
+        return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("-");
+    };
+    out << QStringLiteral("sensitivity: %1 positions; detection probability with its %2 % Wilson interval, NEA "
+                          "(1σ) beside the Cramér-Rao bound\n")
+               .arg(s.positions)
+               .arg(s.magnitudes.empty() ? 95.0 : 100.0 * s.magnitudes.front().interval.level, 0, 'f', 0);
+    out << QStringLiteral("%1 %2 %3 %4 %5 %6 %7 %8 %9\n")
+               .arg(QStringLiteral("mag"), 6).arg(QStringLiteral("found"), 9).arg(QStringLiteral("P"), 6)
+               .arg(QStringLiteral("interval"), 15).arg(QStringLiteral("NEA x px"), 9).arg(QStringLiteral("NEA y px"), 9)
+               .arg(QStringLiteral("bound x"), 9).arg(QStringLiteral("bound y"), 9).arg(QStringLiteral("NEA x \""), 9);
+    for (const SensitivityAtMagnitude &m : s.magnitudes)
+        out << QStringLiteral("%1 %2 %3 %4 %5 %6 %7 %8 %9\n")
+                   .arg(m.magnitude, 6, 'f', 2)
+                   .arg(QStringLiteral("%1/%2").arg(m.detected).arg(m.trials), 9)
+                   .arg(m.detection_probability, 6, 'f', 3)
+                   .arg(QStringLiteral("[%1, %2]").arg(m.interval.lower, 0, 'f', 3).arg(m.interval.upper, 0, 'f', 3), 15)
+                   .arg(cell(m.nea_x_px, 4), 9).arg(cell(m.nea_y_px, 4), 9)
+                   .arg(cell(m.bound_x_px, 4), 9).arg(cell(m.bound_y_px, 4), 9)
+                   .arg(cell(m.nea_x_arcsec, 3), 9);
+    out << "limiting magnitude at detection " << s.detection_probability << ": "
+        << (s.limiting_magnitude ? QString::number(*s.limiting_magnitude, 'f', 3) : QStringLiteral("not within the ladder"))
+        << " (" << QString::fromStdString(s.limiting_note) << ")\n";
+}
+
 void printResult(const CampaignResult &result, const ReferenceFigures *reference, QTextStream &out)
 {
     if (result.budget)
@@ -108,6 +140,8 @@ void printResult(const CampaignResult &result, const ReferenceFigures *reference
                     : QStringLiteral("combination: every term at 3σ (combination.convention=3sigma; the LSFE as "
                                      "3 × formula 12)\n"));
     printResultTable(resultFigures(result), result.checks, reference, out, result.not_analysed);
+    if (result.sensitivity)
+        printSensitivityTable(*result.sensitivity, out);
     // A part with too few valid steps: a row of the table, beside its figures, not only a note.
     for (const PartCompleteness &part : incompleteParts(result))
         out << QStringLiteral("%1 %2  INVALID: %3 of %4 steps valid (%5 %, below the %6 % a valid part needs)\n")

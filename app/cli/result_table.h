@@ -34,6 +34,10 @@ void printResultTable(const std::vector<ResultFigure> &figures, const std::vecto
                       const ReferenceFigures *reference, QTextStream &out,
                       const std::vector<PartFailure> &not_analysed = {});
 
+// The sensitivity ladder rung by rung: detections, probability and its Wilson interval, the
+// NEA beside its Cramer-Rao bound; then the limiting magnitude.
+void printSensitivityTable(const SensitivityResult &sensitivity, QTextStream &out);
+
 // The combination's convention line, the result's table, notes and INCOMPLETE lines (a
 // part with too few done steps, a part not analysed), as `run` and `analyze` print them.
 void printResult(const CampaignResult &result, const ReferenceFigures *reference, QTextStream &out);

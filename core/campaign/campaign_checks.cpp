@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <regex>
+#include <sstream>
 #include <stdexcept>
 
 namespace starbench {
@@ -14,6 +16,24 @@ constexpr const char *kBias = "bias";
 constexpr const char *kTotal = "total (TE + HSFE + LSFE)";
 constexpr const char *kNoTerm = "none (magnitude of the error)";
 constexpr const char *kModelTerm = "none (model, not measured)";
+constexpr const char *kLimitingMagnitude = "sensitivity (limiting magnitude)";
+constexpr const char *kNea = "noise equivalent angle (NEA)";
+
+// "6", "6.5", "6.25": a rung's magnitude in its quantity's name.
+std::string magnitudeText(double magnitude)
+{
+    std::ostringstream out;
+    out << magnitude;
+    return out.str();
+}
+
+// sensitivity.nea.x@6mag, sensitivity.nea.y@6.5mag: one per rung of the ladder.
+bool isNeaQuantity(const std::string &quantity)
+{
+    static const std::regex pattern(R"(sensitivity\.nea\.[xy]@-?[0-9]+(\.[0-9]+)?mag)");
+    return std::regex_match(quantity, pattern);
+}
+
 
 ResultFigure &add(std::vector<ResultFigure> &out, std::string quantity, std::string label, const char *term,
                   SigmaLevel level, double value, const ConfidenceInterval *interval,
@@ -39,6 +59,26 @@ void addFigure(std::vector<ResultFigure> &out, std::string quantity, std::string
 {
     add(out, std::move(quantity), std::move(label), term, level, figure.three_sigma.inArcseconds(),
         &figure.interval_arcsec, figure.degrees_of_freedom);
+}
+
+void addSensitivity(std::vector<ResultFigure> &out, const SensitivityResult &s)
+{
+    if (s.limiting_magnitude) {
+        ResultFigure &f = add(out, "sensitivity.limiting_magnitude",
+                              "limiting magnitude, mag (P = " + magnitudeText(s.detection_probability) + ")",
+                              kLimitingMagnitude, SigmaLevel::Mean, *s.limiting_magnitude, nullptr);
+        f.unit = "mag";
+        f.at_least = true;
+    }
+    for (const SensitivityAtMagnitude &m : s.magnitudes) {
+        if (!std::isfinite(m.nea_x_arcsec))
+            continue;
+        const std::string at = magnitudeText(m.magnitude);
+        add(out, "sensitivity.nea.x@" + at + "mag", "NEA X at magnitude " + at, kNea, SigmaLevel::One, m.nea_x_arcsec,
+            nullptr);
+        add(out, "sensitivity.nea.y@" + at + "mag", "NEA Y at magnitude " + at, kNea, SigmaLevel::One, m.nea_y_arcsec,
+            nullptr);
+    }
 }
 
 ConfidenceInterval scaledInterval(const ConfidenceInterval &interval, double factor)
@@ -212,6 +252,8 @@ std::vector<ResultFigure> resultFigures(const CampaignResult &r)
         z.model_based = true;
         z.model = "roll from the star layout: " + layoutDescription(r.options.star_layout, r.budget->star_count);
     }
+    if (r.sensitivity)
+        addSensitivity(out, *r.sensitivity);
     return out;
 }
 
@@ -221,7 +263,7 @@ std::vector<std::string> knownQuantities()
             "te_static.y",  "te_static.z",  "hsfe.x",          "hsfe.y",            "lsfe.x",
             "lsfe.y",       "lsfe.total",   "lsfe_3sigma.x",   "lsfe_3sigma.y",     "lsfe_3sigma.total",
             "bias.x",       "bias.y",       "bias.vector",     "combined.x",        "combined.y",
-            "n_star.x",     "n_star.y",     "n_star.z"};
+            "n_star.x",     "n_star.y",     "n_star.z",        "sensitivity.limiting_magnitude"};
 }
 
 std::optional<std::string> limitRefusal(const std::string &quantity)
@@ -235,6 +277,8 @@ std::optional<std::string> limitRefusal(const std::string &quantity)
         return std::string("lsfe.mean_angle (the mean error angle) takes no limit: it is bias and spread together; "
                            "bound the bias with bias.x, bias.y or bias.vector and the spread with lsfe.x, lsfe.y");
     const std::vector<std::string> known = knownQuantities();
+    if (isNeaQuantity(quantity))
+        return std::nullopt;
     if (std::find(known.begin(), known.end(), quantity) == known.end())
         return "unknown quantity \"" + quantity + "\"";
     return std::nullopt;
@@ -242,8 +286,10 @@ std::optional<std::string> limitRefusal(const std::string &quantity)
 
 SigmaLevel quantityLevel(const std::string &quantity, const AnalysisOptions &options)
 {
-    if (quantity == "lsfe.mean_angle")
+    if (quantity == "lsfe.mean_angle" || quantity == "sensitivity.limiting_magnitude")
         return SigmaLevel::Mean;
+    if (startsWith(quantity, "sensitivity.nea."))
+        return SigmaLevel::One;
     if (startsWith(quantity, "lsfe."))
         return SigmaLevel::One;
     if (startsWith(quantity, "bias."))
@@ -277,6 +323,15 @@ std::vector<SpecificationCheck> checkSpecification(const CampaignResult &result,
         const auto it = limits.find(f.quantity);
         if (it == limits.end())
             continue;
+        if (f.at_least) {
+            // The limiting magnitude: at least as faint as the specification's.
+            SpecificationCheck check{f.quantity, f.ecss_term, f.value_arcsec, it->second,
+                                     f.value_arcsec >= it->second, SigmaLevel::Mean};
+            check.unit = f.unit;
+            check.at_least = true;
+            checks.push_back(check);
+            continue;
+        }
         if (f.level == SigmaLevel::Mean) {
             // A bias is signed; its size is what the limit bounds.
             checks.push_back({f.quantity, f.ecss_term, f.value_arcsec, it->second,

@@ -26,6 +26,10 @@ struct ResultFigure {
     // interval; `model` says what the model assumed.
     bool model_based = false;
     std::string model;
+    // The limiting magnitude (sensitivity.limiting_magnitude): value_arcsec holds a
+    // magnitude, and its limit is one the value must reach (at least as faint).
+    const char *unit = "arcsec";
+    bool at_least = false;
 };
 
 // The figure's value at 3 sigma, which a specification limit is compared with: the value

@@ -22,6 +22,11 @@ QJsonObject figureJson(const ResultFigure &f)
                   {"sigma_level", sigmaLevelName(f.level)}};
     if (f.magnitude)
         o.insert("magnitude", true);
+    if (f.at_least) {
+        // value_arcsec holds a magnitude here (the limiting magnitude), as its unit says.
+        o.insert("unit", QString::fromLatin1(f.unit));
+        o.insert("at_least", true);
+    }
     if (f.model_based) {
         o.insert("model_based", true);
         o.insert("model", q(f.model));
@@ -122,6 +127,38 @@ QJsonObject cameraJson(const CameraCalibration &c)
                        {"iterations", c.iterations}};
 }
 
+// The ladder rung by rung; NaN (no NEA, no bound) is written as null.
+QJsonObject sensitivityJson(const SensitivityResult &s)
+{
+    const auto number = [](double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); };
+    QJsonArray rungs;
+    for (const SensitivityAtMagnitude &m : s.magnitudes)
+        rungs.append(QJsonObject{{"magnitude", m.magnitude},
+                                 {"trials", m.trials},
+                                 {"detected", m.detected},
+                                 {"saturated", m.saturated},
+                                 {"detection_probability", m.detection_probability},
+                                 {"wilson_interval", QJsonObject{{"lower", m.interval.lower},
+                                                                 {"upper", m.interval.upper},
+                                                                 {"level", m.interval.level}}},
+                                 {"nea_x_px", number(m.nea_x_px)},
+                                 {"nea_y_px", number(m.nea_y_px)},
+                                 {"nea_x_arcsec", number(m.nea_x_arcsec)},
+                                 {"nea_y_arcsec", number(m.nea_y_arcsec)},
+                                 {"nea_degrees_of_freedom", m.nea_degrees_of_freedom},
+                                 {"bound_x_px", number(m.bound_x_px)},
+                                 {"bound_y_px", number(m.bound_y_px)},
+                                 {"bound_electrons", number(m.electrons)}});
+    QJsonObject o{{"positions", s.positions},
+                  {"detection_probability", s.detection_probability},
+                  {"limiting_magnitude", s.limiting_magnitude ? QJsonValue(*s.limiting_magnitude) : QJsonValue()},
+                  {"limiting_note", q(s.limiting_note)},
+                  {"reference_magnitude", number(s.reference_magnitude)},
+                  {"reference_electrons", number(s.reference_electrons)},
+                  {"magnitudes", rungs}};
+    return o;
+}
+
 // Which table position a part took at its steps (ReferenceUse).
 QJsonObject referenceJson(const ReferenceUse &use)
 {
@@ -207,6 +244,8 @@ QJsonObject details(const CampaignResult &r)
             l.insert("camera", cameraJson(*r.lsfe->calibration));
         d.insert("lsfe", l);
     }
+    if (r.sensitivity)
+        d.insert("sensitivity", sensitivityJson(*r.sensitivity));
     if (!r.drift.empty()) {
         QJsonArray drift;
         for (const PartDrift &pd : r.drift)
@@ -313,13 +352,19 @@ std::string campaignResultToJson(const CampaignResult &r, const std::string &sof
     for (const ResultFigure &f : resultFigures(r))
         figures.append(figureJson(f));
     QJsonArray checks;
-    for (const SpecificationCheck &c : r.checks)
-        checks.append(QJsonObject{{"quantity", q(c.quantity)},
-                                  {"ecss_term", q(c.ecss_term)},
-                                  {"value_arcsec", c.value_arcsec},
-                                  {"limit_arcsec", c.limit_arcsec},
-                                  {"sigma_level", sigmaLevelName(c.level)},
-                                  {"pass", c.pass}});
+    for (const SpecificationCheck &c : r.checks) {
+        QJsonObject check{{"quantity", q(c.quantity)},
+                          {"ecss_term", q(c.ecss_term)},
+                          {"value_arcsec", c.value_arcsec},
+                          {"limit_arcsec", c.limit_arcsec},
+                          {"sigma_level", sigmaLevelName(c.level)},
+                          {"pass", c.pass}};
+        if (c.at_least) {
+            check.insert("unit", QString::fromLatin1(c.unit));
+            check.insert("at_least", true);
+        }
+        checks.append(check);
+    }
     QJsonArray notes;
     for (const std::string &n : r.notes)
         notes.append(q(n));
@@ -401,6 +446,9 @@ StoredResult storedResultFromJson(const std::string &json)
         figure.level = has_levels ? level(f, path) : legacyLevel(figure.quantity);
         figure.magnitude = f.value("magnitude").toBool(false);
         figure.model_based = f.value("model_based").toBool(false);
+        figure.at_least = f.value("at_least").toBool(false);
+        if (figure.at_least)
+            figure.unit = "mag";  // the one figure with a lower limit: the limiting magnitude
         if (figure.model_based)
             figure.model = str(f, "model", path);
         if (f.contains("interval_arcsec")) {
@@ -427,6 +475,10 @@ StoredResult storedResultFromJson(const std::string &json)
         out.checks.push_back({quantity, str(c, "ecss_term", path), num(c, "value_arcsec", path),
                               num(c, "limit_arcsec", path), pass.toBool(),
                               has_levels ? level(c, path) : legacyLevel(quantity)});
+        if (c.value("at_least").toBool(false)) {
+            out.checks.back().at_least = true;
+            out.checks.back().unit = "mag";
+        }
     }
     for (const QJsonValue &n : arr(root, "notes", ""))
         out.notes.push_back(n.toString().toStdString());

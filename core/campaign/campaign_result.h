@@ -159,6 +159,10 @@ struct SpecificationCheck {
     double limit_arcsec = 0.0;
     bool pass = false;
     SigmaLevel level = SigmaLevel::Three;
+    // The limiting magnitude: a magnitude, not arcsec, and a limit the value must reach
+    // (at least as faint), not one it must stay under.
+    const char *unit = "arcsec";
+    bool at_least = false;
 };
 
 // Everything the analysis of one session found: the parts its procedure ran, and the

@@ -354,6 +354,30 @@
         <source>Drift reference every (points, 0 = none)</source>
         <translation>漂移参考点间隔（点，0 = 不设）</translation>
     </message>
+    <message>
+        <source>Brightest magnitude</source>
+        <translation>最亮星等</translation>
+    </message>
+    <message>
+        <source>Faintest magnitude</source>
+        <translation>最暗星等</translation>
+    </message>
+    <message>
+        <source>Magnitude step</source>
+        <translation>星等步长</translation>
+    </message>
+    <message>
+        <source>Field positions</source>
+        <translation>视场位置数</translation>
+    </message>
+    <message>
+        <source>Off-axis radius (fraction of the half-width)</source>
+        <translation>离轴半径（半宽的比例）</translation>
+    </message>
+    <message>
+        <source>Captures per magnitude K</source>
+        <translation>每个星等的采集次数 K</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -1993,6 +2017,10 @@ HFD %5 px</translation>
         <source>Acquisition window (px)</source>
         <translation>捕获窗口（像素）</translation>
     </message>
+    <message>
+        <source>Sensitivity: %1</source>
+        <translation>灵敏度：%1</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::PhaseHistogramPlot</name>
@@ -2237,6 +2265,10 @@ HFD %5 px</translation>
     <message>
         <source>The result of unit %1 is not settled yet.</source>
         <translation>产品 %1 的结果尚未处理。</translation>
+    </message>
+    <message>
+        <source>Sensitivity and limiting magnitude test (sensitivity)</source>
+        <translation>灵敏度与极限星等测试（sensitivity）</translation>
     </message>
 </context>
 <context>

@@ -126,6 +126,12 @@ std::vector<PlannerField> makeFields()
         realField("lsfe.region_fraction", QT_TRANSLATE_NOOP("PlannerFields", "Region fraction"), Procedure::Lsfe, [](P &p) -> double & { return p.lsfe.region_fraction; }),
         flagField("lsfe.jittered_grid", QT_TRANSLATE_NOOP("PlannerFields", "Jittered grid"), Procedure::Lsfe, [](P &p) -> bool & { return p.lsfe.jittered_grid; }),
         integerField("lsfe.reference_every", QT_TRANSLATE_NOOP("PlannerFields", "Drift reference every (points, 0 = none)"), Procedure::Lsfe, [](P &p) -> int & { return p.lsfe.reference_every; }),
+        realField("sensitivity.magnitude_min", QT_TRANSLATE_NOOP("PlannerFields", "Brightest magnitude"), Procedure::Sensitivity, [](P &p) -> double & { return p.sensitivity.magnitude_min; }),
+        realField("sensitivity.magnitude_max", QT_TRANSLATE_NOOP("PlannerFields", "Faintest magnitude"), Procedure::Sensitivity, [](P &p) -> double & { return p.sensitivity.magnitude_max; }),
+        realField("sensitivity.magnitude_step", QT_TRANSLATE_NOOP("PlannerFields", "Magnitude step"), Procedure::Sensitivity, [](P &p) -> double & { return p.sensitivity.magnitude_step; }),
+        integerField("sensitivity.positions", QT_TRANSLATE_NOOP("PlannerFields", "Field positions"), Procedure::Sensitivity, [](P &p) -> int & { return p.sensitivity.positions; }),
+        realField("sensitivity.off_axis_fraction", QT_TRANSLATE_NOOP("PlannerFields", "Off-axis radius (fraction of the half-width)"), Procedure::Sensitivity, [](P &p) -> double & { return p.sensitivity.off_axis_fraction; }),
+        integerField("sensitivity.captures", QT_TRANSLATE_NOOP("PlannerFields", "Captures per magnitude K"), Procedure::Sensitivity, [](P &p) -> int & { return p.sensitivity.captures; }),
     };
 }
 

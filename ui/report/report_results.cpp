@@ -4,6 +4,7 @@
 #include "ui/plots/te_plots.h"
 #include "ui/report/report_format.h"
 #include "ui/report/report_model.h"
+#include "ui/report/report_sensitivity.h"
 
 #include <algorithm>
 #include <cmath>
@@ -362,6 +363,8 @@ void appendResultSections(const CampaignResult &result, std::vector<ReportSectio
     }
     if (result.budget)
         sections.push_back(budgetSection(result));
+    if (result.sensitivity)
+        sections.push_back(sensitivitySection(result));
 }
 
 } // namespace starbench::ui

@@ -28,6 +28,7 @@ QString fieldLabel(const PlannerField &field)
     case Procedure::TeSingle: return ParametersPage::tr("Single-star TE: %1").arg(label);
     case Procedure::Hsfe: return ParametersPage::tr("HSFE: %1").arg(label);
     case Procedure::Lsfe: return ParametersPage::tr("LSFE: %1").arg(label);
+    case Procedure::Sensitivity: return ParametersPage::tr("Sensitivity: %1").arg(label);
     case Procedure::Acceptance: break;
     }
     return label;

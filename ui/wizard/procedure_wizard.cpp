@@ -18,6 +18,7 @@ QString procedureTitle(Procedure procedure)
     case Procedure::Hsfe: return ProcedureWizard::tr("High spatial frequency error test (hsfe)");
     case Procedure::Lsfe: return ProcedureWizard::tr("Low spatial frequency error test (lsfe)");
     case Procedure::Acceptance: return ProcedureWizard::tr("Acceptance test (all procedures)");
+    case Procedure::Sensitivity: return ProcedureWizard::tr("Sensitivity and limiting magnitude test (sensitivity)");
     }
     return {};
 }

@@ -1,4 +1,5 @@
-// Kills the real starbench with SIGKILL at every file write of a short run and of
+// Kills the real starbench with SIGKILL at every file write of a short run (te-single, and
+// a sensitivity ladder whose faintest rung the sensor cannot see) and of
 // `analyze --save` (tests/support/kill_at_write.cpp, preloaded, picks the write), and
 // checks after each kill that the session is whatever it must be: absent (killed before
 // it was created; the name is free), open and resumable to a verified close, or closed and
@@ -116,8 +117,17 @@ int maxKillPoints()
     return qEnvironmentVariableIntValue("STARBENCH_KILL_EVERY_WRITE") == 1 ? 1 << 20 : 40;
 }
 
-QStringList shortRun(const QString &out)
+QStringList shortRun(const QString &out, const QString &procedure = QStringLiteral("te-single"))
 {
+    if (procedure == QLatin1String("sensitivity"))
+        // Magnitudes 10, 11, 12 at the centre: the last is lost in the noise, every capture
+        // of it a non-detection that a resumed run must record as such.
+        return {QStringLiteral("run"), QStringLiteral("sensitivity"), QStringLiteral("--seed"), QStringLiteral("5"),
+                QStringLiteral("--param"), QStringLiteral("sensitivity.magnitude_min=10"),
+                QStringLiteral("--param"), QStringLiteral("sensitivity.magnitude_max=12"),
+                QStringLiteral("--param"), QStringLiteral("sensitivity.magnitude_step=1"),
+                QStringLiteral("--param"), QStringLiteral("sensitivity.positions=1"),
+                QStringLiteral("--param"), QStringLiteral("sensitivity.captures=5"), QStringLiteral("--out"), out};
     return {QStringLiteral("run"), QStringLiteral("te-single"), QStringLiteral("--seed"), QStringLiteral("5"),
             QStringLiteral("--param"), QStringLiteral("te_single.positions=%1").arg(kPlanSteps),
             QStringLiteral("--param"), QStringLiteral("te_single.captures=5"), QStringLiteral("--out"), out};
@@ -129,8 +139,20 @@ class SessionKillE2eTest : public QObject {
     Q_OBJECT
 
 private slots:
+    void killAtEveryWriteOfARunLeavesASessionThatResumesOrVerifies_data()
+    {
+        QTest::addColumn<QString>("procedure");
+        QTest::addColumn<int>("kill_points");
+        QTest::newRow("te-single") << QStringLiteral("te-single") << maxKillPoints();
+        // Half as many: the same runner and session code, with a magnitude per step.
+        QTest::newRow("sensitivity") << QStringLiteral("sensitivity") << std::max(maxKillPoints() / 2, 2);
+    }
+
     void killAtEveryWriteOfARunLeavesASessionThatResumesOrVerifies()
     {
+        QFETCH(QString, procedure);
+        QFETCH(int, kill_points);
+        const auto shortRun = [&procedure](const QString &out) { return ::shortRun(out, procedure); };
         QTemporaryDir dir;
         QElapsedTimer timer;
         timer.start();
@@ -140,7 +162,7 @@ private slots:
         QVERIFY2(whole.exit_code == 0, qPrintable(whole.out + whole.err));
         const int writes = writesCounted(count_file);
         QVERIFY2(writes > 10, qPrintable(QString::number(writes)));
-        const QList<int> points = killPoints(writes, maxKillPoints());
+        const QList<int> points = killPoints(writes, kill_points);
 
         int absent = 0, open = 0, closed = 0;
         for (const int n : points) {
@@ -181,8 +203,8 @@ private slots:
             QVERIFY2(sealed.exit_code == 0, qPrintable(at + sealed.out + sealed.err));
             QCOMPARE(chainedSteps(sealed.out), kPlanSteps);
         }
-        qInfo("run: %d writes, %d kill points (%d before the session existed, %d open, %d closed), %.1f s",
-              writes, static_cast<int>(points.size()), absent, open, closed, static_cast<double>(timer.elapsed()) / 1000.0);
+        qInfo("run %s: %d writes, %d kill points (%d before the session existed, %d open, %d closed), %.1f s",
+              qPrintable(procedure), writes, static_cast<int>(points.size()), absent, open, closed, static_cast<double>(timer.elapsed()) / 1000.0);
         QVERIFY(open > 0 && closed > 0);
     }
 

@@ -263,7 +263,7 @@ std::vector<std::string> knownQuantities()
             "te_static.y",  "te_static.z",  "hsfe.x",          "hsfe.y",            "lsfe.x",
             "lsfe.y",       "lsfe.total",   "lsfe_3sigma.x",   "lsfe_3sigma.y",     "lsfe_3sigma.total",
             "bias.x",       "bias.y",       "bias.vector",     "combined.x",        "combined.y",
-            "n_star.x",     "n_star.y",     "n_star.z",        "sensitivity.limiting_magnitude"};
+            "n_star.x",     "n_star.y",     "n_star.z"};
 }
 
 std::optional<std::string> limitRefusal(const std::string &quantity)
@@ -277,7 +277,9 @@ std::optional<std::string> limitRefusal(const std::string &quantity)
         return std::string("lsfe.mean_angle (the mean error angle) takes no limit: it is bias and spread together; "
                            "bound the bias with bias.x, bias.y or bias.vector and the spread with lsfe.x, lsfe.y");
     const std::vector<std::string> known = knownQuantities();
-    if (isNeaQuantity(quantity))
+    // The sensitivity procedure's, beyond the method's list: its limiting magnitude, and the
+    // NEA of each rung of the ladder the plan chose.
+    if (quantity == "sensitivity.limiting_magnitude" || isNeaQuantity(quantity))
         return std::nullopt;
     if (std::find(known.begin(), known.end(), quantity) == known.end())
         return "unknown quantity \"" + quantity + "\"";

@@ -9,6 +9,7 @@
 #include "ui/jog/jog_controller.h"
 
 #include <cmath>
+#include <algorithm>
 #include <QFile>
 #include <QLabel>
 #include <QPlainTextEdit>
@@ -306,7 +307,11 @@ private slots:
         QVERIFY(!te_static.contains(QStringLiteral("lsfe.positions")));
         QVERIFY(lsfe.contains(QStringLiteral("optimise_order")));
         QVERIFY(hsfe.contains(QStringLiteral("hsfe.step_pixel_fraction")));
-        QCOMPARE(acceptance.size(), qsizetype(ui::plannerFields().size()));
+        // Every field but the sensitivity ladder's, which acceptance does not run.
+        const auto of_acceptance = std::count_if(ui::plannerFields().begin(), ui::plannerFields().end(),
+                                                 [](const ui::PlannerField &f) { return f.part != Procedure::Sensitivity; });
+        QCOMPARE(acceptance.size(), qsizetype(of_acceptance));
+        QVERIFY(!acceptance.contains(QStringLiteral("sensitivity.captures")));
     }
 
     void invalidSerialBlocksNext()

@@ -4,6 +4,8 @@
 
 #include <QMap>
 #include <QPolygonF>
+#include <algorithm>
+#include <cmath>
 
 namespace starbench::ui {
 namespace {
@@ -62,6 +64,18 @@ void paintPlanOverlay(QPainter &painter, const Plan &plan, const std::function<Q
             painter.setPen(QPen(QColor(120, 220, 140, 170), 1.5));
             painter.drawPoint(at);
             break;
+        case Procedure::Sensitivity: {
+            // The magnitude ladder at its position: one ring per rung, the brightest
+            // outermost, fading as the star dims.
+            const SensitivityParameters &ladder = plan.parameters.sensitivity;
+            const double rung = std::max(0.0, (step.star_magnitude - ladder.magnitude_min) / ladder.magnitude_step);
+            const double rungs = std::max(1.0, (ladder.magnitude_max - ladder.magnitude_min) / ladder.magnitude_step);
+            const double fade = 1.0 - 0.8 * std::min(rung / rungs, 1.0);
+            painter.setPen(QPen(QColor(255, 150, 60, static_cast<int>(std::lround(255.0 * fade))), 1.2));
+            const double radius = 3.0 + 1.5 * (rungs - std::min(rung, rungs));
+            painter.drawEllipse(at, radius, radius);
+            break;
+        }
         case Procedure::Hsfe: {
             auto it = routes.find(step.route_id);
             if (it == routes.end())

@@ -40,6 +40,8 @@ long long plannedPositions(const PlanParameters &parameters)
             positions += 6LL * parameters.hsfe.steps_per_route;
         else if (part == Procedure::Lsfe)
             positions += parameters.lsfe.positions;
+        else if (part == Procedure::Sensitivity)
+            positions += parameters.sensitivity.positions;
     }
     return positions;
 }

@@ -139,19 +139,61 @@ class SessionKillE2eTest : public QObject {
     Q_OBJECT
 
 private slots:
-    void killAtEveryWriteOfARunLeavesASessionThatResumesOrVerifies_data()
-    {
-        QTest::addColumn<QString>("procedure");
-        QTest::addColumn<int>("kill_points");
-        QTest::newRow("te-single") << QStringLiteral("te-single") << maxKillPoints();
-        // Half as many: the same runner and session code, with a magnitude per step.
-        QTest::newRow("sensitivity") << QStringLiteral("sensitivity") << std::max(maxKillPoints() / 2, 2);
-    }
-
     void killAtEveryWriteOfARunLeavesASessionThatResumesOrVerifies()
     {
-        QFETCH(QString, procedure);
-        QFETCH(int, kill_points);
+        killRunAtWrites(QStringLiteral("te-single"), maxKillPoints());
+    }
+
+    // Fewer points: the same runner and session code, with a magnitude per step and a rung
+    // of non-detections.
+    void killAtEveryWriteOfASensitivityRunLeavesASessionThatResumesOrVerifies()
+    {
+        killRunAtWrites(QStringLiteral("sensitivity"), maxKillPoints() > 40 ? maxKillPoints() : 12);
+    }
+
+    void killAtEveryWriteOfAnalyzeSaveLeavesAVerifiedSession()
+    {
+        QTemporaryDir dir;
+        QElapsedTimer timer;
+        timer.start();
+        const QString reference = dir.filePath(QStringLiteral("reference.starbench"));
+        const Outcome whole = starbench(shortRun(reference));
+        QVERIFY2(whole.exit_code == 0, qPrintable(whole.out + whole.err));
+        const int saved_by_run = analysesIn(reference);
+        QVERIFY(saved_by_run >= 1);
+        const QString counted = dir.filePath(QStringLiteral("counted.starbench"));
+        QVERIFY(QFile::copy(reference, counted));
+        const QString count_file = dir.filePath(QStringLiteral("writes"));
+        const Outcome save = starbench({QStringLiteral("analyze"), counted, QStringLiteral("--save")}, 0, count_file);
+        QVERIFY2(save.exit_code == 0, qPrintable(save.err));
+        const int writes = writesCounted(count_file);
+        QVERIFY2(writes > 1, qPrintable(QString::number(writes)));
+
+        const QList<int> points = killPoints(writes, std::max(maxKillPoints(), 100));
+        for (const int n : points) {
+            const QString path = dir.filePath(QStringLiteral("a%1.starbench").arg(n));
+            const QString at = QStringLiteral("killed at write %1 of %2: ").arg(n).arg(writes);
+            QVERIFY(QFile::copy(reference, path));
+            const Outcome killed = starbench({QStringLiteral("analyze"), path, QStringLiteral("--save")}, n);
+            QVERIFY2(killed.exit_code == -1, qPrintable(at + QStringLiteral("it was not killed")));
+            const Outcome v = starbench({QStringLiteral("verify"), path});
+            QVERIFY2(v.exit_code == 0 && v.out.contains(QStringLiteral("verified")), qPrintable(at + v.out + v.err));
+            const Outcome a = starbench({QStringLiteral("analyze"), path});
+            QVERIFY2(a.exit_code == 0, qPrintable(at + a.err));
+            QVERIFY2(!isHotJournal(path + QStringLiteral("-journal")),
+                     qPrintable(at + QStringLiteral("the journal was not rolled back")));
+            const int analyses = analysesIn(path);
+            QVERIFY2(analyses == saved_by_run || analyses == saved_by_run + 1, qPrintable(at + QString::number(analyses)));
+        }
+        qInfo("analyze --save: %d writes, %d kill points, %.1f s", writes, static_cast<int>(points.size()),
+              static_cast<double>(timer.elapsed()) / 1000.0);
+    }
+
+private:
+    // Kills a short run of `procedure` at `kill_points` of its writes and checks each
+    // session it leaves (one test function per procedure: each gets QtTest's own time limit).
+    void killRunAtWrites(const QString &procedure, int kill_points)
+    {
         const auto shortRun = [&procedure](const QString &out) { return ::shortRun(out, procedure); };
         QTemporaryDir dir;
         QElapsedTimer timer;
@@ -206,44 +248,6 @@ private slots:
         qInfo("run %s: %d writes, %d kill points (%d before the session existed, %d open, %d closed), %.1f s",
               qPrintable(procedure), writes, static_cast<int>(points.size()), absent, open, closed, static_cast<double>(timer.elapsed()) / 1000.0);
         QVERIFY(open > 0 && closed > 0);
-    }
-
-    void killAtEveryWriteOfAnalyzeSaveLeavesAVerifiedSession()
-    {
-        QTemporaryDir dir;
-        QElapsedTimer timer;
-        timer.start();
-        const QString reference = dir.filePath(QStringLiteral("reference.starbench"));
-        const Outcome whole = starbench(shortRun(reference));
-        QVERIFY2(whole.exit_code == 0, qPrintable(whole.out + whole.err));
-        const int saved_by_run = analysesIn(reference);
-        QVERIFY(saved_by_run >= 1);
-        const QString counted = dir.filePath(QStringLiteral("counted.starbench"));
-        QVERIFY(QFile::copy(reference, counted));
-        const QString count_file = dir.filePath(QStringLiteral("writes"));
-        const Outcome save = starbench({QStringLiteral("analyze"), counted, QStringLiteral("--save")}, 0, count_file);
-        QVERIFY2(save.exit_code == 0, qPrintable(save.err));
-        const int writes = writesCounted(count_file);
-        QVERIFY2(writes > 1, qPrintable(QString::number(writes)));
-
-        const QList<int> points = killPoints(writes, std::max(maxKillPoints(), 100));
-        for (const int n : points) {
-            const QString path = dir.filePath(QStringLiteral("a%1.starbench").arg(n));
-            const QString at = QStringLiteral("killed at write %1 of %2: ").arg(n).arg(writes);
-            QVERIFY(QFile::copy(reference, path));
-            const Outcome killed = starbench({QStringLiteral("analyze"), path, QStringLiteral("--save")}, n);
-            QVERIFY2(killed.exit_code == -1, qPrintable(at + QStringLiteral("it was not killed")));
-            const Outcome v = starbench({QStringLiteral("verify"), path});
-            QVERIFY2(v.exit_code == 0 && v.out.contains(QStringLiteral("verified")), qPrintable(at + v.out + v.err));
-            const Outcome a = starbench({QStringLiteral("analyze"), path});
-            QVERIFY2(a.exit_code == 0, qPrintable(at + a.err));
-            QVERIFY2(!isHotJournal(path + QStringLiteral("-journal")),
-                     qPrintable(at + QStringLiteral("the journal was not rolled back")));
-            const int analyses = analysesIn(path);
-            QVERIFY2(analyses == saved_by_run || analyses == saved_by_run + 1, qPrintable(at + QString::number(analyses)));
-        }
-        qInfo("analyze --save: %d writes, %d kill points, %.1f s", writes, static_cast<int>(points.size()),
-              static_cast<double>(timer.elapsed()) / 1000.0);
     }
 };
 

@@ -94,6 +94,36 @@ void validateHsfe(const HsfeParameters &p, const PlanInstrument &instrument, con
     }
 }
 
+// Magnitudes a star simulator can present at all (bright planets to faint field stars);
+// the bench's own range is the dry run's check.
+constexpr double kBrightestMagnitude = -5.0;
+constexpr double kFaintestMagnitude = 20.0;
+constexpr int kMaxMagnitudeSteps = 1000;
+
+void validateSensitivity(const SensitivityParameters &p, const Refusal &r)
+{
+    const Range magnitudes = Range::between(kBrightestMagnitude, kFaintestMagnitude, "mag");
+    r.inRange("sensitivity.magnitude_min", p.magnitude_min, magnitudes);
+    r.inRange("sensitivity.magnitude_max", p.magnitude_max, magnitudes);
+    if (!(p.magnitude_max >= p.magnitude_min))
+        r.refuse("sensitivity.magnitude_max", "a number at least magnitude_min " + formatNumber(p.magnitude_min),
+                 formatNumber(p.magnitude_max));
+    r.positive("sensitivity.magnitude_step", p.magnitude_step);
+    if ((p.magnitude_max - p.magnitude_min) / p.magnitude_step + 1.0 > kMaxMagnitudeSteps)
+        r.refuse("sensitivity.magnitude_step",
+                 "a step large enough for at most " + std::to_string(kMaxMagnitudeSteps) + " magnitudes in the range",
+                 formatNumber(p.magnitude_step));
+    r.count("sensitivity.positions", p.positions, 1000);
+    Range off_axis = Range::between(0.0, 1.0);
+    off_axis.max_open = true;
+    r.inRange("sensitivity.off_axis_fraction", p.off_axis_fraction, off_axis);
+    // A magnitude's centroid noise is the spread of its centroids: one capture has none.
+    if (p.captures < 2)
+        r.refuse("sensitivity.captures", "at least 2 (the NEA is the spread of a position's centroids)",
+                 std::to_string(p.captures));
+    r.count("sensitivity.captures", p.captures);
+}
+
 } // namespace
 
 void validatePlanInstrument(const PlanInstrument &in, const std::string &source)
@@ -150,6 +180,9 @@ void validatePlanParameters(const PlanParameters &p, const PlanInstrument &instr
             r.count("lsfe.captures", p.lsfe.captures);
             r.fraction("lsfe.region_fraction", p.lsfe.region_fraction);
             r.referenceInterval("lsfe.reference_every", p.lsfe.reference_every);
+            break;
+        case Procedure::Sensitivity:
+            validateSensitivity(p.sensitivity, r);
             break;
         case Procedure::Acceptance:
             break;

@@ -1,4 +1,5 @@
-// Kills the real starbench with SIGKILL at every file write of a short run and of
+// Kills the real starbench with SIGKILL at every file write of a short run (te-single, and
+// a sensitivity ladder whose faintest rung the sensor cannot see) and of
 // `analyze --save` (tests/support/kill_at_write.cpp, preloaded, picks the write), and
 // checks after each kill that the session is whatever it must be: absent (killed before
 // it was created; the name is free), open and resumable to a verified close, or closed and
@@ -116,8 +117,17 @@ int maxKillPoints()
     return qEnvironmentVariableIntValue("STARBENCH_KILL_EVERY_WRITE") == 1 ? 1 << 20 : 40;
 }
 
-QStringList shortRun(const QString &out)
+QStringList shortRun(const QString &out, const QString &procedure = QStringLiteral("te-single"))
 {
+    if (procedure == QLatin1String("sensitivity"))
+        // Magnitudes 10, 11, 12 at the centre: the last is lost in the noise, every capture
+        // of it a non-detection that a resumed run must record as such.
+        return {QStringLiteral("run"), QStringLiteral("sensitivity"), QStringLiteral("--seed"), QStringLiteral("5"),
+                QStringLiteral("--param"), QStringLiteral("sensitivity.magnitude_min=10"),
+                QStringLiteral("--param"), QStringLiteral("sensitivity.magnitude_max=12"),
+                QStringLiteral("--param"), QStringLiteral("sensitivity.magnitude_step=1"),
+                QStringLiteral("--param"), QStringLiteral("sensitivity.positions=1"),
+                QStringLiteral("--param"), QStringLiteral("sensitivity.captures=5"), QStringLiteral("--out"), out};
     return {QStringLiteral("run"), QStringLiteral("te-single"), QStringLiteral("--seed"), QStringLiteral("5"),
             QStringLiteral("--param"), QStringLiteral("te_single.positions=%1").arg(kPlanSteps),
             QStringLiteral("--param"), QStringLiteral("te_single.captures=5"), QStringLiteral("--out"), out};
@@ -131,6 +141,60 @@ class SessionKillE2eTest : public QObject {
 private slots:
     void killAtEveryWriteOfARunLeavesASessionThatResumesOrVerifies()
     {
+        killRunAtWrites(QStringLiteral("te-single"), maxKillPoints());
+    }
+
+    // Fewer points: the same runner and session code, with a magnitude per step and a rung
+    // of non-detections.
+    void killAtEveryWriteOfASensitivityRunLeavesASessionThatResumesOrVerifies()
+    {
+        killRunAtWrites(QStringLiteral("sensitivity"), maxKillPoints() > 40 ? maxKillPoints() : 12);
+    }
+
+    void killAtEveryWriteOfAnalyzeSaveLeavesAVerifiedSession()
+    {
+        QTemporaryDir dir;
+        QElapsedTimer timer;
+        timer.start();
+        const QString reference = dir.filePath(QStringLiteral("reference.starbench"));
+        const Outcome whole = starbench(shortRun(reference));
+        QVERIFY2(whole.exit_code == 0, qPrintable(whole.out + whole.err));
+        const int saved_by_run = analysesIn(reference);
+        QVERIFY(saved_by_run >= 1);
+        const QString counted = dir.filePath(QStringLiteral("counted.starbench"));
+        QVERIFY(QFile::copy(reference, counted));
+        const QString count_file = dir.filePath(QStringLiteral("writes"));
+        const Outcome save = starbench({QStringLiteral("analyze"), counted, QStringLiteral("--save")}, 0, count_file);
+        QVERIFY2(save.exit_code == 0, qPrintable(save.err));
+        const int writes = writesCounted(count_file);
+        QVERIFY2(writes > 1, qPrintable(QString::number(writes)));
+
+        const QList<int> points = killPoints(writes, std::max(maxKillPoints(), 100));
+        for (const int n : points) {
+            const QString path = dir.filePath(QStringLiteral("a%1.starbench").arg(n));
+            const QString at = QStringLiteral("killed at write %1 of %2: ").arg(n).arg(writes);
+            QVERIFY(QFile::copy(reference, path));
+            const Outcome killed = starbench({QStringLiteral("analyze"), path, QStringLiteral("--save")}, n);
+            QVERIFY2(killed.exit_code == -1, qPrintable(at + QStringLiteral("it was not killed")));
+            const Outcome v = starbench({QStringLiteral("verify"), path});
+            QVERIFY2(v.exit_code == 0 && v.out.contains(QStringLiteral("verified")), qPrintable(at + v.out + v.err));
+            const Outcome a = starbench({QStringLiteral("analyze"), path});
+            QVERIFY2(a.exit_code == 0, qPrintable(at + a.err));
+            QVERIFY2(!isHotJournal(path + QStringLiteral("-journal")),
+                     qPrintable(at + QStringLiteral("the journal was not rolled back")));
+            const int analyses = analysesIn(path);
+            QVERIFY2(analyses == saved_by_run || analyses == saved_by_run + 1, qPrintable(at + QString::number(analyses)));
+        }
+        qInfo("analyze --save: %d writes, %d kill points, %.1f s", writes, static_cast<int>(points.size()),
+              static_cast<double>(timer.elapsed()) / 1000.0);
+    }
+
+private:
+    // Kills a short run of `procedure` at `kill_points` of its writes and checks each
+    // session it leaves (one test function per procedure: each gets QtTest's own time limit).
+    void killRunAtWrites(const QString &procedure, int kill_points)
+    {
+        const auto shortRun = [&procedure](const QString &out) { return ::shortRun(out, procedure); };
         QTemporaryDir dir;
         QElapsedTimer timer;
         timer.start();
@@ -140,7 +204,7 @@ private slots:
         QVERIFY2(whole.exit_code == 0, qPrintable(whole.out + whole.err));
         const int writes = writesCounted(count_file);
         QVERIFY2(writes > 10, qPrintable(QString::number(writes)));
-        const QList<int> points = killPoints(writes, maxKillPoints());
+        const QList<int> points = killPoints(writes, kill_points);
 
         int absent = 0, open = 0, closed = 0;
         for (const int n : points) {
@@ -181,47 +245,9 @@ private slots:
             QVERIFY2(sealed.exit_code == 0, qPrintable(at + sealed.out + sealed.err));
             QCOMPARE(chainedSteps(sealed.out), kPlanSteps);
         }
-        qInfo("run: %d writes, %d kill points (%d before the session existed, %d open, %d closed), %.1f s",
-              writes, static_cast<int>(points.size()), absent, open, closed, static_cast<double>(timer.elapsed()) / 1000.0);
+        qInfo("run %s: %d writes, %d kill points (%d before the session existed, %d open, %d closed), %.1f s",
+              qPrintable(procedure), writes, static_cast<int>(points.size()), absent, open, closed, static_cast<double>(timer.elapsed()) / 1000.0);
         QVERIFY(open > 0 && closed > 0);
-    }
-
-    void killAtEveryWriteOfAnalyzeSaveLeavesAVerifiedSession()
-    {
-        QTemporaryDir dir;
-        QElapsedTimer timer;
-        timer.start();
-        const QString reference = dir.filePath(QStringLiteral("reference.starbench"));
-        const Outcome whole = starbench(shortRun(reference));
-        QVERIFY2(whole.exit_code == 0, qPrintable(whole.out + whole.err));
-        const int saved_by_run = analysesIn(reference);
-        QVERIFY(saved_by_run >= 1);
-        const QString counted = dir.filePath(QStringLiteral("counted.starbench"));
-        QVERIFY(QFile::copy(reference, counted));
-        const QString count_file = dir.filePath(QStringLiteral("writes"));
-        const Outcome save = starbench({QStringLiteral("analyze"), counted, QStringLiteral("--save")}, 0, count_file);
-        QVERIFY2(save.exit_code == 0, qPrintable(save.err));
-        const int writes = writesCounted(count_file);
-        QVERIFY2(writes > 1, qPrintable(QString::number(writes)));
-
-        const QList<int> points = killPoints(writes, std::max(maxKillPoints(), 100));
-        for (const int n : points) {
-            const QString path = dir.filePath(QStringLiteral("a%1.starbench").arg(n));
-            const QString at = QStringLiteral("killed at write %1 of %2: ").arg(n).arg(writes);
-            QVERIFY(QFile::copy(reference, path));
-            const Outcome killed = starbench({QStringLiteral("analyze"), path, QStringLiteral("--save")}, n);
-            QVERIFY2(killed.exit_code == -1, qPrintable(at + QStringLiteral("it was not killed")));
-            const Outcome v = starbench({QStringLiteral("verify"), path});
-            QVERIFY2(v.exit_code == 0 && v.out.contains(QStringLiteral("verified")), qPrintable(at + v.out + v.err));
-            const Outcome a = starbench({QStringLiteral("analyze"), path});
-            QVERIFY2(a.exit_code == 0, qPrintable(at + a.err));
-            QVERIFY2(!isHotJournal(path + QStringLiteral("-journal")),
-                     qPrintable(at + QStringLiteral("the journal was not rolled back")));
-            const int analyses = analysesIn(path);
-            QVERIFY2(analyses == saved_by_run || analyses == saved_by_run + 1, qPrintable(at + QString::number(analyses)));
-        }
-        qInfo("analyze --save: %d writes, %d kill points, %.1f s", writes, static_cast<int>(points.size()),
-              static_cast<double>(timer.elapsed()) / 1000.0);
     }
 };
 

@@ -22,6 +22,7 @@ QString partLabel(const std::string &part)
         case Procedure::TeStatic: return QStringLiteral("TE static pattern");
         case Procedure::Hsfe: return QStringLiteral("HSFE");
         case Procedure::Lsfe: return QStringLiteral("LSFE");
+        case Procedure::Sensitivity: return QStringLiteral("Sensitivity");
         case Procedure::Acceptance: break;
         }
     }

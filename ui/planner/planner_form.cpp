@@ -33,6 +33,7 @@ QString groupTitle(const std::optional<Procedure> &part)
     case Procedure::TeStatic: return PlannerForm::tr("TE, static pattern");
     case Procedure::TeSingle: return PlannerForm::tr("TE, single star");
     case Procedure::Hsfe: return PlannerForm::tr("HSFE routes");
+    case Procedure::Sensitivity: return PlannerForm::tr("Sensitivity ladder");
     case Procedure::Lsfe:
     case Procedure::Acceptance: break;
     }

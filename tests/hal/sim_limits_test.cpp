@@ -111,10 +111,12 @@ TEST(SimLimits, insideOutHardLimitsAreRefusedNamingTheKey)
 {
     expectInvalid([] { parseProfile(R"({"turntable": {"hard_limits": {"rotation_min_deg": 5, "rotation_max_deg": 3}}})",
                                     "p.json"); },
-                  "p.json: turntable.hard_limits.rotation_min_deg = 5 is not below turntable.hard_limits.rotation_max_deg = 3");
+                  "p.json: turntable.hard_limits.rotation_min_deg: expected a number below "
+                  "turntable.hard_limits.rotation_max_deg 3 (limits have min < max), got 5");
     SimConfig c;
     expectInvalid([&] { applyOverride(c, "turntable.hard_limits.tilt_max_deg=-40"); },
-                  "turntable.hard_limits.tilt_min_deg = -32 is not below turntable.hard_limits.tilt_max_deg = -40");
+                  "--set: turntable.hard_limits.tilt_max_deg=-40: turntable.hard_limits.tilt_min_deg: expected a "
+                  "number below turntable.hard_limits.tilt_max_deg -40 (limits have min < max), got -32");
     EXPECT_EQ(c.turntable.hard_limits.tilt_max_deg, 32.0);  // refused: unchanged
     // Soft limits past the hard ones are a valid (if unwise) profile.
     const SimProfile p = parseProfile(R"({"turntable": {"limits": {"rotation_max_deg": 40}}})", "p.json");

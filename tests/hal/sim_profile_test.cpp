@@ -113,8 +113,9 @@ TEST(SimProfile, overridesSetOneKeyOrNameTheProblem)
     applyOverride(c, "seed=77");
     EXPECT_EQ(c.seed, 77u);
     EXPECT_NE(errorOf([&] { applyOverride(c, "detector.read_noise_e"); }).find("key=value"), std::string::npos);
-    EXPECT_NE(errorOf([&] { applyOverride(c, "optics.fov=3"); }).find("unknown parameter optics.fov"),
-              std::string::npos);
+    EXPECT_EQ(errorOf([&] { applyOverride(c, "optics.fov=3"); }),
+              "--set: optics.fov: expected a parameter of the profile (`starbench profile show default` lists them "
+              "all), got an unknown key");
     EXPECT_EQ(errorOf([&] { applyOverride(c, "exposure_ms=fast"); }),
               "--set: exposure_ms: expected a number in 0.001 .. 10000, got \"fast\"");
     const double before = c.exposure_ms;

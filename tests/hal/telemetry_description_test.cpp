@@ -109,7 +109,7 @@ TEST(TelemetryDescription, aBadDescriptionIsRefusedNamingTheField)
 // The refusal as fields, from core/json's reader: the file, the key's path, what it takes and what it was.
 TEST(TelemetryDescription, aRefusalIsAFieldErrorOfTheOneShape)
 {
-    testing_support::expectFieldError(
+    starbench::testing_support::expectFieldError(
         [] { parseFrameDescription(minimal(kQ, R"(, "byte_order": "middle")"), "st9.json"); },
         {"st9.json", "byte_order", "one of big, little", "\"middle\""});
     EXPECT_EQ(refusal(R"({"schema": "starbench.telemetry", "version": 1, "version": 2})"),

@@ -37,8 +37,13 @@ private slots:
         PlannerModel model{PlanInstrument{}};
         model.setText(QStringLiteral("te_single.captures"), QStringLiteral("-5"));
         model.setText(QStringLiteral("te_single.field_fraction"), QStringLiteral("1.5"));
-        QVERIFY(model.error(QStringLiteral("te_single.captures")).startsWith(QStringLiteral("te_single.captures")));
-        QVERIFY(model.error(QStringLiteral("te_single.field_fraction")).startsWith(QStringLiteral("te_single.field_fraction")));
+        // core/plan's refusal in the one shape, placed by its key path.
+        QCOMPARE(model.error(QStringLiteral("te_single.captures")),
+                 QStringLiteral("plan: parameters.te_single.captures: expected at least 2 (temporal error is the spread "
+                                "of a position's centroids), got -5"));
+        QCOMPARE(model.error(QStringLiteral("te_single.field_fraction")),
+                 QStringLiteral("plan: parameters.te_single.field_fraction: expected a number in 0 .. 1 (0 excluded), "
+                                "got 1.5"));
         QCOMPARE(model.errors().size(), 2);
     }
 
@@ -47,7 +52,9 @@ private slots:
         PlannerModel model{PlanInstrument{}};
         model.setProcedure(Procedure::Hsfe);
         QVERIFY(!model.setText(QStringLiteral("hsfe.steps_per_route"), QStringLiteral("5000")));
-        QVERIFY(model.error(QStringLiteral("hsfe.steps_per_route")).startsWith(QStringLiteral("hsfe.steps_per_route")));
+        QVERIFY(model.error(QStringLiteral("hsfe.steps_per_route"))
+                    .startsWith(QStringLiteral("plan: parameters.hsfe.steps_per_route: expected short enough for a "
+                                               "route to fit in its third of the region")));
         QVERIFY(!model.isValid());
     }
 

@@ -457,7 +457,7 @@ private slots:
 
         // Their plots overlaid: A's and B's curve on the same axes, named in a legend.
         const ComparisonView &view = w.comparisonView();
-        const int te_plot = view.overlayTitles().indexOf(QStringLiteral("TE sigma per position"));
+        const qsizetype te_plot = view.overlayTitles().indexOf(QStringLiteral("TE sigma per position"));
         QVERIFY2(te_plot >= 0, qPrintable(view.overlayTitles().join(QStringLiteral(", "))));
         QwtPlot *plot = view.overlayPlots()[std::size_t(te_plot)];
         QVERIFY(plot->legend() != nullptr);
@@ -473,7 +473,7 @@ private slots:
             QCOMPARE(curve->sample(0).y(), std::hypot(first.sigma_x_px, first.sigma_y_px) * sides[i]->result->pixel_angle_arcsec);
         }
         QVERIFY(curves[0]->title() != curves[1]->title());
-        const int lab_plot = view.overlayTitles().indexOf(QStringLiteral("Lab temperature"));
+        const qsizetype lab_plot = view.overlayTitles().indexOf(QStringLiteral("Lab temperature"));
         QVERIFY(lab_plot >= 0);
         const QwtPlotItemList lab = view.overlayPlots()[std::size_t(lab_plot)]->itemList(QwtPlotItem::Rtti_PlotCurve);
         QCOMPARE(lab.size(), 2);

@@ -1,5 +1,6 @@
 #include "ui/reviewer/session_overview.h"
 
+#include "ui/layout/display_path.h"
 #include "ui/report/report_format.h"
 
 #include <QFormLayout>
@@ -79,7 +80,7 @@ void SessionOverview::setSession(const std::shared_ptr<const ReviewedSession> &s
         text->setObjectName(label);
         identification_->addRow(label, text);
     };
-    field(tr("File"), session->path);
+    field(tr("File"), displayPath(session->path));
     field(tr("Procedure"), QString::fromStdString(session->header.procedure));
     field(tr("Unit serial"), QString::fromStdString(id.uut_serial));
     field(tr("Model"), QString::fromStdString(id.uut_model));

@@ -411,6 +411,162 @@ not analysed: %1</source>
     </message>
 </context>
 <context>
+    <name>SessionOverlay</name>
+    <message>
+        <source>TE sigma per position</source>
+        <translation>各位置的 TE sigma</translation>
+    </message>
+    <message>
+        <source>position</source>
+        <translation>位置</translation>
+    </message>
+    <message>
+        <source>sigma, total (arcsec)</source>
+        <translation>sigma，合成（角秒）</translation>
+    </message>
+    <message>
+        <source>Static TE: attitude error X</source>
+        <translation>静态 TE：姿态误差 X</translation>
+    </message>
+    <message>
+        <source>Static TE: attitude error Y</source>
+        <translation>静态 TE：姿态误差 Y</translation>
+    </message>
+    <message>
+        <source>Static TE: attitude error Z</source>
+        <translation>静态 TE：姿态误差 Z</translation>
+    </message>
+    <message>
+        <source>time since start (s)</source>
+        <translation>自开始起的时间（s）</translation>
+    </message>
+    <message>
+        <source>detrended error (arcsec)</source>
+        <translation>去趋势误差（角秒）</translation>
+    </message>
+    <message>
+        <source>HSFE S-curve, X axis</source>
+        <translation>HSFE S 曲线，X 轴</translation>
+    </message>
+    <message>
+        <source>sub-pixel phase (fraction of a pixel)</source>
+        <translation>亚像素相位（像素的分数）</translation>
+    </message>
+    <message>
+        <source>fitted residual (px)</source>
+        <translation>拟合残差（px）</translation>
+    </message>
+    <message>
+        <source>HSFE S-curve, Y axis</source>
+        <translation>HSFE S 曲线，Y 轴</translation>
+    </message>
+    <message>
+        <source>LSFE residual per position</source>
+        <translation>各位置的 LSFE 残差</translation>
+    </message>
+    <message>
+        <source>residual, total (arcsec)</source>
+        <translation>残差，合成（角秒）</translation>
+    </message>
+    <message>
+        <source>Lab temperature</source>
+        <translation>实验室温度</translation>
+    </message>
+    <message>
+        <source>time since the first reading (s)</source>
+        <translation>自首次读数起的时间（s）</translation>
+    </message>
+    <message>
+        <source>lab temperature (°C)</source>
+        <translation>实验室温度（°C）</translation>
+    </message>
+</context>
+<context>
+    <name>SessionTimeline</name>
+    <message>
+        <source>done</source>
+        <translation>已完成</translation>
+    </message>
+    <message>
+        <source>skipped</source>
+        <translation>已跳过</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>失败</translation>
+    </message>
+    <message numerus="yes">
+        <source>Step %1%2: %3, %n attempt(s), bench time %4 s to %5 s</source>
+        <translation>
+            <numerusform>步骤 %1%2：%3，尝试 %n 次，测试台时间 %4 s 至 %5 s</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Reason: %1</source>
+        <translation>原因：%1</translation>
+    </message>
+    <message>
+        <source>Table at rotation %1°, tilt %2°</source>
+        <translation>转台位置：旋转 %1°，俯仰 %2°</translation>
+    </message>
+    <message>
+        <source>Part %1: bench time %2 s to %3 s</source>
+        <translation>部分 %1：测试台时间 %2 s 至 %3 s</translation>
+    </message>
+    <message>
+        <source>%1 s (%2 UTC), %3: %4</source>
+        <translation>%1 s（%2 UTC），%3：%4</translation>
+    </message>
+    <message>
+        <source>Ended at %1 s: %2</source>
+        <translation>于 %1 s 结束：%2</translation>
+    </message>
+    <message>
+        <source>paused</source>
+        <translation>已暂停</translation>
+    </message>
+    <message>
+        <source>Not resumed before the recording ends.</source>
+        <translation>记录结束前未继续。</translation>
+    </message>
+    <message>
+        <source>%1 s: lab %2 °C, %3 %RH, %4 hPa; sensor %5 °C; %6</source>
+        <translation>%1 s：实验室 %2 °C，%3 %RH，%4 hPa；敏感器 %5 °C；%6</translation>
+    </message>
+    <message>
+        <source>within the lab limits</source>
+        <translation>在实验室限值内</translation>
+    </message>
+    <message>
+        <source>OUT of the lab limits</source>
+        <translation>超出实验室限值</translation>
+    </message>
+    <message>
+        <source>Parts</source>
+        <translation>部分</translation>
+    </message>
+    <message>
+        <source>Steps</source>
+        <translation>步骤</translation>
+    </message>
+    <message>
+        <source>Pauses</source>
+        <translation>暂停</translation>
+    </message>
+    <message>
+        <source>Faults</source>
+        <translation>故障</translation>
+    </message>
+    <message>
+        <source>Events</source>
+        <translation>事件</translation>
+    </message>
+    <message>
+        <source>Lab</source>
+        <translation>实验室</translation>
+    </message>
+</context>
+<context>
     <name>SigmaLevel</name>
     <message>
         <source>1σ</source>
@@ -1080,6 +1236,22 @@ not analysed: %1</source>
         <source>At least one session is NOT VERIFIED.</source>
         <translation>至少有一个会话未通过验证。</translation>
     </message>
+    <message>
+        <source>Figures</source>
+        <translation>指标</translation>
+    </message>
+    <message>
+        <source>Plots overlaid</source>
+        <translation>叠加图表</translation>
+    </message>
+    <message>
+        <source>%1: cannot be drawn (%2)</source>
+        <translation>%1：无法绘制（%2）</translation>
+    </message>
+    <message>
+        <source>The two sessions have no plot in common.</source>
+        <translation>两个会话没有共同的图表。</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::ConditionsPage</name>
@@ -1601,6 +1773,65 @@ not analysed: %1</source>
     <message>
         <source>%1 sessions</source>
         <translation>%1 个会话</translation>
+    </message>
+    <message>
+        <source>Resume…</source>
+        <translation>继续…</translation>
+    </message>
+    <message>
+        <source>The sessions folder</source>
+        <translation>会话文件夹</translation>
+    </message>
+    <message>
+        <source>Continue the selected session&apos;s run where it stopped</source>
+        <translation>从停止处继续所选会话的测试</translation>
+    </message>
+    <message>
+        <source>Select one OPEN (unfinished) session to resume its run</source>
+        <translation>选择一个未关闭（未完成）的会话以继续其测试</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::LibraryTrendView</name>
+    <message>
+        <source>Figure, e.g. te_single.x</source>
+        <translation>指标，例如 te_single.x</translation>
+    </message>
+    <message>
+        <source>Unit model (empty: every model)</source>
+        <translation>产品型号（留空：所有型号）</translation>
+    </message>
+    <message>
+        <source>Against unit serial</source>
+        <translation>按产品序列号</translation>
+    </message>
+    <message>
+        <source>Against date</source>
+        <translation>按日期</translation>
+    </message>
+    <message>
+        <source>Show trend</source>
+        <translation>显示趋势</translation>
+    </message>
+    <message>
+        <source>No trend: %1</source>
+        <translation>无趋势：%1</translation>
+    </message>
+    <message>
+        <source>Left out: %1.</source>
+        <translation>未计入：%1。</translation>
+    </message>
+    <message numerus="yes">
+        <source>None of the %n session(s) read has the figure %1.</source>
+        <translation>
+            <numerusform>已读取的 %n 个会话都没有指标 %1。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 across %n session(s): mean %2″, control limits %3″ to %4″.</source>
+        <translation>
+            <numerusform>%1，共 %n 个会话：均值 %2″，控制限 %3″ 至 %4″。</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2691,6 +2922,30 @@ HFD %5 px</translation>
         <source>Archive trends</source>
         <translation>档案库趋势</translation>
     </message>
+    <message>
+        <source>Trend across the &amp;folder…</source>
+        <translation>文件夹内趋势(&amp;F)…</translation>
+    </message>
+    <message>
+        <source>this window cannot resume sessions</source>
+        <translation>此窗口无法继续会话</translation>
+    </message>
+    <message>
+        <source>Resumed %1 in its test</source>
+        <translation>已在其测试中继续 %1</translation>
+    </message>
+    <message>
+        <source>The session cannot be resumed: %1</source>
+        <translation>无法继续该会话：%1</translation>
+    </message>
+    <message>
+        <source>Resume an open session</source>
+        <translation>继续未关闭的会话</translation>
+    </message>
+    <message>
+        <source>Trend across the folder</source>
+        <translation>文件夹内趋势</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::RunPage</name>
@@ -2982,6 +3237,25 @@ Make the bench safe and clear the cause (Clear turntable fault for an emergency 
     </message>
 </context>
 <context>
+    <name>starbench::ui::SessionTimelineView</name>
+    <message>
+        <source>Wheel: zoom about the pointer. Drag: pan. Double click: the whole session. Click an item for its detail.</source>
+        <translation>滚轮：以指针为中心缩放。拖动：平移。双击：显示整个会话。单击条目：查看详情。</translation>
+    </message>
+    <message>
+        <source>Whole session</source>
+        <translation>整个会话</translation>
+    </message>
+    <message>
+        <source>Nothing selected.</source>
+        <translation>未选择任何条目。</translation>
+    </message>
+    <message>
+        <source>This session recorded nothing on its timeline.</source>
+        <translation>此会话的时间线上没有记录。</translation>
+    </message>
+</context>
+<context>
     <name>starbench::ui::SessionView</name>
     <message>
         <source>Overview</source>
@@ -3107,6 +3381,10 @@ Make the bench safe and clear the cause (Clear turntable fault for an emergency 
         <source>Camera</source>
         <translation>相机</translation>
     </message>
+    <message>
+        <source>Timeline</source>
+        <translation>时间线</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::SettingsDialog</name>
@@ -3219,6 +3497,13 @@ Make the bench safe and clear the cause (Clear turntable fault for an emergency 
     <message>
         <source>false colour</source>
         <translation>伪彩色</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::TimelineCanvas</name>
+    <message>
+        <source>bench s</source>
+        <translation>测试台 s</translation>
     </message>
 </context>
 <context>

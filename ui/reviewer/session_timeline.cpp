@@ -3,7 +3,6 @@
 #include "core/plan/plan.h"
 #include "ui/report/report_format.h"
 
-#include <QCoreApplication>
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -11,11 +10,6 @@
 
 namespace starbench::ui {
 namespace {
-
-QString tr(const char *text, int n = -1)
-{
-    return QCoreApplication::translate("starbench::ui::SessionTimeline", text, nullptr, n);
-}
 
 bool startsWith(const std::string &text, std::string_view prefix)
 {
@@ -31,32 +25,35 @@ bool beginsPause(const EventRecord &e)
 bool endsPause(const EventRecord &e)
 {
     return startsWith(e.text, "run resumed") || startsWith(e.text, "resumed by a person") ||
-           startsWith(e.text, "run aborted") || startsWith(e.text, "run stopped") || startsWith(e.text, "run finished");
+           startsWith(e.text, "run aborted") || startsWith(e.text, "run stopped") ||
+           startsWith(e.text, "run finished");
 }
 
 QString stepStatusText(StepStatus status)
 {
     switch (status) {
     case StepStatus::Done:
-        return tr("done");
+        return SessionTimeline::tr("done");
     case StepStatus::Skipped:
-        return tr("skipped");
+        return SessionTimeline::tr("skipped");
     case StepStatus::Failed:
-        return tr("failed");
+        return SessionTimeline::tr("failed");
     }
     return {};
 }
 
 TimelineTone toneOf(StepStatus status)
 {
-    return status == StepStatus::Done ? TimelineTone::Normal
-                                      : (status == StepStatus::Skipped ? TimelineTone::Warning : TimelineTone::Error);
+    return status == StepStatus::Done
+               ? TimelineTone::Normal
+               : (status == StepStatus::Skipped ? TimelineTone::Warning : TimelineTone::Error);
 }
 
 TimelineTone toneOf(EventLevel level)
 {
-    return level == EventLevel::Info ? TimelineTone::Normal
-                                     : (level == EventLevel::Warning ? TimelineTone::Warning : TimelineTone::Error);
+    return level == EventLevel::Info
+               ? TimelineTone::Normal
+               : (level == EventLevel::Warning ? TimelineTone::Warning : TimelineTone::Error);
 }
 
 std::map<int, Procedure> stepParts(const std::string &plan_json)
@@ -68,7 +65,7 @@ std::map<int, Procedure> stepParts(const std::string &plan_json)
         for (const PlanStep &step : planFromJson(plan_json).steps)
             parts[step.index] = step.part;
     } catch (const std::exception &) {
-        parts.clear();  // a plan this version cannot read: no parts lane
+        parts.clear(); // a plan this version cannot read: no parts lane
     }
     return parts;
 }
@@ -83,17 +80,21 @@ void addSteps(const std::vector<StepOutcome> &steps, const std::map<int, Procedu
     std::optional<Procedure> part_of;
     for (const StepOutcome &s : by_time) {
         const auto found = parts.find(s.step_index);
-        const QString part_name = found == parts.end() ? QString() : QString::fromStdString(procedureName(found->second));
-        QString detail = tr("Step %1%2: %3, %n attempt(s), bench time %4 s to %5 s", s.attempts)
-                             .arg(s.step_index)
-                             .arg(part_name.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(part_name))
-                             .arg(stepStatusText(s.status), formatNumber(s.started_s, 3), formatNumber(s.finished_s, 3));
+        const QString part_name =
+            found == parts.end() ? QString() : QString::fromStdString(procedureName(found->second));
+        QString detail =
+            SessionTimeline::tr("Step %1%2: %3, %n attempt(s), bench time %4 s to %5 s", nullptr, s.attempts)
+                .arg(s.step_index)
+                .arg(part_name.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(part_name))
+                .arg(stepStatusText(s.status), formatNumber(s.started_s, 3), formatNumber(s.finished_s, 3));
         if (!s.reason.empty())
-            detail += QLatin1Char('\n') + tr("Reason: %1").arg(QString::fromStdString(s.reason));
-        detail += QLatin1Char('\n') + tr("Table at rotation %1°, tilt %2°")
-                                          .arg(formatNumber(s.readback_rotation_deg, 4), formatNumber(s.readback_tilt_deg, 4));
-        items.push_back({TimelineLane::Steps, s.started_s, std::max(s.started_s, s.finished_s), toneOf(s.status),
-                         QString::number(s.step_index), detail});
+            detail +=
+                QLatin1Char('\n') + SessionTimeline::tr("Reason: %1").arg(QString::fromStdString(s.reason));
+        detail += QLatin1Char('\n') +
+                  SessionTimeline::tr("Table at rotation %1°, tilt %2°")
+                      .arg(formatNumber(s.readback_rotation_deg, 4), formatNumber(s.readback_tilt_deg, 4));
+        items.push_back({TimelineLane::Steps, s.started_s, std::max(s.started_s, s.finished_s),
+                         toneOf(s.status), QString::number(s.step_index), detail});
         if (found == parts.end())
             continue;
         if (part && part_of == found->second) {
@@ -104,39 +105,43 @@ void addSteps(const std::vector<StepOutcome> &steps, const std::map<int, Procedu
         if (part)
             items.push_back(*part);
         part_of = found->second;
-        part = TimelineItem{TimelineLane::Parts, s.started_s, std::max(s.started_s, s.finished_s), toneOf(s.status),
-                            part_name, {}};
+        part = TimelineItem{TimelineLane::Parts, s.started_s, std::max(s.started_s, s.finished_s),
+                            toneOf(s.status),    part_name,   {}};
     }
     if (part)
         items.push_back(*part);
     for (TimelineItem &item : items)
         if (item.lane == TimelineLane::Parts)
-            item.detail = tr("Part %1: bench time %2 s to %3 s")
+            item.detail = SessionTimeline::tr("Part %1: bench time %2 s to %3 s")
                               .arg(item.label, formatNumber(item.start_s, 3), formatNumber(item.end_s, 3));
 }
 
-void addEvents(const std::vector<EventRecord> &events, double end_of_recording_s, std::vector<TimelineItem> &items)
+void addEvents(const std::vector<EventRecord> &events, double end_of_recording_s,
+               std::vector<TimelineItem> &items)
 {
     std::optional<TimelineItem> pause;
     for (const EventRecord &e : events) {
         const QString text = QString::fromStdString(e.text);
-        const QString detail = tr("%1 s (%2 UTC), %3: %4")
+        const QString detail = SessionTimeline::tr("%1 s (%2 UTC), %3: %4")
                                    .arg(formatNumber(e.timestamp_s, 3), QString::fromStdString(e.utc),
                                         QString::fromStdString(eventLevelName(e.level)), text);
         if (pause && endsPause(e)) {
             pause->end_s = std::max(pause->start_s, e.timestamp_s);
-            pause->detail += QLatin1Char('\n') + tr("Ended at %1 s: %2").arg(formatNumber(e.timestamp_s, 3), text);
+            pause->detail +=
+                QLatin1Char('\n') +
+                SessionTimeline::tr("Ended at %1 s: %2").arg(formatNumber(e.timestamp_s, 3), text);
             items.push_back(*pause);
             pause.reset();
         } else if (!pause && beginsPause(e)) {
-            pause = TimelineItem{TimelineLane::Pauses, e.timestamp_s, e.timestamp_s, toneOf(e.level), tr("paused"), detail};
+            pause = TimelineItem{TimelineLane::Pauses,          e.timestamp_s, e.timestamp_s, toneOf(e.level),
+                                 SessionTimeline::tr("paused"), detail};
         }
         const TimelineLane lane = e.level == EventLevel::Info ? TimelineLane::Events : TimelineLane::Faults;
         items.push_back({lane, e.timestamp_s, e.timestamp_s, toneOf(e.level), text, detail});
     }
     if (pause) {
         pause->end_s = std::max(pause->start_s, end_of_recording_s);
-        pause->detail += QLatin1Char('\n') + tr("Not resumed before the recording ends.");
+        pause->detail += QLatin1Char('\n') + SessionTimeline::tr("Not resumed before the recording ends.");
         items.push_back(*pause);
     }
 }
@@ -147,11 +152,12 @@ void addLab(const std::vector<EnvironmentRecord> &environment, std::vector<Timel
         items.push_back({TimelineLane::Lab, r.timestamp_s, r.timestamp_s,
                          r.in_range ? TimelineTone::Normal : TimelineTone::Warning,
                          QStringLiteral("%1 °C").arg(formatNumber(r.temperature_c, 2)),
-                         tr("%1 s: lab %2 °C, %3 %RH, %4 hPa; sensor %5 °C; %6")
+                         SessionTimeline::tr("%1 s: lab %2 °C, %3 %RH, %4 hPa; sensor %5 °C; %6")
                              .arg(formatNumber(r.timestamp_s, 3), formatNumber(r.temperature_c, 2),
                                   formatNumber(r.relative_humidity_pct, 1), formatNumber(r.pressure_hpa, 1),
                                   formatNumber(r.sensor_temperature_c, 2),
-                                  r.in_range ? tr("within the lab limits") : tr("OUT of the lab limits"))});
+                                  r.in_range ? SessionTimeline::tr("within the lab limits")
+                                             : SessionTimeline::tr("OUT of the lab limits"))});
 }
 
 } // namespace
@@ -186,7 +192,8 @@ int SessionTimeline::itemAt(TimelineLane lane, double time_s, double tolerance_s
             continue;
         if (!item.isInstant() && time_s >= item.start_s && time_s <= item.end_s)
             return static_cast<int>(i);
-        const double distance = time_s < item.start_s ? item.start_s - time_s : std::max(0.0, time_s - item.end_s);
+        const double distance =
+            time_s < item.start_s ? item.start_s - time_s : std::max(0.0, time_s - item.end_s);
         if (distance <= nearest_distance) {
             nearest_distance = distance;
             nearest = static_cast<int>(i);
@@ -199,23 +206,25 @@ QString timelineLaneName(TimelineLane lane)
 {
     switch (lane) {
     case TimelineLane::Parts:
-        return tr("Parts");
+        return SessionTimeline::tr("Parts");
     case TimelineLane::Steps:
-        return tr("Steps");
+        return SessionTimeline::tr("Steps");
     case TimelineLane::Pauses:
-        return tr("Pauses");
+        return SessionTimeline::tr("Pauses");
     case TimelineLane::Faults:
-        return tr("Faults");
+        return SessionTimeline::tr("Faults");
     case TimelineLane::Events:
-        return tr("Events");
+        return SessionTimeline::tr("Events");
     case TimelineLane::Lab:
-        return tr("Lab");
+        return SessionTimeline::tr("Lab");
     }
     return {};
 }
 
-SessionTimeline buildSessionTimeline(const std::vector<StepOutcome> &steps, const std::vector<EventRecord> &events,
-                                     const std::vector<EnvironmentRecord> &environment, const std::string &plan_json)
+SessionTimeline buildSessionTimeline(const std::vector<StepOutcome> &steps,
+                                     const std::vector<EventRecord> &events,
+                                     const std::vector<EnvironmentRecord> &environment,
+                                     const std::string &plan_json)
 {
     std::vector<TimelineItem> items;
     addSteps(steps, stepParts(plan_json), items);

@@ -2,6 +2,7 @@
 
 #include "core/session/session_records.h"
 
+#include <QCoreApplication>
 #include <QString>
 #include <string>
 #include <vector>
@@ -31,6 +32,7 @@ struct TimelineItem {
 // the procedure, each step (done, skipped or failed), the pauses and holds, the faults
 // (warnings and errors of the event log), the other events and each lab reading.
 class SessionTimeline {
+    Q_DECLARE_TR_FUNCTIONS(SessionTimeline)
 public:
     SessionTimeline() = default;
     explicit SessionTimeline(std::vector<TimelineItem> items);

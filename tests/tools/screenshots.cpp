@@ -102,10 +102,10 @@ struct Workstation {
 
     // The runs on a fresh virtual-clock bench whose sensor drops every 23rd frame (one failed
     // attempt, retried, for the timeline), described in the header as that bench.
-    void runOnVirtualBench()
+    void runOnVirtualBench(std::uint64_t seed)
     {
         app::BenchChoice run_choice;
-        run_choice.seed = 51;
+        run_choice.seed = seed;
         run_choice.clock = app::BenchClock::Virtual;
         run_choice.overrides = {"faults.sensor_drop_every=23"};
         wizards->bench_json = app::sessionBenchJson(run_choice, app::makeBench(run_choice).description);
@@ -191,7 +191,7 @@ bool wizardShot(const QString &sessions, const QString &path)
 QStringList operatorFlowShots(const QString &sessions, const QDir &out, bool &ok)
 {
     Workstation station(sessions);
-    station.runOnVirtualBench();
+    station.runOnVirtualBench(51);
     ui::MainWindow window(station.bench, *station.wizards, *station.settings);
     window.show();
     signIn(station);
@@ -222,7 +222,8 @@ QStringList operatorFlowShots(const QString &sessions, const QDir &out, bool &ok
     ok = save(*wizard, out.filePath(QStringLiteral("wizard-results.png"))) && ok;
     QStringList paths{run.sessionPath()};
     wizard->findChild<QPushButton *>(QStringLiteral("saveResultButton"))->click();
-    // Next unit: only the new serial.
+    // Next unit (another sensor: another seed): only the new serial.
+    station.runOnVirtualBench(52);
     wizard->findChild<QLineEdit *>(QStringLiteral("nextSerialEdit"))->setText(QStringLiteral("SN-2026-0042"));
     wizard->findChild<QPushButton *>(QStringLiteral("nextUnitButton"))->click();
     click(next);

@@ -1,4 +1,5 @@
 #include "core/campaign/campaign_checks.h"
+#include "ui/layout/display_path.h"
 #include "ui/layout/screen_fit.h"
 #include "ui/report/report_format.h"
 #include "ui/wizard/analysis_plots_view.h"
@@ -93,7 +94,7 @@ ResultsPage::ResultsPage(ProcedureRunWorkflow &workflow, QWidget *parent) : QWiz
 void ResultsPage::initializePage()
 {
     WizardRun &run = workflow_.run();
-    session_->setText(tr("Session: %1").arg(run.sessionPath()));
+    session_->setText(tr("Session: %1").arg(displayPath(run.sessionPath())));
     const auto &result = run.result();
     save_->setEnabled(result.has_value() && !run.resultSaved());
     report_->setEnabled(result.has_value());

@@ -3,7 +3,9 @@
 #include "core/campaign/campaign_checks.h"
 
 #include <charconv>
+#include <cmath>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 
@@ -47,6 +49,21 @@ void requireRange(const std::string &name, double value, double low, double high
     if (!(value >= low && value <= high))
         throw std::invalid_argument("analysis option " + name + ": " + std::to_string(value) + " is outside ["
                                     + std::to_string(low) + ", " + std::to_string(high) + "]");
+}
+
+// A number that may be left out: "none" is NaN, anything else a number in [low, high].
+double optionalNumber(const std::string &name, const std::string &text, double low, double high)
+{
+    if (text == "none")
+        return std::numeric_limits<double>::quiet_NaN();
+    const double value = parseDouble(name, text);
+    requireRange(name, value, low, high);
+    return value;
+}
+
+std::string optionalNumberText(double value)
+{
+    return std::isnan(value) ? std::string("none") : std::to_string(value);
 }
 
 struct OptionSlot {
@@ -211,18 +228,15 @@ const std::vector<OptionSlot> &optionSlots()
         {"sensitivity.confidence_level",
          [=](AnalysisOptions &o, auto &n, auto &v) { level(o.sensitivity.confidence_level, n, v); },
          [](const AnalysisOptions &o) { return std::to_string(o.sensitivity.confidence_level); }},
+        // "none" (the default): not given, so no bound is computed.
         {"sensitivity.psf_sigma_px", [](AnalysisOptions &o, auto &n, auto &v) {
-             const double x = parseDouble(n, v);
-             requireRange(n, x, 0.05, 100.0);
-             o.sensitivity.noise.psf_sigma_px = x;
+             o.sensitivity.noise.psf_sigma_px = optionalNumber(n, v, 0.05, 100.0);
          },
-         [](const AnalysisOptions &o) { return std::to_string(o.sensitivity.noise.psf_sigma_px); }},
+         [](const AnalysisOptions &o) { return optionalNumberText(o.sensitivity.noise.psf_sigma_px); }},
         {"sensitivity.pixel_noise_e", [](AnalysisOptions &o, auto &n, auto &v) {
-             const double x = parseDouble(n, v);
-             requireRange(n, x, 0.0, 1e6);
-             o.sensitivity.noise.pixel_noise_e = x;
+             o.sensitivity.noise.pixel_noise_e = optionalNumber(n, v, 0.0, 1e6);
          },
-         [](const AnalysisOptions &o) { return std::to_string(o.sensitivity.noise.pixel_noise_e); }},
+         [](const AnalysisOptions &o) { return optionalNumberText(o.sensitivity.noise.pixel_noise_e); }},
         {"sensitivity.gain_e_per_adu", [](AnalysisOptions &o, auto &n, auto &v) {
              const double x = parseDouble(n, v);
              requireRange(n, x, 1e-3, 1e3);

@@ -518,5 +518,29 @@ TEST_F(CampaignAnalysis, APartThatCannotBeAnalysedIsReportedAndTheOthersKeepThei
     EXPECT_TRUE(storedResultFromJson(v1).not_analysed.empty());
 }
 
+// The reviewer re-applies every option as described: each described value, defaults
+// included (an option left out reads "none"), is taken back unchanged.
+TEST(AnalysisOptionsText, everyDescribedOptionIsTakenBackAsItReads)
+{
+    AnalysisOptions defaults;
+    const auto described = describeAnalysisOptions(defaults);
+    ASSERT_FALSE(described.empty());
+    AnalysisOptions reapplied;
+    for (const auto &[name, value] : described) {
+        EXPECT_NO_THROW(applyAnalysisOption(reapplied, name + "=" + value)) << name << "=" << value;
+    }
+    EXPECT_EQ(describeAnalysisOptions(reapplied), described);
+    const auto text = [&](const std::string &name) {
+        for (const auto &[n, v] : describeAnalysisOptions(reapplied))
+            if (n == name)
+                return v;
+        return std::string("(missing)");
+    };
+    EXPECT_EQ(text("sensitivity.psf_sigma_px"), "none");
+    applyAnalysisOption(reapplied, "sensitivity.psf_sigma_px=0.8");
+    EXPECT_EQ(text("sensitivity.psf_sigma_px"), "0.800000");
+    EXPECT_THROW(applyAnalysisOption(reapplied, "sensitivity.psf_sigma_px=0"), std::invalid_argument);
+}
+
 } // namespace
 } // namespace starbench

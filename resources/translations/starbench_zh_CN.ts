@@ -645,6 +645,69 @@ not analysed: %1</source>
     </message>
 </context>
 <context>
+    <name>WorkstationSettings</name>
+    <message>
+        <source>%1: &quot;%2&quot; is not an existing folder</source>
+        <translation>%1：“%2”不是已存在的文件夹</translation>
+    </message>
+    <message>
+        <source>limit %1: &quot;%2&quot; is not a positive number of arcsec</source>
+        <translation>限值 %1：“%2”不是正的角秒数</translation>
+    </message>
+    <message>
+        <source>bench configuration: &quot;%1&quot; is not an existing file</source>
+        <translation>测试台配置：“%1”不是已存在的文件</translation>
+    </message>
+    <message>
+        <source>simulator profile: not set</source>
+        <translation>模拟器配置：未设置</translation>
+    </message>
+    <message>
+        <source>simulator profile: &quot;%1&quot; is not an existing file</source>
+        <translation>模拟器配置：“%1”不是已存在的文件</translation>
+    </message>
+    <message>
+        <source>simulator profile: no shipped profile &quot;%1&quot; (shipped: %2)</source>
+        <translation>模拟器配置：没有随附的配置“%1”（随附：%2）</translation>
+    </message>
+    <message>
+        <source>limit %1: no such quantity</source>
+        <translation>限值 %1：没有这个量</translation>
+    </message>
+    <message>
+        <source>limit %1: %2 is not a positive number of arcsec</source>
+        <translation>限值 %1：%2 不是正的角秒数</translation>
+    </message>
+    <message>
+        <source>sessions folder</source>
+        <translation>会话文件夹</translation>
+    </message>
+    <message>
+        <source>reports folder</source>
+        <translation>报告文件夹</translation>
+    </message>
+    <message>
+        <source>language: &quot;%1&quot; is not one of %2</source>
+        <translation>语言：“%1”不是 %2 之一</translation>
+    </message>
+    <message>
+        <source>link loss share: %1 % is not between 0 and 100 %</source>
+        <translation>链路丢失比例：%1 % 不在 0 到 100 % 之间</translation>
+    </message>
+    <message>
+        <source>operator roles: none given (an operator signs in with one)</source>
+        <translation>操作员角色：未给出（操作员以其中之一登录）</translation>
+    </message>
+    <message>
+        <source>operator roles: &quot;%1&quot; is empty or has spaces around it</source>
+        <translation>操作员角色：“%1”为空或两端有空格</translation>
+    </message>
+    <message>
+        <source>operator roles: &quot;%1&quot; is given twice</source>
+        <translation>操作员角色：“%1”重复给出</translation>
+    </message>
+</context>
+<context>
     <name>starbench::ui</name>
     <message>
         <source>TE sigma map</source>
@@ -2301,6 +2364,10 @@ HFD %5 px</translation>
     <message>
         <source>Procedure</source>
         <translation>测试规程</translation>
+    </message>
+    <message>
+        <source>Sensitivity ladder</source>
+        <translation>灵敏度星等阶梯</translation>
     </message>
 </context>
 <context>

@@ -4,6 +4,9 @@
 #include "ui/i18n/workstation_translator.h"
 #include "ui/planner/pixel_angle_text.h"
 #include "ui/planner/planner_fields.h"
+#include "ui/reviewer/archive_search.h"
+#include "ui/reviewer/session_summary.h"
+#include "ui/settings/workstation_settings.h"
 
 #include <QApplication>
 #include <QFile>
@@ -108,6 +111,37 @@ private slots:
         QVERIFY2(problem.contains(chinese) && problem.contains(QStringLiteral("banana")), qPrintable(problem));
         QVERIFY(installWorkstationLanguage(*QCoreApplication::instance(), QStringLiteral("en")));
         QCOMPARE(angleFieldLabel(), QStringLiteral("Micro-step (″ or °)"));
+    }
+
+    // A file's own tr() helper outside any class: the text lupdate found is the one looked
+    // up (the reviewer's integrity states, the archive search's refusals).
+    void theReviewersFreeTextsAreTranslated()
+    {
+        QVERIFY(installWorkstationLanguage(*QCoreApplication::instance(), QStringLiteral("zh_CN")));
+        const QRegularExpression chinese(QStringLiteral("[\\x{4e00}-\\x{9fff}]"));
+        const QString verified = integrityStateName(starbench::ui::SessionIntegrityState::Verified);
+        QVERIFY2(verified.contains(chinese), qPrintable(verified));
+        ArchiveSearchFields fields;
+        fields.from_date = QStringLiteral("banana");
+        const QString refusal = archiveSearchOf(fields).error;
+        QVERIFY2(refusal.contains(chinese) && refusal.contains(QStringLiteral("banana")), qPrintable(refusal));
+        QVERIFY(installWorkstationLanguage(*QCoreApplication::instance(), QStringLiteral("en")));
+        QCOMPARE(integrityStateName(starbench::ui::SessionIntegrityState::Verified), QStringLiteral("VERIFIED"));
+    }
+
+    // The settings' refusals, which the Settings dialog shows as they are.
+    void theSettingsRefusalsAreTranslated()
+    {
+        QVERIFY(installWorkstationLanguage(*QCoreApplication::instance(), QStringLiteral("zh_CN")));
+        const QRegularExpression chinese(QStringLiteral("[\\x{4e00}-\\x{9fff}]"));
+        WorkstationValues values;
+        values.operator_roles.clear();
+        values.max_link_loss_pct = 250.0;
+        const QStringList problems = validateWorkstationValues(values);
+        QVERIFY(problems.size() >= 2);
+        for (const QString &problem : problems)
+            QVERIFY2(problem.contains(chinese), qPrintable(problem));
+        QVERIFY(installWorkstationLanguage(*QCoreApplication::instance(), QStringLiteral("en")));
     }
 
     void englishNeedsNothingAndAnUnknownLanguageIsRefused()

@@ -6,7 +6,8 @@
 namespace starbench::ui {
 namespace {
 
-QString tr(const char *text) { return QCoreApplication::translate("ArchiveSearch", text); }
+// lupdate files a free tr() call under its namespace, so the lookup uses that context.
+QString tr(const char *text) { return QCoreApplication::translate("starbench::ui", text); }
 
 void setIfGiven(const QString &text, std::optional<std::string> &value)
 {

@@ -10,9 +10,10 @@
 namespace starbench::ui {
 namespace {
 
+// lupdate files a free tr() call under its namespace, so the lookup uses that context.
 QString tr(const char *text)
 {
-    return QCoreApplication::translate("starbench::ui::ReviewPlots", text);
+    return QCoreApplication::translate("starbench::ui", text);
 }
 
 void addTePlots(const std::shared_ptr<const ReviewedSession> &s, std::vector<ReviewPlot> &plots)

@@ -14,9 +14,10 @@
 namespace starbench::ui {
 namespace {
 
+// lupdate files a free tr() call under its namespace, so the lookup uses that context.
 QString tr(const char *text)
 {
-    return QCoreApplication::translate("starbench::ui::SessionReview", text);
+    return QCoreApplication::translate("starbench::ui", text);
 }
 
 EnvironmentStatistic statistic(const std::vector<EnvironmentRecord> &readings,

@@ -9,9 +9,10 @@
 namespace starbench::ui {
 namespace {
 
+// lupdate files a free tr() call under its namespace, so the lookup uses that context.
 QString tr(const char *text)
 {
-    return QCoreApplication::translate("starbench::ui::SessionSummary", text);
+    return QCoreApplication::translate("starbench::ui", text);
 }
 
 void summariseLatestAnalysis(const std::vector<AnalysisRecord> &analyses, SessionSummary &summary)

@@ -21,6 +21,8 @@ const QString kRoles = QStringLiteral("operator/roles");
 const QString kGeometry = QStringLiteral("window/geometry");
 const QString kState = QStringLiteral("window/state");
 
+// The texts are marked with QT_TRANSLATE_NOOP("WorkstationSettings", …) where they are
+// written, so that lupdate files them under the context looked up here.
 QString trSettings(const char *text)
 {
     return QCoreApplication::translate("WorkstationSettings", text);
@@ -42,7 +44,7 @@ bool looksLikePath(const QString &profile)
 void checkFolder(QStringList &problems, const QString &setting, const QString &path)
 {
     if (!path.isEmpty() && !QFileInfo(path).isDir())
-        problems << trSettings("%1: \"%2\" is not an existing folder").arg(setting, path);
+        problems << trSettings(QT_TRANSLATE_NOOP("WorkstationSettings", "%1: \"%2\" is not an existing folder")).arg(setting, path);
 }
 } // namespace
 
@@ -60,7 +62,7 @@ QString parseLimitText(const QString &quantity, const QString &text, std::option
     bool ok = false;
     const double value = t.toDouble(&ok);
     if (!ok || !std::isfinite(value) || value <= 0.0)
-        return trSettings("limit %1: \"%2\" is not a positive number of arcsec").arg(quantity, text);
+        return trSettings(QT_TRANSLATE_NOOP("WorkstationSettings", "limit %1: \"%2\" is not a positive number of arcsec")).arg(quantity, text);
     limit_arcsec = value;
     return {};
 }
@@ -69,37 +71,37 @@ QStringList validateWorkstationValues(const WorkstationValues &values, const QSt
 {
     QStringList problems;
     if (!values.bench_configuration.isEmpty() && !QFileInfo(values.bench_configuration).isFile())
-        problems << trSettings("bench configuration: \"%1\" is not an existing file").arg(values.bench_configuration);
+        problems << trSettings(QT_TRANSLATE_NOOP("WorkstationSettings", "bench configuration: \"%1\" is not an existing file")).arg(values.bench_configuration);
     const QString &profile = values.simulator_profile;
     if (profile.isEmpty())
-        problems << trSettings("simulator profile: not set");
+        problems << trSettings(QT_TRANSLATE_NOOP("WorkstationSettings", "simulator profile: not set"));
     else if (looksLikePath(profile) && !QFileInfo(profile).isFile())
-        problems << trSettings("simulator profile: \"%1\" is not an existing file").arg(profile);
+        problems << trSettings(QT_TRANSLATE_NOOP("WorkstationSettings", "simulator profile: \"%1\" is not an existing file")).arg(profile);
     else if (!looksLikePath(profile) && !shipped_profiles.isEmpty() && !shipped_profiles.contains(profile))
-        problems << trSettings("simulator profile: no shipped profile \"%1\" (shipped: %2)")
+        problems << trSettings(QT_TRANSLATE_NOOP("WorkstationSettings", "simulator profile: no shipped profile \"%1\" (shipped: %2)"))
                         .arg(profile, shipped_profiles.join(QStringLiteral(", ")));
     const QStringList known = knownQuantityNames();
     for (auto it = values.limits_arcsec.cbegin(); it != values.limits_arcsec.cend(); ++it) {
         if (!known.contains(it.key()))
-            problems << trSettings("limit %1: no such quantity").arg(it.key());
+            problems << trSettings(QT_TRANSLATE_NOOP("WorkstationSettings", "limit %1: no such quantity")).arg(it.key());
         else if (!std::isfinite(it.value()) || it.value() <= 0.0)
-            problems << trSettings("limit %1: %2 is not a positive number of arcsec").arg(it.key()).arg(it.value());
+            problems << trSettings(QT_TRANSLATE_NOOP("WorkstationSettings", "limit %1: %2 is not a positive number of arcsec")).arg(it.key()).arg(it.value());
     }
-    checkFolder(problems, trSettings("sessions folder"), values.sessions_folder);
-    checkFolder(problems, trSettings("reports folder"), values.reports_folder);
+    checkFolder(problems, trSettings(QT_TRANSLATE_NOOP("WorkstationSettings", "sessions folder")), values.sessions_folder);
+    checkFolder(problems, trSettings(QT_TRANSLATE_NOOP("WorkstationSettings", "reports folder")), values.reports_folder);
     if (!workstationLanguages().contains(values.language))
-        problems << trSettings("language: \"%1\" is not one of %2")
+        problems << trSettings(QT_TRANSLATE_NOOP("WorkstationSettings", "language: \"%1\" is not one of %2"))
                         .arg(values.language, workstationLanguages().join(QStringLiteral(", ")));
     if (!std::isfinite(values.max_link_loss_pct) || values.max_link_loss_pct < 0.0 || values.max_link_loss_pct > 100.0)
-        problems << trSettings("link loss share: %1 % is not between 0 and 100 %").arg(values.max_link_loss_pct);
+        problems << trSettings(QT_TRANSLATE_NOOP("WorkstationSettings", "link loss share: %1 % is not between 0 and 100 %")).arg(values.max_link_loss_pct);
     if (values.operator_roles.isEmpty())
-        problems << trSettings("operator roles: none given (an operator signs in with one)");
+        problems << trSettings(QT_TRANSLATE_NOOP("WorkstationSettings", "operator roles: none given (an operator signs in with one)"));
     for (qsizetype i = 0; i < values.operator_roles.size(); ++i) {
         const QString &role = values.operator_roles[i];
         if (role.trimmed().isEmpty() || role.trimmed() != role)
-            problems << trSettings("operator roles: \"%1\" is empty or has spaces around it").arg(role);
+            problems << trSettings(QT_TRANSLATE_NOOP("WorkstationSettings", "operator roles: \"%1\" is empty or has spaces around it")).arg(role);
         else if (values.operator_roles.indexOf(role) != i)
-            problems << trSettings("operator roles: \"%1\" is given twice").arg(role);
+            problems << trSettings(QT_TRANSLATE_NOOP("WorkstationSettings", "operator roles: \"%1\" is given twice")).arg(role);
     }
     return problems;
 }

@@ -11,6 +11,9 @@
 #include "core/session/operator_sign_in.h"
 #include "ui/mainwindow/main_window.h"
 #include "ui/reviewer/library_trend_view.h"
+
+#include <qwt_plot.h>
+#include <qwt_text.h>
 #include "ui/reviewer/reviewer_controller.h"
 #include "ui/reviewer/reviewer_window.h"
 #include "ui/wizard/operator_session.h"
@@ -206,6 +209,7 @@ private slots:
         const ui::TrendChartData &chart = *trend->chartData();
         QCOMPARE(chart.value_arcsec.size(), 3);
         QCOMPARE(chart.labels, serials);
+        QCOMPARE(trend->plot()->title().text(), QStringLiteral("te_single.x across the folder's sessions"));
         for (int i = 0; i < 3; ++i) {
             const StoredResult stored = savedResult(sessions[i]);
             const auto figure = std::find_if(stored.figures.begin(), stored.figures.end(),

@@ -110,7 +110,7 @@ void buildTrendPlot(QwtPlot &plot, const TrendChartData &d)
     if (d.x.isEmpty())
         throw std::invalid_argument("trend plot: no points");
     const bool by_date = d.axis == TrendAxis::Date;
-    resetPlot(plot, QStringLiteral("%1 across archived sessions").arg(d.quantity),
+    resetPlot(plot, QStringLiteral("%1 across %2").arg(d.quantity, d.sessions_name),
               by_date ? QStringLiteral("session created (UTC)") : QStringLiteral("unit serial"),
               QStringLiteral("%1 (arcsec)").arg(d.quantity));
     if (by_date) {

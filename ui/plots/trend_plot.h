@@ -18,6 +18,7 @@ enum class TrendAxis { UnitSerial, Date };
 // control limits): one point per session, by creation time.
 struct TrendChartData {
     QString quantity;
+    QString sessions_name = QStringLiteral("archived sessions");  // the title's "across …"
     TrendAxis axis = TrendAxis::UnitSerial;
     QVector<double> x;            // UnitSerial: 0, 1, ... (labelled by `labels`); Date: ms since the epoch, UTC
     QStringList labels;           // each point's unit serial

@@ -93,6 +93,7 @@ void LibraryTrendView::draw()
     }
     try {
         chart_ = trendChartData(trend_->trend, axis_->currentIndex() == 1 ? TrendAxis::Date : TrendAxis::UnitSerial);
+        chart_->sessions_name = QStringLiteral("the folder's sessions");
         buildTrendPlot(*plot_, *chart_);
     } catch (const std::exception &e) {
         chart_.reset();

@@ -195,6 +195,15 @@ private slots:
     void teStaticWizardMatchesCommandLine() { wizardMatchesCommandLine(Procedure::TeStatic, 11, kTeStatic); }
     void hsfeWizardMatchesCommandLine() { wizardMatchesCommandLine(Procedure::Hsfe, 12, kHsfe); }
     void lsfeWizardMatchesCommandLine() { wizardMatchesCommandLine(Procedure::Lsfe, 13, kLsfe); }
+    // Offered by the Test menu like the method's procedures: a short magnitude ladder.
+    void sensitivityWizardMatchesCommandLine()
+    {
+        wizardMatchesCommandLine(Procedure::Sensitivity, 17,
+                                 {{QStringLiteral("sensitivity.magnitude_min"), QStringLiteral("6")},
+                                  {QStringLiteral("sensitivity.magnitude_max"), QStringLiteral("7")},
+                                  {QStringLiteral("sensitivity.positions"), QStringLiteral("2")},
+                                  {QStringLiteral("sensitivity.captures"), QStringLiteral("5")}});
+    }
     // The run's acquisition window, widened on the page, is the command line's (the
     // sessions' run options are compared whole).
     void wizardAcquisitionWindowMatchesCommandLine()

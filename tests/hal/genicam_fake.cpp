@@ -32,6 +32,21 @@ std::string fakeCameraExecutable() { return STARBENCH_ARV_FAKE_CAMERA; }
 
 hal::GenicamConversionGain fakeConversionGain() { return {4.0, 1.0, hal::GenicamGainScale::Linear}; }
 
+hal::GenicamConfig starFakeConfig(const std::string &serial)
+{
+    hal::GenicamConfig c;
+    c.device = serial;
+    c.field_of_view_deg = 8.0;
+    c.pixel_format = "Mono16";
+    c.region = hal::GenicamRegion{0, 0, 256, 256};
+    c.exposure_ms = 10.0;
+    c.gain = 4.0;  // 1 e-/ADU
+    c.conversion_gain = fakeConversionGain();
+    c.frame_rate_hz = 40.0;
+    c.frame_timeout_ms = 1000;
+    return c;
+}
+
 hal::GenicamConfig stockFakeConfig(const std::string &serial)
 {
     hal::GenicamConfig c;

@@ -117,6 +117,8 @@ hal::GenicamConversionGain fakeConversionGain();
 // The stock fake's settings for the tests: 512 x 512 Mono16 at 50 Hz, 10 ms, GainRaw 4
 // (1 e-/ADU).
 hal::GenicamConfig stockFakeConfig(const std::string &serial);
+// The star fake's settings for the tests: 256 x 256 Mono16 at 40 Hz, 10 ms, gain 4 (1 e-/ADU).
+hal::GenicamConfig starFakeConfig(const std::string &serial);
 // The stock pattern is a ramp along the anti-diagonals: every pixel equals its upper
 // right neighbour. A buffer with packets missing or left from an older frame breaks it.
 bool isWholeRamp(const hal::Frame &frame);

@@ -24,15 +24,9 @@ namespace {
 
 GenicamConfig linkConfig(const std::string &serial)
 {
-    GenicamConfig c;
-    c.device = serial;
-    c.field_of_view_deg = 8.0;
-    c.pixel_format = "Mono16";
-    c.region = GenicamRegion{0, 0, 256, 256};
+    GenicamConfig c = test::starFakeConfig(serial);
     c.exposure_ms = 2.0;
-    c.gain = 4.0;  // 1 e-/ADU
-    c.conversion_gain = test::fakeConversionGain();
-    c.frame_timeout_ms = 1000;
+    c.frame_rate_hz.reset();  // the trigger or the fake's own rate sets the pace
     return c;
 }
 

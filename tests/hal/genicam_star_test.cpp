@@ -25,20 +25,7 @@ test::StarFakeCamera &starCamera()
     return camera;
 }
 
-GenicamConfig starConfig()
-{
-    GenicamConfig c;
-    c.device = starCamera().serial();
-    c.field_of_view_deg = 8.0;
-    c.pixel_format = "Mono16";
-    c.region = GenicamRegion{0, 0, 256, 256};
-    c.exposure_ms = 10.0;
-    c.gain = 4.0;  // 1 e-/ADU
-    c.conversion_gain = test::fakeConversionGain();
-    c.frame_rate_hz = 40.0;
-    c.frame_timeout_ms = 1000;
-    return c;
-}
+GenicamConfig starConfig() { return test::starFakeConfig(starCamera().serial()); }
 
 // The spot in a 15 x 15 window about `near`, by the iteratively weighted centre of gravity.
 std::optional<SpotMeasurement> spotNear(const Frame &f, double x_px, double y_px)

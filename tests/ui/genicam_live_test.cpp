@@ -13,20 +13,7 @@ using namespace starbench;
 
 namespace {
 
-hal::GenicamConfig liveConfig(const std::string &serial)
-{
-    hal::GenicamConfig c;
-    c.device = serial;
-    c.field_of_view_deg = 8.0;
-    c.pixel_format = "Mono16";
-    c.region = hal::GenicamRegion{0, 0, 256, 256};
-    c.exposure_ms = 10.0;
-    c.gain = 4.0;  // 1 e-/ADU
-    c.conversion_gain = test::fakeConversionGain();
-    c.frame_rate_hz = 40.0;
-    c.frame_timeout_ms = 1000;
-    return c;
-}
+hal::GenicamConfig liveConfig(const std::string &serial) { return test::starFakeConfig(serial); }
 
 } // namespace
 

@@ -1,5 +1,6 @@
 #include "ui/report/report_sensitivity.h"
 
+#include "ui/plots/sensitivity_plots.h"
 #include "ui/report/report_format.h"
 
 #include <cmath>
@@ -93,6 +94,16 @@ ReportSection sensitivitySection(const CampaignResult &r)
                               neaCheck(r, m.magnitude)});
     }
     section.addTable(std::move(table));
+    if (!s.magnitudes.empty()) {
+        const SensitivityResult *data = &s;
+        section.addPlot(ReportPlot{QStringLiteral("Detection against magnitude"),
+                                   QStringLiteral("The share of captures that found the star, with its Wilson interval, "
+                                                  "the chosen detection probability and the limiting magnitude."),
+                                   [data](QwtPlot &plot) { buildSensitivityDetectionPlot(plot, *data); }});
+        section.addPlot(ReportPlot{QStringLiteral("NEA against magnitude"),
+                                   QStringLiteral("The NEA of each axis (1σ, arcsec) and the Cramér-Rao bound beside it."),
+                                   [data](QwtPlot &plot) { buildSensitivityNeaPlot(plot, *data, NeaUnit::Arcsec); }});
+    }
     if (std::isnan(r.options.sensitivity.noise.psf_sigma_px) || std::isnan(r.options.sensitivity.noise.pixel_noise_e))
         section.addParagraph(QStringLiteral("No Cramér-Rao bound: the sensor's PSF width and pixel noise were not given "
                                             "(sensitivity.psf_sigma_px, sensitivity.pixel_noise_e)."),

@@ -2,6 +2,7 @@
 
 #include "ui/plots/environment_plot.h"
 #include "ui/plots/lsfe_plots.h"
+#include "ui/plots/sensitivity_plots.h"
 #include "ui/plots/series_plots.h"
 #include "ui/plots/te_plots.h"
 
@@ -80,6 +81,12 @@ std::vector<ReviewPlot> reviewPlots(const std::shared_ptr<const ReviewedSession>
             addHsfePlots(session, plots);
         if (r.lsfe)
             addLsfePlots(session, plots);
+        if (r.sensitivity && !r.sensitivity->magnitudes.empty()) {
+            plots.push_back({tr("Detection against magnitude"),
+                             [session](QwtPlot &p) { buildSensitivityDetectionPlot(p, *session->result->sensitivity); }});
+            plots.push_back({tr("NEA against magnitude"),
+                             [session](QwtPlot &p) { buildSensitivityNeaPlot(p, *session->result->sensitivity); }});
+        }
     }
     if (!session->environment.empty())
         plots.push_back({tr("Lab conditions"),

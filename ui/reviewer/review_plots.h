@@ -21,7 +21,8 @@ struct ReviewPlot {
 // Every plot the session's data allows, in report order: TE sigma map (total, X, Y),
 // sigma per position and deviation scatter; the static TE's attitude series; HSFE
 // residuals, energy and S-curves; LSFE surface (total, X, Y), residual map and error
-// vectors; the environment trends. A part the session did not run has none.
+// vectors; sensitivity's detection and NEA against magnitude; the environment trends. A
+// part the session did not run has none.
 std::vector<ReviewPlot> reviewPlots(const std::shared_ptr<const ReviewedSession> &session);
 
 } // namespace starbench::ui

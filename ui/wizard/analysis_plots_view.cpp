@@ -2,6 +2,7 @@
 
 #include "ui/plots/plot_interaction.h"
 #include "ui/plots/lsfe_plots.h"
+#include "ui/plots/sensitivity_plots.h"
 #include "ui/plots/series_plots.h"
 #include "ui/plots/te_plots.h"
 
@@ -63,6 +64,13 @@ const std::vector<PlotKind> &plotKinds()
         {QStringLiteral("lsfe-surface"), QT_TRANSLATE_NOOP("starbench::ui::AnalysisPlotsView", "LSFE error surface"),
          [](const AnalysisSnapshot &s) { return s.final && s.result.lsfe.has_value(); },
          [](QwtPlot &p, const AnalysisSnapshot &s) { buildLsfeSurfacePlot(p, *s.result.lsfe); }},
+        {QStringLiteral("sensitivity-detection"),
+         QT_TRANSLATE_NOOP("starbench::ui::AnalysisPlotsView", "Detection against magnitude"),
+         [](const AnalysisSnapshot &s) { return s.result.sensitivity && !s.result.sensitivity->magnitudes.empty(); },
+         [](QwtPlot &p, const AnalysisSnapshot &s) { buildSensitivityDetectionPlot(p, *s.result.sensitivity); }},
+        {QStringLiteral("sensitivity-nea"), QT_TRANSLATE_NOOP("starbench::ui::AnalysisPlotsView", "NEA against magnitude"),
+         [](const AnalysisSnapshot &s) { return s.result.sensitivity && !s.result.sensitivity->magnitudes.empty(); },
+         [](QwtPlot &p, const AnalysisSnapshot &s) { buildSensitivityNeaPlot(p, *s.result.sensitivity); }},
     };
     return kinds;
 }

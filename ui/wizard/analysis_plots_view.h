@@ -17,7 +17,8 @@ class LivePlotView;
 // The analysis plots of a run, one tab each, as the data allows: TE sigma per position,
 // centroid scatter and sigma map; the static TE's attitude error series; the HSFE
 // residuals along each route and the S-curves; the LSFE error vectors and residual map
-// (and, for a final result, the fitted surface). showSnapshot() rebuilds them in place, keeping
+// (and, for a final result, the fitted surface); the sensitivity's detection and NEA against
+// magnitude. showSnapshot() rebuilds them in place, keeping
 // an operator's zoom; every plot zooms, pans and exports (LivePlotView).
 class AnalysisPlotsView : public QWidget {
     Q_OBJECT
@@ -28,7 +29,7 @@ public:
     void showSnapshot(const AnalysisSnapshot &snapshot);
     // Keys of the plots shown ("te-sigma", "te-scatter", "te-map", "attitude",
     // "hsfe-residual", "hsfe-scurve-x", "hsfe-scurve-y", "lsfe-vectors", "lsfe-residual",
-    // "lsfe-surface"), in tab order.
+    // "lsfe-surface", "sensitivity-detection", "sensitivity-nea"), in tab order.
     QStringList plotKeys() const;
     QwtPlot *plot(const QString &key) const;
     QString caption() const;

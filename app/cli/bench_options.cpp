@@ -1,5 +1,7 @@
 #include "app/cli/bench_options.h"
 
+#include "core/plan/acceptance_include.h"
+
 #include <functional>
 #include <stdexcept>
 
@@ -77,6 +79,20 @@ const std::vector<ParameterSlot> &parameterSlots()
         STARBENCH_INT("sensitivity.positions", sensitivity.positions),
         STARBENCH_DOUBLE("sensitivity.off_axis_fraction", sensitivity.off_axis_fraction),
         STARBENCH_INT("sensitivity.captures", sensitivity.captures),
+        // A comma-separated list, empty for none: "acceptance.include=sensitivity".
+        {"acceptance.include",
+         [](PlanParameters &p, const QString &v, const QString &) {
+             std::vector<std::string> names;
+             for (const QString &name : v.split(QLatin1Char(','), Qt::SkipEmptyParts))
+                 names.push_back(name.trimmed().toStdString());
+             p.acceptance_include = acceptanceIncludeFromNames(names);
+         },
+         [](const PlanParameters &p) {
+             QStringList names;
+             for (Procedure procedure : p.acceptance_include)
+                 names << QString::fromStdString(procedureName(procedure));
+             return names.join(QLatin1Char(','));
+         }},
         STARBENCH_BOOL("optimise_order", optimise_order),
     };
     return table;

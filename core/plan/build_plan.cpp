@@ -44,7 +44,7 @@ Plan buildPlan(const PlanParameters &parameters, const PlanInstrument &instrumen
     Plan plan;
     plan.parameters = parameters;
     plan.instrument = instrument;
-    for (Procedure part : partsOf(parameters.procedure)) {
+    for (Procedure part : partsOf(parameters)) {
         std::vector<PlanStep> steps = partSteps(part, parameters, geometry);
         if (parameters.optimise_order && isReordered(part))
             plan.ordering.push_back(orderForShortTravel(steps, part, instrument));

@@ -33,7 +33,7 @@ std::string pixelText(double x_px, double y_px)
 
 void addWarnings(const PlanParameters &p, const PlanInstrument &in, std::vector<std::string> &warnings)
 {
-    for (Procedure part : partsOf(p.procedure)) {
+    for (Procedure part : partsOf(p)) {
         if (part == Procedure::TeStatic) {
             if (p.te_static.duration_s < 1800.0)
                 warnings.push_back("te-static: a series of " + text(p.te_static.duration_s)
@@ -134,14 +134,16 @@ void checkMagnitude(int index, const PlanStep &step, const PlanInstrument &in, s
         return;
     }
     const double m = step.star_magnitude;
+    const std::string stated =
+        in.star_magnitude_range_source.empty() ? "" : " (stated by " + in.star_magnitude_range_source + ")";
     if (in.star_magnitude_min && m < *in.star_magnitude_min)
         problems.push_back({index, stepLabel(index, step) + ": magnitude " + text(m)
                                        + " is brighter than the star simulator's brightest, "
-                                       + text(*in.star_magnitude_min)});
+                                       + text(*in.star_magnitude_min) + stated});
     if (in.star_magnitude_max && m > *in.star_magnitude_max)
         problems.push_back({index, stepLabel(index, step) + ": magnitude " + text(m)
                                        + " is fainter than the star simulator's faintest, "
-                                       + text(*in.star_magnitude_max)});
+                                       + text(*in.star_magnitude_max) + stated});
 }
 
 std::string sourceText(StepKind kind, CentroidSource centroids)
@@ -198,7 +200,7 @@ DryRunReport dryRun(const Plan &plan)
             report.problems.push_back({index, "step " + std::to_string(index) + ": index is "
                                                   + std::to_string(step.index) + ", expected " + std::to_string(index)});
         if (step.part == Procedure::Acceptance)
-            report.problems.push_back({index, stepLabel(index, step) + ": a step belongs to one of the four parts"});
+            report.problems.push_back({index, stepLabel(index, step) + ": a step belongs to one of the plan's parts"});
         if (step.captures < 1)
             report.problems.push_back({index, stepLabel(index, step) + ": captures is "
                                                   + std::to_string(step.captures) + ", at least 1 is needed"});

@@ -14,7 +14,7 @@ namespace starbench {
 
 // The test procedures of the method, and sensitivity, which extends it (detection and
 // centroid noise against the star's magnitude, docs/METHOD-NOTES.md). Acceptance runs the
-// method's four in sequence.
+// method's four in sequence, then the procedures its plan includes (acceptance.include).
 enum class Procedure { TeStatic, TeSingle, Hsfe, Lsfe, Acceptance, Sensitivity };
 
 // "te-static", "te-single", "hsfe", "lsfe", "acceptance", "sensitivity".
@@ -26,6 +26,11 @@ std::optional<Procedure> procedureFromName(std::string_view name);
 // pattern first, while the table rests at home). Throws std::invalid_argument for a
 // value outside the enum.
 std::vector<Procedure> partsOf(Procedure procedure);
+
+struct PlanParameters;
+// The parts of a plan of these parameters: partsOf(parameters.procedure), and for
+// acceptance the procedures it includes after the method's four, in their order.
+std::vector<Procedure> partsOf(const PlanParameters &parameters);
 
 enum class StepKind {
     // The static multi-star pattern on, the table at rest: record `captures` outputs of
@@ -46,7 +51,7 @@ std::optional<StepKind> stepKindFromName(std::string_view name);
 // or nothing of it).
 struct PlanStep {
     int index = 0;                           // position in Plan::steps; the key in a session
-    Procedure part = Procedure::TeSingle;    // te-static, te-single, hsfe or lsfe, never acceptance
+    Procedure part = Procedure::TeSingle;    // one of the plan's parts (partsOf), never acceptance
     StepKind kind = StepKind::StarCaptures;
     hal::TurntablePosition target;           // table angles, degrees; (0, 0) for AttitudeSeries
     double expected_x_px = 0.0;              // StarCaptures: where the nominal camera puts the star
@@ -123,6 +128,10 @@ struct PlanParameters {
     HsfeParameters hsfe;
     LsfeParameters lsfe;
     SensitivityParameters sensitivity;
+    // Acceptance only: the procedures run after the method's four, in this order, each with
+    // its own parameters above (acceptance.include; core/plan/acceptance_include.h lists
+    // which). Empty, the default: the method's four alone.
+    std::vector<Procedure> acceptance_include;
     bool optimise_order = true;  // visit random positions in a short-travel order
 };
 
@@ -150,9 +159,11 @@ struct PlanInstrument {
     // not stored with the plan).
     CentroidSource centroids = CentroidSource::Pixels;
     // The star simulator's magnitude range where the bench knows it (not stored with the
-    // plan either): the dry run refuses a sensitivity ladder outside it.
+    // plan either): the dry run refuses a sensitivity ladder outside it, naming who stated
+    // it ("the bench file", "the star simulator"; planInstrumentOf).
     std::optional<double> star_magnitude_min;
     std::optional<double> star_magnitude_max;
+    std::string star_magnitude_range_source;
 };
 
 // Travel of the random positions of one part, in the generated and in the visited order.

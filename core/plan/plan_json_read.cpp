@@ -1,5 +1,6 @@
 #include "core/plan/plan.h"
 
+#include "core/plan/acceptance_include.h"
 #include "core/plan/json_array_split.h"
 #include "core/plan/procedure_names.h"
 
@@ -45,7 +46,15 @@ PlanParameters readParameters(Fields f, int version)
     Fields l = f.object("lsfe");
     p.lsfe = {l.integer("positions"), l.integer("captures"), l.number("region_fraction"), l.boolean("jittered_grid"),
               version >= 2 ? l.integer("reference_every") : 0};
-    const std::vector<Procedure> parts = partsOf(p.procedure);
+    // Only an acceptance plan that includes procedures has the member: the others read as before.
+    if (std::optional<Fields> a = f.optionalObject("acceptance")) {
+        const json::JsonArrayReader include = a->array("include");
+        std::vector<std::string> names;
+        for (std::size_t i = 0; i < include.size(); ++i)
+            names.push_back(include.string(i));
+        p.acceptance_include = acceptanceIncludeFromNames(names, kSource);
+    }
+    const std::vector<Procedure> parts = partsOf(p);
     if (std::find(parts.begin(), parts.end(), Procedure::Sensitivity) != parts.end()) {
         Fields m = f.object("sensitivity");
         p.sensitivity = {m.number("magnitude_min"), m.number("magnitude_max"), m.number("magnitude_step"),
@@ -71,16 +80,17 @@ PlanInstrument readInstrument(Fields f)
     return in;
 }
 
-PlanStep readStep(Fields f, int expected_index, Procedure procedure, int version)
+PlanStep readStep(Fields f, int expected_index, const PlanParameters &parameters, int version)
 {
     PlanStep s;
     s.index = f.integer("index");
     if (s.index != expected_index)
         f.fail("index", std::to_string(expected_index) + " (the steps in order)", std::to_string(s.index));
     s.part = procedureOf(f, "part");
-    const std::vector<Procedure> parts = partsOf(procedure);
+    const std::vector<Procedure> parts = partsOf(parameters);
     if (std::find(parts.begin(), parts.end(), s.part) == parts.end())
-        f.fail("part", "a part of a " + procedureName(procedure) + " plan", "\"" + procedureName(s.part) + "\"");
+        f.fail("part", "a part of a " + procedureName(parameters.procedure) + " plan",
+               "\"" + procedureName(s.part) + "\"");
     s.kind = f.choice("kind", kStepKindNames);
     Fields target = f.object("target");
     s.target = {target.number("rotation_deg"), target.number("tilt_deg")};
@@ -124,7 +134,7 @@ std::optional<QJsonDocument> parsed(std::string_view text)
 // The steps parsed one at a time from their own text; nullopt when one of them is not
 // JSON, so that the whole text's parse names the offset.
 std::optional<std::vector<PlanStep>> readSplitSteps(const std::vector<std::string_view> &elements,
-                                                    Procedure procedure, int version)
+                                                    const PlanParameters &parameters, int version)
 {
     std::vector<PlanStep> steps;
     steps.reserve(elements.size());
@@ -135,7 +145,7 @@ std::optional<std::vector<PlanStep>> readSplitSteps(const std::vector<std::strin
         const std::string path = json::indexPath("steps", i);
         if (!doc->isObject())
             throw json::JsonFieldError(kSource, path, "an object", doc->isArray() ? "an array" : "a single value");
-        steps.push_back(readStep(Fields(doc->object(), kSource, path), static_cast<int>(i), procedure, version));
+        steps.push_back(readStep(Fields(doc->object(), kSource, path), static_cast<int>(i), parameters, version));
     }
     return steps;
 }
@@ -174,14 +184,14 @@ Plan planFromJson(const std::string &json)
     std::optional<std::vector<PlanStep>> steps;
     if (split) {
         (void)root->array("steps");  // the placeholder: the member is there and an array
-        steps = readSplitSteps(split->elements, plan.parameters.procedure, version);
+        steps = readSplitSteps(split->elements, plan.parameters, version);
     }
     if (!steps) {
         // Unsplit, or a step that is not JSON: the whole text's parse names the offset.
         const json::JsonArrayReader array = json::parseJsonObject(json, kSource).array("steps");
         steps.emplace();
         for (std::size_t i = 0; i < array.size(); ++i)
-            steps->push_back(readStep(array.object(i), static_cast<int>(i), plan.parameters.procedure, version));
+            steps->push_back(readStep(array.object(i), static_cast<int>(i), plan.parameters, version));
     }
     plan.steps = std::move(*steps);
     const json::JsonArrayReader ordering = root->array("ordering");

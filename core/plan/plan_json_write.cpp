@@ -43,7 +43,13 @@ QJsonObject parametersJson(const PlanParameters &p)
                             {"jittered_grid", p.lsfe.jittered_grid},
                             {"reference_every", p.lsfe.reference_every}};
     // Only a plan with the ladder carries its parameters: the other plans read as before.
-    const std::vector<Procedure> parts = partsOf(p.procedure);
+    if (!p.acceptance_include.empty()) {
+        QJsonArray include;
+        for (Procedure procedure : p.acceptance_include)
+            include.append(name(procedure));
+        o["acceptance"] = QJsonObject{{"include", include}};
+    }
+    const std::vector<Procedure> parts = partsOf(p);
     if (std::find(parts.begin(), parts.end(), Procedure::Sensitivity) != parts.end())
         o["sensitivity"] = QJsonObject{{"magnitude_min", p.sensitivity.magnitude_min},
                                        {"magnitude_max", p.sensitivity.magnitude_max},

@@ -20,6 +20,14 @@ std::vector<Procedure> partsOf(Procedure procedure)
                                 + std::to_string(static_cast<int>(procedure)) + ")");
 }
 
+std::vector<Procedure> partsOf(const PlanParameters &parameters)
+{
+    std::vector<Procedure> parts = partsOf(parameters.procedure);
+    if (parameters.procedure == Procedure::Acceptance)
+        parts.insert(parts.end(), parameters.acceptance_include.begin(), parameters.acceptance_include.end());
+    return parts;
+}
+
 std::string stepKindName(StepKind kind)
 {
     return std::string(kStepKindNames.name(kind));

@@ -1,5 +1,6 @@
 #include "core/plan/plan.h"
 
+#include "core/plan/acceptance_include.h"
 #include "core/plan/part_plans.h"
 
 #include "core/json/json_error.h"
@@ -154,7 +155,12 @@ void validatePlanInstrument(const PlanInstrument &in, const std::string &source)
 void validatePlanParameters(const PlanParameters &p, const PlanInstrument &instrument, const std::string &source)
 {
     const Refusal r(source, "parameters");
-    for (Procedure part : partsOf(p.procedure)) {
+    if (p.procedure == Procedure::Acceptance)
+        validateAcceptanceInclude(p.acceptance_include, source);
+    else if (!p.acceptance_include.empty())
+        r.refuse("acceptance.include", "no procedures (only an acceptance plan includes others)",
+                 std::to_string(p.acceptance_include.size()) + " procedures");
+    for (Procedure part : partsOf(p)) {
         switch (part) {
         case Procedure::TeStatic:
             validateTeStatic(p.te_static, r);

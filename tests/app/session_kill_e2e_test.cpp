@@ -117,8 +117,25 @@ int maxKillPoints()
     return qEnvironmentVariableIntValue("STARBENCH_KILL_EVERY_WRITE") == 1 ? 1 << 20 : 40;
 }
 
+// An acceptance run of the method's four, each as short as its analysis allows, and the
+// sensitivity ladder it includes: 1 + 2 + 6 x 3 + 12 + 3 steps.
+constexpr int kAcceptanceSteps = 36;
+
 QStringList shortRun(const QString &out, const QString &procedure = QStringLiteral("te-single"))
 {
+    const QString param = QStringLiteral("--param");
+    if (procedure == QLatin1String("acceptance"))
+        return {QStringLiteral("run"), QStringLiteral("acceptance"), QStringLiteral("--seed"), QStringLiteral("5"),
+                param, QStringLiteral("acceptance.include=sensitivity"),
+                param, QStringLiteral("te_static.duration_s=4"), param, QStringLiteral("te_static.chunk_s=4"),
+                param, QStringLiteral("te_single.positions=2"), param, QStringLiteral("te_single.captures=5"),
+                param, QStringLiteral("hsfe.steps_per_route=3"), param, QStringLiteral("hsfe.captures_per_step=2"),
+                param, QStringLiteral("hsfe.reference_every=0"),
+                param, QStringLiteral("lsfe.positions=12"), param, QStringLiteral("lsfe.captures=2"),
+                param, QStringLiteral("lsfe.reference_every=0"),
+                param, QStringLiteral("sensitivity.magnitude_min=10"), param, QStringLiteral("sensitivity.magnitude_max=12"),
+                param, QStringLiteral("sensitivity.magnitude_step=1"), param, QStringLiteral("sensitivity.positions=1"),
+                param, QStringLiteral("sensitivity.captures=5"), QStringLiteral("--out"), out};
     if (procedure == QLatin1String("sensitivity"))
         // Magnitudes 10, 11, 12 at the centre: the last is lost in the noise, every capture
         // of it a non-detection that a resumed run must record as such.
@@ -149,6 +166,13 @@ private slots:
     void killAtEveryWriteOfASensitivityRunLeavesASessionThatResumesOrVerifies()
     {
         killRunAtWrites(QStringLiteral("sensitivity"), maxKillPoints() > 40 ? maxKillPoints() : 12);
+    }
+
+    // Few points: acceptance with the ladder it includes (acceptance.include) resumes into
+    // the included part as into its own.
+    void killAtWritesOfAnAcceptanceRunIncludingSensitivityLeavesASessionThatResumesOrVerifies()
+    {
+        killRunAtWrites(QStringLiteral("acceptance"), maxKillPoints() > 40 ? maxKillPoints() : 8, kAcceptanceSteps);
     }
 
     void killAtEveryWriteOfAnalyzeSaveLeavesAVerifiedSession()
@@ -192,7 +216,7 @@ private slots:
 private:
     // Kills a short run of `procedure` at `kill_points` of its writes and checks each
     // session it leaves (one test function per procedure: each gets QtTest's own time limit).
-    void killRunAtWrites(const QString &procedure, int kill_points)
+    void killRunAtWrites(const QString &procedure, int kill_points, int plan_steps = kPlanSteps)
     {
         const auto shortRun = [&procedure](const QString &out) { return ::shortRun(out, procedure); };
         QTemporaryDir dir;
@@ -232,7 +256,7 @@ private:
                                                             .arg(reported).arg(steps) + v.out));
             if (v.exit_code == 0) {
                 ++closed;
-                QCOMPARE(steps, kPlanSteps);
+                QCOMPARE(steps, plan_steps);
                 const Outcome a = starbench({QStringLiteral("analyze"), path});
                 QVERIFY2(a.exit_code == 0, qPrintable(at + a.err));
                 continue;
@@ -243,7 +267,7 @@ private:
             QVERIFY2(resumed.exit_code == 0, qPrintable(at + resumed.out + resumed.err));
             const Outcome sealed = starbench({QStringLiteral("verify"), path});
             QVERIFY2(sealed.exit_code == 0, qPrintable(at + sealed.out + sealed.err));
-            QCOMPARE(chainedSteps(sealed.out), kPlanSteps);
+            QCOMPARE(chainedSteps(sealed.out), plan_steps);
         }
         qInfo("run %s: %d writes, %d kill points (%d before the session existed, %d open, %d closed), %.1f s",
               qPrintable(procedure), writes, static_cast<int>(points.size()), absent, open, closed, static_cast<double>(timer.elapsed()) / 1000.0);

@@ -33,7 +33,7 @@ PlanPreview computePlanPreview(const PlanParameters &parameters, const PlanInstr
 long long plannedPositions(const PlanParameters &parameters)
 {
     long long positions = 0;
-    for (Procedure part : partsOf(parameters.procedure)) {
+    for (Procedure part : partsOf(parameters)) {
         if (part == Procedure::TeSingle)
             positions += parameters.te_single.positions;
         else if (part == Procedure::Hsfe)

@@ -1,6 +1,7 @@
 #include "ui/planner/planner_form.h"
 
 #include "ui/planner/planner_model.h"
+#include "core/plan/acceptance_include.h"
 #include "core/plan/procedure_names.h"
 
 #include <QCheckBox>
@@ -51,6 +52,16 @@ PlannerForm::PlannerForm(PlannerModel &model, QWidget *parent) : QWidget(parent)
     procedure_->setCurrentIndex(procedure_->findData(static_cast<int>(model_.procedure())));
     auto *top = new QFormLayout;
     top->addRow(tr("Procedure"), procedure_);
+    auto *includes = new QVBoxLayout;
+    for (Procedure p : kAcceptanceIncludable) {
+        auto *check = new QCheckBox(QString::fromStdString(procedureName(p)), this);
+        check->setObjectName(QStringLiteral("plannerInclude:") + QString::fromStdString(procedureName(p)));
+        check->setChecked(model_.isIncluded(p));
+        connect(check, &QCheckBox::toggled, this, [this, p](bool on) { model_.setIncluded(p, on); });
+        includes->addWidget(check);
+        includes_[static_cast<int>(p)] = check;
+    }
+    top->addRow(tr("Acceptance also runs"), includes);
     layout->addLayout(top);
     connect(procedure_, &QComboBox::currentIndexChanged, this,
             [this](int index) { model_.setProcedure(static_cast<Procedure>(procedure_->itemData(index).toInt())); });
@@ -121,6 +132,10 @@ void PlannerForm::reload()
         const QSignalBlocker block(procedure_);
         procedure_->setCurrentIndex(procedure_->findData(static_cast<int>(model_.procedure())));
     }
+    for (auto it = includes_.cbegin(); it != includes_.cend(); ++it) {
+        const QSignalBlocker block(it.value());
+        it.value()->setChecked(model_.isIncluded(static_cast<Procedure>(it.key())));
+    }
     for (auto it = editors_.cbegin(); it != editors_.cend(); ++it) {
         const QSignalBlocker block(it.value());
         const QString text = model_.text(it.key());
@@ -136,6 +151,8 @@ void PlannerForm::reload()
 
 void PlannerForm::showValidation()
 {
+    for (QCheckBox *check : includes_)
+        check->setEnabled(model_.procedure() == Procedure::Acceptance);
     for (auto it = groups_.cbegin(); it != groups_.cend(); ++it) {
         bool used = it.key().isEmpty();
         for (const PlannerField &field : plannerFields())

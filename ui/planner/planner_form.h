@@ -3,6 +3,7 @@
 #include <QMap>
 #include <QWidget>
 
+class QCheckBox;
 class QComboBox;
 class QGroupBox;
 class QLabel;
@@ -15,7 +16,9 @@ class PlannerModel;
 // (integers in spin boxes, numbers and the seed in line edits that accept "1/3", flags
 // in check boxes). Every edit goes to the model at once; a field the model refuses is
 // marked and its reason shown under it; the parts the procedure does not use are greyed.
-// Editors are named "plannerField:<key>", reasons "plannerError:<key>".
+// Acceptance has a check box per procedure it can include ("plannerInclude:<procedure>"),
+// enabled while acceptance is chosen. Editors are named "plannerField:<key>", reasons
+// "plannerError:<key>".
 class PlannerForm : public QWidget {
     Q_OBJECT
 public:
@@ -29,6 +32,7 @@ private:
 
     PlannerModel &model_;
     QComboBox *procedure_;
+    QMap<int, QCheckBox *> includes_;  // by Procedure
     QMap<QString, QWidget *> editors_;
     QMap<QString, QLabel *> reasons_;
     QMap<QString, QGroupBox *> groups_;  // by part name; "" for the fields of every part

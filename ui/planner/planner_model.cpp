@@ -1,6 +1,7 @@
 #include "ui/planner/planner_model.h"
 
 #include "core/json/json_error.h"
+#include "core/plan/acceptance_include.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -70,7 +71,10 @@ bool PlannerModel::isUsed(const QString &key) const
         return false;
     if (!field->part)
         return true;
-    const std::vector<Procedure> parts = partsOf(procedure_);
+    PlanParameters chosen;
+    chosen.procedure = procedure_;
+    chosen.acceptance_include = included_;
+    const std::vector<Procedure> parts = partsOf(chosen);
     return std::find(parts.begin(), parts.end(), *field->part) != parts.end();
 }
 
@@ -91,12 +95,34 @@ std::optional<PlanParameters> PlannerModel::validParameters() const
         return std::nullopt;
     PlanParameters parameters = good_;
     parameters.procedure = procedure_;
+    parameters.acceptance_include = procedure_ == Procedure::Acceptance ? included_ : std::vector<Procedure>{};
     return parameters;
+}
+
+bool PlannerModel::isIncluded(Procedure procedure) const
+{
+    return std::find(included_.begin(), included_.end(), procedure) != included_.end();
+}
+
+void PlannerModel::setIncluded(Procedure procedure, bool included)
+{
+    if (!isAcceptanceIncludable(procedure))
+        throw std::invalid_argument("planner: acceptance cannot include " + procedureName(procedure));
+    if (included == isIncluded(procedure))
+        return;
+    std::vector<Procedure> next;
+    for (Procedure p : kAcceptanceIncludable)
+        if (p == procedure ? included : isIncluded(p))
+            next.push_back(p);
+    included_ = std::move(next);
+    revalidate();
+    emit changed();
 }
 
 void PlannerModel::setParameters(const PlanParameters &parameters)
 {
     procedure_ = parameters.procedure;
+    included_ = parameters.acceptance_include;
     for (const PlannerField &field : plannerFields())
         texts_[field.key] = field.format(parameters);
     revalidate();
@@ -113,9 +139,11 @@ void PlannerModel::revalidate()
         if (!reason.isEmpty())
             errors_[field.key] = reason;
     }
-    // Every part is checked (acceptance uses them all). Each refusal names one field: mark
-    // it, put its last valid value back and check again, so every bad field gets its reason.
+    // Every part is checked (acceptance, including all it can include, uses them all). Each
+    // refusal names one field: mark it, put its last valid value back and check again, so
+    // every bad field gets its reason.
     candidate.procedure = Procedure::Acceptance;
+    candidate.acceptance_include.assign(kAcceptanceIncludable.begin(), kAcceptanceIncludable.end());
     for (std::size_t attempt = 0; attempt <= plannerFields().size(); ++attempt) {
         try {
             validatePlanParameters(candidate, instrument_);
@@ -135,6 +163,7 @@ void PlannerModel::revalidate()
     if (plan_error_.isEmpty())
         good_ = candidate;
     good_.procedure = procedure_;
+    good_.acceptance_include.clear();
 }
 
 } // namespace starbench::ui

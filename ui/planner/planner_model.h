@@ -29,6 +29,13 @@ public:
     Procedure procedure() const { return procedure_; }
     void setProcedure(Procedure procedure);
 
+    // Whether acceptance runs `procedure` after the method's four (acceptance.include,
+    // in kAcceptanceIncludable's order). Kept while another procedure is chosen, used only
+    // by acceptance. setIncluded throws std::invalid_argument for a procedure that cannot
+    // be included.
+    bool isIncluded(Procedure procedure) const;
+    void setIncluded(Procedure procedure, bool included);
+
     // Sets a field's text and revalidates; returns whether that field is now valid.
     // Throws std::invalid_argument for a key that names no field.
     bool setText(const QString &key, const QString &text);
@@ -57,6 +64,7 @@ private:
 
     PlanInstrument instrument_;
     Procedure procedure_ = Procedure::TeSingle;
+    std::vector<Procedure> included_;  // acceptance.include
     QMap<QString, QString> texts_;
     QMap<QString, QString> errors_;
     QString plan_error_;         // a refusal no field is named in

@@ -329,6 +329,16 @@ BenchConfig parseBenchConfig(const QByteArray &json, const std::string &source)
     config.device_test = top.optionalBoolean("device_test").value_or(false);
     if (std::optional<JsonObjectReader> sim = top.optionalObject("sim"))
         config.sim = readSim(std::move(*sim));
+    if (std::optional<JsonObjectReader> range = top.optionalObject("star_magnitude_range")) {
+        const Range magnitudes = Range::between(-30.0, 30.0, "mag");
+        hal::MagnitudeRange stated{range->number("brightest", magnitudes), range->number("faintest", magnitudes)};
+        if (!(stated.brightest < stated.faintest))
+            range->fail("faintest", "a magnitude above brightest " + json::formatNumber(stated.brightest)
+                                        + " (fainter is larger)",
+                        json::formatNumber(stated.faintest));
+        range->refuseUnread("one of brightest, faintest");
+        config.star_magnitude_range = stated;
+    }
 
     JsonObjectReader devices = top.object("devices", "it names the backend of each device");
     for (BenchDevice d : kBenchDevices) {
@@ -342,7 +352,7 @@ BenchConfig parseBenchConfig(const QByteArray &json, const std::string &source)
         }
     }
     devices.refuseUnread("one of turntable, star_simulator, star_sensor, environment");
-    top.refuseUnread("one of schema, version, description, device_test, sim, devices");
+    top.refuseUnread("one of schema, version, description, device_test, star_magnitude_range, sim, devices");
     return config;
 }
 

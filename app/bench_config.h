@@ -1,5 +1,6 @@
 #pragma once
 
+#include "hal/api/star_simulator.h"
 #include "hal/camera/camera_config.h"
 #include "hal/camera/genicam_config.h"
 #include "hal/telemetry/transport.h"
@@ -107,6 +108,9 @@ struct BenchConfig {
     // "device_test": true — a bench for trying the devices, whose runs are not measurements
     // of the sensor (a locally simulated sensor beside a remote table is allowed to run).
     bool device_test = false;
+    // "star_magnitude_range": {"brightest": 0, "faintest": 10}: the star simulator's range as
+    // this bench states it, over the one the star simulator states (or for one that cannot).
+    std::optional<hal::MagnitudeRange> star_magnitude_range;
 
     const DeviceBackend &device(BenchDevice which) const;
     bool anyOnSim() const;

@@ -242,6 +242,7 @@ hal::Bench makeConfiguredBench(const BenchConfig &config, const BenchChoice &cho
         sim.clock = clockModeOf(choice.clock);
         hal::Bench bench = hal::sim::makeSimulatedBench(sim);
         bench.description = simDescription(profile, sim) + ", configured by " + config.source;
+        bench.stated_star_magnitude_range = config.star_magnitude_range;
         return bench;
     }
     // Modbus devices and a simd star sensor are real instruments: the whole bench runs on the wall clock, and
@@ -337,6 +338,7 @@ hal::Bench makeConfiguredBench(const BenchConfig &config, const BenchChoice &cho
         bench.measurement_problem = config.source + ": the star sensor is simulated locally and does not see the remote "
                                                     "turntable, so a run would not measure anything; put the sensor on "
                                                     "simd, replay, a camera, genicam or telemetry, or declare the bench \"device_test\": true";
+    bench.stated_star_magnitude_range = config.star_magnitude_range;
     return bench;
 }
 

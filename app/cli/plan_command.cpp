@@ -20,13 +20,19 @@ namespace {
 // position, where the star is and how many captures each rung takes.
 void printSensitivityLadder(const Plan &plan, QTextStream &out)
 {
-    const std::vector<Procedure> parts = partsOf(plan.parameters.procedure);
+    const std::vector<Procedure> parts = partsOf(plan.parameters);
     if (std::find(parts.begin(), parts.end(), Procedure::Sensitivity) == parts.end())
         return;
     const SensitivityParameters &s = plan.parameters.sensitivity;
     const std::vector<double> magnitudes = sensitivityMagnitudes(s);
     out << "  magnitude ladder: " << magnitudes.size() << " magnitudes " << s.magnitude_min << " .. "
         << magnitudes.back() << " in " << s.magnitude_step << ", K = " << s.captures << " captures each\n";
+    const PlanInstrument &in = plan.instrument;
+    if (in.star_magnitude_min && in.star_magnitude_max)
+        out << "  star simulator range: " << *in.star_magnitude_min << " .. " << *in.star_magnitude_max
+            << " (stated by " << QString::fromStdString(in.star_magnitude_range_source) << ")\n";
+    else
+        out << "  star simulator range: not stated (the ladder is not checked against one)\n";
     int position = 0;
     double last_x = NAN, last_y = NAN;
     for (const PlanStep &step : plan.steps) {

@@ -75,6 +75,17 @@ PlanInstrument planInstrumentOf(hal::Bench &bench)
     if (const double rate_hz = bench.star_sensor->attitudeRateHz(); rate_hz > 0.0)
         instrument.attitude_rate_hz = rate_hz;
     instrument.limits = bench.turntable->limits();
+    // The bench file's statement of the star simulator's range over the simulator's own.
+    std::optional<hal::MagnitudeRange> range = bench.stated_star_magnitude_range;
+    instrument.star_magnitude_range_source = range ? "the bench file" : "";
+    if (!range && bench.star_simulator) {
+        range = bench.star_simulator->magnitudeRange();
+        instrument.star_magnitude_range_source = range ? "the star simulator" : "";
+    }
+    if (range) {
+        instrument.star_magnitude_min = range->brightest;
+        instrument.star_magnitude_max = range->faintest;
+    }
     instrument.centroids = info.sends_pixels        ? CentroidSource::Pixels
                            : info.reports_centroids ? CentroidSource::Reported
                                                     : CentroidSource::None;

@@ -36,8 +36,9 @@ SessionHeader makeRunHeader(const SessionIdentity &identity, const Plan &plan, c
 RunDevices prepareRunDevices(hal::Bench &bench, const Plan &plan);
 
 // What a plan needs of the bench: the sensor's detector, field, exposure and attitude
-// rate, where its star centroids come from (pixels, reported, none), and the table's soft
-// limits.
+// rate, where its star centroids come from (pixels, reported, none), the table's soft
+// limits, and the star simulator's magnitude range: the bench file's statement when it has
+// one, else the range the star simulator states, else none.
 PlanInstrument planInstrumentOf(hal::Bench &bench);
 
 // The analysis of a closed session as the command line stores it (default options, no

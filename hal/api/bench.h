@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace starbench::hal {
@@ -28,6 +29,9 @@ struct Bench {
     // does not see a remote table); empty when it would. A plan on such a bench is refused
     // at the dry run unless the bench is declared a device test.
     std::string measurement_problem;
+    // The star simulator's magnitude range as the bench file states it ("star_magnitude_range"):
+    // it overrides the range the star simulator states of itself (StarSimulator::magnitudeRange).
+    std::optional<MagnitudeRange> stated_star_magnitude_range;
     // A one-line account of the star sensor's link (frames, bad frames, latency) for a
     // sensor heard through a link of its own (telemetry); empty for the others.
     std::function<std::string()> sensor_link_report;

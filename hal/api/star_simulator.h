@@ -1,6 +1,6 @@
 #pragma once
 
-
+#include <optional>
 #include <vector>
 
 namespace starbench::hal {
@@ -14,6 +14,13 @@ struct CatalogueStar {
     double y = 0.0;
     double z = 1.0;
     double magnitude = 6.0;
+};
+
+// The magnitudes a star simulator can present: brightest <= faintest (a smaller magnitude
+// is brighter).
+struct MagnitudeRange {
+    double brightest = 0.0;
+    double faintest = 0.0;
 };
 
 enum class StarSimulatorMode {
@@ -38,6 +45,8 @@ public:
     // Stellar magnitude of the presented star (smaller is brighter).
     virtual void setMagnitude(double magnitude) = 0;  // throws DeviceFault if out of range
     virtual double magnitude() const = 0;
+    // The range setMagnitude accepts, as the device states it; nothing when it cannot say.
+    virtual std::optional<MagnitudeRange> magnitudeRange() const = 0;
 };
 
 } // namespace starbench::hal

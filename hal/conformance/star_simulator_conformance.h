@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <gtest/gtest.h>
 #include <limits>
+#include <optional>
 #include <set>
 
 namespace starbench::hal::conformance {
@@ -65,6 +66,24 @@ TEST_P(StarSimulatorConformance, switchesBetweenTheSingleStarAndTheStaticPattern
     EXPECT_EQ(simulator().mode(), StarSimulatorMode::SingleStar);
     simulator().setMode(StarSimulatorMode::StaticPattern);
     EXPECT_EQ(simulator().mode(), StarSimulatorMode::StaticPattern);
+}
+
+// A stated magnitude range is the one setMagnitude honours: both ends are accepted, a
+// magnitude just beyond either is refused. A device that cannot say states none.
+TEST_P(StarSimulatorConformance, honoursTheMagnitudeRangeItStates)
+{
+    const std::optional<MagnitudeRange> range = simulator().magnitudeRange();
+    if (!range)
+        GTEST_SKIP() << "the device states no magnitude range";
+    ASSERT_TRUE(std::isfinite(range->brightest) && std::isfinite(range->faintest));
+    ASSERT_LT(range->brightest, range->faintest);
+    simulator().setMagnitude(range->brightest);
+    EXPECT_NEAR(simulator().magnitude(), range->brightest, kMagnitudeResolution);
+    simulator().setMagnitude(range->faintest);
+    EXPECT_NEAR(simulator().magnitude(), range->faintest, kMagnitudeResolution);
+    EXPECT_THROW(simulator().setMagnitude(range->faintest + 0.1), DeviceFault);
+    EXPECT_THROW(simulator().setMagnitude(range->brightest - 0.1), DeviceFault);
+    EXPECT_NEAR(simulator().magnitude(), range->faintest, kMagnitudeResolution);
 }
 
 // The method's static pattern: 13 distinct stars, unit directions in front of the sensor.

@@ -130,4 +130,12 @@ void ModbusStarSimulator::setMagnitude(double magnitude)
 
 double ModbusStarSimulator::magnitude() const { return usableState().magnitude; }
 
+std::optional<MagnitudeRange> ModbusStarSimulator::magnitudeRange() const
+{
+    const Quantity &q = map_.quantity("magnitude");
+    if (!q.min_value || !q.max_value)
+        return std::nullopt;
+    return MagnitudeRange{*q.min_value, *q.max_value};
+}
+
 } // namespace starbench::hal::modbus

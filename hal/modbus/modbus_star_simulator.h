@@ -30,6 +30,8 @@ public:
     bool isStarOn() const override;
     void setMagnitude(double magnitude) override;
     double magnitude() const override;
+    // The magnitude quantity's min .. max in the register map, when the map states both.
+    std::optional<MagnitudeRange> magnitudeRange() const override;
 
     LinkState linkState() const { return link_->state(); }
     LinkHealth linkHealth() const { return link_->health(); }

@@ -129,6 +129,9 @@ struct SimConfig {
     double attitude_rate_hz = 5.0;  // the sensor's attitude output
     double exposure_ms = 100.0;
     double star_magnitude = 6.0;
+    // The magnitudes the simulated star simulator accepts (and states as its range).
+    double star_magnitude_min = -2.0;
+    double star_magnitude_max = 12.0;
     std::uint64_t seed = 1;
     ClockMode clock = ClockMode::Virtual;
 };

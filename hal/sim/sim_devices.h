@@ -48,6 +48,7 @@ public:
     bool isStarOn() const override { return world_->starOn(); }
     void setMagnitude(double magnitude) override { world_->setStarMagnitude(magnitude); }
     double magnitude() const override { return world_->starMagnitude(); }
+    std::optional<MagnitudeRange> magnitudeRange() const override { return world_->starMagnitudeRange(); }
 
 private:
     std::shared_ptr<SimWorld> world_;

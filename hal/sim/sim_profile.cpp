@@ -121,6 +121,8 @@ const std::vector<Field> &fields()
         num("attitude_rate_hz", 0.01, 100.0, [](SimConfig &c) { return &c.attitude_rate_hz; }),
         num("exposure_ms", 1e-3, 1e4, [](SimConfig &c) { return &c.exposure_ms; }),
         num("star_magnitude", -2.0, 12.0, [](SimConfig &c) { return &c.star_magnitude; }),
+        num("star_magnitude_min", -2.0, 12.0, [](SimConfig &c) { return &c.star_magnitude_min; }),
+        num("star_magnitude_max", -2.0, 12.0, [](SimConfig &c) { return &c.star_magnitude_max; }),
         {{"seed", "integer", 0, 9007199254740992.0}, {}, {}, {}, [](SimConfig &c) { return &c.seed; }},
     };
     return all;
@@ -173,6 +175,11 @@ std::optional<Inconsistency> inconsistencyOf(const SimConfig &c)
         return soft;
     if (auto hard = limits(c.turntable.hard_limits, "turntable.hard_limits."))
         return hard;
+    if (!(c.star_magnitude_min < c.star_magnitude_max))
+        return Inconsistency{"star_magnitude_min",
+                             "a number below star_magnitude_max " + json::formatNumber(c.star_magnitude_max)
+                                 + " (the range has min < max)",
+                             json::formatNumber(c.star_magnitude_min)};
     const double adc_max = std::exp2(c.detector.adc_bits) - 1.0;
     if (c.detector.bias_adu >= adc_max)
         return Inconsistency{"detector.bias_adu",

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <thread>
@@ -229,10 +230,20 @@ bool SimWorld::starOn() const
 
 void SimWorld::setStarMagnitude(double magnitude)
 {
-    if (!std::isfinite(magnitude) || magnitude < -2.0 || magnitude > 12.0)
-        throw DeviceFault("star simulator magnitude must be between -2 and 12, got " + std::to_string(magnitude));
+    const MagnitudeRange range = starMagnitudeRange();
+    if (!std::isfinite(magnitude) || magnitude < range.brightest || magnitude > range.faintest) {
+        char text[96];
+        std::snprintf(text, sizeof text, "star simulator magnitude must be between %g and %g, got %g", range.brightest,
+                      range.faintest, magnitude);
+        throw DeviceFault(text);
+    }
     std::lock_guard lock(mutex_);
     star_magnitude_ = magnitude;
+}
+
+MagnitudeRange SimWorld::starMagnitudeRange() const
+{
+    return {config_.star_magnitude_min, config_.star_magnitude_max};
 }
 
 double SimWorld::starMagnitude() const

@@ -78,7 +78,8 @@ public:
     std::vector<CatalogueStar> catalogue() const { return catalogue_; }
     void setStarOn(bool on);
     bool starOn() const;
-    void setStarMagnitude(double magnitude);
+    void setStarMagnitude(double magnitude);  // within starMagnitudeRange(), else DeviceFault
+    MagnitudeRange starMagnitudeRange() const;  // the config's star_magnitude_min .. _max
     double starMagnitude() const;
 
     // Star sensor: one exposure of `region` (already clipped to the detector).

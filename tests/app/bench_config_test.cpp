@@ -5,7 +5,9 @@
 #include "app/backend_names.h"
 #include "app/bench_config.h"
 #include "app/composition_root.h"
+#include "core/campaign/run_preparation.h"
 #include "core/json/json_error.h"
+#include "core/plan/plan.h"
 
 #include <QFile>
 #include <QTemporaryDir>
@@ -244,7 +246,7 @@ private slots:
         QTest::newRow("unknown sim field") << withDevices(kAllSim, R"("sim": {"profiles": "x"}, )")
                                            << "bench.json: sim.profiles: expected one of profile, seed, set, got an unknown key";
         QTest::newRow("unknown top field") << withDevices(kAllSim, R"("devcies": {}, )")
-                                           << "bench.json: devcies: expected one of schema, version, description, device_test, sim, devices, got an unknown key";
+                                           << "bench.json: devcies: expected one of schema, version, description, device_test, star_magnitude_range, sim, devices, got an unknown key";
         QTest::newRow("description a number") << withDevices(kAllSim, R"("description": 5, )")
                                               << "bench.json: description: expected a string, got a number 5";
         QTest::newRow("a key twice")
@@ -336,6 +338,47 @@ private slots:
         QVERIFY2(other_profile.description.find("profile ideal (seed 9") != std::string::npos,
                  other_profile.description.c_str());
         QCOMPARE(other_profile.star_sensor->exposureMs(), 100.0);
+    }
+
+    // The bench file's star_magnitude_range is the plan's range over the simulator's own,
+    // and the plan says which it used.
+    void theBenchFilesMagnitudeRangeOverridesTheStarSimulators()
+    {
+        QTemporaryDir dir;
+        BenchChoice choice;
+        choice.configuration = writeFile(dir, QStringLiteral("plain.json"), withDevices(kAllSim)).toStdString();
+        hal::Bench plain = makeBench(choice);
+        PlanInstrument own = planInstrumentOf(plain);
+        QCOMPARE(own.star_magnitude_min, std::optional<double>(-2.0));
+        QCOMPARE(own.star_magnitude_max, std::optional<double>(12.0));
+        QCOMPARE(own.star_magnitude_range_source, std::string("the star simulator"));
+
+        choice.configuration =
+            writeFile(dir, QStringLiteral("stated.json"),
+                      withDevices(kAllSim, R"("star_magnitude_range": {"brightest": 1, "faintest": 9}, )"))
+                .toStdString();
+        hal::Bench stated = makeBench(choice);
+        const PlanInstrument file = planInstrumentOf(stated);
+        QCOMPARE(file.star_magnitude_min, std::optional<double>(1.0));
+        QCOMPARE(file.star_magnitude_max, std::optional<double>(9.0));
+        QCOMPARE(file.star_magnitude_range_source, std::string("the bench file"));
+        PlanParameters ladder;
+        ladder.procedure = Procedure::Sensitivity;
+        const DryRunReport report = dryRun(buildPlan(ladder, file));  // 2 .. 8: inside
+        QVERIFY(report.ok);
+        ladder.sensitivity.magnitude_max = 9.5;
+        const DryRunReport beyond = dryRun(buildPlan(ladder, file));
+        QVERIFY(!beyond.ok);
+        QVERIFY2(QString::fromStdString(beyond.problems.front().message)
+                     .endsWith(QStringLiteral("is fainter than the star simulator's faintest, 9 (stated by the bench file)")),
+                 beyond.problems.front().message.c_str());
+
+        const QString error = QString::fromStdString(errorOf([&] {
+            parseBenchConfig(withDevices(kAllSim, R"("star_magnitude_range": {"brightest": 9, "faintest": 1}, )"),
+                             "bench.json");
+        }));
+        QCOMPARE(error, QStringLiteral("bench.json: star_magnitude_range.faintest: expected a magnitude above "
+                                       "brightest 9 (fainter is larger), got 1"));
     }
 
     void badOverrideInTheFileIsNamedByItsIndex()

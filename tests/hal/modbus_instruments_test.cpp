@@ -35,6 +35,19 @@ TEST_F(ModbusInstruments, simdStartsOnTheSingleStarWithItsPatternNumberedInOrder
     }
 }
 
+// The shipped map states the magnitude's range (-2 .. 12); a map without it states none.
+TEST_F(ModbusInstruments, theMagnitudeRangeIsTheMapsWhenItStatesOne)
+{
+    const std::optional<MagnitudeRange> range = star->magnitudeRange();
+    ASSERT_TRUE(range);
+    EXPECT_EQ(range->brightest, -2.0);
+    EXPECT_EQ(range->faintest, 12.0);
+    RegisterMap map = loadRegisterMap("star-simulator-sim");
+    map.quantities.at("magnitude").max_value.reset();
+    const std::unique_ptr<ModbusStarSimulator> unstated = makeModbusStarSimulator(simd.link(2), map);
+    EXPECT_FALSE(unstated->magnitudeRange());
+}
+
 TEST_F(ModbusInstruments, aFailedLampCannotBeLit)
 {
     EXPECT_EQ(simd.control("sim faults.lamp_failure=true"), "ok");

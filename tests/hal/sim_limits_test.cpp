@@ -124,5 +124,28 @@ TEST(SimLimits, insideOutHardLimitsAreRefusedNamingTheKey)
     EXPECT_EQ(p.config.turntable.hard_limits.rotation_max_deg, 32.0);
 }
 
+// The simulated star simulator states the range its profile gives it, and honours it.
+TEST(SimLimits, theStarSimulatorStatesAndHonoursItsConfiguredMagnitudeRange)
+{
+    SimConfig c = idealConfig();
+    applyOverride(c, "star_magnitude_min=3");
+    applyOverride(c, "star_magnitude_max=9.5");
+    Bench bench = makeSimulatedBench(c);
+    const std::optional<MagnitudeRange> range = bench.star_simulator->magnitudeRange();
+    ASSERT_TRUE(range);
+    EXPECT_EQ(range->brightest, 3.0);
+    EXPECT_EQ(range->faintest, 9.5);
+    bench.star_simulator->setMagnitude(9.5);
+    try {
+        bench.star_simulator->setMagnitude(10.0);
+        FAIL() << "a magnitude beyond the range was set";
+    } catch (const DeviceFault &e) {
+        EXPECT_EQ(std::string(e.what()), "star simulator magnitude must be between 3 and 9.5, got 10");
+    }
+    expectInvalid([&] { applyOverride(c, "star_magnitude_min=10"); },
+                  "--set: star_magnitude_min: expected a number below star_magnitude_max 9.5 "
+                  "(the range has min < max), got 10");
+}
+
 } // namespace
 } // namespace starbench::hal::sim

@@ -8,11 +8,17 @@
 // (machinePathsShownIn) fails the run.
 //   starbench_screenshots OUT_DIR [SESSION_FILE]
 // SESSION_FILE (copied into the lab folder) is the one reviewer.png shows; without it, the
-// first unit of the operator flow.
+// first unit of the operator flow. `starbench_screenshots OUT_DIR --sensitivity-plots` writes
+// only sensitivity-plots.png: a short ladder run on the simulated bench, its detection and
+// NEA plots side by side.
 #include "app/cli/bench_options.h"
 #include "app/cli/session_header.h"
 #include "app/composition_root.h"
+#include "core/campaign/analysis_options.h"
+#include "core/campaign/campaign_analysis.h"
 #include "core/campaign/run_preparation.h"
+#include "core/run/runner.h"
+#include "ui/plots/sensitivity_plots.h"
 #include "ui/i18n/workstation_translator.h"
 #include "ui/layout/display_path.h"
 #include "ui/liveview/frame_canvas.h"
@@ -42,6 +48,8 @@
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QHBoxLayout>
+#include <qwt_plot.h>
 #include <cstdio>
 #include <functional>
 
@@ -122,6 +130,56 @@ bool signIn(Workstation &station)
     if (!problem.isEmpty())
         std::fprintf(stderr, "cannot sign in: %s\n", qPrintable(problem));
     return problem.isEmpty();
+}
+
+// A ladder of 6 .. 11 mag at three positions, 40 captures a rung, on the default simulated
+// bench (virtual clock) with the Gaussian-fit centroid, analysed with the profile's PSF
+// (sigma 0.8 px) and pixel noise (sqrt(20 + 0.5 + 5^2) = 6.75 e-) for the bound.
+bool sensitivityPlotsShot(const QString &sessions, const QString &path)
+{
+    app::BenchChoice choice;
+    choice.seed = 4;
+    choice.clock = app::BenchClock::Virtual;
+    hal::Bench bench = app::makeBench(choice);
+    PlanParameters parameters;
+    parameters.procedure = Procedure::Sensitivity;
+    parameters.sensitivity = {6.0, 11.0, 0.25, 3, 0.6, 40};
+    const Plan plan = buildPlan(parameters, planInstrumentOf(bench));
+    SessionHeader header;
+    header.procedure = "sensitivity";
+    header.plan_json = planToJson(plan);
+    header.bench_json = app::sessionBenchJson(choice, bench.description);
+    RunOptions run_options;
+    run_options.estimator = CentroidEstimator::GaussianFit;
+    header.run_options_json = runOptionsToJson(run_options);
+    const std::string file = QDir(sessions).filePath(QStringLiteral("sensitivity.starbench")).toStdString();
+    std::unique_ptr<Session> session = makeSqliteSessionStorage()->create(file, header);
+    Runner runner(plan, prepareRunDevices(bench, plan), *session, run_options);
+    if (const RunSummary summary = runner.run(); summary.state != RunState::Finished) {
+        std::fprintf(stderr, "the sensitivity run did not finish: %s\n", summary.message.c_str());
+        return false;
+    }
+    session->close();
+    AnalysisOptions options;
+    applyAnalysisOption(options, "sensitivity.psf_sigma_px=0.8");
+    applyAnalysisOption(options, "sensitivity.pixel_noise_e=6.75");
+    const CampaignResult result = analyseSession(*session, options);
+    if (!result.sensitivity) {
+        std::fprintf(stderr, "the sensitivity run was not analysed\n");
+        return false;
+    }
+    QWidget window;
+    auto *layout = new QHBoxLayout(&window);
+    auto *detection = new QwtPlot(&window);
+    auto *nea = new QwtPlot(&window);
+    layout->addWidget(detection);
+    layout->addWidget(nea);
+    ui::buildSensitivityDetectionPlot(*detection, *result.sensitivity);
+    ui::buildSensitivityNeaPlot(*nea, *result.sensitivity, ui::NeaUnit::Arcsec);
+    window.resize(1400, 560);
+    window.show();
+    pause(300);
+    return save(window, path);
 }
 
 bool mainWindowShot(const QString &sessions, const QString &path)
@@ -288,7 +346,8 @@ bool reviewerShots(const QString &sessions, const QString &shown, const QStringL
     ui::LibraryTrendView *trend = reviewer.openLibraryTrend();
     trend->setQuery(QStringLiteral("te_single.x"), QStringLiteral("VHP-ST 20"));
     trend->showTrend();
-    pause(500);
+    waitFor([&] { return !trend->isReading(); }, 60000);
+    pause(300);
     ok = trend->chartData().has_value() && save(*trend->window(), out.filePath(QStringLiteral("reviewer-trend.png"))) && ok;
     trend->window()->close();
     return ok;
@@ -307,8 +366,14 @@ int main(int argc, char **argv)
     qputenv("HOME", QFile::encodeName(home.path()));
     qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication application(argc, argv);
+    if (argc == 3 && QString::fromLocal8Bit(argv[2]) == QLatin1String("--sensitivity-plots")) {
+        const QDir out(QDir::current().absoluteFilePath(QString::fromLocal8Bit(argv[1])));
+        const QString lab = QDir(home.path()).filePath(QStringLiteral("lab"));
+        QDir().mkpath(lab);
+        return sensitivityPlotsShot(lab, out.filePath(QStringLiteral("sensitivity-plots.png"))) ? 0 : 1;
+    }
     if (argc != 2 && argc != 3) {
-        std::fprintf(stderr, "usage: starbench_screenshots OUT_DIR [SESSION_FILE]\n");
+        std::fprintf(stderr, "usage: starbench_screenshots OUT_DIR [SESSION_FILE | --sensitivity-plots]\n");
         return 2;
     }
     const QDir out(QDir::current().absoluteFilePath(QString::fromLocal8Bit(argv[1])));

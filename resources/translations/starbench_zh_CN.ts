@@ -829,6 +829,14 @@ not analysed: %1</source>
         <source>The date range ends (%1) before it begins (%2)</source>
         <translation>日期范围的结束日期 (%1) 早于开始日期 (%2)</translation>
     </message>
+    <message>
+        <source>Detection against magnitude</source>
+        <translation>探测概率与星等</translation>
+    </message>
+    <message>
+        <source>NEA against magnitude</source>
+        <translation>NEA 与星等</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::AlignmentPage</name>
@@ -914,6 +922,14 @@ not analysed: %1</source>
     <message>
         <source>Provisional: so far, %1 of %2 steps (analysed in %3 ms).</source>
         <translation>临时结果：目前 %2 步中的 %1 步（分析用时 %3 ms）。</translation>
+    </message>
+    <message>
+        <source>Detection against magnitude</source>
+        <translation>探测概率与星等</translation>
+    </message>
+    <message>
+        <source>NEA against magnitude</source>
+        <translation>NEA 与星等</translation>
     </message>
 </context>
 <context>
@@ -1920,6 +1936,12 @@ not analysed: %1</source>
             <numerusform>%1，共 %n 个会话：均值 %2″，控制限 %3″ 至 %4″。</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>Reading %n session(s)…</source>
+        <translation>
+            <numerusform>正在读取 %n 个会话…</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::LiveAcquisition</name>
@@ -2368,6 +2390,10 @@ HFD %5 px</translation>
     <message>
         <source>Sensitivity ladder</source>
         <translation>灵敏度星等阶梯</translation>
+    </message>
+    <message>
+        <source>Acceptance also runs</source>
+        <translation>验收还运行</translation>
     </message>
 </context>
 <context>

@@ -9,6 +9,7 @@
 #include "ui/reviewer/camera_estimate_view.h"
 #include "ui/reviewer/comparison_view.h"
 #include "ui/reviewer/library_panel.h"
+#include "ui/reviewer/library_trend_view.h"
 #include "ui/reviewer/reanalysis_panel.h"
 #include "ui/reviewer/review_plots_panel.h"
 #include "ui/reviewer/reviewer_controller.h"
@@ -31,6 +32,7 @@
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QtTest>
 
 #include <cmath>
@@ -432,6 +434,38 @@ private slots:
         QVERIFY2(w.lastMessage().contains(QStringLiteral("not a StarBench session")), qPrintable(w.lastMessage()));
         QVERIFY(!w.exportReport(path("nothing.html")));
         QVERIFY(!QFile::exists(path("nothing.html")));
+    }
+
+    // The folder's trend reads the session files on the pool: showTrend() returns before any
+    // is read, the window keeps handling events meanwhile, and a second request supersedes
+    // the first (one trend shown, the latest).
+    void folderTrendReadsTheFilesOffTheUiThread()
+    {
+        ReviewerWindow w(dir_.path());
+        QSignalSpy done(&w.controller().scanner(), &SessionLibraryScanner::finished);
+        QVERIFY(done.wait(60000));
+        LibraryTrendView *trend = w.openLibraryTrend();
+        QSignalSpy shown(trend, &LibraryTrendView::trendShown);
+        int ticks = 0;
+        QTimer ticker;
+        connect(&ticker, &QTimer::timeout, [&ticks] { ++ticks; });
+        ticker.start(0);
+        trend->setQuery(QStringLiteral("nope.x"), QString());
+        trend->showTrend();
+        trend->setQuery(QStringLiteral("te_single.x"), QStringLiteral("ST-16"));
+        trend->showTrend();
+        QVERIFY(trend->isReading());
+        QVERIFY(!trend->chartData());
+        QVERIFY2(trend->statusText().startsWith(QStringLiteral("Reading ")), qPrintable(trend->statusText()));
+        QTRY_VERIFY_WITH_TIMEOUT(!trend->isReading(), 60000);
+        ticker.stop();
+        QVERIFY(ticks > 0);
+        QCOMPARE(shown.count(), 1);
+        QVERIFY2(trend->chartData().has_value(), qPrintable(trend->statusText()));
+        // a and c (the tampered copy of a is left out): the model's te-single sessions.
+        QVERIFY(trend->chartData()->value_arcsec.size() >= 2);
+        QVERIFY(trend->chartData()->labels.contains(QStringLiteral("SN-A")));
+        w.close();
     }
 
     void sideBySideShowsBoth()

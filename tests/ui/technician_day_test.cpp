@@ -205,6 +205,10 @@ private slots:
         ui::LibraryTrendView *trend = reviewer->openLibraryTrend();
         trend->setQuery(QStringLiteral("te_single.x"), QStringLiteral("ST-16"));
         QTest::mouseClick(trend->findChild<QPushButton *>(QStringLiteral("libraryTrendShow")), Qt::LeftButton);
+        // The files are read on the pool: the click returns at once, the chart follows.
+        QVERIFY(trend->isReading());
+        QVERIFY(!trend->chartData().has_value());
+        QTRY_VERIFY_WITH_TIMEOUT(!trend->isReading(), 30000);
         QVERIFY2(trend->chartData().has_value(), qPrintable(trend->statusText()));
         const ui::TrendChartData &chart = *trend->chartData();
         QCOMPARE(chart.value_arcsec.size(), 3);

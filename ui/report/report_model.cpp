@@ -1,6 +1,7 @@
 #include "ui/report/report_model.h"
 
 #include "core/campaign/analysis_options.h"
+#include "core/plan/plan.h"
 #include "core/session/equipment_trace.h"
 #include "core/session/operator_sign_in.h"
 #include "core/units/utc_time.h"
@@ -9,6 +10,7 @@
 
 #include <QDate>
 #include <QDateTime>
+#include <QStringList>
 #include <algorithm>
 #include <limits>
 
@@ -17,6 +19,23 @@ namespace {
 
 QString text(const std::string &s) { return QString::fromStdString(s); }
 QString orUnknown(const std::string &s) { return s.empty() ? QStringLiteral("(not given)") : text(s); }
+
+// "acceptance, including sensitivity": an acceptance run names the parts it included
+// (acceptance.include) beyond the method's four, as the result's parts list them.
+QString procedureText(const ReportInput &input)
+{
+    QString procedure = orUnknown(input.header.procedure);
+    if (input.header.procedure != procedureName(Procedure::Acceptance))
+        return procedure;
+    const std::vector<Procedure> method = partsOf(Procedure::Acceptance);
+    QStringList included;
+    for (const PartCompleteness &part : input.result.completeness) {
+        const std::optional<Procedure> p = procedureFromName(part.part);
+        if (p && std::find(method.begin(), method.end(), *p) == method.end())
+            included << text(part.part);
+    }
+    return included.isEmpty() ? procedure : procedure + QStringLiteral(", including ") + included.join(QStringLiteral(", "));
+}
 
 ReportParagraph integrityBanner(const SessionIntegrity &integrity)
 {
@@ -139,7 +158,7 @@ ReportSection identificationSection(const ReportInput &input, const QDate &repor
     section.addTable(ReportTable{
         QString(),
         {QStringLiteral("Item"), QStringLiteral("Value")},
-        {{{QStringLiteral("Procedure")}, {orUnknown(input.header.procedure)}},
+        {{{QStringLiteral("Procedure")}, {procedureText(input)}},
          {{QStringLiteral("Operator")}, {orUnknown(id.operator_name)}},
          {{QStringLiteral("UUT model")}, {orUnknown(id.uut_model)}},
          {{QStringLiteral("UUT serial")}, {orUnknown(id.uut_serial)}},

@@ -3,6 +3,8 @@
 #include "ui/reviewer/reviewer_controller.h"
 
 #include <QComboBox>
+#include <QFutureWatcher>
+#include <QtConcurrent/QtConcurrentRun>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -11,6 +13,15 @@
 #include <qwt_plot.h>
 
 namespace starbench::ui {
+namespace {
+
+// What the worker hands back: the trend, or why there is none.
+struct TrendRead {
+    std::optional<LibraryTrend> trend;
+    QString error;
+};
+
+} // namespace
 
 LibraryTrendView::LibraryTrendView(ReviewerController &controller, QWidget *parent)
     : QWidget(parent), controller_(controller)
@@ -70,13 +81,35 @@ void LibraryTrendView::showTrend()
     const SessionLibraryModel &library = controller_.library();
     for (int row = 0; row < library.rowCount(); ++row)
         paths << library.summaryAt(row).path;
-    try {
-        trend_ = libraryTrend(paths, quantity_->text().trimmed().toStdString(), model_->text().trimmed());
-    } catch (const std::exception &e) {
-        status_->setText(tr("No trend: %1").arg(QString::fromUtf8(e.what())));
-        return;
-    }
-    draw();
+    const std::string quantity = quantity_->text().trimmed().toStdString();
+    const QString model = model_->text().trimmed();
+    const int generation = ++generation_;
+    reading_ = true;
+    status_->setText(tr("Reading %n session(s)…", nullptr, static_cast<int>(paths.size())));
+    auto *watcher = new QFutureWatcher<TrendRead>(this);
+    connect(watcher, &QFutureWatcher<TrendRead>::finished, this, [this, watcher, generation] {
+        const TrendRead read = watcher->result();
+        watcher->deleteLater();
+        if (generation != generation_)
+            return;  // superseded by a newer showTrend()
+        reading_ = false;
+        if (read.trend) {
+            trend_ = read.trend;
+            draw();
+        } else {
+            status_->setText(tr("No trend: %1").arg(read.error));
+        }
+        emit trendShown();
+    });
+    watcher->setFuture(QtConcurrent::run([paths, quantity, model] {
+        TrendRead read;
+        try {
+            read.trend = libraryTrend(paths, quantity, model);
+        } catch (const std::exception &e) {
+            read.error = QString::fromUtf8(e.what());
+        }
+        return read;
+    }));
 }
 
 void LibraryTrendView::draw()

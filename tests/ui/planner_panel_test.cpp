@@ -12,6 +12,7 @@
 #include "ui/planner/planner_panel.h"
 #include "ui/plots/plot_export.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QLabel>
 #include <QLineEdit>
@@ -115,6 +116,27 @@ private slots:
         QCOMPARE(h.total(), 36);
         QCOMPARE(h.x_counts[0] + h.x_counts[h.bins / 3] + h.x_counts[2 * h.bins / 3], 36);
         QCOMPARE(panel.coverageMap().coverage().total(), 0);  // no LSFE in an HSFE plan
+    }
+
+    // Acceptance has a check box per procedure it can include; ticked, the procedure's part
+    // and its fields join the plan.
+    void acceptanceIncludesAProcedureByItsCheckBox()
+    {
+        PlannerPanel panel(instrumentOfSimBench());
+        auto *procedure = panel.findChild<QComboBox *>(QStringLiteral("plannerProcedure"));
+        auto *include = panel.findChild<QCheckBox *>(QStringLiteral("plannerInclude:sensitivity"));
+        QVERIFY(include);
+        QVERIFY(!include->isEnabled());  // te-single is chosen
+        procedure->setCurrentIndex(procedure->findText(QStringLiteral("acceptance")));
+        QVERIFY(include->isEnabled());
+        QVERIFY(panel.parameters()->acceptance_include.empty());
+        QVERIFY(!panel.findChild<QWidget *>(QStringLiteral("plannerField:sensitivity.captures"))->parentWidget()->isEnabled());
+        include->setChecked(true);
+        QCOMPARE(panel.parameters()->acceptance_include, std::vector<Procedure>{Procedure::Sensitivity});
+        QVERIFY(panel.findChild<QWidget *>(QStringLiteral("plannerField:sensitivity.captures"))->parentWidget()->isEnabled());
+        procedure->setCurrentIndex(procedure->findText(QStringLiteral("te-single")));
+        QVERIFY(!include->isEnabled());
+        QVERIFY2(panel.parameters()->acceptance_include.empty(), "only acceptance includes");
     }
 
     // The histogram exports its bins (centre, count) and zooms like every plot.

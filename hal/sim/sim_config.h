@@ -112,6 +112,13 @@ struct StaticPatternConfig {
     double inner_ring_fraction = 0.4;
 };
 
+// The sensor's time tags: each output (frame, attitude) is tagged this much after the
+// middle of its exposure, as a sensor whose clock or read-out pipeline runs late would.
+// The rate procedure measures it as a lag against the table's readback.
+struct TimingConfig {
+    double time_tag_latency_ms = 0.0;  // negative: tags early
+};
+
 enum class ClockMode {
     Virtual,   // time advances only with motion and exposure: runs as fast as the CPU allows
     RealTime,  // time is the wall clock: for the live GUI
@@ -126,6 +133,7 @@ struct SimConfig {
     EnvironmentConfig environment;
     FaultConfig faults;
     StaticPatternConfig pattern;
+    TimingConfig timing;
     double attitude_rate_hz = 5.0;  // the sensor's attitude output
     double exposure_ms = 100.0;
     double star_magnitude = 6.0;

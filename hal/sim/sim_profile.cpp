@@ -121,6 +121,7 @@ const std::vector<Field> &fields()
         num("attitude_rate_hz", 0.01, 100.0, [](SimConfig &c) { return &c.attitude_rate_hz; }),
         num("exposure_ms", 1e-3, 1e4, [](SimConfig &c) { return &c.exposure_ms; }),
         num("star_magnitude", -2.0, 12.0, [](SimConfig &c) { return &c.star_magnitude; }),
+        num("timing.time_tag_latency_ms", -1000.0, 1000.0, [](SimConfig &c) { return &c.timing.time_tag_latency_ms; }),
         {{"seed", "integer", 0, 9007199254740992.0}, {}, {}, {}, [](SimConfig &c) { return &c.seed; }},
     };
     return all;

@@ -358,25 +358,48 @@ ExposureScene SimWorld::sceneLocked(double mid_s, CaptureTruth &truth, Eigen::Ma
     const Eigen::Vector2d thermal_px = Eigen::Vector2d(o.thermal_shift_x_px_per_c, o.thermal_shift_y_px_per_c)
                                        * (scene.sensor_temperature_c - o.thermal_reference_c);
     const double brighten = faults_.sensor_saturate ? 100.0 : 1.0;
-    auto add_star = [&](std::optional<Eigen::Vector2d> pixel, double magnitude) {
+    // While the table turns, each spot runs from where the table's angles at the start of
+    // the exposure put it to where those at its end do (the rates of the profile, constant
+    // over one exposure: a table holding a rate).
+    const TurntablePosition rate_deg_s = table_.velocityDegS(mid_s);
+    const bool moving = rate_deg_s.rotation_deg != 0.0 || rate_deg_s.tilt_deg != 0.0;
+    auto table_at = [&](double fraction) {
+        return TurntablePosition{table.rotation_deg + fraction * rate_deg_s.rotation_deg * scene.exposure_s,
+                                 table.tilt_deg + fraction * rate_deg_s.tilt_deg * scene.exposure_s};
+    };
+    auto single_pixel = [&](const TurntablePosition &at) {
+        return geometry_.pixelForTableAngles({Angle::degrees(at.rotation_deg), Angle::degrees(at.tilt_deg)});
+    };
+    auto pattern_pixel = [&](const TurntablePosition &at, const CatalogueStar &star) {
+        const Eigen::Matrix3d a =
+            geometry_.kinematics().attitude({Angle::degrees(at.rotation_deg), Angle::degrees(at.tilt_deg)});
+        return geometry_.camera().project(a * Eigen::Vector3d(star.x, star.y, star.z));
+    };
+    auto add_star = [&](std::optional<Eigen::Vector2d> pixel, double magnitude, std::optional<Eigen::Vector2d> start,
+                        std::optional<Eigen::Vector2d> end) {
         if (!pixel)
             return;
         *pixel += thermal_px;
+        const Eigen::Vector2d smear = start && end ? Eigen::Vector2d(*end - *start) : Eigen::Vector2d::Zero();
         scene.stars.push_back({pixel->x(), pixel->y(),
                                config_.spot.mag6_photon_rate_per_s * std::pow(10.0, -0.4 * (magnitude - 6.0))
-                                   * scene.exposure_s * brighten});
+                                   * scene.exposure_s * brighten,
+                               smear.x(), smear.y()});
         if (!truth.star_visible && geometry_.camera().isOnDetector(*pixel)) {
             truth.star_visible = true;
             truth.star_x_px = pixel->x();
             truth.star_y_px = pixel->y();
         }
     };
+    const std::optional<Eigen::Vector2d> none;
     if (star_mode_ == StarSimulatorMode::SingleStar) {
-        add_star(geometry_.pixelForTableAngles({Angle::degrees(table.rotation_deg), Angle::degrees(table.tilt_deg)}),
-                 star_magnitude_);
+        add_star(single_pixel(table), star_magnitude_, moving ? single_pixel(table_at(-0.5)) : none,
+                 moving ? single_pixel(table_at(0.5)) : none);
     } else {
         for (const CatalogueStar &star : catalogue_)
-            add_star(geometry_.camera().project(attitude * Eigen::Vector3d(star.x, star.y, star.z)), star.magnitude);
+            add_star(geometry_.camera().project(attitude * Eigen::Vector3d(star.x, star.y, star.z)), star.magnitude,
+                     moving ? pattern_pixel(table_at(-0.5), star) : none,
+                     moving ? pattern_pixel(table_at(0.5), star) : none);
     }
     return scene;
 }
@@ -390,7 +413,7 @@ Frame SimWorld::expose(const PixelWindow &region, CaptureTruth *truth)
     if (faults_.sensor_stuck && !last_frame_.pixels.empty()) {
         // The sensor's buffer stopped updating: the same pixels and counter, a new time.
         Frame stuck = last_frame_;
-        stuck.timestamp_s = mid_s;
+        stuck.timestamp_s = mid_s + config_.timing.time_tag_latency_ms / 1000.0;
         clock_.pass(exposure_s);
         return stuck;
     }
@@ -400,7 +423,7 @@ Frame SimWorld::expose(const PixelWindow &region, CaptureTruth *truth)
     const ExposureScene scene = sceneLocked(mid_s, t, attitude);
     Frame frame;
     frame.region = region;
-    frame.timestamp_s = mid_s;
+    frame.timestamp_s = mid_s + config_.timing.time_tag_latency_ms / 1000.0;  // the sensor's tag
     frame.sequence = ++frame_sequence_;
     if (truth)
         *truth = t;

@@ -65,7 +65,7 @@ AttitudeSample SimWorld::nextAttitude(Eigen::Quaterniond *true_attitude, std::ve
     // The sensor tracks each star of the pattern in its own window, as a tracking-mode
     // sensor does once it has identified them.
     AttitudeSample sample;
-    sample.timestamp_s = mid_s;
+    sample.timestamp_s = mid_s + config_.timing.time_tag_latency_ms / 1000.0;  // the sensor's tag
     sample.true_q_wxyz = std::array<double, 4>{true_q.w(), true_q.x(), true_q.y(), true_q.z()};
     std::vector<StarObservation> observations;
     constexpr int kWindowPx = 15;

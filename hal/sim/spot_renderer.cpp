@@ -55,6 +55,25 @@ SpotRenderer::SpotRenderer(const DetectorConfig &detector, const SpotConfig &spo
 
 SpotRenderer::~SpotRenderer() = default;
 
+std::vector<ExposureScene::Star> SpotRenderer::pathPoints(const ExposureScene::Star &star, double psf_sigma_px)
+{
+    const double length_px = std::hypot(star.smear_x_px, star.smear_y_px);
+    // A cap far beyond any rate a table holds in view (tens of thousands of pixels).
+    constexpr double kMaxPoints = 100000.0;
+    const double wanted = std::ceil(length_px / (kSmearPointSpacingPsf * std::max(psf_sigma_px, 0.05)));
+    const int count = static_cast<int>(std::clamp(wanted, 1.0, kMaxPoints));
+    if (count == 1)
+        return {star};
+    std::vector<ExposureScene::Star> points;
+    points.reserve(static_cast<std::size_t>(count));
+    for (int k = 0; k < count; ++k) {
+        const double along = (k + 0.5) / count - 0.5;  // fraction of the path from its middle
+        points.push_back({star.x_px + along * star.smear_x_px, star.y_px + along * star.smear_y_px,
+                          star.photons / count, 0.0, 0.0});
+    }
+    return points;
+}
+
 const SpotRenderer::PatternMaps &SpotRenderer::patternMaps() const
 {
     std::call_once(maps_once_, [this] {
@@ -224,7 +243,12 @@ void SpotRenderer::render(const ExposureScene &scene, const PixelWindow &region,
     const double sx = std::sqrt(spot_.psf_sigma_x_px * spot_.psf_sigma_x_px + defocus2);
     const double sy = std::sqrt(spot_.psf_sigma_y_px * spot_.psf_sigma_y_px + defocus2);
     const double sensitive = std::sqrt(std::clamp(detector_.fill_factor, 0.01, 1.0));
+    std::vector<ExposureScene::Star> points;
     for (const ExposureScene::Star &star : scene.stars) {
+        const std::vector<ExposureScene::Star> path = pathPoints(star, std::min(sx, sy));
+        points.insert(points.end(), path.begin(), path.end());
+    }
+    for (const ExposureScene::Star &star : points) {
         StarBox b;
         b.electrons = star.photons * detector_.quantum_efficiency;
         b.c0 = std::max(0, static_cast<int>(std::floor(star.x_px - 5.0 * sx - 1.0)) - region.x);

@@ -20,12 +20,16 @@ struct ExposureScene {
     double exposure_s = 0.1;
     double sensor_temperature_c = 20.0;
     double gain_e_per_adu = 1.0;  // as set on the sensor now
-    // Each star in view: its noise-free spot centre in detector pixels and the photons it
-    // brings in this exposure.
+    // Each star in view: its noise-free spot centre in detector pixels at mid-exposure and
+    // the photons it brings in this exposure. A star that moves during the exposure (the
+    // table turning) runs at constant speed from centre - smear / 2 to centre + smear / 2,
+    // its photons spread evenly over that path.
     struct Star {
         double x_px = 0.0;
         double y_px = 0.0;
         double photons = 0.0;
+        double smear_x_px = 0.0;
+        double smear_y_px = 0.0;
     };
     std::vector<Star> stars;
 };
@@ -43,10 +47,19 @@ struct ExposureScene {
 // additivity of Poisson counts is the same as drawing the total at once. Full-well and
 // ADC clipping come last. With shot noise off, every pixel is computed directly.
 //
+// A smeared star (the spot moving during the exposure) is the PSF integrated along its
+// path: the midpoint rule over time, with points at most kSmearPointSpacingPsf PSF widths
+// apart, each carrying an equal share of the photons, so the flux is conserved exactly
+// and the profile is the path integral to well under 1 %.
+//
 // The fixed patterns (PRNU, DSNU, hot pixels) are functions of `fixed_pattern_seed` and
 // the pixel, the same in every frame. Thread-safe: render() only reads.
 class SpotRenderer {
 public:
+    static constexpr double kSmearPointSpacingPsf = 0.2;
+    // The points (x, y, photons) a star is integrated over: itself when it does not move.
+    static std::vector<ExposureScene::Star> pathPoints(const ExposureScene::Star &star, double psf_sigma_px);
+
     SpotRenderer(const DetectorConfig &detector, const SpotConfig &spot, int width_px, int height_px,
                  std::uint64_t fixed_pattern_seed);
 

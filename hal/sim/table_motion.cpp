@@ -170,6 +170,11 @@ void TableMotion::setMotionProfile(double max_speed_deg_s, double acceleration_d
     config_.acceleration_deg_s2 = acceleration_deg_s2;
 }
 
+TurntablePosition TableMotion::velocityDegS(double time_s) const
+{
+    return {rotation_.velocityDegS(time_s), tilt_.velocityDegS(time_s)};
+}
+
 double TableMotion::motionEndS() const
 {
     return std::max(rotation_.endTimeS(), tilt_.endTimeS());

@@ -37,6 +37,8 @@ public:
     TurntableStatus status(double now_s, std::mt19937_64 &rng);
     // The real position at a time: the profile, plus the settling ringing, wander and jitter.
     TurntablePosition actualPosition(double time_s, std::mt19937_64 &rng) const;
+    // The profile's angular rates at a time (deg/s), without the settling, wander or jitter.
+    TurntablePosition velocityDegS(double time_s) const;
     double motionEndS() const;
     bool isMoving(double now_s) const;
     const TurntableLimits &limits() const { return config_.limits; }

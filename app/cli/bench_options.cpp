@@ -1,6 +1,10 @@
 #include "app/cli/bench_options.h"
 
+#include "core/plan/procedure_names.h"
+
+#include <QStringList>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 
 namespace starbench::app {
@@ -42,6 +46,44 @@ bool toBool(const QString &value, const QString &name)
                                 + "\" is not true or false");
 }
 
+// A comma-separated list: "0.1,1,5".
+std::vector<double> toDoubles(const QString &value, const QString &name)
+{
+    std::vector<double> out;
+    for (const QString &item : value.split(QLatin1Char(',')))
+        out.push_back(toDouble(item.trimmed(), name));
+    return out;
+}
+
+std::vector<RateAxis> toRateAxes(const QString &value, const QString &name)
+{
+    std::vector<RateAxis> out;
+    for (const QString &item : value.split(QLatin1Char(','))) {
+        const std::optional<RateAxis> axis = kRateAxisNames.find(item.trimmed().toStdString());
+        if (!axis)
+            throw std::invalid_argument("plan parameter " + name.toStdString() + ": \"" + item.toStdString()
+                                        + "\" is not one of " + kRateAxisNames.expected());
+        out.push_back(*axis);
+    }
+    return out;
+}
+
+QString joined(const std::vector<double> &values)
+{
+    QStringList items;
+    for (double v : values)
+        items << QString::number(v);
+    return items.join(QLatin1Char(','));
+}
+
+QString joined(const std::vector<RateAxis> &axes)
+{
+    QStringList items;
+    for (RateAxis a : axes)
+        items << QString::fromStdString(rateAxisName(a));
+    return items.join(QLatin1Char(','));
+}
+
 #define STARBENCH_DOUBLE(n, field)                                                                  \
     {n, [](PlanParameters &p, const QString &v, const QString &k) { p.field = toDouble(v, k); },    \
      [](const PlanParameters &p) { return QString::number(p.field); }}
@@ -77,6 +119,12 @@ const std::vector<ParameterSlot> &parameterSlots()
         STARBENCH_INT("sensitivity.positions", sensitivity.positions),
         STARBENCH_DOUBLE("sensitivity.off_axis_fraction", sensitivity.off_axis_fraction),
         STARBENCH_INT("sensitivity.captures", sensitivity.captures),
+        {"rate.rates_deg_s", [](PlanParameters &p, const QString &v, const QString &k) { p.rate.rates_deg_s = toDoubles(v, k); },
+         [](const PlanParameters &p) { return joined(p.rate.rates_deg_s); }},
+        {"rate.axes", [](PlanParameters &p, const QString &v, const QString &k) { p.rate.axes = toRateAxes(v, k); },
+         [](const PlanParameters &p) { return joined(p.rate.axes); }},
+        STARBENCH_INT("rate.samples", rate.samples),
+        STARBENCH_DOUBLE("rate.field_fraction", rate.field_fraction),
         STARBENCH_BOOL("optimise_order", optimise_order),
     };
     return table;

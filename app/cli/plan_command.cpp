@@ -77,7 +77,7 @@ int runPlanCommand(const QStringList &arguments, QTextStream &out, QTextStream &
         "Builds the plan of a procedure for a bench and checks it without moving anything.\n"
         "Exit codes: 0 the plan may run, 2 bad input, 3 rejected by the dry run."));
     parser.addHelpOption();
-    parser.addPositionalArgument(QStringLiteral("procedure"), QStringLiteral("te-static, te-single, hsfe, lsfe, acceptance, sensitivity"));
+    parser.addPositionalArgument(QStringLiteral("procedure"), QStringLiteral("te-static, te-single, hsfe, lsfe, acceptance, sensitivity, rate"));
     BenchOptions bench_options;
     bench_options.addTo(parser);
     const QCommandLineOption dry_run(QStringLiteral("dry-run"), QStringLiteral("Check limits and estimate the duration (always done)."));

@@ -23,6 +23,7 @@ QString partLabel(const std::string &part)
         case Procedure::Hsfe: return QStringLiteral("HSFE");
         case Procedure::Lsfe: return QStringLiteral("LSFE");
         case Procedure::Sensitivity: return QStringLiteral("Sensitivity");
+        case Procedure::Rate: return QStringLiteral("Angular rate");
         case Procedure::Acceptance: break;
         }
     }

@@ -7,7 +7,8 @@
 namespace starbench {
 namespace {
 
-std::vector<PlanStep> partSteps(Procedure part, const PlanParameters &p, const PlanGeometry &geometry)
+std::vector<PlanStep> partSteps(Procedure part, const PlanParameters &p, const PlanGeometry &geometry,
+                                const PlanInstrument &instrument)
 {
     switch (part) {
     case Procedure::TeStatic:
@@ -20,6 +21,8 @@ std::vector<PlanStep> partSteps(Procedure part, const PlanParameters &p, const P
         return lsfeSteps(p.lsfe, geometry, partSeed(p.seed, part));
     case Procedure::Sensitivity:
         return sensitivitySteps(p.sensitivity, geometry);
+    case Procedure::Rate:
+        return rateSteps(p.rate, geometry, instrument);
     case Procedure::Acceptance:
         break;
     }
@@ -45,7 +48,7 @@ Plan buildPlan(const PlanParameters &parameters, const PlanInstrument &instrumen
     plan.parameters = parameters;
     plan.instrument = instrument;
     for (Procedure part : partsOf(parameters.procedure)) {
-        std::vector<PlanStep> steps = partSteps(part, parameters, geometry);
+        std::vector<PlanStep> steps = partSteps(part, parameters, geometry, instrument);
         if (parameters.optimise_order && isReordered(part))
             plan.ordering.push_back(orderForShortTravel(steps, part, instrument));
         // After the ordering: the visits keep their place in time, every K points of the path.

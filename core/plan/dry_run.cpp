@@ -64,6 +64,14 @@ void addWarnings(const PlanParameters &p, const PlanInstrument &in, std::vector<
             if (p.lsfe.captures < 20)
                 warnings.push_back("lsfe: M = " + std::to_string(p.lsfe.captures)
                                    + " captures per position, the method asks for 20");
+        } else if (part == Procedure::Rate) {
+            if (p.rate.rates_deg_s.size() < 3)
+                warnings.push_back("rate: " + std::to_string(p.rate.rates_deg_s.size())
+                                   + " rates: the lag is a line fitted through the rates, and needs at least 3");
+            if (p.rate.samples < 10)
+                warnings.push_back("rate: " + std::to_string(p.rate.samples)
+                                   + " samples per rate: the 3 sigma noise from fewer than 10 is uncertain by more "
+                                     "than 25 %");
         } else if (part == Procedure::Sensitivity) {
             // The Wilson interval of a detection probability from K trials is about
             // 1 / sqrt(K) wide: below 20 a step cannot tell 0.9 from 0.7.
@@ -144,6 +152,45 @@ void checkMagnitude(int index, const PlanStep &step, const PlanInstrument &in, s
                                        + text(*in.star_magnitude_max)});
 }
 
+// A rate step against the table: its rate within the table's speed, its sweep's end
+// within the limits, the star on the detector at both ends, and a sensor whose pixels the
+// window can follow. Returns the time the sweep takes from its start: the ramp up, the
+// constant-speed span and the ramp down.
+double checkRateSweep(int index, const PlanStep &step, const PlanGeometry &geometry, const PlanInstrument &in,
+                      std::vector<DryRunProblem> &problems)
+{
+    if (!step.hasRate() || !(step.rate_deg_s > 0.0)) {
+        problems.push_back({index, stepLabel(index, step) + ": a rate step needs a rate above 0 deg/s"});
+        return 0.0;
+    }
+    if (step.rate_deg_s > in.max_speed_deg_s)
+        problems.push_back({index, stepLabel(index, step) + ": rate " + text(step.rate_deg_s)
+                                       + " deg/s is beyond the table's speed limit " + text(in.max_speed_deg_s)
+                                       + " deg/s"});
+    PlanStep end = step;
+    end.target = step.sweep_end;
+    checkLimits(index, end, in.limits, problems);
+    for (const hal::TurntablePosition &at : {step.target, step.sweep_end}) {
+        const auto pixel = geometry.pixelForTarget(at);
+        if (!pixel || !geometry.isOnDetector(*pixel))
+            problems.push_back({index, stepLabel(index, step) + ": the sweep puts the star off the detector at ("
+                                           + text(at.rotation_deg) + ", " + text(at.tilt_deg) + ") deg"});
+    }
+    if (in.centroids != CentroidSource::Pixels)
+        problems.push_back({index, stepLabel(index, step)
+                                       + ": a rate sweep follows the star with windows of the sensor's pixels, and "
+                                         "this sensor sends none"});
+    const double distance_deg = maxAxisDistanceDeg(step.target, step.sweep_end);
+    const double ramp_deg = step.rate_deg_s * step.rate_deg_s / (2.0 * in.acceleration_deg_s2);
+    const double needed_deg = 2.0 * ramp_deg + step.rate_deg_s * step.captures * in.exposure_ms / 1000.0;
+    if (distance_deg + 1e-9 < needed_deg)
+        problems.push_back({index, stepLabel(index, step) + ": the sweep of " + text(distance_deg)
+                                       + " deg is shorter than the ramps at " + text(in.acceleration_deg_s2)
+                                       + " deg/s2 and its " + std::to_string(step.captures) + " samples need ("
+                                       + text(needed_deg) + " deg)"});
+    return std::isfinite(distance_deg) ? axisMoveTimeS(distance_deg, step.rate_deg_s, in.acceleration_deg_s2) : 0.0;
+}
+
 std::string sourceText(StepKind kind, CentroidSource centroids)
 {
     if (kind == StepKind::AttitudeSeries)
@@ -204,7 +251,11 @@ DryRunReport dryRun(const Plan &plan)
                                                   + std::to_string(step.captures) + ", at least 1 is needed"});
         checkLimits(index, step, in.limits, report.problems);
         checkMagnitude(index, step, in, report.problems);
-        if (step.kind == StepKind::StarCaptures)
+        // A rate step's target is where its sweep starts; the star crosses the expected
+        // pixel mid-sweep.
+        const bool rate_step = step.part == Procedure::Rate;
+        const double sweep_s = rate_step ? checkRateSweep(index, step, geometry, in, report.problems) : 0.0;
+        if (step.kind == StepKind::StarCaptures && !rate_step)
             checkSpot(index, step, geometry, in, report.problems);
 
         const bool finite = std::isfinite(step.target.rotation_deg) && std::isfinite(step.target.tilt_deg);
@@ -218,10 +269,15 @@ DryRunReport dryRun(const Plan &plan)
         const bool per_exposure = step.kind == StepKind::StarCaptures && in.centroids == CentroidSource::Pixels;
         const double record_s = per_exposure ? static_cast<double>(captures) * in.exposure_ms / 1000.0
                                              : static_cast<double>(captures) / in.attitude_rate_hz;
-        const double step_s = move_s + in.settle_s + record_s;
+        // A sweep records while it turns: its time is the sweep's, not the captures'.
+        const double step_s = move_s + in.settle_s + (rate_step ? sweep_s : record_s);
         if (finite) {
             report.travel_deg += maxAxisDistanceDeg(at, step.target);
             at = step.target;
+        }
+        if (rate_step && std::isfinite(step.sweep_end.rotation_deg) && std::isfinite(step.sweep_end.tilt_deg)) {
+            report.travel_deg += maxAxisDistanceDeg(step.target, step.sweep_end);
+            at = step.sweep_end;
         }
         DryRunPartEstimate &part = estimateFor(step.part, report.parts);
         if (part.steps == 0)

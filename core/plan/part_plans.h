@@ -46,6 +46,22 @@ std::vector<PlanStep> lsfeSteps(const LsfeParameters &parameters, const PlanGeom
 std::vector<SpotPixel> sensitivityPositions(const SensitivityParameters &parameters, const PlanGeometry &geometry);
 std::vector<PlanStep> sensitivitySteps(const SensitivityParameters &parameters, const PlanGeometry &geometry);
 
+// One rate sweep's layout on this instrument: the ramp to the rate (rate^2 / 2a), the
+// table angle either side of the centre that keeps the star in the central field
+// fraction, and how many samples (one an exposure) fit at constant speed in one crossing.
+struct RateSweepLayout {
+    double ramp_deg = 0.0;
+    double field_half_deg = 0.0;
+    int samples_per_crossing = 0;  // < 1: the rate crosses the field too fast
+};
+RateSweepLayout rateSweepLayout(double rate_deg_s, RateAxis axis, double field_fraction, const PlanGeometry &geometry,
+                                const PlanInstrument &instrument);
+// The time between a rate step's captures: one exposure (the captures are back to back).
+double rateSampleIntervalS(const PlanInstrument &instrument);
+// The sweeps: for each axis and rate, the crossings that hold its samples.
+std::vector<PlanStep> rateSteps(const RateParameters &parameters, const PlanGeometry &geometry,
+                                const PlanInstrument &instrument);
+
 // The drift reference of HSFE and LSFE: the star at the detector's centre, `captures`
 // centroids, marked drift_reference.
 PlanStep driftReferenceStep(const PlanGeometry &geometry, int captures);

@@ -12,12 +12,12 @@
 
 namespace starbench {
 
-// The test procedures of the method, and sensitivity, which extends it (detection and
-// centroid noise against the star's magnitude, docs/METHOD-NOTES.md). Acceptance runs the
-// method's four in sequence.
-enum class Procedure { TeStatic, TeSingle, Hsfe, Lsfe, Acceptance, Sensitivity };
+// The test procedures of the method, and sensitivity and rate, which extend it (detection
+// and centroid noise against the star's magnitude; accuracy, lag and tracking against the
+// table's angular rate; docs/METHOD-NOTES.md). Acceptance runs the method's four in sequence.
+enum class Procedure { TeStatic, TeSingle, Hsfe, Lsfe, Acceptance, Sensitivity, Rate };
 
-// "te-static", "te-single", "hsfe", "lsfe", "acceptance", "sensitivity".
+// "te-static", "te-single", "hsfe", "lsfe", "acceptance", "sensitivity", "rate".
 std::string procedureName(Procedure procedure);
 std::optional<Procedure> procedureFromName(std::string_view name);
 
@@ -34,7 +34,10 @@ enum class StepKind {
     // The single star on: move the table to `target`, wait until it is settled, find the
     // star near the expected pixel, then take `captures` windowed centroids. A step with a
     // star_magnitude (sensitivity) first sets the simulator to it, and records a capture
-    // without a star as a non-detection rather than failing.
+    // without a star as a non-detection rather than failing. A step with a rate (rate)
+    // settles at `target`, then turns the table at that rate towards `sweep_end` and takes
+    // its captures at constant speed, the window following the star; a capture that finds
+    // no star is recorded lost (tracking lost), not a failure.
     StarCaptures,
 };
 
@@ -44,6 +47,13 @@ std::optional<StepKind> stepKindFromName(std::string_view name);
 
 // One step of a plan: plain data, the unit of recording (a session commits a whole step
 // or nothing of it).
+// The axes a rate step turns: the rotation (azimuth) axis, the tilt axis, or both at once,
+// each at the step's rate.
+enum class RateAxis { Azimuth, Tilt, Both };
+
+// "azimuth", "tilt", "both".
+std::string rateAxisName(RateAxis axis);
+
 struct PlanStep {
     int index = 0;                           // position in Plan::steps; the key in a session
     Procedure part = Procedure::TeSingle;    // te-static, te-single, hsfe or lsfe, never acceptance
@@ -61,6 +71,13 @@ struct PlanStep {
     // the simulator as it is.
     double star_magnitude = std::numeric_limits<double>::quiet_NaN();
     bool hasStarMagnitude() const { return !std::isnan(star_magnitude); }
+    // Rate: the rate each turning axis holds (deg/s), the axes, and where the sweep ends
+    // (the table decelerates to rest there); NaN (other parts) for a step at rest. `target`
+    // is where the sweep starts; expected_x/y_px where the star crosses mid-sweep.
+    double rate_deg_s = std::numeric_limits<double>::quiet_NaN();
+    RateAxis rate_axis = RateAxis::Azimuth;
+    hal::TurntablePosition sweep_end;
+    bool hasRate() const { return !std::isnan(rate_deg_s); }
 };
 
 struct TeStaticParameters {
@@ -114,6 +131,17 @@ struct SensitivityParameters {
 // reach it to within 1e-9 mag).
 std::vector<double> sensitivityMagnitudes(const SensitivityParameters &parameters);
 
+// The rate sweeps: for each axis in `axes` and each rate (deg/s, ascending as given),
+// `samples` captures while the table holds the rate, the star crossing the central
+// `field_fraction` of the detector through its centre. A rate whose samples do not fit in
+// one crossing takes several, in alternating directions (docs/PLANS.md).
+struct RateParameters {
+    std::vector<double> rates_deg_s{0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0};
+    std::vector<RateAxis> axes{RateAxis::Azimuth, RateAxis::Tilt, RateAxis::Both};
+    int samples = 20;              // per rate and axis
+    double field_fraction = 0.8;
+};
+
 // Everything a plan is built from; the same parameters and seed give the same plan.
 struct PlanParameters {
     Procedure procedure = Procedure::TeSingle;
@@ -123,6 +151,7 @@ struct PlanParameters {
     HsfeParameters hsfe;
     LsfeParameters lsfe;
     SensitivityParameters sensitivity;
+    RateParameters rate;
     bool optimise_order = true;  // visit random positions in a short-travel order
 };
 

@@ -51,6 +51,27 @@ PlanParameters readParameters(Fields f, int version)
         p.sensitivity = {m.number("magnitude_min"), m.number("magnitude_max"), m.number("magnitude_step"),
                          m.integer("positions"),    m.number("off_axis_fraction"), m.integer("captures")};
     }
+    if (std::find(parts.begin(), parts.end(), Procedure::Rate) != parts.end()) {
+        Fields r = f.object("rate");
+        const json::JsonArrayReader rates = r.array("rates_deg_s");
+        p.rate.rates_deg_s.clear();
+        for (std::size_t k = 0; k < rates.size(); ++k) {
+            if (!rates.at(k).isDouble())
+                rates.fail(k, "a number", json::describeValue(rates.at(k)));
+            p.rate.rates_deg_s.push_back(rates.at(k).toDouble());
+        }
+        const json::JsonArrayReader axes = r.array("axes");
+        p.rate.axes.clear();
+        for (std::size_t k = 0; k < axes.size(); ++k) {
+            const std::string name = axes.string(k);
+            const std::optional<RateAxis> axis = kRateAxisNames.find(name);
+            if (!axis)
+                axes.fail(k, kRateAxisNames.expected(), "\"" + name + "\"");
+            p.rate.axes.push_back(*axis);
+        }
+        p.rate.samples = r.integer("samples");
+        p.rate.field_fraction = r.number("field_fraction");
+    }
     return p;
 }
 
@@ -96,6 +117,17 @@ PlanStep readStep(Fields f, int expected_index, Procedure procedure, int version
         s.star_magnitude = f.number("star_magnitude", json::Range::between(-5.0, 20.0, "mag"));
     else if (f.has("star_magnitude"))
         f.fail("star_magnitude", "absent (only sensitivity steps set the star's magnitude)", "a number");
+    if (s.part == Procedure::Rate) {
+        if (s.kind != StepKind::StarCaptures)
+            f.fail("kind", "\"star-captures\" (a rate step is a sweep of star captures)",
+                   "\"" + stepKindName(s.kind) + "\"");
+        s.rate_deg_s = f.number("rate_deg_s", json::Range::above(0.0, "deg/s"));
+        s.rate_axis = f.choice("rate_axis", kRateAxisNames);
+        Fields end = f.object("sweep_end");
+        s.sweep_end = {end.number("rotation_deg"), end.number("tilt_deg")};
+    } else if (f.has("rate_deg_s")) {
+        f.fail("rate_deg_s", "absent (only rate steps turn the table at a rate)", "a number");
+    }
     return s;
 }
 

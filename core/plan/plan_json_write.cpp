@@ -51,6 +51,18 @@ QJsonObject parametersJson(const PlanParameters &p)
                                        {"positions", p.sensitivity.positions},
                                        {"off_axis_fraction", p.sensitivity.off_axis_fraction},
                                        {"captures", p.sensitivity.captures}};
+    if (std::find(parts.begin(), parts.end(), Procedure::Rate) != parts.end()) {
+        QJsonArray rates;
+        for (double r : p.rate.rates_deg_s)
+            rates.append(r);
+        QJsonArray axes;
+        for (RateAxis a : p.rate.axes)
+            axes.append(QString::fromStdString(rateAxisName(a)));
+        o["rate"] = QJsonObject{{"rates_deg_s", rates},
+                                {"axes", axes},
+                                {"samples", p.rate.samples},
+                                {"field_fraction", p.rate.field_fraction}};
+    }
     return o;
 }
 
@@ -84,6 +96,11 @@ QJsonObject stepJson(const PlanStep &s)
             {"drift_reference", s.drift_reference}};
     if (s.hasStarMagnitude())
         o["star_magnitude"] = s.star_magnitude;
+    if (s.hasRate()) {
+        o["rate_deg_s"] = s.rate_deg_s;
+        o["rate_axis"] = QString::fromStdString(rateAxisName(s.rate_axis));
+        o["sweep_end"] = positionJson(s.sweep_end);
+    }
     return o;
 }
 

@@ -12,6 +12,7 @@ std::vector<Procedure> partsOf(Procedure procedure)
     case Procedure::Hsfe:
     case Procedure::Lsfe:
     case Procedure::Sensitivity:
+    case Procedure::Rate:
         return {procedure};
     case Procedure::Acceptance:
         return {Procedure::TeStatic, Procedure::TeSingle, Procedure::Hsfe, Procedure::Lsfe};
@@ -28,6 +29,11 @@ std::string stepKindName(StepKind kind)
 std::optional<StepKind> stepKindFromName(std::string_view name)
 {
     return kStepKindNames.find(name);
+}
+
+std::string rateAxisName(RateAxis axis)
+{
+    return std::string(kRateAxisNames.name(axis));
 }
 
 std::string centroidSourceName(CentroidSource source)

@@ -1,6 +1,7 @@
 #include "core/plan/plan.h"
 
 #include "core/plan/part_plans.h"
+#include "core/plan/plan_geometry.h"
 
 #include "core/json/json_error.h"
 #include "core/json/json_reader.h"
@@ -124,6 +125,44 @@ void validateSensitivity(const SensitivityParameters &p, const Refusal &r)
     r.count("sensitivity.captures", p.captures);
 }
 
+// Rates a table can hold at all; the bench's own limit is the dry run's check.
+constexpr double kMaxRateDegS = 360.0;
+constexpr std::size_t kMaxRates = 100;
+
+void validateRate(const RateParameters &p, const PlanInstrument &instrument, const Refusal &r)
+{
+    if (p.rates_deg_s.empty() || p.rates_deg_s.size() > kMaxRates)
+        r.refuse("rate.rates_deg_s", "1 to " + std::to_string(kMaxRates) + " rates",
+                 std::to_string(p.rates_deg_s.size()) + " rates");
+    Range rates = Range::between(0.0, kMaxRateDegS, "deg/s");
+    rates.min_open = true;
+    for (std::size_t k = 0; k < p.rates_deg_s.size(); ++k)
+        r.inRange("rate.rates_deg_s[" + std::to_string(k) + "]", p.rates_deg_s[k], rates);
+    if (p.axes.empty() || p.axes.size() > 3)
+        r.refuse("rate.axes", "1 to 3 of azimuth, tilt, both", std::to_string(p.axes.size()) + " axes");
+    for (std::size_t k = 0; k < p.axes.size(); ++k)
+        for (std::size_t j = 0; j < k; ++j)
+            if (p.axes[j] == p.axes[k])
+                r.refuse("rate.axes[" + std::to_string(k) + "]", "each axis once", """ + rateAxisName(p.axes[k]) + "" again");
+    // The noise about the fitted motion is the spread of a rate's samples about a line.
+    if (p.samples < 3)
+        r.refuse("rate.samples", "at least 3 (the noise is the spread about a fitted line)", std::to_string(p.samples));
+    r.count("rate.samples", p.samples);
+    r.fraction("rate.field_fraction", p.field_fraction);
+    const PlanGeometry geometry(instrument);
+    for (RateAxis axis : p.axes)
+        for (std::size_t k = 0; k < p.rates_deg_s.size(); ++k) {
+            const RateSweepLayout layout = rateSweepLayout(p.rates_deg_s[k], axis, p.field_fraction, geometry, instrument);
+            if (layout.samples_per_crossing < 1)
+                r.refuse("rate.rates_deg_s[" + std::to_string(k) + "]",
+                         "a rate at which the star, about " + rateAxisName(axis) + ", stays in the central "
+                             + formatNumber(p.field_fraction) + " of the field for a sample at constant speed (ramp "
+                             + formatNumber(layout.ramp_deg) + " deg each side of " + formatNumber(layout.field_half_deg)
+                             + " deg at " + formatNumber(instrument.acceleration_deg_s2) + " deg/s2)",
+                         formatNumber(p.rates_deg_s[k]));
+        }
+}
+
 } // namespace
 
 void validatePlanInstrument(const PlanInstrument &in, const std::string &source)
@@ -183,6 +222,9 @@ void validatePlanParameters(const PlanParameters &p, const PlanInstrument &instr
             break;
         case Procedure::Sensitivity:
             validateSensitivity(p.sensitivity, r);
+            break;
+        case Procedure::Rate:
+            validateRate(p.rate, instrument, r);
             break;
         case Procedure::Acceptance:
             break;

@@ -37,6 +37,10 @@ inline void expectPlansEqual(const Plan &a, const Plan &b)
     EXPECT_EQ(p.sensitivity.positions, q.sensitivity.positions);
     EXPECT_EQ(p.sensitivity.off_axis_fraction, q.sensitivity.off_axis_fraction);
     EXPECT_EQ(p.sensitivity.captures, q.sensitivity.captures);
+    EXPECT_EQ(p.rate.rates_deg_s, q.rate.rates_deg_s);
+    EXPECT_EQ(p.rate.axes, q.rate.axes);
+    EXPECT_EQ(p.rate.samples, q.rate.samples);
+    EXPECT_EQ(p.rate.field_fraction, q.rate.field_fraction);
 
     const PlanInstrument &i = a.instrument, &j = b.instrument;
     EXPECT_EQ(i.width_px, j.width_px);
@@ -70,6 +74,13 @@ inline void expectPlansEqual(const Plan &a, const Plan &b)
         EXPECT_EQ(s.hasStarMagnitude(), t.hasStarMagnitude());
         if (s.hasStarMagnitude()) {
             EXPECT_EQ(s.star_magnitude, t.star_magnitude);
+        }
+        EXPECT_EQ(s.hasRate(), t.hasRate());
+        if (s.hasRate()) {
+            EXPECT_EQ(s.rate_deg_s, t.rate_deg_s);
+            EXPECT_EQ(s.rate_axis, t.rate_axis);
+            EXPECT_EQ(s.sweep_end.rotation_deg, t.sweep_end.rotation_deg);
+            EXPECT_EQ(s.sweep_end.tilt_deg, t.sweep_end.tilt_deg);
         }
         if (::testing::Test::HasFailure())
             return;  // one step's report is enough

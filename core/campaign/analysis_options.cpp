@@ -243,6 +243,12 @@ const std::vector<OptionSlot> &optionSlots()
              o.sensitivity.noise.gain_e_per_adu = x;
          },
          [](const AnalysisOptions &o) { return std::to_string(o.sensitivity.noise.gain_e_per_adu); }},
+        {"rate.tracking_threshold",
+         [=](AnalysisOptions &o, auto &n, auto &v) { level(o.rate.tracking_threshold, n, v); },
+         [](const AnalysisOptions &o) { return std::to_string(o.rate.tracking_threshold); }},
+        {"rate.confidence_level",
+         [=](AnalysisOptions &o, auto &n, auto &v) { level(o.rate.confidence_level, n, v); },
+         [](const AnalysisOptions &o) { return std::to_string(o.rate.confidence_level); }},
         {"sensitivity.window_px",
          [=](AnalysisOptions &o, auto &n, auto &v) { integer(o.sensitivity.noise.window_px, n, v, 3, 4096); },
          [](const AnalysisOptions &o) { return std::to_string(o.sensitivity.noise.window_px); }},

@@ -240,10 +240,11 @@ SessionData SessionData::load(const Session &session, Plan plan)
     data.schema_version = session.schemaVersion();
     for (const StepOutcome &o : session.steps())
         data.outcomes.emplace_hint(data.outcomes.end(), o.step_index, o);
-    // TE single takes the table's motion out capture by capture: its steps keep every readback.
+    // TE single takes the table's motion out capture by capture, and rate compares each
+    // capture with its readback: their steps keep every readback.
     std::vector<bool> te_single(data.plan.steps.size(), false);
     for (const PlanStep &step : data.plan.steps)
-        if (step.part == Procedure::TeSingle && step.index >= 0 && step.index < static_cast<int>(te_single.size()))
+        if ((step.part == Procedure::TeSingle || step.part == Procedure::Rate) && step.index >= 0 && step.index < static_cast<int>(te_single.size()))
             te_single[static_cast<std::size_t>(step.index)] = true;
     session.forEachStepCentroids([&data, &te_single](int step_index, std::span<const CaptureCentroid> captures) {
         const bool keep = step_index >= 0 && step_index < static_cast<int>(te_single.size())

@@ -71,6 +71,7 @@ void analyseTeStaticPart(const SessionData &data, const AnalysisOptions &options
 void analyseHsfePart(const SessionData &data, const AnalysisOptions &options, CampaignResult &result);
 void analyseLsfePart(const SessionData &data, const AnalysisOptions &options, CampaignResult &result);
 void analyseSensitivityPart(const SessionData &data, const AnalysisOptions &options, CampaignResult &result);
+void analyseRatePart(const SessionData &data, const AnalysisOptions &options, CampaignResult &result);
 // The same, moving the LSFE centroids out of `data` instead of copying them.
 void analyseLsfePart(SessionData &&data, const AnalysisOptions &options, CampaignResult &result);
 

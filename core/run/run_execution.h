@@ -43,6 +43,8 @@ private:
     // One attempt: fills records.captures / attitudes and the outcome's readback.
     void attempt(const PlanStep &step, StepRecords &records);
     void starCaptures(const PlanStep &step, StepRecords &records);
+    // A rate step (rate_sweep.cpp): the sweep at constant rate, windows following the star.
+    void rateSweep(const PlanStep &step, StepRecords &records);
     // The table's readback and the bench time it was taken at; not valid when the table
     // cannot answer.
     struct TimedReadback {

@@ -173,6 +173,10 @@ hal::TurntablePosition RunExecution::readbackAt(double time_s, const std::vector
 
 void RunExecution::starCaptures(const PlanStep &step, StepRecords &records)
 {
+    if (step.hasRate()) {
+        rateSweep(step, records);
+        return;
+    }
     devices_.star_simulator.setMode(hal::StarSimulatorMode::SingleStar);
     // A sensitivity step: the star at its magnitude, and a star too faint to see is what the
     // step measures (a non-detection, recorded lost), not a failure; a saturated bright

@@ -43,6 +43,43 @@ void printSensitivityLadder(const Plan &plan, QTextStream &out)
     }
 }
 
+// The rate sweeps of a plan with the rate part: per axis and rate, the crossings, the
+// samples and the sweep's extent.
+void printRateSweeps(const Plan &plan, QTextStream &out)
+{
+    const std::vector<Procedure> parts = partsOf(plan.parameters.procedure);
+    if (std::find(parts.begin(), parts.end(), Procedure::Rate) == parts.end())
+        return;
+    const RateParameters &r = plan.parameters.rate;
+    out << "  rate sweeps: " << r.rates_deg_s.size() << " rates x " << r.axes.size() << " axes, " << r.samples
+        << " samples each, within " << r.field_fraction << " of the field\n";
+    for (std::size_t i = 0; i < plan.steps.size();) {
+        const PlanStep &first = plan.steps[i];
+        if (first.part != Procedure::Rate || !first.hasRate()) {
+            ++i;
+            continue;
+        }
+        int crossings = 0, samples = 0;
+        std::size_t j = i;
+        for (; j < plan.steps.size() && plan.steps[j].hasRate() && plan.steps[j].rate_axis == first.rate_axis
+               && plan.steps[j].rate_deg_s == first.rate_deg_s;
+             ++j) {
+            ++crossings;
+            samples += plan.steps[j].captures;
+        }
+        out << QStringLiteral("  %1 %2 deg/s: %3 crossing(s), %4 samples, table (%5, %6) -> (%7, %8) deg\n")
+                   .arg(QString::fromStdString(rateAxisName(first.rate_axis)), -7)
+                   .arg(first.rate_deg_s, 0, 'g', 4)
+                   .arg(crossings)
+                   .arg(samples)
+                   .arg(first.target.rotation_deg, 0, 'f', 3)
+                   .arg(first.target.tilt_deg, 0, 'f', 3)
+                   .arg(first.sweep_end.rotation_deg, 0, 'f', 3)
+                   .arg(first.sweep_end.tilt_deg, 0, 'f', 3);
+        i = j;
+    }
+}
+
 void printDryRun(const Plan &plan, const DryRunReport &report, QTextStream &out)
 {
     out << "plan " << QString::fromStdString(procedureName(plan.parameters.procedure)) << ", seed "
@@ -59,6 +96,7 @@ void printDryRun(const Plan &plan, const DryRunReport &report, QTextStream &out)
             << " deg, moves " << formatDuration(o.generated_move_time_s) << " -> "
             << formatDuration(o.ordered_move_time_s) << "\n";
     printSensitivityLadder(plan, out);
+    printRateSweeps(plan, out);
     out << "estimated bench time " << formatDuration(report.estimated_duration_s) << ", travel "
         << QString::number(report.travel_deg, 'f', 1) << " deg\n";
     for (const std::string &w : report.warnings)

@@ -86,10 +86,11 @@ void printResultTable(const std::vector<ResultFigure> &figures, const std::vecto
         }
         for (const SpecificationCheck &c : checks)
             if (c.quantity == f.quantity)
-                out << (c.at_least ? QStringLiteral("  %1 (%2 %3 mag, at least %4 mag)")
+                out << (c.at_least ? QStringLiteral("  %1 (%2 %3 %5, at least %4 %5)")
                                           .arg(QLatin1String(c.pass ? "PASS" : "FAIL"), QStringLiteral("limit"))
                                           .arg(c.value_arcsec, 0, 'f', 3)
                                           .arg(c.limit_arcsec)
+                                          .arg(QLatin1String(c.unit))
                                     : QStringLiteral("  %1 (%2 %3 against limit %4)")
                                           .arg(QLatin1String(c.pass ? "PASS" : "FAIL"),
                                                QString::fromUtf8(sigmaLevelSymbol(c.level)))
@@ -136,6 +137,39 @@ void printSensitivityTable(const SensitivityResult &s, QTextStream &out)
         << " (" << QString::fromStdString(s.limiting_note) << ")\n";
 }
 
+void printRateTable(const RateResult &r, QTextStream &out)
+{
+    const auto cell = [](double v, int decimals) {
+        return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("-");
+    };
+    out << QStringLiteral("rate: error against the table's readback at each time tag, arcsec; noise 3σ about the "
+                          "fitted motion\n");
+    out << QStringLiteral("%1 %2 %3 %4 %5 %6 %7 %8\n")
+               .arg(QStringLiteral("axis"), -8).arg(QStringLiteral("deg/s"), 7).arg(QStringLiteral("tracked"), 9)
+               .arg(QStringLiteral("mean x"), 9).arg(QStringLiteral("mean y"), 9).arg(QStringLiteral("lag"), 9)
+               .arg(QStringLiteral("noise x"), 9).arg(QStringLiteral("noise y"), 9);
+    for (const RateAtAxis &a : r.rates)
+        out << QStringLiteral("%1 %2 %3 %4 %5 %6 %7 %8\n")
+                   .arg(QString::fromStdString(a.axis), -8)
+                   .arg(a.rate_deg_s, 7, 'g', 4)
+                   .arg(QStringLiteral("%1/%2").arg(a.valid).arg(a.samples), 9)
+                   .arg(cell(a.mean_x_arcsec, 3), 9).arg(cell(a.mean_y_arcsec, 3), 9)
+                   .arg(cell(a.mean_lag_arcsec, 3), 9)
+                   .arg(cell(a.noise_x_arcsec, 3), 9).arg(cell(a.noise_y_arcsec, 3), 9);
+    if (std::isfinite(r.lag_ms))
+        out << QStringLiteral("lag (time-tag offset and latency): %1 ms, %2 % interval [%3, %4] ms\n")
+                   .arg(r.lag_ms, 0, 'f', 3)
+                   .arg(100.0 * r.lag_interval_ms.level, 0, 'f', 0)
+                   .arg(r.lag_interval_ms.lower, 0, 'f', 3)
+                   .arg(r.lag_interval_ms.upper, 0, 'f', 3);
+    else
+        out << "lag: not estimated\n";
+    for (const RateTrackingLoss &t : r.tracking)
+        out << QStringLiteral("tracking (valid share below %1) about %2: %3\n")
+                   .arg(r.tracking_threshold)
+                   .arg(QString::fromStdString(t.axis), QString::fromStdString(t.note));
+}
+
 void printResult(const CampaignResult &result, const ReferenceFigures *reference, QTextStream &out)
 {
     if (result.budget)
@@ -147,6 +181,8 @@ void printResult(const CampaignResult &result, const ReferenceFigures *reference
     printResultTable(resultFigures(result), result.checks, reference, out, result.not_analysed);
     if (result.sensitivity)
         printSensitivityTable(*result.sensitivity, out);
+    if (result.rate)
+        printRateTable(*result.rate, out);
     // A part with too few valid steps: a row of the table, beside its figures, not only a note.
     for (const PartCompleteness &part : incompleteParts(result))
         out << QStringLiteral("%1 %2  INVALID: %3 of %4 steps valid (%5 %, below the %6 % a valid part needs)\n")

@@ -38,6 +38,10 @@ void printResultTable(const std::vector<ResultFigure> &figures, const std::vecto
 // NEA beside its Cramer-Rao bound; then the limiting magnitude.
 void printSensitivityTable(const SensitivityResult &sensitivity, QTextStream &out);
 
+// The rate sweeps rate by rate and axis: samples tracked, the mean error and the lag along
+// the motion, the 3 sigma noise; then the lag as a time offset and where tracking is lost.
+void printRateTable(const RateResult &rate, QTextStream &out);
+
 // The combination's convention line, the result's table, notes and INCOMPLETE lines (a
 // part with too few done steps, a part not analysed), as `run` and `analyze` print them.
 void printResult(const CampaignResult &result, const ReferenceFigures *reference, QTextStream &out);

@@ -18,6 +18,9 @@ constexpr const char *kNoTerm = "none (magnitude of the error)";
 constexpr const char *kModelTerm = "none (model, not measured)";
 constexpr const char *kLimitingMagnitude = "sensitivity (limiting magnitude)";
 constexpr const char *kNea = "noise equivalent angle (NEA)";
+constexpr const char *kRateError = "measurement error under angular rate (temporal error at rate)";
+constexpr const char *kLatency = "time-tag error (latency of the measurement's date)";
+constexpr const char *kTracking = "maximum tracking rate";
 
 // "6", "6.5", "6.25": a rung's magnitude in its quantity's name.
 std::string magnitudeText(double magnitude)
@@ -34,6 +37,12 @@ bool isNeaQuantity(const std::string &quantity)
     return std::regex_match(quantity, pattern);
 }
 
+// rate.noise.x@1deg_s, rate.noise.y@0.05deg_s: one per rate of the sweeps.
+bool isRateNoiseQuantity(const std::string &quantity)
+{
+    static const std::regex pattern(R"(rate\.noise\.[xy]@[0-9]+(\.[0-9]+)?deg_s)");
+    return std::regex_match(quantity, pattern);
+}
 
 ResultFigure &add(std::vector<ResultFigure> &out, std::string quantity, std::string label, const char *term,
                   SigmaLevel level, double value, const ConfidenceInterval *interval,
@@ -78,6 +87,49 @@ void addSensitivity(std::vector<ResultFigure> &out, const SensitivityResult &s)
             nullptr);
         add(out, "sensitivity.nea.y@" + at + "mag", "NEA Y at magnitude " + at, kNea, SigmaLevel::One, m.nea_y_arcsec,
             nullptr);
+    }
+}
+
+// Per rate the noisier axis's 3 sigma (the figure a specification at that rate bounds),
+// the lag in ms and the tracking-loss rate in deg/s.
+void addRate(std::vector<ResultFigure> &out, const RateResult &r)
+{
+    std::vector<double> rates;
+    for (const RateAtAxis &a : r.rates)
+        if (std::find(rates.begin(), rates.end(), a.rate_deg_s) == rates.end())
+            rates.push_back(a.rate_deg_s);
+    std::sort(rates.begin(), rates.end());
+    for (double rate : rates) {
+        double x = NAN, y = NAN;
+        for (const RateAtAxis &a : r.rates) {
+            if (a.rate_deg_s != rate)
+                continue;
+            if (std::isfinite(a.noise_x_arcsec) && !(x >= a.noise_x_arcsec))
+                x = a.noise_x_arcsec;
+            if (std::isfinite(a.noise_y_arcsec) && !(y >= a.noise_y_arcsec))
+                y = a.noise_y_arcsec;
+        }
+        const std::string at = magnitudeText(rate);
+        if (std::isfinite(x))
+            add(out, "rate.noise.x@" + at + "deg_s", "noise X at " + at + " deg/s", kRateError, SigmaLevel::Three, x,
+                nullptr);
+        if (std::isfinite(y))
+            add(out, "rate.noise.y@" + at + "deg_s", "noise Y at " + at + " deg/s", kRateError, SigmaLevel::Three, y,
+                nullptr);
+    }
+    if (std::isfinite(r.lag_ms)) {
+        ResultFigure &f = add(out, "rate.latency_ms", "lag as a time offset, ms", kLatency, SigmaLevel::Mean, r.lag_ms,
+                              nullptr);
+        f.unit = "ms";
+    }
+    // Never lost: the fastest rate tested, which tracking held.
+    const double lost = r.tracking_loss_deg_s ? *r.tracking_loss_deg_s : (rates.empty() ? NAN : rates.back());
+    if (std::isfinite(lost)) {
+        ResultFigure &f = add(out, "rate.tracking_loss_deg_s",
+                              r.tracking_loss_deg_s ? "tracking lost at, deg/s" : "tracking held up to, deg/s",
+                              kTracking, SigmaLevel::Mean, lost, nullptr);
+        f.unit = "deg/s";
+        f.at_least = true;
     }
 }
 
@@ -241,6 +293,8 @@ std::vector<ResultFigure> resultFigures(const CampaignResult &r)
     }
     if (r.sensitivity)
         addSensitivity(out, *r.sensitivity);
+    if (r.rate)
+        addRate(out, *r.rate);
     return out;
 }
 
@@ -268,6 +322,9 @@ std::optional<std::string> limitRefusal(const std::string &quantity)
     // NEA of each rung of the ladder the plan chose.
     if (quantity == "sensitivity.limiting_magnitude" || isNeaQuantity(quantity))
         return std::nullopt;
+    // The rate procedure's: the noise at each rate of the sweeps, the lag, the tracking loss.
+    if (quantity == "rate.latency_ms" || quantity == "rate.tracking_loss_deg_s" || isRateNoiseQuantity(quantity))
+        return std::nullopt;
     if (std::find(known.begin(), known.end(), quantity) == known.end())
         return "unknown quantity \"" + quantity + "\"";
     return std::nullopt;
@@ -275,8 +332,11 @@ std::optional<std::string> limitRefusal(const std::string &quantity)
 
 SigmaLevel quantityLevel(const std::string &quantity, const AnalysisOptions &options)
 {
-    if (quantity == "lsfe.mean_angle" || quantity == "sensitivity.limiting_magnitude")
+    if (quantity == "lsfe.mean_angle" || quantity == "sensitivity.limiting_magnitude" || quantity == "rate.latency_ms"
+        || quantity == "rate.tracking_loss_deg_s")
         return SigmaLevel::Mean;
+    if (startsWith(quantity, "rate.noise."))
+        return SigmaLevel::Three;
     if (startsWith(quantity, "sensitivity.nea."))
         return SigmaLevel::One;
     if (startsWith(quantity, "lsfe."))
@@ -325,6 +385,7 @@ std::vector<SpecificationCheck> checkSpecification(const CampaignResult &result,
             // A bias is signed; its size is what the limit bounds.
             checks.push_back({f.quantity, f.ecss_term, f.value_arcsec, it->second,
                               std::abs(f.value_arcsec) <= it->second, SigmaLevel::Mean});
+            checks.back().unit = f.unit;  // a lag is in ms
             continue;
         }
         const std::optional<double> three_sigma = threeSigmaValue(f);

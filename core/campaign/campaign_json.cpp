@@ -7,9 +7,21 @@
 #include <QJsonObject>
 #include <cmath>
 #include <stdexcept>
+#include <string_view>
 
 namespace starbench {
 namespace {
+
+// The unit a stored figure or check names, as one of the static names figures carry;
+// `fallback` when it names none (older results).
+const char *storedUnit(const QString &unit, const char *fallback)
+{
+    for (const char *known : {"arcsec", "mag", "ms", "deg/s"})
+        if (unit == QLatin1String(known))
+            return known;
+    return fallback;
+}
+
 
 QString q(const std::string &s) { return QString::fromStdString(s); }
 
@@ -22,11 +34,12 @@ QJsonObject figureJson(const ResultFigure &f)
                   {"sigma_level", sigmaLevelName(f.level)}};
     if (f.magnitude)
         o.insert("magnitude", true);
-    if (f.at_least) {
-        // value_arcsec holds a magnitude here (the limiting magnitude), as its unit says.
+    // value_arcsec holds another unit's value for a few figures (a magnitude, a lag in ms,
+    // a rate in deg/s), as its unit says.
+    if (std::string_view(f.unit) != "arcsec")
         o.insert("unit", QString::fromLatin1(f.unit));
+    if (f.at_least)
         o.insert("at_least", true);
-    }
     if (f.model_based) {
         o.insert("model_based", true);
         o.insert("model", q(f.model));
@@ -159,6 +172,40 @@ QJsonObject sensitivityJson(const SensitivityResult &s)
     return o;
 }
 
+// The sweeps rate by rate and axis, the lag and the tracking; NaN is written as null.
+QJsonObject rateJson(const RateResult &r)
+{
+    const auto number = [](double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); };
+    QJsonArray rates;
+    for (const RateAtAxis &a : r.rates)
+        rates.append(QJsonObject{{"rate_deg_s", a.rate_deg_s},
+                                 {"axis", q(a.axis)},
+                                 {"samples", a.samples},
+                                 {"valid", a.valid},
+                                 {"valid_share", a.valid_share},
+                                 {"mean_x_arcsec", number(a.mean_x_arcsec)},
+                                 {"mean_y_arcsec", number(a.mean_y_arcsec)},
+                                 {"mean_lag_arcsec", number(a.mean_lag_arcsec)},
+                                 {"noise_x_arcsec", number(a.noise_x_arcsec)},
+                                 {"noise_y_arcsec", number(a.noise_y_arcsec)},
+                                 {"noise_degrees_of_freedom", a.noise_degrees_of_freedom}});
+    QJsonArray tracking;
+    for (const RateTrackingLoss &t : r.tracking)
+        tracking.append(QJsonObject{{"axis", q(t.axis)},
+                                    {"rate_deg_s", t.rate_deg_s ? QJsonValue(*t.rate_deg_s) : QJsonValue()},
+                                    {"note", q(t.note)}});
+    return QJsonObject{{"lag_ms", number(r.lag_ms)},
+                       {"lag_interval_ms", QJsonObject{{"lower", number(r.lag_interval_ms.lower)},
+                                                       {"upper", number(r.lag_interval_ms.upper)},
+                                                       {"level", r.lag_interval_ms.level}}},
+                       {"lag_degrees_of_freedom", r.lag_degrees_of_freedom},
+                       {"tracking_threshold", r.tracking_threshold},
+                       {"tracking_loss_deg_s",
+                        r.tracking_loss_deg_s ? QJsonValue(*r.tracking_loss_deg_s) : QJsonValue()},
+                       {"tracking", tracking},
+                       {"rates", rates}};
+}
+
 // Which table position a part took at its steps (ReferenceUse).
 QJsonObject referenceJson(const ReferenceUse &use)
 {
@@ -246,6 +293,8 @@ QJsonObject details(const CampaignResult &r)
     }
     if (r.sensitivity)
         d.insert("sensitivity", sensitivityJson(*r.sensitivity));
+    if (r.rate)
+        d.insert("rate", rateJson(*r.rate));
     if (!r.drift.empty()) {
         QJsonArray drift;
         for (const PartDrift &pd : r.drift)
@@ -359,10 +408,10 @@ std::string campaignResultToJson(const CampaignResult &r, const std::string &sof
                           {"limit_arcsec", c.limit_arcsec},
                           {"sigma_level", sigmaLevelName(c.level)},
                           {"pass", c.pass}};
-        if (c.at_least) {
+        if (std::string_view(c.unit) != "arcsec")
             check.insert("unit", QString::fromLatin1(c.unit));
+        if (c.at_least)
             check.insert("at_least", true);
-        }
         checks.append(check);
     }
     QJsonArray notes;
@@ -447,8 +496,9 @@ StoredResult storedResultFromJson(const std::string &json)
         figure.magnitude = f.value("magnitude").toBool(false);
         figure.model_based = f.value("model_based").toBool(false);
         figure.at_least = f.value("at_least").toBool(false);
-        if (figure.at_least)
-            figure.unit = "mag";  // the one figure with a lower limit: the limiting magnitude
+        // Results written before figures carried their unit: the one figure with a lower
+        // limit was the limiting magnitude.
+        figure.unit = storedUnit(f.value("unit").toString(), figure.at_least ? "mag" : "arcsec");
         if (figure.model_based)
             figure.model = str(f, "model", path);
         if (f.contains("interval_arcsec")) {
@@ -475,10 +525,9 @@ StoredResult storedResultFromJson(const std::string &json)
         out.checks.push_back({quantity, str(c, "ecss_term", path), num(c, "value_arcsec", path),
                               num(c, "limit_arcsec", path), pass.toBool(),
                               has_levels ? level(c, path) : legacyLevel(quantity)});
-        if (c.value("at_least").toBool(false)) {
+        if (c.value("at_least").toBool(false))
             out.checks.back().at_least = true;
-            out.checks.back().unit = "mag";
-        }
+        out.checks.back().unit = storedUnit(c.value("unit").toString(), out.checks.back().at_least ? "mag" : "arcsec");
     }
     for (const QJsonValue &n : arr(root, "notes", ""))
         out.notes.push_back(n.toString().toStdString());

@@ -1,5 +1,6 @@
-// Kills the real starbench with SIGKILL at every file write of a short run (te-single, and
-// a sensitivity ladder whose faintest rung the sensor cannot see) and of
+// Kills the real starbench with SIGKILL at every file write of a short run (te-single, a
+// sensitivity ladder whose faintest rung the sensor cannot see, and rate sweeps whose
+// fastest loses a faint star in part) and of
 // `analyze --save` (tests/support/kill_at_write.cpp, preloaded, picks the write), and
 // checks after each kill that the session is whatever it must be: absent (killed before
 // it was created; the name is free), open and resumable to a verified close, or closed and
@@ -128,6 +129,14 @@ QStringList shortRun(const QString &out, const QString &procedure = QStringLiter
                 QStringLiteral("--param"), QStringLiteral("sensitivity.magnitude_step=1"),
                 QStringLiteral("--param"), QStringLiteral("sensitivity.positions=1"),
                 QStringLiteral("--param"), QStringLiteral("sensitivity.captures=5"), QStringLiteral("--out"), out};
+    if (procedure == QLatin1String("rate"))
+        // Three sweeps about azimuth, the fastest of a faint star that the tracking loses in
+        // part: lost captures a resumed run must record as such.
+        return {QStringLiteral("run"), QStringLiteral("rate"), QStringLiteral("--seed"), QStringLiteral("5"),
+                QStringLiteral("--set"), QStringLiteral("star_magnitude=7"),
+                QStringLiteral("--param"), QStringLiteral("rate.rates_deg_s=0.5,2,5"),
+                QStringLiteral("--param"), QStringLiteral("rate.axes=azimuth"),
+                QStringLiteral("--param"), QStringLiteral("rate.samples=5"), QStringLiteral("--out"), out};
     return {QStringLiteral("run"), QStringLiteral("te-single"), QStringLiteral("--seed"), QStringLiteral("5"),
             QStringLiteral("--param"), QStringLiteral("te_single.positions=%1").arg(kPlanSteps),
             QStringLiteral("--param"), QStringLiteral("te_single.captures=5"), QStringLiteral("--out"), out};
@@ -149,6 +158,12 @@ private slots:
     void killAtEveryWriteOfASensitivityRunLeavesASessionThatResumesOrVerifies()
     {
         killRunAtWrites(QStringLiteral("sensitivity"), maxKillPoints() > 40 ? maxKillPoints() : 12);
+    }
+
+    // Fewer points again: a sweep at a rate per step, its captures paired at their time tags.
+    void killAtEveryWriteOfARateRunLeavesASessionThatResumesOrVerifies()
+    {
+        killRunAtWrites(QStringLiteral("rate"), maxKillPoints() > 40 ? maxKillPoints() : 12);
     }
 
     void killAtEveryWriteOfAnalyzeSaveLeavesAVerifiedSession()

@@ -378,6 +378,14 @@
         <source>Captures per magnitude K</source>
         <translation>每个星等的采集次数 K</translation>
     </message>
+    <message>
+        <source>Samples per rate and axis</source>
+        <translation>每个角速度和轴的采样数</translation>
+    </message>
+    <message>
+        <source>Field fraction the sweeps cross</source>
+        <translation>扫描经过的视场比例</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -2315,6 +2323,10 @@ HFD %5 px</translation>
         <source>Sensitivity: %1</source>
         <translation>灵敏度：%1</translation>
     </message>
+    <message>
+        <source>Angular rate: %1</source>
+        <translation>角速度：%1</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::PhaseHistogramPlot</name>
@@ -2368,6 +2380,10 @@ HFD %5 px</translation>
     <message>
         <source>Sensitivity ladder</source>
         <translation>灵敏度星等阶梯</translation>
+    </message>
+    <message>
+        <source>Rate sweeps</source>
+        <translation>角速度扫描</translation>
     </message>
 </context>
 <context>
@@ -2567,6 +2583,10 @@ HFD %5 px</translation>
     <message>
         <source>Sensitivity and limiting magnitude test (sensitivity)</source>
         <translation>灵敏度与极限星等测试（sensitivity）</translation>
+    </message>
+    <message>
+        <source>Accuracy under angular rate test (rate)</source>
+        <translation>角速度下精度测试（rate）</translation>
     </message>
 </context>
 <context>

@@ -55,7 +55,7 @@ private slots:
 
     void theTestMenuOffersEveryProcedureAndAWizardRestsTheLiveView()
     {
-        for (const char *name : {"te-static", "te-single", "hsfe", "lsfe", "acceptance"})
+        for (const char *name : {"te-static", "te-single", "hsfe", "lsfe", "acceptance", "sensitivity", "rate"})
             QVERIFY2(window_->findChild<QAction *>(QStringLiteral("actionTest_%1").arg(QLatin1String(name))), name);
         QTRY_VERIFY_WITH_TIMEOUT(window_->liveAcquisition().isRunning(), 2000);
         window_->findChild<QAction *>(QStringLiteral("actionTest_hsfe"))->trigger();

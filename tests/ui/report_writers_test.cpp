@@ -288,6 +288,42 @@ private slots:
         QCOMPARE(static_cast<int>(html.count(QStringLiteral("<svg"))), 3);  // TE 2, lab conditions 1
     }
 
+    void htmlShowsTheRateSectionWithItsEcssTermsLagAndTracking()
+    {
+        CampaignResult result = fixture::campaign({4, 5, 20, 36, 40, 3});
+        RateResult rate;
+        for (double w : {0.5, 5.0}) {
+            RateAtAxis a;
+            a.axis = "azimuth";
+            a.rate_deg_s = w;
+            a.samples = 20;
+            a.valid = w > 1.0 ? 4 : 20;
+            a.valid_share = a.valid / 20.0;
+            a.mean_x_arcsec = -0.04 * w;
+            a.mean_y_arcsec = 0.001;
+            a.mean_lag_arcsec = 36.0 * w;
+            a.noise_x_arcsec = 0.7 * w;
+            a.noise_y_arcsec = 0.6;
+            rate.rates.push_back(a);
+        }
+        rate.lag_ms = 8.003;
+        rate.lag_interval_ms = {7.995, 8.011, 0.95};
+        rate.tracking.push_back({"azimuth", 3.25, "lost between 0.5 and 5 deg/s"});
+        rate.tracking_loss_deg_s = 3.25;
+        result.rate = rate;
+        result.checks.push_back({"rate.latency_ms", "time-tag error", 8.003, 5.0, false, SigmaLevel::Mean});
+        result.checks.push_back({"rate.noise.x@0.5deg_s", "measurement error", 0.35, 1.0, true, SigmaLevel::Three});
+        const QString html = renderHtmlReport(fixture::reportInput(std::move(result)));
+        QVERIFY(html.contains(QStringLiteral("Accuracy under angular rate (beyond the method)")));
+        QVERIFY(html.contains(QStringLiteral("the time-tag error")));
+        QVERIFY(html.contains(QStringLiteral("maximum tracking rate")));
+        QVERIFY(html.contains(QStringLiteral("8.003 ms, 95 % interval [7.995, 8.011] ms. Limit: at most 5.000 ms in size: FAIL.")));
+        QVERIFY(html.contains(QStringLiteral("about azimuth, lost between 0.5 and 5 deg/s.")));
+        const QString row = rowStartingWith(html, QStringLiteral("azimuth"));
+        QVERIFY2(row.contains(QStringLiteral("20 / 20")) && row.contains(QStringLiteral("X PASS (3σ 0.350 ≤ 1.000)")),
+                 qPrintable(row));
+    }
+
     void writesTheHtmlFileAndNamesAnUnwritablePath()
     {
         const QString path = dir_.filePath(QStringLiteral("report.html"));

@@ -204,6 +204,13 @@ private slots:
                                   {QStringLiteral("sensitivity.positions"), QStringLiteral("2")},
                                   {QStringLiteral("sensitivity.captures"), QStringLiteral("5")}});
     }
+    // Offered by the Test menu too: the default rate sweeps, few samples each.
+    void rateWizardMatchesCommandLine()
+    {
+        wizardMatchesCommandLine(Procedure::Rate, 19,
+                                 {{QStringLiteral("rate.samples"), QStringLiteral("3")},
+                                  {QStringLiteral("rate.field_fraction"), QStringLiteral("0.7")}});
+    }
     // The run's acquisition window, widened on the page, is the command line's (the
     // sessions' run options are compared whole).
     void wizardAcquisitionWindowMatchesCommandLine()
@@ -316,11 +323,13 @@ private slots:
         QVERIFY(!te_static.contains(QStringLiteral("lsfe.positions")));
         QVERIFY(lsfe.contains(QStringLiteral("optimise_order")));
         QVERIFY(hsfe.contains(QStringLiteral("hsfe.step_pixel_fraction")));
-        // Every field but the sensitivity ladder's, which acceptance does not run.
-        const auto of_acceptance = std::count_if(ui::plannerFields().begin(), ui::plannerFields().end(),
-                                                 [](const ui::PlannerField &f) { return f.part != Procedure::Sensitivity; });
+        // Every field but the sensitivity ladder's and the rate sweeps', which acceptance does not run.
+        const auto of_acceptance = std::count_if(ui::plannerFields().begin(), ui::plannerFields().end(), [](const ui::PlannerField &f) {
+            return f.part != Procedure::Sensitivity && f.part != Procedure::Rate;
+        });
         QCOMPARE(acceptance.size(), qsizetype(of_acceptance));
         QVERIFY(!acceptance.contains(QStringLiteral("sensitivity.captures")));
+        QVERIFY(!acceptance.contains(QStringLiteral("rate.samples")));
     }
 
     void invalidSerialBlocksNext()

@@ -1,5 +1,6 @@
 #include "ui/planner/plan_overlay.h"
 
+#include "core/plan/plan_geometry.h"
 #include "core/plan/sampling.h"
 
 #include <QMap>
@@ -33,6 +34,35 @@ void paintJitteredGrid(QPainter &painter, const Plan &plan, const std::function<
         }
     }
     painter.drawLine(to_screen({box.min_x_px, box.max_y_px}), to_screen({box.max_x_px, box.max_y_px}));
+}
+
+// The rate profile: each sweep as the star's path over the detector, from where the sweep
+// starts to where it ends, its width growing with the rate (the faster, the wider), an
+// arrow head for its direction.
+void paintRateSweep(QPainter &painter, const Plan &plan, const PlanStep &step,
+                    const std::function<QPointF(QPointF)> &to_screen)
+{
+    const PlanGeometry geometry(plan.instrument);
+    const std::optional<SpotPixel> from = geometry.pixelForTarget(step.target);
+    const std::optional<SpotPixel> to = geometry.pixelForTarget(step.sweep_end);
+    if (!from || !to)
+        return;
+    double fastest = step.rate_deg_s;
+    for (double r : plan.parameters.rate.rates_deg_s)
+        fastest = std::max(fastest, r);
+    const double width = 1.0 + 4.0 * std::sqrt(step.rate_deg_s / fastest);
+    painter.setPen(QPen(QColor(170, 140, 255, 140), width, Qt::SolidLine, Qt::RoundCap));
+    const QPointF a = to_screen({from->x_px, from->y_px});
+    const QPointF b = to_screen({to->x_px, to->y_px});
+    painter.drawLine(a, b);
+    const QPointF d = b - a;
+    const double length = std::hypot(d.x(), d.y());
+    if (length < 1.0)
+        return;
+    const QPointF u = d / length;
+    const QPointF n(-u.y(), u.x());
+    painter.drawLine(b, b - 8.0 * u + 4.0 * n);
+    painter.drawLine(b, b - 8.0 * u - 4.0 * n);
 }
 
 } // namespace
@@ -76,6 +106,10 @@ void paintPlanOverlay(QPainter &painter, const Plan &plan, const std::function<Q
             painter.drawEllipse(at, radius, radius);
             break;
         }
+        case Procedure::Rate:
+            if (step.hasRate())
+                paintRateSweep(painter, plan, step, to_screen);
+            break;
         case Procedure::Hsfe: {
             auto it = routes.find(step.route_id);
             if (it == routes.end())

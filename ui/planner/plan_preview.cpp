@@ -42,6 +42,8 @@ long long plannedPositions(const PlanParameters &parameters)
             positions += parameters.lsfe.positions;
         else if (part == Procedure::Sensitivity)
             positions += parameters.sensitivity.positions;
+        else if (part == Procedure::Rate)  // one sweep (or more) per rate and axis
+            positions += static_cast<long long>(parameters.rate.rates_deg_s.size() * parameters.rate.axes.size());
     }
     return positions;
 }

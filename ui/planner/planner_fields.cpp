@@ -132,6 +132,8 @@ std::vector<PlannerField> makeFields()
         integerField("sensitivity.positions", QT_TRANSLATE_NOOP("PlannerFields", "Field positions"), Procedure::Sensitivity, [](P &p) -> int & { return p.sensitivity.positions; }),
         realField("sensitivity.off_axis_fraction", QT_TRANSLATE_NOOP("PlannerFields", "Off-axis radius (fraction of the half-width)"), Procedure::Sensitivity, [](P &p) -> double & { return p.sensitivity.off_axis_fraction; }),
         integerField("sensitivity.captures", QT_TRANSLATE_NOOP("PlannerFields", "Captures per magnitude K"), Procedure::Sensitivity, [](P &p) -> int & { return p.sensitivity.captures; }),
+        integerField("rate.samples", QT_TRANSLATE_NOOP("PlannerFields", "Samples per rate and axis"), Procedure::Rate, [](P &p) -> int & { return p.rate.samples; }),
+        realField("rate.field_fraction", QT_TRANSLATE_NOOP("PlannerFields", "Field fraction the sweeps cross"), Procedure::Rate, [](P &p) -> double & { return p.rate.field_fraction; }),
     };
 }
 

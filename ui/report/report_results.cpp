@@ -4,6 +4,7 @@
 #include "ui/plots/te_plots.h"
 #include "ui/report/report_format.h"
 #include "ui/report/report_model.h"
+#include "ui/report/report_rate.h"
 #include "ui/report/report_sensitivity.h"
 
 #include <algorithm>
@@ -365,6 +366,8 @@ void appendResultSections(const CampaignResult &result, std::vector<ReportSectio
         sections.push_back(budgetSection(result));
     if (result.sensitivity)
         sections.push_back(sensitivitySection(result));
+    if (result.rate)
+        sections.push_back(rateSection(result));
 }
 
 } // namespace starbench::ui

@@ -1,8 +1,11 @@
 #include "app/cli/bench_options.h"
 
 #include "core/plan/acceptance_include.h"
+#include "core/plan/procedure_names.h"
 
+#include <QStringList>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 
 namespace starbench::app {
@@ -42,6 +45,44 @@ bool toBool(const QString &value, const QString &name)
         return false;
     throw std::invalid_argument("plan parameter " + name.toStdString() + ": \"" + value.toStdString()
                                 + "\" is not true or false");
+}
+
+// A comma-separated list: "0.1,1,5".
+std::vector<double> toDoubles(const QString &value, const QString &name)
+{
+    std::vector<double> out;
+    for (const QString &item : value.split(QLatin1Char(',')))
+        out.push_back(toDouble(item.trimmed(), name));
+    return out;
+}
+
+std::vector<RateAxis> toRateAxes(const QString &value, const QString &name)
+{
+    std::vector<RateAxis> out;
+    for (const QString &item : value.split(QLatin1Char(','))) {
+        const std::optional<RateAxis> axis = kRateAxisNames.find(item.trimmed().toStdString());
+        if (!axis)
+            throw std::invalid_argument("plan parameter " + name.toStdString() + ": \"" + item.toStdString()
+                                        + "\" is not one of " + kRateAxisNames.expected());
+        out.push_back(*axis);
+    }
+    return out;
+}
+
+QString joined(const std::vector<double> &values)
+{
+    QStringList items;
+    for (double v : values)
+        items << QString::number(v);
+    return items.join(QLatin1Char(','));
+}
+
+QString joined(const std::vector<RateAxis> &axes)
+{
+    QStringList items;
+    for (RateAxis a : axes)
+        items << QString::fromStdString(rateAxisName(a));
+    return items.join(QLatin1Char(','));
 }
 
 #define STARBENCH_DOUBLE(n, field)                                                                  \
@@ -93,6 +134,12 @@ const std::vector<ParameterSlot> &parameterSlots()
                  names << QString::fromStdString(procedureName(procedure));
              return names.join(QLatin1Char(','));
          }},
+        {"rate.rates_deg_s", [](PlanParameters &p, const QString &v, const QString &k) { p.rate.rates_deg_s = toDoubles(v, k); },
+         [](const PlanParameters &p) { return joined(p.rate.rates_deg_s); }},
+        {"rate.axes", [](PlanParameters &p, const QString &v, const QString &k) { p.rate.axes = toRateAxes(v, k); },
+         [](const PlanParameters &p) { return joined(p.rate.axes); }},
+        STARBENCH_INT("rate.samples", rate.samples),
+        STARBENCH_DOUBLE("rate.field_fraction", rate.field_fraction),
         STARBENCH_BOOL("optimise_order", optimise_order),
     };
     return table;

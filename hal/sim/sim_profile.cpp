@@ -123,6 +123,7 @@ const std::vector<Field> &fields()
         num("star_magnitude", -2.0, 12.0, [](SimConfig &c) { return &c.star_magnitude; }),
         num("star_magnitude_min", -2.0, 12.0, [](SimConfig &c) { return &c.star_magnitude_min; }),
         num("star_magnitude_max", -2.0, 12.0, [](SimConfig &c) { return &c.star_magnitude_max; }),
+        num("timing.time_tag_latency_ms", -1000.0, 1000.0, [](SimConfig &c) { return &c.timing.time_tag_latency_ms; }),
         {{"seed", "integer", 0, 9007199254740992.0}, {}, {}, {}, [](SimConfig &c) { return &c.seed; }},
     };
     return all;

@@ -48,7 +48,7 @@ starbench_gtest(hal_sim_tests sim
   SOURCES hal/axis_motion_test.cpp hal/conformance_sim_test.cpp hal/sim_bench_test.cpp hal/sim_detector_test.cpp
           hal/sim_attitude_test.cpp hal/sim_faults_test.cpp hal/sim_geometry_test.cpp
           hal/sim_profile_test.cpp hal/sim_wander_test.cpp hal/sim_limits_test.cpp
-          hal/sim_environment_test.cpp hal/sim_centroid_noise_test.cpp
+          hal/sim_environment_test.cpp hal/sim_chamber_test.cpp hal/sim_centroid_noise_test.cpp
   LIBS hal_sim core_spots core_analysis core_json)
 target_link_libraries(hal_sim_tests PRIVATE hal_conformance)
 target_compile_definitions(hal_sim_tests PRIVATE STARBENCH_PROFILES_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")

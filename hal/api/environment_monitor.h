@@ -1,5 +1,9 @@
 #pragma once
 
+#include "hal/api/device_fault.h"
+
+#include <optional>
+
 namespace starbench::hal {
 
 struct EnvironmentReading {
@@ -9,11 +13,21 @@ struct EnvironmentReading {
     double timestamp_s = 0.0;  // on the bench clock
 };
 
-// The lab's temperature, humidity and pressure sensor. Threading as for Turntable.
+// The lab's temperature, humidity and pressure sensor, or a thermal chamber that also
+// takes a temperature setpoint. Threading as for Turntable.
 class EnvironmentMonitor {
 public:
     virtual ~EnvironmentMonitor() = default;
     virtual EnvironmentReading read() = 0;
+
+    // A chamber's setpoint. A device without one (a lab sensor) refuses setSetpointC with
+    // a DeviceFault naming itself and returns no setpoint.
+    virtual bool hasSetpoint() const { return false; }
+    virtual void setSetpointC(double /*setpoint_c*/)
+    {
+        throw DeviceFault("the environment monitor has no temperature setpoint (a lab sensor, not a chamber)");
+    }
+    virtual std::optional<double> setpointC() const { return std::nullopt; }
 };
 
 } // namespace starbench::hal

@@ -3,6 +3,7 @@
 #include "hal/modbus/device_io.h"
 
 #include <stdexcept>
+#include <string>
 
 namespace starbench::hal::modbus {
 
@@ -40,6 +41,12 @@ EnvironmentReading ModbusEnvironmentMonitor::read()
     std::lock_guard lock(mutex_);
     checkReadingUsable(*link_, read_at_);
     return cache_;
+}
+
+void ModbusEnvironmentMonitor::setSetpointC(double setpoint_c)
+{
+    throw DeviceFault("environment monitor " + map_.model + " (" + map_.source + "): cannot take the setpoint "
+                      + std::to_string(setpoint_c) + " C, its register map has no setpoint register");
 }
 
 } // namespace starbench::hal::modbus

@@ -26,6 +26,9 @@ public:
 
     // The latest reading; throws DeviceFault when the link is lost or the reading stale.
     EnvironmentReading read() override;
+    // Its register maps read temperature, humidity and pressure only: a setpoint is refused,
+    // naming the map.
+    void setSetpointC(double setpoint_c) override;
 
     LinkState linkState() const { return link_->state(); }
     LinkHealth linkHealth() const { return link_->health(); }

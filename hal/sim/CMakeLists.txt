@@ -1,7 +1,7 @@
 # Simulated backends of every HAL interface, coupled through one SimWorld.
 starbench_library(hal_sim hal/sim ${CMAKE_CURRENT_SOURCE_DIR}
   SOURCES
-    alias_table.cpp axis_motion.cpp background_model.cpp environment_drift.cpp sim_bench.cpp
+    alias_table.cpp axis_motion.cpp background_model.cpp chamber_response.cpp environment_drift.cpp sim_bench.cpp
     sim_clock.cpp sim_config.cpp sim_devices.cpp sim_profile.cpp sim_world.cpp
     sim_world_attitude.cpp spot_renderer.cpp table_motion.cpp table_wander.cpp)
 # Only the maths it simulates with: the bench geometry and star layouts, and the centroid

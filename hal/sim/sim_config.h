@@ -27,6 +27,10 @@ struct OpticsConfig {
     double thermal_shift_x_px_per_c = 0.0;
     double thermal_shift_y_px_per_c = 0.0;
     double thermal_reference_c = 22.0;
+    // Thermal hysteresis: the focal plane's extra shift, px, while the chamber's last
+    // setpoint step was downwards (the down leg of a profile), against the up leg.
+    double thermal_hysteresis_x_px = 0.0;
+    double thermal_hysteresis_y_px = 0.0;
 };
 
 // How the sensor sits on the turntable: a small rotation from the table's inner stage
@@ -100,6 +104,13 @@ struct EnvironmentConfig {
     // The sensor follows the lab's temperature through a first-order lag (its thermal
     // mass); 0 follows at once. It starts in equilibrium with the lab.
     double sensor_time_constant_s = 600.0;
+    // A thermal chamber around the sensor, as the environment device: once given a
+    // setpoint its air (the device's temperature, in place of lab_temperature_c) approaches
+    // it with a first-order response, and the sensor follows the air through
+    // sensor_time_constant_s. Setpoints outside chamber_min_c .. chamber_max_c are refused.
+    double chamber_time_constant_s = 300.0;
+    double chamber_min_c = -40.0;
+    double chamber_max_c = 80.0;
 };
 
 // The static multi-star simulator's pattern: the method's 13 stars (core/analysis's

@@ -90,6 +90,10 @@ class SimEnvironmentMonitor final : public EnvironmentMonitor {
 public:
     explicit SimEnvironmentMonitor(std::shared_ptr<SimWorld> world) : world_(std::move(world)) {}
     EnvironmentReading read() override { return world_->environment(); }
+    // The simulated lab is a chamber (EnvironmentConfig): it takes a setpoint.
+    bool hasSetpoint() const override { return true; }
+    void setSetpointC(double setpoint_c) override { world_->setChamberSetpointC(setpoint_c); }
+    std::optional<double> setpointC() const override { return world_->chamberSetpointC(); }
 
 private:
     std::shared_ptr<SimWorld> world_;

@@ -51,7 +51,10 @@ std::vector<CatalogueStar> makeCatalogue(const SimConfig &config)
 
 SimWorld::SimWorld(const SimConfig &config)
     : config_(config), geometry_(makeGeometry(config)),
-      clock_(config.clock), rng_(config.seed), table_(config.turntable, config.seed), faults_(config.faults),
+      clock_(config.clock),
+      chamber_(config.environment.lab_temperature_c, config.environment.chamber_time_constant_s,
+               config.environment.sensor_time_constant_s),
+      rng_(config.seed), table_(config.turntable, config.seed), faults_(config.faults),
       renderer_(config.detector, config.spot, config.optics.width_px, config.optics.height_px, splitMix64(config.seed)),
       gain_e_per_adu_(config.detector.gain_e_per_adu), catalogue_(makeCatalogue(config)),
       sensor_camera_(CameraModel::fromFieldOfView(Angle::degrees(config.optics.field_of_view_deg),
@@ -286,14 +289,16 @@ std::shared_ptr<const AliasTable> SimWorld::backgroundTableLocked(const Exposure
 double SimWorld::labTemperatureCLocked() const
 {
     const EnvironmentConfig &ec = config_.environment;
-    return ec.lab_temperature_c + slowDrift(ec.temperature_drift_c, ec.drift_period_s, clock_.nowS());
+    const double now_s = clock_.nowS();
+    return chamber_.airC(now_s) + slowDrift(ec.temperature_drift_c, ec.drift_period_s, now_s);
 }
 
 double SimWorld::sensorTemperatureCLocked() const
 {
     const EnvironmentConfig &ec = config_.environment;
-    return ec.lab_temperature_c + ec.sensor_above_lab_c
-           + laggedDrift(ec.temperature_drift_c, ec.drift_period_s, ec.sensor_time_constant_s, clock_.nowS());
+    const double now_s = clock_.nowS();
+    return chamber_.sensorC(now_s) + ec.sensor_above_lab_c
+           + laggedDrift(ec.temperature_drift_c, ec.drift_period_s, ec.sensor_time_constant_s, now_s);
 }
 
 double SimWorld::sensorTemperatureC() const
@@ -313,6 +318,22 @@ EnvironmentReading SimWorld::environment() const
     const double humidity_pct = std::clamp(
         ec.relative_humidity_pct + slowDrift(ec.humidity_drift_pct, ec.humidity_drift_period_s, now_s), 0.0, 100.0);
     return {labTemperatureCLocked(), humidity_pct, pressure_hpa, now_s};
+}
+
+void SimWorld::setChamberSetpointC(double setpoint_c)
+{
+    std::lock_guard lock(mutex_);
+    const EnvironmentConfig &ec = config_.environment;
+    if (!(setpoint_c >= ec.chamber_min_c && setpoint_c <= ec.chamber_max_c))
+        throw DeviceFault("simulated chamber: setpoint " + std::to_string(setpoint_c) + " C is outside its range "
+                          + std::to_string(ec.chamber_min_c) + " .. " + std::to_string(ec.chamber_max_c) + " C");
+    chamber_.setSetpoint(setpoint_c, clock_.nowS());
+}
+
+std::optional<double> SimWorld::chamberSetpointC() const
+{
+    std::lock_guard lock(mutex_);
+    return chamber_.setpoint();
 }
 
 void SimWorld::setStarSimulatorMode(StarSimulatorMode mode)
@@ -356,7 +377,10 @@ ExposureScene SimWorld::sceneLocked(double mid_s, CaptureTruth &truth, Eigen::Ma
 
     const OpticsConfig &o = config_.optics;
     const Eigen::Vector2d thermal_px = Eigen::Vector2d(o.thermal_shift_x_px_per_c, o.thermal_shift_y_px_per_c)
-                                       * (scene.sensor_temperature_c - o.thermal_reference_c);
+                                           * (scene.sensor_temperature_c - o.thermal_reference_c)
+                                       + (chamber_.cooling() ? Eigen::Vector2d(o.thermal_hysteresis_x_px,
+                                                                               o.thermal_hysteresis_y_px)
+                                                             : Eigen::Vector2d::Zero());
     const double brighten = faults_.sensor_saturate ? 100.0 : 1.0;
     auto add_star = [&](std::optional<Eigen::Vector2d> pixel, double magnitude) {
         if (!pixel)

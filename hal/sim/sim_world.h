@@ -5,6 +5,7 @@
 
 #include "core/geometry/bench_geometry.h"
 #include "hal/api/environment_monitor.h"
+#include "hal/sim/chamber_response.h"
 #include "hal/api/star_simulator.h"
 #include "hal/api/star_sensor.h"
 #include "hal/api/turntable.h"
@@ -102,6 +103,9 @@ public:
                                 CaptureTruth *truth = nullptr);
 
     EnvironmentReading environment() const;
+    // The chamber's setpoint (EnvironmentConfig); throws DeviceFault outside its range.
+    void setChamberSetpointC(double setpoint_c);
+    std::optional<double> chamberSetpointC() const;
 
 private:
     double labTemperatureCLocked() const;
@@ -121,6 +125,7 @@ private:
     BenchGeometry geometry_;
     mutable std::mutex mutex_;
     SimClock clock_;
+    ChamberResponse chamber_;
     mutable std::mt19937_64 rng_;
     TableMotion table_;
     FaultConfig faults_;

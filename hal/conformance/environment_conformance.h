@@ -63,4 +63,19 @@ TEST_P(EnvironmentMonitorConformance, aLabChangesSlowly)
     EXPECT_NEAR(b.pressure_hpa, a.pressure_hpa, 1.0);
 }
 
+// A chamber takes a setpoint and reports it; a lab sensor refuses one with a DeviceFault
+// and reports none.
+TEST_P(EnvironmentMonitorConformance, aSetpointIsTakenByAChamberAndRefusedByALabSensor)
+{
+    const double setpoint_c = monitor().read().temperature_c + 1.0;
+    if (monitor().hasSetpoint()) {
+        monitor().setSetpointC(setpoint_c);
+        ASSERT_TRUE(monitor().setpointC());
+        EXPECT_DOUBLE_EQ(*monitor().setpointC(), setpoint_c);
+    } else {
+        EXPECT_THROW(monitor().setSetpointC(setpoint_c), DeviceFault);
+        EXPECT_FALSE(monitor().setpointC());
+    }
+}
+
 } // namespace starbench::hal::conformance

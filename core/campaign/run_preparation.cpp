@@ -78,6 +78,12 @@ PlanInstrument planInstrumentOf(hal::Bench &bench)
     instrument.centroids = info.sends_pixels        ? CentroidSource::Pixels
                            : info.reports_centroids ? CentroidSource::Reported
                                                     : CentroidSource::None;
+    instrument.environment_takes_setpoint = bench.environment->hasSetpoint();
+    if (const std::optional<hal::ChamberRange> chamber = bench.environment->chamberRange()) {
+        instrument.chamber_setpoint_min_c = chamber->setpoint_min_c;
+        instrument.chamber_setpoint_max_c = chamber->setpoint_max_c;
+        instrument.thermal_time_constant_s = chamber->time_constant_s;
+    }
     return instrument;
 }
 

@@ -20,6 +20,8 @@ std::vector<PlanStep> partSteps(Procedure part, const PlanParameters &p, const P
         return lsfeSteps(p.lsfe, geometry, partSeed(p.seed, part));
     case Procedure::Sensitivity:
         return sensitivitySteps(p.sensitivity, geometry);
+    case Procedure::Thermal:
+        return thermalSteps(p.thermal, geometry);
     case Procedure::Acceptance:
         break;
     }

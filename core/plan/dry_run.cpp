@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -75,6 +76,17 @@ void addWarnings(const PlanParameters &p, const PlanInstrument &in, std::vector<
             if (magnitudes < 3)
                 warnings.push_back("sensitivity: " + std::to_string(magnitudes)
                                    + " magnitudes: the limiting magnitude needs steps on both sides of it");
+        } else if (part == Procedure::Thermal) {
+            if (!in.thermal_time_constant_s)
+                warnings.push_back("thermal: the bench states no thermal time constant, so each plateau is "
+                                   "counted at its settle timeout of " + text(p.thermal.settle_timeout_s) + " s");
+            // Hysteresis is the down leg against the up leg at the same setpoint.
+            bool revisited = false;
+            for (std::size_t i = 0; i < p.thermal.setpoints_c.size() && !revisited; ++i)
+                for (std::size_t j = i + 1; j < p.thermal.setpoints_c.size(); ++j)
+                    revisited = revisited || p.thermal.setpoints_c[i] == p.thermal.setpoints_c[j];
+            if (!revisited)
+                warnings.push_back("thermal: no setpoint is visited twice, so the hysteresis cannot be measured");
         }
     }
 }
@@ -144,6 +156,26 @@ void checkMagnitude(int index, const PlanStep &step, const PlanInstrument &in, s
                                        + text(*in.star_magnitude_max)});
 }
 
+// A thermal step's setpoint against the environment device, where the bench knows it.
+void checkSetpoint(int index, const PlanStep &step, const PlanInstrument &in, std::vector<DryRunProblem> &problems)
+{
+    if (step.part != Procedure::Thermal)
+        return;
+    if (!step.hasChamberSetpoint()) {
+        problems.push_back({index, stepLabel(index, step) + ": a thermal step needs a chamber setpoint"});
+        return;
+    }
+    const double c = step.chamber_setpoint_c;
+    if (in.chamber_setpoint_min_c && c < *in.chamber_setpoint_min_c)
+        problems.push_back({index, stepLabel(index, step) + ": setpoint " + text(c)
+                                       + " degC is below the chamber's lowest, " + text(*in.chamber_setpoint_min_c)
+                                       + " degC"});
+    if (in.chamber_setpoint_max_c && c > *in.chamber_setpoint_max_c)
+        problems.push_back({index, stepLabel(index, step) + ": setpoint " + text(c)
+                                       + " degC is above the chamber's highest, " + text(*in.chamber_setpoint_max_c)
+                                       + " degC"});
+}
+
 std::string sourceText(StepKind kind, CentroidSource centroids)
 {
     if (kind == StepKind::AttitudeSeries)
@@ -188,6 +220,13 @@ DryRunReport dryRun(const Plan &plan)
     addWarnings(plan.parameters, in, report.warnings);
     if (plan.steps.empty())
         report.problems.push_back({-1, "the plan has no steps"});
+    const bool thermal = std::any_of(plan.steps.begin(), plan.steps.end(),
+                                     [](const PlanStep &s) { return s.part == Procedure::Thermal; });
+    if (thermal && in.environment_takes_setpoint && !*in.environment_takes_setpoint)
+        report.problems.push_back({-1, "thermal: the bench's environment device takes no temperature setpoint (a lab "
+                                       "sensor, not a chamber); a thermal profile needs a chamber"});
+    double setpoint_c = std::numeric_limits<double>::quiet_NaN();  // the chamber's, as the steps leave it
+    int plateau = -1;
 
     const PlanGeometry geometry(in);
     hal::TurntablePosition at{};  // the table starts at home
@@ -204,6 +243,7 @@ DryRunReport dryRun(const Plan &plan)
                                                   + std::to_string(step.captures) + ", at least 1 is needed"});
         checkLimits(index, step, in.limits, report.problems);
         checkMagnitude(index, step, in, report.problems);
+        checkSetpoint(index, step, in, report.problems);
         if (step.kind == StepKind::StarCaptures)
             checkSpot(index, step, geometry, in, report.problems);
 
@@ -218,7 +258,15 @@ DryRunReport dryRun(const Plan &plan)
         const bool per_exposure = step.kind == StepKind::StarCaptures && in.centroids == CentroidSource::Pixels;
         const double record_s = per_exposure ? static_cast<double>(captures) * in.exposure_ms / 1000.0
                                              : static_cast<double>(captures) / in.attitude_rate_hz;
-        const double step_s = move_s + in.settle_s + record_s;
+        double step_s = move_s + in.settle_s + record_s;
+        // The first step of a plateau waits for the sensor to settle after the setpoint
+        // step (from the first setpoint itself: the chamber's start is not known).
+        if (step.part == Procedure::Thermal && step.hasChamberSetpoint() && step.plateau != plateau) {
+            const double change_c = std::isnan(setpoint_c) ? 0.0 : step.chamber_setpoint_c - setpoint_c;
+            step_s += thermalSettleEstimateS(change_c, plan.parameters.thermal, in);
+            setpoint_c = step.chamber_setpoint_c;
+            plateau = step.plateau;
+        }
         if (finite) {
             report.travel_deg += maxAxisDistanceDeg(at, step.target);
             at = step.target;

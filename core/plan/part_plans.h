@@ -46,6 +46,10 @@ std::vector<PlanStep> lsfeSteps(const LsfeParameters &parameters, const PlanGeom
 std::vector<SpotPixel> sensitivityPositions(const SensitivityParameters &parameters, const PlanGeometry &geometry);
 std::vector<PlanStep> sensitivitySteps(const SensitivityParameters &parameters, const PlanGeometry &geometry);
 
+// The thermal profile: for each plateau in order, one step per field position (placed as
+// the sensitivity ladder's), each carrying the plateau's setpoint.
+std::vector<PlanStep> thermalSteps(const ThermalParameters &parameters, const PlanGeometry &geometry);
+
 // The drift reference of HSFE and LSFE: the star at the detector's centre, `captures`
 // centroids, marked drift_reference.
 PlanStep driftReferenceStep(const PlanGeometry &geometry, int captures);

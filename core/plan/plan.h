@@ -12,12 +12,13 @@
 
 namespace starbench {
 
-// The test procedures of the method, and sensitivity, which extends it (detection and
-// centroid noise against the star's magnitude, docs/METHOD-NOTES.md). Acceptance runs the
-// method's four in sequence.
-enum class Procedure { TeStatic, TeSingle, Hsfe, Lsfe, Acceptance, Sensitivity };
+// The test procedures of the method, and sensitivity and thermal, which extend it
+// (detection and centroid noise against the star's magnitude; the bias against the
+// sensor's temperature: docs/METHOD-NOTES.md). Acceptance runs the method's four in
+// sequence.
+enum class Procedure { TeStatic, TeSingle, Hsfe, Lsfe, Acceptance, Sensitivity, Thermal };
 
-// "te-static", "te-single", "hsfe", "lsfe", "acceptance", "sensitivity".
+// "te-static", "te-single", "hsfe", "lsfe", "acceptance", "sensitivity", "thermal".
 std::string procedureName(Procedure procedure);
 std::optional<Procedure> procedureFromName(std::string_view name);
 
@@ -34,7 +35,9 @@ enum class StepKind {
     // The single star on: move the table to `target`, wait until it is settled, find the
     // star near the expected pixel, then take `captures` windowed centroids. A step with a
     // star_magnitude (sensitivity) first sets the simulator to it, and records a capture
-    // without a star as a non-detection rather than failing.
+    // without a star as a non-detection rather than failing. A step with a
+    // chamber_setpoint_c (thermal) first brings the chamber to it and waits until the
+    // sensor's temperature has settled.
     StarCaptures,
 };
 
@@ -61,6 +64,11 @@ struct PlanStep {
     // the simulator as it is.
     double star_magnitude = std::numeric_limits<double>::quiet_NaN();
     bool hasStarMagnitude() const { return !std::isnan(star_magnitude); }
+    // Thermal: the chamber's setpoint, degC, and the plateau of the profile it belongs to
+    // (0..); NaN and -1 for the other parts.
+    double chamber_setpoint_c = std::numeric_limits<double>::quiet_NaN();
+    int plateau = -1;
+    bool hasChamberSetpoint() const { return !std::isnan(chamber_setpoint_c); }
 };
 
 struct TeStaticParameters {
@@ -114,6 +122,22 @@ struct SensitivityParameters {
 // reach it to within 1e-9 mag).
 std::vector<double> sensitivityMagnitudes(const SensitivityParameters &parameters);
 
+// The thermal profile: the chamber steps through setpoints_c (a plateau each, in order);
+// at each, once the sensor's temperature has changed by less than settle_rate_c_per_min
+// between samples settle_interval_s apart for settle_hold_s (at most settle_timeout_s),
+// the star is measured at `positions` fixed field positions (as SensitivityParameters
+// places them), `captures` captures each.
+struct ThermalParameters {
+    std::vector<double> setpoints_c{20.0, 30.0, 40.0, 30.0, 20.0};
+    double settle_rate_c_per_min = 0.05;
+    double settle_hold_s = 300.0;
+    double settle_interval_s = 10.0;
+    double settle_timeout_s = 7200.0;
+    int positions = 3;
+    double off_axis_fraction = 0.6;
+    int captures = 10;             // K per position and plateau
+};
+
 // Everything a plan is built from; the same parameters and seed give the same plan.
 struct PlanParameters {
     Procedure procedure = Procedure::TeSingle;
@@ -123,6 +147,7 @@ struct PlanParameters {
     HsfeParameters hsfe;
     LsfeParameters lsfe;
     SensitivityParameters sensitivity;
+    ThermalParameters thermal;
     bool optimise_order = true;  // visit random positions in a short-travel order
 };
 
@@ -153,7 +178,22 @@ struct PlanInstrument {
     // plan either): the dry run refuses a sensitivity ladder outside it.
     std::optional<double> star_magnitude_min;
     std::optional<double> star_magnitude_max;
+    // The environment device, where the bench knows it (not stored with the plan): whether
+    // it takes a setpoint (a chamber) at all, the setpoints it accepts, and the time
+    // constant with which the sensor's temperature follows a step of it. The dry run
+    // refuses a thermal profile on a device without a setpoint or outside its range, and
+    // estimates each plateau's settling from the time constant (from the timeout without).
+    std::optional<bool> environment_takes_setpoint;
+    std::optional<double> chamber_setpoint_min_c;
+    std::optional<double> chamber_setpoint_max_c;
+    std::optional<double> thermal_time_constant_s;
 };
+
+// How long a plateau of the thermal profile waits before it measures, after a setpoint
+// step of step_c: with the bench's time constant tau, the first-order estimate of when the
+// rate falls below the criterion, tau ln(|step| 60 / (tau rate)), plus the hold; without
+// one, the timeout. Never more than the timeout.
+double thermalSettleEstimateS(double step_c, const ThermalParameters &parameters, const PlanInstrument &instrument);
 
 // Travel of the random positions of one part, in the generated and in the visited order.
 struct VisitOrderSummary {

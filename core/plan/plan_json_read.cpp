@@ -51,6 +51,24 @@ PlanParameters readParameters(Fields f, int version)
         p.sensitivity = {m.number("magnitude_min"), m.number("magnitude_max"), m.number("magnitude_step"),
                          m.integer("positions"),    m.number("off_axis_fraction"), m.integer("captures")};
     }
+    if (std::find(parts.begin(), parts.end(), Procedure::Thermal) != parts.end()) {
+        Fields t = f.object("thermal");
+        json::JsonArrayReader setpoints = t.array("setpoints_c");
+        p.thermal.setpoints_c.clear();
+        for (std::size_t i = 0; i < setpoints.size(); ++i) {
+            const QJsonValue v = setpoints.at(i);
+            if (!v.isDouble())
+                setpoints.fail(i, "a temperature in degC", json::describeValue(v));
+            p.thermal.setpoints_c.push_back(v.toDouble());
+        }
+        p.thermal.settle_rate_c_per_min = t.number("settle_rate_c_per_min");
+        p.thermal.settle_hold_s = t.number("settle_hold_s");
+        p.thermal.settle_interval_s = t.number("settle_interval_s");
+        p.thermal.settle_timeout_s = t.number("settle_timeout_s");
+        p.thermal.positions = t.integer("positions");
+        p.thermal.off_axis_fraction = t.number("off_axis_fraction");
+        p.thermal.captures = t.integer("captures");
+    }
     return p;
 }
 
@@ -96,6 +114,12 @@ PlanStep readStep(Fields f, int expected_index, Procedure procedure, int version
         s.star_magnitude = f.number("star_magnitude", json::Range::between(-5.0, 20.0, "mag"));
     else if (f.has("star_magnitude"))
         f.fail("star_magnitude", "absent (only sensitivity steps set the star's magnitude)", "a number");
+    if (s.part == Procedure::Thermal) {
+        s.chamber_setpoint_c = f.number("chamber_setpoint_c", json::Range::between(-273.15, 1000.0, "degC"));
+        s.plateau = f.integer("plateau", json::Range::between(0, 1'000'000));
+    } else if (f.has("chamber_setpoint_c")) {
+        f.fail("chamber_setpoint_c", "absent (only thermal steps set the chamber)", "a number");
+    }
     return s;
 }
 

@@ -51,6 +51,19 @@ QJsonObject parametersJson(const PlanParameters &p)
                                        {"positions", p.sensitivity.positions},
                                        {"off_axis_fraction", p.sensitivity.off_axis_fraction},
                                        {"captures", p.sensitivity.captures}};
+    if (std::find(parts.begin(), parts.end(), Procedure::Thermal) != parts.end()) {
+        QJsonArray setpoints;
+        for (double setpoint_c : p.thermal.setpoints_c)
+            setpoints.append(setpoint_c);
+        o["thermal"] = QJsonObject{{"setpoints_c", setpoints},
+                                   {"settle_rate_c_per_min", p.thermal.settle_rate_c_per_min},
+                                   {"settle_hold_s", p.thermal.settle_hold_s},
+                                   {"settle_interval_s", p.thermal.settle_interval_s},
+                                   {"settle_timeout_s", p.thermal.settle_timeout_s},
+                                   {"positions", p.thermal.positions},
+                                   {"off_axis_fraction", p.thermal.off_axis_fraction},
+                                   {"captures", p.thermal.captures}};
+    }
     return o;
 }
 
@@ -84,6 +97,10 @@ QJsonObject stepJson(const PlanStep &s)
             {"drift_reference", s.drift_reference}};
     if (s.hasStarMagnitude())
         o["star_magnitude"] = s.star_magnitude;
+    if (s.hasChamberSetpoint()) {
+        o["chamber_setpoint_c"] = s.chamber_setpoint_c;
+        o["plateau"] = s.plateau;
+    }
     return o;
 }
 

@@ -12,6 +12,7 @@ std::vector<Procedure> partsOf(Procedure procedure)
     case Procedure::Hsfe:
     case Procedure::Lsfe:
     case Procedure::Sensitivity:
+    case Procedure::Thermal:
         return {procedure};
     case Procedure::Acceptance:
         return {Procedure::TeStatic, Procedure::TeSingle, Procedure::Hsfe, Procedure::Lsfe};

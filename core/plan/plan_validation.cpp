@@ -124,6 +124,33 @@ void validateSensitivity(const SensitivityParameters &p, const Refusal &r)
     r.count("sensitivity.captures", p.captures);
 }
 
+// Temperatures a bench's chamber can hold at all; the chamber's own range is the dry run's.
+constexpr double kColdestSetpointC = -273.15;
+constexpr double kHottestSetpointC = 1000.0;
+constexpr std::size_t kMaxPlateaus = 1000;
+
+void validateThermal(const ThermalParameters &p, const Refusal &r)
+{
+    if (p.setpoints_c.size() < 2 || p.setpoints_c.size() > kMaxPlateaus)
+        r.refuse("thermal.setpoints_c", "2 .. " + std::to_string(kMaxPlateaus) + " setpoints (a coefficient needs two temperatures)",
+                 std::to_string(p.setpoints_c.size()) + " setpoints");
+    const Range setpoints = Range::between(kColdestSetpointC, kHottestSetpointC, "degC");
+    for (std::size_t i = 0; i < p.setpoints_c.size(); ++i)
+        r.inRange("thermal.setpoints_c[" + std::to_string(i) + "]", p.setpoints_c[i], setpoints);
+    const auto [lowest, highest] = std::minmax_element(p.setpoints_c.begin(), p.setpoints_c.end());
+    if (*lowest == *highest)
+        r.refuse("thermal.setpoints_c", "at least two different temperatures", "all at " + formatNumber(*lowest) + " degC");
+    r.positive("thermal.settle_rate_c_per_min", p.settle_rate_c_per_min);
+    r.positive("thermal.settle_interval_s", p.settle_interval_s);
+    r.inRange("thermal.settle_hold_s", p.settle_hold_s, Range::atLeast(p.settle_interval_s, "s"));
+    r.inRange("thermal.settle_timeout_s", p.settle_timeout_s, Range::atLeast(p.settle_hold_s, "s"));
+    r.count("thermal.positions", p.positions, 1000);
+    Range off_axis = Range::between(0.0, 1.0);
+    off_axis.max_open = true;
+    r.inRange("thermal.off_axis_fraction", p.off_axis_fraction, off_axis);
+    r.count("thermal.captures", p.captures);
+}
+
 } // namespace
 
 void validatePlanInstrument(const PlanInstrument &in, const std::string &source)
@@ -183,6 +210,9 @@ void validatePlanParameters(const PlanParameters &p, const PlanInstrument &instr
             break;
         case Procedure::Sensitivity:
             validateSensitivity(p.sensitivity, r);
+            break;
+        case Procedure::Thermal:
+            validateThermal(p.thermal, r);
             break;
         case Procedure::Acceptance:
             break;

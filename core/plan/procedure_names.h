@@ -7,13 +7,14 @@ namespace starbench {
 
 // The names of the procedures in plans, sessions and on the command line: the one table
 // procedureName, procedureFromName, the plan reader and `starbench run` / `plan` read.
-inline constexpr json::EnumNames<Procedure, 6> kProcedureNames{{{
+inline constexpr json::EnumNames<Procedure, 7> kProcedureNames{{{
     {Procedure::TeStatic, "te-static"},
     {Procedure::TeSingle, "te-single"},
     {Procedure::Hsfe, "hsfe"},
     {Procedure::Lsfe, "lsfe"},
     {Procedure::Acceptance, "acceptance"},
     {Procedure::Sensitivity, "sensitivity"},
+    {Procedure::Thermal, "thermal"},
 }}};
 
 // The step kinds as a plan file writes them (stepKindName, stepKindFromName).

@@ -13,6 +13,14 @@ struct EnvironmentReading {
     double timestamp_s = 0.0;  // on the bench clock
 };
 
+// What a chamber states of itself: the setpoints it accepts and, where known, the time
+// constant with which the sensor inside follows a setpoint step (the planner's estimate).
+struct ChamberRange {
+    double setpoint_min_c = 0.0;
+    double setpoint_max_c = 0.0;
+    std::optional<double> time_constant_s;
+};
+
 // The lab's temperature, humidity and pressure sensor, or a thermal chamber that also
 // takes a temperature setpoint. Threading as for Turntable.
 class EnvironmentMonitor {
@@ -28,6 +36,8 @@ public:
         throw DeviceFault("the environment monitor has no temperature setpoint (a lab sensor, not a chamber)");
     }
     virtual std::optional<double> setpointC() const { return std::nullopt; }
+    // A chamber that states its range; nothing for a lab sensor or a chamber that does not.
+    virtual std::optional<ChamberRange> chamberRange() const { return std::nullopt; }
 };
 
 } // namespace starbench::hal

@@ -94,6 +94,7 @@ public:
     bool hasSetpoint() const override { return true; }
     void setSetpointC(double setpoint_c) override { world_->setChamberSetpointC(setpoint_c); }
     std::optional<double> setpointC() const override { return world_->chamberSetpointC(); }
+    std::optional<ChamberRange> chamberRange() const override { return world_->chamberRange(); }
 
 private:
     std::shared_ptr<SimWorld> world_;

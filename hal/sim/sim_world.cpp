@@ -336,6 +336,12 @@ std::optional<double> SimWorld::chamberSetpointC() const
     return chamber_.setpoint();
 }
 
+ChamberRange SimWorld::chamberRange() const
+{
+    const EnvironmentConfig &ec = config_.environment;
+    return {ec.chamber_min_c, ec.chamber_max_c, ec.chamber_time_constant_s + ec.sensor_time_constant_s};
+}
+
 void SimWorld::setStarSimulatorMode(StarSimulatorMode mode)
 {
     std::lock_guard lock(mutex_);

@@ -106,6 +106,9 @@ public:
     // The chamber's setpoint (EnvironmentConfig); throws DeviceFault outside its range.
     void setChamberSetpointC(double setpoint_c);
     std::optional<double> chamberSetpointC() const;
+    // Its range, and the sum of the air's and the sensor's time constants (the usual
+    // first-order stand-in for two lags in series).
+    ChamberRange chamberRange() const;
 
 private:
     double labTemperatureCLocked() const;

@@ -112,7 +112,7 @@ TEST(PlanJson, MalformedInputIsRefusedNamingTheField)
     expectInvalid(reading(withValue(json, "captures", 3, "2.5")), "plan: steps[1].captures: expected a whole number, got 2.5");
     expectInvalid(reading(withValue(json, "index", 5, "7")), "plan: steps[5].index: expected 5 (the steps in order), got 7");
     expectInvalid(reading(withValue(json, "procedure", 0, "\"te-dynamic\"")),
-                  "plan: parameters.procedure: expected one of te-static, te-single, hsfe, lsfe, acceptance, sensitivity, got \"te-dynamic\"");
+                  "plan: parameters.procedure: expected one of te-static, te-single, hsfe, lsfe, acceptance, sensitivity, thermal, got \"te-dynamic\"");
     expectInvalid(reading(withValue(json, "part", 1, "\"lsfe\"")),
                   "plan: steps[0].part: expected a part of a te-single plan, got \"lsfe\"");
     expectInvalid(reading(withValue(json, "kind", 1, "\"photo\"")),
@@ -177,9 +177,9 @@ TEST(PlanJson, EveryProcedureAndStepKindRoundTripsThroughItsName)
         EXPECT_EQ(procedureFromName(procedureName(p)), p);
     for (StepKind k : kStepKindNames.values())
         EXPECT_EQ(stepKindFromName(stepKindName(k)), k);
-    EXPECT_EQ(kProcedureNames.values().size(), 6u);
+    EXPECT_EQ(kProcedureNames.values().size(), 7u);
     expectInvalid([] { kProcedureNames.parse("te-dynamic", "procedure"); },
-                  "procedure: expected one of te-static, te-single, hsfe, lsfe, acceptance, sensitivity, got \"te-dynamic\"");
+                  "procedure: expected one of te-static, te-single, hsfe, lsfe, acceptance, sensitivity, thermal, got \"te-dynamic\"");
     EXPECT_EQ(procedureName(static_cast<Procedure>(42)), "unknown");
 }
 

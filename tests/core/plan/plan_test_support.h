@@ -37,6 +37,14 @@ inline void expectPlansEqual(const Plan &a, const Plan &b)
     EXPECT_EQ(p.sensitivity.positions, q.sensitivity.positions);
     EXPECT_EQ(p.sensitivity.off_axis_fraction, q.sensitivity.off_axis_fraction);
     EXPECT_EQ(p.sensitivity.captures, q.sensitivity.captures);
+    EXPECT_EQ(p.thermal.setpoints_c, q.thermal.setpoints_c);
+    EXPECT_EQ(p.thermal.settle_rate_c_per_min, q.thermal.settle_rate_c_per_min);
+    EXPECT_EQ(p.thermal.settle_hold_s, q.thermal.settle_hold_s);
+    EXPECT_EQ(p.thermal.settle_interval_s, q.thermal.settle_interval_s);
+    EXPECT_EQ(p.thermal.settle_timeout_s, q.thermal.settle_timeout_s);
+    EXPECT_EQ(p.thermal.positions, q.thermal.positions);
+    EXPECT_EQ(p.thermal.off_axis_fraction, q.thermal.off_axis_fraction);
+    EXPECT_EQ(p.thermal.captures, q.thermal.captures);
 
     const PlanInstrument &i = a.instrument, &j = b.instrument;
     EXPECT_EQ(i.width_px, j.width_px);
@@ -71,6 +79,11 @@ inline void expectPlansEqual(const Plan &a, const Plan &b)
         if (s.hasStarMagnitude()) {
             EXPECT_EQ(s.star_magnitude, t.star_magnitude);
         }
+        EXPECT_EQ(s.hasChamberSetpoint(), t.hasChamberSetpoint());
+        if (s.hasChamberSetpoint()) {
+            EXPECT_EQ(s.chamber_setpoint_c, t.chamber_setpoint_c);
+        }
+        EXPECT_EQ(s.plateau, t.plateau);
         if (::testing::Test::HasFailure())
             return;  // one step's report is enough
     }

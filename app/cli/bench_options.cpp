@@ -32,6 +32,15 @@ int toInt(const QString &value, const QString &name)
     return v;
 }
 
+// "20,30,40,30,20": a list of numbers separated by commas.
+std::vector<double> toDoubles(const QString &value, const QString &name)
+{
+    std::vector<double> values;
+    for (const QString &item : value.split(QLatin1Char(',')))
+        values.push_back(toDouble(item.trimmed(), name));
+    return values;
+}
+
 bool toBool(const QString &value, const QString &name)
 {
     if (value == QLatin1String("true") || value == QLatin1String("1"))
@@ -77,6 +86,20 @@ const std::vector<ParameterSlot> &parameterSlots()
         STARBENCH_INT("sensitivity.positions", sensitivity.positions),
         STARBENCH_DOUBLE("sensitivity.off_axis_fraction", sensitivity.off_axis_fraction),
         STARBENCH_INT("sensitivity.captures", sensitivity.captures),
+        {"thermal.setpoints_c", [](PlanParameters &p, const QString &v, const QString &k) { p.thermal.setpoints_c = toDoubles(v, k); },
+         [](const PlanParameters &p) {
+             QStringList values;
+             for (double c : p.thermal.setpoints_c)
+                 values << QString::number(c);
+             return values.join(QLatin1Char(','));
+         }},
+        STARBENCH_DOUBLE("thermal.settle_rate_c_per_min", thermal.settle_rate_c_per_min),
+        STARBENCH_DOUBLE("thermal.settle_hold_s", thermal.settle_hold_s),
+        STARBENCH_DOUBLE("thermal.settle_interval_s", thermal.settle_interval_s),
+        STARBENCH_DOUBLE("thermal.settle_timeout_s", thermal.settle_timeout_s),
+        STARBENCH_INT("thermal.positions", thermal.positions),
+        STARBENCH_DOUBLE("thermal.off_axis_fraction", thermal.off_axis_fraction),
+        STARBENCH_INT("thermal.captures", thermal.captures),
         STARBENCH_BOOL("optimise_order", optimise_order),
     };
     return table;

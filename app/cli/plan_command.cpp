@@ -43,6 +43,39 @@ void printSensitivityLadder(const Plan &plan, QTextStream &out)
     }
 }
 
+// The thermal profile of a plan with the thermal part: the plateaus with their estimated
+// settling, the settle criterion, and the field positions measured at each.
+void printThermalProfile(const Plan &plan, QTextStream &out)
+{
+    const std::vector<Procedure> parts = partsOf(plan.parameters.procedure);
+    if (std::find(parts.begin(), parts.end(), Procedure::Thermal) == parts.end())
+        return;
+    const ThermalParameters &t = plan.parameters.thermal;
+    out << "  thermal profile: " << t.setpoints_c.size() << " plateaus, settled when below " << t.settle_rate_c_per_min
+        << " degC/min for " << t.settle_hold_s << " s (sampled every " << t.settle_interval_s << " s, timeout "
+        << formatDuration(t.settle_timeout_s) << "), K = " << t.captures << " captures per position\n";
+    double previous_c = NAN;
+    for (std::size_t i = 0; i < t.setpoints_c.size(); ++i) {
+        const double change_c = std::isnan(previous_c) ? 0.0 : t.setpoints_c[i] - previous_c;
+        out << QStringLiteral("  plateau %1: %2 degC, settling about %3\n")
+                   .arg(i)
+                   .arg(t.setpoints_c[i], 0, 'f', 2)
+                   .arg(formatDuration(thermalSettleEstimateS(change_c, t, plan.instrument)));
+        previous_c = t.setpoints_c[i];
+    }
+    int position = 0;
+    for (const PlanStep &step : plan.steps) {
+        if (step.part != Procedure::Thermal || step.plateau != 0)
+            continue;
+        out << QStringLiteral("  position %1: pixel (%2, %3), table (%4, %5) deg\n")
+                   .arg(position++)
+                   .arg(step.expected_x_px, 0, 'f', 1)
+                   .arg(step.expected_y_px, 0, 'f', 1)
+                   .arg(step.target.rotation_deg, 0, 'f', 4)
+                   .arg(step.target.tilt_deg, 0, 'f', 4);
+    }
+}
+
 void printDryRun(const Plan &plan, const DryRunReport &report, QTextStream &out)
 {
     out << "plan " << QString::fromStdString(procedureName(plan.parameters.procedure)) << ", seed "
@@ -59,6 +92,7 @@ void printDryRun(const Plan &plan, const DryRunReport &report, QTextStream &out)
             << " deg, moves " << formatDuration(o.generated_move_time_s) << " -> "
             << formatDuration(o.ordered_move_time_s) << "\n";
     printSensitivityLadder(plan, out);
+    printThermalProfile(plan, out);
     out << "estimated bench time " << formatDuration(report.estimated_duration_s) << ", travel "
         << QString::number(report.travel_deg, 'f', 1) << " deg\n";
     for (const std::string &w : report.warnings)
@@ -77,7 +111,7 @@ int runPlanCommand(const QStringList &arguments, QTextStream &out, QTextStream &
         "Builds the plan of a procedure for a bench and checks it without moving anything.\n"
         "Exit codes: 0 the plan may run, 2 bad input, 3 rejected by the dry run."));
     parser.addHelpOption();
-    parser.addPositionalArgument(QStringLiteral("procedure"), QStringLiteral("te-static, te-single, hsfe, lsfe, acceptance, sensitivity"));
+    parser.addPositionalArgument(QStringLiteral("procedure"), QStringLiteral("te-static, te-single, hsfe, lsfe, acceptance, sensitivity, thermal"));
     BenchOptions bench_options;
     bench_options.addTo(parser);
     const QCommandLineOption dry_run(QStringLiteral("dry-run"), QStringLiteral("Check limits and estimate the duration (always done)."));

@@ -23,6 +23,7 @@ QString partLabel(const std::string &part)
         case Procedure::Hsfe: return QStringLiteral("HSFE");
         case Procedure::Lsfe: return QStringLiteral("LSFE");
         case Procedure::Sensitivity: return QStringLiteral("Sensitivity");
+        case Procedure::Thermal: return QStringLiteral("Thermal");
         case Procedure::Acceptance: break;
         }
     }
@@ -135,6 +136,38 @@ void printSensitivityTable(const SensitivityResult &s, QTextStream &out)
         << " (" << QString::fromStdString(s.limiting_note) << ")\n";
 }
 
+void printThermalTable(const ThermalResult &t, QTextStream &out)
+{
+    const auto cell = [](double v, int decimals) {
+        return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("-");
+    };
+    out << QStringLiteral("thermal: %1 plateaus, %2 positions; bias against the sensor's temperature "
+                          "(thermo-elastic error), T0 = %3 °C\n")
+               .arg(t.plateaus.size())
+               .arg(t.positions)
+               .arg(t.reference_temperature_c, 0, 'f', 2);
+    out << QStringLiteral("%1 %2 %3 %4 %5 %6\n")
+               .arg(QStringLiteral("plateau"), 7).arg(QStringLiteral("set °C"), 8).arg(QStringLiteral("sensor °C"), 10)
+               .arg(QStringLiteral("leg"), 5).arg(QStringLiteral("bias x \""), 9).arg(QStringLiteral("bias y \""), 9);
+    for (const ThermalPlateau &p : t.plateaus)
+        out << QStringLiteral("%1 %2 %3 %4 %5 %6\n")
+                   .arg(p.plateau, 7)
+                   .arg(p.setpoint_c, 8, 'f', 2)
+                   .arg(p.sensor_temperature_c, 10, 'f', 3)
+                   .arg(QLatin1String(p.down_leg ? "down" : "up"), 5)
+                   .arg(p.bias_x_arcsec, 9, 'f', 3)
+                   .arg(p.bias_y_arcsec, 9, 'f', 3);
+    for (const auto &[name, a] : {std::pair<const char *, const ThermalAxis *>{"x", &t.x}, {"y", &t.y}})
+        out << QStringLiteral("%1: coefficient %2 arcsec/°C [%3, %4] (linear, rms %5\"); quadratic slope %6 "
+                              "arcsec/°C, curvature %7 arcsec/°C² (rms %8\"); hysteresis %9 arcsec [%10, %11]\n")
+                   .arg(QLatin1String(name))
+                   .arg(cell(a->coefficient_arcsec_per_c, 4), cell(a->coefficient_interval.lower, 4),
+                        cell(a->coefficient_interval.upper, 4), cell(a->linear_rms_arcsec, 3),
+                        cell(a->quadratic_slope_arcsec_per_c, 4), cell(a->quadratic_arcsec_per_c2, 5),
+                        cell(a->quadratic_rms_arcsec, 3), cell(a->hysteresis_arcsec, 3))
+                   .arg(cell(a->hysteresis_interval.lower, 3), cell(a->hysteresis_interval.upper, 3));
+}
+
 void printResult(const CampaignResult &result, const ReferenceFigures *reference, QTextStream &out)
 {
     if (result.budget)
@@ -146,6 +179,8 @@ void printResult(const CampaignResult &result, const ReferenceFigures *reference
     printResultTable(resultFigures(result), result.checks, reference, out, result.not_analysed);
     if (result.sensitivity)
         printSensitivityTable(*result.sensitivity, out);
+    if (result.thermal)
+        printThermalTable(*result.thermal, out);
     // A part with too few valid steps: a row of the table, beside its figures, not only a note.
     for (const PartCompleteness &part : incompleteParts(result))
         out << QStringLiteral("%1 %2  INVALID: %3 of %4 steps valid (%5 %, below the %6 % a valid part needs)\n")

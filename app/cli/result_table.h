@@ -38,6 +38,11 @@ void printResultTable(const std::vector<ResultFigure> &figures, const std::vecto
 // NEA beside its Cramer-Rao bound; then the limiting magnitude.
 void printSensitivityTable(const SensitivityResult &sensitivity, QTextStream &out);
 
+// The thermal profile plateau by plateau (setpoint, the sensor's temperature, leg, mean
+// bias), then per axis the coefficient with its interval, the quadratic fit and the
+// hysteresis with its interval.
+void printThermalTable(const ThermalResult &thermal, QTextStream &out);
+
 // The combination's convention line, the result's table, notes and INCOMPLETE lines (a
 // part with too few done steps, a part not analysed), as `run` and `analyze` print them.
 void printResult(const CampaignResult &result, const ReferenceFigures *reference, QTextStream &out);

@@ -132,7 +132,7 @@ int runRunCommand(const QStringList &arguments, QTextStream &out, QTextStream &e
         "5 interrupted or held for a person (the session is kept; continue it with --resume),\n"
         "6 finished, but the result is incomplete: a part has too few valid steps or could not be analysed."));
     parser.addHelpOption();
-    parser.addPositionalArgument(QStringLiteral("procedure"), QStringLiteral("te-static, te-single, hsfe, lsfe, acceptance, sensitivity"));
+    parser.addPositionalArgument(QStringLiteral("procedure"), QStringLiteral("te-static, te-single, hsfe, lsfe, acceptance, sensitivity, thermal"));
     BenchOptions bench_options;
     bench_options.addTo(parser);
     IdentityOptions identity_options;

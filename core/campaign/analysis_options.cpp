@@ -246,6 +246,15 @@ const std::vector<OptionSlot> &optionSlots()
         {"sensitivity.window_px",
          [=](AnalysisOptions &o, auto &n, auto &v) { integer(o.sensitivity.noise.window_px, n, v, 3, 4096); },
          [](const AnalysisOptions &o) { return std::to_string(o.sensitivity.noise.window_px); }},
+        {"thermal.confidence_level",
+         [=](AnalysisOptions &o, auto &n, auto &v) { level(o.thermal.confidence_level, n, v); },
+         [](const AnalysisOptions &o) { return std::to_string(o.thermal.confidence_level); }},
+        {"thermal.same_temperature_c", [](AnalysisOptions &o, auto &n, auto &v) {
+             const double x = parseDouble(n, v);
+             requireRange(n, x, 0.0, 10.0);
+             o.thermal.same_temperature_c = x;
+         },
+         [](const AnalysisOptions &o) { return std::to_string(o.thermal.same_temperature_c); }},
     };
     return table;
 }

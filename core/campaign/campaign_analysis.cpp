@@ -157,6 +157,9 @@ CampaignResult analyseSession(const Session &session, const AnalysisOptions &opt
     if (planHasPart(planned, Procedure::Sensitivity))
         analysePart("sensitivity", result, [&] { analyseSensitivityPart(data, options, result); },
                     [&] { result.sensitivity.reset(); });
+    if (planHasPart(planned, Procedure::Thermal))
+        analysePart("thermal", result, [&] { analyseThermalPart(data, options, result); },
+                    [&] { result.thermal.reset(); });
     if (has_lsfe)  // the last use of the data: LSFE moves its centroids out
         analysePart(
             "lsfe", result, [&] { analyseLsfePart(std::move(data), options, result); }, [&] { result.lsfe.reset(); });

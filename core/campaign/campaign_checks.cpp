@@ -18,6 +18,7 @@ constexpr const char *kNoTerm = "none (magnitude of the error)";
 constexpr const char *kModelTerm = "none (model, not measured)";
 constexpr const char *kLimitingMagnitude = "sensitivity (limiting magnitude)";
 constexpr const char *kNea = "noise equivalent angle (NEA)";
+constexpr const char *kThermoElastic = "thermo-elastic error (bias against temperature)";
 
 // "6", "6.5", "6.25": a rung's magnitude in its quantity's name.
 std::string magnitudeText(double magnitude)
@@ -78,6 +79,25 @@ void addSensitivity(std::vector<ResultFigure> &out, const SensitivityResult &s)
             nullptr);
         add(out, "sensitivity.nea.y@" + at + "mag", "NEA Y at magnitude " + at, kNea, SigmaLevel::One, m.nea_y_arcsec,
             nullptr);
+    }
+}
+
+// The coefficient is the linear fit's slope, per degree; the hysteresis the down leg's
+// offset against the up leg's. Both are signed means: their limits bound their size.
+void addThermal(std::vector<ResultFigure> &out, const ThermalResult &t)
+{
+    for (const auto &[axis, a] : {std::pair<const char *, const ThermalAxis *>{"x", &t.x}, {"y", &t.y}}) {
+        const std::string upper = axis == std::string("x") ? "X" : "Y";
+        if (std::isfinite(a->coefficient_arcsec_per_c)) {
+            ResultFigure &f = add(out, std::string("thermal.bias_coefficient.") + axis,
+                                  "thermal bias coefficient " + upper + ", arcsec/degC", kThermoElastic,
+                                  SigmaLevel::Mean, a->coefficient_arcsec_per_c, &a->coefficient_interval,
+                                  t.degrees_of_freedom);
+            f.unit = "arcsec/degC";
+        }
+        if (std::isfinite(a->hysteresis_arcsec))
+            add(out, std::string("thermal.hysteresis.") + axis, "thermal hysteresis " + upper + " (down - up leg)",
+                kThermoElastic, SigmaLevel::Mean, a->hysteresis_arcsec, &a->hysteresis_interval);
     }
 }
 
@@ -241,6 +261,8 @@ std::vector<ResultFigure> resultFigures(const CampaignResult &r)
     }
     if (r.sensitivity)
         addSensitivity(out, *r.sensitivity);
+    if (r.thermal)
+        addThermal(out, *r.thermal);
     return out;
 }
 
@@ -268,6 +290,11 @@ std::optional<std::string> limitRefusal(const std::string &quantity)
     // NEA of each rung of the ladder the plan chose.
     if (quantity == "sensitivity.limiting_magnitude" || isNeaQuantity(quantity))
         return std::nullopt;
+    // The thermal procedure's: the coefficient (arcsec/degC) and the hysteresis (arcsec).
+    for (const char *thermal : {"thermal.bias_coefficient.x", "thermal.bias_coefficient.y", "thermal.hysteresis.x",
+                                "thermal.hysteresis.y"})
+        if (quantity == thermal)
+            return std::nullopt;
     if (std::find(known.begin(), known.end(), quantity) == known.end())
         return "unknown quantity \"" + quantity + "\"";
     return std::nullopt;
@@ -275,7 +302,7 @@ std::optional<std::string> limitRefusal(const std::string &quantity)
 
 SigmaLevel quantityLevel(const std::string &quantity, const AnalysisOptions &options)
 {
-    if (quantity == "lsfe.mean_angle" || quantity == "sensitivity.limiting_magnitude")
+    if (quantity == "lsfe.mean_angle" || quantity == "sensitivity.limiting_magnitude" || startsWith(quantity, "thermal."))
         return SigmaLevel::Mean;
     if (startsWith(quantity, "sensitivity.nea."))
         return SigmaLevel::One;
@@ -323,8 +350,10 @@ std::vector<SpecificationCheck> checkSpecification(const CampaignResult &result,
         }
         if (f.level == SigmaLevel::Mean) {
             // A bias is signed; its size is what the limit bounds.
-            checks.push_back({f.quantity, f.ecss_term, f.value_arcsec, it->second,
-                              std::abs(f.value_arcsec) <= it->second, SigmaLevel::Mean});
+            SpecificationCheck check{f.quantity, f.ecss_term, f.value_arcsec, it->second,
+                                     std::abs(f.value_arcsec) <= it->second, SigmaLevel::Mean};
+            check.unit = f.unit;
+            checks.push_back(check);
             continue;
         }
         const std::optional<double> three_sigma = threeSigmaValue(f);

@@ -7,11 +7,15 @@
 #include <QJsonObject>
 #include <cmath>
 #include <stdexcept>
+#include <string_view>
 
 namespace starbench {
 namespace {
 
 QString q(const std::string &s) { return QString::fromStdString(s); }
+
+// The one unit besides arcsec and mag a figure has: the thermal bias coefficient's.
+constexpr const char *kArcsecPerC = "arcsec/degC";
 
 QJsonObject figureJson(const ResultFigure &f)
 {
@@ -26,6 +30,8 @@ QJsonObject figureJson(const ResultFigure &f)
         // value_arcsec holds a magnitude here (the limiting magnitude), as its unit says.
         o.insert("unit", QString::fromLatin1(f.unit));
         o.insert("at_least", true);
+    } else if (std::string_view(f.unit) != "arcsec") {
+        o.insert("unit", QString::fromLatin1(f.unit));  // the thermal coefficient's arcsec/degC
     }
     if (f.model_based) {
         o.insert("model_based", true);
@@ -159,6 +165,42 @@ QJsonObject sensitivityJson(const SensitivityResult &s)
     return o;
 }
 
+// Both fits and the hysteresis per axis, then the plateaus in the profile's order; NaN
+// (no hysteresis without a setpoint on both legs) is written as null.
+QJsonObject thermalJson(const ThermalResult &t)
+{
+    const auto number = [](double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); };
+    const auto interval = [&](const ConfidenceInterval &i) {
+        return QJsonObject{{"lower", number(i.lower)}, {"upper", number(i.upper)}, {"level", i.level}};
+    };
+    const auto axis = [&](const ThermalAxis &a) {
+        return QJsonObject{{"coefficient_arcsec_per_c", number(a.coefficient_arcsec_per_c)},
+                           {"coefficient_interval", interval(a.coefficient_interval)},
+                           {"linear_rms_arcsec", number(a.linear_rms_arcsec)},
+                           {"quadratic_slope_arcsec_per_c", number(a.quadratic_slope_arcsec_per_c)},
+                           {"quadratic_arcsec_per_c2", number(a.quadratic_arcsec_per_c2)},
+                           {"quadratic_interval", interval(a.quadratic_interval)},
+                           {"quadratic_rms_arcsec", number(a.quadratic_rms_arcsec)},
+                           {"hysteresis_arcsec", number(a.hysteresis_arcsec)},
+                           {"hysteresis_interval", interval(a.hysteresis_interval)}};
+    };
+    QJsonArray plateaus;
+    for (const ThermalPlateau &p : t.plateaus)
+        plateaus.append(QJsonObject{{"plateau", p.plateau},
+                                    {"setpoint_c", p.setpoint_c},
+                                    {"sensor_temperature_c", p.sensor_temperature_c},
+                                    {"down_leg", p.down_leg},
+                                    {"bias_x_arcsec", p.bias_x_arcsec},
+                                    {"bias_y_arcsec", p.bias_y_arcsec}});
+    return QJsonObject{{"x", axis(t.x)},
+                       {"y", axis(t.y)},
+                       {"positions", t.positions},
+                       {"reference_temperature_c", t.reference_temperature_c},
+                       {"hysteresis_pairs", t.hysteresis_pairs},
+                       {"degrees_of_freedom", t.degrees_of_freedom},
+                       {"plateaus", plateaus}};
+}
+
 // Which table position a part took at its steps (ReferenceUse).
 QJsonObject referenceJson(const ReferenceUse &use)
 {
@@ -246,6 +288,8 @@ QJsonObject details(const CampaignResult &r)
     }
     if (r.sensitivity)
         d.insert("sensitivity", sensitivityJson(*r.sensitivity));
+    if (r.thermal)
+        d.insert("thermal", thermalJson(*r.thermal));
     if (!r.drift.empty()) {
         QJsonArray drift;
         for (const PartDrift &pd : r.drift)
@@ -362,6 +406,8 @@ std::string campaignResultToJson(const CampaignResult &r, const std::string &sof
         if (c.at_least) {
             check.insert("unit", QString::fromLatin1(c.unit));
             check.insert("at_least", true);
+        } else if (std::string_view(c.unit) != "arcsec") {
+            check.insert("unit", QString::fromLatin1(c.unit));
         }
         checks.append(check);
     }
@@ -449,6 +495,8 @@ StoredResult storedResultFromJson(const std::string &json)
         figure.at_least = f.value("at_least").toBool(false);
         if (figure.at_least)
             figure.unit = "mag";  // the one figure with a lower limit: the limiting magnitude
+        else if (f.value("unit").toString() == QLatin1String(kArcsecPerC))
+            figure.unit = kArcsecPerC;
         if (figure.model_based)
             figure.model = str(f, "model", path);
         if (f.contains("interval_arcsec")) {
@@ -478,6 +526,8 @@ StoredResult storedResultFromJson(const std::string &json)
         if (c.value("at_least").toBool(false)) {
             out.checks.back().at_least = true;
             out.checks.back().unit = "mag";
+        } else if (c.value("unit").toString() == QLatin1String(kArcsecPerC)) {
+            out.checks.back().unit = kArcsecPerC;
         }
     }
     for (const QJsonValue &n : arr(root, "notes", ""))

@@ -186,6 +186,8 @@ void StepCentroids::add(double x_px, double y_px, double energy_adu, std::uint32
     if (std::isfinite(timestamp_s)) {
         timestamp_sum_s += timestamp_s;
         ++timestamp_count;
+        first_timestamp_s = std::isnan(first_timestamp_s) ? timestamp_s : std::min(first_timestamp_s, timestamp_s);
+        last_timestamp_s = std::isnan(last_timestamp_s) ? timestamp_s : std::max(last_timestamp_s, timestamp_s);
     }
     usable_energy_adu += energy_adu;
     const bool has_readback = std::isfinite(readback_rotation_deg) && std::isfinite(readback_tilt_deg);

@@ -6,6 +6,7 @@
 #include "core/units/pixel_scale.h"
 
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <optional>
 #include <span>
@@ -31,6 +32,9 @@ struct StepCentroids {
     // Over the usable captures with a finite time: their mean is when the step measured.
     double timestamp_sum_s = 0.0;
     int timestamp_count = 0;
+    // The first and last of those times (NaN with none): the span the captures took.
+    double first_timestamp_s = std::numeric_limits<double>::quiet_NaN();
+    double last_timestamp_s = std::numeric_limits<double>::quiet_NaN();
 
     void add(double x_px, double y_px, double energy_adu, std::uint32_t flags, double readback_rotation_deg,
              double readback_tilt_deg, double timestamp_s, bool keep_readback);
@@ -71,6 +75,7 @@ void analyseTeStaticPart(const SessionData &data, const AnalysisOptions &options
 void analyseHsfePart(const SessionData &data, const AnalysisOptions &options, CampaignResult &result);
 void analyseLsfePart(const SessionData &data, const AnalysisOptions &options, CampaignResult &result);
 void analyseSensitivityPart(const SessionData &data, const AnalysisOptions &options, CampaignResult &result);
+void analyseThermalPart(const SessionData &data, const AnalysisOptions &options, CampaignResult &result);
 // The same, moving the LSFE centroids out of `data` instead of copying them.
 void analyseLsfePart(SessionData &&data, const AnalysisOptions &options, CampaignResult &result);
 

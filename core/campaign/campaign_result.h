@@ -5,6 +5,7 @@
 #include "core/analysis/hsfe.h"
 #include "core/analysis/lsfe.h"
 #include "core/analysis/sensitivity.h"
+#include "core/analysis/thermal.h"
 #include "core/analysis/static_temporal_error.h"
 #include "core/analysis/temporal_error.h"
 #include "core/campaign/star_layout.h"
@@ -99,6 +100,7 @@ struct AnalysisOptions {
     StarLayout star_layout;                // behind the roll figure (combination.star_layout)
     DriftOptions drift;                    // drift.remove, ...
     SensitivityOptions sensitivity;        // sensitivity.detection_probability, sensitivity.psf_sigma_px, ...
+    ThermalOptions thermal;                // thermal.confidence_level, thermal.same_temperature_c
     // A part with a smaller share of its planned steps done is incomplete (parts.min_valid_share).
     double min_valid_share = 0.9;
     // The table's position each part takes (te.reference, hsfe.reference, lsfe.reference).
@@ -209,6 +211,7 @@ struct CampaignResult {
     std::optional<ErrorBudget> budget;  // formula 14 + 15 + roll from geometry
     std::vector<PartDrift> drift;       // HSFE, LSFE: as analysed
     std::optional<SensitivityResult> sensitivity;  // beyond the method: detection and NEA against magnitude
+    std::optional<ThermalResult> thermal;          // beyond the method: bias against the sensor's temperature
 
     std::vector<SpecificationCheck> checks;
     std::vector<std::string> notes;     // what the analysis could not use, and why

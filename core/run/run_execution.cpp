@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 namespace starbench {
 namespace {
@@ -429,11 +430,22 @@ void RunExecution::readEnvironmentIfDue()
     const double now_s = benchNowS();
     if (environment_read_ && now_s - last_environment_s_ < options_.environment_period_s)
         return;
+    readEnvironment();
+}
+
+void RunExecution::readEnvironment()
+{
     environment_read_ = true;
-    last_environment_s_ = now_s;
+    last_environment_s_ = benchNowS();
     const hal::EnvironmentReading reading = devices_.environment.read();
-    const EnvironmentRecord record =
-        environmentRecordOf(reading, devices_.star_sensor.temperatureC(), options_.lab);
+    LabLimits limits = options_.lab;
+    if (std::any_of(plan_.steps.begin(), plan_.steps.end(), [](const PlanStep &s) { return s.hasChamberSetpoint(); })) {
+        // A thermal profile sets the chamber's temperature itself: only its humidity (and an
+        // unreadable temperature) is judged against the lab's limits.
+        limits.temperature_min_c = -std::numeric_limits<double>::infinity();
+        limits.temperature_max_c = std::numeric_limits<double>::infinity();
+    }
+    const EnvironmentRecord record = environmentRecordOf(reading, devices_.star_sensor.temperatureC(), limits);
     if (active_)
         active_->environment.push_back(record);
     else if (!replaying_)

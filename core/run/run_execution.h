@@ -43,6 +43,10 @@ private:
     // One attempt: fills records.captures / attitudes and the outcome's readback.
     void attempt(const PlanStep &step, StepRecords &records);
     void starCaptures(const PlanStep &step, StepRecords &records);
+    // A thermal step (run_thermal_step.cpp): the chamber to the step's setpoint and, on the
+    // first step of a plateau in this run, the wait for the sensor's temperature to settle.
+    // Throws StepFailure when it does not settle within the plan's timeout.
+    void bringChamberTo(const PlanStep &step);
     // The table's readback and the bench time it was taken at; not valid when the table
     // cannot answer.
     struct TimedReadback {
@@ -92,6 +96,9 @@ private:
     // Throws RunAborted.
     void checkpoint();
     void readEnvironmentIfDue();
+    // A reading now, due or not: a thermal step's captures are bracketed by two, which the
+    // analysis takes the step's temperature from.
+    void readEnvironment();
     void pauseHere();
     void captureTaken();
 
@@ -123,6 +130,7 @@ private:
     double last_progress_s_ = 0.0;
     std::string pause_reason_;       // set when the run pauses itself
     int consecutive_failed_steps_ = 0;
+    int settled_plateau_ = -1;       // the thermal plateau settled in this run, -1 for none
     bool held_ = false;              // paused for a person, until resumed
     RunSummary summary_;
     // Replaying a committed step: the devices are driven exactly as when it was recorded,

@@ -180,6 +180,8 @@ void RunExecution::starCaptures(const PlanStep &step, StepRecords &records)
     const bool detection_trial = step.hasStarMagnitude();
     if (detection_trial)
         devices_.star_simulator.setMagnitude(step.star_magnitude);
+    if (step.hasChamberSetpoint())
+        bringChamberTo(step);
     devices_.star_simulator.setStarOn(true);
     const hal::TurntablePosition readback = moveAndSettle(step.target);
     records.outcome.readback_rotation_deg = readback.rotation_deg;
@@ -234,6 +236,8 @@ void RunExecution::starCaptures(const PlanStep &step, StepRecords &records)
         };
     }
 
+    if (step.hasChamberSetpoint())
+        readEnvironment();
     int lost = 0;
     // The table's readback is taken between the captures, and each capture gets it at the
     // middle of its exposure: the analysis takes the table's motion out with it.
@@ -255,6 +259,8 @@ void RunExecution::starCaptures(const PlanStep &step, StepRecords &records)
         records.captures.push_back(std::move(capture));
         captureTaken();
     }
+    if (step.hasChamberSetpoint())
+        readEnvironment();
     if (2 * lost > step.captures && !detection_trial)
         throw StepFailure(std::to_string(lost) + " of " + std::to_string(step.captures) + " captures lost ("
                           + (info.sends_pixels ? "no spot with SNR >= " + fixedText(options_.min_snr, 1)

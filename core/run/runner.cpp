@@ -76,6 +76,7 @@ bool isRunLevelEvent(RunEventKind kind)
     case RunEventKind::TurntableFaultCleared:
     case RunEventKind::TurntableNotAnswering:
     case RunEventKind::LabOutOfRange:
+    case RunEventKind::ChamberSettled:
         return false;
     }
     return false;

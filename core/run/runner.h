@@ -151,6 +151,7 @@ enum class RunEventKind {
     TurntableFaultCleared,   // a transient table fault cleared before a retry
     TurntableNotAnswering,   // the table did not answer before a retry
     LabOutOfRange,     // the lab's temperature or humidity is out of its limits
+    ChamberSettled,    // a thermal plateau's setpoint was reached and the sensor settled
 };
 
 // True for the kinds about the run as a whole (RunStarted .. Failed).

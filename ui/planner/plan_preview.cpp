@@ -42,6 +42,8 @@ long long plannedPositions(const PlanParameters &parameters)
             positions += parameters.lsfe.positions;
         else if (part == Procedure::Sensitivity)
             positions += parameters.sensitivity.positions;
+        else if (part == Procedure::Thermal)
+            positions += parameters.thermal.positions;
     }
     return positions;
 }

@@ -2,6 +2,7 @@
 
 #include <QCoreApplication>
 #include <QLocale>
+#include <QStringList>
 #include <cmath>
 #include <limits>
 
@@ -88,6 +89,32 @@ PlannerField flagField(const char *key, const char *label, std::optional<Procedu
     return f;
 }
 
+// The thermal profile's setpoints as typed, "20, 30, 40, 30, 20" (degC).
+PlannerField setpointsField()
+{
+    PlannerField f{QStringLiteral("thermal.setpoints_c"), QT_TRANSLATE_NOOP("PlannerFields", "Setpoints (°C, in order)"),
+                   Procedure::Thermal, PlannerFieldKind::Real, {}, {}, {}};
+    f.parse = [](PlanParameters &p, const QString &text) {
+        std::vector<double> setpoints;
+        for (const QString &item : text.split(QLatin1Char(','))) {
+            const std::optional<double> value = parseRealText(item.trimmed());
+            if (!value)
+                return trField(QT_TRANSLATE_NOOP("PlannerFields", "not a list of numbers: \"%1\"")).arg(text);
+            setpoints.push_back(*value);
+        }
+        p.thermal.setpoints_c = setpoints;
+        return QString();
+    };
+    f.format = [](const PlanParameters &p) {
+        QStringList values;
+        for (double c : p.thermal.setpoints_c)
+            values << QString::number(c, 'g', QLocale::FloatingPointShortest);
+        return values.join(QStringLiteral(", "));
+    };
+    f.copy = [](const PlanParameters &from, PlanParameters &to) { to.thermal.setpoints_c = from.thermal.setpoints_c; };
+    return f;
+}
+
 PlannerField seedField()
 {
     PlannerField f{QStringLiteral("seed"), QT_TRANSLATE_NOOP("PlannerFields", "Seed"), std::nullopt, PlannerFieldKind::Seed, {}, {}, {}};
@@ -132,6 +159,14 @@ std::vector<PlannerField> makeFields()
         integerField("sensitivity.positions", QT_TRANSLATE_NOOP("PlannerFields", "Field positions"), Procedure::Sensitivity, [](P &p) -> int & { return p.sensitivity.positions; }),
         realField("sensitivity.off_axis_fraction", QT_TRANSLATE_NOOP("PlannerFields", "Off-axis radius (fraction of the half-width)"), Procedure::Sensitivity, [](P &p) -> double & { return p.sensitivity.off_axis_fraction; }),
         integerField("sensitivity.captures", QT_TRANSLATE_NOOP("PlannerFields", "Captures per magnitude K"), Procedure::Sensitivity, [](P &p) -> int & { return p.sensitivity.captures; }),
+        setpointsField(),
+        realField("thermal.settle_rate_c_per_min", QT_TRANSLATE_NOOP("PlannerFields", "Settled below (°C/min)"), Procedure::Thermal, [](P &p) -> double & { return p.thermal.settle_rate_c_per_min; }),
+        realField("thermal.settle_hold_s", QT_TRANSLATE_NOOP("PlannerFields", "Settled for (s)"), Procedure::Thermal, [](P &p) -> double & { return p.thermal.settle_hold_s; }),
+        realField("thermal.settle_interval_s", QT_TRANSLATE_NOOP("PlannerFields", "Temperature sampled every (s)"), Procedure::Thermal, [](P &p) -> double & { return p.thermal.settle_interval_s; }),
+        realField("thermal.settle_timeout_s", QT_TRANSLATE_NOOP("PlannerFields", "Settle timeout (s)"), Procedure::Thermal, [](P &p) -> double & { return p.thermal.settle_timeout_s; }),
+        integerField("thermal.positions", QT_TRANSLATE_NOOP("PlannerFields", "Field positions"), Procedure::Thermal, [](P &p) -> int & { return p.thermal.positions; }),
+        realField("thermal.off_axis_fraction", QT_TRANSLATE_NOOP("PlannerFields", "Off-axis radius (fraction of the half-width)"), Procedure::Thermal, [](P &p) -> double & { return p.thermal.off_axis_fraction; }),
+        integerField("thermal.captures", QT_TRANSLATE_NOOP("PlannerFields", "Captures per position K"), Procedure::Thermal, [](P &p) -> int & { return p.thermal.captures; }),
     };
 }
 

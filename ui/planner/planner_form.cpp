@@ -34,6 +34,7 @@ QString groupTitle(const std::optional<Procedure> &part)
     case Procedure::TeSingle: return PlannerForm::tr("TE, single star");
     case Procedure::Hsfe: return PlannerForm::tr("HSFE routes");
     case Procedure::Sensitivity: return PlannerForm::tr("Sensitivity ladder");
+    case Procedure::Thermal: return PlannerForm::tr("Thermal profile");
     case Procedure::Lsfe:
     case Procedure::Acceptance: break;
     }

@@ -29,6 +29,7 @@ QString fieldLabel(const PlannerField &field)
     case Procedure::Hsfe: return ParametersPage::tr("HSFE: %1").arg(label);
     case Procedure::Lsfe: return ParametersPage::tr("LSFE: %1").arg(label);
     case Procedure::Sensitivity: return ParametersPage::tr("Sensitivity: %1").arg(label);
+    case Procedure::Thermal: return ParametersPage::tr("Thermal: %1").arg(label);
     case Procedure::Acceptance: break;
     }
     return label;

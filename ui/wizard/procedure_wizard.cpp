@@ -19,6 +19,7 @@ QString procedureTitle(Procedure procedure)
     case Procedure::Lsfe: return ProcedureWizard::tr("Low spatial frequency error test (lsfe)");
     case Procedure::Acceptance: return ProcedureWizard::tr("Acceptance test (all procedures)");
     case Procedure::Sensitivity: return ProcedureWizard::tr("Sensitivity and limiting magnitude test (sensitivity)");
+    case Procedure::Thermal: return ProcedureWizard::tr("Thermal stability test, bias against temperature (thermal)");
     }
     return {};
 }

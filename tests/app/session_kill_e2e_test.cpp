@@ -1,5 +1,6 @@
-// Kills the real starbench with SIGKILL at every file write of a short run (te-single, and
-// a sensitivity ladder whose faintest rung the sensor cannot see) and of
+// Kills the real starbench with SIGKILL at every file write of a short run (te-single, a
+// sensitivity ladder whose faintest rung the sensor cannot see, and a thermal profile up
+// and down again) and of
 // `analyze --save` (tests/support/kill_at_write.cpp, preloaded, picks the write), and
 // checks after each kill that the session is whatever it must be: absent (killed before
 // it was created; the name is free), open and resumable to a verified close, or closed and
@@ -128,6 +129,14 @@ QStringList shortRun(const QString &out, const QString &procedure = QStringLiter
                 QStringLiteral("--param"), QStringLiteral("sensitivity.magnitude_step=1"),
                 QStringLiteral("--param"), QStringLiteral("sensitivity.positions=1"),
                 QStringLiteral("--param"), QStringLiteral("sensitivity.captures=5"), QStringLiteral("--out"), out};
+    if (procedure == QLatin1String("thermal"))
+        // Plateaus at 20, 30 and 20 C at the centre: a resumed run sets the chamber again and
+        // waits on the settle criterion before its next plateau.
+        return {QStringLiteral("run"), QStringLiteral("thermal"), QStringLiteral("--seed"), QStringLiteral("5"),
+                QStringLiteral("--param"), QStringLiteral("thermal.setpoints_c=20,30,20"),
+                QStringLiteral("--param"), QStringLiteral("thermal.settle_hold_s=60"),
+                QStringLiteral("--param"), QStringLiteral("thermal.positions=1"),
+                QStringLiteral("--param"), QStringLiteral("thermal.captures=5"), QStringLiteral("--out"), out};
     return {QStringLiteral("run"), QStringLiteral("te-single"), QStringLiteral("--seed"), QStringLiteral("5"),
             QStringLiteral("--param"), QStringLiteral("te_single.positions=%1").arg(kPlanSteps),
             QStringLiteral("--param"), QStringLiteral("te_single.captures=5"), QStringLiteral("--out"), out};
@@ -149,6 +158,12 @@ private slots:
     void killAtEveryWriteOfASensitivityRunLeavesASessionThatResumesOrVerifies()
     {
         killRunAtWrites(QStringLiteral("sensitivity"), maxKillPoints() > 40 ? maxKillPoints() : 12);
+    }
+
+    // As few: a chamber setpoint and a settle wait per plateau, and the down leg.
+    void killAtEveryWriteOfAThermalRunLeavesASessionThatResumesOrVerifies()
+    {
+        killRunAtWrites(QStringLiteral("thermal"), maxKillPoints() > 40 ? maxKillPoints() : 12);
     }
 
     void killAtEveryWriteOfAnalyzeSaveLeavesAVerifiedSession()

@@ -62,6 +62,7 @@ starbench_gtest(hal_modbus_tests modbus
           hal/modbus_instruments_test.cpp hal/modbus_peer_test.cpp hal/modbus_register_map_test.cpp
           hal/modbus_request_framing_test.cpp hal/modbus_rtu_fault_test.cpp hal/modbus_server_limits_test.cpp
           hal/modbus_simd_test.cpp hal/modbus_vendor_turntable_test.cpp hal/modbus_bench_limits_test.cpp
+          hal/modbus_chamber_test.cpp
           hal/modbus_simd_process.cpp
   LIBS hal_modbus hal_conformance)
 target_compile_definitions(hal_modbus_tests PRIVATE STARBENCH_SIMD_EXECUTABLE="$<TARGET_FILE:starbench-simd>"

@@ -98,12 +98,31 @@ int EnvironmentUnit::refresh()
         bank_.setQuantity(map_.quantity("temperature"), r.temperature_c);
         bank_.setQuantity(map_.quantity("relative_humidity"), r.relative_humidity_pct);
         bank_.setQuantity(map_.quantity("pressure"), r.pressure_hpa);
+        if (const Quantity *sensor = map_.findQuantity("sensor_temperature"))
+            bank_.setQuantity(*sensor, world_.world().sensorTemperatureC());
+        if (const Quantity *setpoint = map_.findQuantity("setpoint"))
+            if (const std::optional<double> setpoint_c = world_.world().chamberSetpointC())
+                bank_.setQuantity(*setpoint, *setpoint_c);
     } catch (const std::invalid_argument &) {
         return kServerDeviceFailure;  // a reading the registers cannot carry
     }
     return 0;
 }
 
-int EnvironmentUnit::write(const WriteRequest &) { return kIllegalDataAddress; }
+// The chamber's setpoint, where the map has one; a value outside the chamber's range is
+// refused as the device would, and the register keeps its old value.
+int EnvironmentUnit::write(const WriteRequest &request)
+{
+    if (request.table == Table::Coil || !map_.findQuantity("setpoint") || !writesOnlyQuantities(request))
+        return kIllegalDataAddress;
+    const std::vector<std::uint16_t> old = store(request);
+    try {
+        world_.world().setChamberSetpointC(bank_.quantity(map_.quantity("setpoint")));
+    } catch (const hal::DeviceFault &) {
+        restore(request, old);
+        return kIllegalDataValue;
+    }
+    return 0;
+}
 
 } // namespace starbench::simd

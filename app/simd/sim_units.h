@@ -78,7 +78,8 @@ public:
     void reset() override;
 };
 
-// The environment monitor: temperature, humidity and pressure (input), read-only.
+// The environment monitor: temperature, humidity and pressure (input); served with the
+// chamber map, also the sensor's temperature (input) and the chamber's setpoint (holding).
 class EnvironmentUnit final : public SimUnit {
 public:
     EnvironmentUnit(const hal::modbus::RegisterMap &map, SimdWorld &world) : SimUnit(map, world) {}

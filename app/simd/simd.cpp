@@ -205,7 +205,9 @@ int runSimd(const std::vector<std::string> &args, std::ostream &out, std::ostrea
         SimdWorld world(loadConfig(options));
         TurntableUnit turntable(hal::modbus::loadRegisterMap("turntable-sim"), world);
         StarSimulatorUnit star_simulator(hal::modbus::loadRegisterMap("star-simulator-sim"), world);
-        EnvironmentUnit environment(hal::modbus::loadRegisterMap("environment-sim"), world);
+        // The chamber map: the lab sensor's registers at the same addresses, so a client
+        // with either map reads the same unit.
+        EnvironmentUnit environment(hal::modbus::loadRegisterMap("chamber-sim"), world);
 
         hal::modbus::ModbusServer server(options.address, options.port, modbusLimitsOf(options));
         server.addUnit(options.turntable_unit, turntable);

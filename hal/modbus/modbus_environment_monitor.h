@@ -14,8 +14,9 @@
 namespace starbench::hal::modbus {
 
 // The lab's temperature, humidity and pressure sensor behind a Modbus register map
-// (device "environment_monitor"). The link's I/O thread polls the three values and
-// stamps each poll with the bench clock; read() hands out the latest without waiting.
+// (device "environment_monitor"), or a thermal chamber when the map has a "setpoint"
+// holding register. The link's I/O thread polls the values (and the setpoint) and stamps
+// each poll with the bench clock; read() hands out the latest without waiting.
 // Threading: every method may be called from any thread.
 class ModbusEnvironmentMonitor final : public EnvironmentMonitor {
 public:
@@ -26,9 +27,12 @@ public:
 
     // The latest reading; throws DeviceFault when the link is lost or the reading stale.
     EnvironmentReading read() override;
-    // Its register maps read temperature, humidity and pressure only: a setpoint is refused,
-    // naming the map.
+    // A map with a setpoint register takes a setpoint (within its min and max, which are
+    // the chamber's range); one without refuses it, naming the map.
+    bool hasSetpoint() const override { return setpoint_ != nullptr; }
     void setSetpointC(double setpoint_c) override;
+    std::optional<double> setpointC() const override;
+    std::optional<ChamberRange> chamberRange() const override;
 
     LinkState linkState() const { return link_->state(); }
     LinkHealth linkHealth() const { return link_->health(); }
@@ -41,6 +45,8 @@ private:
     std::vector<ReadBlock> poll_blocks_;
     mutable std::mutex mutex_;
     EnvironmentReading cache_;
+    const Quantity *setpoint_ = nullptr;   // in map_; none for a lab sensor
+    std::optional<double> setpoint_c_;     // as last polled or written
     std::chrono::steady_clock::time_point read_at_{};
     std::unique_ptr<ModbusLink> link_;  // last: its I/O thread stops before the rest goes
 };

@@ -69,6 +69,10 @@ const std::vector<DeviceRoles> &allRoles()
              {"temperature", true, false, "degC"},
              {"relative_humidity", true, false, "%RH"},
              {"pressure", true, false, "hPa"},
+             // A thermal chamber's: the setpoint it is given (its min and max the
+             // chamber's range) and the temperature of the sensor inside it.
+             {"setpoint", false, true, "degC"},
+             {"sensor_temperature", false, false, "degC"},
          },
          {},
          {},

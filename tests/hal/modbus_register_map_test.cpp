@@ -39,7 +39,7 @@ void expectTurntableInvalid(const std::string &from, const std::string &to, cons
 TEST(RegisterMap, shippedMapsParseAndSayWhatTheDocumentationSays)
 {
     const std::vector<std::string> names = shippedRegisterMaps();
-    EXPECT_EQ(names, (std::vector<std::string>{"environment-sim", "star-simulator-sim", "turntable-sim"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"chamber-sim", "environment-sim", "star-simulator-sim", "turntable-sim"}));
     const RegisterMap t = loadRegisterMap("turntable-sim");
     EXPECT_EQ(t.device, "turntable");
     const Quantity &rotation = t.quantity("rotation_position");
@@ -311,7 +311,7 @@ TEST(RegisterMap, everyTableTypeAndWordOrderRoundTripsThroughItsName)
 TEST(DeviceEntry, registerMapsAreFoundByNameOrPath)
 {
     expectInvalid([] { loadRegisterMap("turntable-real"); },
-                  "unknown register map \"turntable-real\" (shipped: environment-sim, star-simulator-sim, turntable-sim;");
+                  "unknown register map \"turntable-real\" (shipped: chamber-sim, environment-sim, star-simulator-sim, turntable-sim;");
     expectInvalid([] { loadRegisterMap("/nonexistent/table.json"); }, "cannot read register map /nonexistent/table.json");
     EXPECT_EQ(loadRegisterMap("turntable-sim").source, "turntable-sim.json");
 }

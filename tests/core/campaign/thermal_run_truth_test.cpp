@@ -162,6 +162,51 @@ TEST_F(ThermalRunTruth, theCoefficientComesBackWithin5PercentWithoutHysteresisAn
     EXPECT_NE(json.find("\"thermal\""), std::string::npos);
     EXPECT_NE(json.find("\"coefficient_arcsec_per_c\""), std::string::npos);
     EXPECT_NE(json.find("\"arcsec/degC\""), std::string::npos);
+    const StoredResult stored = storedResultFromJson(json);
+    bool read_back = false;
+    for (const ResultFigure &f : stored.figures)
+        if (f.quantity == "thermal.bias_coefficient.x") {
+            read_back = true;
+            EXPECT_EQ(std::string(f.unit), "arcsec/degC");
+            EXPECT_EQ(f.value_arcsec, coefficient_x->value_arcsec);
+        }
+    EXPECT_TRUE(read_back);
+}
+
+// Three plateaus at one position leave the fits without residual degrees of freedom and
+// the hysteresis one pair: figures without intervals, which the stored result reads back.
+TEST_F(ThermalRunTruth, aProfileTooShortForIntervalsStoresFiguresWithoutThem)
+{
+    hal::Bench bench = hal::sim::makeSimulatedBench(thermalBench(0.0, 0.0));
+    PlanParameters p;
+    p.procedure = Procedure::Thermal;
+    p.thermal.setpoints_c = {20.0, 30.0, 20.0};
+    p.thermal.settle_rate_c_per_min = 0.02;
+    p.thermal.settle_timeout_s = 20000.0;
+    p.thermal.positions = 1;
+    p.thermal.captures = 5;
+    const Plan plan = buildPlan(p, planInstrumentOf(bench));
+    RunOptions options;
+    SessionHeader header;
+    header.procedure = "thermal";
+    header.plan_json = planToJson(plan);
+    header.bench_json = "{}";
+    header.run_options_json = runOptionsToJson(options);
+    std::unique_ptr<Session> session = makeSqliteSessionStorage()->create((dir_ / "short.starbench").string(), header);
+    Runner runner(plan, prepareRunDevices(bench, plan), *session, options);
+    ASSERT_EQ(runner.run().state, RunState::Finished);
+    session->close();
+    const CampaignResult result = analyseSession(*session, AnalysisOptions{});
+    ASSERT_TRUE(result.thermal);
+    int figures = 0;
+    for (const ResultFigure &f : resultFigures(result))
+        if (f.quantity.rfind("thermal.", 0) == 0) {
+            ++figures;
+            EXPECT_FALSE(f.has_interval) << f.quantity;
+        }
+    EXPECT_EQ(figures, 4);
+    const StoredResult stored = storedResultFromJson(campaignResultToJson(result, "test", "2026-01-01T00:00:00Z"));
+    EXPECT_EQ(stored.figures.size(), resultFigures(result).size());
 }
 
 TEST_F(ThermalRunTruth, anInjectedHysteresisComesBackThroughTheRun)

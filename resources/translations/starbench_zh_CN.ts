@@ -378,6 +378,30 @@
         <source>Captures per magnitude K</source>
         <translation>每个星等的采集次数 K</translation>
     </message>
+    <message>
+        <source>Setpoints (°C, in order)</source>
+        <translation>设定点（°C，按顺序）</translation>
+    </message>
+    <message>
+        <source>not a list of numbers: &quot;%1&quot;</source>
+        <translation>不是数字列表：“%1”</translation>
+    </message>
+    <message>
+        <source>Settled below (°C/min)</source>
+        <translation>稳定判据：低于（°C/min）</translation>
+    </message>
+    <message>
+        <source>Settled for (s)</source>
+        <translation>稳定保持时间（s）</translation>
+    </message>
+    <message>
+        <source>Temperature sampled every (s)</source>
+        <translation>温度采样间隔（s）</translation>
+    </message>
+    <message>
+        <source>Settle timeout (s)</source>
+        <translation>稳定超时（s）</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -829,6 +853,14 @@ not analysed: %1</source>
         <source>The date range ends (%1) before it begins (%2)</source>
         <translation>日期范围的结束日期 (%1) 早于开始日期 (%2)</translation>
     </message>
+    <message>
+        <source>Bias X against temperature</source>
+        <translation>X 偏差随温度变化</translation>
+    </message>
+    <message>
+        <source>Bias Y against temperature</source>
+        <translation>Y 偏差随温度变化</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::AlignmentPage</name>
@@ -914,6 +946,14 @@ not analysed: %1</source>
     <message>
         <source>Provisional: so far, %1 of %2 steps (analysed in %3 ms).</source>
         <translation>临时结果：目前 %2 步中的 %1 步（分析用时 %3 ms）。</translation>
+    </message>
+    <message>
+        <source>Bias X against temperature</source>
+        <translation>X 偏差随温度变化</translation>
+    </message>
+    <message>
+        <source>Bias Y against temperature</source>
+        <translation>Y 偏差随温度变化</translation>
     </message>
 </context>
 <context>
@@ -2315,6 +2355,10 @@ HFD %5 px</translation>
         <source>Sensitivity: %1</source>
         <translation>灵敏度：%1</translation>
     </message>
+    <message>
+        <source>Thermal: %1</source>
+        <translation>热稳定性：%1</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::PhaseHistogramPlot</name>
@@ -2369,6 +2413,10 @@ HFD %5 px</translation>
         <source>Sensitivity ladder</source>
         <translation>灵敏度星等阶梯</translation>
     </message>
+    <message>
+        <source>Thermal profile</source>
+        <translation>温度剖面</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::PlannerPanel</name>
@@ -2405,6 +2453,10 @@ HFD %5 px</translation>
 %1</source>
         <translation>参数无效：
 %1</translation>
+    </message>
+    <message>
+        <source>Thermal profile</source>
+        <translation>温度剖面</translation>
     </message>
 </context>
 <context>
@@ -2567,6 +2619,10 @@ HFD %5 px</translation>
     <message>
         <source>Sensitivity and limiting magnitude test (sensitivity)</source>
         <translation>灵敏度与极限星等测试（sensitivity）</translation>
+    </message>
+    <message>
+        <source>Thermal stability test, bias against temperature (thermal)</source>
+        <translation>热稳定性测试，偏差随温度变化（thermal）</translation>
     </message>
 </context>
 <context>
@@ -3596,6 +3652,29 @@ Make the bench safe and clear the cause (Clear turntable fault for an emergency 
     <message>
         <source>false colour</source>
         <translation>伪彩色</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::ThermalProfilePlot</name>
+    <message>
+        <source>Thermal profile: the chamber&apos;s setpoint</source>
+        <translation>温度剖面：温箱设定点</translation>
+    </message>
+    <message>
+        <source>bench time (h)</source>
+        <translation>测试台时间（h）</translation>
+    </message>
+    <message>
+        <source>setpoint (°C)</source>
+        <translation>设定点（°C）</translation>
+    </message>
+    <message>
+        <source>settling (estimated)</source>
+        <translation>稳定过程（估计）</translation>
+    </message>
+    <message>
+        <source>measuring</source>
+        <translation>测量中</translation>
     </message>
 </context>
 <context>

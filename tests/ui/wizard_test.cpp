@@ -204,6 +204,16 @@ private slots:
                                   {QStringLiteral("sensitivity.positions"), QStringLiteral("2")},
                                   {QStringLiteral("sensitivity.captures"), QStringLiteral("5")}});
     }
+    // Offered by the Test menu too: a short profile up and down again at one position, on
+    // the simulated chamber and the virtual clock.
+    void thermalWizardMatchesCommandLine()
+    {
+        wizardMatchesCommandLine(Procedure::Thermal, 18,
+                                 {{QStringLiteral("thermal.setpoints_c"), QStringLiteral("20,30,20")},
+                                  {QStringLiteral("thermal.settle_hold_s"), QStringLiteral("60")},
+                                  {QStringLiteral("thermal.positions"), QStringLiteral("1")},
+                                  {QStringLiteral("thermal.captures"), QStringLiteral("5")}});
+    }
     // The run's acquisition window, widened on the page, is the command line's (the
     // sessions' run options are compared whole).
     void wizardAcquisitionWindowMatchesCommandLine()
@@ -316,9 +326,10 @@ private slots:
         QVERIFY(!te_static.contains(QStringLiteral("lsfe.positions")));
         QVERIFY(lsfe.contains(QStringLiteral("optimise_order")));
         QVERIFY(hsfe.contains(QStringLiteral("hsfe.step_pixel_fraction")));
-        // Every field but the sensitivity ladder's, which acceptance does not run.
-        const auto of_acceptance = std::count_if(ui::plannerFields().begin(), ui::plannerFields().end(),
-                                                 [](const ui::PlannerField &f) { return f.part != Procedure::Sensitivity; });
+        // Every field but the sensitivity ladder's and the thermal profile's, which acceptance does not run.
+        const auto of_acceptance = std::count_if(ui::plannerFields().begin(), ui::plannerFields().end(), [](const ui::PlannerField &f) {
+            return f.part != Procedure::Sensitivity && f.part != Procedure::Thermal;
+        });
         QCOMPARE(acceptance.size(), qsizetype(of_acceptance));
         QVERIFY(!acceptance.contains(QStringLiteral("sensitivity.captures")));
     }

@@ -4,6 +4,7 @@
 #include "ui/planner/coverage_map_widget.h"
 #include "ui/planner/detector_map_widget.h"
 #include "ui/planner/phase_histogram_plot.h"
+#include "ui/planner/thermal_profile_plot.h"
 #include "ui/planner/plan_previewer.h"
 #include "ui/planner/planner_form.h"
 #include "ui/planner/planner_model.h"
@@ -61,6 +62,9 @@ PlannerPanel::PlannerPanel(const PlanInstrument &instrument, QWidget *parent) : 
     tabs->addTab(map_, tr("Detector"));
     tabs->addTab(coverage_, tr("LSFE coverage"));
     tabs->addTab(phase_page, tr("Sub-pixel phase"));
+    thermal_ = new ThermalProfilePlot(this);
+    thermal_->setObjectName(QStringLiteral("plannerThermalProfile"));
+    tabs->addTab(thermal_, tr("Thermal profile"));
 
     auto *layout = new QHBoxLayout(this);
     layout->addLayout(left, 2);
@@ -114,10 +118,12 @@ void PlannerPanel::showPreview()
         map_->showPlan(nullptr);
         coverage_->showCoverage({});
         phases_->showHistogram({});
+        thermal_->showProfile({});
     } else {
         readout_->setText(dryRunSummary(*preview));
         map_->showPlan(preview->plan);
         coverage_->showCoverage(preview->coverage);
+        thermal_->showProfile(preview->plan ? thermalProfileSpans(*preview->plan) : std::vector<ThermalPlateauSpan>{});
         showPhases();
     }
     emit previewChanged();

@@ -13,6 +13,7 @@ namespace starbench::ui {
 class CoverageMapWidget;
 class DetectorMapWidget;
 class PhaseHistogramPlot;
+class ThermalProfilePlot;
 class PlanPreviewer;
 class PlannerForm;
 class PlannerModel;
@@ -34,6 +35,7 @@ public:
     DetectorMapWidget &detectorMap() { return *map_; }
     CoverageMapWidget &coverageMap() { return *coverage_; }
     PhaseHistogramPlot &phaseHistogram() { return *phases_; }
+    ThermalProfilePlot &thermalProfile() { return *thermal_; }
 
     // The current valid parameters and procedure, or nothing while a field is invalid.
     std::optional<PlanParameters> parameters() const;
@@ -59,6 +61,7 @@ private:
     DetectorMapWidget *map_;
     CoverageMapWidget *coverage_;
     PhaseHistogramPlot *phases_;
+    ThermalProfilePlot *thermal_;
     QComboBox *phase_route_;
 };
 

@@ -5,6 +5,7 @@
 #include "ui/report/report_format.h"
 #include "ui/report/report_model.h"
 #include "ui/report/report_sensitivity.h"
+#include "ui/report/report_thermal.h"
 
 #include <algorithm>
 #include <cmath>
@@ -365,6 +366,8 @@ void appendResultSections(const CampaignResult &result, std::vector<ReportSectio
         sections.push_back(budgetSection(result));
     if (result.sensitivity)
         sections.push_back(sensitivitySection(result));
+    if (result.thermal)
+        sections.push_back(thermalSection(result));
 }
 
 } // namespace starbench::ui

@@ -4,6 +4,7 @@
 #include "ui/plots/lsfe_plots.h"
 #include "ui/plots/series_plots.h"
 #include "ui/plots/te_plots.h"
+#include "ui/plots/thermal_plots.h"
 
 #include <QCoreApplication>
 
@@ -80,6 +81,14 @@ std::vector<ReviewPlot> reviewPlots(const std::shared_ptr<const ReviewedSession>
             addHsfePlots(session, plots);
         if (r.lsfe)
             addLsfePlots(session, plots);
+        if (r.thermal) {
+            plots.push_back({tr("Bias X against temperature"), [session](QwtPlot &p) {
+                                 buildThermalBiasPlot(p, *session->result->thermal, ThermalAxisChoice::X);
+                             }});
+            plots.push_back({tr("Bias Y against temperature"), [session](QwtPlot &p) {
+                                 buildThermalBiasPlot(p, *session->result->thermal, ThermalAxisChoice::Y);
+                             }});
+        }
     }
     if (!session->environment.empty())
         plots.push_back({tr("Lab conditions"),

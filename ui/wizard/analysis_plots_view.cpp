@@ -4,6 +4,7 @@
 #include "ui/plots/lsfe_plots.h"
 #include "ui/plots/series_plots.h"
 #include "ui/plots/te_plots.h"
+#include "ui/plots/thermal_plots.h"
 
 #include <QElapsedTimer>
 #include <QLabel>
@@ -63,6 +64,12 @@ const std::vector<PlotKind> &plotKinds()
         {QStringLiteral("lsfe-surface"), QT_TRANSLATE_NOOP("starbench::ui::AnalysisPlotsView", "LSFE error surface"),
          [](const AnalysisSnapshot &s) { return s.final && s.result.lsfe.has_value(); },
          [](QwtPlot &p, const AnalysisSnapshot &s) { buildLsfeSurfacePlot(p, *s.result.lsfe); }},
+        {QStringLiteral("thermal-bias-x"), QT_TRANSLATE_NOOP("starbench::ui::AnalysisPlotsView", "Bias X against temperature"),
+         [](const AnalysisSnapshot &s) { return s.result.thermal.has_value(); },
+         [](QwtPlot &p, const AnalysisSnapshot &s) { buildThermalBiasPlot(p, *s.result.thermal, ThermalAxisChoice::X); }},
+        {QStringLiteral("thermal-bias-y"), QT_TRANSLATE_NOOP("starbench::ui::AnalysisPlotsView", "Bias Y against temperature"),
+         [](const AnalysisSnapshot &s) { return s.result.thermal.has_value(); },
+         [](QwtPlot &p, const AnalysisSnapshot &s) { buildThermalBiasPlot(p, *s.result.thermal, ThermalAxisChoice::Y); }},
     };
     return kinds;
 }

@@ -28,7 +28,7 @@ public:
     void showSnapshot(const AnalysisSnapshot &snapshot);
     // Keys of the plots shown ("te-sigma", "te-scatter", "te-map", "attitude",
     // "hsfe-residual", "hsfe-scurve-x", "hsfe-scurve-y", "lsfe-vectors", "lsfe-residual",
-    // "lsfe-surface"), in tab order.
+    // "lsfe-surface", "thermal-bias-x", "thermal-bias-y"), in tab order.
     QStringList plotKeys() const;
     QwtPlot *plot(const QString &key) const;
     QString caption() const;

@@ -48,7 +48,7 @@ starbench_gtest(hal_sim_tests sim
   SOURCES hal/axis_motion_test.cpp hal/conformance_sim_test.cpp hal/sim_bench_test.cpp hal/sim_detector_test.cpp
           hal/sim_attitude_test.cpp hal/sim_faults_test.cpp hal/sim_geometry_test.cpp
           hal/sim_profile_test.cpp hal/sim_wander_test.cpp hal/sim_limits_test.cpp
-          hal/sim_environment_test.cpp hal/sim_centroid_noise_test.cpp hal/sim_rate_test.cpp
+          hal/sim_environment_test.cpp hal/sim_chamber_test.cpp hal/sim_centroid_noise_test.cpp hal/sim_rate_test.cpp
   LIBS hal_sim core_spots core_analysis core_json)
 target_link_libraries(hal_sim_tests PRIVATE hal_conformance)
 target_compile_definitions(hal_sim_tests PRIVATE STARBENCH_PROFILES_DIR="${PROJECT_SOURCE_DIR}/resources/profiles")
@@ -62,6 +62,7 @@ starbench_gtest(hal_modbus_tests modbus
           hal/modbus_instruments_test.cpp hal/modbus_peer_test.cpp hal/modbus_register_map_test.cpp
           hal/modbus_request_framing_test.cpp hal/modbus_rtu_fault_test.cpp hal/modbus_server_limits_test.cpp
           hal/modbus_simd_test.cpp hal/modbus_vendor_turntable_test.cpp hal/modbus_bench_limits_test.cpp
+          hal/modbus_chamber_test.cpp
           hal/modbus_simd_process.cpp
   LIBS hal_modbus hal_conformance)
 target_compile_definitions(hal_modbus_tests PRIVATE STARBENCH_SIMD_EXECUTABLE="$<TARGET_FILE:starbench-simd>"

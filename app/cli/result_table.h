@@ -41,6 +41,10 @@ void printSensitivityTable(const SensitivityResult &sensitivity, QTextStream &ou
 // The rate sweeps rate by rate and axis: samples tracked, the mean error and the lag along
 // the motion, the 3 sigma noise; then the lag as a time offset and where tracking is lost.
 void printRateTable(const RateResult &rate, QTextStream &out);
+// The thermal profile plateau by plateau (setpoint, the sensor's temperature, leg, mean
+// bias), then per axis the coefficient with its interval, the quadratic fit and the
+// hysteresis with its interval.
+void printThermalTable(const ThermalResult &thermal, QTextStream &out);
 
 // The combination's convention line, the result's table, notes and INCOMPLETE lines (a
 // part with too few done steps, a part not analysed), as `run` and `analyze` print them.

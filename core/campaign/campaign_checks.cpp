@@ -21,6 +21,7 @@ constexpr const char *kNea = "noise equivalent angle (NEA)";
 constexpr const char *kRateError = "measurement error under angular rate (temporal error at rate)";
 constexpr const char *kLatency = "time-tag error (latency of the measurement's date)";
 constexpr const char *kTracking = "maximum tracking rate";
+constexpr const char *kThermoElastic = "thermo-elastic error (bias against temperature)";
 
 // "6", "6.5", "6.25": a rung's magnitude in its quantity's name.
 std::string magnitudeText(double magnitude)
@@ -295,6 +296,8 @@ std::vector<ResultFigure> resultFigures(const CampaignResult &r)
         addSensitivity(out, *r.sensitivity);
     if (r.rate)
         addRate(out, *r.rate);
+    if (r.thermal)
+        addThermal(out, *r.thermal);
     return out;
 }
 
@@ -325,6 +328,11 @@ std::optional<std::string> limitRefusal(const std::string &quantity)
     // The rate procedure's: the noise at each rate of the sweeps, the lag, the tracking loss.
     if (quantity == "rate.latency_ms" || quantity == "rate.tracking_loss_deg_s" || isRateNoiseQuantity(quantity))
         return std::nullopt;
+    // The thermal procedure's: the coefficient (arcsec/degC) and the hysteresis (arcsec).
+    for (const char *thermal : {"thermal.bias_coefficient.x", "thermal.bias_coefficient.y", "thermal.hysteresis.x",
+                                "thermal.hysteresis.y"})
+        if (quantity == thermal)
+            return std::nullopt;
     if (std::find(known.begin(), known.end(), quantity) == known.end())
         return "unknown quantity \"" + quantity + "\"";
     return std::nullopt;
@@ -333,7 +341,7 @@ std::optional<std::string> limitRefusal(const std::string &quantity)
 SigmaLevel quantityLevel(const std::string &quantity, const AnalysisOptions &options)
 {
     if (quantity == "lsfe.mean_angle" || quantity == "sensitivity.limiting_magnitude" || quantity == "rate.latency_ms"
-        || quantity == "rate.tracking_loss_deg_s")
+        || quantity == "rate.tracking_loss_deg_s" || startsWith(quantity, "thermal."))
         return SigmaLevel::Mean;
     if (startsWith(quantity, "rate.noise."))
         return SigmaLevel::Three;

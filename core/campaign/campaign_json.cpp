@@ -16,14 +16,14 @@ namespace {
 // `fallback` when it names none (older results).
 const char *storedUnit(const QString &unit, const char *fallback)
 {
-    for (const char *known : {"arcsec", "mag", "ms", "deg/s"})
+    for (const char *known : {"arcsec", "mag", "ms", "deg/s", "arcsec/degC"})
         if (unit == QLatin1String(known))
             return known;
     return fallback;
 }
 
-
 QString q(const std::string &s) { return QString::fromStdString(s); }
+
 
 QJsonObject figureJson(const ResultFigure &f)
 {
@@ -295,6 +295,8 @@ QJsonObject details(const CampaignResult &r)
         d.insert("sensitivity", sensitivityJson(*r.sensitivity));
     if (r.rate)
         d.insert("rate", rateJson(*r.rate));
+    if (r.thermal)
+        d.insert("thermal", thermalJson(*r.thermal));
     if (!r.drift.empty()) {
         QJsonArray drift;
         for (const PartDrift &pd : r.drift)

@@ -13,11 +13,13 @@ namespace starbench {
 // acceptance by one row here; its steps, parameters and analysis are its own.
 inline constexpr std::array kAcceptanceIncludable{
     Procedure::Sensitivity,
+    Procedure::Rate,
+    Procedure::Thermal,
 };
 
 bool isAcceptanceIncludable(Procedure procedure);
 
-// "sensitivity": the names of kAcceptanceIncludable, for messages and the command line.
+// "sensitivity, rate, thermal": the names of kAcceptanceIncludable, for messages and the command line.
 std::string acceptanceIncludableNames();
 
 // Checks an include list with the one error shape, the path as a plan file spells it:

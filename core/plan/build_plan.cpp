@@ -23,6 +23,8 @@ std::vector<PlanStep> partSteps(Procedure part, const PlanParameters &p, const P
         return sensitivitySteps(p.sensitivity, geometry);
     case Procedure::Rate:
         return rateSteps(p.rate, geometry, instrument);
+    case Procedure::Thermal:
+        return thermalSteps(p.thermal, geometry);
     case Procedure::Acceptance:
         break;
     }

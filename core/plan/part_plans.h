@@ -61,6 +61,9 @@ double rateSampleIntervalS(const PlanInstrument &instrument);
 // The sweeps: for each axis and rate, the crossings that hold its samples.
 std::vector<PlanStep> rateSteps(const RateParameters &parameters, const PlanGeometry &geometry,
                                 const PlanInstrument &instrument);
+// The thermal profile: for each plateau in order, one step per field position (placed as
+// the sensitivity ladder's), each carrying the plateau's setpoint.
+std::vector<PlanStep> thermalSteps(const ThermalParameters &parameters, const PlanGeometry &geometry);
 
 // The drift reference of HSFE and LSFE: the star at the detector's centre, `captures`
 // centroids, marked drift_reference.

@@ -12,13 +12,14 @@
 
 namespace starbench {
 
-// The test procedures of the method, and sensitivity and rate, which extend it (detection
-// and centroid noise against the star's magnitude; accuracy, lag and tracking against the
-// table's angular rate; docs/METHOD-NOTES.md). Acceptance runs the method's four in sequence,
-// then the procedures its plan includes (acceptance.include).
-enum class Procedure { TeStatic, TeSingle, Hsfe, Lsfe, Acceptance, Sensitivity, Rate };
+// The test procedures of the method, and sensitivity, rate and thermal, which extend it
+// (detection and centroid noise against the star's magnitude; accuracy, lag and tracking
+// against the table's angular rate; the bias against the sensor's temperature:
+// docs/METHOD-NOTES.md). Acceptance runs the method's four in sequence, then the
+// procedures its plan includes (acceptance.include).
+enum class Procedure { TeStatic, TeSingle, Hsfe, Lsfe, Acceptance, Sensitivity, Rate, Thermal };
 
-// "te-static", "te-single", "hsfe", "lsfe", "acceptance", "sensitivity", "rate".
+// "te-static", "te-single", "hsfe", "lsfe", "acceptance", "sensitivity", "rate", "thermal".
 std::string procedureName(Procedure procedure);
 std::optional<Procedure> procedureFromName(std::string_view name);
 
@@ -44,6 +45,8 @@ enum class StepKind {
     // settles at `target`, then turns the table at that rate towards `sweep_end` and takes
     // its captures at constant speed, the window following the star; a capture that finds
     // no star is recorded lost (tracking lost), not a failure.
+    // A step with a chamber_setpoint_c (thermal) first brings the chamber to it and waits
+    // until the sensor's temperature has settled.
     StarCaptures,
 };
 
@@ -84,6 +87,11 @@ struct PlanStep {
     RateAxis rate_axis = RateAxis::Azimuth;
     hal::TurntablePosition sweep_end;
     bool hasRate() const { return !std::isnan(rate_deg_s); }
+    // Thermal: the chamber's setpoint, degC, and the plateau of the profile it belongs to
+    // (0..); NaN and -1 for the other parts.
+    double chamber_setpoint_c = std::numeric_limits<double>::quiet_NaN();
+    int plateau = -1;
+    bool hasChamberSetpoint() const { return !std::isnan(chamber_setpoint_c); }
 };
 
 struct TeStaticParameters {
@@ -148,6 +156,22 @@ struct RateParameters {
     double field_fraction = 0.8;
 };
 
+// The thermal profile: the chamber steps through setpoints_c (a plateau each, in order);
+// at each, once the sensor's temperature has changed by less than settle_rate_c_per_min
+// between samples settle_interval_s apart for settle_hold_s (at most settle_timeout_s),
+// the star is measured at `positions` fixed field positions (as SensitivityParameters
+// places them), `captures` captures each.
+struct ThermalParameters {
+    std::vector<double> setpoints_c{20.0, 30.0, 40.0, 30.0, 20.0};
+    double settle_rate_c_per_min = 0.05;
+    double settle_hold_s = 300.0;
+    double settle_interval_s = 10.0;
+    double settle_timeout_s = 7200.0;
+    int positions = 3;
+    double off_axis_fraction = 0.6;
+    int captures = 10;             // K per position and plateau
+};
+
 // Everything a plan is built from; the same parameters and seed give the same plan.
 struct PlanParameters {
     Procedure procedure = Procedure::TeSingle;
@@ -158,6 +182,7 @@ struct PlanParameters {
     LsfeParameters lsfe;
     SensitivityParameters sensitivity;
     RateParameters rate;
+    ThermalParameters thermal;
 
     // Acceptance only: the procedures run after the method's four, in this order, each with
     // its own parameters above (acceptance.include; core/plan/acceptance_include.h lists
@@ -195,7 +220,22 @@ struct PlanInstrument {
     std::optional<double> star_magnitude_min;
     std::optional<double> star_magnitude_max;
     std::string star_magnitude_range_source;
+    // The environment device, where the bench knows it (not stored with the plan): whether
+    // it takes a setpoint (a chamber) at all, the setpoints it accepts, and the time
+    // constant with which the sensor's temperature follows a step of it. The dry run
+    // refuses a thermal profile on a device without a setpoint or outside its range, and
+    // estimates each plateau's settling from the time constant (from the timeout without).
+    std::optional<bool> environment_takes_setpoint;
+    std::optional<double> chamber_setpoint_min_c;
+    std::optional<double> chamber_setpoint_max_c;
+    std::optional<double> thermal_time_constant_s;
 };
+
+// How long a plateau of the thermal profile waits before it measures, after a setpoint
+// step of step_c: with the bench's time constant tau, the first-order estimate of when the
+// rate falls below the criterion, tau ln(|step| 60 / (tau rate)), plus the hold; without
+// one, the timeout. Never more than the timeout.
+double thermalSettleEstimateS(double step_c, const ThermalParameters &parameters, const PlanInstrument &instrument);
 
 // Travel of the random positions of one part, in the generated and in the visited order.
 struct VisitOrderSummary {

@@ -81,6 +81,24 @@ PlanParameters readParameters(Fields f, int version)
         p.rate.samples = r.integer("samples");
         p.rate.field_fraction = r.number("field_fraction");
     }
+    if (std::find(parts.begin(), parts.end(), Procedure::Thermal) != parts.end()) {
+        Fields t = f.object("thermal");
+        json::JsonArrayReader setpoints = t.array("setpoints_c");
+        p.thermal.setpoints_c.clear();
+        for (std::size_t i = 0; i < setpoints.size(); ++i) {
+            const QJsonValue v = setpoints.at(i);
+            if (!v.isDouble())
+                setpoints.fail(i, "a temperature in degC", json::describeValue(v));
+            p.thermal.setpoints_c.push_back(v.toDouble());
+        }
+        p.thermal.settle_rate_c_per_min = t.number("settle_rate_c_per_min");
+        p.thermal.settle_hold_s = t.number("settle_hold_s");
+        p.thermal.settle_interval_s = t.number("settle_interval_s");
+        p.thermal.settle_timeout_s = t.number("settle_timeout_s");
+        p.thermal.positions = t.integer("positions");
+        p.thermal.off_axis_fraction = t.number("off_axis_fraction");
+        p.thermal.captures = t.integer("captures");
+    }
     return p;
 }
 
@@ -137,6 +155,12 @@ PlanStep readStep(Fields f, int expected_index, const PlanParameters &parameters
         s.sweep_end = {end.number("rotation_deg"), end.number("tilt_deg")};
     } else if (f.has("rate_deg_s")) {
         f.fail("rate_deg_s", "absent (only rate steps turn the table at a rate)", "a number");
+    }
+    if (s.part == Procedure::Thermal) {
+        s.chamber_setpoint_c = f.number("chamber_setpoint_c", json::Range::between(-273.15, 1000.0, "degC"));
+        s.plateau = f.integer("plateau", json::Range::between(0, 1'000'000));
+    } else if (f.has("chamber_setpoint_c")) {
+        f.fail("chamber_setpoint_c", "absent (only thermal steps set the chamber)", "a number");
     }
     return s;
 }

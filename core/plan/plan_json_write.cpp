@@ -69,6 +69,19 @@ QJsonObject parametersJson(const PlanParameters &p)
                                 {"samples", p.rate.samples},
                                 {"field_fraction", p.rate.field_fraction}};
     }
+    if (std::find(parts.begin(), parts.end(), Procedure::Thermal) != parts.end()) {
+        QJsonArray setpoints;
+        for (double setpoint_c : p.thermal.setpoints_c)
+            setpoints.append(setpoint_c);
+        o["thermal"] = QJsonObject{{"setpoints_c", setpoints},
+                                   {"settle_rate_c_per_min", p.thermal.settle_rate_c_per_min},
+                                   {"settle_hold_s", p.thermal.settle_hold_s},
+                                   {"settle_interval_s", p.thermal.settle_interval_s},
+                                   {"settle_timeout_s", p.thermal.settle_timeout_s},
+                                   {"positions", p.thermal.positions},
+                                   {"off_axis_fraction", p.thermal.off_axis_fraction},
+                                   {"captures", p.thermal.captures}};
+    }
     return o;
 }
 
@@ -106,6 +119,10 @@ QJsonObject stepJson(const PlanStep &s)
         o["rate_deg_s"] = s.rate_deg_s;
         o["rate_axis"] = QString::fromStdString(rateAxisName(s.rate_axis));
         o["sweep_end"] = positionJson(s.sweep_end);
+    }
+    if (s.hasChamberSetpoint()) {
+        o["chamber_setpoint_c"] = s.chamber_setpoint_c;
+        o["plateau"] = s.plateau;
     }
     return o;
 }

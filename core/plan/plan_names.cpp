@@ -13,6 +13,7 @@ std::vector<Procedure> partsOf(Procedure procedure)
     case Procedure::Lsfe:
     case Procedure::Sensitivity:
     case Procedure::Rate:
+    case Procedure::Thermal:
         return {procedure};
     case Procedure::Acceptance:
         return {Procedure::TeStatic, Procedure::TeSingle, Procedure::Hsfe, Procedure::Lsfe};

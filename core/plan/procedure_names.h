@@ -15,6 +15,7 @@ inline constexpr json::EnumNames<Procedure, 7> kProcedureNames{{{
     {Procedure::Acceptance, "acceptance"},
     {Procedure::Sensitivity, "sensitivity"},
     {Procedure::Rate, "rate"},
+    {Procedure::Thermal, "thermal"},
 }}};
 
 // The axes of a rate step (rateAxisName).

@@ -5,6 +5,7 @@
 
 #include "core/geometry/bench_geometry.h"
 #include "hal/api/environment_monitor.h"
+#include "hal/sim/chamber_response.h"
 #include "hal/api/star_simulator.h"
 #include "hal/api/star_sensor.h"
 #include "hal/api/turntable.h"
@@ -103,6 +104,12 @@ public:
                                 CaptureTruth *truth = nullptr);
 
     EnvironmentReading environment() const;
+    // The chamber's setpoint (EnvironmentConfig); throws DeviceFault outside its range.
+    void setChamberSetpointC(double setpoint_c);
+    std::optional<double> chamberSetpointC() const;
+    // Its range, and the sum of the air's and the sensor's time constants (the usual
+    // first-order stand-in for two lags in series).
+    ChamberRange chamberRange() const;
 
 private:
     double labTemperatureCLocked() const;
@@ -122,6 +129,7 @@ private:
     BenchGeometry geometry_;
     mutable std::mutex mutex_;
     SimClock clock_;
+    ChamberResponse chamber_;
     mutable std::mt19937_64 rng_;
     TableMotion table_;
     FaultConfig faults_;

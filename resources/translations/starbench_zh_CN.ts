@@ -386,6 +386,30 @@
         <source>Field fraction the sweeps cross</source>
         <translation>扫描经过的视场比例</translation>
     </message>
+    <message>
+        <source>Setpoints (°C, in order)</source>
+        <translation>设定点（°C，按顺序）</translation>
+    </message>
+    <message>
+        <source>not a list of numbers: &quot;%1&quot;</source>
+        <translation>不是数字列表：“%1”</translation>
+    </message>
+    <message>
+        <source>Settled below (°C/min)</source>
+        <translation>稳定判据：低于（°C/min）</translation>
+    </message>
+    <message>
+        <source>Settled for (s)</source>
+        <translation>稳定保持时间（s）</translation>
+    </message>
+    <message>
+        <source>Temperature sampled every (s)</source>
+        <translation>温度采样间隔（s）</translation>
+    </message>
+    <message>
+        <source>Settle timeout (s)</source>
+        <translation>稳定超时（s）</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -845,6 +869,14 @@ not analysed: %1</source>
         <source>NEA against magnitude</source>
         <translation>NEA 与星等</translation>
     </message>
+    <message>
+        <source>Bias X against temperature</source>
+        <translation>X 偏差随温度变化</translation>
+    </message>
+    <message>
+        <source>Bias Y against temperature</source>
+        <translation>Y 偏差随温度变化</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::AlignmentPage</name>
@@ -938,6 +970,14 @@ not analysed: %1</source>
     <message>
         <source>NEA against magnitude</source>
         <translation>NEA 与星等</translation>
+    </message>
+    <message>
+        <source>Bias X against temperature</source>
+        <translation>X 偏差随温度变化</translation>
+    </message>
+    <message>
+        <source>Bias Y against temperature</source>
+        <translation>Y 偏差随温度变化</translation>
     </message>
 </context>
 <context>
@@ -2349,6 +2389,10 @@ HFD %5 px</translation>
         <source>Angular rate: %1</source>
         <translation>角速度：%1</translation>
     </message>
+    <message>
+        <source>Thermal: %1</source>
+        <translation>热稳定性：%1</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::PhaseHistogramPlot</name>
@@ -2406,8 +2450,14 @@ HFD %5 px</translation>
     <message>
         <source>Acceptance also runs</source>
         <translation>验收还运行</translation>
+    </message>
+    <message>
         <source>Rate sweeps</source>
         <translation>角速度扫描</translation>
+    </message>
+    <message>
+        <source>Thermal profile</source>
+        <translation>温度剖面</translation>
     </message>
 </context>
 <context>
@@ -2445,6 +2495,10 @@ HFD %5 px</translation>
 %1</source>
         <translation>参数无效：
 %1</translation>
+    </message>
+    <message>
+        <source>Thermal profile</source>
+        <translation>温度剖面</translation>
     </message>
 </context>
 <context>
@@ -2611,6 +2665,10 @@ HFD %5 px</translation>
     <message>
         <source>Accuracy under angular rate test (rate)</source>
         <translation>角速度下精度测试（rate）</translation>
+    </message>
+    <message>
+        <source>Thermal stability test, bias against temperature (thermal)</source>
+        <translation>热稳定性测试，偏差随温度变化（thermal）</translation>
     </message>
 </context>
 <context>
@@ -3640,6 +3698,29 @@ Make the bench safe and clear the cause (Clear turntable fault for an emergency 
     <message>
         <source>false colour</source>
         <translation>伪彩色</translation>
+    </message>
+</context>
+<context>
+    <name>starbench::ui::ThermalProfilePlot</name>
+    <message>
+        <source>Thermal profile: the chamber&apos;s setpoint</source>
+        <translation>温度剖面：温箱设定点</translation>
+    </message>
+    <message>
+        <source>bench time (h)</source>
+        <translation>测试台时间（h）</translation>
+    </message>
+    <message>
+        <source>setpoint (°C)</source>
+        <translation>设定点（°C）</translation>
+    </message>
+    <message>
+        <source>settling (estimated)</source>
+        <translation>稳定过程（估计）</translation>
+    </message>
+    <message>
+        <source>measuring</source>
+        <translation>测量中</translation>
     </message>
 </context>
 <context>

@@ -211,6 +211,17 @@ private slots:
                                  {{QStringLiteral("rate.samples"), QStringLiteral("3")},
                                   {QStringLiteral("rate.field_fraction"), QStringLiteral("0.7")}});
     }
+
+    // Offered by the Test menu too: a short profile up and down again at one position, on
+    // the simulated chamber and the virtual clock.
+    void thermalWizardMatchesCommandLine()
+    {
+        wizardMatchesCommandLine(Procedure::Thermal, 18,
+                                 {{QStringLiteral("thermal.setpoints_c"), QStringLiteral("20,30,20")},
+                                  {QStringLiteral("thermal.settle_hold_s"), QStringLiteral("60")},
+                                  {QStringLiteral("thermal.positions"), QStringLiteral("1")},
+                                  {QStringLiteral("thermal.captures"), QStringLiteral("5")}});
+    }
     // The run's acquisition window, widened on the page, is the command line's (the
     // sessions' run options are compared whole).
     void wizardAcquisitionWindowMatchesCommandLine()
@@ -323,9 +334,10 @@ private slots:
         QVERIFY(!te_static.contains(QStringLiteral("lsfe.positions")));
         QVERIFY(lsfe.contains(QStringLiteral("optimise_order")));
         QVERIFY(hsfe.contains(QStringLiteral("hsfe.step_pixel_fraction")));
-        // Every field but the sensitivity ladder's and the rate sweeps', which acceptance does not run.
+        // Every field but the sensitivity ladder's the rate sweeps' and the thermal profile's, which acceptance does not run.
         const auto of_acceptance = std::count_if(ui::plannerFields().begin(), ui::plannerFields().end(), [](const ui::PlannerField &f) {
-            return f.part != Procedure::Sensitivity && f.part != Procedure::Rate;
+            return f.part != Procedure::Sensitivity && f.part != Procedure::Rate
+                   && f.part != Procedure::Thermal;
         });
         QCOMPARE(acceptance.size(), qsizetype(of_acceptance));
         QVERIFY(!acceptance.contains(QStringLiteral("sensitivity.captures")));

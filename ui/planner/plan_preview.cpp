@@ -44,6 +44,8 @@ long long plannedPositions(const PlanParameters &parameters)
             positions += parameters.sensitivity.positions;
         else if (part == Procedure::Rate)  // one sweep (or more) per rate and axis
             positions += static_cast<long long>(parameters.rate.rates_deg_s.size() * parameters.rate.axes.size());
+        else if (part == Procedure::Thermal)
+            positions += parameters.thermal.positions;
     }
     return positions;
 }

@@ -36,6 +36,7 @@ QString groupTitle(const std::optional<Procedure> &part)
     case Procedure::Hsfe: return PlannerForm::tr("HSFE routes");
     case Procedure::Sensitivity: return PlannerForm::tr("Sensitivity ladder");
     case Procedure::Rate: return PlannerForm::tr("Rate sweeps");
+    case Procedure::Thermal: return PlannerForm::tr("Thermal profile");
     case Procedure::Lsfe:
     case Procedure::Acceptance: break;
     }

@@ -6,6 +6,7 @@
 #include "ui/report/report_model.h"
 #include "ui/report/report_rate.h"
 #include "ui/report/report_sensitivity.h"
+#include "ui/report/report_thermal.h"
 
 #include <algorithm>
 #include <cmath>
@@ -368,6 +369,8 @@ void appendResultSections(const CampaignResult &result, std::vector<ReportSectio
         sections.push_back(sensitivitySection(result));
     if (result.rate)
         sections.push_back(rateSection(result));
+    if (result.thermal)
+        sections.push_back(thermalSection(result));
 }
 
 } // namespace starbench::ui

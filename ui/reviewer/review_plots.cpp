@@ -5,6 +5,7 @@
 #include "ui/plots/sensitivity_plots.h"
 #include "ui/plots/series_plots.h"
 #include "ui/plots/te_plots.h"
+#include "ui/plots/thermal_plots.h"
 
 #include <QCoreApplication>
 
@@ -86,6 +87,14 @@ std::vector<ReviewPlot> reviewPlots(const std::shared_ptr<const ReviewedSession>
                              [session](QwtPlot &p) { buildSensitivityDetectionPlot(p, *session->result->sensitivity); }});
             plots.push_back({tr("NEA against magnitude"),
                              [session](QwtPlot &p) { buildSensitivityNeaPlot(p, *session->result->sensitivity); }});
+        }
+        if (r.thermal) {
+            plots.push_back({tr("Bias X against temperature"), [session](QwtPlot &p) {
+                                 buildThermalBiasPlot(p, *session->result->thermal, ThermalAxisChoice::X);
+                             }});
+            plots.push_back({tr("Bias Y against temperature"), [session](QwtPlot &p) {
+                                 buildThermalBiasPlot(p, *session->result->thermal, ThermalAxisChoice::Y);
+                             }});
         }
     }
     if (!session->environment.empty())

@@ -5,6 +5,7 @@
 #include "ui/plots/sensitivity_plots.h"
 #include "ui/plots/series_plots.h"
 #include "ui/plots/te_plots.h"
+#include "ui/plots/thermal_plots.h"
 
 #include <QElapsedTimer>
 #include <QLabel>
@@ -71,6 +72,12 @@ const std::vector<PlotKind> &plotKinds()
         {QStringLiteral("sensitivity-nea"), QT_TRANSLATE_NOOP("starbench::ui::AnalysisPlotsView", "NEA against magnitude"),
          [](const AnalysisSnapshot &s) { return s.result.sensitivity && !s.result.sensitivity->magnitudes.empty(); },
          [](QwtPlot &p, const AnalysisSnapshot &s) { buildSensitivityNeaPlot(p, *s.result.sensitivity); }},
+        {QStringLiteral("thermal-bias-x"), QT_TRANSLATE_NOOP("starbench::ui::AnalysisPlotsView", "Bias X against temperature"),
+         [](const AnalysisSnapshot &s) { return s.result.thermal.has_value(); },
+         [](QwtPlot &p, const AnalysisSnapshot &s) { buildThermalBiasPlot(p, *s.result.thermal, ThermalAxisChoice::X); }},
+        {QStringLiteral("thermal-bias-y"), QT_TRANSLATE_NOOP("starbench::ui::AnalysisPlotsView", "Bias Y against temperature"),
+         [](const AnalysisSnapshot &s) { return s.result.thermal.has_value(); },
+         [](QwtPlot &p, const AnalysisSnapshot &s) { buildThermalBiasPlot(p, *s.result.thermal, ThermalAxisChoice::Y); }},
     };
     return kinds;
 }

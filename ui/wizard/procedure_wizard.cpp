@@ -20,6 +20,7 @@ QString procedureTitle(Procedure procedure)
     case Procedure::Acceptance: return ProcedureWizard::tr("Acceptance test (all procedures)");
     case Procedure::Sensitivity: return ProcedureWizard::tr("Sensitivity and limiting magnitude test (sensitivity)");
     case Procedure::Rate: return ProcedureWizard::tr("Accuracy under angular rate test (rate)");
+    case Procedure::Thermal: return ProcedureWizard::tr("Thermal stability test, bias against temperature (thermal)");
     }
     return {};
 }

@@ -98,19 +98,19 @@ TEST(AcceptanceInclude, badIncludesAreRefusedInTheOneShape)
 {
     PlanParameters p = smallAcceptance();
     p.acceptance_include = {Procedure::Sensitivity, Procedure::Hsfe};
-    EXPECT_EQ(refusal(p), "plan: parameters.acceptance.include[1]: expected one of sensitivity, each once, got "
+    EXPECT_EQ(refusal(p), "plan: parameters.acceptance.include[1]: expected one of sensitivity, rate, thermal, each once, got "
                           "\"hsfe\" (a part of the method, always run)");
     p.acceptance_include = {Procedure::Acceptance};
-    EXPECT_EQ(refusal(p), "plan: parameters.acceptance.include[0]: expected one of sensitivity, each once, got "
+    EXPECT_EQ(refusal(p), "plan: parameters.acceptance.include[0]: expected one of sensitivity, rate, thermal, each once, got "
                           "\"acceptance\" (the procedure itself)");
     p.acceptance_include = {Procedure::Sensitivity, Procedure::Sensitivity};
-    EXPECT_EQ(refusal(p), "plan: parameters.acceptance.include[1]: expected one of sensitivity, each once, got "
+    EXPECT_EQ(refusal(p), "plan: parameters.acceptance.include[1]: expected one of sensitivity, rate, thermal, each once, got "
                           "\"sensitivity\" again");
     try {
         acceptanceIncludeFromNames({"sensitivity", "rate-of-nothing"});
         ADD_FAILURE() << "an unknown name was accepted";
     } catch (const json::JsonFieldError &e) {
-        EXPECT_EQ(std::string(e.what()), "plan: parameters.acceptance.include[1]: expected one of sensitivity, each "
+        EXPECT_EQ(std::string(e.what()), "plan: parameters.acceptance.include[1]: expected one of sensitivity, rate, thermal, each "
                                          "once, got \"rate-of-nothing\" (no such procedure)");
     }
     PlanParameters other = parametersFor(Procedure::Sensitivity);
@@ -131,7 +131,7 @@ TEST(AcceptanceInclude, aPlanFileWithABadIncludeIsRefusedAsItIsRead)
         planFromJson(json);
         ADD_FAILURE() << "a method part was included";
     } catch (const json::JsonFieldError &e) {
-        EXPECT_NE(std::string(e.what()).find("parameters.acceptance.include[1]: expected one of sensitivity"),
+        EXPECT_NE(std::string(e.what()).find("parameters.acceptance.include[1]: expected one of sensitivity, rate, thermal"),
                   std::string::npos)
             << e.what();
     }

@@ -41,6 +41,14 @@ inline void expectPlansEqual(const Plan &a, const Plan &b)
     EXPECT_EQ(p.rate.axes, q.rate.axes);
     EXPECT_EQ(p.rate.samples, q.rate.samples);
     EXPECT_EQ(p.rate.field_fraction, q.rate.field_fraction);
+    EXPECT_EQ(p.thermal.setpoints_c, q.thermal.setpoints_c);
+    EXPECT_EQ(p.thermal.settle_rate_c_per_min, q.thermal.settle_rate_c_per_min);
+    EXPECT_EQ(p.thermal.settle_hold_s, q.thermal.settle_hold_s);
+    EXPECT_EQ(p.thermal.settle_interval_s, q.thermal.settle_interval_s);
+    EXPECT_EQ(p.thermal.settle_timeout_s, q.thermal.settle_timeout_s);
+    EXPECT_EQ(p.thermal.positions, q.thermal.positions);
+    EXPECT_EQ(p.thermal.off_axis_fraction, q.thermal.off_axis_fraction);
+    EXPECT_EQ(p.thermal.captures, q.thermal.captures);
 
     const PlanInstrument &i = a.instrument, &j = b.instrument;
     EXPECT_EQ(i.width_px, j.width_px);
@@ -82,6 +90,11 @@ inline void expectPlansEqual(const Plan &a, const Plan &b)
             EXPECT_EQ(s.sweep_end.rotation_deg, t.sweep_end.rotation_deg);
             EXPECT_EQ(s.sweep_end.tilt_deg, t.sweep_end.tilt_deg);
         }
+        EXPECT_EQ(s.hasChamberSetpoint(), t.hasChamberSetpoint());
+        if (s.hasChamberSetpoint()) {
+            EXPECT_EQ(s.chamber_setpoint_c, t.chamber_setpoint_c);
+        }
+        EXPECT_EQ(s.plateau, t.plateau);
         if (::testing::Test::HasFailure())
             return;  // one step's report is enough
     }

@@ -37,7 +37,7 @@ int toInt(const QString &value, const QString &name)
     return v;
 }
 
-// "20,30,40,30,20": a list of numbers separated by commas.
+// "20,30,40,30,20", "0.1,1,5": a list of numbers separated by commas.
 std::vector<double> toDoubles(const QString &value, const QString &name)
 {
     std::vector<double> values;
@@ -54,15 +54,6 @@ bool toBool(const QString &value, const QString &name)
         return false;
     throw std::invalid_argument("plan parameter " + name.toStdString() + ": \"" + value.toStdString()
                                 + "\" is not true or false");
-}
-
-// A comma-separated list: "0.1,1,5".
-std::vector<double> toDoubles(const QString &value, const QString &name)
-{
-    std::vector<double> out;
-    for (const QString &item : value.split(QLatin1Char(',')))
-        out.push_back(toDouble(item.trimmed(), name));
-    return out;
 }
 
 std::vector<RateAxis> toRateAxes(const QString &value, const QString &name)

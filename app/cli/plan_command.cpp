@@ -53,7 +53,7 @@ void printSensitivityLadder(const Plan &plan, QTextStream &out)
 // samples and the sweep's extent.
 void printRateSweeps(const Plan &plan, QTextStream &out)
 {
-    const std::vector<Procedure> parts = partsOf(plan.parameters.procedure);
+    const std::vector<Procedure> parts = partsOf(plan.parameters);
     if (std::find(parts.begin(), parts.end(), Procedure::Rate) == parts.end())
         return;
     const RateParameters &r = plan.parameters.rate;
@@ -90,7 +90,7 @@ void printRateSweeps(const Plan &plan, QTextStream &out)
 // settling, the settle criterion, and the field positions measured at each.
 void printThermalProfile(const Plan &plan, QTextStream &out)
 {
-    const std::vector<Procedure> parts = partsOf(plan.parameters.procedure);
+    const std::vector<Procedure> parts = partsOf(plan.parameters);
     if (std::find(parts.begin(), parts.end(), Procedure::Thermal) == parts.end())
         return;
     const ThermalParameters &t = plan.parameters.thermal;

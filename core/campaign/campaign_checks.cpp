@@ -134,6 +134,29 @@ void addRate(std::vector<ResultFigure> &out, const RateResult &r)
     }
 }
 
+// The coefficient is the linear fit's slope, per degree; the hysteresis the down leg's
+// offset against the up leg's. Both are signed means: their limits bound their size.
+void addThermal(std::vector<ResultFigure> &out, const ThermalResult &t)
+{
+    // Too few plateaus or pairs leave an interval undefined: the figure then has none.
+    const auto defined = [](const ConfidenceInterval &i) {
+        return std::isfinite(i.lower) && std::isfinite(i.upper) ? &i : nullptr;
+    };
+    for (const auto &[axis, a] : {std::pair<const char *, const ThermalAxis *>{"x", &t.x}, {"y", &t.y}}) {
+        const std::string upper = axis == std::string("x") ? "X" : "Y";
+        if (std::isfinite(a->coefficient_arcsec_per_c)) {
+            ResultFigure &f = add(out, std::string("thermal.bias_coefficient.") + axis,
+                                  "thermal bias coefficient " + upper + ", arcsec/degC", kThermoElastic,
+                                  SigmaLevel::Mean, a->coefficient_arcsec_per_c, defined(a->coefficient_interval),
+                                  t.degrees_of_freedom);
+            f.unit = "arcsec/degC";
+        }
+        if (std::isfinite(a->hysteresis_arcsec))
+            add(out, std::string("thermal.hysteresis.") + axis, "thermal hysteresis " + upper + " (down - up leg)",
+                kThermoElastic, SigmaLevel::Mean, a->hysteresis_arcsec, defined(a->hysteresis_interval));
+    }
+}
+
 ConfidenceInterval scaledInterval(const ConfidenceInterval &interval, double factor)
 {
     return {interval.lower * factor, interval.upper * factor, interval.level};

@@ -206,6 +206,42 @@ QJsonObject rateJson(const RateResult &r)
                        {"rates", rates}};
 }
 
+// Both fits and the hysteresis per axis, then the plateaus in the profile's order; NaN
+// (no hysteresis without a setpoint on both legs) is written as null.
+QJsonObject thermalJson(const ThermalResult &t)
+{
+    const auto number = [](double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); };
+    const auto interval = [&](const ConfidenceInterval &i) {
+        return QJsonObject{{"lower", number(i.lower)}, {"upper", number(i.upper)}, {"level", i.level}};
+    };
+    const auto axis = [&](const ThermalAxis &a) {
+        return QJsonObject{{"coefficient_arcsec_per_c", number(a.coefficient_arcsec_per_c)},
+                           {"coefficient_interval", interval(a.coefficient_interval)},
+                           {"linear_rms_arcsec", number(a.linear_rms_arcsec)},
+                           {"quadratic_slope_arcsec_per_c", number(a.quadratic_slope_arcsec_per_c)},
+                           {"quadratic_arcsec_per_c2", number(a.quadratic_arcsec_per_c2)},
+                           {"quadratic_interval", interval(a.quadratic_interval)},
+                           {"quadratic_rms_arcsec", number(a.quadratic_rms_arcsec)},
+                           {"hysteresis_arcsec", number(a.hysteresis_arcsec)},
+                           {"hysteresis_interval", interval(a.hysteresis_interval)}};
+    };
+    QJsonArray plateaus;
+    for (const ThermalPlateau &p : t.plateaus)
+        plateaus.append(QJsonObject{{"plateau", p.plateau},
+                                    {"setpoint_c", p.setpoint_c},
+                                    {"sensor_temperature_c", p.sensor_temperature_c},
+                                    {"down_leg", p.down_leg},
+                                    {"bias_x_arcsec", p.bias_x_arcsec},
+                                    {"bias_y_arcsec", p.bias_y_arcsec}});
+    return QJsonObject{{"x", axis(t.x)},
+                       {"y", axis(t.y)},
+                       {"positions", t.positions},
+                       {"reference_temperature_c", t.reference_temperature_c},
+                       {"hysteresis_pairs", t.hysteresis_pairs},
+                       {"degrees_of_freedom", t.degrees_of_freedom},
+                       {"plateaus", plateaus}};
+}
+
 // Which table position a part took at its steps (ReferenceUse).
 QJsonObject referenceJson(const ReferenceUse &use)
 {

@@ -7,7 +7,7 @@ namespace starbench {
 
 // The names of the procedures in plans, sessions and on the command line: the one table
 // procedureName, procedureFromName, the plan reader and `starbench run` / `plan` read.
-inline constexpr json::EnumNames<Procedure, 7> kProcedureNames{{{
+inline constexpr json::EnumNames<Procedure, 8> kProcedureNames{{{
     {Procedure::TeStatic, "te-static"},
     {Procedure::TeSingle, "te-single"},
     {Procedure::Hsfe, "hsfe"},

@@ -877,6 +877,18 @@ not analysed: %1</source>
         <source>Bias Y against temperature</source>
         <translation>Y 偏差随温度变化</translation>
     </message>
+    <message>
+        <source>Error against rate</source>
+        <translation>误差随角速度变化</translation>
+    </message>
+    <message>
+        <source>Noise against rate</source>
+        <translation>噪声随角速度变化</translation>
+    </message>
+    <message>
+        <source>Tracking against rate</source>
+        <translation>跟踪随角速度变化</translation>
+    </message>
 </context>
 <context>
     <name>starbench::ui::AlignmentPage</name>
@@ -978,6 +990,18 @@ not analysed: %1</source>
     <message>
         <source>Bias Y against temperature</source>
         <translation>Y 偏差随温度变化</translation>
+    </message>
+    <message>
+        <source>Error against rate</source>
+        <translation>误差随角速度变化</translation>
+    </message>
+    <message>
+        <source>Noise against rate</source>
+        <translation>噪声随角速度变化</translation>
+    </message>
+    <message>
+        <source>Tracking against rate</source>
+        <translation>跟踪随角速度变化</translation>
     </message>
 </context>
 <context>

@@ -2,6 +2,7 @@
 
 #include "ui/plots/environment_plot.h"
 #include "ui/plots/lsfe_plots.h"
+#include "ui/plots/rate_plots.h"
 #include "ui/plots/sensitivity_plots.h"
 #include "ui/plots/series_plots.h"
 #include "ui/plots/te_plots.h"
@@ -87,6 +88,14 @@ std::vector<ReviewPlot> reviewPlots(const std::shared_ptr<const ReviewedSession>
                              [session](QwtPlot &p) { buildSensitivityDetectionPlot(p, *session->result->sensitivity); }});
             plots.push_back({tr("NEA against magnitude"),
                              [session](QwtPlot &p) { buildSensitivityNeaPlot(p, *session->result->sensitivity); }});
+        }
+        if (r.rate && !r.rate->rates.empty()) {
+            plots.push_back({tr("Error against rate"),
+                             [session](QwtPlot &p) { buildRateErrorPlot(p, *session->result->rate); }});
+            plots.push_back({tr("Noise against rate"),
+                             [session](QwtPlot &p) { buildRateNoisePlot(p, *session->result->rate); }});
+            plots.push_back({tr("Tracking against rate"),
+                             [session](QwtPlot &p) { buildRateTrackingPlot(p, *session->result->rate); }});
         }
         if (r.thermal) {
             plots.push_back({tr("Bias X against temperature"), [session](QwtPlot &p) {

@@ -2,6 +2,7 @@
 
 #include "ui/plots/plot_interaction.h"
 #include "ui/plots/lsfe_plots.h"
+#include "ui/plots/rate_plots.h"
 #include "ui/plots/sensitivity_plots.h"
 #include "ui/plots/series_plots.h"
 #include "ui/plots/te_plots.h"
@@ -72,6 +73,15 @@ const std::vector<PlotKind> &plotKinds()
         {QStringLiteral("sensitivity-nea"), QT_TRANSLATE_NOOP("starbench::ui::AnalysisPlotsView", "NEA against magnitude"),
          [](const AnalysisSnapshot &s) { return s.result.sensitivity && !s.result.sensitivity->magnitudes.empty(); },
          [](QwtPlot &p, const AnalysisSnapshot &s) { buildSensitivityNeaPlot(p, *s.result.sensitivity); }},
+        {QStringLiteral("rate-error"), QT_TRANSLATE_NOOP("starbench::ui::AnalysisPlotsView", "Error against rate"),
+         [](const AnalysisSnapshot &s) { return s.result.rate && !s.result.rate->rates.empty(); },
+         [](QwtPlot &p, const AnalysisSnapshot &s) { buildRateErrorPlot(p, *s.result.rate); }},
+        {QStringLiteral("rate-noise"), QT_TRANSLATE_NOOP("starbench::ui::AnalysisPlotsView", "Noise against rate"),
+         [](const AnalysisSnapshot &s) { return s.result.rate && !s.result.rate->rates.empty(); },
+         [](QwtPlot &p, const AnalysisSnapshot &s) { buildRateNoisePlot(p, *s.result.rate); }},
+        {QStringLiteral("rate-tracking"), QT_TRANSLATE_NOOP("starbench::ui::AnalysisPlotsView", "Tracking against rate"),
+         [](const AnalysisSnapshot &s) { return s.result.rate && !s.result.rate->rates.empty(); },
+         [](QwtPlot &p, const AnalysisSnapshot &s) { buildRateTrackingPlot(p, *s.result.rate); }},
         {QStringLiteral("thermal-bias-x"), QT_TRANSLATE_NOOP("starbench::ui::AnalysisPlotsView", "Bias X against temperature"),
          [](const AnalysisSnapshot &s) { return s.result.thermal.has_value(); },
          [](QwtPlot &p, const AnalysisSnapshot &s) { buildThermalBiasPlot(p, *s.result.thermal, ThermalAxisChoice::X); }},

@@ -29,8 +29,8 @@ public:
     void showSnapshot(const AnalysisSnapshot &snapshot);
     // Keys of the plots shown ("te-sigma", "te-scatter", "te-map", "attitude",
     // "hsfe-residual", "hsfe-scurve-x", "hsfe-scurve-y", "lsfe-vectors", "lsfe-residual",
-    // "lsfe-surface", "sensitivity-detection", "sensitivity-nea", "thermal-bias-x",
-    // "thermal-bias-y"), in tab order.
+    // "lsfe-surface", "sensitivity-detection", "sensitivity-nea", "rate-error", "rate-noise",
+    // "rate-tracking", "thermal-bias-x", "thermal-bias-y"), in tab order.
     QStringList plotKeys() const;
     QwtPlot *plot(const QString &key) const;
     QString caption() const;

@@ -550,4 +550,13 @@ void analyseLsfePart(SessionData &&data, const AnalysisOptions &options, Campaig
         });
 }
 
+int FieldPositions::indexOf(const PlanStep &step)
+{
+    for (std::size_t i = 0; i < pixels_.size(); ++i)
+        if (std::fabs(pixels_[i].first - step.expected_x_px) < 1e-6 && std::fabs(pixels_[i].second - step.expected_y_px) < 1e-6)
+            return static_cast<int>(i);
+    pixels_.emplace_back(step.expected_x_px, step.expected_y_px);
+    return static_cast<int>(pixels_.size() - 1);
+}
+
 } // namespace starbench

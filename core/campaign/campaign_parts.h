@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace starbench {
@@ -67,6 +68,17 @@ struct SessionData {
 };
 
 PixelScale pixelScaleOf(const PlanInstrument &instrument);
+
+// Numbers a part's field positions in the order its steps first reach them, a position
+// being a step's expected pixel (equal to 1e-6 px): the sensitivity ladder's rungs and the
+// thermal profile's plateaus come back to the same few.
+class FieldPositions {
+public:
+    int indexOf(const PlanStep &step);
+
+private:
+    std::vector<std::pair<double, double>> pixels_;
+};
 
 // Each fills its part of `result` (and its notes); throws std::invalid_argument naming the
 // part when its data cannot support the analysis.

@@ -17,16 +17,7 @@ void analyseSensitivityPart(const SessionData &data, const AnalysisOptions &opti
     const std::vector<const PlanStep *> steps = data.doneSteps(Procedure::Sensitivity, result.notes);
     if (steps.empty())
         throw std::invalid_argument("sensitivity analysis: no step was done");
-    // Positions in the plan's order, by their expected pixel.
-    std::vector<std::pair<double, double>> positions;
-    const auto positionOf = [&positions](const PlanStep &step) {
-        for (std::size_t i = 0; i < positions.size(); ++i)
-            if (std::fabs(positions[i].first - step.expected_x_px) < 1e-6
-                && std::fabs(positions[i].second - step.expected_y_px) < 1e-6)
-                return static_cast<int>(i);
-        positions.emplace_back(step.expected_x_px, step.expected_y_px);
-        return static_cast<int>(positions.size() - 1);
-    };
+    FieldPositions positions;  // in the plan's order
     std::vector<SensitivityStep> trials;
     for (const PlanStep *step : steps) {
         if (!step->hasStarMagnitude())
@@ -40,7 +31,7 @@ void analyseSensitivityPart(const SessionData &data, const AnalysisOptions &opti
         const StepCentroids &c = it->second;
         SensitivityStep trial;
         trial.magnitude = step->star_magnitude;
-        trial.position = positionOf(*step);
+        trial.position = positions.indexOf(*step);
         const double mean_energy_adu = c.usable.empty() ? 0.0 : c.usable_energy_adu / static_cast<double>(c.usable.size());
         for (const CentroidSample &s : c.usable)
             trial.captures.push_back({s.x_px, s.y_px, true, c.saturated > 0, mean_energy_adu});

@@ -45,22 +45,14 @@ void analyseThermalPart(const SessionData &data, const AnalysisOptions &options,
     const std::vector<const PlanStep *> steps = data.doneSteps(Procedure::Thermal, result.notes);
     if (steps.empty())
         throw std::invalid_argument("thermal analysis: no step was done");
-    std::vector<std::pair<double, double>> positions;
-    const auto positionOf = [&positions](const PlanStep &step) {
-        for (std::size_t i = 0; i < positions.size(); ++i)
-            if (std::fabs(positions[i].first - step.expected_x_px) < 1e-6
-                && std::fabs(positions[i].second - step.expected_y_px) < 1e-6)
-                return static_cast<int>(i);
-        positions.emplace_back(step.expected_x_px, step.expected_y_px);
-        return static_cast<int>(positions.size() - 1);
-    };
+    FieldPositions positions;
     std::vector<ThermalStep> measured;
     bool noted_chamber = false;
     for (const PlanStep *step : steps) {
         if (!step->hasChamberSetpoint())
             throw std::invalid_argument("thermal analysis: step " + std::to_string(step->index)
                                         + " has no chamber setpoint");
-        const int position = positionOf(*step);
+        const int position = positions.indexOf(*step);
         const auto it = data.captures.find(step->index);
         if (it == data.captures.end() || it->second.usable.empty()) {
             result.notes.push_back("thermal: step " + std::to_string(step->index) + " has no usable captures, left out");

@@ -312,12 +312,12 @@ void StarFakeCamera::startPulses(double rate_hz)
     state_->pulse_stop = false;
     const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(1.0 / rate_hz));
     state_->pulser = std::thread([this, period] {
-        auto next = std::chrono::steady_clock::now() + period;
+        // Each pulse a period after the last one was sent: a pulse the host's scheduling
+        // delays makes that one interval longer, never a burst of catch-up pulses closer
+        // than the period (which a pulse generator would never send).
         std::unique_lock lock(state_->pulse_mutex);
-        while (!state_->pulse_stop_changed.wait_until(lock, next, [this] { return state_->pulse_stop; })) {
+        while (!state_->pulse_stop_changed.wait_for(lock, period, [this] { return state_->pulse_stop; }))
             pulseLine0();
-            next += period;
-        }
     });
 }
 

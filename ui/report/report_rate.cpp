@@ -1,5 +1,6 @@
 #include "ui/report/report_rate.h"
 
+#include "ui/report/report_checks.h"
 #include "ui/report/report_format.h"
 
 #include <cmath>
@@ -12,28 +13,6 @@ const QString kDash = QStringLiteral("—");
 QString arcsecOrDash(double value)
 {
     return std::isfinite(value) ? formatArcsec(value) : kDash;
-}
-
-// The rate's noise checks, if limits were given: "X PASS (3σ 1.2 ≤ 2)" with its tone.
-ReportCell noiseCheck(const CampaignResult &r, double rate_deg_s)
-{
-    QString text;
-    ReportTone tone = ReportTone::Normal;
-    const std::string rate = QString::number(rate_deg_s, 'g', 10).toStdString();
-    for (const char *axis : {"x", "y"}) {
-        const std::string quantity = std::string("rate.noise.") + axis + "@" + rate + "deg_s";
-        if (const SpecificationCheck *check = findCheck(r.checks, quantity)) {
-            text += (text.isEmpty() ? QString() : QStringLiteral(", "))
-                    + QStringLiteral("%1 %2 (3σ %3 ≤ %4)")
-                          .arg(QString::fromLatin1(axis).toUpper(), checkVerdict(*check),
-                               formatArcsec(check->value_arcsec), formatArcsec(check->limit_arcsec));
-            if (!check->pass)
-                tone = ReportTone::Bad;
-            else if (tone == ReportTone::Normal)
-                tone = ReportTone::Good;
-        }
-    }
-    return {text.isEmpty() ? kDash : text, tone};
 }
 
 } // namespace
@@ -95,7 +74,8 @@ ReportSection rateSection(const CampaignResult &r)
                               {arcsecOrDash(a.mean_lag_arcsec)},
                               {arcsecOrDash(a.noise_x_arcsec)},
                               {arcsecOrDash(a.noise_y_arcsec)},
-                              noiseCheck(r, a.rate_deg_s)});
+                              axisChecksCell(r, "rate.noise.",
+                                             "@" + QString::number(a.rate_deg_s, 'g', 10).toStdString() + "deg_s")});
     }
     section.addTable(std::move(table));
     return section;

@@ -1,6 +1,7 @@
 #include "ui/report/report_sensitivity.h"
 
 #include "ui/plots/sensitivity_plots.h"
+#include "ui/report/report_checks.h"
 #include "ui/report/report_format.h"
 
 #include <cmath>
@@ -19,27 +20,6 @@ QString valueOrDash(double value, QString (*format)(double))
 std::string quantityMagnitude(double magnitude)
 {
     return QString::number(magnitude, 'g', 10).toStdString();
-}
-
-// The rung's NEA check on one axis, if a limit was given: "PASS" or "FAIL" with its tone.
-ReportCell neaCheck(const CampaignResult &r, double magnitude)
-{
-    QString text;
-    ReportTone tone = ReportTone::Normal;
-    for (const char *axis : {"x", "y"}) {
-        const std::string quantity = std::string("sensitivity.nea.") + axis + "@" + quantityMagnitude(magnitude) + "mag";
-        if (const SpecificationCheck *check = findCheck(r.checks, quantity)) {
-            text += (text.isEmpty() ? QString() : QStringLiteral(", "))
-                    + QStringLiteral("%1 %2 (3σ %3 ≤ %4)")
-                          .arg(QString::fromLatin1(axis).toUpper(), checkVerdict(*check),
-                               formatArcsec(check->value_arcsec), formatArcsec(check->limit_arcsec));
-            if (!check->pass)
-                tone = ReportTone::Bad;
-            else if (tone == ReportTone::Normal)
-                tone = ReportTone::Good;
-        }
-    }
-    return {text.isEmpty() ? kDash : text, tone};
 }
 
 } // namespace
@@ -91,7 +71,7 @@ ReportSection sensitivitySection(const CampaignResult &r)
                               {valueOrDash(m.bound_x_px, formatPx)},
                               {valueOrDash(m.nea_y_px, formatPx)},
                               {valueOrDash(m.bound_y_px, formatPx)},
-                              neaCheck(r, m.magnitude)});
+                              axisChecksCell(r, "sensitivity.nea.", "@" + quantityMagnitude(m.magnitude) + "mag")});
     }
     section.addTable(std::move(table));
     if (!s.magnitudes.empty()) {

@@ -177,7 +177,7 @@ TEST(PlanJson, EveryProcedureAndStepKindRoundTripsThroughItsName)
         EXPECT_EQ(procedureFromName(procedureName(p)), p);
     for (StepKind k : kStepKindNames.values())
         EXPECT_EQ(stepKindFromName(stepKindName(k)), k);
-    EXPECT_EQ(kProcedureNames.values().size(), 7u);
+    EXPECT_EQ(kProcedureNames.values().size(), 8u);
     expectInvalid([] { kProcedureNames.parse("te-dynamic", "procedure"); },
                   "procedure: expected one of te-static, te-single, hsfe, lsfe, acceptance, sensitivity, rate, thermal, got \"te-dynamic\"");
     EXPECT_EQ(procedureName(static_cast<Procedure>(42)), "unknown");

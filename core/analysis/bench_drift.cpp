@@ -1,5 +1,7 @@
 #include "core/analysis/bench_drift.h"
 
+#include "core/analysis/line_fit.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -84,31 +86,16 @@ DriftSlope fitSlope(std::span<const double> x, std::span<const double> y)
     DriftSlope out;
     if (n < 3)
         return out;
-    double mx = 0.0, my = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-        mx += x[i];
-        my += y[i];
-    }
-    mx /= static_cast<double>(n);
-    my /= static_cast<double>(n);
-    double sxx = 0.0, sxy = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-        sxx += (x[i] - mx) * (x[i] - mx);
-        sxy += (x[i] - mx) * (y[i] - my);
-    }
+    const LineMoments m = lineMoments(x, y);
     // A variable that does not vary (a temperature steady to the reading's last digit)
     // says nothing of the slope.
     const double x_range = *std::max_element(x.begin(), x.end()) - *std::min_element(x.begin(), x.end());
-    if (!(sxx > 0.0) || !(x_range > 1e-9 * std::max(1.0, std::abs(mx))))
+    if (!(m.sxx > 0.0) || !(x_range > 1e-9 * std::max(1.0, std::abs(m.mean_x))))
         return out;
     out.estimated = true;
-    out.px_per_unit = sxy / sxx;
-    double ss = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const double r = y[i] - my - out.px_per_unit * (x[i] - mx);
-        ss += r * r;
-    }
-    out.standard_error = std::sqrt(ss / static_cast<double>(n - 2) / sxx);
+    out.px_per_unit = m.sxy / m.sxx;
+    const double ss = m.residualSumSquares(x, y, out.px_per_unit);
+    out.standard_error = std::sqrt(ss / static_cast<double>(n - 2) / m.sxx);
     return out;
 }
 

@@ -1,5 +1,7 @@
 #include "core/analysis/rate.h"
 
+#include "core/analysis/line_fit.h"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -54,25 +56,11 @@ LineResiduals lineResiduals(const std::vector<double> &x, const std::vector<doub
     const std::size_t n = x.size();
     if (n < 3)
         return {};
-    double mx = 0.0, my = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-        mx += x[i];
-        my += y[i];
-    }
-    mx /= static_cast<double>(n);
-    my /= static_cast<double>(n);
-    double sxx = 0.0, sxy = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-        sxx += (x[i] - mx) * (x[i] - mx);
-        sxy += (x[i] - mx) * (y[i] - my);
-    }
-    const double b = sxx > 0.0 ? sxy / sxx : 0.0;
+    const LineMoments m = lineMoments(x, y);
+    const double b = m.sxx > 0.0 ? m.sxy / m.sxx : 0.0;
     LineResiduals r;
-    for (std::size_t i = 0; i < n; ++i) {
-        const double e = y[i] - my - b * (x[i] - mx);
-        r.sum_squares += e * e;
-    }
-    r.degrees_of_freedom = static_cast<int>(n) - (sxx > 0.0 ? 2 : 1);
+    r.sum_squares = m.residualSumSquares(x, y, b);
+    r.degrees_of_freedom = static_cast<int>(n) - (m.sxx > 0.0 ? 2 : 1);
     return r;
 }
 

@@ -11,8 +11,6 @@
 namespace starbench {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 std::string text(double value)
 {
     std::ostringstream out;

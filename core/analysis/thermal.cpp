@@ -192,7 +192,8 @@ ThermalResult analyseThermal(const std::vector<ThermalStep> &steps, double pixel
             reference_of_position[s.position] = {s.plateau, {mean(s.x_px), mean(s.y_px)}};
     }
     for (int p = 0; p < positions; ++p) {
-        for (const auto &[plateau, setpoint_c] : setpoint_of_plateau) {
+        for (const auto &entry : setpoint_of_plateau) {
+            const int plateau = entry.first;
             const bool seen = std::any_of(steps.begin(), steps.end(), [&](const ThermalStep &s) {
                 return s.position == p && s.plateau == plateau;
             });

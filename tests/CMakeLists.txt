@@ -79,6 +79,7 @@ if(STARBENCH_BUILD_BENCHMARKS)  # Google Benchmark of the Modbus link, not run b
 endif()
 
 starbench_qtest(app_options_test unit SOURCES app/options_test.cpp LIBS app_lib)
+starbench_qtest(app_result_table_test unit SOURCES app/result_table_test.cpp LIBS app_lib)
 starbench_qtest(app_run_event_consumers_test unit SOURCES app/run_event_consumers_test.cpp LIBS app_lib)
 starbench_qtest(app_bench_config_test sim SOURCES app/bench_config_test.cpp LIBS app_lib)
 starbench_qtest(ui_main_window_smoke_test ui SOURCES ui/main_window_smoke_test.cpp LIBS app_lib)

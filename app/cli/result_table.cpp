@@ -5,13 +5,17 @@
 #include "core/campaign/run_preparation.h"
 #include "core/plan/procedure_names.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
 namespace starbench::app {
 namespace {
 
-constexpr int kLabelWidth = 32;  // "LSFE total angle (magnitude, 3σ)"
+constexpr int kValueWidth = 9;
+constexpr int kLevelWidth = 5;
+constexpr int kIntervalWidth = 19;
+constexpr int kTermWidth = 30;
 
 // The table's name for a part of the result (a procedure's name in the result's figures).
 QString partLabel(const std::string &part)
@@ -29,6 +33,97 @@ QString partLabel(const std::string &part)
         }
     }
     return QString::fromStdString(part);
+}
+
+// The widths of the columns that follow their contents: the label column fits the longest
+// label (a figure's or a part's row), the unit column the longest unit.
+struct TableLayout {
+    int label_width = 0;
+    int unit_width = 0;
+};
+
+TableLayout layoutOf(const std::vector<ResultFigure> &figures, const std::vector<QString> &part_labels)
+{
+    TableLayout layout{static_cast<int>(QStringLiteral("quantity").size()), static_cast<int>(QStringLiteral("unit").size())};
+    for (const ResultFigure &f : figures) {
+        layout.label_width = std::max(layout.label_width, static_cast<int>(QString::fromStdString(f.label).size()));
+        layout.unit_width = std::max(layout.unit_width, static_cast<int>(QString::fromLatin1(f.unit).size()));
+    }
+    for (const QString &label : part_labels)
+        layout.label_width = std::max(layout.label_width, static_cast<int>(label.size()));
+    return layout;
+}
+
+std::vector<QString> notAnalysedLabels(const std::vector<PartFailure> &not_analysed)
+{
+    std::vector<QString> labels;
+    for (const PartFailure &f : not_analysed)
+        labels.push_back(partLabel(f.part));
+    return labels;
+}
+
+void printFigureTable(const std::vector<ResultFigure> &figures, const std::vector<SpecificationCheck> &checks,
+                      const ReferenceFigures *reference, QTextStream &out, const std::vector<PartFailure> &not_analysed,
+                      const TableLayout &layout)
+{
+    const int label_width = layout.label_width;
+    out << QStringLiteral("%1 %2 %3 %4  %5  %6")
+               .arg(QStringLiteral("quantity"), -label_width)
+               .arg(QStringLiteral("value"), kValueWidth)
+               .arg(QStringLiteral("level"), -kLevelWidth)
+               .arg(QStringLiteral("unit"), -layout.unit_width)
+               .arg(QStringLiteral("95% interval"), -kIntervalWidth)
+               .arg(QStringLiteral("ECSS term"), -kTermWidth);
+    if (reference)
+        out << QStringLiteral(" %1 %2").arg(QStringLiteral("paper"), 7).arg(QStringLiteral("ratio"), 6);
+    if (!checks.empty())
+        out << QStringLiteral("  %1").arg(QStringLiteral("spec"));
+    out << "\n";
+    for (const ResultFigure &f : figures) {
+        const QString interval =
+            f.has_interval ? QStringLiteral("[%1, %2]").arg(f.interval_arcsec.lower, 0, 'f', 4).arg(f.interval_arcsec.upper, 0, 'f', 4)
+                           : QString();
+        out << QStringLiteral("%1 %2 %3 %4  %5  %6")
+                   .arg(QString::fromStdString(f.label), -label_width)
+                   .arg(f.value_arcsec, kValueWidth, 'f', 4)
+                   .arg(QString::fromUtf8(sigmaLevelSymbol(f.level)), -kLevelWidth)
+                   .arg(QString::fromLatin1(f.unit), -layout.unit_width)
+                   .arg(interval, -kIntervalWidth)
+                   .arg(QString::fromStdString(f.ecss_term), -kTermWidth);
+        if (reference) {
+            // Like with like: the paper's figure only beside ours at its level.
+            const auto it = reference->find(f.quantity);
+            if (it != reference->end() && it->second.level == f.level)
+                out << QStringLiteral(" %1 %2").arg(it->second.value_arcsec, 7, 'f', 4)
+                           .arg(f.value_arcsec / it->second.value_arcsec, 6, 'f', 3);
+            else
+                out << QString(15, QLatin1Char(' '));
+        }
+        for (const SpecificationCheck &c : checks)
+            if (c.quantity == f.quantity)
+                out << (c.at_least ? QStringLiteral("  %1 (%2 %3 %5, at least %4 %5)")
+                                          .arg(QLatin1String(c.pass ? "PASS" : "FAIL"), QStringLiteral("limit"))
+                                          .arg(c.value_arcsec, 0, 'f', 3)
+                                          .arg(c.limit_arcsec)
+                                          .arg(QLatin1String(c.unit))
+                                    : QStringLiteral("  %1 (%2 %3 against limit %4 %5)")
+                                          .arg(QLatin1String(c.pass ? "PASS" : "FAIL"),
+                                               QString::fromUtf8(sigmaLevelSymbol(c.level)))
+                                          .arg(c.value_arcsec, 0, 'f', 4)
+                                          .arg(c.limit_arcsec)
+                                          .arg(QLatin1String(c.unit)));
+        out << "\n";
+    }
+    for (const PartFailure &f : not_analysed)
+        out << QStringLiteral("%1 %2  NOT ANALYSED: %3\n")
+                   .arg(partLabel(f.part), -label_width)
+                   .arg(QStringLiteral("-"), kValueWidth)
+                   .arg(QString::fromStdString(f.reason));
+    // A model-based figure says what it assumed; it was not measured.
+    for (const ResultFigure &f : figures)
+        if (f.model_based)
+            out << "model: " << QString::fromStdString(f.label) << " is not measured: "
+                << QString::fromStdString(f.model) << "\n";
 }
 
 } // namespace
@@ -58,57 +153,7 @@ void printResultTable(const std::vector<ResultFigure> &figures, const std::vecto
                       const ReferenceFigures *reference, QTextStream &out,
                       const std::vector<PartFailure> &not_analysed)
 {
-    out << QStringLiteral("%1 %2 %3  %4  %5").arg(QStringLiteral("quantity"), -kLabelWidth).arg(QStringLiteral("arcsec"), 9)
-               .arg(QStringLiteral("level"), -5).arg(QStringLiteral("95% interval"), -19)
-               .arg(QStringLiteral("ECSS term"), -30);
-    if (reference)
-        out << QStringLiteral(" %1 %2").arg(QStringLiteral("paper"), 7).arg(QStringLiteral("ratio"), 6);
-    if (!checks.empty())
-        out << QStringLiteral("  %1").arg(QStringLiteral("spec"));
-    out << "\n";
-    for (const ResultFigure &f : figures) {
-        const QString interval =
-            f.has_interval ? QStringLiteral("[%1, %2]").arg(f.interval_arcsec.lower, 0, 'f', 4).arg(f.interval_arcsec.upper, 0, 'f', 4)
-                           : QString();
-        out << QStringLiteral("%1 %2 %3  %4  %5")
-                   .arg(QString::fromStdString(f.label), -kLabelWidth)
-                   .arg(f.value_arcsec, 9, 'f', 4)
-                   .arg(QString::fromUtf8(sigmaLevelSymbol(f.level)), -5)
-                   .arg(interval, -19)
-                   .arg(QString::fromStdString(f.ecss_term), -30);
-        if (reference) {
-            // Like with like: the paper's figure only beside ours at its level.
-            const auto it = reference->find(f.quantity);
-            if (it != reference->end() && it->second.level == f.level)
-                out << QStringLiteral(" %1 %2").arg(it->second.value_arcsec, 7, 'f', 4)
-                           .arg(f.value_arcsec / it->second.value_arcsec, 6, 'f', 3);
-            else
-                out << QString(15, QLatin1Char(' '));
-        }
-        for (const SpecificationCheck &c : checks)
-            if (c.quantity == f.quantity)
-                out << (c.at_least ? QStringLiteral("  %1 (%2 %3 %5, at least %4 %5)")
-                                          .arg(QLatin1String(c.pass ? "PASS" : "FAIL"), QStringLiteral("limit"))
-                                          .arg(c.value_arcsec, 0, 'f', 3)
-                                          .arg(c.limit_arcsec)
-                                          .arg(QLatin1String(c.unit))
-                                    : QStringLiteral("  %1 (%2 %3 against limit %4)")
-                                          .arg(QLatin1String(c.pass ? "PASS" : "FAIL"),
-                                               QString::fromUtf8(sigmaLevelSymbol(c.level)))
-                                          .arg(c.value_arcsec, 0, 'f', 4)
-                                          .arg(c.limit_arcsec));
-        out << "\n";
-    }
-    for (const PartFailure &f : not_analysed)
-        out << QStringLiteral("%1 %2  NOT ANALYSED: %3\n")
-                   .arg(partLabel(f.part), -kLabelWidth)
-                   .arg(QStringLiteral("-"), 9)
-                   .arg(QString::fromStdString(f.reason));
-    // A model-based figure says what it assumed; it was not measured.
-    for (const ResultFigure &f : figures)
-        if (f.model_based)
-            out << "model: " << QString::fromStdString(f.label) << " is not measured: "
-                << QString::fromStdString(f.model) << "\n";
+    printFigureTable(figures, checks, reference, out, not_analysed, layoutOf(figures, notAnalysedLabels(not_analysed)));
 }
 
 void printSensitivityTable(const SensitivityResult &s, QTextStream &out)
@@ -211,7 +256,14 @@ void printResult(const CampaignResult &result, const ReferenceFigures *reference
                                      "HSFE with the 1σ LSFE of formula 12; its figures are of a mixed level\n")
                     : QStringLiteral("combination: every term at 3σ (combination.convention=3sigma; the LSFE as "
                                      "3 × formula 12)\n"));
-    printResultTable(resultFigures(result), result.checks, reference, out, result.not_analysed);
+    const std::vector<ResultFigure> figures = resultFigures(result);
+    const std::vector<PartCompleteness> incomplete = incompleteParts(result);
+    // The rows of the invalid parts below the table line up with it.
+    std::vector<QString> part_labels = notAnalysedLabels(result.not_analysed);
+    for (const PartCompleteness &part : incomplete)
+        part_labels.push_back(partLabel(part.part));
+    const TableLayout layout = layoutOf(figures, part_labels);
+    printFigureTable(figures, result.checks, reference, out, result.not_analysed, layout);
     if (result.sensitivity)
         printSensitivityTable(*result.sensitivity, out);
     if (result.rate)
@@ -219,10 +271,10 @@ void printResult(const CampaignResult &result, const ReferenceFigures *reference
     if (result.thermal)
         printThermalTable(*result.thermal, out);
     // A part with too few valid steps: a row of the table, beside its figures, not only a note.
-    for (const PartCompleteness &part : incompleteParts(result))
+    for (const PartCompleteness &part : incomplete)
         out << QStringLiteral("%1 %2  INVALID: %3 of %4 steps valid (%5 %, below the %6 % a valid part needs)\n")
-                   .arg(partLabel(part.part), -kLabelWidth)
-                   .arg(QStringLiteral("-"), 9)
+                   .arg(partLabel(part.part), -layout.label_width)
+                   .arg(QStringLiteral("-"), kValueWidth)
                    .arg(part.done)
                    .arg(part.planned)
                    .arg(100.0 * part.share(), 0, 'f', 1)
@@ -237,7 +289,7 @@ void printResult(const CampaignResult &result, const ReferenceFigures *reference
     // A warning is a note that asks to be read: it is not prefixed as one.
     for (const std::string &note : result.notes)
         out << (note.rfind("warning: ", 0) == 0 ? "" : "note: ") << QString::fromStdString(note) << "\n";
-    for (const PartCompleteness &part : incompleteParts(result))
+    for (const PartCompleteness &part : incomplete)
         out << "INCOMPLETE: " << QString::fromStdString(part.part) << ": " << part.done << " of " << part.planned
             << " steps done (" << QString::number(100.0 * part.share(), 'f', 1) << " %, a valid part needs "
             << QString::number(100.0 * result.options.min_valid_share, 'f', 0) << " %)\n";

@@ -25,11 +25,12 @@ const ReferenceFigures &paperFigures();
 // another level shows no paper value).
 void applyReferenceConvention(AnalysisOptions &options, bool reference_paper, bool convention_set);
 
-// Prints the figures as a table: label, value (arcsec), its sigma level, interval, ECSS
-// term, and the specification check (at its level) and the reference value where there
-// are any — a reference only beside a figure at the reference's level; then a row for
-// each part in `not_analysed` (NOT ANALYSED and the reason) in place of its figures, and a
-// "model:" line saying what each model-based figure assumed.
+// Prints the figures as a table: label, value, its sigma level, its unit (arcsec, ms,
+// deg/s, mag, arcsec/degC), interval, ECSS term, and the specification check (at its
+// level) and the reference value where there are any — a reference only beside a figure
+// at the reference's level; then a row for each part in `not_analysed` (NOT ANALYSED and
+// the reason) in place of its figures, and a "model:" line saying what each model-based
+// figure assumed. The label column is as wide as the longest label.
 void printResultTable(const std::vector<ResultFigure> &figures, const std::vector<SpecificationCheck> &checks,
                       const ReferenceFigures *reference, QTextStream &out,
                       const std::vector<PartFailure> &not_analysed = {});

@@ -44,13 +44,14 @@ struct TableLayout {
 
 TableLayout layoutOf(const std::vector<ResultFigure> &figures, const std::vector<QString> &part_labels)
 {
-    TableLayout layout{static_cast<int>(QStringLiteral("quantity").size()), static_cast<int>(QStringLiteral("unit").size())};
+    const auto width = [](const QString &text) { return static_cast<int>(text.size()); };
+    TableLayout layout{width(QStringLiteral("quantity")), width(QStringLiteral("unit"))};
     for (const ResultFigure &f : figures) {
-        layout.label_width = std::max(layout.label_width, static_cast<int>(QString::fromStdString(f.label).size()));
-        layout.unit_width = std::max(layout.unit_width, static_cast<int>(QString::fromLatin1(f.unit).size()));
+        layout.label_width = std::max(layout.label_width, width(QString::fromStdString(f.label)));
+        layout.unit_width = std::max(layout.unit_width, width(QString::fromLatin1(f.unit)));
     }
     for (const QString &label : part_labels)
-        layout.label_width = std::max(layout.label_width, static_cast<int>(label.size()));
+        layout.label_width = std::max(layout.label_width, width(label));
     return layout;
 }
 
@@ -63,8 +64,8 @@ std::vector<QString> notAnalysedLabels(const std::vector<PartFailure> &not_analy
 }
 
 void printFigureTable(const std::vector<ResultFigure> &figures, const std::vector<SpecificationCheck> &checks,
-                      const ReferenceFigures *reference, QTextStream &out, const std::vector<PartFailure> &not_analysed,
-                      const TableLayout &layout)
+                      const ReferenceFigures *reference, QTextStream &out,
+                      const std::vector<PartFailure> &not_analysed, const TableLayout &layout)
 {
     const int label_width = layout.label_width;
     out << QStringLiteral("%1 %2 %3 %4  %5  %6")
@@ -153,7 +154,8 @@ void printResultTable(const std::vector<ResultFigure> &figures, const std::vecto
                       const ReferenceFigures *reference, QTextStream &out,
                       const std::vector<PartFailure> &not_analysed)
 {
-    printFigureTable(figures, checks, reference, out, not_analysed, layoutOf(figures, notAnalysedLabels(not_analysed)));
+    const TableLayout layout = layoutOf(figures, notAnalysedLabels(not_analysed));
+    printFigureTable(figures, checks, reference, out, not_analysed, layout);
 }
 
 void printSensitivityTable(const SensitivityResult &s, QTextStream &out)

@@ -70,8 +70,9 @@ void ResultTableTest::columnsFitTheirLabelsAndEachRowNamesItsUnit()
         const QString label = QString::fromStdString(figures[k].label);
         // The label, then at least one space before the value: never run into it.
         QVERIFY2(row.startsWith(label + QLatin1Char(' ')), qPrintable(row));
-        QVERIFY2(value_end <= row.size() && row[value_end - 1] != QLatin1Char(' ') && row[value_end] == QLatin1Char(' '),
-                 qPrintable(header + QLatin1Char('\n') + row));
+        const bool value_ends_there = value_end < row.size() && row[value_end - 1] != QLatin1Char(' ')
+                                      && row[value_end] == QLatin1Char(' ');
+        QVERIFY2(value_ends_there, qPrintable(header + QLatin1Char('\n') + row));
         const QString value = row.mid(label.size(), value_end - label.size()).trimmed();
         bool number = false;
         QCOMPARE(value.toDouble(&number), figures[k].value_arcsec);

@@ -29,13 +29,14 @@
 // the smear has spread the flux so that a whole row of pixels beside the track sits near
 // the threshold (L about 10 px here: the track, through the field's centre 1023.5, runs
 // on a pixel edge, and those rows lie 2.5 px from it), their coming and going moves the
-// centroid across by up to a third again over a fixed set of pixels; a track on a pixel
-// centre has its rows at 2 px, near the threshold at L about 40 px. Along the motion the smear dominates (the noise grows as L / sqrt(12 N) once L is
-// a few pixels). The bench's 3 sigma about the fitted motion must be within 15 % of the
-// model along and across the motion: 400 samples estimate a sigma to 3.6 %, 1 sigma, and
-// the model leaves out the border's estimate of the background and noise (a few percent)
-// and, along the motion, the lag's curve in pixels (the lag spans more pixels off axis,
-// as sec^2 of the field angle: 2 % of the noise at 4 deg/s).
+// centroid across by up to 40 % more than a fixed set of pixels would; a track on a pixel
+// centre has its rows at 2 px, near the threshold at L about 40 px. Along the motion the
+// smear dominates (the noise grows as L / sqrt(12 N) once L is a few pixels). The bench's
+// 3 sigma about the fitted motion must be within 15 % of the model along and across the
+// motion: 400 samples estimate a sigma to 3.6 %, 1 sigma, and the model leaves out the
+// border's estimate of the background and noise (a few percent) and, along the motion,
+// the lag's curve in pixels (the lag spans more pixels off axis, as sec^2 of the field
+// angle: 2 % of the noise at 4 deg/s).
 #include "core/campaign/analysis_options.h"
 #include "core/campaign/campaign_analysis.h"
 #include "core/campaign/run_preparation.h"
@@ -150,7 +151,8 @@ ModelNoise modelNoise(double electrons, double length_px, double across_phase_px
         std::vector<double> mu(static_cast<std::size_t>((2 * half_along + 1) * columns));
         for (int i = -half_along; i <= half_along; ++i)
             for (int j = -half_across; j <= half_across; ++j)
-                mu[index(i, j)] = electrons * share(i, along_phase, length_px) * share(j, across_phase_px, 0.0);
+                mu[index(i, j)] =
+                    electrons * share(i, along_phase, length_px) * share(j, across_phase_px, 0.0);
         // Above the threshold on average, or touching such a pixel (8-connected).
         const auto counted = [&](int i, int j) {
             for (int di = -1; di <= 1; ++di)
@@ -239,7 +241,8 @@ TEST_F(RateTruth, theLatencyAndTheNoiseOfTheSmearedSpotAreRecovered)
     ASSERT_EQ(r.rates.size(), 8u);
     for (const RateAtAxis &at : r.rates) {
         EXPECT_EQ(at.samples, kSamples);
-        EXPECT_EQ(at.valid, kSamples) << at.axis << " " << at.rate_deg_s << ": a bright star is tracked at every rate";
+        EXPECT_EQ(at.valid, kSamples) << at.axis << " " << at.rate_deg_s
+                                      << ": a bright star is tracked at every rate";
         // The mean error along the motion is the lag at this rate.
         const double star_arcsec_s = at.rate_deg_s * 3600.0;
         EXPECT_NEAR(at.mean_lag_arcsec, star_arcsec_s * kLatencyMs / 1000.0, 0.05 * star_arcsec_s * kLatencyMs / 1000.0 + 0.05);

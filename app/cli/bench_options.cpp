@@ -1,6 +1,7 @@
 #include "app/cli/bench_options.h"
 
 #include "core/plan/acceptance_include.h"
+#include "core/plan/parameter_lists.h"
 #include "core/plan/procedure_names.h"
 
 #include <QStringList>
@@ -37,13 +38,10 @@ int toInt(const QString &value, const QString &name)
     return v;
 }
 
-// "20,30,40,30,20", "0.1,1,5": a list of numbers separated by commas.
+// "20,30,40,30,20", "0.1,1,5": core/plan's list reader, as the planner's.
 std::vector<double> toDoubles(const QString &value, const QString &name)
 {
-    std::vector<double> values;
-    for (const QString &item : value.split(QLatin1Char(',')))
-        values.push_back(toDouble(item.trimmed(), name));
-    return values;
+    return parseNumberList(value.toStdString(), name.toStdString());
 }
 
 bool toBool(const QString &value, const QString &name)
@@ -58,31 +56,17 @@ bool toBool(const QString &value, const QString &name)
 
 std::vector<RateAxis> toRateAxes(const QString &value, const QString &name)
 {
-    std::vector<RateAxis> out;
-    for (const QString &item : value.split(QLatin1Char(','))) {
-        const std::optional<RateAxis> axis = kRateAxisNames.find(item.trimmed().toStdString());
-        if (!axis)
-            throw std::invalid_argument("plan parameter " + name.toStdString() + ": \"" + item.toStdString()
-                                        + "\" is not one of " + kRateAxisNames.expected());
-        out.push_back(*axis);
-    }
-    return out;
+    return parseRateAxisList(value.toStdString(), name.toStdString());
 }
 
 QString joined(const std::vector<double> &values)
 {
-    QStringList items;
-    for (double v : values)
-        items << QString::number(v);
-    return items.join(QLatin1Char(','));
+    return QString::fromStdString(numberListText(values));
 }
 
 QString joined(const std::vector<RateAxis> &axes)
 {
-    QStringList items;
-    for (RateAxis a : axes)
-        items << QString::fromStdString(rateAxisName(a));
-    return items.join(QLatin1Char(','));
+    return QString::fromStdString(rateAxisListText(axes));
 }
 
 #define STARBENCH_DOUBLE(n, field)                                                                  \
@@ -141,12 +125,7 @@ const std::vector<ParameterSlot> &parameterSlots()
         STARBENCH_INT("rate.samples", rate.samples),
         STARBENCH_DOUBLE("rate.field_fraction", rate.field_fraction),
         {"thermal.setpoints_c", [](PlanParameters &p, const QString &v, const QString &k) { p.thermal.setpoints_c = toDoubles(v, k); },
-         [](const PlanParameters &p) {
-             QStringList values;
-             for (double c : p.thermal.setpoints_c)
-                 values << QString::number(c);
-             return values.join(QLatin1Char(','));
-         }},
+         [](const PlanParameters &p) { return joined(p.thermal.setpoints_c); }},
         STARBENCH_DOUBLE("thermal.settle_rate_c_per_min", thermal.settle_rate_c_per_min),
         STARBENCH_DOUBLE("thermal.settle_hold_s", thermal.settle_hold_s),
         STARBENCH_DOUBLE("thermal.settle_interval_s", thermal.settle_interval_s),

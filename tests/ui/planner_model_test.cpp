@@ -58,6 +58,70 @@ private slots:
         QVERIFY(!model.isValid());
     }
 
+    // The rate list as --param reads it: a bad entry is named by its position and text,
+    // a rate beyond core/plan's limit by its index and value; neither reaches a plan.
+    void rateListIsReadEntryByEntry()
+    {
+        PlannerModel model{PlanInstrument{}};
+        model.setProcedure(Procedure::Rate);
+        const QString key = QStringLiteral("rate.rates_deg_s");
+        QCOMPARE(model.text(key), QStringLiteral("0.05, 0.1, 0.2, 0.5, 1, 2, 5"));
+        QVERIFY(model.setText(key, QStringLiteral("0.5, 2")));
+        QCOMPARE(model.validParameters()->rate.rates_deg_s, (std::vector<double>{0.5, 2.0}));
+
+        QVERIFY(!model.setText(key, QStringLiteral("0.5, fast, 2")));
+        QCOMPARE(model.error(key), QStringLiteral("entry 2 of 3, \"fast\", is not a number"));
+        QVERIFY(!model.validParameters());
+        QCOMPARE(model.errors(), QStringList{QStringLiteral("rate.rates_deg_s: entry 2 of 3, \"fast\", is not a number")});
+
+        QVERIFY(!model.setText(key, QStringLiteral("0.5, 2, 500")));
+        QVERIFY2(model.error(key).startsWith(QStringLiteral("plan: parameters.rate.rates_deg_s[2]: expected a number in")),
+                 qPrintable(model.error(key)));
+        QVERIFY(model.error(key).endsWith(QStringLiteral("got 500")));
+        QCOMPARE(model.errors().size(), 1);  // the list's own field, not a plan-wide refusal
+        QVERIFY(!model.validParameters());
+
+        QVERIFY(model.setText(key, QStringLiteral("0.3,3")));
+        QCOMPARE(model.validParameters()->rate.rates_deg_s, (std::vector<double>{0.3, 3.0}));
+    }
+
+    void rateAxesNeedAtLeastOne()
+    {
+        PlannerModel model{PlanInstrument{}};
+        model.setProcedure(Procedure::Rate);
+        const QString key = QStringLiteral("rate.axes");
+        QCOMPARE(model.text(key), QStringLiteral("azimuth, tilt, both"));
+        QVERIFY(!model.setText(key, QString()));
+        QCOMPARE(model.error(key), QStringLiteral("choose at least one axis"));
+        QVERIFY(!model.validParameters());
+        QVERIFY(!model.setText(key, QStringLiteral("tilt, tilt")));
+        QVERIFY2(model.error(key).contains(QStringLiteral("rate.axes[1]")), qPrintable(model.error(key)));
+        QVERIFY(model.setText(key, QStringLiteral("tilt, both")));
+        QCOMPARE(model.validParameters()->rate.axes, (std::vector<RateAxis>{RateAxis::Tilt, RateAxis::Both}));
+    }
+
+    // A plan's lists come back as the planner shows them, and a bad setpoint is named too.
+    void listsLoadFromParametersAndASetpointIsNamed()
+    {
+        PlannerModel model{PlanInstrument{}};
+        PlanParameters p;
+        p.procedure = Procedure::Rate;
+        p.rate.rates_deg_s = {0.25, 4.0};
+        p.rate.axes = {RateAxis::Azimuth};
+        model.setParameters(p);
+        QCOMPARE(model.text(QStringLiteral("rate.rates_deg_s")), QStringLiteral("0.25, 4"));
+        QCOMPARE(model.text(QStringLiteral("rate.axes")), QStringLiteral("azimuth"));
+        QCOMPARE(model.validParameters()->rate.axes, std::vector<RateAxis>{RateAxis::Azimuth});
+
+        model.setProcedure(Procedure::Thermal);
+        const QString setpoints = QStringLiteral("thermal.setpoints_c");
+        QVERIFY(!model.setText(setpoints, QStringLiteral("20, 30, hot")));
+        QCOMPARE(model.error(setpoints), QStringLiteral("entry 3 of 3, \"hot\", is not a number"));
+        QVERIFY(!model.setText(setpoints, QStringLiteral("20, 2000")));
+        QVERIFY2(model.error(setpoints).contains(QStringLiteral("thermal.setpoints_c[1]")), qPrintable(model.error(setpoints)));
+        QVERIFY(!model.isValid());
+    }
+
     void anInvalidFieldOfAnUnusedPartIsMarkedButDoesNotBlock()
     {
         PlannerModel model{PlanInstrument{}};

@@ -21,6 +21,9 @@
 #include <QtTest>
 #include <qwt_plot_zoomer.h>
 
+#include <set>
+#include <utility>
+
 using namespace starbench;
 using namespace starbench::ui;
 
@@ -137,6 +140,75 @@ private slots:
         procedure->setCurrentIndex(procedure->findText(QStringLiteral("te-single")));
         QVERIFY(!include->isEnabled());
         QVERIFY2(panel.parameters()->acceptance_include.empty(), "only acceptance includes");
+    }
+
+    // The rate list and the axes, edited as typed and ticked, redraw the sweeps; the plan is
+    // the one `--param rate.rates_deg_s=0.5,2 --param rate.axes=tilt` asks for.
+    void rateListAndAxesRedrawTheSweeps()
+    {
+        PlannerPanel panel(instrumentOfSimBench());
+        auto *procedure = panel.findChild<QComboBox *>(QStringLiteral("plannerProcedure"));
+        procedure->setCurrentIndex(procedure->findText(QStringLiteral("rate")));
+        auto *rates = panel.findChild<QLineEdit *>(QStringLiteral("plannerField:rate.rates_deg_s"));
+        auto *reason = panel.findChild<QLabel *>(QStringLiteral("plannerError:rate.rates_deg_s"));
+        auto *azimuth = panel.findChild<QCheckBox *>(QStringLiteral("plannerChoice:rate.axes:azimuth"));
+        auto *tilt = panel.findChild<QCheckBox *>(QStringLiteral("plannerChoice:rate.axes:tilt"));
+        auto *both = panel.findChild<QCheckBox *>(QStringLiteral("plannerChoice:rate.axes:both"));
+        auto *axes_reason = panel.findChild<QLabel *>(QStringLiteral("plannerError:rate.axes"));
+        QVERIFY(rates && reason && azimuth && tilt && both && axes_reason);
+        QVERIFY(azimuth->isChecked() && tilt->isChecked() && both->isChecked());
+        const auto sweeps = [&panel] {
+            std::set<double> shown_rates;
+            std::set<RateAxis> shown_axes;
+            if (const auto plan = panel.detectorMap().plan())
+                for (const PlanStep &step : plan->steps)
+                    if (step.hasRate()) {
+                        shown_rates.insert(step.rate_deg_s);
+                        shown_axes.insert(step.rate_axis);
+                    }
+            return std::pair{shown_rates, shown_axes};
+        };
+        QTRY_COMPARE(sweeps().first.size(), std::size_t{7});
+
+        retype(rates, QStringLiteral("0.5, 2"));
+        QTRY_COMPARE(sweeps().first, (std::set<double>{0.5, 2.0}));
+        QCOMPARE(sweeps().second.size(), std::size_t{3});
+
+        retype(rates, QStringLiteral("0.5, x, 2"));
+        QVERIFY(!reason->isHidden());
+        QCOMPARE(reason->text(), QStringLiteral("entry 2 of 3, \"x\", is not a number"));
+        QVERIFY(!rates->styleSheet().isEmpty());
+        QVERIFY(!panel.parameters());
+        QTRY_VERIFY(panel.detectorMap().plan() == nullptr);
+        QVERIFY2(panel.readoutText().contains(QStringLiteral("rate.rates_deg_s: entry 2 of 3")), qPrintable(panel.readoutText()));
+        retype(rates, QStringLiteral("0.5, 2"));
+        QVERIFY(reason->isHidden());
+
+        azimuth->setChecked(false);
+        both->setChecked(false);
+        QTRY_COMPARE(sweeps().second, std::set<RateAxis>{RateAxis::Tilt});
+        tilt->setChecked(false);
+        QVERIFY(!axes_reason->isHidden());
+        QCOMPARE(axes_reason->text(), QStringLiteral("choose at least one axis"));
+        QVERIFY(!panel.parameters());
+        tilt->setChecked(true);
+        QVERIFY(axes_reason->isHidden());
+
+        PlanParameters cli;
+        cli.procedure = Procedure::Rate;
+        app::applyPlanParameter(cli, QStringLiteral("rate.rates_deg_s=0.5,2"));
+        app::applyPlanParameter(cli, QStringLiteral("rate.axes=tilt"));
+        QCOMPARE(panel.parameters()->rate.rates_deg_s, cli.rate.rates_deg_s);
+        QCOMPARE(panel.parameters()->rate.axes, cli.rate.axes);
+        QTRY_COMPARE(sweeps().second, std::set<RateAxis>{RateAxis::Tilt});
+        QCOMPARE(sweeps().first, (std::set<double>{0.5, 2.0}));
+
+        // A plan loaded into the planner ticks its axes.
+        PlanParameters loaded = cli;
+        loaded.rate.axes = {RateAxis::Azimuth, RateAxis::Both};
+        panel.setParameters(loaded);
+        QVERIFY(azimuth->isChecked() && !tilt->isChecked() && both->isChecked());
+        QCOMPARE(rates->text(), QStringLiteral("0.5, 2"));
     }
 
     // The histogram exports its bins (centre, count) and zooms like every plot.

@@ -1,5 +1,8 @@
 #include "ui/planner/planner_fields.h"
 
+#include "core/plan/parameter_lists.h"
+#include "core/plan/procedure_names.h"
+
 #include <QCoreApplication>
 #include <QLocale>
 #include <QStringList>
@@ -21,6 +24,29 @@ QString PlannerField::label() const
     return trField(label_source);
 }
 
+QString PlannerChoice::label() const
+{
+    return trField(label_source);
+}
+
+QString choicesText(const PlannerField &field, const QStringList &chosen)
+{
+    QStringList names;
+    for (const PlannerChoice &choice : field.choices)
+        if (chosen.contains(choice.name))
+            names << choice.name;
+    return names.join(QStringLiteral(", "));
+}
+
+QStringList chosenNames(const QString &text)
+{
+    QStringList names;
+    for (const QString &entry : text.split(QLatin1Char(','), Qt::SkipEmptyParts))
+        if (!entry.trimmed().isEmpty())
+            names << entry.trimmed();
+    return names;
+}
+
 namespace {
 
 template <typename T> using Member = T &(*)(PlanParameters &);
@@ -38,7 +64,7 @@ template <typename T> void copyMember(Member<T> member, const PlanParameters &fr
 
 PlannerField integerField(const char *key, const char *label, Procedure part, Member<int> member)
 {
-    PlannerField f{QString::fromLatin1(key), label, part, PlannerFieldKind::Integer, {}, {}, {}};
+    PlannerField f{QString::fromLatin1(key), label, part, PlannerFieldKind::Integer, {}, {}, {}, {}};
     f.parse = [member](PlanParameters &p, const QString &text) {
         bool ok = false;
         const qlonglong value = text.trimmed().toLongLong(&ok);
@@ -56,7 +82,7 @@ PlannerField integerField(const char *key, const char *label, Procedure part, Me
 
 PlannerField realField(const char *key, const char *label, Procedure part, Member<double> member)
 {
-    PlannerField f{QString::fromLatin1(key), label, part, PlannerFieldKind::Real, {}, {}, {}};
+    PlannerField f{QString::fromLatin1(key), label, part, PlannerFieldKind::Real, {}, {}, {}, {}};
     f.parse = [member](PlanParameters &p, const QString &text) {
         const std::optional<double> value = parseRealText(text);
         if (!value)
@@ -74,7 +100,7 @@ PlannerField realField(const char *key, const char *label, Procedure part, Membe
 
 PlannerField flagField(const char *key, const char *label, std::optional<Procedure> part, Member<bool> member)
 {
-    PlannerField f{QString::fromLatin1(key), label, part, PlannerFieldKind::Flag, {}, {}, {}};
+    PlannerField f{QString::fromLatin1(key), label, part, PlannerFieldKind::Flag, {}, {}, {}, {}};
     f.parse = [member](PlanParameters &p, const QString &text) {
         const QString t = text.trimmed().toLower();
         if (t != QLatin1String("true") && t != QLatin1String("false"))
@@ -89,35 +115,65 @@ PlannerField flagField(const char *key, const char *label, std::optional<Procedu
     return f;
 }
 
-// The thermal profile's setpoints as typed, "20, 30, 40, 30, 20" (degC).
-PlannerField setpointsField()
+// The reason a list entry is refused, in the language installed now.
+QString entryReason(const ListEntryError &e, const QString &expected)
 {
-    PlannerField f{QStringLiteral("thermal.setpoints_c"), QT_TRANSLATE_NOOP("PlannerFields", "Setpoints (°C, in order)"),
-                   Procedure::Thermal, PlannerFieldKind::Real, {}, {}, {}};
-    f.parse = [](PlanParameters &p, const QString &text) {
-        std::vector<double> setpoints;
-        for (const QString &item : text.split(QLatin1Char(','))) {
-            const std::optional<double> value = parseRealText(item.trimmed());
-            if (!value)
-                return trField(QT_TRANSLATE_NOOP("PlannerFields", "not a list of numbers: \"%1\"")).arg(text);
-            setpoints.push_back(*value);
+    return trField(QT_TRANSLATE_NOOP("PlannerFields", "entry %1 of %2, \"%3\", is not %4"))
+        .arg(e.entry())
+        .arg(e.count())
+        .arg(QString::fromStdString(e.text()), expected);
+}
+
+// A list of numbers as typed, "20, 30, 40, 30, 20", read as `--param` reads it (core/plan's
+// parseNumberList); the limits of its entries are core/plan's validation's.
+PlannerField numberListField(const char *key, const char *label, Procedure part, Member<std::vector<double>> member)
+{
+    PlannerField f{QString::fromLatin1(key), label, part, PlannerFieldKind::Real, {}, {}, {}, {}};
+    const std::string name = key;
+    f.parse = [member, name](PlanParameters &p, const QString &text) {
+        try {
+            member(p) = parseNumberList(text.toStdString(), name);
+        } catch (const ListEntryError &e) {
+            return entryReason(e, trField(QT_TRANSLATE_NOOP("PlannerFields", "a number")));
         }
-        p.thermal.setpoints_c = setpoints;
         return QString();
     };
-    f.format = [](const PlanParameters &p) {
-        QStringList values;
-        for (double c : p.thermal.setpoints_c)
-            values << QString::number(c, 'g', QLocale::FloatingPointShortest);
-        return values.join(QStringLiteral(", "));
+    f.format = [member](const PlanParameters &p) {
+        return QString::fromStdString(numberListText(readMember(member, p), ", "));
     };
-    f.copy = [](const PlanParameters &from, PlanParameters &to) { to.thermal.setpoints_c = from.thermal.setpoints_c; };
+    f.copy = [member](const PlanParameters &from, PlanParameters &to) { copyMember(member, from, to); };
+    return f;
+}
+
+// The axes the rate sweeps turn, one check box each, at least one.
+PlannerField rateAxesField()
+{
+    PlannerField f{QStringLiteral("rate.axes"), QT_TRANSLATE_NOOP("PlannerFields", "Axes"), Procedure::Rate,
+                   PlannerFieldKind::Choices, {}, {}, {}, {}};
+    f.choices = {
+        {QString::fromStdString(rateAxisName(RateAxis::Azimuth)), QT_TRANSLATE_NOOP("PlannerFields", "azimuth")},
+        {QString::fromStdString(rateAxisName(RateAxis::Tilt)), QT_TRANSLATE_NOOP("PlannerFields", "tilt")},
+        {QString::fromStdString(rateAxisName(RateAxis::Both)), QT_TRANSLATE_NOOP("PlannerFields", "both at once")},
+    };
+    f.parse = [](PlanParameters &p, const QString &text) {
+        if (text.trimmed().isEmpty())
+            return trField(QT_TRANSLATE_NOOP("PlannerFields", "choose at least one axis"));
+        try {
+            p.rate.axes = parseRateAxisList(text.toStdString(), "rate.axes");
+        } catch (const ListEntryError &e) {
+            return entryReason(e, trField(QT_TRANSLATE_NOOP("PlannerFields", "one of %1"))
+                                      .arg(QString::fromStdString(kRateAxisNames.known())));
+        }
+        return QString();
+    };
+    f.format = [](const PlanParameters &p) { return QString::fromStdString(rateAxisListText(p.rate.axes, ", ")); };
+    f.copy = [](const PlanParameters &from, PlanParameters &to) { to.rate.axes = from.rate.axes; };
     return f;
 }
 
 PlannerField seedField()
 {
-    PlannerField f{QStringLiteral("seed"), QT_TRANSLATE_NOOP("PlannerFields", "Seed"), std::nullopt, PlannerFieldKind::Seed, {}, {}, {}};
+    PlannerField f{QStringLiteral("seed"), QT_TRANSLATE_NOOP("PlannerFields", "Seed"), std::nullopt, PlannerFieldKind::Seed, {}, {}, {}, {}};
     f.parse = [](PlanParameters &p, const QString &text) {
         bool ok = false;
         const qulonglong value = text.trimmed().toULongLong(&ok);
@@ -159,9 +215,11 @@ std::vector<PlannerField> makeFields()
         integerField("sensitivity.positions", QT_TRANSLATE_NOOP("PlannerFields", "Field positions"), Procedure::Sensitivity, [](P &p) -> int & { return p.sensitivity.positions; }),
         realField("sensitivity.off_axis_fraction", QT_TRANSLATE_NOOP("PlannerFields", "Off-axis radius (fraction of the half-width)"), Procedure::Sensitivity, [](P &p) -> double & { return p.sensitivity.off_axis_fraction; }),
         integerField("sensitivity.captures", QT_TRANSLATE_NOOP("PlannerFields", "Captures per magnitude K"), Procedure::Sensitivity, [](P &p) -> int & { return p.sensitivity.captures; }),
+        numberListField("rate.rates_deg_s", QT_TRANSLATE_NOOP("PlannerFields", "Rates (°/s, in order)"), Procedure::Rate, [](P &p) -> std::vector<double> & { return p.rate.rates_deg_s; }),
+        rateAxesField(),
         integerField("rate.samples", QT_TRANSLATE_NOOP("PlannerFields", "Samples per rate and axis"), Procedure::Rate, [](P &p) -> int & { return p.rate.samples; }),
         realField("rate.field_fraction", QT_TRANSLATE_NOOP("PlannerFields", "Field fraction the sweeps cross"), Procedure::Rate, [](P &p) -> double & { return p.rate.field_fraction; }),
-        setpointsField(),
+        numberListField("thermal.setpoints_c", QT_TRANSLATE_NOOP("PlannerFields", "Setpoints (°C, in order)"), Procedure::Thermal, [](P &p) -> std::vector<double> & { return p.thermal.setpoints_c; }),
         realField("thermal.settle_rate_c_per_min", QT_TRANSLATE_NOOP("PlannerFields", "Settled below (°C/min)"), Procedure::Thermal, [](P &p) -> double & { return p.thermal.settle_rate_c_per_min; }),
         realField("thermal.settle_hold_s", QT_TRANSLATE_NOOP("PlannerFields", "Settled for (s)"), Procedure::Thermal, [](P &p) -> double & { return p.thermal.settle_hold_s; }),
         realField("thermal.settle_interval_s", QT_TRANSLATE_NOOP("PlannerFields", "Temperature sampled every (s)"), Procedure::Thermal, [](P &p) -> double & { return p.thermal.settle_interval_s; }),

@@ -8,6 +8,7 @@
 #include <QComboBox>
 #include <QFormLayout>
 #include <QGroupBox>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QSignalBlocker>
@@ -116,6 +117,23 @@ QWidget *PlannerForm::makeEditor(const QString &key)
         editor = check;
         break;
     }
+    case PlannerFieldKind::Choices: {
+        auto *row = new QWidget(this);
+        auto *boxes = new QHBoxLayout(row);
+        boxes->setContentsMargins(0, 0, 0, 0);
+        const QStringList chosen = chosenNames(model_.text(key));
+        for (const PlannerChoice &choice : field.choices) {
+            auto *check = new QCheckBox(choice.label(), row);
+            check->setObjectName(QStringLiteral("plannerChoice:%1:%2").arg(key, choice.name));
+            check->setChecked(chosen.contains(choice.name));
+            connect(check, &QCheckBox::toggled, this, [this, key] { model_.setText(key, choicesShown(key)); });
+            boxes->addWidget(check);
+            choices_[key] << check;
+        }
+        boxes->addStretch(1);
+        editor = row;
+        break;
+    }
     case PlannerFieldKind::Real:
     case PlannerFieldKind::Seed: {
         auto *line = new QLineEdit(model_.text(key), this);
@@ -128,6 +146,17 @@ QWidget *PlannerForm::makeEditor(const QString &key)
     return editor;
 }
 
+QString PlannerForm::choicesShown(const QString &key) const
+{
+    QStringList chosen;
+    const PlannerField &field = *findPlannerField(key);
+    const QList<QCheckBox *> checks = choices_.value(key);
+    for (qsizetype k = 0; k < checks.size(); ++k)
+        if (checks[k]->isChecked())
+            chosen << field.choices[static_cast<std::size_t>(k)].name;
+    return choicesText(field, chosen);
+}
+
 void PlannerForm::reload()
 {
     {
@@ -137,6 +166,14 @@ void PlannerForm::reload()
     for (auto it = includes_.cbegin(); it != includes_.cend(); ++it) {
         const QSignalBlocker block(it.value());
         it.value()->setChecked(model_.isIncluded(static_cast<Procedure>(it.key())));
+    }
+    for (auto it = choices_.cbegin(); it != choices_.cend(); ++it) {
+        const QStringList chosen = chosenNames(model_.text(it.key()));
+        const PlannerField &field = *findPlannerField(it.key());
+        for (qsizetype k = 0; k < it.value().size(); ++k) {
+            const QSignalBlocker block(it.value()[k]);
+            it.value()[k]->setChecked(chosen.contains(field.choices[static_cast<std::size_t>(k)].name));
+        }
     }
     for (auto it = editors_.cbegin(); it != editors_.cend(); ++it) {
         const QSignalBlocker block(it.value());

@@ -8,12 +8,17 @@
 
 namespace starbench::ui {
 namespace {
-// The planner field a refusal names: its path less the "parameters." a plan file adds.
+// The planner field a refusal names: its path less the "parameters." a plan file adds and
+// less the entry of a list ("rate.rates_deg_s[2]": the message names the entry).
 QString fieldNamedIn(const json::JsonFieldError &error)
 {
-    const QString path = QString::fromStdString(error.path());
+    QString path = QString::fromStdString(error.path());
     const QString prefix = QStringLiteral("parameters.");
-    return path.startsWith(prefix) ? path.mid(prefix.size()) : path;
+    if (path.startsWith(prefix))
+        path = path.mid(prefix.size());
+    if (path.endsWith(QLatin1Char(']')) && path.contains(QLatin1Char('[')))
+        path.truncate(path.lastIndexOf(QLatin1Char('[')));
+    return path;
 }
 } // namespace
 

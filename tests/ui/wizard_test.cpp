@@ -6,13 +6,16 @@
 #include "wizard_test_support.h"
 
 #include "core/geometry/camera_model.h"
+#include "core/plan/acceptance_include.h"
 #include "ui/jog/jog_controller.h"
 
 #include <cmath>
 #include <algorithm>
+#include <QCheckBox>
 #include <QFile>
 #include <QLabel>
 #include <QPlainTextEdit>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTableWidget>
 
@@ -111,17 +114,27 @@ class WizardTest : public QObject {
     }
 
     // `acquisition_px`, when given, is typed into the page's acquisition window and passed
-    // to the command line as --acquisition-window.
+    // to the command line as --acquisition-window. `ticks` are check boxes set on the page
+    // (object name, checked) before the fields are typed, `ticked_params` the --param
+    // assignments they stand for.
     void wizardMatchesCommandLine(Procedure procedure, std::uint64_t seed, const Params &params,
-                                  const QString &acquisition_px = {})
+                                  const QString &acquisition_px = {}, const QList<QPair<QString, bool>> &ticks = {},
+                                  const QStringList &ticked_params = {})
     {
         Bench bench(seed);
         std::unique_ptr<ui::ProcedureWizard> wizard(ui::makeProcedureWizard(procedure, *bench.context));
         toParameters(*wizard, QStringLiteral("SN-1001"));
         if (QTest::currentTestFailed())
             return;
+        for (const auto &[name, checked] : ticks) {
+            auto *box = child<QCheckBox>(*wizard, name);
+            QVERIFY2(box && box->isVisible(), qPrintable(name));
+            box->setChecked(checked);
+        }
         setParameters(*wizard, params);
         QStringList run_args;
+        for (const QString &assignment : ticked_params)
+            run_args << QStringLiteral("--param") << assignment;
         if (!acquisition_px.isEmpty()) {
             auto *edit = child<QLineEdit>(*wizard, QStringLiteral("run:acquisition_window_px"));
             QCOMPARE(edit->text(), QStringLiteral("64"));
@@ -211,6 +224,45 @@ private slots:
                                  {{QStringLiteral("rate.samples"), QStringLiteral("3")},
                                   {QStringLiteral("rate.field_fraction"), QStringLiteral("0.7")}});
     }
+    // The rate list typed and the axes ticked on the page are the command line's lists.
+    void rateWizardListsMatchCommandLine()
+    {
+        wizardMatchesCommandLine(Procedure::Rate, 21,
+                                 {{QStringLiteral("rate.rates_deg_s"), QStringLiteral("0.5, 2")},
+                                  {QStringLiteral("rate.samples"), QStringLiteral("3")}},
+                                 {},
+                                 {{QStringLiteral("paramChoice:rate.axes:azimuth"), false},
+                                  {QStringLiteral("paramChoice:rate.axes:both"), false}},
+                                 {QStringLiteral("rate.axes=tilt")});
+    }
+
+    // A bad rate entry and no axis each block Start with the reason; a fixed one releases it.
+    void rateWizardRefusesABadEntryAndNoAxis()
+    {
+        Bench bench(22);
+        std::unique_ptr<ui::ProcedureWizard> wizard(ui::makeProcedureWizard(Procedure::Rate, *bench.context));
+        toParameters(*wizard, QStringLiteral("SN-1001"));
+        if (QTest::currentTestFailed())
+            return;
+        ui::ProcedureRunWorkflow &flow = wizard->workflow();
+        QAbstractButton *start = button(*wizard, QWizard::CommitButton);
+        QVERIFY(start->isEnabled());
+        auto *rates = child<QLineEdit>(*wizard, QStringLiteral("param:rate.rates_deg_s"));
+        rates->setText(QStringLiteral("0.5, fast"));
+        QCOMPARE(flow.parameterProblem(QStringLiteral("rate.rates_deg_s")),
+                 QStringLiteral("rate.rates_deg_s: entry 2 of 2, \"fast\", is not a number"));
+        QVERIFY(!start->isEnabled());
+        rates->setText(QStringLiteral("0.5, 1"));
+        QVERIFY2(start->isEnabled(), qPrintable(flow.planProblem()));
+        QCOMPARE(flow.parameters().rate.rates_deg_s, (std::vector<double>{0.5, 1.0}));
+        for (const char *axis : {"azimuth", "tilt", "both"})
+            child<QCheckBox>(*wizard, QStringLiteral("paramChoice:rate.axes:") + QLatin1String(axis))->setChecked(false);
+        QCOMPARE(flow.planProblem(), QStringLiteral("rate.axes: choose at least one axis"));
+        QVERIFY(!start->isEnabled());
+        child<QCheckBox>(*wizard, QStringLiteral("paramChoice:rate.axes:both"))->setChecked(true);
+        QVERIFY2(start->isEnabled(), qPrintable(flow.planProblem()));
+        QCOMPARE(flow.parameters().rate.axes, std::vector<RateAxis>{RateAxis::Both});
+    }
 
     // Offered by the Test menu too: a short profile up and down again at one position, on
     // the simulated chamber and the virtual clock.
@@ -231,6 +283,61 @@ private slots:
     void acceptanceWizardMatchesCommandLine()
     {
         wizardMatchesCommandLine(Procedure::Acceptance, 14, kLsfe + kTeStatic + kTeSingle + kHsfe);
+    }
+    // Acceptance with the sensitivity ladder ticked runs it as --param acceptance.include does.
+    void acceptanceWizardIncludeMatchesCommandLine()
+    {
+        const Params ladder{{QStringLiteral("sensitivity.magnitude_min"), QStringLiteral("6")},
+                            {QStringLiteral("sensitivity.magnitude_max"), QStringLiteral("8")},
+                            {QStringLiteral("sensitivity.magnitude_step"), QStringLiteral("1")},
+                            {QStringLiteral("sensitivity.positions"), QStringLiteral("2")},
+                            {QStringLiteral("sensitivity.captures"), QStringLiteral("5")}};
+        wizardMatchesCommandLine(Procedure::Acceptance, 23, kLsfe + kTeStatic + kTeSingle + kHsfe + ladder, {},
+                                 {{QStringLiteral("include:sensitivity"), true}},
+                                 {QStringLiteral("acceptance.include=sensitivity")});
+    }
+
+    // One include box per procedure acceptance can include, from its table; a part's fields
+    // are shown, and counted, while it is included.
+    void acceptanceIncludeBoxesShowTheirPartsFields()
+    {
+        Bench bench(24);
+        std::unique_ptr<ui::ProcedureWizard> wizard(ui::makeProcedureWizard(Procedure::Acceptance, *bench.context));
+        toParameters(*wizard, QStringLiteral("SN-1001"));
+        if (QTest::currentTestFailed())
+            return;
+        ui::ProcedureRunWorkflow &flow = wizard->workflow();
+        const auto boxes = wizard->findChildren<QCheckBox *>(QRegularExpression(QStringLiteral("^include:")));
+        QCOMPARE(boxes.size(), qsizetype(kAcceptanceIncludable.size()));
+        for (Procedure part : kAcceptanceIncludable) {
+            auto *box = child<QCheckBox>(*wizard, QStringLiteral("include:") + QString::fromStdString(procedureName(part)));
+            QVERIFY(box && !box->isChecked());
+        }
+        auto *captures = child<QLineEdit>(*wizard, QStringLiteral("param:sensitivity.captures"));
+        auto *axes = child<QWidget>(*wizard, QStringLiteral("param:rate.axes"));
+        QVERIFY(captures && axes);
+        QVERIFY(!captures->isVisible() && !axes->isVisible());
+        QVERIFY(!flow.isParameterUsed(QStringLiteral("sensitivity.captures")));
+        const std::size_t method_fields = flow.parameterFields().size();
+
+        // An unused part's bad field does not block the plan.
+        captures->setText(QStringLiteral("1"));
+        QVERIFY2(flow.planAccepted(), qPrintable(flow.planProblem()));
+        child<QCheckBox>(*wizard, QStringLiteral("include:sensitivity"))->setChecked(true);
+        QVERIFY(captures->isVisible() && !axes->isVisible());
+        QVERIFY(flow.isParameterUsed(QStringLiteral("sensitivity.captures")));
+        QVERIFY(flow.parameterFields().size() > method_fields);
+        QVERIFY2(flow.planProblem().contains(QStringLiteral("sensitivity.captures")), qPrintable(flow.planProblem()));
+        captures->setText(QStringLiteral("5"));
+        QVERIFY2(flow.planAccepted(), qPrintable(flow.planProblem()));
+        QCOMPARE(flow.parameters().acceptance_include, std::vector<Procedure>{Procedure::Sensitivity});
+
+        child<QCheckBox>(*wizard, QStringLiteral("include:rate"))->setChecked(true);
+        QCOMPARE(flow.parameters().acceptance_include, (std::vector<Procedure>{Procedure::Sensitivity, Procedure::Rate}));
+        QVERIFY(axes->isVisible());
+        child<QCheckBox>(*wizard, QStringLiteral("include:sensitivity"))->setChecked(false);
+        QCOMPARE(flow.parameters().acceptance_include, std::vector<Procedure>{Procedure::Rate});
+        QVERIFY(!captures->isVisible());
     }
 
     // te-single, with the alignment done on the page: jog off, centre, then run; the

@@ -1,6 +1,8 @@
 #include "ui/planner/detector_map_widget.h"
 #include "ui/wizard/run_pages.h"
 #include "ui/wizard/procedure_run_workflow.h"
+#include "ui/wizard/procedure_title.h"
+#include "core/plan/acceptance_include.h"
 
 #include <QCheckBox>
 #include <QFormLayout>
@@ -13,6 +15,8 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <utility>
+#include <vector>
 
 namespace starbench::ui {
 namespace {
@@ -53,45 +57,12 @@ ParametersPage::ParametersPage(ProcedureRunWorkflow &workflow, QWidget *parent) 
     setSubTitle(tr("The plan is rebuilt and dry-run at every change; nothing moves until Start."));
     setCommitPage(true);
     setButtonText(QWizard::CommitButton, tr("Start"));
-    auto *form = new QFormLayout;
-    for (const PlannerField *field : workflow_.parameterFields()) {
-        const QString name = field->key;
-        const QString label = fieldLabel(*field);
-        if (field->kind == PlannerFieldKind::Flag) {
-            auto *box = new QCheckBox(this);
-            box->setObjectName(QStringLiteral("param:") + name);
-            box->setChecked(workflow_.parameterText(name) == QLatin1String("true"));
-            connect(box, &QCheckBox::toggled, this, [this, name](bool on) {
-                workflow_.setParameter(name, on ? QStringLiteral("true") : QStringLiteral("false"));
-            });
-            form->addRow(label, box);
-            continue;
-        }
-        auto *edit = new QLineEdit(workflow_.parameterText(name), this);
-        edit->setObjectName(QStringLiteral("param:") + name);
-        edit->setToolTip(name);
-        // An angle shows its pixel equivalent beside it.
-        QLabel *equivalent = nullptr;
-        if (isTypedAsAngle(name)) {
-            equivalent = new QLabel(workflow_.parameterEquivalent(name), this);
-            equivalent->setObjectName(QStringLiteral("paramEquivalent:") + name);
-        }
-        connect(edit, &QLineEdit::textChanged, this, [this, name, edit, equivalent](const QString &text) {
-            const QString problem = workflow_.setParameter(name, text);
-            edit->setStyleSheet(problem.isEmpty() ? QString() : QStringLiteral("border: 1px solid #b00000"));
-            edit->setToolTip(problem.isEmpty() ? name : problem);
-            if (equivalent)
-                equivalent->setText(workflow_.parameterEquivalent(name));
-        });
-        if (equivalent) {
-            auto *row = new QHBoxLayout;
-            row->addWidget(edit, 1);
-            row->addWidget(equivalent);
-            form->addRow(label, row);
-        } else {
-            form->addRow(label, edit);
-        }
-    }
+    form_ = new QFormLayout;
+    QFormLayout *form = form_;
+    if (workflow_.procedure() == Procedure::Acceptance)
+        addIncludes(*form);
+    for (const PlannerField *field : workflow_.offeredParameterFields())
+        editors_.insert(field->key, makeEditor(*field, *form, fieldLabel(*field)));
     // Not a plan parameter but the run's: where each step first looks for the star.
     auto *acquisition = new QLineEdit(QString::number(workflow_.acquisitionWindowPx()), this);
     acquisition->setObjectName(QStringLiteral("run:acquisition_window_px"));
@@ -125,7 +96,106 @@ ParametersPage::ParametersPage(ProcedureRunWorkflow &workflow, QWidget *parent) 
     layout->addLayout(left, 1);
     layout->addWidget(map_);
     connect(&workflow_, &ProcedureRunWorkflow::previewChanged, this, &ParametersPage::showPreview);
+    showUsedRows();
     showPreview();
+}
+
+QWidget *ParametersPage::makeEditor(const PlannerField &field, QFormLayout &form, const QString &label)
+{
+    const QString name = field.key;
+    if (field.kind == PlannerFieldKind::Flag) {
+        auto *box = new QCheckBox(this);
+        box->setObjectName(QStringLiteral("param:") + name);
+        box->setChecked(workflow_.parameterText(name) == QLatin1String("true"));
+        connect(box, &QCheckBox::toggled, this, [this, name](bool on) {
+            workflow_.setParameter(name, on ? QStringLiteral("true") : QStringLiteral("false"));
+        });
+        form.addRow(label, box);
+        return box;
+    }
+    if (field.kind == PlannerFieldKind::Choices) {
+        auto *row = new QWidget(this);
+        row->setObjectName(QStringLiteral("param:") + name);
+        row->setToolTip(name);
+        auto *boxes = new QHBoxLayout(row);
+        boxes->setContentsMargins(0, 0, 0, 0);
+        const QStringList chosen = chosenNames(workflow_.parameterText(name));
+        auto checks = std::make_shared<std::vector<std::pair<QString, QCheckBox *>>>();
+        for (const PlannerChoice &choice : field.choices) {
+            auto *check = new QCheckBox(choice.label(), row);
+            check->setObjectName(QStringLiteral("paramChoice:%1:%2").arg(name, choice.name));
+            check->setChecked(chosen.contains(choice.name));
+            boxes->addWidget(check);
+            checks->emplace_back(choice.name, check);
+        }
+        boxes->addStretch(1);
+        for (const auto &entry : *checks)
+            connect(entry.second, &QCheckBox::toggled, this, [this, &field, row, checks] {
+                QStringList on;
+                for (const auto &[choice_name, box] : *checks)
+                    if (box->isChecked())
+                        on << choice_name;
+                const QString problem = workflow_.setParameter(field.key, choicesText(field, on));
+                row->setStyleSheet(problem.isEmpty() ? QString() : QStringLiteral("border: 1px solid #b00000"));
+                row->setToolTip(problem.isEmpty() ? field.key : problem);
+            });
+        form.addRow(label, row);
+        return row;
+    }
+    auto *edit = new QLineEdit(workflow_.parameterText(name), this);
+    edit->setObjectName(QStringLiteral("param:") + name);
+    edit->setToolTip(name);
+    // An angle shows its pixel equivalent beside it.
+    QLabel *equivalent = nullptr;
+    if (isTypedAsAngle(name)) {
+        equivalent = new QLabel(workflow_.parameterEquivalent(name), this);
+        equivalent->setObjectName(QStringLiteral("paramEquivalent:") + name);
+    }
+    connect(edit, &QLineEdit::textChanged, this, [this, name, edit, equivalent](const QString &text) {
+        const QString problem = workflow_.setParameter(name, text);
+        edit->setStyleSheet(problem.isEmpty() ? QString() : QStringLiteral("border: 1px solid #b00000"));
+        edit->setToolTip(problem.isEmpty() ? name : problem);
+        if (equivalent)
+            equivalent->setText(workflow_.parameterEquivalent(name));
+    });
+    if (!equivalent) {
+        form.addRow(label, edit);
+        return edit;
+    }
+    // The row's field is a layout; the line edit stands for it (QFormLayout::setRowVisible).
+    auto *row = new QWidget(this);
+    auto *pair = new QHBoxLayout(row);
+    pair->setContentsMargins(0, 0, 0, 0);
+    pair->addWidget(edit, 1);
+    pair->addWidget(equivalent);
+    form.addRow(label, row);
+    return row;
+}
+
+void ParametersPage::addIncludes(QFormLayout &form)
+{
+    auto *row = new QWidget(this);
+    auto *boxes = new QVBoxLayout(row);
+    boxes->setContentsMargins(0, 0, 0, 0);
+    for (Procedure part : kAcceptanceIncludable) {
+        const QString name = QString::fromStdString(procedureName(part));
+        auto *check = new QCheckBox(procedureTitle(part), row);
+        check->setObjectName(QStringLiteral("include:") + name);
+        check->setToolTip(QStringLiteral("acceptance.include: ") + name);
+        check->setChecked(workflow_.isIncluded(part));
+        connect(check, &QCheckBox::toggled, this, [this, part](bool on) {
+            workflow_.setIncluded(part, on);
+            showUsedRows();
+        });
+        boxes->addWidget(check);
+    }
+    form.addRow(tr("Acceptance also runs"), row);
+}
+
+void ParametersPage::showUsedRows()
+{
+    for (auto it = editors_.cbegin(); it != editors_.cend(); ++it)
+        form_->setRowVisible(it.value(), workflow_.isParameterUsed(it.key()));
 }
 
 bool ParametersPage::isComplete() const

@@ -2,6 +2,7 @@
 
 #include "core/campaign/campaign_checks.h"
 #include "core/campaign/campaign_parts.h"
+#include "core/plan/acceptance_include.h"
 #include "core/session/equipment_trace.h"
 #include "core/units/utc_time.h"
 #include "ui/jog/jog_controller.h"
@@ -28,20 +29,42 @@ namespace {
 
 constexpr std::size_t kProblemsShown = 5;
 
-std::vector<const PlannerField *> wizardFields(Procedure procedure)
+// The key acceptance's include list is remembered by, beside the fields' texts.
+const QString kIncludeKey = QStringLiteral("acceptance.include");
+
+// Whether a field belongs to a plan of these parts: its part's, the seed, and the
+// short-travel order where positions are random (te-single, lsfe).
+bool isFieldOf(const PlannerField &field, const std::vector<Procedure> &parts)
 {
-    const std::vector<Procedure> parts = partsOf(procedure);
     const auto has = [&](Procedure part) { return std::find(parts.begin(), parts.end(), part) != parts.end(); };
+    if (field.part)
+        return has(*field.part);
+    if (field.key == QLatin1String("optimise_order"))
+        return has(Procedure::TeSingle) || has(Procedure::Lsfe);
+    return true;
+}
+
+// Every field a plan of `procedure` can use: acceptance's with all it can include.
+std::vector<const PlannerField *> offeredFields(Procedure procedure)
+{
+    PlanParameters widest;
+    widest.procedure = procedure;
+    if (procedure == Procedure::Acceptance)
+        widest.acceptance_include.assign(kAcceptanceIncludable.begin(), kAcceptanceIncludable.end());
+    const std::vector<Procedure> parts = partsOf(widest);
     std::vector<const PlannerField *> fields;
-    for (const PlannerField &field : plannerFields()) {
-        const bool wanted = field.part ? has(*field.part)
-                            : field.key == QLatin1String("optimise_order")
-                                ? has(Procedure::TeSingle) || has(Procedure::Lsfe)  // the random positions' order
-                                : true;
-        if (wanted)
+    for (const PlannerField &field : plannerFields())
+        if (isFieldOf(field, parts))
             fields.push_back(&field);
-    }
     return fields;
+}
+
+QString includeText(const std::vector<Procedure> &included)
+{
+    QStringList names;
+    for (Procedure part : included)
+        names << QString::fromStdString(procedureName(part));
+    return names.join(QLatin1Char(','));
 }
 
 } // namespace
@@ -50,7 +73,7 @@ ProcedureRunWorkflow::ProcedureRunWorkflow(Procedure procedure, WizardContext &c
     : QObject(parent), procedure_(procedure), context_(context),
       camera_(CameraModel::fromFieldOfView(Angle::degrees(context.instrument.field_of_view_deg),
                                            context.instrument.width_px, context.instrument.height_px)),
-      log_(new EventLog(this)), fields_(wizardFields(procedure)), run_(new WizardRun(context, this))
+      log_(new EventLog(this)), fields_(offeredFields(procedure)), run_(new WizardRun(context, this))
 {
     connect(&check_watcher_, &QFutureWatcher<BenchCheckResult>::finished, this, [this] {
         bench_check_ = check_watcher_.result();
@@ -72,6 +95,16 @@ ProcedureRunWorkflow::ProcedureRunWorkflow(Procedure procedure, WizardContext &c
         const WizardMemory memory(*context.memory);
         identity_ = memory.identity();
         const QMap<QString, QString> remembered = memory.parameterTexts(procedure);
+        if (procedure == Procedure::Acceptance && remembered.contains(kIncludeKey)) {
+            std::vector<std::string> names;
+            for (const QString &name : remembered.value(kIncludeKey).split(QLatin1Char(','), Qt::SkipEmptyParts))
+                names.push_back(name.trimmed().toStdString());
+            try {
+                included_ = acceptanceIncludeFromNames(names);
+            } catch (const std::invalid_argument &) {
+                included_.clear();  // a list no longer taken is dropped, as a field's text is
+            }
+        }
         for (auto it = remembered.cbegin(); it != remembered.cend(); ++it) {
             if (!texts_.contains(it.key()))
                 continue;
@@ -218,6 +251,46 @@ QString ProcedureRunWorkflow::setParameter(const QString &name, const QString &t
     return field_problems_.value(name);
 }
 
+std::vector<const PlannerField *> ProcedureRunWorkflow::parameterFields() const
+{
+    PlanParameters chosen;
+    chosen.procedure = procedure_;
+    chosen.acceptance_include = included_;
+    const std::vector<Procedure> parts = partsOf(chosen);
+    std::vector<const PlannerField *> used;
+    for (const PlannerField *field : fields_)
+        if (isFieldOf(*field, parts))
+            used.push_back(field);
+    return used;
+}
+
+bool ProcedureRunWorkflow::isParameterUsed(const QString &name) const
+{
+    const std::vector<const PlannerField *> used = parameterFields();
+    return std::any_of(used.begin(), used.end(), [&](const PlannerField *field) { return field->key == name; });
+}
+
+bool ProcedureRunWorkflow::isIncluded(Procedure part) const
+{
+    return std::find(included_.begin(), included_.end(), part) != included_.end();
+}
+
+void ProcedureRunWorkflow::setIncluded(Procedure part, bool included)
+{
+    if (procedure_ != Procedure::Acceptance)
+        throw std::invalid_argument("wizard: only acceptance includes other procedures");
+    if (!isAcceptanceIncludable(part))
+        throw std::invalid_argument("wizard: acceptance cannot include " + procedureName(part));
+    if (included == isIncluded(part))
+        return;
+    std::vector<Procedure> next;
+    for (Procedure p : kAcceptanceIncludable)
+        if (p == part ? included : isIncluded(p))
+            next.push_back(p);
+    included_ = std::move(next);
+    rebuildPreview();
+}
+
 QString ProcedureRunWorkflow::setAcquisitionWindow(const QString &text)
 {
     bool ok = false;
@@ -257,20 +330,28 @@ void ProcedureRunWorkflow::rebuildPreview()
     PlanParameters parameters;
     parameters.procedure = procedure_;
     parameters.seed = context_.seed;
+    parameters.acceptance_include = included_;
     field_problems_.clear();
     equivalents_.clear();
+    QString blocking;  // the first problem of a field the plan uses
     for (const PlannerField *field : fields_) {
+        // A part not included keeps its defaults in the plan, as the command line's does.
+        PlanParameters unused = parameters;
+        const bool used = isParameterUsed(field->key);
         QString equivalent;
-        const QString why = parseField(*field, texts_.value(field->key), parameters, equivalent);
+        const QString why = parseField(*field, texts_.value(field->key), used ? parameters : unused, equivalent);
         if (!equivalent.isEmpty())
             equivalents_.insert(field->key, equivalent);
-        if (!why.isEmpty())
+        if (!why.isEmpty()) {
             field_problems_.insert(field->key, QStringLiteral("%1: %2").arg(field->key, why));
+            if (used && blocking.isEmpty())
+                blocking = field_problems_.value(field->key);
+        }
     }
     preview_.reset();
     plan_problem_.clear();
-    if (!field_problems_.isEmpty()) {
-        plan_problem_ = field_problems_.first();
+    if (!blocking.isEmpty()) {
+        plan_problem_ = blocking;
     } else {
         parameters_ = parameters;
         try {
@@ -384,8 +465,12 @@ bool ProcedureRunWorkflow::startRun()
             events.push_back(EventRecord{0.0, {}, EventLevel::Info,
                                          operatorSignInEventText(*context_.operator_session->current())});
         run_->start(preview_->plan, identity, identity_.notes, path, events);
-        if (context_.memory)
-            WizardMemory(*context_.memory).rememberRun(procedure_, identity_, texts_);
+        if (context_.memory) {
+            QMap<QString, QString> remembered = texts_;
+            if (procedure_ == Procedure::Acceptance)
+                remembered.insert(kIncludeKey, includeText(included_));
+            WizardMemory(*context_.memory).rememberRun(procedure_, identity_, remembered);
+        }
     } catch (const std::exception &e) {
         run_problem_ = tr("The run did not start: %1").arg(QString::fromUtf8(e.what()));
         return false;

@@ -78,7 +78,18 @@ public:
     // them. With a memory in the context the fields start from the procedure's last run
     // (a remembered text that is no longer taken is dropped) and the identity from its
     // operator and model.
-    const std::vector<const PlannerField *> &parameterFields() const { return fields_; }
+    // The fields the plan uses now; acceptance's grow with the parts it includes.
+    std::vector<const PlannerField *> parameterFields() const;
+    // Every field the page offers: parameterFields() and, for acceptance, the fields of every
+    // part it can include (shown while that part is included).
+    const std::vector<const PlannerField *> &offeredParameterFields() const { return fields_; }
+    bool isParameterUsed(const QString &name) const;
+    // Acceptance: whether it runs `part` after the method's four (acceptance.include, kept
+    // in kAcceptanceIncludable's order; remembered with the texts). setIncluded rebuilds
+    // the plan; it throws std::invalid_argument for a part acceptance cannot include or
+    // when this wizard's procedure is not acceptance.
+    bool isIncluded(Procedure part) const;
+    void setIncluded(Procedure part, bool included);
     QString parameterText(const QString &name) const { return texts_.value(name); }
     // Returns why the text is refused for this field; empty when it is taken.
     QString setParameter(const QString &name, const QString &text);
@@ -161,7 +172,8 @@ private:
     LiveAcquisition *live_ = nullptr;
     JogController *jog_ = nullptr;
     QString alignment_problem_;
-    std::vector<const PlannerField *> fields_;
+    std::vector<const PlannerField *> fields_;  // offered
+    std::vector<Procedure> included_;           // acceptance.include
     QMap<QString, QString> texts_;
     QMap<QString, QString> field_problems_;
     QMap<QString, AngleFieldText> angle_fields_;

@@ -4,9 +4,11 @@
 #include "core/run/runner.h"
 #include "core/session/session_records.h"
 
+#include <QMap>
 #include <QPointer>
 #include <QWizardPage>
 
+class QFormLayout;
 class QLabel;
 class QLineEdit;
 class QMessageBox;
@@ -25,6 +27,7 @@ class CentroidPlot;
 class DetectorMapWidget;
 class LivePlotView;
 class ProcedureRunWorkflow;
+struct PlannerField;
 
 // 4. The procedure's plan parameters, checked as typed; the dry run (limits, duration,
 // travel) is recomputed at every change and Start stays disabled while it rejects the plan.
@@ -37,8 +40,17 @@ public:
 
 private:
     void showPreview();
+    // The editor of one field: a check box (a flag), a row of check boxes
+    // "paramChoice:<key>:<name>" (a set of choices, the rate axes), else a line edit.
+    QWidget *makeEditor(const PlannerField &field, QFormLayout &form, const QString &label);
+    // Acceptance's check box per procedure it can include ("include:<procedure>").
+    void addIncludes(QFormLayout &form);
+    // Shows the rows of the fields the plan uses now (acceptance's with the parts included).
+    void showUsedRows();
 
     ProcedureRunWorkflow &workflow_;
+    QFormLayout *form_;
+    QMap<QString, QWidget *> editors_;  // by field key, the rows shown or hidden
     QLabel *status_;
     DetectorMapWidget *map_;
 };

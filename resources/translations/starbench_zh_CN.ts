@@ -391,10 +391,6 @@
         <translation>设定点（°C，按顺序）</translation>
     </message>
     <message>
-        <source>not a list of numbers: &quot;%1&quot;</source>
-        <translation>不是数字列表：“%1”</translation>
-    </message>
-    <message>
         <source>Settled below (°C/min)</source>
         <translation>稳定判据：低于（°C/min）</translation>
     </message>
@@ -409,6 +405,42 @@
     <message>
         <source>Settle timeout (s)</source>
         <translation>稳定超时（s）</translation>
+    </message>
+    <message>
+        <source>entry %1 of %2, &quot;%3&quot;, is not %4</source>
+        <translation>第 %1 项（共 %2 项）“%3”不是%4</translation>
+    </message>
+    <message>
+        <source>a number</source>
+        <translation>数字</translation>
+    </message>
+    <message>
+        <source>Axes</source>
+        <translation>轴</translation>
+    </message>
+    <message>
+        <source>azimuth</source>
+        <translation>方位轴</translation>
+    </message>
+    <message>
+        <source>tilt</source>
+        <translation>俯仰轴</translation>
+    </message>
+    <message>
+        <source>both at once</source>
+        <translation>两轴同时</translation>
+    </message>
+    <message>
+        <source>choose at least one axis</source>
+        <translation>请至少选择一个轴</translation>
+    </message>
+    <message>
+        <source>Rates (°/s, in order)</source>
+        <translation>角速率（°/s，按顺序）</translation>
+    </message>
+    <message>
+        <source>one of %1</source>
+        <translation>%1 之一</translation>
     </message>
 </context>
 <context>
@@ -2416,6 +2448,10 @@ HFD %5 px</translation>
     <message>
         <source>Thermal: %1</source>
         <translation>热稳定性：%1</translation>
+    </message>
+    <message>
+        <source>Acceptance also runs</source>
+        <translation>验收还运行</translation>
     </message>
 </context>
 <context>

@@ -136,7 +136,7 @@ QWidget *ParametersPage::makeEditor(const PlannerField &field, QFormLayout &form
                     if (box->isChecked())
                         on << choice_name;
                 const QString problem = workflow_.setParameter(field.key, choicesText(field, on));
-                row->setStyleSheet(problem.isEmpty() ? QString() : QStringLiteral("border: 1px solid #b00000"));
+                row->setStyleSheet(problem.isEmpty() ? QString() : QStringLiteral("QCheckBox { color: #b00000; }"));
                 row->setToolTip(problem.isEmpty() ? field.key : problem);
             });
         form.addRow(label, row);
@@ -162,7 +162,7 @@ QWidget *ParametersPage::makeEditor(const PlannerField &field, QFormLayout &form
         form.addRow(label, edit);
         return edit;
     }
-    // The row's field is a layout; the line edit stands for it (QFormLayout::setRowVisible).
+    // The edit and its equivalent in one widget, the row's field that showUsedRows shows or hides.
     auto *row = new QWidget(this);
     auto *pair = new QHBoxLayout(row);
     pair->setContentsMargins(0, 0, 0, 0);

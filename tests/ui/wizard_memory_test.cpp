@@ -8,6 +8,8 @@
 #include "ui/report/report_naming.h"
 #include "ui/wizard/wizard_memory.h"
 
+#include <QCheckBox>
+
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QSettings>
@@ -84,6 +86,44 @@ private slots:
         std::unique_ptr<ui::ProcedureWizard> after(ui::makeProcedureWizard(Procedure::TeSingle, *bench.context));
         QCOMPARE(after->workflow().parameterProblem(QStringLiteral("te_single.positions")), QString());
         QCOMPARE(after->workflow().parameters().te_single.positions, PlanParameters{}.te_single.positions);
+    }
+
+    // Acceptance remembers what it includes beside the fields; a list no longer taken is dropped.
+    void acceptanceRemembersWhatItIncludes()
+    {
+        Bench bench(43);
+        QSettings settings(bench.dir.filePath(QStringLiteral("settings.ini")), QSettings::IniFormat);
+        bench.context->memory = &settings;
+        {
+            std::unique_ptr<ui::ProcedureWizard> first(ui::makeProcedureWizard(Procedure::Acceptance, *bench.context));
+            toParameters(*first, QStringLiteral("SN-3"));
+            if (QTest::currentTestFailed())
+                return;
+            child<QCheckBox>(*first, QStringLiteral("include:rate"))->setChecked(true);
+            child<QCheckBox>(*first, QStringLiteral("paramChoice:rate.axes:both"))->setChecked(false);
+            setParameters(*first, {{QStringLiteral("te_static.duration_s"), QStringLiteral("20")},
+                                   {QStringLiteral("te_single.positions"), QStringLiteral("4")},
+                                   {QStringLiteral("hsfe.steps_per_route"), QStringLiteral("12")},
+                                   {QStringLiteral("lsfe.positions"), QStringLiteral("120")},
+                                   {QStringLiteral("rate.rates_deg_s"), QStringLiteral("0.5, 2")},
+                                   {QStringLiteral("rate.samples"), QStringLiteral("3")}});
+            QVERIFY2(first->workflow().startRun(), qPrintable(first->workflow().runProblem()));
+        } // closed mid-run: the run is aborted, what it started with is remembered
+        QCOMPARE(settings.value(QStringLiteral("wizard/acceptance/acceptance.include")).toString(), QStringLiteral("rate"));
+        std::unique_ptr<ui::ProcedureWizard> next(ui::makeProcedureWizard(Procedure::Acceptance, *bench.context));
+        QVERIFY(next->workflow().isIncluded(Procedure::Rate));
+        QVERIFY(!next->workflow().isIncluded(Procedure::Sensitivity));
+        QVERIFY(child<QCheckBox>(*next, QStringLiteral("include:rate"))->isChecked());
+        QVERIFY(!child<QCheckBox>(*next, QStringLiteral("paramChoice:rate.axes:both"))->isChecked());
+        QVERIFY(child<QCheckBox>(*next, QStringLiteral("paramChoice:rate.axes:tilt"))->isChecked());
+        QCOMPARE(next->workflow().parameters().rate.rates_deg_s, (std::vector<double>{0.5, 2.0}));
+        QCOMPARE(next->workflow().parameters().acceptance_include, std::vector<Procedure>{Procedure::Rate});
+
+        ui::WizardMemory(settings).rememberRun(Procedure::Acceptance, {},
+                                               {{QStringLiteral("acceptance.include"), QStringLiteral("hsfe")}});
+        std::unique_ptr<ui::ProcedureWizard> after(ui::makeProcedureWizard(Procedure::Acceptance, *bench.context));
+        QVERIFY(!after->workflow().isIncluded(Procedure::Rate));
+        QVERIFY(after->workflow().parameters().acceptance_include.empty());
     }
 
     void theReportIsProposedUnderTheSessionsName()

@@ -439,9 +439,11 @@ void RunExecution::readEnvironment()
     last_environment_s_ = benchNowS();
     const hal::EnvironmentReading reading = devices_.environment.read();
     LabLimits limits = options_.lab;
-    if (std::any_of(plan_.steps.begin(), plan_.steps.end(), [](const PlanStep &s) { return s.hasChamberSetpoint(); })) {
-        // A thermal profile sets the chamber's temperature itself: only its humidity (and an
-        // unreadable temperature) is judged against the lab's limits.
+    if (active_position_ < plan_.steps.size() && plan_.steps[active_position_].part == Procedure::Thermal) {
+        // The thermal part sets the chamber's temperature itself: during its steps only the
+        // humidity (and an unreadable temperature) is judged against the lab's limits. The
+        // other parts of the plan (an acceptance run's) are judged in full, those after it
+        // in the chamber where its profile left it.
         limits.temperature_min_c = -std::numeric_limits<double>::infinity();
         limits.temperature_max_c = std::numeric_limits<double>::infinity();
     }
@@ -452,7 +454,7 @@ void RunExecution::readEnvironment()
         session_.appendEnvironment({record});
     if (record.in_range)
         return;
-    const std::string text = "lab conditions out of range: " + outOfRangeText(record, options_.lab);
+    const std::string text = "lab conditions out of range: " + outOfRangeText(record, limits);
     event(RunEventKind::LabOutOfRange, EventLevel::Warning, text);
     if (options_.out_of_range == OutOfRangePolicy::Pause) {
         pause_reason_ = text;

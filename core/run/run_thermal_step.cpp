@@ -22,14 +22,20 @@ void RunExecution::bringChamberTo(const PlanStep &step)
     const ThermalSettleCriterion criterion{t.settle_rate_c_per_min, t.settle_hold_s, t.settle_interval_s,
                                            t.settle_timeout_s};
     // The sensor's own temperature where it reports one, else the chamber's air. The
-    // checkpoint between samples keeps the lab log, a pause and an abort alive during
-    // a wait of hours.
+    // checkpoint after every slice of the wait keeps the lab log alive during a wait of
+    // hours, and answers a pause or an abort within a slice.
     const auto temperature_c = [this] {
-        checkpoint();
         const double sensor_c = devices_.star_sensor.temperatureC();
         return std::isfinite(sensor_c) ? sensor_c : devices_.environment.read().temperature_c;
     };
-    const ThermalSettleOutcome outcome = waitForThermalSettle(temperature_c, devices_.clock, criterion);
+    // The sensor's rate counts once the air is at the setpoint: before, a sensor that has
+    // not yet begun to follow the step would look settled.
+    const auto at_setpoint = [this, &step] {
+        const double air_c = devices_.environment.read().temperature_c;
+        return std::fabs(air_c - step.chamber_setpoint_c) <= kChamberAtSetpointC;
+    };
+    const ThermalSettleOutcome outcome =
+        waitForThermalSettle(temperature_c, devices_.clock, criterion, [this] { checkpoint(); }, at_setpoint);
     const std::string plateau = "plateau " + std::to_string(step.plateau) + " at " + fixedText(step.chamber_setpoint_c, 2)
                                 + " degC";
     if (!outcome.settled)

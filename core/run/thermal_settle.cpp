@@ -1,5 +1,6 @@
 #include "core/run/thermal_settle.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -41,12 +42,14 @@ std::string ThermalSettleOutcome::text() const
 {
     if (settled)
         return "settled at " + fixed(temperature_c, 3) + " C after " + fixed(waited_s, 0) + " s";
-    return "not settled after " + fixed(waited_s, 0) + " s: at " + fixed(temperature_c, 3) + " C, still changing by "
-           + fixed(last_rate_c_per_min, 3) + " C/min";
+    return "not settled after " + fixed(waited_s, 0) + " s: "
+           + (chamber_at_setpoint ? "" : "the chamber's air has not reached its setpoint; the sensor ") + "at "
+           + fixed(temperature_c, 3) + " C, still changing by " + fixed(last_rate_c_per_min, 3) + " C/min";
 }
 
 ThermalSettleOutcome waitForThermalSettle(const std::function<double()> &temperature_c, hal::Clock &clock,
-                                          const ThermalSettleCriterion &c)
+                                          const ThermalSettleCriterion &c, const std::function<void()> &between_slices,
+                                          const std::function<bool()> &chamber_at_setpoint)
 {
     validateSettleCriterion(c);
     const double start_s = clock.nowS();
@@ -58,14 +61,25 @@ ThermalSettleOutcome waitForThermalSettle(const std::function<double()> &tempera
     // Bounded by samples as well as by time, should a clock not advance.
     const auto max_samples = static_cast<long>(std::ceil(c.timeout_s / c.sample_interval_s)) + 1;
     for (long sample = 0; sample < max_samples; ++sample) {
-        clock.sleepFor(c.sample_interval_s);
+        const double due_s = clock.nowS() + c.sample_interval_s;
+        // Bounded by slices as well, should a clock not advance.
+        const auto max_slices = static_cast<long>(std::ceil(c.sample_interval_s / kThermalSettleSliceS)) + 1;
+        for (long slice = 0; slice < max_slices; ++slice) {
+            const double left_s = due_s - clock.nowS();
+            if (left_s <= 0.0)
+                break;
+            clock.sleepFor(std::min(left_s, kThermalSettleSliceS));
+            if (between_slices)
+                between_slices();
+        }
         const double now_s = clock.nowS();
         const double now_c = temperature_c();
         const double dt_s = now_s - previous_s;
         outcome.last_rate_c_per_min = dt_s > 0.0 ? std::fabs(now_c - previous_c) / dt_s * 60.0 : 0.0;
         outcome.temperature_c = now_c;
         outcome.waited_s = now_s - start_s;
-        if (outcome.last_rate_c_per_min >= c.max_rate_c_per_min)
+        outcome.chamber_at_setpoint = !chamber_at_setpoint || chamber_at_setpoint();
+        if (outcome.last_rate_c_per_min >= c.max_rate_c_per_min || !outcome.chamber_at_setpoint)
             calm_since_s = now_s;
         if (now_s - calm_since_s >= c.hold_s) {
             outcome.settled = true;

@@ -68,6 +68,7 @@ hal::TurntablePosition positionAt(double time_s, const std::vector<Readback> &re
 void RunExecution::rateSweep(const PlanStep &step, StepRecords &records)
 {
     devices_.star_simulator.setMode(hal::StarSimulatorMode::SingleStar);
+    setStarMagnitudeFor(step);
     devices_.star_simulator.setStarOn(true);
     hal::StarSensor &sensor = devices_.star_sensor;
     const hal::SensorInfo info = sensor.info();

@@ -49,6 +49,10 @@ private:
     // first step of a plateau in this run, the wait for the sensor's temperature to settle.
     // Throws StepFailure when it does not settle within the plan's timeout.
     void bringChamberTo(const PlanStep &step);
+    // The star simulator at a sensitivity step's magnitude; for a star step without one
+    // after such steps (the parts an acceptance run includes after the ladder), back at the
+    // magnitude it had before the first of them.
+    void setStarMagnitudeFor(const PlanStep &step);
     // The table's readback and the bench time it was taken at; not valid when the table
     // cannot answer.
     struct TimedReadback {
@@ -133,6 +137,7 @@ private:
     std::string pause_reason_;       // set when the run pauses itself
     int consecutive_failed_steps_ = 0;
     int settled_plateau_ = -1;       // the thermal plateau settled in this run, -1 for none
+    std::optional<double> magnitude_before_ladder_;  // the simulator's, before this run's first magnitude step
     bool held_ = false;              // paused for a person, until resumed
     RunSummary summary_;
     // Replaying a committed step: the devices are driven exactly as when it was recorded,

@@ -171,6 +171,18 @@ hal::TurntablePosition RunExecution::readbackAt(double time_s, const std::vector
     return p;
 }
 
+void RunExecution::setStarMagnitudeFor(const PlanStep &step)
+{
+    hal::StarSimulator &simulator = devices_.star_simulator;
+    if (step.hasStarMagnitude()) {
+        if (!magnitude_before_ladder_)
+            magnitude_before_ladder_ = simulator.magnitude();
+        simulator.setMagnitude(step.star_magnitude);
+    } else if (magnitude_before_ladder_ && simulator.magnitude() != *magnitude_before_ladder_) {
+        simulator.setMagnitude(*magnitude_before_ladder_);
+    }
+}
+
 void RunExecution::starCaptures(const PlanStep &step, StepRecords &records)
 {
     if (step.hasRate()) {
@@ -182,8 +194,7 @@ void RunExecution::starCaptures(const PlanStep &step, StepRecords &records)
     // step measures (a non-detection, recorded lost), not a failure; a saturated bright
     // star is recorded flagged, and the analysis leaves it out of the centroid noise.
     const bool detection_trial = step.hasStarMagnitude();
-    if (detection_trial)
-        devices_.star_simulator.setMagnitude(step.star_magnitude);
+    setStarMagnitudeFor(step);
     if (step.hasChamberSetpoint())
         bringChamberTo(step);
     devices_.star_simulator.setStarOn(true);

@@ -65,5 +65,31 @@ TEST(RunnerSensitivity, aRungLostInTheNoiseIsDoneWithEveryCaptureANonDetection)
     EXPECT_EQ(te_summary.steps_skipped, 1) << "a te-single step still fails on a star it cannot find";
 }
 
+// An acceptance run that includes the ladder goes on to other parts after it: their star
+// steps see the star at the magnitude the simulator had before the ladder, not its faintest
+// rung.
+TEST(RunnerSensitivity, theStepsAfterTheLadderSeeTheStarAtItsMagnitudeBeforeIt)
+{
+    hal::sim::SimConfig config;
+    config.seed = 3;
+    SimRig rig(config);
+    MemorySession session;
+    PlanStep after = starStep(2, 1023.5, 1023.5, 8, config);
+    after.part = Procedure::Lsfe;  // a part without magnitudes
+    const Plan plan = planOf({rung(0, 7.0, 4, config), rung(1, 12.0, 4, config), after}, Procedure::Acceptance);
+    RunOptions options;
+    options.max_retries = 0;
+    Runner runner(plan, rig.devices(), session, options);
+    const RunSummary summary = runner.run();
+    EXPECT_EQ(summary.state, RunState::Finished) << summary.message;
+    EXPECT_EQ(summary.steps_skipped, 0);
+    const StepRecords star = session.step(2);
+    EXPECT_EQ(star.outcome.status, StepStatus::Done);
+    ASSERT_EQ(star.captures.size(), 8u);
+    for (const CaptureRecord &c : star.captures)
+        EXPECT_FALSE(c.flags & kCaptureLost);
+    EXPECT_DOUBLE_EQ(rig.bench.star_simulator->magnitude(), config.star_magnitude);
+}
+
 } // namespace
 } // namespace starbench

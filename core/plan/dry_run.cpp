@@ -95,6 +95,18 @@ void addWarnings(const PlanParameters &p, const PlanInstrument &in, std::vector<
                     revisited = revisited || p.thermal.setpoints_c[i] == p.thermal.setpoints_c[j];
             if (!revisited)
                 warnings.push_back("thermal: no setpoint is visited twice, so the hysteresis cannot be measured");
+            // The chamber holds its last setpoint after the profile: an acceptance part that
+            // follows runs there, judged against the lab's temperature limits again.
+            std::string after;
+            int following = 0;
+            const std::vector<Procedure> parts = partsOf(p);
+            for (auto it = std::find(parts.begin(), parts.end(), Procedure::Thermal) + 1; it != parts.end(); ++it, ++following)
+                after += (after.empty() ? "" : ", ") + procedureName(*it);
+            if (following > 0 && !p.thermal.setpoints_c.empty())
+                warnings.push_back("thermal: " + after + (following > 1 ? " run" : " runs")
+                                   + " after it with the chamber held at its last setpoint, "
+                                   + text(p.thermal.setpoints_c.back())
+                                   + " degC, and the lab's temperature limits judge it there");
         }
     }
 }

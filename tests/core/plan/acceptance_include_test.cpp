@@ -77,6 +77,32 @@ TEST(AcceptanceInclude, theDryRunCountsTheIncludedPartAndChecksItsMagnitudes)
     EXPECT_FALSE(report.ok) << "magnitude 8 is beyond the simulator's range";
 }
 
+// The chamber keeps the thermal profile's last setpoint: a part after it is warned of it,
+// a profile that ends the plan is not.
+TEST(AcceptanceInclude, theDryRunWarnsOfThePartsThatRunInTheChamberAfterTheProfile)
+{
+    PlanParameters p = smallAcceptance();
+    p.thermal.setpoints_c = {20.0, 35.0, 30.0};
+    p.thermal.positions = 1;
+    p.acceptance_include = {Procedure::Thermal, Procedure::Rate, Procedure::Sensitivity};
+    const auto warned = [](const PlanParameters &parameters) {
+        for (const std::string &w : dryRun(buildPlan(parameters, {})).warnings)
+            if (w.find("held at its last setpoint") != std::string::npos)
+                return w;
+        return std::string();
+    };
+    EXPECT_EQ(warned(p), "thermal: rate, sensitivity run after it with the chamber held at its last setpoint, 30 degC, "
+                         "and the lab's temperature limits judge it there");
+    p.acceptance_include = {Procedure::Thermal, Procedure::Rate};
+    EXPECT_EQ(warned(p), "thermal: rate runs after it with the chamber held at its last setpoint, 30 degC, and the lab's "
+                         "temperature limits judge it there");
+    p.acceptance_include = {Procedure::Rate, Procedure::Thermal};
+    EXPECT_EQ(warned(p), "");
+    p.acceptance_include = {};
+    p.procedure = Procedure::Thermal;
+    EXPECT_EQ(warned(p), "");
+}
+
 TEST(AcceptanceInclude, roundTripsThroughJsonAndPlansWithoutItReadAsBefore)
 {
     const Plan plan = buildPlan(smallAcceptance(), {});

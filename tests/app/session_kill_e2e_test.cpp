@@ -1,6 +1,7 @@
 // Kills the real starbench with SIGKILL at every file write of a short run (te-single, a
 // sensitivity ladder whose faintest rung the sensor cannot see, rate sweeps whose
-// fastest loses a faint star in part, and a thermal profile up and down again) and of
+// fastest loses a faint star in part, a thermal profile up and down again, and acceptance
+// including the ladder or the profile) and of
 // `analyze --save` (tests/support/kill_at_write.cpp, preloaded, picks the write), and
 // checks after each kill that the session is whatever it must be: absent (killed before
 // it was created; the name is free), open and resumable to a verified close, or closed and
@@ -119,24 +120,40 @@ int maxKillPoints()
 }
 
 // An acceptance run of the method's four, each as short as its analysis allows, and the
-// sensitivity ladder it includes: 1 + 2 + 6 x 3 + 12 + 3 steps.
+// sensitivity ladder it includes: 1 + 2 + 6 x 3 + 12 + 3 steps. The one that includes the
+// thermal profile instead has its three plateaus in place of the ladder's three rungs.
 constexpr int kAcceptanceSteps = 36;
+constexpr int kIncludedSteps = 3;
+
+QStringList shortAcceptance(const QString &out, const QStringList &included)
+{
+    const QString param = QStringLiteral("--param");
+    QStringList args{QStringLiteral("run"), QStringLiteral("acceptance"), QStringLiteral("--seed"), QStringLiteral("5"),
+                     param, QStringLiteral("te_static.duration_s=4"), param, QStringLiteral("te_static.chunk_s=4"),
+                     param, QStringLiteral("te_single.positions=2"), param, QStringLiteral("te_single.captures=5"),
+                     param, QStringLiteral("hsfe.steps_per_route=3"), param, QStringLiteral("hsfe.captures_per_step=2"),
+                     param, QStringLiteral("hsfe.reference_every=0"),
+                     param, QStringLiteral("lsfe.positions=12"), param, QStringLiteral("lsfe.captures=2"),
+                     param, QStringLiteral("lsfe.reference_every=0")};
+    for (const QString &p : included)
+        args << param << p;
+    return args << QStringLiteral("--out") << out;
+}
 
 QStringList shortRun(const QString &out, const QString &procedure = QStringLiteral("te-single"))
 {
     const QString param = QStringLiteral("--param");
     if (procedure == QLatin1String("acceptance"))
-        return {QStringLiteral("run"), QStringLiteral("acceptance"), QStringLiteral("--seed"), QStringLiteral("5"),
-                param, QStringLiteral("acceptance.include=sensitivity"),
-                param, QStringLiteral("te_static.duration_s=4"), param, QStringLiteral("te_static.chunk_s=4"),
-                param, QStringLiteral("te_single.positions=2"), param, QStringLiteral("te_single.captures=5"),
-                param, QStringLiteral("hsfe.steps_per_route=3"), param, QStringLiteral("hsfe.captures_per_step=2"),
-                param, QStringLiteral("hsfe.reference_every=0"),
-                param, QStringLiteral("lsfe.positions=12"), param, QStringLiteral("lsfe.captures=2"),
-                param, QStringLiteral("lsfe.reference_every=0"),
-                param, QStringLiteral("sensitivity.magnitude_min=10"), param, QStringLiteral("sensitivity.magnitude_max=12"),
-                param, QStringLiteral("sensitivity.magnitude_step=1"), param, QStringLiteral("sensitivity.positions=1"),
-                param, QStringLiteral("sensitivity.captures=5"), QStringLiteral("--out"), out};
+        return shortAcceptance(out, {QStringLiteral("acceptance.include=sensitivity"),
+                                     QStringLiteral("sensitivity.magnitude_min=10"), QStringLiteral("sensitivity.magnitude_max=12"),
+                                     QStringLiteral("sensitivity.magnitude_step=1"), QStringLiteral("sensitivity.positions=1"),
+                                     QStringLiteral("sensitivity.captures=5")});
+    if (procedure == QLatin1String("acceptance-thermal"))
+        // The profile of the thermal run below, after the method's four: the chamber set
+        // and settled again on a resume inside it.
+        return shortAcceptance(out, {QStringLiteral("acceptance.include=thermal"),
+                                     QStringLiteral("thermal.setpoints_c=20,30,20"), QStringLiteral("thermal.settle_hold_s=60"),
+                                     QStringLiteral("thermal.positions=1"), QStringLiteral("thermal.captures=5")});
     if (procedure == QLatin1String("sensitivity"))
         // Magnitudes 10, 11, 12 at the centre: the last is lost in the noise, every capture
         // of it a non-detection that a resumed run must record as such.
@@ -192,6 +209,14 @@ private slots:
         killRunAtWrites(QStringLiteral("acceptance"), maxKillPoints() > 40 ? maxKillPoints() : 8, kAcceptanceSteps);
     }
 
+    // Few points again, spread over the writes of the run's end, where the included
+    // thermal profile is: a resume inside it sets the chamber again and settles.
+    void killAtWritesOfAnAcceptanceRunIncludingThermalLeavesASessionThatResumesOrVerifies()
+    {
+        killRunAtWrites(QStringLiteral("acceptance-thermal"), maxKillPoints() > 40 ? maxKillPoints() : 8,
+                        kAcceptanceSteps, kIncludedSteps);
+    }
+
     // Fewer points again: a sweep at a rate per step, its captures paired at their time tags.
     void killAtEveryWriteOfARateRunLeavesASessionThatResumesOrVerifies()
     {
@@ -245,7 +270,10 @@ private slots:
 private:
     // Kills a short run of `procedure` at `kill_points` of its writes and checks each
     // session it leaves (one test function per procedure: each gets QtTest's own time limit).
-    void killRunAtWrites(const QString &procedure, int kill_points, int plan_steps = kPlanSteps)
+    // With `last_steps`, the points are spread over the run's last writes, twice those
+    // steps' share of the plan (a margin for steps that write more than others), and at
+    // least one must leave an open session with some of those steps still to run.
+    void killRunAtWrites(const QString &procedure, int kill_points, int plan_steps = kPlanSteps, int last_steps = 0)
     {
         const auto shortRun = [&procedure](const QString &out) { return ::shortRun(out, procedure); };
         QTemporaryDir dir;
@@ -257,9 +285,15 @@ private:
         QVERIFY2(whole.exit_code == 0, qPrintable(whole.out + whole.err));
         const int writes = writesCounted(count_file);
         QVERIFY2(writes > 10, qPrintable(QString::number(writes)));
-        const QList<int> points = killPoints(writes, kill_points);
+        QList<int> points = killPoints(writes, kill_points);
+        if (last_steps > 0) {
+            const int first = writes - writes * 2 * last_steps / plan_steps;
+            points = killPoints(writes - first + 1, kill_points);
+            for (int &n : points)
+                n += first - 1;
+        }
 
-        int absent = 0, open = 0, closed = 0;
+        int absent = 0, open = 0, closed = 0, resumed_inside_last = 0;
         for (const int n : points) {
             const QString path = dir.filePath(QStringLiteral("k%1.starbench").arg(n));
             const QString at = QStringLiteral("killed at write %1 of %2: ").arg(n).arg(writes);
@@ -291,6 +325,8 @@ private:
                 continue;
             }
             ++open;
+            if (last_steps > 0 && steps >= plan_steps - last_steps && steps < plan_steps)
+                ++resumed_inside_last;
             QVERIFY2(v.err.contains(QStringLiteral("still open")), qPrintable(at + v.err));
             const Outcome resumed = starbench({QStringLiteral("run"), QStringLiteral("--resume"), path});
             QVERIFY2(resumed.exit_code == 0, qPrintable(at + resumed.out + resumed.err));
@@ -298,9 +334,13 @@ private:
             QVERIFY2(sealed.exit_code == 0, qPrintable(at + sealed.out + sealed.err));
             QCOMPARE(chainedSteps(sealed.out), plan_steps);
         }
-        qInfo("run %s: %d writes, %d kill points (%d before the session existed, %d open, %d closed), %.1f s",
-              qPrintable(procedure), writes, static_cast<int>(points.size()), absent, open, closed, static_cast<double>(timer.elapsed()) / 1000.0);
+        qInfo("run %s: %d writes, %d kill points (%d before the session existed, %d open, %d of them inside the last "
+              "%d steps, %d closed), %.1f s",
+              qPrintable(procedure), writes, static_cast<int>(points.size()), absent, open, resumed_inside_last,
+              last_steps, closed, static_cast<double>(timer.elapsed()) / 1000.0);
         QVERIFY(open > 0 && closed > 0);
+        if (last_steps > 0)
+            QVERIFY2(resumed_inside_last > 0, "no kill point fell inside the last steps");
     }
 };
 

@@ -447,7 +447,7 @@ void RunExecution::readEnvironment()
         limits.temperature_min_c = -std::numeric_limits<double>::infinity();
         limits.temperature_max_c = std::numeric_limits<double>::infinity();
     }
-    const EnvironmentRecord record = environmentRecordOf(reading, devices_.star_sensor.temperatureC(), limits);
+    const EnvironmentRecord record = environmentRecordOf(reading, unitTemperatureC(reading), limits);
     if (active_)
         active_->environment.push_back(record);
     else if (!replaying_)
@@ -460,6 +460,12 @@ void RunExecution::readEnvironment()
         pause_reason_ = text;
         control_.requestPause();
     }
+}
+
+double RunExecution::unitTemperatureC(const hal::EnvironmentReading &reading) const
+{
+    const double sensor_c = devices_.star_sensor.temperatureC();
+    return std::isfinite(sensor_c) ? sensor_c : reading.sensor_temperature_c;
 }
 
 void RunExecution::pauseHere()

@@ -105,6 +105,9 @@ private:
     // A reading now, due or not: a thermal step's captures are bracketed by two, which the
     // analysis takes the step's temperature from.
     void readEnvironment();
+    // The star sensor's temperature, or where it reports none (NaN), the environment
+    // device's probe on it (NaN without one).
+    double unitTemperatureC(const hal::EnvironmentReading &reading) const;
     void pauseHere();
     void captureTaken();
 

@@ -21,12 +21,15 @@ void RunExecution::bringChamberTo(const PlanStep &step)
     const ThermalParameters &t = plan_.parameters.thermal;
     const ThermalSettleCriterion criterion{t.settle_rate_c_per_min, t.settle_hold_s, t.settle_interval_s,
                                            t.settle_timeout_s};
-    // The sensor's own temperature where it reports one, else the chamber's air. The
-    // checkpoint after every slice of the wait keeps the lab log alive during a wait of
-    // hours, and answers a pause or an abort within a slice.
+    // The sensor's own temperature where it reports one, else the chamber's probe on it,
+    // else the chamber's air. The checkpoint after every slice of the wait keeps the lab
+    // log alive during a wait of hours, and answers a pause or an abort within a slice.
     const auto temperature_c = [this] {
         const double sensor_c = devices_.star_sensor.temperatureC();
-        return std::isfinite(sensor_c) ? sensor_c : devices_.environment.read().temperature_c;
+        if (std::isfinite(sensor_c))
+            return sensor_c;
+        const hal::EnvironmentReading reading = devices_.environment.read();
+        return std::isfinite(reading.sensor_temperature_c) ? reading.sensor_temperature_c : reading.temperature_c;
     };
     // The sensor's rate counts once the air is at the setpoint: before, a sensor that has
     // not yet begun to follow the step would look settled.

@@ -2,6 +2,7 @@
 
 #include "hal/api/device_fault.h"
 
+#include <limits>
 #include <optional>
 
 namespace starbench::hal {
@@ -11,6 +12,10 @@ struct EnvironmentReading {
     double relative_humidity_pct = 0.0;
     double pressure_hpa = 0.0;
     double timestamp_s = 0.0;  // on the bench clock
+    // The unit's temperature as the device measures it (a chamber's probe on the sensor's
+    // mount), degC; NaN for a device without one. The run takes it where the star sensor
+    // reports no temperature of its own.
+    double sensor_temperature_c = std::numeric_limits<double>::quiet_NaN();
 };
 
 // What a chamber states of itself: the setpoints it accepts and, where known, the time

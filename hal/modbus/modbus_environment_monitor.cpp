@@ -22,6 +22,9 @@ ModbusEnvironmentMonitor::ModbusEnvironmentMonitor(const LinkConfig &link, Regis
     setpoint_ = map_.findQuantity("setpoint");
     if (setpoint_)
         plan.add(*setpoint_);
+    sensor_temperature_ = map_.findQuantity("sensor_temperature");
+    if (sensor_temperature_)
+        plan.add(*sensor_temperature_);
     poll_blocks_ = plan.blocks();
     link_ = std::make_unique<ModbusLink>(link, "environment monitor " + map_.model);
     link_->open([this](ModbusTransport &t) { poll(t); });
@@ -32,9 +35,11 @@ ModbusEnvironmentMonitor::~ModbusEnvironmentMonitor() { link_->close(); }
 void ModbusEnvironmentMonitor::poll(ModbusTransport &transport)
 {
     const RegisterImage image = readBlocks(transport, poll_blocks_);
-    const EnvironmentReading r{image.quantity(map_.quantity("temperature")),
-                               image.quantity(map_.quantity("relative_humidity")),
-                               image.quantity(map_.quantity("pressure")), clock_->nowS()};
+    EnvironmentReading r{image.quantity(map_.quantity("temperature")),
+                         image.quantity(map_.quantity("relative_humidity")),
+                         image.quantity(map_.quantity("pressure")), clock_->nowS()};
+    if (sensor_temperature_)
+        r.sensor_temperature_c = image.quantity(*sensor_temperature_);
     std::lock_guard lock(mutex_);
     cache_ = r;
     if (setpoint_)

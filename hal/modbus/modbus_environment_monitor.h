@@ -15,7 +15,8 @@ namespace starbench::hal::modbus {
 
 // The lab's temperature, humidity and pressure sensor behind a Modbus register map
 // (device "environment_monitor"), or a thermal chamber when the map has a "setpoint"
-// holding register. The link's I/O thread polls the values (and the setpoint) and stamps
+// holding register; a "sensor_temperature" quantity (a chamber's probe on the unit) is read
+// into EnvironmentReading::sensor_temperature_c. The link's I/O thread polls the values (and the setpoint) and stamps
 // each poll with the bench clock; read() hands out the latest without waiting.
 // Threading: every method may be called from any thread.
 class ModbusEnvironmentMonitor final : public EnvironmentMonitor {
@@ -46,6 +47,7 @@ private:
     mutable std::mutex mutex_;
     EnvironmentReading cache_;
     const Quantity *setpoint_ = nullptr;   // in map_; none for a lab sensor
+    const Quantity *sensor_temperature_ = nullptr;  // in map_: a chamber's probe on the unit; optional
     std::optional<double> setpoint_c_;     // as last polled or written
     std::chrono::steady_clock::time_point read_at_{};
     std::unique_ptr<ModbusLink> link_;  // last: its I/O thread stops before the rest goes

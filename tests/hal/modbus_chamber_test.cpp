@@ -2,12 +2,14 @@
 // chamber-sim map (unit 3); the environment monitor takes a setpoint through that map,
 // reads it back and sees the air head for it, refuses one outside the map's range, and
 // with the lab sensor's map (the same unit's first registers) refuses any setpoint by the
-// map's name. A pymodbus client reads the same registers.
+// map's name; each reading carries the chamber's probe on the sensor. A pymodbus client
+// reads the same registers.
 #include "hal/api/device_fault.h"
 #include "hal/modbus/modbus_backends.h"
 #include "modbus_simd_process.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <gtest/gtest.h>
 #include <thread>
@@ -57,6 +59,29 @@ TEST(ModbusChamber, takesASetpointReadsItBackAndTheAirHeadsForIt)
         EXPECT_NE(std::string(e.what()).find("outside the chamber's range"), std::string::npos) << e.what();
     }
     EXPECT_EQ(chamber->setpointC(), 75.0);
+}
+
+// The chamber's probe on the sensor's mount (the map's sensor_temperature register) comes
+// with each reading; the lab sensor's map has none, so its readings carry NaN.
+TEST(ModbusChamber, eachReadingCarriesTheProbesTemperatureOfTheSensorWhereTheMapHasIt)
+{
+    SimdProcess simd;
+    auto chamber = makeModbusEnvironmentMonitor(simd.link(3), loadRegisterMap("chamber-sim"), makeRealTimeClock());
+    ASSERT_TRUE(within(5s, [&] { return chamber->read().temperature_c > 0.0; }));
+    const EnvironmentReading r = chamber->read();
+    ASSERT_TRUE(std::isfinite(r.sensor_temperature_c));
+    // In equilibrium with the air, the sensor's electronics 2 C above it (the simulator's
+    // default), both to the registers' 0.01 C and the lab's slow drift between two reads.
+    EXPECT_NEAR(r.sensor_temperature_c, r.temperature_c + 2.0, 0.1);
+    chamber->setSetpointC(60.0);
+    // The air heads for 60 C at once; the sensor, behind it, more slowly.
+    ASSERT_TRUE(within(5s, [&] { return chamber->read().temperature_c > r.temperature_c + 0.1; }));
+    const EnvironmentReading later = chamber->read();
+    EXPECT_LT(later.sensor_temperature_c - later.temperature_c, 2.0);
+
+    auto lab = makeModbusEnvironmentMonitor(simd.link(3), loadRegisterMap("environment-sim"), makeRealTimeClock());
+    ASSERT_TRUE(within(5s, [&] { return lab->read().temperature_c > 0.0; }));
+    EXPECT_TRUE(std::isnan(lab->read().sensor_temperature_c));
 }
 
 TEST(ModbusChamber, theLabSensorsMapRefusesASetpointByName)

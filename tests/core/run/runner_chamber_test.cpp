@@ -3,6 +3,7 @@
 // plateaus and an lsfe step, in a lab at 26 C (above the default 23 C). The thermal steps'
 // readings are judged on their humidity only; the steps before and after them on the
 // temperature as well, the one after in the chamber where the profile left it.
+// A sensor without a temperature of its own: the chamber's probe on it stands in.
 // The settle wait: a pause or an abort asked for during it is answered within a slice of
 // the wait (kThermalSettleSliceS), not at the next temperature sample 10 s later.
 #include "memory_session.h"
@@ -15,7 +16,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
+#include <limits>
+#include <optional>
 
 namespace starbench {
 namespace {
@@ -133,6 +137,90 @@ TEST(RunnerChamberLab, theHumidityIsJudgedDuringTheThermalPartAndNamedAlone)
         EXPECT_EQ(outOfRangeEventsAt(events, index, "lab temperature"), 0) << index;
     }
     EXPECT_GE(outOfRangeEventsAt(events, 0, "lab temperature 26.0 °C above the maximum 23.0 °C; relative humidity"), 1);
+}
+
+// A star sensor that reports no temperature of its own (NaN), the simulated one otherwise.
+class SensorWithoutTemperature final : public hal::StarSensor {
+public:
+    explicit SensorWithoutTemperature(hal::StarSensor &sensor) : sensor_(sensor) {}
+    hal::SensorInfo info() const override { return sensor_.info(); }
+    void setExposure(double exposure_ms) override { sensor_.setExposure(exposure_ms); }
+    double exposureMs() const override { return sensor_.exposureMs(); }
+    void setGain(double gain_e_per_adu) override { sensor_.setGain(gain_e_per_adu); }
+    double gainEPerAdu() const override { return sensor_.gainEPerAdu(); }
+    hal::Frame captureFull() override { return sensor_.captureFull(); }
+    hal::Frame captureWindow(const hal::PixelWindow &window) override { return sensor_.captureWindow(window); }
+    double temperatureC() const override { return std::numeric_limits<double>::quiet_NaN(); }
+    void setAttitudeRate(double rate_hz) override { sensor_.setAttitudeRate(rate_hz); }
+    double attitudeRateHz() const override { return sensor_.attitudeRateHz(); }
+    hal::AttitudeSample nextAttitude() override { return sensor_.nextAttitude(); }
+
+private:
+    hal::StarSensor &sensor_;
+};
+
+// The simulated chamber with a probe on the sensor's mount, as the Modbus chamber's
+// sensor_temperature register serves it: the world's sensor temperature.
+class ChamberWithProbe final : public hal::EnvironmentMonitor {
+public:
+    ChamberWithProbe(hal::EnvironmentMonitor &chamber, const hal::sim::SimWorld &world) : chamber_(chamber), world_(world) {}
+    hal::EnvironmentReading read() override
+    {
+        hal::EnvironmentReading r = chamber_.read();
+        r.sensor_temperature_c = world_.sensorTemperatureC();
+        return r;
+    }
+    bool hasSetpoint() const override { return chamber_.hasSetpoint(); }
+    void setSetpointC(double setpoint_c) override { chamber_.setSetpointC(setpoint_c); }
+    std::optional<double> setpointC() const override { return chamber_.setpointC(); }
+    std::optional<hal::ChamberRange> chamberRange() const override { return chamber_.chamberRange(); }
+
+private:
+    hal::EnvironmentMonitor &chamber_;
+    const hal::sim::SimWorld &world_;
+};
+
+// A sensor without a temperature of its own: the chamber's probe on it stands in, in the
+// records the analysis reads and in the settle wait (which settles at the plateau's
+// sensor temperature, 2 C above the air, not at the air's).
+TEST(RunnerChamberLab, theChambersProbeStandsInForASensorWithoutATemperature)
+{
+    const hal::sim::SimConfig config = hal::sim::idealConfig();
+    SimRig rig(config);
+    SensorWithoutTemperature sensor(*rig.bench.star_sensor);
+    ChamberWithProbe chamber(*rig.bench.environment, *rig.world);
+    RunDevices devices = rig.devices();
+    const RunDevices probed{devices.turntable, devices.star_simulator, sensor, chamber, devices.clock};
+    MemorySession session;
+    RunEvents events;
+    Plan plan = testing_support::planOf({thermalStep(0, 30.0, 0, config)}, Procedure::Thermal);
+    plan.parameters.thermal.settle_rate_c_per_min = 0.01;
+    Runner runner(plan, probed, session, {}, events.recording());
+    ASSERT_EQ(runner.run().state, RunState::Finished);
+    const std::vector<EnvironmentRecord> readings = session.step(0).environment;
+    ASSERT_FALSE(readings.empty());
+    for (const EnvironmentRecord &r : readings)
+        EXPECT_TRUE(std::isfinite(r.sensor_temperature_c));
+    EXPECT_NEAR(readings.back().sensor_temperature_c, 32.0, 0.15);
+    ASSERT_EQ(events.count(RunEventKind::ChamberSettled), 1);
+    const std::string settled = events.of(RunEventKind::ChamberSettled).front().record.text;
+    EXPECT_NE(settled.find("settled at 31.9"), std::string::npos) << settled;
+
+    // Without the probe the air stands in, and the records carry no sensor temperature.
+    SimRig plain(config);
+    SensorWithoutTemperature bare(*plain.bench.star_sensor);
+    RunDevices plain_devices = plain.devices();
+    const RunDevices unprobed{plain_devices.turntable, plain_devices.star_simulator, bare, plain_devices.environment,
+                              plain_devices.clock};
+    MemorySession plain_session;
+    RunEvents plain_events;
+    Runner plain_runner(plan, unprobed, plain_session, {}, plain_events.recording());
+    ASSERT_EQ(plain_runner.run().state, RunState::Finished);
+    for (const EnvironmentRecord &r : plain_session.step(0).environment)
+        EXPECT_TRUE(std::isnan(r.sensor_temperature_c));
+    ASSERT_EQ(plain_events.count(RunEventKind::ChamberSettled), 1);
+    const std::string air = plain_events.of(RunEventKind::ChamberSettled).front().record.text;
+    EXPECT_NE(air.find("settled at 29.9"), std::string::npos) << air;
 }
 
 // The bench's clock, asking the run for a pause or an abort once `after_s` of bench time

@@ -324,6 +324,24 @@ private slots:
                  qPrintable(row));
     }
 
+    // A run with a thermal part: the lab section says its readings were judged on the
+    // humidity alone; a run without one does not.
+    void theLabSectionSaysHowTheThermalPartsReadingsWereJudged()
+    {
+        const QString sentence = QStringLiteral("During the thermal part the chamber sets the temperature");
+        QVERIFY(!html_.contains(sentence));
+        CampaignResult result = fixture::campaign({4, 5, 20, 36, 40, 3});
+        ThermalResult thermal;
+        thermal.positions = 1;
+        thermal.pixel_angle_arcsec = 35.15625;
+        thermal.plateaus = {{0, 20.0, 22.0, false, 0.0, 0.0}, {1, 30.0, 32.0, false, 17.6, -10.5}};
+        result.thermal = thermal;
+        const QString html = renderHtmlReport(fixture::reportInput(std::move(result)));
+        QVERIFY(html.contains(QStringLiteral("Thermal stability")));
+        QVERIFY(html.contains(sentence + QStringLiteral(": its readings are judged on the humidity alone, those of the "
+                                                        "other parts on both.")));
+    }
+
     void writesTheHtmlFileAndNamesAnUnwritablePath()
     {
         const QString path = dir_.filePath(QStringLiteral("report.html"));

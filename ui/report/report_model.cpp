@@ -253,6 +253,11 @@ ReportSection environmentSection(const ReportInput &input)
                        .arg(input.lab_limits->humidity_min_pct)
                        .arg(input.lab_limits->humidity_max_pct);
     section.addParagraph(ReportParagraph{summary + QLatin1Char('.'), out_of_range > 0 ? ReportTone::Bad : ReportTone::Normal});
+    if (input.result.thermal)
+        section.addParagraph(ReportParagraph{
+            QStringLiteral("During the thermal part the chamber sets the temperature: its readings are judged on the "
+                           "humidity alone, those of the other parts on both."),
+            ReportTone::Normal});
     const ReportInput *data = &input;
     section.addPlot(ReportPlot{QStringLiteral("Lab conditions"),
                                         QStringLiteral("Temperature and humidity over the run, with the run's limits."),

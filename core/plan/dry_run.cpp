@@ -100,7 +100,8 @@ void addWarnings(const PlanParameters &p, const PlanInstrument &in, std::vector<
             std::string after;
             int following = 0;
             const std::vector<Procedure> parts = partsOf(p);
-            for (auto it = std::find(parts.begin(), parts.end(), Procedure::Thermal) + 1; it != parts.end(); ++it, ++following)
+            const auto thermal = std::find(parts.begin(), parts.end(), Procedure::Thermal);
+            for (auto it = thermal + 1; it != parts.end(); ++it, ++following)
                 after += (after.empty() ? "" : ", ") + procedureName(*it);
             if (following > 0 && !p.thermal.setpoints_c.empty())
                 warnings.push_back("thermal: " + after + (following > 1 ? " run" : " runs")

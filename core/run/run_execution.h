@@ -140,7 +140,8 @@ private:
     std::string pause_reason_;       // set when the run pauses itself
     int consecutive_failed_steps_ = 0;
     int settled_plateau_ = -1;       // the thermal plateau settled in this run, -1 for none
-    std::optional<double> magnitude_before_ladder_;  // the simulator's, before this run's first magnitude step
+    // The simulator's magnitude before this run's first sensitivity step; none before one.
+    std::optional<double> magnitude_before_ladder_;
     bool held_ = false;              // paused for a person, until resumed
     RunSummary summary_;
     // Replaying a committed step: the devices are driven exactly as when it was recorded,

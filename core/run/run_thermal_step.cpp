@@ -28,8 +28,8 @@ void RunExecution::bringChamberTo(const PlanStep &step)
         const double sensor_c = devices_.star_sensor.temperatureC();
         if (std::isfinite(sensor_c))
             return sensor_c;
-        const hal::EnvironmentReading reading = devices_.environment.read();
-        return std::isfinite(reading.sensor_temperature_c) ? reading.sensor_temperature_c : reading.temperature_c;
+        const hal::EnvironmentReading r = devices_.environment.read();
+        return std::isfinite(r.sensor_temperature_c) ? r.sensor_temperature_c : r.temperature_c;
     };
     // The sensor's rate counts once the air is at the setpoint: before, a sensor that has
     // not yet begun to follow the step would look settled.

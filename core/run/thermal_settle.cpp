@@ -42,13 +42,14 @@ std::string ThermalSettleOutcome::text() const
 {
     if (settled)
         return "settled at " + fixed(temperature_c, 3) + " C after " + fixed(waited_s, 0) + " s";
-    return "not settled after " + fixed(waited_s, 0) + " s: "
-           + (chamber_at_setpoint ? "" : "the chamber's air has not reached its setpoint; the sensor ") + "at "
-           + fixed(temperature_c, 3) + " C, still changing by " + fixed(last_rate_c_per_min, 3) + " C/min";
+    const std::string air = chamber_at_setpoint ? "" : "the chamber's air has not reached its setpoint; the sensor ";
+    return "not settled after " + fixed(waited_s, 0) + " s: " + air + "at " + fixed(temperature_c, 3)
+           + " C, still changing by " + fixed(last_rate_c_per_min, 3) + " C/min";
 }
 
 ThermalSettleOutcome waitForThermalSettle(const std::function<double()> &temperature_c, hal::Clock &clock,
-                                          const ThermalSettleCriterion &c, const std::function<void()> &between_slices,
+                                          const ThermalSettleCriterion &c,
+                                          const std::function<void()> &between_slices,
                                           const std::function<bool()> &chamber_at_setpoint)
 {
     validateSettleCriterion(c);

@@ -15,9 +15,10 @@ namespace starbench::hal::modbus {
 
 // The lab's temperature, humidity and pressure sensor behind a Modbus register map
 // (device "environment_monitor"), or a thermal chamber when the map has a "setpoint"
-// holding register; a "sensor_temperature" quantity (a chamber's probe on the unit) is read
-// into EnvironmentReading::sensor_temperature_c. The link's I/O thread polls the values (and the setpoint) and stamps
-// each poll with the bench clock; read() hands out the latest without waiting.
+// holding register; a "sensor_temperature" quantity (a chamber's probe on the unit) is
+// read into EnvironmentReading::sensor_temperature_c. The link's I/O thread polls the
+// values (and the setpoint) and stamps each poll with the bench clock; read() hands out
+// the latest without waiting.
 // Threading: every method may be called from any thread.
 class ModbusEnvironmentMonitor final : public EnvironmentMonitor {
 public:

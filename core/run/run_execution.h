@@ -49,6 +49,10 @@ private:
     // first step of a plateau in this run, the wait for the sensor's temperature to settle.
     // Throws StepFailure when it does not settle within the plan's timeout.
     void bringChamberTo(const PlanStep &step);
+    // The star simulator at a sensitivity step's magnitude; for a star step without one
+    // after such steps (the parts an acceptance run includes after the ladder), back at the
+    // magnitude it had before the first of them.
+    void setStarMagnitudeFor(const PlanStep &step);
     // The table's readback and the bench time it was taken at; not valid when the table
     // cannot answer.
     struct TimedReadback {
@@ -101,6 +105,9 @@ private:
     // A reading now, due or not: a thermal step's captures are bracketed by two, which the
     // analysis takes the step's temperature from.
     void readEnvironment();
+    // The star sensor's temperature, or where it reports none (NaN), the environment
+    // device's probe on it (NaN without one).
+    double unitTemperatureC(const hal::EnvironmentReading &reading) const;
     void pauseHere();
     void captureTaken();
 
@@ -133,6 +140,8 @@ private:
     std::string pause_reason_;       // set when the run pauses itself
     int consecutive_failed_steps_ = 0;
     int settled_plateau_ = -1;       // the thermal plateau settled in this run, -1 for none
+    // The simulator's magnitude before this run's first sensitivity step; none before one.
+    std::optional<double> magnitude_before_ladder_;
     bool held_ = false;              // paused for a person, until resumed
     RunSummary summary_;
     // Replaying a committed step: the devices are driven exactly as when it was recorded,

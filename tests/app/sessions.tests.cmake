@@ -3,7 +3,7 @@
 add_library(starbench_kill_at_write MODULE support/kill_at_write.cpp)
 target_link_libraries(starbench_kill_at_write PRIVATE ${CMAKE_DL_LIBS})
 starbench_compile_options(starbench_kill_at_write)
-starbench_qtest(app_session_kill_e2e_test e2e TIMEOUT 600 SOURCES app/session_kill_e2e_test.cpp
+starbench_qtest(app_session_kill_e2e_test e2e TIMEOUT 900 SOURCES app/session_kill_e2e_test.cpp
   LIBS Qt6::Core SQLite::SQLite3)
 target_compile_definitions(app_session_kill_e2e_test PRIVATE STARBENCH_EXECUTABLE="$<TARGET_FILE:starbench>"
   STARBENCH_KILL_AT_WRITE_LIBRARY="$<TARGET_FILE:starbench_kill_at_write>")

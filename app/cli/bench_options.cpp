@@ -107,17 +107,9 @@ const std::vector<ParameterSlot> &parameterSlots()
         // A comma-separated list, empty for none: "acceptance.include=sensitivity".
         {"acceptance.include",
          [](PlanParameters &p, const QString &v, const QString &) {
-             std::vector<std::string> names;
-             for (const QString &name : v.split(QLatin1Char(','), Qt::SkipEmptyParts))
-                 names.push_back(name.trimmed().toStdString());
-             p.acceptance_include = acceptanceIncludeFromNames(names);
+             p.acceptance_include = parseAcceptanceIncludeList(v.toStdString());
          },
-         [](const PlanParameters &p) {
-             QStringList names;
-             for (Procedure procedure : p.acceptance_include)
-                 names << QString::fromStdString(procedureName(procedure));
-             return names.join(QLatin1Char(','));
-         }},
+         [](const PlanParameters &p) { return QString::fromStdString(acceptanceIncludeListText(p.acceptance_include)); }},
         {"rate.rates_deg_s", [](PlanParameters &p, const QString &v, const QString &k) { p.rate.rates_deg_s = toDoubles(v, k); },
          [](const PlanParameters &p) { return joined(p.rate.rates_deg_s); }},
         {"rate.axes", [](PlanParameters &p, const QString &v, const QString &k) { p.rate.axes = toRateAxes(v, k); },

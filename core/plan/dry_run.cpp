@@ -97,11 +97,11 @@ void addWarnings(const PlanParameters &p, const PlanInstrument &in, std::vector<
                 warnings.push_back("thermal: no setpoint is visited twice, so the hysteresis cannot be measured");
             // The chamber holds its last setpoint after the profile: an acceptance part that
             // follows runs there, judged against the lab's temperature limits again.
-            std::string after;
-            int following = 0;
             const std::vector<Procedure> parts = partsOf(p);
             const auto thermal = std::find(parts.begin(), parts.end(), Procedure::Thermal);
-            for (auto it = thermal + 1; it != parts.end(); ++it, ++following)
+            const auto following = parts.end() - (thermal + 1);
+            std::string after;
+            for (auto it = thermal + 1; it != parts.end(); ++it)
                 after += (after.empty() ? "" : ", ") + procedureName(*it);
             if (following > 0 && !p.thermal.setpoints_c.empty())
                 warnings.push_back("thermal: " + after + (following > 1 ? " run" : " runs")

@@ -1,5 +1,6 @@
 #include "core/plan/parameter_lists.h"
 
+#include "core/plan/acceptance_include.h"
 #include "core/plan/procedure_names.h"
 
 #include <QLocale>
@@ -78,6 +79,23 @@ std::string rateAxisListText(const std::vector<RateAxis> &axes, std::string_view
     std::string text;
     for (std::size_t k = 0; k < axes.size(); ++k)
         text += (k ? std::string(separator) : std::string()) + rateAxisName(axes[k]);
+    return text;
+}
+
+std::vector<Procedure> parseAcceptanceIncludeList(std::string_view text)
+{
+    std::vector<std::string> names;
+    for (const QString &name : entriesOf(text))
+        if (!name.trimmed().isEmpty())
+            names.push_back(name.trimmed().toStdString());
+    return acceptanceIncludeFromNames(names);
+}
+
+std::string acceptanceIncludeListText(const std::vector<Procedure> &include)
+{
+    std::string text;
+    for (std::size_t k = 0; k < include.size(); ++k)
+        text += (k ? "," : "") + procedureName(include[k]);
     return text;
 }
 

@@ -43,4 +43,9 @@ std::vector<RateAxis> parseRateAxisList(std::string_view text, const std::string
 std::string numberListText(const std::vector<double> &values, std::string_view separator = ",");
 std::string rateAxisListText(const std::vector<RateAxis> &axes, std::string_view separator = ",");
 
+// acceptance.include as typed, "sensitivity,rate" (empty entries dropped, so "" is none),
+// checked by acceptanceIncludeFromNames; and back.
+std::vector<Procedure> parseAcceptanceIncludeList(std::string_view text);
+std::string acceptanceIncludeListText(const std::vector<Procedure> &include);
+
 } // namespace starbench

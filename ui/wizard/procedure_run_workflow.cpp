@@ -3,6 +3,7 @@
 #include "core/campaign/campaign_checks.h"
 #include "core/campaign/campaign_parts.h"
 #include "core/plan/acceptance_include.h"
+#include "core/plan/parameter_lists.h"
 #include "core/session/equipment_trace.h"
 #include "core/units/utc_time.h"
 #include "ui/jog/jog_controller.h"
@@ -59,14 +60,6 @@ std::vector<const PlannerField *> offeredFields(Procedure procedure)
     return fields;
 }
 
-QString includeText(const std::vector<Procedure> &included)
-{
-    QStringList names;
-    for (Procedure part : included)
-        names << QString::fromStdString(procedureName(part));
-    return names.join(QLatin1Char(','));
-}
-
 } // namespace
 
 ProcedureRunWorkflow::ProcedureRunWorkflow(Procedure procedure, WizardContext &context, QObject *parent)
@@ -96,11 +89,8 @@ ProcedureRunWorkflow::ProcedureRunWorkflow(Procedure procedure, WizardContext &c
         identity_ = memory.identity();
         const QMap<QString, QString> remembered = memory.parameterTexts(procedure);
         if (procedure == Procedure::Acceptance && remembered.contains(kIncludeKey)) {
-            std::vector<std::string> names;
-            for (const QString &name : remembered.value(kIncludeKey).split(QLatin1Char(','), Qt::SkipEmptyParts))
-                names.push_back(name.trimmed().toStdString());
             try {
-                included_ = acceptanceIncludeFromNames(names);
+                included_ = parseAcceptanceIncludeList(remembered.value(kIncludeKey).toStdString());
             } catch (const std::invalid_argument &) {
                 included_.clear();  // a list no longer taken is dropped, as a field's text is
             }
@@ -334,12 +324,16 @@ void ProcedureRunWorkflow::rebuildPreview()
     field_problems_.clear();
     equivalents_.clear();
     QString blocking;  // the first problem of a field the plan uses
+    const std::vector<Procedure> parts = partsOf(parameters);
+    PlanParameters scratch;
     for (const PlannerField *field : fields_) {
-        // A part not included keeps its defaults in the plan, as the command line's does.
-        PlanParameters unused = parameters;
-        const bool used = isParameterUsed(field->key);
+        // A part not included keeps its defaults in the plan, as the command line's does:
+        // its field is checked on a copy.
+        const bool used = isFieldOf(*field, parts);
+        if (!used)
+            scratch = parameters;
         QString equivalent;
-        const QString why = parseField(*field, texts_.value(field->key), used ? parameters : unused, equivalent);
+        const QString why = parseField(*field, texts_.value(field->key), used ? parameters : scratch, equivalent);
         if (!equivalent.isEmpty())
             equivalents_.insert(field->key, equivalent);
         if (!why.isEmpty()) {
@@ -468,7 +462,7 @@ bool ProcedureRunWorkflow::startRun()
         if (context_.memory) {
             QMap<QString, QString> remembered = texts_;
             if (procedure_ == Procedure::Acceptance)
-                remembered.insert(kIncludeKey, includeText(included_));
+                remembered.insert(kIncludeKey, QString::fromStdString(acceptanceIncludeListText(included_)));
             WizardMemory(*context_.memory).rememberRun(procedure_, identity_, remembered);
         }
     } catch (const std::exception &e) {
